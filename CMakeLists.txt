@@ -1,0 +1,124 @@
+cmake_minimum_required(VERSION 3.16)
+project(glint VERSION 0.1.0 DESCRIPTION "The specular highlight of the Blinn/Phong model and its cheap approximations" LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLINT_SIMD "x86 SIMD kernels (SSE2, AVX2, AVX-512) chosen at run time; OFF builds the portable kernels only" ON)
+option(GLINT_WERROR "Treat warnings as errors" OFF)
+option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLINT_TESTS "Build the tests" ON)
+
+include(GNUInstallDirs)
+include(CheckCCompilerFlag)
+
+# The project measures floating-point error: the compiler must not fuse or
+# reassociate. -ffp-contract=off stops a*b+c becoming an FMA (GCC's GNU modes
+# and clang contract by default). No -ffast-math, anywhere.
+add_compile_options(-ffp-contract=off)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+if(GLINT_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GLINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(GLINT_HAVE_X86_SIMD 0)
+if(GLINT_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  check_c_compiler_flag(-mavx512f GLINT_CC_HAS_AVX512F)
+  if(GLINT_CC_HAS_AVX512F)
+    set(GLINT_HAVE_X86_SIMD 1)
+  endif()
+endif()
+
+configure_file(include/glint/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h @ONLY)
+
+# ---- the library -----------------------------------------------------------
+set(GLINT_LIB_SOURCES
+  src/common/error.c
+  src/lobe/models.c
+  src/lobe/dispatch.c
+  src/lobe/level_portable.c)
+if(GLINT_HAVE_X86_SIMD)
+  list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c)
+  set_source_files_properties(src/lobe/level_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
+  set_source_files_properties(src/lobe/level_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/lobe/level_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
+endif()
+
+add_library(glint_objects OBJECT ${GLINT_LIB_SOURCES})
+set_target_properties(glint_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+target_compile_definitions(glint_objects PRIVATE GLINT_BUILDING GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
+target_include_directories(glint_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
+
+foreach(kind shared static)
+  if(kind STREQUAL "shared")
+    add_library(glint SHARED $<TARGET_OBJECTS:glint_objects>)
+    set(tgt glint)
+    set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  else()
+    add_library(glint_static STATIC $<TARGET_OBJECTS:glint_objects>)
+    set(tgt glint_static)
+    set_target_properties(glint_static PROPERTIES OUTPUT_NAME glint)
+  endif()
+  target_include_directories(${tgt} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${tgt} PUBLIC m)
+endforeach()
+add_library(glint::glint ALIAS glint)
+add_library(glint::glint_static ALIAS glint_static)
+
+# ---- the command -----------------------------------------------------------
+add_executable(glint_cli
+  cli/main.c
+  cli/args.c
+  cli/format.c
+  cli/cmd_models.c
+  cli/cmd_eval.c)
+set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
+target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(glint_cli PRIVATE glint_static)
+
+# ---- install ---------------------------------------------------------------
+install(TARGETS glint glint_static EXPORT glintTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)
+
+# pkg-config: relocatable, the prefix found from the .pc file's own place.
+file(RELATIVE_PATH GLINT_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+configure_file(cmake/glint.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glint.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glint.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+include(CMakePackageConfigHelpers)
+set(GLINT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
+install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
+configure_package_config_file(cmake/glintConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake
+  INSTALL_DESTINATION ${GLINT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake
+  DESTINATION ${GLINT_CMAKE_DIR})
+
+# ---- tests -----------------------------------------------------------------
+if(GLINT_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- benchmarks (not run by the tests) --------------------------------------
+add_executable(bench_lobe_quick bench/lobe_quick.c)
+target_link_libraries(bench_lobe_quick PRIVATE glint_static)

@@ -1,0 +1,207 @@
+/* Option parsing for every subcommand, from its cli_option list. */
+#include <ctype.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **argv)
+{
+    p->cmd = cmd;
+    p->argc = argc;
+    p->argv = argv;
+    p->next = 1;
+    p->positional_only = 0;
+}
+
+static void vreport(const cli_command *cmd, const char *fmt, va_list ap)
+{
+    fprintf(stderr, "glint %s: ", cmd->name);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+}
+
+int cli_usage_error(const cli_command *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vreport(cmd, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "Try 'glint %s --help'.\n", cmd->name);
+    return CLI_EXIT_USAGE;
+}
+
+int cli_fail(const cli_command *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vreport(cmd, fmt, ap);
+    va_end(ap);
+    return CLI_EXIT_FAIL;
+}
+
+int cli_is_number(const char *s)
+{
+    if (!s || !*s || isspace((unsigned char)*s))
+        return 0;
+    char *end;
+    (void)strtod(s, &end);
+    return *end == '\0';
+}
+
+int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out)
+{
+    if (!cli_is_number(s))
+        return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
+    *out = strtod(s, NULL);
+    return 0;
+}
+
+static const cli_option *find_long(const cli_option *opts, const char *name, size_t len)
+{
+    for (; opts->id; opts++)
+        if (opts->long_name && strlen(opts->long_name) == len &&
+            strncmp(opts->long_name, name, len) == 0)
+            return opts;
+    return NULL;
+}
+
+static const cli_option *find_short(const cli_option *opts, char c)
+{
+    for (; opts->id; opts++)
+        if (opts->short_name == c)
+            return opts;
+    return NULL;
+}
+
+int cli_next(cli_parser *p, cli_match *m)
+{
+    memset(m, 0, sizeof *m);
+    if (p->next >= p->argc)
+        return CLI_END;
+    char *a = p->argv[p->next++];
+
+    if (!p->positional_only && strcmp(a, "--") == 0) {
+        p->positional_only = 1;
+        return cli_next(p, m);
+    }
+    if (p->positional_only || a[0] != '-' || a[1] == '\0' || cli_is_number(a)) {
+        m->value = a;
+        m->values = &p->argv[p->next - 1];
+        m->count = 1;
+        return CLI_POSITIONAL;
+    }
+
+    const cli_option *opt;
+    char *inline_value = NULL;
+    if (a[1] == '-') {
+        const char *name = a + 2;
+        char *eq = strchr(name, '=');
+        size_t len = eq ? (size_t)(eq - name) : strlen(name);
+        opt = find_long(p->cmd->options, name, len);
+        if (!opt && len == 4 && strncmp(name, "help", 4) == 0 && !eq) {
+            cli_print_help(p->cmd, stdout);
+            return CLI_HELP;
+        }
+        snprintf(m->name, sizeof m->name, "--%.*s", (int)(len < 40 ? len : 40), name);
+        if (!opt)
+            return cli_usage_error(p->cmd, "unknown option '%s'", m->name), CLI_ERROR;
+        if (eq)
+            inline_value = eq + 1;
+    } else {
+        opt = find_short(p->cmd->options, a[1]);
+        if (!opt && a[1] == 'h' && a[2] == '\0') {
+            cli_print_help(p->cmd, stdout);
+            return CLI_HELP;
+        }
+        snprintf(m->name, sizeof m->name, "-%c", a[1]);
+        if (!opt)
+            return cli_usage_error(p->cmd, "unknown option '%s'", m->name), CLI_ERROR;
+        if (a[2] != '\0') {
+            if (opt->arg == CLI_FLAG)
+                return cli_usage_error(p->cmd, "unknown option '%s'", a), CLI_ERROR;
+            inline_value = a + 2;
+        }
+    }
+    m->opt = opt;
+
+    switch (opt->arg) {
+    case CLI_FLAG:
+        if (inline_value)
+            return cli_usage_error(p->cmd, "option '%s' takes no value", m->name), CLI_ERROR;
+        return opt->id;
+    case CLI_VALUE:
+        if (!inline_value) {
+            if (p->next >= p->argc)
+                return cli_usage_error(p->cmd, "option '%s' needs a value (%s)", m->name,
+                                       opt->metavar),
+                       CLI_ERROR;
+            inline_value = p->argv[p->next++];
+        }
+        m->value = inline_value;
+        m->count = 1;
+        return opt->id;
+    case CLI_NUMBERS:
+        if (inline_value) {
+            m->inline_value = inline_value;
+            m->values = &m->inline_value;
+            m->count = 1;
+        } else {
+            m->values = &p->argv[p->next];
+            while (p->next < p->argc && cli_is_number(p->argv[p->next])) {
+                p->next++;
+                m->count++;
+            }
+            if (m->count == 0) {
+                if (p->next < p->argc)
+                    return cli_usage_error(p->cmd, "%s: '%s' is not a number", m->name,
+                                           p->argv[p->next]),
+                           CLI_ERROR;
+                return cli_usage_error(p->cmd, "option '%s' needs at least one number (%s)",
+                                       m->name, opt->metavar),
+                       CLI_ERROR;
+            }
+        }
+        m->value = m->values[0];
+        return opt->id;
+    }
+    return CLI_ERROR;
+}
+
+static int option_label(const cli_option *o, char *buf, size_t size)
+{
+    char shrt[8] = "    ";
+    if (o->short_name)
+        snprintf(shrt, sizeof shrt, "-%c, ", o->short_name);
+    return snprintf(buf, size, "  %s%s%s%s%s", shrt, o->long_name ? "--" : "",
+                    o->long_name ? o->long_name : "", o->metavar ? " " : "",
+                    o->metavar ? o->metavar : "");
+}
+
+void cli_print_help(const cli_command *cmd, FILE *to)
+{
+    fprintf(to, "usage: glint %s%s%s\n\n%s\n", cmd->name, cmd->synopsis[0] ? " " : "",
+            cmd->synopsis, cmd->description);
+    static const cli_option help = {1, 'h', "help", CLI_FLAG, NULL, "show this help"};
+    int width = 0;
+    char label[128];
+    for (const cli_option *o = cmd->options; o->id; o++) {
+        int w = option_label(o, label, sizeof label);
+        width = w > width ? w : width;
+    }
+    fputs("\noptions:\n", to);
+    for (const cli_option *o = cmd->options;; o++) {
+        const cli_option *row = o->id ? o : &help;
+        option_label(row, label, sizeof label);
+        fprintf(to, "%-*s  ", width, label);
+        for (const char *h = row->help; *h; h++) {
+            fputc(*h, to);
+            if (*h == '\n')
+                fprintf(to, "%-*s  ", width, "");
+        }
+        fputc('\n', to);
+        if (!o->id)
+            break;
+    }
+}

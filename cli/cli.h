@@ -1,0 +1,124 @@
+/* The glint command: the subcommand table, option parsing and output
+ * helpers shared by every cmd_<name>.c. Everything here may print and exit
+ * codes are decided here; the library never does either. */
+#ifndef GLINT_CLI_H
+#define GLINT_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#if defined(__GNUC__)
+#define CLI_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define CLI_PRINTF(f, a)
+#endif
+
+enum { CLI_EXIT_OK = 0, CLI_EXIT_FAIL = 1, CLI_EXIT_USAGE = 2 };
+
+typedef enum cli_arg {
+    CLI_FLAG,   /* no value */
+    CLI_VALUE,  /* one value: "-m X", "-mX", "--model X", "--model=X" */
+    CLI_NUMBERS /* one or more values, each a number: "--cos 0.5 -0.25 1" */
+} cli_arg;
+
+typedef struct cli_option {
+    int id;                /* > 0; a row with id 0 ends the list */
+    char short_name;       /* 0 if none */
+    const char *long_name; /* without "--"; NULL if none */
+    cli_arg arg;
+    const char *metavar; /* "MODEL", "C..." */
+    const char *help;
+} cli_option;
+
+typedef struct cli_command {
+    const char *name;
+    const char *summary;     /* one line for 'glint help' */
+    const char *synopsis;    /* what follows "glint NAME" in the usage line */
+    const char *description; /* the paragraph of '--help' */
+    const cli_option *options;
+    int (*run)(const struct cli_command *cmd, int argc, char **argv);
+} cli_command;
+
+/* The command table (main.c), in the order 'glint help' lists it. */
+extern const cli_command *const cli_commands[];
+extern const size_t cli_command_count;
+
+extern const cli_command cli_cmd_models;
+extern const cli_command cli_cmd_eval;
+
+/* ---- option parsing ---- */
+
+typedef struct cli_parser {
+    const cli_command *cmd;
+    int argc;
+    char **argv;
+    int next;
+    int positional_only; /* after "--" */
+} cli_parser;
+
+typedef struct cli_match {
+    const cli_option *opt;
+    char name[48];      /* the option as the user wrote it: "-n", "--exponent" */
+    const char *value;  /* CLI_VALUE, CLI_POSITIONAL; the first of values */
+    char **values;      /* CLI_NUMBERS */
+    int count;          /* how many values */
+    char *inline_value; /* "--cos=0.5": storage for a single inline value */
+} cli_match;
+
+enum { CLI_END = 0, CLI_POSITIONAL = -1, CLI_ERROR = -2, CLI_HELP = -3 };
+
+/* argv[0] is the command's name; parsing starts at argv[1]. */
+void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **argv);
+
+/* The next option's id, or CLI_POSITIONAL (m->value), CLI_END, CLI_HELP
+ * (help already printed on stdout: exit 0), or CLI_ERROR (message already
+ * printed: exit 2). */
+int cli_next(cli_parser *p, cli_match *m);
+
+void cli_print_help(const cli_command *cmd, FILE *to);
+
+/* "glint CMD: message" on stderr, and a pointer to --help; returns 2. */
+int cli_usage_error(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
+/* "glint CMD: message" on stderr; returns 1. */
+int cli_fail(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
+
+/* 1 if s is a whole number as strtod reads it (nan and inf included). */
+int cli_is_number(const char *s);
+/* Parses s or prints "glint CMD: OPT: 's' is not a number"; returns 0 or 2. */
+int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out);
+
+/* ---- output ---- */
+
+typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;
+
+/* "table", "csv" or "json"; otherwise a usage error (returns 2). */
+int cli_parse_format(const cli_command *cmd, const char *opt, const char *s, cli_format *out);
+
+typedef enum cli_column_kind { CLI_TEXT, CLI_NUMBER } cli_column_kind;
+
+typedef struct cli_column {
+    const char *name;
+    cli_column_kind kind;
+} cli_column;
+
+/* Rows of preformatted cells, printed as an aligned table (numbers to the
+ * right), as CSV (RFC 4180 quoting, header row of names) or as a JSON array
+ * of objects keyed by column name (numbers bare; nan and inf as null). */
+typedef struct cli_table {
+    const cli_column *columns;
+    size_t ncols;
+    char **cells; /* nrows * ncols, owned */
+    size_t ncells, cap; /* cells filled so far; rows are ncells / ncols */
+} cli_table;
+
+void cli_table_init(cli_table *t, const cli_column *columns, size_t ncols);
+/* Appends one cell to the current row (rows fill left to right). Returns 0,
+ * or -1 when out of memory. */
+int cli_table_cell(cli_table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
+void cli_table_print(const cli_table *t, cli_format format, FILE *to);
+void cli_table_free(cli_table *t);
+
+/* %.9g, with NaN always printed as "nan" and infinities as "inf"/"-inf". */
+void cli_format_g9(char *buf, size_t size, double v);
+
+#endif

@@ -1,0 +1,119 @@
+/* glint eval: a model's value at given cosines or angles. */
+#include <stdlib.h>
+
+#include "cli.h"
+#include "glint/lobe.h"
+
+enum { OPT_MODEL = 1, OPT_N, OPT_COS, OPT_ANGLE, OPT_F32 };
+
+static const cli_option options[] = {
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "the model ('glint models' lists them)"},
+    {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the specular exponent: finite and > 0"},
+    {OPT_COS, 0, "cos", CLI_NUMBERS, "C...",
+     "cosines to evaluate at (c < 0 gives 0, c > 1 counts as 1, nan gives nan)"},
+    {OPT_ANGLE, 0, "angle", CLI_NUMBERS, "DEG...", "angles in degrees, converted to cosines"},
+    {OPT_F32, 0, "f32", CLI_FLAG, NULL,
+     "evaluate the f32 function (the one the batch kernels match bit for bit)\n"
+     "instead of the f64 reference"},
+    {0},
+};
+
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_parser p;
+    cli_match m;
+    const glint_model *model = NULL;
+    double n = 0.0;
+    int have_n = 0, f32 = 0, input = 0; /* input: OPT_COS or OPT_ANGLE */
+    char n_opt[48] = "-n";
+    double *values = NULL;
+    size_t count = 0;
+    int status = CLI_EXIT_USAGE;
+
+    cli_parser_init(&p, cmd, argc, argv);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        switch (id) {
+        case CLI_HELP: status = CLI_EXIT_OK; goto done;
+        case CLI_ERROR: goto done;
+        case CLI_POSITIONAL:
+            cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+            goto done;
+        case OPT_MODEL: {
+            glint_error err;
+            if (glint_model_lookup(m.value, &model, &err) != GLINT_OK) {
+                cli_usage_error(cmd, "%s: %s", m.name, err.message);
+                goto done;
+            }
+            break;
+        }
+        case OPT_N:
+            if (cli_parse_number(cmd, m.name, m.value, &n))
+                goto done;
+            have_n = 1;
+            snprintf(n_opt, sizeof n_opt, "%s", m.name);
+            break;
+        case OPT_COS:
+        case OPT_ANGLE: {
+            if (input && input != id) {
+                cli_usage_error(cmd, "give either --cos or --angle, not both");
+                goto done;
+            }
+            input = id;
+            double *grown = realloc(values, (count + (size_t)m.count) * sizeof *values);
+            if (!grown) {
+                status = cli_fail(cmd, "out of memory");
+                goto done;
+            }
+            values = grown;
+            for (int i = 0; i < m.count; i++)
+                if (cli_parse_number(cmd, m.name, m.values[i], &values[count++]))
+                    goto done;
+            break;
+        }
+        case OPT_F32: f32 = 1; break;
+        }
+    }
+
+    if (!model) {
+        cli_usage_error(cmd, "missing -m MODEL");
+        goto done;
+    }
+    if (!have_n) {
+        cli_usage_error(cmd, "missing -n N");
+        goto done;
+    }
+    if (!input) {
+        cli_usage_error(cmd, "missing --cos C... or --angle DEG...");
+        goto done;
+    }
+    glint_error err;
+    if ((f32 ? glint_lobe_check_exponent_f32(n, &err) : glint_lobe_check_exponent(n, &err)) !=
+        GLINT_OK) {
+        cli_usage_error(cmd, "%s: %s", n_opt, err.message);
+        goto done;
+    }
+
+    for (size_t i = 0; i < count; i++) {
+        double c = input == OPT_ANGLE ? glint_cos_deg(values[i]) : values[i];
+        double y = f32 ? (double)model->f32((float)c, (float)n) : model->f64(c, n);
+        char buf[32];
+        cli_format_g9(buf, sizeof buf, y);
+        puts(buf);
+    }
+    status = CLI_EXIT_OK;
+done:
+    free(values);
+    return status;
+}
+
+const cli_command cli_cmd_eval = {
+    .name = "eval",
+    .summary = "a model's value at given cosines or angles",
+    .synopsis = "-m MODEL -n N (--cos C... | --angle DEG...) [--f32]",
+    .description =
+        "Prints f(c; n) for each input, one per line, as %.9g. By default the f64\n"
+        "reference; with --f32 the f32 function. Angles are between N and H, in\n"
+        "degrees; cos 90 is exactly 0.",
+    .options = options,
+    .run = run,
+};

@@ -1,0 +1,123 @@
+/* glint: one table of subcommands; the usage text is generated from it. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "glint/version.h"
+
+static int run_help(const cli_command *cmd, int argc, char **argv);
+
+static const cli_option help_options[] = {{0}};
+
+static const cli_command cli_cmd_help = {
+    .name = "help",
+    .summary = "this overview, or one command's options: glint help COMMAND",
+    .synopsis = "[COMMAND]",
+    .description = "Without a COMMAND, lists the commands; with one, shows its options\n"
+                   "(the same as 'glint COMMAND --help').",
+    .options = help_options,
+    .run = run_help,
+};
+
+const cli_command *const cli_commands[] = {
+    &cli_cmd_models,
+    &cli_cmd_eval,
+    &cli_cmd_help,
+};
+const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
+
+static const cli_command *find_command(const char *name)
+{
+    for (size_t i = 0; i < cli_command_count; i++)
+        if (strcmp(cli_commands[i]->name, name) == 0)
+            return cli_commands[i];
+    return NULL;
+}
+
+static void print_usage(FILE *to)
+{
+    fprintf(to,
+            "glint %s: the specular highlight of the Blinn/Phong model, cos^n,\n"
+            "and the cheap functions that replace it.\n\n"
+            "usage: glint <command> [options]\n\ncommands:\n",
+            GLINT_VERSION_STRING);
+    size_t width = 0;
+    for (size_t i = 0; i < cli_command_count; i++) {
+        size_t w = strlen(cli_commands[i]->name);
+        width = w > width ? w : width;
+    }
+    for (size_t i = 0; i < cli_command_count; i++)
+        fprintf(to, "  %-*s  %s\n", (int)width, cli_commands[i]->name,
+                cli_commands[i]->summary);
+    fputs("\n'glint <command> --help' shows a command's options.\n", to);
+}
+
+static void list_commands(FILE *to)
+{
+    for (size_t i = 0; i < cli_command_count; i++)
+        fprintf(to, "%s%s", i ? ", " : "", cli_commands[i]->name);
+}
+
+static int run_help(const cli_command *cmd, int argc, char **argv)
+{
+    cli_parser p;
+    cli_match m;
+    const char *topic = NULL;
+    cli_parser_init(&p, cmd, argc, argv);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        if (id == CLI_HELP)
+            return CLI_EXIT_OK;
+        if (id == CLI_ERROR)
+            return CLI_EXIT_USAGE;
+        if (topic)
+            return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+        topic = m.value;
+    }
+    if (!topic) {
+        print_usage(stdout);
+        return CLI_EXIT_OK;
+    }
+    const cli_command *c = find_command(topic);
+    if (!c) {
+        fprintf(stderr, "glint help: unknown command '%s' (commands: ", topic);
+        list_commands(stderr);
+        fputs(")\n", stderr);
+        return CLI_EXIT_USAGE;
+    }
+    cli_print_help(c, stdout);
+    return CLI_EXIT_OK;
+}
+
+static int finish(int status)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        perror("glint: writing standard output");
+        return CLI_EXIT_FAIL;
+    }
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        print_usage(stderr);
+        return CLI_EXIT_USAGE;
+    }
+    const char *name = argv[1];
+    if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0) {
+        print_usage(stdout);
+        return finish(CLI_EXIT_OK);
+    }
+    if (strcmp(name, "--version") == 0) {
+        printf("glint %s\n", GLINT_VERSION_STRING);
+        return finish(CLI_EXIT_OK);
+    }
+    const cli_command *cmd = find_command(name);
+    if (!cmd) {
+        fprintf(stderr, "glint: unknown command '%s' (commands: ", name);
+        list_commands(stderr);
+        fputs(")\nTry 'glint help'.\n", stderr);
+        return CLI_EXIT_USAGE;
+    }
+    return finish(cmd->run(cmd, argc - 1, argv + 1));
+}

@@ -1,0 +1,48 @@
+/* glint/result.h — how every fallible glint call reports failure.
+ *
+ * A fallible function returns a glint_result and, when the caller passes a
+ * glint_error, fills it with a message that names the value that was wrong.
+ * Passing NULL for the error is always allowed. The message is owned by the
+ * caller's struct; glint keeps no pointer to it.
+ *
+ *     glint_error err;
+ *     float y;
+ *     if (glint_lobe_f32_checked(GLINT_MODEL_SG, 0.5f, -3.0f, &y, &err) != GLINT_OK)
+ *         fprintf(stderr, "%s\n", err.message);   // "exponent n = -3 ..."
+ */
+#ifndef GLINT_RESULT_H
+#define GLINT_RESULT_H
+
+#if defined(GLINT_BUILDING) && defined(__GNUC__)
+#define GLINT_API __attribute__((visibility("default")))
+#else
+#define GLINT_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum glint_result {
+    GLINT_OK = 0,
+    GLINT_ERR_DOMAIN,        /* a number outside its domain (n <= 0, NaN, inf) */
+    GLINT_ERR_UNKNOWN_MODEL, /* a model name or id that is not in the table */
+    GLINT_ERR_UNSUPPORTED,   /* e.g. a SIMD level this CPU or build lacks */
+    GLINT_ERR_INVALID        /* a NULL pointer or an inconsistent argument */
+} glint_result;
+
+#define GLINT_ERROR_MESSAGE_SIZE 256
+
+typedef struct glint_error {
+    glint_result code;
+    char message[GLINT_ERROR_MESSAGE_SIZE];
+} glint_error;
+
+/* A short constant name for a result: "ok", "domain error", ... */
+GLINT_API const char *glint_result_name(glint_result result);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,81 @@
+/* Run-time choice of the SIMD level. */
+#include <stdatomic.h>
+
+#include "lobe_internal.h"
+
+static const char *const level_names[GLINT_SIMD_COUNT] = {
+    [GLINT_SIMD_PORTABLE] = "portable",
+    [GLINT_SIMD_SSE2] = "sse2",
+    [GLINT_SIMD_AVX2] = "avx2",
+    [GLINT_SIMD_AVX512] = "avx512",
+};
+
+const char *glint_simd_name(glint_simd level)
+{
+    return (unsigned)level < GLINT_SIMD_COUNT ? level_names[level] : "unknown";
+}
+
+static const glint__batch_table *level_table(glint_simd level)
+{
+    switch (level) {
+    case GLINT_SIMD_PORTABLE: return &glint__batch_portable;
+#if GLINT_HAVE_X86_SIMD
+    case GLINT_SIMD_SSE2: return &glint__batch_sse2;
+    case GLINT_SIMD_AVX2: return &glint__batch_avx2;
+    case GLINT_SIMD_AVX512: return &glint__batch_avx512;
+#endif
+    default: return NULL;
+    }
+}
+
+int glint_simd_supported(glint_simd level)
+{
+    if (!level_table(level))
+        return 0;
+#if GLINT_HAVE_X86_SIMD
+    __builtin_cpu_init();
+    switch (level) {
+    case GLINT_SIMD_SSE2: return __builtin_cpu_supports("sse2") != 0;
+    case GLINT_SIMD_AVX2: return __builtin_cpu_supports("avx2") != 0;
+    case GLINT_SIMD_AVX512: return __builtin_cpu_supports("avx512f") != 0;
+    default: break;
+    }
+#endif
+    return level == GLINT_SIMD_PORTABLE;
+}
+
+/* -1 until resolved. Two threads resolving at once store the same value. */
+static atomic_int best_level = -1;
+
+glint_simd glint_simd_best(void)
+{
+    int level = atomic_load_explicit(&best_level, memory_order_relaxed);
+    if (level < 0) {
+        level = GLINT_SIMD_PORTABLE;
+        for (int l = GLINT_SIMD_COUNT - 1; l > GLINT_SIMD_PORTABLE; l--)
+            if (glint_simd_supported((glint_simd)l)) {
+                level = l;
+                break;
+            }
+        atomic_store_explicit(&best_level, level, memory_order_relaxed);
+    }
+    return (glint_simd)level;
+}
+
+const glint__batch_table *glint__batch_best(void)
+{
+    return level_table(glint_simd_best());
+}
+
+glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id, const float *cos,
+                                   float n, float *out, size_t count)
+{
+    if (!glint_simd_supported(level))
+        return GLINT_ERR_UNSUPPORTED;
+    if ((unsigned)id >= GLINT_MODEL_COUNT)
+        return GLINT_ERR_UNKNOWN_MODEL;
+    if (count > 0 && (!cos || !out))
+        return GLINT_ERR_INVALID;
+    (*level_table(level))[id](cos, n, out, count);
+    return GLINT_OK;
+}

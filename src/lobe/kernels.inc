@@ -1,0 +1,179 @@
+/* The f32 kernels of every model, written once over a vector of GLINT__W
+ * floats. Each level_<isa>.c defines the vector types and the operations
+ * below, then includes this file, which defines that level's batch table
+ * GLINT__LEVEL_TABLE (and, in level_portable.c with GLINT__W == 1, the
+ * scalar f32 functions are built from the same kernels).
+ *
+ * Operations every level defines, with these exact per-lane semantics (they
+ * are what makes all levels give identical bits):
+ *   glint__vf, glint__vi            float and int32 vectors
+ *   v_set1(x) v_loadu(p) v_storeu(p, v)
+ *   v_add v_sub v_mul v_div         IEEE single, round to nearest
+ *   v_min(a, b)    a < b ? a : b    (x86 MINPS: b when either is NaN)
+ *   v_max(a, b)    a > b ? a : b    (x86 MAXPS)
+ *   v_keep_ge(v, a, b)  a >= b ? v : +0
+ *   v_nanpass(r, c)     c is NaN ? c : r
+ *   v_as_int(v) v_as_float(i)       bit casts
+ *   vi_set1(k) vi_sub(a, b) vi_shl23(a)   wrapping int32 arithmetic
+ *
+ * No FMA, no reciprocal estimates: the build uses -ffp-contract=off and the
+ * kernels call only the operations above. */
+
+#include <math.h>
+#include <string.h>
+
+/* Everything a kernel needs that depends on n alone, computed once per call
+ * (identically at every level: scalar float code, then broadcast). */
+typedef struct glint__vparams {
+    float n;       /* for powf */
+    glint__vf vn;  /* n */
+    glint__vf vh;  /* 0.5 (n - 1), schlick2 */
+    glint__vf vne; /* min(n, 2^32), sg: beyond it every c < 1 gives 0 anyway */
+    glint__vf vne_hi, vne_lo; /* Veltkamp split of vne into 12-bit halves */
+} glint__vparams;
+
+static inline glint__vparams glint__prepare(float n)
+{
+    glint__vparams p;
+    float ne = n < 0x1p32f ? n : 0x1p32f;
+    float g = 4097.0f * ne;
+    float hi = g - (g - ne);
+    p.n = n;
+    p.vn = v_set1(n);
+    p.vh = v_set1(0.5f * (n - 1.0f));
+    p.vne = v_set1(ne);
+    p.vne_hi = v_set1(hi);
+    p.vne_lo = v_set1(ne - hi);
+    return p;
+}
+
+/* The kernels take x already clamped to [0, 1]. Denominators are written as
+ * sums of non-negative terms in t = 1 - x (exact for x >= 0.5), so that no
+ * subtraction cancels: that is what keeps the error within a few ULP for
+ * every n, where the printed forms (n - n c + c) lose digits as n grows. */
+
+static inline glint__vf glint__k_phong(glint__vf x, const glint__vparams *p)
+{
+    float lane[GLINT__W];
+    v_storeu(lane, x);
+    for (int i = 0; i < GLINT__W; i++)
+        lane[i] = powf(lane[i], p->n);
+    return v_loadu(lane);
+}
+
+/* c / (c + n t) */
+static inline glint__vf glint__k_schlick(glint__vf x, const glint__vparams *p)
+{
+    glint__vf t = v_sub(v_set1(1.0f), x);
+    glint__vf u = v_mul(p->vn, t);
+    return v_div(x, v_add(x, u));
+}
+
+/* 0.5 n (1 - c^2) + n - n c + c = c + n t (1.5 + 0.5 c) */
+static inline glint__vf glint__k_schlick_mod(glint__vf x, const glint__vparams *p)
+{
+    glint__vf t = v_sub(v_set1(1.0f), x);
+    glint__vf u = v_mul(p->vn, t);
+    glint__vf w = v_add(v_mul(v_set1(0.5f), x), v_set1(1.5f));
+    return v_div(x, v_add(x, v_mul(u, w)));
+}
+
+/* n - n c + c + 0.5 n (n - 1) t^2 = c + n t (1 + 0.5 (n - 1) t); the factor
+ * stays above 0.5 for n < 1, so the sum never cancels. */
+static inline glint__vf glint__k_schlick2(glint__vf x, const glint__vparams *p)
+{
+    glint__vf t = v_sub(v_set1(1.0f), x);
+    glint__vf u = v_mul(p->vn, t);
+    glint__vf w = v_add(v_mul(p->vh, t), v_set1(1.0f));
+    return v_div(x, v_add(x, v_mul(u, w)));
+}
+
+/* exp(-n t), n t >= 0.
+ * n t is formed as prod + err (Dekker's product, no FMA needed, plus the
+ * low part of t), so the argument's error stays near 2^-48 relative however
+ * large n t is. Range
+ * reduction: n t = -(k ln2 + r), |r| <= ln2/2, with ln2 in two parts
+ * (LN2_HI has 16 bits, so k LN2_HI is exact for |k| <= 150). exp(r) is
+ * Taylor's polynomial of degree 7 (truncation below 2^-27 relative on that
+ * interval), then scaled by 2^k in two steps, 2^(k+64) exact and 2^-64 with
+ * one rounding, so results in the subnormal range round once, correctly.
+ * n t >= 104 gives 0: exp(-104) is below half the smallest subnormal. */
+#define GLINT__LN2_HI 0.693145751953125f     /* 45426 / 65536 */
+#define GLINT__LN2_LO 1.42860682030941723e-6f /* ln 2 - LN2_HI */
+#define GLINT__LOG2E 1.44269504088896341f
+#define GLINT__ROUND_MAGIC 12582912.0f /* 1.5 * 2^23: x + it rounds x to an integer */
+
+static inline glint__vf glint__k_sg(glint__vf x, const glint__vparams *p)
+{
+    /* t + t_tail = 1 - x exactly (Fast2Sum, 1 >= x): below x = 0.5 the
+     * rounding of 1 - x would otherwise cost up to n/2 ulp. */
+    glint__vf t = v_sub(v_set1(1.0f), x);
+    glint__vf t_tail = v_sub(v_sub(v_set1(1.0f), t), x);
+    glint__vf prod = v_mul(p->vne, t);
+    glint__vf g = v_mul(v_set1(4097.0f), t);
+    glint__vf t_hi = v_sub(g, v_sub(g, t));
+    glint__vf t_lo = v_sub(t, t_hi);
+    glint__vf err = v_sub(v_mul(p->vne_hi, t_hi), prod);
+    err = v_add(err, v_mul(p->vne_hi, t_lo));
+    err = v_add(err, v_mul(p->vne_lo, t_hi));
+    err = v_add(err, v_mul(p->vne_lo, t_lo));
+    err = v_add(err, v_mul(p->vne, t_tail)); /* tiny: its rounding is negligible */
+
+    glint__vf limit = v_set1(104.0f);
+    glint__vf a = v_min(prod, limit);        /* the argument is -(a + e) */
+    glint__vf e = v_keep_ge(err, limit, prod); /* dropped where clamped */
+
+    glint__vf kr = v_add(v_mul(a, v_set1(-GLINT__LOG2E)), v_set1(GLINT__ROUND_MAGIC));
+    glint__vf k = v_sub(kr, v_set1(GLINT__ROUND_MAGIC)); /* round(-a / ln2), in [-150, 0] */
+    glint__vf r = v_sub(v_sub(v_set1(0.0f), a), v_mul(k, v_set1(GLINT__LN2_HI)));
+    r = v_sub(r, v_mul(k, v_set1(GLINT__LN2_LO)));
+    r = v_sub(r, e);
+
+    glint__vf q = v_set1(1.0f / 5040.0f);
+    q = v_add(v_mul(q, r), v_set1(1.0f / 720.0f));
+    q = v_add(v_mul(q, r), v_set1(1.0f / 120.0f));
+    q = v_add(v_mul(q, r), v_set1(1.0f / 24.0f));
+    q = v_add(v_mul(q, r), v_set1(1.0f / 6.0f));
+    q = v_add(v_mul(q, r), v_set1(0.5f));
+    q = v_add(v_mul(v_mul(q, r), r), r); /* exp(r) - 1 */
+    glint__vf er = v_add(q, v_set1(1.0f));
+
+    /* kr's bits are 0x4B400000 + k; 2^(k+64) has biased exponent k + 191. */
+    glint__vi bits = vi_shl23(vi_sub(v_as_int(kr), vi_set1(0x4B400000 - 191)));
+    return v_mul(v_mul(er, v_as_float(bits)), v_set1(0x1p-64f));
+}
+
+/* The domain rules around each kernel, then the batch loop: full vectors,
+ * then the rest through a zero-padded vector so that every element goes
+ * through the same instructions. */
+#define GLINT__DEFINE_LEVEL(ID, fname)                                          \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        glint__vf zero = v_set1(0.0f);                                          \
+        glint__vf x = v_min(v_max(c, zero), v_set1(1.0f));                      \
+        glint__vf r = glint__k_##fname(x, p);                                   \
+        return v_nanpass(v_keep_ge(r, c, zero), c);                             \
+    }                                                                           \
+    static void glint__level_batch_##fname(const float *cos, float n, float *out, \
+                                           size_t count)                        \
+    {                                                                           \
+        glint__vparams p = glint__prepare(n);                                   \
+        size_t i = 0;                                                           \
+        for (; i + GLINT__W <= count; i += GLINT__W)                            \
+            v_storeu(out + i, glint__eval_##fname(v_loadu(cos + i), &p));       \
+        if (i < count) {                                                        \
+            float buf[GLINT__W] = {0};                                          \
+            size_t rest = count - i;                                            \
+            memcpy(buf, cos + i, rest * sizeof *buf);                           \
+            v_storeu(buf, glint__eval_##fname(v_loadu(buf), &p));               \
+            memcpy(out + i, buf, rest * sizeof *buf);                           \
+        }                                                                       \
+    }
+GLINT__MODELS(GLINT__DEFINE_LEVEL)
+#undef GLINT__DEFINE_LEVEL
+
+const glint__batch_table GLINT__LEVEL_TABLE = {
+#define GLINT__ENTRY(ID, fname) [ID] = glint__level_batch_##fname,
+    GLINT__MODELS(GLINT__ENTRY)
+#undef GLINT__ENTRY
+};

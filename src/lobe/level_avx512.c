@@ -1,0 +1,36 @@
+/* AVX-512F: sixteen floats per vector, masks in k registers. Compiled with
+ * -mavx512f (no FMA contraction: -ffp-contract=off, and no FMA intrinsic). */
+#include <immintrin.h>
+#include <stdint.h>
+
+#include "lobe_internal.h"
+
+typedef __m512 glint__vf;
+typedef __m512i glint__vi;
+#define GLINT__W 16
+#define GLINT__LEVEL_TABLE glint__batch_avx512
+
+static inline glint__vf v_set1(float x) { return _mm512_set1_ps(x); }
+static inline glint__vf v_loadu(const float *p) { return _mm512_loadu_ps(p); }
+static inline void v_storeu(float *p, glint__vf v) { _mm512_storeu_ps(p, v); }
+static inline glint__vf v_add(glint__vf a, glint__vf b) { return _mm512_add_ps(a, b); }
+static inline glint__vf v_sub(glint__vf a, glint__vf b) { return _mm512_sub_ps(a, b); }
+static inline glint__vf v_mul(glint__vf a, glint__vf b) { return _mm512_mul_ps(a, b); }
+static inline glint__vf v_div(glint__vf a, glint__vf b) { return _mm512_div_ps(a, b); }
+static inline glint__vf v_min(glint__vf a, glint__vf b) { return _mm512_min_ps(a, b); }
+static inline glint__vf v_max(glint__vf a, glint__vf b) { return _mm512_max_ps(a, b); }
+static inline glint__vf v_keep_ge(glint__vf v, glint__vf a, glint__vf b)
+{
+    return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(a, b, _CMP_GE_OQ), v);
+}
+static inline glint__vf v_nanpass(glint__vf r, glint__vf c)
+{
+    return _mm512_mask_mov_ps(r, _mm512_cmp_ps_mask(c, c, _CMP_UNORD_Q), c);
+}
+static inline glint__vi v_as_int(glint__vf v) { return _mm512_castps_si512(v); }
+static inline glint__vf v_as_float(glint__vi i) { return _mm512_castsi512_ps(i); }
+static inline glint__vi vi_set1(int32_t k) { return _mm512_set1_epi32(k); }
+static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return _mm512_sub_epi32(a, b); }
+static inline glint__vi vi_shl23(glint__vi a) { return _mm512_slli_epi32(a, 23); }
+
+#include "kernels.inc"

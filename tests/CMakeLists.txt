@@ -1,0 +1,41 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+function(glint_unit_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE glint_static PkgConfig::CMOCKA)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS lobe)
+endfunction()
+
+glint_unit_test(test_models)
+glint_unit_test(test_batch)
+
+# The exhaustive f32 sweeps, one test per documented exponent. Sampling:
+# phong's f32 form is the C library's powf (five calls per input across the
+# levels), so CI checks every 16th float of it; GLINT_TEST_STRIDE samples
+# every model (the sanitizer build checks every 1021st float). test_ulp says
+# on stdout what it checked.
+if(GLINT_SANITIZE)
+  set(GLINT_TEST_STRIDE 1021 CACHE STRING "test_ulp: check every K-th float")
+else()
+  set(GLINT_TEST_STRIDE 1 CACHE STRING "test_ulp: check every K-th float")
+endif()
+add_executable(test_ulp test_ulp.c)
+target_link_libraries(test_ulp PRIVATE glint_static)
+foreach(n 1 2 5 10 50 100 1000)
+  add_test(NAME ulp_n${n} COMMAND test_ulp ${n})
+  set_tests_properties(ulp_n${n} PROPERTIES LABELS "lobe;ulp" TIMEOUT 1800
+    ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16")
+endforeach()
+
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES LABELS cli)
+
+# Installs into a scratch prefix and builds a program against the installed
+# copy with pkg-config and with find_package. Not under the sanitizers: the
+# consumer is built without them and could not load the instrumented library.
+if(NOT GLINT_SANITIZE)
+  add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
+  set_tests_properties(install PROPERTIES LABELS install)
+endif()

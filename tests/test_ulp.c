@@ -1,0 +1,166 @@
+/* Exhaustive check of the f32 implementation error: every float c in [0, 1]
+ * (0x00000000 .. 0x3F800000, 1 065 353 217 values) for one exponent n and
+ * every model (or the one named), against the model's f64 formula.
+ *
+ *   test_ulp N [MODEL]     assert the documented bound (GLINT_LOBE_ULP_TABLE)
+ *   test_ulp --print [MODEL]  measure every model (or one) at every documented
+ *                          n and print the rows of the table
+ *
+ * For each input it also asserts: the result is in [0, 1]; the scalar f32
+ * function and the batch function at every SIMD level this machine supports
+ * give the same bits as the portable level; the f32 values are monotone in c
+ * within twice the bound; schlick at n = 1 returns c exactly.
+ * GLINT_TEST_STRIDE=K checks every K-th float instead (the sanitizer pass
+ * does, to stay in time), GLINT_TEST_PHONG_STRIDE=K only for phong, whose f32
+ * form is the C library's powf and costs five powf calls per input here (CI
+ * checks every 16th float of it). Each line on stdout says what was checked. */
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "glint/lobe.h"
+#include "testutil.h"
+
+#define CHUNK 8192
+#define LAST_BITS 0x3F800000u /* 1.0f */
+
+typedef struct sweep {
+    double max_ulp;
+    float worst_cos, got;
+    double want;
+    unsigned long long checked, failures;
+} sweep;
+
+static int fail_report(unsigned long long *failures, const char *what, const char *model,
+                       float n, float c, float got, double want)
+{
+    if ((*failures)++ < 10)
+        fprintf(stderr, "FAIL %s: %s n=%.9g c=%.9g: got %.9g want %.17g\n", what, model,
+                (double)n, (double)c, (double)got, want);
+    return 1;
+}
+
+static void run_sweep(const glint_model *m, float n, unsigned stride, double bound, sweep *s)
+{
+    static float c[CHUNK], got[CHUNK], other[CHUNK];
+    static double want[CHUNK];
+    memset(s, 0, sizeof *s);
+    s->max_ulp = -1.0;
+    float prev = -1.0f;
+    int identity = m->id == GLINT_MODEL_SCHLICK && n == 1.0f; /* schlick(c; 1) = c */
+    uint64_t bits = 0;
+    while (bits <= LAST_BITS) {
+        size_t k = 0;
+        for (; k < CHUNK && bits <= LAST_BITS; k++, bits += stride)
+            c[k] = test_float_from_bits((unsigned)bits);
+
+        glint_lobe_batch_simd(GLINT_SIMD_PORTABLE, m->id, c, n, got, k);
+        for (size_t i = 0; i < k; i++)
+            want[i] = m->f64((double)c[i], (double)n);
+
+        for (int level = GLINT_SIMD_PORTABLE + 1; level < GLINT_SIMD_COUNT; level++) {
+            if (!glint_simd_supported((glint_simd)level))
+                continue;
+            glint_lobe_batch_simd((glint_simd)level, m->id, c, n, other, k);
+            if (memcmp(other, got, k * sizeof *got) != 0)
+                for (size_t i = 0; i < k; i++)
+                    if (memcmp(&other[i], &got[i], sizeof *got) != 0)
+                        fail_report(&s->failures, glint_simd_name((glint_simd)level), m->name,
+                                    n, c[i], other[i], (double)got[i]);
+        }
+
+        for (size_t i = 0; i < k; i++) {
+            float g = got[i];
+            double w = want[i];
+            /* the fast form of test_ulp_error: both are finite in [0, 1] */
+            double e = fabs((double)g - w) * test_float_inv_ulp(w);
+            if (e > s->max_ulp) {
+                s->max_ulp = e;
+                s->worst_cos = c[i];
+                s->got = g;
+                s->want = w;
+            }
+            if (!(e <= bound))
+                fail_report(&s->failures, "ULP bound", m->name, n, c[i], g, w);
+            if (!(g >= 0.0f && g <= 1.0f))
+                fail_report(&s->failures, "outside [0, 1]", m->name, n, c[i], g, w);
+            if (g < prev && (double)(prev - g) > 2.0 * bound * test_float_ulp(prev))
+                fail_report(&s->failures, "not monotone", m->name, n, c[i], g, (double)prev);
+            if (identity && g != c[i])
+                fail_report(&s->failures, "schlick n=1 != c", m->name, n, c[i], g, c[i]);
+            prev = g;
+        }
+        for (size_t i = 0; i < k; i++) {
+            float scalar = m->f32(c[i], n);
+            if (memcmp(&scalar, &got[i], sizeof scalar) != 0)
+                fail_report(&s->failures, "scalar != batch", m->name, n, c[i], scalar,
+                            (double)got[i]);
+        }
+        s->checked += k;
+    }
+}
+
+static int print_table(unsigned stride, const char *only)
+{
+    printf("/* measured with stride %u */\n", stride);
+    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+        const glint_model *m = glint_model_get((glint_model_id)id);
+        if (only && strcmp(only, m->name) != 0)
+            continue;
+        sweep worst = {.max_ulp = -1.0};
+        float worst_n = 0;
+        for (size_t j = 0; j < TEST_ULP_EXPONENT_COUNT; j++) {
+            sweep s;
+            run_sweep(m, test_ulp_exponents[j], stride, INFINITY, &s);
+            fprintf(stderr, "%-12s n=%-5g max %.4f ULP at c=%.9g\n", m->name,
+                    (double)test_ulp_exponents[j], s.max_ulp, (double)s.worst_cos);
+            if (s.max_ulp > worst.max_ulp) {
+                worst = s;
+                worst_n = test_ulp_exponents[j];
+            }
+        }
+        /* rounded up: the bound must hold at the worst input itself */
+        printf("X(%s, %.4f, %.9gf, %.9gf, %.9gf, %.17g)\n", m->name,
+               ceil(worst.max_ulp * 1e4) / 1e4,
+               (double)worst.worst_cos, (double)worst_n, (double)worst.got, worst.want);
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    unsigned stride = test_stride("GLINT_TEST_STRIDE");
+    unsigned phong_stride = test_stride("GLINT_TEST_PHONG_STRIDE");
+    if (argc >= 2 && argc <= 3 && strcmp(argv[1], "--print") == 0)
+        return print_table(stride, argc == 3 ? argv[2] : NULL);
+    if (argc < 2 || argc > 3) {
+        fprintf(stderr, "usage: test_ulp N [MODEL] | test_ulp --print [MODEL]\n");
+        return 2;
+    }
+    float n = strtof(argv[1], NULL);
+    int failed = 0, found = 0;
+    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+        const glint_model *m = glint_model_get((glint_model_id)id);
+        if (argc == 3 && strcmp(argv[2], m->name) != 0)
+            continue;
+        found = 1;
+        sweep s;
+        unsigned k = m->id == GLINT_MODEL_PHONG && phong_stride > stride ? phong_stride : stride;
+        run_sweep(m, n, k, m->ulp->max_ulp, &s);
+        char how[64] = "every float in [0, 1]";
+        if (k > 1)
+            snprintf(how, sizeof how, "SAMPLED: every %u-th float in [0, 1]", k);
+        printf("%-12s n=%-6g %s, %llu inputs, max %.4f ULP (bound %.4f) at c=%.9g: %s\n",
+               m->name, (double)n, how, s.checked, s.max_ulp, m->ulp->max_ulp,
+               (double)s.worst_cos, s.failures ? "FAIL" : "ok");
+        if (s.failures) {
+            printf("  %llu failing checks\n", s.failures);
+            failed = 1;
+        }
+    }
+    if (!found) {
+        fprintf(stderr, "test_ulp: unknown model '%s'\n", argv[2]);
+        return 2;
+    }
+    return failed;
+}
