@@ -32,7 +32,7 @@ test-release:
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # Everything again with the sanitizers (exhaustive sweeps sampled: every
-# 1021st float).
+# 127th float).
 test-sanitize:
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)

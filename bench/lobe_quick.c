@@ -28,33 +28,33 @@ static int cmp(const void *a, const void *b)
 
 static volatile float sink;
 
-/* seconds per evaluation: median over RUNS of a run long enough to time */
+static void run(const glint_model *m, int level, const float *in, float *out, float n,
+                long reps)
+{
+    for (long r = 0; r < reps; r++) {
+        if (level < 0) /* scalar: one call per element, as a caller's loop would */
+            for (int i = 0; i < COUNT; i++)
+                out[i] = m->f32(in[i], n);
+        else
+            glint_lobe_batch_simd((glint_simd)level, m->id, in, n, out, COUNT);
+    }
+}
+
+/* seconds per evaluation: median over RUNS runs of about 20 ms each */
 static double time_it(const glint_model *m, int level, const float *in, float *out, float n)
 {
-    double t[RUNS];
     long reps = 1;
-    for (;;) { /* calibrate to about 20 ms per run */
+    for (;;) {
         double t0 = now();
-        for (long r = 0; r < reps; r++) {
-            if (level < 0)
-                for (int i = 0; i < COUNT; i++)
-                    out[i] = m->f32(in[i], n);
-            else
-                glint_lobe_batch_simd((glint_simd)level, m->id, in, n, out, COUNT);
-        }
+        run(m, level, in, out, n, reps);
         if (now() - t0 > 0.02 || reps > (1L << 30))
             break;
         reps *= 2;
     }
+    double t[RUNS];
     for (int k = 0; k < RUNS; k++) {
         double t0 = now();
-        for (long r = 0; r < reps; r++) {
-            if (level < 0)
-                for (int i = 0; i < COUNT; i++)
-                    out[i] = m->f32(in[i], n);
-            else
-                glint_lobe_batch_simd((glint_simd)level, m->id, in, n, out, COUNT);
-        }
+        run(m, level, in, out, n, reps);
         t[k] = (now() - t0) / ((double)reps * COUNT);
         sink = out[k];
     }

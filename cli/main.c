@@ -52,10 +52,14 @@ static void print_usage(FILE *to)
     fputs("\n'glint <command> --help' shows a command's options.\n", to);
 }
 
-static void list_commands(FILE *to)
+/* "PREFIX: unknown command 'NAME' (commands: ...)" on stderr; returns 2. */
+static int unknown_command(const char *prefix, const char *name)
 {
+    fprintf(stderr, "%s: unknown command '%s' (commands: ", prefix, name);
     for (size_t i = 0; i < cli_command_count; i++)
-        fprintf(to, "%s%s", i ? ", " : "", cli_commands[i]->name);
+        fprintf(stderr, "%s%s", i ? ", " : "", cli_commands[i]->name);
+    fputs(")\nTry 'glint help'.\n", stderr);
+    return CLI_EXIT_USAGE;
 }
 
 static int run_help(const cli_command *cmd, int argc, char **argv)
@@ -78,12 +82,8 @@ static int run_help(const cli_command *cmd, int argc, char **argv)
         return CLI_EXIT_OK;
     }
     const cli_command *c = find_command(topic);
-    if (!c) {
-        fprintf(stderr, "glint help: unknown command '%s' (commands: ", topic);
-        list_commands(stderr);
-        fputs(")\n", stderr);
-        return CLI_EXIT_USAGE;
-    }
+    if (!c)
+        return unknown_command("glint help", topic);
     cli_print_help(c, stdout);
     return CLI_EXIT_OK;
 }
@@ -113,11 +113,7 @@ int main(int argc, char **argv)
         return finish(CLI_EXIT_OK);
     }
     const cli_command *cmd = find_command(name);
-    if (!cmd) {
-        fprintf(stderr, "glint: unknown command '%s' (commands: ", name);
-        list_commands(stderr);
-        fputs(")\nTry 'glint help'.\n", stderr);
-        return CLI_EXIT_USAGE;
-    }
+    if (!cmd)
+        return unknown_command("glint", name);
     return finish(cmd->run(cmd, argc - 1, argv + 1));
 }

@@ -14,10 +14,10 @@ glint_unit_test(test_batch)
 # The exhaustive f32 sweeps, one test per documented exponent. Sampling:
 # phong's f32 form is the C library's powf (five calls per input across the
 # levels), so CI checks every 16th float of it; GLINT_TEST_STRIDE samples
-# every model (the sanitizer build checks every 1021st float). test_ulp says
+# every model (the sanitizer build checks every 127th float). test_ulp says
 # on stdout what it checked.
 if(GLINT_SANITIZE)
-  set(GLINT_TEST_STRIDE 1021 CACHE STRING "test_ulp: check every K-th float")
+  set(GLINT_TEST_STRIDE 127 CACHE STRING "test_ulp: check every K-th float")
 else()
   set(GLINT_TEST_STRIDE 1 CACHE STRING "test_ulp: check every K-th float")
 endif()

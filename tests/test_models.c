@@ -34,10 +34,11 @@ static long double formula_ld(glint_model_id id, long double c, long double n)
     }
 }
 
+/* points across the lobe, and the domain's edges */
 static const double sample_cos[] = {
     0.0,  1e-30, 1e-6, 0.001, 0.1,   0.25,   0.5,      0.6,
     0.75, 0.9,   0.95, 0.99,  0.999, 0.9999, 0.999999, 1.0 - 0x1p-24,
-    1.0,
+    1.0,  -0.5,  1.5,  NAN,   -0.0,
 };
 static const double sample_n[] = {1, 2, 5, 10, 50, 100, 1000, 1e6, 0.5, 0.01, 3.7};
 
@@ -114,7 +115,7 @@ static void f64_matches_the_printed_formula_in_long_double(void **state)
                 long double want = formula_ld((glint_model_id)id, c, n);
                 double got = model(id)->f64(c, n);
                 double tol = 1e-13 * (double)fabsl(want) + 1e-300;
-                if (!(fabs(got - (double)want) <= tol))
+                if (isnan(want) ? !isnan(got) : !(fabs(got - (double)want) <= tol))
                     fail_msg("%s f64(c=%.17g, n=%g) = %.17g, long double formula %.17Lg",
                              model(id)->name, c, n, got, want);
             }
