@@ -38,7 +38,9 @@
  * the f32 result (for results below FLT_MIN the ulp is 2^-149). The scalar f32
  * function and the batch function at every SIMD level perform the same IEEE
  * operations in the same order, without FMA or reciprocal approximations, so
- * they give identical bits; one bound covers them all. Measured over every
+ * they give identical bits; one bound covers them all. The bounds assume the
+ * default floating-point environment (round to nearest, subnormals kept: a
+ * caller that sets flush-to-zero gets 0 where results would be subnormal). Measured over every
  * float c in [0, 1] for n in {1, 2, 5, 10, 50, 100, 1000} (tests/test_ulp.c
  * asserts it; `test_ulp --print` measures it again):
  *

@@ -97,7 +97,7 @@ static inline glint__vf glint__k_schlick2(glint__vf x, const glint__vparams *p)
  * Taylor's polynomial of degree 7 (truncation below 2^-27 relative on that
  * interval), then scaled by 2^k in two steps, 2^(k+64) exact and 2^-64 with
  * one rounding, so results in the subnormal range round once, correctly.
- * n t >= 104 gives 0: exp(-104) is below half the smallest subnormal. */
+ * n t > 104 gives 0: exp(-104) is below half the smallest subnormal. */
 #define GLINT__LN2_HI 0.693145751953125f     /* 45426 / 65536 */
 #define GLINT__LN2_LO 1.42860682030941723e-6f /* ln 2 - LN2_HI */
 #define GLINT__LOG2E 1.44269504088896341f
@@ -119,9 +119,12 @@ static inline glint__vf glint__k_sg(glint__vf x, const glint__vparams *p)
     err = v_add(err, v_mul(p->vne_lo, t_lo));
     err = v_add(err, v_mul(p->vne, t_tail)); /* tiny: its rounding is negligible */
 
+    /* Lanes with n t > 104 give +0. They are computed as exp(0) and then
+     * masked: carrying them through an underflowing product instead costs
+     * a micro-coded assist per lane on common x86 cores. */
     glint__vf limit = v_set1(104.0f);
-    glint__vf a = v_min(prod, limit);        /* the argument is -(a + e) */
-    glint__vf e = v_keep_ge(err, limit, prod); /* dropped where clamped */
+    glint__vf a = v_keep_ge(prod, limit, prod); /* the argument is -(a + e) */
+    glint__vf e = v_keep_ge(err, limit, prod);
 
     glint__vf kr = v_add(v_mul(a, v_set1(-GLINT__LOG2E)), v_set1(GLINT__ROUND_MAGIC));
     glint__vf k = v_sub(kr, v_set1(GLINT__ROUND_MAGIC)); /* round(-a / ln2), in [-150, 0] */
@@ -140,7 +143,7 @@ static inline glint__vf glint__k_sg(glint__vf x, const glint__vparams *p)
 
     /* kr's bits are 0x4B400000 + k; 2^(k+64) has biased exponent k + 191. */
     glint__vi bits = vi_shl23(vi_sub(v_as_int(kr), vi_set1(0x4B400000 - 191)));
-    return v_mul(v_mul(er, v_as_float(bits)), v_set1(0x1p-64f));
+    return v_keep_ge(v_mul(v_mul(er, v_as_float(bits)), v_set1(0x1p-64f)), limit, prod);
 }
 
 /* The domain rules around each kernel, then the batch loop: full vectors,
