@@ -18,7 +18,7 @@ include(CheckCCompilerFlag)
 
 # The project measures floating-point error: the compiler must not fuse or
 # reassociate. -ffp-contract=off stops a*b+c becoming an FMA (GCC's GNU modes
-# and clang contract by default). No -ffast-math, anywhere.
+# and clang contract by default). No fast-math flags, anywhere.
 add_compile_options(-ffp-contract=off)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 if(GLINT_WERROR)
