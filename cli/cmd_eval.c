@@ -26,6 +26,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     double n = 0.0;
     int have_n = 0, f32 = 0, input = 0; /* input: OPT_COS or OPT_ANGLE */
     char n_opt[48] = "-n";
+    const char *n_text = "";
     double *values = NULL;
     size_t count = 0;
     int status = CLI_EXIT_USAGE;
@@ -50,6 +51,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
             if (cli_parse_number(cmd, m.name, m.value, &n))
                 goto done;
             have_n = 1;
+            n_text = m.value;
             snprintf(n_opt, sizeof n_opt, "%s", m.name);
             break;
         case OPT_COS:
@@ -89,7 +91,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     glint_error err;
     if ((f32 ? glint_lobe_check_exponent_f32(n, &err) : glint_lobe_check_exponent(n, &err)) !=
         GLINT_OK) {
-        cli_usage_error(cmd, "%s: %s", n_opt, err.message);
+        cli_usage_error(cmd, "%s %s: %s", n_opt, n_text, err.message);
         goto done;
     }
 

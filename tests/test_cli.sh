@@ -86,12 +86,13 @@ expect_out 0.315789474 eval -mschlick-mod -n10 --cos=0.9
 expect_out "$(printf '1\n0.5')" eval -m schlick -n 1 --cos 1 --cos 0.5
 
 # ---- bad input -----------------------------------------------------------------
-expect_error 2 "-n: exponent n = 0" eval -m sg -n 0 --cos 0.5
-expect_error 2 "-n: exponent n = nan" eval -m sg -n nan --cos 0.5
-expect_error 2 "-n: exponent n = inf" eval -m sg -n inf --cos 0.5
-expect_error 2 "--exponent: exponent n = -1" eval -m sg --exponent -1 --cos 0.5
+expect_error 2 "-n 0: exponent n = 0" eval -m sg -n 0 --cos 0.5
+expect_error 2 "-n nan: exponent n = nan" eval -m sg -n nan --cos 0.5
+expect_error 2 "-n inf: exponent n = inf" eval -m sg -n inf --cos 0.5
+expect_error 2 "-n 1e400: exponent n = inf" eval -m sg -n 1e400 --cos 0.5
+expect_error 2 "--exponent -1: exponent n = -1" eval -m sg --exponent -1 --cos 0.5
 expect_error 2 "-n: 'ten' is not a number" eval -m sg -n ten --cos 0.5
-expect_error 2 "-n: exponent n = 1e\\+39: too large for float" eval -m sg -n 1e39 --f32 --cos 0.5
+expect_error 2 "-n 1e39: exponent n = 1e\\+39: too large for float" eval -m sg -n 1e39 --f32 --cos 0.5
 expect_error 2 "-m: unknown model 'blinn' \\(valid: phong, schlick, schlick-mod, sg, schlick2\\)" \
     eval -m blinn -n 10 --cos 0.5
 expect_error 2 "missing -m" eval -n 10 --cos 0.5
