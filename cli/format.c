@@ -157,8 +157,12 @@ void cli_table_print(const cli_table *t, cli_format format, FILE *to)
         return;
     }
 
-    size_t width[32] = {0};
-    size_t ncols = t->ncols < 32 ? t->ncols : 32;
+    size_t ncols = t->ncols;
+    size_t *width = calloc(ncols ? ncols : 1, sizeof *width);
+    if (!width) { /* no memory for alignment: print as CSV rather than nothing */
+        cli_table_print(t, CLI_FORMAT_CSV, to);
+        return;
+    }
     for (size_t c = 0; c < ncols; c++) {
         width[c] = strlen(col[c].name);
         for (size_t r = 0; r < rows; r++) {
@@ -181,4 +185,5 @@ void cli_table_print(const cli_table *t, cli_format format, FILE *to)
         }
         fputc('\n', to);
     }
+    free(width);
 }

@@ -31,13 +31,12 @@ typedef struct sweep {
     unsigned long long checked, failures;
 } sweep;
 
-static int fail_report(unsigned long long *failures, const char *what, const char *model,
+static void fail_report(unsigned long long *failures, const char *what, const char *model,
                        float n, float c, float got, double want)
 {
     if ((*failures)++ < 10)
         fprintf(stderr, "FAIL %s: %s n=%.9g c=%.9g: got %.9g want %.17g\n", what, model,
                 (double)n, (double)c, (double)got, want);
-    return 1;
 }
 
 static void run_sweep(const glint_model *m, float n, unsigned stride, double bound, sweep *s)
