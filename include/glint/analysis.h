@@ -1,0 +1,183 @@
+/* glint/analysis.h — how far each lobe is from cos^n: metrics, sweeps over
+ * the exponent, and fitting of parameterised families.
+ *
+ * The metrics (DESIGN.md section 3) compare a lobe f(c; n) with the
+ * reference R = cos^n over γ in [0, π/2], c = cos γ. They are computed from
+ * the f64 forms of the lobe layer to a relative accuracy of 1e-6 or better:
+ * each zone is sampled densely, every sampled extremum is refined by golden
+ * section search and every root by bisection, and the integrals are
+ * adaptive Gauss-Kronrod (7/15 points) split at the zone boundaries.
+ *
+ *     #include <glint/analysis.h>
+ *     #include <stdio.h>
+ *
+ *     int main(void) {
+ *         glint_metrics m;
+ *         glint_error err;
+ *         if (glint_metrics_compute(GLINT_MODEL_SCHLICK_MOD, 100.0, &m, &err) != GLINT_OK) {
+ *             fprintf(stderr, "%s\n", err.message);
+ *             return 1;
+ *         }
+ *         printf("epicenter error %.1f %%, visible up to %.1f deg\n",
+ *                100.0 * m.epi_max_rel, m.extent_deg);
+ *
+ *         glint_family fam;                     // the paper's k = 0.5, refitted
+ *         glint_fit_result fit;
+ *         if (glint_family_parse("schlick-mod-k", &fam, &err) != GLINT_OK ||
+ *             glint_fit(&fam, 100.0, GLINT_METRIC_MAX_ABS, &fit, &err) != GLINT_OK) {
+ *             fprintf(stderr, "%s\n", err.message);
+ *             return 1;
+ *         }
+ *         printf("best k %.4f: max_abs %.4f (k = 0.5: %.4f)\n", fit.param, fit.value,
+ *                fit.published_value);
+ *         return 0;
+ *     }
+ *
+ * Nothing here prints or allocates. glint_sweep starts worker threads
+ * (POSIX threads) when asked for more than one and joins them before it
+ * returns; every other function runs in the caller's thread and is safe to
+ * call from several threads at once.
+ */
+#ifndef GLINT_ANALYSIS_H
+#define GLINT_ANALYSIS_H
+
+#include <stddef.h>
+
+#include "glint/lobe.h"
+#include "glint/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The metrics, in the order of DESIGN.md section 3 (and of `glint error`'s
+ * CSV columns). */
+#define GLINT_METRICS(X)                                                                    \
+    X(EPI_MAX_REL, epi_max_rel, "max |f - R| / R where R >= 0.6 (the epicenter)")          \
+    X(ATT_MAX_ABS, att_max_abs, "max |f - R| where 1/255 <= R <= 0.6 (the attenuation zone)") \
+    X(TAIL_MAX, tail_max, "max f where R <= 1/255 (light leaked where cos^n is invisible)") \
+    X(MAX_ABS, max_abs, "max |f - R| over the whole lobe")                                 \
+    X(RMS, rms, "sqrt of the integral of (f - R)^2 sin g dg (solid-angle weighted)")        \
+    X(ENERGY_RATIO, energy_ratio, "integral of f sin g dg over that of R (1/(n+1))")        \
+    X(HALF_WIDTH_DEG, half_width_deg, "angle in degrees where f = 0.5 (90 if never)")      \
+    X(EXTENT_DEG, extent_deg, "angle in degrees where f = 1/255 (90 if never)")
+
+typedef enum glint_metric {
+#define GLINT__METRIC_ENUM(ID, name, help) GLINT_METRIC_##ID,
+    GLINT_METRICS(GLINT__METRIC_ENUM)
+#undef GLINT__METRIC_ENUM
+    GLINT_METRIC_COUNT
+} glint_metric;
+
+typedef struct glint_metrics {
+#define GLINT__METRIC_FIELD(ID, name, help) double name;
+    GLINT_METRICS(GLINT__METRIC_FIELD)
+#undef GLINT__METRIC_FIELD
+} glint_metrics;
+
+GLINT_API const char *glint_metric_name(glint_metric metric); /* "max_abs"; NULL if out of range */
+GLINT_API const char *glint_metric_help(glint_metric metric); /* one line */
+/* 1 for the relative metric (epi_max_rel), which tables show as a percentage. */
+GLINT_API int glint_metric_is_relative(glint_metric metric);
+GLINT_API double glint_metrics_value(const glint_metrics *m, glint_metric metric);
+/* By name, with a message that lists the valid names. */
+GLINT_API glint_result glint_metric_lookup(const char *name, glint_metric *metric,
+                                           glint_error *err);
+
+/* The zone boundaries, in radians, in closed form: cos^n γe = 0.6 and
+ * cos^n γz = 1/255, computed as 2 asin(sqrt(-expm1(ln(level) / n) / 2)) so
+ * that they stay exact for large n. n must be finite and > 0. */
+GLINT_API double glint_zone_epicenter(double n);
+GLINT_API double glint_zone_visible(double n);
+#define GLINT_EPICENTER_LEVEL 0.6
+#define GLINT_VISIBLE_LEVEL (1.0 / 255.0)
+
+/* Any lobe: f(c; n) for c in [0, 1], with the caller's context (a family's
+ * parameter, say). It must be continuous, and the same for the same inputs. */
+typedef double (*glint_curve_fn)(double cos, double n, const void *ctx);
+
+/* The metrics of a table model (GLINT_ERR_UNKNOWN_MODEL for a bad id,
+ * GLINT_ERR_DOMAIN unless n is finite and > 0). */
+GLINT_API glint_result glint_metrics_compute(glint_model_id model, double n, glint_metrics *out,
+                                             glint_error *err);
+GLINT_API glint_result glint_metrics_compute_curve(glint_curve_fn f, const void *ctx, double n,
+                                                   glint_metrics *out, glint_error *err);
+
+/* ---- exponent lists ---- */
+
+/* n = a, a + step, ... up to b (b itself when it is reached to within a
+ * millionth of a step). Writes at most cap values and returns how many
+ * there are in all (call with cap 0 to size the array); 0 for a bad range
+ * (a or b not finite and > 0, a > b, step not finite and > 0). */
+GLINT_API size_t glint_n_range_linear(double a, double b, double step, double *out, size_t cap);
+/* k values per decade, evenly spaced in log n, from a up to b, both
+ * included: a * 10^(i / k). Returns as glint_n_range_linear (0 also for k
+ * not a whole number >= 1). */
+GLINT_API size_t glint_n_range_log(double a, double b, double per_decade, double *out, size_t cap);
+
+/* ---- sweeps ---- */
+
+typedef struct glint_sweep_desc {
+    const glint_model_id *models; /* model_count ids */
+    size_t model_count;
+    const double *n; /* n_count exponents, each finite and > 0 */
+    size_t n_count;
+    unsigned threads; /* 0: one per online core */
+} glint_sweep_desc;
+
+/* out[i * n_count + j] = the metrics of models[i] at n[j] (out has
+ * model_count * n_count entries). The same numbers for any thread count. */
+GLINT_API glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out,
+                                   glint_error *err);
+
+/* The default exponents of `glint error` and of the report's tables:
+ * 1 2 5 10 20 50 100 200 500 1000. */
+GLINT_API size_t glint_default_exponents(const double **n);
+
+/* ---- fitting ---- */
+
+typedef enum glint_family_kind {
+    GLINT_FAMILY_SCHLICK_MOD_K, /* c / (k n (1 - c^2) + n - n c + c), k >= 0; paper: 0.5 */
+    GLINT_FAMILY_SG_A,          /* exp((n + a)(c - 1)), a > -n; UE4 mobile: 0.775 */
+    GLINT_FAMILY_SCALED,        /* model(c; s n), s > 0; as published: 1 */
+    GLINT_FAMILY_KIND_COUNT
+} glint_family_kind;
+
+typedef struct glint_family {
+    glint_family_kind kind;
+    glint_model_id model; /* GLINT_FAMILY_SCALED only */
+} glint_family;
+
+/* "schlick-mod-k", "sg-a" or "scaled:MODEL". */
+GLINT_API glint_result glint_family_parse(const char *name, glint_family *out, glint_error *err);
+/* Writes the family's name ("scaled:schlick") into buf; returns buf. */
+GLINT_API const char *glint_family_name(const glint_family *family, char *buf, size_t size);
+GLINT_API const char *glint_family_param_name(const glint_family *family); /* "k", "a", "s" */
+GLINT_API double glint_family_published(const glint_family *family); /* 0.5, 0.775, 1 */
+/* The family's value at c for exponent n and parameter p (no checks). */
+GLINT_API double glint_family_eval(const glint_family *family, double cos, double n, double p);
+/* 1 if p is in the family's domain at exponent n. */
+GLINT_API int glint_family_param_ok(const glint_family *family, double n, double p);
+
+typedef struct glint_fit_result {
+    double param;           /* the minimiser */
+    double value;           /* the metric there */
+    double published_param; /* glint_family_published */
+    double published_value; /* the metric there */
+    glint_metrics at_param; /* every metric at the minimiser */
+    int at_bound;           /* 1 if the minimum lies on the domain's edge */
+} glint_fit_result;
+
+/* The parameter that minimises `metric` at exponent n. The bracket is
+ * found by walking downhill from the published parameter with growing
+ * steps, then narrowed by golden section search to a relative width of
+ * 1e-7. GLINT_ERR_DOMAIN for a bad n or metric, GLINT_ERR_INVALID for a
+ * bad family. */
+GLINT_API glint_result glint_fit(const glint_family *family, double n, glint_metric metric,
+                                 glint_fit_result *out, glint_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
