@@ -1,0 +1,176 @@
+/* plot.h — the small plotting module behind `glint plot` and the report.
+ *
+ * A figure is plain data: one or two panels side by side, each a cartesian
+ * panel (linear or log axes with automatic "nice" ticks) or a polar panel
+ * (a lobe drawn as BRDF Explorer draws it: the normal points up, the curve
+ * is mirrored to both sides over γ in [-90°, 90°], radius circles and angle
+ * spokes labelled in degrees). Every option struct is zero-is-default: a
+ * zeroed field means "automatic" or "the usual". The same drawing code
+ * writes PNG, SVG or PDF, chosen by the file's extension; sizes are pixels
+ * (one PDF or SVG point per pixel) and the fonts scale with the figure.
+ * Files are written atomically: a temporary file in the same folder, then
+ * rename; a failure leaves neither the file nor the temporary behind.
+ *
+ *     #include "plot.h"
+ *
+ *     double x[91], y[91];
+ *     for (int i = 0; i <= 90; i++) {
+ *         x[i] = i;
+ *         y[i] = pow(glint_cos_deg(i), 20.0);
+ *     }
+ *     glint_plot_series curve = {.label = "n = 20", .x = x, .y = y, .count = 91};
+ *     glint_plot_figure fig = {
+ *         .width = 1200, .height = 800, .title = "cos^n",
+ *         .panel_count = 1,
+ *         .panels[0] = {
+ *             .x = {.label = "γ", .ticks = GLINT_PLOT_TICKS_DEGREES, .min = 0, .max = 90},
+ *             .y = {.label = "f", .min = 0, .max = 1},
+ *             .series = &curve, .series_count = 1,
+ *         },
+ *     };
+ *     glint_error err;
+ *     if (glint_plot_write(&fig, "lobe.svg", &err) != GLINT_OK)
+ *         fprintf(stderr, "%s\n", err.message);
+ *
+ * The figure and everything it points to stay the caller's; nothing is kept
+ * after a call returns. The module has no global state: calls on different
+ * figures may run in parallel. Text uses cairo's toy font API ("DejaVu
+ * Sans", falling back to whatever sans-serif face fontconfig picks).
+ */
+#ifndef GLINT_PLOT_H
+#define GLINT_PLOT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "glint/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GLINT_PLOT_DEFAULT_WIDTH 1200
+#define GLINT_PLOT_DEFAULT_HEIGHT 800
+#define GLINT_PLOT_MIN_SIZE 16    /* sides in pixels that glint_plot_write accepts */
+#define GLINT_PLOT_MAX_SIZE 16384
+#define GLINT_PLOT_MAX_PANELS 2
+
+typedef enum glint_plot_format { GLINT_PLOT_PNG, GLINT_PLOT_SVG, GLINT_PLOT_PDF } glint_plot_format;
+
+typedef enum glint_plot_scale { GLINT_PLOT_LINEAR = 0, GLINT_PLOT_LOG } glint_plot_scale;
+
+/* How tick labels are written. */
+typedef enum glint_plot_tick_format {
+    GLINT_PLOT_TICKS_PLAIN = 0, /* 0.25, 1000 */
+    GLINT_PLOT_TICKS_PERCENT,   /* the value times 100: 0.25 is "25%" */
+    GLINT_PLOT_TICKS_DEGREES    /* "45°"; linear ticks also step by 15, 30, 45, 90 */
+} glint_plot_tick_format;
+
+typedef enum glint_plot_dash {
+    GLINT_PLOT_SOLID = 0,
+    GLINT_PLOT_DASHED,
+    GLINT_PLOT_DOTTED,
+    GLINT_PLOT_DASH_DOT
+} glint_plot_dash;
+
+typedef enum glint_plot_legend {
+    GLINT_PLOT_LEGEND_AUTO = 0, /* the corner where it covers the fewest curve points */
+    GLINT_PLOT_LEGEND_TOP_RIGHT,
+    GLINT_PLOT_LEGEND_TOP_LEFT,
+    GLINT_PLOT_LEGEND_BOTTOM_RIGHT,
+    GLINT_PLOT_LEGEND_BOTTOM_LEFT,
+    GLINT_PLOT_LEGEND_NONE
+} glint_plot_legend;
+
+typedef enum glint_plot_panel_kind { GLINT_PLOT_CARTESIAN = 0, GLINT_PLOT_POLAR } glint_plot_panel_kind;
+
+typedef struct glint_plot_axis {
+    const char *label; /* NULL: none */
+    glint_plot_scale scale;
+    glint_plot_tick_format ticks;
+    /* min < max: this range. Otherwise (zero, or min >= max): the series'
+     * range, padded by 4% of its span on a linear axis (with from_zero, 0
+     * is kept in the range and not padded past), widened to whole decades
+     * on a log axis. */
+    double min, max;
+    int from_zero;
+} glint_plot_axis;
+
+/* One curve. Points with a NaN or infinite coordinate (or one <= 0 on a
+ * log axis) break the line. A series with count 0 appears in the legend
+ * only (a key for a colour or a line style). */
+typedef struct glint_plot_series {
+    const char *label;  /* the legend's text; NULL: not in the legend */
+    const double *x;    /* polar panels: the angle γ in degrees from the normal */
+    const double *y;    /* polar panels: the radius */
+    size_t count;
+    uint32_t color;     /* 0xRRGGBB; 0 is black */
+    glint_plot_dash dash;
+    double width;       /* line width relative to the figure's usual one; 0: 1 */
+} glint_plot_series;
+
+typedef struct glint_plot_panel {
+    glint_plot_panel_kind kind;
+    const char *title; /* NULL: none */
+    /* Cartesian: both axes. Polar: y is the radius axis (linear only, its
+     * range from 0) and x is ignored. */
+    glint_plot_axis x, y;
+    const glint_plot_series *series;
+    size_t series_count;
+    glint_plot_legend legend;
+    /* Polar: 0 draws each series and its mirror image at γ = 0 (give γ in
+     * [0, 90]); 1 draws the series as given, γ in [-90, 90]. */
+    int polar_one_sided;
+} glint_plot_panel;
+
+typedef struct glint_plot_figure {
+    int width, height;  /* pixels; 0: GLINT_PLOT_DEFAULT_WIDTH x _HEIGHT */
+    const char *title;  /* NULL: none */
+    glint_plot_panel panels[GLINT_PLOT_MAX_PANELS];
+    size_t panel_count; /* 1 or 2 (side by side); 0 counts as 1 */
+} glint_plot_figure;
+
+/* The format named by path's extension (.png, .svg, .pdf, any case);
+ * GLINT_ERR_UNSUPPORTED with a message naming the file and the extension
+ * otherwise. */
+glint_result glint_plot_format_from_path(const char *path, glint_plot_format *out,
+                                         glint_error *err);
+
+/* Draws fig and writes it to path in the format of path's extension.
+ * GLINT_ERR_INVALID for an inconsistent figure (a side outside
+ * [GLINT_PLOT_MIN_SIZE, GLINT_PLOT_MAX_SIZE], more than two panels, a
+ * series with points but no arrays, a log polar axis), GLINT_ERR_UNSUPPORTED
+ * for an unknown extension, GLINT_ERR_IO when the file cannot be written.
+ * Every message names the file. */
+glint_result glint_plot_write(const glint_plot_figure *fig, const char *path, glint_error *err);
+
+/* ---- ticks (what the drawing uses; exposed for tests and callers) ---- */
+
+/* The major ticks over [lo, hi], at most max_ticks of them (at least 2
+ * allowed). Linear: the multiples of the largest-count step in 1, 2, 5 x
+ * 10^k (with GLINT_PLOT_TICKS_DEGREES also 15, 30, 45, 90 x 10^k)
+ * that gives at most max_ticks. Log: the decades, every k-th when there
+ * are too many; within less than two decades also 2 and 5 x 10^k; with
+ * fewer than two of those, linear ticks. Writes at most cap values in
+ * increasing order and returns how many there are. 0 for a bad range
+ * (not finite, lo >= hi, lo <= 0 on a log axis). */
+size_t glint_plot_ticks(glint_plot_scale scale, glint_plot_tick_format format, double lo,
+                        double hi, size_t max_ticks, double *out, size_t cap);
+
+/* Minor ticks of a log axis over [lo, hi]: 2..9 x 10^k that are not major
+ * ticks (none when the major ticks skip decades). Linear axes have none.
+ * Returns the count as glint_plot_ticks. */
+size_t glint_plot_minor_ticks(glint_plot_scale scale, double lo, double hi, const double *major,
+                              size_t major_count, double *out, size_t cap);
+
+/* The label of a tick value, with as many decimals as `step` (the distance
+ * to the next tick, 0 for none) needs: "0.25", "25%", "45°", "-0.1". A log
+ * axis passes step 0. Returns buf. */
+const char *glint_plot_tick_label(glint_plot_tick_format format, double value, double step,
+                                  char *buf, size_t size);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
