@@ -63,7 +63,7 @@ typedef enum glint_plot_scale { GLINT_PLOT_LINEAR = 0, GLINT_PLOT_LOG } glint_pl
 typedef enum glint_plot_tick_format {
     GLINT_PLOT_TICKS_PLAIN = 0, /* 0.25, 1000 */
     GLINT_PLOT_TICKS_PERCENT,   /* the value times 100: 0.25 is "25%" */
-    GLINT_PLOT_TICKS_DEGREES    /* "45°"; linear ticks also step by 15, 30, 45, 90 */
+    GLINT_PLOT_TICKS_DEGREES    /* "45°"; steps of 10° and more are 10, 15, 30, 45, 90 */
 } glint_plot_tick_format;
 
 typedef enum glint_plot_dash {
@@ -112,8 +112,9 @@ typedef struct glint_plot_series {
 typedef struct glint_plot_panel {
     glint_plot_panel_kind kind;
     const char *title; /* NULL: none */
-    /* Cartesian: both axes. Polar: y is the radius axis (linear only, its
-     * range from 0) and x is ignored. */
+    /* Cartesian: both axes. Polar: y is the radius axis, linear, from 0 to
+     * y.max when that is > 0, else to the largest radius rounded up to a
+     * tick; x is ignored. */
     glint_plot_axis x, y;
     const glint_plot_series *series;
     size_t series_count;
@@ -147,9 +148,10 @@ glint_result glint_plot_write(const glint_plot_figure *fig, const char *path, gl
 /* ---- ticks (what the drawing uses; exposed for tests and callers) ---- */
 
 /* The major ticks over [lo, hi], at most max_ticks of them (at least 2
- * allowed). Linear: the multiples of the largest-count step in 1, 2, 5 x
- * 10^k (with GLINT_PLOT_TICKS_DEGREES also 15, 30, 45, 90 x 10^k)
- * that gives at most max_ticks. Log: the decades, every k-th when there
+ * allowed). Linear: the multiples of the smallest step in 1, 2, 5 x 10^k
+ * that gives at most max_ticks (with GLINT_PLOT_TICKS_DEGREES, steps of 10
+ * and more are 1, 1.5, 3, 4.5, 9 x 10^k: [0, 90] gets 0, 30, 60, 90 rather
+ * than 0, 20, .., 80). Log: the decades, every k-th when there
  * are too many; within less than two decades also 2 and 5 x 10^k; with
  * fewer than two of those, linear ticks. Writes at most cap values in
  * increasing order and returns how many there are. 0 for a bad range
