@@ -15,6 +15,8 @@ option(GLINT_TESTS "Build the tests" ON)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 
 # The project measures floating-point error: the compiler must not fuse or
 # reassociate. -ffp-contract=off stops a*b+c becoming an FMA (GCC's GNU modes
@@ -44,7 +46,10 @@ set(GLINT_LIB_SOURCES
   src/common/error.c
   src/lobe/models.c
   src/lobe/dispatch.c
-  src/lobe/level_portable.c)
+  src/lobe/level_portable.c
+  src/analysis/metrics.c
+  src/analysis/sweep.c
+  src/analysis/fit.c)
 if(GLINT_HAVE_X86_SIMD)
   list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c)
   set_source_files_properties(src/lobe/level_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
@@ -55,6 +60,8 @@ endif()
 add_library(glint_objects OBJECT ${GLINT_LIB_SOURCES})
 set_target_properties(glint_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 target_compile_definitions(glint_objects PRIVATE GLINT_BUILDING GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
+# sysconf (the sweep's default thread count).
+set_source_files_properties(src/analysis/sweep.c PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
 target_include_directories(glint_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
@@ -73,7 +80,7 @@ foreach(kind shared static)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${tgt} PUBLIC m)
+  target_link_libraries(${tgt} PUBLIC m Threads::Threads)
 endforeach()
 add_library(glint::glint ALIAS glint)
 add_library(glint::glint_static ALIAS glint_static)

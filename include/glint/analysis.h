@@ -168,11 +168,15 @@ typedef struct glint_fit_result {
     int at_bound;           /* 1 if the minimum lies on the domain's edge */
 } glint_fit_result;
 
-/* The parameter that minimises `metric` at exponent n. The bracket is
- * found by walking downhill from the published parameter with growing
- * steps, then narrowed by golden section search to a relative width of
- * 1e-7. GLINT_ERR_DOMAIN for a bad n or metric, GLINT_ERR_INVALID for a
- * bad family. */
+/* The parameter that minimises `metric` at exponent n. The error metrics
+ * (epi_max_rel, att_max_abs, tail_max, max_abs, rms) are minimised as they
+ * are; the shape metrics are brought to the reference's own value
+ * (energy_ratio to 1, half_width_deg and extent_deg to cos^n's), and
+ * `value` is then the metric itself, not its distance. The bracket is found
+ * by walking downhill from the published parameter with a doubling step
+ * (scaled: in ln s), then narrowed by golden section search to a relative
+ * width of 1e-7. GLINT_ERR_DOMAIN for a bad n or metric, or when the metric
+ * keeps falling without a minimum; GLINT_ERR_INVALID for a bad family. */
 GLINT_API glint_result glint_fit(const glint_family *family, double n, glint_metric metric,
                                  glint_fit_result *out, glint_error *err);
 

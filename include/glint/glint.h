@@ -19,5 +19,6 @@
 #include "glint/version.h"
 #include "glint/result.h"
 #include "glint/lobe.h"
+#include "glint/analysis.h"
 
 #endif

@@ -1,0 +1,117 @@
+/* Exponent lists and the parallel sweep over (model, n). */
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <unistd.h>
+
+#include "../common/error.h"
+#include "glint/analysis.h"
+
+static const double default_exponents[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
+
+size_t glint_default_exponents(const double **n)
+{
+    if (n)
+        *n = default_exponents;
+    return sizeof default_exponents / sizeof default_exponents[0];
+}
+
+static int exponent_ok(double n)
+{
+    return isfinite(n) && n > 0.0;
+}
+
+size_t glint_n_range_linear(double a, double b, double step, double *out, size_t cap)
+{
+    if (!exponent_ok(a) || !exponent_ok(b) || a > b || !isfinite(step) || !(step > 0.0))
+        return 0;
+    double span = (b - a) / step;
+    if (!(span < 1e9))
+        return 0; /* more values than anyone can want: a bad step, not a sweep */
+    size_t count = (size_t)floor(span + 1e-6) + 1;
+    for (size_t i = 0; i < count && i < cap; i++) {
+        double v = a + step * (double)i;
+        out[i] = i + 1 == count && fabs(v - b) <= 1e-6 * step ? b : v;
+    }
+    return count;
+}
+
+size_t glint_n_range_log(double a, double b, double per_decade, double *out, size_t cap)
+{
+    if (!exponent_ok(a) || !exponent_ok(b) || a > b || !isfinite(per_decade) ||
+        per_decade < 1.0 || per_decade != floor(per_decade) || per_decade > 1e6)
+        return 0;
+    double steps = log10(b / a) * per_decade;
+    if (!(steps < 1e9))
+        return 0;
+    size_t whole = (size_t)floor(steps + 1e-9);
+    /* b itself ends the list, whether or not it falls on the grid. */
+    int on_grid = fabs(steps - (double)whole) <= 1e-9;
+    size_t count = whole + 1 + (on_grid ? 0 : 1);
+    for (size_t i = 0; i < count && i < cap; i++)
+        out[i] = i + 1 == count ? b : i == 0 ? a : a * pow(10.0, (double)i / per_decade);
+    return count;
+}
+
+typedef struct sweep_job {
+    const glint_sweep_desc *desc;
+    glint_metrics *out;
+    atomic_size_t next;
+} sweep_job;
+
+static void *sweep_worker(void *arg)
+{
+    sweep_job *job = arg;
+    size_t total = job->desc->model_count * job->desc->n_count;
+    for (;;) {
+        size_t k = atomic_fetch_add(&job->next, 1);
+        if (k >= total)
+            return NULL;
+        size_t i = k / job->desc->n_count, j = k % job->desc->n_count;
+        /* Checked before the workers start, so this cannot fail. */
+        glint_metrics_compute(job->desc->models[i], job->desc->n[j], &job->out[k], NULL);
+    }
+}
+
+enum { MAX_THREADS = 256 };
+
+glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint_error *err)
+{
+    if (!desc || (!out && desc->model_count * desc->n_count > 0))
+        return glint__fail(err, GLINT_ERR_INVALID, "no sweep or no output given");
+    if ((desc->model_count && !desc->models) || (desc->n_count && !desc->n))
+        return glint__fail(err, GLINT_ERR_INVALID, "a sweep needs its model and n arrays");
+    for (size_t i = 0; i < desc->model_count; i++)
+        if (!glint_model_get(desc->models[i]))
+            return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d",
+                               (int)desc->models[i]);
+    for (size_t j = 0; j < desc->n_count; j++) {
+        glint_result r = glint_lobe_check_exponent(desc->n[j], err);
+        if (r != GLINT_OK)
+            return r;
+    }
+
+    size_t total = desc->model_count * desc->n_count;
+    unsigned threads = desc->threads;
+    if (threads == 0) {
+        long online = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = online > 0 ? (unsigned)online : 1u;
+    }
+    threads = threads > MAX_THREADS ? MAX_THREADS : threads;
+    if (threads > total)
+        threads = total > 0 ? (unsigned)total : 1u;
+
+    sweep_job job = {desc, out, 0};
+    atomic_init(&job.next, 0);
+    pthread_t tid[MAX_THREADS];
+    unsigned started = 0;
+    for (unsigned t = 1; t < threads; t++) {
+        if (pthread_create(&tid[started], NULL, sweep_worker, &job) != 0)
+            break; /* fewer workers: the same result, later */
+        started++;
+    }
+    sweep_worker(&job);
+    for (unsigned t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    return GLINT_OK;
+}
