@@ -1,15 +1,17 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
-function(glint_unit_test name)
+# glint_unit_test(NAME LABEL): NAME.c, a cmocka program, as one test.
+function(glint_unit_test name label)
   add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE glint_static PkgConfig::CMOCKA)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS lobe)
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
 
-glint_unit_test(test_models)
-glint_unit_test(test_batch)
+glint_unit_test(test_models lobe)
+glint_unit_test(test_batch lobe)
+glint_unit_test(test_analysis analysis)
 
 # The exhaustive f32 sweeps, one test per documented exponent. Sampling:
 # phong's f32 form is the C library's powf (five calls per input across the

@@ -15,7 +15,7 @@
  * (the zones are cut where cos^n reaches 0.6 and 1/255, so they follow the
  * lobe's width at every n); a feature must span about two samples to be
  * found, and the refinement then makes the value exact. */
-enum { ZONE_SAMPLES = 96, MAX_REFINE = 4, MAX_INTERVALS = 384 };
+enum { ZONE_SAMPLES = 96, MAX_REFINE = 4, MAX_BREAKS = 40, MAX_INTERVALS = 512 };
 
 /* ---- the metric table ---- */
 
@@ -160,10 +160,16 @@ typedef struct zone {
     double r[ZONE_SAMPLES + 1];
 } zone;
 
-static void zone_sample(const lobe_pair *lp, double g0, double g1, zone *z)
+/* Evenly spaced samples, or (geometric) spaced evenly in ln γ: the tail,
+ * which starts at the lobe's own width and runs to π/2, is sampled as
+ * finely near its start as the zones before it. */
+static void zone_sample(const lobe_pair *lp, double g0, double g1, int geometric, zone *z)
 {
+    double ratio = geometric && g0 > 0.0 ? log(g1 / g0) : 0.0;
     for (int i = 0; i <= ZONE_SAMPLES; i++) {
-        double g = i == ZONE_SAMPLES ? g1 : g0 + (g1 - g0) * i / ZONE_SAMPLES;
+        double g = i == ZONE_SAMPLES ? g1
+                   : ratio > 0.0     ? g0 * exp(ratio * i / ZONE_SAMPLES)
+                                     : g0 + (g1 - g0) * i / ZONE_SAMPLES;
         double c = cos_angle(g);
         z->g[i] = g;
         z->f[i] = lp->f(c, lp->n, lp->ctx);
@@ -349,9 +355,9 @@ static glint_result compute(const lobe_pair *lp, glint_metrics *out)
     double n = lp->n;
     double ge = glint_zone_epicenter(n), gz = glint_zone_visible(n);
     zone zones[3];
-    zone_sample(lp, 0.0, ge, &zones[0]);
-    zone_sample(lp, ge, gz, &zones[1]);
-    zone_sample(lp, gz, HALF_PI, &zones[2]);
+    zone_sample(lp, 0.0, ge, 0, &zones[0]);
+    zone_sample(lp, ge, gz, 0, &zones[1]);
+    zone_sample(lp, gz, HALF_PI, 1, &zones[2]);
 
     glint_metrics m;
     m.epi_max_rel = zone_max(lp, &zones[0], Q_REL, 1);
@@ -362,13 +368,26 @@ static glint_result compute(const lobe_pair *lp, glint_metrics *out)
     m.max_abs = epi_abs > m.att_max_abs ? epi_abs : m.att_max_abs;
     m.max_abs = tail_abs > m.max_abs ? tail_abs : m.max_abs;
 
-    /* In c the zones are [cos γz, cos γe, 1]; splitting there and once more
-     * in the tail keeps each piece smooth at every n. */
+    /* In c the zones are [0, cos γz], [cos γz, cos γe], [cos γe, 1]. The
+     * tail is cut where 1 - c grows fourfold, so that no piece is much
+     * wider than the lobe near it (a piece whose 15 nodes all miss the
+     * lobe would report an error of 0). */
     double ce = cos_angle(ge), cz = cos_angle(gz);
-    double breaks[5] = {0.0, 0.5 * cz, cz, ce, 1.0};
-    double sq = integrate(lp, I_SQUARED_DIFF, breaks, 5, 1e-12, 1e-300);
+    double breaks[MAX_BREAKS];
+    int nb = 0;
+    breaks[nb++] = 0.0;
+    double tail_t[MAX_BREAKS];
+    int nt = 0;
+    for (double t = 4.0 * (1.0 - cz); t < 1.0 && nt < MAX_BREAKS - 4; t *= 4.0)
+        tail_t[nt++] = t;
+    while (nt > 0)
+        breaks[nb++] = 1.0 - tail_t[--nt];
+    breaks[nb++] = cz;
+    breaks[nb++] = ce;
+    breaks[nb++] = 1.0;
+    double sq = integrate(lp, I_SQUARED_DIFF, breaks, nb, 1e-12, 1e-300);
     m.rms = sqrt(sq);
-    m.energy_ratio = (n + 1.0) * integrate(lp, I_F, breaks, 5, 1e-12, 1e-300);
+    m.energy_ratio = (n + 1.0) * integrate(lp, I_F, breaks, nb, 1e-12, 1e-300);
 
     m.half_width_deg = first_crossing_deg(lp, zones, 3, 0.5);
     m.extent_deg = first_crossing_deg(lp, zones, 3, GLINT_VISIBLE_LEVEL);

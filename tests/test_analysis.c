@@ -1,0 +1,616 @@
+/* The analysis layer against closed forms and against a slow, separate
+ * brute-force computation in long double. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "glint/analysis.h"
+
+#define PI_L 3.141592653589793238462643383279502884L
+#define PI_D 3.14159265358979323846
+
+/* |got - want| <= rel * |want| + abs_floor, with a message naming what. */
+static void check_near(const char *what, double got, double want, double rel, double abs_floor)
+{
+    double tol = rel * fabs(want) + abs_floor;
+    if (!(fabs(got - want) <= tol)) {
+        print_error("%s: got %.17g, want %.17g (diff %.3g, tol %.3g)\n", what, got, want,
+                    fabs(got - want), tol);
+        fail();
+    }
+}
+
+/* ---- the reference computation, written from DESIGN.md's formulas ---- */
+
+typedef long double (*ref_fn)(long double c, long double n);
+
+static long double ref_phong(long double c, long double n) { return powl(c, n); }
+static long double ref_schlick(long double c, long double n) { return c / (n - n * c + c); }
+static long double ref_schlick_mod(long double c, long double n)
+{
+    return c / (0.5L * n * (1 - c * c) + (n - n * c + c));
+}
+static long double ref_sg(long double c, long double n) { return expl(n * (c - 1)); }
+static long double ref_schlick2(long double c, long double n)
+{
+    return c / (n - n * c + c + 0.5L * n * (n - 1) * (1 - c) * (1 - c));
+}
+
+static const struct {
+    const char *name;
+    ref_fn f;
+} ref_models[] = {
+    {"phong", ref_phong},     {"schlick", ref_schlick}, {"schlick-mod", ref_schlick_mod},
+    {"sg", ref_sg},           {"schlick2", ref_schlick2},
+};
+
+static ref_fn ref_for(const char *name)
+{
+    for (size_t i = 0; i < sizeof ref_models / sizeof ref_models[0]; i++)
+        if (strcmp(ref_models[i].name, name) == 0)
+            return ref_models[i].f;
+    return NULL;
+}
+
+enum { GRID = 4000 };
+
+typedef enum { K_ABS, K_REL, K_F } kind;
+
+static long double ref_value(ref_fn f, long double n, kind k, long double g)
+{
+    long double c = g >= PI_L / 2 ? 0.0L : cosl(g);
+    long double v = f(c, n), r = powl(c, n);
+    if (k == K_F)
+        return v;
+    long double d = fabsl(v - r);
+    return k == K_REL ? d / r : d;
+}
+
+/* Max over [a, b] on a grid, then on a grid as fine around the best point
+ * (twice): the error is far below 1e-9 of the value for these curves. */
+static long double grid_max(ref_fn f, long double n, kind k, long double a, long double b,
+                            int open_left)
+{
+    long double lo = a, hi = b, best = 0.0L;
+    for (int pass = 0; pass < 3; pass++) {
+        long double h = (hi - lo) / GRID, arg = lo;
+        for (int i = 0; i <= GRID; i++) {
+            long double g = lo + h * i;
+            if (g < a || g > b || (open_left && g <= a))
+                continue;
+            long double v = ref_value(f, n, k, g);
+            if (v > best) {
+                best = v;
+                arg = g;
+            }
+        }
+        lo = arg - 2 * h;
+        hi = arg + 2 * h;
+    }
+    return best;
+}
+
+/* The tail [gz, π/2] in pieces that double in width, so that the part near
+ * gz, where the curves change on the lobe's own scale, is as finely
+ * sampled as the zones before it. */
+static long double tail_max(ref_fn f, long double n, kind k, long double gz)
+{
+    long double best = 0.0L, a = gz;
+    while (a < PI_L / 2) {
+        long double b = 2 * a < PI_L / 2 ? 2 * a : PI_L / 2;
+        long double v = grid_max(f, n, k, a, b, 0);
+        best = v > best ? v : best;
+        a = b;
+    }
+    return best;
+}
+
+/* Composite Simpson in c over [a, b] of g(f(c), c^n). */
+static long double simpson(ref_fn f, long double n, int squared, long double a, long double b,
+                           int m)
+{
+    long double h = (b - a) / m, s = 0.0L;
+    for (int i = 0; i <= m; i++) {
+        long double c = a + h * i;
+        long double v = f(c, n);
+        if (squared) {
+            v -= powl(c, n);
+            v *= v;
+        }
+        s += v * (i == 0 || i == m ? 1 : i % 2 ? 4 : 2);
+    }
+    return s * h / 3;
+}
+
+static long double ref_integral(ref_fn f, long double n, int squared, long double cz,
+                                long double ce)
+{
+    return simpson(f, n, squared, 0.0L, cz, 200000) + simpson(f, n, squared, cz, ce, 20000) +
+           simpson(f, n, squared, ce, 1.0L, 20000);
+}
+
+/* The first angle where f falls to level: a grid scan, then bisection. */
+static long double ref_crossing_deg(ref_fn f, long double n, long double level)
+{
+    const int steps = 20000;
+    long double prev = 0.0L;
+    for (int i = 1; i <= steps; i++) {
+        long double g = (PI_L / 2) * i / steps;
+        if (ref_value(f, n, K_F, g) <= level) {
+            long double a = prev, b = g;
+            for (int it = 0; it < 80; it++) {
+                long double m = 0.5L * (a + b);
+                if (ref_value(f, n, K_F, m) <= level)
+                    b = m;
+                else
+                    a = m;
+            }
+            return 0.5L * (a + b) * 180 / PI_L;
+        }
+        prev = g;
+    }
+    return 90.0L;
+}
+
+static void brute_force_matches(void **state)
+{
+    (void)state;
+    const double ns[] = {2, 10, 100, 1000};
+    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+        const glint_model *model = glint_model_get((glint_model_id)id);
+        ref_fn f = ref_for(model->name);
+        if (!f) {
+            print_error("model %s has no reference formula in this test\n", model->name);
+            fail();
+        }
+        for (size_t k = 0; k < sizeof ns / sizeof ns[0]; k++) {
+            long double n = ns[k];
+            long double ge = acosl(powl(0.6L, 1 / n)), gz = acosl(powl(1.0L / 255, 1 / n));
+            long double epi_rel = grid_max(f, n, K_REL, 0, ge, 1);
+            long double epi_abs = grid_max(f, n, K_ABS, 0, ge, 0);
+            long double att = grid_max(f, n, K_ABS, ge, gz, 0);
+            long double tail = tail_max(f, n, K_F, gz);
+            long double tail_abs = tail_max(f, n, K_ABS, gz);
+            long double max_abs = fmaxl(fmaxl(epi_abs, att), tail_abs);
+            long double cz = cosl(gz), ce = cosl(ge);
+            long double rms = sqrtl(ref_integral(f, n, 1, cz, ce));
+            long double energy = (n + 1) * ref_integral(f, n, 0, cz, ce);
+
+            glint_metrics m;
+            assert_int_equal(glint_metrics_compute(model->id, (double)n, &m, NULL), GLINT_OK);
+            char what[96];
+#define CHECK(field, want)                                                                  \
+    snprintf(what, sizeof what, "%s n=%g %s", model->name, (double)n, #field);              \
+    check_near(what, m.field, (double)(want), 1e-6, 1e-13)
+            CHECK(epi_max_rel, epi_rel);
+            CHECK(att_max_abs, att);
+            CHECK(tail_max, tail);
+            CHECK(max_abs, max_abs);
+            CHECK(rms, rms);
+            CHECK(energy_ratio, energy);
+            CHECK(half_width_deg, ref_crossing_deg(f, n, 0.5L));
+            CHECK(extent_deg, ref_crossing_deg(f, n, 1.0L / 255));
+#undef CHECK
+        }
+    }
+}
+
+/* ---- closed forms ---- */
+
+static void schlick_at_n1_is_exact(void **state)
+{
+    (void)state;
+    glint_metrics m;
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, 1.0, &m, NULL), GLINT_OK);
+    /* c / (1 - c + c) = c: exact up to the rounding of 1 - c. */
+    check_near("epi_max_rel", m.epi_max_rel, 0.0, 0.0, 1e-15);
+    check_near("att_max_abs", m.att_max_abs, 0.0, 0.0, 1e-15);
+    check_near("max_abs", m.max_abs, 0.0, 0.0, 1e-15);
+    check_near("rms", m.rms, 0.0, 0.0, 1e-15);
+    check_near("energy_ratio", m.energy_ratio, 1.0, 1e-12, 0.0);
+    check_near("half_width_deg", m.half_width_deg, 60.0, 1e-9, 0.0);
+    check_near("extent_deg", m.extent_deg, acos(1.0 / 255) * 180 / PI_D, 1e-9, 0.0);
+    check_near("tail_max", m.tail_max, 1.0 / 255, 1e-12, 0.0);
+}
+
+static void schlick_epicenter_limit(void **state)
+{
+    (void)state;
+    /* As n grows, c^n -> e^(-x) and Schlick's function -> 1 / (1 + x) with
+     * x = n (1 - c); on the epicenter e^(-x) >= 0.6 the relative error
+     * (1 + x) e^(-x)... is largest at its end x = -ln 0.6. */
+    double limit = 1.0 / (0.6 * (1.0 - log(0.6))) - 1.0;
+    glint_metrics m;
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, 1e5, &m, NULL), GLINT_OK);
+    check_near("schlick epi_max_rel at n = 1e5", m.epi_max_rel, limit, 0.0, 1e-4);
+}
+
+static void phong_energy_and_widths(void **state)
+{
+    (void)state;
+    const double ns[] = {0.25, 1, 3.7, 10, 64, 500, 1000, 20000};
+    for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++) {
+        double n = ns[i];
+        glint_metrics m;
+        char what[64];
+        assert_int_equal(glint_metrics_compute(GLINT_MODEL_PHONG, n, &m, NULL), GLINT_OK);
+        snprintf(what, sizeof what, "phong n=%g energy", n);
+        check_near(what, m.energy_ratio, 1.0, 1e-9, 0.0);
+        snprintf(what, sizeof what, "phong n=%g half width", n);
+        check_near(what, m.half_width_deg, acos(pow(0.5, 1.0 / n)) * 180 / PI_D, 1e-6, 0.0);
+        snprintf(what, sizeof what, "phong n=%g extent", n);
+        check_near(what, m.extent_deg, acos(pow(1.0 / 255, 1.0 / n)) * 180 / PI_D, 1e-6, 0.0);
+        snprintf(what, sizeof what, "phong n=%g max_abs", n);
+        check_near(what, m.max_abs, 0.0, 0.0, 0.0);
+    }
+}
+
+static void sg_energy_closed_form(void **state)
+{
+    (void)state;
+    /* (n+1) ∫0^1 e^(n(c-1)) dc = (n+1)(1 - e^-n)/n */
+    const double ns[] = {0.5, 1, 2, 7, 10, 100, 1000, 12345};
+    for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++) {
+        double n = ns[i];
+        glint_metrics m;
+        char what[64];
+        assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, n, &m, NULL), GLINT_OK);
+        snprintf(what, sizeof what, "sg n=%g energy", n);
+        check_near(what, m.energy_ratio, (n + 1) * -expm1(-n) / n, 1e-9, 0.0);
+    }
+}
+
+static void sg_never_reaches_the_levels_below_small_n(void **state)
+{
+    (void)state;
+    /* sg at c = 0 is e^-n: above 1/255 for n < ln 255, above 0.5 for
+     * n < ln 2, and then the angle is 90 by definition. */
+    glint_metrics m;
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 0.5, &m, NULL), GLINT_OK);
+    check_near("half width", m.half_width_deg, 90.0, 0.0, 0.0);
+    check_near("extent", m.extent_deg, 90.0, 0.0, 0.0);
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 5.0, &m, NULL), GLINT_OK);
+    check_near("extent", m.extent_deg, 90.0, 0.0, 0.0);
+    /* n = 1: e^(cos g - 1) = 0.5 at cos g = 1 - ln 2 */
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 1.0, &m, NULL), GLINT_OK);
+    check_near("half width", m.half_width_deg, acos(1 - log(2)) * 180 / PI_D, 1e-6, 0.0);
+}
+
+static void zone_boundaries_closed_form(void **state)
+{
+    (void)state;
+    for (double n = 0.5; n < 3e4; n *= 1.37) {
+        char what[64];
+        snprintf(what, sizeof what, "epicenter n=%g", n);
+        check_near(what, glint_zone_epicenter(n), (double)acosl(powl(0.6L, 1 / (long double)n)),
+                   1e-12, 0.0);
+        snprintf(what, sizeof what, "visible n=%g", n);
+        check_near(what, glint_zone_visible(n),
+                   (double)acosl(powl(1.0L / 255, 1 / (long double)n)), 1e-12, 0.0);
+    }
+}
+
+static void metrics_reject_bad_input(void **state)
+{
+    (void)state;
+    glint_metrics m;
+    glint_error err;
+    const double bad[] = {0.0, -1.0, NAN, INFINITY};
+    for (size_t i = 0; i < 4; i++) {
+        assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, bad[i], &m, &err),
+                         GLINT_ERR_DOMAIN);
+        assert_non_null(strstr(err.message, "exponent"));
+    }
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_COUNT, 10, &m, &err),
+                     GLINT_ERR_UNKNOWN_MODEL);
+    glint_metric which;
+    assert_int_equal(glint_metric_lookup("max_abs", &which, &err), GLINT_OK);
+    assert_int_equal(which, GLINT_METRIC_MAX_ABS);
+    assert_int_equal(glint_metric_lookup("maxabs", &which, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "maxabs"));
+    assert_non_null(strstr(err.message, "extent_deg"));
+}
+
+/* ---- sweeps and ranges ---- */
+
+static void sweep_equals_single_computations(void **state)
+{
+    (void)state;
+    glint_model_id models[GLINT_MODEL_COUNT];
+    for (int i = 0; i < GLINT_MODEL_COUNT; i++)
+        models[i] = (glint_model_id)i;
+    double n[37];
+    size_t count = glint_n_range_log(1, 1000, 12, n, 37);
+    assert_int_equal(count, 37);
+    static glint_metrics one[GLINT_MODEL_COUNT * 37], two[GLINT_MODEL_COUNT * 37];
+    glint_sweep_desc d = {models, GLINT_MODEL_COUNT, n, count, 1};
+    assert_int_equal(glint_sweep(&d, one, NULL), GLINT_OK);
+    d.threads = 2;
+    assert_int_equal(glint_sweep(&d, two, NULL), GLINT_OK);
+    assert_memory_equal(one, two, sizeof one);
+    for (int i = 0; i < GLINT_MODEL_COUNT; i++)
+        for (size_t j = 0; j < count; j += 5) {
+            glint_metrics m;
+            glint_metrics_compute(models[i], n[j], &m, NULL);
+            assert_memory_equal(&m, &one[(size_t)i * count + j], sizeof m);
+        }
+}
+
+static void sweep_rejects_bad_input(void **state)
+{
+    (void)state;
+    glint_model_id models[2] = {GLINT_MODEL_SCHLICK, GLINT_MODEL_SG};
+    double n[3] = {1, -2, 3};
+    glint_metrics out[6];
+    glint_error err;
+    glint_sweep_desc d = {models, 2, n, 3, 0};
+    assert_int_equal(glint_sweep(&d, out, &err), GLINT_ERR_DOMAIN);
+    n[1] = 2;
+    models[1] = GLINT_MODEL_COUNT;
+    assert_int_equal(glint_sweep(&d, out, &err), GLINT_ERR_UNKNOWN_MODEL);
+}
+
+static void exponent_ranges(void **state)
+{
+    (void)state;
+    double v[16];
+    assert_int_equal(glint_n_range_linear(1, 10, 1, v, 16), 10);
+    assert_true(v[0] == 1 && v[9] == 10);
+    assert_int_equal(glint_n_range_linear(1, 2, 0.3, v, 16), 4);
+    check_near("1:2:0.3 last", v[3], 1.9, 1e-15, 0);
+    assert_int_equal(glint_n_range_linear(0.1, 0.7, 0.1, v, 16), 7); /* 0.7 reached */
+    assert_true(v[6] == 0.7);
+    assert_int_equal(glint_n_range_linear(1, 1000, 1, NULL, 0), 1000);
+    assert_int_equal(glint_n_range_log(1, 1000, 1, v, 16), 4);
+    assert_true(v[0] == 1 && v[3] == 1000);
+    check_near("log 10", v[1], 10, 1e-15, 0);
+    assert_int_equal(glint_n_range_log(1, 500, 1, v, 16), 4); /* 1 10 100 500 */
+    assert_true(v[3] == 500);
+    assert_int_equal(glint_n_range_log(2, 2, 3, v, 16), 1);
+    /* bad ranges */
+    assert_int_equal(glint_n_range_linear(0, 10, 1, v, 16), 0);
+    assert_int_equal(glint_n_range_linear(10, 1, 1, v, 16), 0);
+    assert_int_equal(glint_n_range_linear(1, 10, 0, v, 16), 0);
+    assert_int_equal(glint_n_range_linear(1, 10, -1, v, 16), 0);
+    assert_int_equal(glint_n_range_linear(1, 1e300, 1e-300, v, 16), 0);
+    assert_int_equal(glint_n_range_linear(1, NAN, 1, v, 16), 0);
+    assert_int_equal(glint_n_range_log(1, 10, 2.5, v, 16), 0);
+    assert_int_equal(glint_n_range_log(1, 10, 0, v, 16), 0);
+    assert_int_equal(glint_n_range_log(-1, 10, 3, v, 16), 0);
+}
+
+/* ---- fitting ---- */
+
+typedef struct fam_at {
+    const glint_family *fam;
+    double p;
+} fam_at;
+
+static double fam_curve(double c, double n, const void *ctx)
+{
+    const fam_at *fa = ctx;
+    return glint_family_eval(fa->fam, c, n, fa->p);
+}
+
+static double metric_at(const glint_family *fam, double n, glint_metric metric, double p)
+{
+    fam_at fa = {fam, p};
+    glint_metrics m;
+    assert_int_equal(glint_metrics_compute_curve(fam_curve, &fa, n, &m, NULL), GLINT_OK);
+    return glint_metrics_value(&m, metric);
+}
+
+static void fit_is_a_local_minimum(void **state)
+{
+    (void)state;
+    const char *families[] = {"schlick-mod-k", "sg-a", "scaled:schlick", "scaled:schlick-mod",
+                              "scaled:sg", "scaled:schlick2"};
+    const glint_metric metrics[] = {GLINT_METRIC_MAX_ABS, GLINT_METRIC_RMS,
+                                    GLINT_METRIC_ATT_MAX_ABS};
+    const double ns[] = {10, 100};
+    for (size_t f = 0; f < sizeof families / sizeof families[0]; f++)
+        for (size_t k = 0; k < sizeof metrics / sizeof metrics[0]; k++)
+            for (size_t j = 0; j < 2; j++) {
+                glint_family fam;
+                glint_fit_result r;
+                glint_error err;
+                assert_int_equal(glint_family_parse(families[f], &fam, &err), GLINT_OK);
+                if (glint_fit(&fam, ns[j], metrics[k], &r, &err) != GLINT_OK) {
+                    print_error("%s: %s\n", families[f], err.message);
+                    fail();
+                }
+                double here = metric_at(&fam, ns[j], metrics[k], r.param);
+                double up = metric_at(&fam, ns[j], metrics[k], r.param * 1.01);
+                double down = metric_at(&fam, ns[j], metrics[k], r.param * 0.99);
+                if (!(here <= up && here <= down && r.value <= r.published_value)) {
+                    print_error("%s %s n=%g: p=%.9g gives %.9g; 1.01 p %.9g, 0.99 p %.9g, "
+                                "published %.9g\n",
+                                families[f], glint_metric_name(metrics[k]), ns[j], r.param,
+                                here, up, down, r.published_value);
+                    fail();
+                }
+                assert_true(r.value == here);
+            }
+}
+
+/* The bracket is found, not assumed: Schlick's function needs a much larger
+ * exponent scale than 1 to fit cos^n, far outside a step of the start. */
+static void fit_finds_a_distant_optimum(void **state)
+{
+    (void)state;
+    glint_family fam;
+    glint_fit_result r;
+    assert_int_equal(glint_family_parse("scaled:schlick", &fam, NULL), GLINT_OK);
+    assert_int_equal(glint_fit(&fam, 50, GLINT_METRIC_MAX_ABS, &r, NULL), GLINT_OK);
+    double best = INFINITY;
+    for (double s = 0.5; s <= 4.0; s += 0.02) {
+        double v = metric_at(&fam, 50, GLINT_METRIC_MAX_ABS, s);
+        best = v < best ? v : best;
+    }
+    if (!(r.value <= best + 1e-12)) {
+        print_error("fit %.9g at s = %.9g; a grid point gives %.9g\n", r.value, r.param, best);
+        fail();
+    }
+    assert_true(fabs(r.param - 1.0) > 0.2);
+}
+
+/* rms of exp(-(n + a) t) against (1 - t)^n, by Simpson in long double. */
+static long double sg_a_rms(long double n, long double a)
+{
+    long double cz = powl(1.0L / 255, 1 / n), ce = powl(0.6L, 1 / n);
+    long double s = 0.0L;
+    const long double edges[4] = {0.0L, cz, ce, 1.0L};
+    for (int z = 0; z < 3; z++) {
+        const int m = 2000;
+        long double h = (edges[z + 1] - edges[z]) / m;
+        for (int i = 0; i <= m; i++) {
+            long double c = edges[z] + h * i;
+            long double d = expl((n + a) * (c - 1)) - powl(c, n);
+            s += d * d * (i == 0 || i == m ? 1 : i % 2 ? 4 : 2) * h / 3;
+        }
+    }
+    return sqrtl(s);
+}
+
+static void fit_sg_a_rms_matches_exhaustive_search(void **state)
+{
+    (void)state;
+    const double ns[] = {10, 100};
+    for (size_t j = 0; j < 2; j++) {
+        long double n = ns[j], lo = -2, hi = 4, step = 0.01L, best_a = 0;
+        for (int pass = 0; pass < 3; pass++) {
+            long double best = INFINITY;
+            for (long double a = lo; a <= hi; a += step) {
+                long double v = sg_a_rms(n, a);
+                if (v < best) {
+                    best = v;
+                    best_a = a;
+                }
+            }
+            lo = best_a - step;
+            hi = best_a + step;
+            step /= 50;
+        }
+        glint_family fam;
+        glint_fit_result r;
+        assert_int_equal(glint_family_parse("sg-a", &fam, NULL), GLINT_OK);
+        assert_int_equal(glint_fit(&fam, ns[j], GLINT_METRIC_RMS, &r, NULL), GLINT_OK);
+        char what[48];
+        snprintf(what, sizeof what, "sg-a rms optimum at n=%g", ns[j]);
+        check_near(what, r.param, (double)best_a, 0.0, 2e-4);
+        check_near("rms there", r.value, (double)sg_a_rms(n, best_a), 1e-5, 0.0);
+        check_near("rms at 0.775", r.published_value, (double)sg_a_rms(n, 0.775L), 1e-6, 0.0);
+        assert_true(r.published_param == 0.775);
+    }
+}
+
+static void fit_shape_metric_matches_reference(void **state)
+{
+    (void)state;
+    /* sg(c; s n) has half width where s n (1 - c) = ln 2, cos^n where
+     * c = 0.5^(1/n). */
+    glint_family fam;
+    assert_int_equal(glint_family_parse("scaled:sg", &fam, NULL), GLINT_OK);
+    const double ns[] = {1, 10, 1000};
+    for (size_t j = 0; j < 3; j++) {
+        double n = ns[j];
+        glint_fit_result r;
+        assert_int_equal(glint_fit(&fam, n, GLINT_METRIC_HALF_WIDTH_DEG, &r, NULL), GLINT_OK);
+        check_near("scale for equal half widths", r.param, log(2) / (n * (1 - pow(0.5, 1 / n))),
+                   1e-6, 0.0);
+        check_near("the half width itself", r.value, acos(pow(0.5, 1 / n)) * 180 / PI_D, 1e-6,
+                   0.0);
+    }
+}
+
+static void fit_minimum_on_the_bound(void **state)
+{
+    (void)state;
+    /* At n = 1, k = 0 is Schlick's function, which is then exactly c. */
+    glint_family fam;
+    glint_fit_result r;
+    assert_int_equal(glint_family_parse("schlick-mod-k", &fam, NULL), GLINT_OK);
+    assert_int_equal(glint_fit(&fam, 1, GLINT_METRIC_EPI_MAX_REL, &r, NULL), GLINT_OK);
+    assert_true(r.at_bound);
+    check_near("k", r.param, 0.0, 0.0, 1e-9);
+    check_near("value", r.value, 0.0, 0.0, 1e-12);
+}
+
+static void fit_reports_no_minimum(void **state)
+{
+    (void)state;
+    /* A larger k darkens every angle, so the leaked tail only shrinks. */
+    glint_family fam;
+    glint_fit_result r;
+    glint_error err;
+    assert_int_equal(glint_family_parse("schlick-mod-k", &fam, NULL), GLINT_OK);
+    assert_int_equal(glint_fit(&fam, 50, GLINT_METRIC_TAIL_MAX, &r, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "tail_max"));
+}
+
+static void families_parse_and_evaluate(void **state)
+{
+    (void)state;
+    glint_family fam;
+    glint_error err;
+    char name[32];
+    assert_int_equal(glint_family_parse("scaled:schlick2", &fam, &err), GLINT_OK);
+    assert_string_equal(glint_family_name(&fam, name, sizeof name), "scaled:schlick2");
+    assert_string_equal(glint_family_param_name(&fam), "s");
+    check_near("scaled eval", glint_family_eval(&fam, 0.9, 10, 2),
+               glint_schlick2_f64(0.9, 20), 0, 0);
+    assert_int_equal(glint_family_parse("scaled:nope", &fam, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "nope"));
+    assert_int_equal(glint_family_parse("schlick-k", &fam, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "sg-a"));
+
+    assert_int_equal(glint_family_parse("schlick-mod-k", &fam, &err), GLINT_OK);
+    assert_true(glint_family_published(&fam) == 0.5);
+    for (double c = 0; c <= 1; c += 0.125) { /* k = 0.5 is the table's schlick-mod */
+        double want = c / (0.5 * 37 * (1 - c * c) + 37 - 37 * c + c);
+        check_near("k = 0.5", glint_family_eval(&fam, c, 37, 0.5), want, 1e-14, 1e-300);
+        check_near("k = 0 is schlick", glint_family_eval(&fam, c, 37, 0), glint_schlick_f64(c, 37),
+                   1e-15, 0);
+    }
+    assert_true(glint_family_eval(&fam, -0.5, 10, 0.5) == 0.0);
+    assert_true(isnan(glint_family_eval(&fam, NAN, 10, 0.5)));
+    assert_false(glint_family_param_ok(&fam, 10, -0.1));
+
+    assert_int_equal(glint_family_parse("sg-a", &fam, &err), GLINT_OK);
+    assert_true(glint_family_published(&fam) == 0.775);
+    check_near("sg-a", glint_family_eval(&fam, 0.8, 10, 0.775), exp(10.775 * (0.8 - 1)), 1e-15,
+               0);
+    assert_false(glint_family_param_ok(&fam, 10, -10));
+    assert_true(glint_family_param_ok(&fam, 10, -9.5));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(schlick_at_n1_is_exact),
+        cmocka_unit_test(schlick_epicenter_limit),
+        cmocka_unit_test(phong_energy_and_widths),
+        cmocka_unit_test(sg_energy_closed_form),
+        cmocka_unit_test(sg_never_reaches_the_levels_below_small_n),
+        cmocka_unit_test(zone_boundaries_closed_form),
+        cmocka_unit_test(metrics_reject_bad_input),
+        cmocka_unit_test(brute_force_matches),
+        cmocka_unit_test(sweep_equals_single_computations),
+        cmocka_unit_test(sweep_rejects_bad_input),
+        cmocka_unit_test(exponent_ranges),
+        cmocka_unit_test(families_parse_and_evaluate),
+        cmocka_unit_test(fit_is_a_local_minimum),
+        cmocka_unit_test(fit_finds_a_distant_optimum),
+        cmocka_unit_test(fit_sg_a_rms_matches_exhaustive_search),
+        cmocka_unit_test(fit_shape_metric_matches_reference),
+        cmocka_unit_test(fit_minimum_on_the_bound),
+        cmocka_unit_test(fit_reports_no_minimum),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
