@@ -45,6 +45,7 @@ extern const size_t cli_command_count;
 
 extern const cli_command cli_cmd_models;
 extern const cli_command cli_cmd_eval;
+extern const cli_command cli_cmd_plot;
 
 /* ---- option parsing ---- */
 

@@ -261,6 +261,16 @@ static double digit_height(cairo_t *cr)
     return e.height;
 }
 
+/* Sets the font at `size`, or smaller where the text would be wider than
+ * max_width (long titles on small figures). */
+static void set_font_fitting(cairo_t *cr, const char *s, double size, int bold, double max_width)
+{
+    set_font(cr, size, bold);
+    double w = text_width(cr, s);
+    if (w > max_width && max_width > 0)
+        set_font(cr, size * max_width / w, bold);
+}
+
 /* Text at (x, y): ax 0 / 0.5 / 1 puts x at its left, centre or right. */
 static void text_at(cairo_t *cr, double x, double y, const char *s, double ax, v_anchor ay)
 {
@@ -717,15 +727,18 @@ static void draw_cartesian(cairo_t *cr, const style *st, const glint_plot_panel 
         text_at(cr, left - st->tick_len - st->pad * 0.6, axis_px(&g.y, yt.major[i]),
                 glint_plot_tick_label(p->y.ticks, yt.major[i], yt.step, buf, sizeof buf), 1,
                 V_MIDDLE);
-    set_font(cr, st->font_label, 0);
-    if (p->x.label)
+    if (p->x.label) {
+        set_font_fitting(cr, p->x.label, st->font_label, 0, area.w);
         text_at(cr, (left + right) / 2, area.y + area.h - st->font_label * 0.3, p->x.label, 0.5,
                 V_BASELINE);
-    if (p->y.label)
+    }
+    if (p->y.label) {
+        set_font_fitting(cr, p->y.label, st->font_label, 0, area.h);
         text_vertical(cr, area.x + st->font_label * 0.6, (top + bottom) / 2, p->y.label);
+    }
     if (p->title) {
-        set_font(cr, st->font_title, 1);
-        text_at(cr, (left + right) / 2, area.y + st->font_title * 0.1, p->title, 0.5, V_TOP);
+        set_font_fitting(cr, p->title, st->font_title, 1, area.w);
+        text_at(cr, area.x + area.w / 2, area.y + st->font_title * 0.1, p->title, 0.5, V_TOP);
     }
     draw_legend(cr, st, &g, &g.plot);
 }
@@ -835,13 +848,13 @@ static void draw_polar(cairo_t *cr, const style *st, const glint_plot_panel *p, 
                 V_TOP);
     }
     if (p->y.label) {
-        set_font(cr, st->font_label, 0);
+        set_font_fitting(cr, p->y.label, st->font_label, 0, g.radius);
         text_at(cr, g.cx + g.radius / 2,
                 g.cy + st->tick_len + st->pad * 0.6 + st->font_tick * 1.1 + st->font_label * 1.1,
                 p->y.label, 0.5, V_BASELINE);
     }
     if (p->title) {
-        set_font(cr, st->font_title, 1);
+        set_font_fitting(cr, p->title, st->font_title, 1, area.w);
         text_at(cr, g.cx, area.y + st->font_title * 0.1, p->title, 0.5, V_TOP);
     }
     rect legend_area = {area.x, area.y + title_h, area.w, area.h - title_h - below};
@@ -867,7 +880,7 @@ static void draw_figure(cairo_t *cr, const glint_plot_figure *fig, int width, in
     double margin = st.pad * 1.5;
     double top = margin * 0.6;
     if (fig->title) {
-        set_font(cr, st.font_figure_title, 1);
+        set_font_fitting(cr, fig->title, st.font_figure_title, 1, width - 2 * margin);
         set_color(cr, COLOR_TEXT);
         text_at(cr, width / 2.0, top, fig->title, 0.5, V_TOP);
         top += st.font_figure_title * 1.5;

@@ -1,0 +1,219 @@
+/* glint plot: one figure of DESIGN.md section 6 as PNG, SVG or PDF. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "figures.h"
+#include "glint/lobe.h"
+#include "plot.h"
+
+enum { OPT_OUTPUT = 1, OPT_N, OPT_MODEL, OPT_SIZE, OPT_RANGE, OPT_LIST, OPT_VERBOSE };
+
+#define MIN_SIDE 64
+#define MAX_SIDE 16384
+
+static const cli_option options[] = {
+    {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE",
+     "where to write: .png, .svg or .pdf (default FIGURE.png here)"},
+    {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
+     "the exponents (finite, > 0); a sweep figure spans the smallest to the largest"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "a model to draw; repeat for more (default: the figure's)"},
+    {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "in pixels, 64 to 16384 a side (default 1200x800)"},
+    {OPT_RANGE, 0, "range", CLI_VALUE, "A:B",
+     "the angles to show, in degrees, 0 <= A < B <= 90 (default 0:90)"},
+    {OPT_LIST, 0, "list", CLI_FLAG, NULL, "list the figures and exit"},
+    {OPT_VERBOSE, 'v', "verbose", CLI_FLAG, NULL, "say on stderr what was written"},
+    {0},
+};
+
+static void list_figures(void)
+{
+    int width = 0;
+    for (size_t i = 0; i < glint_figure_count(); i++) {
+        int w = (int)strlen(glint_figure_get(i)->name);
+        width = w > width ? w : width;
+    }
+    for (size_t i = 0; i < glint_figure_count(); i++) {
+        const glint_figure *f = glint_figure_get(i);
+        char paper[16] = "-";
+        if (f->paper_figure)
+            snprintf(paper, sizeof paper, "Fig. %d", f->paper_figure);
+        printf("%-*s  %-6s  %s\n", width, f->name, paper, f->summary);
+    }
+}
+
+/* "1200x800": two whole numbers, each MIN_SIDE..MAX_SIDE. */
+static int parse_size(const cli_command *cmd, const char *opt, const char *s, int *w, int *h)
+{
+    const char *p = s;
+    long side[2];
+    for (int i = 0; i < 2; i++) {
+        if (*p < '0' || *p > '9')
+            return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
+        char *end;
+        side[i] = strtol(p, &end, 10);
+        p = end;
+        if (i == 0 && *p != 'x' && *p != 'X')
+            return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
+        if (i == 0)
+            p++;
+    }
+    if (*p)
+        return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
+    for (int i = 0; i < 2; i++)
+        if (side[i] < MIN_SIDE || side[i] > MAX_SIDE)
+            return cli_usage_error(cmd, "%s %s: each side must be %d to %d pixels", opt, s,
+                                   MIN_SIDE, MAX_SIDE);
+    *w = (int)side[0];
+    *h = (int)side[1];
+    return 0;
+}
+
+/* "A:B", degrees, 0 <= A < B <= 90. */
+static int parse_range(const cli_command *cmd, const char *opt, const char *s, double *a,
+                       double *b)
+{
+    const char *colon = strchr(s, ':');
+    char first[64];
+    if (!colon || (size_t)(colon - s) >= sizeof first)
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
+    memcpy(first, s, (size_t)(colon - s));
+    first[colon - s] = '\0';
+    if (!cli_is_number(first) || !cli_is_number(colon + 1))
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
+    *a = strtod(first, NULL);
+    *b = strtod(colon + 1, NULL);
+    if (!(*a >= 0 && *a < *b && *b <= 90))
+        return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
+    return 0;
+}
+
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_parser p;
+    cli_match m;
+    const glint_figure *fig = NULL;
+    const char *output = NULL;
+    glint_model_id models[GLINT_MODEL_COUNT];
+    glint_figure_request req = {.models = models};
+    double *n = NULL;
+    int list = 0, verbose = 0;
+    char default_output[64];
+    int status = CLI_EXIT_USAGE;
+    glint_error err;
+
+    cli_parser_init(&p, cmd, argc, argv);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        switch (id) {
+        case CLI_HELP: status = CLI_EXIT_OK; goto done;
+        case CLI_ERROR: goto done;
+        case CLI_POSITIONAL:
+            if (fig) {
+                cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+                goto done;
+            }
+            if (glint_figure_lookup(m.value, &fig, &err) != GLINT_OK) {
+                cli_usage_error(cmd, "%s", err.message);
+                goto done;
+            }
+            break;
+        case OPT_OUTPUT: output = m.value; break;
+        case OPT_N: {
+            double *grown = realloc(n, (req.n_count + (size_t)m.count) * sizeof *n);
+            if (!grown) {
+                status = cli_fail(cmd, "out of memory");
+                goto done;
+            }
+            n = grown;
+            for (int i = 0; i < m.count; i++) {
+                double v;
+                if (cli_parse_number(cmd, m.name, m.values[i], &v))
+                    goto done;
+                if (glint_lobe_check_exponent(v, &err) != GLINT_OK) {
+                    cli_usage_error(cmd, "%s %s: %s", m.name, m.values[i], err.message);
+                    goto done;
+                }
+                n[req.n_count++] = v;
+            }
+            break;
+        }
+        case OPT_MODEL: {
+            const glint_model *model;
+            if (glint_model_lookup(m.value, &model, &err) != GLINT_OK) {
+                cli_usage_error(cmd, "%s: %s", m.name, err.message);
+                goto done;
+            }
+            int seen = 0;
+            for (size_t i = 0; i < req.model_count; i++)
+                seen |= models[i] == model->id;
+            if (!seen)
+                models[req.model_count++] = model->id;
+            break;
+        }
+        case OPT_SIZE:
+            if (parse_size(cmd, m.name, m.value, &req.width, &req.height))
+                goto done;
+            break;
+        case OPT_RANGE:
+            if (parse_range(cmd, m.name, m.value, &req.angle_min, &req.angle_max))
+                goto done;
+            break;
+        case OPT_LIST: list = 1; break;
+        case OPT_VERBOSE: verbose = 1; break;
+        }
+    }
+
+    if (list) {
+        if (fig) {
+            cli_usage_error(cmd, "--list takes no FIGURE");
+            goto done;
+        }
+        list_figures();
+        status = CLI_EXIT_OK;
+        goto done;
+    }
+    if (!fig) {
+        cli_usage_error(cmd, "missing FIGURE ('glint plot --list' shows them)");
+        goto done;
+    }
+    req.n = n;
+    if (glint_figure_check(fig, &req, &err) != GLINT_OK) {
+        cli_usage_error(cmd, "%s", err.message);
+        goto done;
+    }
+    if (!output) {
+        snprintf(default_output, sizeof default_output, "%s.png", fig->name);
+        output = default_output;
+    }
+    if (glint_plot_format_from_path(output, NULL, &err) != GLINT_OK) {
+        cli_usage_error(cmd, "%s", err.message);
+        goto done;
+    }
+    if (fig->build(fig, &req, output, &err) != GLINT_OK) {
+        status = cli_fail(cmd, "%s", err.message);
+        goto done;
+    }
+    if (verbose)
+        fprintf(stderr, "glint plot: wrote %s (%dx%d)\n", output,
+                req.width ? req.width : GLINT_PLOT_DEFAULT_WIDTH,
+                req.height ? req.height : GLINT_PLOT_DEFAULT_HEIGHT);
+    status = CLI_EXIT_OK;
+done:
+    free(n);
+    return status;
+}
+
+const cli_command cli_cmd_plot = {
+    .name = "plot",
+    .summary = "a figure (lobes, approximations, errors, energy) as PNG, SVG or PDF",
+    .synopsis = "FIGURE [-o FILE.png|.svg|.pdf] [-n N...] [-m MODEL]... [--size WxH] "
+                "[--range A:B] | --list",
+    .description =
+        "Draws one figure and writes it to FILE, in the format its extension names.\n"
+        "'glint plot --list' lists the figures with the paper's figure each redraws.\n"
+        "Figures against the angle take --range; the sweeps over n (epi-error, energy)\n"
+        "span the smallest to the largest -n given. The file is written atomically:\n"
+        "a failed run leaves none behind. Nothing is printed on success but with -v.",
+    .options = options,
+    .run = run,
+};

@@ -1,0 +1,606 @@
+/* The figure table and the build function of each figure. */
+#include "figures.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../common/error.h"
+#include "glint/analysis.h"
+#include "plot.h"
+
+#define ANGLE_LABEL "γ, the angle between N and H"
+#define UNIFORM_STEPS 900 /* evenly spaced angle samples over the range */
+#define FINE_PER_EPICENTER 40
+#define FINE_EPICENTERS 15
+
+/* ---- sampling ------------------------------------------------------------------ */
+
+size_t glint_figure_angles(double lo, double hi, double n_max, double *out, size_t cap)
+{
+    if (!isfinite(lo) || !isfinite(hi) || !(lo < hi))
+        return 0;
+    /* two increasing sequences, merged: the even grid, and a fine one over
+     * the first FINE_EPICENTERS epicenter widths of the narrowest lobe */
+    double fine_step = 0, fine_end = lo;
+    if (isfinite(n_max) && n_max > 0) {
+        double epicenter = glint_zone_epicenter(n_max) * 180.0 / 3.14159265358979323846;
+        fine_step = epicenter / FINE_PER_EPICENTER;
+        fine_end = fmin(hi, epicenter * FINE_EPICENTERS);
+    }
+    size_t i = 0, count = 0;
+    double k = fine_step > 0 ? ceil(lo / fine_step) : 0;
+    double last = -INFINITY, tiny = (hi - lo) * 1e-9;
+    for (;;) {
+        double a = i <= UNIFORM_STEPS ? lo + (hi - lo) * (double)i / UNIFORM_STEPS : INFINITY;
+        double b = fine_step > 0 && k * fine_step < fine_end ? k * fine_step : INFINITY;
+        if (a == INFINITY && b == INFINITY)
+            break;
+        double v;
+        if (a <= b) {
+            v = a;
+            i++;
+        } else {
+            v = b;
+            k++;
+        }
+        if (v - last > tiny) {
+            if (count < cap)
+                out[count] = v;
+            count++;
+            last = v;
+        }
+    }
+    return count;
+}
+
+/* ---- a figure under construction ----------------------------------------------- */
+
+enum {
+    MAX_MODELS = GLINT_MODEL_COUNT,
+    /* a curve per (model, n), and the legend's keys */
+    MAX_SERIES = MAX_MODELS * GLINT_FIGURE_MAX_N + MAX_MODELS + GLINT_FIGURE_MAX_N,
+    MAX_BLOCKS = 8,
+    LABEL_SIZE = 64
+};
+
+/* The request with the row's defaults filled in. */
+typedef struct job {
+    const glint_figure *row;
+    const double *n;
+    size_t n_count;
+    double n_lo, n_hi; /* the smallest and largest n */
+    glint_model_id models[MAX_MODELS]; /* without repeats, in the order given */
+    size_t model_count;
+    double lo, hi; /* angles in degrees */
+    int width, height;
+} job;
+
+typedef struct canvas {
+    glint_plot_figure fig;
+    glint_plot_series series[GLINT_PLOT_MAX_PANELS][MAX_SERIES];
+    char labels[GLINT_PLOT_MAX_PANELS][MAX_SERIES][LABEL_SIZE];
+    char title[128];
+    double *blocks[MAX_BLOCKS];
+    size_t block_count;
+} canvas;
+
+static canvas *canvas_new(const job *j, size_t panels)
+{
+    canvas *c = calloc(1, sizeof *c);
+    if (!c)
+        return NULL;
+    c->fig.width = j->width;
+    c->fig.height = j->height;
+    c->fig.panel_count = panels;
+    c->fig.title = c->title;
+    for (size_t p = 0; p < panels; p++)
+        c->fig.panels[p].series = c->series[p];
+    return c;
+}
+
+static void canvas_free(canvas *c)
+{
+    if (!c)
+        return;
+    for (size_t i = 0; i < c->block_count; i++)
+        free(c->blocks[i]);
+    free(c);
+}
+
+/* count doubles owned by the canvas; NULL when out of memory */
+static double *canvas_alloc(canvas *c, size_t count)
+{
+    if (c->block_count == MAX_BLOCKS)
+        return NULL;
+    double *p = malloc((count ? count : 1) * sizeof *p);
+    if (p)
+        c->blocks[c->block_count++] = p;
+    return p;
+}
+
+static void canvas_title(canvas *c, const char *fmt, ...) GLINT__PRINTF(2, 3);
+static void canvas_title(canvas *c, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(c->title, sizeof c->title, fmt, ap);
+    va_end(ap);
+}
+
+/* A new series in a panel; its label from fmt (NULL: not in the legend). */
+static glint_plot_series *add_series(canvas *c, size_t panel, const char *fmt, ...)
+    GLINT__PRINTF(3, 4);
+static glint_plot_series *add_series(canvas *c, size_t panel, const char *fmt, ...)
+{
+    glint_plot_panel *p = &c->fig.panels[panel];
+    size_t i = p->series_count++;
+    glint_plot_series *s = &c->series[panel][i];
+    if (fmt) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(c->labels[panel][i], LABEL_SIZE, fmt, ap);
+        va_end(ap);
+        s->label = c->labels[panel][i];
+    }
+    return s;
+}
+
+static glint_result write_canvas(canvas *c, const char *path, glint_error *err)
+{
+    glint_result r = glint_plot_write(&c->fig, path, err);
+    canvas_free(c);
+    return r;
+}
+
+static glint_result out_of_memory(canvas *c, const char *path, glint_error *err)
+{
+    canvas_free(c);
+    return glint__fail(err, GLINT_ERR_IO, "cannot draw '%s': out of memory", path);
+}
+
+/* ---- styles -------------------------------------------------------------------- */
+
+static int is_reference(glint_model_id id)
+{
+    return id == GLINT_MODEL_REFERENCE;
+}
+
+/* A model's curve: its table colour; the reference solid and thicker. The
+ * curves are drawn in the order of the request (table order by default,
+ * the reference first), so that a thin approximation lying on the
+ * reference still shows on top of it. */
+static void model_style(glint_plot_series *s, const glint_model *m)
+{
+    s->color = m->color;
+    s->width = is_reference(m->id) ? 1.5 : 1.0;
+}
+
+static const char *model_label(const glint_model *m)
+{
+    return is_reference(m->id) ? " (reference)" : "";
+}
+
+/* Figures with a colour per n tell the models apart by line style: the
+ * reference solid, the others dashed, dotted, dash-dotted in turn. */
+static glint_plot_dash model_dash(const job *j, size_t model_index)
+{
+    static const glint_plot_dash cycle[] = {GLINT_PLOT_DASHED, GLINT_PLOT_DOTTED,
+                                            GLINT_PLOT_DASH_DOT};
+    if (is_reference(j->models[model_index]))
+        return GLINT_PLOT_SOLID;
+    size_t k = 0;
+    for (size_t i = 0; i < model_index; i++)
+        k += !is_reference(j->models[i]);
+    return cycle[k % 3];
+}
+
+/* The colour of the i-th of count exponents: a dark-violet to green ramp
+ * (perceptually ordered, as n is, and apart from the model colours). */
+static uint32_t n_color(size_t i, size_t count)
+{
+    static const double anchors[][3] = {
+        {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+    double t = count > 1 ? 0.8 * (double)i / (double)(count - 1) : 0.0;
+    double x = t * 4;
+    size_t a = (size_t)fmin(3, floor(x));
+    double f = x - (double)a;
+    uint32_t rgb = 0;
+    for (int ch = 0; ch < 3; ch++) {
+        double v = anchors[a][ch] + f * (anchors[a + 1][ch] - anchors[a][ch]);
+        rgb = rgb << 8 | (uint32_t)lround(v);
+    }
+    return rgb;
+}
+
+static glint_plot_axis angle_axis(const job *j)
+{
+    return (glint_plot_axis){.label = ANGLE_LABEL, .ticks = GLINT_PLOT_TICKS_DEGREES,
+                             .min = j->lo, .max = j->hi};
+}
+
+static glint_plot_axis exponent_axis(const job *j)
+{
+    return (glint_plot_axis){.label = "exponent n", .scale = GLINT_PLOT_LOG, .min = j->n_lo,
+                             .max = j->n_hi};
+}
+
+/* The angle samples for the job's range and largest n; NULL when out of
+ * memory. */
+static double *job_angles(const job *j, canvas *c, size_t *count)
+{
+    *count = glint_figure_angles(j->lo, j->hi, j->n_hi, NULL, 0);
+    double *x = canvas_alloc(c, *count);
+    if (x)
+        glint_figure_angles(j->lo, j->hi, j->n_hi, x, *count);
+    return x;
+}
+
+/* curve[i] = f(cos x[i]; n), or f - R with `minus_reference` */
+static void sample_model(const glint_model *m, double n, const double *x, size_t count,
+                         int minus_reference, double *y)
+{
+    const glint_model *ref = glint_model_get(GLINT_MODEL_REFERENCE);
+    for (size_t i = 0; i < count; i++) {
+        double c = glint_cos_deg(x[i]);
+        y[i] = m->f64(c, n) - (minus_reference ? ref->f64(c, n) : 0.0);
+    }
+}
+
+/* ---- lobe, approx: each model at several n ---------------------------------------- */
+
+static glint_result build_lobes(const job *j, const char *title, const char *path,
+                                glint_error *err)
+{
+    canvas *c = canvas_new(j, 1);
+    if (!c)
+        return out_of_memory(NULL, path, err);
+    canvas_title(c, "%s", title);
+    glint_plot_panel *p = &c->fig.panels[0];
+    p->x = angle_axis(j);
+    p->y = (glint_plot_axis){.label = "f(cos γ; n)"};
+    size_t count;
+    double *x = job_angles(j, c, &count);
+    double *y = x ? canvas_alloc(c, count * j->model_count * j->n_count) : NULL;
+    if (!y)
+        return out_of_memory(c, path, err);
+    /* the legend: a key per model (its line style), then a colour per n */
+    for (size_t mi = 0; mi < j->model_count; mi++) {
+        const glint_model *m = glint_model_get(j->models[mi]);
+        glint_plot_series *key = add_series(c, 0, "%s%s", m->name, model_label(m));
+        model_style(key, m);
+        key->dash = model_dash(j, mi);
+    }
+    for (size_t ni = 0; ni < j->n_count; ni++)
+        add_series(c, 0, "n = %g", j->n[ni])->color = n_color(ni, j->n_count);
+    for (size_t mi = 0; mi < j->model_count; mi++) {
+        const glint_model *m = glint_model_get(j->models[mi]);
+        for (size_t ni = 0; ni < j->n_count; ni++) {
+            double *yk = y + (mi * j->n_count + ni) * count;
+            sample_model(m, j->n[ni], x, count, 0, yk);
+            glint_plot_series *s = add_series(c, 0, NULL);
+            *s = (glint_plot_series){.x = x, .y = yk, .count = count,
+                                     .color = n_color(ni, j->n_count), .dash = model_dash(j, mi),
+                                     .width = is_reference(m->id) ? 1.5 : 1.0};
+        }
+    }
+    return write_canvas(c, path, err);
+}
+
+static glint_result build_lobe(const job *j, const char *path, glint_error *err)
+{
+    return build_lobes(j, "The reference lobe cosⁿ γ for several n", path, err);
+}
+
+static glint_result build_approx(const job *j, const char *path, glint_error *err)
+{
+    return build_lobes(j, "The reference and its approximations for several n", path, err);
+}
+
+/* ---- compare, error-angle, polar: every model at one n ------------------------------- */
+
+static glint_result build_models_at_n(const job *j, glint_plot_panel_kind kind,
+                                      int minus_reference, const char *path, glint_error *err)
+{
+    canvas *c = canvas_new(j, 1);
+    if (!c)
+        return out_of_memory(NULL, path, err);
+    double n = j->n[0];
+    glint_plot_panel *p = &c->fig.panels[0];
+    p->kind = kind;
+    if (kind == GLINT_PLOT_POLAR) {
+        canvas_title(c, "The lobes at n = %g, in polar form (the normal points up)", n);
+        p->y = (glint_plot_axis){.label = "f(cos γ; n)"};
+    } else if (minus_reference) {
+        canvas_title(c, "Each model minus the reference cosⁿ γ, at n = %g", n);
+        p->x = angle_axis(j);
+        p->y = (glint_plot_axis){.label = "f − cosⁿ γ"};
+    } else {
+        canvas_title(c, "The reference and its approximations at n = %g", n);
+        p->x = angle_axis(j);
+        p->y = (glint_plot_axis){.label = "f(cos γ; n)"};
+    }
+    size_t count;
+    double *x = job_angles(j, c, &count);
+    double *y = x ? canvas_alloc(c, count * j->model_count) : NULL;
+    if (!y)
+        return out_of_memory(c, path, err);
+    for (size_t mi = 0; mi < j->model_count; mi++) {
+        const glint_model *m = glint_model_get(j->models[mi]);
+        double *yk = y + mi * count;
+        sample_model(m, n, x, count, minus_reference, yk);
+        glint_plot_series *s = add_series(c, 0, "%s%s", m->name, model_label(m));
+        s->x = x;
+        s->y = yk;
+        s->count = count;
+        model_style(s, m);
+    }
+    return write_canvas(c, path, err);
+}
+
+static glint_result build_compare(const job *j, const char *path, glint_error *err)
+{
+    return build_models_at_n(j, GLINT_PLOT_CARTESIAN, 0, path, err);
+}
+
+static glint_result build_error_angle(const job *j, const char *path, glint_error *err)
+{
+    return build_models_at_n(j, GLINT_PLOT_CARTESIAN, 1, path, err);
+}
+
+static glint_result build_polar(const job *j, const char *path, glint_error *err)
+{
+    return build_models_at_n(j, GLINT_PLOT_POLAR, 0, path, err);
+}
+
+/* ---- epi-error, energy: metrics over a sweep of n ------------------------------------ */
+
+typedef struct sweep_panel {
+    glint_metric metric;
+    const char *title;
+    glint_plot_axis y;
+} sweep_panel;
+
+static glint_result build_sweep(const job *j, const char *title, const sweep_panel *panels,
+                                size_t panel_count, const char *path, glint_error *err)
+{
+    canvas *c = canvas_new(j, panel_count);
+    if (!c)
+        return out_of_memory(NULL, path, err);
+    canvas_title(c, "%s", title);
+    /* about GLINT_FIGURE_SWEEP_POINTS exponents, evenly spaced in log n */
+    double decades = log10(j->n_hi / j->n_lo);
+    double per_decade = ceil(GLINT_FIGURE_SWEEP_POINTS / fmax(decades, 1e-3));
+    size_t count = glint_n_range_log(j->n_lo, j->n_hi, per_decade, NULL, 0);
+    double *n = canvas_alloc(c, count);
+    glint_metrics *metrics = n ? malloc(count * j->model_count * sizeof *metrics) : NULL;
+    double *y = metrics ? canvas_alloc(c, count * j->model_count * panel_count) : NULL;
+    if (!y) {
+        free(metrics);
+        return out_of_memory(c, path, err);
+    }
+    glint_n_range_log(j->n_lo, j->n_hi, per_decade, n, count);
+    glint_sweep_desc desc = {.models = j->models, .model_count = j->model_count, .n = n,
+                             .n_count = count};
+    glint_result r = glint_sweep(&desc, metrics, err);
+    if (r != GLINT_OK) {
+        free(metrics);
+        canvas_free(c);
+        return r;
+    }
+    for (size_t pi = 0; pi < panel_count; pi++) {
+        glint_plot_panel *p = &c->fig.panels[pi];
+        p->title = panels[pi].title;
+        p->x = exponent_axis(j);
+        p->y = panels[pi].y;
+        for (size_t mi = 0; mi < j->model_count; mi++) {
+            const glint_model *m = glint_model_get(j->models[mi]);
+            double *yk = y + (pi * j->model_count + mi) * count;
+            for (size_t k = 0; k < count; k++)
+                yk[k] = glint_metrics_value(&metrics[mi * count + k], panels[pi].metric);
+            glint_plot_series *s = add_series(c, pi, "%s%s", m->name, model_label(m));
+            s->x = n;
+            s->y = yk;
+            s->count = count;
+            model_style(s, m);
+        }
+    }
+    free(metrics);
+    return write_canvas(c, path, err);
+}
+
+static glint_result build_epi_error(const job *j, const char *path, glint_error *err)
+{
+    static const sweep_panel panel = {
+        GLINT_METRIC_EPI_MAX_REL, NULL,
+        {.label = "max |f − R| / R where R ≥ 0.6", .ticks = GLINT_PLOT_TICKS_PERCENT}};
+    return build_sweep(j, "Largest relative error on the highlight epicenter (cosⁿ γ ≥ 0.6)",
+                       &panel, 1, path, err);
+}
+
+static glint_result build_energy(const job *j, const char *path, glint_error *err)
+{
+    static const sweep_panel panels[] = {
+        {GLINT_METRIC_ENERGY_RATIO, "Energy relative to the reference",
+         {.label = "∫ f sin γ dγ / ∫ cosⁿ γ sin γ dγ"}},
+        {GLINT_METRIC_EXTENT_DEG, "Extent: where the highlight falls below 1/255",
+         {.label = "γ where f = 1/255", .ticks = GLINT_PLOT_TICKS_DEGREES}},
+    };
+    return build_sweep(j, "How much light each lobe reflects, and how far it reaches", panels,
+                       2, path, err);
+}
+
+/* ---- the table ------------------------------------------------------------------------- */
+
+typedef glint_result (*job_fn)(const job *j, const char *path, glint_error *err);
+
+static glint_result run_job(const glint_figure *fig, const glint_figure_request *req,
+                            const char *path, job_fn fn, glint_error *err);
+
+#define GLINT__FIGURE_ENTRY(fname)                                                         \
+    static glint_result entry_##fname(const glint_figure *fig,                             \
+                                      const glint_figure_request *req, const char *path,   \
+                                      glint_error *err)                                    \
+    {                                                                                      \
+        return run_job(fig, req, path, build_##fname, err);                                \
+    }
+GLINT__FIGURE_ENTRY(lobe)
+GLINT__FIGURE_ENTRY(approx)
+GLINT__FIGURE_ENTRY(epi_error)
+GLINT__FIGURE_ENTRY(compare)
+GLINT__FIGURE_ENTRY(error_angle)
+GLINT__FIGURE_ENTRY(polar)
+GLINT__FIGURE_ENTRY(energy)
+#undef GLINT__FIGURE_ENTRY
+
+static const double lobe_n[] = {1, 5, 10, 50, 100, 1000};
+static const double approx_n[] = {5, 20, 100};
+static const double span_n[] = {1, 1000};
+static const double one_hundred[] = {100};
+static const double twenty[] = {20};
+static const glint_model_id reference_only[] = {GLINT_MODEL_REFERENCE};
+static const glint_model_id reference_and_schlick[] = {GLINT_MODEL_REFERENCE,
+                                                       GLINT_MODEL_SCHLICK};
+
+#define LIST(a) a, sizeof a / sizeof a[0]
+#define EVERY_MODEL NULL, 0
+
+static const glint_figure figures[] = {
+    {"lobe", "cos^n against the angle for several n: how the exponent narrows the highlight",
+     2, GLINT_FIGURE_N_LIST, LIST(lobe_n), LIST(reference_only), 0, 90, entry_lobe},
+    {"approx", "cos^n (solid) and Schlick's function (dashed) for several n, a colour per n", 3,
+     GLINT_FIGURE_N_LIST, LIST(approx_n), LIST(reference_and_schlick), 0, 90, entry_approx},
+    {"epi-error", "each model's largest relative error on the epicenter against n (log n)", 4,
+     GLINT_FIGURE_N_SPAN, LIST(span_n), EVERY_MODEL, 0, 0, entry_epi_error},
+    {"compare", "the reference and every approximation at one n", 5, GLINT_FIGURE_N_ONE,
+     LIST(one_hundred), EVERY_MODEL, 0, 90, entry_compare},
+    {"error-angle", "f - cos^n against the angle for every model at one n", 0,
+     GLINT_FIGURE_N_ONE, LIST(one_hundred), EVERY_MODEL, 0, 90, entry_error_angle},
+    {"polar", "the lobes at one n as polar plots (normal up, mirrored to both sides)", 0,
+     GLINT_FIGURE_N_ONE, LIST(twenty), EVERY_MODEL, 0, 90, entry_polar},
+    {"energy", "energy_ratio and extent_deg of every model against n (log n), two panels", 0,
+     GLINT_FIGURE_N_SPAN, LIST(span_n), EVERY_MODEL, 0, 0, entry_energy},
+};
+
+#undef LIST
+#undef EVERY_MODEL
+
+size_t glint_figure_count(void)
+{
+    return sizeof figures / sizeof figures[0];
+}
+
+const glint_figure *glint_figure_get(size_t index)
+{
+    return index < glint_figure_count() ? &figures[index] : NULL;
+}
+
+const glint_figure *glint_figure_find(const char *name)
+{
+    for (size_t i = 0; name && i < glint_figure_count(); i++)
+        if (strcmp(figures[i].name, name) == 0)
+            return &figures[i];
+    return NULL;
+}
+
+glint_result glint_figure_lookup(const char *name, const glint_figure **out, glint_error *err)
+{
+    const glint_figure *f = glint_figure_find(name);
+    if (out)
+        *out = f;
+    if (f)
+        return GLINT_OK;
+    char valid[160] = "";
+    for (size_t i = 0; i < glint_figure_count(); i++) {
+        if (i)
+            strncat(valid, ", ", sizeof valid - strlen(valid) - 1);
+        strncat(valid, figures[i].name, sizeof valid - strlen(valid) - 1);
+    }
+    return glint__fail(err, GLINT_ERR_INVALID, "unknown figure '%s' (valid: %s)",
+                       name ? name : "(null)", valid);
+}
+
+static int has_angle_axis(const glint_figure *fig)
+{
+    return fig->default_angle_min != 0 || fig->default_angle_max != 0;
+}
+
+glint_result glint_figure_check(const glint_figure *fig, const glint_figure_request *req,
+                                glint_error *err)
+{
+    if (!fig || !req)
+        return glint__fail(err, GLINT_ERR_INVALID, "no figure or request given");
+    if (req->n_count && !req->n)
+        return glint__fail(err, GLINT_ERR_INVALID, "%s: %zu exponents and no array", fig->name,
+                           req->n_count);
+    for (size_t i = 0; i < req->n_count; i++) {
+        glint_result r = glint_lobe_check_exponent(req->n[i], err);
+        if (r != GLINT_OK)
+            return r;
+    }
+    if (req->n_count) {
+        int differ = 0;
+        for (size_t i = 1; i < req->n_count; i++)
+            differ |= req->n[i] != req->n[0];
+        if (fig->exponents == GLINT_FIGURE_N_ONE && req->n_count != 1)
+            return glint__fail(err, GLINT_ERR_INVALID, "%s draws one n (%zu given)", fig->name,
+                               req->n_count);
+        if (fig->exponents == GLINT_FIGURE_N_LIST && req->n_count > GLINT_FIGURE_MAX_N)
+            return glint__fail(err, GLINT_ERR_INVALID, "%s draws at most %d values of n (%zu given)",
+                               fig->name, GLINT_FIGURE_MAX_N, req->n_count);
+        if (fig->exponents == GLINT_FIGURE_N_SPAN && !differ)
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "%s sweeps n between the smallest and largest value given: it "
+                               "needs two different values (got only %g)",
+                               fig->name, req->n[0]);
+    }
+    if (req->model_count && !req->models)
+        return glint__fail(err, GLINT_ERR_INVALID, "%s: %zu models and no array", fig->name,
+                           req->model_count);
+    for (size_t i = 0; i < req->model_count; i++)
+        if (!glint_model_get(req->models[i]))
+            return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "model id %d is not in the table",
+                               (int)req->models[i]);
+    if (req->angle_min != 0 || req->angle_max != 0) {
+        if (!has_angle_axis(fig))
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "%s has no angle axis: it takes no angle range", fig->name);
+        if (!(req->angle_min >= 0 && req->angle_min < req->angle_max && req->angle_max <= 90))
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "angle range %g:%g is not within 0 <= A < B <= 90 degrees",
+                               req->angle_min, req->angle_max);
+    }
+    return GLINT_OK;
+}
+
+static glint_result run_job(const glint_figure *fig, const glint_figure_request *req,
+                            const char *path, job_fn fn, glint_error *err)
+{
+    glint_result r = glint_figure_check(fig, req, err);
+    if (r != GLINT_OK)
+        return r;
+    job j = {.row = fig, .width = req->width, .height = req->height};
+    j.n = req->n_count ? req->n : fig->default_n;
+    j.n_count = req->n_count ? req->n_count : fig->default_n_count;
+    j.n_lo = j.n_hi = j.n[0];
+    for (size_t i = 1; i < j.n_count; i++) {
+        j.n_lo = fmin(j.n_lo, j.n[i]);
+        j.n_hi = fmax(j.n_hi, j.n[i]);
+    }
+    const glint_model_id *models = req->model_count ? req->models : fig->default_models;
+    size_t model_count = req->model_count ? req->model_count : fig->default_model_count;
+    for (size_t i = 0; i < (models ? model_count : GLINT_MODEL_COUNT); i++) {
+        glint_model_id id = models ? models[i] : glint_model_get((glint_model_id)i)->id;
+        int seen = 0;
+        for (size_t k = 0; k < j.model_count; k++)
+            seen |= j.models[k] == id;
+        if (!seen)
+            j.models[j.model_count++] = id;
+    }
+    int given = req->angle_min != 0 || req->angle_max != 0;
+    j.lo = given ? req->angle_min : fig->default_angle_min;
+    j.hi = given ? req->angle_max : fig->default_angle_max;
+    return fn(&j, path, err);
+}

@@ -1,0 +1,106 @@
+/* figures.h — the figures of DESIGN.md section 6, one table row each.
+ *
+ * A row names a figure, says what it shows and which figure of the seed
+ * paper it redraws, and gives its defaults: the exponents, the models and
+ * the range of angles. Its build function turns a request (any field left
+ * zero takes the row's default) into a glint_plot_figure and writes it.
+ * Every figure takes the models' names, colours and curves from the model
+ * table; the reference (phong) is drawn solid, a little thicker, in its
+ * table colour.
+ *
+ *     #include "figures.h"
+ *
+ *     const glint_figure *fig;
+ *     glint_error err;
+ *     double n[] = {10, 100};
+ *     glint_figure_request req = {.n = n, .n_count = 2, .width = 1200, .height = 800};
+ *     if (glint_figure_lookup("approx", &fig, &err) != GLINT_OK ||
+ *         glint_figure_check(fig, &req, &err) != GLINT_OK ||
+ *         fig->build(fig, &req, "approx.svg", &err) != GLINT_OK)
+ *         fprintf(stderr, "%s\n", err.message);
+ *
+ * The table's rows are static. A build function allocates what it samples
+ * and frees it before it returns; nothing is kept between calls.
+ */
+#ifndef GLINT_FIGURES_H
+#define GLINT_FIGURES_H
+
+#include <stddef.h>
+
+#include "glint/lobe.h"
+#include "glint/result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What a figure does with the exponents it is given. */
+typedef enum glint_figure_exponents {
+    GLINT_FIGURE_N_LIST, /* one curve per n (up to GLINT_FIGURE_MAX_N) */
+    GLINT_FIGURE_N_ONE,  /* exactly one n */
+    GLINT_FIGURE_N_SPAN  /* the smallest and largest n bound a sweep (log-spaced) */
+} glint_figure_exponents;
+
+#define GLINT_FIGURE_MAX_N 12
+#define GLINT_FIGURE_SWEEP_POINTS 200 /* exponents in an N_SPAN figure's sweep, about */
+
+/* Zero fields take the row's defaults. */
+typedef struct glint_figure_request {
+    const double *n; /* n_count exponents, each finite and > 0 */
+    size_t n_count;
+    const glint_model_id *models; /* model_count ids, each in the table */
+    size_t model_count;
+    double angle_min, angle_max; /* degrees, 0 <= min < max <= 90; both 0: default */
+    int width, height;           /* pixels; 0: GLINT_PLOT_DEFAULT_WIDTH x _HEIGHT */
+} glint_figure_request;
+
+typedef struct glint_figure glint_figure;
+
+/* Writes the figure for req to path (format by extension); req must have
+ * passed glint_figure_check. Errors as glint_plot_write's. */
+typedef glint_result (*glint_figure_build_fn)(const glint_figure *fig,
+                                              const glint_figure_request *req, const char *path,
+                                              glint_error *err);
+
+struct glint_figure {
+    const char *name;    /* "epi-error" */
+    const char *summary; /* one line */
+    int paper_figure;    /* the seed paper's figure it redraws; 0: none */
+    glint_figure_exponents exponents;
+    const double *default_n; /* N_SPAN: the span's two ends */
+    size_t default_n_count;
+    /* NULL with count 0: every model of the table, in table order */
+    const glint_model_id *default_models;
+    size_t default_model_count;
+    /* degrees; both 0: the figure has no angle axis (and takes no range) */
+    double default_angle_min, default_angle_max;
+    glint_figure_build_fn build;
+};
+
+size_t glint_figure_count(void);
+const glint_figure *glint_figure_get(size_t index); /* NULL if out of range */
+const glint_figure *glint_figure_find(const char *name); /* NULL if unknown */
+/* As glint_figure_find, with a message that lists the valid names. */
+glint_result glint_figure_lookup(const char *name, const glint_figure **out, glint_error *err);
+
+/* GLINT_OK if req suits the figure: every n finite and > 0 and as many as
+ * the row's exponents allow (N_SPAN: at least two different values), every
+ * model in the table, the angles 0 <= min < max <= 90 and only where the
+ * figure has an angle axis. GLINT_ERR_DOMAIN / _UNKNOWN_MODEL / _INVALID
+ * with a message naming the value otherwise. Sizes are glint_plot_write's
+ * to check. */
+glint_result glint_figure_check(const glint_figure *fig, const glint_figure_request *req,
+                                glint_error *err);
+
+/* The angles, in degrees, at which an angle figure samples its curves over
+ * [lo, hi] when the narrowest lobe has exponent n_max: evenly spaced, and
+ * 40 to an epicenter width (cos^n_max = 0.6) near γ = 0, where the lobe is
+ * narrow. Writes at most cap values in increasing order and returns how
+ * many there are. */
+size_t glint_figure_angles(double lo, double hi, double n_max, double *out, size_t cap);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
