@@ -217,7 +217,8 @@ static style make_style(int width, int height)
         .font_label = fmax(7.0, 17.0 * u),
         .font_title = fmax(7.5, 18.0 * u),
         .font_figure_title = fmax(8.0, 21.0 * u),
-        .line = fmax(0.9, 2.0 * u),
+        /* at least 1.5 px: every curve covers whole pixels in its own colour */
+        .line = fmax(1.5, 2.0 * u),
         .thin = fmax(0.5, 1.0 * u),
         .tick_len = fmax(2.0, 6.0 * u),
         .pad = fmax(2.0, 8.0 * u),
