@@ -13,6 +13,22 @@ glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_analysis analysis)
 
+# The plots: every figure decoded back (libspng), SVG checked by xmllint,
+# failures that leave no file, ticks, legend, and the golden image
+# tests/golden/plot_lobe.png (GLINT_UPDATE_GOLDEN=1 rewrites it).
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+add_executable(test_plot test_plot.c)
+target_link_libraries(test_plot PRIVATE glint_plot PkgConfig::SPNG PkgConfig::CMOCKA)
+target_compile_definitions(test_plot PRIVATE
+  GLINT_TEST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  GLINT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME test_plot COMMAND test_plot)
+add_test(NAME plot_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(test_plot PROPERTIES LABELS plot)
+set_tests_properties(plot_cli PROPERTIES LABELS "plot;cli")
+set_tests_properties(test_plot plot_cli PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+
 # The exhaustive f32 sweeps, one test per documented exponent. Sampling:
 # phong's f32 form is the C library's powf (five calls per input across the
 # levels), so CI checks every 16th float of it; GLINT_TEST_STRIDE samples

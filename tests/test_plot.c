@@ -1,0 +1,847 @@
+/* The plotting module and the figure table: every figure decoded back from
+ * PNG and looked at (size, ink, the reference's colour), SVG and PDF well
+ * formed, failures that leave no file, tick choice on known ranges, the
+ * legend's placement, the angle sampling, and a golden image of `lobe`. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <dirent.h>
+#include <math.h>
+#include <setjmp.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cairo.h>
+#include <cmocka.h>
+#include <spng.h>
+
+#include "figures.h"
+#include "glint/analysis.h"
+#include "glint/lobe.h"
+#include "plot.h"
+
+#define COUNT(a) (sizeof(a) / sizeof((a)[0]))
+
+/* ---- a scratch folder per test ------------------------------------------------ */
+
+typedef struct scratch {
+    char dir[256];
+} scratch;
+
+static int scratch_setup(void **state)
+{
+    scratch *s = calloc(1, sizeof *s);
+    if (!s)
+        return -1;
+    snprintf(s->dir, sizeof s->dir, "%s/glint-plot-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    if (!mkdtemp(s->dir)) {
+        free(s);
+        return -1;
+    }
+    *state = s;
+    return 0;
+}
+
+/* Removes the folder and whatever is in it (one level of subfolders). */
+static void remove_tree(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (d) {
+        struct dirent *e;
+        while ((e = readdir(d)) != NULL) {
+            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+                continue;
+            char path[512];
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            struct stat st;
+            if (lstat(path, &st) == 0 && S_ISDIR(st.st_mode))
+                remove_tree(path);
+            else
+                unlink(path);
+        }
+        closedir(d);
+    }
+    rmdir(dir);
+}
+
+static int scratch_teardown(void **state)
+{
+    scratch *s = *state;
+    remove_tree(s->dir);
+    free(s);
+    return 0;
+}
+
+static const char *in_dir(const scratch *s, const char *name, char *buf, size_t size)
+{
+    snprintf(buf, size, "%s/%s", s->dir, name);
+    return buf;
+}
+
+/* The names in a folder, space-separated ("" when empty). */
+static void dir_listing(const char *dir, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL)
+        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0) {
+            strncat(buf, e->d_name, size - strlen(buf) - 1);
+            strncat(buf, " ", size - strlen(buf) - 1);
+        }
+    closedir(d);
+}
+
+static unsigned char *read_all(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    /* NUL-terminated, so that text files can be searched */
+    size_t cap = 1 << 16, n = 0;
+    unsigned char *buf = malloc(cap + 1);
+    for (size_t got; buf && (got = fread(buf + n, 1, cap - n, f)) > 0;) {
+        n += got;
+        if (n == cap) {
+            unsigned char *grown = realloc(buf, (cap *= 2) + 1);
+            if (!grown)
+                free(buf);
+            buf = grown;
+        }
+    }
+    fclose(f);
+    if (buf)
+        buf[n] = '\0';
+    *len = n;
+    return buf;
+}
+
+/* ---- images -------------------------------------------------------------------------- */
+
+typedef struct image {
+    uint32_t width, height;
+    unsigned char *rgba;
+} image;
+
+static int decode_png(const char *path, image *im)
+{
+    size_t len;
+    unsigned char *png = read_all(path, &len);
+    if (!png)
+        return -1;
+    spng_ctx *ctx = spng_ctx_new(0);
+    struct spng_ihdr ihdr;
+    size_t size = 0;
+    int rc = spng_set_png_buffer(ctx, png, len);
+    if (!rc)
+        rc = spng_get_ihdr(ctx, &ihdr);
+    if (!rc)
+        rc = spng_decoded_image_size(ctx, SPNG_FMT_RGBA8, &size);
+    im->rgba = rc ? NULL : malloc(size);
+    if (!rc && im->rgba)
+        rc = spng_decode_image(ctx, im->rgba, size, SPNG_FMT_RGBA8, 0);
+    spng_ctx_free(ctx);
+    free(png);
+    if (rc || !im->rgba) {
+        free(im->rgba);
+        im->rgba = NULL;
+        return -1;
+    }
+    im->width = ihdr.width;
+    im->height = ihdr.height;
+    return 0;
+}
+
+static const unsigned char *pixel(const image *im, uint32_t x, uint32_t y)
+{
+    return im->rgba + 4 * ((size_t)y * im->width + x);
+}
+
+/* Pixels in [x0, x1) x [y0, y1) within tol of rgb in every channel. */
+static size_t count_near_in(const image *im, uint32_t rgb, int tol, uint32_t x0, uint32_t y0,
+                            uint32_t x1, uint32_t y1)
+{
+    int want[3] = {(int)(rgb >> 16 & 0xff), (int)(rgb >> 8 & 0xff), (int)(rgb & 0xff)};
+    size_t n = 0;
+    for (uint32_t y = y0; y < y1; y++)
+        for (uint32_t x = x0; x < x1; x++) {
+            const unsigned char *p = pixel(im, x, y);
+            int ok = 1;
+            for (int c = 0; c < 3; c++)
+                ok &= abs(p[c] - want[c]) <= tol;
+            n += (size_t)ok;
+        }
+    return n;
+}
+
+static size_t count_near(const image *im, uint32_t rgb, int tol)
+{
+    return count_near_in(im, rgb, tol, 0, 0, im->width, im->height);
+}
+
+static size_t distinct_colors(const image *im)
+{
+    unsigned char *seen = calloc(1u << 21, 1); /* a bit per 24-bit colour */
+    size_t n = 0;
+    for (size_t i = 0; seen && i < (size_t)im->width * im->height; i++) {
+        const unsigned char *p = im->rgba + 4 * i;
+        uint32_t c = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
+        if (!(seen[c >> 3] & (1u << (c & 7)))) {
+            seen[c >> 3] |= (unsigned char)(1u << (c & 7));
+            n++;
+        }
+    }
+    free(seen);
+    return n;
+}
+
+static double share_not_white(const image *im)
+{
+    size_t total = (size_t)im->width * im->height;
+    return 1.0 - (double)count_near(im, 0xFFFFFF, 0) / (double)total;
+}
+
+/* ---- every figure as PNG ----------------------------------------------------------------- */
+
+static glint_result build_figure(const glint_figure *fig, int width, int height, const char *path,
+                                 glint_error *err)
+{
+    glint_figure_request req = {.width = width, .height = height};
+    return fig->build(fig, &req, path, err);
+}
+
+static void every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_model_colours(
+    void **state)
+{
+    scratch *s = *state;
+    assert_int_equal(glint_figure_count(), 7);
+    for (size_t i = 0; i < glint_figure_count(); i++) {
+        const glint_figure *fig = glint_figure_get(i);
+        char path[512], name[64];
+        snprintf(name, sizeof name, "%s.png", fig->name);
+        in_dir(s, name, path, sizeof path);
+        glint_error err = {0};
+        if (build_figure(fig, 301, 203, path, &err) != GLINT_OK)
+            fail_msg("%s: %s", fig->name, err.message);
+        image im;
+        assert_int_equal(decode_png(path, &im), 0);
+        assert_int_equal(im.width, 301);
+        assert_int_equal(im.height, 203);
+        size_t colors = distinct_colors(&im);
+        double ink = share_not_white(&im);
+        if (colors < 100 || ink < 0.05 || ink > 0.7)
+            fail_msg("%s: %zu distinct colours, %.1f %% not white", fig->name, colors,
+                     100 * ink);
+        /* every model the figure draws, in its table colour (the reference is
+         * black, which no text or axis uses) */
+        size_t models = fig->default_models ? fig->default_model_count : GLINT_MODEL_COUNT;
+        for (size_t k = 0; k < models; k++) {
+            glint_model_id id = fig->default_models ? fig->default_models[k] : (glint_model_id)k;
+            const glint_model *m = glint_model_get(id);
+            size_t hits = count_near(&im, m->color, 24);
+            if (hits < 10)
+                fail_msg("%s: %zu pixels of %s's colour %06x", fig->name, hits, m->name,
+                         (unsigned)m->color);
+        }
+        free(im.rgba);
+        unlink(path);
+    }
+}
+
+static void figure_sizes_are_respected_at_other_sizes(void **state)
+{
+    scratch *s = *state;
+    static const int sizes[][2] = {{64, 64}, {1200, 800}, {777, 1001}};
+    const glint_figure *fig = glint_figure_find("energy");
+    assert_non_null(fig);
+    for (size_t i = 0; i < COUNT(sizes); i++) {
+        char path[512];
+        in_dir(s, "energy.png", path, sizeof path);
+        glint_error err;
+        assert_int_equal(build_figure(fig, sizes[i][0], sizes[i][1], path, &err), GLINT_OK);
+        image im;
+        assert_int_equal(decode_png(path, &im), 0);
+        assert_int_equal(im.width, sizes[i][0]);
+        assert_int_equal(im.height, sizes[i][1]);
+        assert_true(share_not_white(&im) > 0.02);
+        free(im.rgba);
+    }
+}
+
+/* ---- SVG and PDF ------------------------------------------------------------------------- */
+
+static void svg_output_is_well_formed_xml_of_the_given_size(void **state)
+{
+    scratch *s = *state;
+    char path[512], cmd[700];
+    in_dir(s, "polar.SVG", path, sizeof path); /* the extension in any case */
+    glint_error err;
+    assert_int_equal(build_figure(glint_figure_find("polar"), 301, 203, path, &err), GLINT_OK);
+    size_t len;
+    char *svg = (char *)read_all(path, &len);
+    assert_non_null(svg);
+    assert_true(len > 1000);
+    assert_memory_equal(svg, "<?xml", 5);
+    assert_non_null(strstr(svg, "<svg"));
+    assert_non_null(strstr(svg, "width=\"301"));
+    assert_non_null(strstr(svg, "height=\"203"));
+    free(svg);
+    snprintf(cmd, sizeof cmd, "xmllint --noout '%s'", path);
+    assert_int_equal(system(cmd), 0);
+}
+
+static void pdf_output_starts_with_the_pdf_header_and_ends_with_eof(void **state)
+{
+    scratch *s = *state;
+    char path[512];
+    in_dir(s, "energy.pdf", path, sizeof path);
+    glint_error err;
+    assert_int_equal(build_figure(glint_figure_find("energy"), 301, 203, path, &err), GLINT_OK);
+    size_t len;
+    unsigned char *pdf = read_all(path, &len);
+    assert_non_null(pdf);
+    assert_true(len > 1000);
+    assert_memory_equal(pdf, "%PDF-", 5);
+    /* the trailer: "%%EOF" within the last bytes */
+    int found = 0;
+    for (size_t i = len > 16 ? len - 16 : 0; i + 5 <= len; i++)
+        found |= memcmp(pdf + i, "%%EOF", 5) == 0;
+    assert_true(found);
+    free(pdf);
+}
+
+static void a_successful_write_leaves_only_the_file(void **state)
+{
+    scratch *s = *state;
+    char path[512], listing[512];
+    in_dir(s, "lobe.pdf", path, sizeof path);
+    glint_error err;
+    assert_int_equal(build_figure(glint_figure_find("lobe"), 200, 150, path, &err), GLINT_OK);
+    dir_listing(s->dir, listing, sizeof listing);
+    assert_string_equal(listing, "lobe.pdf ");
+    /* and writing again replaces it */
+    assert_int_equal(build_figure(glint_figure_find("lobe"), 200, 150, path, &err), GLINT_OK);
+    dir_listing(s->dir, listing, sizeof listing);
+    assert_string_equal(listing, "lobe.pdf ");
+}
+
+/* ---- failures leave nothing ------------------------------------------------------------- */
+
+static void unknown_extension_is_an_error_naming_it_and_leaves_no_file(void **state)
+{
+    scratch *s = *state;
+    const glint_figure *fig = glint_figure_find("compare");
+    static const char *const names[] = {"out.jpg", "out", "out.png.bak", ".png"};
+    static const char *const said[] = {"'.jpg'", "no file extension", "'.bak'",
+                                       "no file extension"};
+    for (size_t i = 0; i < COUNT(names); i++) {
+        char path[512], listing[512];
+        in_dir(s, names[i], path, sizeof path);
+        glint_error err = {0};
+        assert_int_equal(build_figure(fig, 301, 203, path, &err), GLINT_ERR_UNSUPPORTED);
+        assert_non_null(strstr(err.message, path));
+        if (!strstr(err.message, said[i]))
+            fail_msg("%s: message '%s' lacks %s", names[i], err.message, said[i]);
+        dir_listing(s->dir, listing, sizeof listing);
+        assert_string_equal(listing, "");
+    }
+    glint_plot_format format;
+    assert_int_equal(glint_plot_format_from_path("a/b.Pdf", &format, NULL), GLINT_OK);
+    assert_int_equal(format, GLINT_PLOT_PDF);
+    assert_int_equal(glint_plot_format_from_path("a.svg/b", &format, NULL), GLINT_ERR_UNSUPPORTED);
+}
+
+static void unwritable_places_are_io_errors_naming_the_file_and_leave_nothing(void **state)
+{
+    scratch *s = *state;
+    char file[512], dir[512], listing[512];
+    /* a plain file where a folder should be (fails for root too), a folder
+     * that does not exist, and a folder where the file should go */
+    FILE *f = fopen(in_dir(s, "plain", file, sizeof file), "w");
+    assert_non_null(f);
+    fclose(f);
+    assert_int_equal(mkdir(in_dir(s, "taken.png", dir, sizeof dir), 0755), 0);
+    static const char *const names[] = {"plain/x.png", "missing/x.svg", "taken.png"};
+    for (size_t i = 0; i < COUNT(names); i++) {
+        char path[512];
+        in_dir(s, names[i], path, sizeof path);
+        glint_error err = {0};
+        assert_int_equal(build_figure(glint_figure_find("lobe"), 301, 203, path, &err),
+                         GLINT_ERR_IO);
+        if (!strstr(err.message, path))
+            fail_msg("message '%s' does not name %s", err.message, path);
+        dir_listing(s->dir, listing, sizeof listing);
+        if (strcmp(listing, "plain taken.png ") != 0 && strcmp(listing, "taken.png plain ") != 0)
+            fail_msg("after %s the folder holds '%s'", names[i], listing);
+    }
+    assert_int_equal(rmdir(dir), 0);
+}
+
+static void a_write_that_fails_midway_leaves_no_file(void **state)
+{
+    scratch *s = *state;
+    char path[512], listing[512];
+    in_dir(s, "cut.png", path, sizeof path);
+    /* files may grow to 2000 bytes: the PNG (tens of kB) cannot be written */
+    struct rlimit old, small;
+    assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
+    small = old;
+    small.rlim_cur = 2000;
+    void (*previous)(int) = signal(SIGXFSZ, SIG_IGN);
+    assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+    glint_error err = {0};
+    glint_result r = build_figure(glint_figure_find("approx"), 600, 400, path, &err);
+    setrlimit(RLIMIT_FSIZE, &old);
+    signal(SIGXFSZ, previous);
+    assert_int_equal(r, GLINT_ERR_IO);
+    assert_non_null(strstr(err.message, path));
+    dir_listing(s->dir, listing, sizeof listing);
+    assert_string_equal(listing, "");
+}
+
+static void inconsistent_figures_are_refused_before_any_file_is_made(void **state)
+{
+    scratch *s = *state;
+    char path[512], listing[512];
+    in_dir(s, "bad.png", path, sizeof path);
+    double x[2] = {0, 1}, y[2] = {0, 1};
+    glint_plot_series ok = {.x = x, .y = y, .count = 2}, no_arrays = {.count = 2};
+    glint_plot_figure figs[5] = {
+        {.width = 10, .height = 100},
+        {.width = 100, .height = 20000},
+        {.panel_count = 3},
+        {.panels[0] = {.series = &no_arrays, .series_count = 1}},
+        {.panels[0] = {.kind = GLINT_PLOT_POLAR, .y.scale = GLINT_PLOT_LOG, .series = &ok,
+                       .series_count = 1}},
+    };
+    for (size_t i = 0; i < COUNT(figs); i++) {
+        glint_error err = {0};
+        assert_int_equal(glint_plot_write(&figs[i], path, &err), GLINT_ERR_INVALID);
+        assert_non_null(strstr(err.message, path));
+    }
+    dir_listing(s->dir, listing, sizeof listing);
+    assert_string_equal(listing, "");
+}
+
+/* ---- ticks ----------------------------------------------------------------------------------- */
+
+static void assert_ticks(glint_plot_scale scale, glint_plot_tick_format format, double lo,
+                         double hi, size_t max, const double *want, size_t want_count)
+{
+    double got[64];
+    size_t n = glint_plot_ticks(scale, format, lo, hi, max, got, COUNT(got));
+    int same = n == want_count;
+    for (size_t i = 0; same && i < n; i++)
+        same = fabs(got[i] - want[i]) <= 1e-12 * fmax(1, fabs(want[i]));
+    if (!same) {
+        char text[512] = "";
+        for (size_t i = 0; i < n && i < COUNT(got); i++)
+            snprintf(text + strlen(text), sizeof text - strlen(text), " %g", got[i]);
+        fail_msg("ticks over [%g, %g] (at most %zu): got%s", lo, hi, max, text);
+    }
+}
+
+static void linear_ticks_on_known_ranges(void **state)
+{
+    (void)state;
+    static const double tens[] = {0, 10, 20, 30, 40, 50, 60, 70, 80, 90};
+    static const double thirties[] = {0, 30, 60, 90};
+    static const double fifths[] = {0, 0.2, 0.4, 0.6, 0.8, 1.0};
+    static const double twenties[] = {0, 20, 40, 60, 80};
+    static const double errors[] = {0, 0.05, 0.1, 0.15};
+    static const double signed_[] = {-0.1, -0.05, 0, 0.05, 0.1, 0.15, 0.2};
+    static const double tenths[] = {0.5, 0.6, 0.7, 0.8, 0.9};
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_DEGREES, 0, 90, 10, tens, COUNT(tens));
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_DEGREES, 0, 90, 5, thirties,
+                 COUNT(thirties));
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PLAIN, 0, 90, 5, twenties, COUNT(twenties));
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PLAIN, 0, 1, 6, fifths, COUNT(fifths));
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PERCENT, -0.007, 0.187, 8, errors,
+                 COUNT(errors));
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PLAIN, -0.13, 0.21, 8, signed_,
+                 COUNT(signed_));
+    assert_ticks(GLINT_PLOT_LOG, GLINT_PLOT_TICKS_PLAIN, 0.5, 0.9, 6, tenths, COUNT(tenths));
+    double out[4];
+    assert_int_equal(glint_plot_ticks(GLINT_PLOT_LINEAR, 0, 1, 1, 5, out, 4), 0);
+    assert_int_equal(glint_plot_ticks(GLINT_PLOT_LINEAR, 0, NAN, 1, 5, out, 4), 0);
+    assert_int_equal(glint_plot_ticks(GLINT_PLOT_LOG, 0, 0, 10, 5, out, 4), 0);
+}
+
+/* Any range: the ticks are the multiples of one step m * 10^k (m in 1, 2, 5)
+ * inside the range, at most max of them, and the next smaller such step
+ * would give too many. Counted here with whole numbers. */
+static void linear_ticks_are_the_finest_nice_step_that_fits(void **state)
+{
+    (void)state;
+    unsigned seed = 12345;
+    for (int trial = 0; trial < 2000; trial++) {
+        seed = seed * 1103515245u + 12345u;
+        double lo = (double)((int)((seed >> 8) % 20001) - 10000) / 100.0;
+        seed = seed * 1103515245u + 12345u;
+        double hi = lo + pow(10.0, ((seed >> 8) % 700) / 100.0 - 3.0);
+        size_t max = 2 + (seed >> 20) % 11;
+        double t[64];
+        size_t n = glint_plot_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PLAIN, lo, hi, max, t,
+                                    COUNT(t));
+        assert_true(n >= 1 && n <= max);
+        for (size_t i = 0; i < n; i++)
+            assert_true(t[i] >= lo - 1e-9 * (hi - lo) && t[i] <= hi + 1e-9 * (hi - lo));
+        if (n < 2)
+            continue;
+        double step = t[1] - t[0];
+        double k = floor(log10(step) + 1e-9), m = step / pow(10.0, k);
+        if (!(fabs(m - 1) < 1e-6 || fabs(m - 2) < 1e-6 || fabs(m - 5) < 1e-6))
+            fail_msg("[%g, %g] at most %zu: step %g is not 1, 2 or 5 x 10^k", lo, hi, max, step);
+        double nice = round(m) * pow(10.0, k);
+        for (size_t i = 0; i < n; i++) {
+            double q = t[i] / nice;
+            if (!(fabs(q - round(q)) < 1e-9 * fmax(1, fabs(q))) ||
+                (i && fabs(round(q) - round(t[i - 1] / nice) - 1) > 0))
+                fail_msg("[%g, %g]: tick %.17g is not the next multiple of %g", lo, hi, t[i],
+                         nice);
+        }
+        double smaller = fabs(m - 1) < 1e-6 ? 0.5 * pow(10.0, k)
+                         : fabs(m - 2) < 1e-6 ? pow(10.0, k)
+                                              : 2 * pow(10.0, k);
+        double fits = floor(hi / smaller + 1e-9) - ceil(lo / smaller - 1e-9) + 1;
+        if (!(fits > (double)max))
+            fail_msg("[%g, %g] at most %zu: step %g, but %g gives %g ticks", lo, hi, max, step,
+                     smaller, fits);
+    }
+}
+
+static void log_ticks_are_decades_with_minor_ticks_between(void **state)
+{
+    (void)state;
+    static const double decades[] = {1, 10, 100, 1000};
+    static const double every_other[] = {1, 100, 1e4, 1e6};
+    static const double one_two_five[] = {2, 5, 10, 20, 50};
+    assert_ticks(GLINT_PLOT_LOG, GLINT_PLOT_TICKS_PLAIN, 1, 1000, 8, decades, COUNT(decades));
+    assert_ticks(GLINT_PLOT_LOG, GLINT_PLOT_TICKS_PLAIN, 1, 1e6, 4, every_other,
+                 COUNT(every_other));
+    assert_ticks(GLINT_PLOT_LOG, GLINT_PLOT_TICKS_PLAIN, 2, 50, 8, one_two_five,
+                 COUNT(one_two_five));
+    double minor[64];
+    size_t n = glint_plot_minor_ticks(GLINT_PLOT_LOG, 1, 1000, decades, COUNT(decades), minor,
+                                      COUNT(minor));
+    assert_int_equal(n, 24);
+    for (size_t d = 0; d < 3; d++)
+        for (size_t m = 2; m <= 9; m++)
+            assert_true(fabs(minor[d * 8 + m - 2] - (double)m * pow(10.0, (double)d)) < 1e-9 *
+                                                                                     minor[d * 8 + m - 2]);
+    /* none when the major ticks skip decades, none on a linear axis */
+    assert_int_equal(glint_plot_minor_ticks(GLINT_PLOT_LOG, 1, 1e6, every_other,
+                                            COUNT(every_other), minor, COUNT(minor)),
+                     0);
+    assert_int_equal(glint_plot_minor_ticks(GLINT_PLOT_LINEAR, 0, 90, decades, 0, minor,
+                                            COUNT(minor)),
+                     0);
+}
+
+static void tick_labels_in_each_format(void **state)
+{
+    (void)state;
+    char buf[32];
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 0.5, 0.1, buf, 32), "0.5");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 1, 0.2, buf, 32), "1.0");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 0.15, 0.05, buf, 32),
+                        "0.15");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, -0.1, 0.05, buf, 32),
+                        "−0.10");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 1e-17, 0.05, buf, 32),
+                        "0.00");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 300, 100, buf, 32), "300");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PERCENT, 0.25, 0.05, buf, 32),
+                        "25%");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PERCENT, 0.025, 0.005, buf, 32),
+                        "2.5%");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_DEGREES, 45, 15, buf, 32), "45°");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_DEGREES, 7.5, 1.5, buf, 32),
+                        "7.5°");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 1000, 0, buf, 32), "1000");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 1e4, 0, buf, 32), "10⁴");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 1e-4, 0, buf, 32), "10⁻⁴");
+    assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 20, 0, buf, 32), "20");
+}
+
+/* ---- legend ---------------------------------------------------------------------------------- */
+
+/* A curve that runs along the top-right corner only, and its legend's red
+ * swatch: which quarter of the image holds red pixels away from the curve. */
+static void legend_pixels_by_quarter(const scratch *s, glint_plot_legend where, size_t quarter[4])
+{
+    double x[] = {0.55, 0.97, 0.97}, y[] = {0.97, 0.97, 0.55};
+    glint_plot_series curve = {.label = "the curve", .x = x, .y = y, .count = 3,
+                               .color = 0xFF0000, .width = 2};
+    glint_plot_figure fig = {
+        .width = 400, .height = 300,
+        .panels[0] = {.x = {.min = 0, .max = 1}, .y = {.min = 0, .max = 1}, .series = &curve,
+                      .series_count = 1, .legend = where},
+    };
+    char path[512];
+    in_dir(s, "legend.png", path, sizeof path);
+    glint_error err;
+    assert_int_equal(glint_plot_write(&fig, path, &err), GLINT_OK);
+    image im;
+    assert_int_equal(decode_png(path, &im), 0);
+    uint32_t w = im.width / 2, h = im.height / 2;
+    quarter[0] = count_near_in(&im, 0xFF0000, 40, w, 0, im.width, h);   /* top right */
+    quarter[1] = count_near_in(&im, 0xFF0000, 40, 0, 0, w, h);          /* top left */
+    quarter[2] = count_near_in(&im, 0xFF0000, 40, w, h, im.width, im.height);
+    quarter[3] = count_near_in(&im, 0xFF0000, 40, 0, h, w, im.height);
+    free(im.rgba);
+    unlink(path);
+}
+
+static void legend_goes_where_it_hides_no_curve_or_where_it_is_told(void **state)
+{
+    scratch *s = *state;
+    size_t q[4];
+    legend_pixels_by_quarter(s, GLINT_PLOT_LEGEND_AUTO, q);
+    /* top right is taken by the curve: the next corner in order is top left */
+    assert_true(q[0] > 50);
+    assert_true(q[1] > 10);
+    assert_int_equal(q[2], 0);
+    assert_int_equal(q[3], 0);
+    legend_pixels_by_quarter(s, GLINT_PLOT_LEGEND_BOTTOM_LEFT, q);
+    assert_int_equal(q[1], 0);
+    assert_true(q[3] > 10);
+    legend_pixels_by_quarter(s, GLINT_PLOT_LEGEND_NONE, q);
+    assert_int_equal(q[1] + q[2] + q[3], 0);
+}
+
+/* ---- the figure table ------------------------------------------------------------------------- */
+
+static void the_table_has_the_seven_figures_of_the_design(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *name;
+        int paper;
+        int angles;
+    } want[] = {{"lobe", 2, 1},    {"approx", 3, 1}, {"epi-error", 4, 0}, {"compare", 5, 1},
+                {"error-angle", 0, 1}, {"polar", 0, 1}, {"energy", 0, 0}};
+    assert_int_equal(glint_figure_count(), COUNT(want));
+    for (size_t i = 0; i < COUNT(want); i++) {
+        const glint_figure *f = glint_figure_get(i);
+        assert_string_equal(f->name, want[i].name);
+        assert_ptr_equal(glint_figure_find(want[i].name), f);
+        assert_int_equal(f->paper_figure, want[i].paper);
+        assert_true(strlen(f->summary) > 10);
+        assert_true(f->default_n_count >= 1);
+        assert_non_null(f->build);
+        if (want[i].angles) {
+            assert_true(f->default_angle_min == 0 && f->default_angle_max == 90);
+        } else {
+            assert_true(f->default_angle_min == 0 && f->default_angle_max == 0);
+        }
+    }
+    assert_null(glint_figure_get(COUNT(want)));
+    assert_null(glint_figure_find("lobes"));
+    const glint_figure *f;
+    glint_error err;
+    assert_int_equal(glint_figure_lookup("fig2", &f, &err), GLINT_ERR_INVALID);
+    assert_null(f);
+    assert_non_null(strstr(err.message, "'fig2'"));
+    assert_non_null(strstr(err.message, "lobe, approx, epi-error, compare, error-angle, polar, energy"));
+}
+
+static void requests_that_do_not_suit_the_figure_are_refused(void **state)
+{
+    (void)state;
+    const glint_figure *lobe = glint_figure_find("lobe"), *compare = glint_figure_find("compare"),
+                       *epi = glint_figure_find("epi-error");
+    double bad_n[] = {10, 0}, two[] = {10, 20}, same[] = {10, 10}, nan_n[] = {NAN};
+    double many[GLINT_FIGURE_MAX_N + 1];
+    for (size_t i = 0; i < COUNT(many); i++)
+        many[i] = (double)i + 1;
+    glint_model_id bad_model[] = {(glint_model_id)GLINT_MODEL_COUNT};
+    struct {
+        const glint_figure *fig;
+        glint_figure_request req;
+        glint_result want;
+        const char *said;
+    } cases[] = {
+        {lobe, {.n = bad_n, .n_count = 2}, GLINT_ERR_DOMAIN, "0"},
+        {lobe, {.n = nan_n, .n_count = 1}, GLINT_ERR_DOMAIN, "nan"},
+        {lobe, {.n = many, .n_count = COUNT(many)}, GLINT_ERR_INVALID, "at most"},
+        {compare, {.n = two, .n_count = 2}, GLINT_ERR_INVALID, "one n"},
+        {epi, {.n = same, .n_count = 2}, GLINT_ERR_INVALID, "two different"},
+        {epi, {.angle_min = 0, .angle_max = 45}, GLINT_ERR_INVALID, "no angle axis"},
+        {lobe, {.angle_min = 50, .angle_max = 20}, GLINT_ERR_DOMAIN, "50:20"},
+        {lobe, {.angle_min = 0, .angle_max = 95}, GLINT_ERR_DOMAIN, "0:95"},
+        {lobe, {.angle_min = -5, .angle_max = 30}, GLINT_ERR_DOMAIN, "-5:30"},
+        {lobe, {.models = bad_model, .model_count = 1}, GLINT_ERR_UNKNOWN_MODEL, "5"},
+    };
+    for (size_t i = 0; i < COUNT(cases); i++) {
+        glint_error err = {0};
+        glint_result r = glint_figure_check(cases[i].fig, &cases[i].req, &err);
+        if (r != cases[i].want || !strstr(err.message, cases[i].said))
+            fail_msg("case %zu (%s): %d '%s', want %d and '%s'", i, cases[i].fig->name, r,
+                     err.message, cases[i].want, cases[i].said);
+    }
+    glint_figure_request fine = {.n = two, .n_count = 2, .angle_min = 10, .angle_max = 40};
+    assert_int_equal(glint_figure_check(lobe, &fine, NULL), GLINT_OK);
+    assert_int_equal(glint_figure_check(epi, &(glint_figure_request){.n = two, .n_count = 2}, NULL),
+                     GLINT_OK);
+}
+
+static void angle_samples_are_dense_where_the_lobe_is_narrow(void **state)
+{
+    (void)state;
+    static const double n_max[] = {1, 20, 1000};
+    for (size_t k = 0; k < COUNT(n_max); k++) {
+        size_t count = glint_figure_angles(0, 90, n_max[k], NULL, 0);
+        double *a = malloc(count * sizeof *a);
+        assert_non_null(a);
+        assert_int_equal(glint_figure_angles(0, 90, n_max[k], a, count), count);
+        assert_true(a[0] == 0 && a[count - 1] == 90);
+        /* the epicenter's edge, from cos^n = 0.6 solved here */
+        double edge = acos(pow(0.6, 1.0 / n_max[k])) * 180 / 3.14159265358979323846;
+        for (size_t i = 1; i < count; i++) {
+            double gap = a[i] - a[i - 1];
+            assert_true(gap > 0);
+            assert_true(gap <= 0.1 + 1e-12);
+            if (a[i] <= 3 * edge && !(gap <= edge / 40 * (1 + 1e-9)))
+                fail_msg("n %g: gap %g at %g, want <= %g", n_max[k], gap, a[i], edge / 40);
+        }
+        free(a);
+    }
+    double part[8];
+    size_t n = glint_figure_angles(20, 60, 100, part, COUNT(part));
+    assert_true(n > COUNT(part));
+    assert_true(part[0] == 20);
+    assert_int_equal(glint_figure_angles(60, 20, 100, part, COUNT(part)), 0);
+}
+
+/* ---- golden image --------------------------------------------------------------------------- */
+
+static void write_rgb_png(const char *path, const image *im, int diff_of, const image *other)
+{
+    cairo_surface_t *s =
+        cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)im->width, (int)im->height);
+    unsigned char *data = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    cairo_surface_flush(s);
+    for (uint32_t y = 0; y < im->height; y++)
+        for (uint32_t x = 0; x < im->width; x++) {
+            const unsigned char *p = pixel(im, x, y);
+            uint32_t rgb;
+            if (diff_of) { /* white where equal, darker with the difference, red over 32 */
+                const unsigned char *q = pixel(other, x, y);
+                int d = 0;
+                for (int c = 0; c < 3; c++)
+                    d = abs(p[c] - q[c]) > d ? abs(p[c] - q[c]) : d;
+                uint32_t g = (uint32_t)(255 - (d * 4 > 255 ? 255 : d * 4));
+                rgb = d > 32 ? 0xFF0000 : g << 16 | g << 8 | g;
+            } else {
+                rgb = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
+            }
+            memcpy(data + (size_t)y * (size_t)stride + 4 * x, &rgb, 4);
+        }
+    cairo_surface_mark_dirty(s);
+    cairo_surface_write_to_png(s, path);
+    cairo_surface_destroy(s);
+}
+
+static int copy_file(const char *from, const char *to)
+{
+    size_t len;
+    unsigned char *data = read_all(from, &len);
+    FILE *f = data ? fopen(to, "wb") : NULL;
+    int ok = f && fwrite(data, 1, len, f) == len;
+    if (f)
+        ok &= fclose(f) == 0;
+    free(data);
+    return ok ? 0 : -1;
+}
+
+static void lobe_matches_its_golden_image(void **state)
+{
+    scratch *s = *state;
+    const char *golden = GLINT_TEST_GOLDEN_DIR "/plot_lobe.png";
+    char actual_path[512];
+    in_dir(s, "plot_lobe.png", actual_path, sizeof actual_path);
+    glint_error err;
+    assert_int_equal(build_figure(glint_figure_find("lobe"), 160, 120, actual_path, &err),
+                     GLINT_OK);
+    const char *update = getenv("GLINT_UPDATE_GOLDEN");
+    if (update && strcmp(update, "1") == 0) {
+        assert_int_equal(copy_file(actual_path, golden), 0);
+        printf("updated %s\n", golden);
+        return;
+    }
+    image want, got;
+    if (decode_png(golden, &want) != 0)
+        fail_msg("cannot read %s (GLINT_UPDATE_GOLDEN=1 writes it)", golden);
+    assert_int_equal(decode_png(actual_path, &got), 0);
+    assert_int_equal(got.width, want.width);
+    assert_int_equal(got.height, want.height);
+    double sum = 0;
+    size_t differ = 0, total = (size_t)got.width * got.height;
+    for (size_t i = 0; i < total; i++) {
+        int d = 0;
+        for (size_t c = 0; c < 3; c++) {
+            int e = abs(got.rgba[4 * i + c] - want.rgba[4 * i + c]);
+            sum += e;
+            d = e > d ? e : d;
+        }
+        differ += d > 32;
+    }
+    double mean = sum / (3.0 * (double)total), share = (double)differ / (double)total;
+    /* text and curves may move by a fraction of a pixel between cairo,
+     * pixman and font versions; a changed layout moves far more */
+    if (mean > 1.5 || share > 0.015) {
+        const char *out = GLINT_TEST_OUTPUT_DIR;
+        char path[600];
+        snprintf(path, sizeof path, "%s/plot_lobe.expected.png", out);
+        write_rgb_png(path, &want, 0, NULL);
+        snprintf(path, sizeof path, "%s/plot_lobe.actual.png", out);
+        write_rgb_png(path, &got, 0, NULL);
+        snprintf(path, sizeof path, "%s/plot_lobe.diff.png", out);
+        write_rgb_png(path, &got, 1, &want);
+        fail_msg("lobe at 160x120 differs from %s: mean difference %.2f (at most 1.5), %.2f %% "
+                 "of pixels off by more than 32 (at most 1.5 %%). See plot_lobe.expected.png, "
+                 ".actual.png and .diff.png in %s. If the change is intended, regenerate: "
+                 "GLINT_UPDATE_GOLDEN=1 ctest -R test_plot",
+                 golden, mean, 100 * share, out);
+    }
+    free(want.rgba);
+    free(got.rgba);
+}
+
+int main(void)
+{
+#define T(f) cmocka_unit_test_setup_teardown(f, scratch_setup, scratch_teardown)
+    const struct CMUnitTest tests[] = {
+        T(every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_model_colours),
+        T(figure_sizes_are_respected_at_other_sizes),
+        T(svg_output_is_well_formed_xml_of_the_given_size),
+        T(pdf_output_starts_with_the_pdf_header_and_ends_with_eof),
+        T(a_successful_write_leaves_only_the_file),
+        T(unknown_extension_is_an_error_naming_it_and_leaves_no_file),
+        T(unwritable_places_are_io_errors_naming_the_file_and_leave_nothing),
+        T(a_write_that_fails_midway_leaves_no_file),
+        T(inconsistent_figures_are_refused_before_any_file_is_made),
+        cmocka_unit_test(linear_ticks_on_known_ranges),
+        cmocka_unit_test(linear_ticks_are_the_finest_nice_step_that_fits),
+        cmocka_unit_test(log_ticks_are_decades_with_minor_ticks_between),
+        cmocka_unit_test(tick_labels_in_each_format),
+        T(legend_goes_where_it_hides_no_curve_or_where_it_is_told),
+        cmocka_unit_test(the_table_has_the_seven_figures_of_the_design),
+        cmocka_unit_test(requests_that_do_not_suit_the_figure_are_refused),
+        cmocka_unit_test(angle_samples_are_dense_where_the_lobe_is_narrow),
+        T(lobe_matches_its_golden_image),
+    };
+#undef T
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
