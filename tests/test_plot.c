@@ -242,8 +242,11 @@ static void every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_mod
             fail_msg("%s: %zu distinct colours, %.1f %% not white", fig->name, colors,
                      100 * ink);
         /* every model the figure draws, in its table colour (the reference is
-         * black, which no text or axis uses) */
+         * black, which no text or axis uses). Figures with a curve per n
+         * colour by n: there only the legend's black line-style keys. */
         size_t models = fig->default_models ? fig->default_model_count : GLINT_MODEL_COUNT;
+        if (fig->exponents == GLINT_FIGURE_N_LIST)
+            models = 1;
         for (size_t k = 0; k < models; k++) {
             glint_model_id id = fig->default_models ? fig->default_models[k] : (glint_model_id)k;
             const glint_model *m = glint_model_get(id);
@@ -292,8 +295,8 @@ static void svg_output_is_well_formed_xml_of_the_given_size(void **state)
     assert_true(len > 1000);
     assert_memory_equal(svg, "<?xml", 5);
     assert_non_null(strstr(svg, "<svg"));
-    assert_non_null(strstr(svg, "width=\"301"));
-    assert_non_null(strstr(svg, "height=\"203"));
+    assert_non_null(strstr(svg, "width=\"301px\""));
+    assert_non_null(strstr(svg, "height=\"203px\""));
     free(svg);
     snprintf(cmd, sizeof cmd, "xmllint --noout '%s'", path);
     assert_int_equal(system(cmd), 0);

@@ -68,7 +68,6 @@ enum {
 
 /* The request with the row's defaults filled in. */
 typedef struct job {
-    const glint_figure *row;
     const double *n;
     size_t n_count;
     double n_lo, n_hi; /* the smallest and largest n */
@@ -266,12 +265,13 @@ static glint_result build_lobes(const job *j, const char *title, const char *pat
     double *y = x ? canvas_alloc(c, count * j->model_count * j->n_count) : NULL;
     if (!y)
         return out_of_memory(c, path, err);
-    /* the legend: a key per model (its line style), then a colour per n */
+    /* the legend: a key per model, its line style in neutral black (the
+     * colours here are the exponents'), then a colour per n */
     for (size_t mi = 0; mi < j->model_count; mi++) {
         const glint_model *m = glint_model_get(j->models[mi]);
         glint_plot_series *key = add_series(c, 0, "%s%s", m->name, model_label(m));
-        model_style(key, m);
         key->dash = model_dash(j, mi);
+        key->width = is_reference(m->id) ? 1.5 : 1.0;
     }
     for (size_t ni = 0; ni < j->n_count; ni++)
         add_series(c, 0, "n = %g", j->n[ni])->color = n_color(ni, j->n_count);
@@ -581,7 +581,7 @@ static glint_result run_job(const glint_figure *fig, const glint_figure_request 
     glint_result r = glint_figure_check(fig, req, err);
     if (r != GLINT_OK)
         return r;
-    job j = {.row = fig, .width = req->width, .height = req->height};
+    job j = {.width = req->width, .height = req->height};
     j.n = req->n_count ? req->n : fig->default_n;
     j.n_count = req->n_count ? req->n_count : fig->default_n_count;
     j.n_lo = j.n_hi = j.n[0];

@@ -201,7 +201,6 @@ const char *glint_plot_tick_label(glint_plot_tick_format format, double value, d
 /* ---- style: sizes that scale with the figure ---------------------------------- */
 
 typedef struct style {
-    double u;          /* 1 at 1200 x 800 */
     double font_tick, font_label, font_title, font_figure_title;
     double line;       /* a series of width 1 */
     double thin;       /* grid, frame */
@@ -212,7 +211,6 @@ static style make_style(int width, int height)
 {
     double u = fmin(width / 1200.0, height / 800.0);
     style s = {
-        .u = u,
         .font_tick = fmax(6.5, 15.0 * u),
         .font_label = fmax(7.0, 17.0 * u),
         .font_title = fmax(7.5, 18.0 * u),
@@ -432,8 +430,9 @@ static void path_point(void *ctx, double px, double py, int move)
 
 static void set_dash(cairo_t *cr, glint_plot_dash dash, double unit)
 {
-    /* a dot is a zero-length dash with round caps */
-    static const double dashed[] = {6, 4}, dotted[] = {0, 2.6}, dash_dot[] = {6, 3, 0, 3};
+    /* a dot is a zero-length dash with round caps; dash-dot has a short dash
+     * for its dot, so that it reads apart from dashed */
+    static const double dashed[] = {6, 4}, dotted[] = {0, 2.6}, dash_dot[] = {6, 3, 0.8, 3};
     const double *pattern = NULL;
     int count = 0;
     switch (dash) {
@@ -1022,6 +1021,8 @@ static cairo_status_t render(const glint_plot_figure *fig, glint_plot_format for
     switch (format) {
     case GLINT_PLOT_SVG:
         surface = cairo_svg_surface_create_for_stream(sink_write, out, width, height);
+        /* width="1200px": a browser shows it at the size asked for */
+        cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PX);
         break;
     case GLINT_PLOT_PDF:
         surface = cairo_pdf_surface_create_for_stream(sink_write, out, width, height);

@@ -7,10 +7,14 @@
  * spokes labelled in degrees). Every option struct is zero-is-default: a
  * zeroed field means "automatic" or "the usual". The same drawing code
  * writes PNG, SVG or PDF, chosen by the file's extension; sizes are pixels
- * (one PDF or SVG point per pixel) and the fonts scale with the figure.
+ * (a PDF is one point per pixel, an SVG says px) and the fonts scale with
+ * the figure.
  * Files are written atomically: a temporary file in the same folder, then
  * rename; a failure leaves neither the file nor the temporary behind.
  *
+ *     #include <math.h>
+ *     #include <stdio.h>
+ *     #include "glint/lobe.h"
  *     #include "plot.h"
  *
  *     double x[91], y[91];
@@ -166,8 +170,9 @@ size_t glint_plot_minor_ticks(glint_plot_scale scale, double lo, double hi, cons
                               size_t major_count, double *out, size_t cap);
 
 /* The label of a tick value, with as many decimals as `step` (the distance
- * to the next tick, 0 for none) needs: "0.25", "25%", "45°", "-0.1". A log
- * axis passes step 0. Returns buf. */
+ * to the next tick) needs: "0.25", "25%", "45°", "−0.10" (the minus is
+ * U+2212). Step 0 (a log axis) writes %g, and powers of ten outside
+ * [0.001, 10000] as "10⁴". Returns buf. */
 const char *glint_plot_tick_label(glint_plot_tick_format format, double value, double step,
                                   char *buf, size_t size);
 
