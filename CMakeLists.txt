@@ -90,8 +90,12 @@ add_executable(glint_cli
   cli/main.c
   cli/args.c
   cli/format.c
+  cli/exponents.c
+  cli/progress.c
   cli/cmd_models.c
-  cli/cmd_eval.c)
+  cli/cmd_eval.c
+  cli/cmd_error.c
+  cli/cmd_fit.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(glint_cli PRIVATE glint_static)

@@ -58,6 +58,19 @@ int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, dou
     return 0;
 }
 
+int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out)
+{
+    double v = 0.0;
+    int status = cli_parse_number(cmd, opt, s, &v);
+    if (status)
+        return status;
+    if (!(v >= 1.0 && v <= 256.0) || v != (double)(long)v)
+        return cli_usage_error(cmd, "%s %s: threads must be a whole number from 1 to 256", opt,
+                               s);
+    *out = v;
+    return 0;
+}
+
 static const cli_option *find_long(const cli_option *opts, const char *name, size_t len)
 {
     for (; opts->id; opts++)

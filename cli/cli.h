@@ -7,6 +7,9 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "glint/analysis.h"
+#include "glint/lobe.h"
+
 #if defined(__GNUC__)
 #define CLI_PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
@@ -45,6 +48,8 @@ extern const size_t cli_command_count;
 
 extern const cli_command cli_cmd_models;
 extern const cli_command cli_cmd_eval;
+extern const cli_command cli_cmd_error;
+extern const cli_command cli_cmd_fit;
 
 /* ---- option parsing ---- */
 
@@ -87,11 +92,61 @@ int cli_is_number(const char *s);
 /* Parses s or prints "glint CMD: OPT: 's' is not a number"; returns 0 or 2. */
 int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out);
 
+/* ---- exponent and model lists (exponents.c) ---- */
+
+typedef struct cli_exponents {
+    double *n; /* owned */
+    size_t count, cap;
+} cli_exponents;
+
+/* Each returns 0, or the exit status after printing why (2: bad value). */
+/* One exponent, checked: finite and > 0. */
+int cli_exponents_add(const cli_command *cmd, cli_exponents *e, const char *opt,
+                      const char *text);
+/* "A:B" (step 1), "A:B:STEP", or "A:B:logK" (K values per decade, A and B
+ * included). */
+int cli_exponents_add_range(const cli_command *cmd, cli_exponents *e, const char *opt,
+                            const char *text);
+void cli_exponents_free(cli_exponents *e);
+
+typedef struct cli_models {
+    glint_model_id ids[GLINT_MODEL_COUNT];
+    size_t count;
+} cli_models;
+
+/* Adds a model by name (once: repeats are ignored). */
+int cli_models_add(const cli_command *cmd, cli_models *list, const char *opt, const char *name);
+/* Every model but the reference, in table order. */
+void cli_models_approximations(cli_models *list);
+
+/* ---- progress (progress.c) ---- */
+
+/* A bar on stderr for long work, drawn only when stderr is a terminal.
+ * Updates are cheap to call often: the bar is redrawn at most when the
+ * percentage changes. */
+typedef struct cli_progress {
+    const char *label;
+    size_t total;
+    int active, last_percent;
+} cli_progress;
+
+void cli_progress_start(cli_progress *p, const char *label, size_t total);
+void cli_progress_update(cli_progress *p, size_t done);
+void cli_progress_end(cli_progress *p);
+
+/* A thread count: a whole number from 1 to 256. Returns 0 or 2. */
+int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out);
+
 /* ---- output ---- */
 
-typedef enum cli_format { CLI_FORMAT_TABLE, CLI_FORMAT_CSV, CLI_FORMAT_JSON } cli_format;
+typedef enum cli_format {
+    CLI_FORMAT_TABLE,
+    CLI_FORMAT_CSV,
+    CLI_FORMAT_JSON,
+    CLI_FORMAT_MARKDOWN /* a GitHub-style pipe table */
+} cli_format;
 
-/* "table", "csv" or "json"; otherwise a usage error (returns 2). */
+/* "table", "csv", "json" or "markdown"; otherwise a usage error (returns 2). */
 int cli_parse_format(const cli_command *cmd, const char *opt, const char *s, cli_format *out);
 
 typedef enum cli_column_kind { CLI_TEXT, CLI_NUMBER } cli_column_kind;
@@ -117,6 +172,17 @@ void cli_table_init(cli_table *t, const cli_column *columns, size_t ncols);
 int cli_table_cell(cli_table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
 void cli_table_print(const cli_table *t, cli_format format, FILE *to);
 void cli_table_free(cli_table *t);
+
+/* The rows of 'glint error' (metrics[i * n_count + j] for models[i] at
+ * n[j]) and of 'glint fit', formatted for `format`: %.9g for tools,
+ * percentages and rounded values for people. Return 0, or -1 when out of
+ * memory. */
+int cli_metrics_table(cli_table *t, const glint_model_id *models, size_t model_count,
+                      const double *n, size_t n_count, const glint_metrics *metrics,
+                      cli_format format);
+int cli_fit_table(cli_table *t, const glint_family *family, glint_metric metric,
+                  const double *n, const glint_fit_result *fits, size_t count,
+                  cli_format format);
 
 /* %.9g, with NaN always printed as "nan" and infinities as "inf"/"-inf". */
 void cli_format_g9(char *buf, size_t size, double v);

@@ -9,13 +9,13 @@
 
 int cli_parse_format(const cli_command *cmd, const char *opt, const char *s, cli_format *out)
 {
-    static const char *const names[] = {"table", "csv", "json"};
-    for (int i = 0; i < 3; i++)
+    static const char *const names[] = {"table", "csv", "json", "markdown"};
+    for (int i = 0; i < 4; i++)
         if (strcmp(s, names[i]) == 0) {
             *out = (cli_format)i;
             return 0;
         }
-    return cli_usage_error(cmd, "%s: unknown format '%s' (valid: table, csv, json)", opt, s);
+    return cli_usage_error(cmd, "%s: unknown format '%s' (valid: table, csv, json, markdown)", opt, s);
 }
 
 void cli_format_g9(char *buf, size_t size, double v)
@@ -154,6 +154,28 @@ void cli_table_print(const cli_table *t, cli_format format, FILE *to)
             fputc('}', to);
         }
         fputs(rows ? "\n]\n" : "]\n", to);
+        return;
+    }
+
+    if (format == CLI_FORMAT_MARKDOWN) {
+        for (size_t r = 0; r <= rows + 1; r++) {
+            fputc('|', to);
+            for (size_t c = 0; c < t->ncols; c++) {
+                if (r == 1) {
+                    fputs(col[c].kind == CLI_NUMBER ? " ---: |" : " --- |", to);
+                    continue;
+                }
+                const char *s = r == 0 ? col[c].name : cell[(r - 2) * t->ncols + c];
+                fputc(' ', to);
+                for (; *s; s++) {
+                    if (*s == '|')
+                        fputc('\\', to);
+                    fputc(*s == '\n' ? ' ' : *s, to);
+                }
+                fputs(" |", to);
+            }
+            fputc('\n', to);
+        }
         return;
     }
 

@@ -22,6 +22,8 @@ static const cli_command cli_cmd_help = {
 const cli_command *const cli_commands[] = {
     &cli_cmd_models,
     &cli_cmd_eval,
+    &cli_cmd_error,
+    &cli_cmd_fit,
     &cli_cmd_help,
 };
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];

@@ -329,7 +329,7 @@ static void sweep_equals_single_computations(void **state)
     size_t count = glint_n_range_log(1, 1000, 12, n, 37);
     assert_int_equal(count, 37);
     static glint_metrics one[GLINT_MODEL_COUNT * 37], two[GLINT_MODEL_COUNT * 37];
-    glint_sweep_desc d = {models, GLINT_MODEL_COUNT, n, count, 1};
+    glint_sweep_desc d = {.models = models, .model_count = GLINT_MODEL_COUNT, .n = n, .n_count = count, .threads = 1};
     assert_int_equal(glint_sweep(&d, one, NULL), GLINT_OK);
     d.threads = 2;
     assert_int_equal(glint_sweep(&d, two, NULL), GLINT_OK);
@@ -349,7 +349,7 @@ static void sweep_rejects_bad_input(void **state)
     double n[3] = {1, -2, 3};
     glint_metrics out[6];
     glint_error err;
-    glint_sweep_desc d = {models, 2, n, 3, 0};
+    glint_sweep_desc d = {.models = models, .model_count = 2, .n = n, .n_count = 3};
     assert_int_equal(glint_sweep(&d, out, &err), GLINT_ERR_DOMAIN);
     n[1] = 2;
     models[1] = GLINT_MODEL_COUNT;

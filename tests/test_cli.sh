@@ -122,11 +122,11 @@ fi
 for args in "help" "--help" "-h"; do
     run $args
     [ "$rc" -eq 0 ] || fail "glint $args: exit $rc"
-    for cmd in models eval help; do
+    for cmd in models eval error fit help; do
         grep -qE "^  $cmd " <<<"$out" || fail "glint $args does not list '$cmd'"
     done
 done
-for cmd in models eval help; do
+for cmd in models eval error fit help; do
     run $cmd --help
     [ "$rc" -eq 0 ] && grep -q "^usage: glint $cmd" <<<"$out" || fail "glint $cmd --help"
     run help $cmd
@@ -181,6 +181,85 @@ while IFS=' ' read -r ulp wc wn; do
     [ "$comment" = "$(awk -v u="$ulp" -v c="$wc" -v n="$wn" 'BEGIN { printf "%.3f %.9g %.9g", u, c, n }')" ] ||
         fail "lobe.h comment table row $name '$comment' differs from GLINT_LOBE_ULP_TABLE ($ulp $wc $wn)"
 done <<<"$xrows"
+
+# ---- error ----------------------------------------------------------------------
+# near GOT WANT REL: |got - want| <= rel * |want| + 1e-12 (awk's doubles)
+near() {
+    awk -v g="$1" -v w="$2" -v r="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; a = w < 0 ? -w : w; exit !(d <= r * a + 1e-12) }'
+}
+metric_header="model,n,epi_max_rel,att_max_abs,tail_max,max_abs,rms,energy_ratio,half_width_deg,extent_deg"
+run error --format csv
+[ "$rc" -eq 0 ] || fail "glint error --format csv: exit $rc ($err)"
+[ "$(head -1 <<<"$out")" = "$metric_header" ] || fail "error csv header: $(head -1 <<<"$out")"
+[ "$(tail -n +2 <<<"$out" | wc -l)" -eq 40 ] || fail "error csv: want 4 models x 10 n rows"
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | uniq | tr '\n' ' ')" = "schlick schlick-mod sg schlick2 " ] ||
+    fail "error csv: models $(tail -n +2 <<<"$out" | cut -d, -f1 | uniq | tr '\n' ' ')"
+[ "$(tail -n +2 <<<"$out" | head -10 | cut -d, -f2 | tr '\n' ' ')" = "1 2 5 10 20 50 100 200 500 1000 " ] ||
+    fail "error csv: default n"
+
+# phong against itself: no error, all the energy, cos^n's own widths.
+run error -m phong -n 7 --format csv
+row=$(sed -n 2p <<<"$out")
+IFS=, read -r name n epi att tail maxabs rms energy hw ext <<<"$row"
+[ "$name,$n,$epi,$att,$maxabs,$rms" = "phong,7,0,0,0,0" ] || fail "error phong row: $row"
+near "$tail" "$(awk 'BEGIN { printf "%.17g", 1 / 255 }')" 1e-8 || fail "phong tail_max $tail"
+near "$energy" 1 1e-9 || fail "phong energy_ratio $energy"
+near "$hw" "$(awk 'BEGIN { c = 0.5 ^ (1 / 7); printf "%.17g", atan2(sqrt(1 - c * c), c) * 45 / atan2(1, 1) }')" 1e-6 ||
+    fail "phong half width $hw"
+near "$ext" "$(awk 'BEGIN { c = (1 / 255) ^ (1 / 7); printf "%.17g", atan2(sqrt(1 - c * c), c) * 45 / atan2(1, 1) }')" 1e-6 ||
+    fail "phong extent $ext"
+# sg's energy: (n + 1)(1 - e^-n)/n
+run error -m sg -n 3 --format json
+near "$(jq -r '.[0].energy_ratio' <<<"$out")" "$(awk 'BEGIN { printf "%.17g", 4 * (1 - exp(-3)) / 3 }')" 1e-8 ||
+    fail "sg energy_ratio: $out"
+[ "$(jq -r '.[0] | keys_unsorted | join(",")' <<<"$out")" = "$metric_header" ] || fail "error json keys"
+run error -m schlick --n-range 1:1000:log1 --format csv
+[ "$(tail -n +2 <<<"$out" | cut -d, -f2 | tr '\n' ' ')" = "1 10 100 1000 " ] || fail "--n-range log1: $out"
+run error -m sg -m schlick -m sg --n-range 2:4 -n 9 --format csv
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1,2 | tr '\n' ' ')" = "sg,2 sg,3 sg,4 sg,9 schlick,2 schlick,3 schlick,4 schlick,9 " ] ||
+    fail "models and n in the order given: $(tail -n +2 <<<"$out" | cut -d, -f1,2 | tr '\n' ' ')"
+run error -m schlick-mod -n 100
+grep -qE '^schlick-mod +100 +[0-9.]+ %' <<<"$out" || fail "error table: epi_max_rel in percent: $out"
+run error -m schlick -n 50 -j 1 --format csv
+one=$out
+run error -m schlick -n 50 -j 2 --format csv
+[ "$out" = "$one" ] || fail "error: -j 1 and -j 2 differ"
+expect_error 2 "exponent n = 0" error -n 0
+expect_error 2 "exponent n = -1" error -n -1
+expect_error 2 "exponent n = nan" error -n nan
+expect_error 2 "'x' is not a number" error -n x
+expect_error 2 "unexpected argument 'x'" error -n 5 x
+expect_error 2 "A must not exceed B" error --n-range 5:1
+expect_error 2 "STEP must be" error --n-range 1:10:0
+expect_error 2 "K must be a whole number" error --n-range 1:10:log0
+expect_error 2 "K must be a whole number" error --n-range 1:10:log2.5
+expect_error 2 "expected A:B" error --n-range 7
+expect_error 2 "A and B must be numbers" error --n-range a:b
+expect_error 2 "more than" error --n-range 1:1e9
+expect_error 2 "unknown model 'nope'" error -m nope
+expect_error 2 "unknown format 'xml'" error --format xml
+expect_error 2 "threads must be" error -j 0
+
+# ---- fit --------------------------------------------------------------------------
+# sg(c; s n) has cos^n's half width when s = ln 2 / (n (1 - 0.5^(1/n))).
+run fit -f scaled:sg -n 10 --metric half_width_deg --format csv
+[ "$(head -1 <<<"$out")" = "family,n,metric,param,value,published_param,published_value,at_bound" ] ||
+    fail "fit csv header: $(head -1 <<<"$out")"
+IFS=, read -r fam n metric param value pp pv bound <<<"$(sed -n 2p <<<"$out")"
+near "$param" "$(awk 'BEGIN { printf "%.17g", log(2) / (10 * (1 - 0.5 ^ 0.1)) }')" 1e-6 || fail "fit scaled:sg s = $param"
+[ "$fam,$n,$metric,$pp,$bound" = "scaled:sg,10,half_width_deg,1,0" ] || fail "fit row: $fam,$n,$metric,$pp,$bound"
+run fit -f schlick-mod-k -n 1 --metric epi_max_rel --format json
+[ "$(jq -r '.[0].at_bound' <<<"$out")" = 1 ] || fail "fit at the bound k = 0: $out"
+[ "$(jq -r '.[0].published_param' <<<"$out")" = 0.5 ] || fail "fit published k: $out"
+run fit -f sg-a -n 10 100
+[ "$(grep -c '^sg-a ' <<<"$out")" -eq 2 ] || fail "fit table rows: $out"
+grep -q 'a = 0.775' <<<"$out" || fail "fit table: published a: $out"
+expect_error 2 "missing -f FAMILY" fit -n 10
+expect_error 2 "unknown family 'nope'" fit -f nope -n 10
+expect_error 2 "unknown model 'nope'" fit -f scaled:nope -n 10
+expect_error 2 "unknown metric 'size'" fit -f sg-a --metric size
+expect_error 2 "exponent n = 0" fit -f sg-a -n 0
+expect_error 1 "no minimum of tail_max" fit -f schlick-mod-k -n 50 --metric tail_max
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"

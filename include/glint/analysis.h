@@ -123,6 +123,10 @@ typedef struct glint_sweep_desc {
     const double *n; /* n_count exponents, each finite and > 0 */
     size_t n_count;
     unsigned threads; /* 0: one per online core */
+    /* Optional: called now and then, from the calling thread only, with
+     * how many (model, n) pairs are done; last with done == total. */
+    void (*progress)(size_t done, size_t total, void *ctx);
+    void *progress_ctx;
 } glint_sweep_desc;
 
 /* out[i * n_count + j] = the metrics of models[i] at n[j] (out has

@@ -56,21 +56,30 @@ size_t glint_n_range_log(double a, double b, double per_decade, double *out, siz
 typedef struct sweep_job {
     const glint_sweep_desc *desc;
     glint_metrics *out;
-    atomic_size_t next;
+    atomic_size_t next, done;
 } sweep_job;
 
-static void *sweep_worker(void *arg)
+static void run_items(sweep_job *job, int report)
 {
-    sweep_job *job = arg;
-    size_t total = job->desc->model_count * job->desc->n_count;
+    const glint_sweep_desc *d = job->desc;
+    size_t total = d->model_count * d->n_count;
     for (;;) {
         size_t k = atomic_fetch_add(&job->next, 1);
         if (k >= total)
-            return NULL;
-        size_t i = k / job->desc->n_count, j = k % job->desc->n_count;
+            return;
+        size_t i = k / d->n_count, j = k % d->n_count;
         /* Checked before the workers start, so this cannot fail. */
-        glint_metrics_compute(job->desc->models[i], job->desc->n[j], &job->out[k], NULL);
+        glint_metrics_compute(d->models[i], d->n[j], &job->out[k], NULL);
+        size_t done = atomic_fetch_add(&job->done, 1) + 1;
+        if (report && d->progress)
+            d->progress(done, total, d->progress_ctx);
     }
+}
+
+static void *sweep_worker(void *arg)
+{
+    run_items(arg, 0);
+    return NULL;
 }
 
 enum { MAX_THREADS = 256 };
@@ -101,8 +110,11 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
     if (threads > total)
         threads = total > 0 ? (unsigned)total : 1u;
 
-    sweep_job job = {desc, out, 0};
+    sweep_job job;
+    job.desc = desc;
+    job.out = out;
     atomic_init(&job.next, 0);
+    atomic_init(&job.done, 0);
     pthread_t tid[MAX_THREADS];
     unsigned started = 0;
     for (unsigned t = 1; t < threads; t++) {
@@ -110,8 +122,10 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
             break; /* fewer workers: the same result, later */
         started++;
     }
-    sweep_worker(&job);
+    run_items(&job, 1);
     for (unsigned t = 0; t < started; t++)
         pthread_join(tid[t], NULL);
+    if (desc->progress)
+        desc->progress(total, total, desc->progress_ctx);
     return GLINT_OK;
 }

@@ -1,0 +1,191 @@
+/* glint error: the metrics of DESIGN.md section 3 for each model and n. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "glint/analysis.h"
+
+enum { OPT_MODEL = 1, OPT_N, OPT_RANGE, OPT_FORMAT, OPT_THREADS };
+
+static const cli_option options[] = {
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "a model to measure (repeat for several); default: every model but phong"},
+    {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
+     "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
+    {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
+     "exponents from A to B: step 1, a STEP, or K per decade evenly in log n\n"
+     "(with -n, both lists are measured, -n's first)"},
+    {OPT_FORMAT, 0, "format", CLI_VALUE, "FMT",
+     "table (default; epi_max_rel in percent), csv, json or markdown;\n"
+     "csv and json give every value as %.9g"},
+    {OPT_THREADS, 'j', "threads", CLI_VALUE, "T", "worker threads; default: one per core"},
+    {0},
+};
+
+int cli_metrics_table(cli_table *t, const glint_model_id *models, size_t model_count,
+                      const double *n, size_t n_count, const glint_metrics *metrics,
+                      cli_format format)
+{
+    static cli_column cols[2 + GLINT_METRIC_COUNT];
+    cols[0] = (cli_column){"model", CLI_TEXT};
+    cols[1] = (cli_column){"n", CLI_NUMBER};
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++)
+        cols[2 + k] = (cli_column){glint_metric_name((glint_metric)k), CLI_NUMBER};
+    cli_table_init(t, cols, 2 + GLINT_METRIC_COUNT);
+    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN;
+    int bad = 0;
+    for (size_t i = 0; i < model_count; i++)
+        for (size_t j = 0; j < n_count; j++) {
+            const glint_metrics *m = &metrics[i * n_count + j];
+            char buf[32];
+            bad |= cli_table_cell(t, "%s", glint_model_get(models[i])->name);
+            cli_format_g9(buf, sizeof buf, n[j]);
+            bad |= cli_table_cell(t, "%s", buf);
+            for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
+                glint_metric metric = (glint_metric)k;
+                double v = glint_metrics_value(m, metric);
+                if (!people) {
+                    cli_format_g9(buf, sizeof buf, v);
+                    bad |= cli_table_cell(t, "%s", buf);
+                } else if (glint_metric_is_relative(metric)) {
+                    bad |= cli_table_cell(t, "%.3f %%", 100.0 * v);
+                } else if (metric == GLINT_METRIC_HALF_WIDTH_DEG ||
+                           metric == GLINT_METRIC_EXTENT_DEG) {
+                    bad |= cli_table_cell(t, "%.3f", v);
+                } else if (metric == GLINT_METRIC_ENERGY_RATIO) {
+                    bad |= cli_table_cell(t, "%.5f", v);
+                } else {
+                    bad |= cli_table_cell(t, "%.3e", v);
+                }
+            }
+        }
+    return bad;
+}
+
+static void show_progress(size_t done, size_t total, void *ctx)
+{
+    (void)total;
+    cli_progress_update(ctx, done);
+}
+
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_parser p;
+    cli_match m;
+    cli_models models = {.count = 0};
+    cli_exponents exps = {0};
+    cli_format format = CLI_FORMAT_TABLE;
+    double threads = 0.0;
+    int status = CLI_EXIT_USAGE;
+    glint_metrics *metrics = NULL;
+
+    cli_parser_init(&p, cmd, argc, argv);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        switch (id) {
+        case CLI_HELP: status = CLI_EXIT_OK; goto done;
+        case CLI_ERROR: status = CLI_EXIT_USAGE; goto done;
+        case CLI_POSITIONAL:
+            status = cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+            goto done;
+        case OPT_MODEL:
+            if ((status = cli_models_add(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_N:
+            for (int i = 0; i < m.count; i++)
+                if ((status = cli_exponents_add(cmd, &exps, m.name, m.values[i])) != 0)
+                    goto done;
+            break;
+        case OPT_RANGE:
+            if ((status = cli_exponents_add_range(cmd, &exps, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_FORMAT:
+            if ((status = cli_parse_format(cmd, m.name, m.value, &format)) != 0)
+                goto done;
+            break;
+        case OPT_THREADS:
+            if ((status = cli_parse_threads(cmd, m.name, m.value, &threads)) != 0)
+                goto done;
+            break;
+        }
+    }
+    if (models.count == 0)
+        cli_models_approximations(&models);
+    if (exps.count == 0) {
+        const double *def;
+        size_t count = glint_default_exponents(&def);
+        for (size_t i = 0; i < count; i++) {
+            char buf[32];
+            snprintf(buf, sizeof buf, "%.17g", def[i]);
+            if ((status = cli_exponents_add(cmd, &exps, "-n", buf)) != 0)
+                goto done;
+        }
+    }
+
+    metrics = malloc(models.count * exps.count * sizeof *metrics);
+    if (!metrics) {
+        status = cli_fail(cmd, "out of memory for %zu rows", models.count * exps.count);
+        goto done;
+    }
+    cli_progress bar;
+    size_t total = models.count * exps.count;
+    cli_progress_start(&bar, "glint error", total > 20000 ? total : 0);
+    glint_sweep_desc desc = {
+        .models = models.ids,
+        .model_count = models.count,
+        .n = exps.n,
+        .n_count = exps.count,
+        .threads = (unsigned)threads,
+        .progress = show_progress,
+        .progress_ctx = &bar,
+    };
+    glint_error err;
+    glint_result r = glint_sweep(&desc, metrics, &err);
+    cli_progress_end(&bar);
+    if (r != GLINT_OK) {
+        status = cli_fail(cmd, "%s", err.message);
+        goto done;
+    }
+
+    cli_table t;
+    if (cli_metrics_table(&t, models.ids, models.count, exps.n, exps.count, metrics, format)) {
+        cli_table_free(&t);
+        status = cli_fail(cmd, "out of memory");
+        goto done;
+    }
+    if (format == CLI_FORMAT_TABLE)
+        printf("Model error against the reference R = cos^n over the angle g between N\n"
+               "and H: the epicenter is where R >= 0.6, the attenuation zone where\n"
+               "1/255 <= R <= 0.6, the tail beyond; angles in degrees. 'glint help error'\n"
+               "gives each column's definition.\n\n");
+    cli_table_print(&t, format, stdout);
+    cli_table_free(&t);
+    status = CLI_EXIT_OK;
+done:
+    free(metrics);
+    cli_exponents_free(&exps);
+    return status;
+}
+
+const cli_command cli_cmd_error = {
+    .name = "error",
+    .summary = "how far each model is from cos^n: the metrics for each model and n",
+    .synopsis = "[-m MODEL]... [-n N... | --n-range A:B[:STEP|:logK]] [--format table|csv|json]",
+    .description =
+        "Measures each model against the reference cos^n, to a relative accuracy\n"
+        "of 1e-6, one row per (model, n). The columns, with R = cos^n g and g the\n"
+        "angle between N and H in [0, 90] degrees:\n"
+        "  epi_max_rel     max |f - R| / R where R >= 0.6 (the highlight's epicenter)\n"
+        "  att_max_abs     max |f - R| where 1/255 <= R <= 0.6 (the attenuation zone)\n"
+        "  tail_max        max f where R <= 1/255 (light the model leaks where cos^n\n"
+        "                  is invisible in 8 bits)\n"
+        "  max_abs         max |f - R| over the whole lobe\n"
+        "  rms             sqrt of the integral of (f - R)^2 sin g dg\n"
+        "  energy_ratio    integral of f sin g dg over that of R, which is 1/(n+1)\n"
+        "  half_width_deg  g where f = 0.5 (90 if f never falls that far)\n"
+        "  extent_deg      g where f = 1/255: where the highlight stops being visible\n"
+        "                  in an 8-bit image (90 if never)",
+    .options = options,
+    .run = run,
+};
