@@ -28,7 +28,8 @@ typedef enum glint_result {
     GLINT_ERR_DOMAIN,        /* a number outside its domain (n <= 0, NaN, inf) */
     GLINT_ERR_UNKNOWN_MODEL, /* a model name or id that is not in the table */
     GLINT_ERR_UNSUPPORTED,   /* e.g. a SIMD level this CPU or build lacks */
-    GLINT_ERR_INVALID        /* a NULL pointer or an inconsistent argument */
+    GLINT_ERR_INVALID,       /* a NULL pointer or an inconsistent argument */
+    GLINT_ERR_IO             /* a file could not be read or written */
 } glint_result;
 
 #define GLINT_ERROR_MESSAGE_SIZE 256

@@ -23,6 +23,7 @@ const char *glint_result_name(glint_result result)
     case GLINT_ERR_UNKNOWN_MODEL: return "unknown model";
     case GLINT_ERR_UNSUPPORTED: return "unsupported";
     case GLINT_ERR_INVALID: return "invalid argument";
+    case GLINT_ERR_IO: return "input/output error";
     }
     return "unknown result";
 }
