@@ -50,6 +50,7 @@ extern const cli_command cli_cmd_models;
 extern const cli_command cli_cmd_eval;
 extern const cli_command cli_cmd_error;
 extern const cli_command cli_cmd_fit;
+extern const cli_command cli_cmd_plot;
 
 /* ---- option parsing ---- */
 
