@@ -88,7 +88,7 @@ add_library(glint::glint_static ALIAS glint_static)
 # ---- plots (internal to the tool: not installed) ---------------------------
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(glint_plot STATIC src/plot/plot.c src/plot/figures.c)
+add_library(glint_plot STATIC src/plot/plot.c src/plot/figures.c src/io/atomic.c)
 target_include_directories(glint_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plot)
 target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 
@@ -103,7 +103,8 @@ add_executable(glint_cli
   cli/cmd_eval.c
   cli/cmd_error.c
   cli/cmd_fit.c
-  cli/cmd_plot.c)
+  cli/cmd_plot.c
+  cli/cmd_report.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(glint_cli PRIVATE glint_plot glint_static)

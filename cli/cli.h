@@ -51,6 +51,7 @@ extern const cli_command cli_cmd_eval;
 extern const cli_command cli_cmd_error;
 extern const cli_command cli_cmd_fit;
 extern const cli_command cli_cmd_plot;
+extern const cli_command cli_cmd_report;
 
 /* ---- option parsing ---- */
 
@@ -144,7 +145,8 @@ typedef enum cli_format {
     CLI_FORMAT_TABLE,
     CLI_FORMAT_CSV,
     CLI_FORMAT_JSON,
-    CLI_FORMAT_MARKDOWN /* a GitHub-style pipe table */
+    CLI_FORMAT_MARKDOWN, /* a GitHub-style pipe table */
+    CLI_FORMAT_HTML      /* a <table> (for the report; not a --format value) */
 } cli_format;
 
 /* "table", "csv", "json" or "markdown"; otherwise a usage error (returns 2). */
@@ -173,6 +175,8 @@ void cli_table_init(cli_table *t, const cli_column *columns, size_t ncols);
 int cli_table_cell(cli_table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
 void cli_table_print(const cli_table *t, cli_format format, FILE *to);
 void cli_table_free(cli_table *t);
+/* s with <, >, & and " escaped for HTML. */
+void cli_html_text(const char *s, FILE *to);
 
 /* The rows of 'glint error' (metrics[i * n_count + j] for models[i] at
  * n[j]) and of 'glint fit', formatted for `format`: %.9g for tools,

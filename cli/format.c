@@ -113,6 +113,19 @@ static void print_json_number(const char *s, FILE *to)
         fputs(s, to);
 }
 
+void cli_html_text(const char *s, FILE *to)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '<': fputs("&lt;", to); break;
+        case '>': fputs("&gt;", to); break;
+        case '&': fputs("&amp;", to); break;
+        case '"': fputs("&quot;", to); break;
+        default: fputc(*s, to);
+        }
+    }
+}
+
 void cli_table_print(const cli_table *t, cli_format format, FILE *to)
 {
     size_t rows = t->ncols ? t->ncells / t->ncols : 0;
@@ -154,6 +167,27 @@ void cli_table_print(const cli_table *t, cli_format format, FILE *to)
             fputc('}', to);
         }
         fputs(rows ? "\n]\n" : "]\n", to);
+        return;
+    }
+
+    if (format == CLI_FORMAT_HTML) {
+        fputs("<table>\n<thead><tr>", to);
+        for (size_t c = 0; c < t->ncols; c++) {
+            fputs("<th>", to);
+            cli_html_text(col[c].name, to);
+            fputs("</th>", to);
+        }
+        fputs("</tr></thead>\n<tbody>\n", to);
+        for (size_t r = 0; r < rows; r++) {
+            fputs("<tr>", to);
+            for (size_t c = 0; c < t->ncols; c++) {
+                fputs(col[c].kind == CLI_NUMBER ? "<td class=\"num\">" : "<td>", to);
+                cli_html_text(cell[r * t->ncols + c], to);
+                fputs("</td>", to);
+            }
+            fputs("</tr>\n", to);
+        }
+        fputs("</tbody>\n</table>\n", to);
         return;
     }
 
