@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# make demo: the model table, then every model evaluated across a highlight.
-#   demo.sh GLINT_BINARY
+# make demo: the model table, every model evaluated across a highlight, the
+# error study at n = 100, and the report with every figure.
+#   demo.sh GLINT_BINARY [REPORT_DIR]
 set -euo pipefail
 glint=${1:-build/glint}
+report=${2:-glint-report}
 n=50
 angles="0 2 4 6 8 10 15 20 30 45 60"
 
@@ -29,3 +31,15 @@ for j in $(seq 1 $i); do files+=("$tmp/$j"); done
     { printf "%6s", $1; for (k = 2; k <= NF; k++) printf "  %12.6g", $k; print "" }'
 echo
 echo "(c^n is phong, the reference; 'glint models --errors' shows the f32 error table)"
+echo
+echo "\$ glint error -n 100"
+"$glint" error -n 100
+echo
+echo "\$ glint fit -f schlick-mod-k -n 10 100 1000   (the paper's k = 0.5, refitted for max_abs)"
+"$glint" fit -f schlick-mod-k -n 10 100 1000
+echo
+echo "\$ glint report -o $report"
+page=$("$glint" report -o "$report")
+echo
+echo "The report: $(cd "$(dirname "$page")" && pwd)/index.html"
+echo "(every figure as PNG and SVG, the tables as CSV and Markdown; it opens from the file system)"

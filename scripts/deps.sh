@@ -13,6 +13,8 @@ packages=(
     libosmesa6-dev              # OpenGL peer: Mesa llvmpipe through OSMesa
     glslang-tools               # shader validation
     jq                          # tests read the JSON outputs
+    libxml2-utils               # tests check the SVG figures with xmllint
+    fonts-dejavu-core           # the figures' font
 )
 
 installed() {

@@ -31,6 +31,9 @@ foreach(n 1 2 5 10 50 100 1000)
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16")
 endforeach()
 
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(report PROPERTIES LABELS report)
+
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
 

@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# glint report as a user runs it: every file the page names exists, the
+# paper's four figures come first, the page needs nothing from outside, and
+# its verdict agrees with the metric table.
+#   test_report.sh GLINT_BINARY
+set -u
+glint=$1
+failures=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+dir="$tmp/out/report"
+"$glint" report -o "$dir" >"$tmp/stdout" 2>"$tmp/stderr"
+rc=$?
+[ "$rc" -eq 0 ] || fail "glint report: exit $rc: $(cat "$tmp/stderr")"
+[ "$(cat "$tmp/stdout")" = "$dir/index.html" ] || fail "glint report stdout: $(cat "$tmp/stdout")"
+page="$dir/index.html"
+[ -s "$page" ] || { fail "no index.html"; exit 1; }
+
+# Every link and image of the page is a file of the report.
+refs=$(grep -oE '(href|src)="[^"]*"' "$page" | sed -E 's/^(href|src)="(.*)"$/\2/' | sort -u)
+[ -n "$refs" ] || fail "the page references nothing"
+for ref in $refs; do
+    case "$ref" in
+    *://* | //*) fail "the page fetches from outside: $ref" ;;
+    \#*) ;;
+    *) [ -s "$dir/$ref" ] || fail "index.html references '$ref', which is not in the report" ;;
+    esac
+done
+grep -qi '<script' "$page" && fail "the page has a script"
+grep -qiE '@import|url\(' "$page" && fail "the page's style loads something"
+
+# The paper's Figs. 2-5, in that order, before anything else is shown.
+order=$(grep -oE '<img src="fig-[a-z-]+\.png"' "$page" | sed -E 's/.*fig-([a-z-]+)\.png"/\1/' | head -4 | tr '\n' ' ')
+[ "$order" = "lobe approx epi-error compare " ] || fail "first four figures: '$order'"
+for k in 2 3 4 5; do
+    grep -q "the paper's Fig. $k)" "$page" || fail "no caption for the paper's Fig. $k"
+done
+for f in lobe approx epi-error compare error-angle polar energy; do
+    for ext in png svg; do
+        [ -s "$dir/fig-$f.$ext" ] || fail "missing fig-$f.$ext"
+    done
+done
+head -c 8 "$dir/fig-lobe.png" | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' || fail "fig-lobe.png is not a PNG"
+
+# The tables: the same numbers glint error gives, in the documented columns.
+"$glint" error --format csv >"$tmp/error.csv"
+cmp -s "$tmp/error.csv" "$dir/metrics.csv" || fail "metrics.csv differs from 'glint error --format csv'"
+head -1 "$dir/metrics.md" | grep -q '^| model | n | epi_max_rel |' || fail "metrics.md header: $(head -1 "$dir/metrics.md")"
+[ "$(tail -n +2 "$dir/fits.csv" | cut -d, -f1 | sort -u | wc -l)" -eq 6 ] || fail "fits.csv: want six families"
+
+# The verdict on epi_max_rel, worked out here from metrics.csv: where the
+# modification's error exceeds Schlick's.
+worse=$(awk -F, '$1 == "schlick" { s[$2] = $3 } $1 == "schlick-mod" { m[$2] = $3; order[++k] = $2 }
+    END { for (i = 1; i <= k; i++) if (m[order[i]] > s[order[i]]) c++; print (c == k) ? "every" : "some" }' "$dir/metrics.csv")
+line=$(grep -E '<li><code>epi_max_rel</code>' "$page")
+if [ "$worse" = every ]; then
+    grep -q 'class="worse">worse</span> at every n in the table' <<<"$line" || fail "verdict on epi_max_rel: $line"
+else
+    grep -q 'class="better"' <<<"$line" || fail "verdict on epi_max_rel should name where it is better: $line"
+fi
+# Fig. 4's caption quotes the table's epicenter errors at n = 10, 100, 1000.
+for n in 10 100 1000; do
+    for m in schlick schlick-mod; do
+        pct=$(awk -F, -v m="$m" -v n="$n" '$1 == m && $2 == n { printf "%.1f %%", 100 * $3 }' "$dir/metrics.csv")
+        grep -A3 'id="fig-epi-error"' "$page" | grep -qF "$pct" || fail "Fig. 4 caption lacks $m's $pct at n = $n"
+    done
+done
+
+# Running it again replaces the files; bad folders fail cleanly.
+"$glint" report -o "$dir" >/dev/null 2>&1 || fail "glint report into an existing report"
+ls -A "$dir" | grep -q '\.tmp$' && fail "temporary files left in the report"
+: >"$tmp/file"
+"$glint" report -o "$tmp/file" >"$tmp/stdout" 2>"$tmp/stderr"
+rc=$?
+[ "$rc" -eq 1 ] || fail "report into a file: exit $rc"
+grep -q "is not a folder" "$tmp/stderr" || fail "report into a file: $(cat "$tmp/stderr")"
+[ -s "$tmp/stdout" ] && fail "report into a file printed on stdout"
+"$glint" report -o "" >/dev/null 2>"$tmp/stderr"
+[ $? -eq 2 ] || fail "report -o '': want exit 2"
+"$glint" report -o /proc/glint-report >/dev/null 2>"$tmp/stderr"
+[ $? -eq 1 ] || fail "report into /proc: want exit 1"
+grep -q "cannot create folder '/proc/glint-report'" "$tmp/stderr" || fail "report into /proc: $(cat "$tmp/stderr")"
+if [ "$(id -u)" -ne 0 ]; then
+    mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
+    "$glint" report -o "$tmp/ro" >/dev/null 2>"$tmp/stderr"
+    [ $? -eq 1 ] || fail "report into a read-only folder: want exit 1"
+    [ -z "$(ls -A "$tmp/ro")" ] || fail "report into a read-only folder left files"
+fi
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures failure(s)"
+    exit 1
+fi
+echo "report: all checks passed"
