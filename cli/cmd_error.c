@@ -32,7 +32,7 @@ int cli_metrics_table(cli_table *t, const glint_model_id *models, size_t model_c
     for (int k = 0; k < GLINT_METRIC_COUNT; k++)
         cols[2 + k] = (cli_column){glint_metric_name((glint_metric)k), CLI_NUMBER};
     cli_table_init(t, cols, 2 + GLINT_METRIC_COUNT);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN;
+    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN || format == CLI_FORMAT_HTML;
     int bad = 0;
     for (size_t i = 0; i < model_count; i++)
         for (size_t j = 0; j < n_count; j++) {

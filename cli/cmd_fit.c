@@ -35,7 +35,7 @@ int cli_fit_table(cli_table *t, const glint_family *family, glint_metric metric,
         {"published_value", CLI_NUMBER}, {"at_bound", CLI_NUMBER},
     };
     cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN;
+    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN || format == CLI_FORMAT_HTML;
     int pct = people && glint_metric_is_relative(metric);
     char name[64];
     glint_family_name(family, name, sizeof name);

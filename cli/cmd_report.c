@@ -452,10 +452,10 @@ static int write_index(report *r)
     }
     fputs("</ul>\n", to);
 
-    fputs("<h2>The paper's figures</h2>\n", to);
+    fputs("<h2 id=\"paper\">The paper's figures</h2>\n", to);
     for (size_t k = 0; k < PAGE_FIGURE_COUNT; k++) {
         if (k == PAPER_FIGURES) {
-            fputs("<h2>The measured comparison</h2>\n"
+            fputs("<h2 id=\"measured\">The measured comparison</h2>\n"
                   "<p>Each model against the reference R = cos^n, to a relative accuracy of "
                   "1e-6 (angles in degrees):</p>\n",
                   to);
@@ -483,7 +483,7 @@ static int write_index(report *r)
         html_figure(to, page_figures[k].figure, (int)k + 1, label[0] ? label : NULL, caption);
     }
 
-    fputs("<h2>Fitted parameters</h2>\n"
+    fputs("<h2 id=\"fits\">Fitted parameters</h2>\n"
           "<p>For each family, the parameter that minimises <code>max_abs</code> (the largest "
           "absolute error over the lobe) at each n, against the published one: the "
           "paper's k = 0.5, Unreal Engine 4's mobile a = 0.775, and s = 1 (the model used "
@@ -497,7 +497,7 @@ static int write_index(report *r)
         out.error = ENOMEM;
     cli_table_free(&t);
 
-    fputs("<h2>Files</h2>\n<ul>\n", to);
+    fputs("<h2 id=\"files\">Files</h2>\n<ul>\n", to);
     const char *tables[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md"};
     for (size_t i = 0; i < 4; i++)
         fprintf(to, "<li><a href=\"%s\">%s</a></li>\n", tables[i], tables[i]);
