@@ -22,7 +22,10 @@ static const cli_command cli_cmd_help = {
 const cli_command *const cli_commands[] = {
     &cli_cmd_models,
     &cli_cmd_eval,
+    &cli_cmd_error,
+    &cli_cmd_fit,
     &cli_cmd_plot,
+    &cli_cmd_report,
     &cli_cmd_help,
 };
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
