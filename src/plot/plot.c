@@ -1,6 +1,6 @@
 /* The plotting module: layout, ticks, drawing with cairo, and the atomic
  * write of PNG, SVG and PDF files. */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L /* strcasecmp */
 
 #include "plot.h"
 
@@ -8,16 +8,14 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "../common/error.h"
+#include "../io/atomic.h"
 
 #define PI 3.14159265358979323846
 #define FONT_FAMILY "DejaVu Sans"
@@ -958,64 +956,23 @@ static glint_result check_figure(const glint_plot_figure *fig, const char *path,
     return GLINT_OK;
 }
 
-/* Where cairo's stream writers put their bytes; the first failure's errno. */
-typedef struct sink {
-    FILE *file;
-    int error;
-} sink;
-
+/* cairo's stream writers write into the atomic file; the first failure's
+ * errno is kept for glint_atomic_commit to report. */
 static cairo_status_t sink_write(void *closure, const unsigned char *data, unsigned int length)
 {
-    sink *s = closure;
-    if (s->error)
+    glint_atomic_file *out = closure;
+    if (out->error)
         return CAIRO_STATUS_WRITE_ERROR;
-    if (fwrite(data, 1, length, s->file) != length) {
-        s->error = errno ? errno : EIO;
+    if (fwrite(data, 1, length, out->file) != length) {
+        out->error = errno ? errno : EIO;
         return CAIRO_STATUS_WRITE_ERROR;
     }
     return CAIRO_STATUS_SUCCESS;
 }
 
-static const char *error_text(int code, char *buf, size_t size)
-{
-    if (strerror_r(code, buf, size) != 0)
-        snprintf(buf, size, "error %d", code);
-    return buf;
-}
-
-/* Creates a new file beside path (same folder, so that rename is atomic)
- * with the mode a plain create would give; fills tmp with its name. */
-static FILE *open_temporary(const char *path, char *tmp, size_t size, int *error)
-{
-    const char *slash = strrchr(path, '/');
-    int dir_len = slash ? (int)(slash - path + 1) : 0;
-    const char *base = path + dir_len;
-    unsigned salt = (unsigned)time(NULL) ^ (unsigned)getpid() * 2654435761u;
-    for (unsigned attempt = 0; attempt < 100; attempt++) {
-        salt = salt * 1103515245u + 12345u + attempt;
-        snprintf(tmp, size, "%.*s.%s.%ld-%08x.tmp", dir_len, path, base, (long)getpid(), salt);
-        int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            FILE *f = fdopen(fd, "wb");
-            if (f)
-                return f;
-            *error = errno;
-            close(fd);
-            unlink(tmp);
-            return NULL;
-        }
-        if (errno != EEXIST) {
-            *error = errno;
-            return NULL;
-        }
-    }
-    *error = EEXIST;
-    return NULL;
-}
-
 /* Renders the figure into the stream in the given format. */
 static cairo_status_t render(const glint_plot_figure *fig, glint_plot_format format, int width,
-                             int height, sink *out)
+                             int height, glint_atomic_file *out)
 {
     cairo_surface_t *surface;
     switch (format) {
@@ -1058,38 +1015,15 @@ glint_result glint_plot_write(const glint_plot_figure *fig, const char *path, gl
     r = check_figure(fig, path, width, height, err);
     if (r != GLINT_OK)
         return r;
-
-    size_t tmp_size = strlen(path) + 64;
-    char *tmp = malloc(tmp_size);
-    if (!tmp)
-        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
-    char why[128];
-    int error = 0;
-    sink out = {.file = open_temporary(path, tmp, tmp_size, &error)};
-    if (!out.file) {
-        r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
-                        error_text(error, why, sizeof why));
-        free(tmp);
-        return r;
-    }
-    cairo_status_t status = render(fig, format, width, height, &out);
-    if (fflush(out.file) != 0 && !out.error)
-        out.error = errno;
-    if (!out.error && fsync(fileno(out.file)) != 0 && errno != EINVAL && errno != EROFS)
-        out.error = errno;
-    if (fclose(out.file) != 0 && !out.error)
-        out.error = errno;
-    if (out.error)
-        r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
-                        error_text(out.error, why, sizeof why));
-    else if (status != CAIRO_STATUS_SUCCESS)
-        r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
-                        cairo_status_to_string(status));
-    else if (rename(tmp, path) != 0)
-        r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
-                        error_text(errno, why, sizeof why));
+    glint_atomic_file out;
+    r = glint_atomic_open(&out, path, err);
     if (r != GLINT_OK)
-        unlink(tmp);
-    free(tmp);
-    return r;
+        return r;
+    cairo_status_t status = render(fig, format, width, height, &out);
+    if (status != CAIRO_STATUS_SUCCESS && !out.error) { /* cairo's own failure, not the file's */
+        glint_atomic_abort(&out);
+        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
+                           cairo_status_to_string(status));
+    }
+    return glint_atomic_commit(&out, err);
 }
