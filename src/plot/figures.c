@@ -171,10 +171,15 @@ static int is_reference(glint_model_id id)
  * curves are drawn in the order of the request (table order by default,
  * the reference first), so that a thin approximation lying on the
  * reference still shows on top of it. */
+static double model_width(glint_model_id id)
+{
+    return is_reference(id) ? 1.5 : 1.0;
+}
+
 static void model_style(glint_plot_series *s, const glint_model *m)
 {
     s->color = m->color;
-    s->width = is_reference(m->id) ? 1.5 : 1.0;
+    s->width = model_width(m->id);
 }
 
 static const char *model_label(const glint_model *m)
@@ -271,7 +276,7 @@ static glint_result build_lobes(const job *j, const char *title, const char *pat
         const glint_model *m = glint_model_get(j->models[mi]);
         glint_plot_series *key = add_series(c, 0, "%s%s", m->name, model_label(m));
         key->dash = model_dash(j, mi);
-        key->width = is_reference(m->id) ? 1.5 : 1.0;
+        key->width = model_width(m->id);
     }
     for (size_t ni = 0; ni < j->n_count; ni++)
         add_series(c, 0, "n = %g", j->n[ni])->color = n_color(ni, j->n_count);
@@ -283,7 +288,7 @@ static glint_result build_lobes(const job *j, const char *title, const char *pat
             glint_plot_series *s = add_series(c, 0, NULL);
             *s = (glint_plot_series){.x = x, .y = yk, .count = count,
                                      .color = n_color(ni, j->n_count), .dash = model_dash(j, mi),
-                                     .width = is_reference(m->id) ? 1.5 : 1.0};
+                                     .width = model_width(m->id)};
         }
     }
     return write_canvas(c, path, err);
