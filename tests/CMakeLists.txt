@@ -26,8 +26,10 @@ add_test(NAME test_plot COMMAND test_plot)
 add_test(NAME plot_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(test_plot PROPERTIES LABELS plot)
 set_tests_properties(plot_cli PROPERTIES LABELS "plot;cli")
-set_tests_properties(test_plot plot_cli PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+# Every test that draws text: fontconfig's cache outlives the process
+# (tests/lsan.supp), which LeakSanitizer would report.
+set(GLINT_TEXT_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+set_tests_properties(test_plot plot_cli PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 # The exhaustive f32 sweeps, one test per documented exponent. Sampling:
 # phong's f32 form is the C library's powf (five calls per input across the
@@ -48,7 +50,7 @@ foreach(n 1 2 5 10 50 100 1000)
 endforeach()
 
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
-set_tests_properties(report PROPERTIES LABELS report)
+set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
