@@ -16,7 +16,8 @@ static const cli_option options[] = {
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE",
      "where to write: .png, .svg or .pdf (default FIGURE.png here)"},
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
-     "the exponents (finite, > 0); a sweep figure spans the smallest to the largest"},
+     "the exponents (finite, > 0); the sweeps over n (epi-error,\n"
+     "energy) span the smallest to the largest (default: the figure's)"},
     {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "a model to draw; repeat for more (default: the figure's)"},
     {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "in pixels, 64 to 16384 a side (default 1200x800)"},
     {OPT_RANGE, 0, "range", CLI_VALUE, "A:B",
@@ -117,7 +118,13 @@ static int run(const cli_command *cmd, int argc, char **argv)
                 goto done;
             }
             break;
-        case OPT_OUTPUT: output = m.value; break;
+        case OPT_OUTPUT:
+            if (!*m.value) {
+                cli_usage_error(cmd, "%s: the file name is empty", m.name);
+                goto done;
+            }
+            output = m.value;
+            break;
         case OPT_N: {
             double *grown = realloc(n, (req.n_count + (size_t)m.count) * sizeof *n);
             if (!grown) {

@@ -135,6 +135,7 @@ expect_error 2 "'lobe.jpg': unknown extension '.jpg' \\(use .png, .svg or .pdf\\
 expect_error 2 "'lobe': no file extension" plot lobe -o lobe
 expect_error 2 "unknown option '--bogus'" plot lobe --bogus
 expect_error 2 "option '-o' needs a value" plot lobe -o
+expect_error 2 "-o: the file name is empty" plot lobe -o ""
 
 # ---- failures: exit 1 ---------------------------------------------------------------
 expect_error 1 "cannot write 'missing/lobe.png': No such file or directory" plot lobe -o missing/lobe.png
