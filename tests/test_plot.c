@@ -260,6 +260,35 @@ static void every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_mod
     }
 }
 
+/* Asked for one approximation only, a figure still draws the reference:
+ * black pixels beyond the legend's key, and none of the other models'. */
+static void the_reference_is_drawn_whatever_models_are_asked_for(void **state)
+{
+    scratch *s = *state;
+    const char *names[] = {"compare", "error-angle", "polar"};
+    glint_model_id only = GLINT_MODEL_SCHLICK;
+    for (size_t i = 0; i < 3; i++) {
+        const glint_figure *fig = glint_figure_find(names[i]);
+        char path[512];
+        in_dir(s, "ref.png", path, sizeof path);
+        glint_figure_request req = {.width = 301, .height = 203, .models = &only,
+                                    .model_count = 1};
+        glint_error err = {0};
+        if (fig->build(fig, &req, path, &err) != GLINT_OK)
+            fail_msg("%s: %s", names[i], err.message);
+        image im;
+        assert_int_equal(decode_png(path, &im), 0);
+        size_t black = count_near(&im, glint_model_get(GLINT_MODEL_REFERENCE)->color, 24);
+        size_t blue = count_near(&im, glint_model_get(GLINT_MODEL_SCHLICK)->color, 24);
+        size_t green = count_near(&im, glint_model_get(GLINT_MODEL_SG)->color, 24);
+        if (black < 60 || blue < 30 || green != 0)
+            fail_msg("%s with -m schlick: %zu black, %zu schlick, %zu sg pixels", names[i],
+                     black, blue, green);
+        free(im.rgba);
+        unlink(path);
+    }
+}
+
 static void figure_sizes_are_respected_at_other_sizes(void **state)
 {
     scratch *s = *state;
@@ -827,6 +856,7 @@ int main(void)
 #define T(f) cmocka_unit_test_setup_teardown(f, scratch_setup, scratch_teardown)
     const struct CMUnitTest tests[] = {
         T(every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_model_colours),
+        T(the_reference_is_drawn_whatever_models_are_asked_for),
         T(figure_sizes_are_respected_at_other_sizes),
         T(svg_output_is_well_formed_xml_of_the_given_size),
         T(pdf_output_starts_with_the_pdf_header_and_ends_with_eof),

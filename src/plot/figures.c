@@ -596,6 +596,9 @@ static glint_result run_job(const glint_figure *fig, const glint_figure_request 
     }
     const glint_model_id *models = req->model_count ? req->models : fig->default_models;
     size_t model_count = req->model_count ? req->model_count : fig->default_model_count;
+    /* The reference first, whatever models were asked for: every figure
+     * compares with it. */
+    j.models[j.model_count++] = GLINT_MODEL_REFERENCE;
     for (size_t i = 0; i < (models ? model_count : GLINT_MODEL_COUNT); i++) {
         glint_model_id id = models ? models[i] : glint_model_get((glint_model_id)i)->id;
         int seen = 0;

@@ -5,7 +5,8 @@
  * the range of angles. Its build function turns a request (any field left
  * zero takes the row's default) into a glint_plot_figure and writes it.
  * Every figure takes the models' names, colours and curves from the model
- * table; the reference (phong) is drawn solid and a little thicker. A
+ * table; the reference (phong) is always drawn, first, whichever models
+ * are asked for, solid and a little thicker. A
  * figure with one curve per model draws each in its table colour; one with
  * a curve per (model, n) (lobe, approx) gives each n a colour and each
  * model a line style, with a black key per model in the legend.
