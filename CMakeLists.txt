@@ -142,3 +142,5 @@ endif()
 # ---- benchmarks (not run by the tests) --------------------------------------
 add_executable(bench_lobe_quick bench/lobe_quick.c)
 target_link_libraries(bench_lobe_quick PRIVATE glint_static)
+add_executable(bench_sweep bench/sweep.c)
+target_link_libraries(bench_sweep PRIVATE glint_static)
