@@ -109,6 +109,8 @@ int cli_exponents_add(const cli_command *cmd, cli_exponents *e, const char *opt,
  * included). */
 int cli_exponents_add_range(const cli_command *cmd, cli_exponents *e, const char *opt,
                             const char *text);
+/* The default list: 1 2 5 10 20 50 100 200 500 1000. */
+int cli_exponents_default(const cli_command *cmd, cli_exponents *e);
 void cli_exponents_free(cli_exponents *e);
 
 typedef struct cli_models {

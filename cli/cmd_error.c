@@ -112,16 +112,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     if (models.count == 0)
         cli_models_approximations(&models);
-    if (exps.count == 0) {
-        const double *def;
-        size_t count = glint_default_exponents(&def);
-        for (size_t i = 0; i < count; i++) {
-            char buf[32];
-            snprintf(buf, sizeof buf, "%.17g", def[i]);
-            if ((status = cli_exponents_add(cmd, &exps, "-n", buf)) != 0)
-                goto done;
-        }
-    }
+    if (exps.count == 0 && (status = cli_exponents_default(cmd, &exps)) != 0)
+        goto done;
 
     metrics = malloc(models.count * exps.count * sizeof *metrics);
     if (!metrics) {

@@ -122,16 +122,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
         status = cli_usage_error(cmd, "missing -f FAMILY (schlick-mod-k, sg-a or scaled:MODEL)");
         goto done;
     }
-    if (exps.count == 0) {
-        const double *def;
-        size_t count = glint_default_exponents(&def);
-        for (size_t i = 0; i < count; i++) {
-            char buf[32];
-            snprintf(buf, sizeof buf, "%.17g", def[i]);
-            if ((status = cli_exponents_add(cmd, &exps, "-n", buf)) != 0)
-                goto done;
-        }
-    }
+    if (exps.count == 0 && (status = cli_exponents_default(cmd, &exps)) != 0)
+        goto done;
     fits = malloc(exps.count * sizeof *fits);
     if (!fits) {
         status = cli_fail(cmd, "out of memory");

@@ -112,6 +112,18 @@ int cli_exponents_add_range(const cli_command *cmd, cli_exponents *e, const char
     return 0;
 }
 
+int cli_exponents_default(const cli_command *cmd, cli_exponents *e)
+{
+    const double *def;
+    size_t count = glint_default_exponents(&def);
+    int status = grow(cmd, e, count);
+    if (status)
+        return status;
+    for (size_t i = 0; i < count; i++)
+        e->n[e->count++] = def[i];
+    return 0;
+}
+
 void cli_exponents_free(cli_exponents *e)
 {
     free(e->n);

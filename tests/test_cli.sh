@@ -6,40 +6,7 @@
 set -u
 glint=$1
 src=$2
-failures=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# run ARGS...: sets $out, $err, $rc
-run() {
-    "$glint" "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    out=$(cat "$tmp/out")
-    err=$(cat "$tmp/err")
-}
-
-# expect_out EXPECTED ARGS...: exit 0, stdout exactly EXPECTED, stderr empty
-expect_out() {
-    local want=$1
-    shift
-    run "$@"
-    [ "$rc" -eq 0 ] || fail "glint $*: exit $rc, stderr: $err"
-    [ "$out" = "$want" ] || fail "glint $*: stdout '$out', want '$want'"
-    [ -z "$err" ] || fail "glint $*: unexpected stderr: $err"
-}
-
-# expect_error STATUS PATTERN ARGS...: exit STATUS, nothing on stdout,
-# stderr matching the grep -E PATTERN
-expect_error() {
-    local status=$1 pattern=$2
-    shift 2
-    run "$@"
-    [ "$rc" -eq "$status" ] || fail "glint $*: exit $rc, want $status (stderr: $err)"
-    [ -z "$out" ] || fail "glint $*: stdout should be empty on error, got '$out'"
-    grep -qE -e "$pattern" <<<"$err" || fail "glint $*: stderr '$err' does not match /$pattern/"
-}
+. "$(dirname "$0")/lib.sh"
 
 # awk_eval FORMULA N VALUES...: the printed formula in awk's doubles, %.9g.
 # FORMULA is awk code in c and n; values are cosines.
@@ -261,8 +228,4 @@ expect_error 2 "unknown metric 'size'" fit -f sg-a --metric size
 expect_error 2 "exponent n = 0" fit -f sg-a -n 0
 expect_error 1 "no minimum of tail_max" fit -f schlick-mod-k -n 50 --metric tail_max
 
-if [ "$failures" -ne 0 ]; then
-    echo "$failures failure(s)"
-    exit 1
-fi
-echo "cli: all checks passed"
+finish cli

@@ -6,35 +6,16 @@
 set -u
 glint=$1
 case $glint in /*) ;; *) glint=$PWD/$glint ;; esac
-failures=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 work=$tmp/work # where the figures go; the command runs here
 mkdir "$work"
 cd "$work" || exit 1
 
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# run ARGS...: sets $out, $err, $rc
-run() {
-    "$glint" "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    out=$(cat "$tmp/out")
-    err=$(cat "$tmp/err")
-}
-
 # files left in the work folder, one line, sorted
 left() { (cd "$work" && find . -mindepth 1 | sed 's|^\./||' | sort | tr '\n' ' '); }
 
-# expect_error STATUS PATTERN ARGS...: exit STATUS, nothing on stdout,
-# stderr matching the grep -E PATTERN, and no file made
-expect_error() {
-    local status=$1 pattern=$2
-    shift 2
-    run "$@"
-    [ "$rc" -eq "$status" ] || fail "glint $*: exit $rc, want $status (stderr: $err)"
-    [ -z "$out" ] || fail "glint $*: stdout should be empty on error, got '$out'"
-    grep -qE -e "$pattern" <<<"$err" || fail "glint $*: stderr '$err' does not match /$pattern/"
+# after every expect_error: no file made
+after_error() {
     [ -z "$(left)" ] || fail "glint $*: left files behind: $(left)"
     rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null
 }
@@ -170,8 +151,4 @@ run help
 grep -qE "^  plot " <<<"$out" || fail "glint help does not list plot"
 [ -z "$(left)" ] || fail "help wrote files: $(left)"
 
-if [ "$failures" -ne 0 ]; then
-    echo "$failures failure(s)"
-    exit 1
-fi
-echo "plot cli: all checks passed"
+finish "plot cli"

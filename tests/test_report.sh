@@ -5,10 +5,7 @@
 #   test_report.sh GLINT_BINARY
 set -u
 glint=$1
-failures=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "$0")/lib.sh"
 
 dir="$tmp/out/report"
 "$glint" report -o "$dir" >"$tmp/stdout" 2>"$tmp/stderr"
@@ -89,8 +86,4 @@ if [ "$(id -u)" -ne 0 ]; then
     [ -z "$(ls -A "$tmp/ro")" ] || fail "report into a read-only folder left files"
 fi
 
-if [ "$failures" -ne 0 ]; then
-    echo "$failures failure(s)"
-    exit 1
-fi
-echo "report: all checks passed"
+finish report

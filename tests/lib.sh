@@ -1,0 +1,48 @@
+# Shared by the shell tests: sourced after `glint` is set. Makes $tmp (gone
+# at exit) and gives fail, run, expect_out, expect_error and finish.
+failures=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# run ARGS...: sets $out, $err, $rc
+run() {
+    "$glint" "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    out=$(cat "$tmp/out")
+    err=$(cat "$tmp/err")
+}
+
+# expect_out EXPECTED ARGS...: exit 0, stdout exactly EXPECTED, stderr empty
+expect_out() {
+    local want=$1
+    shift
+    run "$@"
+    [ "$rc" -eq 0 ] || fail "glint $*: exit $rc, stderr: $err"
+    [ "$out" = "$want" ] || fail "glint $*: stdout '$out', want '$want'"
+    [ -z "$err" ] || fail "glint $*: unexpected stderr: $err"
+}
+
+# expect_error STATUS PATTERN ARGS...: exit STATUS, nothing on stdout,
+# stderr matching the grep -E PATTERN; then after_error ARGS... when the
+# test defines it (to check that no file was left, say).
+expect_error() {
+    local status=$1 pattern=$2
+    shift 2
+    run "$@"
+    [ "$rc" -eq "$status" ] || fail "glint $*: exit $rc, want $status (stderr: $err)"
+    [ -z "$out" ] || fail "glint $*: stdout should be empty on error, got '$out'"
+    grep -qE -e "$pattern" <<<"$err" || fail "glint $*: stderr '$err' does not match /$pattern/"
+    if declare -F after_error >/dev/null; then after_error "$@"; fi
+}
+
+# finish NAME: the summary line and the exit status
+finish() {
+    if [ "$failures" -ne 0 ]; then
+        echo "$failures failure(s)"
+        exit 1
+    fi
+    echo "$1: all checks passed"
+    exit 0
+}
