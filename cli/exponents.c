@@ -34,7 +34,7 @@ int cli_exponents_add(const cli_command *cmd, cli_exponents *e, const char *opt,
     if (status)
         return status;
     glint_error err;
-    if (glint_lobe_check_exponent(n, &err) != GLINT_OK)
+    if (glint_analysis_check_exponent(n, &err) != GLINT_OK)
         return cli_usage_error(cmd, "%s %s: %s", opt, text, err.message);
     if ((status = grow(cmd, e, 1)) != 0)
         return status;
@@ -88,8 +88,8 @@ int cli_exponents_add_range(const cli_command *cmd, cli_exponents *e, const char
         step = strtod(s, NULL);
     }
     glint_error err;
-    if (glint_lobe_check_exponent(a, &err) != GLINT_OK ||
-        glint_lobe_check_exponent(b, &err) != GLINT_OK)
+    if (glint_analysis_check_exponent(a, &err) != GLINT_OK ||
+        glint_analysis_check_exponent(b, &err) != GLINT_OK)
         return cli_usage_error(cmd, "%s '%s': %s", opt, text, err.message);
     if (a > b)
         return cli_usage_error(cmd, "%s '%s': A must not exceed B", opt, text);

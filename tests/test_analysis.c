@@ -161,7 +161,7 @@ static long double ref_crossing_deg(ref_fn f, long double n, long double level)
 static void brute_force_matches(void **state)
 {
     (void)state;
-    const double ns[] = {2, 10, 100, 1000};
+    const double ns[] = {0.5, 2, 10, 100, 1000};
     for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
         const glint_model *model = glint_model_get((glint_model_id)id);
         ref_fn f = ref_for(model->name);
@@ -229,6 +229,36 @@ static void schlick_epicenter_limit(void **state)
     glint_metrics m;
     assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, 1e5, &m, NULL), GLINT_OK);
     check_near("schlick epi_max_rel at n = 1e5", m.epi_max_rel, limit, 0.0, 1e-4);
+    /* At the largest exponent the metrics take, within 1e-6 of the limit
+     * (its distance from it, about 1/n of it, is far smaller). */
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, GLINT_ANALYSIS_MAX_EXPONENT, &m,
+                                           NULL),
+                     GLINT_OK);
+    check_near("schlick epi_max_rel at the largest n", m.epi_max_rel, limit, 1e-6, 0.0);
+}
+
+static void exponents_outside_the_range_are_refused(void **state)
+{
+    (void)state;
+    glint_metrics m;
+    glint_error err;
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, GLINT_ANALYSIS_MIN_EXPONENT, &m, &err),
+                     GLINT_OK);
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, GLINT_ANALYSIS_MIN_EXPONENT * 0.99, &m,
+                                           &err),
+                     GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "below"));
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, GLINT_ANALYSIS_MAX_EXPONENT * 1.01, &m,
+                                           &err),
+                     GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "above"));
+    /* At the smallest n every zone still has its own values: sg's
+     * e^(n(c - 1)) is largest at c = 0, where cos^n is 0. */
+    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 0.01, &m, &err), GLINT_OK);
+    check_near("sg max_abs at n = 0.01", m.max_abs, exp(-0.01), 1e-12, 0.0);
+    check_near("sg tail_max at n = 0.01", m.tail_max, exp(-0.01), 1e-12, 0.0);
+    check_near("sg epi_max_rel at n = 0.01", m.epi_max_rel,
+               exp(0.01 * (pow(0.6, 100) - 1)) / 0.6 - 1, 1e-9, 0.0);
 }
 
 static void phong_energy_and_widths(void **state)
@@ -285,7 +315,7 @@ static void sg_never_reaches_the_levels_below_small_n(void **state)
 static void zone_boundaries_closed_form(void **state)
 {
     (void)state;
-    for (double n = 0.5; n < 3e4; n *= 1.37) {
+    for (double n = 0.01; n < 3e4; n *= 1.37) {
         char what[64];
         snprintf(what, sizeof what, "epicenter n=%g", n);
         check_near(what, glint_zone_epicenter(n), (double)acosl(powl(0.6L, 1 / (long double)n)),
@@ -599,6 +629,7 @@ int main(void)
         cmocka_unit_test(sg_energy_closed_form),
         cmocka_unit_test(sg_never_reaches_the_levels_below_small_n),
         cmocka_unit_test(zone_boundaries_closed_form),
+        cmocka_unit_test(exponents_outside_the_range_are_refused),
         cmocka_unit_test(metrics_reject_bad_input),
         cmocka_unit_test(brute_force_matches),
         cmocka_unit_test(sweep_equals_single_computations),

@@ -192,6 +192,8 @@ one=$out
 run error -m schlick -n 50 -j 2 --format csv
 [ "$out" = "$one" ] || fail "error: -j 1 and -j 2 differ"
 expect_error 2 "exponent n = 0" error -n 0
+expect_error 2 "below 0.01" error -n 0.005
+expect_error 2 "above 1e\+09" error --n-range 1:2e9:log1
 expect_error 2 "exponent n = -1" error -n -1
 expect_error 2 "exponent n = nan" error -n nan
 expect_error 2 "'x' is not a number" error -n x

@@ -92,12 +92,24 @@ GLINT_API double glint_zone_visible(double n);
 #define GLINT_EPICENTER_LEVEL 0.6
 #define GLINT_VISIBLE_LEVEL (1.0 / 255.0)
 
+/* The exponents the metrics are computed for: below 0.01 the zone
+ * boundary's cosine (1/255)^(1/n) underflows; above 1e9 the lobe is so
+ * narrow that the cosines of doubles near 0 degrees no longer resolve it to
+ * 1e-6. Below n = 1 the zones reach cosines so close to 0 that angles in
+ * doubles cannot step through them; there the zones' ends are evaluated at
+ * their exact cosines and the inside at the angles doubles hold (the tests
+ * check the 1e-6 accuracy from n = 0.5 up). Every function here that takes
+ * n refuses others with GLINT_ERR_DOMAIN. */
+#define GLINT_ANALYSIS_MIN_EXPONENT 0.01
+#define GLINT_ANALYSIS_MAX_EXPONENT 1e9
+GLINT_API glint_result glint_analysis_check_exponent(double n, glint_error *err);
+
 /* Any lobe: f(c; n) for c in [0, 1], with the caller's context (a family's
  * parameter, say). It must be continuous, and the same for the same inputs. */
 typedef double (*glint_curve_fn)(double cos, double n, const void *ctx);
 
 /* The metrics of a table model (GLINT_ERR_UNKNOWN_MODEL for a bad id,
- * GLINT_ERR_DOMAIN unless n is finite and > 0). */
+ * GLINT_ERR_DOMAIN for n outside the range above). */
 GLINT_API glint_result glint_metrics_compute(glint_model_id model, double n, glint_metrics *out,
                                              glint_error *err);
 GLINT_API glint_result glint_metrics_compute_curve(glint_curve_fn f, const void *ctx, double n,

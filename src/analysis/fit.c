@@ -174,7 +174,7 @@ glint_result glint_fit(const glint_family *family, double n, glint_metric metric
         return glint__fail(err, GLINT_ERR_INVALID, "not a valid family");
     if (!out)
         return glint__fail(err, GLINT_ERR_INVALID, "no output given");
-    glint_result r = glint_lobe_check_exponent(n, err);
+    glint_result r = glint_analysis_check_exponent(n, err);
     if (r != GLINT_OK)
         return r;
     if (!glint_metric_name(metric))

@@ -86,6 +86,14 @@ static double level_angle(double level, double n)
     return g < HALF_PI ? g : HALF_PI;
 }
 
+/* The cosine there, exact also where it is tiny (small n) or close to 1
+ * (large n). */
+static double level_cos(double level, double n)
+{
+    double e = log(level) / n;
+    return e < -0.7 ? exp(e) : 1.0 + expm1(e);
+}
+
 double glint_zone_epicenter(double n)
 {
     return level_angle(GLINT_EPICENTER_LEVEL, n);
@@ -112,9 +120,11 @@ static double cos_angle(double g)
     return g >= HALF_PI ? 0.0 : cos(g);
 }
 
-static double quantity_at(const lobe_pair *lp, quantity q, double g)
+/* q at angle g, its cosine kept within [clo, chi] (the zone's). */
+static double quantity_at(const lobe_pair *lp, quantity q, double g, double clo, double chi)
 {
     double c = cos_angle(g);
+    c = c < clo ? clo : c > chi ? chi : c;
     double f = lp->f(c, lp->n, lp->ctx);
     if (q == Q_F)
         return f;
@@ -125,11 +135,12 @@ static double quantity_at(const lobe_pair *lp, quantity q, double g)
 
 /* Golden section search for the maximum of q on [a, b], starting from the
  * best sample; returns the largest value seen. */
-static double refine_max(const lobe_pair *lp, quantity q, double a, double b, double best)
+static double refine_max(const lobe_pair *lp, quantity q, double a, double b, double best,
+                         double clo, double chi)
 {
     const double inv_phi = 0.61803398874989484820;
     double x1 = b - inv_phi * (b - a), x2 = a + inv_phi * (b - a);
-    double f1 = quantity_at(lp, q, x1), f2 = quantity_at(lp, q, x2);
+    double f1 = quantity_at(lp, q, x1, clo, chi), f2 = quantity_at(lp, q, x2, clo, chi);
     double width0 = b - a;
     while (b - a > 1e-10 * width0 && b - a > 1e-15) {
         if (f1 >= f2) {
@@ -137,20 +148,18 @@ static double refine_max(const lobe_pair *lp, quantity q, double a, double b, do
             x2 = x1;
             f2 = f1;
             x1 = b - inv_phi * (b - a);
-            f1 = quantity_at(lp, q, x1);
+            f1 = quantity_at(lp, q, x1, clo, chi);
         } else {
             a = x1;
             x1 = x2;
             f1 = f2;
             x2 = a + inv_phi * (b - a);
-            f2 = quantity_at(lp, q, x2);
+            f2 = quantity_at(lp, q, x2, clo, chi);
         }
     }
-    /* The ends, for a maximum on the edge of the bracket. */
-    double fa = quantity_at(lp, q, a), fb = quantity_at(lp, q, b);
+    /* The bracket's ends are samples, already in best (with their exact
+     * cosines, which an angle near 90 degrees may not carry). */
     double m = f1 > f2 ? f1 : f2;
-    m = m > fa ? m : fa;
-    m = m > fb ? m : fb;
     return m > best ? m : best;
 }
 
@@ -158,19 +167,28 @@ typedef struct zone {
     double g[ZONE_SAMPLES + 1];
     double f[ZONE_SAMPLES + 1];
     double r[ZONE_SAMPLES + 1];
+    double c_lo, c_hi; /* the zone's cosines */
 } zone;
 
 /* Evenly spaced samples, or (geometric) spaced evenly in ln γ: the tail,
  * which starts at the lobe's own width and runs to π/2, is sampled as
  * finely near its start as the zones before it. */
-static void zone_sample(const lobe_pair *lp, double g0, double g1, int geometric, zone *z)
+/* c0 and c1 are the cosines of the ends, given exactly: near 90 degrees the
+ * angle in a double cannot carry a cosine such as 0.6^(1/n) for small n. */
+static void zone_sample(const lobe_pair *lp, double g0, double g1, double c0, double c1,
+                        int geometric, zone *z)
 {
     double ratio = geometric && g0 > 0.0 ? log(g1 / g0) : 0.0;
+    z->c_lo = c0 < c1 ? c0 : c1;
+    z->c_hi = c0 < c1 ? c1 : c0;
     for (int i = 0; i <= ZONE_SAMPLES; i++) {
         double g = i == ZONE_SAMPLES ? g1
                    : ratio > 0.0     ? g0 * exp(ratio * i / ZONE_SAMPLES)
                                      : g0 + (g1 - g0) * i / ZONE_SAMPLES;
-        double c = cos_angle(g);
+        double c = i == 0 ? c0 : i == ZONE_SAMPLES ? c1 : cos_angle(g);
+        /* Kept inside the zone's cosines: where an angle near 90 degrees
+         * rounds, its cosine could fall outside (small n). */
+        c = c < z->c_lo ? z->c_lo : c > z->c_hi ? z->c_hi : c;
         z->g[i] = g;
         z->f[i] = lp->f(c, lp->n, lp->ctx);
         z->r[i] = glint_phong_f64(c, lp->n);
@@ -195,8 +213,6 @@ static double zone_max(const lobe_pair *lp, const zone *z, quantity q, int skip_
     int lo = skip_first ? 1 : 0;
     for (int i = lo; i <= ZONE_SAMPLES; i++)
         v[i] = zone_value(z, q, i);
-    if (z->g[ZONE_SAMPLES] <= z->g[0])
-        return skip_first ? 0.0 : v[0];
 
     int peaks[MAX_REFINE];
     int npeaks = 0;
@@ -224,7 +240,7 @@ static double zone_max(const lobe_pair *lp, const zone *z, quantity q, int skip_
         double b = z->g[i < ZONE_SAMPLES ? i + 1 : i];
         if (skip_first && i == lo)
             a = 0.5 * (z->g[0] + z->g[lo]); /* approach the open end, not reach it */
-        best = refine_max(lp, q, a, b, best);
+        best = refine_max(lp, q, a, b, best, z->c_lo, z->c_hi);
     }
     return best;
 }
@@ -355,9 +371,10 @@ static glint_result compute(const lobe_pair *lp, glint_metrics *out)
     double n = lp->n;
     double ge = glint_zone_epicenter(n), gz = glint_zone_visible(n);
     zone zones[3];
-    zone_sample(lp, 0.0, ge, 0, &zones[0]);
-    zone_sample(lp, ge, gz, 0, &zones[1]);
-    zone_sample(lp, gz, HALF_PI, 1, &zones[2]);
+    double ce = level_cos(GLINT_EPICENTER_LEVEL, n), cz = level_cos(GLINT_VISIBLE_LEVEL, n);
+    zone_sample(lp, 0.0, ge, 1.0, ce, 0, &zones[0]);
+    zone_sample(lp, ge, gz, ce, cz, 0, &zones[1]);
+    zone_sample(lp, gz, HALF_PI, cz, 0.0, 1, &zones[2]);
 
     glint_metrics m;
     m.epi_max_rel = zone_max(lp, &zones[0], Q_REL, 1);
@@ -372,7 +389,6 @@ static glint_result compute(const lobe_pair *lp, glint_metrics *out)
      * tail is cut where 1 - c grows fourfold, so that no piece is much
      * wider than the lobe near it (a piece whose 15 nodes all miss the
      * lobe would report an error of 0). */
-    double ce = cos_angle(ge), cz = cos_angle(gz);
     double breaks[MAX_BREAKS];
     int nb = 0;
     breaks[nb++] = 0.0;
@@ -395,12 +411,30 @@ static glint_result compute(const lobe_pair *lp, glint_metrics *out)
     return GLINT_OK;
 }
 
+glint_result glint_analysis_check_exponent(double n, glint_error *err)
+{
+    glint_result r = glint_lobe_check_exponent(n, err);
+    if (r != GLINT_OK)
+        return r;
+    if (n < GLINT_ANALYSIS_MIN_EXPONENT)
+        return glint__fail(err, GLINT_ERR_DOMAIN,
+                           "exponent n = %.9g: below %g, where cos^n reaches 1/255 only at a "
+                           "cosine smaller than doubles hold",
+                           n, GLINT_ANALYSIS_MIN_EXPONENT);
+    if (n > GLINT_ANALYSIS_MAX_EXPONENT)
+        return glint__fail(err, GLINT_ERR_DOMAIN,
+                           "exponent n = %.9g: above %g, where the lobe is narrower than the "
+                           "cosines of doubles resolve to 1e-6",
+                           n, GLINT_ANALYSIS_MAX_EXPONENT);
+    return GLINT_OK;
+}
+
 glint_result glint_metrics_compute_curve(glint_curve_fn f, const void *ctx, double n,
                                          glint_metrics *out, glint_error *err)
 {
     if (!f || !out)
         return glint__fail(err, GLINT_ERR_INVALID, "no curve or no output given");
-    glint_result r = glint_lobe_check_exponent(n, err);
+    glint_result r = glint_analysis_check_exponent(n, err);
     if (r != GLINT_OK)
         return r;
     lobe_pair lp = {f, ctx, n};

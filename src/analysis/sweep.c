@@ -95,7 +95,7 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
             return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d",
                                (int)desc->models[i]);
     for (size_t j = 0; j < desc->n_count; j++) {
-        glint_result r = glint_lobe_check_exponent(desc->n[j], err);
+        glint_result r = glint_analysis_check_exponent(desc->n[j], err);
         if (r != GLINT_OK)
             return r;
     }
