@@ -8,23 +8,13 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "timing.h"
+
 #include "glint/lobe.h"
 
 #define COUNT 4096
 #define RUNS 15
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static volatile float sink;
 
