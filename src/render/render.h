@@ -1,0 +1,140 @@
+/* render.h — 3D objects lit by the Blinn/Phong model, the specular term
+ * computed by any lobe of the model table.
+ *
+ * A mesh is triangles with smooth vertex normals: imported through assimp
+ * (OBJ, PLY, STL, glTF/GLB, ...) or built in (sphere, torus, teapot,
+ * chart). The renderer rasterises it with a z-buffer, interpolates normals
+ * and positions per pixel and shades ambient + Lambert diffuse + specular,
+ * in linear light, tile by tile over several threads; every pixel's value
+ * depends only on the scene, never on the thread count.
+ *
+ *     glint_mesh mesh;
+ *     glint_error err;
+ *     if (glint_scene_build("sphere", &mesh, &err) != GLINT_OK)
+ *         return fail(err.message);
+ *     glint_render_desc desc = {.mesh = &mesh, .model = GLINT_MODEL_SCHLICK_MOD, .n = 50};
+ *     glint_frame frame;
+ *     if (glint_render(&desc, &frame, &err) == GLINT_OK) {
+ *         ... frame.rgb[3 * (y * frame.width + x) + k], linear, 0..1 and beyond
+ *         glint_frame_free(&frame);
+ *     }
+ *     glint_mesh_free(&mesh);
+ *
+ * Ownership: a glint_mesh and a glint_frame own their arrays; free them
+ * with glint_mesh_free and glint_frame_free. Descs are the caller's.
+ */
+#ifndef GLINT_RENDER_H
+#define GLINT_RENDER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "glint/lobe.h"
+#include "glint/result.h"
+
+typedef struct glint_vec3 {
+    double x, y, z;
+} glint_vec3;
+
+/* ---- meshes ---- */
+
+#define GLINT_MESH_MAX_GROUPS 16
+#define GLINT_MESH_LABEL_SIZE 32
+
+/* A group of triangles with its own specular exponent (the chart's
+ * spheres), and an optional label anchored below it. */
+typedef struct glint_mesh_group {
+    double n;                           /* 0: the render's n */
+    char label[GLINT_MESH_LABEL_SIZE];  /* "" : none */
+    glint_vec3 label_at;                /* world position of the label's top centre */
+} glint_mesh_group;
+
+typedef struct glint_mesh {
+    glint_vec3 *positions; /* vertex_count */
+    glint_vec3 *normals;   /* vertex_count, unit length */
+    uint32_t *indices;     /* 3 * triangle_count, counter-clockwise seen from outside */
+    uint8_t *groups;       /* triangle_count group numbers, or NULL: all group 0 */
+    size_t vertex_count, triangle_count;
+    glint_mesh_group group[GLINT_MESH_MAX_GROUPS];
+    size_t group_count; /* 0 counts as one group with n = 0 */
+} glint_mesh;
+
+/* Imports the file through assimp: triangulated, identical vertices
+ * joined, smooth normals computed where the file has none, every mesh of
+ * the file in one. GLINT_ERR_IO when the file cannot be read,
+ * GLINT_ERR_INVALID when it is not a mesh assimp reads, has no triangles or
+ * has coordinates that are not finite; the message names the file. */
+glint_result glint_mesh_load(const char *path, glint_mesh *out, glint_error *err);
+
+/* The built-in scenes: "sphere", "torus", "teapot" (the Utah teapot from
+ * its Bezier patches) and "chart" (a row of spheres with n = 1, 5, 10, 50,
+ * 100, 500, 1000, labelled). GLINT_ERR_INVALID for another name, with the
+ * list. */
+glint_result glint_scene_build(const char *name, glint_mesh *out, glint_error *err);
+/* 1 if name is a built-in scene. */
+int glint_scene_exists(const char *name);
+/* The names, for help texts: "sphere, torus, teapot, chart". */
+const char *glint_scene_names(void);
+
+/* The smallest sphere found around the vertices (centre, radius > 0). */
+void glint_mesh_bounds(const glint_mesh *mesh, glint_vec3 *centre, double *radius);
+
+void glint_mesh_free(glint_mesh *mesh);
+
+/* ---- rendering ---- */
+
+typedef enum glint_light_kind { GLINT_LIGHT_DIRECTIONAL = 0, GLINT_LIGHT_POINT } glint_light_kind;
+
+typedef struct glint_light {
+    glint_light_kind kind;
+    /* directional: the direction towards the light (any length);
+     * point: its position in world units */
+    glint_vec3 v;
+    glint_vec3 color; /* linear RGB; all 0: white */
+    double intensity; /* 0: 1 */
+} glint_light;
+
+typedef enum glint_geometry {
+    GLINT_GEOMETRY_BLINN = 0, /* the lobe of N.H, as in the paper */
+    GLINT_GEOMETRY_PHONG      /* the lobe of R.V */
+} glint_geometry;
+
+#define GLINT_RENDER_MAX_LIGHTS 8
+#define GLINT_RENDER_MAX_SIZE 16384
+
+/* Zero is the default everywhere. */
+typedef struct glint_render_desc {
+    const glint_mesh *mesh;
+    int width, height; /* 0: 800 x 600 */
+    glint_model_id model;
+    double n; /* 0: 50 */
+    /* The camera orbits the mesh's bounding sphere: azimuth and elevation
+     * in degrees, distance in bounding radii. camera_set 0: 30, 20, 3. */
+    int camera_set;
+    double azimuth_deg, elevation_deg, distance;
+    double fov_deg; /* vertical; 0: 40 */
+    glint_light lights[GLINT_RENDER_MAX_LIGHTS];
+    size_t light_count; /* 0: one white directional light from the upper left, behind the camera */
+    int material_set;   /* 0: diffuse 0.5 0.12 0.08, specular 1 1 1, ambient 0.04 */
+    glint_vec3 diffuse, specular;
+    double ambient;
+    glint_geometry geometry;
+    int normalize; /* scale the lobe so that its energy equals cos^n's */
+    int ssaa;      /* samples per side; 0: 1 */
+    unsigned threads; /* 0: every core */
+} glint_render_desc;
+
+/* Linear RGB, row by row from the top; plus, per pixel, the specular term
+ * (the lobe's value before colour and light, the largest over the lights)
+ * and whether the object covers it. */
+typedef struct glint_frame {
+    int width, height;
+    float *rgb;       /* 3 * width * height */
+    float *specular;  /* width * height */
+    uint8_t *coverage; /* width * height: 0 background, 255 object, between at edges */
+} glint_frame;
+
+glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
+void glint_frame_free(glint_frame *frame);
+
+#endif
