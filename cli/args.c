@@ -1,5 +1,6 @@
 /* Option parsing for every subcommand, from its cli_option list. */
 #include <ctype.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,6 +69,49 @@ int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, do
         return cli_usage_error(cmd, "%s %s: threads must be a whole number from 1 to 256", opt,
                                s);
     *out = v;
+    return 0;
+}
+
+int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int min_side,
+                   int max_side, int *w, int *h)
+{
+    const char *p = s;
+    long side[2];
+    for (int i = 0; i < 2; i++) {
+        if (*p < '0' || *p > '9')
+            return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
+        char *end;
+        side[i] = strtol(p, &end, 10);
+        p = end;
+        if (i == 0 && *p != 'x' && *p != 'X')
+            return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
+        if (i == 0)
+            p++;
+    }
+    if (*p)
+        return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
+    for (int i = 0; i < 2; i++)
+        if (side[i] < min_side || side[i] > max_side)
+            return cli_usage_error(cmd, "%s %s: each side must be %d to %d pixels", opt, s,
+                                   min_side, max_side);
+    *w = (int)side[0];
+    *h = (int)side[1];
+    return 0;
+}
+
+int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
+                    int count)
+{
+    const char *p = s;
+    for (int i = 0; i < count; i++) {
+        char *end;
+        double v = strtod(p, &end);
+        if (end == p || !isfinite(v) || (i + 1 < count ? *end != ',' : *end != '\0'))
+            return cli_usage_error(cmd, "%s %s: expected %d finite numbers separated by commas",
+                                   opt, s, count);
+        out[i] = v;
+        p = end + 1;
+    }
     return 0;
 }
 

@@ -52,6 +52,7 @@ extern const cli_command cli_cmd_error;
 extern const cli_command cli_cmd_fit;
 extern const cli_command cli_cmd_plot;
 extern const cli_command cli_cmd_report;
+extern const cli_command cli_cmd_render;
 
 /* ---- option parsing ---- */
 
@@ -138,6 +139,12 @@ void cli_progress_start(cli_progress *p, const char *label, size_t total);
 void cli_progress_update(cli_progress *p, size_t done);
 void cli_progress_end(cli_progress *p);
 
+/* "1200x800": two whole numbers, each min_side..max_side. Returns 0 or 2. */
+int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int min_side,
+                   int max_side, int *w, int *h);
+/* "X,Y,Z": exactly count finite numbers separated by commas. Returns 0 or 2. */
+int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
+                    int count);
 /* A thread count: a whole number from 1 to 256. Returns 0 or 2. */
 int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out);
 

@@ -43,33 +43,6 @@ static void list_figures(void)
     }
 }
 
-/* "1200x800": two whole numbers, each MIN_SIDE..MAX_SIDE. */
-static int parse_size(const cli_command *cmd, const char *opt, const char *s, int *w, int *h)
-{
-    const char *p = s;
-    long side[2];
-    for (int i = 0; i < 2; i++) {
-        if (*p < '0' || *p > '9')
-            return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
-        char *end;
-        side[i] = strtol(p, &end, 10);
-        p = end;
-        if (i == 0 && *p != 'x' && *p != 'X')
-            return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
-        if (i == 0)
-            p++;
-    }
-    if (*p)
-        return cli_usage_error(cmd, "%s %s: not WxH (for example 1200x800)", opt, s);
-    for (int i = 0; i < 2; i++)
-        if (side[i] < MIN_SIDE || side[i] > MAX_SIDE)
-            return cli_usage_error(cmd, "%s %s: each side must be %d to %d pixels", opt, s,
-                                   MIN_SIDE, MAX_SIDE);
-    *w = (int)side[0];
-    *h = (int)side[1];
-    return 0;
-}
-
 /* "A:B", degrees, 0 <= A < B <= 90. */
 static int parse_range(const cli_command *cmd, const char *opt, const char *s, double *a,
                        double *b)
@@ -158,7 +131,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
             break;
         }
         case OPT_SIZE:
-            if (parse_size(cmd, m.name, m.value, &req.width, &req.height))
+            if (cli_parse_size(cmd, m.name, m.value, MIN_SIDE, MAX_SIDE, &req.width, &req.height))
                 goto done;
             break;
         case OPT_RANGE:

@@ -11,10 +11,11 @@
 #include "../src/io/atomic.h"
 #include "../src/plot/figures.h"
 #include "cli.h"
+#include "render_cli.h"
 #include "glint/analysis.h"
 #include "glint/version.h"
 
-enum { OPT_OUTPUT = 1 };
+
 
 static const cli_option options[] = {
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "DIR",
@@ -64,7 +65,14 @@ typedef struct report {
     glint_metrics *reference; /* n_count */
     glint_family families[FIT_FAMILY_COUNT];
     glint_fit_result *fits; /* FIT_FAMILY_COUNT * n_count */
+    cli_table renders[6];   /* the compare tables, in render_cases order */
+    int render_count;
 } report;
+
+/* The compare sheets of the report: each scene at each exponent. */
+static const char *const render_scenes[] = {"teapot", "chart"};
+static const double render_n[] = {10, 50, 500};
+#define RENDER_CASES 6
 
 static void progress(report *r, const char *what)
 {
@@ -241,6 +249,63 @@ static int write_figures(report *r)
                 return cli_fail(r->cmd, "%s", err.message);
         }
     }
+    return 0;
+}
+
+/* ---- renders ---- */
+
+static int write_renders(report *r)
+{
+    cli_models models = {.count = 0};
+    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+        cli_models_add(r->cmd, &models, "", glint_model_get((glint_model_id)id)->name);
+    for (int s = 0; s < 2; s++)
+        for (int k = 0; k < 3; k++) {
+            char name[64], csv[64];
+            snprintf(name, sizeof name, "compare-%s-n%g.png", render_scenes[s], render_n[k]);
+            snprintf(csv, sizeof csv, "compare-%s-n%g.csv", render_scenes[s], render_n[k]);
+            progress(r, name);
+            char *path = join(r->dir, name), *csv_path = join(r->dir, csv);
+            if (!path || !csv_path) {
+                free(path);
+                free(csv_path);
+                return cli_fail(r->cmd, "out of memory");
+            }
+            /* the chart is wide: seven spheres in a row */
+            glint_render_desc d = {.n = render_n[k], .width = s ? 560 : 400, .height = s ? 200 : 300,
+                                   .ssaa = 2};
+            if (s) {
+                d.camera_set = 1;
+                d.azimuth_deg = 0;
+                d.elevation_deg = 10;
+                d.distance = 1.25;
+            }
+            cli_table *t = &r->renders[r->render_count];
+            glint_image_diff diffs[GLINT_MODEL_COUNT];
+            int status = cli_compare(r->cmd, d, render_scenes[s], &models, path, CLI_FORMAT_HTML,
+                                     t, diffs);
+            cli_table csv_table;
+            if (!status && cli_compare_table(&models, diffs, CLI_FORMAT_CSV, &csv_table)) {
+                cli_table_free(&csv_table);
+                status = cli_fail(r->cmd, "out of memory");
+            } else if (!status) {
+                glint_atomic_file out;
+                glint_error err;
+                if (glint_atomic_open(&out, csv_path, &err) != GLINT_OK) {
+                    status = cli_fail(r->cmd, "%s", err.message);
+                } else {
+                    cli_table_print(&csv_table, CLI_FORMAT_CSV, out.file);
+                    if (glint_atomic_commit(&out, &err) != GLINT_OK)
+                        status = cli_fail(r->cmd, "%s", err.message);
+                }
+                cli_table_free(&csv_table);
+            }
+            free(path);
+            free(csv_path);
+            if (status)
+                return status;
+            r->render_count++;
+        }
     return 0;
 }
 
@@ -497,6 +562,26 @@ static int write_index(report *r)
         out.error = ENOMEM;
     cli_table_free(&t);
 
+    fputs("<h2 id=\"renders\">Rendered</h2>\n"
+          "<p>The teapot and the chart (a sphere per exponent) under every model, phong "
+          "first; under each render its error map against phong, |model - phong| in 8-bit "
+          "sRGB on one colour scale per sheet. The tables give, over the object's pixels: "
+          "PSNR and SSIM against phong, the largest difference and the share of pixels off "
+          "by more than 1/255, and the area where the specular term is visible (above 1/255) "
+          "relative to phong's: the paper's bloom zone, measured.</p>\n",
+          to);
+    for (int s = 0, i = 0; s < 2; s++)
+        for (int k = 0; k < 3 && i < r->render_count; k++, i++) {
+            fprintf(to, "<figure id=\"compare-%s-n%g\">\n<a href=\"compare-%s-n%g.png\">"
+                        "<img src=\"compare-%s-n%g.png\" alt=\"%s at n = %g under every model\">"
+                        "</a>\n<figcaption><b>%s, n = %g.</b> <span class=\"files\">"
+                        "<a href=\"compare-%s-n%g.csv\">CSV</a></span></figcaption>\n</figure>\n",
+                    render_scenes[s], render_n[k], render_scenes[s], render_n[k], render_scenes[s],
+                    render_n[k], render_scenes[s], render_n[k], render_scenes[s], render_n[k],
+                    render_scenes[s], render_n[k]);
+            cli_table_print(&r->renders[i], CLI_FORMAT_HTML, to);
+        }
+
     fputs("<h2 id=\"files\">Files</h2>\n<ul>\n", to);
     const char *tables[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md"};
     for (size_t i = 0; i < 4; i++)
@@ -534,7 +619,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
     r.progress = isatty(STDERR_FILENO);
-    r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + 1;
+    r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 1;
     int status = make_folder(cmd, r.dir);
     if (!status)
         status = compute(&r);
@@ -549,9 +634,13 @@ static int run(const cli_command *cmd, int argc, char **argv)
     if (!status)
         status = write_figures(&r);
     if (!status)
+        status = write_renders(&r);
+    if (!status)
         status = write_index(&r);
     if (!status)
         printf("%s/index.html\n", r.dir);
+    for (int i = 0; i < r.render_count; i++)
+        cli_table_free(&r.renders[i]);
     free(r.metrics);
     free(r.reference);
     free(r.fits);

@@ -25,6 +25,7 @@ const cli_command *const cli_commands[] = {
     &cli_cmd_error,
     &cli_cmd_fit,
     &cli_cmd_plot,
+    &cli_cmd_render,
     &cli_cmd_report,
     &cli_cmd_help,
 };

@@ -119,10 +119,17 @@ typedef struct glint_render_desc {
     glint_vec3 diffuse, specular;
     double ambient;
     glint_geometry geometry;
-    int normalize; /* scale the lobe so that its energy equals cos^n's */
-    int ssaa;      /* samples per side; 0: 1 */
+    int normalize; /* scale the lobe by 1 / energy_ratio: the same total light as cos^n */
+    int ssaa;      /* samples per side, 1 to 8; 0: 1 */
     unsigned threads; /* 0: every core */
+    /* Optional: called from the calling thread now and then with the
+     * tiles done so far, last with done == total. */
+    void (*progress)(size_t done, size_t total, void *ctx);
+    void *progress_ctx;
 } glint_render_desc;
+
+/* The background's linear value, the same in every render. */
+#define GLINT_RENDER_BACKGROUND 0.012f
 
 /* Linear RGB, row by row from the top; plus, per pixel, the specular term
  * (the lobe's value before colour and light, the largest over the lights)
@@ -135,6 +142,10 @@ typedef struct glint_frame {
 } glint_frame;
 
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
+/* Where a world point lands in the image of desc, in pixels from the top
+ * left (for labels). GLINT_ERR_DOMAIN when it is behind the camera. */
+glint_result glint_render_project(const glint_render_desc *desc, glint_vec3 p, double *x, double *y,
+                                  glint_error *err);
 void glint_frame_free(glint_frame *frame);
 
 #endif

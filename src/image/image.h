@@ -1,0 +1,84 @@
+/* image.h — images out of glint: 8-bit sRGB PNG (libspng), linear float
+ * PFM, and the conversions between linear light and sRGB.
+ *
+ *     uint8_t *rgb8 = malloc(3 * w * h);
+ *     glint_image_encode_srgb(linear_rgb, w, h, rgb8);
+ *     if (glint_image_write_png("out.png", w, h, rgb8, &err) != GLINT_OK) ...
+ *
+ * Writes are atomic (src/io/atomic.h): a failure leaves no file. Buffers
+ * are the caller's.
+ */
+#ifndef GLINT_IMAGE_H
+#define GLINT_IMAGE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "glint/result.h"
+
+/* The sRGB transfer function of a linear value, clamped to [0, 1], and its
+ * 8-bit code (rounded). */
+double glint_srgb_encode(double linear);
+uint8_t glint_srgb_byte(double linear);
+double glint_srgb_decode(double encoded);
+
+/* 3 * width * height linear floats to as many sRGB bytes. */
+void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8);
+
+/* 8-bit RGB (3 bytes a pixel, rows from the top). */
+glint_result glint_image_write_png(const char *path, int width, int height, const uint8_t *rgb8,
+                                   glint_error *err);
+/* Little-endian colour PFM ("PF", scale -1), rows from the bottom as the
+ * format wants; the buffer is given from the top. */
+glint_result glint_image_write_pfm(const char *path, int width, int height,
+                                   const float *linear_rgb, glint_error *err);
+
+/* Reads an 8-bit RGB PNG (any PNG, converted to RGB8); *rgb8 is malloc'ed
+ * and the caller's to free. */
+glint_result glint_image_read_png(const char *path, int *width, int *height, uint8_t **rgb8,
+                                  glint_error *err);
+
+/* ---- comparing two renders of the same scene ---- */
+
+typedef struct glint_image_diff {
+    double psnr_db;       /* over the object's pixels, 8-bit sRGB; INFINITY when equal */
+    double ssim;          /* luminance SSIM (11x11 Gaussian, sigma 1.5), mean over windows
+                             centred on the object */
+    double max_abs_diff;  /* largest channel difference, in 1/255 units */
+    double pct_pixels_off; /* % of object pixels off by more than 1/255 in a channel */
+    double highlight_area_ratio; /* pixels whose specular term exceeds 1/255, over the
+                                    reference's count (NAN when it has none) */
+} glint_image_diff;
+
+/* a and b: 8-bit sRGB, 3 bytes a pixel; spec_a, spec_b: the specular terms;
+ * object: nonzero where the reference covers the pixel. */
+void glint_image_compare(const uint8_t *ref, const uint8_t *img, const float *spec_ref,
+                         const float *spec_img, const uint8_t *object, int width, int height,
+                         glint_image_diff *out);
+
+/* The false-colour scale of the error maps (viridis): t in [0, 1]. */
+void glint_false_colour(double t, uint8_t rgb[3]);
+/* Per pixel, the largest channel difference of img from ref, in 1/255
+ * units, through the false-colour scale from 0 to scale_max. */
+void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
+                           double scale_max, uint8_t *out);
+
+/* One column of the comparison sheet. tiles[0] is the reference; every
+ * error map is against it. */
+typedef struct glint_montage_tile {
+    const char *label;
+    const uint8_t *render; /* w x h, 8-bit sRGB */
+} glint_montage_tile;
+
+/* The sheet as a PNG: a labelled column per tile, render above error map,
+ * the colour bar below. */
+glint_result glint_montage_write(const char *path, const glint_montage_tile *tiles, size_t count,
+                                 int w, int h, const char *title, double scale_max,
+                                 glint_error *err);
+
+/* Draws each text centred on x[i] with its top at y[i] (pixels), light on
+ * the dark background, into the 8-bit sRGB image. */
+void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *const *text,
+                             const double *x, const double *y, size_t count, double font_px);
+
+#endif

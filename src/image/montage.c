@@ -1,0 +1,190 @@
+/* The comparison sheet: a labelled column per model, its render above its
+ * error map against the reference, and one colour bar for every map. Drawn
+ * with cairo, written through libspng. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cairo.h>
+
+#include "../common/error.h"
+#include "image.h"
+
+/* Viridis at five stops (van der Walt and Smith, matplotlib, 2015): dark
+ * blue for no error, yellow for the scale's top; perceptually even. */
+static const double stops[5][3] = {
+    {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37},
+};
+
+void glint_false_colour(double t, uint8_t rgb[3])
+{
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    double x = t * 4;
+    int i = x >= 4 ? 3 : (int)x;
+    double f = x - i;
+    for (int k = 0; k < 3; k++)
+        rgb[k] = (uint8_t)floor(stops[i][k] + f * (stops[i + 1][k] - stops[i][k]) + 0.5);
+}
+
+void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
+                           double scale_max, uint8_t *out)
+{
+    size_t pixels = (size_t)width * (size_t)height;
+    for (size_t i = 0; i < pixels; i++) {
+        int worst = 0;
+        for (int k = 0; k < 3; k++) {
+            int d = abs((int)ref[3 * i + (size_t)k] - (int)img[3 * i + (size_t)k]);
+            worst = d > worst ? d : worst;
+        }
+        glint_false_colour(worst / scale_max, &out[3 * i]);
+    }
+}
+
+static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
+{
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)
+        return s;
+    cairo_surface_flush(s);
+    unsigned char *data = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    for (int y = 0; y < h; y++) {
+        uint32_t *row = (uint32_t *)(void *)(data + (size_t)y * (size_t)stride);
+        for (int x = 0; x < w; x++) {
+            const uint8_t *p = &rgb[3 * ((size_t)y * (size_t)w + (size_t)x)];
+            row[x] = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
+        }
+    }
+    cairo_surface_mark_dirty(s);
+    return s;
+}
+
+static void text_centred(cairo_t *cr, const char *s, double cx, double y)
+{
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s, &e);
+    cairo_move_to(cr, cx - e.width / 2 - e.x_bearing, y);
+    cairo_show_text(cr, s);
+}
+
+glint_result glint_montage_write(const char *path, const glint_montage_tile *tiles, size_t count,
+                                 int w, int h, const char *title, double scale_max,
+                                 glint_error *err)
+{
+    const int gap = 8, label = 26, bar = 18, bar_labels = 34;
+    int top = title ? 34 : 8;
+    int width = (int)count * (w + gap) + gap;
+    int height = top + label + 2 * h + gap + 8 + bar + bar_labels;
+    if (width > 32767 || height > 32767)
+        return glint__fail(err, GLINT_ERR_DOMAIN, "cannot write '%s': a sheet of %dx%d is too large",
+                           path, width, height);
+    cairo_surface_t *sheet = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+    cairo_t *cr = cairo_create(sheet);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    if (title) {
+        cairo_set_font_size(cr, 16);
+        text_centred(cr, title, width / 2.0, 24);
+    }
+    uint8_t *map = malloc(3 * (size_t)w * (size_t)h);
+    for (size_t i = 0; i < count && map; i++) {
+        double x0 = gap + (double)i * (w + gap);
+        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+        cairo_set_font_size(cr, 13);
+        text_centred(cr, tiles[i].label, x0 + w / 2.0, top + 17);
+        cairo_surface_t *img = surface_of(tiles[i].render, w, h);
+        cairo_set_source_surface(cr, img, x0, top + label);
+        cairo_paint(cr);
+        cairo_surface_destroy(img);
+        glint_image_error_map(tiles[0].render, tiles[i].render, w, h, scale_max, map);
+        cairo_surface_t *err_img = surface_of(map, w, h);
+        cairo_set_source_surface(cr, err_img, x0, top + label + h + gap);
+        cairo_paint(cr);
+        cairo_surface_destroy(err_img);
+    }
+    /* The colour bar, under the maps, in 1/255 units. */
+    double by = top + label + 2 * h + gap + 8, bx0 = gap, bx1 = width - gap;
+    for (int x = (int)bx0; x < (int)bx1; x++) {
+        uint8_t c[3];
+        glint_false_colour((x - bx0) / (bx1 - bx0 - 1), c);
+        cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+        cairo_rectangle(cr, x, by, 1, bar);
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 11);
+    for (int k = 0; k <= 4; k++) {
+        char buf[32];
+        snprintf(buf, sizeof buf, "%g", scale_max * k / 4);
+        double x = bx0 + (bx1 - bx0) * k / 4;
+        cairo_move_to(cr, x, by + bar);
+        cairo_line_to(cr, x, by + bar + 4);
+        cairo_stroke(cr);
+        text_centred(cr, buf, fmin(fmax(x, bx0 + 8), bx1 - 8), by + bar + 16);
+    }
+    text_centred(cr, "|model - phong| per pixel, largest channel, in 1/255 (8-bit sRGB)",
+                 width / 2.0, by + bar + 31);
+    cairo_destroy(cr);
+    cairo_surface_flush(sheet);
+    glint_result r = GLINT_OK;
+    uint8_t *rgb = malloc(3 * (size_t)width * (size_t)height);
+    if (!map || !rgb || cairo_surface_status(sheet) != CAIRO_STATUS_SUCCESS) {
+        r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+    } else {
+        const unsigned char *data = cairo_image_surface_get_data(sheet);
+        int stride = cairo_image_surface_get_stride(sheet);
+        for (int y = 0; y < height; y++) {
+            const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+            for (int x = 0; x < width; x++) {
+                uint8_t *p = &rgb[3 * ((size_t)y * (size_t)width + (size_t)x)];
+                p[0] = (uint8_t)(row[x] >> 16);
+                p[1] = (uint8_t)(row[x] >> 8);
+                p[2] = (uint8_t)row[x];
+            }
+        }
+        r = glint_image_write_png(path, width, height, rgb, err);
+    }
+    free(rgb);
+    free(map);
+    cairo_surface_destroy(sheet);
+    return r;
+}
+
+void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *const *text,
+                             const double *x, const double *y, size_t count, double font_px)
+{
+    if (!count)
+        return;
+    cairo_surface_t *s = surface_of(rgb8, width, height);
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        return;
+    }
+    cairo_t *cr = cairo_create(s);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, font_px);
+    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+    for (size_t i = 0; i < count; i++) {
+        cairo_font_extents_t fe;
+        cairo_font_extents(cr, &fe);
+        text_centred(cr, text[i], x[i], y[i] + fe.ascent);
+    }
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    const unsigned char *data = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    for (int yy = 0; yy < height; yy++) {
+        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)yy * (size_t)stride);
+        for (int xx = 0; xx < width; xx++) {
+            uint8_t *p = &rgb8[3 * ((size_t)yy * (size_t)width + (size_t)xx)];
+            p[0] = (uint8_t)(row[xx] >> 16);
+            p[1] = (uint8_t)(row[xx] >> 8);
+            p[2] = (uint8_t)row[xx];
+        }
+    }
+    cairo_surface_destroy(s);
+}

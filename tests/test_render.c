@@ -1,0 +1,348 @@
+/* The renderer against what a sphere must look like, computed here: where
+ * its highlight is and how bright, how large its silhouette is, what
+ * changes with the model, and that threads do not change a bit. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "glint/lobe.h"
+#include "image.h"
+#include "render.h"
+
+#ifndef GLINT_TEST_SOURCE_DIR
+#define GLINT_TEST_SOURCE_DIR "."
+#endif
+
+#define PI 3.14159265358979323846
+
+typedef struct v3 {
+    double x, y, z;
+} v3;
+static v3 mk(double x, double y, double z) { return (v3){x, y, z}; }
+static v3 plus(v3 a, v3 b) { return mk(a.x + b.x, a.y + b.y, a.z + b.z); }
+static v3 minus(v3 a, v3 b) { return mk(a.x - b.x, a.y - b.y, a.z - b.z); }
+static v3 times(v3 a, double s) { return mk(a.x * s, a.y * s, a.z * s); }
+static double dotp(v3 a, v3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static v3 unit(v3 a) { return times(a, 1.0 / sqrt(dotp(a, a))); }
+
+enum { W = 161, H = 121 };
+static const double FOV = 40.0, DIST = 3.0;
+
+static glint_mesh sphere;
+static double radius;
+static v3 centre;
+
+static int setup(void **state)
+{
+    (void)state;
+    glint_error err;
+    if (glint_scene_build("sphere", &sphere, &err) != GLINT_OK) {
+        fprintf(stderr, "%s\n", err.message);
+        return -1;
+    }
+    glint_vec3 c;
+    glint_mesh_bounds(&sphere, &c, &radius);
+    centre = mk(c.x, c.y, c.z);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    glint_mesh_free(&sphere);
+    return 0;
+}
+
+/* The camera at azimuth 0, elevation 0: on +z, looking down -z, y up. */
+static v3 eye(void) { return plus(centre, mk(0, 0, DIST * radius)); }
+
+static double focal(void) { return 0.5 * H / tan(0.5 * FOV * PI / 180.0); }
+
+static glint_render_desc desc_for(glint_model_id model, v3 light)
+{
+    glint_render_desc d = {
+        .mesh = &sphere, .width = W, .height = H, .model = model, .n = 50,
+        .camera_set = 1, .azimuth_deg = 0, .elevation_deg = 0, .distance = DIST, .fov_deg = FOV,
+        .light_count = 1, .material_set = 1, .ambient = 0.05, .threads = 1,
+    };
+    d.lights[0] = (glint_light){.kind = GLINT_LIGHT_DIRECTIONAL,
+                                .v = {light.x, light.y, light.z}, .color = {1, 1, 1},
+                                .intensity = 1};
+    d.diffuse = (glint_vec3){0.4, 0.3, 0.2};
+    d.specular = (glint_vec3){1, 1, 1};
+    return d;
+}
+
+/* The ray through pixel (x, y)'s centre meets the unit-radius sphere at P
+ * (returns 0 if it misses). */
+static int hit(double px, double py, v3 *p)
+{
+    v3 dir = unit(mk((px - 0.5 * W) / focal(), -(py - 0.5 * H) / focal(), -1.0));
+    v3 o = minus(eye(), centre);
+    double b = dotp(o, dir), c = dotp(o, o) - radius * radius, disc = b * b - c;
+    if (disc < 0)
+        return 0;
+    *p = plus(eye(), times(dir, -b - sqrt(disc)));
+    return 1;
+}
+
+static void highlight_where_the_normal_bisects_light_and_view(void **state)
+{
+    (void)state;
+    v3 l = unit(mk(-0.4, 0.5, 1.0));
+    glint_render_desc d = desc_for(GLINT_MODEL_PHONG, l);
+    glint_frame f;
+    glint_error err;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_OK);
+
+    /* The point whose normal bisects L and V (V depends on the point). */
+    v3 n = l;
+    for (int it = 0; it < 100; it++) {
+        v3 p = plus(centre, times(n, radius));
+        n = unit(plus(l, unit(minus(eye(), p))));
+    }
+    v3 p = minus(plus(centre, times(n, radius)), eye());
+    double sx = 0.5 * W + focal() * p.x / -p.z, sy = 0.5 * H - focal() * p.y / -p.z;
+
+    size_t best = 0;
+    for (size_t i = 1; i < (size_t)W * H; i++)
+        if (f.specular[i] > f.specular[best])
+            best = i;
+    double bx = (double)(best % W) + 0.5, by = (double)(best / W) + 0.5;
+    if (hypot(bx - sx, by - sy) > 1.5)
+        fail_msg("brightest specular pixel at (%g, %g), the bisecting normal projects to (%g, %g)",
+                 bx, by, sx, sy);
+
+    /* That pixel's value, shaded here from the exact sphere. */
+    v3 q;
+    assert_true(hit(bx, by, &q));
+    v3 nq = unit(minus(q, centre)), vq = unit(minus(eye(), q));
+    double nl = dotp(nq, l), nh = dotp(nq, unit(plus(l, vq)));
+    double spec = glint_phong_f64(nh, 50);
+    if (fabs(f.specular[best] - spec) > 2e-3)
+        fail_msg("specular %.6f, the exact sphere gives %.6f", f.specular[best], spec);
+    double want[3] = {0.05 * 0.4 + 0.4 * nl + spec, 0.05 * 0.3 + 0.3 * nl + spec,
+                      0.05 * 0.2 + 0.2 * nl + spec};
+    for (int k = 0; k < 3; k++)
+        if (fabs(f.rgb[3 * best + (size_t)k] - want[k]) > 3e-3)
+            fail_msg("channel %d: %.6f, the shading formula gives %.6f", k, f.rgb[3 * best + (size_t)k],
+                     want[k]);
+    glint_frame_free(&f);
+}
+
+static void silhouette_matches_the_projected_disc(void **state)
+{
+    (void)state;
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK, unit(mk(0, 0, 1)));
+    glint_frame f;
+    assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+    size_t covered = 0, exact = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            v3 p;
+            covered += f.coverage[(size_t)y * W + (size_t)x] >= 128;
+            exact += hit(x + 0.5, y + 0.5, &p);
+        }
+    /* The disc's area in closed form: a sphere seen from distance D has the
+     * angular radius asin(r / D). */
+    double rpx = focal() * tan(asin(1.0 / DIST));
+    double area = PI * rpx * rpx;
+    if (fabs((double)covered - area) > 2 * PI * rpx * 0.75 + 0.01 * area)
+        fail_msg("%zu covered pixels, the disc has %.1f", covered, area);
+    if (fabs((double)covered - (double)exact) > 2 * PI * rpx * 0.5)
+        fail_msg("%zu covered pixels, %zu pixel centres hit the exact sphere", covered, exact);
+    glint_frame_free(&f);
+}
+
+static void the_model_changes_only_the_specular_term(void **state)
+{
+    (void)state;
+    v3 l = unit(mk(0.3, 0.4, 1.0));
+    glint_render_desc d = desc_for(GLINT_MODEL_PHONG, l);
+    glint_frame ref;
+    assert_int_equal(glint_render(&d, &ref, NULL), GLINT_OK);
+    for (int id = 1; id < GLINT_MODEL_COUNT; id++) {
+        d.model = (glint_model_id)id;
+        glint_frame f;
+        assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+        assert_memory_equal(f.coverage, ref.coverage, (size_t)W * H);
+        size_t differ = 0;
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            double ds = (double)f.specular[i] - ref.specular[i];
+            differ += fabs(ds) > 1e-3;
+            for (int k = 0; k < 3; k++) {
+                double dc = (double)f.rgb[3 * i + (size_t)k] - ref.rgb[3 * i + (size_t)k];
+                if (fabs(dc - ds) > 1e-5)
+                    fail_msg("%s pixel %zu channel %d: colour moved %.7f, specular %.7f",
+                             glint_model_get(d.model)->name, i, k, dc, ds);
+            }
+        }
+        assert_true(differ > 20); /* and the specular term did change */
+        glint_frame_free(&f);
+    }
+    glint_frame_free(&ref);
+}
+
+static void threads_do_not_change_a_bit(void **state)
+{
+    (void)state;
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK_MOD, unit(mk(-0.2, 0.6, 1.0)));
+    d.ssaa = 3;
+    glint_frame one, two;
+    assert_int_equal(glint_render(&d, &one, NULL), GLINT_OK);
+    d.threads = 2;
+    assert_int_equal(glint_render(&d, &two, NULL), GLINT_OK);
+    assert_memory_equal(one.rgb, two.rgb, 3 * sizeof(float) * W * H);
+    assert_memory_equal(one.specular, two.specular, sizeof(float) * W * H);
+    assert_memory_equal(one.coverage, two.coverage, (size_t)W * H);
+    glint_frame_free(&one);
+    glint_frame_free(&two);
+}
+
+static void bad_descriptions_are_refused(void **state)
+{
+    (void)state;
+    glint_render_desc d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    glint_frame f;
+    glint_error err;
+    d.width = 0;
+    d.height = -3;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "size"));
+    d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    d.width = GLINT_RENDER_MAX_SIZE + 1;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
+    d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    d.ssaa = 9;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
+    d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    d.n = -2;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
+    d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    d.lights[0].v = (glint_vec3){0, 0, 0};
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
+    d = desc_for(GLINT_MODEL_COUNT, unit(mk(0, 0, 1)));
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_UNKNOWN_MODEL);
+    glint_mesh empty = {0};
+    d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    d.mesh = &empty;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_INVALID);
+    assert_null(f.rgb);
+}
+
+
+/* ---- golden images ---- */
+
+/* Renders the scene small and odd-sized with a fixed camera and light and
+ * compares with tests/golden/render_NAME.png: mean difference under 0.5
+ * of 1/255 and at most 0.5 % of the pixels off by more than 8/255 (room
+ * for libm's last bits, not for a changed picture). On failure it writes
+ * NAME.expected.png, .actual.png and .diff.png here and says how to
+ * update; GLINT_UPDATE_GOLDEN=1 rewrites the golden. */
+static void check_golden(const char *name, const char *scene_or_file, glint_model_id model)
+{
+    glint_mesh mesh;
+    glint_error err;
+    glint_result r = glint_scene_exists(scene_or_file) ? glint_scene_build(scene_or_file, &mesh, &err)
+                                                       : glint_mesh_load(scene_or_file, &mesh, &err);
+    if (r != GLINT_OK)
+        fail_msg("%s: %s", name, err.message);
+    glint_render_desc d = {.mesh = &mesh, .width = 61, .height = 47, .model = model, .n = 30,
+                           .camera_set = 1, .azimuth_deg = 35, .elevation_deg = 25, .distance = 2.6,
+                           .ssaa = 2, .threads = 2};
+    glint_frame f;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_OK);
+    uint8_t *got = malloc(3 * 61 * 47);
+    glint_image_encode_srgb(f.rgb, 61, 47, got);
+    glint_frame_free(&f);
+    glint_mesh_free(&mesh);
+    char golden[512], out[600];
+    snprintf(golden, sizeof golden, "%s/golden/render_%s.png", GLINT_TEST_SOURCE_DIR, name);
+    if (getenv("GLINT_UPDATE_GOLDEN")) {
+        assert_int_equal(glint_image_write_png(golden, 61, 47, got, &err), GLINT_OK);
+        free(got);
+        return;
+    }
+    int w = 0, h = 0;
+    uint8_t *want = NULL;
+    if (glint_image_read_png(golden, &w, &h, &want, &err) != GLINT_OK || w != 61 || h != 47) {
+        free(got);
+        free(want);
+        fail_msg("%s: no usable golden image (%s); create it with GLINT_UPDATE_GOLDEN=1", name,
+                 err.message);
+    }
+    double sum = 0;
+    size_t off = 0;
+    uint8_t *diff = malloc(3 * 61 * 47);
+    for (size_t i = 0; i < 3 * 61 * 47; i++) {
+        int dd = abs((int)got[i] - (int)want[i]);
+        sum += dd;
+        diff[i] = (uint8_t)(dd * 8 > 255 ? 255 : dd * 8);
+    }
+    for (size_t p = 0; p < 61 * 47; p++) {
+        int worst = 0;
+        for (int k = 0; k < 3; k++) {
+            int dd = abs((int)got[3 * p + (size_t)k] - (int)want[3 * p + (size_t)k]);
+            worst = dd > worst ? dd : worst;
+        }
+        off += worst > 8;
+    }
+    double mean = sum / (3.0 * 61 * 47), share = (double)off / (61.0 * 47);
+    if (mean > 0.5 || share > 0.005) {
+        snprintf(out, sizeof out, "%s.expected.png", name);
+        glint_image_write_png(out, 61, 47, want, NULL);
+        snprintf(out, sizeof out, "%s.actual.png", name);
+        glint_image_write_png(out, 61, 47, got, NULL);
+        snprintf(out, sizeof out, "%s.diff.png", name);
+        glint_image_write_png(out, 61, 47, diff, NULL);
+        free(got);
+        free(want);
+        free(diff);
+        fail_msg("%s: mean difference %.3f/255, %.2f %% of pixels off by more than 8/255; wrote "
+                 "%s.expected.png, .actual.png and .diff.png here. If the change is meant, "
+                 "update with GLINT_UPDATE_GOLDEN=1 build/tests/test_render",
+                 name, mean, 100 * share, name);
+    }
+    free(got);
+    free(want);
+    free(diff);
+}
+
+static void sphere_matches_its_golden_image(void **state)
+{
+    (void)state;
+    check_golden("sphere", "sphere", GLINT_MODEL_SCHLICK_MOD);
+}
+
+static void teapot_matches_its_golden_image(void **state)
+{
+    (void)state;
+    check_golden("teapot", "teapot", GLINT_MODEL_SCHLICK);
+}
+
+static void imported_obj_matches_its_golden_image(void **state)
+{
+    (void)state;
+    check_golden("egg", GLINT_TEST_SOURCE_DIR "/data/egg.obj", GLINT_MODEL_SG);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(highlight_where_the_normal_bisects_light_and_view),
+        cmocka_unit_test(silhouette_matches_the_projected_disc),
+        cmocka_unit_test(the_model_changes_only_the_specular_term),
+        cmocka_unit_test(threads_do_not_change_a_bit),
+        cmocka_unit_test(bad_descriptions_are_refused),
+        cmocka_unit_test(sphere_matches_its_golden_image),
+        cmocka_unit_test(teapot_matches_its_golden_image),
+        cmocka_unit_test(imported_obj_matches_its_golden_image),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}

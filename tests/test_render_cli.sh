@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# glint render and glint compare as a user runs them: images of the size
+# asked for, the same bytes for any thread count, compare's table against
+# what it must say, and every bad input with its message, its exit status
+# and no file left behind.
+#   test_render_cli.sh GLINT_BINARY
+set -u
+glint=$1
+case $glint in /*) ;; *) glint=$PWD/$glint ;; esac
+. "$(dirname "$0")/lib.sh"
+work=$tmp/work
+mkdir "$work"
+cd "$work" || exit 1
+
+left() { (cd "$work" && find . -mindepth 1 | sed 's|^\./||' | sort | tr '\n' ' '); }
+after_error() {
+    [ -z "$(left)" ] || fail "glint $*: left files behind: $(left)"
+    rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null
+}
+png_size() {
+    od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216 + $2*65536 + $3*256 + $4, $5*16777216 + $6*65536 + $7*256 + $8 }'
+}
+
+# ---- render ---------------------------------------------------------------------
+for scene in sphere torus teapot chart; do
+    run render "$scene" --size 61x47 -o "$scene.png"
+    [ "$rc" -eq 0 ] || fail "render $scene: exit $rc: $err"
+    [ -z "$out$err" ] || fail "render $scene: printed '$out$err'"
+    [ "$(png_size "$scene.png")" = "61 47" ] || fail "render $scene: size $(png_size "$scene.png")"
+done
+run render sphere --size 97x61 -m sg -n 200 --ssaa 2 -j 1 -o one.png --pfm one.pfm
+[ "$rc" -eq 0 ] || fail "render -j 1: $err"
+run render sphere --size 97x61 -m sg -n 200 --ssaa 2 -j 2 -o two.png --pfm two.pfm
+[ "$rc" -eq 0 ] || fail "render -j 2: $err"
+cmp -s one.png two.png || fail "render: 1 and 2 threads give different PNGs"
+cmp -s one.pfm two.pfm || fail "render: 1 and 2 threads give different PFMs"
+[ "$(head -c 3 one.pfm | od -An -c | tr -d ' ')" = 'PF\n' ] || fail "PFM header"
+[ "$(sed -n 2p one.pfm)" = "97 61" ] || fail "PFM size: $(sed -n 2p one.pfm)"
+# header + 97 * 61 pixels * 3 floats * 4 bytes
+hdr=$(head -3 one.pfm | wc -c)
+[ "$(stat -c %s one.pfm)" -eq $((hdr + 97 * 61 * 12)) ] || fail "PFM length $(stat -c %s one.pfm)"
+rm -f ./*
+
+# a mesh file
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >tet.obj
+run render tet.obj --size 64x48 -o tet.png
+[ "$rc" -eq 0 ] && [ -s tet.png ] || fail "render tet.obj: $rc $err"
+rm -f ./*
+
+# ---- bad input ------------------------------------------------------------------
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/tri.obj"
+: >"$tmp/empty.obj"
+printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/nan.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n' >"$tmp/lines.obj"
+head -c 300 /dev/urandom >"$tmp/garbage.stl"
+expect_error 1 "missing.obj" render "$tmp/missing.obj" -o x.png
+expect_error 1 "empty.obj" render "$tmp/empty.obj" -o x.png
+expect_error 1 "nan.obj" render "$tmp/nan.obj" -o x.png
+expect_error 1 "lines.obj" render "$tmp/lines.obj" -o x.png
+expect_error 1 "garbage.stl" render "$tmp/garbage.stl" -o x.png
+expect_error 2 "each side must be 1 to 16384" render sphere --size 0x10 -o x.png
+expect_error 2 "each side must be 1 to 16384" render sphere --size 20000x10 -o x.png
+expect_error 2 "not WxH" render sphere --size 10 -o x.png
+expect_error 2 "unknown model 'nope' \(valid: phong" render sphere -m nope -o x.png
+expect_error 2 "exponent n = nan" render sphere -n nan -o x.png
+expect_error 2 "exponent n = -5" render sphere -n -5 -o x.png
+expect_error 2 "missing -o" render sphere
+expect_error 2 "must end in .png" render sphere -o x.jpg
+expect_error 2 "expected dir:X,Y,Z or point:X,Y,Z" render sphere --light up:1,2,3 -o x.png
+expect_error 2 "length 0" render sphere --light dir:0,0,0 -o x.png
+expect_error 2 "expected 3 finite numbers" render sphere --camera 1,2 -o x.png
+expect_error 2 "distance must be > 0" render sphere --camera 1,2,0 -o x.png
+expect_error 2 "a whole number from 1 to 8" render sphere --ssaa 9 -o x.png
+expect_error 2 "unknown geometry" render sphere --geometry cook -o x.png
+expect_error 1 "cannot write '$work/no/such/x.png'" render sphere --size 16x16 -o "$work/no/such/x.png"
+expect_error 2 "unexpected argument" render sphere torus -o x.png
+
+# ---- compare --------------------------------------------------------------------
+run compare sphere --size 81x61 -n 50 -m schlick -m schlick2 -o sheet.png --format csv
+[ "$rc" -eq 0 ] || fail "compare: exit $rc: $err"
+[ "$(head -1 <<<"$out")" = "model,psnr_db,ssim,max_abs_diff,pct_pixels_off,highlight_area_ratio" ] ||
+    fail "compare csv header: $(head -1 <<<"$out")"
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' ' ')" = "phong schlick schlick2 " ] ||
+    fail "compare rows: $out"
+ref=$(sed -n 2p <<<"$out")
+[ "$ref" = "phong,inf,1,0,0,1" ] || fail "the reference against itself: $ref"
+ps=$(awk -F, '$1 == "schlick" { print $2 }' <<<"$out")
+p2=$(awk -F, '$1 == "schlick2" { print $2 }' <<<"$out")
+awk -v a="$ps" -v b="$p2" 'BEGIN { exit !(a + 0 < b + 0 && a + 0 > 0) }' ||
+    fail "at n = 50 schlick's PSNR ($ps) should be finite and below schlick2's ($p2)"
+ha=$(awk -F, '$1 == "schlick" { print $6 }' <<<"$out")
+awk -v a="$ha" 'BEGIN { exit !(a + 0 > 1) }' || fail "schlick's highlight should be larger than phong's: $ha"
+[ -s sheet.png ] || fail "compare wrote no sheet"
+run compare sphere --size 81x61 -o sheet.png --format json
+[ "$(jq length <<<"$out")" = 5 ] || fail "compare json: every model: $out"
+[ "$(jq -r '.[0].psnr_db' <<<"$out")" = null ] || fail "compare json: inf as null"
+rm -f ./*
+expect_error 2 "missing -o" compare sphere
+expect_error 2 "unknown model" compare sphere -m nope -o x.png
+expect_error 1 "missing.ply" compare "$tmp/missing.ply" -o x.png
+
+finish "render cli"
