@@ -95,7 +95,8 @@ target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 # ---- render (internal to the tool: not installed) --------------------------
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 set(GLINT_RENDER_SOURCES
-  src/render/mesh.c)
+  src/render/mesh.c
+  src/render/scenes.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
 target_include_directories(glint_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
 target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP m)
