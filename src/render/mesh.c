@@ -19,21 +19,28 @@
 
 /* ---- grouping by position ----------------------------------------------------- */
 
-typedef struct keyed_position {
-    glint_vec3 p;
+typedef struct keyed_vertex {
+    glint_vec3 p, n;
     uint32_t index;
-} keyed_position;
+} keyed_vertex;
 
-static int compare_positions(const void *pa, const void *pb)
+static int compare_doubles(double a, double b)
 {
-    const keyed_position *a = pa, *b = pb;
-    if (a->p.x != b->p.x)
-        return a->p.x < b->p.x ? -1 : 1;
-    if (a->p.y != b->p.y)
-        return a->p.y < b->p.y ? -1 : 1;
-    if (a->p.z != b->p.z)
-        return a->p.z < b->p.z ? -1 : 1;
-    return a->index < b->index ? -1 : a->index > b->index; /* a total order: the same result on every libc */
+    return a < b ? -1 : a > b;
+}
+
+/* By position, then normal, then index: a total order, so that the result
+ * is the same on every libc. */
+static int compare_vertices(const void *pa, const void *pb)
+{
+    const keyed_vertex *a = pa, *b = pb;
+    int c = compare_doubles(a->p.x, b->p.x);
+    c = c ? c : compare_doubles(a->p.y, b->p.y);
+    c = c ? c : compare_doubles(a->p.z, b->p.z);
+    c = c ? c : compare_doubles(a->n.x, b->n.x);
+    c = c ? c : compare_doubles(a->n.y, b->n.y);
+    c = c ? c : compare_doubles(a->n.z, b->n.z);
+    return c ? c : compare_doubles(a->index, b->index);
 }
 
 static uint32_t find_root(uint32_t *parent, uint32_t i)
@@ -62,27 +69,34 @@ static int near(glint_vec3 a, glint_vec3 b, double eps)
     return fabs(a.x - b.x) <= eps && fabs(a.y - b.y) <= eps && fabs(a.z - b.z) <= eps;
 }
 
-int glint__group_positions(const glint_vec3 *positions, size_t count, double eps, uint32_t *rep)
+static int same_normal(glint_vec3 a, glint_vec3 b)
+{
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+int glint__group_vertices(const glint_vec3 *positions, const glint_vec3 *normals, size_t count, double eps,
+                          uint32_t *rep)
 {
     if (count == 0)
         return 1;
-    keyed_position *order = malloc(count * sizeof *order);
+    keyed_vertex *order = malloc(count * sizeof *order);
     if (!order)
         return 0;
     for (size_t i = 0; i < count; i++) {
         order[i].p = positions[i];
+        order[i].n = normals ? normals[i] : glint__v3(0.0, 0.0, 0.0);
         order[i].index = (uint32_t)i;
         rep[i] = (uint32_t)i;
     }
-    qsort(order, count, sizeof *order, compare_positions);
+    qsort(order, count, sizeof *order, compare_vertices);
     for (size_t i = 0; i < count; i++) {
         for (size_t j = i + 1; j < count; j++) {
             if (order[j].p.x - order[i].p.x > eps)
                 break;
-            if (near(order[i].p, order[j].p, eps))
+            if (near(order[i].p, order[j].p, eps) && same_normal(order[i].n, order[j].n))
                 join(rep, order[i].index, order[j].index);
             else if (eps == 0.0)
-                break; /* sorted: equal positions are neighbours */
+                break; /* sorted: equal vertices are neighbours */
         }
     }
     for (size_t i = 0; i < count; i++)
@@ -170,9 +184,71 @@ static int is_stl(const char *path)
            tolower((unsigned char)path[len - 1]) == 'l';
 }
 
+static glint_result not_finite(const char *path, glint_vec3 q, glint_error *err)
+{
+    return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' has a coordinate that is not finite (%g %g %g)", path,
+                       q.x, q.y, q.z);
+}
+
 static int is_triangle_mesh(const struct aiMesh *m)
 {
     return (m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0 && m->mNumFaces > 0;
+}
+
+static glint_result out_of_memory(const char *path, glint_error *err)
+{
+    return glint__fail(err, GLINT_ERR_IO, "cannot import '%s': out of memory", path);
+}
+
+/* Vertices with the same position and normal become one (the readers give
+ * one per face corner, or one per corner and texture coordinate), in the
+ * order of their first use. Done here rather than by assimp's
+ * aiProcess_JoinIdenticalVertices, which folds a NaN vertex into another. */
+static glint_result join_identical(glint_vec3 *positions, glint_vec3 *normals, unsigned char *needs_normal,
+                                   size_t *vertex_count, uint32_t *indices, size_t triangle_count, const char *path,
+                                   glint_error *err)
+{
+    size_t nv = *vertex_count, joined = 0;
+    uint32_t *rep = malloc(nv * sizeof *rep);
+    if (!rep || !glint__group_vertices(positions, normals, nv, 0.0, rep)) {
+        free(rep);
+        return out_of_memory(path, err);
+    }
+    /* rep[v] <= v: new numbers never pass old ones, so the move is in place */
+    for (size_t v = 0; v < nv; v++) {
+        if (rep[v] == v) {
+            positions[joined] = positions[v];
+            normals[joined] = normals[v];
+            needs_normal[joined] = needs_normal[v];
+            rep[v] = (uint32_t)joined++;
+        } else {
+            rep[v] = rep[rep[v]];
+        }
+    }
+    for (size_t i = 0; i < 3 * triangle_count; i++)
+        indices[i] = rep[indices[i]];
+    free(rep);
+    *vertex_count = joined;
+    return GLINT_OK;
+}
+
+/* Smooth normals where the file has none, or a zero or non-finite one. */
+static glint_result fill_normals(const glint_vec3 *positions, glint_vec3 *normals, const unsigned char *needs_normal,
+                                 size_t nv, const uint32_t *indices, size_t nt, const char *path, glint_error *err)
+{
+    uint32_t *rep = malloc(nv * sizeof *rep);
+    glint_vec3 *smooth = malloc(nv * sizeof *smooth);
+    glint_result r = GLINT_OK;
+    if (!rep || !smooth || !glint__group_vertices(positions, NULL, nv, 0.0, rep) ||
+        !glint__smooth_normals(positions, nv, indices, nt, rep, smooth))
+        r = out_of_memory(path, err);
+    else
+        for (size_t v = 0; v < nv; v++)
+            if (needs_normal[v])
+                normals[v] = smooth[v];
+    free(rep);
+    free(smooth);
+    return r;
 }
 
 /* Every triangle mesh of the scene in one: vertices that a triangle uses,
@@ -207,7 +283,7 @@ static glint_result merge_meshes(const struct aiScene *scene, const char *path, 
         free(needs_normal);
         free(indices);
         free(remap);
-        return glint__fail(err, GLINT_ERR_IO, "cannot import '%s': out of memory", path);
+        return out_of_memory(path, err);
     }
 
     size_t nv = 0, nt = 0, missing = 0;
@@ -233,15 +309,15 @@ static glint_result merge_meshes(const struct aiScene *scene, const char *path, 
                     const struct aiVector3D *p = &mesh->mVertices[v];
                     glint_vec3 q = glint__v3(p->x, p->y, p->z);
                     if (!glint__v3_finite(q)) {
-                        r = glint__fail(err, GLINT_ERR_INVALID,
-                                        "mesh file '%s' has a coordinate that is not finite (%g %g %g)", path, q.x,
-                                        q.y, q.z);
+                        r = not_finite(path, q, err);
                         break;
                     }
                     glint_vec3 n = glint__v3(0.0, 0.0, 0.0);
                     if (mesh->mNormals)
                         n = glint__v3(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
                     needs_normal[nv] = !glint__v3_normalize(&n);
+                    if (needs_normal[nv])
+                        n = glint__v3(0.0, 0.0, 0.0); /* a NaN would not sort */
                     missing += needs_normal[nv];
                     remap[v] = (uint32_t)nv;
                     positions[nv] = q;
@@ -255,19 +331,10 @@ static glint_result merge_meshes(const struct aiScene *scene, const char *path, 
     }
     free(remap);
 
-    if (r == GLINT_OK && missing > 0) {
-        uint32_t *rep = malloc(nv * sizeof *rep);
-        glint_vec3 *smooth = malloc(nv * sizeof *smooth);
-        if (!rep || !smooth || !glint__group_positions(positions, nv, 0.0, rep) ||
-            !glint__smooth_normals(positions, nv, indices, nt, rep, smooth))
-            r = glint__fail(err, GLINT_ERR_IO, "cannot import '%s': out of memory", path);
-        else
-            for (size_t v = 0; v < nv; v++)
-                if (needs_normal[v])
-                    normals[v] = smooth[v];
-        free(rep);
-        free(smooth);
-    }
+    if (r == GLINT_OK)
+        r = join_identical(positions, normals, needs_normal, &nv, indices, nt, path, err);
+    if (r == GLINT_OK && missing > 0)
+        r = fill_normals(positions, normals, needs_normal, nv, indices, nt, path, err);
     free(needs_normal);
     if (r != GLINT_OK) {
         free(positions);
@@ -295,14 +362,15 @@ glint_result glint_mesh_load(const char *path, glint_mesh *out, glint_error *err
     if (r != GLINT_OK)
         return r;
 
-    /* Smooth normals are computed here rather than by aiProcess_GenSmoothNormals,
-     * which in assimp 5.2 gives each shared vertex the normal of its last face
-     * (PLY). Points and lines are split off by type and skipped when merging,
-     * so that a file of lines only is reported as having no triangles. */
-    unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                     aiProcess_SortByPType;
+    /* Smooth normals and joined vertices are made here rather than by
+     * aiProcess_GenSmoothNormals (in assimp 5.2 it gives each shared vertex
+     * the normal of its last face: PLY) and aiProcess_JoinIdenticalVertices
+     * (see join_identical). Points and lines are split off by type and
+     * skipped when merging, so that a file of lines only is reported as
+     * having no triangles. */
+    unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType;
     if (is_stl(path))
-        flags |= aiProcess_DropNormals; /* before joining, so that facets share their corners */
+        flags |= aiProcess_DropNormals;
     const struct aiScene *scene = aiImportFile(path, flags);
     if (!scene)
         return glint__fail(err, GLINT_ERR_INVALID, "cannot import mesh file '%s': %s", path, aiGetErrorString());

@@ -1,6 +1,6 @@
 /* Private to src/render: vector arithmetic, and the grouping of vertices by
- * position that the import (smooth normals across split vertices) and the
- * teapot (welding its patches) share. */
+ * position that the import (joining corners, smooth normals) and the teapot
+ * (welding its patches) share. */
 #ifndef GLINT_RENDER_MESH_INTERNAL_H
 #define GLINT_RENDER_MESH_INTERNAL_H
 
@@ -71,19 +71,21 @@ static inline glint_vec3 glint__face_normal(const glint_vec3 *positions, const u
     return glint__v3_cross(glint__v3_sub(b, a), glint__v3_sub(c, a));
 }
 
-/* rep[i] = the smallest index of the vertices at i's position: positions
- * closer than eps in every coordinate are one position, transitively.
- * eps = 0 groups equal positions only, in O(n log n); eps > 0 compares the
- * neighbours within eps in x, which is quadratic where many vertices share
- * an x, so it is meant for the built-in shapes. Positions must be finite.
- * 0 when out of memory. */
-int glint__group_positions(const glint_vec3 *positions, size_t count, double eps, uint32_t *rep);
+/* rep[i] = the smallest index of the vertices that are one with i: at
+ * positions closer than eps in every coordinate (transitively) and, when
+ * normals is not NULL, with exactly equal normals. eps = 0 groups equal
+ * positions only, in O(n log n); eps > 0 compares the neighbours within eps
+ * in x, which is quadratic where many vertices share an x, so it is meant
+ * for the built-in shapes. Positions must be finite. 0 when out of memory. */
+int glint__group_vertices(const glint_vec3 *positions, const glint_vec3 *normals, size_t count, double eps,
+                          uint32_t *rep);
 
 /* normals[i] = the unit sum of the area-weighted normals of every triangle
- * that touches a vertex at i's position (rep from glint__group_positions):
- * smooth across vertices that were split for another attribute. Where that
- * sum vanishes, the normal of the first such triangle that has an area;
- * (0, 1, 0) for a vertex of degenerate triangles only. 0 when out of memory. */
+ * that touches a vertex at i's position (rep from glint__group_vertices
+ * without normals): smooth across vertices that are apart for another
+ * reason. Where that sum vanishes, the normal of the first such triangle
+ * that has an area; (0, 1, 0) for a vertex of degenerate triangles only.
+ * 0 when out of memory. */
 int glint__smooth_normals(const glint_vec3 *positions, size_t vertex_count, const uint32_t *indices,
                           size_t triangle_count, const uint32_t *rep, glint_vec3 *normals);
 

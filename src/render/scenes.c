@@ -448,7 +448,7 @@ static int build_teapot(glint_mesh *out)
     }
 
     /* welding: copies within 1e-9 of each other (the data's units are about 1) */
-    ok = ok && glint__group_positions(pos, raw, 1e-9, rep);
+    ok = ok && glint__group_vertices(pos, NULL, raw, 1e-9, rep);
     size_t welded = 0;
     for (size_t i = 0; ok && i < raw; i++)
         id[i] = rep[i] == i ? (uint32_t)welded++ : id[rep[i]];
