@@ -13,6 +13,11 @@ glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_analysis analysis)
 
+# Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
+# scenes against their formulas and topology, bounds.
+glint_unit_test(test_mesh render)
+target_link_libraries(test_mesh PRIVATE glint_render)
+
 # The plots: every figure decoded back (libspng), SVG checked by xmllint,
 # failures that leave no file, ticks, legend, and the golden image
 # tests/golden/plot_lobe.png (GLINT_UPDATE_GOLDEN=1 rewrites it).
