@@ -96,10 +96,17 @@ target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 set(GLINT_RENDER_SOURCES
   src/render/mesh.c
-  src/render/scenes.c)
+  src/render/scenes.c
+  src/render/raster.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
 target_include_directories(glint_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
-target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP m)
+target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP Threads::Threads m)
+
+# ---- images: PNG, PFM, image metrics, the comparison sheet -------------------
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+add_library(glint_image STATIC src/image/image.c src/image/compare.c src/image/montage.c)
+target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
+target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::CAIRO m)
 
 # ---- the command -----------------------------------------------------------
 add_executable(glint_cli
@@ -113,10 +120,13 @@ add_executable(glint_cli
   cli/cmd_error.c
   cli/cmd_fit.c
   cli/cmd_plot.c
-  cli/cmd_report.c)
+  cli/cmd_report.c
+  cli/render_opts.c
+  cli/cmd_render.c
+  cli/cmd_compare.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_plot glint_static)
+target_link_libraries(glint_cli PRIVATE glint_image glint_render glint_plot glint_static)
 
 # ---- install ---------------------------------------------------------------
 install(TARGETS glint glint_static EXPORT glintTargets

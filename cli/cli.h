@@ -53,6 +53,7 @@ extern const cli_command cli_cmd_fit;
 extern const cli_command cli_cmd_plot;
 extern const cli_command cli_cmd_report;
 extern const cli_command cli_cmd_render;
+extern const cli_command cli_cmd_compare;
 
 /* ---- option parsing ---- */
 

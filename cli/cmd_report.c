@@ -272,13 +272,14 @@ static int write_renders(report *r)
                 return cli_fail(r->cmd, "out of memory");
             }
             /* the chart is wide: seven spheres in a row */
-            glint_render_desc d = {.n = render_n[k], .width = s ? 560 : 400, .height = s ? 200 : 300,
+            glint_render_desc d = {.n = render_n[k], .width = s ? 600 : 400, .height = s ? 180 : 300,
                                    .ssaa = 2};
-            if (s) {
+            if (s) { /* straight on, narrow: no perspective stretch at the ends of the row */
                 d.camera_set = 1;
                 d.azimuth_deg = 0;
-                d.elevation_deg = 10;
-                d.distance = 1.25;
+                d.elevation_deg = 8;
+                d.distance = 2.4;
+                d.fov_deg = 20;
             }
             cli_table *t = &r->renders[r->render_count];
             glint_image_diff diffs[GLINT_MODEL_COUNT];

@@ -17,6 +17,9 @@ glint_unit_test(test_analysis analysis)
 # scenes against their formulas and topology, bounds.
 glint_unit_test(test_mesh render)
 target_link_libraries(test_mesh PRIVATE glint_render)
+glint_unit_test(test_render render)
+target_link_libraries(test_render PRIVATE glint_render glint_image)
+target_compile_definitions(test_render PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The plots: every figure decoded back (libspng), SVG checked by xmllint,
 # failures that leave no file, ticks, legend, and the golden image
@@ -56,6 +59,10 @@ endforeach()
 
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+
+add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)

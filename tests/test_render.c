@@ -147,7 +147,7 @@ static void silhouette_matches_the_projected_disc(void **state)
         for (int x = 0; x < W; x++) {
             v3 p;
             covered += f.coverage[(size_t)y * W + (size_t)x] >= 128;
-            exact += hit(x + 0.5, y + 0.5, &p);
+            exact += (size_t)hit(x + 0.5, y + 0.5, &p);
         }
     /* The disc's area in closed form: a sphere seen from distance D has the
      * angular radius asin(r / D). */

@@ -593,6 +593,9 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
     camera *c = &s->cam;
     if ((r = camera_setup(c, d, width, height, k, err)) != GLINT_OK)
         return r;
+    s->ssaa = k;
+    s->tiles_x = (width + TILE - 1) / TILE;
+    s->tiles_y = (height + TILE - 1) / TILE;
     /* shading */
     shading *sh = &s->sh;
     sh->model = d->model;
