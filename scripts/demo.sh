@@ -41,5 +41,8 @@ echo
 echo "\$ glint report -o $report"
 page=$("$glint" report -o "$report")
 echo
+echo "\$ glint compare sphere -n 50 -o $report/compare-sphere-n50.png"
+"$glint" compare sphere -n 50 -o "$report/compare-sphere-n50.png"
+echo
 echo "The report: $(cd "$(dirname "$page")" && pwd)/index.html"
 echo "(every figure as PNG and SVG, the tables as CSV and Markdown; it opens from the file system)"

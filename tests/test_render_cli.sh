@@ -41,10 +41,24 @@ hdr=$(head -3 one.pfm | wc -c)
 [ "$(stat -c %s one.pfm)" -eq $((hdr + 97 * 61 * 12)) ] || fail "PFM length $(stat -c %s one.pfm)"
 rm -f ./*
 
-# a mesh file
-printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >tet.obj
-run render tet.obj --size 64x48 -o tet.png
-[ "$rc" -eq 0 ] && [ -s tet.png ] || fail "render tet.obj: $rc $err"
+# The same tetrahedron as OBJ, PLY and STL gives the same image.
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$tmp/tet.obj"
+printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$tmp/tet.ply"
+stl_facet() { printf ' facet normal 0 0 0\n  outer loop\n   vertex %s\n   vertex %s\n   vertex %s\n  endloop\n endfacet\n' "$1" "$2" "$3"; }
+{
+    echo "solid tet"
+    stl_facet "0 0 0" "0 1 0" "1 0 0"
+    stl_facet "0 0 0" "1 0 0" "0 0 1"
+    stl_facet "0 0 0" "0 0 1" "0 1 0"
+    stl_facet "1 0 0" "0 1 0" "0 0 1"
+    echo "endsolid tet"
+} >"$tmp/tet.stl"
+for ext in obj ply stl; do
+    run render "$tmp/tet.$ext" --size 64x48 --camera 20,25,3 -o "tet-$ext.png"
+    [ "$rc" -eq 0 ] && [ -s "tet-$ext.png" ] || fail "render tet.$ext: $rc $err"
+done
+cmp -s tet-obj.png tet-ply.png || fail "the tetrahedron as OBJ and as PLY give different images"
+cmp -s tet-obj.png tet-stl.png || fail "the tetrahedron as OBJ and as STL give different images"
 rm -f ./*
 
 # ---- bad input ------------------------------------------------------------------

@@ -41,6 +41,16 @@ for f in lobe approx epi-error compare error-angle polar energy; do
 done
 head -c 8 "$dir/fig-lobe.png" | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' || fail "fig-lobe.png is not a PNG"
 
+# The rendered section: a compare sheet and its CSV for each scene and n.
+for scene in teapot chart; do
+    for n in 10 50 500; do
+        grep -q "<img src=\"compare-$scene-n$n.png\"" "$page" || fail "no compare sheet of $scene at n = $n"
+        [ "$(head -1 "$dir/compare-$scene-n$n.csv")" = "model,psnr_db,ssim,max_abs_diff,pct_pixels_off,highlight_area_ratio" ] ||
+            fail "compare-$scene-n$n.csv header"
+        [ "$(sed -n 2p "$dir/compare-$scene-n$n.csv")" = "phong,inf,1,0,0,1" ] || fail "compare-$scene-n$n.csv: phong's row"
+    done
+done
+
 # The tables: the same numbers glint error gives, in the documented columns.
 "$glint" error --format csv >"$tmp/error.csv"
 cmp -s "$tmp/error.csv" "$dir/metrics.csv" || fail "metrics.csv differs from 'glint error --format csv'"
