@@ -34,11 +34,44 @@ double glint_srgb_decode(double e)
     return e <= 0.04045 ? e / 12.92 : pow((e + 0.055) / 1.055, 2.4);
 }
 
+/* The byte of v by the linear values where each code begins: t[b - 1] is
+ * the smallest float whose glint_srgb_byte is b. A binary search over
+ * them gives the same byte as the formula, without a pow per channel. */
+static void byte_thresholds(float t[255])
+{
+    for (int b = 1; b <= 255; b++) {
+        /* start just below the boundary the formula puts there, then step
+         * up to the first float that rounds to b */
+        float x = (float)glint_srgb_decode((b - 0.5) / 255.0);
+        while (x > 0.0f && glint_srgb_byte(x) >= b)
+            x = nextafterf(x, 0.0f);
+        while (glint_srgb_byte(x) < b)
+            x = nextafterf(x, 2.0f);
+        t[b - 1] = x;
+    }
+}
+
 void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8)
 {
+    float t[255];
+    byte_thresholds(t);
     size_t count = 3 * (size_t)width * (size_t)height;
-    for (size_t i = 0; i < count; i++)
-        rgb8[i] = glint_srgb_byte(linear_rgb[i]);
+    for (size_t i = 0; i < count; i++) {
+        float v = linear_rgb[i];
+        if (!(v >= t[0])) { /* below the first code, or NaN */
+            rgb8[i] = 0;
+            continue;
+        }
+        int lo = 0, hi = 255; /* t[lo - 1] <= v < t[hi - 1], with t[-1] = 0 and t[255] = inf */
+        while (hi - lo > 1) {
+            int mid = (lo + hi) / 2;
+            if (v >= t[mid - 1])
+                lo = mid;
+            else
+                hi = mid;
+        }
+        rgb8[i] = (uint8_t)(v >= t[254] ? 255 : lo);
+    }
 }
 
 static glint_result check_size(const char *path, int width, int height, glint_error *err)
