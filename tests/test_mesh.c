@@ -313,6 +313,40 @@ static const char *write_tet_stl(scratch *s)
     return write_text(s, "tet.stl", text);
 }
 
+static void put_u32(unsigned char *at, uint32_t v)
+{
+    for (int i = 0; i < 4; i++)
+        at[i] = (unsigned char)(v >> (8 * i));
+}
+
+static void put_f32(unsigned char *at, double v)
+{
+    float f = (float)v;
+    uint32_t bits;
+    memcpy(&bits, &f, sizeof bits);
+    put_u32(at, bits);
+}
+
+/* Binary STL, little-endian, its 80-byte header beginning with "solid" as
+ * some exporters write it. keep: how many bytes of it to write. */
+static const char *write_tet_binary_stl(scratch *s, const char *name, size_t keep)
+{
+    unsigned char bytes[84 + 4 * 50] = {0};
+    memcpy(bytes, "solid but binary", 16);
+    put_u32(bytes + 80, 4);
+    for (size_t f = 0; f < 4; f++) {
+        unsigned char *facet = bytes + 84 + 50 * f;
+        glint_vec3 n = vunit(tet_face_normal(f));
+        put_f32(facet, n.x), put_f32(facet + 4, n.y), put_f32(facet + 8, n.z);
+        for (int k = 0; k < 3; k++) {
+            glint_vec3 p = tet_positions[tet_faces[f][k]];
+            unsigned char *at = facet + 12 + 12 * k;
+            put_f32(at, p.x), put_f32(at + 4, p.y), put_f32(at + 8, p.z);
+        }
+    }
+    return write_bytes(s, name, bytes, keep < sizeof bytes ? keep : sizeof bytes);
+}
+
 /* Which tetrahedron vertex p is; fails when it is none. */
 static size_t tet_vertex_at(glint_vec3 p)
 {
@@ -377,6 +411,11 @@ static void test_import_tetrahedron_ply(void **state)
 static void test_import_tetrahedron_stl_shaded_smooth(void **state)
 {
     check_tetrahedron(write_tet_stl(*state));
+}
+
+static void test_import_tetrahedron_binary_stl(void **state)
+{
+    check_tetrahedron(write_tet_binary_stl(*state, "binary.stl", SIZE_MAX));
 }
 
 /* The OBJ's vn, normalised, not replaced by computed ones; a zero vn is
@@ -489,6 +528,16 @@ static void test_load_truncated_obj_is_invalid(void **state)
     check_load_fails(write_text(*state, "truncated.obj", "v 0 0 0\nv 1 0 0\nv 0 1"), GLINT_ERR_INVALID, NULL);
 }
 
+/* Cut inside a facet: text and binary. (assimp would read a text STL cut
+ * between facets in part, and leak what it read of one cut inside.) */
+static void test_load_truncated_stl_is_invalid(void **state)
+{
+    check_load_fails(write_text(*state, "truncated.stl", "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0"),
+                     GLINT_ERR_INVALID, "cut short");
+    check_load_fails(write_tet_binary_stl(*state, "truncated-binary.stl", 84 + 2 * 50 + 20), GLINT_ERR_INVALID,
+                     "cut short");
+}
+
 static void test_load_face_past_the_vertices_is_invalid(void **state)
 {
     check_load_fails(write_text(*state, "past.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), GLINT_ERR_INVALID, NULL);
@@ -535,6 +584,8 @@ static void test_load_prints_nothing(void **state)
         write_text(s, "quiet-past.obj", "v 0 0 0\nf 1 2 3\n"),
         write_text(s, "quiet-bad.ply", "ply\nformat ascii 1.0\nelement vertex 9\nend_header\n1 2\n"),
         write_text(s, "quiet-bad.stl", "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0\n"),
+        write_tet_binary_stl(s, "quiet-binary.stl", SIZE_MAX),
+        write_tet_binary_stl(s, "quiet-cut.stl", 100),
         scratch_path(s, "quiet-missing.obj"),
     };
     const char *capture = scratch_path(s, "captured.txt");
@@ -957,6 +1008,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_import_tetrahedron_obj, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_import_tetrahedron_ply, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_import_tetrahedron_stl_shaded_smooth, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_import_tetrahedron_binary_stl, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_import_keeps_file_normals, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_import_joins_corners_split_by_texture_coordinates, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_missing_file_is_io_error, scratch_setup, scratch_teardown),
@@ -964,6 +1016,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_load_empty_file_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_garbage_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_truncated_obj_is_invalid, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_load_truncated_stl_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_face_past_the_vertices_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_points_and_lines_only_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_nan_coordinate_is_invalid, scratch_setup, scratch_teardown),

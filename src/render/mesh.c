@@ -146,6 +146,58 @@ int glint__smooth_normals(const glint_vec3 *positions, size_t vertex_count, cons
 
 /* ---- import ------------------------------------------------------------------- */
 
+/* STL stores one normal per facet, not per vertex: its triangles are
+ * shaded smooth like those of a file without normals. assimp chooses the
+ * reader by the extension too. */
+static int is_stl(const char *path)
+{
+    size_t len = strlen(path);
+    if (len < 4 || path[len - 4] != '.')
+        return 0;
+    return tolower((unsigned char)path[len - 3]) == 's' && tolower((unsigned char)path[len - 2]) == 't' &&
+           tolower((unsigned char)path[len - 1]) == 'l';
+}
+
+static int contains(const char *text, size_t len, const char *word)
+{
+    size_t w = strlen(word);
+    for (size_t i = 0; i + w <= len; i++)
+        if (memcmp(text + i, word, w) == 0)
+            return 1;
+    return 0;
+}
+
+/* A text STL cut short, which assimp would read in part or, cut inside a
+ * facet, refuse while leaking what it had read. Binary STL, which may also
+ * begin with "solid", is told apart by its size: 84 bytes and 50 a facet. */
+static glint_result check_stl_complete(FILE *f, long long size, const char *path, glint_error *err)
+{
+    unsigned char head[84];
+    size_t got = fread(head, 1, sizeof head, f);
+    if (got == sizeof head) {
+        unsigned long long facets = head[80] | (unsigned long long)head[81] << 8 |
+                                    (unsigned long long)head[82] << 16 | (unsigned long long)head[83] << 24;
+        if ((unsigned long long)size == 84 + 50 * facets)
+            return GLINT_OK;
+    }
+    size_t start = 0;
+    while (start < got && isspace(head[start]))
+        start++;
+    if (got - start < 5 || memcmp(head + start, "solid", 5) != 0)
+        return GLINT_OK; /* neither: assimp's to judge */
+    char tail[4096];
+    long long from = size > (long long)sizeof tail ? size - (long long)sizeof tail : 0;
+    size_t len = 0;
+    if (fseek(f, (long)from, SEEK_SET) == 0)
+        len = fread(tail, 1, sizeof tail, f);
+    if (!contains(tail, len, "endsolid"))
+        return glint__fail(err, GLINT_ERR_INVALID,
+                           "mesh file '%s' is an STL cut short (not 84 bytes and 50 a facet as binary STL,"
+                           " no 'endsolid' as text)",
+                           path);
+    return GLINT_OK;
+}
+
 /* Checks that path names a readable, non-empty regular file before assimp
  * sees it, so that the messages say what is wrong in plain words. */
 static glint_result check_file(const char *path, glint_error *err)
@@ -167,21 +219,13 @@ static glint_result check_file(const char *path, glint_error *err)
                             strerror(errno ? errno : EIO));
         else if (c == EOF)
             r = glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is empty", path);
+        else if (is_stl(path)) {
+            rewind(f);
+            r = check_stl_complete(f, (long long)st.st_size, path, err);
+        }
     }
     fclose(f);
     return r;
-}
-
-/* STL stores one normal per facet, not per vertex: its triangles are
- * shaded smooth like those of a file without normals. assimp chooses the
- * reader by the extension too. */
-static int is_stl(const char *path)
-{
-    size_t len = strlen(path);
-    if (len < 4 || path[len - 4] != '.')
-        return 0;
-    return tolower((unsigned char)path[len - 3]) == 's' && tolower((unsigned char)path[len - 2]) == 't' &&
-           tolower((unsigned char)path[len - 1]) == 'l';
 }
 
 static glint_result not_finite(const char *path, glint_vec3 q, glint_error *err)
