@@ -189,6 +189,66 @@ static void the_model_changes_only_the_specular_term(void **state)
     glint_frame_free(&ref);
 }
 
+static void phong_geometry_shades_the_reflection_against_the_view(void **state)
+{
+    (void)state;
+    v3 l = unit(mk(0.5, 0.3, 1.0));
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK, l);
+    d.geometry = GLINT_GEOMETRY_PHONG;
+    glint_frame f;
+    assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+    /* Away from the highlight's peak as well: every 7th covered pixel whose
+     * centre hits the exact sphere well inside the silhouette. */
+    size_t checked = 0;
+    for (size_t i = 0; i < (size_t)W * H; i += 7) {
+        v3 q;
+        double px = (double)(i % W) + 0.5, py = (double)(i / W) + 0.5;
+        if (f.coverage[i] != 255 || !hit(px, py, &q))
+            continue;
+        v3 nq = unit(minus(q, centre)), vq = unit(minus(eye(), q));
+        if (dotp(nq, vq) < 0.3)
+            continue;
+        double nl = dotp(nq, l);
+        v3 r = minus(times(nq, 2 * nl), l);
+        double want = nl > 0 ? glint_schlick_f64(dotp(r, vq), 50) : 0.0;
+        if (fabs(f.specular[i] - want) > 5e-3)
+            fail_msg("pixel (%g, %g): R.V lobe %.6f, the exact sphere gives %.6f", px, py,
+                     f.specular[i], want);
+        checked++;
+    }
+    assert_true(checked > 300);
+    glint_frame_free(&f);
+}
+
+static void normalize_scales_the_lobe_by_its_energy(void **state)
+{
+    (void)state;
+    v3 l = unit(mk(-0.3, 0.2, 1.0));
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK_MOD, l);
+    glint_frame plain, norm;
+    assert_int_equal(glint_render(&d, &plain, NULL), GLINT_OK);
+    d.normalize = 1;
+    assert_int_equal(glint_render(&d, &norm, NULL), GLINT_OK);
+    /* (n + 1) times the integral of f over [0, 1], by Simpson here */
+    double sum = 0;
+    const int m = 200000;
+    for (int i = 0; i <= m; i++)
+        sum += glint_schlick_mod_f64((double)i / m, 50) * (i == 0 || i == m ? 1 : i % 2 ? 4 : 2);
+    double energy = 51.0 * sum / (3.0 * m), s = 1.0 / energy;
+    for (size_t i = 0; i < (size_t)W * H; i++) {
+        assert_true(norm.specular[i] == plain.specular[i]); /* the lobe itself is unchanged */
+        for (int k = 0; k < 3; k++) {
+            double dc = (double)norm.rgb[3 * i + (size_t)k] - plain.rgb[3 * i + (size_t)k];
+            double want = (s - 1.0) * plain.specular[i];
+            if (fabs(dc - want) > 2e-5)
+                fail_msg("pixel %zu: normalized adds %.7f, 1/energy - 1 = %.6f gives %.7f", i, dc,
+                         s - 1, want);
+        }
+    }
+    glint_frame_free(&plain);
+    glint_frame_free(&norm);
+}
+
 static void threads_do_not_change_a_bit(void **state)
 {
     (void)state;
@@ -374,6 +434,8 @@ int main(void)
         cmocka_unit_test(highlight_where_the_normal_bisects_light_and_view),
         cmocka_unit_test(silhouette_matches_the_projected_disc),
         cmocka_unit_test(the_model_changes_only_the_specular_term),
+        cmocka_unit_test(phong_geometry_shades_the_reflection_against_the_view),
+        cmocka_unit_test(normalize_scales_the_lobe_by_its_energy),
         cmocka_unit_test(threads_do_not_change_a_bit),
         cmocka_unit_test(bad_descriptions_are_refused),
         cmocka_unit_test(srgb_encoding_matches_the_formula),
