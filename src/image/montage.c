@@ -60,6 +60,23 @@ static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
     return s;
 }
 
+/* The surface's pixels (flushed) as 8-bit RGB, 3 bytes a pixel. */
+static void rgb_of_surface(cairo_surface_t *s, uint8_t *rgb)
+{
+    const unsigned char *data = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    int width = cairo_image_surface_get_width(s), height = cairo_image_surface_get_height(s);
+    for (int y = 0; y < height; y++) {
+        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+        for (int x = 0; x < width; x++) {
+            uint8_t *p = &rgb[3 * ((size_t)y * (size_t)width + (size_t)x)];
+            p[0] = (uint8_t)(row[x] >> 16);
+            p[1] = (uint8_t)(row[x] >> 8);
+            p[2] = (uint8_t)row[x];
+        }
+    }
+}
+
 static void text_centred(cairo_t *cr, const char *s, double cx, double y)
 {
     cairo_text_extents_t e;
@@ -135,17 +152,7 @@ glint_result glint_montage_write(const char *path, const glint_montage_tile *til
     if (!map || !rgb || cairo_surface_status(sheet) != CAIRO_STATUS_SUCCESS) {
         r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
     } else {
-        const unsigned char *data = cairo_image_surface_get_data(sheet);
-        int stride = cairo_image_surface_get_stride(sheet);
-        for (int y = 0; y < height; y++) {
-            const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
-            for (int x = 0; x < width; x++) {
-                uint8_t *p = &rgb[3 * ((size_t)y * (size_t)width + (size_t)x)];
-                p[0] = (uint8_t)(row[x] >> 16);
-                p[1] = (uint8_t)(row[x] >> 8);
-                p[2] = (uint8_t)row[x];
-            }
-        }
+        rgb_of_surface(sheet, rgb);
         r = glint_image_write_png(path, width, height, rgb, err);
     }
     free(rgb);
@@ -175,16 +182,6 @@ void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *c
     }
     cairo_destroy(cr);
     cairo_surface_flush(s);
-    const unsigned char *data = cairo_image_surface_get_data(s);
-    int stride = cairo_image_surface_get_stride(s);
-    for (int yy = 0; yy < height; yy++) {
-        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)yy * (size_t)stride);
-        for (int xx = 0; xx < width; xx++) {
-            uint8_t *p = &rgb8[3 * ((size_t)yy * (size_t)width + (size_t)xx)];
-            p[0] = (uint8_t)(row[xx] >> 16);
-            p[1] = (uint8_t)(row[xx] >> 8);
-            p[2] = (uint8_t)row[xx];
-        }
-    }
+    rgb_of_surface(s, rgb8);
     cairo_surface_destroy(s);
 }

@@ -80,30 +80,36 @@ typedef struct scene {
     glint_frame *out;
 } scene;
 
+/* Room for one more element in a growing array; 0, or -1 when out of memory. */
+static int reserve(void **array, size_t *cap, size_t count, size_t size)
+{
+    if (count < *cap)
+        return 0;
+    size_t grown_cap = *cap ? 2 * *cap : 1024;
+    void *grown = realloc(*array, grown_cap * size);
+    if (!grown)
+        return -1;
+    *array = grown;
+    *cap = grown_cap;
+    return 0;
+}
+
 static int push_vertex(scene *s, vertex v)
 {
-    if (s->vert_count == s->vert_cap) {
-        size_t cap = s->vert_cap ? 2 * s->vert_cap : 1024;
-        vertex *grown = realloc(s->verts, cap * sizeof *grown);
-        if (!grown)
-            return -1;
-        s->verts = grown;
-        s->vert_cap = cap;
-    }
+    void *a = s->verts;
+    if (reserve(&a, &s->vert_cap, s->vert_count, sizeof v))
+        return -1;
+    s->verts = a;
     s->verts[s->vert_count++] = v;
     return 0;
 }
 
 static int push_triangle(scene *s, triangle t)
 {
-    if (s->tri_count == s->tri_cap) {
-        size_t cap = s->tri_cap ? 2 * s->tri_cap : 1024;
-        triangle *grown = realloc(s->tris, cap * sizeof *grown);
-        if (!grown)
-            return -1;
-        s->tris = grown;
-        s->tri_cap = cap;
-    }
+    void *a = s->tris;
+    if (reserve(&a, &s->tri_cap, s->tri_count, sizeof t))
+        return -1;
+    s->tris = a;
     s->tris[s->tri_count++] = t;
     return 0;
 }
