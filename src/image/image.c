@@ -51,10 +51,22 @@ static void byte_thresholds(float t[255])
     }
 }
 
+/* Codes by a table over 4096 steps of the linear value, where the code
+ * grows by at most one a step (the curve's steepest slope, 12.92 near 0,
+ * is 0.8 codes a step), then one comparison with the next code's boundary. */
+enum { STEPS = 4096 };
+
 void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8)
 {
     float t[255];
     byte_thresholds(t);
+    uint8_t start[STEPS];
+    for (int i = 0, b = 0; i < STEPS; i++) {
+        float v = (float)i / STEPS;
+        while (b < 255 && v >= t[b])
+            b++;
+        start[i] = (uint8_t)b;
+    }
     size_t count = 3 * (size_t)width * (size_t)height;
     for (size_t i = 0; i < count; i++) {
         float v = linear_rgb[i];
@@ -62,15 +74,14 @@ void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uin
             rgb8[i] = 0;
             continue;
         }
-        int lo = 0, hi = 255; /* t[lo - 1] <= v < t[hi - 1], with t[-1] = 0 and t[255] = inf */
-        while (hi - lo > 1) {
-            int mid = (lo + hi) / 2;
-            if (v >= t[mid - 1])
-                lo = mid;
-            else
-                hi = mid;
+        if (v >= t[254]) {
+            rgb8[i] = 255;
+            continue;
         }
-        rgb8[i] = (uint8_t)(v >= t[254] ? 255 : lo);
+        int b = start[(int)(v * (float)STEPS)];
+        while (b < 255 && v >= t[b])
+            b++;
+        rgb8[i] = (uint8_t)b;
     }
 }
 

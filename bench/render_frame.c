@@ -1,0 +1,56 @@
+/* Frame time of the renderer alone (no file output): a scene at a size,
+ * with one thread and with one per core, best and median of repeated runs.
+ *   bench_render_frame [SCENE [WxH [RUNS]]]     (default teapot 1920x1080 7) */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "timing.h"
+
+#include "render.h"
+
+int main(int argc, char **argv)
+{
+    const char *scene = argc > 1 ? argv[1] : "teapot";
+    int w = 1920, h = 1080, runs = argc > 3 ? atoi(argv[3]) : 7;
+    if (argc > 2 && sscanf(argv[2], "%dx%d", &w, &h) != 2) {
+        fprintf(stderr, "bench_render_frame: size '%s' is not WxH\n", argv[2]);
+        return 2;
+    }
+    runs = runs < 1 ? 1 : runs > 99 ? 99 : runs;
+    glint_mesh mesh;
+    glint_error err;
+    if (glint_scene_build(scene, &mesh, &err) != GLINT_OK) {
+        fprintf(stderr, "bench_render_frame: %s\n", err.message);
+        return 2;
+    }
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    unsigned threads[2] = {1, cores > 0 ? (unsigned)cores : 1};
+    double median[2];
+    printf("%s, %dx%d, %zu triangles, schlick-mod n = 50, median of %d frames\n", scene, w, h,
+           mesh.triangle_count, runs);
+    for (int t = 0; t < 2; t++) {
+        double times[99];
+        for (int r = 0; r < runs; r++) {
+            glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
+                                   .model = GLINT_MODEL_SCHLICK_MOD, .n = 50,
+                                   .threads = threads[t]};
+            glint_frame f;
+            double t0 = now();
+            if (glint_render(&d, &f, &err) != GLINT_OK) {
+                fprintf(stderr, "bench_render_frame: %s\n", err.message);
+                return 1;
+            }
+            times[r] = now() - t0;
+            glint_frame_free(&f);
+        }
+        qsort(times, (size_t)runs, sizeof times[0], cmp);
+        median[t] = times[runs / 2];
+        printf("  %u thread%s  %7.1f ms\n", threads[t], threads[t] > 1 ? "s" : " ", 1e3 * median[t]);
+    }
+    printf("  %.2fx with every core\n", median[0] / median[1]);
+    glint_mesh_free(&mesh);
+    return 0;
+}
