@@ -108,6 +108,11 @@ add_library(glint_image STATIC src/image/image.c src/image/compare.c src/image/m
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
 target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::CAIRO m)
 
+# ---- shader export ---------------------------------------------------------
+add_library(glint_shader STATIC src/shader/shader.c)
+target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
+target_link_libraries(glint_shader PUBLIC glint_static m)
+
 # ---- the command -----------------------------------------------------------
 add_executable(glint_cli
   cli/main.c
@@ -123,10 +128,11 @@ add_executable(glint_cli
   cli/cmd_report.c
   cli/render_opts.c
   cli/cmd_render.c
-  cli/cmd_compare.c)
+  cli/cmd_compare.c
+  cli/cmd_shader.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_image glint_render glint_plot glint_static)
+target_link_libraries(glint_cli PRIVATE glint_shader glint_image glint_render glint_plot glint_static)
 
 # ---- install ---------------------------------------------------------------
 install(TARGETS glint glint_static EXPORT glintTargets

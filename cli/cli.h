@@ -54,6 +54,7 @@ extern const cli_command cli_cmd_plot;
 extern const cli_command cli_cmd_report;
 extern const cli_command cli_cmd_render;
 extern const cli_command cli_cmd_compare;
+extern const cli_command cli_cmd_shader;
 
 /* ---- option parsing ---- */
 

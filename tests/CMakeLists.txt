@@ -64,6 +64,11 @@ add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh 
 set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
+glint_unit_test(test_shader shader)
+target_link_libraries(test_shader PRIVATE glint_shader)
+add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(shader_cli PROPERTIES LABELS "shader;cli")
+
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
 

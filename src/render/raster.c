@@ -558,6 +558,48 @@ static glint_result camera_setup(camera *c, const glint_render_desc *d, int widt
     return GLINT_OK;
 }
 
+glint_result glint_render_view_projection(const glint_render_desc *d, float out[16],
+                                          glint_vec3 *eye, glint_error *err)
+{
+    if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
+        return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
+    int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
+    camera c;
+    glint_result r = camera_setup(&c, d, width, height, 1, err);
+    if (r != GLINT_OK)
+        return r;
+    glint_vec3 centre;
+    double radius;
+    glint_mesh_bounds(d->mesh, &centre, &radius);
+    double dist = sqrt(dot(sub(c.eye, centre), sub(c.eye, centre)));
+    double near = c.near, far = dist + 2.0 * radius;
+    double f = 2.0 * c.focal / height, aspect = (double)width / height;
+    /* view: rows right, up, -forward; then the perspective projection */
+    const glint_vec3 rows[3] = {c.right, c.up, scale(c.forward, -1.0)};
+    double view[4][4] = {{0}};
+    for (int i = 0; i < 3; i++) {
+        view[i][0] = rows[i].x;
+        view[i][1] = rows[i].y;
+        view[i][2] = rows[i].z;
+        view[i][3] = -dot(rows[i], c.eye);
+    }
+    view[3][3] = 1.0;
+    double proj[4][4] = {{f / aspect, 0, 0, 0},
+                         {0, f, 0, 0},
+                         {0, 0, (far + near) / (near - far), 2.0 * far * near / (near - far)},
+                         {0, 0, -1, 0}};
+    for (int col = 0; col < 4; col++)
+        for (int row = 0; row < 4; row++) {
+            double v = 0;
+            for (int k = 0; k < 4; k++)
+                v += proj[row][k] * view[k][col];
+            out[col * 4 + row] = (float)v; /* column-major, as OpenGL takes it */
+        }
+    if (eye)
+        *eye = c.eye;
+    return GLINT_OK;
+}
+
 glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, double *x, double *y,
                                   glint_error *err)
 {

@@ -142,6 +142,11 @@ typedef struct glint_frame {
 } glint_frame;
 
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
+/* The same camera for OpenGL: the column-major view-projection matrix
+ * (right-handed eye space, NDC y up, so that window row 0 is the image's
+ * bottom row) and the eye position. */
+glint_result glint_render_view_projection(const glint_render_desc *desc, float out[16],
+                                          glint_vec3 *eye, glint_error *err);
 /* Where a world point lands in the image of desc, in pixels from the top
  * left (for labels). GLINT_ERR_DOMAIN when it is behind the camera. */
 glint_result glint_render_project(const glint_render_desc *desc, glint_vec3 p, double *x, double *y,
