@@ -619,33 +619,11 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
 }
 
 
-static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
+/* The lights, material and lobe of a description, resolved: defaults
+ * filled in, directions made unit, one exponent and scale per group. */
+static glint_result shading_setup(shading *sh, const camera *c, const glint_render_desc *d,
+                                  double n, glint_error *err)
 {
-    const glint_mesh *mesh = d->mesh;
-    int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
-    int k = d->ssaa ? d->ssaa : 1;
-    if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE)
-        return glint__fail(err, GLINT_ERR_DOMAIN, "image size %dx%d: each side must be 1 to %d",
-                           width, height, GLINT_RENDER_MAX_SIZE);
-    if (k < 1 || k > 8)
-        return glint__fail(err, GLINT_ERR_DOMAIN, "supersampling %d: it must be 1 to 8", k);
-    if (!mesh || !mesh->positions || !mesh->normals || !mesh->indices || !mesh->triangle_count)
-        return glint__fail(err, GLINT_ERR_INVALID, "no mesh, or a mesh without triangles");
-    if (!glint_model_get(d->model))
-        return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d", (int)d->model);
-    double n = d->n ? d->n : 50.0;
-    glint_result r = glint_lobe_check_exponent_f32(n, err);
-    if (r != GLINT_OK)
-        return r;
-
-    camera *c = &s->cam;
-    if ((r = camera_setup(c, d, width, height, k, err)) != GLINT_OK)
-        return r;
-    s->ssaa = k;
-    s->tiles_x = (width + TILE - 1) / TILE;
-    s->tiles_y = (height + TILE - 1) / TILE;
-    /* shading */
-    shading *sh = &s->sh;
     sh->model = d->model;
     sh->geometry = d->geometry;
     sh->light_count = d->light_count;
@@ -682,6 +660,8 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
         sh->specular = v3(1, 1, 1);
         sh->ambient = 0.04;
     }
+    const glint_mesh *mesh = d->mesh;
+    glint_result r;
     sh->group_count = mesh->group_count ? mesh->group_count : 1;
     for (size_t g = 0; g < sh->group_count; g++) {
         double gn = mesh->group_count && mesh->group[g].n > 0 ? mesh->group[g].n : n;
@@ -695,6 +675,67 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
         }
     }
 
+    return GLINT_OK;
+}
+
+glint_result glint_render_lighting_of(const glint_render_desc *d, glint_render_lighting *out,
+                                      glint_error *err)
+{
+    if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
+        return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
+    camera c;
+    glint_result r = camera_setup(&c, d, d->width ? d->width : 800, d->height ? d->height : 600, 1,
+                                  err);
+    if (r != GLINT_OK)
+        return r;
+    shading sh;
+    memset(&sh, 0, sizeof sh);
+    if ((r = shading_setup(&sh, &c, d, d->n ? d->n : 50.0, err)) != GLINT_OK)
+        return r;
+    memset(out, 0, sizeof *out);
+    for (size_t i = 0; i < sh.light_count; i++)
+        out->lights[i] = sh.lights[i];
+    out->light_count = sh.light_count;
+    out->diffuse = sh.diffuse;
+    out->specular = sh.specular;
+    out->ambient = sh.ambient;
+    out->geometry = sh.geometry;
+    out->group_count = sh.group_count;
+    for (size_t g = 0; g < sh.group_count; g++) {
+        out->n[g] = sh.group_n[g];
+        out->lobe_scale[g] = sh.group_scale[g];
+    }
+    return GLINT_OK;
+}
+
+static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
+{
+    const glint_mesh *mesh = d->mesh;
+    int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
+    int k = d->ssaa ? d->ssaa : 1;
+    if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE)
+        return glint__fail(err, GLINT_ERR_DOMAIN, "image size %dx%d: each side must be 1 to %d",
+                           width, height, GLINT_RENDER_MAX_SIZE);
+    if (k < 1 || k > 8)
+        return glint__fail(err, GLINT_ERR_DOMAIN, "supersampling %d: it must be 1 to 8", k);
+    if (!mesh || !mesh->positions || !mesh->normals || !mesh->indices || !mesh->triangle_count)
+        return glint__fail(err, GLINT_ERR_INVALID, "no mesh, or a mesh without triangles");
+    if (!glint_model_get(d->model))
+        return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d", (int)d->model);
+    double n = d->n ? d->n : 50.0;
+    glint_result r = glint_lobe_check_exponent_f32(n, err);
+    if (r != GLINT_OK)
+        return r;
+
+    camera *c = &s->cam;
+    if ((r = camera_setup(c, d, width, height, k, err)) != GLINT_OK)
+        return r;
+    s->ssaa = k;
+    s->tiles_x = (width + TILE - 1) / TILE;
+    s->tiles_y = (height + TILE - 1) / TILE;
+    if ((r = shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
+        return r;
+
     /* vertices and triangles */
     for (size_t i = 0; i < mesh->vertex_count; i++)
         if (push_vertex(s, project(c, mesh->positions[i], mesh->normals[i])))
@@ -706,7 +747,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
             return glint__fail(err, GLINT_ERR_INVALID, "triangle %zu: a vertex index out of range",
                                t);
         uint8_t g = mesh->groups ? mesh->groups[t] : 0;
-        if (g >= sh->group_count)
+        if (g >= s->sh.group_count)
             g = 0;
         if (clip_triangle(s, idx, g))
             return glint__fail(err, GLINT_ERR_INVALID, "out of memory");

@@ -142,6 +142,23 @@ typedef struct glint_frame {
 } glint_frame;
 
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
+/* What a render shades with, resolved from the description: the lights
+ * (defaults filled in, directions unit, colour and intensity set), the
+ * material, and per mesh group the exponent and the lobe's scale (1, or
+ * 1 / energy_ratio with normalize). For peers that must light alike. */
+typedef struct glint_render_lighting {
+    glint_light lights[GLINT_RENDER_MAX_LIGHTS];
+    size_t light_count;
+    glint_vec3 diffuse, specular;
+    double ambient;
+    glint_geometry geometry;
+    double n[GLINT_MESH_MAX_GROUPS], lobe_scale[GLINT_MESH_MAX_GROUPS];
+    size_t group_count;
+} glint_render_lighting;
+
+glint_result glint_render_lighting_of(const glint_render_desc *desc, glint_render_lighting *out,
+                                      glint_error *err);
+
 /* The same camera for OpenGL: the column-major view-projection matrix
  * (right-handed eye space, NDC y up, so that window row 0 is the image's
  * bottom row) and the eye position. */
