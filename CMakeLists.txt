@@ -113,6 +113,20 @@ add_library(glint_shader STATIC src/shader/shader.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
 target_link_libraries(glint_shader PUBLIC glint_static m)
 
+# ---- the lobe benchmark and its peers (SLEEF) -----------------------------
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+set(GLINT_BENCH_SOURCES src/bench/bench.c src/bench/sleef_purec.c)
+if(GLINT_HAVE_X86_SIMD)
+  list(APPEND GLINT_BENCH_SOURCES src/bench/sleef_sse2.c src/bench/sleef_avx2.c src/bench/sleef_avx512.c)
+  set_source_files_properties(src/bench/sleef_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
+  set_source_files_properties(src/bench/sleef_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/bench/sleef_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
+endif()
+add_library(glint_bench STATIC ${GLINT_BENCH_SOURCES})
+target_compile_definitions(glint_bench PRIVATE GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
+target_include_directories(glint_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
+target_link_libraries(glint_bench PUBLIC glint_static PkgConfig::SLEEF m)
+
 # ---- the command -----------------------------------------------------------
 add_executable(glint_cli
   cli/main.c
@@ -129,10 +143,11 @@ add_executable(glint_cli
   cli/render_opts.c
   cli/cmd_render.c
   cli/cmd_compare.c
-  cli/cmd_shader.c)
+  cli/cmd_shader.c
+  cli/cmd_bench.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_shader glint_image glint_render glint_plot glint_static)
+target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_static)
 
 # ---- install ---------------------------------------------------------------
 install(TARGETS glint glint_static EXPORT glintTargets

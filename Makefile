@@ -9,7 +9,7 @@ SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo test test-release test-sanitize test-portable install clean
+.PHONY: all deps build demo bench test test-release test-sanitize test-portable install clean
 
 all: build
 
@@ -22,6 +22,11 @@ build: deps
 
 demo: build
 	@scripts/demo.sh $(BUILD)/glint
+
+# Speed against the peers (about a minute; 'glint bench --quick' for seconds).
+bench: build
+	$(BUILD)/glint bench
+	$(BUILD)/bench_render_frame
 
 test: deps
 	$(MAKE) test-release test-sanitize test-portable

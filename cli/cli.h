@@ -55,6 +55,7 @@ extern const cli_command cli_cmd_report;
 extern const cli_command cli_cmd_render;
 extern const cli_command cli_cmd_compare;
 extern const cli_command cli_cmd_shader;
+extern const cli_command cli_cmd_bench;
 
 /* ---- option parsing ---- */
 

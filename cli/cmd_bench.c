@@ -1,0 +1,153 @@
+/* glint bench: the lobe batch functions against their peers, as ratios. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "../src/bench/bench.h"
+#include "cli.h"
+
+enum { OPT_JSON = 1, OPT_QUICK, OPT_N };
+
+static const cli_option options[] = {
+    {OPT_JSON, 0, "json", CLI_FLAG, NULL, "one JSON object for tools instead of the tables"},
+    {OPT_QUICK, 0, "quick", CLI_FLAG, NULL,
+     "a run of seconds (a 4 Mi-float memory array, fewer repeats) instead of\n"
+     "about a minute"},
+    {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
+    {0},
+};
+
+static void show_progress(size_t done, size_t total, void *ctx)
+{
+    cli_progress *bar = ctx;
+    bar->total = total;
+    cli_progress_update(bar, done);
+}
+
+static void json_string(const char *s)
+{
+    putchar('"');
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            putchar('\\');
+        if ((unsigned char)*s >= 0x20)
+            putchar(*s);
+    }
+    putchar('"');
+}
+
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_parser p;
+    cli_match m;
+    int json = 0;
+    glint_bench_desc desc = {0};
+    cli_parser_init(&p, cmd, argc, argv);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        switch (id) {
+        case CLI_HELP: return CLI_EXIT_OK;
+        case CLI_ERROR: return CLI_EXIT_USAGE;
+        case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+        case OPT_JSON: json = 1; break;
+        case OPT_QUICK: desc.quick = 1; break;
+        case OPT_N: {
+            double n;
+            glint_error err;
+            if (cli_parse_number(cmd, m.name, m.value, &n))
+                return CLI_EXIT_USAGE;
+            if (glint_lobe_check_exponent_f32(n, &err) != GLINT_OK)
+                return cli_usage_error(cmd, "%s %s: %s", m.name, m.value, err.message);
+            desc.n = (float)n;
+            break;
+        }
+        }
+    }
+    glint_bench_peers peers[2];
+    glint_bench_lobe lobe[2 * GLINT_MODEL_COUNT];
+    glint_bench_latency latency[GLINT_MODEL_COUNT + 1];
+    cli_progress bar;
+    cli_progress_start(&bar, "glint bench", 1);
+    desc.progress = show_progress;
+    desc.progress_ctx = &bar;
+    int r = glint_bench_run(&desc, peers, lobe, latency);
+    cli_progress_end(&bar);
+    if (r)
+        return cli_fail(cmd, "out of memory for the benchmark's arrays");
+    char machine[256];
+    glint_bench_machine(machine, sizeof machine);
+    const char *array_name[2] = {"l1", "mem"};
+    double n = desc.n > 0 ? desc.n : 50.0;
+
+    if (json) {
+        printf("{\"machine\": ");
+        json_string(machine);
+        printf(", \"n\": %g, \"sleef_level\": \"%s\",\n \"peers\": [", n, peers[0].sleef_level);
+        for (int a = 0; a < 2; a++)
+            printf("%s\n  {\"array\": \"%s\", \"count\": %zu, \"stream_geval_per_s\": %.6g, "
+                   "\"powf_geval_per_s\": %.6g, \"sleef_powf_geval_per_s\": %.6g}",
+                   a ? "," : "", array_name[a], peers[a].count, peers[a].stream_geval,
+                   peers[a].powf_geval, peers[a].sleef_geval);
+        printf("],\n \"lobe\": [");
+        for (int i = 0; i < 2 * GLINT_MODEL_COUNT; i++)
+            printf("%s\n  {\"model\": \"%s\", \"array\": \"%s\", \"geval_per_s\": %.6g, "
+                   "\"vs_stream\": %.6g, \"vs_powf\": %.6g, \"vs_sleef_powf\": %.6g}",
+                   i ? "," : "", glint_model_get(lobe[i].model)->name, array_name[lobe[i].array],
+                   lobe[i].geval_per_s, lobe[i].vs_stream, lobe[i].vs_powf, lobe[i].vs_sleef_powf);
+        printf("],\n \"latency\": [");
+        for (int i = 0; i <= GLINT_MODEL_COUNT; i++)
+            printf("%s\n  {\"function\": \"%s\", \"ns_per_call\": %.4g}", i ? "," : "",
+                   i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "powf",
+                   latency[i].ns);
+        printf("]}\n");
+        return CLI_EXIT_OK;
+    }
+
+    printf("%s; n = %g\n", machine, n);
+    for (int a = 0; a < 2; a++) {
+        printf("\n%s array, %zu floats: stream multiply %.3g Geval/s, glibc powf %.3g, SLEEF "
+               "powf (%s) %.3g\n",
+               a ? "memory-sized" : "L1-resident", peers[a].count, peers[a].stream_geval,
+               peers[a].powf_geval, peers[a].sleef_level, peers[a].sleef_geval);
+        static const cli_column cols[] = {
+            {"model", CLI_TEXT},    {"Geval/s", CLI_NUMBER},  {"x stream", CLI_NUMBER},
+            {"x powf", CLI_NUMBER}, {"x sleef powf", CLI_NUMBER},
+        };
+        cli_table t;
+        cli_table_init(&t, cols, 5);
+        int bad = 0;
+        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+            const glint_bench_lobe *row = &lobe[a * GLINT_MODEL_COUNT + id];
+            bad |= cli_table_cell(&t, "%s", glint_model_get(row->model)->name);
+            bad |= cli_table_cell(&t, "%.3f", row->geval_per_s);
+            bad |= cli_table_cell(&t, "%.2f", row->vs_stream);
+            bad |= cli_table_cell(&t, "%.1f", row->vs_powf);
+            bad |= cli_table_cell(&t, "%.2f", row->vs_sleef_powf);
+        }
+        if (!bad)
+            cli_table_print(&t, CLI_FORMAT_TABLE, stdout);
+        cli_table_free(&t);
+        if (bad)
+            return cli_fail(cmd, "out of memory");
+    }
+    printf("\nscalar latency, a dependent chain of calls (f32):\n");
+    for (int i = 0; i <= GLINT_MODEL_COUNT; i++)
+        printf("  %-12s %6.2f ns\n",
+               i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "glibc powf",
+               latency[i].ns);
+    return CLI_EXIT_OK;
+}
+
+const cli_command cli_cmd_bench = {
+    .name = "bench",
+    .summary = "speed of every model against a streaming multiply, glibc powf and SLEEF",
+    .synopsis = "[--json] [--quick] [-n N]",
+    .description =
+        "Measures, in one process, each model's batch f32 function (the best SIMD\n"
+        "level of this CPU) on an L1-resident array (4096 floats) and a memory-sized\n"
+        "one (64 Mi floats; 4 Mi with --quick), against a streaming multiply over\n"
+        "the same arrays (the limit of this access pattern), glibc's powf in a loop\n"
+        "and SLEEF's powf at the widest vector width the CPU runs. Medians of\n"
+        "repeated runs; the ratios are what to compare across machines. Then the\n"
+        "scalar latency of each model in a dependent chain.",
+    .options = options,
+    .run = run,
+};

@@ -1,0 +1,217 @@
+/* The lobe benchmark: every model's batch function and the peers over the
+ * same arrays, medians of repeated runs, ratios in the same process. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "bench.h"
+
+void glint__sleef_powf_purec(const float *in, float n, float *out, size_t count);
+void glint__stream_purec(const float *in, float n, float *out, size_t count);
+#if GLINT_HAVE_X86_SIMD
+void glint__sleef_powf_sse2(const float *in, float n, float *out, size_t count);
+void glint__sleef_powf_avx2(const float *in, float n, float *out, size_t count);
+void glint__sleef_powf_avx512(const float *in, float n, float *out, size_t count);
+void glint__stream_sse2(const float *in, float n, float *out, size_t count);
+void glint__stream_avx2(const float *in, float n, float *out, size_t count);
+void glint__stream_avx512(const float *in, float n, float *out, size_t count);
+#endif
+
+typedef void (*array_fn)(const float *in, float n, float *out, size_t count);
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static void powf_loop(const float *in, float n, float *out, size_t count)
+{
+    for (size_t i = 0; i < count; i++)
+        out[i] = powf(in[i], n);
+}
+
+/* SLEEF's powf and the streaming multiply, both at the widest level the
+ * CPU runs (the same level glint's batch functions use). */
+static array_fn widest(const char **level, array_fn *stream)
+{
+#if GLINT_HAVE_X86_SIMD
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) {
+        *level = "avx512f";
+        *stream = glint__stream_avx512;
+        return glint__sleef_powf_avx512;
+    }
+    if (__builtin_cpu_supports("avx2")) {
+        *level = "avx2";
+        *stream = glint__stream_avx2;
+        return glint__sleef_powf_avx2;
+    }
+    if (__builtin_cpu_supports("sse2")) {
+        *level = "sse2";
+        *stream = glint__stream_sse2;
+        return glint__sleef_powf_sse2;
+    }
+#endif
+    *level = "purec";
+    *stream = glint__stream_purec;
+    return glint__sleef_powf_purec;
+}
+
+typedef struct job {
+    const float *in;
+    float *out;
+    size_t count;
+    float n;
+    int runs;
+    size_t reps; /* passes a run, so that one run lasts ~10 ms */
+} job;
+
+static volatile float sink;
+
+/* Median seconds for one pass of fn (or of a model's batch when fn is NULL). */
+static double median_pass(const job *j, array_fn fn, glint_model_id model)
+{
+    double t[64];
+    int runs = j->runs < 64 ? j->runs : 64;
+    /* Called through a volatile pointer, with a barrier after each pass, so
+     * that the compiler can neither inline a pass nor merge repeated ones. */
+    array_fn volatile call = fn;
+    for (int r = -1; r < runs; r++) { /* run -1 warms caches and pages */
+        double t0 = now();
+        for (size_t k = 0; k < j->reps; k++) {
+            if (call)
+                call(j->in, j->n, j->out, j->count);
+            else
+                glint_lobe_batch(model, j->in, j->n, j->out, j->count);
+            __asm__ volatile("" : : "r"(j->out) : "memory");
+        }
+        if (r < 0)
+            continue;
+        t[r] = (now() - t0) / (double)j->reps;
+        sink = j->out[j->count / 2];
+    }
+    qsort(t, (size_t)runs, sizeof t[0], cmp);
+    return t[runs / 2];
+}
+
+static double chain_ns(glint_model_id model, float n, long steps)
+{
+    const glint_model *m = model < GLINT_MODEL_COUNT ? glint_model_get(model) : NULL;
+    float c = 0.9f;
+    double t0 = now();
+    for (long i = 0; i < steps; i++) {
+        /* each input depends on the last result; the affine step keeps c in
+         * (0, 1) where every model does its full work */
+        float y = m ? m->f32(c, n) : powf(c, n);
+        c = 0.5f + 0.45f * y;
+    }
+    double t = now() - t0;
+    sink = c;
+    return 1e9 * t / (double)steps;
+}
+
+void glint_bench_machine(char *buf, size_t size)
+{
+    char model[160] = "unknown CPU";
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    if (f) {
+        char line[256];
+        while (fgets(line, sizeof line, f))
+            if (strncmp(line, "model name", 10) == 0) {
+                const char *colon = strchr(line, ':');
+                if (colon) {
+                    snprintf(model, sizeof model, "%s", colon + 2);
+                    model[strcspn(model, "\n")] = '\0';
+                }
+                break;
+            }
+        fclose(f);
+    }
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    snprintf(buf, size, "%s, %ld core%s, batch level %s", model, cores, cores == 1 ? "" : "s",
+             glint_simd_name(glint_simd_best()));
+}
+
+int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
+                    glint_bench_lobe *lobe, glint_bench_latency *latency)
+{
+    float n = desc->n > 0 ? desc->n : 50.0f;
+    size_t sizes[2] = {4096, desc->quick ? (size_t)4 << 20 : (size_t)64 << 20};
+    size_t total = 2 * (3 + GLINT_MODEL_COUNT) + GLINT_MODEL_COUNT + 1, done = 0;
+    float *in = malloc(sizes[1] * sizeof *in), *out = malloc(sizes[1] * sizeof *out);
+    if (!in || !out) {
+        free(in);
+        free(out);
+        return -1;
+    }
+    uint32_t state = 12345u; /* inputs spread over [0, 1], the same every run */
+    for (size_t i = 0; i < sizes[1]; i++) {
+        state = state * 1664525u + 1013904223u;
+        in[i] = (float)(state >> 8) / 16777216.0f;
+    }
+    const char *level;
+    array_fn stream_multiply;
+    array_fn sleef = widest(&level, &stream_multiply);
+    for (int a = 0; a < 2; a++) {
+        job j = {in, out, sizes[a], n, desc->quick ? 5 : 11, 1};
+        if (a == 0)
+            j.reps = desc->quick ? 200 : 2000;
+        else
+            j.runs = desc->quick ? 3 : 5;
+        glint_bench_peers *p = &peers[a];
+        p->count = sizes[a];
+        p->sleef_level = level;
+        p->stream_geval = 1e-9 * (double)j.count / median_pass(&j, stream_multiply, 0);
+        if (desc->progress)
+            desc->progress(++done, total, desc->progress_ctx);
+        job slow = j;
+        slow.reps = a == 0 ? j.reps / 20 + 1 : 1; /* powf is ~100x slower */
+        p->powf_geval = 1e-9 * (double)j.count / median_pass(&slow, powf_loop, 0);
+        if (desc->progress)
+            desc->progress(++done, total, desc->progress_ctx);
+        job mid = j;
+        mid.reps = a == 0 ? j.reps / 4 + 1 : 1;
+        p->sleef_geval = 1e-9 * (double)j.count / median_pass(&mid, sleef, 0);
+        if (desc->progress)
+            desc->progress(++done, total, desc->progress_ctx);
+        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+            glint_bench_lobe *row = &lobe[a * GLINT_MODEL_COUNT + id];
+            job mj = id == GLINT_MODEL_PHONG ? slow : j;
+            row->model = (glint_model_id)id;
+            row->array = (glint_bench_array)a;
+            row->geval_per_s = 1e-9 * (double)j.count / median_pass(&mj, NULL, (glint_model_id)id);
+            row->vs_stream = row->geval_per_s / p->stream_geval;
+            row->vs_powf = row->geval_per_s / p->powf_geval;
+            row->vs_sleef_powf = row->geval_per_s / p->sleef_geval;
+            if (desc->progress)
+                desc->progress(++done, total, desc->progress_ctx);
+        }
+    }
+    long steps = desc->quick ? 200000 : 2000000;
+    for (int id = 0; id <= GLINT_MODEL_COUNT; id++) {
+        latency[id].model = (glint_model_id)id;
+        double t[5];
+        for (int r = 0; r < 5; r++)
+            t[r] = chain_ns((glint_model_id)id, n, steps);
+        qsort(t, 5, sizeof t[0], cmp);
+        latency[id].ns = t[2];
+        if (desc->progress)
+            desc->progress(++done, total, desc->progress_ctx);
+    }
+    free(in);
+    free(out);
+    return 0;
+}

@@ -1,0 +1,52 @@
+/* bench.h — speed of the lobe batch functions against the peers people use
+ * instead: a streaming multiply over the same arrays (the limit of this
+ * access pattern), glibc's powf in a loop, and SLEEF's vectorised powf at
+ * the widest width this CPU has. Medians of repeated runs, in one process,
+ * reported as ratios.
+ */
+#ifndef GLINT_BENCH_H
+#define GLINT_BENCH_H
+
+#include <stddef.h>
+
+#include "glint/lobe.h"
+
+typedef enum glint_bench_array { GLINT_BENCH_L1 = 0, GLINT_BENCH_MEM } glint_bench_array;
+
+typedef struct glint_bench_peers {
+    size_t count;          /* floats in the array */
+    double stream_geval;   /* 1e9 elements a second */
+    double powf_geval;
+    double sleef_geval;
+    const char *sleef_level; /* "avx512f", "avx2", "sse2", "purec" */
+} glint_bench_peers;
+
+typedef struct glint_bench_lobe {
+    glint_model_id model;
+    glint_bench_array array;
+    double geval_per_s; /* 1e9 evaluations a second */
+    double vs_stream, vs_powf, vs_sleef_powf;
+} glint_bench_lobe;
+
+typedef struct glint_bench_latency {
+    glint_model_id model; /* GLINT_MODEL_COUNT: glibc powf itself */
+    double ns;            /* per call, in a dependent chain */
+} glint_bench_latency;
+
+typedef struct glint_bench_desc {
+    int quick;  /* a run of seconds: smaller memory array, fewer repeats */
+    float n;    /* 0: 50 */
+    void (*progress)(size_t done, size_t total, void *ctx);
+    void *progress_ctx;
+} glint_bench_desc;
+
+/* Fills peers[2] (L1, memory), lobe[2 * GLINT_MODEL_COUNT] (every model on
+ * each array) and latency[GLINT_MODEL_COUNT + 1]. Returns 0, or -1 when the
+ * arrays cannot be allocated. */
+int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
+                    glint_bench_lobe *lobe, glint_bench_latency *latency);
+
+/* "AMD EPYC 9R14, 2 cores" from /proc/cpuinfo and the online cores. */
+void glint_bench_machine(char *buf, size_t size);
+
+#endif

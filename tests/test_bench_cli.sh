@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# glint bench --quick as a tool reads it: the JSON's shape, every model on
+# both arrays, and ratios that are the quotients they claim to be (no
+# assertion on speed: that is measured, not tested).
+#   test_bench_cli.sh GLINT_BINARY
+set -u
+glint=$1
+. "$(dirname "$0")/lib.sh"
+
+run bench --quick --json
+[ "$rc" -eq 0 ] || fail "bench --quick --json: exit $rc: $err"
+jq -e . >/dev/null 2>&1 <<<"$out" || fail "bench --json is not JSON: $out"
+[ -n "$(jq -r '.machine' <<<"$out")" ] || fail "bench: no machine"
+models=$("$glint" models --format csv | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
+for array in l1 mem; do
+    got=$(jq -r --arg a "$array" '[.lobe[] | select(.array == $a) | .model] | join(" ")' <<<"$out")
+    [ "$got " = "$models" ] || fail "bench: models on $array: '$got'"
+    # vs_stream, vs_powf, vs_sleef_powf are geval_per_s over the peer's rate
+    bad=$(jq -r --arg a "$array" '
+        (.peers[] | select(.array == $a)) as $p
+        | [.lobe[] | select(.array == $a)
+           | select(.geval_per_s <= 0
+                    or ((.vs_stream - .geval_per_s / $p.stream_geval_per_s) | fabs) > 1e-4 * .vs_stream
+                    or ((.vs_powf - .geval_per_s / $p.powf_geval_per_s) | fabs) > 1e-4 * .vs_powf
+                    or ((.vs_sleef_powf - .geval_per_s / $p.sleef_powf_geval_per_s) | fabs) > 1e-4 * .vs_sleef_powf)
+           | .model] | join(" ")' <<<"$out")
+    [ -z "$bad" ] || fail "bench: ratios on $array do not match the rates for: $bad"
+done
+[ "$(jq '.peers | length' <<<"$out")" = 2 ] || fail "bench: two peer rows"
+[ "$(jq '[.latency[] | select(.ns_per_call > 0)] | length' <<<"$out")" = 6 ] || fail "bench: latency rows"
+
+run bench --quick
+[ "$rc" -eq 0 ] || fail "bench --quick: exit $rc"
+grep -q "L1-resident array, 4096 floats" <<<"$out" || fail "bench table: $out"
+grep -q "scalar latency" <<<"$out" || fail "bench table: no latency"
+expect_error 2 "exponent n = -1" bench -n -1
+expect_error 2 "unexpected argument" bench now
+
+finish "bench cli"
