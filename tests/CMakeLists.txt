@@ -79,3 +79,14 @@ if(NOT GLINT_SANITIZE)
   add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
   set_tests_properties(install PROPERTIES LABELS install)
 endif()
+
+# The OpenGL peer: llvmpipe through OSMesa draws glint's scenes with the
+# shaders glint_shader_emit writes (tests/gl); the test compares its images
+# with glint_render's.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(glint_gl_peer STATIC gl/peer.c)
+target_include_directories(glint_gl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gl)
+target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image PkgConfig::OSMESA)
+add_executable(glint_gl_peer_cli gl/main.c)
+set_target_properties(glint_gl_peer_cli PROPERTIES OUTPUT_NAME glint_gl_peer)
+target_link_libraries(glint_gl_peer_cli PRIVATE glint_gl_peer)

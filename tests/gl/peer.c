@@ -1,0 +1,372 @@
+#include "peer.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include <GL/osmesa.h>
+#include <GL/glext.h>
+
+#include "../../src/common/error.h"
+#include "shader.h"
+
+/* The entry points beyond OpenGL 1.1, fetched from OSMesa. */
+#define GLINT__GL_FUNCTIONS(X)                                                                     \
+    X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                                                 \
+    X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                                                 \
+    X(PFNGLDELETEVERTEXARRAYSPROC, glDeleteVertexArrays)                                           \
+    X(PFNGLGENBUFFERSPROC, glGenBuffers)                                                           \
+    X(PFNGLBINDBUFFERPROC, glBindBuffer)                                                           \
+    X(PFNGLBUFFERDATAPROC, glBufferData)                                                           \
+    X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                                                     \
+    X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)                                         \
+    X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)                                 \
+    X(PFNGLCREATESHADERPROC, glCreateShader)                                                       \
+    X(PFNGLSHADERSOURCEPROC, glShaderSource)                                                       \
+    X(PFNGLCOMPILESHADERPROC, glCompileShader)                                                     \
+    X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                                         \
+    X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                                               \
+    X(PFNGLDELETESHADERPROC, glDeleteShader)                                                       \
+    X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                                                     \
+    X(PFNGLATTACHSHADERPROC, glAttachShader)                                                       \
+    X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                                         \
+    X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                                                       \
+    X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                                             \
+    X(PFNGLUSEPROGRAMPROC, glUseProgram)                                                           \
+    X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                                                     \
+    X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                                           \
+    X(PFNGLUNIFORM1IPROC, glUniform1i)                                                             \
+    X(PFNGLUNIFORM1IVPROC, glUniform1iv)                                                           \
+    X(PFNGLUNIFORM1FPROC, glUniform1f)                                                             \
+    X(PFNGLUNIFORM3FVPROC, glUniform3fv)                                                           \
+    X(PFNGLUNIFORMMATRIX4FVPROC, glUniformMatrix4fv)                                               \
+    X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                                                 \
+    X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                                                 \
+    X(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffers)                                           \
+    X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)                                 \
+    X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, glCheckFramebufferStatus)                                   \
+    X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)                                               \
+    X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)                                               \
+    X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)                                         \
+    X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)
+
+typedef struct gl_api {
+#define GLINT__GL_MEMBER(type, name) type name;
+    GLINT__GL_FUNCTIONS(GLINT__GL_MEMBER)
+#undef GLINT__GL_MEMBER
+} gl_api;
+
+/* OSMESAproc has no prototype; void (*)(void) is the type that casts to
+ * any function pointer without a warning. */
+typedef void (*generic_fn)(void);
+
+static glint_result load_api(gl_api *gl, glint_error *err)
+{
+#define GLINT__GL_LOAD(type, name)                                                                 \
+    gl->name = (type)(generic_fn)OSMesaGetProcAddress(#name);                                      \
+    if (!gl->name)                                                                                 \
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "OSMesa has no %s", #name);
+    GLINT__GL_FUNCTIONS(GLINT__GL_LOAD)
+#undef GLINT__GL_LOAD
+    return GLINT_OK;
+}
+
+static glint_result compile(const gl_api *gl, GLenum kind, const char *src, GLint len,
+                            GLuint *out, glint_error *err)
+{
+    GLuint s = gl->glCreateShader(kind);
+    gl->glShaderSource(s, 1, &src, &len);
+    gl->glCompileShader(s);
+    GLint ok = 0;
+    gl->glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        gl->glGetShaderInfoLog(s, (GLsizei)sizeof log, NULL, log);
+        gl->glDeleteShader(s);
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "llvmpipe rejects the %s shader: %s",
+                           kind == GL_VERTEX_SHADER ? "vertex" : "fragment", log);
+    }
+    *out = s;
+    return GLINT_OK;
+}
+
+/* The emitted text holds the vertex shader, a marker line, then the
+ * fragment shader. */
+static glint_result build_program(const gl_api *gl, glint_model_id model, GLuint *out,
+                                  glint_error *err)
+{
+    char *src = NULL;
+    glint_result r = glint_shader_emit(model, GLINT_SHADER_GLSL, 1, &src, err);
+    if (r != GLINT_OK)
+        return r;
+    static const char marker[] = "// ---- fragment ----\n";
+    const char *frag = strstr(src, marker);
+    if (!frag) {
+        free(src);
+        return glint__fail(err, GLINT_ERR_INVALID, "the emitted shader has no fragment marker");
+    }
+    GLuint vs = 0, fs = 0;
+    r = compile(gl, GL_VERTEX_SHADER, src, (GLint)(frag - src), &vs, err);
+    if (r == GLINT_OK)
+        r = compile(gl, GL_FRAGMENT_SHADER, frag, (GLint)strlen(frag), &fs, err);
+    free(src);
+    if (r != GLINT_OK) {
+        if (vs)
+            gl->glDeleteShader(vs);
+        return r;
+    }
+    GLuint p = gl->glCreateProgram();
+    gl->glAttachShader(p, vs);
+    gl->glAttachShader(p, fs);
+    gl->glLinkProgram(p);
+    gl->glDeleteShader(vs);
+    gl->glDeleteShader(fs);
+    GLint ok = 0;
+    gl->glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        gl->glGetProgramInfoLog(p, (GLsizei)sizeof log, NULL, log);
+        gl->glDeleteProgram(p);
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "llvmpipe cannot link the shaders: %s", log);
+    }
+    *out = p;
+    return GLINT_OK;
+}
+
+static void set_lighting(const gl_api *gl, GLuint p, const glint_render_lighting *li,
+                         const float view_projection[16], glint_vec3 eye)
+{
+    GLint kind[GLINT_RENDER_MAX_LIGHTS] = {0};
+    float vector[3 * GLINT_RENDER_MAX_LIGHTS] = {0}, color[3 * GLINT_RENDER_MAX_LIGHTS] = {0};
+    for (size_t i = 0; i < li->light_count; i++) {
+        const glint_light *l = &li->lights[i];
+        kind[i] = l->kind == GLINT_LIGHT_POINT;
+        vector[3 * i] = (float)l->v.x;
+        vector[3 * i + 1] = (float)l->v.y;
+        vector[3 * i + 2] = (float)l->v.z;
+        color[3 * i] = (float)(l->color.x * l->intensity);
+        color[3 * i + 1] = (float)(l->color.y * l->intensity);
+        color[3 * i + 2] = (float)(l->color.z * l->intensity);
+    }
+    float e[3] = {(float)eye.x, (float)eye.y, (float)eye.z};
+    float kd[3] = {(float)li->diffuse.x, (float)li->diffuse.y, (float)li->diffuse.z};
+    float ks[3] = {(float)li->specular.x, (float)li->specular.y, (float)li->specular.z};
+    gl->glUniformMatrix4fv(gl->glGetUniformLocation(p, "view_projection"), 1, GL_FALSE,
+                           view_projection);
+    gl->glUniform3fv(gl->glGetUniformLocation(p, "eye"), 1, e);
+    gl->glUniform1i(gl->glGetUniformLocation(p, "light_count"), (GLint)li->light_count);
+    gl->glUniform1iv(gl->glGetUniformLocation(p, "light_kind"), GLINT_RENDER_MAX_LIGHTS, kind);
+    gl->glUniform3fv(gl->glGetUniformLocation(p, "light_vector"), GLINT_RENDER_MAX_LIGHTS, vector);
+    gl->glUniform3fv(gl->glGetUniformLocation(p, "light_color"), GLINT_RENDER_MAX_LIGHTS, color);
+    gl->glUniform3fv(gl->glGetUniformLocation(p, "diffuse"), 1, kd);
+    gl->glUniform3fv(gl->glGetUniformLocation(p, "specular"), 1, ks);
+    gl->glUniform1f(gl->glGetUniformLocation(p, "ambient"), (float)li->ambient);
+    gl->glUniform1i(gl->glGetUniformLocation(p, "phong_geometry"),
+                    li->geometry == GLINT_GEOMETRY_PHONG);
+}
+
+/* Vertices as floats, indices sorted by group: first[g] .. first[g + 1]. */
+typedef struct gl_mesh {
+    float *vertices; /* position xyz, normal xyz */
+    uint32_t *indices;
+    size_t first[GLINT_MESH_MAX_GROUPS + 1];
+} gl_mesh;
+
+static glint_result pack_mesh(const glint_mesh *m, size_t group_count, gl_mesh *out,
+                              glint_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->vertices = malloc(6 * m->vertex_count * sizeof *out->vertices);
+    out->indices = malloc(3 * m->triangle_count * sizeof *out->indices);
+    if (!out->vertices || !out->indices) {
+        free(out->vertices);
+        free(out->indices);
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for %zu triangles",
+                           m->triangle_count);
+    }
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        float *v = out->vertices + 6 * i;
+        v[0] = (float)m->positions[i].x;
+        v[1] = (float)m->positions[i].y;
+        v[2] = (float)m->positions[i].z;
+        v[3] = (float)m->normals[i].x;
+        v[4] = (float)m->normals[i].y;
+        v[5] = (float)m->normals[i].z;
+    }
+    size_t k = 0;
+    for (size_t g = 0; g < group_count; g++) {
+        out->first[g] = k;
+        for (size_t t = 0; t < m->triangle_count; t++) {
+            size_t tg = m->groups ? m->groups[t] : 0;
+            if (tg != g && !(g == 0 && tg >= group_count))
+                continue;
+            memcpy(out->indices + k, m->indices + 3 * t, 3 * sizeof *out->indices);
+            k += 3;
+        }
+    }
+    out->first[group_count] = k;
+    return GLINT_OK;
+}
+
+/* Draws into the bound framebuffer; the context is current. */
+static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int width, int height,
+                         glint_error *err)
+{
+    glint_render_lighting li;
+    float vp[16];
+    glint_vec3 eye;
+    glint_result r = glint_render_lighting_of(desc, &li, err);
+    if (r == GLINT_OK)
+        r = glint_render_view_projection(desc, vp, &eye, err);
+    if (r != GLINT_OK)
+        return r;
+    size_t groups = li.group_count ? li.group_count : 1;
+    gl_mesh pm;
+    r = pack_mesh(desc->mesh, groups, &pm, err);
+    if (r != GLINT_OK)
+        return r;
+    GLuint program = 0;
+    r = build_program(gl, desc->model, &program, err);
+    if (r != GLINT_OK) {
+        free(pm.vertices);
+        free(pm.indices);
+        return r;
+    }
+    GLuint vao = 0, buf[2] = {0, 0};
+    gl->glGenVertexArrays(1, &vao);
+    gl->glBindVertexArray(vao);
+    gl->glGenBuffers(2, buf);
+    gl->glBindBuffer(GL_ARRAY_BUFFER, buf[0]);
+    gl->glBufferData(GL_ARRAY_BUFFER,
+                     (GLsizeiptr)(6 * desc->mesh->vertex_count * sizeof *pm.vertices), pm.vertices,
+                     GL_STATIC_DRAW);
+    gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buf[1]);
+    gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     (GLsizeiptr)(pm.first[groups] * sizeof *pm.indices), pm.indices,
+                     GL_STATIC_DRAW);
+    gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (const void *)0);
+    gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                              (const void *)(3 * sizeof(float)));
+    gl->glEnableVertexAttribArray(0);
+    gl->glEnableVertexAttribArray(1);
+
+    glViewport(0, 0, width, height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+    glClearColor(GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    gl->glUseProgram(program);
+    set_lighting(gl, program, &li, vp, eye);
+    GLint exponent = gl->glGetUniformLocation(program, "exponent");
+    GLint lobe_scale = gl->glGetUniformLocation(program, "lobe_scale");
+    for (size_t g = 0; g < groups; g++) {
+        size_t count = pm.first[g + 1] - pm.first[g];
+        if (!count)
+            continue;
+        gl->glUniform1f(exponent, (float)li.n[g]);
+        gl->glUniform1f(lobe_scale, (float)li.lobe_scale[g]);
+        glDrawElements(GL_TRIANGLES, (GLsizei)count, GL_UNSIGNED_INT,
+                       (const void *)(pm.first[g] * sizeof *pm.indices));
+    }
+    glFinish();
+    gl->glUseProgram(0);
+    gl->glDeleteBuffers(2, buf);
+    gl->glDeleteVertexArrays(1, &vao);
+    gl->glDeleteProgram(program);
+    free(pm.vertices);
+    free(pm.indices);
+    return GLINT_OK;
+}
+
+/* GL's rows run from the bottom, the frame's from the top. */
+static glint_result read_back(int width, int height, glint_frame *out, glint_error *err)
+{
+    size_t pixels = (size_t)width * (size_t)height;
+    float *rgba = malloc(4 * pixels * sizeof *rgba);
+    float *depth = malloc(pixels * sizeof *depth);
+    out->width = width;
+    out->height = height;
+    out->rgb = malloc(3 * pixels * sizeof *out->rgb);
+    out->specular = calloc(pixels, sizeof *out->specular);
+    out->coverage = malloc(pixels);
+    if (!rgba || !depth || !out->rgb || !out->specular || !out->coverage) {
+        free(rgba);
+        free(depth);
+        glint_frame_free(out);
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d frame", width,
+                           height);
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    for (int y = 0; y < height; y++) {
+        size_t src = (size_t)(height - 1 - y) * (size_t)width, dst = (size_t)y * (size_t)width;
+        for (int x = 0; x < width; x++) {
+            memcpy(out->rgb + 3 * (dst + (size_t)x), rgba + 4 * (src + (size_t)x),
+                   3 * sizeof(float));
+            out->coverage[dst + (size_t)x] = depth[src + (size_t)x] < 1.0f ? 255 : 0;
+        }
+    }
+    free(rgba);
+    free(depth);
+    return GLINT_OK;
+}
+
+glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, glint_error *err)
+{
+    if (!out)
+        return glint__fail(err, GLINT_ERR_INVALID, "glint_gl_render: out is NULL");
+    memset(out, 0, sizeof *out);
+    if (!desc || !desc->mesh)
+        return glint__fail(err, GLINT_ERR_INVALID, "glint_gl_render: no mesh");
+    int width = desc->width ? desc->width : 800, height = desc->height ? desc->height : 600;
+    if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE)
+        return glint__fail(err, GLINT_ERR_INVALID, "size %dx%d is outside 1..%d", width, height,
+                           GLINT_RENDER_MAX_SIZE);
+
+    static const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                                  OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                                  OSMESA_CONTEXT_MAJOR_VERSION, 4,
+                                  OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, NULL);
+    if (!ctx)
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "OSMesa gives no OpenGL 4.5 core context");
+    /* The context wants a window buffer; the pixels go to a float FBO. */
+    unsigned char window[4 * 4 * 4];
+    if (!OSMesaMakeCurrent(ctx, window, GL_UNSIGNED_BYTE, 4, 4)) {
+        OSMesaDestroyContext(ctx);
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "OSMesa cannot make its context current");
+    }
+    gl_api gl;
+    glint_result r = load_api(&gl, err);
+    if (r != GLINT_OK) {
+        OSMesaDestroyContext(ctx);
+        return r;
+    }
+    GLuint fbo = 0, rb[2] = {0, 0};
+    gl.glGenFramebuffers(1, &fbo);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.glGenRenderbuffers(2, rb);
+    gl.glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+    gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+    gl.glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+    gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+    if (gl.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        r = glint__fail(err, GLINT_ERR_UNSUPPORTED,
+                        "llvmpipe cannot render into an RGBA32F %dx%d framebuffer", width, height);
+    if (r == GLINT_OK)
+        r = draw(&gl, desc, width, height, err);
+    if (r == GLINT_OK)
+        r = read_back(width, height, out, err);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.glDeleteRenderbuffers(2, rb);
+    gl.glDeleteFramebuffers(1, &fbo);
+    OSMesaDestroyContext(ctx);
+    return r;
+}
