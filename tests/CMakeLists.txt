@@ -90,3 +90,7 @@ target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image
 add_executable(glint_gl_peer_cli gl/main.c)
 set_target_properties(glint_gl_peer_cli PROPERTIES OUTPUT_NAME glint_gl_peer)
 target_link_libraries(glint_gl_peer_cli PRIVATE glint_gl_peer)
+add_executable(test_gl_peer gl/test_gl_peer.c)
+target_link_libraries(test_gl_peer PRIVATE glint_gl_peer PkgConfig::CMOCKA m)
+add_test(NAME test_gl_peer COMMAND test_gl_peer)
+set_tests_properties(test_gl_peer PROPERTIES LABELS gl)
