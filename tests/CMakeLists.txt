@@ -93,4 +93,5 @@ target_link_libraries(glint_gl_peer_cli PRIVATE glint_gl_peer)
 add_executable(test_gl_peer gl/test_gl_peer.c)
 target_link_libraries(test_gl_peer PRIVATE glint_gl_peer PkgConfig::CMOCKA m)
 add_test(NAME test_gl_peer COMMAND test_gl_peer)
-set_tests_properties(test_gl_peer PROPERTIES LABELS gl)
+# LSAN_OPTIONS: OSMesa keeps a buffer record per context for the process (tests/lsan.supp).
+set_tests_properties(test_gl_peer PROPERTIES LABELS gl ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")

@@ -367,6 +367,7 @@ glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, gl
     gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.glDeleteRenderbuffers(2, rb);
     gl.glDeleteFramebuffers(1, &fbo);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
     return r;
 }
