@@ -558,16 +558,23 @@ static glint_result camera_setup(camera *c, const glint_render_desc *d, int widt
     return GLINT_OK;
 }
 
-glint_result glint_render_view_projection(const glint_render_desc *d, float out[16],
-                                          glint_vec3 *eye, glint_error *err)
+/* The camera of a description given to a public function, one pixel a
+ * sample. */
+static glint_result public_camera(const glint_render_desc *d, camera *c, glint_error *err)
 {
     if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
         return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
-    int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
+    return camera_setup(c, d, d->width ? d->width : 800, d->height ? d->height : 600, 1, err);
+}
+
+glint_result glint_render_view_projection(const glint_render_desc *d, float out[16],
+                                          glint_vec3 *eye, glint_error *err)
+{
     camera c;
-    glint_result r = camera_setup(&c, d, width, height, 1, err);
+    glint_result r = public_camera(d, &c, err);
     if (r != GLINT_OK)
         return r;
+    int height = c.height, width = c.width;
     glint_vec3 centre;
     double radius;
     glint_mesh_bounds(d->mesh, &centre, &radius);
@@ -603,11 +610,8 @@ glint_result glint_render_view_projection(const glint_render_desc *d, float out[
 glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, double *x, double *y,
                                   glint_error *err)
 {
-    if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
-        return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
     camera c;
-    glint_result r = camera_setup(&c, d, d->width ? d->width : 800, d->height ? d->height : 600, 1,
-                                  err);
+    glint_result r = public_camera(d, &c, err);
     if (r != GLINT_OK)
         return r;
     vertex v = project(&c, p, v3(0, 0, 1));
@@ -681,11 +685,8 @@ static glint_result shading_setup(shading *sh, const camera *c, const glint_rend
 glint_result glint_render_lighting_of(const glint_render_desc *d, glint_render_lighting *out,
                                       glint_error *err)
 {
-    if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
-        return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
     camera c;
-    glint_result r = camera_setup(&c, d, d->width ? d->width : 800, d->height ? d->height : 600, 1,
-                                  err);
+    glint_result r = public_camera(d, &c, err);
     if (r != GLINT_OK)
         return r;
     shading sh;
