@@ -186,3 +186,8 @@ add_executable(bench_sweep bench/sweep.c)
 target_link_libraries(bench_sweep PRIVATE glint_static)
 add_executable(bench_render_frame bench/render_frame.c)
 target_link_libraries(bench_render_frame PRIVATE glint_render)
+if(TARGET glint_gl_peer) # the OpenGL peer is built with the tests
+  add_executable(bench_render_vs_llvmpipe bench/render_vs_llvmpipe.c)
+  target_include_directories(bench_render_vs_llvmpipe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests/gl)
+  target_link_libraries(bench_render_vs_llvmpipe PRIVATE glint_gl_peer glint_image glint_render)
+endif()

@@ -1,7 +1,9 @@
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "peer.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <GL/osmesa.h>
 #include <GL/glext.h>
@@ -207,9 +209,11 @@ static glint_result pack_mesh(const glint_mesh *m, size_t group_count, gl_mesh *
     return GLINT_OK;
 }
 
+static double now_ms(void);
+
 /* Draws into the bound framebuffer; the context is current. */
 static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int width, int height,
-                         glint_error *err)
+                         int frames, double *frame_ms, glint_error *err)
 {
     glint_render_lighting li;
     float vp[16];
@@ -256,22 +260,39 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     glFrontFace(GL_CCW);
     glClearColor(GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, 1.0f);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     gl->glUseProgram(program);
     set_lighting(gl, program, &li, vp, eye);
     GLint exponent = gl->glGetUniformLocation(program, "exponent");
     GLint lobe_scale = gl->glGetUniformLocation(program, "lobe_scale");
-    for (size_t g = 0; g < groups; g++) {
-        size_t count = pm.first[g + 1] - pm.first[g];
-        if (!count)
-            continue;
-        gl->glUniform1f(exponent, (float)li.n[g]);
-        gl->glUniform1f(lobe_scale, (float)li.lobe_scale[g]);
-        glDrawElements(GL_TRIANGLES, (GLsizei)count, GL_UNSIGNED_INT,
-                       (const void *)(pm.first[g] * sizeof *pm.indices));
+    /* Each frame: clear, draw, finish; the mesh and program are resident,
+     * as in an application drawing frame after frame. */
+    double times[64];
+    int runs = frames < 1 ? 1 : frames > 64 ? 64 : frames;
+    for (int f = 0; f < runs; f++) {
+        double t0 = now_ms();
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        for (size_t g = 0; g < groups; g++) {
+            size_t count = pm.first[g + 1] - pm.first[g];
+            if (!count)
+                continue;
+            gl->glUniform1f(exponent, (float)li.n[g]);
+            gl->glUniform1f(lobe_scale, (float)li.lobe_scale[g]);
+            glDrawElements(GL_TRIANGLES, (GLsizei)count, GL_UNSIGNED_INT,
+                           (const void *)(pm.first[g] * sizeof *pm.indices));
+        }
+        glFinish();
+        times[f] = now_ms() - t0;
     }
-    glFinish();
+    if (frame_ms) {
+        for (int i = 1; i < runs; i++) /* insertion sort: a handful of values */
+            for (int k = i; k > 0 && times[k] < times[k - 1]; k--) {
+                double t = times[k];
+                times[k] = times[k - 1];
+                times[k - 1] = t;
+            }
+        *frame_ms = times[runs / 2];
+    }
     gl->glUseProgram(0);
     gl->glDeleteBuffers(2, buf);
     gl->glDeleteVertexArrays(1, &vao);
@@ -316,7 +337,20 @@ static glint_result read_back(int width, int height, glint_frame *out, glint_err
     return GLINT_OK;
 }
 
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
+}
+
 glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, glint_error *err)
+{
+    return glint_gl_render_timed(desc, 1, NULL, out, err);
+}
+
+glint_result glint_gl_render_timed(const glint_render_desc *desc, int frames, double *frame_ms,
+                                   glint_frame *out, glint_error *err)
 {
     if (!out)
         return glint__fail(err, GLINT_ERR_INVALID, "glint_gl_render: out is NULL");
@@ -361,7 +395,7 @@ glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, gl
         r = glint__fail(err, GLINT_ERR_UNSUPPORTED,
                         "llvmpipe cannot render into an RGBA32F %dx%d framebuffer", width, height);
     if (r == GLINT_OK)
-        r = draw(&gl, desc, width, height, err);
+        r = draw(&gl, desc, width, height, frames, frame_ms, err);
     if (r == GLINT_OK)
         r = read_back(width, height, out, err);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
