@@ -187,6 +187,9 @@ void cli_table_init(cli_table *t, const cli_column *columns, size_t ncols);
 int cli_table_cell(cli_table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
 void cli_table_print(const cli_table *t, cli_format format, FILE *to);
 void cli_table_free(cli_table *t);
+/* The end of a command that prints one table: with fill_failed, "out of
+ * memory" (returns 1); else the table on stdout (returns 0). Frees it. */
+int cli_table_finish(const cli_command *cmd, cli_table *t, int fill_failed, cli_format format);
 /* s with <, >, & and " escaped for HTML. */
 void cli_html_text(const char *s, FILE *to);
 

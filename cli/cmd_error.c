@@ -141,19 +141,13 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
 
     cli_table t;
-    if (cli_metrics_table(&t, models.ids, models.count, exps.n, exps.count, metrics, format)) {
-        cli_table_free(&t);
-        status = cli_fail(cmd, "out of memory");
-        goto done;
-    }
-    if (format == CLI_FORMAT_TABLE)
+    int bad = cli_metrics_table(&t, models.ids, models.count, exps.n, exps.count, metrics, format);
+    if (format == CLI_FORMAT_TABLE && !bad)
         printf("Model error against the reference R = cos^n over the angle g between N\n"
                "and H: the epicenter is where R >= 0.6, the attenuation zone where\n"
                "1/255 <= R <= 0.6, the tail beyond; angles in degrees. 'glint help error'\n"
                "gives each column's definition.\n\n");
-    cli_table_print(&t, format, stdout);
-    cli_table_free(&t);
-    status = CLI_EXIT_OK;
+    status = cli_table_finish(cmd, &t, bad, format);
 done:
     free(metrics);
     cli_exponents_free(&exps);

@@ -142,14 +142,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
     cli_progress_end(&bar);
 
     cli_table t;
-    if (cli_fit_table(&t, &family, metric, exps.n, fits, exps.count, format)) {
-        cli_table_free(&t);
-        status = cli_fail(cmd, "out of memory");
-        goto done;
-    }
-    cli_table_print(&t, format, stdout);
-    cli_table_free(&t);
-    status = CLI_EXIT_OK;
+    int bad = cli_fit_table(&t, &family, metric, exps.n, fits, exps.count, format);
+    status = cli_table_finish(cmd, &t, bad, format);
 done:
     free(fits);
     cli_exponents_free(&exps);

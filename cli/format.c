@@ -64,6 +64,14 @@ int cli_table_cell(cli_table *t, const char *fmt, ...)
     return 0;
 }
 
+int cli_table_finish(const cli_command *cmd, cli_table *t, int fill_failed, cli_format format)
+{
+    if (!fill_failed)
+        cli_table_print(t, format, stdout);
+    cli_table_free(t);
+    return fill_failed ? cli_fail(cmd, "out of memory") : CLI_EXIT_OK;
+}
+
 void cli_table_free(cli_table *t)
 {
     for (size_t i = 0; i < t->ncells; i++)
