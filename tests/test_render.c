@@ -265,6 +265,126 @@ static void threads_do_not_change_a_bit(void **state)
     glint_frame_free(&two);
 }
 
+/* From inside a closed sphere every ray meets the surface: every pixel is
+ * covered, whatever the clipping did to the triangles next to the eye (the
+ * near plane cuts them and the guard band cuts those that project far off
+ * the screen). */
+static void inside_the_sphere_every_pixel_is_covered(void **state)
+{
+    (void)state;
+    const double dist[4] = {0.5, 0.99, 0.9999, 0.9999}, fov[4] = {150, 150, 150, 0.2};
+    for (int k = 0; k < 4; k++) {
+        glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK, unit(mk(0.3, 0.5, 1)));
+        d.distance = dist[k];
+        d.fov_deg = fov[k];
+        d.ssaa = 2;
+        glint_frame one, two;
+        assert_int_equal(glint_render(&d, &one, NULL), GLINT_OK);
+        d.threads = 2;
+        assert_int_equal(glint_render(&d, &two, NULL), GLINT_OK);
+        for (size_t i = 0; i < (size_t)W * H; i++)
+            if (one.coverage[i] != 255)
+                fail_msg("eye at %g radii, fov %g: pixel (%zu, %zu) has coverage %d", dist[k],
+                         fov[k], i % W, i / W, one.coverage[i]);
+        assert_memory_equal(one.rgb, two.rgb, 3 * sizeof(float) * W * H);
+        glint_frame_free(&one);
+        glint_frame_free(&two);
+    }
+}
+
+/* A square seen through a very narrow field of view: its corners project
+ * ten thousand image widths off the screen (the guard band clips them), and
+ * its two triangles still cover every pixel exactly once, lit alike. */
+static void a_square_far_larger_than_the_screen_covers_it(void **state)
+{
+    (void)state;
+    glint_vec3 pos[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    glint_vec3 nrm[4] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+    glint_mesh m = {.positions = pos, .normals = nrm, .indices = idx, .vertex_count = 4,
+                    .triangle_count = 2};
+    const double fov[4] = {1e-7, 1e-4, 1e-3, 1e-2};
+    for (int k = 0; k < 4; k++) {
+        glint_render_desc d = desc_for(GLINT_MODEL_PHONG, unit(mk(0.2, 0.1, 1)));
+        d.mesh = &m;
+        d.fov_deg = fov[k];
+        d.azimuth_deg = 3;
+        d.elevation_deg = 2;
+        glint_frame f;
+        assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            if (f.coverage[i] != 255)
+                fail_msg("fov %g: pixel (%zu, %zu) has coverage %d", fov[k], i % W, i / W,
+                         f.coverage[i]);
+            if (fabs(f.rgb[3 * i] - f.rgb[0]) > 1e-3)
+                fail_msg("fov %g: pixel (%zu, %zu) is %g, the corner %g", fov[k], i % W, i / W,
+                         f.rgb[3 * i], f.rgb[0]);
+        }
+        glint_frame_free(&f);
+    }
+}
+
+/* A triangle with an index past the vertices is refused and named. */
+static void a_bad_vertex_index_is_refused(void **state)
+{
+    (void)state;
+    glint_mesh m = sphere;
+    uint32_t *idx = malloc(3 * m.triangle_count * sizeof *idx);
+    memcpy(idx, m.indices, 3 * m.triangle_count * sizeof *idx);
+    size_t bad = m.triangle_count - 7;
+    idx[3 * bad + 1] = (uint32_t)m.vertex_count;
+    m.indices = idx;
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK, unit(mk(0, 0, 1)));
+    d.mesh = &m;
+    glint_frame f;
+    glint_error err;
+    char want[64];
+    snprintf(want, sizeof want, "triangle %zu:", bad);
+    for (unsigned t = 1; t <= 3; t++) {
+        d.threads = t;
+        assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_INVALID);
+        assert_non_null(strstr(err.message, want));
+        assert_null(f.rgb);
+    }
+    free(idx);
+}
+
+/* A renderer drawing frame after frame, of other sizes and scenes in
+ * between, gives the same frames as fresh renders. */
+static void a_kept_renderer_draws_what_a_fresh_one_does(void **state)
+{
+    (void)state;
+    glint_mesh teapot;
+    assert_int_equal(glint_scene_build("teapot", &teapot, NULL), GLINT_OK);
+    glint_render_desc a = desc_for(GLINT_MODEL_SG, unit(mk(-0.2, 0.6, 1.0)));
+    glint_render_desc b = a;
+    b.mesh = &teapot;
+    b.width = 70;
+    b.height = 50;
+    b.ssaa = 3;
+    b.threads = 2;
+    glint_frame fresh_a, fresh_b, kept = {0};
+    assert_int_equal(glint_render(&a, &fresh_a, NULL), GLINT_OK);
+    assert_int_equal(glint_render(&b, &fresh_b, NULL), GLINT_OK);
+    glint_renderer *r = glint_renderer_create();
+    assert_non_null(r);
+    const glint_render_desc *order[4] = {&a, &b, &b, &a};
+    for (int k = 0; k < 4; k++) {
+        const glint_frame *want = order[k] == &a ? &fresh_a : &fresh_b;
+        assert_int_equal(glint_renderer_draw(r, order[k], &kept, NULL), GLINT_OK);
+        assert_int_equal(kept.width, want->width);
+        size_t px = (size_t)want->width * (size_t)want->height;
+        assert_memory_equal(kept.rgb, want->rgb, 3 * px * sizeof(float));
+        assert_memory_equal(kept.specular, want->specular, px * sizeof(float));
+        assert_memory_equal(kept.coverage, want->coverage, px);
+    }
+    glint_renderer_destroy(r);
+    glint_frame_free(&kept);
+    glint_frame_free(&fresh_a);
+    glint_frame_free(&fresh_b);
+    glint_mesh_free(&teapot);
+}
+
 static void bad_descriptions_are_refused(void **state)
 {
     (void)state;
@@ -437,6 +557,10 @@ int main(void)
         cmocka_unit_test(phong_geometry_shades_the_reflection_against_the_view),
         cmocka_unit_test(normalize_scales_the_lobe_by_its_energy),
         cmocka_unit_test(threads_do_not_change_a_bit),
+        cmocka_unit_test(inside_the_sphere_every_pixel_is_covered),
+        cmocka_unit_test(a_square_far_larger_than_the_screen_covers_it),
+        cmocka_unit_test(a_bad_vertex_index_is_refused),
+        cmocka_unit_test(a_kept_renderer_draws_what_a_fresh_one_does),
         cmocka_unit_test(bad_descriptions_are_refused),
         cmocka_unit_test(srgb_encoding_matches_the_formula),
         cmocka_unit_test(sphere_matches_its_golden_image),

@@ -1,8 +1,11 @@
-/* The rasterizer: camera, projection with near-plane clipping, binning of
- * triangles to tiles, a z-buffer per tile with supersampling, deferred
- * Blinn/Phong shading of each tile's samples through the lobe layer's
- * batch functions, and the resolve to pixels. Tiles are shared among
- * threads; each tile's result depends only on the scene. */
+/* The rasterizer: camera, projection with clipping to the near plane and
+ * a guard band, binning of triangles to tiles, a z-buffer per tile with
+ * supersampling, deferred Blinn/Phong shading of each tile's samples
+ * through the lobe layer's batch functions, and the resolve to pixels.
+ * Every stage runs on every thread: vertices and triangles are split in
+ * ranges, tiles are taken from a shared counter; each tile's result
+ * depends only on the scene. A glint_renderer keeps the arrays from frame
+ * to frame. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <pthread.h>
@@ -16,7 +19,6 @@
 #include "render.h"
 
 #define PI 3.14159265358979323846
-enum { TILE = 32, MAX_THREADS = 64 };
 
 /* ---- vectors ---- */
 
@@ -37,20 +39,37 @@ static glint_vec3 normalize(glint_vec3 a)
 
 /* ---- the scene as the tiles see it ---- */
 
-typedef struct vertex {
-    double sx, sy, z; /* screen position (pixels, y down) and view depth */
-    glint_vec3 p, n;  /* world position and normal */
-} vertex;
+/* Screen positions are snapped to 1/256 of a sample (8 bits below the
+ * point), so that edge functions are exact integers: a sample on an edge
+ * shared by two triangles goes to exactly one of them, whatever the
+ * triangles' order or the thread that sets them up. Triangles are clipped
+ * to the near plane and to a guard band GUARD samples beyond each side of
+ * the sample grid, which keeps every snapped coordinate below 2^27 and
+ * every edge product below 2^56. */
+enum { TILE = 32, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
+#define GUARD 262144.0
 
+/* A vertex as the rasteriser sees it: snapped screen position (y down),
+ * 1 / view depth, and which clip planes it is outside of (bit per plane;
+ * x and y only meaningful when out == 0). */
+typedef struct pvert {
+    int32_t x, y;
+    float iz;
+    uint32_t out;
+} pvert;
+
+/* A triangle that survived setup: vertices oriented for positive screen
+ * area, the tiles its samples can fall in, its group and whether it is
+ * seen from behind (its normals are then turned to the viewer). */
 typedef struct triangle {
-    uint32_t v[3]; /* into the vertex array; oriented for positive screen area */
-    uint8_t group;
-    uint8_t back; /* seen from behind: the normals are turned to the viewer */
+    uint32_t v[3];
+    uint16_t tx0, ty0, tx1, ty1;
+    uint8_t group, back, live, pad;
 } triangle;
 
 typedef struct camera {
     glint_vec3 eye, right, up, forward;
-    double near, focal; /* focal: pixels per unit of x/z (vertical) */
+    double near, focal; /* focal: samples per unit of x/z (vertical) */
     int width, height;  /* of the sample grid */
 } camera;
 
@@ -66,26 +85,43 @@ typedef struct shading {
     size_t group_count;
 } shading;
 
+/* A vertex made by clipping: its world position and normal. */
+typedef struct world_vertex {
+    glint_vec3 p, n;
+} world_vertex;
+
 typedef struct scene {
     camera cam;
     shading sh;
-    vertex *verts;
-    size_t vert_count, vert_cap;
+    const glint_mesh *mesh;
+    /* vertices: the mesh's, then those clipping made (index >= vertex_count) */
+    pvert *pv;
+    size_t pv_cap;
+    world_vertex *extra_world;
+    size_t extra_count, extra_cap;
+    /* triangles: one slot per mesh triangle, then those clipping made */
     triangle *tris;
-    size_t tri_count, tri_cap;
-    /* per tile: tile_start[t] .. tile_start[t + 1] in tile_tris */
+    size_t tri_cap, extra_tris, extra_tri_cap;
+    uint32_t *clip_list; /* mesh triangles that cross a clip plane, per thread */
+    size_t clip_cap;
+    /* bins: tile_start[t] .. tile_start[t + 1] in tile_tris */
     uint32_t *tile_tris;
-    size_t *tile_start;
+    size_t tile_tris_cap;
+    size_t *tile_start, *slot_fill; /* tiles + 1; (threads + 1) * tiles */
+    size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
     glint_frame *out;
 } scene;
 
-/* Room for one more element in a growing array; 0, or -1 when out of memory. */
-static int reserve(void **array, size_t *cap, size_t count, size_t size)
+/* Makes *array hold at least count elements of size bytes (contents kept);
+ * 0, or -1 when out of memory. */
+static int ensure(void **array, size_t *cap, size_t count, size_t size)
 {
-    if (count < *cap)
+    if (count <= *cap)
         return 0;
-    size_t grown_cap = *cap ? 2 * *cap : 1024;
+    size_t grown_cap = *cap ? *cap : 1024;
+    while (grown_cap < count)
+        grown_cap *= 2;
     void *grown = realloc(*array, grown_cap * size);
     if (!grown)
         return -1;
@@ -93,159 +129,209 @@ static int reserve(void **array, size_t *cap, size_t count, size_t size)
     *cap = grown_cap;
     return 0;
 }
+#define ENSURE(arr, cap, count) ensure((void **)&(arr), &(cap), (count), sizeof *(arr))
 
-static int push_vertex(scene *s, vertex v)
+static void world_of(const scene *s, uint32_t i, glint_vec3 *p, glint_vec3 *n)
 {
-    void *a = s->verts;
-    if (reserve(&a, &s->vert_cap, s->vert_count, sizeof v))
-        return -1;
-    s->verts = a;
-    s->verts[s->vert_count++] = v;
-    return 0;
+    size_t vc = s->mesh->vertex_count;
+    if (i < vc) {
+        *p = s->mesh->positions[i];
+        *n = s->mesh->normals[i];
+    } else {
+        *p = s->extra_world[i - vc].p;
+        *n = s->extra_world[i - vc].n;
+    }
 }
 
-static int push_triangle(scene *s, triangle t)
+/* Signed distances of a view-space point to the clip planes: the near
+ * plane, then x and y at GUARD samples beyond the grid's edges. */
+static void plane_distances(const camera *c, double x, double y, double z, double d[CLIP_PLANES])
 {
-    void *a = s->tris;
-    if (reserve(&a, &s->tri_cap, s->tri_count, sizeof t))
-        return -1;
-    s->tris = a;
-    s->tris[s->tri_count++] = t;
-    return 0;
+    double hw = 0.5 * c->width + GUARD, hh = 0.5 * c->height + GUARD;
+    d[0] = z - c->near;
+    d[1] = c->focal * x + hw * z;
+    d[2] = hw * z - c->focal * x;
+    d[3] = hh * z - c->focal * y;
+    d[4] = c->focal * y + hh * z;
 }
 
-static vertex project(const camera *c, glint_vec3 p, glint_vec3 n)
+static void view_of(const camera *c, glint_vec3 p, double *x, double *y, double *z)
 {
     glint_vec3 d = sub(p, c->eye);
-    double x = dot(d, c->right), y = dot(d, c->up), z = dot(d, c->forward);
-    vertex v = {.p = p, .n = n, .z = z};
-    v.sx = 0.5 * c->width + c->focal * x / z;
-    v.sy = 0.5 * c->height - c->focal * y / z;
+    *x = dot(d, c->right);
+    *y = dot(d, c->up);
+    *z = dot(d, c->forward);
+}
+
+/* The snapped screen position of a view-space point within the clip
+ * planes (or on them, within rounding). */
+static void snap(const camera *c, double x, double y, double z, pvert *v)
+{
+    v->x = (int32_t)lrint(SNAP * (0.5 * c->width + c->focal * x / z));
+    v->y = (int32_t)lrint(SNAP * (0.5 * c->height - c->focal * y / z));
+    v->iz = (float)(1.0 / z);
+}
+
+static pvert project(const camera *c, glint_vec3 p)
+{
+    double x, y, z, d[CLIP_PLANES];
+    view_of(c, p, &x, &y, &z);
+    plane_distances(c, x, y, z, d);
+    pvert v = {0, 0, 0.0f, 0};
+    for (int k = 0; k < CLIP_PLANES; k++)
+        v.out |= (uint32_t)(!(d[k] >= 0.0)) << k; /* NaN counts as outside */
+    if (!v.out)
+        snap(c, x, y, z, &v);
     return v;
 }
 
-static double edge(double ax, double ay, double bx, double by, double px, double py)
+static int64_t floor_div(int64_t a, int64_t b) /* b > 0 */
 {
-    return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
-/* Adds the triangle (already in front of the near plane) if it has area;
- * orients it for positive area and notes whether it is seen from behind. */
-static int add_triangle(scene *s, uint32_t a, uint32_t b, uint32_t c, uint8_t group)
+/* Orients the triangle for positive area and finds the tiles its sample
+ * centres can fall in; 0 when it covers no sample of the grid. */
+static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, uint32_t c,
+                          uint8_t group)
 {
-    const vertex *va = &s->verts[a], *vb = &s->verts[b], *vc = &s->verts[c];
-    double area = edge(va->sx, va->sy, vb->sx, vb->sy, vc->sx, vc->sy);
-    if (!(fabs(area) > 0.0))
+    const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
+    int64_t area = (int64_t)(pb->x - pa->x) * (pc->y - pa->y) -
+                   (int64_t)(pb->y - pa->y) * (pc->x - pa->x);
+    t->live = 0;
+    if (area == 0)
         return 0;
+    int32_t minx = pa->x < pb->x ? pa->x : pb->x, maxx = pa->x > pb->x ? pa->x : pb->x;
+    int32_t miny = pa->y < pb->y ? pa->y : pb->y, maxy = pa->y > pb->y ? pa->y : pb->y;
+    minx = pc->x < minx ? pc->x : minx;
+    maxx = pc->x > maxx ? pc->x : maxx;
+    miny = pc->y < miny ? pc->y : miny;
+    maxy = pc->y > maxy ? pc->y : maxy;
+    /* samples whose centre (256 i + 128) lies in the box */
+    int64_t x0 = floor_div((int64_t)minx - SNAP / 2 + SNAP - 1, SNAP);
+    int64_t x1 = floor_div((int64_t)maxx - SNAP / 2, SNAP);
+    int64_t y0 = floor_div((int64_t)miny - SNAP / 2 + SNAP - 1, SNAP);
+    int64_t y1 = floor_div((int64_t)maxy - SNAP / 2, SNAP);
+    x0 = x0 < 0 ? 0 : x0;
+    y0 = y0 < 0 ? 0 : y0;
+    x1 = x1 > s->cam.width - 1 ? s->cam.width - 1 : x1;
+    y1 = y1 > s->cam.height - 1 ? s->cam.height - 1 : y1;
+    if (x0 > x1 || y0 > y1)
+        return 0;
+    int side = TILE * s->ssaa;
     /* Counter-clockwise from outside is clockwise on a y-down screen:
      * negative area faces the camera. */
-    triangle t = {.group = group, .back = area > 0.0};
-    t.v[0] = a;
-    t.v[1] = area > 0.0 ? b : c;
-    t.v[2] = area > 0.0 ? c : b;
-    return push_triangle(s, t);
+    t->back = area > 0;
+    t->v[0] = a;
+    t->v[1] = area > 0 ? b : c;
+    t->v[2] = area > 0 ? c : b;
+    t->group = group;
+    t->tx0 = (uint16_t)(x0 / side);
+    t->tx1 = (uint16_t)(x1 / side);
+    t->ty0 = (uint16_t)(y0 / side);
+    t->ty1 = (uint16_t)(y1 / side);
+    t->live = 1;
+    return 1;
 }
 
-static vertex lerp_vertex(const camera *cam, const vertex *a, const vertex *b, double t)
+/* A vertex of a polygon being clipped. */
+typedef struct clip_vertex {
+    glint_vec3 p, n;
+    double d[CLIP_PLANES];
+    uint32_t index; /* its vertex when it is one of the mesh's, else UINT32_MAX */
+} clip_vertex;
+
+static clip_vertex clip_vertex_of(const scene *s, uint32_t i)
 {
-    glint_vec3 p = add(a->p, scale(sub(b->p, a->p), t));
-    glint_vec3 n = add(a->n, scale(sub(b->n, a->n), t));
-    return project(cam, p, n);
+    clip_vertex v;
+    double x, y, z;
+    world_of(s, i, &v.p, &v.n);
+    view_of(&s->cam, v.p, &x, &y, &z);
+    plane_distances(&s->cam, x, y, z, v.d);
+    v.index = i;
+    return v;
 }
 
-/* Clips a triangle against the near plane (Sutherland-Hodgman on one
- * plane: up to four vertices, so one or two triangles). */
-static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
+/* A total order of clip vertices (position, then normal). */
+static int clip_before(const clip_vertex *a, const clip_vertex *b)
 {
-    const camera *cam = &s->cam;
-    int inside[3], count = 0;
-    for (int k = 0; k < 3; k++) {
-        inside[k] = s->verts[idx[k]].z >= cam->near;
-        count += inside[k];
-    }
-    if (count == 3)
-        return add_triangle(s, idx[0], idx[1], idx[2], group);
-    if (count == 0)
-        return 0;
-    uint32_t poly[4];
-    int np = 0;
-    for (int k = 0; k < 3; k++) {
-        int j = (k + 1) % 3;
-        const vertex a = s->verts[idx[k]], b = s->verts[idx[j]];
-        if (inside[k])
-            poly[np++] = idx[k];
-        if (inside[k] != inside[j]) {
-            double t = (cam->near - a.z) / (b.z - a.z);
-            if (push_vertex(s, lerp_vertex(cam, &a, &b, t)))
-                return -1;
-            poly[np++] = (uint32_t)(s->vert_count - 1);
-        }
-    }
-    for (int k = 1; k + 1 < np; k++)
-        if (add_triangle(s, poly[0], poly[k], poly[k + 1], group))
-            return -1;
+    const double ka[6] = {a->p.x, a->p.y, a->p.z, a->n.x, a->n.y, a->n.z};
+    const double kb[6] = {b->p.x, b->p.y, b->p.z, b->n.x, b->n.y, b->n.z};
+    for (int k = 0; k < 6; k++)
+        if (ka[k] != kb[k])
+            return ka[k] < kb[k];
     return 0;
 }
 
-/* ---- binning ---- */
-
-static void tri_bounds(const scene *s, const triangle *t, int *x0, int *y0, int *x1, int *y1)
+static uint32_t push_extra_vertex(scene *s, const clip_vertex *v)
 {
-    double minx = INFINITY, miny = INFINITY, maxx = -INFINITY, maxy = -INFINITY;
-    for (int k = 0; k < 3; k++) {
-        const vertex *v = &s->verts[t->v[k]];
-        minx = fmin(minx, v->sx);
-        maxx = fmax(maxx, v->sx);
-        miny = fmin(miny, v->sy);
-        maxy = fmax(maxy, v->sy);
-    }
-    double w = s->cam.width, h = s->cam.height;
-    minx = fmax(minx, 0.0);
-    miny = fmax(miny, 0.0);
-    maxx = fmin(maxx, w - 1.0);
-    maxy = fmin(maxy, h - 1.0);
-    if (!(minx <= maxx && miny <= maxy)) {
-        *x0 = 1;
-        *x1 = 0; /* empty */
-        return;
-    }
-    int tile = TILE * s->ssaa;
-    *x0 = (int)minx / tile;
-    *x1 = (int)maxx / tile;
-    *y0 = (int)miny / tile;
-    *y1 = (int)maxy / tile;
+    if (ENSURE(s->extra_world, s->extra_cap, s->extra_count + 1) ||
+        ENSURE(s->pv, s->pv_cap, s->mesh->vertex_count + s->extra_count + 1))
+        return UINT32_MAX;
+    uint32_t i = (uint32_t)(s->mesh->vertex_count + s->extra_count);
+    s->extra_world[s->extra_count++] = (world_vertex){v->p, v->n};
+    /* inside the planes, or on those it was clipped to within rounding */
+    double x, y, z;
+    view_of(&s->cam, v->p, &x, &y, &z);
+    snap(&s->cam, x, y, z, &s->pv[i]);
+    s->pv[i].out = 0;
+    return i;
 }
 
-static int bin(scene *s)
+/* Clips a mesh triangle that crosses a clip plane (Sutherland-Hodgman,
+ * plane by plane: at most 8 vertices) and adds the pieces that cover
+ * samples after the mesh's triangles. 0, or -1 when out of memory. */
+static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
 {
-    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
-    s->tile_start = calloc(tiles + 1, sizeof *s->tile_start);
-    if (!s->tile_start)
-        return -1;
-    for (size_t i = 0; i < s->tri_count; i++) {
-        int x0, y0, x1, y1;
-        tri_bounds(s, &s->tris[i], &x0, &y0, &x1, &y1);
-        for (int ty = y0; ty <= y1 && x0 <= x1; ty++)
-            for (int tx = x0; tx <= x1; tx++)
-                s->tile_start[(size_t)ty * (size_t)s->tiles_x + (size_t)tx + 1]++;
+    clip_vertex poly[2][3 + CLIP_PLANES];
+    int np = 3, cur = 0;
+    for (int k = 0; k < 3; k++)
+        poly[0][k] = clip_vertex_of(s, idx[k]);
+    for (int pl = 0; pl < CLIP_PLANES && np; pl++) {
+        const clip_vertex *in = poly[cur];
+        clip_vertex *o = poly[!cur];
+        int no = 0;
+        for (int k = 0; k < np; k++) {
+            const clip_vertex *a = &in[k], *b = &in[(k + 1) % np];
+            int ina = a->d[pl] >= 0.0, inb = b->d[pl] >= 0.0;
+            if (ina)
+                o[no++] = *a;
+            if (ina != inb) {
+                /* from the edge's first end in a fixed order, so that the
+                 * triangle on the other side of the edge, which walks it
+                 * the other way, cuts it at the same bits: no crack */
+                const clip_vertex *u = clip_before(a, b) ? a : b, *v = u == a ? b : a;
+                double t = u->d[pl] / (u->d[pl] - v->d[pl]);
+                clip_vertex m;
+                m.p = add(u->p, scale(sub(v->p, u->p), t));
+                m.n = add(u->n, scale(sub(v->n, u->n), t));
+                for (int q = 0; q < CLIP_PLANES; q++)
+                    m.d[q] = u->d[q] + t * (v->d[q] - u->d[q]);
+                m.d[pl] = 0.0;
+                m.index = UINT32_MAX;
+                o[no++] = m;
+            }
+        }
+        np = no;
+        cur = !cur;
     }
-    for (size_t t = 0; t < tiles; t++)
-        s->tile_start[t + 1] += s->tile_start[t];
-    s->tile_tris = malloc((s->tile_start[tiles] ? s->tile_start[tiles] : 1) * sizeof *s->tile_tris);
-    size_t *fill = malloc((tiles ? tiles : 1) * sizeof *fill);
-    if (!s->tile_tris || !fill) {
-        free(fill);
-        return -1;
+    if (np < 3)
+        return 0;
+    uint32_t vi[3 + CLIP_PLANES];
+    for (int k = 0; k < np; k++) {
+        const clip_vertex *v = &poly[cur][k];
+        vi[k] = v->index != UINT32_MAX && !s->pv[v->index].out ? v->index
+                                                                 : push_extra_vertex(s, v);
+        if (vi[k] == UINT32_MAX)
+            return -1;
     }
-    memcpy(fill, s->tile_start, tiles * sizeof *fill);
-    for (size_t i = 0; i < s->tri_count; i++) {
-        int x0, y0, x1, y1;
-        tri_bounds(s, &s->tris[i], &x0, &y0, &x1, &y1);
-        for (int ty = y0; ty <= y1 && x0 <= x1; ty++)
-            for (int tx = x0; tx <= x1; tx++)
-                s->tile_tris[fill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] = (uint32_t)i;
+    for (int k = 1; k + 1 < np; k++) {
+        size_t slot = s->mesh->triangle_count + s->extra_tris;
+        if (ENSURE(s->tris, s->tri_cap, slot + 1))
+            return -1;
+        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group))
+            s->extra_tris++;
     }
-    free(fill);
     return 0;
 }
 
@@ -312,16 +398,31 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
 
 /* Include a sample exactly on an edge for one of the two triangles that
  * share it: the edges that go down the screen, or left along a row. */
-static int owns_edge(double dx, double dy)
+static int owns_edge(int64_t dx, int64_t dy)
 {
-    return dy > 0.0 || (dy == 0.0 && dx < 0.0);
+    return dy > 0 || (dy == 0 && dx < 0);
+}
+
+/* The edge function of a -> b, A x + B y + C, at sample centres; positive
+ * inside a triangle of positive area. */
+typedef struct edge_fn {
+    int64_t a, b; /* per sample step in x and in y */
+    int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
+} edge_fn;
+
+static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
+{
+    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
+    edge_fn e;
+    e.a = -dy * SNAP;
+    e.b = dx * SNAP;
+    e.at = dx * (cy - p->y) - dy * (cx - p->x) - !owns_edge(dx, dy);
+    return e;
 }
 
 static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0, int y0,
                         int w, int h)
 {
-    (void)tx;
-    (void)ty;
     size_t count = (size_t)side * (size_t)side;
     for (size_t i = 0; i < count; i++) {
         b->inv_z[i] = 0.0;
@@ -332,37 +433,58 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
     for (size_t k = t0; k < t1; k++) {
         uint32_t ti = s->tile_tris[k];
         const triangle *t = &s->tris[ti];
-        const vertex *a = &s->verts[t->v[0]], *bb = &s->verts[t->v[1]], *c = &s->verts[t->v[2]];
-        double area = edge(a->sx, a->sy, bb->sx, bb->sy, c->sx, c->sy);
-        double minx = fmin(a->sx, fmin(bb->sx, c->sx)), maxx = fmax(a->sx, fmax(bb->sx, c->sx));
-        double miny = fmin(a->sy, fmin(bb->sy, c->sy)), maxy = fmax(a->sy, fmax(bb->sy, c->sy));
-        int sx0 = (int)fmax(0.0, ceil(minx - 0.5) - x0), sx1 = (int)fmin(w - 1, floor(maxx - 0.5) - x0);
-        int sy0 = (int)fmax(0.0, ceil(miny - 0.5) - y0), sy1 = (int)fmin(h - 1, floor(maxy - 0.5) - y0);
-        int own0 = owns_edge(c->sx - bb->sx, c->sy - bb->sy);  /* edge b->c, weight of a */
-        int own1 = owns_edge(a->sx - c->sx, a->sy - c->sy);    /* edge c->a, weight of b */
-        int own2 = owns_edge(bb->sx - a->sx, bb->sy - a->sy);  /* edge a->b, weight of c */
-        double iz0 = 1.0 / a->z, iz1 = 1.0 / bb->z, iz2 = 1.0 / c->z;
-        for (int y = sy0; y <= sy1; y++) {
-            double py = y0 + y + 0.5;
-            for (int x = sx0; x <= sx1; x++) {
-                double px = x0 + x + 0.5;
-                double w0 = edge(bb->sx, bb->sy, c->sx, c->sy, px, py);
-                double w1 = edge(c->sx, c->sy, a->sx, a->sy, px, py);
-                double w2 = edge(a->sx, a->sy, bb->sx, bb->sy, px, py);
-                if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0)
-                    continue;
-                if ((w0 == 0.0 && !own0) || (w1 == 0.0 && !own1) || (w2 == 0.0 && !own2))
-                    continue;
-                double l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
-                double inv_z = l0 * iz0 + l1 * iz1 + l2 * iz2;
-                size_t i = (size_t)y * (size_t)side + (size_t)x;
-                if (inv_z > b->inv_z[i]) {
-                    b->inv_z[i] = inv_z;
-                    b->tri[i] = (int32_t)ti;
-                    b->b1[i] = (float)(l1 * iz1 / inv_z);
-                    b->b2[i] = (float)(l2 * iz2 / inv_z);
+        const pvert *a = &s->pv[t->v[0]], *bb = &s->pv[t->v[1]], *c = &s->pv[t->v[2]];
+        int32_t minx = a->x < bb->x ? a->x : bb->x, maxx = a->x > bb->x ? a->x : bb->x;
+        int32_t miny = a->y < bb->y ? a->y : bb->y, maxy = a->y > bb->y ? a->y : bb->y;
+        minx = c->x < minx ? c->x : minx;
+        maxx = c->x > maxx ? c->x : maxx;
+        miny = c->y < miny ? c->y : miny;
+        maxy = c->y > maxy ? c->y : maxy;
+        int64_t sx0 = floor_div((int64_t)minx - SNAP / 2 + SNAP - 1, SNAP) - x0;
+        int64_t sx1 = floor_div((int64_t)maxx - SNAP / 2, SNAP) - x0;
+        int64_t sy0 = floor_div((int64_t)miny - SNAP / 2 + SNAP - 1, SNAP) - y0;
+        int64_t sy1 = floor_div((int64_t)maxy - SNAP / 2, SNAP) - y0;
+        sx0 = sx0 < 0 ? 0 : sx0;
+        sy0 = sy0 < 0 ? 0 : sy0;
+        sx1 = sx1 > w - 1 ? w - 1 : sx1;
+        sy1 = sy1 > h - 1 ? h - 1 : sy1;
+        if (sx0 > sx1 || sy0 > sy1)
+            continue;
+        int64_t cx = SNAP * (x0 + sx0) + SNAP / 2, cy = SNAP * (y0 + sy0) + SNAP / 2;
+        edge_fn e0 = edge_setup(bb, c, cx, cy); /* weight of a */
+        edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
+        edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
+        int64_t area = (int64_t)(bb->x - a->x) * (c->y - a->y) -
+                       (int64_t)(bb->y - a->y) * (c->x - a->x);
+        double inv_area = 1.0 / (double)area;
+        double iz0 = a->iz, iz1 = bb->iz, iz2 = c->iz;
+        int own0 = owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
+        int own1 = owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
+        int own2 = owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
+        for (int64_t y = sy0; y <= sy1; y++) {
+            int64_t w0 = e0.at, w1 = e1.at, w2 = e2.at;
+            for (int64_t x = sx0; x <= sx1; x++) {
+                if ((w0 | w1 | w2) >= 0) {
+                    /* the true edge values: the bias only broke ties */
+                    double l0 = (double)(w0 + !own0) * inv_area;
+                    double l1 = (double)(w1 + !own1) * inv_area;
+                    double l2 = (double)(w2 + !own2) * inv_area;
+                    double inv_z = l0 * iz0 + l1 * iz1 + l2 * iz2;
+                    size_t i = (size_t)y * (size_t)side + (size_t)x;
+                    if (inv_z > b->inv_z[i]) {
+                        b->inv_z[i] = inv_z;
+                        b->tri[i] = (int32_t)ti;
+                        b->b1[i] = (float)(l1 * iz1 / inv_z);
+                        b->b2[i] = (float)(l2 * iz2 / inv_z);
+                    }
                 }
+                w0 += e0.a;
+                w1 += e1.a;
+                w2 += e2.a;
             }
+            e0.at += e0.b;
+            e1.at += e1.b;
+            e2.at += e2.b;
         }
     }
 }
@@ -377,10 +499,13 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
         if (b->tri[i] < 0)
             continue;
         const triangle *t = &s->tris[b->tri[i]];
-        const vertex *v0 = &s->verts[t->v[0]], *v1 = &s->verts[t->v[1]], *v2 = &s->verts[t->v[2]];
+        glint_vec3 p0, p1, p2, n0, n1, n2;
+        world_of(s, t->v[0], &p0, &n0);
+        world_of(s, t->v[1], &p1, &n1);
+        world_of(s, t->v[2], &p2, &n2);
         double l1 = b->b1[i], l2 = b->b2[i], l0 = 1.0 - l1 - l2;
-        glint_vec3 p = add(add(scale(v0->p, l0), scale(v1->p, l1)), scale(v2->p, l2));
-        glint_vec3 n = normalize(add(add(scale(v0->n, l0), scale(v1->n, l1)), scale(v2->n, l2)));
+        glint_vec3 p = add(add(scale(p0, l0), scale(p1, l1)), scale(p2, l2));
+        glint_vec3 n = normalize(add(add(scale(n0, l0), scale(n1, l1)), scale(n2, l2)));
         if (t->back)
             n = scale(n, -1.0);
         b->sample[covered] = (int32_t)i;
@@ -480,52 +605,6 @@ static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px
         }
 }
 
-typedef struct work {
-    const scene *s;
-    const glint_render_desc *desc;
-    atomic_size_t next, done;
-    atomic_int failed;
-} work;
-
-static void run_tiles(work *w, int report)
-{
-    const scene *s = w->s;
-    int side = TILE * s->ssaa;
-    tile_buffers b;
-    if (alloc_buffers(&b, (size_t)side * (size_t)side)) {
-        atomic_store(&w->failed, 1);
-        return;
-    }
-    size_t total = (size_t)s->tiles_x * (size_t)s->tiles_y;
-    for (;;) {
-        size_t t = atomic_fetch_add(&w->next, 1);
-        if (t >= total)
-            break;
-        int tx = (int)(t % (size_t)s->tiles_x), ty = (int)(t / (size_t)s->tiles_x);
-        int sx0 = tx * side, sy0 = ty * side;
-        int sw = s->cam.width - sx0 < side ? s->cam.width - sx0 : side;
-        int shh = s->cam.height - sy0 < side ? s->cam.height - sy0 : side;
-        raster_tile(s, tx, ty, &b, side, sx0, sy0, sw, shh);
-        /* samples outside the image stay empty */
-        for (int y = 0; y < side; y++)
-            for (int x = 0; x < side; x++)
-                if (x >= sw || y >= shh)
-                    b.tri[(size_t)y * (size_t)side + (size_t)x] = -1;
-        shade_tile(s, &b, (size_t)side * (size_t)side);
-        resolve_tile(s, &b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
-        size_t done = atomic_fetch_add(&w->done, 1) + 1;
-        if (report && w->desc->progress)
-            w->desc->progress(done, total, w->desc->progress_ctx);
-    }
-    free_buffers(&b);
-}
-
-static void *worker(void *arg)
-{
-    run_tiles(arg, 0);
-    return NULL;
-}
-
 /* ---- setup ---- */
 
 /* The camera of a description (sizes already checked). */
@@ -614,11 +693,12 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
     glint_result r = public_camera(d, &c, err);
     if (r != GLINT_OK)
         return r;
-    vertex v = project(&c, p, v3(0, 0, 1));
-    if (!(v.z > 0.0))
+    double vx, vy, vz;
+    view_of(&c, p, &vx, &vy, &vz);
+    if (!(vz > 0.0))
         return glint__fail(err, GLINT_ERR_DOMAIN, "the point is behind the camera");
-    *x = v.sx;
-    *y = v.sy;
+    *x = 0.5 * c.width + c.focal * vx / vz;
+    *y = 0.5 * c.height - c.focal * vy / vz;
     return GLINT_OK;
 }
 
@@ -709,7 +789,258 @@ glint_result glint_render_lighting_of(const glint_render_desc *d, glint_render_l
     return GLINT_OK;
 }
 
-static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
+/* ---- a frame ---- */
+
+struct glint_renderer {
+    scene s; /* its arrays are kept from frame to frame */
+    tile_buffers buffers[MAX_THREADS];
+    int buffer_side[MAX_THREADS];
+};
+
+/* A barrier for the threads of one frame, whose number is known only once
+ * they have been started. */
+typedef struct gate {
+    pthread_mutex_t mutex;
+    pthread_cond_t cond;
+    unsigned count, waiting, generation;
+} gate;
+
+static void gate_wait(gate *g)
+{
+    pthread_mutex_lock(&g->mutex);
+    unsigned generation = g->generation;
+    if (++g->waiting == g->count) {
+        g->waiting = 0;
+        g->generation++;
+        pthread_cond_broadcast(&g->cond);
+    } else {
+        while (generation == g->generation)
+            pthread_cond_wait(&g->cond, &g->mutex);
+    }
+    pthread_mutex_unlock(&g->mutex);
+}
+
+/* A tile no triangle reaches: background pixels. */
+static void background_tile(const scene *s, int px0, int py0, int pw, int ph)
+{
+    glint_frame *f = s->out;
+    for (int y = 0; y < ph; y++) {
+        size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
+        for (int x = 0; x < pw; x++) {
+            f->rgb[3 * (o + (size_t)x)] = GLINT_RENDER_BACKGROUND;
+            f->rgb[3 * (o + (size_t)x) + 1] = GLINT_RENDER_BACKGROUND;
+            f->rgb[3 * (o + (size_t)x) + 2] = GLINT_RENDER_BACKGROUND;
+            f->specular[o + (size_t)x] = 0.0f;
+        }
+        memset(&f->coverage[o], 0, (size_t)pw);
+    }
+}
+
+typedef struct work {
+    glint_renderer *r;
+    const glint_render_desc *desc;
+    gate gate;
+    unsigned threads; /* set before the gate opens */
+    atomic_size_t next, done;
+    atomic_int failed; /* 1: out of memory */
+    size_t bad_triangle[MAX_THREADS]; /* the first with an index out of range, per thread */
+    size_t clip_count[MAX_THREADS];
+} work;
+
+typedef struct worker_arg {
+    work *w;
+    unsigned index;
+} worker_arg;
+
+static size_t part(size_t total, unsigned index, unsigned parts)
+{
+    return (size_t)((uint64_t)total * index / parts);
+}
+
+static void run_tiles(work *w, unsigned index)
+{
+    scene *s = &w->r->s;
+    int side = TILE * s->ssaa;
+    tile_buffers *b = &w->r->buffers[index];
+    if (w->r->buffer_side[index] != side) {
+        free_buffers(b);
+        w->r->buffer_side[index] = 0;
+        if (alloc_buffers(b, (size_t)side * (size_t)side)) {
+            atomic_store(&w->failed, 1);
+            return;
+        }
+        w->r->buffer_side[index] = side;
+    }
+    size_t total = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    for (;;) {
+        size_t t = atomic_fetch_add(&w->next, 1);
+        if (t >= total)
+            break;
+        int tx = (int)(t % (size_t)s->tiles_x), ty = (int)(t / (size_t)s->tiles_x);
+        int sx0 = tx * side, sy0 = ty * side;
+        int sw = s->cam.width - sx0 < side ? s->cam.width - sx0 : side;
+        int shh = s->cam.height - sy0 < side ? s->cam.height - sy0 : side;
+        if (s->tile_start[t] == s->tile_start[t + 1]) {
+            background_tile(s, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
+        } else {
+            raster_tile(s, tx, ty, b, side, sx0, sy0, sw, shh);
+            /* samples outside the image stay empty */
+            if (sw < side || shh < side)
+                for (int y = 0; y < side; y++)
+                    for (int x = 0; x < side; x++)
+                        if (x >= sw || y >= shh)
+                            b->tri[(size_t)y * (size_t)side + (size_t)x] = -1;
+            shade_tile(s, b, (size_t)side * (size_t)side);
+            resolve_tile(s, b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
+        }
+        size_t done = atomic_fetch_add(&w->done, 1) + 1;
+        if (index == 0 && w->desc->progress)
+            w->desc->progress(done, total, w->desc->progress_ctx);
+    }
+}
+
+/* What thread `index` of `threads` does for a frame: its share of the
+ * vertices, of the triangles' setup and binning, then tiles until none is
+ * left. Thread 0 also clips the triangles that cross a clip plane, in mesh
+ * order, and lays out the bins, so that every tile lists its triangles in
+ * the same order whatever the number of threads. */
+static void frame_thread(work *w, unsigned index)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    unsigned threads = w->threads;
+    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+
+    size_t v0 = part(mesh->vertex_count, index, threads);
+    size_t v1 = part(mesh->vertex_count, index + 1, threads);
+    for (size_t i = v0; i < v1; i++)
+        s->pv[i] = project(&s->cam, mesh->positions[i]);
+    gate_wait(&w->gate);
+
+    size_t t0 = part(mesh->triangle_count, index, threads);
+    size_t t1 = part(mesh->triangle_count, index + 1, threads);
+    size_t *count = &s->slot_fill[(size_t)index * tiles];
+    memset(count, 0, tiles * sizeof *count);
+    uint32_t *clip = &s->clip_list[t0];
+    size_t clips = 0;
+    w->bad_triangle[index] = SIZE_MAX;
+    for (size_t i = t0; i < t1; i++) {
+        const uint32_t *idx = &mesh->indices[3 * i];
+        triangle *t = &s->tris[i];
+        t->live = 0;
+        if (idx[0] >= mesh->vertex_count || idx[1] >= mesh->vertex_count ||
+            idx[2] >= mesh->vertex_count) {
+            w->bad_triangle[index] = i;
+            break;
+        }
+        uint32_t oa = s->pv[idx[0]].out, ob = s->pv[idx[1]].out, oc = s->pv[idx[2]].out;
+        if (oa & ob & oc)
+            continue; /* all outside one plane */
+        uint8_t g = mesh->groups ? mesh->groups[i] : 0;
+        if (g >= s->sh.group_count)
+            g = 0;
+        if (oa | ob | oc) {
+            clip[clips++] = (uint32_t)i;
+            continue;
+        }
+        if (!setup_triangle(s, t, idx[0], idx[1], idx[2], g))
+            continue;
+        for (int ty = t->ty0; ty <= t->ty1; ty++)
+            for (int tx = t->tx0; tx <= t->tx1; tx++)
+                count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
+    }
+    w->clip_count[index] = clips;
+    gate_wait(&w->gate);
+
+    if (index == 0) {
+        size_t bad = SIZE_MAX;
+        for (unsigned k = 0; k < threads; k++)
+            bad = w->bad_triangle[k] < bad ? w->bad_triangle[k] : bad;
+        s->extra_count = 0;
+        s->extra_tris = 0;
+        for (unsigned k = 0; k < threads && bad == SIZE_MAX && !atomic_load(&w->failed); k++) {
+            const uint32_t *list = &s->clip_list[part(mesh->triangle_count, k, threads)];
+            for (size_t c = 0; c < w->clip_count[k]; c++) {
+                size_t i = list[c];
+                uint8_t g = mesh->groups ? mesh->groups[i] : 0;
+                if (clip_triangle(s, &mesh->indices[3 * i], g >= s->sh.group_count ? 0 : g)) {
+                    atomic_store(&w->failed, 1);
+                    break;
+                }
+            }
+        }
+        if (bad != SIZE_MAX) {
+            w->bad_triangle[0] = bad;
+            atomic_store(&w->failed, 2);
+        }
+        /* the last slot counts the clipped pieces */
+        size_t *extra = &s->slot_fill[(size_t)threads * tiles];
+        memset(extra, 0, tiles * sizeof *extra);
+        for (size_t e = 0; e < s->extra_tris; e++) {
+            const triangle *t = &s->tris[mesh->triangle_count + e];
+            for (int ty = t->ty0; ty <= t->ty1; ty++)
+                for (int tx = t->tx0; tx <= t->tx1; tx++)
+                    extra[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
+        }
+        /* bins in tile order, each tile's slots in thread order */
+        size_t at = 0;
+        for (size_t t = 0; t < tiles; t++) {
+            s->tile_start[t] = at;
+            for (unsigned k = 0; k <= threads; k++) {
+                size_t n = s->slot_fill[(size_t)k * tiles + t];
+                s->slot_fill[(size_t)k * tiles + t] = at;
+                at += n;
+            }
+        }
+        s->tile_start[tiles] = at;
+        if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
+            atomic_store(&w->failed, 1);
+    }
+    gate_wait(&w->gate);
+    if (atomic_load(&w->failed))
+        return;
+
+    size_t *fill = &s->slot_fill[(size_t)index * tiles];
+    for (size_t i = t0; i < t1; i++) {
+        const triangle *t = &s->tris[i];
+        if (!t->live)
+            continue;
+        for (int ty = t->ty0; ty <= t->ty1; ty++)
+            for (int tx = t->tx0; tx <= t->tx1; tx++)
+                s->tile_tris[fill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] = (uint32_t)i;
+    }
+    if (index == 0) {
+        size_t *efill = &s->slot_fill[(size_t)threads * tiles];
+        for (size_t e = 0; e < s->extra_tris; e++) {
+            size_t i = mesh->triangle_count + e;
+            const triangle *t = &s->tris[i];
+            for (int ty = t->ty0; ty <= t->ty1; ty++)
+                for (int tx = t->tx0; tx <= t->tx1; tx++)
+                    s->tile_tris[efill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] =
+                        (uint32_t)i;
+        }
+    }
+    gate_wait(&w->gate);
+
+    run_tiles(w, index);
+}
+
+static void *worker(void *arg)
+{
+    worker_arg *a = arg;
+    work *w = a->w;
+    pthread_mutex_lock(&w->gate.mutex);
+    while (!w->threads)
+        pthread_cond_wait(&w->gate.cond, &w->gate.mutex);
+    pthread_mutex_unlock(&w->gate.mutex);
+    frame_thread(w, a->index);
+    return NULL;
+}
+
+/* Checks the description and prepares the scene's camera, shading and
+ * arrays for a frame. */
+static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads,
+                          glint_error *err)
 {
     const glint_mesh *mesh = d->mesh;
     int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
@@ -721,6 +1052,9 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
         return glint__fail(err, GLINT_ERR_DOMAIN, "supersampling %d: it must be 1 to 8", k);
     if (!mesh || !mesh->positions || !mesh->normals || !mesh->indices || !mesh->triangle_count)
         return glint__fail(err, GLINT_ERR_INVALID, "no mesh, or a mesh without triangles");
+    if (mesh->vertex_count >= UINT32_MAX / 2 || mesh->triangle_count >= UINT32_MAX / 4)
+        return glint__fail(err, GLINT_ERR_INVALID, "a mesh of %zu vertices and %zu triangles: too large",
+                           mesh->vertex_count, mesh->triangle_count);
     if (!glint_model_get(d->model))
         return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d", (int)d->model);
     double n = d->n ? d->n : 50.0;
@@ -731,31 +1065,44 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
     camera *c = &s->cam;
     if ((r = camera_setup(c, d, width, height, k, err)) != GLINT_OK)
         return r;
+    s->mesh = mesh;
     s->ssaa = k;
     s->tiles_x = (width + TILE - 1) / TILE;
     s->tiles_y = (height + TILE - 1) / TILE;
     if ((r = shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
         return r;
-
-    /* vertices and triangles */
-    for (size_t i = 0; i < mesh->vertex_count; i++)
-        if (push_vertex(s, project(c, mesh->positions[i], mesh->normals[i])))
-            return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
-    for (size_t t = 0; t < mesh->triangle_count; t++) {
-        const uint32_t *idx = &mesh->indices[3 * t];
-        if (idx[0] >= mesh->vertex_count || idx[1] >= mesh->vertex_count ||
-            idx[2] >= mesh->vertex_count)
-            return glint__fail(err, GLINT_ERR_INVALID, "triangle %zu: a vertex index out of range",
-                               t);
-        uint8_t g = mesh->groups ? mesh->groups[t] : 0;
-        if (g >= s->sh.group_count)
-            g = 0;
-        if (clip_triangle(s, idx, g))
-            return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
-    }
-    if (bin(s))
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    if (ENSURE(s->pv, s->pv_cap, mesh->vertex_count) ||
+        ENSURE(s->tris, s->tri_cap, mesh->triangle_count) ||
+        ENSURE(s->clip_list, s->clip_cap, mesh->triangle_count) ||
+        ENSURE(s->tile_start, s->tile_cap, tiles + 1) ||
+        ENSURE(s->slot_fill, s->slot_cap, (threads + 1) * tiles))
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a mesh of %zu triangles",
+                           mesh->triangle_count);
     return GLINT_OK;
+}
+
+glint_renderer *glint_renderer_create(void)
+{
+    return calloc(1, sizeof(glint_renderer));
+}
+
+void glint_renderer_destroy(glint_renderer *r)
+{
+    if (!r)
+        return;
+    scene *s = &r->s;
+    free(s->pv);
+    free(s->extra_world);
+    free(s->tris);
+    free(s->clip_list);
+    free(s->tile_tris);
+    free(s->tile_start);
+    free(s->slot_fill);
+    for (int t = 0; t < MAX_THREADS; t++)
+        if (r->buffer_side[t])
+            free_buffers(&r->buffers[t]);
+    free(r);
 }
 
 void glint_frame_free(glint_frame *f)
@@ -768,60 +1115,100 @@ void glint_frame_free(glint_frame *f)
     memset(f, 0, sizeof *f);
 }
 
+/* Makes out a frame of width x height, keeping its arrays when it already
+ * is one. */
+static glint_result frame_alloc(glint_frame *out, int width, int height, glint_error *err)
+{
+    if (out->rgb && out->specular && out->coverage && out->width == width &&
+        out->height == height)
+        return GLINT_OK;
+    glint_frame_free(out);
+    size_t pixels = (size_t)width * (size_t)height;
+    out->width = width;
+    out->height = height;
+    out->rgb = malloc(3 * pixels * sizeof *out->rgb);
+    out->specular = malloc(pixels * sizeof *out->specular);
+    out->coverage = malloc(pixels);
+    if (!out->rgb || !out->specular || !out->coverage) {
+        glint_frame_free(out);
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d image", width,
+                           height);
+    }
+    return GLINT_OK;
+}
+
+glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *desc,
+                                 glint_frame *out, glint_error *err)
+{
+    if (!rd || !out)
+        return glint__fail(err, GLINT_ERR_INVALID, "no renderer or no frame");
+    if (!desc)
+        return glint__fail(err, GLINT_ERR_INVALID, "no render description");
+    unsigned threads = desc->threads;
+    if (!threads) {
+        long online = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = online > 0 ? (unsigned)online : 1u;
+    }
+    threads = threads > MAX_THREADS ? MAX_THREADS : threads;
+    scene *s = &rd->s;
+    glint_result r = setup(s, desc, threads, err);
+    if (r == GLINT_OK)
+        r = frame_alloc(out, desc->width ? desc->width : 800, desc->height ? desc->height : 600,
+                        err);
+    if (r != GLINT_OK)
+        return r;
+    s->out = out;
+
+    work w;
+    memset(&w, 0, sizeof w);
+    w.r = rd;
+    w.desc = desc;
+    pthread_mutex_init(&w.gate.mutex, NULL);
+    pthread_cond_init(&w.gate.cond, NULL);
+    atomic_init(&w.next, 0);
+    atomic_init(&w.done, 0);
+    atomic_init(&w.failed, 0);
+    pthread_t tid[MAX_THREADS];
+    worker_arg args[MAX_THREADS];
+    unsigned started = 0;
+    for (unsigned t = 1; t < threads; t++) {
+        args[started] = (worker_arg){&w, started + 1};
+        if (pthread_create(&tid[started], NULL, worker, &args[started]) != 0)
+            break;
+        started++;
+    }
+    pthread_mutex_lock(&w.gate.mutex);
+    w.threads = started + 1;
+    w.gate.count = started + 1;
+    pthread_cond_broadcast(&w.gate.cond);
+    pthread_mutex_unlock(&w.gate.mutex);
+    frame_thread(&w, 0);
+    for (unsigned t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    pthread_cond_destroy(&w.gate.cond);
+    pthread_mutex_destroy(&w.gate.mutex);
+
+    int failed = atomic_load(&w.failed);
+    if (failed == 2)
+        r = glint__fail(err, GLINT_ERR_INVALID, "triangle %zu: a vertex index out of range",
+                        w.bad_triangle[0]);
+    else if (failed)
+        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory for the frame's buffers");
+    else if (desc->progress) {
+        size_t total = (size_t)s->tiles_x * (size_t)s->tiles_y;
+        desc->progress(total, total, desc->progress_ctx);
+    }
+    return r;
+}
+
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err)
 {
     memset(out, 0, sizeof *out);
-    if (!desc)
-        return glint__fail(err, GLINT_ERR_INVALID, "no render description");
-    scene s;
-    memset(&s, 0, sizeof s);
-    glint_result r = setup(&s, desc, err);
-    if (r == GLINT_OK) {
-        out->width = desc->width ? desc->width : 800;
-        out->height = desc->height ? desc->height : 600;
-        size_t pixels = (size_t)out->width * (size_t)out->height;
-        out->rgb = malloc(3 * pixels * sizeof *out->rgb);
-        out->specular = malloc(pixels * sizeof *out->specular);
-        out->coverage = malloc(pixels);
-        if (!out->rgb || !out->specular || !out->coverage)
-            r = glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d image", out->width,
-                            out->height);
-    }
-    if (r == GLINT_OK) {
-        s.out = out;
-        work w;
-        w.s = &s;
-        w.desc = desc;
-        atomic_init(&w.next, 0);
-        atomic_init(&w.done, 0);
-        atomic_init(&w.failed, 0);
-        unsigned threads = desc->threads;
-        if (!threads) {
-            long online = sysconf(_SC_NPROCESSORS_ONLN);
-            threads = online > 0 ? (unsigned)online : 1u;
-        }
-        threads = threads > MAX_THREADS ? MAX_THREADS : threads;
-        pthread_t tid[MAX_THREADS];
-        unsigned started = 0;
-        for (unsigned t = 1; t < threads; t++) {
-            if (pthread_create(&tid[started], NULL, worker, &w) != 0)
-                break;
-            started++;
-        }
-        run_tiles(&w, 1);
-        for (unsigned t = 0; t < started; t++)
-            pthread_join(tid[t], NULL);
-        if (atomic_load(&w.failed))
-            r = glint__fail(err, GLINT_ERR_INVALID, "out of memory for the tile buffers");
-        else if (desc->progress) {
-            size_t total = (size_t)s.tiles_x * (size_t)s.tiles_y;
-            desc->progress(total, total, desc->progress_ctx);
-        }
-    }
-    free(s.verts);
-    free(s.tris);
-    free(s.tile_tris);
-    free(s.tile_start);
+    glint_renderer *rd = glint_renderer_create();
+    if (!rd)
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    glint_result r = glint_renderer_draw(rd, desc, out, err);
+    glint_renderer_destroy(rd);
     if (r != GLINT_OK)
         glint_frame_free(out);
     return r;

@@ -142,6 +142,19 @@ typedef struct glint_frame {
 } glint_frame;
 
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
+
+/* A renderer keeps its working memory (projected vertices, bins, tile
+ * buffers) from one frame to the next, for callers that draw many frames.
+ * glint_renderer_draw reuses out's arrays when out already holds a frame
+ * of the desc's size, and otherwise (re)allocates them: pass a zeroed
+ * glint_frame the first time. glint_render is one frame of a fresh
+ * renderer. A renderer draws one frame at a time (it is not shared
+ * between threads); its frames are the same as glint_render's. */
+typedef struct glint_renderer glint_renderer;
+glint_renderer *glint_renderer_create(void); /* NULL when out of memory */
+void glint_renderer_destroy(glint_renderer *renderer);
+glint_result glint_renderer_draw(glint_renderer *renderer, const glint_render_desc *desc,
+                                 glint_frame *out, glint_error *err);
 /* What a render shades with, resolved from the description: the lights
  * (defaults filled in, directions unit, colour and intensity set), the
  * material, and per mesh group the exponent and the lobe's scale (1, or
