@@ -122,10 +122,27 @@ if(GLINT_HAVE_X86_SIMD)
   set_source_files_properties(src/bench/sleef_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(src/bench/sleef_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
+# The OpenGL peer: Mesa's llvmpipe through OSMesa draws glint's scenes
+# with the shaders glint_shader_emit writes (the renderer benchmark, and
+# the cross-check in tests/gl). Without OSMesa, glint bench times glint
+# alone.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+set(GLINT_HAVE_GL_PEER 0)
+if(OSMESA_FOUND)
+  set(GLINT_HAVE_GL_PEER 1)
+  add_library(glint_gl_peer STATIC src/bench/gl_peer.c)
+  target_include_directories(glint_gl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
+  target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image PkgConfig::OSMESA)
+endif()
+list(APPEND GLINT_BENCH_SOURCES src/bench/bench_render.c)
 add_library(glint_bench STATIC ${GLINT_BENCH_SOURCES})
-target_compile_definitions(glint_bench PRIVATE GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
+target_compile_definitions(glint_bench PRIVATE GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD}
+  GLINT_HAVE_GL_PEER=${GLINT_HAVE_GL_PEER})
 target_include_directories(glint_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
-target_link_libraries(glint_bench PUBLIC glint_static PkgConfig::SLEEF m)
+target_link_libraries(glint_bench PUBLIC glint_static glint_render glint_image PkgConfig::SLEEF m)
+if(GLINT_HAVE_GL_PEER)
+  target_link_libraries(glint_bench PUBLIC glint_gl_peer)
+endif()
 
 # ---- the command -----------------------------------------------------------
 add_executable(glint_cli
@@ -185,9 +202,4 @@ target_link_libraries(bench_lobe_quick PRIVATE glint_static)
 add_executable(bench_sweep bench/sweep.c)
 target_link_libraries(bench_sweep PRIVATE glint_static)
 add_executable(bench_render_frame bench/render_frame.c)
-target_link_libraries(bench_render_frame PRIVATE glint_render)
-if(TARGET glint_gl_peer) # the OpenGL peer is built with the tests
-  add_executable(bench_render_vs_llvmpipe bench/render_vs_llvmpipe.c)
-  target_include_directories(bench_render_vs_llvmpipe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests/gl)
-  target_link_libraries(bench_render_vs_llvmpipe PRIVATE glint_gl_peer glint_image glint_render)
-endif()
+target_link_libraries(bench_render_frame PRIVATE glint_bench glint_render)

@@ -27,7 +27,6 @@ demo: build
 bench: build
 	$(BUILD)/glint bench
 	$(BUILD)/bench_render_frame
-	$(BUILD)/bench_render_vs_llvmpipe
 
 test: deps
 	$(MAKE) test-release test-sanitize test-portable

@@ -1,5 +1,6 @@
-/* Frame time of the renderer alone (no file output): a scene at a size,
- * with one thread and with one per core, best and median of repeated runs.
+/* Frame time of the renderer alone (no file output, a kept renderer): a
+ * scene (built in, or sphere-1m) at a size, with one thread and with one
+ * per core, median of repeated frames after an untimed one.
  *   bench_render_frame [SCENE [WxH [RUNS]]]     (default teapot 1920x1080 7) */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -9,6 +10,7 @@
 
 #include "timing.h"
 
+#include "bench.h"
 #include "render.h"
 
 int main(int argc, char **argv)
@@ -22,7 +24,7 @@ int main(int argc, char **argv)
     runs = runs < 1 ? 1 : runs > 99 ? 99 : runs;
     glint_mesh mesh;
     glint_error err;
-    if (glint_scene_build(scene, &mesh, &err) != GLINT_OK) {
+    if (glint_bench_scene(scene, &mesh, &err) != GLINT_OK) {
         fprintf(stderr, "bench_render_frame: %s\n", err.message);
         return 2;
     }
@@ -33,19 +35,24 @@ int main(int argc, char **argv)
            mesh.triangle_count, runs);
     for (int t = 0; t < 2; t++) {
         double times[99];
-        for (int r = 0; r < runs; r++) {
+        glint_renderer *rd = glint_renderer_create();
+        glint_frame f = {0};
+        if (!rd)
+            return 1;
+        for (int r = -1; r < runs; r++) {
             glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
                                    .model = GLINT_MODEL_SCHLICK_MOD, .n = 50,
                                    .threads = threads[t]};
-            glint_frame f;
             double t0 = now();
-            if (glint_render(&d, &f, &err) != GLINT_OK) {
+            if (glint_renderer_draw(rd, &d, &f, &err) != GLINT_OK) {
                 fprintf(stderr, "bench_render_frame: %s\n", err.message);
                 return 1;
             }
-            times[r] = now() - t0;
-            glint_frame_free(&f);
+            if (r >= 0)
+                times[r] = now() - t0;
         }
+        glint_renderer_destroy(rd);
+        glint_frame_free(&f);
         qsort(times, (size_t)runs, sizeof times[0], cmp);
         median[t] = times[runs / 2];
         printf("  %u thread%s  %7.1f ms\n", threads[t], threads[t] > 1 ? "s" : " ", 1e3 * median[t]);

@@ -1,11 +1,13 @@
 /* glint bench: the lobe batch functions against their peers, as ratios. */
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../src/bench/bench.h"
 #include "cli.h"
 
-enum { OPT_JSON = 1, OPT_QUICK, OPT_N };
+enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY };
 
 static const cli_option options[] = {
     {OPT_JSON, 0, "json", CLI_FLAG, NULL, "one JSON object for tools instead of the tables"},
@@ -13,6 +15,9 @@ static const cli_option options[] = {
      "a run of seconds (a 4 Mi-float memory array, fewer repeats) instead of\n"
      "about a minute"},
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
+    {OPT_ONLY, 0, "only", CLI_VALUE, "PART",
+     "lobe (the batch functions and their peers) or render (the renderer\n"
+     "against llvmpipe); default both"},
     {0},
 };
 
@@ -21,6 +26,17 @@ static void show_progress(size_t done, size_t total, void *ctx)
     cli_progress *bar = ctx;
     bar->total = total;
     cli_progress_update(bar, done);
+}
+
+enum { PART_LOBE = 1, PART_RENDER = 2 };
+
+/* A JSON number, or null for NaN and infinities. */
+static void json_number(const char *format, double v)
+{
+    if (isfinite(v))
+        printf(format, v);
+    else
+        printf("null");
 }
 
 static void json_string(const char *s)
@@ -35,11 +51,66 @@ static void json_string(const char *s)
     putchar('"');
 }
 
+/* ,\n "render": [...] */
+static void print_render_json(const glint_bench_render *rows)
+{
+    printf(",\n \"render\": [");
+    for (int i = 0; i < GLINT_BENCH_RENDER_SCENES; i++) {
+        const glint_bench_render *r = &rows[i];
+        printf("%s\n  {\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu, "
+               "\"glint_ms\": ",
+               i ? "," : "", r->scene, r->width, r->height, r->triangles);
+        json_number("%.4g", r->glint_ms);
+        printf(", \"llvmpipe_ms\": ");
+        json_number("%.4g", r->llvmpipe_ms);
+        printf(", \"speedup\": ");
+        json_number("%.4g", r->speedup);
+        printf(", \"psnr_db\": ");
+        json_number("%.4g", r->psnr_db);
+        printf("}");
+    }
+    printf("]");
+}
+
+static int print_render_table(const cli_command *cmd, const glint_bench_render *rows)
+{
+    (void)cmd;
+    printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame:\n",
+           rows[0].width, rows[0].height);
+    static const cli_column cols[] = {
+        {"scene", CLI_TEXT},      {"triangles", CLI_NUMBER}, {"glint ms", CLI_NUMBER},
+        {"llvmpipe ms", CLI_NUMBER}, {"speedup", CLI_NUMBER},  {"psnr_db", CLI_NUMBER},
+    };
+    cli_table t;
+    cli_table_init(&t, cols, 6);
+    int bad = 0;
+    for (int i = 0; i < GLINT_BENCH_RENDER_SCENES; i++) {
+        const glint_bench_render *r = &rows[i];
+        bad |= cli_table_cell(&t, "%s", r->scene);
+        bad |= cli_table_cell(&t, "%zu", r->triangles);
+        bad |= cli_table_cell(&t, "%.1f", r->glint_ms);
+        if (r->have_llvmpipe) {
+            bad |= cli_table_cell(&t, "%.1f", r->llvmpipe_ms);
+            bad |= cli_table_cell(&t, "%.2fx", r->speedup);
+            bad |= cli_table_cell(&t, "%.2f", r->psnr_db);
+        } else {
+            for (int k = 0; k < 3; k++)
+                bad |= cli_table_cell(&t, "-");
+        }
+    }
+    if (!bad)
+        cli_table_print(&t, CLI_FORMAT_TABLE, stdout);
+    cli_table_free(&t);
+    if (!rows[0].have_llvmpipe)
+        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+    return bad;
+}
+
 static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
     cli_match m;
-    int json = 0;
+    int json = 0, parts = PART_LOBE | PART_RENDER;
     glint_bench_desc desc = {0};
     cli_parser_init(&p, cmd, argc, argv);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -47,6 +118,14 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+        case OPT_ONLY:
+            if (strcmp(m.value, "lobe") == 0)
+                parts = PART_LOBE;
+            else if (strcmp(m.value, "render") == 0)
+                parts = PART_RENDER;
+            else
+                return cli_usage_error(cmd, "%s '%s': it is lobe or render", m.name, m.value);
+            break;
         case OPT_JSON: json = 1; break;
         case OPT_QUICK: desc.quick = 1; break;
         case OPT_N: {
@@ -60,6 +139,33 @@ static int run(const cli_command *cmd, int argc, char **argv)
             break;
         }
         }
+    }
+    glint_bench_render render[GLINT_BENCH_RENDER_SCENES];
+    if (parts & PART_RENDER) {
+        cli_progress bar;
+        cli_progress_start(&bar, "glint bench: renderer", GLINT_BENCH_RENDER_SCENES);
+        desc.progress = show_progress;
+        desc.progress_ctx = &bar;
+        glint_error err;
+        glint_result r = glint_bench_render_run(&desc, render, &err);
+        cli_progress_end(&bar);
+        if (r != GLINT_OK)
+            return cli_fail(cmd, "renderer benchmark: %s", err.message);
+    }
+    if (!(parts & PART_LOBE)) {
+        char machine[256];
+        glint_bench_machine(machine, sizeof machine);
+        if (json) {
+            printf("{\"machine\": ");
+            json_string(machine);
+            print_render_json(render);
+            printf("}\n");
+        } else {
+            printf("%s\n", machine);
+            if (print_render_table(cmd, render))
+                return cli_fail(cmd, "out of memory");
+        }
+        return CLI_EXIT_OK;
     }
     glint_bench_peers peers[2];
     glint_bench_lobe lobe[2 * GLINT_MODEL_COUNT];
@@ -97,7 +203,10 @@ static int run(const cli_command *cmd, int argc, char **argv)
             printf("%s\n  {\"function\": \"%s\", \"ns_per_call\": %.4g}", i ? "," : "",
                    i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "powf",
                    latency[i].ns);
-        printf("]}\n");
+        printf("]");
+        if (parts & PART_RENDER)
+            print_render_json(render);
+        printf("}\n");
         return CLI_EXIT_OK;
     }
 
@@ -133,13 +242,15 @@ static int run(const cli_command *cmd, int argc, char **argv)
         printf("  %-12s %6.2f ns\n",
                i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "glibc powf",
                latency[i].ns);
+    if ((parts & PART_RENDER) && print_render_table(cmd, render))
+        return cli_fail(cmd, "out of memory");
     return CLI_EXIT_OK;
 }
 
 const cli_command cli_cmd_bench = {
     .name = "bench",
-    .summary = "speed of every model against a streaming multiply, glibc powf and SLEEF",
-    .synopsis = "[--json] [--quick] [-n N]",
+    .summary = "speed: the lobes against stream, powf and SLEEF; the renderer against llvmpipe",
+    .synopsis = "[--json] [--quick] [-n N] [--only lobe|render]",
     .description =
         "Measures, in one process, each model's batch f32 function (the best SIMD\n"
         "level of this CPU) on an L1-resident array (4096 floats) and a memory-sized\n"
@@ -147,7 +258,11 @@ const cli_command cli_cmd_bench = {
         "the same arrays (the limit of this access pattern), glibc's powf in a loop\n"
         "and SLEEF's powf at the widest vector width the CPU runs. Medians of\n"
         "repeated runs; the ratios are what to compare across machines. Then the\n"
-        "scalar latency of each model in a dependent chain.",
+        "scalar latency of each model in a dependent chain. Then the renderer:\n"
+        "the teapot, a 1 M-triangle sphere and the chart at 1920x1080, drawn by\n"
+        "glint (every core) and by Mesa's llvmpipe (OpenGL 4.5 core through\n"
+        "OSMesa, glint's emitted shaders, every core), no file output in either:\n"
+        "median frame times, the speedup, and the PSNR between the two images.",
     .options = options,
     .run = run,
 };

@@ -83,13 +83,11 @@ if(NOT GLINT_SANITIZE)
   set_tests_properties(install PROPERTIES LABELS install)
 endif()
 
-# The OpenGL peer: llvmpipe through OSMesa draws glint's scenes with the
-# shaders glint_shader_emit writes (tests/gl); the test compares its images
-# with glint_render's.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(glint_gl_peer STATIC gl/peer.c)
-target_include_directories(glint_gl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gl)
-target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image PkgConfig::OSMESA)
+# The OpenGL peer (src/bench/gl_peer.c): the test compares llvmpipe's images
+# with glint_render's; glint_gl_peer draws one scene to a PNG.
+if(NOT TARGET glint_gl_peer)
+  message(FATAL_ERROR "the tests need OSMesa (Debian libosmesa6-dev): scripts/deps.sh installs it")
+endif()
 add_executable(glint_gl_peer_cli gl/main.c)
 set_target_properties(glint_gl_peer_cli PROPERTIES OUTPUT_NAME glint_gl_peer)
 target_link_libraries(glint_gl_peer_cli PRIVATE glint_gl_peer)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # glint bench --quick as a tool reads it: the JSON's shape, every model on
-# both arrays, and ratios that are the quotients they claim to be (no
-# assertion on speed: that is measured, not tested).
+# both arrays, every scene of the renderer's, and ratios that are the
+# quotients they claim to be (no assertion on speed: that is measured, not
+# tested).
 #   test_bench_cli.sh GLINT_BINARY
 set -u
 glint=$1
@@ -29,11 +30,35 @@ done
 [ "$(jq '.peers | length' <<<"$out")" = 2 ] || fail "bench: two peer rows"
 [ "$(jq '[.latency[] | select(.ns_per_call > 0)] | length' <<<"$out")" = 6 ] || fail "bench: latency rows"
 
+# the renderer against llvmpipe: one row per scene, the size asked for, the
+# speedup the quotient of the two frame times, and images that agree
+# (the cross-check's 40 dB over the pixels both cover)
+render=$(jq -c '[.render[] | .scene]' <<<"$out")
+[ "$render" = '["teapot","sphere-1m","chart"]' ] || fail "bench: render rows $render"
+bad=$(jq -r '[.render[] | select(.width != 1920 or .height != 1080 or .glint_ms <= 0
+                                 or .llvmpipe_ms <= 0 or .triangles <= 0
+                                 or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup
+                                 or .psnr_db < 40) | .scene] | join(" ")' <<<"$out")
+[ -z "$bad" ] || fail "bench: render rows that do not add up: $bad: $(jq -c .render <<<"$out")"
+[ "$(jq -r '.render[] | select(.scene == "sphere-1m") | .triangles' <<<"$out")" = 1000000 ] ||
+    fail "bench: sphere-1m is not 1 M triangles"
+
 run bench --quick
 [ "$rc" -eq 0 ] || fail "bench --quick: exit $rc"
 grep -q "L1-resident array, 4096 floats" <<<"$out" || fail "bench table: $out"
 grep -q "scalar latency" <<<"$out" || fail "bench table: no latency"
+grep -Eq "^sphere-1m +1000000 " <<<"$out" || fail "bench table: no renderer rows: $out"
+
+run bench --quick --only render --json
+[ "$rc" -eq 0 ] || fail "bench --only render: exit $rc: $err"
+[ "$(jq -r 'has("lobe"), (.render | length)' <<<"$out" | tr '\n' ' ')" = "false 3 " ] ||
+    fail "bench --only render: $out"
+run bench --quick --only lobe --json
+[ "$(jq -r 'has("render"), (.lobe | length > 0)' <<<"$out" | tr '\n' ' ')" = "false true " ] ||
+    fail "bench --only lobe: $out"
+
 expect_error 2 "exponent n = -1" bench -n -1
 expect_error 2 "unexpected argument" bench now
+expect_error 2 "it is lobe or render" bench --only gpu
 
 finish "bench cli"

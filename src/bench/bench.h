@@ -36,6 +36,7 @@ typedef struct glint_bench_latency {
 typedef struct glint_bench_desc {
     int quick;  /* a run of seconds: smaller memory array, fewer repeats */
     float n;    /* 0: 50 */
+    int render_width, render_height; /* 0: 1920 x 1080 */
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
 } glint_bench_desc;
@@ -45,6 +46,39 @@ typedef struct glint_bench_desc {
  * arrays cannot be allocated. */
 int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
                     glint_bench_lobe *lobe, glint_bench_latency *latency);
+
+/* ---- the renderer against llvmpipe ---- */
+
+#include "render.h"
+
+#define GLINT_BENCH_RENDER_SCENES 3
+/* "teapot", "sphere-1m" (a 1000 x 500 UV sphere, 1 M triangles), "chart" */
+extern const char *const glint_bench_render_scenes[GLINT_BENCH_RENDER_SCENES];
+
+typedef struct glint_bench_render {
+    const char *scene;
+    int width, height;
+    size_t triangles;
+    double glint_ms;    /* median frame, a kept glint_renderer, every core */
+    double llvmpipe_ms; /* median frame, mesh and program resident; NaN without the peer */
+    double speedup;     /* llvmpipe_ms / glint_ms */
+    double psnr_db;     /* between the two images, over the pixels both cover */
+    int have_llvmpipe;
+} glint_bench_render;
+
+/* A built-in scene, or "sphere-1m". */
+glint_result glint_bench_scene(const char *name, glint_mesh *mesh, glint_error *err);
+
+/* Each scene of glint_bench_render_scenes at the desc's size, schlick-mod
+ * at n = 50 with the default camera and light, no file output: glint's
+ * frame time and llvmpipe's (OpenGL 4.5 core through OSMesa, the shaders
+ * glint shader --full emits), and the PSNR between their images. Progress
+ * counts scenes. */
+glint_result glint_bench_render_run(const glint_bench_desc *desc,
+                                    glint_bench_render rows[GLINT_BENCH_RENDER_SCENES],
+                                    glint_error *err);
+/* 1 when this build has the OpenGL peer. */
+int glint_bench_have_llvmpipe(void);
 
 /* "AMD EPYC 9R14, 2 cores" from /proc/cpuinfo and the online cores. */
 void glint_bench_machine(char *buf, size_t size);

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 
 #include "image.h"
-#include "peer.h"
+#include "gl_peer.h"
 
 static int usage(void)
 {

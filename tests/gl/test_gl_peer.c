@@ -13,7 +13,7 @@
 #include <cmocka.h>
 
 #include "image.h"
-#include "peer.h"
+#include "gl_peer.h"
 
 #define WIDTH 161
 #define HEIGHT 121

@@ -1,5 +1,5 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
-#include "peer.h"
+#include "gl_peer.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -8,7 +8,7 @@
 #include <GL/osmesa.h>
 #include <GL/glext.h>
 
-#include "../../src/common/error.h"
+#include "../common/error.h"
 #include "shader.h"
 
 /* The entry points beyond OpenGL 1.1, fetched from OSMesa. */
@@ -269,7 +269,7 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
      * as in an application drawing frame after frame. */
     double times[64];
     int runs = frames < 1 ? 1 : frames > 64 ? 64 : frames;
-    for (int f = 0; f < runs; f++) {
+    for (int f = -1; f < runs; f++) { /* frame -1 warms llvmpipe's buffers, untimed */
         double t0 = now_ms();
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         for (size_t g = 0; g < groups; g++) {
@@ -282,7 +282,8 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
                            (const void *)(pm.first[g] * sizeof *pm.indices));
         }
         glFinish();
-        times[f] = now_ms() - t0;
+        if (f >= 0)
+            times[f] = now_ms() - t0;
     }
     if (frame_ms) {
         for (int i = 1; i < runs; i++) /* insertion sort: a handful of values */

@@ -31,9 +31,9 @@
  * shader or framebuffer could be made (the message says which). */
 glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
 
-/* The same, drawing the frame `frames` times with the mesh and program
- * resident and *frame_ms the median time of one (clear, draws, glFinish),
- * excluding setup and read-back. */
+/* The same, drawing the frame `frames` times (after one untimed frame)
+ * with the mesh and program resident and *frame_ms the median time of one
+ * (clear, draws, glFinish), excluding setup and read-back. */
 glint_result glint_gl_render_timed(const glint_render_desc *desc, int frames, double *frame_ms,
                                    glint_frame *out, glint_error *err);
 
