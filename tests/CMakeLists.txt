@@ -70,7 +70,8 @@ add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh 
 set_tests_properties(shader_cli PROPERTIES LABELS "shader;cli")
 
 add_test(NAME bench_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.sh $<TARGET_FILE:glint_cli>)
-set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli")
+# LSAN_OPTIONS: the renderer benchmark runs the OpenGL peer (tests/lsan.supp).
+set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)

@@ -261,6 +261,10 @@ static void threads_do_not_change_a_bit(void **state)
     assert_memory_equal(one.rgb, two.rgb, 3 * sizeof(float) * W * H);
     assert_memory_equal(one.specular, two.specular, sizeof(float) * W * H);
     assert_memory_equal(one.coverage, two.coverage, (size_t)W * H);
+    glint_frame_free(&two);
+    d.threads = 7; /* more threads than cores, ranges of odd sizes */
+    assert_int_equal(glint_render(&d, &two, NULL), GLINT_OK);
+    assert_memory_equal(one.rgb, two.rgb, 3 * sizeof(float) * W * H);
     glint_frame_free(&one);
     glint_frame_free(&two);
 }
