@@ -190,28 +190,42 @@ static int64_t floor_div(int64_t a, int64_t b) /* b > 0 */
     return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
+/* Twice the signed screen area of a b c: positive when a b c turn
+ * clockwise on the y-down screen. Exact. */
+static int64_t signed_area(const pvert *a, const pvert *b, const pvert *c)
+{
+    return (int64_t)(b->x - a->x) * (c->y - a->y) - (int64_t)(b->y - a->y) * (c->x - a->x);
+}
+
+/* The samples whose centres (SNAP i + SNAP/2) lie in the triangle's
+ * bounding box, not clipped to the grid: columns x0..x1, rows y0..y1. */
+static void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0, int64_t *y0,
+                       int64_t *x1, int64_t *y1)
+{
+    int32_t minx = a->x < b->x ? a->x : b->x, maxx = a->x > b->x ? a->x : b->x;
+    int32_t miny = a->y < b->y ? a->y : b->y, maxy = a->y > b->y ? a->y : b->y;
+    minx = c->x < minx ? c->x : minx;
+    maxx = c->x > maxx ? c->x : maxx;
+    miny = c->y < miny ? c->y : miny;
+    maxy = c->y > maxy ? c->y : maxy;
+    *x0 = floor_div((int64_t)minx - SNAP / 2 + SNAP - 1, SNAP);
+    *x1 = floor_div((int64_t)maxx - SNAP / 2, SNAP);
+    *y0 = floor_div((int64_t)miny - SNAP / 2 + SNAP - 1, SNAP);
+    *y1 = floor_div((int64_t)maxy - SNAP / 2, SNAP);
+}
+
 /* Orients the triangle for positive area and finds the tiles its sample
  * centres can fall in; 0 when it covers no sample of the grid. */
 static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, uint32_t c,
                           uint8_t group)
 {
     const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
-    int64_t area = (int64_t)(pb->x - pa->x) * (pc->y - pa->y) -
-                   (int64_t)(pb->y - pa->y) * (pc->x - pa->x);
+    int64_t area = signed_area(pa, pb, pc);
     t->live = 0;
     if (area == 0)
         return 0;
-    int32_t minx = pa->x < pb->x ? pa->x : pb->x, maxx = pa->x > pb->x ? pa->x : pb->x;
-    int32_t miny = pa->y < pb->y ? pa->y : pb->y, maxy = pa->y > pb->y ? pa->y : pb->y;
-    minx = pc->x < minx ? pc->x : minx;
-    maxx = pc->x > maxx ? pc->x : maxx;
-    miny = pc->y < miny ? pc->y : miny;
-    maxy = pc->y > maxy ? pc->y : maxy;
-    /* samples whose centre (256 i + 128) lies in the box */
-    int64_t x0 = floor_div((int64_t)minx - SNAP / 2 + SNAP - 1, SNAP);
-    int64_t x1 = floor_div((int64_t)maxx - SNAP / 2, SNAP);
-    int64_t y0 = floor_div((int64_t)miny - SNAP / 2 + SNAP - 1, SNAP);
-    int64_t y1 = floor_div((int64_t)maxy - SNAP / 2, SNAP);
+    int64_t x0, y0, x1, y1;
+    sample_box(pa, pb, pc, &x0, &y0, &x1, &y1);
     x0 = x0 < 0 ? 0 : x0;
     y0 = y0 < 0 ? 0 : y0;
     x1 = x1 > s->cam.width - 1 ? s->cam.width - 1 : x1;
@@ -434,16 +448,12 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
         uint32_t ti = s->tile_tris[k];
         const triangle *t = &s->tris[ti];
         const pvert *a = &s->pv[t->v[0]], *bb = &s->pv[t->v[1]], *c = &s->pv[t->v[2]];
-        int32_t minx = a->x < bb->x ? a->x : bb->x, maxx = a->x > bb->x ? a->x : bb->x;
-        int32_t miny = a->y < bb->y ? a->y : bb->y, maxy = a->y > bb->y ? a->y : bb->y;
-        minx = c->x < minx ? c->x : minx;
-        maxx = c->x > maxx ? c->x : maxx;
-        miny = c->y < miny ? c->y : miny;
-        maxy = c->y > maxy ? c->y : maxy;
-        int64_t sx0 = floor_div((int64_t)minx - SNAP / 2 + SNAP - 1, SNAP) - x0;
-        int64_t sx1 = floor_div((int64_t)maxx - SNAP / 2, SNAP) - x0;
-        int64_t sy0 = floor_div((int64_t)miny - SNAP / 2 + SNAP - 1, SNAP) - y0;
-        int64_t sy1 = floor_div((int64_t)maxy - SNAP / 2, SNAP) - y0;
+        int64_t sx0, sy0, sx1, sy1;
+        sample_box(a, bb, c, &sx0, &sy0, &sx1, &sy1);
+        sx0 -= x0;
+        sx1 -= x0;
+        sy0 -= y0;
+        sy1 -= y0;
         sx0 = sx0 < 0 ? 0 : sx0;
         sy0 = sy0 < 0 ? 0 : sy0;
         sx1 = sx1 > w - 1 ? w - 1 : sx1;
@@ -454,9 +464,7 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
         edge_fn e0 = edge_setup(bb, c, cx, cy); /* weight of a */
         edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
         edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
-        int64_t area = (int64_t)(bb->x - a->x) * (c->y - a->y) -
-                       (int64_t)(bb->y - a->y) * (c->x - a->x);
-        double inv_area = 1.0 / (double)area;
+        double inv_area = 1.0 / (double)signed_area(a, bb, c);
         double iz0 = a->iz, iz1 = bb->iz, iz2 = c->iz;
         int own0 = owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
         int own1 = owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
