@@ -7,7 +7,7 @@
 #include "../src/bench/bench.h"
 #include "cli.h"
 
-enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY };
+enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY, OPT_SIZE };
 
 static const cli_option options[] = {
     {OPT_JSON, 0, "json", CLI_FLAG, NULL, "one JSON object for tools instead of the tables"},
@@ -15,6 +15,7 @@ static const cli_option options[] = {
      "a run of seconds (a 4 Mi-float memory array, fewer repeats) instead of\n"
      "about a minute"},
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
+    {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "the renderer's image size (default 1920x1080)"},
     {OPT_ONLY, 0, "only", CLI_VALUE, "PART",
      "lobe (the batch functions and their peers) or render (the renderer\n"
      "against llvmpipe); default both"},
@@ -125,6 +126,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
                 parts = PART_RENDER;
             else
                 return cli_usage_error(cmd, "%s '%s': it is lobe or render", m.name, m.value);
+            break;
+        case OPT_SIZE:
+            if (cli_parse_size(cmd, m.name, m.value, 1, GLINT_RENDER_MAX_SIZE, &desc.render_width,
+                               &desc.render_height))
+                return CLI_EXIT_USAGE;
             break;
         case OPT_JSON: json = 1; break;
         case OPT_QUICK: desc.quick = 1; break;
@@ -250,7 +256,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
 const cli_command cli_cmd_bench = {
     .name = "bench",
     .summary = "speed: the lobes against stream, powf and SLEEF; the renderer against llvmpipe",
-    .synopsis = "[--json] [--quick] [-n N] [--only lobe|render]",
+    .synopsis = "[--json] [--quick] [-n N] [--size WxH] [--only lobe|render]",
     .description =
         "Measures, in one process, each model's batch f32 function (the best SIMD\n"
         "level of this CPU) on an L1-resident array (4096 floats) and a memory-sized\n"
@@ -259,7 +265,7 @@ const cli_command cli_cmd_bench = {
         "and SLEEF's powf at the widest vector width the CPU runs. Medians of\n"
         "repeated runs; the ratios are what to compare across machines. Then the\n"
         "scalar latency of each model in a dependent chain. Then the renderer:\n"
-        "the teapot, a 1 M-triangle sphere and the chart at 1920x1080, drawn by\n"
+        "the teapot, a 1 M-triangle sphere and the chart at 1920x1080 (--size), drawn by\n"
         "glint (every core) and by Mesa's llvmpipe (OpenGL 4.5 core through\n"
         "OSMesa, glint's emitted shaders, every core), no file output in either:\n"
         "median frame times, the speedup, and the PSNR between the two images.",

@@ -60,5 +60,10 @@ run bench --quick --only lobe --json
 expect_error 2 "exponent n = -1" bench -n -1
 expect_error 2 "unexpected argument" bench now
 expect_error 2 "it is lobe or render" bench --only gpu
+expect_error 2 "--size" bench --size 0x10 --only render
+
+run bench --quick --only render --size 320x200 --json
+[ "$(jq -r '[.render[] | "\(.width)x\(.height)"] | unique | join(" ")' <<<"$out")" = 320x200 ] ||
+    fail "bench --size: $out"
 
 finish "bench cli"
