@@ -549,23 +549,27 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
             b->cos[k] = (float)c;
             b->lobe[k] = (float)(nl > 0.0 ? nl : 0.0); /* Lambert, for now */
         }
-        /* The lobe, one batch per group (its own n). */
+        /* The lobe, one batch per group (its own n); one group needs no
+         * gathering. */
         for (size_t g = 0; g < sh->group_count; g++) {
             size_t m = 0;
-            for (size_t k = 0; k < covered; k++) {
-                const triangle *t = &s->tris[b->tri[b->sample[k]]];
-                if (t->group == g || (sh->group_count == 1)) {
-                    b->gather_idx[m] = (uint32_t)k;
-                    b->gather_in[m] = b->cos[k];
-                    m++;
-                }
+            int direct = sh->group_count == 1;
+            if (direct) {
+                m = covered;
+                glint_lobe_batch(sh->model, b->cos, sh->group_n[g], b->gather_out, m);
+            } else {
+                for (size_t k = 0; k < covered; k++)
+                    if (s->tris[b->tri[b->sample[k]]].group == g) {
+                        b->gather_idx[m] = (uint32_t)k;
+                        b->gather_in[m] = b->cos[k];
+                        m++;
+                    }
+                if (m)
+                    glint_lobe_batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
             }
-            if (!m)
-                continue;
-            glint_lobe_batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
             double lobe_scale = sh->group_scale[g];
             for (size_t q = 0; q < m; q++) {
-                size_t k = b->gather_idx[q];
+                size_t k = direct ? q : b->gather_idx[q];
                 size_t i = (size_t)b->sample[k];
                 double spec = b->gather_out[q];
                 double nl = b->lobe[k];
