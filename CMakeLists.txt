@@ -53,7 +53,7 @@ set(GLINT_LIB_SOURCES
 if(GLINT_HAVE_X86_SIMD)
   list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c)
   set_source_files_properties(src/lobe/level_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
-  set_source_files_properties(src/lobe/level_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/lobe/level_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/lobe/level_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
 

@@ -11,6 +11,7 @@ endfunction()
 
 glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
+glint_unit_test(test_batch_fast lobe)
 glint_unit_test(test_analysis analysis)
 
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
@@ -55,6 +56,16 @@ foreach(n 1 2 5 10 50 100 1000)
   add_test(NAME ulp_n${n} COMMAND test_ulp ${n})
   set_tests_properties(ulp_n${n} PROPERTIES LABELS "lobe;ulp" TIMEOUT 1800
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16")
+endforeach()
+
+# The fast forms, the same way: every float in [0, 1] at each level with fast
+# kernels, for a few exponents (about 15 s each in Release).
+add_executable(test_ulp_fast test_ulp_fast.c)
+target_link_libraries(test_ulp_fast PRIVATE glint_static)
+foreach(n 0.5 1 50 1000)
+  add_test(NAME ulp_fast_n${n} COMMAND test_ulp_fast ${n})
+  set_tests_properties(ulp_fast_n${n} PROPERTIES LABELS "lobe;ulp" TIMEOUT 1800
+    ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE}")
 endforeach()
 
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)

@@ -60,6 +60,51 @@
  * model table, `glint models --errors` and the tests read them from there.
  * The model error (each approximation against cos^n) is a different thing:
  * see the analysis layer.
+ *
+ * Fast forms (glint_lobe_batch_fast, glint_lobe_batch_fast_simd): for
+ * throughput where a few ULP do not matter (shading into 8- or 16-bit
+ * images). Same domain rules; results finite in [0, 1] for every c that is
+ * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the rational models divide by
+ * VRCP14PS's estimate r of 1/d (documented |relative error| < 2^-14) and one
+ * Newton step on the quotient with FMA, q0 = c r, q = q0 + r (c - d q0); at
+ * AVX2 RCPPS's estimate (documented <= 1.5 2^-12) gets one Newton step of its
+ * own first (then below 3.3 2^-24, so that c = 1 still gives 1), then the
+ * same step on the quotient. Their denominators use FMA (schlick's is the
+ * single FMA n + c (1 - n) for 0.5 <= n <= 2^24, where 1 - n is exact). sg's
+ * fast form takes n t exactly by one FMA instead of Dekker's splits, reduces
+ * by FMA, evaluates Taylor's degree-7 polynomial by 7 FMAs and, at AVX-512,
+ * scales by VSCALEFPS. phong's fast form is its exact one. The portable and
+ * SSE2 levels have no FMA: there the fast forms are the exact ones (same bits,
+ * GLINT_LOBE_ULP_TABLE's bounds). Reciprocal estimates are
+ * implementation-defined within their documented bound, so bits may differ
+ * between levels and between CPU vendors; the bounds below hold for all.
+ *
+ * The bounds are derived, then checked by measurement (tests/test_ulp_fast.c:
+ * every float c in [0, 1] at each level with fast kernels, n in {0.5, 1, 50,
+ * 1000}). With u = 2^-24, a result off by a relative rho before its last
+ * rounding is within 0.5 + rho / u ULP. Quotients: rho = e_d + e_r (e_r + u),
+ * e_r the estimate's error after its Newton steps (2^-14 at AVX-512: 0.0625
+ * ULP; 3.3 2^-24 at AVX2: below 1e-6 ULP) and e_d the denominator's: schlick
+ * u (2u for n < 0.5 or n > 2^24), schlick-mod 3u, schlick2 5u, counting the
+ * rounding of 1 - c below c = 0.5. sg: 0.5u from the reduced argument (n t
+ * itself is exact to 2^-40 relative), 0.12u Taylor's truncation on
+ * |r| <= ln2/2, 0.59u the Horner steps, relative to exp(r) >= 0.707. The
+ * stated bounds are these, rounded up (schlick's covers every n; for
+ * 0.5 <= n <= 2^24 it is 1.57); measured (worst over AVX-512 and AVX2 on the
+ * project's AMD EPYC, n in {0.5, 1, 2, 5, 10, 50, 100, 1000}):
+ *
+ *     model        bound   measured  worst c          worst n  level
+ *     phong        0.537   0.537     (its exact form)
+ *     schlick      2.57    1.514     0.99987632       2        avx512
+ *     schlick-mod  3.57    2.730     0.0145338597     5        avx2
+ *     sg           1.72    1.089     0.00880225748    50       avx2
+ *     schlick2     5.57    4.226     0.486236542      1000     avx2
+ *
+ * Bounds assume round to nearest and no flush-to-zero, and n <= 2^100: for n
+ * near FLT_MAX, where results fall below 2^-126 anyway, the estimate of 1/d
+ * is itself subnormal (VRCP14PS) or flushed to 0 (RCPPS, which then gives 0).
+ * n >= 2^-126: for a subnormal n, 1/d overflows at c = 0. Machine-readable:
+ * GLINT_LOBE_FAST_ULP_TABLE.
  */
 #ifndef GLINT_LOBE_H
 #define GLINT_LOBE_H
@@ -98,6 +143,15 @@ typedef enum glint_model_id {
     X(GLINT_MODEL_SCHLICK2, 5.8963, 0.487989873f, 1000.0f, 3.71211945e-06f,              \
       3.7121181102865884e-06)
 
+/* model id, stated bound (ULP, what the tests assert), max measured, worst c,
+ * worst n (both levels of the reference machine; see the fast forms above) */
+#define GLINT_LOBE_FAST_ULP_TABLE(X)                                                     \
+    X(GLINT_MODEL_PHONG, 0.5370, 0.5370, 0.976028979f, 1000.0f)                          \
+    X(GLINT_MODEL_SCHLICK, 2.5700, 1.5133, 0.99987632f, 2.0f)                            \
+    X(GLINT_MODEL_SCHLICK_MOD, 3.5700, 2.7298, 0.0145338597f, 5.0f)                      \
+    X(GLINT_MODEL_SG, 1.7200, 1.0883, 0.00880225748f, 50.0f)                             \
+    X(GLINT_MODEL_SCHLICK2, 5.5700, 4.2253, 0.486236542f, 1000.0f)
+
 typedef double (*glint_lobe_f64_fn)(double cos, double n);
 typedef float (*glint_lobe_f32_fn)(float cos, float n);
 typedef void (*glint_lobe_batch_fn)(const float *cos, float n, float *out, size_t count);
@@ -118,6 +172,13 @@ typedef struct glint_ulp_error {
     double want; /* the f64 formula there */
 } glint_ulp_error;
 
+/* The fast forms' error (see above), from GLINT_LOBE_FAST_ULP_TABLE. */
+typedef struct glint_fast_error {
+    double bound;    /* ULP: derived from the documented estimate errors; tested */
+    double measured; /* the largest error found on the reference machine */
+    float worst_cos, worst_n;
+} glint_fast_error;
+
 typedef struct glint_model {
     glint_model_id id;
     const char *name;    /* the CLI name: "schlick-mod" */
@@ -129,6 +190,7 @@ typedef struct glint_model {
     glint_lobe_f32_fn f32;
     glint_lobe_batch_fn batch; /* the best SIMD level of this CPU */
     const glint_ulp_error *ulp; /* from GLINT_LOBE_ULP_TABLE */
+    const glint_fast_error *fast_ulp; /* from GLINT_LOBE_FAST_ULP_TABLE */
 } glint_model;
 
 /* The table. Rows are static; the caller never frees them. */
@@ -178,7 +240,8 @@ GLINT_API glint_result glint_lobe_batch_checked(glint_model_id id, const float *
 
 /* SIMD levels of the batch functions. The portable level is plain C and is
  * always there; the x86 levels are compiled when the build has GLINT_SIMD on
- * and used when the CPU (and OS) supports them. All give identical bits. */
+ * and used when the CPU (and OS) supports them (AVX2 also needs FMA). All
+ * give identical bits (the exact forms; the fast ones do not). */
 typedef enum glint_simd {
     GLINT_SIMD_PORTABLE = 0,
     GLINT_SIMD_SSE2,
@@ -193,6 +256,17 @@ GLINT_API glint_simd glint_simd_best(void);              /* what the batch funct
 GLINT_API glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id,
                                              const float *cos, float n, float *out,
                                              size_t count);
+
+/* The fast forms (see the top of this header): at the best level of this
+ * CPU, and at a given one (GLINT_ERR_UNSUPPORTED where it cannot run, as
+ * glint_lobe_batch_simd). Same calling rules as the exact batch functions;
+ * n must be finite and >= 2^-126 (unchecked; the bounds need n <= 2^100).
+ * An id out of range writes NaN. */
+GLINT_API void glint_lobe_batch_fast(glint_model_id id, const float *cos, float n, float *out,
+                                     size_t count);
+GLINT_API glint_result glint_lobe_batch_fast_simd(glint_simd level, glint_model_id id,
+                                                  const float *cos, float n, float *out,
+                                                  size_t count);
 
 /* cos of an angle in degrees, exact at multiples of 90 (cos 90° is 0, not
  * 6e-17), so that angle inputs hit the domain edges where users expect. */

@@ -28,6 +28,19 @@ static const glint__batch_table *level_table(glint_simd level)
     }
 }
 
+/* The fast forms: their own kernels at AVX2 and AVX-512, the exact ones
+ * below. */
+static const glint__batch_table *fast_table(glint_simd level)
+{
+#if GLINT_HAVE_X86_SIMD
+    if (level == GLINT_SIMD_AVX2)
+        return &glint__batch_fast_avx2;
+    if (level == GLINT_SIMD_AVX512)
+        return &glint__batch_fast_avx512;
+#endif
+    return level_table(level);
+}
+
 int glint_simd_supported(glint_simd level)
 {
     if (!level_table(level))
@@ -36,7 +49,8 @@ int glint_simd_supported(glint_simd level)
     __builtin_cpu_init();
     switch (level) {
     case GLINT_SIMD_SSE2: return __builtin_cpu_supports("sse2") != 0;
-    case GLINT_SIMD_AVX2: return __builtin_cpu_supports("avx2") != 0;
+    case GLINT_SIMD_AVX2: /* the level is compiled with -mfma */
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case GLINT_SIMD_AVX512: return __builtin_cpu_supports("avx512f") != 0;
     default: break;
     }
@@ -67,8 +81,14 @@ const glint__batch_table *glint__batch_best(void)
     return level_table(glint_simd_best());
 }
 
-glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id, const float *cos,
-                                   float n, float *out, size_t count)
+const glint__batch_table *glint__batch_fast_best(void)
+{
+    return fast_table(glint_simd_best());
+}
+
+static glint_result batch_at(const glint__batch_table *table, glint_simd level,
+                             glint_model_id id, const float *cos, float n, float *out,
+                             size_t count)
 {
     if (!glint_simd_supported(level))
         return GLINT_ERR_UNSUPPORTED;
@@ -76,6 +96,18 @@ glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id, const fl
         return GLINT_ERR_UNKNOWN_MODEL;
     if (count > 0 && (!cos || !out))
         return GLINT_ERR_INVALID;
-    (*level_table(level))[id](cos, n, out, count);
+    (*table)[id](cos, n, out, count);
     return GLINT_OK;
+}
+
+glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id, const float *cos,
+                                   float n, float *out, size_t count)
+{
+    return batch_at(level_table(level), level, id, cos, n, out, count);
+}
+
+glint_result glint_lobe_batch_fast_simd(glint_simd level, glint_model_id id, const float *cos,
+                                        float n, float *out, size_t count)
+{
+    return batch_at(fast_table(level), level, id, cos, n, out, count);
 }

@@ -17,7 +17,9 @@
  *   vi_set1(k) vi_sub(a, b) vi_shl23(a)   wrapping int32 arithmetic
  *
  * No FMA, no reciprocal estimates: the build uses -ffp-contract=off and the
- * kernels call only the operations above. */
+ * kernels call only the operations above. The fast forms (kernels_fast.inc,
+ * at the levels that define GLINT__FAST_TABLE) are the exception: they use
+ * FMA and reciprocal estimates and have their own error bounds. */
 
 #include <math.h>
 #include <string.h>
@@ -27,6 +29,7 @@
 typedef struct glint__vparams {
     float n;       /* for powf */
     glint__vf vn;  /* n */
+    glint__vf vm;  /* 1 - n, fast schlick: exact for 0.5 <= n <= 2^24 */
     glint__vf vh;  /* 0.5 (n - 1), schlick2 */
     glint__vf vne; /* min(n, 2^32), sg: beyond it every c < 1 gives 0 anyway */
     glint__vf vne_hi, vne_lo; /* Veltkamp split of vne into 12-bit halves */
@@ -40,6 +43,7 @@ static inline glint__vparams glint__prepare(float n)
     float hi = g - (g - ne);
     p.n = n;
     p.vn = v_set1(n);
+    p.vm = v_set1(1.0f - n);
     p.vh = v_set1(0.5f * (n - 1.0f));
     p.vne = v_set1(ne);
     p.vne_hi = v_set1(hi);
@@ -146,32 +150,45 @@ static inline glint__vf glint__k_sg(glint__vf x, const glint__vparams *p)
     return v_keep_ge(v_mul(v_mul(er, v_as_float(bits)), v_set1(0x1p-64f)), limit, prod);
 }
 
-/* The domain rules around each kernel, then the batch loop: full vectors,
- * then the rest through a zero-padded vector so that every element goes
- * through the same instructions. */
-#define GLINT__DEFINE_LEVEL(ID, fname)                                          \
-    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
-    {                                                                           \
-        glint__vf zero = v_set1(0.0f);                                          \
-        glint__vf x = v_min(v_max(c, zero), v_set1(1.0f));                      \
-        glint__vf r = glint__k_##fname(x, p);                                   \
-        return v_nanpass(v_keep_ge(r, c, zero), c);                             \
-    }                                                                           \
-    static void glint__level_batch_##fname(const float *cos, float n, float *out, \
-                                           size_t count)                        \
+/* The domain rules, in two halves around a kernel: the clamp before it and,
+ * after it, +0 for c < 0 and c itself for NaN. */
+static inline glint__vf glint__clamp01(glint__vf c)
+{
+    return v_min(v_max(c, v_set1(0.0f)), v_set1(1.0f));
+}
+
+static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
+{
+    return v_nanpass(v_keep_ge(r, c, v_set1(0.0f)), c);
+}
+
+/* The batch loop over one eval function: full vectors, then the rest
+ * through a zero-padded vector so that every element goes through the same
+ * instructions. */
+#define GLINT__DEFINE_BATCH_LOOP(name)                                          \
+    static void glint__level_batch_##name(const float *cos, float n, float *out, \
+                                          size_t count)                         \
     {                                                                           \
         glint__vparams p = glint__prepare(n);                                   \
         size_t i = 0;                                                           \
         for (; i + GLINT__W <= count; i += GLINT__W)                            \
-            v_storeu(out + i, glint__eval_##fname(v_loadu(cos + i), &p));       \
+            v_storeu(out + i, glint__eval_##name(v_loadu(cos + i), &p));        \
         if (i < count) {                                                        \
             float buf[GLINT__W] = {0};                                          \
             size_t rest = count - i;                                            \
             memcpy(buf, cos + i, rest * sizeof *buf);                           \
-            v_storeu(buf, glint__eval_##fname(v_loadu(buf), &p));               \
+            v_storeu(buf, glint__eval_##name(v_loadu(buf), &p));                \
             memcpy(out + i, buf, rest * sizeof *buf);                           \
         }                                                                       \
     }
+
+/* The exact forms: the domain rules around each kernel, then the loop. */
+#define GLINT__DEFINE_LEVEL(ID, fname)                                          \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
+    }                                                                           \
+    GLINT__DEFINE_BATCH_LOOP(fname)
 GLINT__MODELS(GLINT__DEFINE_LEVEL)
 #undef GLINT__DEFINE_LEVEL
 
@@ -180,3 +197,7 @@ const glint__batch_table GLINT__LEVEL_TABLE = {
     GLINT__MODELS(GLINT__ENTRY)
 #undef GLINT__ENTRY
 };
+
+#ifdef GLINT__FAST_TABLE
+#include "kernels_fast.inc"
+#endif

@@ -1,5 +1,6 @@
 /* AVX-512F: sixteen floats per vector, masks in k registers. Compiled with
- * -mavx512f (no FMA contraction: -ffp-contract=off, and no FMA intrinsic). */
+ * -mavx512f; the exact kernels get no FMA (-ffp-contract=off, and they call
+ * no FMA intrinsic); the fast ones call the FMA intrinsics below. */
 #include <immintrin.h>
 #include <stdint.h>
 
@@ -9,6 +10,7 @@ typedef __m512 glint__vf;
 typedef __m512i glint__vi;
 #define GLINT__W 16
 #define GLINT__LEVEL_TABLE glint__batch_avx512
+#define GLINT__FAST_TABLE glint__batch_fast_avx512
 
 static inline glint__vf v_set1(float x) { return _mm512_set1_ps(x); }
 static inline glint__vf v_loadu(const float *p) { return _mm512_loadu_ps(p); }
@@ -32,5 +34,19 @@ static inline glint__vf v_as_float(glint__vi i) { return _mm512_castsi512_ps(i);
 static inline glint__vi vi_set1(int32_t k) { return _mm512_set1_epi32(k); }
 static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return _mm512_sub_epi32(a, b); }
 static inline glint__vi vi_shl23(glint__vi a) { return _mm512_slli_epi32(a, 23); }
+
+/* For the fast forms. VRCP14PS is documented to |relative error| < 2^-14
+ * (denormal inputs and results handled, unless DAZ / FTZ are set). */
+#define GLINT__RCP_REL_ERR 0x1p-14
+static inline glint__vf v_fma(glint__vf a, glint__vf b, glint__vf c) { return _mm512_fmadd_ps(a, b, c); }
+static inline glint__vf v_fms(glint__vf a, glint__vf b, glint__vf c) { return _mm512_fmsub_ps(a, b, c); }
+static inline glint__vf v_fnma(glint__vf a, glint__vf b, glint__vf c) { return _mm512_fnmadd_ps(a, b, c); }
+static inline glint__vf v_rcp(glint__vf d) { return _mm512_rcp14_ps(d); }
+/* VSCALEFPS: v 2^floor(k), one rounding (subnormal results included). */
+static inline glint__vf v_scale_pow2(glint__vf v, glint__vf k, glint__vf kr)
+{
+    (void)kr;
+    return _mm512_scalef_ps(v, k);
+}
 
 #include "kernels.inc"

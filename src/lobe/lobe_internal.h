@@ -22,9 +22,13 @@ extern const glint__batch_table glint__batch_portable;
 extern const glint__batch_table glint__batch_sse2;
 extern const glint__batch_table glint__batch_avx2;
 extern const glint__batch_table glint__batch_avx512;
+/* The fast forms (kernels_fast.inc); the other levels use their exact ones. */
+extern const glint__batch_table glint__batch_fast_avx2;
+extern const glint__batch_table glint__batch_fast_avx512;
 #endif
 
 /* The table of the best level this CPU supports (resolved once). */
 const glint__batch_table *glint__batch_best(void);
+const glint__batch_table *glint__batch_fast_best(void);
 
 #endif

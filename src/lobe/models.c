@@ -62,6 +62,12 @@ static const glint_ulp_error ulp_table[GLINT_MODEL_COUNT] = {
 #undef GLINT__ULP_ROW
 };
 
+static const glint_fast_error fast_ulp_table[GLINT_MODEL_COUNT] = {
+#define GLINT__FAST_ROW(id, bound, measured, wc, wn) [id] = {bound, measured, wc, wn},
+    GLINT_LOBE_FAST_ULP_TABLE(GLINT__FAST_ROW)
+#undef GLINT__FAST_ROW
+};
+
 /* Batch entry points: the best level's table, resolved once. */
 #define GLINT__DEFINE_BATCH(ID, fname)                                          \
     void glint_##fname##_batch(const float *cos, float n, float *out, size_t count) \
@@ -85,6 +91,7 @@ static const glint_model models[GLINT_MODEL_COUNT] = {
         .f32 = glint_phong_f32,
         .batch = glint_phong_batch,
         .ulp = &ulp_table[GLINT_MODEL_PHONG],
+        .fast_ulp = &fast_ulp_table[GLINT_MODEL_PHONG],
     },
     [GLINT_MODEL_SCHLICK] = {
         .id = GLINT_MODEL_SCHLICK,
@@ -98,6 +105,7 @@ static const glint_model models[GLINT_MODEL_COUNT] = {
         .f32 = glint_schlick_f32,
         .batch = glint_schlick_batch,
         .ulp = &ulp_table[GLINT_MODEL_SCHLICK],
+        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SCHLICK],
     },
     [GLINT_MODEL_SCHLICK_MOD] = {
         .id = GLINT_MODEL_SCHLICK_MOD,
@@ -111,6 +119,7 @@ static const glint_model models[GLINT_MODEL_COUNT] = {
         .f32 = glint_schlick_mod_f32,
         .batch = glint_schlick_mod_batch,
         .ulp = &ulp_table[GLINT_MODEL_SCHLICK_MOD],
+        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SCHLICK_MOD],
     },
     [GLINT_MODEL_SG] = {
         .id = GLINT_MODEL_SG,
@@ -123,6 +132,7 @@ static const glint_model models[GLINT_MODEL_COUNT] = {
         .f32 = glint_sg_f32,
         .batch = glint_sg_batch,
         .ulp = &ulp_table[GLINT_MODEL_SG],
+        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SG],
     },
     [GLINT_MODEL_SCHLICK2] = {
         .id = GLINT_MODEL_SCHLICK2,
@@ -136,6 +146,7 @@ static const glint_model models[GLINT_MODEL_COUNT] = {
         .f32 = glint_schlick2_f32,
         .batch = glint_schlick2_batch,
         .ulp = &ulp_table[GLINT_MODEL_SCHLICK2],
+        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SCHLICK2],
     },
 };
 
@@ -191,6 +202,17 @@ void glint_lobe_batch(glint_model_id id, const float *cos, float n, float *out, 
     const glint_model *m = glint_model_get(id);
     if (m) {
         m->batch(cos, n, out, count);
+        return;
+    }
+    for (size_t i = 0; i < count; i++)
+        out[i] = NAN;
+}
+
+void glint_lobe_batch_fast(glint_model_id id, const float *cos, float n, float *out,
+                           size_t count)
+{
+    if ((unsigned)id < GLINT_MODEL_COUNT) {
+        (*glint__batch_fast_best())[id](cos, n, out, count);
         return;
     }
     for (size_t i = 0; i < count; i++)

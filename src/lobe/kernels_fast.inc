@@ -1,0 +1,152 @@
+/* The fast forms of the batch kernels, included by kernels.inc at the levels
+ * that define GLINT__FAST_TABLE (AVX2 + FMA, AVX-512F). They reuse the
+ * exact forms' parameters, domain halves and batch loop, and need from the
+ * level, besides the operations kernels.inc lists:
+ *   v_fma(a, b, c)   a b + c, one rounding
+ *   v_fms(a, b, c)   a b - c, one rounding
+ *   v_fnma(a, b, c)  c - a b, one rounding
+ *   v_rcp(d)         an estimate of 1/d within GLINT__RCP_REL_ERR relative
+ *                    (implementation-defined bits: they may differ between
+ *                    CPU vendors within that bound)
+ *   v_scale_pow2(v, k, kr)  v 2^k for an integer-valued k in [-150, 0],
+ *                    rounded once (kr: k + 1.5 * 2^23, as sg computes it)
+ * Error bounds: see GLINT_LOBE_FAST_ULP_TABLE in lobe.h, derived there from
+ * GLINT__RCP_REL_ERR and checked by tests/test_ulp_fast.c. */
+
+/* The clamp for kernels that give +0 at x = +-0 and propagate NaN: operands
+ * in this order make MAXPS/MINPS pass a NaN c through (they return the second
+ * operand when either is NaN), so no mask work is left after the kernel. */
+static inline glint__vf glint__clamp01_keep_nan(glint__vf c)
+{
+    return v_min(v_set1(1.0f), v_max(v_set1(0.0f), c));
+}
+
+/* x / d from the estimate r of 1/d and one Newton step on the quotient
+ * (Markstein): q0 = x r, q = q0 + r (x - d q0). Relative error before the
+ * last rounding: |e_r| (|e_r| + 2^-24) where e_r is r's. x = -0 gives +0. */
+static inline glint__vf glint__div_fast(glint__vf x, glint__vf d)
+{
+    glint__vf r = v_rcp(d);
+    glint__vf q0 = v_mul(x, r);
+    return v_fma(v_fnma(d, q0, x), r, q0);
+}
+
+/* The denominators, with FMA. Each kernel has two forms, picked once per
+ * call by n: `wide` (a compile-time constant) for n beyond the limit where the
+ * short form is no longer exact enough or the denominator could overflow
+ * (the estimate's input must stay below 2^126). Below the limits:
+ *   schlick      n + c (1 - n), one FMA; 1 - n is exact for 0.5 <= n <= 2^24
+ *                (for n < 0.5 both terms are positive): e_d <= u (2u, n < 0.5)
+ *   schlick-mod  c + n (1 - c) (1.5 + 0.5 c), n (1 - c) by one FMA: e_d <= 3u
+ *   schlick2     c + n (1 - c) (1 + 0.5 (n - 1)(1 - c)): e_d <= 5u
+ * (u = 2^-24; 1 - c is exact for c >= 0.5, else off by u). */
+#define GLINT__FAST_SCHLICK_LIMIT 0x1p24f
+#define GLINT__FAST_SCHLICK_MOD_LIMIT 0x1p120f
+#define GLINT__FAST_SCHLICK2_LIMIT 0x1p62f
+
+static inline glint__vf glint__kf_schlick(glint__vf c, const glint__vparams *p, int wide)
+{
+    glint__vf x = glint__clamp01_keep_nan(c);
+    if (wide) /* n t + x: e_d <= 2u */
+        return glint__div_fast(x, v_fma(p->vn, v_sub(v_set1(1.0f), x), x));
+    return glint__div_fast(x, v_fma(x, p->vm, p->vn));
+}
+
+/* wide: +0 where the sum overflows (as x / inf in the exact forms), not the
+ * NaN of inf * 0 in the Newton step; NaN still passes. */
+static inline glint__vf glint__zero_where_inf(glint__vf q, glint__vf d, glint__vf c)
+{
+    return v_nanpass(v_keep_ge(q, v_set1(3.40282347e38f), d), c);
+}
+
+static inline glint__vf glint__kf_schlick_mod(glint__vf c, const glint__vparams *p, int wide)
+{
+    glint__vf x = glint__clamp01_keep_nan(c);
+    glint__vf nt = v_fnma(p->vn, x, p->vn);
+    glint__vf w = v_fma(v_set1(0.5f), x, v_set1(1.5f));
+    glint__vf d = v_fma(nt, w, x);
+    glint__vf q = glint__div_fast(x, d);
+    return wide ? glint__zero_where_inf(q, d, c) : q;
+}
+
+static inline glint__vf glint__kf_schlick2(glint__vf c, const glint__vparams *p, int wide)
+{
+    glint__vf x = glint__clamp01_keep_nan(c);
+    glint__vf t = v_sub(v_set1(1.0f), x);
+    glint__vf nt = v_fnma(p->vn, x, p->vn);
+    glint__vf w = v_fma(p->vh, t, v_set1(1.0f));
+    glint__vf d = v_fma(nt, w, x);
+    glint__vf q = glint__div_fast(x, d);
+    return wide ? glint__zero_where_inf(q, d, c) : q;
+}
+
+/* exp(-n t) as in the exact kernel, with FMA: n t = prod + err exactly by
+ * one FMA (no Veltkamp splits), the reduction y = n t - k' ln2 (k' = -k) in
+ * two FMAs, and exp(-y) by Taylor's degree-7 polynomial in Horner form (7
+ * FMAs, truncation below 2^-27.5 relative for |y| <= ln2/2). */
+static inline glint__vf glint__kf_sg(glint__vf c, const glint__vparams *p, int wide)
+{
+    (void)wide; /* one form for every n */
+    glint__vf x = glint__clamp01(c);
+    glint__vf t = v_sub(v_set1(1.0f), x);
+    glint__vf t_tail = v_sub(v_sub(v_set1(1.0f), t), x);
+    glint__vf prod = v_mul(p->vne, t);
+    glint__vf err = v_fma(p->vne, t_tail, v_fms(p->vne, t, prod));
+
+    glint__vf limit = v_set1(104.0f);
+    glint__vf a = v_keep_ge(prod, limit, prod); /* the argument is -(a + e) */
+    glint__vf e = v_keep_ge(err, limit, prod);
+
+    glint__vf kr = v_fma(a, v_set1(-GLINT__LOG2E), v_set1(GLINT__ROUND_MAGIC));
+    glint__vf k = v_sub(kr, v_set1(GLINT__ROUND_MAGIC)); /* round(-a / ln2) */
+    glint__vf y = v_fma(k, v_set1(GLINT__LN2_HI), a);   /* exact */
+    y = v_add(v_fma(k, v_set1(GLINT__LN2_LO), y), e);    /* exp(-y) = exp(r) */
+
+    glint__vf q = v_set1(-1.0f / 5040.0f);
+    q = v_fma(q, y, v_set1(1.0f / 720.0f));
+    q = v_fma(q, y, v_set1(-1.0f / 120.0f));
+    q = v_fma(q, y, v_set1(1.0f / 24.0f));
+    q = v_fma(q, y, v_set1(-1.0f / 6.0f));
+    q = v_fma(q, y, v_set1(0.5f));
+    q = v_fma(q, y, v_set1(-1.0f));
+    glint__vf er = v_fma(q, y, v_set1(1.0f));
+
+    glint__vf r = v_keep_ge(v_scale_pow2(er, k, kr), limit, prod);
+    return glint__domain_finish(r, c);
+}
+
+/* Both forms of each kernel through the batch loop, and the choice by n.
+ * phong's fast form is its exact one (powf per lane). */
+#define GLINT__DEFINE_FAST(fname, limit)                                        \
+    static inline glint__vf glint__eval_fast_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return glint__kf_##fname(c, p, 0);                                      \
+    }                                                                           \
+    static inline glint__vf glint__eval_fast_wide_##fname(glint__vf c,          \
+                                                          const glint__vparams *p) \
+    {                                                                           \
+        return glint__kf_##fname(c, p, 1);                                      \
+    }                                                                           \
+    GLINT__DEFINE_BATCH_LOOP(fast_##fname)                                      \
+    GLINT__DEFINE_BATCH_LOOP(fast_wide_##fname)                                 \
+    static void glint__level_batch_fast_by_n_##fname(const float *cos, float n, \
+                                                     float *out, size_t count)  \
+    {                                                                           \
+        if (n <= (limit))                                                       \
+            glint__level_batch_fast_##fname(cos, n, out, count);                \
+        else                                                                    \
+            glint__level_batch_fast_wide_##fname(cos, n, out, count);           \
+    }
+GLINT__DEFINE_FAST(schlick, GLINT__FAST_SCHLICK_LIMIT)
+GLINT__DEFINE_FAST(schlick_mod, GLINT__FAST_SCHLICK_MOD_LIMIT)
+GLINT__DEFINE_FAST(sg, INFINITY)
+GLINT__DEFINE_FAST(schlick2, GLINT__FAST_SCHLICK2_LIMIT)
+#undef GLINT__DEFINE_FAST
+
+const glint__batch_table GLINT__FAST_TABLE = {
+    [GLINT_MODEL_PHONG] = glint__level_batch_phong,
+    [GLINT_MODEL_SCHLICK] = glint__level_batch_fast_by_n_schlick,
+    [GLINT_MODEL_SCHLICK_MOD] = glint__level_batch_fast_by_n_schlick_mod,
+    [GLINT_MODEL_SG] = glint__level_batch_fast_by_n_sg,
+    [GLINT_MODEL_SCHLICK2] = glint__level_batch_fast_by_n_schlick2,
+};
