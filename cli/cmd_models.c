@@ -42,6 +42,7 @@ static int fill_errors(cli_table *t)
     static const cli_column cols[] = {
         {"model", CLI_TEXT},     {"max_ulp", CLI_NUMBER}, {"worst_cos", CLI_NUMBER},
         {"worst_n", CLI_NUMBER}, {"f32", CLI_NUMBER},     {"f64", CLI_NUMBER},
+        {"fast_bound", CLI_NUMBER}, {"fast_max_ulp", CLI_NUMBER},
     };
     cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
     int bad = 0;
@@ -54,6 +55,8 @@ static int fill_errors(cli_table *t)
         bad |= cli_table_cell(t, "%.9g", (double)e->worst_n);
         bad |= cli_table_cell(t, "%.9g", (double)e->got);
         bad |= cli_table_cell(t, "%.17g", e->want);
+        bad |= cli_table_cell(t, "%.9g", m->fast_ulp->bound);
+        bad |= cli_table_cell(t, "%.9g", m->fast_ulp->measured);
     }
     return bad;
 }
@@ -87,7 +90,9 @@ static int run(const cli_command *cmd, int argc, char **argv)
         printf("Implementation error of the f32 forms against the same formula in f64,\n"
                "in ULP of the f32 result; the scalar and batch forms at every SIMD level\n"
                "give identical bits. Measured over every float c in [0, 1] for\n"
-               "n in {1, 2, 5, 10, 50, 100, 1000}.\n\n");
+               "n in {1, 2, 5, 10, 50, 100, 1000}. fast_*: the fast batch forms\n"
+               "(glint_lobe_batch_fast, FMA and reciprocal estimates at AVX2 and AVX-512):\n"
+               "their stated bound and the largest error measured (see lobe.h).\n\n");
     cli_table_print(&t, format, stdout);
     if (errors && format == CLI_FORMAT_TABLE)
         printf("\nbatch SIMD level on this machine: %s\n", glint_simd_name(glint_simd_best()));

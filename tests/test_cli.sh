@@ -135,7 +135,8 @@ header="$src/include/glint/lobe.h"
 xrows=$(sed -n 's/^ *X(GLINT_MODEL_[A-Z0-9_]*, *\([0-9.]*\), *\([-0-9.e]*\)f, *\([0-9.e+]*\)f,.*/\1 \2 \3/p' "$header")
 [ "$(wc -l <<<"$xrows")" -eq 5 ] || fail "could not read GLINT_LOBE_ULP_TABLE from lobe.h"
 run models --errors --format csv
-[ "$(head -1 <<<"$out")" = "model,max_ulp,worst_cos,worst_n,f32,f64" ] || fail "errors csv header"
+[ "$(head -1 <<<"$out")" = "model,max_ulp,worst_cos,worst_n,f32,f64,fast_bound,fast_max_ulp" ] ||
+    fail "errors csv header"
 i=0
 while IFS=' ' read -r ulp wc wn; do
     i=$((i + 1))
@@ -148,6 +149,11 @@ while IFS=' ' read -r ulp wc wn; do
     [ "$comment" = "$(awk -v u="$ulp" -v c="$wc" -v n="$wn" 'BEGIN { printf "%.3f %.9g %.9g", u, c, n }')" ] ||
         fail "lobe.h comment table row $name '$comment' differs from GLINT_LOBE_ULP_TABLE ($ulp $wc $wn)"
 done <<<"$xrows"
+# and the fast forms' columns GLINT_LOBE_FAST_ULP_TABLE's bound and measured
+xfast=$(sed -n 's/^ *X(GLINT_MODEL_[A-Z0-9_]*, *\([0-9.]*\), *\([0-9.]*\), *[-0-9.e]*f, *[0-9.e+]*f).*/\1 \2/p' "$header")
+[ "$(wc -l <<<"$xfast")" -eq 5 ] || fail "could not read GLINT_LOBE_FAST_ULP_TABLE from lobe.h"
+want=$(awk '{ printf "%.9g,%.9g\n", $1, $2 }' <<<"$xfast")
+[ "$(tail -n +2 <<<"$out" | cut -d, -f7-8)" = "$want" ] || fail "models --errors fast columns"
 
 # ---- error ----------------------------------------------------------------------
 # near GOT WANT REL: |got - want| <= rel * |want| + 1e-12 (awk's doubles)
