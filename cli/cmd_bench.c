@@ -62,7 +62,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
     glint_bench_peers peers[2];
-    glint_bench_lobe lobe[2 * GLINT_MODEL_COUNT];
+    glint_bench_lobe lobe[GLINT_BENCH_LOBE_ROWS];
     glint_bench_latency latency[GLINT_MODEL_COUNT + 1];
     cli_progress bar;
     cli_progress_start(&bar, "glint bench", 1);
@@ -75,6 +75,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     char machine[256];
     glint_bench_machine(machine, sizeof machine);
     const char *array_name[2] = {"l1", "mem"};
+    const char *variant_name[2] = {"exact", "fast"};
     double n = desc.n > 0 ? desc.n : 50.0;
 
     if (json) {
@@ -83,15 +84,18 @@ static int run(const cli_command *cmd, int argc, char **argv)
         printf(", \"n\": %g, \"sleef_level\": \"%s\",\n \"peers\": [", n, peers[0].sleef_level);
         for (int a = 0; a < 2; a++)
             printf("%s\n  {\"array\": \"%s\", \"count\": %zu, \"stream_geval_per_s\": %.6g, "
-                   "\"powf_geval_per_s\": %.6g, \"sleef_powf_geval_per_s\": %.6g}",
+                   "\"powf_geval_per_s\": %.6g, \"sleef_powf_geval_per_s\": %.6g, "
+                   "\"clamp_geval_per_s\": %.6g}",
                    a ? "," : "", array_name[a], peers[a].count, peers[a].stream_geval,
-                   peers[a].powf_geval, peers[a].sleef_geval);
+                   peers[a].powf_geval, peers[a].sleef_geval, peers[a].clamp_geval);
         printf("],\n \"lobe\": [");
-        for (int i = 0; i < 2 * GLINT_MODEL_COUNT; i++)
-            printf("%s\n  {\"model\": \"%s\", \"array\": \"%s\", \"geval_per_s\": %.6g, "
-                   "\"vs_stream\": %.6g, \"vs_powf\": %.6g, \"vs_sleef_powf\": %.6g}",
-                   i ? "," : "", glint_model_get(lobe[i].model)->name, array_name[lobe[i].array],
-                   lobe[i].geval_per_s, lobe[i].vs_stream, lobe[i].vs_powf, lobe[i].vs_sleef_powf);
+        for (int i = 0; i < GLINT_BENCH_LOBE_ROWS; i++)
+            printf("%s\n  {\"model\": \"%s\", \"variant\": \"%s\", \"array\": \"%s\", "
+                   "\"geval_per_s\": %.6g, \"vs_stream\": %.6g, \"vs_powf\": %.6g, "
+                   "\"vs_sleef_powf\": %.6g}",
+                   i ? "," : "", glint_model_get(lobe[i].model)->name,
+                   variant_name[lobe[i].variant], array_name[lobe[i].array], lobe[i].geval_per_s,
+                   lobe[i].vs_stream, lobe[i].vs_powf, lobe[i].vs_sleef_powf);
         printf("],\n \"latency\": [");
         for (int i = 0; i <= GLINT_MODEL_COUNT; i++)
             printf("%s\n  {\"function\": \"%s\", \"ns_per_call\": %.4g}", i ? "," : "",
@@ -104,19 +108,24 @@ static int run(const cli_command *cmd, int argc, char **argv)
     printf("%s; n = %g\n", machine, n);
     for (int a = 0; a < 2; a++) {
         printf("\n%s array, %zu floats: stream multiply %.3g Geval/s, glibc powf %.3g, SLEEF "
-               "powf (%s) %.3g\n",
+               "powf (%s) %.3g;\n  the domain clamp alone (load, max, min, store) %.3g (%.2fx "
+               "stream)\n",
                a ? "memory-sized" : "L1-resident", peers[a].count, peers[a].stream_geval,
-               peers[a].powf_geval, peers[a].sleef_level, peers[a].sleef_geval);
+               peers[a].powf_geval, peers[a].sleef_level, peers[a].sleef_geval,
+               peers[a].clamp_geval, peers[a].clamp_geval / peers[a].stream_geval);
         static const cli_column cols[] = {
-            {"model", CLI_TEXT},    {"Geval/s", CLI_NUMBER},  {"x stream", CLI_NUMBER},
-            {"x powf", CLI_NUMBER}, {"x sleef powf", CLI_NUMBER},
+            {"model", CLI_TEXT},      {"variant", CLI_TEXT},  {"Geval/s", CLI_NUMBER},
+            {"x stream", CLI_NUMBER}, {"x powf", CLI_NUMBER}, {"x sleef powf", CLI_NUMBER},
         };
         cli_table t;
-        cli_table_init(&t, cols, 5);
+        cli_table_init(&t, cols, 6);
         int bad = 0;
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-            const glint_bench_lobe *row = &lobe[a * GLINT_MODEL_COUNT + id];
+        for (int k = 0; k < 2 * GLINT_MODEL_COUNT; k++) { /* each model: exact, fast */
+            int variant = k % 2, id = k / 2;
+            const glint_bench_lobe *row =
+                &lobe[(a * 2 + variant) * GLINT_MODEL_COUNT + id];
             bad |= cli_table_cell(&t, "%s", glint_model_get(row->model)->name);
+            bad |= cli_table_cell(&t, "%s", variant_name[row->variant]);
             bad |= cli_table_cell(&t, "%.3f", row->geval_per_s);
             bad |= cli_table_cell(&t, "%.2f", row->vs_stream);
             bad |= cli_table_cell(&t, "%.1f", row->vs_powf);
@@ -141,11 +150,13 @@ const cli_command cli_cmd_bench = {
     .summary = "speed of every model against a streaming multiply, glibc powf and SLEEF",
     .synopsis = "[--json] [--quick] [-n N]",
     .description =
-        "Measures, in one process, each model's batch f32 function (the best SIMD\n"
-        "level of this CPU) on an L1-resident array (4096 floats) and a memory-sized\n"
+        "Measures, in one process, each model's batch f32 function, exact\n"
+        "(glint_lobe_batch) and fast (glint_lobe_batch_fast), at the best SIMD\n"
+        "level of this CPU, on an L1-resident array (4096 floats) and a memory-sized\n"
         "one (64 Mi floats; 4 Mi with --quick), against a streaming multiply over\n"
         "the same arrays (the limit of this access pattern), glibc's powf in a loop\n"
-        "and SLEEF's powf at the widest vector width the CPU runs. Medians of\n"
+        "and SLEEF's powf at the widest vector width the CPU runs, and the domain\n"
+        "clamp alone (what every kernel does besides its formula). Medians of\n"
         "repeated runs; the ratios are what to compare across machines. Then the\n"
         "scalar latency of each model in a dependent chain.",
     .options = options,

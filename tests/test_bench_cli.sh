@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# glint bench --quick as a tool reads it: the JSON's shape, every model on
-# both arrays, and ratios that are the quotients they claim to be (no
+# glint bench --quick as a tool reads it: the JSON's shape, every model,
+# exact and fast, on both arrays, and ratios that are the quotients they claim to be (no
 # assertion on speed: that is measured, not tested).
 #   test_bench_cli.sh GLINT_BINARY
 set -u
@@ -13,8 +13,13 @@ jq -e . >/dev/null 2>&1 <<<"$out" || fail "bench --json is not JSON: $out"
 [ -n "$(jq -r '.machine' <<<"$out")" ] || fail "bench: no machine"
 models=$("$glint" models --format csv | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
 for array in l1 mem; do
-    got=$(jq -r --arg a "$array" '[.lobe[] | select(.array == $a) | .model] | join(" ")' <<<"$out")
-    [ "$got " = "$models" ] || fail "bench: models on $array: '$got'"
+    for variant in exact fast; do
+        got=$(jq -r --arg a "$array" --arg v "$variant" \
+            '[.lobe[] | select(.array == $a and .variant == $v) | .model] | join(" ")' <<<"$out")
+        [ "$got " = "$models" ] || fail "bench: $variant models on $array: '$got'"
+    done
+    [ "$(jq --arg a "$array" '[.lobe[] | select(.array == $a)] | length' <<<"$out")" \
+        = "$(( 2 * $(wc -w <<<"$models") ))" ] || fail "bench: rows on $array"
     # vs_stream, vs_powf, vs_sleef_powf are geval_per_s over the peer's rate
     bad=$(jq -r --arg a "$array" '
         (.peers[] | select(.array == $a)) as $p
@@ -27,12 +32,15 @@ for array in l1 mem; do
     [ -z "$bad" ] || fail "bench: ratios on $array do not match the rates for: $bad"
 done
 [ "$(jq '.peers | length' <<<"$out")" = 2 ] || fail "bench: two peer rows"
+[ "$(jq '[.peers[] | select(.clamp_geval_per_s > 0)] | length' <<<"$out")" = 2 ] \
+    || fail "bench: the clamp's rate on both arrays"
 [ "$(jq '[.latency[] | select(.ns_per_call > 0)] | length' <<<"$out")" = 6 ] || fail "bench: latency rows"
 
 run bench --quick
 [ "$rc" -eq 0 ] || fail "bench --quick: exit $rc"
 grep -q "L1-resident array, 4096 floats" <<<"$out" || fail "bench table: $out"
 grep -q "scalar latency" <<<"$out" || fail "bench table: no latency"
+grep -Eq "^ *schlick +fast " <<<"$out" || fail "bench table: no fast row: $out"
 expect_error 2 "exponent n = -1" bench -n -1
 expect_error 2 "unexpected argument" bench now
 

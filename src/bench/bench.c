@@ -13,6 +13,7 @@
 
 void glint__sleef_powf_purec(const float *in, float n, float *out, size_t count);
 void glint__stream_purec(const float *in, float n, float *out, size_t count);
+void glint__clamp_purec(const float *in, float n, float *out, size_t count);
 #if GLINT_HAVE_X86_SIMD
 void glint__sleef_powf_sse2(const float *in, float n, float *out, size_t count);
 void glint__sleef_powf_avx2(const float *in, float n, float *out, size_t count);
@@ -20,6 +21,9 @@ void glint__sleef_powf_avx512(const float *in, float n, float *out, size_t count
 void glint__stream_sse2(const float *in, float n, float *out, size_t count);
 void glint__stream_avx2(const float *in, float n, float *out, size_t count);
 void glint__stream_avx512(const float *in, float n, float *out, size_t count);
+void glint__clamp_sse2(const float *in, float n, float *out, size_t count);
+void glint__clamp_avx2(const float *in, float n, float *out, size_t count);
+void glint__clamp_avx512(const float *in, float n, float *out, size_t count);
 #endif
 
 typedef void (*array_fn)(const float *in, float n, float *out, size_t count);
@@ -43,30 +47,34 @@ static void powf_loop(const float *in, float n, float *out, size_t count)
         out[i] = powf(in[i], n);
 }
 
-/* SLEEF's powf and the streaming multiply, both at the widest level the
- * CPU runs (the same level glint's batch functions use). */
-static array_fn widest(const char **level, array_fn *stream)
+/* SLEEF's powf, the streaming multiply and the clamp, all at the widest
+ * level the CPU runs (the same level glint's batch functions use). */
+static array_fn widest(const char **level, array_fn *stream, array_fn *clamp)
 {
 #if GLINT_HAVE_X86_SIMD
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx512f")) {
         *level = "avx512f";
         *stream = glint__stream_avx512;
+        *clamp = glint__clamp_avx512;
         return glint__sleef_powf_avx512;
     }
     if (__builtin_cpu_supports("avx2")) {
         *level = "avx2";
         *stream = glint__stream_avx2;
+        *clamp = glint__clamp_avx2;
         return glint__sleef_powf_avx2;
     }
     if (__builtin_cpu_supports("sse2")) {
         *level = "sse2";
         *stream = glint__stream_sse2;
+        *clamp = glint__clamp_sse2;
         return glint__sleef_powf_sse2;
     }
 #endif
     *level = "purec";
     *stream = glint__stream_purec;
+    *clamp = glint__clamp_purec;
     return glint__sleef_powf_purec;
 }
 
@@ -81,8 +89,10 @@ typedef struct job {
 
 static volatile float sink;
 
-/* Median seconds for one pass of fn (or of a model's batch when fn is NULL). */
-static double median_pass(const job *j, array_fn fn, glint_model_id model)
+/* Median seconds for one pass of fn (or of a model's batch, exact or fast,
+ * when fn is NULL). */
+static double median_pass(const job *j, array_fn fn, glint_model_id model,
+                          glint_bench_variant variant)
 {
     double t[64];
     int runs = j->runs < 64 ? j->runs : 64;
@@ -94,6 +104,8 @@ static double median_pass(const job *j, array_fn fn, glint_model_id model)
         for (size_t k = 0; k < j->reps; k++) {
             if (call)
                 call(j->in, j->n, j->out, j->count);
+            else if (variant == GLINT_BENCH_FAST)
+                glint_lobe_batch_fast(model, j->in, j->n, j->out, j->count);
             else
                 glint_lobe_batch(model, j->in, j->n, j->out, j->count);
             __asm__ volatile("" : : "r"(j->out) : "memory");
@@ -150,7 +162,7 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
 {
     float n = desc->n > 0 ? desc->n : 50.0f;
     size_t sizes[2] = {4096, desc->quick ? (size_t)4 << 20 : (size_t)64 << 20};
-    size_t total = 2 * (3 + GLINT_MODEL_COUNT) + GLINT_MODEL_COUNT + 1, done = 0;
+    size_t total = 2 * (4 + 2 * GLINT_MODEL_COUNT) + GLINT_MODEL_COUNT + 1, done = 0;
     float *in = malloc(sizes[1] * sizeof *in), *out = malloc(sizes[1] * sizeof *out);
     if (!in || !out) {
         free(in);
@@ -163,8 +175,8 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
         in[i] = (float)(state >> 8) / 16777216.0f;
     }
     const char *level;
-    array_fn stream_multiply;
-    array_fn sleef = widest(&level, &stream_multiply);
+    array_fn stream_multiply, clamp;
+    array_fn sleef = widest(&level, &stream_multiply, &clamp);
     for (int a = 0; a < 2; a++) {
         job j = {in, out, sizes[a], n, desc->quick ? 5 : 11, 1};
         if (a == 0)
@@ -174,25 +186,31 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
         glint_bench_peers *p = &peers[a];
         p->count = sizes[a];
         p->sleef_level = level;
-        p->stream_geval = 1e-9 * (double)j.count / median_pass(&j, stream_multiply, 0);
+        p->stream_geval = 1e-9 * (double)j.count / median_pass(&j, stream_multiply, 0, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
         job slow = j;
         slow.reps = a == 0 ? j.reps / 20 + 1 : 1; /* powf is ~100x slower */
-        p->powf_geval = 1e-9 * (double)j.count / median_pass(&slow, powf_loop, 0);
+        p->powf_geval = 1e-9 * (double)j.count / median_pass(&slow, powf_loop, 0, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
         job mid = j;
         mid.reps = a == 0 ? j.reps / 4 + 1 : 1;
-        p->sleef_geval = 1e-9 * (double)j.count / median_pass(&mid, sleef, 0);
+        p->sleef_geval = 1e-9 * (double)j.count / median_pass(&mid, sleef, 0, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-            glint_bench_lobe *row = &lobe[a * GLINT_MODEL_COUNT + id];
+        p->clamp_geval = 1e-9 * (double)j.count / median_pass(&j, clamp, 0, 0);
+        if (desc->progress)
+            desc->progress(++done, total, desc->progress_ctx);
+        for (int k = 0; k < 2 * GLINT_MODEL_COUNT; k++) {
+            glint_bench_lobe *row = &lobe[a * 2 * GLINT_MODEL_COUNT + k];
+            int id = k % GLINT_MODEL_COUNT;
             job mj = id == GLINT_MODEL_PHONG ? slow : j;
             row->model = (glint_model_id)id;
+            row->variant = k < GLINT_MODEL_COUNT ? GLINT_BENCH_EXACT : GLINT_BENCH_FAST;
             row->array = (glint_bench_array)a;
-            row->geval_per_s = 1e-9 * (double)j.count / median_pass(&mj, NULL, (glint_model_id)id);
+            row->geval_per_s = 1e-9 * (double)j.count /
+                               median_pass(&mj, NULL, (glint_model_id)id, row->variant);
             row->vs_stream = row->geval_per_s / p->stream_geval;
             row->vs_powf = row->geval_per_s / p->powf_geval;
             row->vs_sleef_powf = row->geval_per_s / p->sleef_geval;

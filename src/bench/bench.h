@@ -18,11 +18,18 @@ typedef struct glint_bench_peers {
     double stream_geval;   /* 1e9 elements a second */
     double powf_geval;
     double sleef_geval;
+    double clamp_geval;      /* the domain clamp alone: load, max, min, store */
     const char *sleef_level; /* "avx512f", "avx2", "sse2", "purec" */
 } glint_bench_peers;
 
+typedef enum glint_bench_variant {
+    GLINT_BENCH_EXACT = 0, /* glint_lobe_batch */
+    GLINT_BENCH_FAST       /* glint_lobe_batch_fast */
+} glint_bench_variant;
+
 typedef struct glint_bench_lobe {
     glint_model_id model;
+    glint_bench_variant variant;
     glint_bench_array array;
     double geval_per_s; /* 1e9 evaluations a second */
     double vs_stream, vs_powf, vs_sleef_powf;
@@ -40,9 +47,12 @@ typedef struct glint_bench_desc {
     void *progress_ctx;
 } glint_bench_desc;
 
-/* Fills peers[2] (L1, memory), lobe[2 * GLINT_MODEL_COUNT] (every model on
- * each array) and latency[GLINT_MODEL_COUNT + 1]. Returns 0, or -1 when the
- * arrays cannot be allocated. */
+/* Rows of lobe[]: per array, every model exact then every model fast. */
+#define GLINT_BENCH_LOBE_ROWS (2 * 2 * GLINT_MODEL_COUNT)
+
+/* Fills peers[2] (L1, memory), lobe[GLINT_BENCH_LOBE_ROWS] and
+ * latency[GLINT_MODEL_COUNT + 1]. Returns 0, or -1 when the arrays cannot be
+ * allocated. */
 int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
                     glint_bench_lobe *lobe, glint_bench_latency *latency);
 
