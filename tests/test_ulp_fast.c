@@ -45,7 +45,7 @@ static void fail_report(unsigned long long *failures, const char *what, glint_si
 static void run_sweep(const glint_model *m, float n, unsigned stride, double bound, sweep *s)
 {
     static float c[CHUNK], got[CHUNK];
-    static double want[CHUNK];
+    static double want[CHUNK], inv_ulp[CHUNK], err[CHUNK];
     memset(s, 0, sizeof *s);
     s->max_ulp = -1.0;
     uint64_t bits = 0;
@@ -55,21 +55,35 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
             c[k] = test_float_from_bits((unsigned)bits);
         if (bits > LAST_BITS && c[k - 1] != 1.0f && k < CHUNK)
             c[k++] = 1.0f; /* a sampled sweep still checks c = 1 */
-        for (size_t i = 0; i < k; i++)
+        for (size_t i = 0; i < k; i++) {
             want[i] = m->f64((double)c[i], (double)n);
+            inv_ulp[i] = test_float_inv_ulp(want[i]);
+        }
         for (int level = GLINT_SIMD_AVX2; level < GLINT_SIMD_COUNT; level++) {
             if (!glint_simd_supported((glint_simd)level))
                 continue;
             glint_lobe_batch_fast_simd((glint_simd)level, m->id, c, n, got, k);
+            /* the common case in straight loops; each input again only when
+             * something is wrong or a new worst is in the chunk */
+            double chunk_max = 0.0;
+            int outside = 0;
+            for (size_t i = 0; i < k; i++) {
+                err[i] = fabs((double)got[i] - want[i]) * inv_ulp[i];
+                chunk_max = err[i] > chunk_max ? err[i] : chunk_max;
+                outside |= !(got[i] >= 0.0f && got[i] <= 1.0f);
+            }
+            if (c[k - 1] == 1.0f)
+                outside |= got[k - 1] != 1.0f;
+            if (!outside && chunk_max <= s->max_ulp)
+                continue;
             for (size_t i = 0; i < k; i++) {
                 float g = got[i];
-                double w = want[i];
+                double w = want[i], e = err[i];
                 if (!(g >= 0.0f && g <= 1.0f)) {
                     fail_report(&s->failures, "outside [0, 1]", (glint_simd)level, m->name,
                                 n, c[i], g, w);
                     continue;
                 }
-                double e = fabs((double)g - w) * test_float_inv_ulp(w);
                 if (e > s->max_ulp) {
                     s->max_ulp = e;
                     s->worst_cos = c[i];
@@ -130,11 +144,14 @@ int main(int argc, char **argv)
     }
     float n = strtof(argv[1], NULL);
     int failed = 0, found = 0;
+    int levels = 0;
     printf("levels with fast kernels:");
     for (int level = GLINT_SIMD_AVX2; level < GLINT_SIMD_COUNT; level++)
-        if (glint_simd_supported((glint_simd)level))
+        if (glint_simd_supported((glint_simd)level)) {
             printf(" %s", glint_simd_name((glint_simd)level));
-    printf("\n");
+            levels++;
+        }
+    printf("%s\n", levels ? "" : " none here (the fast forms are the exact ones: test_ulp)");
     for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
         const glint_model *m = glint_model_get((glint_model_id)id);
         if (!fast_model(m) || (argc == 3 && strcmp(argv[2], m->name) != 0))
