@@ -151,7 +151,11 @@ int main(int argc, char **argv)
             printf(" %s", glint_simd_name((glint_simd)level));
             levels++;
         }
-    printf("%s\n", levels ? "" : " none here (the fast forms are the exact ones: test_ulp)");
+    if (!levels) {
+        printf(" none here (the fast forms are the exact ones: test_ulp checks them)\n");
+        return 0;
+    }
+    printf("\n");
     for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
         const glint_model *m = glint_model_get((glint_model_id)id);
         if (!fast_model(m) || (argc == 3 && strcmp(argv[2], m->name) != 0))
