@@ -59,7 +59,7 @@ foreach(n 1 2 5 10 50 100 1000)
 endforeach()
 
 # The fast forms, the same way: every float in [0, 1] at each level with fast
-# kernels, for a few exponents (about 15 s each in Release).
+# kernels, for a few exponents (about 30 s each in Release, 2 cores shared).
 add_executable(test_ulp_fast test_ulp_fast.c)
 target_link_libraries(test_ulp_fast PRIVATE glint_static)
 foreach(n 0.5 1 50 1000)
