@@ -13,6 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "../common/error.h"
 #include "glint/analysis.h"
@@ -588,12 +591,57 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
     }
 }
 
+/* Writes to the frame. It is written once and not read back by the
+ * renderer: on x86 the aligned middle of each run goes through streaming
+ * stores, which spare the cache lines' reads (the whole frame is several
+ * times the caches); run_tiles fences them. */
+
+/* count copies of v from p on */
+static void fill_floats(float *p, size_t count, float v)
+{
+    size_t i = 0;
+#if defined(__SSE2__)
+    for (; i < count && ((uintptr_t)(p + i) & 15); i++)
+        p[i] = v;
+    __m128 vv = _mm_set1_ps(v);
+    for (; i + 4 <= count; i += 4)
+        _mm_stream_ps(p + i, vv);
+#endif
+    for (; i < count; i++)
+        p[i] = v;
+}
+
+/* count floats from src to dst */
+static void copy_floats(float *dst, const float *src, size_t count)
+{
+    size_t i = 0;
+#if defined(__SSE2__)
+    for (; i < count && ((uintptr_t)(dst + i) & 15); i++)
+        dst[i] = src[i];
+    for (; i + 4 <= count; i += 4)
+        _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+#endif
+    for (; i < count; i++)
+        dst[i] = src[i];
+}
+
 /* Averages each pixel's samples into the frame. */
 static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
                          int ph)
 {
     int k = s->ssaa;
     glint_frame *f = s->out;
+    if (k == 1) { /* a sample a pixel: rows copied */
+        for (int y = 0; y < ph; y++) {
+            size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
+            size_t row = (size_t)y * (size_t)side;
+            copy_floats(&f->rgb[3 * o], &b->rgb[3 * row], 3 * (size_t)pw);
+            copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
+            for (int x = 0; x < pw; x++)
+                f->coverage[o + (size_t)x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
+        }
+        return;
+    }
     double inv = 1.0 / (k * k);
     for (int y = 0; y < ph; y++)
         for (int x = 0; x < pw; x++) {
@@ -838,12 +886,8 @@ static void background_tile(const scene *s, int px0, int py0, int pw, int ph)
     glint_frame *f = s->out;
     for (int y = 0; y < ph; y++) {
         size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
-        for (int x = 0; x < pw; x++) {
-            f->rgb[3 * (o + (size_t)x)] = GLINT_RENDER_BACKGROUND;
-            f->rgb[3 * (o + (size_t)x) + 1] = GLINT_RENDER_BACKGROUND;
-            f->rgb[3 * (o + (size_t)x) + 2] = GLINT_RENDER_BACKGROUND;
-            f->specular[o + (size_t)x] = 0.0f;
-        }
+        fill_floats(&f->rgb[3 * o], 3 * (size_t)pw, GLINT_RENDER_BACKGROUND);
+        fill_floats(&f->specular[o], (size_t)pw, 0.0f);
         memset(&f->coverage[o], 0, (size_t)pw);
     }
 }
@@ -905,6 +949,9 @@ static void run_tiles(work *w, unsigned index)
             shade_tile(s, b, (size_t)side * (size_t)side);
             resolve_tile(s, b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
         }
+#if defined(__SSE2__)
+        _mm_sfence(); /* the streaming stores, before the tile counts as done */
+#endif
         size_t done = atomic_fetch_add(&w->done, 1) + 1;
         if (index == 0 && w->desc->progress)
             w->desc->progress(done, total, w->desc->progress_ctx);
