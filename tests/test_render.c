@@ -328,6 +328,50 @@ static void a_square_far_larger_than_the_screen_covers_it(void **state)
     }
 }
 
+/* Vertices at NaN (a mesh the loader would refuse, given through the API)
+ * take their triangles out of the picture and nothing else: the rest of the
+ * sphere is drawn as before. Vertices at infinity or at 1e308 make the
+ * framing absurd, but the frame is still drawn, finite, with no overflow
+ * for the sanitizers to find. */
+static void vertices_at_nan_or_infinity_take_only_their_triangles(void **state)
+{
+    (void)state;
+    glint_mesh m = sphere;
+    glint_vec3 *pos = malloc(m.vertex_count * sizeof *pos);
+    memcpy(pos, m.positions, m.vertex_count * sizeof *pos);
+    size_t bad[3] = {m.vertex_count / 3, m.vertex_count / 2, 2 * m.vertex_count / 3};
+    for (int k = 0; k < 3; k++)
+        pos[bad[k]].x = NAN;
+    m.positions = pos;
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK, unit(mk(0, 0, 1)));
+    glint_frame ref, f;
+    assert_int_equal(glint_render(&d, &ref, NULL), GLINT_OK);
+    d.mesh = &m;
+    d.threads = 2;
+    assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+    size_t covered = 0, lost = 0;
+    for (size_t i = 0; i < (size_t)W * H; i++) {
+        covered += ref.coverage[i] == 255;
+        lost += ref.coverage[i] == 255 && f.coverage[i] != 255;
+        assert_true(isfinite(f.rgb[3 * i]));
+    }
+    /* at most the pixels of the triangles around three vertices */
+    if (lost > covered / 50)
+        fail_msg("%zu of %zu covered pixels lost", lost, covered);
+    glint_frame_free(&f);
+    const double far[3] = {INFINITY, -INFINITY, -1e308};
+    for (int k = 0; k < 3; k++) {
+        memcpy(pos, sphere.positions, m.vertex_count * sizeof *pos);
+        pos[bad[k]].y = far[k];
+        assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+        for (size_t i = 0; i < 3 * (size_t)W * H; i++)
+            assert_true(isfinite(f.rgb[i]));
+        glint_frame_free(&f);
+    }
+    glint_frame_free(&ref);
+    free(pos);
+}
+
 /* A triangle with an index past the vertices is refused and named. */
 static void a_bad_vertex_index_is_refused(void **state)
 {
@@ -563,6 +607,7 @@ int main(void)
         cmocka_unit_test(threads_do_not_change_a_bit),
         cmocka_unit_test(inside_the_sphere_every_pixel_is_covered),
         cmocka_unit_test(a_square_far_larger_than_the_screen_covers_it),
+        cmocka_unit_test(vertices_at_nan_or_infinity_take_only_their_triangles),
         cmocka_unit_test(a_bad_vertex_index_is_refused),
         cmocka_unit_test(a_kept_renderer_draws_what_a_fresh_one_does),
         cmocka_unit_test(bad_descriptions_are_refused),

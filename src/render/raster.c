@@ -166,6 +166,16 @@ static void view_of(const camera *c, glint_vec3 p, double *x, double *y, double 
     *z = dot(d, c->forward);
 }
 
+#define ALL_PLANES ((1u << CLIP_PLANES) - 1u)
+
+static int finite_distances(const double d[CLIP_PLANES])
+{
+    for (int k = 0; k < CLIP_PLANES; k++)
+        if (!isfinite(d[k]))
+            return 0;
+    return 1;
+}
+
 /* The snapped screen position of a view-space point within the clip
  * planes (or on them, within rounding). */
 static void snap(const camera *c, double x, double y, double z, pvert *v)
@@ -182,7 +192,9 @@ static pvert project(const camera *c, glint_vec3 p)
     plane_distances(c, x, y, z, d);
     pvert v = {0, 0, 0.0f, 0};
     for (int k = 0; k < CLIP_PLANES; k++)
-        v.out |= (uint32_t)(!(d[k] >= 0.0)) << k; /* NaN counts as outside */
+        v.out |= (uint32_t)(!(d[k] >= 0.0)) << k;
+    if (!finite_distances(d))
+        v.out = ALL_PLANES; /* a point at infinity or NaN: outside everything */
     if (!v.out)
         snap(c, x, y, z, &v);
     return v;
@@ -302,8 +314,11 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
 {
     clip_vertex poly[2][3 + CLIP_PLANES];
     int np = 3, cur = 0;
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3; k++) {
         poly[0][k] = clip_vertex_of(s, idx[k]);
+        if (!finite_distances(poly[0][k].d))
+            return 0; /* a vertex at infinity or NaN: nothing to draw */
+    }
     for (int pl = 0; pl < CLIP_PLANES && np; pl++) {
         const clip_vertex *in = poly[cur];
         clip_vertex *o = poly[!cur];
