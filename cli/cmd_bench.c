@@ -62,6 +62,8 @@ static void print_render_json(const glint_bench_render *rows)
                "\"glint_ms\": ",
                i ? "," : "", r->scene, r->width, r->height, r->triangles);
         json_number("%.4g", r->glint_ms);
+        printf(", \"glint_first_frame_ms\": ");
+        json_number("%.4g", r->glint_first_ms);
         printf(", \"llvmpipe_ms\": ");
         json_number("%.4g", r->llvmpipe_ms);
         printf(", \"speedup\": ");

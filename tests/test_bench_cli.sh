@@ -43,6 +43,7 @@ done
 render=$(jq -c '[.render[] | .scene]' <<<"$out")
 [ "$render" = '["teapot","sphere-1m","chart"]' ] || fail "bench: render rows $render"
 bad=$(jq -r '[.render[] | select(.width != 1920 or .height != 1080 or .glint_ms <= 0
+                                 or .glint_first_frame_ms <= 0
                                  or .llvmpipe_ms <= 0 or .triangles <= 0
                                  or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup
                                  or .psnr_db < 40) | .scene] | join(" ")' <<<"$out")

@@ -70,6 +70,7 @@ typedef struct glint_bench_render {
     int width, height;
     size_t triangles;
     double glint_ms;    /* median frame, a kept glint_renderer, every core */
+    double glint_first_ms; /* the first frame of a fresh renderer (its arrays' pages too) */
     double llvmpipe_ms; /* median frame, mesh and program resident; NaN without the peer */
     double speedup;     /* llvmpipe_ms / glint_ms */
     double psnr_db;     /* between the two images, over the pixels both cover */

@@ -74,7 +74,7 @@ glint_result glint_bench_scene(const char *name, glint_mesh *mesh, glint_error *
 
 /* Median frame time of a kept renderer drawing desc again and again. */
 static glint_result glint_frames(const glint_render_desc *d, int frames, double *ms,
-                                 glint_frame *out, glint_error *err)
+                                 double *first_ms, glint_frame *out, glint_error *err)
 {
     glint_renderer *r = glint_renderer_create();
     if (!r) {
@@ -84,12 +84,15 @@ static glint_result glint_frames(const glint_render_desc *d, int frames, double 
     double t[64];
     glint_result res = GLINT_OK;
     /* one frame first, to size the arrays and touch their pages, as the
-     * peer's first frame does before it is timed */
+     * peer's first frame does before it is timed; its time is reported
+     * apart (what one glint render pays) */
     for (int f = -1; f < frames && res == GLINT_OK; f++) {
         double t0 = now_ms();
         res = glint_renderer_draw(r, d, out, err);
         if (f >= 0)
             t[f] = now_ms() - t0;
+        else
+            *first_ms = now_ms() - t0;
     }
     glint_renderer_destroy(r);
     if (res != GLINT_OK)
@@ -150,7 +153,7 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc,
         glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
                                .model = GLINT_MODEL_SCHLICK_MOD, .n = 50};
         glint_frame ours = {0};
-        r = glint_frames(&d, frames, &row->glint_ms, &ours, err);
+        r = glint_frames(&d, frames, &row->glint_ms, &row->glint_first_ms, &ours, err);
 #if GLINT_HAVE_GL_PEER
         glint_frame theirs = {0};
         if (r == GLINT_OK)
