@@ -71,6 +71,11 @@ glint_result glint_mesh_load(const char *path, glint_mesh *out, glint_error *err
  * 100, 500, 1000, labelled). GLINT_ERR_INVALID for another name, with the
  * list. */
 glint_result glint_scene_build(const char *name, glint_mesh *out, glint_error *err);
+/* The built-in sphere's mesh (a UV sphere of radius 1, one vertex at each
+ * pole, the seam shared) at another resolution: segments around the y axis
+ * (3 to 100000), rings from pole to pole (2 to 100000); 2 segments (rings -
+ * 1) triangles. GLINT_ERR_DOMAIN outside those counts. */
+glint_result glint_scene_uv_sphere(int segments, int rings, glint_mesh *out, glint_error *err);
 /* 1 if name is a built-in scene. */
 int glint_scene_exists(const char *name);
 /* The names, for help texts: "sphere, torus, teapot, chart". */

@@ -100,15 +100,16 @@ static void add_grid(builder *b, const uint32_t *table, size_t rows, size_t cols
 
 /* ---- sphere and torus ------------------------------------------------------------ */
 
-#define SPHERE_VERTICES ((size_t)(SPHERE_RINGS - 1) * SPHERE_SEGMENTS + 2)
-#define SPHERE_TRIANGLES ((size_t)2 * SPHERE_SEGMENTS * (SPHERE_RINGS - 1))
+#define UV_SPHERE_VERTICES(segments, rings) ((size_t)((rings) - 1) * (size_t)(segments) + 2)
+#define UV_SPHERE_TRIANGLES(segments, rings) ((size_t)2 * (size_t)(segments) * (size_t)((rings) - 1))
+#define SPHERE_VERTICES UV_SPHERE_VERTICES(SPHERE_SEGMENTS, SPHERE_RINGS)
+#define SPHERE_TRIANGLES UV_SPHERE_TRIANGLES(SPHERE_SEGMENTS, SPHERE_RINGS)
 
 /* A UV sphere: rows from the north pole (theta = 0, +y) to the south one,
  * columns around y; one vertex per pole, the seam shared. The normal is the
  * unit direction itself. */
-static int add_sphere(builder *b, glint_vec3 centre, double radius)
+static int add_sphere(builder *b, glint_vec3 centre, double radius, size_t cols, size_t rows)
 {
-    const size_t rows = SPHERE_RINGS, cols = SPHERE_SEGMENTS;
     uint32_t *table = malloc((rows + 1) * (cols + 1) * sizeof *table);
     if (!table)
         return 0;
@@ -133,15 +134,34 @@ static int add_sphere(builder *b, glint_vec3 centre, double radius)
     return 1;
 }
 
-static int build_sphere(glint_mesh *out)
+static int build_uv_sphere(glint_mesh *out, int segments, int rings)
 {
     builder b;
-    if (!builder_init(&b, SPHERE_VERTICES, SPHERE_TRIANGLES) || !add_sphere(&b, glint__v3(0.0, 0.0, 0.0), 1.0)) {
+    if (!builder_init(&b, UV_SPHERE_VERTICES(segments, rings), UV_SPHERE_TRIANGLES(segments, rings)) ||
+        !add_sphere(&b, glint__v3(0.0, 0.0, 0.0), 1.0, (size_t)segments, (size_t)rings)) {
         builder_free(&b);
         return 0;
     }
     builder_finish(&b, out);
     return 1;
+}
+
+static int build_sphere(glint_mesh *out)
+{
+    return build_uv_sphere(out, SPHERE_SEGMENTS, SPHERE_RINGS);
+}
+
+glint_result glint_scene_uv_sphere(int segments, int rings, glint_mesh *out, glint_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (segments < 3 || rings < 2 || segments > 100000 || rings > 100000)
+        return glint__fail(err, GLINT_ERR_DOMAIN,
+                           "a sphere of %d segments and %d rings: 3 to 100000 and 2 to 100000",
+                           segments, rings);
+    if (!build_uv_sphere(out, segments, rings))
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a sphere of %zu triangles",
+                           UV_SPHERE_TRIANGLES(segments, rings));
+    return GLINT_OK;
 }
 
 /* Rows around the y axis (angle a), columns around the tube (angle t):
@@ -517,7 +537,7 @@ static int build_chart(glint_mesh *out)
     for (size_t k = 0; k < CHART_SPHERES; k++) {
         double x = CHART_SPACING * ((double)k - 0.5 * (double)(CHART_SPHERES - 1));
         size_t first = b.triangle_count;
-        if (!add_sphere(&b, glint__v3(x, 0.0, 0.0), 1.0)) {
+        if (!add_sphere(&b, glint__v3(x, 0.0, 0.0), 1.0, SPHERE_SEGMENTS, SPHERE_RINGS)) {
             builder_free(&b);
             free(groups);
             return 0;
