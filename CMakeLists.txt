@@ -198,8 +198,10 @@ endif()
 
 # ---- benchmarks (not run by the tests) --------------------------------------
 add_executable(bench_lobe_quick bench/lobe_quick.c)
+target_include_directories(bench_lobe_quick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
 target_link_libraries(bench_lobe_quick PRIVATE glint_static)
 add_executable(bench_sweep bench/sweep.c)
+target_include_directories(bench_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
 target_link_libraries(bench_sweep PRIVATE glint_static)
 add_executable(bench_render_frame bench/render_frame.c)
 target_link_libraries(bench_render_frame PRIVATE glint_bench glint_render)

@@ -139,8 +139,7 @@ static double time_it(const glint_model *m, int level, const float *in, float *o
         t[k] = (now() - t0) / ((double)reps * COUNT);
         sink = out[k];
     }
-    qsort(t, RUNS, sizeof t[0], cmp);
-    return t[RUNS / 2];
+    return median(t, RUNS);
 }
 
 int main(int argc, char **argv)

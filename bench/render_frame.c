@@ -30,7 +30,7 @@ int main(int argc, char **argv)
     }
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     unsigned threads[2] = {1, cores > 0 ? (unsigned)cores : 1};
-    double median[2];
+    double typical[2];
     printf("%s, %dx%d, %zu triangles, schlick-mod n = 50, median of %d frames\n", scene, w, h,
            mesh.triangle_count, runs);
     for (int t = 0; t < 2; t++) {
@@ -53,11 +53,10 @@ int main(int argc, char **argv)
         }
         glint_renderer_destroy(rd);
         glint_frame_free(&f);
-        qsort(times, (size_t)runs, sizeof times[0], cmp);
-        median[t] = times[runs / 2];
-        printf("  %u thread%s  %7.1f ms\n", threads[t], threads[t] > 1 ? "s" : " ", 1e3 * median[t]);
+        typical[t] = median(times, (size_t)runs);
+        printf("  %u thread%s  %7.1f ms\n", threads[t], threads[t] > 1 ? "s" : " ", 1e3 * typical[t]);
     }
-    printf("  %.2fx with every core\n", median[0] / median[1]);
+    printf("  %.2fx with every core\n", typical[0] / typical[1]);
     glint_mesh_free(&mesh);
     return 0;
 }

@@ -29,7 +29,7 @@ int main(int argc, char **argv)
         return 1;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     unsigned threads[2] = {1, cores > 0 ? (unsigned)cores : 1};
-    double median[2];
+    double typical[2];
     for (int t = 0; t < 2; t++) {
         double times[99];
         for (int r = 0; r < runs; r++) {
@@ -40,15 +40,14 @@ int main(int argc, char **argv)
                 return 1;
             times[r] = now() - t0;
         }
-        qsort(times, (size_t)runs, sizeof times[0], cmp);
-        median[t] = times[runs / 2];
+        typical[t] = median(times, (size_t)runs);
     }
     printf("default sweep: %zu models x %zu exponents = %zu metric sets, median of %d runs\n",
            count, n_count, count * n_count, runs);
-    printf("  1 thread    %.3f s  (%.1f us per set)\n", median[0],
-           1e6 * median[0] / (double)(count * n_count));
-    printf("  %u threads   %.3f s  (%.2fx the single thread's speed)\n", threads[1], median[1],
-           median[0] / median[1]);
+    printf("  1 thread    %.3f s  (%.1f us per set)\n", typical[0],
+           1e6 * typical[0] / (double)(count * n_count));
+    printf("  %u threads   %.3f s  (%.2fx the single thread's speed)\n", threads[1], typical[1],
+           typical[0] / typical[1]);
     free(out);
     return 0;
 }

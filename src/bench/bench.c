@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "bench.h"
+#include "timing.h"
 
 void glint__sleef_powf_purec(const float *in, float n, float *out, size_t count);
 void glint__stream_purec(const float *in, float n, float *out, size_t count);
@@ -27,19 +28,6 @@ void glint__clamp_avx512(const float *in, float n, float *out, size_t count);
 #endif
 
 typedef void (*array_fn)(const float *in, float n, float *out, size_t count);
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static void powf_loop(const float *in, float n, float *out, size_t count)
 {
@@ -115,8 +103,7 @@ static double median_pass(const job *j, array_fn fn, glint_model_id model,
         t[r] = (now() - t0) / (double)j->reps;
         sink = j->out[j->count / 2];
     }
-    qsort(t, (size_t)runs, sizeof t[0], cmp);
-    return t[runs / 2];
+    return median(t, (size_t)runs);
 }
 
 static double chain_ns(glint_model_id model, float n, long steps)
@@ -224,8 +211,7 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
         double t[5];
         for (int r = 0; r < 5; r++)
             t[r] = chain_ns((glint_model_id)id, n, steps);
-        qsort(t, 5, sizeof t[0], cmp);
-        latency[id].ns = t[2];
+        latency[id].ns = median(t, 5);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
     }

@@ -10,6 +10,7 @@
 
 #include "../common/error.h"
 #include "shader.h"
+#include "timing.h"
 
 /* The entry points beyond OpenGL 1.1, fetched from OSMesa. */
 #define GLINT__GL_FUNCTIONS(X)                                                                     \
@@ -209,8 +210,6 @@ static glint_result pack_mesh(const glint_mesh *m, size_t group_count, gl_mesh *
     return GLINT_OK;
 }
 
-static double now_ms(void);
-
 /* Draws into the bound framebuffer; the context is current. */
 static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int width, int height,
                          int frames, double *frame_ms, glint_error *err)
@@ -270,7 +269,7 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     double times[64];
     int runs = frames < 1 ? 1 : frames > 64 ? 64 : frames;
     for (int f = -1; f < runs; f++) { /* frame -1 warms llvmpipe's buffers, untimed */
-        double t0 = now_ms();
+        double t0 = now();
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         for (size_t g = 0; g < groups; g++) {
             size_t count = pm.first[g + 1] - pm.first[g];
@@ -283,17 +282,10 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
         }
         glFinish();
         if (f >= 0)
-            times[f] = now_ms() - t0;
+            times[f] = 1e3 * (now() - t0);
     }
-    if (frame_ms) {
-        for (int i = 1; i < runs; i++) /* insertion sort: a handful of values */
-            for (int k = i; k > 0 && times[k] < times[k - 1]; k--) {
-                double t = times[k];
-                times[k] = times[k - 1];
-                times[k - 1] = t;
-            }
-        *frame_ms = times[runs / 2];
-    }
+    if (frame_ms)
+        *frame_ms = median(times, (size_t)runs);
     gl->glUseProgram(0);
     gl->glDeleteBuffers(2, buf);
     gl->glDeleteVertexArrays(1, &vao);
@@ -336,13 +328,6 @@ static glint_result read_back(int width, int height, glint_frame *out, glint_err
     free(rgba);
     free(depth);
     return GLINT_OK;
-}
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
 }
 
 glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, glint_error *err)
