@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "../common/error.h"
 #include "image.h"
 
 static double luma(const uint8_t *p)
@@ -79,4 +80,24 @@ void glint_image_compare(const uint8_t *ref, const uint8_t *img, const float *sp
     out->max_abs_diff = maxd;
     out->pct_pixels_off = obj ? 100.0 * (double)off / (double)obj : 0;
     out->highlight_area_ratio = hl_ref ? (double)hl_img / (double)hl_ref : NAN;
+}
+
+glint_result glint_image_compare_linear(const float *ref, const float *img, const float *spec_ref,
+                                        const float *spec_img, const uint8_t *object, int width,
+                                        int height, glint_image_diff *out, glint_error *err)
+{
+    size_t bytes = 3 * (size_t)width * (size_t)height;
+    uint8_t *a = malloc(bytes), *b = malloc(bytes);
+    if (!a || !b) {
+        free(a);
+        free(b);
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for two %dx%d images", width,
+                           height);
+    }
+    glint_image_encode_srgb(ref, width, height, a);
+    glint_image_encode_srgb(img, width, height, b);
+    glint_image_compare(a, b, spec_ref, spec_img, object, width, height, out);
+    free(a);
+    free(b);
+    return GLINT_OK;
 }

@@ -99,20 +99,15 @@ static void test_images_agree(void **state)
     size_t outline = perimeter(&ref);
     assert_true(both > pixels / 20);
 
-    uint8_t *a8 = malloc(3 * pixels), *b8 = malloc(3 * pixels);
-    assert_non_null(a8);
-    assert_non_null(b8);
-    glint_image_encode_srgb(ref.rgb, WIDTH, HEIGHT, a8);
-    glint_image_encode_srgb(gl.rgb, WIDTH, HEIGHT, b8);
     glint_image_diff d;
-    glint_image_compare(a8, b8, ref.specular, ref.specular, object, WIDTH, HEIGHT, &d);
+    assert_int_equal(glint_image_compare_linear(ref.rgb, gl.rgb, ref.specular, ref.specular,
+                                                object, WIDTH, HEIGHT, &d, &err),
+                     GLINT_OK);
     printf("%-7s %-12s psnr %6.2f dB  max %3.0f/255  silhouette: %zu of %zu outline pixels differ\n",
            c->scene, glint_model_get(c->model)->name, d.psnr_db, d.max_abs_diff, differ, outline);
     assert_true((double)differ <= EDGE_FRACTION_MAX * (double)outline);
     assert_true(d.psnr_db >= PSNR_MIN_DB);
 
-    free(a8);
-    free(b8);
     free(object);
     glint_frame_free(&ref);
     glint_frame_free(&gl);
@@ -166,20 +161,16 @@ static void test_other_model_is_told_apart(void **state)
     desc.model = GLINT_MODEL_SCHLICK;
     assert_int_equal(glint_gl_render(&desc, &gl, &err), GLINT_OK);
     size_t pixels = (size_t)WIDTH * HEIGHT;
-    uint8_t *a8 = malloc(3 * pixels), *b8 = malloc(3 * pixels), *object = malloc(pixels);
-    assert_non_null(a8);
-    assert_non_null(b8);
+    uint8_t *object = malloc(pixels);
     assert_non_null(object);
     for (size_t i = 0; i < pixels; i++)
         object[i] = ref.coverage[i] >= 128 && gl.coverage[i] >= 128;
-    glint_image_encode_srgb(ref.rgb, WIDTH, HEIGHT, a8);
-    glint_image_encode_srgb(gl.rgb, WIDTH, HEIGHT, b8);
     glint_image_diff d;
-    glint_image_compare(a8, b8, ref.specular, ref.specular, object, WIDTH, HEIGHT, &d);
+    assert_int_equal(glint_image_compare_linear(ref.rgb, gl.rgb, ref.specular, ref.specular,
+                                                object, WIDTH, HEIGHT, &d, &err),
+                     GLINT_OK);
     printf("sphere  glint phong vs llvmpipe schlick: psnr %.2f dB\n", d.psnr_db);
     assert_true(d.psnr_db < PSNR_MIN_DB);
-    free(a8);
-    free(b8);
     free(object);
     glint_frame_free(&ref);
     glint_frame_free(&gl);
