@@ -192,6 +192,8 @@ void cli_table_free(cli_table *t);
 int cli_table_finish(const cli_command *cmd, cli_table *t, int fill_failed, cli_format format);
 /* s with <, >, & and " escaped for HTML. */
 void cli_html_text(const char *s, FILE *to);
+/* s as a JSON string, quoted and escaped. */
+void cli_json_string(const char *s, FILE *to);
 
 /* The rows of 'glint error' (metrics[i * n_count + j] for models[i] at
  * n[j]) and of 'glint fit', formatted for `format`: %.9g for tools,

@@ -40,18 +40,6 @@ static void json_number(const char *format, double v)
         printf("null");
 }
 
-static void json_string(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            putchar('\\');
-        if ((unsigned char)*s >= 0x20)
-            putchar(*s);
-    }
-    putchar('"');
-}
-
 /* ,\n "render": [...] */
 static void print_render_json(const glint_bench_render *rows)
 {
@@ -75,9 +63,9 @@ static void print_render_json(const glint_bench_render *rows)
     printf("]");
 }
 
+/* The renderer's table; 0, or the exit status when it could not be made. */
 static int print_render_table(const cli_command *cmd, const glint_bench_render *rows)
 {
-    (void)cmd;
     printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame:\n",
            rows[0].width, rows[0].height);
     static const cli_column cols[] = {
@@ -101,12 +89,10 @@ static int print_render_table(const cli_command *cmd, const glint_bench_render *
                 bad |= cli_table_cell(&t, "-");
         }
     }
-    if (!bad)
-        cli_table_print(&t, CLI_FORMAT_TABLE, stdout);
-    cli_table_free(&t);
-    if (!rows[0].have_llvmpipe)
+    int status = cli_table_finish(cmd, &t, bad, CLI_FORMAT_TABLE);
+    if (!status && !rows[0].have_llvmpipe)
         printf("(this build has no OpenGL peer: OSMesa was not found)\n");
-    return bad;
+    return status;
 }
 
 static int run(const cli_command *cmd, int argc, char **argv)
@@ -165,13 +151,13 @@ static int run(const cli_command *cmd, int argc, char **argv)
         glint_bench_machine(machine, sizeof machine);
         if (json) {
             printf("{\"machine\": ");
-            json_string(machine);
+            cli_json_string(machine, stdout);
             print_render_json(render);
             printf("}\n");
         } else {
             printf("%s\n", machine);
             if (print_render_table(cmd, render))
-                return cli_fail(cmd, "out of memory");
+                return CLI_EXIT_FAIL;
         }
         return CLI_EXIT_OK;
     }
@@ -194,7 +180,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
 
     if (json) {
         printf("{\"machine\": ");
-        json_string(machine);
+        cli_json_string(machine, stdout);
         printf(", \"n\": %g, \"sleef_level\": \"%s\",\n \"peers\": [", n, peers[0].sleef_level);
         for (int a = 0; a < 2; a++)
             printf("%s\n  {\"array\": \"%s\", \"count\": %zu, \"stream_geval_per_s\": %.6g, "
@@ -248,11 +234,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
             bad |= cli_table_cell(&t, "%.1f", row->vs_powf);
             bad |= cli_table_cell(&t, "%.2f", row->vs_sleef_powf);
         }
-        if (!bad)
-            cli_table_print(&t, CLI_FORMAT_TABLE, stdout);
-        cli_table_free(&t);
-        if (bad)
-            return cli_fail(cmd, "out of memory");
+        if (cli_table_finish(cmd, &t, bad, CLI_FORMAT_TABLE))
+            return CLI_EXIT_FAIL;
     }
     printf("\nscalar latency, a dependent chain of calls (f32):\n");
     for (int i = 0; i <= GLINT_MODEL_COUNT; i++)
@@ -260,7 +243,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
                i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "glibc powf",
                latency[i].ns);
     if ((parts & PART_RENDER) && print_render_table(cmd, render))
-        return cli_fail(cmd, "out of memory");
+        return CLI_EXIT_FAIL;
     return CLI_EXIT_OK;
 }
 

@@ -96,7 +96,7 @@ static void print_csv_cell(const char *s, FILE *to)
     fputc('"', to);
 }
 
-static void print_json_string(const char *s, FILE *to)
+void cli_json_string(const char *s, FILE *to)
 {
     fputc('"', to);
     for (; *s; s++) {
@@ -165,12 +165,12 @@ void cli_table_print(const cli_table *t, cli_format format, FILE *to)
             for (size_t c = 0; c < t->ncols; c++) {
                 if (c)
                     fputs(", ", to);
-                print_json_string(col[c].name, to);
+                cli_json_string(col[c].name, to);
                 fputs(": ", to);
                 if (col[c].kind == CLI_NUMBER)
                     print_json_number(cell[r * t->ncols + c], to);
                 else
-                    print_json_string(cell[r * t->ncols + c], to);
+                    cli_json_string(cell[r * t->ncols + c], to);
             }
             fputc('}', to);
         }
