@@ -640,6 +640,42 @@ static void test_sphere_is_closed_and_faces_outward(void **state)
     glint_mesh_free(&m);
 }
 
+/* The sphere at other resolutions: its counts in closed form (one vertex a
+ * pole, the quads at the poles one triangle), closed and outward, on the
+ * unit sphere; the built-in scene is the same mesh at 192 x 96; counts out
+ * of range are refused. */
+static void test_uv_sphere_at_any_resolution(void **state)
+{
+    (void)state;
+    const int sizes[3][2] = {{3, 2}, {7, 5}, {40, 17}};
+    for (int k = 0; k < 3; k++) {
+        int seg = sizes[k][0], rings = sizes[k][1];
+        glint_mesh m;
+        assert_int_equal(glint_scene_uv_sphere(seg, rings, &m, NULL), GLINT_OK);
+        assert_int_equal(m.vertex_count, (size_t)(rings - 1) * (size_t)seg + 2);
+        assert_int_equal(m.triangle_count, 2 * (size_t)seg * (size_t)(rings - 1));
+        check_indices_in_range(&m);
+        assert_int_equal(closed_surface_euler(&m), 2);
+        for (size_t t = 0; t < m.triangle_count; t++)
+            assert_true(vdot(triangle_normal(&m, t), corner(&m, t, 0)) > 0.0);
+        for (size_t v = 0; v < m.vertex_count; v++)
+            check_near("|p|", vlen(m.positions[v]), 1.0, 1e-12);
+        glint_mesh_free(&m);
+    }
+    glint_mesh a = build("sphere"), b;
+    assert_int_equal(glint_scene_uv_sphere(192, 96, &b, NULL), GLINT_OK);
+    assert_int_equal(a.triangle_count, b.triangle_count);
+    assert_memory_equal(a.positions, b.positions, a.vertex_count * sizeof *a.positions);
+    assert_memory_equal(a.indices, b.indices, 3 * a.triangle_count * sizeof *a.indices);
+    glint_mesh_free(&a);
+    glint_mesh_free(&b);
+    glint_error err;
+    assert_int_equal(glint_scene_uv_sphere(2, 10, &b, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "segments"));
+    assert_int_equal(glint_scene_uv_sphere(10, 1, &b, &err), GLINT_ERR_DOMAIN);
+    assert_null(b.positions);
+}
+
 /* The highlight of n = 1000 is 4.3 degrees wide at half its peak: no edge
  * turns the normal by more than 2.7 degrees (a step of 1.9 degrees along a
  * ring and along a meridian, the diagonal 1.4 times that), so that the
@@ -1025,6 +1061,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_load_prints_nothing, scratch_setup, scratch_teardown),
         cmocka_unit_test(test_sphere_vertices_on_the_unit_sphere_normals_equal_positions),
         cmocka_unit_test(test_sphere_is_closed_and_faces_outward),
+        cmocka_unit_test(test_uv_sphere_at_any_resolution),
         cmocka_unit_test(test_sphere_is_fine_enough_for_n_1000),
         cmocka_unit_test(test_torus_vertices_on_the_surface_normals_along_the_gradient),
         cmocka_unit_test(test_torus_is_closed_and_faces_outward),

@@ -62,7 +62,8 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
 #include "render.h"
 
 #define GLINT_BENCH_RENDER_SCENES 3
-/* "teapot", "sphere-1m" (a 1000 x 500 UV sphere, 1 M triangles), "chart" */
+/* "teapot", "sphere-1m" (the built-in sphere at 1000 segments and 501 rings:
+ * 1 M triangles), "chart" */
 extern const char *const glint_bench_render_scenes[GLINT_BENCH_RENDER_SCENES];
 
 typedef struct glint_bench_render {
