@@ -622,6 +622,23 @@ static void line(cairo_t *cr, double x0, double y0, double x1, double y1)
     cairo_line_to(cr, x1, y1);
 }
 
+/* Vertical lines at xs and horizontal ones at ys across the plot area. */
+static void grid_lines(cairo_t *cr, const panel_geom *g, uint32_t color, const double *xs,
+                       size_t nx, const double *ys, size_t ny)
+{
+    rect a = g->plot;
+    set_color(cr, color);
+    for (size_t i = 0; i < nx; i++) {
+        double x = axis_px(&g->x, xs[i]);
+        line(cr, x, a.y, x, a.y + a.h);
+    }
+    for (size_t i = 0; i < ny; i++) {
+        double y = axis_px(&g->y, ys[i]);
+        line(cr, a.x, y, a.x + a.w, y);
+    }
+    cairo_stroke(cr);
+}
+
 static void draw_cartesian(cairo_t *cr, const style *st, const glint_plot_panel *p, rect area)
 {
     panel_geom g = {.panel = p};
@@ -659,26 +676,8 @@ static void draw_cartesian(cairo_t *cr, const style *st, const glint_plot_panel 
 
     /* grid */
     cairo_set_line_width(cr, st->thin);
-    set_color(cr, COLOR_GRID_MINOR);
-    for (size_t i = 0; i < xt.minor_count; i++) {
-        double x = axis_px(&g.x, xt.minor[i]);
-        line(cr, x, top, x, bottom);
-    }
-    for (size_t i = 0; i < yt.minor_count; i++) {
-        double y = axis_px(&g.y, yt.minor[i]);
-        line(cr, left, y, right, y);
-    }
-    cairo_stroke(cr);
-    set_color(cr, COLOR_GRID);
-    for (size_t i = 0; i < xt.major_count; i++) {
-        double x = axis_px(&g.x, xt.major[i]);
-        line(cr, x, top, x, bottom);
-    }
-    for (size_t i = 0; i < yt.major_count; i++) {
-        double y = axis_px(&g.y, yt.major[i]);
-        line(cr, left, y, right, y);
-    }
-    cairo_stroke(cr);
+    grid_lines(cr, &g, COLOR_GRID_MINOR, xt.minor, xt.minor_count, yt.minor, yt.minor_count);
+    grid_lines(cr, &g, COLOR_GRID, xt.major, xt.major_count, yt.major, yt.major_count);
     /* the zero line of a linear axis that crosses zero, a shade darker */
     if (p->y.scale == GLINT_PLOT_LINEAR && ylo < 0 && yhi > 0) {
         set_color(cr, 0xB0B0B0u);
