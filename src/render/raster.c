@@ -376,7 +376,7 @@ typedef struct tile_buffers {
     /* shading, per covered sample */
     int32_t *sample;
     glint_vec3 *pos, *nrm, *view;
-    float *cos, *lobe, *gather_in, *gather_out;
+    float *cos, *lambert, *gather_in, *gather_out; /* per covered sample */
     uint32_t *gather_idx;
     float *rgb, *spec; /* per sample */
 } tile_buffers;
@@ -392,7 +392,7 @@ static void free_buffers(tile_buffers *b)
     free(b->nrm);
     free(b->view);
     free(b->cos);
-    free(b->lobe);
+    free(b->lambert);
     free(b->gather_in);
     free(b->gather_out);
     free(b->gather_idx);
@@ -413,14 +413,14 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
     b->nrm = malloc(samples * sizeof *b->nrm);
     b->view = malloc(samples * sizeof *b->view);
     b->cos = malloc(samples * sizeof *b->cos);
-    b->lobe = malloc(samples * sizeof *b->lobe);
+    b->lambert = malloc(samples * sizeof *b->lambert);
     b->gather_in = malloc(samples * sizeof *b->gather_in);
     b->gather_out = malloc(samples * sizeof *b->gather_out);
     b->gather_idx = malloc(samples * sizeof *b->gather_idx);
     b->rgb = malloc(3 * samples * sizeof *b->rgb);
     b->spec = malloc(samples * sizeof *b->spec);
     if (!b->inv_z || !b->tri || !b->b1 || !b->b2 || !b->sample || !b->pos || !b->nrm ||
-        !b->view || !b->cos || !b->lobe || !b->gather_in || !b->gather_out || !b->gather_idx ||
+        !b->view || !b->cos || !b->lambert || !b->gather_in || !b->gather_out || !b->gather_idx ||
         !b->rgb || !b->spec) {
         free_buffers(b);
         return -1;
@@ -565,7 +565,7 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
                 }
             }
             b->cos[k] = (float)c;
-            b->lobe[k] = (float)(nl > 0.0 ? nl : 0.0); /* Lambert, for now */
+            b->lambert[k] = (float)(nl > 0.0 ? nl : 0.0);
         }
         /* The lobe, one batch per group (its own n); one group needs no
          * gathering. */
@@ -590,7 +590,7 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
                 size_t k = direct ? q : b->gather_idx[q];
                 size_t i = (size_t)b->sample[k];
                 double spec = b->gather_out[q];
-                double nl = b->lobe[k];
+                double nl = b->lambert[k];
                 double e = light->intensity;
                 float *rgb = &b->rgb[3 * i];
                 rgb[0] += (float)(e * light->color.x *
