@@ -44,24 +44,52 @@ configure_file(include/glint/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/gl
 # ---- the library -----------------------------------------------------------
 set(GLINT_LIB_SOURCES
   src/common/error.c
+  src/formula/parse.c
+  src/formula/program.c
+  src/formula/help.c
+  src/formula/block_portable.c
   src/lobe/models.c
+  src/lobe/formula_model.c
   src/lobe/dispatch.c
   src/lobe/level_portable.c
   src/analysis/metrics.c
   src/analysis/sweep.c
+  src/analysis/ulp.c
   src/analysis/fit.c)
+# The formulas' block loops: -fno-math-errno lets sqrt be an instruction
+# (and the loops vectorise); it changes no result.
+set_source_files_properties(src/formula/block_portable.c PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 if(GLINT_HAVE_X86_SIMD)
-  list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c)
+  list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c
+    src/formula/block_sse2.c src/formula/block_avx2.c src/formula/block_avx512.c)
   set_source_files_properties(src/lobe/level_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
   set_source_files_properties(src/lobe/level_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/lobe/level_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
+  set_source_files_properties(src/formula/block_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2;-fno-math-errno")
+  set_source_files_properties(src/formula/block_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-fno-math-errno")
+  set_source_files_properties(src/formula/block_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f;-fno-math-errno")
+endif()
+
+# NLopt, when present, lets glint_fit tune several parameters at once
+# (Subplex); without it the library needs libm alone and fits one.
+find_package(PkgConfig)
+set(GLINT_HAVE_NLOPT 0)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(NLOPT IMPORTED_TARGET nlopt)
+  if(NLOPT_FOUND)
+    set(GLINT_HAVE_NLOPT 1)
+  endif()
 endif()
 
 add_library(glint_objects OBJECT ${GLINT_LIB_SOURCES})
 set_target_properties(glint_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
-target_compile_definitions(glint_objects PRIVATE GLINT_BUILDING GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
+target_compile_definitions(glint_objects PRIVATE GLINT_BUILDING GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD}
+  GLINT_HAVE_NLOPT=${GLINT_HAVE_NLOPT})
+if(GLINT_HAVE_NLOPT)
+  target_include_directories(glint_objects PRIVATE ${NLOPT_INCLUDE_DIRS})
+endif()
 # sysconf (the sweep's default thread count).
-set_source_files_properties(src/analysis/sweep.c PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
+set_source_files_properties(src/analysis/sweep.c src/analysis/ulp.c PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
 target_include_directories(glint_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
@@ -82,11 +110,20 @@ foreach(kind shared static)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${tgt} PUBLIC m Threads::Threads)
 endforeach()
+set(GLINT_PC_REQUIRES_PRIVATE "")
+if(GLINT_HAVE_NLOPT)
+  target_link_libraries(glint PRIVATE ${NLOPT_LINK_LIBRARIES})
+  target_link_libraries(glint_static PUBLIC $<BUILD_INTERFACE:${NLOPT_LINK_LIBRARIES}> $<INSTALL_INTERFACE:nlopt>)
+  set(GLINT_PC_REQUIRES_PRIVATE "Requires.private: nlopt")
+endif()
 add_library(glint::glint ALIAS glint)
 add_library(glint::glint_static ALIAS glint_static)
 
 # ---- plots (internal to the tool: not installed) ---------------------------
 find_package(PkgConfig REQUIRED)
+if(NOT GLINT_HAVE_NLOPT)
+  message(WARNING "NLopt (Debian libnlopt-dev) not found: glint fit tunes one parameter at a time")
+endif()
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(glint_plot STATIC src/plot/plot.c src/plot/figures.c src/io/atomic.c)
 target_include_directories(glint_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plot)
@@ -150,6 +187,7 @@ add_executable(glint_cli
   cli/args.c
   cli/format.c
   cli/exponents.c
+  cli/models.c
   cli/progress.c
   cli/cmd_models.c
   cli/cmd_eval.c

@@ -35,11 +35,11 @@ static void run(const glint_model *m, int level, const float *in, float *out, fl
     for (long r = 0; r < reps; r++) {
         if (level < 0) /* scalar: one call per element, as a caller's loop would */
             for (int i = 0; i < COUNT; i++)
-                out[i] = m->f32(in[i], n);
+                out[i] = m->f32(m, in[i], n);
         else if (fast)
-            glint_lobe_batch_fast_simd((glint_simd)level, m->id, in, n, out, COUNT);
+            glint_model_batch_fast_simd((glint_simd)level, m, in, n, out, COUNT);
         else
-            glint_lobe_batch_simd((glint_simd)level, m->id, in, n, out, COUNT);
+            glint_model_batch_simd((glint_simd)level, m, in, n, out, COUNT);
     }
 }
 

@@ -41,7 +41,7 @@ int main(int argc, char **argv)
             return 1;
         for (int r = -1; r < runs; r++) {
             glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
-                                   .model = GLINT_MODEL_SCHLICK_MOD, .n = 50,
+                                   .model = glint_model_find("schlick-mod"), .n = 50,
                                    .threads = threads[t]};
             double t0 = now();
             if (glint_renderer_draw(rd, &d, &f, &err) != GLINT_OK) {

@@ -17,11 +17,13 @@ int main(int argc, char **argv)
 {
     int runs = argc > 1 ? atoi(argv[1]) : 7;
     runs = runs < 1 ? 1 : runs > 99 ? 99 : runs;
-    glint_model_id models[GLINT_MODEL_COUNT];
+    const glint_model *models[64];
     size_t count = 0;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
-        if (id != GLINT_MODEL_REFERENCE)
-            models[count++] = (glint_model_id)id;
+    for (size_t i = 0; i < glint_model_count() && count < 64; i++) {
+        const glint_model *m = glint_model_at(i);
+        if (m != glint_model_reference() && !(m->flags & GLINT_MODEL_FAMILY))
+            models[count++] = m;
+    }
     double n[1000];
     size_t n_count = glint_n_range_linear(1, 1000, 1, n, 1000);
     glint_metrics *out = malloc(count * n_count * sizeof *out);

@@ -57,6 +57,12 @@ extern const cli_command cli_cmd_compare;
 extern const cli_command cli_cmd_shader;
 extern const cli_command cli_cmd_bench;
 
+/* The topics of 'glint help TOPIC' that are not commands. */
+typedef struct cli_topic {
+    const char *name, *summary;
+    const char *(*text)(void);
+} cli_topic;
+
 /* ---- option parsing ---- */
 
 typedef struct cli_parser {
@@ -117,15 +123,72 @@ int cli_exponents_add_range(const cli_command *cmd, cli_exponents *e, const char
 int cli_exponents_default(const cli_command *cmd, cli_exponents *e);
 void cli_exponents_free(cli_exponents *e);
 
+/* ---- models from the command line (models.c) ---- */
+
+enum { CLI_MAX_MODELS = 64, CLI_MAX_PARAMS = 32, CLI_MAX_MODEL_FILES = 8 };
+
+/* What -m, --param and --models gave, and the models they resolve to:
+ * table rows (static), and the formulas, copies and scaled models made for
+ * the command (owned, freed by cli_models_free). */
 typedef struct cli_models {
-    glint_model_id ids[GLINT_MODEL_COUNT];
+    struct {
+        const char *text; /* as given */
+        char opt[48];     /* the option's name as written ("-m") */
+    } spec[CLI_MAX_MODELS];
+    size_t spec_count;
+    glint_param_value param[CLI_MAX_PARAMS];
+    const char *param_text[CLI_MAX_PARAMS];
+    char param_opt[CLI_MAX_PARAMS][48];
+    size_t param_count;
+    const char *file[CLI_MAX_MODEL_FILES];
+    size_t file_count;
+    /* --models FILE's models, by name */
+    glint_model *library[CLI_MAX_MODELS];
+    size_t library_count;
+    /* the models made for the command */
+    glint_model *owned[2 * CLI_MAX_MODELS];
+    size_t owned_count;
+    /* the result: -m's models in order, without repeats */
+    const glint_model *list[CLI_MAX_MODELS];
     size_t count;
+    size_t palette_next;
 } cli_models;
 
-/* Adds a model by name (once: repeats are ignored). */
-int cli_models_add(const cli_command *cmd, cli_models *list, const char *opt, const char *name);
-/* Every model but the reference, in table order. */
-void cli_models_approximations(cli_models *list);
+/* The option rows for --param and --models (commands that take -m add
+ * them after their -m row). */
+#define CLI_MODEL_OPTION_ROWS(PARAM_ID, MODELS_ID)                                          \
+    {PARAM_ID, 0, "param", CLI_VALUE, "NAME=V",                                             \
+     "a parameter's value for every model that has it (repeat for more)"},                  \
+    {MODELS_ID, 0, "models", CLI_VALUE, "FILE",                                             \
+     "models to use by name: 'NAME = FORMULA ; P = V' a line, '#' comments"}
+
+/* Each returns 0, or the exit status after printing why. They only record:
+ * cli_models_resolve makes the models once every option is read. */
+int cli_models_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text);
+int cli_models_param(const cli_command *cmd, cli_models *s, const char *opt, const char *text);
+int cli_models_file(const cli_command *cmd, cli_models *s, const char *opt, const char *path);
+/* Reads the files, makes every -m's model (a table row, a file's model, a
+ * formula, scaled:NAME) with the --param values, and checks that every
+ * --param was used. A formula that does not parse is a usage error (2)
+ * printed with a caret under the place; a file that cannot be read or has
+ * a bad line, a failure (1). With `defaults` and no -m, the list is every
+ * row of the table but the families (and but the reference, when
+ * with_reference is 0); a file's models are used by name only. */
+int cli_models_resolve(const cli_command *cmd, cli_models *s, int defaults, int with_reference);
+/* The one model of a command that takes one: the last -m's, or `fallback`
+ * (a row's name) without -m. Call after cli_models_resolve. */
+const glint_model *cli_models_single(cli_models *s, const char *fallback);
+/* Puts the reference first, once (compare, report). */
+int cli_models_reference_first(const cli_command *cmd, cli_models *s);
+/* Adds a model the command made (owned from here). */
+int cli_models_adopt(const cli_command *cmd, cli_models *s, glint_model *m);
+void cli_models_free(cli_models *s);
+
+/* "glint CMD: OPT: MESSAGE", then the text with a caret under the place
+ * the error names (err->position), as the formula errors print; returns
+ * status. */
+int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
+                    const glint_error *err, int status);
 
 /* ---- progress (progress.c) ---- */
 
@@ -199,12 +262,14 @@ void cli_json_string(const char *s, FILE *to);
  * n[j]) and of 'glint fit', formatted for `format`: %.9g for tools,
  * percentages and rounded values for people. Return 0, or -1 when out of
  * memory. */
-int cli_metrics_table(cli_table *t, const glint_model_id *models, size_t model_count,
+int cli_metrics_table(cli_table *t, const glint_model *const *models, size_t model_count,
                       const double *n, size_t n_count, const glint_metrics *metrics,
                       cli_format format);
-int cli_fit_table(cli_table *t, const glint_family *family, glint_metric metric,
-                  const double *n, const glint_fit_result *fits, size_t count,
-                  cli_format format);
+/* One row per n: model, n, metric, one column per fitted parameter (named
+ * by it), value, published_NAME per parameter, published_value, at_bound.
+ * Every fit must have fitted the same parameters. */
+int cli_fit_table(cli_table *t, const glint_model *model, glint_metric metric, const double *n,
+                  const glint_fit_result *fits, size_t count, cli_format format);
 
 /* %.9g, with NaN always printed as "nan" and infinities as "inf"/"-inf". */
 void cli_format_g9(char *buf, size_t size, double v);

@@ -7,7 +7,7 @@
 #include "../src/bench/bench.h"
 #include "cli.h"
 
-enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY, OPT_SIZE };
+enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY, OPT_SIZE, OPT_MODEL, OPT_PARAM, OPT_MODELS };
 
 static const cli_option options[] = {
     {OPT_JSON, 0, "json", CLI_FLAG, NULL, "one JSON object for tools instead of the tables"},
@@ -16,6 +16,10 @@ static const cli_option options[] = {
      "about a minute"},
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
     {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "the renderer's image size (default 1920x1080)"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "a model to time besides the table's (repeat for several): a name or a\n"
+     "formula, whose batch form is compiled and run over blocks"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_ONLY, 0, "only", CLI_VALUE, "PART",
      "lobe (the batch functions and their peers) or render (the renderer\n"
      "against llvmpipe); default both"},
@@ -95,11 +99,37 @@ static int print_render_table(const cli_command *cmd, const glint_bench_render *
     return status;
 }
 
+/* A model's rows in the order of the list: exact, then fast. */
+static int row_order(const glint_bench_lobe *a, const glint_bench_lobe *b,
+                     const glint_model *const *models, size_t count)
+{
+    size_t ia = 0, ib = 0;
+    for (size_t i = 0; i < count; i++) {
+        if (models[i] == a->model)
+            ia = i;
+        if (models[i] == b->model)
+            ib = i;
+    }
+    if (ia != ib)
+        return ia < ib ? -1 : 1;
+    return (int)a->variant - (int)b->variant;
+}
+
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
+
 static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_models models = {0};
+    int status = run_with(cmd, argc, argv, &models);
+    cli_models_free(&models);
+    return status;
+}
+
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    int json = 0, parts = PART_LOBE | PART_RENDER;
+    int json = 0, parts = PART_LOBE | PART_RENDER, status;
     glint_bench_desc desc = {0};
     cli_parser_init(&p, cmd, argc, argv);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -107,6 +137,18 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+        case OPT_MODEL:
+            if ((status = cli_models_spec(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
         case OPT_ONLY:
             if (strcmp(m.value, "lobe") == 0)
                 parts = PART_LOBE;
@@ -134,6 +176,17 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
         }
     }
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
+        return status;
+    /* the table's rows are timed anyway: -m adds the others */
+    const glint_model *extra[CLI_MAX_MODELS];
+    size_t extra_count = 0;
+    for (size_t i = 0; i < models->count; i++)
+        if (!glint_model_find(models->list[i]->name) || models->list[i]->flags & GLINT_MODEL_FAMILY ||
+            models->list[i] != glint_model_find(models->list[i]->name))
+            extra[extra_count++] = models->list[i];
+    desc.extra_models = extra;
+    desc.extra_model_count = extra_count;
     glint_bench_render render[GLINT_BENCH_RENDER_SCENES];
     if (parts & PART_RENDER) {
         cli_progress bar;
@@ -162,16 +215,36 @@ static int run(const cli_command *cmd, int argc, char **argv)
         return CLI_EXIT_OK;
     }
     glint_bench_peers peers[2];
-    glint_bench_lobe lobe[GLINT_BENCH_LOBE_ROWS];
-    glint_bench_latency latency[GLINT_MODEL_COUNT + 1];
+    const glint_model *list[CLI_MAX_MODELS + 64];
+    size_t model_count = glint_bench_models(&desc, list, sizeof list / sizeof list[0]);
+    size_t rows = glint_bench_lobe_rows(&desc);
+    glint_bench_lobe *lobe = malloc(rows * sizeof *lobe);
+    glint_bench_latency *latency = malloc((model_count + 1) * sizeof *latency);
+    if (!lobe || !latency) {
+        free(lobe);
+        free(latency);
+        return cli_fail(cmd, "out of memory");
+    }
     cli_progress bar;
     cli_progress_start(&bar, "glint bench", 1);
     desc.progress = show_progress;
     desc.progress_ctx = &bar;
     int r = glint_bench_run(&desc, peers, lobe, latency);
     cli_progress_end(&bar);
-    if (r)
-        return cli_fail(cmd, "out of memory for the benchmark's arrays");
+    status = CLI_EXIT_OK;
+    if (r) {
+        status = cli_fail(cmd, "out of memory for the benchmark's arrays");
+        goto done;
+    }
+    /* rows per array in list order, each model's exact form then its fast one */
+    for (size_t i = 1; i < rows; i++)
+        for (size_t k = i; k > 0 && lobe[k - 1].array == lobe[k].array &&
+                           row_order(&lobe[k - 1], &lobe[k], list, model_count) > 0;
+             k--) {
+            glint_bench_lobe t = lobe[k - 1];
+            lobe[k - 1] = lobe[k];
+            lobe[k] = t;
+        }
     char machine[256];
     glint_bench_machine(machine, sizeof machine);
     const char *array_name[2] = {"l1", "mem"};
@@ -189,23 +262,27 @@ static int run(const cli_command *cmd, int argc, char **argv)
                    a ? "," : "", array_name[a], peers[a].count, peers[a].stream_geval,
                    peers[a].powf_geval, peers[a].sleef_geval, peers[a].clamp_geval);
         printf("],\n \"lobe\": [");
-        for (int i = 0; i < GLINT_BENCH_LOBE_ROWS; i++)
-            printf("%s\n  {\"model\": \"%s\", \"variant\": \"%s\", \"array\": \"%s\", "
+        for (size_t i = 0; i < rows; i++) {
+            printf("%s\n  {\"model\": ", i ? "," : "");
+            cli_json_string(lobe[i].model->name, stdout);
+            printf(", \"kernels\": %s, \"variant\": \"%s\", \"array\": \"%s\", "
                    "\"geval_per_s\": %.6g, \"vs_stream\": %.6g, \"vs_powf\": %.6g, "
                    "\"vs_sleef_powf\": %.6g}",
-                   i ? "," : "", glint_model_get(lobe[i].model)->name,
+                   glint_model_has_kernels(lobe[i].model) ? "true" : "false",
                    variant_name[lobe[i].variant], array_name[lobe[i].array], lobe[i].geval_per_s,
                    lobe[i].vs_stream, lobe[i].vs_powf, lobe[i].vs_sleef_powf);
+        }
         printf("],\n \"latency\": [");
-        for (int i = 0; i <= GLINT_MODEL_COUNT; i++)
-            printf("%s\n  {\"function\": \"%s\", \"ns_per_call\": %.4g}", i ? "," : "",
-                   i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "powf",
-                   latency[i].ns);
+        for (size_t i = 0; i <= model_count; i++) {
+            printf("%s\n  {\"function\": ", i ? "," : "");
+            cli_json_string(latency[i].model ? latency[i].model->name : "powf", stdout);
+            printf(", \"ns_per_call\": %.4g}", latency[i].ns);
+        }
         printf("]");
         if (parts & PART_RENDER)
             print_render_json(render);
         printf("}\n");
-        return CLI_EXIT_OK;
+        goto done;
     }
 
     printf("%s; n = %g\n", machine, n);
@@ -223,38 +300,45 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_table t;
         cli_table_init(&t, cols, 6);
         int bad = 0;
-        for (int k = 0; k < 2 * GLINT_MODEL_COUNT; k++) { /* each model: exact, fast */
-            int variant = k % 2, id = k / 2;
-            const glint_bench_lobe *row =
-                &lobe[(a * 2 + variant) * GLINT_MODEL_COUNT + id];
-            bad |= cli_table_cell(&t, "%s", glint_model_get(row->model)->name);
-            bad |= cli_table_cell(&t, "%s", variant_name[row->variant]);
+        for (size_t i = 0; i < rows; i++) {
+            const glint_bench_lobe *row = &lobe[i];
+            if ((int)row->array != a)
+                continue;
+            bad |= cli_table_cell(&t, "%s", row->model->name);
+            bad |= cli_table_cell(&t, "%s", glint_model_has_kernels(row->model)
+                                               ? variant_name[row->variant]
+                                               : "formula");
             bad |= cli_table_cell(&t, "%.3f", row->geval_per_s);
             bad |= cli_table_cell(&t, "%.2f", row->vs_stream);
             bad |= cli_table_cell(&t, "%.1f", row->vs_powf);
             bad |= cli_table_cell(&t, "%.2f", row->vs_sleef_powf);
         }
-        if (cli_table_finish(cmd, &t, bad, CLI_FORMAT_TABLE))
-            return CLI_EXIT_FAIL;
+        if (cli_table_finish(cmd, &t, bad, CLI_FORMAT_TABLE)) {
+            status = CLI_EXIT_FAIL;
+            goto done;
+        }
     }
     printf("\nscalar latency, a dependent chain of calls (f32):\n");
-    for (int i = 0; i <= GLINT_MODEL_COUNT; i++)
-        printf("  %-12s %6.2f ns\n",
-               i < GLINT_MODEL_COUNT ? glint_model_get((glint_model_id)i)->name : "glibc powf",
+    for (size_t i = 0; i <= model_count; i++)
+        printf("  %-12s %6.2f ns\n", latency[i].model ? latency[i].model->name : "glibc powf",
                latency[i].ns);
     if ((parts & PART_RENDER) && print_render_table(cmd, render))
-        return CLI_EXIT_FAIL;
-    return CLI_EXIT_OK;
+        status = CLI_EXIT_FAIL;
+done:
+    free(lobe);
+    free(latency);
+    return status;
 }
 
 const cli_command cli_cmd_bench = {
     .name = "bench",
     .summary = "speed: the lobes against stream, powf and SLEEF; the renderer against llvmpipe",
-    .synopsis = "[--json] [--quick] [-n N] [--size WxH] [--only lobe|render]",
+    .synopsis = "[--json] [--quick] [-n N] [-m MODEL]... [--size WxH] [--only lobe|render]",
     .description =
         "Measures, in one process, each model's batch f32 function, exact\n"
-        "(glint_lobe_batch) and fast (glint_lobe_batch_fast), at the best SIMD\n"
-        "level of this CPU, on an L1-resident array (4096 floats) and a memory-sized\n"
+        "(m->batch) and, for the rows with kernels, fast (m->batch_fast), at the\n"
+        "best SIMD level of this CPU (the formula rows and -m's formulas: their\n"
+        "compiled form, 'formula' in the variant column), on an L1-resident array (4096 floats) and a memory-sized\n"
         "one (64 Mi floats; 4 Mi with --quick), against a streaming multiply over\n"
         "the same arrays (the limit of this access pattern), glibc's powf in a loop\n"
         "and SLEEF's powf at the widest vector width the CPU runs, and the domain\n"

@@ -9,8 +9,10 @@
 
 static const cli_option options[] = {
     {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
-     "a model to compare (repeat for several); default: every model.\n"
-     "phong, the reference, always comes first"},
+     "a model to compare, a name or a formula (repeat for several); default:\n"
+     "every model of the table but the families. phong, the reference, always\n"
+     "comes first"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE.png", "the comparison sheet"},
     {OPT_FORMAT, 0, "format", CLI_VALUE, "FMT", "the metrics as table (default), csv or json"},
     CLI_RENDER_OPTION_ROWS,
@@ -23,27 +25,26 @@ static const char *scene_label(const char *name)
     return slash ? slash + 1 : name;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
     glint_render_desc d = {.width = 400, .height = 300};
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
-    cli_models models = {.count = 0};
     cli_format format = CLI_FORMAT_TABLE;
     int status;
-    models.ids[models.count++] = GLINT_MODEL_REFERENCE;
-    int given = 0;
     cli_parser_init(&p, cmd, argc, argv);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         if (id == CLI_HELP)
             return CLI_EXIT_OK;
         if (id == CLI_ERROR)
             return CLI_EXIT_USAGE;
-        if (id == OPT_MODEL) {
-            if ((status = cli_models_add(cmd, &models, m.name, m.value)) != 0)
+        if (id == OPT_MODEL || id == OPT_PARAM || id == OPT_MODELS) {
+            status = id == OPT_MODEL   ? cli_models_spec(cmd, models, m.name, m.value)
+                     : id == OPT_PARAM ? cli_models_param(cmd, models, m.name, m.value)
+                                       : cli_models_file(cmd, models, m.name, m.value);
+            if (status)
                 return status;
-            given = 1;
             continue;
         }
         if (id == OPT_OUTPUT) {
@@ -64,15 +65,23 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     if (!output)
         return cli_usage_error(cmd, "missing -o FILE.png");
-    if (!given)
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++)
-            cli_models_add(cmd, &models, "", glint_model_get((glint_model_id)id)->name);
-
-    return cli_compare(cmd, d, mesh_name ? mesh_name : "teapot", &models, output, format, NULL, NULL);
+    if ((status = cli_models_resolve(cmd, models, 1, 1)) != 0 ||
+        (status = cli_models_reference_first(cmd, models)) != 0)
+        return status;
+    return cli_compare(cmd, d, mesh_name ? mesh_name : "teapot", models->list, models->count,
+                       output, format, NULL, NULL);
 }
 
-int cli_compare_table(const cli_models *models, const glint_image_diff *diff, cli_format format,
-                      cli_table *t)
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_models models = {0};
+    int status = run_with(cmd, argc, argv, &models);
+    cli_models_free(&models);
+    return status;
+}
+
+int cli_compare_table(const glint_model *const *models, size_t count,
+                      const glint_image_diff *diff, cli_format format, cli_table *t)
 {
     static const cli_column cols[] = {
         {"model", CLI_TEXT},            {"psnr_db", CLI_NUMBER},
@@ -83,9 +92,9 @@ int cli_compare_table(const cli_models *models, const glint_image_diff *diff, cl
     int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
                  format == CLI_FORMAT_HTML;
     int bad = 0;
-    for (size_t i = 0; i < models->count; i++) {
+    for (size_t i = 0; i < count; i++) {
         const glint_image_diff *e = &diff[i];
-        bad |= cli_table_cell(t, "%s", glint_model_get(models->ids[i])->name);
+        bad |= cli_table_cell(t, "%s", models[i]->name);
         if (people) {
             bad |= cli_table_cell(t, isinf(e->psnr_db) ? "inf" : "%.2f", e->psnr_db);
             bad |= cli_table_cell(t, "%.5f", e->ssim);
@@ -106,17 +115,15 @@ int cli_compare_table(const cli_models *models, const glint_image_diff *diff, cl
 }
 
 int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
-                const cli_models *models_in, const char *output, cli_format format,
-                cli_table *table, glint_image_diff *diffs_out)
+                const glint_model *const *models, size_t count, const char *output,
+                cli_format format, cli_table *table, glint_image_diff *diffs_out)
 {
-    cli_models models = *models_in;
     int status;
     glint_mesh mesh = {0};
     if ((status = cli_load_mesh(cmd, name, &mesh)) != 0)
         return status;
     d.mesh = &mesh;
 
-    size_t count = models.count;
     int w = d.width, h = d.height;
     size_t pixels = (size_t)w * (size_t)h;
     uint8_t *rgb8 = malloc(count * 3 * pixels);
@@ -124,14 +131,14 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
     uint8_t *object = malloc(pixels);
     glint_image_diff *diff = malloc(count * sizeof *diff);
     glint_montage_tile *tiles = malloc(count * sizeof *tiles);
-    char (*labels)[48] = malloc(count * sizeof *labels);
+    char (*labels)[64] = malloc(count * sizeof *labels);
     status = CLI_EXIT_OK;
     if (!rgb8 || !spec || !object || !diff || !tiles || !labels)
         status = cli_fail(cmd, "out of memory");
     cli_progress bar;
     cli_progress_start(&bar, "glint compare", count);
     for (size_t i = 0; i < count && !status; i++) {
-        d.model = models.ids[i];
+        d.model = models[i];
         glint_frame f;
         glint_error err;
         glint_result r = glint_render(&d, &f, &err);
@@ -156,8 +163,10 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
         glint_image_compare(rgb8, rgb8 + i * 3 * pixels, spec, spec + i * pixels, object, w, h,
                             &diff[i]);
         worst = fmax(worst, diff[i].max_abs_diff);
-        snprintf(labels[i], sizeof labels[i], "%s%s", glint_model_get(models.ids[i])->name,
-                 i == 0 ? " (reference)" : "");
+        /* a formula's text can be long: its start, then "..." */
+        const char *mn = models[i]->name;
+        snprintf(labels[i], sizeof labels[i], "%.*s%s%s", (int)(strlen(mn) > 40 ? 37 : 40), mn,
+                 strlen(mn) > 40 ? "..." : "", i == 0 ? " (reference)" : "");
         tiles[i].label = labels[i];
         tiles[i].render = rgb8 + i * 3 * pixels;
     }
@@ -182,7 +191,7 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
         memcpy(diffs_out, diff, count * sizeof *diff);
     if (!status) {
         cli_table t, *tp = table ? table : &t;
-        if (cli_compare_table(&models, diff, format, tp)) {
+        if (cli_compare_table(models, count, diff, format, tp)) {
             status = cli_fail(cmd, "out of memory");
             cli_table_free(tp);
         } else if (!table) {
@@ -203,7 +212,7 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
 const cli_command cli_cmd_compare = {
     .name = "compare",
     .summary = "one object under several models, with error maps against phong",
-    .synopsis = "[SCENE|MESHFILE] [-m MODEL]... [-n N] [options] -o FILE.png",
+    .synopsis = "[SCENE|MESHFILE] [-m MODEL]... [--param NAME=V]... [-n N] [options] -o FILE.png",
     .description =
         "Renders the scene (default teapot, 400x300 a tile) once per model, phong\n"
         "first, and writes one sheet: each model's render above its error map,\n"

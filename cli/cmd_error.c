@@ -1,15 +1,18 @@
 /* glint error: the metrics of DESIGN.md section 3 for each model and n. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "glint/analysis.h"
 
-enum { OPT_MODEL = 1, OPT_N, OPT_RANGE, OPT_FORMAT, OPT_THREADS };
+enum { OPT_MODEL = 1, OPT_N, OPT_RANGE, OPT_FORMAT, OPT_THREADS, OPT_PARAM, OPT_MODELS };
 
 static const cli_option options[] = {
     {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
-     "a model to measure (repeat for several); default: every model but phong"},
+     "a model to measure: a name or a formula ('glint help formula'); repeat\n"
+     "for several. Default: every model of the table but phong and the families"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
     {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
@@ -22,7 +25,7 @@ static const cli_option options[] = {
     {0},
 };
 
-int cli_metrics_table(cli_table *t, const glint_model_id *models, size_t model_count,
+int cli_metrics_table(cli_table *t, const glint_model *const *models, size_t model_count,
                       const double *n, size_t n_count, const glint_metrics *metrics,
                       cli_format format)
 {
@@ -38,7 +41,7 @@ int cli_metrics_table(cli_table *t, const glint_model_id *models, size_t model_c
         for (size_t j = 0; j < n_count; j++) {
             const glint_metrics *m = &metrics[i * n_count + j];
             char buf[32];
-            bad |= cli_table_cell(t, "%s", glint_model_get(models[i])->name);
+            bad |= cli_table_cell(t, "%s", models[i]->name);
             cli_format_g9(buf, sizeof buf, n[j]);
             bad |= cli_table_cell(t, "%s", buf);
             for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
@@ -68,11 +71,30 @@ static void show_progress(size_t done, size_t total, void *ctx)
     cli_progress_update(ctx, done);
 }
 
+/* Once per model: a lobe that is not 1 at c = 1 is allowed (scaled lobes
+ * exist), but said, at the first n where it is not. */
+static void note_peaks(const cli_command *cmd, const cli_models *models, const double *n,
+                       size_t n_count)
+{
+    for (size_t i = 0; i < models->count; i++) {
+        const glint_model *m = models->list[i];
+        for (size_t j = 0; j < n_count; j++) {
+            double peak = m->f64(m, 1.0, n[j]);
+            if (fabs(peak - 1.0) > 1e-9) {
+                fprintf(stderr, "glint %s: note: %s is %.9g at c = 1 for n = %.9g, not 1: its "
+                                "peak is scaled\n",
+                        cmd->name, m->name, peak, n[j]);
+                break;
+            }
+        }
+    }
+}
+
 static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
     cli_match m;
-    cli_models models = {.count = 0};
+    cli_models models = {0};
     cli_exponents exps = {0};
     cli_format format = CLI_FORMAT_TABLE;
     double threads = 0.0;
@@ -88,7 +110,15 @@ static int run(const cli_command *cmd, int argc, char **argv)
             status = cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
         case OPT_MODEL:
-            if ((status = cli_models_add(cmd, &models, m.name, m.value)) != 0)
+            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
                 goto done;
             break;
         case OPT_N:
@@ -110,8 +140,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
             break;
         }
     }
-    if (models.count == 0)
-        cli_models_approximations(&models);
+    if ((status = cli_models_resolve(cmd, &models, 1, 0)) != 0)
+        goto done;
     if (exps.count == 0 && (status = cli_exponents_default(cmd, &exps)) != 0)
         goto done;
 
@@ -124,7 +154,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     size_t total = models.count * exps.count;
     cli_progress_start(&bar, "glint error", total > 20000 ? total : 0);
     glint_sweep_desc desc = {
-        .models = models.ids,
+        .models = models.list,
         .model_count = models.count,
         .n = exps.n,
         .n_count = exps.count,
@@ -139,9 +169,10 @@ static int run(const cli_command *cmd, int argc, char **argv)
         status = cli_fail(cmd, "%s", err.message);
         goto done;
     }
+    note_peaks(cmd, &models, exps.n, exps.count);
 
     cli_table t;
-    int bad = cli_metrics_table(&t, models.ids, models.count, exps.n, exps.count, metrics, format);
+    int bad = cli_metrics_table(&t, models.list, models.count, exps.n, exps.count, metrics, format);
     if (format == CLI_FORMAT_TABLE && !bad)
         printf("Model error against the reference R = cos^n over the angle g between N\n"
                "and H: the epicenter is where R >= 0.6, the attenuation zone where\n"
@@ -151,13 +182,15 @@ static int run(const cli_command *cmd, int argc, char **argv)
 done:
     free(metrics);
     cli_exponents_free(&exps);
+    cli_models_free(&models);
     return status;
 }
 
 const cli_command cli_cmd_error = {
     .name = "error",
     .summary = "how far each model is from cos^n: the metrics for each model and n",
-    .synopsis = "[-m MODEL]... [-n N... | --n-range A:B[:STEP|:logK]] [--format table|csv|json]",
+    .synopsis = "[-m MODEL]... [-n N... | --n-range A:B[:STEP|:logK]] [--param NAME=V]... "
+                "[--models FILE] [--format table|csv|json]",
     .description =
         "Measures each model against the reference cos^n, to a relative accuracy\n"
         "of 1e-6, one row per (model, n). The columns, with R = cos^n g and g the\n"
@@ -171,7 +204,9 @@ const cli_command cli_cmd_error = {
         "  energy_ratio    integral of f sin g dg over that of R, which is 1/(n+1)\n"
         "  half_width_deg  g where f = 0.5 (90 if f never falls that far)\n"
         "  extent_deg      g where f = 1/255: where the highlight stops being visible\n"
-        "                  in an 8-bit image (90 if never)",
+        "                  in an 8-bit image (90 if never)\n"
+        "A model that gives inf or NaN for some c in [0, 1] is refused (exit 1),\n"
+        "naming n and c; one that is not 1 at c = 1 is measured, with a note.",
     .options = options,
     .run = run,
 };

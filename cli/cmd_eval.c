@@ -4,10 +4,13 @@
 #include "cli.h"
 #include "glint/lobe.h"
 
-enum { OPT_MODEL = 1, OPT_N, OPT_COS, OPT_ANGLE, OPT_F32 };
+enum { OPT_MODEL = 1, OPT_N, OPT_COS, OPT_ANGLE, OPT_F32, OPT_PARAM, OPT_MODELS };
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "the model ('glint models' lists them)"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "the model: a name ('glint models' lists them) or a formula\n"
+     "('glint help formula')"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the specular exponent: finite and > 0"},
     {OPT_COS, 0, "cos", CLI_NUMBERS, "C...",
      "cosines to evaluate at (c < 0 gives 0, c > 1 counts as 1, nan gives nan)"},
@@ -22,6 +25,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
     cli_match m;
+    cli_models models = {0};
     const glint_model *model = NULL;
     double n = 0.0;
     int have_n = 0, f32 = 0, input = 0; /* input: OPT_COS or OPT_ANGLE */
@@ -39,14 +43,21 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_POSITIONAL:
             cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
-        case OPT_MODEL: {
-            glint_error err;
-            if (glint_model_lookup(m.value, &model, &err) != GLINT_OK) {
-                cli_usage_error(cmd, "%s: %s", m.name, err.message);
+        case OPT_MODEL:
+            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
                 goto done;
-            }
+            status = CLI_EXIT_USAGE;
             break;
-        }
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            status = CLI_EXIT_USAGE;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            status = CLI_EXIT_USAGE;
+            break;
         case OPT_N:
             if (cli_parse_number(cmd, m.name, m.value, &n))
                 goto done;
@@ -76,8 +87,12 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
 
-    if (!model) {
+    if (models.spec_count == 0) {
         cli_usage_error(cmd, "missing -m MODEL");
+        goto done;
+    }
+    if (models.spec_count > 1) {
+        cli_usage_error(cmd, "-m given %zu times: eval takes one model", models.spec_count);
         goto done;
     }
     if (!have_n) {
@@ -94,10 +109,13 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_usage_error(cmd, "%s %s: %s", n_opt, n_text, err.message);
         goto done;
     }
+    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+        goto done;
+    model = cli_models_single(&models, NULL);
 
     for (size_t i = 0; i < count; i++) {
         double c = input == OPT_ANGLE ? glint_cos_deg(values[i]) : values[i];
-        double y = f32 ? (double)model->f32((float)c, (float)n) : model->f64(c, n);
+        double y = f32 ? (double)model->f32(model, (float)c, (float)n) : model->f64(model, c, n);
         char buf[32];
         cli_format_g9(buf, sizeof buf, y);
         puts(buf);
@@ -105,17 +123,20 @@ static int run(const cli_command *cmd, int argc, char **argv)
     status = CLI_EXIT_OK;
 done:
     free(values);
+    cli_models_free(&models);
     return status;
 }
 
 const cli_command cli_cmd_eval = {
     .name = "eval",
     .summary = "a model's value at given cosines or angles",
-    .synopsis = "-m MODEL -n N (--cos C... | --angle DEG...) [--f32]",
+    .synopsis = "-m MODEL -n N (--cos C... | --angle DEG...) [--f32] [--param NAME=V]",
     .description =
         "Prints f(c; n) for each input, one per line, as %.9g. By default the f64\n"
         "reference; with --f32 the f32 function. Angles are between N and H, in\n"
-        "degrees; cos 90 is exactly 0.",
+        "degrees; cos 90 is exactly 0. MODEL is a name or a formula in c and n:\n"
+        "  glint eval -m 'c / (n - n c + c)' -n 10 --cos 0.9\n"
+        "'glint help formula' gives the language.",
     .options = options,
     .run = run,
 };

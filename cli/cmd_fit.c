@@ -1,17 +1,24 @@
-/* glint fit: a family's best parameter for each n under one metric. */
+/* glint fit: a model's best parameters for each n under one metric. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "glint/analysis.h"
 
-enum { OPT_FAMILY = 1, OPT_N, OPT_RANGE, OPT_METRIC, OPT_FORMAT };
+enum { OPT_MODEL = 1, OPT_N, OPT_RANGE, OPT_METRIC, OPT_FORMAT, OPT_PARAM, OPT_MODELS, OPT_FIT };
 
 static const cli_option options[] = {
-    {OPT_FAMILY, 'f', "family", CLI_VALUE, "FAMILY",
-     "schlick-mod-k: c / (k n (1 - c^2) + n - n c + c), the paper's k = 0.5;\n"
-     "sg-a: exp((n + a)(c - 1)), UE4's mobile a = 0.775;\n"
-     "scaled:MODEL: MODEL(c; s n), as published s = 1"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "the model whose parameters to fit: a family of the table\n"
+     "(schlick-mod-k: c / (k n (1 - c^2) + n - n c + c), the paper's k = 0.5;\n"
+     "sg-a: exp((n + a)(c - 1)), UE4's mobile a = 0.775; pow-trunc:\n"
+     "max(0, 1 - a (1 - c))^m, Lyon's m = 4, a = n / m), scaled:MODEL\n"
+     "(MODEL(c; s n), as published s = 1), or any formula with parameters"},
+    {OPT_MODEL, 'f', "family", CLI_VALUE, "MODEL", "the same as -m"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    {OPT_FIT, 0, "fit", CLI_VALUE, "NAME",
+     "a parameter to fit (repeat for several); default: every parameter.\n"
+     "The others keep their values"},
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
     {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
@@ -24,46 +31,64 @@ static const cli_option options[] = {
     {0},
 };
 
-int cli_fit_table(cli_table *t, const glint_family *family, glint_metric metric,
-                  const double *n, const glint_fit_result *fits, size_t count,
-                  cli_format format)
+int cli_fit_table(cli_table *t, const glint_model *model, glint_metric metric, const double *n,
+                  const glint_fit_result *fits, size_t count, cli_format format)
 {
-    static const cli_column cols[] = {
-        {"family", CLI_TEXT},          {"n", CLI_NUMBER},
-        {"metric", CLI_TEXT},          {"param", CLI_NUMBER},
-        {"value", CLI_NUMBER},         {"published_param", CLI_NUMBER},
-        {"published_value", CLI_NUMBER}, {"at_bound", CLI_NUMBER},
-    };
-    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN || format == CLI_FORMAT_HTML;
+    /* the columns: model, n, metric, a column per fitted parameter, value,
+     * published_ per parameter, published_value, at_bound */
+    size_t k = count ? fits[0].count : 0;
+    static cli_column cols[6 + 2 * GLINT_MODEL_MAX_PARAMS];
+    static char names[2 * GLINT_MODEL_MAX_PARAMS][GLINT_FORMULA_NAME_SIZE + 16];
+    size_t c = 0;
+    cols[c++] = (cli_column){"model", CLI_TEXT};
+    cols[c++] = (cli_column){"n", CLI_NUMBER};
+    cols[c++] = (cli_column){"metric", CLI_TEXT};
+    for (size_t j = 0; j < k; j++) {
+        snprintf(names[j], sizeof names[j], "%s", model->params[fits[0].index[j]].name);
+        cols[c++] = (cli_column){names[j], CLI_NUMBER};
+    }
+    cols[c++] = (cli_column){"value", CLI_NUMBER};
+    for (size_t j = 0; j < k; j++) {
+        snprintf(names[k + j], sizeof names[k + j], "published_%s",
+                 model->params[fits[0].index[j]].name);
+        cols[c++] = (cli_column){names[k + j], CLI_NUMBER};
+    }
+    cols[c++] = (cli_column){"published_value", CLI_NUMBER};
+    cols[c++] = (cli_column){"at_bound", CLI_NUMBER};
+    cli_table_init(t, cols, c);
+    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
+                 format == CLI_FORMAT_HTML;
     int pct = people && glint_metric_is_relative(metric);
-    char name[64];
-    glint_family_name(family, name, sizeof name);
     int bad = 0;
-    for (size_t j = 0; j < count; j++) {
-        const glint_fit_result *f = &fits[j];
-        char buf[4][32];
-        cli_format_g9(buf[0], sizeof buf[0], n[j]);
-        bad |= cli_table_cell(t, "%s", name);
-        bad |= cli_table_cell(t, "%s", buf[0]);
+    for (size_t i = 0; i < count; i++) {
+        const glint_fit_result *f = &fits[i];
+        char buf[32];
+        bad |= cli_table_cell(t, "%s", model->name);
+        cli_format_g9(buf, sizeof buf, n[i]);
+        bad |= cli_table_cell(t, "%s", buf);
         bad |= cli_table_cell(t, "%s", glint_metric_name(metric));
-        if (people) {
-            bad |= cli_table_cell(t, "%s = %.6g", glint_family_param_name(family), f->param);
-            bad |= cli_table_cell(t, pct ? "%.4f %%" : "%.6g", (pct ? 100.0 : 1.0) * f->value);
-            bad |= cli_table_cell(t, "%s = %.6g", glint_family_param_name(family),
-                                  f->published_param);
-            bad |= cli_table_cell(t, pct ? "%.4f %%" : "%.6g",
-                                  (pct ? 100.0 : 1.0) * f->published_value);
-            bad |= cli_table_cell(t, "%s", f->at_bound ? "yes" : "no");
-        } else {
-            cli_format_g9(buf[0], sizeof buf[0], f->param);
-            cli_format_g9(buf[1], sizeof buf[1], f->value);
-            cli_format_g9(buf[2], sizeof buf[2], f->published_param);
-            cli_format_g9(buf[3], sizeof buf[3], f->published_value);
-            for (int k = 0; k < 4; k++)
-                bad |= cli_table_cell(t, "%s", buf[k]);
-            bad |= cli_table_cell(t, "%d", f->at_bound);
+        for (int pass = 0; pass < 2; pass++) {
+            const double *p = pass ? f->published_param : f->param;
+            double v = pass ? f->published_value : f->value;
+            for (size_t j = 0; j < k; j++) {
+                if (people)
+                    bad |= cli_table_cell(t, "%.6g", p[j]);
+                else {
+                    cli_format_g9(buf, sizeof buf, p[j]);
+                    bad |= cli_table_cell(t, "%s", buf);
+                }
+            }
+            if (people) {
+                bad |= cli_table_cell(t, pct ? "%.4f %%" : "%.6g", (pct ? 100.0 : 1.0) * v);
+            } else {
+                cli_format_g9(buf, sizeof buf, v);
+                bad |= cli_table_cell(t, "%s", buf);
+            }
         }
+        if (people)
+            bad |= cli_table_cell(t, "%s", f->at_bound ? "yes" : "no");
+        else
+            bad |= cli_table_cell(t, "%d", f->at_bound);
     }
     return bad;
 }
@@ -72,8 +97,9 @@ static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
     cli_match m;
-    glint_family family;
-    int have_family = 0;
+    cli_models models = {0};
+    const char *fit_names[GLINT_MODEL_MAX_PARAMS];
+    size_t fit_count = 0;
     glint_metric metric = GLINT_METRIC_MAX_ABS;
     cli_exponents exps = {0};
     cli_format format = CLI_FORMAT_TABLE;
@@ -89,12 +115,25 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_POSITIONAL:
             status = cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
-        case OPT_FAMILY:
-            if (glint_family_parse(m.value, &family, &err) != GLINT_OK) {
-                status = cli_usage_error(cmd, "%s: %s", m.name, err.message);
+        case OPT_MODEL:
+            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            break;
+        case OPT_FIT:
+            if (fit_count == GLINT_MODEL_MAX_PARAMS) {
+                status = cli_usage_error(cmd, "%s: more than %d parameters", m.name,
+                                         GLINT_MODEL_MAX_PARAMS);
                 goto done;
             }
-            have_family = 1;
+            fit_names[fit_count++] = m.value;
             break;
         case OPT_N:
             for (int i = 0; i < m.count; i++)
@@ -118,8 +157,37 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
     status = CLI_EXIT_USAGE;
-    if (!have_family) {
-        status = cli_usage_error(cmd, "missing -f FAMILY (schlick-mod-k, sg-a or scaled:MODEL)");
+    if (models.spec_count == 0) {
+        status = cli_usage_error(cmd, "missing -m MODEL (a family: schlick-mod-k, sg-a, "
+                                      "pow-trunc, scaled:MODEL, or a formula with parameters)");
+        goto done;
+    }
+    if (models.spec_count > 1) {
+        status = cli_usage_error(cmd, "-m given %zu times: fit takes one model",
+                                 models.spec_count);
+        goto done;
+    }
+    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+        goto done;
+    const glint_model *model = cli_models_single(&models, NULL);
+    status = CLI_EXIT_USAGE;
+    if (model->param_count == 0) {
+        status = cli_usage_error(cmd, "%s has no parameters to fit (a family, scaled:MODEL or "
+                                      "a formula with --param NAME=V has)",
+                                 model->name);
+        goto done;
+    }
+    for (size_t i = 0; i < fit_count; i++)
+        if (glint_model_param_index(model, fit_names[i]) < 0) {
+            status = cli_usage_error(cmd, "--fit %s: %s has no parameter '%s'", fit_names[i],
+                                     model->name, fit_names[i]);
+            goto done;
+        }
+    size_t fitted = fit_count ? fit_count : model->param_count;
+    if (fitted > 1 && !glint_fit_has_multi()) {
+        status = cli_fail(cmd, "fitting %zu parameters at once needs NLopt, which this build "
+                               "lacks (fit one with --fit NAME)",
+                          fitted);
         goto done;
     }
     if (exps.count == 0 && (status = cli_exponents_default(cmd, &exps)) != 0)
@@ -130,9 +198,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
         goto done;
     }
     cli_progress bar;
-    cli_progress_start(&bar, "glint fit", exps.count > 200 ? exps.count : 0);
+    cli_progress_start(&bar, "glint fit", exps.count > 20 || fitted > 1 ? exps.count : 0);
     for (size_t j = 0; j < exps.count; j++) {
-        if (glint_fit(&family, exps.n[j], metric, &fits[j], &err) != GLINT_OK) {
+        glint_fit_desc fd = {.model = model, .n = exps.n[j], .metric = metric,
+                             .params = fit_count ? fit_names : NULL, .param_count = fit_count};
+        if (glint_fit(&fd, &fits[j], &err) != GLINT_OK) {
             cli_progress_end(&bar);
             status = cli_fail(cmd, "%s", err.message);
             goto done;
@@ -142,27 +212,33 @@ static int run(const cli_command *cmd, int argc, char **argv)
     cli_progress_end(&bar);
 
     cli_table t;
-    int bad = cli_fit_table(&t, &family, metric, exps.n, fits, exps.count, format);
+    int bad = cli_fit_table(&t, model, metric, exps.n, fits, exps.count, format);
     status = cli_table_finish(cmd, &t, bad, format);
 done:
     free(fits);
     cli_exponents_free(&exps);
+    cli_models_free(&models);
     return status;
 }
 
 const cli_command cli_cmd_fit = {
     .name = "fit",
-    .summary = "a family's best parameter for each n under one metric",
-    .synopsis = "-f FAMILY [-n N... | --n-range A:B[:STEP|:logK]] [--metric METRIC]",
+    .summary = "a model's best parameters for each n under one metric",
+    .synopsis = "-m MODEL [--param NAME=V]... [--fit NAME]... [-n N... | --n-range "
+                "A:B[:STEP|:logK]] [--metric METRIC]",
     .description =
-        "For each n, the parameter of FAMILY that minimises METRIC (one of 'glint\n"
+        "For each n, the parameters of MODEL that minimise METRIC (one of 'glint\n"
         "error's columns) against cos^n, with the metric's value there and at the\n"
-        "family's published parameter. The search walks downhill from the published\n"
-        "parameter with a doubling step until the metric rises (that brackets the\n"
-        "minimum), then narrows the bracket by golden section search. at_bound says\n"
-        "the minimum lies on the edge of the parameter's domain (k >= 0, a > -n,\n"
+        "model's own values (published_*: the start). One parameter: the search walks\n"
+        "downhill from the start with a doubling step until the metric rises (that\n"
+        "brackets the minimum), then narrows the bracket by golden section search.\n"
+        "Several: NLopt's Subplex, a derivative-free simplex method. at_bound says a\n"
+        "minimum lies on the edge of a parameter's range (k >= 0 for schlick-mod-k,\n"
         "s > 0). When the metric falls without end (tail_max as k grows, say) the\n"
-        "command fails and says so.",
+        "command fails and says so. Examples:\n"
+        "  glint fit -m schlick-mod-k -n 10 100 1000\n"
+        "  glint fit -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.5 -n 100\n"
+        "  glint fit -m pow-trunc --fit a -n 100      (Guardado and Beaudoin's minimax a)",
     .options = options,
     .run = run,
 };

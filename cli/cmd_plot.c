@@ -7,7 +7,8 @@
 #include "glint/lobe.h"
 #include "plot.h"
 
-enum { OPT_OUTPUT = 1, OPT_N, OPT_MODEL, OPT_SIZE, OPT_RANGE, OPT_LIST, OPT_VERBOSE };
+enum { OPT_OUTPUT = 1, OPT_N, OPT_MODEL, OPT_SIZE, OPT_RANGE, OPT_LIST, OPT_VERBOSE, OPT_PARAM,
+       OPT_MODELS };
 
 #define MIN_SIDE 64
 #define MAX_SIDE 16384
@@ -18,7 +19,10 @@ static const cli_option options[] = {
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "the exponents (finite, > 0); the sweeps over n (epi-error,\n"
      "energy) span the smallest to the largest (default: the figure's)"},
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "a model to draw; repeat for more (default: the figure's)"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "a model to draw, a name or a formula; repeat for more (default: the\n"
+     "figure's)"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "in pixels, 64 to 16384 a side (default 1200x800)"},
     {OPT_RANGE, 0, "range", CLI_VALUE, "A:B",
      "the angles to show, in degrees, 0 <= A < B <= 90 (default 0:90)"},
@@ -68,8 +72,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
     cli_match m;
     const glint_figure *fig = NULL;
     const char *output = NULL;
-    glint_model_id models[GLINT_MODEL_COUNT];
-    glint_figure_request req = {.models = models};
+    cli_models models = {0};
+    glint_figure_request req = {0};
     double *n = NULL;
     int list = 0, verbose = 0;
     char default_output[64];
@@ -117,19 +121,21 @@ static int run(const cli_command *cmd, int argc, char **argv)
             }
             break;
         }
-        case OPT_MODEL: {
-            const glint_model *model;
-            if (glint_model_lookup(m.value, &model, &err) != GLINT_OK) {
-                cli_usage_error(cmd, "%s: %s", m.name, err.message);
+        case OPT_MODEL:
+            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
                 goto done;
-            }
-            int seen = 0;
-            for (size_t i = 0; i < req.model_count; i++)
-                seen |= models[i] == model->id;
-            if (!seen)
-                models[req.model_count++] = model->id;
+            status = CLI_EXIT_USAGE;
             break;
-        }
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            status = CLI_EXIT_USAGE;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
+                goto done;
+            status = CLI_EXIT_USAGE;
+            break;
         case OPT_SIZE:
             if (cli_parse_size(cmd, m.name, m.value, MIN_SIDE, MAX_SIDE, &req.width, &req.height))
                 goto done;
@@ -157,6 +163,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
         goto done;
     }
     req.n = n;
+    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+        goto done;
+    status = CLI_EXIT_USAGE;
+    req.models = models.list;
+    req.model_count = models.count;
     if (glint_figure_check(fig, &req, &err) != GLINT_OK) {
         cli_usage_error(cmd, "%s", err.message);
         goto done;
@@ -180,6 +191,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     status = CLI_EXIT_OK;
 done:
     free(n);
+    cli_models_free(&models);
     return status;
 }
 

@@ -4,30 +4,43 @@
 #include "render_cli.h"
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "the specular lobe (default schlick-mod)"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "the specular lobe, a name or a formula (default schlick-mod)"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE.png", "the image, 8-bit sRGB"},
     CLI_RENDER_OPTION_ROWS,
     {0},
 };
 
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
+
 static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_models models = {0};
+    int status = run_with(cmd, argc, argv, &models);
+    cli_models_free(&models);
+    return status;
+}
+
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    glint_render_desc d = {.model = GLINT_MODEL_SCHLICK_MOD};
+    glint_render_desc d = {0};
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
+    int status;
     cli_parser_init(&p, cmd, argc, argv);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         if (id == CLI_HELP)
             return CLI_EXIT_OK;
         if (id == CLI_ERROR)
             return CLI_EXIT_USAGE;
-        if (id == OPT_MODEL) {
-            const glint_model *model;
-            glint_error err;
-            if (glint_model_lookup(m.value, &model, &err) != GLINT_OK)
-                return cli_usage_error(cmd, "%s: %s", m.name, err.message);
-            d.model = model->id;
+        if (id == OPT_MODEL || id == OPT_PARAM || id == OPT_MODELS) {
+            status = id == OPT_MODEL   ? cli_models_spec(cmd, models, m.name, m.value)
+                     : id == OPT_PARAM ? cli_models_param(cmd, models, m.name, m.value)
+                                       : cli_models_file(cmd, models, m.name, m.value);
+            if (status)
+                return status;
             continue;
         }
         if (id == OPT_OUTPUT) {
@@ -36,15 +49,21 @@ static int run(const cli_command *cmd, int argc, char **argv)
             output = m.value;
             continue;
         }
-        int status = cli_render_options(cmd, id, &m, &d, &mesh_name, &pfm);
-        if (status)
+        if ((status = cli_render_options(cmd, id, &m, &d, &mesh_name, &pfm)) != 0)
             return status;
     }
     if (!output)
         return cli_usage_error(cmd, "missing -o FILE.png");
+    if (models->spec_count > 1)
+        return cli_usage_error(cmd, "-m given %zu times: render takes one model (glint compare "
+                                    "takes several)",
+                               models->spec_count);
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
+        return status;
+    d.model = cli_models_single(models, "schlick-mod");
 
     glint_mesh mesh = {0};
-    int status = cli_load_mesh(cmd, mesh_name ? mesh_name : "teapot", &mesh);
+    status = cli_load_mesh(cmd, mesh_name ? mesh_name : "teapot", &mesh);
     if (status)
         return status;
     d.mesh = &mesh;
@@ -75,8 +94,8 @@ const cli_command cli_cmd_render = {
     .description =
         "Renders a built-in scene (sphere, torus, teapot, chart) or a mesh file\n"
         "(OBJ, PLY, STL, glTF/GLB, whatever assimp reads; default: teapot) with\n"
-        "ambient + Lambert diffuse + a specular lobe from the model table, the\n"
-        "Blinn model of the paper by default. Shading is in linear light; the PNG\n"
+        "ambient + Lambert diffuse + a specular lobe (any model: a name or a\n"
+        "formula), the Blinn model of the paper by default. Shading is in linear light; the PNG\n"
         "is sRGB. The mesh is framed from its bounding sphere unless --camera is\n"
         "given. The same command gives the same bytes for any thread count.",
     .options = options,

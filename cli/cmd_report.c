@@ -21,13 +21,25 @@ static const cli_option options[] = {
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "DIR",
      "the folder to write (created if missing; files in it are replaced);\n"
      "default: glint-report"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "a model to add to every figure and table, a name or a formula (repeat\n"
+     "for several); the verdict compares each with the paper's modification\n"
+     "and with Schlick's function"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {0},
 };
 
-/* The families fitted in the report, each for max_abs at the default n. */
-static const char *const fit_families[] = {"schlick-mod-k", "sg-a", "scaled:schlick",
-                                           "scaled:schlick-mod", "scaled:sg", "scaled:schlick2"};
+/* The families fitted in the report, each for max_abs at the default n,
+ * then every added model that has parameters. */
+static const struct {
+    const char *model, *param; /* param: the one to fit; NULL: every one */
+} fit_families[] = {
+    {"schlick-mod-k", NULL},  {"sg-a", NULL},      {"pow-trunc", "a"},
+    {"scaled:schlick", NULL}, {"scaled:schlick-mod", NULL}, {"scaled:sg", NULL},
+    {"scaled:schlick2", NULL},
+};
 #define FIT_FAMILY_COUNT (sizeof fit_families / sizeof fit_families[0])
+#define MAX_FITS (FIT_FAMILY_COUNT + CLI_MAX_MODELS)
 
 /* One sentence per figure, in the page's order; the paper's four first. */
 static const struct {
@@ -57,14 +69,21 @@ typedef struct report {
     const char *dir;
     int step, steps;
     int progress; /* stderr is a terminal */
-    /* the default exponents, the approximations, their metrics, the reference's */
+    /* the default exponents, the approximations (the table's, then the
+     * added ones), their metrics, the reference's */
     const double *n;
     size_t n_count;
-    cli_models models;
-    glint_metrics *metrics; /* models.count * n_count */
+    const glint_model *models[CLI_MAX_MODELS + 32];
+    size_t model_count;
+    const glint_model *added[CLI_MAX_MODELS]; /* -m's */
+    size_t added_count;
+    glint_metrics *metrics;   /* model_count * n_count */
     glint_metrics *reference; /* n_count */
-    glint_family families[FIT_FAMILY_COUNT];
-    glint_fit_result *fits; /* FIT_FAMILY_COUNT * n_count */
+    const glint_model *fitted[MAX_FITS];
+    const char *fitted_param[MAX_FITS]; /* NULL: every parameter */
+    glint_model *owned[FIT_FAMILY_COUNT];
+    size_t fit_count;
+    glint_fit_result *fits; /* fit_count * n_count */
     cli_table renders[6];   /* the compare tables, in render_cases order */
     int render_count;
 } report;
@@ -126,38 +145,62 @@ static int make_folder(const cli_command *cmd, const char *path)
 static int compute(report *r)
 {
     r->n_count = glint_default_exponents(&r->n);
-    cli_models_approximations(&r->models);
-    size_t rows = r->models.count * r->n_count;
+    for (size_t i = 0; i < glint_model_count(); i++) {
+        const glint_model *m = glint_model_at(i);
+        if (m != glint_model_reference() && !(m->flags & GLINT_MODEL_FAMILY))
+            r->models[r->model_count++] = m;
+    }
+    for (size_t i = 0; i < r->added_count; i++) {
+        int seen = 0;
+        for (size_t k = 0; k < r->model_count; k++)
+            seen |= strcmp(r->models[k]->name, r->added[i]->name) == 0;
+        if (!seen)
+            r->models[r->model_count++] = r->added[i];
+    }
+    glint_error err;
+    for (size_t f = 0; f < FIT_FAMILY_COUNT; f++) {
+        if (glint_model_parse(fit_families[f].model, &r->owned[f], &err) != GLINT_OK)
+            return cli_fail(r->cmd, "%s", err.message);
+        r->fitted_param[r->fit_count] = fit_families[f].param;
+        r->fitted[r->fit_count++] = r->owned[f];
+    }
+    for (size_t i = 0; i < r->added_count; i++)
+        if (r->added[i]->param_count && (r->added[i]->param_count == 1 || glint_fit_has_multi())) {
+            r->fitted_param[r->fit_count] = NULL;
+            r->fitted[r->fit_count++] = r->added[i];
+        }
+    size_t rows = r->model_count * r->n_count;
     r->metrics = malloc(rows * sizeof *r->metrics);
     r->reference = malloc(r->n_count * sizeof *r->reference);
-    r->fits = malloc(FIT_FAMILY_COUNT * r->n_count * sizeof *r->fits);
+    r->fits = malloc(r->fit_count * r->n_count * sizeof *r->fits);
     if (!r->metrics || !r->reference || !r->fits)
         return cli_fail(r->cmd, "out of memory");
-    glint_error err;
-    glint_model_id ref_id = GLINT_MODEL_REFERENCE;
-    glint_sweep_desc desc = {.models = r->models.ids, .model_count = r->models.count,
+    const glint_model *ref_model = glint_model_reference();
+    glint_sweep_desc desc = {.models = r->models, .model_count = r->model_count,
                              .n = r->n, .n_count = r->n_count};
-    glint_sweep_desc ref = {.models = &ref_id, .model_count = 1, .n = r->n, .n_count = r->n_count};
+    glint_sweep_desc ref = {.models = &ref_model, .model_count = 1, .n = r->n,
+                            .n_count = r->n_count};
     progress(r, "metrics of every model at the default exponents");
     if (glint_sweep(&desc, r->metrics, &err) != GLINT_OK ||
         glint_sweep(&ref, r->reference, &err) != GLINT_OK)
         return cli_fail(r->cmd, "%s", err.message);
     progress(r, "fitting the families' parameters");
-    for (size_t f = 0; f < FIT_FAMILY_COUNT; f++) {
-        if (glint_family_parse(fit_families[f], &r->families[f], &err) != GLINT_OK)
-            return cli_fail(r->cmd, "%s", err.message);
-        for (size_t j = 0; j < r->n_count; j++)
-            if (glint_fit(&r->families[f], r->n[j], GLINT_METRIC_MAX_ABS,
-                          &r->fits[f * r->n_count + j], &err) != GLINT_OK)
+    for (size_t f = 0; f < r->fit_count; f++)
+        for (size_t j = 0; j < r->n_count; j++) {
+            glint_fit_desc fd = {.model = r->fitted[f], .n = r->n[j],
+                                 .metric = GLINT_METRIC_MAX_ABS,
+                                 .params = r->fitted_param[f] ? &r->fitted_param[f] : NULL,
+                                 .param_count = r->fitted_param[f] ? 1 : 0};
+            if (glint_fit(&fd, &r->fits[f * r->n_count + j], &err) != GLINT_OK)
                 return cli_fail(r->cmd, "%s", err.message);
-    }
+        }
     return 0;
 }
 
-static const glint_metrics *metrics_of(const report *r, glint_model_id id, size_t j)
+static const glint_metrics *metrics_of(const report *r, const glint_model *m, size_t j)
 {
-    for (size_t i = 0; i < r->models.count; i++)
-        if (r->models.ids[i] == id)
+    for (size_t i = 0; i < r->model_count; i++)
+        if (r->models[i] == m)
             return &r->metrics[i * r->n_count + j];
     return NULL;
 }
@@ -176,24 +219,55 @@ typedef int (*fill_fn)(const report *r, cli_table *t, cli_format format);
 
 static int fill_metrics(const report *r, cli_table *t, cli_format format)
 {
-    return cli_metrics_table(t, r->models.ids, r->models.count, r->n, r->n_count, r->metrics,
-                             format);
+    return cli_metrics_table(t, r->models, r->model_count, r->n, r->n_count, r->metrics, format);
 }
 
+/* "k = 0.437" or "m = 4, a = 2.5" (%.6g for people, %.9g for tools) */
+static void param_cell(const glint_model *m, const glint_fit_result *f, const double *v,
+                       int people, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t k = 0; k < f->count && used < size; k++) {
+        int w = snprintf(buf + used, size - used, people ? "%s%s = %.6g" : "%s%s=%.9g",
+                         k ? (people ? ", " : ";") : "", m->params[f->index[k]].name, v[k]);
+        used += w > 0 ? (size_t)w : 0;
+    }
+}
+
+/* One table of every fitted model, its parameters as text: the families
+ * have different parameters. */
 static int fill_fits(const report *r, cli_table *t, cli_format format)
 {
-    /* One table of every family: the rows of each family's table in turn. */
-    cli_table part;
+    static const cli_column cols[] = {
+        {"model", CLI_TEXT},        {"n", CLI_NUMBER},          {"metric", CLI_TEXT},
+        {"param", CLI_TEXT},        {"value", CLI_NUMBER},      {"published_param", CLI_TEXT},
+        {"published_value", CLI_NUMBER}, {"at_bound", CLI_NUMBER},
+    };
+    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
+                 format == CLI_FORMAT_HTML;
     int bad = 0;
-    for (size_t f = 0; f < FIT_FAMILY_COUNT; f++) {
-        bad |= cli_fit_table(&part, &r->families[f], GLINT_METRIC_MAX_ABS, r->n,
-                             &r->fits[f * r->n_count], r->n_count, format);
-        if (f == 0)
-            cli_table_init(t, part.columns, part.ncols);
-        for (size_t i = 0; i < part.ncells && !bad; i++)
-            bad |= cli_table_cell(t, "%s", part.cells[i]);
-        cli_table_free(&part);
-    }
+    for (size_t f = 0; f < r->fit_count; f++)
+        for (size_t j = 0; j < r->n_count; j++) {
+            const glint_fit_result *fit = &r->fits[f * r->n_count + j];
+            const glint_model *m = r->fitted[f];
+            char cell[256], nbuf[32], v[2][32];
+            cli_format_g9(nbuf, sizeof nbuf, r->n[j]);
+            bad |= cli_table_cell(t, "%s", m->name);
+            bad |= cli_table_cell(t, "%s", nbuf);
+            bad |= cli_table_cell(t, "%s", glint_metric_name(GLINT_METRIC_MAX_ABS));
+            snprintf(v[0], sizeof v[0], people ? "%.6g" : "%.9g", fit->value);
+            snprintf(v[1], sizeof v[1], people ? "%.6g" : "%.9g", fit->published_value);
+            param_cell(m, fit, fit->param, people, cell, sizeof cell);
+            bad |= cli_table_cell(t, "%s", cell);
+            bad |= cli_table_cell(t, "%s", v[0]);
+            param_cell(m, fit, fit->published_param, people, cell, sizeof cell);
+            bad |= cli_table_cell(t, "%s", cell);
+            bad |= cli_table_cell(t, "%s", v[1]);
+            bad |= cli_table_cell(t, people ? (fit->at_bound ? "yes" : "no") : "%d",
+                                  fit->at_bound);
+        }
     return bad;
 }
 
@@ -239,7 +313,22 @@ static int write_figures(report *r)
             char *path = join(r->dir, name);
             if (!path)
                 return cli_fail(r->cmd, "out of memory");
-            glint_figure_request req = {0};
+            /* the figure's own models, then the added ones */
+            const glint_model *shown[GLINT_FIGURE_MAX_MODELS];
+            size_t count = 0;
+            if (r->added_count) {
+                if (fig->default_models)
+                    for (size_t i = 0; i < fig->default_model_count; i++)
+                        shown[count++] = glint_model_find(fig->default_models[i]);
+                else
+                    for (size_t i = 0; i < r->model_count && i < r->model_count - r->added_count;
+                         i++)
+                        shown[count++] = r->models[i];
+                for (size_t i = 0; i < r->added_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
+                     i++)
+                    shown[count++] = r->added[i];
+            }
+            glint_figure_request req = {.models = shown, .model_count = count};
             glint_error err;
             glint_result res = glint_figure_check(fig, &req, &err);
             if (res == GLINT_OK)
@@ -256,9 +345,12 @@ static int write_figures(report *r)
 
 static int write_renders(report *r)
 {
-    cli_models models = {.count = 0};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
-        cli_models_add(r->cmd, &models, "", glint_model_get((glint_model_id)id)->name);
+    /* the reference first, then every model of the tables */
+    const glint_model *models[CLI_MAX_MODELS + 33];
+    size_t count = 0;
+    models[count++] = glint_model_reference();
+    for (size_t i = 0; i < r->model_count; i++)
+        models[count++] = r->models[i];
     for (int s = 0; s < 2; s++)
         for (int k = 0; k < 3; k++) {
             char name[64], csv[64];
@@ -282,11 +374,11 @@ static int write_renders(report *r)
                 d.fov_deg = 20;
             }
             cli_table *t = &r->renders[r->render_count];
-            glint_image_diff diffs[GLINT_MODEL_COUNT];
-            int status = cli_compare(r->cmd, d, render_scenes[s], &models, path, CLI_FORMAT_HTML,
-                                     t, diffs);
+            glint_image_diff diffs[CLI_MAX_MODELS + 33];
+            int status = cli_compare(r->cmd, d, render_scenes[s], models, count, path,
+                                     CLI_FORMAT_HTML, t, diffs);
             cli_table csv_table;
-            if (!status && cli_compare_table(&models, diffs, CLI_FORMAT_CSV, &csv_table)) {
+            if (!status && cli_compare_table(models, count, diffs, CLI_FORMAT_CSV, &csv_table)) {
                 cli_table_free(&csv_table);
                 status = cli_fail(r->cmd, "out of memory");
             } else if (!status) {
@@ -331,12 +423,10 @@ static void html_figure(FILE *to, const char *name, int number, const char *pape
 static void epi_caption(const report *r, char *buf, size_t size)
 {
     size_t j10 = n_index(r, 10), j100 = n_index(r, 100), j1000 = n_index(r, 1000);
-    const glint_metrics *s10 = metrics_of(r, GLINT_MODEL_SCHLICK, j10),
-                        *s100 = metrics_of(r, GLINT_MODEL_SCHLICK, j100),
-                        *s1000 = metrics_of(r, GLINT_MODEL_SCHLICK, j1000),
-                        *m10 = metrics_of(r, GLINT_MODEL_SCHLICK_MOD, j10),
-                        *m100 = metrics_of(r, GLINT_MODEL_SCHLICK_MOD, j100),
-                        *m1000 = metrics_of(r, GLINT_MODEL_SCHLICK_MOD, j1000);
+    const glint_model *schlick = glint_model_find("schlick"), *mod = glint_model_find("schlick-mod");
+    const glint_metrics *s10 = metrics_of(r, schlick, j10), *s100 = metrics_of(r, schlick, j100),
+                        *s1000 = metrics_of(r, schlick, j1000), *m10 = metrics_of(r, mod, j10),
+                        *m100 = metrics_of(r, mod, j100), *m1000 = metrics_of(r, mod, j1000);
     snprintf(buf, size,
              "The largest relative error on the epicenter (where cos^n >= 0.6) against n: "
              "Schlick's function is off by %.1f %%, %.1f %% and %.1f %% at n = 10, 100 and "
@@ -388,12 +478,21 @@ static void n_list(FILE *to, const report *r, const int *which, int want)
         }
 }
 
-static void html_verdict(FILE *to, const report *r)
+/* Model a against model b, metric by metric at every n of the table; the
+ * summary says on which metrics a is better (worse) at every n. `who` and
+ * `whom` name them in the text ("the paper's modification", "Schlick's
+ * function"), `whose` is b's possessive for the values at n = 100. */
+static void html_verdict(FILE *to, const report *r, const glint_model *a, const glint_model *b,
+                         const char *who, const char *whom, const char *whose)
 {
     size_t j100 = n_index(r, 100);
-    fputs("<p>The paper's modification against Schlick's function, metric by metric, as "
-          "measured at the exponents of the table (an angle is better when it is closer to "
-          "cos^n's own, the energy when it is closer to 1):</p>\n<ul class=\"verdict\">\n",
+    fputs("<p>", to);
+    cli_html_text(who, to);
+    fputs(" against ", to);
+    cli_html_text(whom, to);
+    fputs(", metric by metric, as measured at the exponents of the table (an angle is better "
+          "when it is closer to cos^n's own, the energy when it is closer to 1):</p>\n"
+          "<ul class=\"verdict\">\n",
           to);
     int always_better[GLINT_METRIC_COUNT], always_worse[GLINT_METRIC_COUNT];
     for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
@@ -401,20 +500,17 @@ static void html_verdict(FILE *to, const report *r)
         int which[64] = {0}; /* 1 better, -1 worse, 0 equal */
         int better = 0, worse = 0;
         for (size_t j = 0; j < r->n_count && j < 64; j++) {
-            double s = badness(r, metrics_of(r, GLINT_MODEL_SCHLICK, j), metric, j);
-            double m = badness(r, metrics_of(r, GLINT_MODEL_SCHLICK_MOD, j), metric, j);
+            double vb = badness(r, metrics_of(r, b, j), metric, j);
+            double va = badness(r, metrics_of(r, a, j), metric, j);
             /* A difference within the metrics' own accuracy is no difference. */
-            double tol = 1e-6 * fmax(fabs(s), fabs(m)) + 1e-12;
-            which[j] = m < s - tol ? 1 : m > s + tol ? -1 : 0;
+            double tol = 1e-6 * fmax(fabs(vb), fabs(va)) + 1e-12;
+            which[j] = va < vb - tol ? 1 : va > vb + tol ? -1 : 0;
             better += which[j] == 1;
             worse += which[j] == -1;
         }
-        char sv[32], mv[32];
-        format_metric(metric, glint_metrics_value(metrics_of(r, GLINT_MODEL_SCHLICK, j100), metric),
-                      sv, sizeof sv);
-        format_metric(metric,
-                      glint_metrics_value(metrics_of(r, GLINT_MODEL_SCHLICK_MOD, j100), metric), mv,
-                      sizeof mv);
+        char bv[32], av[32];
+        format_metric(metric, glint_metrics_value(metrics_of(r, b, j100), metric), bv, sizeof bv);
+        format_metric(metric, glint_metrics_value(metrics_of(r, a, j100), metric), av, sizeof av);
         fprintf(to, "<li><code>%s</code>, ", glint_metric_name(metric));
         cli_html_text(glint_metric_help(metric), to);
         fputs(": ", to);
@@ -434,7 +530,9 @@ static void html_verdict(FILE *to, const report *r)
             fputs("; the same ", to);
             n_list(to, r, which, 0);
         }
-        fprintf(to, ". At n = 100: %s against Schlick's %s", mv, sv);
+        fprintf(to, ". At n = 100: %s against ", av);
+        cli_html_text(whose, to);
+        fprintf(to, " %s", bv);
         if (metric == GLINT_METRIC_HALF_WIDTH_DEG || metric == GLINT_METRIC_EXTENT_DEG) {
             char rv[32];
             format_metric(metric, glint_metrics_value(&r->reference[j100], metric), rv, sizeof rv);
@@ -444,8 +542,9 @@ static void html_verdict(FILE *to, const report *r)
         always_better[k] = better == (int)r->n_count;
         always_worse[k] = worse == (int)r->n_count;
     }
-    fputs("</ul>\n<p class=\"summary\">In short, at every exponent of the table the "
-          "modification is better on", to);
+    fputs("</ul>\n<p class=\"summary\">In short, at every exponent of the table ", to);
+    cli_html_text(who, to);
+    fputs(" is better on", to);
     int any = 0;
     for (int k = 0; k < GLINT_METRIC_COUNT; k++)
         if (always_better[k])
@@ -457,12 +556,35 @@ static void html_verdict(FILE *to, const report *r)
         if (always_worse[k])
             fprintf(to, "%s <code>%s</code>", any++ ? "," : "", glint_metric_name((glint_metric)k));
     fputs(any ? "" : " none", to);
-    fputs("; on the other metrics it depends on n, as listed. Near the centre it falls like cos^(2n), not cos^n: its slope in c at c = 1 is "
-          "2n where cos^n's is n, which is why its epicenter comes out narrower than the "
-          "reference's.</p>\n", to);
+    fputs("; on the other metrics it depends on n, as listed.", to);
 }
 
-
+/* The verdict on the modification, then on each added model against the
+ * modification and against Schlick's function. */
+static void html_verdicts(FILE *to, const report *r)
+{
+    const glint_model *schlick = glint_model_find("schlick"), *mod = glint_model_find("schlick-mod");
+    html_verdict(to, r, mod, schlick, "the paper's modification", "Schlick's function",
+                 "Schlick's");
+    fputs(" Near the centre it falls like cos^(2n), not cos^n: its slope in c at c = 1 is 2n "
+          "where cos^n's is n, which is why its epicenter comes out narrower than the "
+          "reference's.</p>\n",
+          to);
+    for (size_t i = 0; i < r->added_count; i++) {
+        const glint_model *m = r->added[i];
+        if (m == mod || m == schlick || !metrics_of(r, m, 0))
+            continue;
+        char who[160];
+        snprintf(who, sizeof who, "%.120s", m->name);
+        fprintf(to, "<h3>");
+        cli_html_text(m->name, to);
+        fputs("</h3>\n", to);
+        html_verdict(to, r, m, mod, who, "the paper's modification", "the modification's");
+        fputs("</p>\n", to);
+        html_verdict(to, r, m, schlick, who, "Schlick's function", "Schlick's");
+        fputs("</p>\n", to);
+    }
+}
 
 static int write_index(report *r)
 {
@@ -508,12 +630,25 @@ static int write_index(report *r)
             GLINT_VERSION_STRING);
 
     fputs("<p>Models:</p>\n<ul>\n", to);
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = glint_model_get((glint_model_id)id);
-        fprintf(to, "<li><code>%s</code>: <code>", m->name);
+    const glint_model *listed[CLI_MAX_MODELS + 33];
+    size_t listed_count = 0;
+    listed[listed_count++] = glint_model_reference();
+    for (size_t i = 0; i < r->model_count; i++)
+        listed[listed_count++] = r->models[i];
+    for (size_t i = 0; i < listed_count; i++) {
+        const glint_model *m = listed[i];
+        fputs("<li><code>", to);
+        cli_html_text(m->name, to);
+        fputs("</code>: <code>", to);
         cli_html_text(m->formula, to);
+        for (size_t k = 0; k < m->param_count; k++) {
+            char value[64];
+            snprintf(value, sizeof value, "%.9g", m->params[k].value);
+            fprintf(to, "%s%s = ", k ? ", " : " ; ", m->params[k].name);
+            cli_html_text(m->params[k].expr ? m->params[k].expr : value, to);
+        }
         fputs("</code>; ", to);
-        cli_html_text(m->origin, to);
+        cli_html_text(*m->origin ? m->origin : "added with -m", to);
         fputs("</li>\n", to);
     }
     fputs("</ul>\n", to);
@@ -536,7 +671,7 @@ static int write_index(report *r)
                 fprintf(to, "%sn = %g: half width %.2f&deg;, extent %.2f&deg;", j ? "; " : "",
                         r->n[j], r->reference[j].half_width_deg, r->reference[j].extent_deg);
             fputs(".</p>\n", to);
-            html_verdict(to, r);
+            html_verdicts(to, r);
         }
         const glint_figure *fig = glint_figure_find(page_figures[k].figure);
         char caption[512], label[32] = "";
@@ -550,11 +685,13 @@ static int write_index(report *r)
     }
 
     fputs("<h2 id=\"fits\">Fitted parameters</h2>\n"
-          "<p>For each family, the parameter that minimises <code>max_abs</code> (the largest "
-          "absolute error over the lobe) at each n, against the published one: the "
-          "paper's k = 0.5, Unreal Engine 4's mobile a = 0.775, and s = 1 (the model used "
-          "with n as it is). The search brackets the minimum by walking downhill from the "
-          "published value, then narrows it by golden section search.</p>\n",
+          "<p>For each family, the parameters that minimise <code>max_abs</code> (the largest "
+          "absolute error over the lobe) at each n, against the published ones: the "
+          "paper's k = 0.5, Unreal Engine 4's mobile a = 0.775, Lyon's a = n / 4 at m = 4 "
+          "(the fit is Guardado and Beaudoin's minimax a), and s = 1 (the model used with n "
+          "as it is). One parameter: the search brackets the minimum by walking downhill "
+          "from the published value, then narrows it by golden section search; several: "
+          "NLopt's Subplex.</p>\n",
           to);
     cli_table t;
     if (fill_fits(r, &t, CLI_FORMAT_HTML) == 0)
@@ -601,11 +738,12 @@ static int write_index(report *r)
     return 0;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
     report r = {.cmd = cmd, .dir = "glint-report"};
+    int status;
     cli_parser_init(&p, cmd, argc, argv);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
@@ -617,11 +755,28 @@ static int run(const cli_command *cmd, int argc, char **argv)
                 return cli_usage_error(cmd, "%s: the folder name is empty", m.name);
             r.dir = m.value;
             break;
+        case OPT_MODEL:
+            if ((status = cli_models_spec(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
         }
     }
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
+        return status;
+    for (size_t i = 0; i < models->count; i++)
+        if (models->list[i] != glint_model_reference())
+            r.added[r.added_count++] = models->list[i];
     r.progress = isatty(STDERR_FILENO);
     r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 1;
-    int status = make_folder(cmd, r.dir);
+    status = make_folder(cmd, r.dir);
     if (!status)
         status = compute(&r);
     if (!status)
@@ -642,16 +797,26 @@ static int run(const cli_command *cmd, int argc, char **argv)
         printf("%s/index.html\n", r.dir);
     for (int i = 0; i < r.render_count; i++)
         cli_table_free(&r.renders[i]);
+    for (size_t f = 0; f < FIT_FAMILY_COUNT; f++)
+        glint_model_free(r.owned[f]);
     free(r.metrics);
     free(r.reference);
     free(r.fits);
     return status;
 }
 
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_models models = {0};
+    int status = run_with(cmd, argc, argv, &models);
+    cli_models_free(&models);
+    return status;
+}
+
 const cli_command cli_cmd_report = {
     .name = "report",
     .summary = "every figure, table and fit, with an index.html that shows them",
-    .synopsis = "[-o DIR]",
+    .synopsis = "[-o DIR] [-m MODEL]... [--param NAME=V]... [--models FILE]",
     .description =
         "Writes into DIR (default glint-report): every figure of 'glint plot --list'\n"
         "as PNG and SVG (fig-NAME.png, fig-NAME.svg); the metrics of every model at\n"
@@ -659,7 +824,9 @@ const cli_command cli_cmd_report = {
         "parameter of each family for max_abs (fits.csv, fits.md); and index.html,\n"
         "which shows them in order, the paper's figures first, with a statement of\n"
         "where the paper's modification is better and where worse than Schlick's\n"
-        "function. The page has no scripts and fetches nothing: it opens from the\n"
+        "function. Each -m model joins every figure, table and render, is fitted if\n"
+        "it has parameters, and is set against the modification and Schlick's\n"
+        "function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
         "file system. Each file is written atomically. Progress goes to stderr when\n"
         "it is a terminal; the page's path goes to stdout.",
     .options = options,

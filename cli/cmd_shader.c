@@ -1,14 +1,16 @@
-/* glint shader: a model as GLSL or HLSL, generated from the model table. */
+/* glint shader: a model as GLSL or HLSL, generated from its formula. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "../src/shader/shader.h"
 #include "cli.h"
 
-enum { OPT_MODEL = 1, OPT_LANG, OPT_FULL };
+enum { OPT_MODEL = 1, OPT_LANG, OPT_FULL, OPT_PARAM, OPT_MODELS };
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "the model ('glint models' lists them)"},
+    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+     "the model: a name ('glint models' lists them) or a formula"},
+    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
     {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|hlsl", "the language (default glsl: GLSL 4.50)"},
     {OPT_FULL, 0, "full", CLI_FLAG, NULL,
      "a complete program with the inputs and lighting of glint render: GLSL's\n"
@@ -17,25 +19,30 @@ static const cli_option options[] = {
     {0},
 };
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    const glint_model *model = NULL;
     glint_shader_lang lang = GLINT_SHADER_GLSL;
-    int full = 0;
+    int full = 0, status;
     cli_parser_init(&p, cmd, argc, argv);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
-        case OPT_MODEL: {
-            glint_error err;
-            if (glint_model_lookup(m.value, &model, &err) != GLINT_OK)
-                return cli_usage_error(cmd, "%s: %s", m.name, err.message);
+        case OPT_MODEL:
+            if ((status = cli_models_spec(cmd, models, m.name, m.value)) != 0)
+                return status;
             break;
-        }
+        case OPT_PARAM:
+            if ((status = cli_models_param(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
+        case OPT_MODELS:
+            if ((status = cli_models_file(cmd, models, m.name, m.value)) != 0)
+                return status;
+            break;
         case OPT_LANG:
             if (strcmp(m.value, "glsl") == 0)
                 lang = GLINT_SHADER_GLSL;
@@ -48,26 +55,41 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case OPT_FULL: full = 1; break;
         }
     }
-    if (!model)
+    if (models->spec_count == 0)
         return cli_usage_error(cmd, "missing -m MODEL");
+    if (models->spec_count > 1)
+        return cli_usage_error(cmd, "-m given %zu times: shader takes one model",
+                               models->spec_count);
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
+        return status;
     char *src;
     glint_error err;
-    if (glint_shader_emit(model->id, lang, full, &src, &err) != GLINT_OK)
+    if (glint_shader_emit(cli_models_single(models, NULL), lang, full, &src, &err) != GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
     fputs(src, stdout);
     free(src);
     return CLI_EXIT_OK;
 }
 
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_models models = {0};
+    int status = run_with(cmd, argc, argv, &models);
+    cli_models_free(&models);
+    return status;
+}
+
 const cli_command cli_cmd_shader = {
     .name = "shader",
     .summary = "a model as shader source (GLSL or HLSL)",
-    .synopsis = "-m MODEL [--lang glsl|hlsl] [--full]",
+    .synopsis = "-m MODEL [--param NAME=V]... [--lang glsl|hlsl] [--full]",
     .description =
         "Prints the model as a shader function, float glint_NAME(float c, float n),\n"
-        "generated from the model table's formula, with glint's domain rules (NaN\n"
-        "gives NaN, c < 0 gives 0, c > 1 counts as 1). With --full, a complete\n"
-        "Blinn/Phong program with the same inputs and lighting as glint render.",
+        "generated from its formula (for the table's rows, the form glint computes,\n"
+        "without cancellation), with glint's domain rules (NaN gives NaN, c < 0\n"
+        "gives 0, c > 1 counts as 1). Parameters become constants, or locals where\n"
+        "they are defined in n. With --full, a complete Blinn/Phong program with the\n"
+        "same inputs and lighting as glint render.",
     .options = options,
     .run = run,
 };

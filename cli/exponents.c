@@ -1,5 +1,5 @@
-/* Exponent lists from -n N... and --n-range A:B[:STEP|:logK], and model
- * lists from repeated -m, shared by the commands that sweep. */
+/* Exponent lists from -n N... and --n-range A:B[:STEP|:logK], shared by the
+ * commands that sweep. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -129,25 +129,4 @@ void cli_exponents_free(cli_exponents *e)
     free(e->n);
     e->n = NULL;
     e->count = e->cap = 0;
-}
-
-int cli_models_add(const cli_command *cmd, cli_models *list, const char *opt, const char *name)
-{
-    const glint_model *m;
-    glint_error err;
-    if (glint_model_lookup(name, &m, &err) != GLINT_OK)
-        return cli_usage_error(cmd, "%s: %s", opt, err.message);
-    for (size_t i = 0; i < list->count; i++)
-        if (list->ids[i] == m->id)
-            return 0; /* asked twice: shown once */
-    list->ids[list->count++] = m->id;
-    return 0;
-}
-
-void cli_models_approximations(cli_models *list)
-{
-    list->count = 0;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
-        if (id != GLINT_MODEL_REFERENCE)
-            list->ids[list->count++] = (glint_model_id)id;
 }

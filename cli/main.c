@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "glint/formula.h"
 #include "glint/version.h"
 
 static int run_help(const cli_command *cmd, int argc, char **argv);
@@ -11,10 +12,11 @@ static const cli_option help_options[] = {{0}};
 
 static const cli_command cli_cmd_help = {
     .name = "help",
-    .summary = "this overview, or one command's options: glint help COMMAND",
-    .synopsis = "[COMMAND]",
-    .description = "Without a COMMAND, lists the commands; with one, shows its options\n"
-                   "(the same as 'glint COMMAND --help').",
+    .summary = "this overview, a command's options (glint help COMMAND), or a topic",
+    .synopsis = "[COMMAND | TOPIC]",
+    .description = "Without an argument, lists the commands; with a COMMAND, shows its options\n"
+                   "(the same as 'glint COMMAND --help'); with a TOPIC ('formula': the\n"
+                   "language in which models are written), explains it.",
     .options = help_options,
     .run = run_help,
 };
@@ -33,6 +35,11 @@ const cli_command *const cli_commands[] = {
     &cli_cmd_help,
 };
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
+
+static const cli_topic topics[] = {
+    {"formula", "the formula language: how to write a model of your own", glint_formula_help},
+};
+#define TOPIC_COUNT (sizeof topics / sizeof topics[0])
 
 static const cli_command *find_command(const char *name)
 {
@@ -57,7 +64,11 @@ static void print_usage(FILE *to)
     for (size_t i = 0; i < cli_command_count; i++)
         fprintf(to, "  %-*s  %s\n", (int)width, cli_commands[i]->name,
                 cli_commands[i]->summary);
-    fputs("\n'glint <command> --help' shows a command's options.\n", to);
+    fputs("\ntopics:\n", to);
+    for (size_t i = 0; i < TOPIC_COUNT; i++)
+        fprintf(to, "  %-*s  %s\n", (int)width, topics[i].name, topics[i].summary);
+    fputs("\n'glint <command> --help' shows a command's options, 'glint help TOPIC' a\n"
+          "topic.\n", to);
 }
 
 /* "PREFIX: unknown command 'NAME' (commands: ...)" on stderr; returns 2. */
@@ -89,6 +100,11 @@ static int run_help(const cli_command *cmd, int argc, char **argv)
         print_usage(stdout);
         return CLI_EXIT_OK;
     }
+    for (size_t i = 0; i < TOPIC_COUNT; i++)
+        if (strcmp(topics[i].name, topic) == 0) {
+            fputs(topics[i].text(), stdout);
+            return CLI_EXIT_OK;
+        }
     const cli_command *c = find_command(topic);
     if (!c)
         return unknown_command("glint help", topic);

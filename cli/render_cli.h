@@ -10,7 +10,8 @@
 enum cli_render_option {
     OPT_MODEL = 1, OPT_N, OPT_OUTPUT, OPT_SIZE, OPT_CAMERA, OPT_FOV, OPT_LIGHT, OPT_DIFFUSE,
     OPT_SPECULAR, OPT_AMBIENT, OPT_GEOMETRY, OPT_NORMALIZE, OPT_SSAA, OPT_THREADS, OPT_PFM,
-    OPT_FORMAT /* compare only */
+    OPT_FORMAT, /* compare only */
+    OPT_PARAM, OPT_MODELS
 };
 
 /* The option rows both commands take (everything but -m and -o). */
@@ -54,16 +55,17 @@ void cli_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int h
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     const char *png, const char *pfm);
 
-/* Renders the scene once per model of models (phong first), writes the
- * sheet to output and the metrics: into table when it is not NULL (the
- * caller prints and frees it, its cells formatted for `format`), else on
- * stdout. Returns 0 or the exit status after printing why. */
+/* Renders the scene once per model of models (models[0] is the reference
+ * every error map is against), writes the sheet to output and the
+ * metrics: into table when it is not NULL (the caller prints and frees
+ * it, its cells formatted for `format`), else on stdout. Returns 0 or the
+ * exit status after printing why. */
 int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
-                const cli_models *models, const char *output, cli_format format,
-                cli_table *table, glint_image_diff *diffs_out);
+                const glint_model *const *models, size_t count, const char *output,
+                cli_format format, cli_table *table, glint_image_diff *diffs_out);
 /* compare's table: a row per model (psnr_db inf for phong itself). Returns
  * 0, or -1 when out of memory. */
-int cli_compare_table(const cli_models *models, const glint_image_diff *diff, cli_format format,
-                      cli_table *t);
+int cli_compare_table(const glint_model *const *models, size_t count,
+                      const glint_image_diff *diff, cli_format format, cli_table *t);
 
 #endif

@@ -9,6 +9,7 @@ function(glint_unit_test name label)
   set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
 
+glint_unit_test(test_formula lobe)
 glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_batch_fast lobe)
@@ -55,7 +56,7 @@ target_link_libraries(test_ulp PRIVATE glint_static)
 foreach(n 1 2 5 10 50 100 1000)
   add_test(NAME ulp_n${n} COMMAND test_ulp ${n})
   set_tests_properties(ulp_n${n} PROPERTIES LABELS "lobe;ulp" TIMEOUT 1800
-    ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16")
+    ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16;GLINT_TEST_FORMULA_STRIDE=64")
 endforeach()
 
 # The fast forms, the same way: every float in [0, 1] at each level with fast

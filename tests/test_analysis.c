@@ -41,13 +41,27 @@ static long double ref_schlick2(long double c, long double n)
 {
     return c / (n - n * c + c + 0.5L * n * (n - 1) * (1 - c) * (1 - c));
 }
+static long double ref_ue4(long double c, long double n) { return expl((n + 0.775L) * (c - 1)); }
+static long double ref_lyon(long double c, long double n)
+{
+    long double x = 1 - n / 4 * (1 - c);
+    x = x > 0 ? x : 0;
+    return x * x * x * x;
+}
+static long double ref_kuijk_blake(long double c, long double n)
+{
+    long double g = acosl(c);
+    long double a = (n + 5.6L) / (n * (0.09L * n + 5.2L)), b = (n + 65) / (5 * n + 31.7L);
+    return g < a ? 1 - g * g / (a * b) : g < b ? (g - b) * (g - b) / (b * (b - a)) : 0;
+}
 
 static const struct {
     const char *name;
     ref_fn f;
 } ref_models[] = {
-    {"phong", ref_phong},     {"schlick", ref_schlick}, {"schlick-mod", ref_schlick_mod},
-    {"sg", ref_sg},           {"schlick2", ref_schlick2},
+    {"phong", ref_phong},      {"schlick", ref_schlick}, {"schlick-mod", ref_schlick_mod},
+    {"sg", ref_sg},            {"schlick2", ref_schlick2}, {"ue4-mobile", ref_ue4},
+    {"lyon", ref_lyon},        {"kuijk-blake", ref_kuijk_blake},
 };
 
 static ref_fn ref_for(const char *name)
@@ -162,8 +176,10 @@ static void brute_force_matches(void **state)
 {
     (void)state;
     const double ns[] = {0.5, 2, 10, 100, 1000};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *model = glint_model_get((glint_model_id)id);
+    for (size_t r = 0; r < glint_model_count(); r++) {
+        const glint_model *model = glint_model_at(r);
+        if (model->flags & GLINT_MODEL_FAMILY)
+            continue; /* their published values are rows */
         ref_fn f = ref_for(model->name);
         if (!f) {
             print_error("model %s has no reference formula in this test\n", model->name);
@@ -183,7 +199,7 @@ static void brute_force_matches(void **state)
             long double energy = (n + 1) * ref_integral(f, n, 0, cz, ce);
 
             glint_metrics m;
-            assert_int_equal(glint_metrics_compute(model->id, (double)n, &m, NULL), GLINT_OK);
+            assert_int_equal(glint_metrics_compute(model, (double)n, &m, NULL), GLINT_OK);
             char what[96];
 #define CHECK(field, want)                                                                  \
     snprintf(what, sizeof what, "%s n=%g %s", model->name, (double)n, #field);              \
@@ -207,7 +223,7 @@ static void schlick_at_n1_is_exact(void **state)
 {
     (void)state;
     glint_metrics m;
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, 1.0, &m, NULL), GLINT_OK);
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SCHLICK), 1.0, &m, NULL), GLINT_OK);
     /* c / (1 - c + c) = c: exact up to the rounding of 1 - c. */
     check_near("epi_max_rel", m.epi_max_rel, 0.0, 0.0, 1e-15);
     check_near("att_max_abs", m.att_max_abs, 0.0, 0.0, 1e-15);
@@ -227,11 +243,11 @@ static void schlick_epicenter_limit(void **state)
      * (1 + x) e^(-x)... is largest at its end x = -ln 0.6. */
     double limit = 1.0 / (0.6 * (1.0 - log(0.6))) - 1.0;
     glint_metrics m;
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, 1e5, &m, NULL), GLINT_OK);
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SCHLICK), 1e5, &m, NULL), GLINT_OK);
     check_near("schlick epi_max_rel at n = 1e5", m.epi_max_rel, limit, 0.0, 1e-4);
     /* At the largest exponent the metrics take, within 1e-6 of the limit
      * (its distance from it, about 1/n of it, is far smaller). */
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, GLINT_ANALYSIS_MAX_EXPONENT, &m,
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SCHLICK), GLINT_ANALYSIS_MAX_EXPONENT, &m,
                                            NULL),
                      GLINT_OK);
     check_near("schlick epi_max_rel at the largest n", m.epi_max_rel, limit, 1e-6, 0.0);
@@ -242,19 +258,19 @@ static void exponents_outside_the_range_are_refused(void **state)
     (void)state;
     glint_metrics m;
     glint_error err;
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, GLINT_ANALYSIS_MIN_EXPONENT, &m, &err),
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), GLINT_ANALYSIS_MIN_EXPONENT, &m, &err),
                      GLINT_OK);
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, GLINT_ANALYSIS_MIN_EXPONENT * 0.99, &m,
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), GLINT_ANALYSIS_MIN_EXPONENT * 0.99, &m,
                                            &err),
                      GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "below"));
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, GLINT_ANALYSIS_MAX_EXPONENT * 1.01, &m,
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), GLINT_ANALYSIS_MAX_EXPONENT * 1.01, &m,
                                            &err),
                      GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "above"));
     /* At the smallest n every zone still has its own values: sg's
      * e^(n(c - 1)) is largest at c = 0, where cos^n is 0. */
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 0.01, &m, &err), GLINT_OK);
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), 0.01, &m, &err), GLINT_OK);
     check_near("sg max_abs at n = 0.01", m.max_abs, exp(-0.01), 1e-12, 0.0);
     check_near("sg tail_max at n = 0.01", m.tail_max, exp(-0.01), 1e-12, 0.0);
     check_near("sg epi_max_rel at n = 0.01", m.epi_max_rel,
@@ -269,7 +285,7 @@ static void phong_energy_and_widths(void **state)
         double n = ns[i];
         glint_metrics m;
         char what[64];
-        assert_int_equal(glint_metrics_compute(GLINT_MODEL_PHONG, n, &m, NULL), GLINT_OK);
+        assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_PHONG), n, &m, NULL), GLINT_OK);
         snprintf(what, sizeof what, "phong n=%g energy", n);
         check_near(what, m.energy_ratio, 1.0, 1e-9, 0.0);
         snprintf(what, sizeof what, "phong n=%g half width", n);
@@ -290,7 +306,7 @@ static void sg_energy_closed_form(void **state)
         double n = ns[i];
         glint_metrics m;
         char what[64];
-        assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, n, &m, NULL), GLINT_OK);
+        assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), n, &m, NULL), GLINT_OK);
         snprintf(what, sizeof what, "sg n=%g energy", n);
         check_near(what, m.energy_ratio, (n + 1) * -expm1(-n) / n, 1e-9, 0.0);
     }
@@ -302,13 +318,13 @@ static void sg_never_reaches_the_levels_below_small_n(void **state)
     /* sg at c = 0 is e^-n: above 1/255 for n < ln 255, above 0.5 for
      * n < ln 2, and then the angle is 90 by definition. */
     glint_metrics m;
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 0.5, &m, NULL), GLINT_OK);
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), 0.5, &m, NULL), GLINT_OK);
     check_near("half width", m.half_width_deg, 90.0, 0.0, 0.0);
     check_near("extent", m.extent_deg, 90.0, 0.0, 0.0);
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 5.0, &m, NULL), GLINT_OK);
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), 5.0, &m, NULL), GLINT_OK);
     check_near("extent", m.extent_deg, 90.0, 0.0, 0.0);
     /* n = 1: e^(cos g - 1) = 0.5 at cos g = 1 - ln 2 */
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_SG, 1.0, &m, NULL), GLINT_OK);
+    assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SG), 1.0, &m, NULL), GLINT_OK);
     check_near("half width", m.half_width_deg, acos(1 - log(2)) * 180 / PI_D, 1e-6, 0.0);
 }
 
@@ -333,12 +349,11 @@ static void metrics_reject_bad_input(void **state)
     glint_error err;
     const double bad[] = {0.0, -1.0, NAN, INFINITY};
     for (size_t i = 0; i < 4; i++) {
-        assert_int_equal(glint_metrics_compute(GLINT_MODEL_SCHLICK, bad[i], &m, &err),
+        assert_int_equal(glint_metrics_compute(glint_model_get(GLINT_MODEL_SCHLICK), bad[i], &m, &err),
                          GLINT_ERR_DOMAIN);
         assert_non_null(strstr(err.message, "exponent"));
     }
-    assert_int_equal(glint_metrics_compute(GLINT_MODEL_COUNT, 10, &m, &err),
-                     GLINT_ERR_UNKNOWN_MODEL);
+    assert_int_equal(glint_metrics_compute(NULL, 10, &m, &err), GLINT_ERR_INVALID);
     glint_metric which;
     assert_int_equal(glint_metric_lookup("max_abs", &which, &err), GLINT_OK);
     assert_int_equal(which, GLINT_METRIC_MAX_ABS);
@@ -352,9 +367,9 @@ static void metrics_reject_bad_input(void **state)
 static void sweep_equals_single_computations(void **state)
 {
     (void)state;
-    glint_model_id models[GLINT_MODEL_COUNT];
+    const glint_model *models[GLINT_MODEL_COUNT];
     for (int i = 0; i < GLINT_MODEL_COUNT; i++)
-        models[i] = (glint_model_id)i;
+        models[i] = glint_model_get((glint_model_id)i);
     double n[37];
     size_t count = glint_n_range_log(1, 1000, 12, n, 37);
     assert_int_equal(count, 37);
@@ -375,15 +390,15 @@ static void sweep_equals_single_computations(void **state)
 static void sweep_rejects_bad_input(void **state)
 {
     (void)state;
-    glint_model_id models[2] = {GLINT_MODEL_SCHLICK, GLINT_MODEL_SG};
+    const glint_model *models[2] = {glint_model_find("schlick"), glint_model_find("sg")};
     double n[3] = {1, -2, 3};
     glint_metrics out[6];
     glint_error err;
     glint_sweep_desc d = {.models = models, .model_count = 2, .n = n, .n_count = 3};
     assert_int_equal(glint_sweep(&d, out, &err), GLINT_ERR_DOMAIN);
     n[1] = 2;
-    models[1] = GLINT_MODEL_COUNT;
-    assert_int_equal(glint_sweep(&d, out, &err), GLINT_ERR_UNKNOWN_MODEL);
+    models[1] = NULL;
+    assert_int_equal(glint_sweep(&d, out, &err), GLINT_ERR_INVALID);
 }
 
 static void exponent_ranges(void **state)
@@ -415,58 +430,130 @@ static void exponent_ranges(void **state)
     assert_int_equal(glint_n_range_log(-1, 10, 3, v, 16), 0);
 }
 
-/* ---- fitting ---- */
+/* ---- models that are not finite ---- */
 
-typedef struct fam_at {
-    const glint_family *fam;
-    double p;
-} fam_at;
-
-static double fam_curve(double c, double n, const void *ctx)
+static glint_model *parse(const char *spec)
 {
-    const fam_at *fa = ctx;
-    return glint_family_eval(fa->fam, c, n, fa->p);
+    glint_model *m;
+    glint_error err;
+    if (glint_model_parse(spec, &m, &err) != GLINT_OK) {
+        print_error("%s\n", err.message);
+        fail();
+    }
+    return m;
 }
 
-static double metric_at(const glint_family *fam, double n, glint_metric metric, double p)
+static void a_lobe_that_is_not_finite_is_refused_with_where(void **state)
 {
-    fam_at fa = {fam, p};
-    glint_metrics m;
-    assert_int_equal(glint_metrics_compute_curve(fam_curve, &fa, n, &m, NULL), GLINT_OK);
-    return glint_metrics_value(&m, metric);
+    (void)state;
+    /* inf at c = 1, and NaN (0 / 0) at c = 0 */
+    static const struct {
+        const char *spec;
+        double c;
+    } bad[] = {{"c / (n (1 - c))", 1.0}, {"(c - 0.5) / (c - 0.5)", 0.5}, {"c / c", 0.0}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        glint_model *m = parse(bad[i].spec);
+        glint_metrics out;
+        glint_error err;
+        assert_int_equal(glint_metrics_compute(m, 10, &out, &err), GLINT_ERR_NOT_FINITE);
+        char where[64];
+        snprintf(where, sizeof where, "at c = %.17g", bad[i].c);
+        if (!strstr(err.message, m->name) || !strstr(err.message, "n = 10") ||
+            !strstr(err.message, where)) {
+            print_error("%s: '%s' (want '%s')\n", bad[i].spec, err.message, where);
+            fail();
+        }
+        /* a sweep fails with the first (model, n) in order that fails */
+        const glint_model *models[2] = {glint_model_find("schlick"), m};
+        double n[3] = {2, 5, 7};
+        glint_metrics many[6];
+        glint_sweep_desc d = {.models = models, .model_count = 2, .n = n, .n_count = 3};
+        assert_int_equal(glint_sweep(&d, many, &err), GLINT_ERR_NOT_FINITE);
+        assert_non_null(strstr(err.message, "n = 2 "));
+        glint_model_free(m);
+    }
+}
+
+/* A formula of a table row's function gives the row's metrics: the one
+ * code path sees no difference between the kernel and the formula. */
+static void a_typed_formula_measures_as_its_row(void **state)
+{
+    (void)state;
+    glint_model *typed = parse("mine = c / (0.5 n (1 - c^2) + n - n c + c)");
+    const glint_model *row = glint_model_find("schlick-mod");
+    const glint_model *family = glint_model_find("schlick-mod-k");
+    for (double n = 1; n <= 1000; n *= 10) {
+        glint_metrics a, b, k;
+        assert_int_equal(glint_metrics_compute(typed, n, &a, NULL), GLINT_OK);
+        assert_int_equal(glint_metrics_compute(row, n, &b, NULL), GLINT_OK);
+        assert_int_equal(glint_metrics_compute(family, n, &k, NULL), GLINT_OK);
+        for (int i = 0; i < GLINT_METRIC_COUNT; i++) {
+            double va = glint_metrics_value(&a, (glint_metric)i);
+            double vb = glint_metrics_value(&b, (glint_metric)i);
+            double vk = glint_metrics_value(&k, (glint_metric)i);
+            check_near(glint_metric_name((glint_metric)i), va, vb, 1e-9, 1e-15);
+            check_near(glint_metric_name((glint_metric)i), vk, vb, 1e-9, 1e-15);
+        }
+    }
+    glint_model_free(typed);
+}
+
+/* ---- fitting ---- */
+
+/* The metric of model m with its parameter `name` at p. */
+static double metric_at(const glint_model *m, double n, glint_metric metric, const char *name,
+                        double p)
+{
+    glint_model *copy;
+    assert_int_equal(glint_model_copy(m, &copy, NULL), GLINT_OK);
+    assert_int_equal(glint_model_set_param(copy, name, p, NULL), GLINT_OK);
+    glint_metrics out;
+    assert_int_equal(glint_metrics_compute(copy, n, &out, NULL), GLINT_OK);
+    glint_model_free(copy);
+    return glint_metrics_value(&out, metric);
+}
+
+static glint_fit_result fit1(const glint_model *m, double n, glint_metric metric)
+{
+    glint_fit_desc d = {.model = m, .n = n, .metric = metric};
+    glint_fit_result r;
+    glint_error err;
+    if (glint_fit(&d, &r, &err) != GLINT_OK) {
+        print_error("%s n=%g: %s\n", m->name, n, err.message);
+        fail();
+    }
+    assert_int_equal(r.count, 1);
+    return r;
 }
 
 static void fit_is_a_local_minimum(void **state)
 {
     (void)state;
-    const char *families[] = {"schlick-mod-k", "sg-a", "scaled:schlick", "scaled:schlick-mod",
-                              "scaled:sg", "scaled:schlick2"};
+    const char *models[] = {"schlick-mod-k", "sg-a", "scaled:schlick", "scaled:schlick-mod",
+                            "scaled:sg", "scaled:schlick2"};
     const glint_metric metrics[] = {GLINT_METRIC_MAX_ABS, GLINT_METRIC_RMS,
                                     GLINT_METRIC_ATT_MAX_ABS};
     const double ns[] = {10, 100};
-    for (size_t f = 0; f < sizeof families / sizeof families[0]; f++)
+    for (size_t f = 0; f < sizeof models / sizeof models[0]; f++) {
+        glint_model *m = parse(models[f]);
+        const char *p = m->params[0].name;
         for (size_t k = 0; k < sizeof metrics / sizeof metrics[0]; k++)
             for (size_t j = 0; j < 2; j++) {
-                glint_family fam;
-                glint_fit_result r;
-                glint_error err;
-                assert_int_equal(glint_family_parse(families[f], &fam, &err), GLINT_OK);
-                if (glint_fit(&fam, ns[j], metrics[k], &r, &err) != GLINT_OK) {
-                    print_error("%s: %s\n", families[f], err.message);
-                    fail();
-                }
-                double here = metric_at(&fam, ns[j], metrics[k], r.param);
-                double up = metric_at(&fam, ns[j], metrics[k], r.param * 1.01);
-                double down = metric_at(&fam, ns[j], metrics[k], r.param * 0.99);
+                glint_fit_result r = fit1(m, ns[j], metrics[k]);
+                double here = metric_at(m, ns[j], metrics[k], p, r.param[0]);
+                double up = metric_at(m, ns[j], metrics[k], p, r.param[0] * 1.01);
+                double down = metric_at(m, ns[j], metrics[k], p, r.param[0] * 0.99);
                 if (!(here <= up && here <= down && r.value <= r.published_value)) {
                     print_error("%s %s n=%g: p=%.9g gives %.9g; 1.01 p %.9g, 0.99 p %.9g, "
                                 "published %.9g\n",
-                                families[f], glint_metric_name(metrics[k]), ns[j], r.param,
+                                models[f], glint_metric_name(metrics[k]), ns[j], r.param[0],
                                 here, up, down, r.published_value);
                     fail();
                 }
                 assert_true(r.value == here);
             }
+        glint_model_free(m);
+    }
 }
 
 /* The bracket is found, not assumed: Schlick's function needs a much larger
@@ -474,20 +561,19 @@ static void fit_is_a_local_minimum(void **state)
 static void fit_finds_a_distant_optimum(void **state)
 {
     (void)state;
-    glint_family fam;
-    glint_fit_result r;
-    assert_int_equal(glint_family_parse("scaled:schlick", &fam, NULL), GLINT_OK);
-    assert_int_equal(glint_fit(&fam, 50, GLINT_METRIC_MAX_ABS, &r, NULL), GLINT_OK);
+    glint_model *m = parse("scaled:schlick");
+    glint_fit_result r = fit1(m, 50, GLINT_METRIC_MAX_ABS);
     double best = INFINITY;
     for (double s = 0.5; s <= 4.0; s += 0.02) {
-        double v = metric_at(&fam, 50, GLINT_METRIC_MAX_ABS, s);
+        double v = metric_at(m, 50, GLINT_METRIC_MAX_ABS, "s", s);
         best = v < best ? v : best;
     }
     if (!(r.value <= best + 1e-12)) {
-        print_error("fit %.9g at s = %.9g; a grid point gives %.9g\n", r.value, r.param, best);
+        print_error("fit %.9g at s = %.9g; a grid point gives %.9g\n", r.value, r.param[0], best);
         fail();
     }
-    assert_true(fabs(r.param - 1.0) > 0.2);
+    assert_true(fabs(r.param[0] - 1.0) > 0.2);
+    glint_model_free(m);
 }
 
 /* rms of exp(-(n + a) t) against (1 - t)^n, by Simpson in long double. */
@@ -512,6 +598,7 @@ static void fit_sg_a_rms_matches_exhaustive_search(void **state)
 {
     (void)state;
     const double ns[] = {10, 100};
+    const glint_model *sga = glint_model_find("sg-a");
     for (size_t j = 0; j < 2; j++) {
         long double n = ns[j], lo = -2, hi = 4, step = 0.01L, best_a = 0;
         for (int pass = 0; pass < 3; pass++) {
@@ -527,16 +614,13 @@ static void fit_sg_a_rms_matches_exhaustive_search(void **state)
             hi = best_a + step;
             step /= 50;
         }
-        glint_family fam;
-        glint_fit_result r;
-        assert_int_equal(glint_family_parse("sg-a", &fam, NULL), GLINT_OK);
-        assert_int_equal(glint_fit(&fam, ns[j], GLINT_METRIC_RMS, &r, NULL), GLINT_OK);
+        glint_fit_result r = fit1(sga, ns[j], GLINT_METRIC_RMS);
         char what[48];
         snprintf(what, sizeof what, "sg-a rms optimum at n=%g", ns[j]);
-        check_near(what, r.param, (double)best_a, 0.0, 2e-4);
+        check_near(what, r.param[0], (double)best_a, 0.0, 2e-4);
         check_near("rms there", r.value, (double)sg_a_rms(n, best_a), 1e-5, 0.0);
         check_near("rms at 0.775", r.published_value, (double)sg_a_rms(n, 0.775L), 1e-6, 0.0);
-        assert_true(r.published_param == 0.775);
+        assert_true(r.published_param[0] == 0.775);
     }
 }
 
@@ -545,30 +629,26 @@ static void fit_shape_metric_matches_reference(void **state)
     (void)state;
     /* sg(c; s n) has half width where s n (1 - c) = ln 2, cos^n where
      * c = 0.5^(1/n). */
-    glint_family fam;
-    assert_int_equal(glint_family_parse("scaled:sg", &fam, NULL), GLINT_OK);
+    glint_model *m = parse("scaled:sg");
     const double ns[] = {1, 10, 1000};
     for (size_t j = 0; j < 3; j++) {
         double n = ns[j];
-        glint_fit_result r;
-        assert_int_equal(glint_fit(&fam, n, GLINT_METRIC_HALF_WIDTH_DEG, &r, NULL), GLINT_OK);
-        check_near("scale for equal half widths", r.param, log(2) / (n * (1 - pow(0.5, 1 / n))),
-                   1e-6, 0.0);
+        glint_fit_result r = fit1(m, n, GLINT_METRIC_HALF_WIDTH_DEG);
+        check_near("scale for equal half widths", r.param[0],
+                   log(2) / (n * (1 - pow(0.5, 1 / n))), 1e-6, 0.0);
         check_near("the half width itself", r.value, acos(pow(0.5, 1 / n)) * 180 / PI_D, 1e-6,
                    0.0);
     }
+    glint_model_free(m);
 }
 
 static void fit_minimum_on_the_bound(void **state)
 {
     (void)state;
     /* At n = 1, k = 0 is Schlick's function, which is then exactly c. */
-    glint_family fam;
-    glint_fit_result r;
-    assert_int_equal(glint_family_parse("schlick-mod-k", &fam, NULL), GLINT_OK);
-    assert_int_equal(glint_fit(&fam, 1, GLINT_METRIC_EPI_MAX_REL, &r, NULL), GLINT_OK);
+    glint_fit_result r = fit1(glint_model_find("schlick-mod-k"), 1, GLINT_METRIC_EPI_MAX_REL);
     assert_true(r.at_bound);
-    check_near("k", r.param, 0.0, 0.0, 1e-9);
+    check_near("k", r.param[0], 0.0, 0.0, 1e-9);
     check_near("value", r.value, 0.0, 0.0, 1e-12);
 }
 
@@ -576,48 +656,110 @@ static void fit_reports_no_minimum(void **state)
 {
     (void)state;
     /* A larger k darkens every angle, so the leaked tail only shrinks. */
-    glint_family fam;
+    glint_fit_desc d = {.model = glint_model_find("schlick-mod-k"), .n = 50,
+                        .metric = GLINT_METRIC_TAIL_MAX};
     glint_fit_result r;
     glint_error err;
-    assert_int_equal(glint_family_parse("schlick-mod-k", &fam, NULL), GLINT_OK);
-    assert_int_equal(glint_fit(&fam, 50, GLINT_METRIC_TAIL_MAX, &r, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "tail_max"));
 }
 
-static void families_parse_and_evaluate(void **state)
+/* The typed formula and the table's family are one code path: the same
+ * optimum to the digits a fit has. */
+static void fit_of_a_typed_family_equals_the_rows(void **state)
 {
     (void)state;
-    glint_family fam;
-    glint_error err;
-    char name[32];
-    assert_int_equal(glint_family_parse("scaled:schlick2", &fam, &err), GLINT_OK);
-    assert_string_equal(glint_family_name(&fam, name, sizeof name), "scaled:schlick2");
-    assert_string_equal(glint_family_param_name(&fam), "s");
-    check_near("scaled eval", glint_family_eval(&fam, 0.9, 10, 2),
-               glint_schlick2_f64(0.9, 20), 0, 0);
-    assert_int_equal(glint_family_parse("scaled:nope", &fam, &err), GLINT_ERR_INVALID);
-    assert_non_null(strstr(err.message, "nope"));
-    assert_int_equal(glint_family_parse("schlick-k", &fam, &err), GLINT_ERR_INVALID);
-    assert_non_null(strstr(err.message, "sg-a"));
+    glint_model *typed = parse("kmod = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5");
+    glint_fit_result a = fit1(typed, 100, GLINT_METRIC_MAX_ABS);
+    glint_fit_result b = fit1(glint_model_find("schlick-mod-k"), 100, GLINT_METRIC_MAX_ABS);
+    check_near("k", a.param[0], b.param[0], 1e-6, 0.0);
+    check_near("max_abs", a.value, b.value, 1e-9, 0.0);
+    check_near("k = 0.437", a.param[0], 0.437, 0.0, 5e-4);
+    glint_model_free(typed);
+}
 
-    assert_int_equal(glint_family_parse("schlick-mod-k", &fam, &err), GLINT_OK);
-    assert_true(glint_family_published(&fam) == 0.5);
-    for (double c = 0; c <= 1; c += 0.125) { /* k = 0.5 is the table's schlick-mod */
-        double want = c / (0.5 * 37 * (1 - c * c) + 37 - 37 * c + c);
-        check_near("k = 0.5", glint_family_eval(&fam, c, 37, 0.5), want, 1e-14, 1e-300);
-        check_near("k = 0 is schlick", glint_family_eval(&fam, c, 37, 0), glint_schlick_f64(c, 37),
-                   1e-15, 0);
+/* Two parameters at once, where the optimum is known: c^(p n + q) is cos^n
+ * itself wherever p n + q = n (a line of optima). */
+static void fit_of_two_parameters_finds_the_known_optimum(void **state)
+{
+    (void)state;
+    if (!glint_fit_has_multi()) {
+        print_message("SKIPPED: this build has no NLopt\n");
+        fail(); /* the tests are built with NLopt: scripts/deps.sh installs it */
     }
-    assert_true(glint_family_eval(&fam, -0.5, 10, 0.5) == 0.0);
-    assert_true(isnan(glint_family_eval(&fam, NAN, 10, 0.5)));
-    assert_false(glint_family_param_ok(&fam, 10, -0.1));
+    glint_model *m = parse("c^(p n + q) ; p = 1.3, q = 0.5");
+    glint_fit_desc d = {.model = m, .n = 40, .metric = GLINT_METRIC_MAX_ABS};
+    glint_fit_result r;
+    glint_error err;
+    if (glint_fit(&d, &r, &err) != GLINT_OK) {
+        print_error("%s\n", err.message);
+        fail();
+    }
+    assert_int_equal(r.count, 2);
+    check_near("p n + q", r.param[0] * 40 + r.param[1], 40.0, 1e-5, 0.0);
+    check_near("max_abs", r.value, 0.0, 0.0, 1e-5);
+    assert_true(r.published_param[0] == 1.3 && r.published_param[1] == 0.5);
+    glint_model_free(m);
+}
 
-    assert_int_equal(glint_family_parse("sg-a", &fam, &err), GLINT_OK);
-    assert_true(glint_family_published(&fam) == 0.775);
-    check_near("sg-a", glint_family_eval(&fam, 0.8, 10, 0.775), exp(10.775 * (0.8 - 1)), 1e-15,
-               0);
-    assert_false(glint_family_param_ok(&fam, 10, -10));
-    assert_true(glint_family_param_ok(&fam, 10, -9.5));
+/* Two parameters with an optimum nothing gives in closed form: no point of
+ * a grid around it is better, and it is a local minimum. */
+static void fit_of_two_parameters_beats_a_grid(void **state)
+{
+    (void)state;
+    glint_model *m = parse("exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775");
+    glint_fit_desc d = {.model = m, .n = 50, .metric = GLINT_METRIC_RMS};
+    glint_fit_result r;
+    assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);
+    glint_model *copy;
+    assert_int_equal(glint_model_copy(m, &copy, NULL), GLINT_OK);
+    for (double s = 0.7; s <= 1.3; s += 0.1)
+        for (double a = -5; a <= 5; a += 1) {
+            glint_metrics out;
+            glint_model_set_param(copy, "s", s, NULL);
+            glint_model_set_param(copy, "a", a, NULL);
+            assert_int_equal(glint_metrics_compute(copy, 50, &out, NULL), GLINT_OK);
+            assert_true(r.value <= out.rms);
+        }
+    for (int k = 0; k < 4; k++) {
+        glint_metrics out;
+        glint_model_set_param(copy, "s", r.param[0] * (k & 1 ? 1.001 : 0.999), NULL);
+        glint_model_set_param(copy, "a", r.param[1] + (k & 2 ? 0.01 : -0.01), NULL);
+        assert_int_equal(glint_metrics_compute(copy, 50, &out, NULL), GLINT_OK);
+        assert_true(r.value <= out.rms);
+    }
+    glint_model_free(copy);
+    glint_model_free(m);
+}
+
+/* Fitting a subset keeps the others: pow-trunc's a at m = 4 (Guardado and
+ * Beaudoin's minimax), against a fine search over a. */
+static void fit_of_one_parameter_of_several(void **state)
+{
+    (void)state;
+    const glint_model *p = glint_model_find("pow-trunc");
+    const char *which[] = {"a"};
+    glint_fit_desc d = {.model = p, .n = 100, .metric = GLINT_METRIC_MAX_ABS, .params = which,
+                        .param_count = 1};
+    glint_fit_result r;
+    assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);
+    assert_int_equal(r.count, 1);
+    assert_int_equal(r.index[0], 1);
+    assert_true(r.published_param[0] == 25); /* Lyon's n / m */
+    double best = INFINITY;
+    for (double a = 15; a <= 35; a += 0.05) {
+        double v = metric_at(p, 100, GLINT_METRIC_MAX_ABS, "a", a);
+        best = v < best ? v : best;
+    }
+    assert_true(r.value <= best + 1e-12);
+    const char *bad[] = {"z"};
+    d.params = bad;
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "'z'"));
+    glint_fit_desc none = {.model = glint_model_find("schlick"), .n = 10,
+                           .metric = GLINT_METRIC_MAX_ABS};
+    assert_int_equal(glint_fit(&none, &r, &err), GLINT_ERR_INVALID);
 }
 
 int main(void)
@@ -635,13 +777,18 @@ int main(void)
         cmocka_unit_test(sweep_equals_single_computations),
         cmocka_unit_test(sweep_rejects_bad_input),
         cmocka_unit_test(exponent_ranges),
-        cmocka_unit_test(families_parse_and_evaluate),
+        cmocka_unit_test(a_lobe_that_is_not_finite_is_refused_with_where),
+        cmocka_unit_test(a_typed_formula_measures_as_its_row),
         cmocka_unit_test(fit_is_a_local_minimum),
         cmocka_unit_test(fit_finds_a_distant_optimum),
         cmocka_unit_test(fit_sg_a_rms_matches_exhaustive_search),
         cmocka_unit_test(fit_shape_metric_matches_reference),
         cmocka_unit_test(fit_minimum_on_the_bound),
         cmocka_unit_test(fit_reports_no_minimum),
+        cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),
+        cmocka_unit_test(fit_of_two_parameters_finds_the_known_optimum),
+        cmocka_unit_test(fit_of_two_parameters_beats_a_grid),
+        cmocka_unit_test(fit_of_one_parameter_of_several),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,8 +1,10 @@
-/* The batch functions against the scalar f32 functions: every SIMD level
- * this machine supports and the portable one, every count 0..67, inputs and
- * outputs offset by 0..15 floats, in place, and with no write outside the
- * output range. The levels are specified to give identical bits, so the
- * comparison is exact (stricter than the documented bound). */
+/* The batch functions against the scalar f32 functions: every row of the
+ * table and formulas of every kind, every SIMD level this machine supports
+ * and the portable one, every count 0..67 (and counts across the formula
+ * blocks), inputs and outputs offset by 0..15 floats, in place, and with no
+ * write outside the output range. The levels are specified to give
+ * identical bits, so the comparison is exact (stricter than the documented
+ * bound). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,6 +16,53 @@
 
 #include "glint/lobe.h"
 #include "testutil.h"
+
+/* Formulas with every operation, uniform and varying operands in every
+ * position, fused pairs, selects, whole powers and functions. */
+static const char *const formulas[] = {
+    "c / (n - n c + c)",
+    "c^n",
+    "mine = c / (k n (1 - c^2) + n - n c + c) ; k = 0.37",
+    "c < 0.5 ? c^3 : sqrt(c) - 0.5 (1 - c) / n",
+    "clamp(2 c - 0.5, 0, 1)^2 + min(c, 0.25) - max(0.1, c^2) / (1 + n)",
+    "exp2(-n (1 - c)) * abs(c - 0.5) + log(1 + c) - log2(2 - c) / (n + 1)",
+    "pow(c, a) / (1 + (a - 1) (1 - c)) ; a = n / 2",
+    "acos(c) <= 0.3 ? 1 - acos(c) : (c >= 0.9 ? 0.5 : 0.25 c)",
+    "c > 0.7",
+    "1 / (1 + n (1 / c - 1))",
+    "-(c - 2) (c + 1) / 2 - 0.5 c^-2 / (n + c^-1)",
+    "(((c + 1) * (c + 2)) - ((c + 3) * (c + 4))) / ((c + 5) - n) + c^7 - c^31",
+};
+#define FORMULA_COUNT (sizeof formulas / sizeof formulas[0])
+static glint_model *parsed[FORMULA_COUNT];
+
+static int setup(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < FORMULA_COUNT; i++) {
+        glint_error err;
+        if (glint_model_parse(formulas[i], &parsed[i], &err) != GLINT_OK) {
+            print_error("%s\n", err.message);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < FORMULA_COUNT; i++)
+        glint_model_free(parsed[i]);
+    return 0;
+}
+
+/* The models under test: every row, then every formula. */
+static size_t model_count(void) { return glint_model_count() + FORMULA_COUNT; }
+static const glint_model *model(size_t i)
+{
+    return i < glint_model_count() ? glint_model_at(i) : parsed[i - glint_model_count()];
+}
 
 #define MAX_COUNT 67
 #define MAX_OFFSET 15
@@ -59,10 +108,10 @@ static void check_level(glint_simd level, const glint_model *m, float n)
             for (size_t i = 0; i < sizeof out / sizeof out[0]; i++)
                 out[i] = sentinel;
             float *dst = out + GUARD + out_off;
-            assert_int_equal(glint_lobe_batch_simd(level, m->id, in + in_off, n, dst, count),
+            assert_int_equal(glint_model_batch_simd(level, m, in + in_off, n, dst, count),
                              GLINT_OK);
             for (size_t i = 0; i < count; i++) {
-                float want = m->f32(in[in_off + i], n);
+                float want = m->f32(m, in[in_off + i], n);
                 if (!same_bits(dst[i], want))
                     fail_msg("%s %s n=%g count=%zu offset=%zu: [%zu] c=%.9g gives %.9g, "
                              "scalar %.9g",
@@ -86,10 +135,9 @@ static void every_level_equals_scalar_for_every_count_and_offset(void **state)
         if (!glint_simd_supported((glint_simd)level))
             continue;
         levels++;
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+        for (size_t k = 0; k < model_count(); k++)
             for (size_t j = 0; j < sizeof exponents / sizeof exponents[0]; j++)
-                check_level((glint_simd)level, glint_model_get((glint_model_id)id),
-                            exponents[j]);
+                check_level((glint_simd)level, model(k), exponents[j]);
     }
     print_message("checked %d SIMD levels (best here: %s)\n", levels,
                   glint_simd_name(glint_simd_best()));
@@ -102,15 +150,57 @@ static void in_place_gives_the_same_as_out_of_place(void **state)
     for (int level = 0; level < GLINT_SIMD_COUNT; level++) {
         if (!glint_simd_supported((glint_simd)level))
             continue;
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+        for (size_t k = 0; k < model_count(); k++) {
             float a[53], b[53];
             for (int i = 0; i < 53; i++)
                 a[i] = b[i] = random_cos();
             float want[53];
-            glint_lobe_batch_simd((glint_simd)level, (glint_model_id)id, a, 20.0f, want, 53);
-            glint_lobe_batch_simd((glint_simd)level, (glint_model_id)id, b, 20.0f, b, 53);
+            glint_model_batch_simd((glint_simd)level, model(k), a, 20.0f, want, 53);
+            glint_model_batch_simd((glint_simd)level, model(k), b, 20.0f, b, 53);
             for (int i = 0; i < 53; i++)
                 assert_true(same_bits(b[i], want[i]));
+        }
+    }
+}
+
+/* Counts past a formula's block (512 floats at most), at odd offsets: every
+ * element as the scalar form gives it. */
+static void formulas_cross_their_blocks(void **state)
+{
+    (void)state;
+    enum { N = 2203 };
+    static float in[N + 3], out[N + 3];
+    for (size_t i = 0; i < N + 3; i++)
+        in[i] = random_cos();
+    for (int level = 0; level < GLINT_SIMD_COUNT; level++) {
+        if (!glint_simd_supported((glint_simd)level))
+            continue;
+        for (size_t k = glint_model_count(); k < model_count(); k++) {
+            const glint_model *m = model(k);
+            assert_int_equal(glint_model_batch_simd((glint_simd)level, m, in + 3, 9.0f, out + 1, N),
+                             GLINT_OK);
+            for (size_t i = 0; i < N; i++)
+                if (!same_bits(out[1 + i], m->f32(m, in[3 + i], 9.0f)))
+                    fail_msg("%s %s [%zu]", glint_simd_name((glint_simd)level), m->name, i);
+        }
+    }
+}
+
+/* A formula's f64 batch form is its f64 form, element by element. */
+static void f64_batch_equals_f64(void **state)
+{
+    (void)state;
+    enum { N = 777 };
+    static double in[N], out[N];
+    for (size_t i = 0; i < N; i++)
+        in[i] = (double)random_cos();
+    for (size_t k = 0; k < model_count(); k++) {
+        const glint_model *m = model(k);
+        glint_model_batch_f64(m, in, 13.0, out, N);
+        for (size_t i = 0; i < N; i++) {
+            double want = m->f64(m, in[i], 13.0);
+            if (memcmp(&out[i], &want, sizeof want) != 0 && !(isnan(want) && isnan(out[i])))
+                fail_msg("%s c=%.17g: batch %.17g, f64 %.17g", m->name, in[i], out[i], want);
         }
     }
 }
@@ -126,14 +216,16 @@ static void public_batch_functions_use_the_best_level(void **state)
         in[i] = random_cos();
     for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
         const glint_model *m = glint_model_get((glint_model_id)id);
-        glint_lobe_batch_simd(glint_simd_best(), m->id, in, 33.0f, want, 41);
-        const glint_lobe_batch_fn fns[] = {named[id], m->batch};
-        for (size_t f = 0; f < 2; f++) {
-            memset(got, 0, sizeof got);
-            fns[f](in, 33.0f, got, 41);
-            assert_memory_equal(got, want, sizeof got);
-        }
-        glint_lobe_batch(m->id, in, 33.0f, got, 41);
+        glint_model_batch_simd(glint_simd_best(), m, in, 33.0f, want, 41);
+        memset(got, 0, sizeof got);
+        named[id](in, 33.0f, got, 41);
+        assert_memory_equal(got, want, sizeof got);
+    }
+    for (size_t k = 0; k < model_count(); k++) {
+        const glint_model *m = model(k);
+        glint_model_batch_simd(glint_simd_best(), m, in, 33.0f, want, 41);
+        memset(got, 0, sizeof got);
+        m->batch(m, in, 33.0f, got, 41);
         assert_memory_equal(got, want, sizeof got);
     }
 }
@@ -155,16 +247,16 @@ static void batch_simd_rejects_what_it_cannot_run(void **state)
 {
     (void)state;
     float x = 0.5f, y = 0.0f;
-    assert_int_equal(glint_lobe_batch_simd(GLINT_SIMD_COUNT, GLINT_MODEL_SG, &x, 1.0f, &y, 1),
+    const glint_model *sg = glint_model_find("sg");
+    assert_int_equal(glint_model_batch_simd(GLINT_SIMD_COUNT, sg, &x, 1.0f, &y, 1),
                      GLINT_ERR_UNSUPPORTED);
-    assert_int_equal(
-        glint_lobe_batch_simd(GLINT_SIMD_PORTABLE, GLINT_MODEL_COUNT, &x, 1.0f, &y, 1),
-        GLINT_ERR_UNKNOWN_MODEL);
-    assert_int_equal(glint_lobe_batch_simd(GLINT_SIMD_PORTABLE, GLINT_MODEL_SG, NULL, 1.0f,
-                                           NULL, 1),
+    assert_int_equal(glint_model_batch_simd(GLINT_SIMD_PORTABLE, NULL, &x, 1.0f, &y, 1),
                      GLINT_ERR_INVALID);
-    assert_int_equal(glint_lobe_batch_simd(GLINT_SIMD_PORTABLE, GLINT_MODEL_SG, NULL, 1.0f,
-                                           NULL, 0),
+    assert_int_equal(glint_model_batch_simd(GLINT_SIMD_PORTABLE, sg, NULL, 1.0f, NULL, 1),
+                     GLINT_ERR_INVALID);
+    assert_int_equal(glint_model_batch_simd(GLINT_SIMD_PORTABLE, sg, NULL, 1.0f, NULL, 0),
+                     GLINT_OK);
+    assert_int_equal(glint_model_batch_simd(GLINT_SIMD_PORTABLE, parsed[0], NULL, 1.0f, NULL, 0),
                      GLINT_OK);
     assert_true(y == 0.0f);
 }
@@ -174,9 +266,11 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_level_equals_scalar_for_every_count_and_offset),
         cmocka_unit_test(in_place_gives_the_same_as_out_of_place),
+        cmocka_unit_test(formulas_cross_their_blocks),
+        cmocka_unit_test(f64_batch_equals_f64),
         cmocka_unit_test(public_batch_functions_use_the_best_level),
         cmocka_unit_test(best_level_is_the_highest_supported),
         cmocka_unit_test(batch_simd_rejects_what_it_cannot_run),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -15,6 +15,18 @@
 #include "glint/lobe.h"
 #include "testutil.h"
 
+static void fast_batch(glint_model_id id, const float *c, float n, float *out, size_t count)
+{
+    const glint_model *m = glint_model_get(id);
+    m->batch_fast(m, c, n, out, count);
+}
+
+static float exact_f32(glint_model_id id, float c, float n)
+{
+    const glint_model *m = glint_model_get(id);
+    return m->f32(m, c, n);
+}
+
 #define MAX_COUNT 67
 #define MAX_OFFSET 15
 #define GUARD 8
@@ -28,7 +40,7 @@ static int same_bits(float a, float b) { return memcmp(&a, &b, sizeof a) == 0; }
 static float fast_at(glint_simd level, glint_model_id id, float c, float n)
 {
     float out = 0.0f;
-    assert_int_equal(glint_lobe_batch_fast_simd(level, id, &c, n, &out, 1), GLINT_OK);
+    assert_int_equal(glint_model_batch_fast_simd(level, glint_model_get((glint_model_id)(id)), &c, n, &out, 1), GLINT_OK);
     return out;
 }
 
@@ -61,7 +73,7 @@ static void domain_rules_hold_at_every_level(void **state)
                 assert_true(isnan(fast_at((glint_simd)level, (glint_model_id)id, NAN, n)));
                 assert_true(isnan(fast_at((glint_simd)level, (glint_model_id)id, -NAN, n)));
                 float zero = fast_at((glint_simd)level, (glint_model_id)id, 0.0f, n);
-                float want = glint_lobe_f32((glint_model_id)id, 0.0f, n);
+                float want = exact_f32((glint_model_id)id, 0.0f, n);
                 assert_true(id == GLINT_MODEL_SG ? fabsf(zero - want) <= 2e-7f * want
                                                  : same_bits(zero, 0.0f));
                 /* -0 counts as 0 */
@@ -120,8 +132,7 @@ static void every_count_and_offset_gives_the_single_element_result(void **state)
                     for (size_t i = 0; i < sizeof out / sizeof out[0]; i++)
                         out[i] = sentinel;
                     float *dst = out + GUARD + out_off;
-                    assert_int_equal(glint_lobe_batch_fast_simd((glint_simd)level,
-                                                                (glint_model_id)id,
+                    assert_int_equal(glint_model_batch_fast_simd((glint_simd)level, glint_model_get((glint_model_id)id),
                                                                 in + in_off, 30.0f, dst, count),
                                      GLINT_OK);
                     for (size_t i = 0; i < count; i++) {
@@ -153,9 +164,9 @@ static void in_place_gives_the_same_as_out_of_place(void **state)
             float a[53], want[53];
             for (int i = 0; i < 53; i++)
                 a[i] = some_cos((size_t)i + 1);
-            glint_lobe_batch_fast_simd((glint_simd)level, (glint_model_id)id, a, 20.0f, want,
+            glint_model_batch_fast_simd((glint_simd)level, glint_model_get((glint_model_id)id), a, 20.0f, want,
                                        53);
-            glint_lobe_batch_fast_simd((glint_simd)level, (glint_model_id)id, a, 20.0f, a, 53);
+            glint_model_batch_fast_simd((glint_simd)level, glint_model_get((glint_model_id)id), a, 20.0f, a, 53);
             assert_memory_equal(a, want, sizeof a);
         }
     }
@@ -175,8 +186,8 @@ static void levels_without_fast_kernels_give_the_exact_bits(void **state)
         for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
             if (level >= GLINT_SIMD_AVX2 && id != GLINT_MODEL_PHONG)
                 continue;
-            glint_lobe_batch_simd((glint_simd)level, (glint_model_id)id, in, 12.0f, exact, 97);
-            glint_lobe_batch_fast_simd((glint_simd)level, (glint_model_id)id, in, 12.0f, fast,
+            glint_model_batch_simd((glint_simd)level, glint_model_get((glint_model_id)id), in, 12.0f, exact, 97);
+            glint_model_batch_fast_simd((glint_simd)level, glint_model_get((glint_model_id)id), in, 12.0f, fast,
                                        97);
             assert_memory_equal(fast, exact, sizeof fast);
         }
@@ -190,31 +201,27 @@ static void batch_fast_uses_the_best_level(void **state)
     for (int i = 0; i < 41; i++)
         in[i] = some_cos((size_t)i);
     for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        glint_lobe_batch_fast_simd(glint_simd_best(), (glint_model_id)id, in, 33.0f, want, 41);
-        glint_lobe_batch_fast((glint_model_id)id, in, 33.0f, got, 41);
+        glint_model_batch_fast_simd(glint_simd_best(), glint_model_get((glint_model_id)id), in, 33.0f, want, 41);
+        fast_batch((glint_model_id)id, in, 33.0f, got, 41);
         assert_memory_equal(got, want, sizeof got);
     }
-    glint_lobe_batch_fast(GLINT_MODEL_COUNT, in, 33.0f, got, 41);
-    for (int i = 0; i < 41; i++)
-        assert_true(isnan(got[i]));
 }
 
 static void batch_fast_simd_rejects_what_it_cannot_run(void **state)
 {
     (void)state;
     float x = 0.5f, y = 0.0f;
-    assert_int_equal(glint_lobe_batch_fast_simd(GLINT_SIMD_COUNT, GLINT_MODEL_SG, &x, 1.0f, &y, 1),
+    assert_int_equal(glint_model_batch_fast_simd(GLINT_SIMD_COUNT, glint_model_get((glint_model_id)(GLINT_MODEL_SG)), &x, 1.0f, &y, 1),
                      GLINT_ERR_UNSUPPORTED);
     for (int level = 0; level < GLINT_SIMD_COUNT; level++)
         if (!glint_simd_supported((glint_simd)level))
-            assert_int_equal(glint_lobe_batch_fast_simd((glint_simd)level, GLINT_MODEL_SCHLICK,
+            assert_int_equal(glint_model_batch_fast_simd((glint_simd)level, glint_model_get((glint_model_id)(GLINT_MODEL_SCHLICK)),
                                                         &x, 1.0f, &y, 1),
                              GLINT_ERR_UNSUPPORTED);
+    assert_int_equal(glint_model_batch_fast_simd(GLINT_SIMD_PORTABLE, NULL, &x, 1.0f, &y, 1),
+                     GLINT_ERR_INVALID);
     assert_int_equal(
-        glint_lobe_batch_fast_simd(GLINT_SIMD_PORTABLE, GLINT_MODEL_COUNT, &x, 1.0f, &y, 1),
-        GLINT_ERR_UNKNOWN_MODEL);
-    assert_int_equal(
-        glint_lobe_batch_fast_simd(GLINT_SIMD_PORTABLE, GLINT_MODEL_SG, NULL, 1.0f, NULL, 1),
+        glint_model_batch_fast_simd(GLINT_SIMD_PORTABLE, glint_model_get((glint_model_id)(GLINT_MODEL_SG)), NULL, 1.0f, NULL, 1),
         GLINT_ERR_INVALID);
     assert_true(y == 0.0f);
 }

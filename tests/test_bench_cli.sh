@@ -12,15 +12,20 @@ run bench --quick --json
 [ "$rc" -eq 0 ] || fail "bench --quick --json: exit $rc: $err"
 jq -e . >/dev/null 2>&1 <<<"$out" || fail "bench --json is not JSON: $out"
 [ -n "$(jq -r '.machine' <<<"$out")" ] || fail "bench: no machine"
-models=$("$glint" models --format csv | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
+# every row of the table but the families, exact; those with kernels, fast too
+table=$("$glint" models --format json)
+models=$(jq -r '[.[] | select(.kind != "family") | .name] | join(" ")' <<<"$table")
+kernels=$(jq -r '[.[] | select(.kind == "kernel" or .kind == "reference") | .name] | join(" ")' <<<"$table")
 for array in l1 mem; do
     for variant in exact fast; do
         got=$(jq -r --arg a "$array" --arg v "$variant" \
             '[.lobe[] | select(.array == $a and .variant == $v) | .model] | join(" ")' <<<"$out")
-        [ "$got " = "$models" ] || fail "bench: $variant models on $array: '$got'"
+        want=$models
+        [ "$variant" = fast ] && want=$kernels
+        [ "$got" = "$want" ] || fail "bench: $variant models on $array: '$got', want '$want'"
     done
     [ "$(jq --arg a "$array" '[.lobe[] | select(.array == $a)] | length' <<<"$out")" \
-        = "$(( 2 * $(wc -w <<<"$models") ))" ] || fail "bench: rows on $array"
+        = "$(( $(wc -w <<<"$models") + $(wc -w <<<"$kernels") ))" ] || fail "bench: rows on $array"
     # vs_stream, vs_powf, vs_sleef_powf are geval_per_s over the peer's rate
     bad=$(jq -r --arg a "$array" '
         (.peers[] | select(.array == $a)) as $p
@@ -35,7 +40,10 @@ done
 [ "$(jq '.peers | length' <<<"$out")" = 2 ] || fail "bench: two peer rows"
 [ "$(jq '[.peers[] | select(.clamp_geval_per_s > 0)] | length' <<<"$out")" = 2 ] \
     || fail "bench: the clamp's rate on both arrays"
-[ "$(jq '[.latency[] | select(.ns_per_call > 0)] | length' <<<"$out")" = 6 ] || fail "bench: latency rows"
+[ "$(jq '[.latency[] | select(.ns_per_call > 0)] | length' <<<"$out")" = "$(( $(wc -w <<<"$models") + 1 ))" ] ||
+    fail "bench: latency rows"
+[ "$(jq -r '[.lobe[] | select(.kernels == false) | .variant] | unique | join(" ")' <<<"$out")" = exact ] ||
+    fail "bench: the formula rows have one (exact) form"
 
 # the renderer against llvmpipe: one row per scene, the size asked for, the
 # speedup the quotient of the two frame times, and images that agree
@@ -50,6 +58,14 @@ bad=$(jq -r '[.render[] | select(.width != 1920 or .height != 1080 or .glint_ms 
 [ -z "$bad" ] || fail "bench: render rows that do not add up: $bad: $(jq -c .render <<<"$out")"
 [ "$(jq -r '.render[] | select(.scene == "sphere-1m") | .triangles' <<<"$out")" = 1000000 ] ||
     fail "bench: sphere-1m is not 1 M triangles"
+
+# a typed formula adds its rows, after the table's
+run bench --quick --only lobe --json -m 'c / (n - n c + c)' -m 'mine = c^n'
+[ "$rc" -eq 0 ] || fail "bench -m: exit $rc: $err"
+[ "$(jq -r '[.lobe[] | select(.array == "l1") | .model] | .[-2:] | join(",")' <<<"$out")" = "c / (n - n c + c),mine" ] ||
+    fail "bench -m: the typed models' rows: $(jq -c '[.lobe[] | .model]' <<<"$out")"
+[ "$(jq -r '.latency[-2].function' <<<"$out")" = mine ] || fail "bench -m: latency of the typed model"
+expect_error 2 "formula 'c / \\(': expected" bench --quick -m 'c / ('
 
 run bench --quick
 [ "$rc" -eq 0 ] || fail "bench --quick: exit $rc"

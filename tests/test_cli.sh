@@ -60,7 +60,7 @@ expect_error 2 "-n 1e400: exponent n = inf" eval -m sg -n 1e400 --cos 0.5
 expect_error 2 "--exponent -1: exponent n = -1" eval -m sg --exponent -1 --cos 0.5
 expect_error 2 "-n: 'ten' is not a number" eval -m sg -n ten --cos 0.5
 expect_error 2 "-n 1e39: exponent n = 1e\\+39: too large for float" eval -m sg -n 1e39 --f32 --cos 0.5
-expect_error 2 "-m: unknown model 'blinn' \\(valid: phong, schlick, schlick-mod, sg, schlick2\\)" \
+expect_error 2 "-m: unknown model 'blinn' \\(valid: phong, schlick, schlick-mod, sg, schlick2, ue4-mobile, lyon, kuijk-blake, schlick-mod-k, sg-a, pow-trunc\\); or a formula" \
     eval -m blinn -n 10 --cos 0.5
 expect_error 2 "missing -m" eval -n 10 --cos 0.5
 expect_error 2 "missing -n" eval -m sg --cos 0.5
@@ -107,13 +107,16 @@ run --version
 grep -qE '^glint [0-9]+\.[0-9]+\.[0-9]+$' <<<"$out" || fail "glint --version: '$out'"
 
 # ---- models ------------------------------------------------------------------------
-names="phong schlick schlick-mod sg schlick2"
+names="phong schlick schlick-mod sg schlick2 ue4-mobile lyon kuijk-blake schlick-mod-k sg-a pow-trunc"
 run models --format csv
-[ "$(head -1 <<<"$out")" = "name,formula,mul,add,div,transcendental,origin" ] ||
+[ "$(head -1 <<<"$out")" = "name,kind,formula,params,mul,add,div,transcendental,origin" ] ||
     fail "models csv header: $(head -1 <<<"$out")"
 [ "$(cut -d, -f1 <<<"$out" | tail -n +2 | tr '\n' ' ')" = "$names " ] ||
     fail "models csv names: $(cut -d, -f1 <<<"$out" | tail -n +2 | tr '\n' ' ')"
-grep -q '^schlick-mod,c / (0.5 n (1 - c^2) + n - n c + c),' <<<"$out" || fail "models csv formula"
+grep -q '^schlick-mod,kernel,c / (0.5 n (1 - c^2) + n - n c + c),,3,3,1,0,' <<<"$out" || fail "models csv formula"
+grep -q '^schlick-mod-k,family,c / (k n (1 - c^2) + n - n c + c),k = 0.5,' <<<"$out" || fail "models csv family"
+grep -q '^"kuijk-blake",\|^kuijk-blake,formula,.*,"a = (n + 5.6) / (n (0.09 n + 5.2)), b = (n + 65) / (5 n + 31.7)",2,6,2,1,' <<<"$out" ||
+    fail "models csv kuijk-blake: $(grep kuijk <<<"$out")"
 run models
 for name in $names; do
     grep -qE "^$name " <<<"$out" || fail "models table lacks $name"
@@ -123,8 +126,9 @@ if command -v jq >/dev/null; then
     [ "$(jq -r '.[].name' <<<"$out" | tr '\n' ' ')" = "$names " ] || fail "models json: $out"
     [ "$(jq -r '.[] | select(.name == "sg") | .transcendental' <<<"$out")" = 1 ] ||
         fail "models json: sg transcendental count"
+    [ "$(jq -r '[.[] | select(.kind == "family")] | length' <<<"$out")" = 3 ] || fail "models json: families"
     run models --errors --format json
-    [ "$(jq length <<<"$out")" = 5 ] || fail "models --errors json: $out"
+    [ "$(jq length <<<"$out")" = 8 ] || fail "models --errors json: every row with a stated error: $out"
 else
     fail "jq is missing (scripts/deps.sh installs it)"
 fi
@@ -132,8 +136,9 @@ fi
 # --errors prints GLINT_LOBE_ULP_TABLE, and the comment table in lobe.h
 # says the same: both compared with the X-macro rows of the header.
 header="$src/include/glint/lobe.h"
-xrows=$(sed -n 's/^ *X(GLINT_MODEL_[A-Z0-9_]*, *\([0-9.]*\), *\([-0-9.e]*\)f, *\([0-9.e+]*\)f,.*/\1 \2 \3/p' "$header")
-[ "$(wc -l <<<"$xrows")" -eq 5 ] || fail "could not read GLINT_LOBE_ULP_TABLE from lobe.h"
+ulp_table=$(sed -n '/define GLINT_LOBE_ULP_TABLE/,/^$/p' "$header")
+xrows=$(sed -n 's/^ *X("[a-z0-9-]*", *\([0-9.]*\), *\([-0-9.e]*\)f, *\([0-9.e+]*\)f,.*/\1 \2 \3/p' <<<"$ulp_table")
+[ "$(wc -l <<<"$xrows")" -eq 8 ] || fail "could not read GLINT_LOBE_ULP_TABLE from lobe.h"
 run models --errors --format csv
 [ "$(head -1 <<<"$out")" = "model,max_ulp,worst_cos,worst_n,f32,f64,fast_bound,fast_max_ulp" ] ||
     fail "errors csv header"
@@ -145,15 +150,19 @@ while IFS=' ' read -r ulp wc wn; do
     got=$(cut -d, -f2-4 <<<"$row")
     want=$(awk -v u="$ulp" -v c="$wc" -v n="$wn" 'BEGIN { printf "%.9g,%.9g,%.9g", u, c, n }')
     [ "$got" = "$want" ] || fail "models --errors row $name: '$got', header says '$want'"
-    comment=$(grep -E "^ \*   $name +[0-9]" "$header" | awk '{ print $3, $4, $5 }')
+    comment=$(grep -E "^ \*   $name +[0-9]" "$header" | head -1 | awk '{ print $3, $4, $5 }')
     [ "$comment" = "$(awk -v u="$ulp" -v c="$wc" -v n="$wn" 'BEGIN { printf "%.3f %.9g %.9g", u, c, n }')" ] ||
         fail "lobe.h comment table row $name '$comment' differs from GLINT_LOBE_ULP_TABLE ($ulp $wc $wn)"
 done <<<"$xrows"
 # and the fast forms' columns GLINT_LOBE_FAST_ULP_TABLE's bound and measured
-xfast=$(sed -n 's/^ *X(GLINT_MODEL_[A-Z0-9_]*, *\([0-9.]*\), *\([0-9.]*\), *[-0-9.e]*f, *[0-9.e+]*f).*/\1 \2/p' "$header")
+xfast=$(sed -n 's/^ *X("[a-z0-9-]*", *\([0-9.]*\), *\([0-9.]*\), *[-0-9.e]*f, *[0-9.e+]*f).*/\1 \2/p' "$header")
 [ "$(wc -l <<<"$xfast")" -eq 5 ] || fail "could not read GLINT_LOBE_FAST_ULP_TABLE from lobe.h"
 want=$(awk '{ printf "%.9g,%.9g\n", $1, $2 }' <<<"$xfast")
-[ "$(tail -n +2 <<<"$out" | cut -d, -f7-8)" = "$want" ] || fail "models --errors fast columns"
+[ "$(tail -n +2 <<<"$out" | head -5 | cut -d, -f7-8)" = "$want" ] || fail "models --errors fast columns"
+# the formula rows have no fast kernels: their fast form is their exact one
+tail -n +7 <<<"$out" | awk -F, '$2 != $7 || $2 != $8 { bad = 1 } END { exit bad }' ||
+    fail "models --errors: formula rows' fast columns"
+
 
 # ---- error ----------------------------------------------------------------------
 # near GOT WANT REL: |got - want| <= rel * |want| + 1e-12 (awk's doubles)
@@ -164,8 +173,8 @@ metric_header="model,n,epi_max_rel,att_max_abs,tail_max,max_abs,rms,energy_ratio
 run error --format csv
 [ "$rc" -eq 0 ] || fail "glint error --format csv: exit $rc ($err)"
 [ "$(head -1 <<<"$out")" = "$metric_header" ] || fail "error csv header: $(head -1 <<<"$out")"
-[ "$(tail -n +2 <<<"$out" | wc -l)" -eq 40 ] || fail "error csv: want 4 models x 10 n rows"
-[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | uniq | tr '\n' ' ')" = "schlick schlick-mod sg schlick2 " ] ||
+[ "$(tail -n +2 <<<"$out" | wc -l)" -eq 70 ] || fail "error csv: want 7 models x 10 n rows"
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | uniq | tr '\n' ' ')" = "schlick schlick-mod sg schlick2 ue4-mobile lyon kuijk-blake " ] ||
     fail "error csv: models $(tail -n +2 <<<"$out" | cut -d, -f1 | uniq | tr '\n' ' ')"
 [ "$(tail -n +2 <<<"$out" | head -10 | cut -d, -f2 | tr '\n' ' ')" = "1 2 5 10 20 50 100 200 500 1000 " ] ||
     fail "error csv: default n"
@@ -218,20 +227,21 @@ expect_error 2 "threads must be" error -j 0
 # ---- fit --------------------------------------------------------------------------
 # sg(c; s n) has cos^n's half width when s = ln 2 / (n (1 - 0.5^(1/n))).
 run fit -f scaled:sg -n 10 --metric half_width_deg --format csv
-[ "$(head -1 <<<"$out")" = "family,n,metric,param,value,published_param,published_value,at_bound" ] ||
+[ "$(head -1 <<<"$out")" = "model,n,metric,s,value,published_s,published_value,at_bound" ] ||
     fail "fit csv header: $(head -1 <<<"$out")"
 IFS=, read -r fam n metric param value pp pv bound <<<"$(sed -n 2p <<<"$out")"
 near "$param" "$(awk 'BEGIN { printf "%.17g", log(2) / (10 * (1 - 0.5 ^ 0.1)) }')" 1e-6 || fail "fit scaled:sg s = $param"
 [ "$fam,$n,$metric,$pp,$bound" = "scaled:sg,10,half_width_deg,1,0" ] || fail "fit row: $fam,$n,$metric,$pp,$bound"
 run fit -f schlick-mod-k -n 1 --metric epi_max_rel --format json
 [ "$(jq -r '.[0].at_bound' <<<"$out")" = 1 ] || fail "fit at the bound k = 0: $out"
-[ "$(jq -r '.[0].published_param' <<<"$out")" = 0.5 ] || fail "fit published k: $out"
-run fit -f sg-a -n 10 100
+[ "$(jq -r '.[0].published_k' <<<"$out")" = 0.5 ] || fail "fit published k: $out"
+run fit -m sg-a -n 10 100
 [ "$(grep -c '^sg-a ' <<<"$out")" -eq 2 ] || fail "fit table rows: $out"
-grep -q 'a = 0.775' <<<"$out" || fail "fit table: published a: $out"
-expect_error 2 "missing -f FAMILY" fit -n 10
-expect_error 2 "unknown family 'nope'" fit -f nope -n 10
+awk '$1 == "sg-a" && $6 != "0.775" { bad = 1 } END { exit bad }' <<<"$out" || fail "fit table: published a: $out"
+expect_error 2 "missing -m MODEL" fit -n 10
+expect_error 2 "unknown model 'nope'" fit -f nope -n 10
 expect_error 2 "unknown model 'nope'" fit -f scaled:nope -n 10
+expect_error 2 "schlick has no parameters to fit" fit -m schlick -n 10
 expect_error 2 "unknown metric 'size'" fit -f sg-a --metric size
 expect_error 2 "exponent n = 0" fit -f sg-a -n 0
 expect_error 1 "no minimum of tail_max" fit -f schlick-mod-k -n 50 --metric tail_max

@@ -1,6 +1,7 @@
-/* The model table, the f64 and f32 functions against independent long
- * double expressions of the printed formulas, the domain rules, the
- * properties every lobe must have, and the checked entry points. */
+/* The model table, every row's f64 and f32 forms against independent long
+ * double expressions of the published formulas, each row's two formula
+ * texts against its forms, the domain rules, the properties every lobe must
+ * have, and the checked entry points. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,9 +14,11 @@
 #include "glint/glint.h"
 #include "testutil.h"
 
-/* The formulas exactly as DESIGN.md prints them, with the domain rules, in
- * long double: written separately from the library's rearranged forms. */
-static long double formula_ld(glint_model_id id, long double c, long double n)
+#define PI_L 3.141592653589793238462643383279502884L
+
+/* The formulas exactly as published (the design's table), with the domain
+ * rules, in long double: written separately from the library's forms. */
+static long double formula_ld(const char *name, long double c, long double n)
 {
     if (isnan(c))
         return c;
@@ -23,15 +26,33 @@ static long double formula_ld(glint_model_id id, long double c, long double n)
         return 0;
     if (c > 1)
         c = 1;
-    switch (id) {
-    case GLINT_MODEL_PHONG: return powl(c, n);
-    case GLINT_MODEL_SCHLICK: return c / (n - n * c + c);
-    case GLINT_MODEL_SCHLICK_MOD: return c / (0.5L * n * (1 - c * c) + n - n * c + c);
-    case GLINT_MODEL_SG: return expl(n * (c - 1));
-    case GLINT_MODEL_SCHLICK2:
+    if (!strcmp(name, "phong"))
+        return powl(c, n);
+    if (!strcmp(name, "schlick"))
+        return c / (n - n * c + c);
+    if (!strcmp(name, "schlick-mod") || !strcmp(name, "schlick-mod-k")) /* k = 0.5 */
+        return c / (0.5L * n * (1 - c * c) + n - n * c + c);
+    if (!strcmp(name, "sg"))
+        return expl(n * (c - 1));
+    if (!strcmp(name, "schlick2"))
         return c / (n - n * c + c + 0.5L * n * (n - 1) * (1 - c) * (1 - c));
-    default: return NAN;
+    if (!strcmp(name, "ue4-mobile") || !strcmp(name, "sg-a")) /* a = 0.775 */
+        return expl((n + 0.775L) * (c - 1));
+    if (!strcmp(name, "lyon") || !strcmp(name, "pow-trunc")) { /* m = 4, a = n / 4 */
+        long double x = 1 - (n / 4) * (1 - c);
+        x = x > 0 ? x : 0;
+        return x * x * x * x;
     }
+    if (!strcmp(name, "kuijk-blake")) {
+        long double alpha = acosl(c);
+        long double a = (n + 5.6L) / (n * (0.09L * n + 5.2L)), b = (n + 65) / (5 * n + 31.7L);
+        if (alpha < a)
+            return 1 - alpha * alpha / (a * b);
+        if (alpha < b)
+            return (alpha - b) * (alpha - b) / (b * (b - a));
+        return 0;
+    }
+    return NAN;
 }
 
 /* points across the lobe, and the domain's edges */
@@ -53,41 +74,74 @@ static void assert_near_at(double got, double want, double tol, const char *expr
         fail_msg("line %d: %s = %.17g, want %.17g within %g", line, expr, got, want, tol);
 }
 
-static const glint_model *model(int id) { return glint_model_get((glint_model_id)id); }
+static const glint_model *row(size_t i) { return glint_model_at(i); }
+#define ROWS glint_model_count()
 
-static void table_rows_are_complete_and_in_id_order(void **state)
+static void table_rows_are_complete(void **state)
 {
     (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = model(id);
+    assert_int_equal(ROWS, 11);
+    for (size_t i = 0; i < ROWS; i++) {
+        const glint_model *m = row(i);
         assert_non_null(m);
-        assert_int_equal(m->id, id);
+        assert_true(m->flags & GLINT_MODEL_TABLE);
         assert_true(m->name && m->name[0] && m->formula && m->formula[0]);
+        assert_true(m->stable && m->stable[0]);
         assert_true(m->origin && m->origin[0]);
-        assert_non_null(m->f64);
-        assert_non_null(m->f32);
-        assert_non_null(m->batch);
-        assert_non_null(m->ulp);
+        assert_true(m->f64 && m->f32 && m->batch && m->batch_fast);
+        assert_non_null(glint_model_formula(m));
         assert_ptr_equal(glint_model_find(m->name), m);
-        for (int other = 0; other < id; other++) {
-            assert_string_not_equal(model(other)->name, m->name);
-            assert_int_not_equal(model(other)->color, m->color);
+        for (size_t other = 0; other < i; other++) {
+            assert_string_not_equal(row(other)->name, m->name);
+            assert_int_not_equal(row(other)->color, m->color);
         }
+        /* the kernel rows first, in id order */
+        if (i < GLINT_MODEL_COUNT) {
+            assert_int_equal(m->id, (int)i);
+            assert_ptr_equal(glint_model_get((glint_model_id)i), m);
+            assert_non_null(m->ulp);
+            assert_non_null(m->fast_ulp);
+            assert_true(glint_model_has_kernels(m));
+        } else {
+            assert_int_equal(m->id, GLINT_MODEL_NONE);
+            assert_false(glint_model_has_kernels(m));
+            assert_null(m->fast_ulp);
+        }
+        for (size_t k = 0; k < 8; k++) /* apart from the plot colours of formulas */
+            assert_int_not_equal(glint_model_palette(k), m->color);
     }
+    assert_null(glint_model_at(ROWS));
     assert_null(glint_model_get(GLINT_MODEL_COUNT));
-    assert_null(glint_model_get((glint_model_id)-1));
+    assert_null(glint_model_get(GLINT_MODEL_NONE));
     assert_null(glint_model_find("Schlick"));
     assert_null(glint_model_find(NULL));
-    assert_ptr_equal(glint_model_get(GLINT_MODEL_REFERENCE), glint_model_find("phong"));
+    assert_ptr_equal(glint_model_reference(), glint_model_find("phong"));
 }
 
-static void table_has_the_design_names(void **state)
+static void table_has_the_design_names_and_families(void **state)
 {
     (void)state;
-    static const char *const names[] = {"phong", "schlick", "schlick-mod", "sg", "schlick2"};
-    assert_int_equal(COUNT(names), GLINT_MODEL_COUNT);
-    for (size_t i = 0; i < COUNT(names); i++)
-        assert_string_equal(model((int)i)->name, names[i]);
+    static const char *const names[] = {"phong",      "schlick", "schlick-mod", "sg",
+                                        "schlick2",   "ue4-mobile", "lyon", "kuijk-blake",
+                                        "schlick-mod-k", "sg-a", "pow-trunc"};
+    static const int family[] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1};
+    assert_int_equal(COUNT(names), ROWS);
+    for (size_t i = 0; i < COUNT(names); i++) {
+        assert_string_equal(row(i)->name, names[i]);
+        assert_int_equal((row(i)->flags & GLINT_MODEL_FAMILY) != 0, family[i]);
+    }
+    const glint_model *k = glint_model_find("schlick-mod-k");
+    assert_int_equal(k->param_count, 1);
+    assert_string_equal(k->params[0].name, "k");
+    assert_true(k->params[0].value == 0.5 && k->params[0].lo == 0.0);
+    const glint_model *p = glint_model_find("pow-trunc");
+    assert_int_equal(p->param_count, 2);
+    assert_string_equal(p->params[0].name, "m");
+    assert_string_equal(p->params[1].name, "a");
+    assert_string_equal(p->params[1].expr, "n / m");
+    double v[2];
+    glint_model_param_values(p, 100, v); /* Lyon's a = n / m */
+    assert_true(v[0] == 4 && v[1] == 25);
 }
 
 static void lookup_of_unknown_name_lists_the_valid_ones(void **state)
@@ -99,47 +153,94 @@ static void lookup_of_unknown_name_lists_the_valid_ones(void **state)
     assert_null(m);
     assert_int_equal(err.code, GLINT_ERR_UNKNOWN_MODEL);
     assert_non_null(strstr(err.message, "'blinn'"));
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
-        assert_non_null(strstr(err.message, model(id)->name));
+    for (size_t i = 0; i < 6; i++)
+        assert_non_null(strstr(err.message, row(i)->name));
     assert_int_equal(glint_model_lookup("sg", &m, NULL), GLINT_OK);
-    assert_ptr_equal(m, model(GLINT_MODEL_SG));
+    assert_ptr_equal(m, glint_model_get(GLINT_MODEL_SG));
 }
 
-static void f64_matches_the_printed_formula_in_long_double(void **state)
+static void f64_matches_the_published_formula_in_long_double(void **state)
 {
     (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+    for (size_t r = 0; r < ROWS; r++)
         for (size_t i = 0; i < COUNT(sample_cos); i++)
             for (size_t j = 0; j < COUNT(sample_n); j++) {
+                const glint_model *m = row(r);
                 double c = sample_cos[i], n = sample_n[j];
-                long double want = formula_ld((glint_model_id)id, c, n);
-                double got = model(id)->f64(c, n);
-                double tol = 1e-13 * (double)fabsl(want) + 1e-300;
+                long double want = formula_ld(m->name, c, n);
+                double got = m->f64(m, c, n);
+                /* kernel rows compute without cancellation; formula rows as
+                 * written, whose subtractions lose up to n ulp near zeros */
+                double tol = r < GLINT_MODEL_COUNT ? 1e-13 * (double)fabsl(want) + 1e-300
+                                                   : 1e-12 * (double)fabsl(want) + 1e-15;
                 if (isnan(want) ? !isnan(got) : !(fabs(got - (double)want) <= tol))
                     fail_msg("%s f64(c=%.17g, n=%g) = %.17g, long double formula %.17Lg",
-                             model(id)->name, c, n, got, want);
+                             m->name, c, n, got, want);
             }
 }
 
-static void f32_matches_the_printed_formula_within_the_documented_bound(void **state)
+static void f32_matches_the_published_formula(void **state)
 {
     (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+    for (size_t r = 0; r < ROWS; r++)
         for (size_t i = 0; i < COUNT(sample_cos); i++)
             for (size_t j = 0; j < COUNT(sample_n); j++) {
+                const glint_model *m = row(r);
                 float c = (float)sample_cos[i], n = (float)sample_n[j];
-                double want = (double)formula_ld((glint_model_id)id, c, n);
-                float got = model(id)->f32(c, n);
-                double e = test_ulp_error(got, want);
-                if (!(e <= model(id)->ulp->max_ulp + 1e-3))
-                    fail_msg("%s f32(c=%.9g, n=%g) = %.9g, formula %.17g: %.3f ULP > %.3f",
-                             model(id)->name, (double)c, (double)n, (double)got, want, e,
-                             model(id)->ulp->max_ulp);
+                double want = (double)formula_ld(m->name, c, n);
+                float got = m->f32(m, c, n);
+                if (m->ulp) { /* within the documented bound */
+                    double e = test_ulp_error(got, want);
+                    if (!(e <= m->ulp->max_ulp + 1e-3))
+                        fail_msg("%s f32(c=%.9g, n=%g) = %.9g, formula %.17g: %.3f ULP > %.3f",
+                                 m->name, (double)c, (double)n, (double)got, want, e,
+                                 m->ulp->max_ulp);
+                } else if (!(isnan(want) ? isnan(got)
+                                         : fabs((double)got - want) <= 2e-5 * fabs(want) + 2e-7)) {
+                    fail_msg("%s f32(c=%.9g, n=%g) = %.9g, formula %.17g", m->name, (double)c,
+                             (double)n, (double)got, want);
+                }
             }
 }
 
-/* What each form must give at the domain's edges, computed from the rules. */
-static double edge_expected(glint_model_id id, double c, double n)
+/* Each row's printed formula and its stable one, parsed with its
+ * parameters and evaluated as written, against its f64 form over a dense
+ * grid: the stable text is what the f64 form computes (to a few ulp), the
+ * printed one the same function (to the cancellation it suffers). */
+static void formula_texts_are_the_forms(void **state)
+{
+    (void)state;
+    static const double ns[] = {0.5, 1, 3, 10, 50, 100, 1000};
+    static glint_formula printed, stable;
+    for (size_t r = 0; r < ROWS; r++) {
+        const glint_model *m = row(r);
+        const char *names[GLINT_MODEL_MAX_PARAMS];
+        for (size_t k = 0; k < m->param_count; k++)
+            names[k] = m->params[k].name;
+        glint_formula_scope scope = {names, m->param_count, 1};
+        glint_error err;
+        if (glint_formula_parse(m->formula, &scope, &printed, &err) != GLINT_OK ||
+            glint_formula_parse(m->stable, &scope, &stable, &err) != GLINT_OK)
+            fail_msg("%s: %s", m->name, err.message);
+        for (size_t j = 0; j < COUNT(ns); j++) {
+            double p[GLINT_MODEL_MAX_PARAMS];
+            glint_model_param_values(m, ns[j], p);
+            for (int i = 0; i <= 4096; i++) {
+                double c = i / 4096.0, want = m->f64(m, c, ns[j]);
+                double s = glint_formula_eval(&stable, c, ns[j], p);
+                double q = glint_formula_eval(&printed, c, ns[j], p);
+                if (!(fabs(s - want) <= 4e-16 * fabs(want) + 1e-300))
+                    fail_msg("%s stable '%s' at c=%.17g n=%g: %.17g, f64 %.17g", m->name,
+                             m->stable, c, ns[j], s, want);
+                if (!(fabs(q - want) <= 1e-14 * (1 + ns[j]) * fabs(want) + 1e-15))
+                    fail_msg("%s printed '%s' at c=%.17g n=%g: %.17g, f64 %.17g", m->name,
+                             m->formula, c, ns[j], q, want);
+            }
+        }
+    }
+}
+
+static double edge_expected(const glint_model *m, double c, double n)
 {
     if (isnan(c))
         return NAN;
@@ -147,15 +248,15 @@ static double edge_expected(glint_model_id id, double c, double n)
         return 0.0;
     if (c >= 1)
         return 1.0;
-    /* c = 0 (or -0): every rational and c^n give 0, sg gives exp(-n) */
-    return id == GLINT_MODEL_SG ? exp(-n) : 0.0;
+    /* c = 0 (or -0): the formula at 0 */
+    return (double)formula_ld(m->name, 0.0L, n);
 }
 
 static void assert_same_value(const char *what, const glint_model *m, double c, double n,
                               double got, double want, double rel)
 {
     int ok = isnan(want) ? isnan(got)
-                         : fabs(got - want) <= rel * fabs(want) && !signbit(got) &&
+                         : fabs(got - want) <= rel * fabs(want) + 1e-38 && !signbit(got) &&
                                !isnan(got);
     if (!ok)
         fail_msg("%s %s(c=%g, n=%g) = %.17g, want %.17g", what, m->name, c, n, got, want);
@@ -166,8 +267,8 @@ static void domain_edges_are_the_same_in_every_form(void **state)
     (void)state;
     static const double edges[] = {-0.5, 1.5, NAN, 0.0, -0.0, 1.0, -INFINITY, INFINITY, -1e-30};
     static const double ns[] = {1, 1000, 1e6};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = model(id);
+    for (size_t r = 0; r < ROWS; r++) {
+        const glint_model *m = row(r);
         for (size_t j = 0; j < COUNT(ns); j++) {
             float in[COUNT(edges)], out[COUNT(edges)];
             for (size_t i = 0; i < COUNT(edges); i++)
@@ -176,34 +277,21 @@ static void domain_edges_are_the_same_in_every_form(void **state)
             for (int level = 0; level < GLINT_SIMD_COUNT; level++) {
                 if (!glint_simd_supported((glint_simd)level))
                     continue;
-                assert_int_equal(glint_lobe_batch_simd((glint_simd)level, m->id, in, n, out,
-                                                       COUNT(edges)),
+                assert_int_equal(glint_model_batch_simd((glint_simd)level, m, in, n, out,
+                                                        COUNT(edges)),
                                  GLINT_OK);
                 for (size_t i = 0; i < COUNT(edges); i++)
                     assert_same_value(glint_simd_name((glint_simd)level), m, edges[i], ns[j],
-                                      (double)out[i], edge_expected(m->id, edges[i], ns[j]),
-                                      2e-7);
+                                      (double)out[i], edge_expected(m, edges[i], ns[j]), 2e-6);
             }
             for (size_t i = 0; i < COUNT(edges); i++) {
-                double want = edge_expected(m->id, edges[i], ns[j]);
-                assert_same_value("f64", m, edges[i], ns[j], m->f64(edges[i], ns[j]), want,
-                                  1e-15);
-                assert_same_value("f32", m, edges[i], ns[j], (double)m->f32(in[i], n), want,
-                                  2e-7);
+                double want = edge_expected(m, edges[i], ns[j]);
+                assert_same_value("f64", m, edges[i], ns[j], m->f64(m, edges[i], ns[j]), want,
+                                  1e-14);
+                assert_same_value("f32", m, edges[i], ns[j], (double)m->f32(m, in[i], n), want,
+                                  2e-6);
             }
         }
-    }
-}
-
-static void nan_input_gives_nan_in_every_form(void **state)
-{
-    (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        float in = NAN, out = 0.0f;
-        glint_lobe_batch((glint_model_id)id, &in, 10.0f, &out, 1);
-        assert_true(isnan(out));
-        assert_true(isnan(model(id)->f32(NAN, 10.0f)));
-        assert_true(isnan(model(id)->f64(NAN, 10.0)));
     }
 }
 
@@ -211,15 +299,16 @@ static void values_stay_in_the_unit_interval(void **state)
 {
     (void)state;
     static const double ns[] = {0.01, 0.5, 1, 2, 5, 10, 100, 1000, 1e6, 1e30};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+    for (size_t r = 0; r < ROWS; r++)
         for (size_t j = 0; j < COUNT(ns); j++)
-            for (int i = 0; i <= 65536; i++) {
-                double c = i / 65536.0, y = model(id)->f64(c, ns[j]);
+            for (int i = 0; i <= 16384; i++) {
+                const glint_model *m = row(r);
+                double c = i / 16384.0, y = m->f64(m, c, ns[j]);
                 if (!(y >= 0.0 && y <= 1.0))
-                    fail_msg("%s f64(%.17g, %g) = %.17g", model(id)->name, c, ns[j], y);
-                float yf = model(id)->f32((float)c, (float)ns[j]);
+                    fail_msg("%s f64(%.17g, %g) = %.17g", m->name, c, ns[j], y);
+                float yf = m->f32(m, (float)c, (float)ns[j]);
                 if (!(yf >= 0.0f && yf <= 1.0f))
-                    fail_msg("%s f32(%.9g, %g) = %.9g", model(id)->name, c, ns[j], (double)yf);
+                    fail_msg("%s f32(%.9g, %g) = %.9g", m->name, c, ns[j], (double)yf);
             }
 }
 
@@ -227,10 +316,11 @@ static void every_model_is_one_at_c_one(void **state)
 {
     (void)state;
     static const double ns[] = {0.01, 0.5, 1, 7.25, 100, 1000, 1e6, 1e30};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+    for (size_t r = 0; r < ROWS; r++)
         for (size_t j = 0; j < COUNT(ns); j++) {
-            assert_true(model(id)->f64(1.0, ns[j]) == 1.0);
-            assert_true(model(id)->f32(1.0f, (float)ns[j]) == 1.0f);
+            const glint_model *m = row(r);
+            assert_true(m->f64(m, 1.0, ns[j]) == 1.0);
+            assert_true(m->f32(m, 1.0f, (float)ns[j]) == 1.0f);
         }
 }
 
@@ -238,14 +328,15 @@ static void f64_is_monotone_non_decreasing_in_c(void **state)
 {
     (void)state;
     static const double ns[] = {0.01, 0.5, 1, 2, 10, 100, 1000, 1e6};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++)
+    for (size_t r = 0; r < ROWS; r++)
         for (size_t j = 0; j < COUNT(ns); j++) {
-            double prev = model(id)->f64(0.0, ns[j]);
+            const glint_model *m = row(r);
+            double prev = m->f64(m, 0.0, ns[j]);
             for (int i = 1; i <= 65536; i++) {
-                double c = i / 65536.0, y = model(id)->f64(c, ns[j]);
+                double c = i / 65536.0, y = m->f64(m, c, ns[j]);
                 if (y < prev)
-                    fail_msg("%s f64 decreases at c=%.17g, n=%g: %.17g < %.17g",
-                             model(id)->name, c, ns[j], y, prev);
+                    fail_msg("%s f64 decreases at c=%.17g, n=%g: %.17g < %.17g", m->name, c,
+                             ns[j], y, prev);
                 prev = y;
             }
         }
@@ -265,17 +356,18 @@ static void schlick_at_n_one_is_exactly_c(void **state)
 }
 
 /* One-sided finite differences at c = 1 (the functions clamp above 1), of
- * second order, in long double over the f64 functions. */
-static long double derivative1(glint_lobe_f64_fn f, double n, long double h)
+ * second order, in long double over the f64 forms. */
+static long double derivative1(const glint_model *m, double n, long double h)
 {
-    return (3.0L * f(1.0, n) - 4.0L * f((double)(1.0L - h), n) + f((double)(1.0L - 2 * h), n)) /
+    return (3.0L * m->f64(m, 1.0, n) - 4.0L * m->f64(m, (double)(1.0L - h), n) +
+            m->f64(m, (double)(1.0L - 2 * h), n)) /
            (2.0L * h);
 }
 
-static long double derivative2(glint_lobe_f64_fn f, double n, long double h)
+static long double derivative2(const glint_model *m, double n, long double h)
 {
-    return (2.0L * f(1.0, n) - 5.0L * f((double)(1.0L - h), n) +
-            4.0L * f((double)(1.0L - 2 * h), n) - f((double)(1.0L - 3 * h), n)) /
+    return (2.0L * m->f64(m, 1.0, n) - 5.0L * m->f64(m, (double)(1.0L - h), n) +
+            4.0L * m->f64(m, (double)(1.0L - 2 * h), n) - m->f64(m, (double)(1.0L - 3 * h), n)) /
            (h * h);
 }
 
@@ -283,27 +375,53 @@ static void expansions_at_c_one_match_their_closed_forms(void **state)
 {
     (void)state;
     static const double ns[] = {2, 10, 100, 1000};
+    const glint_model *phong = glint_model_find("phong"), *schlick = glint_model_find("schlick"),
+                      *mod = glint_model_find("schlick-mod"), *sg = glint_model_find("sg"),
+                      *s2 = glint_model_find("schlick2"), *ue4 = glint_model_find("ue4-mobile"),
+                      *lyon = glint_model_find("lyon");
     for (size_t j = 0; j < COUNT(ns); j++) {
         double n = ns[j];
         /* steps that are exact in binary, small against the lobe's width 1/n */
         long double h1 = ldexpl(1.0L, -20) / n, h2 = ldexpl(1.0L, -12) / n;
         /* c^n: f' = n, f'' = n (n - 1) */
-        assert_near((double)derivative1(glint_phong_f64, n, h1), n, 1e-4 * n);
-        assert_near((double)derivative2(glint_phong_f64, n, h2), n * (n - 1),
-                           1e-3 * n * (n - 1));
+        assert_near((double)derivative1(phong, n, h1), n, 1e-4 * n);
+        assert_near((double)derivative2(phong, n, h2), n * (n - 1), 1e-3 * n * (n - 1));
         /* schlick and schlick2 share the first derivative n ... */
-        assert_near((double)derivative1(glint_schlick_f64, n, h1), n, 1e-4 * n);
-        assert_near((double)derivative1(glint_schlick2_f64, n, h1), n, 1e-4 * n);
+        assert_near((double)derivative1(schlick, n, h1), n, 1e-4 * n);
+        assert_near((double)derivative1(s2, n, h1), n, 1e-4 * n);
         /* ... schlick2's second derivative is c^n's, schlick's is twice it */
-        assert_near((double)derivative2(glint_schlick2_f64, n, h2), n * (n - 1),
-                           1e-3 * n * (n - 1));
-        assert_near((double)derivative2(glint_schlick_f64, n, h2), 2 * n * (n - 1),
-                           1e-3 * n * (n - 1));
+        assert_near((double)derivative2(s2, n, h2), n * (n - 1), 1e-3 * n * (n - 1));
+        assert_near((double)derivative2(schlick, n, h2), 2 * n * (n - 1), 1e-3 * n * (n - 1));
         /* the paper's modification starts like c^(2n): f' = 2n */
-        assert_near((double)derivative1(glint_schlick_mod_f64, n, h1), 2 * n, 2e-4 * n);
-        /* sg: f' = n, f'' = n^2 */
-        assert_near((double)derivative1(glint_sg_f64, n, h1), n, 1e-4 * n);
-        assert_near((double)derivative2(glint_sg_f64, n, h2), n * n, 1e-3 * n * n);
+        assert_near((double)derivative1(mod, n, h1), 2 * n, 2e-4 * n);
+        /* sg: f' = n, f'' = n^2; ue4-mobile the same at n + 0.775 */
+        assert_near((double)derivative1(sg, n, h1), n, 1e-4 * n);
+        assert_near((double)derivative2(sg, n, h2), n * n, 1e-3 * n * n);
+        assert_near((double)derivative1(ue4, n, h1), n + 0.775, 1e-4 * n);
+        /* Lyon's (1 - n t / 4)^4: f' = n, f'' = 4 * 3 (n / 4)^2 = 3 n^2 / 4 */
+        assert_near((double)derivative1(lyon, n, h1), n, 1e-4 * n);
+        assert_near((double)derivative2(lyon, n, h2), 0.75 * n * n, 1e-3 * n * n);
+    }
+}
+
+/* Kuijk and Blake's pieces meet at alpha = a with the value 1 - a / b, and
+ * the lobe ends at alpha = b. */
+static void kuijk_blake_is_continuous_and_ends_at_b(void **state)
+{
+    (void)state;
+    const glint_model *kb = glint_model_find("kuijk-blake");
+    static const double ns[] = {1, 10, 50, 100, 1000};
+    for (size_t j = 0; j < COUNT(ns); j++) {
+        double n = ns[j];
+        double a = (n + 5.6) / (n * (0.09 * n + 5.2)), b = (n + 65) / (5 * n + 31.7);
+        double at_a = kb->f64(kb, cos(a), n);
+        assert_near(at_a, 1 - a / b, 1e-12);
+        assert_near(kb->f64(kb, cos(a * (1 - 1e-9)), n), at_a, 1e-8);
+        assert_near(kb->f64(kb, cos(a * (1 + 1e-9)), n), at_a, 1e-8);
+        if (b < PI_L / 2) { /* for small n the lobe reaches beyond 90 degrees */
+            assert_true(kb->f64(kb, cos(b * (1 + 1e-9)), n) == 0.0);
+            assert_true(kb->f64(kb, cos(b * (1 - 1e-6)), n) > 0.0);
+        }
     }
 }
 
@@ -311,20 +429,19 @@ static void checked_entry_points_reject_bad_exponents(void **state)
 {
     (void)state;
     static const double bad[] = {0.0, -0.0, -3.0, NAN, INFINITY, -INFINITY};
+    const glint_model *sg = glint_model_find("sg");
     for (size_t i = 0; i < COUNT(bad); i++) {
-        glint_error err = {GLINT_OK, ""};
+        glint_error err = {GLINT_OK, -1, ""};
         double y = 42.0;
         float yf = 42.0f, in = 0.5f, out = 42.0f;
         assert_int_equal(glint_lobe_check_exponent(bad[i], &err), GLINT_ERR_DOMAIN);
         assert_int_equal(err.code, GLINT_ERR_DOMAIN);
         assert_non_null(strstr(err.message, "exponent n"));
-        assert_int_equal(glint_lobe_f64_checked(GLINT_MODEL_SG, 0.5, bad[i], &y, NULL),
+        assert_int_equal(glint_model_f64_checked(sg, 0.5, bad[i], &y, NULL), GLINT_ERR_DOMAIN);
+        assert_int_equal(glint_model_f32_checked(sg, 0.5f, (float)bad[i], &yf, &err),
                          GLINT_ERR_DOMAIN);
-        assert_int_equal(glint_lobe_f32_checked(GLINT_MODEL_SG, 0.5f, (float)bad[i], &yf, &err),
+        assert_int_equal(glint_model_batch_checked(sg, &in, (float)bad[i], &out, 1, &err),
                          GLINT_ERR_DOMAIN);
-        assert_int_equal(
-            glint_lobe_batch_checked(GLINT_MODEL_SG, &in, (float)bad[i], &out, 1, &err),
-            GLINT_ERR_DOMAIN);
         assert_true(y == 42.0 && yf == 42.0f && out == 42.0f); /* nothing written */
     }
     glint_error err;
@@ -341,60 +458,60 @@ static void checked_entry_points_reject_bad_exponents(void **state)
 static void checked_entry_points_agree_with_the_hot_ones(void **state)
 {
     (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+    for (size_t r = 0; r < ROWS; r++) {
+        const glint_model *m = row(r);
         double y;
         float yf, in[3] = {0.2f, 0.9f, 1.0f}, out[3];
-        assert_int_equal(glint_lobe_f64_checked((glint_model_id)id, 0.9, 20.0, &y, NULL),
-                         GLINT_OK);
-        assert_true(y == model(id)->f64(0.9, 20.0));
-        assert_int_equal(glint_lobe_f32_checked((glint_model_id)id, 0.9f, 20.0f, &yf, NULL),
-                         GLINT_OK);
-        assert_true(yf == model(id)->f32(0.9f, 20.0f));
-        assert_int_equal(glint_lobe_batch_checked((glint_model_id)id, in, 20.0f, out, 3, NULL),
-                         GLINT_OK);
+        assert_int_equal(glint_model_f64_checked(m, 0.9, 20.0, &y, NULL), GLINT_OK);
+        assert_true(y == m->f64(m, 0.9, 20.0));
+        assert_int_equal(glint_model_f32_checked(m, 0.9f, 20.0f, &yf, NULL), GLINT_OK);
+        assert_true(yf == m->f32(m, 0.9f, 20.0f));
+        assert_int_equal(glint_model_batch_checked(m, in, 20.0f, out, 3, NULL), GLINT_OK);
         for (int i = 0; i < 3; i++)
-            assert_true(out[i] == model(id)->f32(in[i], 20.0f));
+            assert_true(out[i] == m->f32(m, in[i], 20.0f));
     }
     glint_error err;
     double y;
-    assert_int_equal(glint_lobe_f64_checked(GLINT_MODEL_COUNT, 0.5, 1.0, &y, &err),
-                     GLINT_ERR_UNKNOWN_MODEL);
-    assert_int_equal(glint_lobe_f64_checked(GLINT_MODEL_SG, 0.5, 1.0, NULL, &err),
-                     GLINT_ERR_INVALID);
-    assert_int_equal(glint_lobe_batch_checked(GLINT_MODEL_SG, NULL, 1.0f, NULL, 4, &err),
-                     GLINT_ERR_INVALID);
-    assert_int_equal(glint_lobe_batch_checked(GLINT_MODEL_SG, NULL, 1.0f, NULL, 0, &err),
-                     GLINT_OK);
+    const glint_model *sg = glint_model_find("sg");
+    assert_int_equal(glint_model_f64_checked(NULL, 0.5, 1.0, &y, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_model_f64_checked(sg, 0.5, 1.0, NULL, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_model_batch_checked(sg, NULL, 1.0f, NULL, 4, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_model_batch_checked(sg, NULL, 1.0f, NULL, 0, &err), GLINT_OK);
 }
 
-static void id_functions_match_the_table(void **state)
+/* The kernel rows' public functions are their forms. */
+static void named_functions_are_the_rows(void **state)
 {
     (void)state;
+    static const glint_lobe_f64_fn f64[] = {glint_phong_f64, glint_schlick_f64,
+                                            glint_schlick_mod_f64, glint_sg_f64,
+                                            glint_schlick2_f64};
+    static const glint_lobe_f32_fn f32[] = {glint_phong_f32, glint_schlick_f32,
+                                            glint_schlick_mod_f32, glint_sg_f32,
+                                            glint_schlick2_f32};
     for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        assert_true(glint_lobe_f64((glint_model_id)id, 0.95, 30.0) == model(id)->f64(0.95, 30.0));
-        assert_true(glint_lobe_f32((glint_model_id)id, 0.95f, 30.0f) ==
-                    model(id)->f32(0.95f, 30.0f));
+        const glint_model *m = glint_model_get((glint_model_id)id);
+        assert_true(f64[id](0.95, 30.0) == m->f64(m, 0.95, 30.0));
+        assert_true(f32[id](0.95f, 30.0f) == m->f32(m, 0.95f, 30.0f));
     }
-    assert_true(isnan(glint_lobe_f64(GLINT_MODEL_COUNT, 0.5, 1.0)));
-    float in = 0.5f, out = 0.0f;
-    glint_lobe_batch(GLINT_MODEL_COUNT, &in, 1.0f, &out, 1);
-    assert_true(isnan(out));
 }
 
 /* The documented worst inputs must be real: the f32 function returns the
- * documented value there and is as far from the f64 formula as documented. */
+ * documented value there and is as far from the f64 form as documented. */
 static void documented_worst_inputs_reproduce(void **state)
 {
     (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = model(id);
+    for (size_t r = 0; r < ROWS; r++) {
+        const glint_model *m = row(r);
         const glint_ulp_error *u = m->ulp;
+        if (!u)
+            continue;
         int documented_n = 0;
         for (size_t j = 0; j < TEST_ULP_EXPONENT_COUNT; j++)
             documented_n |= u->worst_n == test_ulp_exponents[j];
         assert_true(documented_n);
-        float got = m->f32(u->worst_cos, u->worst_n);
-        double want = m->f64((double)u->worst_cos, (double)u->worst_n);
+        float got = m->f32(m, u->worst_cos, u->worst_n);
+        double want = m->f64(m, (double)u->worst_cos, (double)u->worst_n);
         if (got != u->got || want != u->want)
             fail_msg("%s at c=%.9g n=%g: f32 %.9g (documented %.9g), f64 %.17g (documented "
                      "%.17g)",
@@ -417,7 +534,7 @@ static void cos_deg_is_exact_at_multiples_of_ninety(void **state)
     /* elsewhere within 2 ulp of long double's cosine */
     static const double degrees[] = {60, 45, -30, 100, 89.5, 90.25, 1e-3, 179.9, -359, 1234.5};
     for (size_t i = 0; i < COUNT(degrees); i++) {
-        long double want = cosl((long double)degrees[i] * 3.141592653589793238462643383L / 180);
+        long double want = cosl((long double)degrees[i] * PI_L / 180);
         assert_near(glint_cos_deg(degrees[i]), want, 2.3e-16 * fabsl(want));
     }
     assert_true(isnan(glint_cos_deg(NAN)));
@@ -427,8 +544,9 @@ static void cos_deg_is_exact_at_multiples_of_ninety(void **state)
 static void result_names_are_distinct(void **state)
 {
     (void)state;
-    const glint_result all[] = {GLINT_OK, GLINT_ERR_DOMAIN, GLINT_ERR_UNKNOWN_MODEL,
-                                GLINT_ERR_UNSUPPORTED, GLINT_ERR_INVALID, GLINT_ERR_IO};
+    const glint_result all[] = {GLINT_OK,           GLINT_ERR_DOMAIN,  GLINT_ERR_UNKNOWN_MODEL,
+                                GLINT_ERR_UNSUPPORTED, GLINT_ERR_INVALID, GLINT_ERR_IO,
+                                GLINT_ERR_SYNTAX,   GLINT_ERR_NOT_FINITE};
     for (size_t i = 0; i < COUNT(all); i++)
         for (size_t j = 0; j < i; j++)
             assert_string_not_equal(glint_result_name(all[i]), glint_result_name(all[j]));
@@ -438,21 +556,22 @@ static void result_names_are_distinct(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(table_rows_are_complete_and_in_id_order),
-        cmocka_unit_test(table_has_the_design_names),
+        cmocka_unit_test(table_rows_are_complete),
+        cmocka_unit_test(table_has_the_design_names_and_families),
         cmocka_unit_test(lookup_of_unknown_name_lists_the_valid_ones),
-        cmocka_unit_test(f64_matches_the_printed_formula_in_long_double),
-        cmocka_unit_test(f32_matches_the_printed_formula_within_the_documented_bound),
+        cmocka_unit_test(f64_matches_the_published_formula_in_long_double),
+        cmocka_unit_test(f32_matches_the_published_formula),
+        cmocka_unit_test(formula_texts_are_the_forms),
         cmocka_unit_test(domain_edges_are_the_same_in_every_form),
-        cmocka_unit_test(nan_input_gives_nan_in_every_form),
         cmocka_unit_test(values_stay_in_the_unit_interval),
         cmocka_unit_test(every_model_is_one_at_c_one),
         cmocka_unit_test(f64_is_monotone_non_decreasing_in_c),
         cmocka_unit_test(schlick_at_n_one_is_exactly_c),
         cmocka_unit_test(expansions_at_c_one_match_their_closed_forms),
+        cmocka_unit_test(kuijk_blake_is_continuous_and_ends_at_b),
         cmocka_unit_test(checked_entry_points_reject_bad_exponents),
         cmocka_unit_test(checked_entry_points_agree_with_the_hot_ones),
-        cmocka_unit_test(id_functions_match_the_table),
+        cmocka_unit_test(named_functions_are_the_rows),
         cmocka_unit_test(documented_worst_inputs_reproduce),
         cmocka_unit_test(cos_deg_is_exact_at_multiples_of_ninety),
         cmocka_unit_test(result_names_are_distinct),

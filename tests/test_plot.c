@@ -241,15 +241,22 @@ static void every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_mod
         if (colors < 100 || ink < 0.05 || ink > 0.7)
             fail_msg("%s: %zu distinct colours, %.1f %% not white", fig->name, colors,
                      100 * ink);
+        free(im.rgba);
         /* every model the figure draws, in its table colour (the reference is
-         * black, which no text or axis uses). Figures with a curve per n
-         * colour by n: there only the legend's black line-style keys. */
-        size_t models = fig->default_models ? fig->default_model_count : GLINT_MODEL_COUNT;
+         * black, which no text or axis uses), at a size where curves that
+         * lie close (ue4-mobile on sg) still show apart. Figures with a
+         * curve per n colour by n: there only the legend's black keys. */
+        if (build_figure(fig, 1200, 800, path, &err) != GLINT_OK)
+            fail_msg("%s: %s", fig->name, err.message);
+        assert_int_equal(decode_png(path, &im), 0);
+        size_t models = fig->default_models ? fig->default_model_count : glint_model_count();
         if (fig->exponents == GLINT_FIGURE_N_LIST)
             models = 1;
         for (size_t k = 0; k < models; k++) {
-            glint_model_id id = fig->default_models ? fig->default_models[k] : (glint_model_id)k;
-            const glint_model *m = glint_model_get(id);
+            const glint_model *m = fig->default_models ? glint_model_find(fig->default_models[k])
+                                                       : glint_model_at(k);
+            if (m->flags & GLINT_MODEL_FAMILY)
+                continue; /* not drawn by default */
             size_t hits = count_near(&im, m->color, 24);
             if (hits < 10)
                 fail_msg("%s: %zu pixels of %s's colour %06x", fig->name, hits, m->name,
@@ -266,7 +273,7 @@ static void the_reference_is_drawn_whatever_models_are_asked_for(void **state)
 {
     scratch *s = *state;
     const char *names[] = {"compare", "error-angle", "polar"};
-    glint_model_id only = GLINT_MODEL_SCHLICK;
+    const glint_model *only = glint_model_find("schlick");
     for (size_t i = 0; i < 3; i++) {
         const glint_figure *fig = glint_figure_find(names[i]);
         char path[512];
@@ -278,9 +285,9 @@ static void the_reference_is_drawn_whatever_models_are_asked_for(void **state)
             fail_msg("%s: %s", names[i], err.message);
         image im;
         assert_int_equal(decode_png(path, &im), 0);
-        size_t black = count_near(&im, glint_model_get(GLINT_MODEL_REFERENCE)->color, 24);
-        size_t blue = count_near(&im, glint_model_get(GLINT_MODEL_SCHLICK)->color, 24);
-        size_t green = count_near(&im, glint_model_get(GLINT_MODEL_SG)->color, 24);
+        size_t black = count_near(&im, glint_model_reference()->color, 24);
+        size_t blue = count_near(&im, glint_model_find("schlick")->color, 24);
+        size_t green = count_near(&im, glint_model_find("sg")->color, 24);
         if (black < 60 || blue < 30 || green != 0)
             fail_msg("%s with -m schlick: %zu black, %zu schlick, %zu sg pixels", names[i],
                      black, blue, green);
@@ -696,7 +703,7 @@ static void requests_that_do_not_suit_the_figure_are_refused(void **state)
     double many[GLINT_FIGURE_MAX_N + 1];
     for (size_t i = 0; i < COUNT(many); i++)
         many[i] = (double)i + 1;
-    glint_model_id bad_model[] = {(glint_model_id)GLINT_MODEL_COUNT};
+    const glint_model *bad_model[] = {NULL};
     struct {
         const glint_figure *fig;
         glint_figure_request req;
@@ -712,7 +719,7 @@ static void requests_that_do_not_suit_the_figure_are_refused(void **state)
         {lobe, {.angle_min = 50, .angle_max = 20}, GLINT_ERR_DOMAIN, "50:20"},
         {lobe, {.angle_min = 0, .angle_max = 95}, GLINT_ERR_DOMAIN, "0:95"},
         {lobe, {.angle_min = -5, .angle_max = 30}, GLINT_ERR_DOMAIN, "-5:30"},
-        {lobe, {.models = bad_model, .model_count = 1}, GLINT_ERR_UNKNOWN_MODEL, "5"},
+        {lobe, {.models = bad_model, .model_count = 1}, GLINT_ERR_INVALID, "NULL"},
     };
     for (size_t i = 0; i < COUNT(cases); i++) {
         glint_error err = {0};

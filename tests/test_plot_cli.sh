@@ -89,7 +89,7 @@ expect_error 2 "missing FIGURE" plot
 expect_error 2 "unknown figure 'fig2' \\(valid: lobe, approx, epi-error, compare, error-angle, polar, energy\\)" plot fig2
 expect_error 2 "unexpected argument 'approx'" plot lobe approx
 expect_error 2 "--list takes no FIGURE" plot lobe --list
-expect_error 2 "-m: unknown model 'blinn' \\(valid: phong, schlick, schlick-mod, sg, schlick2\\)" plot compare -m blinn
+expect_error 2 "-m: unknown model 'blinn' \\(valid: phong, schlick, schlick-mod, sg, schlick2, ue4-mobile, lyon, kuijk-blake, schlick-mod-k, sg-a, pow-trunc\\)" plot compare -m blinn
 expect_error 2 "-n 0: exponent n = 0" plot lobe -n 10 0
 expect_error 2 "-n -5: exponent n = -5" plot lobe -n -5
 expect_error 2 "-n nan: exponent n = nan" plot lobe -n nan

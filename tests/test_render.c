@@ -64,10 +64,10 @@ static v3 eye(void) { return plus(centre, mk(0, 0, DIST * radius)); }
 
 static double focal(void) { return 0.5 * H / tan(0.5 * FOV * PI / 180.0); }
 
-static glint_render_desc desc_for(glint_model_id model, v3 light)
+static glint_render_desc desc_for(glint_model_id id, v3 light)
 {
     glint_render_desc d = {
-        .mesh = &sphere, .width = W, .height = H, .model = model, .n = 50,
+        .mesh = &sphere, .width = W, .height = H, .model = glint_model_get(id), .n = 50,
         .camera_set = 1, .azimuth_deg = 0, .elevation_deg = 0, .distance = DIST, .fov_deg = FOV,
         .light_count = 1, .material_set = 1, .ambient = 0.05, .threads = 1,
     };
@@ -160,6 +160,27 @@ static void silhouette_matches_the_projected_disc(void **state)
     glint_frame_free(&f);
 }
 
+/* A formula is shaded through its batch form: c^n typed gives phong's
+ * frame bit for bit (both call powf per element). */
+static void a_typed_formula_renders_as_its_row(void **state)
+{
+    (void)state;
+    v3 l = unit(mk(0.3, 0.4, 1.0));
+    glint_render_desc d = desc_for(GLINT_MODEL_PHONG, l);
+    glint_model *typed;
+    assert_int_equal(glint_model_parse("c^n", &typed, NULL), GLINT_OK);
+    glint_frame a, b;
+    assert_int_equal(glint_render(&d, &a, NULL), GLINT_OK);
+    d.model = typed;
+    d.threads = 3;
+    assert_int_equal(glint_render(&d, &b, NULL), GLINT_OK);
+    assert_memory_equal(a.rgb, b.rgb, 3 * sizeof *a.rgb * W * H);
+    assert_memory_equal(a.specular, b.specular, sizeof *a.specular * W * H);
+    glint_frame_free(&a);
+    glint_frame_free(&b);
+    glint_model_free(typed);
+}
+
 static void the_model_changes_only_the_specular_term(void **state)
 {
     (void)state;
@@ -167,8 +188,8 @@ static void the_model_changes_only_the_specular_term(void **state)
     glint_render_desc d = desc_for(GLINT_MODEL_PHONG, l);
     glint_frame ref;
     assert_int_equal(glint_render(&d, &ref, NULL), GLINT_OK);
-    for (int id = 1; id < GLINT_MODEL_COUNT; id++) {
-        d.model = (glint_model_id)id;
+    for (size_t r = 1; r < glint_model_count(); r++) {
+        d.model = glint_model_at(r);
         glint_frame f;
         assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
         assert_memory_equal(f.coverage, ref.coverage, (size_t)W * H);
@@ -180,7 +201,7 @@ static void the_model_changes_only_the_specular_term(void **state)
                 double dc = (double)f.rgb[3 * i + (size_t)k] - ref.rgb[3 * i + (size_t)k];
                 if (fabs(dc - ds) > 1e-5)
                     fail_msg("%s pixel %zu channel %d: colour moved %.7f, specular %.7f",
-                             glint_model_get(d.model)->name, i, k, dc, ds);
+                             d.model->name, i, k, dc, ds);
             }
         }
         assert_true(differ > 20); /* and the specular term did change */
@@ -455,8 +476,11 @@ static void bad_descriptions_are_refused(void **state)
     d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
     d.lights[0].v = (glint_vec3){0, 0, 0};
     assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
-    d = desc_for(GLINT_MODEL_COUNT, unit(mk(0, 0, 1)));
-    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_UNKNOWN_MODEL);
+    d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    glint_model broken = *d.model;
+    broken.batch = NULL;
+    d.model = &broken;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_INVALID);
     glint_mesh empty = {0};
     d = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
     d.mesh = &empty;
@@ -509,7 +533,7 @@ static void srgb_encoding_matches_the_formula(void **state)
  * for libm's last bits, not for a changed picture). On failure it writes
  * NAME.expected.png, .actual.png and .diff.png here and says how to
  * update; GLINT_UPDATE_GOLDEN=1 rewrites the golden. */
-static void check_golden(const char *name, const char *scene_or_file, glint_model_id model)
+static void check_golden(const char *name, const char *scene_or_file, glint_model_id id)
 {
     glint_mesh mesh;
     glint_error err;
@@ -517,7 +541,7 @@ static void check_golden(const char *name, const char *scene_or_file, glint_mode
                                                        : glint_mesh_load(scene_or_file, &mesh, &err);
     if (r != GLINT_OK)
         fail_msg("%s: %s", name, err.message);
-    glint_render_desc d = {.mesh = &mesh, .width = 61, .height = 47, .model = model, .n = 30,
+    glint_render_desc d = {.mesh = &mesh, .width = 61, .height = 47, .model = glint_model_get(id), .n = 30,
                            .camera_set = 1, .azimuth_deg = 35, .elevation_deg = 25, .distance = 2.6,
                            .ssaa = 2, .threads = 2};
     glint_frame f;
@@ -602,6 +626,7 @@ int main(void)
         cmocka_unit_test(highlight_where_the_normal_bisects_light_and_view),
         cmocka_unit_test(silhouette_matches_the_projected_disc),
         cmocka_unit_test(the_model_changes_only_the_specular_term),
+        cmocka_unit_test(a_typed_formula_renders_as_its_row),
         cmocka_unit_test(phong_geometry_shades_the_reflection_against_the_view),
         cmocka_unit_test(normalize_scales_the_lobe_by_its_energy),
         cmocka_unit_test(threads_do_not_change_a_bit),

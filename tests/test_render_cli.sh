@@ -106,7 +106,8 @@ ha=$(awk -F, '$1 == "schlick" { print $6 }' <<<"$out")
 awk -v a="$ha" 'BEGIN { exit !(a + 0 > 1) }' || fail "schlick's highlight should be larger than phong's: $ha"
 [ -s sheet.png ] || fail "compare wrote no sheet"
 run compare sphere --size 81x61 -o sheet.png --format json
-[ "$(jq length <<<"$out")" = 5 ] || fail "compare json: every model: $out"
+rows=$("$glint" models --format json | jq '[.[] | select(.kind != "family")] | length')
+[ "$(jq length <<<"$out")" = "$rows" ] || fail "compare json: every model but the families ($rows): $out"
 [ "$(jq -r '.[0].psnr_db' <<<"$out")" = null ] || fail "compare json: inf as null"
 rm -f ./*
 expect_error 2 "missing -o" compare sphere

@@ -55,7 +55,19 @@ done
 "$glint" error --format csv >"$tmp/error.csv"
 cmp -s "$tmp/error.csv" "$dir/metrics.csv" || fail "metrics.csv differs from 'glint error --format csv'"
 head -1 "$dir/metrics.md" | grep -q '^| model | n | epi_max_rel |' || fail "metrics.md header: $(head -1 "$dir/metrics.md")"
-[ "$(tail -n +2 "$dir/fits.csv" | cut -d, -f1 | sort -u | wc -l)" -eq 6 ] || fail "fits.csv: want six families"
+[ "$(head -1 "$dir/fits.csv")" = "model,n,metric,param,value,published_param,published_value,at_bound" ] ||
+    fail "fits.csv header: $(head -1 "$dir/fits.csv")"
+[ "$(tail -n +2 "$dir/fits.csv" | cut -d, -f1 | uniq | tr '\n' ' ')" = \
+    "schlick-mod-k sg-a pow-trunc scaled:schlick scaled:schlick-mod scaled:sg scaled:schlick2 " ] ||
+    fail "fits.csv: the seven families: $(tail -n +2 "$dir/fits.csv" | cut -d, -f1 | uniq | tr '\n' ' ')"
+# the fits are glint fit's, to the digit
+"$glint" fit -m schlick-mod-k --format csv >"$tmp/fit.csv"
+want=$(tail -n +2 "$tmp/fit.csv" | awk -F, '{ printf "%s,%s,%s,k=%s,%s,k=%s,%s,%s\n", $1, $2, $3, $4, $5, $6, $7, $8 }')
+[ "$(grep '^schlick-mod-k,' "$dir/fits.csv")" = "$want" ] || fail "fits.csv schlick-mod-k rows differ from glint fit"
+"$glint" fit -m pow-trunc --fit a -n 100 --format csv >"$tmp/fit.csv"
+IFS=, read -r _ _ _ a value _ _ _ <<<"$(sed -n 2p "$tmp/fit.csv")"
+grep -q "^pow-trunc,100,max_abs,a=$a,$value," "$dir/fits.csv" || fail "fits.csv pow-trunc at n = 100: want a=$a"
+
 
 # The verdict on epi_max_rel, worked out here from metrics.csv: where the
 # modification's error exceeds Schlick's.

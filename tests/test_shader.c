@@ -1,7 +1,8 @@
-/* Shader export: the formula text of every model, parsed, evaluates to the
- * model's own f64 function; the parser refuses what it cannot read; the
- * emitted source carries the domain rules. (tests/test_shader_cli.sh
- * compiles every emitted shader with glslangValidator.) */
+/* Shader export: every model's emitted function carries the domain rules,
+ * the form glint computes (the stable one for the table's rows), its
+ * parameters as constants or locals, whole powers as products, and the
+ * names the languages accept. (tests/test_shader_cli.sh compiles every
+ * emitted shader with glslangValidator; tests/gl draws with them.) */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -14,95 +15,178 @@
 
 #include "shader.h"
 
-static void every_formula_text_is_its_function(void **state)
+static char *emit(const glint_model *m, glint_shader_lang lang, int full)
 {
-    (void)state;
-    const double ns[] = {1, 2, 7.5, 50, 1000};
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = glint_model_get((glint_model_id)id);
-        glint_formula f;
-        glint_error err;
-        if (glint_formula_parse(m->formula, &f, &err) != GLINT_OK)
-            fail_msg("%s: %s", m->name, err.message);
-        for (size_t k = 0; k < sizeof ns / sizeof ns[0]; k++)
-            for (int i = 0; i <= 1000; i++) {
-                double c = i / 1000.0, want = m->f64(c, ns[k]), got = glint_formula_eval(&f, c, ns[k]);
-                /* the printed form cancels in n - n c where the f64 form does not */
-                if (!(fabs(got - want) <= 1e-7 * fabs(want) + 1e-300))
-                    fail_msg("%s at c = %g, n = %g: formula text %.17g, function %.17g", m->name, c,
-                             ns[k], got, want);
-            }
-    }
+    char *src = NULL;
+    glint_error err;
+    if (glint_shader_emit(m, lang, full, &src, &err) != GLINT_OK)
+        fail_msg("%s: %s", m->name, err.message);
+    return src;
 }
 
-static void the_parser_reads_precedence_and_juxtaposition(void **state)
+static glint_model *parse(const char *spec)
 {
-    (void)state;
-    glint_formula f;
-    assert_int_equal(glint_formula_parse("2 c^2 + 3 (n - 1) / 2", &f, NULL), GLINT_OK);
-    assert_true(fabs(glint_formula_eval(&f, 0.5, 5) - (2 * 0.25 + 3 * 4 / 2.0)) < 1e-15);
-    assert_int_equal(glint_formula_parse("2^3^2", &f, NULL), GLINT_OK); /* right-associative */
-    assert_true(glint_formula_eval(&f, 0, 0) == 512);
-    assert_int_equal(glint_formula_parse("-c^2", &f, NULL), GLINT_OK);
-    assert_true(glint_formula_eval(&f, 3, 0) == -9);
-    assert_int_equal(glint_formula_parse("exp(n (c - 1))", &f, NULL), GLINT_OK);
-    assert_true(fabs(glint_formula_eval(&f, 0.5, 2) - exp(-1.0)) < 1e-15);
+    glint_model *m;
+    glint_error err;
+    if (glint_model_parse(spec, &m, &err) != GLINT_OK)
+        fail_msg("%s", err.message);
+    return m;
 }
 
-static void the_parser_refuses_what_it_cannot_read(void **state)
+static void check_function(const glint_model *m, const char *src)
 {
-    (void)state;
-    const char *bad[] = {"", "c +", "(c", "x", "c ) 2", "exp c", "2 $ 3"};
-    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        glint_formula f;
-        glint_error err;
-        if (glint_formula_parse(bad[i], &f, &err) != GLINT_ERR_INVALID)
-            fail_msg("'%s' parsed", bad[i]);
-        assert_non_null(strstr(err.message, "position"));
-    }
+    char name[72], sig[128];
+    glint_shader_function_name(m, name, sizeof name);
+    snprintf(sig, sizeof sig, "float %s(float c, float n)", name);
+    if (!strstr(src, sig))
+        fail_msg("%s: no '%s' in\n%s", m->name, sig, src);
+    assert_non_null(strstr(src, "if (isnan(c))"));
+    assert_non_null(strstr(src, "if (c < 0.0)"));
+    assert_non_null(strstr(src, "c = min(c, 1.0);"));
+    /* in the code (the comments quote the formula), powers became pow() or
+     * products */
+    const char *ret = strstr(src, "    return ");
+    assert_non_null(ret);
+    assert_null(strchr(ret, '^'));
 }
 
-static void emitted_functions_carry_the_domain_rules(void **state)
+static void every_row_emits_its_function_with_the_domain_rules(void **state)
 {
     (void)state;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
+    for (size_t r = 0; r < glint_model_count(); r++)
         for (int lang = 0; lang < 2; lang++) {
-            char *src;
-            glint_error err;
-            assert_int_equal(glint_shader_emit((glint_model_id)id, (glint_shader_lang)lang, 0, &src,
-                                               &err),
-                             GLINT_OK);
-            char name[64], sig[96];
-            glint_shader_function_name((glint_model_id)id, name, sizeof name);
-            snprintf(sig, sizeof sig, "float %s(float c, float n)", name);
-            assert_non_null(strstr(src, sig));
-            assert_non_null(strstr(src, "if (isnan(c))"));
-            assert_non_null(strstr(src, "if (c < 0.0)"));
-            assert_non_null(strstr(src, "c = min(c, 1.0);"));
-            /* in the code (the comment quotes the formula), powers became
-             * pow() or products */
-            const char *ret = strstr(src, "    return ");
-            assert_non_null(ret);
-            assert_null(strchr(ret, '^'));
+            const glint_model *m = glint_model_at(r);
+            char *src = emit(m, (glint_shader_lang)lang, 0);
+            check_function(m, src);
             free(src);
         }
-    }
-    char name[64];
-    glint_shader_function_name(GLINT_MODEL_SCHLICK_MOD, name, sizeof name);
+}
+
+/* The table's rows emit what glint computes, not the printed form that
+ * cancels as n grows. */
+static void rows_emit_their_stable_form(void **state)
+{
+    (void)state;
+    char *src = emit(glint_model_find("schlick-mod"), GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "return (c / (c + ((n * (1.0 - c)) * (1.5 + (0.5 * c)))));"));
+    assert_non_null(strstr(src, "// computed as c / (c + n (1 - c) (1.5 + 0.5 c))"));
+    free(src);
+    src = emit(glint_model_find("schlick"), GLINT_SHADER_HLSL, 0);
+    assert_non_null(strstr(src, "return (c / (c + (n * (1.0 - c))));"));
+    free(src);
+    /* a constant parameter, and definitions as locals in order */
+    src = emit(glint_model_find("schlick-mod-k"), GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "const float k = 0.5;"));
+    free(src);
+    src = emit(glint_model_find("pow-trunc"), GLINT_SHADER_GLSL, 0);
+    const char *m = strstr(src, "const float m = 4.0;"), *a = strstr(src, "float a = (n / m);");
+    assert_true(m && a && m < a);
+    free(src);
+}
+
+/* Whole powers are products of temporaries holding the base, by binary
+ * powering: x^4 is (x^2)^2, x^3 is x * x^2. */
+static void whole_powers_are_products(void **state)
+{
+    (void)state;
+    char *src = emit(glint_model_find("lyon"), GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "float glint_t0 = max(0.0, (1.0 - ((n / 4.0) * (1.0 - c))));"));
+    assert_non_null(strstr(src, "float glint_t1 = glint_t0 * glint_t0;"));
+    assert_non_null(strstr(src, "float glint_t2 = glint_t1 * glint_t1;"));
+    assert_non_null(strstr(src, "return glint_t2;"));
+    free(src);
+    glint_model *m = parse("cube = (c - 0.5)^3 + 0.125");
+    src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "return ((glint_t0 * glint_t1) + 0.125);"));
+    free(src);
+    glint_model_free(m);
+}
+
+static void formulas_emit_comparisons_selects_and_functions(void **state)
+{
+    (void)state;
+    glint_model *m = parse("mine = c < 0.5 ? sqrt(c) : (c > 0.9) * exp2(-n (1 - c))");
+    char *src = emit(m, GLINT_SHADER_GLSL, 0);
+    check_function(m, src);
+    assert_non_null(strstr(src, "float glint_mine(float c, float n)"));
+    assert_non_null(strstr(src, "((c < 0.5) ? sqrt(c) : (((c > 0.9) ? 1.0 : 0.0) * "
+                                "exp2(((-n) * (1.0 - c)))))"));
+    free(src);
+    glint_model_free(m);
+}
+
+/* Parameters keep their names unless a language reserves them. */
+static void parameter_names_are_safe_in_both_languages(void **state)
+{
+    (void)state;
+    glint_model *m = parse("c^(float + in + k2) ; float = 1, in = 2, k2 = n");
+    char *src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "const float p0 = 1.0;"));
+    assert_non_null(strstr(src, "const float p1 = 2.0;"));
+    assert_non_null(strstr(src, "float k2 = n;"));
+    assert_non_null(strstr(src, "pow(c, ((p0 + p1) + k2))"));
+    free(src);
+    glint_model_free(m);
+}
+
+static void function_names(void **state)
+{
+    (void)state;
+    char name[72];
+    glint_shader_function_name(glint_model_find("schlick-mod"), name, sizeof name);
     assert_string_equal(name, "glint_schlick_mod");
-    char *src;
-    assert_int_equal(glint_shader_emit(GLINT_MODEL_COUNT, GLINT_SHADER_GLSL, 0, &src, NULL),
-                     GLINT_ERR_UNKNOWN_MODEL);
+    glint_model *m = parse("c / (n - n c + c)"); /* unnamed */
+    glint_shader_function_name(m, name, sizeof name);
+    assert_string_equal(name, "glint_lobe");
+    glint_model_free(m);
+    m = parse("a--b..x_ = c");
+    glint_shader_function_name(m, name, sizeof name);
+    assert_string_equal(name, "glint_a_b_x");
+    glint_model_free(m);
+}
+
+/* scaled:MODEL calls MODEL's function at s n. */
+static void scaled_models_call_their_base(void **state)
+{
+    (void)state;
+    glint_model *m = parse("scaled:schlick");
+    assert_int_equal(glint_model_set_param(m, "s", 2.5, NULL), GLINT_OK);
+    char *src = emit(m, GLINT_SHADER_HLSL, 0);
+    assert_non_null(strstr(src, "float glint_schlick(float c, float n)"));
+    assert_non_null(strstr(src, "float glint_scaled_schlick(float c, float n)\n{\n"
+                                "    return glint_schlick(c, 2.5 * n);"));
+    free(src);
+    glint_model_free(m);
+}
+
+static void full_programs_call_the_function(void **state)
+{
+    (void)state;
+    glint_model *m = parse("mine = c / (n - n c + c)");
+    char *glsl = emit(m, GLINT_SHADER_GLSL, 1), *hlsl = emit(m, GLINT_SHADER_HLSL, 1);
+    assert_non_null(strstr(glsl, "// ---- fragment ----"));
+    assert_non_null(strstr(glsl, "float s = glint_mine(c, exponent);"));
+    assert_non_null(strstr(hlsl, "float4 ps_main("));
+    assert_non_null(strstr(hlsl, "float s = glint_mine(c, exponent);"));
+    free(glsl);
+    free(hlsl);
+    glint_model_free(m);
+    char *src = (char *)1;
+    assert_int_equal(glint_shader_emit(NULL, GLINT_SHADER_GLSL, 0, &src, NULL), GLINT_ERR_INVALID);
     assert_null(src);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(every_formula_text_is_its_function),
-        cmocka_unit_test(the_parser_reads_precedence_and_juxtaposition),
-        cmocka_unit_test(the_parser_refuses_what_it_cannot_read),
-        cmocka_unit_test(emitted_functions_carry_the_domain_rules),
+        cmocka_unit_test(every_row_emits_its_function_with_the_domain_rules),
+        cmocka_unit_test(rows_emit_their_stable_form),
+        cmocka_unit_test(whole_powers_are_products),
+        cmocka_unit_test(formulas_emit_comparisons_selects_and_functions),
+        cmocka_unit_test(parameter_names_are_safe_in_both_languages),
+        cmocka_unit_test(function_names),
+        cmocka_unit_test(scaled_models_call_their_base),
+        cmocka_unit_test(full_programs_call_the_function),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -14,34 +14,62 @@ compiles() {
     glslangValidator "$@" "$file" >"$tmp/log" 2>&1 || fail "$file does not compile: $(cat "$tmp/log")"
 }
 
+# every row of the table, then formulas of every kind (a name is the
+# function's; an unnamed formula is glint_lobe)
 models=$("$glint" models --format csv | tail -n +2 | cut -d, -f1)
-for m in $models; do
-    fn=glint_$(tr -c 'a-z0-9\n' '_' <<<"$m")
+formulas=(
+    "mine = c / (n - n c + c)"
+    "split = c > t ? c / (k n (1 - c^2) + n - n c + c) : 0.5 exp(-n (1 - c)) ; k = 0.4, t = 0.97"
+    "fn = clamp(sqrt(abs(c))^3, 0, 1) * exp2(-n (1 - c)) + min(0.01, log(1 + c) / n) - log2(2 - c^0.5) pow(c, a) ; a = n / 2"
+    "cmp = (c <= 0.5) * c + (c >= 0.5) * acos(1 - c)"
+    "float = c^(in + 2) ; in = 3"
+    "c / (0.5 n (1 - c^2) + n - n c + c)"
+    "scaled:schlick-mod"
+)
+IFS=$'\n' # the list is split once, on lines: $models has a name a line
+for m in $models "${formulas[@]}"; do
+    unset IFS
+    name=${m%% =*}
+    [ "$name" = "$m" ] && case "$m" in *" "*) name=lobe ;; esac
+    fn=glint_$(sed -E 's/[^A-Za-z0-9]+/_/g; s/_$//' <<<"$name")
     # the function alone, called from a minimal shader
     run shader -m "$m"
     [ "$rc" -eq 0 ] || fail "shader -m $m: exit $rc: $err"
+    f=$tmp/$fn
     { echo "#version 450 core"; echo "$out"; echo "layout(location = 0) out vec4 o;"
-      echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$tmp/$m.frag"
-    compiles "$tmp/$m.frag"
+      echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f.frag"
+    compiles "$f.frag"
     run shader -m "$m" --lang hlsl
-    { echo "$out"; echo "float4 main() : SV_Target { return $fn(0.5, 10.0).xxxx; }"; } >"$tmp/$m.hlsl"
-    compiles "$tmp/$m.hlsl" -D -V -e main -S frag -o /dev/null
+    { echo "$out"; echo "float4 main() : SV_Target { return $fn(0.5, 10.0).xxxx; }"; } >"$f.hlsl"
+    compiles "$f.hlsl" -D -V -e main -S frag -o /dev/null
     # the full programs
     run shader -m "$m" --full
     [ "$(grep -c '^// ---- fragment ----$' <<<"$out")" -eq 1 ] || fail "shader --full -m $m: no fragment marker"
-    awk '/^\/\/ ---- fragment ----$/ { exit } { print }' <<<"$out" >"$tmp/$m-full.vert"
-    awk 'f { print } /^\/\/ ---- fragment ----$/ { f = 1 }' <<<"$out" >"$tmp/$m-full.frag"
-    compiles "$tmp/$m-full.vert"
-    compiles "$tmp/$m-full.frag"
-    grep -q "$fn(c, exponent)" "$tmp/$m-full.frag" || fail "shader --full -m $m: the lobe is not called"
+    awk '/^\/\/ ---- fragment ----$/ { exit } { print }' <<<"$out" >"$f-full.vert"
+    awk 'f { print } /^\/\/ ---- fragment ----$/ { f = 1 }' <<<"$out" >"$f-full.frag"
+    compiles "$f-full.vert"
+    compiles "$f-full.frag"
+    grep -q "$fn(c, exponent)" "$f-full.frag" || fail "shader --full -m $m: the lobe is not called"
     run shader -m "$m" --full --lang hlsl
-    printf '%s\n' "$out" >"$tmp/$m-full.hlsl"
-    compiles "$tmp/$m-full.hlsl" -D -V -e vs_main -S vert -o /dev/null
-    compiles "$tmp/$m-full.hlsl" -D -V -e ps_main -S frag -o /dev/null
+    printf '%s\n' "$out" >"$f-full.hlsl"
+    compiles "$f-full.hlsl" -D -V -e vs_main -S vert -o /dev/null
+    compiles "$f-full.hlsl" -D -V -e ps_main -S frag -o /dev/null
 done
+
+# the table's rows emit the form glint computes, not the printed one
+run shader -m schlick-mod
+grep -q 'return (c / (c + ((n \* (1.0 - c)) \* (1.5 + (0.5 \* c)))));' <<<"$out" ||
+    fail "shader -m schlick-mod: not the stable form: $out"
+# a typed formula, the form it was typed in; --param gives its constant
+run shader -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.25
+grep -q 'const float k = 0.25;' <<<"$out" || fail "shader --param: $out"
+grep -q 'float glint_kmod(float c, float n)' <<<"$out" || fail "shader: the named function: $out"
 
 expect_error 2 "missing -m MODEL" shader
 expect_error 2 "unknown model 'nope'" shader -m nope
+expect_error 2 "-m: formula 'c / \\(n - ': expected a number, a name, a function or '\\(' at position 9" shader -m 'c / (n - '
+expect_error 2 "unknown name 'k'" shader -m 'c^k'
+expect_error 2 "shader takes one model" shader -m sg -m schlick
 expect_error 2 "unknown language 'msl'" shader -m sg --lang msl
 expect_error 2 "unexpected argument" shader -m sg extra
 

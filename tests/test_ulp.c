@@ -1,6 +1,7 @@
 /* Exhaustive check of the f32 implementation error: every float c in [0, 1]
  * (0x00000000 .. 0x3F800000, 1 065 353 217 values) for one exponent n and
- * every model (or the one named), against the model's f64 formula.
+ * every row of the table with a stated error (or the one named), against
+ * the model's f64 form.
  *
  *   test_ulp N [MODEL]     assert the documented bound (GLINT_LOBE_ULP_TABLE)
  *   test_ulp --print [MODEL]  measure every model (or one) at every documented
@@ -13,7 +14,9 @@
  * GLINT_TEST_STRIDE=K checks every K-th float instead (the sanitizer pass
  * does, to stay in time), GLINT_TEST_PHONG_STRIDE=K only for phong, whose f32
  * form is the C library's powf and costs five powf calls per input here (CI
- * checks every 16th float of it). Each line on stdout says what was checked. */
+ * checks every 16th float of it), GLINT_TEST_FORMULA_STRIDE=K only for the
+ * formula rows, whose forms are compiled formulas with the C library's
+ * exp and acos per element (CI checks every 64th float of them). Each line on stdout says what was checked. */
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -42,7 +45,7 @@ static void fail_report(unsigned long long *failures, const char *what, const ch
 static void run_sweep(const glint_model *m, float n, unsigned stride, double bound, sweep *s)
 {
     static float c[CHUNK], got[CHUNK], other[CHUNK];
-    static double want[CHUNK];
+    static double want[CHUNK], cd[CHUNK];
     memset(s, 0, sizeof *s);
     s->max_ulp = -1.0;
     float prev = -1.0f;
@@ -53,14 +56,15 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
         for (; k < CHUNK && bits <= LAST_BITS; k++, bits += stride)
             c[k] = test_float_from_bits((unsigned)bits);
 
-        glint_lobe_batch_simd(GLINT_SIMD_PORTABLE, m->id, c, n, got, k);
+        glint_model_batch_simd(GLINT_SIMD_PORTABLE, m, c, n, got, k);
         for (size_t i = 0; i < k; i++)
-            want[i] = m->f64((double)c[i], (double)n);
+            cd[i] = (double)c[i];
+        glint_model_batch_f64(m, cd, (double)n, want, k); /* m->f64's values */
 
         for (int level = GLINT_SIMD_PORTABLE + 1; level < GLINT_SIMD_COUNT; level++) {
             if (!glint_simd_supported((glint_simd)level))
                 continue;
-            glint_lobe_batch_simd((glint_simd)level, m->id, c, n, other, k);
+            glint_model_batch_simd((glint_simd)level, m, c, n, other, k);
             if (memcmp(other, got, k * sizeof *got) != 0)
                 for (size_t i = 0; i < k; i++)
                     if (memcmp(&other[i], &got[i], sizeof *got) != 0)
@@ -90,7 +94,7 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
             prev = g;
         }
         for (size_t i = 0; i < k; i++) {
-            float scalar = m->f32(c[i], n);
+            float scalar = m->f32(m, c[i], n);
             if (memcmp(&scalar, &got[i], sizeof scalar) != 0)
                 fail_report(&s->failures, "scalar != batch", m->name, n, c[i], scalar,
                             (double)got[i]);
@@ -102,9 +106,9 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
 static int print_table(unsigned stride, const char *only)
 {
     printf("/* measured with stride %u */\n", stride);
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = glint_model_get((glint_model_id)id);
-        if (only && strcmp(only, m->name) != 0)
+    for (size_t r = 0; r < glint_model_count(); r++) {
+        const glint_model *m = glint_model_at(r);
+        if (only ? strcmp(only, m->name) != 0 : !m->ulp)
             continue;
         sweep worst = {.max_ulp = -1.0};
         float worst_n = 0;
@@ -119,7 +123,7 @@ static int print_table(unsigned stride, const char *only)
             }
         }
         /* rounded up: the bound must hold at the worst input itself */
-        printf("X(%s, %.4f, %.9gf, %.9gf, %.9gf, %.17g)\n", m->name,
+        printf("X(\"%s\", %.4f, %.9gf, %.9gf, %.9gf, %.17g)\n", m->name,
                ceil(worst.max_ulp * 1e4) / 1e4,
                (double)worst.worst_cos, (double)worst_n, (double)worst.got, worst.want);
     }
@@ -130,6 +134,7 @@ int main(int argc, char **argv)
 {
     unsigned stride = test_stride("GLINT_TEST_STRIDE");
     unsigned phong_stride = test_stride("GLINT_TEST_PHONG_STRIDE");
+    unsigned formula_stride = test_stride("GLINT_TEST_FORMULA_STRIDE");
     if (argc >= 2 && argc <= 3 && strcmp(argv[1], "--print") == 0)
         return print_table(stride, argc == 3 ? argv[2] : NULL);
     if (argc < 2 || argc > 3) {
@@ -138,13 +143,17 @@ int main(int argc, char **argv)
     }
     float n = strtof(argv[1], NULL);
     int failed = 0, found = 0;
-    for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-        const glint_model *m = glint_model_get((glint_model_id)id);
-        if (argc == 3 && strcmp(argv[2], m->name) != 0)
+    for (size_t r = 0; r < glint_model_count(); r++) {
+        const glint_model *m = glint_model_at(r);
+        if ((argc == 3 && strcmp(argv[2], m->name) != 0) || !m->ulp)
             continue;
         found = 1;
         sweep s;
-        unsigned k = m->id == GLINT_MODEL_PHONG && phong_stride > stride ? phong_stride : stride;
+        unsigned k = stride;
+        if (m->id == GLINT_MODEL_PHONG && phong_stride > k)
+            k = phong_stride;
+        if (!glint_model_has_kernels(m) && formula_stride > k)
+            k = formula_stride;
         run_sweep(m, n, k, m->ulp->max_ulp, &s);
         char how[64] = "every float in [0, 1]";
         if (k > 1)

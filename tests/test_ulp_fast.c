@@ -56,13 +56,13 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
         if (bits > LAST_BITS && c[k - 1] != 1.0f && k < CHUNK)
             c[k++] = 1.0f; /* a sampled sweep still checks c = 1 */
         for (size_t i = 0; i < k; i++) {
-            want[i] = m->f64((double)c[i], (double)n);
+            want[i] = m->f64(m, (double)c[i], (double)n);
             inv_ulp[i] = test_float_inv_ulp(want[i]);
         }
         for (int level = GLINT_SIMD_AVX2; level < GLINT_SIMD_COUNT; level++) {
             if (!glint_simd_supported((glint_simd)level))
                 continue;
-            glint_lobe_batch_fast_simd((glint_simd)level, m->id, c, n, got, k);
+            glint_model_batch_fast_simd((glint_simd)level, m, c, n, got, k);
             /* the common case in straight loops; each input again only when
              * something is wrong or a new worst is in the chunk */
             double chunk_max = 0.0;

@@ -14,21 +14,22 @@
  *     int main(void) {
  *         glint_metrics m;
  *         glint_error err;
- *         if (glint_metrics_compute(GLINT_MODEL_SCHLICK_MOD, 100.0, &m, &err) != GLINT_OK) {
+ *         const glint_model *mod = glint_model_find("schlick-mod");
+ *         if (glint_metrics_compute(mod, 100.0, &m, &err) != GLINT_OK) {
  *             fprintf(stderr, "%s\n", err.message);
  *             return 1;
  *         }
  *         printf("epicenter error %.1f %%, visible up to %.1f deg\n",
  *                100.0 * m.epi_max_rel, m.extent_deg);
  *
- *         glint_family fam;                     // the paper's k = 0.5, refitted
+ *         glint_fit_desc fd = {.model = glint_model_find("schlick-mod-k"), .n = 100.0,
+ *                              .metric = GLINT_METRIC_MAX_ABS};  // the paper's k = 0.5, refitted
  *         glint_fit_result fit;
- *         if (glint_family_parse("schlick-mod-k", &fam, &err) != GLINT_OK ||
- *             glint_fit(&fam, 100.0, GLINT_METRIC_MAX_ABS, &fit, &err) != GLINT_OK) {
+ *         if (glint_fit(&fd, &fit, &err) != GLINT_OK) {
  *             fprintf(stderr, "%s\n", err.message);
  *             return 1;
  *         }
- *         printf("best k %.4f: max_abs %.4f (k = 0.5: %.4f)\n", fit.param, fit.value,
+ *         printf("best k %.4f: max_abs %.4f (k = 0.5: %.4f)\n", fit.param[0], fit.value,
  *                fit.published_value);
  *         return 0;
  *     }
@@ -36,7 +37,7 @@
  * Nothing here prints or allocates. glint_sweep starts worker threads
  * (POSIX threads) when asked for more than one and joins them before it
  * returns; every other function runs in the caller's thread and is safe to
- * call from several threads at once.
+ * call from several threads at once (the models' forms are).
  */
 #ifndef GLINT_ANALYSIS_H
 #define GLINT_ANALYSIS_H
@@ -104,14 +105,19 @@ GLINT_API double glint_zone_visible(double n);
 #define GLINT_ANALYSIS_MAX_EXPONENT 1e9
 GLINT_API glint_result glint_analysis_check_exponent(double n, glint_error *err);
 
-/* Any lobe: f(c; n) for c in [0, 1], with the caller's context (a family's
- * parameter, say). It must be continuous, and the same for the same inputs. */
+/* Any lobe: f(c; n) for c in [0, 1], with the caller's context. It must be
+ * the same for the same inputs; the metrics assume it continuous (a jump
+ * is measured only as finely as the sampling finds it). */
 typedef double (*glint_curve_fn)(double cos, double n, const void *ctx);
 
-/* The metrics of a table model (GLINT_ERR_UNKNOWN_MODEL for a bad id,
- * GLINT_ERR_DOMAIN for n outside the range above). */
-GLINT_API glint_result glint_metrics_compute(glint_model_id model, double n, glint_metrics *out,
-                                             glint_error *err);
+/* The metrics of a model from its f64 form. GLINT_ERR_INVALID for a NULL
+ * model, GLINT_ERR_DOMAIN for n outside the range above,
+ * GLINT_ERR_NOT_FINITE when the lobe gives inf or NaN at a cosine in
+ * [0, 1] that the computation looks at (every 1/1024th, the zones' ends,
+ * and every point sampled, refined or integrated): the message names the
+ * model, n and that cosine. */
+GLINT_API glint_result glint_metrics_compute(const glint_model *model, double n,
+                                             glint_metrics *out, glint_error *err);
 GLINT_API glint_result glint_metrics_compute_curve(glint_curve_fn f, const void *ctx, double n,
                                                    glint_metrics *out, glint_error *err);
 
@@ -130,7 +136,7 @@ GLINT_API size_t glint_n_range_log(double a, double b, double per_decade, double
 /* ---- sweeps ---- */
 
 typedef struct glint_sweep_desc {
-    const glint_model_id *models; /* model_count ids */
+    const glint_model *const *models; /* model_count models */
     size_t model_count;
     const double *n; /* n_count exponents, each finite and > 0 */
     size_t n_count;
@@ -142,7 +148,9 @@ typedef struct glint_sweep_desc {
 } glint_sweep_desc;
 
 /* out[i * n_count + j] = the metrics of models[i] at n[j] (out has
- * model_count * n_count entries). The same numbers for any thread count. */
+ * model_count * n_count entries). The same numbers for any thread count.
+ * Fails as glint_metrics_compute for the first (model, n) in that order
+ * that fails. */
 GLINT_API glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out,
                                    glint_error *err);
 
@@ -150,51 +158,78 @@ GLINT_API glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *
  * 1 2 5 10 20 50 100 200 500 1000. */
 GLINT_API size_t glint_default_exponents(const double **n);
 
+/* ---- the f32 forms against the f64 form ---- */
+
+/* The implementation error of a model's f32 batch form: every float c in
+ * [0, 1] (or every stride-th), for each n, against m's f64 form at the
+ * same (float) inputs, in ULP of the f32 result (below FLT_MIN the ulp is
+ * 2^-149), the worst input kept. What glint_model.ulp states for the
+ * table's rows, measured again. */
+typedef struct glint_ulp_desc {
+    const glint_model *model;
+    const float *n; /* n_count exponents; NULL: 1 2 5 10 50 100 1000 */
+    size_t n_count;
+    unsigned stride;  /* 0 or 1: every float */
+    unsigned threads; /* 0: one per online core */
+    /* Optional: called from the calling thread with the work done so far
+     * (in chunks of floats), last with done == total. */
+    void (*progress)(size_t done, size_t total, void *ctx);
+    void *progress_ctx;
+} glint_ulp_desc;
+
+/* GLINT_ERR_NOT_FINITE (naming c and n) when either form is not finite at
+ * some c in [0, 1]; the same result for any thread count. */
+GLINT_API glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
+                                         glint_error *err);
+
 /* ---- fitting ---- */
 
-typedef enum glint_family_kind {
-    GLINT_FAMILY_SCHLICK_MOD_K, /* c / (k n (1 - c^2) + n - n c + c), k >= 0; paper: 0.5 */
-    GLINT_FAMILY_SG_A,          /* exp((n + a)(c - 1)), a > -n; UE4 mobile: 0.775 */
-    GLINT_FAMILY_SCALED,        /* model(c; s n), s > 0; as published: 1 */
-    GLINT_FAMILY_KIND_COUNT
-} glint_family_kind;
-
-typedef struct glint_family {
-    glint_family_kind kind;
-    glint_model_id model; /* GLINT_FAMILY_SCALED only */
-} glint_family;
-
-/* "schlick-mod-k", "sg-a" or "scaled:MODEL". */
-GLINT_API glint_result glint_family_parse(const char *name, glint_family *out, glint_error *err);
-/* Writes the family's name ("scaled:schlick") into buf; returns buf. */
-GLINT_API const char *glint_family_name(const glint_family *family, char *buf, size_t size);
-GLINT_API const char *glint_family_param_name(const glint_family *family); /* "k", "a", "s" */
-GLINT_API double glint_family_published(const glint_family *family); /* 0.5, 0.775, 1 */
-/* The family's value at c for exponent n and parameter p (no checks). */
-GLINT_API double glint_family_eval(const glint_family *family, double cos, double n, double p);
-/* 1 if p is in the family's domain at exponent n. */
-GLINT_API int glint_family_param_ok(const glint_family *family, double n, double p);
+/* Fits a model's parameters at one exponent: those named in params (every
+ * parameter of the model when none are named), starting from the model's
+ * own values at n (its published ones, for the table's families). */
+typedef struct glint_fit_desc {
+    const glint_model *model;
+    double n;
+    glint_metric metric;
+    const char *const *params; /* param_count names; NULL: every parameter */
+    size_t param_count;
+} glint_fit_desc;
 
 typedef struct glint_fit_result {
-    double param;           /* the minimiser */
-    double value;           /* the metric there */
-    double published_param; /* glint_family_published */
-    double published_value; /* the metric there */
-    glint_metrics at_param; /* every metric at the minimiser */
-    int at_bound;           /* 1 if the minimum lies on the domain's edge */
+    size_t count;                           /* parameters fitted */
+    int index[GLINT_MODEL_MAX_PARAMS];      /* their indices in model->params */
+    double param[GLINT_MODEL_MAX_PARAMS];   /* the minimiser */
+    double value;                           /* the metric there */
+    double published_param[GLINT_MODEL_MAX_PARAMS]; /* where the search started */
+    double published_value;                 /* the metric there */
+    glint_metrics at_param;                 /* every metric at the minimiser */
+    int at_bound; /* 1 if the minimum lies on the edge of a parameter's range */
 } glint_fit_result;
 
-/* The parameter that minimises `metric` at exponent n. The error metrics
+/* The parameters that minimise `metric` at exponent n. The error metrics
  * (epi_max_rel, att_max_abs, tail_max, max_abs, rms) are minimised as they
  * are; the shape metrics are brought to the reference's own value
  * (energy_ratio to 1, half_width_deg and extent_deg to cos^n's), and
- * `value` is then the metric itself, not its distance. The bracket is found
- * by walking downhill from the published parameter with a doubling step
- * (scaled: in ln s), then narrowed by golden section search to a relative
- * width of 1e-7. GLINT_ERR_DOMAIN for a bad n or metric, or when the metric
- * keeps falling without a minimum; GLINT_ERR_INVALID for a bad family. */
-GLINT_API glint_result glint_fit(const glint_family *family, double n, glint_metric metric,
-                                 glint_fit_result *out, glint_error *err);
+ * `value` is then the metric itself, not its distance. A parameter stays in
+ * its range [lo, hi]; one with log_scale is searched in ln p.
+ *
+ * One parameter: the bracket is found by walking downhill from the start
+ * with a doubling step, then narrowed by golden section search to a
+ * relative width of 1e-7. Several: NLopt's Subplex (a derivative-free
+ * simplex method on subspaces, suited to metrics that are maxima, hence
+ * not smooth) to a relative step of 1e-8; GLINT_ERR_UNSUPPORTED in a build
+ * without NLopt.
+ *
+ * GLINT_ERR_INVALID for a bad model or a parameter it lacks, or a model
+ * without parameters; GLINT_ERR_DOMAIN for a bad n or metric, or when the
+ * metric keeps falling without a minimum; GLINT_ERR_NOT_FINITE when the
+ * model is not finite at the start (trial points where it is not finite
+ * count as worst). */
+GLINT_API glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out,
+                                 glint_error *err);
+
+/* 1 when this build fits several parameters at once (it has NLopt). */
+GLINT_API int glint_fit_has_multi(void);
 
 #ifdef __cplusplus
 }

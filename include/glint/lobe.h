@@ -1,10 +1,17 @@
 /* glint/lobe.h — the specular lobe cos^n and its cheap approximations.
  *
- * Every model f(c; n) takes c = cos γ (N·H in the Blinn model) and the
- * specular exponent n. All models live in one table (glint_model_get,
- * glint_model_find); each row carries the name, the formula as text, where it
- * comes from, what one evaluation costs, its f64 reference, its f32 function,
- * its batch f32 function and the measured error of the f32 forms.
+ * A model f(c; n) takes c = cos γ (N·H in the Blinn model) and the specular
+ * exponent n. A model is an object, glint_model: its name, its formula as
+ * printed and as computed, where it comes from, what one evaluation costs,
+ * its parameters with their values, its colour in plots, and its f64, f32
+ * and batch f32 forms. The built-in table (glint_model_count, glint_model_at,
+ * glint_model_find) has the reference cos^n, the approximations with
+ * hand-written SIMD kernels (schlick, schlick-mod, sg, schlick2), the
+ * published approximations written as formulas (ue4-mobile, lyon,
+ * kuijk-blake) and the parameterised families that `glint fit` tunes
+ * (schlick-mod-k, sg-a, pow-trunc). Any formula of glint/formula.h is a
+ * model too (glint_model_parse): "mine = c / (k n (1 - c^2) + n - n c + c) ;
+ * k = 0.5"; so is scaled:MODEL, MODEL(c; s n).
  *
  *     #include <glint/lobe.h>
  *     #include <stdio.h>
@@ -13,21 +20,40 @@
  *         float cos_nh[5] = {1.0f, 0.99f, 0.95f, 0.9f, -0.2f}, spec[5];
  *         const glint_model *m = glint_model_find("schlick");
  *         glint_error err;
- *         if (glint_lobe_batch_checked(m->id, cos_nh, 50.0f, spec, 5, &err) != GLINT_OK) {
+ *         if (glint_model_batch_checked(m, cos_nh, 50.0f, spec, 5, &err) != GLINT_OK) {
  *             fprintf(stderr, "%s\n", err.message);
  *             return 1;
  *         }
+ *         glint_model *mine;                         // a formula: the caller's to free
+ *         if (glint_model_parse("mine = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5",
+ *                               &mine, &err) != GLINT_OK) {
+ *             fprintf(stderr, "%s\n", err.message);   // err.position: where it went wrong
+ *             return 1;
+ *         }
  *         for (int i = 0; i < 5; i++)                    // same bits as m->f32
- *             printf("%g -> %g (reference %g)\n", cos_nh[i], spec[i],
- *                    glint_phong_f64(cos_nh[i], 50.0));
+ *             printf("%g -> %g (mine %g, reference %g)\n", cos_nh[i], spec[i],
+ *                    mine->f64(mine, cos_nh[i], 50.0), glint_phong_f64(cos_nh[i], 50.0));
+ *         glint_model_free(mine);
  *         return 0;
  *     }
  *
- * Domain, the same in every form (f64, f32, batch, every SIMD level):
+ * Domain, the same in every form (f64, f32, batch, every SIMD level) and
+ * for every model, formulas included (they see c only after it):
  *   c < 0 gives 0 (back-facing: no highlight), c > 1 is taken as 1, NaN gives
  *   NaN; -0 counts as 0. n must be finite and > 0. The hot functions
- *   (glint_<model>_f64/_f32/_batch, glint_lobe_*) do not check n; the
- *   *_checked entry points do, for n that comes from users.
+ *   (m->f64, m->f32, m->batch, glint_<model>_f64/_f32/_batch) do not check
+ *   n; the *_checked entry points do, for n that comes from users.
+ *
+ * Formula models (built-in formula rows and glint_model_parse's) compile
+ * their formula once: numbers folded, the parts that depend on n and the
+ * parameters alone computed once per call (in double), repeated
+ * subexpressions merged, and the rest evaluated over blocks of floats, one
+ * vectorised loop per operation (two fused where one only feeds the next);
+ * exp, log, pow and acos are the C library's, element by element. The f32
+ * scalar form and the batch form at every SIMD level perform the same IEEE
+ * operations, so they give the same bits; the f64 forms run the same list
+ * in double. Their implementation error (f32 against f64) depends on the
+ * formula: `glint models --errors -m MODEL` measures it.
  *
  * Batch functions take any alignment and any count (0 included). `out` may
  * be the same array as `cos` (in place) but must not otherwise overlap it.
@@ -50,13 +76,24 @@
  *   schlick-mod  3.929    0.283384889    1000     0.000240821042   0.00024082098492234614
  *   sg           1.184    0.00896873325  50       3.02015637e-22   3.0201566727154654e-22
  *   schlick2     5.896    0.487989873    1000     3.71211945e-06   3.7121181102865884e-06
+ *   ue4-mobile   135.936  0.140221864    100      2.34922096e-38   2.3492400123898989e-38
+ *   lyon         526254080.000  0.200000018  5    1.26217745e-29   2.4960052079258577e-31
+ *   kuijk-blake  15848491.279  0.952234268  100   1.2129588e-14    5.4174908988521161e-15
  *
  * phong's f32 form is the C library's powf; its row is glibc 2.36's. The
  * rational forms lose most where c < 0.5 and 1 - c is rounded, on values
  * far below what an 8-bit image can show; sg carries 1 - c and n (1 - c)
- * exactly and stays near 1 ULP.
+ * exactly and stays near 1 ULP. The formula rows are their formulas in
+ * f32 as a shader computes them (the C library's expf and acosf, glibc
+ * 2.36's here): ue4-mobile's exp argument -(n + 0.775)(1 - c) is rounded,
+ * which costs up to |argument| ULP where the result is tiny; lyon's
+ * 1 - (n / 4)(1 - c) cancels where it crosses 0, and kuijk-blake's
+ * acos(c) - b near its lobe's end, both on values below 1e-13. The ULP
+ * figures are large there and invisible in any image: see glint error for
+ * what the lobes are worth.
  *
- * The same numbers, machine-readable, are GLINT_LOBE_ULP_TABLE below; the
+ * The same numbers, machine-readable, are GLINT_LOBE_ULP_TABLE below (with
+ * the rows of the formula models of the table, measured the same way); the
  * model table, `glint models --errors` and the tests read them from there.
  * The model error (each approximation against cos^n) is a different thing:
  * see the analysis layer.
@@ -112,46 +149,60 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "glint/formula.h"
 #include "glint/result.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* The models, in table order. phong (c^n) is the reference lobe. */
+/* The rows of the table with hand-written kernels, in table order; phong
+ * (c^n) is the reference lobe. Other models have id GLINT_MODEL_NONE. */
 typedef enum glint_model_id {
+    GLINT_MODEL_NONE = -1,
     GLINT_MODEL_PHONG = 0,   /* c^n                                       */
     GLINT_MODEL_SCHLICK,     /* c / (n - n c + c)                         */
     GLINT_MODEL_SCHLICK_MOD, /* c / (0.5 n (1 - c^2) + n - n c + c)       */
     GLINT_MODEL_SG,          /* exp(n (c - 1))                            */
     GLINT_MODEL_SCHLICK2,    /* c / (n - n c + c + 0.5 n (n - 1)(1 - c)^2) */
-    GLINT_MODEL_COUNT
+    GLINT_MODEL_COUNT        /* how many have kernels */
 } glint_model_id;
 
 #define GLINT_MODEL_REFERENCE GLINT_MODEL_PHONG
 
-/* model id, max ULP, worst c, worst n, f32 result there, f64 value there */
+/* model name, max ULP, worst c, worst n, f32 result there, f64 value there.
+ * Every float in [0, 1] was measured; the tests sweep the formula rows at
+ * every 64th float (their forms call expf, acosf per element): see
+ * tests/test_ulp.c. */
 #define GLINT_LOBE_ULP_TABLE(X)                                                          \
-    X(GLINT_MODEL_PHONG, 0.5370, 0.976028979f, 1000.0f, 2.90209957e-11f,                 \
+    X("phong", 0.5370, 0.976028979f, 1000.0f, 2.90209957e-11f,                           \
       2.9020994744581632e-11)                                                            \
-    X(GLINT_MODEL_SCHLICK, 3.2723, 0.487580687f, 1000.0f, 0.000950622023f,               \
+    X("schlick", 3.2723, 0.487580687f, 1000.0f, 0.000950622023f,                         \
       0.00095062221355615316)                                                            \
-    X(GLINT_MODEL_SCHLICK_MOD, 3.9291, 0.283384889f, 1000.0f, 0.000240821042f,           \
+    X("schlick-mod", 3.9291, 0.283384889f, 1000.0f, 0.000240821042f,                     \
       0.00024082098492234614)                                                            \
-    X(GLINT_MODEL_SG, 1.1843, 0.00896873325f, 50.0f, 3.02015637e-22f,                    \
+    X("sg", 1.1843, 0.00896873325f, 50.0f, 3.02015637e-22f,                              \
       3.0201566727154654e-22)                                                            \
-    X(GLINT_MODEL_SCHLICK2, 5.8963, 0.487989873f, 1000.0f, 3.71211945e-06f,              \
-      3.7121181102865884e-06)
+    X("schlick2", 5.8963, 0.487989873f, 1000.0f, 3.71211945e-06f,                        \
+      3.7121181102865884e-06)                                                            \
+    X("ue4-mobile", 135.9365, 0.140221864f, 100.0f, 2.34922096e-38f,                     \
+      2.3492400123898989e-38)                                                            \
+    X("lyon", 526254080.0, 0.200000018f, 5.0f, 1.26217745e-29f, 2.4960052079258577e-31)   \
+    X("kuijk-blake", 15848491.2791, 0.952234268f, 100.0f, 1.2129588e-14f,                \
+      5.4174908988521161e-15)
 
-/* model id, stated bound (ULP, what the tests assert), max measured, worst c,
- * worst n (both levels of the reference machine; see the fast forms above) */
+/* model name, stated bound (ULP, what the tests assert), max measured, worst
+ * c, worst n (both levels of the reference machine; see the fast forms
+ * above). The rows with kernels only: the others' fast form is their exact
+ * one. */
 #define GLINT_LOBE_FAST_ULP_TABLE(X)                                                     \
-    X(GLINT_MODEL_PHONG, 0.5370, 0.5370, 0.976028979f, 1000.0f)                          \
-    X(GLINT_MODEL_SCHLICK, 2.5700, 1.5133, 0.99987632f, 2.0f)                            \
-    X(GLINT_MODEL_SCHLICK_MOD, 3.5700, 2.7298, 0.0145338597f, 5.0f)                      \
-    X(GLINT_MODEL_SG, 1.7200, 1.0883, 0.00880225748f, 50.0f)                             \
-    X(GLINT_MODEL_SCHLICK2, 5.5700, 4.2253, 0.486236542f, 1000.0f)
+    X("phong", 0.5370, 0.5370, 0.976028979f, 1000.0f)                                    \
+    X("schlick", 2.5700, 1.5133, 0.99987632f, 2.0f)                                      \
+    X("schlick-mod", 3.5700, 2.7298, 0.0145338597f, 5.0f)                                \
+    X("sg", 1.7200, 1.0883, 0.00880225748f, 50.0f)                                       \
+    X("schlick2", 5.5700, 4.2253, 0.486236542f, 1000.0f)
 
+/* The per-model hot functions' shapes. */
 typedef double (*glint_lobe_f64_fn)(double cos, double n);
 typedef float (*glint_lobe_f32_fn)(float cos, float n);
 typedef void (*glint_lobe_batch_fn)(const float *cos, float n, float *out, size_t count);
@@ -179,27 +230,131 @@ typedef struct glint_fast_error {
     float worst_cos, worst_n;
 } glint_fast_error;
 
-typedef struct glint_model {
-    glint_model_id id;
-    const char *name;    /* the CLI name: "schlick-mod" */
-    const char *formula; /* ASCII: "c / (0.5 n (1 - c^2) + n - n c + c)" */
-    const char *origin;  /* citation */
+/* A parameter of a model and its value: a number, or a definition in n
+ * and the parameters before it ("n / m"), evaluated for each n. */
+#define GLINT_MODEL_MAX_PARAMS GLINT_FORMULA_MAX_PARAMS
+typedef struct glint_model_param {
+    char name[GLINT_FORMULA_NAME_SIZE];
+    double value;     /* the value when expr is NULL (NaN otherwise) */
+    const char *expr; /* the definition as text, or NULL */
+    double lo, hi;    /* the range a fit keeps it in (-inf and inf unless stated) */
+    int log_scale;    /* 1: positive, and a fit steps in ln p (an exponent scale) */
+} glint_model_param;
+
+typedef struct glint_model glint_model;
+typedef double (*glint_model_f64_fn)(const glint_model *m, double cos, double n);
+typedef float (*glint_model_f32_fn)(const glint_model *m, float cos, float n);
+typedef void (*glint_model_batch_fn)(const glint_model *m, const float *cos, float n,
+                                     float *out, size_t count);
+
+/* Flags */
+#define GLINT_MODEL_TABLE 1u  /* a row of the built-in table: static, never freed */
+#define GLINT_MODEL_FAMILY 2u /* a parameterised row for fitting, left out of the
+                                 default lists (its published values are other rows) */
+
+/* Call the forms through their pointers: m->f64(m, c, n). A model may be
+ * copied by value to evaluate it at other parameter values (set a copy's
+ * params[i].value and params[i].expr = NULL): the copy is valid while the
+ * original lives. */
+struct glint_model {
+    glint_model_id id;   /* a row with hand-written kernels, else GLINT_MODEL_NONE */
+    const char *name;    /* the CLI name: "schlick-mod"; a formula's text if unnamed */
+    const char *formula; /* as printed (for display and citation): "c / (0.5 n (1 - c^2) + n - n c + c)" */
+    const char *stable;  /* as computed, without cancellation: "c / (c + n (1 - c) (1.5 + 0.5 c))" */
+    const char *origin;  /* citation ("" for a user's formula) */
     glint_op_count ops;
     uint32_t color; /* 0xRRGGBB, the model's colour in every plot */
-    glint_lobe_f64_fn f64;
-    glint_lobe_f32_fn f32;
-    glint_lobe_batch_fn batch; /* the best SIMD level of this CPU */
-    const glint_ulp_error *ulp; /* from GLINT_LOBE_ULP_TABLE */
-    const glint_fast_error *fast_ulp; /* from GLINT_LOBE_FAST_ULP_TABLE */
-} glint_model;
+    unsigned flags;
+    size_t param_count;
+    glint_model_param params[GLINT_MODEL_MAX_PARAMS];
+    glint_model_f64_fn f64;     /* the reference: what the metrics use */
+    glint_model_f32_fn f32;     /* the same bits as batch */
+    glint_model_batch_fn batch; /* the best SIMD level of this CPU */
+    glint_model_batch_fn batch_fast; /* the fast form (= batch where there is none) */
+    const glint_ulp_error *ulp;       /* from GLINT_LOBE_ULP_TABLE; NULL: not measured */
+    const glint_fast_error *fast_ulp; /* from GLINT_LOBE_FAST_ULP_TABLE; NULL: none */
+    const void *impl; /* private to glint */
+};
 
-/* The table. Rows are static; the caller never frees them. */
+/* ---- the table ---- */
+
+/* Rows in table order: the reference, the kernel rows, the formula rows,
+ * then the families. Rows are static; the caller never frees them. */
+GLINT_API size_t glint_model_count(void);
+GLINT_API const glint_model *glint_model_at(size_t index); /* NULL past the end */
 GLINT_API const glint_model *glint_model_get(glint_model_id id); /* NULL if out of range */
 GLINT_API const glint_model *glint_model_find(const char *name); /* NULL if unknown */
-
+GLINT_API const glint_model *glint_model_reference(void);       /* phong */
 /* As glint_model_find, with a message that lists the valid names. */
 GLINT_API glint_result glint_model_lookup(const char *name, const glint_model **model,
                                           glint_error *err);
+
+/* ---- models of one's own ---- */
+
+/* A value for a parameter by name (glint_model_parse_with). */
+typedef struct glint_param_value {
+    const char *name;
+    double value;
+} glint_param_value;
+
+/* A model from text, the caller's to free (glint_model_free):
+ *   NAME                 a copy of the table's row (scaled:NAME: NAME(c; s n), s = 1)
+ *   FORMULA              a formula in c and n, named by its text
+ *   NAME = FORMULA       a named formula
+ *   ... ; P = V, Q = W   with parameters: numbers, or definitions in n and the
+ *                        parameters before ("; m = 4, a = n / m"); ';' or ','
+ *                        between them
+ * The formula language is glint/formula.h's. GLINT_ERR_SYNTAX, with
+ * err->position in spec, for text that does not parse, a formula that does
+ * not use c, a parameter without a value or one defined but not used, and
+ * the limits of glint/formula.h (GLINT_FORMULA_MAX_NODES counts the formula
+ * and its definitions together); GLINT_ERR_UNKNOWN_MODEL for scaled:NAME of
+ * a NAME not in the table. */
+GLINT_API glint_result glint_model_parse(const char *spec, glint_model **out, glint_error *err);
+/* The same, with values for parameters (they replace the spec's own and give
+ * those it lacks; values for names the formula does not use are ignored):
+ * what `--param k=0.5` does on the command line. Each value must be finite. */
+GLINT_API glint_result glint_model_parse_with(const char *spec, const glint_param_value *values,
+                                              size_t value_count, glint_model **out,
+                                              glint_error *err);
+/* base(c; s n), named "scaled:NAME", with its parameter s (> 0, fitted in ln s)
+ * at 1. The base is copied: it need not outlive the result. */
+GLINT_API glint_result glint_model_scaled(const glint_model *base, glint_model **out,
+                                          glint_error *err);
+/* A copy the caller owns (of a row too), for glint_model_set_param. */
+GLINT_API glint_result glint_model_copy(const glint_model *m, glint_model **out, glint_error *err);
+/* Sets parameter `name` to a number (a definition is replaced).
+ * GLINT_ERR_INVALID for a name the model lacks or a table row (copy it
+ * first), GLINT_ERR_DOMAIN for a value that is not finite. */
+GLINT_API glint_result glint_model_set_param(glint_model *m, const char *name, double value,
+                                             glint_error *err);
+/* The index of parameter `name`, or -1. */
+GLINT_API int glint_model_param_index(const glint_model *m, const char *name);
+/* Every parameter's value at exponent n (definitions evaluated). */
+GLINT_API void glint_model_param_values(const glint_model *m, double n, double *values);
+/* Frees a model from glint_model_parse, _scaled or _copy; NULL and table
+ * rows are ignored. */
+GLINT_API void glint_model_free(glint_model *m);
+
+/* The f64 form over an array (for measuring the f32 forms against it): a
+ * formula's compiled list run over blocks of doubles, else m->f64 element
+ * by element; the same values as m->f64. out may be cos. */
+GLINT_API void glint_model_batch_f64(const glint_model *m, const double *cos, double n,
+                                     double *out, size_t count);
+
+/* The tree a model computes (its stable form), and the definition of
+ * parameter i (NULL when it is a number): for shader export. NULL for
+ * models that are not formulas (scaled:NAME: see glint_model_scaled_base). */
+GLINT_API const glint_formula *glint_model_formula(const glint_model *m);
+GLINT_API const glint_formula *glint_model_param_formula(const glint_model *m, size_t i);
+/* scaled:NAME's NAME, or NULL for other models. */
+GLINT_API const glint_model *glint_model_scaled_base(const glint_model *m);
+/* 1 for a model whose forms are hand-written kernels (id != NONE). */
+GLINT_API int glint_model_has_kernels(const glint_model *m);
+
+/* Plot colours for models that are not rows of the table, distinct from the
+ * table's: the i-th of them (cycling). */
+GLINT_API uint32_t glint_model_palette(size_t i);
 
 /* Per-model hot functions (no check of n). */
 GLINT_API double glint_phong_f64(double cos, double n);
@@ -220,23 +375,19 @@ GLINT_API void glint_schlick_mod_batch(const float *cos, float n, float *out, si
 GLINT_API void glint_sg_batch(const float *cos, float n, float *out, size_t count);
 GLINT_API void glint_schlick2_batch(const float *cos, float n, float *out, size_t count);
 
-/* By id (no check of n; an id out of range gives NaN / writes NaN). */
-GLINT_API double glint_lobe_f64(glint_model_id id, double cos, double n);
-GLINT_API float glint_lobe_f32(glint_model_id id, float cos, float n);
-GLINT_API void glint_lobe_batch(glint_model_id id, const float *cos, float n, float *out,
-                                size_t count);
-
 /* For n that comes from users: GLINT_ERR_DOMAIN unless n is finite and > 0
  * (the _f32 form also requires that n converts to a finite float > 0). */
 GLINT_API glint_result glint_lobe_check_exponent(double n, glint_error *err);
 GLINT_API glint_result glint_lobe_check_exponent_f32(double n, glint_error *err);
 
-GLINT_API glint_result glint_lobe_f64_checked(glint_model_id id, double cos, double n,
-                                              double *out, glint_error *err);
-GLINT_API glint_result glint_lobe_f32_checked(glint_model_id id, float cos, float n,
-                                              float *out, glint_error *err);
-GLINT_API glint_result glint_lobe_batch_checked(glint_model_id id, const float *cos, float n,
-                                                float *out, size_t count, glint_error *err);
+/* The forms with n checked (and the pointers): GLINT_ERR_DOMAIN for a bad
+ * n, GLINT_ERR_INVALID for a NULL model or array. */
+GLINT_API glint_result glint_model_f64_checked(const glint_model *m, double cos, double n,
+                                               double *out, glint_error *err);
+GLINT_API glint_result glint_model_f32_checked(const glint_model *m, float cos, float n,
+                                               float *out, glint_error *err);
+GLINT_API glint_result glint_model_batch_checked(const glint_model *m, const float *cos, float n,
+                                                 float *out, size_t count, glint_error *err);
 
 /* SIMD levels of the batch functions. The portable level is plain C and is
  * always there; the x86 levels are compiled when the build has GLINT_SIMD on
@@ -253,20 +404,20 @@ typedef enum glint_simd {
 GLINT_API const char *glint_simd_name(glint_simd level); /* "portable", "sse2", ... */
 GLINT_API int glint_simd_supported(glint_simd level);    /* compiled in and usable here */
 GLINT_API glint_simd glint_simd_best(void);              /* what the batch functions use */
-GLINT_API glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id,
-                                             const float *cos, float n, float *out,
-                                             size_t count);
+/* A model's batch form at a given level: GLINT_ERR_UNSUPPORTED where the
+ * level cannot run here, GLINT_ERR_INVALID for a NULL model or array. */
+GLINT_API glint_result glint_model_batch_simd(glint_simd level, const glint_model *m,
+                                              const float *cos, float n, float *out,
+                                              size_t count);
 
-/* The fast forms (see the top of this header): at the best level of this
- * CPU, and at a given one (GLINT_ERR_UNSUPPORTED where it cannot run, as
- * glint_lobe_batch_simd). Same calling rules as the exact batch functions;
- * n must be finite and >= 2^-126 (unchecked; the bounds need n <= 2^100).
- * An id out of range writes NaN. */
-GLINT_API void glint_lobe_batch_fast(glint_model_id id, const float *cos, float n, float *out,
-                                     size_t count);
-GLINT_API glint_result glint_lobe_batch_fast_simd(glint_simd level, glint_model_id id,
-                                                  const float *cos, float n, float *out,
-                                                  size_t count);
+/* The fast forms (see the top of this header; m->batch_fast is the best
+ * level's), at a given level as glint_model_batch_simd. Same calling rules
+ * as the exact batch functions; n must be finite and >= 2^-126 (unchecked;
+ * the bounds need n <= 2^100). Models without fast kernels run their exact
+ * form. */
+GLINT_API glint_result glint_model_batch_fast_simd(glint_simd level, const glint_model *m,
+                                                   const float *cos, float n, float *out,
+                                                   size_t count);
 
 /* cos of an angle in degrees, exact at multiples of 90 (cos 90° is 0, not
  * 6e-17), so that angle inputs hit the domain edges where users expect. */

@@ -29,13 +29,19 @@ typedef enum glint_result {
     GLINT_ERR_UNKNOWN_MODEL, /* a model name or id that is not in the table */
     GLINT_ERR_UNSUPPORTED,   /* e.g. a SIMD level this CPU or build lacks */
     GLINT_ERR_INVALID,       /* a NULL pointer or an inconsistent argument */
-    GLINT_ERR_IO             /* a file could not be read or written */
+    GLINT_ERR_IO,            /* a file could not be read or written */
+    GLINT_ERR_SYNTAX,        /* a formula or model spec that does not parse */
+    GLINT_ERR_NOT_FINITE     /* a model that gives inf or NaN where a lobe must be finite */
 } glint_result;
 
 #define GLINT_ERROR_MESSAGE_SIZE 256
 
 typedef struct glint_error {
     glint_result code;
+    /* For GLINT_ERR_SYNTAX: the 0-based offset, in the text the message
+     * quotes, of the place it names (so that a caller can put a caret under
+     * it); -1 for every other error. */
+    long position;
     char message[GLINT_ERROR_MESSAGE_SIZE];
 } glint_error;
 

@@ -1,131 +1,31 @@
-/* The parameterised families of DESIGN.md section 2 and the fitting of
- * their parameter: a bracket found by walking downhill, then golden section
- * search. */
+/* Fitting a model's parameters to cos^n under one metric: one parameter by
+ * a bracket found walking downhill and golden section search, several by
+ * NLopt's Subplex. One code path for every model: the table's families,
+ * scaled:MODEL and a user's formulas alike. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#if GLINT_HAVE_NLOPT
+#include <nlopt.h>
+#endif
 
 #include "../common/error.h"
 #include "glint/analysis.h"
 
-#define SCALED_PREFIX "scaled:"
-
-glint_result glint_family_parse(const char *name, glint_family *out, glint_error *err)
+int glint_fit_has_multi(void)
 {
-    if (!name)
-        name = "";
-    glint_family f = {GLINT_FAMILY_SCHLICK_MOD_K, GLINT_MODEL_PHONG};
-    if (strcmp(name, "schlick-mod-k") == 0) {
-        f.kind = GLINT_FAMILY_SCHLICK_MOD_K;
-    } else if (strcmp(name, "sg-a") == 0) {
-        f.kind = GLINT_FAMILY_SG_A;
-    } else if (strncmp(name, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0) {
-        const glint_model *m = NULL;
-        glint_error inner;
-        if (glint_model_lookup(name + strlen(SCALED_PREFIX), &m, &inner) != GLINT_OK)
-            return glint__fail(err, GLINT_ERR_INVALID, "family '%s': %s", name, inner.message);
-        f.kind = GLINT_FAMILY_SCALED;
-        f.model = m->id;
-    } else {
-        return glint__fail(err, GLINT_ERR_INVALID,
-                           "unknown family '%s' (families: schlick-mod-k, sg-a, "
-                           "scaled:MODEL)",
-                           name);
-    }
-    *out = f;
-    return GLINT_OK;
-}
-
-static int family_ok(const glint_family *family)
-{
-    return family && (unsigned)family->kind < GLINT_FAMILY_KIND_COUNT &&
-           (family->kind != GLINT_FAMILY_SCALED || glint_model_get(family->model));
-}
-
-const char *glint_family_name(const glint_family *family, char *buf, size_t size)
-{
-    if (!size)
-        return buf;
-    if (!family_ok(family)) {
-        snprintf(buf, size, "?");
-        return buf;
-    }
-    switch (family->kind) {
-    case GLINT_FAMILY_SCHLICK_MOD_K: snprintf(buf, size, "schlick-mod-k"); break;
-    case GLINT_FAMILY_SG_A: snprintf(buf, size, "sg-a"); break;
-    default:
-        snprintf(buf, size, SCALED_PREFIX "%s", glint_model_get(family->model)->name);
-        break;
-    }
-    return buf;
-}
-
-const char *glint_family_param_name(const glint_family *family)
-{
-    if (!family_ok(family))
-        return "?";
-    return family->kind == GLINT_FAMILY_SCHLICK_MOD_K ? "k"
-           : family->kind == GLINT_FAMILY_SG_A       ? "a"
-                                                      : "s";
-}
-
-double glint_family_published(const glint_family *family)
-{
-    if (!family_ok(family))
-        return NAN;
-    return family->kind == GLINT_FAMILY_SCHLICK_MOD_K ? 0.5
-           : family->kind == GLINT_FAMILY_SG_A       ? 0.775
-                                                      : 1.0;
-}
-
-int glint_family_param_ok(const glint_family *family, double n, double p)
-{
-    if (!family_ok(family) || !isfinite(p))
-        return 0;
-    switch (family->kind) {
-    case GLINT_FAMILY_SCHLICK_MOD_K: return p >= 0.0;
-    case GLINT_FAMILY_SG_A: return n + p > 0.0;
-    default: return p > 0.0 && isfinite(p * n);
-    }
-}
-
-double glint_family_eval(const glint_family *family, double cos, double n, double p)
-{
-    if (!family_ok(family))
-        return NAN;
-    if (family->kind == GLINT_FAMILY_SCALED)
-        return glint_model_get(family->model)->f64(cos, p * n);
-    if (isnan(cos))
-        return cos;
-    if (!(cos >= 0.0))
-        return 0.0;
-    double x = cos < 1.0 ? cos : 1.0, t = 1.0 - x;
-    if (family->kind == GLINT_FAMILY_SG_A)
-        return exp(-(n + p) * t);
-    /* k n (1 - c^2) = k n t (1 + c): a sum of non-negative terms, as in the
-     * table's schlick-mod (k = 0.5). */
-    return x / (x + n * t * (1.0 + p * (1.0 + x)));
-}
-
-/* ---- minimisation ---- */
-
-typedef struct family_at {
-    const glint_family *family;
-    double p;
-} family_at;
-
-static double family_curve(double cos, double n, const void *ctx)
-{
-    const family_at *fa = ctx;
-    return glint_family_eval(fa->family, cos, n, fa->p);
+    return GLINT_HAVE_NLOPT;
 }
 
 typedef struct objective {
-    const glint_family *family;
+    const glint_model *model;
     double n;
     glint_metric metric;
-    int log_param; /* the search runs over u = ln p (scaled: s > 0) */
-    double target; /* the reference's own value, for the non-error metrics */
+    double target; /* the reference's own value, for the shape metrics */
+    size_t count;
+    const int *index;
+    const int *log_scale;
+    int evaluations;
 } objective;
 
 /* Error metrics are minimised as they are; energy_ratio, half_width_deg and
@@ -137,17 +37,30 @@ static int metric_is_error(glint_metric metric)
            metric != GLINT_METRIC_EXTENT_DEG;
 }
 
-static double param_of(const objective *o, double u)
+static double param_of(const objective *o, size_t k, double u)
 {
-    return o->log_param ? exp(u) : u;
+    return o->log_scale[k] ? exp(u) : u;
 }
 
-static double evaluate(const objective *o, double u, glint_metrics *all)
+/* The objective at search point u (one coordinate a fitted parameter):
+ * the model copied by value with those values (the copy shares the
+ * original's compiled form), its metrics. INFINITY where a parameter
+ * leaves its range or the metrics cannot be computed. */
+static double evaluate(objective *o, const double *u, glint_metrics *all)
 {
-    family_at fa = {o->family, param_of(o, u)};
+    glint_model trial = *o->model;
+    for (size_t k = 0; k < o->count; k++) {
+        glint_model_param *p = &trial.params[o->index[k]];
+        double v = param_of(o, k, u[k]);
+        if (!isfinite(v) || v < p->lo || v > p->hi || (p->log_scale && !(v > 0.0)) ||
+            (p->log_scale && !isfinite(v * o->n)))
+            return INFINITY;
+        p->value = v;
+        p->expr = NULL;
+    }
+    o->evaluations++;
     glint_metrics m;
-    if (!glint_family_param_ok(o->family, o->n, fa.p) ||
-        glint_metrics_compute_curve(family_curve, &fa, o->n, &m, NULL) != GLINT_OK)
+    if (glint_metrics_compute(&trial, o->n, &m, NULL) != GLINT_OK)
         return INFINITY;
     if (all)
         *all = m;
@@ -157,99 +70,90 @@ static double evaluate(const objective *o, double u, glint_metrics *all)
     return isnan(v) ? INFINITY : v;
 }
 
-/* The search variable's lower bound (there is no upper one). */
-static double lower_bound(const objective *o)
+static double evaluate1(objective *o, double u)
 {
-    switch (o->family->kind) {
-    case GLINT_FAMILY_SCHLICK_MOD_K: return 0.0;
-    case GLINT_FAMILY_SG_A: return -o->n * (1.0 - 1e-9);
-    default: return -INFINITY; /* ln s */
+    return evaluate(o, &u, NULL);
+}
+
+/* The search variable's range for fitted parameter k. */
+static void bounds_of(const objective *o, size_t k, double *lo, double *hi)
+{
+    const glint_model_param *p = &o->model->params[o->index[k]];
+    if (o->log_scale[k]) {
+        *lo = p->lo > 0.0 ? log(p->lo) : -INFINITY;
+        *hi = p->hi < INFINITY ? log(p->hi) : INFINITY;
+    } else {
+        *lo = p->lo;
+        *hi = p->hi;
     }
 }
 
-glint_result glint_fit(const glint_family *family, double n, glint_metric metric,
-                       glint_fit_result *out, glint_error *err)
+/* One parameter. Bracket: a < b < c with f(b) <= f(a), f(c); walk downhill
+ * from u0 with a step that doubles; a bound met on the way closes the
+ * bracket. Then golden section to a relative width of 1e-7. */
+static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bound,
+                            glint_error *err)
 {
-    if (!family_ok(family))
-        return glint__fail(err, GLINT_ERR_INVALID, "not a valid family");
-    if (!out)
-        return glint__fail(err, GLINT_ERR_INVALID, "no output given");
-    glint_result r = glint_analysis_check_exponent(n, err);
-    if (r != GLINT_OK)
-        return r;
-    if (!glint_metric_name(metric))
-        return glint__fail(err, GLINT_ERR_DOMAIN, "unknown metric id %d", (int)metric);
-
-    objective o = {family, n, metric, family->kind == GLINT_FAMILY_SCALED, 0.0};
-    if (!metric_is_error(metric)) {
-        glint_metrics ref;
-        glint_metrics_compute(GLINT_MODEL_REFERENCE, n, &ref, NULL);
-        o.target = glint_metrics_value(&ref, metric);
-    }
-    double published = glint_family_published(family);
-    double lo = lower_bound(&o);
-    double u0 = o.log_param ? log(published) : published;
-    if (u0 < lo)
-        u0 = lo;
-
-    /* Bracket: a < b < c with f(b) <= f(a), f(c); walk downhill from u0
-     * with a step that doubles; a bound met on the way closes the bracket. */
-    double h = o.log_param ? 0.05 : 0.05 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
-    double a = u0, fa_ = evaluate(&o, a, NULL);
-    double b = u0 + h, fb = evaluate(&o, b, NULL);
-    if (fb > fa_) { /* downhill is the other way */
+    const char *pname = o->model->params[o->index[0]].name;
+    double lo, hi;
+    bounds_of(o, 0, &lo, &hi);
+    u0 = u0 < lo ? lo : u0 > hi ? hi : u0;
+    double h = o->log_scale[0] ? 0.05 : 0.05 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
+    if (u0 + h > hi)
+        h = -h;
+    double a = u0, fa = evaluate1(o, a);
+    double b = u0 + h, fb = evaluate1(o, b);
+    if (fb > fa) { /* downhill is the other way */
         double t = a;
         a = b;
         b = t;
-        t = fa_;
-        fa_ = fb;
+        t = fa;
+        fa = fb;
         fb = t;
         h = -h;
     }
     double c = b + h, fc;
-    int at_bound = 0;
-    if (c <= lo) {
-        c = lo;
-        at_bound = 1;
+    int bound = 0;
+    if (c <= lo || c >= hi) {
+        c = c <= lo ? lo : hi;
+        bound = 1;
     }
-    fc = evaluate(&o, c, NULL);
+    fc = evaluate1(o, c);
     /* A walk that goes this far finds no minimum: the metric keeps falling
-     * as the parameter grows (or shrinks, for ln s). */
+     * as the parameter grows (or shrinks). */
     double reach = 1e6 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
     for (int step = 0; fc < fb; step++) {
-        if (at_bound)
+        if (bound)
             break; /* still falling at the bound: the minimum is the bound */
         if (fabs(c - u0) > reach || step > 60)
             return glint__fail(err, GLINT_ERR_DOMAIN,
                                "no minimum of %s at n = %.9g: it keeps falling as %s %s",
-                               glint_metric_name(metric), n, glint_family_param_name(family),
+                               glint_metric_name(o->metric), o->n, pname,
                                h > 0 ? "grows" : "shrinks");
         a = b;
-        fa_ = fb;
+        fa = fb;
         b = c;
         fb = fc;
         h *= 2.0;
         c = b + h;
-        if (c <= lo) {
-            c = lo;
-            at_bound = 1;
+        if (c <= lo || c >= hi) {
+            c = c <= lo ? lo : hi;
+            bound = 1;
         }
-        fc = evaluate(&o, c, NULL);
+        fc = evaluate1(o, c);
     }
     if (!isfinite(fb))
         return glint__fail(err, GLINT_ERR_DOMAIN, "%s cannot be computed near %s = %.9g",
-                           glint_metric_name(metric), glint_family_param_name(family),
-                           published);
-    if (at_bound && fc <= fb) {
+                           glint_metric_name(o->metric), pname, param_of(o, 0, u0));
+    if (bound && fc <= fb) {
         a = b;
         b = c; /* the search below converges onto the bound */
     }
     double left = a < c ? a : c, right = a < c ? c : a;
 
-    /* Golden section on [left, right] to a relative width of 1e-7. */
     const double inv_phi = 0.61803398874989484820;
     double x1 = right - inv_phi * (right - left), x2 = left + inv_phi * (right - left);
-    double f1 = evaluate(&o, x1, NULL), f2 = evaluate(&o, x2, NULL);
+    double f1 = evaluate1(o, x1), f2 = evaluate1(o, x2);
     for (int it = 0; it < 200; it++) {
         double scale = fabs(0.5 * (left + right));
         double tol = 1e-7 * (scale > 1e-3 ? scale : 1e-3);
@@ -260,37 +164,156 @@ glint_result glint_fit(const glint_family *family, double n, glint_metric metric
             x2 = x1;
             f2 = f1;
             x1 = right - inv_phi * (right - left);
-            f1 = evaluate(&o, x1, NULL);
+            f1 = evaluate1(o, x1);
         } else {
             left = x1;
             x1 = x2;
             f1 = f2;
             x2 = left + inv_phi * (right - left);
-            f2 = evaluate(&o, x2, NULL);
+            f2 = evaluate1(o, x2);
         }
     }
     /* The best point evaluated, bracket ends included (a minimum on the
      * bound is reached only at the end). */
-    double cand[4] = {x1, x2, left, right}, best_u = x1, best = INFINITY;
+    double cand[4] = {x1, x2, left, right}, best = INFINITY;
+    *best_u = x1;
     for (int i = 0; i < 4; i++) {
-        double v = evaluate(&o, cand[i], NULL);
+        double v = evaluate1(o, cand[i]);
         if (v < best) {
             best = v;
-            best_u = cand[i];
+            *best_u = cand[i];
         }
     }
+    *at_bound = (lo > -INFINITY && *best_u - lo <= 1e-6 * (fabs(lo) > 1.0 ? fabs(lo) : 1.0)) ||
+                (hi < INFINITY && hi - *best_u <= 1e-6 * (fabs(hi) > 1.0 ? fabs(hi) : 1.0));
+    return GLINT_OK;
+}
+
+#if GLINT_HAVE_NLOPT
+static double nlopt_objective(unsigned dim, const double *u, double *grad, void *ctx)
+{
+    (void)dim;
+    (void)grad; /* derivative-free */
+    double v = evaluate(ctx, u, NULL);
+    return isfinite(v) ? v : HUGE_VAL;
+}
+#endif
+
+/* Several parameters at once. */
+static glint_result fit_many(objective *o, const double *u0, double *best_u, int *at_bound,
+                             glint_error *err)
+{
+#if GLINT_HAVE_NLOPT
+    unsigned dim = (unsigned)o->count;
+    nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, dim);
+    if (!opt)
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for the minimiser");
+    double lo[GLINT_MODEL_MAX_PARAMS], hi[GLINT_MODEL_MAX_PARAMS], step[GLINT_MODEL_MAX_PARAMS];
+    for (size_t k = 0; k < o->count; k++) {
+        bounds_of(o, k, &lo[k], &hi[k]);
+        best_u[k] = u0[k] < lo[k] ? lo[k] : u0[k] > hi[k] ? hi[k] : u0[k];
+        step[k] = o->log_scale[k] ? 0.05 : 0.05 * (fabs(best_u[k]) > 1.0 ? fabs(best_u[k]) : 1.0);
+    }
+    nlopt_set_lower_bounds(opt, lo);
+    nlopt_set_upper_bounds(opt, hi);
+    nlopt_set_initial_step(opt, step);
+    nlopt_set_min_objective(opt, nlopt_objective, o);
+    nlopt_set_xtol_rel(opt, 1e-8);
+    nlopt_set_ftol_rel(opt, 1e-12);
+    nlopt_set_maxeval(opt, 400 * (int)dim);
+    double value = HUGE_VAL;
+    nlopt_result r = nlopt_optimize(opt, best_u, &value);
+    nlopt_destroy(opt);
+    if (r < 0 || !(value < HUGE_VAL))
+        return glint__fail(err, GLINT_ERR_DOMAIN,
+                           "%s at n = %.9g: the minimiser found no finite value (NLopt %d)",
+                           glint_metric_name(o->metric), o->n, (int)r);
+    *at_bound = 0;
+    for (size_t k = 0; k < o->count; k++) {
+        double s = fabs(best_u[k]) > 1.0 ? fabs(best_u[k]) : 1.0;
+        *at_bound |= (lo[k] > -INFINITY && best_u[k] - lo[k] <= 1e-6 * s) ||
+                     (hi[k] < INFINITY && hi[k] - best_u[k] <= 1e-6 * s);
+    }
+    return GLINT_OK;
+#else
+    (void)o, (void)u0, (void)best_u, (void)at_bound;
+    return glint__fail(err, GLINT_ERR_UNSUPPORTED,
+                       "fitting %zu parameters at once needs NLopt, which this build lacks "
+                       "(Debian libnlopt-dev)",
+                       o->count);
+#endif
+}
+
+glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_error *err)
+{
+    if (!desc || !out)
+        return glint__fail(err, GLINT_ERR_INVALID, "no fit or no output given");
+    const glint_model *m = desc->model;
+    if (!m || !m->f64)
+        return glint__fail(err, GLINT_ERR_INVALID, "no model given");
+    glint_result r = glint_analysis_check_exponent(desc->n, err);
+    if (r != GLINT_OK)
+        return r;
+    if (!glint_metric_name(desc->metric))
+        return glint__fail(err, GLINT_ERR_DOMAIN, "unknown metric id %d", (int)desc->metric);
+    if (m->param_count == 0)
+        return glint__fail(err, GLINT_ERR_INVALID, "%s has no parameters to fit", m->name);
 
     glint_fit_result res;
-#define GLINT__NAN_FIELD(ID, name, help) NAN,
-    glint_metrics at_published = {GLINT_METRICS(GLINT__NAN_FIELD)};
-#undef GLINT__NAN_FIELD
-    evaluate(&o, best_u, &res.at_param);
-    evaluate(&o, o.log_param ? log(published) : published, &at_published);
-    res.param = param_of(&o, best_u);
-    res.value = glint_metrics_value(&res.at_param, metric);
-    res.published_param = published;
-    res.published_value = glint_metrics_value(&at_published, metric);
-    res.at_bound = lo > -INFINITY && best_u - lo <= 1e-6 * (fabs(lo) > 1.0 ? fabs(lo) : 1.0);
+    memset(&res, 0, sizeof res);
+    int log_scale[GLINT_MODEL_MAX_PARAMS];
+    if (desc->param_count == 0) {
+        res.count = m->param_count;
+        for (size_t k = 0; k < m->param_count; k++)
+            res.index[k] = (int)k;
+    } else {
+        if (!desc->params || desc->param_count > m->param_count)
+            return glint__fail(err, GLINT_ERR_INVALID, "%zu parameters to fit; %s has %zu",
+                               desc->param_count, m->name, m->param_count);
+        for (size_t k = 0; k < desc->param_count; k++) {
+            int i = glint_model_param_index(m, desc->params[k]);
+            if (i < 0)
+                return glint__fail(err, GLINT_ERR_INVALID, "%s has no parameter '%s'",
+                                   m->name, desc->params[k] ? desc->params[k] : "(null)");
+            for (size_t j = 0; j < k; j++)
+                if (res.index[j] == i)
+                    return glint__fail(err, GLINT_ERR_INVALID, "'%s' is named twice",
+                                       desc->params[k]);
+            res.index[res.count++] = i;
+        }
+    }
+    for (size_t k = 0; k < res.count; k++)
+        log_scale[k] = m->params[res.index[k]].log_scale;
+
+    objective o = {m, desc->n, desc->metric, 0.0, res.count, res.index, log_scale, 0};
+    if (!metric_is_error(desc->metric)) {
+        glint_metrics ref;
+        glint_metrics_compute(glint_model_reference(), desc->n, &ref, NULL);
+        o.target = glint_metrics_value(&ref, desc->metric);
+    }
+    /* the start: the model's own values at n */
+    double values[GLINT_MODEL_MAX_PARAMS], u0[GLINT_MODEL_MAX_PARAMS];
+    glint_model_param_values(m, desc->n, values);
+    for (size_t k = 0; k < res.count; k++) {
+        res.published_param[k] = values[res.index[k]];
+        u0[k] = log_scale[k] ? log(res.published_param[k]) : res.published_param[k];
+    }
+    glint_metrics start;
+    if ((r = glint_metrics_compute(m, desc->n, &start, err)) != GLINT_OK)
+        return r;
+
+    double best_u[GLINT_MODEL_MAX_PARAMS];
+    r = res.count == 1 ? fit_one(&o, u0[0], &best_u[0], &res.at_bound, err)
+                       : fit_many(&o, u0, best_u, &res.at_bound, err);
+    if (r != GLINT_OK)
+        return r;
+    if (!isfinite(evaluate(&o, best_u, &res.at_param)))
+        return glint__fail(err, GLINT_ERR_DOMAIN, "%s at n = %.9g: no finite minimum found",
+                           glint_metric_name(desc->metric), desc->n);
+    for (size_t k = 0; k < res.count; k++)
+        res.param[k] = param_of(&o, k, best_u[k]);
+    res.value = glint_metrics_value(&res.at_param, desc->metric);
+    res.published_value = glint_metrics_value(&start, desc->metric);
     *out = res;
     return GLINT_OK;
 }

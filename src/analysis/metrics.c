@@ -110,7 +110,27 @@ typedef struct lobe_pair {
     glint_curve_fn f;
     const void *ctx;
     double n;
+    /* the first cosine where f was not finite, if any */
+    int bad;
+    double bad_c, bad_f;
 } lobe_pair;
+
+/* f at c, watched: a value that is not finite is remembered (the metrics
+ * are then refused), and counts as 0 meanwhile so that every search still
+ * ends. */
+static double lobe_at(const lobe_pair *lp_const, double c)
+{
+    lobe_pair *lp = (lobe_pair *)lp_const; /* the caller's own, writable */
+    double f = lp->f(c, lp->n, lp->ctx);
+    if (isfinite(f))
+        return f;
+    if (!lp->bad) {
+        lp->bad = 1;
+        lp->bad_c = c;
+        lp->bad_f = f;
+    }
+    return 0.0;
+}
 
 typedef enum quantity { Q_ABS, Q_REL, Q_F } quantity;
 
@@ -125,7 +145,7 @@ static double quantity_at(const lobe_pair *lp, quantity q, double g, double clo,
 {
     double c = cos_angle(g);
     c = c < clo ? clo : c > chi ? chi : c;
-    double f = lp->f(c, lp->n, lp->ctx);
+    double f = lobe_at(lp, c);
     if (q == Q_F)
         return f;
     double r = glint_phong_f64(c, lp->n);
@@ -190,7 +210,7 @@ static void zone_sample(const lobe_pair *lp, double g0, double g1, double c0, do
          * rounds, its cosine could fall outside (small n). */
         c = c < z->c_lo ? z->c_lo : c > z->c_hi ? z->c_hi : c;
         z->g[i] = g;
-        z->f[i] = lp->f(c, lp->n, lp->ctx);
+        z->f[i] = lobe_at(lp, c);
         z->r[i] = glint_phong_f64(c, lp->n);
     }
 }
@@ -263,7 +283,7 @@ static double first_crossing_deg(const lobe_pair *lp, const zone *zones, int nzo
                 double m = 0.5 * (a + b);
                 if (m <= a || m >= b)
                     break;
-                if (lp->f(cos_angle(m), lp->n, lp->ctx) <= level)
+                if (lobe_at(lp, cos_angle(m)) <= level)
                     b = m;
                 else
                     a = m;
@@ -280,7 +300,7 @@ typedef enum integrand { I_SQUARED_DIFF, I_F } integrand;
 
 static double integrand_at(const lobe_pair *lp, integrand which, double c)
 {
-    double f = lp->f(c, lp->n, lp->ctx);
+    double f = lobe_at(lp, c);
     if (which == I_F)
         return f;
     double d = f - glint_phong_f64(c, lp->n);
@@ -366,9 +386,14 @@ static double integrate(const lobe_pair *lp, integrand which, const double *brea
 
 /* ---- all metrics ---- */
 
-static glint_result compute(const lobe_pair *lp, glint_metrics *out)
+/* The cosines every computation looks at first: 1/1024 apart. */
+enum { SCAN_STEPS = 1024 };
+
+static glint_result compute(lobe_pair *lp, glint_metrics *out, glint_error *err)
 {
     double n = lp->n;
+    for (int i = 0; i <= SCAN_STEPS && !lp->bad; i++)
+        lobe_at(lp, (double)i / SCAN_STEPS);
     double ge = glint_zone_epicenter(n), gz = glint_zone_visible(n);
     zone zones[3];
     double ce = level_cos(GLINT_EPICENTER_LEVEL, n), cz = level_cos(GLINT_VISIBLE_LEVEL, n);
@@ -407,6 +432,15 @@ static glint_result compute(const lobe_pair *lp, glint_metrics *out)
 
     m.half_width_deg = first_crossing_deg(lp, zones, 3, 0.5);
     m.extent_deg = first_crossing_deg(lp, zones, 3, GLINT_VISIBLE_LEVEL);
+    if (lp->bad)
+        return glint__fail(err, GLINT_ERR_NOT_FINITE, "n = %.9g gives %s at c = %.17g", n,
+                           isnan(lp->bad_f) ? "NaN" : lp->bad_f > 0 ? "inf" : "-inf",
+                           lp->bad_c);
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++)
+        if (!isfinite(glint_metrics_value(&m, (glint_metric)k)))
+            return glint__fail(err, GLINT_ERR_NOT_FINITE,
+                               "n = %.9g: %s is not finite (the lobe is too large somewhere)",
+                               n, glint_metric_name((glint_metric)k));
     *out = m;
     return GLINT_OK;
 }
@@ -437,21 +471,26 @@ glint_result glint_metrics_compute_curve(glint_curve_fn f, const void *ctx, doub
     glint_result r = glint_analysis_check_exponent(n, err);
     if (r != GLINT_OK)
         return r;
-    lobe_pair lp = {f, ctx, n};
-    return compute(&lp, out);
+    lobe_pair lp = {f, ctx, n, 0, 0.0, 0.0};
+    return compute(&lp, out, err);
 }
 
-static double table_model(double c, double n, const void *ctx)
+static double model_curve(double c, double n, const void *ctx)
 {
     const glint_model *m = ctx;
-    return m->f64(c, n);
+    return m->f64(m, c, n);
 }
 
-glint_result glint_metrics_compute(glint_model_id model, double n, glint_metrics *out,
+glint_result glint_metrics_compute(const glint_model *model, double n, glint_metrics *out,
                                    glint_error *err)
 {
-    const glint_model *m = glint_model_get(model);
-    if (!m)
-        return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d", (int)model);
-    return glint_metrics_compute_curve(table_model, m, n, out, err);
+    if (!model || !model->f64)
+        return glint__fail(err, GLINT_ERR_INVALID, "no model given");
+    glint_error inner;
+    glint_result r = glint_metrics_compute_curve(model_curve, model, n, out, &inner);
+    if (r == GLINT_ERR_NOT_FINITE)
+        return glint__fail(err, r, "%s: %s", model->name, inner.message);
+    if (r != GLINT_OK && err)
+        *err = inner;
+    return r;
 }

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <unistd.h>
 
 #include "../common/error.h"
@@ -57,6 +58,7 @@ typedef struct sweep_job {
     const glint_sweep_desc *desc;
     glint_metrics *out;
     atomic_size_t next, done;
+    atomic_size_t failed_at; /* the first failing (model, n) in order; SIZE_MAX: none */
 } sweep_job;
 
 static void run_items(sweep_job *job, int report)
@@ -65,11 +67,17 @@ static void run_items(sweep_job *job, int report)
     size_t total = d->model_count * d->n_count;
     for (;;) {
         size_t k = atomic_fetch_add(&job->next, 1);
-        if (k >= total)
+        if (k >= total || k > atomic_load(&job->failed_at))
             return;
         size_t i = k / d->n_count, j = k % d->n_count;
-        /* Checked before the workers start, so this cannot fail. */
-        glint_metrics_compute(d->models[i], d->n[j], &job->out[k], NULL);
+        /* n was checked before the workers started: what can fail is a
+         * model that is not finite somewhere. The earliest failure wins;
+         * items after it are not needed. */
+        if (glint_metrics_compute(d->models[i], d->n[j], &job->out[k], NULL) != GLINT_OK) {
+            size_t seen = atomic_load(&job->failed_at);
+            while (k < seen && !atomic_compare_exchange_weak(&job->failed_at, &seen, k)) {
+            }
+        }
         size_t done = atomic_fetch_add(&job->done, 1) + 1;
         if (report && d->progress)
             d->progress(done, total, d->progress_ctx);
@@ -91,9 +99,8 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
     if ((desc->model_count && !desc->models) || (desc->n_count && !desc->n))
         return glint__fail(err, GLINT_ERR_INVALID, "a sweep needs its model and n arrays");
     for (size_t i = 0; i < desc->model_count; i++)
-        if (!glint_model_get(desc->models[i]))
-            return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d",
-                               (int)desc->models[i]);
+        if (!desc->models[i] || !desc->models[i]->f64)
+            return glint__fail(err, GLINT_ERR_INVALID, "model %zu of the sweep is NULL", i);
     for (size_t j = 0; j < desc->n_count; j++) {
         glint_result r = glint_analysis_check_exponent(desc->n[j], err);
         if (r != GLINT_OK)
@@ -115,6 +122,7 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
     job.out = out;
     atomic_init(&job.next, 0);
     atomic_init(&job.done, 0);
+    atomic_init(&job.failed_at, SIZE_MAX);
     pthread_t tid[MAX_THREADS];
     unsigned started = 0;
     for (unsigned t = 1; t < threads; t++) {
@@ -125,6 +133,12 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
     run_items(&job, 1);
     for (unsigned t = 0; t < started; t++)
         pthread_join(tid[t], NULL);
+    size_t failed = atomic_load(&job.failed_at);
+    if (failed != SIZE_MAX) { /* the message, again, in this thread */
+        glint_metrics scratch;
+        return glint_metrics_compute(desc->models[failed / desc->n_count],
+                                     desc->n[failed % desc->n_count], &scratch, err);
+    }
     if (desc->progress)
         desc->progress(total, total, desc->progress_ctx);
     return GLINT_OK;

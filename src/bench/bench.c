@@ -79,7 +79,7 @@ static volatile float sink;
 
 /* Median seconds for one pass of fn (or of a model's batch, exact or fast,
  * when fn is NULL). */
-static double median_pass(const job *j, array_fn fn, glint_model_id model,
+static double median_pass(const job *j, array_fn fn, const glint_model *model,
                           glint_bench_variant variant)
 {
     double t[64];
@@ -93,9 +93,9 @@ static double median_pass(const job *j, array_fn fn, glint_model_id model,
             if (call)
                 call(j->in, j->n, j->out, j->count);
             else if (variant == GLINT_BENCH_FAST)
-                glint_lobe_batch_fast(model, j->in, j->n, j->out, j->count);
+                model->batch_fast(model, j->in, j->n, j->out, j->count);
             else
-                glint_lobe_batch(model, j->in, j->n, j->out, j->count);
+                model->batch(model, j->in, j->n, j->out, j->count);
             __asm__ volatile("" : : "r"(j->out) : "memory");
         }
         if (r < 0)
@@ -106,15 +106,14 @@ static double median_pass(const job *j, array_fn fn, glint_model_id model,
     return median(t, (size_t)runs);
 }
 
-static double chain_ns(glint_model_id model, float n, long steps)
+static double chain_ns(const glint_model *m, float n, long steps)
 {
-    const glint_model *m = model < GLINT_MODEL_COUNT ? glint_model_get(model) : NULL;
     float c = 0.9f;
     double t0 = now();
     for (long i = 0; i < steps; i++) {
         /* each input depends on the last result; the affine step keeps c in
          * (0, 1) where every model does its full work */
-        float y = m ? m->f32(c, n) : powf(c, n);
+        float y = m ? m->f32(m, c, n) : powf(c, n);
         c = 0.5f + 0.45f * y;
     }
     double t = now() - t0;
@@ -144,12 +143,54 @@ void glint_bench_machine(char *buf, size_t size)
              glint_simd_name(glint_simd_best()));
 }
 
+enum { MAX_BENCH_MODELS = 64 };
+
+size_t glint_bench_models(const glint_bench_desc *desc, const glint_model **out, size_t cap)
+{
+    size_t count = 0;
+    for (size_t i = 0; i < glint_model_count(); i++) {
+        const glint_model *m = glint_model_at(i);
+        if (m->flags & GLINT_MODEL_FAMILY)
+            continue;
+        if (count < cap)
+            out[count] = m;
+        count++;
+    }
+    for (size_t i = 0; i < desc->extra_model_count; i++) {
+        if (count < cap)
+            out[count] = desc->extra_models[i];
+        count++;
+    }
+    return count;
+}
+
+size_t glint_bench_lobe_rows(const glint_bench_desc *desc)
+{
+    const glint_model *models[MAX_BENCH_MODELS];
+    size_t count = glint_bench_models(desc, models, MAX_BENCH_MODELS), rows = 0;
+    for (size_t i = 0; i < count && i < MAX_BENCH_MODELS; i++)
+        rows += glint_model_has_kernels(models[i]) ? 2 : 1;
+    return 2 * rows;
+}
+
+/* powf costs about as much as the models that call a transcendental per
+ * element: they get the shorter runs too. */
+static int is_slow(const glint_model *m)
+{
+    return m->ops.transcendental > 0 && m->id != GLINT_MODEL_SG;
+}
+
 int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
                     glint_bench_lobe *lobe, glint_bench_latency *latency)
 {
     float n = desc->n > 0 ? desc->n : 50.0f;
     size_t sizes[2] = {4096, desc->quick ? (size_t)4 << 20 : (size_t)64 << 20};
-    size_t total = 2 * (4 + 2 * GLINT_MODEL_COUNT) + GLINT_MODEL_COUNT + 1, done = 0;
+    const glint_model *models[MAX_BENCH_MODELS];
+    size_t model_count = glint_bench_models(desc, models, MAX_BENCH_MODELS);
+    if (model_count > MAX_BENCH_MODELS)
+        model_count = MAX_BENCH_MODELS;
+    size_t rows = glint_bench_lobe_rows(desc);
+    size_t total = 2 * 4 + rows + model_count + 1, done = 0;
     float *in = malloc(sizes[1] * sizeof *in), *out = malloc(sizes[1] * sizeof *out);
     if (!in || !out) {
         free(in);
@@ -164,6 +205,7 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
     const char *level;
     array_fn stream_multiply, clamp;
     array_fn sleef = widest(&level, &stream_multiply, &clamp);
+    size_t row_index = 0;
     for (int a = 0; a < 2; a++) {
         job j = {in, out, sizes[a], n, desc->quick ? 5 : 11, 1};
         if (a == 0)
@@ -173,45 +215,50 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
         glint_bench_peers *p = &peers[a];
         p->count = sizes[a];
         p->sleef_level = level;
-        p->stream_geval = 1e-9 * (double)j.count / median_pass(&j, stream_multiply, 0, 0);
+        p->stream_geval = 1e-9 * (double)j.count / median_pass(&j, stream_multiply, NULL, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
         job slow = j;
         slow.reps = a == 0 ? j.reps / 20 + 1 : 1; /* powf is ~100x slower */
-        p->powf_geval = 1e-9 * (double)j.count / median_pass(&slow, powf_loop, 0, 0);
+        p->powf_geval = 1e-9 * (double)j.count / median_pass(&slow, powf_loop, NULL, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
         job mid = j;
         mid.reps = a == 0 ? j.reps / 4 + 1 : 1;
-        p->sleef_geval = 1e-9 * (double)j.count / median_pass(&mid, sleef, 0, 0);
+        p->sleef_geval = 1e-9 * (double)j.count / median_pass(&mid, sleef, NULL, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
-        p->clamp_geval = 1e-9 * (double)j.count / median_pass(&j, clamp, 0, 0);
+        p->clamp_geval = 1e-9 * (double)j.count / median_pass(&j, clamp, NULL, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
-        for (int k = 0; k < 2 * GLINT_MODEL_COUNT; k++) {
-            glint_bench_lobe *row = &lobe[a * 2 * GLINT_MODEL_COUNT + k];
-            int id = k % GLINT_MODEL_COUNT;
-            job mj = id == GLINT_MODEL_PHONG ? slow : j;
-            row->model = (glint_model_id)id;
-            row->variant = k < GLINT_MODEL_COUNT ? GLINT_BENCH_EXACT : GLINT_BENCH_FAST;
-            row->array = (glint_bench_array)a;
-            row->geval_per_s = 1e-9 * (double)j.count /
-                               median_pass(&mj, NULL, (glint_model_id)id, row->variant);
-            row->vs_stream = row->geval_per_s / p->stream_geval;
-            row->vs_powf = row->geval_per_s / p->powf_geval;
-            row->vs_sleef_powf = row->geval_per_s / p->sleef_geval;
-            if (desc->progress)
-                desc->progress(++done, total, desc->progress_ctx);
-        }
+        for (int variant = 0; variant < 2; variant++)
+            for (size_t i = 0; i < model_count; i++) {
+                const glint_model *m = models[i];
+                if (variant == GLINT_BENCH_FAST && !glint_model_has_kernels(m))
+                    continue;
+                glint_bench_lobe *row = &lobe[row_index++];
+                job mj = is_slow(m) ? slow : j;
+                row->model = m;
+                row->variant = (glint_bench_variant)variant;
+                row->array = (glint_bench_array)a;
+                row->geval_per_s =
+                    1e-9 * (double)j.count / median_pass(&mj, NULL, m, row->variant);
+                row->vs_stream = row->geval_per_s / p->stream_geval;
+                row->vs_powf = row->geval_per_s / p->powf_geval;
+                row->vs_sleef_powf = row->geval_per_s / p->sleef_geval;
+                if (desc->progress)
+                    desc->progress(++done, total, desc->progress_ctx);
+            }
     }
     long steps = desc->quick ? 200000 : 2000000;
-    for (int id = 0; id <= GLINT_MODEL_COUNT; id++) {
-        latency[id].model = (glint_model_id)id;
+    for (size_t i = 0; i <= model_count; i++) {
+        const glint_model *m = i < model_count ? models[i] : NULL;
+        latency[i].model = m;
         double t[5];
+        long s = m && is_slow(m) ? steps / 4 : steps;
         for (int r = 0; r < 5; r++)
-            t[r] = chain_ns((glint_model_id)id, n, steps);
-        latency[id].ns = median(t, 5);
+            t[r] = chain_ns(m, n, s);
+        latency[i].ns = median(t, 5);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
     }

@@ -28,7 +28,7 @@ typedef enum glint_bench_variant {
 } glint_bench_variant;
 
 typedef struct glint_bench_lobe {
-    glint_model_id model;
+    const glint_model *model;
     glint_bench_variant variant;
     glint_bench_array array;
     double geval_per_s; /* 1e9 evaluations a second */
@@ -36,24 +36,32 @@ typedef struct glint_bench_lobe {
 } glint_bench_lobe;
 
 typedef struct glint_bench_latency {
-    glint_model_id model; /* GLINT_MODEL_COUNT: glibc powf itself */
-    double ns;            /* per call, in a dependent chain */
+    const glint_model *model; /* NULL: glibc powf itself */
+    double ns;                /* per call, in a dependent chain */
 } glint_bench_latency;
 
 typedef struct glint_bench_desc {
     int quick;  /* a run of seconds: smaller memory array, fewer repeats */
     float n;    /* 0: 50 */
     int render_width, render_height; /* 0: 1920 x 1080 */
+    /* the lobe part's models: every row of the table but the families,
+     * then these (a user's formulas, say) */
+    const glint_model *const *extra_models;
+    size_t extra_model_count;
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
 } glint_bench_desc;
 
-/* Rows of lobe[]: per array, every model exact then every model fast. */
-#define GLINT_BENCH_LOBE_ROWS (2 * 2 * GLINT_MODEL_COUNT)
+/* The lobe part's models, in order (at most `cap` written); returns how
+ * many there are. */
+size_t glint_bench_models(const glint_bench_desc *desc, const glint_model **out, size_t cap);
+/* Rows of lobe[]: per array, per model its exact form, then its fast one
+ * if it has fast kernels. */
+size_t glint_bench_lobe_rows(const glint_bench_desc *desc);
 
-/* Fills peers[2] (L1, memory), lobe[GLINT_BENCH_LOBE_ROWS] and
- * latency[GLINT_MODEL_COUNT + 1]. Returns 0, or -1 when the arrays cannot be
- * allocated. */
+/* Fills peers[2] (L1, memory), lobe[glint_bench_lobe_rows(desc)] and
+ * latency[glint_bench_models(desc) + 1] (the last: glibc powf). Returns 0,
+ * or -1 when the arrays cannot be allocated. */
 int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
                     glint_bench_lobe *lobe, glint_bench_latency *latency);
 

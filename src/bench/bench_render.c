@@ -75,7 +75,7 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc,
             return r;
         row->triangles = mesh.triangle_count;
         glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
-                               .model = GLINT_MODEL_SCHLICK_MOD, .n = 50};
+                               .model = glint_model_find("schlick-mod"), .n = 50};
         glint_frame ours = {0};
         r = glint_frames(&d, frames, &row->glint_ms, &row->glint_first_ms, &ours, err);
 #if GLINT_HAVE_GL_PEER

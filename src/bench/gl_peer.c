@@ -94,7 +94,7 @@ static glint_result compile(const gl_api *gl, GLenum kind, const char *src, GLin
 
 /* The emitted text holds the vertex shader, a marker line, then the
  * fragment shader. */
-static glint_result build_program(const gl_api *gl, glint_model_id model, GLuint *out,
+static glint_result build_program(const gl_api *gl, const glint_model *model, GLuint *out,
                                   glint_error *err)
 {
     char *src = NULL;
@@ -228,7 +228,7 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     if (r != GLINT_OK)
         return r;
     GLuint program = 0;
-    r = build_program(gl, desc->model, &program, err);
+    r = build_program(gl, desc->model ? desc->model : glint_model_reference(), &program, err);
     if (r != GLINT_OK) {
         free(pm.vertices);
         free(pm.indices);

@@ -7,7 +7,7 @@
  *     glint_error err;
  *     if (glint_scene_build("teapot", &mesh, &err) != GLINT_OK)
  *         return 1;
- *     glint_render_desc desc = {.mesh = &mesh, .model = GLINT_MODEL_SCHLICK, .n = 50};
+ *     glint_render_desc desc = {.mesh = &mesh, .model = glint_model_find("schlick"), .n = 50};
  *     glint_frame frame;
  *     if (glint_gl_render(&desc, &frame, &err) == GLINT_OK) {
  *         ... frame.rgb, frame.coverage ...

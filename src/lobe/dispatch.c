@@ -15,7 +15,7 @@ const char *glint_simd_name(glint_simd level)
     return (unsigned)level < GLINT_SIMD_COUNT ? level_names[level] : "unknown";
 }
 
-static const glint__batch_table *level_table(glint_simd level)
+const glint__batch_table *glint__batch_level(glint_simd level)
 {
     switch (level) {
     case GLINT_SIMD_PORTABLE: return &glint__batch_portable;
@@ -30,7 +30,7 @@ static const glint__batch_table *level_table(glint_simd level)
 
 /* The fast forms: their own kernels at AVX2 and AVX-512, the exact ones
  * below. */
-static const glint__batch_table *fast_table(glint_simd level)
+const glint__batch_table *glint__batch_fast_level(glint_simd level)
 {
 #if GLINT_HAVE_X86_SIMD
     if (level == GLINT_SIMD_AVX2)
@@ -38,12 +38,12 @@ static const glint__batch_table *fast_table(glint_simd level)
     if (level == GLINT_SIMD_AVX512)
         return &glint__batch_fast_avx512;
 #endif
-    return level_table(level);
+    return glint__batch_level(level);
 }
 
 int glint_simd_supported(glint_simd level)
 {
-    if (!level_table(level))
+    if (!glint__batch_level(level))
         return 0;
 #if GLINT_HAVE_X86_SIMD
     __builtin_cpu_init();
@@ -78,36 +78,40 @@ glint_simd glint_simd_best(void)
 
 const glint__batch_table *glint__batch_best(void)
 {
-    return level_table(glint_simd_best());
+    return glint__batch_level(glint_simd_best());
 }
 
 const glint__batch_table *glint__batch_fast_best(void)
 {
-    return fast_table(glint_simd_best());
+    return glint__batch_fast_level(glint_simd_best());
 }
 
-static glint_result batch_at(const glint__batch_table *table, glint_simd level,
-                             glint_model_id id, const float *cos, float n, float *out,
-                             size_t count)
+glint__block_f32_fn glint__block_f32_level(glint_simd level)
 {
-    if (!glint_simd_supported(level))
-        return GLINT_ERR_UNSUPPORTED;
-    if ((unsigned)id >= GLINT_MODEL_COUNT)
-        return GLINT_ERR_UNKNOWN_MODEL;
-    if (count > 0 && (!cos || !out))
-        return GLINT_ERR_INVALID;
-    (*table)[id](cos, n, out, count);
-    return GLINT_OK;
+    switch (level) {
+    case GLINT_SIMD_PORTABLE: return glint__block_f32_portable;
+#if GLINT_HAVE_X86_SIMD
+    case GLINT_SIMD_SSE2: return glint__block_f32_sse2;
+    case GLINT_SIMD_AVX2: return glint__block_f32_avx2;
+    case GLINT_SIMD_AVX512: return glint__block_f32_avx512;
+#endif
+    default: return NULL;
+    }
 }
 
-glint_result glint_lobe_batch_simd(glint_simd level, glint_model_id id, const float *cos,
-                                   float n, float *out, size_t count)
+glint__block_f32_fn glint__block_f32_best(void)
 {
-    return batch_at(level_table(level), level, id, cos, n, out, count);
+    return glint__block_f32_level(glint_simd_best());
 }
 
-glint_result glint_lobe_batch_fast_simd(glint_simd level, glint_model_id id, const float *cos,
-                                        float n, float *out, size_t count)
+glint__block_f64_fn glint__block_f64_best(void)
 {
-    return batch_at(fast_table(level), level, id, cos, n, out, count);
+    switch (glint_simd_best()) {
+#if GLINT_HAVE_X86_SIMD
+    case GLINT_SIMD_SSE2: return glint__block_f64_sse2;
+    case GLINT_SIMD_AVX2: return glint__block_f64_avx2;
+    case GLINT_SIMD_AVX512: return glint__block_f64_avx512;
+#endif
+    default: return glint__block_f64_portable;
+    }
 }

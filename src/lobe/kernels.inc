@@ -183,7 +183,7 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
     }
 
 /* The exact forms: the domain rules around each kernel, then the loop. */
-#define GLINT__DEFINE_LEVEL(ID, fname)                                          \
+#define GLINT__DEFINE_LEVEL(ID, fname, ...)                                     \
     static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
     {                                                                           \
         return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
@@ -193,7 +193,7 @@ GLINT__MODELS(GLINT__DEFINE_LEVEL)
 #undef GLINT__DEFINE_LEVEL
 
 const glint__batch_table GLINT__LEVEL_TABLE = {
-#define GLINT__ENTRY(ID, fname) [ID] = glint__level_batch_##fname,
+#define GLINT__ENTRY(ID, fname, ...) [ID] = glint__level_batch_##fname,
     GLINT__MODELS(GLINT__ENTRY)
 #undef GLINT__ENTRY
 };

@@ -115,9 +115,19 @@ static inline glint__vf glint__kf_sg(glint__vf c, const glint__vparams *p, int w
     return glint__domain_finish(r, c);
 }
 
+/* phong's fast form is its exact one (powf per lane): one form for every n. */
+#define GLINT__FAST_PHONG_LIMIT INFINITY
+#define GLINT__FAST_SG_LIMIT INFINITY
+static inline glint__vf glint__kf_phong(glint__vf c, const glint__vparams *p, int wide)
+{
+    (void)wide;
+    return glint__eval_phong(c, p);
+}
+
 /* Both forms of each kernel through the batch loop, and the choice by n.
- * phong's fast form is its exact one (powf per lane). */
-#define GLINT__DEFINE_FAST(fname, limit)                                        \
+ * Generated from the model list: a kernel row without its glint__kf_ kernel
+ * or its GLINT__FAST_<NAME>_LIMIT is a compile error. */
+#define GLINT__DEFINE_FAST(ID, fname, ...)                                      \
     static inline glint__vf glint__eval_fast_##fname(glint__vf c, const glint__vparams *p) \
     {                                                                           \
         return glint__kf_##fname(c, p, 0);                                      \
@@ -132,21 +142,21 @@ static inline glint__vf glint__kf_sg(glint__vf c, const glint__vparams *p, int w
     static void glint__level_batch_fast_by_n_##fname(const float *cos, float n, \
                                                      float *out, size_t count)  \
     {                                                                           \
-        if (n <= (limit))                                                       \
+        if (n <= (GLINT__FAST_LIMIT_##fname))                                   \
             glint__level_batch_fast_##fname(cos, n, out, count);                \
         else                                                                    \
             glint__level_batch_fast_wide_##fname(cos, n, out, count);           \
     }
-GLINT__DEFINE_FAST(schlick, GLINT__FAST_SCHLICK_LIMIT)
-GLINT__DEFINE_FAST(schlick_mod, GLINT__FAST_SCHLICK_MOD_LIMIT)
-GLINT__DEFINE_FAST(sg, INFINITY)
-GLINT__DEFINE_FAST(schlick2, GLINT__FAST_SCHLICK2_LIMIT)
+#define GLINT__FAST_LIMIT_phong GLINT__FAST_PHONG_LIMIT
+#define GLINT__FAST_LIMIT_schlick GLINT__FAST_SCHLICK_LIMIT
+#define GLINT__FAST_LIMIT_schlick_mod GLINT__FAST_SCHLICK_MOD_LIMIT
+#define GLINT__FAST_LIMIT_sg GLINT__FAST_SG_LIMIT
+#define GLINT__FAST_LIMIT_schlick2 GLINT__FAST_SCHLICK2_LIMIT
+GLINT__MODELS(GLINT__DEFINE_FAST)
 #undef GLINT__DEFINE_FAST
 
 const glint__batch_table GLINT__FAST_TABLE = {
-    [GLINT_MODEL_PHONG] = glint__level_batch_phong,
-    [GLINT_MODEL_SCHLICK] = glint__level_batch_fast_by_n_schlick,
-    [GLINT_MODEL_SCHLICK_MOD] = glint__level_batch_fast_by_n_schlick_mod,
-    [GLINT_MODEL_SG] = glint__level_batch_fast_by_n_sg,
-    [GLINT_MODEL_SCHLICK2] = glint__level_batch_fast_by_n_schlick2,
+#define GLINT__FAST_ENTRY(ID, fname, ...) [ID] = glint__level_batch_fast_by_n_##fname,
+    GLINT__MODELS(GLINT__FAST_ENTRY)
+#undef GLINT__FAST_ENTRY
 };

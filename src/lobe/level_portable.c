@@ -30,7 +30,7 @@ static inline glint__vi vi_shl23(glint__vi a) { return a << 23; }
 
 #include "kernels.inc"
 
-#define GLINT__DEFINE_SCALAR(ID, fname)                                         \
+#define GLINT__DEFINE_SCALAR(ID, fname, ...)                                         \
     float glint_##fname##_f32(float cos, float n)                               \
     {                                                                           \
         glint__vparams p = glint__prepare(n);                                   \

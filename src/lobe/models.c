@@ -1,11 +1,26 @@
-/* The model table, the f64 reference functions, lookup and the checked
- * entry points. */
+/* The model table (generated from builtins.h), the f64 reference functions
+ * of the kernel rows, lookup, and the checked and per-level entry points. */
 #include <float.h>
 #include <math.h>
 #include <string.h>
+#if !defined(__STDC_NO_THREADS__)
+#include <threads.h>
+#endif
 
 #include "../common/error.h"
 #include "lobe_internal.h"
+
+/* Every kernel row has an id, in glint_model_id order: a row out of place
+ * or an id without a row is a compile error. */
+#define GLINT__COUNT_ROW(...) +1
+enum { GLINT__KERNEL_ROWS = 0 GLINT__MODELS(GLINT__COUNT_ROW) };
+_Static_assert((int)GLINT__KERNEL_ROWS == (int)GLINT_MODEL_COUNT,
+               "builtins.h and glint_model_id list different kernel rows");
+#define GLINT__POSITION(ID, fname, ...) GLINT__POSITION_##fname,
+enum { GLINT__MODELS(GLINT__POSITION) };
+#define GLINT__CHECK_ORDER(ID, fname, ...)                                     \
+    _Static_assert((int)ID == (int)GLINT__POSITION_##fname, #fname ": row out of glint_model_id order");
+GLINT__MODELS(GLINT__CHECK_ORDER)
 
 /* Domain rules in f64, the same as the kernels': clamp into [0, 1] (NaN and
  * -0 become +0), evaluate, then c < 0 gives 0 and NaN gives NaN. */
@@ -22,9 +37,9 @@ static inline double finish(double c, double r)
     return c >= 0.0 ? r : 0.0;
 }
 
-/* The f64 forms are the formulas rearranged so that no subtraction cancels
- * (t = 1 - c; every denominator a sum of non-negative terms); they are the
- * references the f32 forms and all metrics are measured against. */
+/* The f64 forms compute the rows' stable formulas (t = 1 - c; every
+ * denominator a sum of non-negative terms); they are the references the
+ * f32 forms and all metrics are measured against. */
 
 double glint_phong_f64(double cos, double n)
 {
@@ -56,115 +71,207 @@ double glint_schlick2_f64(double cos, double n)
     return finish(cos, x / (x + n * t * (1.0 + 0.5 * (n - 1.0) * t)));
 }
 
-static const glint_ulp_error ulp_table[GLINT_MODEL_COUNT] = {
-#define GLINT__ULP_ROW(id, max, wc, wn, got, want) [id] = {max, wc, wn, got, want},
+/* ---- the measured errors, by name ---- */
+
+typedef struct named_ulp {
+    const char *name;
+    glint_ulp_error e;
+} named_ulp;
+
+static const named_ulp ulp_rows[] = {
+#define GLINT__ULP_ROW(name, max, wc, wn, got, want) {name, {max, wc, wn, got, want}},
     GLINT_LOBE_ULP_TABLE(GLINT__ULP_ROW)
 #undef GLINT__ULP_ROW
 };
 
-static const glint_fast_error fast_ulp_table[GLINT_MODEL_COUNT] = {
-#define GLINT__FAST_ROW(id, bound, measured, wc, wn) [id] = {bound, measured, wc, wn},
+typedef struct named_fast {
+    const char *name;
+    glint_fast_error e;
+} named_fast;
+
+static const named_fast fast_rows[] = {
+#define GLINT__FAST_ROW(name, bound, measured, wc, wn) {name, {bound, measured, wc, wn}},
     GLINT_LOBE_FAST_ULP_TABLE(GLINT__FAST_ROW)
 #undef GLINT__FAST_ROW
 };
 
+static const glint_ulp_error *ulp_of(const char *name)
+{
+    for (size_t i = 0; i < sizeof ulp_rows / sizeof ulp_rows[0]; i++)
+        if (strcmp(ulp_rows[i].name, name) == 0)
+            return &ulp_rows[i].e;
+    return NULL;
+}
+
+static const glint_fast_error *fast_of(const char *name)
+{
+    for (size_t i = 0; i < sizeof fast_rows / sizeof fast_rows[0]; i++)
+        if (strcmp(fast_rows[i].name, name) == 0)
+            return &fast_rows[i].e;
+    return NULL;
+}
+
+/* ---- the kernel rows' forms ---- */
+
 /* Batch entry points: the best level's table, resolved once. */
-#define GLINT__DEFINE_BATCH(ID, fname)                                          \
+#define GLINT__DEFINE_BATCH(ID, fname, ...)                                     \
     void glint_##fname##_batch(const float *cos, float n, float *out, size_t count) \
     {                                                                           \
         (*glint__batch_best())[ID](cos, n, out, count);                         \
+    }                                                                           \
+    static double row_f64_##fname(const glint_model *m, double cos, double n)  \
+    {                                                                           \
+        (void)m;                                                                \
+        return glint_##fname##_f64(cos, n);                                     \
+    }                                                                           \
+    static float row_f32_##fname(const glint_model *m, float cos, float n)     \
+    {                                                                           \
+        (void)m;                                                                \
+        return glint_##fname##_f32(cos, n);                                     \
+    }                                                                           \
+    static void row_batch_##fname(const glint_model *m, const float *cos, float n, float *out, \
+                                  size_t count)                                 \
+    {                                                                           \
+        (void)m;                                                                \
+        (*glint__batch_best())[ID](cos, n, out, count);                         \
+    }                                                                           \
+    static void row_fast_##fname(const glint_model *m, const float *cos, float n, float *out, \
+                                 size_t count)                                  \
+    {                                                                           \
+        (void)m;                                                                \
+        (*glint__batch_fast_best())[ID](cos, n, out, count);                    \
     }
 GLINT__MODELS(GLINT__DEFINE_BATCH)
 #undef GLINT__DEFINE_BATCH
 
-static const glint_model models[GLINT_MODEL_COUNT] = {
-    [GLINT_MODEL_PHONG] = {
-        .id = GLINT_MODEL_PHONG,
-        .name = "phong",
-        .formula = "c^n",
-        .origin = "the reference lobe: B. T. Phong, Illumination for computer generated "
-                  "pictures, CACM 18(6), 1975; with c = N.H, J. F. Blinn, Models of light "
-                  "reflection for computer synthesized pictures, SIGGRAPH 1977",
-        .ops = {0, 0, 0, 1},
-        .color = 0x000000,
-        .f64 = glint_phong_f64,
-        .f32 = glint_phong_f32,
-        .batch = glint_phong_batch,
-        .ulp = &ulp_table[GLINT_MODEL_PHONG],
-        .fast_ulp = &fast_ulp_table[GLINT_MODEL_PHONG],
-    },
-    [GLINT_MODEL_SCHLICK] = {
-        .id = GLINT_MODEL_SCHLICK,
-        .name = "schlick",
-        .formula = "c / (n - n c + c)",
-        .origin = "C. Schlick, A fast alternative to Phong's specular model, "
-                  "Graphics Gems IV, 1994",
-        .ops = {1, 2, 1, 0},
-        .color = 0x0072B2,
-        .f64 = glint_schlick_f64,
-        .f32 = glint_schlick_f32,
-        .batch = glint_schlick_batch,
-        .ulp = &ulp_table[GLINT_MODEL_SCHLICK],
-        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SCHLICK],
-    },
-    [GLINT_MODEL_SCHLICK_MOD] = {
-        .id = GLINT_MODEL_SCHLICK_MOD,
-        .name = "schlick-mod",
-        .formula = "c / (0.5 n (1 - c^2) + n - n c + c)",
-        .origin = "the seed paper, Modification of Schlick's BRDF (in Ukrainian), "
-                  "formula (1)",
-        .ops = {3, 3, 1, 0},
-        .color = 0xD55E00,
-        .f64 = glint_schlick_mod_f64,
-        .f32 = glint_schlick_mod_f32,
-        .batch = glint_schlick_mod_batch,
-        .ulp = &ulp_table[GLINT_MODEL_SCHLICK_MOD],
-        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SCHLICK_MOD],
-    },
-    [GLINT_MODEL_SG] = {
-        .id = GLINT_MODEL_SG,
-        .name = "sg",
-        .formula = "exp(n (c - 1))",
-        .origin = "spherical-Gaussian form (S. Lagarde, 2012)",
-        .ops = {1, 1, 0, 1},
-        .color = 0x009E73,
-        .f64 = glint_sg_f64,
-        .f32 = glint_sg_f32,
-        .batch = glint_sg_batch,
-        .ulp = &ulp_table[GLINT_MODEL_SG],
-        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SG],
-    },
-    [GLINT_MODEL_SCHLICK2] = {
-        .id = GLINT_MODEL_SCHLICK2,
-        .name = "schlick2",
-        .formula = "c / (n - n c + c + 0.5 n (n - 1) (1 - c)^2)",
-        .origin = "glint: the rational of Schlick's form whose expansion at c = 1 "
-                  "matches c^n to second order",
-        .ops = {3, 3, 1, 0},
-        .color = 0xCC79A7,
-        .f64 = glint_schlick2_f64,
-        .f32 = glint_schlick2_f32,
-        .batch = glint_schlick2_batch,
-        .ulp = &ulp_table[GLINT_MODEL_SCHLICK2],
-        .fast_ulp = &fast_ulp_table[GLINT_MODEL_SCHLICK2],
-    },
+/* ---- the table ---- */
+
+/* The formula rows get their forms when the table is built (every
+ * accessor builds it first). */
+static glint_model rows[] = {
+#define GLINT__K_ROW(ID, fname, name_, printed, stable_, mul, add, div, tr, color_, origin_) \
+    {.id = ID, .name = name_, .formula = printed, .stable = stable_, .origin = origin_,     \
+     .ops = {mul, add, div, tr}, .color = color_, .flags = GLINT_MODEL_TABLE,                \
+     .f64 = row_f64_##fname, .f32 = row_f32_##fname, .batch = row_batch_##fname,             \
+     .batch_fast = row_fast_##fname},
+#define GLINT__F_ROW(name_, printed, stable_, params_, bounds_, flags_, color_, origin_)     \
+    {.id = GLINT_MODEL_NONE, .name = name_, .formula = printed, .stable = stable_,          \
+     .origin = origin_, .color = color_, .flags = GLINT_MODEL_TABLE | (flags_)},
+    GLINT__BUILTINS(GLINT__K_ROW, GLINT__F_ROW)
+#undef GLINT__K_ROW
+#undef GLINT__F_ROW
 };
+#define ROW_COUNT (sizeof rows / sizeof rows[0])
+
+static const struct {
+    const char *params, *bounds;
+} row_formula_parts[ROW_COUNT] = {
+#define GLINT__K_PARTS(...) {NULL, NULL},
+#define GLINT__F_PARTS(name_, printed, stable_, params_, bounds_, ...) {params_, bounds_},
+    GLINT__BUILTINS(GLINT__K_PARTS, GLINT__F_PARTS)
+#undef GLINT__K_PARTS
+#undef GLINT__F_PARTS
+};
+
+/* The rows' formulas are compiled once, on first use of the table. A row
+ * that does not build (a mistake in builtins.h, which the tests catch)
+ * keeps NaN-returning forms rather than crashing. */
+static double broken_f64(const glint_model *m, double c, double n)
+{
+    (void)m, (void)c, (void)n;
+    return NAN;
+}
+static float broken_f32(const glint_model *m, float c, float n)
+{
+    (void)m, (void)c, (void)n;
+    return NAN;
+}
+static void broken_batch(const glint_model *m, const float *c, float n, float *out, size_t count)
+{
+    (void)m, (void)c, (void)n;
+    for (size_t i = 0; i < count; i++)
+        out[i] = NAN;
+}
+
+static void build_table(void)
+{
+    for (size_t i = 0; i < ROW_COUNT; i++) {
+        glint_model *r = &rows[i];
+        r->ulp = ulp_of(r->name);
+        r->fast_ulp = fast_of(r->name);
+        /* every row gets its formula compiled: the kernel rows keep their
+         * kernels and use it for shader export */
+        if (glint__formula_row_build(r, r->stable, row_formula_parts[i].params,
+                                     row_formula_parts[i].bounds, NULL) != GLINT_OK &&
+            r->id == GLINT_MODEL_NONE) {
+            r->f64 = broken_f64;
+            r->f32 = broken_f32;
+            r->batch = r->batch_fast = broken_batch;
+        }
+    }
+}
+
+#if !defined(__STDC_NO_THREADS__)
+static once_flag table_once = ONCE_FLAG_INIT;
+static void ensure_table(void)
+{
+    call_once(&table_once, build_table);
+}
+#else
+#include <stdatomic.h>
+/* Without C11 threads: the first caller builds, the others wait. */
+static atomic_int table_state;
+static void ensure_table(void)
+{
+    int expected = 0;
+    if (atomic_compare_exchange_strong(&table_state, &expected, 1)) {
+        build_table();
+        atomic_store(&table_state, 2);
+    }
+    while (atomic_load(&table_state) != 2) {
+    }
+}
+#endif
+
+size_t glint_model_count(void)
+{
+    return ROW_COUNT;
+}
+
+const glint_model *glint_model_at(size_t index)
+{
+    if (index >= ROW_COUNT)
+        return NULL;
+    ensure_table();
+    return &rows[index];
+}
 
 const glint_model *glint_model_get(glint_model_id id)
 {
     if ((unsigned)id >= GLINT_MODEL_COUNT)
         return NULL;
-    return &models[id];
+    ensure_table();
+    return &rows[id]; /* the kernel rows come first, in id order */
+}
+
+const glint_model *glint_model_reference(void)
+{
+    return glint_model_get(GLINT_MODEL_REFERENCE);
 }
 
 const glint_model *glint_model_find(const char *name)
 {
     if (!name)
         return NULL;
-    for (size_t i = 0; i < GLINT_MODEL_COUNT; i++)
-        if (strcmp(models[i].name, name) == 0)
-            return &models[i];
+    for (size_t i = 0; i < ROW_COUNT; i++)
+        if (strcmp(rows[i].name, name) == 0)
+            return glint_model_at(i);
     return NULL;
+}
+
+int glint__model_is_row(const glint_model *m)
+{
+    return m >= rows && m < rows + ROW_COUNT;
 }
 
 glint_result glint_model_lookup(const char *name, const glint_model **model,
@@ -175,49 +282,22 @@ glint_result glint_model_lookup(const char *name, const glint_model **model,
         *model = m;
     if (m)
         return GLINT_OK;
-    char valid[128] = "";
-    for (size_t i = 0; i < GLINT_MODEL_COUNT; i++) {
+    char valid[200] = "";
+    for (size_t i = 0; i < ROW_COUNT; i++) {
         if (i)
             strncat(valid, ", ", sizeof valid - strlen(valid) - 1);
-        strncat(valid, models[i].name, sizeof valid - strlen(valid) - 1);
+        strncat(valid, rows[i].name, sizeof valid - strlen(valid) - 1);
     }
     return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model '%s' (valid: %s)",
                        name ? name : "(null)", valid);
 }
 
-double glint_lobe_f64(glint_model_id id, double cos, double n)
+int glint_model_has_kernels(const glint_model *m)
 {
-    const glint_model *m = glint_model_get(id);
-    return m ? m->f64(cos, n) : NAN;
+    return m && (unsigned)m->id < GLINT_MODEL_COUNT;
 }
 
-float glint_lobe_f32(glint_model_id id, float cos, float n)
-{
-    const glint_model *m = glint_model_get(id);
-    return m ? m->f32(cos, n) : NAN;
-}
-
-void glint_lobe_batch(glint_model_id id, const float *cos, float n, float *out, size_t count)
-{
-    const glint_model *m = glint_model_get(id);
-    if (m) {
-        m->batch(cos, n, out, count);
-        return;
-    }
-    for (size_t i = 0; i < count; i++)
-        out[i] = NAN;
-}
-
-void glint_lobe_batch_fast(glint_model_id id, const float *cos, float n, float *out,
-                           size_t count)
-{
-    if ((unsigned)id < GLINT_MODEL_COUNT) {
-        (*glint__batch_fast_best())[id](cos, n, out, count);
-        return;
-    }
-    for (size_t i = 0; i < count; i++)
-        out[i] = NAN;
-}
+/* ---- checked and per-level entry points ---- */
 
 glint_result glint_lobe_check_exponent(double n, glint_error *err)
 {
@@ -243,52 +323,80 @@ glint_result glint_lobe_check_exponent_f32(double n, glint_error *err)
     return GLINT_OK;
 }
 
-static glint_result check_model(glint_model_id id, glint_error *err)
+static glint_result check_model(const glint_model *m, glint_error *err)
 {
-    if (glint_model_get(id))
+    if (m && m->f64 && m->f32 && m->batch)
         return GLINT_OK;
-    return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "model id %d is not in the table",
-                       (int)id);
+    return glint__fail(err, GLINT_ERR_INVALID, "no model given");
 }
 
-glint_result glint_lobe_f64_checked(glint_model_id id, double cos, double n, double *out,
-                                    glint_error *err)
+glint_result glint_model_f64_checked(const glint_model *m, double cos, double n, double *out,
+                                     glint_error *err)
 {
-    glint_result r = check_model(id, err);
+    glint_result r = check_model(m, err);
     if (r == GLINT_OK)
         r = glint_lobe_check_exponent(n, err);
     if (r == GLINT_OK && !out)
         r = glint__fail(err, GLINT_ERR_INVALID, "output pointer is NULL");
     if (r == GLINT_OK)
-        *out = glint_model_get(id)->f64(cos, n);
+        *out = m->f64(m, cos, n);
     return r;
 }
 
-glint_result glint_lobe_f32_checked(glint_model_id id, float cos, float n, float *out,
-                                    glint_error *err)
+glint_result glint_model_f32_checked(const glint_model *m, float cos, float n, float *out,
+                                     glint_error *err)
 {
-    glint_result r = check_model(id, err);
+    glint_result r = check_model(m, err);
     if (r == GLINT_OK)
         r = glint_lobe_check_exponent_f32(n, err);
     if (r == GLINT_OK && !out)
         r = glint__fail(err, GLINT_ERR_INVALID, "output pointer is NULL");
     if (r == GLINT_OK)
-        *out = glint_model_get(id)->f32(cos, n);
+        *out = m->f32(m, cos, n);
     return r;
 }
 
-glint_result glint_lobe_batch_checked(glint_model_id id, const float *cos, float n,
-                                      float *out, size_t count, glint_error *err)
+glint_result glint_model_batch_checked(const glint_model *m, const float *cos, float n,
+                                       float *out, size_t count, glint_error *err)
 {
-    glint_result r = check_model(id, err);
+    glint_result r = check_model(m, err);
     if (r == GLINT_OK)
         r = glint_lobe_check_exponent_f32(n, err);
     if (r == GLINT_OK && count > 0 && (!cos || !out))
         r = glint__fail(err, GLINT_ERR_INVALID, "%s array is NULL with count %zu",
                         cos ? "output" : "input", count);
     if (r == GLINT_OK)
-        glint_model_get(id)->batch(cos, n, out, count);
+        m->batch(m, cos, n, out, count);
     return r;
+}
+
+static glint_result batch_at(glint_simd level, int fast, const glint_model *m,
+                             const float *cos, float n, float *out, size_t count)
+{
+    if (!glint_simd_supported(level))
+        return GLINT_ERR_UNSUPPORTED;
+    if (check_model(m, NULL) != GLINT_OK || (count > 0 && (!cos || !out)))
+        return GLINT_ERR_INVALID;
+    if (glint_model_has_kernels(m)) {
+        const glint__batch_table *t =
+            fast ? glint__batch_fast_level(level) : glint__batch_level(level);
+        (*t)[m->id](cos, n, out, count);
+    } else {
+        glint__impl_batch_at(m, level, fast, cos, n, out, count);
+    }
+    return GLINT_OK;
+}
+
+glint_result glint_model_batch_simd(glint_simd level, const glint_model *m, const float *cos,
+                                    float n, float *out, size_t count)
+{
+    return batch_at(level, 0, m, cos, n, out, count);
+}
+
+glint_result glint_model_batch_fast_simd(glint_simd level, const glint_model *m,
+                                         const float *cos, float n, float *out, size_t count)
+{
+    return batch_at(level, 1, m, cos, n, out, count);
 }
 
 double glint_cos_deg(double degrees)

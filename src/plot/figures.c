@@ -59,7 +59,7 @@ size_t glint_figure_angles(double lo, double hi, double n_max, double *out, size
 /* ---- a figure under construction ----------------------------------------------- */
 
 enum {
-    MAX_MODELS = GLINT_MODEL_COUNT,
+    MAX_MODELS = GLINT_FIGURE_MAX_MODELS,
     /* a curve per (model, n), and the legend's keys */
     MAX_SERIES = MAX_MODELS * GLINT_FIGURE_MAX_N + MAX_MODELS + GLINT_FIGURE_MAX_N,
     MAX_BLOCKS = 8,
@@ -71,7 +71,7 @@ typedef struct job {
     const double *n;
     size_t n_count;
     double n_lo, n_hi; /* the smallest and largest n */
-    glint_model_id models[MAX_MODELS]; /* without repeats, in the order given */
+    const glint_model *models[MAX_MODELS]; /* without repeats, in the order given */
     size_t model_count;
     double lo, hi; /* angles in degrees */
     int width, height;
@@ -162,29 +162,33 @@ static glint_result out_of_memory(canvas *c, const char *path, glint_error *err)
 
 /* ---- styles -------------------------------------------------------------------- */
 
-static int is_reference(glint_model_id id)
+static int is_reference(const glint_model *m)
 {
-    return id == GLINT_MODEL_REFERENCE;
+    return m == glint_model_reference();
 }
 
 /* A model's curve: its table colour; the reference solid and thicker. The
  * curves are drawn in the order of the request (table order by default,
  * the reference first), so that a thin approximation lying on the
  * reference still shows on top of it. */
-static double model_width(glint_model_id id)
+static double model_width(const glint_model *m)
 {
-    return is_reference(id) ? 1.5 : 1.0;
+    return is_reference(m) ? 1.5 : 1.0;
 }
 
+/* The models without kernels (the table's formula rows and a user's
+ * formulas) dashed: ue4-mobile lies on sg for large n, and a formula may
+ * lie on any row; the gaps show the curve beneath. */
 static void model_style(glint_plot_series *s, const glint_model *m)
 {
     s->color = m->color;
-    s->width = model_width(m->id);
+    s->width = model_width(m);
+    s->dash = glint_model_has_kernels(m) ? GLINT_PLOT_SOLID : GLINT_PLOT_DASHED;
 }
 
 static const char *model_label(const glint_model *m)
 {
-    return is_reference(m->id) ? " (reference)" : "";
+    return is_reference(m) ? " (reference)" : "";
 }
 
 /* Figures with a colour per n tell the models apart by line style: the
@@ -246,10 +250,10 @@ static double *job_angles(const job *j, canvas *c, size_t *count)
 static void sample_model(const glint_model *m, double n, const double *x, size_t count,
                          int minus_reference, double *y)
 {
-    const glint_model *ref = glint_model_get(GLINT_MODEL_REFERENCE);
+    const glint_model *ref = glint_model_reference();
     for (size_t i = 0; i < count; i++) {
         double c = glint_cos_deg(x[i]);
-        y[i] = m->f64(c, n) - (minus_reference ? ref->f64(c, n) : 0.0);
+        y[i] = m->f64(m, c, n) - (minus_reference ? ref->f64(ref, c, n) : 0.0);
     }
 }
 
@@ -273,22 +277,22 @@ static glint_result build_lobes(const job *j, const char *title, const char *pat
     /* the legend: a key per model, its line style in neutral black (the
      * colours here are the exponents'), then a colour per n */
     for (size_t mi = 0; mi < j->model_count; mi++) {
-        const glint_model *m = glint_model_get(j->models[mi]);
+        const glint_model *m = j->models[mi];
         glint_plot_series *key = add_series(c, 0, "%s%s", m->name, model_label(m));
         key->dash = model_dash(j, mi);
-        key->width = model_width(m->id);
+        key->width = model_width(m);
     }
     for (size_t ni = 0; ni < j->n_count; ni++)
         add_series(c, 0, "n = %g", j->n[ni])->color = n_color(ni, j->n_count);
     for (size_t mi = 0; mi < j->model_count; mi++) {
-        const glint_model *m = glint_model_get(j->models[mi]);
+        const glint_model *m = j->models[mi];
         for (size_t ni = 0; ni < j->n_count; ni++) {
             double *yk = y + (mi * j->n_count + ni) * count;
             sample_model(m, j->n[ni], x, count, 0, yk);
             glint_plot_series *s = add_series(c, 0, NULL);
             *s = (glint_plot_series){.x = x, .y = yk, .count = count,
                                      .color = n_color(ni, j->n_count), .dash = model_dash(j, mi),
-                                     .width = model_width(m->id)};
+                                     .width = model_width(m)};
         }
     }
     return write_canvas(c, path, err);
@@ -333,7 +337,7 @@ static glint_result build_models_at_n(const job *j, glint_plot_panel_kind kind,
     if (!y)
         return out_of_memory(c, path, err);
     for (size_t mi = 0; mi < j->model_count; mi++) {
-        const glint_model *m = glint_model_get(j->models[mi]);
+        const glint_model *m = j->models[mi];
         double *yk = y + mi * count;
         sample_model(m, n, x, count, minus_reference, yk);
         glint_plot_series *s = add_series(c, 0, "%s%s", m->name, model_label(m));
@@ -401,7 +405,7 @@ static glint_result build_sweep(const job *j, const char *title, const sweep_pan
         p->x = exponent_axis(j);
         p->y = panels[pi].y;
         for (size_t mi = 0; mi < j->model_count; mi++) {
-            const glint_model *m = glint_model_get(j->models[mi]);
+            const glint_model *m = j->models[mi];
             double *yk = y + (pi * j->model_count + mi) * count;
             for (size_t k = 0; k < count; k++)
                 yk[k] = glint_metrics_value(&metrics[mi * count + k], panels[pi].metric);
@@ -465,9 +469,8 @@ static const double approx_n[] = {5, 20, 100};
 static const double span_n[] = {1, 1000};
 static const double one_hundred[] = {100};
 static const double twenty[] = {20};
-static const glint_model_id reference_only[] = {GLINT_MODEL_REFERENCE};
-static const glint_model_id reference_and_schlick[] = {GLINT_MODEL_REFERENCE,
-                                                       GLINT_MODEL_SCHLICK};
+static const char *const reference_only[] = {"phong"};
+static const char *const reference_and_schlick[] = {"phong", "schlick"};
 
 #define LIST(a) a, sizeof a / sizeof a[0]
 #define EVERY_MODEL NULL, 0
@@ -565,9 +568,11 @@ glint_result glint_figure_check(const glint_figure *fig, const glint_figure_requ
         return glint__fail(err, GLINT_ERR_INVALID, "%s: %zu models and no array", fig->name,
                            req->model_count);
     for (size_t i = 0; i < req->model_count; i++)
-        if (!glint_model_get(req->models[i]))
-            return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "model id %d is not in the table",
-                               (int)req->models[i]);
+        if (!req->models[i] || !req->models[i]->f64)
+            return glint__fail(err, GLINT_ERR_INVALID, "%s: model %zu is NULL", fig->name, i);
+    if (req->model_count + 1 > GLINT_FIGURE_MAX_MODELS)
+        return glint__fail(err, GLINT_ERR_INVALID, "%s draws at most %d models (%zu given)",
+                           fig->name, GLINT_FIGURE_MAX_MODELS - 1, req->model_count);
     if (req->angle_min != 0 || req->angle_max != 0) {
         if (!has_angle_axis(fig))
             return glint__fail(err, GLINT_ERR_INVALID,
@@ -594,18 +599,29 @@ static glint_result run_job(const glint_figure *fig, const glint_figure_request 
         j.n_lo = fmin(j.n_lo, j.n[i]);
         j.n_hi = fmax(j.n_hi, j.n[i]);
     }
-    const glint_model_id *models = req->model_count ? req->models : fig->default_models;
-    size_t model_count = req->model_count ? req->model_count : fig->default_model_count;
     /* The reference first, whatever models were asked for: every figure
-     * compares with it. */
-    j.models[j.model_count++] = GLINT_MODEL_REFERENCE;
-    for (size_t i = 0; i < (models ? model_count : GLINT_MODEL_COUNT); i++) {
-        glint_model_id id = models ? models[i] : glint_model_get((glint_model_id)i)->id;
+     * compares with it. Then the request's, or the row's defaults. */
+    const glint_model *asked[MAX_MODELS];
+    size_t asked_count = 0;
+    if (req->model_count) {
+        for (size_t i = 0; i < req->model_count; i++)
+            asked[asked_count++] = req->models[i];
+    } else if (fig->default_models) {
+        for (size_t i = 0; i < fig->default_model_count && asked_count < MAX_MODELS; i++)
+            if (glint_model_find(fig->default_models[i]))
+                asked[asked_count++] = glint_model_find(fig->default_models[i]);
+    } else {
+        for (size_t i = 0; i < glint_model_count() && asked_count < MAX_MODELS; i++)
+            if (!(glint_model_at(i)->flags & GLINT_MODEL_FAMILY))
+                asked[asked_count++] = glint_model_at(i);
+    }
+    j.models[j.model_count++] = glint_model_reference();
+    for (size_t i = 0; i < asked_count && j.model_count < MAX_MODELS; i++) {
         int seen = 0;
         for (size_t k = 0; k < j.model_count; k++)
-            seen |= j.models[k] == id;
+            seen |= j.models[k] == asked[i] || strcmp(j.models[k]->name, asked[i]->name) == 0;
         if (!seen)
-            j.models[j.model_count++] = id;
+            j.models[j.model_count++] = asked[i];
     }
     int given = req->angle_min != 0 || req->angle_max != 0;
     j.lo = given ? req->angle_min : fig->default_angle_min;

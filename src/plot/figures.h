@@ -4,9 +4,10 @@
  * paper it redraws, and gives its defaults: the exponents, the models and
  * the range of angles. Its build function turns a request (any field left
  * zero takes the row's default) into a glint_plot_figure and writes it.
- * Every figure takes the models' names, colours and curves from the model
- * table; the reference (phong) is always drawn, first, whichever models
- * are asked for, solid and a little thicker. A
+ * Every figure takes the models' names, colours and curves from the models
+ * themselves (any glint_model: a row of the table or a formula); the
+ * reference (phong) is always drawn, first, whichever models are asked
+ * for, solid and a little thicker. A
  * figure with one curve per model draws each in its table colour; one with
  * a curve per (model, n) (lobe, approx) gives each n a colour and each
  * model a line style, with a black key per model in the legend.
@@ -46,13 +47,14 @@ typedef enum glint_figure_exponents {
 } glint_figure_exponents;
 
 #define GLINT_FIGURE_MAX_N 12
+#define GLINT_FIGURE_MAX_MODELS 24 /* the reference included */
 #define GLINT_FIGURE_SWEEP_POINTS 200 /* exponents in an N_SPAN figure's sweep, about */
 
 /* Zero fields take the row's defaults. */
 typedef struct glint_figure_request {
     const double *n; /* n_count exponents, each finite and > 0 */
     size_t n_count;
-    const glint_model_id *models; /* model_count ids, each in the table */
+    const glint_model *const *models; /* model_count models (any: rows or formulas) */
     size_t model_count;
     double angle_min, angle_max; /* degrees, 0 <= min < max <= 90; both 0: default */
     int width, height;           /* pixels; 0: GLINT_PLOT_DEFAULT_WIDTH x _HEIGHT */
@@ -73,8 +75,9 @@ struct glint_figure {
     glint_figure_exponents exponents;
     const double *default_n; /* N_SPAN: the span's two ends */
     size_t default_n_count;
-    /* NULL with count 0: every model of the table, in table order */
-    const glint_model_id *default_models;
+    /* the table's rows by name; NULL with count 0: every row but the
+     * families, in table order */
+    const char *const *default_models;
     size_t default_model_count;
     /* degrees; both 0: the figure has no angle axis (and takes no range) */
     double default_angle_min, default_angle_max;
@@ -90,8 +93,8 @@ glint_result glint_figure_lookup(const char *name, const glint_figure **out, gli
 /* GLINT_OK if req suits the figure: every n finite and > 0 and as many as
  * the row's exponents allow (N_SPAN: at least two different values), every
  * model in the table, the angles 0 <= min < max <= 90 and only where the
- * figure has an angle axis. GLINT_ERR_DOMAIN / _UNKNOWN_MODEL / _INVALID
- * with a message naming the value otherwise. Sizes are glint_plot_write's
+ * figure has an angle axis, at most GLINT_FIGURE_MAX_MODELS models in all.
+ * GLINT_ERR_DOMAIN / _INVALID with a message naming the value otherwise. Sizes are glint_plot_write's
  * to check. */
 glint_result glint_figure_check(const glint_figure *fig, const glint_figure_request *req,
                                 glint_error *err);

@@ -77,7 +77,7 @@ typedef struct camera {
 } camera;
 
 typedef struct shading {
-    glint_model_id model;
+    const glint_model *model;
     glint_geometry geometry;
     glint_light lights[GLINT_RENDER_MAX_LIGHTS];
     size_t light_count;
@@ -574,7 +574,7 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
             int direct = sh->group_count == 1;
             if (direct) {
                 m = covered;
-                glint_lobe_batch(sh->model, b->cos, sh->group_n[g], b->gather_out, m);
+                sh->model->batch(sh->model, b->cos, sh->group_n[g], b->gather_out, m);
             } else {
                 for (size_t k = 0; k < covered; k++)
                     if (s->tris[b->tri[b->sample[k]]].group == g) {
@@ -583,7 +583,7 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
                         m++;
                     }
                 if (m)
-                    glint_lobe_batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
+                    sh->model->batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
             }
             double lobe_scale = sh->group_scale[g];
             for (size_t q = 0; q < m; q++) {
@@ -783,7 +783,7 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
 static glint_result shading_setup(shading *sh, const camera *c, const glint_render_desc *d,
                                   double n, glint_error *err)
 {
-    sh->model = d->model;
+    sh->model = d->model ? d->model : glint_model_reference();
     sh->geometry = d->geometry;
     sh->light_count = d->light_count;
     if (d->light_count > GLINT_RENDER_MAX_LIGHTS)
@@ -828,7 +828,7 @@ static glint_result shading_setup(shading *sh, const camera *c, const glint_rend
         sh->group_scale[g] = 1.0;
         if (d->normalize) {
             glint_metrics m;
-            if ((r = glint_metrics_compute(d->model, gn, &m, err)) != GLINT_OK)
+            if ((r = glint_metrics_compute(sh->model, gn, &m, err)) != GLINT_OK)
                 return r;
             sh->group_scale[g] = 1.0 / m.energy_ratio;
         }
@@ -1129,8 +1129,8 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
     if (mesh->vertex_count >= UINT32_MAX / 2 || mesh->triangle_count >= UINT32_MAX / 4)
         return glint__fail(err, GLINT_ERR_INVALID, "a mesh of %zu vertices and %zu triangles: too large",
                            mesh->vertex_count, mesh->triangle_count);
-    if (!glint_model_get(d->model))
-        return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d", (int)d->model);
+    if (d->model && !d->model->batch)
+        return glint__fail(err, GLINT_ERR_INVALID, "a model without a batch form");
     double n = d->n ? d->n : 50.0;
     glint_result r = glint_lobe_check_exponent_f32(n, err);
     if (r != GLINT_OK)

@@ -1,5 +1,5 @@
 /* render.h — 3D objects lit by the Blinn/Phong model, the specular term
- * computed by any lobe of the model table.
+ * computed by any model (a row of the table or a formula).
  *
  * A mesh is triangles with smooth vertex normals: imported through assimp
  * (OBJ, PLY, STL, glTF/GLB, ...) or built in (sphere, torus, teapot,
@@ -12,7 +12,8 @@
  *     glint_error err;
  *     if (glint_scene_build("sphere", &mesh, &err) != GLINT_OK)
  *         return fail(err.message);
- *     glint_render_desc desc = {.mesh = &mesh, .model = GLINT_MODEL_SCHLICK_MOD, .n = 50};
+ *     glint_render_desc desc = {.mesh = &mesh, .model = glint_model_find("schlick-mod"),
+ *                               .n = 50};
  *     glint_frame frame;
  *     if (glint_render(&desc, &frame, &err) == GLINT_OK) {
  *         ... frame.rgb[3 * (y * frame.width + x) + k], linear, 0..1 and beyond
@@ -111,7 +112,7 @@ typedef enum glint_geometry {
 typedef struct glint_render_desc {
     const glint_mesh *mesh;
     int width, height; /* 0: 800 x 600 */
-    glint_model_id model;
+    const glint_model *model; /* its batch form shades; NULL: phong (cos^n) */
     double n; /* 0: 50 */
     /* The camera orbits the mesh's bounding sphere: azimuth and elevation
      * in degrees, distance in bounding radii. camera_set 0: 30, 20, 3. */

@@ -1,4 +1,4 @@
-/* Formula text to expression tree to GLSL / HLSL. */
+/* Model formulas to GLSL / HLSL. */
 #include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
@@ -7,181 +7,8 @@
 #include <string.h>
 
 #include "../common/error.h"
+#include "../formula/program.h"
 #include "shader.h"
-
-/* ---- parsing ---- */
-
-typedef struct parser {
-    const char *text, *p;
-    glint_formula *f;
-    const char *error; /* what went wrong, or NULL */
-} parser;
-
-static void skip_space(parser *ps)
-{
-    while (*ps->p == ' ')
-        ps->p++;
-}
-
-static int node(parser *ps, glint_formula_op op, double value, int a, int b)
-{
-    if (ps->f->count == GLINT_FORMULA_MAX_NODES) {
-        ps->error = "too long";
-        return -1;
-    }
-    glint_formula_node *nd = &ps->f->node[ps->f->count];
-    nd->op = op;
-    nd->value = value;
-    nd->a = a;
-    nd->b = b;
-    return ps->f->count++;
-}
-
-static int expr(parser *ps);
-
-static int starts_primary(parser *ps)
-{
-    skip_space(ps);
-    char ch = *ps->p;
-    return isdigit((unsigned char)ch) || ch == '.' || ch == '(' || ch == 'c' || ch == 'n' ||
-           strncmp(ps->p, "exp(", 4) == 0;
-}
-
-static int primary(parser *ps)
-{
-    skip_space(ps);
-    const char *p = ps->p;
-    if (isdigit((unsigned char)*p) || *p == '.') {
-        char *end;
-        double v = strtod(p, &end);
-        ps->p = end;
-        return node(ps, GLINT_F_NUMBER, v, -1, -1);
-    }
-    if (strncmp(p, "exp(", 4) == 0) {
-        ps->p += 4;
-        int a = expr(ps);
-        skip_space(ps);
-        if (a < 0 || *ps->p != ')') {
-            ps->error = ps->error ? ps->error : "expected ')'";
-            return -1;
-        }
-        ps->p++;
-        return node(ps, GLINT_F_EXP, 0, a, -1);
-    }
-    if (*p == '(') {
-        ps->p++;
-        int a = expr(ps);
-        skip_space(ps);
-        if (a < 0 || *ps->p != ')') {
-            ps->error = ps->error ? ps->error : "expected ')'";
-            return -1;
-        }
-        ps->p++;
-        return a;
-    }
-    if ((*p == 'c' || *p == 'n') && !isalnum((unsigned char)p[1])) {
-        ps->p++;
-        return node(ps, *p == 'c' ? GLINT_F_COS : GLINT_F_EXPONENT, 0, -1, -1);
-    }
-    ps->error = "expected a number, c, n, exp(...) or '('";
-    return -1;
-}
-
-/* power = unary ['^' power]  (right-associative, tighter than '*') */
-static int power(parser *ps)
-{
-    skip_space(ps);
-    if (*ps->p == '-') {
-        ps->p++;
-        int a = power(ps);
-        return a < 0 ? -1 : node(ps, GLINT_F_NEG, 0, a, -1);
-    }
-    int a = primary(ps);
-    if (a < 0)
-        return -1;
-    skip_space(ps);
-    if (*ps->p == '^') {
-        ps->p++;
-        int b = power(ps);
-        return b < 0 ? -1 : node(ps, GLINT_F_POW, 0, a, b);
-    }
-    return a;
-}
-
-/* term = power (('*' | '/' | juxtaposition) power)* */
-static int term(parser *ps)
-{
-    int a = power(ps);
-    while (a >= 0) {
-        skip_space(ps);
-        char ch = *ps->p;
-        if (ch == '*' || ch == '/') {
-            ps->p++;
-            int b = power(ps);
-            a = b < 0 ? -1 : node(ps, ch == '*' ? GLINT_F_MUL : GLINT_F_DIV, 0, a, b);
-        } else if (starts_primary(ps)) {
-            int b = power(ps);
-            a = b < 0 ? -1 : node(ps, GLINT_F_MUL, 0, a, b);
-        } else {
-            break;
-        }
-    }
-    return a;
-}
-
-static int expr(parser *ps)
-{
-    int a = term(ps);
-    while (a >= 0) {
-        skip_space(ps);
-        char ch = *ps->p;
-        if (ch != '+' && ch != '-')
-            break;
-        ps->p++;
-        int b = term(ps);
-        a = b < 0 ? -1 : node(ps, ch == '+' ? GLINT_F_ADD : GLINT_F_SUB, 0, a, b);
-    }
-    return a;
-}
-
-glint_result glint_formula_parse(const char *text, glint_formula *out, glint_error *err)
-{
-    memset(out, 0, sizeof *out);
-    parser ps = {text, text, out, NULL};
-    int root = text ? expr(&ps) : -1;
-    skip_space(&ps);
-    if (root >= 0 && *ps.p)
-        ps.error = "unexpected text";
-    if (root < 0 || ps.error)
-        return glint__fail(err, GLINT_ERR_INVALID, "formula '%s': %s at position %d",
-                           text ? text : "", ps.error ? ps.error : "nothing to read",
-                           text ? (int)(ps.p - text) : 0);
-    out->root = root;
-    return GLINT_OK;
-}
-
-static double eval_node(const glint_formula *f, int i, double c, double n)
-{
-    const glint_formula_node *nd = &f->node[i];
-    switch (nd->op) {
-    case GLINT_F_NUMBER: return nd->value;
-    case GLINT_F_COS: return c;
-    case GLINT_F_EXPONENT: return n;
-    case GLINT_F_ADD: return eval_node(f, nd->a, c, n) + eval_node(f, nd->b, c, n);
-    case GLINT_F_SUB: return eval_node(f, nd->a, c, n) - eval_node(f, nd->b, c, n);
-    case GLINT_F_MUL: return eval_node(f, nd->a, c, n) * eval_node(f, nd->b, c, n);
-    case GLINT_F_DIV: return eval_node(f, nd->a, c, n) / eval_node(f, nd->b, c, n);
-    case GLINT_F_POW: return pow(eval_node(f, nd->a, c, n), eval_node(f, nd->b, c, n));
-    case GLINT_F_NEG: return -eval_node(f, nd->a, c, n);
-    case GLINT_F_EXP: return exp(eval_node(f, nd->a, c, n));
-    }
-    return NAN;
-}
-
-double glint_formula_eval(const glint_formula *f, double c, double n)
-{
-    return eval_node(f, f->root, c, n);
-}
 
 /* ---- emitting ---- */
 
@@ -227,85 +54,341 @@ static void put_number(sink *s, double v)
 {
     char buf[40];
     snprintf(buf, sizeof buf, "%.9g", v);
-    put(s, "%s%s", buf, strpbrk(buf, ".e") ? "" : ".0");
+    if (v < 0)
+        put(s, "(%s%s)", buf, strpbrk(buf, ".e") ? "" : ".0");
+    else
+        put(s, "%s%s", buf, strpbrk(buf, ".e") ? "" : ".0");
 }
 
-static void put_node(sink *s, const glint_formula *f, int i)
+/* Words the shader languages reserve that a parameter could be called. */
+static int reserved_word(const char *name)
 {
-    const glint_formula_node *nd = &f->node[i];
-    static const char ops[] = {[GLINT_F_ADD] = '+', [GLINT_F_SUB] = '-', [GLINT_F_MUL] = '*',
-                               [GLINT_F_DIV] = '/'};
+    static const char *const words[] = {
+        "attribute", "bool", "break", "buffer", "case", "cbuffer", "centroid", "const",
+        "continue", "default", "discard", "do", "double", "else", "false", "flat", "float",
+        "for", "half", "highp", "if", "in", "inout", "int", "invariant", "layout", "line",
+        "lowp", "matrix", "mediump", "out", "patch", "point", "precision", "register",
+        "return", "sample", "sampler", "shared", "smooth", "static", "struct", "subroutine",
+        "switch", "texture", "true", "uniform", "uint", "unsigned", "varying", "vector",
+        "void", "volatile", "while", "asm", "class", "union", "enum", "typedef", "template",
+        "this", "goto", "inline", "noinline", "public", "extern", "external", "interface",
+        "long", "short", "fixed", "input", "output", "filter", "sizeof", "cast", "namespace",
+        "using", "row_major", "column_major", "typename", "snorm", "unorm", "string",
+        "technique", "pass", "compile", "precise", "coherent", "restrict", "readonly",
+        "writeonly", "resource", "active", "common", "partition", "superp", "samplerBuffer",
+        "noperspective", "nointerpolation", "linear", "triangle", "lineadj", "triangleadj",
+        "groupshared", "globallycoherent", "export", "min16float", "min10float", "vec2",
+        "vec3", "vec4", "float2", "float3", "float4", "mat2", "mat3", "mat4", "dot", "mix",
+        "lerp", "step", "sign", "floor", "ceil", "fract", "frac", "mod", "fmod", "sin", "cos",
+        "tan", "asin", "atan", "length", "normalize", "reflect", "isnan", "isinf", "saturate"};
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (strcmp(words[i], name) == 0)
+            return 1;
+    return 0;
+}
+
+/* A parameter as a shader identifier: its own name where that is safe in
+ * both languages, else p<index>. */
+static void param_ident(const glint_model *m, size_t i, char *buf, size_t size)
+{
+    const char *name = m->params[i].name;
+    int safe = isalpha((unsigned char)name[0]) && !strstr(name, "__") &&
+               strncmp(name, "gl_", 3) != 0 && strncmp(name, "glint", 5) != 0 &&
+               !reserved_word(name);
+    if (safe)
+        snprintf(buf, size, "%s", name);
+    else
+        snprintf(buf, size, "p%zu", i);
+}
+
+typedef struct emitter {
+    sink *s;
+    const glint_model *m;
+    const glint_formula *f;
+    int *power_temp; /* per node: the first temporary of its whole power's base, or -1 */
+    int temps;
+} emitter;
+
+static void put_node(emitter *e, int i);
+
+static int is_comparison(glint_formula_op op)
+{
+    return op == GLINT_F_LT || op == GLINT_F_LE || op == GLINT_F_GT || op == GLINT_F_GE;
+}
+
+static const char *op_text(glint_formula_op op)
+{
+    switch (op) {
+    case GLINT_F_ADD: return "+";
+    case GLINT_F_SUB: return "-";
+    case GLINT_F_MUL: return "*";
+    case GLINT_F_DIV: return "/";
+    case GLINT_F_LT: return "<";
+    case GLINT_F_LE: return "<=";
+    case GLINT_F_GT: return ">";
+    case GLINT_F_GE: return ">=";
+    default: return "?";
+    }
+}
+
+/* x^k with x in temporaries t, t+1, ... (x, x^2, x^4, ...): binary
+ * powering, as glint_formula_eval and the compiled form do it. */
+static void put_whole_power(emitter *e, int t, int k)
+{
+    int first = 1, bit = 0, opened = 0;
+    for (int kk = k; kk; kk >>= 1, bit++)
+        opened += (kk & 1) != 0;
+    for (int j = 1; j < opened; j++)
+        put(e->s, "(");
+    for (int kk = k; kk; kk >>= 1, t++) {
+        if (!(kk & 1))
+            continue;
+        if (first)
+            put(e->s, "glint_t%d", t);
+        else
+            put(e->s, " * glint_t%d)", t);
+        first = 0;
+    }
+}
+
+static void put_args(emitter *e, const glint_formula_node *nd, int count)
+{
+    for (int k = 0; k < count; k++) {
+        if (k)
+            put(e->s, ", ");
+        put_node(e, nd->arg[k]);
+    }
+    put(e->s, ")");
+}
+
+static void put_node(emitter *e, int i)
+{
+    const glint_formula_node *nd = &e->f->node[i];
+    sink *s = e->s;
     switch (nd->op) {
     case GLINT_F_NUMBER: put_number(s, nd->value); break;
     case GLINT_F_COS: put(s, "c"); break;
     case GLINT_F_EXPONENT: put(s, "n"); break;
+    case GLINT_F_PARAM: {
+        char id[GLINT_FORMULA_NAME_SIZE + 8];
+        param_ident(e->m, (size_t)nd->arg[0], id, sizeof id);
+        put(s, "%s", id);
+        break;
+    }
+    case GLINT_F_NEG:
+        put(s, "(-");
+        put_node(e, nd->arg[0]);
+        put(s, ")");
+        break;
     case GLINT_F_ADD:
     case GLINT_F_SUB:
     case GLINT_F_MUL:
     case GLINT_F_DIV:
         put(s, "(");
-        put_node(s, f, nd->a);
-        put(s, " %c ", ops[nd->op]);
-        put_node(s, f, nd->b);
+        put_node(e, nd->arg[0]);
+        put(s, " %s ", op_text(nd->op));
+        put_node(e, nd->arg[1]);
         put(s, ")");
         break;
-    case GLINT_F_POW:
-        /* A square is a product: pow() of a negative base is undefined in
-         * both languages, and the product is exact. */
-        if (f->node[nd->b].op == GLINT_F_NUMBER && f->node[nd->b].value == 2.0) {
+    case GLINT_F_LT:
+    case GLINT_F_LE:
+    case GLINT_F_GT:
+    case GLINT_F_GE: /* a comparison as a number */
+        put(s, "((");
+        put_node(e, nd->arg[0]);
+        put(s, " %s ", op_text(nd->op));
+        put_node(e, nd->arg[1]);
+        put(s, ") ? 1.0 : 0.0)");
+        break;
+    case GLINT_F_SELECT: {
+        const glint_formula_node *cond = &e->f->node[nd->arg[0]];
+        put(s, "(");
+        if (is_comparison(cond->op)) {
             put(s, "(");
-            put_node(s, f, nd->a);
-            put(s, " * ");
-            put_node(s, f, nd->a);
+            put_node(e, cond->arg[0]);
+            put(s, " %s ", op_text(cond->op));
+            put_node(e, cond->arg[1]);
             put(s, ")");
         } else {
-            put(s, "pow(");
-            put_node(s, f, nd->a);
-            put(s, ", ");
-            put_node(s, f, nd->b);
-            put(s, ")");
+            put(s, "(");
+            put_node(e, nd->arg[0]);
+            put(s, " != 0.0)");
         }
-        break;
-    case GLINT_F_NEG:
-        put(s, "(-");
-        put_node(s, f, nd->a);
-        put(s, ")");
-        break;
-    case GLINT_F_EXP:
-        put(s, "exp(");
-        put_node(s, f, nd->a);
+        put(s, " ? ");
+        put_node(e, nd->arg[1]);
+        put(s, " : ");
+        put_node(e, nd->arg[2]);
         put(s, ")");
         break;
     }
+    case GLINT_F_POW: {
+        double k = glint__formula_whole_power(e->f, i);
+        if (k != 0) {
+            put_whole_power(e, e->power_temp[i], (int)k);
+        } else {
+            put(s, "pow(");
+            put_args(e, nd, 2);
+        }
+        break;
+    }
+    case GLINT_F_MIN:
+    case GLINT_F_MAX:
+        put(s, "%s(", nd->op == GLINT_F_MIN ? "min" : "max");
+        put_args(e, nd, 2);
+        break;
+    case GLINT_F_CLAMP:
+        put(s, "clamp(");
+        put_args(e, nd, 3);
+        break;
+    case GLINT_F_EXP:
+    case GLINT_F_EXP2:
+    case GLINT_F_LOG:
+    case GLINT_F_LOG2:
+    case GLINT_F_SQRT:
+    case GLINT_F_ABS:
+    case GLINT_F_ACOS:
+        put(s, "%s(", glint_formula_op_name(nd->op));
+        put_args(e, nd, 1);
+        break;
+    case GLINT_F_OP_COUNT: break;
+    }
 }
 
-void glint_shader_function_name(glint_model_id model, char *buf, size_t size)
+/* The temporaries of every whole power in f, in node order (a power's
+ * base may hold another's): "float glint_tK = BASE;" and its squares. */
+static void put_power_temps(emitter *e)
 {
-    const glint_model *m = glint_model_get(model);
-    snprintf(buf, size, "glint_%s", m ? m->name : "unknown");
-    for (char *p = buf; *p; p++)
-        if (!isalnum((unsigned char)*p))
-            *p = '_';
+    for (int i = 0; i < e->f->count; i++) {
+        e->power_temp[i] = -1;
+        double k = glint__formula_whole_power(e->f, i);
+        if (k == 0)
+            continue;
+        int t = e->temps;
+        e->power_temp[i] = t;
+        put(e->s, "    float glint_t%d = ", t);
+        put_node(e, e->f->node[i].arg[0]);
+        put(e->s, ";\n");
+        int squares = 0;
+        for (int kk = (int)k; kk > 1; kk >>= 1)
+            squares++;
+        for (int q = 1; q <= squares; q++)
+            put(e->s, "    float glint_t%d = glint_t%d * glint_t%d;\n", t + q, t + q - 1,
+                t + q - 1);
+        e->temps = t + squares + 1;
+    }
 }
 
-static void put_function(sink *s, const glint_model *m, const glint_formula *f, const char *name)
+/* One formula's statements and its value: the temporaries, then `return`
+ * (ret) or an expression for a declaration. */
+static void put_formula(sink *s, const glint_model *m, const glint_formula *f, int temps_from,
+                        int *temps_to, const char *lead, const char *tail)
 {
-    put(s,
-        "// %s: %s\n"
-        "// %s\n"
-        "// Domain as in glint: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1;\n"
-        "// n finite and > 0.\n"
-        "float %s(float c, float n)\n{\n"
-        "    if (isnan(c))\n        return c;\n"
-        "    if (c < 0.0)\n        return 0.0;\n"
-        "    c = min(c, 1.0);\n"
-        "    return ",
-        m->name, m->formula, m->origin, name);
-    put_node(s, f, f->root);
-    put(s, ";\n}\n");
+    int power_temp[GLINT_FORMULA_MAX_NODES];
+    emitter e = {s, m, f, power_temp, temps_from};
+    put_power_temps(&e);
+    put(s, "%s", lead);
+    put_node(&e, f->root);
+    put(s, "%s", tail);
+    *temps_to = e.temps;
 }
 
-static void put_glsl_full(sink *s, const glint_model *m, const glint_formula *f, const char *name)
+static int is_unnamed(const glint_model *m)
+{
+    return strcmp(m->name, m->formula) == 0;
+}
+
+void glint_shader_function_name(const glint_model *m, char *buf, size_t size)
+{
+    if (!size)
+        return;
+    const char *name = !m ? "unknown" : is_unnamed(m) ? "lobe" : m->name;
+    size_t w = (size_t)snprintf(buf, size, "glint_");
+    if (w >= size)
+        return;
+    int gap = 0;
+    for (const char *p = name; *p && w + 1 < size && w < 60; p++) {
+        if (isalnum((unsigned char)*p)) {
+            if (gap && buf[w - 1] != '_')
+                buf[w++] = '_';
+            gap = 0;
+            buf[w++] = *p;
+        } else {
+            gap = 1;
+        }
+    }
+    while (w > 6 && buf[w - 1] == '_')
+        w--;
+    buf[w] = '\0';
+}
+
+/* The comment before a model's function. */
+static void put_heading(sink *s, const glint_model *m)
+{
+    put(s, "// %s: %s\n", m->name, m->formula);
+    if (strcmp(m->formula, m->stable) != 0)
+        put(s, "// computed as %s (the same function, without cancellation)\n", m->stable);
+    for (size_t i = 0; i < m->param_count; i++) {
+        put(s, "%s%s = ", i ? ", " : "// with ", m->params[i].name);
+        if (m->params[i].expr)
+            put(s, "%s", m->params[i].expr);
+        else
+            put(s, "%.9g", m->params[i].value);
+        if (i + 1 == m->param_count)
+            put(s, "\n");
+    }
+    if (m->origin && *m->origin)
+        put(s, "// %s\n", m->origin);
+    put(s, "// Domain as in glint: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1;\n"
+           "// n finite and > 0.\n");
+}
+
+static glint_result put_function(sink *s, const glint_model *m, const char *name,
+                                 glint_error *err)
+{
+    const glint_model *base = glint_model_scaled_base(m);
+    if (base) { /* base(c; s n) */
+        char inner[72];
+        glint_shader_function_name(base, inner, sizeof inner);
+        if (strcmp(inner, name) == 0)
+            snprintf(inner + strlen(inner), sizeof inner - strlen(inner), "_base");
+        glint_result r = put_function(s, base, inner, err);
+        if (r != GLINT_OK)
+            return r;
+        put(s, "\n");
+        put_heading(s, m);
+        put(s, "float %s(float c, float n)\n{\n    return %s(c, ", name, inner);
+        put_number(s, m->params[0].value);
+        put(s, " * n);\n}\n");
+        return GLINT_OK;
+    }
+    const glint_formula *f = glint_model_formula(m);
+    if (!f)
+        return glint__fail(err, GLINT_ERR_INVALID, "%s has no formula to emit", m->name);
+    put_heading(s, m);
+    put(s, "float %s(float c, float n)\n{\n"
+           "    if (isnan(c))\n        return c;\n"
+           "    if (c < 0.0)\n        return 0.0;\n"
+           "    c = min(c, 1.0);\n",
+        name);
+    int temps = 0;
+    for (size_t i = 0; i < m->param_count; i++) {
+        char id[GLINT_FORMULA_NAME_SIZE + 8], lead[GLINT_FORMULA_NAME_SIZE + 32];
+        param_ident(m, i, id, sizeof id);
+        const glint_formula *def = glint_model_param_formula(m, i);
+        if (def) {
+            snprintf(lead, sizeof lead, "    float %s = ", id);
+            put_formula(s, m, def, temps, &temps, lead, ";\n");
+        } else {
+            put(s, "    const float %s = ", id);
+            put_number(s, m->params[i].value);
+            put(s, ";\n");
+        }
+    }
+    put_formula(s, m, f, temps, &temps, "    return ", ";\n}\n");
+    return GLINT_OK;
+}
+
+static void put_glsl_full(sink *s, const glint_model *m, const char *name)
 {
     put(s,
         "// glint: the vertex shader for the %s lobe (%s).\n"
@@ -339,7 +422,7 @@ static void put_glsl_full(sink *s, const glint_model *m, const glint_formula *f,
         "uniform int phong_geometry;    // 0: N.H (Blinn), 1: R.V\n"
         "out vec4 frag_color;\n\n",
         m->name, m->formula);
-    put_function(s, m, f, name);
+    put_function(s, m, name, NULL);
     put(s,
         "\nvoid main()\n{\n"
         "    vec3 n = normalize(world_normal);\n"
@@ -361,7 +444,7 @@ static void put_glsl_full(sink *s, const glint_model *m, const glint_formula *f,
         name);
 }
 
-static void put_hlsl_full(sink *s, const glint_model *m, const glint_formula *f, const char *name)
+static void put_hlsl_full(sink *s, const glint_model *m, const char *name)
 {
     put(s,
         "// glint: Blinn/Phong shading with the %s lobe (%s), as glint render\n"
@@ -389,7 +472,7 @@ static void put_hlsl_full(sink *s, const glint_model *m, const glint_formula *f,
         "    o.world_position = input.position;\n    o.world_normal = input.normal;\n"
         "    return o;\n}\n\n",
         m->name, m->formula);
-    put_function(s, m, f, name);
+    put_function(s, m, name, NULL);
     put(s,
         "\nfloat4 ps_main(vs_out input, bool front : SV_IsFrontFace) : SV_Target\n{\n"
         "    float3 n = normalize(input.world_normal);\n"
@@ -411,28 +494,28 @@ static void put_hlsl_full(sink *s, const glint_model *m, const glint_formula *f,
         name);
 }
 
-glint_result glint_shader_emit(glint_model_id model, glint_shader_lang lang, int full, char **out,
-                               glint_error *err)
+glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int full,
+                               char **out, glint_error *err)
 {
     *out = NULL;
-    const glint_model *m = glint_model_get(model);
     if (!m)
-        return glint__fail(err, GLINT_ERR_UNKNOWN_MODEL, "unknown model id %d", (int)model);
+        return glint__fail(err, GLINT_ERR_INVALID, "no model given");
     if (lang != GLINT_SHADER_GLSL && lang != GLINT_SHADER_HLSL)
         return glint__fail(err, GLINT_ERR_INVALID, "unknown shader language %d", (int)lang);
-    glint_formula f;
-    glint_result r = glint_formula_parse(m->formula, &f, err);
-    if (r != GLINT_OK)
-        return r;
-    char name[64];
-    glint_shader_function_name(model, name, sizeof name);
+    const glint_model *base = m;
+    while (glint_model_scaled_base(base))
+        base = glint_model_scaled_base(base);
+    if (!glint_model_formula(base))
+        return glint__fail(err, GLINT_ERR_INVALID, "%s has no formula to emit", base->name);
+    char name[72];
+    glint_shader_function_name(m, name, sizeof name);
     sink s = {0};
     if (!full)
-        put_function(&s, m, &f, name);
+        put_function(&s, m, name, NULL);
     else if (lang == GLINT_SHADER_GLSL)
-        put_glsl_full(&s, m, &f, name);
+        put_glsl_full(&s, m, name);
     else
-        put_hlsl_full(&s, m, &f, name);
+        put_hlsl_full(&s, m, name);
     if (s.failed) {
         free(s.buf);
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory");

@@ -23,7 +23,8 @@
 
 typedef struct pair_case {
     const char *scene;
-    glint_model_id model;
+    const char *spec; /* a row of the table or a formula (glint_model_parse) */
+    glint_model *model;
 } pair_case;
 
 static int covers(const glint_frame *f, int x, int y)
@@ -92,7 +93,7 @@ static void test_images_agree(void **state)
                 if (!near_covered(a ? &gl : &ref, x, y))
                     fail_msg("%s %s: pixel (%d, %d) covered by %s only, away from the other's "
                              "outline",
-                             c->scene, glint_model_get(c->model)->name, x, y,
+                             c->scene, c->model->name, x, y,
                              a ? "glint" : "llvmpipe");
             }
         }
@@ -104,7 +105,7 @@ static void test_images_agree(void **state)
                                                 object, WIDTH, HEIGHT, &d, &err),
                      GLINT_OK);
     printf("%-7s %-12s psnr %6.2f dB  max %3.0f/255  silhouette: %zu of %zu outline pixels differ\n",
-           c->scene, glint_model_get(c->model)->name, d.psnr_db, d.max_abs_diff, differ, outline);
+           c->scene, c->model->name, d.psnr_db, d.max_abs_diff, differ, outline);
     assert_true((double)differ <= EDGE_FRACTION_MAX * (double)outline);
     assert_true(d.psnr_db >= PSNR_MIN_DB);
 
@@ -155,10 +156,10 @@ static void test_other_model_is_told_apart(void **state)
     glint_mesh mesh;
     assert_int_equal(glint_scene_build("sphere", &mesh, &err), GLINT_OK);
     glint_render_desc desc = {.mesh = &mesh, .width = WIDTH, .height = HEIGHT,
-                              .model = GLINT_MODEL_PHONG, .n = 50};
+                              .model = glint_model_find("phong"), .n = 50};
     glint_frame ref, gl;
     assert_int_equal(glint_render(&desc, &ref, &err), GLINT_OK);
-    desc.model = GLINT_MODEL_SCHLICK;
+    desc.model = glint_model_find("schlick");
     assert_int_equal(glint_gl_render(&desc, &gl, &err), GLINT_OK);
     size_t pixels = (size_t)WIDTH * HEIGHT;
     uint8_t *object = malloc(pixels);
@@ -177,24 +178,42 @@ static void test_other_model_is_told_apart(void **state)
     glint_mesh_free(&mesh);
 }
 
-#define CASES(scene)                                                                               \
-    {scene, GLINT_MODEL_PHONG}, {scene, GLINT_MODEL_SCHLICK}, {scene, GLINT_MODEL_SCHLICK_MOD},   \
-        {scene, GLINT_MODEL_SG}, {scene, GLINT_MODEL_SCHLICK2}
+/* Every row of the table but the families, and formulas of each kind: the
+ * typed Schlick, one with a parameter and a select, one with functions and
+ * a whole power, and a scaled row. */
+static const char *const specs[] = {
+    "phong", "schlick", "schlick-mod", "sg", "schlick2", "ue4-mobile", "lyon", "kuijk-blake",
+    "mine = c / (n - n c + c)",
+    "split = c > t ? c / (k n (1 - c^2) + n - n c + c) : 0.5 exp(-n (1 - c)) ; k = 0.4, t = 0.97",
+    "fn = sqrt(abs(c))^3 * exp2(-n (1 - c)) + min(0.01, log(1 + c) / n)",
+    "scaled:schlick-mod",
+};
+#define SPECS (sizeof specs / sizeof specs[0])
+#define SCENES 2
 
 int main(void)
 {
-    static pair_case cases[] = {CASES("sphere"), CASES("teapot")};
-    _Static_assert(sizeof cases / sizeof cases[0] == 2 * GLINT_MODEL_COUNT,
-                   "a case for every model of the table on each scene");
-    static char names[2 * GLINT_MODEL_COUNT][48];
-    struct CMUnitTest tests[2 * GLINT_MODEL_COUNT + 2];
-    for (size_t i = 0; i < 2 * GLINT_MODEL_COUNT; i++) {
-        snprintf(names[i], sizeof names[i], "images_agree_%s_%s", cases[i].scene,
-                 glint_model_get(cases[i].model)->name);
-        tests[i] = (struct CMUnitTest)cmocka_unit_test_prestate(test_images_agree, &cases[i]);
+    static const char *const scenes[SCENES] = {"sphere", "teapot"};
+    static pair_case cases[SCENES * SPECS];
+    static char names[SCENES * SPECS][96];
+    struct CMUnitTest tests[SCENES * SPECS + 2];
+    for (size_t i = 0; i < SCENES * SPECS; i++) {
+        pair_case *c = &cases[i];
+        c->scene = scenes[i / SPECS];
+        c->spec = specs[i % SPECS];
+        glint_error err;
+        if (glint_model_parse(c->spec, &c->model, &err) != GLINT_OK) {
+            fprintf(stderr, "%s\n", err.message);
+            return 1;
+        }
+        snprintf(names[i], sizeof names[i], "images_agree_%s_%.40s", c->scene, c->model->name);
+        tests[i] = (struct CMUnitTest)cmocka_unit_test_prestate(test_images_agree, c);
         tests[i].name = names[i];
     }
-    tests[2 * GLINT_MODEL_COUNT] = (struct CMUnitTest)cmocka_unit_test(test_background_and_orientation);
-    tests[2 * GLINT_MODEL_COUNT + 1] = (struct CMUnitTest)cmocka_unit_test(test_other_model_is_told_apart);
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    tests[SCENES * SPECS] = (struct CMUnitTest)cmocka_unit_test(test_background_and_orientation);
+    tests[SCENES * SPECS + 1] = (struct CMUnitTest)cmocka_unit_test(test_other_model_is_told_apart);
+    int failed = cmocka_run_group_tests(tests, NULL, NULL);
+    for (size_t i = 0; i < SCENES * SPECS; i++)
+        glint_model_free(cases[i].model);
+    return failed;
 }

@@ -1,0 +1,396 @@
+/* Models on the command line: -m (a row of the table, a formula, a named
+ * formula, scaled:NAME, a name from --models FILE), --param NAME=V and
+ * --models FILE, resolved once every option is read. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+#define SCALED_PREFIX "scaled:"
+
+/* Files of models: at most this much, a line at most GLINT_FORMULA_MAX_TEXT. */
+#define CLI_MODELS_FILE_MAX (1 << 20)
+
+int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
+                    const glint_error *err, int status)
+{
+    fprintf(stderr, "glint %s: %s: %s\n", cmd->name, opt, err->message);
+    if (err->code != GLINT_ERR_SYNTAX || err->position < 0 || !text)
+        return status;
+    /* the text on one line (tabs and line ends as spaces), a window of it
+     * around the place when it is long, and a caret under the place */
+    size_t len = strlen(text), pos = (size_t)err->position;
+    pos = pos > len ? len : pos;
+    size_t from = 0, to = len;
+    enum { WIDTH = 100, BEFORE = 60 };
+    if (len > WIDTH) {
+        from = pos > BEFORE ? pos - BEFORE : 0;
+        to = from + WIDTH < len ? from + WIDTH : len;
+    }
+    fputs("  ", stderr);
+    if (from > 0)
+        fputs("...", stderr);
+    for (size_t i = from; i < to; i++) {
+        unsigned char ch = (unsigned char)text[i];
+        fputc(ch < 0x20 || ch == 0x7f ? ' ' : ch, stderr);
+    }
+    if (to < len)
+        fputs("...", stderr);
+    fputs("\n  ", stderr);
+    for (size_t i = from > 0 ? from - 3 : 0; i < pos; i++)
+        fputc(' ', stderr);
+    fputs("^\n", stderr);
+    return status;
+}
+
+int cli_models_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
+{
+    if (s->spec_count == CLI_MAX_MODELS)
+        return cli_usage_error(cmd, "%s: more than %d models", opt, CLI_MAX_MODELS);
+    if (!*text)
+        return cli_usage_error(cmd, "%s: the model is empty", opt);
+    s->spec[s->spec_count].text = text;
+    snprintf(s->spec[s->spec_count].opt, sizeof s->spec[s->spec_count].opt, "%s", opt);
+    s->spec_count++;
+    return 0;
+}
+
+int cli_models_param(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
+{
+    const char *eq = strchr(text, '=');
+    if (!eq)
+        return cli_usage_error(cmd, "%s %s: expected NAME=VALUE (for example k=0.5): "
+                               "parameter '%s' has no value", opt, text, text);
+    size_t len = (size_t)(eq - text);
+    while (len && (text[len - 1] == ' ' || text[len - 1] == '\t'))
+        len--;
+    size_t start = 0;
+    while (start < len && (text[start] == ' ' || text[start] == '\t'))
+        start++;
+    if (start == len || len - start >= GLINT_FORMULA_NAME_SIZE)
+        return cli_usage_error(cmd, "%s %s: expected NAME=VALUE with a name of 1 to %d "
+                               "characters", opt, text, GLINT_FORMULA_NAME_SIZE - 1);
+    const char *value = eq + 1;
+    while (*value == ' ' || *value == '\t')
+        value++;
+    if (!*value)
+        return cli_usage_error(cmd, "%s %s: parameter '%.*s' has no value", opt, text,
+                               (int)(len - start), text + start);
+    if (!cli_is_number(value))
+        return cli_usage_error(cmd, "%s %s: '%s' is not a number", opt, text, value);
+    double v = strtod(value, NULL);
+    if (!isfinite(v))
+        return cli_usage_error(cmd, "%s %s: the value must be finite", opt, text);
+    if (s->param_count == CLI_MAX_PARAMS)
+        return cli_usage_error(cmd, "%s: more than %d parameters", opt, CLI_MAX_PARAMS);
+    /* the name, kept in the storage of the text it came from */
+    char *name = malloc(len - start + 1);
+    if (!name)
+        return cli_fail(cmd, "out of memory");
+    memcpy(name, text + start, len - start);
+    name[len - start] = '\0';
+    for (size_t i = 0; i < s->param_count; i++)
+        if (strcmp(s->param[i].name, name) == 0) { /* given again: the last wins */
+            free((char *)s->param[i].name);
+            s->param[i].name = name;
+            s->param[i].value = v;
+            s->param_text[i] = text;
+            return 0;
+        }
+    s->param[s->param_count].name = name;
+    s->param[s->param_count].value = v;
+    s->param_text[s->param_count] = text;
+    snprintf(s->param_opt[s->param_count], sizeof s->param_opt[s->param_count], "%s", opt);
+    s->param_count++;
+    return 0;
+}
+
+int cli_models_file(const cli_command *cmd, cli_models *s, const char *opt, const char *path)
+{
+    if (s->file_count == CLI_MAX_MODEL_FILES)
+        return cli_usage_error(cmd, "%s: more than %d files", opt, CLI_MAX_MODEL_FILES);
+    if (!*path)
+        return cli_usage_error(cmd, "%s: the file name is empty", opt);
+    s->file[s->file_count++] = path;
+    return 0;
+}
+
+int cli_models_adopt(const cli_command *cmd, cli_models *s, glint_model *m)
+{
+    if (s->owned_count == sizeof s->owned / sizeof s->owned[0]) {
+        glint_model_free(m);
+        return cli_fail(cmd, "too many models");
+    }
+    s->owned[s->owned_count++] = m;
+    return 0;
+}
+
+static const glint_model *library_find(const cli_models *s, const char *name)
+{
+    for (size_t i = 0; i < s->library_count; i++)
+        if (strcmp(s->library[i]->name, name) == 0)
+            return s->library[i];
+    return NULL;
+}
+
+/* A model of the command's own: distinct plot colours, in order. */
+static void colour(cli_models *s, glint_model *m)
+{
+    m->color = glint_model_palette(s->palette_next++);
+}
+
+/* One line of a models file: its model, named. */
+static int load_line(const cli_command *cmd, cli_models *s, const char *path, int line_no,
+                     const char *line)
+{
+    char where[600];
+    snprintf(where, sizeof where, "--models %s:%d", path, line_no);
+    glint_model *m;
+    glint_error err;
+    if (glint_model_parse_with(line, s->param, s->param_count, &m, &err) != GLINT_OK)
+        return cli_model_error(cmd, where, line, &err, CLI_EXIT_FAIL);
+    if (glint_model_find(m->name) || strncmp(m->name, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0 ||
+        strcmp(m->name, m->formula) == 0) {
+        int named = strcmp(m->name, m->formula) != 0;
+        int status = cli_fail(cmd, "%s: %s", where,
+                              named ? "the name is taken by a model of the table"
+                                    : "a model in a file needs a name: NAME = FORMULA");
+        glint_model_free(m);
+        return status;
+    }
+    if (library_find(s, m->name)) {
+        int status = cli_fail(cmd, "%s: '%s' is defined twice", where, m->name);
+        glint_model_free(m);
+        return status;
+    }
+    if (s->library_count == CLI_MAX_MODELS) {
+        glint_model_free(m);
+        return cli_fail(cmd, "%s: more than %d models in the files", where, CLI_MAX_MODELS);
+    }
+    colour(s, m);
+    s->library[s->library_count++] = m;
+    return 0;
+}
+
+static int load_file(const cli_command *cmd, cli_models *s, const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return cli_fail(cmd, "--models %s: cannot read it: %s", path, strerror(errno));
+    char *text = malloc(CLI_MODELS_FILE_MAX + 1);
+    if (!text) {
+        fclose(f);
+        return cli_fail(cmd, "out of memory");
+    }
+    size_t got = fread(text, 1, CLI_MODELS_FILE_MAX + 1, f);
+    int bad = ferror(f);
+    fclose(f);
+    int status = 0;
+    if (bad)
+        status = cli_fail(cmd, "--models %s: cannot read it", path);
+    else if (got > CLI_MODELS_FILE_MAX)
+        status = cli_fail(cmd, "--models %s: larger than %d bytes", path, CLI_MODELS_FILE_MAX);
+    else if (memchr(text, '\0', got))
+        status = cli_fail(cmd, "--models %s: not a text file (it has NUL bytes)", path);
+    text[got < CLI_MODELS_FILE_MAX ? got : CLI_MODELS_FILE_MAX] = '\0';
+    int line_no = 0;
+    for (char *p = text; !status && *p;) {
+        char *end = strchr(p, '\n');
+        char *next = end ? end + 1 : p + strlen(p);
+        if (end)
+            *end = '\0';
+        line_no++;
+        char *hash = strchr(p, '#');
+        if (hash)
+            *hash = '\0';
+        size_t len = strlen(p);
+        while (len && (p[len - 1] == '\r' || p[len - 1] == ' ' || p[len - 1] == '\t'))
+            p[--len] = '\0';
+        char *q = p;
+        while (*q == ' ' || *q == '\t')
+            q++;
+        if (*q) {
+            if (strlen(q) > GLINT_FORMULA_MAX_TEXT)
+                status = cli_fail(cmd, "--models %s:%d: longer than %d characters", path,
+                                  line_no, GLINT_FORMULA_MAX_TEXT);
+            else
+                status = load_line(cmd, s, path, line_no, q);
+        }
+        p = next;
+    }
+    free(text);
+    return status;
+}
+
+static int add_to_list(const cli_command *cmd, cli_models *s, const glint_model *m)
+{
+    for (size_t i = 0; i < s->count; i++)
+        if (s->list[i] == m || strcmp(s->list[i]->name, m->name) == 0)
+            return 0; /* asked twice: shown once */
+    if (s->count == CLI_MAX_MODELS)
+        return cli_usage_error(cmd, "more than %d models", CLI_MAX_MODELS);
+    s->list[s->count++] = m;
+    return 0;
+}
+
+/* A row, or a file's model, with the --param values that concern it (a
+ * file's models were made with them). */
+static int with_params(const cli_command *cmd, cli_models *s, const glint_model *base,
+                       const glint_model **out)
+{
+    int applies = 0;
+    for (size_t i = 0; i < s->param_count; i++)
+        applies |= glint_model_param_index(base, s->param[i].name) >= 0;
+    *out = base;
+    if (!applies || library_find(s, base->name) == base)
+        return 0;
+    glint_model *copy;
+    glint_error err;
+    if (glint_model_copy(base, &copy, &err) != GLINT_OK)
+        return cli_fail(cmd, "%s", err.message);
+    for (size_t i = 0; i < s->param_count; i++)
+        if (glint_model_param_index(copy, s->param[i].name) >= 0 &&
+            glint_model_set_param(copy, s->param[i].name, s->param[i].value, &err) != GLINT_OK) {
+            glint_model_free(copy);
+            return cli_usage_error(cmd, "%s %s: %s", s->param_opt[i], s->param_text[i],
+                                   err.message);
+        }
+    int status = cli_models_adopt(cmd, s, copy);
+    *out = copy;
+    return status;
+}
+
+/* A word that reads as a model's name rather than a formula: "blinn". */
+static int is_bare_name(const char *text)
+{
+    size_t b = 0, e = strlen(text);
+    while (b < e && (text[b] == ' ' || text[b] == '\t'))
+        b++;
+    while (e > b && (text[e - 1] == ' ' || text[e - 1] == '\t'))
+        e--;
+    if (e == b || !(isalpha((unsigned char)text[b]) || text[b] == '_'))
+        return 0;
+    for (size_t i = b; i < e; i++)
+        if (!(isalnum((unsigned char)text[i]) || strchr("_-.:", text[i])))
+            return 0;
+    return !(e - b == 1 && text[b] == 'c'); /* c alone is a formula */
+}
+
+static int resolve_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
+{
+    const glint_model *m = library_find(s, text);
+    if (!m)
+        m = glint_model_find(text);
+    if (m) {
+        const glint_model *use;
+        int status = with_params(cmd, s, m, &use);
+        return status ? status : add_to_list(cmd, s, use);
+    }
+    glint_error err;
+    if (is_bare_name(text) && strncmp(text, SCALED_PREFIX, strlen(SCALED_PREFIX)) != 0) {
+        glint_model_lookup(text, NULL, &err);
+        return cli_usage_error(cmd, "%s: %s%s; or a formula in c and n ('glint help formula')",
+                               opt, err.message,
+                               s->library_count ? ", or a name from --models" : "");
+    }
+    glint_model *made = NULL;
+    if (strncmp(text, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0) {
+        const char *name = text + strlen(SCALED_PREFIX);
+        const glint_model *base = library_find(s, name);
+        if (!base && glint_model_lookup(name, &base, &err) != GLINT_OK)
+            return cli_usage_error(cmd, "%s: %s", opt, err.message);
+        if (glint_model_scaled(base, &made, &err) != GLINT_OK)
+            return cli_fail(cmd, "%s", err.message);
+        for (size_t i = 0; i < s->param_count; i++)
+            if (strcmp(s->param[i].name, "s") == 0)
+                glint_model_set_param(made, "s", s->param[i].value, NULL);
+    } else if (glint_model_parse_with(text, s->param, s->param_count, &made, &err) != GLINT_OK) {
+        if (err.code == GLINT_ERR_SYNTAX)
+            return cli_model_error(cmd, opt, text, &err, CLI_EXIT_USAGE);
+        return cli_usage_error(cmd, "%s: %s", opt, err.message);
+    }
+    int status = cli_models_adopt(cmd, s, made);
+    if (status)
+        return status;
+    if (glint_model_find(made->name) || library_find(s, made->name))
+        return cli_usage_error(cmd, "%s: the name '%s' is taken by %s", opt, made->name,
+                               glint_model_find(made->name) ? "a model of the table"
+                                                            : "a model of --models");
+    colour(s, made);
+    return add_to_list(cmd, s, made);
+}
+
+static int param_used(const cli_models *s, const char *name)
+{
+    for (size_t i = 0; i < s->count; i++)
+        if (glint_model_param_index(s->list[i], name) >= 0)
+            return 1;
+    for (size_t i = 0; i < s->library_count; i++)
+        if (glint_model_param_index(s->library[i], name) >= 0)
+            return 1;
+    return 0;
+}
+
+int cli_models_resolve(const cli_command *cmd, cli_models *s, int defaults, int with_reference)
+{
+    int status;
+    for (size_t i = 0; i < s->file_count; i++)
+        if ((status = load_file(cmd, s, s->file[i])) != 0)
+            return status;
+    for (size_t i = 0; i < s->spec_count; i++)
+        if ((status = resolve_spec(cmd, s, s->spec[i].opt, s->spec[i].text)) != 0)
+            return status;
+    if (defaults && s->spec_count == 0) {
+        for (size_t i = 0; i < glint_model_count(); i++) {
+            const glint_model *m = glint_model_at(i);
+            if ((m->flags & GLINT_MODEL_FAMILY) || (!with_reference && m == glint_model_reference()))
+                continue;
+            const glint_model *use;
+            if ((status = with_params(cmd, s, m, &use)) != 0 ||
+                (status = add_to_list(cmd, s, use)) != 0)
+                return status;
+        }
+    }
+    for (size_t i = 0; i < s->param_count; i++)
+        if (!param_used(s, s->param[i].name))
+            return cli_usage_error(cmd, "%s %s: no model here has a parameter '%s'",
+                                   s->param_opt[i], s->param_text[i], s->param[i].name);
+    return 0;
+}
+
+const glint_model *cli_models_single(cli_models *s, const char *fallback)
+{
+    if (s->count)
+        return s->list[s->count - 1];
+    return glint_model_find(fallback);
+}
+
+int cli_models_reference_first(const cli_command *cmd, cli_models *s)
+{
+    const glint_model *ref = glint_model_reference();
+    size_t w = 0;
+    for (size_t i = 0; i < s->count; i++)
+        if (s->list[i] != ref)
+            s->list[w++] = s->list[i];
+    if (w == CLI_MAX_MODELS)
+        return cli_usage_error(cmd, "more than %d models", CLI_MAX_MODELS - 1);
+    memmove(s->list + 1, s->list, w * sizeof *s->list);
+    s->list[0] = ref;
+    s->count = w + 1;
+    return 0;
+}
+
+void cli_models_free(cli_models *s)
+{
+    for (size_t i = 0; i < s->owned_count; i++)
+        glint_model_free(s->owned[i]);
+    for (size_t i = 0; i < s->library_count; i++)
+        glint_model_free(s->library[i]);
+    for (size_t i = 0; i < s->param_count; i++)
+        free((char *)s->param[i].name);
+    memset(s, 0, sizeof *s);
+}

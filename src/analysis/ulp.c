@@ -1,0 +1,181 @@
+/* The implementation error of a model's f32 batch form against its f64
+ * form, over every float in [0, 1], in worker threads. */
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdint.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../common/error.h"
+#include "glint/analysis.h"
+
+static const float default_n[] = {1, 2, 5, 10, 50, 100, 1000};
+
+enum { CHUNK = 4096, MAX_THREADS = 64 };
+#define LAST_BITS 0x3F800000u /* 1.0f */
+
+/* 1 / (the spacing of floats at |w|): 2^(23-e) for |w| in [2^e, 2^(e+1)),
+ * 2^149 below FLT_MIN. */
+static double inv_ulp(double w)
+{
+    int e;
+    double m = frexp(fabs(w), &e); /* |w| = m 2^e, m in [0.5, 1) */
+    (void)m;
+    e -= 1; /* |w| in [2^e, 2^(e+1)) */
+    if (w == 0.0 || e < -126)
+        return 0x1p149;
+    return ldexp(1.0, 23 - e);
+}
+
+typedef struct worst {
+    double ulp;
+    float c, n, got;
+    double want;
+    int bad; /* not finite: c, n, got, want say where */
+} worst;
+
+/* Is a better than b as the worst: larger error, then smaller n index and c
+ * (so that the result does not depend on which thread found it). */
+static int beats(const worst *a, size_t an, const worst *b, size_t bn)
+{
+    if (a->bad != b->bad)
+        return a->bad > b->bad;
+    if (a->bad)
+        return an < bn || (an == bn && a->c < b->c);
+    if (a->ulp != b->ulp)
+        return a->ulp > b->ulp;
+    return an < bn || (an == bn && a->c < b->c);
+}
+
+typedef struct job {
+    const glint_ulp_desc *desc;
+    const float *n;
+    size_t n_count, chunks_per_n, total;
+    uint64_t stride;
+    atomic_size_t next, done;
+    pthread_mutex_t lock;
+    worst best;
+    size_t best_n;
+} job;
+
+static void run_chunk(job *j, size_t k, worst *w, size_t *wn)
+{
+    size_t ni = k / j->chunks_per_n, chunk = k % j->chunks_per_n;
+    float n = j->n[ni];
+    uint64_t first = (uint64_t)chunk * CHUNK * j->stride;
+    float c[CHUNK], got[CHUNK];
+    double cd[CHUNK], want[CHUNK];
+    size_t count = 0;
+    for (uint64_t bits = first; count < CHUNK && bits <= LAST_BITS; bits += j->stride) {
+        uint32_t b = (uint32_t)bits;
+        memcpy(&c[count], &b, sizeof b);
+        cd[count] = c[count];
+        count++;
+    }
+    if (count == 0)
+        return;
+    const glint_model *m = j->desc->model;
+    m->batch(m, c, n, got, count);
+    glint_model_batch_f64(m, cd, (double)n, want, count);
+    for (size_t i = 0; i < count; i++) {
+        worst here = {0, c[i], n, got[i], want[i], 0};
+        if (!isfinite(got[i]) || !isfinite(want[i])) {
+            here.bad = 1;
+        } else {
+            double e = fabs((double)got[i] - want[i]) * inv_ulp(want[i]);
+            here.ulp = e;
+        }
+        if (beats(&here, ni, w, *wn)) {
+            *w = here;
+            *wn = ni;
+        }
+        if (here.bad)
+            break; /* the first in this chunk is enough */
+    }
+}
+
+static void run_items(job *j, int report)
+{
+    worst w = {-1.0, 0, 0, 0, 0, 0};
+    size_t wn = SIZE_MAX;
+    for (;;) {
+        size_t k = atomic_fetch_add(&j->next, 1);
+        if (k >= j->total)
+            break;
+        run_chunk(j, k, &w, &wn);
+        size_t done = atomic_fetch_add(&j->done, 1) + 1;
+        if (report && j->desc->progress)
+            j->desc->progress(done, j->total, j->desc->progress_ctx);
+    }
+    pthread_mutex_lock(&j->lock);
+    if (wn != SIZE_MAX && (j->best_n == SIZE_MAX || beats(&w, wn, &j->best, j->best_n))) {
+        j->best = w;
+        j->best_n = wn;
+    }
+    pthread_mutex_unlock(&j->lock);
+}
+
+static void *worker(void *arg)
+{
+    run_items(arg, 0);
+    return NULL;
+}
+
+glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
+                               glint_error *err)
+{
+    if (!desc || !out || !desc->model || !desc->model->batch)
+        return glint__fail(err, GLINT_ERR_INVALID, "no model or no output given");
+    const float *n = desc->n ? desc->n : default_n;
+    size_t n_count = desc->n ? desc->n_count : sizeof default_n / sizeof default_n[0];
+    if (n_count == 0)
+        return glint__fail(err, GLINT_ERR_INVALID, "no exponents given");
+    for (size_t i = 0; i < n_count; i++) {
+        glint_result r = glint_lobe_check_exponent_f32(n[i], err);
+        if (r != GLINT_OK)
+            return r;
+    }
+    job j;
+    memset(&j, 0, sizeof j);
+    j.desc = desc;
+    j.n = n;
+    j.n_count = n_count;
+    j.stride = desc->stride > 1 ? desc->stride : 1;
+    uint64_t values = LAST_BITS / j.stride + 1;
+    j.chunks_per_n = (size_t)((values + CHUNK - 1) / CHUNK);
+    j.total = j.chunks_per_n * n_count;
+    j.best_n = SIZE_MAX;
+    atomic_init(&j.next, 0);
+    atomic_init(&j.done, 0);
+    pthread_mutex_init(&j.lock, NULL);
+    unsigned threads = desc->threads;
+    if (threads == 0) {
+        long online = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = online > 0 ? (unsigned)online : 1u;
+    }
+    threads = threads > MAX_THREADS ? MAX_THREADS : threads;
+    pthread_t tid[MAX_THREADS];
+    unsigned started = 0;
+    for (unsigned t = 1; t < threads; t++)
+        if (pthread_create(&tid[started], NULL, worker, &j) == 0)
+            started++;
+    run_items(&j, 1);
+    for (unsigned t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    pthread_mutex_destroy(&j.lock);
+    if (desc->progress)
+        desc->progress(j.total, j.total, desc->progress_ctx);
+    const worst *w = &j.best;
+    if (w->bad)
+        return glint__fail(err, GLINT_ERR_NOT_FINITE,
+                           "%s: n = %.9g gives %.9g in f32 and %.17g in f64 at c = %.9g",
+                           desc->model->name, (double)w->n, (double)w->got, w->want,
+                           (double)w->c);
+    out->max_ulp = w->ulp;
+    out->worst_cos = w->c;
+    out->worst_n = w->n;
+    out->got = w->got;
+    out->want = w->want;
+    return GLINT_OK;
+}

@@ -1,0 +1,3 @@
+/* A compiled formula's block loops at SSE2 (-msse2). */
+#define GLINT__BLOCK_LEVEL sse2
+#include "block_level.inc"
