@@ -12,6 +12,7 @@ option(GLINT_SIMD "x86 SIMD kernels (SSE2, AVX2, AVX-512) chosen at run time; OF
 option(GLINT_WERROR "Treat warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_TESTS "Build the tests" ON)
+option(GLINT_FUZZ "Build the formula parser's libFuzzer target (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
@@ -28,6 +29,13 @@ if(GLINT_WERROR)
 endif()
 if(GLINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLINT_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GLINT_FUZZ needs clang (libFuzzer): configure with CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -232,6 +240,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake ${CMAKE_CURRENT_BINA
 if(GLINT_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- the fuzz target (make fuzz) ---------------------------------------------
+if(GLINT_FUZZ)
+  add_executable(fuzz_formula tests/fuzz/fuzz_formula.c)
+  target_link_libraries(fuzz_formula PRIVATE glint_shader glint_static)
+  target_link_options(fuzz_formula PRIVATE -fsanitize=fuzzer)
 endif()
 
 # ---- benchmarks (not run by the tests) --------------------------------------

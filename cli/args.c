@@ -7,13 +7,15 @@
 
 #include "cli.h"
 
-void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **argv)
+void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **argv,
+                     struct cli_models *models)
 {
     p->cmd = cmd;
     p->argc = argc;
     p->argv = argv;
     p->next = 1;
     p->positional_only = 0;
+    p->models = models;
 }
 
 static void vreport(const cli_command *cmd, const char *fmt, va_list ap)
@@ -132,7 +134,23 @@ static const cli_option *find_short(const cli_option *opts, char c)
     return NULL;
 }
 
+static int next_option(cli_parser *p, cli_match *m);
+
 int cli_next(cli_parser *p, cli_match *m)
+{
+    for (;;) {
+        int id = next_option(p, m);
+        if (!p->models || id <= 0)
+            return id;
+        int taken = cli_models_take(p->cmd, p->models, id, m);
+        if (taken < 0)
+            return id;
+        if (taken > 0)
+            return CLI_ERROR;
+    }
+}
+
+static int next_option(cli_parser *p, cli_match *m)
 {
     memset(m, 0, sizeof *m);
     if (p->next >= p->argc)
@@ -141,7 +159,7 @@ int cli_next(cli_parser *p, cli_match *m)
 
     if (!p->positional_only && strcmp(a, "--") == 0) {
         p->positional_only = 1;
-        return cli_next(p, m);
+        return next_option(p, m);
     }
     if (p->positional_only || a[0] != '-' || a[1] == '\0' || cli_is_number(a)) {
         m->value = a;

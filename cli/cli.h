@@ -65,12 +65,18 @@ typedef struct cli_topic {
 
 /* ---- option parsing ---- */
 
+struct cli_models;
+
 typedef struct cli_parser {
     const cli_command *cmd;
     int argc;
     char **argv;
     int next;
     int positional_only; /* after "--" */
+    /* Where -m, --param and --models go (CLI_OPT_MODEL, _PARAM, _MODELS):
+     * cli_next takes them itself and returns the next option; NULL for a
+     * command without models. */
+    struct cli_models *models;
 } cli_parser;
 
 typedef struct cli_match {
@@ -84,8 +90,10 @@ typedef struct cli_match {
 
 enum { CLI_END = 0, CLI_POSITIONAL = -1, CLI_ERROR = -2, CLI_HELP = -3 };
 
-/* argv[0] is the command's name; parsing starts at argv[1]. */
-void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **argv);
+/* argv[0] is the command's name; parsing starts at argv[1]. models: where
+ * -m, --param and --models go, or NULL. */
+void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **argv,
+                     struct cli_models *models);
 
 /* The next option's id, or CLI_POSITIONAL (m->value), CLI_END, CLI_HELP
  * (help already printed on stdout: exit 0), or CLI_ERROR (message already
@@ -154,19 +162,21 @@ typedef struct cli_models {
     size_t palette_next;
 } cli_models;
 
-/* The option rows for --param and --models (commands that take -m add
- * them after their -m row). */
-#define CLI_MODEL_OPTION_ROWS(PARAM_ID, MODELS_ID)                                          \
-    {PARAM_ID, 0, "param", CLI_VALUE, "NAME=V",                                             \
+/* The ids of -m, --param and --models in every command that takes models
+ * (its own -m row, with its own help, then CLI_MODEL_OPTION_ROWS). */
+enum { CLI_OPT_MODEL = 1000, CLI_OPT_PARAM, CLI_OPT_MODELS };
+#define CLI_MODEL_OPTION_ROWS                                                               \
+    {CLI_OPT_PARAM, 0, "param", CLI_VALUE, "NAME=V",                                        \
      "a parameter's value for every model that has it (repeat for more)"},                  \
-    {MODELS_ID, 0, "models", CLI_VALUE, "FILE",                                             \
+    {CLI_OPT_MODELS, 0, "models", CLI_VALUE, "FILE",                                        \
      "models to use by name: 'NAME = FORMULA ; P = V' a line, '#' comments"}
 
-/* Each returns 0, or the exit status after printing why. They only record:
- * cli_models_resolve makes the models once every option is read. */
-int cli_models_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text);
-int cli_models_param(const cli_command *cmd, cli_models *s, const char *opt, const char *text);
-int cli_models_file(const cli_command *cmd, cli_models *s, const char *opt, const char *path);
+/* Takes the option with this id if it is -m, --param or --models (what
+ * cli_next does with them): 0 when taken, the exit status after printing
+ * why when its value is wrong, -1 when the id is another option's. It
+ * only records: cli_models_resolve makes the models once every option is
+ * read. */
+int cli_models_take(const cli_command *cmd, cli_models *s, int id, const cli_match *m);
 /* Reads the files, makes every -m's model (a table row, a file's model, a
  * formula, scaled:NAME) with the --param values, and checks that every
  * --param was used. A formula that does not parse is a usage error (2)

@@ -7,7 +7,7 @@
 #include "../src/bench/bench.h"
 #include "cli.h"
 
-enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY, OPT_SIZE, OPT_MODEL, OPT_PARAM, OPT_MODELS };
+enum { OPT_JSON = 1, OPT_QUICK, OPT_N, OPT_ONLY, OPT_SIZE };
 
 static const cli_option options[] = {
     {OPT_JSON, 0, "json", CLI_FLAG, NULL, "one JSON object for tools instead of the tables"},
@@ -16,10 +16,10 @@ static const cli_option options[] = {
      "about a minute"},
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
     {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "the renderer's image size (default 1920x1080)"},
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to time besides the table's (repeat for several): a name or a\n"
      "formula, whose batch form is compiled and run over blocks"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_ONLY, 0, "only", CLI_VALUE, "PART",
      "lobe (the batch functions and their peers) or render (the renderer\n"
      "against llvmpipe); default both"},
@@ -131,24 +131,12 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_match m;
     int json = 0, parts = PART_LOBE | PART_RENDER, status;
     glint_bench_desc desc = {0};
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
         case OPT_ONLY:
             if (strcmp(m.value, "lobe") == 0)
                 parts = PART_LOBE;

@@ -8,11 +8,11 @@
 #include "render_cli.h"
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to compare, a name or a formula (repeat for several); default:\n"
      "every model of the table but the families. phong, the reference, always\n"
      "comes first"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE.png", "the comparison sheet"},
     {OPT_FORMAT, 0, "format", CLI_VALUE, "FMT", "the metrics as table (default), csv or json"},
     CLI_RENDER_OPTION_ROWS,
@@ -33,20 +33,12 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
     cli_format format = CLI_FORMAT_TABLE;
     int status;
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         if (id == CLI_HELP)
             return CLI_EXIT_OK;
         if (id == CLI_ERROR)
             return CLI_EXIT_USAGE;
-        if (id == OPT_MODEL || id == OPT_PARAM || id == OPT_MODELS) {
-            status = id == OPT_MODEL   ? cli_models_spec(cmd, models, m.name, m.value)
-                     : id == OPT_PARAM ? cli_models_param(cmd, models, m.name, m.value)
-                                       : cli_models_file(cmd, models, m.name, m.value);
-            if (status)
-                return status;
-            continue;
-        }
         if (id == OPT_OUTPUT) {
             if (!cli_ends_with(m.value, ".png"))
                 return cli_usage_error(cmd, "%s %s: the sheet must end in .png", m.name, m.value);

@@ -6,13 +6,13 @@
 #include "cli.h"
 #include "glint/analysis.h"
 
-enum { OPT_MODEL = 1, OPT_N, OPT_RANGE, OPT_FORMAT, OPT_THREADS, OPT_PARAM, OPT_MODELS };
+enum { OPT_N = 1, OPT_RANGE, OPT_FORMAT, OPT_THREADS };
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to measure: a name or a formula ('glint help formula'); repeat\n"
      "for several. Default: every model of the table but phong and the families"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
     {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
@@ -101,7 +101,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     int status = CLI_EXIT_USAGE;
     glint_metrics *metrics = NULL;
 
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, &models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -109,18 +109,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_POSITIONAL:
             status = cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
         case OPT_N:
             for (int i = 0; i < m.count; i++)
                 if ((status = cli_exponents_add(cmd, &exps, m.name, m.values[i])) != 0)

@@ -4,13 +4,13 @@
 #include "cli.h"
 #include "glint/lobe.h"
 
-enum { OPT_MODEL = 1, OPT_N, OPT_COS, OPT_ANGLE, OPT_F32, OPT_PARAM, OPT_MODELS };
+enum { OPT_N = 1, OPT_COS, OPT_ANGLE, OPT_F32 };
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "the model: a name ('glint models' lists them) or a formula\n"
      "('glint help formula')"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the specular exponent: finite and > 0"},
     {OPT_COS, 0, "cos", CLI_NUMBERS, "C...",
      "cosines to evaluate at (c < 0 gives 0, c > 1 counts as 1, nan gives nan)"},
@@ -35,7 +35,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     size_t count = 0;
     int status = CLI_EXIT_USAGE;
 
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, &models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -43,21 +43,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_POSITIONAL:
             cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            status = CLI_EXIT_USAGE;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            status = CLI_EXIT_USAGE;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            status = CLI_EXIT_USAGE;
-            break;
         case OPT_N:
             if (cli_parse_number(cmd, m.name, m.value, &n))
                 goto done;

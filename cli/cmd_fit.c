@@ -5,17 +5,17 @@
 #include "cli.h"
 #include "glint/analysis.h"
 
-enum { OPT_MODEL = 1, OPT_N, OPT_RANGE, OPT_METRIC, OPT_FORMAT, OPT_PARAM, OPT_MODELS, OPT_FIT };
+enum { OPT_N = 1, OPT_RANGE, OPT_METRIC, OPT_FORMAT, OPT_FIT };
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "the model whose parameters to fit: a family of the table\n"
      "(schlick-mod-k: c / (k n (1 - c^2) + n - n c + c), the paper's k = 0.5;\n"
      "sg-a: exp((n + a)(c - 1)), UE4's mobile a = 0.775; pow-trunc:\n"
      "max(0, 1 - a (1 - c))^m, Lyon's m = 4, a = n / m), scaled:MODEL\n"
      "(MODEL(c; s n), as published s = 1), or any formula with parameters"},
-    {OPT_MODEL, 'f', "family", CLI_VALUE, "MODEL", "the same as -m"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    {CLI_OPT_MODEL, 'f', "family", CLI_VALUE, "MODEL", "the same as -m"},
+    CLI_MODEL_OPTION_ROWS,
     {OPT_FIT, 0, "fit", CLI_VALUE, "NAME",
      "a parameter to fit (repeat for several); default: every parameter.\n"
      "The others keep their values"},
@@ -107,7 +107,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     glint_fit_result *fits = NULL;
     glint_error err;
 
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, &models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -115,18 +115,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
         case CLI_POSITIONAL:
             status = cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
         case OPT_FIT:
             if (fit_count == GLINT_MODEL_MAX_PARAMS) {
                 status = cli_usage_error(cmd, "%s: more than %d parameters", m.name,

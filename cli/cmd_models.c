@@ -7,16 +7,16 @@
 #include "glint/analysis.h"
 #include "glint/lobe.h"
 
-enum { OPT_ERRORS = 1, OPT_FORMAT, OPT_MODEL, OPT_PARAM, OPT_MODELS, OPT_SAMPLE };
+enum { OPT_ERRORS = 1, OPT_FORMAT, OPT_SAMPLE };
 
 static const cli_option options[] = {
     {OPT_ERRORS, 0, "errors", CLI_FLAG, NULL,
      "the implementation error of each f32 form (ULP against the same\n"
      "formula in f64) with the worst input found, instead of the formulas"},
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "only this model (repeat for several): a name or a formula; with\n"
      "--errors it is measured now, over every float in [0, 1]"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_SAMPLE, 0, "sample", CLI_VALUE, "K",
      "with --errors -m: every K-th float instead of every one (faster)"},
     {OPT_FORMAT, 0, "format", CLI_VALUE, "FMT", "table (default), csv or json"},
@@ -118,7 +118,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     double sample = 1;
     cli_format format = CLI_FORMAT_TABLE;
     glint_ulp_error *measured = NULL;
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, &models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -127,18 +127,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
             cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
         case OPT_ERRORS: errors = 1; break;
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            break;
         case OPT_SAMPLE:
             if ((status = cli_parse_number(cmd, m.name, m.value, &sample)) != 0)
                 goto done;
@@ -232,7 +220,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
                    "in ULP of the f32 result; the scalar and batch forms at every SIMD level\n"
                    "give identical bits. Measured over every float c in [0, 1] for\n"
                    "n in {1, 2, 5, 10, 50, 100, 1000}. fast_*: the fast batch forms\n"
-                   "(glint_lobe_batch_fast, FMA and reciprocal estimates at AVX2 and AVX-512):\n"
+                   "(m->batch_fast, FMA and reciprocal estimates at AVX2 and AVX-512):\n"
                    "their stated bound and the largest error measured (see lobe.h); the\n"
                    "formula rows have none, their fast form is their exact one.\n\n");
     }

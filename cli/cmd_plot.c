@@ -7,8 +7,7 @@
 #include "glint/lobe.h"
 #include "plot.h"
 
-enum { OPT_OUTPUT = 1, OPT_N, OPT_MODEL, OPT_SIZE, OPT_RANGE, OPT_LIST, OPT_VERBOSE, OPT_PARAM,
-       OPT_MODELS };
+enum { OPT_OUTPUT = 1, OPT_N, OPT_SIZE, OPT_RANGE, OPT_LIST, OPT_VERBOSE };
 
 #define MIN_SIDE 64
 #define MAX_SIDE 16384
@@ -19,10 +18,10 @@ static const cli_option options[] = {
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "the exponents (finite, > 0); the sweeps over n (epi-error,\n"
      "energy) span the smallest to the largest (default: the figure's)"},
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to draw, a name or a formula; repeat for more (default: the\n"
      "figure's)"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "in pixels, 64 to 16384 a side (default 1200x800)"},
     {OPT_RANGE, 0, "range", CLI_VALUE, "A:B",
      "the angles to show, in degrees, 0 <= A < B <= 90 (default 0:90)"},
@@ -80,7 +79,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     int status = CLI_EXIT_USAGE;
     glint_error err;
 
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, &models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -121,21 +120,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
             }
             break;
         }
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            status = CLI_EXIT_USAGE;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            status = CLI_EXIT_USAGE;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, &models, m.name, m.value)) != 0)
-                goto done;
-            status = CLI_EXIT_USAGE;
-            break;
         case OPT_SIZE:
             if (cli_parse_size(cmd, m.name, m.value, MIN_SIDE, MAX_SIDE, &req.width, &req.height))
                 goto done;

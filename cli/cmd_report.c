@@ -21,11 +21,11 @@ static const cli_option options[] = {
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "DIR",
      "the folder to write (created if missing; files in it are replaced);\n"
      "default: glint-report"},
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to add to every figure and table, a name or a formula (repeat\n"
      "for several); the verdict compares each with the paper's modification\n"
      "and with Schlick's function"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {0},
 };
 
@@ -744,7 +744,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_match m;
     report r = {.cmd = cmd, .dir = "glint-report"};
     int status;
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: return CLI_EXIT_OK;
@@ -754,18 +754,6 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
             if (!*m.value)
                 return cli_usage_error(cmd, "%s: the folder name is empty", m.name);
             r.dir = m.value;
-            break;
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, models, m.name, m.value)) != 0)
-                return status;
             break;
         }
     }

@@ -5,12 +5,12 @@
 #include "../src/shader/shader.h"
 #include "cli.h"
 
-enum { OPT_MODEL = 1, OPT_LANG, OPT_FULL, OPT_PARAM, OPT_MODELS };
+enum { OPT_LANG = 1, OPT_FULL };
 
 static const cli_option options[] = {
-    {OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "the model: a name ('glint models' lists them) or a formula"},
-    CLI_MODEL_OPTION_ROWS(OPT_PARAM, OPT_MODELS),
+    CLI_MODEL_OPTION_ROWS,
     {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|hlsl", "the language (default glsl: GLSL 4.50)"},
     {OPT_FULL, 0, "full", CLI_FLAG, NULL,
      "a complete program with the inputs and lighting of glint render: GLSL's\n"
@@ -25,24 +25,12 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_match m;
     glint_shader_lang lang = GLINT_SHADER_GLSL;
     int full = 0, status;
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
-        case OPT_MODEL:
-            if ((status = cli_models_spec(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
-        case OPT_PARAM:
-            if ((status = cli_models_param(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
-        case OPT_MODELS:
-            if ((status = cli_models_file(cmd, models, m.name, m.value)) != 0)
-                return status;
-            break;
         case OPT_LANG:
             if (strcmp(m.value, "glsl") == 0)
                 lang = GLINT_SHADER_GLSL;

@@ -86,7 +86,7 @@ static int run_help(const cli_command *cmd, int argc, char **argv)
     cli_parser p;
     cli_match m;
     const char *topic = NULL;
-    cli_parser_init(&p, cmd, argc, argv);
+    cli_parser_init(&p, cmd, argc, argv, NULL);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         if (id == CLI_HELP)
             return CLI_EXIT_OK;

@@ -44,10 +44,14 @@ int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
     for (size_t i = from > 0 ? from - 3 : 0; i < pos; i++)
         fputc(' ', stderr);
     fputs("^\n", stderr);
+    if (strstr(err->message, "a parameter with a value"))
+        fputs("  (a parameter takes its value from --param NAME=V, or from '; NAME = V' after\n"
+              "  the formula; 'glint help formula' gives the language)\n",
+              stderr);
     return status;
 }
 
-int cli_models_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
+static int take_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
 {
     if (s->spec_count == CLI_MAX_MODELS)
         return cli_usage_error(cmd, "%s: more than %d models", opt, CLI_MAX_MODELS);
@@ -59,7 +63,7 @@ int cli_models_spec(const cli_command *cmd, cli_models *s, const char *opt, cons
     return 0;
 }
 
-int cli_models_param(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
+static int take_param(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
 {
     const char *eq = strchr(text, '=');
     if (!eq)
@@ -109,7 +113,7 @@ int cli_models_param(const cli_command *cmd, cli_models *s, const char *opt, con
     return 0;
 }
 
-int cli_models_file(const cli_command *cmd, cli_models *s, const char *opt, const char *path)
+static int take_file(const cli_command *cmd, cli_models *s, const char *opt, const char *path)
 {
     if (s->file_count == CLI_MAX_MODEL_FILES)
         return cli_usage_error(cmd, "%s: more than %d files", opt, CLI_MAX_MODEL_FILES);
@@ -117,6 +121,16 @@ int cli_models_file(const cli_command *cmd, cli_models *s, const char *opt, cons
         return cli_usage_error(cmd, "%s: the file name is empty", opt);
     s->file[s->file_count++] = path;
     return 0;
+}
+
+int cli_models_take(const cli_command *cmd, cli_models *s, int id, const cli_match *m)
+{
+    switch (id) {
+    case CLI_OPT_MODEL: return take_spec(cmd, s, m->name, m->value);
+    case CLI_OPT_PARAM: return take_param(cmd, s, m->name, m->value);
+    case CLI_OPT_MODELS: return take_file(cmd, s, m->name, m->value);
+    default: return -1;
+    }
 }
 
 int cli_models_adopt(const cli_command *cmd, cli_models *s, glint_model *m)

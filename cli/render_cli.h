@@ -8,10 +8,9 @@
 #include "cli.h"
 
 enum cli_render_option {
-    OPT_MODEL = 1, OPT_N, OPT_OUTPUT, OPT_SIZE, OPT_CAMERA, OPT_FOV, OPT_LIGHT, OPT_DIFFUSE,
+    OPT_N = 1, OPT_OUTPUT, OPT_SIZE, OPT_CAMERA, OPT_FOV, OPT_LIGHT, OPT_DIFFUSE,
     OPT_SPECULAR, OPT_AMBIENT, OPT_GEOMETRY, OPT_NORMALIZE, OPT_SSAA, OPT_THREADS, OPT_PFM,
-    OPT_FORMAT, /* compare only */
-    OPT_PARAM, OPT_MODELS
+    OPT_FORMAT /* compare only */
 };
 
 /* The option rows both commands take (everything but -m and -o). */

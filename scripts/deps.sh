@@ -11,6 +11,8 @@ packages=(
     libcmocka-dev               # unit tests
     libsleef-dev                # speed peer: vectorised powf
     libosmesa6-dev              # OpenGL peer: Mesa llvmpipe through OSMesa
+    libnlopt-dev                # fitting several parameters at once (Subplex)
+    clang libclang-rt-dev       # the formula parser's fuzz target (libFuzzer)
     glslang-tools               # shader validation
     jq                          # tests read the JSON outputs
     libxml2-utils               # tests check the SVG figures with xmllint

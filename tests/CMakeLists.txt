@@ -87,6 +87,9 @@ set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLIN
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
+# A user's own lobe in every command (LSAN_OPTIONS: it draws text).
+add_test(NAME formula_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_formula_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(formula_cli PROPERTIES LABELS "cli;formula" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 # Installs into a scratch prefix and builds a program against the installed
 # copy with pkg-config and with find_package. Not under the sanitizers: the

@@ -1,4 +1,4 @@
-/* The fast batch forms (glint_lobe_batch_fast, _fast_simd): the domain rules
+/* The fast batch forms (m->batch_fast, glint_model_batch_fast_simd): the domain rules
  * exactly, every count 0..67 at offsets 0..15 with no write outside the
  * output, in place, the levels without fast kernels giving the exact forms'
  * bits, and the calls that must be refused. Their error over every float in

@@ -161,7 +161,7 @@ GLINT_API size_t glint_default_exponents(const double **n);
 /* ---- the f32 forms against the f64 form ---- */
 
 /* The implementation error of a model's f32 batch form: every float c in
- * [0, 1] (or every stride-th), for each n, against m's f64 form at the
+ * [0, 1] (or every stride-th, and 1 itself), for each n, against m's f64 form at the
  * same (float) inputs, in ULP of the f32 result (below FLT_MIN the ulp is
  * 2^-149), the worst input kept. What glint_model.ulp states for the
  * table's rows, measured again. */
@@ -169,7 +169,7 @@ typedef struct glint_ulp_desc {
     const glint_model *model;
     const float *n; /* n_count exponents; NULL: 1 2 5 10 50 100 1000 */
     size_t n_count;
-    unsigned stride;  /* 0 or 1: every float */
+    unsigned stride;  /* 0 or 1: every float; K: every K-th, and 1 */
     unsigned threads; /* 0: one per online core */
     /* Optional: called from the calling thread with the work done so far
      * (in chunks of floats), last with done == total. */

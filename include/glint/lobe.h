@@ -98,7 +98,7 @@
  * The model error (each approximation against cos^n) is a different thing:
  * see the analysis layer.
  *
- * Fast forms (glint_lobe_batch_fast, glint_lobe_batch_fast_simd): for
+ * Fast forms (m->batch_fast, glint_model_batch_fast_simd): for
  * throughput where a few ULP do not matter (shading into 8- or 16-bit
  * images). Same domain rules; results finite in [0, 1] for every c that is
  * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the rational models divide by

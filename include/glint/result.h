@@ -7,7 +7,7 @@
  *
  *     glint_error err;
  *     float y;
- *     if (glint_lobe_f32_checked(GLINT_MODEL_SG, 0.5f, -3.0f, &y, &err) != GLINT_OK)
+ *     if (glint_model_f32_checked(glint_model_find("sg"), 0.5f, -3.0f, &y, &err) != GLINT_OK)
  *         fprintf(stderr, "%s\n", err.message);   // "exponent n = -3 ..."
  */
 #ifndef GLINT_RESULT_H

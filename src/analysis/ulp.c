@@ -52,7 +52,7 @@ typedef struct job {
     const glint_ulp_desc *desc;
     const float *n;
     size_t n_count, chunks_per_n, total;
-    uint64_t stride;
+    uint64_t stride, values; /* values an n: every stride-th float, and 1 */
     atomic_size_t next, done;
     pthread_mutex_t lock;
     worst best;
@@ -63,12 +63,14 @@ static void run_chunk(job *j, size_t k, worst *w, size_t *wn)
 {
     size_t ni = k / j->chunks_per_n, chunk = k % j->chunks_per_n;
     float n = j->n[ni];
-    uint64_t first = (uint64_t)chunk * CHUNK * j->stride;
+    /* value v is the float of bits v * stride, the last one 1 itself */
+    uint64_t first = (uint64_t)chunk * CHUNK;
     float c[CHUNK], got[CHUNK];
     double cd[CHUNK], want[CHUNK];
     size_t count = 0;
-    for (uint64_t bits = first; count < CHUNK && bits <= LAST_BITS; bits += j->stride) {
-        uint32_t b = (uint32_t)bits;
+    for (uint64_t v = first; count < CHUNK && v < j->values; v++) {
+        uint64_t bits = v * j->stride;
+        uint32_t b = bits < LAST_BITS ? (uint32_t)bits : LAST_BITS;
         memcpy(&c[count], &b, sizeof b);
         cd[count] = c[count];
         count++;
@@ -142,8 +144,8 @@ glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
     j.n = n;
     j.n_count = n_count;
     j.stride = desc->stride > 1 ? desc->stride : 1;
-    uint64_t values = LAST_BITS / j.stride + 1;
-    j.chunks_per_n = (size_t)((values + CHUNK - 1) / CHUNK);
+    j.values = (LAST_BITS + j.stride - 1) / j.stride + 1;
+    j.chunks_per_n = (size_t)((j.values + CHUNK - 1) / CHUNK);
     j.total = j.chunks_per_n * n_count;
     j.best_n = SIZE_MAX;
     atomic_init(&j.next, 0);

@@ -23,8 +23,8 @@ typedef struct glint_bench_peers {
 } glint_bench_peers;
 
 typedef enum glint_bench_variant {
-    GLINT_BENCH_EXACT = 0, /* glint_lobe_batch */
-    GLINT_BENCH_FAST       /* glint_lobe_batch_fast */
+    GLINT_BENCH_EXACT = 0, /* m->batch */
+    GLINT_BENCH_FAST       /* m->batch_fast */
 } glint_bench_variant;
 
 typedef struct glint_bench_lobe {

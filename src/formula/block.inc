@@ -168,6 +168,7 @@ void NAME(block)(const glint__program *p, const double *u, const T *cos, T *out,
             T ci = cos[i];
             T v = ci > (T)0 ? ci : (T)0;
             T y = EVAL(p, u, v < (T)1 ? v : (T)1);
+            y = y != y ? (T)NAN : y;
             y = ci >= (T)0 ? y : (T)0;
             out[i] = ci != ci ? ci : y;
         }
@@ -186,8 +187,12 @@ void NAME(block)(const glint__program *p, const double *u, const T *cos, T *out,
         }
         NAME(run)(p, ut, slot, block, len);
         T *o = out + start;
+        /* the domain rules after the formula; a NaN the formula makes is
+         * the one quiet NaN (its payload would depend on the order the
+         * compiler gave commutative operands) */
         if (p->result_uniform) {
             T v = ut[p->result];
+            v = v != v ? (T)NAN : v;
             for (size_t i = 0; i < len; i++) {
                 T ci = c[i];
                 T y = ci >= (T)0 ? v : (T)0;
@@ -196,8 +201,9 @@ void NAME(block)(const glint__program *p, const double *u, const T *cos, T *out,
         } else {
             const T *r = slot + (size_t)p->result * block;
             for (size_t i = 0; i < len; i++) {
-                T ci = c[i];
-                T y = ci >= (T)0 ? r[i] : (T)0;
+                T ci = c[i], y = r[i];
+                y = y != y ? (T)NAN : y;
+                y = ci >= (T)0 ? y : (T)0;
                 o[i] = ci != ci ? ci : y;
             }
         }

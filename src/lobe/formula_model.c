@@ -79,7 +79,8 @@ double glint__formula_f64(const glint_model *m, double cos, double n)
     double u[GLINT__PROGRAM_MAX_UNIFORMS];
     uniforms_of(m, k, n, u);
     double x = cos > 0.0 ? cos : 0.0; /* -0 counts as +0 */
-    return glint__program_eval_f64(&k->program, u, x < 1.0 ? x : 1.0);
+    double y = glint__program_eval_f64(&k->program, u, x < 1.0 ? x : 1.0);
+    return y != y ? NAN : y; /* the one quiet NaN, as the batch forms give */
 }
 
 float glint__formula_f32(const glint_model *m, float cos, float n)
@@ -90,6 +91,7 @@ float glint__formula_f32(const glint_model *m, float cos, float n)
     /* the batch loops' domain rules, on one element */
     float v = cos > 0.0f ? cos : 0.0f;
     float y = glint__program_eval_f32(&k->program, u, v < 1.0f ? v : 1.0f);
+    y = y != y ? NAN : y;
     y = cos >= 0.0f ? y : 0.0f;
     return cos != cos ? cos : y;
 }
