@@ -156,8 +156,10 @@ int main(int argc, char **argv)
             if (glint_simd_supported((glint_simd)l))
                 printf(" %16s", glint_simd_name((glint_simd)l));
         printf("\n");
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-            const glint_model *m = glint_model_get((glint_model_id)id);
+        for (size_t r = 0; r < glint_model_count(); r++) {
+            const glint_model *m = glint_model_at(r);
+            if ((m->flags & GLINT_MODEL_FAMILY) || (fast && !glint_model_has_kernels(m)))
+                continue; /* the families are other rows; formulas have no fast form */
             double scalar = time_it(m, -1, in, out, n);
             printf("%-12s %9.3f (1.0x)", m->name, 1e-9 / scalar);
             for (int l = 0; l < GLINT_SIMD_COUNT; l++) {

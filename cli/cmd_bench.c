@@ -307,9 +307,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         }
     }
     printf("\nscalar latency, a dependent chain of calls (f32):\n");
+    int width = 12;
+    for (size_t i = 0; i < model_count; i++)
+        width = (int)strlen(latency[i].model->name) > width ? (int)strlen(latency[i].model->name)
+                                                            : width;
     for (size_t i = 0; i <= model_count; i++)
-        printf("  %-12s %6.2f ns\n", latency[i].model ? latency[i].model->name : "glibc powf",
-               latency[i].ns);
+        printf("  %-*s %6.2f ns\n", width,
+               latency[i].model ? latency[i].model->name : "glibc powf", latency[i].ns);
     if ((parts & PART_RENDER) && print_render_table(cmd, render))
         status = CLI_EXIT_FAIL;
 done:

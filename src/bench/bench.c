@@ -173,11 +173,14 @@ size_t glint_bench_lobe_rows(const glint_bench_desc *desc)
     return 2 * rows;
 }
 
-/* powf costs about as much as the models that call a transcendental per
- * element: they get the shorter runs too. */
+/* The models that call the C library per element (pow, exp, acos: the
+ * reference's kernel and the formulas with a transcendental) cost about as
+ * much as powf: they get its shorter runs too. The other kernels compute
+ * theirs inline. */
 static int is_slow(const glint_model *m)
 {
-    return m->ops.transcendental > 0 && m->id != GLINT_MODEL_SG;
+    return m->ops.transcendental > 0 &&
+           (m == glint_model_reference() || !glint_model_has_kernels(m));
 }
 
 int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
