@@ -65,6 +65,9 @@ run fit -m 'two = exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775' -n 50 --metric rms
     fail "fit of two: header $(head -1 <<<"$out")"
 IFS=, read -r _ _ _ s a value _ _ pv _ <<<"$(sed -n 2p <<<"$out")"
 awk -v v="$value" -v p="$pv" 'BEGIN { exit !(v + 0 <= p + 0) }' || fail "fit of two: $value above the start's $pv"
+two=$out
+run fit -m 'two = exp(-(s n + a) (1 - c))' --param s=1 --param a=0.775 -n 50 --metric rms --format csv
+[ "$out" = "$two" ] || fail "fit of two with --param: $out, with '; ...': $two"
 run fit -m pow-trunc --fit a -n 100 --format csv
 [ "$(head -1 <<<"$out" | cut -d, -f4)" = a ] || fail "fit --fit a: $(head -1 <<<"$out")"
 [ "$(sed -n 2p <<<"$out" | cut -d, -f6)" = 25 ] || fail "fit --fit a: Lyon's a = n / 4 is 25 at n = 100"

@@ -296,6 +296,42 @@ static void the_reference_is_drawn_whatever_models_are_asked_for(void **state)
     }
 }
 
+/* A formula is drawn like a row of the table: in its own colour, in every
+ * figure that draws models. */
+static void formulas_are_drawn_in_their_colour(void **state)
+{
+    scratch *s = *state;
+    glint_model *mine;
+    assert_int_equal(glint_model_parse("mine = c / (k n (1 - c^2) + n - n c + c) ; k = 0.44",
+                                       &mine, NULL),
+                     GLINT_OK);
+    const glint_model *list[] = {mine};
+    for (size_t i = 0; i < glint_figure_count(); i++) {
+        const glint_figure *fig = glint_figure_get(i);
+        char path[512];
+        in_dir(s, "formula.png", path, sizeof path);
+        glint_figure_request req = {.width = 900, .height = 600, .models = list,
+                                    .model_count = 1};
+        glint_error err = {0};
+        if (fig->build(fig, &req, path, &err) != GLINT_OK)
+            fail_msg("%s: %s", fig->name, err.message);
+        image im;
+        assert_int_equal(decode_png(path, &im), 0);
+        /* figures with a colour per n draw the model in those colours: its
+         * black legend key is there, and nothing of the models not asked for */
+        size_t hits = count_near(&im, mine->color, 24);
+        size_t other = count_near(&im, glint_model_find("schlick")->color, 24);
+        if (fig->exponents != GLINT_FIGURE_N_LIST && hits < 10)
+            fail_msg("%s: %zu pixels of mine's colour %06x", fig->name, hits,
+                     (unsigned)mine->color);
+        if (other != 0)
+            fail_msg("%s: %zu pixels of schlick's colour, not asked for", fig->name, other);
+        free(im.rgba);
+        unlink(path);
+    }
+    glint_model_free(mine);
+}
+
 static void figure_sizes_are_respected_at_other_sizes(void **state)
 {
     scratch *s = *state;
@@ -864,6 +900,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         T(every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_model_colours),
         T(the_reference_is_drawn_whatever_models_are_asked_for),
+        T(formulas_are_drawn_in_their_colour),
         T(figure_sizes_are_respected_at_other_sizes),
         T(svg_output_is_well_formed_xml_of_the_given_size),
         T(pdf_output_starts_with_the_pdf_header_and_ends_with_eof),

@@ -227,7 +227,7 @@ static void drop_unused(glint__program *p, int keep, unsigned char *live, int te
             continue;
         uint16_t ops[3] = {in->a, in->b, in->c};
         for (int j = 0; j < glint__op_arity((glint__op)in->op); j++)
-            if (!((in->uniform >> j) & 1u))
+            if (!(((unsigned)in->uniform >> j) & 1u))
                 live[ops[j]] = 1;
     }
     int out = 0;
@@ -249,7 +249,7 @@ static void drop_unused_uniforms(glint__program *p, int result_uniform)
         const glint__instr *in = &p->vinstr[i];
         uint16_t ops[3] = {in->a, in->b, in->c};
         for (int j = 0; j < glint__op_arity((glint__op)in->op); j++)
-            if ((in->uniform >> j) & 1u)
+            if (((unsigned)in->uniform >> j) & 1u)
                 live[ops[j]] = 1;
     }
     int begin = p->def_begin[p->param_count];
@@ -286,7 +286,7 @@ static void fuse_pairs(glint__program *p, int temps, int result)
         const glint__instr *in = &p->vinstr[i];
         uint16_t ops[3] = {in->a, in->b, in->c};
         for (int j = 0; j < glint__op_arity((glint__op)in->op); j++)
-            if (!((in->uniform >> j) & 1u))
+            if (!(((unsigned)in->uniform >> j) & 1u))
                 uses[ops[j]]++;
     }
     int out = 0;
@@ -332,7 +332,7 @@ static void allocate_slots(glint__program *p, int temps, int result)
         const glint__instr *in = &p->vinstr[i];
         uint16_t ops[3] = {in->a, in->b, in->c};
         for (int j = 0; j < glint__op_arity((glint__op)in->op); j++)
-            if (!((in->uniform >> j) & 1u))
+            if (!(((unsigned)in->uniform >> j) & 1u))
                 last[ops[j]] = i;
     }
     if (result >= 0)
@@ -352,7 +352,7 @@ static void allocate_slots(glint__program *p, int temps, int result)
         int temp = in->dst;
         slot_of[temp] = s;
         for (int j = 0; j < glint__op_arity((glint__op)in->op); j++) {
-            if ((in->uniform >> j) & 1u)
+            if (((unsigned)in->uniform >> j) & 1u)
                 continue;
             int t = *ops[j];
             *ops[j] = (uint16_t)slot_of[t];
