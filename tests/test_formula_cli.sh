@@ -87,6 +87,11 @@ run compare teapot -m schlick-mod -n 50 --size 81x61 -o sheet2.png --format csv
 [ "$mine_row" = "$(grep '^schlick-mod,' <<<"$out" | cut -d, -f2-)" ] ||
     fail "compare: mine ($mine_row) is not schlick-mod's row: $out"
 [ -s sheet.png ] || fail "compare wrote no sheet"
+# a lobe that is not finite is refused, not shaded black
+expect_error 1 "log\(c - 2\): n = 50 gives NaN at c = 0" render sphere -m 'log(c - 2)' --size 64x48 -o nan.png
+[ -e nan.png ] && fail "a refused render left its file"
+expect_error 1 "n = 50 gives inf at c = 1" compare sphere -m 'c / (n (1 - c))' --size 64x48 -o inf.png
+[ -e inf.png ] && fail "a refused compare left its sheet"
 
 # ---- plot ------------------------------------------------------------------------------
 run plot compare -n 50 -m schlick -m "mine = $mod" -o x.svg

@@ -181,6 +181,22 @@ static void a_typed_formula_renders_as_its_row(void **state)
     glint_model_free(typed);
 }
 
+/* A lobe that is inf or NaN somewhere is refused, naming where. */
+static void a_lobe_that_is_not_finite_is_refused(void **state)
+{
+    (void)state;
+    glint_render_desc d = desc_for(GLINT_MODEL_PHONG, unit(mk(0.3, 0.4, 1.0)));
+    glint_model *bad;
+    assert_int_equal(glint_model_parse("c / (n (1 - c))", &bad, NULL), GLINT_OK);
+    d.model = bad;
+    glint_frame f;
+    glint_error err;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_NOT_FINITE);
+    assert_non_null(strstr(err.message, "n = 50 gives inf at c = 1"));
+    assert_null(f.rgb);
+    glint_model_free(bad);
+}
+
 static void the_model_changes_only_the_specular_term(void **state)
 {
     (void)state;
@@ -627,6 +643,7 @@ int main(void)
         cmocka_unit_test(silhouette_matches_the_projected_disc),
         cmocka_unit_test(the_model_changes_only_the_specular_term),
         cmocka_unit_test(a_typed_formula_renders_as_its_row),
+        cmocka_unit_test(a_lobe_that_is_not_finite_is_refused),
         cmocka_unit_test(phong_geometry_shades_the_reflection_against_the_view),
         cmocka_unit_test(normalize_scales_the_lobe_by_its_energy),
         cmocka_unit_test(threads_do_not_change_a_bit),

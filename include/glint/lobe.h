@@ -342,6 +342,12 @@ GLINT_API void glint_model_free(glint_model *m);
 GLINT_API void glint_model_batch_f64(const glint_model *m, const double *cos, double n,
                                      double *out, size_t count);
 
+/* GLINT_OK when the model's f64 and f32 forms are finite at exponent n on
+ * every 1/1024th of [0, 1] (a lobe a renderer can shade), else
+ * GLINT_ERR_NOT_FINITE naming the model, n and the first such cosine. */
+GLINT_API glint_result glint_model_check_finite(const glint_model *m, double n,
+                                                glint_error *err);
+
 /* The tree a model computes (its stable form), and the definition of
  * parameter i (NULL when it is a number): for shader export. NULL for
  * models that are not formulas (scaled:NAME: see glint_model_scaled_base). */

@@ -370,6 +370,26 @@ glint_result glint_model_batch_checked(const glint_model *m, const float *cos, f
     return r;
 }
 
+glint_result glint_model_check_finite(const glint_model *m, double n, glint_error *err)
+{
+    glint_result r = check_model(m, err);
+    if (r != GLINT_OK)
+        return r;
+    enum { STEPS = 1024 };
+    float c[STEPS + 1], y[STEPS + 1];
+    for (int i = 0; i <= STEPS; i++)
+        c[i] = (float)i / STEPS; /* exact: a multiple of 2^-10 */
+    m->batch(m, c, (float)n, y, STEPS + 1);
+    for (int i = 0; i <= STEPS; i++) {
+        double d = m->f64(m, (double)c[i], n);
+        if (!isfinite(d) || !isfinite(y[i]))
+            return glint__fail(err, GLINT_ERR_NOT_FINITE, "%s: n = %.9g gives %s at c = %.9g",
+                               m->name, n, isnan(d) || isnan(y[i]) ? "NaN" : "inf",
+                               (double)c[i]);
+    }
+    return GLINT_OK;
+}
+
 static glint_result batch_at(glint_simd level, int fast, const glint_model *m,
                              const float *cos, float n, float *out, size_t count)
 {

@@ -826,6 +826,10 @@ static glint_result shading_setup(shading *sh, const camera *c, const glint_rend
         double gn = mesh->group_count && mesh->group[g].n > 0 ? mesh->group[g].n : n;
         sh->group_n[g] = (float)gn;
         sh->group_scale[g] = 1.0;
+        /* a lobe that is inf or NaN somewhere would shade black or white
+         * without saying why: refused, naming where */
+        if ((r = glint_model_check_finite(sh->model, gn, err)) != GLINT_OK)
+            return r;
         if (d->normalize) {
             glint_metrics m;
             if ((r = glint_metrics_compute(sh->model, gn, &m, err)) != GLINT_OK)
