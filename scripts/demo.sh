@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # make demo: the model table, every model evaluated across a highlight, the
-# error study at n = 100, and the report with every figure.
+# error study at n = 100, a fit, a formula of one's own, and the report with
+# every figure.
 #   demo.sh GLINT_BINARY [REPORT_DIR]
 set -euo pipefail
 glint=${1:-build/glint}
@@ -35,8 +36,12 @@ echo
 echo "\$ glint error -n 100"
 "$glint" error -n 100
 echo
-echo "\$ glint fit -f schlick-mod-k -n 10 100 1000   (the paper's k = 0.5, refitted for max_abs)"
-"$glint" fit -f schlick-mod-k -n 10 100 1000
+echo "\$ glint fit -m schlick-mod-k -n 10 100 1000   (the paper's k = 0.5, refitted for max_abs)"
+"$glint" fit -m schlick-mod-k -n 10 100 1000
+echo
+mine='mine = c / (k n (1 - c^2) + n - n c + c)'
+echo "\$ glint error -m '$mine' --param k=0.44 -m schlick-mod -n 100   (your own lobe: any formula is a model)"
+"$glint" error -m "$mine" --param k=0.44 -m schlick-mod -n 100 | tail -n 3
 echo
 echo "\$ glint report -o $report"
 page=$("$glint" report -o "$report")

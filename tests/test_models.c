@@ -16,7 +16,7 @@
 
 #define PI_L 3.141592653589793238462643383279502884L
 
-/* The formulas exactly as published (the design's table), with the domain
+/* The formulas exactly as published (see each row's origin), with the domain
  * rules, in long double: written separately from the library's forms. */
 static long double formula_ld(const char *name, long double c, long double n)
 {
@@ -118,7 +118,7 @@ static void table_rows_are_complete(void **state)
     assert_ptr_equal(glint_model_reference(), glint_model_find("phong"));
 }
 
-static void table_has_the_design_names_and_families(void **state)
+static void table_has_the_published_names_and_families(void **state)
 {
     (void)state;
     static const char *const names[] = {"phong",      "schlick", "schlick-mod", "sg",
@@ -557,7 +557,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(table_rows_are_complete),
-        cmocka_unit_test(table_has_the_design_names_and_families),
+        cmocka_unit_test(table_has_the_published_names_and_families),
         cmocka_unit_test(lookup_of_unknown_name_lists_the_valid_ones),
         cmocka_unit_test(f64_matches_the_published_formula_in_long_double),
         cmocka_unit_test(f32_matches_the_published_formula),
