@@ -2,12 +2,15 @@
  * nesting; the tree evaluated as written. */
 #include <locale.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../common/error.h"
 #include "glint/formula.h"
+#include "program.h"
+#include "syntax.h"
 
 /* ---- the functions ---- */
 
@@ -69,7 +72,6 @@ typedef struct parser {
 
 static void fail_at(parser *ps, size_t pos, const char *fmt, ...) GLINT__PRINTF(3, 4);
 
-#include <stdarg.h>
 static void fail_at(parser *ps, size_t pos, const char *fmt, ...)
 {
     if (ps->failed)
@@ -82,45 +84,25 @@ static void fail_at(parser *ps, size_t pos, const char *fmt, ...)
     va_end(ap);
 }
 
-static int is_space(char ch)
-{
-    return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\v' || ch == '\f';
-}
-
-static int is_digit(char ch)
-{
-    return ch >= '0' && ch <= '9';
-}
-
-static int is_name_start(char ch)
-{
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || ch == '_';
-}
-
-static int is_name_char(char ch)
-{
-    return is_name_start(ch) || is_digit(ch);
-}
-
 /* A decimal number: digits [. digits] [e [+-] digits], or . digits. The
  * exponent is taken only when digits follow, so that "2exp(c)" is 2 exp(c).
  * Converted by strtod in the C locale's sense whatever the caller's locale. */
 static size_t scan_number(const char *s, size_t avail, double *value)
 {
     size_t i = 0;
-    while (i < avail && is_digit(s[i]))
+    while (i < avail && glint__is_digit(s[i]))
         i++;
     if (i < avail && s[i] == '.') {
         i++;
-        while (i < avail && is_digit(s[i]))
+        while (i < avail && glint__is_digit(s[i]))
             i++;
     }
     if (i < avail && (s[i] == 'e' || s[i] == 'E')) {
         size_t j = i + 1;
         if (j < avail && (s[j] == '+' || s[j] == '-'))
             j++;
-        if (j < avail && is_digit(s[j])) {
-            while (j < avail && is_digit(s[j]))
+        if (j < avail && glint__is_digit(s[j])) {
+            while (j < avail && glint__is_digit(s[j]))
                 j++;
             i = j;
         }
@@ -145,7 +127,7 @@ static size_t scan_number(const char *s, size_t avail, double *value)
 static void next_token(parser *ps)
 {
     const char *t = ps->text;
-    while (ps->pos < ps->end && is_space(t[ps->pos]))
+    while (ps->pos < ps->end && glint__is_space(t[ps->pos]))
         ps->pos++;
     token *k = &ps->tok;
     k->start = ps->pos;
@@ -156,13 +138,14 @@ static void next_token(parser *ps)
         return;
     }
     char ch = t[ps->pos];
-    if (is_digit(ch) || (ch == '.' && ps->pos + 1 < ps->end && is_digit(t[ps->pos + 1]))) {
+    if (glint__is_digit(ch) ||
+        (ch == '.' && ps->pos + 1 < ps->end && glint__is_digit(t[ps->pos + 1]))) {
         k->kind = T_NUMBER;
         k->len = scan_number(t + ps->pos, ps->end - ps->pos, &k->number);
-    } else if (is_name_start(ch)) {
+    } else if (glint__is_name_start(ch)) {
         k->kind = T_NAME;
         size_t i = ps->pos;
-        while (i < ps->end && is_name_char(t[i]))
+        while (i < ps->end && glint__is_name_char(t[i]))
             i++;
         k->len = i - ps->pos;
     } else {
@@ -311,6 +294,12 @@ static int is_function_name(const char *name, size_t len)
         if (strlen(functions[i].name) == len && strncmp(functions[i].name, name, len) == 0)
             return 1;
     return 0;
+}
+
+int glint__formula_reserved(const char *name, size_t len)
+{
+    return (len == 1 && (name[0] == 'c' || name[0] == 'n')) ||
+           (len == 2 && strncmp(name, "pi", 2) == 0) || is_function_name(name, len);
 }
 
 static int primary(parser *ps)
@@ -531,17 +520,23 @@ glint_result glint_formula_parse_span(const char *text, size_t begin, size_t end
         return GLINT_OK;
     out->count = 0;
     out->root = -1;
-    if (err) {
-        /* the text as quoted: shortened in the middle if it is long */
-        char shown[112];
-        if (full < sizeof shown)
-            snprintf(shown, sizeof shown, "%s", text);
-        else
-            snprintf(shown, sizeof shown, "%.50s ... %.50s", text, text + full - 50);
-        glint__fail(err, GLINT_ERR_SYNTAX, "formula '%s': %s at position %zu", shown,
-                    ps.err_what, ps.err_pos);
-        err->position = (long)ps.err_pos;
-    }
+    return glint__formula_syntax_error(err, text, ps.err_pos, ps.err_what);
+}
+
+glint_result glint__formula_syntax_error(glint_error *err, const char *text, size_t pos,
+                                         const char *what)
+{
+    if (!err)
+        return GLINT_ERR_SYNTAX;
+    /* the text as quoted: shortened in the middle if it is long */
+    size_t full = strlen(text);
+    char shown[112];
+    if (full < sizeof shown)
+        snprintf(shown, sizeof shown, "%s", text);
+    else
+        snprintf(shown, sizeof shown, "%.50s ... %.50s", text, text + full - 50);
+    glint__fail(err, GLINT_ERR_SYNTAX, "formula '%s': %s at position %zu", shown, what, pos);
+    err->position = (long)pos;
     return GLINT_ERR_SYNTAX;
 }
 
@@ -572,8 +567,6 @@ static double ipow(double x, int k)
     }
     return r;
 }
-
-double glint__formula_whole_power(const glint_formula *f, int node); /* below */
 
 /* The literal exponent k of a whole power x^k computed by multiplications
  * (2 <= k <= 32), or 0. */

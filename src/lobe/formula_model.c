@@ -2,12 +2,14 @@
  * user types ("mine = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5"), the
  * scaled models MODEL(c; s n), copies, parameters, and their forms. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../common/error.h"
+#include "../formula/syntax.h"
 #include "lobe_internal.h"
 
 struct glint__core {
@@ -221,50 +223,24 @@ static glint_op_count count_ops(const glint__program *p)
 
 /* ---- parsing a model's text ---- */
 
-static int is_space(char ch)
-{
-    return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\v' || ch == '\f';
-}
-
-static int is_ident_start(char ch)
-{
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || ch == '_';
-}
-
-static int is_ident_char(char ch)
-{
-    return is_ident_start(ch) || (ch >= '0' && ch <= '9');
-}
-
 /* A model's name may also have dashes and dots: "schlick-mod-k". */
 static int is_model_name_char(char ch)
 {
-    return is_ident_char(ch) || ch == '-' || ch == '.';
+    return glint__is_name_char(ch) || ch == '-' || ch == '.';
 }
 
 static void trim(const char *s, size_t *b, size_t *e)
 {
-    while (*b < *e && is_space(s[*b]))
+    while (*b < *e && glint__is_space(s[*b]))
         (*b)++;
-    while (*e > *b && is_space(s[*e - 1]))
+    while (*e > *b && glint__is_space(s[*e - 1]))
         (*e)--;
-}
-
-static int reserved(const char *name, size_t len)
-{
-    static const char *const words[] = {"c", "n", "pi", "exp", "exp2", "log", "log2", "sqrt",
-                                        "pow", "min", "max", "abs", "clamp", "acos"};
-    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
-        if (strlen(words[i]) == len && strncmp(words[i], name, len) == 0)
-            return 1;
-    return 0;
 }
 
 /* A syntax error at `pos` of spec, in the words of glint_formula_parse. */
 static glint_result spec_error(glint_error *err, const char *spec, size_t pos, const char *fmt,
                                ...) GLINT__PRINTF(4, 5);
 
-#include <stdarg.h>
 static glint_result spec_error(glint_error *err, const char *spec, size_t pos, const char *fmt,
                                ...)
 {
@@ -275,15 +251,7 @@ static glint_result spec_error(glint_error *err, const char *spec, size_t pos, c
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    size_t full = strlen(spec);
-    char shown[112];
-    if (full < sizeof shown)
-        snprintf(shown, sizeof shown, "%s", spec);
-    else
-        snprintf(shown, sizeof shown, "%.50s ... %.50s", spec, spec + full - 50);
-    glint__fail(err, GLINT_ERR_SYNTAX, "formula '%s': %s at position %zu", shown, what, pos);
-    err->position = (long)pos;
-    return GLINT_ERR_SYNTAX;
+    return glint__formula_syntax_error(err, spec, pos, what);
 }
 
 typedef struct param_draft {
@@ -333,16 +301,16 @@ static void scope_of(const draft *d, int count, const char **names, glint_formul
 static glint_result parse_definition(draft *d, size_t b, size_t e, glint_error *err)
 {
     const char *s = d->spec;
-    if (!is_ident_start(s[b]))
+    if (!glint__is_name_start(s[b]))
         return spec_error(err, s, b, "expected a parameter as NAME = VALUE");
     size_t q = b;
-    while (q < e && is_ident_char(s[q]))
+    while (q < e && glint__is_name_char(s[q]))
         q++;
     size_t len = q - b;
     if (len >= GLINT_FORMULA_NAME_SIZE)
         return spec_error(err, s, b, "the parameter's name is too long (at most %d characters)",
                           GLINT_FORMULA_NAME_SIZE - 1);
-    if (reserved(s + b, len))
+    if (glint__formula_reserved(s + b, len))
         return spec_error(err, s, b,
                           "'%.*s' cannot name a parameter (c, n, pi and the functions are taken)",
                           (int)len, s + b);
@@ -353,13 +321,13 @@ static glint_result parse_definition(draft *d, size_t b, size_t e, glint_error *
     if (d->count == GLINT_FORMULA_MAX_PARAMS)
         return spec_error(err, s, b, "more than %d parameters", GLINT_FORMULA_MAX_PARAMS);
     size_t r = q;
-    while (r < e && is_space(s[r]))
+    while (r < e && glint__is_space(s[r]))
         r++;
     if (r >= e || s[r] != '=')
         return spec_error(err, s, r, "expected '=' after the parameter's name '%.*s'", (int)len,
                           s + b);
     size_t xb = r + 1, xe = e;
-    while (xb < xe && is_space(s[xb]))
+    while (xb < xe && glint__is_space(s[xb]))
         xb++;
     if (xb == xe)
         return spec_error(err, s, xb, "expected the value of '%.*s'", (int)len, s + b);
@@ -428,21 +396,21 @@ static glint_result parse_draft(draft *d, const glint_param_value *values, size_
     size_t b = 0, e = strlen(s);
     /* Spans are parsed as given (trailing space included, so that an error
      * at the end points past it) and stored trimmed. */
-    while (b < e && is_space(s[b]))
+    while (b < e && glint__is_space(s[b]))
         b++;
     /* NAME = ... (a formula has no '=' of its own but in <= and >=) */
     d->name_begin = d->name_end = b;
-    if (is_ident_start(s[b])) {
+    if (glint__is_name_start(s[b])) {
         size_t q = b;
         while (q < e && is_model_name_char(s[q]))
             q++;
         size_t r = q;
-        while (r < e && is_space(s[r]))
+        while (r < e && glint__is_space(s[r]))
             r++;
         if (r < e && s[r] == '=' && s[r + 1] != '=') {
             d->name_end = q;
             b = r + 1;
-            while (b < e && is_space(s[b]))
+            while (b < e && glint__is_space(s[b]))
                 b++;
         }
     }
@@ -462,7 +430,7 @@ static glint_result parse_draft(draft *d, const glint_param_value *values, size_
             if (i < e && !(ch == ';' || (ch == ',' && depth <= 0)))
                 continue;
             size_t db = start, de = i;
-            while (db < de && is_space(s[db]))
+            while (db < de && glint__is_space(s[db]))
                 db++;
             if (db < de) {
                 glint_result r = parse_definition(d, db, de, err);
@@ -486,10 +454,10 @@ static glint_result parse_draft(draft *d, const glint_param_value *values, size_
             if (strcmp(d->param[i].name, name) == 0)
                 found = i;
         if (found < 0) {
-            int ok = len > 0 && len < GLINT_FORMULA_NAME_SIZE && is_ident_start(name[0]);
+            int ok = len > 0 && len < GLINT_FORMULA_NAME_SIZE && glint__is_name_start(name[0]);
             for (size_t i = 0; ok && i < len; i++)
-                ok = is_ident_char(name[i]);
-            if (!ok || reserved(name, len))
+                ok = glint__is_name_char(name[i]);
+            if (!ok || glint__formula_reserved(name, len))
                 return glint__fail(err, GLINT_ERR_INVALID,
                                    "'%s' cannot name a parameter (a letter, then letters, "
                                    "digits or '_'; not c, n, pi or a function)",
@@ -641,7 +609,7 @@ static glint_result apply_bounds(glint_model *m, const char *bounds)
             break;
         char name[GLINT_FORMULA_NAME_SIZE] = "";
         size_t len = 0;
-        while (is_ident_char(p[len]) && len + 1 < sizeof name)
+        while (glint__is_name_char(p[len]) && len + 1 < sizeof name)
             len++;
         memcpy(name, p, len);
         p += len;
