@@ -54,10 +54,8 @@ static void put_number(sink *s, double v)
 {
     char buf[40];
     snprintf(buf, sizeof buf, "%.9g", v);
-    if (v < 0)
-        put(s, "(%s%s)", buf, strpbrk(buf, ".e") ? "" : ".0");
-    else
-        put(s, "%s%s", buf, strpbrk(buf, ".e") ? "" : ".0");
+    const char *point = strpbrk(buf, ".e") ? "" : ".0";
+    put(s, v < 0 ? "(%s%s)" : "%s%s", buf, point);
 }
 
 /* Words the shader languages reserve that a parameter could be called. */
@@ -135,8 +133,8 @@ static const char *op_text(glint_formula_op op)
  * powering, as glint_formula_eval and the compiled form do it. */
 static void put_whole_power(emitter *e, int t, int k)
 {
-    int first = 1, bit = 0, opened = 0;
-    for (int kk = k; kk; kk >>= 1, bit++)
+    int first = 1, opened = 0;
+    for (int kk = k; kk; kk >>= 1)
         opened += (kk & 1) != 0;
     for (int j = 1; j < opened; j++)
         put(e->s, "(");
@@ -158,6 +156,16 @@ static void put_args(emitter *e, const glint_formula_node *nd, int count)
             put(e->s, ", ");
         put_node(e, nd->arg[k]);
     }
+    put(e->s, ")");
+}
+
+/* "(a < b)": a comparison as the shader languages' bool */
+static void put_comparison(emitter *e, const glint_formula_node *nd)
+{
+    put(e->s, "(");
+    put_node(e, nd->arg[0]);
+    put(e->s, " %s ", op_text(nd->op));
+    put_node(e, nd->arg[1]);
     put(e->s, ")");
 }
 
@@ -194,21 +202,15 @@ static void put_node(emitter *e, int i)
     case GLINT_F_LE:
     case GLINT_F_GT:
     case GLINT_F_GE: /* a comparison as a number */
-        put(s, "((");
-        put_node(e, nd->arg[0]);
-        put(s, " %s ", op_text(nd->op));
-        put_node(e, nd->arg[1]);
-        put(s, ") ? 1.0 : 0.0)");
+        put(s, "(");
+        put_comparison(e, nd);
+        put(s, " ? 1.0 : 0.0)");
         break;
     case GLINT_F_SELECT: {
         const glint_formula_node *cond = &e->f->node[nd->arg[0]];
         put(s, "(");
         if (is_comparison(cond->op)) {
-            put(s, "(");
-            put_node(e, cond->arg[0]);
-            put(s, " %s ", op_text(cond->op));
-            put_node(e, cond->arg[1]);
-            put(s, ")");
+            put_comparison(e, cond);
         } else {
             put(s, "(");
             put_node(e, nd->arg[0]);
@@ -342,8 +344,9 @@ static void put_heading(sink *s, const glint_model *m)
            "// n finite and > 0.\n");
 }
 
-static glint_result put_function(sink *s, const glint_model *m, const char *name,
-                                 glint_error *err)
+/* The model's function; a scaled model's base (a formula at the end of
+ * the chain, which glint_shader_emit checked) before it. */
+static void put_function(sink *s, const glint_model *m, const char *name)
 {
     const glint_model *base = glint_model_scaled_base(m);
     if (base) { /* base(c; s n) */
@@ -351,19 +354,15 @@ static glint_result put_function(sink *s, const glint_model *m, const char *name
         glint_shader_function_name(base, inner, sizeof inner);
         if (strcmp(inner, name) == 0)
             snprintf(inner + strlen(inner), sizeof inner - strlen(inner), "_base");
-        glint_result r = put_function(s, base, inner, err);
-        if (r != GLINT_OK)
-            return r;
+        put_function(s, base, inner);
         put(s, "\n");
         put_heading(s, m);
         put(s, "float %s(float c, float n)\n{\n    return %s(c, ", name, inner);
         put_number(s, m->params[0].value);
         put(s, " * n);\n}\n");
-        return GLINT_OK;
+        return;
     }
     const glint_formula *f = glint_model_formula(m);
-    if (!f)
-        return glint__fail(err, GLINT_ERR_INVALID, "%s has no formula to emit", m->name);
     put_heading(s, m);
     put(s, "float %s(float c, float n)\n{\n"
            "    if (isnan(c))\n        return c;\n"
@@ -385,7 +384,6 @@ static glint_result put_function(sink *s, const glint_model *m, const char *name
         }
     }
     put_formula(s, m, f, temps, &temps, "    return ", ";\n}\n");
-    return GLINT_OK;
 }
 
 static void put_glsl_full(sink *s, const glint_model *m, const char *name)
@@ -422,7 +420,7 @@ static void put_glsl_full(sink *s, const glint_model *m, const char *name)
         "uniform int phong_geometry;    // 0: N.H (Blinn), 1: R.V\n"
         "out vec4 frag_color;\n\n",
         m->name, m->formula);
-    put_function(s, m, name, NULL);
+    put_function(s, m, name);
     put(s,
         "\nvoid main()\n{\n"
         "    vec3 n = normalize(world_normal);\n"
@@ -472,7 +470,7 @@ static void put_hlsl_full(sink *s, const glint_model *m, const char *name)
         "    o.world_position = input.position;\n    o.world_normal = input.normal;\n"
         "    return o;\n}\n\n",
         m->name, m->formula);
-    put_function(s, m, name, NULL);
+    put_function(s, m, name);
     put(s,
         "\nfloat4 ps_main(vs_out input, bool front : SV_IsFrontFace) : SV_Target\n{\n"
         "    float3 n = normalize(input.world_normal);\n"
@@ -511,7 +509,7 @@ glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int
     glint_shader_function_name(m, name, sizeof name);
     sink s = {0};
     if (!full)
-        put_function(&s, m, name, NULL);
+        put_function(&s, m, name);
     else if (lang == GLINT_SHADER_GLSL)
         put_glsl_full(&s, m, name);
     else
