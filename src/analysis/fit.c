@@ -25,7 +25,6 @@ typedef struct objective {
     size_t count;
     const int *index;
     const int *log_scale;
-    int evaluations;
 } objective;
 
 /* Error metrics are minimised as they are; energy_ratio, half_width_deg and
@@ -58,7 +57,6 @@ static double evaluate(objective *o, const double *u, glint_metrics *all)
         p->value = v;
         p->expr = NULL;
     }
-    o->evaluations++;
     glint_metrics m;
     if (glint_metrics_compute(&trial, o->n, &m, NULL) != GLINT_OK)
         return INFINITY;
@@ -73,6 +71,20 @@ static double evaluate(objective *o, const double *u, glint_metrics *all)
 static double evaluate1(objective *o, double u)
 {
     return evaluate(o, &u, NULL);
+}
+
+/* The first step from search point u of fitted parameter k: 5 % of the
+ * parameter (a 5 % change of it, in ln p). */
+static double initial_step(const objective *o, size_t k, double u)
+{
+    return o->log_scale[k] ? 0.05 : 0.05 * (fabs(u) > 1.0 ? fabs(u) : 1.0);
+}
+
+/* 1 if u lies on (within a relative 1e-6 of) a finite end of [lo, hi]. */
+static int near_bound(double u, double lo, double hi)
+{
+    return (lo > -INFINITY && u - lo <= 1e-6 * (fabs(lo) > 1.0 ? fabs(lo) : 1.0)) ||
+           (hi < INFINITY && hi - u <= 1e-6 * (fabs(hi) > 1.0 ? fabs(hi) : 1.0));
 }
 
 /* The search variable's range for fitted parameter k. */
@@ -98,7 +110,7 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
     double lo, hi;
     bounds_of(o, 0, &lo, &hi);
     u0 = u0 < lo ? lo : u0 > hi ? hi : u0;
-    double h = o->log_scale[0] ? 0.05 : 0.05 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
+    double h = initial_step(o, 0, u0);
     if (u0 + h > hi)
         h = -h;
     double a = u0, fa = evaluate1(o, a);
@@ -175,17 +187,15 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
     }
     /* The best point evaluated, bracket ends included (a minimum on the
      * bound is reached only at the end). */
-    double cand[4] = {x1, x2, left, right}, best = INFINITY;
+    double cand[4] = {x1, x2, left, right};
+    double value[4] = {f1, f2, evaluate1(o, left), evaluate1(o, right)}, best = INFINITY;
     *best_u = x1;
-    for (int i = 0; i < 4; i++) {
-        double v = evaluate1(o, cand[i]);
-        if (v < best) {
-            best = v;
+    for (int i = 0; i < 4; i++)
+        if (value[i] < best) {
+            best = value[i];
             *best_u = cand[i];
         }
-    }
-    *at_bound = (lo > -INFINITY && *best_u - lo <= 1e-6 * (fabs(lo) > 1.0 ? fabs(lo) : 1.0)) ||
-                (hi < INFINITY && hi - *best_u <= 1e-6 * (fabs(hi) > 1.0 ? fabs(hi) : 1.0));
+    *at_bound = near_bound(*best_u, lo, hi);
     return GLINT_OK;
 }
 
@@ -212,7 +222,7 @@ static glint_result fit_many(objective *o, const double *u0, double *best_u, int
     for (size_t k = 0; k < o->count; k++) {
         bounds_of(o, k, &lo[k], &hi[k]);
         best_u[k] = u0[k] < lo[k] ? lo[k] : u0[k] > hi[k] ? hi[k] : u0[k];
-        step[k] = o->log_scale[k] ? 0.05 : 0.05 * (fabs(best_u[k]) > 1.0 ? fabs(best_u[k]) : 1.0);
+        step[k] = initial_step(o, k, best_u[k]);
     }
     nlopt_set_lower_bounds(opt, lo);
     nlopt_set_upper_bounds(opt, hi);
@@ -229,11 +239,8 @@ static glint_result fit_many(objective *o, const double *u0, double *best_u, int
                            "%s at n = %.9g: the minimiser found no finite value (NLopt %d)",
                            glint_metric_name(o->metric), o->n, (int)r);
     *at_bound = 0;
-    for (size_t k = 0; k < o->count; k++) {
-        double s = fabs(best_u[k]) > 1.0 ? fabs(best_u[k]) : 1.0;
-        *at_bound |= (lo[k] > -INFINITY && best_u[k] - lo[k] <= 1e-6 * s) ||
-                     (hi[k] < INFINITY && hi[k] - best_u[k] <= 1e-6 * s);
-    }
+    for (size_t k = 0; k < o->count; k++)
+        *at_bound |= near_bound(best_u[k], lo[k], hi[k]);
     return GLINT_OK;
 #else
     (void)o, (void)u0, (void)best_u, (void)at_bound;
@@ -285,7 +292,7 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
     for (size_t k = 0; k < res.count; k++)
         log_scale[k] = m->params[res.index[k]].log_scale;
 
-    objective o = {m, desc->n, desc->metric, 0.0, res.count, res.index, log_scale, 0};
+    objective o = {m, desc->n, desc->metric, 0.0, res.count, res.index, log_scale};
     if (!metric_is_error(desc->metric)) {
         glint_metrics ref;
         glint_metrics_compute(glint_model_reference(), desc->n, &ref, NULL);

@@ -118,9 +118,8 @@ typedef struct lobe_pair {
 /* f at c, watched: a value that is not finite is remembered (the metrics
  * are then refused), and counts as 0 meanwhile so that every search still
  * ends. */
-static double lobe_at(const lobe_pair *lp_const, double c)
+static double lobe_at(lobe_pair *lp, double c)
 {
-    lobe_pair *lp = (lobe_pair *)lp_const; /* the caller's own, writable */
     double f = lp->f(c, lp->n, lp->ctx);
     if (isfinite(f))
         return f;
@@ -141,7 +140,7 @@ static double cos_angle(double g)
 }
 
 /* q at angle g, its cosine kept within [clo, chi] (the zone's). */
-static double quantity_at(const lobe_pair *lp, quantity q, double g, double clo, double chi)
+static double quantity_at(lobe_pair *lp, quantity q, double g, double clo, double chi)
 {
     double c = cos_angle(g);
     c = c < clo ? clo : c > chi ? chi : c;
@@ -155,7 +154,7 @@ static double quantity_at(const lobe_pair *lp, quantity q, double g, double clo,
 
 /* Golden section search for the maximum of q on [a, b], starting from the
  * best sample; returns the largest value seen. */
-static double refine_max(const lobe_pair *lp, quantity q, double a, double b, double best,
+static double refine_max(lobe_pair *lp, quantity q, double a, double b, double best,
                          double clo, double chi)
 {
     const double inv_phi = 0.61803398874989484820;
@@ -195,7 +194,7 @@ typedef struct zone {
  * finely near its start as the zones before it. */
 /* c0 and c1 are the cosines of the ends, given exactly: near 90 degrees the
  * angle in a double cannot carry a cosine such as 0.6^(1/n) for small n. */
-static void zone_sample(const lobe_pair *lp, double g0, double g1, double c0, double c1,
+static void zone_sample(lobe_pair *lp, double g0, double g1, double c0, double c1,
                         int geometric, zone *z)
 {
     double ratio = geometric && g0 > 0.0 ? log(g1 / g0) : 0.0;
@@ -227,7 +226,7 @@ static double zone_value(const zone *z, quantity q, int i)
  * MAX_REFINE of the highest) refined on its neighbouring interval. With
  * skip_first, the zone's first point (γ = 0 for the epicenter's open end)
  * is left out. */
-static double zone_max(const lobe_pair *lp, const zone *z, quantity q, int skip_first)
+static double zone_max(lobe_pair *lp, const zone *z, quantity q, int skip_first)
 {
     double v[ZONE_SAMPLES + 1];
     int lo = skip_first ? 1 : 0;
@@ -267,7 +266,7 @@ static double zone_max(const lobe_pair *lp, const zone *z, quantity q, int skip_
 
 /* The first angle where f falls to `level`, scanning the zones' samples in
  * order, then bisection on the interval found; 90 degrees if never. */
-static double first_crossing_deg(const lobe_pair *lp, const zone *zones, int nzones,
+static double first_crossing_deg(lobe_pair *lp, const zone *zones, int nzones,
                                  double level)
 {
     for (int k = 0; k < nzones; k++) {
@@ -298,7 +297,7 @@ static double first_crossing_deg(const lobe_pair *lp, const zone *zones, int nzo
 
 typedef enum integrand { I_SQUARED_DIFF, I_F } integrand;
 
-static double integrand_at(const lobe_pair *lp, integrand which, double c)
+static double integrand_at(lobe_pair *lp, integrand which, double c)
 {
     double f = lobe_at(lp, c);
     if (which == I_F)
@@ -308,7 +307,7 @@ static double integrand_at(const lobe_pair *lp, integrand which, double c)
 }
 
 /* Gauss-Kronrod 7/15 on [a, b]: the Kronrod estimate and |K15 - G7|. */
-static double gk15(const lobe_pair *lp, integrand which, double a, double b, double *error)
+static double gk15(lobe_pair *lp, integrand which, double a, double b, double *error)
 {
     static const double xk[8] = {
         0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
@@ -344,7 +343,7 @@ typedef struct interval {
 /* Global adaptive integration: split the interval with the largest error
  * estimate until the total error is below rel_tol of the total (or of
  * abs_floor). The breakpoints start the partition. */
-static double integrate(const lobe_pair *lp, integrand which, const double *breaks, int nbreaks,
+static double integrate(lobe_pair *lp, integrand which, const double *breaks, int nbreaks,
                         double rel_tol, double abs_floor)
 {
     interval iv[MAX_INTERVALS];
