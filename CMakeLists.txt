@@ -52,6 +52,7 @@ configure_file(include/glint/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/gl
 # ---- the library -----------------------------------------------------------
 set(GLINT_LIB_SOURCES
   src/common/error.c
+  src/common/parallel.c
   src/formula/parse.c
   src/formula/program.c
   src/formula/help.c
@@ -96,8 +97,8 @@ target_compile_definitions(glint_objects PRIVATE GLINT_BUILDING GLINT_HAVE_X86_S
 if(GLINT_HAVE_NLOPT)
   target_include_directories(glint_objects PRIVATE ${NLOPT_INCLUDE_DIRS})
 endif()
-# sysconf (the sweep's default thread count).
-set_source_files_properties(src/analysis/sweep.c src/analysis/ulp.c PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
+# sysconf (the default thread count).
+set_source_files_properties(src/common/parallel.c PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
 target_include_directories(glint_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)

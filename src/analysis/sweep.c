@@ -1,11 +1,10 @@
 /* Exponent lists and the parallel sweep over (model, n). */
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdint.h>
-#include <unistd.h>
 
 #include "../common/error.h"
+#include "../common/parallel.h"
 #include "glint/analysis.h"
 
 static const double default_exponents[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
@@ -57,40 +56,25 @@ size_t glint_n_range_log(double a, double b, double per_decade, double *out, siz
 typedef struct sweep_job {
     const glint_sweep_desc *desc;
     glint_metrics *out;
-    atomic_size_t next, done;
     atomic_size_t failed_at; /* the first failing (model, n) in order; SIZE_MAX: none */
 } sweep_job;
 
-static void run_items(sweep_job *job, int report)
+static void sweep_item(size_t k, void *ctx)
 {
+    sweep_job *job = ctx;
     const glint_sweep_desc *d = job->desc;
-    size_t total = d->model_count * d->n_count;
-    for (;;) {
-        size_t k = atomic_fetch_add(&job->next, 1);
-        if (k >= total || k > atomic_load(&job->failed_at))
-            return;
-        size_t i = k / d->n_count, j = k % d->n_count;
-        /* n was checked before the workers started: what can fail is a
-         * model that is not finite somewhere. The earliest failure wins;
-         * items after it are not needed. */
-        if (glint_metrics_compute(d->models[i], d->n[j], &job->out[k], NULL) != GLINT_OK) {
-            size_t seen = atomic_load(&job->failed_at);
-            while (k < seen && !atomic_compare_exchange_weak(&job->failed_at, &seen, k)) {
-            }
+    /* n was checked before the workers started: what can fail is a model
+     * that is not finite somewhere. The earliest failure wins; items after
+     * it are not needed. */
+    if (k > atomic_load(&job->failed_at))
+        return;
+    size_t i = k / d->n_count, j = k % d->n_count;
+    if (glint_metrics_compute(d->models[i], d->n[j], &job->out[k], NULL) != GLINT_OK) {
+        size_t seen = atomic_load(&job->failed_at);
+        while (k < seen && !atomic_compare_exchange_weak(&job->failed_at, &seen, k)) {
         }
-        size_t done = atomic_fetch_add(&job->done, 1) + 1;
-        if (report && d->progress)
-            d->progress(done, total, d->progress_ctx);
     }
 }
-
-static void *sweep_worker(void *arg)
-{
-    run_items(arg, 0);
-    return NULL;
-}
-
-enum { MAX_THREADS = 256 };
 
 glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint_error *err)
 {
@@ -108,31 +92,12 @@ glint_result glint_sweep(const glint_sweep_desc *desc, glint_metrics *out, glint
     }
 
     size_t total = desc->model_count * desc->n_count;
-    unsigned threads = desc->threads;
-    if (threads == 0) {
-        long online = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = online > 0 ? (unsigned)online : 1u;
-    }
-    threads = threads > MAX_THREADS ? MAX_THREADS : threads;
-    if (threads > total)
-        threads = total > 0 ? (unsigned)total : 1u;
-
     sweep_job job;
     job.desc = desc;
     job.out = out;
-    atomic_init(&job.next, 0);
-    atomic_init(&job.done, 0);
     atomic_init(&job.failed_at, SIZE_MAX);
-    pthread_t tid[MAX_THREADS];
-    unsigned started = 0;
-    for (unsigned t = 1; t < threads; t++) {
-        if (pthread_create(&tid[started], NULL, sweep_worker, &job) != 0)
-            break; /* fewer workers: the same result, later */
-        started++;
-    }
-    run_items(&job, 1);
-    for (unsigned t = 0; t < started; t++)
-        pthread_join(tid[t], NULL);
+    glint__parallel_for(total, desc->threads, sweep_item, &job, desc->progress,
+                        desc->progress_ctx);
     size_t failed = atomic_load(&job.failed_at);
     if (failed != SIZE_MAX) { /* the message, again, in this thread */
         glint_metrics scratch;

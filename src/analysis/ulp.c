@@ -2,17 +2,16 @@
  * form, over every float in [0, 1], in worker threads. */
 #include <math.h>
 #include <pthread.h>
-#include <stdatomic.h>
 #include <stdint.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "../common/error.h"
+#include "../common/parallel.h"
 #include "glint/analysis.h"
 
 static const float default_n[] = {1, 2, 5, 10, 50, 100, 1000};
 
-enum { CHUNK = 4096, MAX_THREADS = 64 };
+enum { CHUNK = 4096 };
 #define LAST_BITS 0x3F800000u /* 1.0f */
 
 /* 1 / (the spacing of floats at |w|): 2^(23-e) for |w| in [2^e, 2^(e+1)),
@@ -20,8 +19,7 @@ enum { CHUNK = 4096, MAX_THREADS = 64 };
 static double inv_ulp(double w)
 {
     int e;
-    double m = frexp(fabs(w), &e); /* |w| = m 2^e, m in [0.5, 1) */
-    (void)m;
+    (void)frexp(fabs(w), &e); /* |w| = m 2^e, m in [0.5, 1) */
     e -= 1; /* |w| in [2^e, 2^(e+1)) */
     if (w == 0.0 || e < -126)
         return 0x1p149;
@@ -53,14 +51,16 @@ typedef struct job {
     const float *n;
     size_t n_count, chunks_per_n, total;
     uint64_t stride, values; /* values an n: every stride-th float, and 1 */
-    atomic_size_t next, done;
     pthread_mutex_t lock;
-    worst best;
-    size_t best_n;
+    worst best; /* of the chunks done */
+    size_t best_n; /* its n's index; SIZE_MAX: none yet */
 } job;
 
-static void run_chunk(job *j, size_t k, worst *w, size_t *wn)
+/* Chunk k: CHUNK floats at one n, the worst of them kept if it beats the
+ * worst so far. */
+static void run_chunk(size_t k, void *ctx)
 {
+    job *j = ctx;
     size_t ni = k / j->chunks_per_n, chunk = k % j->chunks_per_n;
     float n = j->n[ni];
     /* value v is the float of bits v * stride, the last one 1 itself */
@@ -80,48 +80,24 @@ static void run_chunk(job *j, size_t k, worst *w, size_t *wn)
     const glint_model *m = j->desc->model;
     m->batch(m, c, n, got, count);
     glint_model_batch_f64(m, cd, (double)n, want, count);
+    worst w = {-1.0, 0, 0, 0, 0, 0};
     for (size_t i = 0; i < count; i++) {
         worst here = {0, c[i], n, got[i], want[i], 0};
-        if (!isfinite(got[i]) || !isfinite(want[i])) {
+        if (!isfinite(got[i]) || !isfinite(want[i]))
             here.bad = 1;
-        } else {
-            double e = fabs((double)got[i] - want[i]) * inv_ulp(want[i]);
-            here.ulp = e;
-        }
-        if (beats(&here, ni, w, *wn)) {
-            *w = here;
-            *wn = ni;
-        }
+        else
+            here.ulp = fabs((double)got[i] - want[i]) * inv_ulp(want[i]);
+        if (beats(&here, ni, &w, ni))
+            w = here;
         if (here.bad)
             break; /* the first in this chunk is enough */
     }
-}
-
-static void run_items(job *j, int report)
-{
-    worst w = {-1.0, 0, 0, 0, 0, 0};
-    size_t wn = SIZE_MAX;
-    for (;;) {
-        size_t k = atomic_fetch_add(&j->next, 1);
-        if (k >= j->total)
-            break;
-        run_chunk(j, k, &w, &wn);
-        size_t done = atomic_fetch_add(&j->done, 1) + 1;
-        if (report && j->desc->progress)
-            j->desc->progress(done, j->total, j->desc->progress_ctx);
-    }
     pthread_mutex_lock(&j->lock);
-    if (wn != SIZE_MAX && (j->best_n == SIZE_MAX || beats(&w, wn, &j->best, j->best_n))) {
+    if (j->best_n == SIZE_MAX || beats(&w, ni, &j->best, j->best_n)) {
         j->best = w;
-        j->best_n = wn;
+        j->best_n = ni;
     }
     pthread_mutex_unlock(&j->lock);
-}
-
-static void *worker(void *arg)
-{
-    run_items(arg, 0);
-    return NULL;
 }
 
 glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
@@ -148,23 +124,9 @@ glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
     j.chunks_per_n = (size_t)((j.values + CHUNK - 1) / CHUNK);
     j.total = j.chunks_per_n * n_count;
     j.best_n = SIZE_MAX;
-    atomic_init(&j.next, 0);
-    atomic_init(&j.done, 0);
     pthread_mutex_init(&j.lock, NULL);
-    unsigned threads = desc->threads;
-    if (threads == 0) {
-        long online = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = online > 0 ? (unsigned)online : 1u;
-    }
-    threads = threads > MAX_THREADS ? MAX_THREADS : threads;
-    pthread_t tid[MAX_THREADS];
-    unsigned started = 0;
-    for (unsigned t = 1; t < threads; t++)
-        if (pthread_create(&tid[started], NULL, worker, &j) == 0)
-            started++;
-    run_items(&j, 1);
-    for (unsigned t = 0; t < started; t++)
-        pthread_join(tid[t], NULL);
+    glint__parallel_for(j.total, desc->threads, run_chunk, &j, desc->progress,
+                        desc->progress_ctx);
     pthread_mutex_destroy(&j.lock);
     if (desc->progress)
         desc->progress(j.total, j.total, desc->progress_ctx);

@@ -12,12 +12,12 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
 #include "../common/error.h"
+#include "../common/parallel.h"
 #include "glint/analysis.h"
 #include "render.h"
 
@@ -1222,12 +1222,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         return glint__fail(err, GLINT_ERR_INVALID, "no renderer or no frame");
     if (!desc)
         return glint__fail(err, GLINT_ERR_INVALID, "no render description");
-    unsigned threads = desc->threads;
-    if (!threads) {
-        long online = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = online > 0 ? (unsigned)online : 1u;
-    }
-    threads = threads > MAX_THREADS ? MAX_THREADS : threads;
+    unsigned threads = glint__thread_count(desc->threads, MAX_THREADS);
     scene *s = &rd->s;
     glint_result r = setup(s, desc, threads, err);
     if (r == GLINT_OK)
