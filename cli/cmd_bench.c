@@ -99,22 +99,6 @@ static int print_render_table(const cli_command *cmd, const glint_bench_render *
     return status;
 }
 
-/* A model's rows in the order of the list: exact, then fast. */
-static int row_order(const glint_bench_lobe *a, const glint_bench_lobe *b,
-                     const glint_model *const *models, size_t count)
-{
-    size_t ia = 0, ib = 0;
-    for (size_t i = 0; i < count; i++) {
-        if (models[i] == a->model)
-            ia = i;
-        if (models[i] == b->model)
-            ib = i;
-    }
-    if (ia != ib)
-        return ia < ib ? -1 : 1;
-    return (int)a->variant - (int)b->variant;
-}
-
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
 
 static int run(const cli_command *cmd, int argc, char **argv)
@@ -166,13 +150,15 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
-    /* the table's rows are timed anyway: -m adds the others */
+    /* the table's rows but the families are timed anyway: -m adds the
+     * others (a family, a copy with --param, a formula) */
     const glint_model *extra[CLI_MAX_MODELS];
     size_t extra_count = 0;
-    for (size_t i = 0; i < models->count; i++)
-        if (!glint_model_find(models->list[i]->name) || models->list[i]->flags & GLINT_MODEL_FAMILY ||
-            models->list[i] != glint_model_find(models->list[i]->name))
-            extra[extra_count++] = models->list[i];
+    for (size_t i = 0; i < models->count; i++) {
+        const glint_model *model = models->list[i];
+        if (model != glint_model_find(model->name) || (model->flags & GLINT_MODEL_FAMILY))
+            extra[extra_count++] = model;
+    }
     desc.extra_models = extra;
     desc.extra_model_count = extra_count;
     glint_bench_render render[GLINT_BENCH_RENDER_SCENES];
@@ -203,8 +189,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return CLI_EXIT_OK;
     }
     glint_bench_peers peers[2];
-    const glint_model *list[CLI_MAX_MODELS + 64];
-    size_t model_count = glint_bench_models(&desc, list, sizeof list / sizeof list[0]);
+    size_t model_count = glint_bench_models(&desc, NULL, 0);
     size_t rows = glint_bench_lobe_rows(&desc);
     glint_bench_lobe *lobe = malloc(rows * sizeof *lobe);
     glint_bench_latency *latency = malloc((model_count + 1) * sizeof *latency);
@@ -224,15 +209,6 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         status = cli_fail(cmd, "out of memory for the benchmark's arrays");
         goto done;
     }
-    /* rows per array in list order, each model's exact form then its fast one */
-    for (size_t i = 1; i < rows; i++)
-        for (size_t k = i; k > 0 && lobe[k - 1].array == lobe[k].array &&
-                           row_order(&lobe[k - 1], &lobe[k], list, model_count) > 0;
-             k--) {
-            glint_bench_lobe t = lobe[k - 1];
-            lobe[k - 1] = lobe[k];
-            lobe[k] = t;
-        }
     char machine[256];
     glint_bench_machine(machine, sizeof machine);
     const char *array_name[2] = {"l1", "mem"};

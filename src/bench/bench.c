@@ -143,8 +143,6 @@ void glint_bench_machine(char *buf, size_t size)
              glint_simd_name(glint_simd_best()));
 }
 
-enum { MAX_BENCH_MODELS = 64 };
-
 size_t glint_bench_models(const glint_bench_desc *desc, const glint_model **out, size_t cap)
 {
     size_t count = 0;
@@ -161,14 +159,14 @@ size_t glint_bench_models(const glint_bench_desc *desc, const glint_model **out,
             out[count] = desc->extra_models[i];
         count++;
     }
-    return count;
+    return count < GLINT_BENCH_MAX_MODELS ? count : GLINT_BENCH_MAX_MODELS;
 }
 
 size_t glint_bench_lobe_rows(const glint_bench_desc *desc)
 {
-    const glint_model *models[MAX_BENCH_MODELS];
-    size_t count = glint_bench_models(desc, models, MAX_BENCH_MODELS), rows = 0;
-    for (size_t i = 0; i < count && i < MAX_BENCH_MODELS; i++)
+    const glint_model *models[GLINT_BENCH_MAX_MODELS];
+    size_t count = glint_bench_models(desc, models, GLINT_BENCH_MAX_MODELS), rows = 0;
+    for (size_t i = 0; i < count; i++)
         rows += glint_model_has_kernels(models[i]) ? 2 : 1;
     return 2 * rows;
 }
@@ -188,10 +186,8 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
 {
     float n = desc->n > 0 ? desc->n : 50.0f;
     size_t sizes[2] = {4096, desc->quick ? (size_t)4 << 20 : (size_t)64 << 20};
-    const glint_model *models[MAX_BENCH_MODELS];
-    size_t model_count = glint_bench_models(desc, models, MAX_BENCH_MODELS);
-    if (model_count > MAX_BENCH_MODELS)
-        model_count = MAX_BENCH_MODELS;
+    const glint_model *models[GLINT_BENCH_MAX_MODELS];
+    size_t model_count = glint_bench_models(desc, models, GLINT_BENCH_MAX_MODELS);
     size_t rows = glint_bench_lobe_rows(desc);
     size_t total = 2 * 4 + rows + model_count + 1, done = 0;
     float *in = malloc(sizes[1] * sizeof *in), *out = malloc(sizes[1] * sizeof *out);
@@ -234,8 +230,8 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
         p->clamp_geval = 1e-9 * (double)j.count / median_pass(&j, clamp, NULL, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
-        for (int variant = 0; variant < 2; variant++)
-            for (size_t i = 0; i < model_count; i++) {
+        for (size_t i = 0; i < model_count; i++)
+            for (int variant = 0; variant < 2; variant++) {
                 const glint_model *m = models[i];
                 if (variant == GLINT_BENCH_FAST && !glint_model_has_kernels(m))
                     continue;

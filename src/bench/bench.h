@@ -52,8 +52,10 @@ typedef struct glint_bench_desc {
     void *progress_ctx;
 } glint_bench_desc;
 
-/* The lobe part's models, in order (at most `cap` written); returns how
- * many there are. */
+/* The lobe part's models, in order (at most `cap` written; out may be
+ * NULL with cap 0); returns how many there are, at most
+ * GLINT_BENCH_MAX_MODELS (the others are not timed). */
+#define GLINT_BENCH_MAX_MODELS 128
 size_t glint_bench_models(const glint_bench_desc *desc, const glint_model **out, size_t cap);
 /* Rows of lobe[]: per array, per model its exact form, then its fast one
  * if it has fast kernels. */
