@@ -23,21 +23,6 @@ static const cli_option options[] = {
     {0},
 };
 
-/* "k = 0.5, a = n / m" */
-static void param_text(const glint_model *m, char *buf, size_t size)
-{
-    size_t used = 0;
-    buf[0] = '\0';
-    for (size_t i = 0; i < m->param_count && used < size; i++) {
-        int w = m->params[i].expr
-                    ? snprintf(buf + used, size - used, "%s%s = %s", i ? ", " : "",
-                               m->params[i].name, m->params[i].expr)
-                    : snprintf(buf + used, size - used, "%s%s = %.9g", i ? ", " : "",
-                               m->params[i].name, m->params[i].value);
-        used += w > 0 ? (size_t)w : 0;
-    }
-}
-
 /* reference, kernel (hand-written SIMD kernels), formula (compiled from
  * its formula), family (a formula row with parameters, for fitting) */
 static const char *kind_of(const glint_model *m)
@@ -62,7 +47,7 @@ static int fill_models(cli_table *t, const glint_model *const *list, size_t coun
     for (size_t i = 0; i < count; i++) {
         const glint_model *m = list[i];
         char params[512];
-        param_text(m, params, sizeof params);
+        cli_model_params_text(m, params, sizeof params);
         bad |= cli_table_cell(t, "%s", m->name);
         bad |= cli_table_cell(t, "%s", kind_of(m));
         bad |= cli_table_cell(t, "%s", m->formula);

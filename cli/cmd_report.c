@@ -40,6 +40,8 @@ static const struct {
 };
 #define FIT_FAMILY_COUNT (sizeof fit_families / sizeof fit_families[0])
 #define MAX_FITS (FIT_FAMILY_COUNT + CLI_MAX_MODELS)
+/* the approximations: the table's rows (fewer than 32) and -m's */
+#define MAX_MODELS (32 + CLI_MAX_MODELS)
 
 /* One sentence per figure, in the page's order; the paper's four first. */
 static const struct {
@@ -69,12 +71,14 @@ typedef struct report {
     const char *dir;
     int step, steps;
     int progress; /* stderr is a terminal */
-    /* the default exponents, the approximations (the table's, then the
-     * added ones), their metrics, the reference's */
+    /* the default exponents; the reference, then the approximations (the
+     * table's, then the added ones that are not the table's), their
+     * metrics, the reference's */
     const double *n;
     size_t n_count;
-    const glint_model *models[CLI_MAX_MODELS + 32];
-    size_t model_count;
+    const glint_model *all[1 + MAX_MODELS];
+    const glint_model **models; /* all + 1 */
+    size_t model_count, table_count;
     const glint_model *added[CLI_MAX_MODELS]; /* -m's */
     size_t added_count;
     glint_metrics *metrics;   /* model_count * n_count */
@@ -145,16 +149,19 @@ static int make_folder(const cli_command *cmd, const char *path)
 static int compute(report *r)
 {
     r->n_count = glint_default_exponents(&r->n);
-    for (size_t i = 0; i < glint_model_count(); i++) {
+    r->all[0] = glint_model_reference();
+    r->models = r->all + 1;
+    for (size_t i = 0; i < glint_model_count() && r->model_count < MAX_MODELS; i++) {
         const glint_model *m = glint_model_at(i);
         if (m != glint_model_reference() && !(m->flags & GLINT_MODEL_FAMILY))
             r->models[r->model_count++] = m;
     }
+    r->table_count = r->model_count;
     for (size_t i = 0; i < r->added_count; i++) {
         int seen = 0;
         for (size_t k = 0; k < r->model_count; k++)
             seen |= strcmp(r->models[k]->name, r->added[i]->name) == 0;
-        if (!seen)
+        if (!seen && r->model_count < MAX_MODELS)
             r->models[r->model_count++] = r->added[i];
     }
     glint_error err;
@@ -175,10 +182,9 @@ static int compute(report *r)
     r->fits = malloc(r->fit_count * r->n_count * sizeof *r->fits);
     if (!r->metrics || !r->reference || !r->fits)
         return cli_fail(r->cmd, "out of memory");
-    const glint_model *ref_model = glint_model_reference();
     glint_sweep_desc desc = {.models = r->models, .model_count = r->model_count,
                              .n = r->n, .n_count = r->n_count};
-    glint_sweep_desc ref = {.models = &ref_model, .model_count = 1, .n = r->n,
+    glint_sweep_desc ref = {.models = r->all, .model_count = 1, .n = r->n,
                             .n_count = r->n_count};
     progress(r, "metrics of every model at the default exponents");
     if (glint_sweep(&desc, r->metrics, &err) != GLINT_OK ||
@@ -321,7 +327,7 @@ static int write_figures(report *r)
                     for (size_t i = 0; i < fig->default_model_count; i++)
                         shown[count++] = glint_model_find(fig->default_models[i]);
                 else
-                    for (size_t i = 0; i < r->model_count && i < r->model_count - r->added_count;
+                    for (size_t i = 0; i < r->table_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
                          i++)
                         shown[count++] = r->models[i];
                 for (size_t i = 0; i < r->added_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
@@ -346,11 +352,8 @@ static int write_figures(report *r)
 static int write_renders(report *r)
 {
     /* the reference first, then every model of the tables */
-    const glint_model *models[CLI_MAX_MODELS + 33];
-    size_t count = 0;
-    models[count++] = glint_model_reference();
-    for (size_t i = 0; i < r->model_count; i++)
-        models[count++] = r->models[i];
+    const glint_model *const *models = r->all;
+    size_t count = 1 + r->model_count;
     for (int s = 0; s < 2; s++)
         for (int k = 0; k < 3; k++) {
             char name[64], csv[64];
@@ -374,7 +377,7 @@ static int write_renders(report *r)
                 d.fov_deg = 20;
             }
             cli_table *t = &r->renders[r->render_count];
-            glint_image_diff diffs[CLI_MAX_MODELS + 33];
+            glint_image_diff diffs[1 + MAX_MODELS];
             int status = cli_compare(r->cmd, d, render_scenes[s], models, count, path,
                                      CLI_FORMAT_HTML, t, diffs);
             cli_table csv_table;
@@ -630,22 +633,17 @@ static int write_index(report *r)
             GLINT_VERSION_STRING);
 
     fputs("<p>Models:</p>\n<ul>\n", to);
-    const glint_model *listed[CLI_MAX_MODELS + 33];
-    size_t listed_count = 0;
-    listed[listed_count++] = glint_model_reference();
-    for (size_t i = 0; i < r->model_count; i++)
-        listed[listed_count++] = r->models[i];
-    for (size_t i = 0; i < listed_count; i++) {
-        const glint_model *m = listed[i];
+    for (size_t i = 0; i < 1 + r->model_count; i++) {
+        const glint_model *m = r->all[i];
         fputs("<li><code>", to);
         cli_html_text(m->name, to);
         fputs("</code>: <code>", to);
         cli_html_text(m->formula, to);
-        for (size_t k = 0; k < m->param_count; k++) {
-            char value[64];
-            snprintf(value, sizeof value, "%.9g", m->params[k].value);
-            fprintf(to, "%s%s = ", k ? ", " : " ; ", m->params[k].name);
-            cli_html_text(m->params[k].expr ? m->params[k].expr : value, to);
+        if (m->param_count) {
+            char params[512];
+            cli_model_params_text(m, params, sizeof params);
+            fputs(" ; ", to);
+            cli_html_text(params, to);
         }
         fputs("</code>; ", to);
         cli_html_text(*m->origin ? m->origin : "added with -m", to);
