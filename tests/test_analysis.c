@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include "glint/analysis.h"
+#include "testutil.h"
 
 #define PI_L 3.141592653589793238462643383279502884L
 #define PI_D 3.14159265358979323846
@@ -432,17 +433,6 @@ static void exponent_ranges(void **state)
 
 /* ---- models that are not finite ---- */
 
-static glint_model *parse(const char *spec)
-{
-    glint_model *m;
-    glint_error err;
-    if (glint_model_parse(spec, &m, &err) != GLINT_OK) {
-        print_error("%s\n", err.message);
-        fail();
-    }
-    return m;
-}
-
 static void a_lobe_that_is_not_finite_is_refused_with_where(void **state)
 {
     (void)state;
@@ -452,7 +442,7 @@ static void a_lobe_that_is_not_finite_is_refused_with_where(void **state)
         double c;
     } bad[] = {{"c / (n (1 - c))", 1.0}, {"(c - 0.5) / (c - 0.5)", 0.5}, {"c / c", 0.0}};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        glint_model *m = parse(bad[i].spec);
+        glint_model *m = test_model_parse(bad[i].spec);
         glint_metrics out;
         glint_error err;
         assert_int_equal(glint_metrics_compute(m, 10, &out, &err), GLINT_ERR_NOT_FINITE);
@@ -479,7 +469,7 @@ static void a_lobe_that_is_not_finite_is_refused_with_where(void **state)
 static void a_typed_formula_measures_as_its_row(void **state)
 {
     (void)state;
-    glint_model *typed = parse("mine = c / (0.5 n (1 - c^2) + n - n c + c)");
+    glint_model *typed = test_model_parse("mine = c / (0.5 n (1 - c^2) + n - n c + c)");
     const glint_model *row = glint_model_find("schlick-mod");
     const glint_model *family = glint_model_find("schlick-mod-k");
     for (double n = 1; n <= 1000; n *= 10) {
@@ -535,7 +525,7 @@ static void fit_is_a_local_minimum(void **state)
                                     GLINT_METRIC_ATT_MAX_ABS};
     const double ns[] = {10, 100};
     for (size_t f = 0; f < sizeof models / sizeof models[0]; f++) {
-        glint_model *m = parse(models[f]);
+        glint_model *m = test_model_parse(models[f]);
         const char *p = m->params[0].name;
         for (size_t k = 0; k < sizeof metrics / sizeof metrics[0]; k++)
             for (size_t j = 0; j < 2; j++) {
@@ -561,7 +551,7 @@ static void fit_is_a_local_minimum(void **state)
 static void fit_finds_a_distant_optimum(void **state)
 {
     (void)state;
-    glint_model *m = parse("scaled:schlick");
+    glint_model *m = test_model_parse("scaled:schlick");
     glint_fit_result r = fit1(m, 50, GLINT_METRIC_MAX_ABS);
     double best = INFINITY;
     for (double s = 0.5; s <= 4.0; s += 0.02) {
@@ -629,7 +619,7 @@ static void fit_shape_metric_matches_reference(void **state)
     (void)state;
     /* sg(c; s n) has half width where s n (1 - c) = ln 2, cos^n where
      * c = 0.5^(1/n). */
-    glint_model *m = parse("scaled:sg");
+    glint_model *m = test_model_parse("scaled:sg");
     const double ns[] = {1, 10, 1000};
     for (size_t j = 0; j < 3; j++) {
         double n = ns[j];
@@ -669,7 +659,7 @@ static void fit_reports_no_minimum(void **state)
 static void fit_of_a_typed_family_equals_the_rows(void **state)
 {
     (void)state;
-    glint_model *typed = parse("kmod = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5");
+    glint_model *typed = test_model_parse("kmod = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5");
     glint_fit_result a = fit1(typed, 100, GLINT_METRIC_MAX_ABS);
     glint_fit_result b = fit1(glint_model_find("schlick-mod-k"), 100, GLINT_METRIC_MAX_ABS);
     check_near("k", a.param[0], b.param[0], 1e-6, 0.0);
@@ -687,7 +677,7 @@ static void fit_of_two_parameters_finds_the_known_optimum(void **state)
         print_message("SKIPPED: this build has no NLopt\n");
         fail(); /* the tests are built with NLopt: scripts/deps.sh installs it */
     }
-    glint_model *m = parse("c^(p n + q) ; p = 1.3, q = 0.5");
+    glint_model *m = test_model_parse("c^(p n + q) ; p = 1.3, q = 0.5");
     glint_fit_desc d = {.model = m, .n = 40, .metric = GLINT_METRIC_MAX_ABS};
     glint_fit_result r;
     glint_error err;
@@ -707,7 +697,7 @@ static void fit_of_two_parameters_finds_the_known_optimum(void **state)
 static void fit_of_two_parameters_beats_a_grid(void **state)
 {
     (void)state;
-    glint_model *m = parse("exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775");
+    glint_model *m = test_model_parse("exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775");
     glint_fit_desc d = {.model = m, .n = 50, .metric = GLINT_METRIC_RMS};
     glint_fit_result r;
     assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);

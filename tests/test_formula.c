@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "glint/glint.h"
+#include "testutil.h"
 
 #define PI_D 3.14159265358979323846
 #define E_D 2.71828182845904523536
@@ -196,19 +197,10 @@ static void errors_name_the_place(void **state)
 
 /* ---- models written as formulas ---- */
 
-static glint_model *parse(const char *spec)
-{
-    glint_model *m;
-    glint_error err;
-    if (glint_model_parse(spec, &m, &err) != GLINT_OK)
-        fail_msg("%s", err.message);
-    return m;
-}
-
 static void specs_make_models(void **state)
 {
     (void)state;
-    glint_model *m = parse("c / (n - n c + c)");
+    glint_model *m = test_model_parse("c / (n - n c + c)");
     assert_string_equal(m->name, "c / (n - n c + c)"); /* unnamed: its text */
     assert_string_equal(m->formula, "c / (n - n c + c)");
     assert_int_equal(m->id, GLINT_MODEL_NONE);
@@ -219,12 +211,12 @@ static void specs_make_models(void **state)
     assert_memory_equal(&m->ops, &s->ops, sizeof m->ops);
     glint_model_free(m);
 
-    m = parse("  mine = c^n  ");
+    m = test_model_parse("  mine = c^n  ");
     assert_string_equal(m->name, "mine");
     assert_string_equal(m->formula, "c^n");
     glint_model_free(m);
 
-    m = parse("kmod = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5");
+    m = test_model_parse("kmod = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5");
     assert_string_equal(m->name, "kmod");
     assert_int_equal(m->param_count, 1);
     assert_string_equal(m->params[0].name, "k");
@@ -235,7 +227,7 @@ static void specs_make_models(void **state)
     glint_model_free(m);
 
     /* definitions in n and the parameters before, separated by , or ; */
-    m = parse("max(0, 1 - a (1 - c))^m ; m = 4; a = n / m");
+    m = test_model_parse("max(0, 1 - a (1 - c))^m ; m = 4; a = n / m");
     assert_int_equal(m->param_count, 2);
     assert_string_equal(m->params[1].expr, "n / m");
     double v[2];
@@ -247,7 +239,7 @@ static void specs_make_models(void **state)
     glint_model_free(m);
 
     /* a parameter's value, negative, or a number's expression */
-    m = parse("c^(n + d) ; d = -(2 ^ 2) / 8");
+    m = test_model_parse("c^(n + d) ; d = -(2 ^ 2) / 8");
     assert_true(m->params[0].value == -0.5 && !m->params[0].expr);
     glint_model_free(m);
 }
@@ -332,14 +324,14 @@ static void spec_errors_name_the_place(void **state)
 static void rows_and_scaled_by_name(void **state)
 {
     (void)state;
-    glint_model *m = parse("schlick");
+    glint_model *m = test_model_parse("schlick");
     const glint_model *row = glint_model_find("schlick");
     assert_string_equal(m->name, "schlick");
     assert_int_equal(m->id, GLINT_MODEL_SCHLICK);
     assert_false(m->flags & GLINT_MODEL_TABLE);
     assert_true(m->f64(m, 0.7, 9) == row->f64(row, 0.7, 9));
     glint_model_free(m);
-    m = parse("scaled:schlick");
+    m = test_model_parse("scaled:schlick");
     assert_string_equal(m->name, "scaled:schlick");
     assert_string_equal(m->formula, "schlick(c; s n)");
     assert_int_equal(m->param_count, 1);
@@ -360,7 +352,7 @@ static void rows_and_scaled_by_name(void **state)
 static void copies_and_parameters(void **state)
 {
     (void)state;
-    glint_model *m = parse("pw = c^(k n) ; k = 2");
+    glint_model *m = test_model_parse("pw = c^(k n) ; k = 2");
     glint_model *copy;
     assert_int_equal(glint_model_copy(m, &copy, NULL), GLINT_OK);
     assert_int_equal(glint_model_set_param(copy, "k", 3, NULL), GLINT_OK);
@@ -391,7 +383,7 @@ static void copies_and_parameters(void **state)
 static void formulas_keep_the_domain_rules(void **state)
 {
     (void)state;
-    glint_model *m = parse("2 - c"); /* 2 at c = 0, 1 at c = 1 */
+    glint_model *m = test_model_parse("2 - c"); /* 2 at c = 0, 1 at c = 1 */
     float in[] = {-0.5f, 1.5f, NAN, -0.0f, 0.0f, 1.0f}, out[6];
     const double want[] = {0, 1, NAN, 2, 2, 1};
     m->batch(m, in, 3.0f, out, 6);
@@ -403,7 +395,7 @@ static void formulas_keep_the_domain_rules(void **state)
             assert_true(d == want[i] && f == (float)want[i] && out[i] == (float)want[i]);
     }
     glint_model_free(m);
-    m = parse("c - 0.5"); /* negative where the formula says so: it is the formula's */
+    m = test_model_parse("c - 0.5"); /* negative where the formula says so: it is the formula's */
     assert_true(m->f64(m, 0.25, 1) == -0.25);
     assert_true(m->f64(m, -0.0, 1) == -0.5);
     glint_model_free(m);

@@ -14,6 +14,7 @@
 #include <cmocka.h>
 
 #include "shader.h"
+#include "testutil.h"
 
 static char *emit(const glint_model *m, glint_shader_lang lang, int full)
 {
@@ -22,15 +23,6 @@ static char *emit(const glint_model *m, glint_shader_lang lang, int full)
     if (glint_shader_emit(m, lang, full, &src, &err) != GLINT_OK)
         fail_msg("%s: %s", m->name, err.message);
     return src;
-}
-
-static glint_model *parse(const char *spec)
-{
-    glint_model *m;
-    glint_error err;
-    if (glint_model_parse(spec, &m, &err) != GLINT_OK)
-        fail_msg("%s", err.message);
-    return m;
 }
 
 static void check_function(const glint_model *m, const char *src)
@@ -95,7 +87,7 @@ static void whole_powers_are_products(void **state)
     assert_non_null(strstr(src, "float glint_t2 = glint_t1 * glint_t1;"));
     assert_non_null(strstr(src, "return glint_t2;"));
     free(src);
-    glint_model *m = parse("cube = (c - 0.5)^3 + 0.125");
+    glint_model *m = test_model_parse("cube = (c - 0.5)^3 + 0.125");
     src = emit(m, GLINT_SHADER_GLSL, 0);
     assert_non_null(strstr(src, "return ((glint_t0 * glint_t1) + 0.125);"));
     free(src);
@@ -105,7 +97,7 @@ static void whole_powers_are_products(void **state)
 static void formulas_emit_comparisons_selects_and_functions(void **state)
 {
     (void)state;
-    glint_model *m = parse("mine = c < 0.5 ? sqrt(c) : (c > 0.9) * exp2(-n (1 - c))");
+    glint_model *m = test_model_parse("mine = c < 0.5 ? sqrt(c) : (c > 0.9) * exp2(-n (1 - c))");
     char *src = emit(m, GLINT_SHADER_GLSL, 0);
     check_function(m, src);
     assert_non_null(strstr(src, "float glint_mine(float c, float n)"));
@@ -119,7 +111,7 @@ static void formulas_emit_comparisons_selects_and_functions(void **state)
 static void parameter_names_are_safe_in_both_languages(void **state)
 {
     (void)state;
-    glint_model *m = parse("c^(float + in + k2) ; float = 1, in = 2, k2 = n");
+    glint_model *m = test_model_parse("c^(float + in + k2) ; float = 1, in = 2, k2 = n");
     char *src = emit(m, GLINT_SHADER_GLSL, 0);
     assert_non_null(strstr(src, "const float p0 = 1.0;"));
     assert_non_null(strstr(src, "const float p1 = 2.0;"));
@@ -135,11 +127,11 @@ static void function_names(void **state)
     char name[72];
     glint_shader_function_name(glint_model_find("schlick-mod"), name, sizeof name);
     assert_string_equal(name, "glint_schlick_mod");
-    glint_model *m = parse("c / (n - n c + c)"); /* unnamed */
+    glint_model *m = test_model_parse("c / (n - n c + c)"); /* unnamed */
     glint_shader_function_name(m, name, sizeof name);
     assert_string_equal(name, "glint_lobe");
     glint_model_free(m);
-    m = parse("a--b..x_ = c");
+    m = test_model_parse("a--b..x_ = c");
     glint_shader_function_name(m, name, sizeof name);
     assert_string_equal(name, "glint_a_b_x");
     glint_model_free(m);
@@ -149,7 +141,7 @@ static void function_names(void **state)
 static void scaled_models_call_their_base(void **state)
 {
     (void)state;
-    glint_model *m = parse("scaled:schlick");
+    glint_model *m = test_model_parse("scaled:schlick");
     assert_int_equal(glint_model_set_param(m, "s", 2.5, NULL), GLINT_OK);
     char *src = emit(m, GLINT_SHADER_HLSL, 0);
     assert_non_null(strstr(src, "float glint_schlick(float c, float n)"));
@@ -162,7 +154,7 @@ static void scaled_models_call_their_base(void **state)
 static void full_programs_call_the_function(void **state)
 {
     (void)state;
-    glint_model *m = parse("mine = c / (n - n c + c)");
+    glint_model *m = test_model_parse("mine = c / (n - n c + c)");
     char *glsl = emit(m, GLINT_SHADER_GLSL, 1), *hlsl = emit(m, GLINT_SHADER_HLSL, 1);
     assert_non_null(strstr(glsl, "// ---- fragment ----"));
     assert_non_null(strstr(glsl, "float s = glint_mine(c, exponent);"));

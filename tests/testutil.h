@@ -1,13 +1,17 @@
 /* Helpers shared by the tests: ULP distances computed independently of the
- * library, and the list of exponents the documented bounds cover. */
+ * library, the list of exponents the documented bounds cover, and models
+ * from text that must parse. */
 #ifndef GLINT_TESTUTIL_H
 #define GLINT_TESTUTIL_H
 
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "glint/lobe.h"
 
 /* The exponents GLINT_LOBE_ULP_TABLE was measured at. */
 static const float test_ulp_exponents[] = {1, 2, 5, 10, 50, 100, 1000};
@@ -68,6 +72,19 @@ static inline unsigned test_stride(const char *var)
     const char *s = getenv(var);
     long k = s ? strtol(s, NULL, 10) : 1;
     return k >= 1 ? (unsigned)k : 1u;
+}
+
+/* A model from spec that must parse (the caller frees it): a test whose
+ * own model does not parse stops there, with the message. */
+static inline glint_model *test_model_parse(const char *spec)
+{
+    glint_model *m = NULL;
+    glint_error err;
+    if (glint_model_parse(spec, &m, &err) != GLINT_OK) {
+        fprintf(stderr, "'%s': %s\n", spec, err.message);
+        abort();
+    }
+    return m;
 }
 
 #endif
