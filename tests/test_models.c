@@ -191,10 +191,10 @@ static void f32_matches_the_published_formula(void **state)
                 float got = m->f32(m, c, n);
                 if (m->ulp) { /* within the documented bound */
                     double e = test_ulp_error(got, want);
-                    if (!(e <= m->ulp->max_ulp + 1e-3))
+                    if (!(e <= m->ulp->bound))
                         fail_msg("%s f32(c=%.9g, n=%g) = %.9g, formula %.17g: %.3f ULP > %.3f",
                                  m->name, (double)c, (double)n, (double)got, want, e,
-                                 m->ulp->max_ulp);
+                                 m->ulp->bound);
                 } else if (!(isnan(want) ? isnan(got)
                                          : fabs((double)got - want) <= 2e-5 * fabs(want) + 2e-7)) {
                     fail_msg("%s f32(c=%.9g, n=%g) = %.9g, formula %.17g", m->name, (double)c,
@@ -512,6 +512,13 @@ static void documented_worst_inputs_reproduce(void **state)
         assert_true(documented_n);
         float got = m->f32(m, u->worst_cos, u->worst_n);
         double want = m->f64(m, (double)u->worst_cos, (double)u->worst_n);
+#if !defined(__GLIBC__)
+        /* measured with glibc's powf, expf and acosf: elsewhere only the bound holds */
+        if (m->id == GLINT_MODEL_PHONG || !glint_model_has_kernels(m)) {
+            assert_true(test_ulp_error(got, want) <= u->bound);
+            continue;
+        }
+#endif
         if (got != u->got || want != u->want)
             fail_msg("%s at c=%.9g n=%g: f32 %.9g (documented %.9g), f64 %.17g (documented "
                      "%.17g)",

@@ -3,7 +3,8 @@
  * every row of the table with a stated error (or the one named), against
  * the model's f64 form.
  *
- *   test_ulp N [MODEL]     assert the documented bound (GLINT_LOBE_ULP_TABLE)
+ *   test_ulp N [MODEL]     assert the stated bound (GLINT_LOBE_ULP_TABLE's last
+ *                          column), printing the measured maximum beside it
  *   test_ulp --print [MODEL]  measure every model (or one) at every documented
  *                          n and print the rows of the table
  *
@@ -16,7 +17,13 @@
  * form is the C library's powf and costs five powf calls per input here (CI
  * checks every 16th float of it), GLINT_TEST_FORMULA_STRIDE=K only for the
  * formula rows, whose forms are compiled formulas with the C library's
- * exp and acos per element (CI checks every 64th float of them). Each line on stdout says what was checked. */
+ * exp and acos per element (CI checks every 64th float of them). Each line on stdout says what was checked.
+ *
+ * The bounds must keep the test able to fail: each is checked to lie at or
+ * above the maximum measured on the reference machine and below twice it,
+ * so that a form twice as wrong as measured fails. Rows whose f32 form calls
+ * the C library (phong, the formula rows) are held to that only under glibc,
+ * whose documented accuracy their bounds were set from. */
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -103,6 +110,24 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
     }
 }
 
+/* A stated bound covers the documented measurement and is less than twice
+ * it (see the top). */
+static int bound_is_tight(const glint_model *m)
+{
+    const glint_ulp_error *u = m->ulp;
+    /* the forms that call the C library, held to it under glibc only */
+    int exempt = m->id == GLINT_MODEL_PHONG || !glint_model_has_kernels(m);
+#if defined(__GLIBC__)
+    exempt = 0;
+#endif
+    if (u->bound >= u->max_ulp && (exempt || u->bound < 2.0 * u->max_ulp))
+        return 1;
+    printf("%-12s FAIL: stated bound %.4f ULP against %.4f measured: it must cover the "
+           "measurement and stay below twice it\n",
+           m->name, u->bound, u->max_ulp);
+    return 0;
+}
+
 static int print_table(unsigned stride, const char *only)
 {
     printf("/* measured with stride %u */\n", stride);
@@ -123,9 +148,9 @@ static int print_table(unsigned stride, const char *only)
             }
         }
         /* rounded up: the bound must hold at the worst input itself */
-        printf("X(\"%s\", %.4f, %.9gf, %.9gf, %.9gf, %.17g)\n", m->name,
-               ceil(worst.max_ulp * 1e4) / 1e4,
-               (double)worst.worst_cos, (double)worst_n, (double)worst.got, worst.want);
+        printf("X(\"%s\", %.4f, %.9gf, %.9gf, %.9gf, %.17g, BOUND) /* stated now: %.4f */\n",
+               m->name, ceil(worst.max_ulp * 1e4) / 1e4, (double)worst.worst_cos,
+               (double)worst_n, (double)worst.got, worst.want, m->ulp ? m->ulp->bound : NAN);
     }
     return 0;
 }
@@ -143,23 +168,32 @@ int main(int argc, char **argv)
     }
     float n = strtof(argv[1], NULL);
     int failed = 0, found = 0;
+#if defined(__GLIBC__)
+    printf("C library: glibc %d.%d (powf, expf, acosf documented within %.0f ulp)\n",
+           __GLIBC__, __GLIBC_MINOR__, GLINT_LIBM_MAX_ULP);
+#else
+    printf("C library: not glibc (powf, expf, acosf assumed within %.0f ULP)\n",
+           GLINT_LIBM_MAX_ULP);
+#endif
     for (size_t r = 0; r < glint_model_count(); r++) {
         const glint_model *m = glint_model_at(r);
         if ((argc == 3 && strcmp(argv[2], m->name) != 0) || !m->ulp)
             continue;
         found = 1;
+        if (!bound_is_tight(m))
+            failed = 1;
         sweep s;
         unsigned k = stride;
         if (m->id == GLINT_MODEL_PHONG && phong_stride > k)
             k = phong_stride;
         if (!glint_model_has_kernels(m) && formula_stride > k)
             k = formula_stride;
-        run_sweep(m, n, k, m->ulp->max_ulp, &s);
+        run_sweep(m, n, k, m->ulp->bound, &s);
         char how[64] = "every float in [0, 1]";
         if (k > 1)
             snprintf(how, sizeof how, "SAMPLED: every %u-th float in [0, 1]", k);
         printf("%-12s n=%-6g %s, %llu inputs, max %.4f ULP (bound %.4f) at c=%.9g: %s\n",
-               m->name, (double)n, how, s.checked, s.max_ulp, m->ulp->max_ulp,
+               m->name, (double)n, how, s.checked, s.max_ulp, m->ulp->bound,
                (double)s.worst_cos, s.failures ? "FAIL" : "ok");
         if (s.failures) {
             printf("  %llu failing checks\n", s.failures);

@@ -67,8 +67,10 @@
  * they give identical bits; one bound covers them all. The bounds assume the
  * default floating-point environment (round to nearest, subnormals kept: a
  * caller that sets flush-to-zero gets 0 where results would be subnormal). Measured over every
- * float c in [0, 1] for n in {1, 2, 5, 10, 50, 100, 1000} (tests/test_ulp.c
- * asserts it; `test_ulp --print` measures it again):
+ * float c in [0, 1] for n in {1, 2, 5, 10, 50, 100, 1000} (`test_ulp --print`
+ * measures it again; tests/test_ulp.c asserts the stated bounds of
+ * GLINT_LOBE_ULP_TABLE, derived from the operations each form performs or,
+ * where no derivation is useful, a stated margin over these figures):
  *
  *   model        max ULP  worst c        worst n  f32 there        f64 there
  *   phong        0.537    0.976028979    1000     2.90209957e-11   2.9020994744581632e-11
@@ -80,7 +82,8 @@
  *   lyon         526254080.000  0.200000018  5    1.26217745e-29   2.4960052079258577e-31
  *   kuijk-blake  15848491.279  0.952234268  100   1.2129588e-14    5.4174908988521161e-15
  *
- * phong's f32 form is the C library's powf; its row is glibc 2.36's. The
+ * phong's f32 form is the C library's powf; its row is glibc 2.36's, and its
+ * bound is what the C library documents (GLINT_LIBM_MAX_ULP). The
  * rational forms lose most where c < 0.5 and 1 - c is rounded, on values
  * far below what an 8-bit image can show; sg carries 1 - c and n (1 - c)
  * exactly and stays near 1 ULP. The formula rows are their formulas in
@@ -170,26 +173,54 @@ typedef enum glint_model_id {
 
 #define GLINT_MODEL_REFERENCE GLINT_MODEL_PHONG
 
-/* model name, max ULP, worst c, worst n, f32 result there, f64 value there.
- * Every float in [0, 1] was measured; the tests sweep the formula rows at
- * every 64th float (their forms call expf, acosf per element): see
- * tests/test_ulp.c. */
+/* The documented maximum error, in ULP, of the C library's powf, expf and
+ * acosf, which phong's f32 form and the formula rows call. glibc's manual
+ * (section "Known Maximum Errors in Math Functions", generated from its
+ * sysdeps/x86_64/fpu/libm-test-ulps) lists 1 ulp for each of them on x86_64;
+ * that figure is used for every glibc. Any other C library gets 4 ULP: a
+ * stated, conservative figure, not a documented one. */
+#if defined(__GLIBC__)
+#define GLINT_LIBM_MAX_ULP 1.0
+#else
+#define GLINT_LIBM_MAX_ULP 4.0
+#endif
+
+/* model name, max ULP, worst c, worst n, f32 result there, f64 value there
+ * (all measured on the reference machine, glibc 2.36), then the stated bound
+ * (what the tests assert; docs/METRICS.md, "Implementation error", derives
+ * each). Every float in [0, 1] was measured; the tests sweep the formula
+ * rows at every 64th float (their forms call expf, acosf per element): see
+ * tests/test_ulp.c. The bounds:
+ *   phong        powf's documented error, plus 0.001 for the f64 reference
+ *   schlick      1 + 3 (three roundings before the division's)
+ *   schlick-mod  1 + 5
+ *   sg           1 + 1.30 (the argument's and the polynomial's rounding)
+ *   schlick2     1 + 8 (n - 1 rounded counts once)
+ *   ue4-mobile   3 |x| for the exp argument x, |x| <= 87.34 where the result
+ *                is normal, plus twice expf's documented error
+ *   lyon         the measured maximum plus 10 %: no C library call, so the
+ *                figure is reproducible; no useful derivation exists (the
+ *                base cancels to 0 at the lobe's end)
+ *   kuijk-blake  the measured maximum plus 25 %, scaled by the C library's
+ *                acosf bound over glibc's: the error is acosf's, magnified
+ *                by the cancellation of acos(c) - b at the lobe's end */
 #define GLINT_LOBE_ULP_TABLE(X)                                                          \
     X("phong", 0.5370, 0.976028979f, 1000.0f, 2.90209957e-11f,                           \
-      2.9020994744581632e-11)                                                            \
+      2.9020994744581632e-11, GLINT_LIBM_MAX_ULP + 0.001)                                \
     X("schlick", 3.2723, 0.487580687f, 1000.0f, 0.000950622023f,                         \
-      0.00095062221355615316)                                                            \
+      0.00095062221355615316, 4.0)                                                       \
     X("schlick-mod", 3.9291, 0.283384889f, 1000.0f, 0.000240821042f,                     \
-      0.00024082098492234614)                                                            \
+      0.00024082098492234614, 6.0)                                                       \
     X("sg", 1.1843, 0.00896873325f, 50.0f, 3.02015637e-22f,                              \
-      3.0201566727154654e-22)                                                            \
+      3.0201566727154654e-22, 2.3)                                                       \
     X("schlick2", 5.8963, 0.487989873f, 1000.0f, 3.71211945e-06f,                        \
-      3.7121181102865884e-06)                                                            \
+      3.7121181102865884e-06, 9.0)                                                       \
     X("ue4-mobile", 135.9365, 0.140221864f, 100.0f, 2.34922096e-38f,                     \
-      2.3492400123898989e-38)                                                            \
-    X("lyon", 526254080.0, 0.200000018f, 5.0f, 1.26217745e-29f, 2.4960052079258577e-31)   \
+      2.3492400123898989e-38, 262.1 + 2.0 * GLINT_LIBM_MAX_ULP)                          \
+    X("lyon", 526254080.0, 0.200000018f, 5.0f, 1.26217745e-29f, 2.4960052079258577e-31,  \
+      1.1 * 526254080.0)                                                                 \
     X("kuijk-blake", 15848491.2791, 0.952234268f, 100.0f, 1.2129588e-14f,                \
-      5.4174908988521161e-15)
+      5.4174908988521161e-15, 1.25 * GLINT_LIBM_MAX_ULP * 15848491.2791)
 
 /* model name, stated bound (ULP, what the tests assert), max measured, worst
  * c, worst n (both levels of the reference machine; see the fast forms
@@ -221,6 +252,7 @@ typedef struct glint_ulp_error {
     float worst_n;
     float got;   /* the f32 result there */
     double want; /* the f64 formula there */
+    double bound; /* the stated bound (ULP) the tests assert; NaN where none is stated */
 } glint_ulp_error;
 
 /* The fast forms' error (see above), from GLINT_LOBE_FAST_ULP_TABLE. */

@@ -141,5 +141,6 @@ glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
     out->worst_n = w->n;
     out->got = w->got;
     out->want = w->want;
+    out->bound = desc->model->ulp ? desc->model->ulp->bound : NAN;
     return GLINT_OK;
 }

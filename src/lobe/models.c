@@ -79,7 +79,7 @@ typedef struct named_ulp {
 } named_ulp;
 
 static const named_ulp ulp_rows[] = {
-#define GLINT__ULP_ROW(name, max, wc, wn, got, want) {name, {max, wc, wn, got, want}},
+#define GLINT__ULP_ROW(name, max, wc, wn, got, want, bound) {name, {max, wc, wn, got, want, bound}},
     GLINT_LOBE_ULP_TABLE(GLINT__ULP_ROW)
 #undef GLINT__ULP_ROW
 };
