@@ -1,4 +1,4 @@
-/* glint error: the metrics of DESIGN.md section 3 for each model and n. */
+/* glint error: the metrics of docs/METRICS.md for each model and n. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* glint plot: one figure of DESIGN.md section 6 as PNG, SVG or PDF. */
+/* glint plot: one figure (docs/ARCHITECTURE.md, section Figures) as PNG, SVG or PDF. */
 #include <stdlib.h>
 #include <string.h>
 

@@ -27,7 +27,7 @@ static void check_near(const char *what, double got, double want, double rel, do
     }
 }
 
-/* ---- the reference computation, written from DESIGN.md's formulas ---- */
+/* ---- the reference computation, written from the definitions of docs/METRICS.md ---- */
 
 typedef long double (*ref_fn)(long double c, long double n);
 

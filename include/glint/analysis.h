@@ -1,7 +1,7 @@
 /* glint/analysis.h — how far each lobe is from cos^n: metrics, sweeps over
  * the exponent, and fitting of parameterised families.
  *
- * The metrics (DESIGN.md section 3) compare a lobe f(c; n) with the
+ * The metrics (docs/METRICS.md) compare a lobe f(c; n) with the
  * reference R = cos^n over γ in [0, π/2], c = cos γ. They are computed from
  * the f64 forms of the lobe layer to a relative accuracy of 1e-6 or better:
  * each zone is sampled densely, every sampled extremum is refined by golden
@@ -51,8 +51,8 @@
 extern "C" {
 #endif
 
-/* The metrics, in the order of DESIGN.md section 3 (and of `glint error`'s
- * CSV columns). */
+/* The metrics, in the order of docs/METRICS.md (and of `glint error`'s CSV
+ * columns). */
 #define GLINT_METRICS(X)                                                                    \
     X(EPI_MAX_REL, epi_max_rel, "max |f - R| / R where R >= 0.6 (the epicenter)")          \
     X(ATT_MAX_ABS, att_max_abs, "max |f - R| where 1/255 <= R <= 0.6 (the attenuation zone)") \

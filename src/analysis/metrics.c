@@ -1,4 +1,4 @@
-/* The metrics of DESIGN.md section 3: zone maxima by dense sampling and
+/* The metrics of docs/METRICS.md: zone maxima by dense sampling and
  * golden section refinement, roots by bisection, integrals by adaptive
  * Gauss-Kronrod. Everything on the stack; nothing printed. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* figures.h — the figures of DESIGN.md section 6, one table row each.
+/* figures.h — the figures of docs/ARCHITECTURE.md (section Figures), one table row each.
  *
  * A row names a figure, says what it shows and which figure of the seed
  * paper it redraws, and gives its defaults: the exponents, the models and
