@@ -87,6 +87,9 @@ set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLIN
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
+# No file points at documents or folders outside the repository.
+add_test(NAME self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_self_contained.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(self_contained PROPERTIES LABELS docs)
 # A user's own lobe in every command (LSAN_OPTIONS: it draws text).
 add_test(NAME formula_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_formula_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(formula_cli PROPERTIES LABELS "cli;formula" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
