@@ -154,6 +154,12 @@ add_library(glint_image STATIC src/image/image.c src/image/compare.c src/image/m
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
 target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::CAIRO m)
 
+# ---- tables: the writer (aligned, CSV, Markdown, JSON, HTML) and the
+# metrics' and fits' tables -------------------------------------------------
+add_library(glint_table STATIC src/table/table.c src/table/builders.c)
+target_include_directories(glint_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/table)
+target_link_libraries(glint_table PUBLIC glint_static)
+
 # ---- shader export ---------------------------------------------------------
 add_library(glint_shader STATIC src/shader/shader.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
@@ -211,7 +217,7 @@ add_executable(glint_cli
   cli/cmd_bench.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_static)
+target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_table glint_static)
 
 # ---- install ---------------------------------------------------------------
 install(TARGETS glint glint_static EXPORT glintTargets

@@ -1,12 +1,14 @@
 /* The glint command: the subcommand table, option parsing and output
- * helpers shared by every cmd_<name>.c. Everything here may print and exit
- * codes are decided here; the library never does either. */
+ * helpers shared by every cmd_<name>.c (the tables they print are
+ * src/table's). Everything here may print and exit codes are decided
+ * here; the library never does either. */
 #ifndef GLINT_CLI_H
 #define GLINT_CLI_H
 
 #include <stddef.h>
 #include <stdio.h>
 
+#include "../src/table/table.h"
 #include "glint/analysis.h"
 #include "glint/lobe.h"
 
@@ -230,62 +232,12 @@ int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, do
 
 /* ---- output ---- */
 
-typedef enum cli_format {
-    CLI_FORMAT_TABLE,
-    CLI_FORMAT_CSV,
-    CLI_FORMAT_JSON,
-    CLI_FORMAT_MARKDOWN, /* a GitHub-style pipe table */
-    CLI_FORMAT_HTML      /* a <table> (for the report; not a --format value) */
-} cli_format;
-
 /* "table", "csv", "json" or "markdown"; otherwise a usage error (returns 2). */
-int cli_parse_format(const cli_command *cmd, const char *opt, const char *s, cli_format *out);
-
-typedef enum cli_column_kind { CLI_TEXT, CLI_NUMBER } cli_column_kind;
-
-typedef struct cli_column {
-    const char *name;
-    cli_column_kind kind;
-} cli_column;
-
-/* Rows of preformatted cells, printed as an aligned table (numbers to the
- * right), as CSV (RFC 4180 quoting, header row of names) or as a JSON array
- * of objects keyed by column name (numbers bare; nan and inf as null). */
-typedef struct cli_table {
-    const cli_column *columns;
-    size_t ncols;
-    char **cells; /* nrows * ncols, owned */
-    size_t ncells, cap; /* cells filled so far; rows are ncells / ncols */
-} cli_table;
-
-void cli_table_init(cli_table *t, const cli_column *columns, size_t ncols);
-/* Appends one cell to the current row (rows fill left to right). Returns 0,
- * or -1 when out of memory. */
-int cli_table_cell(cli_table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
-void cli_table_print(const cli_table *t, cli_format format, FILE *to);
-void cli_table_free(cli_table *t);
+int cli_parse_format(const cli_command *cmd, const char *opt, const char *s,
+                     glint_table_format *out);
 /* The end of a command that prints one table: with fill_failed, "out of
  * memory" (returns 1); else the table on stdout (returns 0). Frees it. */
-int cli_table_finish(const cli_command *cmd, cli_table *t, int fill_failed, cli_format format);
-/* s with <, >, & and " escaped for HTML. */
-void cli_html_text(const char *s, FILE *to);
-/* s as a JSON string, quoted and escaped. */
-void cli_json_string(const char *s, FILE *to);
-
-/* The rows of 'glint error' (metrics[i * n_count + j] for models[i] at
- * n[j]) and of 'glint fit', formatted for `format`: %.9g for tools,
- * percentages and rounded values for people. Return 0, or -1 when out of
- * memory. */
-int cli_metrics_table(cli_table *t, const glint_model *const *models, size_t model_count,
-                      const double *n, size_t n_count, const glint_metrics *metrics,
-                      cli_format format);
-/* One row per n: model, n, metric, one column per fitted parameter (named
- * by it), value, published_NAME per parameter, published_value, at_bound.
- * Every fit must have fitted the same parameters. */
-int cli_fit_table(cli_table *t, const glint_model *model, glint_metric metric, const double *n,
-                  const glint_fit_result *fits, size_t count, cli_format format);
-
-/* %.9g, with NaN always printed as "nan" and infinities as "inf"/"-inf". */
-void cli_format_g9(char *buf, size_t size, double v);
+int cli_table_finish(const cli_command *cmd, glint_table *t, int fill_failed,
+                     glint_table_format format);
 
 #endif

@@ -72,28 +72,28 @@ static int print_render_table(const cli_command *cmd, const glint_bench_render *
 {
     printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame:\n",
            rows[0].width, rows[0].height);
-    static const cli_column cols[] = {
-        {"scene", CLI_TEXT},      {"triangles", CLI_NUMBER}, {"glint ms", CLI_NUMBER},
-        {"llvmpipe ms", CLI_NUMBER}, {"speedup", CLI_NUMBER},  {"psnr_db", CLI_NUMBER},
+    static const glint_column cols[] = {
+        {"scene", GLINT_COLUMN_TEXT},      {"triangles", GLINT_COLUMN_NUMBER}, {"glint ms", GLINT_COLUMN_NUMBER},
+        {"llvmpipe ms", GLINT_COLUMN_NUMBER}, {"speedup", GLINT_COLUMN_NUMBER},  {"psnr_db", GLINT_COLUMN_NUMBER},
     };
-    cli_table t;
-    cli_table_init(&t, cols, 6);
+    glint_table t;
+    glint_table_init(&t, cols, 6);
     int bad = 0;
     for (int i = 0; i < GLINT_BENCH_RENDER_SCENES; i++) {
         const glint_bench_render *r = &rows[i];
-        bad |= cli_table_cell(&t, "%s", r->scene);
-        bad |= cli_table_cell(&t, "%zu", r->triangles);
-        bad |= cli_table_cell(&t, "%.1f", r->glint_ms);
+        bad |= glint_table_cell(&t, "%s", r->scene);
+        bad |= glint_table_cell(&t, "%zu", r->triangles);
+        bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
         if (r->have_llvmpipe) {
-            bad |= cli_table_cell(&t, "%.1f", r->llvmpipe_ms);
-            bad |= cli_table_cell(&t, "%.2fx", r->speedup);
-            bad |= cli_table_cell(&t, "%.2f", r->psnr_db);
+            bad |= glint_table_cell(&t, "%.1f", r->llvmpipe_ms);
+            bad |= glint_table_cell(&t, "%.2fx", r->speedup);
+            bad |= glint_table_cell(&t, "%.2f", r->psnr_db);
         } else {
             for (int k = 0; k < 3; k++)
-                bad |= cli_table_cell(&t, "-");
+                bad |= glint_table_cell(&t, "-");
         }
     }
-    int status = cli_table_finish(cmd, &t, bad, CLI_FORMAT_TABLE);
+    int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
     if (!status && !rows[0].have_llvmpipe)
         printf("(this build has no OpenGL peer: OSMesa was not found)\n");
     return status;
@@ -178,7 +178,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         glint_bench_machine(machine, sizeof machine);
         if (json) {
             printf("{\"machine\": ");
-            cli_json_string(machine, stdout);
+            glint_json_string(machine, stdout);
             print_render_json(render);
             printf("}\n");
         } else {
@@ -217,7 +217,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
 
     if (json) {
         printf("{\"machine\": ");
-        cli_json_string(machine, stdout);
+        glint_json_string(machine, stdout);
         printf(", \"n\": %g, \"sleef_level\": \"%s\",\n \"peers\": [", n, peers[0].sleef_level);
         for (int a = 0; a < 2; a++)
             printf("%s\n  {\"array\": \"%s\", \"count\": %zu, \"stream_geval_per_s\": %.6g, "
@@ -228,7 +228,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         printf("],\n \"lobe\": [");
         for (size_t i = 0; i < rows; i++) {
             printf("%s\n  {\"model\": ", i ? "," : "");
-            cli_json_string(lobe[i].model->name, stdout);
+            glint_json_string(lobe[i].model->name, stdout);
             printf(", \"kernels\": %s, \"variant\": \"%s\", \"array\": \"%s\", "
                    "\"geval_per_s\": %.6g, \"vs_stream\": %.6g, \"vs_powf\": %.6g, "
                    "\"vs_sleef_powf\": %.6g}",
@@ -239,7 +239,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         printf("],\n \"latency\": [");
         for (size_t i = 0; i <= model_count; i++) {
             printf("%s\n  {\"function\": ", i ? "," : "");
-            cli_json_string(latency[i].model ? latency[i].model->name : "powf", stdout);
+            glint_json_string(latency[i].model ? latency[i].model->name : "powf", stdout);
             printf(", \"ns_per_call\": %.4g}", latency[i].ns);
         }
         printf("]");
@@ -257,27 +257,27 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                a ? "memory-sized" : "L1-resident", peers[a].count, peers[a].stream_geval,
                peers[a].powf_geval, peers[a].sleef_level, peers[a].sleef_geval,
                peers[a].clamp_geval, peers[a].clamp_geval / peers[a].stream_geval);
-        static const cli_column cols[] = {
-            {"model", CLI_TEXT},      {"variant", CLI_TEXT},  {"Geval/s", CLI_NUMBER},
-            {"x stream", CLI_NUMBER}, {"x powf", CLI_NUMBER}, {"x sleef powf", CLI_NUMBER},
+        static const glint_column cols[] = {
+            {"model", GLINT_COLUMN_TEXT},      {"variant", GLINT_COLUMN_TEXT},  {"Geval/s", GLINT_COLUMN_NUMBER},
+            {"x stream", GLINT_COLUMN_NUMBER}, {"x powf", GLINT_COLUMN_NUMBER}, {"x sleef powf", GLINT_COLUMN_NUMBER},
         };
-        cli_table t;
-        cli_table_init(&t, cols, 6);
+        glint_table t;
+        glint_table_init(&t, cols, 6);
         int bad = 0;
         for (size_t i = 0; i < rows; i++) {
             const glint_bench_lobe *row = &lobe[i];
             if ((int)row->array != a)
                 continue;
-            bad |= cli_table_cell(&t, "%s", row->model->name);
-            bad |= cli_table_cell(&t, "%s", glint_model_has_kernels(row->model)
+            bad |= glint_table_cell(&t, "%s", row->model->name);
+            bad |= glint_table_cell(&t, "%s", glint_model_has_kernels(row->model)
                                                ? variant_name[row->variant]
                                                : "formula");
-            bad |= cli_table_cell(&t, "%.3f", row->geval_per_s);
-            bad |= cli_table_cell(&t, "%.2f", row->vs_stream);
-            bad |= cli_table_cell(&t, "%.1f", row->vs_powf);
-            bad |= cli_table_cell(&t, "%.2f", row->vs_sleef_powf);
+            bad |= glint_table_cell(&t, "%.3f", row->geval_per_s);
+            bad |= glint_table_cell(&t, "%.2f", row->vs_stream);
+            bad |= glint_table_cell(&t, "%.1f", row->vs_powf);
+            bad |= glint_table_cell(&t, "%.2f", row->vs_sleef_powf);
         }
-        if (cli_table_finish(cmd, &t, bad, CLI_FORMAT_TABLE)) {
+        if (cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED)) {
             status = CLI_EXIT_FAIL;
             goto done;
         }

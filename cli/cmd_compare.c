@@ -31,7 +31,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_match m;
     glint_render_desc d = {.width = 400, .height = 300};
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
-    cli_format format = CLI_FORMAT_TABLE;
+    glint_table_format format = GLINT_TABLE_ALIGNED;
     int status;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -73,33 +73,33 @@ static int run(const cli_command *cmd, int argc, char **argv)
 }
 
 int cli_compare_table(const glint_model *const *models, size_t count,
-                      const glint_image_diff *diff, cli_format format, cli_table *t)
+                      const glint_image_diff *diff, glint_table_format format, glint_table *t)
 {
-    static const cli_column cols[] = {
-        {"model", CLI_TEXT},            {"psnr_db", CLI_NUMBER},
-        {"ssim", CLI_NUMBER},           {"max_abs_diff", CLI_NUMBER},
-        {"pct_pixels_off", CLI_NUMBER}, {"highlight_area_ratio", CLI_NUMBER},
+    static const glint_column cols[] = {
+        {"model", GLINT_COLUMN_TEXT},            {"psnr_db", GLINT_COLUMN_NUMBER},
+        {"ssim", GLINT_COLUMN_NUMBER},           {"max_abs_diff", GLINT_COLUMN_NUMBER},
+        {"pct_pixels_off", GLINT_COLUMN_NUMBER}, {"highlight_area_ratio", GLINT_COLUMN_NUMBER},
     };
-    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
-                 format == CLI_FORMAT_HTML;
+    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    int people = format == GLINT_TABLE_ALIGNED || format == GLINT_TABLE_MARKDOWN ||
+                 format == GLINT_TABLE_HTML;
     int bad = 0;
     for (size_t i = 0; i < count; i++) {
         const glint_image_diff *e = &diff[i];
-        bad |= cli_table_cell(t, "%s", models[i]->name);
+        bad |= glint_table_cell(t, "%s", models[i]->name);
         if (people) {
-            bad |= cli_table_cell(t, isinf(e->psnr_db) ? "inf" : "%.2f", e->psnr_db);
-            bad |= cli_table_cell(t, "%.5f", e->ssim);
-            bad |= cli_table_cell(t, "%.0f", e->max_abs_diff);
-            bad |= cli_table_cell(t, "%.2f", e->pct_pixels_off);
-            bad |= cli_table_cell(t, "%.3f", e->highlight_area_ratio);
+            bad |= glint_table_cell(t, isinf(e->psnr_db) ? "inf" : "%.2f", e->psnr_db);
+            bad |= glint_table_cell(t, "%.5f", e->ssim);
+            bad |= glint_table_cell(t, "%.0f", e->max_abs_diff);
+            bad |= glint_table_cell(t, "%.2f", e->pct_pixels_off);
+            bad |= glint_table_cell(t, "%.3f", e->highlight_area_ratio);
         } else {
             const double v[5] = {e->psnr_db, e->ssim, e->max_abs_diff, e->pct_pixels_off,
                                  e->highlight_area_ratio};
             for (int k = 0; k < 5; k++) {
                 char buf[32];
-                cli_format_g9(buf, sizeof buf, v[k]);
-                bad |= cli_table_cell(t, "%s", buf);
+                glint_format_g9(buf, sizeof buf, v[k]);
+                bad |= glint_table_cell(t, "%s", buf);
             }
         }
     }
@@ -108,7 +108,7 @@ int cli_compare_table(const glint_model *const *models, size_t count,
 
 int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
                 const glint_model *const *models, size_t count, const char *output,
-                cli_format format, cli_table *table, glint_image_diff *diffs_out)
+                glint_table_format format, glint_table *table, glint_image_diff *diffs_out)
 {
     int status;
     glint_mesh mesh = {0};
@@ -182,13 +182,13 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
     if (!status && diffs_out)
         memcpy(diffs_out, diff, count * sizeof *diff);
     if (!status) {
-        cli_table t, *tp = table ? table : &t;
+        glint_table t, *tp = table ? table : &t;
         if (cli_compare_table(models, count, diff, format, tp)) {
             status = cli_fail(cmd, "out of memory");
-            cli_table_free(tp);
+            glint_table_free(tp);
         } else if (!table) {
-            cli_table_print(tp, format, stdout);
-            cli_table_free(tp);
+            glint_table_print(tp, format, stdout);
+            glint_table_free(tp);
         }
     }
     glint_mesh_free(&mesh);

@@ -25,46 +25,6 @@ static const cli_option options[] = {
     {0},
 };
 
-int cli_metrics_table(cli_table *t, const glint_model *const *models, size_t model_count,
-                      const double *n, size_t n_count, const glint_metrics *metrics,
-                      cli_format format)
-{
-    static cli_column cols[2 + GLINT_METRIC_COUNT];
-    cols[0] = (cli_column){"model", CLI_TEXT};
-    cols[1] = (cli_column){"n", CLI_NUMBER};
-    for (int k = 0; k < GLINT_METRIC_COUNT; k++)
-        cols[2 + k] = (cli_column){glint_metric_name((glint_metric)k), CLI_NUMBER};
-    cli_table_init(t, cols, 2 + GLINT_METRIC_COUNT);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN || format == CLI_FORMAT_HTML;
-    int bad = 0;
-    for (size_t i = 0; i < model_count; i++)
-        for (size_t j = 0; j < n_count; j++) {
-            const glint_metrics *m = &metrics[i * n_count + j];
-            char buf[32];
-            bad |= cli_table_cell(t, "%s", models[i]->name);
-            cli_format_g9(buf, sizeof buf, n[j]);
-            bad |= cli_table_cell(t, "%s", buf);
-            for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
-                glint_metric metric = (glint_metric)k;
-                double v = glint_metrics_value(m, metric);
-                if (!people) {
-                    cli_format_g9(buf, sizeof buf, v);
-                    bad |= cli_table_cell(t, "%s", buf);
-                } else if (glint_metric_is_relative(metric)) {
-                    bad |= cli_table_cell(t, "%.3f %%", 100.0 * v);
-                } else if (metric == GLINT_METRIC_HALF_WIDTH_DEG ||
-                           metric == GLINT_METRIC_EXTENT_DEG) {
-                    bad |= cli_table_cell(t, "%.3f", v);
-                } else if (metric == GLINT_METRIC_ENERGY_RATIO) {
-                    bad |= cli_table_cell(t, "%.5f", v);
-                } else {
-                    bad |= cli_table_cell(t, "%.3e", v);
-                }
-            }
-        }
-    return bad;
-}
-
 static void show_progress(size_t done, size_t total, void *ctx)
 {
     (void)total;
@@ -96,7 +56,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     cli_match m;
     cli_models models = {0};
     cli_exponents exps = {0};
-    cli_format format = CLI_FORMAT_TABLE;
+    glint_table_format format = GLINT_TABLE_ALIGNED;
     double threads = 0.0;
     int status = CLI_EXIT_USAGE;
     glint_metrics *metrics = NULL;
@@ -159,9 +119,9 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     note_peaks(cmd, &models, exps.n, exps.count);
 
-    cli_table t;
-    int bad = cli_metrics_table(&t, models.list, models.count, exps.n, exps.count, metrics, format);
-    if (format == CLI_FORMAT_TABLE && !bad)
+    glint_table t;
+    int bad = glint_metrics_table(&t, models.list, models.count, exps.n, exps.count, metrics, format);
+    if (format == GLINT_TABLE_ALIGNED && !bad)
         printf("Model error against the reference R = cos^n over the angle g between N\n"
                "and H: the epicenter is where R >= 0.6, the attenuation zone where\n"
                "1/255 <= R <= 0.6, the tail beyond; angles in degrees. 'glint help error'\n"

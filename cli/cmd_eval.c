@@ -102,7 +102,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
         double c = input == OPT_ANGLE ? glint_cos_deg(values[i]) : values[i];
         double y = f32 ? (double)model->f32(model, (float)c, (float)n) : model->f64(model, c, n);
         char buf[32];
-        cli_format_g9(buf, sizeof buf, y);
+        glint_format_g9(buf, sizeof buf, y);
         puts(buf);
     }
     status = CLI_EXIT_OK;

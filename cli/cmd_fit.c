@@ -31,68 +31,6 @@ static const cli_option options[] = {
     {0},
 };
 
-int cli_fit_table(cli_table *t, const glint_model *model, glint_metric metric, const double *n,
-                  const glint_fit_result *fits, size_t count, cli_format format)
-{
-    /* the columns: model, n, metric, a column per fitted parameter, value,
-     * published_ per parameter, published_value, at_bound */
-    size_t k = count ? fits[0].count : 0;
-    static cli_column cols[6 + 2 * GLINT_MODEL_MAX_PARAMS];
-    static char names[2 * GLINT_MODEL_MAX_PARAMS][GLINT_FORMULA_NAME_SIZE + 16];
-    size_t c = 0;
-    cols[c++] = (cli_column){"model", CLI_TEXT};
-    cols[c++] = (cli_column){"n", CLI_NUMBER};
-    cols[c++] = (cli_column){"metric", CLI_TEXT};
-    for (size_t j = 0; j < k; j++) {
-        snprintf(names[j], sizeof names[j], "%s", model->params[fits[0].index[j]].name);
-        cols[c++] = (cli_column){names[j], CLI_NUMBER};
-    }
-    cols[c++] = (cli_column){"value", CLI_NUMBER};
-    for (size_t j = 0; j < k; j++) {
-        snprintf(names[k + j], sizeof names[k + j], "published_%s",
-                 model->params[fits[0].index[j]].name);
-        cols[c++] = (cli_column){names[k + j], CLI_NUMBER};
-    }
-    cols[c++] = (cli_column){"published_value", CLI_NUMBER};
-    cols[c++] = (cli_column){"at_bound", CLI_NUMBER};
-    cli_table_init(t, cols, c);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
-                 format == CLI_FORMAT_HTML;
-    int pct = people && glint_metric_is_relative(metric);
-    int bad = 0;
-    for (size_t i = 0; i < count; i++) {
-        const glint_fit_result *f = &fits[i];
-        char buf[32];
-        bad |= cli_table_cell(t, "%s", model->name);
-        cli_format_g9(buf, sizeof buf, n[i]);
-        bad |= cli_table_cell(t, "%s", buf);
-        bad |= cli_table_cell(t, "%s", glint_metric_name(metric));
-        for (int pass = 0; pass < 2; pass++) {
-            const double *p = pass ? f->published_param : f->param;
-            double v = pass ? f->published_value : f->value;
-            for (size_t j = 0; j < k; j++) {
-                if (people)
-                    bad |= cli_table_cell(t, "%.6g", p[j]);
-                else {
-                    cli_format_g9(buf, sizeof buf, p[j]);
-                    bad |= cli_table_cell(t, "%s", buf);
-                }
-            }
-            if (people) {
-                bad |= cli_table_cell(t, pct ? "%.4f %%" : "%.6g", (pct ? 100.0 : 1.0) * v);
-            } else {
-                cli_format_g9(buf, sizeof buf, v);
-                bad |= cli_table_cell(t, "%s", buf);
-            }
-        }
-        if (people)
-            bad |= cli_table_cell(t, "%s", f->at_bound ? "yes" : "no");
-        else
-            bad |= cli_table_cell(t, "%d", f->at_bound);
-    }
-    return bad;
-}
-
 static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
@@ -102,7 +40,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     size_t fit_count = 0;
     glint_metric metric = GLINT_METRIC_MAX_ABS;
     cli_exponents exps = {0};
-    cli_format format = CLI_FORMAT_TABLE;
+    glint_table_format format = GLINT_TABLE_ALIGNED;
     int status = CLI_EXIT_USAGE;
     glint_fit_result *fits = NULL;
     glint_error err;
@@ -199,8 +137,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     cli_progress_end(&bar);
 
-    cli_table t;
-    int bad = cli_fit_table(&t, model, metric, exps.n, fits, exps.count, format);
+    glint_table t;
+    int bad = glint_fit_table(&t, model, metric, exps.n, fits, exps.count, format);
     status = cli_table_finish(cmd, &t, bad, format);
 done:
     free(fits);

@@ -34,55 +34,55 @@ static const char *kind_of(const glint_model *m)
     return m->flags & GLINT_MODEL_FAMILY ? "family" : "formula";
 }
 
-static int fill_models(cli_table *t, const glint_model *const *list, size_t count)
+static int fill_models(glint_table *t, const glint_model *const *list, size_t count)
 {
-    static const cli_column cols[] = {
-        {"name", CLI_TEXT},      {"kind", CLI_TEXT},
-        {"formula", CLI_TEXT},   {"params", CLI_TEXT},
-        {"mul", CLI_NUMBER},     {"add", CLI_NUMBER},            {"div", CLI_NUMBER},
-        {"transcendental", CLI_NUMBER}, {"origin", CLI_TEXT},
+    static const glint_column cols[] = {
+        {"name", GLINT_COLUMN_TEXT},      {"kind", GLINT_COLUMN_TEXT},
+        {"formula", GLINT_COLUMN_TEXT},   {"params", GLINT_COLUMN_TEXT},
+        {"mul", GLINT_COLUMN_NUMBER},     {"add", GLINT_COLUMN_NUMBER},            {"div", GLINT_COLUMN_NUMBER},
+        {"transcendental", GLINT_COLUMN_NUMBER}, {"origin", GLINT_COLUMN_TEXT},
     };
-    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
     int bad = 0;
     for (size_t i = 0; i < count; i++) {
         const glint_model *m = list[i];
         char params[512];
         cli_model_params_text(m, params, sizeof params);
-        bad |= cli_table_cell(t, "%s", m->name);
-        bad |= cli_table_cell(t, "%s", kind_of(m));
-        bad |= cli_table_cell(t, "%s", m->formula);
-        bad |= cli_table_cell(t, "%s", params);
-        bad |= cli_table_cell(t, "%u", m->ops.mul);
-        bad |= cli_table_cell(t, "%u", m->ops.add);
-        bad |= cli_table_cell(t, "%u", m->ops.div);
-        bad |= cli_table_cell(t, "%u", m->ops.transcendental);
-        bad |= cli_table_cell(t, "%s", m->origin);
+        bad |= glint_table_cell(t, "%s", m->name);
+        bad |= glint_table_cell(t, "%s", kind_of(m));
+        bad |= glint_table_cell(t, "%s", m->formula);
+        bad |= glint_table_cell(t, "%s", params);
+        bad |= glint_table_cell(t, "%u", m->ops.mul);
+        bad |= glint_table_cell(t, "%u", m->ops.add);
+        bad |= glint_table_cell(t, "%u", m->ops.div);
+        bad |= glint_table_cell(t, "%u", m->ops.transcendental);
+        bad |= glint_table_cell(t, "%s", m->origin);
     }
     return bad;
 }
 
 /* errors[i]: model i's, measured or stated; fast[i] its fast form's (NULL:
  * it has none, the exact one is it). */
-static int fill_errors(cli_table *t, const glint_model *const *list, size_t count,
+static int fill_errors(glint_table *t, const glint_model *const *list, size_t count,
                        const glint_ulp_error *errors, const glint_fast_error *const *fast)
 {
-    static const cli_column cols[] = {
-        {"model", CLI_TEXT},     {"max_ulp", CLI_NUMBER}, {"worst_cos", CLI_NUMBER},
-        {"worst_n", CLI_NUMBER}, {"f32", CLI_NUMBER},     {"f64", CLI_NUMBER},
-        {"fast_bound", CLI_NUMBER}, {"fast_max_ulp", CLI_NUMBER},
+    static const glint_column cols[] = {
+        {"model", GLINT_COLUMN_TEXT},     {"max_ulp", GLINT_COLUMN_NUMBER}, {"worst_cos", GLINT_COLUMN_NUMBER},
+        {"worst_n", GLINT_COLUMN_NUMBER}, {"f32", GLINT_COLUMN_NUMBER},     {"f64", GLINT_COLUMN_NUMBER},
+        {"fast_bound", GLINT_COLUMN_NUMBER}, {"fast_max_ulp", GLINT_COLUMN_NUMBER},
     };
-    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
     int bad = 0;
     for (size_t i = 0; i < count; i++) {
         const glint_ulp_error *e = &errors[i];
-        bad |= cli_table_cell(t, "%s", list[i]->name);
-        bad |= cli_table_cell(t, "%.9g", e->max_ulp);
-        bad |= cli_table_cell(t, "%.9g", (double)e->worst_cos);
-        bad |= cli_table_cell(t, "%.9g", (double)e->worst_n);
-        bad |= cli_table_cell(t, "%.9g", (double)e->got);
-        bad |= cli_table_cell(t, "%.17g", e->want);
-        bad |= cli_table_cell(t, "%.9g", fast[i] ? fast[i]->bound : e->max_ulp);
-        bad |= cli_table_cell(t, "%.9g", fast[i] ? fast[i]->measured : e->max_ulp);
+        bad |= glint_table_cell(t, "%s", list[i]->name);
+        bad |= glint_table_cell(t, "%.9g", e->max_ulp);
+        bad |= glint_table_cell(t, "%.9g", (double)e->worst_cos);
+        bad |= glint_table_cell(t, "%.9g", (double)e->worst_n);
+        bad |= glint_table_cell(t, "%.9g", (double)e->got);
+        bad |= glint_table_cell(t, "%.17g", e->want);
+        bad |= glint_table_cell(t, "%.9g", fast[i] ? fast[i]->bound : e->max_ulp);
+        bad |= glint_table_cell(t, "%.9g", fast[i] ? fast[i]->measured : e->max_ulp);
     }
     return bad;
 }
@@ -101,7 +101,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     cli_models models = {0};
     int errors = 0, status = CLI_EXIT_USAGE;
     double sample = 1;
-    cli_format format = CLI_FORMAT_TABLE;
+    glint_table_format format = GLINT_TABLE_ALIGNED;
     glint_ulp_error *measured = NULL;
     cli_parser_init(&p, cmd, argc, argv, &models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -186,14 +186,14 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
 
-    cli_table t;
+    glint_table t;
     if ((errors ? fill_errors(&t, list, count, measured, fast) : fill_models(&t, list, count)) !=
         0) {
-        cli_table_free(&t);
+        glint_table_free(&t);
         status = cli_fail(cmd, "out of memory");
         goto done;
     }
-    if (errors && format == CLI_FORMAT_TABLE) {
+    if (errors && format == GLINT_TABLE_ALIGNED) {
         if (live)
             printf("Implementation error of each model's f32 batch form against its f64\n"
                    "form, in ULP of the f32 result, measured now over %s c in [0, 1]\n"
@@ -209,10 +209,10 @@ static int run(const cli_command *cmd, int argc, char **argv)
                    "their stated bound and the largest error measured (see lobe.h); the\n"
                    "formula rows have none, their fast form is their exact one.\n\n");
     }
-    cli_table_print(&t, format, stdout);
-    if (errors && format == CLI_FORMAT_TABLE)
+    glint_table_print(&t, format, stdout);
+    if (errors && format == GLINT_TABLE_ALIGNED)
         printf("\nbatch SIMD level on this machine: %s\n", glint_simd_name(glint_simd_best()));
-    cli_table_free(&t);
+    glint_table_free(&t);
     status = CLI_EXIT_OK;
 done:
     free(measured);

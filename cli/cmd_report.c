@@ -88,7 +88,7 @@ typedef struct report {
     glint_model *owned[FIT_FAMILY_COUNT];
     size_t fit_count;
     glint_fit_result *fits; /* fit_count * n_count */
-    cli_table renders[6];   /* the compare tables, in render_cases order */
+    glint_table renders[6];   /* the compare tables, in render_cases order */
     int render_count;
 } report;
 
@@ -221,11 +221,11 @@ static size_t n_index(const report *r, double n)
 
 /* ---- tables as files ---- */
 
-typedef int (*fill_fn)(const report *r, cli_table *t, cli_format format);
+typedef int (*fill_fn)(const report *r, glint_table *t, glint_table_format format);
 
-static int fill_metrics(const report *r, cli_table *t, cli_format format)
+static int fill_metrics(const report *r, glint_table *t, glint_table_format format)
 {
-    return cli_metrics_table(t, r->models, r->model_count, r->n, r->n_count, r->metrics, format);
+    return glint_metrics_table(t, r->models, r->model_count, r->n, r->n_count, r->metrics, format);
 }
 
 /* "k = 0.437" or "m = 4, a = 2.5" (%.6g for people, %.9g for tools) */
@@ -243,48 +243,48 @@ static void param_cell(const glint_model *m, const glint_fit_result *f, const do
 
 /* One table of every fitted model, its parameters as text: the families
  * have different parameters. */
-static int fill_fits(const report *r, cli_table *t, cli_format format)
+static int fill_fits(const report *r, glint_table *t, glint_table_format format)
 {
-    static const cli_column cols[] = {
-        {"model", CLI_TEXT},        {"n", CLI_NUMBER},          {"metric", CLI_TEXT},
-        {"param", CLI_TEXT},        {"value", CLI_NUMBER},      {"published_param", CLI_TEXT},
-        {"published_value", CLI_NUMBER}, {"at_bound", CLI_NUMBER},
+    static const glint_column cols[] = {
+        {"model", GLINT_COLUMN_TEXT},        {"n", GLINT_COLUMN_NUMBER},          {"metric", GLINT_COLUMN_TEXT},
+        {"param", GLINT_COLUMN_TEXT},        {"value", GLINT_COLUMN_NUMBER},      {"published_param", GLINT_COLUMN_TEXT},
+        {"published_value", GLINT_COLUMN_NUMBER}, {"at_bound", GLINT_COLUMN_NUMBER},
     };
-    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
-                 format == CLI_FORMAT_HTML;
+    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    int people = format == GLINT_TABLE_ALIGNED || format == GLINT_TABLE_MARKDOWN ||
+                 format == GLINT_TABLE_HTML;
     int bad = 0;
     for (size_t f = 0; f < r->fit_count; f++)
         for (size_t j = 0; j < r->n_count; j++) {
             const glint_fit_result *fit = &r->fits[f * r->n_count + j];
             const glint_model *m = r->fitted[f];
             char cell[256], nbuf[32], v[2][32];
-            cli_format_g9(nbuf, sizeof nbuf, r->n[j]);
-            bad |= cli_table_cell(t, "%s", m->name);
-            bad |= cli_table_cell(t, "%s", nbuf);
-            bad |= cli_table_cell(t, "%s", glint_metric_name(GLINT_METRIC_MAX_ABS));
+            glint_format_g9(nbuf, sizeof nbuf, r->n[j]);
+            bad |= glint_table_cell(t, "%s", m->name);
+            bad |= glint_table_cell(t, "%s", nbuf);
+            bad |= glint_table_cell(t, "%s", glint_metric_name(GLINT_METRIC_MAX_ABS));
             snprintf(v[0], sizeof v[0], people ? "%.6g" : "%.9g", fit->value);
             snprintf(v[1], sizeof v[1], people ? "%.6g" : "%.9g", fit->published_value);
             param_cell(m, fit, fit->param, people, cell, sizeof cell);
-            bad |= cli_table_cell(t, "%s", cell);
-            bad |= cli_table_cell(t, "%s", v[0]);
+            bad |= glint_table_cell(t, "%s", cell);
+            bad |= glint_table_cell(t, "%s", v[0]);
             param_cell(m, fit, fit->published_param, people, cell, sizeof cell);
-            bad |= cli_table_cell(t, "%s", cell);
-            bad |= cli_table_cell(t, "%s", v[1]);
-            bad |= cli_table_cell(t, people ? (fit->at_bound ? "yes" : "no") : "%d",
+            bad |= glint_table_cell(t, "%s", cell);
+            bad |= glint_table_cell(t, "%s", v[1]);
+            bad |= glint_table_cell(t, people ? (fit->at_bound ? "yes" : "no") : "%d",
                                   fit->at_bound);
         }
     return bad;
 }
 
 /* Writes the table in `format` to DIR/name, atomically. */
-static int write_table(report *r, const char *name, fill_fn fill, cli_format format)
+static int write_table(report *r, const char *name, fill_fn fill, glint_table_format format)
 {
     progress(r, name);
     char *path = join(r->dir, name);
     if (!path)
         return cli_fail(r->cmd, "out of memory");
-    cli_table t;
+    glint_table t;
     int status = 0;
     if (fill(r, &t, format)) {
         status = cli_fail(r->cmd, "out of memory");
@@ -294,12 +294,12 @@ static int write_table(report *r, const char *name, fill_fn fill, cli_format for
         if (glint_atomic_open(&out, path, &err) != GLINT_OK) {
             status = cli_fail(r->cmd, "%s", err.message);
         } else {
-            cli_table_print(&t, format, out.file);
+            glint_table_print(&t, format, out.file);
             if (glint_atomic_commit(&out, &err) != GLINT_OK)
                 status = cli_fail(r->cmd, "%s", err.message);
         }
     }
-    cli_table_free(&t);
+    glint_table_free(&t);
     free(path);
     return status;
 }
@@ -376,13 +376,13 @@ static int write_renders(report *r)
                 d.distance = 2.4;
                 d.fov_deg = 20;
             }
-            cli_table *t = &r->renders[r->render_count];
+            glint_table *t = &r->renders[r->render_count];
             glint_image_diff diffs[1 + MAX_MODELS];
             int status = cli_compare(r->cmd, d, render_scenes[s], models, count, path,
-                                     CLI_FORMAT_HTML, t, diffs);
-            cli_table csv_table;
-            if (!status && cli_compare_table(models, count, diffs, CLI_FORMAT_CSV, &csv_table)) {
-                cli_table_free(&csv_table);
+                                     GLINT_TABLE_HTML, t, diffs);
+            glint_table csv_table;
+            if (!status && cli_compare_table(models, count, diffs, GLINT_TABLE_CSV, &csv_table)) {
+                glint_table_free(&csv_table);
                 status = cli_fail(r->cmd, "out of memory");
             } else if (!status) {
                 glint_atomic_file out;
@@ -390,11 +390,11 @@ static int write_renders(report *r)
                 if (glint_atomic_open(&out, csv_path, &err) != GLINT_OK) {
                     status = cli_fail(r->cmd, "%s", err.message);
                 } else {
-                    cli_table_print(&csv_table, CLI_FORMAT_CSV, out.file);
+                    glint_table_print(&csv_table, GLINT_TABLE_CSV, out.file);
                     if (glint_atomic_commit(&out, &err) != GLINT_OK)
                         status = cli_fail(r->cmd, "%s", err.message);
                 }
-                cli_table_free(&csv_table);
+                glint_table_free(&csv_table);
             }
             free(path);
             free(csv_path);
@@ -412,12 +412,12 @@ static void html_figure(FILE *to, const char *name, int number, const char *pape
 {
     fprintf(to, "<figure id=\"fig-%s\">\n", name);
     fprintf(to, "<a href=\"fig-%s.svg\"><img src=\"fig-%s.png\" alt=\"", name, name);
-    cli_html_text(caption, to);
+    glint_html_text(caption, to);
     fprintf(to, "\" width=\"1200\" height=\"800\"></a>\n<figcaption><b>Figure %d", number);
     if (paper_label)
         fprintf(to, " (%s)", paper_label);
     fprintf(to, ".</b> ");
-    cli_html_text(caption, to);
+    glint_html_text(caption, to);
     fprintf(to, " <span class=\"files\"><a href=\"fig-%s.svg\">SVG</a></span></figcaption>\n"
                 "</figure>\n",
             name);
@@ -490,9 +490,9 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
 {
     size_t j100 = n_index(r, 100);
     fputs("<p>", to);
-    cli_html_text(who, to);
+    glint_html_text(who, to);
     fputs(" against ", to);
-    cli_html_text(whom, to);
+    glint_html_text(whom, to);
     fputs(", metric by metric, as measured at the exponents of the table (an angle is better "
           "when it is closer to cos^n's own, the energy when it is closer to 1):</p>\n"
           "<ul class=\"verdict\">\n",
@@ -515,7 +515,7 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
         format_metric(metric, glint_metrics_value(metrics_of(r, b, j100), metric), bv, sizeof bv);
         format_metric(metric, glint_metrics_value(metrics_of(r, a, j100), metric), av, sizeof av);
         fprintf(to, "<li><code>%s</code>, ", glint_metric_name(metric));
-        cli_html_text(glint_metric_help(metric), to);
+        glint_html_text(glint_metric_help(metric), to);
         fputs(": ", to);
         if (better) {
             fputs("<span class=\"better\">better</span> ", to);
@@ -534,7 +534,7 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
             n_list(to, r, which, 0);
         }
         fprintf(to, ". At n = 100: %s against ", av);
-        cli_html_text(whose, to);
+        glint_html_text(whose, to);
         fprintf(to, " %s", bv);
         if (metric == GLINT_METRIC_HALF_WIDTH_DEG || metric == GLINT_METRIC_EXTENT_DEG) {
             char rv[32];
@@ -546,7 +546,7 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
         always_worse[k] = worse == (int)r->n_count;
     }
     fputs("</ul>\n<p class=\"summary\">In short, at every exponent of the table ", to);
-    cli_html_text(who, to);
+    glint_html_text(who, to);
     fputs(" is better on", to);
     int any = 0;
     for (int k = 0; k < GLINT_METRIC_COUNT; k++)
@@ -580,7 +580,7 @@ static void html_verdicts(FILE *to, const report *r)
         char who[160];
         snprintf(who, sizeof who, "%.120s", m->name);
         fprintf(to, "<h3>");
-        cli_html_text(m->name, to);
+        glint_html_text(m->name, to);
         fputs("</h3>\n", to);
         html_verdict(to, r, m, mod, who, "the paper's modification", "the modification's");
         fputs("</p>\n", to);
@@ -636,17 +636,17 @@ static int write_index(report *r)
     for (size_t i = 0; i < 1 + r->model_count; i++) {
         const glint_model *m = r->all[i];
         fputs("<li><code>", to);
-        cli_html_text(m->name, to);
+        glint_html_text(m->name, to);
         fputs("</code>: <code>", to);
-        cli_html_text(m->formula, to);
+        glint_html_text(m->formula, to);
         if (m->param_count) {
             char params[512];
             cli_model_params_text(m, params, sizeof params);
             fputs(" ; ", to);
-            cli_html_text(params, to);
+            glint_html_text(params, to);
         }
         fputs("</code>; ", to);
-        cli_html_text(*m->origin ? m->origin : "added with -m", to);
+        glint_html_text(*m->origin ? m->origin : "added with -m", to);
         fputs("</li>\n", to);
     }
     fputs("</ul>\n", to);
@@ -658,12 +658,12 @@ static int write_index(report *r)
                   "<p>Each model against the reference R = cos^n, to a relative accuracy of "
                   "1e-6 (angles in degrees):</p>\n",
                   to);
-            cli_table t;
-            if (fill_metrics(r, &t, CLI_FORMAT_HTML) == 0)
-                cli_table_print(&t, CLI_FORMAT_HTML, to);
+            glint_table t;
+            if (fill_metrics(r, &t, GLINT_TABLE_HTML) == 0)
+                glint_table_print(&t, GLINT_TABLE_HTML, to);
             else
                 out.error = ENOMEM;
-            cli_table_free(&t);
+            glint_table_free(&t);
             fputs("<p>The reference's own angles, for comparison: ", to);
             for (size_t j = 0; j < r->n_count; j++)
                 fprintf(to, "%sn = %g: half width %.2f&deg;, extent %.2f&deg;", j ? "; " : "",
@@ -691,12 +691,12 @@ static int write_index(report *r)
           "from the published value, then narrows it by golden section search; several: "
           "NLopt's Subplex.</p>\n",
           to);
-    cli_table t;
-    if (fill_fits(r, &t, CLI_FORMAT_HTML) == 0)
-        cli_table_print(&t, CLI_FORMAT_HTML, to);
+    glint_table t;
+    if (fill_fits(r, &t, GLINT_TABLE_HTML) == 0)
+        glint_table_print(&t, GLINT_TABLE_HTML, to);
     else
         out.error = ENOMEM;
-    cli_table_free(&t);
+    glint_table_free(&t);
 
     fputs("<h2 id=\"renders\">Rendered</h2>\n"
           "<p>The teapot and the chart (a sphere per exponent) under every model, phong "
@@ -715,7 +715,7 @@ static int write_index(report *r)
                     render_scenes[s], render_n[k], render_scenes[s], render_n[k], render_scenes[s],
                     render_n[k], render_scenes[s], render_n[k], render_scenes[s], render_n[k],
                     render_scenes[s], render_n[k]);
-            cli_table_print(&r->renders[i], CLI_FORMAT_HTML, to);
+            glint_table_print(&r->renders[i], GLINT_TABLE_HTML, to);
         }
 
     fputs("<h2 id=\"files\">Files</h2>\n<ul>\n", to);
@@ -766,13 +766,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if (!status)
         status = compute(&r);
     if (!status)
-        status = write_table(&r, "metrics.csv", fill_metrics, CLI_FORMAT_CSV);
+        status = write_table(&r, "metrics.csv", fill_metrics, GLINT_TABLE_CSV);
     if (!status)
-        status = write_table(&r, "metrics.md", fill_metrics, CLI_FORMAT_MARKDOWN);
+        status = write_table(&r, "metrics.md", fill_metrics, GLINT_TABLE_MARKDOWN);
     if (!status)
-        status = write_table(&r, "fits.csv", fill_fits, CLI_FORMAT_CSV);
+        status = write_table(&r, "fits.csv", fill_fits, GLINT_TABLE_CSV);
     if (!status)
-        status = write_table(&r, "fits.md", fill_fits, CLI_FORMAT_MARKDOWN);
+        status = write_table(&r, "fits.md", fill_fits, GLINT_TABLE_MARKDOWN);
     if (!status)
         status = write_figures(&r);
     if (!status)
@@ -782,7 +782,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if (!status)
         printf("%s/index.html\n", r.dir);
     for (int i = 0; i < r.render_count; i++)
-        cli_table_free(&r.renders[i]);
+        glint_table_free(&r.renders[i]);
     for (size_t f = 0; f < FIT_FAMILY_COUNT; f++)
         glint_model_free(r.owned[f]);
     free(r.metrics);

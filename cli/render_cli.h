@@ -61,10 +61,10 @@ int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glin
  * exit status after printing why. */
 int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
                 const glint_model *const *models, size_t count, const char *output,
-                cli_format format, cli_table *table, glint_image_diff *diffs_out);
+                glint_table_format format, glint_table *table, glint_image_diff *diffs_out);
 /* compare's table: a row per model (psnr_db inf for phong itself). Returns
  * 0, or -1 when out of memory. */
 int cli_compare_table(const glint_model *const *models, size_t count,
-                      const glint_image_diff *diff, cli_format format, cli_table *t);
+                      const glint_image_diff *diff, glint_table_format format, glint_table *t);
 
 #endif

@@ -14,6 +14,10 @@ glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_batch_fast lobe)
 glint_unit_test(test_analysis analysis)
+# The table writer and the metrics' and fits' tables (src/table).
+glint_unit_test(test_table cli)
+target_link_libraries(test_table PRIVATE glint_table)
+target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
 
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
 # scenes against their formulas and topology, bounds.
