@@ -160,6 +160,11 @@ add_library(glint_table STATIC src/table/table.c src/table/builders.c)
 target_include_directories(glint_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/table)
 target_link_libraries(glint_table PUBLIC glint_static)
 
+# ---- the comparison study: every model rendered, compared, on one sheet ----
+add_library(glint_study STATIC src/study/study.c)
+target_include_directories(glint_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/study)
+target_link_libraries(glint_study PUBLIC glint_render glint_image glint_table glint_static m)
+
 # ---- shader export ---------------------------------------------------------
 add_library(glint_shader STATIC src/shader/shader.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
@@ -217,7 +222,7 @@ add_executable(glint_cli
   cli/cmd_bench.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_table glint_static)
+target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_table glint_static)
 
 # ---- install ---------------------------------------------------------------
 install(TARGETS glint glint_static EXPORT glintTargets

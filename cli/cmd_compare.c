@@ -1,10 +1,8 @@
 /* glint compare: the same object under several models side by side, with
  * error maps against phong and a table of image metrics. */
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/image/image.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -18,12 +16,6 @@ static const cli_option options[] = {
     CLI_RENDER_OPTION_ROWS,
     {0},
 };
-
-static const char *scene_label(const char *name)
-{
-    const char *slash = strrchr(name, '/');
-    return slash ? slash + 1 : name;
-}
 
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
@@ -72,118 +64,40 @@ static int run(const cli_command *cmd, int argc, char **argv)
     return status;
 }
 
-int cli_compare_table(const glint_model *const *models, size_t count,
-                      const glint_image_diff *diff, glint_table_format format, glint_table *t)
-{
-    static const glint_column cols[] = {
-        {"model", GLINT_COLUMN_TEXT},            {"psnr_db", GLINT_COLUMN_NUMBER},
-        {"ssim", GLINT_COLUMN_NUMBER},           {"max_abs_diff", GLINT_COLUMN_NUMBER},
-        {"pct_pixels_off", GLINT_COLUMN_NUMBER}, {"highlight_area_ratio", GLINT_COLUMN_NUMBER},
-    };
-    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == GLINT_TABLE_ALIGNED || format == GLINT_TABLE_MARKDOWN ||
-                 format == GLINT_TABLE_HTML;
-    int bad = 0;
-    for (size_t i = 0; i < count; i++) {
-        const glint_image_diff *e = &diff[i];
-        bad |= glint_table_cell(t, "%s", models[i]->name);
-        if (people) {
-            bad |= glint_table_cell(t, isinf(e->psnr_db) ? "inf" : "%.2f", e->psnr_db);
-            bad |= glint_table_cell(t, "%.5f", e->ssim);
-            bad |= glint_table_cell(t, "%.0f", e->max_abs_diff);
-            bad |= glint_table_cell(t, "%.2f", e->pct_pixels_off);
-            bad |= glint_table_cell(t, "%.3f", e->highlight_area_ratio);
-        } else {
-            const double v[5] = {e->psnr_db, e->ssim, e->max_abs_diff, e->pct_pixels_off,
-                                 e->highlight_area_ratio};
-            for (int k = 0; k < 5; k++) {
-                char buf[32];
-                glint_format_g9(buf, sizeof buf, v[k]);
-                bad |= glint_table_cell(t, "%s", buf);
-            }
-        }
-    }
-    return bad;
-}
-
 int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
                 const glint_model *const *models, size_t count, const char *output,
                 glint_table_format format, glint_table *table, glint_image_diff *diffs_out)
 {
-    int status;
     glint_mesh mesh = {0};
-    if ((status = cli_load_mesh(cmd, name, &mesh)) != 0)
+    glint_study_desc study = {.render = d, .models = models, .count = count, .scene = name,
+                              .sheet = output, .progress = cli_render_progress};
+    /* the sheet's size first: a sheet too large is refused before the
+     * mesh is read or anything rendered */
+    study.render.mesh = &mesh;
+    glint_error err;
+    glint_result r = glint_study_check(&study, &err);
+    if (r != GLINT_OK)
+        return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
+                                     : cli_fail(cmd, "%s", err.message);
+    int status = cli_load_mesh(cmd, name, &mesh);
+    if (status)
         return status;
-    d.mesh = &mesh;
-
-    int w = d.width, h = d.height;
-    size_t pixels = (size_t)w * (size_t)h;
-    uint8_t *rgb8 = malloc(count * 3 * pixels);
-    float *spec = malloc(count * pixels * sizeof *spec);
-    uint8_t *object = malloc(pixels);
     glint_image_diff *diff = malloc(count * sizeof *diff);
-    glint_montage_tile *tiles = malloc(count * sizeof *tiles);
-    char (*labels)[64] = malloc(count * sizeof *labels);
-    status = CLI_EXIT_OK;
-    if (!rgb8 || !spec || !object || !diff || !tiles || !labels)
-        status = cli_fail(cmd, "out of memory");
     cli_progress bar;
+    study.progress_ctx = &bar;
     cli_progress_start(&bar, "glint compare", count);
-    for (size_t i = 0; i < count && !status; i++) {
-        d.model = models[i];
-        glint_frame f;
-        glint_error err;
-        glint_result r = glint_render(&d, &f, &err);
-        if (r != GLINT_OK) {
-            status = r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
-                                           : cli_fail(cmd, "%s", err.message);
-            break;
-        }
-        glint_image_encode_srgb(f.rgb, w, h, rgb8 + i * 3 * pixels);
-        cli_label_frame(&d, rgb8 + i * 3 * pixels, w, h);
-        memcpy(spec + i * pixels, f.specular, pixels * sizeof *spec);
-        if (i == 0)
-            for (size_t k = 0; k < pixels; k++)
-                object[k] = f.coverage[k] > 0;
-        glint_frame_free(&f);
-        cli_progress_update(&bar, i + 1);
-    }
+    r = diff ? glint_study_run(&study, diff, &err) : GLINT_ERR_INVALID;
     cli_progress_end(&bar);
-
-    double worst = 1;
-    for (size_t i = 0; i < count && !status; i++) {
-        glint_image_compare(rgb8, rgb8 + i * 3 * pixels, spec, spec + i * pixels, object, w, h,
-                            &diff[i]);
-        worst = fmax(worst, diff[i].max_abs_diff);
-        /* a formula's text can be long: its start, then "..." */
-        const char *mn = models[i]->name;
-        snprintf(labels[i], sizeof labels[i], "%.*s%s%s", (int)(strlen(mn) > 40 ? 37 : 40), mn,
-                 strlen(mn) > 40 ? "..." : "", i == 0 ? " (reference)" : "");
-        tiles[i].label = labels[i];
-        tiles[i].render = rgb8 + i * 3 * pixels;
-    }
-    if (!status) {
-        /* One scale for every map: the largest difference, rounded up to a
-         * power of two (at least 4/255). */
-        double scale_max = 4;
-        while (scale_max < worst && scale_max < 256)
-            scale_max *= 2;
-        scale_max = scale_max > 255 ? 255 : scale_max;
-        char title[160];
-        glint_render_desc shown = d;
-        snprintf(title, sizeof title, "%s, n = %g, %s geometry%s", scene_label(name),
-                 shown.n ? shown.n : 50.0,
-                 shown.geometry == GLINT_GEOMETRY_PHONG ? "R.V (phong)" : "N.H (blinn)",
-                 shown.normalize ? ", normalized" : "");
-        glint_error err;
-        if (glint_montage_write(output, tiles, count, w, h, title, scale_max, &err) != GLINT_OK)
-            status = cli_fail(cmd, "%s", err.message);
-    }
+    if (!diff)
+        status = cli_fail(cmd, "out of memory");
+    else if (r != GLINT_OK)
+        status = r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
+                                       : cli_fail(cmd, "%s", err.message);
     if (!status && diffs_out)
         memcpy(diffs_out, diff, count * sizeof *diff);
     if (!status) {
         glint_table t, *tp = table ? table : &t;
-        if (cli_compare_table(models, count, diff, format, tp)) {
+        if (glint_compare_table(tp, models, count, diff, format)) {
             status = cli_fail(cmd, "out of memory");
             glint_table_free(tp);
         } else if (!table) {
@@ -192,12 +106,7 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
         }
     }
     glint_mesh_free(&mesh);
-    free(rgb8);
-    free(spec);
-    free(object);
     free(diff);
-    free(tiles);
-    free(labels);
     return status;
 }
 

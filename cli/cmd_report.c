@@ -381,7 +381,7 @@ static int write_renders(report *r)
             int status = cli_compare(r->cmd, d, render_scenes[s], models, count, path,
                                      GLINT_TABLE_HTML, t, diffs);
             glint_table csv_table;
-            if (!status && cli_compare_table(models, count, diffs, GLINT_TABLE_CSV, &csv_table)) {
+            if (!status && glint_compare_table(&csv_table, models, count, diffs, GLINT_TABLE_CSV)) {
                 glint_table_free(&csv_table);
                 status = cli_fail(r->cmd, "out of memory");
             } else if (!status) {

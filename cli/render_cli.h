@@ -5,6 +5,7 @@
 
 #include "../src/image/image.h"
 #include "../src/render/render.h"
+#include "../src/study/study.h"
 #include "cli.h"
 
 enum cli_render_option {
@@ -47,24 +48,19 @@ int cli_ends_with(const char *s, const char *suffix);
 void cli_render_progress(size_t done, size_t total, void *ctx);
 /* A built-in scene by name, else a mesh file; returns 0 or 1 (printed). */
 int cli_load_mesh(const cli_command *cmd, const char *name, glint_mesh *mesh);
-/* The mesh's group labels (the chart's "n = 50"), drawn into the image. */
-void cli_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height);
 /* The frame as an sRGB PNG with the labels (and a linear PFM when pfm is
  * not NULL). */
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     const char *png, const char *pfm);
 
-/* Renders the scene once per model of models (models[0] is the reference
- * every error map is against), writes the sheet to output and the
- * metrics: into table when it is not NULL (the caller prints and frees
- * it, its cells formatted for `format`), else on stdout. Returns 0 or the
- * exit status after printing why. */
+/* The comparison study (src/study) as the commands run it: the sheet's
+ * size checked before the mesh is loaded or anything rendered, a progress
+ * bar, the errors printed (a value out of range: exit 2; else 1). The
+ * metrics go into table when it is not NULL (the caller prints and frees
+ * it, its cells formatted for `format`), else on stdout; into diffs_out
+ * when it is not NULL. Returns 0 or the exit status after printing why. */
 int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
                 const glint_model *const *models, size_t count, const char *output,
                 glint_table_format format, glint_table *table, glint_image_diff *diffs_out);
-/* compare's table: a row per model (psnr_db inf for phong itself). Returns
- * 0, or -1 when out of memory. */
-int cli_compare_table(const glint_model *const *models, size_t count,
-                      const glint_image_diff *diff, glint_table_format format, glint_table *t);
 
 #endif

@@ -192,25 +192,6 @@ int cli_load_mesh(const cli_command *cmd, const char *name, glint_mesh *mesh)
     return 0;
 }
 
-void cli_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height)
-{
-    const glint_mesh *mesh = d->mesh;
-    const char *text[GLINT_MESH_MAX_GROUPS];
-    double x[GLINT_MESH_MAX_GROUPS], y[GLINT_MESH_MAX_GROUPS];
-    size_t count = 0;
-    for (size_t g = 0; g < mesh->group_count && g < GLINT_MESH_MAX_GROUPS; g++) {
-        if (!mesh->group[g].label[0])
-            continue;
-        if (glint_render_project(d, mesh->group[g].label_at, &x[count], &y[count], NULL) !=
-            GLINT_OK)
-            continue;
-        text[count++] = mesh->group[g].label;
-    }
-    /* A size that reads at small and large images alike. */
-    double font = height / 28.0 < 9 ? 9 : height / 28.0;
-    glint_image_draw_labels(rgb8, width, height, text, x, y, count, font);
-}
-
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     const char *png, const char *pfm)
 {
@@ -220,7 +201,7 @@ int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glin
     if (!rgb8)
         return cli_fail(cmd, "out of memory");
     glint_image_encode_srgb(frame->rgb, frame->width, frame->height, rgb8);
-    cli_label_frame(d, rgb8, frame->width, frame->height);
+    glint_study_label_frame(d, rgb8, frame->width, frame->height);
     glint_result r = glint_image_write_png(png, frame->width, frame->height, rgb8, &err);
     free(rgb8);
     if (r == GLINT_OK && pfm)

@@ -79,6 +79,11 @@ set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_T
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+# The comparison study (src/study): scale, sheet size, refusals, a known answer.
+glint_unit_test(test_study render)
+target_link_libraries(test_study PRIVATE glint_study)
+target_compile_definitions(test_study PRIVATE _POSIX_C_SOURCE=200809L)
+set_tests_properties(test_study PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)

@@ -113,5 +113,20 @@ rm -f ./*
 expect_error 2 "missing -o" compare sphere
 expect_error 2 "unknown model" compare sphere -m nope -o x.png
 expect_error 1 "missing.ply" compare "$tmp/missing.ply" -o x.png
+# The sheet's size is checked before anything is read or rendered: two
+# 16384x16384 renders would take minutes and gigabytes; the refusal comes
+# at once (well inside the timeout), names the limit, and even a mesh that
+# does not exist is not looked at first.
+timeout 30 "$glint" compare --size 16384x16384 -m schlick -o big.png >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "compare of a sheet too large: exit $rc, want 2 (124: it rendered first)"
+grep -q "32792x32896 pixels: over the limit of 32767 pixels a side" "$tmp/err" ||
+    fail "compare of a sheet too large: $(cat "$tmp/err")"
+[ ! -e big.png ] && [ ! -s "$tmp/out" ] || fail "compare of a sheet too large left output"
+expect_error 2 "over the limit of 32767" compare "$tmp/missing.ply" --size 16000x100 -m sg -m schlick -o x.png
+# The object a million radii away covers no pixel: a refusal, not nan and inf.
+expect_error 1 "the object covers no pixel of the 41x31 image" \
+    compare sphere --size 41x31 --camera 0,0,1e6 -m schlick -o off.png
+[ -e off.png ] && fail "compare of an object that covers no pixel wrote a sheet"
 
 finish "render cli"

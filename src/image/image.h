@@ -75,8 +75,19 @@ typedef struct glint_montage_tile {
     const uint8_t *render; /* w x h, 8-bit sRGB */
 } glint_montage_tile;
 
+/* The largest sheet, in pixels a side (cairo's image surfaces stop there). */
+#define GLINT_MONTAGE_MAX_SIDE 32767
+
+/* The size of the sheet of `count` tiles of w x h, with or without a
+ * title: a column per tile and a gap around each, 8 + count (w + 8) wide;
+ * the title (34, else 8), the labels (26), render, gap (8) and map, then
+ * the colour bar and its labels (8 + 18 + 34) high, 34 + 26 + 2h + 8 + 60
+ * with a title. In size_t, so that no count overflows it. */
+void glint_montage_size(size_t count, int w, int h, int titled, size_t *width, size_t *height);
+
 /* The sheet as a PNG: a labelled column per tile, render above error map,
- * the colour bar below. */
+ * the colour bar below. GLINT_ERR_DOMAIN, naming the limit, for a sheet
+ * over GLINT_MONTAGE_MAX_SIDE a side. */
 glint_result glint_montage_write(const char *path, const glint_montage_tile *tiles, size_t count,
                                  int w, int h, const char *title, double scale_max,
                                  glint_error *err);

@@ -85,17 +85,30 @@ static void text_centred(cairo_t *cr, const char *s, double cx, double y)
     cairo_show_text(cr, s);
 }
 
+/* The sheet's layout, in pixels (glint_montage_size adds them up). */
+enum { SHEET_GAP = 8, SHEET_LABEL = 26, SHEET_BAR = 18, SHEET_BAR_LABELS = 34, SHEET_TITLE = 34 };
+
+void glint_montage_size(size_t count, int w, int h, int titled, size_t *width, size_t *height)
+{
+    size_t top = titled ? SHEET_TITLE : SHEET_GAP;
+    *width = count * ((size_t)w + SHEET_GAP) + SHEET_GAP;
+    *height = top + SHEET_LABEL + 2 * (size_t)h + SHEET_GAP + 8 + SHEET_BAR + SHEET_BAR_LABELS;
+}
+
 glint_result glint_montage_write(const char *path, const glint_montage_tile *tiles, size_t count,
                                  int w, int h, const char *title, double scale_max,
                                  glint_error *err)
 {
-    const int gap = 8, label = 26, bar = 18, bar_labels = 34;
-    int top = title ? 34 : 8;
-    int width = (int)count * (w + gap) + gap;
-    int height = top + label + 2 * h + gap + 8 + bar + bar_labels;
-    if (width > 32767 || height > 32767)
-        return glint__fail(err, GLINT_ERR_DOMAIN, "cannot write '%s': a sheet of %dx%d is too large",
-                           path, width, height);
+    const int gap = SHEET_GAP, label = SHEET_LABEL, bar = SHEET_BAR;
+    int top = title ? SHEET_TITLE : SHEET_GAP;
+    size_t sheet_w, sheet_h;
+    glint_montage_size(count, w, h, title != NULL, &sheet_w, &sheet_h);
+    if (sheet_w > GLINT_MONTAGE_MAX_SIDE || sheet_h > GLINT_MONTAGE_MAX_SIDE)
+        return glint__fail(err, GLINT_ERR_DOMAIN,
+                           "cannot write '%s': a sheet of %zux%zu is over the limit of %d "
+                           "pixels a side",
+                           path, sheet_w, sheet_h, GLINT_MONTAGE_MAX_SIDE);
+    int width = (int)sheet_w, height = (int)sheet_h;
     cairo_surface_t *sheet = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
     cairo_t *cr = cairo_create(sheet);
     cairo_set_source_rgb(cr, 1, 1, 1);

@@ -1,0 +1,203 @@
+/* The comparison study: every model rendered, compared with the reference,
+ * and laid out on one sheet. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../common/error.h"
+#include "study.h"
+
+glint_result glint_study_check(const glint_study_desc *desc, glint_error *err)
+{
+    if (!desc || !desc->models || desc->count == 0)
+        return glint__fail(err, GLINT_ERR_INVALID, "a comparison needs at least one model");
+    const glint_render_desc *d = &desc->render;
+    if (d->width < 1 || d->height < 1)
+        return glint__fail(err, GLINT_ERR_INVALID, "a comparison needs its render's size");
+    size_t width, height;
+    glint_montage_size(desc->count, d->width, d->height, 1, &width, &height);
+    if (width > GLINT_MONTAGE_MAX_SIDE || height > GLINT_MONTAGE_MAX_SIDE)
+        return glint__fail(err, GLINT_ERR_DOMAIN,
+                           "a sheet of %zu tiles of %dx%d would be %zux%zu pixels: over the "
+                           "limit of %d pixels a side",
+                           desc->count, d->width, d->height, width, height,
+                           GLINT_MONTAGE_MAX_SIDE);
+    return GLINT_OK;
+}
+
+double glint_study_scale(const glint_image_diff *diffs, size_t count)
+{
+    double worst = 1;
+    for (size_t i = 0; i < count; i++)
+        worst = fmax(worst, diffs[i].max_abs_diff);
+    double scale_max = 4;
+    while (scale_max < worst && scale_max < 256)
+        scale_max *= 2;
+    return scale_max > 255 ? 255 : scale_max;
+}
+
+void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height)
+{
+    const glint_mesh *mesh = d->mesh;
+    const char *text[GLINT_MESH_MAX_GROUPS];
+    double x[GLINT_MESH_MAX_GROUPS], y[GLINT_MESH_MAX_GROUPS];
+    size_t count = 0;
+    for (size_t g = 0; g < mesh->group_count && g < GLINT_MESH_MAX_GROUPS; g++) {
+        if (!mesh->group[g].label[0])
+            continue;
+        if (glint_render_project(d, mesh->group[g].label_at, &x[count], &y[count], NULL) !=
+            GLINT_OK)
+            continue;
+        text[count++] = mesh->group[g].label;
+    }
+    /* A size that reads at small and large images alike. */
+    double font = height / 28.0 < 9 ? 9 : height / 28.0;
+    glint_image_draw_labels(rgb8, width, height, text, x, y, count, font);
+}
+
+/* The title names a mesh by its file, not its whole path. */
+static const char *scene_label(const char *name)
+{
+    const char *slash = strrchr(name, '/');
+    return slash ? slash + 1 : name;
+}
+
+/* Each model's render (sRGB with the labels, and its specular term), the
+ * pixels the reference covers. */
+typedef struct renders {
+    uint8_t *rgb8;  /* count * 3 * pixels */
+    float *spec;    /* count * pixels */
+    uint8_t *object; /* pixels */
+} renders;
+
+static glint_result render_all(const glint_study_desc *desc, renders *out, glint_error *err)
+{
+    glint_render_desc d = desc->render;
+    int w = d.width, h = d.height;
+    size_t pixels = (size_t)w * (size_t)h;
+    for (size_t i = 0; i < desc->count; i++) {
+        d.model = desc->models[i];
+        glint_frame f;
+        glint_result r = glint_render(&d, &f, err);
+        if (r != GLINT_OK)
+            return r;
+        if (i == 0) {
+            size_t covered = 0;
+            for (size_t k = 0; k < pixels; k++)
+                covered += out->object[k] = f.coverage[k] > 0;
+            if (!covered) {
+                glint_frame_free(&f);
+                return glint__fail(err, GLINT_ERR_INVALID,
+                                   "the object covers no pixel of the %dx%d image (is the "
+                                   "camera too far from it?): nothing to compare",
+                                   w, h);
+            }
+        }
+        glint_image_encode_srgb(f.rgb, w, h, out->rgb8 + i * 3 * pixels);
+        glint_study_label_frame(&d, out->rgb8 + i * 3 * pixels, w, h);
+        memcpy(out->spec + i * pixels, f.specular, pixels * sizeof *out->spec);
+        glint_frame_free(&f);
+        if (desc->progress)
+            desc->progress(i + 1, desc->count, desc->progress_ctx);
+    }
+    return GLINT_OK;
+}
+
+/* The sheet: a column per model, its label (a long formula cut to its
+ * start and "..."), one colour scale for every map. */
+static glint_result write_sheet(const glint_study_desc *desc, const renders *rs,
+                                const glint_image_diff *diffs, glint_error *err)
+{
+    const glint_render_desc *d = &desc->render;
+    size_t count = desc->count, pixels = (size_t)d->width * (size_t)d->height;
+    glint_montage_tile *tiles = malloc(count * sizeof *tiles);
+    char (*labels)[64] = malloc(count * sizeof *labels);
+    glint_result r;
+    if (!tiles || !labels) {
+        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    } else {
+        for (size_t i = 0; i < count; i++) {
+            const char *mn = desc->models[i]->name;
+            int cut = strlen(mn) > 40;
+            snprintf(labels[i], sizeof labels[i], "%.*s%s%s", cut ? 37 : 40, mn,
+                     cut ? "..." : "", i == 0 ? " (reference)" : "");
+            tiles[i].label = labels[i];
+            tiles[i].render = rs->rgb8 + i * 3 * pixels;
+        }
+        char title[160];
+        snprintf(title, sizeof title, "%s, n = %g, %s geometry%s", scene_label(desc->scene),
+                 d->n ? d->n : 50.0,
+                 d->geometry == GLINT_GEOMETRY_PHONG ? "R.V (phong)" : "N.H (blinn)",
+                 d->normalize ? ", normalized" : "");
+        r = glint_montage_write(desc->sheet, tiles, count, d->width, d->height, title,
+                                glint_study_scale(diffs, count), err);
+    }
+    free(tiles);
+    free(labels);
+    return r;
+}
+
+glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *diffs,
+                             glint_error *err)
+{
+    glint_result r = glint_study_check(desc, err);
+    if (r != GLINT_OK)
+        return r;
+    if (!desc->render.mesh || !desc->scene || !desc->sheet)
+        return glint__fail(err, GLINT_ERR_INVALID, "a comparison needs a mesh, a scene name and "
+                                                   "a sheet");
+    size_t count = desc->count;
+    int w = desc->render.width, h = desc->render.height;
+    size_t pixels = (size_t)w * (size_t)h;
+    renders rs = {malloc(count * 3 * pixels), malloc(count * pixels * sizeof(float)),
+                  malloc(pixels)};
+    if (!rs.rgb8 || !rs.spec || !rs.object) {
+        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    } else if ((r = render_all(desc, &rs, err)) == GLINT_OK) {
+        for (size_t i = 0; i < count; i++)
+            glint_image_compare(rs.rgb8, rs.rgb8 + i * 3 * pixels, rs.spec, rs.spec + i * pixels,
+                                rs.object, w, h, &diffs[i]);
+        r = write_sheet(desc, &rs, diffs, err);
+    }
+    free(rs.rgb8);
+    free(rs.spec);
+    free(rs.object);
+    return r;
+}
+
+int glint_compare_table(glint_table *t, const glint_model *const *models, size_t count,
+                        const glint_image_diff *diffs, glint_table_format format)
+{
+    static const glint_column cols[] = {
+        {"model", GLINT_COLUMN_TEXT},
+        {"psnr_db", GLINT_COLUMN_NUMBER},
+        {"ssim", GLINT_COLUMN_NUMBER},
+        {"max_abs_diff", GLINT_COLUMN_NUMBER},
+        {"pct_pixels_off", GLINT_COLUMN_NUMBER},
+        {"highlight_area_ratio", GLINT_COLUMN_NUMBER},
+    };
+    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    int people = glint_table_for_people(format);
+    int bad = 0;
+    for (size_t i = 0; i < count; i++) {
+        const glint_image_diff *e = &diffs[i];
+        bad |= glint_table_cell(t, "%s", models[i]->name);
+        if (people) {
+            bad |= glint_table_cell(t, isinf(e->psnr_db) ? "inf" : "%.2f", e->psnr_db);
+            bad |= glint_table_cell(t, "%.5f", e->ssim);
+            bad |= glint_table_cell(t, "%.0f", e->max_abs_diff);
+            bad |= glint_table_cell(t, "%.2f", e->pct_pixels_off);
+            bad |= glint_table_cell(t, "%.3f", e->highlight_area_ratio);
+        } else {
+            const double v[5] = {e->psnr_db, e->ssim, e->max_abs_diff, e->pct_pixels_off,
+                                 e->highlight_area_ratio};
+            for (int k = 0; k < 5; k++) {
+                char buf[32];
+                glint_format_g9(buf, sizeof buf, v[k]);
+                bad |= glint_table_cell(t, "%s", buf);
+            }
+        }
+    }
+    return bad;
+}

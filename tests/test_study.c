@@ -1,0 +1,207 @@
+/* The comparison study (src/study): the colour scale and the sheet's size
+ * against their closed forms, the refusals before anything is rendered or
+ * written, and a study whose answer is known (a model against itself). */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "../src/study/study.h"
+
+/* The scale written out: the smallest power of two >= the worst
+ * difference (and >= 4), capped at 255. */
+static double scale_by_hand(double worst)
+{
+    double p = 4;
+    while (p < worst)
+        p *= 2;
+    return p > 255 ? 255 : p;
+}
+
+static void scale_is_the_next_power_of_two(void **state)
+{
+    (void)state;
+    const double worst[] = {0, 0.5, 3.9, 4, 4.01, 8, 9, 100, 128, 129, 200, 255, 300};
+    for (size_t i = 0; i < sizeof worst / sizeof worst[0]; i++) {
+        /* the worst one among milder ones, anywhere in the list */
+        glint_image_diff d[3] = {{.max_abs_diff = 0}, {.max_abs_diff = worst[i]},
+                                 {.max_abs_diff = worst[i] / 2}};
+        assert_true(glint_study_scale(d, 3) == scale_by_hand(worst[i]));
+    }
+    glint_image_diff one = {.max_abs_diff = 5};
+    assert_true(glint_study_scale(&one, 1) == 8);
+    assert_true(glint_study_scale(NULL, 0) == 4);
+}
+
+/* 8 + count (w + 8) wide; 34 (title) + 26 + 2h + 8 + 8 + 18 + 34 high. */
+static void sheet_size_is_the_closed_form(void **state)
+{
+    (void)state;
+    size_t w, h;
+    glint_montage_size(3, 100, 50, 1, &w, &h);
+    assert_int_equal(w, 8 + 3 * 108);
+    assert_int_equal(h, 34 + 26 + 100 + 8 + 8 + 18 + 34);
+    glint_montage_size(1, 7, 5, 0, &w, &h);
+    assert_int_equal(w, 8 + 15);
+    assert_int_equal(h, 8 + 26 + 10 + 8 + 8 + 18 + 34);
+}
+
+static glint_study_desc study_of(const glint_model *const *models, size_t count, int w, int h)
+{
+    glint_study_desc s = {.models = models, .count = count, .scene = "sphere"};
+    s.render.width = w;
+    s.render.height = h;
+    return s;
+}
+
+/* Two tiles: 2 (w + 8) + 8 <= 32767 holds up to w = 16371; the height
+ * 128 + 2h up to h = 16319. The refusal names the limit. */
+static void check_refuses_exactly_past_the_limit(void **state)
+{
+    (void)state;
+    const glint_model *m[2] = {glint_model_reference(), glint_model_reference()};
+    glint_error err;
+    glint_study_desc s = study_of(m, 2, 16371, 16319);
+    assert_int_equal(glint_study_check(&s, &err), GLINT_OK);
+    s = study_of(m, 2, 16372, 100);
+    assert_int_equal(glint_study_check(&s, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "32767"));
+    assert_non_null(strstr(err.message, "32768x328")); /* 2 * 16380 + 8 by 128 + 200 */
+    s = study_of(m, 2, 100, 16320);
+    assert_int_equal(glint_study_check(&s, &err), GLINT_ERR_DOMAIN);
+    s = study_of(m, 0, 10, 10);
+    assert_int_equal(glint_study_check(&s, &err), GLINT_ERR_INVALID);
+    s = study_of(m, 1, 0, 10);
+    assert_int_equal(glint_study_check(&s, &err), GLINT_ERR_INVALID);
+}
+
+/* A sheet too large is refused by run before it renders: with no mesh at
+ * all, the size is what it names. */
+static void run_refuses_a_large_sheet_before_rendering(void **state)
+{
+    (void)state;
+    const glint_model *m[3] = {glint_model_reference(), glint_model_find("schlick"),
+                               glint_model_find("sg")};
+    glint_study_desc s = study_of(m, 3, 16384, 16384);
+    s.sheet = "never.png";
+    glint_image_diff d[3];
+    glint_error err;
+    assert_int_equal(glint_study_run(&s, d, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "over the limit of 32767 pixels a side"));
+    assert_int_equal(access("never.png", F_OK), -1);
+}
+
+static char sheet_path[] = "/tmp/glint-test-study-XXXXXX";
+
+static int make_sheet_dir(void **state)
+{
+    (void)state;
+    return mkdtemp(sheet_path) ? 0 : -1;
+}
+
+static int remove_sheet_dir(void **state)
+{
+    (void)state;
+    char path[sizeof sheet_path + 16];
+    snprintf(path, sizeof path, "%s/s.png", sheet_path);
+    unlink(path);
+    return rmdir(sheet_path);
+}
+
+/* The camera a million bounding radii away: the sphere is smaller than a
+ * pixel, every metric would be 0 / 0. Refused, nothing written. */
+static void run_refuses_an_object_that_covers_no_pixel(void **state)
+{
+    (void)state;
+    glint_mesh mesh;
+    glint_error err;
+    assert_int_equal(glint_scene_build("sphere", &mesh, &err), GLINT_OK);
+    const glint_model *m[2] = {glint_model_reference(), glint_model_find("schlick")};
+    char path[sizeof sheet_path + 16];
+    snprintf(path, sizeof path, "%s/s.png", sheet_path);
+    glint_study_desc s = study_of(m, 2, 41, 31);
+    s.render.mesh = &mesh;
+    s.render.camera_set = 1;
+    s.render.distance = 1e6;
+    s.sheet = path;
+    glint_image_diff d[2];
+    assert_int_equal(glint_study_run(&s, d, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "covers no pixel of the 41x31 image"));
+    assert_int_equal(access(path, F_OK), -1);
+    glint_mesh_free(&mesh);
+}
+
+/* The reference against itself: equal images, whatever the scene. The
+ * sheet has the closed form's size. */
+static void a_model_against_itself_is_equal(void **state)
+{
+    (void)state;
+    glint_mesh mesh;
+    glint_error err;
+    assert_int_equal(glint_scene_build("sphere", &mesh, &err), GLINT_OK);
+    const glint_model *m[3] = {glint_model_reference(), glint_model_reference(),
+                               glint_model_find("schlick")};
+    char path[sizeof sheet_path + 16];
+    snprintf(path, sizeof path, "%s/s.png", sheet_path);
+    glint_study_desc s = study_of(m, 3, 33, 21);
+    s.render.mesh = &mesh;
+    s.render.n = 50;
+    s.sheet = path;
+    glint_image_diff d[3];
+    assert_int_equal(glint_study_run(&s, d, &err), GLINT_OK);
+    for (int i = 0; i < 2; i++) {
+        assert_true(isinf(d[i].psnr_db) && d[i].psnr_db > 0);
+        assert_true(d[i].ssim == 1);
+        assert_true(d[i].max_abs_diff == 0);
+        assert_true(d[i].pct_pixels_off == 0);
+        assert_true(d[i].highlight_area_ratio == 1);
+    }
+    /* Schlick's lobe is wider than cos^50: it differs somewhere */
+    assert_true(d[2].max_abs_diff > 0 && isfinite(d[2].psnr_db));
+    int w, h;
+    uint8_t *rgb;
+    assert_int_equal(glint_image_read_png(path, &w, &h, &rgb, &err), GLINT_OK);
+    free(rgb);
+    assert_int_equal(w, 8 + 3 * (33 + 8));
+    assert_int_equal(h, 34 + 26 + 2 * 21 + 8 + 8 + 18 + 34);
+    glint_mesh_free(&mesh);
+}
+
+static void compare_table_rounds_for_people(void **state)
+{
+    (void)state;
+    const glint_model *m[2] = {glint_model_reference(), glint_model_find("schlick")};
+    glint_image_diff d[2] = {{INFINITY, 1, 0, 0, 1}, {31.256, 0.987654, 12, 3.333, 2.5}};
+    glint_table t;
+    assert_int_equal(glint_compare_table(&t, m, 2, d, GLINT_TABLE_ALIGNED), 0);
+    const char *want[12] = {"phong",   "inf",   "1.00000", "0",  "0.00", "1.000",
+                            "schlick", "31.26", "0.98765", "12", "3.33", "2.500"};
+    assert_int_equal(t.ncells, 12);
+    for (int i = 0; i < 12; i++)
+        assert_string_equal(t.cells[i], want[i]);
+    glint_table_free(&t);
+    assert_int_equal(glint_compare_table(&t, m, 2, d, GLINT_TABLE_CSV), 0);
+    assert_string_equal(t.cells[1], "inf");
+    assert_string_equal(t.cells[7], "31.256");
+    glint_table_free(&t);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(scale_is_the_next_power_of_two),
+        cmocka_unit_test(sheet_size_is_the_closed_form),
+        cmocka_unit_test(check_refuses_exactly_past_the_limit),
+        cmocka_unit_test(run_refuses_a_large_sheet_before_rendering),
+        cmocka_unit_test(run_refuses_an_object_that_covers_no_pixel),
+        cmocka_unit_test(a_model_against_itself_is_equal),
+        cmocka_unit_test(compare_table_rounds_for_people),
+    };
+    return cmocka_run_group_tests(tests, make_sheet_dir, remove_sheet_dir);
+}
