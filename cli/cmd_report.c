@@ -444,12 +444,8 @@ static void epi_caption(const report *r, char *buf, size_t size)
  * distance from 1, the angles as their distance from cos^n's own. */
 static double badness(const report *r, const glint_metrics *m, glint_metric k, size_t j)
 {
-    double v = glint_metrics_value(m, k);
-    if (k == GLINT_METRIC_ENERGY_RATIO)
-        return fabs(log(v));
-    if (k == GLINT_METRIC_HALF_WIDTH_DEG || k == GLINT_METRIC_EXTENT_DEG)
-        return fabs(v - glint_metrics_value(&r->reference[j], k));
-    return v;
+    return glint_metric_distance(k, glint_metrics_value(m, k),
+                                 glint_metrics_value(&r->reference[j], k));
 }
 
 static void format_metric(glint_metric k, double v, char *buf, size_t size)

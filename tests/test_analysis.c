@@ -752,6 +752,55 @@ static void fit_of_one_parameter_of_several(void **state)
     assert_int_equal(glint_fit(&none, &r, &err), GLINT_ERR_INVALID);
 }
 
+/* glint_metric_distance against closed forms: the energy as |ln ratio|,
+ * symmetric in a factor; angles in degrees from the reference's; errors as
+ * they are. */
+static void metric_distance_is_the_closed_form(void **state)
+{
+    (void)state;
+    const double ln2 = 0.69314718055994530942;
+    check_near("energy 2", glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 2, 1), ln2, 1e-15, 0);
+    check_near("energy 1/2", glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 0.5, 1), ln2, 1e-15,
+               0);
+    check_near("energy 3 of 1.5", glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 3, 1.5), ln2,
+               1e-15, 0);
+    check_near("energy e^-3", glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, exp(-3.0), 1), 3,
+               1e-15, 0);
+    /* twice the light is farther than 1.5 times it, half of it farther than 2/3 */
+    assert_true(glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 1.5, 1) <
+                glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 0.5, 1));
+    assert_true(glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 1, 1) == 0);
+    assert_true(isinf(glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, 0, 1)));
+    assert_true(isinf(glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, -0.5, 1)));
+    assert_true(isnan(glint_metric_distance(GLINT_METRIC_ENERGY_RATIO, NAN, 1)));
+    assert_true(glint_metric_distance(GLINT_METRIC_HALF_WIDTH_DEG, 10, 12.5) == 2.5);
+    assert_true(glint_metric_distance(GLINT_METRIC_EXTENT_DEG, 30, 20) == 10);
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
+        glint_metric m = (glint_metric)k;
+        if (m != GLINT_METRIC_ENERGY_RATIO && m != GLINT_METRIC_HALF_WIDTH_DEG &&
+            m != GLINT_METRIC_EXTENT_DEG)
+            assert_true(glint_metric_distance(m, 0.25, 123) == 0.25);
+    }
+}
+
+/* k c^n reflects k times cos^n's light: the energy fit's answer is k = 1,
+ * from either side. */
+static void fit_of_energy_finds_the_closed_form(void **state)
+{
+    (void)state;
+    const char *specs[] = {"kc = k * c^n ; k = 0.5", "kc = k * c^n ; k = 4"};
+    for (int i = 0; i < 2; i++) {
+        glint_model *m = test_model_parse(specs[i]);
+        glint_fit_desc d = {.model = m, .n = 20, .metric = GLINT_METRIC_ENERGY_RATIO};
+        glint_fit_result r;
+        assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);
+        check_near("k", r.param[0], 1, 1e-6, 0);
+        check_near("energy", r.value, 1, 1e-6, 0);
+        check_near("published energy", r.published_value, i ? 4 : 0.5, 1e-6, 0);
+        glint_model_free(m);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -779,6 +828,8 @@ int main(void)
         cmocka_unit_test(fit_of_two_parameters_finds_the_known_optimum),
         cmocka_unit_test(fit_of_two_parameters_beats_a_grid),
         cmocka_unit_test(fit_of_one_parameter_of_several),
+        cmocka_unit_test(metric_distance_is_the_closed_form),
+        cmocka_unit_test(fit_of_energy_finds_the_closed_form),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -81,6 +81,22 @@ GLINT_API const char *glint_metric_help(glint_metric metric); /* one line */
 /* 1 for the relative metric (epi_max_rel), which tables show as a percentage. */
 GLINT_API int glint_metric_is_relative(glint_metric metric);
 GLINT_API double glint_metrics_value(const glint_metrics *m, glint_metric metric);
+/* How far a value of `metric` is from right, reference_value being the
+ * reference's own value of it at the same n (cos^n's: 0 for the errors, 1
+ * for energy_ratio, its angles for half_width_deg and extent_deg). Both the
+ * fit (what it minimises) and the report (which model is better) use it:
+ *   - the errors (epi_max_rel, att_max_abs, tail_max, max_abs, rms) are
+ *     distances already: the value itself;
+ *   - energy_ratio: |ln(value / reference_value)|. The ratio is a factor,
+ *     so the distance is symmetric in it: twice the light and half of it
+ *     are equally far (ln 2), as a renderer's normalisation by 1 / ratio
+ *     corrects either by the same factor. |value - 1| would count twice
+ *     the light (1) as far as no light at all, and half of it (0.5) as
+ *     nearer than 1.5 times it; |ln| has no such bias. A value <= 0 (a
+ *     lobe that reflects nothing, or less) is infinitely far;
+ *   - half_width_deg, extent_deg: |value - reference_value| in degrees.
+ * NaN for a NaN value. */
+GLINT_API double glint_metric_distance(glint_metric metric, double value, double reference_value);
 /* By name, with a message that lists the valid names. */
 GLINT_API glint_result glint_metric_lookup(const char *name, glint_metric *metric,
                                            glint_error *err);
@@ -209,8 +225,9 @@ typedef struct glint_fit_result {
 /* The parameters that minimise `metric` at exponent n. The error metrics
  * (epi_max_rel, att_max_abs, tail_max, max_abs, rms) are minimised as they
  * are; the shape metrics are brought to the reference's own value
- * (energy_ratio to 1, half_width_deg and extent_deg to cos^n's), and
- * `value` is then the metric itself, not its distance. A parameter stays in
+ * (energy_ratio to 1, half_width_deg and extent_deg to cos^n's): what is
+ * minimised is glint_metric_distance, and `value` is the metric itself,
+ * not its distance. A parameter stays in
  * its range [lo, hi]; one with log_scale is searched in ln p.
  *
  * One parameter: the bracket is found by walking downhill from the start

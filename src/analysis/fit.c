@@ -36,6 +36,20 @@ static int metric_is_error(glint_metric metric)
            metric != GLINT_METRIC_EXTENT_DEG;
 }
 
+/* The definitions and why: include/glint/analysis.h. */
+double glint_metric_distance(glint_metric metric, double value, double reference_value)
+{
+    if (metric_is_error(metric) || isnan(value))
+        return value;
+    if (metric == GLINT_METRIC_ENERGY_RATIO) {
+        if (!(value > 0.0) || !(reference_value > 0.0))
+            return value == reference_value ? 0.0 : INFINITY;
+        /* the difference of the logarithms: no overflow of the quotient */
+        return fabs(log(value) - log(reference_value));
+    }
+    return fabs(value - reference_value);
+}
+
 static double param_of(const objective *o, size_t k, double u)
 {
     return o->log_scale[k] ? exp(u) : u;
@@ -62,9 +76,7 @@ static double evaluate(objective *o, const double *u, glint_metrics *all)
         return INFINITY;
     if (all)
         *all = m;
-    double v = glint_metrics_value(&m, o->metric);
-    if (!metric_is_error(o->metric))
-        v = fabs(v - o->target);
+    double v = glint_metric_distance(o->metric, glint_metrics_value(&m, o->metric), o->target);
     return isnan(v) ? INFINITY : v;
 }
 
