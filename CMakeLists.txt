@@ -165,6 +165,11 @@ add_library(glint_study STATIC src/study/study.c)
 target_include_directories(glint_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/study)
 target_link_libraries(glint_study PUBLIC glint_render glint_image glint_table glint_static m)
 
+# ---- the report's numbers, verdicts and folder ----------------------------
+add_library(glint_report STATIC src/report/report.c src/report/folder.c)
+target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
+target_link_libraries(glint_report PUBLIC glint_table glint_static m)
+
 # ---- shader export ---------------------------------------------------------
 add_library(glint_shader STATIC src/shader/shader.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
@@ -222,7 +227,7 @@ add_executable(glint_cli
   cli/cmd_bench.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_table glint_static)
+target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_report glint_table glint_static)
 
 # ---- install ---------------------------------------------------------------
 install(TARGETS glint glint_static EXPORT glintTargets

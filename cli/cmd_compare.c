@@ -17,6 +17,48 @@ static const cli_option options[] = {
     {0},
 };
 
+/* The study (src/study): the sheet's size checked before the mesh is read
+ * or anything rendered, a progress bar, the errors printed (a value out of
+ * range: exit 2; else 1), the table on stdout. */
+static int compare(const cli_command *cmd, glint_render_desc d, const char *name,
+                   const glint_model *const *models, size_t count, const char *output,
+                   glint_table_format format)
+{
+    glint_mesh mesh = {0};
+    glint_study_desc study = {.render = d, .models = models, .count = count, .scene = name,
+                              .sheet = output, .progress = cli_render_progress};
+    /* the sheet's size first: a sheet too large is refused before the
+     * mesh is read or anything rendered */
+    study.render.mesh = &mesh;
+    glint_error err;
+    glint_result r = glint_study_check(&study, &err);
+    if (r != GLINT_OK)
+        return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
+                                     : cli_fail(cmd, "%s", err.message);
+    int status = cli_load_mesh(cmd, name, &mesh);
+    if (status)
+        return status;
+    glint_image_diff *diff = malloc(count * sizeof *diff);
+    cli_progress bar;
+    study.progress_ctx = &bar;
+    cli_progress_start(&bar, "glint compare", count);
+    r = diff ? glint_study_run(&study, diff, &err) : GLINT_ERR_INVALID;
+    cli_progress_end(&bar);
+    if (!diff)
+        status = cli_fail(cmd, "out of memory");
+    else if (r != GLINT_OK)
+        status = r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
+                                       : cli_fail(cmd, "%s", err.message);
+    if (!status) {
+        glint_table t;
+        status = cli_table_finish(cmd, &t, glint_compare_table(&t, models, count, diff, format),
+                                  format);
+    }
+    glint_mesh_free(&mesh);
+    free(diff);
+    return status;
+}
+
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
@@ -52,8 +94,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 1, 1)) != 0 ||
         (status = cli_models_reference_first(cmd, models)) != 0)
         return status;
-    return cli_compare(cmd, d, mesh_name ? mesh_name : "teapot", models->list, models->count,
-                       output, format, NULL, NULL);
+    return compare(cmd, d, mesh_name ? mesh_name : "teapot", models->list, models->count, output,
+                   format);
 }
 
 static int run(const cli_command *cmd, int argc, char **argv)
@@ -64,51 +106,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
     return status;
 }
 
-int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
-                const glint_model *const *models, size_t count, const char *output,
-                glint_table_format format, glint_table *table, glint_image_diff *diffs_out)
-{
-    glint_mesh mesh = {0};
-    glint_study_desc study = {.render = d, .models = models, .count = count, .scene = name,
-                              .sheet = output, .progress = cli_render_progress};
-    /* the sheet's size first: a sheet too large is refused before the
-     * mesh is read or anything rendered */
-    study.render.mesh = &mesh;
-    glint_error err;
-    glint_result r = glint_study_check(&study, &err);
-    if (r != GLINT_OK)
-        return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
-                                     : cli_fail(cmd, "%s", err.message);
-    int status = cli_load_mesh(cmd, name, &mesh);
-    if (status)
-        return status;
-    glint_image_diff *diff = malloc(count * sizeof *diff);
-    cli_progress bar;
-    study.progress_ctx = &bar;
-    cli_progress_start(&bar, "glint compare", count);
-    r = diff ? glint_study_run(&study, diff, &err) : GLINT_ERR_INVALID;
-    cli_progress_end(&bar);
-    if (!diff)
-        status = cli_fail(cmd, "out of memory");
-    else if (r != GLINT_OK)
-        status = r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
-                                       : cli_fail(cmd, "%s", err.message);
-    if (!status && diffs_out)
-        memcpy(diffs_out, diff, count * sizeof *diff);
-    if (!status) {
-        glint_table t, *tp = table ? table : &t;
-        if (glint_compare_table(tp, models, count, diff, format)) {
-            status = cli_fail(cmd, "out of memory");
-            glint_table_free(tp);
-        } else if (!table) {
-            glint_table_print(tp, format, stdout);
-            glint_table_free(tp);
-        }
-    }
-    glint_mesh_free(&mesh);
-    free(diff);
-    return status;
-}
 
 const cli_command cli_cmd_compare = {
     .name = "compare",

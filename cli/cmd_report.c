@@ -5,11 +5,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "../src/io/atomic.h"
 #include "../src/plot/figures.h"
+#include "../src/report/report.h"
 #include "cli.h"
 #include "render_cli.h"
 #include "glint/analysis.h"
@@ -17,10 +17,12 @@
 
 
 
+_Static_assert(CLI_MAX_MODELS <= GLINT_REPORT_MAX_ADDED, "every -m fits in the report");
+
 static const cli_option options[] = {
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "DIR",
-     "the folder to write (created if missing; files in it are replaced);\n"
-     "default: glint-report"},
+     "the folder to write (created if missing; an earlier report there is\n"
+     "replaced whole, a folder of other files refused); default: glint-report"},
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to add to every figure and table, a name or a formula (repeat\n"
      "for several); the verdict compares each with the paper's modification\n"
@@ -28,20 +30,6 @@ static const cli_option options[] = {
     CLI_MODEL_OPTION_ROWS,
     {0},
 };
-
-/* The families fitted in the report, each for max_abs at the default n,
- * then every added model that has parameters. */
-static const struct {
-    const char *model, *param; /* param: the one to fit; NULL: every one */
-} fit_families[] = {
-    {"schlick-mod-k", NULL},  {"sg-a", NULL},      {"pow-trunc", "a"},
-    {"scaled:schlick", NULL}, {"scaled:schlick-mod", NULL}, {"scaled:sg", NULL},
-    {"scaled:schlick2", NULL},
-};
-#define FIT_FAMILY_COUNT (sizeof fit_families / sizeof fit_families[0])
-#define MAX_FITS (FIT_FAMILY_COUNT + CLI_MAX_MODELS)
-/* the approximations: the table's rows (fewer than 32) and -m's */
-#define MAX_MODELS (32 + CLI_MAX_MODELS)
 
 /* One sentence per figure, in the page's order; the paper's four first. */
 static const struct {
@@ -68,27 +56,12 @@ static const struct {
 
 typedef struct report {
     const cli_command *cmd;
-    const char *dir;
+    const char *dir;    /* where the files go: the temporary folder */
+    const char *target; /* the folder asked for, which messages name */
     int step, steps;
     int progress; /* stderr is a terminal */
-    /* the default exponents; the reference, then the approximations (the
-     * table's, then the added ones that are not the table's), their
-     * metrics, the reference's */
-    const double *n;
-    size_t n_count;
-    const glint_model *all[1 + MAX_MODELS];
-    const glint_model **models; /* all + 1 */
-    size_t model_count, table_count;
-    const glint_model *added[CLI_MAX_MODELS]; /* -m's */
-    size_t added_count;
-    glint_metrics *metrics;   /* model_count * n_count */
-    glint_metrics *reference; /* n_count */
-    const glint_model *fitted[MAX_FITS];
-    const char *fitted_param[MAX_FITS]; /* NULL: every parameter */
-    glint_model *owned[FIT_FAMILY_COUNT];
-    size_t fit_count;
-    glint_fit_result *fits; /* fit_count * n_count */
-    glint_table renders[6];   /* the compare tables, in render_cases order */
+    glint_report d; /* the numbers (src/report) */
+    glint_table renders[6]; /* the compare tables, in render_cases order */
     int render_count;
 } report;
 
@@ -104,6 +77,21 @@ static void progress(report *r, const char *what)
         fprintf(stderr, "glint report: [%2d/%d] %s\n", r->step, r->steps, what);
 }
 
+/* A message about a file of the temporary folder names it in the target. */
+static int report_fail(const report *r, const char *message)
+{
+    const char *at = strstr(message, r->dir);
+    if (!at)
+        return cli_fail(r->cmd, "%s", message);
+    return cli_fail(r->cmd, "%.*s%s%s", (int)(at - message), message, r->target,
+                    at + strlen(r->dir));
+}
+
+static void on_step(const char *what, void *ctx)
+{
+    progress(ctx, what);
+}
+
 static char *join(const char *dir, const char *name)
 {
     size_t len = strlen(dir) + strlen(name) + 2;
@@ -113,168 +101,19 @@ static char *join(const char *dir, const char *name)
     return p;
 }
 
-/* mkdir -p: each missing folder of path in turn. */
-static int make_folder(const cli_command *cmd, const char *path)
-{
-    char *p = malloc(strlen(path) + 1);
-    if (!p)
-        return cli_fail(cmd, "out of memory");
-    strcpy(p, path);
-    for (char *s = p + 1;; s++) {
-        char c = *s;
-        if (c != '/' && c != '\0')
-            continue;
-        *s = '\0';
-        struct stat st;
-        if (mkdir(p, 0777) != 0 && errno != EEXIST) {
-            int e = errno;
-            free(p);
-            return cli_fail(cmd, "cannot create folder '%s': %s", path, strerror(e));
-        }
-        if (stat(p, &st) != 0 || !S_ISDIR(st.st_mode)) {
-            int status = cli_fail(cmd, "'%s' exists and is not a folder", p);
-            free(p);
-            return status;
-        }
-        *s = c;
-        if (c == '\0')
-            break;
-    }
-    free(p);
-    return 0;
-}
-
-/* ---- the numbers ---- */
-
-static int compute(report *r)
-{
-    r->n_count = glint_default_exponents(&r->n);
-    r->all[0] = glint_model_reference();
-    r->models = r->all + 1;
-    for (size_t i = 0; i < glint_model_count() && r->model_count < MAX_MODELS; i++) {
-        const glint_model *m = glint_model_at(i);
-        if (m != glint_model_reference() && !(m->flags & GLINT_MODEL_FAMILY))
-            r->models[r->model_count++] = m;
-    }
-    r->table_count = r->model_count;
-    for (size_t i = 0; i < r->added_count; i++) {
-        int seen = 0;
-        for (size_t k = 0; k < r->model_count; k++)
-            seen |= strcmp(r->models[k]->name, r->added[i]->name) == 0;
-        if (!seen && r->model_count < MAX_MODELS)
-            r->models[r->model_count++] = r->added[i];
-    }
-    glint_error err;
-    for (size_t f = 0; f < FIT_FAMILY_COUNT; f++) {
-        if (glint_model_parse(fit_families[f].model, &r->owned[f], &err) != GLINT_OK)
-            return cli_fail(r->cmd, "%s", err.message);
-        r->fitted_param[r->fit_count] = fit_families[f].param;
-        r->fitted[r->fit_count++] = r->owned[f];
-    }
-    for (size_t i = 0; i < r->added_count; i++)
-        if (r->added[i]->param_count && (r->added[i]->param_count == 1 || glint_fit_has_multi())) {
-            r->fitted_param[r->fit_count] = NULL;
-            r->fitted[r->fit_count++] = r->added[i];
-        }
-    size_t rows = r->model_count * r->n_count;
-    r->metrics = malloc(rows * sizeof *r->metrics);
-    r->reference = malloc(r->n_count * sizeof *r->reference);
-    r->fits = malloc(r->fit_count * r->n_count * sizeof *r->fits);
-    if (!r->metrics || !r->reference || !r->fits)
-        return cli_fail(r->cmd, "out of memory");
-    glint_sweep_desc desc = {.models = r->models, .model_count = r->model_count,
-                             .n = r->n, .n_count = r->n_count};
-    glint_sweep_desc ref = {.models = r->all, .model_count = 1, .n = r->n,
-                            .n_count = r->n_count};
-    progress(r, "metrics of every model at the default exponents");
-    if (glint_sweep(&desc, r->metrics, &err) != GLINT_OK ||
-        glint_sweep(&ref, r->reference, &err) != GLINT_OK)
-        return cli_fail(r->cmd, "%s", err.message);
-    progress(r, "fitting the families' parameters");
-    for (size_t f = 0; f < r->fit_count; f++)
-        for (size_t j = 0; j < r->n_count; j++) {
-            glint_fit_desc fd = {.model = r->fitted[f], .n = r->n[j],
-                                 .metric = GLINT_METRIC_MAX_ABS,
-                                 .params = r->fitted_param[f] ? &r->fitted_param[f] : NULL,
-                                 .param_count = r->fitted_param[f] ? 1 : 0};
-            if (glint_fit(&fd, &r->fits[f * r->n_count + j], &err) != GLINT_OK)
-                return cli_fail(r->cmd, "%s", err.message);
-        }
-    return 0;
-}
-
-static const glint_metrics *metrics_of(const report *r, const glint_model *m, size_t j)
-{
-    for (size_t i = 0; i < r->model_count; i++)
-        if (r->models[i] == m)
-            return &r->metrics[i * r->n_count + j];
-    return NULL;
-}
-
-static size_t n_index(const report *r, double n)
-{
-    for (size_t j = 0; j < r->n_count; j++)
-        if (r->n[j] == n)
-            return j;
-    return 0;
-}
-
 /* ---- tables as files ---- */
 
 typedef int (*fill_fn)(const report *r, glint_table *t, glint_table_format format);
 
 static int fill_metrics(const report *r, glint_table *t, glint_table_format format)
 {
-    return glint_metrics_table(t, r->models, r->model_count, r->n, r->n_count, r->metrics, format);
+    return glint_metrics_table(t, r->d.models, r->d.model_count, r->d.n, r->d.n_count,
+                               r->d.metrics, format);
 }
 
-/* "k = 0.437" or "m = 4, a = 2.5" (%.6g for people, %.9g for tools) */
-static void param_cell(const glint_model *m, const glint_fit_result *f, const double *v,
-                       int people, char *buf, size_t size)
-{
-    size_t used = 0;
-    buf[0] = '\0';
-    for (size_t k = 0; k < f->count && used < size; k++) {
-        int w = snprintf(buf + used, size - used, people ? "%s%s = %.6g" : "%s%s=%.9g",
-                         k ? (people ? ", " : ";") : "", m->params[f->index[k]].name, v[k]);
-        used += w > 0 ? (size_t)w : 0;
-    }
-}
-
-/* One table of every fitted model, its parameters as text: the families
- * have different parameters. */
 static int fill_fits(const report *r, glint_table *t, glint_table_format format)
 {
-    static const glint_column cols[] = {
-        {"model", GLINT_COLUMN_TEXT},        {"n", GLINT_COLUMN_NUMBER},          {"metric", GLINT_COLUMN_TEXT},
-        {"param", GLINT_COLUMN_TEXT},        {"value", GLINT_COLUMN_NUMBER},      {"published_param", GLINT_COLUMN_TEXT},
-        {"published_value", GLINT_COLUMN_NUMBER}, {"at_bound", GLINT_COLUMN_NUMBER},
-    };
-    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == GLINT_TABLE_ALIGNED || format == GLINT_TABLE_MARKDOWN ||
-                 format == GLINT_TABLE_HTML;
-    int bad = 0;
-    for (size_t f = 0; f < r->fit_count; f++)
-        for (size_t j = 0; j < r->n_count; j++) {
-            const glint_fit_result *fit = &r->fits[f * r->n_count + j];
-            const glint_model *m = r->fitted[f];
-            char cell[256], nbuf[32], v[2][32];
-            glint_format_g9(nbuf, sizeof nbuf, r->n[j]);
-            bad |= glint_table_cell(t, "%s", m->name);
-            bad |= glint_table_cell(t, "%s", nbuf);
-            bad |= glint_table_cell(t, "%s", glint_metric_name(GLINT_METRIC_MAX_ABS));
-            snprintf(v[0], sizeof v[0], people ? "%.6g" : "%.9g", fit->value);
-            snprintf(v[1], sizeof v[1], people ? "%.6g" : "%.9g", fit->published_value);
-            param_cell(m, fit, fit->param, people, cell, sizeof cell);
-            bad |= glint_table_cell(t, "%s", cell);
-            bad |= glint_table_cell(t, "%s", v[0]);
-            param_cell(m, fit, fit->published_param, people, cell, sizeof cell);
-            bad |= glint_table_cell(t, "%s", cell);
-            bad |= glint_table_cell(t, "%s", v[1]);
-            bad |= glint_table_cell(t, people ? (fit->at_bound ? "yes" : "no") : "%d",
-                                  fit->at_bound);
-        }
-    return bad;
+    return glint_report_fits_table(t, &r->d, format);
 }
 
 /* Writes the table in `format` to DIR/name, atomically. */
@@ -292,11 +131,11 @@ static int write_table(report *r, const char *name, fill_fn fill, glint_table_fo
         glint_atomic_file out;
         glint_error err;
         if (glint_atomic_open(&out, path, &err) != GLINT_OK) {
-            status = cli_fail(r->cmd, "%s", err.message);
+            status = report_fail(r, err.message);
         } else {
             glint_table_print(&t, format, out.file);
             if (glint_atomic_commit(&out, &err) != GLINT_OK)
-                status = cli_fail(r->cmd, "%s", err.message);
+                status = report_fail(r, err.message);
         }
     }
     glint_table_free(&t);
@@ -322,17 +161,17 @@ static int write_figures(report *r)
             /* the figure's own models, then the added ones */
             const glint_model *shown[GLINT_FIGURE_MAX_MODELS];
             size_t count = 0;
-            if (r->added_count) {
+            if (r->d.added_count) {
                 if (fig->default_models)
                     for (size_t i = 0; i < fig->default_model_count; i++)
                         shown[count++] = glint_model_find(fig->default_models[i]);
                 else
-                    for (size_t i = 0; i < r->table_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
+                    for (size_t i = 0; i < r->d.table_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
                          i++)
-                        shown[count++] = r->models[i];
-                for (size_t i = 0; i < r->added_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
+                        shown[count++] = r->d.models[i];
+                for (size_t i = 0; i < r->d.added_count && count + 1 < GLINT_FIGURE_MAX_MODELS;
                      i++)
-                    shown[count++] = r->added[i];
+                    shown[count++] = r->d.added[i];
             }
             glint_figure_request req = {.models = shown, .model_count = count};
             glint_error err;
@@ -341,7 +180,7 @@ static int write_figures(report *r)
                 res = fig->build(fig, &req, path, &err);
             free(path);
             if (res != GLINT_OK)
-                return cli_fail(r->cmd, "%s", err.message);
+                return report_fail(r, err.message);
         }
     }
     return 0;
@@ -352,8 +191,8 @@ static int write_figures(report *r)
 static int write_renders(report *r)
 {
     /* the reference first, then every model of the tables */
-    const glint_model *const *models = r->all;
-    size_t count = 1 + r->model_count;
+    const glint_model *const *models = r->d.all;
+    size_t count = 1 + r->d.model_count;
     for (int s = 0; s < 2; s++)
         for (int k = 0; k < 3; k++) {
             char name[64], csv[64];
@@ -377,22 +216,36 @@ static int write_renders(report *r)
                 d.fov_deg = 20;
             }
             glint_table *t = &r->renders[r->render_count];
-            glint_image_diff diffs[1 + MAX_MODELS];
-            int status = cli_compare(r->cmd, d, render_scenes[s], models, count, path,
-                                     GLINT_TABLE_HTML, t, diffs);
+            glint_image_diff diffs[1 + GLINT_REPORT_MAX_MODELS];
+            glint_mesh mesh = {0};
+            glint_error err;
+            int status = 0;
+            if (glint_scene_build(render_scenes[s], &mesh, &err) != GLINT_OK) {
+                status = report_fail(r, err.message);
+            } else {
+                d.mesh = &mesh;
+                glint_study_desc study = {.render = d, .models = models, .count = count,
+                                          .scene = render_scenes[s], .sheet = path};
+                if (glint_study_run(&study, diffs, &err) != GLINT_OK)
+                    status = report_fail(r, err.message);
+                else if (glint_compare_table(t, models, count, diffs, GLINT_TABLE_HTML)) {
+                    glint_table_free(t);
+                    status = cli_fail(r->cmd, "out of memory");
+                }
+            }
+            glint_mesh_free(&mesh);
             glint_table csv_table;
             if (!status && glint_compare_table(&csv_table, models, count, diffs, GLINT_TABLE_CSV)) {
                 glint_table_free(&csv_table);
                 status = cli_fail(r->cmd, "out of memory");
             } else if (!status) {
                 glint_atomic_file out;
-                glint_error err;
                 if (glint_atomic_open(&out, csv_path, &err) != GLINT_OK) {
-                    status = cli_fail(r->cmd, "%s", err.message);
+                    status = report_fail(r, err.message);
                 } else {
                     glint_table_print(&csv_table, GLINT_TABLE_CSV, out.file);
                     if (glint_atomic_commit(&out, &err) != GLINT_OK)
-                        status = cli_fail(r->cmd, "%s", err.message);
+                        status = report_fail(r, err.message);
                 }
                 glint_table_free(&csv_table);
             }
@@ -425,11 +278,11 @@ static void html_figure(FILE *to, const char *name, int number, const char *pape
 
 static void epi_caption(const report *r, char *buf, size_t size)
 {
-    size_t j10 = n_index(r, 10), j100 = n_index(r, 100), j1000 = n_index(r, 1000);
+    size_t j10 = glint_report_n_index(&r->d, 10), j100 = glint_report_n_index(&r->d, 100), j1000 = glint_report_n_index(&r->d, 1000);
     const glint_model *schlick = glint_model_find("schlick"), *mod = glint_model_find("schlick-mod");
-    const glint_metrics *s10 = metrics_of(r, schlick, j10), *s100 = metrics_of(r, schlick, j100),
-                        *s1000 = metrics_of(r, schlick, j1000), *m10 = metrics_of(r, mod, j10),
-                        *m100 = metrics_of(r, mod, j100), *m1000 = metrics_of(r, mod, j1000);
+    const glint_metrics *s10 = glint_report_metrics_of(&r->d, schlick, j10), *s100 = glint_report_metrics_of(&r->d, schlick, j100),
+                        *s1000 = glint_report_metrics_of(&r->d, schlick, j1000), *m10 = glint_report_metrics_of(&r->d, mod, j10),
+                        *m100 = glint_report_metrics_of(&r->d, mod, j100), *m1000 = glint_report_metrics_of(&r->d, mod, j1000);
     snprintf(buf, size,
              "The largest relative error on the epicenter (where cos^n >= 0.6) against n: "
              "Schlick's function is off by %.1f %%, %.1f %% and %.1f %% at n = 10, 100 and "
@@ -438,14 +291,6 @@ static void epi_caption(const report *r, char *buf, size_t size)
              100 * s10->epi_max_rel, 100 * s100->epi_max_rel, 100 * s1000->epi_max_rel,
              100 * (1.0 / (0.6 * (1.0 - log(0.6))) - 1.0),
              100 * m10->epi_max_rel, 100 * m100->epi_max_rel, 100 * m1000->epi_max_rel);
-}
-
-/* How far a metric is from right: errors as they are, the energy as its
- * distance from 1, the angles as their distance from cos^n's own. */
-static double badness(const report *r, const glint_metrics *m, glint_metric k, size_t j)
-{
-    return glint_metric_distance(k, glint_metrics_value(m, k),
-                                 glint_metrics_value(&r->reference[j], k));
 }
 
 static void format_metric(glint_metric k, double v, char *buf, size_t size)
@@ -462,17 +307,17 @@ static void format_metric(glint_metric k, double v, char *buf, size_t size)
 static void n_list(FILE *to, const report *r, const int *which, int want)
 {
     int count = 0;
-    for (size_t j = 0; j < r->n_count; j++)
+    for (size_t j = 0; j < r->d.n_count; j++)
         count += which[j] == want;
-    if (count == (int)r->n_count) {
+    if (count == (int)r->d.n_count) {
         fputs("at every n in the table", to);
         return;
     }
     fputs("at n = ", to);
     int first = 1;
-    for (size_t j = 0; j < r->n_count; j++)
+    for (size_t j = 0; j < r->d.n_count; j++)
         if (which[j] == want) {
-            fprintf(to, "%s%g", first ? "" : ", ", r->n[j]);
+            fprintf(to, "%s%g", first ? "" : ", ", r->d.n[j]);
             first = 0;
         }
 }
@@ -484,7 +329,7 @@ static void n_list(FILE *to, const report *r, const int *which, int want)
 static void html_verdict(FILE *to, const report *r, const glint_model *a, const glint_model *b,
                          const char *who, const char *whom, const char *whose)
 {
-    size_t j100 = n_index(r, 100);
+    size_t j100 = glint_report_n_index(&r->d, 100);
     fputs("<p>", to);
     glint_html_text(who, to);
     fputs(" against ", to);
@@ -493,23 +338,17 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
           "when it is closer to cos^n's own, the energy when it is closer to 1):</p>\n"
           "<ul class=\"verdict\">\n",
           to);
+    glint_verdict v;
+    if (glint_report_verdict(&r->d, a, b, &v, NULL) != GLINT_OK)
+        return;
     int always_better[GLINT_METRIC_COUNT], always_worse[GLINT_METRIC_COUNT];
     for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
         glint_metric metric = (glint_metric)k;
-        int which[64] = {0}; /* 1 better, -1 worse, 0 equal */
-        int better = 0, worse = 0;
-        for (size_t j = 0; j < r->n_count && j < 64; j++) {
-            double vb = badness(r, metrics_of(r, b, j), metric, j);
-            double va = badness(r, metrics_of(r, a, j), metric, j);
-            /* A difference within the metrics' own accuracy is no difference. */
-            double tol = 1e-6 * fmax(fabs(vb), fabs(va)) + 1e-12;
-            which[j] = va < vb - tol ? 1 : va > vb + tol ? -1 : 0;
-            better += which[j] == 1;
-            worse += which[j] == -1;
-        }
+        const int *which = v.metric[k].which; /* 1 better, -1 worse, 0 equal */
+        int better = (int)v.metric[k].better, worse = (int)v.metric[k].worse;
         char bv[32], av[32];
-        format_metric(metric, glint_metrics_value(metrics_of(r, b, j100), metric), bv, sizeof bv);
-        format_metric(metric, glint_metrics_value(metrics_of(r, a, j100), metric), av, sizeof av);
+        format_metric(metric, glint_metrics_value(glint_report_metrics_of(&r->d, b, j100), metric), bv, sizeof bv);
+        format_metric(metric, glint_metrics_value(glint_report_metrics_of(&r->d, a, j100), metric), av, sizeof av);
         fprintf(to, "<li><code>%s</code>, ", glint_metric_name(metric));
         glint_html_text(glint_metric_help(metric), to);
         fputs(": ", to);
@@ -525,7 +364,7 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
         }
         if (!better && !worse)
             fputs("the same at every n in the table", to);
-        else if (better + worse < (int)r->n_count) {
+        else if (better + worse < (int)r->d.n_count) {
             fputs("; the same ", to);
             n_list(to, r, which, 0);
         }
@@ -534,12 +373,12 @@ static void html_verdict(FILE *to, const report *r, const glint_model *a, const 
         fprintf(to, " %s", bv);
         if (metric == GLINT_METRIC_HALF_WIDTH_DEG || metric == GLINT_METRIC_EXTENT_DEG) {
             char rv[32];
-            format_metric(metric, glint_metrics_value(&r->reference[j100], metric), rv, sizeof rv);
+            format_metric(metric, glint_metrics_value(&r->d.reference[j100], metric), rv, sizeof rv);
             fprintf(to, " (cos^n: %s)", rv);
         }
         fputs(".</li>\n", to);
-        always_better[k] = better == (int)r->n_count;
-        always_worse[k] = worse == (int)r->n_count;
+        always_better[k] = better == (int)r->d.n_count;
+        always_worse[k] = worse == (int)r->d.n_count;
     }
     fputs("</ul>\n<p class=\"summary\">In short, at every exponent of the table ", to);
     glint_html_text(who, to);
@@ -569,9 +408,9 @@ static void html_verdicts(FILE *to, const report *r)
           "where cos^n's is n, which is why its epicenter comes out narrower than the "
           "reference's.</p>\n",
           to);
-    for (size_t i = 0; i < r->added_count; i++) {
-        const glint_model *m = r->added[i];
-        if (m == mod || m == schlick || !metrics_of(r, m, 0))
+    for (size_t i = 0; i < r->d.added_count; i++) {
+        const glint_model *m = r->d.added[i];
+        if (m == mod || m == schlick || !glint_report_metrics_of(&r->d, m, 0))
             continue;
         char who[160];
         snprintf(who, sizeof who, "%.120s", m->name);
@@ -595,7 +434,7 @@ static int write_index(report *r)
     glint_error err;
     if (glint_atomic_open(&out, path, &err) != GLINT_OK) {
         free(path);
-        return cli_fail(r->cmd, "%s", err.message);
+        return report_fail(r, err.message);
     }
     free(path);
     FILE *to = out.file;
@@ -629,8 +468,8 @@ static int write_index(report *r)
             GLINT_VERSION_STRING);
 
     fputs("<p>Models:</p>\n<ul>\n", to);
-    for (size_t i = 0; i < 1 + r->model_count; i++) {
-        const glint_model *m = r->all[i];
+    for (size_t i = 0; i < 1 + r->d.model_count; i++) {
+        const glint_model *m = r->d.all[i];
         fputs("<li><code>", to);
         glint_html_text(m->name, to);
         fputs("</code>: <code>", to);
@@ -661,9 +500,9 @@ static int write_index(report *r)
                 out.error = ENOMEM;
             glint_table_free(&t);
             fputs("<p>The reference's own angles, for comparison: ", to);
-            for (size_t j = 0; j < r->n_count; j++)
+            for (size_t j = 0; j < r->d.n_count; j++)
                 fprintf(to, "%sn = %g: half width %.2f&deg;, extent %.2f&deg;", j ? "; " : "",
-                        r->n[j], r->reference[j].half_width_deg, r->reference[j].extent_deg);
+                        r->d.n[j], r->d.reference[j].half_width_deg, r->d.reference[j].extent_deg);
             fputs(".</p>\n", to);
             html_verdicts(to, r);
         }
@@ -688,7 +527,7 @@ static int write_index(report *r)
           "NLopt's Subplex.</p>\n",
           to);
     glint_table t;
-    if (fill_fits(r, &t, GLINT_TABLE_HTML) == 0)
+    if (glint_report_fits_table(&t, &r->d, GLINT_TABLE_HTML) == 0)
         glint_table_print(&t, GLINT_TABLE_HTML, to);
     else
         out.error = ENOMEM;
@@ -728,7 +567,7 @@ static int write_index(report *r)
           "</p>\n</body>\n</html>\n",
           to);
     if (glint_atomic_commit(&out, &err) != GLINT_OK)
-        return cli_fail(r->cmd, "%s", err.message);
+        return report_fail(r, err.message);
     return 0;
 }
 
@@ -736,7 +575,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
 {
     cli_parser p;
     cli_match m;
-    report r = {.cmd = cmd, .dir = "glint-report"};
+    report r = {.cmd = cmd};
+    const char *target = "glint-report";
     int status;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -747,20 +587,24 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case OPT_OUTPUT:
             if (!*m.value)
                 return cli_usage_error(cmd, "%s: the folder name is empty", m.name);
-            r.dir = m.value;
+            target = m.value;
             break;
         }
     }
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
-    for (size_t i = 0; i < models->count; i++)
-        if (models->list[i] != glint_model_reference())
-            r.added[r.added_count++] = models->list[i];
     r.progress = isatty(STDERR_FILENO);
     r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 1;
-    status = make_folder(cmd, r.dir);
-    if (!status)
-        status = compute(&r);
+    /* Every file goes into a temporary folder beside the target, which
+     * takes the target's place only once the report is complete. */
+    glint_report_folder folder;
+    glint_error err;
+    if (glint_report_folder_begin(&folder, target, &err) != GLINT_OK)
+        return cli_fail(cmd, "%s", err.message);
+    r.dir = folder.temporary;
+    r.target = target;
+    if (glint_report_compute(&r.d, models->list, models->count, on_step, &r, &err) != GLINT_OK)
+        status = cli_fail(cmd, "%s", err.message);
     if (!status)
         status = write_table(&r, "metrics.csv", fill_metrics, GLINT_TABLE_CSV);
     if (!status)
@@ -775,15 +619,15 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         status = write_renders(&r);
     if (!status)
         status = write_index(&r);
-    if (!status)
-        printf("%s/index.html\n", r.dir);
+    if (!status && glint_report_folder_commit(&folder, &err) != GLINT_OK)
+        status = cli_fail(cmd, "%s", err.message);
+    if (status)
+        glint_report_folder_abort(&folder);
+    else
+        printf("%s/index.html\n", target);
     for (int i = 0; i < r.render_count; i++)
         glint_table_free(&r.renders[i]);
-    for (size_t f = 0; f < FIT_FAMILY_COUNT; f++)
-        glint_model_free(r.owned[f]);
-    free(r.metrics);
-    free(r.reference);
-    free(r.fits);
+    glint_report_free(&r.d);
     return status;
 }
 
@@ -809,8 +653,10 @@ const cli_command cli_cmd_report = {
         "function. Each -m model joins every figure, table and render, is fitted if\n"
         "it has parameters, and is set against the modification and Schlick's\n"
         "function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
-        "file system. Each file is written atomically. Progress goes to stderr when\n"
-        "it is a terminal; the page's path goes to stdout.",
+        "file system. The report is written into a hidden folder beside DIR\n"
+        "(.DIR.PID-XXXXXXXX.tmp) that takes DIR's place only when it is complete: a\n"
+        "run that fails leaves DIR as it was. Progress goes to stderr when it is a\n"
+        "terminal; the page's path goes to stdout.",
     .options = options,
     .run = run,
 };

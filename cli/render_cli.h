@@ -53,14 +53,4 @@ int cli_load_mesh(const cli_command *cmd, const char *name, glint_mesh *mesh);
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     const char *png, const char *pfm);
 
-/* The comparison study (src/study) as the commands run it: the sheet's
- * size checked before the mesh is loaded or anything rendered, a progress
- * bar, the errors printed (a value out of range: exit 2; else 1). The
- * metrics go into table when it is not NULL (the caller prints and frees
- * it, its cells formatted for `format`), else on stdout; into diffs_out
- * when it is not NULL. Returns 0 or the exit status after printing why. */
-int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
-                const glint_model *const *models, size_t count, const char *output,
-                glint_table_format format, glint_table *table, glint_image_diff *diffs_out);
-
 #endif

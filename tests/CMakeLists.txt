@@ -73,6 +73,10 @@ foreach(n 0.5 1 50 1000)
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE}")
 endforeach()
 
+# The report's numbers, verdicts and folder (src/report).
+glint_unit_test(test_report report)
+target_link_libraries(test_report PRIVATE glint_report)
+target_compile_definitions(test_report PRIVATE _POSIX_C_SOURCE=200809L)
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 

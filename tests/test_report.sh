@@ -87,9 +87,46 @@ for n in 10 100 1000; do
     done
 done
 
-# Running it again replaces the files; bad folders fail cleanly.
+# Running it again replaces the report whole: a file of an older report
+# (a name the report no longer writes, a temporary left by a killed run)
+# goes with it; the folder's permissions stay; nothing hidden is left.
+: >"$dir/compare-old-n1.png"
+: >"$dir/.index.html.12345-0000abcd.tmp"
+chmod 750 "$dir"
 "$glint" report -o "$dir" >/dev/null 2>&1 || fail "glint report into an existing report"
 ls -A "$dir" | grep -q '\.tmp$' && fail "temporary files left in the report"
+[ -e "$dir/compare-old-n1.png" ] && fail "a file of the old report is left in the new one"
+[ "$(stat -c %a "$dir")" = 750 ] || fail "the report's folder lost its permissions: $(stat -c %a "$dir")"
+[ -z "$(ls -A "$tmp/out" | grep -v '^report$')" ] || fail "left beside the report: $(ls -A "$tmp/out")"
+
+# A report that fails halfway: a file size limit (a real EFBIG from write,
+# SIGXFSZ ignored) lets the tables through and stops the first large
+# figure. The old report stays exactly as it was, a new target is not
+# created, and no temporary folder is left beside either.
+( cd "$dir" && sha256sum -- * ) >"$tmp/before"
+halfway() {
+    (trap '' XFSZ; ulimit -f 150; exec "$glint" report -o "$1") >"$tmp/stdout" 2>"$tmp/stderr"
+}
+halfway "$dir"
+rc=$?
+[ "$rc" -eq 1 ] || fail "report that fails halfway: exit $rc, want 1"
+grep -q "File too large" "$tmp/stderr" || fail "report that fails halfway: $(cat "$tmp/stderr")"
+[ -s "$tmp/stdout" ] && fail "report that fails halfway printed on stdout"
+( cd "$dir" && sha256sum -- * ) | cmp -s - "$tmp/before" || fail "report that fails halfway changed the old report"
+[ -z "$(ls -A "$tmp/out" | grep -v '^report$')" ] || fail "a failed report left beside it: $(ls -A "$tmp/out")"
+halfway "$tmp/out/fresh"
+[ $? -eq 1 ] || fail "fresh report that fails halfway: want exit 1"
+[ -e "$tmp/out/fresh" ] && fail "fresh report that fails halfway created its folder"
+[ -z "$(ls -A "$tmp/out" | grep -v '^report$')" ] || fail "a failed report left: $(ls -A "$tmp/out")"
+
+# A folder that holds files that are not a report's is not replaced.
+mkdir "$tmp/mine" && echo keep >"$tmp/mine/notes.txt"
+"$glint" report -o "$tmp/mine" >"$tmp/stdout" 2>"$tmp/stderr"
+[ $? -eq 1 ] || fail "report into a folder of other files: want exit 1"
+grep -q "holds 'notes.txt', which is not a report's file" "$tmp/stderr" ||
+    fail "report into a folder of other files: $(cat "$tmp/stderr")"
+[ "$(ls -A "$tmp/mine")" = notes.txt ] && [ "$(cat "$tmp/mine/notes.txt")" = keep ] ||
+    fail "report into a folder of other files touched it: $(ls -A "$tmp/mine")"
 : >"$tmp/file"
 "$glint" report -o "$tmp/file" >"$tmp/stdout" 2>"$tmp/stderr"
 rc=$?

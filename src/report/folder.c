@@ -1,0 +1,290 @@
+/* The report's folder, all or nothing: written beside the target under a
+ * hidden name, then put in its place. */
+#define _GNU_SOURCE /* renameat2 (RENAME_EXCHANGE), realpath */
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "../common/error.h"
+#include "report.h"
+
+static int ends_with(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a >= b && strcmp(s + a - b, suffix) == 0;
+}
+
+static int starts_with(const char *s, const char *prefix)
+{
+    return strncmp(s, prefix, strlen(prefix)) == 0;
+}
+
+/* The names the report writes: index.html, metrics.csv, metrics.md,
+ * fits.csv, fits.md, fig-*.png, fig-*.svg, compare-*.png, compare-*.csv. */
+static int written_name(const char *s, size_t len)
+{
+    char name[256];
+    if (len == 0 || len >= sizeof name)
+        return 0;
+    memcpy(name, s, len);
+    name[len] = '\0';
+    if (strchr(name, '/'))
+        return 0;
+    static const char *const fixed[] = {"index.html", "metrics.csv", "metrics.md", "fits.csv",
+                                        "fits.md"};
+    for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
+        if (strcmp(name, fixed[i]) == 0)
+            return 1;
+    if (starts_with(name, "fig-") && len > 8)
+        return ends_with(name, ".png") || ends_with(name, ".svg");
+    if (starts_with(name, "compare-") && len > 12)
+        return ends_with(name, ".png") || ends_with(name, ".csv");
+    return 0;
+}
+
+int glint_report_file_name(const char *name)
+{
+    size_t len = strlen(name);
+    if (written_name(name, len))
+        return 1;
+    /* src/io/atomic.c's temporary of one: ".NAME.PID-XXXXXXXX.tmp" */
+    if (len < 16 || name[0] != '.' || !ends_with(name, ".tmp"))
+        return 0;
+    size_t hex = len - 4 - 8; /* the first of the eight hex digits */
+    if (strspn(name + hex, "0123456789abcdef") < 8 || name[hex - 1] != '-')
+        return 0;
+    size_t pid = hex - 1; /* the PID's digits end here */
+    while (pid > 0 && name[pid - 1] >= '0' && name[pid - 1] <= '9')
+        pid--;
+    if (pid == hex - 1 || pid < 3 || name[pid - 1] != '.')
+        return 0;
+    return written_name(name + 1, pid - 2);
+}
+
+static char *copy_of(const char *s, size_t len)
+{
+    char *c = malloc(len + 1);
+    if (c) {
+        memcpy(c, s, len);
+        c[len] = '\0';
+    }
+    return c;
+}
+
+/* mkdir -p of the folder `path`; messages name `target`, the folder asked
+ * for, or the part that is in the way. */
+static glint_result make_folders(const char *path, const char *target, glint_error *err)
+{
+    char *p = copy_of(path, strlen(path));
+    if (!p)
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    glint_result r = GLINT_OK;
+    for (char *s = p + 1; r == GLINT_OK; s++) {
+        char c = *s;
+        if (c != '/' && c != '\0')
+            continue;
+        *s = '\0';
+        struct stat st;
+        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+            r = glint__fail(err, GLINT_ERR_IO, "cannot create folder '%s': %s", target,
+                            strerror(errno));
+        else if (stat(p, &st) != 0 || !S_ISDIR(st.st_mode))
+            r = glint__fail(err, GLINT_ERR_INVALID, "'%s' exists and is not a folder", p);
+        *s = c;
+        if (c == '\0')
+            break;
+    }
+    free(p);
+    return r;
+}
+
+/* Removes the files in folder `path`, then the folder. The report writes
+ * no subfolders: one found stays, and so does the folder. */
+static int remove_folder(const char *path)
+{
+    DIR *d = opendir(path);
+    if (!d)
+        return -1;
+    size_t len = strlen(path);
+    for (struct dirent *e; (e = readdir(d)) != NULL;) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        char *file = malloc(len + strlen(e->d_name) + 2);
+        if (file) {
+            sprintf(file, "%s/%s", path, e->d_name);
+            unlink(file);
+            free(file);
+        }
+    }
+    closedir(d);
+    return rmdir(path);
+}
+
+/* An existing target: a folder that holds nothing but a report's files. */
+static glint_result check_target(const char *target, glint_error *err)
+{
+    DIR *d = opendir(target);
+    if (!d)
+        return glint__fail(err, GLINT_ERR_IO, "cannot read folder '%s': %s", target,
+                           strerror(errno));
+    glint_result r = GLINT_OK;
+    for (struct dirent *e; r == GLINT_OK && (e = readdir(d)) != NULL;)
+        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 &&
+            !glint_report_file_name(e->d_name))
+            r = glint__fail(err, GLINT_ERR_INVALID,
+                            "'%s' holds '%.64s', which is not a report's file: a report "
+                            "replaces a whole folder, so give a new or empty one, or an "
+                            "earlier report's",
+                            target, e->d_name);
+    closedir(d);
+    if (r == GLINT_OK && access(target, W_OK) != 0)
+        r = glint__fail(err, GLINT_ERR_IO, "cannot write into '%s': %s", target, strerror(errno));
+    return r;
+}
+
+/* A new hidden folder beside the target: ".NAME.PID-XXXXXXXX" + suffix. */
+static char *hidden_beside(const char *target, const char *suffix, int create, int *error)
+{
+    const char *slash = strrchr(target, '/');
+    int dir_len = slash ? (int)(slash - target + 1) : 0;
+    size_t size = strlen(target) + strlen(suffix) + 48;
+    char *p = malloc(size);
+    if (!p) {
+        *error = ENOMEM;
+        return NULL;
+    }
+    unsigned salt = (unsigned)time(NULL) ^ (unsigned)getpid() * 2654435761u;
+    for (unsigned attempt = 0; attempt < 100; attempt++) {
+        salt = salt * 1103515245u + 12345u + attempt;
+        snprintf(p, size, "%.*s.%s.%ld-%08x%s", dir_len, target, target + dir_len,
+                 (long)getpid(), salt, suffix);
+        struct stat st;
+        if (create ? mkdir(p, 0777) == 0 : lstat(p, &st) != 0 && errno == ENOENT)
+            return p;
+        if (errno != EEXIST && create) {
+            *error = errno;
+            break;
+        }
+        *error = EEXIST;
+    }
+    free(p);
+    return NULL;
+}
+
+glint_result glint_report_folder_begin(glint_report_folder *f, const char *target,
+                                       glint_error *err)
+{
+    memset(f, 0, sizeof *f);
+    size_t len = strlen(target);
+    while (len > 1 && target[len - 1] == '/')
+        len--;
+    if (len == 0)
+        return glint__fail(err, GLINT_ERR_INVALID, "the folder name is empty");
+    char *path = copy_of(target, len);
+    if (!path)
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    glint_result r = GLINT_OK;
+    struct stat st;
+    if (lstat(path, &st) == 0) {
+        if (S_ISLNK(st.st_mode) || strcmp(path, ".") == 0 || strcmp(path, "..") == 0 ||
+            ends_with(path, "/.") || ends_with(path, "/..")) {
+            /* replace the folder it names, not the link or the name */
+            char *real = realpath(path, NULL);
+            if (real) {
+                free(path);
+                path = real;
+            }
+        }
+        if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))
+            r = glint__fail(err, GLINT_ERR_INVALID, "'%s' exists and is not a folder", path);
+        else
+            r = check_target(path, err);
+    } else {
+        const char *slash = strrchr(path, '/');
+        if (slash && slash > path) {
+            char *parent = copy_of(path, (size_t)(slash - path));
+            r = parent ? make_folders(parent, path, err)
+                       : glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+            free(parent);
+        }
+    }
+    if (r == GLINT_OK) {
+        int error = 0;
+        f->temporary = hidden_beside(path, ".tmp", 1, &error);
+        if (!f->temporary)
+            r = glint__fail(err, GLINT_ERR_IO, "cannot create folder '%s': %s", path,
+                            strerror(error));
+    }
+    if (r != GLINT_OK) {
+        free(path);
+        return r;
+    }
+    f->target = path;
+    return GLINT_OK;
+}
+
+glint_result glint_report_folder_commit(glint_report_folder *f, glint_error *err)
+{
+    if (!f->temporary)
+        return glint__fail(err, GLINT_ERR_INVALID, "no report folder to put in place");
+    struct stat st;
+    glint_result r = GLINT_OK;
+    char *old = NULL;
+    if (stat(f->target, &st) != 0) {
+        if (rename(f->temporary, f->target) != 0)
+            r = glint__fail(err, GLINT_ERR_IO, "cannot create folder '%s': %s", f->target,
+                            strerror(errno));
+    } else {
+        /* the old report's permissions on the new one */
+        chmod(f->temporary, st.st_mode & 07777);
+#ifdef RENAME_EXCHANGE
+        /* one step: the new folder in place, the old one at the hidden name */
+        if (renameat2(AT_FDCWD, f->temporary, AT_FDCWD, f->target, RENAME_EXCHANGE) == 0) {
+            old = f->temporary;
+            f->temporary = NULL;
+        }
+#endif
+        if (!old) { /* two steps: the old one aside, the new one in */
+            int error = 0;
+            old = hidden_beside(f->target, ".old", 0, &error);
+            if (!old || rename(f->target, old) != 0) {
+                r = glint__fail(err, GLINT_ERR_IO, "cannot replace '%s': %s", f->target,
+                                strerror(old ? errno : error));
+                free(old);
+                old = NULL;
+            } else if (rename(f->temporary, f->target) != 0) {
+                r = glint__fail(err, GLINT_ERR_IO, "cannot replace '%s': %s", f->target,
+                                strerror(errno));
+                rename(old, f->target); /* the old report back */
+                free(old);
+                old = NULL;
+            }
+        }
+    }
+    if (r != GLINT_OK) {
+        glint_report_folder_abort(f);
+        return r;
+    }
+    if (old) /* the old report: only its files, as begin checked */
+        remove_folder(old);
+    free(old);
+    free(f->temporary);
+    free(f->target);
+    memset(f, 0, sizeof *f);
+    return GLINT_OK;
+}
+
+void glint_report_folder_abort(glint_report_folder *f)
+{
+    if (f->temporary)
+        remove_folder(f->temporary);
+    free(f->temporary);
+    free(f->target);
+    memset(f, 0, sizeof *f);
+}

@@ -1,0 +1,128 @@
+/* report.h — the numbers behind glint report and its verdicts: every
+ * model's metrics at the default exponents, the families' fitted
+ * parameters, which of two models is better metric by metric, and the
+ * report's folder, published all at once.
+ *
+ *     glint_report r;
+ *     glint_error err;
+ *     if (glint_report_compute(&r, added, added_count, NULL, NULL, &err) != GLINT_OK)
+ *         return fail(err.message);
+ *     glint_verdict v;
+ *     glint_report_verdict(&r, glint_model_find("schlick-mod"), glint_model_find("schlick"), &v);
+ *     ... v.metric[GLINT_METRIC_EPI_MAX_REL].worse == r.n_count: worse at every n
+ *     glint_report_free(&r);
+ *
+ * Nothing here prints. Internal to the tool (not installed).
+ */
+#ifndef GLINT_REPORT_H
+#define GLINT_REPORT_H
+
+#include <stddef.h>
+
+#include "../table/table.h"
+#include "glint/analysis.h"
+
+/* The models a report adds to the table's (-m), at most. */
+#define GLINT_REPORT_MAX_ADDED 64
+/* The table's approximations (fewer than 32), then the added ones. */
+#define GLINT_REPORT_MAX_MODELS (32 + GLINT_REPORT_MAX_ADDED)
+/* The families fitted for max_abs at every exponent, each with the one
+ * parameter to fit (NULL: every one); then every added model with
+ * parameters. */
+#define GLINT_REPORT_FAMILY_COUNT 7
+#define GLINT_REPORT_MAX_FITS (GLINT_REPORT_FAMILY_COUNT + GLINT_REPORT_MAX_ADDED)
+/* The most exponents a verdict looks at. */
+#define GLINT_REPORT_MAX_N 64
+
+typedef struct glint_report {
+    /* the default exponents (glint_default_exponents) */
+    const double *n;
+    size_t n_count;
+    /* the reference, then the approximations: the table's (but the
+     * families), then the added ones that are not the table's */
+    const glint_model *all[1 + GLINT_REPORT_MAX_MODELS];
+    const glint_model **models; /* all + 1 */
+    size_t model_count, table_count;
+    const glint_model *added[GLINT_REPORT_MAX_ADDED]; /* as given, the reference left out */
+    size_t added_count;
+    glint_metrics *metrics;   /* model_count * n_count, owned */
+    glint_metrics *reference; /* n_count, owned */
+    const glint_model *fitted[GLINT_REPORT_MAX_FITS];
+    const char *fitted_param[GLINT_REPORT_MAX_FITS]; /* NULL: every parameter */
+    glint_model *owned[GLINT_REPORT_FAMILY_COUNT];
+    size_t fit_count;
+    glint_fit_result *fits; /* fit_count * n_count, owned */
+} glint_report;
+
+/* Fills r (zeroed first): the models, every metric, every fit. `step` is
+ * told what starts (optional). added: the models to add (up to
+ * GLINT_REPORT_MAX_ADDED; the reference among them is skipped). Fails as
+ * glint_sweep and glint_fit do, GLINT_ERR_INVALID when out of memory or
+ * given too many models; free r with glint_report_free in any case. */
+glint_result glint_report_compute(glint_report *r, const glint_model *const *added,
+                                  size_t added_count, void (*step)(const char *what, void *ctx),
+                                  void *step_ctx, glint_error *err);
+void glint_report_free(glint_report *r);
+
+/* The metrics of model m (one of r->models) at r->n[j]; NULL for a model
+ * that is not one of them. */
+const glint_metrics *glint_report_metrics_of(const glint_report *r, const glint_model *m,
+                                             size_t j);
+/* The index of n in r->n; 0 when it is not there. */
+size_t glint_report_n_index(const glint_report *r, double n);
+
+/* Model a against model b, metric by metric, at every exponent: which[j]
+ * is 1 where a is nearer right (glint_metric_distance against cos^n's own
+ * value), -1 where b is, 0 where they differ by no more than the metrics'
+ * accuracy (a relative 1e-6). */
+typedef struct glint_verdict_metric {
+    int which[GLINT_REPORT_MAX_N];
+    size_t better, worse; /* how many 1s and -1s */
+} glint_verdict_metric;
+
+typedef struct glint_verdict {
+    glint_verdict_metric metric[GLINT_METRIC_COUNT];
+    size_t n_count; /* the exponents looked at */
+} glint_verdict;
+
+/* a and b: two of r->models. GLINT_ERR_INVALID for a model that is not. */
+glint_result glint_report_verdict(const glint_report *r, const glint_model *a,
+                                  const glint_model *b, glint_verdict *out, glint_error *err);
+
+/* The fits of every fitted model in one table, the parameters as text
+ * ("k = 0.437" for people, "k=0.437" for tools): the families have
+ * different parameters. Returns 0, or -1 when out of memory. */
+int glint_report_fits_table(glint_table *t, const glint_report *r, glint_table_format format);
+
+/* ---- the report's folder, all or nothing ---- */
+
+/* The report is written into a hidden temporary folder beside the target,
+ * `.NAME.PID-XXXXXXXX.tmp`, and put in place only when it is complete. An
+ * existing target is replaced only when it holds nothing but a report's
+ * files (or is empty): the old report goes, whole, when the new one is in
+ * place. */
+typedef struct glint_report_folder {
+    char *target;    /* the folder asked for (owned) */
+    char *temporary; /* where the files go until glint_report_folder_commit (owned) */
+} glint_report_folder;
+
+/* Creates the folders above the target that are missing, checks that an
+ * existing target is a folder the report may replace (GLINT_ERR_INVALID,
+ * naming the first file that is not a report's, or saying it is not a
+ * folder; GLINT_ERR_IO when it cannot be written), and creates the
+ * temporary folder. */
+glint_result glint_report_folder_begin(glint_report_folder *f, const char *target,
+                                       glint_error *err);
+/* Puts the temporary folder in the target's place (the old target's
+ * permissions kept) and removes the old one; on failure everything is as it
+ * was before glint_report_folder_begin (the temporary removed). */
+glint_result glint_report_folder_commit(glint_report_folder *f, glint_error *err);
+/* Removes the temporary folder and everything in it; the target is left as
+ * it was. Safe to call after commit (it does nothing then). */
+void glint_report_folder_abort(glint_report_folder *f);
+
+/* 1 if name is one of the files a report writes (or the hidden temporary
+ * of one, left by a run that was killed). */
+int glint_report_file_name(const char *name);
+
+#endif

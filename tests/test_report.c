@@ -1,0 +1,349 @@
+/* The report's numbers (src/report): verdicts on metric sets made up here
+ * with known answers, the fits' table, what compute gathers, and the
+ * report's folder put in place all at once or not at all. */
+#include <dirent.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "../src/report/report.h"
+#include "testutil.h"
+
+/* A report of two models at n = 10 and 100, every metric 0 unless set. */
+typedef struct fake {
+    glint_report r;
+    glint_metrics metrics[2 * 2], reference[2];
+    double n[2];
+} fake;
+
+static void fake_init(fake *f, const glint_model *a, const glint_model *b)
+{
+    memset(f, 0, sizeof *f);
+    f->n[0] = 10;
+    f->n[1] = 100;
+    f->r.n = f->n;
+    f->r.n_count = 2;
+    f->r.all[0] = glint_model_reference();
+    f->r.all[1] = a;
+    f->r.all[2] = b;
+    f->r.models = f->r.all + 1;
+    f->r.model_count = f->r.table_count = 2;
+    f->r.metrics = f->metrics;
+    f->r.reference = f->reference;
+    for (int j = 0; j < 2; j++) {
+        f->reference[j].energy_ratio = 1;
+        f->reference[j].half_width_deg = 20;
+        f->reference[j].extent_deg = 40;
+        for (int i = 0; i < 2; i++) {
+            f->metrics[i * 2 + j].energy_ratio = 1;
+            f->metrics[i * 2 + j].half_width_deg = 20;
+            f->metrics[i * 2 + j].extent_deg = 40;
+        }
+    }
+}
+
+/* metrics of model i (0: a, 1: b) at n[j] */
+static glint_metrics *at(fake *f, int i, int j) { return &f->metrics[i * 2 + j]; }
+
+static void verdict_on_known_metric_sets(void **state)
+{
+    (void)state;
+    const glint_model *a = glint_model_find("schlick-mod"), *b = glint_model_find("schlick");
+    fake f;
+    fake_init(&f, a, b);
+    /* an error: a smaller at n = 10, larger at n = 100 */
+    at(&f, 0, 0)->max_abs = 0.1, at(&f, 1, 0)->max_abs = 0.2;
+    at(&f, 0, 1)->max_abs = 0.3, at(&f, 1, 1)->max_abs = 0.2;
+    /* the energy: 1.8 times the light is nearer right than half of it
+     * (ln 1.8 = 0.588 < ln 2 = 0.693), though |v - 1| would say 0.8 > 0.5;
+     * 1.25 times against 0.8 times: ln 1.25 = -ln 0.8, the same */
+    at(&f, 0, 0)->energy_ratio = 1.8, at(&f, 1, 0)->energy_ratio = 0.5;
+    at(&f, 0, 1)->energy_ratio = 1.25, at(&f, 1, 1)->energy_ratio = 0.8;
+    /* an angle: 21 degrees is nearer cos^n's 20 than 18 is, at both n */
+    at(&f, 0, 0)->half_width_deg = 21, at(&f, 1, 0)->half_width_deg = 18;
+    at(&f, 0, 1)->half_width_deg = 21, at(&f, 1, 1)->half_width_deg = 18;
+    /* within the metrics' accuracy (a relative 1e-6): the same */
+    at(&f, 0, 0)->rms = 1e-3, at(&f, 1, 0)->rms = 1e-3 * (1 + 1e-7);
+    at(&f, 0, 1)->rms = 1e-3, at(&f, 1, 1)->rms = 1e-3 * (1 + 1e-5);
+    glint_verdict v;
+    assert_int_equal(glint_report_verdict(&f.r, a, b, &v, NULL), GLINT_OK);
+    assert_int_equal(v.n_count, 2);
+    const glint_verdict_metric *m = &v.metric[GLINT_METRIC_MAX_ABS];
+    assert_int_equal(m->which[0], 1);
+    assert_int_equal(m->which[1], -1);
+    assert_int_equal(m->better, 1);
+    assert_int_equal(m->worse, 1);
+    m = &v.metric[GLINT_METRIC_ENERGY_RATIO];
+    assert_int_equal(m->which[0], 1);
+    assert_int_equal(m->which[1], 0);
+    m = &v.metric[GLINT_METRIC_HALF_WIDTH_DEG];
+    assert_int_equal(m->better, 2);
+    assert_int_equal(m->worse, 0);
+    m = &v.metric[GLINT_METRIC_RMS];
+    assert_int_equal(m->which[0], 0);
+    assert_int_equal(m->which[1], 1);
+    /* untouched metrics: equal everywhere */
+    m = &v.metric[GLINT_METRIC_TAIL_MAX];
+    assert_int_equal(m->better + m->worse, 0);
+    /* b against a: every answer turned round */
+    glint_verdict w;
+    assert_int_equal(glint_report_verdict(&f.r, b, a, &w, NULL), GLINT_OK);
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++)
+        for (int j = 0; j < 2; j++)
+            assert_int_equal(w.metric[k].which[j], -v.metric[k].which[j]);
+    glint_error err;
+    assert_int_equal(glint_report_verdict(&f.r, a, glint_model_find("sg"), &v, &err),
+                     GLINT_ERR_INVALID);
+}
+
+static void fits_table_writes_the_parameters_as_text(void **state)
+{
+    (void)state;
+    const glint_model *fam = glint_model_find("schlick-mod-k");
+    assert_non_null(fam);
+    fake f;
+    fake_init(&f, glint_model_find("schlick-mod"), glint_model_find("schlick"));
+    glint_fit_result fits[2] = {{.count = 1, .param = {0.4375}, .value = 0.015625,
+                                 .published_param = {0.5}, .published_value = 0.03125,
+                                 .at_bound = 0},
+                                {.count = 1, .param = {0}, .value = 0.25,
+                                 .published_param = {0.5}, .published_value = 0.5,
+                                 .at_bound = 1}};
+    f.r.fitted[0] = fam;
+    f.r.fit_count = 1;
+    f.r.fits = fits;
+    glint_table t;
+    assert_int_equal(glint_report_fits_table(&t, &f.r, GLINT_TABLE_CSV), 0);
+    const char *want[16] = {"schlick-mod-k", "10", "max_abs", "k=0.4375", "0.015625", "k=0.5",
+                            "0.03125", "0", "schlick-mod-k", "100", "max_abs", "k=0", "0.25",
+                            "k=0.5", "0.5", "1"};
+    assert_int_equal(t.ncells, 16);
+    for (int i = 0; i < 16; i++)
+        assert_string_equal(t.cells[i], want[i]);
+    glint_table_free(&t);
+    assert_int_equal(glint_report_fits_table(&t, &f.r, GLINT_TABLE_MARKDOWN), 0);
+    assert_string_equal(t.cells[3], "k = 0.4375");
+    assert_string_equal(t.cells[15], "yes");
+    glint_table_free(&t);
+}
+
+/* The models: the table's but the reference and the families, then an
+ * added formula (the reference and a table row added again are not
+ * repeated); the metrics those of glint_metrics_compute. */
+static void compute_gathers_the_models_and_their_numbers(void **state)
+{
+    (void)state;
+    glint_model *mine = test_model_parse("mine = c^n * (2 - c^n)");
+    const glint_model *added[3] = {glint_model_reference(), glint_model_find("sg"), mine};
+    glint_report r;
+    glint_error err;
+    assert_int_equal(glint_report_compute(&r, added, 3, NULL, NULL, &err), GLINT_OK);
+    size_t table = 0;
+    for (size_t i = 0; i < glint_model_count(); i++) {
+        const glint_model *m = glint_model_at(i);
+        if (m != glint_model_reference() && !(m->flags & GLINT_MODEL_FAMILY))
+            assert_ptr_equal(r.models[table++], m);
+    }
+    assert_int_equal(r.table_count, table);
+    assert_int_equal(r.model_count, table + 1);
+    assert_ptr_equal(r.models[table], mine);
+    assert_int_equal(r.added_count, 2);
+    assert_int_equal(r.fit_count, GLINT_REPORT_FAMILY_COUNT); /* mine has no parameter */
+    size_t j = glint_report_n_index(&r, 100);
+    assert_true(r.n[j] == 100);
+    glint_metrics want;
+    assert_int_equal(glint_metrics_compute(mine, 100, &want, NULL), GLINT_OK);
+    const glint_metrics *got = glint_report_metrics_of(&r, mine, j);
+    assert_non_null(got);
+    assert_true(got->max_abs == want.max_abs && got->energy_ratio == want.energy_ratio);
+    assert_null(glint_report_metrics_of(&r, glint_model_find("sg-a"), 0));
+    glint_report_free(&r);
+    glint_model_free(mine);
+}
+
+static void report_file_names(void **state)
+{
+    (void)state;
+    const char *yes[] = {"index.html", "metrics.csv", "fits.md", "fig-lobe.png", "fig-polar.svg",
+                         "compare-teapot-n10.png", "compare-chart-n500.csv",
+                         ".index.html.12345-0000abcd.tmp", ".fig-lobe.svg.1-deadbeef.tmp"};
+    const char *no[] = {"notes.txt", "index.htm", "fig-.png", "compare-x.svg", ".index.html.tmp",
+                        ".index.html.12-0000abc.tmp", ".index.html.-0000abcd.tmp",
+                        ".notes.txt.12345-0000abcd.tmp", "..12345-0000abcd.tmp", "metrics.csv~"};
+    for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++)
+        if (!glint_report_file_name(yes[i]))
+            fail_msg("'%s' should be a report's file", yes[i]);
+    for (size_t i = 0; i < sizeof no / sizeof no[0]; i++)
+        if (glint_report_file_name(no[i]))
+            fail_msg("'%s' should not be a report's file", no[i]);
+}
+
+/* ---- the folder ---- */
+
+static char work[] = "/tmp/glint-test-report-XXXXXX";
+
+static void put(const char *dir, const char *name, const char *text)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+/* The file's text, "" when there is none. */
+static const char *text_of(const char *dir, const char *name)
+{
+    static char buf[64];
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "r");
+    buf[0] = '\0';
+    if (f) {
+        size_t k = fread(buf, 1, sizeof buf - 1, f);
+        buf[k] = '\0';
+        fclose(f);
+    }
+    return buf;
+}
+
+/* How many entries of dir (but . and ..). */
+static int entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    int count = 0;
+    for (struct dirent *e; d && (e = readdir(d)) != NULL;)
+        count += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    if (d)
+        closedir(d);
+    return count;
+}
+
+static void folder_new_target(void **state)
+{
+    (void)state;
+    char target[128];
+    snprintf(target, sizeof target, "%s/a/b/report", work);
+    glint_report_folder f;
+    glint_error err;
+    assert_int_equal(glint_report_folder_begin(&f, target, &err), GLINT_OK);
+    /* beside the target, hidden: .report.PID-XXXXXXXX.tmp */
+    char want[160];
+    snprintf(want, sizeof want, "%s/a/b/.report.%ld-", work, (long)getpid());
+    assert_int_equal(strncmp(f.temporary, want, strlen(want)), 0);
+    assert_int_equal(strlen(f.temporary), strlen(want) + 8 + 4);
+    assert_string_equal(f.temporary + strlen(f.temporary) - 4, ".tmp");
+    assert_int_equal(access(target, F_OK), -1); /* not yet */
+    put(f.temporary, "index.html", "one");
+    assert_int_equal(glint_report_folder_commit(&f, &err), GLINT_OK);
+    assert_string_equal(text_of(target, "index.html"), "one");
+    char parent[160];
+    snprintf(parent, sizeof parent, "%s/a/b", work);
+    assert_int_equal(entries(parent), 1); /* the report alone */
+}
+
+static void folder_replaces_an_old_report_whole(void **state)
+{
+    (void)state;
+    char target[128], parent[128];
+    snprintf(parent, sizeof parent, "%s/a/b", work);
+    snprintf(target, sizeof target, "%s/a/b/report", work); /* folder_new_target's */
+    put(target, "fig-gone.png", "old");
+    chmod(target, 0750);
+    glint_report_folder f;
+    glint_error err;
+    assert_int_equal(glint_report_folder_begin(&f, target, &err), GLINT_OK);
+    put(f.temporary, "index.html", "two");
+    /* until commit, the old report is as it was */
+    assert_string_equal(text_of(target, "index.html"), "one");
+    assert_int_equal(glint_report_folder_commit(&f, &err), GLINT_OK);
+    assert_string_equal(text_of(target, "index.html"), "two");
+    assert_int_equal(entries(target), 1); /* fig-gone.png went with the old report */
+    assert_int_equal(entries(parent), 1);
+    struct stat st;
+    assert_int_equal(stat(target, &st), 0);
+    assert_int_equal(st.st_mode & 0777, 0750);
+}
+
+static void folder_abort_leaves_the_target_as_it_was(void **state)
+{
+    (void)state;
+    char target[128], parent[128];
+    snprintf(parent, sizeof parent, "%s/a/b", work);
+    snprintf(target, sizeof target, "%s/a/b/report/", work); /* a trailing slash */
+    glint_report_folder f;
+    glint_error err;
+    assert_int_equal(glint_report_folder_begin(&f, target, &err), GLINT_OK);
+    put(f.temporary, "index.html", "three");
+    put(f.temporary, "metrics.csv", "three");
+    glint_report_folder_abort(&f);
+    snprintf(target, sizeof target, "%s/a/b/report", work);
+    assert_string_equal(text_of(target, "index.html"), "two");
+    assert_int_equal(entries(target), 1);
+    assert_int_equal(entries(parent), 1);
+}
+
+static void folder_refusals_name_what_is_wrong(void **state)
+{
+    (void)state;
+    char dir[64], file[128], below[192];
+    snprintf(dir, sizeof dir, "%s/mine", work);
+    assert_int_equal(mkdir(dir, 0777), 0);
+    put(dir, "notes.txt", "keep");
+    glint_report_folder f;
+    glint_error err;
+    assert_int_equal(glint_report_folder_begin(&f, dir, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "holds 'notes.txt', which is not a report's file"));
+    assert_string_equal(text_of(dir, "notes.txt"), "keep");
+    assert_int_equal(entries(work), 2); /* a/ and mine/: no temporary */
+    /* a file where the folder, or a folder above it, must go */
+    snprintf(file, sizeof file, "%s/notes.txt", dir);
+    assert_int_equal(glint_report_folder_begin(&f, file, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "notes.txt' exists and is not a folder"));
+    snprintf(below, sizeof below, "%s/sub/report", file);
+    assert_int_equal(glint_report_folder_begin(&f, below, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "notes.txt' exists and is not a folder"));
+    assert_int_equal(entries(dir), 1);
+}
+
+static int make_work(void **state)
+{
+    (void)state;
+    return mkdtemp(work) ? 0 : -1;
+}
+
+static int remove_work(void **state)
+{
+    (void)state;
+    char cmd[sizeof work + 16];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", work);
+    return system(cmd);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(verdict_on_known_metric_sets),
+        cmocka_unit_test(fits_table_writes_the_parameters_as_text),
+        cmocka_unit_test(compute_gathers_the_models_and_their_numbers),
+        cmocka_unit_test(report_file_names),
+    };
+    /* in order: each folder test starts from the one before */
+    const struct CMUnitTest folder[] = {
+        cmocka_unit_test(folder_new_target),
+        cmocka_unit_test(folder_replaces_an_old_report_whole),
+        cmocka_unit_test(folder_abort_leaves_the_target_as_it_was),
+        cmocka_unit_test(folder_refusals_name_what_is_wrong),
+    };
+    int failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed + cmocka_run_group_tests(folder, make_work, remove_work);
+}
