@@ -98,6 +98,17 @@ add_test(NAME bench_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.sh $<
 # LSAN_OPTIONS: the renderer benchmark runs the OpenGL peer (tests/lsan.supp).
 set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
+# Nothing under src/ includes or calls anything in cli/.
+set(GLINT_LAYERED_LIBS glint_static glint_table glint_study glint_report glint_render glint_image
+  glint_plot glint_shader glint_bench)
+set(GLINT_LAYERED_FILES)
+foreach(lib ${GLINT_LAYERED_LIBS})
+  list(APPEND GLINT_LAYERED_FILES $<TARGET_FILE:${lib}>)
+endforeach()
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.sh ${PROJECT_SOURCE_DIR}
+  ${GLINT_LAYERED_FILES})
+set_tests_properties(layering PROPERTIES LABELS cli)
+
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
 # A user's own lobe in every command (LSAN_OPTIONS: it draws text).
