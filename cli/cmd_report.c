@@ -15,8 +15,6 @@
 #include "glint/analysis.h"
 #include "glint/version.h"
 
-
-
 _Static_assert(CLI_MAX_MODELS <= GLINT_REPORT_MAX_ADDED, "every -m fits in the report");
 
 static const cli_option options[] = {

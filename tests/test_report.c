@@ -313,6 +313,18 @@ static void folder_refusals_name_what_is_wrong(void **state)
     assert_int_equal(glint_report_folder_begin(&f, below, &err), GLINT_ERR_INVALID);
     assert_non_null(strstr(err.message, "notes.txt' exists and is not a folder"));
     assert_int_equal(entries(dir), 1);
+    /* the current folder, or one above it: the caller would be left in a
+     * removed folder */
+    char here[256];
+    assert_non_null(getcwd(here, sizeof here));
+    char report[128];
+    snprintf(report, sizeof report, "%s/a/b/report", work);
+    assert_int_equal(chdir(report), 0);
+    assert_int_equal(glint_report_folder_begin(&f, ".", &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "holds the current folder"));
+    assert_int_equal(glint_report_folder_begin(&f, "../..", &err), GLINT_ERR_INVALID);
+    assert_int_equal(chdir(here), 0);
+    assert_string_equal(text_of(report, "index.html"), "two");
 }
 
 static int make_work(void **state)

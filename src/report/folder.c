@@ -126,6 +126,19 @@ static int remove_folder(const char *path)
     return rmdir(path);
 }
 
+/* 1 if the current folder is the folder at path or inside it: replacing
+ * it would leave the caller in a removed folder. */
+static int holds_cwd(const char *path)
+{
+    char *real = realpath(path, NULL), *cwd = realpath(".", NULL);
+    size_t len = real ? strlen(real) : 0;
+    int inside = real && cwd && strncmp(cwd, real, len) == 0 &&
+                 (cwd[len] == '\0' || cwd[len] == '/' || strcmp(real, "/") == 0);
+    free(real);
+    free(cwd);
+    return inside;
+}
+
 /* An existing target: a folder that holds nothing but a report's files. */
 static glint_result check_target(const char *target, glint_error *err)
 {
@@ -203,6 +216,10 @@ glint_result glint_report_folder_begin(glint_report_folder *f, const char *targe
         }
         if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))
             r = glint__fail(err, GLINT_ERR_INVALID, "'%s' exists and is not a folder", path);
+        else if (holds_cwd(path))
+            r = glint__fail(err, GLINT_ERR_INVALID,
+                            "'%s' holds the current folder, which a report cannot replace",
+                            target);
         else
             r = check_target(path, err);
     } else {
