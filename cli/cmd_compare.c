@@ -1,7 +1,6 @@
 /* glint compare: the same object under several models side by side, with
  * error maps against phong and a table of image metrics. */
 #include <stdlib.h>
-#include <string.h>
 
 #include "render_cli.h"
 
@@ -16,6 +15,14 @@ static const cli_option options[] = {
     CLI_RENDER_OPTION_ROWS,
     {0},
 };
+
+/* A value out of range (the sheet's size, a render's domain): exit 2; any
+ * other failure: 1. */
+static int study_fail(const cli_command *cmd, glint_result r, const glint_error *err)
+{
+    return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err->message)
+                                 : cli_fail(cmd, "%s", err->message);
+}
 
 /* The study (src/study): the sheet's size checked before the mesh is read
  * or anything rendered, a progress bar, the errors printed (a value out of
@@ -33,8 +40,7 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
     glint_error err;
     glint_result r = glint_study_check(&study, &err);
     if (r != GLINT_OK)
-        return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
-                                     : cli_fail(cmd, "%s", err.message);
+        return study_fail(cmd, r, &err);
     int status = cli_load_mesh(cmd, name, &mesh);
     if (status)
         return status;
@@ -47,8 +53,7 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
     if (!diff)
         status = cli_fail(cmd, "out of memory");
     else if (r != GLINT_OK)
-        status = r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
-                                       : cli_fail(cmd, "%s", err.message);
+        status = study_fail(cmd, r, &err);
     if (!status) {
         glint_table t;
         status = cli_table_finish(cmd, &t, glint_compare_table(&t, models, count, diff, format),
