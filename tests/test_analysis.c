@@ -799,6 +799,24 @@ static void fit_of_energy_finds_the_closed_form(void **state)
         check_near("published energy", r.published_value, i ? 4 : 0.5, 1e-6, 0);
         glint_model_free(m);
     }
+    /* pow-trunc's lobe (1 - a (1 - c))^m reflects 1 / (a (m + 1)) for a >= 1,
+     * cos^n 1 / (n + 1): every (m, a) on the curve a (m + 1) = n + 1 is a
+     * minimum of the energy's distance, and the fit must land on it. */
+    if (!glint_fit_has_multi())
+        return;
+    const double ns[] = {10, 100};
+    for (int i = 0; i < 2; i++) {
+        glint_fit_desc d = {.model = glint_model_find("pow-trunc"), .n = ns[i],
+                            .metric = GLINT_METRIC_ENERGY_RATIO};
+        glint_fit_result r;
+        assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);
+        assert_int_equal(r.count, 2);
+        assert_string_equal(d.model->params[r.index[0]].name, "m");
+        assert_string_equal(d.model->params[r.index[1]].name, "a");
+        double m = r.param[0], a = r.param[1];
+        assert_true(a >= 1);
+        check_near("a (m + 1)", a * (m + 1), ns[i] + 1, 1e-6, 0);
+    }
 }
 
 int main(void)
