@@ -151,9 +151,8 @@ static glint_result check_target(const char *target, glint_error *err)
         if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 &&
             !glint_report_file_name(e->d_name))
             r = glint__fail(err, GLINT_ERR_INVALID,
-                            "'%s' holds '%.64s', which is not a report's file: a report "
-                            "replaces a whole folder, so give a new or empty one, or an "
-                            "earlier report's",
+                            "'%s' holds '%.64s', which is not a report's file (give a new "
+                            "or empty folder, or an earlier report's)",
                             target, e->d_name);
     closedir(d);
     if (r == GLINT_OK && access(target, W_OK) != 0)
