@@ -1,10 +1,7 @@
 /* glint compare: the same object under several models side by side, with
  * error maps against phong and a table of image metrics. */
-#include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
-#include "../src/image/image.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -19,10 +16,52 @@ static const cli_option options[] = {
     {0},
 };
 
-static const char *scene_label(const char *name)
+/* A value out of range (the sheet's size, a render's domain): exit 2; any
+ * other failure: 1. */
+static int study_fail(const cli_command *cmd, glint_result r, const glint_error *err)
 {
-    const char *slash = strrchr(name, '/');
-    return slash ? slash + 1 : name;
+    return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err->message)
+                                 : cli_fail(cmd, "%s", err->message);
+}
+
+/* The study (src/study): the sheet's size checked before the mesh is read
+ * or anything rendered, a progress bar, the errors printed (a value out of
+ * range: exit 2; else 1), the table on stdout. */
+static int compare(const cli_command *cmd, glint_render_desc d, const char *name,
+                   const glint_model *const *models, size_t count, const char *output,
+                   glint_table_format format)
+{
+    glint_mesh mesh = {0};
+    glint_study_desc study = {.render = d, .models = models, .count = count, .scene = name,
+                              .sheet = output, .progress = cli_render_progress};
+    /* the sheet's size first: a sheet too large is refused before the
+     * mesh is read or anything rendered */
+    study.render.mesh = &mesh;
+    glint_error err;
+    glint_result r = glint_study_check(&study, &err);
+    if (r != GLINT_OK)
+        return study_fail(cmd, r, &err);
+    int status = cli_load_mesh(cmd, name, &mesh);
+    if (status)
+        return status;
+    glint_image_diff *diff = malloc(count * sizeof *diff);
+    cli_progress bar;
+    study.progress_ctx = &bar;
+    cli_progress_start(&bar, "glint compare", count);
+    r = diff ? glint_study_run(&study, diff, &err) : GLINT_ERR_INVALID;
+    cli_progress_end(&bar);
+    if (!diff)
+        status = cli_fail(cmd, "out of memory");
+    else if (r != GLINT_OK)
+        status = study_fail(cmd, r, &err);
+    if (!status) {
+        glint_table t;
+        status = cli_table_finish(cmd, &t, glint_compare_table(&t, models, count, diff, format),
+                                  format);
+    }
+    glint_mesh_free(&mesh);
+    free(diff);
+    return status;
 }
 
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
@@ -31,7 +70,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_match m;
     glint_render_desc d = {.width = 400, .height = 300};
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
-    cli_format format = CLI_FORMAT_TABLE;
+    glint_table_format format = GLINT_TABLE_ALIGNED;
     int status;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -60,8 +99,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 1, 1)) != 0 ||
         (status = cli_models_reference_first(cmd, models)) != 0)
         return status;
-    return cli_compare(cmd, d, mesh_name ? mesh_name : "teapot", models->list, models->count,
-                       output, format, NULL, NULL);
+    return compare(cmd, d, mesh_name ? mesh_name : "teapot", models->list, models->count, output,
+                   format);
 }
 
 static int run(const cli_command *cmd, int argc, char **argv)
@@ -72,134 +111,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
     return status;
 }
 
-int cli_compare_table(const glint_model *const *models, size_t count,
-                      const glint_image_diff *diff, cli_format format, cli_table *t)
-{
-    static const cli_column cols[] = {
-        {"model", CLI_TEXT},            {"psnr_db", CLI_NUMBER},
-        {"ssim", CLI_NUMBER},           {"max_abs_diff", CLI_NUMBER},
-        {"pct_pixels_off", CLI_NUMBER}, {"highlight_area_ratio", CLI_NUMBER},
-    };
-    cli_table_init(t, cols, sizeof cols / sizeof cols[0]);
-    int people = format == CLI_FORMAT_TABLE || format == CLI_FORMAT_MARKDOWN ||
-                 format == CLI_FORMAT_HTML;
-    int bad = 0;
-    for (size_t i = 0; i < count; i++) {
-        const glint_image_diff *e = &diff[i];
-        bad |= cli_table_cell(t, "%s", models[i]->name);
-        if (people) {
-            bad |= cli_table_cell(t, isinf(e->psnr_db) ? "inf" : "%.2f", e->psnr_db);
-            bad |= cli_table_cell(t, "%.5f", e->ssim);
-            bad |= cli_table_cell(t, "%.0f", e->max_abs_diff);
-            bad |= cli_table_cell(t, "%.2f", e->pct_pixels_off);
-            bad |= cli_table_cell(t, "%.3f", e->highlight_area_ratio);
-        } else {
-            const double v[5] = {e->psnr_db, e->ssim, e->max_abs_diff, e->pct_pixels_off,
-                                 e->highlight_area_ratio};
-            for (int k = 0; k < 5; k++) {
-                char buf[32];
-                cli_format_g9(buf, sizeof buf, v[k]);
-                bad |= cli_table_cell(t, "%s", buf);
-            }
-        }
-    }
-    return bad;
-}
-
-int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
-                const glint_model *const *models, size_t count, const char *output,
-                cli_format format, cli_table *table, glint_image_diff *diffs_out)
-{
-    int status;
-    glint_mesh mesh = {0};
-    if ((status = cli_load_mesh(cmd, name, &mesh)) != 0)
-        return status;
-    d.mesh = &mesh;
-
-    int w = d.width, h = d.height;
-    size_t pixels = (size_t)w * (size_t)h;
-    uint8_t *rgb8 = malloc(count * 3 * pixels);
-    float *spec = malloc(count * pixels * sizeof *spec);
-    uint8_t *object = malloc(pixels);
-    glint_image_diff *diff = malloc(count * sizeof *diff);
-    glint_montage_tile *tiles = malloc(count * sizeof *tiles);
-    char (*labels)[64] = malloc(count * sizeof *labels);
-    status = CLI_EXIT_OK;
-    if (!rgb8 || !spec || !object || !diff || !tiles || !labels)
-        status = cli_fail(cmd, "out of memory");
-    cli_progress bar;
-    cli_progress_start(&bar, "glint compare", count);
-    for (size_t i = 0; i < count && !status; i++) {
-        d.model = models[i];
-        glint_frame f;
-        glint_error err;
-        glint_result r = glint_render(&d, &f, &err);
-        if (r != GLINT_OK) {
-            status = r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
-                                           : cli_fail(cmd, "%s", err.message);
-            break;
-        }
-        glint_image_encode_srgb(f.rgb, w, h, rgb8 + i * 3 * pixels);
-        cli_label_frame(&d, rgb8 + i * 3 * pixels, w, h);
-        memcpy(spec + i * pixels, f.specular, pixels * sizeof *spec);
-        if (i == 0)
-            for (size_t k = 0; k < pixels; k++)
-                object[k] = f.coverage[k] > 0;
-        glint_frame_free(&f);
-        cli_progress_update(&bar, i + 1);
-    }
-    cli_progress_end(&bar);
-
-    double worst = 1;
-    for (size_t i = 0; i < count && !status; i++) {
-        glint_image_compare(rgb8, rgb8 + i * 3 * pixels, spec, spec + i * pixels, object, w, h,
-                            &diff[i]);
-        worst = fmax(worst, diff[i].max_abs_diff);
-        /* a formula's text can be long: its start, then "..." */
-        const char *mn = models[i]->name;
-        snprintf(labels[i], sizeof labels[i], "%.*s%s%s", (int)(strlen(mn) > 40 ? 37 : 40), mn,
-                 strlen(mn) > 40 ? "..." : "", i == 0 ? " (reference)" : "");
-        tiles[i].label = labels[i];
-        tiles[i].render = rgb8 + i * 3 * pixels;
-    }
-    if (!status) {
-        /* One scale for every map: the largest difference, rounded up to a
-         * power of two (at least 4/255). */
-        double scale_max = 4;
-        while (scale_max < worst && scale_max < 256)
-            scale_max *= 2;
-        scale_max = scale_max > 255 ? 255 : scale_max;
-        char title[160];
-        glint_render_desc shown = d;
-        snprintf(title, sizeof title, "%s, n = %g, %s geometry%s", scene_label(name),
-                 shown.n ? shown.n : 50.0,
-                 shown.geometry == GLINT_GEOMETRY_PHONG ? "R.V (phong)" : "N.H (blinn)",
-                 shown.normalize ? ", normalized" : "");
-        glint_error err;
-        if (glint_montage_write(output, tiles, count, w, h, title, scale_max, &err) != GLINT_OK)
-            status = cli_fail(cmd, "%s", err.message);
-    }
-    if (!status && diffs_out)
-        memcpy(diffs_out, diff, count * sizeof *diff);
-    if (!status) {
-        cli_table t, *tp = table ? table : &t;
-        if (cli_compare_table(models, count, diff, format, tp)) {
-            status = cli_fail(cmd, "out of memory");
-            cli_table_free(tp);
-        } else if (!table) {
-            cli_table_print(tp, format, stdout);
-            cli_table_free(tp);
-        }
-    }
-    glint_mesh_free(&mesh);
-    free(rgb8);
-    free(spec);
-    free(object);
-    free(diff);
-    free(tiles);
-    free(labels);
-    return status;
-}
 
 const cli_command cli_cmd_compare = {
     .name = "compare",

@@ -14,6 +14,10 @@ glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_batch_fast lobe)
 glint_unit_test(test_analysis analysis)
+# The table writer and the metrics' and fits' tables (src/table).
+glint_unit_test(test_table cli)
+target_link_libraries(test_table PRIVATE glint_table)
+target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
 
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
 # scenes against their formulas and topology, bounds.
@@ -69,12 +73,21 @@ foreach(n 0.5 1 50 1000)
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE}")
 endforeach()
 
+# The report's numbers, verdicts and folder (src/report).
+glint_unit_test(test_report report)
+target_link_libraries(test_report PRIVATE glint_report)
+target_compile_definitions(test_report PRIVATE _POSIX_C_SOURCE=200809L)
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+# The comparison study (src/study): scale, sheet size, refusals, a known answer.
+glint_unit_test(test_study render)
+target_link_libraries(test_study PRIVATE glint_study)
+target_compile_definitions(test_study PRIVATE _POSIX_C_SOURCE=200809L)
+set_tests_properties(test_study PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
@@ -84,6 +97,17 @@ set_tests_properties(shader_cli PROPERTIES LABELS "shader;cli")
 add_test(NAME bench_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.sh $<TARGET_FILE:glint_cli>)
 # LSAN_OPTIONS: the renderer benchmark runs the OpenGL peer (tests/lsan.supp).
 set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+
+# Nothing under src/ includes or calls anything in cli/.
+set(GLINT_LAYERED_LIBS glint_static glint_table glint_study glint_report glint_render glint_image
+  glint_plot glint_shader glint_bench)
+set(GLINT_LAYERED_FILES)
+foreach(lib ${GLINT_LAYERED_LIBS})
+  list(APPEND GLINT_LAYERED_FILES $<TARGET_FILE:${lib}>)
+endforeach()
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.sh ${PROJECT_SOURCE_DIR}
+  ${GLINT_LAYERED_FILES})
+set_tests_properties(layering PROPERTIES LABELS cli)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
