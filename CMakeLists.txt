@@ -4,14 +4,25 @@ project(glint VERSION 0.1.0 DESCRIPTION "The specular highlight of the Blinn/Pho
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+
+# Top level, or inside another project (add_subdirectory, FetchContent)?
+# PROJECT_IS_TOP_LEVEL is CMake 3.21's; the comparison works before it.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(GLINT_TOP_LEVEL ON)
+else()
+  set(GLINT_TOP_LEVEL OFF)
+endif()
+# The build type is the parent's business when glint is a part of it.
+if(GLINT_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(GLINT_TOOLS "The glint command, its plots, renderer, images, shader export and benchmarks (cairo, libspng, assimp, SLEEF); OFF builds libglint alone" ${GLINT_TOP_LEVEL})
 option(GLINT_SIMD "x86 SIMD kernels (SSE2, AVX2, AVX-512) chosen at run time; OFF builds the portable kernels only" ON)
 option(GLINT_WERROR "Treat warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(GLINT_TESTS "Build the tests" ON)
+option(GLINT_TESTS "Build the tests (of the library alone when GLINT_TOOLS is OFF)" ${GLINT_TOP_LEVEL})
+option(GLINT_INSTALL "Install rules for the library, its headers, CMake package and pkg-config file" ON)
 option(GLINT_FUZZ "Build the formula parser's libFuzzer target (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
@@ -19,24 +30,30 @@ include(CheckCCompilerFlag)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)
 
+# The flags of glint's own targets, and of no one else's: glint_own_flags at
+# the end of this file gives them to every target defined here or below, so
+# that a project that adds glint keeps its own warnings and code generation.
 # The project measures floating-point error: the compiler must not fuse or
 # reassociate. -ffp-contract=off stops a*b+c becoming an FMA (GCC's GNU modes
 # and clang contract by default). No fast-math flags, anywhere.
-add_compile_options(-ffp-contract=off)
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+set(GLINT_COMPILE_FLAGS -ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+set(GLINT_LINK_FLAGS)
 if(GLINT_WERROR)
-  add_compile_options(-Werror)
+  list(APPEND GLINT_COMPILE_FLAGS -Werror)
 endif()
 if(GLINT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  list(APPEND GLINT_COMPILE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  list(APPEND GLINT_LINK_FLAGS -fsanitize=address,undefined)
 endif()
 if(GLINT_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "GLINT_FUZZ needs clang (libFuzzer): configure with CC=clang")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(NOT GLINT_TOOLS)
+    message(FATAL_ERROR "GLINT_FUZZ needs GLINT_TOOLS=ON (the fuzz target uses the shader export)")
+  endif()
+  list(APPEND GLINT_COMPILE_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  list(APPEND GLINT_LINK_FLAGS -fsanitize=address,undefined)
 endif()
 
 set(GLINT_HAVE_X86_SIMD 0)
@@ -128,6 +145,12 @@ endif()
 add_library(glint::glint ALIAS glint)
 add_library(glint::glint_static ALIAS glint_static)
 
+# ---- the tools (GLINT_TOOLS): everything below up to the install rules -----
+# Not installed but for the command and its man page; they need cairo,
+# libspng, assimp and SLEEF (OSMesa optional). Not indented, to keep the
+# blocks as they were.
+if(GLINT_TOOLS)
+
 # ---- plots (internal to the tool: not installed) ---------------------------
 find_package(PkgConfig REQUIRED)
 if(NOT GLINT_HAVE_NLOPT)
@@ -213,14 +236,22 @@ set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_static)
 
+endif() # GLINT_TOOLS
+
 # ---- install ---------------------------------------------------------------
+if(GLINT_INSTALL)
 install(TARGETS glint glint_static EXPORT glintTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(GLINT_TOOLS)
+  install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)
+# The licence (MIT), named by the CMake package and the pkg-config file.
+set(GLINT_LICENSE_FILE ${CMAKE_INSTALL_DOCDIR}/LICENSE)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # pkg-config: relocatable, the prefix found from the .pc file's own place.
 file(RELATIVE_PATH GLINT_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
@@ -231,11 +262,12 @@ include(CMakePackageConfigHelpers)
 set(GLINT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
 install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
 configure_package_config_file(cmake/glintConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake
-  INSTALL_DESTINATION ${GLINT_CMAKE_DIR})
+  INSTALL_DESTINATION ${GLINT_CMAKE_DIR} PATH_VARS GLINT_LICENSE_FILE)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake
   DESTINATION ${GLINT_CMAKE_DIR})
+endif() # GLINT_INSTALL
 
 # ---- tests -----------------------------------------------------------------
 if(GLINT_TESTS)
@@ -251,6 +283,7 @@ if(GLINT_FUZZ)
 endif()
 
 # ---- benchmarks (not run by the tests) --------------------------------------
+if(GLINT_TOOLS)
 add_executable(bench_lobe_quick bench/lobe_quick.c)
 target_include_directories(bench_lobe_quick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
 target_link_libraries(bench_lobe_quick PRIVATE glint_static)
@@ -259,3 +292,27 @@ target_include_directories(bench_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/b
 target_link_libraries(bench_sweep PRIVATE glint_static)
 add_executable(bench_render_frame bench/render_frame.c)
 target_link_libraries(bench_render_frame PRIVATE glint_bench glint_render)
+endif() # GLINT_TOOLS
+
+# ---- glint's own flags on glint's own targets --------------------------------
+# Every target defined in this folder or below it (the tests' too) gets
+# GLINT_COMPILE_FLAGS and GLINT_LINK_FLAGS, PRIVATE: nothing reaches a
+# target of a project that adds glint, nor glint's users through its
+# exported targets.
+function(glint_own_flags dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t IN LISTS targets)
+    get_target_property(type ${t} TYPE)
+    if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$")
+      target_compile_options(${t} PRIVATE ${GLINT_COMPILE_FLAGS})
+      if(GLINT_LINK_FLAGS AND NOT type MATCHES "^(STATIC_LIBRARY|OBJECT_LIBRARY)$")
+        target_link_options(${t} PRIVATE ${GLINT_LINK_FLAGS})
+      endif()
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    glint_own_flags(${sub})
+  endforeach()
+endfunction()
+glint_own_flags(${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,10 +1,25 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+# The unit tests are cmocka programs. The tools' tests need cmocka; the
+# library's (GLINT_TOOLS=OFF, where nothing but a compiler, CMake and libm
+# may be present) run on tests/nocmocka/cmocka.h, the part of cmocka's
+# interface they use, when cmocka is not found.
+find_package(PkgConfig)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(CMOCKA IMPORTED_TARGET cmocka)
+endif()
+add_library(glint_test_harness INTERFACE)
+if(CMOCKA_FOUND)
+  target_link_libraries(glint_test_harness INTERFACE PkgConfig::CMOCKA)
+elseif(GLINT_TOOLS)
+  message(FATAL_ERROR "the tests need cmocka (Debian libcmocka-dev): scripts/deps.sh installs it")
+else()
+  message(STATUS "cmocka not found: the library's tests use tests/nocmocka/cmocka.h")
+  target_include_directories(glint_test_harness INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/nocmocka)
+endif()
 
 # glint_unit_test(NAME LABEL): NAME.c, a cmocka program, as one test.
 function(glint_unit_test name label)
   add_executable(${name} ${name}.c)
-  target_link_libraries(${name} PRIVATE glint_static PkgConfig::CMOCKA)
+  target_link_libraries(${name} PRIVATE glint_static glint_test_harness)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
@@ -14,7 +29,15 @@ glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_batch_fast lobe)
 glint_unit_test(test_analysis analysis)
+# What the library was built with: the test checks that the library agrees.
+# The tools' tests are the complete suite, NLopt's fits among them.
+target_compile_definitions(test_analysis PRIVATE GLINT_TEST_NLOPT=${GLINT_HAVE_NLOPT})
+if(GLINT_TOOLS AND NOT GLINT_HAVE_NLOPT)
+  message(FATAL_ERROR "the tests need NLopt (Debian libnlopt-dev): scripts/deps.sh installs it")
+endif()
 
+# ---- the tools' tests (GLINT_TOOLS) ----
+if(GLINT_TOOLS)
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
 # scenes against their formulas and topology, bounds.
 glint_unit_test(test_mesh render)
@@ -40,6 +63,7 @@ set_tests_properties(plot_cli PROPERTIES LABELS "plot;cli")
 # (tests/lsan.supp), which LeakSanitizer would report.
 set(GLINT_TEXT_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 set_tests_properties(test_plot plot_cli PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+endif() # GLINT_TOOLS
 
 # The exhaustive f32 sweeps, one test per documented exponent. Sampling:
 # phong's f32 form is the C library's powf (five calls per input across the
@@ -69,6 +93,7 @@ foreach(n 0.5 1 50 1000)
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE}")
 endforeach()
 
+if(GLINT_TOOLS)
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
@@ -90,15 +115,21 @@ set_tests_properties(cli PROPERTIES LABELS cli)
 # A user's own lobe in every command (LSAN_OPTIONS: it draws text).
 add_test(NAME formula_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_formula_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(formula_cli PROPERTIES LABELS "cli;formula" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+endif() # GLINT_TOOLS
 
 # Installs into a scratch prefix and builds a program against the installed
 # copy with pkg-config and with find_package. Not under the sanitizers: the
 # consumer is built without them and could not load the instrumented library.
 if(NOT GLINT_SANITIZE)
-  add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
+  add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install ${GLINT_TOOLS})
   set_tests_properties(install PROPERTIES LABELS install)
+  # A parent project that adds this source tree with add_subdirectory: the
+  # library only, its build type untouched, glint's flags kept to glint.
+  add_test(NAME subproject COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/subproject/run.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(subproject PROPERTIES LABELS install ENVIRONMENT "CC=${CMAKE_C_COMPILER}")
 endif()
 
+if(GLINT_TOOLS)
 # The OpenGL peer (src/bench/gl_peer.c): the test compares llvmpipe's images
 # with glint_render's; glint_gl_peer draws one scene to a PNG.
 if(NOT TARGET glint_gl_peer)
@@ -112,3 +143,4 @@ target_link_libraries(test_gl_peer PRIVATE glint_gl_peer PkgConfig::CMOCKA m)
 add_test(NAME test_gl_peer COMMAND test_gl_peer)
 # LSAN_OPTIONS: OSMesa keeps a buffer record per context for the process (tests/lsan.supp).
 set_tests_properties(test_gl_peer PROPERTIES LABELS gl ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+endif() # GLINT_TOOLS

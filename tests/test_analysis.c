@@ -668,15 +668,33 @@ static void fit_of_a_typed_family_equals_the_rows(void **state)
     glint_model_free(typed);
 }
 
+/* The configuration says whether the library was built with NLopt
+ * (GLINT_TEST_NLOPT); the library must agree. 1 when it has NLopt; without
+ * it, a fit of two parameters must be refused, saying what it lacks, and
+ * the caller's check ends there (0). */
+static int nlopt_as_configured(void)
+{
+    assert_int_equal(glint_fit_has_multi(), GLINT_TEST_NLOPT);
+    if (glint_fit_has_multi())
+        return 1;
+    glint_model *m = test_model_parse("c^(p n + q) ; p = 1.3, q = 0.5");
+    glint_fit_desc d = {.model = m, .n = 40, .metric = GLINT_METRIC_MAX_ABS};
+    glint_fit_result r;
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_UNSUPPORTED);
+    assert_non_null(strstr(err.message, "needs NLopt"));
+    glint_model_free(m);
+    print_message("this build has no NLopt: two parameters are refused, as documented\n");
+    return 0;
+}
+
 /* Two parameters at once, where the optimum is known: c^(p n + q) is cos^n
  * itself wherever p n + q = n (a line of optima). */
 static void fit_of_two_parameters_finds_the_known_optimum(void **state)
 {
     (void)state;
-    if (!glint_fit_has_multi()) {
-        print_message("SKIPPED: this build has no NLopt\n");
-        fail(); /* the tests are built with NLopt: scripts/deps.sh installs it */
-    }
+    if (!nlopt_as_configured())
+        return;
     glint_model *m = test_model_parse("c^(p n + q) ; p = 1.3, q = 0.5");
     glint_fit_desc d = {.model = m, .n = 40, .metric = GLINT_METRIC_MAX_ABS};
     glint_fit_result r;
@@ -697,6 +715,8 @@ static void fit_of_two_parameters_finds_the_known_optimum(void **state)
 static void fit_of_two_parameters_beats_a_grid(void **state)
 {
     (void)state;
+    if (!nlopt_as_configured())
+        return;
     glint_model *m = test_model_parse("exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775");
     glint_fit_desc d = {.model = m, .n = 50, .metric = GLINT_METRIC_RMS};
     glint_fit_result r;

@@ -309,7 +309,7 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
     if ((r = glint_metrics_compute(m, desc->n, &start, err)) != GLINT_OK)
         return r;
 
-    double best_u[GLINT_MODEL_MAX_PARAMS];
+    double best_u[GLINT_MODEL_MAX_PARAMS] = {0}; /* without NLopt, fit_many fails and sets none */
     r = res.count == 1 ? fit_one(&o, u0[0], &best_u[0], &res.at_bound, err)
                        : fit_many(&o, u0, best_u, &res.at_bound, err);
     if (r != GLINT_OK)

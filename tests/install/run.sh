@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs the build into a scratch prefix, then builds tests/install/consumer.c
 # against the installed copy: with pkg-config (shared and static) and with
-# CMake's find_package (both targets), and runs each, and the installed glint.
-#   run.sh BUILD_DIR THIS_DIR
+# CMake's find_package (both targets), and runs each; with the tools, the
+# installed glint and its man page too.
+#   run.sh BUILD_DIR THIS_DIR [TOOLS]   TOOLS: ON (default) or OFF (the library alone)
 set -eu
 build=$1
 here=$2
+tools=${3:-ON}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
@@ -14,14 +16,29 @@ cmake --install "$build" --prefix "$prefix" >"$work/install.log"
 pcdir=$(dirname "$(find "$prefix" -name glint.pc -print -quit)")
 libdir=$(dirname "$pcdir")
 [ -f "$pcdir/glint.pc" ] || { echo "FAIL: glint.pc not installed"; exit 1; }
-for f in include/glint/glint.h include/glint/lobe.h include/glint/result.h include/glint/version.h bin/glint; do
-    [ -e "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
+# The public headers (glint.h names them) and the licence.
+for f in glint.h version.h result.h formula.h lobe.h analysis.h; do
+    [ -f "$prefix/include/glint/$f" ] || { echo "FAIL: include/glint/$f not installed"; exit 1; }
 done
+grep -q '^MIT License' "$prefix/share/doc/glint/LICENSE" || { echo "FAIL: share/doc/glint/LICENSE"; exit 1; }
+# The library alone installs no program; with the tools, glint and glint.1.
+if [ "$tools" = ON ]; then
+    for f in bin/glint; do
+        [ -f "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
+    done
+else
+    [ ! -e "$prefix/bin" ] || { echo "FAIL: the library alone installed $(ls "$prefix/bin")"; exit 1; }
+    [ ! -e "$prefix/share/man" ] || { echo "FAIL: the library alone installed a man page"; exit 1; }
+fi
 
 export PKG_CONFIG_PATH="$pcdir"
 cc=${CC:-cc}
+[ "$(pkg-config --variable=license_file glint)" -ef "$prefix/share/doc/glint/LICENSE" ] ||
+    { echo "FAIL: glint.pc's license_file"; exit 1; }
+grep -qx 'License: MIT' "$pcdir/glint.pc" || { echo "FAIL: glint.pc has no License field"; exit 1; }
+# (-lm: the consumer's own acos, exp and log)
 # shellcheck disable=SC2046
-$cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint)
+$cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint) -lm
 LD_LIBRARY_PATH="$libdir" "$work/pc_shared"
 LD_LIBRARY_PATH="$libdir" ldd "$work/pc_shared" | grep -q "$libdir/libglint.so" || { echo "FAIL: not linked to the installed libglint.so"; exit 1; }
 # shellcheck disable=SC2046
@@ -34,6 +51,8 @@ cmake --build "$work/cmake" >"$work/build.log"
 LD_LIBRARY_PATH="$libdir" "$work/cmake/consumer_shared"
 "$work/cmake/consumer_static"
 
-"$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
-    { echo "FAIL: installed glint"; exit 1; }
+if [ "$tools" = ON ]; then
+    "$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
+        { echo "FAIL: installed glint"; exit 1; }
+fi
 echo "install: pkg-config and find_package consumers built and ran"
