@@ -23,6 +23,7 @@ option(GLINT_WERROR "Treat warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_TESTS "Build the tests (of the library alone when GLINT_TOOLS is OFF)" ${GLINT_TOP_LEVEL})
 option(GLINT_INSTALL "Install rules for the library, its headers, CMake package and pkg-config file" ON)
+option(GLINT_MAN "With the tools: the man page glint.1, generated from glint's own help by help2man" ON)
 option(GLINT_FUZZ "Build the formula parser's libFuzzer target (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
@@ -236,6 +237,21 @@ set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_static)
 
+# ---- the man page: glint.1 from glint --help and each glint CMD --help -------
+if(GLINT_MAN)
+  find_program(GLINT_HELP2MAN help2man)
+  if(NOT GLINT_HELP2MAN)
+    message(FATAL_ERROR "the man page needs help2man (Debian help2man; scripts/deps.sh installs it), "
+      "or configure with -DGLINT_MAN=OFF")
+  endif()
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/glint.1
+    COMMAND ${CMAKE_COMMAND} -E env HELP2MAN=${GLINT_HELP2MAN}
+      ${CMAKE_CURRENT_SOURCE_DIR}/man/generate.sh $<TARGET_FILE:glint_cli> ${CMAKE_CURRENT_BINARY_DIR}/glint.1
+    DEPENDS glint_cli man/generate.sh man/help2roff.awk man/glint.h2m
+    COMMENT "Generating glint.1 from glint --help" VERBATIM)
+  add_custom_target(glint_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/glint.1)
+endif()
+
 endif() # GLINT_TOOLS
 
 # ---- install ---------------------------------------------------------------
@@ -246,6 +262,9 @@ install(TARGETS glint glint_static EXPORT glintTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(GLINT_TOOLS)
   install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(GLINT_MAN)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glint.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  endif()
 endif()
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)

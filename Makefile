@@ -1,29 +1,35 @@
-# The README's two commands:
-#   make demo   build, then show what glint does
-#   make test   build with -Werror and run every test; then the same under
-#               AddressSanitizer + UBSan; then the portable-only build; then
-#               the formula parser's fuzz target for a minute
-# Both install missing system packages first (scripts/deps.sh).
+# The README's commands:
+#   make demo    build, then show what glint does
+#   make check   the quick tier (under 2 minutes): the release build and every
+#                test but the exhaustive ULP sweeps (those run sampled)
+#   make test    build with -Werror and run every test; the library alone
+#                (GLINT_TOOLS=OFF, no tool package to be found); then the same
+#                under AddressSanitizer + UBSan; then the portable-only build;
+#                then the formula parser's fuzz target for a minute
+# demo and test install missing system packages first (scripts/deps.sh);
+# make, make build and make check never do.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD ?= build
 SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
+ALONE_BUILD ?= build-alone
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo bench test test-release test-sanitize test-portable test-fuzz fuzz install clean
+.PHONY: all deps build demo bench check test test-release test-alone test-sanitize test-portable test-fuzz fuzz install clean
 
 all: build
 
 deps:
 	@scripts/deps.sh
 
-build: deps
+build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+demo: deps
+	$(MAKE) build
 	@scripts/demo.sh $(BUILD)/glint
 
 # Speed against the peers (about a minute; 'glint bench --quick' for seconds).
@@ -31,13 +37,36 @@ bench: build
 	$(BUILD)/glint bench
 	$(BUILD)/bench_render_frame
 
+# The quick tier: everything but the exhaustive sweeps (label sweep; their
+# sampled twins, label sampled, run instead) and the sanitizer pass.
+check:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE sweep
+
 test: deps
-	$(MAKE) test-release test-sanitize test-portable test-fuzz
+	$(MAKE) test-release test-alone test-sanitize test-portable test-fuzz
 
 test-release:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The library alone: GLINT_TOOLS=OFF with pkg-config hidden, so that cairo,
+# libspng, assimp, SLEEF, OSMesa, cmocka and NLopt cannot be found. Builds
+# libglint and its tests (on tests/nocmocka), runs them (the sweeps sampled),
+# and the install test: installs into a scratch prefix and builds and runs
+# programs against it (pkg-config and find_package). Then checks that the
+# library needs nothing beyond the C library and libm.
+test-alone:
+	cmake -S . -B $(ALONE_BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_TOOLS=OFF \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DGLINT_TEST_STRIDE=1021 $(CMAKE_FLAGS)
+	cmake --build $(ALONE_BUILD) -j $(JOBS)
+	ctest --test-dir $(ALONE_BUILD) --output-on-failure -j $(JOBS)
+	@readelf -d $(ALONE_BUILD)/libglint.so | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' >$(ALONE_BUILD)/needed.txt
+	@if grep -vE '^(libc|libm|libpthread)\.so\.[0-9]+$$' $(ALONE_BUILD)/needed.txt; then \
+	  echo "test-alone: libglint.so needs more than libc and libm (above)"; exit 1; fi
+	@echo "test-alone: libglint.so needs $$(tr '\n' ' ' <$(ALONE_BUILD)/needed.txt)"
 
 # Everything again with the sanitizers (exhaustive sweeps sampled: every
 # 127th float).
@@ -64,10 +93,11 @@ test-fuzz:
 	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $(FUZZ_BUILD)/corpus tests/fuzz/corpus
 
 # The same for as long as you like: make fuzz FUZZ_SECONDS=3600
-fuzz: deps test-fuzz
+fuzz: deps
+	$(MAKE) test-fuzz
 
 install: build
 	cmake --install $(BUILD)
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) $(PORTABLE_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(PORTABLE_BUILD) $(ALONE_BUILD) $(FUZZ_BUILD)

@@ -1,47 +1,144 @@
 #!/usr/bin/env bash
-# Installs the Debian packages glint's build and tests need, if any is
-# missing. Safe to run again: it changes nothing when all are there.
+# What glint's build and tests need (make demo and make test run this first).
+# Each need is looked for the way the build will look for it: a library by
+# its pkg-config module (so that a Debian-like machine whose packages have
+# other names passes), a program on PATH, the fuzzer's runtime by compiling
+# with it. Only what is still missing is then asked of dpkg, by its Debian
+# name, and installed with apt-get (as root, or through sudo). Without
+# apt-get, it prints what to install and fails.
+#   deps.sh           look, install what is missing (Debian), say what is not
+#   deps.sh --check   look only: list what is missing, exit 1 if anything is
+# Safe to run again: when everything is there it does nothing.
 set -euo pipefail
 
-packages=(
-    gcc make cmake pkg-config   # the build
-    libcairo2-dev               # plots
-    libspng-dev                 # PNG
-    libassimp-dev               # mesh import
-    libcmocka-dev               # unit tests
-    libsleef-dev                # speed peer: vectorised powf
-    libosmesa6-dev              # OpenGL peer: Mesa llvmpipe through OSMesa
-    libnlopt-dev                # fitting several parameters at once (Subplex)
-    clang libclang-rt-dev       # the formula parser's fuzz target (libFuzzer)
-    glslang-tools               # shader validation
-    jq                          # tests read the JSON outputs
-    libxml2-utils               # tests check the SVG figures with xmllint
-    fonts-dejavu-core           # the figures' font
+check_only=0
+case ${1:-} in
+    --check) check_only=1 ;;
+    "") ;;
+    *) echo "usage: scripts/deps.sh [--check]" >&2; exit 2 ;;
+esac
+
+# Debian package | how to find it | what for
+#   pc:MODULE    pkg-config --exists MODULE
+#   cmd:NAME     command -v NAME
+#   fuzzer       clang links a program with -fsanitize=fuzzer
+#   font:FAMILY  fc-list knows FAMILY
+needs=(
+    "gcc|cmd:cc|the build"
+    "make|cmd:make|the build"
+    "cmake|cmd:cmake|the build"
+    "pkg-config|cmd:pkg-config|the build finds the libraries below with it"
+    "libcairo2-dev|pc:cairo|plots"
+    "libspng-dev|pc:spng|PNG"
+    "libassimp-dev|pc:assimp|mesh import"
+    "libcmocka-dev|pc:cmocka|unit tests"
+    "libsleef-dev|pc:sleef|speed peer: vectorised powf"
+    "libosmesa6-dev|pc:osmesa|OpenGL peer: Mesa llvmpipe through OSMesa"
+    "libnlopt-dev|pc:nlopt|fitting several parameters at once (Subplex)"
+    "clang|cmd:clang|the fuzz targets"
+    "libclang-rt-dev|fuzzer|the fuzz targets' runtime (libFuzzer)"
+    "glslang-tools|cmd:glslangValidator|shader validation"
+    "jq|cmd:jq|tests read the JSON outputs"
+    "libxml2-utils|cmd:xmllint|tests check the SVG figures"
+    "fonts-dejavu-core|font:DejaVu Sans|the figures' font"
+    "help2man|cmd:help2man|the man page, made from glint --help"
+    "groff-base|cmd:groff|the man page's test renders it"
 )
 
-installed() {
-    dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
+have_dpkg=0
+command -v dpkg-query >/dev/null && have_dpkg=1
+
+dpkg_installed() {
+    [ "$have_dpkg" -eq 1 ] &&
+        dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
 }
 
+fuzzer_links() {
+    command -v clang >/dev/null || return 1
+    local dir rc=0
+    dir=$(mktemp -d)
+    printf 'int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n)\n{ (void)d; (void)n; return 0; }\n' >"$dir/f.c"
+    clang -fsanitize=fuzzer -o "$dir/f" "$dir/f.c" >/dev/null 2>&1 || rc=1
+    rm -rf "$dir"
+    return $rc
+}
+
+# present PACKAGE CHECK: 0 when the need is met here
+present() {
+    local pkg=$1 check=$2
+    case $check in
+        pc:*)
+            if command -v pkg-config >/dev/null && pkg-config --exists "${check#pc:}"; then
+                return 0
+            fi
+            dpkg_installed "$pkg" ;;
+        cmd:*) command -v "${check#cmd:}" >/dev/null ;;
+        fuzzer) fuzzer_links ;;
+        font:*)
+            if command -v fc-list >/dev/null; then
+                fc-list "${check#font:}" family | grep -q .
+            else
+                dpkg_installed "$pkg"
+            fi ;;
+        *) echo "scripts/deps.sh: bad check '$check'" >&2; return 1 ;;
+    esac
+}
+
+# missing: the lines of needs that are not met
 missing=()
-for p in "${packages[@]}"; do
-    installed "$p" || missing+=("$p")
-done
+scan() {
+    missing=()
+    local line pkg check
+    for line in "${needs[@]}"; do
+        IFS='|' read -r pkg check _ <<<"$line"
+        present "$pkg" "$check" || missing+=("$line")
+    done
+}
+
+# describe: what is missing, by what to look for and by Debian name
+describe() {
+    local line pkg check why
+    for line in "${missing[@]}"; do
+        IFS='|' read -r pkg check why <<<"$line"
+        case $check in
+            pc:*) printf '  library  %-18s (pkg-config module %s; Debian %s): %s\n' \
+                "${check#pc:}" "${check#pc:}" "$pkg" "$why" ;;
+            cmd:*) printf '  program  %-18s (Debian %s): %s\n' "${check#cmd:}" "$pkg" "$why" ;;
+            fuzzer) printf '  runtime  %-18s (Debian %s): %s\n' "libFuzzer" "$pkg" "$why" ;;
+            font:*) printf '  font     %-18s (Debian %s): %s\n' "${check#font:}" "$pkg" "$why" ;;
+        esac
+    done >&2
+}
+
+scan
 [ ${#missing[@]} -eq 0 ] && exit 0
 
-echo "scripts/deps.sh: installing ${missing[*]}" >&2
+if [ "$check_only" -eq 1 ] || ! command -v apt-get >/dev/null || [ "$have_dpkg" -eq 0 ]; then
+    echo "scripts/deps.sh: missing (install these with your system's package manager):" >&2
+    describe
+    exit 1
+fi
+
+pkgs=()
+for line in "${missing[@]}"; do
+    pkgs+=("${line%%|*}")
+done
+echo "scripts/deps.sh: installing ${pkgs[*]}" >&2
 sudo=()
 if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { echo "scripts/deps.sh: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    command -v sudo >/dev/null || { echo "scripts/deps.sh: need root (or sudo) to install: ${pkgs[*]}" >&2; exit 1; }
     sudo=(sudo)
 fi
 export DEBIAN_FRONTEND=noninteractive
 # the package lists may be absent or stale on a fresh machine: update once
 # if the first attempt cannot find what it needs
-if ! "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}" >&2; then
+if ! "${sudo[@]}" apt-get install -y --no-install-recommends "${pkgs[@]}" >&2; then
     "${sudo[@]}" apt-get update >&2
-    "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}" >&2
+    "${sudo[@]}" apt-get install -y --no-install-recommends "${pkgs[@]}" >&2
 fi
-for p in "${missing[@]}"; do
-    installed "$p" || { echo "scripts/deps.sh: $p did not install" >&2; exit 1; }
-done
+scan
+if [ ${#missing[@]} -ne 0 ]; then
+    echo "scripts/deps.sh: still missing after apt-get install:" >&2
+    describe
+    exit 1
+fi

@@ -79,8 +79,14 @@ add_executable(test_ulp test_ulp.c)
 target_link_libraries(test_ulp PRIVATE glint_static)
 foreach(n 1 2 5 10 50 100 1000)
   add_test(NAME ulp_n${n} COMMAND test_ulp ${n})
-  set_tests_properties(ulp_n${n} PROPERTIES LABELS "lobe;ulp" TIMEOUT 1800
+  set_tests_properties(ulp_n${n} PROPERTIES LABELS "lobe;ulp;sweep" TIMEOUT 1800
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16;GLINT_TEST_FORMULA_STRIDE=64")
+endforeach()
+# Their sampled twins, for make check (ctest -LE sweep): every 1021st float.
+foreach(n 1 2 5 10 50 100 1000)
+  add_test(NAME ulp_sampled_n${n} COMMAND test_ulp ${n})
+  set_tests_properties(ulp_sampled_n${n} PROPERTIES LABELS "lobe;ulp;sampled"
+    ENVIRONMENT "GLINT_TEST_STRIDE=1021;GLINT_TEST_PHONG_STRIDE=1021;GLINT_TEST_FORMULA_STRIDE=1021")
 endforeach()
 
 # The fast forms, the same way: every float in [0, 1] at each level with fast
@@ -89,8 +95,11 @@ add_executable(test_ulp_fast test_ulp_fast.c)
 target_link_libraries(test_ulp_fast PRIVATE glint_static)
 foreach(n 0.5 1 50 1000)
   add_test(NAME ulp_fast_n${n} COMMAND test_ulp_fast ${n})
-  set_tests_properties(ulp_fast_n${n} PROPERTIES LABELS "lobe;ulp" TIMEOUT 1800
+  set_tests_properties(ulp_fast_n${n} PROPERTIES LABELS "lobe;ulp;sweep" TIMEOUT 1800
     ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE}")
+  add_test(NAME ulp_fast_sampled_n${n} COMMAND test_ulp_fast ${n})
+  set_tests_properties(ulp_fast_sampled_n${n} PROPERTIES LABELS "lobe;ulp;sampled"
+    ENVIRONMENT "GLINT_TEST_STRIDE=1021")
 endforeach()
 
 if(GLINT_TOOLS)
@@ -112,6 +121,11 @@ set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLIN
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
+# The man page against the help it was made from (groff renders it).
+if(GLINT_MAN)
+  add_test(NAME man COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_man.sh $<TARGET_FILE:glint_cli> ${PROJECT_BINARY_DIR}/glint.1)
+  set_tests_properties(man PROPERTIES LABELS cli)
+endif()
 # A user's own lobe in every command (LSAN_OPTIONS: it draws text).
 add_test(NAME formula_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_formula_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(formula_cli PROPERTIES LABELS "cli;formula" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")

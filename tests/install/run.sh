@@ -23,9 +23,12 @@ done
 grep -q '^MIT License' "$prefix/share/doc/glint/LICENSE" || { echo "FAIL: share/doc/glint/LICENSE"; exit 1; }
 # The library alone installs no program; with the tools, glint and glint.1.
 if [ "$tools" = ON ]; then
-    for f in bin/glint; do
-        [ -f "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
-    done
+    [ -f "$prefix/bin/glint" ] || { echo "FAIL: bin/glint not installed"; exit 1; }
+    # the man page, when the build made one (GLINT_MAN)
+    if [ -f "$build/glint.1" ]; then
+        cmp -s "$build/glint.1" "$prefix/share/man/man1/glint.1" ||
+            { echo "FAIL: share/man/man1/glint.1 not installed"; exit 1; }
+    fi
 else
     [ ! -e "$prefix/bin" ] || { echo "FAIL: the library alone installed $(ls "$prefix/bin")"; exit 1; }
     [ ! -e "$prefix/share/man" ] || { echo "FAIL: the library alone installed a man page"; exit 1; }
