@@ -121,11 +121,18 @@ target_include_directories(glint_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 
+# The soname carries what glint.h promises: while the major version is 0,
+# a new minor version may break the interface, so the soname has both.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(GLINT_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(GLINT_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 foreach(kind shared static)
   if(kind STREQUAL "shared")
     add_library(glint SHARED $<TARGET_OBJECTS:glint_objects>)
     set(tgt glint)
-    set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+    set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${GLINT_SOVERSION})
   else()
     add_library(glint_static STATIC $<TARGET_OBJECTS:glint_objects>)
     set(tgt glint_static)

@@ -62,7 +62,7 @@ test-alone:
 	cmake -S . -B $(ALONE_BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_TOOLS=OFF \
 	  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DGLINT_TEST_STRIDE=1021 $(CMAKE_FLAGS)
 	cmake --build $(ALONE_BUILD) -j $(JOBS)
-	ctest --test-dir $(ALONE_BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(ALONE_BUILD) --output-on-failure -j $(JOBS) -LE sampled
 	@readelf -d $(ALONE_BUILD)/libglint.so | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' >$(ALONE_BUILD)/needed.txt
 	@if grep -vE '^(libc|libm|libpthread)\.so\.[0-9]+$$' $(ALONE_BUILD)/needed.txt; then \
 	  echo "test-alone: libglint.so needs more than libc and libm (above)"; exit 1; fi

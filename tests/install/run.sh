@@ -16,9 +16,15 @@ cmake --install "$build" --prefix "$prefix" >"$work/install.log"
 pcdir=$(dirname "$(find "$prefix" -name glint.pc -print -quit)")
 libdir=$(dirname "$pcdir")
 [ -f "$pcdir/glint.pc" ] || { echo "FAIL: glint.pc not installed"; exit 1; }
-# The public headers (glint.h names them) and the licence.
-for f in glint.h version.h result.h formula.h lobe.h analysis.h; do
+# The public headers: every one of the source tree's, and glint.h names
+# each of them (its list of what is public and stable); and the licence.
+headers=$(cd "$here/../../include/glint" && ls -- *.h) # version.h comes from version.h.in
+for f in $headers version.h; do
     [ -f "$prefix/include/glint/$f" ] || { echo "FAIL: include/glint/$f not installed"; exit 1; }
+done
+for f in "$prefix"/include/glint/*.h; do
+    grep -q "^ \*   glint/$(basename "$f") " "$prefix/include/glint/glint.h" ||
+        { echo "FAIL: glint.h does not list glint/$(basename "$f") as public"; exit 1; }
 done
 grep -q '^MIT License' "$prefix/share/doc/glint/LICENSE" || { echo "FAIL: share/doc/glint/LICENSE"; exit 1; }
 # The library alone installs no program; with the tools, glint and glint.1.
@@ -40,6 +46,12 @@ cc=${CC:-cc}
     { echo "FAIL: glint.pc's license_file"; exit 1; }
 grep -qx 'License: MIT' "$pcdir/glint.pc" || { echo "FAIL: glint.pc has no License field"; exit 1; }
 # (-lm: the consumer's own acos, exp and log)
+# the soname: major.minor while the major version is 0 (glint.h)
+version=$(pkg-config --modversion glint)
+soname=libglint.so.${version%%.*}
+[ "${version%%.*}" = 0 ] && soname=libglint.so.$(cut -d. -f1-2 <<<"$version")
+readelf -d "$libdir/libglint.so" | grep -q "Library soname: \[$soname\]" ||
+    { echo "FAIL: libglint.so's soname is not $soname"; exit 1; }
 # shellcheck disable=SC2046
 $cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint) -lm
 LD_LIBRARY_PATH="$libdir" "$work/pc_shared"
