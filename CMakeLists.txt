@@ -276,8 +276,10 @@ endif()
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)
 # The licence (MIT), named by the CMake package and the pkg-config file.
-set(GLINT_LICENSE_FILE ${CMAKE_INSTALL_DOCDIR}/LICENSE)
-install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Not CMAKE_INSTALL_DOCDIR: in another project it names that project's folder.
+set(GLINT_DOC_DIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/glint)
+set(GLINT_LICENSE_FILE ${GLINT_DOC_DIR}/LICENSE)
+install(FILES LICENSE README.md DESTINATION ${GLINT_DOC_DIR})
 
 # pkg-config: relocatable, the prefix found from the .pc file's own place.
 file(RELATIVE_PATH GLINT_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")

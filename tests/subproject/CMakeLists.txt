@@ -6,6 +6,8 @@ project(glint_parent LANGUAGES C)
 if(NOT GLINT_SOURCE_DIR)
   message(FATAL_ERROR "configure with -DGLINT_SOURCE_DIR=<glint's source tree>")
 endif()
+# The parent's own install folders first: glint must install into its own.
+include(GNUInstallDirs)
 add_subdirectory(${GLINT_SOURCE_DIR} glint)
 
 # glint must leave the parent's build type as the parent left it (unset).

@@ -3,7 +3,8 @@
 # with add_subdirectory, and checks what glint did to it: the parent's build
 # type untouched, the library only (no tools, no tests), glint's flags
 # (-ffp-contract=off, the warnings, -Werror) on glint's own sources and on
-# none of the parent's, and the parent's program linked to glint and run.
+# none of the parent's, glint's files installed in glint's own folders, and
+# the parent's program linked to glint and run.
 #   run.sh GLINT_SOURCE_DIR
 set -eu
 src=$1
@@ -38,6 +39,12 @@ for flag in -ffp-contract=off -Wconversion -Werror -Wall; do
     total=$(grep -vc 'parent\.c' "$work/commands")
     [ "$n" -eq "$total" ] || fail "$flag on $n of glint's $total sources"
 done
+
+# Installed with the parent: glint's files in glint's folders, none in the parent's.
+cmake --install "$work/b" --prefix "$work/p" >"$work/install.log" || fail "install"
+[ -f "$work/p/share/doc/glint/LICENSE" ] || fail "glint's LICENSE is not in share/doc/glint"
+[ ! -e "$work/p/share/doc/glint_parent" ] || fail "glint installed into the parent's doc folder"
+[ -f "$work/p/include/glint/glint.h" ] || fail "glint's headers were not installed"
 
 "$work/b/parent" || fail "the parent's program (shared glint)"
 "$work/b/parent_static" || fail "the parent's program (static glint)"
