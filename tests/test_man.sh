@@ -9,6 +9,7 @@ glint=$1
 page=$2
 source "$(dirname "$0")/lib.sh"
 
+command -v groff >/dev/null || { fail "groff is missing (scripts/deps.sh installs groff-base)"; finish man; }
 groff -man -Tascii -P-cbou -rLL=250n "$page" >"$tmp/page" 2>"$tmp/groff.err" ||
     fail "groff cannot render $page: $(cat "$tmp/groff.err")"
 [ -s "$tmp/groff.err" ] && fail "groff warns: $(cat "$tmp/groff.err")"

@@ -40,26 +40,36 @@ else
     [ ! -e "$prefix/share/man" ] || { echo "FAIL: the library alone installed a man page"; exit 1; }
 fi
 
-export PKG_CONFIG_PATH="$pcdir"
-cc=${CC:-cc}
-[ "$(pkg-config --variable=license_file glint)" -ef "$prefix/share/doc/glint/LICENSE" ] ||
-    { echo "FAIL: glint.pc's license_file"; exit 1; }
-grep -qx 'License: MIT' "$pcdir/glint.pc" || { echo "FAIL: glint.pc has no License field"; exit 1; }
-# (-lm: the consumer's own acos, exp and log)
 # the soname: major.minor while the major version is 0 (glint.h)
-version=$(pkg-config --modversion glint)
+version=$(sed -n 's/^#define GLINT_VERSION_STRING "\(.*\)"$/\1/p' "$prefix/include/glint/version.h")
 soname=libglint.so.${version%%.*}
 [ "${version%%.*}" = 0 ] && soname=libglint.so.$(cut -d. -f1-2 <<<"$version")
 readelf -d "$libdir/libglint.so" | grep -q "Library soname: \[$soname\]" ||
-    { echo "FAIL: libglint.so's soname is not $soname"; exit 1; }
-# shellcheck disable=SC2046
-$cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint) -lm
-LD_LIBRARY_PATH="$libdir" "$work/pc_shared"
-LD_LIBRARY_PATH="$libdir" ldd "$work/pc_shared" | grep -q "$libdir/libglint.so" || { echo "FAIL: not linked to the installed libglint.so"; exit 1; }
-# shellcheck disable=SC2046
-$cc -std=c11 -Wall -Werror -o "$work/pc_static" "$here/consumer.c" $(pkg-config --cflags glint) \
-    "$libdir/libglint.a" $(pkg-config --static --libs-only-l glint | sed 's/-lglint//')
-"$work/pc_static"
+    { echo "FAIL: libglint.so's soname is not $soname (version '$version')"; exit 1; }
+
+cc=${CC:-cc}
+# The library alone may be built where pkg-config is not installed: then
+# only the find_package consumer below is built, and this says so.
+if command -v pkg-config >/dev/null; then
+    export PKG_CONFIG_PATH="$pcdir"
+    [ "$(pkg-config --variable=license_file glint)" -ef "$prefix/share/doc/glint/LICENSE" ] ||
+        { echo "FAIL: glint.pc's license_file"; exit 1; }
+    grep -qx 'License: MIT' "$pcdir/glint.pc" || { echo "FAIL: glint.pc has no License field"; exit 1; }
+    # (-lm: the consumer's own acos, exp and log)
+    # shellcheck disable=SC2046
+    $cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint) -lm
+    LD_LIBRARY_PATH="$libdir" "$work/pc_shared"
+    LD_LIBRARY_PATH="$libdir" ldd "$work/pc_shared" | grep -q "$libdir/libglint.so" ||
+        { echo "FAIL: not linked to the installed libglint.so"; exit 1; }
+    # shellcheck disable=SC2046
+    $cc -std=c11 -Wall -Werror -o "$work/pc_static" "$here/consumer.c" $(pkg-config --cflags glint) \
+        "$libdir/libglint.a" $(pkg-config --static --libs-only-l glint | sed 's/-lglint//')
+    "$work/pc_static"
+    how="pkg-config and find_package consumers"
+else
+    echo "install: no pkg-config on this machine: the pkg-config consumer is not built"
+    how="find_package consumers (no pkg-config here)"
+fi
 
 cmake -S "$here" -B "$work/cmake" -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log"
 cmake --build "$work/cmake" >"$work/build.log"
@@ -70,4 +80,4 @@ if [ "$tools" = ON ]; then
     "$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
         { echo "FAIL: installed glint"; exit 1; }
 fi
-echo "install: pkg-config and find_package consumers built and ran"
+echo "install: $how built and ran"
