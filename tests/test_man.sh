@@ -5,9 +5,10 @@
 # their order, every option among them; FORMULA LANGUAGE the words of
 # glint help formula; the header glint --version.
 #   test_man.sh GLINT GLINT.1
+set -u
 glint=$1
 page=$2
-source "$(dirname "$0")/lib.sh"
+. "$(dirname "$0")/lib.sh"
 
 command -v groff >/dev/null || { fail "groff is missing (scripts/deps.sh installs groff-base)"; finish man; }
 groff -man -Tascii -P-cbou -rLL=250n "$page" >"$tmp/page" 2>"$tmp/groff.err" ||
