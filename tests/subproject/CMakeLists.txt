@@ -8,7 +8,14 @@ if(NOT GLINT_SOURCE_DIR)
 endif()
 # The parent's own install folders first: glint must install into its own.
 include(GNUInstallDirs)
-add_subdirectory(${GLINT_SOURCE_DIR} glint)
+option(GLINT_PARENT_FETCHCONTENT "add glint through FetchContent (from the same source tree)" OFF)
+if(GLINT_PARENT_FETCHCONTENT)
+  include(FetchContent)
+  FetchContent_Declare(glint SOURCE_DIR ${GLINT_SOURCE_DIR})
+  FetchContent_MakeAvailable(glint)
+else()
+  add_subdirectory(${GLINT_SOURCE_DIR} glint)
+endif()
 
 # glint must leave the parent's build type as the parent left it (unset).
 if(CMAKE_BUILD_TYPE)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds tests/subproject, a parent project that adds glint's source tree
-# with add_subdirectory, and checks what glint did to it: the parent's build
+# with add_subdirectory (and configures it once more with FetchContent), and checks what glint did to it: the parent's build
 # type untouched, the library only (no tools, no tests), glint's flags
 # (-ffp-contract=off, the warnings, -Werror) on glint's own sources and on
 # none of the parent's, glint's files installed in glint's own folders, and
@@ -30,7 +30,7 @@ grep -qx 'GLINT_TESTS:BOOL=OFF' "$work/b/CMakeCache.txt" || fail "GLINT_TESTS is
 # One compile command per source: glint's carry its flags, the parent's not.
 cmds="$work/b/compile_commands.json"
 grep '"command":' "$cmds" >"$work/commands"
-grep -c . "$work/commands" >/dev/null || fail "no compile commands"
+[ "$(grep -vc 'parent\.c' "$work/commands")" -ge 10 ] || fail "only $(grep -vc 'parent\.c' "$work/commands") compile commands for glint"
 parent=$(grep -c 'parent\.c' "$work/commands" || true)
 [ "$parent" -eq 2 ] || fail "$parent compile commands for parent.c, want 2"
 for flag in -ffp-contract=off -Wconversion -Werror -Wall; do
@@ -48,5 +48,22 @@ cmake --install "$work/b" --prefix "$work/p" >"$work/install.log" || fail "insta
 
 "$work/b/parent" || fail "the parent's program (shared glint)"
 "$work/b/parent_static" || fail "the parent's program (static glint)"
+
+# The same through FetchContent: configured only (the compile commands are
+# written then), the same checks of the cache and the flags.
+cmake -S "$here" -B "$work/f" -DGLINT_SOURCE_DIR="$src" -DGLINT_WERROR=ON -DGLINT_PARENT_FETCHCONTENT=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+    >"$work/configure-f.log" 2>&1 || { cat "$work/configure-f.log"; fail "configure with FetchContent"; }
+grep -q '^CMAKE_BUILD_TYPE:[A-Z]*=$' "$work/f/CMakeCache.txt" || fail "FetchContent: the cache's build type"
+grep -qx 'GLINT_TOOLS:BOOL=OFF' "$work/f/CMakeCache.txt" || fail "FetchContent: GLINT_TOOLS is not OFF"
+grep '"command":' "$work/f/compile_commands.json" >"$work/commands-f"
+[ "$(grep -vc 'parent\.c' "$work/commands-f")" -ge 10 ] || fail "FetchContent: too few compile commands for glint"
+if grep 'parent\.c' "$work/commands-f" | grep -qE -- ' -(ffp-contract=off|Wconversion|Werror|Wall) '; then
+    fail "FetchContent: parent.c gets glint's flags"
+fi
+[ "$(grep -v 'parent\.c' "$work/commands-f" | grep -c -- ' -Wconversion ')" -eq \
+    "$(grep -vc 'parent\.c' "$work/commands-f")" ] || fail "FetchContent: glint's sources lack its flags"
+
 [ "$fails" -eq 0 ] || exit 1
 echo "subproject: library only, build type untouched, glint's flags on glint's sources alone"
+echo "subproject: the same through FetchContent"
