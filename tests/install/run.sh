@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs the build into a scratch prefix, then builds tests/install/consumer.c
 # against the installed copy: with pkg-config (shared and static) and with
-# CMake's find_package (both targets), and runs each, and the installed glint.
-#   run.sh BUILD_DIR THIS_DIR
+# CMake's find_package (both targets), and runs each; with the tools, the
+# installed glint and its man page too.
+#   run.sh BUILD_DIR THIS_DIR [TOOLS]   TOOLS: ON (default) or OFF (the library alone)
 set -eu
 build=$1
 here=$2
+tools=${3:-ON}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
@@ -14,26 +16,68 @@ cmake --install "$build" --prefix "$prefix" >"$work/install.log"
 pcdir=$(dirname "$(find "$prefix" -name glint.pc -print -quit)")
 libdir=$(dirname "$pcdir")
 [ -f "$pcdir/glint.pc" ] || { echo "FAIL: glint.pc not installed"; exit 1; }
-for f in include/glint/glint.h include/glint/lobe.h include/glint/result.h include/glint/version.h bin/glint; do
-    [ -e "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
+# The public headers: every one of the source tree's, and glint.h names
+# each of them (its list of what is public and stable); and the licence.
+headers=$(cd "$here/../../include/glint" && ls -- *.h) # version.h comes from version.h.in
+for f in $headers version.h; do
+    [ -f "$prefix/include/glint/$f" ] || { echo "FAIL: include/glint/$f not installed"; exit 1; }
 done
+for f in "$prefix"/include/glint/*.h; do
+    grep -q "^ \*   glint/$(basename "$f") " "$prefix/include/glint/glint.h" ||
+        { echo "FAIL: glint.h does not list glint/$(basename "$f") as public"; exit 1; }
+done
+grep -q '^MIT License' "$prefix/share/doc/glint/LICENSE" || { echo "FAIL: share/doc/glint/LICENSE"; exit 1; }
+# The library alone installs no program; with the tools, glint and glint.1.
+if [ "$tools" = ON ]; then
+    [ -f "$prefix/bin/glint" ] || { echo "FAIL: bin/glint not installed"; exit 1; }
+    # the man page, when the build made one (GLINT_MAN)
+    if [ -f "$build/glint.1" ]; then
+        cmp -s "$build/glint.1" "$prefix/share/man/man1/glint.1" ||
+            { echo "FAIL: share/man/man1/glint.1 not installed"; exit 1; }
+    fi
+else
+    [ ! -e "$prefix/bin" ] || { echo "FAIL: the library alone installed $(ls "$prefix/bin")"; exit 1; }
+    [ ! -e "$prefix/share/man" ] || { echo "FAIL: the library alone installed a man page"; exit 1; }
+fi
 
-export PKG_CONFIG_PATH="$pcdir"
+# the soname: major.minor while the major version is 0 (glint.h)
+version=$(sed -n 's/^#define GLINT_VERSION_STRING "\(.*\)"$/\1/p' "$prefix/include/glint/version.h")
+soname=libglint.so.${version%%.*}
+[ "${version%%.*}" = 0 ] && soname=libglint.so.$(cut -d. -f1-2 <<<"$version")
+readelf -d "$libdir/libglint.so" | grep -q "Library soname: \[$soname\]" ||
+    { echo "FAIL: libglint.so's soname is not $soname (version '$version')"; exit 1; }
+
 cc=${CC:-cc}
-# shellcheck disable=SC2046
-$cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint)
-LD_LIBRARY_PATH="$libdir" "$work/pc_shared"
-LD_LIBRARY_PATH="$libdir" ldd "$work/pc_shared" | grep -q "$libdir/libglint.so" || { echo "FAIL: not linked to the installed libglint.so"; exit 1; }
-# shellcheck disable=SC2046
-$cc -std=c11 -Wall -Werror -o "$work/pc_static" "$here/consumer.c" $(pkg-config --cflags glint) \
-    "$libdir/libglint.a" $(pkg-config --static --libs-only-l glint | sed 's/-lglint//')
-"$work/pc_static"
+# The library alone may be built where pkg-config is not installed: then
+# only the find_package consumer below is built, and this says so.
+if command -v pkg-config >/dev/null; then
+    export PKG_CONFIG_PATH="$pcdir"
+    [ "$(pkg-config --variable=license_file glint)" -ef "$prefix/share/doc/glint/LICENSE" ] ||
+        { echo "FAIL: glint.pc's license_file"; exit 1; }
+    grep -qx 'License: MIT' "$pcdir/glint.pc" || { echo "FAIL: glint.pc has no License field"; exit 1; }
+    # (-lm: the consumer's own acos, exp and log)
+    # shellcheck disable=SC2046
+    $cc -std=c11 -Wall -Werror -o "$work/pc_shared" "$here/consumer.c" $(pkg-config --cflags --libs glint) -lm
+    LD_LIBRARY_PATH="$libdir" "$work/pc_shared"
+    LD_LIBRARY_PATH="$libdir" ldd "$work/pc_shared" | grep -q "$libdir/libglint.so" ||
+        { echo "FAIL: not linked to the installed libglint.so"; exit 1; }
+    # shellcheck disable=SC2046
+    $cc -std=c11 -Wall -Werror -o "$work/pc_static" "$here/consumer.c" $(pkg-config --cflags glint) \
+        "$libdir/libglint.a" $(pkg-config --static --libs-only-l glint | sed 's/-lglint//')
+    "$work/pc_static"
+    how="pkg-config and find_package consumers"
+else
+    echo "install: no pkg-config on this machine: the pkg-config consumer is not built"
+    how="find_package consumers (no pkg-config here)"
+fi
 
 cmake -S "$here" -B "$work/cmake" -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log"
 cmake --build "$work/cmake" >"$work/build.log"
 LD_LIBRARY_PATH="$libdir" "$work/cmake/consumer_shared"
 "$work/cmake/consumer_static"
 
-"$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
-    { echo "FAIL: installed glint"; exit 1; }
-echo "install: pkg-config and find_package consumers built and ran"
+if [ "$tools" = ON ]; then
+    "$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
+        { echo "FAIL: installed glint"; exit 1; }
+fi
+echo "install: $how built and ran"
