@@ -70,6 +70,7 @@ static int fill_errors(glint_table *t, const glint_model *const *list, size_t co
         {"model", GLINT_COLUMN_TEXT},     {"max_ulp", GLINT_COLUMN_NUMBER}, {"worst_cos", GLINT_COLUMN_NUMBER},
         {"worst_n", GLINT_COLUMN_NUMBER}, {"f32", GLINT_COLUMN_NUMBER},     {"f64", GLINT_COLUMN_NUMBER},
         {"fast_bound", GLINT_COLUMN_NUMBER}, {"fast_max_ulp", GLINT_COLUMN_NUMBER},
+        {"bound", GLINT_COLUMN_NUMBER},
     };
     glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
     int bad = 0;
@@ -83,6 +84,7 @@ static int fill_errors(glint_table *t, const glint_model *const *list, size_t co
         bad |= glint_table_cell(t, "%.17g", e->want);
         bad |= glint_table_cell(t, "%.9g", fast[i] ? fast[i]->bound : e->max_ulp);
         bad |= glint_table_cell(t, "%.9g", fast[i] ? fast[i]->measured : e->max_ulp);
+        bad |= glint_table_cell(t, "%.9g", e->bound);
     }
     return bad;
 }
@@ -198,7 +200,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
             printf("Implementation error of each model's f32 batch form against its f64\n"
                    "form, in ULP of the f32 result, measured now over %s c in [0, 1]\n"
                    "for n in {1, 2, 5, 10, 50, 100, 1000}. fast_*: the fast form's (the\n"
-                   "exact one's where it has no fast kernels).\n\n",
+                   "exact one's where it has no fast kernels). bound: the stated bound of\n"
+                   "a table model (none for others).\n\n",
                    sample > 1 ? "a sample of the floats" : "every float");
         else
             printf("Implementation error of the f32 forms against the same formula in f64,\n"
@@ -207,7 +210,10 @@ static int run(const cli_command *cmd, int argc, char **argv)
                    "n in {1, 2, 5, 10, 50, 100, 1000}. fast_*: the fast batch forms\n"
                    "(m->batch_fast, FMA and reciprocal estimates at AVX2 and AVX-512):\n"
                    "their stated bound and the largest error measured (see lobe.h); the\n"
-                   "formula rows have none, their fast form is their exact one.\n\n");
+                   "formula rows have none, their fast form is their exact one. bound:\n"
+                   "the stated bound of the exact forms, which the tests assert (derived\n"
+                   "from the operations, or a stated margin; phong's from the C library's\n"
+                   "documented powf error), beside max_ulp, what was measured.\n\n");
     }
     glint_table_print(&t, format, stdout);
     if (errors && format == GLINT_TABLE_ALIGNED)

@@ -235,7 +235,10 @@ static void fast_error_table_is_consistent(void **state)
         assert_true(m->fast_ulp->bound > 0.5);
         assert_true(m->fast_ulp->measured <= m->fast_ulp->bound);
     }
+    /* phong's fast form is its exact one: the same bound and measurement */
     assert_true(glint_model_get(GLINT_MODEL_PHONG)->fast_ulp->bound ==
+                glint_model_get(GLINT_MODEL_PHONG)->ulp->bound);
+    assert_true(glint_model_get(GLINT_MODEL_PHONG)->fast_ulp->measured ==
                 glint_model_get(GLINT_MODEL_PHONG)->ulp->max_ulp);
 }
 

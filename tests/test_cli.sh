@@ -140,7 +140,7 @@ ulp_table=$(sed -n '/define GLINT_LOBE_ULP_TABLE/,/^$/p' "$header")
 xrows=$(sed -n 's/^ *X("[a-z0-9-]*", *\([0-9.]*\), *\([-0-9.e]*\)f, *\([0-9.e+]*\)f,.*/\1 \2 \3/p' <<<"$ulp_table")
 [ "$(wc -l <<<"$xrows")" -eq 8 ] || fail "could not read GLINT_LOBE_ULP_TABLE from lobe.h"
 run models --errors --format csv
-[ "$(head -1 <<<"$out")" = "model,max_ulp,worst_cos,worst_n,f32,f64,fast_bound,fast_max_ulp" ] ||
+[ "$(head -1 <<<"$out")" = "model,max_ulp,worst_cos,worst_n,f32,f64,fast_bound,fast_max_ulp,bound" ] ||
     fail "errors csv header"
 i=0
 while IFS=' ' read -r ulp wc wn; do
@@ -155,10 +155,21 @@ while IFS=' ' read -r ulp wc wn; do
         fail "lobe.h comment table row $name '$comment' differs from GLINT_LOBE_ULP_TABLE ($ulp $wc $wn)"
 done <<<"$xrows"
 # and the fast forms' columns GLINT_LOBE_FAST_ULP_TABLE's bound and measured
-xfast=$(sed -n 's/^ *X("[a-z0-9-]*", *\([0-9.]*\), *\([0-9.]*\), *[-0-9.e]*f, *[0-9.e+]*f).*/\1 \2/p' "$header")
+# (phong's fast form is its exact one: its bound is the exact one's, an
+# expression of GLINT_LIBM_MAX_ULP, checked below against the bound column)
+xfast=$(sed -n 's/^ *X("[a-z0-9-]*", *\([0-9A-Z_. +]*\), *\([0-9.]*\), *[-0-9.e]*f, *[0-9.e+]*f).*/\1,\2/p' "$header")
 [ "$(wc -l <<<"$xfast")" -eq 5 ] || fail "could not read GLINT_LOBE_FAST_ULP_TABLE from lobe.h"
-want=$(awk '{ printf "%.9g,%.9g\n", $1, $2 }' <<<"$xfast")
-[ "$(tail -n +2 <<<"$out" | head -5 | cut -d, -f7-8)" = "$want" ] || fail "models --errors fast columns"
+want=$(awk -F, 'NR > 1 { printf "%.9g,%.9g\n", $1, $2 }' <<<"$xfast")
+[ "$(tail -n +3 <<<"$out" | head -4 | cut -d, -f7-8)" = "$want" ] || fail "models --errors fast columns"
+phong=$(sed -n 2p <<<"$out")
+[ "$(cut -d, -f1 <<<"$phong")" = phong ] || fail "models --errors: phong is not the first row"
+[ "$(cut -d, -f7 <<<"$phong")" = "$(cut -d, -f9 <<<"$phong")" ] ||
+    fail "models --errors: phong's fast bound is not its exact form's bound"
+[ "$(cut -d, -f8 <<<"$phong")" = "$(cut -d, -f2 <<<"$phong")" ] ||
+    fail "models --errors: phong's fast measurement is not its exact form's"
+# every table row's stated bound covers what was measured, and is stated
+tail -n +2 <<<"$out" | awk -F, '!($9 + 0 >= $2 + 0) { bad = 1 } END { exit bad }' ||
+    fail "models --errors: a bound below its measurement"
 # the formula rows have no fast kernels: their fast form is their exact one
 tail -n +7 <<<"$out" | awk -F, '$2 != $7 || $2 != $8 { bad = 1 } END { exit bad }' ||
     fail "models --errors: formula rows' fast columns"

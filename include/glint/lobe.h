@@ -134,7 +134,7 @@
  * project's AMD EPYC, n in {0.5, 1, 2, 5, 10, 50, 100, 1000}):
  *
  *     model        bound   measured  worst c          worst n  level
- *     phong        0.537   0.537     (its exact form)
+ *     phong        1.001   0.537     (its exact form, glibc)
  *     schlick      2.57    1.514     0.99987632       2        avx512
  *     schlick-mod  3.57    2.730     0.0145338597     5        avx2
  *     sg           1.72    1.089     0.00880225748    50       avx2
@@ -227,7 +227,7 @@ typedef enum glint_model_id {
  * above). The rows with kernels only: the others' fast form is their exact
  * one. */
 #define GLINT_LOBE_FAST_ULP_TABLE(X)                                                     \
-    X("phong", 0.5370, 0.5370, 0.976028979f, 1000.0f)                                    \
+    X("phong", GLINT_LIBM_MAX_ULP + 0.001, 0.5370, 0.976028979f, 1000.0f)                \
     X("schlick", 2.5700, 1.5133, 0.99987632f, 2.0f)                                      \
     X("schlick-mod", 3.5700, 2.7298, 0.0145338597f, 5.0f)                                \
     X("sg", 1.7200, 1.0883, 0.00880225748f, 50.0f)                                       \
