@@ -53,6 +53,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     d.model = cli_models_single(models, "schlick-mod");
+    /* a file that cannot be written is found before the render, not after */
+    if ((status = cli_check_outputs(cmd, output, pfm)) != 0)
+        return status;
 
     glint_mesh mesh = {0};
     status = cli_load_mesh(cmd, mesh_name ? mesh_name : "teapot", &mesh);

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../src/io/atomic.h"
 #include "cli.h"
 #include "glint/formula.h"
 #include "glint/version.h"
@@ -123,6 +124,8 @@ static int finish(int status)
 
 int main(int argc, char **argv)
 {
+    /* SIGINT and the like remove the temporaries of unfinished outputs */
+    glint_atomic_handle_signals();
     if (argc < 2) {
         print_usage(stderr);
         return CLI_EXIT_USAGE;

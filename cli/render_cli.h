@@ -50,7 +50,11 @@ int cli_load_mesh(const cli_command *cmd, const char *name, glint_mesh *mesh);
 /* The mesh's group labels (the chart's "n = 50"), drawn into the image. */
 void cli_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height);
 /* The frame as an sRGB PNG with the labels (and a linear PFM when pfm is
- * not NULL). */
+ * not NULL): both files or neither. A frame with a value that is not
+ * finite (colours and lights whose product overflows) is refused. */
+/* That each file (pfm may be NULL) can be written, before any work; 0 or 1
+ * (printed). */
+int cli_check_outputs(const cli_command *cmd, const char *png, const char *pfm);
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     const char *png, const char *pfm);
 

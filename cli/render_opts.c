@@ -1,10 +1,12 @@
 /* The scene options of glint render and glint compare, loading the scene,
  * and writing frames. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
 #include "../src/image/image.h"
+#include "../src/io/atomic.h"
 #include "render_cli.h"
 
 int cli_ends_with(const char *s, const char *suffix)
@@ -211,19 +213,43 @@ void cli_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int h
     glint_image_draw_labels(rgb8, width, height, text, x, y, count, font);
 }
 
+int cli_check_outputs(const cli_command *cmd, const char *png, const char *pfm)
+{
+    glint_error err;
+    const char *path[2] = {png, pfm};
+    for (int i = 0; i < 2; i++)
+        if (path[i] && glint_atomic_check(path[i], &err) != GLINT_OK)
+            return cli_fail(cmd, "%s", err.message);
+    return 0;
+}
+
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     const char *png, const char *pfm)
 {
     glint_error err;
-    size_t bytes = 3 * (size_t)frame->width * (size_t)frame->height;
-    uint8_t *rgb8 = malloc(bytes);
+    size_t values = 3 * (size_t)frame->width * (size_t)frame->height;
+    for (size_t i = 0; i < values; i++)
+        if (!isfinite(frame->rgb[i]))
+            return cli_fail(cmd, "pixel (%zu, %zu) is %g: the colours and intensities overflow "
+                                 "a float; make them smaller",
+                            i / 3 % (size_t)frame->width, i / 3 / (size_t)frame->width,
+                            (double)frame->rgb[i]);
+    uint8_t *rgb8 = malloc(values);
     if (!rgb8)
         return cli_fail(cmd, "out of memory");
     glint_image_encode_srgb(frame->rgb, frame->width, frame->height, rgb8);
     cli_label_frame(d, rgb8, frame->width, frame->height);
+    glint_atomic_group outputs;
+    glint_atomic_group_begin(&outputs);
     glint_result r = glint_image_write_png(png, frame->width, frame->height, rgb8, &err);
     free(rgb8);
     if (r == GLINT_OK && pfm)
         r = glint_image_write_pfm(pfm, frame->width, frame->height, frame->rgb, &err);
-    return r == GLINT_OK ? 0 : cli_fail(cmd, "%s", err.message);
+    if (r != GLINT_OK) {
+        glint_atomic_group_abort(&outputs);
+        return cli_fail(cmd, "%s", err.message);
+    }
+    if (glint_atomic_group_commit(&outputs, &err) != GLINT_OK)
+        return cli_fail(cmd, "%s", err.message);
+    return 0;
 }

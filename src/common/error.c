@@ -2,16 +2,70 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* How much of a message that does not fit is kept from its start; the rest
+ * of the room goes to its end, where the reason is ("cannot write 'PATH':
+ * No such file or directory"). */
+#define KEEP_HEAD 80
+
+/* n, moved back to the start of the UTF-8 character that holds byte n. */
+static size_t char_start(const char *s, size_t n)
+{
+    while (n > 0 && ((unsigned char)s[n] & 0xC0) == 0x80)
+        n--;
+    return n;
+}
+
+/* text (len bytes) into out (GLINT_ERROR_MESSAGE_SIZE): whole when it fits,
+ * else its start, "...", and its end, cut at character boundaries. */
+static void shorten(const char *text, size_t len, char *out)
+{
+    const size_t size = GLINT_ERROR_MESSAGE_SIZE;
+    if (len < size) {
+        memcpy(out, text, len + 1);
+        return;
+    }
+    size_t head = char_start(text, KEEP_HEAD);
+    size_t tail_room = size - 1 - head - 3;
+    size_t tail_at = len - tail_room;
+    while (tail_at < len && ((unsigned char)text[tail_at] & 0xC0) == 0x80)
+        tail_at++;
+    memcpy(out, text, head);
+    memcpy(out + head, "...", 3);
+    memcpy(out + head + 3, text + tail_at, len - tail_at + 1);
+}
 
 glint_result glint__fail(glint_error *err, glint_result code, const char *fmt, ...)
 {
-    if (err) {
-        va_list ap;
+    if (!err)
+        return code;
+    err->code = code;
+    err->position = -1;
+    char local[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    int len = vsnprintf(local, sizeof local, fmt, ap);
+    va_end(ap);
+    if (len < 0) {
+        snprintf(err->message, sizeof err->message, "%s", glint_result_name(code));
+        return code;
+    }
+    if ((size_t)len < sizeof local) {
+        shorten(local, (size_t)len, err->message);
+        return code;
+    }
+    /* a long path or formula: the whole text, to keep its end */
+    char *whole = malloc((size_t)len + 1);
+    if (whole) {
         va_start(ap, fmt);
-        err->code = code;
-        err->position = -1;
-        vsnprintf(err->message, sizeof err->message, fmt, ap);
+        vsnprintf(whole, (size_t)len + 1, fmt, ap);
         va_end(ap);
+        shorten(whole, (size_t)len, err->message);
+        free(whole);
+    } else {
+        shorten(local, sizeof local - 1, err->message);
     }
     return code;
 }
