@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <dirent.h>
+#include <float.h>
 #include <math.h>
 #include <setjmp.h>
 #include <signal.h>
@@ -648,6 +649,37 @@ static void tick_labels_in_each_format(void **state)
     assert_string_equal(glint_plot_tick_label(GLINT_PLOT_TICKS_PLAIN, 20, 0, buf, 32), "20");
 }
 
+/* Any finite range gets at least two finite, increasing ticks inside it,
+ * whose labels differ and name no nan or inf: ranges narrower than a
+ * double's nice steps (down to the smallest subnormal), wider than a
+ * double's span, and far from 0 for their width. */
+static void ticks_and_labels_for_any_finite_range(void **state)
+{
+    (void)state;
+    static const double ranges[][2] = {
+        {0, 5e-324}, {0, 1e-310}, {1e-320, 3e-320}, {-DBL_MAX, DBL_MAX}, {0, DBL_MAX},
+        {1, 1 + 4.4e-16}, {1e300, 1.0000001e300}, {89.999999999999, 90}, {-1e-300, 1e-300},
+    };
+    for (size_t r = 0; r < COUNT(ranges); r++)
+        for (int f = 0; f < 3; f++) {
+            double lo = ranges[r][0], hi = ranges[r][1], t[64];
+            glint_plot_tick_format format = (glint_plot_tick_format)f;
+            size_t n = glint_plot_ticks(GLINT_PLOT_LINEAR, format, lo, hi, 8, t, COUNT(t));
+            if (n < 2 || n > 8)
+                fail_msg("[%g, %g]: %zu ticks", lo, hi, n);
+            char prev[64] = "";
+            for (size_t i = 0; i < n; i++) {
+                if (!isfinite(t[i]) || t[i] < lo || t[i] > hi || (i && !(t[i] > t[i - 1])))
+                    fail_msg("[%g, %g]: tick %zu is %g", lo, hi, i, t[i]);
+                char label[64];
+                glint_plot_tick_label(format, t[i], t[1] - t[0], label, sizeof label);
+                if (strstr(label, "nan") || strstr(label, "inf") || strcmp(label, prev) == 0)
+                    fail_msg("[%g, %g] format %d: label '%s' after '%s'", lo, hi, f, label, prev);
+                snprintf(prev, sizeof prev, "%s", label);
+            }
+        }
+}
+
 /* ---- legend ---------------------------------------------------------------------------------- */
 
 /* A curve that runs along the top-right corner only, and its legend's red
@@ -913,6 +945,7 @@ int main(void)
         cmocka_unit_test(linear_ticks_are_the_finest_nice_step_that_fits),
         cmocka_unit_test(log_ticks_are_decades_with_minor_ticks_between),
         cmocka_unit_test(tick_labels_in_each_format),
+        cmocka_unit_test(ticks_and_labels_for_any_finite_range),
         T(legend_goes_where_it_hides_no_curve_or_where_it_is_told),
         cmocka_unit_test(the_table_has_the_seven_figures_of_the_design),
         cmocka_unit_test(requests_that_do_not_suit_the_figure_are_refused),

@@ -46,11 +46,29 @@ static size_t multiples(double lo, double hi, double step, double *out, size_t c
     return count;
 }
 
+/* Just the ends of the axis: for a range whose nice steps a double cannot
+ * hold (its span not finite, or below about 1e-300, or a step too fine
+ * for the size of its values to be a whole multiple). */
+static size_t end_ticks(double lo, double hi, double *out, size_t cap)
+{
+    if (cap > 0)
+        out[0] = lo;
+    if (cap > 1)
+        out[1] = hi;
+    return 2;
+}
+
 static size_t linear_ticks(glint_plot_tick_format format, double lo, double hi, size_t max_ticks,
                            double *out, size_t cap)
 {
     double span = hi - lo;
-    int p0 = (int)floor(log10(span / (double)max_ticks)) - 1;
+    double unit = span / (double)max_ticks;
+    /* the steps tried are 10^p0 (at least unit / 100) to 9 x 10^(p0 + 3);
+     * a tick is first..last times one, exact while below 2^53 */
+    if (!isfinite(span) || !(unit >= 1e-300 && unit <= 1e300) ||
+        fmax(fabs(lo), fabs(hi)) / unit > 1e13)
+        return end_ticks(lo, hi, out, cap);
+    int p0 = (int)floor(log10(unit)) - 1;
     double steps[4 * 5];
     size_t nsteps = 0;
     for (int p = p0; p < p0 + 4; p++) {
@@ -77,7 +95,7 @@ static size_t mantissa_ticks(double lo, double hi, const double *mantissa, size_
     for (int d = d0; d <= d1; d++)
         for (size_t i = 0; i < nm; i++) {
             double v = mantissa[i] * pow(10.0, d);
-            if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) {
+            if (isfinite(v) && v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) {
                 if (count < cap)
                     out[count] = v;
                 count++;
@@ -173,19 +191,36 @@ const char *glint_plot_tick_label(glint_plot_tick_format format, double value, d
                                                               : "";
     double v = value * scale;
     char number[48];
-    if (!isfinite(v)) {
+    if (!isfinite(v) && isfinite(value)) {
+        /* a percentage beyond a double: the value's digits, its exponent + 2 */
+        char digits[48];
+        snprintf(digits, sizeof digits, "%.5e", fabs(value));
+        char *e = strchr(digits, 'e');
+        int exponent = e ? atoi(e + 1) + 2 : 0;
+        snprintf(number, sizeof number, "%.*se%+03d", e ? (int)(e - digits) : 0, digits,
+                 exponent);
+    } else if (!isfinite(v)) {
         snprintf(number, sizeof number, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
-    } else if (step > 0) {
+    } else if (step > 0 && isfinite(step * scale)) {
         double s = step * scale;
-        int decimals = (int)ceil(-log10(s) - 1e-9);
+        int decimals = (int)ceil(-log10(s) - 1e-9); /* s is finite and > 0: |log10| < 330 */
         /* a step such as 0.25 or 1.5 needs one decimal more than its magnitude */
         if (decimals < 0)
             decimals = 0;
-        if (fabs(s * pow(10.0, decimals) - round(s * pow(10.0, decimals))) > 1e-6 * s)
+        if (decimals <= 12 &&
+            fabs(s * pow(10.0, decimals) - round(s * pow(10.0, decimals))) > 1e-6 * s)
             decimals++;
         if (fabs(v) < s * 1e-6)
             v = 0.0;
-        snprintf(number, sizeof number, "%.*f", decimals > 12 ? 12 : decimals, fabs(v));
+        if (decimals <= 12 && fabs(v) < 1e15) {
+            snprintf(number, sizeof number, "%.*f", decimals, fabs(v));
+        } else {
+            /* too fine or too large for fixed decimals: the significant
+             * digits that tell the value from its neighbours */
+            double digits = v == 0 ? 1 : ceil(log10(fabs(v)) - log10(s)) + 2;
+            digits = digits < 1 ? 1 : digits > 17 ? 17 : digits;
+            snprintf(number, sizeof number, "%.*g", (int)digits, fabs(v));
+        }
     } else if (v != 0 && is_decade(fabs(v)) && (fabs(v) >= 1e4 || fabs(v) < 1e-3)) {
         power_of_ten((int)round(log10(fabs(v))), number, sizeof number);
     } else {

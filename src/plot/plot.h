@@ -158,7 +158,10 @@ glint_result glint_plot_write(const glint_plot_figure *fig, const char *path, gl
  * than 0, 20, .., 80). Log: the decades, every k-th when there
  * are too many; within less than two decades also 2 and 5 x 10^k; with
  * fewer than two of those, linear ticks. Writes at most cap values in
- * increasing order and returns how many there are. 0 for a bad range
+ * increasing order and returns how many there are. Any finite range gets
+ * ticks: one whose nice steps a double cannot hold (a span that is not
+ * finite or below about 1e-300, or values more than 1e13 steps from 0)
+ * gets its two ends. 0 for a bad range
  * (not finite, lo >= hi, lo <= 0 on a log axis). */
 size_t glint_plot_ticks(glint_plot_scale scale, glint_plot_tick_format format, double lo,
                         double hi, size_t max_ticks, double *out, size_t cap);
@@ -171,7 +174,9 @@ size_t glint_plot_minor_ticks(glint_plot_scale scale, double lo, double hi, cons
 
 /* The label of a tick value, with as many decimals as `step` (the distance
  * to the next tick) needs: "0.25", "25%", "45°", "−0.10" (the minus is
- * U+2212). Step 0 (a log axis) writes %g, and powers of ten outside
+ * U+2212); a step too fine for 12 decimals, or a value of 1e15 and more,
+ * gets the significant digits that tell it from its neighbours ("%.*g").
+ * Step 0 (a log axis) writes %g, and powers of ten outside
  * [0.001, 10000] as "10⁴". Returns buf. */
 const char *glint_plot_tick_label(glint_plot_tick_format format, double value, double step,
                                   char *buf, size_t size);
