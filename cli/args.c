@@ -101,19 +101,26 @@ int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int m
     return 0;
 }
 
-int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
-                    int count)
+int cli_read_tuple(const char *s, double *out, int count)
 {
     const char *p = s;
     for (int i = 0; i < count; i++) {
         char *end;
         double v = strtod(p, &end);
         if (end == p || !isfinite(v) || (i + 1 < count ? *end != ',' : *end != '\0'))
-            return cli_usage_error(cmd, "%s %s: expected %d finite numbers separated by commas",
-                                   opt, s, count);
+            return -1;
         out[i] = v;
         p = end + 1;
     }
+    return 0;
+}
+
+int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
+                    int count)
+{
+    if (cli_read_tuple(s, out, count) != 0)
+        return cli_usage_error(cmd, "%s %s: expected %d finite numbers separated by commas", opt,
+                               s, count);
     return 0;
 }
 

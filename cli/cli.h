@@ -222,7 +222,10 @@ void cli_progress_end(cli_progress *p);
 /* "1200x800": two whole numbers, each min_side..max_side. Returns 0 or 2. */
 int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int min_side,
                    int max_side, int *w, int *h);
-/* "X,Y,Z": exactly count finite numbers separated by commas. Returns 0 or 2. */
+/* "X,Y,Z": exactly count finite numbers separated by commas. Returns 0, or
+ * -1 (nothing printed; out may be partly written). */
+int cli_read_tuple(const char *s, double *out, int count);
+/* The same, or prints why and returns 2. */
 int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
                     int count);
 /* A thread count: a whole number from 1 to 256. Returns 0 or 2. */

@@ -4,6 +4,7 @@
 
 #include "cli.h"
 #include "figures.h"
+#include "glint/analysis.h"
 #include "glint/lobe.h"
 #include "plot.h"
 
@@ -17,7 +18,8 @@ static const cli_option options[] = {
      "where to write: .png, .svg or .pdf (default FIGURE.png here)"},
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "the exponents (finite, > 0); the sweeps over n (epi-error,\n"
-     "energy) span the smallest to the largest (default: the figure's)"},
+     "energy) span the smallest to the largest, each 0.01 to 1e9 (default:\n"
+     "the figure's)"},
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to draw, a name or a formula; repeat for more (default: the\n"
      "figure's)"},
@@ -156,6 +158,15 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_usage_error(cmd, "%s", err.message);
         goto done;
     }
+    /* a sweep's metrics exist only where the analysis computes them: an
+     * exponent outside would give an empty figure */
+    for (size_t i = 0; fig->exponents == GLINT_FIGURE_N_SPAN && i < req.n_count; i++)
+        if (glint_analysis_check_exponent(n[i], &err) != GLINT_OK) {
+            char text[32];
+            cli_format_g9(text, sizeof text, n[i]);
+            cli_usage_error(cmd, "-n %s: %s", text, err.message);
+            goto done;
+        }
     if (!output) {
         snprintf(default_output, sizeof default_output, "%s.png", fig->name);
         output = default_output;

@@ -13,20 +13,33 @@ enum cli_render_option {
     OPT_FORMAT /* compare only */
 };
 
+/* The ranges of the scene's values, stated in the help: within them every
+ * product the renderer forms stays a finite float. */
+#define CLI_COLOUR_MAX 10000.0          /* each component of a colour */
+#define CLI_INTENSITY_MAX 1e6           /* a light's intensity */
+#define CLI_POSITION_MAX 1e150          /* a point light's coordinates */
+#define CLI_CAMERA_DISTANCE_MAX 1e6     /* in bounding radii */
+#define CLI_FOV_MIN 0.01
+#define CLI_FOV_MAX 179.0
+
 /* The option rows both commands take (everything but -m and -o). */
 #define CLI_RENDER_OPTION_ROWS \
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the specular exponent (default 50)"}, \
     {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "in pixels, 1 to 16384 a side (default 800x600)"}, \
     {OPT_CAMERA, 0, "camera", CLI_VALUE, "AZ,EL,DIST", \
-     "orbit camera: azimuth and elevation in degrees, distance in bounding\n" \
-     "radii (default 30,20,3)"}, \
-    {OPT_FOV, 0, "fov", CLI_VALUE, "DEG", "vertical field of view (default 40)"}, \
+     "orbit camera: azimuth (any) and elevation (-90 to 90) in degrees,\n" \
+     "distance in bounding radii (> 0, at most 1e6) (default 30,20,3)"}, \
+    {OPT_FOV, 0, "fov", CLI_VALUE, "DEG", "vertical field of view, 0.01 to 179 (default 40)"}, \
     {OPT_LIGHT, 0, "light", CLI_VALUE, "KIND:X,Y,Z[:R,G,B[:I]]", \
-     "dir:X,Y,Z (towards the light) or point:X,Y,Z (its position), with an\n" \
-     "optional linear colour and intensity; repeat for several (up to 8).\n" \
-     "Default: one white light from the upper left, on the camera's side"}, \
-    {OPT_DIFFUSE, 0, "diffuse", CLI_VALUE, "R,G,B", "diffuse colour, linear (default 0.5,0.12,0.08)"}, \
-    {OPT_SPECULAR, 0, "specular", CLI_VALUE, "R,G,B", "specular colour, linear (default 1,1,1)"}, \
+     "dir:X,Y,Z (towards the light: any length but 0) or point:X,Y,Z (its\n" \
+     "position, each within +-1e150), with an optional linear colour (each\n" \
+     "0 to 10000) and intensity (> 0, at most 1e6); repeat for several (up\n" \
+     "to 8). Default: one white light from the upper left, on the camera's\n" \
+     "side. An image whose values overflow a float anyway is refused"}, \
+    {OPT_DIFFUSE, 0, "diffuse", CLI_VALUE, "R,G,B", \
+     "diffuse colour, linear, each 0 to 10000 (default 0.5,0.12,0.08)"}, \
+    {OPT_SPECULAR, 0, "specular", CLI_VALUE, "R,G,B", \
+     "specular colour, linear, each 0 to 10000 (default 1,1,1)"}, \
     {OPT_AMBIENT, 0, "ambient", CLI_VALUE, "A", "ambient share of the diffuse colour (default 0.04)"}, \
     {OPT_GEOMETRY, 0, "geometry", CLI_VALUE, "blinn|phong", \
      "the lobe of N.H (blinn, default, as in the paper) or of R.V (phong)"}, \

@@ -15,6 +15,34 @@ int cli_ends_with(const char *s, const char *suffix)
     return a >= b && strcasecmp(s + a - b, suffix) == 0;
 }
 
+/* A direction of any finite length made unit: scaled by its largest
+ * component first, so that neither 1e300 (whose square overflows) nor
+ * 1e-320 (whose square underflows) is lost. 0 when it is all zeros. */
+static int unit_direction(const double v[3], glint_vec3 *out)
+{
+    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+    if (!(m > 0))
+        return 0;
+    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
+    double len = sqrt(x * x + y * y + z * z); /* 1 to sqrt(3): no overflow */
+    *out = (glint_vec3){x / len, y / len, z / len};
+    return 1;
+}
+
+/* "R,G,B" (part of the value `whole`), each from 0 to CLI_COLOUR_MAX. */
+static int parse_colour_values(const cli_command *cmd, const char *opt, const char *whole,
+                               const char *s, double v[3])
+{
+    if (cli_read_tuple(s, v, 3))
+        return cli_usage_error(cmd, "%s %s: the colour '%s' is not 3 finite numbers R,G,B", opt,
+                               whole, s);
+    for (int i = 0; i < 3; i++)
+        if (!(v[i] >= 0 && v[i] <= CLI_COLOUR_MAX))
+            return cli_usage_error(cmd, "%s %s: each colour component must be from 0 to %g", opt,
+                                   whole, CLI_COLOUR_MAX);
+    return 0;
+}
+
 static int parse_light(const cli_command *cmd, const char *opt, const char *s, glint_light *out)
 {
     glint_light l = {0};
@@ -34,7 +62,8 @@ static int parse_light(const cli_command *cmd, const char *opt, const char *s, g
         const char *colon = strchr(q, ':');
         size_t len = colon ? (size_t)(colon - q) : strlen(q);
         if (len >= sizeof part[0])
-            return cli_usage_error(cmd, "%s %s: too long", opt, s);
+            return cli_usage_error(cmd, "%s %s: a part longer than %zu characters", opt, s,
+                                   sizeof part[0] - 1);
         memcpy(part[parts], q, len);
         part[parts][len] = '\0';
         parts++;
@@ -45,23 +74,29 @@ static int parse_light(const cli_command *cmd, const char *opt, const char *s, g
             return cli_usage_error(cmd, "%s %s: at most KIND:X,Y,Z:R,G,B:I", opt, s);
     }
     double v[3];
-    if (cli_parse_tuple(cmd, opt, part[0], v, 3))
-        return CLI_EXIT_USAGE;
-    l.v = (glint_vec3){v[0], v[1], v[2]};
-    if (l.kind == GLINT_LIGHT_DIRECTIONAL && v[0] == 0 && v[1] == 0 && v[2] == 0)
-        return cli_usage_error(cmd, "%s %s: a direction of length 0", opt, s);
+    if (cli_read_tuple(part[0], v, 3))
+        return cli_usage_error(cmd, "%s %s: '%s' is not 3 finite numbers X,Y,Z", opt, s, part[0]);
+    if (l.kind == GLINT_LIGHT_DIRECTIONAL) {
+        if (!unit_direction(v, &l.v))
+            return cli_usage_error(cmd, "%s %s: a direction of length 0", opt, s);
+    } else {
+        for (int i = 0; i < 3; i++)
+            if (!(fabs(v[i]) <= CLI_POSITION_MAX))
+                return cli_usage_error(cmd, "%s %s: each coordinate must be within +-%g", opt, s,
+                                       CLI_POSITION_MAX);
+        l.v = (glint_vec3){v[0], v[1], v[2]};
+    }
     if (parts > 1) {
-        if (cli_parse_tuple(cmd, opt, part[1], v, 3))
+        if (parse_colour_values(cmd, opt, s, part[1], v))
             return CLI_EXIT_USAGE;
-        if (v[0] < 0 || v[1] < 0 || v[2] < 0 || (v[0] == 0 && v[1] == 0 && v[2] == 0))
-            return cli_usage_error(cmd, "%s %s: the colour must be >= 0 and not all 0", opt, s);
+        if (v[0] == 0 && v[1] == 0 && v[2] == 0)
+            return cli_usage_error(cmd, "%s %s: the colour must not be all 0", opt, s);
         l.color = (glint_vec3){v[0], v[1], v[2]};
     }
     if (parts > 2) {
-        if (cli_parse_tuple(cmd, opt, part[2], v, 1))
-            return CLI_EXIT_USAGE;
-        if (!(v[0] > 0))
-            return cli_usage_error(cmd, "%s %s: the intensity must be > 0", opt, s);
+        if (cli_read_tuple(part[2], v, 1) || !(v[0] > 0 && v[0] <= CLI_INTENSITY_MAX))
+            return cli_usage_error(cmd, "%s %s: the intensity must be > 0 and at most %g", opt, s,
+                                   CLI_INTENSITY_MAX);
         l.intensity = v[0];
     }
     *out = l;
@@ -71,10 +106,8 @@ static int parse_light(const cli_command *cmd, const char *opt, const char *s, g
 static int parse_colour(const cli_command *cmd, const char *opt, const char *s, glint_vec3 *out)
 {
     double v[3];
-    if (cli_parse_tuple(cmd, opt, s, v, 3))
+    if (parse_colour_values(cmd, opt, s, s, v))
         return CLI_EXIT_USAGE;
-    if (v[0] < 0 || v[1] < 0 || v[2] < 0)
-        return cli_usage_error(cmd, "%s %s: colours must be >= 0", opt, s);
     *out = (glint_vec3){v[0], v[1], v[2]};
     return 0;
 }
@@ -107,19 +140,27 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
     case OPT_CAMERA:
         if (cli_parse_tuple(cmd, m->name, m->value, v, 3))
             return CLI_EXIT_USAGE;
+        if (!(v[1] >= -90 && v[1] <= 90))
+            return cli_usage_error(cmd, "%s %s: the elevation must be from -90 to 90 degrees",
+                                   m->name, m->value);
         if (!(v[2] > 0))
             return cli_usage_error(cmd, "%s %s: the distance must be > 0", m->name, m->value);
+        if (!(v[2] <= CLI_CAMERA_DISTANCE_MAX))
+            return cli_usage_error(cmd, "%s %s: the distance must be at most %g bounding radii",
+                                   m->name, m->value, CLI_CAMERA_DISTANCE_MAX);
         d->camera_set = 1;
-        d->azimuth_deg = v[0];
+        /* any azimuth: reduced exactly (fmod), so that degrees to radians
+         * cannot overflow */
+        d->azimuth_deg = fmod(v[0], 360.0);
         d->elevation_deg = v[1];
         d->distance = v[2];
         return 0;
     case OPT_FOV:
         if (cli_parse_number(cmd, m->name, m->value, &v[0]))
             return CLI_EXIT_USAGE;
-        if (!(v[0] > 0 && v[0] < 180))
-            return cli_usage_error(cmd, "%s %s: must be between 0 and 180 degrees", m->name,
-                                   m->value);
+        if (!(v[0] >= CLI_FOV_MIN && v[0] <= CLI_FOV_MAX))
+            return cli_usage_error(cmd, "%s %s: must be from %g to %g degrees", m->name, m->value,
+                                   CLI_FOV_MIN, CLI_FOV_MAX);
         d->fov_deg = v[0];
         return 0;
     case OPT_LIGHT:

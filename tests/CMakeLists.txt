@@ -76,6 +76,12 @@ add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh 
 set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
+# Atomic outputs: groups, signals, long names and messages.
+glint_unit_test(test_atomic io)
+target_link_libraries(test_atomic PRIVATE glint_plot)
+add_test(NAME outputs_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(outputs_cli PROPERTIES LABELS "io;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
