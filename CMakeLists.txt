@@ -12,7 +12,7 @@ option(GLINT_SIMD "x86 SIMD kernels (SSE2, AVX2, AVX-512) chosen at run time; OF
 option(GLINT_WERROR "Treat warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_TESTS "Build the tests" ON)
-option(GLINT_FUZZ "Build the formula parser's libFuzzer target (clang; with ASan and UBSan)" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets: formulas, options, scene values (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
@@ -248,6 +248,17 @@ if(GLINT_FUZZ)
   add_executable(fuzz_formula tests/fuzz/fuzz_formula.c)
   target_link_libraries(fuzz_formula PRIVATE glint_shader glint_static)
   target_link_options(fuzz_formula PRIVATE -fsanitize=fuzzer)
+  # The option parser and the scene value parsers: the command's sources
+  # but main.c (libFuzzer has the main), with the command's libraries.
+  get_target_property(GLINT_CLI_FUZZ_SOURCES glint_cli SOURCES)
+  list(REMOVE_ITEM GLINT_CLI_FUZZ_SOURCES cli/main.c)
+  get_target_property(GLINT_CLI_FUZZ_LIBS glint_cli LINK_LIBRARIES)
+  foreach(target fuzz_options fuzz_values)
+    add_executable(${target} tests/fuzz/${target}.c ${GLINT_CLI_FUZZ_SOURCES})
+    target_compile_definitions(${target} PRIVATE _POSIX_C_SOURCE=200809L)
+    target_link_libraries(${target} PRIVATE ${GLINT_CLI_FUZZ_LIBS})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # ---- benchmarks (not run by the tests) --------------------------------------

@@ -10,6 +10,7 @@ SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
+FUZZ_CLI_SECONDS ?= 25
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build demo bench test test-release test-sanitize test-portable test-fuzz fuzz install clean
@@ -53,17 +54,23 @@ test-portable:
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
 	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L lobe
 
-# The formula parser's fuzz target (clang, libFuzzer, ASan + UBSan) for
-# FUZZ_SECONDS on the committed seeds (new finds go into the build's own
-# corpus); a crash, leak or sanitizer report fails.
+# The fuzz targets (clang, libFuzzer, ASan + UBSan) on the committed seeds
+# (new finds go into the build's own corpus): the formula parser for
+# FUZZ_SECONDS, the option parser and the scene value parsers for
+# FUZZ_CLI_SECONDS each; a crash, leak or sanitizer report fails.
 test-fuzz:
 	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_formula
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_formula fuzz_options fuzz_values
 	mkdir -p $(FUZZ_BUILD)/corpus
 	ASAN_OPTIONS=detect_leaks=1 $(FUZZ_BUILD)/fuzz_formula -max_total_time=$(FUZZ_SECONDS) \
 	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $(FUZZ_BUILD)/corpus tests/fuzz/corpus
+	# the option parser and the scene value parsers: FUZZ_CLI_SECONDS each
+	for t in options values; do mkdir -p $(FUZZ_BUILD)/corpus_$$t && \
+	  ASAN_OPTIONS=detect_leaks=1 $(FUZZ_BUILD)/fuzz_$$t -max_total_time=$(FUZZ_CLI_SECONDS) \
+	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $(FUZZ_BUILD)/corpus_$$t \
+	  tests/fuzz/corpus_$$t || exit 1; done
 
-# The same for as long as you like: make fuzz FUZZ_SECONDS=3600
+# The same for as long as you like: make fuzz FUZZ_SECONDS=3600 FUZZ_CLI_SECONDS=3600
 fuzz: deps test-fuzz
 
 install: build

@@ -82,6 +82,23 @@ target_link_libraries(test_atomic PRIVATE glint_plot)
 add_test(NAME outputs_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(outputs_cli PROPERTIES LABELS "io;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
+# The CLI fuzz targets' inputs (the seeds, and whatever a fuzzer found,
+# under tests/fuzz/corpus_<target>) replayed with the targets' own checks,
+# without libFuzzer: the command's sources but main.c.
+get_target_property(GLINT_REPLAY_CLI_SOURCES glint_cli SOURCES)
+list(REMOVE_ITEM GLINT_REPLAY_CLI_SOURCES cli/main.c)
+list(TRANSFORM GLINT_REPLAY_CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+get_target_property(GLINT_REPLAY_CLI_LIBS glint_cli LINK_LIBRARIES)
+foreach(target options values)
+  add_executable(replay_fuzz_${target} fuzz/fuzz_${target}.c fuzz/replay.c ${GLINT_REPLAY_CLI_SOURCES})
+  target_compile_definitions(replay_fuzz_${target} PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_libraries(replay_fuzz_${target} PRIVATE ${GLINT_REPLAY_CLI_LIBS})
+  add_test(NAME replay_fuzz_${target}
+    COMMAND replay_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_${target})
+  set_tests_properties(replay_fuzz_${target} PROPERTIES LABELS "cli;fuzz"
+    ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+endforeach()
+
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
