@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/io/atomic.h"
 #include "cli.h"
 #include "figures.h"
 #include "glint/analysis.h"
@@ -173,6 +174,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     if (glint_plot_format_from_path(output, NULL, &err) != GLINT_OK) {
         cli_usage_error(cmd, "%s", err.message);
+        goto done;
+    }
+    /* an unwritable file is found before the figure's sweeps, not after */
+    if (glint_atomic_check(output, &err) != GLINT_OK) {
+        status = cli_fail(cmd, "%s", err.message);
         goto done;
     }
     if (fig->build(fig, &req, output, &err) != GLINT_OK) {

@@ -237,7 +237,7 @@ static void the_check_finds_what_cannot_be_written(void **state)
     assert_int_equal(glint_atomic_check(missing, &err), GLINT_ERR_IO);
     assert_non_null(strstr(err.message, "nope/x.pfm': No such file or directory"));
     assert_int_equal(glint_atomic_check(folder, &err), GLINT_ERR_IO);
-    assert_non_null(strstr(err.message, "it is a folder"));
+    assert_non_null(strstr(err.message, "Is a directory"));
     listing(list, sizeof list);
     assert_string_equal(list, "");
 }

@@ -28,7 +28,7 @@ expect_error 1 "cannot write 'nope/x.png': No such file or directory" \
     render sphere --size 16x16 --pfm x.pfm -o nope/x.png
 mkdir dir.pfm
 run render sphere --size 16x16 --pfm dir.pfm -o x.png
-[ "$rc" -eq 1 ] && grep -q "dir.pfm': it is a folder" <<<"$err" || fail "--pfm a folder: $rc $err"
+[ "$rc" -eq 1 ] && grep -q "dir.pfm': Is a directory" <<<"$err" || fail "--pfm a folder: $rc $err"
 [ "$(left)" = "dir.pfm " ] || fail "--pfm a folder: left $(left)"
 clean
 # an old pair of files stays as it was when the new pair cannot be written

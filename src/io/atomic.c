@@ -462,8 +462,10 @@ glint_result glint_atomic_check(const char *path, glint_error *err)
     if (!path || !*path)
         return glint__fail(err, GLINT_ERR_IO, "no file name given");
     struct stat st;
+    char why[128];
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
-        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': it is a folder", path);
+        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
+                           error_text(EISDIR, why, sizeof why));
     glint_atomic_file probe;
     glint_result r = open_file(&probe, path, err);
     if (r == GLINT_OK)
