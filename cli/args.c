@@ -124,6 +124,24 @@ int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, doub
     return 0;
 }
 
+int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s, double *a,
+                          double *b)
+{
+    const char *colon = strchr(s, ':');
+    char first[64];
+    if (!colon || (size_t)(colon - s) >= sizeof first)
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
+    memcpy(first, s, (size_t)(colon - s));
+    first[colon - s] = '\0';
+    if (!cli_is_number(first) || !cli_is_number(colon + 1))
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
+    *a = strtod(first, NULL);
+    *b = strtod(colon + 1, NULL);
+    if (!(*a >= 0 && *a < *b && *b <= 90))
+        return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
+    return 0;
+}
+
 static const cli_option *find_long(const cli_option *opts, const char *name, size_t len)
 {
     for (; opts->id; opts++)

@@ -228,6 +228,10 @@ int cli_read_tuple(const char *s, double *out, int count);
 /* The same, or prints why and returns 2. */
 int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
                     int count);
+/* "A:B", angles in degrees, 0 <= A < B <= 90 (any such pair: the plots'
+ * ticks cope with the narrowest). Returns 0 or 2. */
+int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s, double *a,
+                          double *b);
 /* A thread count: a whole number from 1 to 256. Returns 0 or 2. */
 int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out);
 

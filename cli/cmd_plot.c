@@ -49,25 +49,6 @@ static void list_figures(void)
     }
 }
 
-/* "A:B", degrees, 0 <= A < B <= 90. */
-static int parse_range(const cli_command *cmd, const char *opt, const char *s, double *a,
-                       double *b)
-{
-    const char *colon = strchr(s, ':');
-    char first[64];
-    if (!colon || (size_t)(colon - s) >= sizeof first)
-        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
-    memcpy(first, s, (size_t)(colon - s));
-    first[colon - s] = '\0';
-    if (!cli_is_number(first) || !cli_is_number(colon + 1))
-        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
-    *a = strtod(first, NULL);
-    *b = strtod(colon + 1, NULL);
-    if (!(*a >= 0 && *a < *b && *b <= 90))
-        return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
-    return 0;
-}
-
 static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
@@ -128,7 +109,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
                 goto done;
             break;
         case OPT_RANGE:
-            if (parse_range(cmd, m.name, m.value, &req.angle_min, &req.angle_max))
+            if (cli_parse_angle_range(cmd, m.name, m.value, &req.angle_min, &req.angle_max))
                 goto done;
             break;
         case OPT_LIST: list = 1; break;

@@ -3,8 +3,9 @@
  * vector (the rest, split at NUL bytes), parsed with the command's own
  * option table as the command parses it, -m/--param/--models recorded
  * (cli_models_take), and the values of the options every command shares
- * read by their parsers (--size, --threads, -n, --n-range, --format, and
- * render's and compare's scene options) — without running the command.
+ * read by their parsers (--size, --threads, -n, --n-range, --format,
+ * --range, and render's and compare's scene options) — without running
+ * the command.
  * It must never crash, leak, read outside argv or loop, and each option it
  * returns must be one of the table's, with the values its kind promises.
  * Run (README, "Fuzzing"): make test-fuzz, or
@@ -90,6 +91,10 @@ static void read_values(const cli_command *cmd, int id, const cli_match *m, glin
     } else if (strcmp(name, "threads") == 0) {
         status = cli_parse_threads(cmd, m->name, m->value, &v);
         check(status || (v >= 1 && v <= 256 && v == (double)(int)v), "a thread count");
+    } else if (strcmp(name, "range") == 0) {
+        double a, b;
+        status = cli_parse_angle_range(cmd, m->name, m->value, &a, &b);
+        check(status || (a >= 0 && a < b && b <= 90), "an angle range out of order");
     } else if (strcmp(name, "format") == 0) {
         status = cli_parse_format(cmd, m->name, m->value, &f);
     } else if (strcmp(name, "n-range") == 0 && e->count < 100000) {
