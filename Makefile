@@ -2,7 +2,8 @@
 #   make demo   build, then show what glint does
 #   make test   build with -Werror and run every test; then the same under
 #               AddressSanitizer + UBSan; then the portable-only build; then
-#               the formula parser's fuzz target for a minute
+#               the fuzz targets (the formula parser for a minute, the
+#               option and scene value parsers for 25 s each)
 # Both install missing system packages first (scripts/deps.sh).
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD ?= build
