@@ -64,16 +64,16 @@ run plot lobe -o "$long/x.svg"
 clean
 
 # ---- SIGINT and SIGTERM during a big write ---------------------------------------
-# 2048 x 2048: a 50 MB PFM and a PNG, about a second and a half. Killed as
+# 1600 x 1600: a 30 MB PFM and a PNG, about a second. Killed as
 # soon as a temporary exists (the write has begun), and after fixed delays
 # (during the render, during the writes, after the end): the exit status is
 # the signal's, no temporary stays, and either neither file exists or both
 # are whole.
-pfm_bytes=$((2048 * 2048 * 12 + $(printf 'PF\n2048 2048\n-1.0\n' | wc -c)))
+pfm_bytes=$((1600 * 1600 * 12 + $(printf 'PF\n1600 1600\n-1.0\n' | wc -c)))
 kill_at() { # SIGNAL MOMENT
     local sig=$1 moment=$2
     # (a shell starts background jobs with SIGINT ignored, which glint keeps)
-    env --default-signal=INT "$glint" render sphere --size 2048x2048 -j 2 -o big.png \
+    env --default-signal=INT "$glint" render sphere --size 1600x1600 -j 2 -o big.png \
         --pfm big.pfm 2>"$tmp/sigerr" &
     local pid=$!
     if [ "$moment" = tmp ]; then
