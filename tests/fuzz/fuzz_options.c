@@ -11,6 +11,7 @@
  * Run (README, "Fuzzing"): make test-fuzz, or
  *   build-fuzz/fuzz_options -max_total_time=60 tests/fuzz/corpus_options */
 #include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -65,6 +66,26 @@ static int is_render(const cli_command *cmd)
     return cmd == &cli_cmd_render || cmd == &cli_cmd_compare;
 }
 
+/* An --n-range of more than 100000 exponents (glint allows 10 million):
+ * correct but slow (seconds under ASan), which would only make the fuzzer
+ * time out; estimated from A, B and the step read here, as the parser
+ * reads them. */
+static int huge_range(const char *text)
+{
+    char *end;
+    double a = strtod(text, &end);
+    if (*end != ':')
+        return 0;
+    double b = strtod(end + 1, &end), step = 1;
+    if (*end == ':') {
+        const char *s = end + 1;
+        if (strncmp(s, "log", 3) == 0)
+            return strtod(s + 3, NULL) * fabs(log10(fabs(b / a))) > 1e5;
+        step = strtod(s, NULL);
+    }
+    return step != 0 && fabs((b - a) / step) > 1e5; /* a step of 0 is the parser's to refuse */
+}
+
 /* The value parsers the commands call for the options they share. */
 static void read_values(const cli_command *cmd, int id, const cli_match *m, glint_render_desc *d,
                         const char **mesh, const char **pfm, cli_exponents *e)
@@ -97,7 +118,7 @@ static void read_values(const cli_command *cmd, int id, const cli_match *m, glin
         check(status || (a >= 0 && a < b && b <= 90), "an angle range out of order");
     } else if (strcmp(name, "format") == 0) {
         status = cli_parse_format(cmd, m->name, m->value, &f);
-    } else if (strcmp(name, "n-range") == 0 && e->count < 100000) {
+    } else if (strcmp(name, "n-range") == 0 && e->count < 100000 && !huge_range(m->value)) {
         status = cli_exponents_add_range(cmd, e, m->name, m->value);
     } else if (strcmp(name, "exponent") == 0) {
         /* -n is one value in some commands (m->value), several in others */
