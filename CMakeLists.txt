@@ -24,7 +24,7 @@ option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GLINT_TESTS "Build the tests (of the library alone when GLINT_TOOLS is OFF)" ${GLINT_TOP_LEVEL})
 option(GLINT_INSTALL "Install rules for the library, its headers, CMake package and pkg-config file" ON)
 option(GLINT_MAN "With the tools: the man page glint.1, generated from glint's own help by help2man" ON)
-option(GLINT_FUZZ "Build the formula parser's libFuzzer target (clang; with ASan and UBSan)" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets: formulas, options, scene values (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
@@ -324,6 +324,20 @@ if(GLINT_FUZZ)
   add_executable(fuzz_formula tests/fuzz/fuzz_formula.c)
   target_link_libraries(fuzz_formula PRIVATE glint_shader glint_static)
   target_link_options(fuzz_formula PRIVATE -fsanitize=fuzzer)
+  # The option parser and the scene value parsers: the command's sources
+  # but main.c (libFuzzer has the main), with the command's libraries.
+  get_target_property(GLINT_CLI_FUZZ_SOURCES glint_cli SOURCES)
+  list(REMOVE_ITEM GLINT_CLI_FUZZ_SOURCES cli/main.c)
+  get_target_property(GLINT_CLI_FUZZ_LIBS glint_cli LINK_LIBRARIES)
+  add_library(glint_cli_fuzz_objects OBJECT ${GLINT_CLI_FUZZ_SOURCES})
+  target_compile_definitions(glint_cli_fuzz_objects PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_libraries(glint_cli_fuzz_objects PRIVATE ${GLINT_CLI_FUZZ_LIBS})
+  foreach(target fuzz_options fuzz_values)
+    add_executable(${target} tests/fuzz/${target}.c $<TARGET_OBJECTS:glint_cli_fuzz_objects>)
+    target_compile_definitions(${target} PRIVATE _POSIX_C_SOURCE=200809L)
+    target_link_libraries(${target} PRIVATE ${GLINT_CLI_FUZZ_LIBS})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # ---- benchmarks (not run by the tests) --------------------------------------

@@ -101,19 +101,44 @@ int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int m
     return 0;
 }
 
-int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
-                    int count)
+int cli_read_tuple(const char *s, double *out, int count)
 {
     const char *p = s;
     for (int i = 0; i < count; i++) {
         char *end;
         double v = strtod(p, &end);
         if (end == p || !isfinite(v) || (i + 1 < count ? *end != ',' : *end != '\0'))
-            return cli_usage_error(cmd, "%s %s: expected %d finite numbers separated by commas",
-                                   opt, s, count);
+            return -1;
         out[i] = v;
         p = end + 1;
     }
+    return 0;
+}
+
+int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, double *out,
+                    int count)
+{
+    if (cli_read_tuple(s, out, count) != 0)
+        return cli_usage_error(cmd, "%s %s: expected %d finite numbers separated by commas", opt,
+                               s, count);
+    return 0;
+}
+
+int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s, double *a,
+                          double *b)
+{
+    const char *colon = strchr(s, ':');
+    char first[64];
+    if (!colon || (size_t)(colon - s) >= sizeof first)
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
+    memcpy(first, s, (size_t)(colon - s));
+    first[colon - s] = '\0';
+    if (!cli_is_number(first) || !cli_is_number(colon + 1))
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
+    *a = strtod(first, NULL);
+    *b = strtod(colon + 1, NULL);
+    if (!(*a >= 0 && *a < *b && *b <= 90))
+        return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
     return 0;
 }
 

@@ -2,8 +2,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/io/atomic.h"
 #include "cli.h"
 #include "figures.h"
+#include "glint/analysis.h"
 #include "glint/lobe.h"
 #include "plot.h"
 
@@ -17,7 +19,8 @@ static const cli_option options[] = {
      "where to write: .png, .svg or .pdf (default FIGURE.png here)"},
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "the exponents (finite, > 0); the sweeps over n (epi-error,\n"
-     "energy) span the smallest to the largest (default: the figure's)"},
+     "energy) span the smallest to the largest, each 0.01 to 1e9 (default:\n"
+     "the figure's)"},
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to draw, a name or a formula; repeat for more (default: the\n"
      "figure's)"},
@@ -44,25 +47,6 @@ static void list_figures(void)
             snprintf(paper, sizeof paper, "Fig. %d", f->paper_figure);
         printf("%-*s  %-6s  %s\n", width, f->name, paper, f->summary);
     }
-}
-
-/* "A:B", degrees, 0 <= A < B <= 90. */
-static int parse_range(const cli_command *cmd, const char *opt, const char *s, double *a,
-                       double *b)
-{
-    const char *colon = strchr(s, ':');
-    char first[64];
-    if (!colon || (size_t)(colon - s) >= sizeof first)
-        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
-    memcpy(first, s, (size_t)(colon - s));
-    first[colon - s] = '\0';
-    if (!cli_is_number(first) || !cli_is_number(colon + 1))
-        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
-    *a = strtod(first, NULL);
-    *b = strtod(colon + 1, NULL);
-    if (!(*a >= 0 && *a < *b && *b <= 90))
-        return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
-    return 0;
 }
 
 static int run(const cli_command *cmd, int argc, char **argv)
@@ -125,7 +109,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
                 goto done;
             break;
         case OPT_RANGE:
-            if (parse_range(cmd, m.name, m.value, &req.angle_min, &req.angle_max))
+            if (cli_parse_angle_range(cmd, m.name, m.value, &req.angle_min, &req.angle_max))
                 goto done;
             break;
         case OPT_LIST: list = 1; break;
@@ -156,12 +140,26 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_usage_error(cmd, "%s", err.message);
         goto done;
     }
+    /* a sweep's metrics exist only where the analysis computes them: an
+     * exponent outside would give an empty figure */
+    for (size_t i = 0; fig->exponents == GLINT_FIGURE_N_SPAN && i < req.n_count; i++)
+        if (glint_analysis_check_exponent(n[i], &err) != GLINT_OK) {
+            char text[32];
+            cli_format_g9(text, sizeof text, n[i]);
+            cli_usage_error(cmd, "-n %s: %s", text, err.message);
+            goto done;
+        }
     if (!output) {
         snprintf(default_output, sizeof default_output, "%s.png", fig->name);
         output = default_output;
     }
     if (glint_plot_format_from_path(output, NULL, &err) != GLINT_OK) {
         cli_usage_error(cmd, "%s", err.message);
+        goto done;
+    }
+    /* an unwritable file is found before the figure's sweeps, not after */
+    if (glint_atomic_check(output, &err) != GLINT_OK) {
+        status = cli_fail(cmd, "%s", err.message);
         goto done;
     }
     if (fig->build(fig, &req, output, &err) != GLINT_OK) {
