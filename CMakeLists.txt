@@ -199,7 +199,7 @@ target_link_libraries(glint_study PUBLIC glint_render glint_image glint_table gl
 # ---- the report's numbers, verdicts and folder ----------------------------
 add_library(glint_report STATIC src/report/report.c src/report/folder.c)
 target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
-target_link_libraries(glint_report PUBLIC glint_table glint_static m)
+target_link_libraries(glint_report PUBLIC glint_table glint_plot glint_static m)
 
 # ---- shader export ---------------------------------------------------------
 add_library(glint_shader STATIC src/shader/shader.c)

@@ -24,8 +24,8 @@ static int study_fail(const cli_command *cmd, glint_result r, const glint_error 
                                  : cli_fail(cmd, "%s", err->message);
 }
 
-/* The study (src/study): the sheet's size checked before the mesh is read
- * or anything rendered, a progress bar, the errors printed (a value out of
+/* The study (src/study): the sheet's size and its path checked before the
+ * mesh is read or anything rendered, a progress bar, the errors printed (a value out of
  * range: exit 2; else 1), the table on stdout. */
 static int compare(const cli_command *cmd, glint_render_desc d, const char *name,
                    const glint_model *const *models, size_t count, const char *output,
@@ -41,7 +41,10 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
     glint_result r = glint_study_check(&study, &err);
     if (r != GLINT_OK)
         return study_fail(cmd, r, &err);
-    int status = cli_load_mesh(cmd, name, &mesh);
+    /* and that the sheet can be written where it is asked for */
+    int status = cli_check_outputs(cmd, output, NULL);
+    if (!status)
+        status = cli_load_mesh(cmd, name, &mesh);
     if (status)
         return status;
     glint_image_diff *diff = malloc(count * sizeof *diff);

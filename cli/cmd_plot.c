@@ -145,7 +145,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     for (size_t i = 0; fig->exponents == GLINT_FIGURE_N_SPAN && i < req.n_count; i++)
         if (glint_analysis_check_exponent(n[i], &err) != GLINT_OK) {
             char text[32];
-            cli_format_g9(text, sizeof text, n[i]);
+            glint_format_g9(text, sizeof text, n[i]);
             cli_usage_error(cmd, "-n %s: %s", text, err.message);
             goto done;
         }

@@ -113,6 +113,9 @@ rm -f ./*
 expect_error 2 "missing -o" compare sphere
 expect_error 2 "unknown model" compare sphere -m nope -o x.png
 expect_error 1 "missing.ply" compare "$tmp/missing.ply" -o x.png
+# the sheet's path too is checked before the mesh is read: the error names
+# the folder that is missing, not the mesh that is
+expect_error 1 "nope/x.png" compare "$tmp/missing.ply" -o nope/x.png
 # The sheet's size is checked before anything is read or rendered: two
 # 16384x16384 renders would take minutes and gigabytes; the refusal comes
 # at once (well inside the timeout), names the limit, and even a mesh that

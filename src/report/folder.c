@@ -1,6 +1,6 @@
 /* The report's folder, all or nothing: written beside the target under a
  * hidden name, then put in its place. */
-#define _GNU_SOURCE /* renameat2 (RENAME_EXCHANGE), realpath */
+#define _GNU_SOURCE /* realpath */
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "../common/error.h"
+#include "../io/atomic.h"
 #include "report.h"
 
 static int ends_with(const char *s, const char *suffix)
@@ -104,28 +105,6 @@ static glint_result make_folders(const char *path, const char *target, glint_err
     return r;
 }
 
-/* Removes the files in folder `path`, then the folder. The report writes
- * no subfolders: one found stays, and so does the folder. */
-static int remove_folder(const char *path)
-{
-    DIR *d = opendir(path);
-    if (!d)
-        return -1;
-    size_t len = strlen(path);
-    for (struct dirent *e; (e = readdir(d)) != NULL;) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-            continue;
-        char *file = malloc(len + strlen(e->d_name) + 2);
-        if (file) {
-            sprintf(file, "%s/%s", path, e->d_name);
-            unlink(file);
-            free(file);
-        }
-    }
-    closedir(d);
-    return rmdir(path);
-}
-
 /* 1 if the current folder is the folder at path or inside it: replacing
  * it would leave the caller in a removed folder. */
 static int holds_cwd(const char *path)
@@ -158,35 +137,6 @@ static glint_result check_target(const char *target, glint_error *err)
     if (r == GLINT_OK && access(target, W_OK) != 0)
         r = glint__fail(err, GLINT_ERR_IO, "cannot write into '%s': %s", target, strerror(errno));
     return r;
-}
-
-/* A new hidden folder beside the target: ".NAME.PID-XXXXXXXX" + suffix. */
-static char *hidden_beside(const char *target, const char *suffix, int create, int *error)
-{
-    const char *slash = strrchr(target, '/');
-    int dir_len = slash ? (int)(slash - target + 1) : 0;
-    size_t size = strlen(target) + strlen(suffix) + 48;
-    char *p = malloc(size);
-    if (!p) {
-        *error = ENOMEM;
-        return NULL;
-    }
-    unsigned salt = (unsigned)time(NULL) ^ (unsigned)getpid() * 2654435761u;
-    for (unsigned attempt = 0; attempt < 100; attempt++) {
-        salt = salt * 1103515245u + 12345u + attempt;
-        snprintf(p, size, "%.*s.%s.%ld-%08x%s", dir_len, target, target + dir_len,
-                 (long)getpid(), salt, suffix);
-        struct stat st;
-        if (create ? mkdir(p, 0777) == 0 : lstat(p, &st) != 0 && errno == ENOENT)
-            return p;
-        if (errno != EEXIST && create) {
-            *error = errno;
-            break;
-        }
-        *error = EEXIST;
-    }
-    free(p);
-    return NULL;
 }
 
 glint_result glint_report_folder_begin(glint_report_folder *f, const char *target,
@@ -230,18 +180,17 @@ glint_result glint_report_folder_begin(glint_report_folder *f, const char *targe
             free(parent);
         }
     }
-    if (r == GLINT_OK) {
-        int error = 0;
-        f->temporary = hidden_beside(path, ".tmp", 1, &error);
-        if (!f->temporary)
-            r = glint__fail(err, GLINT_ERR_IO, "cannot create folder '%s': %s", path,
-                            strerror(error));
-    }
+    /* the temporary folder, removed on a signal (src/io/atomic.c) */
+    if (r == GLINT_OK && glint_atomic_dir_open(&f->dir, path, err) != GLINT_OK)
+        r = GLINT_ERR_IO;
     if (r != GLINT_OK) {
         free(path);
+        memset(f, 0, sizeof *f);
+        f->dir.slot = -1;
         return r;
     }
     f->target = path;
+    f->temporary = f->dir.temporary;
     return GLINT_OK;
 }
 
@@ -250,57 +199,22 @@ glint_result glint_report_folder_commit(glint_report_folder *f, glint_error *err
     if (!f->temporary)
         return glint__fail(err, GLINT_ERR_INVALID, "no report folder to put in place");
     struct stat st;
-    glint_result r = GLINT_OK;
-    char *old = NULL;
-    if (stat(f->target, &st) != 0) {
-        if (rename(f->temporary, f->target) != 0)
-            r = glint__fail(err, GLINT_ERR_IO, "cannot create folder '%s': %s", f->target,
-                            strerror(errno));
-    } else {
-        /* the old report's permissions on the new one */
+    if (stat(f->target, &st) == 0) /* the old report's permissions on the new one */
         chmod(f->temporary, st.st_mode & 07777);
-#ifdef RENAME_EXCHANGE
-        /* one step: the new folder in place, the old one at the hidden name */
-        if (renameat2(AT_FDCWD, f->temporary, AT_FDCWD, f->target, RENAME_EXCHANGE) == 0) {
-            old = f->temporary;
-            f->temporary = NULL;
-        }
-#endif
-        if (!old) { /* two steps: the old one aside, the new one in */
-            int error = 0;
-            old = hidden_beside(f->target, ".old", 0, &error);
-            if (!old || rename(f->target, old) != 0) {
-                r = glint__fail(err, GLINT_ERR_IO, "cannot replace '%s': %s", f->target,
-                                strerror(old ? errno : error));
-                free(old);
-                old = NULL;
-            } else if (rename(f->temporary, f->target) != 0) {
-                r = glint__fail(err, GLINT_ERR_IO, "cannot replace '%s': %s", f->target,
-                                strerror(errno));
-                rename(old, f->target); /* the old report back */
-                free(old);
-                old = NULL;
-            }
-        }
-    }
-    if (r != GLINT_OK) {
-        glint_report_folder_abort(f);
-        return r;
-    }
-    if (old) /* the old report: only its files, as begin checked */
-        remove_folder(old);
-    free(old);
-    free(f->temporary);
+    /* an existing target holds only a report's files (checked by begin):
+     * it is replaced whole */
+    glint_result r = glint_atomic_dir_commit(&f->dir, 1, err);
     free(f->target);
     memset(f, 0, sizeof *f);
-    return GLINT_OK;
+    f->dir.slot = -1;
+    return r;
 }
 
 void glint_report_folder_abort(glint_report_folder *f)
 {
     if (f->temporary)
-        remove_folder(f->temporary);
-    free(f->temporary);
+        glint_atomic_dir_abort(&f->dir);
     free(f->target);
     memset(f, 0, sizeof *f);
+    f->dir.slot = -1;
 }

@@ -19,6 +19,7 @@
 
 #include <stddef.h>
 
+#include "../io/atomic.h"
 #include "../table/table.h"
 #include "glint/analysis.h"
 
@@ -103,7 +104,8 @@ int glint_report_fits_table(glint_table *t, const glint_report *r, glint_table_f
  * place. */
 typedef struct glint_report_folder {
     char *target;    /* the folder asked for (owned) */
-    char *temporary; /* where the files go until glint_report_folder_commit (owned) */
+    char *temporary; /* where the files go until glint_report_folder_commit (dir's) */
+    glint_atomic_dir dir; /* the temporary folder, removed on SIGINT/SIGTERM */
 } glint_report_folder;
 
 /* Creates the folders above the target that are missing, checks that an

@@ -105,7 +105,7 @@ static void read_values(const cli_command *cmd, int id, const cli_match *m, glin
     size_t checked = e->count;
     int w, h, status = 0;
     double v;
-    cli_format f;
+    glint_table_format f;
     if (strcmp(name, "size") == 0) {
         status = cli_parse_size(cmd, m->name, m->value, 1, 16384, &w, &h);
         check(status || (w >= 1 && w <= 16384 && h >= 1 && h <= 16384), "a size out of range");
