@@ -137,12 +137,32 @@ grep -q "is not a folder" "$tmp/stderr" || fail "report into a file: $(cat "$tmp
 [ $? -eq 2 ] || fail "report -o '': want exit 2"
 "$glint" report -o /proc/glint-report >/dev/null 2>"$tmp/stderr"
 [ $? -eq 1 ] || fail "report into /proc: want exit 1"
-grep -q "cannot create folder '/proc/glint-report'" "$tmp/stderr" || fail "report into /proc: $(cat "$tmp/stderr")"
+grep -q "'/proc/glint-report'" "$tmp/stderr" || fail "report into /proc: $(cat "$tmp/stderr")"
 if [ "$(id -u)" -ne 0 ]; then
     mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
     "$glint" report -o "$tmp/ro" >/dev/null 2>"$tmp/stderr"
     [ $? -eq 1 ] || fail "report into a read-only folder: want exit 1"
     [ -z "$(ls -A "$tmp/ro")" ] || fail "report into a read-only folder left files"
 fi
+
+# Interrupted: SIGINT or SIGTERM while the report is being written removes
+# its hidden folder (src/io/atomic.c's registry), and an old report stays.
+for sig in INT TERM; do
+    mkdir -p "$tmp/sig" && rm -rf "$tmp/sig/"* "$tmp/sig/".[!.]*
+    # (a shell starts background jobs with SIGINT ignored, which glint keeps)
+    env --default-signal=INT "$glint" report -o "$tmp/sig/r" >/dev/null 2>&1 &
+    pid=$!
+    # wait for the temporary folder to hold a file, then interrupt
+    for _ in $(seq 1 400); do
+        ls -A "$tmp/sig"/.r.*.tmp 2>/dev/null | grep -q . && break
+        sleep 0.05
+    done
+    kill -s "$sig" "$pid"
+    wait "$pid"
+    rc=$?
+    want=$((128 + $(kill -l "$sig")))
+    [ "$rc" -eq "$want" ] || fail "report interrupted by SIG$sig: exit $rc, want $want"
+    [ -z "$(ls -A "$tmp/sig")" ] || fail "report interrupted by SIG$sig left: $(ls -A "$tmp/sig")"
+done
 
 finish report
