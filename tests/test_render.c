@@ -636,6 +636,60 @@ static void imported_obj_matches_its_golden_image(void **state)
     check_golden("egg", GLINT_TEST_SOURCE_DIR "/data/egg.obj", GLINT_MODEL_SG);
 }
 
+/* A light direction is a direction, however long or short its vector, and
+ * an azimuth is an angle, however many turns: the same frame, bit for bit
+ * (the renderer divides by the largest component first; fmod is exact). */
+static void directions_and_angles_of_any_size_give_the_same_frame(void **state)
+{
+    (void)state;
+    glint_render_desc d = desc_for(GLINT_MODEL_PHONG, mk(1, 1, 1));
+    d.width = 40;
+    d.height = 30;
+    glint_frame want, got;
+    assert_int_equal(glint_render(&d, &want, NULL), GLINT_OK);
+    size_t px = (size_t)want.width * (size_t)want.height;
+    const double sizes[] = {1e300, 1e-320, 1.0 / sqrt(3.0), 3.0};
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
+        glint_render_desc e = desc_for(GLINT_MODEL_PHONG, mk(sizes[i], sizes[i], sizes[i]));
+        e.width = d.width;
+        e.height = d.height;
+        assert_int_equal(glint_render(&e, &got, NULL), GLINT_OK);
+        assert_memory_equal(got.rgb, want.rgb, 3 * px * sizeof(float));
+        glint_frame_free(&got);
+    }
+    glint_error err;
+    glint_render_desc z = desc_for(GLINT_MODEL_PHONG, mk(0, 0, 0));
+    assert_int_equal(glint_render(&z, &got, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "light 1"));
+    z = desc_for(GLINT_MODEL_PHONG, mk(INFINITY, 0, 0));
+    assert_int_equal(glint_render(&z, &got, &err), GLINT_ERR_DOMAIN);
+    glint_frame_free(&want);
+
+    /* the camera: 30 degrees, and 30 plus whole turns */
+    glint_render_desc c = d;
+    c.camera_set = 1;
+    c.azimuth_deg = 30.0;
+    c.elevation_deg = 20.0;
+    c.distance = 3.0;
+    assert_int_equal(glint_render(&c, &want, NULL), GLINT_OK);
+    const double turns[] = {390.0, 750.0, 30.0 + 360.0 * 1e6};
+    for (size_t i = 0; i < sizeof turns / sizeof turns[0]; i++) {
+        c.azimuth_deg = turns[i];
+        assert_int_equal(glint_render(&c, &got, NULL), GLINT_OK);
+        assert_memory_equal(got.rgb, want.rgb, 3 * px * sizeof(float));
+        glint_frame_free(&got);
+    }
+    glint_frame_free(&want);
+    /* 1e308 degrees renders, as its remainder does */
+    c.azimuth_deg = fmod(1e308, 360.0);
+    assert_int_equal(glint_render(&c, &want, NULL), GLINT_OK);
+    c.azimuth_deg = 1e308;
+    assert_int_equal(glint_render(&c, &got, NULL), GLINT_OK);
+    assert_memory_equal(got.rgb, want.rgb, 3 * px * sizeof(float));
+    glint_frame_free(&got);
+    glint_frame_free(&want);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -654,6 +708,7 @@ int main(void)
         cmocka_unit_test(a_kept_renderer_draws_what_a_fresh_one_does),
         cmocka_unit_test(bad_descriptions_are_refused),
         cmocka_unit_test(srgb_encoding_matches_the_formula),
+        cmocka_unit_test(directions_and_angles_of_any_size_give_the_same_frame),
         cmocka_unit_test(sphere_matches_its_golden_image),
         cmocka_unit_test(teapot_matches_its_golden_image),
         cmocka_unit_test(imported_obj_matches_its_golden_image),

@@ -39,6 +39,18 @@ static glint_vec3 normalize(glint_vec3 a)
     double l = sqrt(dot(a, a));
     return l > 0.0 ? scale(a, 1.0 / l) : a;
 }
+/* A direction given by the caller: any finite nonzero vector, however
+ * long or short. Divided by its largest component first (exactly 1 there),
+ * so that the squares neither overflow (1e300) nor underflow (1e-320).
+ * Returns 0 for a zero or non-finite vector. */
+static int normalize_direction(glint_vec3 a, glint_vec3 *out)
+{
+    double m = fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+    if (!(m > 0.0) || !isfinite(m) || !isfinite(a.x + a.y + a.z))
+        return 0;
+    *out = normalize(v3(a.x / m, a.y / m, a.z / m));
+    return 1;
+}
 
 /* ---- the scene as the tiles see it ---- */
 
@@ -690,6 +702,9 @@ static glint_result camera_setup(camera *c, const glint_render_desc *d, int widt
     double radius;
     glint_mesh_bounds(d->mesh, &centre, &radius);
     double az = d->camera_set ? d->azimuth_deg : 30.0, el = d->camera_set ? d->elevation_deg : 20.0;
+    /* any finite azimuth: fmod is exact, so 390 and 30 give the same bits */
+    if (isfinite(az))
+        az = fmod(az, 360.0);
     double dist = d->camera_set ? d->distance : 3.0;
     double fov = d->fov_deg ? d->fov_deg : 40.0;
     if (!isfinite(az) || !isfinite(el) || !(dist > 0.0) || !isfinite(dist))
@@ -795,12 +810,10 @@ static glint_result shading_setup(shading *sh, const camera *c, const glint_rend
             l.color = v3(1, 1, 1);
         if (l.intensity == 0)
             l.intensity = 1;
-        if (l.kind == GLINT_LIGHT_DIRECTIONAL) {
-            if (!(dot(l.v, l.v) > 0.0))
-                return glint__fail(err, GLINT_ERR_DOMAIN, "light %zu: a direction of length 0",
-                                   i + 1);
-            l.v = normalize(l.v);
-        }
+        if (l.kind == GLINT_LIGHT_DIRECTIONAL && !normalize_direction(l.v, &l.v))
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "light %zu: direction %g,%g,%g: it must be finite and not 0", i + 1,
+                               l.v.x, l.v.y, l.v.z);
         sh->lights[i] = l;
     }
     if (!sh->light_count) {
