@@ -468,6 +468,69 @@ static void test_import_joins_corners_split_by_texture_coordinates(void **state)
 
 /* ---- bad input --------------------------------------------------------------------------- */
 
+/* 400,000 faces over few points: the readers give a vertex per corner,
+ * 1.2 M vertices at three positions, which a quadratic grouping took hours
+ * over (40,000 took 24 s); in O(n log n) it is a second. ctest's TIMEOUT
+ * (tests/CMakeLists.txt) is the bound. The corners join into the three
+ * points, and the degenerate faces leave the smooth normal to the one face
+ * with an area, (0, 0, 1) exactly. */
+static void test_import_many_faces_over_one_point_is_fast(void **state)
+{
+    enum { FACES = 400000 };
+    static const char head[] = "v 1 1 1\nv 2 1 1\nv 1 2 1\nf 1 2 3\n";
+    static const char face[] = "f 1 1 1\n";
+    size_t size = sizeof head - 1 + FACES * (sizeof face - 1);
+    char *text = malloc(size + 1);
+    assert_non_null(text);
+    memcpy(text, head, sizeof head - 1);
+    for (size_t i = 0; i < FACES; i++)
+        memcpy(text + sizeof head - 1 + i * (sizeof face - 1), face, sizeof face - 1);
+    text[size] = '\0';
+    const char *path = write_bytes(*state, "one-point.obj", text, size);
+    free(text);
+    glint_mesh m;
+    glint_error err = {0};
+    assert_int_equal(glint_mesh_load(path, &m, &err), GLINT_OK);
+    assert_int_equal(m.vertex_count, 3);
+    assert_int_equal(m.triangle_count, FACES + 1);
+    for (size_t v = 0; v < 3; v++) {
+        assert_true(m.normals[v].x == 0.0 && m.normals[v].y == 0.0 && m.normals[v].z == 1.0);
+    }
+    size_t at_first = 0;
+    for (size_t i = 3; i < 3 * m.triangle_count; i++)
+        at_first += m.positions[m.indices[i]].x == 1.0 && m.positions[m.indices[i]].y == 1.0;
+    assert_int_equal(at_first, 3 * (size_t)FACES);
+    glint_mesh_free(&m);
+}
+
+/* The same for binary STL: 40,000 identical facets (2 MB; 33 s when the
+ * grouping was quadratic), of no area: one vertex per corner position,
+ * every normal the fallback (0, 1, 0). */
+static void test_import_identical_stl_facets_is_fast(void **state)
+{
+    enum { FACETS = 40000 };
+    size_t size = 84 + 50 * (size_t)FACETS;
+    unsigned char *bytes = calloc(1, size);
+    assert_non_null(bytes);
+    put_u32(bytes + 80, FACETS);
+    for (size_t f = 0; f < FACETS; f++) {
+        unsigned char *at = bytes + 84 + 50 * f;
+        put_f32(at + 8, 1.0); /* normal (0, 0, 1), dropped on import */
+        for (int k = 0; k < 3; k++)
+            put_f32(at + 12 + 12 * k, 2.0); /* every corner at (2, 0, 0) */
+    }
+    const char *path = write_bytes(*state, "identical.stl", bytes, size);
+    free(bytes);
+    glint_mesh m;
+    glint_error err = {0};
+    assert_int_equal(glint_mesh_load(path, &m, &err), GLINT_OK);
+    assert_int_equal(m.vertex_count, 1);
+    assert_int_equal(m.triangle_count, FACETS);
+    assert_true(m.positions[0].x == 2.0 && m.positions[0].y == 0.0 && m.positions[0].z == 0.0);
+    assert_true(m.normals[0].x == 0.0 && m.normals[0].y == 1.0 && m.normals[0].z == 0.0);
+    glint_mesh_free(&m);
+}
+
 static int mesh_is_zero(const glint_mesh *m)
 {
     return !m->positions && !m->normals && !m->indices && !m->groups && m->vertex_count == 0 &&
@@ -1047,6 +1110,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_import_tetrahedron_binary_stl, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_import_keeps_file_normals, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_import_joins_corners_split_by_texture_coordinates, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_import_many_faces_over_one_point_is_fast, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_import_identical_stl_facets_is_fast, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_missing_file_is_io_error, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_directory_is_io_error, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_empty_file_is_invalid, scratch_setup, scratch_teardown),

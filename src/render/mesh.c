@@ -74,6 +74,11 @@ static int same_normal(glint_vec3 a, glint_vec3 b)
     return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
+static int same_vertex(const keyed_vertex *a, const keyed_vertex *b)
+{
+    return a->p.x == b->p.x && a->p.y == b->p.y && a->p.z == b->p.z && same_normal(a->n, b->n);
+}
+
 int glint__group_vertices(const glint_vec3 *positions, const glint_vec3 *normals, size_t count, double eps,
                           uint32_t *rep)
 {
@@ -89,14 +94,27 @@ int glint__group_vertices(const glint_vec3 *positions, const glint_vec3 *normals
         rep[i] = (uint32_t)i;
     }
     qsort(order, count, sizeof *order, compare_vertices);
+    /* Runs of exactly equal vertices are neighbours in the sorted order:
+     * each joins its first, in one pass, and only the first of each run
+     * goes on (order is compacted to them). So equal vertices cost
+     * O(n log n) however many there are (a file of 40,000 faces over one
+     * point took minutes when each was compared with every other). */
+    size_t unique = 0;
     for (size_t i = 0; i < count; i++) {
-        for (size_t j = i + 1; j < count; j++) {
-            if (order[j].p.x - order[i].p.x > eps)
-                break;
-            if (near(order[i].p, order[j].p, eps) && same_normal(order[i].n, order[j].n))
-                join(rep, order[i].index, order[j].index);
-            else if (eps == 0.0)
-                break; /* sorted: equal vertices are neighbours */
+        if (unique > 0 && same_vertex(&order[unique - 1], &order[i]))
+            join(rep, order[unique - 1].index, order[i].index);
+        else
+            order[unique++] = order[i];
+    }
+    /* eps > 0: distinct vertices within eps in x are compared pairwise */
+    if (eps > 0.0) {
+        for (size_t i = 0; i < unique; i++) {
+            for (size_t j = i + 1; j < unique; j++) {
+                if (order[j].p.x - order[i].p.x > eps)
+                    break;
+                if (near(order[i].p, order[j].p, eps) && same_normal(order[i].n, order[j].n))
+                    join(rep, order[i].index, order[j].index);
+            }
         }
     }
     for (size_t i = 0; i < count; i++)

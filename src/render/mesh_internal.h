@@ -74,9 +74,11 @@ static inline glint_vec3 glint__face_normal(const glint_vec3 *positions, const u
 /* rep[i] = the smallest index of the vertices that are one with i: at
  * positions closer than eps in every coordinate (transitively) and, when
  * normals is not NULL, with exactly equal normals. eps = 0 groups equal
- * positions only, in O(n log n); eps > 0 compares the neighbours within eps
- * in x, which is quadratic where many vertices share an x, so it is meant
- * for the built-in shapes. Positions must be finite. 0 when out of memory. */
+ * positions only, in O(n log n) whatever the input (what the import uses);
+ * eps > 0 then compares the distinct vertices within eps in x pairwise,
+ * which is quadratic where many distinct vertices share an x, so it is
+ * meant for the built-in shapes. Positions must be finite. 0 when out of
+ * memory. */
 int glint__group_vertices(const glint_vec3 *positions, const glint_vec3 *normals, size_t count, double eps,
                           uint32_t *rep);
 
