@@ -12,7 +12,7 @@ option(GLINT_SIMD "x86 SIMD kernels (SSE2, AVX2, AVX-512) chosen at run time; OF
 option(GLINT_WERROR "Treat warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_TESTS "Build the tests" ON)
-option(GLINT_FUZZ "Build the formula parser's libFuzzer target (clang; with ASan and UBSan)" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets: the formula parser, the mesh import (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
@@ -142,6 +142,7 @@ target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 set(GLINT_RENDER_SOURCES
   src/render/mesh.c
+  src/render/mesh_scan.c
   src/render/scenes.c
   src/render/raster.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
@@ -248,6 +249,14 @@ if(GLINT_FUZZ)
   add_executable(fuzz_formula tests/fuzz/fuzz_formula.c)
   target_link_libraries(fuzz_formula PRIVATE glint_shader glint_static)
   target_link_options(fuzz_formula PRIVATE -fsanitize=fuzzer)
+  # The mesh import, one target per documented format: the extension is
+  # assimp's hint (guessing the format makes it about ten times slower).
+  foreach(format obj ply stl off gltf glb)
+    add_executable(fuzz_mesh_${format} tests/fuzz/fuzz_mesh.c)
+    target_compile_definitions(fuzz_mesh_${format} PRIVATE GLINT_FUZZ_FORMAT="${format}")
+    target_link_libraries(fuzz_mesh_${format} PRIVATE glint_render)
+    target_link_options(fuzz_mesh_${format} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # ---- benchmarks (not run by the tests) --------------------------------------

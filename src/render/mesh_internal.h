@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "glint/result.h"
 #include "render.h"
 
 static inline glint_vec3 glint__v3(double x, double y, double z)
@@ -90,5 +91,50 @@ int glint__group_vertices(const glint_vec3 *positions, const glint_vec3 *normals
  * 0 when out of memory. */
 int glint__smooth_normals(const glint_vec3 *positions, size_t vertex_count, const uint32_t *indices,
                           size_t triangle_count, const uint32_t *rep, glint_vec3 *normals);
+
+/* ---- import (mesh.c, mesh_scan.c) ---- */
+
+/* The limits of an import, whatever the file says (docs/MESHES.md): the
+ * child process that imports a file of S bytes may map MEMORY_BASE +
+ * (MEMORY_PER_BYTE + 1) * S bytes beyond what it holds at the fork (S
+ * counts the side files too), and is killed after SECONDS_BASE +
+ * SECONDS_PER_MIB * S / 2^20 seconds. */
+#define GLINT_MESH_MEMORY_BASE ((size_t)256 << 20)
+#define GLINT_MESH_MEMORY_PER_BYTE 128
+#define GLINT_MESH_SECONDS_BASE 30.0
+#define GLINT_MESH_SECONDS_PER_MIB 4.0
+
+typedef struct glint__import_limits {
+    size_t max_triangles;
+    size_t memory_base, memory_per_byte;
+    double seconds_base, seconds_per_mib;
+    int prescan; /* 0 only for the tests of the limits behind it */
+} glint__import_limits;
+
+/* The defaults above, with max_triangles. */
+void glint__mesh_default_limits(glint__import_limits *limits, size_t max_triangles);
+
+/* glint_mesh_load under the given limits. */
+glint_result glint__mesh_load_limited(const char *path, const glint__import_limits *limits, glint_mesh *out,
+                                      glint_error *err);
+
+/* The import itself, in this process and without the memory and time
+ * limits: the file's bytes (name: as a path, its extension the format's
+ * hint and its folder the one side files must be in), the pre-scan when
+ * prescan is not 0, assimp through an IO system that serves name from
+ * data and side files only from regular files inside name's folder, then
+ * the merge. on_side_file, when not NULL, hears the size of each side
+ * file read. What the fuzz targets call. */
+glint_result glint__mesh_import(const char *name, const unsigned char *data, size_t size, size_t max_triangles,
+                                int prescan, void (*on_side_file)(size_t bytes), glint_mesh *out, glint_error *err);
+
+/* For the formats with counts (PLY ASCII and binary, OFF, binary STL; by
+ * content, and by name's extension): GLINT_ERR_INVALID, with a message
+ * that names the file and the count, when the counts promise more than the
+ * bytes hold, or the header is not one assimp reads sanely. *triangles: the
+ * triangles the faces declare (0 for the other formats). Linear in size;
+ * allocates nothing beyond a fixed table. */
+glint_result glint__mesh_prescan(const char *name, const unsigned char *data, size_t size,
+                                 unsigned long long *triangles, glint_error *err);
 
 #endif

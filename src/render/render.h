@@ -62,10 +62,24 @@ typedef struct glint_mesh {
 
 /* Imports the file through assimp: triangulated, identical vertices
  * joined, smooth normals computed where the file has none, every mesh of
- * the file in one. GLINT_ERR_IO when the file cannot be read,
- * GLINT_ERR_INVALID when it is not a mesh assimp reads, has no triangles or
- * has coordinates that are not finite; the message names the file. */
+ * the file in one. Only regular files are read, side files (glTF buffers
+ * and images, OBJ materials) only inside the file's folder; the import runs
+ * in a child process under limits of memory and time that grow with the
+ * file's size, and a PLY, OFF or binary STL whose counts promise more than
+ * it holds is refused before it starts (docs/MESHES.md). GLINT_ERR_IO when
+ * the file cannot be read, GLINT_ERR_INVALID when it is not a mesh assimp
+ * reads, breaks those rules, has no triangles or has coordinates that are
+ * not finite; the message names the file. */
 glint_result glint_mesh_load(const char *path, glint_mesh *out, glint_error *err);
+
+/* The default of glint_mesh_load's limit on triangles (after
+ * triangulation). */
+#define GLINT_MESH_MAX_TRIANGLES ((size_t)50000000)
+
+/* glint_mesh_load with a limit on the triangles: a file over it is refused
+ * (GLINT_ERR_INVALID, the message names the count and the limit), before
+ * the import allocates for them where the file's header declares them. */
+glint_result glint_mesh_load_max(const char *path, size_t max_triangles, glint_mesh *out, glint_error *err);
 
 /* The built-in scenes: "sphere", "torus", "teapot" (the Utah teapot from
  * its Bezier patches) and "chart" (a row of spheres with n = 1, 5, 10, 50,

@@ -1,0 +1,422 @@
+/* The pre-scan of the mesh formats that carry counts (PLY, OFF, binary
+ * STL): a file whose header promises more than its bytes hold is refused
+ * before assimp believes it and reserves memory for the promise. Each scan
+ * walks the file once, in time linear in its size, and allocates nothing. */
+#include <ctype.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "../common/error.h"
+#include "mesh_internal.h"
+
+static int has_extension(const char *name, const char *ext)
+{
+    size_t a = strlen(name), b = strlen(ext);
+    return a > b && name[a - b - 1] == '.' && strcasecmp(name + a - b, ext) == 0;
+}
+
+/* ---- a cursor over the bytes ---------------------------------------------------- */
+
+typedef struct cursor {
+    const unsigned char *at, *end;
+} cursor;
+
+static int is_space(unsigned char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+/* The next whitespace-separated word on the current line (not past '\n');
+ * 0 at the end of the line. */
+static int line_word(cursor *c, const unsigned char **word, size_t *len)
+{
+    while (c->at < c->end && *c->at != '\n' && is_space(*c->at))
+        c->at++;
+    if (c->at == c->end || *c->at == '\n')
+        return 0;
+    *word = c->at;
+    while (c->at < c->end && !is_space(*c->at))
+        c->at++;
+    *len = (size_t)(c->at - *word);
+    return 1;
+}
+
+static void next_line(cursor *c)
+{
+    while (c->at < c->end && *c->at != '\n')
+        c->at++;
+    if (c->at < c->end)
+        c->at++;
+}
+
+static int word_is(const unsigned char *word, size_t len, const char *s)
+{
+    return len == strlen(s) && memcmp(word, s, len) == 0;
+}
+
+/* A count: decimal digits only, at most 2^63. 0 when it is not one. */
+static int word_count(const unsigned char *word, size_t len, unsigned long long *out)
+{
+    if (len == 0 || len > 19)
+        return 0;
+    unsigned long long v = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (!isdigit(word[i]))
+            return 0;
+        v = 10 * v + (unsigned long long)(word[i] - '0');
+    }
+    *out = v;
+    return 1;
+}
+
+/* The next word anywhere (across lines); 0 at the end of the bytes. */
+static int any_word(cursor *c, const unsigned char **word, size_t *len)
+{
+    while (c->at < c->end && is_space(*c->at))
+        c->at++;
+    if (c->at == c->end)
+        return 0;
+    *word = c->at;
+    while (c->at < c->end && !is_space(*c->at))
+        c->at++;
+    *len = (size_t)(c->at - *word);
+    return 1;
+}
+
+static void add_triangles(unsigned long long corners, unsigned long long *triangles)
+{
+    if (corners >= 3)
+        *triangles += corners - 2;
+}
+
+/* ---- PLY -------------------------------------------------------------------------- */
+
+enum { PLY_MAX_ELEMENTS = 64, PLY_MAX_PROPERTIES = 64 };
+
+typedef struct ply_property {
+    int size;       /* bytes of the value (binary) */
+    int count_size; /* list: bytes of its count; 0: a scalar */
+} ply_property;
+
+typedef struct ply_element {
+    char name[32];
+    unsigned long long count;
+    ply_property property[PLY_MAX_PROPERTIES];
+    int property_count;
+    int is_face;
+    int first_list; /* the index of its first list property; -1: none */
+} ply_element;
+
+static int ply_type_size(const unsigned char *word, size_t len)
+{
+    static const struct {
+        const char *name;
+        int size;
+    } types[] = {{"char", 1},  {"int8", 1},   {"uchar", 1},  {"uint8", 1},   {"short", 2},
+                 {"int16", 2}, {"ushort", 2}, {"uint16", 2}, {"int", 4},     {"int32", 4},
+                 {"uint", 4},  {"uint32", 4}, {"float", 4},  {"float32", 4}, {"double", 8},
+                 {"float64", 8}};
+    for (size_t i = 0; i < sizeof types / sizeof types[0]; i++)
+        if (word_is(word, len, types[i].name))
+            return types[i].size;
+    return 0;
+}
+
+static unsigned long long read_unsigned(const unsigned char *p, int size, int big_endian)
+{
+    unsigned long long v = 0;
+    for (int i = 0; i < size; i++)
+        v |= (unsigned long long)p[big_endian ? size - 1 - i : i] << (8 * i);
+    return v;
+}
+
+static glint_result ply_fail(const char *name, glint_error *err, const char *what)
+{
+    return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is not a PLY file glint reads: %s", name, what);
+}
+
+static glint_result ply_short(const char *name, const ply_element *e, unsigned long long held, glint_error *err)
+{
+    return glint__fail(err, GLINT_ERR_INVALID,
+                       "mesh file '%s' declares %llu %s elements but holds %llu (its counts do not match its content)",
+                       name, e->count, e->name, held);
+}
+
+static glint_result scan_ply_with(const char *name, const unsigned char *data, size_t size, ply_element *elements,
+                                  unsigned long long *triangles, glint_error *err);
+
+static glint_result scan_ply(const char *name, const unsigned char *data, size_t size,
+                             unsigned long long *triangles, glint_error *err)
+{
+    ply_element *elements = malloc(PLY_MAX_ELEMENTS * sizeof *elements);
+    if (!elements)
+        return glint__fail(err, GLINT_ERR_IO, "cannot import '%s': out of memory", name);
+    glint_result r = scan_ply_with(name, data, size, elements, triangles, err);
+    free(elements);
+    return r;
+}
+
+static glint_result scan_ply_with(const char *name, const unsigned char *data, size_t size, ply_element *elements,
+                                  unsigned long long *triangles, glint_error *err)
+{
+    cursor c = {data, data + size};
+    const unsigned char *w;
+    size_t len;
+    int format = -1; /* 0 ascii, 1 binary little-endian, 2 big-endian */
+    int count = 0, ended = 0;
+    next_line(&c); /* "ply" */
+    while (c.at < c.end && !ended) {
+        if (!line_word(&c, &w, &len)) {
+            next_line(&c);
+            continue;
+        }
+        if (word_is(w, len, "format")) {
+            if (!line_word(&c, &w, &len))
+                return ply_fail(name, err, "a format line without a format");
+            if (word_is(w, len, "ascii"))
+                format = 0;
+            else if (word_is(w, len, "binary_little_endian"))
+                format = 1;
+            else if (word_is(w, len, "binary_big_endian"))
+                format = 2;
+            else
+                return ply_fail(name, err, "an unknown format");
+        } else if (word_is(w, len, "element")) {
+            if (count == PLY_MAX_ELEMENTS)
+                return ply_fail(name, err, "more than 64 elements");
+            ply_element *e = &elements[count++];
+            memset(e, 0, sizeof *e);
+            if (!line_word(&c, &w, &len))
+                return ply_fail(name, err, "an element without a name");
+            size_t n = len < sizeof e->name - 1 ? len : sizeof e->name - 1;
+            memcpy(e->name, w, n);
+            e->name[n] = '\0';
+            e->is_face = word_is(w, len, "face");
+            e->first_list = -1;
+            if (!line_word(&c, &w, &len) || !word_count(w, len, &e->count))
+                return ply_fail(name, err, "an element without a count");
+        } else if (word_is(w, len, "property")) {
+            if (count == 0)
+                return ply_fail(name, err, "a property before any element");
+            ply_element *e = &elements[count - 1];
+            if (e->property_count == PLY_MAX_PROPERTIES)
+                return ply_fail(name, err, "more than 64 properties in an element");
+            ply_property *p = &e->property[e->property_count++];
+            if (!line_word(&c, &w, &len))
+                return ply_fail(name, err, "a property without a type");
+            if (word_is(w, len, "list")) {
+                if (e->first_list < 0)
+                    e->first_list = e->property_count - 1;
+                if (!line_word(&c, &w, &len) || !(p->count_size = ply_type_size(w, len)) ||
+                    !line_word(&c, &w, &len) || !(p->size = ply_type_size(w, len)))
+                    return ply_fail(name, err, "a list property of an unknown type");
+            } else if (!(p->size = ply_type_size(w, len))) {
+                return ply_fail(name, err, "a property of an unknown type");
+            }
+        } else if (word_is(w, len, "end_header")) {
+            ended = 1;
+        } else if (!word_is(w, len, "comment") && !word_is(w, len, "obj_info")) {
+            return ply_fail(name, err, "an unknown header line");
+        }
+        next_line(&c);
+    }
+    if (!ended)
+        return ply_fail(name, err, "no end_header line");
+    if (format < 0)
+        return ply_fail(name, err, "no format line");
+
+    /* The body, element by element: each instance of an element with
+     * properties takes at least one byte (binary) or one word (ASCII), so
+     * the walk is linear in the size whatever the counts say. */
+    for (int i = 0; i < count; i++) {
+        ply_element *e = &elements[i];
+        if (e->count > 0 && e->property_count == 0)
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "mesh file '%s' declares %llu %s elements with no properties", name, e->count,
+                               e->name);
+        for (unsigned long long k = 0; k < e->count; k++) {
+            for (int j = 0; j < e->property_count; j++) {
+                const ply_property *p = &e->property[j];
+                unsigned long long items = 1;
+                if (format == 0) {
+                    if (!any_word(&c, &w, &len))
+                        return ply_short(name, e, k, err);
+                    if (p->count_size) {
+                        if (!word_count(w, len, &items))
+                            return glint__fail(err, GLINT_ERR_INVALID,
+                                               "mesh file '%s': %s element %llu has a list count that is not a "
+                                               "count",
+                                               name, e->name, k);
+                        for (unsigned long long m = 0; m < items; m++)
+                            if (!any_word(&c, &w, &len))
+                                return ply_short(name, e, k, err);
+                    }
+                } else {
+                    if (p->count_size) {
+                        if ((size_t)(c.end - c.at) < (size_t)p->count_size)
+                            return ply_short(name, e, k, err);
+                        items = read_unsigned(c.at, p->count_size, format == 2);
+                        c.at += p->count_size;
+                    }
+                    if (items > (unsigned long long)(c.end - c.at) / (unsigned long long)p->size)
+                        return ply_short(name, e, k, err);
+                    c.at += items * (unsigned long long)p->size;
+                }
+                if (e->is_face && j == e->first_list)
+                    add_triangles(items, triangles);
+            }
+        }
+    }
+    return GLINT_OK;
+}
+
+/* ---- OFF ------------------------------------------------------------------------- */
+
+/* The next line that holds a word and is not a comment; 0 at the end. */
+static int content_line(cursor *c)
+{
+    for (;;) {
+        const unsigned char *w;
+        size_t len;
+        cursor look = *c;
+        if (look.at == look.end)
+            return 0;
+        if (line_word(&look, &w, &len) && w[0] != '#')
+            return 1;
+        next_line(c);
+    }
+}
+
+static glint_result off_short(const char *name, unsigned long long vertices, unsigned long long faces,
+                              const char *what, unsigned long long held, glint_error *err)
+{
+    return glint__fail(err, GLINT_ERR_INVALID,
+                       "mesh file '%s' declares %llu vertices and %llu faces but holds %llu %s (its counts do not "
+                       "match its content)",
+                       name, vertices, faces, held, what);
+}
+
+static glint_result scan_off(const char *name, const unsigned char *data, size_t size,
+                             unsigned long long *triangles, glint_error *err)
+{
+    cursor c = {data, data + size};
+    const unsigned char *w;
+    size_t len;
+    unsigned long long n[2] = {0, 0};
+    int got = 0;
+    /* the header word (OFF, COFF, NOFF, ...), then the counts, on its line
+     * or the next ones */
+    if (!content_line(&c) || !line_word(&c, &w, &len))
+        return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is an OFF file without counts", name);
+    if (len >= 3 && memcmp(w + len - 3, "OFF", 3) == 0) {
+        if (!line_word(&c, &w, &len)) {
+            next_line(&c);
+            if (!content_line(&c) || !line_word(&c, &w, &len))
+                return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is an OFF file without counts", name);
+        }
+    }
+    for (;;) {
+        if (!word_count(w, len, &n[got]))
+            return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s': the OFF counts are not counts", name);
+        if (++got == 2 || !line_word(&c, &w, &len))
+            break;
+    }
+    if (got < 2)
+        return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is an OFF file without a face count", name);
+    next_line(&c);
+    /* a line a vertex, a line a face: "K i1 ... iK" */
+    for (unsigned long long v = 0; v < n[0]; v++) {
+        if (!content_line(&c))
+            return off_short(name, n[0], n[1], "vertices", v, err);
+        next_line(&c);
+    }
+    for (unsigned long long f = 0; f < n[1]; f++) {
+        unsigned long long k;
+        if (!content_line(&c))
+            return off_short(name, n[0], n[1], "faces", f, err);
+        if (!line_word(&c, &w, &len) || !word_count(w, len, &k))
+            return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s': face %llu has no corner count", name, f);
+        for (unsigned long long i = 0; i < k; i++)
+            if (!line_word(&c, &w, &len))
+                return glint__fail(err, GLINT_ERR_INVALID,
+                                   "mesh file '%s': face %llu declares %llu corners but holds %llu", name, f, k, i);
+        add_triangles(k, triangles);
+        next_line(&c);
+    }
+    return GLINT_OK;
+}
+
+/* ---- STL ------------------------------------------------------------------------- */
+
+static int contains(const unsigned char *text, size_t len, const char *word)
+{
+    size_t w = strlen(word);
+    for (size_t i = 0; i + w <= len; i++)
+        if (memcmp(text + i, word, w) == 0)
+            return 1;
+    return 0;
+}
+
+/* Binary STL is 84 bytes and 50 a facet, exactly; text STL begins with
+ * "solid" and ends with "endsolid" (cut short, assimp reads it in part or,
+ * cut inside a facet, refuses it while leaking what it had read). Binary
+ * STL may also begin with "solid": it is told apart by its size. */
+static glint_result scan_stl(const char *name, const unsigned char *data, size_t size,
+                             unsigned long long *triangles, glint_error *err)
+{
+    unsigned long long facets = 0;
+    if (size >= 84) {
+        facets = read_unsigned(data + 80, 4, 0);
+        if (size == 84 + 50 * facets) {
+            *triangles = facets;
+            return GLINT_OK;
+        }
+    }
+    size_t start = 0;
+    while (start < size && start < 84 && is_space(data[start]))
+        start++;
+    if (size - start >= 5 && memcmp(data + start, "solid", 5) == 0) {
+        size_t tail = size > 4096 ? 4096 : size;
+        if (!contains(data + size - tail, tail, "endsolid"))
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "mesh file '%s' is an STL cut short (not 84 bytes and 50 a facet as binary STL,"
+                               " no 'endsolid' as text)",
+                               name);
+        return GLINT_OK;
+    }
+    if (size < 84)
+        return glint__fail(err, GLINT_ERR_INVALID,
+                           "mesh file '%s' is an STL of %zu bytes: neither text ('solid') nor binary (84 bytes and"
+                           " 50 a facet)",
+                           name, size);
+    return glint__fail(err, GLINT_ERR_INVALID,
+                       "mesh file '%s' is a binary STL that declares %llu facets (%llu bytes) but holds %zu bytes"
+                       " (its counts do not match its content)",
+                       name, facets, 84 + 50 * facets, size);
+}
+
+/* ---- which ------------------------------------------------------------------------ */
+
+static int starts_with_word(const unsigned char *data, size_t size, const char *word)
+{
+    size_t w = strlen(word);
+    return size >= w && memcmp(data, word, w) == 0 && (size == w || is_space(data[w]));
+}
+
+glint_result glint__mesh_prescan(const char *name, const unsigned char *data, size_t size,
+                                 unsigned long long *triangles, glint_error *err)
+{
+    *triangles = 0;
+    /* by content as assimp also reads by content, and by extension */
+    if (starts_with_word(data, size, "ply") || has_extension(name, "ply"))
+        return starts_with_word(data, size, "ply") ? scan_ply(name, data, size, triangles, err)
+                                                   : ply_fail(name, err, "it does not begin with 'ply'");
+    if (has_extension(name, "off") || starts_with_word(data, size, "OFF") || starts_with_word(data, size, "COFF") ||
+        starts_with_word(data, size, "NOFF"))
+        return scan_off(name, data, size, triangles, err);
+    if (has_extension(name, "stl"))
+        return scan_stl(name, data, size, triangles, err);
+    return GLINT_OK;
+}
