@@ -613,6 +613,100 @@ static struct aiFile *guard_open(struct aiFileIO *io, const char *name, const ch
 
 /* ---- import in this process ---------------------------------------------------- */
 
+/* What assimp's post-processing takes for granted and some readers do not
+ * ensure (PLY): every face's indices name vertices of its mesh, and the
+ * nodes name meshes of the scene. (aiProcess_ValidateDataStructure checks
+ * it too, but when it fails aiApplyPostProcessing frees the scene twice in
+ * assimp 5.2.) The node tree is walked without recursion, and at most
+ * GLINT_MESH_MAX_NODES nodes. */
+#define GLINT_MESH_MAX_NODES 1000000
+
+static int scene_is_sound(const struct aiScene *scene)
+{
+    if (scene->mNumMeshes > 0 && !scene->mMeshes)
+        return 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; m++) {
+        const struct aiMesh *mesh = scene->mMeshes[m];
+        if (!mesh || (mesh->mNumVertices > 0 && !mesh->mVertices) || (mesh->mNumFaces > 0 && !mesh->mFaces))
+            return 0;
+        for (unsigned f = 0; f < mesh->mNumFaces; f++) {
+            const struct aiFace *face = &mesh->mFaces[f];
+            if (face->mNumIndices == 0 || !face->mIndices)
+                return 0;
+            for (unsigned k = 0; k < face->mNumIndices; k++)
+                if (face->mIndices[k] >= mesh->mNumVertices)
+                    return 0;
+        }
+    }
+    if (!scene->mRootNode)
+        return 1;
+    /* depth first, with a stack of its own: a node tree as deep as the
+     * file likes does not overflow the C stack */
+    typedef struct frame {
+        const struct aiNode *node;
+        unsigned next;
+    } frame;
+    size_t depth = 1, capacity = 64, visited = 1;
+    frame *stack = malloc(capacity * sizeof *stack);
+    if (!stack)
+        return 0;
+    stack[0].node = scene->mRootNode;
+    stack[0].next = 0;
+    int sound = 1;
+    while (depth > 0 && sound) {
+        frame *top = &stack[depth - 1];
+        const struct aiNode *node = top->node;
+        if (top->next == 0) { /* first visit */
+            if ((node->mNumMeshes > 0 && !node->mMeshes) || (node->mNumChildren > 0 && !node->mChildren)) {
+                sound = 0;
+                break;
+            }
+            for (unsigned i = 0; i < node->mNumMeshes; i++)
+                if (node->mMeshes[i] >= scene->mNumMeshes)
+                    sound = 0;
+        }
+        if (top->next == node->mNumChildren) {
+            depth--;
+            continue;
+        }
+        const struct aiNode *child = node->mChildren[top->next++];
+        if (!child || ++visited > GLINT_MESH_MAX_NODES) {
+            sound = 0;
+            break;
+        }
+        if (depth == capacity) {
+            frame *grown = realloc(stack, 2 * capacity * sizeof *stack);
+            if (!grown) {
+                sound = 0;
+                break;
+            }
+            stack = grown;
+            capacity *= 2;
+        }
+        stack[depth].node = child;
+        stack[depth].next = 0;
+        depth++;
+    }
+    free(stack);
+    return sound;
+}
+
+static void mark_primitive_types(const struct aiScene *scene)
+{
+    for (unsigned m = 0; m < scene->mNumMeshes; m++) {
+        struct aiMesh *mesh = scene->mMeshes[m];
+        unsigned types = 0;
+        for (unsigned f = 0; f < mesh->mNumFaces; f++) {
+            unsigned n = mesh->mFaces[f].mNumIndices;
+            types |= n <= 1 ? aiPrimitiveType_POINT
+                   : n == 2 ? aiPrimitiveType_LINE
+                   : n == 3 ? aiPrimitiveType_TRIANGLE
+                            : aiPrimitiveType_POLYGON;
+        }
+        mesh->mPrimitiveTypes = types;
+    }
+}
+
 glint_result glint__mesh_import(const char *name, const unsigned char *data, size_t size, size_t max_triangles,
                                 int prescan, void (*on_side_file)(size_t bytes), glint_mesh *out, glint_error *err)
 {
@@ -656,7 +750,28 @@ glint_result glint__mesh_import(const char *name, const unsigned char *data, siz
     if (is_stl(name))
         flags |= aiProcess_DropNormals;
     struct aiFileIO io = {guard_open, guard_close, (aiUserData)(void *)g};
-    const struct aiScene *scene = aiImportFileEx(name, flags, &io);
+    /* Read first, processed after: some readers (PLY, OFF) mark a mesh as
+     * holding polygons when no face has more than three corners, and the
+     * triangulation asserts on it (abort, in Debian's build); the types are
+     * set from the faces in between. */
+    const struct aiScene *scene = aiImportFileEx(name, aiProcess_ValidateDataStructure, &io);
+    if (scene && !g->refused[0] && !scene_is_sound(scene)) {
+        aiReleaseImport(scene);
+        free(g);
+        return glint__fail(err, GLINT_ERR_INVALID,
+                           "cannot import mesh file '%s': a face without corners, a corner past the vertices"
+                           " or a node past the meshes",
+                           name);
+    }
+    /* one step at a time, the types set again before each */
+    static const unsigned steps[] = {aiProcess_DropNormals, aiProcess_PreTransformVertices, aiProcess_Triangulate,
+                                     aiProcess_SortByPType};
+    for (size_t i = 0; i < sizeof steps / sizeof steps[0] && scene && !g->refused[0]; i++) {
+        if (!(flags & steps[i]))
+            continue;
+        mark_primitive_types(scene);
+        scene = aiApplyPostProcessing(scene, steps[i]); /* NULL: it released the scene */
+    }
     glint_result r;
     if (g->refused[0])
         r = glint__fail(err, GLINT_ERR_INVALID, "%s", g->refused);

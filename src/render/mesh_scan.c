@@ -359,6 +359,62 @@ static int contains(const unsigned char *text, size_t len, const char *word)
     return 0;
 }
 
+static int next_is(cursor *c, const char *word)
+{
+    const unsigned char *w;
+    size_t len;
+    return any_word(c, &w, &len) && word_is(w, len, word);
+}
+
+static int skip_words(cursor *c, int n)
+{
+    const unsigned char *w;
+    size_t len;
+    for (int i = 0; i < n; i++)
+        if (!any_word(c, &w, &len))
+            return 0;
+    return 1;
+}
+
+/* Text STL, word by word: solids of facets, each "facet normal X Y Z outer
+ * loop" and three "vertex X Y Z", then "endloop endfacet" (assimp leaks
+ * what it read of a facet it cannot finish). */
+static glint_result scan_stl_text(const char *name, const unsigned char *data, size_t size,
+                                  unsigned long long *triangles, glint_error *err)
+{
+    cursor c = {data, data + size};
+    const unsigned char *w;
+    size_t len;
+    unsigned long long facets = 0;
+    while (any_word(&c, &w, &len)) {
+        if (!word_is(w, len, "solid"))
+            return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s': text STL expects 'solid' after facet %llu",
+                               name, facets);
+        next_line(&c); /* the solid's name */
+        for (;;) {
+            if (!any_word(&c, &w, &len))
+                return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s': text STL without 'endsolid'", name);
+            if (word_is(w, len, "endsolid")) {
+                next_line(&c);
+                break;
+            }
+            int ok = word_is(w, len, "facet") && next_is(&c, "normal") && skip_words(&c, 3) && next_is(&c, "outer") &&
+                     next_is(&c, "loop");
+            for (int k = 0; ok && k < 3; k++)
+                ok = next_is(&c, "vertex") && skip_words(&c, 3);
+            ok = ok && next_is(&c, "endloop") && next_is(&c, "endfacet");
+            if (!ok)
+                return glint__fail(err, GLINT_ERR_INVALID,
+                                   "mesh file '%s': text STL facet %llu is not 'facet normal X Y Z outer loop', three"
+                                   " 'vertex X Y Z', 'endloop endfacet'",
+                                   name, facets + 1);
+            facets++;
+        }
+    }
+    *triangles = facets;
+    return GLINT_OK;
+}
+
 /* Binary STL is 84 bytes and 50 a facet, exactly; text STL begins with
  * "solid" and ends with "endsolid" (cut short, assimp reads it in part or,
  * cut inside a facet, refuses it while leaking what it had read). Binary
@@ -384,7 +440,7 @@ static glint_result scan_stl(const char *name, const unsigned char *data, size_t
                                "mesh file '%s' is an STL cut short (not 84 bytes and 50 a facet as binary STL,"
                                " no 'endsolid' as text)",
                                name);
-        return GLINT_OK;
+        return scan_stl_text(name, data, size, triangles, err);
     }
     if (size < 84)
         return glint__fail(err, GLINT_ERR_INVALID,
