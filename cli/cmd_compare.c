@@ -112,7 +112,7 @@ int cli_compare(const cli_command *cmd, glint_render_desc d, const char *name,
 {
     int status;
     glint_mesh mesh = {0};
-    if ((status = cli_load_mesh(cmd, name, &mesh)) != 0)
+    if ((status = cli_load_mesh(cmd, name, d.max_triangles, &mesh)) != 0)
         return status;
     d.mesh = &mesh;
 

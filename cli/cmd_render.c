@@ -55,7 +55,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     d.model = cli_models_single(models, "schlick-mod");
 
     glint_mesh mesh = {0};
-    status = cli_load_mesh(cmd, mesh_name ? mesh_name : "teapot", &mesh);
+    status = cli_load_mesh(cmd, mesh_name ? mesh_name : "teapot", d.max_triangles, &mesh);
     if (status)
         return status;
     d.mesh = &mesh;

@@ -26,6 +26,7 @@ static const cli_option options[] = {
      "for several); the verdict compares each with the paper's modification\n"
      "and with Schlick's function"},
     CLI_MODEL_OPTION_ROWS,
+    CLI_MAX_TRIANGLES_ROW,
     {0},
 };
 
@@ -69,6 +70,7 @@ static const struct {
 typedef struct report {
     const cli_command *cmd;
     const char *dir;
+    size_t max_triangles; /* --max-triangles; 0: the default */
     int step, steps;
     int progress; /* stderr is a terminal */
     /* the default exponents; the reference, then the approximations (the
@@ -368,7 +370,7 @@ static int write_renders(report *r)
             }
             /* the chart is wide: seven spheres in a row */
             glint_render_desc d = {.n = render_n[k], .width = s ? 600 : 400, .height = s ? 180 : 300,
-                                   .ssaa = 2};
+                                   .ssaa = 2, .max_triangles = r->max_triangles};
             if (s) { /* straight on, narrow: no perspective stretch at the ends of the row */
                 d.camera_set = 1;
                 d.azimuth_deg = 0;
@@ -748,6 +750,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+        case OPT_MAX_TRIANGLES: {
+            glint_render_desc limit = {0};
+            if (cli_parse_max_triangles(cmd, &m, &limit))
+                return CLI_EXIT_USAGE;
+            r.max_triangles = limit.max_triangles;
+            break;
+        }
         case OPT_OUTPUT:
             if (!*m.value)
                 return cli_usage_error(cmd, "%s: the folder name is empty", m.name);

@@ -10,6 +10,7 @@
 enum cli_render_option {
     OPT_N = 1, OPT_OUTPUT, OPT_SIZE, OPT_CAMERA, OPT_FOV, OPT_LIGHT, OPT_DIFFUSE,
     OPT_SPECULAR, OPT_AMBIENT, OPT_GEOMETRY, OPT_NORMALIZE, OPT_SSAA, OPT_THREADS, OPT_PFM,
+    OPT_MAX_TRIANGLES,
     OPT_FORMAT /* compare only */
 };
 
@@ -35,18 +36,29 @@ enum cli_render_option {
      "much light in all as cos^n"}, \
     {OPT_SSAA, 0, "ssaa", CLI_VALUE, "K", "K x K samples a pixel, 1 to 8 (default 1)"}, \
     {OPT_THREADS, 'j', "threads", CLI_VALUE, "T", "worker threads (default: one per core)"}, \
-    {OPT_PFM, 0, "pfm", CLI_VALUE, "FILE.pfm", "also the linear float image"}
+    {OPT_PFM, 0, "pfm", CLI_VALUE, "FILE.pfm", "also the linear float image"}, \
+    CLI_MAX_TRIANGLES_ROW
+
+/* --max-triangles, which glint report takes too. */
+#define CLI_MAX_TRIANGLES_ROW \
+    {OPT_MAX_TRIANGLES, 0, "max-triangles", CLI_VALUE, "N", \
+     "refuse a scene or mesh file of more than N triangles, 1 to 4294967295\n" \
+     "(default 50000000); a file that declares its count (PLY, OFF, STL) is\n" \
+     "refused before it is read"}
 
 /* Applies one parsed option (or the positional scene name) of the shared
  * set to d; returns 0 or the exit status after printing why. */
 int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint_render_desc *d,
                        const char **mesh_name, const char **pfm);
+/* --max-triangles N into d->max_triangles; returns 0 or 2 (printed). */
+int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_render_desc *d);
 /* 1 if s ends with suffix, in any case. */
 int cli_ends_with(const char *s, const char *suffix);
 /* A glint_render_desc progress callback driving a cli_progress (ctx). */
 void cli_render_progress(size_t done, size_t total, void *ctx);
-/* A built-in scene by name, else a mesh file; returns 0 or 1 (printed). */
-int cli_load_mesh(const cli_command *cmd, const char *name, glint_mesh *mesh);
+/* A built-in scene by name, else a mesh file, of at most max_triangles
+ * triangles (0: GLINT_MESH_MAX_TRIANGLES); returns 0 or 1 (printed). */
+int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles, glint_mesh *mesh);
 /* The mesh's group labels (the chart's "n = 50"), drawn into the image. */
 void cli_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height);
 /* The frame as an sRGB PNG with the labels (and a linear PFM when pfm is

@@ -84,6 +84,20 @@ void cli_render_progress(size_t done, size_t total, void *ctx)
     cli_progress_update(bar, done);
 }
 
+int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_render_desc *d)
+{
+    const char *s = m->value;
+    unsigned long long v = 0;
+    size_t digits = strspn(s, "0123456789");
+    if (digits > 0 && digits <= 10 && s[digits] == '\0')
+        v = strtoull(s, NULL, 10);
+    if (v < 1 || v > UINT32_MAX)
+        return cli_usage_error(cmd, "%s %s: a whole number of triangles from 1 to %u", m->name, s,
+                               (unsigned)UINT32_MAX);
+    d->max_triangles = (size_t)v;
+    return 0;
+}
+
 int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint_render_desc *d,
                        const char **mesh_name, const char **pfm)
 {
@@ -167,6 +181,7 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
             return CLI_EXIT_USAGE;
         d->threads = (unsigned)v[0];
         return 0;
+    case OPT_MAX_TRIANGLES: return cli_parse_max_triangles(cmd, m, d);
     case OPT_PFM:
         if (!cli_ends_with(m->value, ".pfm"))
             return cli_usage_error(cmd, "%s %s: the file must end in .pfm", m->name, m->value);
@@ -182,13 +197,23 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
     return cli_usage_error(cmd, "unexpected option %s", m->name);
 }
 
-int cli_load_mesh(const cli_command *cmd, const char *name, glint_mesh *mesh)
+int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles, glint_mesh *mesh)
 {
     glint_error err;
-    glint_result r = glint_scene_exists(name) ? glint_scene_build(name, mesh, &err)
-                                               : glint_mesh_load(name, mesh, &err);
-    if (r != GLINT_OK)
+    size_t max = max_triangles ? max_triangles : GLINT_MESH_MAX_TRIANGLES;
+    if (!glint_scene_exists(name)) {
+        if (glint_mesh_load_max(name, max, mesh, &err) != GLINT_OK)
+            return cli_fail(cmd, "%s", err.message);
+        return 0;
+    }
+    if (glint_scene_build(name, mesh, &err) != GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
+    if (mesh->triangle_count > max) {
+        size_t count = mesh->triangle_count;
+        glint_mesh_free(mesh);
+        return cli_fail(cmd, "scene '%s' has %zu triangles, more than the limit of %zu (--max-triangles)",
+                        name, count, max);
+    }
     return 0;
 }
 

@@ -128,8 +128,8 @@ glint_result glint__mesh_load_limited(const char *path, const glint__import_limi
 glint_result glint__mesh_import(const char *name, const unsigned char *data, size_t size, size_t max_triangles,
                                 int prescan, void (*on_side_file)(size_t bytes), glint_mesh *out, glint_error *err);
 
-/* For the formats with counts (PLY ASCII and binary, OFF, binary STL; by
- * content, and by name's extension): GLINT_ERR_INVALID, with a message
+/* For the formats with counts (PLY ASCII and binary, OFF, STL, binary
+ * glTF's lengths; by content, and by name's extension): GLINT_ERR_INVALID, with a message
  * that names the file and the count, when the counts promise more than the
  * bytes hold, or the header is not one assimp reads sanely. *triangles: the
  * triangles the faces declare (0 for the other formats). Linear in size;

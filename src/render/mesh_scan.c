@@ -1,5 +1,5 @@
-/* The pre-scan of the mesh formats that carry counts (PLY, OFF, binary
- * STL): a file whose header promises more than its bytes hold is refused
+/* The pre-scan of the mesh formats that carry counts (PLY, OFF, STL,
+ * binary glTF): a file whose header promises more than its bytes hold is refused
  * before assimp believes it and reserves memory for the promise. Each scan
  * walks the file once, in time linear in its size, and allocates nothing. */
 #include <ctype.h>
@@ -453,6 +453,47 @@ static glint_result scan_stl(const char *name, const unsigned char *data, size_t
                        name, facets, 84 + 50 * facets, size);
 }
 
+/* ---- GLB ------------------------------------------------------------------------ */
+
+static glint_result glb_short(const char *name, const char *what, unsigned long long declared, size_t held,
+                              glint_error *err)
+{
+    return glint__fail(err, GLINT_ERR_INVALID,
+                       "mesh file '%s' is a binary glTF whose %s declares %llu bytes but holds %zu (its counts do not"
+                       " match its content)",
+                       name, what, declared, held);
+}
+
+/* "glTF", a version, the total length (the file's, exactly), then chunks
+ * of a length, a type and that many bytes (version 2), or one content
+ * length (version 1). */
+static glint_result scan_glb(const char *name, const unsigned char *data, size_t size, glint_error *err)
+{
+    if (size < 12 || memcmp(data, "glTF", 4) != 0)
+        return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is not a binary glTF (no 'glTF' header)", name);
+    unsigned long long version = read_unsigned(data + 4, 4, 0), length = read_unsigned(data + 8, 4, 0);
+    if (length != size)
+        return glb_short(name, "header", length, size, err);
+    if (version == 1) {
+        if (size < 20)
+            return glb_short(name, "header", 20, size, err);
+        unsigned long long content = read_unsigned(data + 12, 4, 0);
+        if (content > size - 20)
+            return glb_short(name, "content", content, size - 20, err);
+        return GLINT_OK;
+    }
+    size_t at = 12;
+    while (at < size) {
+        if (size - at < 8)
+            return glb_short(name, "chunk header", 8, size - at, err);
+        unsigned long long chunk = read_unsigned(data + at, 4, 0);
+        if (chunk > size - at - 8)
+            return glb_short(name, "chunk", chunk, size - at - 8, err);
+        at += 8 + (size_t)chunk;
+    }
+    return GLINT_OK;
+}
+
 /* ---- which ------------------------------------------------------------------------ */
 
 static int starts_with_word(const unsigned char *data, size_t size, const char *word)
@@ -472,6 +513,8 @@ glint_result glint__mesh_prescan(const char *name, const unsigned char *data, si
     if (has_extension(name, "off") || starts_with_word(data, size, "OFF") || starts_with_word(data, size, "COFF") ||
         starts_with_word(data, size, "NOFF"))
         return scan_off(name, data, size, triangles, err);
+    if (has_extension(name, "glb") || (size >= 4 && memcmp(data, "glTF", 4) == 0))
+        return scan_glb(name, data, size, err);
     if (has_extension(name, "stl"))
         return scan_stl(name, data, size, triangles, err);
     return GLINT_OK;

@@ -142,6 +142,9 @@ typedef struct glint_render_desc {
     int normalize; /* scale the lobe by 1 / energy_ratio: the same total light as cos^n */
     int ssaa;      /* samples per side, 1 to 8; 0: 1 */
     unsigned threads; /* 0: every core */
+    /* The limit on the mesh's triangles when it is loaded (--max-triangles;
+     * the renderer does not read it); 0: GLINT_MESH_MAX_TRIANGLES. */
+    size_t max_triangles;
     /* Optional: called from the calling thread now and then with the
      * tiles done so far, last with done == total. */
     void (*progress)(size_t done, size_t total, void *ctx);
