@@ -21,6 +21,7 @@ glint_unit_test(test_mesh render)
 target_link_libraries(test_mesh PRIVATE glint_render)
 # The hostile files' bound: each would take minutes or gigabytes unguarded.
 set_tests_properties(test_mesh PROPERTIES TIMEOUT 120)
+target_compile_definitions(test_mesh PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 glint_unit_test(test_render render)
 target_link_libraries(test_render PRIVATE glint_render glint_image)
 target_compile_definitions(test_render PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,8 +1,9 @@
 /* Meshes: the import of files the test writes (the same tetrahedron as OBJ,
- * PLY and STL, file normals kept or computed, every kind of bad input), the
- * built-in scenes against their formulas and their topology, and bounds. */
-#define _POSIX_C_SOURCE 200809L
+ * PLY and STL, file normals kept or computed, every kind of bad input,
+ * hostile files and the import's limits), the built-in scenes against their formulas and their topology, and bounds. */
+#define _XOPEN_SOURCE 700 /* mkfifo, symlink, clock_gettime */
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -14,10 +15,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cmocka.h>
 
+#include "mesh_internal.h"
 #include "render.h"
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
@@ -175,7 +178,7 @@ static glint_mesh build(const char *name)
 
 typedef struct scratch {
     char dir[256];
-    char paths[32][320];
+    char paths[48][320];
     size_t count;
 } scratch;
 
@@ -197,9 +200,9 @@ static int scratch_setup(void **state)
 static int scratch_teardown(void **state)
 {
     scratch *s = *state;
-    for (size_t i = 0; i < s->count; i++) {
+    for (size_t i = s->count; i-- > 0;) { /* a folder's files before the folder */
         struct stat st;
-        if (stat(s->paths[i], &st) == 0 && S_ISDIR(st.st_mode))
+        if (lstat(s->paths[i], &st) == 0 && S_ISDIR(st.st_mode))
             rmdir(s->paths[i]);
         else
             unlink(s->paths[i]);
@@ -677,6 +680,369 @@ static void test_load_prints_nothing(void **state)
     assert_int_equal(st.st_size, 0);
 }
 
+
+/* ---- hostile files ---------------------------------------------------------------- */
+
+/* The tetrahedron in the other formats glint documents: OFF, PLY in both
+ * byte orders, glTF with its buffer in a side file and embedded, binary
+ * glTF. Each goes through the pre-scan and the IO system that serves the
+ * file from memory. */
+static size_t tet_binary(unsigned char *out, int big_endian, int ply)
+{
+    size_t n = 0;
+    for (size_t v = 0; v < 4; v++) {
+        const double c[3] = {tet_positions[v].x, tet_positions[v].y, tet_positions[v].z};
+        for (int k = 0; k < 3; k++) {
+            unsigned char le[4];
+            put_f32(le, c[k]);
+            for (int i = 0; i < 4; i++)
+                out[n + (size_t)i] = big_endian ? le[3 - i] : le[i];
+            n += 4;
+        }
+    }
+    for (size_t f = 0; f < 4; f++) {
+        if (ply)
+            out[n++] = 3;
+        for (int k = 0; k < 3; k++) {
+            if (ply) { /* int */
+                unsigned char le[4];
+                put_u32(le, tet_faces[f][k]);
+                for (int i = 0; i < 4; i++)
+                    out[n + (size_t)i] = big_endian ? le[3 - i] : le[i];
+                n += 4;
+            } else { /* glTF: unsigned short */
+                out[n++] = (unsigned char)tet_faces[f][k];
+                out[n++] = 0;
+            }
+        }
+    }
+    return n;
+}
+
+static const char *write_tet_binary_ply(scratch *s, const char *name, int big_endian)
+{
+    unsigned char bytes[1024];
+    int len = snprintf((char *)bytes, sizeof bytes,
+                       "ply\nformat binary_%s_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n",
+                       big_endian ? "big" : "little");
+    size_t n = (size_t)len + tet_binary(bytes + len, big_endian, 1);
+    return write_bytes(s, name, bytes, n);
+}
+
+static const char *write_tet_off(scratch *s)
+{
+    char text[512];
+    int len = snprintf(text, sizeof text, "OFF\n# a comment\n4 4 6\n");
+    for (size_t v = 0; v < 4; v++)
+        len += snprintf(text + len, sizeof text - (size_t)len, "%g %g %g\n", tet_positions[v].x, tet_positions[v].y,
+                        tet_positions[v].z);
+    for (size_t f = 0; f < 4; f++)
+        len += snprintf(text + len, sizeof text - (size_t)len, "3 %u %u %u\n", tet_faces[f][0], tet_faces[f][1],
+                        tet_faces[f][2]);
+    return write_text(s, "tet.off", text);
+}
+
+/* 48 bytes of positions, then 24 of indices. */
+#define TET_GLTF_BYTES 72
+
+static void gltf_json(char *out, size_t size, const char *uri)
+{
+    snprintf(out, size,
+             "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
+             "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
+             "\"buffers\":[{%s%s%s\"byteLength\":%d}],"
+             "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},"
+             "{\"buffer\":0,\"byteOffset\":48,\"byteLength\":24}],"
+             "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\","
+             "\"min\":[0,0,0],\"max\":[1,1,1]},"
+             "{\"bufferView\":1,\"componentType\":5123,\"count\":12,\"type\":\"SCALAR\"}]}",
+             uri ? "\"uri\":\"" : "", uri ? uri : "", uri ? "\"," : "", TET_GLTF_BYTES);
+}
+
+static const char *write_gltf(scratch *s, const char *name, const char *uri)
+{
+    char json[2048];
+    gltf_json(json, sizeof json, uri);
+    return write_text(s, name, json);
+}
+
+static const char *write_tet_gltf_embedded(scratch *s)
+{
+    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    unsigned char bin[TET_GLTF_BYTES];
+    assert_int_equal(tet_binary(bin, 0, 0), TET_GLTF_BYTES);
+    char uri[256] = "data:application/octet-stream;base64,";
+    size_t n = strlen(uri);
+    for (size_t i = 0; i < TET_GLTF_BYTES; i += 3) { /* 72 = 24 * 3: no padding */
+        uint32_t v = (uint32_t)bin[i] << 16 | (uint32_t)bin[i + 1] << 8 | bin[i + 2];
+        for (int k = 0; k < 4; k++)
+            uri[n++] = digits[(v >> (18 - 6 * k)) & 63];
+    }
+    uri[n] = '\0';
+    return write_gltf(s, "embedded.gltf", uri);
+}
+
+static const char *write_tet_glb(scratch *s, uint32_t json_chunk_length)
+{
+    char json[2048];
+    gltf_json(json, sizeof json, NULL);
+    size_t j = strlen(json);
+    while (j % 4)
+        json[j++] = ' ';
+    unsigned char bytes[4096];
+    size_t total = 12 + 8 + j + 8 + TET_GLTF_BYTES;
+    memcpy(bytes, "glTF", 4);
+    put_u32(bytes + 4, 2);
+    put_u32(bytes + 8, (uint32_t)total);
+    put_u32(bytes + 12, json_chunk_length ? json_chunk_length : (uint32_t)j);
+    memcpy(bytes + 16, "JSON", 4);
+    memcpy(bytes + 20, json, j);
+    put_u32(bytes + 20 + j, TET_GLTF_BYTES);
+    memcpy(bytes + 24 + j, "BIN", 4);
+    bytes[27 + j] = 0;
+    tet_binary(bytes + 28 + j, 0, 0);
+    return write_bytes(s, json_chunk_length ? "huge-chunk.glb" : "tet.glb", bytes, total);
+}
+
+static void test_import_tetrahedron_in_every_other_format(void **state)
+{
+    scratch *s = *state;
+    check_tetrahedron(write_tet_off(s));
+    check_tetrahedron(write_tet_binary_ply(s, "little.ply", 0));
+    check_tetrahedron(write_tet_binary_ply(s, "big.ply", 1));
+    check_tetrahedron(write_tet_gltf_embedded(s));
+    check_tetrahedron(write_tet_glb(s, 0));
+    unsigned char bin[TET_GLTF_BYTES];
+    tet_binary(bin, 0, 0);
+    write_bytes(s, "tet.bin", bin, sizeof bin);
+    check_tetrahedron(write_gltf(s, "external.gltf", "tet.bin"));
+}
+
+/* Small files, huge promises: each header declares far more than the file
+ * holds (the OFF's 3 billion faces took 24 GB before the kernel killed the
+ * import; the PLY's millions of vertices ran for tens of seconds; the PLY
+ * without end_header made assimp loop forever, the binary one of a header
+ * only crashed it). Each is refused before assimp sees it, with the count
+ * in the message; ctest's TIMEOUT bounds the test. */
+static void test_load_counts_the_content_does_not_hold_are_refused(void **state)
+{
+    scratch *s = *state;
+    static const char ply_head[] = "element vertex %s\nproperty float x\nproperty float y\nproperty float z\n"
+                                   "element face 1\nproperty list %s int vertex_indices\nend_header\n";
+    char text[1024];
+    static const struct {
+        const char *name, *format, *vertices, *list, *body, *count;
+    } ply[] = {
+        {"promise-ascii.ply", "ascii", "3000000", "uchar", "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "3000000"},
+        {"promise-binary.ply", "binary_little_endian", "30000000", "uchar", "\1\2\3\4\5\6\7\10", "30000000"},
+        {"header-only.ply", "binary_little_endian", "3", "uchar", "", "declares 3"},
+        {"cut-face.ply", "ascii", "3", "uchar", "0 0 0\n1 0 0\n0 1 0\n3 0 1", "declares 1 "},
+        {"huge-list.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n", "declares 1 "},
+    };
+    for (size_t i = 0; i < COUNT(ply); i++) {
+        int len = snprintf(text, sizeof text, "ply\nformat %s 1.0\n", ply[i].format);
+        len += snprintf(text + len, sizeof text - (size_t)len, ply_head, ply[i].vertices, ply[i].list);
+        snprintf(text + len, sizeof text - (size_t)len, "%s", ply[i].body);
+        check_load_fails(write_text(s, ply[i].name, text), GLINT_ERR_INVALID, ply[i].count);
+    }
+    check_load_fails(write_text(s, "no-end.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"),
+                     GLINT_ERR_INVALID, "end_header");
+    check_load_fails(write_text(s, "promise.off", "OFF\n3 3000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                     GLINT_ERR_INVALID, "3000000000 faces");
+    check_load_fails(write_text(s, "corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3000000000 0 1 2\n"),
+                     GLINT_ERR_INVALID, "3000000000 corners");
+    unsigned char stl[84 + 100] = {0};
+    put_u32(stl + 80, 100000000);
+    check_load_fails(write_bytes(s, "promise.stl", stl, sizeof stl), GLINT_ERR_INVALID, "100000000 facets");
+    check_load_fails(write_tet_glb(s, 0x5b000220u), GLINT_ERR_INVALID, "1526727200");
+}
+
+/* The limits behind the pre-scan, on files it lets through (prescan off):
+ * a loop assimp does not leave is stopped by the time limit; a binary PLY
+ * of a header only, on which assimp's post-processing crashed (SIGSEGV),
+ * is refused by the scene check in front of it; a file that needs more
+ * memory than allowed is refused. The test process never crashes or
+ * waits. */
+static double seconds_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void check_limited_fails(const char *path, const glint__import_limits *limits, const char *also)
+{
+    glint_mesh m;
+    glint_error err = {0};
+    double start = seconds_now();
+    glint_result r = glint__mesh_load_limited(path, limits, &m, &err);
+    double took = seconds_now() - start;
+    if (r != GLINT_ERR_INVALID || !strstr(err.message, path) || !strstr(err.message, also)) {
+        print_error("%s: result %s, message \"%s\", should hold %s\n", path, glint_result_name(r), err.message,
+                    also);
+        fail();
+    }
+    assert_true(mesh_is_zero(&m));
+    assert_true(took < limits->seconds_base + 10.0);
+}
+
+static void test_load_limits_hold_whatever_assimp_does(void **state)
+{
+    scratch *s = *state;
+    glint__import_limits limits;
+    glint__mesh_default_limits(&limits, GLINT_MESH_MAX_TRIANGLES);
+    limits.prescan = 0;
+    limits.seconds_base = 1.0;
+    limits.seconds_per_mib = 0.0;
+    check_limited_fails(write_text(s, "loops.ply",
+                                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"),
+                        &limits, "longer than 1 s");
+    limits.seconds_base = 30.0;
+    check_limited_fails(write_text(s, "crashes.ply",
+                                   "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                   "property float y\nproperty float z\nelement face 1\n"
+                                   "property list uchar int vertex_indices\nend_header\n"),
+                        &limits, "out of range");
+#if defined(__SANITIZE_ADDRESS__)
+    print_message("AddressSanitizer reserves terabytes of address space: the memory limit is not set, not tested\n");
+#else
+    /* 200,000 triangles over a point: assimp holds a vertex per corner,
+     * well over 16 MiB */
+    enum { FACES = 200000 };
+    static const char head[] = "v 1 1 1\nv 2 1 1\nv 1 2 1\n";
+    static const char face[] = "f 1 2 3\n";
+    size_t size = sizeof head - 1 + FACES * (sizeof face - 1);
+    char *text = malloc(size + 1);
+    assert_non_null(text);
+    memcpy(text, head, sizeof head - 1);
+    for (size_t i = 0; i < FACES; i++)
+        memcpy(text + sizeof head - 1 + i * (sizeof face - 1), face, sizeof face - 1);
+    const char *path = write_bytes(s, "needs-memory.obj", text, size);
+    free(text);
+    limits.memory_base = (size_t)16 << 20;
+    limits.memory_per_byte = 0;
+    glint_mesh m;
+    glint_error err = {0};
+    assert_int_equal(glint__mesh_load_limited(path, &limits, &m, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, path));
+    assert_true(strstr(err.message, "MiB") != NULL);
+    glint__mesh_default_limits(&limits, GLINT_MESH_MAX_TRIANGLES); /* the default lets it through */
+    assert_int_equal(glint__mesh_load_limited(path, &limits, &m, &err), GLINT_OK);
+    assert_int_equal(m.triangle_count, FACES);
+    assert_int_equal(m.vertex_count, 3);
+    glint_mesh_free(&m);
+#endif
+}
+
+static void test_load_max_triangles(void **state)
+{
+    scratch *s = *state;
+    glint_mesh m;
+    glint_error err = {0};
+    /* declared by the PLY (refused before the import), counted for the OBJ */
+    const char *paths[] = {write_tet_ply(s), write_tet_obj(s)};
+    for (size_t i = 0; i < COUNT(paths); i++) {
+        assert_int_equal(glint_mesh_load_max(paths[i], 3, &m, &err), GLINT_ERR_INVALID);
+        assert_non_null(strstr(err.message, paths[i]));
+        assert_non_null(strstr(err.message, "4 triangles"));
+        assert_non_null(strstr(err.message, "limit of 3"));
+        assert_true(mesh_is_zero(&m));
+        assert_int_equal(glint_mesh_load_max(paths[i], 4, &m, &err), GLINT_OK);
+        assert_int_equal(m.triangle_count, 4);
+        glint_mesh_free(&m);
+    }
+    /* a polygon counts the triangles it becomes: a quad is two */
+    const char *quad = write_text(s, "quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+    assert_int_equal(glint_mesh_load_max(quad, 1, &m, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "2 triangles"));
+    assert_int_equal(glint_mesh_load_max(quad, 2, &m, &err), GLINT_OK);
+    assert_int_equal(m.triangle_count, 2);
+    glint_mesh_free(&m);
+}
+
+/* Only regular files, and side files only inside the mesh's folder: a FIFO
+ * as the mesh or as a buffer (which blocked forever: ctest's TIMEOUT bounds
+ * the test), a buffer URI that climbs out, an absolute one, a link that
+ * leads out, an OBJ material in the parent folder. Each is refused, the
+ * message naming the URI; the same files inside the folder load. */
+static void test_load_only_regular_files_inside_the_folder(void **state)
+{
+    scratch *s = *state;
+    const char *fifo = scratch_path(s, "fifo.obj");
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    check_load_fails(fifo, GLINT_ERR_IO, "not a regular file");
+
+    const char *outside = write_text(s, "outside.mtl", "newmtl red\nKd 1 0 0\n");
+    const char *sub = scratch_path(s, "sub");
+    assert_int_equal(mkdir(sub, 0700), 0);
+    assert_int_equal(mkfifo(scratch_path(s, "sub/fifo.bin"), 0600), 0);
+    assert_int_equal(symlink(outside, scratch_path(s, "sub/link.bin")), 0);
+    static const struct {
+        const char *name, *uri;
+    } refused[] = {
+        {"sub/escape.gltf", "../../../../../../etc/passwd"},
+        {"sub/absolute.gltf", "/etc/passwd"},
+        {"sub/fifo.gltf", "fifo.bin"},
+        {"sub/link.gltf", "link.bin"},
+    };
+    for (size_t i = 0; i < COUNT(refused); i++)
+        check_load_fails(write_gltf(s, refused[i].name, refused[i].uri), GLINT_ERR_INVALID, refused[i].uri);
+    char obj[256];
+    snprintf(obj, sizeof obj, "mtllib ../outside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+    check_load_fails(write_text(s, "sub/material.obj", obj), GLINT_ERR_INVALID, "../outside.mtl");
+
+    /* inside: a material beside the OBJ, a buffer beside the glTF */
+    write_text(s, "sub/inside.mtl", "newmtl red\nKd 1 0 0\n");
+    glint_mesh m;
+    glint_error err = {0};
+    const char *good = write_text(s, "sub/inside.obj", "mtllib inside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+    assert_int_equal(glint_mesh_load(good, &m, &err), GLINT_OK);
+    assert_int_equal(m.triangle_count, 1);
+    glint_mesh_free(&m);
+}
+
+/* Every input the fuzz targets found a bug with (tests/fuzz/regress_mesh/,
+ * one folder a format): it loads, or is refused with a message that names
+ * it; never the importer failing on a signal (the fix would be gone: the
+ * child process turns a crash into that message). */
+static void test_load_fuzz_regressions(void **state)
+{
+    (void)state;
+    static const char *formats[] = {"obj", "ply", "stl", "off", "gltf", "glb"};
+    size_t seen = 0;
+    for (size_t f = 0; f < COUNT(formats); f++) {
+        char dir[512];
+        snprintf(dir, sizeof dir, "%s/fuzz/regress_mesh/%s", GLINT_TEST_SOURCE_DIR, formats[f]);
+        DIR *d = opendir(dir);
+        if (!d)
+            continue;
+        for (struct dirent *e; (e = readdir(d));) {
+            if (e->d_name[0] == '.')
+                continue;
+            char path[1024];
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            glint_mesh m;
+            glint_error err = {0};
+            glint_result r = glint_mesh_load(path, &m, &err);
+            if (r == GLINT_OK) {
+                check_indices_in_range(&m);
+                check_unit_normals(&m, 1e-9);
+                glint_mesh_free(&m);
+            } else if (!strstr(err.message, path) || strstr(err.message, "signal")) {
+                print_error("%s: %s\n", path, err.message);
+                fail();
+            }
+            seen++;
+        }
+        closedir(d);
+    }
+    assert_true(seen >= 6);
+}
+
 /* ---- the scenes -------------------------------------------------------------------------------- */
 
 static void test_sphere_vertices_on_the_unit_sphere_normals_equal_positions(void **state)
@@ -1123,6 +1489,13 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_load_nan_coordinate_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test_setup_teardown(test_load_infinite_coordinate_is_invalid, scratch_setup, scratch_teardown),
         cmocka_unit_test(test_load_null_arguments_are_invalid),
+        cmocka_unit_test_setup_teardown(test_import_tetrahedron_in_every_other_format, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_load_counts_the_content_does_not_hold_are_refused, scratch_setup,
+                                        scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_load_limits_hold_whatever_assimp_does, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_load_max_triangles, scratch_setup, scratch_teardown),
+        cmocka_unit_test_setup_teardown(test_load_only_regular_files_inside_the_folder, scratch_setup, scratch_teardown),
+        cmocka_unit_test(test_load_fuzz_regressions),
         cmocka_unit_test_setup_teardown(test_load_prints_nothing, scratch_setup, scratch_teardown),
         cmocka_unit_test(test_sphere_vertices_on_the_unit_sphere_normals_equal_positions),
         cmocka_unit_test(test_sphere_is_closed_and_faces_outward),

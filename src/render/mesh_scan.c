@@ -98,6 +98,8 @@ enum { PLY_MAX_ELEMENTS = 64, PLY_MAX_PROPERTIES = 64 };
 typedef struct ply_property {
     int size;       /* bytes of the value (binary) */
     int count_size; /* list: bytes of its count; 0: a scalar */
+    int integer;    /* the values are whole numbers */
+    char name[32];
 } ply_property;
 
 typedef struct ply_element {
@@ -212,9 +214,18 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                 if (!line_word(&c, &w, &len) || !(p->count_size = ply_type_size(w, len)) ||
                     !line_word(&c, &w, &len) || !(p->size = ply_type_size(w, len)))
                     return ply_fail(name, err, "a list property of an unknown type");
+                p->integer = !word_is(w, len, "float") && !word_is(w, len, "float32") &&
+                             !word_is(w, len, "double") && !word_is(w, len, "float64");
             } else if (!(p->size = ply_type_size(w, len))) {
                 return ply_fail(name, err, "a property of an unknown type");
             }
+            if (!line_word(&c, &w, &len))
+                return ply_fail(name, err, "a property without a name");
+            size_t n = len < sizeof p->name - 1 ? len : sizeof p->name - 1;
+            memcpy(p->name, w, n);
+            p->name[n] = '\0';
+            if (line_word(&c, &w, &len))
+                return ply_fail(name, err, "a property line with more than a type and a name");
         } else if (word_is(w, len, "end_header")) {
             ended = 1;
         } else if (!word_is(w, len, "comment") && !word_is(w, len, "obj_info")) {
@@ -226,6 +237,27 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
         return ply_fail(name, err, "no end_header line");
     if (format < 0)
         return ply_fail(name, err, "no format line");
+    /* the layout glint documents (assimp 5.2's reader corrupts its heap
+     * on some others): vertices with scalar x, y and z, faces with a list
+     * of whole-number vertex_indices (or vertex_index) first */
+    for (int i = 0; i < count; i++) {
+        const ply_element *e = &elements[i];
+        if (strcmp(e->name, "vertex") == 0) {
+            static const char *const axes[3] = {"x", "y", "z"};
+            int xyz = 0;
+            for (int j = 0; j < e->property_count; j++)
+                for (int k = 0; k < 3; k++)
+                    if (!e->property[j].count_size && strcmp(e->property[j].name, axes[k]) == 0)
+                        xyz |= 1 << k;
+            if (xyz != 7)
+                return ply_fail(name, err, "a vertex element without scalar x, y and z");
+        } else if (e->is_face) {
+            const ply_property *p = e->first_list >= 0 ? &e->property[e->first_list] : NULL;
+            if (!p || !p->integer ||
+                (strcmp(p->name, "vertex_indices") != 0 && strcmp(p->name, "vertex_index") != 0))
+                return ply_fail(name, err, "a face element whose first list is not whole-number vertex_indices");
+        }
+    }
 
     /* The body, element by element: each instance of an element with
      * properties takes at least one byte (binary) or one word (ASCII), so
