@@ -2,14 +2,14 @@
 #   make demo   build, then show what glint does
 #   make test   build with -Werror and run every test; then the same under
 #               AddressSanitizer + UBSan; then the portable-only build; then
-#               the formula parser's fuzz target for a minute
+#               each fuzz target for 20 s, two at a time
 # Both install missing system packages first (scripts/deps.sh).
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD ?= build
 SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
 FUZZ_BUILD ?= build-fuzz
-FUZZ_SECONDS ?= 60
+FUZZ_SECONDS ?= 20
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build demo bench test test-release test-sanitize test-portable test-fuzz fuzz install clean
@@ -53,17 +53,38 @@ test-portable:
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
 	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L lobe
 
-# The formula parser's fuzz target (clang, libFuzzer, ASan + UBSan) for
-# FUZZ_SECONDS on the committed seeds (new finds go into the build's own
-# corpus); a crash, leak or sanitizer report fails.
+# The fuzz targets (clang, libFuzzer, ASan + UBSan), each for FUZZ_SECONDS
+# on its committed seeds, FUZZ_JOBS at once (new finds go into
+# build-fuzz/corpus/TARGET, a log into build-fuzz/TARGET.log); a crash,
+# hang, leak, out-of-memory or sanitizer report fails. A target's seeds are
+# tests/fuzz/corpus_NAME for fuzz_NAME unless FUZZ_SEEDS_<target> says
+# otherwise. Add a target to FUZZ_TARGETS (and to CMakeLists.txt's
+# GLINT_FUZZ section) to run it here.
+FUZZ_TARGETS = fuzz_formula \
+               fuzz_mesh_obj fuzz_mesh_ply fuzz_mesh_stl fuzz_mesh_off fuzz_mesh_gltf fuzz_mesh_glb
+FUZZ_SEEDS_fuzz_formula = tests/fuzz/corpus
+FUZZ_JOBS ?= 2
+# assimp leaks what it read when a reader throws (tests/fuzz/lsan_mesh.supp)
+FUZZ_ENV_fuzz_mesh = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan_mesh.supp
+
 test-fuzz:
 	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_formula
-	mkdir -p $(FUZZ_BUILD)/corpus
-	ASAN_OPTIONS=detect_leaks=1 $(FUZZ_BUILD)/fuzz_formula -max_total_time=$(FUZZ_SECONDS) \
-	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $(FUZZ_BUILD)/corpus tests/fuzz/corpus
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
+	$(MAKE) --no-print-directory -j $(FUZZ_JOBS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
 
-# The same for as long as you like: make fuzz FUZZ_SECONDS=3600
+fuzz-run-%:
+	@mkdir -p $(FUZZ_BUILD)/corpus/$*
+	@echo "fuzzing $* for $(FUZZ_SECONDS) s"
+	@ASAN_OPTIONS=detect_leaks=1 $(if $(filter fuzz_mesh_%,$*),$(FUZZ_ENV_fuzz_mesh)) \
+	  $(FUZZ_BUILD)/$* -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/$*- $(FUZZ_BUILD)/corpus/$* \
+	  $(or $(FUZZ_SEEDS_$*),tests/fuzz/corpus_$(patsubst fuzz_%,%,$*)) > $(FUZZ_BUILD)/$*.log 2>&1 \
+	  || { tail -n 40 $(FUZZ_BUILD)/$*.log; echo "$*: failed (log: $(FUZZ_BUILD)/$*.log)"; exit 1; }
+	@echo "$*: $$(grep -h number_of_executed_units $(FUZZ_BUILD)/$*.log | sed 's/.*: *//') runs, no finding"
+
+# The same for as long as you like, e.g. an hour each, or one target:
+#   make fuzz FUZZ_SECONDS=3600
+#   make fuzz FUZZ_SECONDS=600 FUZZ_TARGETS=fuzz_mesh_ply
 fuzz: deps test-fuzz
 
 install: build
