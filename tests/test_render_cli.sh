@@ -89,6 +89,37 @@ expect_error 2 "unknown geometry" render sphere --geometry cook -o x.png
 expect_error 1 "cannot write '$work/no/such/x.png'" render sphere --size 16x16 -o "$work/no/such/x.png"
 expect_error 2 "unexpected argument" render sphere torus -o x.png
 
+# ---- hostile mesh files ------------------------------------------------------------
+# Counts the content does not hold (the OFF's 3 billion faces took 24 GB
+# before the kernel killed glint), a FIFO (which blocked forever: ctest's
+# TIMEOUT bounds it), side files outside the mesh's folder, --max-triangles:
+# each refused with the file, the count or the URI, exit 1, no image.
+printf 'OFF\n3 3000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$tmp/promise.off"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 30000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0123456789ab' >"$tmp/promise.ply"
+mkfifo "$tmp/fifo.obj"
+mkdir "$tmp/asset"
+printf 'newmtl red\nKd 1 0 0\n' >"$tmp/outside.mtl"
+printf 'mtllib ../outside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n' >"$tmp/asset/escape.obj"
+printf '{"asset":{"version":"2.0"},"buffers":[{"uri":"../../../../../../etc/passwd","byteLength":12}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"bufferViews":[{"buffer":0,"byteLength":12}],"accessors":[{"bufferView":0,"componentType":5126,"count":1,"type":"VEC3"}]}' >"$tmp/asset/escape.gltf"
+expect_error 1 "promise.off' declares 3 vertices and 3000000000 faces" render "$tmp/promise.off" -o x.png
+expect_error 1 "promise.ply' declares 30000000 vertex" render "$tmp/promise.ply" -o x.png
+expect_error 1 "fifo.obj': not a regular file" render "$tmp/fifo.obj" -o x.png
+expect_error 1 "names '../outside.mtl', outside its folder" render "$tmp/asset/escape.obj" -o x.png
+expect_error 1 "names '../../../../../../etc/passwd', outside its folder" compare "$tmp/asset/escape.gltf" -o x.png
+# --max-triangles: the tetrahedron's 4 triangles against limits of 3 and 4
+expect_error 1 "tet.ply' has 4 triangles, more than the limit of 3" render "$tmp/tet.ply" --max-triangles 3 -o x.png
+expect_error 1 "tet.obj' has 4 triangles, more than the limit of 3" compare "$tmp/tet.obj" --max-triangles 3 -o x.png
+expect_error 1 "scene 'sphere' has [0-9]+ triangles, more than the limit of 10 " render sphere --max-triangles 10 -o x.png
+for bad in 0 -1 1.5 x 4294967296 99999999999; do
+    expect_error 2 "--max-triangles $bad: a whole number of triangles from 1 to 4294967295" render sphere --max-triangles "$bad" -o x.png
+done
+run render "$tmp/tet.ply" --max-triangles 4 --size 16x16 -o four.png
+[ "$rc" -eq 0 ] && [ -s four.png ] || fail "render --max-triangles 4 of 4 triangles: exit $rc: $err"
+rm -f ./*
+for cmd in render compare report; do
+    "$glint" "$cmd" --help | grep -q -- "--max-triangles N" || fail "glint $cmd --help does not document --max-triangles"
+done
+
 # ---- compare --------------------------------------------------------------------
 run compare sphere --size 81x61 -n 50 -m schlick -m schlick2 -o sheet.png --format csv
 [ "$rc" -eq 0 ] || fail "compare: exit $rc: $err"
