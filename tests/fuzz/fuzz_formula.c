@@ -3,7 +3,7 @@
  * must name a place inside the text, and a model that parses must keep the
  * promises of its forms: the f32 batch form at every SIMD level gives the
  * scalar f32 form's bits, the f64 batch form the f64 form's, and its
- * shaders are emitted. Run (README, "Fuzzing the formula parser"):
+ * shaders are emitted. Run (README, "Fuzzing"):
  *   make fuzz        or   build-fuzz/fuzz_formula -max_total_time=60 CORPUS */
 #include <math.h>
 #include <stdint.h>
