@@ -95,7 +95,7 @@ expect_error 2 "unexpected argument" render sphere torus -o x.png
 # TIMEOUT bounds it), side files outside the mesh's folder, --max-triangles:
 # each refused with the file, the count or the URI, exit 1, no image.
 printf 'OFF\n3 3000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$tmp/promise.off"
-printf 'ply\nformat binary_little_endian 1.0\nelement vertex 30000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0123456789ab' >"$tmp/promise.ply"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 30000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0123456789ab' >"$tmp/promise.ply"
 mkfifo "$tmp/fifo.obj"
 mkdir "$tmp/asset"
 printf 'newmtl red\nKd 1 0 0\n' >"$tmp/outside.mtl"

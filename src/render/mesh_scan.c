@@ -168,6 +168,16 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
     size_t len;
     int format = -1; /* 0 ascii, 1 binary little-endian, 2 big-endian */
     int count = 0, ended = 0;
+    /* the header: printable text in lines (a vertical tab in "end_header"
+     * made assimp loop forever) */
+    for (const unsigned char *p = data; p < c.end; p++) {
+        if (*p == '\n' && p - data >= 10 && memcmp(p - 10, "end_header", 10) == 0)
+            break;
+        if (*p == '\n' && p - data >= 11 && memcmp(p - 11, "end_header\r", 11) == 0)
+            break;
+        if (!((*p >= 0x20 && *p < 0x7f) || *p == '\t' || *p == '\r' || *p == '\n'))
+            return ply_fail(name, err, "a header that is not plain text");
+    }
     next_line(&c); /* "ply" */
     while (c.at < c.end && !ended) {
         if (!line_word(&c, &w, &len)) {
@@ -177,6 +187,12 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
         if (word_is(w, len, "format")) {
             if (!line_word(&c, &w, &len))
                 return ply_fail(name, err, "a format line without a format");
+            const unsigned char *version;
+            size_t version_len;
+            cursor rest = c;
+            if (!line_word(&rest, &version, &version_len) || !word_is(version, version_len, "1.0") ||
+                line_word(&rest, &version, &version_len))
+                return ply_fail(name, err, "a format line that is not 'format FORMAT 1.0'");
             if (word_is(w, len, "ascii"))
                 format = 0;
             else if (word_is(w, len, "binary_little_endian"))
@@ -227,6 +243,8 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
             if (line_word(&c, &w, &len))
                 return ply_fail(name, err, "a property line with more than a type and a name");
         } else if (word_is(w, len, "end_header")) {
+            if (line_word(&c, &w, &len))
+                return ply_fail(name, err, "more on the end_header line");
             ended = 1;
         } else if (!word_is(w, len, "comment") && !word_is(w, len, "obj_info")) {
             return ply_fail(name, err, "an unknown header line");
@@ -240,8 +258,11 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
     /* the layout glint documents (assimp 5.2's reader corrupts its heap
      * on some others): vertices with scalar x, y and z, faces with a list
      * of whole-number vertex_indices (or vertex_index) first */
+    int has_vertex = 0, has_face = 0;
     for (int i = 0; i < count; i++) {
         const ply_element *e = &elements[i];
+        has_vertex |= strcmp(e->name, "vertex") == 0;
+        has_face |= e->is_face;
         if (strcmp(e->name, "vertex") == 0) {
             static const char *const axes[3] = {"x", "y", "z"};
             int xyz = 0;
@@ -258,6 +279,8 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                 return ply_fail(name, err, "a face element whose first list is not whole-number vertex_indices");
         }
     }
+    if (!has_vertex || !has_face)
+        return ply_fail(name, err, "no vertex or no face element");
 
     /* The body, element by element: each instance of an element with
      * properties takes at least one byte (binary) or one word (ASCII), so
