@@ -568,6 +568,16 @@ glint_result glint__mesh_prescan(const char *name, const unsigned char *data, si
     if (has_extension(name, "off") || starts_with_word(data, size, "OFF") || starts_with_word(data, size, "COFF") ||
         starts_with_word(data, size, "NOFF"))
         return scan_off(name, data, size, triangles, err);
+    if (has_extension(name, "gltf")) {
+        /* JSON, so that assimp does not try its other readers on it when
+         * its glTF reader declines (one of them reads past its buffer) */
+        size_t i = size >= 3 && memcmp(data, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
+        while (i < size && is_space(data[i]))
+            i++;
+        if (i == size || data[i] != '{')
+            return glint__fail(err, GLINT_ERR_INVALID, "mesh file '%s' is not glTF (JSON that begins with '{')", name);
+        return GLINT_OK;
+    }
     if (has_extension(name, "glb") || (size >= 4 && memcmp(data, "glTF", 4) == 0))
         return scan_glb(name, data, size, err);
     if (has_extension(name, "stl"))
