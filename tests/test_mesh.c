@@ -837,8 +837,10 @@ static void test_load_counts_the_content_does_not_hold_are_refused(void **state)
         {"promise-ascii.ply", "ascii", "3000000", "uchar", "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "3000000"},
         {"promise-binary.ply", "binary_little_endian", "30000000", "uchar", "\1\2\3\4\5\6\7\10", "30000000"},
         {"header-only.ply", "binary_little_endian", "3", "uchar", "", "declares 3"},
-        {"cut-face.ply", "ascii", "3", "uchar", "0 0 0\n1 0 0\n0 1 0\n3 0 1", "declares 1 "},
-        {"huge-list.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n", "declares 1 "},
+        {"cut-face.ply", "ascii", "3", "uchar", "0 0 0\n1 0 0\n0 1 0\n3 0 1", "line 1 of the face elements"},
+        {"huge-list.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n", "line 1 of the face"},
+        /* a list count assimp reads on its own line (an element a line) */
+        {"lines.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0 1\n22222222222 1 2\n", "line 1 of the face"},
     };
     for (size_t i = 0; i < COUNT(ply); i++) {
         int len = snprintf(text, sizeof text, "ply\nformat %s 1.0\n", ply[i].format);

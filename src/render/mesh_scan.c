@@ -146,6 +146,14 @@ static glint_result ply_short(const char *name, const ply_element *e, unsigned l
                        name, e->count, e->name, held);
 }
 
+static glint_result ply_short_line(const char *name, const ply_element *e, unsigned long long k, glint_error *err)
+{
+    return glint__fail(err, GLINT_ERR_INVALID,
+                       "mesh file '%s': line %llu of the %s elements holds fewer values than its properties (an element"
+                       " a line)",
+                       name, k + 1, e->name);
+}
+
 static glint_result scan_ply_with(const char *name, const unsigned char *data, size_t size, ply_element *elements,
                                   unsigned long long *triangles, glint_error *err);
 
@@ -283,7 +291,7 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
         return ply_fail(name, err, "no vertex or no face element");
 
     /* The body, element by element: each instance of an element with
-     * properties takes at least one byte (binary) or one word (ASCII), so
+     * properties takes at least one byte (binary) or one line (ASCII), so
      * the walk is linear in the size whatever the counts say. */
     for (int i = 0; i < count; i++) {
         ply_element *e = &elements[i];
@@ -292,12 +300,18 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                                "mesh file '%s' declares %llu %s elements with no properties", name, e->count,
                                e->name);
         for (unsigned long long k = 0; k < e->count; k++) {
+            if (format == 0) { /* ASCII: an instance a line, as assimp reads it */
+                while (c.at < c.end && (*c.at == '\n' || is_space(*c.at)))
+                    c.at++;
+                if (c.at == c.end)
+                    return ply_short(name, e, k, err);
+            }
             for (int j = 0; j < e->property_count; j++) {
                 const ply_property *p = &e->property[j];
                 unsigned long long items = 1;
                 if (format == 0) {
-                    if (!any_word(&c, &w, &len))
-                        return ply_short(name, e, k, err);
+                    if (!line_word(&c, &w, &len))
+                        return ply_short_line(name, e, k, err);
                     if (p->count_size) {
                         if (!word_count(w, len, &items))
                             return glint__fail(err, GLINT_ERR_INVALID,
@@ -305,8 +319,8 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                                                "count",
                                                name, e->name, k);
                         for (unsigned long long m = 0; m < items; m++)
-                            if (!any_word(&c, &w, &len))
-                                return ply_short(name, e, k, err);
+                            if (!line_word(&c, &w, &len))
+                                return ply_short_line(name, e, k, err);
                     }
                 } else {
                     if (p->count_size) {
@@ -322,6 +336,8 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                 if (e->is_face && j == e->first_list)
                     add_triangles(items, triangles);
             }
+            if (format == 0)
+                next_line(&c);
         }
     }
     return GLINT_OK;
