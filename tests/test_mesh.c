@@ -848,6 +848,12 @@ static void test_load_counts_the_content_does_not_hold_are_refused(void **state)
         snprintf(text + len, sizeof text - (size_t)len, "%s", ply[i].body);
         check_load_fails(write_text(s, ply[i].name, text), GLINT_ERR_INVALID, ply[i].count);
     }
+    check_load_fails(write_text(s, "two-vertex-elements.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                "property float z\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                "end_header\n0 0 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                     GLINT_ERR_INVALID, "two elements of one name");
     check_load_fails(write_text(s, "no-end.ply",
                                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"),

@@ -221,6 +221,9 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
             e->name[n] = '\0';
             e->is_face = word_is(w, len, "face");
             e->first_list = -1;
+            for (int i = 0; i + 1 < count; i++)
+                if (strcmp(elements[i].name, e->name) == 0) /* assimp writes the second into the first's room */
+                    return ply_fail(name, err, "two elements of one name");
             if (!line_word(&c, &w, &len) || !word_count(w, len, &e->count))
                 return ply_fail(name, err, "an element without a count");
         } else if (word_is(w, len, "property")) {
