@@ -269,6 +269,12 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
     /* the layout glint documents (assimp 5.2's reader corrupts its heap
      * on some others): vertices with scalar x, y and z, faces with a list
      * of whole-number vertex_indices (or vertex_index) first */
+    /* an ASCII body is plain text whose lines end in "\n" or "\r\n" (assimp
+     * breaks lines at a lone "\r" too, and then read a run of digits after
+     * one as a list count of 15 GB) */
+    for (const unsigned char *p = c.at; format == 0 && p < c.end; p++)
+        if (!((*p >= 0x20 && *p < 0x7f) || *p == '\t' || *p == '\n' || (*p == '\r' && p + 1 < c.end && p[1] == '\n')))
+            return ply_fail(name, err, "an ASCII body that is not plain text in lines");
     int has_vertex = 0, has_face = 0;
     for (int i = 0; i < count; i++) {
         const ply_element *e = &elements[i];
