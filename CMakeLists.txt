@@ -24,7 +24,7 @@ option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GLINT_TESTS "Build the tests (of the library alone when GLINT_TOOLS is OFF)" ${GLINT_TOP_LEVEL})
 option(GLINT_INSTALL "Install rules for the library, its headers, CMake package and pkg-config file" ON)
 option(GLINT_MAN "With the tools: the man page glint.1, generated from glint's own help by help2man" ON)
-option(GLINT_FUZZ "Build the libFuzzer targets: formulas, options, scene values (clang; with ASan and UBSan)" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets: formulas, options, scene values, the mesh import (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
@@ -173,6 +173,7 @@ target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 set(GLINT_RENDER_SOURCES
   src/render/mesh.c
+  src/render/mesh_scan.c
   src/render/scenes.c
   src/render/raster.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
@@ -337,6 +338,14 @@ if(GLINT_FUZZ)
     target_compile_definitions(${target} PRIVATE _POSIX_C_SOURCE=200809L)
     target_link_libraries(${target} PRIVATE ${GLINT_CLI_FUZZ_LIBS})
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  # The mesh import, one target per documented format: the extension is
+  # assimp's hint (guessing the format makes it about ten times slower).
+  foreach(format obj ply stl off gltf glb)
+    add_executable(fuzz_mesh_${format} tests/fuzz/fuzz_mesh.c)
+    target_compile_definitions(fuzz_mesh_${format} PRIVATE GLINT_FUZZ_FORMAT="${format}")
+    target_link_libraries(fuzz_mesh_${format} PRIVATE glint_render)
+    target_link_options(fuzz_mesh_${format} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
 

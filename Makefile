@@ -5,8 +5,7 @@
 #   make test    build with -Werror and run every test; the library alone
 #                (GLINT_TOOLS=OFF, no tool package to be found); then the same
 #                under AddressSanitizer + UBSan; then the portable-only build;
-#                then the fuzz targets (the formula parser for a minute, the
-#                option and scene value parsers for 25 s each)
+#                then each fuzz target for 20 s, two at a time
 # demo and test install missing system packages first (scripts/deps.sh);
 # make, make build and make check never do.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -15,8 +14,7 @@ SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
 ALONE_BUILD ?= build-alone
 FUZZ_BUILD ?= build-fuzz
-FUZZ_SECONDS ?= 60
-FUZZ_CLI_SECONDS ?= 25
+FUZZ_SECONDS ?= 20
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build demo bench check test test-release test-alone test-sanitize test-portable test-fuzz fuzz install clean
@@ -84,25 +82,39 @@ test-portable:
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
 	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L lobe
 
-# The fuzz targets (clang, libFuzzer, ASan + UBSan) on the committed seeds
-# (new finds go into the build's own corpus): the formula parser for
-# FUZZ_SECONDS, the option parser and the scene value parsers for
-# FUZZ_CLI_SECONDS each; a crash, leak or sanitizer report fails.
+# The fuzz targets (clang, libFuzzer, ASan + UBSan), each for FUZZ_SECONDS
+# on its committed seeds, FUZZ_JOBS at once (new finds go into
+# build-fuzz/corpus/TARGET, a log into build-fuzz/TARGET.log); a crash,
+# hang, leak, out-of-memory or sanitizer report fails. A target's seeds are
+# tests/fuzz/corpus_NAME for fuzz_NAME unless FUZZ_SEEDS_<target> says
+# otherwise. Add a target to FUZZ_TARGETS (and to CMakeLists.txt's
+# GLINT_FUZZ section) to run it here.
+FUZZ_TARGETS = fuzz_formula fuzz_options fuzz_values \
+               fuzz_mesh_obj fuzz_mesh_ply fuzz_mesh_stl fuzz_mesh_off fuzz_mesh_gltf fuzz_mesh_glb
+FUZZ_SEEDS_fuzz_formula = tests/fuzz/corpus
+FUZZ_JOBS ?= 2
+# assimp leaks what it read when a reader throws (tests/fuzz/lsan_mesh.supp)
+FUZZ_ENV_fuzz_mesh = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan_mesh.supp
+
 test-fuzz:
 	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_formula fuzz_options fuzz_values
-	mkdir -p $(FUZZ_BUILD)/corpus
-	ASAN_OPTIONS=detect_leaks=1 $(FUZZ_BUILD)/fuzz_formula -max_total_time=$(FUZZ_SECONDS) \
-	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $(FUZZ_BUILD)/corpus tests/fuzz/corpus
-	# the option parser and the scene value parsers: FUZZ_CLI_SECONDS each
-	for t in options values; do mkdir -p $(FUZZ_BUILD)/corpus_$$t && \
-	  ASAN_OPTIONS=detect_leaks=1 $(FUZZ_BUILD)/fuzz_$$t -max_total_time=$(FUZZ_CLI_SECONDS) \
-	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $(FUZZ_BUILD)/corpus_$$t \
-	  tests/fuzz/corpus_$$t || exit 1; done
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
+	$(MAKE) --no-print-directory -j $(FUZZ_JOBS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
 
-# The same for as long as you like: make fuzz FUZZ_SECONDS=3600 FUZZ_CLI_SECONDS=3600
-fuzz: deps
-	$(MAKE) test-fuzz
+fuzz-run-%:
+	@mkdir -p $(FUZZ_BUILD)/corpus/$*
+	@echo "fuzzing $* for $(FUZZ_SECONDS) s"
+	@ASAN_OPTIONS=detect_leaks=1 $(if $(filter fuzz_mesh_%,$*),$(FUZZ_ENV_fuzz_mesh)) \
+	  $(FUZZ_BUILD)/$* -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/$*- $(FUZZ_BUILD)/corpus/$* \
+	  $(or $(FUZZ_SEEDS_$*),tests/fuzz/corpus_$(patsubst fuzz_%,%,$*)) > $(FUZZ_BUILD)/$*.log 2>&1 \
+	  || { tail -n 40 $(FUZZ_BUILD)/$*.log; echo "$*: failed (log: $(FUZZ_BUILD)/$*.log)"; exit 1; }
+	@echo "$*: $$(grep -h number_of_executed_units $(FUZZ_BUILD)/$*.log | sed 's/.*: *//') runs, no finding"
+
+# The same for as long as you like, e.g. an hour each, or one target:
+#   make fuzz FUZZ_SECONDS=3600
+#   make fuzz FUZZ_SECONDS=600 FUZZ_TARGETS=fuzz_mesh_ply
+fuzz: deps test-fuzz
 
 install: build
 	cmake --install $(BUILD)

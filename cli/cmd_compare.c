@@ -44,7 +44,7 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
     /* and that the sheet can be written where it is asked for */
     int status = cli_check_outputs(cmd, output, NULL);
     if (!status)
-        status = cli_load_mesh(cmd, name, &mesh);
+        status = cli_load_mesh(cmd, name, d.max_triangles, &mesh);
     if (status)
         return status;
     glint_image_diff *diff = malloc(count * sizeof *diff);

@@ -46,6 +46,9 @@ target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
 # scenes against their formulas and topology, bounds.
 glint_unit_test(test_mesh render)
 target_link_libraries(test_mesh PRIVATE glint_render)
+# The hostile files' bound: each would take minutes or gigabytes unguarded.
+set_tests_properties(test_mesh PROPERTIES TIMEOUT 120)
+target_compile_definitions(test_mesh PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 glint_unit_test(test_render render)
 target_link_libraries(test_render PRIVATE glint_render glint_image)
 target_compile_definitions(test_render PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -115,7 +118,7 @@ add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)
-set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}" TIMEOUT 300)
 set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 # The comparison study (src/study): scale, sheet size, refusals, a known answer.
 glint_unit_test(test_study render)
