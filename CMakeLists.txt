@@ -53,8 +53,13 @@ if(GLINT_FUZZ)
   if(NOT GLINT_TOOLS)
     message(FATAL_ERROR "GLINT_FUZZ needs GLINT_TOOLS=ON (the fuzz target uses the shader export)")
   endif()
-  list(APPEND GLINT_COMPILE_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  list(APPEND GLINT_LINK_FLAGS -fsanitize=address,undefined)
+  # The sanitizers beside libFuzzer: ASan and UBSan by default. "undefined"
+  # alone runs the mesh targets many times faster (ASan gives every large
+  # buffer assimp allocates fresh pages; glibc's malloc reuses them), for
+  # long runs; CI keeps both.
+  set(GLINT_FUZZ_SANITIZERS "address,undefined" CACHE STRING "the -fsanitize= list of the fuzz build")
+  list(APPEND GLINT_COMPILE_FLAGS -fsanitize=fuzzer-no-link,${GLINT_FUZZ_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  list(APPEND GLINT_LINK_FLAGS -fsanitize=${GLINT_FUZZ_SANITIZERS})
 endif()
 
 set(GLINT_HAVE_X86_SIMD 0)

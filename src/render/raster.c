@@ -706,7 +706,7 @@ static glint_result camera_setup(camera *c, const glint_render_desc *d, int widt
     if (isfinite(az))
         az = fmod(az, 360.0);
     double dist = d->camera_set ? d->distance : 3.0;
-    double fov = d->fov_deg ? d->fov_deg : 40.0;
+    double fov = d->fov_deg != 0.0 ? d->fov_deg : 40.0;
     if (!isfinite(az) || !isfinite(el) || !(dist > 0.0) || !isfinite(dist))
         return glint__fail(err, GLINT_ERR_DOMAIN,
                            "camera %g,%g,%g: the angles must be finite and the distance > 0", az,
@@ -863,7 +863,7 @@ glint_result glint_render_lighting_of(const glint_render_desc *d, glint_render_l
         return r;
     shading sh;
     memset(&sh, 0, sizeof sh);
-    if ((r = shading_setup(&sh, &c, d, d->n ? d->n : 50.0, err)) != GLINT_OK)
+    if ((r = shading_setup(&sh, &c, d, d->n != 0.0 ? d->n : 50.0, err)) != GLINT_OK)
         return r;
     memset(out, 0, sizeof *out);
     for (size_t i = 0; i < sh.light_count; i++)
@@ -1148,7 +1148,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
                            mesh->vertex_count, mesh->triangle_count);
     if (d->model && !d->model->batch)
         return glint__fail(err, GLINT_ERR_INVALID, "a model without a batch form");
-    double n = d->n ? d->n : 50.0;
+    double n = d->n != 0.0 ? d->n : 50.0;
     glint_result r = glint_lobe_check_exponent_f32(n, err);
     if (r != GLINT_OK)
         return r;
