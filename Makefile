@@ -47,10 +47,12 @@ check:
 test: deps
 	$(MAKE) test-release test-alone test-sanitize test-portable test-fuzz
 
+# The sweeps' sampled twins (label sampled) are left to make check: the
+# sweeps themselves run here.
 test-release:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE sampled
 
 # The library alone: GLINT_TOOLS=OFF with pkg-config hidden, so that cairo,
 # libspng, assimp, SLEEF, OSMesa, cmocka and NLopt cannot be found. Builds
@@ -74,7 +76,7 @@ test-sanitize:
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE sampled
 
 # The build without the x86 kernels (GLINT_SIMD=OFF): the lobe tests.
 test-portable:
