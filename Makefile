@@ -1,7 +1,7 @@
 # The README's commands:
 #   make demo    build, then show what glint does
 #   make check   the quick tier: the -Werror build and every test but the
-#                exhaustive ULP sweeps (those run sampled); about 3 CPU-minutes
+#                exhaustive ULP sweeps (those run sampled); about 2 minutes
 #   make test    build with -Werror and run every test; the library alone
 #                (GLINT_TOOLS=OFF, no tool package to be found); then the same
 #                under AddressSanitizer + UBSan; then the portable-only build;
