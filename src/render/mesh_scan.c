@@ -1,6 +1,7 @@
 /* The pre-scan of the mesh formats that carry counts (PLY, OFF, STL,
  * binary glTF): a file whose header promises more than its bytes hold is refused
- * before assimp believes it and reserves memory for the promise. Each scan
+ * before assimp believes it and reserves memory for the promise; and what
+ * is known to crash assimp's readers (OBJ, glTF) is refused too. Each scan
  * walks the file once, in time linear in its size, and allocates nothing. */
 #include <ctype.h>
 #include <stdint.h>
@@ -574,6 +575,36 @@ static glint_result scan_glb(const char *name, const unsigned char *data, size_t
     return GLINT_OK;
 }
 
+/* ---- OBJ ------------------------------------------------------------------------- */
+
+/* OBJ carries no counts, but assimp's OBJ reader crashes on a material
+ * library named like a URI ("mtllib a://", a read past its buffer): a
+ * name with "://" is no file in the mesh's folder, and is refused. */
+static glint_result scan_obj(const char *name, const unsigned char *data, size_t size, glint_error *err)
+{
+    cursor c = {data, data + size};
+    while (c.at < c.end) {
+        const unsigned char *w;
+        size_t len;
+        if (line_word(&c, &w, &len) && word_is(w, len, "mtllib"))
+            while (line_word(&c, &w, &len))
+                for (size_t i = 0; i + 3 <= len; i++)
+                    if (memcmp(w + i, "://", 3) == 0) {
+                        char shown[65]; /* its first 64 bytes, each unprintable one as '?' */
+                        size_t n = len < 64 ? len : 64;
+                        for (size_t k = 0; k < n; k++)
+                            shown[k] = w[k] >= 0x20 && w[k] < 0x7f ? (char)w[k] : '?';
+                        shown[n] = '\0';
+                        return glint__fail(err, GLINT_ERR_INVALID,
+                                           "mesh file '%s' names the material library '%s', a URI: its side "
+                                           "files must be files in its own folder",
+                                           name, shown);
+                    }
+        next_line(&c);
+    }
+    return GLINT_OK;
+}
+
 /* ---- which ------------------------------------------------------------------------ */
 
 static int starts_with_word(const unsigned char *data, size_t size, const char *word)
@@ -607,5 +638,7 @@ glint_result glint__mesh_prescan(const char *name, const unsigned char *data, si
         return scan_glb(name, data, size, err);
     if (has_extension(name, "stl"))
         return scan_stl(name, data, size, triangles, err);
+    if (has_extension(name, "obj"))
+        return scan_obj(name, data, size, err);
     return GLINT_OK;
 }
