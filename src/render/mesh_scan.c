@@ -578,29 +578,51 @@ static glint_result scan_glb(const char *name, const unsigned char *data, size_t
 /* ---- OBJ ------------------------------------------------------------------------- */
 
 /* OBJ carries no counts, but assimp's OBJ reader crashes on a material
- * library named like a URI ("mtllib a://", a read past its buffer): a
- * name with "://" is no file in the mesh's folder, and is refused. */
+ * library named like a URI ("mtllib a://": a read past its buffer), also
+ * when the name hides behind bytes its parser skips. So: an OBJ is text
+ * (no control byte but whitespace), and a line where "mtllib" is followed
+ * by "://" is refused, wherever they stand on it (such a name is no file in
+ * the mesh's folder anyway). Linear in the file's size. */
+static const unsigned char *find_in(const unsigned char *from, const unsigned char *end, const char *word)
+{
+    size_t w = strlen(word);
+    for (const unsigned char *p = from; p + w <= end; p++)
+        if (*p == (unsigned char)word[0] && memcmp(p, word, w) == 0)
+            return p;
+    return NULL;
+}
+
 static glint_result scan_obj(const char *name, const unsigned char *data, size_t size, glint_error *err)
 {
-    cursor c = {data, data + size};
-    while (c.at < c.end) {
-        const unsigned char *w;
-        size_t len;
-        if (line_word(&c, &w, &len) && word_is(w, len, "mtllib"))
-            while (line_word(&c, &w, &len))
-                for (size_t i = 0; i + 3 <= len; i++)
-                    if (memcmp(w + i, "://", 3) == 0) {
-                        char shown[65]; /* its first 64 bytes, each unprintable one as '?' */
-                        size_t n = len < 64 ? len : 64;
-                        for (size_t k = 0; k < n; k++)
-                            shown[k] = w[k] >= 0x20 && w[k] < 0x7f ? (char)w[k] : '?';
-                        shown[n] = '\0';
-                        return glint__fail(err, GLINT_ERR_INVALID,
-                                           "mesh file '%s' names the material library '%s', a URI: its side "
-                                           "files must be files in its own folder",
-                                           name, shown);
-                    }
-        next_line(&c);
+    const unsigned char *end = data + size;
+    for (const unsigned char *p = data; p < end; p++)
+        if ((*p < 0x20 && !is_space(*p)) || *p == 0x7f)
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "mesh file '%s' is not OBJ text: it holds the control byte 0x%02x at offset %zu",
+                               name, *p, (size_t)(p - data));
+    for (const unsigned char *line = data; line < end;) {
+        const unsigned char *eol = memchr(line, '\n', (size_t)(end - line));
+        if (!eol)
+            eol = end;
+        const unsigned char *lib = find_in(line, eol, "mtllib");
+        const unsigned char *uri = lib ? find_in(lib + 6, eol, "://") : NULL;
+        if (uri) {
+            char shown[65]; /* what follows "mtllib", its first 64 bytes (unprintable ones as '?') */
+            const unsigned char *from = lib + 6;
+            while (from < eol && is_space(*from))
+                from++;
+            size_t n = (size_t)(eol - from) < 64 ? (size_t)(eol - from) : 64;
+            for (size_t k = 0; k < n; k++)
+                shown[k] = from[k] >= 0x20 && from[k] < 0x7f ? (char)from[k] : '?';
+            while (n > 0 && is_space((unsigned char)shown[n - 1]))
+                n--;
+            shown[n] = '\0';
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "mesh file '%s' names the material library '%s', a URI: its side files must be "
+                               "files in its own folder",
+                               name, shown);
+        }
+        line = eol + 1;
     }
     return GLINT_OK;
 }
