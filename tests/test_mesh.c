@@ -840,7 +840,15 @@ static void test_load_counts_the_content_does_not_hold_are_refused(void **state)
         {"cut-face.ply", "ascii", "3", "uchar", "0 0 0\n1 0 0\n0 1 0\n3 0 1", "line 1 of the face elements"},
         {"huge-list.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n", "line 1 of the face"},
         /* a list count assimp reads on its own line (an element a line) */
-        {"lines.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0 1\n22222222222 1 2\n", "line 1 of the face"},
+        {"lines.ply", "ascii", "3", "uint", "0 0 0\n1 0 0\n0 1 0 1\n22222222222 1 2\n",
+         "list count of 22222222222, more than its 4-byte type holds"},
+        /* a list count its type cannot hold, and a line of blanks that
+         * assimp takes for an instance (it then read a coordinate as a
+         * list count and asked for 7 GB) */
+        {"count-type.ply", "ascii", "3", "uchar", "0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
+         "list count of 300, more than its 1-byte type holds"},
+        {"blank-line.ply", "ascii", "3", "uchar", "0 0 0\n \n1 0 0\n0 1 0\n3 0 1 2\n",
+         "a line of only blanks where vertex element 1 should be"},
     };
     for (size_t i = 0; i < COUNT(ply); i++) {
         int len = snprintf(text, sizeof text, "ply\nformat %s 1.0\n", ply[i].format);

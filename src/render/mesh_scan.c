@@ -311,8 +311,25 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                                e->name);
         for (unsigned long long k = 0; k < e->count; k++) {
             if (format == 0) { /* ASCII: an instance a line, as assimp reads it */
-                while (c.at < c.end && (*c.at == '\n' || is_space(*c.at)))
-                    c.at++;
+                /* empty lines are skipped (by assimp too); a line of
+                 * nothing but blanks is not (assimp takes it for an
+                 * instance and shifts the rest: refused) */
+                for (;;) {
+                    const unsigned char *p = c.at;
+                    while (p < c.end && *p != '\n' && is_space(*p))
+                        p++;
+                    if (p < c.end && *p != '\n')
+                        break; /* a line with a word */
+                    if (p > c.at && !(p == c.at + 1 && *c.at == '\r') && p < c.end)
+                        return glint__fail(err, GLINT_ERR_INVALID,
+                                           "mesh file '%s': a line of only blanks where %s element %llu should be",
+                                           name, e->name, k);
+                    if (p == c.end) {
+                        c.at = p;
+                        break;
+                    }
+                    c.at = p + 1;
+                }
                 if (c.at == c.end)
                     return ply_short(name, e, k, err);
             }
@@ -328,6 +345,11 @@ static glint_result scan_ply_with(const char *name, const unsigned char *data, s
                                                "mesh file '%s': %s element %llu has a list count that is not a "
                                                "count",
                                                name, e->name, k);
+                        if (p->count_size < 8 && items >> (8 * p->count_size) != 0)
+                            return glint__fail(err, GLINT_ERR_INVALID,
+                                               "mesh file '%s': %s element %llu has a list count of %llu, more "
+                                               "than its %d-byte type holds",
+                                               name, e->name, k, items, p->count_size);
                         for (unsigned long long m = 0; m < items; m++)
                             if (!line_word(&c, &w, &len))
                                 return ply_short_line(name, e, k, err);
