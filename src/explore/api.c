@@ -1,0 +1,740 @@
+/* The explorer page's calls into glint (api.h): thin wrappers that turn
+ * glint's structs into JSON text and flat arrays a page can read from the
+ * module's heap. Every number comes from the library; nothing here
+ * computes a lobe, a metric or a colour of its own. */
+#define _POSIX_C_SOURCE 200809L /* open_memstream */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#define GX_EXPORT EMSCRIPTEN_KEEPALIVE
+#else
+#define GX_EXPORT
+#endif
+
+#include "../image/image.h"
+#include "../render/render.h"
+#include "../shader/shader.h"
+#include "../table/table.h"
+#include "api.h"
+#include "glint/analysis.h"
+
+/* ---- failures and text ---- */
+
+static glint_error last_error = {GLINT_OK, -1, ""};
+static char last_error_text[2 * GLINT_ERROR_MESSAGE_SIZE + 96];
+
+static void fail_with(const glint_error *err)
+{
+    last_error = *err;
+}
+
+static void fail_text(glint_result code, const char *message)
+{
+    last_error.code = code;
+    last_error.position = -1;
+    snprintf(last_error.message, sizeof last_error.message, "%s", message);
+}
+
+/* A growing text on open_memstream: written with fprintf, closed into a
+ * malloc'ed string. */
+typedef struct text {
+    FILE *f;
+    char *buf;
+    size_t size;
+} text;
+
+static int text_open(text *t)
+{
+    t->buf = NULL;
+    t->size = 0;
+    t->f = open_memstream(&t->buf, &t->size);
+    if (!t->f)
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+    return t->f ? 0 : -1;
+}
+
+static char *text_close(text *t)
+{
+    int bad = ferror(t->f);
+    if (fclose(t->f) != 0 || bad) {
+        free(t->buf);
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+        return NULL;
+    }
+    return t->buf;
+}
+
+/* A double that reads back as itself, or null. */
+static void put_double(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.17g", v);
+    else
+        fputs("null", f);
+}
+
+static void put_float(FILE *f, float v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.9g", (double)v);
+    else
+        fputs("null", f);
+}
+
+static void put_string_or_null(FILE *f, const char *s)
+{
+    if (s)
+        glint_json_string(s, f);
+    else
+        fputs("null", f);
+}
+
+static void put_vec3(FILE *f, glint_vec3 v)
+{
+    fputc('[', f);
+    put_double(f, v.x);
+    fputs(", ", f);
+    put_double(f, v.y);
+    fputs(", ", f);
+    put_double(f, v.z);
+    fputc(']', f);
+}
+
+GX_EXPORT void gx_free(void *p)
+{
+    free(p);
+}
+
+GX_EXPORT const char *gx_error_json(void)
+{
+    /* escaped by hand into static storage: the message may hold quotes
+     * (a formula's text) and backslashes */
+    char msg[2 * GLINT_ERROR_MESSAGE_SIZE];
+    size_t k = 0;
+    for (const char *p = last_error.message; *p && k + 7 < sizeof msg; p++) {
+        unsigned char c = (unsigned char)*p;
+        if (c == '"' || c == '\\') {
+            msg[k++] = '\\';
+            msg[k++] = (char)c;
+        } else if (c < 0x20) {
+            k += (size_t)snprintf(msg + k, sizeof msg - k, "\\u%04x", c);
+        } else {
+            msg[k++] = (char)c;
+        }
+    }
+    msg[k] = '\0';
+    snprintf(last_error_text, sizeof last_error_text,
+             "{\"code\": \"%s\", \"message\": \"%s\", \"position\": %ld}",
+             glint_result_name(last_error.code), msg, last_error.position);
+    return last_error_text;
+}
+
+/* ---- models ---- */
+
+static void put_model(FILE *f, const glint_model *m)
+{
+    fputs("{\"name\": ", f);
+    glint_json_string(m->name, f);
+    fputs(", \"formula\": ", f);
+    put_string_or_null(f, m->formula);
+    fputs(", \"stable\": ", f);
+    put_string_or_null(f, m->stable);
+    fputs(", \"origin\": ", f);
+    put_string_or_null(f, m->origin);
+    fprintf(f, ", \"colour\": \"#%06x\", \"family\": %d, \"kernels\": %d, \"params\": [",
+            (unsigned)(m->color & 0xffffffu), (m->flags & GLINT_MODEL_FAMILY) ? 1 : 0,
+            glint_model_has_kernels(m));
+    for (size_t i = 0; i < m->param_count; i++) {
+        const glint_model_param *p = &m->params[i];
+        fputs(i ? ", {\"name\": " : "{\"name\": ", f);
+        glint_json_string(p->name, f);
+        fputs(", \"value\": ", f);
+        put_double(f, p->expr ? NAN : p->value);
+        fputs(", \"expr\": ", f);
+        put_string_or_null(f, p->expr);
+        fputs(", \"lo\": ", f);
+        put_double(f, p->lo);
+        fputs(", \"hi\": ", f);
+        put_double(f, p->hi);
+        fprintf(f, ", \"log_scale\": %d}", p->log_scale ? 1 : 0);
+    }
+    fputs("]}", f);
+}
+
+GX_EXPORT char *gx_models_json(void)
+{
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputc('[', t.f);
+    for (size_t i = 0; i < glint_model_count(); i++) {
+        fputs(i ? ",\n " : "\n ", t.f);
+        put_model(t.f, glint_model_at(i));
+    }
+    fputs("\n]\n", t.f);
+    return text_close(&t);
+}
+
+GX_EXPORT char *gx_model_json(const glint_model *m)
+{
+    if (!m) {
+        fail_text(GLINT_ERR_INVALID, "no model");
+        return NULL;
+    }
+    text t;
+    if (text_open(&t))
+        return NULL;
+    put_model(t.f, m);
+    return text_close(&t);
+}
+
+GX_EXPORT uint32_t gx_palette(int i)
+{
+    return glint_model_palette(i < 0 ? 0 : (size_t)i) & 0xffffffu;
+}
+
+GX_EXPORT const glint_model *gx_model_builtin(const char *name)
+{
+    const glint_model *m = NULL;
+    glint_error err;
+    if (!name || glint_model_lookup(name, &m, &err) != GLINT_OK) {
+        if (name)
+            fail_with(&err);
+        else
+            fail_text(GLINT_ERR_INVALID, "no model name");
+        return NULL;
+    }
+    return m;
+}
+
+GX_EXPORT glint_model *gx_model_parse(const char *spec)
+{
+    glint_model *m = NULL;
+    glint_error err;
+    if (!spec) {
+        fail_text(GLINT_ERR_INVALID, "no model spec");
+        return NULL;
+    }
+    if (glint_model_parse(spec, &m, &err) != GLINT_OK) {
+        fail_with(&err);
+        return NULL;
+    }
+    return m;
+}
+
+GX_EXPORT int gx_model_set_param(glint_model *m, const char *name, double value)
+{
+    glint_error err;
+    if (!m || !name) {
+        fail_text(GLINT_ERR_INVALID, "no model or parameter");
+        return -1;
+    }
+    if (glint_model_set_param(m, name, value, &err) != GLINT_OK) {
+        fail_with(&err);
+        return -1;
+    }
+    return 0;
+}
+
+GX_EXPORT void gx_model_free(glint_model *m)
+{
+    glint_model_free(m); /* ignores NULL and the table's rows */
+}
+
+/* ---- curves and zones ---- */
+
+static const glint_model *or_reference(const glint_model *m)
+{
+    return m ? m : glint_model_reference();
+}
+
+GX_EXPORT int gx_curve(const glint_model *m, double n, const double *angle_deg, double *out,
+                       int count)
+{
+    glint_error err;
+    if (glint_lobe_check_exponent(n, &err) != GLINT_OK) {
+        fail_with(&err);
+        return -1;
+    }
+    if (count < 0 || (count > 0 && (!angle_deg || !out))) {
+        fail_text(GLINT_ERR_INVALID, "no arrays for the curve");
+        return -1;
+    }
+    m = or_reference(m);
+    for (int i = 0; i < count; i++)
+        out[i] = m->f64(m, glint_cos_deg(angle_deg[i]), n);
+    return 0;
+}
+
+static const double degrees_per_radian = 180.0 / 3.14159265358979323846;
+
+GX_EXPORT double gx_zone_epicenter_deg(double n)
+{
+    return isfinite(n) && n > 0 ? glint_zone_epicenter(n) * degrees_per_radian : NAN;
+}
+
+GX_EXPORT double gx_zone_visible_deg(double n)
+{
+    return isfinite(n) && n > 0 ? glint_zone_visible(n) * degrees_per_radian : NAN;
+}
+
+/* ---- metrics and fits ---- */
+
+GX_EXPORT char *gx_metrics_json(const glint_model *const *models, int model_count, const double *n,
+                                int n_count)
+{
+    if (model_count < 0 || n_count < 0 || (model_count && !models) || (n_count && !n)) {
+        fail_text(GLINT_ERR_INVALID, "no models or exponents");
+        return NULL;
+    }
+    size_t rows = (size_t)model_count * (size_t)n_count;
+    glint_metrics *metrics = malloc((rows ? rows : 1) * sizeof *metrics);
+    if (!metrics) {
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+        return NULL;
+    }
+    /* row by row, as glint_sweep orders them: the first failure is the
+     * one glint error reports */
+    for (size_t i = 0; i < (size_t)model_count; i++)
+        for (size_t j = 0; j < (size_t)n_count; j++) {
+            glint_error err;
+            if (glint_metrics_compute(models[i], n[j], &metrics[i * (size_t)n_count + j], &err) !=
+                GLINT_OK) {
+                fail_with(&err);
+                free(metrics);
+                return NULL;
+            }
+        }
+    glint_table table;
+    int bad = glint_metrics_table(&table, models, (size_t)model_count, n, (size_t)n_count,
+                                  metrics, GLINT_TABLE_JSON);
+    free(metrics);
+    char *out = NULL;
+    text t;
+    if (!bad && text_open(&t) == 0) {
+        glint_table_print(&table, GLINT_TABLE_JSON, t.f);
+        out = text_close(&t);
+    } else if (bad) {
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+    }
+    glint_table_free(&table);
+    return out;
+}
+
+GX_EXPORT int gx_epi_curve(const glint_model *m, const double *n, double *out, int count)
+{
+    if (!m || count < 0 || (count && (!n || !out))) {
+        fail_text(GLINT_ERR_INVALID, "no model or arrays for the curve");
+        return -1;
+    }
+    int good = 0;
+    for (int j = 0; j < count; j++) {
+        glint_metrics mt;
+        glint_error err;
+        if (glint_metrics_compute(m, n[j], &mt, &err) == GLINT_OK) {
+            out[j] = mt.epi_max_rel;
+            good++;
+        } else {
+            out[j] = NAN;
+            fail_with(&err);
+        }
+    }
+    return good || count == 0 ? 0 : -1;
+}
+
+GX_EXPORT int gx_metric_valid(const char *metric)
+{
+    glint_metric k;
+    glint_error err;
+    return metric && glint_metric_lookup(metric, &k, &err) == GLINT_OK;
+}
+
+GX_EXPORT char *gx_fit_json(const glint_model *m, const char *param, const char *metric, double n)
+{
+    glint_error err;
+    glint_metric k;
+    if (!m || !param || !metric) {
+        fail_text(GLINT_ERR_INVALID, "no model, parameter or metric");
+        return NULL;
+    }
+    if (glint_metric_lookup(metric, &k, &err) != GLINT_OK) {
+        fail_with(&err);
+        return NULL;
+    }
+    const char *names[1] = {param};
+    glint_fit_desc desc = {.model = m, .n = n, .metric = k, .params = names, .param_count = 1};
+    glint_fit_result r;
+    if (glint_fit(&desc, &r, &err) != GLINT_OK) {
+        fail_with(&err);
+        return NULL;
+    }
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputs("{\"param\": ", t.f);
+    glint_json_string(param, t.f);
+    fputs(", \"value\": ", t.f);
+    put_double(t.f, r.param[0]);
+    fputs(", \"metric\": ", t.f);
+    glint_json_string(glint_metric_name(k), t.f);
+    fputs(", \"metric_value\": ", t.f);
+    put_double(t.f, r.value);
+    fputs(", \"published_value\": ", t.f);
+    put_double(t.f, r.published_value);
+    fprintf(t.f, ", \"at_bound\": %d}", r.at_bound ? 1 : 0);
+    return text_close(&t);
+}
+
+/* ---- shaders ---- */
+
+GX_EXPORT char *gx_shader_glsl_es(const glint_model *m)
+{
+    char *src = NULL;
+    glint_error err;
+    if (glint_shader_emit(or_reference(m), GLINT_SHADER_GLSL_ES, 1, &src, &err) != GLINT_OK) {
+        fail_with(&err);
+        return NULL;
+    }
+    return src;
+}
+
+/* ---- scenes ---- */
+
+struct gx_scene {
+    glint_mesh mesh;
+    float *vertices;
+    uint32_t *indices;
+    size_t first[GLINT_MESH_MAX_GROUPS + 1]; /* group g: indices first[g] .. first[g + 1] */
+    size_t group_count;
+};
+
+GX_EXPORT void gx_scene_free(gx_scene *s)
+{
+    if (!s)
+        return;
+    glint_mesh_free(&s->mesh);
+    free(s->vertices);
+    free(s->indices);
+    free(s);
+}
+
+GX_EXPORT gx_scene *gx_scene_new(const char *name)
+{
+    glint_error err;
+    gx_scene *s = calloc(1, sizeof *s);
+    if (!s) {
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+        return NULL;
+    }
+    if (!name || glint_scene_build(name, &s->mesh, &err) != GLINT_OK) {
+        if (name)
+            fail_with(&err);
+        else
+            fail_text(GLINT_ERR_INVALID, "no scene name");
+        free(s);
+        return NULL;
+    }
+    const glint_mesh *m = &s->mesh;
+    s->vertices = malloc((6 * m->vertex_count + 1) * sizeof *s->vertices);
+    s->indices = malloc((3 * m->triangle_count + 1) * sizeof *s->indices);
+    if (!s->vertices || !s->indices) {
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+        gx_scene_free(s);
+        return NULL;
+    }
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        float *v = s->vertices + 6 * i;
+        v[0] = (float)m->positions[i].x;
+        v[1] = (float)m->positions[i].y;
+        v[2] = (float)m->positions[i].z;
+        v[3] = (float)m->normals[i].x;
+        v[4] = (float)m->normals[i].y;
+        v[5] = (float)m->normals[i].z;
+    }
+    /* Each group's triangles in one run, so that the page draws a group
+     * with one call at its own exponent; a group number past the list
+     * counts as group 0, as the renderer takes it. */
+    s->group_count = m->group_count ? m->group_count : 1;
+    size_t k = 0;
+    for (size_t g = 0; g < s->group_count; g++) {
+        s->first[g] = k;
+        for (size_t t = 0; t < m->triangle_count; t++) {
+            size_t tg = m->groups ? m->groups[t] : 0;
+            if (tg != g && !(g == 0 && tg >= s->group_count))
+                continue;
+            memcpy(s->indices + k, m->indices + 3 * t, 3 * sizeof *s->indices);
+            k += 3;
+        }
+    }
+    s->first[s->group_count] = k;
+    return s;
+}
+
+GX_EXPORT const float *gx_scene_vertices(const gx_scene *s)
+{
+    return s ? s->vertices : NULL;
+}
+
+GX_EXPORT int gx_scene_vertex_count(const gx_scene *s)
+{
+    return s ? (int)s->mesh.vertex_count : 0;
+}
+
+GX_EXPORT const uint32_t *gx_scene_indices(const gx_scene *s)
+{
+    return s ? s->indices : NULL;
+}
+
+GX_EXPORT int gx_scene_index_count(const gx_scene *s)
+{
+    return s ? (int)s->first[s->group_count] : 0;
+}
+
+GX_EXPORT char *gx_scene_groups_json(const gx_scene *s)
+{
+    if (!s) {
+        fail_text(GLINT_ERR_INVALID, "no scene");
+        return NULL;
+    }
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputc('[', t.f);
+    for (size_t g = 0; g < s->group_count; g++) {
+        const glint_mesh_group *gr = &s->mesh.group[g];
+        int has = s->mesh.group_count > 0;
+        fprintf(t.f, "%s{\"first\": %zu, \"count\": %zu, \"n\": ", g ? ", " : "", s->first[g],
+                s->first[g + 1] - s->first[g]);
+        put_double(t.f, has ? gr->n : 0.0);
+        fputs(", \"label\": ", t.f);
+        glint_json_string(has ? gr->label : "", t.f);
+        fputc('}', t.f);
+    }
+    fputs("]", t.f);
+    return text_close(&t);
+}
+
+/* ---- the view ---- */
+
+/* The desc glint render builds from the same options. */
+static int view_desc(const gx_scene *s, const glint_model *m, double n, int width, int height,
+                     double az, double el, double dist, int light_set, double lx, double ly,
+                     double lz, int geometry, glint_render_desc *d)
+{
+    glint_error err;
+    if (!s) {
+        fail_text(GLINT_ERR_INVALID, "no scene");
+        return -1;
+    }
+    if (glint_lobe_check_exponent_f32(n, &err) != GLINT_OK) {
+        fail_with(&err);
+        return -1;
+    }
+    if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE) {
+        fail_text(GLINT_ERR_DOMAIN, "the size must be from 1 to 16384 pixels a side");
+        return -1;
+    }
+    if (!isfinite(az) || !(el >= -90 && el <= 90) || !(dist > 0) || !isfinite(dist)) {
+        fail_text(GLINT_ERR_DOMAIN, "the camera needs a finite azimuth, an elevation from -90 "
+                                    "to 90 degrees and a distance > 0");
+        return -1;
+    }
+    memset(d, 0, sizeof *d);
+    d->mesh = &s->mesh;
+    d->width = width;
+    d->height = height;
+    d->model = m;
+    d->n = n;
+    d->camera_set = 1;
+    d->azimuth_deg = fmod(az, 360.0); /* as --camera reduces it */
+    d->elevation_deg = el;
+    d->distance = dist;
+    if (light_set) {
+        /* the library makes any finite nonzero direction unit, as --light
+         * dir:X,Y,Z does */
+        d->lights[0] = (glint_light){.kind = GLINT_LIGHT_DIRECTIONAL, .v = {lx, ly, lz}};
+        d->light_count = 1;
+    }
+    d->geometry = geometry ? GLINT_GEOMETRY_PHONG : GLINT_GEOMETRY_BLINN;
+    d->ssaa = 1;
+    d->threads = 1;
+    return 0;
+}
+
+GX_EXPORT char *gx_view_json(const gx_scene *s, const glint_model *m, double n, int width,
+                             int height, double azimuth_deg, double elevation_deg, double distance,
+                             int light_set, double lx, double ly, double lz, int geometry)
+{
+    glint_render_desc d;
+    if (view_desc(s, m, n, width, height, azimuth_deg, elevation_deg, distance, light_set, lx, ly,
+                  lz, geometry, &d))
+        return NULL;
+    glint_error err;
+    glint_render_lighting li;
+    float vp[16];
+    glint_vec3 eye;
+    if (glint_render_lighting_of(&d, &li, &err) != GLINT_OK ||
+        glint_render_view_projection(&d, vp, &eye, &err) != GLINT_OK) {
+        fail_with(&err);
+        return NULL;
+    }
+    text t;
+    if (text_open(&t))
+        return NULL;
+    FILE *f = t.f;
+    fputs("{\"view_projection\": [", f);
+    for (int i = 0; i < 16; i++) {
+        if (i)
+            fputs(", ", f);
+        put_float(f, vp[i]);
+    }
+    fputs("], \"eye\": ", f);
+    put_vec3(f, eye);
+    fputs(", \"lights\": [", f);
+    for (size_t i = 0; i < li.light_count; i++) {
+        const glint_light *l = &li.lights[i];
+        glint_vec3 c = {l->color.x * l->intensity, l->color.y * l->intensity,
+                        l->color.z * l->intensity};
+        fprintf(f, "%s{\"kind\": %d, \"vector\": ", i ? ", " : "", l->kind == GLINT_LIGHT_POINT);
+        put_vec3(f, l->v);
+        fputs(", \"colour\": ", f);
+        put_vec3(f, c);
+        fputc('}', f);
+    }
+    fputs("], \"diffuse\": ", f);
+    put_vec3(f, li.diffuse);
+    fputs(", \"specular\": ", f);
+    put_vec3(f, li.specular);
+    fputs(", \"ambient\": ", f);
+    put_double(f, li.ambient);
+    fprintf(f, ", \"geometry\": %d, \"groups\": [", li.geometry == GLINT_GEOMETRY_PHONG);
+    size_t groups = li.group_count ? li.group_count : 1;
+    for (size_t g = 0; g < groups; g++) {
+        fputs(g ? ", {\"n\": " : "{\"n\": ", f);
+        put_double(f, li.group_count ? li.n[g] : n);
+        fputs(", \"lobe_scale\": ", f);
+        put_double(f, li.group_count ? li.lobe_scale[g] : 1.0);
+        fputc('}', f);
+    }
+    fputs("], \"labels\": [", f);
+    int first = 1;
+    for (size_t g = 0; g < s->mesh.group_count && g < GLINT_MESH_MAX_GROUPS; g++) {
+        const glint_mesh_group *gr = &s->mesh.group[g];
+        double x, y;
+        if (!gr->label[0] || glint_render_project(&d, gr->label_at, &x, &y, NULL) != GLINT_OK)
+            continue;
+        fputs(first ? "{\"text\": " : ", {\"text\": ", f);
+        first = 0;
+        glint_json_string(gr->label, f);
+        fputs(", \"x\": ", f);
+        put_double(f, x);
+        fputs(", \"y\": ", f);
+        put_double(f, y);
+        fputc('}', f);
+    }
+    fputs("]}", f);
+    return text_close(&t);
+}
+
+/* ---- the composite ---- */
+
+/* WebGL's RGBA rows from the bottom to linear RGB rows from the top, and
+ * the coverage from alpha. */
+static void unpack_frame(const float *rgba, int w, int h, float *rgb, uint8_t *covered)
+{
+    for (int y = 0; y < h; y++) {
+        const float *src = rgba + 4 * (size_t)(h - 1 - y) * (size_t)w;
+        float *dst = rgb + 3 * (size_t)y * (size_t)w;
+        for (int x = 0; x < w; x++) {
+            dst[3 * x] = src[4 * x];
+            dst[3 * x + 1] = src[4 * x + 1];
+            dst[3 * x + 2] = src[4 * x + 2];
+            if (covered)
+                covered[(size_t)y * (size_t)w + (size_t)x] = src[4 * x + 3] > 0.5f ? 255 : 0;
+        }
+    }
+}
+
+GX_EXPORT char *gx_composite(const float *ref, const float *img, int width, int height, int mode,
+                             uint8_t *out)
+{
+    if (!ref || !img || !out || width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE ||
+        height > GLINT_RENDER_MAX_SIZE || mode < GX_VIEW_MODEL || mode > GX_VIEW_ERROR) {
+        fail_text(GLINT_ERR_INVALID, "bad frames, size or mode for the composite");
+        return NULL;
+    }
+    size_t pixels = (size_t)width * (size_t)height;
+    float *lin = malloc(2 * 3 * pixels * sizeof *lin);
+    uint8_t *bytes = malloc(3 * 3 * pixels);
+    uint8_t *object = malloc(pixels);
+    float *spec = calloc(pixels, sizeof *spec);
+    char *json = NULL;
+    if (!lin || !bytes || !object || !spec) {
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+        goto done;
+    }
+    float *lin_ref = lin, *lin_img = lin + 3 * pixels;
+    uint8_t *ref8 = bytes, *img8 = bytes + 3 * pixels, *map8 = bytes + 6 * pixels;
+    unpack_frame(ref, width, height, lin_ref, object);
+    unpack_frame(img, width, height, lin_img, NULL);
+    glint_image_encode_srgb(lin_ref, width, height, ref8);
+    glint_image_encode_srgb(lin_img, width, height, img8);
+
+    /* The specular terms are not read back; they only feed the
+     * highlight-area ratio, which the page does not show. */
+    glint_image_diff diff;
+    glint_image_compare(ref8, img8, spec, spec, object, width, height, &diff);
+    double scale_max = glint_image_error_scale(diff.max_abs_diff);
+
+    const uint8_t *shown = img8;
+    if (mode == GX_VIEW_REFERENCE) {
+        shown = ref8;
+    } else if (mode == GX_VIEW_ERROR) {
+        glint_image_error_map(ref8, img8, width, height, scale_max, map8);
+        shown = map8;
+    } else if (mode == GX_VIEW_SPLIT) {
+        /* the reference on the left half, the model on the right */
+        int half = width / 2;
+        for (int y = 0; y < height; y++)
+            for (int x = 0; x < width; x++) {
+                size_t i = 3 * ((size_t)y * (size_t)width + (size_t)x);
+                const uint8_t *p = x < half ? ref8 + i : img8 + i;
+                map8[i] = p[0];
+                map8[i + 1] = p[1];
+                map8[i + 2] = p[2];
+            }
+        shown = map8;
+    }
+    for (size_t i = 0; i < pixels; i++) {
+        out[4 * i] = shown[3 * i];
+        out[4 * i + 1] = shown[3 * i + 1];
+        out[4 * i + 2] = shown[3 * i + 2];
+        out[4 * i + 3] = 255;
+    }
+
+    text t;
+    if (text_open(&t) == 0) {
+        fputs("{\"psnr_db\": ", t.f);
+        put_double(t.f, diff.psnr_db);
+        fputs(", \"max_abs_diff\": ", t.f);
+        put_double(t.f, diff.max_abs_diff);
+        fputs(", \"pct_pixels_off\": ", t.f);
+        put_double(t.f, diff.pct_pixels_off);
+        fputs(", \"ssim\": ", t.f);
+        put_double(t.f, diff.ssim);
+        fputs(", \"scale_max\": ", t.f);
+        put_double(t.f, scale_max);
+        fputc('}', t.f);
+        json = text_close(&t);
+    }
+done:
+    free(lin);
+    free(bytes);
+    free(object);
+    free(spec);
+    return json;
+}

@@ -1,0 +1,33 @@
+# The C files of the explorer's WebAssembly module (paths from the source
+# root): the lobe, formula and analysis layers, the tables, the shader
+# export, the built-in scenes, the camera and lighting, the colour code and
+# the image metrics, and the page's calls (src/explore/api.c).
+# Single-threaded and without SIMD levels, NLopt, cairo, libspng or assimp:
+# no sweep.c, parallel.c, ulp.c, raster.c, mesh.c or image.c.
+set(GLINT_WASM_SOURCES
+  src/common/error.c
+  src/formula/parse.c
+  src/formula/program.c
+  src/formula/help.c
+  src/formula/block_portable.c
+  src/lobe/models.c
+  src/lobe/formula_model.c
+  src/lobe/dispatch.c
+  src/lobe/level_portable.c
+  src/analysis/metrics.c
+  src/analysis/fit.c
+  src/table/table.c
+  src/table/builders.c
+  src/shader/shader.c
+  src/render/scenes.c
+  src/render/camera.c
+  src/render/mesh_common.c
+  src/image/colour.c
+  src/image/compare.c
+  src/explore/api.c)
+
+# The page's own files, copied beside the module (glint-wasm.js).
+set(GLINT_EXPLORER_PAGE_FILES
+  explorer/index.html
+  explorer/explorer.css
+  explorer/explorer.js)
