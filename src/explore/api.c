@@ -353,6 +353,53 @@ GX_EXPORT int gx_metric_valid(const char *metric)
     return metric && glint_metric_lookup(metric, &k, &err) == GLINT_OK;
 }
 
+GX_EXPORT char *gx_metric_names_json(void)
+{
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputc('[', t.f);
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
+        if (k)
+            fputs(", ", t.f);
+        glint_json_string(glint_metric_name((glint_metric)k), t.f);
+    }
+    fputc(']', t.f);
+    return text_close(&t);
+}
+
+GX_EXPORT int gx_check_exponent(double n)
+{
+    glint_error err;
+    if (glint_analysis_check_exponent(n, &err) != GLINT_OK ||
+        glint_lobe_check_exponent_f32(n, &err) != GLINT_OK) {
+        fail_with(&err);
+        return -1;
+    }
+    return 0;
+}
+
+GX_EXPORT char *gx_param_values_json(const glint_model *m, double n)
+{
+    if (!m) {
+        fail_text(GLINT_ERR_INVALID, "no model");
+        return NULL;
+    }
+    double v[GLINT_MODEL_MAX_PARAMS];
+    glint_model_param_values(m, n, v);
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputc('[', t.f);
+    for (size_t i = 0; i < m->param_count; i++) {
+        if (i)
+            fputs(", ", t.f);
+        put_double(t.f, v[i]);
+    }
+    fputc(']', t.f);
+    return text_close(&t);
+}
+
 GX_EXPORT char *gx_fit_json(const glint_model *m, const char *param, const char *metric, double n)
 {
     glint_error err;
@@ -642,6 +689,17 @@ GX_EXPORT char *gx_view_json(const gx_scene *s, const glint_model *m, double n, 
 
 /* ---- the composite ---- */
 
+/* The last pair of frames, encoded: the display and the image metrics
+ * both read them, so that the page can show the image at once and ask for
+ * the metrics (the SSIM's windows cost most) a moment later. */
+static struct {
+    int width, height;
+    uint8_t *ref8, *img8, *map8, *object;
+    float *spec;
+    int have_diff;
+    glint_image_diff diff;
+} frames;
+
 /* WebGL's RGBA rows from the bottom to linear RGB rows from the top, and
  * the coverage from alpha. */
 static void unpack_frame(const float *rgba, int w, int h, float *rgb, uint8_t *covered)
@@ -659,55 +717,114 @@ static void unpack_frame(const float *rgba, int w, int h, float *rgb, uint8_t *c
     }
 }
 
-GX_EXPORT char *gx_composite(const float *ref, const float *img, int width, int height, int mode,
-                             uint8_t *out)
+static void frames_free(void)
 {
-    if (!ref || !img || !out || width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE ||
-        height > GLINT_RENDER_MAX_SIZE || mode < GX_VIEW_MODEL || mode > GX_VIEW_ERROR) {
-        fail_text(GLINT_ERR_INVALID, "bad frames, size or mode for the composite");
-        return NULL;
+    free(frames.ref8);
+    free(frames.object);
+    free(frames.spec);
+    memset(&frames, 0, sizeof frames);
+}
+
+GX_EXPORT int gx_frames_load(const float *ref, const float *img, int width, int height)
+{
+    if (!ref || !img || width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE ||
+        height > GLINT_RENDER_MAX_SIZE) {
+        fail_text(GLINT_ERR_INVALID, "bad frames or size");
+        return -1;
     }
     size_t pixels = (size_t)width * (size_t)height;
-    float *lin = malloc(2 * 3 * pixels * sizeof *lin);
-    uint8_t *bytes = malloc(3 * 3 * pixels);
-    uint8_t *object = malloc(pixels);
-    float *spec = calloc(pixels, sizeof *spec);
-    char *json = NULL;
-    if (!lin || !bytes || !object || !spec) {
-        fail_text(GLINT_ERR_INVALID, "out of memory");
-        goto done;
+    if (frames.width != width || frames.height != height) {
+        frames_free();
+        frames.ref8 = malloc(3 * 3 * pixels);
+        frames.object = malloc(pixels);
+        /* The specular terms are not read back; they only feed the
+         * highlight-area ratio, which the page does not show. */
+        frames.spec = calloc(pixels, sizeof *frames.spec);
+        if (!frames.ref8 || !frames.object || !frames.spec) {
+            frames_free();
+            fail_text(GLINT_ERR_INVALID, "out of memory");
+            return -1;
+        }
+        frames.img8 = frames.ref8 + 3 * pixels;
+        frames.map8 = frames.ref8 + 6 * pixels;
+        frames.width = width;
+        frames.height = height;
     }
-    float *lin_ref = lin, *lin_img = lin + 3 * pixels;
-    uint8_t *ref8 = bytes, *img8 = bytes + 3 * pixels, *map8 = bytes + 6 * pixels;
-    unpack_frame(ref, width, height, lin_ref, object);
-    unpack_frame(img, width, height, lin_img, NULL);
-    glint_image_encode_srgb(lin_ref, width, height, ref8);
-    glint_image_encode_srgb(lin_img, width, height, img8);
+    float *lin = malloc(3 * pixels * sizeof *lin);
+    if (!lin) {
+        fail_text(GLINT_ERR_INVALID, "out of memory");
+        return -1;
+    }
+    /* sRGB exactly as glint render's PNG */
+    unpack_frame(ref, width, height, lin, frames.object);
+    glint_image_encode_srgb(lin, width, height, frames.ref8);
+    unpack_frame(img, width, height, lin, NULL);
+    glint_image_encode_srgb(lin, width, height, frames.img8);
+    free(lin);
+    frames.have_diff = 0;
+    return 0;
+}
 
-    /* The specular terms are not read back; they only feed the
-     * highlight-area ratio, which the page does not show. */
-    glint_image_diff diff;
-    glint_image_compare(ref8, img8, spec, spec, object, width, height, &diff);
-    double scale_max = glint_image_error_scale(diff.max_abs_diff);
+static const glint_image_diff *frames_diff(void)
+{
+    if (!frames.have_diff) {
+        glint_image_compare(frames.ref8, frames.img8, frames.spec, frames.spec, frames.object,
+                            frames.width, frames.height, &frames.diff);
+        frames.have_diff = 1;
+    }
+    return &frames.diff;
+}
 
-    const uint8_t *shown = img8;
+GX_EXPORT char *gx_frames_metrics(void)
+{
+    if (!frames.ref8) {
+        fail_text(GLINT_ERR_INVALID, "no frames loaded");
+        return NULL;
+    }
+    const glint_image_diff *diff = frames_diff();
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputs("{\"psnr_db\": ", t.f);
+    put_double(t.f, diff->psnr_db);
+    fputs(", \"max_abs_diff\": ", t.f);
+    put_double(t.f, diff->max_abs_diff);
+    fputs(", \"pct_pixels_off\": ", t.f);
+    put_double(t.f, diff->pct_pixels_off);
+    fputs(", \"ssim\": ", t.f);
+    put_double(t.f, diff->ssim);
+    fputs(", \"scale_max\": ", t.f);
+    put_double(t.f, glint_image_error_scale(diff->max_abs_diff));
+    fputc('}', t.f);
+    return text_close(&t);
+}
+
+GX_EXPORT int gx_frames_show(int mode, uint8_t *out)
+{
+    if (!frames.ref8 || !out || mode < GX_VIEW_MODEL || mode > GX_VIEW_ERROR) {
+        fail_text(GLINT_ERR_INVALID, "no frames loaded, or a bad mode");
+        return -1;
+    }
+    int width = frames.width, height = frames.height;
+    size_t pixels = (size_t)width * (size_t)height;
+    const uint8_t *shown = frames.img8;
     if (mode == GX_VIEW_REFERENCE) {
-        shown = ref8;
+        shown = frames.ref8;
     } else if (mode == GX_VIEW_ERROR) {
-        glint_image_error_map(ref8, img8, width, height, scale_max, map8);
-        shown = map8;
+        /* glint compare's map and scale */
+        double scale_max = glint_image_error_scale(frames_diff()->max_abs_diff);
+        glint_image_error_map(frames.ref8, frames.img8, width, height, scale_max, frames.map8);
+        shown = frames.map8;
     } else if (mode == GX_VIEW_SPLIT) {
         /* the reference on the left half, the model on the right */
         int half = width / 2;
-        for (int y = 0; y < height; y++)
-            for (int x = 0; x < width; x++) {
-                size_t i = 3 * ((size_t)y * (size_t)width + (size_t)x);
-                const uint8_t *p = x < half ? ref8 + i : img8 + i;
-                map8[i] = p[0];
-                map8[i + 1] = p[1];
-                map8[i + 2] = p[2];
-            }
-        shown = map8;
+        for (int y = 0; y < height; y++) {
+            size_t row = 3 * (size_t)y * (size_t)width, left = 3 * (size_t)half;
+            memcpy(frames.map8 + row, frames.ref8 + row, left);
+            memcpy(frames.map8 + row + left, frames.img8 + row + left,
+                   3 * (size_t)width - left);
+        }
+        shown = frames.map8;
     }
     for (size_t i = 0; i < pixels; i++) {
         out[4 * i] = shown[3 * i];
@@ -715,26 +832,13 @@ GX_EXPORT char *gx_composite(const float *ref, const float *img, int width, int 
         out[4 * i + 2] = shown[3 * i + 2];
         out[4 * i + 3] = 255;
     }
+    return 0;
+}
 
-    text t;
-    if (text_open(&t) == 0) {
-        fputs("{\"psnr_db\": ", t.f);
-        put_double(t.f, diff.psnr_db);
-        fputs(", \"max_abs_diff\": ", t.f);
-        put_double(t.f, diff.max_abs_diff);
-        fputs(", \"pct_pixels_off\": ", t.f);
-        put_double(t.f, diff.pct_pixels_off);
-        fputs(", \"ssim\": ", t.f);
-        put_double(t.f, diff.ssim);
-        fputs(", \"scale_max\": ", t.f);
-        put_double(t.f, scale_max);
-        fputc('}', t.f);
-        json = text_close(&t);
-    }
-done:
-    free(lin);
-    free(bytes);
-    free(object);
-    free(spec);
-    return json;
+GX_EXPORT char *gx_composite(const float *ref, const float *img, int width, int height, int mode,
+                             uint8_t *out)
+{
+    if (gx_frames_load(ref, img, width, height) != 0 || gx_frames_show(mode, out) != 0)
+        return NULL;
+    return gx_frames_metrics();
 }

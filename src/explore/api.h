@@ -101,6 +101,17 @@ char *gx_fit_json(const glint_model *m, const char *param, const char *metric, d
 /* 1 when the metric name is one glint fit takes. */
 int gx_metric_valid(const char *metric);
 
+/* The metrics' names in their order (what --metric takes): ["epi_max_rel",
+ * ...]. */
+char *gx_metric_names_json(void);
+
+/* 0 when n is an exponent every view takes (the metrics' range and a
+ * finite float > 0 for the shaders), else -1 with glint's message. */
+int gx_check_exponent(double n);
+
+/* Every parameter's value at exponent n, definitions evaluated: [v, ...]. */
+char *gx_param_values_json(const glint_model *m, double n);
+
 /* ---- shaders ---- */
 
 /* The complete GLSL ES 3.00 program for the model: the vertex shader, a
@@ -148,16 +159,28 @@ enum { GX_VIEW_MODEL = 0, GX_VIEW_REFERENCE, GX_VIEW_SPLIT, GX_VIEW_ERROR };
 
 /* ref and img: the two renders read back from WebGL, 4 floats (linear RGB
  * and coverage: alpha 1 on the object, 0 on the background) a pixel, rows
- * from the bottom. out: 4 bytes a pixel, rows from the top, in mode
- * GX_VIEW_MODEL (img in sRGB as glint render's PNG), GX_VIEW_REFERENCE,
- * GX_VIEW_SPLIT (the reference's left half beside the model's right half)
- * or GX_VIEW_ERROR (glint compare's error map: the largest channel
+ * from the bottom. Encoded to 8-bit sRGB as glint render's PNG and kept
+ * (one pair at a time, in the module) for the two calls after it. 0, or
+ * -1 for a bad size or when out of memory. */
+int gx_frames_load(const float *ref, const float *img, int width, int height);
+
+/* The loaded pair for display: out gets 4 bytes a pixel, rows from the
+ * top, in mode GX_VIEW_MODEL (img), GX_VIEW_REFERENCE (ref), GX_VIEW_SPLIT
+ * (the reference's left half beside the model's right half) or
+ * GX_VIEW_ERROR (glint compare's error map: the largest channel
  * difference through the false-colour scale, its top from
- * glint_image_error_scale). Returns the image metrics of img against ref
- * over the reference's object pixels:
+ * glint_image_error_scale). 0, or -1 when nothing is loaded. */
+int gx_frames_show(int mode, uint8_t *out);
+
+/* The image metrics of img against ref over the reference's object pixels
+ * (glint_image_compare; computed once per loaded pair):
  *   {"psnr_db": P, "max_abs_diff": D, "pct_pixels_off": Q, "ssim": S,
  *    "scale_max": M}
- * (psnr_db null when the images are equal on the object). */
+ * (psnr_db null when the images are equal on the object; scale_max the
+ * error map's top). */
+char *gx_frames_metrics(void);
+
+/* The three in one: load, show in mode, and the metrics' JSON. */
 char *gx_composite(const float *ref, const float *img, int width, int height, int mode,
                    uint8_t *out);
 
