@@ -178,8 +178,10 @@ target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 set(GLINT_RENDER_SOURCES
   src/render/mesh.c
+  src/render/mesh_common.c
   src/render/mesh_scan.c
   src/render/scenes.c
+  src/render/camera.c
   src/render/raster.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
 target_include_directories(glint_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
@@ -187,7 +189,8 @@ target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP Threads
 
 # ---- images: PNG, PFM, image metrics, the comparison sheet -------------------
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
-add_library(glint_image STATIC src/image/image.c src/image/compare.c src/image/montage.c)
+add_library(glint_image STATIC src/image/image.c src/image/colour.c src/image/compare.c
+  src/image/montage.c)
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
 target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::CAIRO m)
 

@@ -39,6 +39,19 @@ static void scale_is_the_next_power_of_two(void **state)
     assert_true(glint_study_scale(NULL, 0) == 4);
 }
 
+/* The image layer's rule, which the study's scale is: one worst value in,
+ * the same power of two out; a NaN or a negative value gives the smallest. */
+static void image_error_scale_is_the_same_rule(void **state)
+{
+    (void)state;
+    const double worst[] = {0, 0.5, 1, 3.9, 4, 4.01, 8, 9, 100, 128, 129, 200, 255, 256, 300, 1e300};
+    for (size_t i = 0; i < sizeof worst / sizeof worst[0]; i++)
+        assert_true(glint_image_error_scale(worst[i]) == scale_by_hand(worst[i]));
+    assert_true(glint_image_error_scale(-3) == 4);
+    assert_true(glint_image_error_scale(NAN) == 4);
+    assert_true(glint_image_error_scale(INFINITY) == 255);
+}
+
 /* 8 + count (w + 8) wide; 34 (title) + 26 + 2h + 8 + 8 + 18 + 34 high. */
 static void sheet_size_is_the_closed_form(void **state)
 {
@@ -196,6 +209,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(scale_is_the_next_power_of_two),
+        cmocka_unit_test(image_error_scale_is_the_same_rule),
         cmocka_unit_test(sheet_size_is_the_closed_form),
         cmocka_unit_test(check_refuses_exactly_past_the_limit),
         cmocka_unit_test(run_refuses_a_large_sheet_before_rendering),

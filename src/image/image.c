@@ -1,4 +1,4 @@
-/* PNG through libspng, PFM by hand, sRGB conversions. */
+/* PNG through libspng, PFM by hand. The sRGB conversions are in colour.c. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
@@ -10,80 +10,6 @@
 #include "../common/error.h"
 #include "../io/atomic.h"
 #include "image.h"
-
-double glint_srgb_encode(double v)
-{
-    if (!(v > 0.0))
-        return 0.0;
-    if (v >= 1.0)
-        return 1.0;
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
-}
-
-uint8_t glint_srgb_byte(double linear)
-{
-    return (uint8_t)floor(255.0 * glint_srgb_encode(linear) + 0.5);
-}
-
-double glint_srgb_decode(double e)
-{
-    if (!(e > 0.0))
-        return 0.0;
-    if (e >= 1.0)
-        return 1.0;
-    return e <= 0.04045 ? e / 12.92 : pow((e + 0.055) / 1.055, 2.4);
-}
-
-/* The byte of v by the linear values where each code begins: t[b - 1] is
- * the smallest float whose glint_srgb_byte is b. A binary search over
- * them gives the same byte as the formula, without a pow per channel. */
-static void byte_thresholds(float t[255])
-{
-    for (int b = 1; b <= 255; b++) {
-        /* start just below the boundary the formula puts there, then step
-         * up to the first float that rounds to b */
-        float x = (float)glint_srgb_decode((b - 0.5) / 255.0);
-        while (x > 0.0f && glint_srgb_byte(x) >= b)
-            x = nextafterf(x, 0.0f);
-        while (glint_srgb_byte(x) < b)
-            x = nextafterf(x, 2.0f);
-        t[b - 1] = x;
-    }
-}
-
-/* Codes by a table over 4096 steps of the linear value, where the code
- * grows by at most one a step (the curve's steepest slope, 12.92 near 0,
- * is 0.8 codes a step), then one comparison with the next code's boundary. */
-enum { STEPS = 4096 };
-
-void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8)
-{
-    float t[255];
-    byte_thresholds(t);
-    uint8_t start[STEPS];
-    for (int i = 0, b = 0; i < STEPS; i++) {
-        float v = (float)i / STEPS;
-        while (b < 255 && v >= t[b])
-            b++;
-        start[i] = (uint8_t)b;
-    }
-    size_t count = 3 * (size_t)width * (size_t)height;
-    for (size_t i = 0; i < count; i++) {
-        float v = linear_rgb[i];
-        if (!(v >= t[0])) { /* below the first code, or NaN */
-            rgb8[i] = 0;
-            continue;
-        }
-        if (v >= t[254]) {
-            rgb8[i] = 255;
-            continue;
-        }
-        int b = start[(int)(v * (float)STEPS)];
-        while (b < 255 && v >= t[b])
-            b++;
-        rgb8[i] = (uint8_t)b;
-    }
-}
 
 static glint_result check_size(const char *path, int width, int height, glint_error *err)
 {

@@ -6,7 +6,8 @@
  *     if (glint_image_write_png("out.png", w, h, rgb8, &err) != GLINT_OK) ...
  *
  * Writes are atomic (src/io/atomic.h): a failure leaves no file. Buffers
- * are the caller's.
+ * are the caller's. The colour functions (colour.c) and the metrics
+ * (compare.c) need neither libspng nor cairo.
  */
 #ifndef GLINT_IMAGE_H
 #define GLINT_IMAGE_H
@@ -67,6 +68,10 @@ void glint_false_colour(double t, uint8_t rgb[3]);
  * units, through the false-colour scale from 0 to scale_max. */
 void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
                            double scale_max, uint8_t *out);
+/* The error maps' scale, in 1/255, for a largest channel difference of
+ * worst (1/255 units): worst rounded up to a power of two, at least 4 and
+ * at most 255. */
+double glint_image_error_scale(double worst);
 
 /* One column of the comparison sheet. tiles[0] is the reference; every
  * error map is against it. */

@@ -11,36 +11,6 @@
 #include "../common/error.h"
 #include "image.h"
 
-/* Viridis at five stops (van der Walt and Smith, matplotlib, 2015): dark
- * blue for no error, yellow for the scale's top; perceptually even. */
-static const double stops[5][3] = {
-    {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37},
-};
-
-void glint_false_colour(double t, uint8_t rgb[3])
-{
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    double x = t * 4;
-    int i = x >= 4 ? 3 : (int)x;
-    double f = x - i;
-    for (int k = 0; k < 3; k++)
-        rgb[k] = (uint8_t)floor(stops[i][k] + f * (stops[i + 1][k] - stops[i][k]) + 0.5);
-}
-
-void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
-                           double scale_max, uint8_t *out)
-{
-    size_t pixels = (size_t)width * (size_t)height;
-    for (size_t i = 0; i < pixels; i++) {
-        int worst = 0;
-        for (int k = 0; k < 3; k++) {
-            int d = abs((int)ref[3 * i + (size_t)k] - (int)img[3 * i + (size_t)k]);
-            worst = d > worst ? d : worst;
-        }
-        glint_false_colour(worst / scale_max, &out[3 * i]);
-    }
-}
-
 static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
 {
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);

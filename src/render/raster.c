@@ -1,5 +1,5 @@
-/* The rasterizer: camera, projection with clipping to the near plane and
- * a guard band, binning of triangles to tiles, a z-buffer per tile with
+/* The rasterizer: projection with clipping to the near plane and a guard
+ * band, binning of triangles to tiles, a z-buffer per tile with
  * supersampling, deferred Blinn/Phong shading of each tile's samples
  * through the lobe layer's batch functions, and the resolve to pixels.
  * Every stage runs on every thread: vertices and triangles are split in
@@ -18,39 +18,9 @@
 
 #include "../common/error.h"
 #include "../common/parallel.h"
+#include "camera_internal.h"
 #include "glint/analysis.h"
 #include "render.h"
-
-#define PI 3.14159265358979323846
-
-/* ---- vectors ---- */
-
-static glint_vec3 v3(double x, double y, double z) { return (glint_vec3){x, y, z}; }
-static glint_vec3 add(glint_vec3 a, glint_vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
-static glint_vec3 sub(glint_vec3 a, glint_vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
-static glint_vec3 scale(glint_vec3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
-static double dot(glint_vec3 a, glint_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static glint_vec3 cross(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
-}
-static glint_vec3 normalize(glint_vec3 a)
-{
-    double l = sqrt(dot(a, a));
-    return l > 0.0 ? scale(a, 1.0 / l) : a;
-}
-/* A direction given by the caller: any finite nonzero vector, however
- * long or short. Divided by its largest component first (exactly 1 there),
- * so that the squares neither overflow (1e300) nor underflow (1e-320).
- * Returns 0 for a zero or non-finite vector. */
-static int normalize_direction(glint_vec3 a, glint_vec3 *out)
-{
-    double m = fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
-    if (!(m > 0.0) || !isfinite(m) || !isfinite(a.x + a.y + a.z))
-        return 0;
-    *out = normalize(v3(a.x / m, a.y / m, a.z / m));
-    return 1;
-}
 
 /* ---- the scene as the tiles see it ---- */
 
@@ -82,23 +52,6 @@ typedef struct triangle {
     uint8_t group, back, live, pad;
 } triangle;
 
-typedef struct camera {
-    glint_vec3 eye, right, up, forward;
-    double near, focal; /* focal: samples per unit of x/z (vertical) */
-    int width, height;  /* of the sample grid */
-} camera;
-
-typedef struct shading {
-    const glint_model *model;
-    glint_geometry geometry;
-    glint_light lights[GLINT_RENDER_MAX_LIGHTS];
-    size_t light_count;
-    glint_vec3 diffuse, specular;
-    double ambient;
-    float group_n[GLINT_MESH_MAX_GROUPS];
-    double group_scale[GLINT_MESH_MAX_GROUPS];
-    size_t group_count;
-} shading;
 
 /* A vertex made by clipping: its world position and normal. */
 typedef struct world_vertex {
@@ -168,14 +121,6 @@ static void plane_distances(const camera *c, double x, double y, double z, doubl
     d[2] = hw * z - c->focal * x;
     d[3] = hh * z - c->focal * y;
     d[4] = c->focal * y + hh * z;
-}
-
-static void view_of(const camera *c, glint_vec3 p, double *x, double *y, double *z)
-{
-    glint_vec3 d = sub(p, c->eye);
-    *x = dot(d, c->right);
-    *y = dot(d, c->up);
-    *z = dot(d, c->forward);
 }
 
 #define ALL_PLANES ((1u << CLIP_PLANES) - 1u)
@@ -692,195 +637,6 @@ static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px
         }
 }
 
-/* ---- setup ---- */
-
-/* The camera of a description (sizes already checked). */
-static glint_result camera_setup(camera *c, const glint_render_desc *d, int width, int height,
-                                 int k, glint_error *err)
-{
-    glint_vec3 centre;
-    double radius;
-    glint_mesh_bounds(d->mesh, &centre, &radius);
-    double az = d->camera_set ? d->azimuth_deg : 30.0, el = d->camera_set ? d->elevation_deg : 20.0;
-    /* any finite azimuth: fmod is exact, so 390 and 30 give the same bits */
-    if (isfinite(az))
-        az = fmod(az, 360.0);
-    double dist = d->camera_set ? d->distance : 3.0;
-    double fov = d->fov_deg != 0.0 ? d->fov_deg : 40.0;
-    if (!isfinite(az) || !isfinite(el) || !(dist > 0.0) || !isfinite(dist))
-        return glint__fail(err, GLINT_ERR_DOMAIN,
-                           "camera %g,%g,%g: the angles must be finite and the distance > 0", az,
-                           el, dist);
-    if (!(fov > 0.0 && fov < 180.0))
-        return glint__fail(err, GLINT_ERR_DOMAIN, "field of view %g: it must be in (0, 180)", fov);
-    if (fabs(el) >= 90.0)
-        el = el > 0 ? 89.999 : -89.999;
-    double a = az * PI / 180.0, e = el * PI / 180.0;
-    c->eye = add(centre, scale(v3(cos(e) * sin(a), sin(e), cos(e) * cos(a)), dist * radius));
-    c->forward = normalize(sub(centre, c->eye));
-    c->right = normalize(cross(c->forward, v3(0, 1, 0)));
-    c->up = cross(c->right, c->forward);
-    c->width = width * k;
-    c->height = height * k;
-    c->focal = 0.5 * c->height / tan(0.5 * fov * PI / 180.0);
-    c->near = fmax(1e-4 * radius, 0.5 * (dist - 1.0) * radius);
-    return GLINT_OK;
-}
-
-/* The camera of a description given to a public function, one pixel a
- * sample. */
-static glint_result public_camera(const glint_render_desc *d, camera *c, glint_error *err)
-{
-    if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
-        return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
-    return camera_setup(c, d, d->width ? d->width : 800, d->height ? d->height : 600, 1, err);
-}
-
-glint_result glint_render_view_projection(const glint_render_desc *d, float out[16],
-                                          glint_vec3 *eye, glint_error *err)
-{
-    camera c;
-    glint_result r = public_camera(d, &c, err);
-    if (r != GLINT_OK)
-        return r;
-    int height = c.height, width = c.width;
-    glint_vec3 centre;
-    double radius;
-    glint_mesh_bounds(d->mesh, &centre, &radius);
-    double dist = sqrt(dot(sub(c.eye, centre), sub(c.eye, centre)));
-    double near = c.near, far = dist + 2.0 * radius;
-    double f = 2.0 * c.focal / height, aspect = (double)width / height;
-    /* view: rows right, up, -forward; then the perspective projection */
-    const glint_vec3 rows[3] = {c.right, c.up, scale(c.forward, -1.0)};
-    double view[4][4] = {{0}};
-    for (int i = 0; i < 3; i++) {
-        view[i][0] = rows[i].x;
-        view[i][1] = rows[i].y;
-        view[i][2] = rows[i].z;
-        view[i][3] = -dot(rows[i], c.eye);
-    }
-    view[3][3] = 1.0;
-    double proj[4][4] = {{f / aspect, 0, 0, 0},
-                         {0, f, 0, 0},
-                         {0, 0, (far + near) / (near - far), 2.0 * far * near / (near - far)},
-                         {0, 0, -1, 0}};
-    for (int col = 0; col < 4; col++)
-        for (int row = 0; row < 4; row++) {
-            double v = 0;
-            for (int k = 0; k < 4; k++)
-                v += proj[row][k] * view[k][col];
-            out[col * 4 + row] = (float)v; /* column-major, as OpenGL takes it */
-        }
-    if (eye)
-        *eye = c.eye;
-    return GLINT_OK;
-}
-
-glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, double *x, double *y,
-                                  glint_error *err)
-{
-    camera c;
-    glint_result r = public_camera(d, &c, err);
-    if (r != GLINT_OK)
-        return r;
-    double vx, vy, vz;
-    view_of(&c, p, &vx, &vy, &vz);
-    if (!(vz > 0.0))
-        return glint__fail(err, GLINT_ERR_DOMAIN, "the point is behind the camera");
-    *x = 0.5 * c.width + c.focal * vx / vz;
-    *y = 0.5 * c.height - c.focal * vy / vz;
-    return GLINT_OK;
-}
-
-
-/* The lights, material and lobe of a description, resolved: defaults
- * filled in, directions made unit, one exponent and scale per group. */
-static glint_result shading_setup(shading *sh, const camera *c, const glint_render_desc *d,
-                                  double n, glint_error *err)
-{
-    sh->model = d->model ? d->model : glint_model_reference();
-    sh->geometry = d->geometry;
-    sh->light_count = d->light_count;
-    if (d->light_count > GLINT_RENDER_MAX_LIGHTS)
-        return glint__fail(err, GLINT_ERR_DOMAIN, "%zu lights: at most %d", d->light_count,
-                           GLINT_RENDER_MAX_LIGHTS);
-    for (size_t i = 0; i < d->light_count; i++) {
-        glint_light l = d->lights[i];
-        if (l.color.x == 0 && l.color.y == 0 && l.color.z == 0)
-            l.color = v3(1, 1, 1);
-        if (l.intensity == 0)
-            l.intensity = 1;
-        if (l.kind == GLINT_LIGHT_DIRECTIONAL && !normalize_direction(l.v, &l.v))
-            return glint__fail(err, GLINT_ERR_DOMAIN,
-                               "light %zu: direction %g,%g,%g: it must be finite and not 0", i + 1,
-                               l.v.x, l.v.y, l.v.z);
-        sh->lights[i] = l;
-    }
-    if (!sh->light_count) {
-        glint_light l = {.kind = GLINT_LIGHT_DIRECTIONAL, .color = v3(1, 1, 1), .intensity = 1};
-        l.v = normalize(add(add(scale(c->right, -0.45), scale(c->up, 0.6)),
-                            scale(c->forward, -0.65)));
-        sh->lights[0] = l;
-        sh->light_count = 1;
-    }
-    if (d->material_set) {
-        sh->diffuse = d->diffuse;
-        sh->specular = d->specular;
-        sh->ambient = d->ambient;
-    } else {
-        sh->diffuse = v3(0.5, 0.12, 0.08);
-        sh->specular = v3(1, 1, 1);
-        sh->ambient = 0.04;
-    }
-    const glint_mesh *mesh = d->mesh;
-    glint_result r;
-    sh->group_count = mesh->group_count ? mesh->group_count : 1;
-    for (size_t g = 0; g < sh->group_count; g++) {
-        double gn = mesh->group_count && mesh->group[g].n > 0 ? mesh->group[g].n : n;
-        sh->group_n[g] = (float)gn;
-        sh->group_scale[g] = 1.0;
-        /* a lobe that is inf or NaN somewhere would shade black or white
-         * without saying why: refused, naming where */
-        if ((r = glint_model_check_finite(sh->model, gn, err)) != GLINT_OK)
-            return r;
-        if (d->normalize) {
-            glint_metrics m;
-            if ((r = glint_metrics_compute(sh->model, gn, &m, err)) != GLINT_OK)
-                return r;
-            sh->group_scale[g] = 1.0 / m.energy_ratio;
-        }
-    }
-
-    return GLINT_OK;
-}
-
-glint_result glint_render_lighting_of(const glint_render_desc *d, glint_render_lighting *out,
-                                      glint_error *err)
-{
-    camera c;
-    glint_result r = public_camera(d, &c, err);
-    if (r != GLINT_OK)
-        return r;
-    shading sh;
-    memset(&sh, 0, sizeof sh);
-    if ((r = shading_setup(&sh, &c, d, d->n != 0.0 ? d->n : 50.0, err)) != GLINT_OK)
-        return r;
-    memset(out, 0, sizeof *out);
-    for (size_t i = 0; i < sh.light_count; i++)
-        out->lights[i] = sh.lights[i];
-    out->light_count = sh.light_count;
-    out->diffuse = sh.diffuse;
-    out->specular = sh.specular;
-    out->ambient = sh.ambient;
-    out->geometry = sh.geometry;
-    out->group_count = sh.group_count;
-    for (size_t g = 0; g < sh.group_count; g++) {
-        out->n[g] = sh.group_n[g];
-        out->lobe_scale[g] = sh.group_scale[g];
-    }
-    return GLINT_OK;
-}
-
 /* ---- a frame ---- */
 
 struct glint_renderer {
@@ -1154,13 +910,13 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         return r;
 
     camera *c = &s->cam;
-    if ((r = camera_setup(c, d, width, height, k, err)) != GLINT_OK)
+    if ((r = glint__camera_setup(c, d, width, height, k, err)) != GLINT_OK)
         return r;
     s->mesh = mesh;
     s->ssaa = k;
     s->tiles_x = (width + TILE - 1) / TILE;
     s->tiles_y = (height + TILE - 1) / TILE;
-    if ((r = shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
+    if ((r = glint__shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
         return r;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
     if (ENSURE(s->pv, s->pv_cap, mesh->vertex_count) ||

@@ -31,10 +31,7 @@ double glint_study_scale(const glint_image_diff *diffs, size_t count)
     double worst = 1;
     for (size_t i = 0; i < count; i++)
         worst = fmax(worst, diffs[i].max_abs_diff);
-    double scale_max = 4;
-    while (scale_max < worst && scale_max < 256)
-        scale_max *= 2;
-    return scale_max > 255 ? 255 : scale_max;
+    return glint_image_error_scale(worst);
 }
 
 void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height)

@@ -53,8 +53,8 @@ glint_result glint_study_check(const glint_study_desc *desc, glint_error *err);
 glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *diffs,
                              glint_error *err);
 
-/* The error maps' scale, in 1/255: the largest max_abs_diff of diffs,
- * rounded up to a power of two, at least 4 and at most 255. */
+/* The error maps' scale, in 1/255: glint_image_error_scale of the largest
+ * max_abs_diff of diffs (a power of two, at least 4 and at most 255). */
 double glint_study_scale(const glint_image_diff *diffs, size_t count);
 
 /* The mesh's group labels (the chart's "n = 50") drawn into the 8-bit

@@ -1,0 +1,121 @@
+/* Colour without a file format: the sRGB transfer function and its 8-bit
+ * codes, the false-colour scale of the error maps, the maps themselves and
+ * their scale. Needs neither libspng nor cairo, so that the same bytes come
+ * out wherever the lobe layer builds (WebAssembly included). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "image.h"
+
+double glint_srgb_encode(double v)
+{
+    if (!(v > 0.0))
+        return 0.0;
+    if (v >= 1.0)
+        return 1.0;
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+
+uint8_t glint_srgb_byte(double linear)
+{
+    return (uint8_t)floor(255.0 * glint_srgb_encode(linear) + 0.5);
+}
+
+double glint_srgb_decode(double e)
+{
+    if (!(e > 0.0))
+        return 0.0;
+    if (e >= 1.0)
+        return 1.0;
+    return e <= 0.04045 ? e / 12.92 : pow((e + 0.055) / 1.055, 2.4);
+}
+
+/* The byte of v by the linear values where each code begins: t[b - 1] is
+ * the smallest float whose glint_srgb_byte is b. A binary search over
+ * them gives the same byte as the formula, without a pow per channel. */
+static void byte_thresholds(float t[255])
+{
+    for (int b = 1; b <= 255; b++) {
+        /* start just below the boundary the formula puts there, then step
+         * up to the first float that rounds to b */
+        float x = (float)glint_srgb_decode((b - 0.5) / 255.0);
+        while (x > 0.0f && glint_srgb_byte(x) >= b)
+            x = nextafterf(x, 0.0f);
+        while (glint_srgb_byte(x) < b)
+            x = nextafterf(x, 2.0f);
+        t[b - 1] = x;
+    }
+}
+
+/* Codes by a table over 4096 steps of the linear value, where the code
+ * grows by at most one a step (the curve's steepest slope, 12.92 near 0,
+ * is 0.8 codes a step), then one comparison with the next code's boundary. */
+enum { STEPS = 4096 };
+
+void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8)
+{
+    float t[255];
+    byte_thresholds(t);
+    uint8_t start[STEPS];
+    for (int i = 0, b = 0; i < STEPS; i++) {
+        float v = (float)i / STEPS;
+        while (b < 255 && v >= t[b])
+            b++;
+        start[i] = (uint8_t)b;
+    }
+    size_t count = 3 * (size_t)width * (size_t)height;
+    for (size_t i = 0; i < count; i++) {
+        float v = linear_rgb[i];
+        if (!(v >= t[0])) { /* below the first code, or NaN */
+            rgb8[i] = 0;
+            continue;
+        }
+        if (v >= t[254]) {
+            rgb8[i] = 255;
+            continue;
+        }
+        int b = start[(int)(v * (float)STEPS)];
+        while (b < 255 && v >= t[b])
+            b++;
+        rgb8[i] = (uint8_t)b;
+    }
+}
+
+/* Viridis at five stops (van der Walt and Smith, matplotlib, 2015): dark
+ * blue for no error, yellow for the scale's top; perceptually even. */
+static const double stops[5][3] = {
+    {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37},
+};
+
+void glint_false_colour(double t, uint8_t rgb[3])
+{
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    double x = t * 4;
+    int i = x >= 4 ? 3 : (int)x;
+    double f = x - i;
+    for (int k = 0; k < 3; k++)
+        rgb[k] = (uint8_t)floor(stops[i][k] + f * (stops[i + 1][k] - stops[i][k]) + 0.5);
+}
+
+void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
+                           double scale_max, uint8_t *out)
+{
+    size_t pixels = (size_t)width * (size_t)height;
+    for (size_t i = 0; i < pixels; i++) {
+        int worst = 0;
+        for (int k = 0; k < 3; k++) {
+            int d = abs((int)ref[3 * i + (size_t)k] - (int)img[3 * i + (size_t)k]);
+            worst = d > worst ? d : worst;
+        }
+        glint_false_colour(worst / scale_max, &out[3 * i]);
+    }
+}
+
+double glint_image_error_scale(double worst)
+{
+    /* NaN compares false: the smallest scale */
+    double scale_max = 4;
+    while (scale_max < worst && scale_max < 256)
+        scale_max *= 2;
+    return scale_max > 255 ? 255 : scale_max;
+}
