@@ -52,8 +52,7 @@
         get renderCount() { return stats.renderCount; },
         get lastUpdateParts() { return stats.parts; },
         state: () => cloneState(state),
-        update: () => update(),
-        bench: (k) => benchGpu(k)
+        update: () => update()
     };
 
     function cloneState(s) {
@@ -560,6 +559,7 @@
         begin(opt) {
             const c = this.ctx;
             this.opt = opt;
+            this.pts = [];
             c.clearRect(0, 0, this.w, this.h);
             c.fillStyle = '#fff';
             c.fillRect(0, 0, this.w, this.h);
@@ -669,6 +669,7 @@
                     continue;
                 }
                 const px = this.X(xs[i]), py = this.Y(Math.max(-1e6, Math.min(1e6, y)));
+                this.pts.push(px, py);
                 if (pen)
                     c.lineTo(px, py);
                 else
@@ -679,13 +680,27 @@
             c.restore();
         }
 
-        legend(items, where) {
+        /* In the corner that hides the fewest of the curves' points. */
+        legend(items) {
             const c = this.ctx;
             c.font = '11px system-ui, sans-serif';
             const lw = Math.min(190, Math.max(60, ...items.map((it) => c.measureText(it.label).width)) + 30);
             const lh = 14, hgt = items.length * lh + 6;
-            const x = where === 'left' ? this.x0 + 6 : this.x1 - lw - 6;
-            const y = this.y1 + 6;
+            let x = this.x1 - lw - 6, y = this.y1 + 6, best = Infinity;
+            for (const [cx, cy] of [[this.x1 - lw - 6, this.y1 + 6], [this.x0 + 6, this.y1 + 6],
+                [this.x1 - lw - 6, this.y0 - hgt - 6], [this.x0 + 6, this.y0 - hgt - 6]]) {
+                let hidden = 0;
+                for (let i = 0; i < this.pts.length; i += 2) {
+                    const px = this.pts[i], py = this.pts[i + 1];
+                    if (px >= cx - 2 && px <= cx + lw + 2 && py >= cy - 2 && py <= cy + hgt + 2)
+                        hidden++;
+                }
+                if (hidden < best) {
+                    best = hidden;
+                    x = cx;
+                    y = cy;
+                }
+            }
             c.fillStyle = 'rgba(255,255,255,0.88)';
             c.fillRect(x, y, lw, hgt);
             c.strokeStyle = '#c9cdd4';
@@ -1618,22 +1633,6 @@
             status.textContent = String(err.message || err);
             lastRenderKey = key;
         }
-    }
-
-    function benchGpu(k) {
-        const v = view3d, gl = v.gl, [w, h] = v.size;
-        const e = programFor(v, 0, 'b:phong');
-        const out = [];
-        for (let i = 0; i < k; i++) {
-            const t0 = performance.now();
-            drawScene(v, v.fb[0], e, v.view);
-            gl.finish();
-            const t1 = performance.now();
-            gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, M.HEAPF32.subarray(v.heap.ref / 4, v.heap.ref / 4 + 4 * w * h));
-            const t2 = performance.now();
-            out.push([t1 - t0, t2 - t1].map((x) => x.toFixed(1)).join('+'));
-        }
-        return out.join(' ');
     }
 
     function drawLabels(view, w, h, vm) {

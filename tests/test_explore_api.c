@@ -1,0 +1,295 @@
+/* The explorer's calls (src/explore/api.h), natively: each against values
+ * computed here from the formulas (the lobes, the zones, sRGB), by hand
+ * (a parse error's position, the meshes' counts) or from the metrics'
+ * documented figure, never from the calls' own output. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "../src/explore/api.h"
+
+static const double pi = 3.14159265358979323846;
+
+/* The number after "KEY": in text (the first one), or NaN. */
+static double number_after(const char *text, const char *key)
+{
+    char pattern[64];
+    snprintf(pattern, sizeof pattern, "\"%s\": ", key);
+    const char *p = strstr(text, pattern);
+    return p ? strtod(p + strlen(pattern), NULL) : NAN;
+}
+
+static void models_json_lists_the_table(void **state)
+{
+    (void)state;
+    char *json = gx_models_json();
+    assert_non_null(json);
+    assert_int_equal(json[0], '[');
+    /* every row by name, in table order, with its colour */
+    const char *at = json;
+    for (size_t i = 0; i < glint_model_count(); i++) {
+        const glint_model *m = glint_model_at(i);
+        char want[96];
+        snprintf(want, sizeof want, "{\"name\": \"%s\"", m->name);
+        const char *p = strstr(at, want);
+        assert_non_null(p);
+        char colour[32];
+        snprintf(colour, sizeof colour, "\"colour\": \"#%02x%02x%02x\"",
+                 (unsigned)(m->color >> 16 & 0xff), (unsigned)(m->color >> 8 & 0xff),
+                 (unsigned)(m->color & 0xff));
+        assert_non_null(strstr(p, colour));
+        at = p + 1;
+    }
+    /* schlick-mod-k is a family with one parameter k = 0.5 */
+    const char *k = strstr(json, "{\"name\": \"schlick-mod-k\"");
+    assert_non_null(k);
+    assert_non_null(strstr(k, "\"family\": 1"));
+    assert_non_null(strstr(k, "\"params\": [{\"name\": \"k\", \"value\": 0.5,"));
+    gx_free(json);
+}
+
+static void curve_is_the_lobe(void **state)
+{
+    (void)state;
+    const glint_model *m = gx_model_builtin("schlick");
+    assert_non_null(m);
+    double angle[4] = {0, 60, 90, 120}, out[4];
+    assert_int_equal(gx_curve(m, 10, angle, out, 4), 0);
+    /* schlick: c / (n - n c + c); c = cos 60 = 0.5 gives 0.5 / 5.5 */
+    assert_true(fabs(out[0] - 1.0) < 1e-15);
+    assert_true(fabs(out[1] - 0.5 / 5.5) < 1e-15);
+    assert_true(out[2] == 0.0);
+    assert_true(out[3] == 0.0); /* back-facing */
+    /* NULL: the reference cos^n */
+    assert_int_equal(gx_curve(NULL, 3, angle, out, 2), 0);
+    assert_true(fabs(out[1] - 0.125) < 1e-15);
+    assert_int_equal(gx_curve(m, -1, angle, out, 1), -1);
+    assert_non_null(strstr(gx_error_json(), "\"code\": \"domain error\""));
+}
+
+static void zones_in_degrees(void **state)
+{
+    (void)state;
+    const double n[3] = {1, 50, 1000};
+    for (int i = 0; i < 3; i++) {
+        double e = acos(pow(0.6, 1.0 / n[i])) * 180.0 / pi;
+        double z = acos(pow(1.0 / 255.0, 1.0 / n[i])) * 180.0 / pi;
+        assert_true(fabs(gx_zone_epicenter_deg(n[i]) - e) < 1e-9 * e);
+        assert_true(fabs(gx_zone_visible_deg(n[i]) - z) < 1e-9 * z);
+    }
+    assert_true(isnan(gx_zone_epicenter_deg(0)));
+}
+
+static void parse_errors_carry_the_position(void **state)
+{
+    (void)state;
+    assert_null(gx_model_parse("bad = c ^ ("));
+    const char *e = gx_error_json();
+    assert_non_null(strstr(e, "\"code\": \"syntax error\""));
+    /* the end of the text, where an operand is missing */
+    assert_true(number_after(e, "position") == 11);
+    /* the message quotes the spec; JSON-escaped */
+    assert_null(gx_model_parse("\"q\" = c"));
+    assert_non_null(strstr(gx_error_json(), "\\\""));
+
+    glint_model *m = gx_model_parse("mine = c^k ; k = 2");
+    assert_non_null(m);
+    char *json = gx_model_json(m);
+    assert_non_null(strstr(json, "{\"name\": \"mine\""));
+    assert_non_null(strstr(json, "\"params\": [{\"name\": \"k\", \"value\": 2,"));
+    gx_free(json);
+    double angle[1] = {60}, out[1];
+    assert_int_equal(gx_curve(m, 50, angle, out, 1), 0);
+    assert_true(fabs(out[0] - 0.25) < 1e-15);
+    assert_int_equal(gx_model_set_param(m, "k", 3), 0);
+    assert_int_equal(gx_curve(m, 50, angle, out, 1), 0);
+    assert_true(fabs(out[0] - 0.125) < 1e-15);
+    assert_int_equal(gx_model_set_param(m, "q", 3), -1);
+    char *values = gx_param_values_json(m, 7);
+    assert_string_equal(values, "[3]");
+    gx_free(values);
+    gx_model_free(m);
+}
+
+static void metrics_json_is_the_table(void **state)
+{
+    (void)state;
+    const glint_model *models[2] = {gx_model_builtin("schlick-mod"), gx_model_builtin("sg")};
+    double n[2] = {100, 5};
+    char *json = gx_metrics_json(models, 2, n, 2);
+    assert_non_null(json);
+    /* glint error's JSON: an array of objects keyed as its columns */
+    assert_memory_equal(json, "[\n  {\"model\": \"schlick-mod\", \"n\": 100, \"epi_max_rel\": ", 53);
+    /* the figure docs/METRICS.md and the issue give for schlick-mod at 100 */
+    assert_true(fabs(number_after(json, "epi_max_rel") - 0.17615745) < 1e-8);
+    /* four rows, models by n */
+    const char *p = json;
+    int rows = 0;
+    while ((p = strstr(p, "{\"model\"")) != NULL) {
+        rows++;
+        p++;
+    }
+    assert_int_equal(rows, 4);
+    assert_non_null(strstr(json, "{\"model\": \"sg\", \"n\": 5, "));
+    gx_free(json);
+
+    double ns[3] = {100, 0.001, 10}, epi[3];
+    assert_int_equal(gx_epi_curve(models[0], ns, epi, 3), 0);
+    assert_true(fabs(epi[0] - 0.17615745) < 1e-8);
+    assert_true(isnan(epi[1])); /* below the metrics' range */
+    assert_true(epi[2] > 0);
+    assert_int_equal(gx_check_exponent(0.001), -1);
+    assert_int_equal(gx_check_exponent(50), 0);
+}
+
+static void fit_lowers_the_metric(void **state)
+{
+    (void)state;
+    glint_model *m = gx_model_parse("mine = c / (k n (1 - c^2) + n - n c + c) ; k = 0.5");
+    assert_non_null(m);
+    char *json = gx_fit_json(m, "k", "max_abs", 100);
+    assert_non_null(json);
+    double k = number_after(json, "value"), v = number_after(json, "metric_value"),
+           was = number_after(json, "published_value");
+    assert_true(v < was);
+    gx_free(json);
+    /* the metric at the fitted k, measured again through the metrics */
+    assert_int_equal(gx_model_set_param(m, "k", k), 0);
+    const glint_model *one[1] = {m};
+    double n[1] = {100};
+    json = gx_metrics_json(one, 1, n, 1);
+    assert_true(fabs(number_after(json, "max_abs") - v) <= 1e-8 * v);
+    gx_free(json);
+    assert_null(gx_fit_json(m, "k", "nonsense", 100));
+    assert_null(gx_fit_json(m, "q", "max_abs", 100));
+    gx_model_free(m);
+    assert_int_equal(gx_metric_valid("rms"), 1);
+    assert_int_equal(gx_metric_valid("psnr"), 0);
+    char *names = gx_metric_names_json();
+    assert_memory_equal(names, "[\"epi_max_rel\", \"att_max_abs\", ", 31);
+    gx_free(names);
+}
+
+static void scenes_are_packed_by_group(void **state)
+{
+    (void)state;
+    gx_scene *s = gx_scene_new("sphere");
+    assert_non_null(s);
+    /* the UV sphere: 192 segments, 96 rings, one vertex at each pole */
+    int triangles = 2 * 192 * (96 - 1);
+    assert_int_equal(gx_scene_index_count(s), 3 * triangles);
+    const float *v = gx_scene_vertices(s);
+    for (int i = 0; i < gx_scene_vertex_count(s); i++) {
+        double r = sqrt((double)v[6 * i] * v[6 * i] + (double)v[6 * i + 1] * v[6 * i + 1] +
+                        (double)v[6 * i + 2] * v[6 * i + 2]);
+        assert_true(fabs(r - 1.0) < 1e-6);
+    }
+    char *groups = gx_scene_groups_json(s);
+    char want[96];
+    snprintf(want, sizeof want, "[{\"first\": 0, \"count\": %d, \"n\": 0, \"label\": \"\"}]",
+             3 * triangles);
+    assert_string_equal(groups, want);
+    gx_free(groups);
+
+    /* straight down the z axis, three radii away: the eye at (0, 0, 3) */
+    char *view = gx_view_json(s, NULL, 50, 64, 48, 0, 0, 3, 1, 1, 1, 1, 0);
+    assert_non_null(view);
+    const char *eye = strstr(view, "\"eye\": [");
+    assert_non_null(eye);
+    double e[3];
+    assert_int_equal(sscanf(eye, "\"eye\": [%lf, %lf, %lf]", &e[0], &e[1], &e[2]), 3);
+    assert_true(fabs(sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) - 3.0) < 1e-3);
+    /* the light as given, made unit */
+    assert_non_null(strstr(view, "\"lights\": [{\"kind\": 0, \"vector\": [0.57735026918962"));
+    gx_free(view);
+    assert_null(gx_view_json(s, NULL, 50, 64, 48, 0, 95, 3, 0, 0, 0, 0, 0));
+    gx_scene_free(s);
+
+    s = gx_scene_new("chart");
+    assert_non_null(s);
+    groups = gx_scene_groups_json(s);
+    int sum = 0, count = 0;
+    for (const char *p = groups; (p = strstr(p, "\"count\": ")) != NULL; p++) {
+        sum += atoi(p + 9);
+        count++;
+    }
+    assert_int_equal(count, 7);
+    assert_int_equal(sum, gx_scene_index_count(s));
+    assert_non_null(strstr(groups, "\"n\": 1000, \"label\": \"n = 1000\""));
+    gx_free(groups);
+    gx_scene_free(s);
+    assert_null(gx_scene_new("cube"));
+}
+
+/* sRGB's 8-bit code, from the standard's formula. */
+static int srgb_byte(double v)
+{
+    double e = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+    return (int)floor(255.0 * e + 0.5);
+}
+
+static void composite_encodes_flips_and_compares(void **state)
+{
+    (void)state;
+    enum { W = 4, H = 3 };
+    float ref[4 * W * H], img[4 * W * H];
+    for (int i = 0; i < W * H; i++) {
+        for (int k = 0; k < 3; k++)
+            ref[4 * i + k] = img[4 * i + k] = 0.5f;
+        ref[4 * i + 3] = img[4 * i + 3] = 1.0f;
+    }
+    /* WebGL's row 0 is the bottom: its last pixel is the image's (3, 2) */
+    img[4 * (W - 1)] = 0.6f;
+    uint8_t out[4 * W * H];
+    char *json = gx_composite(ref, img, W, H, GX_VIEW_MODEL, out);
+    assert_non_null(json);
+    int a = srgb_byte(0.5), b = srgb_byte(0.6);
+    assert_int_equal(out[4 * ((H - 1) * W + W - 1)], b);
+    assert_int_equal(out[4 * ((H - 1) * W + W - 1) + 1], a);
+    assert_int_equal(out[0], a);
+    assert_int_equal(out[3], 255);
+    assert_true(number_after(json, "max_abs_diff") == b - a);
+    /* PSNR over the 12 object pixels: one channel of 36 off by b - a */
+    double mse = (double)(b - a) * (b - a) / (3.0 * W * H);
+    assert_true(fabs(number_after(json, "psnr_db") - 10 * log10(255.0 * 255.0 / mse)) < 1e-9);
+    gx_free(json);
+
+    /* split: the reference's left half, the model's right half */
+    assert_int_equal(gx_frames_show(GX_VIEW_SPLIT, out), 0);
+    assert_int_equal(out[4 * ((H - 1) * W + W - 1)], b);
+    img[0] = 0.6f; /* the image's (0, 2): on the reference's side */
+    assert_int_equal(gx_frames_load(ref, img, W, H), 0);
+    assert_int_equal(gx_frames_show(GX_VIEW_SPLIT, out), 0);
+    assert_int_equal(out[4 * ((H - 1) * W)], a);
+    assert_int_equal(gx_frames_show(GX_VIEW_REFERENCE, out), 0);
+    assert_int_equal(out[4 * ((H - 1) * W + W - 1)], a);
+
+    /* equal images: PSNR null (infinite), no difference */
+    json = gx_composite(ref, ref, W, H, GX_VIEW_ERROR, out);
+    assert_non_null(strstr(json, "\"psnr_db\": null, \"max_abs_diff\": 0,"));
+    gx_free(json);
+    assert_null(gx_composite(ref, img, 0, H, GX_VIEW_MODEL, out));
+    assert_int_equal(gx_frames_show(7, out), -1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(models_json_lists_the_table),
+        cmocka_unit_test(curve_is_the_lobe),
+        cmocka_unit_test(zones_in_degrees),
+        cmocka_unit_test(parse_errors_carry_the_position),
+        cmocka_unit_test(metrics_json_is_the_table),
+        cmocka_unit_test(fit_lowers_the_metric),
+        cmocka_unit_test(scenes_are_packed_by_group),
+        cmocka_unit_test(composite_encodes_flips_and_compares),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
