@@ -1,4 +1,5 @@
-/* glint shader: a model as GLSL or HLSL, generated from its formula. */
+/* glint shader: a model as GLSL, GLSL ES or HLSL, generated from its
+ * formula. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -11,10 +12,13 @@ static const cli_option options[] = {
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "the model: a name ('glint models' lists them) or a formula"},
     CLI_MODEL_OPTION_ROWS,
-    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|hlsl", "the language (default glsl: GLSL 4.50)"},
+    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl",
+     "the language: glsl (GLSL 4.50, the default), glsl-es (GLSL ES 3.00, for\n"
+     "WebGL 2 and OpenGL ES 3) or hlsl"},
     {OPT_FULL, 0, "full", CLI_FLAG, NULL,
      "a complete program with the inputs and lighting of glint render: GLSL's\n"
-     "vertex shader, a line '// ---- fragment ----', then the fragment shader;\n"
+     "vertex shader, a line '// ---- fragment ----', then the fragment shader\n"
+     "(in GLSL ES each starts with '#version 300 es' and declares highp);\n"
      "HLSL's vs_main and ps_main in one file"},
     {0},
 };
@@ -34,11 +38,14 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case OPT_LANG:
             if (strcmp(m.value, "glsl") == 0)
                 lang = GLINT_SHADER_GLSL;
+            else if (strcmp(m.value, "glsl-es") == 0)
+                lang = GLINT_SHADER_GLSL_ES;
             else if (strcmp(m.value, "hlsl") == 0)
                 lang = GLINT_SHADER_HLSL;
             else
-                return cli_usage_error(cmd, "%s: unknown language '%s' (valid: glsl, hlsl)", m.name,
-                                       m.value);
+                return cli_usage_error(cmd,
+                                       "%s: unknown language '%s' (valid: glsl, glsl-es, hlsl)",
+                                       m.name, m.value);
             break;
         case OPT_FULL: full = 1; break;
         }
@@ -69,15 +76,17 @@ static int run(const cli_command *cmd, int argc, char **argv)
 
 const cli_command cli_cmd_shader = {
     .name = "shader",
-    .summary = "a model as shader source (GLSL or HLSL)",
-    .synopsis = "-m MODEL [--param NAME=V]... [--lang glsl|hlsl] [--full]",
+    .summary = "a model as shader source (GLSL, GLSL ES or HLSL)",
+    .synopsis = "-m MODEL [--param NAME=V]... [--lang glsl|glsl-es|hlsl] [--full]",
     .description =
         "Prints the model as a shader function, float glint_NAME(float c, float n),\n"
         "generated from its formula (for the table's rows, the form glint computes,\n"
         "without cancellation), with glint's domain rules (NaN gives NaN, c < 0\n"
         "gives 0, c > 1 counts as 1). Parameters become constants, or locals where\n"
-        "they are defined in n. With --full, a complete Blinn/Phong program with the\n"
-        "same inputs and lighting as glint render.",
+        "they are defined in n. GLSL and GLSL ES get the same function (an ES\n"
+        "fragment shader declares its default float precision before it). With\n"
+        "--full, a complete Blinn/Phong program with the same inputs and lighting as\n"
+        "glint render; in GLSL ES, the program WebGL 2 takes.",
     .options = options,
     .run = run,
 };

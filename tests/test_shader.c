@@ -46,7 +46,7 @@ static void every_row_emits_its_function_with_the_domain_rules(void **state)
 {
     (void)state;
     for (size_t r = 0; r < glint_model_count(); r++)
-        for (int lang = 0; lang < 2; lang++) {
+        for (int lang = 0; lang < 3; lang++) {
             const glint_model *m = glint_model_at(r);
             char *src = emit(m, (glint_shader_lang)lang, 0);
             check_function(m, src);
@@ -121,6 +121,35 @@ static void parameter_names_are_safe_in_both_languages(void **state)
     glint_model_free(m);
 }
 
+/* The type names come in families (vectors and matrices of each element
+ * type, samplers, images): every member is renamed, and a name that only
+ * starts like one is kept. */
+static void parameter_names_that_are_type_names(void **state)
+{
+    (void)state;
+    const char *renamed[] = {"ivec2", "vec4", "bvec3", "uvec2", "dmat2x3", "mat4", "mat3x2",
+                             "int3", "uint1", "half4x4", "float2x3", "bool2", "min16float4",
+                             "sampler2D", "isampler3D", "uimage2D", "atomic_uint", "packed",
+                             "webgl_k"};
+    const char *kept[] = {"vec", "vec5", "mat1", "int5", "ivec", "mat2x5", "vector2", "k2"};
+    for (size_t i = 0; i < sizeof renamed / sizeof renamed[0] + sizeof kept / sizeof kept[0];
+         i++) {
+        int rename = i < sizeof renamed / sizeof renamed[0];
+        const char *name = rename ? renamed[i] : kept[i - sizeof renamed / sizeof renamed[0]];
+        char text[96], want[64];
+        snprintf(text, sizeof text, "c^%s ; %s = 2", name, name);
+        glint_model *m = test_model_parse(text);
+        for (int lang = 0; lang < 3; lang++) {
+            char *src = emit(m, (glint_shader_lang)lang, 0);
+            snprintf(want, sizeof want, "const float %s = 2.0;", rename ? "p0" : name);
+            if (!strstr(src, want))
+                fail_msg("%s: no '%s' in\n%s", name, want, src);
+            free(src);
+        }
+        glint_model_free(m);
+    }
+}
+
 static void function_names(void **state)
 {
     (void)state;
@@ -168,6 +197,116 @@ static void full_programs_call_the_function(void **state)
     assert_null(src);
 }
 
+/* GLSL ES gets GLSL's function, character for character, for every row and
+ * for formulas of every kind. */
+static void es_functions_are_the_glsl_functions(void **state)
+{
+    (void)state;
+    const char *formulas[] = {"mine = c < 0.5 ? sqrt(c) : (c > 0.9) * exp2(-n (1 - c))",
+                              "c^(float + in + k2) ; float = 1, in = 2, k2 = n",
+                              "scaled:schlick-mod", "c / (n - n c + c)"};
+    size_t rows = glint_model_count(), count = rows + sizeof formulas / sizeof formulas[0];
+    for (size_t r = 0; r < count; r++) {
+        glint_model *parsed = r < rows ? NULL : test_model_parse(formulas[r - rows]);
+        const glint_model *m = parsed ? parsed : glint_model_at(r);
+        char *glsl = emit(m, GLINT_SHADER_GLSL, 0), *es = emit(m, GLINT_SHADER_GLSL_ES, 0);
+        assert_string_equal(es, glsl);
+        free(glsl);
+        free(es);
+        glint_model_free(parsed);
+    }
+}
+
+/* Removes from text every line equal to one of lines[] (an array ending in
+ * NULL), in place. */
+static void drop_lines(char *text, const char *const *lines)
+{
+    char *w = text;
+    for (const char *r = text; *r;) {
+        const char *end = strchr(r, '\n');
+        size_t len = end ? (size_t)(end - r) : strlen(r);
+        int drop = 0;
+        for (const char *const *l = lines; *l; l++)
+            drop |= strlen(*l) == len && strncmp(*l, r, len) == 0;
+        if (!drop) {
+            memmove(w, r, len + (end != NULL));
+            w += len + (end != NULL);
+        }
+        r += len + (end != NULL);
+    }
+    *w = '\0';
+}
+
+/* The ES program: "#version 300 es" the first line of each stage (WebGL 2
+ * reads any other first line as ES 1.00), both precisions declared in each,
+ * the fragment output at location 0; apart from those lines and GLSL's
+ * version lines, the text of the GLSL 4.50 program: the same inputs,
+ * uniforms, lighting and linear output. */
+static char *test_strndup(const char *s, size_t n)
+{
+    char *copy = malloc(n + 1);
+    assert_non_null(copy);
+    memcpy(copy, s, n);
+    copy[n] = '\0';
+    return copy;
+}
+
+static void es_programs_are_glsl_programs_with_es_headers(void **state)
+{
+    (void)state;
+    const char *marker = "// ---- fragment ----\n";
+    glint_model *mine = test_model_parse("mine = c^k / (n - n c + c) ; k = 0.5");
+    const glint_model *models[] = {mine, glint_model_find("schlick-mod"), glint_model_find("sg")};
+    for (size_t i = 0; i < sizeof models / sizeof models[0]; i++) {
+        char *glsl = emit(models[i], GLINT_SHADER_GLSL, 1);
+        char *es = emit(models[i], GLINT_SHADER_GLSL_ES, 1);
+        /* the stages, apart */
+        size_t vertex_len = strlen(es), marker_len = strlen(marker);
+        for (size_t k = 0; es[k]; k++)
+            if (strncmp(es + k, marker, marker_len) == 0) {
+                vertex_len = k;
+                break;
+            }
+        assert_true(es[vertex_len] != '\0');
+        const char *rest = es + vertex_len + marker_len;
+        char *vertex = test_strndup(es, vertex_len), *fragment = test_strndup(rest, strlen(rest));
+        assert_null(strstr(fragment, marker));
+        const char *stages[] = {vertex, fragment};
+        for (size_t k = 0; k < 2; k++) {
+            assert_true(strncmp(stages[k], "#version 300 es\n", 16) == 0);
+            assert_non_null(strstr(stages[k], "\nprecision highp float;\n"));
+            assert_non_null(strstr(stages[k], "\nprecision highp int;\n"));
+        }
+        assert_non_null(strstr(es, "layout(location = 0) in vec3 position;"));
+        assert_non_null(strstr(es, "layout(location = 1) in vec3 normal;"));
+        assert_non_null(strstr(fragment, "\nlayout(location = 0) out vec4 frag_color;\n"));
+        free(vertex);
+        free(fragment);
+        const char *es_only[] = {"#version 300 es", "precision highp float;",
+                                 "precision highp int;",
+                                 "layout(location = 0) out vec4 frag_color;", NULL};
+        const char *glsl_only[] = {"#version 450 core", "out vec4 frag_color;", NULL};
+        drop_lines(es, es_only);
+        drop_lines(glsl, glsl_only);
+        assert_string_equal(es, glsl);
+        free(glsl);
+        free(es);
+    }
+    glint_model_free(mine);
+}
+
+static void unknown_languages_are_refused(void **state)
+{
+    (void)state;
+    char *src = (char *)1;
+    glint_error err;
+    glint_shader_lang bad = (glint_shader_lang)3;
+    assert_int_equal(glint_shader_emit(glint_model_find("sg"), bad, 0, &src, &err),
+                     GLINT_ERR_INVALID);
+    assert_null(src);
+    assert_non_null(strstr(err.message, "unknown shader language 3"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -176,9 +315,13 @@ int main(void)
         cmocka_unit_test(whole_powers_are_products),
         cmocka_unit_test(formulas_emit_comparisons_selects_and_functions),
         cmocka_unit_test(parameter_names_are_safe_in_both_languages),
+        cmocka_unit_test(parameter_names_that_are_type_names),
         cmocka_unit_test(function_names),
         cmocka_unit_test(scaled_models_call_their_base),
         cmocka_unit_test(full_programs_call_the_function),
+        cmocka_unit_test(es_functions_are_the_glsl_functions),
+        cmocka_unit_test(es_programs_are_glsl_programs_with_es_headers),
+        cmocka_unit_test(unknown_languages_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

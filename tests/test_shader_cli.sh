@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # glint shader as a user runs it: every model's function and full program,
-# in GLSL and HLSL, compiles with glslangValidator; wrong input is refused.
+# in GLSL, GLSL ES and HLSL, compiles with glslangValidator (which takes a
+# source whose first line is "#version 300 es" as ES 3.00, with ES's rules);
+# wrong input is refused.
 #   test_shader_cli.sh GLINT_BINARY
 set -u
 glint=$1
@@ -23,6 +25,8 @@ formulas=(
     "fn = clamp(sqrt(abs(c))^3, 0, 1) * exp2(-n (1 - c)) + min(0.01, log(1 + c) / n) - log2(2 - c^0.5) pow(c, a) ; a = n / 2"
     "cmp = (c <= 0.5) * c + (c >= 0.5) * acos(1 - c)"
     "float = c^(in + 2) ; in = 3"
+    "tiny = c^n + 1e-7 c + 3e20 (1 - c)^3"
+    "types = c^(ivec2 + float3) + packed + webgl_k ; ivec2 = 1, float3 = n / 2, packed = 0.5, webgl_k = 0"
     "c / (0.5 n (1 - c^2) + n - n c + c)"
     "scaled:schlick-mod"
 )
@@ -39,6 +43,16 @@ for m in $models "${formulas[@]}"; do
     { echo "#version 450 core"; echo "$out"; echo "layout(location = 0) out vec4 o;"
       echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f.frag"
     compiles "$f.frag"
+    glsl=$out
+    # GLSL ES: the same function, in an ES fragment shader (which must give
+    # floats a default precision first)
+    run shader -m "$m" --lang glsl-es
+    [ "$rc" -eq 0 ] || fail "shader -m $m --lang glsl-es: exit $rc: $err"
+    [ "$out" = "$glsl" ] || fail "shader -m $m: the GLSL ES function is not the GLSL one"
+    { echo "#version 300 es"; echo "precision highp float;"; echo "$out"
+      echo "layout(location = 0) out vec4 o;"
+      echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f-es.frag"
+    compiles "$f-es.frag" -S frag
     run shader -m "$m" --lang hlsl
     { echo "$out"; echo "float4 main() : SV_Target { return $fn(0.5, 10.0).xxxx; }"; } >"$f.hlsl"
     compiles "$f.hlsl" -D -V -e main -S frag -o /dev/null
@@ -50,6 +64,25 @@ for m in $models "${formulas[@]}"; do
     compiles "$f-full.vert"
     compiles "$f-full.frag"
     grep -q "$fn(c, exponent)" "$f-full.frag" || fail "shader --full -m $m: the lobe is not called"
+    # the ES program: each stage's first line "#version 300 es" (WebGL 2
+    # reads anything else as ES 1.00), highp declared, the same uniforms
+    run shader -m "$m" --full --lang glsl-es
+    [ "$rc" -eq 0 ] || fail "shader --full -m $m --lang glsl-es: exit $rc: $err"
+    [ "$(grep -c '^// ---- fragment ----$' <<<"$out")" -eq 1 ] || fail "shader --full --lang glsl-es -m $m: no fragment marker"
+    awk '/^\/\/ ---- fragment ----$/ { exit } { print }' <<<"$out" >"$f-es-full.vert"
+    awk 'f { print } /^\/\/ ---- fragment ----$/ { f = 1 }' <<<"$out" >"$f-es-full.frag"
+    for stage in vert frag; do
+        s=$f-es-full.$stage
+        [ "$(head -n 1 "$s")" = "#version 300 es" ] || fail "shader --full --lang glsl-es -m $m: the $stage stage starts with '$(head -n 1 "$s")'"
+        grep -qx 'precision highp float;' "$s" && grep -qx 'precision highp int;' "$s" ||
+            fail "shader --full --lang glsl-es -m $m: the $stage stage declares no highp"
+        compiles "$s" -S "$stage"
+        [ "$(grep '^uniform ' "$s")" = "$(grep '^uniform ' "$f-full.$stage")" ] ||
+            fail "shader --full --lang glsl-es -m $m: the $stage stage's uniforms are not GLSL's"
+    done
+    grep -qx 'layout(location = 0) out vec4 frag_color;' "$f-es-full.frag" ||
+        fail "shader --full --lang glsl-es -m $m: no frag_color at location 0"
+    grep -q "$fn(c, exponent)" "$f-es-full.frag" || fail "shader --full --lang glsl-es -m $m: the lobe is not called"
     run shader -m "$m" --full --lang hlsl
     printf '%s\n' "$out" >"$f-full.hlsl"
     compiles "$f-full.hlsl" -D -V -e vs_main -S vert -o /dev/null
@@ -70,7 +103,8 @@ expect_error 2 "unknown model 'nope'" shader -m nope
 expect_error 2 "-m: formula 'c / \\(n - ': expected a number, a name, a function or '\\(' at position 9" shader -m 'c / (n - '
 expect_error 2 "unknown name 'k'" shader -m 'c^k'
 expect_error 2 "shader takes one model" shader -m sg -m schlick
-expect_error 2 "unknown language 'msl'" shader -m sg --lang msl
+expect_error 2 "unknown language 'msl' \(valid: glsl, glsl-es, hlsl\)" shader -m sg --lang msl
+expect_error 2 "unknown language 'glsl_es' \(valid: glsl, glsl-es, hlsl\)" shader -m sg --lang glsl_es
 expect_error 2 "unexpected argument" shader -m sg extra
 
 finish "shader cli"

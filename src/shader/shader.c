@@ -1,4 +1,4 @@
-/* Model formulas to GLSL / HLSL. */
+/* Model formulas to GLSL (4.50 and ES 3.00) / HLSL. */
 #include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
@@ -85,14 +85,61 @@ static int reserved_word(const char *name)
     return 0;
 }
 
+/* "2", "4", "2x3": the size part of a vector or matrix type name, each
+ * digit from lo to 4. */
+static int is_size(const char *p, char lo, int matrix)
+{
+    if (p[0] < lo || p[0] > '4')
+        return 0;
+    if (!p[1])
+        return 1;
+    return matrix && p[1] == 'x' && p[2] >= lo && p[2] <= '4' && !p[3];
+}
+
+/* The type names of the shader languages, which are families: vectors and
+ * matrices of each element type (ivec2, dmat2x3, uint3, half4x4), samplers
+ * and images (isampler2D, uimage3D) and the ES and GLSL reserved words
+ * around them. */
+static int type_word(const char *name)
+{
+    static const char *const glsl_vectors[] = {"vec",  "bvec", "ivec", "uvec",
+                                               "dvec", "hvec", "fvec"};
+    static const char *const glsl_matrices[] = {"mat", "dmat"};
+    static const char *const hlsl_types[] = {"float", "int", "uint", "bool", "half", "double",
+                                             "dword", "min16float", "min10float", "min16int",
+                                             "min12int", "min16uint"};
+    static const char *const families[] = {"sampler", "isampler", "usampler", "image", "iimage",
+                                           "uimage", "atomic_", "packed"};
+    for (size_t i = 0; i < sizeof glsl_vectors / sizeof glsl_vectors[0]; i++) {
+        size_t len = strlen(glsl_vectors[i]);
+        if (strncmp(name, glsl_vectors[i], len) == 0 && is_size(name + len, '2', 0))
+            return 1;
+    }
+    for (size_t i = 0; i < sizeof glsl_matrices / sizeof glsl_matrices[0]; i++) {
+        size_t len = strlen(glsl_matrices[i]);
+        if (strncmp(name, glsl_matrices[i], len) == 0 && is_size(name + len, '2', 1))
+            return 1;
+    }
+    for (size_t i = 0; i < sizeof hlsl_types / sizeof hlsl_types[0]; i++) {
+        size_t len = strlen(hlsl_types[i]);
+        if (strncmp(name, hlsl_types[i], len) == 0 && is_size(name + len, '1', 1))
+            return 1;
+    }
+    for (size_t i = 0; i < sizeof families / sizeof families[0]; i++)
+        if (strncmp(name, families[i], strlen(families[i])) == 0)
+            return 1;
+    return 0;
+}
+
 /* A parameter as a shader identifier: its own name where that is safe in
- * both languages, else p<index>. */
+ * every language (GLSL reserves names with "__" and the gl_ prefix, WebGL
+ * the webgl_ prefix), else p<index>. */
 static void param_ident(const glint_model *m, size_t i, char *buf, size_t size)
 {
     const char *name = m->params[i].name;
     int safe = isalpha((unsigned char)name[0]) && !strstr(name, "__") &&
                strncmp(name, "gl_", 3) != 0 && strncmp(name, "glint", 5) != 0 &&
-               !reserved_word(name);
+               strncmp(name, "webgl", 5) != 0 && !reserved_word(name) && !type_word(name);
     if (safe)
         snprintf(buf, size, "%s", name);
     else
@@ -386,11 +433,21 @@ static void put_function(sink *s, const glint_model *m, const char *name)
     put_formula(s, m, f, temps, &temps, "    return ", ";\n}\n");
 }
 
-static void put_glsl_full(sink *s, const glint_model *m, const char *name)
+/* GLSL 4.50, or GLSL ES 3.00 (es) for WebGL 2 and OpenGL ES: the same
+ * inputs, uniforms and lighting. ES wants "#version 300 es" on each stage's
+ * first line (WebGL reads any other first line as ES 1.00), default
+ * precisions (a fragment shader has none for float), and the fragment
+ * output's location; highp: IEEE single precision, as glint's f32 forms
+ * compute (mediump may be half precision). */
+static void put_glsl_full(sink *s, const glint_model *m, const char *name, int es)
 {
+    const char *version = es ? "#version 300 es\n" : "#version 450 core\n";
+    const char *precision = es ? "precision highp float;\nprecision highp int;\n" : "";
+    if (es)
+        put(s, "%s", version);
+    put(s, "// glint: the vertex shader for the %s lobe (%s).\n", m->name, m->formula);
     put(s,
-        "// glint: the vertex shader for the %s lobe (%s).\n"
-        "#version 450 core\n"
+        "%s%s"
         "layout(location = 0) in vec3 position; // world space\n"
         "layout(location = 1) in vec3 normal;\n"
         "uniform mat4 view_projection;\n"
@@ -401,10 +458,14 @@ static void put_glsl_full(sink *s, const glint_model *m, const char *name)
         "    world_normal = normal;\n"
         "    gl_Position = view_projection * vec4(position, 1.0);\n"
         "}\n"
-        "// ---- fragment ----\n"
+        "// ---- fragment ----\n",
+        es ? "" : version, precision);
+    if (es)
+        put(s, "%s", version);
+    put(s,
         "// glint: Blinn/Phong shading as glint render does it, linear light out\n"
         "// (encode sRGB on the way to 8 bits).\n"
-        "#version 450 core\n"
+        "%s%s"
         "in vec3 world_position;\n"
         "in vec3 world_normal;\n"
         "uniform vec3 eye;\n"
@@ -418,8 +479,8 @@ static void put_glsl_full(sink *s, const glint_model *m, const char *name)
         "uniform float exponent;\n"
         "uniform float lobe_scale;      // 1, or 1 / energy_ratio with --normalize\n"
         "uniform int phong_geometry;    // 0: N.H (Blinn), 1: R.V\n"
-        "out vec4 frag_color;\n\n",
-        m->name, m->formula);
+        "%sout vec4 frag_color;\n\n",
+        es ? "" : version, precision, es ? "layout(location = 0) " : "");
     put_function(s, m, name);
     put(s,
         "\nvoid main()\n{\n"
@@ -498,7 +559,8 @@ glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int
     *out = NULL;
     if (!m)
         return glint__fail(err, GLINT_ERR_INVALID, "no model given");
-    if (lang != GLINT_SHADER_GLSL && lang != GLINT_SHADER_HLSL)
+    if (lang != GLINT_SHADER_GLSL && lang != GLINT_SHADER_HLSL &&
+        lang != GLINT_SHADER_GLSL_ES)
         return glint__fail(err, GLINT_ERR_INVALID, "unknown shader language %d", (int)lang);
     const glint_model *base = m;
     while (glint_model_scaled_base(base))
@@ -510,8 +572,8 @@ glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int
     sink s = {0};
     if (!full)
         put_function(&s, m, name);
-    else if (lang == GLINT_SHADER_GLSL)
-        put_glsl_full(&s, m, name);
+    else if (lang == GLINT_SHADER_GLSL || lang == GLINT_SHADER_GLSL_ES)
+        put_glsl_full(&s, m, name, lang == GLINT_SHADER_GLSL_ES);
     else
         put_hlsl_full(&s, m, name);
     if (s.failed) {

@@ -2,12 +2,12 @@
  *
  * Every model is a formula (the table's rows included: their stable form,
  * the one glint's kernels compute without cancellation); its tree is
- * emitted as GLSL or HLSL with the domain rules of every other form: NaN
- * gives NaN, c < 0 gives 0, c > 1 counts as 1. Parameters become constants
- * (a number) or locals (a definition in n); whole powers become products,
- * as glint computes them (pow() of a negative base is undefined in both
- * languages). scaled:MODEL emits MODEL's function and one that calls it at
- * s n.
+ * emitted as GLSL (4.50 or ES 3.00) or HLSL with the domain rules of
+ * every other form: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1.
+ * Parameters become constants (a number) or locals (a definition in n);
+ * whole powers become products, as glint computes them (pow() of a
+ * negative base is undefined in every one of these languages).
+ * scaled:MODEL emits MODEL's function and one that calls it at s n.
  *
  *     char *src = NULL;
  *     glint_error err;
@@ -27,14 +27,22 @@
 #include "glint/lobe.h"
 #include "glint/result.h"
 
-typedef enum glint_shader_lang { GLINT_SHADER_GLSL = 0, GLINT_SHADER_HLSL } glint_shader_lang;
+/* GLSL: 4.50 core; GLSL_ES: ES 3.00 (WebGL 2, OpenGL ES 3). */
+typedef enum glint_shader_lang {
+    GLINT_SHADER_GLSL = 0,
+    GLINT_SHADER_HLSL,
+    GLINT_SHADER_GLSL_ES
+} glint_shader_lang;
 
 /* The model as a function `float glint_NAME(float c, float n)` (NAME with
  * every run of characters other than letters and digits as one '_'; a
  * formula without a name is glint_lobe), or with full set a complete
  * program: for GLSL a vertex and a fragment shader (separated by a line
  * "// ---- fragment ----"), for HLSL both entry points (vs_main, ps_main)
- * in one file, with the inputs and the lighting of glint render. */
+ * in one file, with the inputs and the lighting of glint render. The
+ * function is the same text in GLSL and GLSL ES (an ES fragment shader
+ * must declare a default float precision before it); the ES program
+ * starts each stage with "#version 300 es" and declares highp. */
 glint_result glint_shader_emit(const glint_model *model, glint_shader_lang lang, int full,
                                char **out, glint_error *err);
 
