@@ -22,6 +22,7 @@
     };
     const SCENES = ['sphere', 'torus', 'teapot', 'chart'];
     const VIEW_MODES = ['model', 'reference', 'split', 'error'];
+    const CLOSED_SCENES = ['sphere', 'torus', 'chart'];
     const N_MIN = 1, N_MAX = 1000, SLIDER_STEPS = 3000;
     /* the epicenter view's exponents: 12 a decade over [1, 1000] */
     const EPI_N = [];
@@ -1537,7 +1538,16 @@
         gl.viewport(0, 0, v.size[0], v.size[1]);
         gl.enable(gl.DEPTH_TEST);
         gl.depthFunc(gl.LESS);
-        gl.disable(gl.CULL_FACE);
+        /* Back faces of a closed surface seen from outside are always behind
+         * its front faces: culling them changes no pixel and halves the
+         * triangles the software rasteriser sets up. The teapot is open. */
+        if (CLOSED_SCENES.includes(v.sceneName) && state.cam[2] > 1) {
+            gl.enable(gl.CULL_FACE);
+            gl.cullFace(gl.BACK);
+            gl.frontFace(gl.CCW);
+        } else {
+            gl.disable(gl.CULL_FACE);
+        }
         /* the background's value, alpha 0: the composite reads coverage
          * from alpha */
         gl.clearBufferfv(gl.COLOR, 0, new Float32Array([0.012, 0.012, 0.012, 0]));
