@@ -1010,8 +1010,9 @@
             parts.push('light=' + e(state.light.map(formatNumber).join(',')));
         parts.push('geom=' + e(state.geom));
         parts.push('view=' + e(state.view));
-        if (state.vm)
-            parts.push('vm=' + e(state.vm));
+        const vm = viewModel(activeModels());
+        if (vm)
+            parts.push('vm=' + e(vm.name));
         parts.push('size=' + e(state.size[0] + 'x' + state.size[1]));
         parts.push('metric=' + e(state.metric));
         const hash = '#' + parts.join('&');
@@ -1690,6 +1691,7 @@
             pending = 0;
         }
         const t0 = performance.now();
+        state.formulas = formulaRows.map((r) => r.spec);
         const models = activeModels();
         for (const row of formulaRows)
             refreshFormulaRow(row, false);
