@@ -23,6 +23,8 @@
     const SCENES = ['sphere', 'torus', 'teapot', 'chart'];
     const VIEW_MODES = ['model', 'reference', 'split', 'error'];
     const CLOSED_SCENES = ['sphere', 'torus', 'chart'];
+    /* the image metrics wait until the 3D view has been still this long */
+    const METRICS_DELAY_MS = 250;
     const N_MIN = 1, N_MAX = 1000, SLIDER_STEPS = 3000;
     /* the epicenter view's exponents: 12 a decade over [1, 1000] */
     const EPI_N = [];
@@ -1398,7 +1400,7 @@
         if (!gl.getExtension('EXT_color_buffer_float'))
             return { error: 'this WebGL 2 cannot render to float buffers (EXT_color_buffer_float)' };
         const v = { gl: gl, programs: new Map(), scene: null, sceneName: '', size: [0, 0],
-            quad: link(gl, QUAD_VS, QUAD_FS), texture: gl.createTexture(), fb: [], view: null, generation: 0,
+            quad: link(gl, QUAD_VS, QUAD_FS), texture: gl.createTexture(), fb: [], view: null, generation: 0, metricsTimer: 0,
             heap: { ref: 0, img: 0, out: 0, bytes: 0 } };
         v.quadBuf = gl.createBuffer();
         gl.bindBuffer(gl.ARRAY_BUFFER, v.quadBuf);
@@ -1533,7 +1535,10 @@
         gl.uniform1i(L.phong_geometry, view.geometry);
     }
 
-    function drawScene(v, target, entry, view) {
+    /* One render into a float framebuffer, read back into the module's heap
+     * at dest; columns: [x, width] to shade only those (the split view's
+     * halves), else all. */
+    function drawScene(v, target, entry, view, dest, columns) {
         const gl = v.gl, s = v.scene;
         gl.bindFramebuffer(gl.FRAMEBUFFER, target.fb);
         gl.viewport(0, 0, v.size[0], v.size[1]);
@@ -1553,6 +1558,10 @@
          * from alpha */
         gl.clearBufferfv(gl.COLOR, 0, new Float32Array([0.012, 0.012, 0.012, 0]));
         gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1.0, 0);
+        if (columns) {
+            gl.enable(gl.SCISSOR_TEST);
+            gl.scissor(columns[0], 0, columns[1], v.size[1]);
+        }
         gl.useProgram(entry.program);
         setUniforms(gl, entry, view);
         gl.bindVertexArray(s.vao);
@@ -1566,6 +1575,22 @@
         });
         pass();
         gl.bindVertexArray(null);
+        gl.disable(gl.SCISSOR_TEST);
+        const [w, h] = v.size;
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, M.HEAPF32.subarray(dest / 4, dest / 4 + 4 * w * h));
+    }
+
+    function showMetrics(vm) {
+        const text = readString(api.framesMetrics());
+        if (!text)
+            return;
+        const diff = JSON.parse(text);
+        const psnr = diff.psnr_db === null ? '∞' : diff.psnr_db.toFixed(2);
+        const status = $('view-metrics');
+        status.classList.remove('stale');
+        status.textContent = (vm ? vm.name : 'phong') + ' against cos^n: PSNR ' + psnr +
+            ' dB, largest difference ' + diff.max_abs_diff + '/255' +
+            (state.view === 'error' ? ' (map from 0 to ' + diff.scale_max + '/255)' : '');
     }
 
     function render3d(models) {
@@ -1595,15 +1620,31 @@
             v.view = view;
             const refProgram = programFor(v, 0, 'b:phong');
             const modelProgram = vm ? programFor(v, vm.handle, vm.key) : refProgram;
+            /* What the view shows, at once: the error map needs both frames
+             * whole (its scale is the image metrics'); the split view the
+             * reference's left half and the model's right half; the others
+             * one frame. The whole frames for the image metrics follow once
+             * the view has been still for a moment. */
             const g0 = performance.now();
-            drawScene(v, v.fb[0], refProgram, view);
-            gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, M.HEAPF32.subarray(v.heap.ref / 4, v.heap.ref / 4 + 4 * w * h));
-            drawScene(v, v.fb[1], modelProgram, view);
-            gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, M.HEAPF32.subarray(v.heap.img / 4, v.heap.img / 4 + 4 * w * h));
+            const mode = VIEW_MODES.indexOf(state.view), half = w >> 1;
+            const heap = v.heap;
+            let a = heap.ref, b = heap.img;
+            if (state.view === 'split') {
+                drawScene(v, v.fb[0], refProgram, view, heap.ref, [0, half]);
+                drawScene(v, v.fb[1], modelProgram, view, heap.img, [half, w - half]);
+            } else if (state.view === 'error') {
+                drawScene(v, v.fb[0], refProgram, view, heap.ref, null);
+                drawScene(v, v.fb[1], modelProgram, view, heap.img, null);
+            } else if (state.view === 'reference') {
+                drawScene(v, v.fb[0], refProgram, view, heap.ref, null);
+                b = heap.ref;
+            } else {
+                drawScene(v, v.fb[1], modelProgram, view, heap.img, null);
+                a = heap.img;
+            }
             const g1 = performance.now();
             stats.gpuMs = g1 - g0;
-            const mode = VIEW_MODES.indexOf(state.view);
-            if (api.framesLoad(v.heap.ref, v.heap.img, w, h) !== 0 || api.framesShow(mode, v.heap.out) !== 0)
+            if (api.framesLoad(a, b, w, h) !== 0 || api.framesShow(mode, heap.out) !== 0)
                 throw new Error(lastError().message);
             stats.framesMs = performance.now() - g1;
             gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -1620,26 +1661,25 @@
             stats.renderCount++;
             lastRenderKey = key;
             drawLabels(view, w, h, vm);
-            /* the image metrics (glint_image_compare) after the frame is
-             * shown: the error map has them already, the other modes ask
-             * for them once the update is over */
             const generation = ++v.generation;
-            const report = () => {
-                if (generation !== v.generation)
-                    return;
-                const text = readString(api.framesMetrics());
-                if (!text)
-                    return;
-                const diff = JSON.parse(text);
-                const psnr = diff.psnr_db === null ? '∞' : diff.psnr_db.toFixed(2);
-                status.textContent = (vm ? vm.name : 'phong') + ' against cos^n: PSNR ' + psnr +
-                    ' dB, largest difference ' + diff.max_abs_diff + '/255' +
-                    (state.view === 'error' ? ' (map from 0 to ' + diff.scale_max + '/255)' : '');
-            };
-            if (state.view === 'error')
-                report();
-            else
-                setTimeout(report, 0);
+            clearTimeout(v.metricsTimer);
+            if (state.view === 'error') {
+                showMetrics(vm);
+            } else {
+                status.classList.add('stale');
+                v.metricsTimer = setTimeout(() => {
+                    if (generation !== v.generation)
+                        return;
+                    try {
+                        drawScene(v, v.fb[0], refProgram, view, heap.ref, null);
+                        drawScene(v, v.fb[1], modelProgram, view, heap.img, null);
+                        if (api.framesLoad(heap.ref, heap.img, w, h) === 0)
+                            showMetrics(vm);
+                    } catch (err) {
+                        status.textContent = String(err.message || err);
+                    }
+                }, METRICS_DELAY_MS);
+            }
         } catch (err) {
             status.textContent = String(err.message || err);
             lastRenderKey = key;
