@@ -788,8 +788,11 @@
 
         /* the lobe */
         let p = plots.lobe;
-        const ly = range([ref].concat(curves.filter(Boolean)), 0.04);
-        p.begin({ title: 'Lobe f(γ), n = ' + formatNumber(n), x: [0, xmax], y: [Math.min(0, ly[0]), Math.max(1.05, ly[1])],
+        const ly = range([ref].concat(curves.filter(Boolean)), 0);
+        /* a lobe that runs off to infinity (a formula's pole) is cut at 3, so
+         * that the others stay readable */
+        p.begin({ title: 'Lobe f(γ), n = ' + formatNumber(n), x: [0, xmax],
+            y: [Math.max(-1, Math.min(0, ly[0] * 1.04)), Math.min(3, Math.max(1.05, ly[1] * 1.04))],
             xlabel: 'γ, angle between N and H (degrees)', ylabel: 'f' });
         p.band(0, ge, 'rgba(255, 196, 0, 0.20)');
         p.band(ge, gz, 'rgba(60, 140, 220, 0.13)');
@@ -812,7 +815,7 @@
             for (const v of c)
                 if (isFinite(v))
                     rmax = Math.max(rmax, v);
-        rmax = Math.min(rmax, 10);
+        rmax = Math.min(rmax, 3);
         const aspect = (p.w - p.m.l - p.m.r) / (p.h - p.m.t - p.m.b);
         const yr = rmax * 1.05;
         p.begin({ title: 'Polar lobe, n = ' + formatNumber(n), x: [-yr * aspect / 2 * 1.0, yr * aspect / 2 * 1.0],
@@ -853,7 +856,7 @@
         p = plots.error;
         const errs = curves.map((c) => c && Array.from(c, (v, i) => v - ref[i]));
         const ey = range(errs.filter(Boolean).concat([[0]]), 0.08);
-        const big = Math.max(Math.abs(ey[0]), Math.abs(ey[1]));
+        const big = Math.min(2, Math.max(Math.abs(ey[0]), Math.abs(ey[1])));
         p.begin({ title: 'Signed error f − cos^n, n = ' + formatNumber(n), x: [0, xmax], y: [-big, big],
             xlabel: 'γ (degrees)', ylabel: 'f − cos^n' });
         p.band(0, ge, 'rgba(255, 196, 0, 0.20)');
@@ -1223,7 +1226,7 @@
             const s = $('n-input').value.trim();
             const n = Number(s);
             let msg = '';
-            if (s === '' || !/^[+]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(s) || !isFinite(n))
+            if (s === '' || !/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(s) || !isFinite(n))
                 msg = '"' + s + '" is not a number';
             else if (!(n > 0))
                 msg = 'n must be > 0';
