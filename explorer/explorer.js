@@ -47,6 +47,7 @@
     let lastRenderKey = '';
     let view3d = null;
     let pending = 0;
+    let fragmentTimer = 0;
     let lightMode = false;
 
     window.glintExplorer = {
@@ -1748,7 +1749,14 @@
         render3d(models);
         const t4 = performance.now();
         drawCommands(models);
-        writeFragment();
+        /* the address after the views: Chromium makes history calls wait
+         * (up to tens of milliseconds) when they come often, as they do
+         * while a slider is dragged */
+        if (!fragmentTimer)
+            fragmentTimer = setTimeout(() => {
+                fragmentTimer = 0;
+                writeFragment();
+            }, 0);
         const t5 = performance.now();
         stats.lastUpdateMs = t5 - t0;
         stats.parts = { controls: t1 - t0, plots: t2 - t1, table: t3 - t2, view3d: t4 - t3,
