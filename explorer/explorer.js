@@ -292,8 +292,6 @@
         sw.style.background = row.colour;
         const id = 'formula-text-' + row.index;
         const lab = el('label', { for: id, class: 'visually-hidden' }, 'Formula ' + (row.index + 1));
-        lab.style.position = 'absolute';
-        lab.style.left = '-9999px';
         const input = el('input', { type: 'text', id: id, class: 'formula-text', spellcheck: 'false',
             autocomplete: 'off' });
         input.value = row.spec;
