@@ -207,6 +207,17 @@
         }
         row.handle = h;
         row.model = JSON.parse(readString(api.modelJson(h)));
+        /* Only a formula's spec carries its parameters ("... ; k = 0.5"):
+         * the sliders of a model whose spec cannot (scaled:NAME, a table
+         * row's copy) would give an address and commands that do not
+         * reproduce the view, so it gets none. */
+        row.writable = true;
+        if (row.model.params.length) {
+            const probe = api.parse(specWithValues(row));
+            row.writable = probe !== 0;
+            if (probe)
+                api.modelFree(probe);
+        }
     }
 
     function addFormula(spec, render) {
@@ -347,9 +358,16 @@
         }
         box.querySelector('.fit-result').textContent = row.fitText || '';
         const params = box.querySelector('.params');
-        if (!row.model) {
-            if (rebuild)
+        if (!row.model || !row.writable) {
+            if (rebuild || params.dataset.names) {
                 params.textContent = '';
+                params.dataset.names = '';
+                if (row.model)
+                    params.append(el('p', { class: 'hint' }, 'Its parameters (' +
+                        row.model.params.map((p) => p.name).join(', ') +
+                        ') are set with --param NAME=V in glint; write the lobe as a formula ' +
+                        'to tune them here.'));
+            }
             return;
         }
         const values = JSON.parse(readString(api.paramValues(row.handle, state.n)));
