@@ -243,6 +243,9 @@ if(GLINT_HAVE_GL_PEER)
   target_link_libraries(glint_bench PUBLIC glint_gl_peer)
 endif()
 
+# ---- the explorer: glint's C as WebAssembly, and its page, built into glint ---
+include(cmake/explorer.cmake)
+
 # ---- the command -----------------------------------------------------------
 add_executable(glint_cli
   cli/main.c
@@ -257,6 +260,8 @@ add_executable(glint_cli
   cli/cmd_fit.c
   cli/cmd_plot.c
   cli/cmd_report.c
+  cli/cmd_explore.c
+  cli/explorer_page.c
   cli/render_opts.c
   cli/cmd_render.c
   cli/cmd_compare.c
@@ -264,7 +269,7 @@ add_executable(glint_cli
   cli/cmd_bench.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_report glint_table glint_static)
+target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_report glint_table glint_explorer_page glint_static)
 
 # ---- the man page: glint.1 from glint --help and each glint CMD --help -------
 if(GLINT_MAN)

@@ -33,6 +33,7 @@ const cli_command *const cli_commands[] = {
     &cli_cmd_shader,
     &cli_cmd_bench,
     &cli_cmd_report,
+    &cli_cmd_explore,
     &cli_cmd_help,
 };
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];

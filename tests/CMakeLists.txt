@@ -153,6 +153,30 @@ foreach(target options values)
     ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 endforeach()
 
+# glint explore: the page's files as the build embedded them, refusals,
+# atomicity; and a glint built without the page (the table cmake/embed.cmake
+# writes for GLINT_EXPLORER=OFF, linked with the command's own objects), so
+# that every build checks what a build without emscripten says.
+set(GLINT_NOPAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/nopage)
+glint_explorer_manifest(${GLINT_NOPAGE_DIR}/manifest.cmake "${GLINT_EXPLORER_OFF_REASON}" "" "")
+add_custom_command(OUTPUT ${GLINT_NOPAGE_DIR}/explorer_files.c
+  COMMAND ${CMAKE_COMMAND} -DMANIFEST=${GLINT_NOPAGE_DIR}/manifest.cmake
+    -DOUTPUT=${GLINT_NOPAGE_DIR}/explorer_files.c -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${GLINT_NOPAGE_DIR}/manifest.cmake ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding no explorer page (the test's glint without it)" VERBATIM)
+set(GLINT_NOPAGE_LIBS ${GLINT_REPLAY_CLI_LIBS})
+list(REMOVE_ITEM GLINT_NOPAGE_LIBS glint_explorer_page)
+add_executable(glint_nopage ${PROJECT_SOURCE_DIR}/cli/main.c ${GLINT_NOPAGE_DIR}/explorer_files.c
+  $<TARGET_OBJECTS:glint_cli_replay_objects>)
+target_include_directories(glint_nopage PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_compile_definitions(glint_nopage PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(glint_nopage PRIVATE ${GLINT_NOPAGE_LIBS})
+string(REPLACE ";" "," GLINT_TEST_PAGE_FILES "${GLINT_EXPLORER_PAGE_FILES}")
+add_test(NAME explore_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_cli.sh
+  $<TARGET_FILE:glint_cli> $<TARGET_FILE:glint_nopage> ${PROJECT_SOURCE_DIR} ${GLINT_EXPLORER_BUILT}
+  ${GLINT_EXPLORER_DIR}/glint-wasm.js ${GLINT_TEST_PAGE_FILES})
+set_tests_properties(explore_cli PROPERTIES LABELS "explore;cli")
+
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)

@@ -1,0 +1,209 @@
+/* glint explore: writes the explorer, the interactive page that runs
+ * glint's own C code compiled to WebAssembly, into a folder. The page's
+ * files are built into glint (cli/explorer_page.h): nothing is read from
+ * an installation. */
+#define _XOPEN_SOURCE 700 /* realpath */
+#include <dirent.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "../src/io/atomic.h"
+#include "cli.h"
+#include "explorer_page.h"
+
+enum { OPT_OUTPUT = 1, OPT_STATE };
+
+static const cli_option options[] = {
+    {OPT_OUTPUT, 'o', "output", CLI_VALUE, "DIR",
+     "the folder to write (created if missing; an earlier explorer there is\n"
+     "replaced whole, a folder of other files refused); default: glint-explorer"},
+    {OPT_STATE, 0, "state", CLI_VALUE, "FRAGMENT",
+     "print a file:// address of the page that opens it in this state, e.g.\n"
+     "'m=schlick-mod&n=100&scene=teapot' (the page's own address after '#')\n"
+     "instead of the path of index.html"},
+    {0},
+};
+
+static int ends_with(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a >= b && strcmp(s + a - b, suffix) == 0;
+}
+
+/* mkdir -p of the folders above path. */
+static int make_parents(const cli_command *cmd, const char *path)
+{
+    char *p = malloc(strlen(path) + 1);
+    if (!p)
+        return cli_fail(cmd, "out of memory");
+    strcpy(p, path);
+    int status = 0;
+    for (char *s = p + 1; !status && (s = strchr(s, '/')) != NULL; s++) {
+        *s = '\0';
+        struct stat st;
+        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+            status = cli_fail(cmd, "cannot create folder '%s': %s", p, strerror(errno));
+        else if (stat(p, &st) != 0 || !S_ISDIR(st.st_mode))
+            status = cli_fail(cmd, "'%s' exists and is not a folder", p);
+        *s = '/';
+    }
+    free(p);
+    return status;
+}
+
+/* An existing target is replaced only when it is a folder of nothing but
+ * an earlier explorer's files (or empty): a typo in -o must not remove a
+ * folder of other things. */
+static int check_target(const cli_command *cmd, const char *target)
+{
+    struct stat st;
+    if (stat(target, &st) != 0)
+        return errno == ENOENT ? make_parents(cmd, target)
+                               : cli_fail(cmd, "cannot read '%s': %s", target, strerror(errno));
+    if (!S_ISDIR(st.st_mode))
+        return cli_fail(cmd, "'%s' exists and is not a folder", target);
+    DIR *d = opendir(target);
+    if (!d)
+        return cli_fail(cmd, "cannot read folder '%s': %s", target, strerror(errno));
+    int status = 0;
+    for (struct dirent *e; !status && (e = readdir(d)) != NULL;)
+        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 &&
+            !cli_explorer_own_name(e->d_name))
+            status = cli_fail(cmd,
+                              "'%s' holds '%.64s', which is not a file of the explorer's (give "
+                              "a new or empty folder, or an earlier explorer's)",
+                              target, e->d_name);
+    closedir(d);
+    return status;
+}
+
+/* A message about a file of the temporary folder names it in the target. */
+static int write_fail(const cli_command *cmd, const glint_atomic_dir *dir, const char *message)
+{
+    const char *at = strstr(message, dir->temporary);
+    if (!at)
+        return cli_fail(cmd, "%s", message);
+    return cli_fail(cmd, "%.*s%s%s", (int)(at - message), message, dir->path,
+                    at + strlen(dir->temporary));
+}
+
+/* "file://" and the path, with every byte that an address may not hold
+ * as it is written %XX; then '#' and the fragment, likewise (a '%' the
+ * user wrote is kept: the fragment may come encoded already). */
+static void print_address(const char *path, const char *fragment)
+{
+    static const char plain[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789"
+                                "-._~/";
+    static const char fragment_too[] = "!$&'()*+,;=:@?%";
+    fputs("file://", stdout);
+    for (const unsigned char *s = (const unsigned char *)path; *s; s++)
+        if (strchr(plain, *s))
+            putchar(*s);
+        else
+            printf("%%%02X", *s);
+    putchar('#');
+    for (const unsigned char *s = (const unsigned char *)fragment; *s; s++)
+        if (strchr(plain, *s) || strchr(fragment_too, *s))
+            putchar(*s);
+        else
+            printf("%%%02X", *s);
+    putchar('\n');
+}
+
+static int run(const cli_command *cmd, int argc, char **argv)
+{
+    cli_parser p;
+    cli_match m;
+    const char *target = "glint-explorer", *state = NULL;
+    cli_parser_init(&p, cmd, argc, argv, NULL);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        switch (id) {
+        case CLI_HELP: return CLI_EXIT_OK;
+        case CLI_ERROR: return CLI_EXIT_USAGE;
+        case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
+        case OPT_OUTPUT:
+            if (!*m.value)
+                return cli_usage_error(cmd, "%s: the folder name is empty", m.name);
+            target = m.value;
+            break;
+        case OPT_STATE:
+            state = m.value[0] == '#' ? m.value + 1 : m.value;
+            break;
+        }
+    }
+    if (cli_explorer_file_count == 0)
+        return cli_fail(cmd, "%s", cli_explorer_missing);
+
+    /* "out/" is the folder "out" */
+    size_t len = strlen(target);
+    while (len > 1 && target[len - 1] == '/')
+        len--;
+    char *dir_name = malloc(len + 1);
+    if (!dir_name)
+        return cli_fail(cmd, "out of memory");
+    memcpy(dir_name, target, len);
+    dir_name[len] = '\0';
+    int status = 0;
+    const char *base = strrchr(dir_name, '/') ? strrchr(dir_name, '/') + 1 : dir_name;
+    if (strcmp(base, ".") == 0 || strcmp(base, "..") == 0 || strcmp(dir_name, "/") == 0 ||
+        ends_with(dir_name, "/."))
+        status = cli_fail(cmd, "'%s': give the folder to write by its name", target);
+    if (!status)
+        status = check_target(cmd, dir_name);
+
+    /* Every file goes into a hidden folder beside the target, which takes
+     * its place once the page is complete. */
+    glint_atomic_dir dir;
+    glint_error err;
+    if (!status && glint_atomic_dir_open(&dir, dir_name, &err) != GLINT_OK)
+        status = cli_fail(cmd, "%s", err.message);
+    else if (!status) {
+        if (cli_explorer_write(dir.temporary, &err) != GLINT_OK) {
+            status = write_fail(cmd, &dir, err.message);
+            glint_atomic_dir_abort(&dir);
+        } else if (glint_atomic_dir_commit(&dir, 1, &err) != GLINT_OK) {
+            status = cli_fail(cmd, "%s", err.message);
+        }
+    }
+    if (!status && state) {
+        char *page = malloc(len + sizeof "/index.html"), *real = NULL;
+        if (page) {
+            snprintf(page, len + sizeof "/index.html", "%s/index.html", dir_name);
+            real = realpath(page, NULL);
+        }
+        if (real)
+            print_address(real, state);
+        else
+            status = cli_fail(cmd, "cannot find '%s/index.html': %s", dir_name, strerror(errno));
+        free(real);
+        free(page);
+    } else if (!status) {
+        printf("%s/index.html\n", dir_name);
+    }
+    free(dir_name);
+    return status;
+}
+
+const cli_command cli_cmd_explore = {
+    .name = "explore",
+    .summary = "the explorer: an interactive page that runs glint's own code",
+    .synopsis = "[-o DIR] [--state FRAGMENT]",
+    .description =
+        "Writes the explorer into DIR (default glint-explorer) and prints the path\n"
+        "of its index.html. The page runs glint's model table, formula language,\n"
+        "metrics and fitter, compiled to WebAssembly, and lights the built-in scenes\n"
+        "with the shaders 'glint shader' writes (WebGL 2): pick models, type\n"
+        "formulas, move n and the parameters, fit them, and see the lobe, the error,\n"
+        "the metrics table of 'glint error' (the same digits) and a lit object\n"
+        "change at once. Its whole state is in the address after '#', and it gives\n"
+        "the 'glint error' and 'glint compare' commands that reproduce what it\n"
+        "shows. It opens from the file system and fetches nothing. The page is built\n"
+        "into glint (emscripten is needed to build it, not to run this). The folder\n"
+        "is written under a hidden name beside DIR (.DIR.PID-XXXXXXXX.tmp) and takes\n"
+        "DIR's place only when it is complete.",
+    .options = options,
+    .run = run,
+};
