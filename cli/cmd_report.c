@@ -5,12 +5,14 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "../src/io/atomic.h"
 #include "../src/plot/figures.h"
 #include "../src/report/report.h"
 #include "cli.h"
+#include "explorer_page.h"
 #include "render_cli.h"
 #include "glint/analysis.h"
 #include "glint/version.h"
@@ -184,6 +186,31 @@ static int write_figures(report *r)
         }
     }
     return 0;
+}
+
+/* ---- the explorer ---- */
+
+/* DIR/explorer: the page glint explore writes, beside the report's own
+ * pages (nothing, when this glint was built without it: the page says so). */
+static int write_explorer(report *r)
+{
+    progress(r, "explorer");
+    if (cli_explorer_file_count == 0)
+        return 0;
+    char *path = join(r->dir, "explorer");
+    if (!path)
+        return cli_fail(r->cmd, "out of memory");
+    glint_error err;
+    int status = 0;
+    if (mkdir(path, 0777) != 0) {
+        char message[GLINT_ERROR_MESSAGE_SIZE];
+        snprintf(message, sizeof message, "cannot create folder '%s': %s", path, strerror(errno));
+        status = report_fail(r, message);
+    } else if (cli_explorer_write(path, &err) != GLINT_OK) {
+        status = report_fail(r, err.message);
+    }
+    free(path);
+    return status;
 }
 
 /* ---- renders ---- */
@@ -466,6 +493,20 @@ static int write_index(report *r)
             "<a href=\"metrics.csv\">metrics.csv</a>, <a href=\"metrics.md\">metrics.md</a>, "
             "<a href=\"fits.csv\">fits.csv</a> and <a href=\"fits.md\">fits.md</a>.</p>\n",
             GLINT_VERSION_STRING);
+    if (cli_explorer_file_count)
+        fputs("<p id=\"explorer\">To try the models yourself, open <a href=\"explorer/index.html\">the "
+              "explorer</a>, written beside this page: pick models or type formulas, move n "
+              "and the parameters, and see the lobe, the error, these metrics and a lit object "
+              "change at once, computed by glint's own code in the page (it too opens from the "
+              "file system).</p>\n",
+              to);
+    else {
+        fputs("<p id=\"explorer\">This report has no explorer (the interactive page of "
+              "<code>glint explore</code>): ",
+              to);
+        glint_html_text(cli_explorer_missing, to);
+        fputs(".</p>\n", to);
+    }
 
     fputs("<p>Models:</p>\n<ul>\n", to);
     for (size_t i = 0; i < 1 + r->d.model_count; i++) {
@@ -562,6 +603,8 @@ static int write_index(report *r)
                     "<a href=\"fig-%s.svg\">fig-%s.svg</a></li>\n",
                 page_figures[k].figure, page_figures[k].figure, page_figures[k].figure,
                 page_figures[k].figure);
+    if (cli_explorer_file_count)
+        fputs("<li><a href=\"explorer/index.html\">explorer/</a>: the explorer</li>\n", to);
     fputs("</ul>\n<p>Reproduce any part: <code>glint error</code>, <code>glint fit -f "
           "FAMILY</code>, <code>glint plot FIGURE</code>; this page: <code>glint report</code>."
           "</p>\n</body>\n</html>\n",
@@ -601,7 +644,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     r.progress = isatty(STDERR_FILENO);
-    r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 1;
+    r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 2;
     /* Every file goes into a temporary folder beside the target, which
      * takes the target's place only once the report is complete. */
     glint_report_folder folder;
@@ -624,6 +667,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         status = write_figures(&r);
     if (!status)
         status = write_renders(&r);
+    if (!status)
+        status = write_explorer(&r);
     if (!status)
         status = write_index(&r);
     if (!status && glint_report_folder_commit(&folder, &err) != GLINT_OK)
@@ -660,7 +705,8 @@ const cli_command cli_cmd_report = {
         "function. Each -m model joins every figure, table and render, is fitted if\n"
         "it has parameters, and is set against the modification and Schlick's\n"
         "function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
-        "file system. The report is written into a hidden folder beside DIR\n"
+        "file system. Beside it, in DIR/explorer, the page of 'glint explore', which\n"
+        "index.html links to. The report is written into a hidden folder beside DIR\n"
         "(.DIR.PID-XXXXXXXX.tmp) that takes DIR's place only when it is complete: a\n"
         "run that fails leaves DIR as it was. Progress goes to stderr when it is a\n"
         "terminal; the page's path goes to stdout.",

@@ -114,7 +114,8 @@ if(GLINT_TOOLS)
 glint_unit_test(test_report report)
 target_link_libraries(test_report PRIVATE glint_report)
 target_compile_definitions(test_report PRIVATE _POSIX_C_SOURCE=200809L)
-add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>
+  $<TARGET_FILE:glint_nopage>)
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)

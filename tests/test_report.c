@@ -174,10 +174,12 @@ static void report_file_names(void **state)
     (void)state;
     const char *yes[] = {"index.html", "metrics.csv", "fits.md", "fig-lobe.png", "fig-polar.svg",
                          "compare-teapot-n10.png", "compare-chart-n500.csv",
-                         ".index.html.12345-0000abcd.tmp", ".fig-lobe.svg.1-deadbeef.tmp"};
+                         ".index.html.12345-0000abcd.tmp", ".fig-lobe.svg.1-deadbeef.tmp",
+                         "explorer"};
     const char *no[] = {"notes.txt", "index.htm", "fig-.png", "compare-x.svg", ".index.html.tmp",
                         ".index.html.12-0000abc.tmp", ".index.html.-0000abcd.tmp",
-                        ".notes.txt.12345-0000abcd.tmp", "..12345-0000abcd.tmp", "metrics.csv~"};
+                        ".notes.txt.12345-0000abcd.tmp", "..12345-0000abcd.tmp", "metrics.csv~",
+                        "explorers", "explorer.html"};
     for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++)
         if (!glint_report_file_name(yes[i]))
             fail_msg("'%s' should be a report's file", yes[i]);

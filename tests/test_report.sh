@@ -2,9 +2,10 @@
 # glint report as a user runs it: every file the page names exists, the
 # paper's four figures come first, the page needs nothing from outside, and
 # its verdict agrees with the metric table.
-#   test_report.sh GLINT_BINARY
+#   test_report.sh GLINT_BINARY [GLINT_WITHOUT_EXPLORER]
 set -u
 glint=$1
+nopage=${2:-}
 . "$(dirname "$0")/lib.sh"
 
 dir="$tmp/out/report"
@@ -26,6 +27,33 @@ for ref in $refs; do
     esac
 done
 grep -qi '<script' "$page" && fail "the page has a script"
+
+# The explorer beside the report: the page glint explore writes, file for
+# file, which index.html links to; from a glint built without it (this
+# build's, or the test's glint without the page), a report that says why
+# in its place and is complete otherwise.
+no_explorer() { # GLINT REPORT_DIR
+    local why
+    "$1" explore -o "$tmp/no-explorer" >/dev/null 2>"$tmp/explore.err" && fail "$1 explore succeeded"
+    [ ! -e "$2/explorer" ] || fail "a glint without the explorer wrote explorer/ into the report"
+    why=$(sed 's/^glint explore: //; s/&/\&amp;/g' "$tmp/explore.err")
+    grep -qF "<p id=\"explorer\">This report has no explorer (the interactive page of <code>glint explore</code>): $why.</p>" "$2/index.html" ||
+        fail "$2/index.html does not say why it has no explorer ($why)"
+    grep -q 'href="explorer/' "$2/index.html" && fail "$2/index.html links to an explorer it does not have"
+}
+if "$glint" explore -o "$tmp/explorer" >/dev/null 2>&1; then
+    diff -r "$tmp/explorer" "$dir/explorer" >"$tmp/diff" || fail "the report's explorer differs from glint explore's: $(head -3 "$tmp/diff")"
+    grep -q '<p id="explorer">.*<a href="explorer/index.html">the explorer</a>' "$page" || fail "index.html does not link to the explorer"
+else
+    no_explorer "$glint" "$dir"
+fi
+if [ -n "$nopage" ]; then
+    "$nopage" report -o "$tmp/nopage" >"$tmp/stdout" 2>"$tmp/stderr" || fail "report without the explorer: exit $?: $(cat "$tmp/stderr")"
+    [ "$(cat "$tmp/stdout")" = "$tmp/nopage/index.html" ] || fail "report without the explorer: stdout $(cat "$tmp/stdout")"
+    cmp -s "$tmp/nopage/metrics.csv" "$dir/metrics.csv" || fail "report without the explorer: metrics.csv"
+    no_explorer "$nopage" "$tmp/nopage"
+    rm -rf "$tmp/nopage"
+fi
 grep -qiE '@import|url\(' "$page" && fail "the page's style loads something"
 
 # The paper's Figs. 2-5, in that order, before anything else is shown.

@@ -27,7 +27,8 @@ static int starts_with(const char *s, const char *prefix)
 }
 
 /* The names the report writes: index.html, metrics.csv, metrics.md,
- * fits.csv, fits.md, fig-*.png, fig-*.svg, compare-*.png, compare-*.csv. */
+ * fits.csv, fits.md, fig-*.png, fig-*.svg, compare-*.png, compare-*.csv,
+ * and the folder explorer (the page of glint explore). */
 static int written_name(const char *s, size_t len)
 {
     char name[256];
@@ -38,7 +39,7 @@ static int written_name(const char *s, size_t len)
     if (strchr(name, '/'))
         return 0;
     static const char *const fixed[] = {"index.html", "metrics.csv", "metrics.md", "fits.csv",
-                                        "fits.md"};
+                                        "fits.md",    "explorer"};
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
         if (strcmp(name, fixed[i]) == 0)
             return 1;
