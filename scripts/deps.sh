@@ -8,6 +8,10 @@
 # apt-get, it prints what to install and fails.
 #   deps.sh           look, install what is missing (Debian), say what is not
 #   deps.sh --check   look only: list what is missing, exit 1 if anything is
+# Then the browser test's one npm package, puppeteer-core (it drives the
+# system's Chromium and downloads no browser), at the version
+# tests/explorer/package-lock.json pins, from the npm registry into
+# tests/explorer/node_modules with npm ci, when it is not there yet.
 # Safe to run again: when everything is there it does nothing.
 set -euo pipefail
 
@@ -43,6 +47,10 @@ needs=(
     "fonts-dejavu-core|font:DejaVu Sans|the figures' font"
     "help2man|cmd:help2man|the man page, made from glint --help"
     "groff-base|cmd:groff|the man page's test renders it"
+    "emscripten|cmd:emcc|the explorer: glint's C compiled to WebAssembly"
+    "chromium|cmd:chromium|the explorer's browser test (headless)"
+    "nodejs|cmd:node|the explorer's browser test runs on node"
+    "npm|cmd:npm|installs the browser test's puppeteer-core (below)"
 )
 
 have_dpkg=0
@@ -110,12 +118,44 @@ describe() {
     done >&2
 }
 
+# ---- the npm package of the browser test ----
+explorer_tests=$(cd "$(dirname "$0")/../tests/explorer" && pwd)
+
+# 0 when tests/explorer/node_modules holds the puppeteer-core that
+# package.json pins
+puppeteer_present() {
+    local want got
+    want=$(sed -n 's/^ *"puppeteer-core": *"\([^"]*\)".*/\1/p' "$explorer_tests/package.json")
+    got=$(sed -n 's/^ *"version": *"\([^"]*\)".*/\1/p' \
+        "$explorer_tests/node_modules/puppeteer-core/package.json" 2>/dev/null | head -1)
+    [ -n "$want" ] && [ "$got" = "$want" ]
+}
+
+# npm_part: installs it when missing (reports only, with --check);
+# returns 1 when it is still missing
+npm_part() {
+    puppeteer_present && return 0
+    if [ "$check_only" -eq 1 ] || ! command -v npm >/dev/null; then
+        echo "scripts/deps.sh: missing: puppeteer-core for the explorer's browser test" \
+            "(run 'npm ci' in tests/explorer$(command -v npm >/dev/null || echo ', once npm is installed'))" >&2
+        return 1
+    fi
+    echo "scripts/deps.sh: installing puppeteer-core into tests/explorer/node_modules (npm ci)" >&2
+    # the browser is the system's Chromium: nothing else is downloaded
+    (cd "$explorer_tests" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund >&2) || return 1
+    puppeteer_present || { echo "scripts/deps.sh: npm ci did not install puppeteer-core" >&2; return 1; }
+}
+
 scan
-[ ${#missing[@]} -eq 0 ] && exit 0
+if [ ${#missing[@]} -eq 0 ]; then
+    npm_part
+    exit $?
+fi
 
 if [ "$check_only" -eq 1 ] || ! command -v apt-get >/dev/null || [ "$have_dpkg" -eq 0 ]; then
     echo "scripts/deps.sh: missing (install these with your system's package manager):" >&2
     describe
+    npm_part || true
     exit 1
 fi
 
@@ -142,3 +182,4 @@ if [ ${#missing[@]} -ne 0 ]; then
     describe
     exit 1
 fi
+npm_part
