@@ -2,7 +2,8 @@
 #   make demo    build, then show what glint does
 #   make check   the quick tier: the -Werror build and every test but the
 #                exhaustive ULP sweeps (those run sampled); about 2 minutes
-#   make test    build with -Werror and run every test; the library alone
+#   make test    build with -Werror and run every test (the explorer's browser
+#                test among them); the library alone
 #                (GLINT_TOOLS=OFF, no tool package to be found); then the same
 #                under AddressSanitizer + UBSan; then the portable-only build;
 #                then each fuzz target for 20 s, two at a time
@@ -71,16 +72,20 @@ test-alone:
 	@echo "test-alone: libglint.so needs $$(tr '\n' ' ' <$(ALONE_BUILD)/needed.txt)"
 
 # Everything again with the sanitizers (exhaustive sweeps sampled: every
-# 127th float).
+# 127th float). The explorer's page (WebAssembly, the browser test) is the
+# release build's: here, as in the portable and fuzz builds, GLINT_EXPLORER
+# is OFF, and the tests check what a glint without it says.
 test-sanitize:
-	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON \
+	  -DGLINT_EXPLORER=OFF $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE sampled
 
 # The build without the x86 kernels (GLINT_SIMD=OFF): the lobe tests.
 test-portable:
-	cmake -S . -B $(PORTABLE_BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_SIMD=OFF -DGLINT_TEST_STRIDE=251 $(CMAKE_FLAGS)
+	cmake -S . -B $(PORTABLE_BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_SIMD=OFF -DGLINT_TEST_STRIDE=251 \
+	  -DGLINT_EXPLORER=OFF $(CMAKE_FLAGS)
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
 	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L lobe
 
@@ -99,7 +104,8 @@ FUZZ_JOBS ?= 2
 FUZZ_ENV_fuzz_mesh = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan_mesh.supp
 
 test-fuzz:
-	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF $(CMAKE_FLAGS)
+	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF \
+	  -DGLINT_EXPLORER=OFF $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
 	$(MAKE) --no-print-directory -j $(FUZZ_JOBS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
 

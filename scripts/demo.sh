@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make demo: the model table, every model evaluated across a highlight, the
 # error study at n = 100, a fit, a formula of one's own, and the report with
-# every figure.
+# every figure, and the explorer.
 #   demo.sh GLINT_BINARY [REPORT_DIR]
 set -euo pipefail
 glint=${1:-build/glint}
@@ -51,3 +51,9 @@ echo "\$ glint compare sphere -n 50 -o $report/compare-sphere-n50.png"
 echo
 echo "The report: $(cd "$(dirname "$page")" && pwd)/index.html"
 echo "(every figure as PNG and SVG, the tables as CSV and Markdown; it opens from the file system)"
+if [ -f "$report/explorer/index.html" ]; then
+    echo "The explorer, beside it: $(cd "$report/explorer" && pwd)/index.html"
+    echo "(the same models, measured and lit as you move n; glint explore -o DIR writes it alone)"
+else
+    "$glint" explore -o "$report/explorer" || true # says why this glint has no explorer
+fi
