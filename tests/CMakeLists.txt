@@ -178,6 +178,29 @@ add_test(NAME explore_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_cli.s
   ${GLINT_EXPLORER_DIR}/glint-wasm.js ${GLINT_TEST_PAGE_FILES})
 set_tests_properties(explore_cli PROPERTIES LABELS "explore;cli")
 
+# The explorer in a real browser (tests/explorer/test_explorer.mjs): the
+# page glint explore writes, opened from file:// in the system's Chromium,
+# headless, driven by puppeteer-core (scripts/deps.sh installs both); its
+# numbers against glint error, its 3D view against glint render. A build
+# that should have the page and has not fails it, with the reason.
+if(GLINT_EXPLORER)
+  find_program(GLINT_NODE node)
+  if(GLINT_EXPLORER_BUILT AND GLINT_NODE)
+    add_test(NAME explorer_browser COMMAND ${GLINT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/explorer/test_explorer.mjs
+      --glint $<TARGET_FILE:glint_cli> --out ${CMAKE_CURRENT_BINARY_DIR}/explorer-test)
+  else()
+    if(NOT GLINT_EXPLORER_BUILT)
+      set(GLINT_BROWSER_WHY "${GLINT_EXPLORER_MISSING}")
+    else()
+      set(GLINT_BROWSER_WHY "node was not found (scripts/deps.sh installs it)")
+    endif()
+    add_test(NAME explorer_browser COMMAND sh -c "echo \"FAIL: the explorer's browser test cannot run: $1\"; exit 1"
+      sh "${GLINT_BROWSER_WHY}")
+  endif()
+  # Chromium's software renderer takes both cores
+  set_tests_properties(explorer_browser PROPERTIES LABELS "explore;browser" TIMEOUT 300 PROCESSORS 2)
+endif()
+
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
