@@ -79,5 +79,15 @@ LD_LIBRARY_PATH="$libdir" "$work/cmake/consumer_shared"
 if [ "$tools" = ON ]; then
     "$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
         { echo "FAIL: installed glint"; exit 1; }
+    # the explorer's page is built into glint: the installed one writes the
+    # same files as the build's (or, built without it, fails as it does)
+    if "$build/glint" explore -o "$work/explorer-build" >/dev/null 2>&1; then
+        (cd "$work" && "$prefix/bin/glint" explore -o explorer-installed) >/dev/null ||
+            { echo "FAIL: the installed glint explore"; exit 1; }
+        diff -r "$work/explorer-build" "$work/explorer-installed" >/dev/null ||
+            { echo "FAIL: the installed glint explore wrote another page"; exit 1; }
+    elif "$prefix/bin/glint" explore -o "$work/explorer-installed" >/dev/null 2>&1; then
+        echo "FAIL: the installed glint explore succeeded where the build's failed"; exit 1
+    fi
 fi
 echo "install: $how built and ran"
