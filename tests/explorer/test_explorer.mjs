@@ -31,8 +31,8 @@ function option(name) {
     const i = args.indexOf(name);
     return i >= 0 && i + 1 < args.length ? args[i + 1] : undefined;
 }
-const glint = option('--glint');
-const out = option('--out');
+const glint = option('--glint') && path.resolve(option('--glint'));
+const out = option('--out') && path.resolve(option('--out'));
 const bench = args.includes('--bench');
 const docsShot = option('--docs-screenshot') || process.env.GLINT_EXPLORER_SCREENSHOT;
 const chromium = option('--chromium') || process.env.GLINT_CHROMIUM || '/usr/bin/chromium';
@@ -61,7 +61,7 @@ function note(message) {
 // ---- glint, the command ------------------------------------------------------
 function runGlint(argv, cwd = out) {
     const r = spawnSync(glint, argv, { cwd, encoding: 'utf8' });
-    return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+    return { status: r.status, stdout: r.stdout || '', stderr: r.error ? String(r.error) : r.stderr };
 }
 
 const explore = runGlint(['explore', '-o', path.join(out, 'page')]);
@@ -477,7 +477,7 @@ compareTables(`UI, slider n = ${sliderN}`, await readTable(), glintError(uiModel
 
 // ---- 3. a bad formula: the message and the caret, and everything else goes on ----
 {
-    const bad = 'bad = c / (n - ';
+    const bad = 'bad = c / (n -';
     const cli = runGlint(['eval', '-m', bad, '-n', '10', '--cos', '0.5']);
     const first = cli.stderr.split('\n')[0];
     const message = first.replace(/^glint eval: -m: /, '');
@@ -549,7 +549,12 @@ await compareRender('teapot', 'schlick-mod', 50);
     // nothing changes, nothing is drawn: idle frames, and the same n again
     const before = await page.evaluate(() => window.glintExplorer.renderCount);
     await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
-    await setNText(50);
+    // (set at once: typed, "5" would come before "50")
+    await page.$eval('#n-input', (el) => {
+        el.value = String(window.glintExplorer.state().n);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+    });
     await settle();
     const after = await page.evaluate(() => window.glintExplorer.renderCount);
     check(after === before, `renderCount went from ${before} to ${after} while nothing changed`);
@@ -570,9 +575,15 @@ for (const [w, h] of [[1280, 800], [420, 900]]) {
     const file = path.join(out, `explorer-${w}x${h}.png`);
     await page.screenshot({ path: file });
     note(`screenshot ${file}`);
-    if (w === 1280 && docsShot) {
-        fs.copyFileSync(file, docsShot);
-        note(`screenshot ${docsShot}`);
+    if (w === 1280) {
+        // the whole page at that width: the README's picture
+        const whole = path.join(out, `explorer-${w}-page.png`);
+        await page.screenshot({ path: whole, fullPage: true });
+        note(`screenshot ${whole}`);
+        if (docsShot) {
+            fs.copyFileSync(whole, docsShot);
+            note(`screenshot ${docsShot}`);
+        }
     }
 }
 
