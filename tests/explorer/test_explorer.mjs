@@ -244,6 +244,15 @@ async function setNText(value) {
     await page.$eval('#n-input', (el) => el.dispatchEvent(new Event('change', { bubbles: true })));
 }
 
+// n in the number box at once (one update, where typing gives one a key)
+async function setNValue(value) {
+    await page.$eval('#n-input', (el, v) => {
+        el.value = String(v);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+    }, value);
+}
+
 async function setChecked(name, on) {
     const is = await page.$eval(`#model-${name}`, (el) => el.checked);
     if (is !== on)
@@ -374,17 +383,21 @@ const median = (v) => { const s = [...v].sort((x, y) => x - y); return s[Math.fl
 async function timeUpdates(rounds) {
     const five = ['schlick', 'schlick-mod', 'sg', 'schlick2', 'lyon'];
     await load(fragment(five.map((m) => ['m', m]).concat([['n', 50]])));
-    const nTimes = [], modelTimes = [];
+    const nTimes = [], modelTimes = [], nParts = [], modelParts = [];
+    // the page's own split of an update, when it gives one
+    const parts = () => page.evaluate(() => window.glintExplorer.lastUpdateParts || null);
     const ns = [20, 35, 60, 90, 140, 210, 320, 480, 700, 950];
     for (let i = 0; i < rounds; i++) {
-        await changed(() => setNText(ns[i % ns.length]));
+        await changed(() => setNValue(ns[i % ns.length]));
         nTimes.push(await page.evaluate(() => window.glintExplorer.lastUpdateMs));
+        nParts.push(await parts());
         // a model off, then on again: the update that leaves five checked
         await setChecked('lyon', false);
         await setChecked('lyon', true);
         modelTimes.push(await page.evaluate(() => window.glintExplorer.lastUpdateMs));
+        modelParts.push(await parts());
     }
-    return { n: nTimes, model: modelTimes };
+    return { n: nTimes, model: modelTimes, nParts, modelParts };
 }
 
 // A step that throws (a selector not found, a timeout) ends the test as a
@@ -394,8 +407,17 @@ try {
 if (bench) {
     const t = await timeUpdates(21);
     console.log(`explorer update, five models (median of 21, max), headless Chromium:`);
-    console.log(`  change of n:     ${median(t.n).toFixed(1)} ms (max ${Math.max(...t.n).toFixed(1)} ms)`);
-    console.log(`  change of model: ${median(t.model).toFixed(1)} ms (max ${Math.max(...t.model).toFixed(1)} ms)`);
+    // "part median" for each part the page names
+    const split = (list) => {
+        if (!list.length || !list[0])
+            return '';
+        return ' = ' + Object.keys(list[0]).map((k) =>
+            `${k} ${median(list.map((p) => Number(p[k]) || 0)).toFixed(1)}`).join(', ');
+    };
+    console.log(`  change of n:     ${median(t.n).toFixed(1)} ms (max ${Math.max(...t.n).toFixed(1)} ms)` +
+        split(t.nParts));
+    console.log(`  change of model: ${median(t.model).toFixed(1)} ms (max ${Math.max(...t.model).toFixed(1)} ms)` +
+        split(t.modelParts));
     await browser.close();
     process.exit(problems.length ? 1 : 0);
 }
@@ -550,11 +572,7 @@ await compareRender('teapot', 'schlick-mod', 50);
     const before = await page.evaluate(() => window.glintExplorer.renderCount);
     await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
     // (set at once: typed, "5" would come before "50")
-    await page.$eval('#n-input', (el) => {
-        el.value = String(window.glintExplorer.state().n);
-        el.dispatchEvent(new Event('input', { bubbles: true }));
-        el.dispatchEvent(new Event('change', { bubbles: true }));
-    });
+    await setNValue((await state()).n);
     await settle();
     const after = await page.evaluate(() => window.glintExplorer.renderCount);
     check(after === before, `renderCount went from ${before} to ${after} while nothing changed`);
