@@ -476,6 +476,36 @@ check(Math.abs(Number(await page.$eval('#n-input', (el) => el.value)) - sliderN)
     'the number box does not show the slider\'s n');
 compareTables(`UI, slider n = ${sliderN}`, await readTable(), glintError(uiModels, sliderN));
 
+// a fit: kmod's k for rms at the slider's n, the metric chosen in the page,
+// against glint fit's; then the table with the fitted value, against
+// glint error of the spec the page now holds
+{
+    await changed(() => page.select('#fit-metric', 'rms'));
+    const kmodRow = async (fn) => page.$$eval('.formula-model', fn);
+    const index = await kmodRow((rows) => rows.findIndex((r) =>
+        r.querySelector('input.formula-text').value.trim().startsWith('kmod')));
+    const rows = await page.$$('.formula-model');
+    if (check(index >= 0, 'no formula row for kmod')) {
+        const button = await rows[index].$('button.fit[data-param="k"]');
+        if (check(button, 'kmod: no button.fit[data-param=k]')) {
+            await changed(() => button.click());
+            const k = Number(await rows[index].$eval('input[type=number][data-param="k"]', (el) => el.value));
+            const r = runGlint(['fit', '-m', formulaKmod, '-n', String(sliderN), '--metric', 'rms', '--format', 'json']);
+            const want = r.status === 0 ? JSON.parse(r.stdout)[0].k : NaN;
+            check(Math.abs(k - want) <= 1e-6 * Math.abs(want), `the page's fit of k: ${k}, glint fit's ${want}`);
+            note(`fit of kmod's k for rms at n = ${sliderN}: the page's ${k}, glint fit's ${want}`);
+            // (the address's f=, which the page writes on every change)
+            const specs = await page.evaluate(() => location.hash.slice(1).split('&')
+                .filter((p) => p.startsWith('f=')).map((p) => decodeURIComponent(p.slice(2))));
+            const spec = specs.find((f) => f.trim().startsWith('kmod'));
+            check(spec && spec !== formulaKmod, `the fitted kmod in the state: '${spec}'`);
+            if (spec)
+                compareTables('after the fit', await readTable(),
+                    glintError(['schlick-mod', 'sg', 'kuijk-blake', formulaMine, spec], sliderN));
+        }
+    }
+}
+
 // the commands the page gives, run in the shell with this build's glint
 {
     const cmd = (await page.$eval('#command-error', (el) => el.textContent)).trim();
