@@ -1,8 +1,9 @@
-# The explorer's WebAssembly module and page, for cmake/explorer.cmake.
-# GLINT_WASM_SOURCES: every C file the module compiles (paths from the
-# repository's root): the portable lobe level, the formulas, the analysis
-# without the threaded sweep, the tables, the shader export, the scenes,
-# the camera, the colours and image metrics, and the page's interface.
+# The C files of the explorer's WebAssembly module (paths from the source
+# root): the lobe, formula and analysis layers, the tables, the shader
+# export, the built-in scenes, the camera and lighting, the colour code and
+# the image metrics, and the page's calls (src/explore/api.c).
+# Single-threaded and without SIMD levels, NLopt, cairo, libspng or assimp:
+# no sweep.c, parallel.c, ulp.c, raster.c, mesh.c or image.c.
 set(GLINT_WASM_SOURCES
   src/common/error.c
   src/formula/parse.c
@@ -24,7 +25,8 @@ set(GLINT_WASM_SOURCES
   src/image/colour.c
   src/image/compare.c
   src/explore/api.c)
-# The page's own files, copied as they are beside the module.
+
+# The page's own files, copied beside the module (glint-wasm.js).
 set(GLINT_EXPLORER_PAGE_FILES
   explorer/index.html
   explorer/explorer.css
