@@ -23,7 +23,7 @@ set(GLINT_EXPLORER_OFF_REASON "this glint was built with GLINT_EXPLORER=OFF, wit
 set(GLINT_EXPLORER_MISSING "")
 if(NOT GLINT_EXPLORER)
   set(GLINT_EXPLORER_MISSING "${GLINT_EXPLORER_OFF_REASON}")
-elseif(NOT GLINT_EMCC)
+elseif(NOT GLINT_EMCC OR NOT EXISTS "${GLINT_EMCC}")
   set(GLINT_EXPLORER_MISSING "this glint was built without emscripten (emcc was not found), so it has no explorer page: install emscripten (scripts/deps.sh does, or Debian's package emscripten) and build glint again")
   message(WARNING "emscripten's emcc not found: glint is built without the explorer's page "
     "(glint explore says so); scripts/deps.sh installs emscripten")
