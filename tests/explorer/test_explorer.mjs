@@ -20,8 +20,8 @@ let puppeteer;
 try {
     puppeteer = (await import('puppeteer-core')).default;
 } catch (e) {
-    console.log(`FAIL: puppeteer-core cannot be loaded (${e.code || e.message}): scripts/deps.sh installs ` +
-        'it (npm ci in tests/explorer)');
+    console.log(`FAIL: puppeteer-core cannot be loaded (${e.code || e.message}): ` +
+        'scripts/deps.sh installs it (npm ci in tests/explorer)');
     process.exit(1);
 }
 
@@ -37,7 +37,8 @@ const bench = args.includes('--bench');
 const docsShot = option('--docs-screenshot') || process.env.GLINT_EXPLORER_SCREENSHOT;
 const chromium = option('--chromium') || process.env.GLINT_CHROMIUM || '/usr/bin/chromium';
 if (!glint || !out) {
-    console.error('usage: node test_explorer.mjs --glint GLINT --out DIR [--bench] [--docs-screenshot FILE]');
+    console.error('usage: node test_explorer.mjs --glint GLINT --out DIR [--bench] ' +
+        '[--docs-screenshot FILE]');
     process.exit(2);
 }
 fs.rmSync(out, { recursive: true, force: true });
@@ -61,7 +62,8 @@ function note(message) {
 // ---- glint, the command ------------------------------------------------------
 function runGlint(argv, cwd = out) {
     const r = spawnSync(glint, argv, { cwd, encoding: 'utf8' });
-    return { status: r.status, stdout: r.stdout || '', stderr: r.error ? String(r.error) : r.stderr };
+    const stderr = r.error ? String(r.error) : r.stderr;
+    return { status: r.status, stdout: r.stdout || '', stderr };
 }
 
 const explore = runGlint(['explore', '-o', path.join(out, 'page')]);
@@ -157,7 +159,8 @@ async function settle() {
 async function changed(act) {
     const before = await page.evaluate(() => window.glintExplorer.updateCount);
     await act();
-    await page.waitForFunction((c) => window.glintExplorer.updateCount > c, { timeout: 20000 }, before);
+    await page.waitForFunction((c) => window.glintExplorer.updateCount > c, { timeout: 20000 },
+        before);
     await settle();
 }
 
@@ -213,8 +216,9 @@ function compareTables(what, got, want) {
                 continue;
             }
             const a = Number(v), b = Number(value);
-            const close = v !== undefined && v !== 'null' && value !== 'null' && Number.isFinite(a) &&
-                Number.isFinite(b) && Math.abs(a - b) <= 1e-9 * Math.max(Math.abs(a), Math.abs(b));
+            const close = v !== undefined && v !== 'null' && value !== 'null' &&
+                Number.isFinite(a) && Number.isFinite(b) &&
+                Math.abs(a - b) <= 1e-9 * Math.max(Math.abs(a), Math.abs(b));
             check(close, `${what}: ${row} ${key} = ${v}, glint error: ${value}`);
         }
     }
@@ -326,15 +330,16 @@ async function readCanvas() {
 
 async function compareRender(scene, model, n) {
     const what = `3D view of the ${scene}`;
-    await load(fragment([['m', model], ['n', n], ['scene', scene], ['cam', '30,20,3'], ['geom', 'blinn'],
-        ['view', 'model'], ['vm', model], ['size', '480x360']]));
+    await load(fragment([['m', model], ['n', n], ['scene', scene], ['cam', '30,20,3'],
+        ['geom', 'blinn'], ['view', 'model'], ['vm', model], ['size', '480x360']]));
     const s = await state();
     const view = await readCanvas();
     check(view.w === 480 && view.h === 360 && view.cssW === 480 && view.cssH === 360,
-        `${what}: drawing buffer ${view.w}x${view.h} (canvas ${view.cssW}x${view.cssH}), want 480x360`);
+        `${what}: drawing buffer ${view.w}x${view.h} (canvas ${view.cssW}x${view.cssH}), ` +
+        'want 480x360');
     const pfm = path.join(out, `ref-${scene}.pfm`), png = path.join(out, `ref-${scene}.png`);
-    const argv = ['render', scene, '-m', model, '-n', String(n), '--camera', '30,20,3', '--geometry', 'blinn',
-        '--size', '480x360', '--pfm', pfm, '-o', png];
+    const argv = ['render', scene, '-m', model, '-n', String(n), '--camera', '30,20,3',
+        '--geometry', 'blinn', '--size', '480x360', '--pfm', pfm, '-o', png];
     // the light the page lit with, when it is not glint render's default
     if (s && s.light)
         argv.push('--light', `dir:${Array.isArray(s.light) ? s.light.join(',') : s.light}`);
@@ -378,7 +383,11 @@ async function compareRender(scene, model, n) {
 }
 
 // ---- the speed of an update -----------------------------------------------------
-const median = (v) => { const s = [...v].sort((x, y) => x - y); return s[Math.floor(s.length / 2)]; };
+const median = (v) => {
+    const s = [...v].sort((x, y) => x - y);
+    return s[Math.floor(s.length / 2)];
+};
+const ms = (v) => `${median(v).toFixed(1)} ms (max ${Math.max(...v).toFixed(1)} ms)`;
 
 async function timeUpdates(rounds) {
     const five = ['schlick', 'schlick-mod', 'sg', 'schlick2', 'lyon'];
@@ -403,237 +412,254 @@ async function timeUpdates(rounds) {
 // A step that throws (a selector not found, a timeout) ends the test as a
 // failure with what was checked until then.
 try {
-
-if (bench) {
-    const t = await timeUpdates(21);
-    console.log(`explorer update, five models (median of 21, max), headless Chromium:`);
-    // "part median" for each part the page names
-    const split = (list) => {
-        if (!list.length || !list[0])
-            return '';
-        return ' = ' + Object.keys(list[0]).map((k) =>
-            `${k} ${median(list.map((p) => Number(p[k]) || 0)).toFixed(1)}`).join(', ');
-    };
-    console.log(`  change of n:     ${median(t.n).toFixed(1)} ms (max ${Math.max(...t.n).toFixed(1)} ms)` +
-        split(t.nParts));
-    console.log(`  change of model: ${median(t.model).toFixed(1)} ms (max ${Math.max(...t.model).toFixed(1)} ms)` +
-        split(t.modelParts));
-    await browser.close();
-    process.exit(problems.length ? 1 : 0);
-}
-
-// ---- 1. the defaults, from file:// ---------------------------------------------------
-note(`opening ${pageURL}`);
-await load();
-{
-    const s = await state();
-    check(await page.$eval('#model-schlick', (el) => el.checked), 'schlick is not checked by default');
-    check(await page.$eval('#model-schlick-mod', (el) => el.checked), 'schlick-mod is not checked by default');
-    check(s && Number(s.n) === 50, `default n: ${s && s.n}`);
-    check(!(await page.$('#model-phong')), 'phong, the reference, has a checkbox');
-    // every model of glint's table but the families has its checkbox and label
-    const table = JSON.parse(runGlint(['models', '--format', 'json']).stdout);
-    for (const m of table) {
-        if (m.kind === 'family' || m.kind === 'reference')
-            continue;
-        const ok = await page.evaluate((name) => {
-            const box = document.getElementById(`model-${name}`);
-            return !!box && box.dataset.model === name && !!document.querySelector(`label[for="model-${name}"]`);
-        }, m.name);
-        check(ok, `no checkbox with a label for ${m.name}`);
+    if (bench) {
+        const t = await timeUpdates(21);
+        console.log(`explorer update, five models (median of 21, max), headless Chromium:`);
+        // "part median" for each part the page names
+        const split = (list) => {
+            if (!list.length || !list[0])
+                return '';
+            return ' = ' + Object.keys(list[0]).map((k) =>
+                `${k} ${median(list.map((p) => Number(p[k]) || 0)).toFixed(1)}`).join(', ');
+        };
+        console.log(`  change of n:     ${ms(t.n)}${split(t.nParts)}`);
+        console.log(`  change of model: ${ms(t.model)}${split(t.modelParts)}`);
+        await browser.close();
+        process.exit(problems.length ? 1 : 0);
     }
-    compareTables('the defaults', await readTable(), glintError(['schlick', 'schlick-mod'], 50));
-}
 
-// ---- 2. the state through the UI: checkboxes, formulas, the number box, the slider ----
-await setChecked('sg', true);
-await setChecked('schlick', false);
-await setChecked('kuijk-blake', true);
-await addFormula(formulaMine);
-await addFormula(formulaKmod);
-const uiModels = ['schlick-mod', 'sg', 'kuijk-blake', formulaMine, formulaKmod];
-await changed(() => setNText(100));
-compareTables('UI, n = 100', await readTable(), glintError(uiModels, 100));
-{
-    const hash = decodeURIComponent(await page.evaluate(() => location.hash));
-    for (const part of ['m=sg', 'm=kuijk-blake', 'n=100', `f=${formulaMine}`])
-        check(hash.includes(part), `the address does not hold '${part}': ${hash}`);
-    check(!/(^|[#&])m=schlick(&|$)/.test(hash), `the address still holds schlick: ${hash}`);
-}
-// the slider, set three quarters of the way
-await changed(() => page.$eval('#n-slider', (el) => {
-    const min = Number(el.min), max = Number(el.max), step = Number(el.step) || 0;
-    let v = min + 0.75 * (max - min);
-    if (step)
-        v = min + Math.round((v - min) / step) * step;
-    el.value = String(v);
-    el.dispatchEvent(new Event('input', { bubbles: true }));
-    el.dispatchEvent(new Event('change', { bubbles: true }));
-}));
-const sliderN = Number((await state()).n);
-check(sliderN > 1 && sliderN < 1000 && sliderN !== 100, `the slider gave n = ${sliderN}`);
-check(Math.abs(Number(await page.$eval('#n-input', (el) => el.value)) - sliderN) <= 1e-6 * sliderN,
-    'the number box does not show the slider\'s n');
-compareTables(`UI, slider n = ${sliderN}`, await readTable(), glintError(uiModels, sliderN));
-
-// a fit: kmod's k for rms at the slider's n, the metric chosen in the page,
-// against glint fit's; then the table with the fitted value, against
-// glint error of the spec the page now holds
-{
-    await changed(() => page.select('#fit-metric', 'rms'));
-    const kmodRow = async (fn) => page.$$eval('.formula-model', fn);
-    const index = await kmodRow((rows) => rows.findIndex((r) =>
-        r.querySelector('input.formula-text').value.trim().startsWith('kmod')));
-    const rows = await page.$$('.formula-model');
-    if (check(index >= 0, 'no formula row for kmod')) {
-        const button = await rows[index].$('button.fit[data-param="k"]');
-        if (check(button, 'kmod: no button.fit[data-param=k]')) {
-            await changed(() => button.click());
-            const k = Number(await rows[index].$eval('input[type=number][data-param="k"]', (el) => el.value));
-            const r = runGlint(['fit', '-m', formulaKmod, '-n', String(sliderN), '--metric', 'rms', '--format', 'json']);
-            const want = r.status === 0 ? JSON.parse(r.stdout)[0].k : NaN;
-            check(Math.abs(k - want) <= 1e-6 * Math.abs(want), `the page's fit of k: ${k}, glint fit's ${want}`);
-            note(`fit of kmod's k for rms at n = ${sliderN}: the page's ${k}, glint fit's ${want}`);
-            // (the address's f=, which the page writes on every change)
-            const specs = await page.evaluate(() => location.hash.slice(1).split('&')
-                .filter((p) => p.startsWith('f=')).map((p) => decodeURIComponent(p.slice(2))));
-            const spec = specs.find((f) => f.trim().startsWith('kmod'));
-            check(spec && spec !== formulaKmod, `the fitted kmod in the state: '${spec}'`);
-            if (spec)
-                compareTables('after the fit', await readTable(),
-                    glintError(['schlick-mod', 'sg', 'kuijk-blake', formulaMine, spec], sliderN));
+    // ---- 1. the defaults, from file:// ---------------------------------------------------
+    note(`opening ${pageURL}`);
+    await load();
+    {
+        const s = await state();
+        for (const name of ['schlick', 'schlick-mod'])
+            check(await page.$eval(`#model-${name}`, (el) => el.checked),
+                `${name} is not checked by default`);
+        check(s && Number(s.n) === 50, `default n: ${s && s.n}`);
+        check(!(await page.$('#model-phong')), 'phong, the reference, has a checkbox');
+        // every model of glint's table but the families has its checkbox and label
+        const table = JSON.parse(runGlint(['models', '--format', 'json']).stdout);
+        for (const m of table) {
+            if (m.kind === 'family' || m.kind === 'reference')
+                continue;
+            const ok = await page.evaluate((name) => {
+                const box = document.getElementById(`model-${name}`);
+                const label = document.querySelector(`label[for="model-${name}"]`);
+                return !!box && box.dataset.model === name && !!label;
+            }, m.name);
+            check(ok, `no checkbox with a label for ${m.name}`);
         }
+        compareTables('the defaults', await readTable(),
+            glintError(['schlick', 'schlick-mod'], 50));
     }
-}
 
-// the commands the page gives, run in the shell with this build's glint
-{
-    const cmd = (await page.$eval('#command-error', (el) => el.textContent)).trim();
-    check(cmd.startsWith('glint error '), `#command-error: '${cmd}'`);
-    check(!!(await page.$('#command-error ~ button.copy, #command-error + button.copy')) ||
-        (await page.$$('button.copy')).length >= 2, 'no copy button beside the commands');
-    const bin = path.join(out, 'bin');
-    fs.mkdirSync(bin, { recursive: true });
-    fs.rmSync(path.join(bin, 'glint'), { force: true });
-    fs.symlinkSync(path.resolve(glint), path.join(bin, 'glint'));
-    const env = { ...process.env, PATH: `${bin}:${process.env.PATH}` };
-    const r = spawnSync('sh', ['-c', cmd], { cwd: out, env, encoding: 'utf8' });
-    if (check(r.status === 0, `#command-error in the shell: exit ${r.status}: ${r.stderr}`))
-        compareTables('#command-error run in the shell', await readTable(), indexRows(JSON.parse(r.stdout), r.stdout));
-    const compare = (await page.$eval('#command-compare', (el) => el.textContent)).trim();
-    check(compare.startsWith('glint compare '), `#command-compare: '${compare}'`);
-    const c = spawnSync('sh', ['-c', compare], { cwd: out, env, encoding: 'utf8' });
-    check(c.status === 0 && fs.existsSync(path.join(out, 'glint-compare.png')),
-        `#command-compare in the shell: exit ${c.status}: ${c.stderr}`);
-}
-
-// ---- 3. a bad formula: the message and the caret, and everything else goes on ----
-{
-    const bad = 'bad = c / (n -';
-    const cli = runGlint(['eval', '-m', bad, '-n', '10', '--cos', '0.5']);
-    const first = cli.stderr.split('\n')[0];
-    const message = first.replace(/^glint eval: -m: /, '');
-    const position = Number((/at position (\d+)/.exec(first) || [])[1]);
-    await page.$$eval('.formula-model input.formula-text', (inputs, text) => {
-        const el = inputs[inputs.length - 1];
-        el.value = text;
+    // ---- 2. the state through the UI: checkboxes, formulas, the number box, the slider ----
+    await setChecked('sg', true);
+    await setChecked('schlick', false);
+    await setChecked('kuijk-blake', true);
+    await addFormula(formulaMine);
+    await addFormula(formulaKmod);
+    const uiModels = ['schlick-mod', 'sg', 'kuijk-blake', formulaMine, formulaKmod];
+    await changed(() => setNText(100));
+    compareTables('UI, n = 100', await readTable(), glintError(uiModels, 100));
+    {
+        const hash = decodeURIComponent(await page.evaluate(() => location.hash));
+        for (const part of ['m=sg', 'm=kuijk-blake', 'n=100', `f=${formulaMine}`])
+            check(hash.includes(part), `the address does not hold '${part}': ${hash}`);
+        check(!/(^|[#&])m=schlick(&|$)/.test(hash), `the address still holds schlick: ${hash}`);
+    }
+    // the slider, set three quarters of the way
+    await changed(() => page.$eval('#n-slider', (el) => {
+        const min = Number(el.min), max = Number(el.max), step = Number(el.step) || 0;
+        let v = min + 0.75 * (max - min);
+        if (step)
+            v = min + Math.round((v - min) / step) * step;
+        el.value = String(v);
         el.dispatchEvent(new Event('input', { bubbles: true }));
         el.dispatchEvent(new Event('change', { bubbles: true }));
-    }, bad);
-    await settle();
-    const shown = await page.$$eval('.formula-model', (rows) => {
-        const err = rows[rows.length - 1].querySelector('.formula-error');
-        if (!err)
-            return null;
-        const pre = err.querySelector('pre');
-        return {
-            visible: !err.hidden && getComputedStyle(err).display !== 'none' && err.getClientRects().length > 0,
-            text: err.textContent,
-            pre: pre ? pre.textContent : null,
-        };
-    });
-    if (check(shown, 'a bad formula: no .formula-error')) {
-        check(shown.visible, 'a bad formula: its .formula-error is hidden');
-        check(shown.text.includes(message), `a bad formula: '${shown.text.trim()}' lacks glint's '${message}'`);
-        const lines = (shown.pre || '').split('\n').filter((l) => l.trim() !== '');
-        const caretLine = lines.find((l) => /^\s*\^\s*$/.test(l));
-        check(lines.length >= 2 && caretLine, `a bad formula: no text and caret: ${JSON.stringify(shown.pre)}`);
-        // the caret under the place glint names, when the text is shown as typed
-        if (caretLine && lines[0].trim() === bad.trim()) {
-            const indent = lines[0].length - lines[0].trimStart().length;
-            check(caretLine.indexOf('^') - indent === position,
-                `a bad formula: the caret at ${caretLine.indexOf('^') - indent}, glint's at ${position}`);
+    }));
+    const sliderN = Number((await state()).n);
+    check(sliderN > 1 && sliderN < 1000 && sliderN !== 100, `the slider gave n = ${sliderN}`);
+    const boxN = Number(await page.$eval('#n-input', (el) => el.value));
+    check(Math.abs(boxN - sliderN) <= 1e-6 * sliderN,
+        'the number box does not show the slider\'s n');
+    compareTables(`UI, slider n = ${sliderN}`, await readTable(), glintError(uiModels, sliderN));
+
+    // a fit: kmod's k for rms at the slider's n, the metric chosen in the page,
+    // against glint fit's; then the table with the fitted value, against
+    // glint error of the spec the page now holds
+    {
+        await changed(() => page.select('#fit-metric', 'rms'));
+        const kmodRow = async (fn) => page.$$eval('.formula-model', fn);
+        const index = await kmodRow((rows) => rows.findIndex((r) =>
+            r.querySelector('input.formula-text').value.trim().startsWith('kmod')));
+        const rows = await page.$$('.formula-model');
+        if (check(index >= 0, 'no formula row for kmod')) {
+            const button = await rows[index].$('button.fit[data-param="k"]');
+            if (check(button, 'kmod: no button.fit[data-param=k]')) {
+                await changed(() => button.click());
+                const k = Number(await rows[index].$eval('input[type=number][data-param="k"]',
+                    (el) => el.value));
+                const r = runGlint(['fit', '-m', formulaKmod, '-n', String(sliderN),
+                    '--metric', 'rms', '--format', 'json']);
+                const want = r.status === 0 ? JSON.parse(r.stdout)[0].k : NaN;
+                check(Math.abs(k - want) <= 1e-6 * Math.abs(want),
+                    `the page's fit of k: ${k}, glint fit's ${want}`);
+                note(`fit of kmod's k for rms at n = ${sliderN}: the page's ${k}, ` +
+                    `glint fit's ${want}`);
+                // (the address's f=, which the page writes on every change)
+                const specs = await page.evaluate(() => location.hash.slice(1).split('&')
+                    .filter((p) => p.startsWith('f=')).map((p) => decodeURIComponent(p.slice(2))));
+                const spec = specs.find((f) => f.trim().startsWith('kmod'));
+                check(spec && spec !== formulaKmod, `the fitted kmod in the state: '${spec}'`);
+                if (spec)
+                    compareTables('after the fit', await readTable(),
+                        glintError(['schlick-mod', 'sg', 'kuijk-blake', formulaMine, spec],
+                            sliderN));
+            }
         }
     }
-    // the other views go on: a new n updates the table of the good models
-    const badModels = ['schlick-mod', 'sg', 'kuijk-blake', formulaMine];
-    await changed(() => setNText(7.5));
-    compareTables('with a bad formula, n = 7.5', await readTable(), glintError(badModels, 7.5));
-    // a bad n is shown as such; the views keep the last good one
-    await setNText(-3);
-    await settle();
-    check(await page.$eval('#n-input', (el) => el.classList.contains('invalid')), 'n = -3: #n-input is not invalid');
-    check((await page.$eval('#n-error', (el) => el.textContent)).trim() !== '', 'n = -3: #n-error is empty');
-    check(Number((await state()).n) === 7.5, `n = -3: the state's n became ${(await state()).n}`);
-    compareTables('after a bad n', await readTable(), glintError(badModels, 7.5));
-}
 
-// ---- 4. the state through the address ------------------------------------------------
-{
-    const f = fragment([['m', 'lyon'], ['m', 'schlick2'], ['m', 'ue4-mobile'], ['f', formulaKmod],
-        ['f', 'two = exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775'], ['n', 1000]]);
-    await load(f);
-    for (const [name, on] of [['lyon', true], ['schlick2', true], ['ue4-mobile', true], ['schlick', false],
-        ['schlick-mod', false]])
-        check(await page.$eval(`#model-${name}`, (el) => el.checked) === on,
-            `from the address: ${name} ${on ? 'not ' : ''}checked`);
-    compareTables('from the address, n = 1000', await readTable(),
-        glintError(['lyon', 'schlick2', 'ue4-mobile', formulaKmod, 'two = exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775'], 1000));
-    // hashchange: a new fragment on the open page
-    await changed(() => page.evaluate(() => { location.hash = '#m=sg&m=schlick-mod&n=3'; }));
-    compareTables('after hashchange, n = 3', await readTable(), glintError(['sg', 'schlick-mod'], 3));
-}
+    // the commands the page gives, run in the shell with this build's glint
+    {
+        const cmd = (await page.$eval('#command-error', (el) => el.textContent)).trim();
+        check(cmd.startsWith('glint error '), `#command-error: '${cmd}'`);
+        check(!!(await page.$('#command-error ~ button.copy, #command-error + button.copy')) ||
+            (await page.$$('button.copy')).length >= 2, 'no copy button beside the commands');
+        const bin = path.join(out, 'bin');
+        fs.mkdirSync(bin, { recursive: true });
+        fs.rmSync(path.join(bin, 'glint'), { force: true });
+        fs.symlinkSync(path.resolve(glint), path.join(bin, 'glint'));
+        const env = { ...process.env, PATH: `${bin}:${process.env.PATH}` };
+        const r = spawnSync('sh', ['-c', cmd], { cwd: out, env, encoding: 'utf8' });
+        if (check(r.status === 0, `#command-error in the shell: exit ${r.status}: ${r.stderr}`))
+            compareTables('#command-error run in the shell', await readTable(),
+                indexRows(JSON.parse(r.stdout), r.stdout));
+        const compare = (await page.$eval('#command-compare', (el) => el.textContent)).trim();
+        check(compare.startsWith('glint compare '), `#command-compare: '${compare}'`);
+        const c = spawnSync('sh', ['-c', compare], { cwd: out, env, encoding: 'utf8' });
+        check(c.status === 0 && fs.existsSync(path.join(out, 'glint-compare.png')),
+            `#command-compare in the shell: exit ${c.status}: ${c.stderr}`);
+    }
 
-// ---- 5. the 3D view against glint render ------------------------------------------
-await compareRender('sphere', 'schlick-mod', 50);
-await compareRender('teapot', 'schlick-mod', 50);
-{
-    // nothing changes, nothing is drawn: idle frames, and the same n again
-    const before = await page.evaluate(() => window.glintExplorer.renderCount);
-    await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
-    // (set at once: typed, "5" would come before "50")
-    await setNValue((await state()).n);
-    await settle();
-    const after = await page.evaluate(() => window.glintExplorer.renderCount);
-    check(after === before, `renderCount went from ${before} to ${after} while nothing changed`);
-}
+    // ---- 3. a bad formula: the message and the caret, and everything else goes on ----
+    {
+        const bad = 'bad = c / (n -';
+        const cli = runGlint(['eval', '-m', bad, '-n', '10', '--cos', '0.5']);
+        const first = cli.stderr.split('\n')[0];
+        const message = first.replace(/^glint eval: -m: /, '');
+        const position = Number((/at position (\d+)/.exec(first) || [])[1]);
+        await page.$$eval('.formula-model input.formula-text', (inputs, text) => {
+            const el = inputs[inputs.length - 1];
+            el.value = text;
+            el.dispatchEvent(new Event('input', { bubbles: true }));
+            el.dispatchEvent(new Event('change', { bubbles: true }));
+        }, bad);
+        await settle();
+        const shown = await page.$$eval('.formula-model', (rows) => {
+            const err = rows[rows.length - 1].querySelector('.formula-error');
+            if (!err)
+                return null;
+            const pre = err.querySelector('pre');
+            return {
+                visible: !err.hidden && getComputedStyle(err).display !== 'none' &&
+                    err.getClientRects().length > 0,
+                text: err.textContent,
+                pre: pre ? pre.textContent : null,
+            };
+        });
+        if (check(shown, 'a bad formula: no .formula-error')) {
+            check(shown.visible, 'a bad formula: its .formula-error is hidden');
+            check(shown.text.includes(message),
+                `a bad formula: '${shown.text.trim()}' lacks glint's '${message}'`);
+            const lines = (shown.pre || '').split('\n').filter((l) => l.trim() !== '');
+            const caretLine = lines.find((l) => /^\s*\^\s*$/.test(l));
+            check(lines.length >= 2 && caretLine,
+                `a bad formula: no text and caret: ${JSON.stringify(shown.pre)}`);
+            // the caret under the place glint names, when the text is shown as typed
+            if (caretLine && lines[0].trim() === bad.trim()) {
+                const indent = lines[0].length - lines[0].trimStart().length;
+                check(caretLine.indexOf('^') - indent === position,
+                    `a bad formula: the caret at ${caretLine.indexOf('^') - indent}, ` +
+                    `glint's at ${position}`);
+            }
+        }
+        // the other views go on: a new n updates the table of the good models
+        const badModels = ['schlick-mod', 'sg', 'kuijk-blake', formulaMine];
+        await changed(() => setNText(7.5));
+        compareTables('with a bad formula, n = 7.5', await readTable(), glintError(badModels, 7.5));
+        // a bad n is shown as such; the views keep the last good one
+        await setNText(-3);
+        await settle();
+        check(await page.$eval('#n-input', (el) => el.classList.contains('invalid')),
+            'n = -3: #n-input is not invalid');
+        check((await page.$eval('#n-error', (el) => el.textContent)).trim() !== '',
+            'n = -3: #n-error is empty');
+        const kept = Number((await state()).n);
+        check(kept === 7.5, `n = -3: the state's n became ${kept}`);
+        compareTables('after a bad n', await readTable(), glintError(badModels, 7.5));
+    }
 
-// ---- 6. the speed, and the screenshots ------------------------------------------------
-{
-    const t = await timeUpdates(5);
-    note(`update with five models: change of n ${median(t.n).toFixed(1)} ms, ` +
-        `change of model ${median(t.model).toFixed(1)} ms (median of 5; ` +
-        `${path.basename(process.argv[1])} --bench for more)`);
-}
-await load(fragment([['m', 'schlick'], ['m', 'schlick-mod'], ['m', 'sg'], ['f', formulaKmod], ['n', 50],
-    ['scene', 'teapot'], ['view', 'split'], ['vm', 'schlick-mod']]));
-for (const [w, h] of [[1280, 800], [420, 900]]) {
-    await page.setViewport({ width: w, height: h });
-    await settle();
-    const file = path.join(out, `explorer-${w}x${h}.png`);
-    await page.screenshot({ path: file });
-    note(`screenshot ${file}`);
-    if (w === 1280) {
-        // the whole page at that width: the README's picture
-        const whole = path.join(out, `explorer-${w}-page.png`);
-        await page.screenshot({ path: whole, fullPage: true });
-        note(`screenshot ${whole}`);
-        if (docsShot) {
-            fs.copyFileSync(whole, docsShot);
-            note(`screenshot ${docsShot}`);
+    // ---- 4. the state through the address ------------------------------------------------
+    {
+        const two = 'two = exp(-(s n + a) (1 - c)) ; s = 1, a = 0.775';
+        const f = fragment([['m', 'lyon'], ['m', 'schlick2'], ['m', 'ue4-mobile'],
+            ['f', formulaKmod], ['f', two], ['n', 1000]]);
+        await load(f);
+        for (const [name, on] of [['lyon', true], ['schlick2', true], ['ue4-mobile', true],
+            ['schlick', false], ['schlick-mod', false]])
+            check(await page.$eval(`#model-${name}`, (el) => el.checked) === on,
+                `from the address: ${name} ${on ? 'not ' : ''}checked`);
+        compareTables('from the address, n = 1000', await readTable(),
+            glintError(['lyon', 'schlick2', 'ue4-mobile', formulaKmod, two], 1000));
+        // hashchange: a new fragment on the open page
+        await changed(() => page.evaluate(() => { location.hash = '#m=sg&m=schlick-mod&n=3'; }));
+        compareTables('after hashchange, n = 3', await readTable(),
+            glintError(['sg', 'schlick-mod'], 3));
+    }
+
+    // ---- 5. the 3D view against glint render ------------------------------------------
+    await compareRender('sphere', 'schlick-mod', 50);
+    await compareRender('teapot', 'schlick-mod', 50);
+    {
+        // nothing changes, nothing is drawn: idle frames, and the same n again
+        const before = await page.evaluate(() => window.glintExplorer.renderCount);
+        await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
+        // (set at once: typed, "5" would come before "50")
+        await setNValue((await state()).n);
+        await settle();
+        const after = await page.evaluate(() => window.glintExplorer.renderCount);
+        check(after === before,
+            `renderCount went from ${before} to ${after} while nothing changed`);
+    }
+
+    // ---- 6. the speed, and the screenshots ------------------------------------------------
+    {
+        const t = await timeUpdates(5);
+        note(`update with five models: change of n ${median(t.n).toFixed(1)} ms, ` +
+            `change of model ${median(t.model).toFixed(1)} ms (median of 5; ` +
+            `${path.basename(process.argv[1])} --bench for more)`);
+    }
+    await load(fragment([['m', 'schlick'], ['m', 'schlick-mod'], ['m', 'sg'], ['f', formulaKmod],
+        ['n', 50], ['scene', 'teapot'], ['view', 'split'], ['vm', 'schlick-mod']]));
+    for (const [w, h] of [[1280, 800], [420, 900]]) {
+        await page.setViewport({ width: w, height: h });
+        await settle();
+        const file = path.join(out, `explorer-${w}x${h}.png`);
+        await page.screenshot({ path: file });
+        note(`screenshot ${file}`);
+        if (w === 1280) {
+            // the whole page at that width: the README's picture
+            const whole = path.join(out, `explorer-${w}-page.png`);
+            await page.screenshot({ path: whole, fullPage: true });
+            note(`screenshot ${whole}`);
+            if (docsShot) {
+                fs.copyFileSync(whole, docsShot);
+                note(`screenshot ${docsShot}`);
+            }
         }
     }
-}
 
 } catch (e) {
     fail(`the test stopped: ${e.stack || e}`);
