@@ -328,21 +328,31 @@ async function readCanvas() {
     return { ...r, data: Buffer.from(r.data, 'base64') };
 }
 
-async function compareRender(scene, model, n) {
-    const what = `3D view of the ${scene}`;
-    await load(fragment([['m', model], ['n', n], ['scene', scene], ['cam', '30,20,3'],
-        ['geom', 'blinn'], ['view', 'model'], ['vm', model], ['size', '480x360']]));
+// The view lit by `model` alone (view mode model) against glint render of
+// the same scene, camera, light, geometry and size. light: "X,Y,Z" (a
+// directional light, as the address gives it) or undefined (the default).
+async function compareRender(scene, model, n, { cam = '30,20,3', light, geom = 'blinn' } = {}) {
+    const what = `3D view of the ${scene} (${model}, n = ${n}, camera ${cam}, ` +
+        `light ${light || 'default'}, ${geom})`;
+    const parts = [['m', model], ['n', n], ['scene', scene], ['cam', cam], ['geom', geom],
+        ['view', 'model'], ['vm', model], ['size', '480x360']];
+    if (light)
+        parts.push(['light', light]);
+    await load(fragment(parts));
     const s = await state();
     const view = await readCanvas();
     check(view.w === 480 && view.h === 360 && view.cssW === 480 && view.cssH === 360,
         `${what}: drawing buffer ${view.w}x${view.h} (canvas ${view.cssW}x${view.cssH}), ` +
         'want 480x360');
     const pfm = path.join(out, `ref-${scene}.pfm`), png = path.join(out, `ref-${scene}.png`);
-    const argv = ['render', scene, '-m', model, '-n', String(n), '--camera', '30,20,3',
-        '--geometry', 'blinn', '--size', '480x360', '--pfm', pfm, '-o', png];
+    const argv = ['render', scene, '-m', model, '-n', String(n), '--camera', cam,
+        '--geometry', geom, '--size', '480x360', '--pfm', pfm, '-o', png];
     // the light the page lit with, when it is not glint render's default
-    if (s && s.light)
-        argv.push('--light', `dir:${Array.isArray(s.light) ? s.light.join(',') : s.light}`);
+    const lit = s && s.light ? (Array.isArray(s.light) ? s.light.join(',') : String(s.light)) : '';
+    check(!light || lit.split(',').map(Number).join() === light.split(',').map(Number).join(),
+        `${what}: the page's light is '${lit}'`);
+    if (lit)
+        argv.push('--light', `dir:${lit}`);
     const r = runGlint(argv);
     if (!check(r.status === 0, `glint ${argv.join(' ')}: exit ${r.status}: ${r.stderr}`))
         return;
@@ -375,7 +385,7 @@ async function compareRender(scene, model, n) {
     }
     const mse = count ? sum / (3 * count) : NaN;
     const psnr = mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse);
-    note(`${what} (${model}, n = ${n}): PSNR ${psnr.toFixed(2)} dB over ${count} pixels ` +
+    note(`${what}: PSNR ${psnr.toFixed(2)} dB over ${count} pixels ` +
         `(glint's object: ${refCount} pixels)`);
     check(count > 0.9 * refCount && count > 0.05 * w * h,
         `${what}: the page's object covers ${count} of glint's ${refCount} pixels`);
@@ -622,6 +632,8 @@ try {
     // ---- 5. the 3D view against glint render ------------------------------------------
     await compareRender('sphere', 'schlick-mod', 50);
     await compareRender('teapot', 'schlick-mod', 50);
+    await compareRender('teapot', 'sg', 200,
+        { cam: '-70,35,2.5', light: '1,2,0.5', geom: 'phong' });
     {
         // nothing changes, nothing is drawn: idle frames, and the same n again
         const before = await page.evaluate(() => window.glintExplorer.renderCount);
