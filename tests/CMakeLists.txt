@@ -185,14 +185,18 @@ set_tests_properties(explore_cli PROPERTIES LABELS "explore;cli")
 # that should have the page and has not fails it, with the reason.
 if(GLINT_EXPLORER)
   find_program(GLINT_NODE node)
-  if(GLINT_EXPLORER_BUILT AND GLINT_NODE)
+  find_program(GLINT_CHROMIUM NAMES chromium chromium-browser)
+  if(GLINT_EXPLORER_BUILT AND GLINT_NODE AND GLINT_CHROMIUM)
     add_test(NAME explorer_browser COMMAND ${GLINT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/explorer/test_explorer.mjs
-      --glint $<TARGET_FILE:glint_cli> --out ${CMAKE_CURRENT_BINARY_DIR}/explorer-test)
+      --glint $<TARGET_FILE:glint_cli> --chromium ${GLINT_CHROMIUM}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/explorer-test)
   else()
     if(NOT GLINT_EXPLORER_BUILT)
       set(GLINT_BROWSER_WHY "${GLINT_EXPLORER_MISSING}")
-    else()
+    elseif(NOT GLINT_NODE)
       set(GLINT_BROWSER_WHY "node was not found (scripts/deps.sh installs it)")
+    else()
+      set(GLINT_BROWSER_WHY "chromium was not found (scripts/deps.sh installs it)")
     endif()
     add_test(NAME explorer_browser COMMAND sh -c "echo \"FAIL: the explorer's browser test cannot run: $1\"; exit 1"
       sh "${GLINT_BROWSER_WHY}")
