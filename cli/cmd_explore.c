@@ -54,6 +54,19 @@ static int make_parents(const cli_command *cmd, const char *path)
     return status;
 }
 
+/* 1 if the current folder is the folder at path or inside it: replacing
+ * it would leave the caller in a removed folder. */
+static int holds_cwd(const char *path)
+{
+    char *real = realpath(path, NULL), *cwd = realpath(".", NULL);
+    size_t len = real ? strlen(real) : 0;
+    int inside = real && cwd && strncmp(cwd, real, len) == 0 &&
+                 (cwd[len] == '\0' || cwd[len] == '/' || strcmp(real, "/") == 0);
+    free(real);
+    free(cwd);
+    return inside;
+}
+
 /* An existing target is replaced only when it is a folder of nothing but
  * an earlier explorer's files (or empty): a typo in -o must not remove a
  * folder of other things. */
@@ -65,6 +78,9 @@ static int check_target(const cli_command *cmd, const char *target)
                                : cli_fail(cmd, "cannot read '%s': %s", target, strerror(errno));
     if (!S_ISDIR(st.st_mode))
         return cli_fail(cmd, "'%s' exists and is not a folder", target);
+    if (holds_cwd(target))
+        return cli_fail(cmd, "'%s' holds the current folder, which glint explore cannot replace",
+                        target);
     DIR *d = opendir(target);
     if (!d)
         return cli_fail(cmd, "cannot read folder '%s': %s", target, strerror(errno));
@@ -151,6 +167,15 @@ static int run(const cli_command *cmd, int argc, char **argv)
     if (strcmp(base, ".") == 0 || strcmp(base, "..") == 0 || strcmp(dir_name, "/") == 0 ||
         ends_with(dir_name, "/."))
         status = cli_fail(cmd, "'%s': give the folder to write by its name", target);
+    /* a link to a folder: the folder it names is replaced, not the link
+     * (the path printed stays the one given) */
+    char *given = dir_name;
+    struct stat st;
+    if (!status && lstat(given, &st) == 0 && S_ISLNK(st.st_mode)) {
+        char *real = realpath(given, NULL);
+        if (real)
+            dir_name = real;
+    }
     if (!status)
         status = check_target(cmd, dir_name);
 
@@ -169,21 +194,24 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
     if (!status && state) {
-        char *page = malloc(len + sizeof "/index.html"), *real = NULL;
+        size_t size = strlen(dir_name) + sizeof "/index.html";
+        char *page = malloc(size), *real = NULL;
         if (page) {
-            snprintf(page, len + sizeof "/index.html", "%s/index.html", dir_name);
+            snprintf(page, size, "%s/index.html", dir_name);
             real = realpath(page, NULL);
         }
         if (real)
             print_address(real, state);
         else
-            status = cli_fail(cmd, "cannot find '%s/index.html': %s", dir_name, strerror(errno));
+            status = cli_fail(cmd, "cannot find '%s/index.html': %s", given, strerror(errno));
         free(real);
         free(page);
     } else if (!status) {
-        printf("%s/index.html\n", dir_name);
+        printf("%s/index.html\n", given);
     }
-    free(dir_name);
+    if (dir_name != given)
+        free(dir_name);
+    free(given);
     return status;
 }
 

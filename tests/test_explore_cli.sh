@@ -111,6 +111,15 @@ expect_error 1 "'$tmp/w/mine' holds 'notes.txt', which is not a file of the expl
 : >"$tmp/w/file"
 expect_error 1 "'$tmp/w/file' exists and is not a folder" explore -o "$tmp/w/file"
 expect_error 1 "give the folder to write by its name" explore -o "$tmp/w/."
+(cd "$dir" && "$glint" explore -o ../page >"$tmp/stdout" 2>"$tmp/stderr")
+[ $? -eq 1 ] && grep -q "holds the current folder" "$tmp/stderr" ||
+    fail "explore into the current folder: $(cat "$tmp/stderr")"
+cmp -s "$wasm" "$dir/glint-wasm.js" || fail "explore into the current folder touched it"
+# a link to a folder: the folder is written, the link stays
+ln -s page "$tmp/w/link"
+expect_out "$tmp/w/link/index.html" explore -o "$tmp/w/link"
+[ -L "$tmp/w/link" ] && cmp -s "$wasm" "$dir/glint-wasm.js" || fail "explore through a link"
+rm "$tmp/w/link"
 expect_error 1 "cannot write '/proc/glint-explorer'" explore -o /proc/glint-explorer
 if [ "$(id -u)" -ne 0 ]; then
     mkdir "$tmp/w/ro" && chmod 555 "$tmp/w/ro"
