@@ -114,7 +114,8 @@ if(GLINT_TOOLS)
 glint_unit_test(test_report report)
 target_link_libraries(test_report PRIVATE glint_report)
 target_compile_definitions(test_report PRIVATE _POSIX_C_SOURCE=200809L)
-add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>)
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:glint_cli>
+  $<TARGET_FILE:glint_nopage>)
 set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)
@@ -152,6 +153,57 @@ foreach(target options values)
   set_tests_properties(replay_fuzz_${target} PROPERTIES LABELS "cli;fuzz"
     ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 endforeach()
+
+# glint explore: the page's files as the build embedded them, refusals,
+# atomicity; and a glint built without the page (the table cmake/embed.cmake
+# writes for GLINT_EXPLORER=OFF, linked with the command's own objects), so
+# that every build checks what a build without emscripten says.
+set(GLINT_NOPAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/nopage)
+glint_explorer_manifest(${GLINT_NOPAGE_DIR}/manifest.cmake "${GLINT_EXPLORER_OFF_REASON}" "" "")
+add_custom_command(OUTPUT ${GLINT_NOPAGE_DIR}/explorer_files.c
+  COMMAND ${CMAKE_COMMAND} -DMANIFEST=${GLINT_NOPAGE_DIR}/manifest.cmake
+    -DOUTPUT=${GLINT_NOPAGE_DIR}/explorer_files.c -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${GLINT_NOPAGE_DIR}/manifest.cmake ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding no explorer page (the test's glint without it)" VERBATIM)
+set(GLINT_NOPAGE_LIBS ${GLINT_REPLAY_CLI_LIBS})
+list(REMOVE_ITEM GLINT_NOPAGE_LIBS glint_explorer_page)
+add_executable(glint_nopage ${PROJECT_SOURCE_DIR}/cli/main.c ${GLINT_NOPAGE_DIR}/explorer_files.c
+  $<TARGET_OBJECTS:glint_cli_replay_objects>)
+target_include_directories(glint_nopage PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_compile_definitions(glint_nopage PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(glint_nopage PRIVATE ${GLINT_NOPAGE_LIBS})
+string(REPLACE ";" "," GLINT_TEST_PAGE_FILES "${GLINT_EXPLORER_PAGE_FILES}")
+add_test(NAME explore_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_cli.sh
+  $<TARGET_FILE:glint_cli> $<TARGET_FILE:glint_nopage> ${PROJECT_SOURCE_DIR} ${GLINT_EXPLORER_BUILT}
+  ${GLINT_EXPLORER_DIR}/glint-wasm.js ${GLINT_TEST_PAGE_FILES})
+set_tests_properties(explore_cli PROPERTIES LABELS "explore;cli")
+
+# The explorer in a real browser (tests/explorer/test_explorer.mjs): the
+# page glint explore writes, opened from file:// in the system's Chromium,
+# headless, driven by puppeteer-core (scripts/deps.sh installs both); its
+# numbers against glint error, its 3D view against glint render. A build
+# that should have the page and has not fails it, with the reason.
+if(GLINT_EXPLORER)
+  find_program(GLINT_NODE node)
+  find_program(GLINT_CHROMIUM NAMES chromium chromium-browser)
+  if(GLINT_EXPLORER_BUILT AND GLINT_NODE AND GLINT_CHROMIUM)
+    add_test(NAME explorer_browser COMMAND ${GLINT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/explorer/test_explorer.mjs
+      --glint $<TARGET_FILE:glint_cli> --chromium ${GLINT_CHROMIUM}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/explorer-test)
+  else()
+    if(NOT GLINT_EXPLORER_BUILT)
+      set(GLINT_BROWSER_WHY "${GLINT_EXPLORER_MISSING}")
+    elseif(NOT GLINT_NODE)
+      set(GLINT_BROWSER_WHY "node was not found (scripts/deps.sh installs it)")
+    else()
+      set(GLINT_BROWSER_WHY "chromium was not found (scripts/deps.sh installs it)")
+    endif()
+    add_test(NAME explorer_browser COMMAND sh -c "echo \"FAIL: the explorer's browser test cannot run: $1\"; exit 1"
+      sh "${GLINT_BROWSER_WHY}")
+  endif()
+  # Chromium's software renderer takes both cores
+  set_tests_properties(explorer_browser PROPERTIES LABELS "explore;browser" TIMEOUT 300 PROCESSORS 2)
+endif()
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
