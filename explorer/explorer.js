@@ -1083,12 +1083,13 @@
                 if (v.trim())
                     specs.push(v);
                 break;
-            case 'n': {
-                const n = Number(v);
-                if (v.trim() !== '' && isFinite(n) && api.checkExponent(n) === 0)
-                    s.n = n;
+            case 'n':
+                /* a bad n is shown in the n box as typed, not replaced */
+                if (nProblem(v.trim()))
+                    s.badN = v.trim();
+                else
+                    s.n = Number(v);
                 break;
-            }
             case 'scene':
                 if (SCENES.includes(v))
                     s.scene = v;
@@ -1133,6 +1134,8 @@
     }
 
     function applyState(s) {
+        nBad = s.badN !== undefined ? s.badN : null;
+        delete s.badN;
         Object.assign(state, s);
         clearFormulas();
         for (const spec of s.formulas)
@@ -1141,6 +1144,22 @@
     }
 
     /* ---- controls ---- */
+
+    /* The n box's text when it is not an exponent the views take (they keep
+     * state.n), or null. */
+    let nBad = null;
+
+    /* Why text is not an n the views take, or '' when it is one. */
+    function nProblem(s) {
+        const n = Number(s);
+        if (s === '' || !/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(s) || !isFinite(n))
+            return '"' + s + '" is not a number';
+        if (!(n > 0))
+            return 'n must be > 0';
+        if (api.checkExponent(n) !== 0)
+            return lastError().message;
+        return '';
+    }
 
     function nToSlider(n) {
         const t = Math.log10(Math.min(N_MAX, Math.max(N_MIN, n))) / Math.log10(N_MAX / N_MIN);
@@ -1151,7 +1170,12 @@
         for (const box of document.querySelectorAll('input[data-model]'))
             box.checked = state.models.includes(box.dataset.model);
         $('n-slider').value = nToSlider(state.n);
-        if (document.activeElement !== $('n-input')) {
+        if (nBad !== null) {
+            $('n-input').value = nBad;
+            $('n-input').classList.add('invalid');
+            $('n-error').textContent = nProblem(nBad) + ' (the views keep n = ' +
+                formatNumber(state.n) + ')';
+        } else if (document.activeElement !== $('n-input')) {
             $('n-input').value = formatNumber(state.n);
             $('n-input').classList.remove('invalid');
             $('n-error').textContent = '';
@@ -1234,6 +1258,7 @@
             const t = Number($('n-slider').value) / SLIDER_STEPS;
             const n = Number(Math.pow(N_MAX / N_MIN, t).toPrecision(3)) * N_MIN;
             state.n = n;
+            nBad = null;
             $('n-input').value = formatNumber(n);
             $('n-input').classList.remove('invalid');
             $('n-error').textContent = '';
@@ -1241,20 +1266,14 @@
         });
         const nInput = () => {
             const s = $('n-input').value.trim();
-            const n = Number(s);
-            let msg = '';
-            if (s === '' || !/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(s) || !isFinite(n))
-                msg = '"' + s + '" is not a number';
-            else if (!(n > 0))
-                msg = 'n must be > 0';
-            else if (api.checkExponent(n) !== 0)
-                msg = lastError().message;
+            const msg = nProblem(s);
+            nBad = msg ? s : null;
             $('n-input').classList.toggle('invalid', !!msg);
             $('n-error').textContent = msg ? msg + ' (the views keep n = ' + formatNumber(state.n) + ')' : '';
             if (msg)
                 return;
-            state.n = n;
-            $('n-slider').value = nToSlider(n);
+            state.n = Number(s);
+            $('n-slider').value = nToSlider(state.n);
             changed();
         };
         $('n-input').addEventListener('input', nInput);
@@ -1701,6 +1720,15 @@
                 }, METRICS_DELAY_MS);
             }
         } catch (err) {
+            /* no image rather than the last one under another model's name */
+            gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+            gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+            gl.clearColor(0, 0, 0, 1);
+            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            $('view3d-labels').replaceChildren();
+            $('view3d-caption').replaceChildren();
+            clearTimeout(v.metricsTimer);
+            status.classList.remove('stale');
             status.textContent = String(err.message || err);
             lastRenderKey = key;
         }
