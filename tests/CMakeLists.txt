@@ -207,6 +207,12 @@ endif()
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
+
+# The explorer's calls into glint (src/explore/api.c), natively: the page's
+# numbers against closed forms and figures computed apart.
+glint_unit_test(test_explore_api explore)
+target_sources(test_explore_api PRIVATE ${PROJECT_SOURCE_DIR}/src/explore/api.c)
+target_link_libraries(test_explore_api PRIVATE glint_table glint_shader glint_render glint_image)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(shader_cli PROPERTIES LABELS "shader;cli")
 
