@@ -10,7 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "../src/io/atomic.h"
+#include "../src/io/folder.h"
 #include "cli.h"
 #include "explorer_page.h"
 
@@ -33,77 +33,14 @@ static int ends_with(const char *s, const char *suffix)
     return a >= b && strcmp(s + a - b, suffix) == 0;
 }
 
-/* mkdir -p of the folders above path. */
-static int make_parents(const cli_command *cmd, const char *path)
-{
-    char *p = malloc(strlen(path) + 1);
-    if (!p)
-        return cli_fail(cmd, "out of memory");
-    strcpy(p, path);
-    int status = 0;
-    for (char *s = p + 1; !status && (s = strchr(s, '/')) != NULL; s++) {
-        *s = '\0';
-        struct stat st;
-        if (mkdir(p, 0777) != 0 && errno != EEXIST)
-            status = cli_fail(cmd, "cannot create folder '%s': %s", p, strerror(errno));
-        else if (stat(p, &st) != 0 || !S_ISDIR(st.st_mode))
-            status = cli_fail(cmd, "'%s' exists and is not a folder", p);
-        *s = '/';
-    }
-    free(p);
-    return status;
-}
-
-/* 1 if the current folder is the folder at path or inside it: replacing
- * it would leave the caller in a removed folder. */
-static int holds_cwd(const char *path)
-{
-    char *real = realpath(path, NULL), *cwd = realpath(".", NULL);
-    size_t len = real ? strlen(real) : 0;
-    int inside = real && cwd && strncmp(cwd, real, len) == 0 &&
-                 (cwd[len] == '\0' || cwd[len] == '/' || strcmp(real, "/") == 0);
-    free(real);
-    free(cwd);
-    return inside;
-}
-
-/* An existing target is replaced only when it is a folder of nothing but
- * an earlier explorer's files (or empty): a typo in -o must not remove a
- * folder of other things. */
-static int check_target(const cli_command *cmd, const char *target)
-{
-    struct stat st;
-    if (stat(target, &st) != 0)
-        return errno == ENOENT ? make_parents(cmd, target)
-                               : cli_fail(cmd, "cannot read '%s': %s", target, strerror(errno));
-    if (!S_ISDIR(st.st_mode))
-        return cli_fail(cmd, "'%s' exists and is not a folder", target);
-    if (holds_cwd(target))
-        return cli_fail(cmd, "'%s' holds the current folder, which glint explore cannot replace",
-                        target);
-    DIR *d = opendir(target);
-    if (!d)
-        return cli_fail(cmd, "cannot read folder '%s': %s", target, strerror(errno));
-    int status = 0;
-    for (struct dirent *e; !status && (e = readdir(d)) != NULL;)
-        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 &&
-            !cli_explorer_own_name(e->d_name))
-            status = cli_fail(cmd,
-                              "'%s' holds '%.64s', which is not a file of the explorer's (give "
-                              "a new or empty folder, or an earlier explorer's)",
-                              target, e->d_name);
-    closedir(d);
-    return status;
-}
-
 /* A message about a file of the temporary folder names it in the target. */
-static int write_fail(const cli_command *cmd, const glint_atomic_dir *dir, const char *message)
+static int write_fail(const cli_command *cmd, const glint_output_folder *f, const char *message)
 {
-    const char *at = strstr(message, dir->temporary);
+    const char *at = strstr(message, f->temporary);
     if (!at)
         return cli_fail(cmd, "%s", message);
-    return cli_fail(cmd, "%.*s%s%s", (int)(at - message), message, dir->path,
-                    at + strlen(dir->temporary));
+    return cli_fail(cmd, "%.*s%s%s", (int)(at - message), message, f->target,
+                    at + strlen(f->temporary));
 }
 
 /* "file://" and the path, with every byte that an address may not hold
@@ -167,32 +104,22 @@ static int run(const cli_command *cmd, int argc, char **argv)
     if (strcmp(base, ".") == 0 || strcmp(base, "..") == 0 || strcmp(dir_name, "/") == 0 ||
         ends_with(dir_name, "/."))
         status = cli_fail(cmd, "'%s': give the folder to write by its name", target);
-    /* a link to a folder: the folder it names is replaced, not the link
-     * (the path printed stays the one given) */
-    char *given = dir_name;
-    struct stat st;
-    if (!status && lstat(given, &st) == 0 && S_ISLNK(st.st_mode)) {
-        char *real = realpath(given, NULL);
-        if (real)
-            dir_name = real;
-    }
-    if (!status)
-        status = check_target(cmd, dir_name);
-
     /* Every file goes into a hidden folder beside the target, which takes
-     * its place once the page is complete. */
-    glint_atomic_dir dir;
+     * its place once the page is complete; a link to a folder stands for
+     * the folder it names (the path printed stays the one given). */
+    glint_output_folder f;
     glint_error err;
-    if (!status && glint_atomic_dir_open(&dir, dir_name, &err) != GLINT_OK)
+    if (!status && glint_output_folder_begin(&f, dir_name, &cli_explorer_kind, &err) != GLINT_OK)
         status = cli_fail(cmd, "%s", err.message);
     else if (!status) {
-        if (cli_explorer_write(dir.temporary, &err) != GLINT_OK) {
-            status = write_fail(cmd, &dir, err.message);
-            glint_atomic_dir_abort(&dir);
-        } else if (glint_atomic_dir_commit(&dir, 1, &err) != GLINT_OK) {
+        if (cli_explorer_write(f.temporary, &err) != GLINT_OK) {
+            status = write_fail(cmd, &f, err.message);
+            glint_output_folder_abort(&f);
+        } else if (glint_output_folder_commit(&f, &err) != GLINT_OK) {
             status = cli_fail(cmd, "%s", err.message);
         }
     }
+    const char *given = dir_name;
     if (!status && state) {
         size_t size = strlen(dir_name) + sizeof "/index.html";
         char *page = malloc(size), *real = NULL;
@@ -209,9 +136,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     } else if (!status) {
         printf("%s/index.html\n", given);
     }
-    if (dir_name != given)
-        free(dir_name);
-    free(given);
+    free(dir_name);
     return status;
 }
 

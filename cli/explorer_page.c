@@ -69,21 +69,4 @@ static int top_name(const char *name, size_t len)
     return 0;
 }
 
-int cli_explorer_own_name(const char *name)
-{
-    size_t len = strlen(name);
-    if (top_name(name, len))
-        return 1;
-    /* src/io/atomic.c's temporary of one: ".NAME.PID-XXXXXXXX.tmp" */
-    if (len < 16 || name[0] != '.' || strcmp(name + len - 4, ".tmp") != 0)
-        return 0;
-    size_t hex = len - 4 - 8; /* the first of the eight hex digits */
-    if (strspn(name + hex, "0123456789abcdef") < 8 || name[hex - 1] != '-')
-        return 0;
-    size_t pid = hex - 1; /* the PID's digits end here */
-    while (pid > 0 && name[pid - 1] >= '0' && name[pid - 1] <= '9')
-        pid--;
-    if (pid == hex - 1 || pid < 3 || name[pid - 1] != '.')
-        return 0;
-    return top_name(name + 1, pid - 2);
-}
+const glint_folder_kind cli_explorer_kind = {"an explorer", "explorer", top_name};

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "../src/io/folder.h"
 #include "glint/result.h"
 
 typedef struct cli_explorer_file {
@@ -27,8 +28,8 @@ extern const char cli_explorer_missing[];
  * caller, who writes into a temporary folder. */
 glint_result cli_explorer_write(const char *dir, glint_error *err);
 
-/* 1 if name is a file or folder the page's folder holds at its top (or
- * the hidden temporary of one, left by a run that was killed). */
-int cli_explorer_own_name(const char *name);
+/* The page's folder as a folder of outputs (src/io/folder.h): its own
+ * names are those of the page's files and folders at its top. */
+extern const glint_folder_kind cli_explorer_kind;
 
 #endif

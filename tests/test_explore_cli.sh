@@ -105,7 +105,7 @@ rm -rf "$tmp/w/a b"
 # ---- refusals: exit 1, the folder as it was, nothing beside it ----
 after_error() { [ -z "$(left_beside 'page|mine|file|ro')" ] || fail "glint $*: left $(left_beside 'page|mine|file|ro')"; }
 mkdir "$tmp/w/mine" && echo keep >"$tmp/w/mine/notes.txt"
-expect_error 1 "'$tmp/w/mine' holds 'notes.txt', which is not a file of the explorer's" explore -o "$tmp/w/mine"
+expect_error 1 "'$tmp/w/mine' holds 'notes.txt', which is not an explorer's file" explore -o "$tmp/w/mine"
 [ "$(ls -A "$tmp/w/mine")" = notes.txt ] && [ "$(cat "$tmp/w/mine/notes.txt")" = keep ] ||
     fail "explore into a folder of other files touched it"
 : >"$tmp/w/file"

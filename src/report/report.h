@@ -19,7 +19,7 @@
 
 #include <stddef.h>
 
-#include "../io/atomic.h"
+#include "../io/folder.h"
 #include "../table/table.h"
 #include "glint/analysis.h"
 
@@ -97,31 +97,23 @@ int glint_report_fits_table(glint_table *t, const glint_report *r, glint_table_f
 
 /* ---- the report's folder, all or nothing ---- */
 
-/* The report is written into a hidden temporary folder beside the target,
- * `.NAME.PID-XXXXXXXX.tmp`, and put in place only when it is complete. An
- * existing target is replaced only when it holds nothing but a report's
- * files (or is empty): the old report goes, whole, when the new one is in
- * place. */
-typedef struct glint_report_folder {
-    char *target;    /* the folder asked for (owned) */
-    char *temporary; /* where the files go until glint_report_folder_commit (dir's) */
-    glint_atomic_dir dir; /* the temporary folder, removed on SIGINT/SIGTERM */
-} glint_report_folder;
+/* The report is written as a folder of outputs (src/io/folder.h): into a
+ * hidden temporary folder beside the target, `.NAME.PID-XXXXXXXX.tmp`, put
+ * in place only when it is complete. An existing target is replaced only
+ * when it holds nothing but a report's files (or is empty). */
+typedef glint_output_folder glint_report_folder;
 
-/* Creates the folders above the target that are missing, checks that an
- * existing target is a folder the report may replace (GLINT_ERR_INVALID,
- * naming the first file that is not a report's, or saying it is not a
- * folder; GLINT_ERR_IO when it cannot be written), and creates the
- * temporary folder. */
+/* glint_output_folder_begin for a report's files (glint_report_file_name). */
 glint_result glint_report_folder_begin(glint_report_folder *f, const char *target,
                                        glint_error *err);
-/* Puts the temporary folder in the target's place (the old target's
- * permissions kept) and removes the old one; on failure everything is as it
- * was before glint_report_folder_begin (the temporary removed). */
-glint_result glint_report_folder_commit(glint_report_folder *f, glint_error *err);
-/* Removes the temporary folder and everything in it; the target is left as
- * it was. Safe to call after commit (it does nothing then). */
-void glint_report_folder_abort(glint_report_folder *f);
+static inline glint_result glint_report_folder_commit(glint_report_folder *f, glint_error *err)
+{
+    return glint_output_folder_commit(f, err);
+}
+static inline void glint_report_folder_abort(glint_report_folder *f)
+{
+    glint_output_folder_abort(f);
+}
 
 /* 1 if name is one of the files a report writes (or the hidden temporary
  * of one, left by a run that was killed). */
