@@ -623,6 +623,13 @@ try {
                 `from the address: ${name} ${on ? 'not ' : ''}checked`);
         compareTables('from the address, n = 1000', await readTable(),
             glintError(['lyon', 'schlick2', 'ue4-mobile', formulaKmod, two], 1000));
+        // a bad n in the address: shown in the n box as such, the views at the default n
+        await load(fragment([['m', 'sg'], ['n', -5]]));
+        check(await page.$eval('#n-input', (el) => el.value.trim() === '-5' &&
+            el.classList.contains('invalid')), 'n = -5 from the address: not shown as invalid');
+        check((await page.$eval('#n-error', (el) => el.textContent)).trim() !== '',
+            'n = -5 from the address: #n-error is empty');
+        compareTables('from the address with n = -5', await readTable(), glintError(['sg'], 50));
         // hashchange: a new fragment on the open page
         await changed(() => page.evaluate(() => { location.hash = '#m=sg&m=schlick-mod&n=3'; }));
         compareTables('after hashchange, n = 3', await readTable(),
