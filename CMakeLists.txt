@@ -88,18 +88,15 @@ set(GLINT_LIB_SOURCES
   src/analysis/sweep.c
   src/analysis/ulp.c
   src/analysis/fit.c)
-# The formulas' block loops: -fno-math-errno lets sqrt be an instruction
-# (and the loops vectorise); it changes no result.
-set_source_files_properties(src/formula/block_portable.c PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 if(GLINT_HAVE_X86_SIMD)
   list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c
     src/formula/block_sse2.c src/formula/block_avx2.c src/formula/block_avx512.c)
   set_source_files_properties(src/lobe/level_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
   set_source_files_properties(src/lobe/level_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/lobe/level_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
-  set_source_files_properties(src/formula/block_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2;-fno-math-errno")
-  set_source_files_properties(src/formula/block_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-fno-math-errno")
-  set_source_files_properties(src/formula/block_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f;-fno-math-errno")
+  set_source_files_properties(src/formula/block_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
+  set_source_files_properties(src/formula/block_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(src/formula/block_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
 
 # NLopt, when present, lets glint_fit tune several parameters at once

@@ -128,7 +128,7 @@ static void NAME(run)(const glint__program *p, const T *ut, T *s, size_t stride,
             UNARY(GLINT__OP_EXP2, F(exp2)(x))
             UNARY(GLINT__OP_LOG, F(log)(x))
             UNARY(GLINT__OP_LOG2, F(log2)(x))
-            UNARY(GLINT__OP_SQRT, F(sqrt)(x))
+        case GLINT__OP_SQRT: SQRT_BLOCK(d, a, len); break;
             UNARY(GLINT__OP_ABS, F(fabs)(x))
             UNARY(GLINT__OP_ACOS, F(acos)(x))
         case GLINT__OP_SELECT:
