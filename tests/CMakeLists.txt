@@ -144,7 +144,7 @@ add_library(glint_cli_replay_objects OBJECT ${GLINT_REPLAY_CLI_SOURCES})
 target_compile_definitions(glint_cli_replay_objects PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(glint_cli_replay_objects PRIVATE ${GLINT_REPLAY_CLI_LIBS})
 foreach(target options values)
-  add_executable(replay_fuzz_${target} fuzz/fuzz_${target}.c fuzz/replay.c
+  add_executable(replay_fuzz_${target} fuzz/fuzz_${target}.c fuzz/quiet_streams.c fuzz/replay.c
     $<TARGET_OBJECTS:glint_cli_replay_objects>)
   target_compile_definitions(replay_fuzz_${target} PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(replay_fuzz_${target} PRIVATE ${GLINT_REPLAY_CLI_LIBS})

@@ -37,21 +37,7 @@ static void check(int ok, const char *what)
     }
 }
 
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    /* the parser prints its errors (and --help): into /dev/null. Only the
-     * C streams move (glibc's stdout and stderr are variables); file
-     * descriptors 1 and 2 stay, for libFuzzer's and the sanitizers' reports. */
-    FILE *quiet = fopen("/dev/null", "w");
-    if (!quiet)
-        abort();
-    stdout = quiet;
-    stderr = quiet;
-    return 0;
-}
+/* LLVMFuzzerInitialize: tests/fuzz/quiet_streams.c */
 
 static int takes_models(const cli_command *cmd)
 {
