@@ -167,49 +167,6 @@ static void set_lighting(const gl_api *gl, GLuint p, const glint_render_lighting
                     li->geometry == GLINT_GEOMETRY_PHONG);
 }
 
-/* Vertices as floats, indices sorted by group: first[g] .. first[g + 1]. */
-typedef struct gl_mesh {
-    float *vertices; /* position xyz, normal xyz */
-    uint32_t *indices;
-    size_t first[GLINT_MESH_MAX_GROUPS + 1];
-} gl_mesh;
-
-static glint_result pack_mesh(const glint_mesh *m, size_t group_count, gl_mesh *out,
-                              glint_error *err)
-{
-    memset(out, 0, sizeof *out);
-    out->vertices = malloc(6 * m->vertex_count * sizeof *out->vertices);
-    out->indices = malloc(3 * m->triangle_count * sizeof *out->indices);
-    if (!out->vertices || !out->indices) {
-        free(out->vertices);
-        free(out->indices);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for %zu triangles",
-                           m->triangle_count);
-    }
-    for (size_t i = 0; i < m->vertex_count; i++) {
-        float *v = out->vertices + 6 * i;
-        v[0] = (float)m->positions[i].x;
-        v[1] = (float)m->positions[i].y;
-        v[2] = (float)m->positions[i].z;
-        v[3] = (float)m->normals[i].x;
-        v[4] = (float)m->normals[i].y;
-        v[5] = (float)m->normals[i].z;
-    }
-    size_t k = 0;
-    for (size_t g = 0; g < group_count; g++) {
-        out->first[g] = k;
-        for (size_t t = 0; t < m->triangle_count; t++) {
-            size_t tg = m->groups ? m->groups[t] : 0;
-            if (tg != g && !(g == 0 && tg >= group_count))
-                continue;
-            memcpy(out->indices + k, m->indices + 3 * t, 3 * sizeof *out->indices);
-            k += 3;
-        }
-    }
-    out->first[group_count] = k;
-    return GLINT_OK;
-}
-
 /* Draws into the bound framebuffer; the context is current. */
 static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int width, int height,
                          int frames, double *frame_ms, glint_error *err)
@@ -222,16 +179,14 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
         r = glint_render_view_projection(desc, vp, &eye, err);
     if (r != GLINT_OK)
         return r;
-    size_t groups = li.group_count ? li.group_count : 1;
-    gl_mesh pm;
-    r = pack_mesh(desc->mesh, groups, &pm, err);
+    glint_mesh_packed pm;
+    r = glint_mesh_pack(desc->mesh, &pm, err);
     if (r != GLINT_OK)
         return r;
     GLuint program = 0;
     r = build_program(gl, desc->model ? desc->model : glint_model_reference(), &program, err);
     if (r != GLINT_OK) {
-        free(pm.vertices);
-        free(pm.indices);
+        glint_mesh_packed_free(&pm);
         return r;
     }
     GLuint vao = 0, buf[2] = {0, 0};
@@ -244,7 +199,7 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
                      GL_STATIC_DRAW);
     gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buf[1]);
     gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     (GLsizeiptr)(pm.first[groups] * sizeof *pm.indices), pm.indices,
+                     (GLsizeiptr)(pm.first[pm.group_count] * sizeof *pm.indices), pm.indices,
                      GL_STATIC_DRAW);
     gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (const void *)0);
     gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
@@ -271,7 +226,7 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     for (int f = -1; f < runs; f++) { /* frame -1 warms llvmpipe's buffers, untimed */
         double t0 = now();
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        for (size_t g = 0; g < groups; g++) {
+        for (size_t g = 0; g < pm.group_count; g++) {
             size_t count = pm.first[g + 1] - pm.first[g];
             if (!count)
                 continue;
@@ -290,8 +245,7 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     gl->glDeleteBuffers(2, buf);
     gl->glDeleteVertexArrays(1, &vao);
     gl->glDeleteProgram(program);
-    free(pm.vertices);
-    free(pm.indices);
+    glint_mesh_packed_free(&pm);
     return GLINT_OK;
 }
 

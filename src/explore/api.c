@@ -453,10 +453,7 @@ GX_EXPORT char *gx_shader_glsl_es(const glint_model *m)
 
 struct gx_scene {
     glint_mesh mesh;
-    float *vertices;
-    uint32_t *indices;
-    size_t first[GLINT_MESH_MAX_GROUPS + 1]; /* group g: indices first[g] .. first[g + 1] */
-    size_t group_count;
+    glint_mesh_packed packed; /* group g: indices first[g] .. first[g + 1] */
 };
 
 GX_EXPORT void gx_scene_free(gx_scene *s)
@@ -464,8 +461,7 @@ GX_EXPORT void gx_scene_free(gx_scene *s)
     if (!s)
         return;
     glint_mesh_free(&s->mesh);
-    free(s->vertices);
-    free(s->indices);
+    glint_mesh_packed_free(&s->packed);
     free(s);
 }
 
@@ -485,45 +481,19 @@ GX_EXPORT gx_scene *gx_scene_new(const char *name)
         free(s);
         return NULL;
     }
-    const glint_mesh *m = &s->mesh;
-    s->vertices = malloc((6 * m->vertex_count + 1) * sizeof *s->vertices);
-    s->indices = malloc((3 * m->triangle_count + 1) * sizeof *s->indices);
-    if (!s->vertices || !s->indices) {
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+    /* each group's triangles in one run, so that the page draws a group
+     * with one call at its own exponent */
+    if (glint_mesh_pack(&s->mesh, &s->packed, &err) != GLINT_OK) {
+        fail_with(&err);
         gx_scene_free(s);
         return NULL;
     }
-    for (size_t i = 0; i < m->vertex_count; i++) {
-        float *v = s->vertices + 6 * i;
-        v[0] = (float)m->positions[i].x;
-        v[1] = (float)m->positions[i].y;
-        v[2] = (float)m->positions[i].z;
-        v[3] = (float)m->normals[i].x;
-        v[4] = (float)m->normals[i].y;
-        v[5] = (float)m->normals[i].z;
-    }
-    /* Each group's triangles in one run, so that the page draws a group
-     * with one call at its own exponent; a group number past the list
-     * counts as group 0, as the renderer takes it. */
-    s->group_count = m->group_count ? m->group_count : 1;
-    size_t k = 0;
-    for (size_t g = 0; g < s->group_count; g++) {
-        s->first[g] = k;
-        for (size_t t = 0; t < m->triangle_count; t++) {
-            size_t tg = m->groups ? m->groups[t] : 0;
-            if (tg != g && !(g == 0 && tg >= s->group_count))
-                continue;
-            memcpy(s->indices + k, m->indices + 3 * t, 3 * sizeof *s->indices);
-            k += 3;
-        }
-    }
-    s->first[s->group_count] = k;
     return s;
 }
 
 GX_EXPORT const float *gx_scene_vertices(const gx_scene *s)
 {
-    return s ? s->vertices : NULL;
+    return s ? s->packed.vertices : NULL;
 }
 
 GX_EXPORT int gx_scene_vertex_count(const gx_scene *s)
@@ -533,12 +503,12 @@ GX_EXPORT int gx_scene_vertex_count(const gx_scene *s)
 
 GX_EXPORT const uint32_t *gx_scene_indices(const gx_scene *s)
 {
-    return s ? s->indices : NULL;
+    return s ? s->packed.indices : NULL;
 }
 
 GX_EXPORT int gx_scene_index_count(const gx_scene *s)
 {
-    return s ? (int)s->first[s->group_count] : 0;
+    return s ? (int)s->packed.first[s->packed.group_count] : 0;
 }
 
 GX_EXPORT char *gx_scene_groups_json(const gx_scene *s)
@@ -551,11 +521,11 @@ GX_EXPORT char *gx_scene_groups_json(const gx_scene *s)
     if (text_open(&t))
         return NULL;
     fputc('[', t.f);
-    for (size_t g = 0; g < s->group_count; g++) {
+    for (size_t g = 0; g < s->packed.group_count; g++) {
         const glint_mesh_group *gr = &s->mesh.group[g];
         int has = s->mesh.group_count > 0;
-        fprintf(t.f, "%s{\"first\": %zu, \"count\": %zu, \"n\": ", g ? ", " : "", s->first[g],
-                s->first[g + 1] - s->first[g]);
+        fprintf(t.f, "%s{\"first\": %zu, \"count\": %zu, \"n\": ", g ? ", " : "", s->packed.first[g],
+                s->packed.first[g + 1] - s->packed.first[g]);
         put_double(t.f, has ? gr->n : 0.0);
         fputs(", \"label\": ", t.f);
         glint_json_string(has ? gr->label : "", t.f);

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../common/error.h"
 #include "mesh_internal.h"
 #include "render.h"
 
@@ -244,4 +245,46 @@ void glint_mesh_free(glint_mesh *mesh)
     free(mesh->indices);
     free(mesh->groups);
     memset(mesh, 0, sizeof *mesh);
+}
+
+glint_result glint_mesh_pack(const glint_mesh *m, glint_mesh_packed *out, glint_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->vertices = malloc((6 * m->vertex_count + 1) * sizeof *out->vertices);
+    out->indices = malloc((3 * m->triangle_count + 1) * sizeof *out->indices);
+    if (!out->vertices || !out->indices) {
+        glint_mesh_packed_free(out);
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for %zu triangles",
+                           m->triangle_count);
+    }
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        float *v = out->vertices + 6 * i;
+        v[0] = (float)m->positions[i].x;
+        v[1] = (float)m->positions[i].y;
+        v[2] = (float)m->positions[i].z;
+        v[3] = (float)m->normals[i].x;
+        v[4] = (float)m->normals[i].y;
+        v[5] = (float)m->normals[i].z;
+    }
+    out->group_count = m->group_count ? m->group_count : 1;
+    size_t k = 0;
+    for (size_t g = 0; g < out->group_count; g++) {
+        out->first[g] = k;
+        for (size_t t = 0; t < m->triangle_count; t++) {
+            size_t tg = m->groups ? m->groups[t] : 0;
+            if (tg != g && !(g == 0 && tg >= out->group_count))
+                continue;
+            memcpy(out->indices + k, m->indices + 3 * t, 3 * sizeof *out->indices);
+            k += 3;
+        }
+    }
+    out->first[out->group_count] = k;
+    return GLINT_OK;
+}
+
+void glint_mesh_packed_free(glint_mesh_packed *p)
+{
+    free(p->vertices);
+    free(p->indices);
+    memset(p, 0, sizeof *p);
 }

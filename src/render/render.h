@@ -101,6 +101,21 @@ void glint_mesh_bounds(const glint_mesh *mesh, glint_vec3 *centre, double *radiu
 
 void glint_mesh_free(glint_mesh *mesh);
 
+/* A mesh as a GPU draws it (the OpenGL peer, the explorer's WebGL view):
+ * vertices as 6 floats (position, normal), triangle indices sorted by
+ * group, group g's from first[g] to first[g + 1] (a group number past the
+ * mesh's groups counts as group 0, as the renderer takes it). */
+typedef struct glint_mesh_packed {
+    float *vertices;    /* 6 * vertex_count */
+    uint32_t *indices;  /* first[group_count] */
+    size_t first[GLINT_MESH_MAX_GROUPS + 1];
+    size_t group_count; /* at least 1 */
+} glint_mesh_packed;
+
+/* GLINT_ERR_INVALID when out of memory (out then holds nothing). */
+glint_result glint_mesh_pack(const glint_mesh *mesh, glint_mesh_packed *out, glint_error *err);
+void glint_mesh_packed_free(glint_mesh_packed *p);
+
 /* ---- rendering ---- */
 
 typedef enum glint_light_kind { GLINT_LIGHT_DIRECTIONAL = 0, GLINT_LIGHT_POINT } glint_light_kind;
