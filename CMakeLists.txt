@@ -83,10 +83,12 @@ set(GLINT_LIB_SOURCES
   src/lobe/models.c
   src/lobe/formula_model.c
   src/lobe/dispatch.c
+  src/lobe/fixed.c
   src/lobe/level_portable.c
   src/analysis/metrics.c
   src/analysis/sweep.c
   src/analysis/ulp.c
+  src/analysis/fixed_error.c
   src/analysis/fit.c)
 if(GLINT_HAVE_X86_SIMD)
   list(APPEND GLINT_LIB_SOURCES src/lobe/level_sse2.c src/lobe/level_avx2.c src/lobe/level_avx512.c

@@ -44,6 +44,7 @@
 
 #include <stddef.h>
 
+#include "glint/fixed.h"
 #include "glint/lobe.h"
 #include "glint/result.h"
 
@@ -197,6 +198,52 @@ typedef struct glint_ulp_desc {
  * some c in [0, 1]; the same result for any thread count. */
 GLINT_API glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_error *out,
                                          glint_error *err);
+
+/* ---- the integer forms (glint/fixed.h) ---- */
+
+/* How far an integer form is from its f64 formula and from cos^n, over
+ * every input: c = 0, 1, ..., 65536 (docs/METRICS.md, "Integer forms").
+ *   - The implementation error: |q - 65536 F(c)| in LSB of Q0.16, F the
+ *     f64 formula the form implements (glint_q16_formula), the worst input
+ *     kept. 0.5 is the least any rounded form can promise.
+ *   - The model error: the metrics of section "Metrics", computed on the
+ *     integer function f_i = q_i / 65536 at the inputs c_i = i / 65536
+ *     against R_i = c_i^n: the maxima over the inputs in each zone (a zone
+ *     holds the inputs whose R_i lies in it); the integrals (rms, energy)
+ *     as sums with the trapezoid rule's weights 2^-16 (2^-17 at c = 0 and
+ *     1): the integral of the step function that a c rounded to the
+ *     nearest input sees; the angles where f first falls to the level,
+ *     from c = 1 down, between two inputs by linear interpolation in c. */
+typedef struct glint_fixed_error {
+    double max_lsb;  /* max |q - 65536 F(c)| */
+    int32_t worst_c; /* an input where it occurs (Q0.16) */
+    uint32_t got;    /* q there */
+    double want;     /* 65536 F(c) there */
+    glint_metrics metrics;
+} glint_fixed_error;
+
+/* Measures count prepared forms (at their own n each) in one pass over
+ * the inputs; out has count entries. GLINT_ERR_INVALID for NULL pointers. */
+GLINT_API glint_result glint_fixed_measure(const glint_q16_lobe *lobes, size_t count,
+                                           glint_fixed_error *out, glint_error *err);
+
+typedef struct glint_fixed_sweep_desc {
+    const glint_fixed_form *forms; /* form_count forms */
+    size_t form_count;
+    const uint32_t *n; /* n_count whole exponents in [1, 4096] */
+    size_t n_count;
+    unsigned threads; /* 0: one per online core */
+    /* Optional, from the calling thread: exponents done so far, last with
+     * done == total. */
+    void (*progress)(size_t done, size_t total, void *ctx);
+    void *progress_ctx;
+} glint_fixed_sweep_desc;
+
+/* out[i * n_count + j] = forms[i] at n[j]; the same for any thread count.
+ * Fails as glint_q16_prepare for the first (form, n) that it refuses,
+ * before measuring anything. */
+GLINT_API glint_result glint_fixed_sweep(const glint_fixed_sweep_desc *desc,
+                                         glint_fixed_error *out, glint_error *err);
 
 /* ---- fitting ---- */
 

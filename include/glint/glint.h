@@ -22,6 +22,8 @@
  *   glint/lobe.h      the models, built-in and from formulas: f64, f32 and
  *                     batch forms (exact and fast, each SIMD level), the
  *                     domain rules and each form's stated error
+ *   glint/fixed.h     the integer forms: Q0.16 in and out, for hardware
+ *                     and processors without floating point
  *   glint/analysis.h  the metrics against cos^n, sweeps over n, the f32
  *                     forms' measured error, fitting of parameters
  * They are stable within a minor version: 0.1.x releases keep them source
@@ -37,6 +39,7 @@
 #include "glint/result.h"
 #include "glint/formula.h"
 #include "glint/lobe.h"
+#include "glint/fixed.h"
 #include "glint/analysis.h"
 
 #endif

@@ -598,6 +598,22 @@ static heap_model *heap_new(void)
     return calloc(1, sizeof(heap_model));
 }
 
+glint_model *glint__model_new(glint__model_impl **impl, size_t strings_size, char **strings)
+{
+    heap_model *h = heap_new();
+    char *s = malloc(strings_size ? strings_size : 1);
+    if (!h || !s) {
+        free(h);
+        free(s);
+        return NULL;
+    }
+    h->strings = s;
+    h->m.impl = &h->impl;
+    *impl = &h->impl;
+    *strings = s;
+    return &h->m;
+}
+
 /* "k >= 0, m >= 1" */
 static glint_result apply_bounds(glint_model *m, const char *bounds)
 {

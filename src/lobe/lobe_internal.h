@@ -6,6 +6,7 @@
 
 #include "../formula/program.h"
 #include "builtins.h"
+#include "glint/fixed.h"
 #include "glint/lobe.h"
 
 /* X(ID, fname, ...): the K rows of GLINT__BUILTINS, in glint_model_id
@@ -48,14 +49,23 @@ int glint__model_is_row(const glint_model *m);
  * immutable once built, shared by a model and its copies. */
 typedef struct glint__core glint__core;
 
-typedef enum glint__impl_kind { GLINT__IMPL_FORMULA = 1, GLINT__IMPL_SCALED } glint__impl_kind;
+typedef enum glint__impl_kind {
+    GLINT__IMPL_FORMULA = 1,
+    GLINT__IMPL_SCALED,
+    GLINT__IMPL_FIXED /* glint_model_fixed: an integer form (fixed.c) */
+} glint__impl_kind;
 
 /* What glint_model.impl points to for models that are not kernel rows. */
 typedef struct glint__model_impl {
     glint__impl_kind kind;
     glint__core *core;  /* FORMULA */
     glint_model *base;  /* SCALED: owned */
+    glint_fixed_form fixed; /* FIXED */
 } glint__model_impl;
+
+/* A model the caller owns, zeroed, with `strings_size` bytes for its texts
+ * (freed with it by glint_model_free); NULL when out of memory. */
+glint_model *glint__model_new(glint__model_impl **impl, size_t strings_size, char **strings);
 
 /* Builds a table row from its formula: the stable text, its parameters
  * ("m = 4, a = n / m") and their bounds ("a >= 0, m >= 1"). Fills the
