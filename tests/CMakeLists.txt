@@ -28,6 +28,8 @@ glint_unit_test(test_formula lobe)
 glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_batch_fast lobe)
+# The integer forms against exact rationals (128-bit), their bounds, tables.
+glint_unit_test(test_fixed lobe)
 glint_unit_test(test_analysis analysis)
 # What the library was built with: the test checks that the library agrees.
 # The tools' tests are the complete suite, NLopt's fits among them.

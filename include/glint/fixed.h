@@ -40,8 +40,10 @@
  *                         R1 = (r0 E) >> 27         (1/m, Q0.20)
  *                         q  = (N' R1 + 2^26) >> 27
  *                       Newton's step never overshoots (m r1 = 1 - (1 -
- *                       m r0)^2 <= 1), so q <= 65536; the error is measured
- *                       (glint models --fixed), not derived.
+ *                       m r0)^2 <= 1), so q <= 65536. Error: measured over
+ *                       every c and every n in [1, 4096], at most 0.79 LSB
+ *                       (0.7925, schlick, n = 145, c = 65520); the stated
+ *                       bound, which the tests assert, is 1 LSB.
  *
  * pow-trunc, max(0, 1 - a (1 - c))^m with m = 2^j (j squarings), a >= 0:
  *   A = round(65536 a) (Q16.16, so a < 65536), t = (A x + 2^15) >> 16,
