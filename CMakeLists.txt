@@ -255,6 +255,7 @@ add_executable(glint_cli
   cli/format.c
   cli/exponents.c
   cli/models.c
+  cli/fixed.c
   cli/progress.c
   cli/cmd_models.c
   cli/cmd_eval.c
