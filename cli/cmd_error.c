@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fixed.h"
 #include "glint/analysis.h"
 
 enum { OPT_N = 1, OPT_RANGE, OPT_FORMAT, OPT_THREADS };
@@ -22,6 +23,7 @@ static const cli_option options[] = {
      "table (default; epi_max_rel in percent), csv, json or markdown;\n"
      "csv and json give every value as %.9g"},
     {OPT_THREADS, 'j', "threads", CLI_VALUE, "T", "worker threads; default: one per core"},
+    CLI_FIXED_OPTION_ROW,
     {0},
 };
 
@@ -50,12 +52,83 @@ static void note_peaks(const cli_command *cmd, const cli_models *models, const d
     }
 }
 
+/* Where each exponent came from, for --fixed's check (each must be whole). */
+enum { MAX_SOURCES = 64 };
+typedef struct exponent_sources {
+    size_t start[MAX_SOURCES];
+    char opt[MAX_SOURCES][48];
+    size_t count;
+} exponent_sources;
+
+static void note_source(exponent_sources *s, size_t start, const char *opt)
+{
+    if (s->count == MAX_SOURCES) /* the last one names the rest */
+        return;
+    s->start[s->count] = start;
+    snprintf(s->opt[s->count], sizeof s->opt[s->count], "%s", opt);
+    s->count++;
+}
+
+/* glint error --fixed: the integer forms over every input, at whole n. */
+static int run_fixed(const cli_command *cmd, const cli_fixed *fx, const cli_exponents *exps,
+                     const exponent_sources *src, unsigned threads, glint_table_format format)
+{
+    uint32_t *n = malloc(exps->count * sizeof *n);
+    glint_fixed_error *errors = malloc(fx->count * exps->count * sizeof *errors);
+    int status = 0;
+    if (!n || !errors) {
+        status = cli_fail(cmd, "out of memory for %zu rows", fx->count * exps->count);
+        goto done;
+    }
+    for (size_t j = 0, k = 0; j < exps->count; j++) {
+        while (k + 1 < src->count && src->start[k + 1] <= j)
+            k++;
+        const char *opt = src->count ? src->opt[k] : "-n";
+        if ((status = cli_fixed_exponent(cmd, opt, exps->n[j], &n[j])) != 0)
+            goto done;
+    }
+    cli_progress bar;
+    cli_progress_start(&bar, "glint error", exps->count > 20 ? exps->count : 0);
+    glint_fixed_sweep_desc desc = {
+        .forms = fx->form,
+        .form_count = fx->count,
+        .n = n,
+        .n_count = exps->count,
+        .threads = threads,
+        .progress = show_progress,
+        .progress_ctx = &bar,
+    };
+    glint_error err;
+    glint_result r = glint_fixed_sweep(&desc, errors, &err);
+    cli_progress_end(&bar);
+    if (r != GLINT_OK) {
+        /* a form refused at some n (pow-trunc's a out of Q16.16): the values asked for */
+        status = cli_usage_error(cmd, "%s", err.message);
+        goto done;
+    }
+    glint_table t;
+    int bad = glint_fixed_error_table(&t, fx->model, fx->count, n, exps->count, errors, format);
+    if (format == GLINT_TABLE_ALIGNED && !bad)
+        printf("The integer forms (glint/fixed.h) over every Q0.16 input c = 0 .. 65536:\n"
+               "the model error against R = cos^n (the columns of 'glint error', computed\n"
+               "on the integer function: docs/METRICS.md, \"Integer forms\"; angles in\n"
+               "degrees), then max_lsb, the implementation error against the same\n"
+               "formula in f64 in LSB of Q0.16, and worst_c, the input where it occurs.\n\n");
+    status = cli_table_finish(cmd, &t, bad, format);
+done:
+    free(errors);
+    free(n);
+    return status;
+}
+
 static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
     cli_match m;
     cli_models models = {0};
     cli_exponents exps = {0};
+    cli_fixed fx = {0};
+    exponent_sources sources = {0};
     glint_table_format format = GLINT_TABLE_ALIGNED;
     double threads = 0.0;
     int status = CLI_EXIT_USAGE;
@@ -70,11 +143,13 @@ static int run(const cli_command *cmd, int argc, char **argv)
             status = cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;
         case OPT_N:
+            note_source(&sources, exps.count, m.name);
             for (int i = 0; i < m.count; i++)
                 if ((status = cli_exponents_add(cmd, &exps, m.name, m.values[i])) != 0)
                     goto done;
             break;
         case OPT_RANGE:
+            note_source(&sources, exps.count, m.name);
             if ((status = cli_exponents_add_range(cmd, &exps, m.name, m.value)) != 0)
                 goto done;
             break;
@@ -86,12 +161,21 @@ static int run(const cli_command *cmd, int argc, char **argv)
             if ((status = cli_parse_threads(cmd, m.name, m.value, &threads)) != 0)
                 goto done;
             break;
+        case CLI_OPT_FIXED:
+            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
+                goto done;
+            break;
         }
     }
-    if ((status = cli_models_resolve(cmd, &models, 1, 0)) != 0)
+    if ((status = fx.on ? cli_fixed_resolve(cmd, &models, &fx, 1)
+                        : cli_models_resolve(cmd, &models, 1, 0)) != 0)
         goto done;
     if (exps.count == 0 && (status = cli_exponents_default(cmd, &exps)) != 0)
         goto done;
+    if (fx.on) {
+        status = run_fixed(cmd, &fx, &exps, &sources, (unsigned)threads, format);
+        goto done;
+    }
 
     metrics = malloc(models.count * exps.count * sizeof *metrics);
     if (!metrics) {
@@ -138,7 +222,7 @@ const cli_command cli_cmd_error = {
     .name = "error",
     .summary = "how far each model is from cos^n: the metrics for each model and n",
     .synopsis = "[-m MODEL]... [-n N... | --n-range A:B[:STEP|:logK]] [--param NAME=V]... "
-                "[--models FILE] [--format table|csv|json]",
+                "[--models FILE] [--format table|csv|json] [--fixed q16|q16-newton]",
     .description =
         "Measures each model against the reference cos^n, to a relative accuracy\n"
         "of 1e-6, one row per (model, n). The columns, with R = cos^n g and g the\n"
@@ -154,7 +238,13 @@ const cli_command cli_cmd_error = {
         "  extent_deg      g where f = 1/255: where the highlight stops being visible\n"
         "                  in an 8-bit image (90 if never)\n"
         "A model that gives inf or NaN for some c in [0, 1] is refused (exit 1),\n"
-        "naming n and c; one that is not 1 at c = 1 is measured, with a note.",
+        "naming n and c; one that is not 1 at c = 1 is measured, with a note.\n"
+        "With --fixed, the integer forms instead (glint/fixed.h; default: schlick,\n"
+        "schlick-mod, schlick2, lyon, lut256, lut256:12), each n a whole number\n"
+        "from 1 to 4096: the same columns computed on the integer function over\n"
+        "every Q0.16 input, then max_lsb (the implementation error against the\n"
+        "same formula in f64, in LSB of Q0.16) and worst_c (the Q0.16 input where\n"
+        "it occurs). 'glint error --fixed q16 --n-range 1:1000' takes seconds.",
     .options = options,
     .run = run,
 };

@@ -18,6 +18,7 @@
 #define GLINT_TABLE_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "glint/analysis.h"
@@ -79,6 +80,13 @@ void glint_format_g9(char *buf, size_t size, double v);
 int glint_metrics_table(glint_table *t, const glint_model *const *models, size_t model_count,
                         const double *n, size_t n_count, const glint_metrics *metrics,
                         glint_table_format format);
+/* The rows of 'glint error --fixed' (errors[i * n_count + j] for forms[i],
+ * integer forms as models, at n[j]): the metrics' columns as above, then
+ * max_lsb (the implementation error, LSB of Q0.16) and worst_c (the Q0.16
+ * input where it occurs). Returns 0, or -1 when out of memory. */
+int glint_fixed_error_table(glint_table *t, const glint_model *const *forms, size_t form_count,
+                            const uint32_t *n, size_t n_count, const glint_fixed_error *errors,
+                            glint_table_format format);
 /* The rows of 'glint fit', one per n: model, n, metric, one column per
  * fitted parameter (named by it), value, published_NAME per parameter,
  * published_value, at_bound. Every fit must have fitted the same
