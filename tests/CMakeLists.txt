@@ -29,6 +29,9 @@ glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
 glint_unit_test(test_batch_fast lobe)
 glint_unit_test(test_analysis analysis)
+# The integer forms' error over every input against closed forms, a brute
+# force and exact rationals (about a second).
+glint_unit_test(test_fixed_analysis lobe)
 # What the library was built with: the test checks that the library agrees.
 # The tools' tests are the complete suite, NLopt's fits among them.
 target_compile_definitions(test_analysis PRIVATE GLINT_TEST_NLOPT=${GLINT_HAVE_NLOPT})
