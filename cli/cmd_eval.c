@@ -1,7 +1,9 @@
 /* glint eval: a model's value at given cosines or angles. */
+#include <math.h>
 #include <stdlib.h>
 
 #include "cli.h"
+#include "fixed.h"
 #include "glint/lobe.h"
 
 enum { OPT_N = 1, OPT_COS, OPT_ANGLE, OPT_F32 };
@@ -18,14 +20,46 @@ static const cli_option options[] = {
     {OPT_F32, 0, "f32", CLI_FLAG, NULL,
      "evaluate the f32 function (the one the batch kernels match bit for bit)\n"
      "instead of the f64 reference"},
+    CLI_FIXED_OPTION_ROW,
     {0},
 };
+
+/* eval --fixed: the integer form at c rounded to the nearest Q0.16 input;
+ * each line q / 65536 and q. */
+static int eval_fixed(const cli_command *cmd, cli_models *models, cli_fixed *fx, int f32,
+                      const char *n_opt, double n, const double *values, size_t count, int input)
+{
+    if (f32)
+        return cli_usage_error(cmd, "--f32 and --fixed: the integer form has one result");
+    uint32_t whole;
+    int status = cli_fixed_exponent(cmd, n_opt, n, &whole);
+    if (status || (status = cli_fixed_resolve(cmd, models, fx, 0)) != 0)
+        return status;
+    glint_q16_lobe lobe;
+    glint_error err;
+    if (glint_q16_prepare(&fx->form[0], whole, &lobe, &err) != GLINT_OK)
+        return cli_usage_error(cmd, "%s", err.message);
+    for (size_t i = 0; i < count; i++) {
+        double c = input == OPT_ANGLE ? glint_cos_deg(values[i]) : values[i];
+        if (isnan(c)) {
+            puts("nan nan");
+            continue;
+        }
+        int32_t qc = c <= 0.0 ? 0 : c >= 1.0 ? GLINT_Q16_ONE : (int32_t)lround(c * 65536.0);
+        uint32_t q = glint_lobe_q16(&lobe, qc);
+        char buf[32];
+        glint_format_g9(buf, sizeof buf, q / 65536.0);
+        printf("%s %u\n", buf, q);
+    }
+    return 0;
+}
 
 static int run(const cli_command *cmd, int argc, char **argv)
 {
     cli_parser p;
     cli_match m;
     cli_models models = {0};
+    cli_fixed fx = {0};
     const glint_model *model = NULL;
     double n = 0.0;
     int have_n = 0, f32 = 0, input = 0; /* input: OPT_COS or OPT_ANGLE */
@@ -69,6 +103,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
             break;
         }
         case OPT_F32: f32 = 1; break;
+        case CLI_OPT_FIXED:
+            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
+                goto done;
+            status = CLI_EXIT_USAGE;
+            break;
         }
     }
 
@@ -86,6 +125,10 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     if (!input) {
         cli_usage_error(cmd, "missing --cos C... or --angle DEG...");
+        goto done;
+    }
+    if (fx.on) {
+        status = eval_fixed(cmd, &models, &fx, f32, n_opt, n, values, count, input);
         goto done;
     }
     glint_error err;
@@ -115,13 +158,17 @@ done:
 const cli_command cli_cmd_eval = {
     .name = "eval",
     .summary = "a model's value at given cosines or angles",
-    .synopsis = "-m MODEL -n N (--cos C... | --angle DEG...) [--f32] [--param NAME=V]",
+    .synopsis = "-m MODEL -n N (--cos C... | --angle DEG...) [--f32 | --fixed q16|q16-newton] "
+                "[--param NAME=V]",
     .description =
         "Prints f(c; n) for each input, one per line, as %.9g. By default the f64\n"
         "reference; with --f32 the f32 function. Angles are between N and H, in\n"
         "degrees; cos 90 is exactly 0. MODEL is a name or a formula in c and n:\n"
         "  glint eval -m 'c / (n - n c + c)' -n 10 --cos 0.9\n"
-        "'glint help formula' gives the language.",
+        "'glint help formula' gives the language. With --fixed, the model's integer\n"
+        "form (glint/fixed.h; -m may also be lut256 or lut256:W) at c rounded to\n"
+        "the nearest Q0.16 input, n a whole number from 1 to 4096: each line is\n"
+        "q / 65536 (%.9g) and the integer result q itself.",
     .options = options,
     .run = run,
 };
