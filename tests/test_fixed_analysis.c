@@ -273,6 +273,9 @@ static void divide_is_within_half_an_lsb(void **state)
             glint_fixed_form nf = form_of(kinds[k], GLINT_FIXED_NEWTON);
             assert_true(measure_one(&nf, n[j]).max_lsb < 0.8);
         }
+    /* a tie (2^16 N / D halfway between two integers) is exactly half an LSB */
+    glint_fixed_form tie = form_of(GLINT_FIXED_SCHLICK, GLINT_FIXED_DIVIDE);
+    assert_true(measure_one(&tie, 513).max_lsb == 0.5);
     /* the largest Newton error over n = 1 .. 1000 (docs/METRICS.md): schlick at n = 145 */
     glint_fixed_form nf = form_of(GLINT_FIXED_SCHLICK, GLINT_FIXED_NEWTON);
     double worst = measure_one(&nf, 145).max_lsb;

@@ -79,8 +79,12 @@ for w in 8 12 24; do
 done
 [ "$(grep '^lut256 q16,' <<<"$out" | cut -d, -f7)" = 8192 ] || fail "lut256's table bits"
 [ "$(grep -c . <<<"$out")" -eq 18 ] || fail "nine forms and eight more widths: $out"
+# docs/METRICS.md: at n = 1000 lut256's max_abs is above 0.4 at every width
+awk -F, '/^lut256/ && !($11 > 0.4) { bad = 1 } END { exit bad }' <<<"$out" ||
+    fail "a lut256 width with max_abs <= 0.4 at n = 1000: $out"
 run models --fixed
 grep -qE '^  n = 1000: none' <<<"$out" || fail "models --fixed: no width is as good at n = 1000: $out"
-grep -qE '^  n = 10: w = [0-9]+ \([0-9]+ bits\)' <<<"$out" || fail "models --fixed at n = 10: $out"
+grep -qE '^  n = 10: w = 8 \(4096 bits\)' <<<"$out" || fail "models --fixed at n = 10: $out"
+grep -qE '^  n = 100: w = 8 \(4096 bits\)' <<<"$out" || fail "models --fixed at n = 100: $out"
 
 finish fixed_cli
