@@ -4,7 +4,7 @@
  * option table as the command parses it, -m/--param/--models recorded
  * (cli_models_take), and the values of the options every command shares
  * read by their parsers (--size, --threads, -n, --n-range, --format,
- * --range, and render's and compare's scene options) — without running
+ * --range, --fixed, and render's and compare's scene options) — without running
  * the command.
  * It must never crash, leak, read outside argv or loop, and each option it
  * returns must be one of the table's, with the values its kind promises.
@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "../../cli/cli.h"
+#include "../../cli/fixed.h"
 #include "../../cli/render_cli.h"
 
 /* main.c is not linked (libFuzzer has the main): the commands, as there */
@@ -104,6 +105,12 @@ static void read_values(const cli_command *cmd, int id, const cli_match *m, glin
         check(status || (a >= 0 && a < b && b <= 90), "an angle range out of order");
     } else if (strcmp(name, "format") == 0) {
         status = cli_parse_format(cmd, m->name, m->value, &f);
+    } else if (strcmp(name, "fixed") == 0 && m->opt->arg == CLI_VALUE) {
+        cli_fixed fx = {0};
+        status = cli_fixed_take(cmd, &fx, m);
+        check(status || (fx.on && (fx.divider == GLINT_FIXED_DIVIDE ||
+                                   fx.divider == GLINT_FIXED_NEWTON)),
+              "--fixed taken without a divider");
     } else if (strcmp(name, "n-range") == 0 && e->count < 100000 && !huge_range(m->value)) {
         status = cli_exponents_add_range(cmd, e, m->name, m->value);
     } else if (strcmp(name, "exponent") == 0) {
