@@ -31,6 +31,9 @@ glint_unit_test(test_batch_fast lobe)
 # The integer forms against exact rationals (128-bit), their bounds, tables.
 glint_unit_test(test_fixed lobe)
 glint_unit_test(test_analysis analysis)
+# The integer forms' error over every input against closed forms, a brute
+# force and exact rationals (about a second).
+glint_unit_test(test_fixed_analysis lobe)
 # What the library was built with: the test checks that the library agrees.
 # The tools' tests are the complete suite, NLopt's fits among them.
 target_compile_definitions(test_analysis PRIVATE GLINT_TEST_NLOPT=${GLINT_HAVE_NLOPT})
@@ -44,6 +47,13 @@ if(GLINT_TOOLS)
 glint_unit_test(test_table cli)
 target_link_libraries(test_table PRIVATE glint_table)
 target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
+# --fixed and the integer forms of -m (cli/fixed.c), through the option
+# parser: the command's option and model sources, without a command.
+glint_unit_test(test_cli_fixed cli)
+target_sources(test_cli_fixed PRIVATE ${PROJECT_SOURCE_DIR}/cli/args.c
+  ${PROJECT_SOURCE_DIR}/cli/models.c ${PROJECT_SOURCE_DIR}/cli/fixed.c)
+target_link_libraries(test_cli_fixed PRIVATE glint_table)
+target_compile_definitions(test_cli_fixed PRIVATE _POSIX_C_SOURCE=200809L)
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
 # scenes against their formulas and topology, bounds.
 glint_unit_test(test_mesh render)
@@ -215,6 +225,8 @@ target_link_libraries(test_shader PRIVATE glint_shader)
 glint_unit_test(test_explore_api explore)
 target_sources(test_explore_api PRIVATE ${PROJECT_SOURCE_DIR}/src/explore/api.c)
 target_link_libraries(test_explore_api PRIVATE glint_table glint_shader glint_render glint_image)
+add_test(NAME fixed_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fixed_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(fixed_cli PROPERTIES LABELS cli)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(shader_cli PROPERTIES LABELS "shader;cli")
 
