@@ -210,7 +210,7 @@ target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/r
 target_link_libraries(glint_report PUBLIC glint_table glint_plot glint_static m)
 
 # ---- shader export ---------------------------------------------------------
-add_library(glint_shader STATIC src/shader/shader.c)
+add_library(glint_shader STATIC src/shader/shader.c src/shader/fixed_export.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
 target_link_libraries(glint_shader PUBLIC glint_static m)
 
@@ -268,6 +268,7 @@ add_executable(glint_cli
   cli/cmd_render.c
   cli/cmd_compare.c
   cli/cmd_shader.c
+  cli/fixed.c
   cli/cmd_bench.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)

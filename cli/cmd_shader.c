@@ -1,20 +1,32 @@
 /* glint shader: a model as GLSL, GLSL ES or HLSL, generated from its
- * formula. */
+ * formula; or an integer form as C or Verilog. */
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/shader/fixed_export.h"
 #include "../src/shader/shader.h"
 #include "cli.h"
+#include "fixed.h"
 
-enum { OPT_LANG = 1, OPT_FULL };
+enum { OPT_LANG = 1, OPT_FULL, OPT_N, OPT_PIPELINED };
+enum { LANG_C_FIXED = 100, LANG_VERILOG };
 
 static const cli_option options[] = {
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "the model: a name ('glint models' lists them) or a formula"},
     CLI_MODEL_OPTION_ROWS,
-    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl",
+    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl|c-fixed|verilog",
      "the language: glsl (GLSL 4.50, the default), glsl-es (GLSL ES 3.00, for\n"
-     "WebGL 2 and OpenGL ES 3) or hlsl"},
+     "WebGL 2 and OpenGL ES 3) or hlsl; c-fixed (C99, integers only) or verilog\n"
+     "(Verilog-2001) for the model's integer form"},
+    CLI_FIXED_OPTION_ROW,
+    {OPT_N, 'n', "exponent", CLI_VALUE, "N",
+     "c-fixed and verilog: the n to build in, for the forms with a constant per n\n"
+     "(lut256's table in C; a pow-trunc model whose a is not n / m); a whole\n"
+     "number in [1, 4096]. The others take n at run time"},
+    {OPT_PIPELINED, 0, "pipelined", CLI_FLAG, NULL,
+     "verilog: a pipelined module with a clock (clk), a result every cycle; its\n"
+     "comment states the latency (glint models --fixed lists it)"},
     {OPT_FULL, 0, "full", CLI_FLAG, NULL,
      "a complete program with the inputs and lighting of glint render: GLSL's\n"
      "vertex shader, a line '// ---- fragment ----', then the fragment shader\n"
@@ -27,8 +39,12 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
 {
     cli_parser p;
     cli_match m;
-    glint_shader_lang lang = GLINT_SHADER_GLSL;
-    int full = 0, status;
+    int lang = GLINT_SHADER_GLSL;
+    int full = 0, pipelined = 0, status;
+    const char *n_text = NULL;
+    char n_opt[48] = "";
+    char fixed_opt[48] = "";
+    cli_fixed fx = {0};
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
@@ -42,24 +58,87 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 lang = GLINT_SHADER_GLSL_ES;
             else if (strcmp(m.value, "hlsl") == 0)
                 lang = GLINT_SHADER_HLSL;
+            else if (strcmp(m.value, "c-fixed") == 0)
+                lang = LANG_C_FIXED;
+            else if (strcmp(m.value, "verilog") == 0)
+                lang = LANG_VERILOG;
             else
                 return cli_usage_error(cmd,
-                                       "%s: unknown language '%s' (valid: glsl, glsl-es, hlsl)",
+                                       "%s: unknown language '%s' (valid: glsl, glsl-es, hlsl, "
+                                       "c-fixed, verilog)",
                                        m.name, m.value);
             break;
         case OPT_FULL: full = 1; break;
+        case OPT_N:
+            n_text = m.value;
+            snprintf(n_opt, sizeof n_opt, "%s", m.name);
+            break;
+        case OPT_PIPELINED: pipelined = 1; break;
+        case CLI_OPT_FIXED:
+            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
+                return status;
+            snprintf(fixed_opt, sizeof fixed_opt, "%s", m.name);
+            break;
         }
     }
+    int integer = lang == LANG_C_FIXED || lang == LANG_VERILOG;
+    if (!integer && fx.on)
+        return cli_usage_error(cmd, "%s is for --lang c-fixed or verilog", fixed_opt);
+    if (!integer && n_text)
+        return cli_usage_error(cmd, "%s is for --lang c-fixed or verilog", n_opt);
+    if (pipelined && lang != LANG_VERILOG)
+        return cli_usage_error(cmd, "--pipelined is for --lang verilog");
+    if (integer && full)
+        return cli_usage_error(cmd, "--full is for glsl, glsl-es and hlsl");
     if (models->spec_count == 0)
         return cli_usage_error(cmd, "missing -m MODEL");
     if (models->spec_count > 1)
         return cli_usage_error(cmd, "-m given %zu times: shader takes one model",
                                models->spec_count);
-    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
-        return status;
     char *src;
     glint_error err;
-    if (glint_shader_emit(cli_models_single(models, NULL), lang, full, &src, &err) != GLINT_OK)
+    if (integer) {
+        if ((status = cli_fixed_resolve(cmd, models, &fx, 0)) != 0)
+            return status;
+        if (fx.count != 1)
+            return cli_usage_error(cmd, "-m: shader takes one model");
+        const glint_fixed_form *form = &fx.form[0];
+        glint_fixed_lang fl = lang == LANG_C_FIXED ? GLINT_FIXED_LANG_C : GLINT_FIXED_LANG_VERILOG;
+        const char *lang_name = lang == LANG_C_FIXED ? "c-fixed" : "verilog";
+        char label[96];
+        glint_fixed_form_label(form, label, sizeof label);
+        int needs_n = glint_fixed_export_needs_n(form, fl);
+        uint32_t n = 0;
+        if (needs_n && !n_text)
+            return cli_usage_error(cmd,
+                                   "-n N missing: %s in %s has a constant per n (%s); give "
+                                   "the n to build in",
+                                   label, lang_name,
+                                   form->kind == GLINT_FIXED_LUT256 ? "its table" : "its A");
+        if (!needs_n && n_text)
+            return cli_usage_error(cmd,
+                                   "%s %s: %s in %s takes n at run time%s; -n is for the "
+                                   "forms with a constant per n",
+                                   n_opt, n_text, label, lang_name,
+                                   form->kind == GLINT_FIXED_LUT256
+                                       ? " (the table is a memory outside the module)"
+                                       : "");
+        if (n_text) {
+            double v;
+            if ((status = cli_parse_number(cmd, n_opt, n_text, &v)) != 0 ||
+                (status = cli_fixed_exponent(cmd, n_opt, v, &n)) != 0)
+                return status;
+        }
+        if (glint_fixed_export(form, fl, pipelined, n, &src, &err) != GLINT_OK)
+            return cli_fail(cmd, "%s", err.message);
+        fputs(src, stdout);
+        free(src);
+        return CLI_EXIT_OK;
+    }
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
+        return status;
+    if (glint_shader_emit(cli_models_single(models, NULL), (glint_shader_lang)lang, full, &src,
+                          &err) != GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
     fputs(src, stdout);
     free(src);
@@ -76,8 +155,10 @@ static int run(const cli_command *cmd, int argc, char **argv)
 
 const cli_command cli_cmd_shader = {
     .name = "shader",
-    .summary = "a model as shader source (GLSL, GLSL ES or HLSL)",
-    .synopsis = "-m MODEL [--param NAME=V]... [--lang glsl|glsl-es|hlsl] [--full]",
+    .summary = "a model as shader source (GLSL, GLSL ES or HLSL), or its integer form as C or "
+               "Verilog",
+    .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full] [--fixed q16|q16-newton]\n"
+                "    [-n N] [--pipelined]",
     .description =
         "Prints the model as a shader function, float glint_NAME(float c, float n),\n"
         "generated from its formula (for the table's rows, the form glint computes,\n"
@@ -86,7 +167,19 @@ const cli_command cli_cmd_shader = {
         "they are defined in n. GLSL and GLSL ES get the same function (an ES\n"
         "fragment shader declares its default float precision before it). With\n"
         "--full, a complete Blinn/Phong program with the same inputs and lighting as\n"
-        "glint render; in GLSL ES, the program WebGL 2 takes.",
+        "glint render; in GLSL ES, the program WebGL 2 takes.\n"
+        "\n"
+        "With --lang c-fixed or verilog, the model's integer form (glint/fixed.h; -m\n"
+        "schlick, schlick-mod, schlick2, lyon, pow-trunc, lut256 or lut256:W), bit for\n"
+        "bit what glint_lobe_q16 computes: c and the result in Q0.16, n a whole number\n"
+        "in [1, 4096], rounded to nearest. --fixed q16 (the default) divides once;\n"
+        "q16-newton has no division (a 256-entry reciprocal table and one Newton\n"
+        "step). c-fixed is one C99 function using <stdint.h> alone, no floating\n"
+        "point. verilog is a synthesisable Verilog-2001 module: c (17 bits, > 65536\n"
+        "saturates), n (13 bits, 0 counts as 1, > 4096 as 4096), q (17 bits); its\n"
+        "divider is a restoring division; lut256's table is a memory outside the\n"
+        "module (it puts out the address and takes the entry). Combinational, or\n"
+        "with --pipelined a result every clock, the latency in its comment.",
     .options = options,
     .run = run,
 };
