@@ -80,7 +80,7 @@ test-sanitize:
 	  -DGLINT_EXPLORER=OFF $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE sampled
+	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE 'sampled|hardware'
 
 # The build without the x86 kernels (GLINT_SIMD=OFF): the lobe tests.
 test-portable:

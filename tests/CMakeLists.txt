@@ -273,3 +273,39 @@ add_test(NAME test_gl_peer COMMAND test_gl_peer)
 # LSAN_OPTIONS: OSMesa keeps a buffer record per context for the process (tests/lsan.supp).
 set_tests_properties(test_gl_peer PROPERTIES LABELS gl ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 endif() # GLINT_TOOLS
+
+# ---- the integer forms in hardware (label hardware; not in the sanitizer
+# pass: these run external tools on generated text) ----
+if(GLINT_TOOLS)
+  foreach(tool iverilog vvp verilator yosys)
+    string(TOUPPER ${tool} tool_var)
+    find_program(GLINT_${tool_var} ${tool})
+    if(NOT GLINT_${tool_var})
+      message(FATAL_ERROR "the hardware tests need ${tool} (Debian iverilog, verilator, yosys): "
+        "scripts/deps.sh installs them")
+    endif()
+  endforeach()
+  add_executable(fixed_expect hardware/fixed_expect.c)
+  target_link_libraries(fixed_expect PRIVATE glint_static)
+  set(GLINT_HW ${CMAKE_CURRENT_SOURCE_DIR}/hardware/test_fixed_hw.sh)
+  add_test(NAME hw_fixed_c COMMAND ${GLINT_HW} c $<TARGET_FILE:glint_cli> $<TARGET_FILE:fixed_expect>
+    ${CMAKE_C_COMPILER})
+  add_test(NAME hw_fixed_lint COMMAND ${GLINT_HW} lint $<TARGET_FILE:glint_cli>)
+  add_test(NAME hw_fixed_usage COMMAND ${GLINT_HW} usage $<TARGET_FILE:glint_cli>)
+  set(GLINT_HW_TESTS hw_fixed_c hw_fixed_lint hw_fixed_usage)
+  foreach(row schlick:q16 schlick:q16-newton schlick-mod:q16 schlick-mod:q16-newton schlick2:q16
+      schlick2:q16-newton lyon:q16 lut256:q16 lut256:12:q16)
+    string(REGEX REPLACE ":[^:]*$" "" model ${row})
+    string(REGEX REPLACE "^.*:" "" divider ${row})
+    string(REPLACE ":" "_" tname ${row})
+    add_test(NAME hw_fixed_sim_${tname} COMMAND ${GLINT_HW} sim $<TARGET_FILE:glint_cli>
+      $<TARGET_FILE:fixed_expect> ${model} ${divider})
+    list(APPEND GLINT_HW_TESTS hw_fixed_sim_${tname})
+  endforeach()
+  # The stored gate counts (src/shader/fixed_gates.h) regenerated and compared.
+  add_test(NAME hw_fixed_gates COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardware/test_fixed_gates.sh
+    $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fixed_gates.h)
+  set_tests_properties(hw_fixed_gates PROPERTIES PROCESSORS 2 TIMEOUT 600)
+  list(APPEND GLINT_HW_TESTS hw_fixed_gates)
+  set_tests_properties(${GLINT_HW_TESTS} PROPERTIES LABELS hardware)
+endif()

@@ -744,7 +744,8 @@ static void put_c_rational(sink *s, const glint_fixed_form *f, const char *name)
                 i % 12 == 11 || i == 255 ? "\n" : "");
         put(s, "};\n\n");
     }
-    put(s, "uint32_t %s(int32_t c, uint32_t n)\n{\n", name);
+    put(s, "uint32_t %s(int32_t c, uint32_t n);\n\nuint32_t %s(int32_t c, uint32_t n)\n{\n", name,
+        name);
     put(s, "    uint64_t cc, nn, x, num, den;\n");
     if (nt)
         put(s, "    uint64_t mw, np, r0, e, r1;\n    unsigned s = 16;\n");
@@ -781,7 +782,8 @@ static void put_c_pow(sink *s, const glint_fixed_form *f, const char *name, uint
 {
     unsigned j = squarings_of(f);
     int takes_n = pow_takes_n(f);
-    put(s, "uint32_t %s(int32_t c%s)\n{\n", name, takes_n ? ", uint32_t n" : "");
+    put(s, "uint32_t %s(int32_t c%s);\n\nuint32_t %s(int32_t c%s)\n{\n", name,
+        takes_n ? ", uint32_t n" : "", name, takes_n ? ", uint32_t n" : "");
     put(s, "    uint64_t cc, %sx, a, t, b;\n", takes_n ? "nn, " : "");
     if (j)
         put(s, "    unsigned i;\n");
@@ -810,6 +812,7 @@ static void put_c_lut(sink *s, const glint_q16_lobe *l, const char *name)
         put(s, "%s%u,%s", i % 10 == 0 ? "    " : " ", l->delta[i], i % 10 == 9 || i == 255 ? "\n" : "");
     put(s, "};\n\n");
     put(s,
+        "uint32_t %s(int32_t c);\n\n"
         "uint32_t %s(int32_t c)\n{\n"
         "    uint32_t i, f;\n"
         "    uint64_t y;\n"
@@ -818,7 +821,7 @@ static void put_c_lut(sink *s, const glint_q16_lobe *l, const char *name)
         "    i = (uint32_t)c >> 8;\n"
         "    f = (uint32_t)c & 255u;\n"
         "    y = ((uint64_t)%s_value[i] << 8) + (uint64_t)%s_delta[i] * f;\n",
-        name, name, name);
+        name, name, name, name);
     if (w == 8)
         put(s, "    return (uint32_t)y;\n}\n");
     else
