@@ -155,8 +155,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
 
 const cli_command cli_cmd_shader = {
     .name = "shader",
-    .summary = "a model as shader source (GLSL, GLSL ES or HLSL), or its integer form as C or "
-               "Verilog",
+    .summary = "a model as shader source (GLSL, HLSL), or its integer form as C or Verilog",
     .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full] [--fixed q16|q16-newton]\n"
                 "    [-n N] [--pipelined]",
     .description =

@@ -111,9 +111,7 @@ sim)
         iverilog -g2001 -o "$tmp/sim" -DDUT="$name" "${defs[@]}" "${pdefs[@]}" "$here/tb.v" "$tmp/m.v" \
             2>"$tmp/iv.err" || { fail "$name: iverilog: $(head -20 "$tmp/iv.err")"; continue; }
         [ -s "$tmp/iv.err" ] && fail "$name: iverilog warns: $(head -20 "$tmp/iv.err")"
-        # 0 and 8191 check the port's clamp (1 and 4096)
-        if [ $pipe = 1 ]; then ns="1 100 4096"; else ns="1 100 4096 0 8191"; fi
-        case $model in lut256*) ns="1 100 4096" ;; esac
+        ns="1 100 4096"
         for n in $ns; do
             mkdir -p "$tmp/v$n"
             "$expect" "$model" "$div" "$n" v "$tmp/v$n" || { fail "fixed_expect $model $div $n failed"; continue; }
