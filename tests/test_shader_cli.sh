@@ -103,8 +103,8 @@ expect_error 2 "unknown model 'nope'" shader -m nope
 expect_error 2 "-m: formula 'c / \\(n - ': expected a number, a name, a function or '\\(' at position 9" shader -m 'c / (n - '
 expect_error 2 "unknown name 'k'" shader -m 'c^k'
 expect_error 2 "shader takes one model" shader -m sg -m schlick
-expect_error 2 "unknown language 'msl' \(valid: glsl, glsl-es, hlsl\)" shader -m sg --lang msl
-expect_error 2 "unknown language 'glsl_es' \(valid: glsl, glsl-es, hlsl\)" shader -m sg --lang glsl_es
+expect_error 2 "unknown language 'msl' \(valid: glsl, glsl-es, hlsl, c-fixed, verilog\)" shader -m sg --lang msl
+expect_error 2 "unknown language 'glsl_es' \(valid: glsl, glsl-es, hlsl, c-fixed, verilog\)" shader -m sg --lang glsl_es
 expect_error 2 "unexpected argument" shader -m sg extra
 
 finish "shader cli"
