@@ -806,10 +806,12 @@ static void put_c_lut(sink *s, const glint_q16_lobe *l, const char *name)
     unsigned w = l->entry_bits;
     put(s, "static const uint32_t %s_value[256] = {\n", name);
     for (int i = 0; i < 256; i++)
-        put(s, "%s%u,%s", i % 10 == 0 ? "    " : " ", l->value[i], i % 10 == 9 || i == 255 ? "\n" : "");
+        put(s, "%s%u,%s", i % 10 == 0 ? "    " : " ", l->value[i],
+            i % 10 == 9 || i == 255 ? "\n" : "");
     put(s, "};\nstatic const uint32_t %s_delta[256] = {\n", name);
     for (int i = 0; i < 256; i++)
-        put(s, "%s%u,%s", i % 10 == 0 ? "    " : " ", l->delta[i], i % 10 == 9 || i == 255 ? "\n" : "");
+        put(s, "%s%u,%s", i % 10 == 0 ? "    " : " ", l->delta[i],
+            i % 10 == 9 || i == 255 ? "\n" : "");
     put(s, "};\n\n");
     put(s,
         "uint32_t %s(int32_t c);\n\n"

@@ -112,6 +112,9 @@ sim)
             2>"$tmp/iv.err" || { fail "$name: iverilog: $(head -20 "$tmp/iv.err")"; continue; }
         [ -s "$tmp/iv.err" ] && fail "$name: iverilog warns: $(head -20 "$tmp/iv.err")"
         ns="1 100 4096"
+        # n = 0 and 8191 check the n port's clamp (to 1 and 4096): the same
+        # text in every module, so checked where the simulation is quick
+        if [ $pipe = 0 ] && { [ "$div" = q16-newton ] || [ "$model" = lyon ]; }; then ns="$ns 0 8191"; fi
         for n in $ns; do
             mkdir -p "$tmp/v$n"
             "$expect" "$model" "$div" "$n" v "$tmp/v$n" || { fail "fixed_expect $model $div $n failed"; continue; }
