@@ -29,10 +29,11 @@ divider_of() { echo "${1##*:}"; }
 case $1 in
 c)
     expect=$3 cc=$4
-    for f in $forms; do
+    # pow-trunc (the model, its a baked for each n) besides the rows
+    for f in $forms pow-trunc:q16; do
         model=$(model_of "$f") div=$(divider_of "$f")
         takes_n=1
-        case $model in lut256*) takes_n=0 ;; esac
+        case $model in lut256* | pow-trunc) takes_n=0 ;; esac
         if [ $takes_n = 1 ]; then ns="0 1 2 10 100 1000 4096 5000"; else ns="1 2 10 100 1000 4096"; fi
         for n in $ns; do
             # a form with a constant per n is generated for each n, the others once
@@ -139,8 +140,13 @@ lint)
         done
     done
     # a pow-trunc model baked for one n has no n port
-    emit "$tmp/m.v" -m pow-trunc --lang verilog -n 100 &&
-        { grep -q 'input wire \[12:0\] n' "$tmp/m.v" && fail "pow-trunc -n 100: an n port"; true; }
+    if emit "$tmp/m.v" -m pow-trunc --lang verilog -n 100; then
+        grep -q 'input wire \[12:0\] n' "$tmp/m.v" && fail "pow-trunc -n 100: an n port"
+        cp "$tmp/m.v" "$tmp/glint_pow_trunc_q16.v"
+        (cd "$tmp" && verilator --lint-only -Wall glint_pow_trunc_q16.v) >"$tmp/lint.out" 2>&1 ||
+            fail "pow-trunc: verilator --lint-only -Wall: $(head -20 "$tmp/lint.out")"
+        [ -s "$tmp/lint.out" ] && fail "pow-trunc: verilator says: $(head -20 "$tmp/lint.out")"
+    fi
     finish "fixed lint"
     ;;
 usage)
