@@ -69,10 +69,12 @@ static unsigned squarings_of(const glint_fixed_form *f)
 }
 
 /* pow-trunc with a = n / m (lyon, the default): A = n << (16 - j) exactly,
- * so n can stay an input. Any other a is baked for one n. */
+ * so n can stay an input. Any other a is baked for one n. A model without
+ * a parameter a (lyon) takes a = a_scale n / m, as glint_q16_prepare does. */
 static int pow_takes_n(const glint_fixed_form *f)
 {
-    return f->kind == GLINT_FIXED_POW_TRUNC && !f->a_model &&
+    return f->kind == GLINT_FIXED_POW_TRUNC &&
+           (!f->a_model || glint_model_param_index(f->a_model, "a") < 0) &&
            (f->a_scale == 0.0 || f->a_scale == 1.0);
 }
 

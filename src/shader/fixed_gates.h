@@ -6,7 +6,7 @@
  * latency (cycles), multipliers ($mul before techmap), dividers, table bits
  * (ROM: the reciprocal table; lut256: 256 * 2 w, a memory outside the
  * module, whose cells are the datapath alone).
- * key: 334ef3d723c92321661ef296ff21035c830d3910c550d117fc65e9ec5448e472
+ * key: 707b82b51650d991a5fe957d04eba9611cadc696b7514febfa21b494337b9c03
  */
 #ifndef GLINT_FIXED_GATES_H
 #define GLINT_FIXED_GATES_H

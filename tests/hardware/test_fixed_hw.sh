@@ -160,7 +160,7 @@ usage)
     expect_error 2 'unknown fixed-point format' shader -m schlick --lang verilog --fixed q8
     expect_error 2 '-n N missing: lut256 in c-fixed' shader -m lut256 --lang c-fixed
     expect_error 2 '-n N missing' shader -m pow-trunc --lang verilog
-    expect_error 2 '-n 0: the integer forms take a whole n in \[1, 4096\]' shader -m lut256 --lang c-fixed -n 0
+    expect_error 2 '-n 0: the integer forms take a whole exponent n from 1 to 4096' shader -m lut256 --lang c-fixed -n 0
     expect_error 2 '-n 4097' shader -m lut256 --lang c-fixed -n 4097
     expect_error 2 '-n 2.5' shader -m lut256:12 --lang c-fixed -n 2.5
     expect_error 2 "'x' is not a number" shader -m lut256 --lang c-fixed -n x
