@@ -268,7 +268,8 @@ add_executable(glint_cli
   cli/cmd_render.c
   cli/cmd_compare.c
   cli/cmd_shader.c
-  cli/cmd_bench.c)
+  cli/cmd_bench.c
+  cli/fixed.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
 target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_report glint_table glint_explorer_page glint_static)

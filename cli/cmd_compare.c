@@ -2,6 +2,7 @@
  * error maps against phong and a table of image metrics. */
 #include <stdlib.h>
 
+#include "fixed.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -10,6 +11,7 @@ static const cli_option options[] = {
      "every model of the table but the families. phong, the reference, always\n"
      "comes first"},
     CLI_MODEL_OPTION_ROWS,
+    CLI_FIXED_OPTION_ROW,
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE.png", "the comparison sheet"},
     {OPT_FORMAT, 0, "format", CLI_VALUE, "FMT", "the metrics as table (default), csv or json"},
     CLI_RENDER_OPTION_ROWS,
@@ -74,6 +76,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     glint_render_desc d = {.width = 400, .height = 300};
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
     glint_table_format format = GLINT_TABLE_ALIGNED;
+    char n_opt[48] = "-n";
+    cli_fixed fx = {0};
     int status;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -92,6 +96,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 return status;
             continue;
         }
+        if (id == CLI_OPT_FIXED) {
+            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
+                return status;
+            continue;
+        }
+        if (id == OPT_N)
+            snprintf(n_opt, sizeof n_opt, "%s", m.name);
         if (id == OPT_PFM)
             return cli_usage_error(cmd, "%s: compare writes no PFM (glint render does)", m.name);
         if ((status = cli_render_options(cmd, id, &m, &d, &mesh_name, &pfm)) != 0)
@@ -99,6 +110,17 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     if (!output)
         return cli_usage_error(cmd, "missing -o FILE.png");
+    if (fx.on) {
+        /* each model's float panel, then its integer form's (src/study) */
+        uint32_t n;
+        if ((status = cli_fixed_exponent(cmd, n_opt, d.n ? d.n : 50, &n)) != 0 ||
+            (status = cli_fixed_resolve(cmd, models, &fx, 1)) != 0)
+            return status;
+        const glint_model *list[2 * CLI_MAX_MODELS + 1];
+        size_t count = glint_study_fixed_models(glint_model_reference(), fx.source, fx.model,
+                                                fx.count, list, sizeof list / sizeof list[0]);
+        return compare(cmd, d, mesh_name ? mesh_name : "teapot", list, count, output, format);
+    }
     if ((status = cli_models_resolve(cmd, models, 1, 1)) != 0 ||
         (status = cli_models_reference_first(cmd, models)) != 0)
         return status;
@@ -127,7 +149,9 @@ const cli_command cli_cmd_compare = {
         "pixels: psnr_db (inf when equal), ssim (luminance, 11x11 Gaussian),\n"
         "max_abs_diff (in 1/255), pct_pixels_off (share of pixels off by more\n"
         "than 1/255 in a channel), highlight_area_ratio (pixels where the specular\n"
-        "term exceeds 1/255, over phong's: the paper's bloom zone, measured).",
+        "term exceeds 1/255, over phong's: the paper's bloom zone, measured).\n"
+        "With --fixed, each model's render is followed by its integer form's\n"
+        "(default: every integer form), n whole from 1 to 4096.",
     .options = options,
     .run = run,
 };

@@ -1,12 +1,14 @@
 /* glint render: an image of a 3D object lit with one model. */
 #include <string.h>
 
+#include "fixed.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "the specular lobe, a name or a formula (default schlick-mod)"},
     CLI_MODEL_OPTION_ROWS,
+    CLI_FIXED_OPTION_ROW,
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "FILE.png", "the image, 8-bit sRGB"},
     CLI_RENDER_OPTION_ROWS,
     {0},
@@ -28,6 +30,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_match m;
     glint_render_desc d = {0};
     const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
+    char n_opt[48] = "-n";
+    cli_fixed fx = {0};
     int status;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -41,6 +45,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
             output = m.value;
             continue;
         }
+        if (id == CLI_OPT_FIXED) {
+            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
+                return status;
+            continue;
+        }
+        if (id == OPT_N)
+            snprintf(n_opt, sizeof n_opt, "%s", m.name);
         if ((status = cli_render_options(cmd, id, &m, &d, &mesh_name, &pfm)) != 0)
             return status;
     }
@@ -50,9 +61,23 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return cli_usage_error(cmd, "-m given %zu times: render takes one model (glint compare "
                                     "takes several)",
                                models->spec_count);
-    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
-        return status;
-    d.model = cli_models_single(models, "schlick-mod");
+    if (fx.on) {
+        /* the integer form: n whole, the model its glint_model_fixed wrapper */
+        uint32_t n;
+        if ((status = cli_fixed_exponent(cmd, n_opt, d.n ? d.n : 50, &n)) != 0)
+            return status;
+        if (models->spec_count == 0 &&
+            (status = cli_models_take(cmd, models, CLI_OPT_MODEL,
+                                      &(cli_match){.name = "-m", .value = "schlick-mod"})) != 0)
+            return status;
+        if ((status = cli_fixed_resolve(cmd, models, &fx, 0)) != 0)
+            return status;
+        d.model = fx.model[0];
+    } else {
+        if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
+            return status;
+        d.model = cli_models_single(models, "schlick-mod");
+    }
     /* a file that cannot be written is found before the render, not after */
     if ((status = cli_check_outputs(cmd, output, pfm)) != 0)
         return status;
@@ -91,8 +116,10 @@ const cli_command cli_cmd_render = {
         "(OBJ, PLY, STL, glTF/GLB, whatever assimp reads; default: teapot) with\n"
         "ambient + Lambert diffuse + a specular lobe (any model: a name or a\n"
         "formula), the Blinn model of the paper by default. Shading is in linear light; the PNG\n"
-        "is sRGB. The mesh is framed from its bounding sphere unless --camera is\n"
-        "given. The same command gives the same bytes for any thread count.",
+        "is sRGB. With --fixed the lobe is the model's integer form (glint/fixed.h):\n"
+        "c rounded to Q0.16, the result a multiple of 1/65536, n whole from 1 to 4096.\n"
+        "The mesh is framed from its bounding sphere unless --camera is given.\n"
+        "The same command gives the same bytes for any thread count.",
     .options = options,
     .run = run,
 };

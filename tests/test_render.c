@@ -11,6 +11,7 @@
 
 #include <cmocka.h>
 
+#include "glint/fixed.h"
 #include "glint/lobe.h"
 #include "image.h"
 #include "render.h"
@@ -179,6 +180,117 @@ static void a_typed_formula_renders_as_its_row(void **state)
     glint_frame_free(&a);
     glint_frame_free(&b);
     glint_model_free(typed);
+}
+
+/* ---- the integer forms (glint/fixed.h) as the lobe ---- */
+
+static glint_model *fixed_model(glint_fixed_kind kind, glint_fixed_divider divider)
+{
+    glint_fixed_form form = {.kind = kind, .divider = divider};
+    glint_model *m = NULL;
+    assert_int_equal(glint_model_fixed(&form, &m, NULL), GLINT_OK);
+    return m;
+}
+
+/* A render with an integer form: every specular value a multiple of 2^-16
+ * (the banding), the colour moved by exactly the specular change, and
+ * each pixel within what rounding c to Q0.16 and q to the nearest allows
+ * of the float render: 1 LSB plus half an input step times the formula's
+ * steepest slope, measured here on the f64 model. */
+static void an_integer_form_shades_in_steps_of_one_lsb(void **state)
+{
+    (void)state;
+    static const glint_fixed_divider dividers[] = {GLINT_FIXED_DIVIDE, GLINT_FIXED_NEWTON};
+    glint_render_desc d = desc_for(GLINT_MODEL_SCHLICK_MOD, unit(mk(0.3, 0.4, 1.0)));
+    glint_frame fl;
+    assert_int_equal(glint_render(&d, &fl, NULL), GLINT_OK);
+    double slope = 0;
+    for (int i = 0; i < 65536; i++) {
+        double a = i / 65536.0, b = (i + 1) / 65536.0;
+        slope = fmax(slope, fabs(d.model->f64(d.model, b, 50) - d.model->f64(d.model, a, 50)) *
+                                65536.0);
+    }
+    /* divide: 0.5 LSB; newton: under 0.8 (glint/fixed.h); both under 1 */
+    double bound = (1.0 + 0.5 + 0.5 * slope) / 65536.0;
+    size_t fractional = 0;
+    for (size_t i = 0; i < (size_t)W * H; i++) {
+        double q = fl.specular[i] * 65536.0;
+        fractional += q != floor(q);
+    }
+    assert_true(fractional > 1000); /* the float render is not banded */
+    for (size_t v = 0; v < 2; v++) {
+        glint_model *m = fixed_model(GLINT_FIXED_SCHLICK_MOD, dividers[v]);
+        d.model = m;
+        glint_frame f;
+        assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+        assert_memory_equal(f.coverage, fl.coverage, (size_t)W * H);
+        double se = 0;
+        size_t covered = 0, lit = 0;
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            double q = f.specular[i] * 65536.0;
+            if (q != floor(q) || q < 0 || q > 65536)
+                fail_msg("%s pixel %zu: specular %.9g is not a multiple of 1/65536 in [0, 1]",
+                         m->name, i, (double)f.specular[i]);
+            double ds = (double)f.specular[i] - fl.specular[i];
+            if (fabs(ds) > bound)
+                fail_msg("%s pixel %zu: %.9g against the float %.9g, more than %.3g apart",
+                         m->name, i, (double)f.specular[i], (double)fl.specular[i], bound);
+            lit += q > 0;
+            for (int k = 0; k < 3; k++) {
+                double dc = (double)f.rgb[3 * i + (size_t)k] - fl.rgb[3 * i + (size_t)k];
+                if (fabs(dc - ds) > 1e-6)
+                    fail_msg("%s pixel %zu channel %d: colour moved %.7f, specular %.7f",
+                             m->name, i, k, dc, ds);
+                if (f.coverage[i]) {
+                    se += dc * dc;
+                    covered++;
+                }
+            }
+        }
+        assert_true(lit > 500);
+        /* the linear image's PSNR (peak 1) over the object */
+        double psnr = 10.0 * log10((double)covered / se);
+        if (!(psnr > 80.0))
+            fail_msg("%s: PSNR %.2f dB against the float render", m->name, psnr);
+        glint_frame_free(&f);
+        glint_model_free(m);
+    }
+    glint_frame_free(&fl);
+}
+
+/* Where the integer form is exact, the fixed render is the float one with
+ * c rounded to Q0.16: schlick and lut256 at n = 1 give q = c, and phong's
+ * specular term at n = 1 is c itself. */
+static void an_exact_integer_form_renders_c_quantised(void **state)
+{
+    (void)state;
+    glint_render_desc d = desc_for(GLINT_MODEL_PHONG, unit(mk(0.3, 0.4, 1.0)));
+    d.n = 1;
+    glint_frame ref;
+    assert_int_equal(glint_render(&d, &ref, NULL), GLINT_OK);
+    glint_fixed_form forms[] = {{.kind = GLINT_FIXED_SCHLICK},
+                                {.kind = GLINT_FIXED_SCHLICK, .divider = GLINT_FIXED_NEWTON},
+                                {.kind = GLINT_FIXED_LUT256}};
+    for (size_t v = 0; v < sizeof forms / sizeof forms[0]; v++) {
+        glint_model *m = NULL;
+        assert_int_equal(glint_model_fixed(&forms[v], &m, NULL), GLINT_OK);
+        d.model = m;
+        glint_frame f;
+        assert_int_equal(glint_render(&d, &f, NULL), GLINT_OK);
+        size_t lit = 0;
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            double c = ref.specular[i];
+            double want = c <= 0 ? 0 : floor(c * 65536.0 + 0.5) / 65536.0;
+            if ((double)f.specular[i] != want)
+                fail_msg("%s pixel %zu: %.9g, want %.9g (c = %.9g rounded)", m->name, i,
+                         (double)f.specular[i], want, c);
+            lit += want > 0;
+        }
+        assert_true(lit > 1000);
+        glint_frame_free(&f);
+        glint_model_free(m);
+    }
+    glint_frame_free(&ref);
 }
 
 /* A lobe that is inf or NaN somewhere is refused, naming where. */
@@ -697,6 +809,8 @@ int main(void)
         cmocka_unit_test(silhouette_matches_the_projected_disc),
         cmocka_unit_test(the_model_changes_only_the_specular_term),
         cmocka_unit_test(a_typed_formula_renders_as_its_row),
+        cmocka_unit_test(an_integer_form_shades_in_steps_of_one_lsb),
+        cmocka_unit_test(an_exact_integer_form_renders_c_quantised),
         cmocka_unit_test(a_lobe_that_is_not_finite_is_refused),
         cmocka_unit_test(phong_geometry_shades_the_reflection_against_the_view),
         cmocka_unit_test(normalize_scales_the_lobe_by_its_energy),

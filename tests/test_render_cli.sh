@@ -61,6 +61,61 @@ cmp -s tet-obj.png tet-ply.png || fail "the tetrahedron as OBJ and as PLY give d
 cmp -s tet-obj.png tet-stl.png || fail "the tetrahedron as OBJ and as STL give different images"
 rm -f ./*
 
+# ---- render --fixed -------------------------------------------------------------
+# The PFM of a scene lit only by the specular term (no ambient, no diffuse,
+# one white light of intensity 1) holds the lobe itself on the object; the
+# background's colour (the first pixel's, a corner) is left out. Each float
+# decoded from its bits exactly (awk's doubles hold it), one a line.
+pfm_values() {
+    local hdr
+    hdr=$(head -3 "$1" | wc -c)
+    tail -c +$((hdr + 1)) "$1" | od -An -v -tu4 | tr -s ' ' '\n' | awk 'NF && !bg { bg = $1 }
+        NF && $1 != bg {
+        b = $1; e = int(b / 8388608) % 256; m = b % 8388608
+        v = (e == 0) ? m * 2 ^ -149 : (1 + m / 8388608) * 2 ^ (e - 127)
+        printf "%.17g\n", (b >= 2147483648) ? -v : v }'
+}
+lobe_only="sphere --size 64x48 --ambient 0 --diffuse 0,0,0 --light dir:-1,1,1:1,1,1:1"
+# shellcheck disable=SC2086
+run render $lobe_only -m schlick-mod -n 40 --fixed q16 -o fx.png --pfm fx.pfm
+[ "$rc" -eq 0 ] || fail "render --fixed q16: exit $rc: $err"
+# shellcheck disable=SC2086
+run render $lobe_only -m schlick-mod -n 40 -o fl.png --pfm fl.pfm
+[ "$rc" -eq 0 ] || fail "render without --fixed: exit $rc: $err"
+pfm_values fx.pfm >fx.txt
+pfm_values fl.pfm >fl.txt
+[ "$(wc -l <fx.txt)" -eq "$(wc -l <fl.txt)" ] || fail "render --fixed covers other pixels than the float render"
+# banding: every value of the integer form times 65536 is a whole number;
+# the float form's are not (and both light enough pixels to tell)
+awk '{ q = $1 * 65536; if (q != int(q) || q < 0 || q > 65536) bad++; if (q > 0) lit++ }
+     END { exit !(bad == 0 && lit > 300) }' fx.txt || fail "render --fixed: values off the 1/65536 grid"
+awk '{ q = $1 * 65536; if (q != int(q)) frac++ } END { exit !(frac > 300) }' fl.txt ||
+    fail "render without --fixed: the float lobe should not lie on the 1/65536 grid"
+# the image against the float render: PSNR of the linear values (peak 1)
+psnr=$(paste fx.txt fl.txt | awk '{ d = $1 - $2; se += d * d; k++ } END { print se ? 10 * log(k / se) / log(10) : 999 }')
+awk -v p="$psnr" 'BEGIN { exit !(p > 80 && p < 999) }' ||
+    fail "render --fixed against the float render: PSNR $psnr dB, want above 80 and finite"
+# where the form is exact (schlick at n = 1: q = c) it is the float render
+# of cos^1 = c (phong) with c rounded to the nearest Q0.16 value
+# shellcheck disable=SC2086
+run render $lobe_only -m schlick -n 1 --fixed q16-newton -o ex.png --pfm ex.pfm
+[ "$rc" -eq 0 ] || fail "render --fixed q16-newton -n 1: exit $rc: $err"
+# shellcheck disable=SC2086
+run render $lobe_only -m phong -n 1 -o c.png --pfm c.pfm
+pfm_values ex.pfm >ex.txt
+pfm_values c.pfm >c.txt
+[ "$(wc -l <ex.txt)" -eq "$(wc -l <c.txt)" ] || fail "render --fixed -n 1 covers other pixels than phong's"
+paste ex.txt c.txt | awk '{ w = $2 > 0 ? int($2 * 65536 + 0.5) / 65536 : 0; if ($1 != w) bad++; if (w > 0) lit++ }
+    END { exit !(bad == 0 && lit > 300) }' || fail "render --fixed -m schlick -n 1 is not c rounded to Q0.16"
+rm -f ./*
+expect_error 2 "-n 0: exponent n = 0" render sphere -n 0 --fixed q16 -o x.png
+for n in 0.5 10.5 4097 10000; do
+    expect_error 2 "-n $n: the integer forms take a whole exponent from 1 to 4096" render sphere -n "$n" --fixed q16 -o x.png
+done
+expect_error 2 "--exponent 4097: the integer forms take a whole exponent" render sphere --exponent 4097 --fixed q16 -o x.png
+expect_error 2 "--fixed q32: unknown fixed-point format 'q32'" render sphere --fixed q32 -o x.png
+expect_error 2 "sg" render sphere -m sg --fixed q16 -o x.png
+
 # ---- bad input ------------------------------------------------------------------
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/tri.obj"
 : >"$tmp/empty.obj"
@@ -162,5 +217,24 @@ expect_error 2 "over the limit of 32767" compare "$tmp/missing.ply" --size 16000
 expect_error 1 "the object covers no pixel of the 41x31 image" \
     compare sphere --size 41x31 --camera 0,0,1e6 -m schlick -o off.png
 [ -e off.png ] && fail "compare of an object that covers no pixel wrote a sheet"
+
+# ---- compare --fixed ----------------------------------------------------------------
+run compare sphere --size 41x31 -n 30 -m schlick-mod -m lut256:12 --fixed q16 -o fsheet.png --format csv
+[ "$rc" -eq 0 ] || fail "compare --fixed: exit $rc: $err"
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' '|')" = "phong|schlick-mod|schlick-mod q16|lut256:12 q16|" ] ||
+    fail "compare --fixed rows: each float model, then its integer form (lut256 has no float one): $out"
+# the integer form against phong: within a hair of its float form's PSNR
+pf=$(awk -F, '$1 == "schlick-mod" { print $2 }' <<<"$out")
+pq=$(awk -F, '$1 == "schlick-mod q16" { print $2 }' <<<"$out")
+awk -v a="$pf" -v b="$pq" 'BEGIN { d = a - b; exit !(a > 0 && (d < 0 ? -d : d) < 0.5) }' ||
+    fail "compare --fixed: schlick-mod's PSNR $pf and its integer form's $pq should agree"
+[ "$(png_size fsheet.png)" != "" ] && [ -s fsheet.png ] || fail "compare --fixed wrote no sheet"
+run compare sphere --size 21x16 --fixed q16-newton -o all.png --format csv
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' '|')" = "phong|schlick|schlick q16-newton|schlick-mod|schlick-mod q16-newton|schlick2|schlick2 q16-newton|lyon|pow-trunc m=4 q16|lut256 q16|lut256:12 q16|" ] ||
+    fail "compare --fixed without -m: every integer form: $out"
+rm -f ./*
+expect_error 2 "-n 2.5: the integer forms take a whole exponent" compare sphere -n 2.5 --fixed q16 -o x.png
+expect_error 2 "lut256:40" compare sphere -m lut256:40 --fixed q16 -o x.png
+expect_error 2 "ue4-mobile" compare sphere -m ue4-mobile --fixed q16 -o x.png
 
 finish "render cli"

@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "../src/study/study.h"
+#include "glint/fixed.h"
 
 /* The scale written out: the smallest power of two >= the worst
  * difference (and >= 4), capped at 255. */
@@ -186,6 +187,53 @@ static void a_model_against_itself_is_equal(void **state)
     glint_mesh_free(&mesh);
 }
 
+/* The integer forms' study: the reference, then each float model and its
+ * form, a form without a float model (lut256) alone; cap bounds what is
+ * written, not the count returned. And a study of one such list: the
+ * integer form of schlick at n = 1 (q = c) against cos^1 differs from it
+ * by the rounding of c alone (2^-17): at most one 8-bit step anywhere. */
+static void fixed_models_interleave_float_and_integer(void **state)
+{
+    (void)state;
+    const glint_model *ref = glint_model_reference();
+    const glint_model *src[3] = {glint_model_find("schlick"), NULL, glint_model_find("lyon")};
+    glint_fixed_form forms[3] = {{.kind = GLINT_FIXED_SCHLICK}, {.kind = GLINT_FIXED_LUT256},
+                                 {.kind = GLINT_FIXED_POW_TRUNC}};
+    glint_model *fx[3];
+    for (int i = 0; i < 3; i++)
+        assert_int_equal(glint_model_fixed(&forms[i], &fx[i], NULL), GLINT_OK);
+    const glint_model *fixed[3] = {fx[0], fx[1], fx[2]};
+    const glint_model *out[8] = {0};
+    assert_int_equal(glint_study_fixed_models(ref, src, fixed, 3, out, 8), 6);
+    const glint_model *want[6] = {ref, src[0], fx[0], fx[1], src[2], fx[2]};
+    for (int i = 0; i < 6; i++)
+        assert_ptr_equal(out[i], want[i]);
+    assert_null(out[6]);
+    const glint_model *few[3] = {0};
+    assert_int_equal(glint_study_fixed_models(ref, src, fixed, 3, few, 2), 6);
+    assert_ptr_equal(few[1], src[0]);
+    assert_null(few[2]);
+    assert_int_equal(glint_study_fixed_models(ref, src, fixed, 0, NULL, 0), 1);
+
+    glint_mesh mesh;
+    glint_error err;
+    assert_int_equal(glint_scene_build("sphere", &mesh, &err), GLINT_OK);
+    char path[sizeof sheet_path + 16];
+    snprintf(path, sizeof path, "%s/fx.png", sheet_path);
+    size_t count = glint_study_fixed_models(ref, src, fixed, 1, out, 8);
+    glint_study_desc s = study_of(out, count, 33, 21);
+    s.render.mesh = &mesh;
+    s.render.n = 1;
+    s.sheet = path;
+    glint_image_diff d[3];
+    assert_int_equal(glint_study_run(&s, d, &err), GLINT_OK);
+    for (int i = 1; i < 3; i++)
+        assert_true(d[i].max_abs_diff <= 1 && d[i].pct_pixels_off == 0);
+    glint_mesh_free(&mesh);
+    for (int i = 0; i < 3; i++)
+        glint_model_free(fx[i]);
+}
+
 static void compare_table_rounds_for_people(void **state)
 {
     (void)state;
@@ -216,6 +264,7 @@ int main(void)
         cmocka_unit_test(run_refuses_an_object_that_covers_no_pixel),
         cmocka_unit_test(a_model_against_itself_is_equal),
         cmocka_unit_test(compare_table_rounds_for_people),
+        cmocka_unit_test(fixed_models_interleave_float_and_integer),
     };
     return cmocka_run_group_tests(tests, make_sheet_dir, remove_sheet_dir);
 }

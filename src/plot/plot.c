@@ -920,8 +920,12 @@ static void draw_figure(cairo_t *cr, const glint_plot_figure *fig, int width, in
     size_t panels = fig->panel_count ? fig->panel_count : 1;
     double gap = st.pad * 3;
     double pw = (width - 2 * margin - gap * (double)(panels - 1)) / (double)panels;
+    /* stacked: the full width each, the height shared (x axes aligned) */
+    double ph = (height - top - margin * 0.6 - st.pad * (double)(panels - 1)) / (double)panels;
     for (size_t i = 0; i < panels; i++) {
         rect area = {margin + (double)i * (pw + gap), top, pw, height - top - margin * 0.6};
+        if (fig->stacked)
+            area = (rect){margin, top + (double)i * (ph + st.pad), width - 2 * margin, ph};
         const glint_plot_panel *p = &fig->panels[i];
         cairo_save(cr);
         if (p->kind == GLINT_PLOT_POLAR)

@@ -1,7 +1,7 @@
 /* plot.h — the small plotting module behind `glint plot` and the report.
  *
- * A figure is plain data: one or two panels side by side, each a cartesian
- * panel (linear or log axes with automatic "nice" ticks) or a polar panel
+ * A figure is plain data: one or two panels (side by side or stacked), each
+ * a cartesian panel (linear or log axes with automatic "nice" ticks) or a polar panel
  * (a lobe drawn as BRDF Explorer draws it: the normal points up, the curve
  * is mirrored to both sides over γ in [-90°, 90°], radius circles and angle
  * spokes labelled in degrees). Every option struct is zero-is-default: a
@@ -133,6 +133,7 @@ typedef struct glint_plot_figure {
     const char *title;  /* NULL: none */
     glint_plot_panel panels[GLINT_PLOT_MAX_PANELS];
     size_t panel_count; /* 1 or 2 (side by side); 0 counts as 1 */
+    int stacked;        /* 1: the panels one above the other, each the full width */
 } glint_plot_figure;
 
 /* The format named by path's extension (.png, .svg, .pdf, any case);

@@ -163,6 +163,28 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
     return r;
 }
 
+size_t glint_study_fixed_models(const glint_model *reference, const glint_model *const *source,
+                                const glint_model *const *fixed, size_t count,
+                                const glint_model **out, size_t cap)
+{
+    size_t used = 0;
+    const glint_model *row[2];
+    for (size_t i = 0; i <= count; i++) {
+        size_t k = 0;
+        if (i == 0) {
+            row[k++] = reference;
+        } else {
+            if (source[i - 1])
+                row[k++] = source[i - 1];
+            row[k++] = fixed[i - 1];
+        }
+        for (size_t j = 0; j < k; j++, used++)
+            if (used < cap)
+                out[used] = row[j];
+    }
+    return used;
+}
+
 int glint_compare_table(glint_table *t, const glint_model *const *models, size_t count,
                         const glint_image_diff *diffs, glint_table_format format)
 {

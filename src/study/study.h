@@ -61,6 +61,15 @@ double glint_study_scale(const glint_image_diff *diffs, size_t count);
  * sRGB image of the render d describes. */
 void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height);
 
+/* The models of a comparison of integer forms: the reference, then for
+ * each form its float model (when it has one: lut256 has none) and the
+ * form itself (a glint_model_fixed model), so that each integer panel
+ * stands right of its float one. Writes at most cap models to out and
+ * returns how many there are in all (1 + count + those with a source). */
+size_t glint_study_fixed_models(const glint_model *reference, const glint_model *const *source,
+                                const glint_model *const *fixed, size_t count,
+                                const glint_model **out, size_t cap);
+
 /* compare's table: a row per model (psnr_db inf for the reference itself),
  * rounded for people, %.9g for tools. Returns 0, or -1 when out of
  * memory. */
