@@ -224,7 +224,7 @@ static void every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_mod
     void **state)
 {
     scratch *s = *state;
-    assert_int_equal(glint_figure_count(), 7);
+    assert_int_equal(glint_figure_count(), 8);
     for (size_t i = 0; i < glint_figure_count(); i++) {
         const glint_figure *fig = glint_figure_get(i);
         char path[512], name[64];
@@ -314,6 +314,13 @@ static void formulas_are_drawn_in_their_colour(void **state)
         glint_figure_request req = {.width = 900, .height = 600, .models = list,
                                     .model_count = 1};
         glint_error err = {0};
+        if (strcmp(fig->name, "fixed-error") == 0) {
+            /* it draws integer forms, which a formula has not: refused by name */
+            assert_int_equal(fig->build(fig, &req, path, &err), GLINT_ERR_UNSUPPORTED);
+            assert_non_null(strstr(err.message, "mine has no integer form"));
+            assert_int_equal(access(path, F_OK), -1);
+            continue;
+        }
         if (fig->build(fig, &req, path, &err) != GLINT_OK)
             fail_msg("%s: %s", fig->name, err.message);
         image im;
@@ -728,7 +735,38 @@ static void legend_goes_where_it_hides_no_curve_or_where_it_is_told(void **state
 
 /* ---- the figure table ------------------------------------------------------------------------- */
 
-static void the_table_has_the_seven_figures_of_the_design(void **state)
+/* fixed-error's exponents: every whole n to 20, then steps of at most
+ * 10^(1/30) rounded (and at least 1), increasing, both ends included; its
+ * span must be whole and in [1, 4096]. */
+static void fixed_error_samples_whole_exponents(void **state)
+{
+    (void)state;
+    uint32_t n[256];
+    size_t count = glint_figure_fixed_exponents(1, 1000, n, COUNT(n));
+    assert_true(count >= 60 && count <= 100 && count < COUNT(n));
+    for (uint32_t k = 1; k <= 20; k++)
+        assert_int_equal(n[k - 1], k);
+    for (size_t i = 20; i < count; i++)
+        assert_true(n[i] > n[i - 1] && n[i] <= ceil(n[i - 1] * pow(10.0, 1.0 / 30) + 0.5));
+    assert_int_equal(n[count - 1], 1000);
+    assert_int_equal(glint_figure_fixed_exponents(7, 7, n, 1), 1);
+    assert_int_equal(n[0], 7);
+    assert_int_equal(glint_figure_fixed_exponents(4000, 4096, n, COUNT(n)), 2);
+    assert_int_equal(n[1], 4096);
+    assert_int_equal(glint_figure_fixed_exponents(0, 10, n, COUNT(n)), 0);
+    assert_int_equal(glint_figure_fixed_exponents(1, 4097, n, COUNT(n)), 0);
+    assert_int_equal(glint_figure_fixed_exponents(9, 8, n, COUNT(n)), 0);
+    const glint_figure *fig = glint_figure_find("fixed-error");
+    glint_error err;
+    const double bad[][2] = {{1, 4097}, {0.5, 100}, {2, 10.5}};
+    for (size_t i = 0; i < COUNT(bad); i++) {
+        glint_figure_request req = {.n = bad[i], .n_count = 2};
+        assert_int_equal(glint_figure_check(fig, &req, &err), GLINT_ERR_DOMAIN);
+        assert_non_null(strstr(err.message, "whole exponents from 1 to 4096"));
+    }
+}
+
+static void the_table_has_the_eight_figures_of_the_design(void **state)
 {
     (void)state;
     static const struct {
@@ -736,7 +774,8 @@ static void the_table_has_the_seven_figures_of_the_design(void **state)
         int paper;
         int angles;
     } want[] = {{"lobe", 2, 1},    {"approx", 3, 1}, {"epi-error", 4, 0}, {"compare", 5, 1},
-                {"error-angle", 0, 1}, {"polar", 0, 1}, {"energy", 0, 0}};
+                {"error-angle", 0, 1}, {"polar", 0, 1}, {"energy", 0, 0},
+                {"fixed-error", 0, 0}};
     assert_int_equal(glint_figure_count(), COUNT(want));
     for (size_t i = 0; i < COUNT(want); i++) {
         const glint_figure *f = glint_figure_get(i);
@@ -947,7 +986,8 @@ int main(void)
         cmocka_unit_test(tick_labels_in_each_format),
         cmocka_unit_test(ticks_and_labels_for_any_finite_range),
         T(legend_goes_where_it_hides_no_curve_or_where_it_is_told),
-        cmocka_unit_test(the_table_has_the_seven_figures_of_the_design),
+        cmocka_unit_test(the_table_has_the_eight_figures_of_the_design),
+        cmocka_unit_test(fixed_error_samples_whole_exponents),
         cmocka_unit_test(requests_that_do_not_suit_the_figure_are_refused),
         cmocka_unit_test(angle_samples_are_dense_where_the_lobe_is_narrow),
         T(lobe_matches_its_golden_image),

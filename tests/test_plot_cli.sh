@@ -37,7 +37,7 @@ png_size() {
     od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216 + $2*65536 + $3*256 + $4, $5*16777216 + $6*65536 + $7*256 + $8 }'
 }
 
-figures="lobe approx epi-error compare error-angle polar energy"
+figures="lobe approx epi-error compare error-angle polar energy fixed-error"
 
 # ---- the list -------------------------------------------------------------------
 run plot --list
@@ -46,7 +46,7 @@ run plot --list
 [ "$(awk '{ print $1 }' <<<"$out" | tr '\n' ' ')" = "$figures " ] ||
     fail "plot --list names: $(awk '{ print $1 }' <<<"$out" | tr '\n' ' ')"
 for row in "lobe Fig. 2" "approx Fig. 3" "epi-error Fig. 4" "compare Fig. 5" "error-angle -" \
-    "polar -" "energy -"; do
+    "polar -" "energy -" "fixed-error -"; do
     name=${row%% *} paper=${row#* }
     grep -qE "^$name +$paper +[a-z]" <<<"$out" || fail "plot --list: no row '$name $paper summary'"
 done
@@ -86,7 +86,7 @@ rm -f lobe.png
 
 # ---- wrong input: exit 2 ----------------------------------------------------------
 expect_error 2 "missing FIGURE" plot
-expect_error 2 "unknown figure 'fig2' \\(valid: lobe, approx, epi-error, compare, error-angle, polar, energy\\)" plot fig2
+expect_error 2 "unknown figure 'fig2' \\(valid: lobe, approx, epi-error, compare, error-angle, polar, energy, fixed-error\\)" plot fig2
 expect_error 2 "unexpected argument 'approx'" plot lobe approx
 expect_error 2 "--list takes no FIGURE" plot lobe --list
 expect_error 2 "-m: unknown model 'blinn' \\(valid: phong, schlick, schlick-mod, sg, schlick2, ue4-mobile, lyon, kuijk-blake, schlick-mod-k, sg-a, pow-trunc\\)" plot compare -m blinn
@@ -100,6 +100,8 @@ expect_error 2 "polar draws one n" plot polar -n 10 20
 expect_error 2 "lobe draws at most 12" plot lobe -n 1 2 3 4 5 6 7 8 9 10 11 12 13
 expect_error 2 "epi-error sweeps n .*two different values \\(got only 10\\)" plot epi-error -n 10
 expect_error 2 "energy has no angle axis" plot energy --range 0:45
+expect_error 2 "fixed-error: n = 5000: the integer forms take whole exponents from 1 to 4096" plot fixed-error -n 1 5000
+expect_error 2 "fixed-error: sg has no integer form" plot fixed-error -m sg
 for size in 10x10 63x800 800x63 16385x800 0x0; do
     expect_error 2 "--size $size: each side must be 64 to 16384 pixels" plot lobe --size $size
 done

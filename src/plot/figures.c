@@ -9,6 +9,7 @@
 
 #include "../common/error.h"
 #include "glint/analysis.h"
+#include "glint/fixed.h"
 #include "plot.h"
 
 #define ANGLE_LABEL "γ, the angle between N and H"
@@ -441,6 +442,170 @@ static glint_result build_energy(const job *j, const char *path, glint_error *er
                        2, path, err);
 }
 
+/* ---- fixed-error: the integer forms (glint/fixed.h) over n ----------------------------- */
+
+#define FIXED_EVERY_N_TO 20u   /* every whole n up to here, */
+#define FIXED_PER_DECADE 30.0  /* then about this many a decade, rounded to whole n */
+#define LUT_COLOR 0x6b6b6bu    /* the tables, apart from every model colour */
+
+size_t glint_figure_fixed_exponents(uint32_t lo, uint32_t hi, uint32_t *out, size_t cap)
+{
+    if (lo < GLINT_FIXED_MIN_EXPONENT || hi > GLINT_FIXED_MAX_EXPONENT || lo > hi)
+        return 0;
+    size_t count = 0;
+    uint32_t last = 0;
+    for (uint32_t n = lo; n <= hi && n <= FIXED_EVERY_N_TO; n++) {
+        if (count < cap)
+            out[count] = n;
+        count++;
+        last = n;
+    }
+    if (last == 0) { /* a span above 20 starts at its own end */
+        if (cap > 0)
+            out[0] = lo;
+        count = 1;
+        last = lo;
+    }
+    if (hi > last) {
+        double from = (double)last;
+        for (double k = 1;; k++) {
+            double v = from * pow(10.0, k / FIXED_PER_DECADE);
+            uint32_t n = v >= hi ? hi : (uint32_t)lround(v);
+            if (n > last) {
+                if (count < cap)
+                    out[count] = n;
+                count++;
+                last = n;
+            }
+            if (n == hi)
+                break;
+        }
+    }
+    return count;
+}
+
+/* What the figure draws: each model's form in both dividers (pow-trunc
+ * has no division: one), then lut256 at 16 and 12 bits an entry. */
+typedef struct fixed_curve {
+    glint_fixed_form form;
+    const glint_model *model; /* NULL: lut256 */
+} fixed_curve;
+
+static size_t fixed_curves(const job *j, fixed_curve *out, glint_error *err)
+{
+    size_t count = 0;
+    for (size_t i = 0; i < j->model_count; i++) {
+        const glint_model *m = j->models[i];
+        if (is_reference(m))
+            continue; /* cos^n: what the model error is measured against */
+        for (int v = 0; v < 2; v++) {
+            glint_fixed_form form;
+            glint_result r = glint_fixed_form_of(m, (glint_fixed_divider)v, &form, err);
+            if (r != GLINT_OK)
+                return (size_t)-1;
+            if (v == 1 && form.kind == GLINT_FIXED_POW_TRUNC)
+                break;
+            out[count++] = (fixed_curve){form, m};
+        }
+    }
+    out[count++] = (fixed_curve){{.kind = GLINT_FIXED_LUT256, .entry_bits = 16}, NULL};
+    out[count++] = (fixed_curve){{.kind = GLINT_FIXED_LUT256, .entry_bits = 12}, NULL};
+    return count;
+}
+
+static glint_result build_fixed_error(const job *j, const char *path, glint_error *err)
+{
+    fixed_curve curves[2 * MAX_MODELS + 2];
+    size_t forms = fixed_curves(j, curves, err);
+    if (forms == (size_t)-1) {
+        char why[sizeof err->message];
+        snprintf(why, sizeof why, "%s", err->message);
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "fixed-error: %s", why);
+    }
+    /* the span's ends, whole (glint_figure_check has refused others) */
+    uint32_t lo = (uint32_t)j->n_lo, hi = (uint32_t)j->n_hi;
+    size_t count = glint_figure_fixed_exponents(lo, hi, NULL, 0);
+    canvas *c = canvas_new(j, 2);
+    if (!c)
+        return out_of_memory(NULL, path, err);
+    c->fig.stacked = 1;
+    canvas_title(c, "The integer forms (Q0.16) over every input, against n");
+    double *n = canvas_alloc(c, count);
+    double *y = n ? canvas_alloc(c, 2 * forms * count) : NULL;
+    uint32_t *whole = y ? malloc(count * sizeof *whole) : NULL;
+    glint_fixed_form *form = whole ? malloc(forms * sizeof *form) : NULL;
+    glint_fixed_error *e = form ? malloc(forms * count * sizeof *e) : NULL;
+    if (!e) {
+        free(whole);
+        free(form);
+        return out_of_memory(c, path, err);
+    }
+    glint_figure_fixed_exponents(lo, hi, whole, count);
+    for (size_t k = 0; k < count; k++)
+        n[k] = whole[k];
+    for (size_t i = 0; i < forms; i++)
+        form[i] = curves[i].form;
+    glint_fixed_sweep_desc desc = {.forms = form, .form_count = forms, .n = whole,
+                                   .n_count = count};
+    glint_result r = glint_fixed_sweep(&desc, e, err);
+    free(whole);
+    free(form);
+    if (r != GLINT_OK) {
+        free(e);
+        canvas_free(c);
+        return r;
+    }
+    glint_plot_panel *lsb = &c->fig.panels[0], *abs = &c->fig.panels[1];
+    lsb->title = "Implementation error: each form against its own formula in f64";
+    lsb->x = exponent_axis(j);
+    lsb->x.label = NULL; /* the panel below names it */
+    /* log: 0.5 (rounding) and 0.79 (newton) apart from 1 and from the
+     * 12-bit table's 8; an exact form's 0 (n = 1) lies off it */
+    lsb->y = (glint_plot_axis){.label = "max error (LSB of Q0.16)", .scale = GLINT_PLOT_LOG,
+                               .min = 0.3, .max = 10};
+    lsb->legend = GLINT_PLOT_LEGEND_NONE;
+    abs->title = "Model error: max |f − cosⁿ| over the 65,537 inputs (the keys of both)";
+    abs->x = exponent_axis(j);
+    /* decades below the curves (the smallest, lut256's at n = 2, is about
+     * 1e-5) hold the legend clear of them */
+    abs->y = (glint_plot_axis){.label = "max_abs", .scale = GLINT_PLOT_LOG, .min = 1e-7,
+                               .max = 1};
+    abs->legend = GLINT_PLOT_LEGEND_BOTTOM_RIGHT;
+    for (size_t i = 0; i < forms; i++) {
+        const fixed_curve *fc = &curves[i];
+        char label[LABEL_SIZE];
+        glint_fixed_form_label(&fc->form, label, sizeof label);
+        for (size_t pi = 0; pi < 2; pi++) {
+            double *yk = y + (pi * forms + i) * count;
+            for (size_t k = 0; k < count; k++) {
+                const glint_fixed_error *ek = &e[i * count + k];
+                yk[k] = pi == 0 ? ek->max_lsb : ek->metrics.max_abs;
+            }
+            glint_plot_series *s;
+            if (pi == 0)
+                s = add_series(c, pi, NULL);
+            else if (fc->model && fc->form.kind == GLINT_FIXED_POW_TRUNC)
+                s = add_series(c, pi, "%s (%s)", fc->model->name, label);
+            else if (fc->model)
+                s = add_series(c, pi, "%s %s", fc->model->name,
+                               glint_fixed_divider_format(fc->form.divider));
+            else
+                s = add_series(c, pi, "%s (w = %u)", "lut256", fc->form.entry_bits);
+            s->x = n;
+            s->y = yk;
+            s->count = count;
+            s->color = fc->model ? fc->model->color : LUT_COLOR;
+            s->width = 1.3;
+            s->dash = fc->model ? (fc->form.divider == GLINT_FIXED_NEWTON ? GLINT_PLOT_DASHED
+                                                                          : GLINT_PLOT_SOLID)
+                                : (fc->form.entry_bits == 12 ? GLINT_PLOT_DASH_DOT
+                                                             : GLINT_PLOT_SOLID);
+        }
+    }
+    free(e);
+    return write_canvas(c, path, err);
+}
+
 /* ---- the table ------------------------------------------------------------------------- */
 
 typedef glint_result (*job_fn)(const job *j, const char *path, glint_error *err);
@@ -462,6 +627,7 @@ GLINT__FIGURE_ENTRY(compare)
 GLINT__FIGURE_ENTRY(error_angle)
 GLINT__FIGURE_ENTRY(polar)
 GLINT__FIGURE_ENTRY(energy)
+GLINT__FIGURE_ENTRY(fixed_error)
 #undef GLINT__FIGURE_ENTRY
 
 static const double lobe_n[] = {1, 5, 10, 50, 100, 1000};
@@ -471,6 +637,7 @@ static const double one_hundred[] = {100};
 static const double twenty[] = {20};
 static const char *const reference_only[] = {"phong"};
 static const char *const reference_and_schlick[] = {"phong", "schlick"};
+static const char *const integer_models[] = {"schlick", "schlick-mod", "schlick2", "lyon"};
 
 #define LIST(a) a, sizeof a / sizeof a[0]
 #define EVERY_MODEL NULL, 0
@@ -490,6 +657,8 @@ static const glint_figure figures[] = {
      GLINT_FIGURE_N_ONE, LIST(twenty), EVERY_MODEL, 0, 90, entry_polar},
     {"energy", "energy_ratio and extent_deg of every model against n (log n), two panels", 0,
      GLINT_FIGURE_N_SPAN, LIST(span_n), EVERY_MODEL, 0, 0, entry_energy},
+    {"fixed-error", "the integer forms' max LSB error and max_abs against n (log n), stacked",
+     0, GLINT_FIGURE_N_SPAN, LIST(span_n), LIST(integer_models), 0, 0, entry_fixed_error},
 };
 
 #undef LIST
@@ -564,12 +733,30 @@ glint_result glint_figure_check(const glint_figure *fig, const glint_figure_requ
                                "needs two different values (got only %g)",
                                fig->name, req->n[0]);
     }
+    if (fig->build == entry_fixed_error)
+        for (size_t i = 0; i < req->n_count; i++)
+            if (!(req->n[i] >= GLINT_FIXED_MIN_EXPONENT && req->n[i] <= GLINT_FIXED_MAX_EXPONENT) ||
+                req->n[i] != floor(req->n[i]))
+                return glint__fail(err, GLINT_ERR_DOMAIN,
+                                   "%s: n = %g: the integer forms take whole exponents from %u "
+                                   "to %u",
+                                   fig->name, req->n[i], GLINT_FIXED_MIN_EXPONENT,
+                                   GLINT_FIXED_MAX_EXPONENT);
     if (req->model_count && !req->models)
         return glint__fail(err, GLINT_ERR_INVALID, "%s: %zu models and no array", fig->name,
                            req->model_count);
     for (size_t i = 0; i < req->model_count; i++)
         if (!req->models[i] || !req->models[i]->f64)
             return glint__fail(err, GLINT_ERR_INVALID, "%s: model %zu is NULL", fig->name, i);
+    for (size_t i = 0; fig->build == entry_fixed_error && i < req->model_count; i++) {
+        glint_fixed_form form;
+        if (!is_reference(req->models[i]) &&
+            glint_fixed_form_of(req->models[i], GLINT_FIXED_DIVIDE, &form, err) != GLINT_OK) {
+            char why[sizeof err->message];
+            snprintf(why, sizeof why, "%s", err->message);
+            return glint__fail(err, GLINT_ERR_UNSUPPORTED, "%s: %s", fig->name, why);
+        }
+    }
     if (req->model_count + 1 > GLINT_FIGURE_MAX_MODELS)
         return glint__fail(err, GLINT_ERR_INVALID, "%s draws at most %d models (%zu given)",
                            fig->name, GLINT_FIGURE_MAX_MODELS - 1, req->model_count);

@@ -31,6 +31,7 @@
 #define GLINT_FIGURES_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "glint/lobe.h"
 #include "glint/result.h"
@@ -105,6 +106,12 @@ glint_result glint_figure_check(const glint_figure *fig, const glint_figure_requ
  * narrow. Writes at most cap values in increasing order and returns how
  * many there are. */
 size_t glint_figure_angles(double lo, double hi, double n_max, double *out, size_t cap);
+
+/* The exponents fixed-error measures over [lo, hi] (whole, in [1, 4096]):
+ * every n up to 20, then about 30 a decade, rounded to whole numbers,
+ * increasing, hi included. Writes at most cap and returns how many there
+ * are; 0 for a bad span. */
+size_t glint_figure_fixed_exponents(uint32_t lo, uint32_t hi, uint32_t *out, size_t cap);
 
 #ifdef __cplusplus
 }
