@@ -205,7 +205,7 @@ target_include_directories(glint_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/st
 target_link_libraries(glint_study PUBLIC glint_render glint_image glint_table glint_static m)
 
 # ---- the report's numbers, verdicts and folder ----------------------------
-add_library(glint_report STATIC src/report/report.c src/report/folder.c)
+add_library(glint_report STATIC src/report/report.c src/report/folder.c src/report/hardware.c)
 target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
 target_link_libraries(glint_report PUBLIC glint_table glint_plot glint_static m)
 

@@ -17,6 +17,14 @@
 #include "glint/analysis.h"
 #include "glint/version.h"
 
+/* The gate counts of the integer forms, when this tree has them (Yosys's
+ * cells for each form, src/shader/fixed_gates.h): a table in "In hardware". */
+#if defined(__has_include)
+#if __has_include("../src/shader/fixed_gates.h")
+#include "../src/shader/fixed_gates.h"
+#endif
+#endif
+
 _Static_assert(CLI_MAX_MODELS <= GLINT_REPORT_MAX_ADDED, "every -m fits in the report");
 
 static const cli_option options[] = {
@@ -51,6 +59,8 @@ static const struct {
               "them."},
     {"energy", "Left: the light each lobe reflects relative to cos^n (1 is right); right: the "
                "angle where it stops being visible in 8 bits, against n."},
+    /* in the section "In hardware", its caption written from the measured values */
+    {"fixed-error", NULL},
 };
 #define PAGE_FIGURE_COUNT (sizeof page_figures / sizeof page_figures[0])
 #define PAPER_FIGURES 4
@@ -63,6 +73,7 @@ typedef struct report {
     int step, steps;
     int progress; /* stderr is a terminal */
     glint_report d; /* the numbers (src/report) */
+    glint_report_fixed fixed; /* the integer forms' (src/report/hardware.c) */
     glint_table renders[6]; /* the compare tables, in render_cases order */
     int render_count;
 } report;
@@ -163,7 +174,9 @@ static int write_figures(report *r)
             /* the figure's own models, then the added ones */
             const glint_model *shown[GLINT_FIGURE_MAX_MODELS];
             size_t count = 0;
-            if (r->d.added_count) {
+            /* fixed-error draws the integer forms of its own models: an
+             * added formula has none */
+            if (r->d.added_count && strcmp(fig->name, "fixed-error") != 0) {
                 if (fig->default_models)
                     for (size_t i = 0; i < fig->default_model_count; i++)
                         shown[count++] = glint_model_find(fig->default_models[i]);
@@ -451,6 +464,125 @@ static void html_verdicts(FILE *to, const report *r)
     }
 }
 
+/* ---- in hardware ---- */
+
+/* The index of a form of the section by its label; the labels are
+ * src/report/hardware.c's. */
+static size_t fixed_index(const report *r, const char *label)
+{
+    for (size_t i = 0; i < GLINT_REPORT_FIXED_FORMS; i++)
+        if (strcmp(r->fixed.label[i], label) == 0)
+            return i;
+    return 0;
+}
+
+/* The largest max LSB of the forms whose label ends in suffix, over every n. */
+static double worst_lsb_of(const report *r, const char *suffix)
+{
+    double worst = 0;
+    size_t len = strlen(suffix);
+    for (size_t i = 0; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        size_t l = strlen(r->fixed.label[i]);
+        if (r->fixed.form[i].kind <= GLINT_FIXED_SCHLICK2 && l > len &&
+            strcmp(r->fixed.label[i] + l - len, suffix) == 0)
+            worst = fmax(worst, glint_report_fixed_worst_lsb(&r->fixed, i));
+    }
+    return worst;
+}
+
+static void gates_table(FILE *to)
+{
+#ifdef GLINT_FIXED_GATES
+    fputs("<p>What each costs in gates (Yosys, generic cells; <code>glint shader --lang "
+          "verilog</code> writes the modules):</p>\n<table>\n<tr><th>form</th><th>format</th>"
+          "<th>cells</th><th>cells, pipelined</th><th>latency (cycles)</th><th>multipliers</th>"
+          "<th>dividers</th><th>table bits</th></tr>\n",
+          to);
+#define GLINT__GATE_ROW(label, format, cells, piped, latency, muls, divs, bits)                 \
+    fprintf(to, "<tr><td>%s</td><td>%s</td><td class=\"num\">%d</td><td class=\"num\">%d</td>" \
+                "<td class=\"num\">%d</td><td class=\"num\">%d</td><td class=\"num\">%d</td>"  \
+                "<td class=\"num\">%d</td></tr>\n",                                            \
+            label, format, (int)(cells), (int)(piped), (int)(latency), (int)(muls), (int)(divs), \
+            (int)(bits));
+    GLINT_FIXED_GATES(GLINT__GATE_ROW)
+#undef GLINT__GATE_ROW
+    fputs("</table>\n", to);
+#else
+    /* the gate counts join here once the tree has src/shader/fixed_gates.h */
+    fputs("<p>Gate counts: <code>glint models --fixed</code>.</p>\n", to);
+#endif
+}
+
+static void html_hardware(FILE *to, const report *r)
+{
+    const glint_report_fixed *f = &r->fixed;
+    size_t lyon = fixed_index(r, "lyon (pow-trunc m=4)"), lut16 = fixed_index(r, "lut256"),
+           lut12 = fixed_index(r, "lut256:12"), smod = fixed_index(r, "schlick-mod q16");
+    size_t j100 = f->table_n[1], j1000 = f->table_n[2];
+    double divide = worst_lsb_of(r, " q16"), newton = worst_lsb_of(r, " q16-newton");
+    fprintf(to,
+            "<h2 id=\"hardware\">In hardware</h2>\n"
+            "<p>The models in integer arithmetic, as a shading unit on an FPGA or a processor "
+            "without floating point computes them (<code>glint/fixed.h</code>): c in Q0.16 "
+            "(65536 is 1.0), the result in Q0.16 rounded to nearest, n whole. Each form is "
+            "measured over all 65,537 inputs at %zu exponents from %u to %u: its "
+            "implementation error, in LSB of Q0.16, against the same formula in f64, and "
+            "its model error, <code>max_abs</code> against cos^n, as for the float models.</p>\n",
+            f->n_count, (unsigned)f->n[0], (unsigned)f->n[f->n_count - 1]);
+    char caption[1024];
+    snprintf(caption, sizeof caption,
+             "Above: each integer form's largest error against its own formula; below: its "
+             "max_abs against cos^n, both against n. At n = 1000 the 16-bit table is %.3f from "
+             "cos^n, schlick-mod %.3f.",
+             glint_report_fixed_at(f, lut16, j1000)->metrics.max_abs,
+             glint_report_fixed_at(f, smod, j1000)->metrics.max_abs);
+    html_figure(to, "fixed-error", (int)PAGE_FIGURE_COUNT, NULL, caption);
+    fputs("<p>Max LSB and max_abs at three exponents:</p>\n", to);
+    glint_table t;
+    if (glint_report_fixed_table(&t, f, GLINT_TABLE_HTML) == 0)
+        glint_table_print(&t, GLINT_TABLE_HTML, to);
+    glint_table_free(&t);
+    /* the findings, each from the numbers above */
+    fprintf(to, "<ul class=\"findings\">\n<li>By one integer division (q16) schlick, "
+                "schlick-mod and schlick2 are within %.3f LSB of their formulas at every "
+                "exponent measured%s.</li>\n",
+            divide, divide <= 0.5 + 1e-9 ? ": correctly rounded, the least any rounded form "
+                                           "can promise" : "");
+    fprintf(to, "<li>With a 256-entry table of %u-bit reciprocals and one Newton step instead "
+                "(q16-newton, no division) they are within %.2f LSB.</li>\n",
+            GLINT_FIXED_RECIP_BITS, newton);
+    fprintf(to, "<li>lyon (pow-trunc, m = 4: two squarings, each rounded) is within %.2f LSB; "
+                "lut256 within %.2f LSB with 16-bit entries and %.2f with 12-bit ones (the "
+                "PICA200's: an entry's rounding alone is up to %g LSB).</li>\n",
+            glint_report_fixed_worst_lsb(f, lyon), glint_report_fixed_worst_lsb(f, lut16),
+            glint_report_fixed_worst_lsb(f, lut12), ldexp(1.0, 16 - 12 - 1));
+    double lut_abs = glint_report_fixed_at(f, lut16, j1000)->metrics.max_abs;
+    double mod_abs = glint_report_fixed_at(f, smod, j1000)->metrics.max_abs;
+    fprintf(to, "<li>At n = 1000 lut256's max_abs is %.3f against schlick-mod's %.3f, and "
+                "%.3f with %u-bit entries: the error is the interpolation over the table's top "
+                "interval, from c = 255/256 (where cos^1000 is already %.4f) to 1, %s.</li>\n",
+            lut_abs, mod_abs, f->lut24_at_1000.metrics.max_abs, GLINT_FIXED_MAX_ENTRY_BITS,
+            pow(255.0 / 256.0, 1000.0),
+            f->lut24_at_1000.metrics.max_abs > mod_abs ? "so no entry width catches up there"
+                                                       : "which wider entries shrink");
+    /* the closest of all, and of the rational forms (the first six) */
+    size_t best = 0, best_rational = 0;
+    for (size_t i = 1; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        double v = glint_report_fixed_at(f, i, j100)->metrics.max_abs;
+        if (v < glint_report_fixed_at(f, best, j100)->metrics.max_abs)
+            best = i;
+        if (f->form[i].kind <= GLINT_FIXED_SCHLICK2 &&
+            v < glint_report_fixed_at(f, best_rational, j100)->metrics.max_abs)
+            best_rational = i;
+    }
+    fprintf(to, "<li>Closest to cos^n at n = 100: %s, max_abs %.3g; of the rational forms "
+                "%s, %.3g (schlick-mod: %.3g).</li>\n</ul>\n",
+            f->label[best], glint_report_fixed_at(f, best, j100)->metrics.max_abs,
+            f->label[best_rational], glint_report_fixed_at(f, best_rational, j100)->metrics.max_abs,
+            glint_report_fixed_at(f, smod, j100)->metrics.max_abs);
+    gates_table(to);
+}
+
 static int write_index(report *r)
 {
     progress(r, "index.html");
@@ -547,6 +679,8 @@ static int write_index(report *r)
             fputs(".</p>\n", to);
             html_verdicts(to, r);
         }
+        if (strcmp(page_figures[k].figure, "fixed-error") == 0)
+            continue; /* in its own section, below */
         const glint_figure *fig = glint_figure_find(page_figures[k].figure);
         char caption[512], label[32] = "";
         if (page_figures[k].caption)
@@ -593,6 +727,8 @@ static int write_index(report *r)
                     render_scenes[s], render_n[k]);
             glint_table_print(&r->renders[i], GLINT_TABLE_HTML, to);
         }
+
+    html_hardware(to, r);
 
     fputs("<h2 id=\"files\">Files</h2>\n<ul>\n", to);
     const char *tables[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md"};
@@ -644,7 +780,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     r.progress = isatty(STDERR_FILENO);
-    r.steps = 2 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 2;
+    r.steps = 2 + 1 + 4 + 2 * (int)PAGE_FIGURE_COUNT + RENDER_CASES + 2;
     /* Every file goes into a temporary folder beside the target, which
      * takes the target's place only once the report is complete. */
     glint_report_folder folder;
@@ -655,6 +791,14 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     r.target = target;
     if (glint_report_compute(&r.d, models->list, models->count, on_step, &r, &err) != GLINT_OK)
         status = cli_fail(cmd, "%s", err.message);
+    if (!status) {
+        /* the integer forms at the exponents of their figure */
+        progress(&r, "the integer forms");
+        uint32_t n[256];
+        size_t count = glint_figure_fixed_exponents(1, 1000, n, sizeof n / sizeof n[0]);
+        if (glint_report_fixed_compute(&r.fixed, n, count, &err) != GLINT_OK)
+            status = cli_fail(cmd, "%s", err.message);
+    }
     if (!status)
         status = write_table(&r, "metrics.csv", fill_metrics, GLINT_TABLE_CSV);
     if (!status)
@@ -680,6 +824,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     for (int i = 0; i < r.render_count; i++)
         glint_table_free(&r.renders[i]);
     glint_report_free(&r.d);
+    glint_report_fixed_free(&r.fixed);
     return status;
 }
 

@@ -169,6 +169,74 @@ static void compute_gathers_the_models_and_their_numbers(void **state)
     glint_model_free(mine);
 }
 
+/* The section "In hardware": every form's numbers are glint_fixed_measure's
+ * for that form prepared here at that n; the divide forms keep the bound of
+ * correct rounding (0.5 LSB), lut256 at n = 1 is exact (its entries are
+ * 256 i, its interpolation c itself), and the 24-bit table at n = 1000 is
+ * as far from cos^1000 as the straight line from (255/256)^1000 to 1 over
+ * the top interval, computed here in f64. */
+static void fixed_section_numbers_are_the_measured_ones(void **state)
+{
+    (void)state;
+    static const uint32_t n[] = {1, 10, 100, 1000};
+    glint_report_fixed f;
+    glint_error err;
+    assert_int_equal(glint_report_fixed_compute(&f, n, 4, &err), GLINT_OK);
+    assert_int_equal(f.n_count, 4);
+    assert_true(f.table_n[0] == 1 && f.table_n[1] == 2 && f.table_n[2] == 3);
+    const char *labels[GLINT_REPORT_FIXED_FORMS] = {
+        "schlick q16", "schlick q16-newton", "schlick-mod q16", "schlick-mod q16-newton",
+        "schlick2 q16", "schlick2 q16-newton", "lyon (pow-trunc m=4)", "lut256", "lut256:12"};
+    for (size_t i = 0; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        assert_string_equal(f.label[i], labels[i]);
+        double worst = 0;
+        for (size_t j = 0; j < 4; j++) {
+            glint_q16_lobe lobe;
+            glint_fixed_error want;
+            assert_int_equal(glint_q16_prepare(&f.form[i], n[j], &lobe, NULL), GLINT_OK);
+            assert_int_equal(glint_fixed_measure(&lobe, 1, &want, NULL), GLINT_OK);
+            const glint_fixed_error *got = glint_report_fixed_at(&f, i, j);
+            if (got->max_lsb != want.max_lsb || got->metrics.max_abs != want.metrics.max_abs)
+                fail_msg("%s at n = %u: %.9g LSB, max_abs %.9g; measured %.9g, %.9g", labels[i],
+                         n[j], got->max_lsb, got->metrics.max_abs, want.max_lsb,
+                         want.metrics.max_abs);
+            worst = fmax(worst, want.max_lsb);
+            if (i % 2 == 0 && i < 6)
+                assert_true(got->max_lsb <= 0.5);
+        }
+        assert_true(glint_report_fixed_worst_lsb(&f, i) == worst);
+    }
+    assert_true(glint_report_fixed_at(&f, 7, 0)->max_lsb == 0);
+    assert_true(glint_report_fixed_at(&f, 7, 0)->metrics.max_abs == 0);
+    double v = pow(255.0 / 256.0, 1000.0), line = 0;
+    for (int k = 0; k <= 256; k++) {
+        double c = (65280.0 + k) / 65536.0;
+        line = fmax(line, fabs(v + (1 - v) * k / 256.0 - pow(c, 1000.0)));
+    }
+    assert_true(fabs(f.lut24_at_1000.metrics.max_abs - line) < 1e-4);
+    /* the table: a row per form, the cells the numbers above as printed */
+    glint_table t;
+    assert_int_equal(glint_report_fixed_table(&t, &f, GLINT_TABLE_CSV), 0);
+    assert_int_equal(t.ncells, GLINT_REPORT_FIXED_FORMS * 7);
+    for (size_t i = 0; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        assert_string_equal(t.cells[i * 7], labels[i]);
+        for (size_t k = 0; k < 3; k++) {
+            const glint_fixed_error *e = glint_report_fixed_at(&f, i, k + 1);
+            assert_true(strtod(t.cells[i * 7 + 1 + k], NULL) == e->max_lsb ||
+                        fabs(strtod(t.cells[i * 7 + 1 + k], NULL) / e->max_lsb - 1) < 1e-8);
+            assert_true(fabs(strtod(t.cells[i * 7 + 4 + k], NULL) - e->metrics.max_abs) <=
+                        1e-8 * e->metrics.max_abs);
+        }
+    }
+    glint_table_free(&t);
+    glint_report_fixed_free(&f);
+    /* exponents without the table's */
+    static const uint32_t lacking[] = {10, 1000};
+    assert_int_equal(glint_report_fixed_compute(&f, lacking, 2, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "lack n = 100"));
+    glint_report_fixed_free(&f);
+}
+
 static void report_file_names(void **state)
 {
     (void)state;
@@ -349,6 +417,7 @@ int main(void)
         cmocka_unit_test(verdict_on_known_metric_sets),
         cmocka_unit_test(fits_table_writes_the_parameters_as_text),
         cmocka_unit_test(compute_gathers_the_models_and_their_numbers),
+        cmocka_unit_test(fixed_section_numbers_are_the_measured_ones),
         cmocka_unit_test(report_file_names),
     };
     /* in order: each folder test starts from the one before */

@@ -62,12 +62,42 @@ order=$(grep -oE '<img src="fig-[a-z-]+\.png"' "$page" | sed -E 's/.*fig-([a-z-]
 for k in 2 3 4 5; do
     grep -q "the paper's Fig. $k)" "$page" || fail "no caption for the paper's Fig. $k"
 done
-for f in lobe approx epi-error compare error-angle polar energy; do
+for f in lobe approx epi-error compare error-angle polar energy fixed-error; do
     for ext in png svg; do
         [ -s "$dir/fig-$f.$ext" ] || fail "missing fig-$f.$ext"
     done
 done
 head -c 8 "$dir/fig-lobe.png" | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' || fail "fig-lobe.png is not a PNG"
+
+# "In hardware": after the renders, its figure, a row per integer form
+# with max LSB and max_abs at n = 10, 100, 1000, and findings that agree
+# with the table and with bounds worked out here: correct rounding (0.5
+# LSB) for the divide forms, at most 0.5 + 0.5 LSB (entry, then
+# interpolation) for the 16-bit table, 8 + 0.5 + 0.5 for the 12-bit one;
+# cos^1000 at c = 255/256 from awk.
+hw=$(sed -n '/<h2 id="hardware">In hardware<\/h2>/,/<h2 id="files">/p' "$page")
+[ -n "$hw" ] || fail "no section 'In hardware'"
+[ "$(grep -oE '<h2 id="[a-z]+"' "$page" | tail -3 | tr '\n' ' ')" = '<h2 id="renders" <h2 id="hardware" <h2 id="files" ' ] ||
+    fail "'In hardware' should follow the renders"
+grep -q '<img src="fig-fixed-error.png"' <<<"$hw" || fail "'In hardware' lacks its figure"
+rows=$(grep -E '^<tr><td>' <<<"$hw" | sed -E 's|</td><td class="num">|,|g; s|^<tr><td>||; s|</td></tr>$||')
+[ "$(cut -d, -f1 <<<"$rows" | tr '\n' '|')" = "schlick q16|schlick q16-newton|schlick-mod q16|schlick-mod q16-newton|schlick2 q16|schlick2 q16-newton|lyon (pow-trunc m=4)|lut256|lut256:12|" ] ||
+    fail "'In hardware' table rows: $rows"
+awk -F, '$1 ~ / q16$/ && !($2 == "0.50" && $3 == "0.50" && $4 == "0.50") { bad = 1 }
+    $1 ~ /newton/ && !($2 > 0.5 && $2 < 1) { bad = 1 }
+    $1 == "lut256" && !($2 <= 1 && $3 <= 1 && $4 <= 1) { bad = 1 }
+    $1 == "lut256:12" && !($2 <= 9 && $3 <= 9 && $4 <= 9 && $2 > 1) { bad = 1 }
+    END { exit bad }' <<<"$rows" || fail "'In hardware' table against the bounds: $rows"
+lut=$(awk -F, '$1 == "lut256" { print $7 }' <<<"$rows")
+smod=$(awk -F, '$1 == "schlick-mod q16" { print $7 }' <<<"$rows")
+top=$(awk 'BEGIN { printf "%.4f", (255 / 256) ^ 1000 }')
+grep -qF "At n = 1000 lut256's max_abs is $lut against schlick-mod's $smod" <<<"$hw" &&
+    grep -qF "(where cos^1000 is already $top)" <<<"$hw" ||
+    fail "'In hardware' finding at n = 1000 (lut256 $lut, schlick-mod $smod, cos^1000 $top): $(grep -F 'At n = 1000' <<<"$hw")"
+best=$(awk -F, 'NR == 1 || $6 + 0 < v { v = $6 + 0; b = $1 } END { print b }' <<<"$rows")
+grep -qF "Closest to cos^n at n = 100: $best," <<<"$hw" || fail "'In hardware': the closest at n = 100 should be $best"
+grep -qF "are within 0.500 LSB of their formulas at every exponent measured: correctly rounded" <<<"$hw" ||
+    fail "'In hardware': the divide forms' finding"
 
 # The rendered section: a compare sheet and its CSV for each scene and n.
 for scene in teapot chart; do

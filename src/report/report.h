@@ -18,10 +18,12 @@
 #define GLINT_REPORT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "../io/folder.h"
 #include "../table/table.h"
 #include "glint/analysis.h"
+#include "glint/fixed.h"
 
 /* The models a report adds to the table's (-m), at most. */
 #define GLINT_REPORT_MAX_ADDED 64
@@ -94,6 +96,49 @@ glint_result glint_report_verdict(const glint_report *r, const glint_model *a,
  * ("k = 0.437" for people, "k=0.437" for tools): the families have
  * different parameters. Returns 0, or -1 when out of memory. */
 int glint_report_fits_table(glint_table *t, const glint_report *r, glint_table_format format);
+
+/* ---- in hardware: the integer forms (glint/fixed.h) ---- */
+
+/* The forms of the section: schlick, schlick-mod, schlick2 by division and
+ * by Newton's step, lyon (pow-trunc, m = 4), lut256 at 16 and 12 bits an
+ * entry; the exponents of its table. */
+#define GLINT_REPORT_FIXED_FORMS 9
+#define GLINT_REPORT_FIXED_TABLE_N 3 /* 10, 100, 1000 */
+
+typedef struct glint_report_fixed {
+    glint_fixed_form form[GLINT_REPORT_FIXED_FORMS];
+    char label[GLINT_REPORT_FIXED_FORMS][48]; /* "schlick-mod q16", "lut256:12" */
+    /* the figure's exponents (glint_figure_fixed_exponents over [1, 1000]),
+     * which hold the table's */
+    uint32_t *n;
+    size_t n_count;
+    glint_fixed_error *error; /* form_count * n_count, form by form, owned */
+    size_t table_n[GLINT_REPORT_FIXED_TABLE_N]; /* indices into n of 10, 100, 1000 */
+    /* lut256 with 24-bit entries at n = 1000: what the widest table gives */
+    glint_fixed_error lut24_at_1000;
+} glint_report_fixed;
+
+/* Measures every form at every exponent of n (n_count whole exponents in
+ * [1, 4096], increasing, holding 10, 100 and 1000: GLINT_ERR_INVALID
+ * otherwise), exhaustively (glint_fixed_sweep). Free with
+ * glint_report_fixed_free in any case. */
+glint_result glint_report_fixed_compute(glint_report_fixed *f, const uint32_t *n,
+                                        size_t n_count, glint_error *err);
+void glint_report_fixed_free(glint_report_fixed *f);
+/* The error of form i at n[j]. */
+static inline const glint_fixed_error *glint_report_fixed_at(const glint_report_fixed *f,
+                                                             size_t i, size_t j)
+{
+    return &f->error[i * f->n_count + j];
+}
+/* The largest max_lsb of form i over every n. */
+double glint_report_fixed_worst_lsb(const glint_report_fixed *f, size_t i);
+
+/* The section's table: a row per form, max LSB and max_abs at n = 10, 100
+ * and 1000 (for people: LSB to 2 decimals, max_abs to 3 significant
+ * digits; for tools %.9g). Returns 0, or -1 when out of memory. */
+int glint_report_fixed_table(glint_table *t, const glint_report_fixed *f,
+                             glint_table_format format);
 
 /* ---- the report's folder, all or nothing ---- */
 
