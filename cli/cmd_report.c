@@ -493,6 +493,16 @@ static double worst_lsb_of(const report *r, const char *suffix)
 static void gates_table(FILE *to)
 {
 #ifdef GLINT_FIXED_GATES
+    /* a placeholder of zeros (no synthesis yet) is no measurement */
+    long total = 0;
+#define GLINT__GATE_SUM(label, format, cells, piped, latency, muls, divs, bits) \
+    total += (long)(cells) + (long)(piped);
+    GLINT_FIXED_GATES(GLINT__GATE_SUM)
+#undef GLINT__GATE_SUM
+    if (total == 0) {
+        fputs("<p>Gate counts: <code>glint models --fixed</code>.</p>\n", to);
+        return;
+    }
     fputs("<p>What each costs in gates (Yosys, generic cells; <code>glint shader --lang "
           "verilog</code> writes the modules):</p>\n<table>\n<tr><th>form</th><th>format</th>"
           "<th>cells</th><th>cells, pipelined</th><th>latency (cycles)</th><th>multipliers</th>"
