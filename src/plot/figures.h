@@ -7,7 +7,9 @@
  * Every figure takes the models' names, colours and curves from the models
  * themselves (any glint_model: a row of the table or a formula); the
  * reference (phong) is always drawn, first, whichever models are asked
- * for, solid and a little thicker. A
+ * for, solid and a little thicker (but in fixed-error, which draws the
+ * integer forms of its models, in their colours, and their errors against
+ * the reference). A
  * figure with one curve per model draws each in its table colour; one with
  * a curve per (model, n) (lobe, approx) gives each n a colour and each
  * model a line style, with a black key per model in the legend.
