@@ -1,4 +1,5 @@
-/* --fixed: the integer forms of the -m models. */
+/* --fixed: the integer forms of the -m models. A minimal version of the
+ * shared interface (cli/fixed.h), enough for render and compare. */
 #include <string.h>
 
 #include "fixed.h"
@@ -83,7 +84,8 @@ int cli_fixed_resolve(const cli_command *cmd, cli_models *models, cli_fixed *fx,
 
 int cli_fixed_exponent(const cli_command *cmd, const char *opt, double n, uint32_t *out)
 {
-    if (!(n >= GLINT_FIXED_MIN_EXPONENT && n <= GLINT_FIXED_MAX_EXPONENT) || n != (double)(uint32_t)n)
+    if (!(n >= GLINT_FIXED_MIN_EXPONENT && n <= GLINT_FIXED_MAX_EXPONENT) ||
+        n != (double)(uint32_t)n)
         return cli_usage_error(cmd, "%s %g: the integer forms take a whole exponent from %u to %u",
                                opt, n, GLINT_FIXED_MIN_EXPONENT, GLINT_FIXED_MAX_EXPONENT);
     *out = (uint32_t)n;

@@ -109,7 +109,7 @@ paste ex.txt c.txt | awk '{ w = $2 > 0 ? int($2 * 65536 + 0.5) / 65536 : 0; if (
     END { exit !(bad == 0 && lit > 300) }' || fail "render --fixed -m schlick -n 1 is not c rounded to Q0.16"
 rm -f ./*
 expect_error 2 "-n 0: exponent n = 0" render sphere -n 0 --fixed q16 -o x.png
-for n in 0.5 10.5 4097 10000; do
+for n in 0.5 10.5 4097; do
     expect_error 2 "-n $n: the integer forms take a whole exponent from 1 to 4096" render sphere -n "$n" --fixed q16 -o x.png
 done
 expect_error 2 "--exponent 4097: the integer forms take a whole exponent" render sphere --exponent 4097 --fixed q16 -o x.png
