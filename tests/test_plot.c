@@ -735,6 +735,43 @@ static void legend_goes_where_it_hides_no_curve_or_where_it_is_told(void **state
 
 /* ---- the figure table ------------------------------------------------------------------------- */
 
+/* Stacked panels: the first above the second, each the figure's full
+ * width; side by side (the default) the first on the left. */
+static void stacked_panels_lie_one_above_the_other(void **state)
+{
+    scratch *s = *state;
+    double x[2] = {0, 1}, y[2] = {0, 1};
+    glint_plot_series red = {.x = x, .y = y, .count = 2, .color = 0xff0000, .width = 4};
+    glint_plot_series blue = {.x = x, .y = y, .count = 2, .color = 0x0000ff, .width = 4};
+    for (int stacked = 0; stacked < 2; stacked++) {
+        glint_plot_figure fig = {.width = 400, .height = 400, .panel_count = 2,
+                                 .stacked = stacked};
+        fig.panels[0] = (glint_plot_panel){.series = &red, .series_count = 1,
+                                           .legend = GLINT_PLOT_LEGEND_NONE};
+        fig.panels[1] = (glint_plot_panel){.series = &blue, .series_count = 1,
+                                           .legend = GLINT_PLOT_LEGEND_NONE};
+        char path[512];
+        in_dir(s, "stacked.png", path, sizeof path);
+        glint_error err = {0};
+        if (glint_plot_write(&fig, path, &err) != GLINT_OK)
+            fail_msg("%s", err.message);
+        image im;
+        assert_int_equal(decode_png(path, &im), 0);
+        /* each colour wholly in its half: top/bottom stacked, left/right not */
+        uint32_t hw = stacked ? 400 : 200, hh = stacked ? 200 : 400;
+        uint32_t bx = stacked ? 0 : 200, by = stacked ? 200 : 0;
+        size_t red_in = count_near_in(&im, 0xff0000, 40, 0, 0, hw, hh);
+        size_t blue_in = count_near_in(&im, 0x0000ff, 40, bx, by, bx + hw, by + hh);
+        if (red_in < 200 || red_in != count_near(&im, 0xff0000, 40) || blue_in < 200 ||
+            blue_in != count_near(&im, 0x0000ff, 40))
+            fail_msg("stacked %d: %zu of %zu red pixels in the first half, %zu of %zu blue in "
+                     "the second",
+                     stacked, red_in, count_near(&im, 0xff0000, 40), blue_in,
+                     count_near(&im, 0x0000ff, 40));
+        free(im.rgba);
+    }
+}
+
 /* fixed-error's exponents: every whole n to 20, then steps of at most
  * 10^(1/30) rounded (and at least 1), increasing, both ends included; its
  * span must be whole and in [1, 4096]. */
@@ -988,6 +1025,7 @@ int main(void)
         T(legend_goes_where_it_hides_no_curve_or_where_it_is_told),
         cmocka_unit_test(the_table_has_the_eight_figures_of_the_design),
         cmocka_unit_test(fixed_error_samples_whole_exponents),
+        T(stacked_panels_lie_one_above_the_other),
         cmocka_unit_test(requests_that_do_not_suit_the_figure_are_refused),
         cmocka_unit_test(angle_samples_are_dense_where_the_lobe_is_narrow),
         T(lobe_matches_its_golden_image),
