@@ -174,9 +174,7 @@ static int write_figures(report *r)
             /* the figure's own models, then the added ones */
             const glint_model *shown[GLINT_FIGURE_MAX_MODELS];
             size_t count = 0;
-            /* fixed-error draws the integer forms of its own models: an
-             * added formula has none */
-            if (r->d.added_count && strcmp(fig->name, "fixed-error") != 0) {
+            if (r->d.added_count) {
                 if (fig->default_models)
                     for (size_t i = 0; i < fig->default_model_count; i++)
                         shown[count++] = glint_model_find(fig->default_models[i]);
@@ -190,9 +188,16 @@ static int write_figures(report *r)
             }
             glint_figure_request req = {.models = shown, .model_count = count};
             glint_error err;
-            glint_result res = glint_figure_check(fig, &req, &err);
-            if (res == GLINT_OK)
+            glint_result res;
+            if (strcmp(fig->name, "fixed-error") == 0) {
+                /* from the section's own measurements: the same numbers, measured once */
+                const glint_report_fixed *f = &r->fixed;
+                glint_figure_fixed_data data = {f->form, f->model, GLINT_REPORT_FIXED_FORMS,
+                                                f->n, f->n_count, f->error};
+                res = glint_figure_fixed_error_write(&data, 0, 0, path, &err);
+            } else if ((res = glint_figure_check(fig, &req, &err)) == GLINT_OK) {
                 res = fig->build(fig, &req, path, &err);
+            }
             free(path);
             if (res != GLINT_OK)
                 return report_fail(r, err.message);

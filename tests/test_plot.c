@@ -801,6 +801,13 @@ static void fixed_error_samples_whole_exponents(void **state)
         assert_int_equal(glint_figure_check(fig, &req, &err), GLINT_ERR_DOMAIN);
         assert_non_null(strstr(err.message, "whole exponents from 1 to 4096"));
     }
+    /* drawn from measurements: none, or one n, is nothing to draw */
+    glint_figure_fixed_data none = {0};
+    assert_int_equal(glint_figure_fixed_error_write(&none, 100, 100, "x.png", &err),
+                     GLINT_ERR_INVALID);
+    assert_int_equal(glint_figure_fixed_error_write(NULL, 100, 100, "x.png", &err),
+                     GLINT_ERR_INVALID);
+    assert_int_equal(access("x.png", F_OK), -1);
 }
 
 static void the_table_has_the_eight_figures_of_the_design(void **state)

@@ -513,18 +513,11 @@ static size_t fixed_curves(const job *j, fixed_curve *out, glint_error *err)
     return count;
 }
 
-static glint_result build_fixed_error(const job *j, const char *path, glint_error *err)
+/* The figure from its measurements; j gives the size and the n axis. */
+static glint_result draw_fixed_error(const job *j, const glint_figure_fixed_data *d,
+                                     const char *path, glint_error *err)
 {
-    fixed_curve curves[2 * MAX_MODELS + 2];
-    size_t forms = fixed_curves(j, curves, err);
-    if (forms == (size_t)-1) {
-        char why[sizeof err->message];
-        snprintf(why, sizeof why, "%s", err->message);
-        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "fixed-error: %s", why);
-    }
-    /* the span's ends, whole (glint_figure_check has refused others) */
-    uint32_t lo = (uint32_t)j->n_lo, hi = (uint32_t)j->n_hi;
-    size_t count = glint_figure_fixed_exponents(lo, hi, NULL, 0);
+    size_t forms = d->form_count, count = d->n_count;
     canvas *c = canvas_new(j, 2);
     if (!c)
         return out_of_memory(NULL, path, err);
@@ -532,29 +525,10 @@ static glint_result build_fixed_error(const job *j, const char *path, glint_erro
     canvas_title(c, "The integer forms (Q0.16) over every input, against n");
     double *n = canvas_alloc(c, count);
     double *y = n ? canvas_alloc(c, 2 * forms * count) : NULL;
-    uint32_t *whole = y ? malloc(count * sizeof *whole) : NULL;
-    glint_fixed_form *form = whole ? malloc(forms * sizeof *form) : NULL;
-    glint_fixed_error *e = form ? malloc(forms * count * sizeof *e) : NULL;
-    if (!e) {
-        free(whole);
-        free(form);
+    if (!y)
         return out_of_memory(c, path, err);
-    }
-    glint_figure_fixed_exponents(lo, hi, whole, count);
     for (size_t k = 0; k < count; k++)
-        n[k] = whole[k];
-    for (size_t i = 0; i < forms; i++)
-        form[i] = curves[i].form;
-    glint_fixed_sweep_desc desc = {.forms = form, .form_count = forms, .n = whole,
-                                   .n_count = count};
-    glint_result r = glint_fixed_sweep(&desc, e, err);
-    free(whole);
-    free(form);
-    if (r != GLINT_OK) {
-        free(e);
-        canvas_free(c);
-        return r;
-    }
+        n[k] = d->n[k];
     glint_plot_panel *lsb = &c->fig.panels[0], *abs = &c->fig.panels[1];
     lsb->title = "Implementation error: each form against its own formula in f64";
     lsb->x = exponent_axis(j);
@@ -572,38 +546,88 @@ static glint_result build_fixed_error(const job *j, const char *path, glint_erro
                                .max = 1};
     abs->legend = GLINT_PLOT_LEGEND_BOTTOM_RIGHT;
     for (size_t i = 0; i < forms; i++) {
-        const fixed_curve *fc = &curves[i];
+        const glint_fixed_form *form = &d->forms[i];
+        const glint_model *model = d->models[i];
         char label[LABEL_SIZE];
-        glint_fixed_form_label(&fc->form, label, sizeof label);
+        glint_fixed_form_label(form, label, sizeof label);
         for (size_t pi = 0; pi < 2; pi++) {
             double *yk = y + (pi * forms + i) * count;
             for (size_t k = 0; k < count; k++) {
-                const glint_fixed_error *ek = &e[i * count + k];
+                const glint_fixed_error *ek = &d->error[i * count + k];
                 yk[k] = pi == 0 ? ek->max_lsb : ek->metrics.max_abs;
             }
             glint_plot_series *s;
             if (pi == 0)
                 s = add_series(c, pi, NULL);
-            else if (fc->model && fc->form.kind == GLINT_FIXED_POW_TRUNC)
-                s = add_series(c, pi, "%s (%s)", fc->model->name, label);
-            else if (fc->model)
-                s = add_series(c, pi, "%s %s", fc->model->name,
-                               glint_fixed_divider_format(fc->form.divider));
+            else if (model && form->kind == GLINT_FIXED_POW_TRUNC)
+                s = add_series(c, pi, "%s (%s)", model->name, label);
+            else if (model)
+                s = add_series(c, pi, "%s %s", model->name,
+                               glint_fixed_divider_format(form->divider));
             else
-                s = add_series(c, pi, "%s (w = %u)", "lut256", fc->form.entry_bits);
+                s = add_series(c, pi, "%s (w = %u)", "lut256",
+                               form->entry_bits ? form->entry_bits
+                                                : GLINT_FIXED_DEFAULT_ENTRY_BITS);
             s->x = n;
             s->y = yk;
             s->count = count;
-            s->color = fc->model ? fc->model->color : LUT_COLOR;
+            s->color = model ? model->color : LUT_COLOR;
             s->width = 1.3;
-            s->dash = fc->model ? (fc->form.divider == GLINT_FIXED_NEWTON ? GLINT_PLOT_DASHED
-                                                                          : GLINT_PLOT_SOLID)
-                                : (fc->form.entry_bits == 12 ? GLINT_PLOT_DASH_DOT
-                                                             : GLINT_PLOT_SOLID);
+            s->dash = model ? (form->divider == GLINT_FIXED_NEWTON ? GLINT_PLOT_DASHED
+                                                                   : GLINT_PLOT_SOLID)
+                            : (form->entry_bits == 12 ? GLINT_PLOT_DASH_DOT : GLINT_PLOT_SOLID);
         }
     }
-    free(e);
     return write_canvas(c, path, err);
+}
+
+static glint_result build_fixed_error(const job *j, const char *path, glint_error *err)
+{
+    fixed_curve curves[2 * MAX_MODELS + 2];
+    size_t forms = fixed_curves(j, curves, err);
+    if (forms == (size_t)-1) {
+        char why[sizeof err->message];
+        snprintf(why, sizeof why, "%s", err->message);
+        return glint__fail(err, GLINT_ERR_UNSUPPORTED, "fixed-error: %s", why);
+    }
+    /* the span's ends, whole (glint_figure_check has refused others) */
+    uint32_t lo = (uint32_t)j->n_lo, hi = (uint32_t)j->n_hi;
+    size_t count = glint_figure_fixed_exponents(lo, hi, NULL, 0);
+    uint32_t *whole = malloc(count * sizeof *whole);
+    glint_fixed_form *form = whole ? malloc(forms * sizeof *form) : NULL;
+    const glint_model **model = form ? malloc(forms * sizeof *model) : NULL;
+    glint_fixed_error *e = model ? malloc(forms * count * sizeof *e) : NULL;
+    glint_result r;
+    if (!e) {
+        r = out_of_memory(NULL, path, err);
+    } else {
+        glint_figure_fixed_exponents(lo, hi, whole, count);
+        for (size_t i = 0; i < forms; i++) {
+            form[i] = curves[i].form;
+            model[i] = curves[i].model;
+        }
+        glint_fixed_sweep_desc desc = {.forms = form, .form_count = forms, .n = whole,
+                                       .n_count = count};
+        r = glint_fixed_sweep(&desc, e, err);
+        glint_figure_fixed_data data = {form, model, forms, whole, count, e};
+        if (r == GLINT_OK)
+            r = draw_fixed_error(j, &data, path, err);
+    }
+    free(whole);
+    free(form);
+    free(model);
+    free(e);
+    return r;
+}
+
+glint_result glint_figure_fixed_error_write(const glint_figure_fixed_data *d, int width,
+                                            int height, const char *path, glint_error *err)
+{
+    if (!d || !d->forms || !d->models || !d->n || !d->error || d->form_count == 0 ||
+        d->form_count > 2 * MAX_MODELS + 2 || d->n_count < 2)
+        return glint__fail(err, GLINT_ERR_INVALID, "fixed-error: no measurements to draw");
+    job j = {.width = width, .height = height, .n_lo = d->n[0], .n_hi = d->n[d->n_count - 1]};
+    return draw_fixed_error(&j, d, path, err);
 }
 
 /* ---- the table ------------------------------------------------------------------------- */

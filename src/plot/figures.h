@@ -35,6 +35,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "glint/analysis.h"
+#include "glint/fixed.h"
 #include "glint/lobe.h"
 #include "glint/result.h"
 
@@ -114,6 +116,22 @@ size_t glint_figure_angles(double lo, double hi, double n_max, double *out, size
  * increasing, hi included. Writes at most cap and returns how many there
  * are; 0 for a bad span. */
 size_t glint_figure_fixed_exponents(uint32_t lo, uint32_t hi, uint32_t *out, size_t cap);
+
+/* fixed-error drawn from measurements made elsewhere (the report's, so
+ * that it measures once): forms[i], whose float model is models[i] (NULL
+ * for lut256: grey, by its entry width), at n[j] (increasing) measured in
+ * error[i * n_count + j]. GLINT_ERR_INVALID for missing arrays, no forms or
+ * fewer than two n; otherwise as glint_plot_write. */
+typedef struct glint_figure_fixed_data {
+    const glint_fixed_form *forms;
+    const glint_model *const *models;
+    size_t form_count;
+    const uint32_t *n;
+    size_t n_count;
+    const glint_fixed_error *error;
+} glint_figure_fixed_data;
+glint_result glint_figure_fixed_error_write(const glint_figure_fixed_data *d, int width,
+                                            int height, const char *path, glint_error *err);
 
 #ifdef __cplusplus
 }

@@ -20,12 +20,16 @@ static void set_forms(glint_report_fixed *f)
         for (int v = 0; v < 2; v++, k++) {
             f->form[k] = (glint_fixed_form){.kind = rational[i],
                                             .divider = (glint_fixed_divider)v};
+            f->model[k] = glint_model_find(glint_fixed_kind_name(rational[i]));
             snprintf(f->label[k], sizeof f->label[k], "%s %s",
                      glint_fixed_kind_name(rational[i]),
                      glint_fixed_divider_format((glint_fixed_divider)v));
         }
-    /* lyon: pow-trunc's defaults, m = 4 and a = n / 4 */
-    f->form[k] = (glint_fixed_form){.kind = GLINT_FIXED_POW_TRUNC};
+    /* lyon: pow-trunc with m = 4 and a = n / 4 */
+    f->model[k] = glint_model_find("lyon");
+    if (!f->model[k] ||
+        glint_fixed_form_of(f->model[k], GLINT_FIXED_DIVIDE, &f->form[k], NULL) != GLINT_OK)
+        f->form[k] = (glint_fixed_form){.kind = GLINT_FIXED_POW_TRUNC};
     snprintf(f->label[k++], sizeof f->label[0], "lyon (pow-trunc m=4)");
     for (unsigned w = 16; w >= 12; w -= 4, k++) {
         f->form[k] = (glint_fixed_form){.kind = GLINT_FIXED_LUT256, .entry_bits = w};

@@ -108,6 +108,7 @@ int glint_report_fits_table(glint_table *t, const glint_report *r, glint_table_f
 typedef struct glint_report_fixed {
     glint_fixed_form form[GLINT_REPORT_FIXED_FORMS];
     char label[GLINT_REPORT_FIXED_FORMS][48]; /* "schlick-mod q16", "lut256:12" */
+    const glint_model *model[GLINT_REPORT_FIXED_FORMS]; /* the float model; NULL: lut256 */
     /* the figure's exponents (glint_figure_fixed_exponents over [1, 1000]),
      * which hold the table's */
     uint32_t *n;
