@@ -7,7 +7,9 @@
  * Every figure takes the models' names, colours and curves from the models
  * themselves (any glint_model: a row of the table or a formula); the
  * reference (phong) is always drawn, first, whichever models are asked
- * for, solid and a little thicker. A
+ * for, solid and a little thicker (but in fixed-error, which draws the
+ * integer forms of its models, in their colours, and their errors against
+ * the reference). A
  * figure with one curve per model draws each in its table colour; one with
  * a curve per (model, n) (lobe, approx) gives each n a colour and each
  * model a line style, with a black key per model in the legend.
@@ -31,7 +33,10 @@
 #define GLINT_FIGURES_H
 
 #include <stddef.h>
+#include <stdint.h>
 
+#include "glint/analysis.h"
+#include "glint/fixed.h"
 #include "glint/lobe.h"
 #include "glint/result.h"
 
@@ -105,6 +110,28 @@ glint_result glint_figure_check(const glint_figure *fig, const glint_figure_requ
  * narrow. Writes at most cap values in increasing order and returns how
  * many there are. */
 size_t glint_figure_angles(double lo, double hi, double n_max, double *out, size_t cap);
+
+/* The exponents fixed-error measures over [lo, hi] (whole, in [1, 4096]):
+ * every n up to 20, then about 30 a decade, rounded to whole numbers,
+ * increasing, hi included. Writes at most cap and returns how many there
+ * are; 0 for a bad span. */
+size_t glint_figure_fixed_exponents(uint32_t lo, uint32_t hi, uint32_t *out, size_t cap);
+
+/* fixed-error drawn from measurements made elsewhere (the report's, so
+ * that it measures once): forms[i], whose float model is models[i] (NULL
+ * for lut256: grey, by its entry width), at n[j] (increasing) measured in
+ * error[i * n_count + j]. GLINT_ERR_INVALID for missing arrays, no forms or
+ * fewer than two n; otherwise as glint_plot_write. */
+typedef struct glint_figure_fixed_data {
+    const glint_fixed_form *forms;
+    const glint_model *const *models;
+    size_t form_count;
+    const uint32_t *n;
+    size_t n_count;
+    const glint_fixed_error *error;
+} glint_figure_fixed_data;
+glint_result glint_figure_fixed_error_write(const glint_figure_fixed_data *d, int width,
+                                            int height, const char *path, glint_error *err);
 
 #ifdef __cplusplus
 }
