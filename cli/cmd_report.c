@@ -17,13 +17,9 @@
 #include "glint/analysis.h"
 #include "glint/version.h"
 
-/* The gate counts of the integer forms, when this tree has them (Yosys's
- * cells for each form, src/shader/fixed_gates.h): a table in "In hardware". */
-#if defined(__has_include)
-#if __has_include("../src/shader/fixed_gates.h")
+/* The gate counts of the integer forms (Yosys's cells for each form,
+ * src/shader/fixed_gates.h): a table in "In hardware". */
 #include "../src/shader/fixed_gates.h"
-#endif
-#endif
 
 _Static_assert(CLI_MAX_MODELS <= GLINT_REPORT_MAX_ADDED, "every -m fits in the report");
 
@@ -497,17 +493,6 @@ static double worst_lsb_of(const report *r, const char *suffix)
 
 static void gates_table(FILE *to)
 {
-#ifdef GLINT_FIXED_GATES
-    /* a placeholder of zeros (no synthesis yet) is no measurement */
-    long total = 0;
-#define GLINT__GATE_SUM(label, format, cells, piped, latency, muls, divs, bits) \
-    total += (long)(cells) + (long)(piped);
-    GLINT_FIXED_GATES(GLINT__GATE_SUM)
-#undef GLINT__GATE_SUM
-    if (total == 0) {
-        fputs("<p>Gate counts: <code>glint models --fixed</code>.</p>\n", to);
-        return;
-    }
     fputs("<p>What each costs in gates (Yosys, generic cells; <code>glint shader --lang "
           "verilog</code> writes the modules):</p>\n<table>\n<tr><th>form</th><th>format</th>"
           "<th>cells</th><th>cells, pipelined</th><th>latency (cycles)</th><th>multipliers</th>"
@@ -522,10 +507,6 @@ static void gates_table(FILE *to)
     GLINT_FIXED_GATES(GLINT__GATE_ROW)
 #undef GLINT__GATE_ROW
     fputs("</table>\n", to);
-#else
-    /* the gate counts join here once the tree has src/shader/fixed_gates.h */
-    fputs("<p>Gate counts: <code>glint models --fixed</code>.</p>\n", to);
-#endif
 }
 
 static void html_hardware(FILE *to, const report *r)

@@ -110,10 +110,10 @@ paste ex.txt c.txt | awk '{ w = $2 > 0 ? int($2 * 65536 + 0.5) / 65536 : 0; if (
 rm -f ./*
 expect_error 2 "-n 0: exponent n = 0" render sphere -n 0 --fixed q16 -o x.png
 for n in 0.5 10.5 4097; do
-    expect_error 2 "-n $n: the integer forms take a whole exponent from 1 to 4096" render sphere -n "$n" --fixed q16 -o x.png
+    expect_error 2 "-n $n: the integer forms take a whole exponent n from 1 to 4096" render sphere -n "$n" --fixed q16 -o x.png
 done
 expect_error 2 "--exponent 4097: the integer forms take a whole exponent" render sphere --exponent 4097 --fixed q16 -o x.png
-expect_error 2 "--fixed q32: unknown fixed-point format 'q32'" render sphere --fixed q32 -o x.png
+expect_error 2 "--fixed: unknown fixed-point format 'q32'" render sphere --fixed q32 -o x.png
 expect_error 2 "sg" render sphere -m sg --fixed q16 -o x.png
 
 # ---- bad input ------------------------------------------------------------------
@@ -230,7 +230,7 @@ awk -v a="$pf" -v b="$pq" 'BEGIN { d = a - b; exit !(a > 0 && (d < 0 ? -d : d) <
     fail "compare --fixed: schlick-mod's PSNR $pf and its integer form's $pq should agree"
 [ "$(png_size fsheet.png)" != "" ] && [ -s fsheet.png ] || fail "compare --fixed wrote no sheet"
 run compare sphere --size 21x16 --fixed q16-newton -o all.png --format csv
-[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' '|')" = "phong|schlick|schlick q16-newton|schlick-mod|schlick-mod q16-newton|schlick2|schlick2 q16-newton|lyon|pow-trunc m=4 q16|lut256 q16|lut256:12 q16|" ] ||
+[ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' '|')" = "phong|schlick|schlick q16-newton|schlick-mod|schlick-mod q16-newton|schlick2|schlick2 q16-newton|lyon|lyon q16|lut256 q16|lut256:12 q16|" ] ||
     fail "compare --fixed without -m: every integer form: $out"
 rm -f ./*
 expect_error 2 "-n 2.5: the integer forms take a whole exponent" compare sphere -n 2.5 --fixed q16 -o x.png

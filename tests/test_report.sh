@@ -80,7 +80,7 @@ hw=$(sed -n '/<h2 id="hardware">In hardware<\/h2>/,/<h2 id="files">/p' "$page")
 [ "$(grep -oE '<h2 id="[a-z]+"' "$page" | tail -3 | tr '\n' ' ')" = '<h2 id="renders" <h2 id="hardware" <h2 id="files" ' ] ||
     fail "'In hardware' should follow the renders"
 grep -q '<img src="fig-fixed-error.png"' <<<"$hw" || fail "'In hardware' lacks its figure"
-rows=$(grep -E '^<tr><td>' <<<"$hw" | sed -E 's|</td><td class="num">|,|g; s|^<tr><td>||; s|</td></tr>$||')
+rows=$(sed '/What each costs in gates/,$d' <<<"$hw" | grep -E '^<tr><td>' | sed -E 's|</td><td class="num">|,|g; s|^<tr><td>||; s|</td></tr>$||')
 [ "$(cut -d, -f1 <<<"$rows" | tr '\n' '|')" = "schlick q16|schlick q16-newton|schlick-mod q16|schlick-mod q16-newton|schlick2 q16|schlick2 q16-newton|lyon (pow-trunc m=4)|lut256|lut256:12|" ] ||
     fail "'In hardware' table rows: $rows"
 awk -F, '$1 ~ / q16$/ && !($2 == "0.50" && $3 == "0.50" && $4 == "0.50") { bad = 1 }
