@@ -21,7 +21,7 @@
  *   schlick2     N = 2^17 c,   D = 2^17 c + 2^17 n x + n (n - 1) x^2
  * so that f = N / D exactly (the stable forms of the float models,
  * c / (c + n (1 - c) (1.5 + 0.5 c)) and c / (c + n (1 - c) (1 + 0.5 (n - 1)
- * (1 - c)))); N <= D, D >= 65536 for n >= 1; D < 2^29, 2^47, 2^57. The
+ * (1 - c)))); N <= D, D >= 65536 for n >= 1; D < 2^29, 2^46, 2^57. The
  * result is q = round(2^16 N / D), computed one of two ways:
  *   GLINT_FIXED_DIVIDE  one integer division: q = floor((2^17 N + D) / (2 D)),
  *                       the correctly rounded quotient (hardware: a

@@ -538,7 +538,7 @@ static glint_result draw_fixed_error(const job *j, const glint_figure_fixed_data
     lsb->y = (glint_plot_axis){.label = "max error (LSB of Q0.16)", .scale = GLINT_PLOT_LOG,
                                .min = 0.3, .max = 10};
     lsb->legend = GLINT_PLOT_LEGEND_NONE;
-    abs->title = "Model error: max |f − cosⁿ| over the 65,537 inputs (the keys of both)";
+    abs->title = "Model error: max |f − cosⁿ| over the 65,537 inputs (one legend for both panels)";
     abs->x = exponent_axis(j);
     /* decades below the curves (the smallest, lut256's at n = 2, is about
      * 1e-5) hold the legend clear of them */
