@@ -311,9 +311,10 @@ static int run_fixed(const cli_command *cmd, glint_table_format format)
     printf("The integer forms (glint/fixed.h), Q0.16 in and out. cells: generic gates\n"
            "of the combinational Verilog module, pipe_cells of the pipelined one, latency\n"
            "its cycles; multipliers and dividers in the datapath (synthesised with Yosys:\n"
-           "docs/BENCHMARKS.md, \"Gate cost\"). table_bits: the memory the form reads,\n"
-           "q16-newton's reciprocal table (256 x %u bits) or lut256's table (256 values\n"
-           "and deltas of w bits), outside the module. Measured now over every input:\n"
+           "docs/BENCHMARKS.md, \"Gate cost\"). table_bits: the table the form reads,\n"
+           "q16-newton's reciprocal table (256 x %u bits, a ROM inside the module, so in\n"
+           "its cells too) or lut256's (256 values and deltas of w bits, a memory outside\n"
+           "the module, which holds only the datapath). Measured now over every input:\n"
            "max_lsb, the implementation error against the same formula in f64 (LSB of\n"
            "Q0.16, the largest at n = 10, 100, 1000), and max_abs against cos^n at each n.\n\n",
            GLINT_FIXED_RECIP_BITS);

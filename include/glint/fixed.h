@@ -48,7 +48,9 @@
  * pow-trunc, max(0, 1 - a (1 - c))^m with m = 2^j (j squarings), a >= 0:
  *   A = round(65536 a) (Q16.16, so a < 65536), t = (A x + 2^15) >> 16,
  *   b = max(0, 65536 - t), then j times b = (b b + 2^15) >> 16. lyon is
- *   m = 4, a = n / 4 (A exact).
+ *   m = 4, a = n / 4 (A exact). Error against the f64 formula: A and t
+ *   are each within 0.5 LSB, and each squaring doubles the error and adds
+ *   0.5, so at most 1.5 2^j - 0.5 LSB (5.5 for lyon; measured 3.34).
  *
  * lut256, the hardware baseline: a 256-entry table of c^n, rebuilt for each
  * n, indexed by the top 8 bits of c, with linear interpolation on the low 8.
@@ -56,7 +58,11 @@
  * d_i = v_(i+1) - v_i (v_256 = 2^w), each w bits wide (w in [8, 24]; 16
  * by default; the PICA200's tables are w = 12), so the table holds
  * 256 * 2 w bits. q = (256 v_i + d_i (c & 255) + 2^(w - 9)) >> (w - 8)
- * (no rounding term for w = 8); c >= 65536 gives 65536.
+ * (no rounding term for w = 8); c >= 65536 gives 65536. Against the
+ * interpolation of the exact c^n: each entry is within half of its LSB, so
+ * q within 0.5 2^(16 - w) + 0.5 LSB of Q0.16 (1 for w = 16, 8.5 for w = 12).
+ * The last delta, 2^w - v_255, is 2^w itself once v_255 rounds to 0 (n above
+ * about 178 (w + 1)): that one entry needs w + 1 bits.
  *
  *     #include <glint/fixed.h>
  *     #include <stdio.h>

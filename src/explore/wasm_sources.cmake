@@ -19,6 +19,7 @@ set(GLINT_WASM_SOURCES
   src/table/table.c
   src/table/builders.c
   src/shader/shader.c
+  src/shader/sink.c
   src/render/scenes.c
   src/render/camera.c
   src/render/mesh_common.c

@@ -109,30 +109,21 @@ static uint32_t rational_q16(glint_fixed_kind kind, glint_fixed_divider divider,
     return divider == GLINT_FIXED_NEWTON ? newton(num, den) : divide(num, den);
 }
 
-uint32_t glint_schlick_q16(int32_t c, uint32_t n)
-{
-    return rational_q16(GLINT_FIXED_SCHLICK, GLINT_FIXED_DIVIDE, c, n);
-}
-uint32_t glint_schlick_mod_q16(int32_t c, uint32_t n)
-{
-    return rational_q16(GLINT_FIXED_SCHLICK_MOD, GLINT_FIXED_DIVIDE, c, n);
-}
-uint32_t glint_schlick2_q16(int32_t c, uint32_t n)
-{
-    return rational_q16(GLINT_FIXED_SCHLICK2, GLINT_FIXED_DIVIDE, c, n);
-}
-uint32_t glint_schlick_q16_newton(int32_t c, uint32_t n)
-{
-    return rational_q16(GLINT_FIXED_SCHLICK, GLINT_FIXED_NEWTON, c, n);
-}
-uint32_t glint_schlick_mod_q16_newton(int32_t c, uint32_t n)
-{
-    return rational_q16(GLINT_FIXED_SCHLICK_MOD, GLINT_FIXED_NEWTON, c, n);
-}
-uint32_t glint_schlick2_q16_newton(int32_t c, uint32_t n)
-{
-    return rational_q16(GLINT_FIXED_SCHLICK2, GLINT_FIXED_NEWTON, c, n);
-}
+/* The public rational forms: name, kind, divider. */
+#define GLINT__Q16_RATIONAL_FNS(X)                                                             \
+    X(glint_schlick_q16, SCHLICK, DIVIDE)                                                      \
+    X(glint_schlick_mod_q16, SCHLICK_MOD, DIVIDE)                                              \
+    X(glint_schlick2_q16, SCHLICK2, DIVIDE)                                                    \
+    X(glint_schlick_q16_newton, SCHLICK, NEWTON)                                               \
+    X(glint_schlick_mod_q16_newton, SCHLICK_MOD, NEWTON)                                       \
+    X(glint_schlick2_q16_newton, SCHLICK2, NEWTON)
+#define GLINT__Q16_RATIONAL_FN(fname, KIND, DIV)                                               \
+    uint32_t fname(int32_t c, uint32_t n)                                                      \
+    {                                                                                          \
+        return rational_q16(GLINT_FIXED_##KIND, GLINT_FIXED_##DIV, c, n);                      \
+    }
+GLINT__Q16_RATIONAL_FNS(GLINT__Q16_RATIONAL_FN)
+#undef GLINT__Q16_RATIONAL_FN
 
 /* ---- pow-trunc and the table ---- */
 

@@ -8,52 +8,14 @@
 #include <string.h>
 
 #include "../common/error.h"
+#include "sink.h"
 #include "fixed_export.h"
 
 /* ---- text ---- */
 
-typedef struct sink {
-    char *buf;
-    size_t len, cap;
-    int failed;
-} sink;
-
-static void put(sink *s, const char *fmt, ...) GLINT__PRINTF(2, 3);
-static void vput(sink *s, const char *fmt, va_list ap)
-{
-    if (s->failed)
-        return;
-    va_list copy;
-    va_copy(copy, ap);
-    int need = vsnprintf(NULL, 0, fmt, copy);
-    va_end(copy);
-    if (need < 0) {
-        s->failed = 1;
-        return;
-    }
-    if (s->len + (size_t)need + 1 > s->cap) {
-        size_t cap = s->cap ? s->cap : 1024;
-        while (cap < s->len + (size_t)need + 1)
-            cap *= 2;
-        char *grown = realloc(s->buf, cap);
-        if (!grown) {
-            s->failed = 1;
-            return;
-        }
-        s->buf = grown;
-        s->cap = cap;
-    }
-    vsnprintf(s->buf + s->len, s->cap - s->len, fmt, ap);
-    s->len += (size_t)need;
-}
-
-static void put(sink *s, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vput(s, fmt, ap);
-    va_end(ap);
-}
+typedef glint__sink sink;
+#define put glint__sink_put
+#define vput glint__sink_vput
 
 /* ---- what a form is ---- */
 

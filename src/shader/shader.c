@@ -7,49 +7,16 @@
 #include <string.h>
 
 #include "../common/error.h"
+#include "sink.h"
 #include "../formula/program.h"
 #include "shader.h"
 
 /* ---- emitting ---- */
 
-typedef struct sink {
-    char *buf;
-    size_t len, cap;
-    int failed;
-} sink;
+typedef glint__sink sink;
+#define put glint__sink_put
+#define vput glint__sink_vput
 
-static void put(sink *s, const char *fmt, ...) GLINT__PRINTF(2, 3);
-static void put(sink *s, const char *fmt, ...)
-{
-    if (s->failed)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    int need = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    if (need < 0) {
-        s->failed = 1;
-        return;
-    }
-    if (s->len + (size_t)need + 1 > s->cap) {
-        size_t cap = s->cap ? s->cap : 1024;
-        while (cap < s->len + (size_t)need + 1)
-            cap *= 2;
-        char *grown = realloc(s->buf, cap);
-        if (!grown) {
-            s->failed = 1;
-            return;
-        }
-        s->buf = grown;
-        s->cap = cap;
-    }
-    va_start(ap, fmt);
-    vsnprintf(s->buf + s->len, s->cap - s->len, fmt, ap);
-    va_end(ap);
-    s->len += (size_t)need;
-}
-
-/* A float literal both languages read as float: "0.5", "1.0". */
 static void put_number(sink *s, double v)
 {
     char buf[40];
