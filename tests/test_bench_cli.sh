@@ -67,17 +67,14 @@ run bench --quick --only lobe --json -m 'c / (n - n c + c)' -m 'mine = c^n'
 [ "$(jq -r '.latency[-2].function' <<<"$out")" = mine ] || fail "bench -m: latency of the typed model"
 expect_error 2 "formula 'c / \\(': expected" bench --quick -m 'c / ('
 
-run bench --quick
+# the table (a small frame: the rows are what is checked, not the speed)
+run bench --quick --size 320x200
 [ "$rc" -eq 0 ] || fail "bench --quick: exit $rc"
 grep -q "L1-resident array, 4096 floats" <<<"$out" || fail "bench table: $out"
 grep -q "scalar latency" <<<"$out" || fail "bench table: no latency"
 grep -Eq "^ *schlick +fast " <<<"$out" || fail "bench table: no fast row: $out"
 grep -Eq "^sphere-1m +1000000 " <<<"$out" || fail "bench table: no renderer rows: $out"
 
-run bench --quick --only render --json
-[ "$rc" -eq 0 ] || fail "bench --only render: exit $rc: $err"
-[ "$(jq -r 'has("lobe"), (.render | length)' <<<"$out" | tr '\n' ' ')" = "false 3 " ] ||
-    fail "bench --only render: $out"
 run bench --quick --only lobe --json
 [ "$(jq -r 'has("render"), (.lobe | length > 0)' <<<"$out" | tr '\n' ' ')" = "false true " ] ||
     fail "bench --only lobe: $out"
@@ -88,6 +85,9 @@ expect_error 2 "it is lobe or render" bench --only gpu
 expect_error 2 "--size" bench --size 0x10 --only render
 
 run bench --quick --only render --size 320x200 --json
+[ "$rc" -eq 0 ] || fail "bench --only render: exit $rc: $err"
+[ "$(jq -r 'has("lobe"), (.render | length)' <<<"$out" | tr '\n' ' ')" = "false 3 " ] ||
+    fail "bench --only render: $out"
 [ "$(jq -r '[.render[] | "\(.width)x\(.height)"] | unique | join(" ")' <<<"$out")" = 320x200 ] ||
     fail "bench --size: $out"
 

@@ -18,12 +18,17 @@ enum { CHUNK = 4096 };
  * 2^149 below FLT_MIN. */
 static double inv_ulp(double w)
 {
-    int e;
-    (void)frexp(fabs(w), &e); /* |w| = m 2^e, m in [0.5, 1) */
-    e -= 1; /* |w| in [2^e, 2^(e+1)) */
-    if (w == 0.0 || e < -126)
+    /* from the bits (w finite): the sweeps call this for every float, and
+     * frexp and ldexp were most of their time */
+    uint64_t bits;
+    memcpy(&bits, &w, sizeof bits);
+    int e = (int)((bits >> 52) & 0x7ffu) - 1023; /* 0 and subnormals: -1023 */
+    if (e < -126)
         return 0x1p149;
-    return ldexp(1.0, 23 - e);
+    uint64_t inv = (uint64_t)(23 - e + 1023) << 52;
+    double r;
+    memcpy(&r, &inv, sizeof r);
+    return r;
 }
 
 typedef struct worst {
@@ -80,17 +85,17 @@ static void run_chunk(size_t k, void *ctx)
     const glint_model *m = j->desc->model;
     m->batch(m, c, n, got, count);
     glint_model_batch_f64(m, cd, (double)n, want, count);
+    /* within the chunk n is one: beats() comes down to the larger error,
+     * then the smaller c, and the first input not finite ends the chunk */
     worst w = {-1.0, 0, 0, 0, 0, 0};
     for (size_t i = 0; i < count; i++) {
-        worst here = {0, c[i], n, got[i], want[i], 0};
-        if (!isfinite(got[i]) || !isfinite(want[i]))
-            here.bad = 1;
-        else
-            here.ulp = fabs((double)got[i] - want[i]) * inv_ulp(want[i]);
-        if (beats(&here, ni, &w, ni))
-            w = here;
-        if (here.bad)
-            break; /* the first in this chunk is enough */
+        if (!isfinite(got[i]) || !isfinite(want[i])) {
+            w = (worst){0, c[i], n, got[i], want[i], 1};
+            break;
+        }
+        double u = fabs((double)got[i] - want[i]) * inv_ulp(want[i]);
+        if (u > w.ulp || (u == w.ulp && c[i] < w.c))
+            w = (worst){u, c[i], n, got[i], want[i], 0};
     }
     pthread_mutex_lock(&j->lock);
     if (j->best_n == SIZE_MAX || beats(&w, ni, &j->best, j->best_n)) {

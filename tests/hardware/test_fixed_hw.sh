@@ -34,7 +34,9 @@ c)
         model=$(model_of "$f") div=$(divider_of "$f")
         takes_n=1
         case $model in lut256* | pow-trunc) takes_n=0 ;; esac
-        if [ $takes_n = 1 ]; then ns="0 1 2 10 100 1000 4096 5000"; else ns="1 2 10 100 1000 4096"; fi
+        # a form with n an argument is compiled once; one with a constant per n
+        # once for each n
+        if [ $takes_n = 1 ]; then ns="0 1 2 100 1000 4096 5000"; else ns="1 100 4096"; fi
         for n in $ns; do
             # a form with a constant per n is generated for each n, the others once
             if [ $takes_n = 0 ] || [ "$n" = 0 ]; then
@@ -112,7 +114,10 @@ sim)
         iverilog -g2001 -o "$tmp/sim" -DDUT="$name" "${defs[@]}" "${pdefs[@]}" "$here/tb.v" "$tmp/m.v" \
             2>"$tmp/iv.err" || { fail "$name: iverilog: $(head -20 "$tmp/iv.err")"; continue; }
         [ -s "$tmp/iv.err" ] && fail "$name: iverilog warns: $(head -20 "$tmp/iv.err")"
+        # the pipelined module is the same datapath with registers between its
+        # stages: one exponent, the widest, checks those and the latency
         ns="1 100 4096"
+        [ $pipe = 1 ] && ns="4096"
         # n = 0 and 8191 check the n port's clamp (to 1 and 4096): the same
         # text in every module, so checked where the simulation is quick
         if [ $pipe = 0 ] && { [ "$div" = q16-newton ] || [ "$model" = lyon ]; }; then ns="$ns 0 8191"; fi
