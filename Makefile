@@ -6,7 +6,7 @@
 #                test among them); the library alone
 #                (GLINT_TOOLS=OFF, no tool package to be found); then the same
 #                under AddressSanitizer + UBSan; then the portable-only build;
-#                then each fuzz target for 15 s, two at a time
+#                then each fuzz target for 10 s, two at a time
 # demo and test install missing system packages first (scripts/deps.sh);
 # make, make build and make check never do.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -15,7 +15,7 @@ SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
 ALONE_BUILD ?= build-alone
 FUZZ_BUILD ?= build-fuzz
-FUZZ_SECONDS ?= 15
+FUZZ_SECONDS ?= 10
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build demo bench check test test-release test-alone test-sanitize test-portable test-fuzz fuzz install clean

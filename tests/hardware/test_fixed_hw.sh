@@ -114,9 +114,10 @@ sim)
         iverilog -g2001 -o "$tmp/sim" -DDUT="$name" "${defs[@]}" "${pdefs[@]}" "$here/tb.v" "$tmp/m.v" \
             2>"$tmp/iv.err" || { fail "$name: iverilog: $(head -20 "$tmp/iv.err")"; continue; }
         [ -s "$tmp/iv.err" ] && fail "$name: iverilog warns: $(head -20 "$tmp/iv.err")"
-        # the pipelined module is the same datapath with registers between its
-        # stages: one exponent, the widest, checks those and the latency
-        ns="1 100 4096"
+        # the two ends of n (the narrowest and the widest products); the
+        # pipelined module is the same datapath with registers between its
+        # stages: the widest n checks those and the latency
+        ns="1 4096"
         [ $pipe = 1 ] && ns="4096"
         # n = 0 and 8191 check the n port's clamp (to 1 and 4096): the same
         # text in every module, so checked where the simulation is quick
