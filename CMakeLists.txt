@@ -38,6 +38,14 @@ find_package(Threads REQUIRED)
 # reassociate. -ffp-contract=off stops a*b+c becoming an FMA (GCC's GNU modes
 # and clang contract by default). No fast-math flags, anywhere.
 set(GLINT_COMPILE_FLAGS -ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+# Nor from the caller: flags that let the compiler change results are refused.
+foreach(glint_flags_var CMAKE_C_FLAGS CMAKE_C_FLAGS_RELEASE CMAKE_C_FLAGS_RELWITHDEBINFO
+        CMAKE_C_FLAGS_DEBUG CMAKE_C_FLAGS_MINSIZEREL)
+  if("${${glint_flags_var}}" MATCHES "fast-math|-Ofast|unsafe-math|finite-math|no-math-errno|associative-math|reciprocal-math")
+    message(FATAL_ERROR "${glint_flags_var} = '${${glint_flags_var}}': glint measures floating-point "
+      "error, and that flag lets the compiler change it; build without it")
+  endif()
+endforeach()
 set(GLINT_LINK_FLAGS)
 if(GLINT_WERROR)
   list(APPEND GLINT_COMPILE_FLAGS -Werror)

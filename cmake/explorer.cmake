@@ -48,7 +48,7 @@ if(GLINT_EXPLORER_MISSING STREQUAL "")
   # Debian's emcc runs its JavaScript tools with the system's node, which
   # finds their modules only on Debian's NODE_PATH.
   set(GLINT_EMCC_RUN ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs ${GLINT_EMCC})
-  # The flags of glint's own C (no -ffast-math; no contraction, though
+  # The flags of glint's own C (no fast-math flag; no contraction, though
   # WebAssembly has no fused multiply-add to contract to), and the defines
   # of the library built without SIMD kernels, NLopt or threads.
   set(GLINT_WASM_CFLAGS -O2 -std=c11 -ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow -Wconversion
