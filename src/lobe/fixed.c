@@ -504,12 +504,11 @@ glint_result glint_model_fixed(const glint_fixed_form *form, glint_model **out, 
         return r;
     char label[160];
     glint_fixed_form_label(form, label, sizeof label);
-    const char *fmt = form->kind == GLINT_FIXED_SCHLICK || form->kind == GLINT_FIXED_SCHLICK_MOD ||
-                              form->kind == GLINT_FIXED_SCHLICK2
-                          ? glint_fixed_divider_format(form->divider)
-                          : "q16";
-    if (form->kind == GLINT_FIXED_SCHLICK || form->kind == GLINT_FIXED_SCHLICK_MOD ||
-        form->kind == GLINT_FIXED_SCHLICK2)
+    /* the rational forms are named by kind and divider ("schlick q16-newton"),
+     * the others by their label and q16 (they have no divider) */
+    int rational_kind = form->kind <= GLINT_FIXED_SCHLICK2;
+    const char *fmt = rational_kind ? glint_fixed_divider_format(form->divider) : "q16";
+    if (rational_kind)
         snprintf(label, sizeof label, "%s", glint_fixed_kind_name(form->kind));
     size_t name_len = strlen(label) + strlen(fmt) + 2;
     const char *what = NULL;
