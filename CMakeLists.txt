@@ -234,14 +234,19 @@ endif()
 # The OpenGL peer: Mesa's llvmpipe through OSMesa draws glint's scenes
 # with the shaders glint_shader_emit writes (the renderer benchmark, and
 # the cross-check in tests/gl). Without OSMesa, glint bench times glint
-# alone.
+# alone. Only its headers are used at build time: gl_peer.c opens the
+# library when it first draws (its libLLVM would otherwise be mapped into
+# every glint process at start-up).
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 set(GLINT_HAVE_GL_PEER 0)
 if(OSMESA_FOUND)
   set(GLINT_HAVE_GL_PEER 1)
   add_library(glint_gl_peer STATIC src/bench/gl_peer.c)
   target_include_directories(glint_gl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
-  target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image PkgConfig::OSMESA)
+  target_include_directories(glint_gl_peer PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_compile_options(glint_gl_peer PRIVATE ${OSMESA_CFLAGS_OTHER})
+  target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image Threads::Threads
+    ${CMAKE_DL_LIBS})
 endif()
 list(APPEND GLINT_BENCH_SOURCES src/bench/bench_render.c)
 add_library(glint_bench STATIC ${GLINT_BENCH_SOURCES})

@@ -242,7 +242,7 @@ foreach(lib ${GLINT_LAYERED_LIBS})
   list(APPEND GLINT_LAYERED_FILES $<TARGET_FILE:${lib}>)
 endforeach()
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.sh ${PROJECT_SOURCE_DIR}
-  ${GLINT_LAYERED_FILES})
+  $<TARGET_FILE:glint_cli> ${GLINT_LAYERED_FILES})
 set_tests_properties(layering PROPERTIES LABELS cli)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:glint_cli> ${PROJECT_SOURCE_DIR})

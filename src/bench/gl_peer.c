@@ -1,6 +1,9 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "gl_peer.h"
 
+#include <dlfcn.h>
+#include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -12,7 +15,35 @@
 #include "shader.h"
 #include "timing.h"
 
-/* The entry points beyond OpenGL 1.1, fetched from OSMesa. */
+/* OSMesa is opened when the peer first draws, not linked: libOSMesa brings
+ * libLLVM with it, and mapping that costs every glint process (most never
+ * draw with OpenGL) several times its whole start-up. Its own entry points
+ * and OpenGL 1.1's come from the library by name; those beyond 1.1 from
+ * OSMesaGetProcAddress, as OpenGL wants. */
+#define GLINT__OSMESA_SONAMES "libOSMesa.so.8", "libOSMesa.so"
+
+typedef void (*generic_fn)(void); /* casts to any function pointer type without a warning */
+
+#define GLINT__OSMESA_FUNCTIONS(X)                                                                 \
+    X(OSMesaContext, OSMesaCreateContextAttribs, (const int *, OSMesaContext))                     \
+    X(GLboolean, OSMesaMakeCurrent, (OSMesaContext, void *, GLenum, GLsizei, GLsizei))             \
+    X(void, OSMesaDestroyContext, (OSMesaContext))                                                 \
+    X(OSMESAproc, OSMesaGetProcAddress, (const char *))                                            \
+    X(void, glViewport, (GLint, GLint, GLsizei, GLsizei))                                          \
+    X(void, glEnable, (GLenum))                                                                    \
+    X(void, glDisable, (GLenum))                                                                   \
+    X(void, glDepthFunc, (GLenum))                                                                 \
+    X(void, glFrontFace, (GLenum))                                                                 \
+    X(void, glClearColor, (GLfloat, GLfloat, GLfloat, GLfloat))                                    \
+    X(void, glClearDepth, (GLclampd))                                                              \
+    X(void, glClear, (GLbitfield))                                                                 \
+    X(void, glDrawElements, (GLenum, GLsizei, GLenum, const void *))                               \
+    X(void, glFinish, (void))                                                                      \
+    X(void, glPixelStorei, (GLenum, GLint))                                                        \
+    X(void, glReadBuffer, (GLenum))                                                                \
+    X(void, glReadPixels, (GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void *))
+
+/* The entry points beyond OpenGL 1.1, fetched from OSMesaGetProcAddress. */
 #define GLINT__GL_FUNCTIONS(X)                                                                     \
     X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                                                 \
     X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                                                 \
@@ -58,14 +89,58 @@ typedef struct gl_api {
 #undef GLINT__GL_MEMBER
 } gl_api;
 
-/* OSMESAproc has no prototype; void (*)(void) is the type that casts to
- * any function pointer without a warning. */
-typedef void (*generic_fn)(void);
+typedef struct osmesa_lib {
+#define GLINT__OSMESA_MEMBER(ret, name, args) ret(*name) args;
+    GLINT__OSMESA_FUNCTIONS(GLINT__OSMESA_MEMBER)
+#undef GLINT__OSMESA_MEMBER
+} osmesa_lib;
+
+/* Opened once for the process and never closed (OSMesa keeps process-wide
+ * state); `osmesa_why` says why it could not be. */
+static osmesa_lib osmesa;
+static int osmesa_ok;
+static char osmesa_why[200];
+static pthread_once_t osmesa_once = PTHREAD_ONCE_INIT;
+
+static void osmesa_open(void)
+{
+    static const char *const names[] = {GLINT__OSMESA_SONAMES};
+    void *lib = NULL;
+    const char *why = "not found";
+    for (size_t i = 0; i < sizeof names / sizeof *names && !lib; i++)
+        if (!(lib = dlopen(names[i], RTLD_NOW | RTLD_LOCAL)))
+            why = dlerror();
+    if (!lib) {
+        snprintf(osmesa_why, sizeof osmesa_why, "OSMesa cannot be loaded (%s)",
+                 why ? why : "not found");
+        return;
+    }
+    /* dlsym gives an object pointer; POSIX guarantees it converts to a
+     * function pointer, which memcpy does without a cast ISO C lacks. */
+#define GLINT__OSMESA_LOAD(ret, name, args)                                                             \
+    {                                                                                              \
+        void *sym = dlsym(lib, #name);                                                             \
+        if (!sym) {                                                                                \
+            snprintf(osmesa_why, sizeof osmesa_why, "OSMesa has no %s", #name);                    \
+            return;                                                                                \
+        }                                                                                          \
+        memcpy(&osmesa.name, &sym, sizeof osmesa.name);                                            \
+    }
+    GLINT__OSMESA_FUNCTIONS(GLINT__OSMESA_LOAD)
+#undef GLINT__OSMESA_LOAD
+    osmesa_ok = 1;
+}
+
+static glint_result osmesa_load(glint_error *err)
+{
+    pthread_once(&osmesa_once, osmesa_open);
+    return osmesa_ok ? GLINT_OK : glint__fail(err, GLINT_ERR_UNSUPPORTED, "%s", osmesa_why);
+}
 
 static glint_result load_api(gl_api *gl, glint_error *err)
 {
 #define GLINT__GL_LOAD(type, name)                                                                 \
-    gl->name = (type)(generic_fn)OSMesaGetProcAddress(#name);                                      \
+    gl->name = (type)(generic_fn)osmesa.OSMesaGetProcAddress(#name);                               \
     if (!gl->name)                                                                                 \
         return glint__fail(err, GLINT_ERR_UNSUPPORTED, "OSMesa has no %s", #name);
     GLINT__GL_FUNCTIONS(GLINT__GL_LOAD)
@@ -207,13 +282,13 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     gl->glEnableVertexAttribArray(0);
     gl->glEnableVertexAttribArray(1);
 
-    glViewport(0, 0, width, height);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
-    glFrontFace(GL_CCW);
-    glClearColor(GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, 1.0f);
-    glClearDepth(1.0);
+    osmesa.glViewport(0, 0, width, height);
+    osmesa.glEnable(GL_DEPTH_TEST);
+    osmesa.glDepthFunc(GL_LESS);
+    osmesa.glDisable(GL_CULL_FACE);
+    osmesa.glFrontFace(GL_CCW);
+    osmesa.glClearColor(GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, 1.0f);
+    osmesa.glClearDepth(1.0);
 
     gl->glUseProgram(program);
     set_lighting(gl, program, &li, vp, eye);
@@ -225,17 +300,17 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     int runs = frames < 1 ? 1 : frames > 64 ? 64 : frames;
     for (int f = -1; f < runs; f++) { /* frame -1 warms llvmpipe's buffers, untimed */
         double t0 = now();
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        osmesa.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         for (size_t g = 0; g < pm.group_count; g++) {
             size_t count = pm.first[g + 1] - pm.first[g];
             if (!count)
                 continue;
             gl->glUniform1f(exponent, (float)li.n[g]);
             gl->glUniform1f(lobe_scale, (float)li.lobe_scale[g]);
-            glDrawElements(GL_TRIANGLES, (GLsizei)count, GL_UNSIGNED_INT,
+            osmesa.glDrawElements(GL_TRIANGLES, (GLsizei)count, GL_UNSIGNED_INT,
                            (const void *)(pm.first[g] * sizeof *pm.indices));
         }
-        glFinish();
+        osmesa.glFinish();
         if (f >= 0)
             times[f] = 1e3 * (now() - t0);
     }
@@ -267,10 +342,10 @@ static glint_result read_back(int width, int height, glint_frame *out, glint_err
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d frame", width,
                            height);
     }
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba);
-    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    osmesa.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    osmesa.glReadBuffer(GL_COLOR_ATTACHMENT0);
+    osmesa.glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba);
+    osmesa.glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
     for (int y = 0; y < height; y++) {
         size_t src = (size_t)(height - 1 - y) * (size_t)width, dst = (size_t)y * (size_t)width;
         for (int x = 0; x < width; x++) {
@@ -306,19 +381,22 @@ glint_result glint_gl_render_timed(const glint_render_desc *desc, int frames, do
                                   OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                   OSMESA_CONTEXT_MAJOR_VERSION, 4,
                                   OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, NULL);
+    glint_result r = osmesa_load(err);
+    if (r != GLINT_OK)
+        return r;
+    OSMesaContext ctx = osmesa.OSMesaCreateContextAttribs(attribs, NULL);
     if (!ctx)
         return glint__fail(err, GLINT_ERR_UNSUPPORTED, "OSMesa gives no OpenGL 4.5 core context");
     /* The context wants a window buffer; the pixels go to a float FBO. */
     unsigned char window[4 * 4 * 4];
-    if (!OSMesaMakeCurrent(ctx, window, GL_UNSIGNED_BYTE, 4, 4)) {
-        OSMesaDestroyContext(ctx);
+    if (!osmesa.OSMesaMakeCurrent(ctx, window, GL_UNSIGNED_BYTE, 4, 4)) {
+        osmesa.OSMesaDestroyContext(ctx);
         return glint__fail(err, GLINT_ERR_UNSUPPORTED, "OSMesa cannot make its context current");
     }
     gl_api gl;
-    glint_result r = load_api(&gl, err);
+    r = load_api(&gl, err);
     if (r != GLINT_OK) {
-        OSMesaDestroyContext(ctx);
+        osmesa.OSMesaDestroyContext(ctx);
         return r;
     }
     GLuint fbo = 0, rb[2] = {0, 0};
@@ -341,7 +419,7 @@ glint_result glint_gl_render_timed(const glint_render_desc *desc, int frames, do
     gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.glDeleteRenderbuffers(2, rb);
     gl.glDeleteFramebuffers(1, &fbo);
-    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
+    osmesa.OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    osmesa.OSMesaDestroyContext(ctx);
     return r;
 }
