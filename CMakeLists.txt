@@ -18,7 +18,7 @@ if(GLINT_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GLINT_TOOLS "The glint command, its plots, renderer, images, shader export and benchmarks (cairo, libspng, assimp, SLEEF); OFF builds libglint alone" ${GLINT_TOP_LEVEL})
-option(GLINT_SIMD "x86 SIMD kernels (SSE2, AVX2, AVX-512) chosen at run time; OFF builds the portable kernels only" ON)
+option(GLINT_SIMD "SIMD kernels: SSE2, AVX2, AVX-512 on x86-64 (chosen at run time), NEON on AArch64; OFF builds the portable kernels only" ON)
 option(GLINT_WERROR "Treat warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_TESTS "Build the tests (of the library alone when GLINT_TOOLS is OFF)" ${GLINT_TOP_LEVEL})
@@ -77,6 +77,11 @@ if(GLINT_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     set(GLINT_HAVE_X86_SIMD 1)
   endif()
 endif()
+# NEON (Advanced SIMD) is part of every AArch64 core: no option, no check.
+set(GLINT_HAVE_NEON 0)
+if(GLINT_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(GLINT_HAVE_NEON 1)
+endif()
 
 configure_file(include/glint/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h @ONLY)
 
@@ -108,6 +113,9 @@ if(GLINT_HAVE_X86_SIMD)
   set_source_files_properties(src/formula/block_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/formula/block_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
+if(GLINT_HAVE_NEON)
+  list(APPEND GLINT_LIB_SOURCES src/lobe/level_neon.c src/formula/block_neon.c)
+endif()
 
 # NLopt, when present, lets glint_fit tune several parameters at once
 # (Subplex); without it the library needs libm alone and fits one.
@@ -123,7 +131,7 @@ endif()
 add_library(glint_objects OBJECT ${GLINT_LIB_SOURCES})
 set_target_properties(glint_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 target_compile_definitions(glint_objects PRIVATE GLINT_BUILDING GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD}
-  GLINT_HAVE_NLOPT=${GLINT_HAVE_NLOPT})
+  GLINT_HAVE_NEON=${GLINT_HAVE_NEON} GLINT_HAVE_NLOPT=${GLINT_HAVE_NLOPT})
 if(GLINT_HAVE_NLOPT)
   target_include_directories(glint_objects PRIVATE ${NLOPT_INCLUDE_DIRS})
 endif()

@@ -6,7 +6,9 @@
 #                test among them); the library alone
 #                (GLINT_TOOLS=OFF, no tool package to be found); then the same
 #                under AddressSanitizer + UBSan; then the portable-only build;
+#                then the AArch64 build (the NEON level) under qemu-aarch64;
 #                then each fuzz target for 10 s, two at a time
+#   make test-aarch64  that AArch64 step alone (about 2 minutes)
 # demo and test install missing system packages first (scripts/deps.sh);
 # make, make build and make check never do.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -14,11 +16,12 @@ BUILD ?= build
 SAN_BUILD ?= build-sanitize
 PORTABLE_BUILD ?= build-portable
 ALONE_BUILD ?= build-alone
+AARCH64_BUILD ?= build-aarch64
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 10
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo bench check test test-release test-alone test-sanitize test-portable test-fuzz fuzz install clean
+.PHONY: all deps build demo bench check test test-release test-alone test-sanitize test-portable test-aarch64 test-fuzz fuzz install clean
 
 all: build
 
@@ -46,7 +49,7 @@ check:
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE sweep
 
 test: deps
-	$(MAKE) test-release test-alone test-sanitize test-portable test-fuzz
+	$(MAKE) test-release test-alone test-sanitize test-portable test-aarch64 test-fuzz
 
 # The sweeps' sampled twins (label sampled) are left to make check: the
 # sweeps themselves run here.
@@ -89,6 +92,21 @@ test-portable:
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
 	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L lobe
 
+# The NEON level: the library alone (as test-alone) cross-compiled for
+# AArch64 (gcc-aarch64-linux-gnu, cmake/aarch64-linux-gnu.cmake), its tests
+# run under qemu-aarch64 through ctest. The lobe tests but the integer
+# forms' (test_fixed*, which have no SIMD level): NEON's exact forms against
+# the portable level bit for bit, its fast forms within their bounds, the
+# domain rules; the sweeps sample every 2039th float (emulation is slow).
+# The last lines say which levels were checked: neon must be among them.
+test-aarch64:
+	cmake -S . -B $(AARCH64_BUILD) -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake \
+	  -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_TOOLS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
+	  -DGLINT_TEST_STRIDE=2039 $(CMAKE_FLAGS)
+	cmake --build $(AARCH64_BUILD) -j $(JOBS)
+	ctest --test-dir $(AARCH64_BUILD) --output-on-failure -j $(JOBS) -L lobe -LE sampled -E '^test_fixed'
+	@grep -hE '^levels (compared|with fast)|best here' $(AARCH64_BUILD)/Testing/Temporary/LastTest.log | sort -u
+
 # The fuzz targets (clang, libFuzzer, ASan + UBSan), each for FUZZ_SECONDS
 # on its committed seeds, FUZZ_JOBS at once (new finds go into
 # build-fuzz/corpus/TARGET, a log into build-fuzz/TARGET.log); a crash,
@@ -128,4 +146,4 @@ install: build
 	cmake --install $(BUILD)
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) $(PORTABLE_BUILD) $(ALONE_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(PORTABLE_BUILD) $(ALONE_BUILD) $(AARCH64_BUILD) $(FUZZ_BUILD)

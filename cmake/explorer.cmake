@@ -52,7 +52,8 @@ if(GLINT_EXPLORER_MISSING STREQUAL "")
   # WebAssembly has no fused multiply-add to contract to), and the defines
   # of the library built without SIMD kernels, NLopt or threads.
   set(GLINT_WASM_CFLAGS -O2 -std=c11 -ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-    -D_POSIX_C_SOURCE=200809L -DGLINT_BUILDING -DGLINT_HAVE_X86_SIMD=0 -DGLINT_HAVE_NLOPT=0
+    -D_POSIX_C_SOURCE=200809L -DGLINT_BUILDING -DGLINT_HAVE_X86_SIMD=0 -DGLINT_HAVE_NEON=0
+    -DGLINT_HAVE_NLOPT=0
     -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include)
   if(GLINT_WERROR)
     list(APPEND GLINT_WASM_CFLAGS -Werror)

@@ -26,6 +26,7 @@ esac
 #   pc:MODULE    pkg-config --exists MODULE
 #   cmd:NAME     command -v NAME
 #   fuzzer       clang links a program with -fsanitize=fuzzer
+#   links:CC     the (cross) compiler CC links a C program: its C library is there
 #   font:FAMILY  fc-list knows FAMILY
 needs=(
     "gcc|cmd:cc|the build"
@@ -39,6 +40,9 @@ needs=(
     "libsleef-dev|pc:sleef|speed peer: vectorised powf"
     "libosmesa6-dev|pc:osmesa|OpenGL peer: Mesa llvmpipe through OSMesa"
     "libnlopt-dev|pc:nlopt|fitting several parameters at once (Subplex)"
+    "gcc-aarch64-linux-gnu|cmd:aarch64-linux-gnu-gcc|make test-aarch64: the NEON level, cross-compiled"
+    "libc6-dev-arm64-cross|links:aarch64-linux-gnu-gcc|make test-aarch64: the AArch64 C library"
+    "qemu-user|cmd:qemu-aarch64|make test-aarch64 runs the AArch64 tests under it"
     "clang|cmd:clang|the fuzz targets"
     "libclang-rt-dev|fuzzer|the fuzz targets' runtime (libFuzzer)"
     "glslang-tools|cmd:glslangValidator|shader validation"
@@ -74,6 +78,16 @@ fuzzer_links() {
     return $rc
 }
 
+cc_links() {
+    command -v "$1" >/dev/null || return 1
+    local dir rc=0
+    dir=$(mktemp -d)
+    printf '#include <stdio.h>\nint main(void) { puts("ok"); return 0; }\n' >"$dir/m.c"
+    "$1" -o "$dir/m" "$dir/m.c" >/dev/null 2>&1 || rc=1
+    rm -rf "$dir"
+    return $rc
+}
+
 # present PACKAGE CHECK: 0 when the need is met here
 present() {
     local pkg=$1 check=$2
@@ -85,6 +99,7 @@ present() {
             dpkg_installed "$pkg" ;;
         cmd:*) command -v "${check#cmd:}" >/dev/null ;;
         fuzzer) fuzzer_links ;;
+        links:*) cc_links "${check#links:}" ;;
         font:*)
             if command -v fc-list >/dev/null; then
                 fc-list "${check#font:}" family | grep -q .
@@ -116,6 +131,7 @@ describe() {
                 "${check#pc:}" "${check#pc:}" "$pkg" "$why" ;;
             cmd:*) printf '  program  %-18s (Debian %s): %s\n' "${check#cmd:}" "$pkg" "$why" ;;
             fuzzer) printf '  runtime  %-18s (Debian %s): %s\n' "libFuzzer" "$pkg" "$why" ;;
+            links:*) printf '  library  %-18s (Debian %s): %s\n' "C library for ${check#links:}" "$pkg" "$why" ;;
             font:*) printf '  font     %-18s (Debian %s): %s\n' "${check#font:}" "$pkg" "$why" ;;
         esac
     done >&2

@@ -27,6 +27,8 @@ endfunction()
 glint_unit_test(test_formula lobe)
 glint_unit_test(test_models lobe)
 glint_unit_test(test_batch lobe)
+# Whether the library has the NEON level (AArch64): then it must be the best.
+target_compile_definitions(test_batch PRIVATE GLINT_TEST_NEON=${GLINT_HAVE_NEON})
 glint_unit_test(test_batch_fast lobe)
 # The integer forms against exact rationals (128-bit), their bounds, tables.
 glint_unit_test(test_fixed lobe)
@@ -262,8 +264,9 @@ endif() # GLINT_TOOLS
 
 # Installs into a scratch prefix and builds a program against the installed
 # copy with pkg-config and with find_package. Not under the sanitizers: the
-# consumer is built without them and could not load the instrumented library.
-if(NOT GLINT_SANITIZE)
+# consumer is built without them and could not load the instrumented library;
+# nor in a cross build, whose programs the host cannot run directly.
+if(NOT GLINT_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install ${GLINT_TOOLS})
   set_tests_properties(install PROPERTIES LABELS install)
   # A parent project that adds this source tree with add_subdirectory: the

@@ -241,6 +241,13 @@ static void best_level_is_the_highest_supported(void **state)
     assert_false(glint_simd_supported(GLINT_SIMD_COUNT));
     assert_string_equal(glint_simd_name(GLINT_SIMD_PORTABLE), "portable");
     assert_string_equal(glint_simd_name(GLINT_SIMD_AVX512), "avx512");
+    assert_string_equal(glint_simd_name(GLINT_SIMD_NEON), "neon");
+#if GLINT_TEST_NEON
+    /* built for AArch64 with the SIMD kernels: every such core has NEON */
+    assert_int_equal(best, GLINT_SIMD_NEON);
+#else
+    assert_false(glint_simd_supported(GLINT_SIMD_NEON));
+#endif
 }
 
 static void batch_simd_rejects_what_it_cannot_run(void **state)

@@ -172,8 +172,9 @@ static void in_place_gives_the_same_as_out_of_place(void **state)
     }
 }
 
-/* Portable and SSE2 have no FMA: their fast forms are the exact ones; phong's
- * fast form is its exact one at every level. */
+/* Portable and SSE2 have no FMA: their fast forms are the exact ones (the
+ * levels from AVX2 on, NEON too, have fast kernels); phong's fast form is its
+ * exact one at every level. */
 static void levels_without_fast_kernels_give_the_exact_bits(void **state)
 {
     (void)state;

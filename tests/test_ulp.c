@@ -175,6 +175,14 @@ int main(int argc, char **argv)
     printf("C library: not glibc (powf, expf, acosf assumed within %.0f ULP)\n",
            GLINT_LIBM_MAX_ULP);
 #endif
+    int levels = 0;
+    printf("levels compared with portable:");
+    for (int level = GLINT_SIMD_PORTABLE + 1; level < GLINT_SIMD_COUNT; level++)
+        if (glint_simd_supported((glint_simd)level)) {
+            printf(" %s", glint_simd_name((glint_simd)level));
+            levels++;
+        }
+    printf("%s\n", levels ? "" : " none here");
     for (size_t r = 0; r < glint_model_count(); r++) {
         const glint_model *m = glint_model_at(r);
         if ((argc == 3 && strcmp(argv[2], m->name) != 0) || !m->ulp)

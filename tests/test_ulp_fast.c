@@ -1,9 +1,9 @@
 /* Exhaustive check of the fast batch forms: every float c in [0, 1] for one
  * exponent n, every model with a fast kernel (phong's fast form is its exact
  * one, which test_ulp covers), at every SIMD level this machine supports
- * that has fast kernels (AVX2, AVX-512; the others run the exact forms, which
- * test_batch_fast holds to the exact bits), against the model's f64 formula
- * at the same float inputs.
+ * that has fast kernels (AVX2, AVX-512, NEON: the levels from AVX2 on; the
+ * others run the exact forms, which test_batch_fast holds to the exact
+ * bits), against the model's f64 formula at the same float inputs.
  *
  *   test_ulp_fast N [MODEL]        assert the stated bound
  *                                  (GLINT_LOBE_FAST_ULP_TABLE), results

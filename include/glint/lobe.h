@@ -109,7 +109,9 @@
  * Newton step on the quotient with FMA, q0 = c r, q = q0 + r (c - d q0); at
  * AVX2 RCPPS's estimate (documented <= 1.5 2^-12) gets one Newton step of its
  * own first (then below 3.3 2^-24, so that c = 1 still gives 1), then the
- * same step on the quotient. Their denominators use FMA (schlick's is the
+ * same step on the quotient; at NEON (AArch64) FRECPE's estimate (below
+ * 2^-8) gets one FRECPS step (then below 1.02 2^-16), then the same step on
+ * the quotient. Their denominators use FMA (schlick's is the
  * single FMA n + c (1 - n) for 0.5 <= n <= 2^24, where 1 - n is exact). sg's
  * fast form takes n t exactly by one FMA instead of Dekker's splits, reduces
  * by FMA, evaluates Taylor's degree-7 polynomial by 7 FMAs and, at AVX-512,
@@ -117,15 +119,17 @@
  * SSE2 levels have no FMA: there the fast forms are the exact ones (same bits,
  * GLINT_LOBE_ULP_TABLE's bounds). Reciprocal estimates are
  * implementation-defined within their documented bound, so bits may differ
- * between levels and between CPU vendors; the bounds below hold for all.
+ * between levels and between CPU vendors (AArch64 defines FRECPE's bits, as
+ * Linux runs programs, with FPCR.AH = 0); the bounds below hold for all.
  *
  * The bounds are derived, then checked by measurement (tests/test_ulp_fast.c:
  * every float c in [0, 1] at each level with fast kernels, n in {0.5, 1, 50,
  * 1000}). With u = 2^-24, a result off by a relative rho before its last
  * rounding is within 0.5 + rho / u ULP. Quotients: rho = e_d + e_r (e_r + u),
  * e_r the estimate's error after its Newton steps (2^-14 at AVX-512: 0.0625
- * ULP; 3.3 2^-24 at AVX2: below 1e-6 ULP) and e_d the denominator's: schlick
- * u (2u for n < 0.5 or n > 2^24), schlick-mod 3u, schlick2 5u, counting the
+ * ULP; 3.3 2^-24 at AVX2: below 1e-6 ULP; 1.02 2^-16 at NEON: 0.004 ULP)
+ * and e_d the denominator's: schlick u (2u for n < 0.5 or n > 2^24),
+ * schlick-mod 3u, schlick2 5u, counting the
  * rounding of 1 - c below c = 0.5. sg: 0.5u from the reduced argument (n t
  * itself is exact to 2^-40 relative), 0.12u Taylor's truncation on
  * |r| <= ln2/2, 0.59u the Horner steps, relative to exp(r) >= 0.707. The
@@ -428,18 +432,20 @@ GLINT_API glint_result glint_model_batch_checked(const glint_model *m, const flo
                                                  float *out, size_t count, glint_error *err);
 
 /* SIMD levels of the batch functions. The portable level is plain C and is
- * always there; the x86 levels are compiled when the build has GLINT_SIMD on
- * and used when the CPU (and OS) supports them (AVX2 also needs FMA). All
- * give identical bits (the exact forms; the fast ones do not). */
+ * always there; the others are compiled when the build has GLINT_SIMD on and
+ * targets their architecture: the x86-64 levels, used when the CPU (and OS)
+ * supports them (AVX2 also needs FMA), and NEON on AArch64, where every core
+ * has it. All give identical bits (the exact forms; the fast ones do not). */
 typedef enum glint_simd {
     GLINT_SIMD_PORTABLE = 0,
     GLINT_SIMD_SSE2,
     GLINT_SIMD_AVX2,
     GLINT_SIMD_AVX512,
+    GLINT_SIMD_NEON, /* AArch64 Advanced SIMD */
     GLINT_SIMD_COUNT
 } glint_simd;
 
-GLINT_API const char *glint_simd_name(glint_simd level); /* "portable", "sse2", ... */
+GLINT_API const char *glint_simd_name(glint_simd level); /* "portable", "sse2", ..., "neon" */
 GLINT_API int glint_simd_supported(glint_simd level);    /* compiled in and usable here */
 GLINT_API glint_simd glint_simd_best(void);              /* what the batch functions use */
 /* A model's batch form at a given level: GLINT_ERR_UNSUPPORTED where the

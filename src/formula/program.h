@@ -123,6 +123,12 @@ void glint__block_f32_avx512(const glint__program *p, const double *u, const flo
 void glint__block_f64_avx512(const glint__program *p, const double *u, const double *cos,
                              double *out, size_t count);
 #endif
+#if GLINT_HAVE_NEON
+void glint__block_f32_neon(const glint__program *p, const double *u, const float *cos,
+                           float *out, size_t count);
+void glint__block_f64_neon(const glint__program *p, const double *u, const double *cos,
+                           double *out, size_t count);
+#endif
 
 /* The literal exponent k of a whole power x^k that the language computes
  * by multiplications (2 <= k <= 32), or 0 (parse.c). */

@@ -8,6 +8,7 @@ static const char *const level_names[GLINT_SIMD_COUNT] = {
     [GLINT_SIMD_SSE2] = "sse2",
     [GLINT_SIMD_AVX2] = "avx2",
     [GLINT_SIMD_AVX512] = "avx512",
+    [GLINT_SIMD_NEON] = "neon",
 };
 
 const char *glint_simd_name(glint_simd level)
@@ -24,12 +25,15 @@ const glint__batch_table *glint__batch_level(glint_simd level)
     case GLINT_SIMD_AVX2: return &glint__batch_avx2;
     case GLINT_SIMD_AVX512: return &glint__batch_avx512;
 #endif
+#if GLINT_HAVE_NEON
+    case GLINT_SIMD_NEON: return &glint__batch_neon;
+#endif
     default: return NULL;
     }
 }
 
-/* The fast forms: their own kernels at AVX2 and AVX-512, the exact ones
- * below. */
+/* The fast forms: their own kernels at AVX2, AVX-512 and NEON, the exact
+ * ones elsewhere. */
 const glint__batch_table *glint__batch_fast_level(glint_simd level)
 {
 #if GLINT_HAVE_X86_SIMD
@@ -37,6 +41,10 @@ const glint__batch_table *glint__batch_fast_level(glint_simd level)
         return &glint__batch_fast_avx2;
     if (level == GLINT_SIMD_AVX512)
         return &glint__batch_fast_avx512;
+#endif
+#if GLINT_HAVE_NEON
+    if (level == GLINT_SIMD_NEON)
+        return &glint__batch_fast_neon;
 #endif
     return glint__batch_level(level);
 }
@@ -54,6 +62,10 @@ int glint_simd_supported(glint_simd level)
     case GLINT_SIMD_AVX512: return __builtin_cpu_supports("avx512f") != 0;
     default: break;
     }
+#endif
+#if GLINT_HAVE_NEON
+    if (level == GLINT_SIMD_NEON) /* part of every AArch64 core */
+        return 1;
 #endif
     return level == GLINT_SIMD_PORTABLE;
 }
@@ -95,6 +107,9 @@ glint__block_f32_fn glint__block_f32_level(glint_simd level)
     case GLINT_SIMD_AVX2: return glint__block_f32_avx2;
     case GLINT_SIMD_AVX512: return glint__block_f32_avx512;
 #endif
+#if GLINT_HAVE_NEON
+    case GLINT_SIMD_NEON: return glint__block_f32_neon;
+#endif
     default: return NULL;
     }
 }
@@ -111,6 +126,9 @@ glint__block_f64_fn glint__block_f64_best(void)
     case GLINT_SIMD_SSE2: return glint__block_f64_sse2;
     case GLINT_SIMD_AVX2: return glint__block_f64_avx2;
     case GLINT_SIMD_AVX512: return glint__block_f64_avx512;
+#endif
+#if GLINT_HAVE_NEON
+    case GLINT_SIMD_NEON: return glint__block_f64_neon;
 #endif
     default: return glint__block_f64_portable;
     }

@@ -9,7 +9,8 @@
  *   glint__vf, glint__vi            float and int32 vectors
  *   v_set1(x) v_loadu(p) v_storeu(p, v)
  *   v_add v_sub v_mul v_div         IEEE single, round to nearest
- *   v_min(a, b)    a < b ? a : b    (x86 MINPS: b when either is NaN)
+ *   v_min(a, b)    a < b ? a : b    (x86 MINPS: b when either is NaN; not
+ *                                    NEON's FMIN/FMINNM: compare + select)
  *   v_max(a, b)    a > b ? a : b    (x86 MAXPS)
  *   v_keep_ge(v, a, b)  a >= b ? v : +0
  *   v_nanpass(r, c)     c is NaN ? c : r

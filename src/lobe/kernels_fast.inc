@@ -1,5 +1,5 @@
 /* The fast forms of the batch kernels, included by kernels.inc at the levels
- * that define GLINT__FAST_TABLE (AVX2 + FMA, AVX-512F). They reuse the
+ * that define GLINT__FAST_TABLE (AVX2 + FMA, AVX-512F, NEON). They reuse the
  * exact forms' parameters, domain halves and batch loop, and need from the
  * level, besides the operations kernels.inc lists:
  *   v_fma(a, b, c)   a b + c, one rounding
@@ -15,7 +15,8 @@
 
 /* The clamp for kernels that give +0 at x = +-0 and propagate NaN: operands
  * in this order make MAXPS/MINPS pass a NaN c through (they return the second
- * operand when either is NaN), so no mask work is left after the kernel. */
+ * operand when either is NaN; v_min/v_max do so at every level), so no mask
+ * work is left after the kernel. */
 static inline glint__vf glint__clamp01_keep_nan(glint__vf c)
 {
     return v_min(v_set1(1.0f), v_max(v_set1(0.0f), c));

@@ -27,6 +27,10 @@ extern const glint__batch_table glint__batch_avx512;
 extern const glint__batch_table glint__batch_fast_avx2;
 extern const glint__batch_table glint__batch_fast_avx512;
 #endif
+#if GLINT_HAVE_NEON
+extern const glint__batch_table glint__batch_neon;
+extern const glint__batch_table glint__batch_fast_neon; /* FMA and FRECPE */
+#endif
 
 /* The table of a level (NULL when not compiled in), and of the best level
  * this CPU supports (resolved once). */
