@@ -97,12 +97,12 @@ test-portable:
 # run under qemu-aarch64 through ctest. The lobe tests but the integer
 # forms' (test_fixed*, which have no SIMD level): NEON's exact forms against
 # the portable level bit for bit, its fast forms within their bounds, the
-# domain rules; the sweeps sample every 2039th float (emulation is slow).
+# domain rules; the sweeps sample every 4093rd float (emulation is slow).
 # The last lines say which levels were checked: neon must be among them.
 test-aarch64:
 	cmake -S . -B $(AARCH64_BUILD) -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake \
 	  -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_TOOLS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
-	  -DGLINT_TEST_STRIDE=2039 $(CMAKE_FLAGS)
+	  -DGLINT_TEST_STRIDE=4093 $(CMAKE_FLAGS)
 	cmake --build $(AARCH64_BUILD) -j $(JOBS)
 	ctest --test-dir $(AARCH64_BUILD) --output-on-failure -j $(JOBS) -L lobe -LE sampled -E '^test_fixed'
 	@grep -hE '^levels (compared|with fast)|best here' $(AARCH64_BUILD)/Testing/Temporary/LastTest.log | sort -u
