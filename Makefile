@@ -8,7 +8,7 @@
 #                under AddressSanitizer + UBSan; then the portable-only build;
 #                then the AArch64 build (the NEON level) under qemu-aarch64;
 #                then each fuzz target for 10 s, two at a time
-#   make test-aarch64  that AArch64 step alone (about 2 minutes)
+#   make test-aarch64  that AArch64 step alone (about 70 s on two cores)
 # demo and test install missing system packages first (scripts/deps.sh);
 # make, make build and make check never do.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
