@@ -144,6 +144,10 @@
  *     sg           1.72    1.089     0.00880225748    50       avx2
  *     schlick2     5.57    4.226     0.486236542      1000     avx2
  *
+ * At NEON, every 64th float under qemu-aarch64 (which computes FRECPE,
+ * FRECPS and FMA as the architecture defines them), same exponents: schlick
+ * 1.493, schlick-mod 2.529, sg 0.907, schlick2 3.058 (test_ulp_fast --print).
+ *
  * Bounds assume round to nearest and no flush-to-zero, and n <= 2^100: for n
  * near FLT_MAX, where results fall below 2^-126 anyway, the estimate of 1/d
  * is itself subnormal (VRCP14PS) or flushed to 0 (RCPPS, which then gives 0).
