@@ -13,6 +13,8 @@
  *   v_max(a, b)    a > b ? a : b    (x86 MAXPS)
  *   v_keep_ge(v, a, b)  a >= b ? v : +0
  *   v_nanpass(r, c)     c is NaN ? c : r
+ *   v_domain_pos(r, c)  c > 0 ? r : c is NaN ? c : +0   (c's bits, payload and
+ *                       signalling bit kept; -0 gives +0)
  *   v_as_int(v) v_as_float(i)       bit casts
  *   vi_set1(k) vi_sub(a, b) vi_shl23(a)   wrapping int32 arithmetic
  *
@@ -162,15 +164,56 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
     return v_nanpass(v_keep_ge(r, c, v_set1(0.0f)), c);
 }
 
-/* The batch loop over one eval function: full vectors, then the rest
- * through a zero-padded vector so that every element goes through the same
- * instructions. */
+/* The exact forms, each kernel between its domain halves. Most take both
+ * halves as above. The rational kernels give +0 at x = +0 (for n > 0), so
+ * every c <= 0 may give +0 whatever the kernel made of it: they clamp from
+ * above alone (min(c, 1), which also gives 1 for NaN) and v_domain_pos then
+ * replaces the lanes with c <= 0 and NaN. Lanes with c > 0 see the same x,
+ * hence the same bits, as under the full clamp; the others see +0 or c. One
+ * operation instead of four at AVX-512 (VFIXUPIMMPS), where the division,
+ * not the operation count, sets the pace. */
+#define GLINT__EVAL_CLAMPED(fname)                                              \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
+    }
+#define GLINT__EVAL_POS(fname)                                                  \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return v_domain_pos(glint__k_##fname(v_min(c, v_set1(1.0f)), p), c);   \
+    }
+/* Which of the two each kernel row takes; a kernel row without its line is
+ * a compile error. */
+#define GLINT__EVAL_phong GLINT__EVAL_CLAMPED
+#define GLINT__EVAL_sg GLINT__EVAL_CLAMPED
+#define GLINT__EVAL_schlick GLINT__EVAL_POS
+#define GLINT__EVAL_schlick_mod GLINT__EVAL_POS
+#define GLINT__EVAL_schlick2 GLINT__EVAL_POS
+
+/* The batch loop over one eval function: four vectors at a time (loaded
+ * before any is stored, so that in-place calls stay right), so that four
+ * independent chains hide each other's latency; then single vectors; then
+ * the rest through a zero-padded vector so that every element goes through
+ * the same instructions. */
 #define GLINT__DEFINE_BATCH_LOOP(name)                                          \
     static void glint__level_batch_##name(const float *cos, float n, float *out, \
                                           size_t count)                         \
     {                                                                           \
         glint__vparams p = glint__prepare(n);                                   \
         size_t i = 0;                                                           \
+        for (; i + 4 * GLINT__W <= count; i += 4 * GLINT__W) {                  \
+            glint__vf c0 = v_loadu(cos + i), c1 = v_loadu(cos + i + GLINT__W);  \
+            glint__vf c2 = v_loadu(cos + i + 2 * GLINT__W);                     \
+            glint__vf c3 = v_loadu(cos + i + 3 * GLINT__W);                     \
+            c0 = glint__eval_##name(c0, &p);                                    \
+            c1 = glint__eval_##name(c1, &p);                                    \
+            c2 = glint__eval_##name(c2, &p);                                    \
+            c3 = glint__eval_##name(c3, &p);                                    \
+            v_storeu(out + i, c0);                                              \
+            v_storeu(out + i + GLINT__W, c1);                                   \
+            v_storeu(out + i + 2 * GLINT__W, c2);                               \
+            v_storeu(out + i + 3 * GLINT__W, c3);                               \
+        }                                                                       \
         for (; i + GLINT__W <= count; i += GLINT__W)                            \
             v_storeu(out + i, glint__eval_##name(v_loadu(cos + i), &p));        \
         if (i < count) {                                                        \
@@ -184,10 +227,7 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
 
 /* The exact forms: the domain rules around each kernel, then the loop. */
 #define GLINT__DEFINE_LEVEL(ID, fname, ...)                                     \
-    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
-    {                                                                           \
-        return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
-    }                                                                           \
+    GLINT__EVAL_##fname(fname)                                                  \
     GLINT__DEFINE_BATCH_LOOP(fname)
 GLINT__MODELS(GLINT__DEFINE_LEVEL)
 #undef GLINT__DEFINE_LEVEL

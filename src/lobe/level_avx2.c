@@ -29,6 +29,11 @@ static inline glint__vf v_nanpass(glint__vf r, glint__vf c)
 {
     return _mm256_blendv_ps(r, c, _mm256_cmp_ps(c, c, _CMP_UNORD_Q));
 }
+static inline glint__vf v_domain_pos(glint__vf r, glint__vf c)
+{
+    glint__vf pos = _mm256_and_ps(_mm256_cmp_ps(c, _mm256_setzero_ps(), _CMP_GT_OQ), r);
+    return _mm256_blendv_ps(pos, c, _mm256_cmp_ps(c, c, _CMP_UNORD_Q));
+}
 static inline glint__vi v_as_int(glint__vf v) { return _mm256_castps_si256(v); }
 static inline glint__vf v_as_float(glint__vi i) { return _mm256_castsi256_ps(i); }
 static inline glint__vi vi_set1(int32_t k) { return _mm256_set1_epi32(k); }

@@ -22,6 +22,10 @@ static inline glint__vf v_min(glint__vf a, glint__vf b) { return a < b ? a : b; 
 static inline glint__vf v_max(glint__vf a, glint__vf b) { return a > b ? a : b; }
 static inline glint__vf v_keep_ge(glint__vf v, glint__vf a, glint__vf b) { return a >= b ? v : 0.0f; }
 static inline glint__vf v_nanpass(glint__vf r, glint__vf c) { return c != c ? c : r; }
+static inline glint__vf v_domain_pos(glint__vf r, glint__vf c)
+{
+    return c > 0.0f ? r : c != c ? c : 0.0f;
+}
 static inline glint__vi v_as_int(glint__vf v) { glint__vi i; memcpy(&i, &v, sizeof i); return i; }
 static inline glint__vf v_as_float(glint__vi i) { glint__vf v; memcpy(&v, &i, sizeof v); return v; }
 static inline glint__vi vi_set1(int32_t k) { return (glint__vi)k; }

@@ -27,6 +27,12 @@ static inline glint__vf v_nanpass(glint__vf r, glint__vf c)
     __m128 nan = _mm_cmpunord_ps(c, c);
     return _mm_or_ps(_mm_and_ps(nan, c), _mm_andnot_ps(nan, r));
 }
+static inline glint__vf v_domain_pos(glint__vf r, glint__vf c)
+{
+    /* the two masks never overlap */
+    __m128 pos = _mm_cmpgt_ps(c, _mm_setzero_ps()), nan = _mm_cmpunord_ps(c, c);
+    return _mm_or_ps(_mm_and_ps(pos, r), _mm_and_ps(nan, c));
+}
 static inline glint__vi v_as_int(glint__vf v) { return _mm_castps_si128(v); }
 static inline glint__vf v_as_float(glint__vi i) { return _mm_castsi128_ps(i); }
 static inline glint__vi vi_set1(int32_t k) { return _mm_set1_epi32(k); }
