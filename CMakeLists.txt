@@ -224,12 +224,17 @@ target_link_libraries(glint_shader PUBLIC glint_static m)
 
 # ---- the lobe benchmark and its peers (SLEEF) -----------------------------
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
-set(GLINT_BENCH_SOURCES src/bench/bench.c src/bench/sleef_purec.c)
+set(GLINT_BENCH_SOURCES src/bench/bench.c src/bench/sleef_purec.c src/bench/naive_purec.c)
 if(GLINT_HAVE_X86_SIMD)
   list(APPEND GLINT_BENCH_SOURCES src/bench/sleef_sse2.c src/bench/sleef_avx2.c src/bench/sleef_avx512.c)
   set_source_files_properties(src/bench/sleef_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
   set_source_files_properties(src/bench/sleef_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(src/bench/sleef_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
+  # the naive loops: exactly the instruction sets of the batch levels they meet
+  list(APPEND GLINT_BENCH_SOURCES src/bench/naive_sse2.c src/bench/naive_avx2.c src/bench/naive_avx512.c)
+  set_source_files_properties(src/bench/naive_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
+  set_source_files_properties(src/bench/naive_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(src/bench/naive_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
 # The OpenGL peer: Mesa's llvmpipe through OSMesa draws glint's scenes
 # with the shaders glint_shader_emit writes (the renderer benchmark, and

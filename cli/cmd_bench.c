@@ -218,7 +218,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if (json) {
         printf("{\"machine\": ");
         glint_json_string(machine, stdout);
-        printf(", \"n\": %g, \"sleef_level\": \"%s\",\n \"peers\": [", n, peers[0].sleef_level);
+        printf(", \"n\": %g, \"sleef_level\": \"%s\", \"naive_level\": \"%s\", "
+               "\"alignment_bytes\": %d,\n \"peers\": [",
+               n, peers[0].sleef_level, peers[0].naive_level, GLINT_BENCH_ALIGN);
         for (int a = 0; a < 2; a++)
             printf("%s\n  {\"array\": \"%s\", \"count\": %zu, \"stream_geval_per_s\": %.6g, "
                    "\"powf_geval_per_s\": %.6g, \"sleef_powf_geval_per_s\": %.6g, "
@@ -231,10 +233,14 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
             glint_json_string(lobe[i].model->name, stdout);
             printf(", \"kernels\": %s, \"variant\": \"%s\", \"array\": \"%s\", "
                    "\"geval_per_s\": %.6g, \"vs_stream\": %.6g, \"vs_powf\": %.6g, "
-                   "\"vs_sleef_powf\": %.6g}",
+                   "\"vs_sleef_powf\": %.6g, \"naive_geval_per_s\": ",
                    glint_model_has_kernels(lobe[i].model) ? "true" : "false",
                    variant_name[lobe[i].variant], array_name[lobe[i].array], lobe[i].geval_per_s,
                    lobe[i].vs_stream, lobe[i].vs_powf, lobe[i].vs_sleef_powf);
+            json_number("%.6g", lobe[i].naive_geval);
+            printf(", \"vs_naive\": ");
+            json_number("%.6g", lobe[i].vs_naive);
+            printf("}");
         }
         printf("],\n \"latency\": [");
         for (size_t i = 0; i <= model_count; i++) {
@@ -249,7 +255,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         goto done;
     }
 
-    printf("%s; n = %g\n", machine, n);
+    printf("%s; n = %g; arrays %d-byte aligned\n", machine, n, GLINT_BENCH_ALIGN);
     for (int a = 0; a < 2; a++) {
         printf("\n%s array, %zu floats: stream multiply %.3g Geval/s, glibc powf %.3g, SLEEF "
                "powf (%s) %.3g;\n  the domain clamp alone (load, max, min, store) %.3g (%.2fx "
@@ -259,10 +265,11 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                peers[a].clamp_geval, peers[a].clamp_geval / peers[a].stream_geval);
         static const glint_column cols[] = {
             {"model", GLINT_COLUMN_TEXT},      {"variant", GLINT_COLUMN_TEXT},  {"Geval/s", GLINT_COLUMN_NUMBER},
-            {"x stream", GLINT_COLUMN_NUMBER}, {"x powf", GLINT_COLUMN_NUMBER}, {"x sleef powf", GLINT_COLUMN_NUMBER},
+            {"x stream", GLINT_COLUMN_NUMBER}, {"x naive", GLINT_COLUMN_NUMBER}, {"x powf", GLINT_COLUMN_NUMBER},
+            {"x sleef powf", GLINT_COLUMN_NUMBER},
         };
         glint_table t;
-        glint_table_init(&t, cols, 6);
+        glint_table_init(&t, cols, 7);
         int bad = 0;
         for (size_t i = 0; i < rows; i++) {
             const glint_bench_lobe *row = &lobe[i];
@@ -274,6 +281,10 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                                                : "formula");
             bad |= glint_table_cell(&t, "%.3f", row->geval_per_s);
             bad |= glint_table_cell(&t, "%.2f", row->vs_stream);
+            if (isfinite(row->vs_naive))
+                bad |= glint_table_cell(&t, "%.2f", row->vs_naive);
+            else
+                bad |= glint_table_cell(&t, "-");
             bad |= glint_table_cell(&t, "%.1f", row->vs_powf);
             bad |= glint_table_cell(&t, "%.2f", row->vs_sleef_powf);
         }
@@ -282,6 +293,11 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
             goto done;
         }
     }
+    printf("\nx naive: against the printed formula as a plain C loop, y[i] = c[i] / (n - n*c[i] +\n"
+           "c[i]) for schlick and likewise for schlick-mod and schlick2, no domain rules, built\n"
+           "for %s with the build's flags (-ffp-contract=off: no FMA contraction; no\n"
+           "fast-math), over the same arrays, timed in turns with the row's form.\n",
+           peers[0].naive_level);
     printf("\nscalar latency, a dependent chain of calls (f32):\n");
     int width = 12;
     for (size_t i = 0; i < model_count; i++)
@@ -307,10 +323,12 @@ const cli_command cli_cmd_bench = {
         "(m->batch) and, for the rows with kernels, fast (m->batch_fast), at the\n"
         "best SIMD level of this CPU (the formula rows and -m's formulas: their\n"
         "compiled form, 'formula' in the variant column), on an L1-resident array (4096 floats) and a memory-sized\n"
-        "one (64 Mi floats; 4 Mi with --quick), against a streaming multiply over\n"
-        "the same arrays (the limit of this access pattern), glibc's powf in a loop\n"
-        "and SLEEF's powf at the widest vector width the CPU runs, and the domain\n"
-        "clamp alone (what every kernel does besides its formula). Medians of\n"
+        "one (64 Mi floats; 4 Mi with --quick), both 64-byte aligned, against a\n"
+        "streaming multiply over the same arrays (the limit of this access\n"
+        "pattern), glibc's powf in a loop, SLEEF's powf at the widest vector width\n"
+        "the CPU runs, the domain clamp alone (what every kernel does besides its\n"
+        "formula) and, for schlick, schlick-mod and schlick2, the printed formula\n"
+        "as the plain loop a user writes, built for the batch's level. Medians of\n"
         "repeated runs; the ratios are what to compare across machines. Then the\n"
         "scalar latency of each model in a dependent chain. Then the renderer:\n"
         "the teapot, a 1 M-triangle sphere and the chart at 1920x1080 (--size), drawn by\n"

@@ -26,6 +26,16 @@ void glint__clamp_sse2(const float *in, float n, float *out, size_t count);
 void glint__clamp_avx2(const float *in, float n, float *out, size_t count);
 void glint__clamp_avx512(const float *in, float n, float *out, size_t count);
 #endif
+#define GLINT__NAIVE_DECL(suffix)                                                       \
+    void glint__naive_schlick_##suffix(const float *c, float n, float *y, size_t count); \
+    void glint__naive_schlick_mod_##suffix(const float *c, float n, float *y, size_t count); \
+    void glint__naive_schlick2_##suffix(const float *c, float n, float *y, size_t count);
+GLINT__NAIVE_DECL(purec)
+#if GLINT_HAVE_X86_SIMD
+GLINT__NAIVE_DECL(sse2)
+GLINT__NAIVE_DECL(avx2)
+GLINT__NAIVE_DECL(avx512)
+#endif
 
 typedef void (*array_fn)(const float *in, float n, float *out, size_t count);
 
@@ -66,6 +76,30 @@ static array_fn widest(const char **level, array_fn *stream, array_fn *clamp)
     return glint__sleef_powf_purec;
 }
 
+/* The naive loop of a table row's printed formula, built for the level the
+ * batch functions run at; NULL for the models without one. */
+static array_fn naive_for(const glint_model *m)
+{
+    if (m != glint_model_get(m->id))
+        return NULL; /* a formula or a copy: not the row itself */
+#define GLINT__NAIVE_PICK(suffix)                                               \
+    switch (m->id) {                                                            \
+    case GLINT_MODEL_SCHLICK: return glint__naive_schlick_##suffix;             \
+    case GLINT_MODEL_SCHLICK_MOD: return glint__naive_schlick_mod_##suffix;     \
+    case GLINT_MODEL_SCHLICK2: return glint__naive_schlick2_##suffix;           \
+    default: return NULL;                                                       \
+    }
+    switch (glint_simd_best()) {
+#if GLINT_HAVE_X86_SIMD
+    case GLINT_SIMD_AVX512: GLINT__NAIVE_PICK(avx512)
+    case GLINT_SIMD_AVX2: GLINT__NAIVE_PICK(avx2)
+    case GLINT_SIMD_SSE2: GLINT__NAIVE_PICK(sse2)
+#endif
+    default: GLINT__NAIVE_PICK(purec)
+    }
+#undef GLINT__NAIVE_PICK
+}
+
 typedef struct job {
     const float *in;
     float *out;
@@ -77,33 +111,59 @@ typedef struct job {
 
 static volatile float sink;
 
-/* Median seconds for one pass of fn (or of a model's batch, exact or fast,
- * when fn is NULL). */
+/* Seconds for one pass of fn (or of a model's batch, exact or fast, when fn
+ * is NULL), over a run of j->reps passes. */
+static double one_run(const job *j, array_fn fn, const glint_model *model,
+                      glint_bench_variant variant)
+{
+    /* Called through a volatile pointer, with a barrier after each pass, so
+     * that the compiler can neither inline a pass nor merge repeated ones. */
+    array_fn volatile call = fn;
+    double t0 = now();
+    for (size_t k = 0; k < j->reps; k++) {
+        if (call)
+            call(j->in, j->n, j->out, j->count);
+        else if (variant == GLINT_BENCH_FAST)
+            model->batch_fast(model, j->in, j->n, j->out, j->count);
+        else
+            model->batch(model, j->in, j->n, j->out, j->count);
+        __asm__ volatile("" : : "r"(j->out) : "memory");
+    }
+    double t = (now() - t0) / (double)j->reps;
+    sink = j->out[j->count / 2];
+    return t;
+}
+
+/* Median seconds for one pass (run -1 warms caches and pages). */
 static double median_pass(const job *j, array_fn fn, const glint_model *model,
                           glint_bench_variant variant)
 {
     double t[64];
     int runs = j->runs < 64 ? j->runs : 64;
-    /* Called through a volatile pointer, with a barrier after each pass, so
-     * that the compiler can neither inline a pass nor merge repeated ones. */
-    array_fn volatile call = fn;
-    for (int r = -1; r < runs; r++) { /* run -1 warms caches and pages */
-        double t0 = now();
-        for (size_t k = 0; k < j->reps; k++) {
-            if (call)
-                call(j->in, j->n, j->out, j->count);
-            else if (variant == GLINT_BENCH_FAST)
-                model->batch_fast(model, j->in, j->n, j->out, j->count);
-            else
-                model->batch(model, j->in, j->n, j->out, j->count);
-            __asm__ volatile("" : : "r"(j->out) : "memory");
-        }
-        if (r < 0)
-            continue;
-        t[r] = (now() - t0) / (double)j->reps;
-        sink = j->out[j->count / 2];
+    for (int r = -1; r < runs; r++) {
+        double s = one_run(j, fn, model, variant);
+        if (r >= 0)
+            t[r] = s;
     }
     return median(t, (size_t)runs);
+}
+
+/* The same for a model and its naive loop, their runs taken in turns, so
+ * that both see the same state of the machine (clock, neighbours). */
+static void median_pair(const job *j, array_fn naive, const glint_model *model,
+                        glint_bench_variant variant, double *model_s, double *naive_s)
+{
+    double t[64], u[64];
+    int runs = j->runs < 64 ? j->runs : 64;
+    for (int r = -1; r < runs; r++) {
+        double s = one_run(j, naive, NULL, variant), m = one_run(j, NULL, model, variant);
+        if (r >= 0) {
+            u[r] = s;
+            t[r] = m;
+        }
+    }
+    *naive_s = median(u, (size_t)runs);
+    *model_s = median(t, (size_t)runs);
 }
 
 static double chain_ns(const glint_model *m, float n, long steps)
@@ -190,12 +250,16 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
     size_t model_count = glint_bench_models(desc, models, GLINT_BENCH_MAX_MODELS);
     size_t rows = glint_bench_lobe_rows(desc);
     size_t total = 2 * 4 + rows + model_count + 1, done = 0;
-    float *in = malloc(sizes[1] * sizeof *in), *out = malloc(sizes[1] * sizeof *out);
-    if (!in || !out) {
-        free(in);
-        free(out);
+    /* Aligned to a cache line: malloc's 16 bytes split a 64-byte vector over
+     * two lines in three loads out of four, which costs the stream multiply a
+     * third of its rate on an L1-resident array. */
+    void *in_mem = NULL, *out_mem = NULL;
+    if (posix_memalign(&in_mem, GLINT_BENCH_ALIGN, sizes[1] * sizeof(float)) ||
+        posix_memalign(&out_mem, GLINT_BENCH_ALIGN, sizes[1] * sizeof(float))) {
+        free(in_mem);
         return -1;
     }
+    float *in = in_mem, *out = out_mem;
     uint32_t state = 12345u; /* inputs spread over [0, 1], the same every run */
     for (size_t i = 0; i < sizes[1]; i++) {
         state = state * 1664525u + 1013904223u;
@@ -214,6 +278,7 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
         glint_bench_peers *p = &peers[a];
         p->count = sizes[a];
         p->sleef_level = level;
+        p->naive_level = glint_simd_name(glint_simd_best());
         p->stream_geval = 1e-9 * (double)j.count / median_pass(&j, stream_multiply, NULL, 0);
         if (desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
@@ -240,8 +305,18 @@ int glint_bench_run(const glint_bench_desc *desc, glint_bench_peers peers[2],
                 row->model = m;
                 row->variant = (glint_bench_variant)variant;
                 row->array = (glint_bench_array)a;
-                row->geval_per_s =
-                    1e-9 * (double)j.count / median_pass(&mj, NULL, m, row->variant);
+                array_fn naive = naive_for(m);
+                if (naive) {
+                    double model_s, naive_s;
+                    median_pair(&mj, naive, m, row->variant, &model_s, &naive_s);
+                    row->geval_per_s = 1e-9 * (double)j.count / model_s;
+                    row->naive_geval = 1e-9 * (double)j.count / naive_s;
+                    row->vs_naive = row->geval_per_s / row->naive_geval;
+                } else {
+                    row->geval_per_s =
+                        1e-9 * (double)j.count / median_pass(&mj, NULL, m, row->variant);
+                    row->naive_geval = row->vs_naive = NAN;
+                }
                 row->vs_stream = row->geval_per_s / p->stream_geval;
                 row->vs_powf = row->geval_per_s / p->powf_geval;
                 row->vs_sleef_powf = row->geval_per_s / p->sleef_geval;

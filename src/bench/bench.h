@@ -1,8 +1,10 @@
 /* bench.h — speed of the lobe batch functions against the peers people use
  * instead: a streaming multiply over the same arrays (the limit of this
- * access pattern), glibc's powf in a loop, and SLEEF's vectorised powf at
- * the widest width this CPU has. Medians of repeated runs, in one process,
- * reported as ratios.
+ * access pattern), glibc's powf in a loop, SLEEF's vectorised powf at the
+ * widest width this CPU has, and, for the rational models, the printed
+ * formula as the plain loop a user writes (naive_levels.inc) at the batch's
+ * level. Medians of repeated runs, in one process, reported as ratios; the
+ * arrays are GLINT_BENCH_ALIGN-byte aligned.
  */
 #ifndef GLINT_BENCH_H
 #define GLINT_BENCH_H
@@ -13,6 +15,10 @@
 
 typedef enum glint_bench_array { GLINT_BENCH_L1 = 0, GLINT_BENCH_MEM } glint_bench_array;
 
+/* The alignment of the benchmark's arrays, in bytes: a cache line, so that
+ * no vector of any level straddles two. */
+#define GLINT_BENCH_ALIGN 64
+
 typedef struct glint_bench_peers {
     size_t count;          /* floats in the array */
     double stream_geval;   /* 1e9 elements a second */
@@ -20,6 +26,7 @@ typedef struct glint_bench_peers {
     double sleef_geval;
     double clamp_geval;      /* the domain clamp alone: load, max, min, store */
     const char *sleef_level; /* "avx512f", "avx2", "sse2", "purec" */
+    const char *naive_level; /* the batch's level, glint_simd_name's words */
 } glint_bench_peers;
 
 typedef enum glint_bench_variant {
@@ -33,6 +40,10 @@ typedef struct glint_bench_lobe {
     glint_bench_array array;
     double geval_per_s; /* 1e9 evaluations a second */
     double vs_stream, vs_powf, vs_sleef_powf;
+    /* The naive loop of the model's printed formula (schlick, schlick-mod,
+     * schlick2; NaN for the others), timed in turns with this row's form
+     * over the same arrays, and geval_per_s over its rate. */
+    double naive_geval, vs_naive;
 } glint_bench_lobe;
 
 typedef struct glint_bench_latency {
