@@ -17,6 +17,9 @@
  *                       signalling bit kept; -0 gives +0)
  *   v_as_int(v) v_as_float(i)       bit casts
  *   vi_set1(k) vi_sub(a, b) vi_shl23(a)   wrapping int32 arithmetic
+ *   vi_maxu(a, b)       the larger of a and b as unsigned 32-bit integers
+ *   vi_all_le(a, k)     an int: 1 if every lane of a is <= k (uint32_t,
+ *                       both unsigned), else 0
  *
  * No FMA, no reciprocal estimates: the build uses -ffp-contract=off and the
  * kernels call only the operations above. The fast forms (kernels_fast.inc,
@@ -164,38 +167,66 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
     return v_nanpass(v_keep_ge(r, c, v_set1(0.0f)), c);
 }
 
-/* The exact forms, each kernel between its domain halves. Most take both
- * halves as above. The rational kernels give +0 at x = +0 (for n > 0), so
- * every c <= 0 may give +0 whatever the kernel made of it: they clamp from
- * above alone (min(c, 1), which also gives 1 for NaN) and v_domain_pos then
- * replaces the lanes with c <= 0 and NaN. Lanes with c > 0 see the same x,
- * hence the same bits, as under the full clamp; the others see +0 or c. One
- * operation instead of four at AVX-512 (VFIXUPIMMPS), where the division,
- * not the operation count, sets the pace. */
-#define GLINT__EVAL_CLAMPED(fname)                                              \
-    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+/* Runs of one eval function from out[i] up to out[end] (end - i a multiple
+ * of GLINT__W): four vectors at a time, loaded before any is stored so that
+ * in-place calls stay right, four independent chains hiding each other's
+ * latency; then single vectors. Returns end. */
+#define GLINT__DEFINE_RUN(name)                                                 \
+    static inline size_t glint__run_##name(const float *cos, float *out, size_t i, \
+                                           size_t end, const glint__vparams *p) \
     {                                                                           \
-        return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
+        for (; i + 4 * GLINT__W <= end; i += 4 * GLINT__W) {                    \
+            glint__vf c0 = v_loadu(cos + i), c1 = v_loadu(cos + i + GLINT__W);  \
+            glint__vf c2 = v_loadu(cos + i + 2 * GLINT__W);                     \
+            glint__vf c3 = v_loadu(cos + i + 3 * GLINT__W);                     \
+            c0 = glint__eval_##name(c0, p);                                     \
+            c1 = glint__eval_##name(c1, p);                                     \
+            c2 = glint__eval_##name(c2, p);                                     \
+            c3 = glint__eval_##name(c3, p);                                     \
+            v_storeu(out + i, c0);                                              \
+            v_storeu(out + i + GLINT__W, c1);                                   \
+            v_storeu(out + i + 2 * GLINT__W, c2);                               \
+            v_storeu(out + i + 3 * GLINT__W, c3);                               \
+        }                                                                       \
+        for (; i < end; i += GLINT__W)                                          \
+            v_storeu(out + i, glint__eval_##name(v_loadu(cos + i), p));         \
+        return i;                                                               \
     }
-#define GLINT__EVAL_POS(fname)                                                  \
-    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
-    {                                                                           \
-        return v_domain_pos(glint__k_##fname(v_min(c, v_set1(1.0f)), p), c);   \
-    }
-/* Which of the two each kernel row takes; a kernel row without its line is
- * a compile error. */
-#define GLINT__EVAL_phong GLINT__EVAL_CLAMPED
-#define GLINT__EVAL_sg GLINT__EVAL_CLAMPED
-#define GLINT__EVAL_schlick GLINT__EVAL_POS
-#define GLINT__EVAL_schlick_mod GLINT__EVAL_POS
-#define GLINT__EVAL_schlick2 GLINT__EVAL_POS
 
-/* The batch loop over one eval function: four vectors at a time (loaded
- * before any is stored, so that in-place calls stay right), so that four
- * independent chains hide each other's latency; then single vectors; then
- * the rest through a zero-padded vector so that every element goes through
- * the same instructions. */
+/* The rest (fewer than GLINT__W) through a zero-padded vector, so that
+ * every element goes through the same instructions. */
+#define GLINT__DEFINE_TAIL(name)                                                \
+    static inline void glint__tail_##name(const float *cos, float *out, size_t rest, \
+                                          const glint__vparams *p)             \
+    {                                                                           \
+        float buf[GLINT__W] = {0};                                              \
+        memcpy(buf, cos, rest * sizeof *buf);                                   \
+        v_storeu(buf, glint__eval_##name(v_loadu(buf), p));                     \
+        memcpy(out, buf, rest * sizeof *buf);                                   \
+    }
+
+/* The batch loop over one eval function. */
 #define GLINT__DEFINE_BATCH_LOOP(name)                                          \
+    GLINT__DEFINE_RUN(name)                                                     \
+    GLINT__DEFINE_TAIL(name)                                                    \
+    static void glint__level_batch_##name(const float *cos, float n, float *out, \
+                                          size_t count)                         \
+    {                                                                           \
+        glint__vparams p = glint__prepare(n);                                   \
+        size_t i = glint__run_##name(cos, out, 0, count - count % GLINT__W, &p); \
+        if (i < count)                                                          \
+            glint__tail_##name(cos + i, out + i, count - i, &p);                \
+    }
+
+/* The same loop for kernels with a form for inputs known to lie in [+0, 1]
+ * (eval_in01): each four vectors, once loaded, go through it when every c
+ * in them is in [+0, 1], that is when their bits as unsigned integers are
+ * at most those of 1 (-0, negatives, NaN and c > 1 are all above). Checked
+ * in registers, so the inputs are read once; the branch goes the same way
+ * for runs of in-range inputs. */
+#define GLINT__DEFINE_BATCH_LOOP_IN01(name)                                     \
+    GLINT__DEFINE_RUN(name)                                                     \
+    GLINT__DEFINE_TAIL(name)                                                    \
     static void glint__level_batch_##name(const float *cos, float n, float *out, \
                                           size_t count)                         \
     {                                                                           \
@@ -205,30 +236,64 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
             glint__vf c0 = v_loadu(cos + i), c1 = v_loadu(cos + i + GLINT__W);  \
             glint__vf c2 = v_loadu(cos + i + 2 * GLINT__W);                     \
             glint__vf c3 = v_loadu(cos + i + 3 * GLINT__W);                     \
-            c0 = glint__eval_##name(c0, &p);                                    \
-            c1 = glint__eval_##name(c1, &p);                                    \
-            c2 = glint__eval_##name(c2, &p);                                    \
-            c3 = glint__eval_##name(c3, &p);                                    \
+            glint__vi m = vi_maxu(vi_maxu(v_as_int(c0), v_as_int(c1)),          \
+                                  vi_maxu(v_as_int(c2), v_as_int(c3)));         \
+            if (vi_all_le(m, 0x3F800000u)) {                                    \
+                c0 = glint__eval_in01_##name(c0, &p);                           \
+                c1 = glint__eval_in01_##name(c1, &p);                           \
+                c2 = glint__eval_in01_##name(c2, &p);                           \
+                c3 = glint__eval_in01_##name(c3, &p);                           \
+            } else {                                                            \
+                c0 = glint__eval_##name(c0, &p);                                \
+                c1 = glint__eval_##name(c1, &p);                                \
+                c2 = glint__eval_##name(c2, &p);                                \
+                c3 = glint__eval_##name(c3, &p);                                \
+            }                                                                   \
             v_storeu(out + i, c0);                                              \
             v_storeu(out + i + GLINT__W, c1);                                   \
             v_storeu(out + i + 2 * GLINT__W, c2);                               \
             v_storeu(out + i + 3 * GLINT__W, c3);                               \
         }                                                                       \
-        for (; i + GLINT__W <= count; i += GLINT__W)                            \
-            v_storeu(out + i, glint__eval_##name(v_loadu(cos + i), &p));        \
-        if (i < count) {                                                        \
-            float buf[GLINT__W] = {0};                                          \
-            size_t rest = count - i;                                            \
-            memcpy(buf, cos + i, rest * sizeof *buf);                           \
-            v_storeu(buf, glint__eval_##name(v_loadu(buf), &p));                \
-            memcpy(out + i, buf, rest * sizeof *buf);                           \
-        }                                                                       \
+        i = glint__run_##name(cos, out, i, count - count % GLINT__W, &p);       \
+        if (i < count)                                                          \
+            glint__tail_##name(cos + i, out + i, count - i, &p);                \
     }
 
-/* The exact forms: the domain rules around each kernel, then the loop. */
-#define GLINT__DEFINE_LEVEL(ID, fname, ...)                                     \
-    GLINT__EVAL_##fname(fname)                                                  \
+/* The exact forms, each kernel between its domain halves. Most take both
+ * halves as above. The rational kernels give +0 at x = +0 (for n > 0), so
+ * every c <= 0 may give +0 whatever the kernel made of it: they clamp from
+ * above alone (min(c, 1), which also gives 1 for NaN) and v_domain_pos then
+ * replaces the lanes with c <= 0 and NaN. Lanes with c > 0 see the same x,
+ * hence the same bits, as under the full clamp; the others see +0 or c
+ * (one operation instead of four at AVX-512, VFIXUPIMMPS). And their inputs
+ * in [+0, 1] skip both halves: there the clamp is the identity and the
+ * kernel already gives every rule's answer (+0 at +0). */
+#define GLINT__EXACT_CLAMPED(fname)                                             \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
+    }                                                                           \
     GLINT__DEFINE_BATCH_LOOP(fname)
+#define GLINT__EXACT_POS(fname)                                                 \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return v_domain_pos(glint__k_##fname(v_min(c, v_set1(1.0f)), p), c);   \
+    }                                                                           \
+    static inline glint__vf glint__eval_in01_##fname(glint__vf c,               \
+                                                     const glint__vparams *p)   \
+    {                                                                           \
+        return glint__k_##fname(c, p);                                          \
+    }                                                                           \
+    GLINT__DEFINE_BATCH_LOOP_IN01(fname)
+/* Which of the two each kernel row takes; a kernel row without its line is
+ * a compile error. */
+#define GLINT__EXACT_phong GLINT__EXACT_CLAMPED
+#define GLINT__EXACT_sg GLINT__EXACT_CLAMPED
+#define GLINT__EXACT_schlick GLINT__EXACT_POS
+#define GLINT__EXACT_schlick_mod GLINT__EXACT_POS
+#define GLINT__EXACT_schlick2 GLINT__EXACT_POS
+
+#define GLINT__DEFINE_LEVEL(ID, fname, ...) GLINT__EXACT_##fname(fname)
 GLINT__MODELS(GLINT__DEFINE_LEVEL)
 #undef GLINT__DEFINE_LEVEL
 

@@ -39,6 +39,12 @@ static inline glint__vf v_as_float(glint__vi i) { return _mm256_castsi256_ps(i);
 static inline glint__vi vi_set1(int32_t k) { return _mm256_set1_epi32(k); }
 static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return _mm256_sub_epi32(a, b); }
 static inline glint__vi vi_shl23(glint__vi a) { return _mm256_slli_epi32(a, 23); }
+static inline glint__vi vi_maxu(glint__vi a, glint__vi b) { return _mm256_max_epu32(a, b); }
+static inline int vi_all_le(glint__vi a, uint32_t k)
+{
+    __m256i vk = _mm256_set1_epi32((int32_t)k);
+    return _mm256_movemask_epi8(_mm256_cmpeq_epi32(_mm256_max_epu32(a, vk), vk)) == -1;
+}
 
 /* For the fast forms. RCPPS is documented to |relative error| <= 1.5 2^-12,
  * too coarse for one Newton step on the quotient to give 1 at c = 1; one

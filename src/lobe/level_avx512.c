@@ -42,6 +42,11 @@ static inline glint__vf v_as_float(glint__vi i) { return _mm512_castsi512_ps(i);
 static inline glint__vi vi_set1(int32_t k) { return _mm512_set1_epi32(k); }
 static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return _mm512_sub_epi32(a, b); }
 static inline glint__vi vi_shl23(glint__vi a) { return _mm512_slli_epi32(a, 23); }
+static inline glint__vi vi_maxu(glint__vi a, glint__vi b) { return _mm512_max_epu32(a, b); }
+static inline int vi_all_le(glint__vi a, uint32_t k)
+{
+    return _mm512_cmple_epu32_mask(a, _mm512_set1_epi32((int32_t)k)) == 0xFFFF;
+}
 
 /* For the fast forms. VRCP14PS is documented to |relative error| < 2^-14
  * (denormal inputs and results handled, unless DAZ / FTZ are set). */

@@ -31,6 +31,8 @@ static inline glint__vf v_as_float(glint__vi i) { glint__vf v; memcpy(&v, &i, si
 static inline glint__vi vi_set1(int32_t k) { return (glint__vi)k; }
 static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return a - b; }
 static inline glint__vi vi_shl23(glint__vi a) { return a << 23; }
+static inline glint__vi vi_maxu(glint__vi a, glint__vi b) { return a > b ? a : b; }
+static inline int vi_all_le(glint__vi a, uint32_t k) { return a <= k; }
 
 #include "kernels.inc"
 

@@ -38,5 +38,18 @@ static inline glint__vf v_as_float(glint__vi i) { return _mm_castsi128_ps(i); }
 static inline glint__vi vi_set1(int32_t k) { return _mm_set1_epi32(k); }
 static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return _mm_sub_epi32(a, b); }
 static inline glint__vi vi_shl23(glint__vi a) { return _mm_slli_epi32(a, 23); }
+/* SSE2 compares signed: with the sign bits flipped, signed order is unsigned order. */
+static inline glint__vi vi_maxu(glint__vi a, glint__vi b)
+{
+    __m128i s = _mm_set1_epi32(INT32_MIN);
+    __m128i gt = _mm_cmpgt_epi32(_mm_xor_si128(a, s), _mm_xor_si128(b, s));
+    return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
+}
+static inline int vi_all_le(glint__vi a, uint32_t k)
+{
+    __m128i s = _mm_set1_epi32(INT32_MIN);
+    __m128i gt = _mm_cmpgt_epi32(_mm_xor_si128(a, s), _mm_set1_epi32((int32_t)(k ^ 0x80000000u)));
+    return _mm_movemask_epi8(gt) == 0;
+}
 
 #include "kernels.inc"
