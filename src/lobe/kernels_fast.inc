@@ -44,12 +44,22 @@ static inline glint__vf glint__div_fast(glint__vf x, glint__vf d)
 #define GLINT__FAST_SCHLICK_MOD_LIMIT 0x1p120f
 #define GLINT__FAST_SCHLICK2_LIMIT 0x1p62f
 
-static inline glint__vf glint__kf_schlick(glint__vf c, const glint__vparams *p, int wide)
+/* The rational kernels take `in01` (a compile-time constant) when c is known
+ * to lie in [+0, 1] (GLINT__DEFINE_BATCH_LOOP_IN01): no clamp then. */
+static inline glint__vf glint__kf_schlick(glint__vf c, const glint__vparams *p, int wide,
+                                          int in01)
 {
-    glint__vf x = glint__clamp01_keep_nan(c);
+#ifdef GLINT__FAST_DIVIDE
+    glint__vf x = in01 ? c : v_min(c, v_set1(1.0f));
+    glint__vf d = wide ? v_fma(p->vn, v_sub(v_set1(1.0f), x), x) : v_fma(x, p->vm, p->vn);
+    glint__vf q = v_div(x, d);
+    return in01 ? q : v_domain_pos(q, c);
+#else
+    glint__vf x = in01 ? c : glint__clamp01_keep_nan(c);
     if (wide) /* n t + x: e_d <= 2u */
         return glint__div_fast(x, v_fma(p->vn, v_sub(v_set1(1.0f), x), x));
     return glint__div_fast(x, v_fma(x, p->vm, p->vn));
+#endif
 }
 
 /* wide: +0 where the sum overflows (as x / inf in the exact forms), not the
@@ -59,34 +69,66 @@ static inline glint__vf glint__zero_where_inf(glint__vf q, glint__vf d, glint__v
     return v_nanpass(v_keep_ge(q, v_set1(3.40282347e38f), d), c);
 }
 
-static inline glint__vf glint__kf_schlick_mod(glint__vf c, const glint__vparams *p, int wide)
+/* Levels that define GLINT__FAST_DIVIDE (AVX-512: its divider keeps pace
+ * with the multiply pipes there, where the estimate and its Newton step
+ * would need three more multiply-pipe operations than the denominator
+ * leaves room for) divide schlick-mod's and schlick2's denominators by
+ * VDIVPS, correctly rounded: the error is then 0.5 + e_d / u ULP, inside the
+ * same bounds. They take the domain rules as the exact forms do (min(c, 1)
+ * before, v_domain_pos after), since x / d keeps the sign of x = -0. */
+static inline glint__vf glint__kf_schlick_mod(glint__vf c, const glint__vparams *p, int wide,
+                                              int in01)
 {
+#ifdef GLINT__FAST_DIVIDE
+    /* 2x / (2x + n t (x + 3)): the same quotient with 0.5 folded into the
+     * division (every step scales by 2 exactly), one multiply fewer */
+    (void)wide;
+    glint__vf x = in01 ? c : v_min(c, v_set1(1.0f));
+    glint__vf x2 = v_add(x, x);
+    glint__vf nt = v_fnma(p->vn, x, p->vn);
+    glint__vf q = v_div(x2, v_fma(nt, v_add(x, v_set1(3.0f)), x2));
+    return in01 ? q : v_domain_pos(q, c);
+#else
+    (void)in01;
     glint__vf x = glint__clamp01_keep_nan(c);
     glint__vf nt = v_fnma(p->vn, x, p->vn);
     glint__vf w = v_fma(v_set1(0.5f), x, v_set1(1.5f));
     glint__vf d = v_fma(nt, w, x);
     glint__vf q = glint__div_fast(x, d);
     return wide ? glint__zero_where_inf(q, d, c) : q;
+#endif
 }
 
-static inline glint__vf glint__kf_schlick2(glint__vf c, const glint__vparams *p, int wide)
+static inline glint__vf glint__kf_schlick2(glint__vf c, const glint__vparams *p, int wide,
+                                           int in01)
 {
-    glint__vf x = glint__clamp01_keep_nan(c);
+#ifdef GLINT__FAST_DIVIDE
+    (void)wide;
+    glint__vf x = in01 ? c : v_min(c, v_set1(1.0f));
+#else
+    glint__vf x = in01 ? c : glint__clamp01_keep_nan(c);
+#endif
     glint__vf t = v_sub(v_set1(1.0f), x);
     glint__vf nt = v_fnma(p->vn, x, p->vn);
     glint__vf w = v_fma(p->vh, t, v_set1(1.0f));
     glint__vf d = v_fma(nt, w, x);
+#ifdef GLINT__FAST_DIVIDE
+    glint__vf q = v_div(x, d);
+    return in01 ? q : v_domain_pos(q, c);
+#else
     glint__vf q = glint__div_fast(x, d);
     return wide ? glint__zero_where_inf(q, d, c) : q;
+#endif
 }
 
 /* exp(-n t) as in the exact kernel, with FMA: n t = prod + err exactly by
  * one FMA (no Veltkamp splits), the reduction y = n t - k' ln2 (k' = -k) in
  * two FMAs, and exp(-y) by Taylor's degree-7 polynomial in Horner form (7
  * FMAs, truncation below 2^-27.5 relative for |y| <= ln2/2). */
-static inline glint__vf glint__kf_sg(glint__vf c, const glint__vparams *p, int wide)
+static inline glint__vf glint__kf_sg(glint__vf c, const glint__vparams *p, int wide, int in01)
 {
     (void)wide; /* one form for every n */
+    (void)in01;
     glint__vf x = glint__clamp01(c);
     glint__vf t = v_sub(v_set1(1.0f), x);
     glint__vf t_tail = v_sub(v_sub(v_set1(1.0f), t), x);
@@ -118,27 +160,40 @@ static inline glint__vf glint__kf_sg(glint__vf c, const glint__vparams *p, int w
 /* phong's fast form is its exact one (powf per lane): one form for every n. */
 #define GLINT__FAST_PHONG_LIMIT INFINITY
 #define GLINT__FAST_SG_LIMIT INFINITY
-static inline glint__vf glint__kf_phong(glint__vf c, const glint__vparams *p, int wide)
+static inline glint__vf glint__kf_phong(glint__vf c, const glint__vparams *p, int wide,
+                                        int in01)
 {
     (void)wide;
+    (void)in01;
     return glint__eval_phong(c, p);
 }
 
 /* Both forms of each kernel through the batch loop, and the choice by n.
- * Generated from the model list: a kernel row without its glint__kf_ kernel
- * or its GLINT__FAST_<NAME>_LIMIT is a compile error. */
+ * Generated from the model list: a kernel row without its glint__kf_ kernel,
+ * its GLINT__FAST_<NAME>_LIMIT or its GLINT__FAST_LOOP_<fname> is a compile
+ * error. The rational kernels' loops send inputs in [+0, 1] to in01. */
 #define GLINT__DEFINE_FAST(ID, fname, ...)                                      \
     static inline glint__vf glint__eval_fast_##fname(glint__vf c, const glint__vparams *p) \
     {                                                                           \
-        return glint__kf_##fname(c, p, 0);                                      \
+        return glint__kf_##fname(c, p, 0, 0);                                   \
     }                                                                           \
     static inline glint__vf glint__eval_fast_wide_##fname(glint__vf c,          \
                                                           const glint__vparams *p) \
     {                                                                           \
-        return glint__kf_##fname(c, p, 1);                                      \
+        return glint__kf_##fname(c, p, 1, 0);                                   \
     }                                                                           \
-    GLINT__DEFINE_BATCH_LOOP(fast_##fname)                                      \
-    GLINT__DEFINE_BATCH_LOOP(fast_wide_##fname)                                 \
+    static inline glint__vf glint__eval_in01_fast_##fname(glint__vf c,          \
+                                                          const glint__vparams *p) \
+    {                                                                           \
+        return glint__kf_##fname(c, p, 0, 1);                                   \
+    }                                                                           \
+    static inline glint__vf glint__eval_in01_fast_wide_##fname(glint__vf c,     \
+                                                               const glint__vparams *p) \
+    {                                                                           \
+        return glint__kf_##fname(c, p, 1, 1);                                   \
+    }                                                                           \
+    GLINT__FAST_LOOP_##fname(fast_##fname)                                      \
+    GLINT__FAST_LOOP_##fname(fast_wide_##fname)                                 \
     static void glint__level_batch_fast_by_n_##fname(const float *cos, float n, \
                                                      float *out, size_t count)  \
     {                                                                           \
@@ -147,6 +202,11 @@ static inline glint__vf glint__kf_phong(glint__vf c, const glint__vparams *p, in
         else                                                                    \
             glint__level_batch_fast_wide_##fname(cos, n, out, count);           \
     }
+#define GLINT__FAST_LOOP_phong GLINT__DEFINE_BATCH_LOOP
+#define GLINT__FAST_LOOP_sg GLINT__DEFINE_BATCH_LOOP
+#define GLINT__FAST_LOOP_schlick GLINT__DEFINE_BATCH_LOOP_IN01
+#define GLINT__FAST_LOOP_schlick_mod GLINT__DEFINE_BATCH_LOOP_IN01
+#define GLINT__FAST_LOOP_schlick2 GLINT__DEFINE_BATCH_LOOP_IN01
 #define GLINT__FAST_LIMIT_phong GLINT__FAST_PHONG_LIMIT
 #define GLINT__FAST_LIMIT_schlick GLINT__FAST_SCHLICK_LIMIT
 #define GLINT__FAST_LIMIT_schlick_mod GLINT__FAST_SCHLICK_MOD_LIMIT

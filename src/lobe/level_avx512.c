@@ -11,6 +11,7 @@ typedef __m512i glint__vi;
 #define GLINT__W 16
 #define GLINT__LEVEL_TABLE glint__batch_avx512
 #define GLINT__FAST_TABLE glint__batch_fast_avx512
+#define GLINT__FAST_DIVIDE /* see kernels_fast.inc */
 
 static inline glint__vf v_set1(float x) { return _mm512_set1_ps(x); }
 static inline glint__vf v_loadu(const float *p) { return _mm512_loadu_ps(p); }
