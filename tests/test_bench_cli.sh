@@ -78,6 +78,24 @@ grep -Eq "^sphere-1m +1000000 " <<<"$out" || fail "bench table: no renderer rows
 run bench --quick --only lobe --json
 [ "$(jq -r 'has("render"), (.lobe | length > 0)' <<<"$out" | tr '\n' ' ')" = "false true " ] ||
     fail "bench --only lobe: $out"
+# the naive loop: a rate and vs_naive (its quotient) on the rows of schlick,
+# schlick-mod and schlick2 (both forms, both arrays), null on every other row
+[ "$(jq -r '.alignment_bytes' <<<"$out")" = 64 ] || fail "bench: alignment_bytes"
+[ -n "$(jq -r '.naive_level // empty' <<<"$out")" ] || fail "bench: no naive_level"
+naive=$(jq -r '[.lobe[] | select(.vs_naive != null) | "\(.model)/\(.variant)/\(.array)"] | join(" ")' <<<"$out")
+want=""
+for array in l1 mem; do
+    for model in schlick schlick-mod schlick2; do
+        want="$want $model/exact/$array $model/fast/$array"
+    done
+done
+[ "$naive" = "${want# }" ] || fail "bench: vs_naive on '$naive', want '${want# }'"
+bad=$(jq -r '[.lobe[] | select(.vs_naive != null)
+               | select(.naive_geval_per_s <= 0
+                        or ((.vs_naive - .geval_per_s / .naive_geval_per_s) | fabs) > 1e-4 * .vs_naive)
+               | .model] + [.lobe[] | select(.vs_naive == null and .naive_geval_per_s != null) | .model]
+             | join(" ")' <<<"$out")
+[ -z "$bad" ] || fail "bench: vs_naive is not the quotient of the rates for: $bad"
 
 expect_error 2 "exponent n = -1" bench -n -1
 expect_error 2 "unexpected argument" bench now
