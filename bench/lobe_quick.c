@@ -5,8 +5,9 @@
  *   bench_lobe_quick [N]          (default n = 50)
  * On an AVX-512 CPU it then times the fast schlick kernel built up one step
  * at a time (copy, clamp, denominator, estimate, Newton step) next to the
- * stream multiply: what each part costs per 16 floats on this core. The full
- * benchmark against peers is `glint bench`. */
+ * stream multiply: what each part costs per 16 floats on this core; and
+ * exact schlick-mod built up the same way next to the loop a user writes.
+ * The full benchmark against peers is `glint bench`. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,11 +47,12 @@ static void run(const glint_model *m, int level, const float *in, float *out, fl
 #if HAVE_LADDER
 /* The fast schlick kernel at AVX-512 (n <= 2^24) built up one step at a
  * time, each step a loop of its own: what each part costs per 16 floats.
- * Beside them, four multiplies alone: as many operations as the kernel
- * puts on the FMA/multiply pipes (fma, mul, fnmadd, fmadd). */
+ * Beside them, four multiplies alone: as many operations as the estimate's
+ * route puts on the FMA/multiply pipes (fma, mul, fnmadd, fmadd); and the
+ * route the library takes at AVX-512, the denominator divided by VDIVPS. */
 enum {
     STEP_COPY, STEP_MUL, STEP_MUL4, STEP_CLAMP, STEP_DENOM, STEP_ESTIMATE, STEP_NEWTON,
-    STEP_COUNT
+    STEP_DIVIDE, STEP_COUNT
 };
 static const char *const step_name[STEP_COUNT] = {
     "load, store (a copy)",
@@ -59,7 +61,8 @@ static const char *const step_name[STEP_COUNT] = {
     "+ clamp: max, min",
     "+ denominator: fma",
     "+ x rcp14(d): rcp14, mul (2^-14 relative)",
-    "+ Newton step: fnmadd, fmadd (= schlick fast)",
+    "+ Newton step: fnmadd, fmadd (AVX2's route)",
+    "+ denominator, then vdivps (= schlick fast)",
 };
 #define STEP(k)                                                                 \
     __attribute__((target("avx512f"), noinline)) static void step_##k(          \
@@ -80,7 +83,9 @@ static const char *const step_name[STEP_COUNT] = {
                 v = _mm512_min_ps(one, _mm512_max_ps(zero, v));                 \
             if (k >= STEP_DENOM) {                                              \
                 __m512 d = _mm512_fmadd_ps(v, vm, vn);                          \
-                if (k >= STEP_ESTIMATE) {                                       \
+                if (k == STEP_DIVIDE) {                                         \
+                    d = _mm512_div_ps(v, d);                                    \
+                } else if (k >= STEP_ESTIMATE) {                                \
                     __m512 r = _mm512_rcp14_ps(d);                              \
                     __m512 q0 = _mm512_mul_ps(v, r);                            \
                     d = k >= STEP_NEWTON                                        \
@@ -99,10 +104,95 @@ STEP(3)
 STEP(4)
 STEP(5)
 STEP(6)
+STEP(7)
 typedef void (*step_fn)(const float *, float *, size_t, float);
 static const step_fn steps[STEP_COUNT] = {step_0, step_1, step_2, step_3,
-                                          step_4, step_5, step_6};
+                                          step_4, step_5, step_6, step_7};
 static step_fn step;
+
+/* Exact schlick-mod at AVX-512 built up the same way, four vectors an
+ * iteration as the library's loop, beside the loop a user writes (the
+ * printed formula in plain C, vectorised by the compiler for this target):
+ * what the kernel costs, then its domain rules each way. */
+enum {
+    MOD_NAIVE, MOD_KERNEL, MOD_CHECK, MOD_RULES, MOD_OLD_RULES, MOD_LIB_EXACT, MOD_LIB_FAST,
+    MOD_COUNT
+};
+static const char *const mod_name[MOD_COUNT] = {
+    "the naive loop: c / (0.5 n (1 - c^2) + n - n c + c)",
+    "the exact kernel alone (inputs in [0, 1])",
+    "+ the range check of four vectors (the library)",
+    "every vector: min before, vfixupimmps after",
+    "every vector: max, min, then cmp, masked div, cmp, blend",
+    "m->batch (the library's exact form)",
+    "m->batch_fast (the library's fast form)",
+};
+__attribute__((target("avx512f"), noinline)) static void mod_naive(const float *c, float *y,
+                                                                   size_t count, float n)
+{
+    for (size_t i = 0; i < count; i++)
+        y[i] = c[i] / (0.5f * n * (1.0f - c[i] * c[i]) + n - n * c[i] + c[i]);
+}
+/* the exact kernel: c / (c + n (1 - c) (1.5 + 0.5 c)), its operations in order */
+__attribute__((target("avx512f"))) static inline __m512 mod_kernel(__m512 x, __m512 vn)
+{
+    __m512 one = _mm512_set1_ps(1.0f);
+    __m512 u = _mm512_mul_ps(vn, _mm512_sub_ps(one, x));
+    __m512 w = _mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(0.5f), x), _mm512_set1_ps(1.5f));
+    return _mm512_div_ps(x, _mm512_add_ps(x, _mm512_mul_ps(u, w)));
+}
+#define MOD_STEP(k)                                                             \
+    __attribute__((target("avx512f"), noinline)) static void mod_##k(          \
+        const float *in, float *out, size_t count, float n)                    \
+    {                                                                           \
+        __m512 vn = _mm512_set1_ps(n), one = _mm512_set1_ps(1.0f);             \
+        __m512 zero = _mm512_setzero_ps();                                     \
+        __m512i table = _mm512_set1_epi32(0x08080811), top = _mm512_set1_epi32(0x3F800000); \
+        for (size_t i = 0; i + 64 <= count; i += 64) {                          \
+            __m512 c[4], r[4];                                                  \
+            for (int j = 0; j < 4; j++)                                         \
+                c[j] = _mm512_loadu_ps(in + i + 16 * j);                        \
+            int clean = 1;                                                      \
+            if (k == MOD_CHECK) {                                               \
+                __m512i m = _mm512_max_epu32(                                   \
+                    _mm512_max_epu32(_mm512_castps_si512(c[0]), _mm512_castps_si512(c[1])), \
+                    _mm512_max_epu32(_mm512_castps_si512(c[2]), _mm512_castps_si512(c[3]))); \
+                clean = _mm512_cmple_epu32_mask(m, top) == 0xFFFF;              \
+            }                                                                   \
+            for (int j = 0; j < 4; j++) {                                       \
+                if (k == MOD_RULES || !clean) {                                 \
+                    r[j] = mod_kernel(_mm512_min_ps(c[j], one), vn);            \
+                    r[j] = _mm512_fixupimm_ps(r[j], c[j], table, 0);            \
+                } else if (k == MOD_OLD_RULES) {                                \
+                    __m512 x = _mm512_min_ps(_mm512_max_ps(c[j], zero), one);   \
+                    r[j] = _mm512_maskz_mov_ps(                                 \
+                        _mm512_cmp_ps_mask(c[j], zero, _CMP_GE_OQ), mod_kernel(x, vn)); \
+                    r[j] = _mm512_mask_mov_ps(r[j], _mm512_cmp_ps_mask(c[j], c[j], _CMP_UNORD_Q), \
+                                              c[j]);                            \
+                } else {                                                        \
+                    r[j] = mod_kernel(c[j], vn);                                \
+                }                                                               \
+            }                                                                   \
+            for (int j = 0; j < 4; j++)                                         \
+                _mm512_storeu_ps(out + i + 16 * j, r[j]);                       \
+        }                                                                       \
+    }
+MOD_STEP(1)
+MOD_STEP(2)
+MOD_STEP(3)
+MOD_STEP(4)
+static void mod_lib(const float *in, float *out, size_t count, float n)
+{
+    const glint_model *m = glint_model_get(GLINT_MODEL_SCHLICK_MOD);
+    m->batch(m, in, n, out, count);
+}
+static void mod_lib_fast(const float *in, float *out, size_t count, float n)
+{
+    const glint_model *m = glint_model_get(GLINT_MODEL_SCHLICK_MOD);
+    m->batch_fast(m, in, n, out, count);
+}
+static const step_fn mod_steps[MOD_COUNT] = {mod_naive, mod_1, mod_2, mod_3, mod_4, mod_lib,
+                                             mod_lib_fast};
 #endif
 
 static void run_any(const glint_model *m, int level, const float *in, float *out, float n,
@@ -182,6 +272,23 @@ int main(int argc, char **argv)
         }
         for (int k = 0; k < STEP_COUNT; k++)
             printf("  %-48s %8.3f  %5.2fx\n", step_name[k], rate[k], rate[k] / rate[STEP_MUL]);
+
+        /* in turns with the naive loop, the median of the ratios of rounds */
+        printf("\nschlick-mod exact at avx512 built up step by step (%d floats, four vectors "
+               "an\niteration): Geval/s, x the naive loop (timed in turns with it)\n", COUNT);
+        enum { ROUNDS = 5 };
+        for (int k = 0; k < MOD_COUNT; k++) {
+            double ratio[ROUNDS], r = 0;
+            for (int q = 0; q < ROUNDS; q++) {
+                step = mod_steps[MOD_NAIVE];
+                double naive = time_it(NULL, 0, in, out, n);
+                step = mod_steps[k];
+                double t = time_it(NULL, 0, in, out, n);
+                ratio[q] = naive / t;
+                r = q == ROUNDS / 2 ? 1e-9 / t : r;
+            }
+            printf("  %-56s %8.3f  %5.2fx\n", mod_name[k], r, median(ratio, ROUNDS));
+        }
     }
 #endif
     return 0;
