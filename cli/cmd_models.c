@@ -476,7 +476,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
                    "in ULP of the f32 result; the scalar and batch forms at every SIMD level\n"
                    "give identical bits. Measured over every float c in [0, 1] for\n"
                    "n in {1, 2, 5, 10, 50, 100, 1000}. fast_*: the fast batch forms\n"
-                   "(m->batch_fast, FMA and reciprocal estimates at AVX2 and AVX-512):\n"
+                   "(m->batch_fast, FMA at AVX2 and AVX-512, reciprocal estimates at AVX2):\n"
                    "their stated bound and the largest error measured (see lobe.h); the\n"
                    "formula rows have none, their fast form is their exact one. bound:\n"
                    "the stated bound of the exact forms, which the tests assert (derived\n"

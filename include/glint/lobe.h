@@ -104,12 +104,13 @@
  * Fast forms (m->batch_fast, glint_model_batch_fast_simd): for
  * throughput where a few ULP do not matter (shading into 8- or 16-bit
  * images). Same domain rules; results finite in [0, 1] for every c that is
- * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the rational models divide by
- * VRCP14PS's estimate r of 1/d (documented |relative error| < 2^-14) and one
- * Newton step on the quotient with FMA, q0 = c r, q = q0 + r (c - d q0); at
- * AVX2 RCPPS's estimate (documented <= 1.5 2^-12) gets one Newton step of its
- * own first (then below 3.3 2^-24, so that c = 1 still gives 1), then the
- * same step on the quotient. Their denominators use FMA (schlick's is the
+ * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the rational models divide
+ * their denominators with VDIVPS, correctly rounded (its divider keeps pace
+ * there with the multiply pipes, which an estimate and its Newton step would
+ * overload); at AVX2 they take RCPPS's estimate r of 1/d (documented
+ * <= 1.5 2^-12), one Newton step on it (then below 3.3 2^-24, so that c = 1
+ * still gives 1), then one on the quotient with FMA, q0 = c r,
+ * q = q0 + r (c - d q0). Their denominators use FMA (schlick's is the
  * single FMA n + c (1 - n) for 0.5 <= n <= 2^24, where 1 - n is exact). sg's
  * fast form takes n t exactly by one FMA instead of Dekker's splits, reduces
  * by FMA, evaluates Taylor's degree-7 polynomial by 7 FMAs and, at AVX-512,
@@ -122,27 +123,27 @@
  * The bounds are derived, then checked by measurement (tests/test_ulp_fast.c:
  * every float c in [0, 1] at each level with fast kernels, n in {0.5, 1, 50,
  * 1000}). With u = 2^-24, a result off by a relative rho before its last
- * rounding is within 0.5 + rho / u ULP. Quotients: rho = e_d + e_r (e_r + u),
- * e_r the estimate's error after its Newton steps (2^-14 at AVX-512: 0.0625
- * ULP; 3.3 2^-24 at AVX2: below 1e-6 ULP) and e_d the denominator's: schlick
+ * rounding is within 0.5 + rho / u ULP. Quotients: rho = e_d by VDIVPS
+ * (AVX-512), e_d + e_r (e_r + u) by the estimate (AVX2), e_r its error after
+ * its Newton step (3.3 2^-24: below 1e-6 ULP), and e_d the denominator's: schlick
  * u (2u for n < 0.5 or n > 2^24), schlick-mod 3u, schlick2 5u, counting the
  * rounding of 1 - c below c = 0.5. sg: 0.5u from the reduced argument (n t
  * itself is exact to 2^-40 relative), 0.12u Taylor's truncation on
  * |r| <= ln2/2, 0.59u the Horner steps, relative to exp(r) >= 0.707. The
- * stated bounds are these, rounded up (schlick's covers every n; for
+ * stated bounds are these plus 0.07 ULP, rounded up (schlick's covers every n; for
  * 0.5 <= n <= 2^24 it is 1.57); measured (worst over AVX-512 and AVX2 on the
  * project's AMD EPYC, n in {0.5, 1, 2, 5, 10, 50, 100, 1000}):
  *
  *     model        bound   measured  worst c          worst n  level
  *     phong        1.001   0.537     (its exact form, glibc)
- *     schlick      2.57    1.514     0.99987632       2        avx512
+ *     schlick      2.57    1.500     0.99987787       2        avx2
  *     schlick-mod  3.57    2.730     0.0145338597     5        avx2
  *     sg           1.72    1.089     0.00880225748    50       avx2
  *     schlick2     5.57    4.226     0.486236542      1000     avx2
  *
  * Bounds assume round to nearest and no flush-to-zero, and n <= 2^100: for n
- * near FLT_MAX, where results fall below 2^-126 anyway, the estimate of 1/d
- * is itself subnormal (VRCP14PS) or flushed to 0 (RCPPS, which then gives 0).
+ * near FLT_MAX, where results fall below 2^-126 anyway, AVX2's estimate of
+ * 1/d is flushed to 0 (RCPPS, which then gives 0).
  * n >= 2^-126: for a subnormal n, 1/d overflows at c = 0. Machine-readable:
  * GLINT_LOBE_FAST_ULP_TABLE.
  */
@@ -228,7 +229,7 @@ typedef enum glint_model_id {
  * one. */
 #define GLINT_LOBE_FAST_ULP_TABLE(X)                                                     \
     X("phong", GLINT_LIBM_MAX_ULP + 0.001, 0.5370, 0.976028979f, 1000.0f)                \
-    X("schlick", 2.5700, 1.5133, 0.99987632f, 2.0f)                                      \
+    X("schlick", 2.5700, 1.4996, 0.99987787f, 2.0f)                                      \
     X("schlick-mod", 3.5700, 2.7298, 0.0145338597f, 5.0f)                                \
     X("sg", 1.7200, 1.0883, 0.00880225748f, 50.0f)                                       \
     X("schlick2", 5.5700, 4.2253, 0.486236542f, 1000.0f)

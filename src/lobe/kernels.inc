@@ -24,7 +24,7 @@
  * No FMA, no reciprocal estimates: the build uses -ffp-contract=off and the
  * kernels call only the operations above. The fast forms (kernels_fast.inc,
  * at the levels that define GLINT__FAST_TABLE) are the exception: they use
- * FMA and reciprocal estimates and have their own error bounds. */
+ * FMA and, at AVX2, reciprocal estimates and have their own error bounds. */
 
 #include <math.h>
 #include <string.h>
@@ -56,7 +56,9 @@ static inline glint__vparams glint__prepare(float n)
     return p;
 }
 
-/* The kernels take x already clamped to [0, 1]. Denominators are written as
+/* The kernels take x already clamped to [0, 1] (the rational ones x <= 1,
+ * any value in the lanes whose result the domain rules then replace: see
+ * GLINT__EXACT_POS). Denominators are written as
  * sums of non-negative terms in t = 1 - x (exact for x >= 0.5), so that no
  * subtraction cancels: that is what keeps the error within a few ULP for
  * every n, where the printed forms (n - n c + c) lose digits as n grows. */

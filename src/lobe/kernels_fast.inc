@@ -10,6 +10,7 @@
  *                    CPU vendors within that bound)
  *   v_scale_pow2(v, k, kr)  v 2^k for an integer-valued k in [-150, 0],
  *                    rounded once (kr: k + 1.5 * 2^23, as sg computes it)
+ * and may define GLINT__FAST_DIVIDE (see the rational kernels below).
  * Error bounds: see GLINT_LOBE_FAST_ULP_TABLE in lobe.h, derived there from
  * GLINT__RCP_REL_ERR and checked by tests/test_ulp_fast.c. */
 

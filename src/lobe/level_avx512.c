@@ -49,8 +49,10 @@ static inline int vi_all_le(glint__vi a, uint32_t k)
     return _mm512_cmple_epu32_mask(a, _mm512_set1_epi32((int32_t)k)) == 0xFFFF;
 }
 
-/* For the fast forms. VRCP14PS is documented to |relative error| < 2^-14
- * (denormal inputs and results handled, unless DAZ / FTZ are set). */
+/* For the fast forms (whose rational kernels divide by VDIVPS here,
+ * GLINT__FAST_DIVIDE; v_rcp is what kernels_fast.inc asks of every level).
+ * VRCP14PS is documented to |relative error| < 2^-14 (denormal inputs and
+ * results handled, unless DAZ / FTZ are set). */
 #define GLINT__RCP_REL_ERR 0x1p-14
 static inline glint__vf v_fma(glint__vf a, glint__vf b, glint__vf c) { return _mm512_fmadd_ps(a, b, c); }
 static inline glint__vf v_fms(glint__vf a, glint__vf b, glint__vf c) { return _mm512_fmsub_ps(a, b, c); }
