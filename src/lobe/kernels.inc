@@ -240,7 +240,7 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
             glint__vf c3 = v_loadu(cos + i + 3 * GLINT__W);                     \
             glint__vi m = vi_maxu(vi_maxu(v_as_int(c0), v_as_int(c1)),          \
                                   vi_maxu(v_as_int(c2), v_as_int(c3)));         \
-            if (vi_all_le(m, 0x3F800000u)) {                                    \
+            if (__builtin_expect(vi_all_le(m, 0x3F800000u), 1)) {               \
                 c0 = glint__eval_in01_##name(c0, &p);                           \
                 c1 = glint__eval_in01_##name(c1, &p);                           \
                 c2 = glint__eval_in01_##name(c2, &p);                           \
