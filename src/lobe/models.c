@@ -2,6 +2,7 @@
  * of the kernel rows, lookup, and the checked and per-level entry points. */
 #include <float.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <string.h>
 #if !defined(__STDC_NO_THREADS__)
 #include <threads.h>
@@ -113,11 +114,37 @@ static const glint_fast_error *fast_of(const char *name)
 
 /* ---- the kernel rows' forms ---- */
 
-/* Batch entry points: the best level's table, resolved once. */
+/* Batch entry points: the best level's function, resolved once per model
+ * and kept here, so that a call costs one indirect jump rather than the walk
+ * through dispatch.c (several calls: a few percent of a 4096-float batch).
+ * Two threads resolving at once store the same pointer; it points to code,
+ * so relaxed order is enough. */
+static _Atomic(glint_lobe_batch_fn) exact_fn[GLINT_MODEL_COUNT], fast_fn[GLINT_MODEL_COUNT];
+
+static glint_lobe_batch_fn exact_batch_fn(int id)
+{
+    glint_lobe_batch_fn f = atomic_load_explicit(&exact_fn[id], memory_order_relaxed);
+    if (!f) {
+        f = (*glint__batch_best())[id];
+        atomic_store_explicit(&exact_fn[id], f, memory_order_relaxed);
+    }
+    return f;
+}
+
+static glint_lobe_batch_fn fast_batch_fn(int id)
+{
+    glint_lobe_batch_fn f = atomic_load_explicit(&fast_fn[id], memory_order_relaxed);
+    if (!f) {
+        f = (*glint__batch_fast_best())[id];
+        atomic_store_explicit(&fast_fn[id], f, memory_order_relaxed);
+    }
+    return f;
+}
+
 #define GLINT__DEFINE_BATCH(ID, fname, ...)                                     \
     void glint_##fname##_batch(const float *cos, float n, float *out, size_t count) \
     {                                                                           \
-        (*glint__batch_best())[ID](cos, n, out, count);                         \
+        exact_batch_fn(ID)(cos, n, out, count);                                 \
     }                                                                           \
     static double row_f64_##fname(const glint_model *m, double cos, double n)  \
     {                                                                           \
@@ -133,13 +160,13 @@ static const glint_fast_error *fast_of(const char *name)
                                   size_t count)                                 \
     {                                                                           \
         (void)m;                                                                \
-        (*glint__batch_best())[ID](cos, n, out, count);                         \
+        exact_batch_fn(ID)(cos, n, out, count);                                 \
     }                                                                           \
     static void row_fast_##fname(const glint_model *m, const float *cos, float n, float *out, \
                                  size_t count)                                  \
     {                                                                           \
         (void)m;                                                                \
-        (*glint__batch_fast_best())[ID](cos, n, out, count);                    \
+        fast_batch_fn(ID)(cos, n, out, count);                                  \
     }
 GLINT__MODELS(GLINT__DEFINE_BATCH)
 #undef GLINT__DEFINE_BATCH
