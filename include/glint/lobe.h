@@ -104,10 +104,10 @@
  * Fast forms (m->batch_fast, glint_model_batch_fast_simd): for
  * throughput where a few ULP do not matter (shading into 8- or 16-bit
  * images). Same domain rules; results finite in [0, 1] for every c that is
- * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the rational models divide
- * their denominators with VDIVPS, correctly rounded (its divider keeps pace
- * there with the multiply pipes, which an estimate and its Newton step would
- * overload); at AVX2 they take RCPPS's estimate r of 1/d (documented
+ * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the
+ * rational models divide their denominators with VDIVPS, correctly rounded
+ * (its divider keeps pace there with the multiply pipes, which an estimate
+ * and its Newton step would overload); at AVX2 they take RCPPS's estimate r of 1/d (documented
  * <= 1.5 2^-12), one Newton step on it (then below 3.3 2^-24, so that c = 1
  * still gives 1), then one on the quotient with FMA, q0 = c r,
  * q = q0 + r (c - d q0). Their denominators use FMA (schlick's is the
@@ -125,13 +125,14 @@
  * 1000}). With u = 2^-24, a result off by a relative rho before its last
  * rounding is within 0.5 + rho / u ULP. Quotients: rho = e_d by VDIVPS
  * (AVX-512), e_d + e_r (e_r + u) by the estimate (AVX2), e_r its error after
- * its Newton step (3.3 2^-24: below 1e-6 ULP), and e_d the denominator's: schlick
- * u (2u for n < 0.5 or n > 2^24), schlick-mod 3u, schlick2 5u, counting the
+ * its Newton step (3.3 2^-24: below 1e-6 ULP), and e_d the denominator's:
+ * schlick u (2u for n < 0.5 or n > 2^24), schlick-mod 3u, schlick2 5u, counting the
  * rounding of 1 - c below c = 0.5. sg: 0.5u from the reduced argument (n t
  * itself is exact to 2^-40 relative), 0.12u Taylor's truncation on
  * |r| <= ln2/2, 0.59u the Horner steps, relative to exp(r) >= 0.707. The
- * stated bounds are these plus 0.07 ULP, rounded up (schlick's covers every n; for
- * 0.5 <= n <= 2^24 it is 1.57); measured (worst over AVX-512 and AVX2 on the
+ * stated bounds are these rounded up, the rational ones with 0.07 ULP to
+ * spare (schlick's covers every n; for 0.5 <= n <= 2^24 it would be 1.57);
+ * measured (worst over AVX-512 and AVX2 on the
  * project's AMD EPYC, n in {0.5, 1, 2, 5, 10, 50, 100, 1000}):
  *
  *     model        bound   measured  worst c          worst n  level
