@@ -14,13 +14,18 @@
  *   v_max(a, b)    a > b ? a : b    (x86 MAXPS)
  *   v_keep_ge(v, a, b)  a >= b ? v : +0
  *   v_nanpass(r, c)     c is NaN ? c : r
+ *   v_domain_pos(r, c)  c > 0 ? r : c is NaN ? c : +0   (c's bits, payload and
+ *                       signalling bit kept; -0 gives +0)
  *   v_as_int(v) v_as_float(i)       bit casts
  *   vi_set1(k) vi_sub(a, b) vi_shl23(a)   wrapping int32 arithmetic
+ *   vi_maxu(a, b)       the larger of a and b as unsigned 32-bit integers
+ *   vi_all_le(a, k)     an int: 1 if every lane of a is <= k (uint32_t,
+ *                       both unsigned), else 0
  *
  * No FMA, no reciprocal estimates: the build uses -ffp-contract=off and the
  * kernels call only the operations above. The fast forms (kernels_fast.inc,
  * at the levels that define GLINT__FAST_TABLE) are the exception: they use
- * FMA and reciprocal estimates and have their own error bounds. */
+ * FMA and, at AVX2, reciprocal estimates and have their own error bounds. */
 
 #include <math.h>
 #include <string.h>
@@ -52,7 +57,9 @@ static inline glint__vparams glint__prepare(float n)
     return p;
 }
 
-/* The kernels take x already clamped to [0, 1]. Denominators are written as
+/* The kernels take x already clamped to [0, 1] (the rational ones x <= 1,
+ * any value in the lanes whose result the domain rules then replace: see
+ * GLINT__EXACT_POS). Denominators are written as
  * sums of non-negative terms in t = 1 - x (exact for x >= 0.5), so that no
  * subtraction cancels: that is what keeps the error within a few ULP for
  * every n, where the printed forms (n - n c + c) lose digits as n grows. */
@@ -163,33 +170,133 @@ static inline glint__vf glint__domain_finish(glint__vf r, glint__vf c)
     return v_nanpass(v_keep_ge(r, c, v_set1(0.0f)), c);
 }
 
-/* The batch loop over one eval function: full vectors, then the rest
- * through a zero-padded vector so that every element goes through the same
- * instructions. */
+/* Runs of one eval function from out[i] up to out[end] (end - i a multiple
+ * of GLINT__W): four vectors at a time, loaded before any is stored so that
+ * in-place calls stay right, four independent chains hiding each other's
+ * latency; then single vectors. Returns end. */
+#define GLINT__DEFINE_RUN(name)                                                 \
+    static inline size_t glint__run_##name(const float *cos, float *out, size_t i, \
+                                           size_t end, const glint__vparams *p) \
+    {                                                                           \
+        for (; i + 4 * GLINT__W <= end; i += 4 * GLINT__W) {                    \
+            glint__vf c0 = v_loadu(cos + i), c1 = v_loadu(cos + i + GLINT__W);  \
+            glint__vf c2 = v_loadu(cos + i + 2 * GLINT__W);                     \
+            glint__vf c3 = v_loadu(cos + i + 3 * GLINT__W);                     \
+            c0 = glint__eval_##name(c0, p);                                     \
+            c1 = glint__eval_##name(c1, p);                                     \
+            c2 = glint__eval_##name(c2, p);                                     \
+            c3 = glint__eval_##name(c3, p);                                     \
+            v_storeu(out + i, c0);                                              \
+            v_storeu(out + i + GLINT__W, c1);                                   \
+            v_storeu(out + i + 2 * GLINT__W, c2);                               \
+            v_storeu(out + i + 3 * GLINT__W, c3);                               \
+        }                                                                       \
+        for (; i < end; i += GLINT__W)                                          \
+            v_storeu(out + i, glint__eval_##name(v_loadu(cos + i), p));         \
+        return i;                                                               \
+    }
+
+/* The rest (fewer than GLINT__W) through a zero-padded vector, so that
+ * every element goes through the same instructions. */
+#define GLINT__DEFINE_TAIL(name)                                                \
+    static inline void glint__tail_##name(const float *cos, float *out, size_t rest, \
+                                          const glint__vparams *p)             \
+    {                                                                           \
+        float buf[GLINT__W] = {0};                                              \
+        memcpy(buf, cos, rest * sizeof *buf);                                   \
+        v_storeu(buf, glint__eval_##name(v_loadu(buf), p));                     \
+        memcpy(out, buf, rest * sizeof *buf);                                   \
+    }
+
+/* The batch loop over one eval function. */
 #define GLINT__DEFINE_BATCH_LOOP(name)                                          \
+    GLINT__DEFINE_RUN(name)                                                     \
+    GLINT__DEFINE_TAIL(name)                                                    \
+    static void glint__level_batch_##name(const float *cos, float n, float *out, \
+                                          size_t count)                         \
+    {                                                                           \
+        glint__vparams p = glint__prepare(n);                                   \
+        size_t i = glint__run_##name(cos, out, 0, count - count % GLINT__W, &p); \
+        if (i < count)                                                          \
+            glint__tail_##name(cos + i, out + i, count - i, &p);                \
+    }
+
+/* The same loop for kernels with a form for inputs known to lie in [+0, 1]
+ * (eval_in01): each four vectors, once loaded, go through it when every c
+ * in them is in [+0, 1], that is when their bits as unsigned integers are
+ * at most those of 1 (-0, negatives, NaN and c > 1 are all above). Checked
+ * in registers, so the inputs are read once; the branch goes the same way
+ * for runs of in-range inputs. */
+#define GLINT__DEFINE_BATCH_LOOP_IN01(name)                                     \
+    GLINT__DEFINE_RUN(name)                                                     \
+    GLINT__DEFINE_TAIL(name)                                                    \
     static void glint__level_batch_##name(const float *cos, float n, float *out, \
                                           size_t count)                         \
     {                                                                           \
         glint__vparams p = glint__prepare(n);                                   \
         size_t i = 0;                                                           \
-        for (; i + GLINT__W <= count; i += GLINT__W)                            \
-            v_storeu(out + i, glint__eval_##name(v_loadu(cos + i), &p));        \
-        if (i < count) {                                                        \
-            float buf[GLINT__W] = {0};                                          \
-            size_t rest = count - i;                                            \
-            memcpy(buf, cos + i, rest * sizeof *buf);                           \
-            v_storeu(buf, glint__eval_##name(v_loadu(buf), &p));                \
-            memcpy(out + i, buf, rest * sizeof *buf);                           \
+        for (; i + 4 * GLINT__W <= count; i += 4 * GLINT__W) {                  \
+            glint__vf c0 = v_loadu(cos + i), c1 = v_loadu(cos + i + GLINT__W);  \
+            glint__vf c2 = v_loadu(cos + i + 2 * GLINT__W);                     \
+            glint__vf c3 = v_loadu(cos + i + 3 * GLINT__W);                     \
+            glint__vi m = vi_maxu(vi_maxu(v_as_int(c0), v_as_int(c1)),          \
+                                  vi_maxu(v_as_int(c2), v_as_int(c3)));         \
+            if (__builtin_expect(vi_all_le(m, 0x3F800000u), 1)) {               \
+                c0 = glint__eval_in01_##name(c0, &p);                           \
+                c1 = glint__eval_in01_##name(c1, &p);                           \
+                c2 = glint__eval_in01_##name(c2, &p);                           \
+                c3 = glint__eval_in01_##name(c3, &p);                           \
+            } else {                                                            \
+                c0 = glint__eval_##name(c0, &p);                                \
+                c1 = glint__eval_##name(c1, &p);                                \
+                c2 = glint__eval_##name(c2, &p);                                \
+                c3 = glint__eval_##name(c3, &p);                                \
+            }                                                                   \
+            v_storeu(out + i, c0);                                              \
+            v_storeu(out + i + GLINT__W, c1);                                   \
+            v_storeu(out + i + 2 * GLINT__W, c2);                               \
+            v_storeu(out + i + 3 * GLINT__W, c3);                               \
         }                                                                       \
+        i = glint__run_##name(cos, out, i, count - count % GLINT__W, &p);       \
+        if (i < count)                                                          \
+            glint__tail_##name(cos + i, out + i, count - i, &p);                \
     }
 
-/* The exact forms: the domain rules around each kernel, then the loop. */
-#define GLINT__DEFINE_LEVEL(ID, fname, ...)                                     \
+/* The exact forms, each kernel between its domain halves. Most take both
+ * halves as above. The rational kernels give +0 at x = +0 (for n > 0), so
+ * every c <= 0 may give +0 whatever the kernel made of it: they clamp from
+ * above alone (min(c, 1), which also gives 1 for NaN) and v_domain_pos then
+ * replaces the lanes with c <= 0 and NaN. Lanes with c > 0 see the same x,
+ * hence the same bits, as under the full clamp; the others see +0 or c
+ * (one operation instead of four at AVX-512, VFIXUPIMMPS). And their inputs
+ * in [+0, 1] skip both halves: there the clamp is the identity and the
+ * kernel already gives every rule's answer (+0 at +0). */
+#define GLINT__EXACT_CLAMPED(fname)                                             \
     static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
     {                                                                           \
         return glint__domain_finish(glint__k_##fname(glint__clamp01(c), p), c); \
     }                                                                           \
     GLINT__DEFINE_BATCH_LOOP(fname)
+#define GLINT__EXACT_POS(fname)                                                 \
+    static inline glint__vf glint__eval_##fname(glint__vf c, const glint__vparams *p) \
+    {                                                                           \
+        return v_domain_pos(glint__k_##fname(v_min(c, v_set1(1.0f)), p), c);   \
+    }                                                                           \
+    static inline glint__vf glint__eval_in01_##fname(glint__vf c,               \
+                                                     const glint__vparams *p)   \
+    {                                                                           \
+        return glint__k_##fname(c, p);                                          \
+    }                                                                           \
+    GLINT__DEFINE_BATCH_LOOP_IN01(fname)
+/* Which of the two each kernel row takes; a kernel row without its line is
+ * a compile error. */
+#define GLINT__EXACT_phong GLINT__EXACT_CLAMPED
+#define GLINT__EXACT_sg GLINT__EXACT_CLAMPED
+#define GLINT__EXACT_schlick GLINT__EXACT_POS
+#define GLINT__EXACT_schlick_mod GLINT__EXACT_POS
+#define GLINT__EXACT_schlick2 GLINT__EXACT_POS
+
+#define GLINT__DEFINE_LEVEL(ID, fname, ...) GLINT__EXACT_##fname(fname)
 GLINT__MODELS(GLINT__DEFINE_LEVEL)
 #undef GLINT__DEFINE_LEVEL
 
