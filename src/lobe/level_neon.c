@@ -35,11 +35,20 @@ static inline glint__vf v_nanpass(glint__vf r, glint__vf c)
 {
     return vbslq_f32(vceqq_f32(c, c), r, c);
 }
+/* c > 0 ? r : NaN ? c : +0: the two masks never overlap */
+static inline glint__vf v_domain_pos(glint__vf r, glint__vf c)
+{
+    uint32x4_t pos = vandq_u32(vcgtq_f32(c, vdupq_n_f32(0.0f)), vreinterpretq_u32_f32(r));
+    uint32x4_t nan = vbicq_u32(vreinterpretq_u32_f32(c), vceqq_f32(c, c));
+    return vreinterpretq_f32_u32(vorrq_u32(pos, nan));
+}
 static inline glint__vi v_as_int(glint__vf v) { return vreinterpretq_u32_f32(v); }
 static inline glint__vf v_as_float(glint__vi i) { return vreinterpretq_f32_u32(i); }
 static inline glint__vi vi_set1(int32_t k) { return vdupq_n_u32((uint32_t)k); }
 static inline glint__vi vi_sub(glint__vi a, glint__vi b) { return vsubq_u32(a, b); }
 static inline glint__vi vi_shl23(glint__vi a) { return vshlq_n_u32(a, 23); }
+static inline glint__vi vi_maxu(glint__vi a, glint__vi b) { return vmaxq_u32(a, b); }
+static inline int vi_all_le(glint__vi a, uint32_t k) { return vmaxvq_u32(a) <= k; }
 
 /* For the fast forms. FRECPE's estimate is defined by the architecture (the
  * same bits on every core, with FPCR.AH = 0 as Linux runs programs): 1 / the
