@@ -284,7 +284,7 @@ int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glin
     uint8_t *rgb8 = malloc(values);
     if (!rgb8)
         return cli_fail(cmd, "out of memory");
-    glint_image_encode_srgb(frame->rgb, frame->width, frame->height, rgb8);
+    glint_image_encode_srgb_parallel(frame->rgb, frame->width, frame->height, rgb8);
     glint_study_label_frame(d, rgb8, frame->width, frame->height);
     glint_atomic_group outputs;
     glint_atomic_group_begin(&outputs);

@@ -64,6 +64,10 @@ target_compile_definitions(test_mesh PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURR
 glint_unit_test(test_render render)
 target_link_libraries(test_render PRIVATE glint_render glint_image)
 target_compile_definitions(test_render PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The PNG writer against libspng's reader, and the sRGB conversion on
+# every core against the formula.
+glint_unit_test(test_image render)
+target_link_libraries(test_image PRIVATE glint_image)
 
 # The plots: every figure decoded back (libspng), SVG checked by xmllint,
 # failures that leave no file, ticks, legend, and the golden image

@@ -47,38 +47,47 @@ static void byte_thresholds(float t[255])
     }
 }
 
-/* Codes by a table over 4096 steps of the linear value, where the code
- * grows by at most one a step (the curve's steepest slope, 12.92 near 0,
- * is 0.8 codes a step), then one comparison with the next code's boundary. */
-enum { STEPS = 4096 };
-
-void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8)
+/* Codes by a table over GLINT_SRGB_STEPS steps of the linear value, where
+ * the code grows by at most one a step (the curve's steepest slope, 12.92
+ * near 0, is 0.8 codes a step), then one comparison with the next code's
+ * boundary. */
+void glint_srgb_table_init(glint_srgb_table *tab)
 {
-    float t[255];
-    byte_thresholds(t);
-    uint8_t start[STEPS];
-    for (int i = 0, b = 0; i < STEPS; i++) {
-        float v = (float)i / STEPS;
-        while (b < 255 && v >= t[b])
+    byte_thresholds(tab->t);
+    for (int i = 0, b = 0; i < GLINT_SRGB_STEPS; i++) {
+        float v = (float)i / GLINT_SRGB_STEPS;
+        while (b < 255 && v >= tab->t[b])
             b++;
-        start[i] = (uint8_t)b;
+        tab->start[i] = (uint8_t)b;
     }
-    size_t count = 3 * (size_t)width * (size_t)height;
+}
+
+void glint_srgb_table_apply(const glint_srgb_table *tab, const float *linear, size_t count,
+                            uint8_t *out)
+{
+    const float *t = tab->t;
     for (size_t i = 0; i < count; i++) {
-        float v = linear_rgb[i];
+        float v = linear[i];
         if (!(v >= t[0])) { /* below the first code, or NaN */
-            rgb8[i] = 0;
+            out[i] = 0;
             continue;
         }
         if (v >= t[254]) {
-            rgb8[i] = 255;
+            out[i] = 255;
             continue;
         }
-        int b = start[(int)(v * (float)STEPS)];
+        int b = tab->start[(int)(v * (float)GLINT_SRGB_STEPS)];
         while (b < 255 && v >= t[b])
             b++;
-        rgb8[i] = (uint8_t)b;
+        out[i] = (uint8_t)b;
     }
+}
+
+void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8)
+{
+    glint_srgb_table tab;
+    glint_srgb_table_init(&tab);
+    glint_srgb_table_apply(&tab, linear_rgb, 3 * (size_t)width * (size_t)height, rgb8);
 }
 
 /* Viridis at five stops (van der Walt and Smith, matplotlib, 2015): dark

@@ -23,12 +23,33 @@ double glint_srgb_encode(double linear);
 uint8_t glint_srgb_byte(double linear);
 double glint_srgb_decode(double encoded);
 
-/* 3 * width * height linear floats to as many sRGB bytes. */
+/* 3 * width * height linear floats to as many sRGB bytes: for every
+ * float, glint_srgb_byte's byte (NaN and negatives 0, +inf 255). */
 void glint_image_encode_srgb(const float *linear_rgb, int width, int height, uint8_t *rgb8);
+/* The same on every core (image.c: not in the WebAssembly build). */
+void glint_image_encode_srgb_parallel(const float *linear_rgb, int width, int height,
+                                      uint8_t *rgb8);
 
-/* 8-bit RGB (3 bytes a pixel, rows from the top). */
+/* The tables behind them, built once and applied to any number of floats
+ * (colour.c): t[b - 1], the smallest float whose code is b, and the code
+ * at each of GLINT_SRGB_STEPS steps over [0, 1). */
+#define GLINT_SRGB_STEPS 4096
+typedef struct glint_srgb_table {
+    float t[255];
+    uint8_t start[GLINT_SRGB_STEPS];
+} glint_srgb_table;
+void glint_srgb_table_init(glint_srgb_table *tab);
+void glint_srgb_table_apply(const glint_srgb_table *tab, const float *linear, size_t count,
+                            uint8_t *out);
+
+/* 8-bit RGB (3 bytes a pixel, rows from the top), compressed on every
+ * core; the same bytes for any thread count. */
 glint_result glint_image_write_png(const char *path, int width, int height, const uint8_t *rgb8,
                                    glint_error *err);
+/* The same PNG in memory: *png is malloc'ed (the caller frees it), *size
+ * its length. */
+glint_result glint_image_encode_png(int width, int height, const uint8_t *rgb8, uint8_t **png,
+                                    size_t *size, glint_error *err);
 /* Little-endian colour PFM ("PF", scale -1), rows from the bottom as the
  * format wants; the buffer is given from the top. */
 glint_result glint_image_write_pfm(const char *path, int width, int height,
