@@ -15,14 +15,17 @@ static const cli_option options[] = {
      "a run of seconds (a 4 Mi-float memory array, fewer repeats) instead of\n"
      "about a minute"},
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
-    {OPT_SIZE, 0, "size", CLI_VALUE, "WxH", "the renderer's image size (default 1920x1080)"},
+    {OPT_SIZE, 0, "size", CLI_VALUE, "WxH",
+     "the renderer's image size (repeat for several, at most 4; default\n"
+     "1920x1080 and 3840x2160); for scaling, the size its tables centre on"},
     {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
      "a model to time besides the table's (repeat for several): a name or a\n"
      "formula, whose batch form is compiled and run over blocks"},
     CLI_MODEL_OPTION_ROWS,
     {OPT_ONLY, 0, "only", CLI_VALUE, "PART",
-     "lobe (the batch functions and their peers) or render (the renderer\n"
-     "against llvmpipe); default both"},
+     "lobe (the batch functions and their peers), render (the renderer\n"
+     "against llvmpipe) or scaling (the renderers' frame time against\n"
+     "resolution and triangle count); default lobe and render"},
     {0},
 };
 
@@ -33,7 +36,7 @@ static void show_progress(size_t done, size_t total, void *ctx)
     cli_progress_update(bar, done);
 }
 
-enum { PART_LOBE = 1, PART_RENDER = 2 };
+enum { PART_LOBE = 1, PART_RENDER = 2, PART_SCALING = 4 };
 
 /* A JSON number, or null for NaN and infinities. */
 static void json_number(const char *format, double v)
@@ -44,59 +47,147 @@ static void json_number(const char *format, double v)
         printf("null");
 }
 
+/* One renderer row's JSON members, without the object's braces. */
+static void print_render_row(const glint_bench_render *r)
+{
+    printf("\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu, "
+           "\"glint_ms\": ",
+           r->scene, r->width, r->height, r->triangles);
+    json_number("%.4g", r->glint_ms);
+    printf(", \"glint_first_frame_ms\": ");
+    json_number("%.4g", r->glint_first_ms);
+    printf(", \"llvmpipe_ms\": ");
+    json_number("%.4g", r->llvmpipe_ms);
+    printf(", \"speedup\": ");
+    json_number("%.4g", r->speedup);
+    printf(", \"psnr_db\": ");
+    json_number("%.4g", r->psnr_db);
+}
+
 /* ,\n "render": [...] */
-static void print_render_json(const glint_bench_render *rows)
+static void print_render_json(const glint_bench_render *rows, size_t count)
 {
     printf(",\n \"render\": [");
-    for (int i = 0; i < GLINT_BENCH_RENDER_SCENES; i++) {
+    for (size_t i = 0; i < count; i++) {
         const glint_bench_render *r = &rows[i];
-        printf("%s\n  {\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu, "
-               "\"glint_ms\": ",
-               i ? "," : "", r->scene, r->width, r->height, r->triangles);
-        json_number("%.4g", r->glint_ms);
-        printf(", \"glint_first_frame_ms\": ");
-        json_number("%.4g", r->glint_first_ms);
-        printf(", \"llvmpipe_ms\": ");
-        json_number("%.4g", r->llvmpipe_ms);
-        printf(", \"speedup\": ");
-        json_number("%.4g", r->speedup);
-        printf(", \"psnr_db\": ");
-        json_number("%.4g", r->psnr_db);
+        printf("%s\n  {", i ? "," : "");
+        print_render_row(r);
+        printf(", \"srgb_ms\": ");
+        json_number("%.4g", r->srgb_ms);
+        printf(", \"png_ms\": ");
+        json_number("%.4g", r->png_ms);
+        printf(", \"png_bytes\": %zu}", r->png_bytes);
+    }
+    printf("]");
+}
+
+/* The renderer's tables, one a size; 0, or the exit status when one could
+ * not be made. */
+static int print_render_table(const cli_command *cmd, const glint_bench_render *rows,
+                              size_t count)
+{
+    static const glint_column cols[] = {
+        {"scene", GLINT_COLUMN_TEXT},         {"triangles", GLINT_COLUMN_NUMBER},
+        {"glint ms", GLINT_COLUMN_NUMBER},    {"llvmpipe ms", GLINT_COLUMN_NUMBER},
+        {"speedup", GLINT_COLUMN_NUMBER},     {"psnr_db", GLINT_COLUMN_NUMBER},
+        {"srgb ms", GLINT_COLUMN_NUMBER},     {"png ms", GLINT_COLUMN_NUMBER},
+        {"png KiB", GLINT_COLUMN_NUMBER},
+    };
+    for (size_t start = 0; start < count; start += GLINT_BENCH_RENDER_SCENES) {
+        printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame;\n"
+               "glint's frame to sRGB bytes (srgb), those to a PNG in memory (png), every core:\n",
+               rows[start].width, rows[start].height);
+        glint_table t;
+        glint_table_init(&t, cols, 9);
+        int bad = 0;
+        for (size_t i = start; i < start + GLINT_BENCH_RENDER_SCENES && i < count; i++) {
+            const glint_bench_render *r = &rows[i];
+            bad |= glint_table_cell(&t, "%s", r->scene);
+            bad |= glint_table_cell(&t, "%zu", r->triangles);
+            bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
+            if (r->have_llvmpipe) {
+                bad |= glint_table_cell(&t, "%.1f", r->llvmpipe_ms);
+                bad |= glint_table_cell(&t, "%.2fx", r->speedup);
+                bad |= glint_table_cell(&t, "%.2f", r->psnr_db);
+            } else {
+                for (int k = 0; k < 3; k++)
+                    bad |= glint_table_cell(&t, "-");
+            }
+            bad |= glint_table_cell(&t, "%.1f", r->srgb_ms);
+            bad |= glint_table_cell(&t, "%.1f", r->png_ms);
+            bad |= glint_table_cell(&t, "%.0f", (double)r->png_bytes / 1024.0);
+        }
+        int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+        if (status)
+            return status;
+    }
+    if (count && !rows[0].have_llvmpipe)
+        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+    return 0;
+}
+
+/* ,\n "scaling": [...]: the rows with their table's name */
+static void print_scaling_json(const glint_bench_render *rows, size_t count)
+{
+    printf(",\n \"scaling\": [");
+    for (size_t i = 0; i < count; i++) {
+        printf("%s\n  {\"table\": \"%s\", ", i ? "," : "",
+               i < GLINT_BENCH_SCALING_RESOLUTION_ROWS ? "resolution" : "triangles");
+        print_render_row(&rows[i]);
         printf("}");
     }
     printf("]");
 }
 
-/* The renderer's table; 0, or the exit status when it could not be made. */
-static int print_render_table(const cli_command *cmd, const glint_bench_render *rows)
+/* The two scaling tables: each row's frame times, and how much each grew
+ * from the table's first row beside how much the work did (pixels or
+ * triangles). */
+static int print_scaling_tables(const cli_command *cmd, const glint_bench_render *rows,
+                                size_t count)
 {
-    printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame:\n",
-           rows[0].width, rows[0].height);
     static const glint_column cols[] = {
-        {"scene", GLINT_COLUMN_TEXT},      {"triangles", GLINT_COLUMN_NUMBER}, {"glint ms", GLINT_COLUMN_NUMBER},
-        {"llvmpipe ms", GLINT_COLUMN_NUMBER}, {"speedup", GLINT_COLUMN_NUMBER},  {"psnr_db", GLINT_COLUMN_NUMBER},
+        {"size", GLINT_COLUMN_TEXT},          {"triangles", GLINT_COLUMN_NUMBER},
+        {"glint ms", GLINT_COLUMN_NUMBER},    {"llvmpipe ms", GLINT_COLUMN_NUMBER},
+        {"speedup", GLINT_COLUMN_NUMBER},     {"work x", GLINT_COLUMN_NUMBER},
+        {"glint x", GLINT_COLUMN_NUMBER},     {"llvmpipe x", GLINT_COLUMN_NUMBER},
     };
-    glint_table t;
-    glint_table_init(&t, cols, 6);
-    int bad = 0;
-    for (int i = 0; i < GLINT_BENCH_RENDER_SCENES; i++) {
-        const glint_bench_render *r = &rows[i];
-        bad |= glint_table_cell(&t, "%s", r->scene);
-        bad |= glint_table_cell(&t, "%zu", r->triangles);
-        bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
-        if (r->have_llvmpipe) {
-            bad |= glint_table_cell(&t, "%.1f", r->llvmpipe_ms);
-            bad |= glint_table_cell(&t, "%.2fx", r->speedup);
-            bad |= glint_table_cell(&t, "%.2f", r->psnr_db);
-        } else {
-            for (int k = 0; k < 3; k++)
-                bad |= glint_table_cell(&t, "-");
+    static const char *const title[2] = {
+        "the teapot against resolution",
+        "the uv sphere against triangle count",
+    };
+    size_t from[2] = {0, GLINT_BENCH_SCALING_RESOLUTION_ROWS}, to[2] = {from[1], count};
+    for (int k = 0; k < 2; k++) {
+        printf("\nscaling: %s, schlick-mod n = 50, every core, no file output; median frame;\n"
+               "x: against the first row (work: pixels, or triangles):\n",
+               title[k]);
+        glint_table t;
+        glint_table_init(&t, cols, 8);
+        int bad = 0;
+        const glint_bench_render *first = &rows[from[k]];
+        for (size_t i = from[k]; i < to[k]; i++) {
+            const glint_bench_render *r = &rows[i];
+            double work = k == 0 ? (double)r->width * r->height / ((double)first->width * first->height)
+                                 : (double)r->triangles / (double)first->triangles;
+            bad |= glint_table_cell(&t, "%dx%d", r->width, r->height);
+            bad |= glint_table_cell(&t, "%zu", r->triangles);
+            bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
+            bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.1f", r->llvmpipe_ms)
+                                    : glint_table_cell(&t, "-");
+            bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.2fx", r->speedup)
+                                    : glint_table_cell(&t, "-");
+            bad |= glint_table_cell(&t, "%.2f", work);
+            bad |= glint_table_cell(&t, "%.2f", r->glint_ms / first->glint_ms);
+            bad |= r->have_llvmpipe
+                       ? glint_table_cell(&t, "%.2f", r->llvmpipe_ms / first->llvmpipe_ms)
+                       : glint_table_cell(&t, "-");
         }
+        int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+        if (status)
+            return status;
     }
-    int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
-    if (!status && !rows[0].have_llvmpipe)
+    if (count && !rows[0].have_llvmpipe)
         printf("(this build has no OpenGL peer: OSMesa was not found)\n");
-    return status;
+    return 0;
 }
 
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
@@ -126,14 +217,22 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 parts = PART_LOBE;
             else if (strcmp(m.value, "render") == 0)
                 parts = PART_RENDER;
+            else if (strcmp(m.value, "scaling") == 0)
+                parts = PART_SCALING;
             else
-                return cli_usage_error(cmd, "%s '%s': it is lobe or render", m.name, m.value);
+                return cli_usage_error(cmd, "%s '%s': it is lobe, render or scaling", m.name,
+                                       m.value);
             break;
-        case OPT_SIZE:
-            if (cli_parse_size(cmd, m.name, m.value, 1, GLINT_RENDER_MAX_SIZE, &desc.render_width,
-                               &desc.render_height))
+        case OPT_SIZE: {
+            if (desc.render_size_count == GLINT_BENCH_RENDER_MAX_SIZES)
+                return cli_usage_error(cmd, "%s %s: at most %d sizes", m.name, m.value,
+                                       GLINT_BENCH_RENDER_MAX_SIZES);
+            int *size = desc.render_size[desc.render_size_count];
+            if (cli_parse_size(cmd, m.name, m.value, 1, GLINT_RENDER_MAX_SIZE, &size[0], &size[1]))
                 return CLI_EXIT_USAGE;
+            desc.render_size_count++;
             break;
+        }
         case OPT_JSON: json = 1; break;
         case OPT_QUICK: desc.quick = 1; break;
         case OPT_N: {
@@ -148,6 +247,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         }
         }
     }
+    if ((parts & PART_SCALING) && desc.render_size_count > 1)
+        return cli_usage_error(cmd, "--only scaling takes one --size (its tables centre on it)");
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     /* the table's rows but the families are timed anyway: -m adds the
@@ -161,10 +262,12 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     desc.extra_models = extra;
     desc.extra_model_count = extra_count;
-    glint_bench_render render[GLINT_BENCH_RENDER_SCENES];
+    size_t render_count = 0;
+    glint_bench_render render[GLINT_BENCH_RENDER_SCENES * GLINT_BENCH_RENDER_MAX_SIZES];
     if (parts & PART_RENDER) {
+        render_count = glint_bench_render_rows(&desc);
         cli_progress bar;
-        cli_progress_start(&bar, "glint bench: renderer", GLINT_BENCH_RENDER_SCENES);
+        cli_progress_start(&bar, "glint bench: renderer", render_count);
         desc.progress = show_progress;
         desc.progress_ctx = &bar;
         glint_error err;
@@ -173,17 +276,42 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         if (r != GLINT_OK)
             return cli_fail(cmd, "renderer benchmark: %s", err.message);
     }
+    if (parts & PART_SCALING) {
+        glint_bench_render scaling[GLINT_BENCH_SCALING_RESOLUTION_ROWS +
+                                   GLINT_BENCH_SCALING_TRIANGLE_ROWS];
+        size_t count = glint_bench_scaling_rows(&desc);
+        cli_progress bar;
+        cli_progress_start(&bar, "glint bench: scaling", count);
+        desc.progress = show_progress;
+        desc.progress_ctx = &bar;
+        glint_error err;
+        glint_result r = glint_bench_scaling_run(&desc, scaling, &err);
+        cli_progress_end(&bar);
+        if (r != GLINT_OK)
+            return cli_fail(cmd, "scaling benchmark: %s", err.message);
+        char machine[256];
+        glint_bench_machine(machine, sizeof machine);
+        if (json) {
+            printf("{\"machine\": ");
+            glint_json_string(machine, stdout);
+            print_scaling_json(scaling, count);
+            printf("}\n");
+            return CLI_EXIT_OK;
+        }
+        printf("%s\n", machine);
+        return print_scaling_tables(cmd, scaling, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+    }
     if (!(parts & PART_LOBE)) {
         char machine[256];
         glint_bench_machine(machine, sizeof machine);
         if (json) {
             printf("{\"machine\": ");
             glint_json_string(machine, stdout);
-            print_render_json(render);
+            print_render_json(render, render_count);
             printf("}\n");
         } else {
             printf("%s\n", machine);
-            if (print_render_table(cmd, render))
+            if (print_render_table(cmd, render, render_count))
                 return CLI_EXIT_FAIL;
         }
         return CLI_EXIT_OK;
@@ -244,7 +372,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         }
         printf("]");
         if (parts & PART_RENDER)
-            print_render_json(render);
+            print_render_json(render, render_count);
         printf("}\n");
         goto done;
     }
@@ -290,7 +418,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     for (size_t i = 0; i <= model_count; i++)
         printf("  %-*s %6.2f ns\n", width,
                latency[i].model ? latency[i].model->name : "glibc powf", latency[i].ns);
-    if ((parts & PART_RENDER) && print_render_table(cmd, render))
+    if ((parts & PART_RENDER) && print_render_table(cmd, render, render_count))
         status = CLI_EXIT_FAIL;
 done:
     free(lobe);
@@ -301,7 +429,8 @@ done:
 const cli_command cli_cmd_bench = {
     .name = "bench",
     .summary = "speed: the lobes against stream, powf and SLEEF; the renderer against llvmpipe",
-    .synopsis = "[--json] [--quick] [-n N] [-m MODEL]... [--size WxH] [--only lobe|render]",
+    .synopsis = "[--json] [--quick] [-n N] [-m MODEL]... [--size WxH]... "
+                "[--only lobe|render|scaling]",
     .description =
         "Measures, in one process, each model's batch f32 function, exact\n"
         "(m->batch) and, for the rows with kernels, fast (m->batch_fast), at the\n"
@@ -313,10 +442,20 @@ const cli_command cli_cmd_bench = {
         "clamp alone (what every kernel does besides its formula). Medians of\n"
         "repeated runs; the ratios are what to compare across machines. Then the\n"
         "scalar latency of each model in a dependent chain. Then the renderer:\n"
-        "the teapot, a 1 M-triangle sphere and the chart at 1920x1080 (--size), drawn by\n"
-        "glint (every core) and by Mesa's llvmpipe (OpenGL 4.5 core through\n"
-        "OSMesa, glint's emitted shaders, every core), no file output in either:\n"
-        "median frame times, the speedup, and the PSNR between the two images.",
+        "the teapot, a 1 M-triangle sphere and the chart at 1920x1080 and\n"
+        "3840x2160 (--size), drawn by glint (every core) and by Mesa's llvmpipe\n"
+        "(OpenGL 4.5 core through OSMesa, glint's emitted shaders, every core),\n"
+        "no file output in either: median frame times, the speedup, the PSNR\n"
+        "between the two images, and what glint render does with glint's frame\n"
+        "before its file write: the sRGB bytes (srgb ms), and the PNG made of\n"
+        "them in memory (png ms: filter and deflate), each on every core, with\n"
+        "the PNG's size.\n"
+        "--only scaling (not part of the default run): the frame times of both\n"
+        "renderers against resolution (the teapot at 1280x720, 1920x1080 and\n"
+        "3840x2160; with --size, 2/3, 1 and 2 times it) and against triangle\n"
+        "count (the built-in uv sphere with 16 k, 255 k, 1 M and 4 M triangles at\n"
+        "1920x1080 or --size; --quick stops at 1 M), each with its growth from\n"
+        "the table's first row beside the work's.",
     .options = options,
     .run = run,
 };

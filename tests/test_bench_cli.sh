@@ -8,7 +8,9 @@ set -u
 glint=$1
 . "$(dirname "$0")/lib.sh"
 
-run bench --quick --json
+# one size: the default's 4K rows would add seconds (the rows by size are
+# checked below, at small sizes)
+run bench --quick --json --size 1920x1080
 [ "$rc" -eq 0 ] || fail "bench --quick --json: exit $rc: $err"
 jq -e . >/dev/null 2>&1 <<<"$out" || fail "bench --json is not JSON: $out"
 [ -n "$(jq -r '.machine' <<<"$out")" ] || fail "bench: no machine"
@@ -81,14 +83,40 @@ run bench --quick --only lobe --json
 
 expect_error 2 "exponent n = -1" bench -n -1
 expect_error 2 "unexpected argument" bench now
-expect_error 2 "it is lobe or render" bench --only gpu
+expect_error 2 "it is lobe, render or scaling" bench --only gpu
 expect_error 2 "--size" bench --size 0x10 --only render
+expect_error 2 "at most 4 sizes" bench --only render --size 8x8 --size 8x8 --size 8x8 --size 8x8 --size 8x8
+expect_error 2 "--only scaling takes one --size" bench --only scaling --size 8x8 --size 16x16
 
-run bench --quick --only render --size 320x200 --json
+# two sizes: every scene at each, size by size; each row's PNG time and
+# size beside its frame times, the PNG's size below the raw bytes' (a
+# small render is mostly background)
+run bench --quick --only render --size 320x200 --size 64x48 --json
 [ "$rc" -eq 0 ] || fail "bench --only render: exit $rc: $err"
-[ "$(jq -r 'has("lobe"), (.render | length)' <<<"$out" | tr '\n' ' ')" = "false 3 " ] ||
+[ "$(jq -r 'has("lobe"), (.render | length)' <<<"$out" | tr '\n' ' ')" = "false 6 " ] ||
     fail "bench --only render: $out"
-[ "$(jq -r '[.render[] | "\(.width)x\(.height)"] | unique | join(" ")' <<<"$out")" = 320x200 ] ||
-    fail "bench --size: $out"
+[ "$(jq -r '[.render[] | "\(.scene)@\(.width)x\(.height)"] | join(" ")' <<<"$out")" = \
+  "teapot@320x200 sphere-1m@320x200 chart@320x200 teapot@64x48 sphere-1m@64x48 chart@64x48" ] ||
+    fail "bench --size, two sizes: rows $(jq -c '[.render[] | [.scene, .width, .height]]' <<<"$out")"
+bad=$(jq -r '[.render[] | select(.srgb_ms <= 0 or .png_ms <= 0 or .png_bytes <= 57
+                                 or .png_bytes >= (3 * .width + 1) * .height
+                                 or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup)
+              | "\(.scene)@\(.width)"] | join(" ")' <<<"$out")
+[ -z "$bad" ] || fail "bench: png or speedup fields that do not add up: $bad: $(jq -c .render <<<"$out")"
+
+# the scaling tables at a small size (--quick: the sphere up to 1 M): the
+# teapot at 2/3, 1 and 2 times the size, the sphere's triangle counts
+# (2 segments (rings - 1)) at the size, speedups that are the quotients
+run bench --quick --only scaling --size 48x27 --json
+[ "$rc" -eq 0 ] || fail "bench --only scaling: exit $rc: $err"
+[ "$(jq -r 'has("lobe"), has("render")' <<<"$out" | tr '\n' ' ')" = "false false " ] ||
+    fail "bench --only scaling: other parts: $out"
+[ "$(jq -r '[.scaling[] | "\(.table):\(.scene)@\(.width)x\(.height):\(.triangles)"] | join(" ")' <<<"$out")" = \
+  "resolution:teapot@32x18:16256 resolution:teapot@48x27:16256 resolution:teapot@96x54:16256 triangles:uv-sphere@48x27:$((2 * 128 * 63)) triangles:uv-sphere@48x27:$((2 * 512 * 249)) triangles:uv-sphere@48x27:$((2 * 1000 * 500))" ] ||
+    fail "bench --only scaling: rows $(jq -c '[.scaling[] | [.table, .scene, .width, .height, .triangles]]' <<<"$out")"
+bad=$(jq -r '[.scaling[] | select(.glint_ms <= 0 or .llvmpipe_ms <= 0
+                                  or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup)
+              | "\(.table):\(.triangles)"] | join(" ")' <<<"$out")
+[ -z "$bad" ] || fail "bench --only scaling: rows that do not add up: $bad"
 
 finish "bench cli"

@@ -40,10 +40,14 @@ typedef struct glint_bench_latency {
     double ns;                /* per call, in a dependent chain */
 } glint_bench_latency;
 
+#define GLINT_BENCH_RENDER_MAX_SIZES 4
+
 typedef struct glint_bench_desc {
     int quick;  /* a run of seconds: smaller memory array, fewer repeats */
     float n;    /* 0: 50 */
-    int render_width, render_height; /* 0: 1920 x 1080 */
+    /* the renderer's sizes: none, 1920 x 1080 and 3840 x 2160 */
+    size_t render_size_count;
+    int render_size[GLINT_BENCH_RENDER_MAX_SIZES][2]; /* width, height */
     /* the lobe part's models: every row of the table but the families,
      * then these (a user's formulas, say) */
     const glint_model *const *extra_models;
@@ -86,19 +90,40 @@ typedef struct glint_bench_render {
     double speedup;     /* llvmpipe_ms / glint_ms */
     double psnr_db;     /* between the two images, over the pixels both cover */
     int have_llvmpipe;
+    /* glint's frame to a PNG in memory, as glint render does before its
+     * file write, each on every core (medians; NaN in the scaling rows): */
+    double srgb_ms;   /* linear floats to 8-bit sRGB */
+    double png_ms;    /* those bytes to a PNG (filter, deflate, chunks) */
+    size_t png_bytes; /* the PNG's size */
 } glint_bench_render;
 
 /* A built-in scene, or "sphere-1m". */
 glint_result glint_bench_scene(const char *name, glint_mesh *mesh, glint_error *err);
 
-/* Each scene of glint_bench_render_scenes at the desc's size, schlick-mod
- * at n = 50 with the default camera and light, no file output: glint's
- * frame time and llvmpipe's (OpenGL 4.5 core through OSMesa, the shaders
- * glint shader --full emits), and the PSNR between their images. Progress
- * counts scenes. */
-glint_result glint_bench_render_run(const glint_bench_desc *desc,
-                                    glint_bench_render rows[GLINT_BENCH_RENDER_SCENES],
+/* How many rows glint_bench_render_run fills: a scene a size (1920 x 1080
+ * and 3840 x 2160 unless the desc names sizes). */
+size_t glint_bench_render_rows(const glint_bench_desc *desc);
+/* Each scene of glint_bench_render_scenes at each of the desc's sizes
+ * (rows size by size, scenes in order within a size), schlick-mod at n =
+ * 50 with the default camera and light, no file output: glint's frame time
+ * and llvmpipe's (OpenGL 4.5 core through OSMesa, the shaders glint shader
+ * --full emits), the PSNR between their images, and the time to make the
+ * PNG of glint's frame. Progress counts rows. */
+glint_result glint_bench_render_run(const glint_bench_desc *desc, glint_bench_render *rows,
                                     glint_error *err);
+
+/* How the frame time grows: the teapot at 2/3, 1 and 2 times the size (the
+ * desc's first, else 1920 x 1080: 1280 x 720, 1920 x 1080, 3840 x 2160),
+ * then the built-in uv sphere at the size with 16 128, 254 976, 1 M and
+ * 4 M triangles (128 x 64, 512 x 250, 1000 x 501 and 2000 x 1001 segments x
+ * rings; --quick leaves the 4 M row out), scene "uv-sphere"; glint and
+ * llvmpipe as in glint_bench_render_run, without the PNG. Progress counts
+ * rows. */
+#define GLINT_BENCH_SCALING_RESOLUTION_ROWS 3
+#define GLINT_BENCH_SCALING_TRIANGLE_ROWS 4
+size_t glint_bench_scaling_rows(const glint_bench_desc *desc);
+glint_result glint_bench_scaling_run(const glint_bench_desc *desc, glint_bench_render *rows,
+                                     glint_error *err);
 /* 1 when this build has the OpenGL peer. */
 int glint_bench_have_llvmpipe(void);
 

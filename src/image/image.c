@@ -2,6 +2,7 @@
  * sRGB conversions are in colour.c. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <stdatomic.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -75,22 +76,21 @@ typedef struct png_stripe {
 
 typedef struct png_job {
     const uint8_t *rgb8;
-    size_t row, rows_per_stripe;
+    size_t row, rows_per_stripe, bound; /* bound: room for a stripe's deflate */
     int height;
     size_t stripe_count;
     png_stripe *stripes;
+    uint8_t *arena; /* stripe k's deflate at k * bound: only what is written is touched */
+    atomic_size_t next;
 } png_job;
 
-static uint8_t paeth(int a, int b, int c)
-{
-    int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
-    return (uint8_t)(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
-}
-
 /* One filtered row: the filter type byte (4, Paeth), then each byte less
- * its predictor from the pixel to the left, above and above-left (zero
- * outside the image). */
-static void filter_row(const uint8_t *src, const uint8_t *above, size_t row, uint8_t *out)
+ * its predictor from the pixel to the left (a), above (b) and above-left
+ * (c), zero outside the image. The predictor is written without branches,
+ * with |p - a| = |b - c|, |p - b| = |a - c| and |p - c| = |a + b - 2c| for
+ * p = a + b - c, so that the compiler can do many bytes at once. */
+static void filter_row(const uint8_t *restrict src, const uint8_t *restrict above, size_t row,
+                       uint8_t *restrict out)
 {
     out[0] = 4;
     out++;
@@ -101,47 +101,61 @@ static void filter_row(const uint8_t *src, const uint8_t *above, size_t row, uin
     }
     for (size_t i = 0; i < 3 && i < row; i++)
         out[i] = (uint8_t)(src[i] - above[i]);
-    for (size_t i = 3; i < row; i++)
-        out[i] = (uint8_t)(src[i] - paeth(src[i - 3], above[i], above[i - 3]));
+    for (size_t i = 3; i < row; i++) {
+        int16_t a = src[i - 3], b = above[i], c = above[i - 3];
+        int16_t pa = (int16_t)(b - c), pb = (int16_t)(a - c), pc = (int16_t)(a + b - 2 * c);
+        pa = pa < 0 ? (int16_t)-pa : pa;
+        pb = pb < 0 ? (int16_t)-pb : pb;
+        pc = pc < 0 ? (int16_t)-pc : pc;
+        int16_t pred = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+        out[i] = (uint8_t)(src[i] - pred);
+    }
 }
 
-static void png_stripe_item(size_t k, void *ctx)
+/* Stripe k into z (reset) from the filtered rows in `filtered`. */
+static void deflate_stripe(png_job *job, size_t k, z_stream *z, uint8_t *filtered)
 {
-    png_job *job = ctx;
     png_stripe *st = &job->stripes[k];
     size_t y0 = k * job->rows_per_stripe, y1 = y0 + job->rows_per_stripe;
     if (y1 > (size_t)job->height)
         y1 = (size_t)job->height;
     size_t line = job->row + 1;
     st->in_size = (y1 - y0) * line;
-    uint8_t *filtered = malloc(st->in_size);
-    z_stream z = {0};
-    int last = k + 1 == job->stripe_count;
-    if (!filtered || deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) {
-        free(filtered);
-        st->failed = 1;
-        return;
-    }
     for (size_t y = y0; y < y1; y++) {
         const uint8_t *src = job->rgb8 + y * job->row;
         filter_row(src, y ? src - job->row : NULL, job->row, filtered + (y - y0) * line);
     }
     st->adler = adler32_z(adler32(0, NULL, 0), filtered, st->in_size);
-    /* deflateBound is for Z_FINISH; a sync flush adds an empty stored block */
-    size_t bound = deflateBound(&z, (uLong)st->in_size) + 16;
-    st->data = malloc(bound);
-    if (st->data) {
-        z.next_in = filtered;
-        z.avail_in = (uInt)st->in_size;
-        z.next_out = st->data;
-        z.avail_out = (uInt)bound;
-        int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-        st->size = bound - z.avail_out;
-        st->failed = last ? status != Z_STREAM_END : status != Z_OK || z.avail_in != 0;
-    } else {
-        st->failed = 1;
+    int last = k + 1 == job->stripe_count;
+    st->data = job->arena + k * job->bound;
+    z->next_in = filtered;
+    z->avail_in = (uInt)st->in_size;
+    z->next_out = st->data;
+    z->avail_out = (uInt)job->bound;
+    int status = deflate(z, last ? Z_FINISH : Z_SYNC_FLUSH);
+    st->size = job->bound - z->avail_out;
+    st->failed = last ? status != Z_STREAM_END : status != Z_OK || z->avail_in != 0;
+}
+
+/* A worker: one deflate state and one stripe buffer, reused for every
+ * stripe it takes (zlib's state and fresh pages cost more than a stripe's
+ * compression otherwise). */
+static void png_worker(size_t worker, void *ctx)
+{
+    (void)worker;
+    png_job *job = ctx;
+    uint8_t *filtered = malloc(job->rows_per_stripe * (job->row + 1));
+    z_stream z = {0};
+    int ready = filtered && deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) == Z_OK;
+    for (size_t k; (k = atomic_fetch_add(&job->next, 1)) < job->stripe_count;) {
+        if (!ready || deflateReset(&z) != Z_OK) {
+            job->stripes[k].failed = 1;
+            continue;
+        }
+        deflate_stripe(job, k, &z, filtered);
     }
-    deflateEnd(&z);
+    if (ready)
+        deflateEnd(&z);
     free(filtered);
 }
 
@@ -177,10 +191,21 @@ static glint_result encode_png(const char *path, int width, int height, const ui
     if (job.rows_per_stripe < 1)
         job.rows_per_stripe = 1;
     job.stripe_count = ((size_t)height + job.rows_per_stripe - 1) / job.rows_per_stripe;
+    /* zlib's bound for a stripe (stored blocks at worst), and room for the
+     * sync flush's empty stored block */
+    job.bound = (size_t)compressBound((uLong)(job.rows_per_stripe * (job.row + 1))) + 64;
     job.stripes = calloc(job.stripe_count, sizeof *job.stripes);
-    if (!job.stripes)
+    job.arena = malloc(job.stripe_count * job.bound);
+    if (!job.stripes || !job.arena) {
+        free(job.stripes);
+        free(job.arena);
         return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
-    glint__parallel_for(job.stripe_count, 0, png_stripe_item, &job, NULL, NULL);
+    }
+    atomic_init(&job.next, 0);
+    unsigned workers = glint__thread_count(0, GLINT__MAX_THREADS);
+    if (workers > job.stripe_count)
+        workers = (unsigned)job.stripe_count;
+    glint__parallel_for(workers, workers, png_worker, &job, NULL, NULL);
     /* signature, IHDR, one IDAT a stripe (the first with the zlib header,
      * the last with the Adler-32), IEND */
     size_t total = 8 + 25 + 12;
@@ -223,8 +248,7 @@ static glint_result encode_png(const char *path, int width, int height, const ui
         *png = out;
         *size = at;
     }
-    for (size_t k = 0; k < job.stripe_count; k++)
-        free(job.stripes[k].data);
+    free(job.arena);
     free(job.stripes);
     if (!out)
         return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
