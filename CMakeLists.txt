@@ -384,6 +384,8 @@ target_include_directories(bench_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/b
 target_link_libraries(bench_sweep PRIVATE glint_static)
 add_executable(bench_render_frame bench/render_frame.c)
 target_link_libraries(bench_render_frame PRIVATE glint_bench glint_render)
+add_executable(bench_png_encode bench/png_encode.c)
+target_link_libraries(bench_png_encode PRIVATE glint_bench glint_render glint_image PkgConfig::SPNG)
 endif() # GLINT_TOOLS
 
 # ---- glint's own flags on glint's own targets --------------------------------

@@ -166,7 +166,8 @@ static int print_scaling_tables(const cli_command *cmd, const glint_bench_render
         const glint_bench_render *first = &rows[from[k]];
         for (size_t i = from[k]; i < to[k]; i++) {
             const glint_bench_render *r = &rows[i];
-            double work = k == 0 ? (double)r->width * r->height / ((double)first->width * first->height)
+            double work = k == 0 ? (double)r->width * r->height /
+                                       ((double)first->width * first->height)
                                  : (double)r->triangles / (double)first->triangles;
             bad |= glint_table_cell(&t, "%dx%d", r->width, r->height);
             bad |= glint_table_cell(&t, "%zu", r->triangles);
@@ -450,12 +451,12 @@ const cli_command cli_cmd_bench = {
         "before its file write: the sRGB bytes (srgb ms), and the PNG made of\n"
         "them in memory (png ms: filter and deflate), each on every core, with\n"
         "the PNG's size.\n"
-        "--only scaling (not part of the default run): the frame times of both\n"
-        "renderers against resolution (the teapot at 1280x720, 1920x1080 and\n"
-        "3840x2160; with --size, 2/3, 1 and 2 times it) and against triangle\n"
-        "count (the built-in uv sphere with 16 k, 255 k, 1 M and 4 M triangles at\n"
-        "1920x1080 or --size; --quick stops at 1 M), each with its growth from\n"
-        "the table's first row beside the work's.",
+        "With --only scaling (not part of the default run): the frame times of\n"
+        "both renderers against resolution (the teapot at 1280x720, 1920x1080\n"
+        "and 3840x2160; with --size, 2/3, 1 and 2 times it) and against triangle\n"
+        "count (the built-in uv sphere with 16 k, 255 k, 1 M and 4 M triangles\n"
+        "at 1920x1080 or --size; --quick stops at 1 M), each with its growth\n"
+        "from the table's first row beside the work's.",
     .options = options,
     .run = run,
 };

@@ -41,7 +41,8 @@ static uint8_t *make_image(int w, int h, int kind)
                 else if (kind == 1) {
                     int dx = x - w / 2, dy = y - h / 3;
                     int in = dx * dx + dy * dy < (w * w) / 9;
-                    p[i] = (uint8_t)(in ? (x * (c + 1) + y) & 255 : (y * 255 / (h > 1 ? h - 1 : 1)));
+                    p[i] = (uint8_t)(in ? (x * (c + 1) + y) & 255
+                                        : (y * 255 / (h > 1 ? h - 1 : 1)));
                 } else
                     p[i] = (uint8_t)(next_random(&s) >> 24);
             }
