@@ -281,7 +281,7 @@ int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glin
                                  "a float; make them smaller",
                             i / 3 % (size_t)frame->width, i / 3 / (size_t)frame->width,
                             (double)frame->rgb[i]);
-    uint8_t *rgb8 = malloc(values);
+    uint8_t *rgb8 = glint_image_alloc(values);
     if (!rgb8)
         return cli_fail(cmd, "out of memory");
     glint_image_encode_srgb_parallel(frame->rgb, frame->width, frame->height, rgb8);

@@ -1,6 +1,7 @@
 /* PNG written with zlib (below), read through libspng; PFM by hand. The
  * sRGB conversions are in colour.c. */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <errno.h>
 #include <stdatomic.h>
 #include <math.h>
@@ -9,6 +10,9 @@
 
 #include <spng.h>
 #include <zlib.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "../common/error.h"
 #include "../common/parallel.h"
@@ -21,6 +25,25 @@ static glint_result check_size(const char *path, int width, int height, glint_er
         return glint__fail(err, GLINT_ERR_INVALID, "cannot write '%s': size %dx%d", path, width,
                            height);
     return GLINT_OK;
+}
+
+/* A fresh page costs a fault when first touched (about 16 us in some VMs:
+ * 1520 of them, 25 ms, for a 1920x1080 image's bytes, more than their
+ * conversion); a 2 MiB page is one fault. Linux gives them on request. */
+void *glint_image_alloc(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= huge) {
+        size_t size = (bytes + huge - 1) / huge * huge;
+        void *p = aligned_alloc(huge, size);
+        if (p) {
+            madvise(p, size, MADV_HUGEPAGE); /* advice: without it, small pages */
+            return p;
+        }
+    }
+#endif
+    return malloc(bytes);
 }
 
 /* ---- linear floats to sRGB bytes on every core ---- */
