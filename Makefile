@@ -37,6 +37,7 @@ demo: deps
 bench: build
 	$(BUILD)/glint bench
 	$(BUILD)/bench_render_frame
+	$(BUILD)/bench_png_encode
 
 # The quick tier: everything but the exhaustive sweeps (label sweep; their
 # sampled twins, label sampled, run instead) and the sanitizer pass.
