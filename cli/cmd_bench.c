@@ -455,7 +455,7 @@ const cli_command cli_cmd_bench = {
         "both renderers against resolution (the teapot at 1280x720, 1920x1080\n"
         "and 3840x2160; with --size, 2/3, 1 and 2 times it) and against triangle\n"
         "count (the built-in uv sphere with 16 k, 255 k, 1 M and 4 M triangles\n"
-        "at 1920x1080 or --size; --quick stops at 1 M), each with its growth\n"
+        "at 1920x1080 or --size; --quick stops at 255 k), each with its growth\n"
         "from the table's first row beside the work's.",
     .options = options,
     .run = run,

@@ -104,7 +104,7 @@ bad=$(jq -r '[.render[] | select(.srgb_ms <= 0 or .png_ms <= 0 or .png_bytes <= 
               | "\(.scene)@\(.width)"] | join(" ")' <<<"$out")
 [ -z "$bad" ] || fail "bench: png or speedup fields that do not add up: $bad: $(jq -c .render <<<"$out")"
 
-# the scaling tables at a small size (--quick: the sphere up to 1 M): the
+# the scaling tables at a small size (--quick: the sphere up to 255 k): the
 # teapot at 2/3, 1 and 2 times the size, the sphere's triangle counts
 # (2 segments (rings - 1)) at the size, speedups that are the quotients
 run bench --quick --only scaling --size 48x27 --json
@@ -112,7 +112,7 @@ run bench --quick --only scaling --size 48x27 --json
 [ "$(jq -r 'has("lobe"), has("render")' <<<"$out" | tr '\n' ' ')" = "false false " ] ||
     fail "bench --only scaling: other parts: $out"
 [ "$(jq -r '[.scaling[] | "\(.table):\(.scene)@\(.width)x\(.height):\(.triangles)"] | join(" ")' <<<"$out")" = \
-  "resolution:teapot@32x18:16256 resolution:teapot@48x27:16256 resolution:teapot@96x54:16256 triangles:uv-sphere@48x27:$((2 * 128 * 63)) triangles:uv-sphere@48x27:$((2 * 512 * 249)) triangles:uv-sphere@48x27:$((2 * 1000 * 500))" ] ||
+  "resolution:teapot@32x18:16256 resolution:teapot@48x27:16256 resolution:teapot@96x54:16256 triangles:uv-sphere@48x27:$((2 * 128 * 63)) triangles:uv-sphere@48x27:$((2 * 512 * 249))" ] ||
     fail "bench --only scaling: rows $(jq -c '[.scaling[] | [.table, .scene, .width, .height, .triangles]]' <<<"$out")"
 bad=$(jq -r '[.scaling[] | select(.glint_ms <= 0 or .llvmpipe_ms <= 0
                                   or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup)

@@ -116,7 +116,7 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc, glint_bench_re
  * desc's first, else 1920 x 1080: 1280 x 720, 1920 x 1080, 3840 x 2160),
  * then the built-in uv sphere at the size with 16 128, 254 976, 1 M and
  * 4 M triangles (128 x 64, 512 x 250, 1000 x 501 and 2000 x 1001 segments x
- * rings; --quick leaves the 4 M row out), scene "uv-sphere"; glint and
+ * rings; --quick stops at 255 k), scene "uv-sphere"; glint and
  * llvmpipe as in glint_bench_render_run, without the PNG. Progress counts
  * rows. */
 #define GLINT_BENCH_SCALING_RESOLUTION_ROWS 3

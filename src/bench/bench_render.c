@@ -192,8 +192,9 @@ static const int scaling_sphere[GLINT_BENCH_SCALING_TRIANGLE_ROWS][2] = {
 
 size_t glint_bench_scaling_rows(const glint_bench_desc *desc)
 {
+    /* --quick: seconds, which the 1 M and 4 M spheres' frames are not */
     return GLINT_BENCH_SCALING_RESOLUTION_ROWS + GLINT_BENCH_SCALING_TRIANGLE_ROWS -
-           (desc->quick ? 1 : 0);
+           (desc->quick ? 2 : 0);
 }
 
 glint_result glint_bench_scaling_run(const glint_bench_desc *desc, glint_bench_render *rows,
