@@ -39,8 +39,8 @@ static uint8_t *make_image(int w, int h, int kind)
                 if (kind == 0)
                     p[i] = (uint8_t)(40 + 30 * c);
                 else if (kind == 1) {
-                    int dx = x - w / 2, dy = y - h / 3;
-                    int in = dx * dx + dy * dy < (w * w) / 9;
+                    long long dx = x - w / 2, dy = y - h / 3;
+                    int in = dx * dx + dy * dy < (long long)w * w / 9;
                     p[i] = (uint8_t)(in ? (x * (c + 1) + y) & 255
                                         : (y * 255 / (h > 1 ? h - 1 : 1)));
                 } else
