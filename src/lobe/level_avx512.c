@@ -34,10 +34,15 @@ static inline glint__vf v_nanpass(glint__vf r, glint__vf c)
  * (class j at bits 4j): QNaN 0, SNaN 1 -> c itself (1); zero 2 -> +0 (8);
  * +1 3 -> r (0); -inf 4 -> +0; +inf 5 -> r; negative 6 -> +0; positive 7 -> r.
  * One instruction for two compares and two blends. */
+/* Unoptimised, GCC expands the intrinsic to a macro whose all-ones mask
+ * converts to the builtin's signed short: a warning about GCC's own header. */
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wsign-conversion"
 static inline glint__vf v_domain_pos(glint__vf r, glint__vf c)
 {
     return _mm512_fixupimm_ps(r, c, _mm512_set1_epi32(0x08080811), 0);
 }
+#pragma GCC diagnostic pop
 static inline glint__vi v_as_int(glint__vf v) { return _mm512_castps_si512(v); }
 static inline glint__vf v_as_float(glint__vi i) { return _mm512_castsi512_ps(i); }
 static inline glint__vi vi_set1(int32_t k) { return _mm512_set1_epi32(k); }
