@@ -12,6 +12,7 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -472,7 +473,8 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
     }
 }
 
-static void shade_tile(const scene *s, tile_buffers *b, size_t count)
+/* Shades a tile's samples; returns how many are covered. */
+static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
 {
     const shading *sh = &s->sh;
     size_t covered = 0;
@@ -498,7 +500,7 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
         covered++;
     }
     if (!covered)
-        return;
+        return 0;
     for (size_t k = 0; k < covered; k++) {
         float *rgb = &b->rgb[3 * (size_t)b->sample[k]];
         rgb[0] = (float)(sh->ambient * sh->diffuse.x);
@@ -561,6 +563,7 @@ static void shade_tile(const scene *s, tile_buffers *b, size_t count)
             }
         }
     }
+    return covered;
 }
 
 /* Writes to the frame. It is written once and not read back by the
@@ -689,7 +692,37 @@ typedef struct work {
     atomic_int failed; /* 1: out of memory */
     size_t bad_triangle[MAX_THREADS]; /* the first with an index out of range, per thread */
     size_t clip_count[MAX_THREADS];
+    /* with desc->stages: per thread, ms per stage, when it finished,
+     * tiles and samples */
+    int timed;
+    double stage_ms[MAX_THREADS][GLINT_STAGE_COUNT];
+    double end_ms[MAX_THREADS];
+    size_t empty_tiles[MAX_THREADS], covered[MAX_THREADS];
 } work;
+
+static double clock_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
+}
+
+/* Charges the time since *t to a stage of thread index, when timed. */
+static void lap(work *w, unsigned index, glint_render_stage stage, double *t)
+{
+    if (!w->timed)
+        return;
+    double n = clock_ms();
+    w->stage_ms[index][stage] += n - *t;
+    *t = n;
+}
+
+const char *glint_render_stage_name(glint_render_stage stage)
+{
+    static const char *const names[GLINT_STAGE_COUNT] = {
+        "project", "setup", "clip", "bin", "raster", "shade", "resolve", "background", "wait"};
+    return (unsigned)stage < GLINT_STAGE_COUNT ? names[stage] : "?";
+}
 
 typedef struct worker_arg {
     work *w;
@@ -701,7 +734,7 @@ static size_t part(size_t total, unsigned index, unsigned parts)
     return (size_t)((uint64_t)total * index / parts);
 }
 
-static void run_tiles(work *w, unsigned index)
+static void run_tiles(work *w, unsigned index, double *clock)
 {
     scene *s = &w->r->s;
     int side = TILE * s->ssaa;
@@ -726,6 +759,8 @@ static void run_tiles(work *w, unsigned index)
         int shh = s->cam.height - sy0 < side ? s->cam.height - sy0 : side;
         if (s->tile_start[t] == s->tile_start[t + 1]) {
             background_tile(s, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
+            w->empty_tiles[index]++;
+            lap(w, index, GLINT_STAGE_BACKGROUND, clock);
         } else {
             raster_tile(s, tx, ty, b, side, sx0, sy0, sw, shh);
             /* samples outside the image stay empty */
@@ -734,8 +769,11 @@ static void run_tiles(work *w, unsigned index)
                     for (int x = 0; x < side; x++)
                         if (x >= sw || y >= shh)
                             b->tri[(size_t)y * (size_t)side + (size_t)x] = -1;
-            shade_tile(s, b, (size_t)side * (size_t)side);
+            lap(w, index, GLINT_STAGE_RASTER, clock);
+            w->covered[index] += shade_tile(s, b, (size_t)side * (size_t)side);
+            lap(w, index, GLINT_STAGE_SHADE, clock);
             resolve_tile(s, b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
+            lap(w, index, GLINT_STAGE_RESOLVE, clock);
         }
 #if defined(__SSE2__)
         _mm_sfence(); /* the streaming stores, before the tile counts as done */
@@ -757,12 +795,15 @@ static void frame_thread(work *w, unsigned index)
     const glint_mesh *mesh = s->mesh;
     unsigned threads = w->threads;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    double clock = w->timed ? clock_ms() : 0.0;
 
     size_t v0 = part(mesh->vertex_count, index, threads);
     size_t v1 = part(mesh->vertex_count, index + 1, threads);
     for (size_t i = v0; i < v1; i++)
         s->pv[i] = project(&s->cam, mesh->positions[i]);
+    lap(w, index, GLINT_STAGE_PROJECT, &clock);
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
 
     size_t t0 = part(mesh->triangle_count, index, threads);
     size_t t1 = part(mesh->triangle_count, index + 1, threads);
@@ -797,7 +838,9 @@ static void frame_thread(work *w, unsigned index)
                 count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
     }
     w->clip_count[index] = clips;
+    lap(w, index, GLINT_STAGE_SETUP, &clock);
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
 
     if (index == 0) {
         size_t bad = SIZE_MAX;
@@ -842,8 +885,10 @@ static void frame_thread(work *w, unsigned index)
         s->tile_start[tiles] = at;
         if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
             atomic_store(&w->failed, 1);
+        lap(w, index, GLINT_STAGE_CLIP, &clock);
     }
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
     if (atomic_load(&w->failed))
         return;
 
@@ -867,9 +912,12 @@ static void frame_thread(work *w, unsigned index)
                         (uint32_t)i;
         }
     }
+    lap(w, index, GLINT_STAGE_BIN, &clock);
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
 
-    run_tiles(w, index);
+    run_tiles(w, index, &clock);
+    w->end_ms[index] = clock;
 }
 
 static void *worker(void *arg)
@@ -984,6 +1032,24 @@ static glint_result frame_alloc(glint_frame *out, int width, int height, glint_e
     return GLINT_OK;
 }
 
+/* The stage times of a timed frame, summed over its threads. */
+static void fill_stages(const work *w, const scene *s, double start_ms, glint_render_stages *out)
+{
+    double end = clock_ms();
+    memset(out, 0, sizeof *out);
+    out->wall_ms = end - start_ms;
+    out->threads = w->threads;
+    out->tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    for (unsigned t = 0; t < w->threads; t++) {
+        for (int k = 0; k < GLINT_STAGE_COUNT; k++)
+            out->ms[k] += w->stage_ms[t][k];
+        if (w->end_ms[t] > 0.0) /* idle from its last tile to the frame's end */
+            out->ms[GLINT_STAGE_WAIT] += end - w->end_ms[t];
+        out->empty_tiles += w->empty_tiles[t];
+        out->covered_samples += w->covered[t];
+    }
+}
+
 glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *desc,
                                  glint_frame *out, glint_error *err)
 {
@@ -991,6 +1057,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         return glint__fail(err, GLINT_ERR_INVALID, "no renderer or no frame");
     if (!desc)
         return glint__fail(err, GLINT_ERR_INVALID, "no render description");
+    double start_ms = desc->stages ? clock_ms() : 0.0;
     unsigned threads = glint__thread_count(desc->threads, MAX_THREADS);
     scene *s = &rd->s;
     glint_result r = setup(s, desc, threads, err);
@@ -1010,6 +1077,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     atomic_init(&w.next, 0);
     atomic_init(&w.done, 0);
     atomic_init(&w.failed, 0);
+    w.timed = desc->stages != NULL;
     pthread_t tid[MAX_THREADS];
     worker_arg args[MAX_THREADS];
     unsigned started = 0;
@@ -1029,6 +1097,8 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         pthread_join(tid[t], NULL);
     pthread_cond_destroy(&w.gate.cond);
     pthread_mutex_destroy(&w.gate.mutex);
+    if (desc->stages)
+        fill_stages(&w, s, start_ms, desc->stages);
 
     int failed = atomic_load(&w.failed);
     if (failed == 2)

@@ -164,7 +164,36 @@ typedef struct glint_render_desc {
      * tiles done so far, last with done == total. */
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
+    /* Optional: filled with where the frame's time went (a clock read per
+     * stage and tile, which the frame pays only when this is set). */
+    struct glint_render_stages *stages;
 } glint_render_desc;
+
+/* Where one frame's time went. Every stage's time is thread time summed
+ * over the frame's threads, in ms; their sum over all the fields but
+ * wall_ms is about threads * wall_ms. */
+typedef enum glint_render_stage {
+    GLINT_STAGE_PROJECT = 0, /* vertex transform, projection, snapping */
+    GLINT_STAGE_SETUP,       /* triangle culling, setup and bin counts */
+    GLINT_STAGE_CLIP,        /* clipping and the bins' layout (one thread; the others wait) */
+    GLINT_STAGE_BIN,         /* filling the bins */
+    GLINT_STAGE_RASTER,      /* edge functions and the z-buffer, per tile */
+    GLINT_STAGE_SHADE,       /* interpolation and lighting of the covered samples */
+    GLINT_STAGE_RESOLVE,     /* samples to pixels, written to the frame */
+    GLINT_STAGE_BACKGROUND,  /* tiles no triangle reaches */
+    GLINT_STAGE_WAIT,        /* at the barriers between stages and after the last tile */
+    GLINT_STAGE_COUNT
+} glint_render_stage;
+
+typedef struct glint_render_stages {
+    double ms[GLINT_STAGE_COUNT];
+    double wall_ms; /* the whole glint_renderer_draw call */
+    unsigned threads;
+    size_t tiles, empty_tiles, covered_samples;
+} glint_render_stages;
+
+/* The stage's name for tables ("project", "setup", ...). */
+const char *glint_render_stage_name(glint_render_stage stage);
 
 /* The background's linear value, the same in every render. */
 #define GLINT_RENDER_BACKGROUND 0.012f
