@@ -159,15 +159,30 @@ int glint__smooth_normals(const glint_vec3 *positions, size_t vertex_count, cons
 
 /* ---- bounds, free --------------------------------------------------------------- */
 
+/* The renderer takes the bounds every frame: the passes below compare
+ * squared distances and take a root only where it can decide. */
 static double max_distance(const glint_mesh *mesh, glint_vec3 centre)
 {
-    double r = 0.0;
+    /* sqrt is monotonic and correctly rounded: the root of the largest
+     * square is the largest root */
+    double r2 = 0.0;
     for (size_t i = 0; i < mesh->vertex_count; i++) {
-        double d = glint__v3_length(glint__v3_sub(mesh->positions[i], centre));
-        if (d > r)
-            r = d;
+        glint_vec3 d = glint__v3_sub(mesh->positions[i], centre);
+        double d2 = glint__v3_dot(d, d);
+        if (d2 > r2)
+            r2 = d2;
     }
-    return r;
+    return sqrt(r2);
+}
+
+/* fmin and fmax (a NaN operand is ignored), inline */
+static inline double min_of(double a, double b)
+{
+    return b < a || a != a ? b : a;
+}
+static inline double max_of(double a, double b)
+{
+    return b > a || a != a ? b : a;
 }
 
 static size_t farthest(const glint_mesh *mesh, glint_vec3 from)
@@ -195,7 +210,12 @@ static glint_vec3 ritter_centre(const glint_mesh *mesh)
     double r = 0.5 * glint__v3_length(glint__v3_sub(b, a));
     for (size_t i = 0; i < mesh->vertex_count; i++) {
         glint_vec3 d = glint__v3_sub(mesh->positions[i], c);
-        double len = glint__v3_length(d);
+        double d2 = glint__v3_dot(d, d);
+        /* well inside (a margin far above the rounding of d2 and r * r):
+         * its root could not exceed r */
+        if (d2 < r * r * (1.0 - 1e-12))
+            continue;
+        double len = sqrt(d2);
         if (len > r) {
             double grown = 0.5 * (r + len);
             c = glint__v3_add(c, glint__v3_scale(d, (grown - r) / len));
@@ -213,8 +233,8 @@ void glint_mesh_bounds(const glint_mesh *mesh, glint_vec3 *centre, double *radiu
         glint_vec3 lo = mesh->positions[0], hi = lo;
         for (size_t i = 1; i < mesh->vertex_count; i++) {
             glint_vec3 p = mesh->positions[i];
-            lo = glint__v3(fmin(lo.x, p.x), fmin(lo.y, p.y), fmin(lo.z, p.z));
-            hi = glint__v3(fmax(hi.x, p.x), fmax(hi.y, p.y), fmax(hi.z, p.z));
+            lo = glint__v3(min_of(lo.x, p.x), min_of(lo.y, p.y), min_of(lo.z, p.z));
+            hi = glint__v3(max_of(hi.x, p.x), max_of(hi.y, p.y), max_of(hi.z, p.z));
         }
         /* the better of two enclosing spheres: around the box's centre, and Ritter's */
         c = glint__v3_scale(glint__v3_add(lo, hi), 0.5);

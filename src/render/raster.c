@@ -23,6 +23,13 @@
 #include "glint/analysis.h"
 #include "render.h"
 
+/* The per-tile stages stay functions of their own, for profilers. */
+#if defined(__GNUC__)
+#define NOINLINE __attribute__((noinline))
+#else
+#define NOINLINE
+#endif
+
 /* ---- the scene as the tiles see it ---- */
 
 /* Screen positions are snapped to 1/256 of a sample (8 bits below the
@@ -54,6 +61,12 @@ typedef struct triangle {
 } triangle;
 
 
+/* A vertex as the shading sees it: its position relative to the eye and
+ * its normal, in float (what the f32 shading interpolates). */
+typedef struct fvert {
+    float p[3], n[3];
+} fvert;
+
 /* A vertex made by clipping: its world position and normal. */
 typedef struct world_vertex {
     glint_vec3 p, n;
@@ -65,7 +78,8 @@ typedef struct scene {
     const glint_mesh *mesh;
     /* vertices: the mesh's, then those clipping made (index >= vertex_count) */
     pvert *pv;
-    size_t pv_cap;
+    fvert *fv;
+    size_t pv_cap, fv_cap;
     world_vertex *extra_world;
     size_t extra_count, extra_cap;
     /* triangles: one slot per mesh triangle, then those clipping made */
@@ -79,6 +93,9 @@ typedef struct scene {
     size_t *tile_start, *slot_fill; /* tiles + 1; (threads + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
+    /* the mesh is closed and no vertex is in front of the near plane:
+     * what is seen from behind is hidden, and skipped */
+    int cull_back;
     glint_frame *out;
 } scene;
 
@@ -195,7 +212,7 @@ static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, u
     const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
     int64_t area = signed_area(pa, pb, pc);
     t->live = 0;
-    if (area == 0)
+    if (area == 0 || (area > 0 && s->cull_back))
         return 0;
     int64_t x0, y0, x1, y1;
     sample_box(pa, pb, pc, &x0, &y0, &x1, &y1);
@@ -250,13 +267,21 @@ static int clip_before(const clip_vertex *a, const clip_vertex *b)
     return 0;
 }
 
+static fvert shading_vertex(const camera *c, glint_vec3 p, glint_vec3 n)
+{
+    glint_vec3 d = sub(p, c->eye);
+    return (fvert){{(float)d.x, (float)d.y, (float)d.z}, {(float)n.x, (float)n.y, (float)n.z}};
+}
+
 static uint32_t push_extra_vertex(scene *s, const clip_vertex *v)
 {
     if (ENSURE(s->extra_world, s->extra_cap, s->extra_count + 1) ||
-        ENSURE(s->pv, s->pv_cap, s->mesh->vertex_count + s->extra_count + 1))
+        ENSURE(s->pv, s->pv_cap, s->mesh->vertex_count + s->extra_count + 1) ||
+        ENSURE(s->fv, s->fv_cap, s->mesh->vertex_count + s->extra_count + 1))
         return UINT32_MAX;
     uint32_t i = (uint32_t)(s->mesh->vertex_count + s->extra_count);
     s->extra_world[s->extra_count++] = (world_vertex){v->p, v->n};
+    s->fv[i] = shading_vertex(&s->cam, v->p, v->n);
     /* inside the planes, or on those it was clipped to within rounding */
     double x, y, z;
     view_of(&s->cam, v->p, &x, &y, &z);
@@ -327,14 +352,25 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
 
 /* ---- one tile ---- */
 
+/* The f32 shading's arrays, per covered sample (structure of arrays, so
+ * that a vector register holds one quantity of several samples). */
+enum {
+    F_NX, F_NY, F_NZ, /* the unit normal, turned to the viewer */
+    F_VX, F_VY, F_VZ, /* the unit direction to the eye */
+    F_PX, F_PY, F_PZ, /* the position relative to the eye */
+    F_COS, F_LAMBERT, F_LOBE, F_SCALE, /* per light: the lobe's cosine, N.L, its value, its scale */
+    F_R, F_G, F_B, F_SPEC,             /* the sums over the lights, the largest lobe */
+    F_COUNT
+};
+
 typedef struct tile_buffers {
     double *inv_z;
     int32_t *tri;
-    float *b1, *b2; /* perspective-correct weights of vertices 1 and 2 */
     /* shading, per covered sample */
     int32_t *sample;
-    glint_vec3 *pos, *nrm, *view;
-    float *cos, *lambert, *gather_in, *gather_out; /* per covered sample */
+    uint8_t *group;
+    float *f[F_COUNT]; /* in one block */
+    float *gather_in, *gather_out;
     uint32_t *gather_idx;
     float *rgb, *spec; /* per sample */
 } tile_buffers;
@@ -343,14 +379,9 @@ static void free_buffers(tile_buffers *b)
 {
     free(b->inv_z);
     free(b->tri);
-    free(b->b1);
-    free(b->b2);
     free(b->sample);
-    free(b->pos);
-    free(b->nrm);
-    free(b->view);
-    free(b->cos);
-    free(b->lambert);
+    free(b->group);
+    free(b->f[0]);
     free(b->gather_in);
     free(b->gather_out);
     free(b->gather_idx);
@@ -359,30 +390,30 @@ static void free_buffers(tile_buffers *b)
     memset(b, 0, sizeof *b);
 }
 
+/* Vectors of VW floats: the shading's arrays are padded to a multiple. */
+enum { VW = 4 };
+
 static int alloc_buffers(tile_buffers *b, size_t samples)
 {
     memset(b, 0, sizeof *b);
+    size_t padded = (samples + VW - 1) / VW * VW;
     b->inv_z = malloc(samples * sizeof *b->inv_z);
     b->tri = malloc(samples * sizeof *b->tri);
-    b->b1 = malloc(samples * sizeof *b->b1);
-    b->b2 = malloc(samples * sizeof *b->b2);
     b->sample = malloc(samples * sizeof *b->sample);
-    b->pos = malloc(samples * sizeof *b->pos);
-    b->nrm = malloc(samples * sizeof *b->nrm);
-    b->view = malloc(samples * sizeof *b->view);
-    b->cos = malloc(samples * sizeof *b->cos);
-    b->lambert = malloc(samples * sizeof *b->lambert);
+    b->group = malloc(samples);
+    b->f[0] = malloc(F_COUNT * padded * sizeof(float));
     b->gather_in = malloc(samples * sizeof *b->gather_in);
     b->gather_out = malloc(samples * sizeof *b->gather_out);
     b->gather_idx = malloc(samples * sizeof *b->gather_idx);
     b->rgb = malloc(3 * samples * sizeof *b->rgb);
     b->spec = malloc(samples * sizeof *b->spec);
-    if (!b->inv_z || !b->tri || !b->b1 || !b->b2 || !b->sample || !b->pos || !b->nrm ||
-        !b->view || !b->cos || !b->lambert || !b->gather_in || !b->gather_out || !b->gather_idx ||
-        !b->rgb || !b->spec) {
+    if (!b->inv_z || !b->tri || !b->sample || !b->group || !b->f[0] ||
+        !b->gather_in || !b->gather_out || !b->gather_idx || !b->rgb || !b->spec) {
         free_buffers(b);
         return -1;
     }
+    for (int k = 1; k < F_COUNT; k++)
+        b->f[k] = b->f[0] + (size_t)k * padded;
     return 0;
 }
 
@@ -400,6 +431,13 @@ typedef struct edge_fn {
     int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
 } edge_fn;
 
+/* The edge function of p -> q at the sample centre (cx, cy), exact. */
+static int64_t edge_value(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
+{
+    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
+    return dx * (cy - p->y) - dy * (cx - p->x);
+}
+
 static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
 {
     int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
@@ -410,7 +448,7 @@ static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy
     return e;
 }
 
-static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0, int y0,
+NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0, int y0,
                         int w, int h)
 {
     size_t count = (size_t)side * (size_t)side;
@@ -455,11 +493,10 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
                     double l2 = (double)(w2 + !own2) * inv_area;
                     double inv_z = l0 * iz0 + l1 * iz1 + l2 * iz2;
                     size_t i = (size_t)y * (size_t)side + (size_t)x;
+                    /* the weights are worked out for the nearest only */
                     if (inv_z > b->inv_z[i]) {
                         b->inv_z[i] = inv_z;
                         b->tri[i] = (int32_t)ti;
-                        b->b1[i] = (float)(l1 * iz1 / inv_z);
-                        b->b2[i] = (float)(l2 * iz2 / inv_z);
                     }
                 }
                 w0 += e0.a;
@@ -473,95 +510,229 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
     }
 }
 
-/* Shades a tile's samples; returns how many are covered. */
-static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
+/* ---- f32 shading, VW samples at a time ----
+ * Only correctly rounded operations (+ - * / sqrt, compares and selects), no
+ * FMA (the build does not contract) and no reciprocal estimates: a sample's
+ * value is the same in a vector lane and in the scalar form, so it depends
+ * on the scene alone. */
+#if defined(__SSE2__)
+typedef __m128 vf;
+typedef __m128 vm;
+static inline vf vload(const float *p) { return _mm_loadu_ps(p); }
+static inline void vstore(float *p, vf a) { _mm_storeu_ps(p, a); }
+static inline vf vset(float a) { return _mm_set1_ps(a); }
+static inline vf vadd(vf a, vf b) { return _mm_add_ps(a, b); }
+static inline vf vsub(vf a, vf b) { return _mm_sub_ps(a, b); }
+static inline vf vmul(vf a, vf b) { return _mm_mul_ps(a, b); }
+static inline vf vdiv(vf a, vf b) { return _mm_div_ps(a, b); }
+static inline vf vsqrt(vf a) { return _mm_sqrt_ps(a); }
+static inline vm vgt(vf a, vf b) { return _mm_cmpgt_ps(a, b); }
+static inline vf vsel(vm m, vf a, vf b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+/* a > b ? a : b, b when either is NaN */
+static inline vf vmax(vf a, vf b) { return _mm_max_ps(a, b); }
+#else
+typedef float vf;
+typedef int vm;
+static inline vf vload(const float *p) { return *p; }
+static inline void vstore(float *p, vf a) { *p = a; }
+static inline vf vset(float a) { return a; }
+static inline vf vadd(vf a, vf b) { return a + b; }
+static inline vf vsub(vf a, vf b) { return a - b; }
+static inline vf vmul(vf a, vf b) { return a * b; }
+static inline vf vdiv(vf a, vf b) { return a / b; }
+static inline vf vsqrt(vf a) { return sqrtf(a); }
+static inline vm vgt(vf a, vf b) { return a > b; }
+static inline vf vsel(vm m, vf a, vf b) { return m ? a : b; }
+static inline vf vmax(vf a, vf b) { return a > b ? a : b; }
+#endif
+#if defined(__SSE2__)
+enum { STEP = 4 };
+#else
+enum { STEP = 1 };
+#endif
+
+static inline vf vdot(vf ax, vf ay, vf az, vf bx, vf by, vf bz)
 {
-    const shading *sh = &s->sh;
+    return vadd(vadd(vmul(ax, bx), vmul(ay, by)), vmul(az, bz));
+}
+
+/* (x, y, z) made unit; left as it is when its length is 0. */
+static inline void vnormalize(vf *x, vf *y, vf *z)
+{
+    vf len = vsqrt(vdot(*x, *y, *z, *x, *y, *z));
+    vm ok = vgt(len, vset(0.0f));
+    *x = vsel(ok, vdiv(*x, len), *x);
+    *y = vsel(ok, vdiv(*y, len), *y);
+    *z = vsel(ok, vdiv(*z, len), *z);
+}
+
+/* The perspective-correct weights of the nearest triangle's vertices 1
+ * and 2 at sample (sx, sy) of the grid, from the rasteriser's exact edge
+ * values. */
+static void weights(const scene *s, const triangle *t, int64_t sx, int64_t sy, float *w1, float *w2)
+{
+    const pvert *a = &s->pv[t->v[0]], *bb = &s->pv[t->v[1]], *c = &s->pv[t->v[2]];
+    int64_t cx = SNAP * sx + SNAP / 2, cy = SNAP * sy + SNAP / 2;
+    /* the area divides out of the perspective-correct weights */
+    double e0 = (double)edge_value(bb, c, cx, cy) * a->iz;
+    double e1 = (double)edge_value(c, a, cx, cy) * bb->iz;
+    double e2 = (double)edge_value(a, bb, cx, cy) * c->iz;
+    double inv = 1.0 / (e0 + e1 + e2);
+    *w1 = (float)(e1 * inv);
+    *w2 = (float)(e2 * inv);
+}
+
+/* The interpolated normal and position of each covered sample of the tile
+ * whose first sample is (x0, y0); gathers the covered samples' indices and
+ * groups. Returns how many. */
+NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t count, int side,
+                                      int x0, int y0)
+{
+    float *const *f = b->f;
     size_t covered = 0;
     for (size_t i = 0; i < count; i++) {
-        b->rgb[3 * i] = b->rgb[3 * i + 1] = b->rgb[3 * i + 2] = GLINT_RENDER_BACKGROUND;
-        b->spec[i] = 0.0f;
         if (b->tri[i] < 0)
             continue;
         const triangle *t = &s->tris[b->tri[i]];
-        glint_vec3 p0, p1, p2, n0, n1, n2;
-        world_of(s, t->v[0], &p0, &n0);
-        world_of(s, t->v[1], &p1, &n1);
-        world_of(s, t->v[2], &p2, &n2);
-        double l1 = b->b1[i], l2 = b->b2[i], l0 = 1.0 - l1 - l2;
-        glint_vec3 p = add(add(scale(p0, l0), scale(p1, l1)), scale(p2, l2));
-        glint_vec3 n = normalize(add(add(scale(n0, l0), scale(n1, l1)), scale(n2, l2)));
-        if (t->back)
-            n = scale(n, -1.0);
+        const fvert *a = &s->fv[t->v[0]], *v1 = &s->fv[t->v[1]], *v2 = &s->fv[t->v[2]];
+        float l1, l2;
+        weights(s, t, x0 + (int64_t)(i % (size_t)side), y0 + (int64_t)(i / (size_t)side), &l1, &l2);
+        float l0 = 1.0f - l1 - l2;
+        float sign = t->back ? -1.0f : 1.0f;
+        for (int k = 0; k < 3; k++) {
+            f[F_PX + k][covered] = a->p[k] * l0 + v1->p[k] * l1 + v2->p[k] * l2;
+            f[F_NX + k][covered] = (a->n[k] * l0 + v1->n[k] * l1 + v2->n[k] * l2) * sign;
+        }
         b->sample[covered] = (int32_t)i;
-        b->pos[covered] = p;
-        b->nrm[covered] = n;
-        b->view[covered] = normalize(sub(s->cam.eye, p));
+        b->group[covered] = t->group;
         covered++;
     }
+    /* the padding lanes: a unit normal facing a unit view, no NaN */
+    for (size_t k = covered; k % VW; k++) {
+        f[F_PX][k] = f[F_PY][k] = f[F_NX][k] = f[F_NY][k] = 0.0f;
+        f[F_PZ][k] = -1.0f;
+        f[F_NZ][k] = 1.0f;
+    }
+    return covered;
+}
+
+/* Shades a tile's samples; returns how many are covered. */
+NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count, int side, int x0,
+                                  int y0)
+{
+    const shading *sh = &s->sh;
+    for (size_t i = 0; i < count; i++) {
+        b->rgb[3 * i] = b->rgb[3 * i + 1] = b->rgb[3 * i + 2] = GLINT_RENDER_BACKGROUND;
+        b->spec[i] = 0.0f;
+    }
+    size_t covered = gather_samples(s, b, count, side, x0, y0);
     if (!covered)
         return 0;
-    for (size_t k = 0; k < covered; k++) {
-        float *rgb = &b->rgb[3 * (size_t)b->sample[k]];
-        rgb[0] = (float)(sh->ambient * sh->diffuse.x);
-        rgb[1] = (float)(sh->ambient * sh->diffuse.y);
-        rgb[2] = (float)(sh->ambient * sh->diffuse.z);
+    float *const *f = b->f;
+    const vf zero = vset(0.0f);
+    const vf amb_r = vset((float)(sh->ambient * sh->diffuse.x));
+    const vf amb_g = vset((float)(sh->ambient * sh->diffuse.y));
+    const vf amb_b = vset((float)(sh->ambient * sh->diffuse.z));
+    for (size_t k = 0; k < covered; k += STEP) {
+        vf nx = vload(&f[F_NX][k]), ny = vload(&f[F_NY][k]), nz = vload(&f[F_NZ][k]);
+        vnormalize(&nx, &ny, &nz);
+        vstore(&f[F_NX][k], nx);
+        vstore(&f[F_NY][k], ny);
+        vstore(&f[F_NZ][k], nz);
+        vf px = vload(&f[F_PX][k]), py = vload(&f[F_PY][k]), pz = vload(&f[F_PZ][k]);
+        vf vx = vsub(zero, px), vy = vsub(zero, py), vz = vsub(zero, pz);
+        vnormalize(&vx, &vy, &vz);
+        vstore(&f[F_VX][k], vx);
+        vstore(&f[F_VY][k], vy);
+        vstore(&f[F_VZ][k], vz);
+        vstore(&f[F_R][k], amb_r);
+        vstore(&f[F_G][k], amb_g);
+        vstore(&f[F_B][k], amb_b);
+        vstore(&f[F_SPEC][k], zero);
     }
     for (size_t li = 0; li < sh->light_count; li++) {
         const glint_light *light = &sh->lights[li];
+        int point = light->kind == GLINT_LIGHT_POINT;
+        /* a point light relative to the eye, as the positions are */
+        glint_vec3 lv = point ? sub(light->v, s->cam.eye) : light->v;
+        const vf lx0 = vset((float)lv.x), ly0 = vset((float)lv.y), lz0 = vset((float)lv.z);
+        const int phong = sh->geometry == GLINT_GEOMETRY_PHONG;
         /* the cosine each sample's lobe takes, -1 where the light is behind */
-        for (size_t k = 0; k < covered; k++) {
-            glint_vec3 l = light->kind == GLINT_LIGHT_POINT ? normalize(sub(light->v, b->pos[k]))
-                                                            : light->v;
-            double nl = dot(b->nrm[k], l);
-            double c = -1.0;
-            if (nl > 0.0) {
-                if (sh->geometry == GLINT_GEOMETRY_PHONG) {
-                    glint_vec3 r = sub(scale(b->nrm[k], 2.0 * nl), l);
-                    c = dot(r, b->view[k]);
-                } else {
-                    c = dot(b->nrm[k], normalize(add(l, b->view[k])));
-                }
+        for (size_t k = 0; k < covered; k += STEP) {
+            vf nx = vload(&f[F_NX][k]), ny = vload(&f[F_NY][k]), nz = vload(&f[F_NZ][k]);
+            vf vx = vload(&f[F_VX][k]), vy = vload(&f[F_VY][k]), vz = vload(&f[F_VZ][k]);
+            vf lx = lx0, ly = ly0, lz = lz0;
+            if (point) {
+                lx = vsub(lx0, vload(&f[F_PX][k]));
+                ly = vsub(ly0, vload(&f[F_PY][k]));
+                lz = vsub(lz0, vload(&f[F_PZ][k]));
+                vnormalize(&lx, &ly, &lz);
             }
-            b->cos[k] = (float)c;
-            b->lambert[k] = (float)(nl > 0.0 ? nl : 0.0);
+            vf nl = vdot(nx, ny, nz, lx, ly, lz);
+            vf c;
+            if (phong) {
+                vf two_nl = vadd(nl, nl);
+                c = vdot(vsub(vmul(nx, two_nl), lx), vsub(vmul(ny, two_nl), ly),
+                         vsub(vmul(nz, two_nl), lz), vx, vy, vz);
+            } else {
+                vf hx = vadd(lx, vx), hy = vadd(ly, vy), hz = vadd(lz, vz);
+                vnormalize(&hx, &hy, &hz);
+                c = vdot(nx, ny, nz, hx, hy, hz);
+            }
+            vm lit = vgt(nl, zero);
+            vstore(&f[F_COS][k], vsel(lit, c, vset(-1.0f)));
+            vstore(&f[F_LAMBERT][k], vsel(lit, nl, zero));
         }
         /* The lobe, one batch per group (its own n); one group needs no
          * gathering. */
-        for (size_t g = 0; g < sh->group_count; g++) {
-            size_t m = 0;
-            int direct = sh->group_count == 1;
-            if (direct) {
-                m = covered;
-                sh->model->batch(sh->model, b->cos, sh->group_n[g], b->gather_out, m);
-            } else {
+        if (sh->group_count == 1) {
+            sh->model->batch(sh->model, f[F_COS], sh->group_n[0], f[F_LOBE], covered);
+            float sc = (float)sh->group_scale[0];
+            for (size_t k = 0; k < covered; k++)
+                f[F_SCALE][k] = sc;
+        } else {
+            for (size_t g = 0; g < sh->group_count; g++) {
+                size_t m = 0;
                 for (size_t k = 0; k < covered; k++)
-                    if (s->tris[b->tri[b->sample[k]]].group == g) {
+                    if (b->group[k] == g) {
                         b->gather_idx[m] = (uint32_t)k;
-                        b->gather_in[m] = b->cos[k];
+                        b->gather_in[m] = f[F_COS][k];
                         m++;
                     }
-                if (m)
-                    sh->model->batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
-            }
-            double lobe_scale = sh->group_scale[g];
-            for (size_t q = 0; q < m; q++) {
-                size_t k = direct ? q : b->gather_idx[q];
-                size_t i = (size_t)b->sample[k];
-                double spec = b->gather_out[q];
-                double nl = b->lambert[k];
-                double e = light->intensity;
-                float *rgb = &b->rgb[3 * i];
-                rgb[0] += (float)(e * light->color.x *
-                                  (sh->diffuse.x * nl + sh->specular.x * lobe_scale * spec));
-                rgb[1] += (float)(e * light->color.y *
-                                  (sh->diffuse.y * nl + sh->specular.y * lobe_scale * spec));
-                rgb[2] += (float)(e * light->color.z *
-                                  (sh->diffuse.z * nl + sh->specular.z * lobe_scale * spec));
-                if ((float)spec > b->spec[i])
-                    b->spec[i] = (float)spec;
+                if (!m)
+                    continue;
+                sh->model->batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
+                float sc = (float)sh->group_scale[g];
+                for (size_t q = 0; q < m; q++) {
+                    f[F_LOBE][b->gather_idx[q]] = b->gather_out[q];
+                    f[F_SCALE][b->gather_idx[q]] = sc;
+                }
             }
         }
+        for (size_t k = covered; k % VW; k++)
+            f[F_LOBE][k] = f[F_SCALE][k] = 0.0f;
+        double e = light->intensity;
+        const vf kd_r = vset((float)(e * light->color.x * sh->diffuse.x));
+        const vf kd_g = vset((float)(e * light->color.y * sh->diffuse.y));
+        const vf kd_b = vset((float)(e * light->color.z * sh->diffuse.z));
+        const vf ks_r = vset((float)(e * light->color.x * sh->specular.x));
+        const vf ks_g = vset((float)(e * light->color.y * sh->specular.y));
+        const vf ks_b = vset((float)(e * light->color.z * sh->specular.z));
+        for (size_t k = 0; k < covered; k += STEP) {
+            vf nl = vload(&f[F_LAMBERT][k]), lobe = vload(&f[F_LOBE][k]);
+            vf scaled = vmul(lobe, vload(&f[F_SCALE][k]));
+            vstore(&f[F_R][k], vadd(vload(&f[F_R][k]), vadd(vmul(kd_r, nl), vmul(ks_r, scaled))));
+            vstore(&f[F_G][k], vadd(vload(&f[F_G][k]), vadd(vmul(kd_g, nl), vmul(ks_g, scaled))));
+            vstore(&f[F_B][k], vadd(vload(&f[F_B][k]), vadd(vmul(kd_b, nl), vmul(ks_b, scaled))));
+            vstore(&f[F_SPEC][k], vmax(lobe, vload(&f[F_SPEC][k])));
+        }
+    }
+    for (size_t k = 0; k < covered; k++) {
+        size_t i = (size_t)b->sample[k];
+        b->rgb[3 * i] = f[F_R][k];
+        b->rgb[3 * i + 1] = f[F_G][k];
+        b->rgb[3 * i + 2] = f[F_B][k];
+        b->spec[i] = f[F_SPEC][k];
     }
     return covered;
 }
@@ -601,7 +772,7 @@ static void copy_floats(float *dst, const float *src, size_t count)
 }
 
 /* Averages each pixel's samples into the frame. */
-static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
+NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
                          int ph)
 {
     int k = s->ssaa;
@@ -672,7 +843,7 @@ static void gate_wait(gate *g)
 }
 
 /* A tile no triangle reaches: background pixels. */
-static void background_tile(const scene *s, int px0, int py0, int pw, int ph)
+NOINLINE static void background_tile(const scene *s, int px0, int py0, int pw, int ph)
 {
     glint_frame *f = s->out;
     for (int y = 0; y < ph; y++) {
@@ -691,6 +862,7 @@ typedef struct work {
     atomic_size_t next, done;
     atomic_int failed; /* 1: out of memory */
     size_t bad_triangle[MAX_THREADS]; /* the first with an index out of range, per thread */
+    uint32_t near_out[MAX_THREADS];   /* some vertex is in front of the near plane */
     size_t clip_count[MAX_THREADS];
     /* with desc->stages: per thread, ms per stage, when it finished,
      * tiles and samples */
@@ -770,7 +942,7 @@ static void run_tiles(work *w, unsigned index, double *clock)
                         if (x >= sw || y >= shh)
                             b->tri[(size_t)y * (size_t)side + (size_t)x] = -1;
             lap(w, index, GLINT_STAGE_RASTER, clock);
-            w->covered[index] += shade_tile(s, b, (size_t)side * (size_t)side);
+            w->covered[index] += shade_tile(s, b, (size_t)side * (size_t)side, side, sx0, sy0);
             lap(w, index, GLINT_STAGE_SHADE, clock);
             resolve_tile(s, b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
             lap(w, index, GLINT_STAGE_RESOLVE, clock);
@@ -799,11 +971,24 @@ static void frame_thread(work *w, unsigned index)
 
     size_t v0 = part(mesh->vertex_count, index, threads);
     size_t v1 = part(mesh->vertex_count, index + 1, threads);
-    for (size_t i = v0; i < v1; i++)
+    uint32_t near_out = 0;
+    for (size_t i = v0; i < v1; i++) {
         s->pv[i] = project(&s->cam, mesh->positions[i]);
+        s->fv[i] = shading_vertex(&s->cam, mesh->positions[i], mesh->normals[i]);
+        near_out |= s->pv[i].out & 1u;
+    }
+    w->near_out[index] = near_out;
     lap(w, index, GLINT_STAGE_PROJECT, &clock);
     gate_wait(&w->gate);
     lap(w, index, GLINT_STAGE_WAIT, &clock);
+    /* the same answer for any number of threads */
+    if (index == 0) {
+        uint32_t any = 0;
+        for (unsigned k = 0; k < threads; k++)
+            any |= w->near_out[k];
+        s->cull_back = mesh->closed && !any;
+    }
+    gate_wait(&w->gate);
 
     size_t t0 = part(mesh->triangle_count, index, threads);
     size_t t1 = part(mesh->triangle_count, index + 1, threads);
@@ -968,6 +1153,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         return r;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
     if (ENSURE(s->pv, s->pv_cap, mesh->vertex_count) ||
+        ENSURE(s->fv, s->fv_cap, mesh->vertex_count) ||
         ENSURE(s->tris, s->tri_cap, mesh->triangle_count) ||
         ENSURE(s->clip_list, s->clip_cap, mesh->triangle_count) ||
         ENSURE(s->tile_start, s->tile_cap, tiles + 1) ||
@@ -988,6 +1174,7 @@ void glint_renderer_destroy(glint_renderer *r)
         return;
     scene *s = &r->s;
     free(s->pv);
+    free(s->fv);
     free(s->extra_world);
     free(s->tris);
     free(s->clip_list);

@@ -58,6 +58,12 @@ typedef struct glint_mesh {
     size_t vertex_count, triangle_count;
     glint_mesh_group group[GLINT_MESH_MAX_GROUPS];
     size_t group_count; /* 0 counts as one group with n = 0 */
+    /* 1: the triangles close the surface, every edge (a, b) of one met by
+     * the edge (b, a) of exactly one other, so that from outside nothing
+     * seen from behind shows; the renderer then skips those while every
+     * vertex is beyond its near plane. Set by the built-in scenes; 0
+     * (draw every side) for the caller's and imported meshes. */
+    int closed;
 } glint_mesh;
 
 /* Imports the file through assimp: triangulated, identical vertices

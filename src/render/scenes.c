@@ -143,6 +143,7 @@ static int build_uv_sphere(glint_mesh *out, int segments, int rings)
         return 0;
     }
     builder_finish(&b, out);
+    out->closed = 1; /* the poles are fans, the seam shares its vertices */
     return 1;
 }
 
@@ -195,6 +196,7 @@ static int build_torus(glint_mesh *out)
     add_grid(&b, table, rows, cols);
     free(table);
     builder_finish(&b, out);
+    out->closed = 1; /* the grid wraps both ways */
     return 1;
 }
 
@@ -552,6 +554,7 @@ static int build_chart(glint_mesh *out)
     out->groups = groups;
     memcpy(out->group, group, sizeof group);
     out->group_count = CHART_SPHERES;
+    out->closed = 1; /* closed spheres */
     return 1;
 }
 
