@@ -366,6 +366,7 @@ enum {
 typedef struct tile_buffers {
     double *inv_z;
     int32_t *tri;
+    float *q1, *q2; /* weight / z of vertices 1 and 2 at the nearest triangle */
     /* shading, per covered sample */
     int32_t *sample;
     uint8_t *group;
@@ -379,6 +380,8 @@ static void free_buffers(tile_buffers *b)
 {
     free(b->inv_z);
     free(b->tri);
+    free(b->q1);
+    free(b->q2);
     free(b->sample);
     free(b->group);
     free(b->f[0]);
@@ -399,6 +402,8 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
     size_t padded = (samples + VW - 1) / VW * VW;
     b->inv_z = malloc(samples * sizeof *b->inv_z);
     b->tri = malloc(samples * sizeof *b->tri);
+    b->q1 = malloc(samples * sizeof *b->q1);
+    b->q2 = malloc(samples * sizeof *b->q2);
     b->sample = malloc(samples * sizeof *b->sample);
     b->group = malloc(samples);
     b->f[0] = malloc(F_COUNT * padded * sizeof(float));
@@ -407,7 +412,7 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
     b->gather_idx = malloc(samples * sizeof *b->gather_idx);
     b->rgb = malloc(3 * samples * sizeof *b->rgb);
     b->spec = malloc(samples * sizeof *b->spec);
-    if (!b->inv_z || !b->tri || !b->sample || !b->group || !b->f[0] ||
+    if (!b->inv_z || !b->tri || !b->q1 || !b->q2 || !b->sample || !b->group || !b->f[0] ||
         !b->gather_in || !b->gather_out || !b->gather_idx || !b->rgb || !b->spec) {
         free_buffers(b);
         return -1;
@@ -430,13 +435,6 @@ typedef struct edge_fn {
     int64_t a, b; /* per sample step in x and in y */
     int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
 } edge_fn;
-
-/* The edge function of p -> q at the sample centre (cx, cy), exact. */
-static int64_t edge_value(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
-{
-    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
-    return dx * (cy - p->y) - dy * (cx - p->x);
-}
 
 static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
 {
@@ -479,29 +477,42 @@ NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b
         edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
         edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
         double inv_area = 1.0 / (double)signed_area(a, bb, c);
-        double iz0 = a->iz, iz1 = bb->iz, iz2 = c->iz;
-        int own0 = owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
-        int own1 = owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
-        int own2 = owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
+        /* q_k = weight_k / z_k, which sum to 1 / z: affine along a row, each
+         * row started from its exact edge values, stepped from there */
+        double s0 = inv_area * a->iz, s1 = inv_area * bb->iz, s2 = inv_area * c->iz;
+        double d0 = (double)e0.a * s0, d1 = (double)e1.a * s1, d2 = (double)e2.a * s2;
+        int64_t own0 = owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
+        int64_t own1 = owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
+        int64_t own2 = owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
         for (int64_t y = sy0; y <= sy1; y++) {
             int64_t w0 = e0.at, w1 = e1.at, w2 = e2.at;
+            /* the true edge values: the bias only broke ties */
+            double q0 = (double)(w0 + !own0) * s0, q1 = (double)(w1 + !own1) * s1;
+            double q2 = (double)(w2 + !own2) * s2;
+            double *zrow = &b->inv_z[(size_t)y * (size_t)side];
+            int inside = 0;
             for (int64_t x = sx0; x <= sx1; x++) {
                 if ((w0 | w1 | w2) >= 0) {
-                    /* the true edge values: the bias only broke ties */
-                    double l0 = (double)(w0 + !own0) * inv_area;
-                    double l1 = (double)(w1 + !own1) * inv_area;
-                    double l2 = (double)(w2 + !own2) * inv_area;
-                    double inv_z = l0 * iz0 + l1 * iz1 + l2 * iz2;
-                    size_t i = (size_t)y * (size_t)side + (size_t)x;
-                    /* the weights are worked out for the nearest only */
-                    if (inv_z > b->inv_z[i]) {
-                        b->inv_z[i] = inv_z;
+                    inside = 1;
+                    double inv_z = q0 + q1 + q2;
+                    /* the divisions into perspective-correct weights are
+                     * left for the nearest (gather_samples) */
+                    if (inv_z > zrow[x]) {
+                        size_t i = (size_t)y * (size_t)side + (size_t)x;
+                        zrow[x] = inv_z;
                         b->tri[i] = (int32_t)ti;
+                        b->q1[i] = (float)q1;
+                        b->q2[i] = (float)q2;
                     }
+                } else if (inside) {
+                    break; /* a triangle's samples in a row are contiguous */
                 }
                 w0 += e0.a;
                 w1 += e1.a;
                 w2 += e2.a;
+                q0 += d0;
+                q1 += d1;
+                q2 += d2;
             }
             e0.at += e0.b;
             e1.at += e1.b;
@@ -566,27 +577,9 @@ static inline void vnormalize(vf *x, vf *y, vf *z)
     *z = vsel(ok, vdiv(*z, len), *z);
 }
 
-/* The perspective-correct weights of the nearest triangle's vertices 1
- * and 2 at sample (sx, sy) of the grid, from the rasteriser's exact edge
- * values. */
-static void weights(const scene *s, const triangle *t, int64_t sx, int64_t sy, float *w1, float *w2)
-{
-    const pvert *a = &s->pv[t->v[0]], *bb = &s->pv[t->v[1]], *c = &s->pv[t->v[2]];
-    int64_t cx = SNAP * sx + SNAP / 2, cy = SNAP * sy + SNAP / 2;
-    /* the area divides out of the perspective-correct weights */
-    double e0 = (double)edge_value(bb, c, cx, cy) * a->iz;
-    double e1 = (double)edge_value(c, a, cx, cy) * bb->iz;
-    double e2 = (double)edge_value(a, bb, cx, cy) * c->iz;
-    double inv = 1.0 / (e0 + e1 + e2);
-    *w1 = (float)(e1 * inv);
-    *w2 = (float)(e2 * inv);
-}
-
-/* The interpolated normal and position of each covered sample of the tile
- * whose first sample is (x0, y0); gathers the covered samples' indices and
- * groups. Returns how many. */
-NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t count, int side,
-                                      int x0, int y0)
+/* The interpolated normal and position of each covered sample; gathers
+ * the covered samples' indices and groups. Returns how many. */
+NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t count)
 {
     float *const *f = b->f;
     size_t covered = 0;
@@ -595,9 +588,8 @@ NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t co
             continue;
         const triangle *t = &s->tris[b->tri[i]];
         const fvert *a = &s->fv[t->v[0]], *v1 = &s->fv[t->v[1]], *v2 = &s->fv[t->v[2]];
-        float l1, l2;
-        weights(s, t, x0 + (int64_t)(i % (size_t)side), y0 + (int64_t)(i / (size_t)side), &l1, &l2);
-        float l0 = 1.0f - l1 - l2;
+        float iz = (float)b->inv_z[i];
+        float l1 = b->q1[i] / iz, l2 = b->q2[i] / iz, l0 = 1.0f - l1 - l2;
         float sign = t->back ? -1.0f : 1.0f;
         for (int k = 0; k < 3; k++) {
             f[F_PX + k][covered] = a->p[k] * l0 + v1->p[k] * l1 + v2->p[k] * l2;
@@ -617,15 +609,14 @@ NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t co
 }
 
 /* Shades a tile's samples; returns how many are covered. */
-NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count, int side, int x0,
-                                  int y0)
+NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
 {
     const shading *sh = &s->sh;
     for (size_t i = 0; i < count; i++) {
         b->rgb[3 * i] = b->rgb[3 * i + 1] = b->rgb[3 * i + 2] = GLINT_RENDER_BACKGROUND;
         b->spec[i] = 0.0f;
     }
-    size_t covered = gather_samples(s, b, count, side, x0, y0);
+    size_t covered = gather_samples(s, b, count);
     if (!covered)
         return 0;
     float *const *f = b->f;
@@ -892,7 +883,7 @@ static void lap(work *w, unsigned index, glint_render_stage stage, double *t)
 const char *glint_render_stage_name(glint_render_stage stage)
 {
     static const char *const names[GLINT_STAGE_COUNT] = {
-        "project", "setup", "clip", "bin", "raster", "shade", "resolve", "background", "wait"};
+        "prepare", "project", "setup", "clip", "bin", "raster", "shade", "resolve", "background", "wait"};
     return (unsigned)stage < GLINT_STAGE_COUNT ? names[stage] : "?";
 }
 
@@ -942,7 +933,7 @@ static void run_tiles(work *w, unsigned index, double *clock)
                         if (x >= sw || y >= shh)
                             b->tri[(size_t)y * (size_t)side + (size_t)x] = -1;
             lap(w, index, GLINT_STAGE_RASTER, clock);
-            w->covered[index] += shade_tile(s, b, (size_t)side * (size_t)side, side, sx0, sy0);
+            w->covered[index] += shade_tile(s, b, (size_t)side * (size_t)side);
             lap(w, index, GLINT_STAGE_SHADE, clock);
             resolve_tile(s, b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
             lap(w, index, GLINT_STAGE_RESOLVE, clock);
@@ -1274,6 +1265,8 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
             break;
         started++;
     }
+    if (w.timed) /* the caller's thread, up to here */
+        w.stage_ms[0][GLINT_STAGE_PREPARE] = clock_ms() - start_ms;
     pthread_mutex_lock(&w.gate.mutex);
     w.threads = started + 1;
     w.gate.count = started + 1;

@@ -179,7 +179,8 @@ typedef struct glint_render_desc {
  * over the frame's threads, in ms; their sum over all the fields but
  * wall_ms is about threads * wall_ms. */
 typedef enum glint_render_stage {
-    GLINT_STAGE_PROJECT = 0, /* vertex transform, projection, snapping */
+    GLINT_STAGE_PREPARE = 0, /* one thread: camera (the mesh's bounds), lights, arrays, threads */
+    GLINT_STAGE_PROJECT,     /* vertex transform, projection, snapping */
     GLINT_STAGE_SETUP,       /* triangle culling, setup and bin counts */
     GLINT_STAGE_CLIP,        /* clipping and the bins' layout (one thread; the others wait) */
     GLINT_STAGE_BIN,         /* filling the bins */
