@@ -39,7 +39,7 @@
  * to the near plane and to a guard band GUARD samples beyond each side of
  * the sample grid, which keeps every snapped coordinate below 2^27 and
  * every edge product below 2^56. */
-enum { TILE = 32, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
+enum { TILE = 64, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
 #define GUARD 262144.0
 
 /* A vertex as the rasteriser sees it: snapped screen position (y down),
@@ -748,6 +748,20 @@ static void fill_floats(float *p, size_t count, float v)
         p[i] = v;
 }
 
+/* count bytes from src to dst */
+static void copy_bytes(uint8_t *dst, const uint8_t *src, size_t count)
+{
+    size_t i = 0;
+#if defined(__SSE2__)
+    for (; i < count && ((uintptr_t)(dst + i) & 15); i++)
+        dst[i] = src[i];
+    for (; i + 16 <= count; i += 16)
+        _mm_stream_si128((__m128i *)(void *)(dst + i), _mm_loadu_si128((const __m128i *)(const void *)(src + i)));
+#endif
+    for (; i < count; i++)
+        dst[i] = src[i];
+}
+
 /* count floats from src to dst */
 static void copy_floats(float *dst, const float *src, size_t count)
 {
@@ -774,8 +788,10 @@ NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int sid
             size_t row = (size_t)y * (size_t)side;
             copy_floats(&f->rgb[3 * o], &b->rgb[3 * row], 3 * (size_t)pw);
             copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
+            uint8_t cov[TILE];
             for (int x = 0; x < pw; x++)
-                f->coverage[o + (size_t)x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
+                cov[x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
+            copy_bytes(&f->coverage[o], cov, (size_t)pw);
         }
         return;
     }
@@ -841,7 +857,8 @@ NOINLINE static void background_tile(const scene *s, int px0, int py0, int pw, i
         size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
         fill_floats(&f->rgb[3 * o], 3 * (size_t)pw, GLINT_RENDER_BACKGROUND);
         fill_floats(&f->specular[o], (size_t)pw, 0.0f);
-        memset(&f->coverage[o], 0, (size_t)pw);
+        static const uint8_t none[TILE];
+        copy_bytes(&f->coverage[o], none, (size_t)pw);
     }
 }
 
