@@ -3,8 +3,9 @@
  * per core, median of repeated frames after an untimed one.
  *   bench_render_frame [SCENE [WxH [RUNS]]]     (default teapot 1920x1080 7)
  * With --stages, where the time goes: every scene of glint bench's render
- * table, each stage's median over the frames (ms of thread time, summed
- * over the threads), with one thread and with one per core.
+ * table, drawn as it draws them (no specular array), each stage's median
+ * over the frames (ms of thread time, summed over the threads), with one
+ * thread and with one per core.
  *   bench_render_frame --stages [WxH [RUNS]]    (default 1920x1080 7) */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -62,7 +63,8 @@ static int stages_table(int w, int h, int runs)
             for (int r = -1; r < runs; r++) {
                 glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
                                        .model = glint_model_find("schlick-mod"), .n = 50,
-                                       .threads = threads[t], .stages = &st};
+                                       .threads = threads[t], .skip_specular = 1,
+                                       .stages = &st};
                 if (glint_renderer_draw(rd, &d, &f, &err) != GLINT_OK) {
                     fprintf(stderr, "bench_render_frame: %s\n", err.message);
                     return 1;

@@ -414,6 +414,14 @@ static void threads_do_not_change_a_bit(void **state)
     d.threads = 7; /* more threads than cores, ranges of odd sizes */
     assert_int_equal(glint_render(&d, &two, NULL), GLINT_OK);
     assert_memory_equal(one.rgb, two.rgb, 3 * sizeof(float) * W * H);
+    glint_frame_free(&two);
+    /* without the specular array: the same colour and coverage */
+    d.threads = 3;
+    d.skip_specular = 1;
+    assert_int_equal(glint_render(&d, &two, NULL), GLINT_OK);
+    assert_null(two.specular);
+    assert_memory_equal(one.rgb, two.rgb, 3 * sizeof(float) * W * H);
+    assert_memory_equal(one.coverage, two.coverage, (size_t)W * H);
     glint_frame_free(&one);
     glint_frame_free(&two);
 }

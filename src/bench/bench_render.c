@@ -74,8 +74,10 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc,
         if (r != GLINT_OK)
             return r;
         row->triangles = mesh.triangle_count;
+        /* the peer's frame has no specular term either: neither writes one */
         glint_render_desc d = {.mesh = &mesh, .width = w, .height = h,
-                               .model = glint_model_find("schlick-mod"), .n = 50};
+                               .model = glint_model_find("schlick-mod"), .n = 50,
+                               .skip_specular = 1};
         glint_frame ours = {0};
         r = glint_frames(&d, frames, &row->glint_ms, &row->glint_first_ms, &ours, err);
 #if GLINT_HAVE_GL_PEER
@@ -89,8 +91,8 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc,
             for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
                 both[i] = ours.coverage[i] == 255 && theirs.coverage[i] == 255;
             glint_image_diff diff;
-            r = glint_image_compare_linear(ours.rgb, theirs.rgb, ours.specular, ours.specular, both,
-                                           w, h, &diff, err);
+            r = glint_image_compare_linear(ours.rgb, theirs.rgb, theirs.specular,
+                                           theirs.specular, both, w, h, &diff, err);
             row->psnr_db = diff.psnr_db;
         }
         free(both);

@@ -787,7 +787,8 @@ NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int sid
             size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
             size_t row = (size_t)y * (size_t)side;
             copy_floats(&f->rgb[3 * o], &b->rgb[3 * row], 3 * (size_t)pw);
-            copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
+            if (f->specular)
+                copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
             uint8_t cov[TILE];
             for (int x = 0; x < pw; x++)
                 cov[x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
@@ -813,7 +814,8 @@ NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int sid
             f->rgb[3 * o] = (float)(r * inv);
             f->rgb[3 * o + 1] = (float)(g * inv);
             f->rgb[3 * o + 2] = (float)(bl * inv);
-            f->specular[o] = (float)(sp * inv);
+            if (f->specular)
+                f->specular[o] = (float)(sp * inv);
             f->coverage[o] = (uint8_t)((cov * 255 + k * k / 2) / (k * k));
         }
 }
@@ -856,7 +858,8 @@ NOINLINE static void background_tile(const scene *s, int px0, int py0, int pw, i
     for (int y = 0; y < ph; y++) {
         size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
         fill_floats(&f->rgb[3 * o], 3 * (size_t)pw, GLINT_RENDER_BACKGROUND);
-        fill_floats(&f->specular[o], (size_t)pw, 0.0f);
+        if (f->specular)
+            fill_floats(&f->specular[o], (size_t)pw, 0.0f);
         static const uint8_t none[TILE];
         copy_bytes(&f->coverage[o], none, (size_t)pw);
     }
@@ -1207,9 +1210,10 @@ void glint_frame_free(glint_frame *f)
 
 /* Makes out a frame of width x height, keeping its arrays when it already
  * is one. */
-static glint_result frame_alloc(glint_frame *out, int width, int height, glint_error *err)
+static glint_result frame_alloc(glint_frame *out, int width, int height, int specular,
+                               glint_error *err)
 {
-    if (out->rgb && out->specular && out->coverage && out->width == width &&
+    if (out->rgb && !out->specular == !specular && out->coverage && out->width == width &&
         out->height == height)
         return GLINT_OK;
     glint_frame_free(out);
@@ -1217,9 +1221,9 @@ static glint_result frame_alloc(glint_frame *out, int width, int height, glint_e
     out->width = width;
     out->height = height;
     out->rgb = malloc(3 * pixels * sizeof *out->rgb);
-    out->specular = malloc(pixels * sizeof *out->specular);
+    out->specular = specular ? malloc(pixels * sizeof *out->specular) : NULL;
     out->coverage = malloc(pixels);
-    if (!out->rgb || !out->specular || !out->coverage) {
+    if (!out->rgb || (specular && !out->specular) || !out->coverage) {
         glint_frame_free(out);
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d image", width,
                            height);
@@ -1258,7 +1262,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     glint_result r = setup(s, desc, threads, err);
     if (r == GLINT_OK)
         r = frame_alloc(out, desc->width ? desc->width : 800, desc->height ? desc->height : 600,
-                        err);
+                        !desc->skip_specular, err);
     if (r != GLINT_OK)
         return r;
     s->out = out;

@@ -170,6 +170,10 @@ typedef struct glint_render_desc {
      * tiles done so far, last with done == total. */
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
+    /* 1: the frame's specular array is not written (NULL): 13 bytes go
+     * out a pixel instead of 17, for callers that read only the colour
+     * and the coverage. */
+    int skip_specular;
     /* Optional: filled with where the frame's time went (a clock read per
      * stage and tile, which the frame pays only when this is set). */
     struct glint_render_stages *stages;
@@ -211,7 +215,7 @@ const char *glint_render_stage_name(glint_render_stage stage);
 typedef struct glint_frame {
     int width, height;
     float *rgb;       /* 3 * width * height */
-    float *specular;  /* width * height */
+    float *specular;  /* width * height; NULL when the desc skipped it */
     uint8_t *coverage; /* width * height: 0 background, 255 object, between at edges */
 } glint_frame;
 
