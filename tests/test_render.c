@@ -426,6 +426,59 @@ static void threads_do_not_change_a_bit(void **state)
     glint_frame_free(&two);
 }
 
+/* Many tiles, several groups, a point light and Phong's geometry: the
+ * same bits for any number of threads. The chart is closed, so what is
+ * seen from behind is skipped; drawing it as an open mesh covers the same
+ * samples (a ray from outside meets a front face wherever it meets a back
+ * one) and shades all but a few silhouette pixels alike. */
+static void many_tiles_and_groups_do_not_depend_on_threads(void **state)
+{
+    (void)state;
+    glint_mesh chart;
+    glint_error err;
+    assert_int_equal(glint_scene_build("chart", &chart, &err), GLINT_OK);
+    assert_true(chart.closed);
+    enum { CW = 331, CH = 197 };
+    for (int variant = 0; variant < 2; variant++) {
+        glint_render_desc d = {.mesh = &chart, .width = CW, .height = CH,
+                               .model = glint_model_get(GLINT_MODEL_SCHLICK), .n = 50,
+                               .threads = 1};
+        if (variant) {
+            d.geometry = GLINT_GEOMETRY_PHONG;
+            d.light_count = 2;
+            d.lights[0] = (glint_light){.kind = GLINT_LIGHT_POINT, .v = {-3, 4, 9}};
+            d.lights[1] = (glint_light){.kind = GLINT_LIGHT_DIRECTIONAL, .v = {1, 1, 1},
+                                        .color = {0.2, 0.3, 1}, .intensity = 0.5};
+        }
+        glint_frame one, more;
+        assert_int_equal(glint_render(&d, &one, NULL), GLINT_OK);
+        const unsigned counts[2] = {2, 5};
+        for (int k = 0; k < 2; k++) {
+            d.threads = counts[k];
+            assert_int_equal(glint_render(&d, &more, NULL), GLINT_OK);
+            assert_memory_equal(one.rgb, more.rgb, 3 * sizeof(float) * CW * CH);
+            assert_memory_equal(one.specular, more.specular, sizeof(float) * CW * CH);
+            assert_memory_equal(one.coverage, more.coverage, (size_t)CW * CH);
+            glint_frame_free(&more);
+        }
+        chart.closed = 0;
+        assert_int_equal(glint_render(&d, &more, NULL), GLINT_OK);
+        chart.closed = 1;
+        assert_memory_equal(one.coverage, more.coverage, (size_t)CW * CH);
+        size_t covered = 0, differ = 0;
+        for (size_t i = 0; i < (size_t)CW * CH; i++) {
+            covered += one.coverage[i] != 0;
+            differ += memcmp(&one.rgb[3 * i], &more.rgb[3 * i], 3 * sizeof(float)) != 0;
+        }
+        assert_true(covered > 1000);
+        if (differ * 100 > covered)
+            fail_msg("open and closed draws differ at %zu of %zu covered pixels", differ, covered);
+        glint_frame_free(&one);
+        glint_frame_free(&more);
+    }
+    glint_mesh_free(&chart);
+}
+
 /* From inside a closed sphere every ray meets the surface: every pixel is
  * covered, whatever the clipping did to the triangles next to the eye (the
  * near plane cuts them and the guard band cuts those that project far off
@@ -823,6 +876,7 @@ int main(void)
         cmocka_unit_test(phong_geometry_shades_the_reflection_against_the_view),
         cmocka_unit_test(normalize_scales_the_lobe_by_its_energy),
         cmocka_unit_test(threads_do_not_change_a_bit),
+        cmocka_unit_test(many_tiles_and_groups_do_not_depend_on_threads),
         cmocka_unit_test(inside_the_sphere_every_pixel_is_covered),
         cmocka_unit_test(a_square_far_larger_than_the_screen_covers_it),
         cmocka_unit_test(vertices_at_nan_or_infinity_take_only_their_triangles),
