@@ -364,7 +364,7 @@ enum {
 };
 
 typedef struct tile_buffers {
-    double *inv_z;
+    float *inv_z; /* 0: nothing yet */
     int32_t *tri;
     float *q1, *q2; /* weight / z of vertices 1 and 2 at the nearest triangle */
     /* shading, per covered sample */
@@ -400,10 +400,12 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
 {
     memset(b, 0, sizeof *b);
     size_t padded = (samples + VW - 1) / VW * VW;
-    b->inv_z = malloc(samples * sizeof *b->inv_z);
-    b->tri = malloc(samples * sizeof *b->tri);
-    b->q1 = malloc(samples * sizeof *b->q1);
-    b->q2 = malloc(samples * sizeof *b->q2);
+    /* the rasteriser's vectors may read and write back (unchanged) up to
+     * three samples past the last */
+    b->inv_z = malloc((samples + 3) * sizeof *b->inv_z);
+    b->tri = malloc((samples + 3) * sizeof *b->tri);
+    b->q1 = malloc((samples + 3) * sizeof *b->q1);
+    b->q2 = malloc((samples + 3) * sizeof *b->q2);
     b->sample = malloc(samples * sizeof *b->sample);
     b->group = malloc(samples);
     b->f[0] = malloc(F_COUNT * padded * sizeof(float));
@@ -446,12 +448,84 @@ static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy
     return e;
 }
 
+/* Triangles whose sample box is under SMALL samples a side have edge
+ * values below 2^30 at every sample of the box and three past it, so that
+ * they fit 32-bit lanes. */
+enum { SMALL = 64 };
+
+#if defined(__SSE2__)
+/* A small triangle, four samples of a row at a time: the same coverage as
+ * the 64-bit loop (exact edge values, the same tie rule), 1/z in float. */
+static void raster_small(tile_buffers *b, int side, int32_t ti, edge_fn e0, edge_fn e1,
+                         edge_fn e2, double s0, double s1, double s2, int32_t bias0,
+                         int32_t bias1, int32_t bias2, int sx0, int sy0, int sx1, int sy1)
+{
+    const int32_t a0 = (int32_t)e0.a, a1 = (int32_t)e1.a, a2 = (int32_t)e2.a;
+    const __m128i step0 = _mm_set1_epi32(4 * a0), step1 = _mm_set1_epi32(4 * a1),
+                  step2 = _mm_set1_epi32(4 * a2);
+    const __m128i lanes0 = _mm_set_epi32(3 * a0, 2 * a0, a0, 0);
+    const __m128i lanes1 = _mm_set_epi32(3 * a1, 2 * a1, a1, 0);
+    const __m128i lanes2 = _mm_set_epi32(3 * a2, 2 * a2, a2, 0);
+    const __m128i minus1 = _mm_set1_epi32(-1), tri = _mm_set1_epi32(ti);
+    const __m128 f0 = _mm_set1_ps((float)s0), f1 = _mm_set1_ps((float)s1),
+                 f2 = _mm_set1_ps((float)s2);
+    const __m128i b0 = _mm_set1_epi32(bias0), b1 = _mm_set1_epi32(bias1),
+                  b2 = _mm_set1_epi32(bias2);
+    const __m128i lane_x = _mm_set_epi32(3, 2, 1, 0), four = _mm_set1_epi32(4);
+    const __m128i last = _mm_set1_epi32(sx1 + 1);
+    for (int y = sy0; y <= sy1; y++) {
+        __m128i w0 = _mm_add_epi32(_mm_set1_epi32((int32_t)e0.at), lanes0);
+        __m128i w1 = _mm_add_epi32(_mm_set1_epi32((int32_t)e1.at), lanes1);
+        __m128i w2 = _mm_add_epi32(_mm_set1_epi32((int32_t)e2.at), lanes2);
+        __m128i xs = _mm_add_epi32(_mm_set1_epi32(sx0), lane_x);
+        size_t row = (size_t)y * (size_t)side;
+        int inside = 0;
+        for (int x = sx0; x <= sx1; x += 4) {
+            __m128i in = _mm_and_si128(
+                _mm_cmpgt_epi32(_mm_or_si128(_mm_or_si128(w0, w1), w2), minus1),
+                _mm_cmplt_epi32(xs, last));
+            if (_mm_movemask_epi8(in)) {
+                inside = 1;
+                /* the true edge values: the bias only broke ties */
+                __m128 q0 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(w0, b0)), f0);
+                __m128 q1 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(w1, b1)), f1);
+                __m128 q2 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(w2, b2)), f2);
+                __m128 z = _mm_add_ps(_mm_add_ps(q0, q1), q2);
+                float *zp = &b->inv_z[row + (size_t)x];
+                __m128 old = _mm_loadu_ps(zp);
+                __m128 m = _mm_and_ps(_mm_castsi128_ps(in), _mm_cmpgt_ps(z, old));
+                if (_mm_movemask_ps(m)) {
+                    __m128i mi = _mm_castps_si128(m);
+                    __m128i *tp = (__m128i *)(void *)&b->tri[row + (size_t)x];
+                    float *p1 = &b->q1[row + (size_t)x], *p2 = &b->q2[row + (size_t)x];
+                    _mm_storeu_ps(zp, _mm_or_ps(_mm_and_ps(m, z), _mm_andnot_ps(m, old)));
+                    __m128i ot = _mm_loadu_si128(tp);
+                    _mm_storeu_si128(tp, _mm_or_si128(_mm_and_si128(mi, tri), _mm_andnot_si128(mi, ot)));
+                    __m128 o1 = _mm_loadu_ps(p1), o2 = _mm_loadu_ps(p2);
+                    _mm_storeu_ps(p1, _mm_or_ps(_mm_and_ps(m, q1), _mm_andnot_ps(m, o1)));
+                    _mm_storeu_ps(p2, _mm_or_ps(_mm_and_ps(m, q2), _mm_andnot_ps(m, o2)));
+                }
+            } else if (inside) {
+                break; /* a triangle's samples in a row are contiguous */
+            }
+            w0 = _mm_add_epi32(w0, step0);
+            w1 = _mm_add_epi32(w1, step1);
+            w2 = _mm_add_epi32(w2, step2);
+            xs = _mm_add_epi32(xs, four);
+        }
+        e0.at += e0.b;
+        e1.at += e1.b;
+        e2.at += e2.b;
+    }
+}
+#endif
+
 NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0, int y0,
                         int w, int h)
 {
     size_t count = (size_t)side * (size_t)side;
     for (size_t i = 0; i < count; i++) {
-        b->inv_z[i] = 0.0;
+        b->inv_z[i] = 0.0f;
         b->tri[i] = -1;
     }
     size_t t0 = s->tile_start[(size_t)ty * (size_t)s->tiles_x + (size_t)tx];
@@ -462,6 +536,7 @@ NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b
         const pvert *a = &s->pv[t->v[0]], *bb = &s->pv[t->v[1]], *c = &s->pv[t->v[2]];
         int64_t sx0, sy0, sx1, sy1;
         sample_box(a, bb, c, &sx0, &sy0, &sx1, &sy1);
+        int small = sx1 - sx0 < SMALL && sy1 - sy0 < SMALL;
         sx0 -= x0;
         sx1 -= x0;
         sy0 -= y0;
@@ -477,6 +552,19 @@ NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b
         edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
         edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
         double inv_area = 1.0 / (double)signed_area(a, bb, c);
+#if defined(__SSE2__)
+        if (small) {
+            raster_small(b, side, (int32_t)ti, e0, e1, e2, inv_area * a->iz, inv_area * bb->iz,
+                         inv_area * c->iz,
+                         (int32_t)!owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y),
+                         (int32_t)!owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y),
+                         (int32_t)!owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y),
+                         (int)sx0, (int)sy0, (int)sx1, (int)sy1);
+            continue;
+        }
+#else
+        (void)small;
+#endif
         /* q_k = weight_k / z_k, which sum to 1 / z: affine along a row, each
          * row started from its exact edge values, stepped from there */
         double s0 = inv_area * a->iz, s1 = inv_area * bb->iz, s2 = inv_area * c->iz;
@@ -489,12 +577,12 @@ NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b
             /* the true edge values: the bias only broke ties */
             double q0 = (double)(w0 + !own0) * s0, q1 = (double)(w1 + !own1) * s1;
             double q2 = (double)(w2 + !own2) * s2;
-            double *zrow = &b->inv_z[(size_t)y * (size_t)side];
+            float *zrow = &b->inv_z[(size_t)y * (size_t)side];
             int inside = 0;
             for (int64_t x = sx0; x <= sx1; x++) {
                 if ((w0 | w1 | w2) >= 0) {
                     inside = 1;
-                    double inv_z = q0 + q1 + q2;
+                    float inv_z = (float)(q0 + q1 + q2);
                     /* the divisions into perspective-correct weights are
                      * left for the nearest (gather_samples) */
                     if (inv_z > zrow[x]) {
@@ -588,7 +676,7 @@ NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t co
             continue;
         const triangle *t = &s->tris[b->tri[i]];
         const fvert *a = &s->fv[t->v[0]], *v1 = &s->fv[t->v[1]], *v2 = &s->fv[t->v[2]];
-        float iz = (float)b->inv_z[i];
+        float iz = b->inv_z[i];
         float l1 = b->q1[i] / iz, l2 = b->q2[i] / iz, l0 = 1.0f - l1 - l2;
         float sign = t->back ? -1.0f : 1.0f;
         for (int k = 0; k < 3; k++) {
