@@ -159,8 +159,9 @@ int glint__smooth_normals(const glint_vec3 *positions, size_t vertex_count, cons
 
 /* ---- bounds, free --------------------------------------------------------------- */
 
-/* The renderer takes the bounds every frame: the passes below compare
- * squared distances and take a root only where it can decide. */
+/* The renderer takes the bounds every frame: four passes over the
+ * vertices, which compare squared distances and take a root only where it
+ * can decide. */
 static double max_distance(const glint_mesh *mesh, glint_vec3 centre)
 {
     /* sqrt is monotonic and correctly rounded: the root of the largest
@@ -185,27 +186,10 @@ static inline double max_of(double a, double b)
     return b > a || a != a ? b : a;
 }
 
-static size_t farthest(const glint_mesh *mesh, glint_vec3 from)
+/* Ritter's sphere, grown from two far-apart vertices a and b to take in
+ * the others. Only its centre is kept; the radius is measured from it. */
+static glint_vec3 ritter_centre(const glint_mesh *mesh, glint_vec3 a, glint_vec3 b)
 {
-    size_t best = 0;
-    double best_d = -1.0;
-    for (size_t i = 0; i < mesh->vertex_count; i++) {
-        glint_vec3 d = glint__v3_sub(mesh->positions[i], from);
-        double d2 = glint__v3_dot(d, d);
-        if (d2 > best_d) {
-            best_d = d2;
-            best = i;
-        }
-    }
-    return best;
-}
-
-/* Ritter's sphere: from two far-apart vertices, grown to take in the
- * others. Only its centre is kept; the radius is measured from it. */
-static glint_vec3 ritter_centre(const glint_mesh *mesh)
-{
-    glint_vec3 a = mesh->positions[farthest(mesh, mesh->positions[0])];
-    glint_vec3 b = mesh->positions[farthest(mesh, a)];
     glint_vec3 c = glint__v3_scale(glint__v3_add(a, b), 0.5);
     double r = 0.5 * glint__v3_length(glint__v3_sub(b, a));
     for (size_t i = 0; i < mesh->vertex_count; i++) {
@@ -230,20 +214,51 @@ void glint_mesh_bounds(const glint_mesh *mesh, glint_vec3 *centre, double *radiu
     glint_vec3 c = glint__v3(0.0, 0.0, 0.0);
     double r = 0.0;
     if (mesh && mesh->positions && mesh->vertex_count > 0) {
-        glint_vec3 lo = mesh->positions[0], hi = lo;
-        for (size_t i = 1; i < mesh->vertex_count; i++) {
-            glint_vec3 p = mesh->positions[i];
+        /* the box, and Ritter's first vertex (the farthest from the first
+         * one), in one pass */
+        const glint_vec3 *pos = mesh->positions;
+        glint_vec3 lo = pos[0], hi = lo;
+        size_t far_a = 0;
+        double far_d2 = -1.0;
+        for (size_t i = 0; i < mesh->vertex_count; i++) {
+            glint_vec3 p = pos[i];
             lo = glint__v3(min_of(lo.x, p.x), min_of(lo.y, p.y), min_of(lo.z, p.z));
             hi = glint__v3(max_of(hi.x, p.x), max_of(hi.y, p.y), max_of(hi.z, p.z));
+            glint_vec3 d = glint__v3_sub(p, pos[0]);
+            double d2 = glint__v3_dot(d, d);
+            if (d2 > far_d2) {
+                far_d2 = d2;
+                far_a = i;
+            }
         }
-        /* the better of two enclosing spheres: around the box's centre, and Ritter's */
+        /* the box sphere's radius, and Ritter's second vertex (the farthest
+         * from the first), in one pass */
+        glint_vec3 a = pos[far_a];
         c = glint__v3_scale(glint__v3_add(lo, hi), 0.5);
-        r = max_distance(mesh, c);
-        glint_vec3 c2 = ritter_centre(mesh);
-        double r2 = max_distance(mesh, c2);
-        if (r2 < r) {
+        double r2 = 0.0;
+        size_t far_b = 0;
+        far_d2 = -1.0;
+        for (size_t i = 0; i < mesh->vertex_count; i++) {
+            glint_vec3 d = glint__v3_sub(pos[i], c);
+            double d2 = glint__v3_dot(d, d);
+            if (d2 > r2)
+                r2 = d2;
+            glint_vec3 e = glint__v3_sub(pos[i], a);
+            double e2 = glint__v3_dot(e, e);
+            if (e2 > far_d2) {
+                far_d2 = e2;
+                far_b = i;
+            }
+        }
+        /* sqrt is monotonic and correctly rounded: the root of the largest
+         * square is the largest root */
+        r = sqrt(r2);
+        /* the better of the two enclosing spheres */
+        glint_vec3 c2 = ritter_centre(mesh, a, pos[far_b]);
+        double rr = max_distance(mesh, c2);
+        if (rr < r) {
             c = c2;
-            r = r2;
+            r = rr;
         }
         /* a margin for the caller's own rounding of the same distances */
         r *= 1.0 + 8.0 * DBL_EPSILON;
