@@ -1,6 +1,7 @@
 /* The rasterizer: projection with clipping to the near plane and a guard
- * band, binning of triangles to tiles, a z-buffer per tile with
- * supersampling, deferred Blinn/Phong shading of each tile's samples
+ * band, binning of triangles to tiles (closed meshes without what is seen
+ * from behind), a z-buffer per tile with supersampling, deferred
+ * Blinn/Phong shading of each tile's samples in f32, four at a time,
  * through the lobe layer's batch functions, and the resolve to pixels.
  * Every stage runs on every thread: vertices and triangles are split in
  * ranges, tiles are taken from a shared counter; each tile's result
@@ -669,29 +670,40 @@ static inline void vnormalize(vf *x, vf *y, vf *z)
  * the covered samples' indices and groups. Returns how many. */
 NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t count)
 {
-    float *const *f = b->f;
+    /* local copies: the byte stores to group[] could otherwise alias
+     * every pointer, which would be loaded again for each sample */
+    float *restrict px = b->f[F_PX], *restrict py = b->f[F_PY], *restrict pz = b->f[F_PZ];
+    float *restrict nx = b->f[F_NX], *restrict ny = b->f[F_NY], *restrict nz = b->f[F_NZ];
+    int32_t *restrict sample = b->sample;
+    uint8_t *restrict group = b->group;
+    const int32_t *tri = b->tri;
+    const float *inv_z = b->inv_z, *q1 = b->q1, *q2 = b->q2;
+    const triangle *tris = s->tris;
+    const fvert *fv = s->fv;
     size_t covered = 0;
     for (size_t i = 0; i < count; i++) {
-        if (b->tri[i] < 0)
+        if (tri[i] < 0)
             continue;
-        const triangle *t = &s->tris[b->tri[i]];
-        const fvert *a = &s->fv[t->v[0]], *v1 = &s->fv[t->v[1]], *v2 = &s->fv[t->v[2]];
-        float iz = b->inv_z[i];
-        float l1 = b->q1[i] / iz, l2 = b->q2[i] / iz, l0 = 1.0f - l1 - l2;
+        const triangle *t = &tris[tri[i]];
+        const fvert *a = &fv[t->v[0]], *v1 = &fv[t->v[1]], *v2 = &fv[t->v[2]];
+        float iz = inv_z[i];
+        float l1 = q1[i] / iz, l2 = q2[i] / iz, l0 = 1.0f - l1 - l2;
         float sign = t->back ? -1.0f : 1.0f;
-        for (int k = 0; k < 3; k++) {
-            f[F_PX + k][covered] = a->p[k] * l0 + v1->p[k] * l1 + v2->p[k] * l2;
-            f[F_NX + k][covered] = (a->n[k] * l0 + v1->n[k] * l1 + v2->n[k] * l2) * sign;
-        }
-        b->sample[covered] = (int32_t)i;
-        b->group[covered] = t->group;
+        px[covered] = a->p[0] * l0 + v1->p[0] * l1 + v2->p[0] * l2;
+        py[covered] = a->p[1] * l0 + v1->p[1] * l1 + v2->p[1] * l2;
+        pz[covered] = a->p[2] * l0 + v1->p[2] * l1 + v2->p[2] * l2;
+        nx[covered] = (a->n[0] * l0 + v1->n[0] * l1 + v2->n[0] * l2) * sign;
+        ny[covered] = (a->n[1] * l0 + v1->n[1] * l1 + v2->n[1] * l2) * sign;
+        nz[covered] = (a->n[2] * l0 + v1->n[2] * l1 + v2->n[2] * l2) * sign;
+        sample[covered] = (int32_t)i;
+        group[covered] = t->group;
         covered++;
     }
     /* the padding lanes: a unit normal facing a unit view, no NaN */
     for (size_t k = covered; k % VW; k++) {
-        f[F_PX][k] = f[F_PY][k] = f[F_NX][k] = f[F_NY][k] = 0.0f;
-        f[F_PZ][k] = -1.0f;
-        f[F_NZ][k] = 1.0f;
+        px[k] = py[k] = nx[k] = ny[k] = 0.0f;
+        pz[k] = -1.0f;
+        nz[k] = 1.0f;
     }
     return covered;
 }
@@ -707,7 +719,8 @@ NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
     size_t covered = gather_samples(s, b, count);
     if (!covered)
         return 0;
-    float *const *f = b->f;
+    float *f[F_COUNT]; /* a local copy, which no store aliases */
+    memcpy(f, b->f, sizeof f);
     const vf zero = vset(0.0f);
     const vf amb_r = vset((float)(sh->ambient * sh->diffuse.x));
     const vf amb_g = vset((float)(sh->ambient * sh->diffuse.y));
