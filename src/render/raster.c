@@ -656,14 +656,16 @@ static inline vf vdot(vf ax, vf ay, vf az, vf bx, vf by, vf bz)
     return vadd(vadd(vmul(ax, bx), vmul(ay, by)), vmul(az, bz));
 }
 
-/* (x, y, z) made unit; left as it is when its length is 0. */
+/* (x, y, z) made unit (one division, three products); left as it is when
+ * its length is 0. */
 static inline void vnormalize(vf *x, vf *y, vf *z)
 {
     vf len = vsqrt(vdot(*x, *y, *z, *x, *y, *z));
     vm ok = vgt(len, vset(0.0f));
-    *x = vsel(ok, vdiv(*x, len), *x);
-    *y = vsel(ok, vdiv(*y, len), *y);
-    *z = vsel(ok, vdiv(*z, len), *z);
+    vf inv = vdiv(vset(1.0f), len);
+    *x = vsel(ok, vmul(*x, inv), *x);
+    *y = vsel(ok, vmul(*y, inv), *y);
+    *z = vsel(ok, vmul(*z, inv), *z);
 }
 
 /* The interpolated normal and position of each covered sample; gathers
@@ -686,8 +688,8 @@ NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t co
             continue;
         const triangle *t = &tris[tri[i]];
         const fvert *a = &fv[t->v[0]], *v1 = &fv[t->v[1]], *v2 = &fv[t->v[2]];
-        float iz = inv_z[i];
-        float l1 = q1[i] / iz, l2 = q2[i] / iz, l0 = 1.0f - l1 - l2;
+        float z = 1.0f / inv_z[i];
+        float l1 = q1[i] * z, l2 = q2[i] * z, l0 = 1.0f - l1 - l2;
         float sign = t->back ? -1.0f : 1.0f;
         px[covered] = a->p[0] * l0 + v1->p[0] * l1 + v2->p[0] * l2;
         py[covered] = a->p[1] * l0 + v1->p[1] * l1 + v2->p[1] * l2;
