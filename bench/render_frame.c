@@ -77,7 +77,8 @@ static int stages_table(int w, int h, int runs)
             }
             glint_renderer_destroy(rd);
             glint_frame_free(&f);
-            printf("%-10s %3u %7.1f", scene, st.threads, median(per[GLINT_STAGE_COUNT], (size_t)runs));
+            printf("%-10s %3u %7.1f", scene, st.threads,
+                   median(per[GLINT_STAGE_COUNT], (size_t)runs));
             for (int k = 0; k < GLINT_STAGE_COUNT; k++)
                 printf(" %8.1f", median(per[k], (size_t)runs));
             printf(" %9zu\n", st.covered_samples);

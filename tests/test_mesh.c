@@ -1410,6 +1410,65 @@ static void test_scene_exists_for_exactly_the_listed_names(void **state)
     assert_int_equal(glint_scene_exists(NULL), 0);
 }
 
+/* 1 when every directed edge (a, b) of the triangles appears once and its
+ * reverse (b, a) once: a closed, consistently oriented surface. */
+static int cmp_u64(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return (x > y) - (x < y);
+}
+
+static int edges_close(const glint_mesh *m)
+{
+    size_t n = 3 * m->triangle_count;
+    uint64_t *e = malloc(n * sizeof *e);
+    assert_non_null(e);
+    for (size_t t = 0; t < m->triangle_count; t++)
+        for (int k = 0; k < 3; k++) {
+            uint64_t a = m->indices[3 * t + (size_t)k], b = m->indices[3 * t + (size_t)(k + 1) % 3];
+            e[3 * t + (size_t)k] = a << 32 | b;
+        }
+    qsort(e, n, sizeof *e, cmp_u64);
+    int closed = 1;
+    for (size_t i = 0; i < n && closed; i++) {
+        uint64_t rev = (e[i] & 0xffffffffu) << 32 | e[i] >> 32;
+        if (i + 1 < n && e[i + 1] == e[i])
+            closed = 0; /* an edge twice the same way */
+        else if (!bsearch(&rev, e, n, sizeof *e, cmp_u64))
+            closed = 0; /* an edge without its reverse */
+    }
+    free(e);
+    return closed;
+}
+
+/* The renderer skips what is seen from behind on meshes marked closed: the
+ * mark must be true (checked here on the edges themselves), and the teapot,
+ * open at its spout and lid, is not marked. */
+static void test_closed_scenes_are_closed(void **state)
+{
+    (void)state;
+    const char *names[] = {"sphere", "torus", "teapot", "chart"};
+    for (size_t i = 0; i < COUNT(names); i++) {
+        glint_mesh m = build(names[i]);
+        int closed = edges_close(&m);
+        if (m.closed && !closed)
+            fail_msg("%s is marked closed, and an edge has no reverse or is repeated", names[i]);
+        if (strcmp(names[i], "teapot") == 0)
+            assert_false(m.closed);
+        else
+            assert_true(m.closed);
+        glint_mesh_free(&m);
+    }
+    glint_mesh m;
+    glint_error err;
+    assert_int_equal(glint_scene_uv_sphere(7, 4, &m, &err), GLINT_OK);
+    assert_true(m.closed);
+    assert_true(edges_close(&m));
+    m.indices[0] = m.indices[1]; /* a broken triangle: the check sees it */
+    assert_false(edges_close(&m));
+    glint_mesh_free(&m);
+}
+
 /* ---- bounds and free ---------------------------------------------------------------------------- */
 
 static void test_bounds_contain_every_vertex(void **state)
@@ -1530,6 +1589,7 @@ int main(void)
         cmocka_unit_test(test_scene_unknown_name_lists_the_valid_ones),
         cmocka_unit_test(test_scene_exists_for_exactly_the_listed_names),
         cmocka_unit_test_setup_teardown(test_bounds_contain_every_vertex, scratch_setup, scratch_teardown),
+        cmocka_unit_test(test_closed_scenes_are_closed),
         cmocka_unit_test(test_bounds_of_the_sphere_are_the_sphere),
         cmocka_unit_test_setup_teardown(test_bounds_are_close_to_the_smallest_sphere, scratch_setup,
                                         scratch_teardown),

@@ -501,7 +501,8 @@ static void raster_small(tile_buffers *b, int side, int32_t ti, edge_fn e0, edge
                     float *p1 = &b->q1[row + (size_t)x], *p2 = &b->q2[row + (size_t)x];
                     _mm_storeu_ps(zp, _mm_or_ps(_mm_and_ps(m, z), _mm_andnot_ps(m, old)));
                     __m128i ot = _mm_loadu_si128(tp);
-                    _mm_storeu_si128(tp, _mm_or_si128(_mm_and_si128(mi, tri), _mm_andnot_si128(mi, ot)));
+                    _mm_storeu_si128(tp, _mm_or_si128(_mm_and_si128(mi, tri),
+                                                      _mm_andnot_si128(mi, ot)));
                     __m128 o1 = _mm_loadu_ps(p1), o2 = _mm_loadu_ps(p2);
                     _mm_storeu_ps(p1, _mm_or_ps(_mm_and_ps(m, q1), _mm_andnot_ps(m, o1)));
                     _mm_storeu_ps(p2, _mm_or_ps(_mm_and_ps(m, q2), _mm_andnot_ps(m, o2)));
@@ -521,8 +522,8 @@ static void raster_small(tile_buffers *b, int side, int32_t ti, edge_fn e0, edge
 }
 #endif
 
-NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0, int y0,
-                        int w, int h)
+NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0,
+                                 int y0, int w, int h)
 {
     size_t count = (size_t)side * (size_t)side;
     for (size_t i = 0; i < count; i++) {
@@ -859,7 +860,8 @@ static void copy_bytes(uint8_t *dst, const uint8_t *src, size_t count)
     for (; i < count && ((uintptr_t)(dst + i) & 15); i++)
         dst[i] = src[i];
     for (; i + 16 <= count; i += 16)
-        _mm_stream_si128((__m128i *)(void *)(dst + i), _mm_loadu_si128((const __m128i *)(const void *)(src + i)));
+        _mm_stream_si128((__m128i *)(void *)(dst + i),
+                         _mm_loadu_si128((const __m128i *)(const void *)(src + i)));
 #endif
     for (; i < count; i++)
         dst[i] = src[i];
@@ -880,8 +882,8 @@ static void copy_floats(float *dst, const float *src, size_t count)
 }
 
 /* Averages each pixel's samples into the frame. */
-NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
-                         int ph)
+NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0,
+                                  int py0, int pw, int ph)
 {
     int k = s->ssaa;
     glint_frame *f = s->out;
@@ -1006,7 +1008,8 @@ static void lap(work *w, unsigned index, glint_render_stage stage, double *t)
 const char *glint_render_stage_name(glint_render_stage stage)
 {
     static const char *const names[GLINT_STAGE_COUNT] = {
-        "prepare", "project", "setup", "clip", "bin", "raster", "shade", "resolve", "background", "wait"};
+        "prepare", "project", "setup", "clip", "bin",
+        "raster",  "shade",   "resolve", "background", "wait"};
     return (unsigned)stage < GLINT_STAGE_COUNT ? names[stage] : "?";
 }
 
