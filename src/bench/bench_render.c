@@ -104,8 +104,10 @@ static glint_result bench_row(const char *scene, const glint_mesh *mesh, int w, 
     row->triangles = mesh->triangle_count;
     row->llvmpipe_ms = row->speedup = row->psnr_db = NAN;
     row->srgb_ms = row->png_ms = NAN;
+    /* the peer's frame has no specular term either: neither writes one */
     glint_render_desc d = {.mesh = mesh, .width = w, .height = h,
-                           .model = glint_model_find("schlick-mod"), .n = 50};
+                           .model = glint_model_find("schlick-mod"), .n = 50,
+                           .skip_specular = 1};
     glint_frame ours = {0};
     glint_result r = glint_frames(&d, frames, &row->glint_ms, &row->glint_first_ms, &ours, err);
     if (r == GLINT_OK && with_png)
@@ -121,8 +123,8 @@ static glint_result bench_row(const char *scene, const glint_mesh *mesh, int w, 
         for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
             both[i] = ours.coverage[i] == 255 && theirs.coverage[i] == 255;
         glint_image_diff diff;
-        r = glint_image_compare_linear(ours.rgb, theirs.rgb, ours.specular, ours.specular, both, w,
-                                       h, &diff, err);
+        r = glint_image_compare_linear(ours.rgb, theirs.rgb, theirs.specular, theirs.specular,
+                                       both, w, h, &diff, err);
         row->psnr_db = diff.psnr_db;
     }
     free(both);

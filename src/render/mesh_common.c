@@ -159,43 +159,47 @@ int glint__smooth_normals(const glint_vec3 *positions, size_t vertex_count, cons
 
 /* ---- bounds, free --------------------------------------------------------------- */
 
+/* The renderer takes the bounds every frame: four passes over the
+ * vertices, which compare squared distances and take a root only where it
+ * can decide. */
 static double max_distance(const glint_mesh *mesh, glint_vec3 centre)
 {
-    double r = 0.0;
+    /* sqrt is monotonic and correctly rounded: the root of the largest
+     * square is the largest root */
+    double r2 = 0.0;
     for (size_t i = 0; i < mesh->vertex_count; i++) {
-        double d = glint__v3_length(glint__v3_sub(mesh->positions[i], centre));
-        if (d > r)
-            r = d;
-    }
-    return r;
-}
-
-static size_t farthest(const glint_mesh *mesh, glint_vec3 from)
-{
-    size_t best = 0;
-    double best_d = -1.0;
-    for (size_t i = 0; i < mesh->vertex_count; i++) {
-        glint_vec3 d = glint__v3_sub(mesh->positions[i], from);
+        glint_vec3 d = glint__v3_sub(mesh->positions[i], centre);
         double d2 = glint__v3_dot(d, d);
-        if (d2 > best_d) {
-            best_d = d2;
-            best = i;
-        }
+        if (d2 > r2)
+            r2 = d2;
     }
-    return best;
+    return sqrt(r2);
 }
 
-/* Ritter's sphere: from two far-apart vertices, grown to take in the
- * others. Only its centre is kept; the radius is measured from it. */
-static glint_vec3 ritter_centre(const glint_mesh *mesh)
+/* fmin and fmax (a NaN operand is ignored), inline */
+static inline double min_of(double a, double b)
 {
-    glint_vec3 a = mesh->positions[farthest(mesh, mesh->positions[0])];
-    glint_vec3 b = mesh->positions[farthest(mesh, a)];
+    return b < a || a != a ? b : a;
+}
+static inline double max_of(double a, double b)
+{
+    return b > a || a != a ? b : a;
+}
+
+/* Ritter's sphere, grown from two far-apart vertices a and b to take in
+ * the others. Only its centre is kept; the radius is measured from it. */
+static glint_vec3 ritter_centre(const glint_mesh *mesh, glint_vec3 a, glint_vec3 b)
+{
     glint_vec3 c = glint__v3_scale(glint__v3_add(a, b), 0.5);
     double r = 0.5 * glint__v3_length(glint__v3_sub(b, a));
     for (size_t i = 0; i < mesh->vertex_count; i++) {
         glint_vec3 d = glint__v3_sub(mesh->positions[i], c);
-        double len = glint__v3_length(d);
+        double d2 = glint__v3_dot(d, d);
+        /* well inside (a margin far above the rounding of d2 and r * r):
+         * its root could not exceed r */
+        if (d2 < r * r * (1.0 - 1e-12))
+            continue;
+        double len = sqrt(d2);
         if (len > r) {
             double grown = 0.5 * (r + len);
             c = glint__v3_add(c, glint__v3_scale(d, (grown - r) / len));
@@ -210,20 +214,51 @@ void glint_mesh_bounds(const glint_mesh *mesh, glint_vec3 *centre, double *radiu
     glint_vec3 c = glint__v3(0.0, 0.0, 0.0);
     double r = 0.0;
     if (mesh && mesh->positions && mesh->vertex_count > 0) {
-        glint_vec3 lo = mesh->positions[0], hi = lo;
-        for (size_t i = 1; i < mesh->vertex_count; i++) {
-            glint_vec3 p = mesh->positions[i];
-            lo = glint__v3(fmin(lo.x, p.x), fmin(lo.y, p.y), fmin(lo.z, p.z));
-            hi = glint__v3(fmax(hi.x, p.x), fmax(hi.y, p.y), fmax(hi.z, p.z));
+        /* the box, and Ritter's first vertex (the farthest from the first
+         * one), in one pass */
+        const glint_vec3 *pos = mesh->positions;
+        glint_vec3 lo = pos[0], hi = lo;
+        size_t far_a = 0;
+        double far_d2 = -1.0;
+        for (size_t i = 0; i < mesh->vertex_count; i++) {
+            glint_vec3 p = pos[i];
+            lo = glint__v3(min_of(lo.x, p.x), min_of(lo.y, p.y), min_of(lo.z, p.z));
+            hi = glint__v3(max_of(hi.x, p.x), max_of(hi.y, p.y), max_of(hi.z, p.z));
+            glint_vec3 d = glint__v3_sub(p, pos[0]);
+            double d2 = glint__v3_dot(d, d);
+            if (d2 > far_d2) {
+                far_d2 = d2;
+                far_a = i;
+            }
         }
-        /* the better of two enclosing spheres: around the box's centre, and Ritter's */
+        /* the box sphere's radius, and Ritter's second vertex (the farthest
+         * from the first), in one pass */
+        glint_vec3 a = pos[far_a];
         c = glint__v3_scale(glint__v3_add(lo, hi), 0.5);
-        r = max_distance(mesh, c);
-        glint_vec3 c2 = ritter_centre(mesh);
-        double r2 = max_distance(mesh, c2);
-        if (r2 < r) {
+        double r2 = 0.0;
+        size_t far_b = 0;
+        far_d2 = -1.0;
+        for (size_t i = 0; i < mesh->vertex_count; i++) {
+            glint_vec3 d = glint__v3_sub(pos[i], c);
+            double d2 = glint__v3_dot(d, d);
+            if (d2 > r2)
+                r2 = d2;
+            glint_vec3 e = glint__v3_sub(pos[i], a);
+            double e2 = glint__v3_dot(e, e);
+            if (e2 > far_d2) {
+                far_d2 = e2;
+                far_b = i;
+            }
+        }
+        /* sqrt is monotonic and correctly rounded: the root of the largest
+         * square is the largest root */
+        r = sqrt(r2);
+        /* the better of the two enclosing spheres */
+        glint_vec3 c2 = ritter_centre(mesh, a, pos[far_b]);
+        double rr = max_distance(mesh, c2);
+        if (rr < r) {
             c = c2;
-            r = r2;
+            r = rr;
         }
         /* a margin for the caller's own rounding of the same distances */
         r *= 1.0 + 8.0 * DBL_EPSILON;

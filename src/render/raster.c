@@ -1,6 +1,7 @@
 /* The rasterizer: projection with clipping to the near plane and a guard
- * band, binning of triangles to tiles, a z-buffer per tile with
- * supersampling, deferred Blinn/Phong shading of each tile's samples
+ * band, binning of triangles to tiles (closed meshes without what is seen
+ * from behind), a z-buffer per tile with supersampling, deferred
+ * Blinn/Phong shading of each tile's samples in f32, four at a time,
  * through the lobe layer's batch functions, and the resolve to pixels.
  * Every stage runs on every thread: vertices and triangles are split in
  * ranges, tiles are taken from a shared counter; each tile's result
@@ -12,6 +13,7 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -22,6 +24,13 @@
 #include "glint/analysis.h"
 #include "render.h"
 
+/* The per-tile stages stay functions of their own, for profilers. */
+#if defined(__GNUC__)
+#define NOINLINE __attribute__((noinline))
+#else
+#define NOINLINE
+#endif
+
 /* ---- the scene as the tiles see it ---- */
 
 /* Screen positions are snapped to 1/256 of a sample (8 bits below the
@@ -31,7 +40,7 @@
  * to the near plane and to a guard band GUARD samples beyond each side of
  * the sample grid, which keeps every snapped coordinate below 2^27 and
  * every edge product below 2^56. */
-enum { TILE = 32, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
+enum { TILE = 64, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
 #define GUARD 262144.0
 
 /* A vertex as the rasteriser sees it: snapped screen position (y down),
@@ -53,6 +62,12 @@ typedef struct triangle {
 } triangle;
 
 
+/* A vertex as the shading sees it: its position relative to the eye and
+ * its normal, in float (what the f32 shading interpolates). */
+typedef struct fvert {
+    float p[3], n[3];
+} fvert;
+
 /* A vertex made by clipping: its world position and normal. */
 typedef struct world_vertex {
     glint_vec3 p, n;
@@ -64,7 +79,8 @@ typedef struct scene {
     const glint_mesh *mesh;
     /* vertices: the mesh's, then those clipping made (index >= vertex_count) */
     pvert *pv;
-    size_t pv_cap;
+    fvert *fv;
+    size_t pv_cap, fv_cap;
     world_vertex *extra_world;
     size_t extra_count, extra_cap;
     /* triangles: one slot per mesh triangle, then those clipping made */
@@ -78,6 +94,9 @@ typedef struct scene {
     size_t *tile_start, *slot_fill; /* tiles + 1; (threads + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
+    /* the mesh is closed and no vertex is in front of the near plane:
+     * what is seen from behind is hidden, and skipped */
+    int cull_back;
     glint_frame *out;
 } scene;
 
@@ -194,7 +213,7 @@ static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, u
     const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
     int64_t area = signed_area(pa, pb, pc);
     t->live = 0;
-    if (area == 0)
+    if (area == 0 || (area > 0 && s->cull_back))
         return 0;
     int64_t x0, y0, x1, y1;
     sample_box(pa, pb, pc, &x0, &y0, &x1, &y1);
@@ -249,13 +268,21 @@ static int clip_before(const clip_vertex *a, const clip_vertex *b)
     return 0;
 }
 
+static fvert shading_vertex(const camera *c, glint_vec3 p, glint_vec3 n)
+{
+    glint_vec3 d = sub(p, c->eye);
+    return (fvert){{(float)d.x, (float)d.y, (float)d.z}, {(float)n.x, (float)n.y, (float)n.z}};
+}
+
 static uint32_t push_extra_vertex(scene *s, const clip_vertex *v)
 {
     if (ENSURE(s->extra_world, s->extra_cap, s->extra_count + 1) ||
-        ENSURE(s->pv, s->pv_cap, s->mesh->vertex_count + s->extra_count + 1))
+        ENSURE(s->pv, s->pv_cap, s->mesh->vertex_count + s->extra_count + 1) ||
+        ENSURE(s->fv, s->fv_cap, s->mesh->vertex_count + s->extra_count + 1))
         return UINT32_MAX;
     uint32_t i = (uint32_t)(s->mesh->vertex_count + s->extra_count);
     s->extra_world[s->extra_count++] = (world_vertex){v->p, v->n};
+    s->fv[i] = shading_vertex(&s->cam, v->p, v->n);
     /* inside the planes, or on those it was clipped to within rounding */
     double x, y, z;
     view_of(&s->cam, v->p, &x, &y, &z);
@@ -326,14 +353,26 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
 
 /* ---- one tile ---- */
 
+/* The f32 shading's arrays, per covered sample (structure of arrays, so
+ * that a vector register holds one quantity of several samples). */
+enum {
+    F_NX, F_NY, F_NZ, /* the unit normal, turned to the viewer */
+    F_VX, F_VY, F_VZ, /* the unit direction to the eye */
+    F_PX, F_PY, F_PZ, /* the position relative to the eye */
+    F_COS, F_LAMBERT, F_LOBE, F_SCALE, /* per light: the lobe's cosine, N.L, its value, its scale */
+    F_R, F_G, F_B, F_SPEC,             /* the sums over the lights, the largest lobe */
+    F_COUNT
+};
+
 typedef struct tile_buffers {
-    double *inv_z;
+    float *inv_z; /* 0: nothing yet */
     int32_t *tri;
-    float *b1, *b2; /* perspective-correct weights of vertices 1 and 2 */
+    float *q1, *q2; /* weight / z of vertices 1 and 2 at the nearest triangle */
     /* shading, per covered sample */
     int32_t *sample;
-    glint_vec3 *pos, *nrm, *view;
-    float *cos, *lambert, *gather_in, *gather_out; /* per covered sample */
+    uint8_t *group;
+    float *f[F_COUNT]; /* in one block */
+    float *gather_in, *gather_out;
     uint32_t *gather_idx;
     float *rgb, *spec; /* per sample */
 } tile_buffers;
@@ -342,14 +381,11 @@ static void free_buffers(tile_buffers *b)
 {
     free(b->inv_z);
     free(b->tri);
-    free(b->b1);
-    free(b->b2);
+    free(b->q1);
+    free(b->q2);
     free(b->sample);
-    free(b->pos);
-    free(b->nrm);
-    free(b->view);
-    free(b->cos);
-    free(b->lambert);
+    free(b->group);
+    free(b->f[0]);
     free(b->gather_in);
     free(b->gather_out);
     free(b->gather_idx);
@@ -358,30 +394,34 @@ static void free_buffers(tile_buffers *b)
     memset(b, 0, sizeof *b);
 }
 
+/* Vectors of VW floats: the shading's arrays are padded to a multiple. */
+enum { VW = 4 };
+
 static int alloc_buffers(tile_buffers *b, size_t samples)
 {
     memset(b, 0, sizeof *b);
-    b->inv_z = malloc(samples * sizeof *b->inv_z);
-    b->tri = malloc(samples * sizeof *b->tri);
-    b->b1 = malloc(samples * sizeof *b->b1);
-    b->b2 = malloc(samples * sizeof *b->b2);
+    size_t padded = (samples + VW - 1) / VW * VW;
+    /* the rasteriser's vectors may read and write back (unchanged) up to
+     * three samples past the last */
+    b->inv_z = malloc((samples + 3) * sizeof *b->inv_z);
+    b->tri = malloc((samples + 3) * sizeof *b->tri);
+    b->q1 = malloc((samples + 3) * sizeof *b->q1);
+    b->q2 = malloc((samples + 3) * sizeof *b->q2);
     b->sample = malloc(samples * sizeof *b->sample);
-    b->pos = malloc(samples * sizeof *b->pos);
-    b->nrm = malloc(samples * sizeof *b->nrm);
-    b->view = malloc(samples * sizeof *b->view);
-    b->cos = malloc(samples * sizeof *b->cos);
-    b->lambert = malloc(samples * sizeof *b->lambert);
+    b->group = malloc(samples);
+    b->f[0] = malloc(F_COUNT * padded * sizeof(float));
     b->gather_in = malloc(samples * sizeof *b->gather_in);
     b->gather_out = malloc(samples * sizeof *b->gather_out);
     b->gather_idx = malloc(samples * sizeof *b->gather_idx);
     b->rgb = malloc(3 * samples * sizeof *b->rgb);
     b->spec = malloc(samples * sizeof *b->spec);
-    if (!b->inv_z || !b->tri || !b->b1 || !b->b2 || !b->sample || !b->pos || !b->nrm ||
-        !b->view || !b->cos || !b->lambert || !b->gather_in || !b->gather_out || !b->gather_idx ||
-        !b->rgb || !b->spec) {
+    if (!b->inv_z || !b->tri || !b->q1 || !b->q2 || !b->sample || !b->group || !b->f[0] ||
+        !b->gather_in || !b->gather_out || !b->gather_idx || !b->rgb || !b->spec) {
         free_buffers(b);
         return -1;
     }
+    for (int k = 1; k < F_COUNT; k++)
+        b->f[k] = b->f[0] + (size_t)k * padded;
     return 0;
 }
 
@@ -409,12 +449,85 @@ static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy
     return e;
 }
 
-static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0, int y0,
-                        int w, int h)
+/* Triangles whose sample box is under SMALL samples a side have edge
+ * values below 2^30 at every sample of the box and three past it, so that
+ * they fit 32-bit lanes. */
+enum { SMALL = 64 };
+
+#if defined(__SSE2__)
+/* A small triangle, four samples of a row at a time: the same coverage as
+ * the 64-bit loop (exact edge values, the same tie rule), 1/z in float. */
+static void raster_small(tile_buffers *b, int side, int32_t ti, edge_fn e0, edge_fn e1,
+                         edge_fn e2, double s0, double s1, double s2, int32_t bias0,
+                         int32_t bias1, int32_t bias2, int sx0, int sy0, int sx1, int sy1)
+{
+    const int32_t a0 = (int32_t)e0.a, a1 = (int32_t)e1.a, a2 = (int32_t)e2.a;
+    const __m128i step0 = _mm_set1_epi32(4 * a0), step1 = _mm_set1_epi32(4 * a1),
+                  step2 = _mm_set1_epi32(4 * a2);
+    const __m128i lanes0 = _mm_set_epi32(3 * a0, 2 * a0, a0, 0);
+    const __m128i lanes1 = _mm_set_epi32(3 * a1, 2 * a1, a1, 0);
+    const __m128i lanes2 = _mm_set_epi32(3 * a2, 2 * a2, a2, 0);
+    const __m128i minus1 = _mm_set1_epi32(-1), tri = _mm_set1_epi32(ti);
+    const __m128 f0 = _mm_set1_ps((float)s0), f1 = _mm_set1_ps((float)s1),
+                 f2 = _mm_set1_ps((float)s2);
+    const __m128i b0 = _mm_set1_epi32(bias0), b1 = _mm_set1_epi32(bias1),
+                  b2 = _mm_set1_epi32(bias2);
+    const __m128i lane_x = _mm_set_epi32(3, 2, 1, 0), four = _mm_set1_epi32(4);
+    const __m128i last = _mm_set1_epi32(sx1 + 1);
+    for (int y = sy0; y <= sy1; y++) {
+        __m128i w0 = _mm_add_epi32(_mm_set1_epi32((int32_t)e0.at), lanes0);
+        __m128i w1 = _mm_add_epi32(_mm_set1_epi32((int32_t)e1.at), lanes1);
+        __m128i w2 = _mm_add_epi32(_mm_set1_epi32((int32_t)e2.at), lanes2);
+        __m128i xs = _mm_add_epi32(_mm_set1_epi32(sx0), lane_x);
+        size_t row = (size_t)y * (size_t)side;
+        int inside = 0;
+        for (int x = sx0; x <= sx1; x += 4) {
+            __m128i in = _mm_and_si128(
+                _mm_cmpgt_epi32(_mm_or_si128(_mm_or_si128(w0, w1), w2), minus1),
+                _mm_cmplt_epi32(xs, last));
+            if (_mm_movemask_epi8(in)) {
+                inside = 1;
+                /* the true edge values: the bias only broke ties */
+                __m128 q0 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(w0, b0)), f0);
+                __m128 q1 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(w1, b1)), f1);
+                __m128 q2 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(w2, b2)), f2);
+                __m128 z = _mm_add_ps(_mm_add_ps(q0, q1), q2);
+                float *zp = &b->inv_z[row + (size_t)x];
+                __m128 old = _mm_loadu_ps(zp);
+                __m128 m = _mm_and_ps(_mm_castsi128_ps(in), _mm_cmpgt_ps(z, old));
+                if (_mm_movemask_ps(m)) {
+                    __m128i mi = _mm_castps_si128(m);
+                    __m128i *tp = (__m128i *)(void *)&b->tri[row + (size_t)x];
+                    float *p1 = &b->q1[row + (size_t)x], *p2 = &b->q2[row + (size_t)x];
+                    _mm_storeu_ps(zp, _mm_or_ps(_mm_and_ps(m, z), _mm_andnot_ps(m, old)));
+                    __m128i ot = _mm_loadu_si128(tp);
+                    _mm_storeu_si128(tp, _mm_or_si128(_mm_and_si128(mi, tri),
+                                                      _mm_andnot_si128(mi, ot)));
+                    __m128 o1 = _mm_loadu_ps(p1), o2 = _mm_loadu_ps(p2);
+                    _mm_storeu_ps(p1, _mm_or_ps(_mm_and_ps(m, q1), _mm_andnot_ps(m, o1)));
+                    _mm_storeu_ps(p2, _mm_or_ps(_mm_and_ps(m, q2), _mm_andnot_ps(m, o2)));
+                }
+            } else if (inside) {
+                break; /* a triangle's samples in a row are contiguous */
+            }
+            w0 = _mm_add_epi32(w0, step0);
+            w1 = _mm_add_epi32(w1, step1);
+            w2 = _mm_add_epi32(w2, step2);
+            xs = _mm_add_epi32(xs, four);
+        }
+        e0.at += e0.b;
+        e1.at += e1.b;
+        e2.at += e2.b;
+    }
+}
+#endif
+
+NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0,
+                                 int y0, int w, int h)
 {
     size_t count = (size_t)side * (size_t)side;
     for (size_t i = 0; i < count; i++) {
-        b->inv_z[i] = 0.0;
+        b->inv_z[i] = 0.0f;
         b->tri[i] = -1;
     }
     size_t t0 = s->tile_start[(size_t)ty * (size_t)s->tiles_x + (size_t)tx];
@@ -425,6 +538,7 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
         const pvert *a = &s->pv[t->v[0]], *bb = &s->pv[t->v[1]], *c = &s->pv[t->v[2]];
         int64_t sx0, sy0, sx1, sy1;
         sample_box(a, bb, c, &sx0, &sy0, &sx1, &sy1);
+        int small = sx1 - sx0 < SMALL && sy1 - sy0 < SMALL;
         sx0 -= x0;
         sx1 -= x0;
         sy0 -= y0;
@@ -440,30 +554,55 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
         edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
         edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
         double inv_area = 1.0 / (double)signed_area(a, bb, c);
-        double iz0 = a->iz, iz1 = bb->iz, iz2 = c->iz;
-        int own0 = owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
-        int own1 = owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
-        int own2 = owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
+#if defined(__SSE2__)
+        if (small) {
+            raster_small(b, side, (int32_t)ti, e0, e1, e2, inv_area * a->iz, inv_area * bb->iz,
+                         inv_area * c->iz,
+                         (int32_t)!owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y),
+                         (int32_t)!owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y),
+                         (int32_t)!owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y),
+                         (int)sx0, (int)sy0, (int)sx1, (int)sy1);
+            continue;
+        }
+#else
+        (void)small;
+#endif
+        /* q_k = weight_k / z_k, which sum to 1 / z: affine along a row, each
+         * row started from its exact edge values, stepped from there */
+        double s0 = inv_area * a->iz, s1 = inv_area * bb->iz, s2 = inv_area * c->iz;
+        double d0 = (double)e0.a * s0, d1 = (double)e1.a * s1, d2 = (double)e2.a * s2;
+        int64_t own0 = owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
+        int64_t own1 = owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
+        int64_t own2 = owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
         for (int64_t y = sy0; y <= sy1; y++) {
             int64_t w0 = e0.at, w1 = e1.at, w2 = e2.at;
+            /* the true edge values: the bias only broke ties */
+            double q0 = (double)(w0 + !own0) * s0, q1 = (double)(w1 + !own1) * s1;
+            double q2 = (double)(w2 + !own2) * s2;
+            float *zrow = &b->inv_z[(size_t)y * (size_t)side];
+            int inside = 0;
             for (int64_t x = sx0; x <= sx1; x++) {
                 if ((w0 | w1 | w2) >= 0) {
-                    /* the true edge values: the bias only broke ties */
-                    double l0 = (double)(w0 + !own0) * inv_area;
-                    double l1 = (double)(w1 + !own1) * inv_area;
-                    double l2 = (double)(w2 + !own2) * inv_area;
-                    double inv_z = l0 * iz0 + l1 * iz1 + l2 * iz2;
-                    size_t i = (size_t)y * (size_t)side + (size_t)x;
-                    if (inv_z > b->inv_z[i]) {
-                        b->inv_z[i] = inv_z;
+                    inside = 1;
+                    float inv_z = (float)(q0 + q1 + q2);
+                    /* the divisions into perspective-correct weights are
+                     * left for the nearest (gather_samples) */
+                    if (inv_z > zrow[x]) {
+                        size_t i = (size_t)y * (size_t)side + (size_t)x;
+                        zrow[x] = inv_z;
                         b->tri[i] = (int32_t)ti;
-                        b->b1[i] = (float)(l1 * iz1 / inv_z);
-                        b->b2[i] = (float)(l2 * iz2 / inv_z);
+                        b->q1[i] = (float)q1;
+                        b->q2[i] = (float)q2;
                     }
+                } else if (inside) {
+                    break; /* a triangle's samples in a row are contiguous */
                 }
                 w0 += e0.a;
                 w1 += e1.a;
                 w2 += e2.a;
+                q0 += d0;
+                q1 += d1;
+                q2 += d2;
             }
             e0.at += e0.b;
             e1.at += e1.b;
@@ -472,95 +611,225 @@ static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
     }
 }
 
-static void shade_tile(const scene *s, tile_buffers *b, size_t count)
+/* ---- f32 shading, VW samples at a time ----
+ * Only correctly rounded operations (+ - * / sqrt, compares and selects), no
+ * FMA (the build does not contract) and no reciprocal estimates: a sample's
+ * value is the same in a vector lane and in the scalar form, so it depends
+ * on the scene alone. */
+#if defined(__SSE2__)
+typedef __m128 vf;
+typedef __m128 vm;
+static inline vf vload(const float *p) { return _mm_loadu_ps(p); }
+static inline void vstore(float *p, vf a) { _mm_storeu_ps(p, a); }
+static inline vf vset(float a) { return _mm_set1_ps(a); }
+static inline vf vadd(vf a, vf b) { return _mm_add_ps(a, b); }
+static inline vf vsub(vf a, vf b) { return _mm_sub_ps(a, b); }
+static inline vf vmul(vf a, vf b) { return _mm_mul_ps(a, b); }
+static inline vf vdiv(vf a, vf b) { return _mm_div_ps(a, b); }
+static inline vf vsqrt(vf a) { return _mm_sqrt_ps(a); }
+static inline vm vgt(vf a, vf b) { return _mm_cmpgt_ps(a, b); }
+static inline vf vsel(vm m, vf a, vf b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+/* a > b ? a : b, b when either is NaN */
+static inline vf vmax(vf a, vf b) { return _mm_max_ps(a, b); }
+#else
+typedef float vf;
+typedef int vm;
+static inline vf vload(const float *p) { return *p; }
+static inline void vstore(float *p, vf a) { *p = a; }
+static inline vf vset(float a) { return a; }
+static inline vf vadd(vf a, vf b) { return a + b; }
+static inline vf vsub(vf a, vf b) { return a - b; }
+static inline vf vmul(vf a, vf b) { return a * b; }
+static inline vf vdiv(vf a, vf b) { return a / b; }
+static inline vf vsqrt(vf a) { return sqrtf(a); }
+static inline vm vgt(vf a, vf b) { return a > b; }
+static inline vf vsel(vm m, vf a, vf b) { return m ? a : b; }
+static inline vf vmax(vf a, vf b) { return a > b ? a : b; }
+#endif
+#if defined(__SSE2__)
+enum { STEP = 4 };
+#else
+enum { STEP = 1 };
+#endif
+
+static inline vf vdot(vf ax, vf ay, vf az, vf bx, vf by, vf bz)
+{
+    return vadd(vadd(vmul(ax, bx), vmul(ay, by)), vmul(az, bz));
+}
+
+/* (x, y, z) made unit (one division, three products); left as it is when
+ * its length is 0. */
+static inline void vnormalize(vf *x, vf *y, vf *z)
+{
+    vf len = vsqrt(vdot(*x, *y, *z, *x, *y, *z));
+    vm ok = vgt(len, vset(0.0f));
+    vf inv = vdiv(vset(1.0f), len);
+    *x = vsel(ok, vmul(*x, inv), *x);
+    *y = vsel(ok, vmul(*y, inv), *y);
+    *z = vsel(ok, vmul(*z, inv), *z);
+}
+
+/* The interpolated normal and position of each covered sample; gathers
+ * the covered samples' indices and groups. Returns how many. */
+NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t count)
+{
+    /* local copies: the byte stores to group[] could otherwise alias
+     * every pointer, which would be loaded again for each sample */
+    float *restrict px = b->f[F_PX], *restrict py = b->f[F_PY], *restrict pz = b->f[F_PZ];
+    float *restrict nx = b->f[F_NX], *restrict ny = b->f[F_NY], *restrict nz = b->f[F_NZ];
+    int32_t *restrict sample = b->sample;
+    uint8_t *restrict group = b->group;
+    const int32_t *tri = b->tri;
+    const float *inv_z = b->inv_z, *q1 = b->q1, *q2 = b->q2;
+    const triangle *tris = s->tris;
+    const fvert *fv = s->fv;
+    size_t covered = 0;
+    for (size_t i = 0; i < count; i++) {
+        if (tri[i] < 0)
+            continue;
+        const triangle *t = &tris[tri[i]];
+        const fvert *a = &fv[t->v[0]], *v1 = &fv[t->v[1]], *v2 = &fv[t->v[2]];
+        float z = 1.0f / inv_z[i];
+        float l1 = q1[i] * z, l2 = q2[i] * z, l0 = 1.0f - l1 - l2;
+        float sign = t->back ? -1.0f : 1.0f;
+        px[covered] = a->p[0] * l0 + v1->p[0] * l1 + v2->p[0] * l2;
+        py[covered] = a->p[1] * l0 + v1->p[1] * l1 + v2->p[1] * l2;
+        pz[covered] = a->p[2] * l0 + v1->p[2] * l1 + v2->p[2] * l2;
+        nx[covered] = (a->n[0] * l0 + v1->n[0] * l1 + v2->n[0] * l2) * sign;
+        ny[covered] = (a->n[1] * l0 + v1->n[1] * l1 + v2->n[1] * l2) * sign;
+        nz[covered] = (a->n[2] * l0 + v1->n[2] * l1 + v2->n[2] * l2) * sign;
+        sample[covered] = (int32_t)i;
+        group[covered] = t->group;
+        covered++;
+    }
+    /* the padding lanes: a unit normal facing a unit view, no NaN */
+    for (size_t k = covered; k % VW; k++) {
+        px[k] = py[k] = nx[k] = ny[k] = 0.0f;
+        pz[k] = -1.0f;
+        nz[k] = 1.0f;
+    }
+    return covered;
+}
+
+/* Shades a tile's samples; returns how many are covered. */
+NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
 {
     const shading *sh = &s->sh;
-    size_t covered = 0;
     for (size_t i = 0; i < count; i++) {
         b->rgb[3 * i] = b->rgb[3 * i + 1] = b->rgb[3 * i + 2] = GLINT_RENDER_BACKGROUND;
         b->spec[i] = 0.0f;
-        if (b->tri[i] < 0)
-            continue;
-        const triangle *t = &s->tris[b->tri[i]];
-        glint_vec3 p0, p1, p2, n0, n1, n2;
-        world_of(s, t->v[0], &p0, &n0);
-        world_of(s, t->v[1], &p1, &n1);
-        world_of(s, t->v[2], &p2, &n2);
-        double l1 = b->b1[i], l2 = b->b2[i], l0 = 1.0 - l1 - l2;
-        glint_vec3 p = add(add(scale(p0, l0), scale(p1, l1)), scale(p2, l2));
-        glint_vec3 n = normalize(add(add(scale(n0, l0), scale(n1, l1)), scale(n2, l2)));
-        if (t->back)
-            n = scale(n, -1.0);
-        b->sample[covered] = (int32_t)i;
-        b->pos[covered] = p;
-        b->nrm[covered] = n;
-        b->view[covered] = normalize(sub(s->cam.eye, p));
-        covered++;
     }
+    size_t covered = gather_samples(s, b, count);
     if (!covered)
-        return;
-    for (size_t k = 0; k < covered; k++) {
-        float *rgb = &b->rgb[3 * (size_t)b->sample[k]];
-        rgb[0] = (float)(sh->ambient * sh->diffuse.x);
-        rgb[1] = (float)(sh->ambient * sh->diffuse.y);
-        rgb[2] = (float)(sh->ambient * sh->diffuse.z);
+        return 0;
+    float *f[F_COUNT]; /* a local copy, which no store aliases */
+    memcpy(f, b->f, sizeof f);
+    const vf zero = vset(0.0f);
+    const vf amb_r = vset((float)(sh->ambient * sh->diffuse.x));
+    const vf amb_g = vset((float)(sh->ambient * sh->diffuse.y));
+    const vf amb_b = vset((float)(sh->ambient * sh->diffuse.z));
+    for (size_t k = 0; k < covered; k += STEP) {
+        vf nx = vload(&f[F_NX][k]), ny = vload(&f[F_NY][k]), nz = vload(&f[F_NZ][k]);
+        vnormalize(&nx, &ny, &nz);
+        vstore(&f[F_NX][k], nx);
+        vstore(&f[F_NY][k], ny);
+        vstore(&f[F_NZ][k], nz);
+        vf px = vload(&f[F_PX][k]), py = vload(&f[F_PY][k]), pz = vload(&f[F_PZ][k]);
+        vf vx = vsub(zero, px), vy = vsub(zero, py), vz = vsub(zero, pz);
+        vnormalize(&vx, &vy, &vz);
+        vstore(&f[F_VX][k], vx);
+        vstore(&f[F_VY][k], vy);
+        vstore(&f[F_VZ][k], vz);
+        vstore(&f[F_R][k], amb_r);
+        vstore(&f[F_G][k], amb_g);
+        vstore(&f[F_B][k], amb_b);
+        vstore(&f[F_SPEC][k], zero);
     }
     for (size_t li = 0; li < sh->light_count; li++) {
         const glint_light *light = &sh->lights[li];
+        int point = light->kind == GLINT_LIGHT_POINT;
+        /* a point light relative to the eye, as the positions are */
+        glint_vec3 lv = point ? sub(light->v, s->cam.eye) : light->v;
+        const vf lx0 = vset((float)lv.x), ly0 = vset((float)lv.y), lz0 = vset((float)lv.z);
+        const int phong = sh->geometry == GLINT_GEOMETRY_PHONG;
         /* the cosine each sample's lobe takes, -1 where the light is behind */
-        for (size_t k = 0; k < covered; k++) {
-            glint_vec3 l = light->kind == GLINT_LIGHT_POINT ? normalize(sub(light->v, b->pos[k]))
-                                                            : light->v;
-            double nl = dot(b->nrm[k], l);
-            double c = -1.0;
-            if (nl > 0.0) {
-                if (sh->geometry == GLINT_GEOMETRY_PHONG) {
-                    glint_vec3 r = sub(scale(b->nrm[k], 2.0 * nl), l);
-                    c = dot(r, b->view[k]);
-                } else {
-                    c = dot(b->nrm[k], normalize(add(l, b->view[k])));
-                }
+        for (size_t k = 0; k < covered; k += STEP) {
+            vf nx = vload(&f[F_NX][k]), ny = vload(&f[F_NY][k]), nz = vload(&f[F_NZ][k]);
+            vf vx = vload(&f[F_VX][k]), vy = vload(&f[F_VY][k]), vz = vload(&f[F_VZ][k]);
+            vf lx = lx0, ly = ly0, lz = lz0;
+            if (point) {
+                lx = vsub(lx0, vload(&f[F_PX][k]));
+                ly = vsub(ly0, vload(&f[F_PY][k]));
+                lz = vsub(lz0, vload(&f[F_PZ][k]));
+                vnormalize(&lx, &ly, &lz);
             }
-            b->cos[k] = (float)c;
-            b->lambert[k] = (float)(nl > 0.0 ? nl : 0.0);
+            vf nl = vdot(nx, ny, nz, lx, ly, lz);
+            vf c;
+            if (phong) {
+                vf two_nl = vadd(nl, nl);
+                c = vdot(vsub(vmul(nx, two_nl), lx), vsub(vmul(ny, two_nl), ly),
+                         vsub(vmul(nz, two_nl), lz), vx, vy, vz);
+            } else {
+                vf hx = vadd(lx, vx), hy = vadd(ly, vy), hz = vadd(lz, vz);
+                vnormalize(&hx, &hy, &hz);
+                c = vdot(nx, ny, nz, hx, hy, hz);
+            }
+            vm lit = vgt(nl, zero);
+            vstore(&f[F_COS][k], vsel(lit, c, vset(-1.0f)));
+            vstore(&f[F_LAMBERT][k], vsel(lit, nl, zero));
         }
         /* The lobe, one batch per group (its own n); one group needs no
          * gathering. */
-        for (size_t g = 0; g < sh->group_count; g++) {
-            size_t m = 0;
-            int direct = sh->group_count == 1;
-            if (direct) {
-                m = covered;
-                sh->model->batch(sh->model, b->cos, sh->group_n[g], b->gather_out, m);
-            } else {
+        if (sh->group_count == 1) {
+            sh->model->batch(sh->model, f[F_COS], sh->group_n[0], f[F_LOBE], covered);
+            float sc = (float)sh->group_scale[0];
+            for (size_t k = 0; k < covered; k++)
+                f[F_SCALE][k] = sc;
+        } else {
+            for (size_t g = 0; g < sh->group_count; g++) {
+                size_t m = 0;
                 for (size_t k = 0; k < covered; k++)
-                    if (s->tris[b->tri[b->sample[k]]].group == g) {
+                    if (b->group[k] == g) {
                         b->gather_idx[m] = (uint32_t)k;
-                        b->gather_in[m] = b->cos[k];
+                        b->gather_in[m] = f[F_COS][k];
                         m++;
                     }
-                if (m)
-                    sh->model->batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
-            }
-            double lobe_scale = sh->group_scale[g];
-            for (size_t q = 0; q < m; q++) {
-                size_t k = direct ? q : b->gather_idx[q];
-                size_t i = (size_t)b->sample[k];
-                double spec = b->gather_out[q];
-                double nl = b->lambert[k];
-                double e = light->intensity;
-                float *rgb = &b->rgb[3 * i];
-                rgb[0] += (float)(e * light->color.x *
-                                  (sh->diffuse.x * nl + sh->specular.x * lobe_scale * spec));
-                rgb[1] += (float)(e * light->color.y *
-                                  (sh->diffuse.y * nl + sh->specular.y * lobe_scale * spec));
-                rgb[2] += (float)(e * light->color.z *
-                                  (sh->diffuse.z * nl + sh->specular.z * lobe_scale * spec));
-                if ((float)spec > b->spec[i])
-                    b->spec[i] = (float)spec;
+                if (!m)
+                    continue;
+                sh->model->batch(sh->model, b->gather_in, sh->group_n[g], b->gather_out, m);
+                float sc = (float)sh->group_scale[g];
+                for (size_t q = 0; q < m; q++) {
+                    f[F_LOBE][b->gather_idx[q]] = b->gather_out[q];
+                    f[F_SCALE][b->gather_idx[q]] = sc;
+                }
             }
         }
+        for (size_t k = covered; k % VW; k++)
+            f[F_LOBE][k] = f[F_SCALE][k] = 0.0f;
+        double e = light->intensity;
+        const vf kd_r = vset((float)(e * light->color.x * sh->diffuse.x));
+        const vf kd_g = vset((float)(e * light->color.y * sh->diffuse.y));
+        const vf kd_b = vset((float)(e * light->color.z * sh->diffuse.z));
+        const vf ks_r = vset((float)(e * light->color.x * sh->specular.x));
+        const vf ks_g = vset((float)(e * light->color.y * sh->specular.y));
+        const vf ks_b = vset((float)(e * light->color.z * sh->specular.z));
+        for (size_t k = 0; k < covered; k += STEP) {
+            vf nl = vload(&f[F_LAMBERT][k]), lobe = vload(&f[F_LOBE][k]);
+            vf scaled = vmul(lobe, vload(&f[F_SCALE][k]));
+            vstore(&f[F_R][k], vadd(vload(&f[F_R][k]), vadd(vmul(kd_r, nl), vmul(ks_r, scaled))));
+            vstore(&f[F_G][k], vadd(vload(&f[F_G][k]), vadd(vmul(kd_g, nl), vmul(ks_g, scaled))));
+            vstore(&f[F_B][k], vadd(vload(&f[F_B][k]), vadd(vmul(kd_b, nl), vmul(ks_b, scaled))));
+            vstore(&f[F_SPEC][k], vmax(lobe, vload(&f[F_SPEC][k])));
+        }
     }
+    for (size_t k = 0; k < covered; k++) {
+        size_t i = (size_t)b->sample[k];
+        b->rgb[3 * i] = f[F_R][k];
+        b->rgb[3 * i + 1] = f[F_G][k];
+        b->rgb[3 * i + 2] = f[F_B][k];
+        b->spec[i] = f[F_SPEC][k];
+    }
+    return covered;
 }
 
 /* Writes to the frame. It is written once and not read back by the
@@ -583,6 +852,21 @@ static void fill_floats(float *p, size_t count, float v)
         p[i] = v;
 }
 
+/* count bytes from src to dst */
+static void copy_bytes(uint8_t *dst, const uint8_t *src, size_t count)
+{
+    size_t i = 0;
+#if defined(__SSE2__)
+    for (; i < count && ((uintptr_t)(dst + i) & 15); i++)
+        dst[i] = src[i];
+    for (; i + 16 <= count; i += 16)
+        _mm_stream_si128((__m128i *)(void *)(dst + i),
+                         _mm_loadu_si128((const __m128i *)(const void *)(src + i)));
+#endif
+    for (; i < count; i++)
+        dst[i] = src[i];
+}
+
 /* count floats from src to dst */
 static void copy_floats(float *dst, const float *src, size_t count)
 {
@@ -598,8 +882,8 @@ static void copy_floats(float *dst, const float *src, size_t count)
 }
 
 /* Averages each pixel's samples into the frame. */
-static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
-                         int ph)
+NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px0,
+                                  int py0, int pw, int ph)
 {
     int k = s->ssaa;
     glint_frame *f = s->out;
@@ -608,9 +892,12 @@ static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px
             size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
             size_t row = (size_t)y * (size_t)side;
             copy_floats(&f->rgb[3 * o], &b->rgb[3 * row], 3 * (size_t)pw);
-            copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
+            if (f->specular)
+                copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
+            uint8_t cov[TILE];
             for (int x = 0; x < pw; x++)
-                f->coverage[o + (size_t)x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
+                cov[x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
+            copy_bytes(&f->coverage[o], cov, (size_t)pw);
         }
         return;
     }
@@ -632,7 +919,8 @@ static void resolve_tile(const scene *s, const tile_buffers *b, int side, int px
             f->rgb[3 * o] = (float)(r * inv);
             f->rgb[3 * o + 1] = (float)(g * inv);
             f->rgb[3 * o + 2] = (float)(bl * inv);
-            f->specular[o] = (float)(sp * inv);
+            if (f->specular)
+                f->specular[o] = (float)(sp * inv);
             f->coverage[o] = (uint8_t)((cov * 255 + k * k / 2) / (k * k));
         }
 }
@@ -669,14 +957,16 @@ static void gate_wait(gate *g)
 }
 
 /* A tile no triangle reaches: background pixels. */
-static void background_tile(const scene *s, int px0, int py0, int pw, int ph)
+NOINLINE static void background_tile(const scene *s, int px0, int py0, int pw, int ph)
 {
     glint_frame *f = s->out;
     for (int y = 0; y < ph; y++) {
         size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
         fill_floats(&f->rgb[3 * o], 3 * (size_t)pw, GLINT_RENDER_BACKGROUND);
-        fill_floats(&f->specular[o], (size_t)pw, 0.0f);
-        memset(&f->coverage[o], 0, (size_t)pw);
+        if (f->specular)
+            fill_floats(&f->specular[o], (size_t)pw, 0.0f);
+        static const uint8_t none[TILE];
+        copy_bytes(&f->coverage[o], none, (size_t)pw);
     }
 }
 
@@ -688,8 +978,40 @@ typedef struct work {
     atomic_size_t next, done;
     atomic_int failed; /* 1: out of memory */
     size_t bad_triangle[MAX_THREADS]; /* the first with an index out of range, per thread */
+    uint32_t near_out[MAX_THREADS];   /* some vertex is in front of the near plane */
     size_t clip_count[MAX_THREADS];
+    /* with desc->stages: per thread, ms per stage, when it finished,
+     * tiles and samples */
+    int timed;
+    double stage_ms[MAX_THREADS][GLINT_STAGE_COUNT];
+    double end_ms[MAX_THREADS];
+    size_t empty_tiles[MAX_THREADS], covered[MAX_THREADS];
 } work;
+
+static double clock_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
+}
+
+/* Charges the time since *t to a stage of thread index, when timed. */
+static void lap(work *w, unsigned index, glint_render_stage stage, double *t)
+{
+    if (!w->timed)
+        return;
+    double n = clock_ms();
+    w->stage_ms[index][stage] += n - *t;
+    *t = n;
+}
+
+const char *glint_render_stage_name(glint_render_stage stage)
+{
+    static const char *const names[GLINT_STAGE_COUNT] = {
+        "prepare", "project", "setup", "clip", "bin",
+        "raster",  "shade",   "resolve", "background", "wait"};
+    return (unsigned)stage < GLINT_STAGE_COUNT ? names[stage] : "?";
+}
 
 typedef struct worker_arg {
     work *w;
@@ -701,7 +1023,7 @@ static size_t part(size_t total, unsigned index, unsigned parts)
     return (size_t)((uint64_t)total * index / parts);
 }
 
-static void run_tiles(work *w, unsigned index)
+static void run_tiles(work *w, unsigned index, double *clock)
 {
     scene *s = &w->r->s;
     int side = TILE * s->ssaa;
@@ -726,6 +1048,8 @@ static void run_tiles(work *w, unsigned index)
         int shh = s->cam.height - sy0 < side ? s->cam.height - sy0 : side;
         if (s->tile_start[t] == s->tile_start[t + 1]) {
             background_tile(s, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
+            w->empty_tiles[index]++;
+            lap(w, index, GLINT_STAGE_BACKGROUND, clock);
         } else {
             raster_tile(s, tx, ty, b, side, sx0, sy0, sw, shh);
             /* samples outside the image stay empty */
@@ -734,8 +1058,11 @@ static void run_tiles(work *w, unsigned index)
                     for (int x = 0; x < side; x++)
                         if (x >= sw || y >= shh)
                             b->tri[(size_t)y * (size_t)side + (size_t)x] = -1;
-            shade_tile(s, b, (size_t)side * (size_t)side);
+            lap(w, index, GLINT_STAGE_RASTER, clock);
+            w->covered[index] += shade_tile(s, b, (size_t)side * (size_t)side);
+            lap(w, index, GLINT_STAGE_SHADE, clock);
             resolve_tile(s, b, side, tx * TILE, ty * TILE, sw / s->ssaa, shh / s->ssaa);
+            lap(w, index, GLINT_STAGE_RESOLVE, clock);
         }
 #if defined(__SSE2__)
         _mm_sfence(); /* the streaming stores, before the tile counts as done */
@@ -757,11 +1084,27 @@ static void frame_thread(work *w, unsigned index)
     const glint_mesh *mesh = s->mesh;
     unsigned threads = w->threads;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    double clock = w->timed ? clock_ms() : 0.0;
 
     size_t v0 = part(mesh->vertex_count, index, threads);
     size_t v1 = part(mesh->vertex_count, index + 1, threads);
-    for (size_t i = v0; i < v1; i++)
+    uint32_t near_out = 0;
+    for (size_t i = v0; i < v1; i++) {
         s->pv[i] = project(&s->cam, mesh->positions[i]);
+        s->fv[i] = shading_vertex(&s->cam, mesh->positions[i], mesh->normals[i]);
+        near_out |= s->pv[i].out & 1u;
+    }
+    w->near_out[index] = near_out;
+    lap(w, index, GLINT_STAGE_PROJECT, &clock);
+    gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    /* the same answer for any number of threads */
+    if (index == 0) {
+        uint32_t any = 0;
+        for (unsigned k = 0; k < threads; k++)
+            any |= w->near_out[k];
+        s->cull_back = mesh->closed && !any;
+    }
     gate_wait(&w->gate);
 
     size_t t0 = part(mesh->triangle_count, index, threads);
@@ -797,7 +1140,9 @@ static void frame_thread(work *w, unsigned index)
                 count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
     }
     w->clip_count[index] = clips;
+    lap(w, index, GLINT_STAGE_SETUP, &clock);
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
 
     if (index == 0) {
         size_t bad = SIZE_MAX;
@@ -842,8 +1187,10 @@ static void frame_thread(work *w, unsigned index)
         s->tile_start[tiles] = at;
         if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
             atomic_store(&w->failed, 1);
+        lap(w, index, GLINT_STAGE_CLIP, &clock);
     }
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
     if (atomic_load(&w->failed))
         return;
 
@@ -867,9 +1214,12 @@ static void frame_thread(work *w, unsigned index)
                         (uint32_t)i;
         }
     }
+    lap(w, index, GLINT_STAGE_BIN, &clock);
     gate_wait(&w->gate);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
 
-    run_tiles(w, index);
+    run_tiles(w, index, &clock);
+    w->end_ms[index] = clock;
 }
 
 static void *worker(void *arg)
@@ -920,6 +1270,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         return r;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
     if (ENSURE(s->pv, s->pv_cap, mesh->vertex_count) ||
+        ENSURE(s->fv, s->fv_cap, mesh->vertex_count) ||
         ENSURE(s->tris, s->tri_cap, mesh->triangle_count) ||
         ENSURE(s->clip_list, s->clip_cap, mesh->triangle_count) ||
         ENSURE(s->tile_start, s->tile_cap, tiles + 1) ||
@@ -940,6 +1291,7 @@ void glint_renderer_destroy(glint_renderer *r)
         return;
     scene *s = &r->s;
     free(s->pv);
+    free(s->fv);
     free(s->extra_world);
     free(s->tris);
     free(s->clip_list);
@@ -964,9 +1316,10 @@ void glint_frame_free(glint_frame *f)
 
 /* Makes out a frame of width x height, keeping its arrays when it already
  * is one. */
-static glint_result frame_alloc(glint_frame *out, int width, int height, glint_error *err)
+static glint_result frame_alloc(glint_frame *out, int width, int height, int specular,
+                               glint_error *err)
 {
-    if (out->rgb && out->specular && out->coverage && out->width == width &&
+    if (out->rgb && !out->specular == !specular && out->coverage && out->width == width &&
         out->height == height)
         return GLINT_OK;
     glint_frame_free(out);
@@ -974,14 +1327,32 @@ static glint_result frame_alloc(glint_frame *out, int width, int height, glint_e
     out->width = width;
     out->height = height;
     out->rgb = malloc(3 * pixels * sizeof *out->rgb);
-    out->specular = malloc(pixels * sizeof *out->specular);
+    out->specular = specular ? malloc(pixels * sizeof *out->specular) : NULL;
     out->coverage = malloc(pixels);
-    if (!out->rgb || !out->specular || !out->coverage) {
+    if (!out->rgb || (specular && !out->specular) || !out->coverage) {
         glint_frame_free(out);
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d image", width,
                            height);
     }
     return GLINT_OK;
+}
+
+/* The stage times of a timed frame, summed over its threads. */
+static void fill_stages(const work *w, const scene *s, double start_ms, glint_render_stages *out)
+{
+    double end = clock_ms();
+    memset(out, 0, sizeof *out);
+    out->wall_ms = end - start_ms;
+    out->threads = w->threads;
+    out->tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    for (unsigned t = 0; t < w->threads; t++) {
+        for (int k = 0; k < GLINT_STAGE_COUNT; k++)
+            out->ms[k] += w->stage_ms[t][k];
+        if (w->end_ms[t] > 0.0) /* idle from its last tile to the frame's end */
+            out->ms[GLINT_STAGE_WAIT] += end - w->end_ms[t];
+        out->empty_tiles += w->empty_tiles[t];
+        out->covered_samples += w->covered[t];
+    }
 }
 
 glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *desc,
@@ -991,12 +1362,13 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         return glint__fail(err, GLINT_ERR_INVALID, "no renderer or no frame");
     if (!desc)
         return glint__fail(err, GLINT_ERR_INVALID, "no render description");
+    double start_ms = desc->stages ? clock_ms() : 0.0;
     unsigned threads = glint__thread_count(desc->threads, MAX_THREADS);
     scene *s = &rd->s;
     glint_result r = setup(s, desc, threads, err);
     if (r == GLINT_OK)
         r = frame_alloc(out, desc->width ? desc->width : 800, desc->height ? desc->height : 600,
-                        err);
+                        !desc->skip_specular, err);
     if (r != GLINT_OK)
         return r;
     s->out = out;
@@ -1010,6 +1382,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     atomic_init(&w.next, 0);
     atomic_init(&w.done, 0);
     atomic_init(&w.failed, 0);
+    w.timed = desc->stages != NULL;
     pthread_t tid[MAX_THREADS];
     worker_arg args[MAX_THREADS];
     unsigned started = 0;
@@ -1019,6 +1392,8 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
             break;
         started++;
     }
+    if (w.timed) /* the caller's thread, up to here */
+        w.stage_ms[0][GLINT_STAGE_PREPARE] = clock_ms() - start_ms;
     pthread_mutex_lock(&w.gate.mutex);
     w.threads = started + 1;
     w.gate.count = started + 1;
@@ -1029,6 +1404,8 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         pthread_join(tid[t], NULL);
     pthread_cond_destroy(&w.gate.cond);
     pthread_mutex_destroy(&w.gate.mutex);
+    if (desc->stages)
+        fill_stages(&w, s, start_ms, desc->stages);
 
     int failed = atomic_load(&w.failed);
     if (failed == 2)

@@ -58,6 +58,12 @@ typedef struct glint_mesh {
     size_t vertex_count, triangle_count;
     glint_mesh_group group[GLINT_MESH_MAX_GROUPS];
     size_t group_count; /* 0 counts as one group with n = 0 */
+    /* 1: the triangles close the surface, every edge (a, b) of one met by
+     * the edge (b, a) of exactly one other, so that from outside nothing
+     * seen from behind shows; the renderer then skips those while every
+     * vertex is beyond its near plane. Set by the built-in scenes; 0
+     * (draw every side) for the caller's and imported meshes. */
+    int closed;
 } glint_mesh;
 
 /* Imports the file through assimp: triangulated, identical vertices
@@ -164,7 +170,41 @@ typedef struct glint_render_desc {
      * tiles done so far, last with done == total. */
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
+    /* 1: the frame's specular array is not written (NULL): 13 bytes go
+     * out a pixel instead of 17, for callers that read only the colour
+     * and the coverage. */
+    int skip_specular;
+    /* Optional: filled with where the frame's time went (a clock read per
+     * stage and tile, which the frame pays only when this is set). */
+    struct glint_render_stages *stages;
 } glint_render_desc;
+
+/* Where one frame's time went. Every stage's time is thread time summed
+ * over the frame's threads, in ms; their sum over all the fields but
+ * wall_ms is about threads * wall_ms. */
+typedef enum glint_render_stage {
+    GLINT_STAGE_PREPARE = 0, /* one thread: camera (the mesh's bounds), lights, arrays, threads */
+    GLINT_STAGE_PROJECT,     /* vertex transform, projection, snapping */
+    GLINT_STAGE_SETUP,       /* triangle culling, setup and bin counts */
+    GLINT_STAGE_CLIP,        /* clipping and the bins' layout (one thread; the others wait) */
+    GLINT_STAGE_BIN,         /* filling the bins */
+    GLINT_STAGE_RASTER,      /* edge functions and the z-buffer, per tile */
+    GLINT_STAGE_SHADE,       /* interpolation and lighting of the covered samples */
+    GLINT_STAGE_RESOLVE,     /* samples to pixels, written to the frame */
+    GLINT_STAGE_BACKGROUND,  /* tiles no triangle reaches */
+    GLINT_STAGE_WAIT,        /* at the barriers between stages and after the last tile */
+    GLINT_STAGE_COUNT
+} glint_render_stage;
+
+typedef struct glint_render_stages {
+    double ms[GLINT_STAGE_COUNT];
+    double wall_ms; /* the whole glint_renderer_draw call */
+    unsigned threads;
+    size_t tiles, empty_tiles, covered_samples;
+} glint_render_stages;
+
+/* The stage's name for tables ("project", "setup", ...). */
+const char *glint_render_stage_name(glint_render_stage stage);
 
 /* The background's linear value, the same in every render. */
 #define GLINT_RENDER_BACKGROUND 0.012f
@@ -175,7 +215,7 @@ typedef struct glint_render_desc {
 typedef struct glint_frame {
     int width, height;
     float *rgb;       /* 3 * width * height */
-    float *specular;  /* width * height */
+    float *specular;  /* width * height; NULL when the desc skipped it */
     uint8_t *coverage; /* width * height: 0 background, 255 object, between at edges */
 } glint_frame;
 
