@@ -34,6 +34,7 @@ typedef void (*generic_fn)(void); /* casts to any function pointer type without 
     X(void, glDisable, (GLenum))                                                                   \
     X(void, glDepthFunc, (GLenum))                                                                 \
     X(void, glFrontFace, (GLenum))                                                                 \
+    X(void, glCullFace, (GLenum))                                                                  \
     X(void, glClearColor, (GLfloat, GLfloat, GLfloat, GLfloat))                                    \
     X(void, glClearDepth, (GLclampd))                                                              \
     X(void, glClear, (GLbitfield))                                                                 \
@@ -285,7 +286,15 @@ static glint_result draw(const gl_api *gl, const glint_render_desc *desc, int wi
     osmesa.glViewport(0, 0, width, height);
     osmesa.glEnable(GL_DEPTH_TEST);
     osmesa.glDepthFunc(GL_LESS);
-    osmesa.glDisable(GL_CULL_FACE);
+    /* A closed mesh seen from outside shows nothing of its back: glint's
+     * renderer skips those triangles, and so does the peer, as any
+     * application drawing a closed mesh would. */
+    if (desc->mesh->closed) {
+        osmesa.glEnable(GL_CULL_FACE);
+        osmesa.glCullFace(GL_BACK);
+    } else {
+        osmesa.glDisable(GL_CULL_FACE);
+    }
     osmesa.glFrontFace(GL_CCW);
     osmesa.glClearColor(GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, GLINT_RENDER_BACKGROUND, 1.0f);
     osmesa.glClearDepth(1.0);

@@ -25,8 +25,10 @@
 
 /* Same mesh, camera, lights, material, model, geometry and size as
  * glint_render(desc): one draw per mesh group with its own exponent,
- * background GLINT_RENDER_BACKGROUND, depth test, no culling. out->rgb is
- * linear RGB from the top row, coverage 255 where a triangle was drawn,
+ * background GLINT_RENDER_BACKGROUND, depth test, back faces culled for a
+ * closed mesh (glint_mesh.closed: glint_render skips them too) and none
+ * otherwise. out->rgb is linear RGB from the top row, coverage 255 where a
+ * triangle was drawn,
  * specular all 0. GLINT_ERR_UNSUPPORTED when no OpenGL 4.5 core context,
  * shader or framebuffer could be made (the message says which). */
 glint_result glint_gl_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
