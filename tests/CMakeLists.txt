@@ -94,7 +94,8 @@ endif() # GLINT_TOOLS
 # phong's f32 form is the C library's powf (five calls per input across the
 # levels), so CI checks every 16th float of it; GLINT_TEST_STRIDE samples
 # every model (the sanitizer build checks every 127th float). test_ulp says
-# on stdout what it checked.
+# on stdout what it checked. The scalar f32 function (the portable kernel
+# one element at a time) is held to the batch's bits at every 16th input.
 if(GLINT_SANITIZE)
   set(GLINT_TEST_STRIDE 127 CACHE STRING "test_ulp: check every K-th float")
 else()
@@ -105,7 +106,7 @@ target_link_libraries(test_ulp PRIVATE glint_static)
 foreach(n 1 2 5 10 50 100 1000)
   add_test(NAME ulp_n${n} COMMAND test_ulp ${n})
   set_tests_properties(ulp_n${n} PROPERTIES LABELS "lobe;ulp;sweep" TIMEOUT 1800
-    ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16;GLINT_TEST_FORMULA_STRIDE=64")
+    ENVIRONMENT "GLINT_TEST_STRIDE=${GLINT_TEST_STRIDE};GLINT_TEST_PHONG_STRIDE=16;GLINT_TEST_FORMULA_STRIDE=64;GLINT_TEST_SCALAR_STRIDE=16")
 endforeach()
 # Their sampled twins, for make check (ctest -LE sweep): every 1021st float.
 foreach(n 1 2 5 10 50 100 1000)

@@ -17,7 +17,11 @@
  * form is the C library's powf and costs five powf calls per input here (CI
  * checks every 16th float of it), GLINT_TEST_FORMULA_STRIDE=K only for the
  * formula rows, whose forms are compiled formulas with the C library's
- * exp and acos per element (CI checks every 64th float of them). Each line on stdout says what was checked.
+ * exp and acos per element (CI checks every 64th float of them),
+ * GLINT_TEST_SCALAR_STRIDE=K the scalar function against the batch at every
+ * K-th input checked (the scalar form is the portable level's kernel one
+ * element at a time; it costs a call per input, a quarter of the sweep, so
+ * CI checks every 16th). Each line on stdout says what was checked.
  *
  * The bounds must keep the test able to fail: each is checked to lie at or
  * above the maximum measured on the reference machine and below twice it,
@@ -48,6 +52,8 @@ static void fail_report(unsigned long long *failures, const char *what, const ch
         fprintf(stderr, "FAIL %s: %s n=%.9g c=%.9g: got %.9g want %.17g\n", what, model,
                 (double)n, (double)c, (double)got, want);
 }
+
+static unsigned scalar_stride = 1;
 
 static void run_sweep(const glint_model *m, float n, unsigned stride, double bound, sweep *s)
 {
@@ -100,7 +106,7 @@ static void run_sweep(const glint_model *m, float n, unsigned stride, double bou
                 fail_report(&s->failures, "schlick n=1 != c", m->name, n, c[i], g, c[i]);
             prev = g;
         }
-        for (size_t i = 0; i < k; i++) {
+        for (size_t i = 0; i < k; i += scalar_stride) {
             float scalar = m->f32(m, c[i], n);
             if (memcmp(&scalar, &got[i], sizeof scalar) != 0)
                 fail_report(&s->failures, "scalar != batch", m->name, n, c[i], scalar,
@@ -160,6 +166,7 @@ int main(int argc, char **argv)
     unsigned stride = test_stride("GLINT_TEST_STRIDE");
     unsigned phong_stride = test_stride("GLINT_TEST_PHONG_STRIDE");
     unsigned formula_stride = test_stride("GLINT_TEST_FORMULA_STRIDE");
+    scalar_stride = test_stride("GLINT_TEST_SCALAR_STRIDE");
     if (argc >= 2 && argc <= 3 && strcmp(argv[1], "--print") == 0)
         return print_table(stride, argc == 3 ? argv[2] : NULL);
     if (argc < 2 || argc > 3) {
@@ -197,9 +204,12 @@ int main(int argc, char **argv)
         if (!glint_model_has_kernels(m) && formula_stride > k)
             k = formula_stride;
         run_sweep(m, n, k, m->ulp->bound, &s);
-        char how[64] = "every float in [0, 1]";
+        char how[96] = "every float in [0, 1]";
         if (k > 1)
             snprintf(how, sizeof how, "SAMPLED: every %u-th float in [0, 1]", k);
+        if (scalar_stride > 1)
+            snprintf(how + strlen(how), sizeof how - strlen(how), " (scalar: every %u-th)",
+                     scalar_stride);
         printf("%-12s n=%-6g %s, %llu inputs, max %.4f ULP (bound %.4f) at c=%.9g: %s\n",
                m->name, (double)n, how, s.checked, s.max_ulp, m->ulp->bound,
                (double)s.worst_cos, s.failures ? "FAIL" : "ok");
