@@ -15,6 +15,11 @@ compiles() {
     shift
     glslangValidator "$@" "$file" >"$tmp/log" 2>&1 || fail "$file does not compile: $(cat "$tmp/log")"
 }
+# glsl FILE: a GLSL or GLSL ES stage (.vert, .frag: the name gives the
+# stage), compiled with the others in one glslangValidator run at the end
+# (each on its own, not linked: one start instead of a hundred)
+glsl_files=()
+glsl() { glsl_files+=("$1"); }
 
 # every row of the table, then formulas of every kind (a name is the
 # function's; an unnamed formula is glint_lobe)
@@ -42,7 +47,7 @@ for m in $models "${formulas[@]}"; do
     f=$tmp/$fn
     { echo "#version 450 core"; echo "$out"; echo "layout(location = 0) out vec4 o;"
       echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f.frag"
-    compiles "$f.frag"
+    glsl "$f.frag"
     glsl=$out
     # GLSL ES: the same function, in an ES fragment shader (which must give
     # floats a default precision first)
@@ -52,7 +57,7 @@ for m in $models "${formulas[@]}"; do
     { echo "#version 300 es"; echo "precision highp float;"; echo "$out"
       echo "layout(location = 0) out vec4 o;"
       echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f-es.frag"
-    compiles "$f-es.frag" -S frag
+    glsl "$f-es.frag"
     run shader -m "$m" --lang hlsl
     { echo "$out"; echo "float4 main() : SV_Target { return $fn(0.5, 10.0).xxxx; }"; } >"$f.hlsl"
     compiles "$f.hlsl" -D -V -e main -S frag -o /dev/null
@@ -61,8 +66,8 @@ for m in $models "${formulas[@]}"; do
     [ "$(grep -c '^// ---- fragment ----$' <<<"$out")" -eq 1 ] || fail "shader --full -m $m: no fragment marker"
     awk '/^\/\/ ---- fragment ----$/ { exit } { print }' <<<"$out" >"$f-full.vert"
     awk 'f { print } /^\/\/ ---- fragment ----$/ { f = 1 }' <<<"$out" >"$f-full.frag"
-    compiles "$f-full.vert"
-    compiles "$f-full.frag"
+    glsl "$f-full.vert"
+    glsl "$f-full.frag"
     grep -q "$fn(c, exponent)" "$f-full.frag" || fail "shader --full -m $m: the lobe is not called"
     # the ES program: each stage's first line "#version 300 es" (WebGL 2
     # reads anything else as ES 1.00), highp declared, the same uniforms
@@ -76,7 +81,7 @@ for m in $models "${formulas[@]}"; do
         [ "$(head -n 1 "$s")" = "#version 300 es" ] || fail "shader --full --lang glsl-es -m $m: the $stage stage starts with '$(head -n 1 "$s")'"
         grep -qx 'precision highp float;' "$s" && grep -qx 'precision highp int;' "$s" ||
             fail "shader --full --lang glsl-es -m $m: the $stage stage declares no highp"
-        compiles "$s" -S "$stage"
+        glsl "$s"
         [ "$(grep '^uniform ' "$s")" = "$(grep '^uniform ' "$f-full.$stage")" ] ||
             fail "shader --full --lang glsl-es -m $m: the $stage stage's uniforms are not GLSL's"
     done
@@ -88,6 +93,9 @@ for m in $models "${formulas[@]}"; do
     compiles "$f-full.hlsl" -D -V -e vs_main -S vert -o /dev/null
     compiles "$f-full.hlsl" -D -V -e ps_main -S frag -o /dev/null
 done
+[ "${#glsl_files[@]}" -gt 0 ] || fail "no GLSL stage was written"
+glslangValidator "${glsl_files[@]}" >"$tmp/log" 2>&1 ||
+    fail "GLSL that does not compile (each file's messages under its name): $(grep -B1 -A3 ERROR "$tmp/log")"
 
 # the table's rows emit the form glint computes, not the printed one
 run shader -m schlick-mod
