@@ -67,6 +67,7 @@ run bench --quick --only lobe --json -m 'c / (n - n c + c)' -m 'mine = c^n'
 [ "$(jq -r '[.lobe[] | select(.array == "l1") | .model] | .[-2:] | join(",")' <<<"$out")" = "c / (n - n c + c),mine" ] ||
     fail "bench -m: the typed models' rows: $(jq -c '[.lobe[] | .model]' <<<"$out")"
 [ "$(jq -r '.latency[-2].function' <<<"$out")" = mine ] || fail "bench -m: latency of the typed model"
+lobe_only=$out
 expect_error 2 "formula 'c / \\(': expected" bench --quick -m 'c / ('
 
 # the table (a small frame: the rows are what is checked, not the speed)
@@ -77,7 +78,8 @@ grep -q "scalar latency" <<<"$out" || fail "bench table: no latency"
 grep -Eq "^ *schlick +fast " <<<"$out" || fail "bench table: no fast row: $out"
 grep -Eq "^sphere-1m +1000000 " <<<"$out" || fail "bench table: no renderer rows: $out"
 
-run bench --quick --only lobe --json
+# --only lobe (the run with -m above): no renderer
+out=$lobe_only
 [ "$(jq -r 'has("render"), (.lobe | length > 0)' <<<"$out" | tr '\n' ' ')" = "false true " ] ||
     fail "bench --only lobe: $out"
 # the naive loop: a rate and vs_naive (its quotient) on the rows of schlick,
