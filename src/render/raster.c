@@ -94,6 +94,7 @@ typedef struct scene {
     size_t *tile_start, *slot_fill; /* tiles + 1; (threads + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
+    int tile_shift; /* log2 of a tile's side in samples, when a power of two */
     /* the mesh is closed and no vertex is in front of the near plane:
      * what is seen from behind is hidden, and skipped */
     int cull_back;
@@ -152,12 +153,24 @@ static int finite_distances(const double d[CLIP_PLANES])
     return 1;
 }
 
+/* To the nearest integer, ties to even, as lrint in the default rounding
+ * mode (the conversion instruction, where lrint would be a call); the
+ * values are within the guard band's 2^27. */
+static inline int32_t round_to_int(double v)
+{
+#if defined(__SSE2__)
+    return _mm_cvtsd_si32(_mm_set_sd(v));
+#else
+    return (int32_t)lrint(v);
+#endif
+}
+
 /* The snapped screen position of a view-space point within the clip
  * planes (or on them, within rounding). */
 static void snap(const camera *c, double x, double y, double z, pvert *v)
 {
-    v->x = (int32_t)lrint(SNAP * (0.5 * c->width + c->focal * x / z));
-    v->y = (int32_t)lrint(SNAP * (0.5 * c->height - c->focal * y / z));
+    v->x = round_to_int(SNAP * (0.5 * c->width + c->focal * x / z));
+    v->y = round_to_int(SNAP * (0.5 * c->height - c->focal * y / z));
     v->iz = (float)(1.0 / z);
 }
 
@@ -205,6 +218,55 @@ static void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *
     *y1 = floor_div((int64_t)maxy - SNAP / 2, SNAP);
 }
 
+/* Include a sample exactly on an edge for one of the two triangles that
+ * share it: the edges that go down the screen, or left along a row. */
+static int owns_edge(int64_t dx, int64_t dy)
+{
+    return dy > 0 || (dy == 0 && dx < 0);
+}
+
+/* The edge function of a -> b, A x + B y + C, at sample centres; positive
+ * inside a triangle of positive area. */
+typedef struct edge_fn {
+    int64_t a, b; /* per sample step in x and in y */
+    int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
+} edge_fn;
+
+static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
+{
+    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
+    edge_fn e;
+    e.a = -dy * SNAP;
+    e.b = dx * SNAP;
+    e.at = dx * (cy - p->y) - dy * (cx - p->x) - !owns_edge(dx, dy);
+    return e;
+}
+
+/* Whether a sample centre of the box at column x0, row y0, two samples a
+ * side at most (x1 - x0 and y1 - y0 are 0 or 1), lies in the triangle
+ * a b c (positive area), by the raster's own test: the same exact edge
+ * values and tie rule. A sample is in when its three values are not
+ * negative, so some sample is when the AND of their ORs is not. */
+static int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64_t x0, int64_t y0,
+                           int64_t x1, int64_t y1)
+{
+    int64_t cx = SNAP * x0 + SNAP / 2, cy = SNAP * y0 + SNAP / 2;
+    edge_fn e0 = edge_setup(b, c, cx, cy), e1 = edge_setup(c, a, cx, cy);
+    edge_fn e2 = edge_setup(a, b, cx, cy);
+    int64_t out_x = x1 > x0 ? 0 : -1, out_y = y1 > y0 ? 0 : -1; /* no second column, row */
+    int64_t s00 = e0.at | e1.at | e2.at;
+    int64_t s10 = (e0.at + e0.a) | (e1.at + e1.a) | (e2.at + e2.a) | out_x;
+    int64_t s01 = (e0.at + e0.b) | (e1.at + e1.b) | (e2.at + e2.b) | out_y;
+    int64_t s11 = (e0.at + e0.a + e0.b) | (e1.at + e1.a + e1.b) | (e2.at + e2.a + e2.b) | out_x |
+                  out_y;
+    return (s00 & s10 & s01 & s11) >= 0;
+}
+
+/* Boxes of up to TINY samples a side are tested for a covered sample in
+ * setup: most of a fine mesh's triangles seen from afar cover none, and
+ * are dropped before binning and rasterising. */
+enum { TINY = 2 };
+
 /* Orients the triangle for positive area and finds the tiles its sample
  * centres can fall in; 0 when it covers no sample of the grid. */
 static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, uint32_t c,
@@ -223,18 +285,31 @@ static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, u
     y1 = y1 > s->cam.height - 1 ? s->cam.height - 1 : y1;
     if (x0 > x1 || y0 > y1)
         return 0;
-    int side = TILE * s->ssaa;
     /* Counter-clockwise from outside is clockwise on a y-down screen:
      * negative area faces the camera. */
+    uint32_t v1 = area > 0 ? b : c, v2 = area > 0 ? c : b;
+    if (x1 - x0 < TINY && y1 - y0 < TINY &&
+        !covers_a_sample(pa, &s->pv[v1], &s->pv[v2], x0, y0, x1, y1))
+        return 0;
     t->back = area > 0;
     t->v[0] = a;
-    t->v[1] = area > 0 ? b : c;
-    t->v[2] = area > 0 ? c : b;
+    t->v[1] = v1;
+    t->v[2] = v2;
     t->group = group;
-    t->tx0 = (uint16_t)(x0 / side);
-    t->tx1 = (uint16_t)(x1 / side);
-    t->ty0 = (uint16_t)(y0 / side);
-    t->ty1 = (uint16_t)(y1 / side);
+    /* in the grid, so not negative; a shift for the usual powers of two */
+    uint32_t side = (uint32_t)(TILE * s->ssaa);
+    if ((side & (side - 1)) == 0) {
+        int sh = s->tile_shift;
+        t->tx0 = (uint16_t)(x0 >> sh);
+        t->tx1 = (uint16_t)(x1 >> sh);
+        t->ty0 = (uint16_t)(y0 >> sh);
+        t->ty1 = (uint16_t)(y1 >> sh);
+    } else {
+        t->tx0 = (uint16_t)((uint32_t)x0 / side);
+        t->tx1 = (uint16_t)((uint32_t)x1 / side);
+        t->ty0 = (uint16_t)((uint32_t)y0 / side);
+        t->ty1 = (uint16_t)((uint32_t)y1 / side);
+    }
     t->live = 1;
     return 1;
 }
@@ -425,30 +500,6 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
     return 0;
 }
 
-/* Include a sample exactly on an edge for one of the two triangles that
- * share it: the edges that go down the screen, or left along a row. */
-static int owns_edge(int64_t dx, int64_t dy)
-{
-    return dy > 0 || (dy == 0 && dx < 0);
-}
-
-/* The edge function of a -> b, A x + B y + C, at sample centres; positive
- * inside a triangle of positive area. */
-typedef struct edge_fn {
-    int64_t a, b; /* per sample step in x and in y */
-    int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
-} edge_fn;
-
-static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
-{
-    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
-    edge_fn e;
-    e.a = -dy * SNAP;
-    e.b = dx * SNAP;
-    e.at = dx * (cy - p->y) - dy * (cx - p->x) - !owns_edge(dx, dy);
-    return e;
-}
-
 /* Triangles whose sample box is under SMALL samples a side have edge
  * values below 2^30 at every sample of the box and three past it, so that
  * they fit 32-bit lanes. */
@@ -522,6 +573,53 @@ static void raster_small(tile_buffers *b, int side, int32_t ti, edge_fn e0, edge
 }
 #endif
 
+#if defined(__SSE2__)
+/* A triangle whose box in the tile is at most 2 x 2 samples (most of a
+ * fine mesh's): raster_small's arithmetic one sample at a time, the
+ * division for the weights only once a sample is covered. */
+static void raster_tiny(tile_buffers *b, int side, int32_t ti, const pvert *a, const pvert *bb,
+                        const pvert *c, edge_fn e0, edge_fn e1, edge_fn e2, int sx0, int sy0,
+                        int sx1, int sy1)
+{
+    int32_t bias0 = !owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
+    int32_t bias1 = !owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
+    int32_t bias2 = !owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
+    float f0 = 0.0f, f1 = 0.0f, f2 = 0.0f;
+    int ready = 0;
+    for (int y = sy0; y <= sy1; y++) {
+        int32_t w0 = (int32_t)e0.at, w1 = (int32_t)e1.at, w2 = (int32_t)e2.at;
+        for (int x = sx0; x <= sx1; x++) {
+            if ((w0 | w1 | w2) >= 0) {
+                if (!ready) {
+                    double inv_area = 1.0 / (double)signed_area(a, bb, c);
+                    f0 = (float)(inv_area * a->iz);
+                    f1 = (float)(inv_area * bb->iz);
+                    f2 = (float)(inv_area * c->iz);
+                    ready = 1;
+                }
+                float q0 = (float)(w0 + bias0) * f0, q1 = (float)(w1 + bias1) * f1;
+                float q2 = (float)(w2 + bias2) * f2;
+                float z = (q0 + q1) + q2;
+                size_t i = (size_t)y * (size_t)side + (size_t)x;
+                if (z > b->inv_z[i]) {
+                    b->inv_z[i] = z;
+                    b->tri[i] = ti;
+                    b->q1[i] = q1;
+                    b->q2[i] = q2;
+                }
+            }
+            w0 += (int32_t)e0.a;
+            w1 += (int32_t)e1.a;
+            w2 += (int32_t)e2.a;
+        }
+        e0.at += e0.b;
+        e1.at += e1.b;
+        e2.at += e2.b;
+    }
+}
+
+#endif
+
 NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0,
                                  int y0, int w, int h)
 {
@@ -553,6 +651,13 @@ NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b
         edge_fn e0 = edge_setup(bb, c, cx, cy); /* weight of a */
         edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
         edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
+#if defined(__SSE2__)
+        if (small && sx1 - sx0 < 2 && sy1 - sy0 < 2) {
+            raster_tiny(b, side, (int32_t)ti, a, bb, c, e0, e1, e2, (int)sx0, (int)sy0, (int)sx1,
+                        (int)sy1);
+            continue;
+        }
+#endif
         double inv_area = 1.0 / (double)signed_area(a, bb, c);
 #if defined(__SSE2__)
         if (small) {
@@ -1264,6 +1369,9 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         return r;
     s->mesh = mesh;
     s->ssaa = k;
+    s->tile_shift = 0;
+    while ((TILE * k) >> s->tile_shift > 1)
+        s->tile_shift++;
     s->tiles_x = (width + TILE - 1) / TILE;
     s->tiles_y = (height + TILE - 1) / TILE;
     if ((r = glint__shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
