@@ -41,6 +41,10 @@
  * the sample grid, which keeps every snapped coordinate below 2^27 and
  * every edge product below 2^56. */
 enum { TILE = 64, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
+/* Vertices and triangles are taken in chunks from shared counters, so
+ * that a thread the system holds back delays its chunk, not a fixed share
+ * of the frame; at most MAX_CHUNKS chunks, of at least CHUNK each. */
+enum { MAX_CHUNKS = 32, CHUNK = 8192 };
 #define GUARD 262144.0
 
 /* A vertex as the rasteriser sees it: snapped screen position (y down),
@@ -91,13 +95,10 @@ typedef struct scene {
     /* bins: tile_start[t] .. tile_start[t + 1] in tile_tris */
     uint32_t *tile_tris;
     size_t tile_tris_cap;
-    size_t *tile_start, *slot_fill; /* tiles + 1; (threads + 1) * tiles */
+    size_t *tile_start, *slot_fill; /* tiles + 1; (chunks + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
     int tile_shift; /* log2 of a tile's side in samples, when a power of two */
-    /* the mesh is closed and no vertex is in front of the near plane:
-     * what is seen from behind is hidden, and skipped */
-    int cull_back;
     glint_frame *out;
 } scene;
 
@@ -270,12 +271,12 @@ enum { TINY = 2 };
 /* Orients the triangle for positive area and finds the tiles its sample
  * centres can fall in; 0 when it covers no sample of the grid. */
 static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, uint32_t c,
-                          uint8_t group)
+                          uint8_t group, int cull)
 {
     const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
     int64_t area = signed_area(pa, pb, pc);
     t->live = 0;
-    if (area == 0 || (area > 0 && s->cull_back))
+    if (area == 0 || (area > 0 && cull))
         return 0;
     int64_t x0, y0, x1, y1;
     sample_box(pa, pb, pc, &x0, &y0, &x1, &y1);
@@ -369,7 +370,7 @@ static uint32_t push_extra_vertex(scene *s, const clip_vertex *v)
 /* Clips a mesh triangle that crosses a clip plane (Sutherland-Hodgman,
  * plane by plane: at most 8 vertices) and adds the pieces that cover
  * samples after the mesh's triangles. 0, or -1 when out of memory. */
-static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
+static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group, int cull)
 {
     clip_vertex poly[2][3 + CLIP_PLANES];
     int np = 3, cur = 0;
@@ -420,7 +421,7 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
         size_t slot = s->mesh->triangle_count + s->extra_tris;
         if (ENSURE(s->tris, s->tri_cap, slot + 1))
             return -1;
-        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group))
+        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group, cull))
             s->extra_tris++;
     }
     return 0;
@@ -1038,27 +1039,43 @@ struct glint_renderer {
     int buffer_side[MAX_THREADS];
 };
 
-/* A barrier for the threads of one frame, whose number is known only once
- * they have been started. */
+/* The threads' meeting points. A stage is over when its chunks are done,
+ * not when every thread has arrived: a thread the system starts late, or
+ * holds back between two chunks, holds up no one. A thread that waits
+ * spins a while (the stages are short, and a sleeping thread is slow to
+ * wake), then sleeps on the condition. */
 typedef struct gate {
     pthread_mutex_t mutex;
     pthread_cond_t cond;
-    unsigned count, waiting, generation;
 } gate;
 
-static void gate_wait(gate *g)
+enum { GATE_SPINS = 20000 };
+
+/* Waits until *count reaches target. */
+static void gate_wait(gate *g, atomic_size_t *count, size_t target)
 {
-    pthread_mutex_lock(&g->mutex);
-    unsigned generation = g->generation;
-    if (++g->waiting == g->count) {
-        g->waiting = 0;
-        g->generation++;
-        pthread_cond_broadcast(&g->cond);
-    } else {
-        while (generation == g->generation)
-            pthread_cond_wait(&g->cond, &g->mutex);
+    for (int k = 0; k < GATE_SPINS; k++) {
+        if (atomic_load(count) >= target)
+            return;
+#if defined(__SSE2__)
+        _mm_pause();
+#endif
     }
+    pthread_mutex_lock(&g->mutex);
+    while (atomic_load(count) < target)
+        pthread_cond_wait(&g->cond, &g->mutex);
     pthread_mutex_unlock(&g->mutex);
+}
+
+/* Counts one more of target done; 1 for the one that completes them. */
+static int gate_done(gate *g, atomic_size_t *count, size_t target)
+{
+    if (atomic_fetch_add(count, 1) + 1 != target)
+        return 0;
+    pthread_mutex_lock(&g->mutex);
+    pthread_cond_broadcast(&g->cond);
+    pthread_mutex_unlock(&g->mutex);
+    return 1;
 }
 
 /* A tile no triangle reaches: background pixels. */
@@ -1080,11 +1097,14 @@ typedef struct work {
     const glint_render_desc *desc;
     gate gate;
     unsigned threads; /* set before the gate opens */
-    atomic_size_t next, done;
+    atomic_size_t next, done;            /* tiles */
+    atomic_size_t next_v, next_t, next_b; /* chunks of vertices, of setup, of binning */
+    atomic_size_t done_v, done_t, done_b, laid_out; /* the same done; the bins laid out */
+    atomic_uint near_out; /* some vertex is in front of the near plane */
     atomic_int failed; /* 1: out of memory */
-    size_t bad_triangle[MAX_THREADS]; /* the first with an index out of range, per thread */
-    uint32_t near_out[MAX_THREADS];   /* some vertex is in front of the near plane */
-    size_t clip_count[MAX_THREADS];
+    /* per chunk of triangles: the first with an index out of range, and
+     * how many cross a clip plane */
+    size_t bad_triangle[MAX_CHUNKS], clip_count[MAX_CHUNKS];
     /* with desc->stages: per thread, ms per stage, when it finished,
      * tiles and samples */
     int timed;
@@ -1178,54 +1198,35 @@ static void run_tiles(work *w, unsigned index, double *clock)
     }
 }
 
-/* What thread `index` of `threads` does for a frame: its share of the
- * vertices, of the triangles' setup and binning, then tiles until none is
- * left. Thread 0 also clips the triangles that cross a clip plane, in mesh
- * order, and lays out the bins, so that every tile lists its triangles in
- * the same order whatever the number of threads. */
-static void frame_thread(work *w, unsigned index)
+/* How many chunks `count` items are cut in: it depends on the count
+ * alone. */
+static size_t chunks_of(size_t count)
+{
+    size_t n = (count + CHUNK - 1) / CHUNK;
+    return n < 1 ? 1 : n > MAX_CHUNKS ? MAX_CHUNKS : n;
+}
+
+/* Sets up the triangles of chunk k (of `chunks`), counting them into its
+ * row of bin counts and listing those that cross a clip plane. */
+static void setup_chunk(work *w, size_t k, size_t chunks, int cull)
 {
     scene *s = &w->r->s;
     const glint_mesh *mesh = s->mesh;
-    unsigned threads = w->threads;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
-    double clock = w->timed ? clock_ms() : 0.0;
-
-    size_t v0 = part(mesh->vertex_count, index, threads);
-    size_t v1 = part(mesh->vertex_count, index + 1, threads);
-    uint32_t near_out = 0;
-    for (size_t i = v0; i < v1; i++) {
-        s->pv[i] = project(&s->cam, mesh->positions[i]);
-        s->fv[i] = shading_vertex(&s->cam, mesh->positions[i], mesh->normals[i]);
-        near_out |= s->pv[i].out & 1u;
-    }
-    w->near_out[index] = near_out;
-    lap(w, index, GLINT_STAGE_PROJECT, &clock);
-    gate_wait(&w->gate);
-    lap(w, index, GLINT_STAGE_WAIT, &clock);
-    /* the same answer for any number of threads */
-    if (index == 0) {
-        uint32_t any = 0;
-        for (unsigned k = 0; k < threads; k++)
-            any |= w->near_out[k];
-        s->cull_back = mesh->closed && !any;
-    }
-    gate_wait(&w->gate);
-
-    size_t t0 = part(mesh->triangle_count, index, threads);
-    size_t t1 = part(mesh->triangle_count, index + 1, threads);
-    size_t *count = &s->slot_fill[(size_t)index * tiles];
+    size_t t0 = part(mesh->triangle_count, (unsigned)k, (unsigned)chunks);
+    size_t t1 = part(mesh->triangle_count, (unsigned)k + 1, (unsigned)chunks);
+    size_t *count = &s->slot_fill[k * tiles];
     memset(count, 0, tiles * sizeof *count);
     uint32_t *clip = &s->clip_list[t0];
     size_t clips = 0;
-    w->bad_triangle[index] = SIZE_MAX;
+    w->bad_triangle[k] = SIZE_MAX;
     for (size_t i = t0; i < t1; i++) {
         const uint32_t *idx = &mesh->indices[3 * i];
         triangle *t = &s->tris[i];
         t->live = 0;
         if (idx[0] >= mesh->vertex_count || idx[1] >= mesh->vertex_count ||
             idx[2] >= mesh->vertex_count) {
-            w->bad_triangle[index] = i;
+            w->bad_triangle[k] = i;
             break;
         }
         uint32_t oa = s->pv[idx[0]].out, ob = s->pv[idx[1]].out, oc = s->pv[idx[2]].out;
@@ -1238,68 +1239,31 @@ static void frame_thread(work *w, unsigned index)
             clip[clips++] = (uint32_t)i;
             continue;
         }
-        if (!setup_triangle(s, t, idx[0], idx[1], idx[2], g))
+        if (!setup_triangle(s, t, idx[0], idx[1], idx[2], g, cull))
             continue;
         for (int ty = t->ty0; ty <= t->ty1; ty++)
             for (int tx = t->tx0; tx <= t->tx1; tx++)
                 count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
     }
-    w->clip_count[index] = clips;
-    lap(w, index, GLINT_STAGE_SETUP, &clock);
-    gate_wait(&w->gate);
-    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    w->clip_count[k] = clips;
+}
 
-    if (index == 0) {
-        size_t bad = SIZE_MAX;
-        for (unsigned k = 0; k < threads; k++)
-            bad = w->bad_triangle[k] < bad ? w->bad_triangle[k] : bad;
-        s->extra_count = 0;
-        s->extra_tris = 0;
-        for (unsigned k = 0; k < threads && bad == SIZE_MAX && !atomic_load(&w->failed); k++) {
-            const uint32_t *list = &s->clip_list[part(mesh->triangle_count, k, threads)];
-            for (size_t c = 0; c < w->clip_count[k]; c++) {
-                size_t i = list[c];
-                uint8_t g = mesh->groups ? mesh->groups[i] : 0;
-                if (clip_triangle(s, &mesh->indices[3 * i], g >= s->sh.group_count ? 0 : g)) {
-                    atomic_store(&w->failed, 1);
-                    break;
-                }
-            }
-        }
-        if (bad != SIZE_MAX) {
-            w->bad_triangle[0] = bad;
-            atomic_store(&w->failed, 2);
-        }
-        /* the last slot counts the clipped pieces */
-        size_t *extra = &s->slot_fill[(size_t)threads * tiles];
-        memset(extra, 0, tiles * sizeof *extra);
-        for (size_t e = 0; e < s->extra_tris; e++) {
-            const triangle *t = &s->tris[mesh->triangle_count + e];
-            for (int ty = t->ty0; ty <= t->ty1; ty++)
-                for (int tx = t->tx0; tx <= t->tx1; tx++)
-                    extra[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
-        }
-        /* bins in tile order, each tile's slots in thread order */
-        size_t at = 0;
-        for (size_t t = 0; t < tiles; t++) {
-            s->tile_start[t] = at;
-            for (unsigned k = 0; k <= threads; k++) {
-                size_t n = s->slot_fill[(size_t)k * tiles + t];
-                s->slot_fill[(size_t)k * tiles + t] = at;
-                at += n;
-            }
-        }
-        s->tile_start[tiles] = at;
-        if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
-            atomic_store(&w->failed, 1);
-        lap(w, index, GLINT_STAGE_CLIP, &clock);
+/* Fills the bins from chunk k's triangles; k == chunks: the pieces
+ * clipping made. */
+static void bin_chunk(work *w, size_t k, size_t chunks)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    size_t t0, t1;
+    if (k < chunks) {
+        t0 = part(mesh->triangle_count, (unsigned)k, (unsigned)chunks);
+        t1 = part(mesh->triangle_count, (unsigned)k + 1, (unsigned)chunks);
+    } else {
+        t0 = mesh->triangle_count;
+        t1 = t0 + s->extra_tris;
     }
-    gate_wait(&w->gate);
-    lap(w, index, GLINT_STAGE_WAIT, &clock);
-    if (atomic_load(&w->failed))
-        return;
-
-    size_t *fill = &s->slot_fill[(size_t)index * tiles];
+    size_t *fill = &s->slot_fill[k * tiles];
     for (size_t i = t0; i < t1; i++) {
         const triangle *t = &s->tris[i];
         if (!t->live)
@@ -1308,19 +1272,114 @@ static void frame_thread(work *w, unsigned index)
             for (int tx = t->tx0; tx <= t->tx1; tx++)
                 s->tile_tris[fill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] = (uint32_t)i;
     }
-    if (index == 0) {
-        size_t *efill = &s->slot_fill[(size_t)threads * tiles];
-        for (size_t e = 0; e < s->extra_tris; e++) {
-            size_t i = mesh->triangle_count + e;
-            const triangle *t = &s->tris[i];
-            for (int ty = t->ty0; ty <= t->ty1; ty++)
-                for (int tx = t->tx0; tx <= t->tx1; tx++)
-                    s->tile_tris[efill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] =
-                        (uint32_t)i;
+}
+
+/* The clipping of the triangles that cross a clip plane, in mesh order,
+ * and the layout of the bins, in tile order, each tile's slots in chunk
+ * order, so that every tile lists its triangles in mesh order whatever
+ * the number of threads: by the thread that finished the last chunk of
+ * setup, while the others wait. */
+static void lay_out_bins(work *w, size_t chunks, int cull)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    size_t bad = SIZE_MAX;
+    for (size_t k = 0; k < chunks; k++)
+        bad = w->bad_triangle[k] < bad ? w->bad_triangle[k] : bad;
+    s->extra_count = 0;
+    s->extra_tris = 0;
+    for (size_t k = 0; k < chunks && bad == SIZE_MAX && !atomic_load(&w->failed); k++) {
+        const uint32_t *list =
+            &s->clip_list[part(mesh->triangle_count, (unsigned)k, (unsigned)chunks)];
+        for (size_t c = 0; c < w->clip_count[k]; c++) {
+            size_t i = list[c];
+            uint8_t g = mesh->groups ? mesh->groups[i] : 0;
+            if (clip_triangle(s, &mesh->indices[3 * i], g >= s->sh.group_count ? 0 : g, cull)) {
+                atomic_store(&w->failed, 1);
+                break;
+            }
         }
     }
+    if (bad != SIZE_MAX) {
+        w->bad_triangle[0] = bad;
+        atomic_store(&w->failed, 2);
+    }
+    /* the last slot counts the clipped pieces */
+    size_t *extra = &s->slot_fill[chunks * tiles];
+    memset(extra, 0, tiles * sizeof *extra);
+    for (size_t e = 0; e < s->extra_tris; e++) {
+        const triangle *t = &s->tris[mesh->triangle_count + e];
+        for (int ty = t->ty0; ty <= t->ty1; ty++)
+            for (int tx = t->tx0; tx <= t->tx1; tx++)
+                extra[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
+    }
+    size_t at = 0;
+    for (size_t t = 0; t < tiles; t++) {
+        s->tile_start[t] = at;
+        for (size_t k = 0; k <= chunks; k++) {
+            size_t n = s->slot_fill[k * tiles + t];
+            s->slot_fill[k * tiles + t] = at;
+            at += n;
+        }
+    }
+    s->tile_start[tiles] = at;
+    if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
+        atomic_store(&w->failed, 1);
+}
+
+/* What thread `index` does for a frame: chunks of the vertices, of the
+ * triangles' setup and of their binning, then tiles, each taken from a
+ * shared counter until none is left. */
+static void frame_thread(work *w, unsigned index)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    double clock = w->timed ? clock_ms() : 0.0;
+
+    size_t vchunks = chunks_of(mesh->vertex_count);
+    for (size_t k; (k = atomic_fetch_add(&w->next_v, 1)) < vchunks;) {
+        size_t v0 = part(mesh->vertex_count, (unsigned)k, (unsigned)vchunks);
+        size_t v1 = part(mesh->vertex_count, (unsigned)k + 1, (unsigned)vchunks);
+        uint32_t near_out = 0;
+        for (size_t i = v0; i < v1; i++) {
+            s->pv[i] = project(&s->cam, mesh->positions[i]);
+            s->fv[i] = shading_vertex(&s->cam, mesh->positions[i], mesh->normals[i]);
+            near_out |= s->pv[i].out & 1u;
+        }
+        if (near_out)
+            atomic_fetch_or(&w->near_out, 1u);
+        gate_done(&w->gate, &w->done_v, vchunks);
+    }
+    lap(w, index, GLINT_STAGE_PROJECT, &clock);
+    gate_wait(&w->gate, &w->done_v, vchunks);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    /* the mesh is closed and no vertex is in front of the near plane:
+     * what is seen from behind is hidden, and skipped */
+    int cull = mesh->closed && !atomic_load(&w->near_out);
+
+    size_t chunks = chunks_of(mesh->triangle_count);
+    for (size_t k; (k = atomic_fetch_add(&w->next_t, 1)) < chunks;) {
+        setup_chunk(w, k, chunks, cull);
+        if (atomic_fetch_add(&w->done_t, 1) + 1 == chunks) {
+            lap(w, index, GLINT_STAGE_SETUP, &clock);
+            lay_out_bins(w, chunks, cull);
+            lap(w, index, GLINT_STAGE_CLIP, &clock);
+            gate_done(&w->gate, &w->laid_out, 1);
+        }
+    }
+    lap(w, index, GLINT_STAGE_SETUP, &clock);
+    gate_wait(&w->gate, &w->laid_out, 1);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    if (atomic_load(&w->failed))
+        return;
+
+    for (size_t k; (k = atomic_fetch_add(&w->next_b, 1)) <= chunks;) {
+        bin_chunk(w, k, chunks);
+        gate_done(&w->gate, &w->done_b, chunks + 1);
+    }
     lap(w, index, GLINT_STAGE_BIN, &clock);
-    gate_wait(&w->gate);
+    gate_wait(&w->gate, &w->done_b, chunks + 1);
     lap(w, index, GLINT_STAGE_WAIT, &clock);
 
     run_tiles(w, index, &clock);
@@ -1341,8 +1400,7 @@ static void *worker(void *arg)
 
 /* Checks the description and prepares the scene's camera, shading and
  * arrays for a frame. */
-static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads,
-                          glint_error *err)
+static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
 {
     const glint_mesh *mesh = d->mesh;
     int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
@@ -1382,7 +1440,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         ENSURE(s->tris, s->tri_cap, mesh->triangle_count) ||
         ENSURE(s->clip_list, s->clip_cap, mesh->triangle_count) ||
         ENSURE(s->tile_start, s->tile_cap, tiles + 1) ||
-        ENSURE(s->slot_fill, s->slot_cap, (threads + 1) * tiles))
+        ENSURE(s->slot_fill, s->slot_cap, (chunks_of(mesh->triangle_count) + 1) * tiles))
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a mesh of %zu triangles",
                            mesh->triangle_count);
     return GLINT_OK;
@@ -1473,7 +1531,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     double start_ms = desc->stages ? clock_ms() : 0.0;
     unsigned threads = glint__thread_count(desc->threads, MAX_THREADS);
     scene *s = &rd->s;
-    glint_result r = setup(s, desc, threads, err);
+    glint_result r = setup(s, desc, err);
     if (r == GLINT_OK)
         r = frame_alloc(out, desc->width ? desc->width : 800, desc->height ? desc->height : 600,
                         !desc->skip_specular, err);
@@ -1489,6 +1547,14 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     pthread_cond_init(&w.gate.cond, NULL);
     atomic_init(&w.next, 0);
     atomic_init(&w.done, 0);
+    atomic_init(&w.next_v, 0);
+    atomic_init(&w.next_t, 0);
+    atomic_init(&w.next_b, 0);
+    atomic_init(&w.done_v, 0);
+    atomic_init(&w.done_t, 0);
+    atomic_init(&w.done_b, 0);
+    atomic_init(&w.laid_out, 0);
+    atomic_init(&w.near_out, 0);
     atomic_init(&w.failed, 0);
     w.timed = desc->stages != NULL;
     pthread_t tid[MAX_THREADS];
@@ -1504,7 +1570,6 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         w.stage_ms[0][GLINT_STAGE_PREPARE] = clock_ms() - start_ms;
     pthread_mutex_lock(&w.gate.mutex);
     w.threads = started + 1;
-    w.gate.count = started + 1;
     pthread_cond_broadcast(&w.gate.cond);
     pthread_mutex_unlock(&w.gate.mutex);
     frame_thread(&w, 0);
