@@ -62,7 +62,7 @@ typedef struct pvert {
 typedef struct triangle {
     uint32_t v[3];
     uint16_t tx0, ty0, tx1, ty1;
-    uint8_t group, back, live, pad;
+    uint8_t group, back, pad[2];
 } triangle;
 
 
@@ -87,10 +87,11 @@ typedef struct scene {
     size_t pv_cap, fv_cap;
     world_vertex *extra_world;
     size_t extra_count, extra_cap;
-    /* triangles: one slot per mesh triangle, then those clipping made */
+    /* triangles: one slot per mesh triangle, those set up at the start of
+     * their chunk's slots (in mesh order), then those clipping made */
     triangle *tris;
     size_t tri_cap, extra_tris, extra_tri_cap;
-    uint32_t *clip_list; /* mesh triangles that cross a clip plane, per thread */
+    uint32_t *clip_list; /* mesh triangles that cross a clip plane, per chunk */
     size_t clip_cap;
     /* bins: tile_start[t] .. tile_start[t + 1] in tile_tris */
     uint32_t *tile_tris;
@@ -269,15 +270,15 @@ static int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64
 enum { TINY = 2 };
 
 /* Orients the triangle for positive area and finds the tiles its sample
- * centres can fall in; 0 when it covers no sample of the grid. */
+ * centres can fall in: 1, or 0 when it covers no sample of the grid (-1
+ * when that was seen before *t was written). */
 static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, uint32_t c,
                           uint8_t group, int cull)
 {
     const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
     int64_t area = signed_area(pa, pb, pc);
-    t->live = 0;
     if (area == 0 || (area > 0 && cull))
-        return 0;
+        return -1;
     int64_t x0, y0, x1, y1;
     sample_box(pa, pb, pc, &x0, &y0, &x1, &y1);
     x0 = x0 < 0 ? 0 : x0;
@@ -285,13 +286,13 @@ static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, u
     x1 = x1 > s->cam.width - 1 ? s->cam.width - 1 : x1;
     y1 = y1 > s->cam.height - 1 ? s->cam.height - 1 : y1;
     if (x0 > x1 || y0 > y1)
-        return 0;
+        return -1;
     /* Counter-clockwise from outside is clockwise on a y-down screen:
      * negative area faces the camera. */
     uint32_t v1 = area > 0 ? b : c, v2 = area > 0 ? c : b;
-    if (x1 - x0 < TINY && y1 - y0 < TINY &&
-        !covers_a_sample(pa, &s->pv[v1], &s->pv[v2], x0, y0, x1, y1))
-        return 0;
+    /* without a branch on the outcome, which is close to a coin toss */
+    int tiny = (x1 - x0 < TINY) & (y1 - y0 < TINY);
+    int keep = covers_a_sample(pa, &s->pv[v1], &s->pv[v2], x0, y0, x1, y1) | !tiny;
     t->back = area > 0;
     t->v[0] = a;
     t->v[1] = v1;
@@ -311,8 +312,7 @@ static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, u
         t->ty0 = (uint16_t)((uint32_t)y0 / side);
         t->ty1 = (uint16_t)((uint32_t)y1 / side);
     }
-    t->live = 1;
-    return 1;
+    return keep;
 }
 
 /* A vertex of a polygon being clipped. */
@@ -421,7 +421,7 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group, int cul
         size_t slot = s->mesh->triangle_count + s->extra_tris;
         if (ENSURE(s->tris, s->tri_cap, slot + 1))
             return -1;
-        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group, cull))
+        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group, cull) > 0)
             s->extra_tris++;
     }
     return 0;
@@ -1105,6 +1105,7 @@ typedef struct work {
     /* per chunk of triangles: the first with an index out of range, and
      * how many cross a clip plane */
     size_t bad_triangle[MAX_CHUNKS], clip_count[MAX_CHUNKS];
+    size_t live_count[MAX_CHUNKS]; /* set up, at the start of the chunk's slots */
     /* with desc->stages: per thread, ms per stage, when it finished,
      * tiles and samples */
     int timed;
@@ -1218,12 +1219,11 @@ static void setup_chunk(work *w, size_t k, size_t chunks, int cull)
     size_t *count = &s->slot_fill[k * tiles];
     memset(count, 0, tiles * sizeof *count);
     uint32_t *clip = &s->clip_list[t0];
-    size_t clips = 0;
+    size_t clips = 0, live = 0;
     w->bad_triangle[k] = SIZE_MAX;
     for (size_t i = t0; i < t1; i++) {
         const uint32_t *idx = &mesh->indices[3 * i];
-        triangle *t = &s->tris[i];
-        t->live = 0;
+        triangle *t = &s->tris[t0 + live];
         if (idx[0] >= mesh->vertex_count || idx[1] >= mesh->vertex_count ||
             idx[2] >= mesh->vertex_count) {
             w->bad_triangle[k] = i;
@@ -1239,13 +1239,16 @@ static void setup_chunk(work *w, size_t k, size_t chunks, int cull)
             clip[clips++] = (uint32_t)i;
             continue;
         }
-        if (!setup_triangle(s, t, idx[0], idx[1], idx[2], g, cull))
+        int keep = setup_triangle(s, t, idx[0], idx[1], idx[2], g, cull);
+        if (keep < 0)
             continue;
         for (int ty = t->ty0; ty <= t->ty1; ty++)
             for (int tx = t->tx0; tx <= t->tx1; tx++)
-                count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
+                count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx] += (size_t)keep;
+        live += (size_t)keep;
     }
     w->clip_count[k] = clips;
+    w->live_count[k] = live;
 }
 
 /* Fills the bins from chunk k's triangles; k == chunks: the pieces
@@ -1258,7 +1261,7 @@ static void bin_chunk(work *w, size_t k, size_t chunks)
     size_t t0, t1;
     if (k < chunks) {
         t0 = part(mesh->triangle_count, (unsigned)k, (unsigned)chunks);
-        t1 = part(mesh->triangle_count, (unsigned)k + 1, (unsigned)chunks);
+        t1 = t0 + w->live_count[k];
     } else {
         t0 = mesh->triangle_count;
         t1 = t0 + s->extra_tris;
@@ -1266,8 +1269,6 @@ static void bin_chunk(work *w, size_t k, size_t chunks)
     size_t *fill = &s->slot_fill[k * tiles];
     for (size_t i = t0; i < t1; i++) {
         const triangle *t = &s->tris[i];
-        if (!t->live)
-            continue;
         for (int ty = t->ty0; ty <= t->ty1; ty++)
             for (int tx = t->tx0; tx <= t->tx1; tx++)
                 s->tile_tris[fill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] = (uint32_t)i;
