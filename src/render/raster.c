@@ -821,8 +821,10 @@ NOINLINE static size_t gather_samples(const scene *s, tile_buffers *b, size_t co
 NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
 {
     const shading *sh = &s->sh;
-    /* only the covered samples' rgb and spec are written: the resolve
-     * takes the background for the others */
+    for (size_t i = 0; i < count; i++) {
+        b->rgb[3 * i] = b->rgb[3 * i + 1] = b->rgb[3 * i + 2] = GLINT_RENDER_BACKGROUND;
+        b->spec[i] = 0.0f;
+    }
     size_t covered = gather_samples(s, b, count);
     if (!covered)
         return 0;
@@ -995,19 +997,12 @@ NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int sid
         for (int y = 0; y < ph; y++) {
             size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
             size_t row = (size_t)y * (size_t)side;
-            float rgb[3 * TILE], spec[TILE];
-            uint8_t cov[TILE];
-            for (int x = 0; x < pw; x++) {
-                size_t i = row + (size_t)x;
-                int in = b->tri[i] >= 0;
-                for (int c = 0; c < 3; c++)
-                    rgb[3 * x + c] = in ? b->rgb[3 * i + (size_t)c] : GLINT_RENDER_BACKGROUND;
-                spec[x] = in ? b->spec[i] : 0.0f;
-                cov[x] = in ? 255 : 0;
-            }
-            copy_floats(&f->rgb[3 * o], rgb, 3 * (size_t)pw);
+            copy_floats(&f->rgb[3 * o], &b->rgb[3 * row], 3 * (size_t)pw);
             if (f->specular)
-                copy_floats(&f->specular[o], spec, (size_t)pw);
+                copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
+            uint8_t cov[TILE];
+            for (int x = 0; x < pw; x++)
+                cov[x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
             copy_bytes(&f->coverage[o], cov, (size_t)pw);
         }
         return;
@@ -1020,17 +1015,11 @@ NOINLINE static void resolve_tile(const scene *s, const tile_buffers *b, int sid
             for (int j = 0; j < k; j++)
                 for (int i = 0; i < k; i++) {
                     size_t idx = (size_t)(y * k + j) * (size_t)side + (size_t)(x * k + i);
-                    if (b->tri[idx] >= 0) {
-                        r += b->rgb[3 * idx];
-                        g += b->rgb[3 * idx + 1];
-                        bl += b->rgb[3 * idx + 2];
-                        sp += b->spec[idx];
-                        cov++;
-                    } else {
-                        r += GLINT_RENDER_BACKGROUND;
-                        g += GLINT_RENDER_BACKGROUND;
-                        bl += GLINT_RENDER_BACKGROUND;
-                    }
+                    r += b->rgb[3 * idx];
+                    g += b->rgb[3 * idx + 1];
+                    bl += b->rgb[3 * idx + 2];
+                    sp += b->spec[idx];
+                    cov += b->tri[idx] >= 0;
                 }
             size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)(px0 + x);
             f->rgb[3 * o] = (float)(r * inv);
