@@ -3,10 +3,9 @@
  * from behind), a z-buffer per tile with supersampling, deferred
  * Blinn/Phong shading of each tile's samples in f32, four at a time,
  * through the lobe layer's batch functions, and the resolve to pixels.
- * Every stage runs on every thread: vertices and triangles are split in
- * ranges, tiles are taken from a shared counter; each tile's result
- * depends only on the scene. A glint_renderer keeps the arrays from frame
- * to frame. */
+ * Every stage runs on every thread: chunks of vertices and triangles, then
+ * tiles, are taken from shared counters; each tile's result depends only
+ * on the scene. A glint_renderer keeps the arrays from frame to frame. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <pthread.h>
@@ -24,11 +23,14 @@
 #include "glint/analysis.h"
 #include "render.h"
 
-/* The per-tile stages stay functions of their own, for profilers. */
+/* The per-tile stages stay functions of their own, for profilers; the
+ * small helpers of triangle setup are always inlined. */
 #if defined(__GNUC__)
 #define NOINLINE __attribute__((noinline))
+#define INLINE inline __attribute__((always_inline))
 #else
 #define NOINLINE
+#define INLINE inline
 #endif
 
 /* ---- the scene as the tiles see it ---- */
@@ -205,7 +207,7 @@ static int64_t signed_area(const pvert *a, const pvert *b, const pvert *c)
 
 /* The samples whose centres (SNAP i + SNAP/2) lie in the triangle's
  * bounding box, not clipped to the grid: columns x0..x1, rows y0..y1. */
-static void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0, int64_t *y0,
+static INLINE void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0, int64_t *y0,
                        int64_t *x1, int64_t *y1)
 {
     int32_t minx = a->x < b->x ? a->x : b->x, maxx = a->x > b->x ? a->x : b->x;
@@ -222,7 +224,7 @@ static void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *
 
 /* Include a sample exactly on an edge for one of the two triangles that
  * share it: the edges that go down the screen, or left along a row. */
-static int owns_edge(int64_t dx, int64_t dy)
+static INLINE int owns_edge(int64_t dx, int64_t dy)
 {
     return dy > 0 || (dy == 0 && dx < 0);
 }
@@ -234,7 +236,7 @@ typedef struct edge_fn {
     int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
 } edge_fn;
 
-static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
+static INLINE edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
 {
     int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
     edge_fn e;
@@ -249,7 +251,7 @@ static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy
  * a b c (positive area), by the raster's own test: the same exact edge
  * values and tie rule. A sample is in when its three values are not
  * negative, so some sample is when the AND of their ORs is not. */
-static int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64_t x0, int64_t y0,
+static INLINE int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64_t x0, int64_t y0,
                            int64_t x1, int64_t y1)
 {
     int64_t cx = SNAP * x0 + SNAP / 2, cy = SNAP * y0 + SNAP / 2;

@@ -192,7 +192,7 @@ typedef enum glint_render_stage {
     GLINT_STAGE_SHADE,       /* interpolation and lighting of the covered samples */
     GLINT_STAGE_RESOLVE,     /* samples to pixels, written to the frame */
     GLINT_STAGE_BACKGROUND,  /* tiles no triangle reaches */
-    GLINT_STAGE_WAIT,        /* at the barriers between stages and after the last tile */
+    GLINT_STAGE_WAIT,        /* for the last chunk of a stage, and after the last tile */
     GLINT_STAGE_COUNT
 } glint_render_stage;
 
