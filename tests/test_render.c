@@ -608,7 +608,8 @@ static void a_bad_vertex_index_is_refused(void **state)
 }
 
 /* A renderer drawing frame after frame, of other sizes and scenes in
- * between, gives the same frames as fresh renders. */
+ * between, and of a mesh changed in place, gives the same frames as fresh
+ * renders. */
 static void a_kept_renderer_draws_what_a_fresh_one_does(void **state)
 {
     (void)state;
@@ -636,10 +637,24 @@ static void a_kept_renderer_draws_what_a_fresh_one_does(void **state)
         assert_memory_equal(kept.specular, want->specular, px * sizeof(float));
         assert_memory_equal(kept.coverage, want->coverage, px);
     }
+    /* the teapot's positions changed in place after a frame of it: the
+     * kept renderer frames the changed mesh (its bounds, and so its
+     * camera, are not the last frame's) */
+    assert_int_equal(glint_renderer_draw(r, &b, &kept, NULL), GLINT_OK);
+    for (size_t i = 0; i < teapot.vertex_count; i++)
+        teapot.positions[i].y *= 1.5;
+    glint_frame fresh_c;
+    assert_int_equal(glint_render(&b, &fresh_c, NULL), GLINT_OK);
+    assert_int_equal(glint_renderer_draw(r, &b, &kept, NULL), GLINT_OK);
+    size_t px = (size_t)fresh_c.width * (size_t)fresh_c.height;
+    assert_memory_not_equal(fresh_c.coverage, fresh_b.coverage, px);
+    assert_memory_equal(kept.rgb, fresh_c.rgb, 3 * px * sizeof(float));
+    assert_memory_equal(kept.coverage, fresh_c.coverage, px);
     glint_renderer_destroy(r);
     glint_frame_free(&kept);
     glint_frame_free(&fresh_a);
     glint_frame_free(&fresh_b);
+    glint_frame_free(&fresh_c);
     glint_mesh_free(&teapot);
 }
 

@@ -35,6 +35,13 @@ glint_result glint__camera_setup(camera *c, const glint_render_desc *d, int widt
     glint_vec3 centre;
     double radius;
     glint_mesh_bounds(d->mesh, &centre, &radius);
+    return glint__camera_setup_bounds(c, d, width, height, k, centre, radius, err);
+}
+
+glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, int width,
+                                        int height, int k, glint_vec3 centre, double radius,
+                                        glint_error *err)
+{
     double az = d->camera_set ? d->azimuth_deg : 30.0, el = d->camera_set ? d->elevation_deg : 20.0;
     /* any finite azimuth: fmod is exact, so 390 and 30 give the same bits */
     if (isfinite(az))

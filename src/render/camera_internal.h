@@ -77,6 +77,10 @@ static inline void view_of(const camera *c, glint_vec3 p, double *x, double *y, 
  * width * k by height * k. */
 glint_result glint__camera_setup(camera *c, const glint_render_desc *d, int width, int height,
                                  int k, glint_error *err);
+/* The same with the mesh's bounds (glint_mesh_bounds) given. */
+glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, int width,
+                                        int height, int k, glint_vec3 centre, double radius,
+                                        glint_error *err);
 
 /* The lights, material and lobe of a description, resolved: defaults
  * filled in, directions made unit, one exponent and scale per group (n

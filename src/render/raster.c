@@ -101,6 +101,12 @@ typedef struct scene {
     size_t *tile_start, *slot_fill; /* tiles + 1; (chunks + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
+    /* the bounds of the last mesh drawn, and a copy of its positions: a
+     * frame of the same positions takes them again (a comparison instead
+     * of four passes of arithmetic) */
+    glint_vec3 *bounds_pos, bounds_centre;
+    size_t bounds_count, bounds_cap;
+    double bounds_radius;
     int tile_shift; /* log2 of a tile's side in samples, when a power of two */
     glint_frame *out;
 } scene;
@@ -1401,6 +1407,25 @@ static void *worker(void *arg)
     return NULL;
 }
 
+/* Meshes of up to this many vertices have their positions kept for the
+ * next frame's bounds. */
+#define BOUNDS_KEPT_MAX ((size_t)1 << 22)
+
+/* s->bounds_* for the mesh: glint_mesh_bounds, a function of the
+ * positions' bits alone, or the last frame's when they are the same. */
+static void mesh_bounds(scene *s, const glint_mesh *mesh)
+{
+    size_t n = mesh->vertex_count, bytes = n * sizeof *mesh->positions;
+    if (s->bounds_count == n && n && memcmp(s->bounds_pos, mesh->positions, bytes) == 0)
+        return;
+    glint_mesh_bounds(mesh, &s->bounds_centre, &s->bounds_radius);
+    s->bounds_count = 0;
+    if (n <= BOUNDS_KEPT_MAX && !ENSURE(s->bounds_pos, s->bounds_cap, n)) {
+        memcpy(s->bounds_pos, mesh->positions, bytes);
+        s->bounds_count = n;
+    }
+}
+
 /* Checks the description and prepares the scene's camera, shading and
  * arrays for a frame. */
 static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
@@ -1426,7 +1451,9 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
         return r;
 
     camera *c = &s->cam;
-    if ((r = glint__camera_setup(c, d, width, height, k, err)) != GLINT_OK)
+    mesh_bounds(s, mesh);
+    if ((r = glint__camera_setup_bounds(c, d, width, height, k, s->bounds_centre,
+                                        s->bounds_radius, err)) != GLINT_OK)
         return r;
     s->mesh = mesh;
     s->ssaa = k;
@@ -1462,6 +1489,7 @@ void glint_renderer_destroy(glint_renderer *r)
     free(s->pv);
     free(s->fv);
     free(s->extra_world);
+    free(s->bounds_pos);
     free(s->tris);
     free(s->clip_list);
     free(s->tile_tris);
