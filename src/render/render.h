@@ -222,7 +222,9 @@ typedef struct glint_frame {
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
 
 /* A renderer keeps its working memory (projected vertices, bins, tile
- * buffers) from one frame to the next, for callers that draw many frames.
+ * buffers; the last mesh's bounding sphere, with a copy of its positions
+ * to tell whether the next mesh has the same) from one frame to the
+ * next, for callers that draw many frames.
  * glint_renderer_draw reuses out's arrays when out already holds a frame
  * of the desc's size, and otherwise (re)allocates them: pass a zeroed
  * glint_frame the first time. glint_render is one frame of a fresh
