@@ -213,8 +213,8 @@ static int64_t signed_area(const pvert *a, const pvert *b, const pvert *c)
 
 /* The samples whose centres (SNAP i + SNAP/2) lie in the triangle's
  * bounding box, not clipped to the grid: columns x0..x1, rows y0..y1. */
-static INLINE void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0, int64_t *y0,
-                       int64_t *x1, int64_t *y1)
+static INLINE void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0,
+                              int64_t *y0, int64_t *x1, int64_t *y1)
 {
     int32_t minx = a->x < b->x ? a->x : b->x, maxx = a->x > b->x ? a->x : b->x;
     int32_t miny = a->y < b->y ? a->y : b->y, maxy = a->y > b->y ? a->y : b->y;
@@ -257,8 +257,8 @@ static INLINE edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int
  * a b c (positive area), by the raster's own test: the same exact edge
  * values and tie rule. A sample is in when its three values are not
  * negative, so some sample is when the AND of their ORs is not. */
-static INLINE int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64_t x0, int64_t y0,
-                           int64_t x1, int64_t y1)
+static INLINE int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64_t x0,
+                                  int64_t y0, int64_t x1, int64_t y1)
 {
     int64_t cx = SNAP * x0 + SNAP / 2, cy = SNAP * y0 + SNAP / 2;
     edge_fn e0 = edge_setup(b, c, cx, cy), e1 = edge_setup(c, a, cx, cy);
