@@ -3,10 +3,9 @@
  * from behind), a z-buffer per tile with supersampling, deferred
  * Blinn/Phong shading of each tile's samples in f32, four at a time,
  * through the lobe layer's batch functions, and the resolve to pixels.
- * Every stage runs on every thread: vertices and triangles are split in
- * ranges, tiles are taken from a shared counter; each tile's result
- * depends only on the scene. A glint_renderer keeps the arrays from frame
- * to frame. */
+ * Every stage runs on every thread: chunks of vertices and triangles, then
+ * tiles, are taken from shared counters; each tile's result depends only
+ * on the scene. A glint_renderer keeps the arrays from frame to frame. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <pthread.h>
@@ -24,11 +23,14 @@
 #include "glint/analysis.h"
 #include "render.h"
 
-/* The per-tile stages stay functions of their own, for profilers. */
+/* The per-tile stages stay functions of their own, for profilers; the
+ * small helpers of triangle setup are always inlined. */
 #if defined(__GNUC__)
 #define NOINLINE __attribute__((noinline))
+#define INLINE inline __attribute__((always_inline))
 #else
 #define NOINLINE
+#define INLINE inline
 #endif
 
 /* ---- the scene as the tiles see it ---- */
@@ -41,6 +43,10 @@
  * the sample grid, which keeps every snapped coordinate below 2^27 and
  * every edge product below 2^56. */
 enum { TILE = 64, MAX_THREADS = 64, SNAP = 256, CLIP_PLANES = 5 };
+/* Vertices and triangles are taken in chunks from shared counters, so
+ * that a thread the system holds back delays its chunk, not a fixed share
+ * of the frame; at most MAX_CHUNKS chunks, of at least CHUNK each. */
+enum { MAX_CHUNKS = 32, CHUNK = 8192 };
 #define GUARD 262144.0
 
 /* A vertex as the rasteriser sees it: snapped screen position (y down),
@@ -58,7 +64,7 @@ typedef struct pvert {
 typedef struct triangle {
     uint32_t v[3];
     uint16_t tx0, ty0, tx1, ty1;
-    uint8_t group, back, live, pad;
+    uint8_t group, back, pad[2];
 } triangle;
 
 
@@ -83,20 +89,25 @@ typedef struct scene {
     size_t pv_cap, fv_cap;
     world_vertex *extra_world;
     size_t extra_count, extra_cap;
-    /* triangles: one slot per mesh triangle, then those clipping made */
+    /* triangles: one slot per mesh triangle, those set up at the start of
+     * their chunk's slots (in mesh order), then those clipping made */
     triangle *tris;
     size_t tri_cap, extra_tris, extra_tri_cap;
-    uint32_t *clip_list; /* mesh triangles that cross a clip plane, per thread */
+    uint32_t *clip_list; /* mesh triangles that cross a clip plane, per chunk */
     size_t clip_cap;
     /* bins: tile_start[t] .. tile_start[t + 1] in tile_tris */
     uint32_t *tile_tris;
     size_t tile_tris_cap;
-    size_t *tile_start, *slot_fill; /* tiles + 1; (threads + 1) * tiles */
+    size_t *tile_start, *slot_fill; /* tiles + 1; (chunks + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
-    /* the mesh is closed and no vertex is in front of the near plane:
-     * what is seen from behind is hidden, and skipped */
-    int cull_back;
+    /* the bounds of the last mesh drawn, and a copy of its positions: a
+     * frame of the same positions takes them again (a comparison instead
+     * of four passes of arithmetic) */
+    glint_vec3 *bounds_pos, bounds_centre;
+    size_t bounds_count, bounds_cap;
+    double bounds_radius;
+    int tile_shift; /* log2 of a tile's side in samples, when a power of two */
     glint_frame *out;
 } scene;
 
@@ -152,12 +163,24 @@ static int finite_distances(const double d[CLIP_PLANES])
     return 1;
 }
 
+/* To the nearest integer, ties to even, as lrint in the default rounding
+ * mode (the conversion instruction, where lrint would be a call); the
+ * values are within the guard band's 2^27. */
+static inline int32_t round_to_int(double v)
+{
+#if defined(__SSE2__)
+    return _mm_cvtsd_si32(_mm_set_sd(v));
+#else
+    return (int32_t)lrint(v);
+#endif
+}
+
 /* The snapped screen position of a view-space point within the clip
  * planes (or on them, within rounding). */
 static void snap(const camera *c, double x, double y, double z, pvert *v)
 {
-    v->x = (int32_t)lrint(SNAP * (0.5 * c->width + c->focal * x / z));
-    v->y = (int32_t)lrint(SNAP * (0.5 * c->height - c->focal * y / z));
+    v->x = round_to_int(SNAP * (0.5 * c->width + c->focal * x / z));
+    v->y = round_to_int(SNAP * (0.5 * c->height - c->focal * y / z));
     v->iz = (float)(1.0 / z);
 }
 
@@ -190,8 +213,8 @@ static int64_t signed_area(const pvert *a, const pvert *b, const pvert *c)
 
 /* The samples whose centres (SNAP i + SNAP/2) lie in the triangle's
  * bounding box, not clipped to the grid: columns x0..x1, rows y0..y1. */
-static void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0, int64_t *y0,
-                       int64_t *x1, int64_t *y1)
+static INLINE void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *x0,
+                              int64_t *y0, int64_t *x1, int64_t *y1)
 {
     int32_t minx = a->x < b->x ? a->x : b->x, maxx = a->x > b->x ? a->x : b->x;
     int32_t miny = a->y < b->y ? a->y : b->y, maxy = a->y > b->y ? a->y : b->y;
@@ -205,16 +228,65 @@ static void sample_box(const pvert *a, const pvert *b, const pvert *c, int64_t *
     *y1 = floor_div((int64_t)maxy - SNAP / 2, SNAP);
 }
 
+/* Include a sample exactly on an edge for one of the two triangles that
+ * share it: the edges that go down the screen, or left along a row. */
+static INLINE int owns_edge(int64_t dx, int64_t dy)
+{
+    return dy > 0 || (dy == 0 && dx < 0);
+}
+
+/* The edge function of a -> b, A x + B y + C, at sample centres; positive
+ * inside a triangle of positive area. */
+typedef struct edge_fn {
+    int64_t a, b; /* per sample step in x and in y */
+    int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
+} edge_fn;
+
+static INLINE edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
+{
+    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
+    edge_fn e;
+    e.a = -dy * SNAP;
+    e.b = dx * SNAP;
+    e.at = dx * (cy - p->y) - dy * (cx - p->x) - !owns_edge(dx, dy);
+    return e;
+}
+
+/* Whether a sample centre of the box at column x0, row y0, two samples a
+ * side at most (x1 - x0 and y1 - y0 are 0 or 1), lies in the triangle
+ * a b c (positive area), by the raster's own test: the same exact edge
+ * values and tie rule. A sample is in when its three values are not
+ * negative, so some sample is when the AND of their ORs is not. */
+static INLINE int covers_a_sample(const pvert *a, const pvert *b, const pvert *c, int64_t x0,
+                                  int64_t y0, int64_t x1, int64_t y1)
+{
+    int64_t cx = SNAP * x0 + SNAP / 2, cy = SNAP * y0 + SNAP / 2;
+    edge_fn e0 = edge_setup(b, c, cx, cy), e1 = edge_setup(c, a, cx, cy);
+    edge_fn e2 = edge_setup(a, b, cx, cy);
+    int64_t out_x = x1 > x0 ? 0 : -1, out_y = y1 > y0 ? 0 : -1; /* no second column, row */
+    int64_t s00 = e0.at | e1.at | e2.at;
+    int64_t s10 = (e0.at + e0.a) | (e1.at + e1.a) | (e2.at + e2.a) | out_x;
+    int64_t s01 = (e0.at + e0.b) | (e1.at + e1.b) | (e2.at + e2.b) | out_y;
+    int64_t s11 = (e0.at + e0.a + e0.b) | (e1.at + e1.a + e1.b) | (e2.at + e2.a + e2.b) | out_x |
+                  out_y;
+    return (s00 & s10 & s01 & s11) >= 0;
+}
+
+/* Boxes of up to TINY samples a side are tested for a covered sample in
+ * setup: most of a fine mesh's triangles seen from afar cover none, and
+ * are dropped before binning and rasterising. */
+enum { TINY = 2 };
+
 /* Orients the triangle for positive area and finds the tiles its sample
- * centres can fall in; 0 when it covers no sample of the grid. */
+ * centres can fall in: 1, or 0 when it covers no sample of the grid (-1
+ * when that was seen before *t was written). */
 static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, uint32_t c,
-                          uint8_t group)
+                          uint8_t group, int cull)
 {
     const pvert *pa = &s->pv[a], *pb = &s->pv[b], *pc = &s->pv[c];
     int64_t area = signed_area(pa, pb, pc);
-    t->live = 0;
-    if (area == 0 || (area > 0 && s->cull_back))
-        return 0;
+    if (area == 0 || (area > 0 && cull))
+        return -1;
     int64_t x0, y0, x1, y1;
     sample_box(pa, pb, pc, &x0, &y0, &x1, &y1);
     x0 = x0 < 0 ? 0 : x0;
@@ -222,21 +294,33 @@ static int setup_triangle(const scene *s, triangle *t, uint32_t a, uint32_t b, u
     x1 = x1 > s->cam.width - 1 ? s->cam.width - 1 : x1;
     y1 = y1 > s->cam.height - 1 ? s->cam.height - 1 : y1;
     if (x0 > x1 || y0 > y1)
-        return 0;
-    int side = TILE * s->ssaa;
+        return -1;
     /* Counter-clockwise from outside is clockwise on a y-down screen:
      * negative area faces the camera. */
+    uint32_t v1 = area > 0 ? b : c, v2 = area > 0 ? c : b;
+    /* without a branch on the outcome, which is close to a coin toss */
+    int tiny = (x1 - x0 < TINY) & (y1 - y0 < TINY);
+    int keep = covers_a_sample(pa, &s->pv[v1], &s->pv[v2], x0, y0, x1, y1) | !tiny;
     t->back = area > 0;
     t->v[0] = a;
-    t->v[1] = area > 0 ? b : c;
-    t->v[2] = area > 0 ? c : b;
+    t->v[1] = v1;
+    t->v[2] = v2;
     t->group = group;
-    t->tx0 = (uint16_t)(x0 / side);
-    t->tx1 = (uint16_t)(x1 / side);
-    t->ty0 = (uint16_t)(y0 / side);
-    t->ty1 = (uint16_t)(y1 / side);
-    t->live = 1;
-    return 1;
+    /* in the grid, so not negative; a shift for the usual powers of two */
+    uint32_t side = (uint32_t)(TILE * s->ssaa);
+    if ((side & (side - 1)) == 0) {
+        int sh = s->tile_shift;
+        t->tx0 = (uint16_t)(x0 >> sh);
+        t->tx1 = (uint16_t)(x1 >> sh);
+        t->ty0 = (uint16_t)(y0 >> sh);
+        t->ty1 = (uint16_t)(y1 >> sh);
+    } else {
+        t->tx0 = (uint16_t)((uint32_t)x0 / side);
+        t->tx1 = (uint16_t)((uint32_t)x1 / side);
+        t->ty0 = (uint16_t)((uint32_t)y0 / side);
+        t->ty1 = (uint16_t)((uint32_t)y1 / side);
+    }
+    return keep;
 }
 
 /* A vertex of a polygon being clipped. */
@@ -294,7 +378,7 @@ static uint32_t push_extra_vertex(scene *s, const clip_vertex *v)
 /* Clips a mesh triangle that crosses a clip plane (Sutherland-Hodgman,
  * plane by plane: at most 8 vertices) and adds the pieces that cover
  * samples after the mesh's triangles. 0, or -1 when out of memory. */
-static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
+static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group, int cull)
 {
     clip_vertex poly[2][3 + CLIP_PLANES];
     int np = 3, cur = 0;
@@ -345,7 +429,7 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group)
         size_t slot = s->mesh->triangle_count + s->extra_tris;
         if (ENSURE(s->tris, s->tri_cap, slot + 1))
             return -1;
-        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group))
+        if (setup_triangle(s, &s->tris[slot], vi[0], vi[k], vi[k + 1], group, cull) > 0)
             s->extra_tris++;
     }
     return 0;
@@ -425,30 +509,6 @@ static int alloc_buffers(tile_buffers *b, size_t samples)
     return 0;
 }
 
-/* Include a sample exactly on an edge for one of the two triangles that
- * share it: the edges that go down the screen, or left along a row. */
-static int owns_edge(int64_t dx, int64_t dy)
-{
-    return dy > 0 || (dy == 0 && dx < 0);
-}
-
-/* The edge function of a -> b, A x + B y + C, at sample centres; positive
- * inside a triangle of positive area. */
-typedef struct edge_fn {
-    int64_t a, b; /* per sample step in x and in y */
-    int64_t at;   /* at the first sample of the box, less 1 if the edge is not owned */
-} edge_fn;
-
-static edge_fn edge_setup(const pvert *p, const pvert *q, int64_t cx, int64_t cy)
-{
-    int64_t dx = (int64_t)q->x - p->x, dy = (int64_t)q->y - p->y;
-    edge_fn e;
-    e.a = -dy * SNAP;
-    e.b = dx * SNAP;
-    e.at = dx * (cy - p->y) - dy * (cx - p->x) - !owns_edge(dx, dy);
-    return e;
-}
-
 /* Triangles whose sample box is under SMALL samples a side have edge
  * values below 2^30 at every sample of the box and three past it, so that
  * they fit 32-bit lanes. */
@@ -522,6 +582,53 @@ static void raster_small(tile_buffers *b, int side, int32_t ti, edge_fn e0, edge
 }
 #endif
 
+#if defined(__SSE2__)
+/* A triangle whose box in the tile is at most 2 x 2 samples (most of a
+ * fine mesh's): raster_small's arithmetic one sample at a time, the
+ * division for the weights only once a sample is covered. */
+static void raster_tiny(tile_buffers *b, int side, int32_t ti, const pvert *a, const pvert *bb,
+                        const pvert *c, edge_fn e0, edge_fn e1, edge_fn e2, int sx0, int sy0,
+                        int sx1, int sy1)
+{
+    int32_t bias0 = !owns_edge((int64_t)c->x - bb->x, (int64_t)c->y - bb->y);
+    int32_t bias1 = !owns_edge((int64_t)a->x - c->x, (int64_t)a->y - c->y);
+    int32_t bias2 = !owns_edge((int64_t)bb->x - a->x, (int64_t)bb->y - a->y);
+    float f0 = 0.0f, f1 = 0.0f, f2 = 0.0f;
+    int ready = 0;
+    for (int y = sy0; y <= sy1; y++) {
+        int32_t w0 = (int32_t)e0.at, w1 = (int32_t)e1.at, w2 = (int32_t)e2.at;
+        for (int x = sx0; x <= sx1; x++) {
+            if ((w0 | w1 | w2) >= 0) {
+                if (!ready) {
+                    double inv_area = 1.0 / (double)signed_area(a, bb, c);
+                    f0 = (float)(inv_area * a->iz);
+                    f1 = (float)(inv_area * bb->iz);
+                    f2 = (float)(inv_area * c->iz);
+                    ready = 1;
+                }
+                float q0 = (float)(w0 + bias0) * f0, q1 = (float)(w1 + bias1) * f1;
+                float q2 = (float)(w2 + bias2) * f2;
+                float z = (q0 + q1) + q2;
+                size_t i = (size_t)y * (size_t)side + (size_t)x;
+                if (z > b->inv_z[i]) {
+                    b->inv_z[i] = z;
+                    b->tri[i] = ti;
+                    b->q1[i] = q1;
+                    b->q2[i] = q2;
+                }
+            }
+            w0 += (int32_t)e0.a;
+            w1 += (int32_t)e1.a;
+            w2 += (int32_t)e2.a;
+        }
+        e0.at += e0.b;
+        e1.at += e1.b;
+        e2.at += e2.b;
+    }
+}
+
+#endif
+
 NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int side, int x0,
                                  int y0, int w, int h)
 {
@@ -553,6 +660,13 @@ NOINLINE static void raster_tile(const scene *s, int tx, int ty, tile_buffers *b
         edge_fn e0 = edge_setup(bb, c, cx, cy); /* weight of a */
         edge_fn e1 = edge_setup(c, a, cx, cy);  /* weight of b */
         edge_fn e2 = edge_setup(a, bb, cx, cy); /* weight of c */
+#if defined(__SSE2__)
+        if (small && sx1 - sx0 < 2 && sy1 - sy0 < 2) {
+            raster_tiny(b, side, (int32_t)ti, a, bb, c, e0, e1, e2, (int)sx0, (int)sy0, (int)sx1,
+                        (int)sy1);
+            continue;
+        }
+#endif
         double inv_area = 1.0 / (double)signed_area(a, bb, c);
 #if defined(__SSE2__)
         if (small) {
@@ -933,27 +1047,43 @@ struct glint_renderer {
     int buffer_side[MAX_THREADS];
 };
 
-/* A barrier for the threads of one frame, whose number is known only once
- * they have been started. */
+/* The threads' meeting points. A stage is over when its chunks are done,
+ * not when every thread has arrived: a thread the system starts late, or
+ * holds back between two chunks, holds up no one. A thread that waits
+ * spins a while (the stages are short, and a sleeping thread is slow to
+ * wake), then sleeps on the condition. */
 typedef struct gate {
     pthread_mutex_t mutex;
     pthread_cond_t cond;
-    unsigned count, waiting, generation;
 } gate;
 
-static void gate_wait(gate *g)
+enum { GATE_SPINS = 20000 };
+
+/* Waits until *count reaches target. */
+static void gate_wait(gate *g, atomic_size_t *count, size_t target)
 {
-    pthread_mutex_lock(&g->mutex);
-    unsigned generation = g->generation;
-    if (++g->waiting == g->count) {
-        g->waiting = 0;
-        g->generation++;
-        pthread_cond_broadcast(&g->cond);
-    } else {
-        while (generation == g->generation)
-            pthread_cond_wait(&g->cond, &g->mutex);
+    for (int k = 0; k < GATE_SPINS; k++) {
+        if (atomic_load(count) >= target)
+            return;
+#if defined(__SSE2__)
+        _mm_pause();
+#endif
     }
+    pthread_mutex_lock(&g->mutex);
+    while (atomic_load(count) < target)
+        pthread_cond_wait(&g->cond, &g->mutex);
     pthread_mutex_unlock(&g->mutex);
+}
+
+/* Counts one more of target done; 1 for the one that completes them. */
+static int gate_done(gate *g, atomic_size_t *count, size_t target)
+{
+    if (atomic_fetch_add(count, 1) + 1 != target)
+        return 0;
+    pthread_mutex_lock(&g->mutex);
+    pthread_cond_broadcast(&g->cond);
+    pthread_mutex_unlock(&g->mutex);
+    return 1;
 }
 
 /* A tile no triangle reaches: background pixels. */
@@ -975,11 +1105,15 @@ typedef struct work {
     const glint_render_desc *desc;
     gate gate;
     unsigned threads; /* set before the gate opens */
-    atomic_size_t next, done;
+    atomic_size_t next, done;            /* tiles */
+    atomic_size_t next_v, next_t, next_b; /* chunks of vertices, of setup, of binning */
+    atomic_size_t done_v, done_t, done_b, laid_out; /* the same done; the bins laid out */
+    atomic_uint near_out; /* some vertex is in front of the near plane */
     atomic_int failed; /* 1: out of memory */
-    size_t bad_triangle[MAX_THREADS]; /* the first with an index out of range, per thread */
-    uint32_t near_out[MAX_THREADS];   /* some vertex is in front of the near plane */
-    size_t clip_count[MAX_THREADS];
+    /* per chunk of triangles: the first with an index out of range, and
+     * how many cross a clip plane */
+    size_t bad_triangle[MAX_CHUNKS], clip_count[MAX_CHUNKS];
+    size_t live_count[MAX_CHUNKS]; /* set up, at the start of the chunk's slots */
     /* with desc->stages: per thread, ms per stage, when it finished,
      * tiles and samples */
     int timed;
@@ -1073,54 +1207,34 @@ static void run_tiles(work *w, unsigned index, double *clock)
     }
 }
 
-/* What thread `index` of `threads` does for a frame: its share of the
- * vertices, of the triangles' setup and binning, then tiles until none is
- * left. Thread 0 also clips the triangles that cross a clip plane, in mesh
- * order, and lays out the bins, so that every tile lists its triangles in
- * the same order whatever the number of threads. */
-static void frame_thread(work *w, unsigned index)
+/* How many chunks `count` items are cut in: it depends on the count
+ * alone. */
+static size_t chunks_of(size_t count)
+{
+    size_t n = (count + CHUNK - 1) / CHUNK;
+    return n < 1 ? 1 : n > MAX_CHUNKS ? MAX_CHUNKS : n;
+}
+
+/* Sets up the triangles of chunk k (of `chunks`), counting them into its
+ * row of bin counts and listing those that cross a clip plane. */
+static void setup_chunk(work *w, size_t k, size_t chunks, int cull)
 {
     scene *s = &w->r->s;
     const glint_mesh *mesh = s->mesh;
-    unsigned threads = w->threads;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
-    double clock = w->timed ? clock_ms() : 0.0;
-
-    size_t v0 = part(mesh->vertex_count, index, threads);
-    size_t v1 = part(mesh->vertex_count, index + 1, threads);
-    uint32_t near_out = 0;
-    for (size_t i = v0; i < v1; i++) {
-        s->pv[i] = project(&s->cam, mesh->positions[i]);
-        s->fv[i] = shading_vertex(&s->cam, mesh->positions[i], mesh->normals[i]);
-        near_out |= s->pv[i].out & 1u;
-    }
-    w->near_out[index] = near_out;
-    lap(w, index, GLINT_STAGE_PROJECT, &clock);
-    gate_wait(&w->gate);
-    lap(w, index, GLINT_STAGE_WAIT, &clock);
-    /* the same answer for any number of threads */
-    if (index == 0) {
-        uint32_t any = 0;
-        for (unsigned k = 0; k < threads; k++)
-            any |= w->near_out[k];
-        s->cull_back = mesh->closed && !any;
-    }
-    gate_wait(&w->gate);
-
-    size_t t0 = part(mesh->triangle_count, index, threads);
-    size_t t1 = part(mesh->triangle_count, index + 1, threads);
-    size_t *count = &s->slot_fill[(size_t)index * tiles];
+    size_t t0 = part(mesh->triangle_count, (unsigned)k, (unsigned)chunks);
+    size_t t1 = part(mesh->triangle_count, (unsigned)k + 1, (unsigned)chunks);
+    size_t *count = &s->slot_fill[k * tiles];
     memset(count, 0, tiles * sizeof *count);
     uint32_t *clip = &s->clip_list[t0];
-    size_t clips = 0;
-    w->bad_triangle[index] = SIZE_MAX;
+    size_t clips = 0, live = 0;
+    w->bad_triangle[k] = SIZE_MAX;
     for (size_t i = t0; i < t1; i++) {
         const uint32_t *idx = &mesh->indices[3 * i];
-        triangle *t = &s->tris[i];
-        t->live = 0;
+        triangle *t = &s->tris[t0 + live];
         if (idx[0] >= mesh->vertex_count || idx[1] >= mesh->vertex_count ||
             idx[2] >= mesh->vertex_count) {
-            w->bad_triangle[index] = i;
+            w->bad_triangle[k] = i;
             break;
         }
         uint32_t oa = s->pv[idx[0]].out, ob = s->pv[idx[1]].out, oc = s->pv[idx[2]].out;
@@ -1133,89 +1247,148 @@ static void frame_thread(work *w, unsigned index)
             clip[clips++] = (uint32_t)i;
             continue;
         }
-        if (!setup_triangle(s, t, idx[0], idx[1], idx[2], g))
+        int keep = setup_triangle(s, t, idx[0], idx[1], idx[2], g, cull);
+        if (keep < 0)
             continue;
         for (int ty = t->ty0; ty <= t->ty1; ty++)
             for (int tx = t->tx0; tx <= t->tx1; tx++)
-                count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
+                count[(size_t)ty * (size_t)s->tiles_x + (size_t)tx] += (size_t)keep;
+        live += (size_t)keep;
     }
-    w->clip_count[index] = clips;
-    lap(w, index, GLINT_STAGE_SETUP, &clock);
-    gate_wait(&w->gate);
-    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    w->clip_count[k] = clips;
+    w->live_count[k] = live;
+}
 
-    if (index == 0) {
-        size_t bad = SIZE_MAX;
-        for (unsigned k = 0; k < threads; k++)
-            bad = w->bad_triangle[k] < bad ? w->bad_triangle[k] : bad;
-        s->extra_count = 0;
-        s->extra_tris = 0;
-        for (unsigned k = 0; k < threads && bad == SIZE_MAX && !atomic_load(&w->failed); k++) {
-            const uint32_t *list = &s->clip_list[part(mesh->triangle_count, k, threads)];
-            for (size_t c = 0; c < w->clip_count[k]; c++) {
-                size_t i = list[c];
-                uint8_t g = mesh->groups ? mesh->groups[i] : 0;
-                if (clip_triangle(s, &mesh->indices[3 * i], g >= s->sh.group_count ? 0 : g)) {
-                    atomic_store(&w->failed, 1);
-                    break;
-                }
-            }
-        }
-        if (bad != SIZE_MAX) {
-            w->bad_triangle[0] = bad;
-            atomic_store(&w->failed, 2);
-        }
-        /* the last slot counts the clipped pieces */
-        size_t *extra = &s->slot_fill[(size_t)threads * tiles];
-        memset(extra, 0, tiles * sizeof *extra);
-        for (size_t e = 0; e < s->extra_tris; e++) {
-            const triangle *t = &s->tris[mesh->triangle_count + e];
-            for (int ty = t->ty0; ty <= t->ty1; ty++)
-                for (int tx = t->tx0; tx <= t->tx1; tx++)
-                    extra[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
-        }
-        /* bins in tile order, each tile's slots in thread order */
-        size_t at = 0;
-        for (size_t t = 0; t < tiles; t++) {
-            s->tile_start[t] = at;
-            for (unsigned k = 0; k <= threads; k++) {
-                size_t n = s->slot_fill[(size_t)k * tiles + t];
-                s->slot_fill[(size_t)k * tiles + t] = at;
-                at += n;
-            }
-        }
-        s->tile_start[tiles] = at;
-        if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
-            atomic_store(&w->failed, 1);
-        lap(w, index, GLINT_STAGE_CLIP, &clock);
+/* Fills the bins from chunk k's triangles; k == chunks: the pieces
+ * clipping made. */
+static void bin_chunk(work *w, size_t k, size_t chunks)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    size_t t0, t1;
+    if (k < chunks) {
+        t0 = part(mesh->triangle_count, (unsigned)k, (unsigned)chunks);
+        t1 = t0 + w->live_count[k];
+    } else {
+        t0 = mesh->triangle_count;
+        t1 = t0 + s->extra_tris;
     }
-    gate_wait(&w->gate);
-    lap(w, index, GLINT_STAGE_WAIT, &clock);
-    if (atomic_load(&w->failed))
-        return;
-
-    size_t *fill = &s->slot_fill[(size_t)index * tiles];
+    size_t *fill = &s->slot_fill[k * tiles];
     for (size_t i = t0; i < t1; i++) {
         const triangle *t = &s->tris[i];
-        if (!t->live)
-            continue;
         for (int ty = t->ty0; ty <= t->ty1; ty++)
             for (int tx = t->tx0; tx <= t->tx1; tx++)
                 s->tile_tris[fill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] = (uint32_t)i;
     }
-    if (index == 0) {
-        size_t *efill = &s->slot_fill[(size_t)threads * tiles];
-        for (size_t e = 0; e < s->extra_tris; e++) {
-            size_t i = mesh->triangle_count + e;
-            const triangle *t = &s->tris[i];
-            for (int ty = t->ty0; ty <= t->ty1; ty++)
-                for (int tx = t->tx0; tx <= t->tx1; tx++)
-                    s->tile_tris[efill[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++] =
-                        (uint32_t)i;
+}
+
+/* The clipping of the triangles that cross a clip plane, in mesh order,
+ * and the layout of the bins, in tile order, each tile's slots in chunk
+ * order, so that every tile lists its triangles in mesh order whatever
+ * the number of threads: by the thread that finished the last chunk of
+ * setup, while the others wait. */
+static void lay_out_bins(work *w, size_t chunks, int cull)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
+    size_t bad = SIZE_MAX;
+    for (size_t k = 0; k < chunks; k++)
+        bad = w->bad_triangle[k] < bad ? w->bad_triangle[k] : bad;
+    s->extra_count = 0;
+    s->extra_tris = 0;
+    for (size_t k = 0; k < chunks && bad == SIZE_MAX && !atomic_load(&w->failed); k++) {
+        const uint32_t *list =
+            &s->clip_list[part(mesh->triangle_count, (unsigned)k, (unsigned)chunks)];
+        for (size_t c = 0; c < w->clip_count[k]; c++) {
+            size_t i = list[c];
+            uint8_t g = mesh->groups ? mesh->groups[i] : 0;
+            if (clip_triangle(s, &mesh->indices[3 * i], g >= s->sh.group_count ? 0 : g, cull)) {
+                atomic_store(&w->failed, 1);
+                break;
+            }
         }
     }
+    if (bad != SIZE_MAX) {
+        w->bad_triangle[0] = bad;
+        atomic_store(&w->failed, 2);
+    }
+    /* the last slot counts the clipped pieces */
+    size_t *extra = &s->slot_fill[chunks * tiles];
+    memset(extra, 0, tiles * sizeof *extra);
+    for (size_t e = 0; e < s->extra_tris; e++) {
+        const triangle *t = &s->tris[mesh->triangle_count + e];
+        for (int ty = t->ty0; ty <= t->ty1; ty++)
+            for (int tx = t->tx0; tx <= t->tx1; tx++)
+                extra[(size_t)ty * (size_t)s->tiles_x + (size_t)tx]++;
+    }
+    size_t at = 0;
+    for (size_t t = 0; t < tiles; t++) {
+        s->tile_start[t] = at;
+        for (size_t k = 0; k <= chunks; k++) {
+            size_t n = s->slot_fill[k * tiles + t];
+            s->slot_fill[k * tiles + t] = at;
+            at += n;
+        }
+    }
+    s->tile_start[tiles] = at;
+    if (!atomic_load(&w->failed) && ENSURE(s->tile_tris, s->tile_tris_cap, at ? at : 1))
+        atomic_store(&w->failed, 1);
+}
+
+/* What thread `index` does for a frame: chunks of the vertices, of the
+ * triangles' setup and of their binning, then tiles, each taken from a
+ * shared counter until none is left. */
+static void frame_thread(work *w, unsigned index)
+{
+    scene *s = &w->r->s;
+    const glint_mesh *mesh = s->mesh;
+    double clock = w->timed ? clock_ms() : 0.0;
+
+    size_t vchunks = chunks_of(mesh->vertex_count);
+    for (size_t k; (k = atomic_fetch_add(&w->next_v, 1)) < vchunks;) {
+        size_t v0 = part(mesh->vertex_count, (unsigned)k, (unsigned)vchunks);
+        size_t v1 = part(mesh->vertex_count, (unsigned)k + 1, (unsigned)vchunks);
+        uint32_t near_out = 0;
+        for (size_t i = v0; i < v1; i++) {
+            s->pv[i] = project(&s->cam, mesh->positions[i]);
+            s->fv[i] = shading_vertex(&s->cam, mesh->positions[i], mesh->normals[i]);
+            near_out |= s->pv[i].out & 1u;
+        }
+        if (near_out)
+            atomic_fetch_or(&w->near_out, 1u);
+        gate_done(&w->gate, &w->done_v, vchunks);
+    }
+    lap(w, index, GLINT_STAGE_PROJECT, &clock);
+    gate_wait(&w->gate, &w->done_v, vchunks);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    /* the mesh is closed and no vertex is in front of the near plane:
+     * what is seen from behind is hidden, and skipped */
+    int cull = mesh->closed && !atomic_load(&w->near_out);
+
+    size_t chunks = chunks_of(mesh->triangle_count);
+    for (size_t k; (k = atomic_fetch_add(&w->next_t, 1)) < chunks;) {
+        setup_chunk(w, k, chunks, cull);
+        if (atomic_fetch_add(&w->done_t, 1) + 1 == chunks) {
+            lap(w, index, GLINT_STAGE_SETUP, &clock);
+            lay_out_bins(w, chunks, cull);
+            lap(w, index, GLINT_STAGE_CLIP, &clock);
+            gate_done(&w->gate, &w->laid_out, 1);
+        }
+    }
+    lap(w, index, GLINT_STAGE_SETUP, &clock);
+    gate_wait(&w->gate, &w->laid_out, 1);
+    lap(w, index, GLINT_STAGE_WAIT, &clock);
+    if (atomic_load(&w->failed))
+        return;
+
+    for (size_t k; (k = atomic_fetch_add(&w->next_b, 1)) <= chunks;) {
+        bin_chunk(w, k, chunks);
+        gate_done(&w->gate, &w->done_b, chunks + 1);
+    }
     lap(w, index, GLINT_STAGE_BIN, &clock);
-    gate_wait(&w->gate);
+    gate_wait(&w->gate, &w->done_b, chunks + 1);
     lap(w, index, GLINT_STAGE_WAIT, &clock);
 
     run_tiles(w, index, &clock);
@@ -1234,10 +1407,28 @@ static void *worker(void *arg)
     return NULL;
 }
 
+/* Meshes of up to this many vertices have their positions kept for the
+ * next frame's bounds. */
+#define BOUNDS_KEPT_MAX ((size_t)1 << 22)
+
+/* s->bounds_* for the mesh: glint_mesh_bounds, a function of the
+ * positions' bits alone, or the last frame's when they are the same. */
+static void mesh_bounds(scene *s, const glint_mesh *mesh)
+{
+    size_t n = mesh->vertex_count, bytes = n * sizeof *mesh->positions;
+    if (s->bounds_count == n && n && memcmp(s->bounds_pos, mesh->positions, bytes) == 0)
+        return;
+    glint_mesh_bounds(mesh, &s->bounds_centre, &s->bounds_radius);
+    s->bounds_count = 0;
+    if (n <= BOUNDS_KEPT_MAX && !ENSURE(s->bounds_pos, s->bounds_cap, n)) {
+        memcpy(s->bounds_pos, mesh->positions, bytes);
+        s->bounds_count = n;
+    }
+}
+
 /* Checks the description and prepares the scene's camera, shading and
  * arrays for a frame. */
-static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads,
-                          glint_error *err)
+static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
 {
     const glint_mesh *mesh = d->mesh;
     int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
@@ -1260,10 +1451,15 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         return r;
 
     camera *c = &s->cam;
-    if ((r = glint__camera_setup(c, d, width, height, k, err)) != GLINT_OK)
+    mesh_bounds(s, mesh);
+    if ((r = glint__camera_setup_bounds(c, d, width, height, k, s->bounds_centre,
+                                        s->bounds_radius, err)) != GLINT_OK)
         return r;
     s->mesh = mesh;
     s->ssaa = k;
+    s->tile_shift = 0;
+    while ((TILE * k) >> s->tile_shift > 1)
+        s->tile_shift++;
     s->tiles_x = (width + TILE - 1) / TILE;
     s->tiles_y = (height + TILE - 1) / TILE;
     if ((r = glint__shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
@@ -1274,7 +1470,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, unsigned threads
         ENSURE(s->tris, s->tri_cap, mesh->triangle_count) ||
         ENSURE(s->clip_list, s->clip_cap, mesh->triangle_count) ||
         ENSURE(s->tile_start, s->tile_cap, tiles + 1) ||
-        ENSURE(s->slot_fill, s->slot_cap, (threads + 1) * tiles))
+        ENSURE(s->slot_fill, s->slot_cap, (chunks_of(mesh->triangle_count) + 1) * tiles))
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a mesh of %zu triangles",
                            mesh->triangle_count);
     return GLINT_OK;
@@ -1293,6 +1489,7 @@ void glint_renderer_destroy(glint_renderer *r)
     free(s->pv);
     free(s->fv);
     free(s->extra_world);
+    free(s->bounds_pos);
     free(s->tris);
     free(s->clip_list);
     free(s->tile_tris);
@@ -1365,7 +1562,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     double start_ms = desc->stages ? clock_ms() : 0.0;
     unsigned threads = glint__thread_count(desc->threads, MAX_THREADS);
     scene *s = &rd->s;
-    glint_result r = setup(s, desc, threads, err);
+    glint_result r = setup(s, desc, err);
     if (r == GLINT_OK)
         r = frame_alloc(out, desc->width ? desc->width : 800, desc->height ? desc->height : 600,
                         !desc->skip_specular, err);
@@ -1381,6 +1578,14 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     pthread_cond_init(&w.gate.cond, NULL);
     atomic_init(&w.next, 0);
     atomic_init(&w.done, 0);
+    atomic_init(&w.next_v, 0);
+    atomic_init(&w.next_t, 0);
+    atomic_init(&w.next_b, 0);
+    atomic_init(&w.done_v, 0);
+    atomic_init(&w.done_t, 0);
+    atomic_init(&w.done_b, 0);
+    atomic_init(&w.laid_out, 0);
+    atomic_init(&w.near_out, 0);
     atomic_init(&w.failed, 0);
     w.timed = desc->stages != NULL;
     pthread_t tid[MAX_THREADS];
@@ -1396,7 +1601,6 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         w.stage_ms[0][GLINT_STAGE_PREPARE] = clock_ms() - start_ms;
     pthread_mutex_lock(&w.gate.mutex);
     w.threads = started + 1;
-    w.gate.count = started + 1;
     pthread_cond_broadcast(&w.gate.cond);
     pthread_mutex_unlock(&w.gate.mutex);
     frame_thread(&w, 0);

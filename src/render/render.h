@@ -192,7 +192,7 @@ typedef enum glint_render_stage {
     GLINT_STAGE_SHADE,       /* interpolation and lighting of the covered samples */
     GLINT_STAGE_RESOLVE,     /* samples to pixels, written to the frame */
     GLINT_STAGE_BACKGROUND,  /* tiles no triangle reaches */
-    GLINT_STAGE_WAIT,        /* at the barriers between stages and after the last tile */
+    GLINT_STAGE_WAIT,        /* for the last chunk of a stage, and after the last tile */
     GLINT_STAGE_COUNT
 } glint_render_stage;
 
@@ -222,7 +222,9 @@ typedef struct glint_frame {
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
 
 /* A renderer keeps its working memory (projected vertices, bins, tile
- * buffers) from one frame to the next, for callers that draw many frames.
+ * buffers; the last mesh's bounding sphere, with a copy of its positions
+ * to tell whether the next mesh has the same) from one frame to the
+ * next, for callers that draw many frames.
  * glint_renderer_draw reuses out's arrays when out already holds a frame
  * of the desc's size, and otherwise (re)allocates them: pass a zeroed
  * glint_frame the first time. glint_render is one frame of a fresh
