@@ -91,6 +91,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_progress_start(&bar, "glint render", 1);
     d.progress = cli_render_progress;
     d.progress_ctx = &bar;
+    d.skip_specular = 1; /* the files take the colour and the coverage alone */
     glint_frame frame;
     glint_error err;
     glint_result r = glint_render(&d, &frame, &err);
