@@ -54,6 +54,16 @@ glint_result glint_image_write_png(const char *path, int width, int height, cons
  * its length. */
 glint_result glint_image_encode_png(int width, int height, const uint8_t *rgb8, uint8_t **png,
                                     size_t *size, glint_error *err);
+/* The same on `threads` threads (0: every core): the same bytes for any. */
+glint_result glint_image_encode_png_threads(unsigned threads, int width, int height,
+                                            const uint8_t *rgb8, uint8_t **png, size_t *size,
+                                            glint_error *err);
+/* One PNG row filtered with Paeth (out: the type byte, then 3 * width
+ * bytes; above NULL for the first row): as the writer does it (SSE2 where
+ * built with it), and the portable way, for tests to compare. */
+void glint__png_filter_row(const uint8_t *src, const uint8_t *above, size_t row, uint8_t *out);
+void glint__png_filter_row_portable(const uint8_t *src, const uint8_t *above, size_t row,
+                                    uint8_t *out);
 /* Little-endian colour PFM ("PF", scale -1), rows from the bottom as the
  * format wants; the buffer is given from the top. */
 glint_result glint_image_write_pfm(const char *path, int width, int height,
