@@ -26,12 +26,35 @@ static uint32_t next_random(uint32_t *s)
     return *s;
 }
 
-/* kind 0: flat, 1: smooth gradients with a disc, 2: noise */
+/* kind 0: flat, 1: smooth gradients with a disc, 2: noise, 3: runs of
+ * flat background of random lengths (0 to 40 rows) between 1 to 3 rows of
+ * noise, 4: rows of two colours in turn (none equals the one above), 5:
+ * one row of noise repeated (rows equal to the row above, not flat) */
 static uint8_t *make_image(int w, int h, int kind)
 {
     uint8_t *p = malloc(3 * (size_t)w * (size_t)h);
     assert_non_null(p);
     uint32_t s = 12345u + (uint32_t)(w * 7 + h);
+    if (kind >= 3) {
+        int left = 0, content = 1; /* rows left in this band, and its kind */
+        for (int y = 0; y < h; y++) {
+            if (left-- == 0) {
+                content = !content;
+                left = (int)(next_random(&s) % (content ? 3u : 41u));
+            }
+            uint8_t *r = p + 3 * (size_t)y * (size_t)w;
+            for (size_t i = 0; i < 3 * (size_t)w; i++) {
+                uint8_t noise = (uint8_t)(next_random(&s) >> 24);
+                if (kind == 3)
+                    r[i] = content ? noise : (uint8_t)(20 + i % 3);
+                else if (kind == 4)
+                    r[i] = (uint8_t)(y % 2 ? 200 - i % 3 : 10 + i % 3);
+                else
+                    r[i] = y ? r[i - 3 * (size_t)w] : noise;
+            }
+        }
+        return p;
+    }
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++)
             for (int c = 0; c < 3; c++) {
@@ -108,9 +131,10 @@ static void png_round_trip(void **state)
         {500, 400},                              /* several (174 rows a stripe) */
         {65535, 2},                              /* the widest: one row a stripe */
         {1000, 262},                             /* a last stripe of one row (87 a stripe) */
+        {2, 12000},                              /* 4681 rows a repeated block */
     };
     for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
-        for (int kind = 0; kind < 3; kind++)
+        for (int kind = 0; kind < 6; kind++)
             round_trip(sizes[i][0], sizes[i][1], kind);
 }
 
@@ -134,6 +158,93 @@ static void png_sizes(void **state)
         free(png);
         free(src);
     }
+}
+
+/* Paeth from its definition (the PNG specification's predictor, with
+ * branches), for the writer's filters to meet. */
+static void paeth_reference(const uint8_t *src, const uint8_t *above, size_t row, uint8_t *out)
+{
+    out[0] = 4;
+    for (size_t i = 0; i < row; i++) {
+        int a = i >= 3 ? src[i - 3] : 0, b = above ? above[i] : 0;
+        int c = above && i >= 3 ? above[i - 3] : 0;
+        int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c), pred;
+        if (pa <= pb && pa <= pc)
+            pred = a;
+        else if (pb <= pc)
+            pred = b;
+        else
+            pred = c;
+        out[1 + i] = (uint8_t)(src[i] - pred);
+    }
+}
+
+/* Both filters (the one the writer uses, SSE2 where built with it, and the
+ * portable one) against the definition: widths 1 to 17 and wider, the
+ * first row and the others, over noise and over the extremes 0 and 255
+ * where the predictor's ties and overflows lie. */
+static void paeth_filters_match_the_definition(void **state)
+{
+    (void)state;
+    enum { MAX_ROW = 3 * 300 };
+    uint8_t src[MAX_ROW], above[MAX_ROW], want[MAX_ROW + 1], got[MAX_ROW + 2];
+    uint32_t s = 777u;
+    static const int widths[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17,
+                                 31, 32, 33, 300};
+    for (size_t wi = 0; wi < sizeof widths / sizeof widths[0]; wi++)
+        for (int trial = 0; trial < 40; trial++) {
+            size_t row = 3 * (size_t)widths[wi];
+            for (size_t i = 0; i < row; i++) {
+                uint32_t r = next_random(&s);
+                /* trials 0-19: noise; 20-39: only 0, 1, 254, 255 */
+                src[i] = (uint8_t)(trial < 20 ? r >> 24 : (r >> 30 & 2 ? 255 - (r >> 28 & 1) : r >> 28 & 1));
+                above[i] = (uint8_t)(trial < 20 ? r >> 16 : (r >> 26 & 2 ? 255 - (r >> 24 & 1) : r >> 24 & 1));
+            }
+            for (int first = 0; first < 2; first++) {
+                const uint8_t *up = first ? NULL : above;
+                paeth_reference(src, up, row, want);
+                for (int portable = 0; portable < 2; portable++) {
+                    memset(got, 0xa5, sizeof got);
+                    if (portable)
+                        glint__png_filter_row_portable(src, up, row, got);
+                    else
+                        glint__png_filter_row(src, up, row, got);
+                    for (size_t i = 0; i <= row; i++)
+                        if (got[i] != want[i])
+                            fail_msg("width %d trial %d%s, %s filter: byte %zu is %d, not %d",
+                                     widths[wi], trial, first ? " (first row)" : "",
+                                     portable ? "portable" : "writer's", i, got[i], want[i]);
+                    assert_int_equal(got[row + 1], 0xa5); /* nothing past the row */
+                }
+            }
+        }
+}
+
+/* The bytes are the same for any thread count (the segments depend on the
+ * image alone), over content with and without repeated rows. */
+static void png_same_bytes_for_any_thread_count(void **state)
+{
+    (void)state;
+    glint_error err;
+    static const int sizes[][2] = {{1000, 400}, {333, 1500}};
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
+        for (int kind = 1; kind < 6; kind++) {
+            int w = sizes[i][0], h = sizes[i][1];
+            uint8_t *src = make_image(w, h, kind), *one, *many;
+            size_t one_size, many_size;
+            assert_int_equal(glint_image_encode_png_threads(1, w, h, src, &one, &one_size, &err),
+                             GLINT_OK);
+            for (unsigned t = 2; t <= 7; t += 5) {
+                assert_int_equal(
+                    glint_image_encode_png_threads(t, w, h, src, &many, &many_size, &err),
+                    GLINT_OK);
+                assert_int_equal(many_size, one_size);
+                assert_memory_equal(many, one, one_size);
+                free(many);
+            }
+            free(one);
+            free(src);
+        }
 }
 
 static void png_bad_size(void **state)
@@ -190,7 +301,9 @@ static void srgb_parallel_matches_the_formula(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(paeth_filters_match_the_definition),
         cmocka_unit_test(png_round_trip),
+        cmocka_unit_test(png_same_bytes_for_any_thread_count),
         cmocka_unit_test(png_sizes),
         cmocka_unit_test(png_bad_size),
         cmocka_unit_test(srgb_parallel_matches_the_formula),

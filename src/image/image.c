@@ -307,9 +307,10 @@ static size_t cut_segments(const uint8_t *same, size_t height, size_t rows_per_s
         if (!blocks && y < height)
             continue;
         size_t end = y + run - blocks * zero_rows;
-        for (; start < end; start += rows_per_stripe)
-            sg[n++] = (png_segment){
-                .y0 = start, .y1 = end - start < rows_per_stripe ? end : start + rows_per_stripe};
+        for (size_t y1; start < end; start = y1) {
+            y1 = end - start < rows_per_stripe ? end : start + rows_per_stripe;
+            sg[n++] = (png_segment){.y0 = start, .y1 = y1};
+        }
         for (size_t b = 0; b < blocks; b++, start += zero_rows)
             sg[n++] = (png_segment){.y0 = start, .y1 = start + zero_rows, .zero = 1};
     }
