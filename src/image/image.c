@@ -115,7 +115,7 @@ static size_t close_chunk(uint8_t *out, const char type[4], size_t len)
 
 /* Input bytes (filter bytes included) a stripe, and a repeated block of
  * rows equal to the row above, aim at. */
-enum { STRIPE_BYTES = 256 * 1024, ZERO_BYTES = 32 * 1024 };
+enum { STRIPE_BYTES = 256 * 1024, ZERO_BYTES = 128 * 1024 };
 
 typedef struct png_segment {
     size_t y0, y1;         /* rows [y0, y1) */
