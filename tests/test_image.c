@@ -27,7 +27,7 @@ static uint32_t next_random(uint32_t *s)
 }
 
 /* kind 0: flat, 1: smooth gradients with a disc, 2: noise, 3: runs of
- * flat background of random lengths (0 to 40 rows) between 1 to 3 rows of
+ * flat background of random lengths (0 to 199 rows) between 1 to 3 rows of
  * noise, 4: rows of two colours in turn (none equals the one above), 5:
  * one row of noise repeated (rows equal to the row above, not flat) */
 static uint8_t *make_image(int w, int h, int kind)
@@ -40,7 +40,7 @@ static uint8_t *make_image(int w, int h, int kind)
         for (int y = 0; y < h; y++) {
             if (left-- == 0) {
                 content = !content;
-                left = (int)(next_random(&s) % (content ? 3u : 41u));
+                left = (int)(next_random(&s) % (content ? 3u : 200u));
             }
             uint8_t *r = p + 3 * (size_t)y * (size_t)w;
             for (size_t i = 0; i < 3 * (size_t)w; i++) {
@@ -131,7 +131,7 @@ static void png_round_trip(void **state)
         {500, 400},                              /* several (174 rows a stripe) */
         {65535, 2},                              /* the widest: one row a stripe */
         {1000, 262},                             /* a last stripe of one row (87 a stripe) */
-        {2, 12000},                              /* 4681 rows a repeated block */
+        {2, 40000},                              /* 18724 rows a repeated block */
     };
     for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
         for (int kind = 0; kind < 6; kind++)
