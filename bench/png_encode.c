@@ -3,7 +3,9 @@
  * bytes (one thread, and every core), its PNG in memory by libspng with
  * its defaults (what glint wrote before: zlib level 6, the filter chosen
  * per row from all five) and by glint_image_encode_png, and the file write
- * (glint_image_write_png into the temporary folder, which encodes again).
+ * (glint_image_write_png into the temporary folder, which encodes again),
+ * and the writer's Paeth filter over every row on one thread (SSE2 on x86)
+ * beside the portable one.
  * Medians of repeated runs after an untimed one.
  *   bench_png_encode [SCENE [WxH [RUNS]]]     (default teapot 1920x1080 7) */
 #define _POSIX_C_SOURCE 200809L
@@ -41,7 +43,21 @@ static int spng_default(int w, int h, const uint8_t *rgb8, size_t *size)
     return status;
 }
 
-enum { STEP_FRAME, STEP_SRGB1, STEP_SRGB, STEP_SPNG, STEP_PNG, STEP_WRITE, STEPS };
+enum { STEP_FRAME, STEP_SRGB1, STEP_SRGB, STEP_SPNG, STEP_PNG, STEP_WRITE, STEP_PAETH,
+       STEP_PAETH_PORTABLE, STEPS };
+
+/* Every row of the frame through one of the PNG writer's Paeth filters. */
+static void filter_rows(int w, int h, const uint8_t *rgb8, uint8_t *out, int portable)
+{
+    size_t row = 3 * (size_t)w;
+    for (size_t y = 0; y < (size_t)h; y++) {
+        const uint8_t *src = rgb8 + y * row, *above = y ? src - row : NULL;
+        if (portable)
+            glint__png_filter_row_portable(src, above, row, out + y * (row + 1));
+        else
+            glint__png_filter_row(src, above, row, out + y * (row + 1));
+    }
+}
 
 int main(int argc, char **argv)
 {
@@ -61,10 +77,11 @@ int main(int argc, char **argv)
     glint_renderer *rd = glint_renderer_create();
     glint_frame f = {0};
     uint8_t *rgb8 = malloc(3 * (size_t)w * (size_t)h);
+    uint8_t *filtered = malloc((3 * (size_t)w + 1) * (size_t)h);
     char path[256];
     snprintf(path, sizeof path, "%s/bench_png_encode_%ld.png",
              getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", (long)getpid());
-    if (!rd || !rgb8) {
+    if (!rd || !rgb8 || !filtered) {
         fprintf(stderr, "bench_png_encode: out of memory\n");
         return 1;
     }
@@ -102,9 +119,13 @@ int main(int argc, char **argv)
             return 1;
         }
         double t6 = now();
+        filter_rows(w, h, rgb8, filtered, 0);
+        double t7 = now();
+        filter_rows(w, h, rgb8, filtered, 1);
+        double t8 = now();
         if (r < 0)
             continue;
-        double at[STEPS + 1] = {t0, t1, t2, t3, t4, t5, t6};
+        double at[STEPS + 1] = {t0, t1, t2, t3, t4, t5, t6, t7, t8};
         for (int s = 0; s < STEPS; s++)
             t[s][r] = 1e3 * (at[s + 1] - at[s]);
     }
@@ -112,6 +133,7 @@ int main(int argc, char **argv)
     static const char *const name[STEPS] = {
         "render (kept renderer, every core)", "sRGB bytes, one thread", "sRGB bytes, every core",
         "PNG in memory, libspng defaults", "PNG in memory, glint", "PNG file, glint (encode + write)",
+        "Paeth rows, one thread (the writer's)", "Paeth rows, one thread (portable)",
     };
     printf("%s, %dx%d, %zu triangles, median of %d runs (ms)\n", scene, w, h,
            mesh.triangle_count, runs);
@@ -129,6 +151,7 @@ int main(int argc, char **argv)
     glint_renderer_destroy(rd);
     glint_frame_free(&f);
     free(rgb8);
+    free(filtered);
     glint_mesh_free(&mesh);
     return 0;
 }
