@@ -131,11 +131,16 @@ static void png_round_trip(void **state)
         {500, 400},                              /* several (174 rows a stripe) */
         {65535, 2},                              /* the widest: one row a stripe */
         {1000, 262},                             /* a last stripe of one row (87 a stripe) */
-        {2, 40000},                              /* 18724 rows a repeated block */
     };
     for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
-        for (int kind = 0; kind < 6; kind++)
+        for (int kind = 0; kind < 3; kind++)
             round_trip(sizes[i][0], sizes[i][1], kind);
+    /* repeated rows (blocks of 87, 43, 1 and 18724 rows), not at every size:
+     * each file written costs an fsync */
+    static const int repeats[][2] = {{7, 3}, {500, 400}, {1000, 262}, {65535, 2}, {2, 40000}};
+    for (size_t i = 0; i < sizeof repeats / sizeof repeats[0]; i++)
+        for (int kind = 3; kind < 6; kind++)
+            round_trip(repeats[i][0], repeats[i][1], kind);
 }
 
 /* Flat content compresses (the run-length strategy on zero residuals);
@@ -197,8 +202,9 @@ static void paeth_filters_match_the_definition(void **state)
             for (size_t i = 0; i < row; i++) {
                 uint32_t r = next_random(&s);
                 /* trials 0-19: noise; 20-39: only 0, 1, 254, 255 */
-                src[i] = (uint8_t)(trial < 20 ? r >> 24 : (r >> 30 & 2 ? 255 - (r >> 28 & 1) : r >> 28 & 1));
-                above[i] = (uint8_t)(trial < 20 ? r >> 16 : (r >> 26 & 2 ? 255 - (r >> 24 & 1) : r >> 24 & 1));
+                static const uint8_t extremes[4] = {0, 1, 254, 255};
+                src[i] = (uint8_t)(trial < 20 ? r >> 24 : extremes[r >> 30]);
+                above[i] = (uint8_t)(trial < 20 ? r >> 16 : extremes[r >> 28 & 3]);
             }
             for (int first = 0; first < 2; first++) {
                 const uint8_t *up = first ? NULL : above;
