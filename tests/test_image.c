@@ -1,8 +1,10 @@
 /* The PNG writer against libspng's reader: the bytes decoded are the bytes
  * written, at sizes that span one stripe, several, and one row a stripe,
- * for flat, smooth and incompressible content; the file is the in-memory
- * encoding; and the sRGB conversion on every core gives the formula's
- * byte for every value. */
+ * for flat, smooth and incompressible content and for rows repeated (the
+ * blocks deflated once); the file is the in-memory encoding, the same for
+ * any thread count; both Paeth filters give the specification's bytes;
+ * and the sRGB conversion on every core gives the formula's byte for
+ * every value. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
