@@ -275,8 +275,9 @@ static void png_bad_size(void **state)
 }
 
 /* Over more floats than one thread's block, every 97th float of [0, 1.01]
- * and the special values: the formula's byte each. */
-static void srgb_parallel_matches_the_formula(void **state)
+ * and the special values: the formula's byte each, from the table on one
+ * thread and on every core; and the formula itself at known codes. */
+static void srgb_matches_the_formula(void **state)
 {
     (void)state;
     size_t n = 0, cap = 3 * 1200000;
@@ -298,10 +299,20 @@ static void srgb_parallel_matches_the_formula(void **state)
     in[n++] = -0.0f;
     while (n % 3)
         in[n++] = 0.25f;
-    glint_image_encode_srgb_parallel(in, (int)(n / 3), 1, out);
-    for (size_t i = 0; i < n; i++)
-        if (out[i] != glint_srgb_byte(in[i]))
-            fail_msg("linear %.9g: %d, formula %d", (double)in[i], out[i], glint_srgb_byte(in[i]));
+    for (int parallel = 0; parallel < 2; parallel++) {
+        if (parallel)
+            glint_image_encode_srgb_parallel(in, (int)(n / 3), 1, out);
+        else
+            glint_image_encode_srgb(in, (int)(n / 3), 1, out);
+        for (size_t i = 0; i < n; i++)
+            if (out[i] != glint_srgb_byte(in[i]))
+                fail_msg("linear %.9g (%s): %d, formula %d", (double)in[i],
+                         parallel ? "every core" : "one thread", out[i], glint_srgb_byte(in[i]));
+    }
+    assert_int_equal(glint_srgb_byte(0.0), 0);
+    assert_int_equal(glint_srgb_byte(1.0), 255);
+    assert_int_equal(glint_srgb_byte(0.5), 188); /* 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354 */
+    assert_int_equal(glint_srgb_byte(0.0031308 / 2), 5); /* 12.92 * 0.0015654 * 255 = 5.16 */
     free(in);
     free(out);
 }
@@ -314,7 +325,7 @@ int main(void)
         cmocka_unit_test(png_same_bytes_for_any_thread_count),
         cmocka_unit_test(png_sizes),
         cmocka_unit_test(png_bad_size),
-        cmocka_unit_test(srgb_parallel_matches_the_formula),
+        cmocka_unit_test(srgb_matches_the_formula),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

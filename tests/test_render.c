@@ -693,42 +693,6 @@ static void bad_descriptions_are_refused(void **state)
 }
 
 
-/* The table-driven sRGB encoding gives the formula's byte for every float
- * sampled in [0, 1.01] (every 251st) and for the special values. */
-static void srgb_encoding_matches_the_formula(void **state)
-{
-    (void)state;
-    size_t cap = 3 * 1500000, n = 0;
-    float *in = malloc(cap * sizeof *in);
-    uint8_t *out = malloc(cap);
-    assert_non_null(in);
-    assert_non_null(out);
-    float lo = 0.0f, hi = 1.01f;
-    uint32_t u0, u1;
-    memcpy(&u0, &lo, 4);
-    memcpy(&u1, &hi, 4);
-    for (uint32_t u = u0; u <= u1 && n + 8 < cap; u += 251)
-        memcpy(&in[n++], &u, 4);
-    in[n++] = NAN;
-    in[n++] = -1.0f;
-    in[n++] = INFINITY;
-    in[n++] = -0.0f;
-    while (n % 3)
-        in[n++] = 0.5f;
-    glint_image_encode_srgb(in, (int)(n / 3), 1, out);
-    for (size_t i = 0; i < n; i++)
-        if (out[i] != glint_srgb_byte(in[i]))
-            fail_msg("linear %.9g: table %d, formula %d", (double)in[i], out[i],
-                     glint_srgb_byte(in[i]));
-    /* and the formula itself at a few known codes */
-    assert_int_equal(glint_srgb_byte(0.0), 0);
-    assert_int_equal(glint_srgb_byte(1.0), 255);
-    assert_int_equal(glint_srgb_byte(0.5), 188); /* 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354 */
-    assert_int_equal(glint_srgb_byte(0.0031308 / 2), 5); /* 12.92 * 0.0015654 * 255 = 5.16 */
-    free(in);
-    free(out);
-}
-
 /* ---- golden images ---- */
 
 /* Renders the scene small and odd-sized with a fixed camera and light and
@@ -898,7 +862,6 @@ int main(void)
         cmocka_unit_test(a_bad_vertex_index_is_refused),
         cmocka_unit_test(a_kept_renderer_draws_what_a_fresh_one_does),
         cmocka_unit_test(bad_descriptions_are_refused),
-        cmocka_unit_test(srgb_encoding_matches_the_formula),
         cmocka_unit_test(directions_and_angles_of_any_size_give_the_same_frame),
         cmocka_unit_test(sphere_matches_its_golden_image),
         cmocka_unit_test(teapot_matches_its_golden_image),
