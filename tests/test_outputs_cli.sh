@@ -77,11 +77,18 @@ kill_at() { # SIGNAL MOMENT
         --pfm big.pfm 2>"$tmp/sigerr" &
     local pid=$!
     if [ "$moment" = tmp ]; then
-        for _ in $(seq 2000); do
-            compgen -G ".big.*.tmp" >/dev/null && break
-            sleep 0.005
+        # A temporary with bytes in it: glint also makes (and removes at
+        # once) an empty one per output before it renders, to check that it
+        # can. Polled without a pause (builtins only: no process per look),
+        # as the writes take a few milliseconds; until then, glint's end,
+        # or 20 s.
+        local deadline=$((SECONDS + 20)) seen=0 f
+        shopt -s nullglob
+        while [ "$seen" = 0 ] && kill -0 "$pid" 2>/dev/null && [ "$SECONDS" -lt "$deadline" ]; do
+            for f in .big.*.tmp; do [ -s "$f" ] && seen=1; done
         done
-        compgen -G ".big.*.tmp" >/dev/null || fail "$sig: no temporary seen during the write"
+        shopt -u nullglob
+        [ "$seen" = 1 ] || fail "$sig: no temporary seen during the write"
     else
         sleep "$moment"
     fi
