@@ -781,7 +781,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
      * takes the target's place only once the report is complete. */
     glint_report_folder folder;
     glint_error err;
-    if (glint_report_folder_begin(&folder, target, &err) != GLINT_OK)
+    const glint_folder_kind *explorer = cli_explorer_file_count ? &cli_explorer_kind : NULL;
+    if (glint_report_folder_begin(&folder, target, explorer, &err) != GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
     r.dir = folder.temporary;
     r.target = target;

@@ -58,15 +58,17 @@ glint_result cli_explorer_write(const char *dir, glint_error *err)
     return GLINT_OK;
 }
 
-/* name's first len bytes are the top of one of the page's files. */
-static int top_name(const char *name, size_t len)
+/* The page's files and the folders above them. */
+static glint_folder_entry page_entry(const glint_folder_kind *kind, const char *path)
 {
-    for (size_t i = 0; i < cli_explorer_file_count; i++) {
-        const char *f = cli_explorer_files[i].name;
-        if (strncmp(f, name, len) == 0 && (f[len] == '\0' || f[len] == '/'))
-            return len > 0;
+    (void)kind;
+    glint_folder_entry e = GLINT_FOLDER_FOREIGN;
+    for (size_t i = 0; i < cli_explorer_file_count && e != GLINT_FOLDER_FILE; i++) {
+        glint_folder_entry here = glint_folder_name_entry(cli_explorer_files[i].name, path);
+        if (here != GLINT_FOLDER_FOREIGN)
+            e = here;
     }
-    return 0;
+    return e;
 }
 
-const glint_folder_kind cli_explorer_kind = {"an explorer", "explorer", top_name};
+const glint_folder_kind cli_explorer_kind = {"an explorer", "explorer", page_entry, NULL};

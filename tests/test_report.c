@@ -237,23 +237,47 @@ static void fixed_section_numbers_are_the_measured_ones(void **state)
     glint_report_fixed_free(&f);
 }
 
+/* An explorer's folder for the tests: two files, one in a folder. */
+static glint_folder_entry page_entry(const glint_folder_kind *kind, const char *path)
+{
+    (void)kind;
+    glint_folder_entry a = glint_folder_name_entry("index.html", path);
+    return a != GLINT_FOLDER_FOREIGN ? a : glint_folder_name_entry("assets/page.js", path);
+}
+static const glint_folder_kind page_kind = {"an explorer", "explorer", page_entry, NULL};
+
 static void report_file_names(void **state)
 {
     (void)state;
     const char *yes[] = {"index.html", "metrics.csv", "fits.md", "fig-lobe.png", "fig-polar.svg",
                          "compare-teapot-n10.png", "compare-chart-n500.csv",
-                         ".index.html.12345-0000abcd.tmp", ".fig-lobe.svg.1-deadbeef.tmp",
-                         "explorer"};
+                         "explorer/index.html", "explorer/assets/page.js"};
+    const char *dirs[] = {"explorer", "explorer/assets"};
+    const char *temporaries[] = {".index.html.12345-0000abcd.tmp", ".fig-lobe.svg.1-deadbeef.tmp",
+                                 "explorer/.index.html.7-0123abcd.tmp",
+                                 "explorer/assets/.page.js.99-ffffffff.tmp",
+                                 ".explorer.5-01234567.tmp"};
     const char *no[] = {"notes.txt", "index.htm", "fig-.png", "compare-x.svg", ".index.html.tmp",
                         ".index.html.12-0000abc.tmp", ".index.html.-0000abcd.tmp",
                         ".notes.txt.12345-0000abcd.tmp", "..12345-0000abcd.tmp", "metrics.csv~",
-                        "explorers", "explorer.html"};
+                        "explorers", "explorer.html", "explorer/notes.txt", "explorer/pictures",
+                        "explorer/assets/page.js/x", "explorer/assets/other.js",
+                        "explorer/.notes.txt.7-0123abcd.tmp", "explorer/metrics.csv",
+                        "sub/index.html", "explorer/"};
     for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++)
-        if (!glint_report_file_name(yes[i]))
+        if (glint_report_entry(&page_kind, yes[i]) != GLINT_FOLDER_FILE)
             fail_msg("'%s' should be a report's file", yes[i]);
+    for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++)
+        if (glint_report_entry(&page_kind, dirs[i]) != GLINT_FOLDER_DIR)
+            fail_msg("'%s' should be a report's folder", dirs[i]);
+    for (size_t i = 0; i < sizeof temporaries / sizeof temporaries[0]; i++)
+        if (glint_report_entry(&page_kind, temporaries[i]) != GLINT_FOLDER_TEMPORARY)
+            fail_msg("'%s' should be a report's temporary", temporaries[i]);
     for (size_t i = 0; i < sizeof no / sizeof no[0]; i++)
-        if (glint_report_file_name(no[i]))
+        if (glint_report_entry(&page_kind, no[i]) != GLINT_FOLDER_FOREIGN)
             fail_msg("'%s' should not be a report's file", no[i]);
+    /* without an explorer, nothing in explorer/ is the report's */
+    assert_int_equal(glint_report_entry(NULL, "explorer/index.html"), GLINT_FOLDER_FOREIGN);
 }
 
 /* ---- the folder ---- */
@@ -305,7 +329,7 @@ static void folder_new_target(void **state)
     snprintf(target, sizeof target, "%s/a/b/report", work);
     glint_report_folder f;
     glint_error err;
-    assert_int_equal(glint_report_folder_begin(&f, target, &err), GLINT_OK);
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
     /* beside the target, hidden: .report.PID-XXXXXXXX.tmp */
     char want[160];
     snprintf(want, sizeof want, "%s/a/b/.report.%ld-", work, (long)getpid());
@@ -331,7 +355,7 @@ static void folder_replaces_an_old_report_whole(void **state)
     chmod(target, 0750);
     glint_report_folder f;
     glint_error err;
-    assert_int_equal(glint_report_folder_begin(&f, target, &err), GLINT_OK);
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
     put(f.temporary, "index.html", "two");
     /* until commit, the old report is as it was */
     assert_string_equal(text_of(target, "index.html"), "one");
@@ -352,7 +376,7 @@ static void folder_abort_leaves_the_target_as_it_was(void **state)
     snprintf(target, sizeof target, "%s/a/b/report/", work); /* a trailing slash */
     glint_report_folder f;
     glint_error err;
-    assert_int_equal(glint_report_folder_begin(&f, target, &err), GLINT_OK);
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
     put(f.temporary, "index.html", "three");
     put(f.temporary, "metrics.csv", "three");
     glint_report_folder_abort(&f);
@@ -371,16 +395,16 @@ static void folder_refusals_name_what_is_wrong(void **state)
     put(dir, "notes.txt", "keep");
     glint_report_folder f;
     glint_error err;
-    assert_int_equal(glint_report_folder_begin(&f, dir, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_report_folder_begin(&f, dir, &page_kind, &err), GLINT_ERR_INVALID);
     assert_non_null(strstr(err.message, "holds 'notes.txt', which is not a report's file"));
     assert_string_equal(text_of(dir, "notes.txt"), "keep");
     assert_int_equal(entries(work), 2); /* a/ and mine/: no temporary */
     /* a file where the folder, or a folder above it, must go */
     snprintf(file, sizeof file, "%s/notes.txt", dir);
-    assert_int_equal(glint_report_folder_begin(&f, file, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_report_folder_begin(&f, file, &page_kind, &err), GLINT_ERR_INVALID);
     assert_non_null(strstr(err.message, "notes.txt' exists and is not a folder"));
     snprintf(below, sizeof below, "%s/sub/report", file);
-    assert_int_equal(glint_report_folder_begin(&f, below, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_report_folder_begin(&f, below, &page_kind, &err), GLINT_ERR_INVALID);
     assert_non_null(strstr(err.message, "notes.txt' exists and is not a folder"));
     assert_int_equal(entries(dir), 1);
     /* the current folder, or one above it: the caller would be left in a
@@ -390,11 +414,80 @@ static void folder_refusals_name_what_is_wrong(void **state)
     char report[128];
     snprintf(report, sizeof report, "%s/a/b/report", work);
     assert_int_equal(chdir(report), 0);
-    assert_int_equal(glint_report_folder_begin(&f, ".", &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_report_folder_begin(&f, ".", &page_kind, &err), GLINT_ERR_INVALID);
     assert_non_null(strstr(err.message, "holds the current folder"));
-    assert_int_equal(glint_report_folder_begin(&f, "../..", &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_report_folder_begin(&f, "../..", &page_kind, &err), GLINT_ERR_INVALID);
     assert_int_equal(chdir(here), 0);
     assert_string_equal(text_of(report, "index.html"), "two");
+}
+
+/* What was put into an earlier report's explorer/, at any depth, is
+ * never removed: begin refuses and names it, and so does commit when it
+ * was put there while the report was being written. */
+static void folder_refuses_files_at_every_depth(void **state)
+{
+    (void)state;
+    char target[128], sub[192], deep[224];
+    snprintf(target, sizeof target, "%s/deep", work);
+    snprintf(sub, sizeof sub, "%s/explorer", target);
+    snprintf(deep, sizeof deep, "%s/assets", sub);
+    assert_int_equal(mkdir(target, 0777), 0);
+    assert_int_equal(mkdir(sub, 0777), 0);
+    assert_int_equal(mkdir(deep, 0777), 0);
+    put(target, "index.html", "old");
+    put(sub, "index.html", "old");
+    put(deep, "page.js", "old");
+    glint_report_folder f;
+    glint_error err;
+    struct {
+        const char *dir, *name, *what;
+    } foreign[] = {{sub, "notes.txt", "'explorer/notes.txt', which is not a report's file"},
+                   {deep, "mine.js", "'explorer/assets/mine.js', which is not a report's file"}};
+    for (size_t i = 0; i < 2; i++) {
+        put(foreign[i].dir, foreign[i].name, "keep");
+        assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err),
+                         GLINT_ERR_INVALID);
+        if (!strstr(err.message, foreign[i].what))
+            fail_msg("'%s' does not name %s", err.message, foreign[i].what);
+        assert_string_equal(text_of(foreign[i].dir, foreign[i].name), "keep");
+        char path[256];
+        snprintf(path, sizeof path, "%s/%s", foreign[i].dir, foreign[i].name);
+        assert_int_equal(unlink(path), 0);
+    }
+    /* a folder of pictures where the explorer writes none */
+    char pictures[224];
+    snprintf(pictures, sizeof pictures, "%s/pictures", sub);
+    assert_int_equal(mkdir(pictures, 0777), 0);
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "'explorer/pictures', which is not"));
+    assert_int_equal(rmdir(pictures), 0);
+    /* a folder where the report writes a file, a file where it writes a folder */
+    snprintf(pictures, sizeof pictures, "%s/fig-x.png", target);
+    assert_int_equal(mkdir(pictures, 0777), 0);
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "'fig-x.png', which is not a report's file (it writes "
+                                        "a file there, not a folder)"));
+    assert_int_equal(rmdir(pictures), 0);
+    /* without an explorer kind, explorer/'s files are not the report's */
+    assert_int_equal(glint_report_folder_begin(&f, target, NULL, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "'explorer/"));
+    /* put in while the report is written: commit refuses, nothing is lost */
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
+    put(f.temporary, "index.html", "new");
+    put(sub, "late.txt", "keep");
+    assert_int_equal(glint_report_folder_commit(&f, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "'explorer/late.txt', which is not"));
+    assert_string_equal(text_of(sub, "late.txt"), "keep");
+    assert_string_equal(text_of(target, "index.html"), "old");
+    char late[256];
+    snprintf(late, sizeof late, "%s/late.txt", sub);
+    assert_int_equal(unlink(late), 0);
+    /* the report's own files only: replaced whole */
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
+    put(f.temporary, "index.html", "new");
+    assert_int_equal(glint_report_folder_commit(&f, &err), GLINT_OK);
+    assert_string_equal(text_of(target, "index.html"), "new");
+    assert_int_equal(entries(target), 1);
 }
 
 static int make_work(void **state)
@@ -426,6 +519,7 @@ int main(void)
         cmocka_unit_test(folder_replaces_an_old_report_whole),
         cmocka_unit_test(folder_abort_leaves_the_target_as_it_was),
         cmocka_unit_test(folder_refusals_name_what_is_wrong),
+        cmocka_unit_test(folder_refuses_files_at_every_depth),
     };
     int failed = cmocka_run_group_tests(tests, NULL, NULL);
     return failed + cmocka_run_group_tests(folder, make_work, remove_work);

@@ -177,6 +177,25 @@ halfway "$tmp/out/fresh"
 [ -e "$tmp/out/fresh" ] && fail "fresh report that fails halfway created its folder"
 [ -z "$(ls -A "$tmp/out" | grep -v '^report$')" ] || fail "a failed report left: $(ls -A "$tmp/out")"
 
+# What a user put into an earlier report, at any depth (a notes file or a
+# folder of pictures in its explorer/), is never removed: the report
+# refuses, names the file and leaves everything as it was.
+if [ -d "$dir/explorer" ]; then
+    for put in explorer/notes.txt explorer/pictures/one.png; do
+        mkdir -p "$(dirname "$dir/$put")" && echo keep >"$dir/$put"
+        ( cd "$dir" && find . -type f -exec sha256sum {} + | sort ) >"$tmp/before"
+        "$glint" report -o "$dir" >"$tmp/stdout" 2>"$tmp/stderr"
+        rc=$?
+        [ "$rc" -eq 1 ] || fail "report over a report with $put in it: exit $rc, want 1"
+        want="holds '${put%/one.png}', which is not a report's file"
+        grep -qF "$want" "$tmp/stderr" || fail "report over a report with $put: $(cat "$tmp/stderr")"
+        ( cd "$dir" && find . -type f -exec sha256sum {} + | sort ) | cmp -s - "$tmp/before" ||
+            fail "report over a report with $put in it changed the folder"
+        [ -z "$(ls -A "$tmp/out" | grep -v '^report$')" ] || fail "a refused report left: $(ls -A "$tmp/out")"
+        rm -r "$dir/explorer/notes.txt" "$dir/explorer/pictures" 2>/dev/null
+    done
+fi
+
 # A folder that holds files that are not a report's is not replaced.
 mkdir "$tmp/mine" && echo keep >"$tmp/mine/notes.txt"
 "$glint" report -o "$tmp/mine" >"$tmp/stdout" 2>"$tmp/stderr"

@@ -17,37 +17,42 @@ static int starts_with(const char *s, const char *prefix)
 
 /* The names the report writes: index.html, metrics.csv, metrics.md,
  * fits.csv, fits.md, fig-*.png, fig-*.svg, compare-*.png, compare-*.csv,
- * and the folder explorer (the page of glint explore). */
-static int written_name(const char *s, size_t len)
+ * and the folder explorer (the page of glint explore, kind->inner's). */
+static glint_folder_entry written_entry(const glint_folder_kind *kind, const char *name)
 {
-    char name[256];
-    if (len == 0 || len >= sizeof name)
-        return 0;
-    memcpy(name, s, len);
-    name[len] = '\0';
+    size_t len = strlen(name);
+    if (starts_with(name, "explorer/"))
+        return kind->inner ? kind->inner->entry(kind->inner, name + 9) : GLINT_FOLDER_FOREIGN;
     if (strchr(name, '/'))
-        return 0;
+        return GLINT_FOLDER_FOREIGN;
+    if (strcmp(name, "explorer") == 0)
+        return GLINT_FOLDER_DIR;
     static const char *const fixed[] = {"index.html", "metrics.csv", "metrics.md", "fits.csv",
-                                        "fits.md",    "explorer"};
+                                        "fits.md"};
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
         if (strcmp(name, fixed[i]) == 0)
-            return 1;
-    if (starts_with(name, "fig-") && len > 8)
-        return ends_with(name, ".png") || ends_with(name, ".svg");
-    if (starts_with(name, "compare-") && len > 12)
-        return ends_with(name, ".png") || ends_with(name, ".csv");
-    return 0;
+            return GLINT_FOLDER_FILE;
+    if (starts_with(name, "fig-") && len > 8 && (ends_with(name, ".png") || ends_with(name, ".svg")))
+        return GLINT_FOLDER_FILE;
+    if (starts_with(name, "compare-") && len > 12 &&
+        (ends_with(name, ".png") || ends_with(name, ".csv")))
+        return GLINT_FOLDER_FILE;
+    return GLINT_FOLDER_FOREIGN;
 }
 
-static const glint_folder_kind report_kind = {"a report", "report", written_name};
+static const glint_folder_kind report_kind = {"a report", "report", written_entry, NULL};
 
-int glint_report_file_name(const char *name)
+glint_folder_entry glint_report_entry(const glint_folder_kind *explorer, const char *path)
 {
-    return glint_folder_own_name(&report_kind, name);
+    glint_folder_kind kind = report_kind;
+    kind.inner = explorer;
+    return glint_folder_entry_of(&kind, path);
 }
 
 glint_result glint_report_folder_begin(glint_report_folder *f, const char *target,
-                                       glint_error *err)
+                                       const glint_folder_kind *explorer, glint_error *err)
 {
-    return glint_output_folder_begin(f, target, &report_kind, err);
+    glint_folder_kind kind = report_kind;
+    kind.inner = explorer;
+    return glint_output_folder_begin(f, target, &kind, err);
 }

@@ -146,12 +146,14 @@ int glint_report_fixed_table(glint_table *t, const glint_report_fixed *f,
 /* The report is written as a folder of outputs (src/io/folder.h): into a
  * hidden temporary folder beside the target, `.NAME.PID-XXXXXXXX.tmp`, put
  * in place only when it is complete. An existing target is replaced only
- * when it holds nothing but a report's files (or is empty). */
+ * when it holds nothing but a report's files, at every depth (or is
+ * empty). */
 typedef glint_output_folder glint_report_folder;
 
-/* glint_output_folder_begin for a report's files (glint_report_file_name). */
+/* glint_output_folder_begin for a report's files (glint_report_entry),
+ * with explorer/ a folder of kind explorer (NULL: the report has none). */
 glint_result glint_report_folder_begin(glint_report_folder *f, const char *target,
-                                       glint_error *err);
+                                       const glint_folder_kind *explorer, glint_error *err);
 static inline glint_result glint_report_folder_commit(glint_report_folder *f, glint_error *err)
 {
     return glint_output_folder_commit(f, err);
@@ -161,8 +163,10 @@ static inline void glint_report_folder_abort(glint_report_folder *f)
     glint_output_folder_abort(f);
 }
 
-/* 1 if name is one of the files a report writes (or the hidden temporary
- * of one, left by a run that was killed). */
-int glint_report_file_name(const char *name);
+/* What a report writes at path in its folder (src/io/folder.h): a file, a
+ * folder, the hidden temporary of one (left by a run that was killed), or
+ * nothing (GLINT_FOLDER_FOREIGN). explorer: the kind of its explorer/
+ * folder, or NULL when the report has none. */
+glint_folder_entry glint_report_entry(const glint_folder_kind *explorer, const char *path);
 
 #endif
