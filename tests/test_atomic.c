@@ -243,13 +243,13 @@ static void the_check_finds_what_cannot_be_written(void **state)
 }
 
 /* In a child: a temporary file and a temporary folder with files and a
- * subfolder are live when SIGTERM (or SIGINT) arrives; the child must die
+ * subfolder are live when SIGTERM (INT, HUP, QUIT) arrives; the child must die
  * of the signal and leave the parent's folder empty. */
 static void a_signal_removes_every_temporary(void **state)
 {
     (void)state;
-    static const int sigs[] = {SIGTERM, SIGINT, SIGHUP};
-    for (int s = 0; s < 3; s++) {
+    static const int sigs[] = {SIGTERM, SIGINT, SIGHUP, SIGQUIT};
+    for (int s = 0; s < 4; s++) {
         pid_t pid = fork();
         assert_true(pid >= 0);
         if (pid == 0) {
@@ -284,6 +284,62 @@ static void a_signal_removes_every_temporary(void **state)
         listing(list, sizeof list);
         assert_string_equal(list, "");
     }
+}
+
+/* A PID that no process has: a child's, once it has been waited for. */
+static long dead_pid(void)
+{
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0)
+        _exit(0);
+    assert_int_equal(waitpid(pid, NULL, 0), pid);
+    return (long)pid;
+}
+
+/* What a run killed outright left beside its targets (a file's temporary,
+ * a folder's with files in it) goes when the next run writes the same
+ * target; a live process's temporaries, and other targets', stay. */
+static void a_killed_runs_temporaries_go_with_the_next_write(void **state)
+{
+    (void)state;
+    long dead = dead_pid(), live = (long)getppid();
+    char name[128], path[PATH_MAX], list[1024];
+    const char *stale[] = {".file.bin.%ld-0123abcd.tmp", ".report.%ld-89abcdef.tmp"};
+    const char *kept[] = {".file.bin.%ld-00000001.tmp", ".report.%ld-00000002.tmp"};
+    for (int i = 0; i < 2; i++) {
+        snprintf(name, sizeof name, stale[i], dead);
+        path_in(path, sizeof path, name);
+        if (i == 0)
+            write_text(path, "partial");
+        else {
+            assert_int_equal(mkdir(path, 0777), 0);
+            char inner[PATH_MAX + 32];
+            snprintf(inner, sizeof inner, "%s/index.html", path);
+            write_text(inner, "<html>");
+        }
+        snprintf(name, sizeof name, kept[i], live);
+        path_in(path, sizeof path, name);
+        write_text(path, "a live run's");
+    }
+    snprintf(name, sizeof name, ".file.binx.%ld-0123abcd.tmp", dead); /* another target's */
+    path_in(path, sizeof path, name);
+    write_text(path, "other");
+    glint_error err;
+    glint_atomic_file out;
+    path_in(path, sizeof path, "file.bin");
+    assert_int_equal(glint_atomic_open(&out, path, &err), GLINT_OK);
+    fputs("whole", out.file);
+    assert_int_equal(glint_atomic_commit(&out, &err), GLINT_OK);
+    glint_atomic_dir d;
+    path_in(path, sizeof path, "report");
+    assert_int_equal(glint_atomic_dir_open(&d, path, &err), GLINT_OK);
+    assert_int_equal(glint_atomic_dir_commit(&d, 0, &err), GLINT_OK);
+    char want[1024];
+    snprintf(want, sizeof want, ".file.bin.%ld-00000001.tmp .file.binx.%ld-0123abcd.tmp "
+             ".report.%ld-00000002.tmp file.bin report", live, dead, live);
+    listing(list, sizeof list);
+    assert_string_equal(list, want);
 }
 
 static void a_folder_is_renamed_whole(void **state)
@@ -333,6 +389,8 @@ int main(void)
                                         remove_folder),
         cmocka_unit_test_setup_teardown(a_signal_removes_every_temporary, fresh_folder,
                                         remove_folder),
+        cmocka_unit_test_setup_teardown(a_killed_runs_temporaries_go_with_the_next_write,
+                                        fresh_folder, remove_folder),
         cmocka_unit_test_setup_teardown(a_folder_is_renamed_whole, fresh_folder, remove_folder),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -196,6 +196,30 @@ if [ -d "$dir/explorer" ]; then
     done
 fi
 
+# Ctrl-\ (SIGQUIT) removes the hidden temporary folder as INT and TERM do;
+# what a run killed outright (SIGKILL) leaves, the next run removes.
+ulimit -c 0 # no core file from SIGQUIT
+mkdir "$tmp/sig"
+killed_report() { # SIGNAL: the exit status of a report killed once its temporary exists
+    env --default-signal=QUIT "$glint" report -o "$tmp/sig/r" >/dev/null 2>&1 &
+    local pid=$! deadline=$((SECONDS + 20)) f seen=0
+    shopt -s nullglob
+    while [ "$seen" = 0 ] && kill -0 "$pid" 2>/dev/null && [ "$SECONDS" -lt "$deadline" ]; do
+        for f in "$tmp"/sig/.r.*.tmp/*; do seen=1; done
+    done
+    shopt -u nullglob
+    kill -"$1" "$pid" 2>/dev/null
+    wait "$pid"
+}
+killed_report QUIT
+rc=$?
+[ "$rc" -eq $((128 + $(kill -l QUIT))) ] || fail "report on SIGQUIT: exit $rc"
+[ -z "$(ls -A "$tmp/sig")" ] || fail "report on SIGQUIT left: $(ls -A "$tmp/sig")"
+killed_report KILL
+[ -n "$(ls -A "$tmp/sig")" ] || fail "report on SIGKILL: no temporary left to test with"
+"$glint" report -o "$tmp/sig/r" >/dev/null 2>"$tmp/stderr" || fail "report after SIGKILL: $(cat "$tmp/stderr")"
+[ "$(ls -A "$tmp/sig")" = r ] || fail "the report after a killed one left: $(ls -A "$tmp/sig")"
+
 # A folder that holds files that are not a report's is not replaced.
 mkdir "$tmp/mine" && echo keep >"$tmp/mine/notes.txt"
 "$glint" report -o "$tmp/mine" >"$tmp/stdout" 2>"$tmp/stderr"

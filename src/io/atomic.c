@@ -1,6 +1,6 @@
 /* Atomic file output: temporary file beside the target, then rename; the
  * registry of live temporaries that a signal removes. */
-#define _POSIX_C_SOURCE 200809L /* fsync, getpid, strerror_r, openat, unlinkat */
+#define _POSIX_C_SOURCE 200809L /* fsync, getpid, kill, strerror_r, openat, strndup */
 #define _DEFAULT_SOURCE         /* syscall (getdents64), DT_DIR */
 #include <dirent.h>
 #include <errno.h>
@@ -63,7 +63,7 @@ static atomic_int slot_state[GLINT_ATOMIC_REGISTRY_SIZE];
 static atomic_int gate;
 static atomic_int pending_signal;
 
-static const int handled_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+static const int handled_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
 #define HANDLED_COUNT (sizeof handled_signals / sizeof handled_signals[0])
 
 int glint_atomic_register(const char *path, int is_dir)
@@ -295,6 +295,54 @@ static unsigned next_salt(void)
     return x;
 }
 
+/* The PID of the temporary name[0..len) of the target `base` (".BASE.PID-
+ * XXXXXXXX.tmp", BASE possibly cut as temporary_name cuts it), or 0. */
+static long temporary_pid(const char *name, size_t len, const char *base)
+{
+    if (len < 16 || name[0] != '.' || memcmp(name + len - 4, ".tmp", 4) != 0)
+        return 0;
+    size_t hex = len - 12;
+    if (strspn(name + hex, "0123456789abcdef") < 8 || name[hex - 1] != '-')
+        return 0;
+    size_t digits = hex - 1;
+    while (digits > 0 && name[digits - 1] >= '0' && name[digits - 1] <= '9')
+        digits--;
+    if (digits == hex - 1 || digits < 3 || name[digits - 1] != '.' || hex - 1 - digits > 9)
+        return 0;
+    size_t kept = digits - 2; /* BASE's bytes */
+    size_t base_len = strlen(base);
+    if (kept == 0 || kept > base_len || memcmp(name + 1, base, kept) != 0 ||
+        (kept < base_len && len < NAME_MAX - 1)) /* cut only where the whole did not fit */
+        return 0;
+    return strtol(name + digits, NULL, 10);
+}
+
+/* Removes the temporaries of path (files and folders) that a process
+ * killed outright (SIGKILL, out of memory) could not remove: those whose
+ * PID no longer runs. A running process's, and this one's, are left. */
+static void remove_stale(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    char *dir = slash ? strndup(path, slash == path ? 1 : (size_t)(slash - path)) : strdup(".");
+    DIR *d = dir ? opendir(dir) : NULL;
+    if (!d) {
+        free(dir);
+        return;
+    }
+    long self = (long)getpid();
+    for (struct dirent *e; (e = readdir(d)) != NULL;) {
+        long pid = temporary_pid(e->d_name, strlen(e->d_name), base);
+        if (pid <= 0 || pid == self || pid > INT_MAX || kill((pid_t)pid, 0) == 0 ||
+            errno != ESRCH)
+            continue;
+        if (unlinkat(dirfd(d), e->d_name, 0) != 0 && (errno == EISDIR || errno == EPERM))
+            remove_tree_at(dirfd(d), e->d_name, 0);
+    }
+    closedir(d);
+    free(dir);
+}
+
 /* Creates a fresh temporary for path (a file, or with is_dir a folder),
  * registered. Returns the descriptor (files) or 0 (folders), or -1 with
  * errno set. */
@@ -353,6 +401,7 @@ static glint_result open_file(glint_atomic_file *out, const char *path, glint_er
     out->path = copy(path);
     if (!out->path)
         return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+    remove_stale(path);
     int fd = create_temporary(path, 0, &out->temporary, &out->slot);
     int error = errno;
     if (fd >= 0) {
@@ -593,6 +642,7 @@ glint_result glint_atomic_dir_open(glint_atomic_dir *d, const char *path, glint_
         return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
     memcpy(d->path, path, len);
     d->path[len] = '\0';
+    remove_stale(d->path);
     if (create_temporary(d->path, 1, &d->temporary, &d->slot) < 0) {
         int error = errno;
         char why[128];

@@ -28,9 +28,12 @@
  * Temporaries are named ".NAME.PID-XXXXXXXX.tmp" beside their target (NAME
  * cut short, at a character boundary, where the whole would not fit in
  * NAME_MAX bytes). Every live temporary (file or folder) is registered:
- * after glint_atomic_handle_signals, SIGINT, SIGTERM, SIGHUP and SIGPIPE
- * remove them before the process dies of the signal as it would have
- * (same exit status). A signal that arrives while a group's renames are
+ * after glint_atomic_handle_signals, SIGINT, SIGTERM, SIGHUP, SIGQUIT and
+ * SIGPIPE remove them before the process dies of the signal as it would
+ * have (same exit status). A process killed outright (SIGKILL, out of
+ * memory) cannot: the next glint_atomic_open or glint_atomic_dir_open of
+ * the same target removes the target's temporaries whose PID no longer
+ * runs. A signal that arrives while a group's renames are
  * under way waits until they are done, so it never leaves half a group.
  * Registered paths are used as given: the process must not chdir while
  * relative ones are live.
@@ -134,8 +137,8 @@ void glint_atomic_unregister(int handle);
  * followed), up to 16 levels deep; 0, or -1 with errno set. */
 int glint_atomic_remove_tree(const char *path);
 
-/* Installs the handlers of SIGINT, SIGTERM, SIGHUP and SIGPIPE that remove
- * the registered temporaries, then die of the signal with its default
+/* Installs the handlers of SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGPIPE that
+ * remove the registered temporaries, then die of the signal with its default
  * action. A signal that was ignored stays ignored. Call once, from main,
  * before any thread starts. */
 void glint_atomic_handle_signals(void);
