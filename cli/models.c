@@ -3,10 +3,13 @@
  * --models FILE, resolved once every option is read. */
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -192,9 +195,23 @@ static int load_line(const cli_command *cmd, cli_models *s, const char *path, in
 
 static int load_file(const cli_command *cmd, cli_models *s, const char *path)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
+    /* a regular file only, opened without blocking: a FIFO with no writer
+     * would wait forever, a device never end */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    struct stat st = {0};
+    if (fd < 0)
         return cli_fail(cmd, "--models %s: cannot read it: %s", path, strerror(errno));
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        return cli_fail(cmd, "--models %s: cannot read it: %s", path,
+                        S_ISDIR(st.st_mode) ? "it is a folder, not a file of models"
+                                            : "not a regular file");
+    }
+    FILE *f = fdopen(fd, "rb");
+    if (!f) {
+        close(fd);
+        return cli_fail(cmd, "--models %s: cannot read it: %s", path, strerror(errno));
+    }
     char *text = malloc(CLI_MODELS_FILE_MAX + 1);
     if (!text) {
         fclose(f);

@@ -160,6 +160,13 @@ expect_error 1 "twice.txt:2: 'x' is defined twice" eval --models twice.txt -m x 
 printf 'c^2\n' >unnamed.txt
 expect_error 1 "unnamed.txt:1: a model in a file needs a name" eval --models unnamed.txt -m c -n 1 --cos 1
 expect_error 1 "--models missing.txt: cannot read it" eval --models missing.txt -m c -n 1 --cos 1
+# only a regular file: a FIFO with no writer is refused at once, not waited on
+mkfifo fifo.txt && mkdir folder.txt
+timeout 10 "$glint" eval --models fifo.txt -m a -n 1 --cos 1 >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] || fail "--models FIFO: exit $rc, want 1 (124: it waited for a writer)"
+grep -q -- "--models fifo.txt: cannot read it: not a regular file" "$tmp/err" || fail "--models FIFO: $(cat "$tmp/err")"
+expect_error 1 "--models folder.txt/: cannot read it: it is a folder" eval --models folder.txt/ -m a -n 1 --cos 1
 printf 'a = c\0\n' >nul.txt
 expect_error 1 "not a text file" eval --models nul.txt -m a -n 1 --cos 1
 expect_error 2 "the name 'schlick' is taken by a model of the table" eval -m 'schlick = c^2' -n 1 --cos 1
