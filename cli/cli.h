@@ -159,8 +159,9 @@ typedef struct cli_models {
     /* the models made for the command */
     glint_model *owned[2 * CLI_MAX_MODELS];
     size_t owned_count;
-    /* the result: -m's models in order, without repeats */
+    /* the result: -m's models in order (a name given twice is refused) */
     const glint_model *list[CLI_MAX_MODELS];
+    size_t list_spec[CLI_MAX_MODELS]; /* while resolving: the spec that gave each */
     size_t count;
     size_t palette_next;
 } cli_models;

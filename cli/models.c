@@ -257,13 +257,24 @@ static int load_file(const cli_command *cmd, cli_models *s, const char *path)
     return status;
 }
 
-static int add_to_list(const cli_command *cmd, cli_models *s, const glint_model *m)
+/* m, from spec number `spec` (spec_count: a default), at the end of the
+ * list. A name already there is refused, naming both specs: one row of
+ * two models would show only one of them. */
+static int add_to_list(const cli_command *cmd, cli_models *s, const glint_model *m, size_t spec)
 {
     for (size_t i = 0; i < s->count; i++)
-        if (s->list[i] == m || strcmp(s->list[i]->name, m->name) == 0)
-            return 0; /* asked twice: shown once */
+        if (s->list[i] == m || strcmp(s->list[i]->name, m->name) == 0) {
+            size_t first = s->list_spec[i];
+            if (first >= s->spec_count || spec >= s->spec_count)
+                return cli_usage_error(cmd, "the model '%s' is given twice", m->name);
+            return cli_usage_error(cmd, "%s '%s' and %s '%s' both give the model '%s': give "
+                                   "each model once, with a name of its own",
+                                   s->spec[first].opt, s->spec[first].text, s->spec[spec].opt,
+                                   s->spec[spec].text, m->name);
+        }
     if (s->count == CLI_MAX_MODELS)
         return cli_usage_error(cmd, "more than %d models", CLI_MAX_MODELS);
+    s->list_spec[s->count] = spec;
     s->list[s->count++] = m;
     return 0;
 }
@@ -311,15 +322,16 @@ static int is_bare_name(const char *text)
     return !(e - b == 1 && text[b] == 'c'); /* c alone is a formula */
 }
 
-static int resolve_spec(const cli_command *cmd, cli_models *s, const char *opt, const char *text)
+static int resolve_spec(const cli_command *cmd, cli_models *s, size_t spec)
 {
+    const char *opt = s->spec[spec].opt, *text = s->spec[spec].text;
     const glint_model *m = library_find(s, text);
     if (!m)
         m = glint_model_find(text);
     if (m) {
         const glint_model *use;
         int status = with_params(cmd, s, m, &use);
-        return status ? status : add_to_list(cmd, s, use);
+        return status ? status : add_to_list(cmd, s, use, spec);
     }
     glint_error err;
     if (is_bare_name(text) && strncmp(text, SCALED_PREFIX, strlen(SCALED_PREFIX)) != 0) {
@@ -352,7 +364,7 @@ static int resolve_spec(const cli_command *cmd, cli_models *s, const char *opt, 
                                glint_model_find(made->name) ? "a model of the table"
                                                             : "a model of --models");
     colour(s, made);
-    return add_to_list(cmd, s, made);
+    return add_to_list(cmd, s, made, spec);
 }
 
 static int param_used(const cli_models *s, const char *name)
@@ -373,7 +385,7 @@ int cli_models_resolve(const cli_command *cmd, cli_models *s, int defaults, int 
         if ((status = load_file(cmd, s, s->file[i])) != 0)
             return status;
     for (size_t i = 0; i < s->spec_count; i++)
-        if ((status = resolve_spec(cmd, s, s->spec[i].opt, s->spec[i].text)) != 0)
+        if ((status = resolve_spec(cmd, s, i)) != 0)
             return status;
     if (defaults && s->spec_count == 0) {
         for (size_t i = 0; i < glint_model_count(); i++) {
@@ -382,7 +394,7 @@ int cli_models_resolve(const cli_command *cmd, cli_models *s, int defaults, int 
                 continue;
             const glint_model *use;
             if ((status = with_params(cmd, s, m, &use)) != 0 ||
-                (status = add_to_list(cmd, s, use)) != 0)
+                (status = add_to_list(cmd, s, use, s->spec_count)) != 0)
                 return status;
         }
     }

@@ -208,7 +208,7 @@ near "$(jq -r '.[0].energy_ratio' <<<"$out")" "$(awk 'BEGIN { printf "%.17g", 4 
 [ "$(jq -r '.[0] | keys_unsorted | join(",")' <<<"$out")" = "$metric_header" ] || fail "error json keys"
 run error -m schlick --n-range 1:1000:log1 --format csv
 [ "$(tail -n +2 <<<"$out" | cut -d, -f2 | tr '\n' ' ')" = "1 10 100 1000 " ] || fail "--n-range log1: $out"
-run error -m sg -m schlick -m sg --n-range 2:4 -n 9 --format csv
+run error -m sg -m schlick --n-range 2:4 -n 9 --format csv
 [ "$(tail -n +2 <<<"$out" | cut -d, -f1,2 | tr '\n' ' ')" = "sg,2 sg,3 sg,4 sg,9 schlick,2 schlick,3 schlick,4 schlick,9 " ] ||
     fail "models and n in the order given: $(tail -n +2 <<<"$out" | cut -d, -f1,2 | tr '\n' ' ')"
 run error -m schlick-mod -n 100

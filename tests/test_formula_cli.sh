@@ -172,6 +172,15 @@ expect_error 1 "not a text file" eval --models nul.txt -m a -n 1 --cos 1
 expect_error 2 "the name 'schlick' is taken by a model of the table" eval -m 'schlick = c^2' -n 1 --cos 1
 
 # ---- bad input on the command line ------------------------------------------------------
+# two -m of one name: refused in every command that takes several, naming
+# both (one row would show one of the two models, silently)
+for cmd in "error -n 10" "compare -n 10 -o dup.png" "report -o dup" "plot compare -o dup.svg" \
+    "bench --quick --only lobe" "models"; do
+    # shellcheck disable=SC2086
+    expect_error 2 "-m 'm = c\^2' and -m 'm = c\^\(n\)' both give the model 'm'" $cmd -m 'm = c^2' -m 'm = c^(n)'
+done
+expect_error 2 "-m 'schlick' and -m 'schlick' both give the model 'schlick'" error -n 10 -m schlick -m schlick
+[ ! -e dup.png ] && [ ! -e dup ] && [ ! -e dup.svg ] || fail "a refused -m pair wrote a file"
 run eval -m 'c / (n - ' -n 10 --cos 0.5
 [ "$rc" -eq 2 ] || fail "a formula that does not parse: exit $rc"
 [ -z "$out" ] || fail "a formula that does not parse: stdout '$out'"
