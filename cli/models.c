@@ -160,6 +160,17 @@ static void colour(cli_models *s, glint_model *m)
     m->color = glint_model_palette(s->palette_next++);
 }
 
+/* What holds a name that a formula may not take, or NULL: a row of the
+ * table, or the integer forms' lut256 (which -m names with --fixed). */
+static const char *taken_by(const char *name)
+{
+    if (glint_model_find(name))
+        return "a model of the table";
+    if (glint_fixed_lut_parse(name, &(glint_fixed_form){0}, NULL) == GLINT_OK)
+        return "the integer forms' lookup table (-m lut256 with --fixed)";
+    return NULL;
+}
+
 /* One line of a models file: its model, named. */
 static int load_line(const cli_command *cmd, cli_models *s, const char *path, int line_no,
                      const char *line)
@@ -170,12 +181,12 @@ static int load_line(const cli_command *cmd, cli_models *s, const char *path, in
     glint_error err;
     if (glint_model_parse_with(line, s->param, s->param_count, &m, &err) != GLINT_OK)
         return cli_model_error(cmd, where, line, &err, CLI_EXIT_FAIL);
-    if (glint_model_find(m->name) || strncmp(m->name, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0 ||
+    if (taken_by(m->name) || strncmp(m->name, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0 ||
         strcmp(m->name, m->formula) == 0) {
         int named = strcmp(m->name, m->formula) != 0;
-        int status = cli_fail(cmd, "%s: %s", where,
-                              named ? "the name is taken by a model of the table"
-                                    : "a model in a file needs a name: NAME = FORMULA");
+        int status = named ? cli_fail(cmd, "%s: the name is taken by %s", where, taken_by(m->name))
+                           : cli_fail(cmd, "%s: a model in a file needs a name: NAME = FORMULA",
+                                      where);
         glint_model_free(m);
         return status;
     }
@@ -359,10 +370,10 @@ static int resolve_spec(const cli_command *cmd, cli_models *s, size_t spec)
     int status = cli_models_adopt(cmd, s, made);
     if (status)
         return status;
-    if (glint_model_find(made->name) || library_find(s, made->name))
+    if (taken_by(made->name) || library_find(s, made->name))
         return cli_usage_error(cmd, "%s: the name '%s' is taken by %s", opt, made->name,
-                               glint_model_find(made->name) ? "a model of the table"
-                                                            : "a model of --models");
+                               taken_by(made->name) ? taken_by(made->name)
+                                                    : "a model of --models");
     colour(s, made);
     return add_to_list(cmd, s, made, spec);
 }

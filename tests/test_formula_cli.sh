@@ -170,6 +170,11 @@ expect_error 1 "--models folder.txt/: cannot read it: it is a folder" eval --mod
 printf 'a = c\0\n' >nul.txt
 expect_error 1 "not a text file" eval --models nul.txt -m a -n 1 --cos 1
 expect_error 2 "the name 'schlick' is taken by a model of the table" eval -m 'schlick = c^2' -n 1 --cos 1
+# the integer forms' names are reserved too: -m lut256 means their table
+expect_error 2 "the name 'lut256' is taken by the integer forms' lookup table" eval -m 'lut256 = c^2' -n 1 --cos 1
+printf 'lut256 = c^2\n' >lut.txt
+expect_error 1 "lut.txt:1: the name is taken by the integer forms' lookup table" error --models lut.txt -m schlick -n 10
+expect_out 0.25 eval -m 'lut2560 = c^2' -n 1 --cos 0.5
 
 # ---- bad input on the command line ------------------------------------------------------
 # two -m of one name: refused in every command that takes several, naming
