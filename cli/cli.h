@@ -244,6 +244,10 @@ int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, do
 /* "table", "csv", "json" or "markdown"; otherwise a usage error (returns 2). */
 int cli_parse_format(const cli_command *cmd, const char *opt, const char *s,
                      glint_table_format *out);
+/* v in the fewest digits that read back as v ("4096.0000001", not the
+ * "4096" of %.9g): a value as the user gave it. Returns buf. */
+enum { CLI_NUMBER_TEXT = 32 };
+const char *cli_number_text(double v, char *buf, size_t size);
 /* The end of a command that prints one table: with fill_failed, "out of
  * memory" (returns 1); else the table on stdout (returns 0). Frees it. */
 int cli_table_finish(const cli_command *cmd, glint_table *t, int fill_failed,

@@ -16,10 +16,12 @@ int cli_fixed_take(const cli_command *cmd, cli_fixed *fx, const cli_match *m)
 
 int cli_fixed_exponent(const cli_command *cmd, const char *opt, double n, uint32_t *out)
 {
+    char given[CLI_NUMBER_TEXT];
     if (!(n >= GLINT_FIXED_MIN_EXPONENT && n <= GLINT_FIXED_MAX_EXPONENT) || n != floor(n))
-        return cli_usage_error(cmd, "%s %.9g: the integer forms take a whole exponent n from "
+        return cli_usage_error(cmd, "%s %s: the integer forms take a whole exponent n from "
                                "%u to %u",
-                               opt, n, GLINT_FIXED_MIN_EXPONENT, GLINT_FIXED_MAX_EXPONENT);
+                               opt, cli_number_text(n, given, sizeof given),
+                               GLINT_FIXED_MIN_EXPONENT, GLINT_FIXED_MAX_EXPONENT);
     *out = (uint32_t)n;
     return 0;
 }

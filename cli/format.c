@@ -1,4 +1,6 @@
 /* --format's values, and printing a command's one table. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -22,4 +24,14 @@ int cli_table_finish(const cli_command *cmd, glint_table *t, int fill_failed,
         glint_table_print(t, format, stdout);
     glint_table_free(t);
     return fill_failed ? cli_fail(cmd, "out of memory") : CLI_EXIT_OK;
+}
+
+const char *cli_number_text(double v, char *buf, size_t size)
+{
+    for (int digits = 1; digits <= 17; digits++) {
+        snprintf(buf, size, "%.*g", digits, v);
+        if (strtod(buf, NULL) == v || v != v) /* NaN: one digit says it */
+            break;
+    }
+    return buf;
 }

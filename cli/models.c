@@ -392,6 +392,16 @@ static int param_used(const cli_models *s, const char *name)
 int cli_models_resolve(const cli_command *cmd, cli_models *s, int defaults, int with_reference)
 {
     int status;
+    /* a --param whose name no formula could have is its own error, not the
+     * first formula's: the library's rules, on a formula of its own */
+    for (size_t i = 0; i < s->param_count; i++) {
+        glint_model *probe;
+        glint_error err;
+        if (glint_model_parse_with("c", &s->param[i], 1, &probe, &err) != GLINT_OK)
+            return cli_usage_error(cmd, "%s %s: %s", s->param_opt[i], s->param_text[i],
+                                   err.message);
+        glint_model_free(probe);
+    }
     for (size_t i = 0; i < s->file_count; i++)
         if ((status = load_file(cmd, s, s->file[i])) != 0)
             return status;

@@ -15,6 +15,9 @@ expect_error 2 "'q8'" eval --fixed q8 -m schlick -n 10 --cos 0.5
 expect_error 2 "-n 4097: the integer forms take a whole exponent n from 1 to 4096" \
     error --fixed q16 -n 4097
 expect_error 2 "-n 2.5: the integer forms take a whole exponent" error --fixed q16 -n 2.5
+# the value as given, not rounded to 9 digits (which read 4096, a valid n)
+expect_error 2 "-n 4096\.0000001: the integer forms take a whole exponent" eval --fixed q16 -m schlick -n 4096.0000001 --cos 0.5
+expect_error 2 "-n 1\.0000000000000002: the integer forms" error --fixed q16 -n 1.0000000000000002
 expect_error 2 "-n 0" error --fixed q16 -n 0
 expect_error 2 "--n-range 1.5: the integer forms take a whole exponent" \
     error --fixed q16 --n-range 1:3:0.5

@@ -175,6 +175,8 @@ expect_error 2 "the name 'lut256' is taken by the integer forms' lookup table" e
 printf 'lut256 = c^2\n' >lut.txt
 expect_error 1 "lut.txt:1: the name is taken by the integer forms' lookup table" error --models lut.txt -m schlick -n 10
 expect_out 0.25 eval -m 'lut2560 = c^2' -n 1 --cos 0.5
+# a --param whose name no parameter can have is reported as the --param's
+expect_error 2 "^glint eval: --param exp=1: 'exp' cannot name a parameter" eval -m 'x = c^k ; k = 1' --param exp=1 -n 2 --cos 0.5
 
 # ---- bad input on the command line ------------------------------------------------------
 # two -m of one name: refused in every command that takes several, naming
