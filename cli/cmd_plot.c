@@ -187,7 +187,9 @@ const cli_command cli_cmd_plot = {
         "'glint plot --list' lists the figures with the paper's figure each redraws.\n"
         "Figures against the angle take --range; the sweeps over n (epi-error, energy)\n"
         "span the smallest to the largest -n given. The file is written atomically:\n"
-        "a failed run leaves none behind. Nothing is printed on success but with -v.",
+        "a failed run leaves none behind. Nothing is printed on success but with -v.\n"
+        "A model that gives inf or NaN for some c in [0, 1] at one of the n drawn\n"
+        "is refused (exit 1), naming the model, n and c.",
     .options = options,
     .run = run,
 };

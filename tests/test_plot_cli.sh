@@ -121,6 +121,20 @@ expect_error 2 "option '-o' needs a value" plot lobe -o
 expect_error 2 "-o: the file name is empty" plot lobe -o ""
 
 # ---- failures: exit 1 ---------------------------------------------------------------
+# a model that is inf or NaN somewhere in [0, 1] is refused by every figure,
+# naming the first n and c: log(c) is -inf at c = 0, c / (n (1 - c)) inf at
+# c = 1, sqrt(0.5 - c) NaN from the first 1/1024th past 0.5 (513 / 1024);
+# the first n is the figure's first (lobe: 1, approx: 5, the others at one n)
+first_past_half=$(awk 'BEGIN { printf "%.9g", 513 / 1024 }')
+for row in "lobe 1" "approx 5" "compare 100" "error-angle 100" "polar 20" "epi-error 1" "energy 1"; do
+    f=${row% *} n=${row#* }
+    expect_error 1 "log\\(c\\): n = $n gives -inf at c = 0\$" plot "$f" -m 'log(c)'
+    case $f in epi-error | energy) continue ;; esac # the metrics' own words
+    expect_error 1 "c / \\(n \\(1 - c\\)\\): n = $n gives inf at c = 1\$" plot "$f" -m 'c / (n (1 - c))'
+    expect_error 1 "sqrt\\(0.5 - c\\): n = $n gives NaN at c = $first_past_half\$" plot "$f" -m 'sqrt(0.5 - c)'
+    # outside the angles drawn too: [0, 1] is what every command checks
+    expect_error 1 "log\\(c\\): n = $n gives -inf at c = 0\$" plot "$f" -m schlick -m 'log(c)' --range 0:30
+done
 expect_error 1 "cannot write 'missing/lobe.png': No such file or directory" plot lobe -o missing/lobe.png
 touch plain
 run plot lobe -o plain/lobe.png

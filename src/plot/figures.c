@@ -796,6 +796,41 @@ glint_result glint_figure_check(const glint_figure *fig, const glint_figure_requ
     return GLINT_OK;
 }
 
+/* The figures against the angle draw the models' values as they are: a
+ * curve through inf or NaN would be drawn as a plunge or a spike. So every
+ * model must be finite at every n on every 1/1024th of [0, 1], as the
+ * renderer checks, and at every angle the figure samples (the sweeps'
+ * metrics refuse such a model themselves). */
+static glint_result check_finite_curves(const job *j, glint_error *err)
+{
+    enum { STEPS = 1024 };
+    size_t count = glint_figure_angles(j->lo, j->hi, j->n_hi, NULL, 0);
+    double *c = malloc((STEPS + 1 + count) * sizeof *c);
+    if (!c)
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    for (int i = 0; i <= STEPS; i++)
+        c[i] = (double)i / STEPS;
+    glint_figure_angles(j->lo, j->hi, j->n_hi, c + STEPS + 1, count);
+    for (size_t k = 0; k < count; k++)
+        c[STEPS + 1 + k] = glint_cos_deg(c[STEPS + 1 + k]);
+    glint_result r = GLINT_OK;
+    for (size_t mi = 0; mi < j->model_count && r == GLINT_OK; mi++) {
+        const glint_model *m = j->models[mi];
+        for (size_t ni = 0; ni < j->n_count && r == GLINT_OK; ni++)
+            for (size_t k = 0; k < STEPS + 1 + count; k++) {
+                double y = m->f64(m, c[k], j->n[ni]);
+                if (isfinite(y))
+                    continue;
+                r = glint__fail(err, GLINT_ERR_NOT_FINITE, "%s: n = %.9g gives %s at c = %.9g",
+                                m->name, j->n[ni], isnan(y) ? "NaN" : y > 0 ? "inf" : "-inf",
+                                c[k]);
+                break;
+            }
+    }
+    free(c);
+    return r;
+}
+
 static glint_result run_job(const glint_figure *fig, const glint_figure_request *req,
                             const char *path, job_fn fn, glint_error *err)
 {
@@ -837,5 +872,7 @@ static glint_result run_job(const glint_figure *fig, const glint_figure_request 
     int given = req->angle_min != 0 || req->angle_max != 0;
     j.lo = given ? req->angle_min : fig->default_angle_min;
     j.hi = given ? req->angle_max : fig->default_angle_max;
+    if (has_angle_axis(fig) && (r = check_finite_curves(&j, err)) != GLINT_OK)
+        return r;
     return fn(&j, path, err);
 }
