@@ -22,8 +22,9 @@ static const cli_option options[] = {
     CLI_FIXED_OPTION_ROW,
     {OPT_N, 'n', "exponent", CLI_VALUE, "N",
      "c-fixed and verilog: the n to build in, for the forms with a constant per n\n"
-     "(lut256's table in C; a pow-trunc model whose a is not n / m); a whole\n"
-     "number in [1, 4096]. The others take n at run time"},
+     "(lut256's table in C; a pow-trunc model whose a is defined in n); a whole\n"
+     "number in [1, 4096]. The others take n at run time, or (a pow-trunc a that\n"
+     "does not depend on n) are the same at every n"},
     {OPT_PIPELINED, 0, "pipelined", CLI_FLAG, NULL,
      "verilog: a pipelined module with a clock (clk), a result every cycle; its\n"
      "comment states the latency (glint models --fixed lists it)"},
@@ -115,6 +116,11 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                                    "the n to build in",
                                    label, lang_name,
                                    form->kind == GLINT_FIXED_LUT256 ? "its table" : "its A");
+        if (!needs_n && n_text && !glint_fixed_form_uses_exponent(form))
+            return cli_usage_error(cmd,
+                                   "%s %s: %s is the same at every n (its a does not depend "
+                                   "on n); -n is for the forms with a constant per n",
+                                   n_opt, n_text, label);
         if (!needs_n && n_text)
             return cli_usage_error(cmd,
                                    "%s %s: %s in %s takes n at run time%s; -n is for the "
@@ -125,9 +131,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                                        : "");
         if (n_text) {
             double v;
+            glint_q16_lobe probe;
             if ((status = cli_parse_number(cmd, n_opt, n_text, &v)) != 0 ||
                 (status = cli_fixed_exponent(cmd, n_opt, v, &n)) != 0)
                 return status;
+            /* an a defined in n, out of range at this n */
+            if (glint_q16_prepare(form, n, &probe, &err) != GLINT_OK)
+                return cli_usage_error(cmd, "%s %s: %s", n_opt, n_text, err.message);
         }
         if (glint_fixed_export(form, fl, pipelined, n, &src, &err) != GLINT_OK)
             return cli_fail(cmd, "%s", err.message);

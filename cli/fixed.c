@@ -36,8 +36,8 @@ static int add_form(const cli_command *cmd, cli_models *models, cli_fixed *fx,
 {
     glint_model *m;
     glint_error err;
-    if (glint_model_fixed(form, &m, &err) != GLINT_OK)
-        return cli_usage_error(cmd, "%s: %s", source ? source->name : "lut256", err.message);
+    if (glint_model_fixed(form, &m, &err) != GLINT_OK) /* the message names the form */
+        return cli_usage_error(cmd, "%s", err.message);
     for (size_t i = 0; i < fx->count; i++)
         if (strcmp(fx->model[i]->name, m->name) == 0) {
             glint_model_free(m);
@@ -108,9 +108,14 @@ int cli_fixed_resolve(const cli_command *cmd, cli_models *models, cli_fixed *fx,
             break;
         const glint_model *src = models->list[pos];
         glint_fixed_form form;
-        if (glint_fixed_form_of(src, fx->divider, &form, &err) != GLINT_OK)
-            return cli_usage_error(cmd, "--fixed %s: %s", glint_fixed_divider_format(fx->divider),
-                                   err.message);
+        /* the format named only where the user gave it (shader --lang
+         * verilog takes the integer forms without --fixed) */
+        if (glint_fixed_form_of(src, fx->divider, &form, &err) != GLINT_OK) {
+            if (fx->on)
+                return cli_usage_error(cmd, "--fixed %s: %s",
+                                       glint_fixed_divider_format(fx->divider), err.message);
+            return cli_usage_error(cmd, "-m: %s", err.message);
+        }
         /* lyon by its own name (a = n / 4 is its definition, evaluated per n) */
         if (form.kind == GLINT_FIXED_POW_TRUNC && !form.a_model)
             form.a_model = src;

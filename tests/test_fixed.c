@@ -15,6 +15,7 @@
 #include <cmocka.h>
 
 #include "glint/glint.h"
+#include "testutil.h"
 
 #define S 65536
 
@@ -225,6 +226,54 @@ static void test_lyon_form(void **state)
     glint_model_free(m);
 }
 
+/* pow-trunc's a: a number, or defined without n, is one lobe at every n;
+ * defined in n (directly or through another parameter), checked per n. */
+static void test_pow_trunc_a_and_n(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *spec;
+        int uses_n;
+    } cases[] = {
+        {"pow-trunc", 1}, /* a = n / m */
+        {"pt = max(0, 1 - a (1 - c))^m ; m = 8, a = 3", 0},
+        {"pt = max(0, 1 - a (1 - c))^m ; m = 8, b = 2, a = 3 b", 0},
+        {"pt = max(0, 1 - a (1 - c))^m ; m = 8, b = n / 2, a = b - 1", 1},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        glint_model *m = test_model_parse(cases[i].spec);
+        glint_fixed_form f;
+        glint_error err;
+        assert_int_equal(glint_fixed_form_of(m, GLINT_FIXED_DIVIDE, &f, &err), GLINT_OK);
+        int ia = glint_model_param_index(m, "a");
+        assert_true(ia >= 0);
+        assert_int_equal(glint_model_param_uses_exponent(m, (size_t)ia), cases[i].uses_n);
+        assert_int_equal(glint_fixed_form_uses_exponent(&f), cases[i].uses_n);
+        glint_model_free(m);
+    }
+    /* b = n / 2, a = b - 1 is -0.5 at n = 1 and 49 at n = 100: the model is
+     * made, NaN at n = 1 and the form at n = 100 */
+    glint_model *m = test_model_parse(cases[3].spec), *fx;
+    glint_fixed_form f;
+    glint_error err;
+    assert_int_equal(glint_fixed_form_of(m, GLINT_FIXED_DIVIDE, &f, &err), GLINT_OK);
+    assert_int_equal(glint_model_fixed(&f, &fx, &err), GLINT_OK);
+    assert_true(isnan(fx->f64(fx, 0.5, 1.0)));
+    glint_q16_lobe l;
+    prepare(f, 100, &l);
+    assert_int_equal(l.pow_a, 49u * 65536u);
+    assert_true(fx->f64(fx, 0.5, 100.0) == glint_lobe_q16(&l, S / 2) / 65536.0);
+    glint_model_free(fx);
+    /* a = -1, a number: refused once, by the model's name, with no n */
+    glint_model *bad = test_model_parse("pt = max(0, 1 - a (1 - c))^m ; m = 8, a = -1");
+    assert_int_equal(glint_fixed_form_of(bad, GLINT_FIXED_DIVIDE, &f, &err), GLINT_OK);
+    assert_int_equal(glint_model_fixed(&f, &fx, &err), GLINT_ERR_DOMAIN);
+    assert_string_equal(err.message,
+                        "pt: a = -1: the integer form takes a in [0, 65536) (Q16.16)");
+    glint_model_free(bad);
+    glint_model_free(m);
+}
+
 /* lut256 against a table built here (long double), interpolated as the
  * header states, and within 0.5 2^(16 - w) + 0.5 LSB of the exact
  * interpolation. */
@@ -398,6 +447,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_divide_is_correctly_rounded),
+        cmocka_unit_test(test_pow_trunc_a_and_n),
         cmocka_unit_test(test_stable_integers_equal_printed_formula),
         cmocka_unit_test(test_newton_within_one_lsb),
         cmocka_unit_test(test_domain_rules),

@@ -29,6 +29,62 @@ expect_error 2 "-n 10.5: the integer forms take a whole exponent" \
 expect_error 2 "--f32 and --fixed" eval --fixed q16 -m schlick -n 10 --f32 --cos 0.5
 expect_error 2 "--fixed lists every integer form" models --fixed -m schlick
 
+# shader's integer languages take the forms without --fixed: its refusal
+# names no --fixed the user did not give
+run shader -m sg --lang verilog
+[ "$rc" -eq 2 ] && grep -q "sg has no integer form" <<<"$err" || fail "shader -m sg --lang verilog: exit $rc: $err"
+grep -q -- "--fixed" <<<"$err" && fail "shader -m sg --lang verilog names --fixed: $err"
+# a out of range: named once, and no n when a does not depend on it; an a
+# defined in n is checked at the n given, not at n = 1
+expect_error 2 "^glint shader: pow-trunc: a = -1: the integer form takes a in \[0, 65536\)" \
+    shader -m pow-trunc --param a=-1 --fixed q16 -n 100 --lang verilog
+expect_error 2 "^glint error: pow-trunc: a = -1: the integer form" error --fixed q16 -m pow-trunc --param a=-1 -n 10
+pt_n='pt = max(0, 1 - a (1 - c))^m ; m = 8, a = n - 2'
+expect_error 2 "^glint shader: -n 1: pt: a = -1 at n = 1: the integer form" shader -m "$pt_n" --lang c-fixed -n 1
+run shader -m "$pt_n" --lang c-fixed -n 100
+[ "$rc" -eq 0 ] && grep -q "A = round(65536 a) = $((98 * 65536)) (Q16.16), a at n = 100" <<<"$out" ||
+    fail "shader -m '$pt_n' -n 100: exit $rc: $err"
+
+# a pow-trunc whose a does not depend on n is one lobe for every n: no -n,
+# no n port or argument, A = 3 * 65536 baked in
+pt3='pt = max(0, 1 - a (1 - c))^m ; m = 8, a = 3'
+for lang in verilog c-fixed; do
+    run shader -m "$pt3" --lang $lang
+    [ "$rc" -eq 0 ] || fail "shader -m '$pt3' --lang $lang: exit $rc: $err"
+    grep -q "A = round(65536 a) = $((3 * 65536)) (Q16.16), a = 3 at every n" <<<"$out" ||
+        fail "shader -m '$pt3' --lang $lang: A: $out"
+    expect_error 2 "-n 100: pt is the same at every n \(its a does not depend on n\)" \
+        shader -m "$pt3" --lang $lang -n 100
+done
+run shader -m "$pt3" --lang verilog
+grep -qE '^ *input +(wire +)?\[12:0\] +n' <<<"$out" && fail "shader -m '$pt3' --lang verilog: an n port: $out"
+run shader -m "$pt3" --lang c-fixed
+grep -qx 'uint32_t glint_pt_q16(int32_t c);' <<<"$out" || fail "shader -m '$pt3' --lang c-fixed: $out"
+# its C against the arithmetic written out here: t = (A x + 2^15) >> 16,
+# b = max(0, 2^16 - t), three squarings rounded to nearest (exact in awk)
+if command -v "${CC:-cc}" >/dev/null; then
+    printf '%s\n' "$out" >pt.c
+    cat >pt_main.c <<'C'
+#include <stdint.h>
+#include <stdio.h>
+uint32_t glint_pt_q16(int32_t c);
+int main(void)
+{
+    for (int32_t c = -1; c <= 65537; c += 97)
+        printf("%d %u\n", c, glint_pt_q16(c));
+    return 0;
+}
+C
+    "${CC:-cc}" -std=c99 -o pt pt.c pt_main.c 2>cc.err || fail "pt.c does not compile: $(cat cc.err)"
+    want=$(awk 'BEGIN { for (c = -1; c <= 65537; c += 97) {
+        if (c < 0) { print c, 0; continue }
+        cc = c > 65536 ? 65536 : c; t = int((3 * 65536 * (65536 - cc) + 32768) / 65536)
+        b = t >= 65536 ? 0 : 65536 - t
+        for (i = 0; i < 3; i++) b = int((b * b + 32768) / 65536)
+        print c, b } }')
+    [ "$(./pt)" = "$want" ] || fail "pt's C is not the arithmetic of its comment: $(diff <(./pt) <(echo "$want") | head -5)"
+fi
+
 # ---- error --fixed -------------------------------------------------------------------
 header=model,n,epi_max_rel,att_max_abs,tail_max,max_abs,rms,energy_ratio,half_width_deg,extent_deg,max_lsb,worst_c
 run error --fixed q16 -m schlick -n 1 --format csv

@@ -165,6 +165,9 @@ typedef struct glint_q16_lobe {
  * outside 8..24; GLINT_ERR_INVALID for NULL pointers or an unknown kind. */
 GLINT_API glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n,
                                          glint_q16_lobe *out, glint_error *err);
+/* 1 when the form's result depends on n: every form but a pow-trunc whose a
+ * is a number (or defined without n), which is the same lobe at every n. */
+GLINT_API int glint_fixed_form_uses_exponent(const glint_fixed_form *form);
 
 /* The form at one input / over an array (out may not overlap c unless it
  * is the same array reinterpreted: it is read before it is written). */
@@ -223,7 +226,9 @@ GLINT_API glint_result glint_fixed_lut_parse(const char *name, glint_fixed_form 
  * nearest integer clamped into [1, 4096], evaluate, and return q / 65536:
  * what a renderer shades with when its highlight is the integer form.
  * Named "LABEL q16" (or "LABEL q16-newton"). The caller's to free
- * (glint_model_free); form->a_model must outlive it. */
+ * (glint_model_free); form->a_model must outlive it. The form must prepare
+ * (glint_q16_prepare) but for a pow-trunc a that depends on n, which is
+ * checked at each n: where it is out of range the model gives NaN. */
 GLINT_API glint_result glint_model_fixed(const glint_fixed_form *form, glint_model **out,
                                          glint_error *err);
 /* The form of a model made by glint_model_fixed, or NULL. */

@@ -372,6 +372,9 @@ GLINT_API glint_result glint_model_set_param(glint_model *m, const char *name, d
                                              glint_error *err);
 /* The index of parameter `name`, or -1. */
 GLINT_API int glint_model_param_index(const glint_model *m, const char *name);
+/* 1 when parameter i's value depends on n: its definition uses n, or a
+ * parameter whose value does; 0 for a number (and for an i out of range). */
+GLINT_API int glint_model_param_uses_exponent(const glint_model *m, size_t i);
 /* Every parameter's value at exponent n (definitions evaluated). */
 GLINT_API void glint_model_param_values(const glint_model *m, double n, double *values);
 /* Frees a model from glint_model_parse, _scaled or _copy; NULL and table

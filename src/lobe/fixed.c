@@ -207,8 +207,35 @@ static double pow_a_at(const glint_fixed_form *form, double n)
     return scale * n / (double)(1u << j);
 }
 
-glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n, glint_q16_lobe *out,
-                               glint_error *err)
+/* 1 when pow-trunc's a changes with n: a = a_scale n / m, or a model's
+ * parameter a defined in n. */
+static int pow_a_uses_n(const glint_fixed_form *form)
+{
+    const glint_model *m = form->a_model;
+    int ia = m ? glint_model_param_index(m, "a") : -1;
+    return ia < 0 || glint_model_param_uses_exponent(m, (size_t)ia);
+}
+
+/* 1 for a model's parameter a defined in n: whether it is in range depends
+ * on n in any way (a_scale n / m is out of range at n = 1 only if it is at
+ * every n). */
+static int pow_a_defined_in_n(const glint_fixed_form *form)
+{
+    const glint_model *m = form->a_model;
+    int ia = m ? glint_model_param_index(m, "a") : -1;
+    return ia >= 0 && glint_model_param_uses_exponent(m, (size_t)ia);
+}
+
+/* The name a pow-trunc form's messages start with: its model's. */
+static const char *pow_name(const glint_fixed_form *form)
+{
+    return form->a_model ? form->a_model->name : "pow-trunc";
+}
+
+/* glint_q16_prepare; with check_a 0, an a out of range is left for the
+ * caller (the lobe's a and A are then not to be used). */
+static glint_result prepare(const glint_fixed_form *form, uint32_t n, int check_a,
+                            glint_q16_lobe *out, glint_error *err)
 {
     if (!form || !out)
         return glint__fail(err, GLINT_ERR_INVALID, "no form or no output given");
@@ -227,17 +254,22 @@ glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n, glint_q
         unsigned j = pow_squarings_of(form);
         if (j > GLINT_FIXED_MAX_POW_SQUARINGS)
             return glint__fail(err, GLINT_ERR_DOMAIN,
-                               "pow-trunc: m = 2^%u: the integer form takes m = 2^j, j in 0..%d",
-                               j, GLINT_FIXED_MAX_POW_SQUARINGS);
+                               "%s: m = 2^%u: the integer form takes m = 2^j, j in 0..%d",
+                               pow_name(form), j, GLINT_FIXED_MAX_POW_SQUARINGS);
         double a = pow_a_at(form, (double)n);
-        if (!(a >= 0.0 && a < 65536.0))
+        int a_ok = a >= 0.0 && a < 65536.0;
+        /* "at n" only where a depends on it */
+        char at[32] = "";
+        if (pow_a_uses_n(form))
+            snprintf(at, sizeof at, " at n = %u", n);
+        if (!a_ok && check_a)
             return glint__fail(err, GLINT_ERR_DOMAIN,
-                               "pow-trunc: a = %.9g at n = %u: the integer form takes a in "
-                               "[0, 65536) (Q16.16)",
-                               a, n);
+                               "%s: a = %.9g%s: the integer form takes a in [0, 65536) "
+                               "(Q16.16)",
+                               pow_name(form), a, at);
         l.pow_squarings = j;
         l.a = a;
-        l.pow_a = (uint32_t)llround(a * 65536.0);
+        l.pow_a = a_ok ? (uint32_t)llround(a * 65536.0) : 0;
     } else if (form->kind == GLINT_FIXED_LUT256) {
         unsigned w = form->entry_bits ? form->entry_bits : GLINT_FIXED_DEFAULT_ENTRY_BITS;
         if (w < GLINT_FIXED_MIN_ENTRY_BITS || w > GLINT_FIXED_MAX_ENTRY_BITS)
@@ -253,6 +285,21 @@ glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n, glint_q
     }
     *out = l;
     return GLINT_OK;
+}
+
+glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n, glint_q16_lobe *out,
+                               glint_error *err)
+{
+    return prepare(form, n, 1, out, err);
+}
+
+int glint_fixed_form_uses_exponent(const glint_fixed_form *form)
+{
+    if (!form)
+        return 0;
+    if (form->kind == GLINT_FIXED_POW_TRUNC)
+        return pow_a_uses_n(form);
+    return 1; /* the rational forms' n, lut256's table */
 }
 
 /* ---- the f64 formulas ---- */
@@ -498,8 +545,12 @@ glint_result glint_model_fixed(const glint_fixed_form *form, glint_model **out, 
     if (!out)
         return glint__fail(err, GLINT_ERR_INVALID, "no output given");
     *out = NULL;
+    /* an a defined in n is checked at each n (the model gives NaN where it
+     * is out of range): at n = 1 it says nothing of the n asked for */
     glint_q16_lobe probe;
-    glint_result r = glint_q16_prepare(form, 1, &probe, err);
+    glint_result r = prepare(form, 1,
+                             form->kind != GLINT_FIXED_POW_TRUNC || !pow_a_defined_in_n(form),
+                             &probe, err);
     if (r != GLINT_OK)
         return r;
     char label[160];

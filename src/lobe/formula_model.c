@@ -931,6 +931,23 @@ const glint_formula *glint_model_param_formula(const glint_model *m, size_t i)
     return k->defs[i];
 }
 
+int glint_model_param_uses_exponent(const glint_model *m, size_t i)
+{
+    const glint_formula *def = glint_model_param_formula(m, i);
+    if (!def)
+        return 0;
+    if (def->uses_exponent)
+        return 1;
+    /* a definition names only the parameters before it: no cycle */
+    for (int k = 0; k < def->count; k++) {
+        const glint_formula_node *nd = &def->node[k];
+        if (nd->op == GLINT_F_PARAM && (size_t)nd->arg[0] < i &&
+            glint_model_param_uses_exponent(m, (size_t)nd->arg[0]))
+            return 1;
+    }
+    return 0;
+}
+
 const glint_model *glint_model_scaled_base(const glint_model *m)
 {
     const glint__model_impl *im = impl_of(m);

@@ -45,10 +45,16 @@ static unsigned entry_bits_of(const glint_fixed_form *f)
     return f->entry_bits ? f->entry_bits : GLINT_FIXED_DEFAULT_ENTRY_BITS;
 }
 
+/* pow-trunc with an a that does not depend on n: one A for every n, and no n. */
+static int pow_same_every_n(const glint_fixed_form *f)
+{
+    return f->kind == GLINT_FIXED_POW_TRUNC && !glint_fixed_form_uses_exponent(f);
+}
+
 int glint_fixed_export_needs_n(const glint_fixed_form *form, glint_fixed_lang lang)
 {
     if (form->kind == GLINT_FIXED_POW_TRUNC)
-        return !pow_takes_n(form);
+        return !pow_takes_n(form) && !pow_same_every_n(form);
     return form->kind == GLINT_FIXED_LUT256 && lang == GLINT_FIXED_LANG_C;
 }
 
@@ -613,8 +619,9 @@ unsigned glint_fixed_export_latency(const glint_fixed_form *form, int pipelined)
 /* ---- the comments ---- */
 
 static void put_formula_comment(sink *s, const glint_fixed_form *f, const char *lead, uint32_t n,
-                                uint32_t a_q16)
+                                const glint_q16_lobe *lobe)
 {
+    uint32_t a_q16 = lobe->pow_a;
     const char *L = lead;
     switch (f->kind) {
     case GLINT_FIXED_SCHLICK:
@@ -637,6 +644,9 @@ static void put_formula_comment(sink *s, const glint_fixed_form *f, const char *
             squarings_of(f), squarings_of(f));
         if (pow_takes_n(f))
             put(s, "%s a = n / m exactly: A = n << %u (Q16.16).\n", L, 16 - squarings_of(f));
+        else if (pow_same_every_n(f))
+            put(s, "%s A = round(65536 a) = %u (Q16.16), a = %.9g at every n, baked in.\n", L,
+                a_q16, lobe->a);
         else
             put(s, "%s A = round(65536 a) = %u (Q16.16), a at n = %u, baked in.\n", L, a_q16,
                 n);
@@ -816,7 +826,7 @@ glint_result glint_fixed_export(const glint_fixed_form *form, glint_fixed_lang l
     if (lang == GLINT_FIXED_LANG_C)
         put(&s, "/*\n");
     put_common_comment(&s, form, L);
-    put_formula_comment(&s, form, L, n, lobe.pow_a);
+    put_formula_comment(&s, form, L, n, &lobe);
     if (lang == GLINT_FIXED_LANG_C) {
         int takes_n = is_rational(form) || pow_takes_n(form);
         put(&s,
@@ -824,6 +834,8 @@ glint_result glint_fixed_export(const glint_fixed_form *form, glint_fixed_lang l
             form->kind == GLINT_FIXED_POW_TRUNC ? "<" : "<=");
         if (takes_n)
             put(&s, " * n is clamped into [1, 4096] (whole).\n");
+        else if (pow_same_every_n(form))
+            put(&s, " * the same lobe at every n (a does not depend on n): no n argument.\n");
         else
             put(&s, " * made for n = %u (the constants above are that n's).\n", n);
         put(&s, " * Integer operations only, every intermediate below 2^64; %s.\n */\n",
@@ -850,7 +862,9 @@ glint_result glint_fixed_export(const glint_fixed_form *form, glint_fixed_lang l
         unsigned w = entry_bits_of(form);
         put(&s, "// Ports: c, 17 bits unsigned (> 65536 saturates to 65536)%s; q, 17 bits.\n",
             has_n ? "; n, 13 bits (0 counts as 1, > 4096 as 4096)" : "");
-        if (!has_n && !lut)
+        if (pow_same_every_n(form))
+            put(&s, "// The same lobe at every n (a does not depend on n): no n port.\n");
+        else if (!has_n && !lut)
             put(&s, "// Made for n = %u (A above).\n", n);
         if (lut)
             put(&s,

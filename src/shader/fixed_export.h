@@ -13,7 +13,8 @@
  *
  * Forms that need a constant for one n get it from `n`: in C, lut256's
  * table; in both, a pow-trunc model's A when its a is not n / m (lyon and
- * the default pow-trunc take n at run time, A = n << (16 - j)). In
+ * the default pow-trunc take n at run time, A = n << (16 - j)). An a that
+ * does not depend on n is one A for every n: such a form has no n. In
  * Verilog, lut256's table is a memory outside the module: the module puts
  * out the 8-bit address and takes the entry's value and delta.
  */
