@@ -92,6 +92,12 @@ expect_error 1 "log\(c - 2\): n = 50 gives NaN at c = 0" render sphere -m 'log(c
 [ -e nan.png ] && fail "a refused render left its file"
 expect_error 1 "n = 50 gives inf at c = 1" compare sphere -m 'c / (n (1 - c))' --size 64x48 -o inf.png
 [ -e inf.png ] && fail "a refused compare left its sheet"
+# finite in f64 (c 1e300 1e-300 is c: 0 at c = 0, in double) but not in f32
+# (1e300 is inf as a float, inf 0 is NaN): the message says which form fails
+expect_out 0 eval -m 'c * 1e300 * 1e-300' -n 50 --cos 0
+expect_error 1 "c \* 1e300 \* 1e-300: n = 50: its f32 form gives NaN at c = 0 \(f64 gives 0\)" \
+    render sphere -m 'c * 1e300 * 1e-300' --size 64x48 -o f32.png
+[ -e f32.png ] && fail "a refused render left its file"
 
 # ---- plot ------------------------------------------------------------------------------
 run plot compare -n 50 -m schlick -m "mine = $mod" -o x.svg

@@ -409,10 +409,14 @@ glint_result glint_model_check_finite(const glint_model *m, double n, glint_erro
     m->batch(m, c, (float)n, y, STEPS + 1);
     for (int i = 0; i <= STEPS; i++) {
         double d = m->f64(m, (double)c[i], n);
-        if (!isfinite(d) || !isfinite(y[i]))
+        if (!isfinite(d))
             return glint__fail(err, GLINT_ERR_NOT_FINITE, "%s: n = %.9g gives %s at c = %.9g",
-                               m->name, n, isnan(d) || isnan(y[i]) ? "NaN" : "inf",
-                               (double)c[i]);
+                               m->name, n, isnan(d) ? "NaN" : "inf", (double)c[i]);
+        /* the value a user sees (eval, error) is f64's: say which form fails */
+        if (!isfinite(y[i]))
+            return glint__fail(err, GLINT_ERR_NOT_FINITE,
+                               "%s: n = %.9g: its f32 form gives %s at c = %.9g (f64 gives %.9g)",
+                               m->name, n, isnan(y[i]) ? "NaN" : "inf", (double)c[i], d);
     }
     return GLINT_OK;
 }
