@@ -147,9 +147,18 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
-    if (glint_shader_emit(cli_models_single(models, NULL), (glint_shader_lang)lang, full, &src,
-                          &err) != GLINT_OK)
+    char *notes;
+    if (glint_shader_emit_noted(cli_models_single(models, NULL), (glint_shader_lang)lang, full,
+                                &src, &notes, &err) != GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
+    /* each line "MODEL: what" */
+    for (const char *line = notes; line && *line;) {
+        const char *end = strchr(line, '\n');
+        int len = end ? (int)(end - line) : (int)strlen(line);
+        fprintf(stderr, "glint %s: warning: %.*s\n", cmd->name, len, line);
+        line += len + (end != NULL);
+    }
+    free(notes);
     fputs(src, stdout);
     free(src);
     return CLI_EXIT_OK;
@@ -176,7 +185,12 @@ const cli_command cli_cmd_shader = {
         "they are defined in n. GLSL and GLSL ES get the same function (an ES\n"
         "fragment shader declares its default float precision before it). With\n"
         "--full, a complete Blinn/Phong program with the same inputs and lighting as\n"
-        "glint render; in GLSL ES, the program WebGL 2 takes.\n"
+        "glint render; in GLSL ES, the program WebGL 2 takes. The languages' pow is\n"
+        "undefined for a negative base: a whole power known here (a number, or made\n"
+        "of numbers and parameters that are numbers) of a base that can be negative\n"
+        "is the power of its magnitude with the base's sign, as glint computes it;\n"
+        "any other pow() of such a base is warned of on stderr, naming the model and\n"
+        "the sub-expression, as is a constant float cannot hold (exit 0 all the same).\n"
         "\n"
         "With --lang c-fixed or verilog, the model's integer form (glint/fixed.h; -m\n"
         "schlick, schlick-mod, schlick2, lyon, pow-trunc, lut256 or lut256:W), bit for\n"

@@ -94,6 +94,92 @@ static void whole_powers_are_products(void **state)
     glint_model_free(m);
 }
 
+/* The notes of a model's export (NULL: none). */
+static char *notes_of(const char *spec)
+{
+    glint_model *m = test_model_parse(spec);
+    char *src = NULL, *notes = (char *)1;
+    glint_error err;
+    if (glint_shader_emit_noted(m, GLINT_SHADER_GLSL, 0, &src, &notes, &err) != GLINT_OK)
+        fail_msg("%s: %s", spec, err.message);
+    free(src);
+    glint_model_free(m);
+    return notes;
+}
+
+/* A power of a base that can be negative, whose exponent is whole and
+ * known here, is the power of its magnitude with the base's sign for odd
+ * exponents (pow() of a negative base is undefined in the languages); a
+ * negative exponent is 1 over the positive power (C's pow(0, -k) is inf). */
+static void whole_powers_of_negative_bases_are_sign_safe(void **state)
+{
+    (void)state;
+    glint_model *m = test_model_parse("odd = (c - 1)^m ; m = 3");
+    char *src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "    float glint_t0 = (c - 1.0);\n"
+                                "    float glint_t1 = pow(abs(glint_t0), 3.0);\n"
+                                "    return (glint_t0 < 0.0 ? -glint_t1 : glint_t1);"));
+    assert_null(strstr(src, "pow((c - 1.0)"));
+    free(src);
+    glint_model_free(m);
+    m = test_model_parse("even = (c - 0.5)^(-2)");
+    src = emit(m, GLINT_SHADER_HLSL, 0);
+    assert_non_null(strstr(src, "    float glint_t1 = 1.0 / pow(abs(glint_t0), 2.0);\n"
+                                "    return glint_t1;"));
+    free(src);
+    glint_model_free(m);
+    /* x^0 is 1 and x^1 is x, as C's pow gives them for any x */
+    m = test_model_parse("c + (c - 0.5)^0 + (c - 0.5)^(3 - 2)");
+    src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "return ((c + 1.0) + (c - 0.5));"));
+    free(src);
+    glint_model_free(m);
+    /* a base that cannot be negative keeps pow() */
+    m = test_model_parse("c^m + (1 - c)^m + max(0, c - 0.5)^m + abs(c - 0.5)^n ; m = 3");
+    src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "return (((pow(c, m) + pow((1.0 - c), m)) + "
+                                "pow(max(0.0, (c - 0.5)), m)) + pow(abs((c - 0.5)), n));"));
+    free(src);
+    glint_model_free(m);
+}
+
+/* What the shader may not compute as glint does is said, naming the model
+ * and the part of the shader: pow() of a base that can be negative where
+ * the exponent is not known to be whole, and constants float cannot hold. */
+static void exports_note_negative_bases_and_constants_float_cannot_hold(void **state)
+{
+    (void)state;
+    char *notes = notes_of("neg = (c - 1)^n + (c - 0.5)^2.5");
+    assert_non_null(notes);
+    assert_non_null(strstr(notes, "neg: pow((c - 1.0), n): its base can be negative"));
+    assert_non_null(strstr(notes, "neg: pow((c - 0.5), 2.5): its base can be negative"));
+    free(notes);
+    notes = notes_of("big = c * 1e300 * 1e-300 + 1e20 * 1e20 * c + c^k ; k = 1e-40");
+    assert_non_null(notes);
+    assert_non_null(strstr(notes, "big: the constant 1e+300 is beyond float's range"));
+    assert_non_null(strstr(notes, "big: the constant 1e-300 is below float's normal range: 0"));
+    assert_non_null(strstr(notes, "big: the constant (1e+20 * 1e+20) = 1e+40 is beyond"));
+    assert_non_null(strstr(notes, "big: the parameter k = 1e-40 is below float's normal range"));
+    /* one note a constant: not one for each node above it */
+    size_t lines = 0;
+    for (const char *p = notes; *p; p++)
+        lines += *p == '\n';
+    assert_int_equal(lines, 4);
+    free(notes);
+    /* nothing to say: bases that cannot be negative, whole powers made
+     * safe, constants float holds, and every row of the table */
+    assert_null(notes_of("c^n + (1 - c)^n + max(0, c - 0.5)^n + (c - 1)^k + 3e38 c ; k = 5"));
+    for (size_t r = 0; r < glint_model_count(); r++) {
+        char *src, *said = (char *)1;
+        assert_int_equal(glint_shader_emit_noted(glint_model_at(r), GLINT_SHADER_GLSL, 1, &src,
+                                                 &said, NULL),
+                         GLINT_OK);
+        if (said)
+            fail_msg("%s: %s", glint_model_at(r)->name, said);
+        free(src);
+    }
+}
+
 static void formulas_emit_comparisons_selects_and_functions(void **state)
 {
     (void)state;
@@ -313,6 +399,8 @@ int main(void)
         cmocka_unit_test(every_row_emits_its_function_with_the_domain_rules),
         cmocka_unit_test(rows_emit_their_stable_form),
         cmocka_unit_test(whole_powers_are_products),
+        cmocka_unit_test(whole_powers_of_negative_bases_are_sign_safe),
+        cmocka_unit_test(exports_note_negative_bases_and_constants_float_cannot_hold),
         cmocka_unit_test(formulas_emit_comparisons_selects_and_functions),
         cmocka_unit_test(parameter_names_are_safe_in_both_languages),
         cmocka_unit_test(parameter_names_that_are_type_names),

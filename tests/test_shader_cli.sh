@@ -34,6 +34,7 @@ formulas=(
     "types = c^(ivec2 + float3) + packed + webgl_k ; ivec2 = 1, float3 = n / 2, packed = 0.5, webgl_k = 0"
     "c / (0.5 n (1 - c^2) + n - n c + c)"
     "scaled:schlick-mod"
+    "signed = (c - 1)^m + (c - 0.5)^(-2) + (c - 0.5)^k + (c - 0.5)^0 ; m = 3, k = 1"
 )
 IFS=$'\n' # the list is split once, on lines: $models has a name a line
 for m in $models "${formulas[@]}"; do
@@ -105,6 +106,56 @@ grep -q 'return (c / (c + ((n \* (1.0 - c)) \* (1.5 + (0.5 \* c)))));' <<<"$out"
 run shader -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.25
 grep -q 'const float k = 0.25;' <<<"$out" || fail "shader --param: $out"
 grep -q 'float glint_kmod(float c, float n)' <<<"$out" || fail "shader: the named function: $out"
+
+# whole powers of a base that can be negative: the emitted function, compiled
+# as C with pow as GPUs compute it (exp2(y log2 x): NaN for x < 0, which
+# GLSL and HLSL leave undefined), against the closed forms at c = 0.25:
+# (c - 1)^3 = -0.421875, (c - 0.5)^-2 = 16, (c - 1)^4 = 0.31640625,
+# (c - 0.5)^5 = -0.0009765625; and glint's own value the same
+cc=${CC:-cc}
+if command -v "$cc" >/dev/null; then
+    cat >"$tmp/gpu.h" <<'C'
+#include <math.h>
+#include <stdio.h>
+static float gpu_pow(float x, float y) { return exp2f(y * log2f(x)); }
+#define pow(x, y) gpu_pow((float)(x), (float)(y))
+#define abs(x) fabsf((float)(x))
+#define min(a, b) fminf((float)(a), (float)(b))
+#define max(a, b) fmaxf((float)(a), (float)(b))
+C
+    for row in "(c - 1)^m ; m = 3|-0.421875" "(c - 0.5)^(-2)|16" "(c - 1)^m ; m = 4|0.31640625" \
+        "(c - 0.5)^5^1|-0.0009765625"; do
+        m=${row%|*} want=$(awk -v v="${row#*|}" 'BEGIN { printf "%.6g", v }')
+        run shader -m "$m"
+        [ "$rc" -eq 0 ] && [ -z "$err" ] || fail "shader -m '$m': exit $rc, stderr '$err'"
+        { echo '#include "gpu.h"'; echo "$out"
+          echo 'int main(void) { printf("%.6g\n", glint_lobe(0.25f, 3.0f)); return 0; }'; } >"$tmp/lobe.c"
+        "$cc" -std=c99 -o "$tmp/lobe" "$tmp/lobe.c" -lm 2>"$tmp/cc.err" || fail "shader -m '$m' as C: $(cat "$tmp/cc.err")"
+        [ "$("$tmp/lobe")" = "$want" ] || fail "shader -m '$m': the shader gives $("$tmp/lobe") at c = 0.25, want $want"
+        expect_out "$(awk -v v="${row#*|}" 'BEGIN { printf "%.9g", v }')" eval -m "$m" -n 3 --cos 0.25
+    done
+fi
+# where the exponent is not known to be whole, pow() stays and stderr says
+# so, naming the model and the sub-expression; a base that cannot be
+# negative says nothing
+run shader -m '(c - 1)^n'
+[ "$rc" -eq 0 ] && grep -q 'return pow((c - 1.0), n);' <<<"$out" || fail "shader -m '(c - 1)^n': exit $rc: $out"
+grep -qx "glint shader: warning: (c - 1)^n: pow((c - 1.0), n): its base can be negative, and pow of a negative base is undefined in GLSL and HLSL (NaN on most GPUs, unlike glint's)" <<<"$err" ||
+    fail "shader -m '(c - 1)^n': stderr '$err'"
+run shader -m 'mine = (c - 0.5)^a ; a = n / 2' --lang hlsl
+grep -q "^glint shader: warning: mine: pow((c - 0.5), a): its base can be negative" <<<"$err" || fail "shader -m mine: stderr '$err'"
+for m in 'c^n' '(1 - c)^n' 'max(0, c - 0.5)^n' 'sqrt(abs(c - 0.5))^n' 'exp(c - 1)^n' '(c - 1)^k ; k = 7'; do
+    run shader -m "$m"
+    [ "$rc" -eq 0 ] && [ -z "$err" ] || fail "shader -m '$m': exit $rc, stderr '$err'"
+done
+# constants float cannot hold
+run shader -m 'c * 1e300 * 1e-300'
+[ "$rc" -eq 0 ] && [ "$(grep -c warning <<<"$err")" -eq 2 ] &&
+    grep -q "warning: c \* 1e300 \* 1e-300: the constant 1e+300 is beyond float's range: inf in the shader" <<<"$err" &&
+    grep -q "warning: c \* 1e300 \* 1e-300: the constant 1e-300 is below float's normal range: 0 in the shader" <<<"$err" ||
+    fail "shader -m 'c * 1e300 * 1e-300': exit $rc, stderr '$err'"
+run shader -m 'c^k ; k = 1e39' --full
+grep -q "warning: c^k: the parameter k = 1e+39 is beyond float's range" <<<"$err" || fail "shader -m 'c^k ; k = 1e39': stderr '$err'"
 
 expect_error 2 "missing -m MODEL" shader
 expect_error 2 "unknown model 'nope'" shader -m nope

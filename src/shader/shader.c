@@ -1,5 +1,6 @@
 /* Model formulas to GLSL (4.50 and ES 3.00) / HLSL. */
 #include <ctype.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -113,13 +114,149 @@ static void param_ident(const glint_model *m, size_t i, char *buf, size_t size)
         snprintf(buf, size, "p%zu", i);
 }
 
+/* ---- what a value can be ---- */
+
+/* The values a node can take for c in [0, 1], any n > 0 and the model's
+ * parameters: bounds in double (not rounded outwards: enough to tell a
+ * base that can be negative from one that cannot), or everything. A
+ * constant is a point, its value folded in double. */
+typedef struct span {
+    double lo, hi;
+} span;
+
+static span span_of(double lo, double hi)
+{
+    if (isnan(lo) || isnan(hi) || lo > hi)
+        return (span){-INFINITY, INFINITY};
+    return (span){lo, hi};
+}
+
+static span span_point(double v)
+{
+    return span_of(v, v);
+}
+
+static int span_is_point(span a)
+{
+    return a.lo == a.hi;
+}
+
+static span span_hull4(double a, double b, double c, double d)
+{
+    if (isnan(a) || isnan(b) || isnan(c) || isnan(d))
+        return span_of(NAN, NAN);
+    return span_of(fmin(fmin(a, b), fmin(c, d)), fmax(fmax(a, b), fmax(c, d)));
+}
+
+static span span_pow(const glint_formula *f, int i, span a, span b)
+{
+    if (span_is_point(a) && span_is_point(b))
+        return span_point(pow(a.lo, b.lo));
+    double k = glint__formula_whole_power(f, i);
+    if (a.lo >= 0.0 && a.hi <= 1.0 && b.lo >= 0.0)
+        return span_of(0.0, 1.0);
+    if (a.lo >= 1.0 && b.lo >= 0.0)
+        return span_of(1.0, INFINITY);
+    if (a.lo >= 0.0 || (k != 0 && fmod(k, 2.0) == 0.0))
+        return span_of(0.0, INFINITY);
+    return span_of(NAN, NAN);
+}
+
+/* span[i] for every node of f, in node order (arguments first); params[p]
+ * is parameter p's. */
+static void spans_of(const glint_formula *f, const span *params, span *out)
+{
+    for (int i = 0; i < f->count; i++) {
+        const glint_formula_node *nd = &f->node[i];
+        span a = nd->arg[0] >= 0 ? out[nd->arg[0]] : span_of(NAN, NAN);
+        span b = nd->arg[1] >= 0 ? out[nd->arg[1]] : span_of(NAN, NAN);
+        span c = nd->arg[2] >= 0 ? out[nd->arg[2]] : span_of(NAN, NAN);
+        int points = span_is_point(a) && span_is_point(b);
+        span r;
+        switch (nd->op) {
+        case GLINT_F_NUMBER: r = span_point(nd->value); break;
+        case GLINT_F_COS: r = span_of(0.0, 1.0); break;
+        case GLINT_F_EXPONENT: r = span_of(DBL_TRUE_MIN, DBL_MAX); break; /* finite, > 0 */
+        case GLINT_F_PARAM: r = params[nd->arg[0]]; break;
+        case GLINT_F_NEG: r = span_of(-a.hi, -a.lo); break;
+        case GLINT_F_ADD: r = span_of(a.lo + b.lo, a.hi + b.hi); break;
+        case GLINT_F_SUB: r = span_of(a.lo - b.hi, a.hi - b.lo); break;
+        case GLINT_F_MUL: r = span_hull4(a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi); break;
+        case GLINT_F_DIV:
+            r = b.lo > 0.0 || b.hi < 0.0
+                    ? span_hull4(a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi)
+                    : span_of(NAN, NAN);
+            break;
+        case GLINT_F_POW: r = span_pow(f, i, a, b); break;
+        case GLINT_F_LT: r = points ? span_point(a.lo < b.lo) : span_of(0.0, 1.0); break;
+        case GLINT_F_LE: r = points ? span_point(a.lo <= b.lo) : span_of(0.0, 1.0); break;
+        case GLINT_F_GT: r = points ? span_point(a.lo > b.lo) : span_of(0.0, 1.0); break;
+        case GLINT_F_GE: r = points ? span_point(a.lo >= b.lo) : span_of(0.0, 1.0); break;
+        case GLINT_F_SELECT:
+            r = span_is_point(a) ? (a.lo != 0.0 ? b : c)
+                                 : span_of(fmin(b.lo, c.lo), fmax(b.hi, c.hi));
+            break;
+        case GLINT_F_MIN: r = span_of(fmin(a.lo, b.lo), fmin(a.hi, b.hi)); break;
+        case GLINT_F_MAX: r = span_of(fmax(a.lo, b.lo), fmax(a.hi, b.hi)); break;
+        case GLINT_F_CLAMP:
+            r = span_of(fmin(fmax(a.lo, b.lo), c.lo), fmin(fmax(a.hi, b.hi), c.hi));
+            break;
+        case GLINT_F_EXP: r = span_of(exp(a.lo), exp(a.hi)); break;
+        case GLINT_F_EXP2: r = span_of(exp2(a.lo), exp2(a.hi)); break;
+        case GLINT_F_LOG: r = a.lo >= 0.0 ? span_of(log(a.lo), log(a.hi)) : span_of(NAN, 0); break;
+        case GLINT_F_LOG2:
+            r = a.lo >= 0.0 ? span_of(log2(a.lo), log2(a.hi)) : span_of(NAN, 0);
+            break;
+        case GLINT_F_SQRT: /* NaN below 0 */
+            r = a.lo >= 0.0 ? span_of(sqrt(a.lo), sqrt(a.hi))
+                            : span_of(0.0, a.hi >= 0.0 ? sqrt(a.hi) : NAN);
+            break;
+        case GLINT_F_ABS:
+            r = a.lo >= 0.0   ? a
+                : a.hi <= 0.0 ? span_of(-a.hi, -a.lo)
+                              : span_of(0.0, fmax(-a.lo, a.hi));
+            break;
+        case GLINT_F_ACOS:
+            r = span_is_point(a) ? span_point(acos(a.lo)) : span_of(0.0, 3.14159265358979323846);
+            break;
+        default: r = span_of(NAN, NAN); break;
+        }
+        out[i] = r;
+    }
+}
+
+/* How a power is emitted. */
+enum {
+    POW_CALL,    /* pow(x, y): x cannot be negative, or y is not known to be whole */
+    POW_WHOLE,   /* the literal powers glint computes by multiplications */
+    POW_SIGNED,  /* x^k for a whole k known here, x possibly negative */
+    POW_ONE,     /* x^0 */
+    POW_ITSELF   /* x^1 */
+};
+
 typedef struct emitter {
     sink *s;
     const glint_model *m;
     const glint_formula *f;
-    int *power_temp; /* per node: the first temporary of its whole power's base, or -1 */
+    int *power_temp; /* per node: the first temporary of its power's base, or -1 */
+    const span *span; /* per node */
+    sink *notes;      /* what the shader may not compute as glint does; or NULL */
     int temps;
 } emitter;
+
+/* How node i (a power) is emitted, and its exponent where it is whole. */
+static int pow_kind(const emitter *e, int i, double *k)
+{
+    const glint_formula_node *nd = &e->f->node[i];
+    *k = glint__formula_whole_power(e->f, i);
+    if (*k != 0)
+        return POW_WHOLE;
+    span base = e->span[nd->arg[0]], y = e->span[nd->arg[1]];
+    if (base.lo >= 0.0 || !span_is_point(y) || !isfinite(y.lo) || y.lo != floor(y.lo))
+        return POW_CALL;
+    *k = y.lo;
+    return *k == 0 ? POW_ONE : *k == 1 ? POW_ITSELF : POW_SIGNED;
+}
 
 static void put_node(emitter *e, int i);
 
@@ -238,12 +375,22 @@ static void put_node(emitter *e, int i)
         break;
     }
     case GLINT_F_POW: {
-        double k = glint__formula_whole_power(e->f, i);
-        if (k != 0) {
-            put_whole_power(e, e->power_temp[i], (int)k);
-        } else {
+        double k;
+        int t = e->power_temp[i];
+        switch (pow_kind(e, i, &k)) {
+        case POW_WHOLE: put_whole_power(e, t, (int)k); break;
+        case POW_ONE: put(s, "1.0"); break; /* as C's pow(x, 0), for any x */
+        case POW_ITSELF: put_node(e, nd->arg[0]); break;
+        case POW_SIGNED: /* the sign of an odd power is the base's */
+            if (fmod(k, 2.0) != 0.0)
+                put(s, "(glint_t%d < 0.0 ? -glint_t%d : glint_t%d)", t, t + 1, t + 1);
+            else
+                put(s, "glint_t%d", t + 1);
+            break;
+        default:
             put(s, "pow(");
             put_args(e, nd, 2);
+            break;
         }
         break;
     }
@@ -270,14 +417,106 @@ static void put_node(emitter *e, int i)
     }
 }
 
-/* The temporaries of every whole power in f, in node order (a power's
- * base may hold another's): "float glint_tK = BASE;" and its squares. */
+/* Node i's text alone (for a note), in buf. */
+static void node_text(emitter *e, int i, char *buf, size_t size)
+{
+    sink text = {0};
+    sink *keep = e->s;
+    e->s = &text;
+    put_node(e, i);
+    e->s = keep;
+    snprintf(buf, size, "%s", text.failed || !text.buf ? "?" : text.buf);
+    free(text.buf);
+}
+
+static void note(emitter *e, const char *fmt, ...) GLINT__PRINTF(2, 3);
+static void note(emitter *e, const char *fmt, ...)
+{
+    if (!e->notes)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    put(e->notes, "%s: ", e->m->name);
+    vput(e->notes, fmt, ap);
+    put(e->notes, "\n");
+    va_end(ap);
+}
+
+/* A constant (kind and what: "the parameter" and its name, "the
+ * constant" and its text; its value v follows unless it is a number) that
+ * float, the shaders' type, cannot hold: inf, or 0 or a denormal (which
+ * GPUs may flush to 0). */
+static void note_constant(emitter *e, const char *kind, const char *what, int number, double v)
+{
+    float f = (float)v;
+    char value[40] = "";
+    if (!number)
+        snprintf(value, sizeof value, " = %.9g", v);
+    if (isinf(f))
+        note(e, "%s %s%s is beyond float's range: inf in the shader", kind, what, value);
+    else if (v != 0.0 && fabsf(f) < FLT_MIN)
+        note(e, "%s %s%s is below float's normal range: %s in the shader", kind, what, value,
+             f == 0.0f ? "0" : "a denormal (0 where the GPU flushes them)");
+}
+
+/* The notes of f's nodes: constants float cannot hold (the first node
+ * that loses them, not every node above it), and powers left to pow()
+ * with a base that can be negative, where GLSL and HLSL leave pow
+ * undefined and glint's is C's. */
+static void note_nodes(emitter *e)
+{
+    for (int i = 0; i < e->f->count; i++) {
+        const glint_formula_node *nd = &e->f->node[i];
+        span v = e->span[i];
+        char text[96];
+        int args_held = 1;
+        for (int k = 0; k < 3; k++) {
+            if (nd->arg[k] < 0)
+                continue;
+            span a = e->span[nd->arg[k]];
+            float f = (float)a.lo;
+            args_held &= span_is_point(a) && isfinite(a.lo) &&
+                         (a.lo == 0.0 || (isfinite(f) && fabsf(f) >= FLT_MIN));
+        }
+        /* a parameter's constant is noted where it is declared */
+        if (span_is_point(v) && args_held && nd->op != GLINT_F_PARAM) {
+            node_text(e, i, text, sizeof text);
+            note_constant(e, "the constant", text, nd->op == GLINT_F_NUMBER, v.lo);
+        }
+        double k;
+        if (nd->op == GLINT_F_POW && pow_kind(e, i, &k) == POW_CALL &&
+            e->span[nd->arg[0]].lo < 0.0) {
+            node_text(e, i, text, sizeof text);
+            note(e, "%s: its base can be negative, and pow of a negative base is undefined in "
+                    "GLSL and HLSL (NaN on most GPUs, unlike glint's)",
+                 text);
+        }
+    }
+}
+
+/* The temporaries of every power made of products or of a possibly
+ * negative base, in node order (a power's base may hold another's):
+ * "float glint_tK = BASE;", then its squares, or pow() of its magnitude. */
 static void put_power_temps(emitter *e)
 {
     for (int i = 0; i < e->f->count; i++) {
         e->power_temp[i] = -1;
-        double k = glint__formula_whole_power(e->f, i);
-        if (k == 0)
+        double k;
+        int kind = pow_kind(e, i, &k);
+        if (kind == POW_SIGNED) {
+            int t = e->power_temp[i] = e->temps;
+            put(e->s, "    float glint_t%d = ", t);
+            put_node(e, e->f->node[i].arg[0]);
+            put(e->s, ";\n");
+            /* 1 / x^-k: C's pow(0, -k) is inf, where GLSL's is undefined */
+            put(e->s, "    float glint_t%d = %spow(abs(glint_t%d), ", t + 1, k < 0 ? "1.0 / " : "",
+                t);
+            put_number(e->s, fabs(k));
+            put(e->s, ");\n");
+            e->temps = t + 2;
+            continue;
+        }
+        if (kind != POW_WHOLE)
             continue;
         int t = e->temps;
         e->power_temp[i] = t;
@@ -295,17 +534,23 @@ static void put_power_temps(emitter *e)
 }
 
 /* One formula's statements and its value: the temporaries, then `return`
- * (ret) or an expression for a declaration. */
-static void put_formula(sink *s, const glint_model *m, const glint_formula *f, int temps_from,
-                        int *temps_to, const char *lead, const char *tail)
+ * (ret) or an expression for a declaration. params: the parameters'
+ * spans; returns the formula's. */
+static span put_formula(sink *s, sink *notes, const glint_model *m, const glint_formula *f,
+                        const span *params, int temps_from, int *temps_to, const char *lead,
+                        const char *tail)
 {
     int power_temp[GLINT_FORMULA_MAX_NODES];
-    emitter e = {s, m, f, power_temp, temps_from};
+    span spans[GLINT_FORMULA_MAX_NODES];
+    spans_of(f, params, spans);
+    emitter e = {s, m, f, power_temp, spans, notes, temps_from};
     put_power_temps(&e);
+    note_nodes(&e);
     put(s, "%s", lead);
     put_node(&e, f->root);
     put(s, "%s", tail);
     *temps_to = e.temps;
+    return spans[f->root];
 }
 
 static int is_unnamed(const glint_model *m)
@@ -360,7 +605,7 @@ static void put_heading(sink *s, const glint_model *m)
 
 /* The model's function; a scaled model's base (a formula at the end of
  * the chain, which glint_shader_emit checked) before it. */
-static void put_function(sink *s, const glint_model *m, const char *name)
+static void put_function(sink *s, sink *notes, const glint_model *m, const char *name)
 {
     const glint_model *base = glint_model_scaled_base(m);
     if (base) { /* base(c; s n) */
@@ -368,7 +613,9 @@ static void put_function(sink *s, const glint_model *m, const char *name)
         glint_shader_function_name(base, inner, sizeof inner);
         if (strcmp(inner, name) == 0)
             snprintf(inner + strlen(inner), sizeof inner - strlen(inner), "_base");
-        put_function(s, base, inner);
+        put_function(s, notes, base, inner);
+        emitter scale = {.m = m, .notes = notes};
+        note_constant(&scale, "the parameter", m->params[0].name, 0, m->params[0].value);
         put(s, "\n");
         put_heading(s, m);
         put(s, "float %s(float c, float n)\n{\n    return %s(c, ", name, inner);
@@ -384,20 +631,24 @@ static void put_function(sink *s, const glint_model *m, const char *name)
            "    c = min(c, 1.0);\n",
         name);
     int temps = 0;
-    for (size_t i = 0; i < m->param_count; i++) {
+    span params[GLINT_FORMULA_MAX_PARAMS];
+    for (size_t i = 0; i < m->param_count && i < GLINT_FORMULA_MAX_PARAMS; i++) {
         char id[GLINT_FORMULA_NAME_SIZE + 8], lead[GLINT_FORMULA_NAME_SIZE + 32];
         param_ident(m, i, id, sizeof id);
         const glint_formula *def = glint_model_param_formula(m, i);
         if (def) {
             snprintf(lead, sizeof lead, "    float %s = ", id);
-            put_formula(s, m, def, temps, &temps, lead, ";\n");
+            params[i] = put_formula(s, notes, m, def, params, temps, &temps, lead, ";\n");
         } else {
             put(s, "    const float %s = ", id);
             put_number(s, m->params[i].value);
             put(s, ";\n");
+            params[i] = span_point(m->params[i].value);
+            emitter constant = {.m = m, .notes = notes};
+            note_constant(&constant, "the parameter", m->params[i].name, 0, m->params[i].value);
         }
     }
-    put_formula(s, m, f, temps, &temps, "    return ", ";\n}\n");
+    put_formula(s, notes, m, f, params, temps, &temps, "    return ", ";\n}\n");
 }
 
 /* GLSL 4.50, or GLSL ES 3.00 (es) for WebGL 2 and OpenGL ES: the same
@@ -406,7 +657,7 @@ static void put_function(sink *s, const glint_model *m, const char *name)
  * precisions (a fragment shader has none for float), and the fragment
  * output's location; highp: IEEE single precision, as glint's f32 forms
  * compute (mediump may be half precision). */
-static void put_glsl_full(sink *s, const glint_model *m, const char *name, int es)
+static void put_glsl_full(sink *s, sink *notes, const glint_model *m, const char *name, int es)
 {
     const char *version = es ? "#version 300 es\n" : "#version 450 core\n";
     const char *precision = es ? "precision highp float;\nprecision highp int;\n" : "";
@@ -448,7 +699,7 @@ static void put_glsl_full(sink *s, const glint_model *m, const char *name, int e
         "uniform int phong_geometry;    // 0: N.H (Blinn), 1: R.V\n"
         "%sout vec4 frag_color;\n\n",
         es ? "" : version, precision, es ? "layout(location = 0) " : "");
-    put_function(s, m, name);
+    put_function(s, notes, m, name);
     put(s,
         "\nvoid main()\n{\n"
         "    vec3 n = normalize(world_normal);\n"
@@ -470,7 +721,7 @@ static void put_glsl_full(sink *s, const glint_model *m, const char *name, int e
         name);
 }
 
-static void put_hlsl_full(sink *s, const glint_model *m, const char *name)
+static void put_hlsl_full(sink *s, sink *notes, const glint_model *m, const char *name)
 {
     put(s,
         "// glint: Blinn/Phong shading with the %s lobe (%s), as glint render\n"
@@ -498,7 +749,7 @@ static void put_hlsl_full(sink *s, const glint_model *m, const char *name)
         "    o.world_position = input.position;\n    o.world_normal = input.normal;\n"
         "    return o;\n}\n\n",
         m->name, m->formula);
-    put_function(s, m, name);
+    put_function(s, notes, m, name);
     put(s,
         "\nfloat4 ps_main(vs_out input, bool front : SV_IsFrontFace) : SV_Target\n{\n"
         "    float3 n = normalize(input.world_normal);\n"
@@ -523,7 +774,15 @@ static void put_hlsl_full(sink *s, const glint_model *m, const char *name)
 glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int full,
                                char **out, glint_error *err)
 {
+    return glint_shader_emit_noted(m, lang, full, out, NULL, err);
+}
+
+glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lang, int full,
+                                     char **out, char **notes, glint_error *err)
+{
     *out = NULL;
+    if (notes)
+        *notes = NULL;
     if (!m)
         return glint__fail(err, GLINT_ERR_INVALID, "no model given");
     if (lang != GLINT_SHADER_GLSL && lang != GLINT_SHADER_HLSL &&
@@ -536,17 +795,21 @@ glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int
         return glint__fail(err, GLINT_ERR_INVALID, "%s has no formula to emit", base->name);
     char name[72];
     glint_shader_function_name(m, name, sizeof name);
-    sink s = {0};
+    sink s = {0}, said = {0};
+    sink *n = notes ? &said : NULL;
     if (!full)
-        put_function(&s, m, name);
+        put_function(&s, n, m, name);
     else if (lang == GLINT_SHADER_GLSL || lang == GLINT_SHADER_GLSL_ES)
-        put_glsl_full(&s, m, name, lang == GLINT_SHADER_GLSL_ES);
+        put_glsl_full(&s, n, m, name, lang == GLINT_SHADER_GLSL_ES);
     else
-        put_hlsl_full(&s, m, name);
-    if (s.failed) {
+        put_hlsl_full(&s, n, m, name);
+    if (s.failed || said.failed) {
         free(s.buf);
+        free(said.buf);
         return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
     }
     *out = s.buf;
+    if (notes)
+        *notes = said.buf;
     return GLINT_OK;
 }

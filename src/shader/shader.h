@@ -6,7 +6,9 @@
  * every other form: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1.
  * Parameters become constants (a number) or locals (a definition in n);
  * whole powers become products, as glint computes them (pow() of a
- * negative base is undefined in every one of these languages).
+ * negative base is undefined in every one of these languages), and other
+ * whole powers of a base that can be negative the power of its magnitude
+ * with its sign.
  * scaled:MODEL emits MODEL's function and one that calls it at s n.
  *
  *     char *src = NULL;
@@ -45,6 +47,19 @@ typedef enum glint_shader_lang {
  * starts each stage with "#version 300 es" and declares highp. */
 glint_result glint_shader_emit(const glint_model *model, glint_shader_lang lang, int full,
                                char **out, glint_error *err);
+
+/* As glint_shader_emit, with notes (when not NULL) set to what the source
+ * may not compute as glint does, a line each starting with the model's
+ * name (malloc'ed, the caller's to free; NULL when there is nothing to
+ * say): a power left to pow() whose base can be negative for some c in
+ * [0, 1] (pow is undefined there in GLSL and HLSL; glint's is C's), and a
+ * constant float cannot hold (beyond its range, or below its normal
+ * range). A power with a possibly negative base and a whole exponent
+ * known here (a number, or made of numbers and parameters that are
+ * numbers) is emitted as the power of its magnitude, with the base's sign
+ * for an odd exponent, so that it is C's pow. */
+glint_result glint_shader_emit_noted(const glint_model *model, glint_shader_lang lang, int full,
+                                     char **out, char **notes, glint_error *err);
 
 /* The shader function's name for a model: "glint_schlick_mod". */
 void glint_shader_function_name(const glint_model *model, char *buf, size_t size);
