@@ -33,6 +33,20 @@ static void show_progress(size_t done, size_t total, void *ctx)
     cli_progress_update(ctx, done);
 }
 
+/* The rows measured before a block, and the bar they advance. */
+enum { ERROR_BLOCK_ROWS = 4096 };
+typedef struct progress_at {
+    cli_progress bar;
+    size_t done;
+} progress_at;
+
+static void show_progress_at(size_t done, size_t total, void *ctx)
+{
+    (void)total;
+    progress_at *at = ctx;
+    cli_progress_update(&at->bar, at->done + done);
+}
+
 /* Once per model: a lobe that is not 1 at c = 1 is allowed (scaled lobes
  * exist), but said, at the first n where it is not. */
 static void note_peaks(const cli_command *cmd, const cli_models *models, const double *n,
@@ -177,40 +191,72 @@ static int run(const cli_command *cmd, int argc, char **argv)
         goto done;
     }
 
-    metrics = malloc(models.count * exps.count * sizeof *metrics);
-    if (!metrics) {
-        status = cli_fail(cmd, "out of memory for %zu rows", models.count * exps.count);
-        goto done;
-    }
-    cli_progress bar;
+    /* A block of rows at a time, written as it is measured: a long list
+     * (--n-range 1:1e9:log1000000) never holds more than a block. A table
+     * of one block is measured in one sweep, every model at once. */
     size_t total = models.count * exps.count;
-    cli_progress_start(&bar, "glint error", total > 20000 ? total : 0);
-    glint_sweep_desc desc = {
-        .models = models.list,
-        .model_count = models.count,
-        .n = exps.n,
-        .n_count = exps.count,
-        .threads = (unsigned)threads,
-        .progress = show_progress,
-        .progress_ctx = &bar,
-    };
-    glint_error err;
-    glint_result r = glint_sweep(&desc, metrics, &err);
-    cli_progress_end(&bar);
-    if (r != GLINT_OK) {
-        status = cli_fail(cmd, "%s", err.message);
+    size_t per_model = total <= ERROR_BLOCK_ROWS ? models.count : 1;
+    size_t block = per_model > 1 ? exps.count : exps.count < ERROR_BLOCK_ROWS ? exps.count
+                                                                              : ERROR_BLOCK_ROWS;
+    metrics = malloc(per_model * block * sizeof *metrics);
+    if (!metrics) {
+        status = cli_fail(cmd, "out of memory for %zu rows", per_model * block);
         goto done;
     }
-    note_peaks(cmd, &models, exps.n, exps.count);
-
-    glint_table t;
-    int bad = glint_metrics_table(&t, models.list, models.count, exps.n, exps.count, metrics, format);
-    if (format == GLINT_TABLE_ALIGNED && !bad)
-        printf("Model error against the reference R = cos^n over the angle g between N\n"
-               "and H: the epicenter is where R >= 0.6, the attenuation zone where\n"
-               "1/255 <= R <= 0.6, the tail beyond; angles in degrees. 'glint help error'\n"
-               "gives each column's definition.\n\n");
-    status = cli_table_finish(cmd, &t, bad, format);
+    progress_at at = {.done = 0};
+    cli_progress_start(&at.bar, "glint error", total > 20000 ? total : 0);
+    glint_table t = {0};
+    glint_table_stream out;
+    glint_table_stream_begin(&out, format, stdout);
+    if (per_model == 1) /* the rows to come: their names and exponents as wide as they get */
+        for (size_t k = 0; k < models.count || k < exps.count; k++) {
+            char text[32];
+            if (k < models.count)
+                glint_table_stream_widen(&out, 0, strlen(models.list[k]->name));
+            if (k < exps.count) {
+                glint_format_g9(text, sizeof text, exps.n[k]);
+                glint_table_stream_widen(&out, 1, strlen(text));
+            }
+        }
+    int bad = 0;
+    for (size_t i = 0; i < models.count && !status && !bad; i += per_model)
+        for (size_t j = 0; j < exps.count && !status && !bad; j += block) {
+            size_t count = exps.count - j < block ? exps.count - j : block;
+            glint_sweep_desc desc = {
+                .models = &models.list[i],
+                .model_count = per_model,
+                .n = exps.n + j,
+                .n_count = count,
+                .threads = (unsigned)threads,
+                .progress = show_progress_at,
+                .progress_ctx = &at,
+            };
+            glint_error err;
+            if (glint_sweep(&desc, metrics, &err) != GLINT_OK) {
+                cli_progress_end(&at.bar);
+                status = cli_fail(cmd, "%s%s", err.message,
+                                  out.rows ? " (the rows above were measured before it)" : "");
+                break;
+            }
+            at.done += per_model * count;
+            bad = glint_metrics_table(&t, &models.list[i], per_model, exps.n + j, count, metrics,
+                                      format);
+            if (!out.rows && !bad && format == GLINT_TABLE_ALIGNED)
+                printf("Model error against the reference R = cos^n over the angle g between N\n"
+                       "and H: the epicenter is where R >= 0.6, the attenuation zone where\n"
+                       "1/255 <= R <= 0.6, the tail beyond; angles in degrees. 'glint help error'\n"
+                       "gives each column's definition.\n\n");
+            if (!bad)
+                glint_table_stream_rows(&out, &t);
+            glint_table_free(&t);
+        }
+    cli_progress_end(&at.bar);
+    if (bad)
+        status = cli_fail(cmd, "out of memory");
+    if (!status) {
+        glint_table_stream_end(&out, &t);
+        note_peaks(cmd, &models, exps.n, exps.count);
+    }
 done:
     free(metrics);
     cli_exponents_free(&exps);
@@ -239,6 +285,9 @@ const cli_command cli_cmd_error = {
         "                  in an 8-bit image (90 if never)\n"
         "A model that gives inf or NaN for some c in [0, 1] is refused (exit 1),\n"
         "naming n and c; one that is not 1 at c = 1 is measured, with a note.\n"
+        "A table of more than 4096 rows is written as it is measured, a block of\n"
+        "rows at a time (a progress bar on a terminal), so that --n-range's\n"
+        "millions of exponents take no memory for their rows.\n"
         "With --fixed, the integer forms instead (glint/fixed.h; default: schlick,\n"
         "schlick-mod, schlick2, lyon, lut256, lut256:12), each n a whole number\n"
         "from 1 to 4096: the same columns computed on the integer function over\n"

@@ -208,6 +208,20 @@ near "$(jq -r '.[0].energy_ratio' <<<"$out")" "$(awk 'BEGIN { printf "%.17g", 4 
 [ "$(jq -r '.[0] | keys_unsorted | join(",")' <<<"$out")" = "$metric_header" ] || fail "error json keys"
 run error -m schlick --n-range 1:1000:log1 --format csv
 [ "$(tail -n +2 <<<"$out" | cut -d, -f2 | tr '\n' ' ')" = "1 10 100 1000 " ] || fail "--n-range log1: $out"
+# A long list is written as it is measured, a block at a time: the first
+# 8192 rows of 9 million come in seconds (all at once, at the end, they
+# took hours and memory for every row), each at its exponent, phong's
+# errors 0 and its energy 1. glint then dies of SIGPIPE, as a filter should.
+timeout 60 "$glint" error -m phong --n-range 1:1e9:log1000000 --format csv 2>"$tmp/long.err" |
+    head -n 8193 >"$tmp/long.csv"
+[ "$(wc -l <"$tmp/long.csv")" -eq 8193 ] || fail "a long --n-range: $(wc -l <"$tmp/long.csv") lines in 60 s"
+awk -F, 'NR > 1 { want = exp(log(10) * (NR - 2) / 1e6)
+                  if ($1 != "phong" || ($2 - want) / want > 1e-8 || ($2 - want) / want < -1e-8 ||
+                      $6 != 0 || $8 != 1) { print "row " NR - 1 ": " $0; exit 1 } }' "$tmp/long.csv" ||
+    fail "a long --n-range: a row is wrong: $(awk -F, 'NR > 1' "$tmp/long.csv" | head -1)"
+# and its progress bar moves, on a terminal, before the first block is out
+timeout 5 script -qec "$glint error -m phong --n-range 1:1e9:log1000000 >/dev/null" /dev/null >"$tmp/bar" 2>&1
+grep -qE 'glint error \[[#.]{40}\] +[0-9]+%' "$tmp/bar" || fail "a long --n-range: no progress bar: $(head -c 200 "$tmp/bar")"
 run error -m sg -m schlick --n-range 2:4 -n 9 --format csv
 [ "$(tail -n +2 <<<"$out" | cut -d, -f1,2 | tr '\n' ' ')" = "sg,2 sg,3 sg,4 sg,9 schlick,2 schlick,3 schlick,4 schlick,9 " ] ||
     fail "models and n in the order given: $(tail -n +2 <<<"$out" | cut -d, -f1,2 | tr '\n' ' ')"

@@ -121,51 +121,83 @@ void glint_html_text(const char *s, FILE *to)
     }
 }
 
-void glint_table_print(const glint_table *t, glint_table_format format, FILE *to)
+void glint_table_stream_begin(glint_table_stream *s, glint_table_format format, FILE *to)
 {
-    size_t rows = t->ncols ? t->ncells / t->ncols : 0;
-    const glint_column *col = t->columns;
-    char *const *cell = t->cells;
+    memset(s, 0, sizeof *s);
+    s->format = format;
+    s->to = to;
+}
 
-    if (format == GLINT_TABLE_CSV) {
+void glint_table_stream_widen(glint_table_stream *s, size_t column, size_t width)
+{
+    if (column < GLINT_TABLE_MAX_COLUMNS && width > s->width[column])
+        s->width[column] = width;
+}
+
+/* The aligned table's widths: the header's, then each block's widest. */
+static void widen(glint_table_stream *s, const glint_table *t, size_t rows)
+{
+    for (size_t c = 0; c < t->ncols && c < GLINT_TABLE_MAX_COLUMNS; c++) {
+        size_t w = strlen(t->columns[c].name);
+        w = s->width[c] > w ? s->width[c] : w;
+        for (size_t r = 0; r < rows; r++) {
+            size_t len = strlen(t->cells[r * t->ncols + c]);
+            w = len > w ? len : w;
+        }
+        s->width[c] = w;
+    }
+}
+
+static void print_aligned_row(const glint_table_stream *s, const glint_table *t,
+                              const char *const *row)
+{
+    for (size_t c = 0; c < t->ncols; c++) {
+        const char *cell = row ? row[c] : t->columns[c].name;
+        int w = c < GLINT_TABLE_MAX_COLUMNS ? (int)s->width[c] : 0;
+        if (c)
+            fputs("  ", s->to);
+        if (t->columns[c].kind == GLINT_COLUMN_NUMBER)
+            fprintf(s->to, "%*s", w, cell);
+        else if (c + 1 == t->ncols)
+            fputs(cell, s->to);
+        else
+            fprintf(s->to, "%-*s", w, cell);
+    }
+    fputc('\n', s->to);
+}
+
+static void print_markdown_row(const glint_table *t, const char *const *row, FILE *to)
+{
+    fputc('|', to);
+    for (size_t c = 0; c < t->ncols; c++) {
+        fputc(' ', to);
+        for (const char *cell = row ? row[c] : t->columns[c].name; *cell; cell++) {
+            if (*cell == '|')
+                fputc('\\', to);
+            fputc(*cell == '\n' ? ' ' : *cell, to);
+        }
+        fputs(" |", to);
+    }
+    fputc('\n', to);
+}
+
+/* What comes before the first row: the header. */
+static void print_head(glint_table_stream *s, const glint_table *t)
+{
+    FILE *to = s->to;
+    const glint_column *col = t->columns;
+    s->started = 1;
+    switch (s->format) {
+    case GLINT_TABLE_CSV:
         for (size_t c = 0; c < t->ncols; c++) {
             if (c)
                 fputc(',', to);
             print_csv_cell(col[c].name, to);
         }
         fputc('\n', to);
-        for (size_t r = 0; r < rows; r++) {
-            for (size_t c = 0; c < t->ncols; c++) {
-                if (c)
-                    fputc(',', to);
-                print_csv_cell(cell[r * t->ncols + c], to);
-            }
-            fputc('\n', to);
-        }
-        return;
-    }
-
-    if (format == GLINT_TABLE_JSON) {
-        fputs("[", to);
-        for (size_t r = 0; r < rows; r++) {
-            fputs(r ? ",\n  {" : "\n  {", to);
-            for (size_t c = 0; c < t->ncols; c++) {
-                if (c)
-                    fputs(", ", to);
-                glint_json_string(col[c].name, to);
-                fputs(": ", to);
-                if (col[c].kind == GLINT_COLUMN_NUMBER)
-                    print_json_number(cell[r * t->ncols + c], to);
-                else
-                    glint_json_string(cell[r * t->ncols + c], to);
-            }
-            fputc('}', to);
-        }
-        fputs(rows ? "\n]\n" : "]\n", to);
-        return;
-    }
-
-    if (format == GLINT_TABLE_HTML) {
+        break;
+    case GLINT_TABLE_JSON: fputs("[", to); break;
+    case GLINT_TABLE_HTML:
         fputs("<table>\n<thead><tr>", to);
         for (size_t c = 0; c < t->ncols; c++) {
             fputs("<th>", to);
@@ -173,68 +205,93 @@ void glint_table_print(const glint_table *t, glint_table_format format, FILE *to
             fputs("</th>", to);
         }
         fputs("</tr></thead>\n<tbody>\n", to);
-        for (size_t r = 0; r < rows; r++) {
+        break;
+    case GLINT_TABLE_MARKDOWN:
+        print_markdown_row(t, NULL, to);
+        fputc('|', to);
+        for (size_t c = 0; c < t->ncols; c++)
+            fputs(col[c].kind == GLINT_COLUMN_NUMBER ? " ---: |" : " --- |", to);
+        fputc('\n', to);
+        break;
+    case GLINT_TABLE_ALIGNED: print_aligned_row(s, t, NULL); break;
+    }
+}
+
+/* t's rows, after the header (printed first if it was not). */
+static void print_rows(glint_table_stream *s, const glint_table *t)
+{
+    size_t rows = t->ncols ? t->ncells / t->ncols : 0;
+    FILE *to = s->to;
+    const glint_column *col = t->columns;
+    if (s->format == GLINT_TABLE_ALIGNED)
+        widen(s, t, rows);
+    if (!s->started)
+        print_head(s, t);
+    for (size_t r = 0; r < rows; r++, s->rows++) {
+        const char *const *row = (const char *const *)t->cells + r * t->ncols;
+        switch (s->format) {
+        case GLINT_TABLE_CSV:
+            for (size_t c = 0; c < t->ncols; c++) {
+                if (c)
+                    fputc(',', to);
+                print_csv_cell(row[c], to);
+            }
+            fputc('\n', to);
+            break;
+        case GLINT_TABLE_JSON:
+            fputs(s->rows ? ",\n  {" : "\n  {", to);
+            for (size_t c = 0; c < t->ncols; c++) {
+                if (c)
+                    fputs(", ", to);
+                glint_json_string(col[c].name, to);
+                fputs(": ", to);
+                if (col[c].kind == GLINT_COLUMN_NUMBER)
+                    print_json_number(row[c], to);
+                else
+                    glint_json_string(row[c], to);
+            }
+            fputc('}', to);
+            break;
+        case GLINT_TABLE_HTML:
             fputs("<tr>", to);
             for (size_t c = 0; c < t->ncols; c++) {
                 fputs(col[c].kind == GLINT_COLUMN_NUMBER ? "<td class=\"num\">" : "<td>", to);
-                glint_html_text(cell[r * t->ncols + c], to);
+                glint_html_text(row[c], to);
                 fputs("</td>", to);
             }
             fputs("</tr>\n", to);
+            break;
+        case GLINT_TABLE_MARKDOWN: print_markdown_row(t, row, to); break;
+        case GLINT_TABLE_ALIGNED: print_aligned_row(s, t, row); break;
         }
-        fputs("</tbody>\n</table>\n", to);
-        return;
     }
+}
 
-    if (format == GLINT_TABLE_MARKDOWN) {
-        for (size_t r = 0; r <= rows + 1; r++) {
-            fputc('|', to);
-            for (size_t c = 0; c < t->ncols; c++) {
-                if (r == 1) {
-                    fputs(col[c].kind == GLINT_COLUMN_NUMBER ? " ---: |" : " --- |", to);
-                    continue;
-                }
-                const char *s = r == 0 ? col[c].name : cell[(r - 2) * t->ncols + c];
-                fputc(' ', to);
-                for (; *s; s++) {
-                    if (*s == '|')
-                        fputc('\\', to);
-                    fputc(*s == '\n' ? ' ' : *s, to);
-                }
-                fputs(" |", to);
-            }
-            fputc('\n', to);
-        }
-        return;
-    }
+void glint_table_stream_rows(glint_table_stream *s, glint_table *t)
+{
+    print_rows(s, t);
+    for (size_t i = 0; i < t->ncells; i++)
+        free(t->cells[i]);
+    t->ncells = 0; /* the storage is kept for the next block */
+}
 
-    size_t ncols = t->ncols;
-    size_t *width = calloc(ncols ? ncols : 1, sizeof *width);
-    if (!width) { /* no memory for alignment: print as CSV rather than nothing */
-        glint_table_print(t, GLINT_TABLE_CSV, to);
-        return;
+void glint_table_stream_end(glint_table_stream *s, const glint_table *t)
+{
+    if (!s->started) {
+        if (s->format == GLINT_TABLE_ALIGNED)
+            widen(s, t, 0);
+        print_head(s, t);
     }
-    for (size_t c = 0; c < ncols; c++) {
-        width[c] = strlen(col[c].name);
-        for (size_t r = 0; r < rows; r++) {
-            size_t w = strlen(cell[r * t->ncols + c]);
-            width[c] = w > width[c] ? w : width[c];
-        }
-    }
-    for (size_t r = 0; r <= rows; r++) {
-        for (size_t c = 0; c < ncols; c++) {
-            const char *s = r == 0 ? col[c].name : cell[(r - 1) * t->ncols + c];
-            int w = (int)width[c];
-            if (c)
-                fputs("  ", to);
-            if (col[c].kind == GLINT_COLUMN_NUMBER)
-                fprintf(to, "%*s", w, s);
-            else if (c + 1 == ncols)
-                fputs(s, to);
-            else
-                fprintf(to, "%-*s", w, s);
-        }
-        fputc('\n', to);
-    }
-    free(width);
+    if (s->format == GLINT_TABLE_JSON)
+        fputs(s->rows ? "\n]\n" : "]\n", s->to);
+    else if (s->format == GLINT_TABLE_HTML)
+        fputs("</tbody>\n</table>\n", s->to);
+}
+
+void glint_table_print(const glint_table *t, glint_table_format format, FILE *to)
+{
+    glint_table_stream st;
+    glint_table_stream_begin(&st, format, to);
+    print_rows(&st, t);
+    glint_table_stream_end(&st, t);
 }

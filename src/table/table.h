@@ -65,6 +65,35 @@ int glint_table_cell(glint_table *t, const char *fmt, ...) GLINT_TABLE_PRINTF(2,
 void glint_table_print(const glint_table *t, glint_table_format format, FILE *to);
 void glint_table_free(glint_table *t);
 
+/* A table too long to hold, written a block of rows at a time: the same
+ * bytes as glint_table_print of all the rows, but that the aligned
+ * format's widths are those of the header and the rows so far (a later,
+ * wider cell pushes its row out of line).
+ *
+ *     glint_table_stream st;
+ *     glint_table_stream_begin(&st, GLINT_TABLE_CSV, stdout);
+ *     for (each block) { fill t; glint_table_stream_rows(&st, &t); }
+ *     glint_table_stream_end(&st, &t);   // t: for the header of no rows
+ */
+enum { GLINT_TABLE_MAX_COLUMNS = 64 }; /* aligned: columns past this are not padded */
+typedef struct glint_table_stream {
+    glint_table_format format;
+    FILE *to;
+    int started;  /* the header is out */
+    size_t rows;  /* rows written */
+    size_t width[GLINT_TABLE_MAX_COLUMNS];
+} glint_table_stream;
+void glint_table_stream_begin(glint_table_stream *s, glint_table_format format, FILE *to);
+/* The aligned format: column `column` at least `width` wide (what the
+ * caller knows of rows to come: the longest name). */
+void glint_table_stream_widen(glint_table_stream *s, size_t column, size_t width);
+/* Writes t's rows (the header first, once) and empties t, keeping its
+ * columns and storage for the next block. */
+void glint_table_stream_rows(glint_table_stream *s, glint_table *t);
+/* What closes the table (JSON's ']', HTML's end tags; the header of a
+ * table that had no rows). */
+void glint_table_stream_end(glint_table_stream *s, const glint_table *t);
+
 /* s with <, >, & and " escaped for HTML. */
 void glint_html_text(const char *s, FILE *to);
 /* s as a JSON string, quoted and escaped. */
