@@ -104,6 +104,58 @@ static void aligned_pads_to_the_widest_cell(void **state)
     glint_table_free(&t);
 }
 
+/* Rows written a block at a time: the same text as the whole table at once
+ * in every format (each written out by hand above); the aligned format's
+ * width from the header and the rows so far, or from what the caller says
+ * of rows to come. */
+static void a_stream_of_blocks_writes_the_same_text(void **state)
+{
+    (void)state;
+    const glint_table_format formats[] = {GLINT_TABLE_CSV, GLINT_TABLE_JSON,
+                                          GLINT_TABLE_MARKDOWN, GLINT_TABLE_HTML,
+                                          GLINT_TABLE_ALIGNED};
+    for (size_t k = 0; k < sizeof formats / sizeof formats[0]; k++) {
+        glint_table whole;
+        fill_two(&whole);
+        char *want = printed(&whole, formats[k]);
+        glint_table_free(&whole);
+        char *buf = NULL;
+        size_t size = 0;
+        FILE *f = open_memstream(&buf, &size);
+        assert_non_null(f);
+        glint_table_stream st;
+        glint_table_stream_begin(&st, formats[k], f);
+        glint_table_stream_widen(&st, 0, strlen("a,\"b\"|c"));
+        glint_table_stream_widen(&st, 1, strlen("nan")); /* the second block's */
+        glint_table t;
+        glint_table_init(&t, cols, 2);
+        assert_int_equal(glint_table_cell(&t, "%s", "a,\"b\"|c") | glint_table_cell(&t, "12"), 0);
+        glint_table_stream_rows(&st, &t);
+        assert_int_equal(t.ncells, 0);
+        assert_int_equal(glint_table_cell(&t, "x") | glint_table_cell(&t, "nan"), 0);
+        glint_table_stream_rows(&st, &t);
+        glint_table_stream_end(&st, &t);
+        glint_table_free(&t);
+        fclose(f);
+        if (strcmp(buf, want) != 0)
+            fail_msg("format %d: streamed\n%s\nwhole\n%s", (int)formats[k], buf, want);
+        free(buf);
+        free(want);
+    }
+    /* no rows at all: the header, and JSON's empty array */
+    glint_table t;
+    glint_table_init(&t, cols, 2);
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    glint_table_stream st;
+    glint_table_stream_begin(&st, GLINT_TABLE_JSON, f);
+    glint_table_stream_end(&st, &t);
+    fclose(f);
+    assert_string_equal(buf, "[]\n");
+    free(buf);
+}
+
 static void g9_names_nan_and_infinities(void **state)
 {
     (void)state;
@@ -154,6 +206,7 @@ int main(void)
         cmocka_unit_test(markdown_escapes_pipes_and_aligns_numbers_right),
         cmocka_unit_test(html_escapes_text),
         cmocka_unit_test(aligned_pads_to_the_widest_cell),
+        cmocka_unit_test(a_stream_of_blocks_writes_the_same_text),
         cmocka_unit_test(g9_names_nan_and_infinities),
         cmocka_unit_test(metrics_table_formats_each_metric),
     };
