@@ -53,7 +53,7 @@ target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
 # parser: the command's option and model sources, without a command.
 glint_unit_test(test_cli_fixed cli)
 target_sources(test_cli_fixed PRIVATE ${PROJECT_SOURCE_DIR}/cli/args.c
-  ${PROJECT_SOURCE_DIR}/cli/models.c ${PROJECT_SOURCE_DIR}/cli/fixed.c)
+  ${PROJECT_SOURCE_DIR}/cli/models.c ${PROJECT_SOURCE_DIR}/cli/fixed.c ${PROJECT_SOURCE_DIR}/cli/format.c)
 target_link_libraries(test_cli_fixed PRIVATE glint_table)
 target_compile_definitions(test_cli_fixed PRIVATE _POSIX_C_SOURCE=200809L)
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
