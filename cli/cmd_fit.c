@@ -109,6 +109,12 @@ static int run(const cli_command *cmd, int argc, char **argv)
                                      model->name, fit_names[i]);
             goto done;
         }
+    for (size_t i = 0; i < fit_count; i++)
+        for (size_t j = 0; j < i; j++)
+            if (strcmp(fit_names[i], fit_names[j]) == 0) {
+                status = cli_usage_error(cmd, "--fit %s: given twice", fit_names[i]);
+                goto done;
+            }
     size_t fitted = fit_count ? fit_count : model->param_count;
     if (fitted > 1 && !glint_fit_has_multi()) {
         status = cli_fail(cmd, "fitting %zu parameters at once needs NLopt, which this build "

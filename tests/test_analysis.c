@@ -654,6 +654,19 @@ static void fit_reports_no_minimum(void **state)
     assert_non_null(strstr(err.message, "tail_max"));
 }
 
+/* A parameter named twice is named as such, not counted. */
+static void fit_of_a_parameter_named_twice(void **state)
+{
+    (void)state;
+    const char *twice[] = {"a", "a"};
+    glint_fit_desc d = {.model = glint_model_find("sg-a"), .n = 10,
+                        .metric = GLINT_METRIC_MAX_ABS, .params = twice, .param_count = 2};
+    glint_fit_result r;
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_INVALID);
+    assert_string_equal(err.message, "'a' is named twice");
+}
+
 /* The typed formula and the table's family are one code path: the same
  * optimum to the digits a fit has. */
 static void fit_of_a_typed_family_equals_the_rows(void **state)
@@ -862,6 +875,7 @@ int main(void)
         cmocka_unit_test(fit_shape_metric_matches_reference),
         cmocka_unit_test(fit_minimum_on_the_bound),
         cmocka_unit_test(fit_reports_no_minimum),
+        cmocka_unit_test(fit_of_a_parameter_named_twice),
         cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),
         cmocka_unit_test(fit_of_two_parameters_finds_the_known_optimum),
         cmocka_unit_test(fit_of_two_parameters_beats_a_grid),

@@ -256,5 +256,6 @@ expect_error 2 "schlick has no parameters to fit" fit -m schlick -n 10
 expect_error 2 "unknown metric 'size'" fit -f sg-a --metric size
 expect_error 2 "exponent n = 0" fit -f sg-a -n 0
 expect_error 1 "no minimum of tail_max" fit -f schlick-mod-k -n 50 --metric tail_max
+expect_error 2 "--fit a: given twice" fit -m sg-a --fit a --fit a -n 10
 
 finish cli

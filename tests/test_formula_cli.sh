@@ -72,6 +72,7 @@ run fit -m pow-trunc --fit a -n 100 --format csv
 [ "$(head -1 <<<"$out" | cut -d, -f4)" = a ] || fail "fit --fit a: $(head -1 <<<"$out")"
 [ "$(sed -n 2p <<<"$out" | cut -d, -f6)" = 25 ] || fail "fit --fit a: Lyon's a = n / 4 is 25 at n = 100"
 expect_error 2 "--fit z: pow-trunc has no parameter 'z'" fit -m pow-trunc --fit z -n 100
+expect_error 2 "--fit k: given twice" fit -m "$kmod ; k = 0.5" --fit k --fit k -n 100
 expect_error 1 "c / \(k n \(1 - c\)\): n = 10 gives inf at c = 1" fit -m 'c / (k n (1 - c))' --param k=1 -n 10
 
 # ---- render and compare ---------------------------------------------------------------

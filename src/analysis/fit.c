@@ -286,9 +286,11 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
         for (size_t k = 0; k < m->param_count; k++)
             res.index[k] = (int)k;
     } else {
-        if (!desc->params || desc->param_count > m->param_count)
-            return glint__fail(err, GLINT_ERR_INVALID, "%zu parameters to fit; %s has %zu",
-                               desc->param_count, m->name, m->param_count);
+        /* Names checked one by one: a name twice is named as such, and
+         * distinct known names are never more than the model's. */
+        if (!desc->params)
+            return glint__fail(err, GLINT_ERR_INVALID, "%zu parameters to fit and no names",
+                               desc->param_count);
         for (size_t k = 0; k < desc->param_count; k++) {
             int i = glint_model_param_index(m, desc->params[k]);
             if (i < 0)
