@@ -654,6 +654,33 @@ static void fit_reports_no_minimum(void **state)
     assert_non_null(strstr(err.message, "tail_max"));
 }
 
+/* The answer is never worse than the start: starts that are cos^n itself
+ * (value 0) come back as they are, for one parameter and for two. */
+static void fit_is_never_worse_than_the_start(void **state)
+{
+    (void)state;
+    const char *specs[] = {"x = c^(k n) ; k = 1", "x = c^n + k ; k = 0"};
+    const double start[] = {1, 0};
+    for (int i = 0; i < 2; i++) {
+        glint_model *m = test_model_parse(specs[i]);
+        glint_fit_result r = fit1(m, 10, GLINT_METRIC_MAX_ABS);
+        assert_true(r.published_value == 0);
+        assert_true(r.value == 0);
+        assert_true(r.param[0] == start[i]);
+        glint_model_free(m);
+    }
+    if (!glint_fit_has_multi())
+        return;
+    /* pow-trunc at m = 4, a = n / 4 is 0 for c <= 1 - 4 / n (0.6 at n = 10),
+     * below cos^10's zone end 255^-0.1 = 0.575: its tail is exactly 0. */
+    glint_fit_desc d = {.model = glint_model_find("pow-trunc"), .n = 10,
+                        .metric = GLINT_METRIC_TAIL_MAX};
+    glint_fit_result r;
+    assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);
+    assert_true(r.published_value == 0 && r.value == 0);
+    assert_true(r.param[0] == 4 && r.param[1] == 2.5);
+}
+
 /* A parameter named twice is named as such, not counted. */
 static void fit_of_a_parameter_named_twice(void **state)
 {
@@ -875,6 +902,7 @@ int main(void)
         cmocka_unit_test(fit_shape_metric_matches_reference),
         cmocka_unit_test(fit_minimum_on_the_bound),
         cmocka_unit_test(fit_reports_no_minimum),
+        cmocka_unit_test(fit_is_never_worse_than_the_start),
         cmocka_unit_test(fit_of_a_parameter_named_twice),
         cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),
         cmocka_unit_test(fit_of_two_parameters_finds_the_known_optimum),

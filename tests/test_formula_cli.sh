@@ -73,6 +73,16 @@ run fit -m pow-trunc --fit a -n 100 --format csv
 [ "$(sed -n 2p <<<"$out" | cut -d, -f6)" = 25 ] || fail "fit --fit a: Lyon's a = n / 4 is 25 at n = 100"
 expect_error 2 "--fit z: pow-trunc has no parameter 'z'" fit -m pow-trunc --fit z -n 100
 expect_error 2 "--fit k: given twice" fit -m "$kmod ; k = 0.5" --fit k --fit k -n 100
+# never worse than the start: cos^n itself comes back as it is (0 exactly)
+for spec in 'x = c^(k n) ; k = 1' 'x = c^n + k ; k = 0'; do
+    run fit -m "$spec" -n 10 --format csv
+    IFS=, read -r _ _ _ k value pk pv _ <<<"$(sed -n 2p <<<"$out")"
+    [ "$rc" -eq 0 ] && [ "$k" = "$pk" ] && [ "$value" = 0 ] && [ "$pv" = 0 ] ||
+        fail "fit of $spec: k = $k, value $value; the start k = $pk gives $pv"
+done
+run fit -m pow-trunc -n 10 --metric tail_max --format csv
+[ "$(sed -n 2p <<<"$out")" = "pow-trunc,10,tail_max,4,2.5,0,4,2.5,0,0" ] ||
+    fail "fit of two from an exact start (pow-trunc's tail is 0 below c = 0.6): $out"
 expect_error 1 "c / \(k n \(1 - c\)\): n = 10 gives inf at c = 1" fit -m 'c / (k n (1 - c))' --param k=1 -n 10
 
 # ---- render and compare ---------------------------------------------------------------

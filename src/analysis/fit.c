@@ -55,6 +55,21 @@ static double param_of(const objective *o, size_t k, double u)
     return o->log_scale[k] ? exp(u) : u;
 }
 
+/* 1 if fitted parameter k may take value v: finite, in [lo, hi], and for
+ * an exponent scale positive with s n finite (an s whose exponent
+ * overflows has left the range). */
+static int value_in_range(const objective *o, size_t k, double v)
+{
+    const glint_model_param *p = &o->model->params[o->index[k]];
+    return isfinite(v) && v >= p->lo && v <= p->hi &&
+           (!p->log_scale || (v > 0.0 && isfinite(v * o->n)));
+}
+
+static int in_range(const objective *o, size_t k, double u)
+{
+    return value_in_range(o, k, param_of(o, k, u));
+}
+
 /* The objective at search point u (one coordinate a fitted parameter):
  * the model copied by value with those values (the copy shares the
  * original's compiled form), its metrics. INFINITY where a parameter
@@ -63,12 +78,10 @@ static double evaluate(objective *o, const double *u, glint_metrics *all)
 {
     glint_model trial = *o->model;
     for (size_t k = 0; k < o->count; k++) {
-        glint_model_param *p = &trial.params[o->index[k]];
-        double v = param_of(o, k, u[k]);
-        if (!isfinite(v) || v < p->lo || v > p->hi || (p->log_scale && !(v > 0.0)) ||
-            (p->log_scale && !isfinite(v * o->n)))
+        if (!in_range(o, k, u[k]))
             return INFINITY;
-        p->value = v;
+        glint_model_param *p = &trial.params[o->index[k]];
+        p->value = param_of(o, k, u[k]);
         p->expr = NULL;
     }
     glint_metrics m;
@@ -328,11 +341,32 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
                        : fit_many(&o, u0, best_u, &res.at_bound, err);
     if (r != GLINT_OK)
         return r;
-    if (!isfinite(evaluate(&o, best_u, &res.at_param)))
+    /* Never worse than the start: where the search ends no lower than the
+     * model's own values (a last step that strays by a rounding from an
+     * exact start, a simplex that does not return to it), they are the
+     * answer, as they are. */
+    int start_ok = 1;
+    for (size_t k = 0; k < res.count; k++)
+        start_ok &= value_in_range(&o, k, res.published_param[k]);
+    double start_d =
+        glint_metric_distance(desc->metric, glint_metrics_value(&start, desc->metric), o.target);
+    double best_d = evaluate(&o, best_u, &res.at_param);
+    if (start_ok && isfinite(start_d) && !(best_d < start_d)) {
+        res.at_bound = 0;
+        for (size_t k = 0; k < res.count; k++) {
+            double lo, hi;
+            bounds_of(&o, k, &lo, &hi);
+            res.param[k] = res.published_param[k];
+            res.at_bound |= near_bound(u0[k], lo, hi);
+        }
+        res.at_param = start;
+    } else if (!isfinite(best_d)) {
         return glint__fail(err, GLINT_ERR_DOMAIN, "%s at n = %.9g: no finite minimum found",
                            glint_metric_name(desc->metric), desc->n);
-    for (size_t k = 0; k < res.count; k++)
-        res.param[k] = param_of(&o, k, best_u[k]);
+    } else {
+        for (size_t k = 0; k < res.count; k++)
+            res.param[k] = param_of(&o, k, best_u[k]);
+    }
     res.value = glint_metrics_value(&res.at_param, desc->metric);
     res.published_value = glint_metrics_value(&start, desc->metric);
     *out = res;
