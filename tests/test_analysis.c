@@ -654,6 +654,47 @@ static void fit_reports_no_minimum(void **state)
     assert_non_null(strstr(err.message, "tail_max"));
 }
 
+/* An exponent scale searched in ln s: a metric that falls as s grows must
+ * fail as it does for a plain parameter, not end where s n overflows. */
+static void fit_of_a_scale_reports_no_minimum(void **state)
+{
+    (void)state;
+    /* Schlick's c / (m - m c + c) rises with c, so its tail's maximum is at
+     * the zone's end c_z: c_z / (s n (1 - c_z) + c_z), falling in s. */
+    glint_model *m = test_model_parse("scaled:schlick");
+    const double ns[] = {1, 50};
+    for (int i = 0; i < 2; i++) {
+        double n = ns[i], cz = pow(1.0 / 255, 1 / n);
+        for (double sc = 1; sc <= 1e6; sc *= 100)
+            check_near("schlick's tail", metric_at(m, n, GLINT_METRIC_TAIL_MAX, "s", sc),
+                       cz / (sc * n * (1 - cz) + cz), 1e-6, 0);
+        glint_fit_desc d = {.model = m, .n = n, .metric = GLINT_METRIC_TAIL_MAX};
+        glint_fit_result r;
+        glint_error err;
+        assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+        assert_non_null(strstr(err.message, "no minimum of tail_max"));
+        assert_non_null(strstr(err.message, "keeps falling as s grows"));
+    }
+    glint_model_free(m);
+    /* Kuijk and Blake's b = (m + 65) / (5 m + 31.7) falls to 0.2 as m grows
+     * and a to 0: the lobe tends to (g - 0.2)^2 / 0.04, whose extent
+     * 0.2 (1 - 255^-1/2) rad (10.74 deg) is approached, never reached,
+     * while cos^1000's is 6 deg. */
+    m = test_model_parse("scaled:kuijk-blake");
+    double limit = 0.2 * (1 - 1 / sqrt(255.0)) * 180 / PI_D;
+    double e3 = metric_at(m, 1000, GLINT_METRIC_EXTENT_DEG, "s", 1e3);
+    double e5 = metric_at(m, 1000, GLINT_METRIC_EXTENT_DEG, "s", 1e5);
+    assert_true(e3 > e5 && e5 > limit);
+    check_near("the extent's limit", metric_at(m, 1000, GLINT_METRIC_EXTENT_DEG, "s", 1e12),
+               limit, 1e-6, 0);
+    glint_fit_desc d = {.model = m, .n = 1000, .metric = GLINT_METRIC_EXTENT_DEG};
+    glint_fit_result r;
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "keeps falling as s grows"));
+    glint_model_free(m);
+}
+
 /* The answer is never worse than the start: starts that are cos^n itself
  * (value 0) come back as they are, for one parameter and for two. */
 static void fit_is_never_worse_than_the_start(void **state)
@@ -902,6 +943,7 @@ int main(void)
         cmocka_unit_test(fit_shape_metric_matches_reference),
         cmocka_unit_test(fit_minimum_on_the_bound),
         cmocka_unit_test(fit_reports_no_minimum),
+        cmocka_unit_test(fit_of_a_scale_reports_no_minimum),
         cmocka_unit_test(fit_is_never_worse_than_the_start),
         cmocka_unit_test(fit_of_a_parameter_named_twice),
         cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),

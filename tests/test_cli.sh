@@ -257,5 +257,15 @@ expect_error 2 "unknown metric 'size'" fit -f sg-a --metric size
 expect_error 2 "exponent n = 0" fit -f sg-a -n 0
 expect_error 1 "no minimum of tail_max" fit -f schlick-mod-k -n 50 --metric tail_max
 expect_error 2 "--fit a: given twice" fit -m sg-a --fit a --fit a -n 10
+# scaled:NAME is searched in ln s; a metric still falling must fail there too
+# (schlick's tail c_z / (s n (1 - c_z) + c_z) falls in s without end), not
+# end where s n overflows
+expect_error 1 "no minimum of tail_max at n = 50: it keeps falling as s grows" \
+    fit -m scaled:schlick -n 50 --metric tail_max
+expect_error 1 "no minimum of tail_max at n = 1: it keeps falling as s grows" \
+    fit -m scaled:schlick -n 1 --metric tail_max
+# kuijk-blake's extent only approaches 0.2 (1 - 255^-1/2) rad as s grows
+expect_error 1 "no minimum of extent_deg at n = 1000: it keeps falling as s grows" \
+    fit -m scaled:kuijk-blake -n 1000 --metric extent_deg
 
 finish cli

@@ -105,6 +105,15 @@ static double initial_step(const objective *o, size_t k, double u)
     return o->log_scale[k] ? 0.05 : 0.05 * (fabs(u) > 1.0 ? fabs(u) : 1.0);
 }
 
+/* How far from its start u0 a search goes before it concludes that the
+ * metric falls without end: a million times the parameter's scale, or in
+ * ln p a factor of a million (ln 1 = 0 would leave no scale to be relative
+ * to, and the exponent would overflow long before 1e6 in ln s). */
+static double reach_of(const objective *o, size_t k, double u0)
+{
+    return o->log_scale[k] ? log(1e6) : 1e6 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
+}
+
 /* 1 if u lies on (within a relative 1e-6 of) a finite end of [lo, hi]. */
 static int near_bound(double u, double lo, double hi)
 {
@@ -155,14 +164,18 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
         c = c <= lo ? lo : hi;
         bound = 1;
     }
-    fc = evaluate1(o, c);
-    /* A walk that goes this far finds no minimum: the metric keeps falling
-     * as the parameter grows (or shrinks). */
-    double reach = 1e6 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
-    for (int step = 0; fc < fb; step++) {
-        if (bound)
+    double reach = reach_of(o, 0, u0);
+    /* A walk that goes this far, or to where the parameter leaves the
+     * values the model can take, finds no minimum: the metric keeps
+     * falling as the parameter grows (or shrinks). */
+    for (int step = 0;; step++) {
+        int outside = !in_range(o, 0, c);
+        fc = outside ? INFINITY : evaluate1(o, c);
+        if (!(fc < fb) && !(outside && fb < fa))
+            break; /* risen: the bracket */
+        if (bound && !outside)
             break; /* still falling at the bound: the minimum is the bound */
-        if (fabs(c - u0) > reach || step > 60)
+        if (outside || fabs(c - u0) > reach || step > 60)
             return glint__fail(err, GLINT_ERR_DOMAIN,
                                "no minimum of %s at n = %.9g: it keeps falling as %s %s",
                                glint_metric_name(o->metric), o->n, pname,
@@ -177,7 +190,6 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
             c = c <= lo ? lo : hi;
             bound = 1;
         }
-        fc = evaluate1(o, c);
     }
     if (!isfinite(fb))
         return glint__fail(err, GLINT_ERR_DOMAIN, "%s cannot be computed near %s = %.9g",
