@@ -1,4 +1,5 @@
 /* glint fit: a model's best parameters for each n under one metric. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -142,6 +143,17 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_progress_update(&bar, j + 1);
     }
     cli_progress_end(&bar);
+    /* An exact answer on a flat stretch is as good as its neighbours:
+     * said, so that it is not read as the metric's choice. */
+    for (size_t j = 0; j < exps.count; j++)
+        if (fits[j].flat) {
+            const char *pname = model->params[fits[j].index[0]].name;
+            fprintf(stderr,
+                    "glint %s: note: %s at n = %.9g is flat around %s = %.9g, and 0 there: "
+                    "one value of %s of many as good\n",
+                    cmd->name, glint_metric_name(metric), exps.n[j], pname, fits[j].param[0],
+                    pname);
+        }
 
     glint_table t;
     int bad = glint_fit_table(&t, model, metric, exps.n, fits, exps.count, format);

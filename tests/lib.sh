@@ -1,5 +1,5 @@
 # Shared by the shell tests: sourced after `glint` is set. Makes $tmp (gone
-# at exit) and gives fail, run, expect_out, expect_error and finish.
+# at exit) and gives fail, run, expect_out, expect_error, near and finish.
 failures=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -35,6 +35,11 @@ expect_error() {
     [ -z "$out" ] || fail "glint $*: stdout should be empty on error, got '$out'"
     grep -qE -e "$pattern" <<<"$err" || fail "glint $*: stderr '$err' does not match /$pattern/"
     if declare -F after_error >/dev/null; then after_error "$@"; fi
+}
+
+# near GOT WANT REL: |got - want| <= rel * |want| + 1e-12 (awk's doubles)
+near() {
+    awk -v g="$1" -v w="$2" -v r="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; a = w < 0 ? -w : w; exit !(d <= r * a + 1e-12) }'
 }
 
 # finish NAME: the summary line and the exit status

@@ -695,6 +695,58 @@ static void fit_of_a_scale_reports_no_minimum(void **state)
     glint_model_free(m);
 }
 
+/* cos^n's extent: where c^n = 1/255. */
+static double reference_extent_deg(double n)
+{
+    return acos(pow(1.0 / 255, 1 / n)) * 180 / PI_D;
+}
+
+/* A start where the metric is flat: extent_deg is 90 for every lobe still
+ * above 1/255 at c = 0. exp(k (c - 1)) reaches 1/255 at cos^n's extent
+ * where k = ln 255 / (1 - 255^(-1/n)); sg-a's k is n + a. The fit must
+ * look beyond the flat stretch and find them. */
+static void fit_from_a_flat_start_finds_the_minimum(void **state)
+{
+    (void)state;
+    double n = 2, k = log(255.0) / (1 - pow(255.0, -1 / n));
+    glint_fit_result r = fit1(glint_model_find("sg-a"), n, GLINT_METRIC_EXTENT_DEG);
+    assert_true(r.published_value == 90);
+    check_near("sg-a's a for cos^2's extent", r.param[0], k - n, 1e-6, 0);
+    check_near("the extent", r.value, reference_extent_deg(n), 1e-6, 0);
+    assert_false(r.flat);
+
+    n = 10;
+    k = log(255.0) / (1 - pow(255.0, -1 / n));
+    glint_model *m = test_model_parse("div = exp(k (c - 1)) ; k = 1");
+    r = fit1(m, n, GLINT_METRIC_EXTENT_DEG);
+    check_near("k for cos^10's extent", r.param[0], k, 1e-6, 0);
+    check_near("the extent", r.value, reference_extent_deg(n), 1e-6, 0);
+    glint_model_free(m);
+}
+
+/* Where nothing lower turns up, a flat start is an answer only if it is
+ * exact; otherwise the fit fails, saying so. sg-a at n = 1 has its
+ * minimum in a dip narrower than the points tried. */
+static void fit_on_a_flat_stretch_says_so(void **state)
+{
+    (void)state;
+    glint_model *m = test_model_parse("flat = c^n + 0 * k ; k = 3");
+    glint_fit_result r = fit1(m, 10, GLINT_METRIC_MAX_ABS);
+    assert_true(r.flat);
+    assert_true(r.param[0] == 3 && r.value == 0);
+    glint_model_free(m);
+
+    double n = 1, k = log(255.0) / (1 - pow(255.0, -1 / n));
+    const glint_model *sga = glint_model_find("sg-a");
+    check_near("sg-a at its best a", metric_at(sga, n, GLINT_METRIC_EXTENT_DEG, "a", k - n),
+               reference_extent_deg(n), 1e-6, 0);
+    assert_true(reference_extent_deg(n) < 89.8);
+    glint_fit_desc d = {.model = sga, .n = n, .metric = GLINT_METRIC_EXTENT_DEG};
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "flat around a = 0.775"));
+}
+
 /* The answer is never worse than the start: starts that are cos^n itself
  * (value 0) come back as they are, for one parameter and for two. */
 static void fit_is_never_worse_than_the_start(void **state)
@@ -944,6 +996,8 @@ int main(void)
         cmocka_unit_test(fit_minimum_on_the_bound),
         cmocka_unit_test(fit_reports_no_minimum),
         cmocka_unit_test(fit_of_a_scale_reports_no_minimum),
+        cmocka_unit_test(fit_from_a_flat_start_finds_the_minimum),
+        cmocka_unit_test(fit_on_a_flat_stretch_says_so),
         cmocka_unit_test(fit_is_never_worse_than_the_start),
         cmocka_unit_test(fit_of_a_parameter_named_twice),
         cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),

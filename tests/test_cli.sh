@@ -176,10 +176,6 @@ tail -n +7 <<<"$out" | awk -F, '$2 != $7 || $2 != $8 { bad = 1 } END { exit bad 
 
 
 # ---- error ----------------------------------------------------------------------
-# near GOT WANT REL: |got - want| <= rel * |want| + 1e-12 (awk's doubles)
-near() {
-    awk -v g="$1" -v w="$2" -v r="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; a = w < 0 ? -w : w; exit !(d <= r * a + 1e-12) }'
-}
 metric_header="model,n,epi_max_rel,att_max_abs,tail_max,max_abs,rms,energy_ratio,half_width_deg,extent_deg"
 run error --format csv
 [ "$rc" -eq 0 ] || fail "glint error --format csv: exit $rc ($err)"
@@ -267,5 +263,19 @@ expect_error 1 "no minimum of tail_max at n = 1: it keeps falling as s grows" \
 # kuijk-blake's extent only approaches 0.2 (1 - 255^-1/2) rad as s grows
 expect_error 1 "no minimum of extent_deg at n = 1000: it keeps falling as s grows" \
     fit -m scaled:kuijk-blake -n 1000 --metric extent_deg
+# a start where extent_deg is flat (90: above 1/255 at c = 0): exp((n + a)(c - 1))
+# has cos^2's extent where n + a = ln 255 / (1 - 255^(-1/2))
+run fit -m sg-a -n 2 --metric extent_deg --format csv
+[ "$rc" -eq 0 ] || fail "fit sg-a extent_deg from a flat start: exit $rc: $err"
+IFS=, read -r _ _ _ param value _ pv _ <<<"$(sed -n 2p <<<"$out")"
+near "$param" "$(awk 'BEGIN { printf "%.17g", log(255) / (1 - 255 ^ -0.5) - 2 }')" 1e-6 ||
+    fail "fit sg-a from a flat start: a = $param"
+ext=$(awk 'BEGIN { c = 255 ^ -0.5; printf "%.17g", atan2(sqrt(1 - c * c), c) * 45 / atan2(1, 1) }')
+near "$value" "$ext" 1e-6 ||
+    fail "fit sg-a from a flat start: extent $value, want cos^2's"
+[ "$pv" = 90 ] || fail "fit sg-a: the start's extent $pv, want 90"
+# at n = 1 the minimum lies in a dip narrower than the points tried: no answer
+expect_error 1 "no minimum of extent_deg found at n = 1: it is flat around a = 0.775" \
+    fit -m sg-a -n 1 --metric extent_deg
 
 finish cli

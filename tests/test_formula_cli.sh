@@ -83,6 +83,21 @@ done
 run fit -m pow-trunc -n 10 --metric tail_max --format csv
 [ "$(sed -n 2p <<<"$out")" = "pow-trunc,10,tail_max,4,2.5,0,4,2.5,0,0" ] ||
     fail "fit of two from an exact start (pow-trunc's tail is 0 below c = 0.6): $out"
+# exp(k (c - 1)) from k = 1, where extent_deg is flat at 90, to cos^10's
+# extent at k = ln 255 / (1 - 255^-0.1)
+run fit -m 'div = exp(k (c - 1)) ; k = 1' -n 10 --metric extent_deg --format csv
+IFS=, read -r _ _ _ k value _ _ _ <<<"$(sed -n 2p <<<"$out")"
+near "$k" "$(awk 'BEGIN { printf "%.17g", log(255) / (1 - 255 ^ -0.1) }')" 1e-6 ||
+    fail "fit from a flat start: k = $k ($err)"
+ext=$(awk 'BEGIN { c = 255 ^ -0.1; printf "%.17g", atan2(sqrt(1 - c * c), c) * 45 / atan2(1, 1) }')
+near "$value" "$ext" 1e-6 ||
+    fail "fit from a flat start: extent $value"
+# flat and exact (0): the answer, with a note
+run fit -m 'flat = c^n + 0 * k ; k = 3' -n 10 --format csv
+[ "$rc" -eq 0 ] && [ "$(sed -n 2p <<<"$out")" = "flat,10,max_abs,3,0,3,0,0" ] ||
+    fail "fit of a flat exact start: exit $rc: $out"
+grep -q "note: max_abs at n = 10 is flat around k = 3, and 0 there" <<<"$err" ||
+    fail "fit of a flat exact start: no note: $err"
 expect_error 1 "c / \(k n \(1 - c\)\): n = 10 gives inf at c = 1" fit -m 'c / (k n (1 - c))' --param k=1 -n 10
 
 # ---- render and compare ---------------------------------------------------------------

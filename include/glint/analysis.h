@@ -267,6 +267,10 @@ typedef struct glint_fit_result {
     double published_value;                 /* the metric there */
     glint_metrics at_param;                 /* every metric at the minimiser */
     int at_bound; /* 1 if the minimum lies on the edge of a parameter's range */
+    /* One parameter: 1 if the metric is flat at the minimiser (its first
+     * steps change nothing) and 0 there, the least it can be: param is then
+     * one value of many as good. */
+    int flat;
 } glint_fit_result;
 
 /* The parameters that minimise `metric` at exponent n. The error metrics

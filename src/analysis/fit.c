@@ -134,21 +134,106 @@ static void bounds_of(const objective *o, size_t k, double *lo, double *hi)
     }
 }
 
+/* The start u0 lies on a flat stretch (its first steps change nothing),
+ * where walking downhill goes nowhere: look further out both ways for a
+ * lower value than f0, at distances that double from step h (in ln p a
+ * quarter of a decade apart), out to the reach and the bounds. 1 with the
+ * lowest point found in *u1, *f1; 0 if none is lower, with the ends looked
+ * at in *from, *to. */
+static int scan_flat(objective *o, double u0, double f0, double h, double reach, double *u1,
+                     double *f1, double *from, double *to)
+{
+    double lo, hi;
+    bounds_of(o, 0, &lo, &hi);
+    *u1 = u0;
+    *f1 = f0;
+    *from = *to = u0;
+    for (int side = -1; side <= 1; side += 2) {
+        for (int j = 1;; j++) {
+            double d = o->log_scale[0] ? j * log(10.0) / 4.0 : fabs(h) * ldexp(1.0, j);
+            if (d > reach)
+                break;
+            double u = u0 + side * d;
+            int last = u <= lo || u >= hi;
+            u = u < lo ? lo : u > hi ? hi : u;
+            if (!in_range(o, 0, u))
+                break;
+            double f = evaluate1(o, u);
+            if (f < *f1) {
+                *u1 = u;
+                *f1 = f;
+            }
+            if (u < *from)
+                *from = u;
+            if (u > *to)
+                *to = u;
+            if (last)
+                break;
+        }
+    }
+    return *f1 < f0;
+}
+
 /* One parameter. Bracket: a < b < c with f(b) <= f(a), f(c); walk downhill
  * from u0 with a step that doubles; a bound met on the way closes the
- * bracket. Then golden section to a relative width of 1e-7. */
-static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bound,
+ * bracket. A start on a flat stretch first looks further out for lower
+ * values (scan_flat); if there are none, the start is the answer when its
+ * value is 0 (res->flat says so) and there is none otherwise. Then golden
+ * section to a relative width of 1e-7. */
+static glint_result fit_one(objective *o, double u0, double *best_u, glint_fit_result *res,
                             glint_error *err)
 {
     const char *pname = o->model->params[o->index[0]].name;
     double lo, hi;
     bounds_of(o, 0, &lo, &hi);
     u0 = u0 < lo ? lo : u0 > hi ? hi : u0;
-    double h = initial_step(o, 0, u0);
-    if (u0 + h > hi)
-        h = -h;
-    double a = u0, fa = evaluate1(o, a);
-    double b = u0 + h, fb = evaluate1(o, b);
+    double reach = reach_of(o, 0, u0), origin = u0;
+    double h, a, fa, b, fb;
+    /* Each scan that finds a lower point starts again from there; the
+     * value falls each time, and a few rounds are plenty. */
+    for (int round = 0;; round++) {
+        h = initial_step(o, 0, u0);
+        if (u0 + h > hi)
+            h = -h;
+        a = u0;
+        fa = evaluate1(o, a);
+        b = u0 + h;
+        fb = evaluate1(o, b);
+        if (!(isfinite(fa) && fb == fa))
+            break;
+        double m = u0 - h, fm = m >= lo && m <= hi ? evaluate1(o, m) : INFINITY;
+        if (fm < fa) { /* flat one way only: the other is downhill */
+            b = m;
+            fb = fm;
+            h = -h;
+            break;
+        }
+        double u1, f1, from, to;
+        int lower = scan_flat(o, u0, fa, h, reach, &u1, &f1, &from, &to);
+        if (lower && round < 8) {
+            u0 = u1;
+            continue;
+        }
+        if (lower)
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "no minimum of %s found at n = %.9g: flat stretches one below "
+                               "the other down to %s = %.9g",
+                               glint_metric_name(o->metric), o->n, pname, param_of(o, 0, u1));
+        /* Nothing lower where it was looked for: an answer only if it is
+         * exact (nothing is below 0); a narrow dip between the points
+         * tried may hold a lower value. */
+        if (f1 > 0.0)
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "no minimum of %s found at n = %.9g: it is flat around %s = "
+                               "%.9g, and no lower value was found from %s = %.9g to %.9g",
+                               glint_metric_name(o->metric), o->n, pname,
+                               param_of(o, 0, u1), pname, param_of(o, 0, from),
+                               param_of(o, 0, to));
+        *best_u = u1;
+        res->at_bound = near_bound(u1, lo, hi);
+        res->flat = 1;
+        return GLINT_OK;
+    }
     if (fb > fa) { /* downhill is the other way */
         double t = a;
         a = b;
@@ -164,7 +249,6 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
         c = c <= lo ? lo : hi;
         bound = 1;
     }
-    double reach = reach_of(o, 0, u0);
     /* A walk that goes this far, or to where the parameter leaves the
      * values the model can take, finds no minimum: the metric keeps
      * falling as the parameter grows (or shrinks). */
@@ -175,7 +259,7 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
             break; /* risen: the bracket */
         if (bound && !outside)
             break; /* still falling at the bound: the minimum is the bound */
-        if (outside || fabs(c - u0) > reach || step > 60)
+        if (outside || fabs(c - origin) > reach || step > 60)
             return glint__fail(err, GLINT_ERR_DOMAIN,
                                "no minimum of %s at n = %.9g: it keeps falling as %s %s",
                                glint_metric_name(o->metric), o->n, pname,
@@ -232,7 +316,7 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
             best = value[i];
             *best_u = cand[i];
         }
-    *at_bound = near_bound(*best_u, lo, hi);
+    res->at_bound = near_bound(*best_u, lo, hi);
     return GLINT_OK;
 }
 
@@ -349,7 +433,7 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
         return r;
 
     double best_u[GLINT_MODEL_MAX_PARAMS] = {0}; /* without NLopt, fit_many fails and sets none */
-    r = res.count == 1 ? fit_one(&o, u0[0], &best_u[0], &res.at_bound, err)
+    r = res.count == 1 ? fit_one(&o, u0[0], &best_u[0], &res, err)
                        : fit_many(&o, u0, best_u, &res.at_bound, err);
     if (r != GLINT_OK)
         return r;
