@@ -18,8 +18,8 @@ static const cli_option options[] = {
     {CLI_OPT_MODEL, 'f', "family", CLI_VALUE, "MODEL", "the same as -m"},
     CLI_MODEL_OPTION_ROWS,
     {OPT_FIT, 0, "fit", CLI_VALUE, "NAME",
-     "a parameter to fit (repeat for several); default: every parameter.\n"
-     "The others keep their values"},
+     "a parameter to fit (repeat for several, each once); default: every\n"
+     "parameter. The others keep their values"},
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
     {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
@@ -176,10 +176,15 @@ const cli_command cli_cmd_fit = {
         "model's own values (published_*: the start). One parameter: the search walks\n"
         "downhill from the start with a doubling step until the metric rises (that\n"
         "brackets the minimum), then narrows the bracket by golden section search.\n"
-        "Several: NLopt's Subplex, a derivative-free simplex method. at_bound says a\n"
-        "minimum lies on the edge of a parameter's range (k >= 0 for schlick-mod-k,\n"
-        "s > 0). When the metric falls without end (tail_max as k grows, say) the\n"
-        "command fails and says so. Examples:\n"
+        "Where its first steps change nothing (a flat stretch), values further out\n"
+        "both ways are tried first. Several: NLopt's Subplex, a derivative-free simplex\n"
+        "method. The answer is never worse than the start. at_bound says a minimum\n"
+        "lies on the edge of a parameter's range (k >= 0 for schlick-mod-k, s > 0).\n"
+        "When the metric falls without end (tail_max as k or s grows, say: still\n"
+        "falling a million times the parameter's scale away, or where s n overflows),\n"
+        "or is flat where the search began and nothing lower is found, the command\n"
+        "fails and says so; a flat start that is exact (0) is kept, with a note.\n"
+        "Examples:\n"
         "  glint fit -m schlick-mod-k -n 10 100 1000\n"
         "  glint fit -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.5 -n 100\n"
         "  glint fit -m pow-trunc --fit a -n 100      (Guardado and Beaudoin's minimax a)",

@@ -283,16 +283,29 @@ typedef struct glint_fit_result {
  *
  * One parameter: the bracket is found by walking downhill from the start
  * with a doubling step, then narrowed by golden section search to a
- * relative width of 1e-7. Several: NLopt's Subplex (a derivative-free
- * simplex method on subspaces, suited to metrics that are maxima, hence
- * not smooth) to a relative step of 1e-8; GLINT_ERR_UNSUPPORTED in a build
- * without NLopt.
+ * relative width of 1e-7. Where the first steps leave the metric as it is
+ * (a flat stretch), values further out both ways are tried first: at
+ * distances that double, in ln p a quarter decade apart, out to the reach
+ * below and the bounds; the walk goes on from the lowest. If none is
+ * lower, the start is the answer where its value is 0 (`flat` says so);
+ * elsewhere the fit fails (GLINT_ERR_DOMAIN, "it is flat around ..."), as
+ * a dip narrower than the points tried may hold a lower value. Several:
+ * NLopt's Subplex (a derivative-free simplex method on subspaces, suited
+ * to metrics that are maxima, hence not smooth) to a relative step of
+ * 1e-8; GLINT_ERR_UNSUPPORTED in a build without NLopt. Either way the
+ * answer is never worse than the start: where the search ends no lower,
+ * the start's values are returned as they are.
  *
- * GLINT_ERR_INVALID for a bad model or a parameter it lacks, or a model
- * without parameters; GLINT_ERR_DOMAIN for a bad n or metric, or when the
- * metric keeps falling without a minimum; GLINT_ERR_NOT_FINITE when the
- * model is not finite at the start (trial points where it is not finite
- * count as worst). */
+ * A walk that is still falling a million times the parameter's scale from
+ * the start (a factor of a million in ln p), or where the parameter leaves
+ * the values the model can take (s n overflowing, for an exponent scale),
+ * finds no minimum: GLINT_ERR_DOMAIN, "it keeps falling as s grows".
+ *
+ * GLINT_ERR_INVALID for a bad model, a parameter it lacks or one named
+ * twice, or a model without parameters; GLINT_ERR_DOMAIN for a bad n or
+ * metric, or when the metric keeps falling without a minimum or is flat
+ * with none found; GLINT_ERR_NOT_FINITE when the model is not finite at
+ * the start (trial points where it is not finite count as worst). */
 GLINT_API glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out,
                                  glint_error *err);
 
