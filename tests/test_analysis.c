@@ -654,6 +654,139 @@ static void fit_reports_no_minimum(void **state)
     assert_non_null(strstr(err.message, "tail_max"));
 }
 
+/* An exponent scale searched in ln s: a metric that falls as s grows must
+ * fail as it does for a plain parameter, not end where s n overflows. */
+static void fit_of_a_scale_reports_no_minimum(void **state)
+{
+    (void)state;
+    /* Schlick's c / (m - m c + c) rises with c, so its tail's maximum is at
+     * the zone's end c_z: c_z / (s n (1 - c_z) + c_z), falling in s. */
+    glint_model *m = test_model_parse("scaled:schlick");
+    const double ns[] = {1, 50};
+    for (int i = 0; i < 2; i++) {
+        double n = ns[i], cz = pow(1.0 / 255, 1 / n);
+        for (double sc = 1; sc <= 1e6; sc *= 100)
+            check_near("schlick's tail", metric_at(m, n, GLINT_METRIC_TAIL_MAX, "s", sc),
+                       cz / (sc * n * (1 - cz) + cz), 1e-6, 0);
+        glint_fit_desc d = {.model = m, .n = n, .metric = GLINT_METRIC_TAIL_MAX};
+        glint_fit_result r;
+        glint_error err;
+        assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+        assert_non_null(strstr(err.message, "no minimum of tail_max"));
+        assert_non_null(strstr(err.message, "keeps falling as s grows"));
+    }
+    glint_model_free(m);
+    /* Kuijk and Blake's b = (m + 65) / (5 m + 31.7) falls to 0.2 as m grows
+     * and a to 0: the lobe tends to (g - 0.2)^2 / 0.04, whose extent
+     * 0.2 (1 - 255^-1/2) rad (10.74 deg) is approached, never reached,
+     * while cos^1000's is 6 deg. */
+    m = test_model_parse("scaled:kuijk-blake");
+    double limit = 0.2 * (1 - 1 / sqrt(255.0)) * 180 / PI_D;
+    double e3 = metric_at(m, 1000, GLINT_METRIC_EXTENT_DEG, "s", 1e3);
+    double e5 = metric_at(m, 1000, GLINT_METRIC_EXTENT_DEG, "s", 1e5);
+    assert_true(e3 > e5 && e5 > limit);
+    check_near("the extent's limit", metric_at(m, 1000, GLINT_METRIC_EXTENT_DEG, "s", 1e12),
+               limit, 1e-6, 0);
+    glint_fit_desc d = {.model = m, .n = 1000, .metric = GLINT_METRIC_EXTENT_DEG};
+    glint_fit_result r;
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "keeps falling as s grows"));
+    glint_model_free(m);
+}
+
+/* cos^n's extent: where c^n = 1/255. */
+static double reference_extent_deg(double n)
+{
+    return acos(pow(1.0 / 255, 1 / n)) * 180 / PI_D;
+}
+
+/* A start where the metric is flat: extent_deg is 90 for every lobe still
+ * above 1/255 at c = 0. exp(k (c - 1)) reaches 1/255 at cos^n's extent
+ * where k = ln 255 / (1 - 255^(-1/n)); sg-a's k is n + a. The fit must
+ * look beyond the flat stretch and find them. */
+static void fit_from_a_flat_start_finds_the_minimum(void **state)
+{
+    (void)state;
+    double n = 2, k = log(255.0) / (1 - pow(255.0, -1 / n));
+    glint_fit_result r = fit1(glint_model_find("sg-a"), n, GLINT_METRIC_EXTENT_DEG);
+    assert_true(r.published_value == 90);
+    check_near("sg-a's a for cos^2's extent", r.param[0], k - n, 1e-6, 0);
+    check_near("the extent", r.value, reference_extent_deg(n), 1e-6, 0);
+    assert_false(r.flat);
+
+    n = 10;
+    k = log(255.0) / (1 - pow(255.0, -1 / n));
+    glint_model *m = test_model_parse("div = exp(k (c - 1)) ; k = 1");
+    r = fit1(m, n, GLINT_METRIC_EXTENT_DEG);
+    check_near("k for cos^10's extent", r.param[0], k, 1e-6, 0);
+    check_near("the extent", r.value, reference_extent_deg(n), 1e-6, 0);
+    glint_model_free(m);
+}
+
+/* Where nothing lower turns up, a flat start is an answer only if it is
+ * exact; otherwise the fit fails, saying so. sg-a at n = 1 has its
+ * minimum in a dip narrower than the points tried. */
+static void fit_on_a_flat_stretch_says_so(void **state)
+{
+    (void)state;
+    glint_model *m = test_model_parse("flat = c^n + 0 * k ; k = 3");
+    glint_fit_result r = fit1(m, 10, GLINT_METRIC_MAX_ABS);
+    assert_true(r.flat);
+    assert_true(r.param[0] == 3 && r.value == 0);
+    glint_model_free(m);
+
+    double n = 1, k = log(255.0) / (1 - pow(255.0, -1 / n));
+    const glint_model *sga = glint_model_find("sg-a");
+    check_near("sg-a at its best a", metric_at(sga, n, GLINT_METRIC_EXTENT_DEG, "a", k - n),
+               reference_extent_deg(n), 1e-6, 0);
+    assert_true(reference_extent_deg(n) < 89.8);
+    glint_fit_desc d = {.model = sga, .n = n, .metric = GLINT_METRIC_EXTENT_DEG};
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "flat around a = 0.775"));
+}
+
+/* The answer is never worse than the start: starts that are cos^n itself
+ * (value 0) come back as they are, for one parameter and for two. */
+static void fit_is_never_worse_than_the_start(void **state)
+{
+    (void)state;
+    const char *specs[] = {"x = c^(k n) ; k = 1", "x = c^n + k ; k = 0"};
+    const double start[] = {1, 0};
+    for (int i = 0; i < 2; i++) {
+        glint_model *m = test_model_parse(specs[i]);
+        glint_fit_result r = fit1(m, 10, GLINT_METRIC_MAX_ABS);
+        assert_true(r.published_value == 0);
+        assert_true(r.value == 0);
+        assert_true(r.param[0] == start[i]);
+        glint_model_free(m);
+    }
+    if (!glint_fit_has_multi())
+        return;
+    /* pow-trunc at m = 4, a = n / 4 is 0 for c <= 1 - 4 / n (0.6 at n = 10),
+     * below cos^10's zone end 255^-0.1 = 0.575: its tail is exactly 0. */
+    glint_fit_desc d = {.model = glint_model_find("pow-trunc"), .n = 10,
+                        .metric = GLINT_METRIC_TAIL_MAX};
+    glint_fit_result r;
+    assert_int_equal(glint_fit(&d, &r, NULL), GLINT_OK);
+    assert_true(r.published_value == 0 && r.value == 0);
+    assert_true(r.param[0] == 4 && r.param[1] == 2.5);
+}
+
+/* A parameter named twice is named as such, not counted. */
+static void fit_of_a_parameter_named_twice(void **state)
+{
+    (void)state;
+    const char *twice[] = {"a", "a"};
+    glint_fit_desc d = {.model = glint_model_find("sg-a"), .n = 10,
+                        .metric = GLINT_METRIC_MAX_ABS, .params = twice, .param_count = 2};
+    glint_fit_result r;
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_INVALID);
+    assert_string_equal(err.message, "'a' is named twice");
+}
+
 /* The typed formula and the table's family are one code path: the same
  * optimum to the digits a fit has. */
 static void fit_of_a_typed_family_equals_the_rows(void **state)
@@ -862,6 +995,11 @@ int main(void)
         cmocka_unit_test(fit_shape_metric_matches_reference),
         cmocka_unit_test(fit_minimum_on_the_bound),
         cmocka_unit_test(fit_reports_no_minimum),
+        cmocka_unit_test(fit_of_a_scale_reports_no_minimum),
+        cmocka_unit_test(fit_from_a_flat_start_finds_the_minimum),
+        cmocka_unit_test(fit_on_a_flat_stretch_says_so),
+        cmocka_unit_test(fit_is_never_worse_than_the_start),
+        cmocka_unit_test(fit_of_a_parameter_named_twice),
         cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),
         cmocka_unit_test(fit_of_two_parameters_finds_the_known_optimum),
         cmocka_unit_test(fit_of_two_parameters_beats_a_grid),

@@ -72,6 +72,32 @@ run fit -m pow-trunc --fit a -n 100 --format csv
 [ "$(head -1 <<<"$out" | cut -d, -f4)" = a ] || fail "fit --fit a: $(head -1 <<<"$out")"
 [ "$(sed -n 2p <<<"$out" | cut -d, -f6)" = 25 ] || fail "fit --fit a: Lyon's a = n / 4 is 25 at n = 100"
 expect_error 2 "--fit z: pow-trunc has no parameter 'z'" fit -m pow-trunc --fit z -n 100
+expect_error 2 "--fit k: given twice" fit -m "$kmod ; k = 0.5" --fit k --fit k -n 100
+# never worse than the start: cos^n itself comes back as it is (0 exactly)
+for spec in 'x = c^(k n) ; k = 1' 'x = c^n + k ; k = 0'; do
+    run fit -m "$spec" -n 10 --format csv
+    IFS=, read -r _ _ _ k value pk pv _ <<<"$(sed -n 2p <<<"$out")"
+    [ "$rc" -eq 0 ] && [ "$k" = "$pk" ] && [ "$value" = 0 ] && [ "$pv" = 0 ] ||
+        fail "fit of $spec: k = $k, value $value; the start k = $pk gives $pv"
+done
+run fit -m pow-trunc -n 10 --metric tail_max --format csv
+[ "$(sed -n 2p <<<"$out")" = "pow-trunc,10,tail_max,4,2.5,0,4,2.5,0,0" ] ||
+    fail "fit of two from an exact start (pow-trunc's tail is 0 below c = 0.6): $out"
+# exp(k (c - 1)) from k = 1, where extent_deg is flat at 90, to cos^10's
+# extent at k = ln 255 / (1 - 255^-0.1)
+run fit -m 'div = exp(k (c - 1)) ; k = 1' -n 10 --metric extent_deg --format csv
+IFS=, read -r _ _ _ k value _ _ _ <<<"$(sed -n 2p <<<"$out")"
+near "$k" "$(awk 'BEGIN { printf "%.17g", log(255) / (1 - 255 ^ -0.1) }')" 1e-6 ||
+    fail "fit from a flat start: k = $k ($err)"
+ext=$(awk 'BEGIN { c = 255 ^ -0.1; printf "%.17g", atan2(sqrt(1 - c * c), c) * 45 / atan2(1, 1) }')
+near "$value" "$ext" 1e-6 ||
+    fail "fit from a flat start: extent $value"
+# flat and exact (0): the answer, with a note
+run fit -m 'flat = c^n + 0 * k ; k = 3' -n 10 --format csv
+[ "$rc" -eq 0 ] && [ "$(sed -n 2p <<<"$out")" = "flat,10,max_abs,3,0,3,0,0" ] ||
+    fail "fit of a flat exact start: exit $rc: $out"
+grep -q "note: max_abs at n = 10 is flat around k = 3, and 0 there" <<<"$err" ||
+    fail "fit of a flat exact start: no note: $err"
 expect_error 1 "c / \(k n \(1 - c\)\): n = 10 gives inf at c = 1" fit -m 'c / (k n (1 - c))' --param k=1 -n 10
 
 # ---- render and compare ---------------------------------------------------------------

@@ -55,6 +55,21 @@ static double param_of(const objective *o, size_t k, double u)
     return o->log_scale[k] ? exp(u) : u;
 }
 
+/* 1 if fitted parameter k may take value v: finite, in [lo, hi], and for
+ * an exponent scale positive with s n finite (an s whose exponent
+ * overflows has left the range). */
+static int value_in_range(const objective *o, size_t k, double v)
+{
+    const glint_model_param *p = &o->model->params[o->index[k]];
+    return isfinite(v) && v >= p->lo && v <= p->hi &&
+           (!p->log_scale || (v > 0.0 && isfinite(v * o->n)));
+}
+
+static int in_range(const objective *o, size_t k, double u)
+{
+    return value_in_range(o, k, param_of(o, k, u));
+}
+
 /* The objective at search point u (one coordinate a fitted parameter):
  * the model copied by value with those values (the copy shares the
  * original's compiled form), its metrics. INFINITY where a parameter
@@ -63,12 +78,10 @@ static double evaluate(objective *o, const double *u, glint_metrics *all)
 {
     glint_model trial = *o->model;
     for (size_t k = 0; k < o->count; k++) {
-        glint_model_param *p = &trial.params[o->index[k]];
-        double v = param_of(o, k, u[k]);
-        if (!isfinite(v) || v < p->lo || v > p->hi || (p->log_scale && !(v > 0.0)) ||
-            (p->log_scale && !isfinite(v * o->n)))
+        if (!in_range(o, k, u[k]))
             return INFINITY;
-        p->value = v;
+        glint_model_param *p = &trial.params[o->index[k]];
+        p->value = param_of(o, k, u[k]);
         p->expr = NULL;
     }
     glint_metrics m;
@@ -92,6 +105,15 @@ static double initial_step(const objective *o, size_t k, double u)
     return o->log_scale[k] ? 0.05 : 0.05 * (fabs(u) > 1.0 ? fabs(u) : 1.0);
 }
 
+/* How far from its start u0 a search goes before it concludes that the
+ * metric falls without end: a million times the parameter's scale, or in
+ * ln p a factor of a million (ln 1 = 0 would leave no scale to be relative
+ * to, and the exponent would overflow long before 1e6 in ln s). */
+static double reach_of(const objective *o, size_t k, double u0)
+{
+    return o->log_scale[k] ? log(1e6) : 1e6 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
+}
+
 /* 1 if u lies on (within a relative 1e-6 of) a finite end of [lo, hi]. */
 static int near_bound(double u, double lo, double hi)
 {
@@ -112,21 +134,106 @@ static void bounds_of(const objective *o, size_t k, double *lo, double *hi)
     }
 }
 
+/* The start u0 lies on a flat stretch (its first steps change nothing),
+ * where walking downhill goes nowhere: look further out both ways for a
+ * lower value than f0, at distances that double from step h (in ln p a
+ * quarter of a decade apart), out to the reach and the bounds. 1 with the
+ * lowest point found in *u1, *f1; 0 if none is lower, with the ends looked
+ * at in *from, *to. */
+static int scan_flat(objective *o, double u0, double f0, double h, double reach, double *u1,
+                     double *f1, double *from, double *to)
+{
+    double lo, hi;
+    bounds_of(o, 0, &lo, &hi);
+    *u1 = u0;
+    *f1 = f0;
+    *from = *to = u0;
+    for (int side = -1; side <= 1; side += 2) {
+        for (int j = 1;; j++) {
+            double d = o->log_scale[0] ? j * log(10.0) / 4.0 : fabs(h) * ldexp(1.0, j);
+            if (d > reach)
+                break;
+            double u = u0 + side * d;
+            int last = u <= lo || u >= hi;
+            u = u < lo ? lo : u > hi ? hi : u;
+            if (!in_range(o, 0, u))
+                break;
+            double f = evaluate1(o, u);
+            if (f < *f1) {
+                *u1 = u;
+                *f1 = f;
+            }
+            if (u < *from)
+                *from = u;
+            if (u > *to)
+                *to = u;
+            if (last)
+                break;
+        }
+    }
+    return *f1 < f0;
+}
+
 /* One parameter. Bracket: a < b < c with f(b) <= f(a), f(c); walk downhill
  * from u0 with a step that doubles; a bound met on the way closes the
- * bracket. Then golden section to a relative width of 1e-7. */
-static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bound,
+ * bracket. A start on a flat stretch first looks further out for lower
+ * values (scan_flat); if there are none, the start is the answer when its
+ * value is 0 (res->flat says so) and there is none otherwise. Then golden
+ * section to a relative width of 1e-7. */
+static glint_result fit_one(objective *o, double u0, double *best_u, glint_fit_result *res,
                             glint_error *err)
 {
     const char *pname = o->model->params[o->index[0]].name;
     double lo, hi;
     bounds_of(o, 0, &lo, &hi);
     u0 = u0 < lo ? lo : u0 > hi ? hi : u0;
-    double h = initial_step(o, 0, u0);
-    if (u0 + h > hi)
-        h = -h;
-    double a = u0, fa = evaluate1(o, a);
-    double b = u0 + h, fb = evaluate1(o, b);
+    double reach = reach_of(o, 0, u0), origin = u0;
+    double h, a, fa, b, fb;
+    /* Each scan that finds a lower point starts again from there; the
+     * value falls each time, and a few rounds are plenty. */
+    for (int round = 0;; round++) {
+        h = initial_step(o, 0, u0);
+        if (u0 + h > hi)
+            h = -h;
+        a = u0;
+        fa = evaluate1(o, a);
+        b = u0 + h;
+        fb = evaluate1(o, b);
+        if (!(isfinite(fa) && fb == fa))
+            break;
+        double m = u0 - h, fm = m >= lo && m <= hi ? evaluate1(o, m) : INFINITY;
+        if (fm < fa) { /* flat one way only: the other is downhill */
+            b = m;
+            fb = fm;
+            h = -h;
+            break;
+        }
+        double u1, f1, from, to;
+        int lower = scan_flat(o, u0, fa, h, reach, &u1, &f1, &from, &to);
+        if (lower && round < 8) {
+            u0 = u1;
+            continue;
+        }
+        if (lower)
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "no minimum of %s found at n = %.9g: flat stretches one below "
+                               "the other down to %s = %.9g",
+                               glint_metric_name(o->metric), o->n, pname, param_of(o, 0, u1));
+        /* Nothing lower where it was looked for: an answer only if it is
+         * exact (nothing is below 0); a narrow dip between the points
+         * tried may hold a lower value. */
+        if (f1 > 0.0)
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "no minimum of %s found at n = %.9g: it is flat around %s = "
+                               "%.9g, and no lower value was found from %s = %.9g to %.9g",
+                               glint_metric_name(o->metric), o->n, pname,
+                               param_of(o, 0, u1), pname, param_of(o, 0, from),
+                               param_of(o, 0, to));
+        *best_u = u1;
+        res->at_bound = near_bound(u1, lo, hi);
+        res->flat = 1;
+        return GLINT_OK;
+    }
     if (fb > fa) { /* downhill is the other way */
         double t = a;
         a = b;
@@ -142,14 +249,17 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
         c = c <= lo ? lo : hi;
         bound = 1;
     }
-    fc = evaluate1(o, c);
-    /* A walk that goes this far finds no minimum: the metric keeps falling
-     * as the parameter grows (or shrinks). */
-    double reach = 1e6 * (fabs(u0) > 1.0 ? fabs(u0) : 1.0);
-    for (int step = 0; fc < fb; step++) {
-        if (bound)
+    /* A walk that goes this far, or to where the parameter leaves the
+     * values the model can take, finds no minimum: the metric keeps
+     * falling as the parameter grows (or shrinks). */
+    for (int step = 0;; step++) {
+        int outside = !in_range(o, 0, c);
+        fc = outside ? INFINITY : evaluate1(o, c);
+        if (!(fc < fb) && !(outside && fb < fa))
+            break; /* risen: the bracket */
+        if (bound && !outside)
             break; /* still falling at the bound: the minimum is the bound */
-        if (fabs(c - u0) > reach || step > 60)
+        if (outside || fabs(c - origin) > reach || step > 60)
             return glint__fail(err, GLINT_ERR_DOMAIN,
                                "no minimum of %s at n = %.9g: it keeps falling as %s %s",
                                glint_metric_name(o->metric), o->n, pname,
@@ -164,7 +274,6 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
             c = c <= lo ? lo : hi;
             bound = 1;
         }
-        fc = evaluate1(o, c);
     }
     if (!isfinite(fb))
         return glint__fail(err, GLINT_ERR_DOMAIN, "%s cannot be computed near %s = %.9g",
@@ -207,7 +316,7 @@ static glint_result fit_one(objective *o, double u0, double *best_u, int *at_bou
             best = value[i];
             *best_u = cand[i];
         }
-    *at_bound = near_bound(*best_u, lo, hi);
+    res->at_bound = near_bound(*best_u, lo, hi);
     return GLINT_OK;
 }
 
@@ -286,9 +395,11 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
         for (size_t k = 0; k < m->param_count; k++)
             res.index[k] = (int)k;
     } else {
-        if (!desc->params || desc->param_count > m->param_count)
-            return glint__fail(err, GLINT_ERR_INVALID, "%zu parameters to fit; %s has %zu",
-                               desc->param_count, m->name, m->param_count);
+        /* Names checked one by one: a name twice is named as such, and
+         * distinct known names are never more than the model's. */
+        if (!desc->params)
+            return glint__fail(err, GLINT_ERR_INVALID, "%zu parameters to fit and no names",
+                               desc->param_count);
         for (size_t k = 0; k < desc->param_count; k++) {
             int i = glint_model_param_index(m, desc->params[k]);
             if (i < 0)
@@ -322,15 +433,36 @@ glint_result glint_fit(const glint_fit_desc *desc, glint_fit_result *out, glint_
         return r;
 
     double best_u[GLINT_MODEL_MAX_PARAMS] = {0}; /* without NLopt, fit_many fails and sets none */
-    r = res.count == 1 ? fit_one(&o, u0[0], &best_u[0], &res.at_bound, err)
+    r = res.count == 1 ? fit_one(&o, u0[0], &best_u[0], &res, err)
                        : fit_many(&o, u0, best_u, &res.at_bound, err);
     if (r != GLINT_OK)
         return r;
-    if (!isfinite(evaluate(&o, best_u, &res.at_param)))
+    /* Never worse than the start: where the search ends no lower than the
+     * model's own values (a last step that strays by a rounding from an
+     * exact start, a simplex that does not return to it), they are the
+     * answer, as they are. */
+    int start_ok = 1;
+    for (size_t k = 0; k < res.count; k++)
+        start_ok &= value_in_range(&o, k, res.published_param[k]);
+    double start_d =
+        glint_metric_distance(desc->metric, glint_metrics_value(&start, desc->metric), o.target);
+    double best_d = evaluate(&o, best_u, &res.at_param);
+    if (start_ok && isfinite(start_d) && !(best_d < start_d)) {
+        res.at_bound = 0;
+        for (size_t k = 0; k < res.count; k++) {
+            double lo, hi;
+            bounds_of(&o, k, &lo, &hi);
+            res.param[k] = res.published_param[k];
+            res.at_bound |= near_bound(u0[k], lo, hi);
+        }
+        res.at_param = start;
+    } else if (!isfinite(best_d)) {
         return glint__fail(err, GLINT_ERR_DOMAIN, "%s at n = %.9g: no finite minimum found",
                            glint_metric_name(desc->metric), desc->n);
-    for (size_t k = 0; k < res.count; k++)
-        res.param[k] = param_of(&o, k, best_u[k]);
+    } else {
+        for (size_t k = 0; k < res.count; k++)
+            res.param[k] = param_of(&o, k, best_u[k]);
+    }
     res.value = glint_metrics_value(&res.at_param, desc->metric);
     res.published_value = glint_metrics_value(&start, desc->metric);
     *out = res;
