@@ -97,7 +97,7 @@ static void precedence_and_associativity(void **state)
     expect("2 * 3 + 4", 0, 0, 10);
     expect("2 + 3 * 4", 0, 0, 14);
     expect("2 ^ 2 * 3", 0, 0, 12);
-    expect("8 / 2 4", 0, 0, 16); /* juxtaposition multiplies, at * and /'s level */
+    expect("8 / 2 c", 4, 0, 16); /* juxtaposition multiplies, at * and /'s level */
     expect("8 / 2 / 2", 0, 0, 2);
     expect("10 - 3 - 2", 0, 0, 5);
     expect("0.5 n (1 - c^2)", 0.5, 4, 1.5);
@@ -111,6 +111,12 @@ static void precedence_and_associativity(void **state)
     expect("1 ? 0 ? 5 : 6 : 7", 0, 0, 6);
     expect("- - 2", 0, 0, 2);
     expect("2 -c", 1, 0, 1); /* a minus between terms subtracts */
+    expect("2 pi c", 3, 0, 6 * PI_D); /* a number multiplies names and parentheses */
+    expect("c 2 (3)", 1, 0, 6);
+    expect("2 c 3", 1, 0, 6);
+    expect("0e-999 + c", 1, 0, 1); /* 0 written small is 0 */
+    expect("0.000 + c", 1, 0, 1);
+    expect("2.2250738585072014e-308 c", 1, 0, 0x1p-1022); /* the smallest normal double */
     /* whole powers are multiplications, in binary powering's order */
     double c = 1.1;
     assert_true(value_of("c^3", c, 0, NULL, NULL) == c * (c * c));
@@ -168,6 +174,17 @@ static void errors_name_the_place(void **state)
         {"c \x01", 2, "unexpected byte 0x01"},
         {"c ? 1", 5, "expected ':' to match the '?' from position 2"},
         {"1e400 c", 0, "the number '1e400' is too large"},
+        /* a malformed number is not a product of its pieces (1.2 times .3) */
+        {"c*1.2.3", 5, "malformed number '1.2.3': '.' after '1.2'"},
+        {"c*1..2", 4, "malformed number '1..2': '.' after '1.'"},
+        {"c*3.14.15", 6, "malformed number '3.14.15'"},
+        {"c*1.2.", 5, "malformed number '1.2.'"},
+        {"c 2 3", 4, "a number right after a number"},
+        {"2^3 4 c", 4, "a number right after a number"},
+        /* below the normal doubles: to 0, or to fewer digits */
+        {"c*1e-999", 2, "the number '1e-999' is too small"},
+        {"c*1e-310", 2, "the number '1e-310' is too small"},
+        {"c*.00001e-304", 2, "too small"},
         {"c + abcdefghijklmnopqrstuvwxyz012345", 4, "too long"},
         {deep, 64, "nested too deeply: more than 64 levels"},
         {wide, 511, "too long: more than 512 nodes"},

@@ -191,11 +191,26 @@ expect_error 2 "the text is too long" eval -m "c$(printf ' %.0s' {1..5000})" -n 
 expect_error 2 "eval takes one model" eval -m c -m 'c^2' -n 10 --cos 0.5
 expect_error 2 "the parameter 'z' is defined but not used" eval -m 'c ; z = 1' -n 10 --cos 0.5
 expect_error 2 "-m: the model is empty" eval -m '' -n 10 --cos 0.5
+# what would read as two numbers is refused with the place, not multiplied
+run eval -m 'c*1.2.3' -n 10 --cos 0.5
+want="glint eval: -m: formula 'c*1.2.3': malformed number '1.2.3': '.' after '1.2' at position 5
+  c*1.2.3
+       ^"
+[ "$rc" -eq 2 ] && [ -z "$out" ] && [ "$err" = "$want" ] || fail "c*1.2.3: exit $rc, '$out', '$err'"
+expect_error 2 "malformed number '1..2'.* at position 4" eval -m 'c*1..2' -n 10 --cos 0.5
+expect_error 2 "malformed number '3.14.15'.* at position 6" eval -m 'c*3.14.15' -n 10 --cos 0.5
+expect_error 2 "a number right after a number.* at position 4" eval -m 'c 2 3' -n 10 --cos 0.5
+expect_error 2 "malformed number '0.5.1'.* at position 13" eval -m 'k c ; k = 0.5.1' -n 10 --cos 0.5
+# a number below the normal doubles is refused as one beyond them is
+expect_error 2 "the number '1e-999' is too small.* at position 2" eval -m 'c*1e-999' -n 10 --cos 0.5
+expect_error 2 "the number '1e-310' is too small" eval -m 'c*1e-310' -n 10 --cos 0.5
+expect_out "$(awk 'BEGIN { printf "%.9g\n", 0.5 * 2 * 3 }')" eval -m 'c 2 (3)' -n 10 --cos 0.5
 
 # ---- the language's help ------------------------------------------------------------------
 run help formula
 [ "$rc" -eq 0 ] || fail "help formula: exit $rc"
-for word in "juxtaposition" "clamp" "acos" "--param" "--models" "scaled:NAME" "512 nodes"; do
+for word in "juxtaposition" "clamp" "acos" "--param" "--models" "scaled:NAME" "512 nodes" \
+    "1.2.3" "1e-999"; do
     grep -q -- "$word" <<<"$out" || fail "help formula does not mention $word"
 done
 run help

@@ -1,7 +1,8 @@
 /* glint/formula.h — the formula language in which lobes are written.
  *
  * A formula is an expression in c (the cosine, N·H), n (the specular
- * exponent), pi, numbers and named parameters:
+ * exponent), pi, decimal numbers (one '.' at most; 0 or a normal double's
+ * magnitude) and named parameters:
  *
  *     c / (0.5 n (1 - c^2) + n - n c + c)
  *     acos(c) < a ? 1 - acos(c)^2 / (a b) : 0
@@ -11,7 +12,8 @@
  *   < <= > >=              left-associative; 1 when true, 0 when false
  *   + -                    left-associative
  *   * /, juxtaposition     left-associative: "0.5 n (1 - c)" is 0.5 * n * (1 - c),
- *                          and "a / b c" is (a / b) * c
+ *                          and "a / b c" is (a / b) * c; "2 3" and "1.2.3" are
+ *                          refused, not products
  *   unary - and +          "-c^2" is -(c^2)
  *   ^                      right-associative: "a^b^c" is a^(b^c); "c^-n" is c^(-n)
  * Functions: exp exp2 log log2 sqrt abs acos (one argument), pow min max

@@ -1,5 +1,6 @@
 /* The formula language: text to tree, by recursive descent with bounded
  * nesting; the tree evaluated as written. */
+#include <float.h>
 #include <locale.h>
 #include <math.h>
 #include <stdarg.h>
@@ -54,6 +55,8 @@ typedef struct token {
     token_kind kind;
     size_t start, len;
     double number;
+    int nonzero;   /* T_NUMBER: a digit before the exponent is not 0 */
+    size_t spelled; /* T_NUMBER: len and the digits and '.'s that follow it ("1.2.3") */
 } token;
 
 typedef struct parser {
@@ -61,6 +64,7 @@ typedef struct parser {
     size_t end; /* the span's end */
     size_t pos; /* the next character */
     token tok;  /* the current token */
+    token_kind prev; /* the token's before it (T_END at the start) */
     glint_formula *f;
     const glint_formula_scope *scope;
     int nesting;
@@ -86,16 +90,19 @@ static void fail_at(parser *ps, size_t pos, const char *fmt, ...)
 
 /* A decimal number: digits [. digits] [e [+-] digits], or . digits. The
  * exponent is taken only when digits follow, so that "2exp(c)" is 2 exp(c).
- * Converted by strtod in the C locale's sense whatever the caller's locale. */
-static size_t scan_number(const char *s, size_t avail, double *value)
+ * Converted by strtod in the C locale's sense whatever the caller's locale;
+ * *nonzero: whether a digit before the exponent is not 0 (to tell a number
+ * that underflows from 0). */
+static size_t scan_number(const char *s, size_t avail, double *value, int *nonzero)
 {
     size_t i = 0;
+    *nonzero = 0;
     while (i < avail && glint__is_digit(s[i]))
-        i++;
+        *nonzero |= s[i++] != '0';
     if (i < avail && s[i] == '.') {
         i++;
         while (i < avail && glint__is_digit(s[i]))
-            i++;
+            *nonzero |= s[i++] != '0';
     }
     if (i < avail && (s[i] == 'e' || s[i] == 'E')) {
         size_t j = i + 1;
@@ -130,6 +137,7 @@ static void next_token(parser *ps)
     while (ps->pos < ps->end && glint__is_space(t[ps->pos]))
         ps->pos++;
     token *k = &ps->tok;
+    ps->prev = k->kind;
     k->start = ps->pos;
     k->len = 1;
     if (ps->pos >= ps->end) {
@@ -141,7 +149,11 @@ static void next_token(parser *ps)
     if (glint__is_digit(ch) ||
         (ch == '.' && ps->pos + 1 < ps->end && glint__is_digit(t[ps->pos + 1]))) {
         k->kind = T_NUMBER;
-        k->len = scan_number(t + ps->pos, ps->end - ps->pos, &k->number);
+        k->len = scan_number(t + ps->pos, ps->end - ps->pos, &k->number, &k->nonzero);
+        size_t e = ps->pos + k->len;
+        while (e < ps->end && (glint__is_digit(t[e]) || t[e] == '.'))
+            e++;
+        k->spelled = e - ps->pos;
     } else if (glint__is_name_start(ch)) {
         k->kind = T_NAME;
         size_t i = ps->pos;
@@ -306,9 +318,20 @@ static int primary(parser *ps)
 {
     token k = ps->tok;
     if (k.kind == T_NUMBER) {
+        int shown = (int)(k.spelled < 40 ? k.spelled : 40);
+        if (k.spelled > k.len) { /* "1.2.3", "1..2": not two numbers multiplied */
+            fail_at(ps, k.start + k.len, "malformed number '%.*s': '.' after '%.*s'", shown,
+                    ps->text + k.start, (int)(k.len < 40 ? k.len : 40), ps->text + k.start);
+            return -1;
+        }
         if (!isfinite(k.number)) {
-            fail_at(ps, k.start, "the number '%.*s' is too large", (int)(k.len < 40 ? k.len : 40),
-                    ps->text + k.start);
+            fail_at(ps, k.start, "the number '%.*s' is too large", shown, ps->text + k.start);
+            return -1;
+        }
+        /* below the normal doubles a literal loses its digits, down to 0 */
+        if (k.nonzero && k.number < DBL_MIN) {
+            fail_at(ps, k.start, "the number '%.*s' is too small: not 0 but below %.17g",
+                    shown, ps->text + k.start, DBL_MIN);
             return -1;
         }
         next_token(ps);
@@ -418,6 +441,12 @@ static int term(parser *ps)
             op = k == T_STAR ? GLINT_F_MUL : GLINT_F_DIV;
             next_token(ps);
         } else if (starts_primary(ps)) {
+            /* "2 3" is a slip, not a product: juxtaposition multiplies a number by
+             * a name or a parenthesis, never by another number */
+            if (ps->tok.kind == T_NUMBER && ps->prev == T_NUMBER) {
+                fail_at(ps, pos, "a number right after a number: write '*' between them");
+                return -1;
+            }
             op = GLINT_F_MUL;
         } else {
             break;
