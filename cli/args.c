@@ -18,11 +18,44 @@ void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **arg
     p->models = models;
 }
 
+void cli_put_escaped(FILE *to, const char *text)
+{
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
+        if (*p == '\t' || *p == '\n' || *p == '\r')
+            fprintf(to, "\\%c", *p == '\t' ? 't' : *p == '\n' ? 'n' : 'r');
+        else if (*p < 0x20 || *p == 0x7f)
+            fprintf(to, "\\x%02x", *p);
+        else if (*p == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f) /* a C1 control in UTF-8 */
+            fprintf(to, "\\u%04x", *++p);
+        else
+            fputc(*p, to);
+    }
+}
+
+/* "glint CMD: message": the message formatted, then written with its
+ * control bytes escaped (it quotes what the user typed, or a file held). */
 static void vreport(const cli_command *cmd, const char *fmt, va_list ap)
 {
+    char local[1024], *text = local;
+    va_list again;
+    va_copy(again, ap);
+    int len = vsnprintf(local, sizeof local, fmt, ap);
+    if (len >= (int)sizeof local && (text = malloc((size_t)len + 1)) != NULL)
+        vsnprintf(text, (size_t)len + 1, fmt, again);
+    va_end(again);
     fprintf(stderr, "glint %s: ", cmd->name);
-    vfprintf(stderr, fmt, ap);
+    cli_put_escaped(stderr, text ? text : local);
     fputc('\n', stderr);
+    if (text && text != local)
+        free(text);
+}
+
+void cli_message(const cli_command *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vreport(cmd, fmt, ap);
+    va_end(ap);
 }
 
 int cli_usage_error(const cli_command *cmd, const char *fmt, ...)

@@ -109,6 +109,13 @@ void cli_print_help(const cli_command *cmd, FILE *to);
 int cli_usage_error(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
 /* "glint CMD: message" on stderr; returns 1. */
 int cli_fail(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
+/* "glint CMD: message" on stderr (a note, a warning). Every message of these
+ * three is written with its control bytes escaped (cli_put_escaped). */
+void cli_message(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
+/* text with its control bytes written out, \t \n \r \xHH (and a UTF-8 C1
+ * control as \u0080 to \u009f): what a user typed or a file held, quoted in
+ * a message, neither moves the cursor nor colours the terminal. */
+void cli_put_escaped(FILE *to, const char *text);
 
 /* 1 if s is a whole number as strtod reads it (nan and inf included). */
 int cli_is_number(const char *s);

@@ -43,9 +43,9 @@ static void note_peaks(const cli_command *cmd, const cli_models *models, const d
         for (size_t j = 0; j < n_count; j++) {
             double peak = m->f64(m, 1.0, n[j]);
             if (fabs(peak - 1.0) > 1e-9) {
-                fprintf(stderr, "glint %s: note: %s is %.9g at c = 1 for n = %.9g, not 1: its "
-                                "peak is scaled\n",
-                        cmd->name, m->name, peak, n[j]);
+                cli_message(cmd, "note: %s is %.9g at c = 1 for n = %.9g, not 1: its peak is "
+                                 "scaled",
+                            m->name, peak, n[j]);
                 break;
             }
         }

@@ -167,9 +167,9 @@ static int run(const cli_command *cmd, int argc, char **argv)
         goto done;
     }
     if (verbose)
-        fprintf(stderr, "glint plot: wrote %s (%dx%d)\n", output,
-                req.width ? req.width : GLINT_PLOT_DEFAULT_WIDTH,
-                req.height ? req.height : GLINT_PLOT_DEFAULT_HEIGHT);
+        cli_message(cmd, "wrote %s (%dx%d)", output,
+                    req.width ? req.width : GLINT_PLOT_DEFAULT_WIDTH,
+                    req.height ? req.height : GLINT_PLOT_DEFAULT_HEIGHT);
     status = CLI_EXIT_OK;
 done:
     free(n);

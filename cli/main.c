@@ -76,7 +76,9 @@ static void print_usage(FILE *to)
 /* "PREFIX: unknown command 'NAME' (commands: ...)" on stderr; returns 2. */
 static int unknown_command(const char *prefix, const char *name)
 {
-    fprintf(stderr, "%s: unknown command '%s' (commands: ", prefix, name);
+    fprintf(stderr, "%s: unknown command '", prefix);
+    cli_put_escaped(stderr, name);
+    fputs("' (commands: ", stderr);
     for (size_t i = 0; i < cli_command_count; i++)
         fprintf(stderr, "%s%s", i ? ", " : "", cli_commands[i]->name);
     fputs(")\nTry 'glint help'.\n", stderr);

@@ -18,7 +18,7 @@
 int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
                     const glint_error *err, int status)
 {
-    fprintf(stderr, "glint %s: %s: %s\n", cmd->name, opt, err->message);
+    cli_message(cmd, "%s: %s", opt, err->message);
     if (err->code != GLINT_ERR_SYNTAX || err->position < 0 || !text)
         return status;
     /* the text on one line (tabs and line ends as spaces), a window of it
@@ -36,7 +36,11 @@ int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
         fputs("...", stderr);
     for (size_t i = from; i < to; i++) {
         unsigned char ch = (unsigned char)text[i];
-        fputc(ch < 0x20 || ch == 0x7f ? ' ' : ch, stderr);
+        int c1 = ch == 0xc2 && (unsigned char)text[i + 1] >= 0x80 &&
+                 (unsigned char)text[i + 1] <= 0x9f; /* a C1 control in UTF-8: two bytes */
+        if (c1 && i + 1 < to)
+            fputc(' ', stderr), i++;
+        fputc(ch < 0x20 || ch == 0x7f || c1 ? ' ' : ch, stderr);
     }
     if (to < len)
         fputs("...", stderr);
@@ -212,7 +216,10 @@ static int load_file(const cli_command *cmd, cli_models *s, const char *path)
         status = cli_fail(cmd, "--models %s: not a text file (it has NUL bytes)", path);
     text[got < CLI_MODELS_FILE_MAX ? got : CLI_MODELS_FILE_MAX] = '\0';
     int line_no = 0;
-    for (char *p = text; !status && *p;) {
+    char *start = text;
+    if (strncmp(start, "\xef\xbb\xbf", 3) == 0) /* a UTF-8 byte-order mark, as editors save */
+        start += 3;
+    for (char *p = start; !status && *p;) {
         char *end = strchr(p, '\n');
         char *next = end ? end + 1 : p + strlen(p);
         if (end)

@@ -68,6 +68,13 @@ expect_error 2 "missing --cos" eval -m sg -n 10
 expect_error 2 "not both" eval -m sg -n 10 --cos 0.5 --angle 10
 expect_error 2 "--cos: 'x' is not a number" eval -m sg -n 10 --cos x
 expect_error 2 "--cos.*needs at least one number" eval -m sg -n 10 --cos
+# what the user typed is quoted with its control bytes written out (. for a quote)
+expect_error 2 '-n: .1\\x1b\[31m. is not a number' eval -m sg -n $'1\033[31m' --cos 0.5
+[[ $err != *$'\033'* ]] || fail "-n: an ESC byte reached stderr"
+expect_error 2 '--cos: .0.5\\r. is not a number' eval -m sg -n 10 --cos $'0.5\r'
+[[ $err != *$'\r'* ]] || fail "--cos: a CR reached stderr"
+expect_error 2 'unknown command .ev\\x1bal.' $'ev\033al'
+[[ $err != *$'\033'* ]] || fail "an unknown command's ESC byte reached stderr"
 expect_error 2 "unknown option '--bogus'" eval -m sg -n 10 --cos 0.5 --bogus
 expect_error 2 "unexpected argument 'extra'" eval -m sg -n 10 --cos 0.5 extra
 expect_error 2 "option '-m' needs a value" eval -n 10 --cos 0.5 -m

@@ -210,6 +210,21 @@ static void errors_name_the_place(void **state)
                                      "or '(' at position 9");
     glint_formula_parse(wide, NULL, &tree, &err);
     assert_non_null(strstr(err.message, " ... "));
+    /* the quoted text's control bytes written out; the position is the text's */
+    glint_formula_parse("c\x1b[31m\t\r+", NULL, &tree, &err);
+    assert_string_equal(err.message, "formula 'c\\x1b[31m\\t\\r+': unexpected byte 0x1b: "
+                                     "expected an operator or the end at position 1");
+    assert_int_equal(err.position, 1);
+    glint_formula_parse("c \xc2\x9b", NULL, &tree, &err);
+    assert_non_null(strstr(err.message, "formula 'c \\u009b'"));
+    static char noisy[3000];
+    for (size_t i = 0; i + 1 < sizeof noisy; i++)
+        noisy[i] = i % 2 ? '\x1b' : '+';
+    noisy[0] = 'c';
+    glint_formula_parse(noisy, NULL, &tree, &err);
+    assert_true(strlen(err.message) < sizeof err.message);
+    for (const char *p = err.message; *p; p++)
+        assert_false((unsigned char)*p < 0x20 || *p == 0x7f);
 }
 
 /* ---- models written as formulas ---- */

@@ -163,6 +163,26 @@ expect_error 1 "--models missing.txt: cannot read it" eval --models missing.txt 
 printf 'a = c\0\n' >nul.txt
 expect_error 1 "not a text file" eval --models nul.txt -m a -n 1 --cos 1
 expect_error 2 "the name 'schlick' is taken by a model of the table" eval -m 'schlick = c^2' -n 1 --cos 1
+# a file's control bytes are quoted escaped: an escape sequence would colour the
+# terminal, a lone CR send the cursor back over the message (. for a quote below)
+printf 'x = \033[31mc\n' >esc.txt
+expect_error 1 'esc.txt:1: formula .x = \\x1b\[31mc.: unexpected byte 0x1b at position 4' \
+    eval --models esc.txt -m x -n 1 --cos 1
+[[ $err != *$'\033'* ]] || fail "--models: an ESC byte reached stderr: $(od -c <<<"$err" | head -3)"
+printf 'x = c\rboo\n' >cr.txt
+expect_error 1 'cr.txt:1: formula .x = c\\rboo.: unknown name .boo.' eval --models cr.txt -m x -n 1 --cos 1
+[[ $err != *$'\r'* ]] || fail "--models: a CR reached stderr: $(od -c <<<"$err" | head -3)"
+grep -q "^  x = c boo$" <<<"$err" || fail "--models: the caret line has the CR as a space: $err"
+printf 'x = c\302\233\n' >c1.txt
+expect_error 1 'c1.txt:1: formula .x = c\\u009b.' eval --models c1.txt -m x -n 1 --cos 1
+[[ $err != *$'\302\233'* ]] || fail "--models: a C1 control reached stderr: $(od -c <<<"$err" | head -3)"
+expect_error 2 '-m: formula .c\\tc\\x07.: unexpected byte 0x07: .* at position 3' eval -m $'c\tc\a' -n 1 --cos 1
+[[ $err != *$'\a'* ]] || fail "-m: a BEL reached stderr"
+# a UTF-8 byte-order mark opens the file; anywhere else it is a stray byte
+printf '\357\273\277mine = %s\nkmod = 2 c\n' "$mod" >bom.txt
+expect_out 0.315789474 eval --models bom.txt -m mine -n 10 --cos 0.9
+printf 'a = c\n\357\273\277b = c\n' >bom2.txt
+expect_error 1 "bom2.txt:2: formula '.*': unexpected byte 0xef at position 0" eval --models bom2.txt -m a -n 1 --cos 1
 
 # ---- bad input on the command line ------------------------------------------------------
 run eval -m 'c / (n - ' -n 10 --cos 0.5

@@ -3,7 +3,8 @@
  * A fallible function returns a glint_result and, when the caller passes a
  * glint_error, fills it with a message that names the value that was wrong.
  * Passing NULL for the error is always allowed. The message is owned by the
- * caller's struct; glint keeps no pointer to it.
+ * caller's struct; glint keeps no pointer to it. A message holds no control
+ * bytes: those of the input it quotes are written out (\t, \n, \r, \x1b).
  *
  *     glint_error err;
  *     float y;
@@ -38,9 +39,9 @@ typedef enum glint_result {
 
 typedef struct glint_error {
     glint_result code;
-    /* For GLINT_ERR_SYNTAX: the 0-based offset, in the text the message
-     * quotes, of the place it names (so that a caller can put a caret under
-     * it); -1 for every other error. */
+    /* For GLINT_ERR_SYNTAX: the 0-based offset, in the text as given (the
+     * message quotes it), of the place it names (so that a caller can put a
+     * caret under it); -1 for every other error. */
     long position;
     char message[GLINT_ERROR_MESSAGE_SIZE];
 } glint_error;

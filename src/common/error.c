@@ -37,6 +37,42 @@ static void shorten(const char *text, size_t len, char *out)
     memcpy(out + head + 3, text + tail_at, len - tail_at + 1);
 }
 
+/* text (len bytes) with its control bytes written out (\t, \n, \r, \xHH;
+ * a UTF-8 C1 control as \u0080 to \u009f): a message quotes what users
+ * typed or files held, and those bytes would move the cursor or colour the
+ * terminal that shows it. Then shortened into out. */
+static void escape_and_shorten(const char *text, size_t len, char *out)
+{
+    char local[4 * 1024 + 1];
+    char *esc = len < 1024 ? local : malloc(4 * len + 1);
+    if (!esc) {
+        shorten(text, len, out);
+        for (char *p = out; *p; p++) /* at least harmless */
+            if ((unsigned char)*p < 0x20 || *p == 0x7f)
+                *p = '?';
+        return;
+    }
+    size_t w = 0;
+    for (size_t i = 0; i < len; i++) {
+        unsigned char ch = (unsigned char)text[i];
+        if (ch == '\t' || ch == '\n' || ch == '\r') {
+            esc[w++] = '\\';
+            esc[w++] = ch == '\t' ? 't' : ch == '\n' ? 'n' : 'r';
+        } else if (ch < 0x20 || ch == 0x7f) {
+            w += (size_t)snprintf(esc + w, 5, "\\x%02x", ch);
+        } else if (ch == 0xc2 && i + 1 < len && (unsigned char)text[i + 1] >= 0x80 &&
+                   (unsigned char)text[i + 1] <= 0x9f) {
+            w += (size_t)snprintf(esc + w, 7, "\\u%04x", (unsigned char)text[++i]);
+        } else {
+            esc[w++] = (char)ch;
+        }
+    }
+    esc[w] = '\0';
+    shorten(esc, w, out);
+    if (esc != local)
+        free(esc);
+}
+
 glint_result glint__fail(glint_error *err, glint_result code, const char *fmt, ...)
 {
     if (!err)
@@ -53,7 +89,7 @@ glint_result glint__fail(glint_error *err, glint_result code, const char *fmt, .
         return code;
     }
     if ((size_t)len < sizeof local) {
-        shorten(local, (size_t)len, err->message);
+        escape_and_shorten(local, (size_t)len, err->message);
         return code;
     }
     /* a long path or formula: the whole text, to keep its end */
@@ -62,10 +98,10 @@ glint_result glint__fail(glint_error *err, glint_result code, const char *fmt, .
         va_start(ap, fmt);
         vsnprintf(whole, (size_t)len + 1, fmt, ap);
         va_end(ap);
-        shorten(whole, (size_t)len, err->message);
+        escape_and_shorten(whole, (size_t)len, err->message);
         free(whole);
     } else {
-        shorten(local, sizeof local - 1, err->message);
+        escape_and_shorten(local, sizeof local - 1, err->message);
     }
     return code;
 }
