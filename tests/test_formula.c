@@ -117,6 +117,8 @@ static void precedence_and_associativity(void **state)
     expect("0e-999 + c", 1, 0, 1); /* 0 written small is 0 */
     expect("0.000 + c", 1, 0, 1);
     expect("2.2250738585072014e-308 c", 1, 0, 0x1p-1022); /* the smallest normal double */
+    expect("1e-310 c", 1, 0, 1e-310);                     /* a subnormal one, as strtod reads it */
+    expect("4.9406564584124654e-324 c", 1, 0, 0x1p-1074); /* the smallest */
     /* whole powers are multiplications, in binary powering's order */
     double c = 1.1;
     assert_true(value_of("c^3", c, 0, NULL, NULL) == c * (c * c));
@@ -181,10 +183,10 @@ static void errors_name_the_place(void **state)
         {"c*1.2.", 5, "malformed number '1.2.'"},
         {"c 2 3", 4, "a number right after a number"},
         {"2^3 4 c", 4, "a number right after a number"},
-        /* below the normal doubles: to 0, or to fewer digits */
-        {"c*1e-999", 2, "the number '1e-999' is too small"},
-        {"c*1e-310", 2, "the number '1e-310' is too small"},
-        {"c*.00001e-304", 2, "too small"},
+        /* not 0, but read as 0: below the smallest double */
+        {"c*1e-999", 2, "the number '1e-999' is too small: not 0"},
+        {"c*2e-324", 2, "the number '2e-324' is too small"},
+        {"c*.00001e-320", 2, "too small"},
         {"c + abcdefghijklmnopqrstuvwxyz012345", 4, "too long"},
         {deep, 64, "nested too deeply: more than 64 levels"},
         {wide, 511, "too long: more than 512 nodes"},

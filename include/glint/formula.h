@@ -1,8 +1,8 @@
 /* glint/formula.h — the formula language in which lobes are written.
  *
  * A formula is an expression in c (the cosine, N·H), n (the specular
- * exponent), pi, decimal numbers (one '.' at most; 0 or a normal double's
- * magnitude) and named parameters:
+ * exponent), pi, decimal numbers (one '.' at most; neither inf nor 0 when
+ * read, unless written as 0) and named parameters:
  *
  *     c / (0.5 n (1 - c^2) + n - n c + c)
  *     acos(c) < a ? 1 - acos(c)^2 / (a b) : 0

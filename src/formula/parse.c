@@ -1,6 +1,5 @@
 /* The formula language: text to tree, by recursive descent with bounded
  * nesting; the tree evaluated as written. */
-#include <float.h>
 #include <locale.h>
 #include <math.h>
 #include <stdarg.h>
@@ -328,10 +327,10 @@ static int primary(parser *ps)
             fail_at(ps, k.start, "the number '%.*s' is too large", shown, ps->text + k.start);
             return -1;
         }
-        /* below the normal doubles a literal loses its digits, down to 0 */
-        if (k.nonzero && k.number < DBL_MIN) {
-            fail_at(ps, k.start, "the number '%.*s' is too small: not 0 but below %.17g",
-                    shown, ps->text + k.start, DBL_MIN);
+        /* a literal that is not 0 but reads as 0, as one too large reads as inf */
+        if (k.nonzero && k.number == 0) {
+            fail_at(ps, k.start, "the number '%.*s' is too small: not 0, but below the "
+                    "smallest double (4.9e-324)", shown, ps->text + k.start);
             return -1;
         }
         next_token(ps);
