@@ -366,7 +366,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
-        case CLI_ERROR: goto done;
+        case CLI_ERROR: status = CLI_EXIT_USAGE; goto done;
         case CLI_POSITIONAL:
             cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;

@@ -81,6 +81,7 @@ expect_error 2 "option '-m' needs a value" eval -n 10 --cos 0.5 -m
 expect_error 2 "option '--f32' takes no value" eval -m sg -n 10 --cos 0.5 --f32=yes
 expect_error 2 "unknown command 'evaluate'" evaluate -m sg
 expect_error 2 "--format: unknown format 'xml'" models --format xml
+expect_error 2 "unknown option '--bogus'" models --format csv --bogus
 expect_error 2 "unknown command 'nope'" help nope
 run
 [ "$rc" -eq 2 ] || fail "glint with no command: exit $rc, want 2"
