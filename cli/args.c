@@ -77,20 +77,73 @@ int cli_fail(const cli_command *cmd, const char *fmt, ...)
     return CLI_EXIT_FAIL;
 }
 
+/* The length of the number s starts with in the formula language's
+ * syntax (digits [. digits] [e [+-] digits], or . digits) after an optional
+ * sign, or the words inf and nan; 0 if none. *nonzero: a digit before the
+ * exponent is not 0. */
+static size_t number_length(const char *s, int *nonzero)
+{
+    size_t i = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+    *nonzero = 1;
+    for (int w = 0; w < 2; w++) {
+        const char *word = w ? "nan" : "inf";
+        size_t k = 0;
+        while (k < 3 && tolower((unsigned char)s[i + k]) == word[k])
+            k++;
+        if (k == 3)
+            return i + 3;
+    }
+    *nonzero = 0;
+    size_t start = i;
+    for (int point = 0; isdigit((unsigned char)s[i]) || (s[i] == '.' && !point); i++) {
+        point |= s[i] == '.';
+        *nonzero |= isdigit((unsigned char)s[i]) && s[i] != '0';
+    }
+    if (i == start || (i == start + 1 && s[start] == '.'))
+        return 0; /* no digit */
+    if (s[i] == 'e' || s[i] == 'E') {
+        size_t j = i + 1 + (s[i + 1] == '+' || s[i + 1] == '-');
+        if (isdigit((unsigned char)s[j])) {
+            while (isdigit((unsigned char)s[j]))
+                j++;
+            i = j;
+        }
+    }
+    return i;
+}
+
 int cli_is_number(const char *s)
 {
-    if (!s || !*s || isspace((unsigned char)*s))
-        return 0;
-    char *end;
-    (void)strtod(s, &end);
-    return *end == '\0';
+    int nonzero;
+    size_t len = s ? number_length(s, &nonzero) : 0;
+    return len > 0 && s[len] == '\0';
+}
+
+const char *cli_read_number(const char *s, double *out)
+{
+    int nonzero;
+    size_t len = s ? number_length(s, &nonzero) : 0;
+    if (len == 0 || s[len] != '\0') {
+        if (s && strpbrk(s, " \t\n\r\v\f"))
+            return "is not a number: a number has no blanks around or in it";
+        if (s && (s[len] == 'x' || s[len] == 'X') && len > 0 && s[len - 1] == '0')
+            return "is not a number: numbers are decimal (16, not 0x10)";
+        return "is not a number";
+    }
+    double v = strtod(s, NULL);
+    if (isinf(v) && !isalpha((unsigned char)s[len - 1]))
+        return "is too large: beyond a double's range";
+    if (nonzero && v == 0)
+        return "is too small: not 0, but below the smallest double (4.9e-324)";
+    *out = v;
+    return NULL;
 }
 
 int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out)
 {
-    if (!cli_is_number(s))
-        return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
-    *out = strtod(s, NULL);
+    const char *why = cli_read_number(s, out);
+    if (why)
+        return cli_usage_error(cmd, "%s: '%s' %s", opt, s, why);
     return 0;
 }
 
@@ -138,9 +191,14 @@ int cli_read_tuple(const char *s, double *out, int count)
 {
     const char *p = s;
     for (int i = 0; i < count; i++) {
-        char *end;
-        double v = strtod(p, &end);
-        if (end == p || !isfinite(v) || (i + 1 < count ? *end != ',' : *end != '\0'))
+        const char *end = i + 1 < count ? strchr(p, ',') : p + strlen(p);
+        char part[64];
+        if (!end || (size_t)(end - p) >= sizeof part)
+            return -1;
+        memcpy(part, p, (size_t)(end - p));
+        part[end - p] = '\0';
+        double v;
+        if (cli_read_number(part, &v) || !isfinite(v))
             return -1;
         out[i] = v;
         p = end + 1;
@@ -166,10 +224,12 @@ int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s
         return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
     memcpy(first, s, (size_t)(colon - s));
     first[colon - s] = '\0';
-    if (!cli_is_number(first) || !cli_is_number(colon + 1))
-        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
-    *a = strtod(first, NULL);
-    *b = strtod(colon + 1, NULL);
+    const char *bad = first, *why = cli_read_number(first, a);
+    if (!why)
+        why = cli_read_number(bad = colon + 1, b);
+    if (why)
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45): '%s' %s", opt, s, bad,
+                               why);
     if (!(*a >= 0 && *a < *b && *b <= 90))
         return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
     return 0;

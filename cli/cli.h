@@ -117,9 +117,16 @@ void cli_message(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
  * a message, neither moves the cursor nor colours the terminal. */
 void cli_put_escaped(FILE *to, const char *text);
 
-/* 1 if s is a whole number as strtod reads it (nan and inf included). */
+/* 1 if s is a number as the formula language writes one (digits with at
+ * most one '.', an exponent: 0.5, 1e-3, .25), with an optional sign, or
+ * inf or nan: nothing else, no blanks, no hexadecimal. */
 int cli_is_number(const char *s);
-/* Parses s or prints "glint CMD: OPT: 's' is not a number"; returns 0 or 2. */
+/* Its value: NULL, or why not, to follow "'S' " ("is not a number", "is too
+ * large: ...", "is too small: ..." for a number beyond a double's range, as
+ * the formulas refuse it). */
+const char *cli_read_number(const char *s, double *out);
+/* Parses s or prints "glint CMD: OPT: 'S' is not a number" (or why not);
+ * returns 0 or 2. */
 int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out);
 
 /* ---- exponent and model lists (exponents.c) ---- */

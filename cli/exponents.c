@@ -72,20 +72,22 @@ int cli_exponents_add_range(const cli_command *cmd, cli_exponents *e, const char
         return cli_usage_error(cmd, "%s '%s': expected %s", opt, text, form);
     double a, b, step = 1.0;
     int log_steps = 0;
-    if (!cli_is_number(parts[0]) || !cli_is_number(parts[1]))
-        return cli_usage_error(cmd, "%s '%s': A and B must be numbers (%s)", opt, text, form);
-    a = strtod(parts[0], NULL);
-    b = strtod(parts[1], NULL);
+    for (int i = 0; i < 2; i++) {
+        const char *why = cli_read_number(parts[i], i ? &b : &a);
+        if (why)
+            return cli_usage_error(cmd, "%s '%s': %s '%s' %s (%s)", opt, text, i ? "B" : "A",
+                                   parts[i], why, form);
+    }
     if (count == 3) {
         const char *s = parts[2];
         if (strncmp(s, "log", 3) == 0) {
             log_steps = 1;
             s += 3;
         }
-        if (!cli_is_number(s))
-            return cli_usage_error(cmd, "%s '%s': '%s' is not a step (%s)", opt, text, parts[2],
-                                   form);
-        step = strtod(s, NULL);
+        const char *why = cli_read_number(s, &step);
+        if (why)
+            return cli_usage_error(cmd, "%s '%s': %s '%s' %s (%s)", opt, text,
+                                   log_steps ? "K" : "STEP", s, why, form);
     }
     glint_error err;
     if (glint_analysis_check_exponent(a, &err) != GLINT_OK ||

@@ -73,34 +73,32 @@ static int take_param(const cli_command *cmd, cli_models *s, const char *opt, co
     if (!eq)
         return cli_usage_error(cmd, "%s %s: expected NAME=VALUE (for example k=0.5): "
                                "parameter '%s' has no value", opt, text, text);
+    /* blanks are refused as in every number an option takes */
+    if (strpbrk(text, " \t\n\r\v\f"))
+        return cli_usage_error(cmd, "%s '%s': expected NAME=VALUE without blanks (for example "
+                               "k=0.5)", opt, text);
     size_t len = (size_t)(eq - text);
-    while (len && (text[len - 1] == ' ' || text[len - 1] == '\t'))
-        len--;
-    size_t start = 0;
-    while (start < len && (text[start] == ' ' || text[start] == '\t'))
-        start++;
-    if (start == len || len - start >= GLINT_FORMULA_NAME_SIZE)
+    if (len == 0 || len >= GLINT_FORMULA_NAME_SIZE)
         return cli_usage_error(cmd, "%s %s: expected NAME=VALUE with a name of 1 to %d "
                                "characters", opt, text, GLINT_FORMULA_NAME_SIZE - 1);
     const char *value = eq + 1;
-    while (*value == ' ' || *value == '\t')
-        value++;
     if (!*value)
         return cli_usage_error(cmd, "%s %s: parameter '%.*s' has no value", opt, text,
-                               (int)(len - start), text + start);
-    if (!cli_is_number(value))
-        return cli_usage_error(cmd, "%s %s: '%s' is not a number", opt, text, value);
-    double v = strtod(value, NULL);
+                               (int)len, text);
+    double v;
+    const char *why = cli_read_number(value, &v);
+    if (why)
+        return cli_usage_error(cmd, "%s %s: '%s' %s", opt, text, value, why);
     if (!isfinite(v))
         return cli_usage_error(cmd, "%s %s: the value must be finite", opt, text);
     if (s->param_count == CLI_MAX_PARAMS)
         return cli_usage_error(cmd, "%s: more than %d parameters", opt, CLI_MAX_PARAMS);
     /* the name, kept in the storage of the text it came from */
-    char *name = malloc(len - start + 1);
+    char *name = malloc(len + 1);
     if (!name)
         return cli_fail(cmd, "out of memory");
-    memcpy(name, text + start, len - start);
-    name[len - start] = '\0';
+    memcpy(name, text, len);
+    name[len] = '\0';
     for (size_t i = 0; i < s->param_count; i++)
         if (strcmp(s->param[i].name, name) == 0) { /* given again: the last wins */
             free((char *)s->param[i].name);

@@ -56,7 +56,7 @@ expect_out "$(printf '1\n0.5')" eval -m schlick -n 1 --cos 1 --cos 0.5
 expect_error 2 "-n 0: exponent n = 0" eval -m sg -n 0 --cos 0.5
 expect_error 2 "-n nan: exponent n = nan" eval -m sg -n nan --cos 0.5
 expect_error 2 "-n inf: exponent n = inf" eval -m sg -n inf --cos 0.5
-expect_error 2 "-n 1e400: exponent n = inf" eval -m sg -n 1e400 --cos 0.5
+expect_error 2 "-n: '1e400' is too large" eval -m sg -n 1e400 --cos 0.5
 expect_error 2 "--exponent -1: exponent n = -1" eval -m sg --exponent -1 --cos 0.5
 expect_error 2 "-n: 'ten' is not a number" eval -m sg -n ten --cos 0.5
 expect_error 2 "-n 1e39: exponent n = 1e\\+39: too large for float" eval -m sg -n 1e39 --f32 --cos 0.5
@@ -92,6 +92,30 @@ if [ -w /dev/full ]; then
     [ "$rc" -eq 1 ] || fail "glint models >/dev/full: exit $rc, want 1"
     grep -q "writing standard output" "$tmp/err" || fail "glint models >/dev/full: no message"
 fi
+
+# ---- numbers: one syntax, the formulas' -------------------------------------------------
+# decimal, with a sign, one '.' at most, an exponent; inf and nan
+expect_out "$(awk_eval 'c / (n - n*c + c)' 10 0.9 0.5)" eval -m schlick -n +10 --cos .9 +5e-1
+expect_out "$(awk_eval 'c / (n - n*c + c)' 10 0.9)" eval -m schlick -n 10. --cos 0.9
+expect_out nan eval -m schlick -n 10 --cos NaN
+for bad in ' 5' '5 ' '1 0' 0x10 0X1p3 1.2.3 1e5.0 '' . e5 1e infinity; do
+    expect_error 2 "-n: '$bad' is not a number" eval -m sg -n "$bad" --cos 0.5
+done
+expect_error 2 "-n: ' 5' is not a number: a number has no blanks" eval -m sg -n ' 5' --cos 0.5
+expect_error 2 "-n: '0x10' is not a number: numbers are decimal" eval -m sg -n 0x10 --cos 0.5
+expect_error 2 "--cos: '0x1' is not a number" eval -m sg -n 10 --cos 0x1
+expect_error 2 "unknown name 'x10'" eval -m 'c * 0x10' -n 10 --cos 0.5
+# beyond a double's range: refused as in a formula, not inf or 0
+expect_error 2 "--cos: '1e-400' is too small: not 0, but below the smallest double" \
+    eval -m sg -n 10 --cos 1e-400
+expect_out "$(printf '%.9g' 1e-310)" eval -m c -n 10 --cos 1e-310
+expect_error 2 "--cos: '-1e999' is too large" eval -m sg -n 10 --cos -1e999
+expect_out "$(printf '0\n0')" eval -m schlick -n 10 --cos 0e-999 -0.0
+expect_error 2 "--camera 30, 20,3: expected 3 finite numbers" render sphere --camera '30, 20,3' -o x.png
+expect_error 2 "--camera 0x1,20,3: expected 3 finite numbers" render sphere --camera 0x1,20,3 -o x.png
+expect_error 2 "--n-range ' 1:10': A ' 1' is not a number" error --n-range ' 1:10'
+expect_error 2 "--n-range '1:1e999': B '1e999' is too large" error --n-range 1:1e999
+expect_error 2 "--range 0x0:45: not A:B" plot lobe --range 0x0:45 -o x.png
 
 # ---- help -------------------------------------------------------------------------
 for args in "help" "--help" "-h"; do
@@ -237,7 +261,7 @@ expect_error 2 "STEP must be" error --n-range 1:10:0
 expect_error 2 "K must be a whole number" error --n-range 1:10:log0
 expect_error 2 "K must be a whole number" error --n-range 1:10:log2.5
 expect_error 2 "expected A:B" error --n-range 7
-expect_error 2 "A and B must be numbers" error --n-range a:b
+expect_error 2 "--n-range 'a:b': A 'a' is not a number" error --n-range a:b
 expect_error 2 "more than" error --n-range 1:1e9
 expect_error 2 "unknown model 'nope'" error -m nope
 expect_error 2 "unknown format 'xml'" error --format xml

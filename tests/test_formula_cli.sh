@@ -201,6 +201,13 @@ expect_error 2 "--param k: expected NAME=VALUE .*parameter 'k' has no value" eva
 expect_error 2 "--param k=: parameter 'k' has no value" eval -m "$kmod" --param k= -n 10 --cos 0.5
 expect_error 2 "--param k=x: 'x' is not a number" eval -m "$kmod" --param k=x -n 10 --cos 0.5
 expect_error 2 "--param k=inf: the value must be finite" eval -m "$kmod" --param k=inf -n 10 --cos 0.5
+# a value is a number as -n takes one: no blanks, decimal, within a double's range
+for v in 'k= 0.5' 'k=0.5 ' ' k=0.5' 'k =0.5'; do
+    expect_error 2 "--param '$v': expected NAME=VALUE without blanks" eval -m "$kmod" --param "$v" -n 10 --cos 0.5
+done
+expect_error 2 "--param k=0x1: '0x1' is not a number" eval -m "$kmod" --param k=0x1 -n 10 --cos 0.5
+expect_error 2 "--param k=1e-400: '1e-400' is too small" eval -m "$kmod" --param k=1e-400 -n 10 --cos 0.5
+expect_out 0.315789474 eval -m "$kmod" --param k=+.5 -n 10 --cos 0.9
 expect_error 2 "--param q=1: no model here has a parameter 'q'" eval -m "$kmod" --param k=1 --param q=1 -n 10 --cos 0.5
 expect_error 2 "the formula does not use c" eval -m 'n + 1' -n 10 --cos 0.5
 expect_error 2 "unknown function 'foo'" eval -m 'foo(c)' -n 10 --cos 0.5
@@ -221,9 +228,10 @@ expect_error 2 "malformed number '1..2'.* at position 4" eval -m 'c*1..2' -n 10 
 expect_error 2 "malformed number '3.14.15'.* at position 6" eval -m 'c*3.14.15' -n 10 --cos 0.5
 expect_error 2 "a number right after a number.* at position 4" eval -m 'c 2 3' -n 10 --cos 0.5
 expect_error 2 "malformed number '0.5.1'.* at position 13" eval -m 'k c ; k = 0.5.1' -n 10 --cos 0.5
-# a number below the normal doubles is refused as one beyond them is
+# a number that would read as 0 is refused as one that would read as inf is
 expect_error 2 "the number '1e-999' is too small.* at position 2" eval -m 'c*1e-999' -n 10 --cos 0.5
-expect_error 2 "the number '1e-310' is too small" eval -m 'c*1e-310' -n 10 --cos 0.5
+expect_error 2 "the number '2e-324' is too small" eval -m 'c*2e-324' -n 10 --cos 0.5
+expect_out "$(printf '%.9g' 1e-310)" eval -m 'c*1e-310' -n 10 --cos 1
 expect_out "$(awk 'BEGIN { printf "%.9g\n", 0.5 * 2 * 3 }')" eval -m 'c 2 (3)' -n 10 --cos 0.5
 
 # ---- the language's help ------------------------------------------------------------------
