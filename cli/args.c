@@ -16,6 +16,7 @@ void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **arg
     p->next = 1;
     p->positional_only = 0;
     p->models = models;
+    p->seen_count = 0;
 }
 
 void cli_put_escaped(FILE *to, const char *text)
@@ -318,6 +319,24 @@ static int next_option(cli_parser *p, cli_match *m)
         }
     }
     m->opt = opt;
+    if (opt->arg == CLI_VALUE) { /* one value: a second would silently replace it */
+        size_t i = 0;
+        while (i < p->seen_count && p->seen[i].id != opt->id)
+            i++;
+        const char *value = inline_value ? inline_value
+                            : p->next < p->argc ? p->argv[p->next] : "";
+        if (i < p->seen_count)
+            return cli_usage_error(p->cmd, "%s %s: %s was given already (%s %s): it takes one "
+                                   "value", m->name, value, p->seen[i].name, p->seen[i].name,
+                                   p->seen[i].value),
+                   CLI_ERROR;
+        if (p->seen_count < sizeof p->seen / sizeof p->seen[0]) {
+            p->seen[p->seen_count].id = opt->id;
+            p->seen[p->seen_count].value = value;
+            snprintf(p->seen[p->seen_count].name, sizeof p->seen[0].name, "%s", m->name);
+            p->seen_count++;
+        }
+    }
 
     switch (opt->arg) {
     case CLI_FLAG:
@@ -325,6 +344,7 @@ static int next_option(cli_parser *p, cli_match *m)
             return cli_usage_error(p->cmd, "option '%s' takes no value", m->name), CLI_ERROR;
         return opt->id;
     case CLI_VALUE:
+    case CLI_LIST:
         if (!inline_value) {
             if (p->next >= p->argc)
                 return cli_usage_error(p->cmd, "option '%s' needs a value (%s)", m->name,

@@ -22,8 +22,10 @@ enum { CLI_EXIT_OK = 0, CLI_EXIT_FAIL = 1, CLI_EXIT_USAGE = 2 };
 
 typedef enum cli_arg {
     CLI_FLAG,   /* no value */
-    CLI_VALUE,  /* one value: "-m X", "-mX", "--model X", "--model=X" */
-    CLI_NUMBERS /* one or more values, each a number: "--cos 0.5 -0.25 1" */
+    CLI_VALUE,  /* one value: "-m X", "-mX", "--model X", "--model=X"; given once (a
+                 * second is a usage error naming both) */
+    CLI_LIST,   /* one value, as CLI_VALUE, each time it is given: "--light A --light B" */
+    CLI_NUMBERS /* one or more values, each a number: "--cos 0.5 -0.25 1"; repeatable */
 } cli_arg;
 
 typedef struct cli_option {
@@ -80,6 +82,13 @@ typedef struct cli_parser {
      * cli_next takes them itself and returns the next option; NULL for a
      * command without models. */
     struct cli_models *models;
+    /* the CLI_VALUE options given so far, to refuse a second */
+    struct {
+        int id;
+        const char *value;
+        char name[48];
+    } seen[64];
+    size_t seen_count;
 } cli_parser;
 
 typedef struct cli_match {
@@ -183,9 +192,9 @@ typedef struct cli_models {
  * (its own -m row, with its own help, then CLI_MODEL_OPTION_ROWS). */
 enum { CLI_OPT_MODEL = 1000, CLI_OPT_PARAM, CLI_OPT_MODELS };
 #define CLI_MODEL_OPTION_ROWS                                                               \
-    {CLI_OPT_PARAM, 0, "param", CLI_VALUE, "NAME=V",                                        \
+    {CLI_OPT_PARAM, 0, "param", CLI_LIST, "NAME=V",                                         \
      "a parameter's value for every model that has it (repeat for more)"},                  \
-    {CLI_OPT_MODELS, 0, "models", CLI_VALUE, "FILE",                                        \
+    {CLI_OPT_MODELS, 0, "models", CLI_LIST, "FILE",                                         \
      "models to use by name: 'NAME = FORMULA ; P = V' a line, '#' comments"}
 
 /* Takes the option with this id if it is -m, --param or --models (what

@@ -15,10 +15,10 @@ static const cli_option options[] = {
      "a run of seconds (a 4 Mi-float memory array, fewer repeats) instead of\n"
      "about a minute"},
     {OPT_N, 'n', "exponent", CLI_VALUE, "N", "the exponent the lobes run at (default 50)"},
-    {OPT_SIZE, 0, "size", CLI_VALUE, "WxH",
+    {OPT_SIZE, 0, "size", CLI_LIST, "WxH",
      "the renderer's image size (repeat for several, at most 4; default\n"
      "1920x1080 and 3840x2160); for scaling, the size its tables centre on"},
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "a model to time besides the table's (repeat for several): a name or a\n"
      "formula, whose batch form is compiled and run over blocks"},
     CLI_MODEL_OPTION_ROWS,

@@ -6,7 +6,7 @@
 #include "render_cli.h"
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "a model to compare, a name or a formula (repeat for several); default:\n"
      "every model of the table but the families. phong, the reference, always\n"
      "comes first"},

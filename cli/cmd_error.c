@@ -10,13 +10,13 @@
 enum { OPT_N = 1, OPT_RANGE, OPT_FORMAT, OPT_THREADS };
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "a model to measure: a name or a formula ('glint help formula'); repeat\n"
      "for several. Default: every model of the table but phong and the families"},
     CLI_MODEL_OPTION_ROWS,
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
-    {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
+    {OPT_RANGE, 0, "n-range", CLI_LIST, "A:B[:STEP|:logK]",
      "exponents from A to B: step 1, a STEP, or K per decade evenly in log n\n"
      "(with -n, both lists are measured, -n's first)"},
     {OPT_FORMAT, 0, "format", CLI_VALUE, "FMT",

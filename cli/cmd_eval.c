@@ -9,7 +9,7 @@
 enum { OPT_N = 1, OPT_COS, OPT_ANGLE, OPT_F32 };
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "the model: a name ('glint models' lists them) or a formula\n"
      "('glint help formula')"},
     CLI_MODEL_OPTION_ROWS,

@@ -8,20 +8,20 @@
 enum { OPT_N = 1, OPT_RANGE, OPT_METRIC, OPT_FORMAT, OPT_FIT };
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "the model whose parameters to fit: a family of the table\n"
      "(schlick-mod-k: c / (k n (1 - c^2) + n - n c + c), the paper's k = 0.5;\n"
      "sg-a: exp((n + a)(c - 1)), UE4's mobile a = 0.775; pow-trunc:\n"
      "max(0, 1 - a (1 - c))^m, Lyon's m = 4, a = n / m), scaled:MODEL\n"
      "(MODEL(c; s n), as published s = 1), or any formula with parameters"},
-    {CLI_OPT_MODEL, 'f', "family", CLI_VALUE, "MODEL", "the same as -m"},
+    {CLI_OPT_MODEL, 'f', "family", CLI_LIST, "MODEL", "the same as -m"},
     CLI_MODEL_OPTION_ROWS,
-    {OPT_FIT, 0, "fit", CLI_VALUE, "NAME",
+    {OPT_FIT, 0, "fit", CLI_LIST, "NAME",
      "a parameter to fit (repeat for several); default: every parameter.\n"
      "The others keep their values"},
     {OPT_N, 'n', "exponent", CLI_NUMBERS, "N...",
      "exponents, each finite and > 0; default: 1 2 5 10 20 50 100 200 500 1000"},
-    {OPT_RANGE, 0, "n-range", CLI_VALUE, "A:B[:STEP|:logK]",
+    {OPT_RANGE, 0, "n-range", CLI_LIST, "A:B[:STEP|:logK]",
      "exponents from A to B: step 1, a STEP, or K per decade evenly in log n"},
     {OPT_METRIC, 0, "metric", CLI_VALUE, "METRIC",
      "what to minimise (default max_abs): epi_max_rel, att_max_abs, tail_max,\n"

@@ -16,7 +16,7 @@ static const cli_option options[] = {
     {OPT_ERRORS, 0, "errors", CLI_FLAG, NULL,
      "the implementation error of each f32 form (ULP against the same\n"
      "formula in f64) with the worst input found, instead of the formulas"},
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "only this model (repeat for several): a name or a formula; with\n"
      "--errors it is measured now, over every float in [0, 1]"},
     CLI_MODEL_OPTION_ROWS,

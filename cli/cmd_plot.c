@@ -21,7 +21,7 @@ static const cli_option options[] = {
      "the exponents (finite, > 0); the sweeps over n (epi-error,\n"
      "energy) span the smallest to the largest, each 0.01 to 1e9 (default:\n"
      "the figure's)"},
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "a model to draw, a name or a formula; repeat for more (default: the\n"
      "figure's)"},
     CLI_MODEL_OPTION_ROWS,

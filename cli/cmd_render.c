@@ -5,7 +5,7 @@
 #include "render_cli.h"
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "the specular lobe, a name or a formula (default schlick-mod)"},
     CLI_MODEL_OPTION_ROWS,
     CLI_FIXED_OPTION_ROW,

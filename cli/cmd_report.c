@@ -27,7 +27,7 @@ static const cli_option options[] = {
     {OPT_OUTPUT, 'o', "output", CLI_VALUE, "DIR",
      "the folder to write (created if missing; an earlier report there is\n"
      "replaced whole, a folder of other files refused); default: glint-report"},
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "a model to add to every figure and table, a name or a formula (repeat\n"
      "for several); the verdict compares each with the paper's modification\n"
      "and with Schlick's function"},

@@ -12,7 +12,7 @@ enum { OPT_LANG = 1, OPT_FULL, OPT_N, OPT_PIPELINED };
 enum { LANG_C_FIXED = 100, LANG_VERILOG };
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "the model: a name ('glint models' lists them) or a formula"},
     CLI_MODEL_OPTION_ROWS,
     {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl|c-fixed|verilog",

@@ -100,12 +100,10 @@ static int take_param(const cli_command *cmd, cli_models *s, const char *opt, co
     memcpy(name, text, len);
     name[len] = '\0';
     for (size_t i = 0; i < s->param_count; i++)
-        if (strcmp(s->param[i].name, name) == 0) { /* given again: the last wins */
-            free((char *)s->param[i].name);
-            s->param[i].name = name;
-            s->param[i].value = v;
-            s->param_text[i] = text;
-            return 0;
+        if (strcmp(s->param[i].name, name) == 0) { /* one value a parameter, as -n */
+            free(name);
+            return cli_usage_error(cmd, "%s %s: %s was given already (%s %s)", opt, text,
+                                   s->param[i].name, s->param_opt[i], s->param_text[i]);
         }
     s->param[s->param_count].name = name;
     s->param[s->param_count].value = v;

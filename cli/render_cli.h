@@ -32,7 +32,7 @@ enum cli_render_option {
      "orbit camera: azimuth (any) and elevation (-90 to 90) in degrees,\n" \
      "distance in bounding radii (> 0, at most 1e6) (default 30,20,3)"}, \
     {OPT_FOV, 0, "fov", CLI_VALUE, "DEG", "vertical field of view, 0.01 to 179 (default 40)"}, \
-    {OPT_LIGHT, 0, "light", CLI_VALUE, "KIND:X,Y,Z[:R,G,B[:I]]", \
+    {OPT_LIGHT, 0, "light", CLI_LIST, "KIND:X,Y,Z[:R,G,B[:I]]", \
      "dir:X,Y,Z (towards the light: any length but 0) or point:X,Y,Z (its\n" \
      "position, each within +-1e150), with an optional linear colour (each\n" \
      "0 to 10000) and intensity (> 0, at most 1e6); repeat for several (up\n" \

@@ -116,6 +116,31 @@ expect_error 2 "--camera 0x1,20,3: expected 3 finite numbers" render sphere --ca
 expect_error 2 "--n-range ' 1:10': A ' 1' is not a number" error --n-range ' 1:10'
 expect_error 2 "--n-range '1:1e999': B '1e999' is too large" error --n-range 1:1e999
 expect_error 2 "--range 0x0:45: not A:B" plot lobe --range 0x0:45 -o x.png
+# an option of one value given twice is refused, not the last taken
+expect_error 2 "^glint eval: -n 20: -n was given already \(-n 10\): it takes one value$" \
+    eval -m sg -n 10 -n 20 --cos 0.5
+expect_error 2 "--exponent 20: -n was given already \(-n 10\)" eval -m sg -n 10 --exponent 20 --cos 0.5
+expect_error 2 "-n 10: --exponent was given already \(--exponent 10\)" eval -m sg --exponent=10 -n10 --cos 0.5
+expect_error 2 "--format json: --format was given already \(--format csv\)" error --format csv --format json
+expect_error 2 "-j 2: -j was given already" error -j 1 -j 2
+expect_error 2 "--metric rms: --metric was given already" fit -m schlick-mod-k --metric rms --metric rms
+expect_error 2 "--format csv: --format was given already" models --format csv --format csv
+expect_error 2 "--sample 3: --sample was given already" models --errors --sample 3 --sample 3
+expect_error 2 "-o b.png: -o was given already" render sphere -o a.png -o b.png
+expect_error 2 "--ssaa 2: --ssaa was given already" compare sphere --ssaa 2 --ssaa 2 -o a.png
+expect_error 2 "--size 64x64: --size was given already" plot lobe --size 64x64 --size 64x64
+expect_error 2 "--lang glsl: --lang was given already" shader -m schlick --lang hlsl --lang glsl
+expect_error 2 "-n 5: -n was given already" shader -m schlick -n 5 -n 5
+expect_error 2 "-n 5: -n was given already" bench --quick -n 5 -n 5
+expect_error 2 "--only lobe: --only was given already" bench --only lobe --only lobe
+expect_error 2 "-o b: -o was given already" report -o a -o b
+expect_error 2 "-o b: -o was given already" explore -o a -o b
+[ ! -e a.png ] && [ ! -e b.png ] && [ ! -e a ] && [ ! -e b ] || fail "a refused option wrote a file"
+# options that take a list, or one of several each time, keep taking them
+expect_out "$(printf '1\n0.5')" eval -m schlick -n 1 --cos 1 --cos 0.5
+run error -m schlick -n 10 -n 20 --n-range 30:31 --format csv
+[ "$(tail -n +2 <<<"$out" | cut -d, -f2 | tr '\n' ' ')" = "10 20 30 31 " ] ||
+    fail "error -n 10 -n 20 --n-range 30:31: the exponents $(tail -n +2 <<<"$out" | cut -d, -f2)"
 
 # ---- help -------------------------------------------------------------------------
 for args in "help" "--help" "-h"; do

@@ -14,7 +14,7 @@
 #include "../cli/fixed.h"
 
 static const cli_option options[] = {
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL", "a model"},
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL", "a model"},
     CLI_MODEL_OPTION_ROWS,
     CLI_FIXED_OPTION_ROW,
     {0},

@@ -208,6 +208,9 @@ done
 expect_error 2 "--param k=0x1: '0x1' is not a number" eval -m "$kmod" --param k=0x1 -n 10 --cos 0.5
 expect_error 2 "--param k=1e-400: '1e-400' is too small" eval -m "$kmod" --param k=1e-400 -n 10 --cos 0.5
 expect_out 0.315789474 eval -m "$kmod" --param k=+.5 -n 10 --cos 0.9
+# one value a parameter, as one -n: the second is refused, not the last taken
+expect_error 2 "--param k=0.5: k was given already \(--param k=1\)" \
+    eval -m "$kmod" --param k=1 --param k=0.5 -n 10 --cos 0.9
 expect_error 2 "--param q=1: no model here has a parameter 'q'" eval -m "$kmod" --param k=1 --param q=1 -n 10 --cos 0.5
 expect_error 2 "the formula does not use c" eval -m 'n + 1' -n 10 --cos 0.5
 expect_error 2 "unknown function 'foo'" eval -m 'foo(c)' -n 10 --cos 0.5

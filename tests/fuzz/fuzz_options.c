@@ -168,7 +168,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (const cli_option *o = cmd->options; o->id; o++)
                 in_table |= o == m.opt;
             check(in_table, "an option from outside the command's table");
-            check(m.opt->arg != CLI_VALUE || (m.value && m.count == 1), "a value option's value");
+            check((m.opt->arg != CLI_VALUE && m.opt->arg != CLI_LIST) ||
+                      (m.value && m.count == 1),
+                  "a value option's value");
             if (m.opt->arg == CLI_NUMBERS) {
                 check(m.count >= 1 && m.values, "a numbers option without numbers");
                 for (int i = 0; i < m.count; i++)
