@@ -241,7 +241,7 @@ expect_out "$(awk 'BEGIN { printf "%.9g\n", 0.5 * 2 * 3 }')" eval -m 'c 2 (3)' -
 run help formula
 [ "$rc" -eq 0 ] || fail "help formula: exit $rc"
 for word in "juxtaposition" "clamp" "acos" "--param" "--models" "scaled:NAME" "512 nodes" \
-    "1.2.3" "1e-999"; do
+    "1.2.3" "1e-999" "0x10" "k= 5" "is given once" "inf and nan"; do
     grep -q -- "$word" <<<"$out" || fail "help formula does not mention $word"
 done
 run help
