@@ -16,13 +16,47 @@ void cli_parser_init(cli_parser *p, const cli_command *cmd, int argc, char **arg
     p->next = 1;
     p->positional_only = 0;
     p->models = models;
+    p->seen_count = 0;
 }
 
+void cli_put_escaped(FILE *to, const char *text)
+{
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
+        if (*p == '\t' || *p == '\n' || *p == '\r')
+            fprintf(to, "\\%c", *p == '\t' ? 't' : *p == '\n' ? 'n' : 'r');
+        else if (*p < 0x20 || *p == 0x7f)
+            fprintf(to, "\\x%02x", *p);
+        else if (*p == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f) /* a C1 control in UTF-8 */
+            fprintf(to, "\\u%04x", *++p);
+        else
+            fputc(*p, to);
+    }
+}
+
+/* "glint CMD: message": the message formatted, then written with its
+ * control bytes escaped (it quotes what the user typed, or a file held). */
 static void vreport(const cli_command *cmd, const char *fmt, va_list ap)
 {
+    char local[1024], *text = local;
+    va_list again;
+    va_copy(again, ap);
+    int len = vsnprintf(local, sizeof local, fmt, ap);
+    if (len >= (int)sizeof local && (text = malloc((size_t)len + 1)) != NULL)
+        vsnprintf(text, (size_t)len + 1, fmt, again);
+    va_end(again);
     fprintf(stderr, "glint %s: ", cmd->name);
-    vfprintf(stderr, fmt, ap);
+    cli_put_escaped(stderr, text ? text : local);
     fputc('\n', stderr);
+    if (text && text != local)
+        free(text);
+}
+
+void cli_message(const cli_command *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vreport(cmd, fmt, ap);
+    va_end(ap);
 }
 
 int cli_usage_error(const cli_command *cmd, const char *fmt, ...)
@@ -44,20 +78,73 @@ int cli_fail(const cli_command *cmd, const char *fmt, ...)
     return CLI_EXIT_FAIL;
 }
 
+/* The length of the number s starts with in the formula language's
+ * syntax (digits [. digits] [e [+-] digits], or . digits) after an optional
+ * sign, or the words inf and nan; 0 if none. *nonzero: a digit before the
+ * exponent is not 0. */
+static size_t number_length(const char *s, int *nonzero)
+{
+    size_t i = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+    *nonzero = 1;
+    for (int w = 0; w < 2; w++) {
+        const char *word = w ? "nan" : "inf";
+        size_t k = 0;
+        while (k < 3 && tolower((unsigned char)s[i + k]) == word[k])
+            k++;
+        if (k == 3)
+            return i + 3;
+    }
+    *nonzero = 0;
+    size_t start = i;
+    for (int point = 0; isdigit((unsigned char)s[i]) || (s[i] == '.' && !point); i++) {
+        point |= s[i] == '.';
+        *nonzero |= isdigit((unsigned char)s[i]) && s[i] != '0';
+    }
+    if (i == start || (i == start + 1 && s[start] == '.'))
+        return 0; /* no digit */
+    if (s[i] == 'e' || s[i] == 'E') {
+        size_t j = i + 1 + (s[i + 1] == '+' || s[i + 1] == '-');
+        if (isdigit((unsigned char)s[j])) {
+            while (isdigit((unsigned char)s[j]))
+                j++;
+            i = j;
+        }
+    }
+    return i;
+}
+
 int cli_is_number(const char *s)
 {
-    if (!s || !*s || isspace((unsigned char)*s))
-        return 0;
-    char *end;
-    (void)strtod(s, &end);
-    return *end == '\0';
+    int nonzero;
+    size_t len = s ? number_length(s, &nonzero) : 0;
+    return len > 0 && s[len] == '\0';
+}
+
+const char *cli_read_number(const char *s, double *out)
+{
+    int nonzero;
+    size_t len = s ? number_length(s, &nonzero) : 0;
+    if (len == 0 || s[len] != '\0') {
+        if (s && strpbrk(s, " \t\n\r\v\f"))
+            return "is not a number: a number has no blanks around or in it";
+        if (s && (s[len] == 'x' || s[len] == 'X') && len > 0 && s[len - 1] == '0')
+            return "is not a number: numbers are decimal (16, not 0x10)";
+        return "is not a number";
+    }
+    double v = strtod(s, NULL);
+    if (isinf(v) && !isalpha((unsigned char)s[len - 1]))
+        return "is too large: beyond a double's range";
+    if (nonzero && v == 0)
+        return "is too small: not 0, but below the smallest double (4.9e-324)";
+    *out = v;
+    return NULL;
 }
 
 int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out)
 {
-    if (!cli_is_number(s))
-        return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
-    *out = strtod(s, NULL);
+    const char *why = cli_read_number(s, out);
+    if (why)
+        return cli_usage_error(cmd, "%s: '%s' %s", opt, s, why);
     return 0;
 }
 
@@ -105,9 +192,14 @@ int cli_read_tuple(const char *s, double *out, int count)
 {
     const char *p = s;
     for (int i = 0; i < count; i++) {
-        char *end;
-        double v = strtod(p, &end);
-        if (end == p || !isfinite(v) || (i + 1 < count ? *end != ',' : *end != '\0'))
+        const char *end = i + 1 < count ? strchr(p, ',') : p + strlen(p);
+        char part[64];
+        if (!end || (size_t)(end - p) >= sizeof part)
+            return -1;
+        memcpy(part, p, (size_t)(end - p));
+        part[end - p] = '\0';
+        double v;
+        if (cli_read_number(part, &v) || !isfinite(v))
             return -1;
         out[i] = v;
         p = end + 1;
@@ -133,10 +225,12 @@ int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s
         return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
     memcpy(first, s, (size_t)(colon - s));
     first[colon - s] = '\0';
-    if (!cli_is_number(first) || !cli_is_number(colon + 1))
-        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45)", opt, s);
-    *a = strtod(first, NULL);
-    *b = strtod(colon + 1, NULL);
+    const char *bad = first, *why = cli_read_number(first, a);
+    if (!why)
+        why = cli_read_number(bad = colon + 1, b);
+    if (why)
+        return cli_usage_error(cmd, "%s %s: not A:B (for example 0:45): '%s' %s", opt, s, bad,
+                               why);
     if (!(*a >= 0 && *a < *b && *b <= 90))
         return cli_usage_error(cmd, "%s %s: the angles must satisfy 0 <= A < B <= 90", opt, s);
     return 0;
@@ -225,6 +319,24 @@ static int next_option(cli_parser *p, cli_match *m)
         }
     }
     m->opt = opt;
+    if (opt->arg == CLI_VALUE) { /* one value: a second would silently replace it */
+        size_t i = 0;
+        while (i < p->seen_count && p->seen[i].id != opt->id)
+            i++;
+        const char *value = inline_value ? inline_value
+                            : p->next < p->argc ? p->argv[p->next] : "";
+        if (i < p->seen_count)
+            return cli_usage_error(p->cmd, "%s %s: %s was given already (%s %s): it takes one "
+                                   "value", m->name, value, p->seen[i].name, p->seen[i].name,
+                                   p->seen[i].value),
+                   CLI_ERROR;
+        if (p->seen_count < sizeof p->seen / sizeof p->seen[0]) {
+            p->seen[p->seen_count].id = opt->id;
+            p->seen[p->seen_count].value = value;
+            snprintf(p->seen[p->seen_count].name, sizeof p->seen[0].name, "%s", m->name);
+            p->seen_count++;
+        }
+    }
 
     switch (opt->arg) {
     case CLI_FLAG:
@@ -232,6 +344,7 @@ static int next_option(cli_parser *p, cli_match *m)
             return cli_usage_error(p->cmd, "option '%s' takes no value", m->name), CLI_ERROR;
         return opt->id;
     case CLI_VALUE:
+    case CLI_LIST:
         if (!inline_value) {
             if (p->next >= p->argc)
                 return cli_usage_error(p->cmd, "option '%s' needs a value (%s)", m->name,

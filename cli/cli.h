@@ -22,8 +22,10 @@ enum { CLI_EXIT_OK = 0, CLI_EXIT_FAIL = 1, CLI_EXIT_USAGE = 2 };
 
 typedef enum cli_arg {
     CLI_FLAG,   /* no value */
-    CLI_VALUE,  /* one value: "-m X", "-mX", "--model X", "--model=X" */
-    CLI_NUMBERS /* one or more values, each a number: "--cos 0.5 -0.25 1" */
+    CLI_VALUE,  /* one value: "-m X", "-mX", "--model X", "--model=X"; given once (a
+                 * second is a usage error naming both) */
+    CLI_LIST,   /* one value, as CLI_VALUE, each time it is given: "--light A --light B" */
+    CLI_NUMBERS /* one or more values, each a number: "--cos 0.5 -0.25 1"; repeatable */
 } cli_arg;
 
 typedef struct cli_option {
@@ -80,6 +82,13 @@ typedef struct cli_parser {
      * cli_next takes them itself and returns the next option; NULL for a
      * command without models. */
     struct cli_models *models;
+    /* the CLI_VALUE options given so far, to refuse a second */
+    struct {
+        int id;
+        const char *value;
+        char name[48];
+    } seen[64];
+    size_t seen_count;
 } cli_parser;
 
 typedef struct cli_match {
@@ -109,10 +118,24 @@ void cli_print_help(const cli_command *cmd, FILE *to);
 int cli_usage_error(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
 /* "glint CMD: message" on stderr; returns 1. */
 int cli_fail(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
+/* "glint CMD: message" on stderr (a note, a warning). Every message of these
+ * three is written with its control bytes escaped (cli_put_escaped). */
+void cli_message(const cli_command *cmd, const char *fmt, ...) CLI_PRINTF(2, 3);
+/* text with its control bytes written out, \t \n \r \xHH (and a UTF-8 C1
+ * control as \u0080 to \u009f): what a user typed or a file held, quoted in
+ * a message, neither moves the cursor nor colours the terminal. */
+void cli_put_escaped(FILE *to, const char *text);
 
-/* 1 if s is a whole number as strtod reads it (nan and inf included). */
+/* 1 if s is a number as the formula language writes one (digits with at
+ * most one '.', an exponent: 0.5, 1e-3, .25), with an optional sign, or
+ * inf or nan: nothing else, no blanks, no hexadecimal. */
 int cli_is_number(const char *s);
-/* Parses s or prints "glint CMD: OPT: 's' is not a number"; returns 0 or 2. */
+/* Its value: NULL, or why not, to follow "'S' " ("is not a number", "is too
+ * large: ...", "is too small: ..." for a number beyond a double's range, as
+ * the formulas refuse it). */
+const char *cli_read_number(const char *s, double *out);
+/* Parses s or prints "glint CMD: OPT: 'S' is not a number" (or why not);
+ * returns 0 or 2. */
 int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, double *out);
 
 /* ---- exponent and model lists (exponents.c) ---- */
@@ -170,9 +193,9 @@ typedef struct cli_models {
  * (its own -m row, with its own help, then CLI_MODEL_OPTION_ROWS). */
 enum { CLI_OPT_MODEL = 1000, CLI_OPT_PARAM, CLI_OPT_MODELS };
 #define CLI_MODEL_OPTION_ROWS                                                               \
-    {CLI_OPT_PARAM, 0, "param", CLI_VALUE, "NAME=V",                                        \
+    {CLI_OPT_PARAM, 0, "param", CLI_LIST, "NAME=V",                                         \
      "a parameter's value for every model that has it (repeat for more)"},                  \
-    {CLI_OPT_MODELS, 0, "models", CLI_VALUE, "FILE",                                        \
+    {CLI_OPT_MODELS, 0, "models", CLI_LIST, "FILE",                                         \
      "models to use by name: 'NAME = FORMULA ; P = V' a line, '#' comments"}
 
 /* Takes the option with this id if it is -m, --param or --models (what

@@ -16,7 +16,7 @@ static const cli_option options[] = {
     {OPT_ERRORS, 0, "errors", CLI_FLAG, NULL,
      "the implementation error of each f32 form (ULP against the same\n"
      "formula in f64) with the worst input found, instead of the formulas"},
-    {CLI_OPT_MODEL, 'm', "model", CLI_VALUE, "MODEL",
+    {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "only this model (repeat for several): a name or a formula; with\n"
      "--errors it is measured now, over every float in [0, 1]"},
     CLI_MODEL_OPTION_ROWS,
@@ -366,7 +366,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
-        case CLI_ERROR: goto done;
+        case CLI_ERROR: status = CLI_EXIT_USAGE; goto done;
         case CLI_POSITIONAL:
             cli_usage_error(cmd, "unexpected argument '%s'", m.value);
             goto done;

@@ -21,7 +21,7 @@
 int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
                     const glint_error *err, int status)
 {
-    fprintf(stderr, "glint %s: %s: %s\n", cmd->name, opt, err->message);
+    cli_message(cmd, "%s: %s", opt, err->message);
     if (err->code != GLINT_ERR_SYNTAX || err->position < 0 || !text)
         return status;
     /* the text on one line (tabs and line ends as spaces), a window of it
@@ -39,7 +39,11 @@ int cli_model_error(const cli_command *cmd, const char *opt, const char *text,
         fputs("...", stderr);
     for (size_t i = from; i < to; i++) {
         unsigned char ch = (unsigned char)text[i];
-        fputc(ch < 0x20 || ch == 0x7f ? ' ' : ch, stderr);
+        int c1 = ch == 0xc2 && (unsigned char)text[i + 1] >= 0x80 &&
+                 (unsigned char)text[i + 1] <= 0x9f; /* a C1 control in UTF-8: two bytes */
+        if (c1 && i + 1 < to)
+            fputc(' ', stderr), i++;
+        fputc(ch < 0x20 || ch == 0x7f || c1 ? ' ' : ch, stderr);
     }
     if (to < len)
         fputs("...", stderr);
@@ -72,41 +76,37 @@ static int take_param(const cli_command *cmd, cli_models *s, const char *opt, co
     if (!eq)
         return cli_usage_error(cmd, "%s %s: expected NAME=VALUE (for example k=0.5): "
                                "parameter '%s' has no value", opt, text, text);
+    /* blanks are refused as in every number an option takes */
+    if (strpbrk(text, " \t\n\r\v\f"))
+        return cli_usage_error(cmd, "%s '%s': expected NAME=VALUE without blanks (for example "
+                               "k=0.5)", opt, text);
     size_t len = (size_t)(eq - text);
-    while (len && (text[len - 1] == ' ' || text[len - 1] == '\t'))
-        len--;
-    size_t start = 0;
-    while (start < len && (text[start] == ' ' || text[start] == '\t'))
-        start++;
-    if (start == len || len - start >= GLINT_FORMULA_NAME_SIZE)
+    if (len == 0 || len >= GLINT_FORMULA_NAME_SIZE)
         return cli_usage_error(cmd, "%s %s: expected NAME=VALUE with a name of 1 to %d "
                                "characters", opt, text, GLINT_FORMULA_NAME_SIZE - 1);
     const char *value = eq + 1;
-    while (*value == ' ' || *value == '\t')
-        value++;
     if (!*value)
         return cli_usage_error(cmd, "%s %s: parameter '%.*s' has no value", opt, text,
-                               (int)(len - start), text + start);
-    if (!cli_is_number(value))
-        return cli_usage_error(cmd, "%s %s: '%s' is not a number", opt, text, value);
-    double v = strtod(value, NULL);
+                               (int)len, text);
+    double v;
+    const char *why = cli_read_number(value, &v);
+    if (why)
+        return cli_usage_error(cmd, "%s %s: '%s' %s", opt, text, value, why);
     if (!isfinite(v))
         return cli_usage_error(cmd, "%s %s: the value must be finite", opt, text);
     if (s->param_count == CLI_MAX_PARAMS)
         return cli_usage_error(cmd, "%s: more than %d parameters", opt, CLI_MAX_PARAMS);
     /* the name, kept in the storage of the text it came from */
-    char *name = malloc(len - start + 1);
+    char *name = malloc(len + 1);
     if (!name)
         return cli_fail(cmd, "out of memory");
-    memcpy(name, text + start, len - start);
-    name[len - start] = '\0';
+    memcpy(name, text, len);
+    name[len] = '\0';
     for (size_t i = 0; i < s->param_count; i++)
-        if (strcmp(s->param[i].name, name) == 0) { /* given again: the last wins */
-            free((char *)s->param[i].name);
-            s->param[i].name = name;
-            s->param[i].value = v;
-            s->param_text[i] = text;
-            return 0;
+        if (strcmp(s->param[i].name, name) == 0) { /* one value a parameter, as -n */
+            free(name);
+            return cli_usage_error(cmd, "%s %s: %s was given already (%s %s)", opt, text,
+                                   s->param[i].name, s->param_opt[i], s->param_text[i]);
         }
     s->param[s->param_count].name = name;
     s->param[s->param_count].value = v;
@@ -240,7 +240,10 @@ static int load_file(const cli_command *cmd, cli_models *s, const char *path)
         status = cli_fail(cmd, "--models %s: not a text file (it has NUL bytes)", path);
     text[got < CLI_MODELS_FILE_MAX ? got : CLI_MODELS_FILE_MAX] = '\0';
     int line_no = 0;
-    for (char *p = text; !status && *p;) {
+    char *start = text;
+    if (strncmp(start, "\xef\xbb\xbf", 3) == 0) /* a UTF-8 byte-order mark, as editors save */
+        start += 3;
+    for (char *p = start; !status && *p;) {
         char *end = strchr(p, '\n');
         char *next = end ? end + 1 : p + strlen(p);
         if (end)

@@ -56,7 +56,7 @@ expect_out "$(printf '1\n0.5')" eval -m schlick -n 1 --cos 1 --cos 0.5
 expect_error 2 "-n 0: exponent n = 0" eval -m sg -n 0 --cos 0.5
 expect_error 2 "-n nan: exponent n = nan" eval -m sg -n nan --cos 0.5
 expect_error 2 "-n inf: exponent n = inf" eval -m sg -n inf --cos 0.5
-expect_error 2 "-n 1e400: exponent n = inf" eval -m sg -n 1e400 --cos 0.5
+expect_error 2 "-n: '1e400' is too large" eval -m sg -n 1e400 --cos 0.5
 expect_error 2 "--exponent -1: exponent n = -1" eval -m sg --exponent -1 --cos 0.5
 expect_error 2 "-n: 'ten' is not a number" eval -m sg -n ten --cos 0.5
 expect_error 2 "-n 1e39: exponent n = 1e\\+39: too large for float" eval -m sg -n 1e39 --f32 --cos 0.5
@@ -68,12 +68,20 @@ expect_error 2 "missing --cos" eval -m sg -n 10
 expect_error 2 "not both" eval -m sg -n 10 --cos 0.5 --angle 10
 expect_error 2 "--cos: 'x' is not a number" eval -m sg -n 10 --cos x
 expect_error 2 "--cos.*needs at least one number" eval -m sg -n 10 --cos
+# what the user typed is quoted with its control bytes written out (. for a quote)
+expect_error 2 '-n: .1\\x1b\[31m. is not a number' eval -m sg -n $'1\033[31m' --cos 0.5
+[[ $err != *$'\033'* ]] || fail "-n: an ESC byte reached stderr"
+expect_error 2 '--cos: .0.5\\r. is not a number' eval -m sg -n 10 --cos $'0.5\r'
+[[ $err != *$'\r'* ]] || fail "--cos: a CR reached stderr"
+expect_error 2 'unknown command .ev\\x1bal.' $'ev\033al'
+[[ $err != *$'\033'* ]] || fail "an unknown command's ESC byte reached stderr"
 expect_error 2 "unknown option '--bogus'" eval -m sg -n 10 --cos 0.5 --bogus
 expect_error 2 "unexpected argument 'extra'" eval -m sg -n 10 --cos 0.5 extra
 expect_error 2 "option '-m' needs a value" eval -n 10 --cos 0.5 -m
 expect_error 2 "option '--f32' takes no value" eval -m sg -n 10 --cos 0.5 --f32=yes
 expect_error 2 "unknown command 'evaluate'" evaluate -m sg
 expect_error 2 "--format: unknown format 'xml'" models --format xml
+expect_error 2 "unknown option '--bogus'" models --format csv --bogus
 expect_error 2 "unknown command 'nope'" help nope
 run
 [ "$rc" -eq 2 ] || fail "glint with no command: exit $rc, want 2"
@@ -84,6 +92,55 @@ if [ -w /dev/full ]; then
     [ "$rc" -eq 1 ] || fail "glint models >/dev/full: exit $rc, want 1"
     grep -q "writing standard output" "$tmp/err" || fail "glint models >/dev/full: no message"
 fi
+
+# ---- numbers: one syntax, the formulas' -------------------------------------------------
+# decimal, with a sign, one '.' at most, an exponent; inf and nan
+expect_out "$(awk_eval 'c / (n - n*c + c)' 10 0.9 0.5)" eval -m schlick -n +10 --cos .9 +5e-1
+expect_out "$(awk_eval 'c / (n - n*c + c)' 10 0.9)" eval -m schlick -n 10. --cos 0.9
+expect_out nan eval -m schlick -n 10 --cos NaN
+for bad in ' 5' '5 ' '1 0' 0x10 0X1p3 1.2.3 1e5.0 '' . e5 1e infinity; do
+    expect_error 2 "-n: '$bad' is not a number" eval -m sg -n "$bad" --cos 0.5
+done
+expect_error 2 "-n: ' 5' is not a number: a number has no blanks" eval -m sg -n ' 5' --cos 0.5
+expect_error 2 "-n: '0x10' is not a number: numbers are decimal" eval -m sg -n 0x10 --cos 0.5
+expect_error 2 "--cos: '0x1' is not a number" eval -m sg -n 10 --cos 0x1
+expect_error 2 "unknown name 'x10'" eval -m 'c * 0x10' -n 10 --cos 0.5
+# beyond a double's range: refused as in a formula, not inf or 0
+expect_error 2 "--cos: '1e-400' is too small: not 0, but below the smallest double" \
+    eval -m sg -n 10 --cos 1e-400
+expect_out "$(printf '%.9g' 1e-310)" eval -m c -n 10 --cos 1e-310
+expect_error 2 "--cos: '-1e999' is too large" eval -m sg -n 10 --cos -1e999
+expect_out "$(printf '0\n0')" eval -m schlick -n 10 --cos 0e-999 -0.0
+expect_error 2 "--camera 30, 20,3: expected 3 finite numbers" render sphere --camera '30, 20,3' -o x.png
+expect_error 2 "--camera 0x1,20,3: expected 3 finite numbers" render sphere --camera 0x1,20,3 -o x.png
+expect_error 2 "--n-range ' 1:10': A ' 1' is not a number" error --n-range ' 1:10'
+expect_error 2 "--n-range '1:1e999': B '1e999' is too large" error --n-range 1:1e999
+expect_error 2 "--range 0x0:45: not A:B" plot lobe --range 0x0:45 -o x.png
+# an option of one value given twice is refused, not the last taken
+expect_error 2 "^glint eval: -n 20: -n was given already \(-n 10\): it takes one value$" \
+    eval -m sg -n 10 -n 20 --cos 0.5
+expect_error 2 "--exponent 20: -n was given already \(-n 10\)" eval -m sg -n 10 --exponent 20 --cos 0.5
+expect_error 2 "-n 10: --exponent was given already \(--exponent 10\)" eval -m sg --exponent=10 -n10 --cos 0.5
+expect_error 2 "--format json: --format was given already \(--format csv\)" error --format csv --format json
+expect_error 2 "-j 2: -j was given already" error -j 1 -j 2
+expect_error 2 "--metric rms: --metric was given already" fit -m schlick-mod-k --metric rms --metric rms
+expect_error 2 "--format csv: --format was given already" models --format csv --format csv
+expect_error 2 "--sample 3: --sample was given already" models --errors --sample 3 --sample 3
+expect_error 2 "-o b.png: -o was given already" render sphere -o a.png -o b.png
+expect_error 2 "--ssaa 2: --ssaa was given already" compare sphere --ssaa 2 --ssaa 2 -o a.png
+expect_error 2 "--size 64x64: --size was given already" plot lobe --size 64x64 --size 64x64
+expect_error 2 "--lang glsl: --lang was given already" shader -m schlick --lang hlsl --lang glsl
+expect_error 2 "-n 5: -n was given already" shader -m schlick -n 5 -n 5
+expect_error 2 "-n 5: -n was given already" bench --quick -n 5 -n 5
+expect_error 2 "--only lobe: --only was given already" bench --only lobe --only lobe
+expect_error 2 "-o b: -o was given already" report -o a -o b
+expect_error 2 "-o b: -o was given already" explore -o a -o b
+[ ! -e a.png ] && [ ! -e b.png ] && [ ! -e a ] && [ ! -e b ] || fail "a refused option wrote a file"
+# options that take a list, or one of several each time, keep taking them
+expect_out "$(printf '1\n0.5')" eval -m schlick -n 1 --cos 1 --cos 0.5
+run error -m schlick -n 10 -n 20 --n-range 30:31 --format csv
+[ "$(tail -n +2 <<<"$out" | cut -d, -f2 | tr '\n' ' ')" = "10 20 30 31 " ] ||
+    fail "error -n 10 -n 20 --n-range 30:31: the exponents $(tail -n +2 <<<"$out" | cut -d, -f2)"
 
 # ---- help -------------------------------------------------------------------------
 for args in "help" "--help" "-h"; do
@@ -239,7 +296,7 @@ expect_error 2 "STEP must be" error --n-range 1:10:0
 expect_error 2 "K must be a whole number" error --n-range 1:10:log0
 expect_error 2 "K must be a whole number" error --n-range 1:10:log2.5
 expect_error 2 "expected A:B" error --n-range 7
-expect_error 2 "A and B must be numbers" error --n-range a:b
+expect_error 2 "--n-range 'a:b': A 'a' is not a number" error --n-range a:b
 expect_error 2 "more than" error --n-range 1:1e9
 expect_error 2 "unknown model 'nope'" error -m nope
 expect_error 2 "unknown format 'xml'" error --format xml

@@ -209,6 +209,26 @@ expect_error 1 "lut.txt:1: the name is taken by the integer forms' lookup table"
 expect_out 0.25 eval -m 'lut2560 = c^2' -n 1 --cos 0.5
 # a --param whose name no parameter can have is reported as the --param's
 expect_error 2 "^glint eval: --param exp=1: 'exp' cannot name a parameter" eval -m 'x = c^k ; k = 1' --param exp=1 -n 2 --cos 0.5
+# a file's control bytes are quoted escaped: an escape sequence would colour the
+# terminal, a lone CR send the cursor back over the message (. for a quote below)
+printf 'x = \033[31mc\n' >esc.txt
+expect_error 1 'esc.txt:1: formula .x = \\x1b\[31mc.: unexpected byte 0x1b at position 4' \
+    eval --models esc.txt -m x -n 1 --cos 1
+[[ $err != *$'\033'* ]] || fail "--models: an ESC byte reached stderr: $(od -c <<<"$err" | head -3)"
+printf 'x = c\rboo\n' >cr.txt
+expect_error 1 'cr.txt:1: formula .x = c\\rboo.: unknown name .boo.' eval --models cr.txt -m x -n 1 --cos 1
+[[ $err != *$'\r'* ]] || fail "--models: a CR reached stderr: $(od -c <<<"$err" | head -3)"
+grep -q "^  x = c boo$" <<<"$err" || fail "--models: the caret line has the CR as a space: $err"
+printf 'x = c\302\233\n' >c1.txt
+expect_error 1 'c1.txt:1: formula .x = c\\u009b.' eval --models c1.txt -m x -n 1 --cos 1
+[[ $err != *$'\302\233'* ]] || fail "--models: a C1 control reached stderr: $(od -c <<<"$err" | head -3)"
+expect_error 2 '-m: formula .c\\tc\\x07.: unexpected byte 0x07: .* at position 3' eval -m $'c\tc\a' -n 1 --cos 1
+[[ $err != *$'\a'* ]] || fail "-m: a BEL reached stderr"
+# a UTF-8 byte-order mark opens the file; anywhere else it is a stray byte
+printf '\357\273\277mine = %s\nkmod = 2 c\n' "$mod" >bom.txt
+expect_out 0.315789474 eval --models bom.txt -m mine -n 10 --cos 0.9
+printf 'a = c\n\357\273\277b = c\n' >bom2.txt
+expect_error 1 "bom2.txt:2: formula '.*': unexpected byte 0xef at position 0" eval --models bom2.txt -m a -n 1 --cos 1
 
 # ---- bad input on the command line ------------------------------------------------------
 # two -m of one name: refused in every command that takes several, naming
@@ -236,6 +256,16 @@ expect_error 2 "--param k: expected NAME=VALUE .*parameter 'k' has no value" eva
 expect_error 2 "--param k=: parameter 'k' has no value" eval -m "$kmod" --param k= -n 10 --cos 0.5
 expect_error 2 "--param k=x: 'x' is not a number" eval -m "$kmod" --param k=x -n 10 --cos 0.5
 expect_error 2 "--param k=inf: the value must be finite" eval -m "$kmod" --param k=inf -n 10 --cos 0.5
+# a value is a number as -n takes one: no blanks, decimal, within a double's range
+for v in 'k= 0.5' 'k=0.5 ' ' k=0.5' 'k =0.5'; do
+    expect_error 2 "--param '$v': expected NAME=VALUE without blanks" eval -m "$kmod" --param "$v" -n 10 --cos 0.5
+done
+expect_error 2 "--param k=0x1: '0x1' is not a number" eval -m "$kmod" --param k=0x1 -n 10 --cos 0.5
+expect_error 2 "--param k=1e-400: '1e-400' is too small" eval -m "$kmod" --param k=1e-400 -n 10 --cos 0.5
+expect_out 0.315789474 eval -m "$kmod" --param k=+.5 -n 10 --cos 0.9
+# one value a parameter, as one -n: the second is refused, not the last taken
+expect_error 2 "--param k=0.5: k was given already \(--param k=1\)" \
+    eval -m "$kmod" --param k=1 --param k=0.5 -n 10 --cos 0.9
 expect_error 2 "--param q=1: no model here has a parameter 'q'" eval -m "$kmod" --param k=1 --param q=1 -n 10 --cos 0.5
 expect_error 2 "the formula does not use c" eval -m 'n + 1' -n 10 --cos 0.5
 expect_error 2 "unknown function 'foo'" eval -m 'foo(c)' -n 10 --cos 0.5
@@ -246,11 +276,27 @@ expect_error 2 "the text is too long" eval -m "c$(printf ' %.0s' {1..5000})" -n 
 expect_error 2 "eval takes one model" eval -m c -m 'c^2' -n 10 --cos 0.5
 expect_error 2 "the parameter 'z' is defined but not used" eval -m 'c ; z = 1' -n 10 --cos 0.5
 expect_error 2 "-m: the model is empty" eval -m '' -n 10 --cos 0.5
+# what would read as two numbers is refused with the place, not multiplied
+run eval -m 'c*1.2.3' -n 10 --cos 0.5
+want="glint eval: -m: formula 'c*1.2.3': malformed number '1.2.3': '.' after '1.2' at position 5
+  c*1.2.3
+       ^"
+[ "$rc" -eq 2 ] && [ -z "$out" ] && [ "$err" = "$want" ] || fail "c*1.2.3: exit $rc, '$out', '$err'"
+expect_error 2 "malformed number '1..2'.* at position 4" eval -m 'c*1..2' -n 10 --cos 0.5
+expect_error 2 "malformed number '3.14.15'.* at position 6" eval -m 'c*3.14.15' -n 10 --cos 0.5
+expect_error 2 "a number right after a number.* at position 4" eval -m 'c 2 3' -n 10 --cos 0.5
+expect_error 2 "malformed number '0.5.1'.* at position 13" eval -m 'k c ; k = 0.5.1' -n 10 --cos 0.5
+# a number that would read as 0 is refused as one that would read as inf is
+expect_error 2 "the number '1e-999' is too small.* at position 2" eval -m 'c*1e-999' -n 10 --cos 0.5
+expect_error 2 "the number '2e-324' is too small" eval -m 'c*2e-324' -n 10 --cos 0.5
+expect_out "$(printf '%.9g' 1e-310)" eval -m 'c*1e-310' -n 10 --cos 1
+expect_out "$(awk 'BEGIN { printf "%.9g\n", 0.5 * 2 * 3 }')" eval -m 'c 2 (3)' -n 10 --cos 0.5
 
 # ---- the language's help ------------------------------------------------------------------
 run help formula
 [ "$rc" -eq 0 ] || fail "help formula: exit $rc"
-for word in "juxtaposition" "clamp" "acos" "--param" "--models" "scaled:NAME" "512 nodes"; do
+for word in "juxtaposition" "clamp" "acos" "--param" "--models" "scaled:NAME" "512 nodes" \
+    "1.2.3" "1e-999" "0x10" "k= 5" "is given once" "inf and nan"; do
     grep -q -- "$word" <<<"$out" || fail "help formula does not mention $word"
 done
 run help
