@@ -725,8 +725,7 @@ static void fit_from_a_flat_start_finds_the_minimum(void **state)
 }
 
 /* Where nothing lower turns up, a flat start is an answer only if it is
- * exact; otherwise the fit fails, saying so. sg-a at n = 1 has its
- * minimum in a dip narrower than the points tried. */
+ * exact; otherwise the fit fails, saying so. */
 static void fit_on_a_flat_stretch_says_so(void **state)
 {
     (void)state;
@@ -736,15 +735,31 @@ static void fit_on_a_flat_stretch_says_so(void **state)
     assert_true(r.param[0] == 3 && r.value == 0);
     glint_model_free(m);
 
+    m = test_model_parse("off = c^n + 0.5 + 0 * k ; k = 3"); /* max_abs 0.5 for every k */
+    glint_fit_desc d = {.model = m, .n = 10, .metric = GLINT_METRIC_MAX_ABS};
+    glint_error err;
+    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "flat around k = 3"));
+    glint_model_free(m);
+}
+
+/* A flat stretch that ends in a dip narrower than the scan's steps: sg-a
+ * at n = 1 is flat at 90 for n + a < ln 255 (it is above 1/255 at c = 0),
+ * and cos's extent lies a few hundredths of a past that edge; a tenth
+ * or two beyond, the extent is far below it. The edge is found and
+ * looked past. */
+static void fit_past_the_edge_of_a_flat_stretch(void **state)
+{
+    (void)state;
     double n = 1, k = log(255.0) / (1 - pow(255.0, -1 / n));
     const glint_model *sga = glint_model_find("sg-a");
     check_near("sg-a at its best a", metric_at(sga, n, GLINT_METRIC_EXTENT_DEG, "a", k - n),
                reference_extent_deg(n), 1e-6, 0);
-    assert_true(reference_extent_deg(n) < 89.8);
-    glint_fit_desc d = {.model = sga, .n = n, .metric = GLINT_METRIC_EXTENT_DEG};
-    glint_error err;
-    assert_int_equal(glint_fit(&d, &r, &err), GLINT_ERR_DOMAIN);
-    assert_non_null(strstr(err.message, "flat around a = 0.775"));
+    assert_true(metric_at(sga, n, GLINT_METRIC_EXTENT_DEG, "a", k - n + 0.2) < 89.0);
+    glint_fit_result r = fit1(sga, n, GLINT_METRIC_EXTENT_DEG);
+    check_near("sg-a's a for cos's extent", r.param[0], k - n, 1e-6, 0);
+    check_near("the extent", r.value, reference_extent_deg(n), 1e-6, 0);
+    assert_false(r.flat);
 }
 
 /* The answer is never worse than the start: starts that are cos^n itself
@@ -998,6 +1013,7 @@ int main(void)
         cmocka_unit_test(fit_of_a_scale_reports_no_minimum),
         cmocka_unit_test(fit_from_a_flat_start_finds_the_minimum),
         cmocka_unit_test(fit_on_a_flat_stretch_says_so),
+        cmocka_unit_test(fit_past_the_edge_of_a_flat_stretch),
         cmocka_unit_test(fit_is_never_worse_than_the_start),
         cmocka_unit_test(fit_of_a_parameter_named_twice),
         cmocka_unit_test(fit_of_a_typed_family_equals_the_rows),

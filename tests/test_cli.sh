@@ -345,8 +345,15 @@ ext=$(awk 'BEGIN { c = 255 ^ -0.5; printf "%.17g", atan2(sqrt(1 - c * c), c) * 4
 near "$value" "$ext" 1e-6 ||
     fail "fit sg-a from a flat start: extent $value, want cos^2's"
 [ "$pv" = 90 ] || fail "fit sg-a: the start's extent $pv, want 90"
-# at n = 1 the minimum lies in a dip narrower than the points tried: no answer
-expect_error 1 "no minimum of extent_deg found at n = 1: it is flat around a = 0.775" \
-    fit -m sg-a -n 1 --metric extent_deg
+# at n = 1 the minimum lies in a dip just past the flat stretch's edge,
+# narrower than the scan's steps: n + a = ln 255 / (1 - 1/255)
+run fit -m sg-a -n 1 --metric extent_deg --format csv
+[ "$rc" -eq 0 ] || fail "fit sg-a extent_deg at n = 1: exit $rc: $err"
+IFS=, read -r _ _ _ param value _ <<<"$(sed -n 2p <<<"$out")"
+near "$param" "$(awk 'BEGIN { printf "%.17g", log(255) / (1 - 1 / 255) - 1 }')" 1e-6 ||
+    fail "fit sg-a at n = 1: a = $param"
+# flat everywhere, and not 0: no answer, and it says so
+expect_error 1 "no minimum of max_abs found at n = 10: it is flat around k = 3" \
+    fit -m 'off = c^n + 0.5 + 0 * k ; k = 3' -n 10
 
 finish cli

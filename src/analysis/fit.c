@@ -137,18 +137,22 @@ static void bounds_of(const objective *o, size_t k, double *lo, double *hi)
 /* The start u0 lies on a flat stretch (its first steps change nothing),
  * where walking downhill goes nowhere: look further out both ways for a
  * lower value than f0, at distances that double from step h (in ln p a
- * quarter of a decade apart), out to the reach and the bounds. 1 with the
- * lowest point found in *u1, *f1; 0 if none is lower, with the ends looked
- * at in *from, *to. */
+ * quarter of a decade apart), out to the reach and the bounds; where the
+ * stretch ends in a rise, its edge is found by bisection and looked past
+ * (a dip there is narrower than the steps). 1 with the lowest point found
+ * in *u1, *f1; 0 if none is lower, with the ends looked at in *from, *to. */
 static int scan_flat(objective *o, double u0, double f0, double h, double reach, double *u1,
-                     double *f1, double *from, double *to)
+                     double *f1, double *step1, double *from, double *to)
 {
+    *step1 = 0.0;
     double lo, hi;
     bounds_of(o, 0, &lo, &hi);
     *u1 = u0;
     *f1 = f0;
     *from = *to = u0;
     for (int side = -1; side <= 1; side += 2) {
+        double flat_end = u0; /* the last point of the start's value on this side */
+        int edge_seen = 0;
         for (int j = 1;; j++) {
             double d = o->log_scale[0] ? j * log(10.0) / 4.0 : fabs(h) * ldexp(1.0, j);
             if (d > reach)
@@ -159,6 +163,31 @@ static int scan_flat(objective *o, double u0, double f0, double h, double reach,
             if (!in_range(o, 0, u))
                 break;
             double f = evaluate1(o, u);
+            if (f == f0)
+                flat_end = u;
+            else if (f > f0 && !edge_seen) {
+                /* The stretch ends between flat_end and u, rising at u:
+                 * just past its edge the metric may dip below f0 first (a
+                 * lobe that starts to narrow). Bisect to the edge. */
+                edge_seen = 1;
+                double p = flat_end, q = u;
+                for (int it = 0; it < 80 && fabs(q - p) > 1e-13 * (fabs(p) > 1.0 ? fabs(p) : 1.0);
+                     it++) {
+                    double mid = 0.5 * (p + q), fmid = evaluate1(o, mid);
+                    if (fmid == f0)
+                        p = mid;
+                    else if (fmid < f0) {
+                        /* lower: the walk goes on from here, in steps as
+                         * fine as the edge (a larger one jumps the dip) */
+                        u = mid;
+                        f = fmid;
+                        if (f < *f1)
+                            *step1 = 1e-6 * (fabs(mid) > 1.0 ? fabs(mid) : 1.0);
+                        break;
+                    } else
+                        q = mid;
+                }
+            }
             if (f < *f1) {
                 *u1 = u;
                 *f1 = f;
@@ -191,8 +220,9 @@ static glint_result fit_one(objective *o, double u0, double *best_u, glint_fit_r
     double h, a, fa, b, fb;
     /* Each scan that finds a lower point starts again from there; the
      * value falls each time, and a few rounds are plenty. */
+    double step1 = 0.0; /* a finer first step, from the edge of a flat stretch */
     for (int round = 0;; round++) {
-        h = initial_step(o, 0, u0);
+        h = step1 > 0.0 ? step1 : initial_step(o, 0, u0);
         if (u0 + h > hi)
             h = -h;
         a = u0;
@@ -209,7 +239,7 @@ static glint_result fit_one(objective *o, double u0, double *best_u, glint_fit_r
             break;
         }
         double u1, f1, from, to;
-        int lower = scan_flat(o, u0, fa, h, reach, &u1, &f1, &from, &to);
+        int lower = scan_flat(o, u0, fa, h, reach, &u1, &f1, &step1, &from, &to);
         if (lower && round < 8) {
             u0 = u1;
             continue;
