@@ -2,6 +2,8 @@
 # The repository documents itself: no file in it may point at a design
 # document or a folder outside it (a specification file that is not in the
 # tree, or a sibling "shared" folder). The documentation lives in docs/.
+# And it holds no leftovers: no tracked file is a log, a temporary or a
+# reject, or matches the ignore rules (a build folder, an output folder).
 # Usage: test_self_contained.sh SOURCE_DIR
 set -u
 src=${1:?usage: test_self_contained.sh SOURCE_DIR}
@@ -29,5 +31,13 @@ for name in "${names[@]}"; do
         failures=$((failures + 1))
     fi
 done
-[ "$failures" -eq 0 ] && echo "ok: $count files, none points outside the repository"
+if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    stray=$( (git ls-files -ci --exclude-standard; git ls-files | grep -E '\.(log|tmp|orig|rej)$') | sort -u)
+    if [ -n "$stray" ]; then
+        echo "FAIL: tracked files that are leftovers (logs, temporaries, or ignored by .gitignore):"
+        echo "$stray"
+        failures=$((failures + 1))
+    fi
+fi
+[ "$failures" -eq 0 ] && echo "ok: $count files, none points outside the repository, none a leftover"
 exit "$failures"
