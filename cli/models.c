@@ -4,6 +4,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -175,7 +176,9 @@ static const char *taken_by(const char *name)
 static int load_line(const cli_command *cmd, cli_models *s, const char *path, int line_no,
                      const char *line)
 {
-    char where[600];
+    /* the path whole (a file that opened is no longer than PATH_MAX), so
+     * that its line number stays */
+    char where[PATH_MAX + 32];
     snprintf(where, sizeof where, "--models %s:%d", path, line_no);
     glint_model *m;
     glint_error err;

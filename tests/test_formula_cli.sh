@@ -192,6 +192,11 @@ expect_error 1 "twice.txt:2: 'x' is defined twice" eval --models twice.txt -m x 
 printf 'c^2\n' >unnamed.txt
 expect_error 1 "unnamed.txt:1: a model in a file needs a name" eval --models unnamed.txt -m c -n 1 --cos 1
 expect_error 1 "--models missing.txt: cannot read it" eval --models missing.txt -m c -n 1 --cos 1
+# a long path keeps the line number (a message of a bounded size cut it off)
+long=.
+for i in 1 2 3 4 5 6 7 8; do long=$long/$(printf '%0200d' 0); done
+mkdir -p "$long" && printf 'a = c\nb = c / (n - \n' >"$long/bad.txt"
+expect_error 1 "/bad.txt:2: formula 'b = c / \(n -': expected a number" eval --models "$long/bad.txt" -m a -n 1 --cos 1
 # only a regular file: a FIFO with no writer is refused at once, not waited on
 mkfifo fifo.txt && mkdir folder.txt
 timeout 10 "$glint" eval --models fifo.txt -m a -n 1 --cos 1 >/dev/null 2>"$tmp/err"
