@@ -2,6 +2,7 @@
  * with known answers, the fits' table, what compute gathers, and the
  * report's folder put in place all at once or not at all. */
 #include <dirent.h>
+#include <errno.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -490,6 +491,51 @@ static void folder_refuses_files_at_every_depth(void **state)
     assert_int_equal(entries(target), 1);
 }
 
+/* The renames of a folder commit, the third failing: the old report has
+ * been moved aside and the new one does not go in. */
+static int renames;
+static int third_rename_fails(const char *from, const char *to)
+{
+    if (++renames == 3) {
+        errno = EXDEV;
+        return -1;
+    }
+    return rename(from, to);
+}
+
+/* Where the new report cannot take the old one's place once the old one
+ * is moved aside, the old one is put back, byte for byte, and nothing else
+ * is left beside it. */
+static void folder_puts_the_old_report_back(void **state)
+{
+    (void)state;
+    char target[128], parent[64];
+    snprintf(parent, sizeof parent, "%s/back", work);
+    snprintf(target, sizeof target, "%s/report", parent);
+    assert_int_equal(mkdir(parent, 0777), 0);
+    glint_report_folder f;
+    glint_error err;
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
+    put(f.temporary, "index.html", "old page");
+    put(f.temporary, "metrics.csv", "old,table");
+    assert_int_equal(glint_report_folder_commit(&f, &err), GLINT_OK);
+
+    assert_int_equal(glint_report_folder_begin(&f, target, &page_kind, &err), GLINT_OK);
+    put(f.temporary, "index.html", "new page");
+    renames = 0;
+    glint__atomic_dir_rename = third_rename_fails;
+    glint_result r = glint_report_folder_commit(&f, &err);
+    glint__atomic_dir_rename = rename;
+    assert_int_equal(renames, 4); /* in (refused), aside, in (fails), back */
+    assert_int_equal(r, GLINT_ERR_IO);
+    assert_non_null(strstr(err.message, "report"));
+    assert_null(strstr(err.message, "could not be put back"));
+    assert_string_equal(text_of(target, "index.html"), "old page");
+    assert_string_equal(text_of(target, "metrics.csv"), "old,table");
+    assert_int_equal(entries(target), 2);
+    assert_int_equal(entries(parent), 1); /* no temporary, no old folder aside */
+}
+
 static int make_work(void **state)
 {
     (void)state;
@@ -520,6 +566,7 @@ int main(void)
         cmocka_unit_test(folder_abort_leaves_the_target_as_it_was),
         cmocka_unit_test(folder_refusals_name_what_is_wrong),
         cmocka_unit_test(folder_refuses_files_at_every_depth),
+        cmocka_unit_test(folder_puts_the_old_report_back),
     };
     int failed = cmocka_run_group_tests(tests, NULL, NULL);
     return failed + cmocka_run_group_tests(folder, make_work, remove_work);

@@ -627,6 +627,8 @@ glint_result glint_atomic_group_commit(glint_atomic_group *g, glint_error *err)
 
 /* ---- folders ---- */
 
+int (*glint__atomic_dir_rename)(const char *from, const char *to) = rename;
+
 glint_result glint_atomic_dir_open(glint_atomic_dir *d, const char *path, glint_error *err)
 {
     memset(d, 0, sizeof *d);
@@ -682,18 +684,18 @@ glint_result glint_atomic_dir_commit(glint_atomic_dir *d, int replace, glint_err
     int error = 0, lost = 0;
     char *old = NULL;
     int old_slot = -1;
-    if (rename(d->temporary, d->path) != 0) {
+    if (glint__atomic_dir_rename(d->temporary, d->path) != 0) {
         error = errno;
         if ((error == ENOTEMPTY || error == EEXIST) && replace) {
             /* move the old folder aside, registered: a signal after the
              * swap removes it; before, only the new one goes */
             error = 0;
             if (create_temporary(d->path, 1, &old, &old_slot) < 0 || rmdir(old) != 0 ||
-                rename(d->path, old) != 0)
+                glint__atomic_dir_rename(d->path, old) != 0)
                 error = errno;
-            else if (rename(d->temporary, d->path) != 0) {
+            else if (glint__atomic_dir_rename(d->temporary, d->path) != 0) {
                 error = errno;
-                lost = rename(old, d->path) != 0;
+                lost = glint__atomic_dir_rename(old, d->path) != 0;
             }
         }
     }

@@ -122,6 +122,9 @@ glint_result glint_atomic_dir_open(glint_atomic_dir *d, const char *path, glint_
 glint_result glint_atomic_dir_commit(glint_atomic_dir *d, int replace, glint_error *err);
 /* Removes the temporary folder and everything in it. */
 void glint_atomic_dir_abort(glint_atomic_dir *d);
+/* The rename glint_atomic_dir_commit calls (rename(2)): a test replaces it
+ * to make one of the renames fail, the put-back path among them. */
+extern int (*glint__atomic_dir_rename)(const char *from, const char *to);
 
 /* The registry itself, for a temporary made by other means: a file
  * (is_dir 0) or a folder (is_dir 1, removed with everything in it) to be
