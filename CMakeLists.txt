@@ -278,8 +278,11 @@ endif()
 include(cmake/explorer.cmake)
 
 # ---- the command -----------------------------------------------------------
-add_executable(glint_cli
-  cli/main.c
+# The command's sources but main.c, built once: the binary, the fuzz and
+# replay targets, the test without the explorer page and test_cli_fixed link
+# them. The page's files (glint_explorer_page, cli_explorer_files) are the
+# binary's to link: a build without the page links a table of its own.
+add_library(glint_cli_lib STATIC
   cli/args.c
   cli/format.c
   cli/exponents.c
@@ -299,9 +302,13 @@ add_executable(glint_cli
   cli/cmd_compare.c
   cli/cmd_shader.c
   cli/cmd_bench.c)
+target_compile_definitions(glint_cli_lib PUBLIC _POSIX_C_SOURCE=200809L)
+target_include_directories(glint_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(glint_cli_lib PUBLIC glint_bench glint_shader glint_image glint_render
+  glint_plot glint_study glint_report glint_table glint_static)
+add_executable(glint_cli cli/main.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
-target_compile_definitions(glint_cli PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli PRIVATE glint_bench glint_shader glint_image glint_render glint_plot glint_study glint_report glint_table glint_explorer_page glint_static)
+target_link_libraries(glint_cli PRIVATE glint_cli_lib glint_explorer_page)
 
 # ---- the man page: glint.1 from glint --help and each glint CMD --help -------
 if(GLINT_MAN)
@@ -367,19 +374,11 @@ if(GLINT_FUZZ)
   add_executable(fuzz_formula tests/fuzz/fuzz_formula.c)
   target_link_libraries(fuzz_formula PRIVATE glint_shader glint_static)
   target_link_options(fuzz_formula PRIVATE -fsanitize=fuzzer)
-  # The option parser and the scene value parsers: the command's sources
-  # but main.c (libFuzzer has the main), with the command's libraries.
-  get_target_property(GLINT_CLI_FUZZ_SOURCES glint_cli SOURCES)
-  list(REMOVE_ITEM GLINT_CLI_FUZZ_SOURCES cli/main.c)
-  get_target_property(GLINT_CLI_FUZZ_LIBS glint_cli LINK_LIBRARIES)
-  add_library(glint_cli_fuzz_objects OBJECT ${GLINT_CLI_FUZZ_SOURCES})
-  target_compile_definitions(glint_cli_fuzz_objects PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(glint_cli_fuzz_objects PRIVATE ${GLINT_CLI_FUZZ_LIBS})
+  # The option parser and the scene value parsers: the command's library
+  # (libFuzzer has the main), with the page's files.
   foreach(target fuzz_options fuzz_values)
-    add_executable(${target} tests/fuzz/${target}.c tests/fuzz/quiet_streams.c
-      $<TARGET_OBJECTS:glint_cli_fuzz_objects>)
-    target_compile_definitions(${target} PRIVATE _POSIX_C_SOURCE=200809L)
-    target_link_libraries(${target} PRIVATE ${GLINT_CLI_FUZZ_LIBS})
+    add_executable(${target} tests/fuzz/${target}.c tests/fuzz/quiet_streams.c)
+    target_link_libraries(${target} PRIVATE glint_cli_lib glint_explorer_page)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
   # The mesh import, one target per documented format: the extension is

@@ -26,6 +26,10 @@ endfunction()
 
 glint_unit_test(test_formula lobe)
 glint_unit_test(test_models lobe)
+# Allocation failures, one at a time, through the linker's --wrap (it
+# reaches glint's objects, linked statically, and not the harness).
+glint_unit_test(test_no_memory lobe)
+target_link_options(test_no_memory PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc)
 glint_unit_test(test_batch lobe)
 # Whether the library has the NEON level (AArch64): then it must be the best.
 target_compile_definitions(test_batch PRIVATE GLINT_TEST_NEON=${GLINT_HAVE_NEON})
@@ -52,10 +56,7 @@ target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
 # --fixed and the integer forms of -m (cli/fixed.c), through the option
 # parser: the command's option and model sources, without a command.
 glint_unit_test(test_cli_fixed cli)
-target_sources(test_cli_fixed PRIVATE ${PROJECT_SOURCE_DIR}/cli/args.c
-  ${PROJECT_SOURCE_DIR}/cli/models.c ${PROJECT_SOURCE_DIR}/cli/fixed.c ${PROJECT_SOURCE_DIR}/cli/format.c)
-target_link_libraries(test_cli_fixed PRIVATE glint_table)
-target_compile_definitions(test_cli_fixed PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(test_cli_fixed PRIVATE glint_cli_lib)
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
 # scenes against their formulas and topology, bounds.
 glint_unit_test(test_mesh render)
@@ -154,19 +155,10 @@ set_tests_properties(outputs_cli PROPERTIES LABELS "io;cli" ENVIRONMENT "${GLINT
 
 # The CLI fuzz targets' inputs (the seeds, and whatever a fuzzer found,
 # under tests/fuzz/corpus_<target>) replayed with the targets' own checks,
-# without libFuzzer: the command's sources but main.c.
-get_target_property(GLINT_REPLAY_CLI_SOURCES glint_cli SOURCES)
-list(REMOVE_ITEM GLINT_REPLAY_CLI_SOURCES cli/main.c)
-list(TRANSFORM GLINT_REPLAY_CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
-get_target_property(GLINT_REPLAY_CLI_LIBS glint_cli LINK_LIBRARIES)
-add_library(glint_cli_replay_objects OBJECT ${GLINT_REPLAY_CLI_SOURCES})
-target_compile_definitions(glint_cli_replay_objects PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_cli_replay_objects PRIVATE ${GLINT_REPLAY_CLI_LIBS})
+# without libFuzzer: the command's library and the page's files.
 foreach(target options values)
-  add_executable(replay_fuzz_${target} fuzz/fuzz_${target}.c fuzz/quiet_streams.c fuzz/replay.c
-    $<TARGET_OBJECTS:glint_cli_replay_objects>)
-  target_compile_definitions(replay_fuzz_${target} PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(replay_fuzz_${target} PRIVATE ${GLINT_REPLAY_CLI_LIBS})
+  add_executable(replay_fuzz_${target} fuzz/fuzz_${target}.c fuzz/quiet_streams.c fuzz/replay.c)
+  target_link_libraries(replay_fuzz_${target} PRIVATE glint_cli_lib glint_explorer_page)
   add_test(NAME replay_fuzz_${target}
     COMMAND replay_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_${target})
   set_tests_properties(replay_fuzz_${target} PROPERTIES LABELS "cli;fuzz"
@@ -184,13 +176,8 @@ add_custom_command(OUTPUT ${GLINT_NOPAGE_DIR}/explorer_files.c
     -DOUTPUT=${GLINT_NOPAGE_DIR}/explorer_files.c -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${GLINT_NOPAGE_DIR}/manifest.cmake ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding no explorer page (the test's glint without it)" VERBATIM)
-set(GLINT_NOPAGE_LIBS ${GLINT_REPLAY_CLI_LIBS})
-list(REMOVE_ITEM GLINT_NOPAGE_LIBS glint_explorer_page)
-add_executable(glint_nopage ${PROJECT_SOURCE_DIR}/cli/main.c ${GLINT_NOPAGE_DIR}/explorer_files.c
-  $<TARGET_OBJECTS:glint_cli_replay_objects>)
-target_include_directories(glint_nopage PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_compile_definitions(glint_nopage PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(glint_nopage PRIVATE ${GLINT_NOPAGE_LIBS})
+add_executable(glint_nopage ${PROJECT_SOURCE_DIR}/cli/main.c ${GLINT_NOPAGE_DIR}/explorer_files.c)
+target_link_libraries(glint_nopage PRIVATE glint_cli_lib)
 string(REPLACE ";" "," GLINT_TEST_PAGE_FILES "${GLINT_EXPLORER_PAGE_FILES}")
 add_test(NAME explore_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_cli.sh
   $<TARGET_FILE:glint_cli> $<TARGET_FILE:glint_nopage> ${PROJECT_SOURCE_DIR} ${GLINT_EXPLORER_BUILT}

@@ -553,7 +553,7 @@ static void result_names_are_distinct(void **state)
     (void)state;
     const glint_result all[] = {GLINT_OK,           GLINT_ERR_DOMAIN,  GLINT_ERR_UNKNOWN_MODEL,
                                 GLINT_ERR_UNSUPPORTED, GLINT_ERR_INVALID, GLINT_ERR_IO,
-                                GLINT_ERR_SYNTAX,   GLINT_ERR_NOT_FINITE};
+                                GLINT_ERR_SYNTAX,   GLINT_ERR_NOT_FINITE, GLINT_ERR_NO_MEMORY};
     for (size_t i = 0; i < COUNT(all); i++)
         for (size_t j = 0; j < i; j++)
             assert_string_not_equal(glint_result_name(all[i]), glint_result_name(all[j]));

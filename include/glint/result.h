@@ -32,7 +32,8 @@ typedef enum glint_result {
     GLINT_ERR_INVALID,       /* a NULL pointer or an inconsistent argument */
     GLINT_ERR_IO,            /* a file could not be read or written */
     GLINT_ERR_SYNTAX,        /* a formula or model spec that does not parse */
-    GLINT_ERR_NOT_FINITE     /* a model that gives inf or NaN where a lobe must be finite */
+    GLINT_ERR_NOT_FINITE,    /* a model that gives inf or NaN where a lobe must be finite */
+    GLINT_ERR_NO_MEMORY      /* an allocation failed: nothing was made, nothing is leaked */
 } glint_result;
 
 #define GLINT_ERROR_MESSAGE_SIZE 256

@@ -368,7 +368,7 @@ static glint_result fit_many(objective *o, const double *u0, double *best_u, int
     unsigned dim = (unsigned)o->count;
     nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, dim);
     if (!opt)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for the minimiser");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for the minimiser");
     double lo[GLINT_MODEL_MAX_PARAMS], hi[GLINT_MODEL_MAX_PARAMS], step[GLINT_MODEL_MAX_PARAMS];
     for (size_t k = 0; k < o->count; k++) {
         bounds_of(o, k, &lo[k], &hi[k]);

@@ -30,10 +30,8 @@ static glint_result glint_frames(const glint_render_desc *d, int frames, double 
                                  double *first_ms, glint_frame *out, glint_error *err)
 {
     glint_renderer *r = glint_renderer_create();
-    if (!r) {
-        snprintf(err->message, sizeof err->message, "out of memory");
-        return GLINT_ERR_INVALID;
-    }
+    if (!r)
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     double t[64];
     glint_result res = GLINT_OK;
     /* one frame first, to size the arrays and touch their pages, as the
@@ -64,7 +62,7 @@ static glint_result png_times(const glint_frame *f, int runs, glint_bench_render
     size_t values = 3 * (size_t)f->width * (size_t)f->height;
     uint8_t *rgb8 = malloc(values);
     if (!rgb8)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     double srgb[64], png[64];
     glint_result r = GLINT_OK;
     for (int k = -1; k < runs && r == GLINT_OK; k++) {
@@ -118,7 +116,7 @@ static glint_result bench_row(const char *scene, const glint_mesh *mesh, int w, 
         r = glint_gl_render_timed(&d, frames, &row->llvmpipe_ms, &theirs, err);
     uint8_t *both = NULL;
     if (r == GLINT_OK && !(both = malloc((size_t)w * (size_t)h)))
-        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     if (r == GLINT_OK) { /* over the pixels both cover fully */
         for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
             both[i] = ours.coverage[i] == 255 && theirs.coverage[i] == 255;

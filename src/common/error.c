@@ -117,6 +117,7 @@ const char *glint_result_name(glint_result result)
     case GLINT_ERR_IO: return "input/output error";
     case GLINT_ERR_SYNTAX: return "syntax error";
     case GLINT_ERR_NOT_FINITE: return "not finite";
+    case GLINT_ERR_NO_MEMORY: return "out of memory";
     }
     return "unknown result";
 }

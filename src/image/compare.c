@@ -91,7 +91,7 @@ glint_result glint_image_compare_linear(const float *ref, const float *img, cons
     if (!a || !b) {
         free(a);
         free(b);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for two %dx%d images", width,
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for two %dx%d images", width,
                            height);
     }
     glint_image_encode_srgb(ref, width, height, a);

@@ -342,7 +342,7 @@ static glint_result encode_png(const char *path, int width, int height, const ui
         free(same);
         free(job.segments);
         free(filtered);
-        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot write '%s': out of memory", path);
     }
     same_job sj = {.rgb8 = rgb8, .row = job.row, .height = h, .same = same};
     glint__parallel_for((h + 63) / 64, threads, same_item, &sj, NULL, NULL);
@@ -490,7 +490,7 @@ glint_result glint_image_write_pfm(const char *path, int width, int height,
     unsigned char *bytes = malloc(row * 4);
     if (!bytes) {
         glint_atomic_abort(&out);
-        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot write '%s': out of memory", path);
     }
     for (int y = height - 1; y >= 0; y--) {
         const float *src = linear_rgb + (size_t)y * row;

@@ -133,7 +133,7 @@ glint_result glint_montage_write(const char *path, const glint_montage_tile *til
     glint_result r = GLINT_OK;
     uint8_t *rgb = malloc(3 * (size_t)width * (size_t)height);
     if (!map || !rgb || cairo_surface_status(sheet) != CAIRO_STATUS_SUCCESS) {
-        r = glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+        r = glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot write '%s': out of memory", path);
     } else {
         rgb_of_surface(sheet, rgb);
         r = glint_image_write_png(path, width, height, rgb, err);

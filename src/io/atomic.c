@@ -400,7 +400,7 @@ static glint_result open_file(glint_atomic_file *out, const char *path, glint_er
         return glint__fail(err, GLINT_ERR_IO, "no file name given");
     out->path = copy(path);
     if (!out->path)
-        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot write '%s': out of memory", path);
     remove_stale(path);
     int fd = create_temporary(path, 0, &out->temporary, &out->slot);
     int error = errno;
@@ -641,7 +641,7 @@ glint_result glint_atomic_dir_open(glint_atomic_dir *d, const char *path, glint_
         len--;
     d->path = malloc(len + 1);
     if (!d->path)
-        return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': out of memory", path);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot write '%s': out of memory", path);
     memcpy(d->path, path, len);
     d->path[len] = '\0';
     remove_stale(d->path);

@@ -86,7 +86,7 @@ static glint_result make_folders(const char *path, const char *target, glint_err
 {
     char *p = copy_of(path, strlen(path));
     if (!p)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     glint_result r = GLINT_OK;
     for (char *s = p + 1; r == GLINT_OK; s++) {
         char c = *s;
@@ -142,7 +142,7 @@ static glint_result check_entries(int fd, const char *target, const char *rel, i
         size_t size = strlen(rel) + strlen(e->d_name) + 2;
         char *path = malloc(size);
         if (!path) {
-            r = glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+            r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
             break;
         }
         snprintf(path, size, "%s%s%s", rel, *rel ? "/" : "", e->d_name);
@@ -208,7 +208,7 @@ glint_result glint_output_folder_begin(glint_output_folder *f, const char *targe
         return glint__fail(err, GLINT_ERR_INVALID, "the folder name is empty");
     char *path = copy_of(target, len);
     if (!path)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     glint_result r = GLINT_OK;
     struct stat st;
     if (lstat(path, &st) == 0) {
@@ -234,7 +234,7 @@ glint_result glint_output_folder_begin(glint_output_folder *f, const char *targe
         if (slash && slash > path) {
             char *parent = copy_of(path, (size_t)(slash - path));
             r = parent ? make_folders(parent, path, err)
-                       : glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+                       : glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
             free(parent);
         }
     }

@@ -574,7 +574,7 @@ glint_result glint_model_fixed(const glint_fixed_form *form, glint_model **out, 
     char *strings;
     glint_model *m = glint__model_new(&im, name_len + formula_len, &strings);
     if (!m)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     char *name = strings, *formula = strings + name_len;
     snprintf(name, name_len, "%s %s", label, fmt);
     snprintf(formula, formula_len, "%s, in %s", what, fmt);

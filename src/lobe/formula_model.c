@@ -340,7 +340,7 @@ static glint_result parse_definition(draft *d, size_t b, size_t e, glint_error *
     p->expr_end = xe;
     p->tree = malloc(sizeof *p->tree);
     if (!p->tree)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     d->count++; /* owns the tree from here */
     const char *names[GLINT_FORMULA_MAX_PARAMS];
     glint_formula_scope scope;
@@ -522,7 +522,7 @@ static glint_result build_core(draft *d, glint__core **out, glint_error *err)
     if (!k || !text) {
         free(k);
         free(text);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
     atomic_init(&k->refs, 1);
     k->text = text;
@@ -657,7 +657,7 @@ glint_result glint__formula_row_build(glint_model *row, const char *stable, cons
     if (!spec || !impl) {
         free(spec);
         free(impl);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
     snprintf(spec, len, "%s%s%s", stable, params && *params ? " ; " : "", params ? params : "");
     draft d;
@@ -753,7 +753,7 @@ formula:;
     if (!d || !h) {
         free(d);
         free(h);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
     d->spec = spec;
     glint__core *k = NULL;
@@ -794,7 +794,7 @@ glint_result glint_model_scaled(const glint_model *base, glint_model **out, glin
         free(h);
         free(strings);
         glint_model_free(copy);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
     char *name = strings, *formula = strings + len + sizeof SCALED_PREFIX;
     snprintf(name, len + sizeof SCALED_PREFIX, SCALED_PREFIX "%s", base->name);
@@ -844,7 +844,7 @@ glint_result glint_model_copy(const glint_model *m, glint_model **out, glint_err
     }
     heap_model *h = heap_new();
     if (!h)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     h->m = *m;
     h->m.flags &= ~GLINT_MODEL_TABLE;
     if (im) {

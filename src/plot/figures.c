@@ -158,7 +158,7 @@ static glint_result write_canvas(canvas *c, const char *path, glint_error *err)
 static glint_result out_of_memory(canvas *c, const char *path, glint_error *err)
 {
     canvas_free(c);
-    return glint__fail(err, GLINT_ERR_IO, "cannot draw '%s': out of memory", path);
+    return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot draw '%s': out of memory", path);
 }
 
 /* ---- styles -------------------------------------------------------------------- */
@@ -807,7 +807,7 @@ static glint_result check_finite_curves(const job *j, glint_error *err)
     size_t count = glint_figure_angles(j->lo, j->hi, j->n_hi, NULL, 0);
     double *c = malloc((STEPS + 1 + count) * sizeof *c);
     if (!c)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     for (int i = 0; i <= STEPS; i++)
         c[i] = (double)i / STEPS;
     glint_figure_angles(j->lo, j->hi, j->n_hi, c + STEPS + 1, count);

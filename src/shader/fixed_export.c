@@ -853,7 +853,7 @@ glint_result glint_fixed_export(const glint_fixed_form *form, glint_fixed_lang l
         datapath *d = calloc(1, sizeof *d);
         if (!d) {
             free(s.buf);
-            return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+            return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
         }
         d->pipelined = pipelined;
         build(d, form, lobe.pow_a);
@@ -909,7 +909,7 @@ glint_result glint_fixed_export(const glint_fixed_form *form, glint_fixed_lang l
     }
     if (s.failed) {
         free(s.buf);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
     *out = s.buf;
     return GLINT_OK;

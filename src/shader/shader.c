@@ -806,7 +806,7 @@ glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lan
     if (s.failed || said.failed) {
         free(s.buf);
         free(said.buf);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
     *out = s.buf;
     if (notes)

@@ -112,7 +112,7 @@ static glint_result write_sheet(const glint_study_desc *desc, const renders *rs,
     char (*labels)[64] = malloc(count * sizeof *labels);
     glint_result r;
     if (!tiles || !labels) {
-        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     } else {
         for (size_t i = 0; i < count; i++) {
             const char *mn = desc->models[i]->name;
@@ -150,7 +150,7 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
     renders rs = {malloc(count * 3 * pixels), malloc(count * pixels * sizeof(float)),
                   malloc(pixels)};
     if (!rs.rgb8 || !rs.spec || !rs.object) {
-        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     } else if ((r = render_all(desc, &rs, err)) == GLINT_OK) {
         for (size_t i = 0; i < count; i++)
             glint_image_compare(rs.rgb8, rs.rgb8 + i * 3 * pixels, rs.spec, rs.spec + i * pixels,
