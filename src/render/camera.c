@@ -22,7 +22,7 @@ static int normalize_direction(glint_vec3 a, glint_vec3 *out)
     double m = fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
     if (!(m > 0.0) || !isfinite(m) || !isfinite(a.x + a.y + a.z))
         return 0;
-    *out = normalize(v3(a.x / m, a.y / m, a.z / m));
+    *out = glint__v3_unit(glint__v3(a.x / m, a.y / m, a.z / m));
     return 1;
 }
 
@@ -57,10 +57,11 @@ glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, i
     if (fabs(el) >= 90.0)
         el = el > 0 ? 89.999 : -89.999;
     double a = az * PI / 180.0, e = el * PI / 180.0;
-    c->eye = add(centre, scale(v3(cos(e) * sin(a), sin(e), cos(e) * cos(a)), dist * radius));
-    c->forward = normalize(sub(centre, c->eye));
-    c->right = normalize(cross(c->forward, v3(0, 1, 0)));
-    c->up = cross(c->right, c->forward);
+    glint_vec3 towards_eye = glint__v3(cos(e) * sin(a), sin(e), cos(e) * cos(a));
+    c->eye = glint__v3_add(centre, glint__v3_scale(towards_eye, dist * radius));
+    c->forward = glint__v3_unit(glint__v3_sub(centre, c->eye));
+    c->right = glint__v3_unit(glint__v3_cross(c->forward, glint__v3(0, 1, 0)));
+    c->up = glint__v3_cross(c->right, c->forward);
     c->width = width * k;
     c->height = height * k;
     c->focal = 0.5 * c->height / tan(0.5 * fov * PI / 180.0);
@@ -88,17 +89,17 @@ glint_result glint_render_view_projection(const glint_render_desc *d, float out[
     glint_vec3 centre;
     double radius;
     glint_mesh_bounds(d->mesh, &centre, &radius);
-    double dist = sqrt(dot(sub(c.eye, centre), sub(c.eye, centre)));
+    double dist = sqrt(glint__v3_dot(glint__v3_sub(c.eye, centre), glint__v3_sub(c.eye, centre)));
     double near = c.near, far = dist + 2.0 * radius;
     double f = 2.0 * c.focal / height, aspect = (double)width / height;
     /* view: rows right, up, -forward; then the perspective projection */
-    const glint_vec3 rows[3] = {c.right, c.up, scale(c.forward, -1.0)};
+    const glint_vec3 rows[3] = {c.right, c.up, glint__v3_scale(c.forward, -1.0)};
     double view[4][4] = {{0}};
     for (int i = 0; i < 3; i++) {
         view[i][0] = rows[i].x;
         view[i][1] = rows[i].y;
         view[i][2] = rows[i].z;
-        view[i][3] = -dot(rows[i], c.eye);
+        view[i][3] = -glint__v3_dot(rows[i], c.eye);
     }
     view[3][3] = 1.0;
     double proj[4][4] = {{f / aspect, 0, 0, 0},
@@ -148,7 +149,7 @@ glint_result glint__shading_setup(shading *sh, const camera *c, const glint_rend
     for (size_t i = 0; i < d->light_count; i++) {
         glint_light l = d->lights[i];
         if (l.color.x == 0 && l.color.y == 0 && l.color.z == 0)
-            l.color = v3(1, 1, 1);
+            l.color = glint__v3(1, 1, 1);
         if (l.intensity == 0)
             l.intensity = 1;
         if (l.kind == GLINT_LIGHT_DIRECTIONAL && !normalize_direction(l.v, &l.v))
@@ -158,9 +159,11 @@ glint_result glint__shading_setup(shading *sh, const camera *c, const glint_rend
         sh->lights[i] = l;
     }
     if (!sh->light_count) {
-        glint_light l = {.kind = GLINT_LIGHT_DIRECTIONAL, .color = v3(1, 1, 1), .intensity = 1};
-        l.v = normalize(add(add(scale(c->right, -0.45), scale(c->up, 0.6)),
-                            scale(c->forward, -0.65)));
+        glint_light l = {
+            .kind = GLINT_LIGHT_DIRECTIONAL, .color = glint__v3(1, 1, 1), .intensity = 1};
+        glint_vec3 left_up = glint__v3_add(glint__v3_scale(c->right, -0.45),
+                                           glint__v3_scale(c->up, 0.6));
+        l.v = glint__v3_unit(glint__v3_add(left_up, glint__v3_scale(c->forward, -0.65)));
         sh->lights[0] = l;
         sh->light_count = 1;
     }
@@ -169,8 +172,8 @@ glint_result glint__shading_setup(shading *sh, const camera *c, const glint_rend
         sh->specular = d->specular;
         sh->ambient = d->ambient;
     } else {
-        sh->diffuse = v3(0.5, 0.12, 0.08);
-        sh->specular = v3(1, 1, 1);
+        sh->diffuse = glint__v3(0.5, 0.12, 0.08);
+        sh->specular = glint__v3(1, 1, 1);
         sh->ambient = 0.04;
     }
     const glint_mesh *mesh = d->mesh;

@@ -1,6 +1,5 @@
 /* Private to src/render: the camera and the shading of a description,
- * resolved once for a frame, and the small vector arithmetic they and the
- * rasterizer share. Kept apart from raster.c (threads, SIMD) so that the
+ * resolved once for a frame. Kept apart from raster.c (threads, SIMD) so that the
  * camera matrix and the lighting build anywhere the lobe layer builds,
  * WebAssembly included. */
 #ifndef GLINT_RENDER_CAMERA_INTERNAL_H
@@ -11,38 +10,7 @@
 
 #include "glint/result.h"
 #include "render.h"
-
-/* ---- vectors ---- */
-
-static inline glint_vec3 v3(double x, double y, double z)
-{
-    return (glint_vec3){x, y, z};
-}
-static inline glint_vec3 add(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.x + b.x, a.y + b.y, a.z + b.z);
-}
-static inline glint_vec3 sub(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.x - b.x, a.y - b.y, a.z - b.z);
-}
-static inline glint_vec3 scale(glint_vec3 a, double s)
-{
-    return v3(a.x * s, a.y * s, a.z * s);
-}
-static inline double dot(glint_vec3 a, glint_vec3 b)
-{
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-static inline glint_vec3 cross(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
-}
-static inline glint_vec3 normalize(glint_vec3 a)
-{
-    double l = sqrt(dot(a, a));
-    return l > 0.0 ? scale(a, 1.0 / l) : a;
-}
+#include "vec3.h"
 
 /* ---- the camera and the shading of a frame ---- */
 
@@ -67,10 +35,10 @@ typedef struct shading {
 /* A world point in the camera's frame: x right, y up, z along the view. */
 static inline void view_of(const camera *c, glint_vec3 p, double *x, double *y, double *z)
 {
-    glint_vec3 d = sub(p, c->eye);
-    *x = dot(d, c->right);
-    *y = dot(d, c->up);
-    *z = dot(d, c->forward);
+    glint_vec3 d = glint__v3_sub(p, c->eye);
+    *x = glint__v3_dot(d, c->right);
+    *y = glint__v3_dot(d, c->up);
+    *z = glint__v3_dot(d, c->forward);
 }
 
 /* The camera of a description whose sizes are checked: a sample grid of

@@ -354,7 +354,7 @@ static int clip_before(const clip_vertex *a, const clip_vertex *b)
 
 static fvert shading_vertex(const camera *c, glint_vec3 p, glint_vec3 n)
 {
-    glint_vec3 d = sub(p, c->eye);
+    glint_vec3 d = glint__v3_sub(p, c->eye);
     return (fvert){{(float)d.x, (float)d.y, (float)d.z}, {(float)n.x, (float)n.y, (float)n.z}};
 }
 
@@ -403,8 +403,8 @@ static int clip_triangle(scene *s, const uint32_t idx[3], uint8_t group, int cul
                 const clip_vertex *u = clip_before(a, b) ? a : b, *v = u == a ? b : a;
                 double t = u->d[pl] / (u->d[pl] - v->d[pl]);
                 clip_vertex m;
-                m.p = add(u->p, scale(sub(v->p, u->p), t));
-                m.n = add(u->n, scale(sub(v->n, u->n), t));
+                m.p = glint__v3_add(u->p, glint__v3_scale(glint__v3_sub(v->p, u->p), t));
+                m.n = glint__v3_add(u->n, glint__v3_scale(glint__v3_sub(v->n, u->n), t));
                 for (int q = 0; q < CLIP_PLANES; q++)
                     m.d[q] = u->d[q] + t * (v->d[q] - u->d[q]);
                 m.d[pl] = 0.0;
@@ -863,7 +863,7 @@ NOINLINE static size_t shade_tile(const scene *s, tile_buffers *b, size_t count)
         const glint_light *light = &sh->lights[li];
         int point = light->kind == GLINT_LIGHT_POINT;
         /* a point light relative to the eye, as the positions are */
-        glint_vec3 lv = point ? sub(light->v, s->cam.eye) : light->v;
+        glint_vec3 lv = point ? glint__v3_sub(light->v, s->cam.eye) : light->v;
         const vf lx0 = vset((float)lv.x), ly0 = vset((float)lv.y), lz0 = vset((float)lv.z);
         const int phong = sh->geometry == GLINT_GEOMETRY_PHONG;
         /* the cosine each sample's lobe takes, -1 where the light is behind */
