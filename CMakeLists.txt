@@ -197,7 +197,10 @@ set(GLINT_RENDER_SOURCES
   src/render/mesh_scan.c
   src/render/scenes.c
   src/render/camera.c
-  src/render/raster.c)
+  src/render/raster.c
+  src/render/raster_setup.c
+  src/render/raster_tile.c
+  src/render/shade.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
 target_include_directories(glint_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
 target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP Threads::Threads m)
