@@ -15,11 +15,11 @@ enum cli_render_option {
     OPT_FORMAT /* compare only */
 };
 
-/* The ranges of the scene's values, stated in the help: within them every
- * product the renderer forms stays a finite float. */
-#define CLI_COLOUR_MAX 10000.0          /* each component of a colour */
-#define CLI_INTENSITY_MAX 1e6           /* a light's intensity */
-#define CLI_POSITION_MAX 1e150          /* a point light's coordinates */
+/* The ranges of the scene's values, stated in the help: the renderer's
+ * own (render.h), and the command's for the camera. */
+#define CLI_COLOUR_MAX GLINT_RENDER_COLOUR_MAX       /* each component of a colour */
+#define CLI_INTENSITY_MAX GLINT_RENDER_INTENSITY_MAX /* a light's intensity */
+#define CLI_POSITION_MAX GLINT_RENDER_POSITION_MAX   /* a point light's coordinates */
 #define CLI_CAMERA_DISTANCE_MAX 1e6     /* in bounding radii */
 #define CLI_FOV_MIN 0.01
 #define CLI_FOV_MAX 179.0

@@ -187,11 +187,13 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
     case OPT_DIFFUSE:
     case OPT_SPECULAR:
     case OPT_AMBIENT:
-        if (!d->material_set) {
+        if (!d->material_set) { /* the defaults, for the parts not given */
+            glint_render_desc defaults = {0};
+            defaults = glint_render_desc_resolved(&defaults);
             d->material_set = 1;
-            d->diffuse = (glint_vec3){0.5, 0.12, 0.08};
-            d->specular = (glint_vec3){1, 1, 1};
-            d->ambient = 0.04;
+            d->diffuse = defaults.diffuse;
+            d->specular = defaults.specular;
+            d->ambient = defaults.ambient;
         }
         if (id == OPT_AMBIENT) {
             if (cli_parse_number(cmd, m->name, m->value, &v[0]))

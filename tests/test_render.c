@@ -692,6 +692,167 @@ static void bad_descriptions_are_refused(void **state)
     assert_null(f.rgb);
 }
 
+/* The zero fields stand for what render.h says they do: a description of
+ * zeros and one that spells those values out give the same frame, and a
+ * field that is set is kept. */
+static void zero_fields_stand_for_the_documented_defaults(void **state)
+{
+    (void)state;
+    glint_render_desc zero = {.mesh = &sphere, .threads = 2};
+    glint_render_desc r = glint_render_desc_resolved(&zero);
+    assert_int_equal(r.width, 800);
+    assert_int_equal(r.height, 600);
+    assert_true(r.n == 50.0);
+    assert_int_equal(r.camera_set, 1);
+    assert_true(r.azimuth_deg == 30.0 && r.elevation_deg == 20.0 && r.distance == 3.0);
+    assert_true(r.fov_deg == 40.0);
+    assert_int_equal(r.material_set, 1);
+    assert_true(r.diffuse.x == 0.5 && r.diffuse.y == 0.12 && r.diffuse.z == 0.08);
+    assert_true(r.specular.x == 1.0 && r.specular.y == 1.0 && r.specular.z == 1.0);
+    assert_true(r.ambient == 0.04);
+    assert_int_equal(r.ssaa, 1);
+    assert_int_equal(r.light_count, 0);
+    assert_ptr_equal(r.mesh, &sphere);
+
+    glint_render_desc spelled = {
+        .mesh = &sphere, .width = 800, .height = 600, .n = 50, .camera_set = 1,
+        .azimuth_deg = 30, .elevation_deg = 20, .distance = 3, .fov_deg = 40,
+        .material_set = 1, .diffuse = {0.5, 0.12, 0.08}, .specular = {1, 1, 1},
+        .ambient = 0.04, .ssaa = 1, .threads = 2};
+    glint_frame a, b;
+    glint_error err;
+    assert_int_equal(glint_render(&zero, &a, &err), GLINT_OK);
+    assert_int_equal(glint_render(&spelled, &b, &err), GLINT_OK);
+    assert_int_equal(a.width, 800);
+    assert_int_equal(a.height, 600);
+    assert_memory_equal(a.rgb, b.rgb, 3 * 800 * 600 * sizeof *a.rgb);
+    assert_memory_equal(a.coverage, b.coverage, 800 * 600);
+    glint_frame_free(&a);
+    glint_frame_free(&b);
+
+    glint_render_desc set = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    set.n = 3;
+    set.ssaa = 2;
+    r = glint_render_desc_resolved(&set);
+    assert_int_equal(r.width, W);
+    assert_int_equal(r.height, H);
+    assert_true(r.n == 3.0 && r.ssaa == 2 && r.azimuth_deg == 0.0 && r.fov_deg == FOV);
+    assert_true(r.ambient == 0.05 && r.diffuse.x == 0.4);
+}
+
+/* What a render of d gives: GLINT_OK, or the error with `field` in its
+ * message. */
+static glint_result render_status(const glint_render_desc *d, const char *field)
+{
+    glint_frame f;
+    glint_error err;
+    glint_result r = glint_render(d, &f, &err);
+    if (r == GLINT_OK)
+        glint_frame_free(&f);
+    else if (field && !strstr(err.message, field))
+        fail_msg("'%s' does not name %s", err.message, field);
+    return r;
+}
+
+/* The ranges the command states, checked by the library too: each value
+ * just inside renders, just outside is GLINT_ERR_DOMAIN naming it. */
+static void values_out_of_range_are_refused_by_the_library(void **state)
+{
+    (void)state;
+    const double colour_max = 10000.0, intensity_max = 1e6, position_max = 1e150;
+    const double above_colour = nextafter(colour_max, INFINITY);
+    const double below_zero = -nextafter(0.0, 1.0);
+    glint_render_desc base = desc_for(GLINT_MODEL_SG, unit(mk(0, 0, 1)));
+    base.width = 17;
+    base.height = 13;
+    base.light_count = 2;
+    base.lights[1] = base.lights[0];
+    glint_render_desc d;
+
+    double inside[] = {0.0, colour_max};
+    double outside[] = {above_colour, below_zero, NAN, INFINITY};
+    for (int k = 0; k < 3; k++) { /* light 2's colour, the diffuse, the specular */
+        const char *field = k == 0 ? "light 2: colour" : k == 1 ? "diffuse colour"
+                                                                 : "specular colour";
+        for (size_t i = 0; i < sizeof inside / sizeof *inside; i++) {
+            d = base;
+            glint_vec3 *c = k == 0 ? &d.lights[1].color : k == 1 ? &d.diffuse : &d.specular;
+            *c = (glint_vec3){1, inside[i], 1};
+            assert_int_equal(render_status(&d, NULL), GLINT_OK);
+        }
+        for (size_t i = 0; i < sizeof outside / sizeof *outside; i++) {
+            d = base;
+            glint_vec3 *c = k == 0 ? &d.lights[1].color : k == 1 ? &d.diffuse : &d.specular;
+            *c = (glint_vec3){1, 1, outside[i]};
+            assert_int_equal(render_status(&d, field), GLINT_ERR_DOMAIN);
+        }
+    }
+    d = base;
+    d.lights[0].color = (glint_vec3){2, above_colour, 0};
+    glint_frame f;
+    glint_error err;
+    assert_int_equal(glint_render(&d, &f, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "light 1: colour 2,10000.000000000002,0"));
+
+    d = base;
+    d.lights[0].intensity = intensity_max;
+    assert_int_equal(render_status(&d, NULL), GLINT_OK);
+    d.lights[0].intensity = 0.0; /* the default, 1 */
+    assert_int_equal(render_status(&d, NULL), GLINT_OK);
+    const double bad_intensity[] = {nextafter(intensity_max, INFINITY), below_zero, -1, NAN};
+    for (size_t i = 0; i < sizeof bad_intensity / sizeof *bad_intensity; i++) {
+        d.lights[0].intensity = bad_intensity[i];
+        assert_int_equal(render_status(&d, "light 1: intensity"), GLINT_ERR_DOMAIN);
+    }
+
+    d = base;
+    d.lights[1] = (glint_light){.kind = GLINT_LIGHT_POINT, .v = {0, 0, 4}};
+    assert_int_equal(render_status(&d, NULL), GLINT_OK);
+    d.lights[1].v = (glint_vec3){-position_max, 0, position_max};
+    /* far enough to overflow a float, which may be refused, but not for
+     * its position */
+    if (glint_render(&d, &f, &err) == GLINT_OK)
+        glint_frame_free(&f);
+    else
+        assert_null(strstr(err.message, "position"));
+    d.lights[1].v = (glint_vec3){0, nextafter(-position_max, -INFINITY), 0};
+    assert_int_equal(render_status(&d, "light 2: position"), GLINT_ERR_DOMAIN);
+    d.lights[1].v = (glint_vec3){NAN, 0, 0};
+    assert_int_equal(render_status(&d, "light 2: position"), GLINT_ERR_DOMAIN);
+
+    d = base;
+    d.ambient = 1.0;
+    assert_int_equal(render_status(&d, NULL), GLINT_OK);
+    d.ambient = 0.0;
+    assert_int_equal(render_status(&d, NULL), GLINT_OK);
+    const double bad_ambient[] = {nextafter(1.0, 2.0), below_zero, NAN};
+    for (size_t i = 0; i < sizeof bad_ambient / sizeof *bad_ambient; i++) {
+        d.ambient = bad_ambient[i];
+        assert_int_equal(render_status(&d, "ambient"), GLINT_ERR_DOMAIN);
+    }
+
+    d = base;
+    d.width = 1;
+    d.height = GLINT_RENDER_MAX_SIZE;
+    d.fov_deg = 0.05; /* a narrow view keeps the tall frame quick */
+    assert_int_equal(render_status(&d, NULL), GLINT_OK);
+    d.height = GLINT_RENDER_MAX_SIZE + 1;
+    assert_int_equal(render_status(&d, "image size 1x16385"), GLINT_ERR_DOMAIN);
+    d.height = -1;
+    assert_int_equal(render_status(&d, "image size"), GLINT_ERR_DOMAIN);
+
+    /* the camera's public calls check the same */
+    d = base;
+    d.specular.y = above_colour;
+    float vp[16];
+    glint_render_lighting li;
+    assert_int_equal(glint_render_view_projection(&d, vp, NULL, &err), GLINT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "specular colour"));
+    assert_int_equal(glint_render_lighting_of(&d, &li, &err), GLINT_ERR_DOMAIN);
+    d = base;
+    assert_int_equal(glint_render_lighting_of(&d, &li, &err), GLINT_OK);
+}
+
 
 /* ---- golden images ---- */
 
@@ -862,6 +1023,8 @@ int main(void)
         cmocka_unit_test(a_bad_vertex_index_is_refused),
         cmocka_unit_test(a_kept_renderer_draws_what_a_fresh_one_does),
         cmocka_unit_test(bad_descriptions_are_refused),
+        cmocka_unit_test(zero_fields_stand_for_the_documented_defaults),
+        cmocka_unit_test(values_out_of_range_are_refused_by_the_library),
         cmocka_unit_test(directions_and_angles_of_any_size_give_the_same_frame),
         cmocka_unit_test(sphere_matches_its_golden_image),
         cmocka_unit_test(teapot_matches_its_golden_image),

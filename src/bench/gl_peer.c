@@ -381,7 +381,8 @@ glint_result glint_gl_render_timed(const glint_render_desc *desc, int frames, do
     memset(out, 0, sizeof *out);
     if (!desc || !desc->mesh)
         return glint__fail(err, GLINT_ERR_INVALID, "glint_gl_render: no mesh");
-    int width = desc->width ? desc->width : 800, height = desc->height ? desc->height : 600;
+    const glint_render_desc resolved = glint_render_desc_resolved(desc);
+    int width = resolved.width, height = resolved.height;
     if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE)
         return glint__fail(err, GLINT_ERR_INVALID, "size %dx%d is outside 1..%d", width, height,
                            GLINT_RENDER_MAX_SIZE);

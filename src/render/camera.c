@@ -4,6 +4,8 @@
  * (raster.c) calls these once a frame, and builds that have neither
  * (WebAssembly) get the same camera and lighting from them. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../common/error.h"
@@ -28,6 +30,100 @@ static int normalize_direction(glint_vec3 a, glint_vec3 *out)
 
 /* ---- setup ---- */
 
+glint_render_desc glint_render_desc_resolved(const glint_render_desc *desc)
+{
+    glint_render_desc d = *desc;
+    if (!d.width)
+        d.width = GLINT_RENDER_DEFAULT_WIDTH;
+    if (!d.height)
+        d.height = GLINT_RENDER_DEFAULT_HEIGHT;
+    if (d.n == 0.0)
+        d.n = GLINT_RENDER_DEFAULT_N;
+    if (!d.camera_set) {
+        d.camera_set = 1;
+        d.azimuth_deg = GLINT_RENDER_DEFAULT_AZIMUTH;
+        d.elevation_deg = GLINT_RENDER_DEFAULT_ELEVATION;
+        d.distance = GLINT_RENDER_DEFAULT_DISTANCE;
+    }
+    if (d.fov_deg == 0.0)
+        d.fov_deg = GLINT_RENDER_DEFAULT_FOV;
+    if (!d.material_set) {
+        d.material_set = 1;
+        d.diffuse = glint__v3(GLINT_RENDER_DEFAULT_DIFFUSE_R, GLINT_RENDER_DEFAULT_DIFFUSE_G,
+                              GLINT_RENDER_DEFAULT_DIFFUSE_B);
+        d.specular = glint__v3(GLINT_RENDER_DEFAULT_SPECULAR, GLINT_RENDER_DEFAULT_SPECULAR,
+                               GLINT_RENDER_DEFAULT_SPECULAR);
+        d.ambient = GLINT_RENDER_DEFAULT_AMBIENT;
+    }
+    if (!d.ssaa)
+        d.ssaa = 1;
+    return d;
+}
+
+/* v in the fewest digits that read back as v (10000.000000000002 is not
+ * 10000), for the messages. */
+typedef struct number_text {
+    char s[32];
+} number_text;
+
+static number_text text_of(double v)
+{
+    number_text t;
+    for (int digits = 15; digits <= 17; digits++) {
+        snprintf(t.s, sizeof t.s, "%.*g", digits, v);
+        if (strtod(t.s, NULL) == v)
+            break;
+    }
+    return t;
+}
+
+/* GLINT_ERR_DOMAIN naming `what` unless each component of v is from 0
+ * to GLINT_RENDER_COLOUR_MAX. */
+static glint_result check_colour(const char *what, glint_vec3 v, glint_error *err)
+{
+    const double max = GLINT_RENDER_COLOUR_MAX;
+    if (v.x >= 0.0 && v.x <= max && v.y >= 0.0 && v.y <= max && v.z >= 0.0 && v.z <= max)
+        return GLINT_OK;
+    return glint__fail(err, GLINT_ERR_DOMAIN, "%s %s,%s,%s: each component must be from 0 to %g",
+                       what, text_of(v.x).s, text_of(v.y).s, text_of(v.z).s, max);
+}
+
+glint_result glint__render_check(const glint_render_desc *d, glint_error *err)
+{
+    if (d->width < 1 || d->height < 1 || d->width > GLINT_RENDER_MAX_SIZE ||
+        d->height > GLINT_RENDER_MAX_SIZE)
+        return glint__fail(err, GLINT_ERR_DOMAIN, "image size %dx%d: each side must be 1 to %d",
+                           d->width, d->height, GLINT_RENDER_MAX_SIZE);
+    size_t lights = d->light_count < GLINT_RENDER_MAX_LIGHTS ? d->light_count
+                                                             : GLINT_RENDER_MAX_LIGHTS;
+    glint_result r;
+    for (size_t i = 0; i < lights; i++) {
+        const glint_light *l = &d->lights[i];
+        char what[32];
+        snprintf(what, sizeof what, "light %zu: colour", i + 1);
+        if ((r = check_colour(what, l->color, err)) != GLINT_OK)
+            return r;
+        if (!(l->intensity >= 0.0 && l->intensity <= GLINT_RENDER_INTENSITY_MAX))
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "light %zu: intensity %s: it must be > 0 and at most %g", i + 1,
+                               text_of(l->intensity).s, GLINT_RENDER_INTENSITY_MAX);
+        const double max = GLINT_RENDER_POSITION_MAX;
+        if (l->kind == GLINT_LIGHT_POINT &&
+            !(fabs(l->v.x) <= max && fabs(l->v.y) <= max && fabs(l->v.z) <= max))
+            return glint__fail(err, GLINT_ERR_DOMAIN,
+                               "light %zu: position %s,%s,%s: each coordinate must be within +-%g",
+                               i + 1, text_of(l->v.x).s, text_of(l->v.y).s, text_of(l->v.z).s,
+                               max);
+    }
+    if ((r = check_colour("diffuse colour", d->diffuse, err)) != GLINT_OK ||
+        (r = check_colour("specular colour", d->specular, err)) != GLINT_OK)
+        return r;
+    if (!(d->ambient >= 0.0 && d->ambient <= 1.0))
+        return glint__fail(err, GLINT_ERR_DOMAIN, "ambient %s: it must be from 0 to 1",
+                           text_of(d->ambient).s);
+    return GLINT_OK;
+}
+
 /* The camera of a description (sizes already checked). */
 glint_result glint__camera_setup(camera *c, const glint_render_desc *d, int width, int height,
                                  int k, glint_error *err)
@@ -42,12 +138,11 @@ glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, i
                                         int height, int k, glint_vec3 centre, double radius,
                                         glint_error *err)
 {
-    double az = d->camera_set ? d->azimuth_deg : 30.0, el = d->camera_set ? d->elevation_deg : 20.0;
+    double az = d->azimuth_deg, el = d->elevation_deg;
     /* any finite azimuth: fmod is exact, so 390 and 30 give the same bits */
     if (isfinite(az))
         az = fmod(az, 360.0);
-    double dist = d->camera_set ? d->distance : 3.0;
-    double fov = d->fov_deg != 0.0 ? d->fov_deg : 40.0;
+    double dist = d->distance, fov = d->fov_deg;
     if (!isfinite(az) || !isfinite(el) || !(dist > 0.0) || !isfinite(dist))
         return glint__fail(err, GLINT_ERR_DOMAIN,
                            "camera %g,%g,%g: the angles must be finite and the distance > 0", az,
@@ -70,19 +165,25 @@ glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, i
 }
 
 /* The camera of a description given to a public function, one pixel a
- * sample. */
-static glint_result public_camera(const glint_render_desc *d, camera *c, glint_error *err)
+ * sample; *resolved: the description with its defaults. */
+static glint_result public_camera(const glint_render_desc *d, camera *c,
+                                  glint_render_desc *resolved, glint_error *err)
 {
     if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
         return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
-    return glint__camera_setup(c, d, d->width ? d->width : 800, d->height ? d->height : 600, 1, err);
+    *resolved = glint_render_desc_resolved(d);
+    glint_result r = glint__render_check(resolved, err);
+    if (r != GLINT_OK)
+        return r;
+    return glint__camera_setup(c, resolved, resolved->width, resolved->height, 1, err);
 }
 
 glint_result glint_render_view_projection(const glint_render_desc *d, float out[16],
                                           glint_vec3 *eye, glint_error *err)
 {
     camera c;
-    glint_result r = public_camera(d, &c, err);
+    glint_render_desc rd;
+    glint_result r = public_camera(d, &c, &rd, err);
     if (r != GLINT_OK)
         return r;
     int height = c.height, width = c.width;
@@ -122,7 +223,8 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
                                   glint_error *err)
 {
     camera c;
-    glint_result r = public_camera(d, &c, err);
+    glint_render_desc rd;
+    glint_result r = public_camera(d, &c, &rd, err);
     if (r != GLINT_OK)
         return r;
     double vx, vy, vz;
@@ -138,7 +240,7 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
 /* The lights, material and lobe of a description, resolved: defaults
  * filled in, directions made unit, one exponent and scale per group. */
 glint_result glint__shading_setup(shading *sh, const camera *c, const glint_render_desc *d,
-                                  double n, glint_error *err)
+                                  glint_error *err)
 {
     sh->model = d->model ? d->model : glint_model_reference();
     sh->geometry = d->geometry;
@@ -167,20 +269,14 @@ glint_result glint__shading_setup(shading *sh, const camera *c, const glint_rend
         sh->lights[0] = l;
         sh->light_count = 1;
     }
-    if (d->material_set) {
-        sh->diffuse = d->diffuse;
-        sh->specular = d->specular;
-        sh->ambient = d->ambient;
-    } else {
-        sh->diffuse = glint__v3(0.5, 0.12, 0.08);
-        sh->specular = glint__v3(1, 1, 1);
-        sh->ambient = 0.04;
-    }
+    sh->diffuse = d->diffuse;
+    sh->specular = d->specular;
+    sh->ambient = d->ambient;
     const glint_mesh *mesh = d->mesh;
     glint_result r;
     sh->group_count = mesh->group_count ? mesh->group_count : 1;
     for (size_t g = 0; g < sh->group_count; g++) {
-        double gn = mesh->group_count && mesh->group[g].n > 0 ? mesh->group[g].n : n;
+        double gn = mesh->group_count && mesh->group[g].n > 0 ? mesh->group[g].n : d->n;
         sh->group_n[g] = (float)gn;
         sh->group_scale[g] = 1.0;
         /* a lobe that is inf or NaN somewhere would shade black or white
@@ -202,12 +298,13 @@ glint_result glint_render_lighting_of(const glint_render_desc *d, glint_render_l
                                       glint_error *err)
 {
     camera c;
-    glint_result r = public_camera(d, &c, err);
+    glint_render_desc rd;
+    glint_result r = public_camera(d, &c, &rd, err);
     if (r != GLINT_OK)
         return r;
     shading sh;
     memset(&sh, 0, sizeof sh);
-    if ((r = glint__shading_setup(&sh, &c, d, d->n != 0.0 ? d->n : 50.0, err)) != GLINT_OK)
+    if ((r = glint__shading_setup(&sh, &c, &rd, err)) != GLINT_OK)
         return r;
     memset(out, 0, sizeof *out);
     for (size_t i = 0; i < sh.light_count; i++)

@@ -41,8 +41,14 @@ static inline void view_of(const camera *c, glint_vec3 p, double *x, double *y, 
     *z = glint__v3_dot(d, c->forward);
 }
 
-/* The camera of a description whose sizes are checked: a sample grid of
- * width * k by height * k. */
+/* Checks the ranges of a resolved description's size, lights' colours,
+ * intensities and positions, and material (GLINT_ERR_DOMAIN, naming the
+ * field and its value). */
+glint_result glint__render_check(const glint_render_desc *d, glint_error *err);
+
+/* The camera of a description whose defaults are filled in
+ * (glint_render_desc_resolved) and whose sizes are checked: a sample grid
+ * of width * k by height * k. */
 glint_result glint__camera_setup(camera *c, const glint_render_desc *d, int width, int height,
                                  int k, glint_error *err);
 /* The same with the mesh's bounds (glint_mesh_bounds) given. */
@@ -50,10 +56,10 @@ glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, i
                                         int height, int k, glint_vec3 centre, double radius,
                                         glint_error *err);
 
-/* The lights, material and lobe of a description, resolved: defaults
- * filled in, directions made unit, one exponent and scale per group (n
- * for the groups that set none). */
+/* The lights, material and lobe of a resolved description: the default
+ * light placed, directions made unit, one exponent and scale per group
+ * (d->n for the groups that set none). */
 glint_result glint__shading_setup(shading *sh, const camera *c, const glint_render_desc *d,
-                                  double n, glint_error *err);
+                                  glint_error *err);
 
 #endif

@@ -355,16 +355,15 @@ static void mesh_bounds(scene *s, const glint_mesh *mesh)
     }
 }
 
-/* Checks the description and prepares the scene's camera, shading and
- * arrays for a frame. */
+/* Checks the description (its defaults filled in) and prepares the
+ * scene's camera, shading and arrays for a frame. */
 static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err)
 {
     const glint_mesh *mesh = d->mesh;
-    int width = d->width ? d->width : 800, height = d->height ? d->height : 600;
-    int k = d->ssaa ? d->ssaa : 1;
-    if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE)
-        return glint__fail(err, GLINT_ERR_DOMAIN, "image size %dx%d: each side must be 1 to %d",
-                           width, height, GLINT_RENDER_MAX_SIZE);
+    int width = d->width, height = d->height, k = d->ssaa;
+    glint_result r = glint__render_check(d, err);
+    if (r != GLINT_OK)
+        return r;
     if (k < 1 || k > 8)
         return glint__fail(err, GLINT_ERR_DOMAIN, "supersampling %d: it must be 1 to 8", k);
     if (!mesh || !mesh->positions || !mesh->normals || !mesh->indices || !mesh->triangle_count)
@@ -375,9 +374,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
                            mesh->vertex_count, mesh->triangle_count);
     if (d->model && !d->model->batch)
         return glint__fail(err, GLINT_ERR_INVALID, "a model without a batch form");
-    double n = d->n != 0.0 ? d->n : 50.0;
-    glint_result r = glint_lobe_check_exponent_f32(n, err);
-    if (r != GLINT_OK)
+    if ((r = glint_lobe_check_exponent_f32(d->n, err)) != GLINT_OK)
         return r;
 
     camera *c = &s->cam;
@@ -392,7 +389,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
         s->tile_shift++;
     s->tiles_x = (width + TILE - 1) / TILE;
     s->tiles_y = (height + TILE - 1) / TILE;
-    if ((r = glint__shading_setup(&s->sh, c, d, n, err)) != GLINT_OK)
+    if ((r = glint__shading_setup(&s->sh, c, d, err)) != GLINT_OK)
         return r;
     size_t tiles = (size_t)s->tiles_x * (size_t)s->tiles_y;
     if (ENSURE(s->pv, s->pv_cap, mesh->vertex_count) ||
@@ -492,10 +489,10 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     double start_ms = desc->stages ? clock_ms() : 0.0;
     unsigned threads = glint__thread_count(desc->threads, MAX_THREADS);
     scene *s = &rd->s;
-    glint_result r = setup(s, desc, err);
+    const glint_render_desc resolved = glint_render_desc_resolved(desc);
+    glint_result r = setup(s, &resolved, err);
     if (r == GLINT_OK)
-        r = frame_alloc(out, desc->width ? desc->width : 800, desc->height ? desc->height : 600,
-                        !desc->skip_specular, err);
+        r = frame_alloc(out, resolved.width, resolved.height, !desc->skip_specular, err);
     if (r != GLINT_OK)
         return r;
     s->out = out;

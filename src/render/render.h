@@ -142,6 +142,29 @@ typedef enum glint_geometry {
 
 #define GLINT_RENDER_MAX_LIGHTS 8
 #define GLINT_RENDER_MAX_SIZE 16384
+/* The ranges of a description's values, which the renderer checks
+ * (GLINT_ERR_DOMAIN): within them every product it forms stays a finite
+ * float. */
+#define GLINT_RENDER_COLOUR_MAX 10000.0 /* each component of a light's and the material's colours */
+#define GLINT_RENDER_INTENSITY_MAX 1e6  /* a light's intensity (> 0; 0: 1) */
+#define GLINT_RENDER_POSITION_MAX 1e150 /* each coordinate of a point light */
+/* ambient: 0 to 1 */
+
+/* What a description's zero fields stand for (glint_render_desc_resolved
+ * fills them in; the renderer, the camera calls and the peers resolve a
+ * description through it, and the command states these in its help). */
+#define GLINT_RENDER_DEFAULT_WIDTH 800
+#define GLINT_RENDER_DEFAULT_HEIGHT 600
+#define GLINT_RENDER_DEFAULT_N 50.0
+#define GLINT_RENDER_DEFAULT_AZIMUTH 30.0 /* degrees */
+#define GLINT_RENDER_DEFAULT_ELEVATION 20.0
+#define GLINT_RENDER_DEFAULT_DISTANCE 3.0 /* bounding radii */
+#define GLINT_RENDER_DEFAULT_FOV 40.0     /* degrees, vertical */
+#define GLINT_RENDER_DEFAULT_DIFFUSE_R 0.5
+#define GLINT_RENDER_DEFAULT_DIFFUSE_G 0.12
+#define GLINT_RENDER_DEFAULT_DIFFUSE_B 0.08
+#define GLINT_RENDER_DEFAULT_SPECULAR 1.0 /* each component */
+#define GLINT_RENDER_DEFAULT_AMBIENT 0.04
 
 /* Zero is the default everywhere. */
 typedef struct glint_render_desc {
@@ -218,6 +241,13 @@ typedef struct glint_frame {
     float *specular;  /* width * height; NULL when the desc skipped it */
     uint8_t *coverage; /* width * height: 0 background, 255 object, between at edges */
 } glint_frame;
+
+/* desc with its zero fields given what they stand for: the size, n, the
+ * camera (camera_set 1 after), the field of view, the material
+ * (material_set 1 after) and ssaa. The lights are left as they are (the
+ * default light is placed from the camera, glint_render_lighting_of);
+ * nothing is checked. */
+glint_render_desc glint_render_desc_resolved(const glint_render_desc *desc);
 
 glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint_error *err);
 
