@@ -3,7 +3,7 @@
 # export, the built-in scenes, the camera and lighting, the colour code and
 # the image metrics, and the page's calls (src/explore/api.c).
 # Single-threaded and without SIMD levels, NLopt, cairo, libspng or assimp:
-# no sweep.c, parallel.c, ulp.c, raster.c, mesh.c or image.c.
+# no sweep.c, parallel.c, ulp.c, the rasterizer (raster*.c, shade.c), mesh.c or image.c.
 set(GLINT_WASM_SOURCES
   src/common/error.c
   src/formula/parse.c

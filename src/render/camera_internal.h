@@ -1,7 +1,7 @@
 /* Private to src/render: the camera and the shading of a description,
- * resolved once for a frame. Kept apart from raster.c (threads, SIMD) so that the
- * camera matrix and the lighting build anywhere the lobe layer builds,
- * WebAssembly included. */
+ * resolved once for a frame, and the checks of its ranges. Kept apart
+ * from the rasterizer (threads, SIMD) so that the camera matrix and the
+ * lighting build anywhere the lobe layer builds, WebAssembly included. */
 #ifndef GLINT_RENDER_CAMERA_INTERNAL_H
 #define GLINT_RENDER_CAMERA_INTERNAL_H
 
