@@ -1,8 +1,7 @@
 /* Private to src/render: the camera and the shading of a description,
- * resolved once for a frame, and the small vector arithmetic they and the
- * rasterizer share. Kept apart from raster.c (threads, SIMD) so that the
- * camera matrix and the lighting build anywhere the lobe layer builds,
- * WebAssembly included. */
+ * resolved once for a frame, and the checks of its ranges. Kept apart
+ * from the rasterizer (threads, SIMD) so that the camera matrix and the
+ * lighting build anywhere the lobe layer builds, WebAssembly included. */
 #ifndef GLINT_RENDER_CAMERA_INTERNAL_H
 #define GLINT_RENDER_CAMERA_INTERNAL_H
 
@@ -11,38 +10,7 @@
 
 #include "glint/result.h"
 #include "render.h"
-
-/* ---- vectors ---- */
-
-static inline glint_vec3 v3(double x, double y, double z)
-{
-    return (glint_vec3){x, y, z};
-}
-static inline glint_vec3 add(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.x + b.x, a.y + b.y, a.z + b.z);
-}
-static inline glint_vec3 sub(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.x - b.x, a.y - b.y, a.z - b.z);
-}
-static inline glint_vec3 scale(glint_vec3 a, double s)
-{
-    return v3(a.x * s, a.y * s, a.z * s);
-}
-static inline double dot(glint_vec3 a, glint_vec3 b)
-{
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-static inline glint_vec3 cross(glint_vec3 a, glint_vec3 b)
-{
-    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
-}
-static inline glint_vec3 normalize(glint_vec3 a)
-{
-    double l = sqrt(dot(a, a));
-    return l > 0.0 ? scale(a, 1.0 / l) : a;
-}
+#include "vec3.h"
 
 /* ---- the camera and the shading of a frame ---- */
 
@@ -67,14 +35,20 @@ typedef struct shading {
 /* A world point in the camera's frame: x right, y up, z along the view. */
 static inline void view_of(const camera *c, glint_vec3 p, double *x, double *y, double *z)
 {
-    glint_vec3 d = sub(p, c->eye);
-    *x = dot(d, c->right);
-    *y = dot(d, c->up);
-    *z = dot(d, c->forward);
+    glint_vec3 d = glint__v3_sub(p, c->eye);
+    *x = glint__v3_dot(d, c->right);
+    *y = glint__v3_dot(d, c->up);
+    *z = glint__v3_dot(d, c->forward);
 }
 
-/* The camera of a description whose sizes are checked: a sample grid of
- * width * k by height * k. */
+/* Checks the ranges of a resolved description's size, lights' colours,
+ * intensities and positions, and material (GLINT_ERR_DOMAIN, naming the
+ * field and its value). */
+glint_result glint__render_check(const glint_render_desc *d, glint_error *err);
+
+/* The camera of a description whose defaults are filled in
+ * (glint_render_desc_resolved) and whose sizes are checked: a sample grid
+ * of width * k by height * k. */
 glint_result glint__camera_setup(camera *c, const glint_render_desc *d, int width, int height,
                                  int k, glint_error *err);
 /* The same with the mesh's bounds (glint_mesh_bounds) given. */
@@ -82,10 +56,10 @@ glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, i
                                         int height, int k, glint_vec3 centre, double radius,
                                         glint_error *err);
 
-/* The lights, material and lobe of a description, resolved: defaults
- * filled in, directions made unit, one exponent and scale per group (n
- * for the groups that set none). */
+/* The lights, material and lobe of a resolved description: the default
+ * light placed, directions made unit, one exponent and scale per group
+ * (d->n for the groups that set none). */
 glint_result glint__shading_setup(shading *sh, const camera *c, const glint_render_desc *d,
-                                  double n, glint_error *err);
+                                  glint_error *err);
 
 #endif
