@@ -185,7 +185,7 @@ if(NOT GLINT_HAVE_NLOPT)
   message(WARNING "NLopt (Debian libnlopt-dev) not found: glint fit tunes one parameter at a time")
 endif()
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(glint_plot STATIC src/plot/plot.c src/plot/figures.c src/io/atomic.c src/io/folder.c)
+add_library(glint_plot STATIC src/plot/plot.c src/plot/ticks.c src/plot/figures.c src/io/atomic.c src/io/folder.c)
 target_include_directories(glint_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plot)
 target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
 

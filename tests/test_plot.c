@@ -27,6 +27,7 @@
 #include "glint/analysis.h"
 #include "glint/lobe.h"
 #include "plot.h"
+#include "ticks.h"
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -559,6 +560,63 @@ static void linear_ticks_on_known_ranges(void **state)
     assert_int_equal(glint_plot_ticks(GLINT_PLOT_LOG, 0, 0, 10, 5, out, 4), 0);
 }
 
+static void assert_labels(glint_plot_scale scale, glint_plot_tick_format format, double lo,
+                          double hi, size_t max, const char *const *want, size_t want_count)
+{
+    double t[64];
+    size_t n = glint_plot_ticks(scale, format, lo, hi, max, t, COUNT(t));
+    assert_int_equal(n, want_count);
+    double step = glint_plot_tick_step(scale, t, n);
+    char buf[64];
+    for (size_t i = 0; i < n; i++)
+        assert_string_equal(glint_plot_tick_label(format, t[i], step, buf, sizeof buf), want[i]);
+}
+
+/* The axes of the explorer's plots (the same code in its WebAssembly
+ * module): the lobe's angles to 47.7 degrees, its f to 1.05, a signed
+ * error of +-0.05, an epicenter error to 3.24% and n over [1, 1000]. */
+static void ticks_of_the_explorer_axes(void **state)
+{
+    (void)state;
+    /* steps up to 5 give more than 8 ticks over [0, 47.7]; 10 gives 5 */
+    static const double angles[] = {0, 10, 20, 30, 40};
+    assert_ticks(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_DEGREES, 0, 47.7, 8, angles, COUNT(angles));
+    static const char *const angle_labels[] = {"0°", "10°", "20°", "30°", "40°"};
+    assert_labels(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_DEGREES, 0, 47.7, 8, angle_labels,
+                  COUNT(angle_labels));
+    /* 0.1 gives 11 ticks over [0, 1.05], 0.2 gives 6 */
+    static const char *const f_labels[] = {"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"};
+    assert_labels(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PLAIN, 0, 1.05, 6, f_labels,
+                  COUNT(f_labels));
+    /* 0.01 gives 11 over [-0.05, 0.05], 0.02 gives 5 (its ends are not
+     * multiples) */
+    static const char *const error_labels[] = {"−0.04", "−0.02", "0.00", "0.02", "0.04"};
+    assert_labels(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PLAIN, -0.05, 0.05, 6, error_labels,
+                  COUNT(error_labels));
+    /* 0.5% gives 7 over [0, 3.24%], 1% gives 4 */
+    static const char *const percent_labels[] = {"0%", "1%", "2%", "3%"};
+    assert_labels(GLINT_PLOT_LINEAR, GLINT_PLOT_TICKS_PERCENT, 0, 0.0324, 6, percent_labels,
+                  COUNT(percent_labels));
+    /* three decades, each a tick (4 <= 8), written as %g; 2..9 between */
+    static const char *const n_labels[] = {"1", "10", "100", "1000"};
+    assert_labels(GLINT_PLOT_LOG, GLINT_PLOT_TICKS_PLAIN, 1, 1000, 8, n_labels, COUNT(n_labels));
+    double major[] = {1, 10, 100, 1000}, minor[64];
+    assert_int_equal(glint_plot_minor_ticks(GLINT_PLOT_LOG, 1, 1000, major, 4, minor, 64), 24);
+    assert_true(minor[0] == 2);
+    assert_true(fabs(minor[8] - 20) <= 1e-12); /* 2..9, then 20 */
+    assert_true(fabs(minor[23] - 900) <= 1e-9);
+}
+
+static void tick_step_is_the_linear_spacing(void **state)
+{
+    (void)state;
+    const double t[] = {-0.04, -0.02, 0, 0.02};
+    assert_true(fabs(glint_plot_tick_step(GLINT_PLOT_LINEAR, t, 4) - 0.02) <= 1e-15);
+    /* a log axis's labels, and those of a lone tick, take no step */
+    assert_true(glint_plot_tick_step(GLINT_PLOT_LOG, t, 4) == 0);
+    assert_true(glint_plot_tick_step(GLINT_PLOT_LINEAR, t, 1) == 0);
+}
+
 /* Any range: the ticks are the multiples of one step m * 10^k (m in 1, 2, 5)
  * inside the range, at most max of them, and the next smaller such step
  * would give too many. Counted here with whole numbers. */
@@ -1028,6 +1086,8 @@ int main(void)
         cmocka_unit_test(linear_ticks_are_the_finest_nice_step_that_fits),
         cmocka_unit_test(log_ticks_are_decades_with_minor_ticks_between),
         cmocka_unit_test(tick_labels_in_each_format),
+        cmocka_unit_test(ticks_of_the_explorer_axes),
+        cmocka_unit_test(tick_step_is_the_linear_spacing),
         cmocka_unit_test(ticks_and_labels_for_any_finite_range),
         T(legend_goes_where_it_hides_no_curve_or_where_it_is_told),
         cmocka_unit_test(the_table_has_the_eight_figures_of_the_design),
