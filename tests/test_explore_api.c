@@ -206,7 +206,9 @@ static void scenes_are_packed_by_group(void **state)
     gx_free(groups);
 
     /* straight down the z axis, three radii away: the eye at (0, 0, 3) */
-    char *view = gx_view_json(s, NULL, 50, 64, 48, 0, 0, 3, 1, 1, 1, 1, 0);
+    gx_view_state vs = {.scene = s, .n = 50, .width = 64, .height = 48, .distance = 3,
+                        .light_set = 1, .light = {1, 1, 1}};
+    char *view = gx_view_json(&vs);
     assert_non_null(view);
     const char *eye = strstr(view, "\"eye\": [");
     assert_non_null(eye);
@@ -216,7 +218,10 @@ static void scenes_are_packed_by_group(void **state)
     /* the light as given, made unit */
     assert_non_null(strstr(view, "\"lights\": [{\"kind\": 0, \"vector\": [0.57735026918962"));
     gx_free(view);
-    assert_null(gx_view_json(s, NULL, 50, 64, 48, 0, 95, 3, 0, 0, 0, 0, 0));
+    vs.light_set = 0;
+    vs.elevation_deg = 95;
+    assert_null(gx_view_json(&vs));
+    assert_null(gx_view_json(NULL));
     gx_scene_free(s);
 
     s = gx_scene_new("chart");
@@ -286,6 +291,76 @@ static void composite_encodes_flips_and_compares(void **state)
     assert_int_equal(gx_frames_show(7, out), -1);
 }
 
+/* The layout the page writes a gx_view_state by: every field at its
+ * offsetof, the light's three doubles in a row. */
+static void view_state_layout_is_the_struct(void **state)
+{
+    (void)state;
+    char *json = gx_view_state_layout_json();
+    assert_non_null(json);
+    char want[64];
+    snprintf(want, sizeof want, "{\"size\": %zu, ", sizeof(gx_view_state));
+    assert_non_null(strstr(json, want));
+    static const struct {
+        const char *name, *type;
+        size_t offset;
+    } fields[] = {
+        {"scene", "pointer", offsetof(gx_view_state, scene)},
+        {"model", "pointer", offsetof(gx_view_state, model)},
+        {"n", "f64", offsetof(gx_view_state, n)},
+        {"width", "i32", offsetof(gx_view_state, width)},
+        {"height", "i32", offsetof(gx_view_state, height)},
+        {"azimuth_deg", "f64", offsetof(gx_view_state, azimuth_deg)},
+        {"elevation_deg", "f64", offsetof(gx_view_state, elevation_deg)},
+        {"distance", "f64", offsetof(gx_view_state, distance)},
+        {"light_set", "i32", offsetof(gx_view_state, light_set)},
+        {"geometry", "i32", offsetof(gx_view_state, geometry)},
+    };
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        char field[96];
+        snprintf(field, sizeof field, "\"%s\": {\"offset\": %zu, \"type\": \"%s\"}",
+                 fields[i].name, fields[i].offset, fields[i].type);
+        if (!strstr(json, field))
+            fail_msg("%s lacks %s", json, field);
+    }
+    snprintf(want, sizeof want, "\"light\": {\"offset\": %zu, \"type\": \"f64\", \"count\": 3}",
+             offsetof(gx_view_state, light));
+    assert_non_null(strstr(json, want));
+    gx_free(json);
+}
+
+/* The ticks as the page gets them: [0, 90] degrees in at most 5 is 0, 30,
+ * 60, 90 (10 gives 10 ticks, 15 gives 7); [1, 1000] on a log axis is its
+ * four decades, with 2..9 x 10^k unlabelled between; [-0.05, 0.05] in at
+ * most 6 steps by 0.02 with the typographic minus. */
+static void ticks_json_is_the_plots_ticks(void **state)
+{
+    (void)state;
+    char *json = gx_ticks_json(0, 2, 0, 90, 5);
+    assert_non_null(json);
+    assert_string_equal(json, "{\"values\": [0, 30, 60, 90], "
+                              "\"labels\": [\"0°\", \"30°\", \"60°\", \"90°\"], "
+                              "\"minor\": [], \"step\": 30}");
+    gx_free(json);
+    json = gx_ticks_json(1, 0, 1, 1000, 8);
+    assert_non_null(json);
+    assert_non_null(strstr(json, "\"values\": [1, 10, 100, 1000], "
+                                 "\"labels\": [\"1\", \"10\", \"100\", \"1000\"], "
+                                 "\"minor\": [2, 3, 4, 5, 6, 7, 8, 9, 20, "));
+    assert_non_null(strstr(json, ", 900], \"step\": 0}"));
+    gx_free(json);
+    json = gx_ticks_json(0, 0, -0.05, 0.05, 6);
+    assert_non_null(json);
+    assert_non_null(strstr(json, "\"labels\": [\"−0.04\", \"−0.02\", \"0.00\", \"0.02\", "
+                                 "\"0.04\"]"));
+    gx_free(json);
+    /* a bad scale, format or range */
+    assert_null(gx_ticks_json(2, 0, 0, 1, 5));
+    assert_null(gx_ticks_json(0, 3, 0, 1, 5));
+    assert_null(gx_ticks_json(0, 0, 1, 1, 5));
+    assert_null(gx_ticks_json(1, 0, 0, 10, 5));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -296,6 +371,8 @@ int main(void)
         cmocka_unit_test(metrics_json_is_the_table),
         cmocka_unit_test(fit_lowers_the_metric),
         cmocka_unit_test(scenes_are_packed_by_group),
+        cmocka_unit_test(view_state_layout_is_the_struct),
+        cmocka_unit_test(ticks_json_is_the_plots_ticks),
         cmocka_unit_test(composite_encodes_flips_and_compares),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -71,6 +71,17 @@ cmp -s "$wasm" "$dir/glint-wasm.js" || fail "glint-wasm.js differs from the buil
 page="$dir/index.html"
 grep -q '<script src="glint-wasm.js"></script>' "$page" || fail "index.html does not load glint-wasm.js"
 grep -q '<script src="explorer.js"></script>' "$page" || fail "index.html does not load explorer.js"
+# every script of the page, as a classic script (file:// loads no modules),
+# page.js first and explorer.js, which starts the page, last
+scripts=$(grep -oE '<script src="[^"]+"></script>' "$page" | sed -E 's/^<script src="(.*)"><\/script>$/\1/')
+for f in "${page_files[@]}"; do
+    case "$f" in
+    *.js) grep -qx "${f#explorer/}" <<<"$scripts" || fail "index.html does not load ${f#explorer/}" ;;
+    esac
+done
+[ "$(sed -n 2p <<<"$scripts")" = page.js ] || fail "index.html loads $(sed -n 2p <<<"$scripts") after the module, not page.js"
+[ "$(tail -n 1 <<<"$scripts")" = explorer.js ] || fail "index.html loads $(tail -n 1 <<<"$scripts") last, not explorer.js"
+grep -q 'type="module"' "$page" && fail "index.html loads a module script"
 for ref in $(grep -oE '(href|src)="[^"#]+"' "$page" | sed -E 's/^(href|src)="(.*)"$/\2/' | sort -u); do
     case "$ref" in
     *://* | //*) fail "the page fetches from outside: $ref" ;;

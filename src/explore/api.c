@@ -4,6 +4,7 @@
  * computes a lobe, a metric or a colour of its own. */
 #define _POSIX_C_SOURCE 200809L /* open_memstream */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +17,7 @@
 #endif
 
 #include "../image/image.h"
+#include "../plot/ticks.h"
 #include "../render/render.h"
 #include "../shader/shader.h"
 #include "../table/table.h"
@@ -83,6 +85,18 @@ static void put_float(FILE *f, float v)
         fprintf(f, "%.9g", (double)v);
     else
         fputs("null", f);
+}
+
+/* [v, ...] */
+static void put_doubles(FILE *f, const double *v, size_t count)
+{
+    fputc('[', f);
+    for (size_t i = 0; i < count; i++) {
+        if (i)
+            fputs(", ", f);
+        put_double(f, v[i]);
+    }
+    fputc(']', f);
 }
 
 static void put_string_or_null(FILE *f, const char *s)
@@ -390,13 +404,7 @@ GX_EXPORT char *gx_param_values_json(const glint_model *m, double n)
     text t;
     if (text_open(&t))
         return NULL;
-    fputc('[', t.f);
-    for (size_t i = 0; i < m->param_count; i++) {
-        if (i)
-            fputs(", ", t.f);
-        put_double(t.f, v[i]);
-    }
-    fputc(']', t.f);
+    put_doubles(t.f, v, m->param_count);
     return text_close(&t);
 }
 
@@ -433,6 +441,52 @@ GX_EXPORT char *gx_fit_json(const glint_model *m, const char *param, const char 
     fputs(", \"published_value\": ", t.f);
     put_double(t.f, r.published_value);
     fprintf(t.f, ", \"at_bound\": %d}", r.at_bound ? 1 : 0);
+    return text_close(&t);
+}
+
+/* ---- axes ---- */
+
+#define GX_MAX_TICKS 64
+
+GX_EXPORT char *gx_ticks_json(int scale, int format, double lo, double hi, int max_ticks)
+{
+    if ((scale != GLINT_PLOT_LINEAR && scale != GLINT_PLOT_LOG) ||
+        (format != GLINT_PLOT_TICKS_PLAIN && format != GLINT_PLOT_TICKS_PERCENT &&
+         format != GLINT_PLOT_TICKS_DEGREES)) {
+        fail_text(GLINT_ERR_INVALID, "no such axis scale or tick format");
+        return NULL;
+    }
+    glint_plot_scale sc = (glint_plot_scale)scale;
+    glint_plot_tick_format fmt = (glint_plot_tick_format)format;
+    double major[GX_MAX_TICKS], minor[GX_MAX_TICKS * 8];
+    size_t count = glint_plot_ticks(sc, fmt, lo, hi, max_ticks < 2 ? 2 : (size_t)max_ticks, major,
+                                    GX_MAX_TICKS);
+    if (count == 0) {
+        fail_text(GLINT_ERR_DOMAIN, "no ticks for this range");
+        return NULL;
+    }
+    if (count > GX_MAX_TICKS)
+        count = GX_MAX_TICKS;
+    size_t minors = glint_plot_minor_ticks(sc, lo, hi, major, count, minor, GX_MAX_TICKS * 8);
+    if (minors > GX_MAX_TICKS * 8)
+        minors = GX_MAX_TICKS * 8;
+    double step = glint_plot_tick_step(sc, major, count);
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fputs("{\"values\": ", t.f);
+    put_doubles(t.f, major, count);
+    fputs(", \"labels\": [", t.f);
+    for (size_t i = 0; i < count; i++) {
+        char label[64];
+        fputs(i ? ", " : "", t.f);
+        glint_json_string(glint_plot_tick_label(fmt, major[i], step, label, sizeof label), t.f);
+    }
+    fputs("], \"minor\": ", t.f);
+    put_doubles(t.f, minor, minors);
+    fputs(", \"step\": ", t.f);
+    put_double(t.f, step);
+    fputc('}', t.f);
     return text_close(&t);
 }
 
@@ -538,57 +592,90 @@ GX_EXPORT char *gx_scene_groups_json(const gx_scene *s)
 /* ---- the view ---- */
 
 /* The desc glint render builds from the same options. */
-static int view_desc(const gx_scene *s, const glint_model *m, double n, int width, int height,
-                     double az, double el, double dist, int light_set, double lx, double ly,
-                     double lz, int geometry, glint_render_desc *d)
+static int view_desc(const gx_view_state *v, glint_render_desc *d)
 {
     glint_error err;
-    if (!s) {
+    if (!v || !v->scene) {
         fail_text(GLINT_ERR_INVALID, "no scene");
         return -1;
     }
-    if (glint_lobe_check_exponent_f32(n, &err) != GLINT_OK) {
+    if (glint_lobe_check_exponent_f32(v->n, &err) != GLINT_OK) {
         fail_with(&err);
         return -1;
     }
-    if (width < 1 || height < 1 || width > GLINT_RENDER_MAX_SIZE || height > GLINT_RENDER_MAX_SIZE) {
+    if (v->width < 1 || v->height < 1 || v->width > GLINT_RENDER_MAX_SIZE ||
+        v->height > GLINT_RENDER_MAX_SIZE) {
         fail_text(GLINT_ERR_DOMAIN, "the size must be from 1 to 16384 pixels a side");
         return -1;
     }
-    if (!isfinite(az) || !(el >= -90 && el <= 90) || !(dist > 0) || !isfinite(dist)) {
+    if (!isfinite(v->azimuth_deg) || !(v->elevation_deg >= -90 && v->elevation_deg <= 90) ||
+        !(v->distance > 0) || !isfinite(v->distance)) {
         fail_text(GLINT_ERR_DOMAIN, "the camera needs a finite azimuth, an elevation from -90 "
                                     "to 90 degrees and a distance > 0");
         return -1;
     }
     memset(d, 0, sizeof *d);
-    d->mesh = &s->mesh;
-    d->width = width;
-    d->height = height;
-    d->model = m;
-    d->n = n;
+    d->mesh = &v->scene->mesh;
+    d->width = v->width;
+    d->height = v->height;
+    d->model = v->model;
+    d->n = v->n;
     d->camera_set = 1;
-    d->azimuth_deg = fmod(az, 360.0); /* as --camera reduces it */
-    d->elevation_deg = el;
-    d->distance = dist;
-    if (light_set) {
+    d->azimuth_deg = fmod(v->azimuth_deg, 360.0); /* as --camera reduces it */
+    d->elevation_deg = v->elevation_deg;
+    d->distance = v->distance;
+    if (v->light_set) {
         /* the library makes any finite nonzero direction unit, as --light
          * dir:X,Y,Z does */
-        d->lights[0] = (glint_light){.kind = GLINT_LIGHT_DIRECTIONAL, .v = {lx, ly, lz}};
+        d->lights[0] = (glint_light){.kind = GLINT_LIGHT_DIRECTIONAL,
+                                     .v = {v->light[0], v->light[1], v->light[2]}};
         d->light_count = 1;
     }
-    d->geometry = geometry ? GLINT_GEOMETRY_PHONG : GLINT_GEOMETRY_BLINN;
+    d->geometry = v->geometry ? GLINT_GEOMETRY_PHONG : GLINT_GEOMETRY_BLINN;
     d->ssaa = 1;
     d->threads = 1;
     return 0;
 }
 
-GX_EXPORT char *gx_view_json(const gx_scene *s, const glint_model *m, double n, int width,
-                             int height, double azimuth_deg, double elevation_deg, double distance,
-                             int light_set, double lx, double ly, double lz, int geometry)
+GX_EXPORT char *gx_view_state_layout_json(void)
+{
+    static const struct {
+        const char *name, *type;
+        size_t offset;
+        int count;
+    } fields[] = {
+        {"scene", "pointer", offsetof(gx_view_state, scene), 1},
+        {"model", "pointer", offsetof(gx_view_state, model), 1},
+        {"n", "f64", offsetof(gx_view_state, n), 1},
+        {"width", "i32", offsetof(gx_view_state, width), 1},
+        {"height", "i32", offsetof(gx_view_state, height), 1},
+        {"azimuth_deg", "f64", offsetof(gx_view_state, azimuth_deg), 1},
+        {"elevation_deg", "f64", offsetof(gx_view_state, elevation_deg), 1},
+        {"distance", "f64", offsetof(gx_view_state, distance), 1},
+        {"light_set", "i32", offsetof(gx_view_state, light_set), 1},
+        {"light", "f64", offsetof(gx_view_state, light), 3},
+        {"geometry", "i32", offsetof(gx_view_state, geometry), 1},
+    };
+    text t;
+    if (text_open(&t))
+        return NULL;
+    fprintf(t.f, "{\"size\": %zu, \"pointer_size\": %zu, \"fields\": {", sizeof(gx_view_state),
+            sizeof(void *));
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        fprintf(t.f, "%s\"%s\": {\"offset\": %zu, \"type\": \"%s\"", i ? ", " : "",
+                fields[i].name, fields[i].offset, fields[i].type);
+        if (fields[i].count > 1)
+            fprintf(t.f, ", \"count\": %d", fields[i].count);
+        fputc('}', t.f);
+    }
+    fputs("}}", t.f);
+    return text_close(&t);
+}
+
+GX_EXPORT char *gx_view_json(const gx_view_state *v)
 {
     glint_render_desc d;
-    if (view_desc(s, m, n, width, height, azimuth_deg, elevation_deg, distance, light_set, lx, ly,
-                  lz, geometry, &d))
+    if (view_desc(v, &d))
         return NULL;
     glint_error err;
     glint_render_lighting li;
@@ -632,15 +719,16 @@ GX_EXPORT char *gx_view_json(const gx_scene *s, const glint_model *m, double n, 
     size_t groups = li.group_count ? li.group_count : 1;
     for (size_t g = 0; g < groups; g++) {
         fputs(g ? ", {\"n\": " : "{\"n\": ", f);
-        put_double(f, li.group_count ? li.n[g] : n);
+        put_double(f, li.group_count ? li.n[g] : v->n);
         fputs(", \"lobe_scale\": ", f);
         put_double(f, li.group_count ? li.lobe_scale[g] : 1.0);
         fputc('}', f);
     }
     fputs("], \"labels\": [", f);
     int first = 1;
-    for (size_t g = 0; g < s->mesh.group_count && g < GLINT_MESH_MAX_GROUPS; g++) {
-        const glint_mesh_group *gr = &s->mesh.group[g];
+    const glint_mesh *mesh = &v->scene->mesh;
+    for (size_t g = 0; g < mesh->group_count && g < GLINT_MESH_MAX_GROUPS; g++) {
+        const glint_mesh_group *gr = &mesh->group[g];
         double x, y;
         if (!gr->label[0] || glint_render_project(&d, gr->label_at, &x, &y, NULL) != GLINT_OK)
             continue;

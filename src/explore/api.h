@@ -112,6 +112,18 @@ int gx_check_exponent(double n);
 /* Every parameter's value at exponent n, definitions evaluated: [v, ...]. */
 char *gx_param_values_json(const glint_model *m, double n);
 
+/* ---- axes ---- */
+
+/* The ticks of an axis over [lo, hi] as glint plot marks and labels them
+ * (src/plot/ticks.h): scale 0 linear, 1 log; format 0 plain, 1 percent, 2
+ * degrees; at most max_ticks major ticks:
+ *   {"values": [...], "labels": ["0.25", "45°", "10⁴", ...],
+ *    "minor": [...], "step": S}
+ * (minor: a log axis's unlabelled ticks between the decades; step: the
+ * one the labels are written with, 0 on a log axis). NULL for a bad
+ * range, scale or format. */
+char *gx_ticks_json(int scale, int format, double lo, double hi, int max_ticks);
+
 /* ---- shaders ---- */
 
 /* The complete GLSL ES 3.00 program for the model: the vertex shader, a
@@ -137,10 +149,29 @@ char *gx_scene_groups_json(const gx_scene *s);
 
 /* ---- the view ---- */
 
-/* What glint render would light and see for the scene at this state
- * (the options of glint render: --size W x H, --camera AZ,EL,DIST,
- * --light dir:X,Y,Z when light_set, --geometry blinn (0) | phong (1),
- * -m MODEL, -n N):
+/* The state of the view: the options of glint render (--size W x H,
+ * --camera AZ,EL,DIST, --light dir:X,Y,Z when light_set, --geometry
+ * blinn (0) | phong (1), -m MODEL, -n N) and the scene. The page writes it
+ * in the module's heap at the places gx_view_state_layout_json gives. */
+typedef struct gx_view_state {
+    const gx_scene *scene;
+    const glint_model *model; /* NULL: phong */
+    double n;
+    int width, height;
+    double azimuth_deg, elevation_deg, distance;
+    int light_set;
+    double light[3];
+    int geometry;
+} gx_view_state;
+
+/* Where each field of gx_view_state lies, for a page that writes one:
+ *   {"size": S, "pointer_size": 4 (in WebAssembly), "fields":
+ *    {"scene": {"offset": O, "type": "pointer"},
+ *    "n": {"offset": O, "type": "f64"}, "width": {..., "type": "i32"},
+ *    "light": {"offset": O, "type": "f64", "count": 3}, ...}} */
+char *gx_view_state_layout_json(void);
+
+/* What glint render would light and see for the scene at this state:
  *   {"view_projection": [16 floats, column-major], "eye": [x, y, z],
  *    "lights": [{"kind": 0|1, "vector": [x, y, z], "colour": [r, g, b]}],
  *    "diffuse": [...], "specular": [...], "ambient": A, "geometry": 0|1,
@@ -149,9 +180,7 @@ char *gx_scene_groups_json(const gx_scene *s);
  * colour is the light's colour times its intensity, as the shader takes
  * it; labels are the groups' labels projected to pixels from the top left
  * (those behind the camera left out). */
-char *gx_view_json(const gx_scene *s, const glint_model *m, double n, int width, int height,
-                   double azimuth_deg, double elevation_deg, double distance, int light_set,
-                   double lx, double ly, double lz, int geometry);
+char *gx_view_json(const gx_view_state *v);
 
 /* ---- the composite ---- */
 

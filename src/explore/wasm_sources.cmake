@@ -1,7 +1,7 @@
 # The C files of the explorer's WebAssembly module (paths from the source
 # root): the lobe, formula and analysis layers, the tables, the shader
 # export, the built-in scenes, the camera and lighting, the colour code and
-# the image metrics, and the page's calls (src/explore/api.c).
+# the image metrics, the axes' ticks, and the page's calls (src/explore/api.c).
 # Single-threaded and without SIMD levels, NLopt, cairo, libspng or assimp:
 # no sweep.c, parallel.c, ulp.c, raster.c, mesh.c or image.c.
 set(GLINT_WASM_SOURCES
@@ -25,10 +25,21 @@ set(GLINT_WASM_SOURCES
   src/render/mesh_common.c
   src/image/colour.c
   src/image/compare.c
+  src/plot/ticks.c
   src/explore/api.c)
 
-# The page's own files, copied beside the module (glint-wasm.js).
+# The page's own files, copied beside the module (glint-wasm.js). The
+# scripts are classic ones on one namespace (a page from file:// loads no ES
+# modules), loaded by index.html in this order: page.js first, explorer.js
+# (which starts the page) last.
 set(GLINT_EXPLORER_PAGE_FILES
   explorer/index.html
   explorer/explorer.css
+  explorer/page.js
+  explorer/bridge.js
+  explorer/formulas.js
+  explorer/plots.js
+  explorer/view3d.js
+  explorer/address.js
+  explorer/controls.js
   explorer/explorer.js)

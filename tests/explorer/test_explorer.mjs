@@ -128,6 +128,20 @@ page.on('request', (r) => {
         problems.push(`the page fetches ${url}`);
 });
 page.setDefaultTimeout(30000);
+// The text each canvas was last drawn with (since its last clearRect): the
+// plots' tick labels as they reach the pixels.
+await page.evaluateOnNewDocument(() => {
+    const proto = CanvasRenderingContext2D.prototype;
+    const fillText = proto.fillText, clearRect = proto.clearRect;
+    proto.fillText = function (text, ...rest) {
+        (this.canvas.drawnTexts = this.canvas.drawnTexts || []).push(String(text));
+        return fillText.call(this, text, ...rest);
+    };
+    proto.clearRect = function (...rest) {
+        this.canvas.drawnTexts = [];
+        return clearRect.apply(this, rest);
+    };
+});
 await page.setViewport({ width: 1280, height: 800 });
 
 async function load(fragment = '') {
@@ -261,6 +275,40 @@ async function setChecked(name, on) {
     const is = await page.$eval(`#model-${name}`, (el) => el.checked);
     if (is !== on)
         await changed(() => page.click(`#model-${name}`));
+}
+
+// ---- the plots' axes ---------------------------------------------------------
+// Each plot's axes (data-axes: the range, scale, format and tick count each
+// was ticked with, and the labels drawn) against glint's tick function
+// called through the page's module for the same axis: the same labels, in
+// order, each drawn on that canvas.
+async function checkAxes(what) {
+    const plots = await page.evaluate(() => [...document.querySelectorAll('canvas[id^="plot-"]')]
+        .map((c) => ({ id: c.id, axes: c.dataset.axes ? JSON.parse(c.dataset.axes) : null,
+            texts: c.drawnTexts || [],
+            glint: c.dataset.axes ? Object.fromEntries(Object.entries(JSON.parse(c.dataset.axes))
+                .map(([k, a]) => [k, window.glintExplorer.ticks(a.scale, a.format, a.lo, a.hi,
+                    a.max)])) : null })));
+    check(plots.length === 4, `${what}: ${plots.length} plots, want 4`);
+    const labels = {};
+    for (const p of plots) {
+        if (!check(p.axes, `${what}: ${p.id} has no data-axes`))
+            continue;
+        labels[p.id] = {};
+        for (const k of ['x', 'y']) {
+            const a = p.axes[k], t = p.glint[k];
+            labels[p.id][k] = a.labels;
+            if (!check(t, `${what}: ${p.id} ${k}: glint gives no ticks over [${a.lo}, ${a.hi}]`))
+                continue;
+            check(JSON.stringify(a.labels) === JSON.stringify(t.labels),
+                `${what}: ${p.id} ${k} labels ${JSON.stringify(a.labels)}, ` +
+                `glint's ${JSON.stringify(t.labels)}`);
+            check(a.labels.length >= 2, `${what}: ${p.id} ${k}: ${a.labels.length} labels`);
+            for (const l of a.labels)
+                check(p.texts.includes(l), `${what}: ${p.id} ${k}: '${l}' was not drawn`);
+        }
+    }
+    return labels;
 }
 
 // ---- the PSNR of the 3D view against glint render ---------------------------
@@ -462,6 +510,26 @@ try {
         }
         compareTables('the defaults', await readTable(),
             glintError(['schlick', 'schlick-mod'], 50));
+        // the axes at n = 50, some by hand: the angle axis runs to 1.8 times
+        // where cos^n = 1/255, 47.66 degrees, which steps of 10 degrees
+        // tick 5 times (5 degrees: 10, more than 8); n over [1, 1000] is
+        // its four decades
+        const axes = await checkAxes('the defaults');
+        const xmax = 1.8 * Math.acos(Math.pow(255, -1 / 50)) * 180 / Math.PI;
+        check(Math.abs(xmax - 47.66) < 0.01, `the lobe's angle axis by hand: ${xmax}`);
+        const tens = JSON.stringify(['0°', '10°', '20°', '30°', '40°']);
+        for (const id of ['plot-lobe', 'plot-error'])
+            check(axes[id] && JSON.stringify(axes[id].x) === tens,
+                `the defaults: ${id} x labels ${JSON.stringify(axes[id] && axes[id].x)}, ` +
+                `want ${tens}`);
+        const decades = JSON.stringify(['1', '10', '100', '1000']);
+        check(axes['plot-epi'] && JSON.stringify(axes['plot-epi'].x) === decades,
+            `the defaults: plot-epi x labels ${JSON.stringify(axes['plot-epi'] &&
+                axes['plot-epi'].x)}, want ${decades}`);
+        // the signed error's negative labels with glint's minus, U+2212
+        check(axes['plot-error'] && axes['plot-error'].y.some((l) => l.startsWith('\u2212')),
+            `the defaults: plot-error y labels ${JSON.stringify(axes['plot-error'] &&
+                axes['plot-error'].y)} have no U+2212 minus`);
     }
 
     // ---- 2. the state through the UI: checkboxes, formulas, the number box, the slider ----
@@ -634,6 +702,7 @@ try {
         await changed(() => page.evaluate(() => { location.hash = '#m=sg&m=schlick-mod&n=3'; }));
         compareTables('after hashchange, n = 3', await readTable(),
             glintError(['sg', 'schlick-mod'], 3));
+        await checkAxes('after hashchange, n = 3');
     }
 
     // ---- 5. the 3D view against glint render ------------------------------------------
