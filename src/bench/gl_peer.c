@@ -348,7 +348,7 @@ static glint_result read_back(int width, int height, glint_frame *out, glint_err
         free(rgba);
         free(depth);
         glint_frame_free(out);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d frame", width,
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for a %dx%d frame", width,
                            height);
     }
     osmesa.glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -55,7 +55,7 @@ static int text_open(text *t)
     t->size = 0;
     t->f = open_memstream(&t->buf, &t->size);
     if (!t->f)
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+        fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
     return t->f ? 0 : -1;
 }
 
@@ -64,7 +64,7 @@ static char *text_close(text *t)
     int bad = ferror(t->f);
     if (fclose(t->f) != 0 || bad) {
         free(t->buf);
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+        fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
         return NULL;
     }
     return t->buf;
@@ -308,7 +308,7 @@ GX_EXPORT char *gx_metrics_json(const glint_model *const *models, int model_coun
     size_t rows = (size_t)model_count * (size_t)n_count;
     glint_metrics *metrics = malloc((rows ? rows : 1) * sizeof *metrics);
     if (!metrics) {
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+        fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
         return NULL;
     }
     /* row by row, as glint_sweep orders them: the first failure is the
@@ -333,7 +333,7 @@ GX_EXPORT char *gx_metrics_json(const glint_model *const *models, int model_coun
         glint_table_print(&table, GLINT_TABLE_JSON, t.f);
         out = text_close(&t);
     } else if (bad) {
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+        fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
     }
     glint_table_free(&table);
     return out;
@@ -524,7 +524,7 @@ GX_EXPORT gx_scene *gx_scene_new(const char *name)
     glint_error err;
     gx_scene *s = calloc(1, sizeof *s);
     if (!s) {
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+        fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
         return NULL;
     }
     if (!name || glint_scene_build(name, &s->mesh, &err) != GLINT_OK) {
@@ -800,7 +800,7 @@ GX_EXPORT int gx_frames_load(const float *ref, const float *img, int width, int 
         frames.spec = calloc(pixels, sizeof *frames.spec);
         if (!frames.ref8 || !frames.object || !frames.spec) {
             frames_free();
-            fail_text(GLINT_ERR_INVALID, "out of memory");
+            fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
             return -1;
         }
         frames.img8 = frames.ref8 + 3 * pixels;
@@ -810,7 +810,7 @@ GX_EXPORT int gx_frames_load(const float *ref, const float *img, int width, int 
     }
     float *lin = malloc(3 * pixels * sizeof *lin);
     if (!lin) {
-        fail_text(GLINT_ERR_INVALID, "out of memory");
+        fail_text(GLINT_ERR_NO_MEMORY, "out of memory");
         return -1;
     }
     /* sRGB exactly as glint render's PNG */

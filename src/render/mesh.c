@@ -61,7 +61,7 @@ static glint_result too_many_triangles(const char *path, unsigned long long coun
 
 static glint_result out_of_memory(const char *path, glint_error *err)
 {
-    return glint__fail(err, GLINT_ERR_IO, "cannot import '%s': out of memory", path);
+    return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot import '%s': out of memory", path);
 }
 
 /* Vertices with the same position and normal become one (the readers give

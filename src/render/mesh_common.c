@@ -289,7 +289,7 @@ glint_result glint_mesh_pack(const glint_mesh *m, glint_mesh_packed *out, glint_
     out->indices = malloc((3 * m->triangle_count + 1) * sizeof *out->indices);
     if (!out->vertices || !out->indices) {
         glint_mesh_packed_free(out);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for %zu triangles",
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for %zu triangles",
                            m->triangle_count);
     }
     for (size_t i = 0; i < m->vertex_count; i++) {

@@ -163,7 +163,7 @@ static glint_result scan_ply(const char *name, const unsigned char *data, size_t
 {
     ply_element *elements = malloc(PLY_MAX_ELEMENTS * sizeof *elements);
     if (!elements)
-        return glint__fail(err, GLINT_ERR_IO, "cannot import '%s': out of memory", name);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot import '%s': out of memory", name);
     glint_result r = scan_ply_with(name, data, size, elements, triangles, err);
     free(elements);
     return r;

@@ -398,7 +398,7 @@ static glint_result setup(scene *s, const glint_render_desc *d, glint_error *err
         ENSURE(s->clip_list, s->clip_cap, mesh->triangle_count) ||
         ENSURE(s->tile_start, s->tile_cap, tiles + 1) ||
         ENSURE(s->slot_fill, s->slot_cap, (chunks_of(mesh->triangle_count) + 1) * tiles))
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a mesh of %zu triangles",
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for a mesh of %zu triangles",
                            mesh->triangle_count);
     return GLINT_OK;
 }
@@ -455,7 +455,7 @@ static glint_result frame_alloc(glint_frame *out, int width, int height, int spe
     out->coverage = malloc(pixels);
     if (!out->rgb || (specular && !out->specular) || !out->coverage) {
         glint_frame_free(out);
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a %dx%d image", width,
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for a %dx%d image", width,
                            height);
     }
     return GLINT_OK;
@@ -543,7 +543,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         r = glint__fail(err, GLINT_ERR_INVALID, "triangle %zu: a vertex index out of range",
                         w.bad_triangle);
     else if (failed)
-        r = glint__fail(err, GLINT_ERR_INVALID, "out of memory for the frame's buffers");
+        r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for the frame's buffers");
     else if (desc->progress) {
         size_t total = (size_t)s->tiles_x * (size_t)s->tiles_y;
         desc->progress(total, total, desc->progress_ctx);
@@ -556,7 +556,7 @@ glint_result glint_render(const glint_render_desc *desc, glint_frame *out, glint
     memset(out, 0, sizeof *out);
     glint_renderer *rd = glint_renderer_create();
     if (!rd)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     glint_result r = glint_renderer_draw(rd, desc, out, err);
     glint_renderer_destroy(rd);
     if (r != GLINT_OK)

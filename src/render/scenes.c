@@ -160,7 +160,7 @@ glint_result glint_scene_uv_sphere(int segments, int rings, glint_mesh *out, gli
                            "a sphere of %d segments and %d rings: 3 to 100000 and 2 to 100000",
                            segments, rings);
     if (!build_uv_sphere(out, segments, rings))
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory for a sphere of %zu triangles",
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for a sphere of %zu triangles",
                            UV_SPHERE_TRIANGLES(segments, rings));
     return GLINT_OK;
 }
@@ -600,7 +600,7 @@ glint_result glint_scene_build(const char *name, glint_mesh *out, glint_error *e
     for (size_t i = 0; i < sizeof scenes / sizeof scenes[0]; i++)
         if (strcmp(name, scenes[i].name) == 0) {
             if (!scenes[i].build(out))
-                return glint__fail(err, GLINT_ERR_IO, "cannot build scene '%s': out of memory", name);
+                return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot build scene '%s': out of memory", name);
             return GLINT_OK;
         }
     return glint__fail(err, GLINT_ERR_INVALID, "unknown scene '%s' (valid: %s)", name, glint_scene_names());
