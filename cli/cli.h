@@ -221,10 +221,6 @@ int cli_models_reference_first(const cli_command *cmd, cli_models *s);
 int cli_models_adopt(const cli_command *cmd, cli_models *s, glint_model *m);
 void cli_models_free(cli_models *s);
 
-/* A model's parameters as text, "k = 0.5, a = n / m" (values %.9g); ""
- * for none; cut short to fit size. */
-void cli_model_params_text(const glint_model *m, char *buf, size_t size);
-
 /* "glint CMD: OPT: MESSAGE", then the text with a caret under the place
  * the error names (err->position), as the formula errors print; returns
  * status. */

@@ -53,7 +53,7 @@ static int fill_models(glint_table *t, const glint_model *const *list, size_t co
     for (size_t i = 0; i < count; i++) {
         const glint_model *m = list[i];
         char params[512];
-        cli_model_params_text(m, params, sizeof params);
+        glint_model_params_text(m, params, sizeof params);
         bad |= glint_table_cell(t, "%s", m->name);
         bad |= glint_table_cell(t, "%s", kind_of(m));
         bad |= glint_table_cell(t, "%s", m->formula);

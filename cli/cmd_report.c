@@ -645,7 +645,7 @@ static int write_index(report *r)
         glint_html_text(m->formula, to);
         if (m->param_count) {
             char params[512];
-            cli_model_params_text(m, params, sizeof params);
+            glint_model_params_text(m, params, sizeof params);
             fputs(" ; ", to);
             glint_html_text(params, to);
         }

@@ -451,20 +451,6 @@ int cli_models_reference_first(const cli_command *cmd, cli_models *s)
     return 0;
 }
 
-void cli_model_params_text(const glint_model *m, char *buf, size_t size)
-{
-    size_t used = 0;
-    buf[0] = '\0';
-    for (size_t i = 0; i < m->param_count && used < size; i++) {
-        int w = m->params[i].expr
-                    ? snprintf(buf + used, size - used, "%s%s = %s", i ? ", " : "",
-                               m->params[i].name, m->params[i].expr)
-                    : snprintf(buf + used, size - used, "%s%s = %.9g", i ? ", " : "",
-                               m->params[i].name, m->params[i].value);
-        used += w > 0 ? (size_t)w : 0;
-    }
-}
-
 void cli_models_free(cli_models *s)
 {
     for (size_t i = 0; i < s->owned_count; i++)

@@ -560,6 +560,34 @@ static void result_names_are_distinct(void **state)
     assert_string_equal(glint_result_name(GLINT_OK), "ok");
 }
 
+/* A model's parameters as text: a definition as written, a number to nine
+ * significant digits, "" for none, cut short where the buffer ends. */
+static void params_text_names_each_parameter(void **state)
+{
+    (void)state;
+    char buf[64];
+    glint_model_params_text(glint_model_find("schlick"), buf, sizeof buf);
+    assert_string_equal(buf, "");
+    glint_model_params_text(glint_model_find("schlick-mod-k"), buf, sizeof buf);
+    assert_string_equal(buf, "k = 0.5");
+    glint_model *m = test_model_parse("mine = c^a / (1 + k) ; k = 0.25, a = 2 n / k");
+    glint_model_params_text(m, buf, sizeof buf);
+    assert_string_equal(buf, "k = 0.25, a = 2 n / k");
+    glint_model_free(m);
+    const glint_param_value third = {"k", 1.0 / 3};
+    glint_error err;
+    assert_int_equal(glint_model_parse_with("c^a / (1 + k) ; k = 1, a = 2 n / k", &third, 1, &m,
+                                            &err),
+                     GLINT_OK);
+    glint_model_params_text(m, buf, sizeof buf);
+    assert_string_equal(buf, "k = 0.333333333, a = 2 n / k");
+    glint_model_params_text(m, buf, 8);
+    assert_string_equal(buf, "k = 0.3");
+    glint_model_params_text(m, buf, 1);
+    assert_string_equal(buf, "");
+    glint_model_free(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -582,6 +610,7 @@ int main(void)
         cmocka_unit_test(documented_worst_inputs_reproduce),
         cmocka_unit_test(cos_deg_is_exact_at_multiples_of_ninety),
         cmocka_unit_test(result_names_are_distinct),
+        cmocka_unit_test(params_text_names_each_parameter),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

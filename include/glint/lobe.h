@@ -377,6 +377,9 @@ GLINT_API int glint_model_param_index(const glint_model *m, const char *name);
 GLINT_API int glint_model_param_uses_exponent(const glint_model *m, size_t i);
 /* Every parameter's value at exponent n (definitions evaluated). */
 GLINT_API void glint_model_param_values(const glint_model *m, double n, double *values);
+/* The parameters as text, "k = 0.5, a = n / m": a definition as written,
+ * a number as %.9g; "" for none; cut short to fit size (> 0). */
+GLINT_API void glint_model_params_text(const glint_model *m, char *buf, size_t size);
 /* Frees a model from glint_model_parse, _scaled or _copy; NULL and table
  * rows are ignored. */
 GLINT_API void glint_model_free(glint_model *m);

@@ -917,6 +917,20 @@ void glint_model_param_values(const glint_model *m, double n, double *values)
         values[i] = u[1 + i];
 }
 
+void glint_model_params_text(const glint_model *m, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < m->param_count && used < size; i++) {
+        int w = m->params[i].expr
+                    ? snprintf(buf + used, size - used, "%s%s = %s", i ? ", " : "",
+                               m->params[i].name, m->params[i].expr)
+                    : snprintf(buf + used, size - used, "%s%s = %.9g", i ? ", " : "",
+                               m->params[i].name, m->params[i].value);
+        used += w > 0 ? (size_t)w : 0;
+    }
+}
+
 const glint_formula *glint_model_formula(const glint_model *m)
 {
     const glint__core *k = core_of(m);
