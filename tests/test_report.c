@@ -206,8 +206,19 @@ static void fixed_section_numbers_are_the_measured_ones(void **state)
         }
         assert_true(glint_report_fixed_worst_lsb(&f, i) == worst);
     }
-    assert_true(glint_report_fixed_at(&f, 7, 0)->max_lsb == 0);
-    assert_true(glint_report_fixed_at(&f, 7, 0)->metrics.max_abs == 0);
+    /* the indices the section is read by */
+    assert_string_equal(f.label[GLINT_REPORT_FIXED_SCHLICK_MOD], "schlick-mod q16");
+    assert_string_equal(f.label[GLINT_REPORT_FIXED_LYON], "lyon (pow-trunc m=4)");
+    assert_string_equal(f.label[GLINT_REPORT_FIXED_LUT256], "lut256");
+    assert_string_equal(f.label[GLINT_REPORT_FIXED_LUT256_12], "lut256:12");
+    for (size_t i = 0; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        assert_int_equal(f.form[i].kind == GLINT_FIXED_LUT256, i >= GLINT_REPORT_FIXED_LUT256);
+        if (i < GLINT_REPORT_FIXED_RATIONAL)
+            assert_int_equal(f.form[i].divider, i % 2 ? GLINT_FIXED_NEWTON : GLINT_FIXED_DIVIDE);
+    }
+    assert_int_equal(f.form[GLINT_REPORT_FIXED_LYON].kind, GLINT_FIXED_POW_TRUNC);
+    assert_true(glint_report_fixed_at(&f, GLINT_REPORT_FIXED_LUT256, 0)->max_lsb == 0);
+    assert_true(glint_report_fixed_at(&f, GLINT_REPORT_FIXED_LUT256, 0)->metrics.max_abs == 0);
     double v = pow(255.0 / 256.0, 1000.0), line = 0;
     for (int k = 0; k <= 256; k++) {
         double c = (65280.0 + k) / 65536.0;

@@ -15,9 +15,13 @@ static void set_forms(glint_report_fixed *f)
 {
     static const glint_fixed_kind rational[] = {GLINT_FIXED_SCHLICK, GLINT_FIXED_SCHLICK_MOD,
                                                 GLINT_FIXED_SCHLICK2};
-    size_t k = 0;
+    /* form 2 i + v: kind i, divided as v says (the enum of report.h) */
+    _Static_assert(GLINT_REPORT_FIXED_SCHLICK2_NEWTON == 2 * 2 + GLINT_FIXED_NEWTON &&
+                       GLINT_REPORT_FIXED_RATIONAL == 2 * 3,
+                   "the rational forms are kind by kind, division then Newton's step");
     for (size_t i = 0; i < 3; i++)
-        for (int v = 0; v < 2; v++, k++) {
+        for (int v = 0; v < 2; v++) {
+            size_t k = 2 * i + (size_t)v;
             f->form[k] = (glint_fixed_form){.kind = rational[i],
                                             .divider = (glint_fixed_divider)v};
             f->model[k] = glint_model_find(glint_fixed_kind_name(rational[i]));
@@ -26,13 +30,17 @@ static void set_forms(glint_report_fixed *f)
                      glint_fixed_divider_format((glint_fixed_divider)v));
         }
     /* lyon: pow-trunc with m = 4 and a = n / 4 */
+    size_t k = GLINT_REPORT_FIXED_LYON;
     f->model[k] = glint_model_find("lyon");
     if (!f->model[k] ||
         glint_fixed_form_of(f->model[k], GLINT_FIXED_DIVIDE, &f->form[k], NULL) != GLINT_OK)
         f->form[k] = (glint_fixed_form){.kind = GLINT_FIXED_POW_TRUNC};
-    snprintf(f->label[k++], sizeof f->label[0], "lyon (pow-trunc m=4)");
-    for (unsigned w = 16; w >= 12; w -= 4, k++) {
-        f->form[k] = (glint_fixed_form){.kind = GLINT_FIXED_LUT256, .entry_bits = w};
+    snprintf(f->label[k], sizeof f->label[k], "lyon (pow-trunc m=4)");
+    static const size_t lut[] = {GLINT_REPORT_FIXED_LUT256, GLINT_REPORT_FIXED_LUT256_12};
+    static const unsigned bits[] = {16, 12};
+    for (size_t i = 0; i < 2; i++) {
+        k = lut[i];
+        f->form[k] = (glint_fixed_form){.kind = GLINT_FIXED_LUT256, .entry_bits = bits[i]};
         glint_fixed_form_label(&f->form[k], f->label[k], sizeof f->label[k]);
     }
 }

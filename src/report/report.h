@@ -99,10 +99,24 @@ int glint_report_fits_table(glint_table *t, const glint_report *r, glint_table_f
 
 /* ---- in hardware: the integer forms (glint/fixed.h) ---- */
 
-/* The forms of the section: schlick, schlick-mod, schlick2 by division and
- * by Newton's step, lyon (pow-trunc, m = 4), lut256 at 16 and 12 bits an
- * entry; the exponents of its table. */
-#define GLINT_REPORT_FIXED_FORMS 9
+/* The forms of the section, in this order (the index of each in
+ * glint_report_fixed's arrays): schlick, schlick-mod, schlick2 by division
+ * and by Newton's step, lyon (pow-trunc, m = 4), lut256 at 16 and 12 bits
+ * an entry; then the exponents of its table. */
+enum {
+    GLINT_REPORT_FIXED_SCHLICK,
+    GLINT_REPORT_FIXED_SCHLICK_NEWTON,
+    GLINT_REPORT_FIXED_SCHLICK_MOD,
+    GLINT_REPORT_FIXED_SCHLICK_MOD_NEWTON,
+    GLINT_REPORT_FIXED_SCHLICK2,
+    GLINT_REPORT_FIXED_SCHLICK2_NEWTON,
+    GLINT_REPORT_FIXED_LYON,
+    GLINT_REPORT_FIXED_LUT256,
+    GLINT_REPORT_FIXED_LUT256_12,
+    GLINT_REPORT_FIXED_FORMS
+};
+/* The rational forms (the first six): form i divides as i % 2 says. */
+#define GLINT_REPORT_FIXED_RATIONAL 6
 #define GLINT_REPORT_FIXED_TABLE_N 3 /* 10, 100, 1000 */
 
 typedef struct glint_report_fixed {
