@@ -223,10 +223,11 @@ add_library(glint_study STATIC src/study/study.c)
 target_include_directories(glint_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/study)
 target_link_libraries(glint_study PUBLIC glint_render glint_image glint_table glint_static m)
 
-# ---- the report's numbers, verdicts and folder ----------------------------
-add_library(glint_report STATIC src/report/report.c src/report/folder.c src/report/hardware.c)
+# ---- the report: its numbers, verdicts, folder, page and files ------------
+add_library(glint_report STATIC src/report/report.c src/report/folder.c src/report/hardware.c
+  src/report/page.c src/report/files.c)
 target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
-target_link_libraries(glint_report PUBLIC glint_table glint_plot glint_static m)
+target_link_libraries(glint_report PUBLIC glint_study glint_table glint_plot glint_static m)
 
 # ---- shader export ---------------------------------------------------------
 add_library(glint_shader STATIC src/shader/shader.c src/shader/fixed_export.c src/shader/sink.c)

@@ -1,6 +1,7 @@
-/* The report's numbers (src/report): verdicts on metric sets made up here
- * with known answers, the fits' table, what compute gathers, and the
- * report's folder put in place all at once or not at all. */
+/* The report (src/report): verdicts on metric sets made up here with
+ * known answers, the fits' table, what compute gathers, the page written
+ * from numbers made up here, and the report's folder put in place all at
+ * once or not at all. */
 #include <dirent.h>
 #include <math.h>
 #include <setjmp.h>
@@ -14,6 +15,7 @@
 
 #include <cmocka.h>
 
+#include "../src/report/page.h"
 #include "../src/report/report.h"
 #include "testutil.h"
 
@@ -291,6 +293,357 @@ static void report_file_names(void **state)
     assert_int_equal(glint_report_entry(NULL, "explorer/index.html"), GLINT_FOLDER_FOREIGN);
 }
 
+/* ---- the page ---- */
+
+/* A page's numbers, made up: schlick-mod, schlick and a model added with a
+ * name and formula HTML must escape, at n = 10, 100 and 1000; the integer
+ * forms at the same exponents; two render sheets. */
+typedef struct page_fake {
+    glint_report r;
+    glint_metrics metrics[3 * 3], reference[3];
+    double n[3];
+    glint_model odd;
+    glint_report_fixed fixed;
+    uint32_t fixed_n[3];
+    glint_fixed_error error[GLINT_REPORT_FIXED_FORMS * 3];
+    glint_table renders[2];
+    glint_report_page page;
+} page_fake;
+
+static glint_metrics *page_at(page_fake *f, int i, int j) { return &f->metrics[i * 3 + j]; }
+
+static void page_fake_init(page_fake *f)
+{
+    memset(f, 0, sizeof *f);
+    const double n[3] = {10, 100, 1000};
+    const glint_model *mod = glint_model_find("schlick-mod");
+    const glint_model *schlick = glint_model_find("schlick");
+    f->odd = *glint_model_find("schlick-mod-k"); /* one parameter, k = 0.5 */
+    f->odd.name = "a<b&c>";
+    f->odd.formula = "c^2 <&> c";
+    f->odd.origin = "";
+    glint_report *r = &f->r;
+    memcpy(f->n, n, sizeof n);
+    r->n = f->n;
+    r->n_count = 3;
+    r->all[0] = glint_model_reference();
+    r->all[1] = mod;
+    r->all[2] = schlick;
+    r->all[3] = &f->odd;
+    r->models = r->all + 1;
+    r->model_count = 3;
+    r->table_count = 2;
+    r->added[0] = &f->odd;
+    r->added_count = 1;
+    r->metrics = f->metrics;
+    r->reference = f->reference;
+    for (int j = 0; j < 3; j++) {
+        f->reference[j] = (glint_metrics){.energy_ratio = 1, .half_width_deg = 20 + j,
+                                          .extent_deg = 40 + j};
+        for (int i = 0; i < 3; i++)
+            *page_at(f, i, j) = f->reference[j];
+        /* the modification: better on max_abs at every n, worse on
+         * epi_max_rel at every n; the added model between them on max_abs,
+         * 0 on the others */
+        page_at(f, 0, j)->max_abs = 0.125, page_at(f, 1, j)->max_abs = 0.25;
+        page_at(f, 2, j)->max_abs = 0.2;
+        page_at(f, 1, j)->epi_max_rel = 0.1 * (j + 1);
+        page_at(f, 0, j)->epi_max_rel = 0.1 * (j + 4);
+        page_at(f, 1, j)->rms = 0.02;
+    }
+    /* rms: better at 10, worse at 100, the same at 1000 */
+    page_at(f, 0, 0)->rms = 0.01, page_at(f, 0, 1)->rms = 0.03, page_at(f, 0, 2)->rms = 0.02;
+
+    glint_report_fixed *x = &f->fixed;
+    for (int j = 0; j < 3; j++) {
+        f->fixed_n[j] = (uint32_t)n[j];
+        x->table_n[j] = (size_t)j;
+    }
+    x->n = f->fixed_n;
+    x->n_count = 3;
+    x->error = f->error;
+    /* the largest LSB of each form over n (put at n = 1000 for one form) and
+     * max_abs at n = 100; schlick-mod's and lut256's at n = 1000 */
+    const double lsb[GLINT_REPORT_FIXED_FORMS] = {0.5, 0.75, 0.25, 1.5, 0.375,
+                                                  1.25, 2.5, 0.75, 4.25};
+    const double abs100[GLINT_REPORT_FIXED_FORMS] = {0.5, 0.4, 0.3, 0.6, 0.05, 0.7, 0.8, 0.9, 0.01};
+    for (size_t i = 0; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        snprintf(x->label[i], sizeof x->label[i], "form %zu", i);
+        for (int j = 0; j < 3; j++) {
+            glint_fixed_error *e = &f->error[i * 3 + (size_t)j];
+            e->max_lsb = i == GLINT_REPORT_FIXED_SCHLICK_MOD_NEWTON && j < 2 ? 0.5 : lsb[i];
+            e->metrics.max_abs = j == 1 ? abs100[i] : 0.75;
+        }
+    }
+    f->error[GLINT_REPORT_FIXED_SCHLICK_MOD * 3 + 2].metrics.max_abs = 0.25;
+    f->error[GLINT_REPORT_FIXED_LUT256 * 3 + 2].metrics.max_abs = 0.125;
+    x->lut24_at_1000.metrics.max_abs = 0.375;
+
+    static const glint_column col[] = {{"sheet", GLINT_COLUMN_TEXT}};
+    for (int i = 0; i < 2; i++) {
+        glint_table_init(&f->renders[i], col, 1);
+        assert_int_equal(glint_table_cell(&f->renders[i], "the sheet's row %d", i), 0);
+    }
+    f->page = (glint_report_page){.report = r, .fixed = x, .renders = f->renders,
+                                  .render_count = 2, .explorer = 1};
+}
+
+static void page_fake_free(page_fake *f)
+{
+    for (int i = 0; i < 2; i++)
+        glint_table_free(&f->renders[i]);
+}
+
+/* The page as a string, the caller's to free. */
+static char *page_text(const glint_report_page *p)
+{
+    char *text = NULL;
+    size_t size = 0;
+    FILE *to = open_memstream(&text, &size);
+    assert_non_null(to);
+    assert_int_equal(glint_report_page_print(p, to), 0);
+    assert_int_equal(fclose(to), 0);
+    assert_int_equal(strlen(text), size);
+    char *copy = malloc(size + 1);
+    assert_non_null(copy);
+    memcpy(copy, text, size + 1);
+    free(text);
+    return copy;
+}
+
+/* Where part first is in text; fails when it is not there. */
+static size_t place_of(const char *text, const char *part)
+{
+    const char *at = strstr(text, part);
+    if (!at)
+        fail_msg("the page lacks: %s", part);
+    return (size_t)(at - text);
+}
+
+static void assert_has(const char *text, const char *part)
+{
+    if (!strstr(text, part))
+        fail_msg("the page lacks: %s", part);
+}
+
+static void assert_lacks(const char *text, const char *part)
+{
+    if (strstr(text, part))
+        fail_msg("the page has: %s", part);
+}
+
+/* Every file of the page's links: the tables, the figures' PNG and SVG,
+ * the two sheets given (teapot at n = 10 and 50) and the explorer. */
+static int linked_file(const char *name, int explorer)
+{
+    static const char *const figures[] = {"lobe",  "approx", "epi-error", "compare",
+                                          "error-angle", "polar", "energy", "fixed-error"};
+    static const char *const files[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md",
+                                        "compare-teapot-n10.png", "compare-teapot-n10.csv",
+                                        "compare-teapot-n50.png", "compare-teapot-n50.csv"};
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
+        if (strcmp(name, files[i]) == 0)
+            return 1;
+    for (size_t i = 0; i < sizeof figures / sizeof figures[0]; i++) {
+        char png[64], svg[64];
+        snprintf(png, sizeof png, "fig-%s.png", figures[i]);
+        snprintf(svg, sizeof svg, "fig-%s.svg", figures[i]);
+        if (strcmp(name, png) == 0 || strcmp(name, svg) == 0)
+            return 1;
+    }
+    return explorer && strcmp(name, "explorer/index.html") == 0;
+}
+
+/* Checks every href="..." and src="..." of the page; returns how many. */
+static int check_links(const char *text, int explorer)
+{
+    int count = 0;
+    for (const char *at = text; (at = strpbrk(at, "hs")) != NULL; at++) {
+        size_t skip = strncmp(at, "href=\"", 6) == 0 ? 6 : strncmp(at, "src=\"", 5) == 0 ? 5 : 0;
+        if (!skip || (at > text && at[-1] != ' '))
+            continue;
+        const char *end = strchr(at + skip, '"');
+        assert_non_null(end);
+        char name[128];
+        snprintf(name, sizeof name, "%.*s", (int)(end - at) - (int)skip, at + skip);
+        if (!linked_file(name, explorer))
+            fail_msg("the page links to '%s', which the report does not write", name);
+        count++;
+    }
+    return count;
+}
+
+static void page_links_only_the_files_written(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    char *text = page_text(&f.page);
+    assert_true(strncmp(text, "<!DOCTYPE html>\n", 16) == 0);
+    size_t len = strlen(text);
+    assert_true(len > 7 && strcmp(text + len - 8, "</html>\n") == 0);
+    assert_true(check_links(text, 1) > 40);
+    /* each figure shown where its section says, and its files linked */
+    static const char *const order[] = {"lobe",  "approx", "epi-error", "compare",
+                                        "error-angle", "polar", "energy", "fixed-error"};
+    size_t last = 0;
+    for (size_t k = 0; k < 8; k++) {
+        assert_string_equal(glint_report_figure(k), order[k]);
+        char want[128];
+        snprintf(want, sizeof want, "<figure id=\"fig-%s\">\n<a href=\"fig-%s.svg\"><img "
+                                    "src=\"fig-%s.png\"", order[k], order[k], order[k]);
+        size_t at = place_of(text, want);
+        if (at < last)
+            fail_msg("figure %s missing or out of order", order[k]);
+        last = at;
+        snprintf(want, sizeof want, "<li><a href=\"fig-%s.png\">", order[k]);
+        assert_has(text, want);
+    }
+    assert_null(glint_report_figure(8));
+    /* the sections in order, "In hardware" after the renders */
+    static const char *const sections[] = {"paper", "measured", "fits", "renders", "hardware",
+                                           "files"};
+    last = 0;
+    for (size_t i = 0; i < 6; i++) {
+        char want[64];
+        snprintf(want, sizeof want, "<h2 id=\"%s\">", sections[i]);
+        size_t at = place_of(text, want);
+        if (at < last)
+            fail_msg("section %s missing or out of order", sections[i]);
+        last = at;
+    }
+    /* the two sheets given, each with its table; not the others */
+    assert_has(text, "<img src=\"compare-teapot-n10.png\" alt=\"teapot at n = 10 under every "
+                     "model\">");
+    assert_has(text, "<b>teapot, n = 50.</b>");
+    assert_has(text, "the sheet's row 0");
+    assert_has(text, "the sheet's row 1");
+    assert_lacks(text, "n500");
+    assert_lacks(text, "compare-chart");
+    /* the explorer beside the page */
+    assert_has(text, "<a href=\"explorer/index.html\">the explorer</a>");
+    assert_has(text, "<li><a href=\"explorer/index.html\">explorer/</a>: the explorer</li>");
+    assert_lacks(text, "has no explorer");
+    free(text);
+
+    /* the same page written as DIR/index.html; a folder that is not there
+     * is named */
+    char dir[] = "/tmp/glint-test-page-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    glint_error err;
+    assert_int_equal(glint_report_page_write(&f.page, dir, &err), GLINT_OK);
+    text = page_text(&f.page);
+    char path[64];
+    snprintf(path, sizeof path, "%s/index.html", dir);
+    FILE *in = fopen(path, "rb");
+    assert_non_null(in);
+    char *got = calloc(1, strlen(text) + 2);
+    assert_non_null(got);
+    assert_int_equal(fread(got, 1, strlen(text) + 1, in), strlen(text));
+    fclose(in);
+    assert_string_equal(got, text);
+    free(got);
+    free(text);
+    assert_int_equal(unlink(path), 0);
+    assert_int_equal(rmdir(dir), 0);
+    assert_int_equal(glint_report_page_write(&f.page, dir, &err), GLINT_ERR_IO);
+    assert_non_null(strstr(err.message, dir));
+    page_fake_free(&f);
+}
+
+static void page_without_the_explorer_says_why(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    f.page.explorer = 0;
+    f.page.explorer_missing = "it was built <without> it & so has none";
+    f.page.render_count = 0;
+    char *text = page_text(&f.page);
+    check_links(text, 0);
+    assert_has(text, "<p id=\"explorer\">This report has no explorer (the interactive page of "
+                     "<code>glint explore</code>): it was built &lt;without&gt; it &amp; so has "
+                     "none.</p>\n");
+    assert_lacks(text, "explorer/");
+    assert_lacks(text, "compare-teapot");
+    free(text);
+    page_fake_free(&f);
+}
+
+/* The sentences with numbers say what the numbers given say. */
+static void page_sentences_follow_the_numbers(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    char *text = page_text(&f.page);
+    /* the verdict on the modification */
+    assert_has(text, "<p class=\"summary\">In short, at every exponent of the table the paper's "
+                     "modification is better on <code>max_abs</code> and worse on "
+                     "<code>epi_max_rel</code>; on the other metrics it depends on n, as "
+                     "listed.");
+    assert_has(text, "<span class=\"better\">better</span> at every n in the table. At n = 100: "
+                     "0.125 against Schlick's 0.25.</li>");
+    assert_has(text, "<span class=\"better\">better</span> at n = 10; <span class=\"worse\">"
+                     "worse</span> at n = 100; the same at n = 1000. At n = 100: 0.03 against "
+                     "Schlick's 0.02.</li>");
+    assert_has(text, "<span class=\"worse\">worse</span> at every n in the table. At n = 100: "
+                     "50.0 % against Schlick's 20.0 %.</li>");
+    assert_has(text, "the same at every n in the table. At n = 100: 21.0&deg; against "
+                     "Schlick's 21.0&deg; (cos^n: 21.0&deg;).</li>");
+    /* the added model against each: worse than the modification on max_abs,
+     * better than Schlick's; 0 is nearer right wherever the others are not 0 */
+    assert_has(text, "<h3>a&lt;b&amp;c&gt;</h3>\n<p>a&lt;b&amp;c&gt; against the paper's "
+                     "modification, metric by metric");
+    assert_has(text, "In short, at every exponent of the table a&lt;b&amp;c&gt; is better on "
+                     "<code>epi_max_rel</code>, <code>rms</code> and worse on "
+                     "<code>max_abs</code>;");
+    assert_has(text, "In short, at every exponent of the table a&lt;b&amp;c&gt; is better on "
+                     "<code>epi_max_rel</code>, <code>max_abs</code>, <code>rms</code> and worse "
+                     "on none;");
+    /* the models, escaped, with their parameters */
+    assert_has(text, "<li><code>a&lt;b&amp;c&gt;</code>: <code>c^2 &lt;&amp;&gt; c ; k = "
+                     "0.5</code>; added with -m</li>");
+    assert_lacks(text, "a<b&c>");
+    assert_lacks(text, "<&>");
+    /* the reference's angles and the epicenter's caption */
+    assert_has(text, "The reference's own angles, for comparison: n = 10: half width "
+                     "20.00&deg;, extent 40.00&deg;; n = 100: half width 21.00&deg;, extent "
+                     "41.00&deg;; n = 1000: half width 22.00&deg;, extent 42.00&deg;.</p>");
+    char want[512];
+    snprintf(want, sizeof want, "Schlick's function is off by 10.0 %%, 20.0 %% and 30.0 %% at n "
+                                "= 10, 100 and 1000 (tending to 1 / (0.6 (1 - ln 0.6)) - 1 = "
+                                "%.2f %%), the paper's modification by 40.0 %%, 50.0 %% and "
+                                "60.0 %%.",
+             100 * (1 / (0.6 * (1 - log(0.6))) - 1));
+    assert_has(text, want);
+    /* "In hardware": each number is the form's the enum names */
+    assert_has(text, "at 3 exponents from 10 to 1000");
+    assert_has(text, "At n = 1000 the 16-bit table is 0.125 from cos^n, schlick-mod 0.250.");
+    assert_has(text, "within 0.500 LSB of their formulas at every exponent measured: correctly "
+                     "rounded, the least any rounded form can promise.</li>");
+    assert_has(text, "(q16-newton, no division) they are within 1.50 LSB.</li>");
+    assert_has(text, "is within 2.50 LSB; lut256 within 0.75 LSB with 16-bit entries and 4.25 "
+                     "with 12-bit ones (the PICA200's: an entry's rounding alone is up to 8 "
+                     "LSB).</li>");
+    assert_has(text, "At n = 1000 lut256's max_abs is 0.125 against schlick-mod's 0.250, and "
+                     "0.375 with 24-bit entries");
+    assert_has(text, "so no entry width catches up there.</li>");
+    assert_has(text, "Closest to cos^n at n = 100: form 8, max_abs 0.01; of the rational forms "
+                     "form 4, 0.05 (schlick-mod: 0.3).</li>");
+    free(text);
+    /* a division beyond half an LSB is not said to round correctly; the
+     * widest table nearer than schlick-mod is */
+    f.error[GLINT_REPORT_FIXED_SCHLICK2 * 3 + 1].max_lsb = 0.625;
+    f.fixed.lut24_at_1000.metrics.max_abs = 0.0625;
+    text = page_text(&f.page);
+    assert_has(text, "within 0.625 LSB of their formulas at every exponent measured.</li>");
+    assert_has(text, "0.062 with 24-bit entries");
+    assert_has(text, "which wider entries shrink.</li>");
+    free(text);
+    page_fake_free(&f);
+}
+
 /* ---- the folder ---- */
 
 static char work[] = "/tmp/glint-test-report-XXXXXX";
@@ -523,6 +876,9 @@ int main(void)
         cmocka_unit_test(compute_gathers_the_models_and_their_numbers),
         cmocka_unit_test(fixed_section_numbers_are_the_measured_ones),
         cmocka_unit_test(report_file_names),
+        cmocka_unit_test(page_links_only_the_files_written),
+        cmocka_unit_test(page_without_the_explorer_says_why),
+        cmocka_unit_test(page_sentences_follow_the_numbers),
     };
     /* in order: each folder test starts from the one before */
     const struct CMUnitTest folder[] = {

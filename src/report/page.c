@@ -1,0 +1,508 @@
+/* The page of glint report, index.html: the paper's figures, the measured
+ * comparison with its verdicts, the fits, the renders and the integer
+ * forms, every sentence with a number written from the numbers given. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../common/error.h"
+#include "../io/atomic.h"
+#include "../plot/figures.h"
+#include "glint/version.h"
+#include "page.h"
+
+/* The gate counts of the integer forms (Yosys's cells for each form): a
+ * table in "In hardware". */
+#include "../shader/fixed_gates.h"
+
+/* One sentence per figure, in the page's order; the paper's four first. */
+static const struct {
+    const char *figure;
+    const char *caption;
+} page_figures[GLINT_REPORT_FIGURES] = {
+    {"lobe", "The reference lobe cos^n of the angle between N and H: the larger the "
+             "exponent n, the smaller and sharper the highlight."},
+    {"approx", "Schlick's function (dashed) against cos^n (solid) in the same colour for "
+               "each n: close in the epicenter, then far too slow to fall to zero."},
+    {"epi-error", NULL}, /* written from the measured values */
+    {"compare", "Schlick's function, the paper's modification and the other models against "
+                "the reference at one exponent: the modification falls to zero sooner than "
+                "Schlick's, but starts to fall too early."},
+    {"error-angle", "The signed error f - cos^n against the angle for each model: where each "
+                    "one is too bright (above 0) or too dark."},
+    {"polar", "The same lobes as polar plots, the normal pointing up, as BRDF viewers draw "
+              "them."},
+    {"energy", "Left: the light each lobe reflects relative to cos^n (1 is right); right: the "
+               "angle where it stops being visible in 8 bits, against n."},
+    /* in the section "In hardware", its caption written from the measured values */
+    {"fixed-error", NULL},
+};
+
+const char *glint_report_figure(size_t k)
+{
+    return k < GLINT_REPORT_FIGURES ? page_figures[k].figure : NULL;
+}
+
+glint_report_render glint_report_render_at(size_t i)
+{
+    static const char *const scenes[] = {"teapot", "chart"};
+    static const double n[] = {10, 50, 500};
+    return (glint_report_render){scenes[i / 3 % 2], n[i % 3]};
+}
+
+static void html_figure(FILE *to, const char *name, int number, const char *paper_label,
+                        const char *caption)
+{
+    fprintf(to, "<figure id=\"fig-%s\">\n", name);
+    fprintf(to, "<a href=\"fig-%s.svg\"><img src=\"fig-%s.png\" alt=\"", name, name);
+    glint_html_text(caption, to);
+    fprintf(to, "\" width=\"1200\" height=\"800\"></a>\n<figcaption><b>Figure %d", number);
+    if (paper_label)
+        fprintf(to, " (%s)", paper_label);
+    fprintf(to, ".</b> ");
+    glint_html_text(caption, to);
+    fprintf(to, " <span class=\"files\"><a href=\"fig-%s.svg\">SVG</a></span></figcaption>\n"
+                "</figure>\n",
+            name);
+}
+
+static void epi_caption(const glint_report_page *p, char *buf, size_t size)
+{
+    const glint_report *d = p->report;
+    const glint_model *schlick = glint_model_find("schlick");
+    const glint_model *mod = glint_model_find("schlick-mod");
+    const double at[3] = {10, 100, 1000};
+    double s[3] = {0}, m[3] = {0};
+    for (int k = 0; k < 3; k++) {
+        size_t j = glint_report_n_index(d, at[k]);
+        const glint_metrics *sk = glint_report_metrics_of(d, schlick, j),
+                            *mk = glint_report_metrics_of(d, mod, j);
+        s[k] = sk ? sk->epi_max_rel : NAN;
+        m[k] = mk ? mk->epi_max_rel : NAN;
+    }
+    snprintf(buf, size,
+             "The largest relative error on the epicenter (where cos^n >= 0.6) against n: "
+             "Schlick's function is off by %.1f %%, %.1f %% and %.1f %% at n = 10, 100 and "
+             "1000 (tending to 1 / (0.6 (1 - ln 0.6)) - 1 = %.2f %%), the paper's modification "
+             "by %.1f %%, %.1f %% and %.1f %%.",
+             100 * s[0], 100 * s[1], 100 * s[2], 100 * (1.0 / (0.6 * (1.0 - log(0.6))) - 1.0),
+             100 * m[0], 100 * m[1], 100 * m[2]);
+}
+
+static void format_metric(glint_metric k, double v, char *buf, size_t size)
+{
+    if (glint_metric_is_relative(k))
+        snprintf(buf, size, "%.1f %%", 100 * v);
+    else if (k == GLINT_METRIC_HALF_WIDTH_DEG || k == GLINT_METRIC_EXTENT_DEG)
+        snprintf(buf, size, "%.1f&deg;", v);
+    else
+        snprintf(buf, size, "%.3g", v);
+}
+
+/* "at every n in the table", "at no n", or the list of n where it holds. */
+static void n_list(FILE *to, const glint_report_page *p, const int *which, int want)
+{
+    int count = 0;
+    for (size_t j = 0; j < p->report->n_count; j++)
+        count += which[j] == want;
+    if (count == (int)p->report->n_count) {
+        fputs("at every n in the table", to);
+        return;
+    }
+    fputs("at n = ", to);
+    int first = 1;
+    for (size_t j = 0; j < p->report->n_count; j++)
+        if (which[j] == want) {
+            fprintf(to, "%s%g", first ? "" : ", ", p->report->n[j]);
+            first = 0;
+        }
+}
+
+/* Model a against model b, metric by metric at every n of the table; the
+ * summary says on which metrics a is better (worse) at every n. `who` and
+ * `whom` name them in the text ("the paper's modification", "Schlick's
+ * function"), `whose` is b's possessive for the values at n = 100. */
+static void html_verdict(FILE *to, const glint_report_page *p, const glint_model *a,
+                         const glint_model *b, const char *who, const char *whom,
+                         const char *whose)
+{
+    const glint_report *d = p->report;
+    size_t j100 = glint_report_n_index(d, 100);
+    fputs("<p>", to);
+    glint_html_text(who, to);
+    fputs(" against ", to);
+    glint_html_text(whom, to);
+    fputs(", metric by metric, as measured at the exponents of the table (an angle is better "
+          "when it is closer to cos^n's own, the energy when it is closer to 1):</p>\n"
+          "<ul class=\"verdict\">\n",
+          to);
+    glint_verdict v;
+    if (glint_report_verdict(p->report, a, b, &v, NULL) != GLINT_OK)
+        return;
+    int always_better[GLINT_METRIC_COUNT], always_worse[GLINT_METRIC_COUNT];
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++) {
+        glint_metric metric = (glint_metric)k;
+        const int *which = v.metric[k].which; /* 1 better, -1 worse, 0 equal */
+        int better = (int)v.metric[k].better, worse = (int)v.metric[k].worse;
+        char bv[32], av[32];
+        format_metric(metric, glint_metrics_value(glint_report_metrics_of(d, b, j100), metric), bv,
+                      sizeof bv);
+        format_metric(metric, glint_metrics_value(glint_report_metrics_of(d, a, j100), metric), av,
+                      sizeof av);
+        fprintf(to, "<li><code>%s</code>, ", glint_metric_name(metric));
+        glint_html_text(glint_metric_help(metric), to);
+        fputs(": ", to);
+        if (better) {
+            fputs("<span class=\"better\">better</span> ", to);
+            n_list(to, p, which, 1);
+        }
+        if (better && worse)
+            fputs("; ", to);
+        if (worse) {
+            fputs("<span class=\"worse\">worse</span> ", to);
+            n_list(to, p, which, -1);
+        }
+        if (!better && !worse)
+            fputs("the same at every n in the table", to);
+        else if (better + worse < (int)p->report->n_count) {
+            fputs("; the same ", to);
+            n_list(to, p, which, 0);
+        }
+        fprintf(to, ". At n = 100: %s against ", av);
+        glint_html_text(whose, to);
+        fprintf(to, " %s", bv);
+        if (metric == GLINT_METRIC_HALF_WIDTH_DEG || metric == GLINT_METRIC_EXTENT_DEG) {
+            char rv[32];
+            format_metric(metric, glint_metrics_value(&d->reference[j100], metric), rv, sizeof rv);
+            fprintf(to, " (cos^n: %s)", rv);
+        }
+        fputs(".</li>\n", to);
+        always_better[k] = better == (int)p->report->n_count;
+        always_worse[k] = worse == (int)p->report->n_count;
+    }
+    fputs("</ul>\n<p class=\"summary\">In short, at every exponent of the table ", to);
+    glint_html_text(who, to);
+    fputs(" is better on", to);
+    int any = 0;
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++)
+        if (always_better[k])
+            fprintf(to, "%s <code>%s</code>", any++ ? "," : "", glint_metric_name((glint_metric)k));
+    fputs(any ? "" : " none of the metrics", to);
+    fputs(" and worse on", to);
+    any = 0;
+    for (int k = 0; k < GLINT_METRIC_COUNT; k++)
+        if (always_worse[k])
+            fprintf(to, "%s <code>%s</code>", any++ ? "," : "", glint_metric_name((glint_metric)k));
+    fputs(any ? "" : " none", to);
+    fputs("; on the other metrics it depends on n, as listed.", to);
+}
+
+/* The verdict on the modification, then on each added model against the
+ * modification and against Schlick's function. */
+static void html_verdicts(FILE *to, const glint_report_page *p)
+{
+    const glint_model *schlick = glint_model_find("schlick");
+    const glint_model *mod = glint_model_find("schlick-mod");
+    html_verdict(to, p, mod, schlick, "the paper's modification", "Schlick's function",
+                 "Schlick's");
+    fputs(" Near the centre it falls like cos^(2n), not cos^n: its slope in c at c = 1 is 2n "
+          "where cos^n's is n, which is why its epicenter comes out narrower than the "
+          "reference's.</p>\n",
+          to);
+    for (size_t i = 0; i < p->report->added_count; i++) {
+        const glint_model *m = p->report->added[i];
+        if (m == mod || m == schlick || !glint_report_metrics_of(p->report, m, 0))
+            continue;
+        char who[160];
+        snprintf(who, sizeof who, "%.120s", m->name);
+        fprintf(to, "<h3>");
+        glint_html_text(m->name, to);
+        fputs("</h3>\n", to);
+        html_verdict(to, p, m, mod, who, "the paper's modification", "the modification's");
+        fputs("</p>\n", to);
+        html_verdict(to, p, m, schlick, who, "Schlick's function", "Schlick's");
+        fputs("</p>\n", to);
+    }
+}
+
+/* ---- in hardware ---- */
+
+/* The largest max LSB, over every n, of the rational forms that divide as
+ * `divider` says (form i of them divides as i % 2). */
+static double worst_lsb_of(const glint_report_fixed *f, glint_fixed_divider divider)
+{
+    double worst = 0;
+    for (size_t i = (size_t)divider; i < GLINT_REPORT_FIXED_RATIONAL; i += 2)
+        worst = fmax(worst, glint_report_fixed_worst_lsb(f, i));
+    return worst;
+}
+
+static void gates_table(FILE *to)
+{
+    fputs("<p>What each costs in gates (Yosys, generic cells; <code>glint shader --lang "
+          "verilog</code> writes the modules):</p>\n<table>\n<tr><th>form</th><th>format</th>"
+          "<th>cells</th><th>cells, pipelined</th><th>latency (cycles)</th><th>multipliers</th>"
+          "<th>dividers</th><th>table bits</th></tr>\n",
+          to);
+#define GLINT__GATE_ROW(label, format, cells, piped, latency, muls, divs, bits)                 \
+    fprintf(to, "<tr><td>%s</td><td>%s</td><td class=\"num\">%d</td><td class=\"num\">%d</td>" \
+                "<td class=\"num\">%d</td><td class=\"num\">%d</td><td class=\"num\">%d</td>"  \
+                "<td class=\"num\">%d</td></tr>\n",                                            \
+            label, format, (int)(cells), (int)(piped), (int)(latency), (int)(muls), (int)(divs), \
+            (int)(bits));
+    GLINT_FIXED_GATES(GLINT__GATE_ROW)
+#undef GLINT__GATE_ROW
+    fputs("</table>\n", to);
+}
+
+static int html_hardware(FILE *to, const glint_report_page *p)
+{
+    const glint_report_fixed *f = p->fixed;
+    const size_t lyon = GLINT_REPORT_FIXED_LYON, lut16 = GLINT_REPORT_FIXED_LUT256,
+                 lut12 = GLINT_REPORT_FIXED_LUT256_12, smod = GLINT_REPORT_FIXED_SCHLICK_MOD;
+    size_t j100 = f->table_n[1], j1000 = f->table_n[2];
+    double divide = worst_lsb_of(f, GLINT_FIXED_DIVIDE);
+    double newton = worst_lsb_of(f, GLINT_FIXED_NEWTON);
+    fprintf(to,
+            "<h2 id=\"hardware\">In hardware</h2>\n"
+            "<p>The models in integer arithmetic, as a shading unit on an FPGA or a processor "
+            "without floating point computes them (<code>glint/fixed.h</code>): c in Q0.16 "
+            "(65536 is 1.0), the result in Q0.16 rounded to nearest, n whole. Each form is "
+            "measured over all 65,537 inputs at %zu exponents from %u to %u: its "
+            "implementation error, in LSB of Q0.16, against the same formula in f64, and "
+            "its model error, <code>max_abs</code> against cos^n, as for the float models.</p>\n",
+            f->n_count, (unsigned)f->n[0], (unsigned)f->n[f->n_count - 1]);
+    char caption[1024];
+    snprintf(caption, sizeof caption,
+             "Above: each integer form's largest error against its own formula; below: its "
+             "max_abs against cos^n, both against n. At n = 1000 the 16-bit table is %.3f from "
+             "cos^n, schlick-mod %.3f.",
+             glint_report_fixed_at(f, lut16, j1000)->metrics.max_abs,
+             glint_report_fixed_at(f, smod, j1000)->metrics.max_abs);
+    html_figure(to, "fixed-error", (int)GLINT_REPORT_FIGURES, NULL, caption);
+    fputs("<p>Max LSB and max_abs at three exponents:</p>\n", to);
+    glint_table t;
+    int status = 0;
+    if (glint_report_fixed_table(&t, f, GLINT_TABLE_HTML) == 0)
+        glint_table_print(&t, GLINT_TABLE_HTML, to);
+    else
+        status = -1;
+    glint_table_free(&t);
+    /* the findings, each from the numbers above */
+    fprintf(to, "<ul class=\"findings\">\n<li>By one integer division (q16) schlick, "
+                "schlick-mod and schlick2 are within %.3f LSB of their formulas at every "
+                "exponent measured%s.</li>\n",
+            divide, divide <= 0.5 + 1e-9 ? ": correctly rounded, the least any rounded form "
+                                           "can promise" : "");
+    fprintf(to, "<li>With a 256-entry table of %u-bit reciprocals and one Newton step instead "
+                "(q16-newton, no division) they are within %.2f LSB.</li>\n",
+            GLINT_FIXED_RECIP_BITS, newton);
+    fprintf(to, "<li>lyon (pow-trunc, m = 4: two squarings, each rounded) is within %.2f LSB; "
+                "lut256 within %.2f LSB with 16-bit entries and %.2f with 12-bit ones (the "
+                "PICA200's: an entry's rounding alone is up to %g LSB).</li>\n",
+            glint_report_fixed_worst_lsb(f, lyon), glint_report_fixed_worst_lsb(f, lut16),
+            glint_report_fixed_worst_lsb(f, lut12), ldexp(1.0, 16 - 12 - 1));
+    double lut_abs = glint_report_fixed_at(f, lut16, j1000)->metrics.max_abs;
+    double mod_abs = glint_report_fixed_at(f, smod, j1000)->metrics.max_abs;
+    fprintf(to, "<li>At n = 1000 lut256's max_abs is %.3f against schlick-mod's %.3f, and "
+                "%.3f with %u-bit entries: the error is the interpolation over the table's top "
+                "interval, from c = 255/256 (where cos^1000 is already %.4f) to 1, %s.</li>\n",
+            lut_abs, mod_abs, f->lut24_at_1000.metrics.max_abs, GLINT_FIXED_MAX_ENTRY_BITS,
+            pow(255.0 / 256.0, 1000.0),
+            f->lut24_at_1000.metrics.max_abs > mod_abs ? "so no entry width catches up there"
+                                                       : "which wider entries shrink");
+    /* the closest of all, and of the rational forms (the first six) */
+    size_t best = 0, best_rational = 0;
+    for (size_t i = 1; i < GLINT_REPORT_FIXED_FORMS; i++) {
+        double v = glint_report_fixed_at(f, i, j100)->metrics.max_abs;
+        if (v < glint_report_fixed_at(f, best, j100)->metrics.max_abs)
+            best = i;
+        if (i < GLINT_REPORT_FIXED_RATIONAL &&
+            v < glint_report_fixed_at(f, best_rational, j100)->metrics.max_abs)
+            best_rational = i;
+    }
+    fprintf(to, "<li>Closest to cos^n at n = 100: %s, max_abs %.3g; of the rational forms "
+                "%s, %.3g (schlick-mod: %.3g).</li>\n</ul>\n",
+            f->label[best], glint_report_fixed_at(f, best, j100)->metrics.max_abs,
+            f->label[best_rational], glint_report_fixed_at(f, best_rational, j100)->metrics.max_abs,
+            glint_report_fixed_at(f, smod, j100)->metrics.max_abs);
+    gates_table(to);
+    return status;
+}
+
+int glint_report_page_print(const glint_report_page *p, FILE *to)
+{
+    const glint_report *d = p->report;
+    int status = 0;
+    fprintf(to,
+            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+            "<title>glint report: cos^n and its cheap approximations</title>\n"
+            "<style>\n"
+            "body { font-family: 'DejaVu Sans', sans-serif; max-width: 1240px; margin: 2em auto;"
+            " padding: 0 1em; color: #222; line-height: 1.45; }\n"
+            "h1 { font-size: 1.7em; } h2 { margin-top: 2em; border-bottom: 1px solid #ccc; }\n"
+            "figure { margin: 1.5em 0; } img { max-width: 100%%; height: auto;"
+            " border: 1px solid #ddd; }\n"
+            "figcaption { margin-top: .4em; } .files { font-size: .9em; }\n"
+            "table { border-collapse: collapse; font-size: .9em; margin: 1em 0; }\n"
+            "th, td { border: 1px solid #ccc; padding: .25em .6em; }\n"
+            "th { background: #f3f3f3; } td.num { text-align: right;"
+            " font-variant-numeric: tabular-nums; }\n"
+            ".better { color: #0a6b2a; font-weight: bold; } .worse { color: #a31515;"
+            " font-weight: bold; }\n"
+            "code { background: #f3f3f3; padding: 0 .2em; }\n"
+            "</style>\n</head>\n<body>\n"
+            "<h1>The specular lobe cos^n and its cheap approximations</h1>\n"
+            "<p>Generated by glint %s. In the Blinn model the highlight is cos^n of the angle "
+            "between the normal N and the half vector H. Schlick replaced cos^n by the "
+            "rational function c / (n - n c + c); the seed paper proposes "
+            "c / (0.5 n (1 - c^2) + n - n c + c) to make its tail fall faster. This page "
+            "redraws the paper's figures, then measures every model glint knows against "
+            "cos^n. Every figure links to its SVG; the tables are also in "
+            "<a href=\"metrics.csv\">metrics.csv</a>, <a href=\"metrics.md\">metrics.md</a>, "
+            "<a href=\"fits.csv\">fits.csv</a> and <a href=\"fits.md\">fits.md</a>.</p>\n",
+            GLINT_VERSION_STRING);
+    if (p->explorer)
+        fputs("<p id=\"explorer\">To try the models yourself, open "
+              "<a href=\"explorer/index.html\">the explorer</a>, written beside this page: pick "
+              "models or type formulas, move n and the parameters, and see the lobe, the "
+              "error, these metrics and a lit object change at once, computed by glint's own "
+              "code in the page (it too opens from the file system).</p>\n",
+              to);
+    else {
+        fputs("<p id=\"explorer\">This report has no explorer (the interactive page of "
+              "<code>glint explore</code>): ",
+              to);
+        glint_html_text(p->explorer_missing ? p->explorer_missing : "", to);
+        fputs(".</p>\n", to);
+    }
+
+    fputs("<p>Models:</p>\n<ul>\n", to);
+    for (size_t i = 0; i < 1 + d->model_count; i++) {
+        const glint_model *m = d->all[i];
+        fputs("<li><code>", to);
+        glint_html_text(m->name, to);
+        fputs("</code>: <code>", to);
+        glint_html_text(m->formula, to);
+        if (m->param_count) {
+            char params[512];
+            glint_model_params_text(m, params, sizeof params);
+            fputs(" ; ", to);
+            glint_html_text(params, to);
+        }
+        fputs("</code>; ", to);
+        glint_html_text(*m->origin ? m->origin : "added with -m", to);
+        fputs("</li>\n", to);
+    }
+    fputs("</ul>\n", to);
+
+    fputs("<h2 id=\"paper\">The paper's figures</h2>\n", to);
+    for (size_t k = 0; k < GLINT_REPORT_FIGURES; k++) {
+        if (k == GLINT_REPORT_PAPER_FIGURES) {
+            fputs("<h2 id=\"measured\">The measured comparison</h2>\n"
+                  "<p>Each model against the reference R = cos^n, to a relative accuracy of "
+                  "1e-6 (angles in degrees):</p>\n",
+                  to);
+            glint_table t;
+            if (glint_metrics_table(&t, d->models, d->model_count, d->n, d->n_count, d->metrics,
+                                    GLINT_TABLE_HTML) == 0)
+                glint_table_print(&t, GLINT_TABLE_HTML, to);
+            else
+                status = -1;
+            glint_table_free(&t);
+            fputs("<p>The reference's own angles, for comparison: ", to);
+            for (size_t j = 0; j < d->n_count; j++)
+                fprintf(to, "%sn = %g: half width %.2f&deg;, extent %.2f&deg;", j ? "; " : "",
+                        d->n[j], d->reference[j].half_width_deg, d->reference[j].extent_deg);
+            fputs(".</p>\n", to);
+            html_verdicts(to, p);
+        }
+        if (strcmp(page_figures[k].figure, "fixed-error") == 0)
+            continue; /* in its own section, below */
+        const glint_figure *fig = glint_figure_find(page_figures[k].figure);
+        char caption[512], label[32] = "";
+        if (page_figures[k].caption)
+            snprintf(caption, sizeof caption, "%s", page_figures[k].caption);
+        else
+            epi_caption(p, caption, sizeof caption);
+        if (fig && fig->paper_figure)
+            snprintf(label, sizeof label, "the paper's Fig. %d", fig->paper_figure);
+        html_figure(to, page_figures[k].figure, (int)k + 1, label[0] ? label : NULL, caption);
+    }
+
+    fputs("<h2 id=\"fits\">Fitted parameters</h2>\n"
+          "<p>For each family, the parameters that minimise <code>max_abs</code> (the largest "
+          "absolute error over the lobe) at each n, against the published ones: the "
+          "paper's k = 0.5, Unreal Engine 4's mobile a = 0.775, Lyon's a = n / 4 at m = 4 "
+          "(the fit is Guardado and Beaudoin's minimax a), and s = 1 (the model used with n "
+          "as it is). One parameter: the search brackets the minimum by walking downhill "
+          "from the published value, then narrows it by golden section search; several: "
+          "NLopt's Subplex.</p>\n",
+          to);
+    glint_table t;
+    if (glint_report_fits_table(&t, d, GLINT_TABLE_HTML) == 0)
+        glint_table_print(&t, GLINT_TABLE_HTML, to);
+    else
+        status = -1;
+    glint_table_free(&t);
+
+    fputs("<h2 id=\"renders\">Rendered</h2>\n"
+          "<p>The teapot and the chart (a sphere per exponent) under every model, phong "
+          "first; under each render its error map against phong, |model - phong| in 8-bit "
+          "sRGB on one colour scale per sheet. The tables give, over the object's pixels: "
+          "PSNR and SSIM against phong, the largest difference and the share of pixels off "
+          "by more than 1/255, and the area where the specular term is visible (above 1/255) "
+          "relative to phong's: the paper's bloom zone, measured.</p>\n",
+          to);
+    for (size_t i = 0; i < p->render_count && i < GLINT_REPORT_RENDERS; i++) {
+        glint_report_render c = glint_report_render_at(i);
+        const char *s = c.scene;
+        double n = c.n;
+        fprintf(to, "<figure id=\"compare-%s-n%g\">\n<a href=\"compare-%s-n%g.png\">"
+                    "<img src=\"compare-%s-n%g.png\" alt=\"%s at n = %g under every model\">"
+                    "</a>\n<figcaption><b>%s, n = %g.</b> <span class=\"files\">"
+                    "<a href=\"compare-%s-n%g.csv\">CSV</a></span></figcaption>\n</figure>\n",
+                s, n, s, n, s, n, s, n, s, n, s, n);
+        glint_table_print(&p->renders[i], GLINT_TABLE_HTML, to);
+    }
+
+    if (html_hardware(to, p))
+        status = -1;
+
+    fputs("<h2 id=\"files\">Files</h2>\n<ul>\n", to);
+    const char *tables[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md"};
+    for (size_t i = 0; i < 4; i++)
+        fprintf(to, "<li><a href=\"%s\">%s</a></li>\n", tables[i], tables[i]);
+    for (size_t k = 0; k < GLINT_REPORT_FIGURES; k++)
+        fprintf(to, "<li><a href=\"fig-%s.png\">fig-%s.png</a>, "
+                    "<a href=\"fig-%s.svg\">fig-%s.svg</a></li>\n",
+                page_figures[k].figure, page_figures[k].figure, page_figures[k].figure,
+                page_figures[k].figure);
+    if (p->explorer)
+        fputs("<li><a href=\"explorer/index.html\">explorer/</a>: the explorer</li>\n", to);
+    fputs("</ul>\n<p>Reproduce any part: <code>glint error</code>, <code>glint fit -f "
+          "FAMILY</code>, <code>glint plot FIGURE</code>; this page: <code>glint report</code>."
+          "</p>\n</body>\n</html>\n",
+          to);
+    return status;
+}
+
+glint_result glint_report_page_write(const glint_report_page *p, const char *dir,
+                                     glint_error *err)
+{
+    size_t len = strlen(dir) + sizeof "/index.html";
+    char *path = malloc(len);
+    if (!path)
+        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    snprintf(path, len, "%s/index.html", dir);
+    glint_atomic_file out;
+    glint_result r = glint_atomic_open(&out, path, err);
+    free(path);
+    if (r != GLINT_OK)
+        return r;
+    if (glint_report_page_print(p, out.file))
+        out.error = ENOMEM;
+    return glint_atomic_commit(&out, err);
+}

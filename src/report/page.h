@@ -1,0 +1,81 @@
+/* page.h — the files of glint report: the tables as CSV and Markdown,
+ * every figure as PNG and SVG, the compare sheets of the renders with
+ * their CSV, and index.html, the page that shows them in order (the
+ * paper's figures first) with the verdicts written from the numbers.
+ *
+ *     glint_report_files files = {.dir = dir, .report = &d, .fixed = &fixed};
+ *     if (glint_report_files_write(&files, &err) != GLINT_OK) ...
+ *     glint_report_page page = {.report = &d, .fixed = &fixed, .renders = files.renders,
+ *                               .render_count = files.render_count, .explorer = 1};
+ *     if (glint_report_page_write(&page, dir, &err) != GLINT_OK) ...
+ *     glint_report_files_free(&files);
+ *
+ * Nothing here prints but into the files. Internal to the tool.
+ */
+#ifndef GLINT_REPORT_PAGE_H
+#define GLINT_REPORT_PAGE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "report.h"
+
+/* The figures of the page, in its order: the paper's four first, then
+ * glint's; the last, fixed-error, in the section "In hardware". */
+#define GLINT_REPORT_FIGURES 8
+#define GLINT_REPORT_PAPER_FIGURES 4
+/* The name of figure k (glint_figure_find's), NULL past the end. */
+const char *glint_report_figure(size_t k);
+
+/* The compare sheets: each scene at each exponent, scene by scene. */
+#define GLINT_REPORT_RENDERS 6
+typedef struct glint_report_render {
+    const char *scene; /* "teapot", "chart" */
+    double n;          /* 10, 50, 500 */
+} glint_report_render;
+/* Sheet i (< GLINT_REPORT_RENDERS). */
+glint_report_render glint_report_render_at(size_t i);
+
+/* What the page shows and links to. */
+typedef struct glint_report_page {
+    const glint_report *report;      /* the numbers */
+    const glint_report_fixed *fixed; /* the section "In hardware" */
+    /* the first render_count sheets' tables (glint_compare_table, HTML) */
+    const glint_table *renders;
+    size_t render_count;
+    int explorer; /* explorer/index.html is written beside the page */
+    /* why it is not, when explorer is 0: words that end a sentence */
+    const char *explorer_missing;
+} glint_report_page;
+
+/* Writes the page to `to`. Returns 0, or -1 when a table ran out of
+ * memory (the page is then incomplete). */
+int glint_report_page_print(const glint_report_page *p, FILE *to);
+/* The page as DIR/index.html, written atomically. GLINT_ERR_IO naming the
+ * file and the cause. */
+glint_result glint_report_page_write(const glint_report_page *p, const char *dir,
+                                     glint_error *err);
+
+/* The files beside the page: metrics.csv, metrics.md, fits.csv, fits.md,
+ * fig-NAME.png and .svg for every figure, compare-SCENE-nN.png and .csv for
+ * every sheet; each written atomically into dir. */
+typedef struct glint_report_files {
+    const char *dir;
+    const glint_report *report;
+    const glint_report_fixed *fixed;
+    size_t max_triangles; /* of the renders' meshes; 0: the default */
+    void (*step)(const char *what, void *ctx); /* told each file's name first (optional) */
+    void *step_ctx;
+    /* out: the sheets' tables (HTML), for the page; free with
+     * glint_report_files_free */
+    glint_table renders[GLINT_REPORT_RENDERS];
+    size_t render_count;
+} glint_report_files;
+
+/* Fails as the figures, the renders and glint_atomic_commit do, with
+ * GLINT_ERR_INVALID when out of memory; what was written stays (the
+ * caller writes into a temporary folder). */
+glint_result glint_report_files_write(glint_report_files *f, glint_error *err);
+void glint_report_files_free(glint_report_files *f);
+
+#endif
