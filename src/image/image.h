@@ -92,7 +92,7 @@ void glint_image_compare(const uint8_t *ref, const uint8_t *img, const float *sp
                          const float *spec_img, const uint8_t *object, int width, int height,
                          glint_image_diff *out);
 /* The same for two linear RGB images (3 floats a pixel), encoded to 8-bit
- * sRGB first. GLINT_ERR_INVALID when out of memory (out untouched). */
+ * sRGB first. GLINT_ERR_NO_MEMORY when out of memory (out untouched). */
 glint_result glint_image_compare_linear(const float *ref, const float *img, const float *spec_ref,
                                         const float *spec_img, const uint8_t *object, int width,
                                         int height, glint_image_diff *out, glint_error *err);

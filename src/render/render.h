@@ -118,7 +118,7 @@ typedef struct glint_mesh_packed {
     size_t group_count; /* at least 1 */
 } glint_mesh_packed;
 
-/* GLINT_ERR_INVALID when out of memory (out then holds nothing). */
+/* GLINT_ERR_NO_MEMORY when out of memory (out then holds nothing). */
 glint_result glint_mesh_pack(const glint_mesh *mesh, glint_mesh_packed *out, glint_error *err);
 void glint_mesh_packed_free(glint_mesh_packed *p);
 

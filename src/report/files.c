@@ -18,7 +18,7 @@ static void step(const glint_report_files *f, const char *what)
 
 static glint_result out_of_memory(glint_error *err)
 {
-    return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+    return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
 }
 
 static char *join(const char *dir, const char *name)

@@ -64,7 +64,7 @@ glint_result glint_report_fixed_compute(glint_report_fixed *f, const uint32_t *n
     f->n = malloc(n_count * sizeof *f->n);
     f->error = malloc(GLINT_REPORT_FIXED_FORMS * n_count * sizeof *f->error);
     if (!f->n || !f->error)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     memcpy(f->n, n, n_count * sizeof *n);
     f->n_count = n_count;
     glint_fixed_sweep_desc desc = {.forms = f->form, .form_count = GLINT_REPORT_FIXED_FORMS,

@@ -495,7 +495,7 @@ glint_result glint_report_page_write(const glint_report_page *p, const char *dir
     size_t len = strlen(dir) + sizeof "/index.html";
     char *path = malloc(len);
     if (!path)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     snprintf(path, len, "%s/index.html", dir);
     glint_atomic_file out;
     glint_result r = glint_atomic_open(&out, path, err);

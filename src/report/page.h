@@ -73,7 +73,7 @@ typedef struct glint_report_files {
 } glint_report_files;
 
 /* Fails as the figures, the renders and glint_atomic_commit do, with
- * GLINT_ERR_INVALID when out of memory; what was written stays (the
+ * GLINT_ERR_NO_MEMORY when out of memory; what was written stays (the
  * caller writes into a temporary folder). */
 glint_result glint_report_files_write(glint_report_files *f, glint_error *err);
 void glint_report_files_free(glint_report_files *f);

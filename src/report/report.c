@@ -71,7 +71,7 @@ glint_result glint_report_compute(glint_report *r, const glint_model *const *add
     r->reference = malloc(r->n_count * sizeof *r->reference);
     r->fits = malloc(r->fit_count * r->n_count * sizeof *r->fits);
     if (!r->metrics || !r->reference || !r->fits)
-        return glint__fail(err, GLINT_ERR_INVALID, "out of memory");
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     glint_sweep_desc desc = {.models = r->models, .model_count = r->model_count,
                              .n = r->n, .n_count = r->n_count};
     glint_sweep_desc refs = {.models = r->all, .model_count = 1, .n = r->n,

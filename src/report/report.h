@@ -60,8 +60,9 @@ typedef struct glint_report {
 /* Fills r (zeroed first): the models, every metric, every fit. `step` is
  * told what starts (optional). added: the models to add (up to
  * GLINT_REPORT_MAX_ADDED; the reference among them is skipped). Fails as
- * glint_sweep and glint_fit do, GLINT_ERR_INVALID when out of memory or
- * given too many models; free r with glint_report_free in any case. */
+ * glint_sweep and glint_fit do, GLINT_ERR_NO_MEMORY when out of memory,
+ * GLINT_ERR_INVALID when given too many models; free r with
+ * glint_report_free in any case. */
 glint_result glint_report_compute(glint_report *r, const glint_model *const *added,
                                   size_t added_count, void (*step)(const char *what, void *ctx),
                                   void *step_ctx, glint_error *err);
