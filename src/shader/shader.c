@@ -244,10 +244,14 @@ typedef struct emitter {
     int temps;
 } emitter;
 
-/* How node i (a power) is emitted, and its exponent where it is whole. */
+/* How node i (a power; any other node is POW_CALL, and *k 0) is emitted,
+ * and its exponent where it is whole. */
 static int pow_kind(const emitter *e, int i, double *k)
 {
     const glint_formula_node *nd = &e->f->node[i];
+    *k = 0;
+    if (nd->op != GLINT_F_POW)
+        return POW_CALL; /* its args are not a base and an exponent */
     *k = glint__formula_whole_power(e->f, i);
     if (*k != 0)
         return POW_WHOLE;
