@@ -198,7 +198,8 @@ const cli_command cli_cmd_report = {
         "it has parameters, and is set against the modification and Schlick's\n"
         "function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
         "file system. Beside it, in DIR/explorer, the page of 'glint explore', which\n"
-        "index.html links to. The report is written into a hidden folder beside DIR\n"
+        "index.html links to (opened with the models -m added, in its address). The\n"
+        "report is written into a hidden folder beside DIR\n"
         "(.DIR.PID-XXXXXXXX.tmp) that takes DIR's place only when it is complete: a\n"
         "run that fails leaves DIR as it was. Progress goes to stderr when it is a\n"
         "terminal; the page's path goes to stdout.",

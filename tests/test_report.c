@@ -465,8 +465,9 @@ static int check_links(const char *text, int explorer)
             continue;
         const char *end = strchr(at + skip, '"');
         assert_non_null(end);
-        char name[128];
+        char name[512];
         snprintf(name, sizeof name, "%.*s", (int)(end - at) - (int)skip, at + skip);
+        name[strcspn(name, "#")] = '\0'; /* the file, without the address's fragment */
         if (!linked_file(name, explorer))
             fail_msg("the page links to '%s', which the report does not write", name);
         count++;
@@ -522,7 +523,8 @@ static void page_links_only_the_files_written(void **state)
     assert_lacks(text, "n500");
     assert_lacks(text, "compare-chart");
     /* the explorer beside the page */
-    assert_has(text, "<a href=\"explorer/index.html\">the explorer</a>");
+    assert_has(text, "<a href=\"explorer/index.html#m=schlick&amp;m=schlick-mod&amp;"
+                     "m=a%3Cb%26c%3E\">the explorer</a>");
     assert_has(text, "<li><a href=\"explorer/index.html\">explorer/</a>: the explorer</li>");
     assert_lacks(text, "has no explorer");
     free(text);
@@ -549,6 +551,36 @@ static void page_links_only_the_files_written(void **state)
     assert_int_equal(rmdir(dir), 0);
     assert_int_equal(glint_report_page_write(&f.page, dir, &err), GLINT_ERR_IO);
     assert_non_null(strstr(err.message, dir));
+    page_fake_free(&f);
+}
+
+/* The explorer opens with the report's added models beside its own pair,
+ * in the form its address takes (m=ROW, f=SPEC percent-encoded, written
+ * out here by hand); a report without added models links the page alone. */
+static void page_opens_the_explorer_with_the_added_models(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    glint_model *mine, *scaled;
+    glint_error err;
+    assert_int_equal(glint_model_parse("mine = c^k ; k = 0.5", &mine, &err), GLINT_OK);
+    assert_int_equal(glint_model_scaled(glint_model_find("sg"), &scaled, &err), GLINT_OK);
+    const glint_model *added[] = {mine, glint_model_find("lyon"), glint_model_find("schlick"),
+                                  scaled};
+    memcpy(f.r.added, added, sizeof added);
+    f.r.added_count = 4;
+    char *text = page_text(&f.page);
+    assert_has(text, "<a href=\"explorer/index.html#m=schlick&amp;m=schlick-mod&amp;"
+                     "f=mine%20%3D%20c%5Ek%20%3B%20k%20%3D%200.5&amp;m=lyon&amp;"
+                     "f=scaled%3Asg\">the explorer</a>");
+    free(text);
+    f.r.added_count = 0;
+    text = page_text(&f.page);
+    assert_has(text, "<a href=\"explorer/index.html\">the explorer</a>");
+    free(text);
+    glint_model_free(mine);
+    glint_model_free(scaled);
     page_fake_free(&f);
 }
 
@@ -923,6 +955,7 @@ int main(void)
         cmocka_unit_test(fixed_section_numbers_are_the_measured_ones),
         cmocka_unit_test(report_file_names),
         cmocka_unit_test(page_links_only_the_files_written),
+        cmocka_unit_test(page_opens_the_explorer_with_the_added_models),
         cmocka_unit_test(page_without_the_explorer_says_why),
         cmocka_unit_test(page_sentences_follow_the_numbers),
     };

@@ -332,6 +332,60 @@ static int html_hardware(FILE *to, const glint_report_page *p)
     return status;
 }
 
+/* s percent-encoded for an address's fragment (what decodeURIComponent
+ * reads back), HTML-escaped as an attribute's text. */
+static void put_fragment_text(const char *s, FILE *to)
+{
+    for (; *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if ((ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+            ch == '-' || ch == '_' || ch == '.' || ch == '~')
+            fputc(ch, to);
+        else
+            fprintf(to, "%%%02X", ch);
+    }
+}
+
+/* The explorer's address: with models added to the report, the page opens
+ * with them beside its own first two (schlick and schlick-mod, the
+ * paper's pair), in its fragment's form: m=ROW for a row of the table,
+ * f=SPEC for a formula or scaled:NAME, as -m would take it. */
+static void explorer_href(const glint_report *r, FILE *to)
+{
+    fputs("explorer/index.html", to);
+    if (r->added_count == 0)
+        return;
+    fputs("#m=schlick&amp;m=schlick-mod", to);
+    for (size_t i = 0; i < r->added_count; i++) {
+        const glint_model *m = r->added[i];
+        const glint_model *base = glint_model_scaled_base(m);
+        if (m->flags & GLINT_MODEL_TABLE) {
+            if (strcmp(m->name, "schlick") == 0 || strcmp(m->name, "schlick-mod") == 0)
+                continue;
+            fputs("&amp;m=", to);
+            put_fragment_text(m->name, to);
+            continue;
+        }
+        fputs("&amp;f=", to);
+        if (base) {
+            put_fragment_text("scaled:", to);
+            put_fragment_text(base->name, to);
+            continue;
+        }
+        char params[512];
+        glint_model_params_text(m, params, sizeof params);
+        if (strcmp(m->name, m->formula) != 0) {
+            put_fragment_text(m->name, to);
+            put_fragment_text(" = ", to);
+        }
+        put_fragment_text(m->formula, to);
+        if (params[0]) {
+            put_fragment_text(" ; ", to);
+            put_fragment_text(params, to);
+        }
+    }
+}
+
 int glint_report_page_print(const glint_report_page *p, FILE *to)
 {
     const glint_report *d = p->report;
@@ -364,13 +418,15 @@ int glint_report_page_print(const glint_report_page *p, FILE *to)
             "<a href=\"metrics.csv\">metrics.csv</a>, <a href=\"metrics.md\">metrics.md</a>, "
             "<a href=\"fits.csv\">fits.csv</a> and <a href=\"fits.md\">fits.md</a>.</p>\n",
             GLINT_VERSION_STRING);
-    if (p->explorer)
-        fputs("<p id=\"explorer\">To try the models yourself, open "
-              "<a href=\"explorer/index.html\">the explorer</a>, written beside this page: pick "
+    if (p->explorer) {
+        fputs("<p id=\"explorer\">To try the models yourself, open <a href=\"", to);
+        explorer_href(p->report, to);
+        fputs("\">the explorer</a>, written beside this page: pick "
               "models or type formulas, move n and the parameters, and see the lobe, the "
               "error, these metrics and a lit object change at once, computed by glint's own "
               "code in the page (it too opens from the file system).</p>\n",
               to);
+    }
     else {
         fputs("<p id=\"explorer\">This report has no explorer (the interactive page of "
               "<code>glint explore</code>): ",
