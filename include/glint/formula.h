@@ -56,6 +56,7 @@
 
 #include <stddef.h>
 
+#include "glint/export.h"
 #include "glint/result.h"
 
 #ifdef __cplusplus

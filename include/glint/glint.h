@@ -17,6 +17,7 @@
  * and nothing else:
  *   glint/glint.h     this one: includes the others
  *   glint/version.h   GLINT_VERSION_STRING and its parts
+ *   glint/export.h    GLINT_API and GLINT_DEPRECATED: how functions are marked
  *   glint/result.h    glint_result, glint_error: how every call fails
  *   glint/formula.h   the formula language: parse, evaluate, the syntax help
  *   glint/lobe.h      the models, built-in and from formulas: f64, f32 and
@@ -36,6 +37,7 @@
 #define GLINT_GLINT_H
 
 #include "glint/version.h"
+#include "glint/export.h"
 #include "glint/result.h"
 #include "glint/formula.h"
 #include "glint/lobe.h"

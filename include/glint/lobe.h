@@ -162,6 +162,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "glint/export.h"
 #include "glint/formula.h"
 #include "glint/result.h"
 

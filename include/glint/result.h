@@ -14,11 +14,7 @@
 #ifndef GLINT_RESULT_H
 #define GLINT_RESULT_H
 
-#if defined(GLINT_BUILDING) && defined(__GNUC__)
-#define GLINT_API __attribute__((visibility("default")))
-#else
-#define GLINT_API
-#endif
+#include "glint/export.h"
 
 #ifdef __cplusplus
 extern "C" {
