@@ -97,6 +97,7 @@ set(GLINT_LIB_SOURCES
   src/lobe/formula_model.c
   src/lobe/dispatch.c
   src/lobe/fixed.c
+  src/lobe/fixed_deprecated.c
   src/lobe/level_portable.c
   src/analysis/metrics.c
   src/analysis/sweep.c

@@ -37,7 +37,7 @@ static int eval_fixed(const cli_command *cmd, cli_models *models, cli_fixed *fx,
         return status;
     glint_q16_lobe lobe;
     glint_error err;
-    if (glint_q16_prepare(&fx->form[0], whole, &lobe, &err) != GLINT_OK)
+    if (glint_q16_lobe_prepare(&fx->form[0], whole, &lobe, &err) != GLINT_OK)
         return cli_usage_error(cmd, "%s", err.message);
     for (size_t i = 0; i < count; i++) {
         double c = input == OPT_ANGLE ? glint_cos_deg(values[i]) : values[i];
@@ -46,7 +46,7 @@ static int eval_fixed(const cli_command *cmd, cli_models *models, cli_fixed *fx,
             continue;
         }
         int32_t qc = c <= 0.0 ? 0 : c >= 1.0 ? GLINT_Q16_ONE : (int32_t)lround(c * 65536.0);
-        uint32_t q = glint_lobe_q16(&lobe, qc);
+        uint32_t q = glint_q16_lobe_eval(&lobe, qc);
         char buf[32];
         glint_format_g9(buf, sizeof buf, q / 65536.0);
         printf("%s %u\n", buf, q);

@@ -149,7 +149,7 @@ static const gate_row *gates_of(const glint_fixed_form *f)
 {
     char label[128];
     glint_fixed_form_label(f, label, sizeof label);
-    const char *format = is_rational(f->kind) ? glint_fixed_divider_format(f->divider) : "q16";
+    const char *format = is_rational(f->kind) ? glint_fixed_divider_name(f->divider) : "q16";
     for (size_t i = 0; i < sizeof gate_rows / sizeof gate_rows[0]; i++) {
         const gate_row *g = &gate_rows[i];
         int same = strcmp(g->label, label) == 0 ||
@@ -203,7 +203,7 @@ static int fixed_rows(const cli_command *cmd, fixed_row *rows)
         glint_model_free(m);
         rows[i].gates = gates_of(&rows[i].form);
         for (size_t j = 0; j < FIXED_N && !status; j++)
-            if (glint_q16_prepare(&rows[i].form, fixed_n[j], &lobes[i * FIXED_N + j], &err) !=
+            if (glint_q16_lobe_prepare(&rows[i].form, fixed_n[j], &lobes[i * FIXED_N + j], &err) !=
                 GLINT_OK)
                 status = cli_fail(cmd, "%s", err.message);
     }

@@ -136,7 +136,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 (status = cli_fixed_exponent(cmd, n_opt, v, &n)) != 0)
                 return status;
             /* an a defined in n, out of range at this n */
-            if (glint_q16_prepare(form, n, &probe, &err) != GLINT_OK)
+            if (glint_q16_lobe_prepare(form, n, &probe, &err) != GLINT_OK)
                 return cli_usage_error(cmd, "%s %s: %s", n_opt, n_text, err.message);
         }
         if (glint_fixed_export(form, fl, pipelined, n, &src, &err) != GLINT_OK)
@@ -194,7 +194,7 @@ const cli_command cli_cmd_shader = {
         "\n"
         "With --lang c-fixed or verilog, the model's integer form (glint/fixed.h; -m\n"
         "schlick, schlick-mod, schlick2, lyon, pow-trunc, lut256 or lut256:W), bit for\n"
-        "bit what glint_lobe_q16 computes: c and the result in Q0.16, n a whole number\n"
+        "bit what glint_q16_lobe_eval computes: c and the result in Q0.16, n a whole number\n"
         "in [1, 4096], rounded to nearest. --fixed q16 (the default) divides once;\n"
         "q16-newton has no division (a 256-entry reciprocal table and one Newton\n"
         "step). c-fixed is one C99 function using <stdint.h> alone, no floating\n"

@@ -8,7 +8,7 @@
 int cli_fixed_take(const cli_command *cmd, cli_fixed *fx, const cli_match *m)
 {
     glint_error err;
-    if (glint_fixed_format_parse(m->value, &fx->divider, &err) != GLINT_OK)
+    if (glint_fixed_divider_parse(m->value, &fx->divider, &err) != GLINT_OK)
         return cli_usage_error(cmd, "%s: %s", m->name, err.message);
     fx->on = 1;
     return 0;
@@ -115,7 +115,7 @@ int cli_fixed_resolve(const cli_command *cmd, cli_models *models, cli_fixed *fx,
         if (glint_fixed_form_of(src, fx->divider, &form, &err) != GLINT_OK) {
             if (fx->on)
                 return cli_usage_error(cmd, "--fixed %s: %s",
-                                       glint_fixed_divider_format(fx->divider), err.message);
+                                       glint_fixed_divider_name(fx->divider), err.message);
             return cli_usage_error(cmd, "-m: %s", err.message);
         }
         /* lyon by its own name (a = n / 4 is its definition, evaluated per n) */

@@ -117,7 +117,7 @@ static void pow_trunc_takes_its_m_and_a(void **state)
     /* the form's a is the model's at n: prepared at n = 16 it matches the
      * float model's parameter */
     glint_q16_lobe lobe;
-    assert_int_equal(glint_q16_prepare(&fx.form[0], 16, &lobe, NULL), GLINT_OK);
+    assert_int_equal(glint_q16_lobe_prepare(&fx.form[0], 16, &lobe, NULL), GLINT_OK);
     const glint_model *src = fx.source[0];
     int ia = glint_model_param_index(src, "a");
     assert_true(ia >= 0);

@@ -66,7 +66,7 @@ static uint32_t (*const newton_fn[])(int32_t, uint32_t) = {
 static void prepare(glint_fixed_form form, uint32_t n, glint_q16_lobe *l)
 {
     glint_error err;
-    assert_int_equal(glint_q16_prepare(&form, n, l, &err), GLINT_OK);
+    assert_int_equal(glint_q16_lobe_prepare(&form, n, l, &err), GLINT_OK);
 }
 
 /* Every input at every test exponent: the divide variant is the correctly
@@ -144,9 +144,9 @@ static void test_domain_rules(void **state)
             glint_q16_lobe l;
             prepare(forms[f], test_n[j], &l);
             for (size_t i = 0; i < 4; i++) {
-                assert_int_equal(glint_lobe_q16(&l, high[i]), S);
+                assert_int_equal(glint_q16_lobe_eval(&l, high[i]), S);
                 if (forms[f].kind != GLINT_FIXED_POW_TRUNC || low[i] < 0)
-                    assert_int_equal(glint_lobe_q16(&l, low[i]), 0);
+                    assert_int_equal(glint_q16_lobe_eval(&l, low[i]), 0);
             }
         }
     for (size_t k = 0; k < 3; k++)
@@ -186,7 +186,7 @@ static void test_pow_trunc_bound(void **state)
             for (int32_t c = 0; c <= S; c += 3) {
                 double b = 1.0 - a * (1.0 - c / 65536.0);
                 double want = 65536.0 * pow(b > 0.0 ? b : 0.0, (double)(1u << j));
-                uint32_t got = glint_lobe_q16(&l, c);
+                uint32_t got = glint_q16_lobe_eval(&l, c);
                 if (!(fabs(got - want) <= bound))
                     fail_msg("pow-trunc j = %u n = %u c = %d: %u, want %.4f", j, test_n[k], c,
                              got, want);
@@ -208,7 +208,7 @@ static void test_lyon_form(void **state)
     assert_int_equal(l.pow_squarings, 2);
     assert_int_equal(l.pow_a, 16384u * 100u);
     for (int32_t c = 0; c <= S; c += 11)
-        assert_int_equal(glint_lobe_q16(&l, c), glint_pow_trunc_q16(c, 16384u * 100u, 2));
+        assert_int_equal(glint_q16_lobe_eval(&l, c), glint_pow_trunc_q16(c, 16384u * 100u, 2));
     /* the family with m = 8 */
     glint_model *m;
     assert_int_equal(glint_model_parse_with("pow-trunc", (glint_param_value[]){{"m", 8.0}}, 1, &m,
@@ -262,7 +262,7 @@ static void test_pow_trunc_a_and_n(void **state)
     glint_q16_lobe l;
     prepare(f, 100, &l);
     assert_int_equal(l.pow_a, 49u * 65536u);
-    assert_true(fx->f64(fx, 0.5, 100.0) == glint_lobe_q16(&l, S / 2) / 65536.0);
+    assert_true(fx->f64(fx, 0.5, 100.0) == glint_q16_lobe_eval(&l, S / 2) / 65536.0);
     glint_model_free(fx);
     /* a = -1, a number: refused once, by the model's name, with no n */
     glint_model *bad = test_model_parse("pt = max(0, 1 - a (1 - c))^m ; m = 8, a = -1");
@@ -298,14 +298,14 @@ static void test_lut256_table(void **state)
                 uint64_t y = 256 * v[i] + (v[i + 1] - v[i]) * t;
                 uint32_t want = w == 8 ? (uint32_t)y
                                        : (uint32_t)((y + ((uint64_t)1 << (w - 9))) >> (w - 8));
-                uint32_t got = glint_lobe_q16(&l, c);
+                uint32_t got = glint_q16_lobe_eval(&l, c);
                 if (got != want)
                     fail_msg("lut256:%u n = %u c = %d: %u, want %u", w, n, c, got, want);
                 long double lo = powl(i / 256.0L, (long double)n),
                             hi = powl((i + 1) / 256.0L, (long double)n);
                 double ideal = (double)(65536.0L * (lo + (hi - lo) * (t / 256.0L)));
                 assert_true(fabs(got - ideal) <= bound);
-                assert_true(fabs(65536.0 * glint_q16_formula(&l, c / 65536.0) - ideal) < 1e-6);
+                assert_true(fabs(65536.0 * glint_q16_lobe_formula(&l, c / 65536.0) - ideal) < 1e-6);
             }
         }
 }
@@ -330,14 +330,14 @@ static void test_batch_equals_scalar(void **state)
             for (size_t i = 0; i < 70; i++)
                 in[i] = (int32_t)(i * 1031u) - 2000;
             memset(out, 0xAB, sizeof out);
-            glint_lobe_q16_batch(&l, in + 1, out + 1, count);
+            glint_q16_lobe_batch(&l, in + 1, out + 1, count);
             for (size_t i = 0; i < count; i++)
-                assert_int_equal(out[1 + i], glint_lobe_q16(&l, in[1 + i]));
+                assert_int_equal(out[1 + i], glint_q16_lobe_eval(&l, in[1 + i]));
             assert_int_equal(out[1 + count], 0xABABABABu); /* nothing past the end */
-            glint_lobe_q16_batch(&l, in, (uint32_t *)in, count);
+            glint_q16_lobe_batch(&l, in, (uint32_t *)in, count);
             for (size_t i = 0; i < count; i++)
                 assert_int_equal((uint32_t)in[i],
-                                 glint_lobe_q16(&l, (int32_t)(i * 1031u) - 2000));
+                                 glint_q16_lobe_eval(&l, (int32_t)(i * 1031u) - 2000));
         }
     }
 }
@@ -348,24 +348,24 @@ static void test_prepare_refuses(void **state)
     glint_q16_lobe l;
     glint_error err;
     glint_fixed_form f = {.kind = GLINT_FIXED_SCHLICK};
-    assert_int_equal(glint_q16_prepare(&f, 0, &l, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 0, &l, &err), GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "n = 0"));
-    assert_int_equal(glint_q16_prepare(&f, 4097, &l, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 4097, &l, &err), GLINT_ERR_DOMAIN);
     f.kind = GLINT_FIXED_LUT256;
     f.entry_bits = 7;
-    assert_int_equal(glint_q16_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "7 bits"));
     f.entry_bits = 25;
-    assert_int_equal(glint_q16_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
     f = (glint_fixed_form){.kind = GLINT_FIXED_POW_TRUNC, .pow_squarings = 9};
-    assert_int_equal(glint_q16_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
     f = (glint_fixed_form){.kind = GLINT_FIXED_POW_TRUNC, .a_scale = -1.0};
-    assert_int_equal(glint_q16_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 10, &l, &err), GLINT_ERR_DOMAIN);
     f = (glint_fixed_form){.kind = GLINT_FIXED_POW_TRUNC, .a_scale = 100.0};
-    assert_int_equal(glint_q16_prepare(&f, 4096, &l, &err), GLINT_ERR_DOMAIN); /* a >= 65536 */
+    assert_int_equal(glint_q16_lobe_prepare(&f, 4096, &l, &err), GLINT_ERR_DOMAIN); /* a >= 65536 */
     f = (glint_fixed_form){.kind = (glint_fixed_kind)99};
-    assert_int_equal(glint_q16_prepare(&f, 10, &l, &err), GLINT_ERR_INVALID);
-    assert_int_equal(glint_q16_prepare(NULL, 10, &l, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 10, &l, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_q16_lobe_prepare(NULL, 10, &l, &err), GLINT_ERR_INVALID);
 }
 
 static void test_names(void **state)
@@ -384,11 +384,11 @@ static void test_names(void **state)
     assert_int_equal(glint_fixed_lut_parse("lut256:7", &f, &err), GLINT_ERR_DOMAIN);
     assert_int_equal(glint_fixed_lut_parse("lut256:12x", &f, &err), GLINT_ERR_DOMAIN);
     assert_int_equal(glint_fixed_lut_parse("lut2560", &f, &err), GLINT_ERR_UNKNOWN_MODEL);
-    assert_int_equal(glint_fixed_format_parse("q16", &d, &err), GLINT_OK);
+    assert_int_equal(glint_fixed_divider_parse("q16", &d, &err), GLINT_OK);
     assert_int_equal(d, GLINT_FIXED_DIVIDE);
-    assert_int_equal(glint_fixed_format_parse("q16-newton", &d, &err), GLINT_OK);
+    assert_int_equal(glint_fixed_divider_parse("q16-newton", &d, &err), GLINT_OK);
     assert_int_equal(d, GLINT_FIXED_NEWTON);
-    assert_int_equal(glint_fixed_format_parse("q8", &d, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_fixed_divider_parse("q8", &d, &err), GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "'q8'"));
     assert_int_equal(glint_fixed_form_of(glint_model_find("sg"), GLINT_FIXED_DIVIDE, &f, &err),
                      GLINT_ERR_UNSUPPORTED);

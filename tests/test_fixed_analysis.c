@@ -43,7 +43,7 @@ static glint_fixed_error measure_one(const glint_fixed_form *f, uint32_t n)
 {
     glint_q16_lobe lobe;
     glint_error err;
-    assert_int_equal(glint_q16_prepare(f, n, &lobe, &err), GLINT_OK);
+    assert_int_equal(glint_q16_lobe_prepare(f, n, &lobe, &err), GLINT_OK);
     glint_fixed_error e;
     assert_int_equal(glint_fixed_measure(&lobe, 1, &e, &err), GLINT_OK);
     return e;
@@ -105,13 +105,13 @@ static double fall_angle(const double *f, double level)
 static brute brute_force(const glint_fixed_form *form, uint32_t n)
 {
     glint_q16_lobe lobe;
-    assert_int_equal(glint_q16_prepare(form, n, &lobe, NULL), GLINT_OK);
+    assert_int_equal(glint_q16_lobe_prepare(form, n, &lobe, NULL), GLINT_OK);
     static double f[ONE + 1];
     brute b;
     memset(&b, 0, sizeof b);
     double sq = 0.0, sum = 0.0;
     for (int i = 0; i <= ONE; i++) {
-        uint32_t q = glint_lobe_q16(&lobe, i);
+        uint32_t q = glint_q16_lobe_eval(&lobe, i);
         f[i] = q / 65536.0;
         double r = power(i / 65536.0, n), d = fabs(f[i] - r);
         double lsb = fabs((double)q - 65536.0 * formula(form, n, (uint32_t)i));
@@ -140,9 +140,9 @@ static void schlick_at_n1_is_c_itself(void **state)
     (void)state;
     glint_fixed_form f = form_of(GLINT_FIXED_SCHLICK, GLINT_FIXED_DIVIDE);
     glint_q16_lobe lobe;
-    assert_int_equal(glint_q16_prepare(&f, 1, &lobe, NULL), GLINT_OK);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 1, &lobe, NULL), GLINT_OK);
     for (int32_t c = 0; c <= ONE; c++)
-        assert_int_equal(glint_lobe_q16(&lobe, c), c);
+        assert_int_equal(glint_q16_lobe_eval(&lobe, c), c);
     glint_fixed_error e = measure_one(&f, 1);
     assert_true(e.max_lsb == 0.0);
     assert_true(e.metrics.max_abs == 0.0);
@@ -255,10 +255,10 @@ static void divide_is_within_half_an_lsb(void **state)
         for (size_t j = 0; j < sizeof n / sizeof n[0]; j++) {
             glint_fixed_form f = form_of(kinds[k], GLINT_FIXED_DIVIDE);
             glint_q16_lobe lobe;
-            assert_int_equal(glint_q16_prepare(&f, n[j], &lobe, NULL), GLINT_OK);
+            assert_int_equal(glint_q16_lobe_prepare(&f, n[j], &lobe, NULL), GLINT_OK);
             /* |q - 2^16 N / D| <= 1/2 exactly: |2 (2^16 N - q D)| <= D */
             for (int32_t c = 1; c <= ONE; c++) {
-                u128 num, den, q = glint_lobe_q16(&lobe, c);
+                u128 num, den, q = glint_q16_lobe_eval(&lobe, c);
                 exact_rational(kinds[k], (uint64_t)c, n[j], &num, &den);
                 u128 a = num * 65536u, b = q * den;
                 u128 diff = a > b ? a - b : b - a;
@@ -288,19 +288,19 @@ static void refusals(void **state)
     glint_error err;
     glint_q16_lobe lobe;
     glint_fixed_form f = form_of(GLINT_FIXED_SCHLICK_MOD, GLINT_FIXED_DIVIDE);
-    assert_int_equal(glint_q16_prepare(&f, 0, &lobe, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 0, &lobe, &err), GLINT_ERR_DOMAIN);
     assert_non_null(strstr(err.message, "n = 0"));
-    assert_int_equal(glint_q16_prepare(&f, 4097, &lobe, &err), GLINT_ERR_DOMAIN);
-    assert_int_equal(glint_q16_prepare(&f, 4096, &lobe, &err), GLINT_OK);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 4097, &lobe, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&f, 4096, &lobe, &err), GLINT_OK);
     glint_fixed_form w7 = lut_form(7), w25 = lut_form(25);
-    assert_int_equal(glint_q16_prepare(&w7, 10, &lobe, &err), GLINT_ERR_DOMAIN);
-    assert_int_equal(glint_q16_prepare(&w25, 10, &lobe, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&w7, 10, &lobe, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&w25, 10, &lobe, &err), GLINT_ERR_DOMAIN);
     glint_fixed_form m512 = {.kind = GLINT_FIXED_POW_TRUNC, .pow_squarings = 9, .pow_m_set = 1};
-    assert_int_equal(glint_q16_prepare(&m512, 10, &lobe, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&m512, 10, &lobe, &err), GLINT_ERR_DOMAIN);
     glint_fixed_form big_a = {.kind = GLINT_FIXED_POW_TRUNC, .a_scale = 1e6};
-    assert_int_equal(glint_q16_prepare(&big_a, 10, &lobe, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_q16_lobe_prepare(&big_a, 10, &lobe, &err), GLINT_ERR_DOMAIN);
     glint_fixed_form bad_kind = {.kind = GLINT_FIXED_KIND_COUNT};
-    assert_int_equal(glint_q16_prepare(&bad_kind, 10, &lobe, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_q16_lobe_prepare(&bad_kind, 10, &lobe, &err), GLINT_ERR_INVALID);
 
     /* m of a pow-trunc model must be 2^j; a model without a form is named */
     glint_model *copy;

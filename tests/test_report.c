@@ -196,7 +196,7 @@ static void fixed_section_numbers_are_the_measured_ones(void **state)
         for (size_t j = 0; j < 4; j++) {
             glint_q16_lobe lobe;
             glint_fixed_error want;
-            assert_int_equal(glint_q16_prepare(&f.form[i], n[j], &lobe, NULL), GLINT_OK);
+            assert_int_equal(glint_q16_lobe_prepare(&f.form[i], n[j], &lobe, NULL), GLINT_OK);
             assert_int_equal(glint_fixed_measure(&lobe, 1, &want, NULL), GLINT_OK);
             const glint_fixed_error *got = glint_report_fixed_at(&f, i, j);
             if (got->max_lsb != want.max_lsb || got->metrics.max_abs != want.metrics.max_abs)

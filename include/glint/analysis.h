@@ -44,6 +44,7 @@
 
 #include <stddef.h>
 
+#include "glint/export.h"
 #include "glint/fixed.h"
 #include "glint/lobe.h"
 #include "glint/result.h"
@@ -204,7 +205,7 @@ GLINT_API glint_result glint_ulp_measure(const glint_ulp_desc *desc, glint_ulp_e
 /* How far an integer form is from its f64 formula and from cos^n, over
  * every input: c = 0, 1, ..., 65536 (docs/METRICS.md, "Integer forms").
  *   - The implementation error: |q - 65536 F(c)| in LSB of Q0.16, F the
- *     f64 formula the form implements (glint_q16_formula), the worst input
+ *     f64 formula the form implements (glint_q16_lobe_formula), the worst input
  *     kept. 0.5 is the least any rounded form can promise.
  *   - The model error: the metrics of section "Metrics", computed on the
  *     integer function f_i = q_i / 65536 at the inputs c_i = i / 65536
@@ -240,7 +241,7 @@ typedef struct glint_fixed_sweep_desc {
 } glint_fixed_sweep_desc;
 
 /* out[i * n_count + j] = forms[i] at n[j]; the same for any thread count.
- * Fails as glint_q16_prepare for the first (form, n) that it refuses,
+ * Fails as glint_q16_lobe_prepare for the first (form, n) that it refuses,
  * before measuring anything. */
 GLINT_API glint_result glint_fixed_sweep(const glint_fixed_sweep_desc *desc,
                                          glint_fixed_error *out, glint_error *err);

@@ -8,7 +8,7 @@
  * The result is Q0.16 too, an integer in [0, 65536], and c = 65536 gives
  * exactly 65536 in every form. n is an integer exponent in [1, 4096]: the
  * hot functions take any uint32_t and clamp it into that range (no
- * division by zero, no overflow, for any input); glint_q16_prepare refuses
+ * division by zero, no overflow, for any input); glint_q16_lobe_prepare refuses
  * others. Every form uses integer operations only (multiply, add, shift,
  * compare, and in the divide variant one integer division); intermediate
  * values fit in 64 bits, and each step's width is stated below so that
@@ -72,13 +72,13 @@
  *                                  .divider = GLINT_FIXED_NEWTON};
  *         glint_q16_lobe lobe;
  *         glint_error err;
- *         if (glint_q16_prepare(&form, 100, &lobe, &err) != GLINT_OK) {
+ *         if (glint_q16_lobe_prepare(&form, 100, &lobe, &err) != GLINT_OK) {
  *             fprintf(stderr, "%s\n", err.message);
  *             return 1;
  *         }
  *         int32_t c[4] = {65536, 65000, 60000, -5};  // 1.0, 0.992, 0.916, back-facing
  *         uint32_t spec[4];
- *         glint_lobe_q16_batch(&lobe, c, spec, 4);
+ *         glint_q16_lobe_batch(&lobe, c, spec, 4);
  *         for (int i = 0; i < 4; i++)
  *             printf("%d -> %u (%.6f; without preparing: %u)\n", c[i], spec[i],
  *                    spec[i] / 65536.0, glint_schlick_mod_q16(c[i], 100));
@@ -95,6 +95,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "glint/export.h"
 #include "glint/lobe.h"
 #include "glint/result.h"
 
@@ -148,7 +149,7 @@ typedef struct glint_fixed_form {
 GLINT_API const uint16_t *glint_fixed_recip_table(void);
 
 /* A form ready for one n: the constants and, for lut256, the table.
- * Filled by glint_q16_prepare; a plain value (copy it freely). */
+ * Filled by glint_q16_lobe_prepare; a plain value (copy it freely). */
 typedef struct glint_q16_lobe {
     glint_fixed_kind kind;
     glint_fixed_divider divider;
@@ -163,16 +164,16 @@ typedef struct glint_q16_lobe {
 /* GLINT_ERR_DOMAIN for n outside [1, 4096], a pow-trunc a that is not
  * finite, negative or >= 65536, m that is not 2^j for j in 0..8, or w
  * outside 8..24; GLINT_ERR_INVALID for NULL pointers or an unknown kind. */
-GLINT_API glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n,
-                                         glint_q16_lobe *out, glint_error *err);
+GLINT_API glint_result glint_q16_lobe_prepare(const glint_fixed_form *form, uint32_t n,
+                                              glint_q16_lobe *out, glint_error *err);
 /* 1 when the form's result depends on n: every form but a pow-trunc whose a
  * is a number (or defined without n), which is the same lobe at every n. */
 GLINT_API int glint_fixed_form_uses_exponent(const glint_fixed_form *form);
 
 /* The form at one input / over an array (out may not overlap c unless it
  * is the same array reinterpreted: it is read before it is written). */
-GLINT_API uint32_t glint_lobe_q16(const glint_q16_lobe *lobe, int32_t c);
-GLINT_API void glint_lobe_q16_batch(const glint_q16_lobe *lobe, const int32_t *c, uint32_t *out,
+GLINT_API uint32_t glint_q16_lobe_eval(const glint_q16_lobe *lobe, int32_t c);
+GLINT_API void glint_q16_lobe_batch(const glint_q16_lobe *lobe, const int32_t *c, uint32_t *out,
                                     size_t count);
 
 /* The rational forms without preparing (n clamped into [1, 4096]). */
@@ -195,16 +196,16 @@ GLINT_API void glint_fixed_rational(glint_fixed_kind kind, int32_t c, uint32_t n
  * clamped): the rational model, pow-trunc with its unrounded a, and for
  * lut256 the linear interpolation of the exact c^n at the 257 knots. The
  * implementation error is 65536 times the difference from this. */
-GLINT_API double glint_q16_formula(const glint_q16_lobe *lobe, double c);
+GLINT_API double glint_q16_lobe_formula(const glint_q16_lobe *lobe, double c);
 
 /* Names. "schlick-mod", "lut256" (w = 16) and "lut256:W", "pow-trunc" with
  * the model's parameters; the divider is "q16" (divide) or "q16-newton". */
 GLINT_API const char *glint_fixed_kind_name(glint_fixed_kind kind);
-GLINT_API const char *glint_fixed_divider_format(glint_fixed_divider divider);
+GLINT_API const char *glint_fixed_divider_name(glint_fixed_divider divider);
 /* "q16" or "q16-newton" to a divider; GLINT_ERR_DOMAIN naming the valid
  * ones for anything else. */
-GLINT_API glint_result glint_fixed_format_parse(const char *format, glint_fixed_divider *out,
-                                                glint_error *err);
+GLINT_API glint_result glint_fixed_divider_parse(const char *format, glint_fixed_divider *out,
+                                                 glint_error *err);
 /* The form's label for tables: "schlick-mod", "schlick-mod (newton)",
  * "lut256:12", "pow-trunc m=4". */
 GLINT_API void glint_fixed_form_label(const glint_fixed_form *form, char *buf, size_t size);
@@ -227,12 +228,30 @@ GLINT_API glint_result glint_fixed_lut_parse(const char *name, glint_fixed_form 
  * what a renderer shades with when its highlight is the integer form.
  * Named "LABEL q16" (or "LABEL q16-newton"). The caller's to free
  * (glint_model_free); form->a_model must outlive it. The form must prepare
- * (glint_q16_prepare) but for a pow-trunc a that depends on n, which is
+ * (glint_q16_lobe_prepare) but for a pow-trunc a that depends on n, which is
  * checked at each n: where it is out of range the model gives NaN. */
 GLINT_API glint_result glint_model_fixed(const glint_fixed_form *form, glint_model **out,
                                          glint_error *err);
 /* The form of a model made by glint_model_fixed, or NULL. */
 GLINT_API const glint_fixed_form *glint_model_fixed_form(const glint_model *m);
+
+/* The names of 0.1, kept through 0.2 and gone in 0.3: each calls the
+ * function its message names, with the same arguments and result. */
+GLINT_DEPRECATED("use glint_q16_lobe_prepare")
+GLINT_API glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n,
+                                         glint_q16_lobe *out, glint_error *err);
+GLINT_DEPRECATED("use glint_q16_lobe_eval")
+GLINT_API uint32_t glint_lobe_q16(const glint_q16_lobe *lobe, int32_t c);
+GLINT_DEPRECATED("use glint_q16_lobe_batch")
+GLINT_API void glint_lobe_q16_batch(const glint_q16_lobe *lobe, const int32_t *c, uint32_t *out,
+                                    size_t count);
+GLINT_DEPRECATED("use glint_q16_lobe_formula")
+GLINT_API double glint_q16_formula(const glint_q16_lobe *lobe, double c);
+GLINT_DEPRECATED("use glint_fixed_divider_name")
+GLINT_API const char *glint_fixed_divider_format(glint_fixed_divider divider);
+GLINT_DEPRECATED("use glint_fixed_divider_parse")
+GLINT_API glint_result glint_fixed_format_parse(const char *format, glint_fixed_divider *out,
+                                                glint_error *err);
 
 #ifdef __cplusplus
 }

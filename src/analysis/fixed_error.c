@@ -25,7 +25,7 @@ typedef struct form_state {
 static double formula_at(const form_state *s, uint32_t i)
 {
     if (s->lobe->kind != GLINT_FIXED_LUT256)
-        return glint_q16_formula(s->lobe, i / 65536.0);
+        return glint_q16_lobe_formula(s->lobe, i / 65536.0);
     if (i >= 65536u)
         return 1.0;
     uint32_t k = i >> 8;
@@ -73,7 +73,7 @@ static void measure_chunk(const glint_q16_lobe *lobes, size_t count, glint_fixed
                 last_n = s->lobe->n;
                 r = pow(c, (double)last_n);
             }
-            uint32_t q = glint_lobe_q16(s->lobe, (int32_t)i);
+            uint32_t q = glint_q16_lobe_eval(s->lobe, (int32_t)i);
             double f = q / 65536.0, want = 65536.0 * formula_at(s, (uint32_t)i);
             double lsb = fabs((double)q - want);
             if (lsb > s->max_lsb) {
@@ -110,7 +110,7 @@ static void measure_chunk(const glint_q16_lobe *lobes, size_t count, glint_fixed
         e.got = s->got_there;
         e.want = s->want_there;
         if (s->max_lsb == 0.0) {
-            e.got = glint_lobe_q16(s->lobe, GLINT_Q16_ONE);
+            e.got = glint_q16_lobe_eval(s->lobe, GLINT_Q16_ONE);
             e.want = 65536.0;
         }
         e.metrics.epi_max_rel = s->epi;
@@ -151,8 +151,8 @@ static void sweep_item(size_t j, void *ctx)
         size_t k = d->form_count - i0 < CHUNK ? d->form_count - i0 : CHUNK;
         glint_q16_lobe lobes[CHUNK];
         glint_fixed_error res[CHUNK];
-        for (size_t i = 0; i < k; i++)
-            glint_q16_prepare(&d->forms[i0 + i], d->n[j], &lobes[i], NULL); /* checked before */
+        for (size_t i = 0; i < k; i++) /* each (form, n) was checked before */
+            glint_q16_lobe_prepare(&d->forms[i0 + i], d->n[j], &lobes[i], NULL);
         measure_chunk(lobes, k, res);
         for (size_t i = 0; i < k; i++)
             job->out[(i0 + i) * d->n_count + j] = res[i];
@@ -167,7 +167,7 @@ glint_result glint_fixed_sweep(const glint_fixed_sweep_desc *desc, glint_fixed_e
     for (size_t i = 0; i < desc->form_count; i++)
         for (size_t j = 0; j < desc->n_count; j++) {
             glint_q16_lobe probe;
-            glint_result r = glint_q16_prepare(&desc->forms[i], desc->n[j], &probe, err);
+            glint_result r = glint_q16_lobe_prepare(&desc->forms[i], desc->n[j], &probe, err);
             if (r != GLINT_OK)
                 return r;
         }

@@ -154,7 +154,7 @@ static uint32_t lut_q16(const glint_q16_lobe *l, int32_t c)
     return w == 8 ? (uint32_t)y : (uint32_t)((y + (UINT64_C(1) << (w - 9))) >> (w - 8));
 }
 
-uint32_t glint_lobe_q16(const glint_q16_lobe *lobe, int32_t c)
+uint32_t glint_q16_lobe_eval(const glint_q16_lobe *lobe, int32_t c)
 {
     switch (lobe->kind) {
     case GLINT_FIXED_POW_TRUNC: return glint_pow_trunc_q16(c, lobe->pow_a, lobe->pow_squarings);
@@ -163,7 +163,7 @@ uint32_t glint_lobe_q16(const glint_q16_lobe *lobe, int32_t c)
     }
 }
 
-void glint_lobe_q16_batch(const glint_q16_lobe *lobe, const int32_t *c, uint32_t *out,
+void glint_q16_lobe_batch(const glint_q16_lobe *lobe, const int32_t *c, uint32_t *out,
                           size_t count)
 {
     switch (lobe->kind) {
@@ -232,7 +232,7 @@ static const char *pow_name(const glint_fixed_form *form)
     return form->a_model ? form->a_model->name : "pow-trunc";
 }
 
-/* glint_q16_prepare; with check_a 0, an a out of range is left for the
+/* glint_q16_lobe_prepare; with check_a 0, an a out of range is left for the
  * caller (the lobe's a and A are then not to be used). */
 static glint_result prepare(const glint_fixed_form *form, uint32_t n, int check_a,
                             glint_q16_lobe *out, glint_error *err)
@@ -287,8 +287,8 @@ static glint_result prepare(const glint_fixed_form *form, uint32_t n, int check_
     return GLINT_OK;
 }
 
-glint_result glint_q16_prepare(const glint_fixed_form *form, uint32_t n, glint_q16_lobe *out,
-                               glint_error *err)
+glint_result glint_q16_lobe_prepare(const glint_fixed_form *form, uint32_t n, glint_q16_lobe *out,
+                                    glint_error *err)
 {
     return prepare(form, n, 1, out, err);
 }
@@ -304,7 +304,7 @@ int glint_fixed_form_uses_exponent(const glint_fixed_form *form)
 
 /* ---- the f64 formulas ---- */
 
-double glint_q16_formula(const glint_q16_lobe *lobe, double c)
+double glint_q16_lobe_formula(const glint_q16_lobe *lobe, double c)
 {
     if (isnan(c))
         return c;
@@ -349,13 +349,13 @@ const char *glint_fixed_kind_name(glint_fixed_kind kind)
     return (unsigned)kind < GLINT_FIXED_KIND_COUNT ? kind_names[kind] : NULL;
 }
 
-const char *glint_fixed_divider_format(glint_fixed_divider divider)
+const char *glint_fixed_divider_name(glint_fixed_divider divider)
 {
     return divider == GLINT_FIXED_NEWTON ? "q16-newton" : "q16";
 }
 
-glint_result glint_fixed_format_parse(const char *format, glint_fixed_divider *out,
-                                      glint_error *err)
+glint_result glint_fixed_divider_parse(const char *format, glint_fixed_divider *out,
+                                       glint_error *err)
 {
     if (format && strcmp(format, "q16") == 0)
         *out = GLINT_FIXED_DIVIDE;
@@ -492,7 +492,7 @@ static uint32_t whole_n(double n)
  * out of range) gives NaN. */
 static int prepare_at(const glint_model *m, double n, glint_q16_lobe *l)
 {
-    return glint_q16_prepare(fixed_of(m), whole_n(n), l, NULL) == GLINT_OK;
+    return glint_q16_lobe_prepare(fixed_of(m), whole_n(n), l, NULL) == GLINT_OK;
 }
 
 static int32_t to_q16(double c)
@@ -509,7 +509,7 @@ static double fixed_f64(const glint_model *m, double c, double n)
     glint_q16_lobe l;
     if (!prepare_at(m, n, &l))
         return NAN;
-    return glint_lobe_q16(&l, to_q16(c)) / 65536.0;
+    return glint_q16_lobe_eval(&l, to_q16(c)) / 65536.0;
 }
 
 static float fixed_f32(const glint_model *m, float c, float n)
@@ -531,7 +531,7 @@ static void fixed_batch(const glint_model *m, const float *cos, float n, float *
         for (size_t i = 0; i < k; i++)
             in[i] = to_q16((double)cos[done + i]);
         if (ok)
-            glint_lobe_q16_batch(&l, in, q, k);
+            glint_q16_lobe_batch(&l, in, q, k);
         for (size_t i = 0; i < k; i++) {
             float c = cos[done + i];
             out[done + i] = isnan(c) ? c : c < 0.0f ? 0.0f : ok ? (float)(q[i] / 65536.0) : NAN;
@@ -558,7 +558,7 @@ glint_result glint_model_fixed(const glint_fixed_form *form, glint_model **out, 
     /* the rational forms are named by kind and divider ("schlick q16-newton"),
      * the others by their label and q16 (they have no divider) */
     int rational_kind = form->kind <= GLINT_FIXED_SCHLICK2;
-    const char *fmt = rational_kind ? glint_fixed_divider_format(form->divider) : "q16";
+    const char *fmt = rational_kind ? glint_fixed_divider_name(form->divider) : "q16";
     if (rational_kind)
         snprintf(label, sizeof label, "%s", glint_fixed_kind_name(form->kind));
     size_t name_len = strlen(label) + strlen(fmt) + 2;

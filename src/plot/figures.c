@@ -563,7 +563,7 @@ static glint_result draw_fixed_error(const job *j, const glint_figure_fixed_data
                 s = add_series(c, pi, "%s (%s)", model->name, label);
             else if (model)
                 s = add_series(c, pi, "%s %s", model->name,
-                               glint_fixed_divider_format(form->divider));
+                               glint_fixed_divider_name(form->divider));
             else
                 s = add_series(c, pi, "%s (w = %u)", "lut256",
                                form->entry_bits ? form->entry_bits

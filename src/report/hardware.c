@@ -27,7 +27,7 @@ static void set_forms(glint_report_fixed *f)
             f->model[k] = glint_model_find(glint_fixed_kind_name(rational[i]));
             snprintf(f->label[k], sizeof f->label[k], "%s %s",
                      glint_fixed_kind_name(rational[i]),
-                     glint_fixed_divider_format((glint_fixed_divider)v));
+                     glint_fixed_divider_name((glint_fixed_divider)v));
         }
     /* lyon: pow-trunc with m = 4 and a = n / 4 */
     size_t k = GLINT_REPORT_FIXED_LYON;
@@ -74,7 +74,7 @@ glint_result glint_report_fixed_compute(glint_report_fixed *f, const uint32_t *n
         return r;
     glint_fixed_form wide = {.kind = GLINT_FIXED_LUT256, .entry_bits = GLINT_FIXED_MAX_ENTRY_BITS};
     glint_q16_lobe lobe;
-    if ((r = glint_q16_prepare(&wide, 1000, &lobe, err)) != GLINT_OK)
+    if ((r = glint_q16_lobe_prepare(&wide, 1000, &lobe, err)) != GLINT_OK)
         return r;
     return glint_fixed_measure(&lobe, 1, &f->lut24_at_1000, err);
 }

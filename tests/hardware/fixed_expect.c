@@ -38,7 +38,7 @@ int main(int argc, char **argv)
     glint_error err;
     glint_fixed_divider div;
     glint_fixed_form form;
-    if (glint_fixed_format_parse(argv[2], &div, &err) != GLINT_OK) {
+    if (glint_fixed_divider_parse(argv[2], &div, &err) != GLINT_OK) {
         fprintf(stderr, "%s\n", err.message);
         return 2;
     }
@@ -52,25 +52,25 @@ int main(int argc, char **argv)
     unsigned long n = strtoul(argv[3], NULL, 10);
     uint32_t nl = n < 1 ? 1u : n > 4096 ? 4096u : (uint32_t)n;
     glint_q16_lobe lobe;
-    if (glint_q16_prepare(&form, nl, &lobe, &err) != GLINT_OK) {
+    if (glint_q16_lobe_prepare(&form, nl, &lobe, &err) != GLINT_OK) {
         fprintf(stderr, "%s\n", err.message);
         return 1;
     }
     if (strcmp(argv[4], "c") == 0) {
         for (int32_t c = 0; c <= 65536; c++)
-            printf("%u\n", glint_lobe_q16(&lobe, c));
+            printf("%u\n", glint_q16_lobe_eval(&lobe, c));
         for (size_t i = 0; i < sizeof c_extra / sizeof c_extra[0]; i++)
-            printf("%u\n", glint_lobe_q16(&lobe, c_extra[i]));
+            printf("%u\n", glint_q16_lobe_eval(&lobe, c_extra[i]));
         return 0;
     }
     FILE *cv = open_in(argv[5], "cvals.hex"), *ex = open_in(argv[5], "expect.hex");
     for (uint32_t c = 0; c <= 65536; c++) {
         fprintf(cv, "%05x\n", c);
-        fprintf(ex, "%05x\n", glint_lobe_q16(&lobe, (int32_t)c));
+        fprintf(ex, "%05x\n", glint_q16_lobe_eval(&lobe, (int32_t)c));
     }
     for (size_t i = 0; i < sizeof v_extra / sizeof v_extra[0]; i++) {
         fprintf(cv, "%05x\n", v_extra[i]);
-        fprintf(ex, "%05x\n", glint_lobe_q16(&lobe, (int32_t)v_extra[i]));
+        fprintf(ex, "%05x\n", glint_q16_lobe_eval(&lobe, (int32_t)v_extra[i]));
     }
     fclose(cv);
     fclose(ex);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The integer forms exported by glint shader, held bit for bit to the
-# library (fixed_expect prints what glint_lobe_q16 gives):
+# library (fixed_expect prints what glint_q16_lobe_eval gives):
 #   test_fixed_hw.sh c GLINT EXPECT CC        every C form compiled with the
 #       strictest flags, over every c in [0, 65536] and beyond, at several n
 #   test_fixed_hw.sh sim GLINT EXPECT MODEL DIVIDER   the Verilog module,
