@@ -6,7 +6,7 @@
  * latency (cycles), multipliers ($mul before techmap), dividers, table bits
  * (ROM: the reciprocal table; lut256: 256 * 2 w, a memory outside the
  * module, whose cells are the datapath alone).
- * key: 707b82b51650d991a5fe957d04eba9611cadc696b7514febfa21b494337b9c03
+ * key: 2f0ffe778bb54dc2840ef279b4e14369627aeaf2501d0f901ce83d65904eaf21
  */
 #ifndef GLINT_FIXED_GATES_H
 #define GLINT_FIXED_GATES_H
