@@ -76,6 +76,24 @@ cmake --build "$work/cmake" >"$work/build.log"
 LD_LIBRARY_PATH="$libdir" "$work/cmake/consumer_shared"
 "$work/cmake/consumer_static"
 
+# The names 0.2 renamed: a program that calls them fails to build where
+# deprecation is an error, warns for each (naming the new name) otherwise,
+# and links and runs against the installed library (LC_ALL=C: plain quotes).
+dep=(-std=c11 -Wall -I"$prefix/include" "$here/deprecated.c")
+if $cc "${dep[@]}" -Werror=deprecated-declarations -c -o "$work/deprecated.o" 2>"$work/werror.log"; then
+    echo "FAIL: the 0.1 names compiled with -Werror=deprecated-declarations"; exit 1
+fi
+LC_ALL=C $cc "${dep[@]}" -o "$work/deprecated" -L"$libdir" -lglint 2>"$work/deprecated.log" ||
+    { cat "$work/deprecated.log"; echo "FAIL: the 0.1 names did not build"; exit 1; }
+for pair in glint_q16_prepare:glint_q16_lobe_prepare glint_lobe_q16:glint_q16_lobe_eval \
+    glint_lobe_q16_batch:glint_q16_lobe_batch glint_q16_formula:glint_q16_lobe_formula \
+    glint_fixed_divider_format:glint_fixed_divider_name \
+    glint_fixed_format_parse:glint_fixed_divider_parse; do
+    grep -q "'${pair%%:*}' is deprecated: use ${pair#*:}" "$work/deprecated.log" ||
+        { echo "FAIL: no deprecation warning for ${pair%%:*}"; exit 1; }
+done
+LD_LIBRARY_PATH="$libdir" "$work/deprecated"
+
 if [ "$tools" = ON ]; then
     "$prefix/bin/glint" eval -m schlick-mod -n 10 --cos 0.9 | grep -qx 0.315789474 ||
         { echo "FAIL: installed glint"; exit 1; }
