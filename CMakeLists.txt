@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(glint VERSION 0.1.0 DESCRIPTION "The specular highlight of the Blinn/Phong model and its cheap approximations" LANGUAGES C)
+project(glint VERSION 0.2.0 DESCRIPTION "The specular highlight of the Blinn/Phong model and its cheap approximations" LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

@@ -27,9 +27,9 @@
  *                     and processors without floating point
  *   glint/analysis.h  the metrics against cos^n, sweeps over n, the f32
  *                     forms' measured error, fitting of parameters
- * They are stable within a minor version: 0.1.x releases keep them source
+ * They are stable within a minor version: 0.2.x releases keep them source
  * and binary compatible (the CMake package asks for the same minor version,
- * and the shared library's soname is libglint.so.0.1 while the major
+ * and the shared library's soname is libglint.so.0.2 while the major
  * version is 0). Everything under src/ (its headers included) is internal:
  * not installed, and free to change in any release.
  */

@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 project(glint_consumer LANGUAGES C)
-find_package(glint 0.1 REQUIRED)
+find_package(glint 0.2 REQUIRED)
 add_executable(consumer_shared consumer.c)
 target_link_libraries(consumer_shared PRIVATE glint::glint)
 add_executable(consumer_static consumer.c)
