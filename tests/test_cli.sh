@@ -190,8 +190,8 @@ else
     fail "jq is missing (scripts/deps.sh installs it)"
 fi
 
-# --errors prints GLINT_LOBE_ULP_TABLE, and the comment table in lobe.h
-# says the same: both compared with the X-macro rows of the header.
+# --errors prints GLINT_LOBE_ULP_TABLE: compared with the X-macro rows of
+# the header, the figures' one source.
 header="$src/include/glint/lobe.h"
 ulp_table=$(sed -n '/define GLINT_LOBE_ULP_TABLE/,/^$/p' "$header")
 xrows=$(sed -n 's/^ *X("[a-z0-9-]*", *\([0-9.]*\), *\([-0-9.e]*\)f, *\([0-9.e+]*\)f,.*/\1 \2 \3/p' <<<"$ulp_table")
@@ -207,9 +207,6 @@ while IFS=' ' read -r ulp wc wn; do
     got=$(cut -d, -f2-4 <<<"$row")
     want=$(awk -v u="$ulp" -v c="$wc" -v n="$wn" 'BEGIN { printf "%.9g,%.9g,%.9g", u, c, n }')
     [ "$got" = "$want" ] || fail "models --errors row $name: '$got', header says '$want'"
-    comment=$(grep -E "^ \*   $name +[0-9]" "$header" | head -1 | awk '{ print $3, $4, $5 }')
-    [ "$comment" = "$(awk -v u="$ulp" -v c="$wc" -v n="$wn" 'BEGIN { printf "%.3f %.9g %.9g", u, c, n }')" ] ||
-        fail "lobe.h comment table row $name '$comment' differs from GLINT_LOBE_ULP_TABLE ($ulp $wc $wn)"
 done <<<"$xrows"
 # and the fast forms' columns GLINT_LOBE_FAST_ULP_TABLE's bound and measured
 # (phong's fast form is its exact one: its bound is the exact one's, an
@@ -230,6 +227,17 @@ tail -n +2 <<<"$out" | awk -F, '!($9 + 0 >= $2 + 0) { bad = 1 } END { exit bad }
 # the formula rows have no fast kernels: their fast form is their exact one
 tail -n +7 <<<"$out" | awk -F, '$2 != $7 || $2 != $8 { bad = 1 } END { exit bad }' ||
     fail "models --errors: formula rows' fast columns"
+# The README shows the command's output: its block is that output, byte for
+# byte, but for the SIMD level of the machine that ran it.
+readme=$(awk '/^\$ glint models --errors$/ { on = 1; next } on && /^```$/ { exit } on' "$src/README.md")
+[ "$(wc -l <<<"$readme")" -gt 10 ] || fail "no 'glint models --errors' block in README.md"
+run models --errors
+[ "$rc" -eq 0 ] || fail "models --errors: exit $rc ($err)"
+level=$(sed -n 's/^batch SIMD level on this machine: //p' <<<"$readme")
+[ -n "$level" ] || fail "README's models --errors block names no SIMD level"
+got=$(sed "s/^\(batch SIMD level on this machine: \).*/\1$level/" <<<"$out")
+[ "$got" = "$readme" ] ||
+    fail "README.md's 'glint models --errors' block is not the command's output: $(diff <(echo "$readme") <(echo "$got"))"
 
 
 # ---- error ----------------------------------------------------------------------

@@ -45,116 +45,39 @@
  *   n; the *_checked entry points do, for n that comes from users.
  *
  * Formula models (built-in formula rows and glint_model_parse's) compile
- * their formula once: numbers folded, the parts that depend on n and the
- * parameters alone computed once per call (in double), repeated
- * subexpressions merged, and the rest evaluated over blocks of floats, one
- * vectorised loop per operation (two fused where one only feeds the next);
- * exp, log, pow and acos are the C library's, element by element. The f32
- * scalar form and the batch form at every SIMD level perform the same IEEE
- * operations, so they give the same bits; the f64 forms run the same list
- * in double. Their implementation error (f32 against f64) depends on the
- * formula: `glint models --errors -m MODEL` measures it.
+ * their formula once (docs/FORMULA.md, "How a formula is evaluated"): their
+ * f32 scalar form and their batch form at every SIMD level give the same
+ * bits, and their f32 error against their f64 form depends on the formula:
+ * `glint models --errors -m MODEL` measures it.
  *
  * Batch functions take any alignment and any count (0 included). `out` may
  * be the same array as `cos` (in place) but must not otherwise overlap it.
  * They allocate nothing and keep no state; they are safe from any thread.
  *
- * Implementation error. Each f32 form is compared with the same formula
- * evaluated in f64 at the same (float) inputs, in units in the last place of
- * the f32 result (for results below FLT_MIN the ulp is 2^-149). The scalar f32
- * function and the batch function at every SIMD level perform the same IEEE
- * operations in the same order, without FMA or reciprocal approximations, so
- * they give identical bits; one bound covers them all. The bounds assume the
- * default floating-point environment (round to nearest, subnormals kept: a
- * caller that sets flush-to-zero gets 0 where results would be subnormal). Measured over every
- * float c in [0, 1] for n in {1, 2, 5, 10, 50, 100, 1000} (`test_ulp --print`
- * measures it again; tests/test_ulp.c asserts the stated bounds of
- * GLINT_LOBE_ULP_TABLE, derived from the operations each form performs or,
- * where no derivation is useful, a stated margin over these figures):
+ * Implementation error. Each f32 form of a row is within m->ulp->bound ULP
+ * (GLINT_LOBE_ULP_TABLE) of the same formula evaluated in f64 at the same
+ * float inputs, in units in the last place of the f32 result (2^-149 below
+ * FLT_MIN). The scalar f32 function and the batch function at every SIMD
+ * level perform the same IEEE operations in the same order, without FMA or
+ * reciprocal estimates, so they give identical bits and one bound covers
+ * them all. The bounds assume the default floating-point environment (round
+ * to nearest, subnormals kept: under flush-to-zero, results that would be
+ * subnormal are 0). `glint models --errors` prints the table, docs/METRICS.md
+ * derives each bound, and tests/test_ulp.c asserts them over the floats c
+ * in [0, 1] (every one for the kernel rows). The model error (each
+ * approximation against cos^n) is another thing: see glint/analysis.h.
  *
- *   model        max ULP  worst c        worst n  f32 there        f64 there
- *   phong        0.537    0.976028979    1000     2.90209957e-11   2.9020994744581632e-11
- *   schlick      3.272    0.487580687    1000     0.000950622023   0.00095062221355615316
- *   schlick-mod  3.929    0.283384889    1000     0.000240821042   0.00024082098492234614
- *   sg           1.184    0.00896873325  50       3.02015637e-22   3.0201566727154654e-22
- *   schlick2     5.896    0.487989873    1000     3.71211945e-06   3.7121181102865884e-06
- *   ue4-mobile   135.936  0.140221864    100      2.34922096e-38   2.3492400123898989e-38
- *   lyon         526254080.000  0.200000018  5    1.26217745e-29   2.4960052079258577e-31
- *   kuijk-blake  15848491.279  0.952234268  100   1.2129588e-14    5.4174908988521161e-15
- *
- * phong's f32 form is the C library's powf; its row is glibc 2.36's, and its
- * bound is what the C library documents (GLINT_LIBM_MAX_ULP). The
- * rational forms lose most where c < 0.5 and 1 - c is rounded, on values
- * far below what an 8-bit image can show; sg carries 1 - c and n (1 - c)
- * exactly and stays near 1 ULP. The formula rows are their formulas in
- * f32 as a shader computes them (the C library's expf and acosf, glibc
- * 2.36's here): ue4-mobile's exp argument -(n + 0.775)(1 - c) is rounded,
- * which costs up to |argument| ULP where the result is tiny; lyon's
- * 1 - (n / 4)(1 - c) cancels where it crosses 0, and kuijk-blake's
- * acos(c) - b near its lobe's end, both on values below 1e-13. The ULP
- * figures are large there and invisible in any image: see glint error for
- * what the lobes are worth.
- *
- * The same numbers, machine-readable, are GLINT_LOBE_ULP_TABLE below (with
- * the rows of the formula models of the table, measured the same way); the
- * model table, `glint models --errors` and the tests read them from there.
- * The model error (each approximation against cos^n) is a different thing:
- * see the analysis layer.
- *
- * Fast forms (m->batch_fast, glint_model_batch_fast_simd): for
- * throughput where a few ULP do not matter (shading into 8- or 16-bit
- * images). Same domain rules; results finite in [0, 1] for every c that is
- * not NaN and every n, and exactly 1 at c = 1. At the AVX-512 level the
- * rational models divide their denominators with VDIVPS, correctly rounded
- * (its divider keeps pace there with the multiply pipes, which an estimate
- * and its Newton step would overload); at AVX2 they take RCPPS's estimate r of 1/d (documented
- * <= 1.5 2^-12), one Newton step on it (then below 3.3 2^-24, so that c = 1
- * still gives 1), then one on the quotient with FMA, q0 = c r,
- * q = q0 + r (c - d q0); at NEON (AArch64) FRECPE's estimate (below 2^-8)
- * gets one FRECPS step (then below 1.02 2^-16), then the same step on the
- * quotient. Their denominators use FMA (schlick's is the
- * single FMA n + c (1 - n) for 0.5 <= n <= 2^24, where 1 - n is exact). sg's
- * fast form takes n t exactly by one FMA instead of Dekker's splits, reduces
- * by FMA, evaluates Taylor's degree-7 polynomial by 7 FMAs and, at AVX-512,
- * scales by VSCALEFPS. phong's fast form is its exact one. The portable and
- * SSE2 levels have no FMA: there the fast forms are the exact ones (same bits,
- * GLINT_LOBE_ULP_TABLE's bounds). Reciprocal estimates are
- * implementation-defined within their documented bound, so bits may differ
- * between levels and between CPU vendors (AArch64 defines FRECPE's bits, as
- * Linux runs programs, with FPCR.AH = 0); the bounds below hold for all.
- *
- * The bounds are derived, then checked by measurement (tests/test_ulp_fast.c:
- * every float c in [0, 1] at each level with fast kernels, n in {0.5, 1, 50,
- * 1000}). With u = 2^-24, a result off by a relative rho before its last
- * rounding is within 0.5 + rho / u ULP. Quotients: rho = e_d by VDIVPS
- * (AVX-512), e_d + e_r (e_r + u) by the estimate (AVX2, NEON), e_r its error
- * after its Newton step (3.3 2^-24 at AVX2: below 1e-6 ULP; 1.02 2^-16 at
- * NEON: 0.004 ULP), and e_d the denominator's:
- * schlick u (2u for n < 0.5 or n > 2^24), schlick-mod 3u, schlick2 5u, counting the
- * rounding of 1 - c below c = 0.5. sg: 0.5u from the reduced argument (n t
- * itself is exact to 2^-40 relative), 0.12u Taylor's truncation on
- * |r| <= ln2/2, 0.59u the Horner steps, relative to exp(r) >= 0.707. The
- * stated bounds are these rounded up, the rational ones with 0.07 ULP to
- * spare (schlick's covers every n; for 0.5 <= n <= 2^24 it would be 1.57);
- * measured (worst over AVX-512 and AVX2 on the
- * project's AMD EPYC, n in {0.5, 1, 2, 5, 10, 50, 100, 1000}):
- *
- *     model        bound   measured  worst c          worst n  level
- *     phong        1.001   0.537     (its exact form, glibc)
- *     schlick      2.57    1.500     0.99987787       2        avx2
- *     schlick-mod  3.57    2.730     0.0145338597     5        avx2
- *     sg           1.72    1.089     0.00880225748    50       avx2
- *     schlick2     5.57    4.226     0.486236542      1000     avx2
- *
- * At NEON, every 64th float under qemu-aarch64 (which computes FRECPE,
- * FRECPS and FMA as the architecture defines them), same exponents: schlick
- * 1.493, schlick-mod 2.529, sg 0.907, schlick2 3.058 (test_ulp_fast --print).
- *
- * Bounds assume round to nearest and no flush-to-zero, and n <= 2^100: for n
- * near FLT_MAX, where results fall below 2^-126 anyway, AVX2's estimate of
- * 1/d is flushed to 0 (RCPPS, which then gives 0).
- * n >= 2^-126: for a subnormal n, 1/d overflows at c = 0. Machine-readable:
- * GLINT_LOBE_FAST_ULP_TABLE.
+ * Fast forms (m->batch_fast, glint_model_batch_fast_simd): for throughput
+ * where a few ULP do not matter (shading into 8- or 16-bit images). Same
+ * domain rules; results finite in [0, 1] for every c that is not NaN and
+ * every n, and exactly 1 at c = 1. Within m->fast_ulp->bound ULP
+ * (GLINT_LOBE_FAST_ULP_TABLE) of the f64 formula for 2^-126 <= n <= 2^100,
+ * under round to nearest without flush-to-zero. They use FMA and, at AVX2
+ * and NEON, reciprocal estimates, whose bits are implementation-defined:
+ * results may differ between levels and between CPU vendors, within the
+ * bound. At the portable and SSE2 levels, and for the models without fast
+ * kernels, the fast form is the exact one. docs/METRICS.md, "The fast
+ * forms", derives the bounds.
  */
 #ifndef GLINT_LOBE_H
 #define GLINT_LOBE_H
@@ -199,7 +122,8 @@ typedef enum glint_model_id {
 /* model name, max ULP, worst c, worst n, f32 result there, f64 value there
  * (all measured on the reference machine, glibc 2.36), then the stated bound
  * (what the tests assert; docs/METRICS.md, "Implementation error", derives
- * each). Every float in [0, 1] was measured; the tests sweep the formula
+ * each). The one copy of these figures: the model table, `glint models
+ * --errors` (whose output the README shows) and the tests read them here. Every float in [0, 1] was measured; the tests sweep the formula
  * rows at every 64th float (their forms call expf, acosf per element): see
  * tests/test_ulp.c. The bounds:
  *   phong        powf's documented error, plus 0.001 for the f64 reference
@@ -234,8 +158,8 @@ typedef enum glint_model_id {
       5.4174908988521161e-15, 1.25 * GLINT_LIBM_MAX_ULP * 15848491.2791)
 
 /* model name, stated bound (ULP, what the tests assert), max measured, worst
- * c, worst n (both levels of the reference machine; see the fast forms
- * above). The rows with kernels only: the others' fast form is their exact
+ * c, worst n (AVX-512 and AVX2 of the reference machine; see the fast
+ * forms above). The rows with kernels only: the others' fast form is their exact
  * one. */
 #define GLINT_LOBE_FAST_ULP_TABLE(X)                                                     \
     X("phong", GLINT_LIBM_MAX_ULP + 0.001, 0.5370, 0.976028979f, 1000.0f)                \

@@ -25,7 +25,19 @@
  * No FMA, no reciprocal estimates: the build uses -ffp-contract=off and the
  * kernels call only the operations above. The fast forms (kernels_fast.inc,
  * at the levels that define GLINT__FAST_TABLE) are the exception: they use
- * FMA and, at AVX2, reciprocal estimates and have their own error bounds. */
+ * FMA and, at AVX2, reciprocal estimates and have their own error bounds.
+ *
+ * Error bounds (GLINT_LOBE_ULP_TABLE in lobe.h, against the same formula
+ * in f64 at the same float inputs): each follows from the operations below,
+ * with u = 2^-24 per rounding and t = 1 - c exact for c >= 0.5 (Sterbenz),
+ * one rounding below; a value off by a relative rho before its last rounding
+ * is within rho / u + 1 ULP. schlick's c / (c + n t) has rho <= 3u (4 ULP),
+ * schlick-mod's 5u (6), schlick2's 8u with n - 1 rounded once (9), sg's
+ * 1.30u from its argument's and polynomial's roundings (2.3); phong is the C
+ * library's powf. docs/METRICS.md, "How the bounds are derived", takes each
+ * step by step. Where they lose: the rational forms where c < 0.5 and
+ * 1 - c is rounded, on values far below what an 8-bit image shows; sg
+ * carries 1 - c and n (1 - c) exactly and stays near 1 ULP. */
 
 #include <math.h>
 #include <string.h>

@@ -11,8 +11,25 @@
  *   v_scale_pow2(v, k, kr)  v 2^k for an integer-valued k in [-150, 0],
  *                    rounded once (kr: k + 1.5 * 2^23, as sg computes it)
  * and may define GLINT__FAST_DIVIDE (see the rational kernels below).
- * Error bounds: see GLINT_LOBE_FAST_ULP_TABLE in lobe.h, derived there from
- * GLINT__RCP_REL_ERR and checked by tests/test_ulp_fast.c. */
+ *
+ * Error bounds (GLINT_LOBE_FAST_ULP_TABLE in lobe.h; docs/METRICS.md, "The
+ * fast forms"; checked by tests/test_ulp_fast.c). With u = 2^-24, a result
+ * off by a relative rho before its last rounding is within 0.5 + rho / u
+ * ULP. A quotient has rho = e_d when it is divided (GLINT__FAST_DIVIDE:
+ * VDIVPS, correctly rounded), else e_d + e_r (e_r + u) by glint__div_fast,
+ * e_r the reciprocal's error after its Newton step, GLINT__RCP_REL_ERR:
+ * 3.3 2^-24 from RCPPS's documented 1.5 2^-12 at AVX2 (below 1e-6 ULP),
+ * 1.02 2^-16 from FRECPE's 2^-8 at NEON (0.004 ULP); e_d is the
+ * denominator's, stated with each below (schlick u, 2u for n < 0.5 or
+ * n > 2^24; schlick-mod 3u; schlick2 5u, the rounding of 1 - c below c =
+ * 0.5 counted). sg: 0.5u from the reduced argument (n t itself is exact to
+ * 2^-40 relative), 0.12u Taylor's truncation on |r| <= ln2/2 and 0.59u the
+ * Horner steps, relative to exp(r) >= 0.707. The stated bounds are these
+ * rounded up, the rational ones with 0.07 ULP to spare (schlick's covers
+ * every n: for 0.5 <= n <= 2^24 it would be 1.57). They need round to
+ * nearest, no flush-to-zero and 2^-126 <= n <= 2^100: for n near FLT_MAX
+ * RCPPS flushes its estimate of 1/d to 0, and for a subnormal n, 1/d
+ * overflows at c = 0. */
 
 /* The clamp for kernels that give +0 at x = +-0 and propagate NaN: operands
  * in this order make MAXPS/MINPS pass a NaN c through (they return the second
