@@ -17,6 +17,7 @@
  * and nothing else:
  *   glint/glint.h     this one: includes the others
  *   glint/version.h   GLINT_VERSION_STRING and its parts
+ *   glint/export.h    GLINT_API and GLINT_DEPRECATED: how functions are marked
  *   glint/result.h    glint_result, glint_error: how every call fails
  *   glint/formula.h   the formula language: parse, evaluate, the syntax help
  *   glint/lobe.h      the models, built-in and from formulas: f64, f32 and
@@ -26,9 +27,9 @@
  *                     and processors without floating point
  *   glint/analysis.h  the metrics against cos^n, sweeps over n, the f32
  *                     forms' measured error, fitting of parameters
- * They are stable within a minor version: 0.1.x releases keep them source
+ * They are stable within a minor version: 0.2.x releases keep them source
  * and binary compatible (the CMake package asks for the same minor version,
- * and the shared library's soname is libglint.so.0.1 while the major
+ * and the shared library's soname is libglint.so.0.2 while the major
  * version is 0). Everything under src/ (its headers included) is internal:
  * not installed, and free to change in any release.
  */
@@ -36,6 +37,7 @@
 #define GLINT_GLINT_H
 
 #include "glint/version.h"
+#include "glint/export.h"
 #include "glint/result.h"
 #include "glint/formula.h"
 #include "glint/lobe.h"
