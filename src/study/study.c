@@ -124,7 +124,7 @@ static glint_result write_sheet(const glint_study_desc *desc, const renders *rs,
         }
         char title[160];
         snprintf(title, sizeof title, "%s, n = %g, %s geometry%s", scene_label(desc->scene),
-                 d->n ? d->n : 50.0,
+                 d->n ? d->n : GLINT_RENDER_DEFAULT_N,
                  d->geometry == GLINT_GEOMETRY_PHONG ? "R.V (phong)" : "N.H (blinn)",
                  d->normalize ? ", normalized" : "");
         r = glint_montage_write(desc->sheet, tiles, count, d->width, d->height, title,
