@@ -121,24 +121,27 @@ static const glint_fast_error *fast_of(const char *name)
  * so relaxed order is enough. */
 static _Atomic(glint_lobe_batch_fn) exact_fn[GLINT_MODEL_COUNT], fast_fn[GLINT_MODEL_COUNT];
 
-static glint_lobe_batch_fn exact_batch_fn(int id)
+/* The function of row id in cache, taken from the table best() gives the
+ * first time. */
+static glint_lobe_batch_fn cached_batch_fn(_Atomic(glint_lobe_batch_fn) *cache,
+                                           const glint__batch_table *(*best)(void), int id)
 {
-    glint_lobe_batch_fn f = atomic_load_explicit(&exact_fn[id], memory_order_relaxed);
+    glint_lobe_batch_fn f = atomic_load_explicit(&cache[id], memory_order_relaxed);
     if (!f) {
-        f = (*glint__batch_best())[id];
-        atomic_store_explicit(&exact_fn[id], f, memory_order_relaxed);
+        f = (*best())[id];
+        atomic_store_explicit(&cache[id], f, memory_order_relaxed);
     }
     return f;
 }
 
+static glint_lobe_batch_fn exact_batch_fn(int id)
+{
+    return cached_batch_fn(exact_fn, glint__batch_best, id);
+}
+
 static glint_lobe_batch_fn fast_batch_fn(int id)
 {
-    glint_lobe_batch_fn f = atomic_load_explicit(&fast_fn[id], memory_order_relaxed);
-    if (!f) {
-        f = (*glint__batch_fast_best())[id];
-        atomic_store_explicit(&fast_fn[id], f, memory_order_relaxed);
-    }
-    return f;
+    return cached_batch_fn(fast_fn, glint__batch_fast_best, id);
 }
 
 #define GLINT__DEFINE_BATCH(ID, fname, ...)                                     \
