@@ -15,6 +15,7 @@
 #include <cmocka.h>
 
 #include "glint/lobe.h"
+#include "batch_runs.h"
 #include "testutil.h"
 
 /* Formulas with every operation, uniform and varying operands in every
@@ -230,45 +231,25 @@ static void public_batch_functions_use_the_best_level(void **state)
     }
 }
 
-/* Long runs of inputs in [0, 1] (the rational kernels take them without the
- * domain rules, four vectors at a time) with one edge of the domain placed
- * anywhere in them: every element as the scalar form gives it, in place too. */
+static float scalar_at(glint_simd level, const glint_model *m, float c, float n)
+{
+    (void)level;
+    return m->f32(m, c, n);
+}
+
+static void random_run(float *in, size_t count, size_t edge)
+{
+    (void)edge;
+    for (size_t i = 0; i < count; i++)
+        in[i] = (float)(rng() >> 8) * 0x1p-24f;
+}
+
+/* Long runs in [0, 1] with one edge anywhere: as the scalar form gives each. */
 static void runs_in_0_1_with_one_edge_anywhere(void **state)
 {
     (void)state;
-    enum { N = 300 };
-    static const float edges[] = {-0.0f, -0.5f, -1e-45f, 1.0f + 0x1p-23f, 7.0f, NAN, -NAN,
-                                  INFINITY, -INFINITY, 0.0f, 1.0f, 1e-40f};
-    static const size_t places[] = {0, 1, 15, 16, 63, 64, 127, 200, 255, 256, 299};
     static const float ns[] = {50.0f, 0.25f};
-    float in[N], out[N], inplace[N];
-    for (int level = 0; level < GLINT_SIMD_COUNT; level++) {
-        if (!glint_simd_supported((glint_simd)level))
-            continue;
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-            const glint_model *m = glint_model_get((glint_model_id)id);
-            for (size_t e = 0; e < sizeof edges / sizeof edges[0]; e++)
-                for (size_t k = 0; k < sizeof places / sizeof places[0]; k++)
-                    for (size_t j = 0; j < sizeof ns / sizeof ns[0]; j++) {
-                        for (size_t i = 0; i < N; i++)
-                            in[i] = (float)(rng() >> 8) * 0x1p-24f;
-                        in[places[k]] = edges[e];
-                        memcpy(inplace, in, sizeof in);
-                        glint_model_batch_simd((glint_simd)level, m, in, ns[j], out, N);
-                        glint_model_batch_simd((glint_simd)level, m, inplace, ns[j], inplace, N);
-                        for (size_t i = 0; i < N; i++) {
-                            float want = m->f32(m, in[i], ns[j]);
-                            if (!same_bits(out[i], want) || !same_bits(inplace[i], want))
-                                fail_msg("%s %s n=%g edge %g at %zu: [%zu] c=%.9g gives %.9g "
-                                         "(in place %.9g), scalar %.9g",
-                                         glint_simd_name((glint_simd)level), m->name,
-                                         (double)ns[j], (double)edges[e], places[k], i,
-                                         (double)in[i], (double)out[i], (double)inplace[i],
-                                         (double)want);
-                        }
-                    }
-        }
-    }
+    test_runs_with_one_edge(glint_model_batch_simd, scalar_at, random_run, ns, 2, 0);
 }
 
 static void best_level_is_the_highest_supported(void **state)

@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "glint/lobe.h"
+#include "batch_runs.h"
 #include "testutil.h"
 
 static void fast_batch(glint_model_id id, const float *c, float n, float *out, size_t count)
@@ -172,43 +173,25 @@ static void in_place_gives_the_same_as_out_of_place(void **state)
     }
 }
 
-/* Long runs of inputs in [0, 1] (taken without the domain rules, four vectors
- * at a time) with one edge of the domain anywhere in them: every element as
- * it comes alone, in place too. */
+static float fast_alone(glint_simd level, const glint_model *m, float c, float n)
+{
+    return fast_at(level, m->id, c, n);
+}
+
+/* 1 down to 0 in a stride that differs with the edge. */
+static void strided_run(float *in, size_t count, size_t edge)
+{
+    for (size_t i = 0; i < count; i++)
+        in[i] = 1.0f - (float)((i * 2654435761u + edge) % 4099u) / 4099.0f;
+}
+
+/* Long runs in [0, 1] with one edge anywhere: as each comes alone (NaNs of
+ * any bits). */
 static void runs_in_0_1_with_one_edge_anywhere(void **state)
 {
     (void)state;
-    enum { N = 300 };
-    static const float edges[] = {-0.0f, -0.5f, -1e-45f, 1.0f + 0x1p-23f, 7.0f, NAN, -NAN,
-                                  INFINITY, -INFINITY, 0.0f, 1.0f, 1e-40f};
-    static const size_t places[] = {0, 1, 15, 16, 63, 64, 127, 200, 255, 256, 299};
-    float in[N], out[N], inplace[N];
-    for (int level = 0; level < GLINT_SIMD_COUNT; level++) {
-        if (!glint_simd_supported((glint_simd)level))
-            continue;
-        for (int id = 0; id < GLINT_MODEL_COUNT; id++) {
-            const glint_model *m = glint_model_get((glint_model_id)id);
-            for (size_t e = 0; e < sizeof edges / sizeof edges[0]; e++)
-                for (size_t k = 0; k < sizeof places / sizeof places[0]; k++) {
-                    for (size_t i = 0; i < N; i++)
-                        in[i] = 1.0f - (float)((i * 2654435761u + e) % 4099u) / 4099.0f;
-                    in[places[k]] = edges[e];
-                    memcpy(inplace, in, sizeof in);
-                    glint_model_batch_fast_simd((glint_simd)level, m, in, 40.0f, out, N);
-                    glint_model_batch_fast_simd((glint_simd)level, m, inplace, 40.0f, inplace, N);
-                    for (size_t i = 0; i < N; i++) {
-                        float want = fast_at((glint_simd)level, (glint_model_id)id, in[i], 40.0f);
-                        int nan = isnan(want) && isnan(out[i]) && isnan(inplace[i]);
-                        if (!nan && (!same_bits(out[i], want) || !same_bits(inplace[i], want)))
-                            fail_msg("%s %s edge %g at %zu: [%zu] c=%.9g gives %.9g (in place "
-                                     "%.9g), alone %.9g",
-                                     glint_simd_name((glint_simd)level), m->name, (double)edges[e],
-                                     places[k], i, (double)in[i], (double)out[i],
-                                     (double)inplace[i], (double)want);
-                    }
-                }
-        }
-    }
+    static const float ns[] = {40.0f};
+    test_runs_with_one_edge(glint_model_batch_fast_simd, fast_alone, strided_run, ns, 1, 1);
 }
 
 /* Portable and SSE2 have no FMA: their fast forms are the exact ones (the
