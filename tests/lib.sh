@@ -1,5 +1,6 @@
 # Shared by the shell tests: sourced after `glint` is set. Makes $tmp (gone
-# at exit) and gives fail, run, expect_out, expect_error, near and finish.
+# at exit) and gives fail, run, expect_out, expect_error, near, work_folder
+# and finish.
 failures=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -35,6 +36,23 @@ expect_error() {
     [ -z "$out" ] || fail "glint $*: stdout should be empty on error, got '$out'"
     grep -qE -e "$pattern" <<<"$err" || fail "glint $*: stderr '$err' does not match /$pattern/"
     if declare -F after_error >/dev/null; then after_error "$@"; fi
+}
+
+# work_folder: the test goes on in $work, an empty folder under $tmp, with
+# glint's path made absolute first. left lists the folder's files, one line,
+# sorted; clean empties it; after_error fails when a refused command left a
+# file there, then empties it.
+work_folder() {
+    case $glint in /*) ;; *) glint=$PWD/$glint ;; esac
+    work=$tmp/work
+    mkdir "$work"
+    cd "$work" || exit 1
+    left() { (cd "$work" && find . -mindepth 1 | sed 's|^\./||' | sort | tr '\n' ' '); }
+    clean() { rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null; }
+    after_error() {
+        [ -z "$(left)" ] || fail "glint $*: left files behind: $(left)"
+        clean
+    }
 }
 
 # near GOT WANT REL: |got - want| <= rel * |want| + 1e-12 (awk's doubles)

@@ -8,18 +8,8 @@
 #   test_outputs_cli.sh GLINT_BINARY
 set -u
 glint=$1
-case $glint in /*) ;; *) glint=$PWD/$glint ;; esac
 . "$(dirname "$0")/lib.sh"
-work=$tmp/work
-mkdir "$work"
-cd "$work" || exit 1
-
-left() { (cd "$work" && find . -mindepth 1 | sed 's|^\./||' | sort | tr '\n' ' '); }
-clean() { rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null; }
-after_error() {
-    [ -z "$(left)" ] || fail "glint $*: left files behind: $(left)"
-    clean
-}
+work_folder
 
 # ---- nothing partial on failure -------------------------------------------------
 expect_error 1 "cannot write 'nope/x.pfm': No such file or directory" \

@@ -5,20 +5,8 @@
 #   test_plot_cli.sh GLINT_BINARY
 set -u
 glint=$1
-case $glint in /*) ;; *) glint=$PWD/$glint ;; esac
 . "$(dirname "$0")/lib.sh"
-work=$tmp/work # where the figures go; the command runs here
-mkdir "$work"
-cd "$work" || exit 1
-
-# files left in the work folder, one line, sorted
-left() { (cd "$work" && find . -mindepth 1 | sed 's|^\./||' | sort | tr '\n' ' '); }
-
-# after every expect_error: no file made
-after_error() {
-    [ -z "$(left)" ] || fail "glint $*: left files behind: $(left)"
-    rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null
-}
+work_folder # where the figures go; after every expect_error, no file made
 
 # expect_written FILE ARGS...: exit 0, stdout and stderr empty, FILE there
 # and nothing else

@@ -6,17 +6,8 @@
 #   test_render_cli.sh GLINT_BINARY
 set -u
 glint=$1
-case $glint in /*) ;; *) glint=$PWD/$glint ;; esac
 . "$(dirname "$0")/lib.sh"
-work=$tmp/work
-mkdir "$work"
-cd "$work" || exit 1
-
-left() { (cd "$work" && find . -mindepth 1 | sed 's|^\./||' | sort | tr '\n' ' '); }
-after_error() {
-    [ -z "$(left)" ] || fail "glint $*: left files behind: $(left)"
-    rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null
-}
+work_folder
 png_size() {
     od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216 + $2*65536 + $3*256 + $4, $5*16777216 + $6*65536 + $7*256 + $8 }'
 }
