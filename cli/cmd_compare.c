@@ -86,7 +86,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         if (id == CLI_ERROR)
             return CLI_EXIT_USAGE;
         if (id == OPT_OUTPUT) {
-            if (!cli_ends_with(m.value, ".png"))
+            if (!glint__ends_with_nocase(m.value, ".png"))
                 return cli_usage_error(cmd, "%s %s: the sheet must end in .png", m.name, m.value);
             output = m.value;
             continue;

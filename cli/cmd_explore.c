@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "../src/common/text.h"
 #include "../src/io/folder.h"
 #include "cli.h"
 #include "explorer_page.h"
@@ -26,12 +27,6 @@ static const cli_option options[] = {
      "instead of the path of index.html"},
     {0},
 };
-
-static int ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
-}
 
 /* A message about a file of the temporary folder names it in the target. */
 static int write_fail(const cli_command *cmd, const glint_output_folder *f, const char *message)
@@ -102,7 +97,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     int status = 0;
     const char *base = strrchr(dir_name, '/') ? strrchr(dir_name, '/') + 1 : dir_name;
     if (strcmp(base, ".") == 0 || strcmp(base, "..") == 0 || strcmp(dir_name, "/") == 0 ||
-        ends_with(dir_name, "/."))
+        glint__ends_with(dir_name, "/."))
         status = cli_fail(cmd, "'%s': give the folder to write by its name", target);
     /* Every file goes into a hidden folder beside the target, which takes
      * its place once the page is complete; a link to a folder stands for

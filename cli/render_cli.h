@@ -3,6 +3,7 @@
 #ifndef GLINT_CLI_RENDER_H
 #define GLINT_CLI_RENDER_H
 
+#include "../src/common/text.h"
 #include "../src/image/image.h"
 #include "../src/render/render.h"
 #include "../src/study/study.h"
@@ -66,8 +67,6 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
                        const char **mesh_name, const char **pfm);
 /* --max-triangles N into d->max_triangles; returns 0 or 2 (printed). */
 int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_render_desc *d);
-/* 1 if s ends with suffix, in any case. */
-int cli_ends_with(const char *s, const char *suffix);
 /* A glint_render_desc progress callback driving a cli_progress (ctx). */
 void cli_render_progress(size_t done, size_t total, void *ctx);
 /* A built-in scene by name, else a mesh file, of at most max_triangles

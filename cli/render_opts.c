@@ -3,17 +3,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
+#include "../src/common/text.h"
 #include "../src/image/image.h"
 #include "../src/io/atomic.h"
 #include "render_cli.h"
-
-int cli_ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcasecmp(s + a - b, suffix) == 0;
-}
 
 /* A direction of any finite length made unit: scaled by its largest
  * component first, so that neither 1e300 (whose square overflows) nor
@@ -228,7 +222,7 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
         return 0;
     case OPT_MAX_TRIANGLES: return cli_parse_max_triangles(cmd, m, d);
     case OPT_PFM:
-        if (!cli_ends_with(m->value, ".pfm"))
+        if (!glint__ends_with_nocase(m->value, ".pfm"))
             return cli_usage_error(cmd, "%s %s: the file must end in .pfm", m->name, m->value);
         *pfm = m->value;
         return 0;

@@ -13,12 +13,7 @@
 #include <unistd.h>
 
 #include "../common/error.h"
-
-static int ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
-}
+#include "../common/text.h"
 
 /* 1 if name[0..len) is src/io/atomic.c's temporary of a name:
  * ".NAME.PID-XXXXXXXX.tmp"; *base and *base_len give NAME. */
@@ -213,7 +208,7 @@ glint_result glint_output_folder_begin(glint_output_folder *f, const char *targe
     struct stat st;
     if (lstat(path, &st) == 0) {
         if (S_ISLNK(st.st_mode) || strcmp(path, ".") == 0 || strcmp(path, "..") == 0 ||
-            ends_with(path, "/.") || ends_with(path, "/..")) {
+            glint__ends_with(path, "/.") || glint__ends_with(path, "/..")) {
             /* replace the folder it names, not the link or the name */
             char *real = realpath(path, NULL);
             if (real) {

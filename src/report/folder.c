@@ -2,13 +2,8 @@
  * report writes. */
 #include <string.h>
 
+#include "../common/text.h"
 #include "report.h"
-
-static int ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
-}
 
 static int starts_with(const char *s, const char *prefix)
 {
@@ -32,10 +27,11 @@ static glint_folder_entry written_entry(const glint_folder_kind *kind, const cha
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
         if (strcmp(name, fixed[i]) == 0)
             return GLINT_FOLDER_FILE;
-    if (starts_with(name, "fig-") && len > 8 && (ends_with(name, ".png") || ends_with(name, ".svg")))
+    if (starts_with(name, "fig-") && len > 8 &&
+        (glint__ends_with(name, ".png") || glint__ends_with(name, ".svg")))
         return GLINT_FOLDER_FILE;
     if (starts_with(name, "compare-") && len > 12 &&
-        (ends_with(name, ".png") || ends_with(name, ".csv")))
+        (glint__ends_with(name, ".png") || glint__ends_with(name, ".csv")))
         return GLINT_FOLDER_FILE;
     return GLINT_FOLDER_FOREIGN;
 }
