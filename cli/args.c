@@ -148,6 +148,24 @@ int cli_parse_number(const cli_command *cmd, const char *opt, const char *s, dou
     return 0;
 }
 
+int cli_parse_choice(const cli_command *cmd, const char *opt, const char *s, const char *what,
+                     const cli_choice *choices, int *out)
+{
+    char valid[256] = "";
+    size_t used = 0;
+    for (const cli_choice *c = choices; c->name; c++) {
+        if (strcmp(s, c->name) == 0) {
+            *out = c->value;
+            return 0;
+        }
+        int len = snprintf(valid + used, sizeof valid - used, "%s%s", c == choices ? "" : ", ",
+                           c->name);
+        if (len > 0 && (size_t)len < sizeof valid - used)
+            used += (size_t)len;
+    }
+    return cli_usage_error(cmd, "%s: unknown %s '%s' (valid: %s)", opt, what, s, valid);
+}
+
 int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out)
 {
     double v = 0.0;

@@ -255,6 +255,16 @@ int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, doub
  * ticks cope with the narrowest). Returns 0 or 2. */
 int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s, double *a,
                           double *b);
+/* One value of an enumerated option ("--lang glsl"); a row whose name is
+ * NULL ends a list of them. */
+typedef struct cli_choice {
+    const char *name;
+    int value;
+} cli_choice;
+/* s as one of the names, exactly, into *out: returns 0. Otherwise prints
+ * "glint CMD: OPT: unknown WHAT 'S' (valid: A, B, C)" and returns 2. */
+int cli_parse_choice(const cli_command *cmd, const char *opt, const char *s, const char *what,
+                     const cli_choice *choices, int *out);
 /* A thread count: a whole number from 1 to 256. Returns 0 or 2. */
 int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out);
 

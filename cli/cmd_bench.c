@@ -213,17 +213,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
-        case OPT_ONLY:
-            if (strcmp(m.value, "lobe") == 0)
-                parts = PART_LOBE;
-            else if (strcmp(m.value, "render") == 0)
-                parts = PART_RENDER;
-            else if (strcmp(m.value, "scaling") == 0)
-                parts = PART_SCALING;
-            else
-                return cli_usage_error(cmd, "%s '%s': it is lobe, render or scaling", m.name,
-                                       m.value);
+        case OPT_ONLY: {
+            static const cli_choice only[] = {
+                {"lobe", PART_LOBE}, {"render", PART_RENDER}, {"scaling", PART_SCALING}, {NULL, 0}};
+            if ((status = cli_parse_choice(cmd, m.name, m.value, "part", only, &parts)) != 0)
+                return status;
             break;
+        }
         case OPT_SIZE: {
             if (desc.render_size_count == GLINT_BENCH_RENDER_MAX_SIZES)
                 return cli_usage_error(cmd, "%s %s: at most %d sizes", m.name, m.value,

@@ -36,6 +36,11 @@ static const cli_option options[] = {
     {0},
 };
 
+static const cli_choice langs[] = {
+    {"glsl", GLINT_SHADER_GLSL}, {"glsl-es", GLINT_SHADER_GLSL_ES}, {"hlsl", GLINT_SHADER_HLSL},
+    {"c-fixed", LANG_C_FIXED},   {"verilog", LANG_VERILOG},         {NULL, 0},
+};
+
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
@@ -53,21 +58,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
         case OPT_LANG:
-            if (strcmp(m.value, "glsl") == 0)
-                lang = GLINT_SHADER_GLSL;
-            else if (strcmp(m.value, "glsl-es") == 0)
-                lang = GLINT_SHADER_GLSL_ES;
-            else if (strcmp(m.value, "hlsl") == 0)
-                lang = GLINT_SHADER_HLSL;
-            else if (strcmp(m.value, "c-fixed") == 0)
-                lang = LANG_C_FIXED;
-            else if (strcmp(m.value, "verilog") == 0)
-                lang = LANG_VERILOG;
-            else
-                return cli_usage_error(cmd,
-                                       "%s: unknown language '%s' (valid: glsl, glsl-es, hlsl, "
-                                       "c-fixed, verilog)",
-                                       m.name, m.value);
+            if ((status = cli_parse_choice(cmd, m.name, m.value, "language", langs, &lang)) != 0)
+                return status;
             break;
         case OPT_FULL: full = 1; break;
         case OPT_N:

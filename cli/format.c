@@ -8,13 +8,16 @@
 int cli_parse_format(const cli_command *cmd, const char *opt, const char *s,
                      glint_table_format *out)
 {
-    static const char *const names[] = {"table", "csv", "json", "markdown"};
-    for (int i = 0; i < 4; i++)
-        if (strcmp(s, names[i]) == 0) {
-            *out = (glint_table_format)i;
-            return 0;
-        }
-    return cli_usage_error(cmd, "%s: unknown format '%s' (valid: table, csv, json, markdown)", opt, s);
+    static const cli_choice formats[] = {{"table", GLINT_TABLE_ALIGNED},
+                                         {"csv", GLINT_TABLE_CSV},
+                                         {"json", GLINT_TABLE_JSON},
+                                         {"markdown", GLINT_TABLE_MARKDOWN},
+                                         {NULL, 0}};
+    int format;
+    int status = cli_parse_choice(cmd, opt, s, "format", formats, &format);
+    if (!status)
+        *out = (glint_table_format)format;
+    return status;
 }
 
 int cli_table_finish(const cli_command *cmd, glint_table *t, int fill_failed,

@@ -198,15 +198,15 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
             return 0;
         }
         return parse_colour(cmd, m->name, m->value, id == OPT_DIFFUSE ? &d->diffuse : &d->specular);
-    case OPT_GEOMETRY:
-        if (strcmp(m->value, "blinn") == 0)
-            d->geometry = GLINT_GEOMETRY_BLINN;
-        else if (strcmp(m->value, "phong") == 0)
-            d->geometry = GLINT_GEOMETRY_PHONG;
-        else
-            return cli_usage_error(cmd, "%s: unknown geometry '%s' (valid: blinn, phong)", m->name,
-                                   m->value);
+    case OPT_GEOMETRY: {
+        static const cli_choice geometries[] = {
+            {"blinn", GLINT_GEOMETRY_BLINN}, {"phong", GLINT_GEOMETRY_PHONG}, {NULL, 0}};
+        int geometry;
+        if (cli_parse_choice(cmd, m->name, m->value, "geometry", geometries, &geometry))
+            return CLI_EXIT_USAGE;
+        d->geometry = (glint_geometry)geometry;
         return 0;
+    }
     case OPT_NORMALIZE: d->normalize = 1; return 0;
     case OPT_SSAA:
         if (cli_parse_number(cmd, m->name, m->value, &v[0]))

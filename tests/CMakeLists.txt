@@ -57,6 +57,10 @@ target_compile_definitions(test_table PRIVATE _POSIX_C_SOURCE=200809L)
 # parser: the command's option and model sources, without a command.
 glint_unit_test(test_cli_fixed cli)
 target_link_libraries(test_cli_fixed PRIVATE glint_cli_lib)
+# The shared option helpers (cli/args.c): an enumerated value by its name,
+# refused with the list; and the suffix tests of src/common/text.h.
+glint_unit_test(test_cli_args cli)
+target_link_libraries(test_cli_args PRIVATE glint_cli_lib)
 # Meshes: files the test writes (OBJ, PLY, STL, bad input), the built-in
 # scenes against their formulas and topology, bounds.
 glint_unit_test(test_mesh render)
