@@ -2,7 +2,6 @@
  * error maps against phong and a table of image metrics. */
 #include <stdlib.h>
 
-#include "fixed.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -69,63 +68,39 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
     return status;
 }
 
+/* compare's own options: --format, and --pfm refused. */
+static int own_option(const cli_command *cmd, int id, const cli_match *m, void *ctx)
+{
+    if (id == OPT_FORMAT)
+        return cli_parse_format(cmd, m->name, m->value, ctx);
+    if (id == OPT_PFM)
+        return cli_usage_error(cmd, "%s: compare writes no PFM (glint render does)", m->name);
+    return -1;
+}
+
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
-    cli_parser p;
-    cli_match m;
-    glint_render_desc d = {.width = 400, .height = 300};
-    const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
+    cli_render_args a = {.d = {.width = 400, .height = 300}};
     glint_table_format format = GLINT_TABLE_ALIGNED;
-    char n_opt[48] = "-n";
-    cli_fixed fx = {0};
-    int status;
-    cli_parser_init(&p, cmd, argc, argv, models);
-    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
-        if (id == CLI_HELP)
-            return CLI_EXIT_OK;
-        if (id == CLI_ERROR)
-            return CLI_EXIT_USAGE;
-        if (id == OPT_OUTPUT) {
-            if (!glint__ends_with_nocase(m.value, ".png"))
-                return cli_usage_error(cmd, "%s %s: the sheet must end in .png", m.name, m.value);
-            output = m.value;
-            continue;
-        }
-        if (id == OPT_FORMAT) {
-            if ((status = cli_parse_format(cmd, m.name, m.value, &format)) != 0)
-                return status;
-            continue;
-        }
-        if (id == CLI_OPT_FIXED) {
-            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
-                return status;
-            continue;
-        }
-        if (id == OPT_N)
-            snprintf(n_opt, sizeof n_opt, "%s", m.name);
-        if (id == OPT_PFM)
-            return cli_usage_error(cmd, "%s: compare writes no PFM (glint render does)", m.name);
-        if ((status = cli_render_options(cmd, id, &m, &d, &mesh_name, &pfm)) != 0)
-            return status;
-    }
-    if (!output)
-        return cli_usage_error(cmd, "missing -o FILE.png");
-    if (fx.on) {
+    int status = cli_render_parse(cmd, argc, argv, models, "sheet", own_option, &format, &a);
+    if (status != CLI_RENDER_GO_ON)
+        return status;
+    cli_fixed *fx = &a.fx;
+    if (fx->on) {
         /* each model's float panel, then its integer form's (src/study) */
         uint32_t n;
-        if ((status = cli_fixed_exponent(cmd, n_opt, d.n ? d.n : 50, &n)) != 0 ||
-            (status = cli_fixed_resolve(cmd, models, &fx, 1)) != 0)
+        if ((status = cli_fixed_exponent(cmd, a.n_opt, a.d.n ? a.d.n : 50, &n)) != 0 ||
+            (status = cli_fixed_resolve(cmd, models, fx, 1)) != 0)
             return status;
         const glint_model *list[2 * CLI_MAX_MODELS + 1];
-        size_t count = glint_study_fixed_models(glint_model_reference(), fx.source, fx.model,
-                                                fx.count, list, sizeof list / sizeof list[0]);
-        return compare(cmd, d, mesh_name ? mesh_name : "teapot", list, count, output, format);
+        size_t count = glint_study_fixed_models(glint_model_reference(), fx->source, fx->model,
+                                                fx->count, list, sizeof list / sizeof list[0]);
+        return compare(cmd, a.d, a.mesh_name, list, count, a.output, format);
     }
     if ((status = cli_models_resolve(cmd, models, 1, 1)) != 0 ||
         (status = cli_models_reference_first(cmd, models)) != 0)
         return status;
-    return compare(cmd, d, mesh_name ? mesh_name : "teapot", models->list, models->count, output,
-                   format);
+    return compare(cmd, a.d, a.mesh_name, models->list, models->count, a.output, format);
 }
 
 static int run(const cli_command *cmd, int argc, char **argv)

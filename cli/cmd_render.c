@@ -1,7 +1,4 @@
 /* glint render: an image of a 3D object lit with one model. */
-#include <string.h>
-
-#include "fixed.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -26,64 +23,38 @@ static int run(const cli_command *cmd, int argc, char **argv)
 
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
-    cli_parser p;
-    cli_match m;
-    glint_render_desc d = {0};
-    const char *mesh_name = NULL, *output = NULL, *pfm = NULL;
-    char n_opt[48] = "-n";
-    cli_fixed fx = {0};
-    int status;
-    cli_parser_init(&p, cmd, argc, argv, models);
-    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
-        if (id == CLI_HELP)
-            return CLI_EXIT_OK;
-        if (id == CLI_ERROR)
-            return CLI_EXIT_USAGE;
-        if (id == OPT_OUTPUT) {
-            if (!glint__ends_with_nocase(m.value, ".png"))
-                return cli_usage_error(cmd, "%s %s: the image must end in .png", m.name, m.value);
-            output = m.value;
-            continue;
-        }
-        if (id == CLI_OPT_FIXED) {
-            if ((status = cli_fixed_take(cmd, &fx, &m)) != 0)
-                return status;
-            continue;
-        }
-        if (id == OPT_N)
-            snprintf(n_opt, sizeof n_opt, "%s", m.name);
-        if ((status = cli_render_options(cmd, id, &m, &d, &mesh_name, &pfm)) != 0)
-            return status;
-    }
-    if (!output)
-        return cli_usage_error(cmd, "missing -o FILE.png");
+    cli_render_args a = {0};
+    int status = cli_render_parse(cmd, argc, argv, models, "image", NULL, NULL, &a);
+    if (status != CLI_RENDER_GO_ON)
+        return status;
+    glint_render_desc d = a.d;
     if (models->spec_count > 1)
         return cli_usage_error(cmd, "-m given %zu times: render takes one model (glint compare "
                                     "takes several)",
                                models->spec_count);
-    if (fx.on) {
+    if (a.fx.on) {
         /* the integer form: n whole, the model its glint_model_fixed wrapper */
         uint32_t n;
-        if ((status = cli_fixed_exponent(cmd, n_opt, d.n ? d.n : 50, &n)) != 0)
+        if ((status = cli_fixed_exponent(cmd, a.n_opt, d.n ? d.n : 50, &n)) != 0)
             return status;
         if (models->spec_count == 0 &&
             (status = cli_models_take(cmd, models, CLI_OPT_MODEL,
                                       &(cli_match){.name = "-m", .value = "schlick-mod"})) != 0)
             return status;
-        if ((status = cli_fixed_resolve(cmd, models, &fx, 0)) != 0)
+        if ((status = cli_fixed_resolve(cmd, models, &a.fx, 0)) != 0)
             return status;
-        d.model = fx.model[0];
+        d.model = a.fx.model[0];
     } else {
         if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
             return status;
         d.model = cli_models_single(models, "schlick-mod");
     }
     /* a file that cannot be written is found before the render, not after */
-    if ((status = cli_check_outputs(cmd, output, pfm)) != 0)
+    if ((status = cli_check_outputs(cmd, a.output, a.pfm)) != 0)
         return status;
 
     glint_mesh mesh = {0};
-    status = cli_load_mesh(cmd, mesh_name ? mesh_name : "teapot", d.max_triangles, &mesh);
+    status = cli_load_mesh(cmd, a.mesh_name, d.max_triangles, &mesh);
     if (status)
         return status;
     d.mesh = &mesh;
@@ -102,7 +73,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
                                      : cli_fail(cmd, "%s", err.message);
     }
-    status = cli_write_frame(cmd, &frame, &d, output, pfm);
+    status = cli_write_frame(cmd, &frame, &d, a.output, a.pfm);
     glint_frame_free(&frame);
     glint_mesh_free(&mesh);
     return status;

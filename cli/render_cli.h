@@ -8,6 +8,7 @@
 #include "../src/render/render.h"
 #include "../src/study/study.h"
 #include "cli.h"
+#include "fixed.h"
 
 enum cli_render_option {
     OPT_N = 1, OPT_OUTPUT, OPT_SIZE, OPT_CAMERA, OPT_FOV, OPT_LIGHT, OPT_DIFFUSE,
@@ -61,6 +62,29 @@ enum cli_render_option {
      "(default 50000000); a file that declares its count (PLY, OFF, STL) is\n" \
      "refused before it is read"}
 
+/* What glint render and glint compare read from their command lines. */
+typedef struct cli_render_args {
+    glint_render_desc d;   /* the command's defaults going in */
+    const char *mesh_name; /* the scene or mesh file: "teapot" when none is given */
+    const char *output;    /* -o FILE.png, which must be given */
+    const char *pfm;
+    char n_opt[48]; /* -n as it was written ("-n" without it): the integer forms' messages */
+    cli_fixed fx;
+} cli_render_args;
+
+/* A command's own options, seen before the shared ones: -1 for an option
+ * that is not its own, 0 when taken, else the exit status (printed). */
+typedef int (*cli_render_own_fn)(const cli_command *cmd, int id, const cli_match *m, void *ctx);
+
+enum { CLI_RENDER_GO_ON = -1 };
+/* Reads the whole command line into a (its d already holding the command's
+ * defaults): the shared rows, -o (whose message calls the PNG `output_what`),
+ * --fixed and, through own (or NULL), the command's own options. Returns
+ * CLI_RENDER_GO_ON when the command goes on; else the exit status (0 after
+ * --help, 2 after a message). */
+int cli_render_parse(const cli_command *cmd, int argc, char **argv, cli_models *models,
+                     const char *output_what, cli_render_own_fn own, void *ctx,
+                     cli_render_args *a);
 /* Applies one parsed option (or the positional scene name) of the shared
  * set to d; returns 0 or the exit status after printing why. */
 int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint_render_desc *d,

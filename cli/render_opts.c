@@ -236,6 +236,49 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
     return cli_usage_error(cmd, "unexpected option %s", m->name);
 }
 
+int cli_render_parse(const cli_command *cmd, int argc, char **argv, cli_models *models,
+                     const char *output_what, cli_render_own_fn own, void *ctx,
+                     cli_render_args *a)
+{
+    cli_parser p;
+    cli_match m;
+    int status;
+    snprintf(a->n_opt, sizeof a->n_opt, "-n");
+    cli_parser_init(&p, cmd, argc, argv, models);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        if (id == CLI_HELP)
+            return CLI_EXIT_OK;
+        if (id == CLI_ERROR)
+            return CLI_EXIT_USAGE;
+        if (own && (status = own(cmd, id, &m, ctx)) >= 0) {
+            if (status)
+                return status;
+            continue;
+        }
+        if (id == OPT_OUTPUT) {
+            if (!glint__ends_with_nocase(m.value, ".png"))
+                return cli_usage_error(cmd, "%s %s: the %s must end in .png", m.name, m.value,
+                                       output_what);
+            a->output = m.value;
+            continue;
+        }
+        if (id == CLI_OPT_FIXED) {
+            if ((status = cli_fixed_take(cmd, &a->fx, &m)) != 0)
+                return status;
+            continue;
+        }
+        if (id == OPT_N)
+            snprintf(a->n_opt, sizeof a->n_opt, "%s", m.name);
+        if ((status = cli_render_options(cmd, id, &m, &a->d, &a->mesh_name, &a->pfm)) != 0)
+            return status;
+    }
+    if (!a->output)
+        return cli_usage_error(cmd, "missing -o FILE.png");
+    if (!a->mesh_name)
+        a->mesh_name = "teapot";
+    return CLI_RENDER_GO_ON;
+}
+
 int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles, glint_mesh *mesh)
 {
     glint_error err;
