@@ -81,6 +81,64 @@ static void print_render_json(const glint_bench_render *rows, size_t count)
     printf("]");
 }
 
+/* A row's cells of its own: the first column's, or those after the times. */
+typedef int (*row_cells)(glint_table *t, const glint_bench_render *r,
+                         const glint_bench_render *first);
+
+/* One table of the renderers' rows [from, to) under its title: each row's
+ * first cell, its triangles and both renderers' times ("-" for llvmpipe's
+ * where there is no peer), then the table's own cells. 0, or the exit
+ * status when it could not be made. */
+static int print_rows(const cli_command *cmd, const char *title, const glint_column *cols,
+                      size_t col_count, const glint_bench_render *rows, size_t from, size_t to,
+                      row_cells first_cell, row_cells own_cells)
+{
+    fputs(title, stdout);
+    glint_table t;
+    glint_table_init(&t, cols, col_count);
+    int bad = 0;
+    for (size_t i = from; i < to; i++) {
+        const glint_bench_render *r = &rows[i];
+        bad |= first_cell(&t, r, &rows[from]);
+        bad |= glint_table_cell(&t, "%zu", r->triangles);
+        bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
+        bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.1f", r->llvmpipe_ms)
+                                : glint_table_cell(&t, "-");
+        bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.2fx", r->speedup)
+                                : glint_table_cell(&t, "-");
+        bad |= own_cells(&t, r, &rows[from]);
+    }
+    return cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+}
+
+/* After the tables: why llvmpipe's columns are empty, when they are. */
+static void peer_note(const glint_bench_render *rows, size_t count)
+{
+    if (count && !rows[0].have_llvmpipe)
+        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+}
+
+static int scene_cell(glint_table *t, const glint_bench_render *r,
+                      const glint_bench_render *first)
+{
+    (void)first;
+    return glint_table_cell(t, "%s", r->scene);
+}
+
+/* the PSNR between the two renderers' images, then glint render's steps
+ * after the frame */
+static int render_cells(glint_table *t, const glint_bench_render *r,
+                        const glint_bench_render *first)
+{
+    (void)first;
+    int bad = r->have_llvmpipe ? glint_table_cell(t, "%.2f", r->psnr_db)
+                               : glint_table_cell(t, "-");
+    bad |= glint_table_cell(t, "%.1f", r->srgb_ms);
+    bad |= glint_table_cell(t, "%.1f", r->png_ms);
+    bad |= glint_table_cell(t, "%.0f", (double)r->png_bytes / 1024.0);
+    return bad;
+}
+
 /* The renderer's tables, one a size; 0, or the exit status when one could
  * not be made. */
 static int print_render_table(const cli_command *cmd, const glint_bench_render *rows,
@@ -94,35 +152,19 @@ static int print_render_table(const cli_command *cmd, const glint_bench_render *
         {"png KiB", GLINT_COLUMN_NUMBER},
     };
     for (size_t start = 0; start < count; start += GLINT_BENCH_RENDER_SCENES) {
-        printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame;\n"
-               "glint's frame to sRGB bytes (srgb), those to a PNG in memory (png), every core:\n",
-               rows[start].width, rows[start].height);
-        glint_table t;
-        glint_table_init(&t, cols, 9);
-        int bad = 0;
-        for (size_t i = start; i < start + GLINT_BENCH_RENDER_SCENES && i < count; i++) {
-            const glint_bench_render *r = &rows[i];
-            bad |= glint_table_cell(&t, "%s", r->scene);
-            bad |= glint_table_cell(&t, "%zu", r->triangles);
-            bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
-            if (r->have_llvmpipe) {
-                bad |= glint_table_cell(&t, "%.1f", r->llvmpipe_ms);
-                bad |= glint_table_cell(&t, "%.2fx", r->speedup);
-                bad |= glint_table_cell(&t, "%.2f", r->psnr_db);
-            } else {
-                for (int k = 0; k < 3; k++)
-                    bad |= glint_table_cell(&t, "-");
-            }
-            bad |= glint_table_cell(&t, "%.1f", r->srgb_ms);
-            bad |= glint_table_cell(&t, "%.1f", r->png_ms);
-            bad |= glint_table_cell(&t, "%.0f", (double)r->png_bytes / 1024.0);
-        }
-        int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+        char title[256];
+        snprintf(title, sizeof title,
+                 "\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median "
+                 "frame;\nglint's frame to sRGB bytes (srgb), those to a PNG in memory (png), "
+                 "every core:\n",
+                 rows[start].width, rows[start].height);
+        size_t end = start + GLINT_BENCH_RENDER_SCENES < count ? start + GLINT_BENCH_RENDER_SCENES
+                                                               : count;
+        int status = print_rows(cmd, title, cols, 9, rows, start, end, scene_cell, render_cells);
         if (status)
             return status;
     }
-    if (count && !rows[0].have_llvmpipe)
-        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+    peer_note(rows, count);
     return 0;
 }
 
@@ -139,6 +181,37 @@ static void print_scaling_json(const glint_bench_render *rows, size_t count)
     printf("]");
 }
 
+static int size_cell(glint_table *t, const glint_bench_render *r,
+                     const glint_bench_render *first)
+{
+    (void)first;
+    return glint_table_cell(t, "%dx%d", r->width, r->height);
+}
+
+/* how much the work and each frame time grew from the table's first row */
+static int growth_cells(glint_table *t, const glint_bench_render *r,
+                        const glint_bench_render *first, double work)
+{
+    int bad = glint_table_cell(t, "%.2f", work);
+    bad |= glint_table_cell(t, "%.2f", r->glint_ms / first->glint_ms);
+    bad |= r->have_llvmpipe ? glint_table_cell(t, "%.2f", r->llvmpipe_ms / first->llvmpipe_ms)
+                            : glint_table_cell(t, "-");
+    return bad;
+}
+
+static int pixel_growth_cells(glint_table *t, const glint_bench_render *r,
+                              const glint_bench_render *first)
+{
+    return growth_cells(t, r, first,
+                        (double)r->width * r->height / ((double)first->width * first->height));
+}
+
+static int triangle_growth_cells(glint_table *t, const glint_bench_render *r,
+                                 const glint_bench_render *first)
+{
+    return growth_cells(t, r, first, (double)r->triangles / (double)first->triangles);
+}
+
 /* The two scaling tables: each row's frame times, and how much each grew
  * from the table's first row beside how much the work did (pixels or
  * triangles). */
@@ -151,43 +224,23 @@ static int print_scaling_tables(const cli_command *cmd, const glint_bench_render
         {"speedup", GLINT_COLUMN_NUMBER},     {"work x", GLINT_COLUMN_NUMBER},
         {"glint x", GLINT_COLUMN_NUMBER},     {"llvmpipe x", GLINT_COLUMN_NUMBER},
     };
-    static const char *const title[2] = {
+    static const char *const what[2] = {
         "the teapot against resolution",
         "the uv sphere against triangle count",
     };
     size_t from[2] = {0, GLINT_BENCH_SCALING_RESOLUTION_ROWS}, to[2] = {from[1], count};
     for (int k = 0; k < 2; k++) {
-        printf("\nscaling: %s, schlick-mod n = 50, every core, no file output; median frame;\n"
-               "x: against the first row (work: pixels, or triangles):\n",
-               title[k]);
-        glint_table t;
-        glint_table_init(&t, cols, 8);
-        int bad = 0;
-        const glint_bench_render *first = &rows[from[k]];
-        for (size_t i = from[k]; i < to[k]; i++) {
-            const glint_bench_render *r = &rows[i];
-            double work = k == 0 ? (double)r->width * r->height /
-                                       ((double)first->width * first->height)
-                                 : (double)r->triangles / (double)first->triangles;
-            bad |= glint_table_cell(&t, "%dx%d", r->width, r->height);
-            bad |= glint_table_cell(&t, "%zu", r->triangles);
-            bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
-            bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.1f", r->llvmpipe_ms)
-                                    : glint_table_cell(&t, "-");
-            bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.2fx", r->speedup)
-                                    : glint_table_cell(&t, "-");
-            bad |= glint_table_cell(&t, "%.2f", work);
-            bad |= glint_table_cell(&t, "%.2f", r->glint_ms / first->glint_ms);
-            bad |= r->have_llvmpipe
-                       ? glint_table_cell(&t, "%.2f", r->llvmpipe_ms / first->llvmpipe_ms)
-                       : glint_table_cell(&t, "-");
-        }
-        int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+        char title[256];
+        snprintf(title, sizeof title,
+                 "\nscaling: %s, schlick-mod n = 50, every core, no file output; median "
+                 "frame;\nx: against the first row (work: pixels, or triangles):\n",
+                 what[k]);
+        int status = print_rows(cmd, title, cols, 8, rows, from[k], to[k], size_cell,
+                                k == 0 ? pixel_growth_cells : triangle_growth_cells);
         if (status)
             return status;
     }
-    if (count && !rows[0].have_llvmpipe)
-        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+    peer_note(rows, count);
     return 0;
 }
 
