@@ -241,6 +241,9 @@ typedef struct cli_progress {
 void cli_progress_start(cli_progress *p, const char *label, size_t total);
 void cli_progress_update(cli_progress *p, size_t done);
 void cli_progress_end(cli_progress *p);
+/* A library's progress callback (done of total) driving the cli_progress ctx:
+ * the total as the library counts it, known once the work has begun. */
+void cli_progress_callback(size_t done, size_t total, void *ctx);
 
 /* "1200x800": two whole numbers, each min_side..max_side. Returns 0 or 2. */
 int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int min_side,

@@ -29,13 +29,6 @@ static const cli_option options[] = {
     {0},
 };
 
-static void show_progress(size_t done, size_t total, void *ctx)
-{
-    cli_progress *bar = ctx;
-    bar->total = total;
-    cli_progress_update(bar, done);
-}
-
 enum { PART_LOBE = 1, PART_RENDER = 2, PART_SCALING = 4 };
 
 /* A JSON number, or null for NaN and infinities. */
@@ -244,6 +237,47 @@ static int print_scaling_tables(const cli_command *cmd, const glint_bench_render
     return 0;
 }
 
+/* One of the renderers' benchmarks (part: "renderer", "scaling") into its
+ * count rows under a progress bar; 0, or 1 after printing why. */
+static int run_rows(const cli_command *cmd, glint_bench_desc *desc, const char *part,
+                    size_t count,
+                    glint_result (*bench)(const glint_bench_desc *, glint_bench_render *,
+                                          glint_error *),
+                    glint_bench_render *rows)
+{
+    char label[64];
+    snprintf(label, sizeof label, "glint bench: %s", part);
+    cli_progress bar;
+    cli_progress_start(&bar, label, count);
+    desc->progress = cli_progress_callback;
+    desc->progress_ctx = &bar;
+    glint_error err;
+    glint_result r = bench(desc, rows, &err);
+    cli_progress_end(&bar);
+    return r == GLINT_OK ? 0 : cli_fail(cmd, "%s benchmark: %s", part, err.message);
+}
+
+/* A run of the renderers' rows alone: the machine and the rows as one JSON
+ * object, or its line and the tables. */
+static int print_rows_alone(const cli_command *cmd, int json, const glint_bench_render *rows,
+                            size_t count,
+                            void (*as_json)(const glint_bench_render *rows, size_t count),
+                            int (*as_tables)(const cli_command *cmd,
+                                             const glint_bench_render *rows, size_t count))
+{
+    char machine[256];
+    glint_bench_machine(machine, sizeof machine);
+    if (json) {
+        printf("{\"machine\": ");
+        glint_json_string(machine, stdout);
+        as_json(rows, count);
+        printf("}\n");
+        return CLI_EXIT_OK;
+    }
+    printf("%s\n", machine);
+    return as_tables(cmd, rows, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+}
+
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
 
 static int run(const cli_command *cmd, int argc, char **argv)
@@ -316,56 +350,23 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     glint_bench_render render[GLINT_BENCH_RENDER_SCENES * GLINT_BENCH_RENDER_MAX_SIZES];
     if (parts & PART_RENDER) {
         render_count = glint_bench_render_rows(&desc);
-        cli_progress bar;
-        cli_progress_start(&bar, "glint bench: renderer", render_count);
-        desc.progress = show_progress;
-        desc.progress_ctx = &bar;
-        glint_error err;
-        glint_result r = glint_bench_render_run(&desc, render, &err);
-        cli_progress_end(&bar);
-        if (r != GLINT_OK)
-            return cli_fail(cmd, "renderer benchmark: %s", err.message);
+        if ((status = run_rows(cmd, &desc, "renderer", render_count, glint_bench_render_run,
+                               render)) != 0)
+            return status;
     }
     if (parts & PART_SCALING) {
         glint_bench_render scaling[GLINT_BENCH_SCALING_RESOLUTION_ROWS +
                                    GLINT_BENCH_SCALING_TRIANGLE_ROWS];
         size_t count = glint_bench_scaling_rows(&desc);
-        cli_progress bar;
-        cli_progress_start(&bar, "glint bench: scaling", count);
-        desc.progress = show_progress;
-        desc.progress_ctx = &bar;
-        glint_error err;
-        glint_result r = glint_bench_scaling_run(&desc, scaling, &err);
-        cli_progress_end(&bar);
-        if (r != GLINT_OK)
-            return cli_fail(cmd, "scaling benchmark: %s", err.message);
-        char machine[256];
-        glint_bench_machine(machine, sizeof machine);
-        if (json) {
-            printf("{\"machine\": ");
-            glint_json_string(machine, stdout);
-            print_scaling_json(scaling, count);
-            printf("}\n");
-            return CLI_EXIT_OK;
-        }
-        printf("%s\n", machine);
-        return print_scaling_tables(cmd, scaling, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+        if ((status = run_rows(cmd, &desc, "scaling", count, glint_bench_scaling_run,
+                               scaling)) != 0)
+            return status;
+        return print_rows_alone(cmd, json, scaling, count, print_scaling_json,
+                                print_scaling_tables);
     }
-    if (!(parts & PART_LOBE)) {
-        char machine[256];
-        glint_bench_machine(machine, sizeof machine);
-        if (json) {
-            printf("{\"machine\": ");
-            glint_json_string(machine, stdout);
-            print_render_json(render, render_count);
-            printf("}\n");
-        } else {
-            printf("%s\n", machine);
-            if (print_render_table(cmd, render, render_count))
-                return CLI_EXIT_FAIL;
-        }
-        return CLI_EXIT_OK;
-    }
+    if (!(parts & PART_LOBE))
+        return print_rows_alone(cmd, json, render, render_count, print_render_json,
+                                print_render_table);
     glint_bench_peers peers[2];
     size_t model_count = glint_bench_models(&desc, NULL, 0);
     size_t rows = glint_bench_lobe_rows(&desc);
@@ -378,7 +379,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     cli_progress bar;
     cli_progress_start(&bar, "glint bench", 1);
-    desc.progress = show_progress;
+    desc.progress = cli_progress_callback;
     desc.progress_ctx = &bar;
     int r = glint_bench_run(&desc, peers, lobe, latency);
     cli_progress_end(&bar);

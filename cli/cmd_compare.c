@@ -34,7 +34,7 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
 {
     glint_mesh mesh = {0};
     glint_study_desc study = {.render = d, .models = models, .count = count, .scene = name,
-                              .sheet = output, .progress = cli_render_progress};
+                              .sheet = output, .progress = cli_progress_callback};
     /* the sheet's size first: a sheet too large is refused before the
      * mesh is read or anything rendered */
     study.render.mesh = &mesh;

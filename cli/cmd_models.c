@@ -95,13 +95,6 @@ static int fill_errors(glint_table *t, const glint_model *const *list, size_t co
     return bad;
 }
 
-static void show_progress(size_t done, size_t total, void *ctx)
-{
-    cli_progress *bar = ctx;
-    bar->total = total;
-    cli_progress_update(bar, done);
-}
-
 /* ---- --fixed ---- */
 
 typedef struct gate_row {
@@ -446,7 +439,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_progress bar;
         cli_progress_start(&bar, label, 1);
         glint_ulp_desc d = {.model = list[i], .stride = (unsigned)sample,
-                            .progress = show_progress, .progress_ctx = &bar};
+                            .progress = cli_progress_callback, .progress_ctx = &bar};
         glint_error err;
         glint_result r = glint_ulp_measure(&d, &measured[i], &err);
         cli_progress_end(&bar);

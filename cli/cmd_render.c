@@ -60,7 +60,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     d.mesh = &mesh;
     cli_progress bar;
     cli_progress_start(&bar, "glint render", 1);
-    d.progress = cli_render_progress;
+    d.progress = cli_progress_callback;
     d.progress_ctx = &bar;
     d.skip_specular = 1; /* the files take the colour and the coverage alone */
     glint_frame frame;

@@ -39,3 +39,10 @@ void cli_progress_end(cli_progress *p)
     fputc('\n', stderr);
     p->active = 0;
 }
+
+void cli_progress_callback(size_t done, size_t total, void *ctx)
+{
+    cli_progress *bar = ctx;
+    bar->total = total;
+    cli_progress_update(bar, done);
+}

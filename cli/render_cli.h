@@ -91,8 +91,6 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
                        const char **mesh_name, const char **pfm);
 /* --max-triangles N into d->max_triangles; returns 0 or 2 (printed). */
 int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_render_desc *d);
-/* A glint_render_desc progress callback driving a cli_progress (ctx). */
-void cli_render_progress(size_t done, size_t total, void *ctx);
 /* A built-in scene by name, else a mesh file, of at most max_triangles
  * triangles (0: GLINT_MESH_MAX_TRIANGLES); returns 0 or 1 (printed). */
 int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles, glint_mesh *mesh);

@@ -106,13 +106,6 @@ static int parse_colour(const cli_command *cmd, const char *opt, const char *s, 
     return 0;
 }
 
-void cli_render_progress(size_t done, size_t total, void *ctx)
-{
-    cli_progress *bar = ctx;
-    bar->total = total;
-    cli_progress_update(bar, done);
-}
-
 int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_render_desc *d)
 {
     const char *s = m->value;
