@@ -37,6 +37,8 @@ typedef struct cli_option {
     const char *help;
 } cli_option;
 
+struct cli_models;
+
 typedef struct cli_command {
     const char *name;
     const char *summary;     /* one line for 'glint help' */
@@ -44,6 +46,10 @@ typedef struct cli_command {
     const char *description; /* the paragraph of '--help' */
     const cli_option *options;
     int (*run)(const struct cli_command *cmd, int argc, char **argv);
+    /* instead of run, for a command that takes models: run with a
+     * cli_models that main.c frees after it */
+    int (*run_models)(const struct cli_command *cmd, int argc, char **argv,
+                      struct cli_models *models);
 } cli_command;
 
 /* The command table (main.c), in the order 'glint help' lists it. */
@@ -69,8 +75,6 @@ typedef struct cli_topic {
 } cli_topic;
 
 /* ---- option parsing ---- */
-
-struct cli_models;
 
 typedef struct cli_parser {
     const cli_command *cmd;

@@ -278,16 +278,6 @@ static int print_rows_alone(const cli_command *cmd, int json, const glint_bench_
     return as_tables(cmd, rows, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
 }
 
-static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
-
-static int run(const cli_command *cmd, int argc, char **argv)
-{
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
-}
-
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
@@ -527,5 +517,5 @@ const cli_command cli_cmd_bench = {
         "at 1920x1080 or --size; --quick stops at 255 k), each with its growth\n"
         "from the table's first row beside the work's.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

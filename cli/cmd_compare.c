@@ -103,15 +103,6 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     return compare(cmd, a.d, a.mesh_name, models->list, models->count, a.output, format);
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
-{
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
-}
-
-
 const cli_command cli_cmd_compare = {
     .name = "compare",
     .summary = "one object under several models, with error maps against phong",
@@ -128,5 +119,5 @@ const cli_command cli_cmd_compare = {
         "With --fixed, each model's render is followed by its integer form's\n"
         "(default: every integer form), n whole from 1 to 4096.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

@@ -11,16 +11,6 @@ static const cli_option options[] = {
     {0},
 };
 
-static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
-
-static int run(const cli_command *cmd, int argc, char **argv)
-{
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
-}
-
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_render_args a = {0};
@@ -93,5 +83,5 @@ const cli_command cli_cmd_render = {
         "The mesh is framed from its bounding sphere unless --camera is given.\n"
         "The same command gives the same bytes for any thread count.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

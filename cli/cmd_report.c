@@ -175,14 +175,6 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     return status;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
-{
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
-}
-
 const cli_command cli_cmd_report = {
     .name = "report",
     .summary = "every figure, table and fit, with an index.html that shows them",
@@ -203,5 +195,5 @@ const cli_command cli_cmd_report = {
         "run that fails leaves DIR as it was. Progress goes to stderr when it is a\n"
         "terminal; the page's path goes to stdout.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

@@ -156,14 +156,6 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     return CLI_EXIT_OK;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
-{
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
-}
-
 const cli_command cli_cmd_shader = {
     .name = "shader",
     .summary = "a model as shader source (GLSL, HLSL), or its integer form as C or Verilog",
@@ -196,5 +188,5 @@ const cli_command cli_cmd_shader = {
         "module (it puts out the address and takes the entry). Combinational, or\n"
         "with --pipelined a result every clock, the latency in its comment.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

@@ -125,6 +125,16 @@ static int finish(int status)
     return status;
 }
 
+static int run_command(const cli_command *cmd, int argc, char **argv)
+{
+    if (cmd->run)
+        return cmd->run(cmd, argc, argv);
+    cli_models models = {0};
+    int status = cmd->run_models(cmd, argc, argv, &models);
+    cli_models_free(&models);
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     /* SIGINT and the like remove the temporaries of unfinished outputs */
@@ -145,5 +155,5 @@ int main(int argc, char **argv)
     const cli_command *cmd = find_command(name);
     if (!cmd)
         return unknown_command("glint", name);
-    return finish(cmd->run(cmd, argc - 1, argv + 1));
+    return finish(run_command(cmd, argc - 1, argv + 1));
 }
