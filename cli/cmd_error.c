@@ -135,11 +135,10 @@ done:
     return status;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    cli_models models = {0};
     cli_exponents exps = {0};
     cli_fixed fx = {0};
     exponent_sources sources = {0};
@@ -148,7 +147,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     int status = CLI_EXIT_USAGE;
     glint_metrics *metrics = NULL;
 
-    cli_parser_init(&p, cmd, argc, argv, &models);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -181,8 +180,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
             break;
         }
     }
-    if ((status = fx.on ? cli_fixed_resolve(cmd, &models, &fx, 1)
-                        : cli_models_resolve(cmd, &models, 1, 0)) != 0)
+    if ((status = fx.on ? cli_fixed_resolve(cmd, models, &fx, 1)
+                        : cli_models_resolve(cmd, models, 1, 0)) != 0)
         goto done;
     if (exps.count == 0 && (status = cli_exponents_default(cmd, &exps)) != 0)
         goto done;
@@ -194,8 +193,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
     /* A block of rows at a time, written as it is measured: a long list
      * (--n-range 1:1e9:log1000000) never holds more than a block. A table
      * of one block is measured in one sweep, every model at once. */
-    size_t total = models.count * exps.count;
-    size_t per_model = total <= ERROR_BLOCK_ROWS ? models.count : 1;
+    size_t total = models->count * exps.count;
+    size_t per_model = total <= ERROR_BLOCK_ROWS ? models->count : 1;
     size_t block = per_model > 1 ? exps.count : exps.count < ERROR_BLOCK_ROWS ? exps.count
                                                                               : ERROR_BLOCK_ROWS;
     metrics = malloc(per_model * block * sizeof *metrics);
@@ -209,21 +208,21 @@ static int run(const cli_command *cmd, int argc, char **argv)
     glint_table_stream out;
     glint_table_stream_begin(&out, format, stdout);
     if (per_model == 1) /* the rows to come: their names and exponents as wide as they get */
-        for (size_t k = 0; k < models.count || k < exps.count; k++) {
+        for (size_t k = 0; k < models->count || k < exps.count; k++) {
             char text[32];
-            if (k < models.count)
-                glint_table_stream_widen(&out, 0, strlen(models.list[k]->name));
+            if (k < models->count)
+                glint_table_stream_widen(&out, 0, strlen(models->list[k]->name));
             if (k < exps.count) {
                 glint_format_g9(text, sizeof text, exps.n[k]);
                 glint_table_stream_widen(&out, 1, strlen(text));
             }
         }
     int bad = 0;
-    for (size_t i = 0; i < models.count && !status && !bad; i += per_model)
+    for (size_t i = 0; i < models->count && !status && !bad; i += per_model)
         for (size_t j = 0; j < exps.count && !status && !bad; j += block) {
             size_t count = exps.count - j < block ? exps.count - j : block;
             glint_sweep_desc desc = {
-                .models = &models.list[i],
+                .models = &models->list[i],
                 .model_count = per_model,
                 .n = exps.n + j,
                 .n_count = count,
@@ -239,7 +238,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
                 break;
             }
             at.done += per_model * count;
-            bad = glint_metrics_table(&t, &models.list[i], per_model, exps.n + j, count, metrics,
+            bad = glint_metrics_table(&t, &models->list[i], per_model, exps.n + j, count, metrics,
                                       format);
             if (!out.rows && !bad && format == GLINT_TABLE_ALIGNED)
                 printf("Model error against the reference R = cos^n over the angle g between N\n"
@@ -255,12 +254,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
         status = cli_fail(cmd, "out of memory");
     if (!status) {
         glint_table_stream_end(&out, &t);
-        note_peaks(cmd, &models, exps.n, exps.count);
+        note_peaks(cmd, models, exps.n, exps.count);
     }
 done:
     free(metrics);
     cli_exponents_free(&exps);
-    cli_models_free(&models);
     return status;
 }
 
@@ -295,5 +293,5 @@ const cli_command cli_cmd_error = {
         "same formula in f64, in LSB of Q0.16) and worst_c (the Q0.16 input where\n"
         "it occurs). 'glint error --fixed q16 --n-range 1:1000' takes seconds.",
     .options = options,
-    .run = run,
+    .run_models = run,
 };

@@ -54,11 +54,10 @@ static int eval_fixed(const cli_command *cmd, cli_models *models, cli_fixed *fx,
     return 0;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    cli_models models = {0};
     cli_fixed fx = {0};
     const glint_model *model = NULL;
     double n = 0.0;
@@ -69,7 +68,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     size_t count = 0;
     int status = CLI_EXIT_USAGE;
 
-    cli_parser_init(&p, cmd, argc, argv, &models);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -111,12 +110,12 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
 
-    if (models.spec_count == 0) {
+    if (models->spec_count == 0) {
         cli_usage_error(cmd, "missing -m MODEL");
         goto done;
     }
-    if (models.spec_count > 1) {
-        cli_usage_error(cmd, "-m given %zu times: eval takes one model", models.spec_count);
+    if (models->spec_count > 1) {
+        cli_usage_error(cmd, "-m given %zu times: eval takes one model", models->spec_count);
         goto done;
     }
     if (!have_n) {
@@ -128,7 +127,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
         goto done;
     }
     if (fx.on) {
-        status = eval_fixed(cmd, &models, &fx, f32, n_opt, n, values, count, input);
+        status = eval_fixed(cmd, models, &fx, f32, n_opt, n, values, count, input);
         goto done;
     }
     glint_error err;
@@ -137,9 +136,9 @@ static int run(const cli_command *cmd, int argc, char **argv)
         cli_usage_error(cmd, "%s %s: %s", n_opt, n_text, err.message);
         goto done;
     }
-    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         goto done;
-    model = cli_models_single(&models, NULL);
+    model = cli_models_single(models, NULL);
 
     for (size_t i = 0; i < count; i++) {
         double c = input == OPT_ANGLE ? glint_cos_deg(values[i]) : values[i];
@@ -151,7 +150,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
     status = CLI_EXIT_OK;
 done:
     free(values);
-    cli_models_free(&models);
     return status;
 }
 
@@ -170,5 +168,5 @@ const cli_command cli_cmd_eval = {
         "the nearest Q0.16 input, n a whole number from 1 to 4096: each line is\n"
         "q / 65536 (%.9g) and the integer result q itself.",
     .options = options,
-    .run = run,
+    .run_models = run,
 };

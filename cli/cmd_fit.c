@@ -32,11 +32,10 @@ static const cli_option options[] = {
     {0},
 };
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    cli_models models = {0};
     const char *fit_names[GLINT_MODEL_MAX_PARAMS];
     size_t fit_count = 0;
     glint_metric metric = GLINT_METRIC_MAX_ABS;
@@ -46,7 +45,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     glint_fit_result *fits = NULL;
     glint_error err;
 
-    cli_parser_init(&p, cmd, argc, argv, &models);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -84,19 +83,19 @@ static int run(const cli_command *cmd, int argc, char **argv)
         }
     }
     status = CLI_EXIT_USAGE;
-    if (models.spec_count == 0) {
+    if (models->spec_count == 0) {
         status = cli_usage_error(cmd, "missing -m MODEL (a family: schlick-mod-k, sg-a, "
                                       "pow-trunc, scaled:MODEL, or a formula with parameters)");
         goto done;
     }
-    if (models.spec_count > 1) {
+    if (models->spec_count > 1) {
         status = cli_usage_error(cmd, "-m given %zu times: fit takes one model",
-                                 models.spec_count);
+                                 models->spec_count);
         goto done;
     }
-    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         goto done;
-    const glint_model *model = cli_models_single(&models, NULL);
+    const glint_model *model = cli_models_single(models, NULL);
     status = CLI_EXIT_USAGE;
     if (model->param_count == 0) {
         status = cli_usage_error(cmd, "%s has no parameters to fit (a family, scaled:MODEL or "
@@ -161,7 +160,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
 done:
     free(fits);
     cli_exponents_free(&exps);
-    cli_models_free(&models);
     return status;
 }
 
@@ -190,5 +188,5 @@ const cli_command cli_cmd_fit = {
         "  glint fit -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.5 -n 100\n"
         "  glint fit -m pow-trunc --fit a -n 100      (Guardado and Beaudoin's minimax a)",
     .options = options,
-    .run = run,
+    .run_models = run,
 };

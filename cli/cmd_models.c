@@ -346,16 +346,15 @@ static int run_fixed(const cli_command *cmd, glint_table_format format)
     return 0;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
-    cli_models models = {0};
     int errors = 0, fixed = 0, status = CLI_EXIT_USAGE;
     double sample = 1;
     glint_table_format format = GLINT_TABLE_ALIGNED;
     glint_ulp_error *measured = NULL;
-    cli_parser_init(&p, cmd, argc, argv, &models);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -382,7 +381,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
     }
     status = CLI_EXIT_USAGE;
     if (fixed) {
-        if (errors || sample != 1 || models.spec_count || models.file_count || models.param_count) {
+        if (errors || sample != 1 || models->spec_count || models->file_count ||
+            models->param_count) {
             cli_usage_error(cmd, "--fixed lists every integer form: it takes no --errors, "
                                  "--sample, -m, --param or --models (measure one with "
                                  "'glint error --fixed q16 -m MODEL')");
@@ -391,22 +391,22 @@ static int run(const cli_command *cmd, int argc, char **argv)
         status = run_fixed(cmd, format);
         goto done;
     }
-    if (sample != 1 && (!errors || models.spec_count == 0)) {
+    if (sample != 1 && (!errors || models->spec_count == 0)) {
         cli_usage_error(cmd, "--sample measures: it needs --errors and -m");
         goto done;
     }
-    int live = errors && models.spec_count > 0;
-    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+    int live = errors && models->spec_count > 0;
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         goto done;
     /* the list: the models asked for, else every row of the table (with
      * --errors, those whose error is stated) */
     const glint_model *list[CLI_MAX_MODELS + 64];
     size_t count = 0;
-    if (models.spec_count || models.file_count) {
-        for (size_t i = 0; i < models.count; i++)
-            list[count++] = models.list[i];
-        for (size_t i = 0; i < models.library_count && !models.spec_count; i++)
-            list[count++] = models.library[i];
+    if (models->spec_count || models->file_count) {
+        for (size_t i = 0; i < models->count; i++)
+            list[count++] = models->list[i];
+        for (size_t i = 0; i < models->library_count && !models->spec_count; i++)
+            list[count++] = models->library[i];
     } else {
         for (size_t i = 0; i < glint_model_count() && count < sizeof list / sizeof list[0]; i++)
             if (!errors || glint_model_at(i)->ulp)
@@ -483,7 +483,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
     status = CLI_EXIT_OK;
 done:
     free(measured);
-    cli_models_free(&models);
     return status;
 }
 
@@ -508,5 +507,5 @@ const cli_command cli_cmd_models = {
         "lut256's table memory at each entry width with the narrowest one as good as\n"
         "schlick-mod; csv and json give one table, the widths as lut256:W rows.",
     .options = options,
-    .run = run,
+    .run_models = run,
 };

@@ -49,13 +49,12 @@ static void list_figures(void)
     }
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
+static int run(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
     cli_match m;
     const glint_figure *fig = NULL;
     const char *output = NULL;
-    cli_models models = {0};
     glint_figure_request req = {0};
     double *n = NULL;
     int list = 0, verbose = 0;
@@ -63,7 +62,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     int status = CLI_EXIT_USAGE;
     glint_error err;
 
-    cli_parser_init(&p, cmd, argc, argv, &models);
+    cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
         case CLI_HELP: status = CLI_EXIT_OK; goto done;
@@ -131,11 +130,11 @@ static int run(const cli_command *cmd, int argc, char **argv)
         goto done;
     }
     req.n = n;
-    if ((status = cli_models_resolve(cmd, &models, 0, 1)) != 0)
+    if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         goto done;
     status = CLI_EXIT_USAGE;
-    req.models = models.list;
-    req.model_count = models.count;
+    req.models = models->list;
+    req.model_count = models->count;
     if (glint_figure_check(fig, &req, &err) != GLINT_OK) {
         cli_usage_error(cmd, "%s", err.message);
         goto done;
@@ -173,7 +172,6 @@ static int run(const cli_command *cmd, int argc, char **argv)
     status = CLI_EXIT_OK;
 done:
     free(n);
-    cli_models_free(&models);
     return status;
 }
 
@@ -191,5 +189,5 @@ const cli_command cli_cmd_plot = {
         "A model that gives inf or NaN for some c in [0, 1] at one of the n drawn\n"
         "is refused (exit 1), naming the model, n and c.",
     .options = options,
-    .run = run,
+    .run_models = run,
 };
