@@ -37,6 +37,8 @@ typedef struct cli_option {
     const char *help;
 } cli_option;
 
+struct cli_models;
+
 typedef struct cli_command {
     const char *name;
     const char *summary;     /* one line for 'glint help' */
@@ -44,6 +46,10 @@ typedef struct cli_command {
     const char *description; /* the paragraph of '--help' */
     const cli_option *options;
     int (*run)(const struct cli_command *cmd, int argc, char **argv);
+    /* instead of run, for a command that takes models: run with a
+     * cli_models that main.c frees after it */
+    int (*run_models)(const struct cli_command *cmd, int argc, char **argv,
+                      struct cli_models *models);
 } cli_command;
 
 /* The command table (main.c), in the order 'glint help' lists it. */
@@ -69,8 +75,6 @@ typedef struct cli_topic {
 } cli_topic;
 
 /* ---- option parsing ---- */
-
-struct cli_models;
 
 typedef struct cli_parser {
     const cli_command *cmd;
@@ -241,6 +245,9 @@ typedef struct cli_progress {
 void cli_progress_start(cli_progress *p, const char *label, size_t total);
 void cli_progress_update(cli_progress *p, size_t done);
 void cli_progress_end(cli_progress *p);
+/* A library's progress callback (done of total) driving the cli_progress ctx:
+ * the total as the library counts it, known once the work has begun. */
+void cli_progress_callback(size_t done, size_t total, void *ctx);
 
 /* "1200x800": two whole numbers, each min_side..max_side. Returns 0 or 2. */
 int cli_parse_size(const cli_command *cmd, const char *opt, const char *s, int min_side,
@@ -255,6 +262,16 @@ int cli_parse_tuple(const cli_command *cmd, const char *opt, const char *s, doub
  * ticks cope with the narrowest). Returns 0 or 2. */
 int cli_parse_angle_range(const cli_command *cmd, const char *opt, const char *s, double *a,
                           double *b);
+/* One value of an enumerated option ("--lang glsl"); a row whose name is
+ * NULL ends a list of them. */
+typedef struct cli_choice {
+    const char *name;
+    int value;
+} cli_choice;
+/* s as one of the names, exactly, into *out: returns 0. Otherwise prints
+ * "glint CMD: OPT: unknown WHAT 'S' (valid: A, B, C)" and returns 2. */
+int cli_parse_choice(const cli_command *cmd, const char *opt, const char *s, const char *what,
+                     const cli_choice *choices, int *out);
 /* A thread count: a whole number from 1 to 256. Returns 0 or 2. */
 int cli_parse_threads(const cli_command *cmd, const char *opt, const char *s, double *out);
 

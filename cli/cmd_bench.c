@@ -29,13 +29,6 @@ static const cli_option options[] = {
     {0},
 };
 
-static void show_progress(size_t done, size_t total, void *ctx)
-{
-    cli_progress *bar = ctx;
-    bar->total = total;
-    cli_progress_update(bar, done);
-}
-
 enum { PART_LOBE = 1, PART_RENDER = 2, PART_SCALING = 4 };
 
 /* A JSON number, or null for NaN and infinities. */
@@ -81,6 +74,64 @@ static void print_render_json(const glint_bench_render *rows, size_t count)
     printf("]");
 }
 
+/* A row's cells of its own: the first column's, or those after the times. */
+typedef int (*row_cells)(glint_table *t, const glint_bench_render *r,
+                         const glint_bench_render *first);
+
+/* One table of the renderers' rows [from, to) under its title: each row's
+ * first cell, its triangles and both renderers' times ("-" for llvmpipe's
+ * where there is no peer), then the table's own cells. 0, or the exit
+ * status when it could not be made. */
+static int print_rows(const cli_command *cmd, const char *title, const glint_column *cols,
+                      size_t col_count, const glint_bench_render *rows, size_t from, size_t to,
+                      row_cells first_cell, row_cells own_cells)
+{
+    fputs(title, stdout);
+    glint_table t;
+    glint_table_init(&t, cols, col_count);
+    int bad = 0;
+    for (size_t i = from; i < to; i++) {
+        const glint_bench_render *r = &rows[i];
+        bad |= first_cell(&t, r, &rows[from]);
+        bad |= glint_table_cell(&t, "%zu", r->triangles);
+        bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
+        bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.1f", r->llvmpipe_ms)
+                                : glint_table_cell(&t, "-");
+        bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.2fx", r->speedup)
+                                : glint_table_cell(&t, "-");
+        bad |= own_cells(&t, r, &rows[from]);
+    }
+    return cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+}
+
+/* After the tables: why llvmpipe's columns are empty, when they are. */
+static void peer_note(const glint_bench_render *rows, size_t count)
+{
+    if (count && !rows[0].have_llvmpipe)
+        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+}
+
+static int scene_cell(glint_table *t, const glint_bench_render *r,
+                      const glint_bench_render *first)
+{
+    (void)first;
+    return glint_table_cell(t, "%s", r->scene);
+}
+
+/* the PSNR between the two renderers' images, then glint render's steps
+ * after the frame */
+static int render_cells(glint_table *t, const glint_bench_render *r,
+                        const glint_bench_render *first)
+{
+    (void)first;
+    int bad = r->have_llvmpipe ? glint_table_cell(t, "%.2f", r->psnr_db)
+                               : glint_table_cell(t, "-");
+    bad |= glint_table_cell(t, "%.1f", r->srgb_ms);
+    bad |= glint_table_cell(t, "%.1f", r->png_ms);
+    bad |= glint_table_cell(t, "%.0f", (double)r->png_bytes / 1024.0);
+    return bad;
+}
+
 /* The renderer's tables, one a size; 0, or the exit status when one could
  * not be made. */
 static int print_render_table(const cli_command *cmd, const glint_bench_render *rows,
@@ -94,35 +145,19 @@ static int print_render_table(const cli_command *cmd, const glint_bench_render *
         {"png KiB", GLINT_COLUMN_NUMBER},
     };
     for (size_t start = 0; start < count; start += GLINT_BENCH_RENDER_SCENES) {
-        printf("\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median frame;\n"
-               "glint's frame to sRGB bytes (srgb), those to a PNG in memory (png), every core:\n",
-               rows[start].width, rows[start].height);
-        glint_table t;
-        glint_table_init(&t, cols, 9);
-        int bad = 0;
-        for (size_t i = start; i < start + GLINT_BENCH_RENDER_SCENES && i < count; i++) {
-            const glint_bench_render *r = &rows[i];
-            bad |= glint_table_cell(&t, "%s", r->scene);
-            bad |= glint_table_cell(&t, "%zu", r->triangles);
-            bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
-            if (r->have_llvmpipe) {
-                bad |= glint_table_cell(&t, "%.1f", r->llvmpipe_ms);
-                bad |= glint_table_cell(&t, "%.2fx", r->speedup);
-                bad |= glint_table_cell(&t, "%.2f", r->psnr_db);
-            } else {
-                for (int k = 0; k < 3; k++)
-                    bad |= glint_table_cell(&t, "-");
-            }
-            bad |= glint_table_cell(&t, "%.1f", r->srgb_ms);
-            bad |= glint_table_cell(&t, "%.1f", r->png_ms);
-            bad |= glint_table_cell(&t, "%.0f", (double)r->png_bytes / 1024.0);
-        }
-        int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+        char title[256];
+        snprintf(title, sizeof title,
+                 "\nrenderer, %dx%d, schlick-mod n = 50, every core, no file output; median "
+                 "frame;\nglint's frame to sRGB bytes (srgb), those to a PNG in memory (png), "
+                 "every core:\n",
+                 rows[start].width, rows[start].height);
+        size_t end = start + GLINT_BENCH_RENDER_SCENES < count ? start + GLINT_BENCH_RENDER_SCENES
+                                                               : count;
+        int status = print_rows(cmd, title, cols, 9, rows, start, end, scene_cell, render_cells);
         if (status)
             return status;
     }
-    if (count && !rows[0].have_llvmpipe)
-        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+    peer_note(rows, count);
     return 0;
 }
 
@@ -139,6 +174,37 @@ static void print_scaling_json(const glint_bench_render *rows, size_t count)
     printf("]");
 }
 
+static int size_cell(glint_table *t, const glint_bench_render *r,
+                     const glint_bench_render *first)
+{
+    (void)first;
+    return glint_table_cell(t, "%dx%d", r->width, r->height);
+}
+
+/* how much the work and each frame time grew from the table's first row */
+static int growth_cells(glint_table *t, const glint_bench_render *r,
+                        const glint_bench_render *first, double work)
+{
+    int bad = glint_table_cell(t, "%.2f", work);
+    bad |= glint_table_cell(t, "%.2f", r->glint_ms / first->glint_ms);
+    bad |= r->have_llvmpipe ? glint_table_cell(t, "%.2f", r->llvmpipe_ms / first->llvmpipe_ms)
+                            : glint_table_cell(t, "-");
+    return bad;
+}
+
+static int pixel_growth_cells(glint_table *t, const glint_bench_render *r,
+                              const glint_bench_render *first)
+{
+    return growth_cells(t, r, first,
+                        (double)r->width * r->height / ((double)first->width * first->height));
+}
+
+static int triangle_growth_cells(glint_table *t, const glint_bench_render *r,
+                                 const glint_bench_render *first)
+{
+    return growth_cells(t, r, first, (double)r->triangles / (double)first->triangles);
+}
+
 /* The two scaling tables: each row's frame times, and how much each grew
  * from the table's first row beside how much the work did (pixels or
  * triangles). */
@@ -151,54 +217,65 @@ static int print_scaling_tables(const cli_command *cmd, const glint_bench_render
         {"speedup", GLINT_COLUMN_NUMBER},     {"work x", GLINT_COLUMN_NUMBER},
         {"glint x", GLINT_COLUMN_NUMBER},     {"llvmpipe x", GLINT_COLUMN_NUMBER},
     };
-    static const char *const title[2] = {
+    static const char *const what[2] = {
         "the teapot against resolution",
         "the uv sphere against triangle count",
     };
     size_t from[2] = {0, GLINT_BENCH_SCALING_RESOLUTION_ROWS}, to[2] = {from[1], count};
     for (int k = 0; k < 2; k++) {
-        printf("\nscaling: %s, schlick-mod n = 50, every core, no file output; median frame;\n"
-               "x: against the first row (work: pixels, or triangles):\n",
-               title[k]);
-        glint_table t;
-        glint_table_init(&t, cols, 8);
-        int bad = 0;
-        const glint_bench_render *first = &rows[from[k]];
-        for (size_t i = from[k]; i < to[k]; i++) {
-            const glint_bench_render *r = &rows[i];
-            double work = k == 0 ? (double)r->width * r->height /
-                                       ((double)first->width * first->height)
-                                 : (double)r->triangles / (double)first->triangles;
-            bad |= glint_table_cell(&t, "%dx%d", r->width, r->height);
-            bad |= glint_table_cell(&t, "%zu", r->triangles);
-            bad |= glint_table_cell(&t, "%.1f", r->glint_ms);
-            bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.1f", r->llvmpipe_ms)
-                                    : glint_table_cell(&t, "-");
-            bad |= r->have_llvmpipe ? glint_table_cell(&t, "%.2fx", r->speedup)
-                                    : glint_table_cell(&t, "-");
-            bad |= glint_table_cell(&t, "%.2f", work);
-            bad |= glint_table_cell(&t, "%.2f", r->glint_ms / first->glint_ms);
-            bad |= r->have_llvmpipe
-                       ? glint_table_cell(&t, "%.2f", r->llvmpipe_ms / first->llvmpipe_ms)
-                       : glint_table_cell(&t, "-");
-        }
-        int status = cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+        char title[256];
+        snprintf(title, sizeof title,
+                 "\nscaling: %s, schlick-mod n = 50, every core, no file output; median "
+                 "frame;\nx: against the first row (work: pixels, or triangles):\n",
+                 what[k]);
+        int status = print_rows(cmd, title, cols, 8, rows, from[k], to[k], size_cell,
+                                k == 0 ? pixel_growth_cells : triangle_growth_cells);
         if (status)
             return status;
     }
-    if (count && !rows[0].have_llvmpipe)
-        printf("(this build has no OpenGL peer: OSMesa was not found)\n");
+    peer_note(rows, count);
     return 0;
 }
 
-static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models);
-
-static int run(const cli_command *cmd, int argc, char **argv)
+/* One of the renderers' benchmarks (part: "renderer", "scaling") into its
+ * count rows under a progress bar; 0, or 1 after printing why. */
+static int run_rows(const cli_command *cmd, glint_bench_desc *desc, const char *part,
+                    size_t count,
+                    glint_result (*bench)(const glint_bench_desc *, glint_bench_render *,
+                                          glint_error *),
+                    glint_bench_render *rows)
 {
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
+    char label[64];
+    snprintf(label, sizeof label, "glint bench: %s", part);
+    cli_progress bar;
+    cli_progress_start(&bar, label, count);
+    desc->progress = cli_progress_callback;
+    desc->progress_ctx = &bar;
+    glint_error err;
+    glint_result r = bench(desc, rows, &err);
+    cli_progress_end(&bar);
+    return r == GLINT_OK ? 0 : cli_fail(cmd, "%s benchmark: %s", part, err.message);
+}
+
+/* A run of the renderers' rows alone: the machine and the rows as one JSON
+ * object, or its line and the tables. */
+static int print_rows_alone(const cli_command *cmd, int json, const glint_bench_render *rows,
+                            size_t count,
+                            void (*as_json)(const glint_bench_render *rows, size_t count),
+                            int (*as_tables)(const cli_command *cmd,
+                                             const glint_bench_render *rows, size_t count))
+{
+    char machine[256];
+    glint_bench_machine(machine, sizeof machine);
+    if (json) {
+        printf("{\"machine\": ");
+        glint_json_string(machine, stdout);
+        as_json(rows, count);
+        printf("}\n");
+        return CLI_EXIT_OK;
+    }
+    printf("%s\n", machine);
+    return as_tables(cmd, rows, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
 }
 
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
@@ -213,17 +290,13 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case CLI_HELP: return CLI_EXIT_OK;
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
-        case OPT_ONLY:
-            if (strcmp(m.value, "lobe") == 0)
-                parts = PART_LOBE;
-            else if (strcmp(m.value, "render") == 0)
-                parts = PART_RENDER;
-            else if (strcmp(m.value, "scaling") == 0)
-                parts = PART_SCALING;
-            else
-                return cli_usage_error(cmd, "%s '%s': it is lobe, render or scaling", m.name,
-                                       m.value);
+        case OPT_ONLY: {
+            static const cli_choice only[] = {
+                {"lobe", PART_LOBE}, {"render", PART_RENDER}, {"scaling", PART_SCALING}, {NULL, 0}};
+            if ((status = cli_parse_choice(cmd, m.name, m.value, "part", only, &parts)) != 0)
+                return status;
             break;
+        }
         case OPT_SIZE: {
             if (desc.render_size_count == GLINT_BENCH_RENDER_MAX_SIZES)
                 return cli_usage_error(cmd, "%s %s: at most %d sizes", m.name, m.value,
@@ -267,56 +340,23 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     glint_bench_render render[GLINT_BENCH_RENDER_SCENES * GLINT_BENCH_RENDER_MAX_SIZES];
     if (parts & PART_RENDER) {
         render_count = glint_bench_render_rows(&desc);
-        cli_progress bar;
-        cli_progress_start(&bar, "glint bench: renderer", render_count);
-        desc.progress = show_progress;
-        desc.progress_ctx = &bar;
-        glint_error err;
-        glint_result r = glint_bench_render_run(&desc, render, &err);
-        cli_progress_end(&bar);
-        if (r != GLINT_OK)
-            return cli_fail(cmd, "renderer benchmark: %s", err.message);
+        if ((status = run_rows(cmd, &desc, "renderer", render_count, glint_bench_render_run,
+                               render)) != 0)
+            return status;
     }
     if (parts & PART_SCALING) {
         glint_bench_render scaling[GLINT_BENCH_SCALING_RESOLUTION_ROWS +
                                    GLINT_BENCH_SCALING_TRIANGLE_ROWS];
         size_t count = glint_bench_scaling_rows(&desc);
-        cli_progress bar;
-        cli_progress_start(&bar, "glint bench: scaling", count);
-        desc.progress = show_progress;
-        desc.progress_ctx = &bar;
-        glint_error err;
-        glint_result r = glint_bench_scaling_run(&desc, scaling, &err);
-        cli_progress_end(&bar);
-        if (r != GLINT_OK)
-            return cli_fail(cmd, "scaling benchmark: %s", err.message);
-        char machine[256];
-        glint_bench_machine(machine, sizeof machine);
-        if (json) {
-            printf("{\"machine\": ");
-            glint_json_string(machine, stdout);
-            print_scaling_json(scaling, count);
-            printf("}\n");
-            return CLI_EXIT_OK;
-        }
-        printf("%s\n", machine);
-        return print_scaling_tables(cmd, scaling, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+        if ((status = run_rows(cmd, &desc, "scaling", count, glint_bench_scaling_run,
+                               scaling)) != 0)
+            return status;
+        return print_rows_alone(cmd, json, scaling, count, print_scaling_json,
+                                print_scaling_tables);
     }
-    if (!(parts & PART_LOBE)) {
-        char machine[256];
-        glint_bench_machine(machine, sizeof machine);
-        if (json) {
-            printf("{\"machine\": ");
-            glint_json_string(machine, stdout);
-            print_render_json(render, render_count);
-            printf("}\n");
-        } else {
-            printf("%s\n", machine);
-            if (print_render_table(cmd, render, render_count))
-                return CLI_EXIT_FAIL;
-        }
-        return CLI_EXIT_OK;
-    }
+    if (!(parts & PART_LOBE))
+        return print_rows_alone(cmd, json, render, render_count, print_render_json,
+                                print_render_table);
     glint_bench_peers peers[2];
     size_t model_count = glint_bench_models(&desc, NULL, 0);
     size_t rows = glint_bench_lobe_rows(&desc);
@@ -329,7 +369,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     cli_progress bar;
     cli_progress_start(&bar, "glint bench", 1);
-    desc.progress = show_progress;
+    desc.progress = cli_progress_callback;
     desc.progress_ctx = &bar;
     int r = glint_bench_run(&desc, peers, lobe, latency);
     cli_progress_end(&bar);
@@ -477,5 +517,5 @@ const cli_command cli_cmd_bench = {
         "at 1920x1080 or --size; --quick stops at 255 k), each with its growth\n"
         "from the table's first row beside the work's.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

@@ -36,6 +36,11 @@ static const cli_option options[] = {
     {0},
 };
 
+static const cli_choice langs[] = {
+    {"glsl", GLINT_SHADER_GLSL}, {"glsl-es", GLINT_SHADER_GLSL_ES}, {"hlsl", GLINT_SHADER_HLSL},
+    {"c-fixed", LANG_C_FIXED},   {"verilog", LANG_VERILOG},         {NULL, 0},
+};
+
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
@@ -53,21 +58,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case CLI_ERROR: return CLI_EXIT_USAGE;
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
         case OPT_LANG:
-            if (strcmp(m.value, "glsl") == 0)
-                lang = GLINT_SHADER_GLSL;
-            else if (strcmp(m.value, "glsl-es") == 0)
-                lang = GLINT_SHADER_GLSL_ES;
-            else if (strcmp(m.value, "hlsl") == 0)
-                lang = GLINT_SHADER_HLSL;
-            else if (strcmp(m.value, "c-fixed") == 0)
-                lang = LANG_C_FIXED;
-            else if (strcmp(m.value, "verilog") == 0)
-                lang = LANG_VERILOG;
-            else
-                return cli_usage_error(cmd,
-                                       "%s: unknown language '%s' (valid: glsl, glsl-es, hlsl, "
-                                       "c-fixed, verilog)",
-                                       m.name, m.value);
+            if ((status = cli_parse_choice(cmd, m.name, m.value, "language", langs, &lang)) != 0)
+                return status;
             break;
         case OPT_FULL: full = 1; break;
         case OPT_N:
@@ -164,14 +156,6 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     return CLI_EXIT_OK;
 }
 
-static int run(const cli_command *cmd, int argc, char **argv)
-{
-    cli_models models = {0};
-    int status = run_with(cmd, argc, argv, &models);
-    cli_models_free(&models);
-    return status;
-}
-
 const cli_command cli_cmd_shader = {
     .name = "shader",
     .summary = "a model as shader source (GLSL, HLSL), or its integer form as C or Verilog",
@@ -204,5 +188,5 @@ const cli_command cli_cmd_shader = {
         "module (it puts out the address and takes the entry). Combinational, or\n"
         "with --pipelined a result every clock, the latency in its comment.",
     .options = options,
-    .run = run,
+    .run_models = run_with,
 };

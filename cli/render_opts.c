@@ -3,17 +3,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
+#include "../src/common/text.h"
 #include "../src/image/image.h"
 #include "../src/io/atomic.h"
 #include "render_cli.h"
-
-int cli_ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcasecmp(s + a - b, suffix) == 0;
-}
 
 /* A direction of any finite length made unit: scaled by its largest
  * component first, so that neither 1e300 (whose square overflows) nor
@@ -112,13 +106,6 @@ static int parse_colour(const cli_command *cmd, const char *opt, const char *s, 
     return 0;
 }
 
-void cli_render_progress(size_t done, size_t total, void *ctx)
-{
-    cli_progress *bar = ctx;
-    bar->total = total;
-    cli_progress_update(bar, done);
-}
-
 int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_render_desc *d)
 {
     const char *s = m->value;
@@ -204,15 +191,15 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
             return 0;
         }
         return parse_colour(cmd, m->name, m->value, id == OPT_DIFFUSE ? &d->diffuse : &d->specular);
-    case OPT_GEOMETRY:
-        if (strcmp(m->value, "blinn") == 0)
-            d->geometry = GLINT_GEOMETRY_BLINN;
-        else if (strcmp(m->value, "phong") == 0)
-            d->geometry = GLINT_GEOMETRY_PHONG;
-        else
-            return cli_usage_error(cmd, "%s: unknown geometry '%s' (valid: blinn, phong)", m->name,
-                                   m->value);
+    case OPT_GEOMETRY: {
+        static const cli_choice geometries[] = {
+            {"blinn", GLINT_GEOMETRY_BLINN}, {"phong", GLINT_GEOMETRY_PHONG}, {NULL, 0}};
+        int geometry;
+        if (cli_parse_choice(cmd, m->name, m->value, "geometry", geometries, &geometry))
+            return CLI_EXIT_USAGE;
+        d->geometry = (glint_geometry)geometry;
         return 0;
+    }
     case OPT_NORMALIZE: d->normalize = 1; return 0;
     case OPT_SSAA:
         if (cli_parse_number(cmd, m->name, m->value, &v[0]))
@@ -228,7 +215,7 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
         return 0;
     case OPT_MAX_TRIANGLES: return cli_parse_max_triangles(cmd, m, d);
     case OPT_PFM:
-        if (!cli_ends_with(m->value, ".pfm"))
+        if (!glint__ends_with_nocase(m->value, ".pfm"))
             return cli_usage_error(cmd, "%s %s: the file must end in .pfm", m->name, m->value);
         *pfm = m->value;
         return 0;
@@ -240,6 +227,49 @@ int cli_render_options(const cli_command *cmd, int id, const cli_match *m, glint
         return 0;
     }
     return cli_usage_error(cmd, "unexpected option %s", m->name);
+}
+
+int cli_render_parse(const cli_command *cmd, int argc, char **argv, cli_models *models,
+                     const char *output_what, cli_render_own_fn own, void *ctx,
+                     cli_render_args *a)
+{
+    cli_parser p;
+    cli_match m;
+    int status;
+    snprintf(a->n_opt, sizeof a->n_opt, "-n");
+    cli_parser_init(&p, cmd, argc, argv, models);
+    for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
+        if (id == CLI_HELP)
+            return CLI_EXIT_OK;
+        if (id == CLI_ERROR)
+            return CLI_EXIT_USAGE;
+        if (own && (status = own(cmd, id, &m, ctx)) >= 0) {
+            if (status)
+                return status;
+            continue;
+        }
+        if (id == OPT_OUTPUT) {
+            if (!glint__ends_with_nocase(m.value, ".png"))
+                return cli_usage_error(cmd, "%s %s: the %s must end in .png", m.name, m.value,
+                                       output_what);
+            a->output = m.value;
+            continue;
+        }
+        if (id == CLI_OPT_FIXED) {
+            if ((status = cli_fixed_take(cmd, &a->fx, &m)) != 0)
+                return status;
+            continue;
+        }
+        if (id == OPT_N)
+            snprintf(a->n_opt, sizeof a->n_opt, "%s", m.name);
+        if ((status = cli_render_options(cmd, id, &m, &a->d, &a->mesh_name, &a->pfm)) != 0)
+            return status;
+    }
+    if (!a->output)
+        return cli_usage_error(cmd, "missing -o FILE.png");
+    if (!a->mesh_name)
+        a->mesh_name = "teapot";
+    return CLI_RENDER_GO_ON;
 }
 
 int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles, glint_mesh *mesh)
