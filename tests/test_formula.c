@@ -1,7 +1,8 @@
 /* The formula language: every operator and function against values
  * computed by hand, precedence and associativity, every error with its
  * position, the limits; and models written in it: specs with names and
- * parameters, their errors, copies, parameters and the domain rules. */
+ * parameters, their errors, copies, parameters and the domain rules, and
+ * what releasing a copy by value does. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -435,6 +436,41 @@ static void formulas_keep_the_domain_rules(void **state)
     glint_model_free(m);
 }
 
+/* A copy by value owns nothing: releasing it is refused and frees nothing. */
+static void copies_by_value_are_not_freed(void **state)
+{
+    (void)state;
+    glint_error err;
+    glint_model *m = test_model_parse("pw = c^(k n) ; k = 2");
+    glint_model byvalue = *m;
+    assert_int_equal(glint_model_release(&byvalue, &err), GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "copy by value"));
+    glint_model_free(&byvalue); /* the same, without the result */
+    assert_true(m->f64(m, 0.5, 1) == 0.25);
+    /* glint_model_copy of the copy is a model of its own */
+    glint_model *own;
+    assert_int_equal(glint_model_copy(&byvalue, &own, &err), GLINT_OK);
+    assert_int_equal(glint_model_release(m, &err), GLINT_OK);
+    assert_true(own->f64(own, 0.5, 1) == 0.25);
+    assert_int_equal(glint_model_release(own, &err), GLINT_OK);
+    /* a row: its pointer is ignored, a copy of it refused, the row intact */
+    const glint_model *row = glint_model_find("sg");
+    assert_int_equal(glint_model_release((glint_model *)row, &err), GLINT_OK);
+    glint_model rowcopy = *row;
+    assert_int_equal(glint_model_release(&rowcopy, &err), GLINT_ERR_INVALID);
+    assert_true(row->f64(row, 0.5, 2) == exp(2 * (0.5 - 1)));
+    /* a scaled model's copy, and a struct of the caller's */
+    assert_int_equal(glint_model_parse("scaled:schlick", &m, &err), GLINT_OK);
+    glint_model scaled = *m;
+    assert_int_equal(glint_model_release(&scaled, &err), GLINT_ERR_INVALID);
+    assert_true(fabs(m->f64(m, 0.5, 2) - 0.5 / (2 - 1 + 0.5)) < 1e-16); /* c / (n - n c + c) */
+    assert_int_equal(glint_model_release(m, &err), GLINT_OK);
+    glint_model zero;
+    memset(&zero, 0, sizeof zero);
+    assert_int_equal(glint_model_release(&zero, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_model_release(NULL, &err), GLINT_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -448,6 +484,7 @@ int main(void)
         cmocka_unit_test(rows_and_scaled_by_name),
         cmocka_unit_test(copies_and_parameters),
         cmocka_unit_test(formulas_keep_the_domain_rules),
+        cmocka_unit_test(copies_by_value_are_not_freed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -294,10 +294,17 @@ typedef void (*glint_model_batch_fn)(const glint_model *m, const float *cos, flo
 #define GLINT_MODEL_FAMILY 2u /* a parameterised row for fitting, left out of the
                                  default lists (its published values are other rows) */
 
-/* Call the forms through their pointers: m->f64(m, c, n). A model may be
- * copied by value to evaluate it at other parameter values (set a copy's
- * params[i].value and params[i].expr = NULL): the copy is valid while the
- * original lives. */
+/* Call the forms through their pointers: m->f64(m, c, n).
+ *
+ * Who frees what: the table's rows are static and never freed; a model that
+ * glint makes (glint_model_parse, _scaled, _copy, glint_model_fixed) is the
+ * caller's, freed once with glint_model_release (or glint_model_free).
+ * A model may be copied by value to evaluate it at other parameter values
+ * (set a copy's params[i].value and params[i].expr = NULL): the copy is valid
+ * while the original lives and owns nothing. Releasing such a copy, of a made
+ * model or of a row, frees nothing and is refused (GLINT_ERR_INVALID): the
+ * original stays valid, and is released itself. For a copy that owns itself,
+ * glint_model_copy. */
 struct glint_model {
     glint_model_id id;   /* a row with hand-written kernels, else GLINT_MODEL_NONE */
     const char *name;    /* the CLI name: "schlick-mod"; a formula's text if unnamed */
@@ -380,8 +387,11 @@ GLINT_API void glint_model_param_values(const glint_model *m, double n, double *
 /* The parameters as text, "k = 0.5, a = n / m": a definition as written,
  * a number as %.9g; "" for none; cut short to fit size (> 0). */
 GLINT_API void glint_model_params_text(const glint_model *m, char *buf, size_t size);
-/* Frees a model from glint_model_parse, _scaled or _copy; NULL and table
- * rows are ignored. */
+/* Frees a model glint made (see struct glint_model). GLINT_OK for NULL and
+ * a table row too (nothing to free); GLINT_ERR_INVALID, freeing nothing,
+ * for a copy by value or a model of the caller's own making. */
+GLINT_API glint_result glint_model_release(glint_model *m, glint_error *err);
+/* glint_model_release without its result. */
 GLINT_API void glint_model_free(glint_model *m);
 
 /* The f64 form over an array (for measuring the f32 forms against it): a

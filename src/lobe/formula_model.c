@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdatomic.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,12 +22,23 @@ struct glint__core {
     char *text; /* the name, the formula and the definitions' texts */
 };
 
-/* A model the caller owns. */
+/* A model the caller owns. Its impl points into it: that is what a copy by
+ * value (whose impl still points into the original) cannot carry. */
 typedef struct heap_model {
     glint_model m; /* first: a glint_model * is a heap_model * */
     glint__model_impl impl;
     char *strings; /* a scaled model's name and formula; NULL otherwise */
 } heap_model;
+
+/* m as the heap model glint made at that address, or NULL (a table row, a
+ * copy by value, a struct of the caller's). Only m itself is read. */
+static heap_model *owned_heap(glint_model *m)
+{
+    if (!m || glint__model_is_row(m))
+        return NULL;
+    uintptr_t inside = (uintptr_t)m + offsetof(heap_model, impl);
+    return (uintptr_t)m->impl == inside ? (heap_model *)m : NULL;
+}
 
 static void core_release(glint__core *k)
 {
@@ -851,23 +864,33 @@ glint_result glint_model_copy(const glint_model *m, glint_model **out, glint_err
         h->impl = *im;
         if (h->impl.core)
             atomic_fetch_add(&h->impl.core->refs, 1);
-        h->m.impl = &h->impl;
     }
+    h->m.impl = &h->impl; /* its owner tag, whatever it copied */
     *out = &h->m;
+    return GLINT_OK;
+}
+
+glint_result glint_model_release(glint_model *m, glint_error *err)
+{
+    if (!m || glint__model_is_row(m))
+        return GLINT_OK;
+    heap_model *h = owned_heap(m);
+    if (!h)
+        return glint__fail(err, GLINT_ERR_INVALID,
+                           "not a model glint made: a copy by value owns nothing (free the "
+                           "model it was copied from)");
+    if (h->impl.kind == GLINT__IMPL_FORMULA)
+        core_release(h->impl.core);
+    if (h->impl.kind == GLINT__IMPL_SCALED)
+        glint_model_release(h->impl.base, NULL);
+    free(h->strings);
+    free(h);
     return GLINT_OK;
 }
 
 void glint_model_free(glint_model *m)
 {
-    if (!m || glint__model_is_row(m))
-        return;
-    heap_model *h = (heap_model *)m;
-    if (h->impl.kind == GLINT__IMPL_FORMULA)
-        core_release(h->impl.core);
-    if (h->impl.kind == GLINT__IMPL_SCALED)
-        glint_model_free(h->impl.base);
-    free(h->strings);
-    free(h);
+    (void)glint_model_release(m, NULL);
 }
 
 int glint_model_param_index(const glint_model *m, const char *name)
