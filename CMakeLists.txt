@@ -95,6 +95,7 @@ set(GLINT_LIB_SOURCES
   src/formula/block_portable.c
   src/lobe/models.c
   src/lobe/formula_model.c
+  src/lobe/resolve.c
   src/lobe/dispatch.c
   src/lobe/fixed.c
   src/lobe/level_portable.c

@@ -1,8 +1,9 @@
 /* The formula language: every operator and function against values
  * computed by hand, precedence and associativity, every error with its
  * position, the limits; and models written in it: specs with names and
- * parameters, their errors, copies, parameters and the domain rules, and
- * what releasing a copy by value does. */
+ * parameters, their errors, copies, parameters and the domain rules; one
+ * reading of a model's text (names, the caller's lookup, scaled:, formulas)
+ * and what releasing a copy by value does. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -436,6 +437,138 @@ static void formulas_keep_the_domain_rules(void **state)
     glint_model_free(m);
 }
 
+/* The caller's models by name, for glint_model_resolve; counts its calls. */
+typedef struct own_models {
+    const glint_model *mine;
+    int calls;
+} own_models;
+
+static const glint_model *own_lookup(const char *name, void *ctx)
+{
+    own_models *o = ctx;
+    o->calls++;
+    return strcmp(name, o->mine->name) == 0 ? o->mine : NULL;
+}
+
+static void resolve_reads_each_kind_once(void **state)
+{
+    (void)state;
+    glint_model_resolved got;
+    glint_error err;
+    /* a row's name: the row itself, blanks or not */
+    const glint_model *row = glint_model_find("schlick");
+    assert_int_equal(glint_model_resolve("schlick", NULL, &got, &err), GLINT_OK);
+    assert_ptr_equal(got.model, row);
+    assert_null(got.owned);
+    assert_false(got.formula);
+    assert_int_equal(glint_model_resolve(" \tschlick ", NULL, &got, &err), GLINT_OK);
+    assert_ptr_equal(got.model, row);
+    /* a value that concerns the row: a copy with it; c / (k n (1 - c^2) + n - n c + c) */
+    glint_param_value k = {"k", 0.25};
+    glint_model_resolve_desc desc = {.values = &k, .value_count = 1};
+    assert_int_equal(glint_model_resolve("schlick-mod-k", &desc, &got, &err), GLINT_OK);
+    assert_non_null(got.owned);
+    assert_ptr_equal(got.model, got.owned);
+    assert_false(got.formula);
+    double want = 0.5 / (0.25 * 10 * (1 - 0.25) + 10 - 5 + 0.5);
+    assert_true(fabs(got.model->f64(got.model, 0.5, 10) - want) < 1e-15 * want);
+    assert_int_equal(glint_model_release(got.owned, &err), GLINT_OK);
+    /* one that does not: the row (schlick has no k) */
+    assert_int_equal(glint_model_resolve("schlick", &desc, &got, &err), GLINT_OK);
+    assert_ptr_equal(got.model, row);
+    /* scaled:NAME, s from the values: sg(c; 2 n) = exp(2 n (c - 1)) */
+    glint_param_value s2 = {"s", 2};
+    desc = (glint_model_resolve_desc){.values = &s2, .value_count = 1};
+    assert_int_equal(glint_model_resolve("scaled:sg", &desc, &got, &err), GLINT_OK);
+    assert_string_equal(got.model->name, "scaled:sg");
+    assert_false(got.formula);
+    want = exp(2 * 10 * (0.9 - 1));
+    assert_true(fabs(got.model->f64(got.model, 0.9, 10) - want) < 1e-14 * want);
+    glint_model_free(got.owned);
+    /* a formula, and c alone is one */
+    assert_int_equal(glint_model_resolve("c^k ; k = 3", NULL, &got, &err), GLINT_OK);
+    assert_true(got.formula);
+    assert_true(got.model->f64(got.model, 0.5, 1) == 0.125);
+    glint_model_free(got.owned);
+    assert_int_equal(glint_model_resolve("c", NULL, &got, &err), GLINT_OK);
+    assert_true(got.formula && got.model->f64(got.model, 0.25, 7) == 0.25);
+    glint_model_free(got.owned);
+    /* 'name = formula ; p = v', with a value for another model given first:
+     * k takes its place (0) once q is dropped; 0.5^(0.5 * 4) = 0.25 */
+    glint_param_value values[] = {{"q", 7}, {"k", 0.5}};
+    desc = (glint_model_resolve_desc){.values = values, .value_count = 2};
+    assert_int_equal(glint_model_resolve("pw = c^(k n) ; k = 2", &desc, &got, &err), GLINT_OK);
+    assert_string_equal(got.model->name, "pw");
+    assert_int_equal(got.model->param_count, 1);
+    assert_true(got.model->params[0].value == 0.5);
+    assert_true(got.model->f64(got.model, 0.5, 4) == 0.25);
+    glint_model_free(got.owned);
+    assert_int_equal(glint_model_resolve("c^(k n + m)", &desc, &got, &err), GLINT_ERR_SYNTAX);
+    glint_param_value more[] = {{"q", 7}, {"k", 0.5}, {"m", 1}};
+    desc = (glint_model_resolve_desc){.values = more, .value_count = 3};
+    assert_int_equal(glint_model_resolve("c^(k n + m)", &desc, &got, &err), GLINT_OK);
+    assert_int_equal(got.model->param_count, 2);
+    assert_string_equal(got.model->params[0].name, "k");
+    assert_string_equal(got.model->params[1].name, "m");
+    assert_true(got.model->f64(got.model, 0.5, 2) == 0.25); /* 0.5^(0.5 * 2 + 1) */
+    float c = 0.5f, f;
+    got.model->batch(got.model, &c, 2.0f, &f, 1);
+    assert_true(f == 0.25f);
+    glint_model_free(got.owned);
+}
+
+static void resolve_asks_the_lookup_first(void **state)
+{
+    (void)state;
+    glint_model *mine = test_model_parse("mine = c^(k n) ; k = 2");
+    own_models own = {mine, 0};
+    glint_param_value k = {"k", 5};
+    glint_model_resolve_desc desc = {.values = &k, .value_count = 1, .lookup = own_lookup,
+                                     .lookup_ctx = &own, .unknown_hint = "; or a formula"};
+    glint_model_resolved got;
+    glint_error err;
+    /* a hit: the caller's model as it is, values and all */
+    assert_int_equal(glint_model_resolve("mine", &desc, &got, &err), GLINT_OK);
+    assert_ptr_equal(got.model, mine);
+    assert_null(got.owned);
+    assert_true(own.calls > 0);
+    desc.always_owned = 1;
+    assert_int_equal(glint_model_resolve("mine", &desc, &got, &err), GLINT_OK);
+    assert_true(got.owned && got.model == got.owned && got.owned != mine);
+    assert_true(got.model->f64(got.model, 0.5, 1) == 0.25); /* k = 2 still */
+    glint_model_free(got.owned);
+    assert_int_equal(glint_model_resolve("scaled:mine", &desc, &got, &err), GLINT_OK);
+    assert_string_equal(got.model->name, "scaled:mine");
+    glint_model_free(got.owned);
+    /* a miss: the table's names, then the hint */
+    own.calls = 0;
+    assert_int_equal(glint_model_resolve("blinn", &desc, &got, &err), GLINT_ERR_UNKNOWN_MODEL);
+    assert_null(got.model);
+    assert_null(got.owned);
+    assert_true(own.calls > 0);
+    assert_non_null(strstr(err.message, "unknown model 'blinn' (valid: phong, "));
+    for (size_t i = 0; i < glint_model_count(); i++) {
+        char quoted[64];
+        snprintf(quoted, sizeof quoted, " %s%s", glint_model_at(i)->name,
+                 i + 1 < glint_model_count() ? "," : ")");
+        if (!strstr(err.message, quoted))
+            fail_msg("'%s' lacks '%s'", err.message, quoted);
+    }
+    size_t len = strlen(err.message), hint = strlen("); or a formula");
+    assert_true(len > hint && strcmp(err.message + len - hint, "); or a formula") == 0);
+    /* scaled: of neither: no hint (it must be a model) */
+    assert_int_equal(glint_model_resolve("scaled:blinn", &desc, &got, &err),
+                     GLINT_ERR_UNKNOWN_MODEL);
+    assert_non_null(strstr(err.message, "unknown model 'blinn' (valid: "));
+    assert_null(strstr(err.message, "or a formula"));
+    /* the plain parse reads a word the same way */
+    glint_model *m = (glint_model *)1;
+    assert_int_equal(glint_model_parse("blinn", &m, &err), GLINT_ERR_UNKNOWN_MODEL);
+    assert_null(m);
+    assert_int_equal(glint_model_resolve("c", &desc, NULL, &err), GLINT_ERR_INVALID);
+    glint_model_free(mine);
+}
+
 /* A copy by value owns nothing: releasing it is refused and frees nothing. */
 static void copies_by_value_are_not_freed(void **state)
 {
@@ -484,6 +617,8 @@ int main(void)
         cmocka_unit_test(rows_and_scaled_by_name),
         cmocka_unit_test(copies_and_parameters),
         cmocka_unit_test(formulas_keep_the_domain_rules),
+        cmocka_unit_test(resolve_reads_each_kind_once),
+        cmocka_unit_test(resolve_asks_the_lookup_first),
         cmocka_unit_test(copies_by_value_are_not_freed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -11,7 +11,8 @@
  * kuijk-blake) and the parameterised families that `glint fit` tunes
  * (schlick-mod-k, sg-a, pow-trunc). Any formula of glint/formula.h is a
  * model too (glint_model_parse): "mine = c / (k n (1 - c^2) + n - n c + c) ;
- * k = 0.5"; so is scaled:MODEL, MODEL(c; s n).
+ * k = 0.5"; so is scaled:MODEL, MODEL(c; s n). glint_model_resolve reads
+ * any of these, and names of the caller's own models.
  *
  *     #include <glint/lobe.h>
  *     #include <stdio.h>
@@ -297,8 +298,8 @@ typedef void (*glint_model_batch_fn)(const glint_model *m, const float *cos, flo
 /* Call the forms through their pointers: m->f64(m, c, n).
  *
  * Who frees what: the table's rows are static and never freed; a model that
- * glint makes (glint_model_parse, _scaled, _copy, glint_model_fixed) is the
- * caller's, freed once with glint_model_release (or glint_model_free).
+ * glint makes (glint_model_resolve, _parse, _scaled, _copy, glint_model_fixed)
+ * is the caller's, freed once with glint_model_release (or glint_model_free).
  * A model may be copied by value to evaluate it at other parameter values
  * (set a copy's params[i].value and params[i].expr = NULL): the copy is valid
  * while the original lives and owns nothing. Releasing such a copy, of a made
@@ -346,7 +347,45 @@ typedef struct glint_param_value {
     double value;
 } glint_param_value;
 
-/* A model from text, the caller's to free (glint_model_free):
+/* A model's name looked up among the caller's own models (those of files
+ * the caller read, say): the model, or NULL when it has none of that name. */
+typedef const glint_model *(*glint_model_lookup_fn)(const char *name, void *ctx);
+
+/* How glint_model_resolve reads a name and what it gives; zero for none. */
+typedef struct glint_model_resolve_desc {
+    const glint_param_value *values; /* as glint_model_parse_with's */
+    size_t value_count;
+    glint_model_lookup_fn lookup; /* asked before the table; NULL: the table only */
+    void *lookup_ctx;
+    /* words after the message for a name that neither the lookup nor the
+     * table has: "; or a formula in c and n" (NULL: none) */
+    const char *unknown_hint;
+    int always_owned; /* 1: a row or the lookup's model copied, so that out->owned is set */
+} glint_model_resolve_desc;
+
+/* What glint_model_resolve gives. */
+typedef struct glint_model_resolved {
+    const glint_model *model; /* the model: a row, the lookup's, or owned */
+    glint_model *owned;       /* model when the caller must release it; NULL: borrowed */
+    int formula;              /* 1: the text was read as a formula, else as a name */
+} glint_model_resolved;
+
+/* A model from text, read once for every caller:
+ *   NAME          the lookup's model of that name (as it is: values do not
+ *                 apply), else the table's row (a copy with the values that
+ *                 apply, when some do); a word of letters, digits and _-.:
+ *                 that names neither is GLINT_ERR_UNKNOWN_MODEL, with a
+ *                 message that lists the table's names (and unknown_hint)
+ *   scaled:NAME   NAME(c; s n) of that model (lookup first, then the table),
+ *                 s = 1 unless a value gives it; GLINT_ERR_UNKNOWN_MODEL
+ *   otherwise     a formula, as glint_model_parse_with reads it
+ * out->owned is the caller's to release. A name is looked up without the
+ * blanks around it. The other errors are glint_model_parse_with's. */
+GLINT_API glint_result glint_model_resolve(const char *spec, const glint_model_resolve_desc *desc,
+                                           glint_model_resolved *out, glint_error *err);
+
+/* A model from text, the caller's to free (glint_model_resolve with
+ * always_owned; glint_model_free):
  *   NAME                 a copy of the table's row (scaled:NAME: NAME(c; s n), s = 1)
  *   FORMULA              a formula in c and n, named by its text
  *   NAME = FORMULA       a named formula
@@ -357,8 +396,8 @@ typedef struct glint_param_value {
  * err->position in spec, for text that does not parse, a formula that does
  * not use c, a parameter without a value or one defined but not used, and
  * the limits of glint/formula.h (GLINT_FORMULA_MAX_NODES counts the formula
- * and its definitions together); GLINT_ERR_UNKNOWN_MODEL for scaled:NAME of
- * a NAME not in the table. */
+ * and its definitions together); GLINT_ERR_UNKNOWN_MODEL for a NAME or
+ * scaled:NAME of a NAME not in the table. */
 GLINT_API glint_result glint_model_parse(const char *spec, glint_model **out, glint_error *err);
 /* The same, with values for parameters (they replace the spec's own and give
  * those it lacks; values for names the formula does not use are ignored):

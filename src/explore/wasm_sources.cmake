@@ -12,6 +12,7 @@ set(GLINT_WASM_SOURCES
   src/formula/block_portable.c
   src/lobe/models.c
   src/lobe/formula_model.c
+  src/lobe/resolve.c
   src/lobe/dispatch.c
   src/lobe/level_portable.c
   src/analysis/metrics.c

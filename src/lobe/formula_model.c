@@ -400,6 +400,15 @@ static glint_result parse_formula(draft *d, glint_error *err)
                                     &d->formula, err);
 }
 
+/* Points a tree's parameters at their places once unused ones are dropped
+ * (a parameter it names is used, so it has one). */
+static void renumber(glint_formula *f, const int *index_of)
+{
+    for (int i = 0; i < f->count; i++)
+        if (f->node[i].op == GLINT_F_PARAM)
+            f->node[i].arg[0] = index_of[f->node[i].arg[0]];
+}
+
 /* Splits spec into name, formula and definitions, parses them, applies the
  * caller's values and checks what is used. */
 static glint_result parse_draft(draft *d, const glint_param_value *values, size_t value_count,
@@ -493,20 +502,25 @@ static glint_result parse_draft(draft *d, const glint_param_value *values, size_
         return spec_error(err, s, d->formula_begin,
                           "the formula does not use c, the cosine: a lobe depends on the angle");
     mark_used(d);
-    int kept = 0;
+    int kept = 0, index_of[GLINT_FORMULA_MAX_PARAMS];
     for (int i = 0; i < d->count; i++) {
+        index_of[i] = -1;
         if (!d->param[i].used && d->param[i].declared)
             return spec_error(err, s, d->param[i].name_pos,
                               "the parameter '%s' is defined but not used", d->param[i].name);
         if (!d->param[i].used)
             continue; /* a value the caller gave for another model */
+        index_of[i] = kept;
         d->param[kept++] = d->param[i];
     }
     /* (only the caller's values can be unused, and they have no trees) */
-    int before = d->count;
-    d->count = kept;
-    if (kept != before && (r = parse_formula(d, err)) != GLINT_OK)
-        return r;
+    if (kept != d->count) {
+        d->count = kept;
+        renumber(&d->formula, index_of);
+        for (int i = 0; i < kept; i++)
+            if (d->param[i].tree)
+                renumber(d->param[i].tree, index_of);
+    }
     int nodes = d->formula.count;
     for (int i = 0; i < d->count; i++)
         nodes += d->param[i].tree ? d->param[i].tree->count : 0;
@@ -706,61 +720,10 @@ glint_result glint__formula_row_build(glint_model *row, const char *stable, cons
     return GLINT_OK;
 }
 
-static glint_result apply_values(glint_model *m, const glint_param_value *values, size_t count,
-                                 glint_error *err)
+glint_result glint__model_parse_formula(const char *spec, const glint_param_value *values,
+                                       size_t value_count, glint_model **out, glint_error *err)
 {
-    for (size_t i = 0; i < count; i++) {
-        if (glint_model_param_index(m, values[i].name) < 0)
-            continue; /* another model's */
-        glint_result r = glint_model_set_param(m, values[i].name, values[i].value, err);
-        if (r != GLINT_OK)
-            return r;
-    }
-    return GLINT_OK;
-}
-
-#define SCALED_PREFIX "scaled:"
-
-glint_result glint_model_parse_with(const char *spec, const glint_param_value *values,
-                                    size_t value_count, glint_model **out, glint_error *err)
-{
-    if (!out)
-        return glint__fail(err, GLINT_ERR_INVALID, "no output given");
     *out = NULL;
-    if (!spec)
-        return glint__fail(err, GLINT_ERR_INVALID, "no model text given");
-    if (value_count && !values)
-        return glint__fail(err, GLINT_ERR_INVALID, "%zu values and no array", value_count);
-    size_t full = strlen(spec);
-    if (full > GLINT_FORMULA_MAX_TEXT)
-        return spec_error(err, spec, GLINT_FORMULA_MAX_TEXT,
-                          "the text is too long: more than %d characters",
-                          GLINT_FORMULA_MAX_TEXT);
-    size_t b = 0, e = full;
-    trim(spec, &b, &e);
-    char word[96];
-    if (e - b < sizeof word) {
-        memcpy(word, spec + b, e - b);
-        word[e - b] = '\0';
-        const glint_model *row = glint_model_find(word);
-        glint_result r;
-        if (row) {
-            r = glint_model_copy(row, out, err);
-        } else if (strncmp(word, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0) {
-            const glint_model *base;
-            r = glint_model_lookup(word + strlen(SCALED_PREFIX), &base, err);
-            if (r == GLINT_OK)
-                r = glint_model_scaled(base, out, err);
-        } else {
-            goto formula;
-        }
-        if (r == GLINT_OK && (r = apply_values(*out, values, value_count, err)) != GLINT_OK) {
-            glint_model_free(*out);
-            *out = NULL;
-        }
-        return r;
-    }
-formula:;
     draft *d = calloc(1, sizeof *d);
     heap_model *h = heap_new();
     if (!d || !h) {
@@ -784,11 +747,6 @@ formula:;
     return r;
 }
 
-glint_result glint_model_parse(const char *spec, glint_model **out, glint_error *err)
-{
-    return glint_model_parse_with(spec, NULL, 0, out, err);
-}
-
 glint_result glint_model_scaled(const glint_model *base, glint_model **out, glint_error *err)
 {
     if (!out)
@@ -809,8 +767,8 @@ glint_result glint_model_scaled(const glint_model *base, glint_model **out, glin
         glint_model_free(copy);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     }
-    char *name = strings, *formula = strings + len + sizeof SCALED_PREFIX;
-    snprintf(name, len + sizeof SCALED_PREFIX, SCALED_PREFIX "%s", base->name);
+    char *name = strings, *formula = strings + len + sizeof GLINT__SCALED_PREFIX;
+    snprintf(name, len + sizeof GLINT__SCALED_PREFIX, GLINT__SCALED_PREFIX "%s", base->name);
     snprintf(formula, len + 32, "%s(c; s n)", base->name);
     glint_model *m = &h->m;
     m->id = GLINT_MODEL_NONE;

@@ -78,6 +78,14 @@ glint_model *glint__model_new(glint__model_impl **impl, size_t strings_size, cha
 glint_result glint__formula_row_build(glint_model *row, const char *stable, const char *params,
                                       const char *bounds, glint_error *err);
 
+/* What names a scaled model: "scaled:schlick". */
+#define GLINT__SCALED_PREFIX "scaled:"
+
+/* spec read as a formula (glint_model_resolve has ruled out a name), with
+ * the caller's values: a model the caller owns. */
+glint_result glint__model_parse_formula(const char *spec, const glint_param_value *values,
+                                       size_t value_count, glint_model **out, glint_error *err);
+
 /* The forms of a formula model (impl kind FORMULA), for the table's rows. */
 double glint__formula_f64(const glint_model *m, double cos, double n);
 float glint__formula_f32(const glint_model *m, float cos, float n);
