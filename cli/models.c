@@ -1,7 +1,6 @@
 /* Models on the command line: -m (a row of the table, a formula, a named
  * formula, scaled:NAME, a name from --models FILE), --param NAME=V and
  * --models FILE, resolved once every option is read. */
-#include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -13,8 +12,6 @@
 #include <unistd.h>
 
 #include "cli.h"
-
-#define SCALED_PREFIX "scaled:"
 
 /* Files of models: at most this much, a line at most GLINT_FORMULA_MAX_TEXT. */
 #define CLI_MODELS_FILE_MAX (1 << 20)
@@ -155,6 +152,27 @@ static const glint_model *library_find(const cli_models *s, const char *name)
     return NULL;
 }
 
+static const glint_model *find_in_files(const char *name, void *ctx)
+{
+    return library_find(ctx, name);
+}
+
+/* How the library reads -m: --models names first, then the table; the
+ * --param values (a file's models were made with them). */
+static glint_model_resolve_desc resolve_desc(cli_models *s)
+{
+    return (glint_model_resolve_desc){
+        .values = s->param,
+        .value_count = s->param_count,
+        .lookup = find_in_files,
+        .lookup_ctx = s,
+        .unknown_hint = s->library_count
+                            ? ", or a name from --models; or a formula in c and n ('glint "
+                              "help formula')"
+                            : "; or a formula in c and n ('glint help formula')",
+    };
+}
+
 /* A model of the command's own: distinct plot colours, in order. */
 static void colour(cli_models *s, glint_model *m)
 {
@@ -180,12 +198,14 @@ static int load_line(const cli_command *cmd, cli_models *s, const char *path, in
      * that its line number stays */
     char where[PATH_MAX + 32];
     snprintf(where, sizeof where, "--models %s:%d", path, line_no);
-    glint_model *m;
+    glint_model_resolve_desc desc = {.values = s->param, .value_count = s->param_count,
+                                     .always_owned = 1};
+    glint_model_resolved got;
     glint_error err;
-    if (glint_model_parse_with(line, s->param, s->param_count, &m, &err) != GLINT_OK)
+    if (glint_model_resolve(line, &desc, &got, &err) != GLINT_OK)
         return cli_model_error(cmd, where, line, &err, CLI_EXIT_FAIL);
-    if (taken_by(m->name) || strncmp(m->name, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0 ||
-        strcmp(m->name, m->formula) == 0) {
+    glint_model *m = got.owned;
+    if (taken_by(m->name) || !got.formula || strcmp(m->name, m->formula) == 0) {
         int named = strcmp(m->name, m->formula) != 0;
         int status = named ? cli_fail(cmd, "%s: the name is taken by %s", where, taken_by(m->name))
                            : cli_fail(cmd, "%s: a model in a file needs a name: NAME = FORMULA",
@@ -296,86 +316,29 @@ static int add_to_list(const cli_command *cmd, cli_models *s, const glint_model 
     return 0;
 }
 
-/* A row, or a file's model, with the --param values that concern it (a
- * file's models were made with them). */
-static int with_params(const cli_command *cmd, cli_models *s, const glint_model *base,
-                       const glint_model **out)
+/* One model of -m, or of the defaults (spec == spec_count, text a row's
+ * name): the library reads it; a formula's name must be free. */
+static int resolve_one(const cli_command *cmd, cli_models *s, size_t spec, const char *text)
 {
-    int applies = 0;
-    for (size_t i = 0; i < s->param_count; i++)
-        applies |= glint_model_param_index(base, s->param[i].name) >= 0;
-    *out = base;
-    if (!applies || library_find(s, base->name) == base)
-        return 0;
-    glint_model *copy;
+    const char *opt = spec < s->spec_count ? s->spec[spec].opt : "-m";
+    glint_model_resolve_desc desc = resolve_desc(s);
+    glint_model_resolved got;
     glint_error err;
-    if (glint_model_copy(base, &copy, &err) != GLINT_OK)
-        return cli_fail(cmd, "%s", err.message);
-    for (size_t i = 0; i < s->param_count; i++)
-        if (glint_model_param_index(copy, s->param[i].name) >= 0 &&
-            glint_model_set_param(copy, s->param[i].name, s->param[i].value, &err) != GLINT_OK) {
-            glint_model_free(copy);
-            return cli_usage_error(cmd, "%s %s: %s", s->param_opt[i], s->param_text[i],
-                                   err.message);
-        }
-    int status = cli_models_adopt(cmd, s, copy);
-    *out = copy;
-    return status;
-}
-
-/* A word that reads as a model's name rather than a formula: "blinn". */
-static int is_bare_name(const char *text)
-{
-    size_t b = 0, e = strlen(text);
-    while (b < e && (text[b] == ' ' || text[b] == '\t'))
-        b++;
-    while (e > b && (text[e - 1] == ' ' || text[e - 1] == '\t'))
-        e--;
-    if (e == b || !(isalpha((unsigned char)text[b]) || text[b] == '_'))
-        return 0;
-    for (size_t i = b; i < e; i++)
-        if (!(isalnum((unsigned char)text[i]) || strchr("_-.:", text[i])))
-            return 0;
-    return !(e - b == 1 && text[b] == 'c'); /* c alone is a formula */
-}
-
-static int resolve_spec(const cli_command *cmd, cli_models *s, size_t spec)
-{
-    const char *opt = s->spec[spec].opt, *text = s->spec[spec].text;
-    const glint_model *m = library_find(s, text);
-    if (!m)
-        m = glint_model_find(text);
-    if (m) {
-        const glint_model *use;
-        int status = with_params(cmd, s, m, &use);
-        return status ? status : add_to_list(cmd, s, use, spec);
-    }
-    glint_error err;
-    if (is_bare_name(text) && strncmp(text, SCALED_PREFIX, strlen(SCALED_PREFIX)) != 0) {
-        glint_model_lookup(text, NULL, &err);
-        return cli_usage_error(cmd, "%s: %s%s; or a formula in c and n ('glint help formula')",
-                               opt, err.message,
-                               s->library_count ? ", or a name from --models" : "");
-    }
-    glint_model *made = NULL;
-    if (strncmp(text, SCALED_PREFIX, strlen(SCALED_PREFIX)) == 0) {
-        const char *name = text + strlen(SCALED_PREFIX);
-        const glint_model *base = library_find(s, name);
-        if (!base && glint_model_lookup(name, &base, &err) != GLINT_OK)
-            return cli_usage_error(cmd, "%s: %s", opt, err.message);
-        if (glint_model_scaled(base, &made, &err) != GLINT_OK)
-            return cli_fail(cmd, "%s", err.message);
-        for (size_t i = 0; i < s->param_count; i++)
-            if (strcmp(s->param[i].name, "s") == 0)
-                glint_model_set_param(made, "s", s->param[i].value, NULL);
-    } else if (glint_model_parse_with(text, s->param, s->param_count, &made, &err) != GLINT_OK) {
+    if (glint_model_resolve(text, &desc, &got, &err) != GLINT_OK) {
         if (err.code == GLINT_ERR_SYNTAX)
             return cli_model_error(cmd, opt, text, &err, CLI_EXIT_USAGE);
+        if (err.code == GLINT_ERR_NO_MEMORY)
+            return cli_fail(cmd, "%s: %s", opt, err.message);
         return cli_usage_error(cmd, "%s: %s", opt, err.message);
     }
+    if (!got.owned)
+        return add_to_list(cmd, s, got.model, spec);
+    glint_model *made = got.owned;
     int status = cli_models_adopt(cmd, s, made);
     if (status)
         return status;
+    if (!got.formula && !glint_model_scaled_base(made))
+        return add_to_list(cmd, s, made, spec); /* a row with --param values: its colour */
     if (taken_by(made->name) || library_find(s, made->name))
         return cli_usage_error(cmd, "%s: the name '%s' is taken by %s", opt, made->name,
                                taken_by(made->name) ? taken_by(made->name)
@@ -412,16 +375,14 @@ int cli_models_resolve(const cli_command *cmd, cli_models *s, int defaults, int 
         if ((status = load_file(cmd, s, s->file[i])) != 0)
             return status;
     for (size_t i = 0; i < s->spec_count; i++)
-        if ((status = resolve_spec(cmd, s, i)) != 0)
+        if ((status = resolve_one(cmd, s, i, s->spec[i].text)) != 0)
             return status;
     if (defaults && s->spec_count == 0) {
         for (size_t i = 0; i < glint_model_count(); i++) {
             const glint_model *m = glint_model_at(i);
             if ((m->flags & GLINT_MODEL_FAMILY) || (!with_reference && m == glint_model_reference()))
                 continue;
-            const glint_model *use;
-            if ((status = with_params(cmd, s, m, &use)) != 0 ||
-                (status = add_to_list(cmd, s, use, s->spec_count)) != 0)
+            if ((status = resolve_one(cmd, s, s->spec_count, m->name)) != 0)
                 return status;
         }
     }

@@ -227,17 +227,20 @@ GX_EXPORT const glint_model *gx_model_builtin(const char *name)
 
 GX_EXPORT glint_model *gx_model_parse(const char *spec)
 {
-    glint_model *m = NULL;
     glint_error err;
     if (!spec) {
         fail_text(GLINT_ERR_INVALID, "no model spec");
         return NULL;
     }
-    if (glint_model_parse(spec, &m, &err) != GLINT_OK) {
+    /* the page changes parameters on what it gets: a row comes as a copy */
+    glint_model_resolve_desc desc = {.unknown_hint = "; or a formula in c and n",
+                                     .always_owned = 1};
+    glint_model_resolved got;
+    if (glint_model_resolve(spec, &desc, &got, &err) != GLINT_OK) {
         fail_with(&err);
         return NULL;
     }
-    return m;
+    return got.owned;
 }
 
 GX_EXPORT int gx_model_set_param(glint_model *m, const char *name, double value)
@@ -256,7 +259,7 @@ GX_EXPORT int gx_model_set_param(glint_model *m, const char *name, double value)
 
 GX_EXPORT void gx_model_free(glint_model *m)
 {
-    glint_model_free(m); /* ignores NULL and the table's rows */
+    glint_model_free(m); /* ignores NULL and the table's rows, refuses copies */
 }
 
 /* ---- curves and zones ---- */
