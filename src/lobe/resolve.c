@@ -12,7 +12,7 @@
  * "schlick-mod", "scaled:sg". c alone is a formula. */
 static int is_name_word(const char *w)
 {
-    if (!(glint__is_name_start(w[0])))
+    if (!glint__is_name_start(w[0]))
         return 0;
     for (size_t i = 0; w[i]; i++)
         if (!(glint__is_name_char(w[i]) || strchr("-.:", w[i])))
@@ -65,13 +65,13 @@ static glint_result resolve_scaled(const char *name, const glint_model_resolve_d
     return r;
 }
 
-/* NAME: the lookup's model as it is; a row, copied when values apply or
- * the caller wants a model of its own. */
-static glint_result resolve_name(const char *name, const glint_model_resolve_desc *d,
-                                 glint_model_resolved *out, glint_error *err)
+/* NAME, found as m (NULL: neither the lookup nor the table has it): the
+ * lookup's model as it is; a row, copied when values apply or the caller
+ * wants a model of its own. */
+static glint_result resolve_name(const char *name, const glint_model *m, int from_lookup,
+                                 const glint_model_resolve_desc *d, glint_model_resolved *out,
+                                 glint_error *err)
 {
-    int from_lookup;
-    const glint_model *m = find(d, name, &from_lookup);
     if (!m) {
         glint_result r = glint_model_lookup(name, NULL, err);
         if (err && d->unknown_hint) {
@@ -121,13 +121,12 @@ glint_result glint_model_resolve(const char *spec, const glint_model_resolve_des
      * a name; the rest is a formula */
     glint_result r;
     int from_lookup;
+    const glint_model *found = find(d, word, &from_lookup);
     size_t prefix = strlen(GLINT__SCALED_PREFIX);
-    if (find(d, word, &from_lookup)) {
-        r = resolve_name(word, d, out, err);
-    } else if (strncmp(word, GLINT__SCALED_PREFIX, prefix) == 0) {
+    if (!found && strncmp(word, GLINT__SCALED_PREFIX, prefix) == 0) {
         r = resolve_scaled(word + prefix, d, out, err);
-    } else if (is_name_word(word)) {
-        r = resolve_name(word, d, out, err);
+    } else if (found || is_name_word(word)) {
+        r = resolve_name(word, found, from_lookup, d, out, err);
     } else {
         out->formula = 1;
         r = glint__model_parse_formula(spec, d->values, d->value_count, &out->owned, err);
