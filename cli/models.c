@@ -205,9 +205,10 @@ static int load_line(const cli_command *cmd, cli_models *s, const char *path, in
     if (glint_model_resolve(line, &desc, &got, &err) != GLINT_OK)
         return cli_model_error(cmd, where, line, &err, CLI_EXIT_FAIL);
     glint_model *m = got.owned;
-    if (taken_by(m->name) || !got.formula || strcmp(m->name, m->formula) == 0) {
-        int named = strcmp(m->name, m->formula) != 0;
-        int status = named ? cli_fail(cmd, "%s: the name is taken by %s", where, taken_by(m->name))
+    const char *taken = taken_by(m->name);
+    if (taken || !got.formula || strcmp(m->name, m->formula) == 0) {
+        /* a row's name, or a line that is no named formula (scaled:NAME) */
+        int status = taken ? cli_fail(cmd, "%s: the name is taken by %s", where, taken)
                            : cli_fail(cmd, "%s: a model in a file needs a name: NAME = FORMULA",
                                       where);
         glint_model_free(m);

@@ -189,6 +189,8 @@ printf 'schlick = c\n' >taken.txt
 expect_error 1 "taken.txt:1: the name is taken by a model of the table" eval --models taken.txt -m schlick -n 1 --cos 1
 printf 'x = c\nx = c^2\n' >twice.txt
 expect_error 1 "twice.txt:2: 'x' is defined twice" eval --models twice.txt -m x -n 1 --cos 1
+printf 'scaled:sg\n' >scaledline.txt
+expect_error 1 "scaledline.txt:1: a model in a file needs a name: NAME = FORMULA" eval --models scaledline.txt -m sg -n 1 --cos 1
 printf 'c^2\n' >unnamed.txt
 expect_error 1 "unnamed.txt:1: a model in a file needs a name" eval --models unnamed.txt -m c -n 1 --cos 1
 expect_error 1 "--models missing.txt: cannot read it" eval --models missing.txt -m c -n 1 --cos 1
