@@ -207,7 +207,8 @@ static int run(const cli_command *cmd, int argc, char **argv, cli_models *models
     glint_table t = {0};
     glint_table_stream out;
     glint_table_stream_begin(&out, format, stdout);
-    if (per_model == 1) /* the rows to come: their names and exponents as wide as they get */
+    /* the aligned rows to come: their names and exponents as wide as they get */
+    if (per_model == 1 && format == GLINT_TABLE_ALIGNED)
         for (size_t k = 0; k < models->count || k < exps.count; k++) {
             char text[32];
             if (k < models->count)
