@@ -235,7 +235,7 @@ target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/r
 target_link_libraries(glint_report PUBLIC glint_study glint_table glint_plot glint_static m)
 
 # ---- shader export ---------------------------------------------------------
-add_library(glint_shader STATIC src/shader/shader.c src/shader/fixed_export.c src/shader/sink.c)
+add_library(glint_shader STATIC src/shader/tmp_bare.c src/shader/shader.c src/shader/fixed_export.c src/shader/sink.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
 target_link_libraries(glint_shader PUBLIC glint_static m)
 
@@ -283,6 +283,48 @@ endif()
 # ---- the explorer: glint's C as WebAssembly, and its page, built into glint ---
 include(cmake/explorer.cmake)
 
+# ---- on a GPU: RADV's compiler through Vulkan, GLSL to SPIR-V by glslang ----
+# Optional: without the Vulkan loader (libvulkan-dev) and glslang
+# (glslang-dev), glint gpu says what is missing. glslang's C interface and
+# its static libraries (Debian ships no shared glslang): the reference
+# front end, the one glslangValidator (the shader tests) is, and its relaxed
+# Vulkan rules take the --full program's plain uniforms as they are.
+option(GLINT_GPU "glint gpu: GPU machine code and statistics from Mesa's RADV (Vulkan loader, glslang)" ON)
+set(GLINT_HAVE_GPU OFF)
+if(GLINT_GPU)
+  pkg_check_modules(VULKAN IMPORTED_TARGET vulkan)
+  find_path(GLSLANG_INCLUDE glslang/Include/glslang_c_interface.h)
+  set(GLINT_GLSLANG_LIBS glslang MachineIndependent OSDependent GenericCodeGen OGLCompiler
+    SPIRV SPIRV-Tools-opt SPIRV-Tools glslang-default-resource-limits)
+  set(GLINT_GLSLANG_FOUND ON)
+  set(GLINT_GLSLANG_PATHS)
+  foreach(lib ${GLINT_GLSLANG_LIBS})
+    find_library(GLINT_LIB_${lib} NAMES lib${lib}.a ${lib})
+    if(NOT GLINT_LIB_${lib})
+      set(GLINT_GLSLANG_FOUND OFF)
+    endif()
+    list(APPEND GLINT_GLSLANG_PATHS ${GLINT_LIB_${lib}})
+  endforeach()
+  if(VULKAN_FOUND AND GLSLANG_INCLUDE AND GLINT_GLSLANG_FOUND)
+    set(GLINT_HAVE_GPU ON)
+  else()
+    message(STATUS "glint gpu: no Vulkan loader or glslang (libvulkan-dev, glslang-dev): glint gpu will say so")
+  endif()
+endif()
+if(GLINT_HAVE_GPU)
+  add_library(glint_gpu STATIC src/gpu/targets.c src/gpu/harness.c src/gpu/measure.c
+    src/gpu/spirv.c src/gpu/spirv_count.c src/gpu/radv.c)
+  target_compile_definitions(glint_gpu PUBLIC GLINT_HAVE_GPU _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+  target_include_directories(glint_gpu PRIVATE ${GLSLANG_INCLUDE})
+  # glslang's libraries refer to one another: one group; C++ underneath
+  target_link_libraries(glint_gpu PUBLIC glint_shader glint_static PkgConfig::VULKAN
+    -Wl,--start-group ${GLINT_GLSLANG_PATHS} -Wl,--end-group stdc++ Threads::Threads m)
+else()
+  add_library(glint_gpu STATIC src/gpu/targets.c src/gpu/harness.c src/gpu/measure.c
+    src/gpu/spirv_count.c)
+  target_link_libraries(glint_gpu PUBLIC glint_shader glint_static m)
+endif()
+
 # ---- the command -----------------------------------------------------------
 # The command's sources but main.c, built once: the binary, the fuzz and
 # replay targets, the test without the explorer page and test_cli_fixed link
@@ -307,10 +349,11 @@ add_library(glint_cli_lib STATIC
   cli/cmd_render.c
   cli/cmd_compare.c
   cli/cmd_shader.c
-  cli/cmd_bench.c)
+  cli/cmd_bench.c
+  cli/cmd_gpu.c)
 target_compile_definitions(glint_cli_lib PUBLIC _POSIX_C_SOURCE=200809L)
 target_include_directories(glint_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(glint_cli_lib PUBLIC glint_bench glint_shader glint_image glint_render
+target_link_libraries(glint_cli_lib PUBLIC glint_gpu glint_bench glint_shader glint_image glint_render
   glint_plot glint_study glint_report glint_table glint_static)
 add_executable(glint_cli cli/main.c)
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)

@@ -66,6 +66,7 @@ extern const cli_command cli_cmd_render;
 extern const cli_command cli_cmd_compare;
 extern const cli_command cli_cmd_shader;
 extern const cli_command cli_cmd_bench;
+extern const cli_command cli_cmd_gpu;
 extern const cli_command cli_cmd_explore;
 
 /* The topics of 'glint help TOPIC' that are not commands. */

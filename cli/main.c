@@ -32,6 +32,7 @@ const cli_command *const cli_commands[] = {
     &cli_cmd_compare,
     &cli_cmd_shader,
     &cli_cmd_bench,
+    &cli_cmd_gpu,
     &cli_cmd_report,
     &cli_cmd_explore,
     &cli_cmd_help,
