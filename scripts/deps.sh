@@ -28,6 +28,7 @@ esac
 #   fuzzer       clang links a program with -fsanitize=fuzzer
 #   links:CC     the (cross) compiler CC links a C program: its C library is there
 #   font:FAMILY  fc-list knows FAMILY
+#   file:GLOB    a file matching GLOB exists (a header, a driver file)
 needs=(
     "gcc|cmd:cc|the build"
     "make|cmd:make|the build"
@@ -47,6 +48,11 @@ needs=(
     "clang|cmd:clang|the fuzz targets"
     "libclang-rt-dev|fuzzer|the fuzz targets' runtime (libFuzzer)"
     "glslang-tools|cmd:glslangValidator|shader validation"
+    "libvulkan-dev|pc:vulkan|glint gpu: the Vulkan loader"
+    "mesa-vulkan-drivers|file:/usr/share/vulkan/icd.d/radeon_icd.*.json|glint gpu: RADV, whose null device compiles for AMD GPUs"
+    "glslang-dev|file:/usr/include/glslang/Include/glslang_c_interface.h|glint gpu: GLSL to SPIR-V in process (glslang's C interface)"
+    "spirv-tools|file:/usr/lib/*/libSPIRV-Tools-opt.a|glint gpu: glslang's SPIR-V optimiser"
+    "g++|cmd:g++|glint gpu: glslang's C++ runtime (libstdc++) to link"
     "iverilog|cmd:iverilog|the integer forms' Verilog, simulated (Icarus Verilog)"
     "verilator|cmd:verilator|the integer forms' Verilog, linted"
     "yosys|cmd:yosys|the integer forms' gate counts (synthesis to generic gates)"
@@ -101,6 +107,7 @@ present() {
         cmd:*) command -v "${check#cmd:}" >/dev/null ;;
         fuzzer) fuzzer_links ;;
         links:*) cc_links "${check#links:}" ;;
+        file:*) compgen -G "${check#file:}" >/dev/null ;;
         font:*)
             if command -v fc-list >/dev/null; then
                 fc-list "${check#font:}" family | grep -q .
@@ -134,6 +141,7 @@ describe() {
             fuzzer) printf '  runtime  %-18s (Debian %s): %s\n' "libFuzzer" "$pkg" "$why" ;;
             links:*) printf '  library  %-18s (Debian %s): %s\n' "C library for ${check#links:}" "$pkg" "$why" ;;
             font:*) printf '  font     %-18s (Debian %s): %s\n' "${check#font:}" "$pkg" "$why" ;;
+            file:*) printf '  file     %-18s (Debian %s): %s\n' "${check#file:}" "$pkg" "$why" ;;
         esac
     done >&2
 }

@@ -217,6 +217,17 @@ endif()
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
+# glint gpu: its parts without the driver; then the command on RADV's null
+# device, or (a build without the Vulkan loader and glslang) what it says
+glint_unit_test(test_gpu gpu)
+target_link_libraries(test_gpu PRIVATE glint_gpu)
+if(GLINT_HAVE_GPU)
+  add_test(NAME gpu_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_gpu_cli.sh $<TARGET_FILE:glint_cli>)
+  set_tests_properties(gpu_cli PROPERTIES LABELS "gpu;cli" TIMEOUT 300)
+else()
+  add_test(NAME gpu_cli_missing COMMAND sh -c "out=$($<TARGET_FILE:glint_cli> gpu 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -q 'built without the GPU compiler'")
+  set_tests_properties(gpu_cli_missing PROPERTIES LABELS "gpu;cli")
+endif()
 
 # The explorer's calls into glint (src/explore/api.c), natively: the page's
 # numbers against closed forms and figures computed apart.
@@ -234,7 +245,7 @@ set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLIN
 
 # Nothing under src/ includes or calls anything in cli/.
 set(GLINT_LAYERED_LIBS glint_static glint_table glint_study glint_report glint_render glint_image
-  glint_plot glint_shader glint_bench)
+  glint_plot glint_shader glint_bench glint_gpu)
 set(GLINT_LAYERED_FILES)
 foreach(lib ${GLINT_LAYERED_LIBS})
   list(APPEND GLINT_LAYERED_FILES $<TARGET_FILE:${lib}>)

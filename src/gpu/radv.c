@@ -51,6 +51,16 @@ static int find_in(const char *dir, const char *machine, char *path, size_t size
 
 int glint__radv_driver_file(char *path, size_t size)
 {
+    /* a driver file of the user's choice (or none: a test of the message) */
+    const char *chosen = getenv("GLINT_VULKAN_DRIVER");
+    if (chosen) {
+        if (*chosen && access(chosen, R_OK) == 0 &&
+            snprintf(path, size, "%s", chosen) < (int)size)
+            return 0;
+        snprintf(path, size, "no RADV driver file: GLINT_VULKAN_DRIVER is '%.3800s', which cannot be read",
+                 chosen);
+        return -1;
+    }
     struct utsname u;
     const char *machine = uname(&u) == 0 ? u.machine : "x86_64";
     const char *fixed[] = {"/etc/xdg", "/etc", "/usr/local/share", "/usr/share"};
