@@ -25,6 +25,7 @@
 const cli_command *const cli_commands[] = {
     &cli_cmd_models, &cli_cmd_eval,    &cli_cmd_error,  &cli_cmd_fit,   &cli_cmd_plot,
     &cli_cmd_render, &cli_cmd_compare, &cli_cmd_shader, &cli_cmd_bench, &cli_cmd_report,
+    &cli_cmd_gpu,
 };
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
 
