@@ -64,6 +64,4 @@ glint_result glint_shader_emit_noted(const glint_model *model, glint_shader_lang
 /* The shader function's name for a model: "glint_schlick_mod". */
 void glint_shader_function_name(const glint_model *model, char *buf, size_t size);
 
-glint_result glint_shader_emit_bare(const glint_model *model, glint_shader_lang lang, char **out, glint_error *err);
-int glint_shader_carries_nan(const glint_model *model);
 #endif
