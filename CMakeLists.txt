@@ -235,7 +235,7 @@ target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/r
 target_link_libraries(glint_report PUBLIC glint_study glint_table glint_plot glint_static m)
 
 # ---- shader export ---------------------------------------------------------
-add_library(glint_shader STATIC src/shader/tmp_bare.c src/shader/shader.c src/shader/fixed_export.c src/shader/sink.c)
+add_library(glint_shader STATIC src/shader/shader.c src/shader/fixed_export.c src/shader/sink.c)
 target_include_directories(glint_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/shader)
 target_link_libraries(glint_shader PUBLIC glint_static m)
 
