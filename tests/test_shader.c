@@ -128,10 +128,12 @@ static void whole_powers_of_negative_bases_are_sign_safe(void **state)
                                 "    return glint_t1;"));
     free(src);
     glint_model_free(m);
-    /* x^0 is 1 and x^1 is x, as C's pow gives them for any x */
-    m = test_model_parse("c + (c - 0.5)^0 + (c - 0.5)^(3 - 2)");
+    /* x^0 is 1 and x^1 is x, as C's pow gives them for any x (and a base
+     * that cannot be negative to the power 0 too: GLSL's pow(0, 0) is
+     * undefined) */
+    m = test_model_parse("c + (c - 0.5)^0 + (c - 0.5)^(3 - 2) + c^0 + c^k ; k = 0");
     src = emit(m, GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "return ((c + 1.0) + (c - 0.5));"));
+    assert_non_null(strstr(src, "return ((((c + 1.0) + (c - 0.5)) + 1.0) + 1.0);"));
     free(src);
     glint_model_free(m);
     /* a base that cannot be negative keeps pow() */

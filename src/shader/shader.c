@@ -256,6 +256,8 @@ static int pow_kind(const emitter *e, int i, double *k)
     if (*k != 0)
         return POW_WHOLE;
     span base = e->span[nd->arg[0]], y = e->span[nd->arg[1]];
+    if (span_is_point(y) && y.lo == 0.0)
+        return POW_ONE; /* any base: GLSL's pow(0, 0) is undefined, C's 1 */
     if (base.lo >= 0.0 || !span_is_point(y) || !isfinite(y.lo) || y.lo != floor(y.lo))
         return POW_CALL;
     *k = y.lo;
