@@ -1,8 +1,10 @@
-/* Shader export: every model's emitted function carries the domain rules,
- * the form glint computes (the stable one for the table's rows), its
- * parameters as constants or locals, whole powers as products, and the
+/* Shader export: every model's emitted function carries the domain rules
+ * (as selects: the form chosen by whether the formula carries a NaN c
+ * through), the form glint computes (the stable one for the table's rows), its parameters as constants or
+ * locals, whole powers as products, min, max and clamp as selects, and the
  * names the languages accept. (tests/test_shader_cli.sh compiles every
  * emitted shader with glslangValidator; tests/gl draws with them.) */
+#include <ctype.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -25,6 +27,65 @@ static char *emit(const glint_model *m, glint_shader_lang lang, int full)
     return src;
 }
 
+/* The domain rules' lines of the two forms (the comments after them are
+ * the emitter's). */
+#define FORM_A_FIRST "    float glint_c = c > 1.0 ? 1.0 : c;"
+#define FORM_A_LAST "    return c < 0.0 ? 0.0 : glint_r;"
+#define FORM_B_FIRST "    float glint_c = clamp(c, 0.0, 1.0);"
+#define FORM_B_LAST "    return isnan(c) ? c : (c < 0.0 ? 0.0 : glint_r);"
+
+/* The line of text that starts with prefix, or NULL. */
+static const char *line_starting(const char *text, const char *prefix)
+{
+    size_t len = strlen(prefix);
+    for (const char *p = text; p && *p; p = strchr(p, '\n'), p = p ? p + 1 : NULL)
+        if (strncmp(p, prefix, len) == 0)
+            return p;
+    return NULL;
+}
+
+/* 1 when the code of text (comments dropped) names identifier id. */
+static int names(const char *text, const char *id)
+{
+    size_t len = strlen(id);
+    for (const char *p = text; *p; p++) {
+        if (p[0] == '/' && p[1] == '/') {
+            p = strchr(p, '\n');
+            if (!p)
+                return 0;
+            continue;
+        }
+        int start = p == text || !(isalnum((unsigned char)p[-1]) || p[-1] == '_');
+        if (start && strncmp(p, id, len) == 0 &&
+            !(isalnum((unsigned char)p[len]) || p[len] == '_'))
+            return 1;
+    }
+    return 0;
+}
+
+/* The text of the function's body, from the line after "{" to the "}" that
+ * ends it (malloc'ed). */
+static char *body_of(const char *src, const char *sig)
+{
+    const char *start = strstr(src, sig);
+    assert_non_null(start);
+    start = strstr(start, "{\n");
+    assert_non_null(start);
+    start += 2;
+    const char *end = strstr(start, "\n}\n");
+    assert_non_null(end);
+    char *body = malloc((size_t)(end - start) + 2);
+    assert_non_null(body);
+    memcpy(body, start, (size_t)(end - start) + 1);
+    body[end - start + 1] = '\0';
+    return body;
+}
+
+/* The function of a model with a formula (no scaled one): its name, the
+ * domain rules of the form glint_shader_carries_nan gives as selects and
+ * no branch, the formula in glint_c (c itself only in the rules), and in
+ * the code (the comments quote the formula) powers as pow() or products,
+ * min and max as selects. */
 static void check_function(const glint_model *m, const char *src)
 {
     char name[72], sig[128];
@@ -32,14 +93,27 @@ static void check_function(const glint_model *m, const char *src)
     snprintf(sig, sizeof sig, "float %s(float c, float n)", name);
     if (!strstr(src, sig))
         fail_msg("%s: no '%s' in\n%s", m->name, sig, src);
-    assert_non_null(strstr(src, "if (isnan(c))"));
-    assert_non_null(strstr(src, "if (c < 0.0)"));
-    assert_non_null(strstr(src, "c = min(c, 1.0);"));
-    /* in the code (the comments quote the formula), powers became pow() or
-     * products */
-    const char *ret = strstr(src, "    return ");
-    assert_non_null(ret);
-    assert_null(strchr(ret, '^'));
+    char *body = body_of(src, sig);
+    int a = glint_shader_carries_nan(m);
+    const char *first = a ? FORM_A_FIRST : FORM_B_FIRST, *last = a ? FORM_A_LAST : FORM_B_LAST;
+    if (strncmp(body, first, strlen(first)) != 0)
+        fail_msg("%s: the function does not start with '%s':\n%s", m->name, first, body);
+    const char *ret = line_starting(body, "    return ");
+    if (!ret || strncmp(ret, last, strlen(last)) != 0 || strchr(ret, '\n') != strrchr(body, '\n'))
+        fail_msg("%s: the function does not end with '%s':\n%s", m->name, last, body);
+    if (names(body, "if") || names(body, "min") || names(body, "max"))
+        fail_msg("%s: a branch, min or max in\n%s", m->name, body);
+    assert_int_equal(names(body, "isnan"), !a);
+    /* between the rules, the formula sees glint_c alone */
+    char *formula = strchr(body, '\n') + 1;
+    char *rules = strstr(formula, last);
+    assert_non_null(rules);
+    *rules = '\0';
+    if (names(formula, "c"))
+        fail_msg("%s: the formula names c, not glint_c:\n%s", m->name, formula);
+    assert_non_null(line_starting(formula, "    float glint_r = "));
+    assert_null(strchr(formula, '^'));
+    free(body);
 }
 
 static void every_row_emits_its_function_with_the_domain_rules(void **state)
@@ -51,7 +125,141 @@ static void every_row_emits_its_function_with_the_domain_rules(void **state)
             char *src = emit(m, (glint_shader_lang)lang, 0);
             check_function(m, src);
             free(src);
+            src = emit(m, (glint_shader_lang)lang, 1);
+            check_function(m, src);
+            free(src);
         }
+}
+
+/* Whether a formula carries a NaN c through (its emitted value NaN
+ * whenever c is NaN, for every n and parameter value). */
+static int carries(const char *spec)
+{
+    glint_model *m = test_model_parse(spec);
+    int r = glint_shader_carries_nan(m);
+    glint_model_free(m);
+    return r;
+}
+
+static void the_formulas_that_carry_a_nan_through(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *spec;
+        int carries;
+    } cases[] = {
+        {"c", 1},
+        {"2 c", 1},
+        {"c^0", 0},                /* 1.0 */
+        {"c^k ; k = 0", 0},        /* the same */
+        {"c^n", 1},
+        {"c^2 - c", 1},
+        {"exp(-n (1 - c))", 1},
+        {"acos(c) + sqrt(c) + log2(c)", 1},
+        {"c < 0.5 ? c : 0", 0},    /* false for a NaN: 0 */
+        {"c > 0.5 ? 0 : c", 1},    /* false for a NaN: c */
+        {"0.5 < c ? 0 : c", 1},
+        {"n > 2 ? c : c^2", 1},    /* a condition without c: both sides */
+        {"n > 2 ? c : 0", 0},
+        {"c - 0.5 ? 0 : c", 0},    /* NaN != 0 is true: 0 */
+        {"c - 0.5 ? c : 0", 1},
+        {"(c < 0.5) * c", 1},      /* 0 * NaN */
+        {"(c < 0.5) + (c > 0.2)", 0},
+        {"max(0, c)", 1},          /* max(a, b) is b where either is NaN */
+        {"max(c, 0)", 0},
+        {"min(1, c)", 1},
+        {"min(c, 1)", 0},
+        {"max(0, 1 - n (1 - c))^4", 1},
+        {"clamp(c, 0, 1)", 0},     /* clamp gives hi */
+        {"clamp(0.5, 0, c)", 1},
+        /* in n alone (a model must name c: here in a comparison, 0 or 1) */
+        {"exp(-n) + (c > 2)", 0},
+        {"k n (c <= 1) ; k = 2", 0},
+        {"k + (c > 2) ; k = n / 2", 0},
+        {"c^a ; a = n / 2", 1},    /* a parameter defined in n */
+        {"0 c", 0},                /* the compilers fold x * 0 to 0 */
+        {"(1 - 1) / c + c 0", 0},
+        {"c + 0 c", 1},
+        {"pow(1, c)", 0},          /* pow(1, y) folds to 1 */
+        {"pow(2, c)", 1},
+        {"(c - 1)^m ; m = 3", 1},  /* the power of its magnitude, its sign */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        if (carries(cases[i].spec) != cases[i].carries)
+            fail_msg("'%s': carries a NaN: %d, want %d", cases[i].spec, !cases[i].carries,
+                     cases[i].carries);
+    /* a scaled model: its base's */
+    assert_int_equal(carries("scaled:lyon"), 1);
+    assert_int_equal(carries("scaled:kuijk-blake"), 0);
+    assert_int_equal(glint_shader_carries_nan(NULL), 0);
+}
+
+/* The table's rows: phong, schlick, lyon and pow-trunc (max(0, x) gives x,
+ * a NaN included) carry a NaN through and test none; kuijk-blake, whose
+ * last branch is the constant 0, tests it. */
+static void rows_get_the_form_their_formula_allows(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *name;
+        int carries;
+    } rows[] = {{"phong", 1}, {"schlick", 1}, {"lyon", 1}, {"pow-trunc", 1}, {"kuijk-blake", 0}};
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        const glint_model *m = glint_model_find(rows[i].name);
+        assert_non_null(m);
+        assert_int_equal(glint_shader_carries_nan(m), rows[i].carries);
+        char *src = emit(m, GLINT_SHADER_GLSL, 0);
+        const char *first = rows[i].carries ? FORM_A_FIRST : FORM_B_FIRST;
+        const char *last = rows[i].carries ? FORM_A_LAST : FORM_B_LAST;
+        if (!strstr(src, first) || !strstr(src, last))
+            fail_msg("%s: not the form '%s' ... '%s':\n%s", rows[i].name, first, last, src);
+        free(src);
+    }
+    char *src = emit(glint_model_find("schlick"), GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "float glint_schlick(float c, float n)\n{\n" FORM_A_FIRST));
+    assert_non_null(strstr(src, FORM_A_FIRST " // c > 1 counts as 1; a NaN stays NaN\n"
+                                "    float glint_r = "
+                                "(glint_c / (glint_c + (n * (1.0 - glint_c))));\n" FORM_A_LAST));
+    assert_non_null(strstr(src, "// Domain as in glint: NaN gives NaN, c < 0 gives 0"));
+    free(src);
+    src = emit(glint_model_find("kuijk-blake"), GLINT_SHADER_HLSL, 0);
+    assert_non_null(strstr(src, "float glint_kuijk_blake(float c, float n)\n{\n" FORM_B_FIRST));
+    assert_non_null(strstr(src, ": 0.0));\n" FORM_B_LAST));
+    free(src);
+}
+
+/* min, max and clamp are glint's, as selects, each operand that is no
+ * leaf in a temporary (inner ones first), so that nesting does not
+ * repeat text. */
+static void min_max_and_clamp_are_selects(void **state)
+{
+    (void)state;
+    glint_model *m = test_model_parse("mm = clamp(c - 0.1, min(0.5, n c), max(c, 0.9))");
+    char *src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "    float glint_t0 = (n * glint_c);\n"
+                                "    float glint_t1 = (glint_c - 0.1);\n"
+                                "    float glint_t2 = (0.5 < glint_t0 ? 0.5 : glint_t0);\n"
+                                "    float glint_t3 = (glint_c > 0.9 ? glint_c : 0.9);\n"
+                                "    float glint_t4 = "
+                                "(glint_t1 > glint_t2 ? glint_t1 : glint_t2);\n"
+                                "    float glint_r = "
+                                "(glint_t4 < glint_t3 ? glint_t4 : glint_t3);\n"));
+    free(src);
+    glint_model_free(m);
+    /* 40 nested max: text that grows with the nesting, not doubles */
+    char spec[512] = "";
+    for (int i = 0; i < 40; i++)
+        strcat(spec, "max(");
+    strcat(spec, "c - 0.5");
+    for (int i = 0; i < 40; i++)
+        strcat(spec, ", 0.01)");
+    m = test_model_parse(spec);
+    src = emit(m, GLINT_SHADER_HLSL, 0);
+    assert_true(strlen(src) < 8000);
+    assert_non_null(strstr(src, "    float glint_t39 = (glint_t38 > 0.01 ? glint_t38 : 0.01);\n"
+                                "    float glint_r = (glint_t39 > 0.01 ? glint_t39 : 0.01);\n"));
+    free(src);
+    glint_model_free(m);
 }
 
 /* The table's rows emit what glint computes, not the printed form that
@@ -60,11 +268,12 @@ static void rows_emit_their_stable_form(void **state)
 {
     (void)state;
     char *src = emit(glint_model_find("schlick-mod"), GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "return (c / (c + ((n * (1.0 - c)) * (1.5 + (0.5 * c)))));"));
+    assert_non_null(strstr(src, "float glint_r = (glint_c / (glint_c + ((n * (1.0 - glint_c)) * "
+                                "(1.5 + (0.5 * glint_c)))));"));
     assert_non_null(strstr(src, "// computed as c / (c + n (1 - c) (1.5 + 0.5 c))"));
     free(src);
     src = emit(glint_model_find("schlick"), GLINT_SHADER_HLSL, 0);
-    assert_non_null(strstr(src, "return (c / (c + (n * (1.0 - c))));"));
+    assert_non_null(strstr(src, "float glint_r = (glint_c / (glint_c + (n * (1.0 - glint_c))));"));
     free(src);
     /* a constant parameter, and definitions as locals in order */
     src = emit(glint_model_find("schlick-mod-k"), GLINT_SHADER_GLSL, 0);
@@ -82,14 +291,15 @@ static void whole_powers_are_products(void **state)
 {
     (void)state;
     char *src = emit(glint_model_find("lyon"), GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "float glint_t0 = max(0.0, (1.0 - ((n / 4.0) * (1.0 - c))));"));
-    assert_non_null(strstr(src, "float glint_t1 = glint_t0 * glint_t0;"));
-    assert_non_null(strstr(src, "float glint_t2 = glint_t1 * glint_t1;"));
-    assert_non_null(strstr(src, "return glint_t2;"));
+    assert_non_null(strstr(src, "    float glint_t0 = (1.0 - ((n / 4.0) * (1.0 - glint_c)));\n"
+                                "    float glint_t1 = (0.0 > glint_t0 ? 0.0 : glint_t0);\n"
+                                "    float glint_t2 = glint_t1 * glint_t1;\n"
+                                "    float glint_t3 = glint_t2 * glint_t2;\n"
+                                "    float glint_r = glint_t3;\n"));
     free(src);
     glint_model *m = test_model_parse("cube = (c - 0.5)^3 + 0.125");
     src = emit(m, GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "return ((glint_t0 * glint_t1) + 0.125);"));
+    assert_non_null(strstr(src, "float glint_r = ((glint_t0 * glint_t1) + 0.125);"));
     free(src);
     glint_model_free(m);
 }
@@ -116,16 +326,16 @@ static void whole_powers_of_negative_bases_are_sign_safe(void **state)
     (void)state;
     glint_model *m = test_model_parse("odd = (c - 1)^m ; m = 3");
     char *src = emit(m, GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "    float glint_t0 = (c - 1.0);\n"
+    assert_non_null(strstr(src, "    float glint_t0 = (glint_c - 1.0);\n"
                                 "    float glint_t1 = pow(abs(glint_t0), 3.0);\n"
-                                "    return (glint_t0 < 0.0 ? -glint_t1 : glint_t1);"));
-    assert_null(strstr(src, "pow((c - 1.0)"));
+                                "    float glint_r = (glint_t0 < 0.0 ? -glint_t1 : glint_t1);"));
+    assert_null(strstr(src, "pow((glint_c - 1.0)"));
     free(src);
     glint_model_free(m);
     m = test_model_parse("even = (c - 0.5)^(-2)");
     src = emit(m, GLINT_SHADER_HLSL, 0);
     assert_non_null(strstr(src, "    float glint_t1 = 1.0 / pow(abs(glint_t0), 2.0);\n"
-                                "    return glint_t1;"));
+                                "    float glint_r = glint_t1;"));
     free(src);
     glint_model_free(m);
     /* x^0 is 1 and x^1 is x, as C's pow gives them for any x (and a base
@@ -133,14 +343,18 @@ static void whole_powers_of_negative_bases_are_sign_safe(void **state)
      * undefined) */
     m = test_model_parse("c + (c - 0.5)^0 + (c - 0.5)^(3 - 2) + c^0 + c^k ; k = 0");
     src = emit(m, GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "return ((((c + 1.0) + (c - 0.5)) + 1.0) + 1.0);"));
+    assert_non_null(
+        strstr(src, "float glint_r = ((((glint_c + 1.0) + (glint_c - 0.5)) + 1.0) + 1.0);"));
     free(src);
     glint_model_free(m);
     /* a base that cannot be negative keeps pow() */
     m = test_model_parse("c^m + (1 - c)^m + max(0, c - 0.5)^m + abs(c - 0.5)^n ; m = 3");
     src = emit(m, GLINT_SHADER_GLSL, 0);
-    assert_non_null(strstr(src, "return (((pow(c, m) + pow((1.0 - c), m)) + "
-                                "pow(max(0.0, (c - 0.5)), m)) + pow(abs((c - 0.5)), n));"));
+    assert_non_null(strstr(src, "    float glint_t0 = (glint_c - 0.5);\n"
+                                "    float glint_r = "
+                                "(((pow(glint_c, m) + pow((1.0 - glint_c), m)) + "
+                                "pow((0.0 > glint_t0 ? 0.0 : glint_t0), m)) + "
+                                "pow(abs((glint_c - 0.5)), n));"));
     free(src);
     glint_model_free(m);
 }
@@ -153,8 +367,8 @@ static void exports_note_negative_bases_and_constants_float_cannot_hold(void **s
     (void)state;
     char *notes = notes_of("neg = (c - 1)^n + (c - 0.5)^2.5");
     assert_non_null(notes);
-    assert_non_null(strstr(notes, "neg: pow((c - 1.0), n): its base can be negative"));
-    assert_non_null(strstr(notes, "neg: pow((c - 0.5), 2.5): its base can be negative"));
+    assert_non_null(strstr(notes, "neg: pow((glint_c - 1.0), n): its base can be negative"));
+    assert_non_null(strstr(notes, "neg: pow((glint_c - 0.5), 2.5): its base can be negative"));
     free(notes);
     notes = notes_of("big = c * 1e300 * 1e-300 + 1e20 * 1e20 * c + c^k ; k = 1e-40");
     assert_non_null(notes);
@@ -189,8 +403,8 @@ static void formulas_emit_comparisons_selects_and_functions(void **state)
     char *src = emit(m, GLINT_SHADER_GLSL, 0);
     check_function(m, src);
     assert_non_null(strstr(src, "float glint_mine(float c, float n)"));
-    assert_non_null(strstr(src, "((c < 0.5) ? sqrt(c) : (((c > 0.9) ? 1.0 : 0.0) * "
-                                "exp2(((-n) * (1.0 - c)))))"));
+    assert_non_null(strstr(src, "((glint_c < 0.5) ? sqrt(glint_c) : (((glint_c > 0.9) ? 1.0 : 0.0) "
+                                "* exp2(((-n) * (1.0 - glint_c)))))"));
     free(src);
     glint_model_free(m);
 }
@@ -204,7 +418,7 @@ static void parameter_names_are_safe_in_both_languages(void **state)
     assert_non_null(strstr(src, "const float p0 = 1.0;"));
     assert_non_null(strstr(src, "const float p1 = 2.0;"));
     assert_non_null(strstr(src, "float k2 = n;"));
-    assert_non_null(strstr(src, "pow(c, ((p0 + p1) + k2))"));
+    assert_non_null(strstr(src, "pow(glint_c, ((p0 + p1) + k2))"));
     free(src);
     glint_model_free(m);
 }
@@ -399,6 +613,9 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_row_emits_its_function_with_the_domain_rules),
+        cmocka_unit_test(the_formulas_that_carry_a_nan_through),
+        cmocka_unit_test(rows_get_the_form_their_formula_allows),
+        cmocka_unit_test(min_max_and_clamp_are_selects),
         cmocka_unit_test(rows_emit_their_stable_form),
         cmocka_unit_test(whole_powers_are_products),
         cmocka_unit_test(whole_powers_of_negative_bases_are_sign_safe),

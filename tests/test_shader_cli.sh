@@ -2,7 +2,7 @@
 # glint shader as a user runs it: every model's function and full program,
 # in GLSL, GLSL ES and HLSL, compiles with glslangValidator (which takes a
 # source whose first line is "#version 300 es" as ES 3.00, with ES's rules);
-# wrong input is refused.
+# the functions, run as C, keep the domain rules; wrong input is refused.
 #   test_shader_cli.sh GLINT_BINARY
 set -u
 glint=$1
@@ -21,6 +21,42 @@ compiles() {
 glsl_files=()
 glsl() { glsl_files+=("$1"); }
 
+# C with the GPU's pow (exp2(y log2 x): NaN for x < 0, which GLSL and HLSL
+# leave undefined), for running emitted functions: gpu.h, before the
+# function; domain.h's check(f), after it, runs f at the inputs the
+# domain rules are for (NaN gives NaN, c < 0 and -inf give 0, c > 1 and
+# +inf give f(1))
+cc=${CC:-cc}
+command -v "$cc" >/dev/null || cc=
+cat >"$tmp/gpu.h" <<'C'
+#include <math.h>
+#include <stdio.h>
+static float gpu_pow(float x, float y) { return exp2f(y * log2f(x)); }
+#define pow(x, y) gpu_pow((float)(x), (float)(y))
+#define abs(x) fabsf((float)(x))
+#define min(a, b) fminf((float)(a), (float)(b))
+#define max(a, b) fmaxf((float)(a), (float)(b))
+#define clamp(x, lo, hi) fminf(fmaxf((float)(x), (float)(lo)), (float)(hi))
+C
+cat >"$tmp/domain.h" <<'C'
+static int same(float a, float b) { return a == b || (isnan(a) && isnan(b)); }
+static int check(float (*f)(float, float))
+{
+    const float n = 10.0f, one = f(1.0f, n);
+    const float neg[] = {-0.25f, -1.0f, -1e30f, -INFINITY}, big[] = {1.5f, 1e30f, INFINITY};
+    int bad = 0;
+    if (!isnan(f(NAN, n)))
+        bad = printf("c = NaN gives %g, not NaN\n", f(NAN, n));
+    for (int i = 0; i < 4; i++)
+        if (f(neg[i], n) != 0.0f || signbit(f(neg[i], n)))
+            bad = printf("c = %g gives %g, not 0\n", neg[i], f(neg[i], n));
+    for (int i = 0; i < 3; i++)
+        if (!same(f(big[i], n), one))
+            bad = printf("c = %g gives %g, not f(1) = %g\n", big[i], f(big[i], n), one);
+    return bad != 0;
+}
+C
+
 # every row of the table, then formulas of every kind (a name is the
 # function's; an unnamed formula is glint_lobe)
 models=$("$glint" models --format csv | tail -n +2 | cut -d, -f1)
@@ -35,6 +71,9 @@ formulas=(
     "c / (0.5 n (1 - c^2) + n - n c + c)"
     "scaled:schlick-mod"
     "signed = (c - 1)^m + (c - 0.5)^(-2) + (c - 0.5)^k + (c - 0.5)^0 ; m = 3, k = 1"
+    "mm = max(c, 0.1) + min(c - 0.5, 0.2) + clamp(2 c, 0.1, max(0.8, n / 100)) + c^0"
+    "mx = max(0.1, c) min(1, c^2) + clamp(c, 0, min(1, c + 0.5))"
+    "step = c > 0.9 ? c : 0"
 )
 IFS=$'\n' # the list is split once, on lines: $models has a name a line
 for m in $models "${formulas[@]}"; do
@@ -59,6 +98,16 @@ for m in $models "${formulas[@]}"; do
       echo "layout(location = 0) out vec4 o;"
       echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f-es.frag"
     glsl "$f-es.frag"
+    # the domain rules, run as C
+    if [ -n "$cc" ]; then
+        { echo '#include "gpu.h"'; echo "$glsl"; echo '#include "domain.h"'
+          echo "int main(void) { return check($fn); }"; } >"$tmp/domain.c"
+        if "$cc" -std=c99 -o "$tmp/domain" "$tmp/domain.c" -lm 2>"$tmp/cc.err"; then
+            "$tmp/domain" >"$tmp/domain.out" || fail "shader -m '$m': the domain rules, as C: $(cat "$tmp/domain.out")"
+        else
+            fail "shader -m '$m' as C: $(cat "$tmp/cc.err")"
+        fi
+    fi
     run shader -m "$m" --lang hlsl
     { echo "$out"; echo "float4 main() : SV_Target { return $fn(0.5, 10.0).xxxx; }"; } >"$f.hlsl"
     compiles "$f.hlsl" -D -V -e main -S frag -o /dev/null
@@ -100,7 +149,7 @@ glslangValidator "${glsl_files[@]}" >"$tmp/log" 2>&1 ||
 
 # the table's rows emit the form glint computes, not the printed one
 run shader -m schlick-mod
-grep -q 'return (c / (c + ((n \* (1.0 - c)) \* (1.5 + (0.5 \* c)))));' <<<"$out" ||
+grep -q 'float glint_r = (glint_c / (glint_c + ((n \* (1.0 - glint_c)) \* (1.5 + (0.5 \* glint_c)))));' <<<"$out" ||
     fail "shader -m schlick-mod: not the stable form: $out"
 # a typed formula, the form it was typed in; --param gives its constant
 run shader -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.25
@@ -108,21 +157,10 @@ grep -q 'const float k = 0.25;' <<<"$out" || fail "shader --param: $out"
 grep -q 'float glint_kmod(float c, float n)' <<<"$out" || fail "shader: the named function: $out"
 
 # whole powers of a base that can be negative: the emitted function, compiled
-# as C with pow as GPUs compute it (exp2(y log2 x): NaN for x < 0, which
-# GLSL and HLSL leave undefined), against the closed forms at c = 0.25:
+# as C with pow as GPUs compute it (gpu.h), against the closed forms at c = 0.25:
 # (c - 1)^3 = -0.421875, (c - 0.5)^-2 = 16, (c - 1)^4 = 0.31640625,
 # (c - 0.5)^5 = -0.0009765625; and glint's own value the same
-cc=${CC:-cc}
-if command -v "$cc" >/dev/null; then
-    cat >"$tmp/gpu.h" <<'C'
-#include <math.h>
-#include <stdio.h>
-static float gpu_pow(float x, float y) { return exp2f(y * log2f(x)); }
-#define pow(x, y) gpu_pow((float)(x), (float)(y))
-#define abs(x) fabsf((float)(x))
-#define min(a, b) fminf((float)(a), (float)(b))
-#define max(a, b) fmaxf((float)(a), (float)(b))
-C
+if [ -n "$cc" ]; then
     for row in "(c - 1)^m ; m = 3|-0.421875" "(c - 0.5)^(-2)|16" "(c - 1)^m ; m = 4|0.31640625" \
         "(c - 0.5)^5^1|-0.0009765625"; do
         m=${row%|*} want=$(awk -v v="${row#*|}" 'BEGIN { printf "%.6g", v }')
@@ -139,11 +177,11 @@ fi
 # so, naming the model and the sub-expression; a base that cannot be
 # negative says nothing
 run shader -m '(c - 1)^n'
-[ "$rc" -eq 0 ] && grep -q 'return pow((c - 1.0), n);' <<<"$out" || fail "shader -m '(c - 1)^n': exit $rc: $out"
-grep -qx "glint shader: warning: (c - 1)^n: pow((c - 1.0), n): its base can be negative, and pow of a negative base is undefined in GLSL and HLSL (NaN on most GPUs, unlike glint's)" <<<"$err" ||
+[ "$rc" -eq 0 ] && grep -q 'float glint_r = pow((glint_c - 1.0), n);' <<<"$out" || fail "shader -m '(c - 1)^n': exit $rc: $out"
+grep -qx "glint shader: warning: (c - 1)^n: pow((glint_c - 1.0), n): its base can be negative, and pow of a negative base is undefined in GLSL and HLSL (NaN on most GPUs, unlike glint's)" <<<"$err" ||
     fail "shader -m '(c - 1)^n': stderr '$err'"
 run shader -m 'mine = (c - 0.5)^a ; a = n / 2' --lang hlsl
-grep -q "^glint shader: warning: mine: pow((c - 0.5), a): its base can be negative" <<<"$err" || fail "shader -m mine: stderr '$err'"
+grep -q "^glint shader: warning: mine: pow((glint_c - 0.5), a): its base can be negative" <<<"$err" || fail "shader -m mine: stderr '$err'"
 for m in 'c^n' '(1 - c)^n' 'max(0, c - 0.5)^n' 'sqrt(abs(c - 0.5))^n' 'exp(c - 1)^n' '(c - 1)^k ; k = 7'; do
     run shader -m "$m"
     [ "$rc" -eq 0 ] && [ -z "$err" ] || fail "shader -m '$m': exit $rc, stderr '$err'"

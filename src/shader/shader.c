@@ -239,6 +239,9 @@ typedef struct emitter {
     const glint_model *m;
     const glint_formula *f;
     int *power_temp; /* per node: the first temporary of its power's base, or -1 */
+    int *value_temp; /* per node: the temporary that holds its value (an operand of
+                      * min, max or clamp that is no leaf), or -1 */
+    int *clamp_temp; /* per clamp: the temporary that holds max(x, lo), or -1 */
     const span *span; /* per node */
     sink *notes;      /* what the shader may not compute as glint does; or NULL */
     int temps;
@@ -326,13 +329,15 @@ static void put_comparison(emitter *e, const glint_formula_node *nd)
     put(e->s, ")");
 }
 
-static void put_node(emitter *e, int i)
+/* Node i's expression (its operands by put_node: a temporary's name where
+ * one holds them). */
+static void put_expr(emitter *e, int i)
 {
     const glint_formula_node *nd = &e->f->node[i];
     sink *s = e->s;
     switch (nd->op) {
     case GLINT_F_NUMBER: put_number(s, nd->value); break;
-    case GLINT_F_COS: put(s, "c"); break;
+    case GLINT_F_COS: put(s, "glint_c"); break; /* c after the clamp from above */
     case GLINT_F_EXPONENT: put(s, "n"); break;
     case GLINT_F_PARAM: {
         char id[GLINT_FORMULA_NAME_SIZE + 8];
@@ -401,13 +406,24 @@ static void put_node(emitter *e, int i)
         break;
     }
     case GLINT_F_MIN:
-    case GLINT_F_MAX:
-        put(s, "%s(", nd->op == GLINT_F_MIN ? "min" : "max");
-        put_args(e, nd, 2);
+    case GLINT_F_MAX: /* glint's: (a < b ? a : b), b where either is NaN; a and b leaves
+                       * or temporaries (put_temps) */
+        put(s, "(");
+        put_node(e, nd->arg[0]);
+        put(s, " %s ", nd->op == GLINT_F_MIN ? "<" : ">");
+        put_node(e, nd->arg[1]);
+        put(s, " ? ");
+        put_node(e, nd->arg[0]);
+        put(s, " : ");
+        put_node(e, nd->arg[1]);
+        put(s, ")");
         break;
-    case GLINT_F_CLAMP:
-        put(s, "clamp(");
-        put_args(e, nd, 3);
+    case GLINT_F_CLAMP: /* min(max(x, lo), hi), max(x, lo) in a temporary */
+        put(s, "(glint_t%d < ", e->clamp_temp[i]);
+        put_node(e, nd->arg[2]);
+        put(s, " ? glint_t%d : ", e->clamp_temp[i]);
+        put_node(e, nd->arg[2]);
+        put(s, ")");
         break;
     case GLINT_F_EXP:
     case GLINT_F_EXP2:
@@ -423,13 +439,22 @@ static void put_node(emitter *e, int i)
     }
 }
 
+/* Node i as an operand: the temporary that holds it, or its expression. */
+static void put_node(emitter *e, int i)
+{
+    if (e->value_temp[i] >= 0)
+        put(e->s, "glint_t%d", e->value_temp[i]);
+    else
+        put_expr(e, i);
+}
+
 /* Node i's text alone (for a note), in buf. */
 static void node_text(emitter *e, int i, char *buf, size_t size)
 {
     sink text = {0};
     sink *keep = e->s;
     e->s = &text;
-    put_node(e, i);
+    put_expr(e, i);
     e->s = keep;
     snprintf(buf, size, "%s", text.failed || !text.buf ? "?" : text.buf);
     free(text.buf);
@@ -500,19 +525,59 @@ static void note_nodes(emitter *e)
     }
 }
 
-/* The temporaries of every power made of products or of a possibly
- * negative base, in node order (a power's base may hold another's):
- * "float glint_tK = BASE;", then its squares, or pow() of its magnitude. */
-static void put_power_temps(emitter *e)
+static int is_leaf(glint_formula_op op)
 {
+    return op == GLINT_F_NUMBER || op == GLINT_F_COS || op == GLINT_F_EXPONENT ||
+           op == GLINT_F_PARAM;
+}
+
+/* "float glint_tK = EXPR;" for operand i of a min, max or clamp, which the
+ * select names twice; a leaf needs none. */
+static void put_operand_temp(emitter *e, int i)
+{
+    if (is_leaf(e->f->node[i].op) || e->value_temp[i] >= 0)
+        return;
+    int t = e->temps++;
+    put(e->s, "    float glint_t%d = ", t);
+    put_expr(e, i);
+    put(e->s, ";\n");
+    e->value_temp[i] = t;
+}
+
+/* The temporaries, in node order (an operand or a base may hold another
+ * temporary): the operands of min, max and clamp that are no leaves, and
+ * clamp's max(x, lo), which their selects name twice; and every power made
+ * of products or of a possibly negative base: "float glint_tK = BASE;",
+ * then its squares, or pow() of its magnitude. */
+static void put_temps(emitter *e)
+{
+    for (int i = 0; i < e->f->count; i++)
+        e->power_temp[i] = e->value_temp[i] = e->clamp_temp[i] = -1;
     for (int i = 0; i < e->f->count; i++) {
-        e->power_temp[i] = -1;
+        const glint_formula_node *nd = &e->f->node[i];
+        if (nd->op == GLINT_F_MIN || nd->op == GLINT_F_MAX || nd->op == GLINT_F_CLAMP) {
+            for (int k = 0; k < (nd->op == GLINT_F_CLAMP ? 3 : 2); k++)
+                put_operand_temp(e, nd->arg[k]);
+            if (nd->op == GLINT_F_CLAMP) { /* max(x, lo) */
+                int t = e->clamp_temp[i] = e->temps++;
+                put(e->s, "    float glint_t%d = (", t);
+                put_node(e, nd->arg[0]);
+                put(e->s, " > ");
+                put_node(e, nd->arg[1]);
+                put(e->s, " ? ");
+                put_node(e, nd->arg[0]);
+                put(e->s, " : ");
+                put_node(e, nd->arg[1]);
+                put(e->s, ");\n");
+            }
+            continue;
+        }
         double k;
         int kind = pow_kind(e, i, &k);
         if (kind == POW_SIGNED) {
             int t = e->power_temp[i] = e->temps;
             put(e->s, "    float glint_t%d = ", t);
-            put_node(e, e->f->node[i].arg[0]);
+            put_node(e, nd->arg[0]);
             put(e->s, ";\n");
             /* 1 / x^-k: C's pow(0, -k) is inf, where GLSL's is undefined */
             put(e->s, "    float glint_t%d = %spow(abs(glint_t%d), ", t + 1, k < 0 ? "1.0 / " : "",
@@ -527,7 +592,7 @@ static void put_power_temps(emitter *e)
         int t = e->temps;
         e->power_temp[i] = t;
         put(e->s, "    float glint_t%d = ", t);
-        put_node(e, e->f->node[i].arg[0]);
+        put_node(e, nd->arg[0]);
         put(e->s, ";\n");
         int squares = 0;
         for (int kk = (int)k; kk > 1; kk >>= 1)
@@ -539,24 +604,148 @@ static void put_power_temps(emitter *e)
     }
 }
 
-/* One formula's statements and its value: the temporaries, then `return`
- * (ret) or an expression for a declaration. params: the parameters'
- * spans; returns the formula's. */
+/* One formula's statements and its value: the temporaries, then lead, the
+ * expression and tail ("    return " and ";\n", or a declaration).
+ * params: the parameters' spans; returns the formula's. */
 static span put_formula(sink *s, sink *notes, const glint_model *m, const glint_formula *f,
                         const span *params, int temps_from, int *temps_to, const char *lead,
                         const char *tail)
 {
-    int power_temp[GLINT_FORMULA_MAX_NODES];
+    int power_temp[GLINT_FORMULA_MAX_NODES], value_temp[GLINT_FORMULA_MAX_NODES],
+        clamp_temp[GLINT_FORMULA_MAX_NODES];
     span spans[GLINT_FORMULA_MAX_NODES];
     spans_of(f, params, spans);
-    emitter e = {s, m, f, power_temp, spans, notes, temps_from};
-    put_power_temps(&e);
+    emitter e = {s, m, f, power_temp, value_temp, clamp_temp, spans, notes, temps_from};
+    put_temps(&e);
     note_nodes(&e);
     put(s, "%s", lead);
-    put_node(&e, f->root);
+    put_expr(&e, f->root);
     put(s, "%s", tail);
     *temps_to = e.temps;
     return spans[f->root];
+}
+
+/* ---- whether a NaN c comes through ---- */
+
+/* A constant that is 0 (or inf) as a float: the shader compilers fold
+ * x * 0 to 0 (and x / inf, x * (1 / inf), and pow(x, 0), which they lower
+ * to exp2(log2(x) * 0)), a NaN x or not. */
+static int float_zero(span a)
+{
+    return span_is_point(a) && (float)a.lo == 0.0f;
+}
+
+static int float_infinite(span a)
+{
+    return span_is_point(a) && isinf((float)a.lo);
+}
+
+/* carries[i] for every node of the emitter's formula: 1 where the node's
+ * emitted value is NaN whenever c is, for every n and parameter value
+ * (0 where that is not known). A comparison with a NaN operand is false,
+ * e != 0.0 with e NaN true; glint's min(a, b) and max(a, b) give b, and
+ * clamp(x, lo, hi) hi, where that is NaN. */
+static void carries_of(const emitter *e, unsigned char *carries)
+{
+    const glint_formula *f = e->f;
+    for (int i = 0; i < f->count; i++) {
+        const glint_formula_node *nd = &f->node[i];
+        int a = nd->arg[0] >= 0 && carries[nd->arg[0]];
+        int b = nd->arg[1] >= 0 && carries[nd->arg[1]];
+        int c = nd->arg[2] >= 0 && carries[nd->arg[2]];
+        int r = 0;
+        double k;
+        switch (nd->op) {
+        case GLINT_F_COS: r = 1; break;
+        case GLINT_F_NUMBER:
+        case GLINT_F_EXPONENT:
+        case GLINT_F_PARAM: /* a constant, or a definition in n */
+        case GLINT_F_LT:
+        case GLINT_F_LE:
+        case GLINT_F_GT:
+        case GLINT_F_GE: /* 0 or 1 */
+        case GLINT_F_OP_COUNT: r = 0; break;
+        case GLINT_F_NEG:
+        case GLINT_F_EXP:
+        case GLINT_F_EXP2:
+        case GLINT_F_LOG:
+        case GLINT_F_LOG2:
+        case GLINT_F_SQRT:
+        case GLINT_F_ABS:
+        case GLINT_F_ACOS: r = a; break;
+        case GLINT_F_ADD:
+        case GLINT_F_SUB: r = a || b; break;
+        case GLINT_F_MUL:
+            r = (a || b) && !float_zero(e->span[nd->arg[0]]) && !float_zero(e->span[nd->arg[1]]);
+            break;
+        case GLINT_F_DIV:
+            r = (a || b) && !float_zero(e->span[nd->arg[0]]) &&
+                !float_infinite(e->span[nd->arg[1]]);
+            break;
+        case GLINT_F_POW: {
+            span base = e->span[nd->arg[0]];
+            /* x^0 is 1.0; a constant base of 1 (as a float) folds pow(1, y)
+             * to 1 */
+            r = pow_kind(e, i, &k) != POW_ONE && !float_zero(e->span[nd->arg[1]]) &&
+                !(span_is_point(base) && (float)base.lo == 1.0f) && (a || b);
+            break;
+        }
+        case GLINT_F_SELECT: {
+            const glint_formula_node *cond = &f->node[nd->arg[0]];
+            if (is_comparison(cond->op) && (carries[cond->arg[0]] || carries[cond->arg[1]]))
+                r = c; /* false for a NaN c: the second branch */
+            else if (!is_comparison(cond->op) && a)
+                r = b; /* NaN != 0.0: the first */
+            else
+                r = b && c;
+            break;
+        }
+        case GLINT_F_MIN:
+        case GLINT_F_MAX: r = b; break;
+        case GLINT_F_CLAMP: r = c; break;
+        }
+        carries[i] = (unsigned char)r;
+    }
+}
+
+/* The spans of m's parameters, in order (a definition may use those
+ * before it). */
+static void param_spans(const glint_model *m, span *params)
+{
+    for (size_t i = 0; i < m->param_count && i < GLINT_FORMULA_MAX_PARAMS; i++) {
+        const glint_formula *def = glint_model_param_formula(m, i);
+        if (def) {
+            span spans[GLINT_FORMULA_MAX_NODES];
+            spans_of(def, params, spans);
+            params[i] = spans[def->root];
+        } else {
+            params[i] = span_point(m->params[i].value);
+        }
+    }
+}
+
+/* 1 when m's formula (m no scaled model) carries a NaN c through. */
+static int formula_carries_nan(const glint_model *m)
+{
+    const glint_formula *f = glint_model_formula(m);
+    if (!f || f->root < 0 || f->root >= f->count)
+        return 0;
+    span params[GLINT_FORMULA_MAX_PARAMS] = {{0, 0}}, spans[GLINT_FORMULA_MAX_NODES];
+    unsigned char carries[GLINT_FORMULA_MAX_NODES];
+    param_spans(m, params);
+    spans_of(f, params, spans);
+    emitter e = {.m = m, .f = f, .span = spans};
+    carries_of(&e, carries);
+    return carries[f->root];
+}
+
+int glint_shader_carries_nan(const glint_model *m)
+{
+    if (!m)
+        return 0;
+    while (glint_model_scaled_base(m))
+        m = glint_model_scaled_base(m);
+    return formula_carries_nan(m);
 }
 
 static int is_unnamed(const glint_model *m)
@@ -609,8 +798,11 @@ static void put_heading(sink *s, const glint_model *m)
            "// n finite and > 0.\n");
 }
 
-/* The model's function; a scaled model's base (a formula at the end of
- * the chain, which glint_shader_emit checked) before it. */
+/* The model's function; a scaled model's base (a formula at the end of the chain, which the
+ * caller checked) before it. The rules, as selects: where the formula
+ * carries a NaN c through (formula_carries_nan), c > 1 counts as 1 before
+ * it and c < 0 gives 0 after it, a NaN having come through; else c is
+ * clamped into [0, 1] and NaN tested after. */
 static void put_function(sink *s, sink *notes, const glint_model *m, const char *name)
 {
     const glint_model *base = glint_model_scaled_base(m);
@@ -630,14 +822,15 @@ static void put_function(sink *s, sink *notes, const glint_model *m, const char 
         return;
     }
     const glint_formula *f = glint_model_formula(m);
+    int carries = formula_carries_nan(m);
     put_heading(s, m);
-    put(s, "float %s(float c, float n)\n{\n"
-           "    if (isnan(c))\n        return c;\n"
-           "    if (c < 0.0)\n        return 0.0;\n"
-           "    c = min(c, 1.0);\n",
-        name);
+    put(s, "float %s(float c, float n)\n{\n", name);
+    if (carries)
+        put(s, "    float glint_c = c > 1.0 ? 1.0 : c; // c > 1 counts as 1; a NaN stays NaN\n");
+    else
+        put(s, "    float glint_c = clamp(c, 0.0, 1.0); // c > 1 counts as 1\n");
     int temps = 0;
-    span params[GLINT_FORMULA_MAX_PARAMS];
+    span params[GLINT_FORMULA_MAX_PARAMS] = {{0, 0}}; /* only those set are read */
     for (size_t i = 0; i < m->param_count && i < GLINT_FORMULA_MAX_PARAMS; i++) {
         char id[GLINT_FORMULA_NAME_SIZE + 8], lead[GLINT_FORMULA_NAME_SIZE + 32];
         param_ident(m, i, id, sizeof id);
@@ -654,7 +847,13 @@ static void put_function(sink *s, sink *notes, const glint_model *m, const char 
             note_constant(&constant, "the parameter", m->params[i].name, 0, m->params[i].value);
         }
     }
-    put_formula(s, notes, m, f, params, temps, &temps, "    return ", ";\n}\n");
+    put_formula(s, notes, m, f, params, temps, &temps, "    float glint_r = ", ";\n");
+    if (carries)
+        put(s, "    return c < 0.0 ? 0.0 : glint_r; // c < 0 gives 0; a NaN came through the "
+               "formula\n}\n");
+    else
+        put(s, "    return isnan(c) ? c : (c < 0.0 ? 0.0 : glint_r); // NaN gives NaN, c < 0 "
+               "gives 0\n}\n");
 }
 
 /* GLSL 4.50, or GLSL ES 3.00 (es) for WebGL 2 and OpenGL ES: the same

@@ -3,7 +3,13 @@
  * Every model is a formula (the table's rows included: their stable form,
  * the one glint's kernels compute without cancellation); its tree is
  * emitted as GLSL (4.50 or ES 3.00) or HLSL with the domain rules of
- * every other form: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1.
+ * every other form: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1. The
+ * rules are selects, not branches: where the formula carries a NaN c
+ * through (glint_shader_carries_nan), c > 1 counts as 1 before it and c < 0
+ * gives 0 after it; else c is clamped into [0, 1] before it and NaN and
+ * c < 0 are tested after it. min, max and clamp are glint's (min(a, b) is
+ * a < b ? a : b), as selects with their operands in temporaries: GLSL and
+ * HLSL leave NaN in theirs undefined.
  * Parameters become constants (a number) or locals (a definition in n);
  * whole powers become products, as glint computes them (pow() of a
  * negative base is undefined in every one of these languages), and other
@@ -60,6 +66,16 @@ glint_result glint_shader_emit(const glint_model *model, glint_shader_lang lang,
  * for an odd exponent, so that it is C's pow. */
 glint_result glint_shader_emit_noted(const glint_model *model, glint_shader_lang lang, int full,
                                      char **out, char **notes, glint_error *err);
+
+/* 1 when the model's formula (a scaled model's: its base's) carries a NaN
+ * c through: its emitted value is NaN whenever c is, for every n and
+ * parameter value, as far as the tree shows (c, and the operations of a
+ * NaN operand; a comparison with a NaN operand is false; glint's
+ * max(a, b) and min(a, b) give b, clamp(x, lo, hi) hi; a product with a
+ * constant 0 and x^0 do not). Its function then needs no NaN test: c > 1
+ * counts as 1 before the formula and c < 0 gives 0 after it. 0 for a model
+ * without a formula, or NULL. */
+int glint_shader_carries_nan(const glint_model *model);
 
 /* The shader function's name for a model: "glint_schlick_mod". */
 void glint_shader_function_name(const glint_model *model, char *buf, size_t size);
