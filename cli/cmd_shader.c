@@ -8,7 +8,7 @@
 #include "cli.h"
 #include "fixed.h"
 
-enum { OPT_LANG = 1, OPT_FULL, OPT_N, OPT_PIPELINED };
+enum { OPT_LANG = 1, OPT_FULL, OPT_BARE, OPT_N, OPT_PIPELINED };
 enum { LANG_C_FIXED = 100, LANG_VERILOG };
 
 static const cli_option options[] = {
@@ -33,6 +33,10 @@ static const cli_option options[] = {
      "vertex shader, a line '// ---- fragment ----', then the fragment shader\n"
      "(in GLSL ES each starts with '#version 300 es' and declares highp);\n"
      "HLSL's vs_main and ps_main in one file"},
+    {OPT_BARE, 0, "bare", CLI_FLAG, NULL,
+     "the function without glint's domain rules: c clamped into [0, 1] and the\n"
+     "formula, nothing else (NaN and c < 0 give what the clamp and the formula\n"
+     "make of them); what the rules cost is the difference. Not with --full"},
     {0},
 };
 
@@ -46,7 +50,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_parser p;
     cli_match m;
     int lang = GLINT_SHADER_GLSL;
-    int full = 0, pipelined = 0, status;
+    int full = 0, bare = 0, pipelined = 0, status;
     const char *n_text = NULL;
     char n_opt[48] = "";
     char fixed_opt[48] = "";
@@ -62,6 +66,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 return status;
             break;
         case OPT_FULL: full = 1; break;
+        case OPT_BARE: bare = 1; break;
         case OPT_N:
             n_text = m.value;
             snprintf(n_opt, sizeof n_opt, "%s", m.name);
@@ -83,6 +88,10 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return cli_usage_error(cmd, "--pipelined is for --lang verilog");
     if (integer && full)
         return cli_usage_error(cmd, "--full is for glsl, glsl-es and hlsl");
+    if (integer && bare)
+        return cli_usage_error(cmd, "--bare is for glsl, glsl-es and hlsl");
+    if (bare && full)
+        return cli_usage_error(cmd, "--bare is the function alone: not with --full");
     if (models->spec_count == 0)
         return cli_usage_error(cmd, "missing -m MODEL");
     if (models->spec_count > 1)
@@ -140,9 +149,17 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     char *notes;
-    if (glint_shader_emit_noted(cli_models_single(models, NULL), (glint_shader_lang)lang, full,
-                                &src, &notes, &err) != GLINT_OK)
+    const glint_model *model = cli_models_single(models, NULL);
+    if (glint_shader_emit_noted(model, (glint_shader_lang)lang, full, &src, &notes, &err) !=
+        GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
+    if (bare) { /* the same notes: the formula is the same */
+        free(src);
+        if (glint_shader_emit_bare(model, (glint_shader_lang)lang, &src, &err) != GLINT_OK) {
+            free(notes);
+            return cli_fail(cmd, "%s", err.message);
+        }
+    }
     /* each line "MODEL: what" */
     for (const char *line = notes; line && *line;) {
         const char *end = strchr(line, '\n');
@@ -159,8 +176,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
 const cli_command cli_cmd_shader = {
     .name = "shader",
     .summary = "a model as shader source (GLSL, HLSL), or its integer form as C or Verilog",
-    .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full] [--fixed q16|q16-newton]\n"
-                "    [-n N] [--pipelined]",
+    .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full | --bare]\n"
+                "    [--fixed q16|q16-newton] [-n N] [--pipelined]",
     .description =
         "Prints the model as a shader function, float glint_NAME(float c, float n),\n"
         "generated from its formula (for the table's rows, the form glint computes,\n"
@@ -168,18 +185,19 @@ const cli_command cli_cmd_shader = {
         "0, c > 1 counts as 1) as selects, not branches: where the formula carries a\n"
         "NaN c through (its value is NaN whenever c is), c > 1 counts as 1 before it\n"
         "and c < 0 gives 0 after it; else c is clamped into [0, 1] before it and NaN\n"
-        "and c < 0 are tested after it. min, max and clamp in a formula are glint's\n"
-        "(min(a, b) is a < b ? a : b: b where either is NaN), as selects, since the\n"
-        "languages' own leave NaN undefined. Parameters become constants, or locals\n"
-        "where they are defined in n. GLSL and GLSL ES get the same function (an ES\n"
-        "fragment shader declares its default float precision before it). With --full,\n"
-        "a complete Blinn/Phong program with the same inputs and lighting as glint\n"
-        "render; in GLSL ES, the program WebGL 2 takes. The languages' pow is undefined\n"
-        "for a negative base: a whole power known here (a number, or made of numbers\n"
-        "and parameters that are numbers) of a base that can be negative is the power\n"
-        "of its magnitude with the base's sign, as glint computes it; any other pow()\n"
-        "of such a base is warned of on stderr, naming the model and the\n"
-        "sub-expression, as is a constant float cannot hold (exit 0 all the same).\n"
+        "and c < 0 are tested after it. --bare leaves out all but the clamp. min, max\n"
+        "and clamp in a formula are glint's (min(a, b) is a < b ? a : b: b where either\n"
+        "is NaN), as selects, since the languages' own leave NaN undefined. Parameters\n"
+        "become constants, or locals where they are defined in n. GLSL and GLSL ES get\n"
+        "the same function (an ES fragment shader declares its default float precision\n"
+        "before it). With --full, a complete Blinn/Phong program with the same inputs\n"
+        "and lighting as glint render; in GLSL ES, the program WebGL 2 takes. The\n"
+        "languages' pow is undefined for a negative base: a whole power known here (a\n"
+        "number, or made of numbers and parameters that are numbers) of a base that can\n"
+        "be negative is the power of its magnitude with the base's sign, as glint\n"
+        "computes it; any other pow() of such a base is warned of on stderr, naming the\n"
+        "model and the sub-expression, as is a constant float cannot hold (exit 0 all\n"
+        "the same).\n"
         "\n"
         "With --lang c-fixed or verilog, the model's integer form (glint/fixed.h; -m\n"
         "schlick, schlick-mod, schlick2, lyon, pow-trunc, lut256 or lut256:W), bit for\n"

@@ -1,6 +1,7 @@
 /* Shader export: every model's emitted function carries the domain rules
  * (as selects: the form chosen by whether the formula carries a NaN c
- * through), the form glint computes (the stable one for the table's rows), its parameters as constants or
+ * through), the bare form without them, the form glint computes (the
+ * stable one for the table's rows), its parameters as constants or
  * locals, whole powers as products, min, max and clamp as selects, and the
  * names the languages accept. (tests/test_shader_cli.sh compiles every
  * emitted shader with glslangValidator; tests/gl draws with them.) */
@@ -27,12 +28,22 @@ static char *emit(const glint_model *m, glint_shader_lang lang, int full)
     return src;
 }
 
+static char *emit_bare(const glint_model *m, glint_shader_lang lang)
+{
+    char *src = NULL;
+    glint_error err;
+    if (glint_shader_emit_bare(m, lang, &src, &err) != GLINT_OK)
+        fail_msg("%s: %s", m->name, err.message);
+    return src;
+}
+
 /* The domain rules' lines of the two forms (the comments after them are
  * the emitter's). */
 #define FORM_A_FIRST "    float glint_c = c > 1.0 ? 1.0 : c;"
 #define FORM_A_LAST "    return c < 0.0 ? 0.0 : glint_r;"
 #define FORM_B_FIRST "    float glint_c = clamp(c, 0.0, 1.0);"
 #define FORM_B_LAST "    return isnan(c) ? c : (c < 0.0 ? 0.0 : glint_r);"
+#define BARE_FIRST FORM_B_FIRST
 
 /* The line of text that starts with prefix, or NULL. */
 static const char *line_starting(const char *text, const char *prefix)
@@ -226,6 +237,82 @@ static void rows_get_the_form_their_formula_allows(void **state)
     assert_non_null(strstr(src, "float glint_kuijk_blake(float c, float n)\n{\n" FORM_B_FIRST));
     assert_non_null(strstr(src, ": 0.0));\n" FORM_B_LAST));
     free(src);
+}
+
+/* The bare form: the clamp, then the guarded function's parameters,
+ * temporaries and formula, returned; nothing else. */
+static void bare_functions_are_the_formula_alone(void **state)
+{
+    (void)state;
+    char *bare = emit_bare(glint_model_find("schlick"), GLINT_SHADER_GLSL);
+    assert_non_null(strstr(bare, "float glint_schlick(float c, float n)\n{\n"
+                                 BARE_FIRST " // c into [0, 1], nothing else\n"
+                                 "    return (glint_c / (glint_c + (n * (1.0 - glint_c))));\n}\n"));
+    assert_non_null(strstr(bare, "// Bare: c clamped into [0, 1] and the formula"));
+    assert_null(strstr(bare, "isnan"));
+    assert_null(strstr(bare, "glint_r"));
+    free(bare);
+    const char *formulas[] = {"mine = c < 0.5 ? sqrt(c) : (c > 0.9) * exp2(-n (1 - c))",
+                              "c^(float + in + k2) ; float = 1, in = 2, k2 = n",
+                              "mm = clamp(c - 0.1, min(0.5, n c), max(c, 0.9)) + (c - 1)^m ; m = 3",
+                              "c / (n - n c + c)"};
+    size_t rows = glint_model_count(), count = rows + sizeof formulas / sizeof formulas[0];
+    for (size_t r = 0; r < count; r++) {
+        glint_model *parsed = r < rows ? NULL : test_model_parse(formulas[r - rows]);
+        const glint_model *m = parsed ? parsed : glint_model_at(r);
+        char name[72], sig[128];
+        glint_shader_function_name(m, name, sizeof name);
+        snprintf(sig, sizeof sig, "float %s(float c, float n)", name);
+        for (int lang = 0; lang < 3; lang++) {
+            char *guarded = emit(m, (glint_shader_lang)lang, 0);
+            bare = emit_bare(m, (glint_shader_lang)lang);
+            char *g = body_of(guarded, sig), *b = body_of(bare, sig);
+            if (strncmp(b, BARE_FIRST, strlen(BARE_FIRST)) != 0)
+                fail_msg("%s: the bare function does not start with the clamp:\n%s", m->name, b);
+            /* the guarded body less its first and last lines, with
+             * "float glint_r = " for "return ": the bare body less its first */
+            char *g_inner = strchr(g, '\n') + 1, *b_inner = strchr(b, '\n') + 1;
+            char *g_last = (char *)line_starting(g_inner, "    return ");
+            assert_non_null(g_last);
+            *g_last = '\0';
+            char *decl = (char *)line_starting(g_inner, "    float glint_r = ");
+            assert_non_null(decl);
+            size_t head = (size_t)(decl - g_inner);
+            assert_true(strncmp(b_inner, g_inner, head) == 0);
+            assert_true(strncmp(b_inner + head, "    return ", 11) == 0);
+            assert_string_equal(b_inner + head + 11, decl + strlen("    float glint_r = "));
+            assert_null(strstr(b, "isnan"));
+            free(g);
+            free(b);
+            free(guarded);
+            free(bare);
+        }
+        char *glsl = emit_bare(m, GLINT_SHADER_GLSL), *es = emit_bare(m, GLINT_SHADER_GLSL_ES);
+        assert_string_equal(es, glsl);
+        free(glsl);
+        free(es);
+        glint_model_free(parsed);
+    }
+    /* a scaled model: its base's bare function, and the wrapper */
+    glint_model *m = test_model_parse("scaled:lyon");
+    assert_int_equal(glint_model_set_param(m, "s", 2.5, NULL), GLINT_OK);
+    bare = emit_bare(m, GLINT_SHADER_HLSL);
+    assert_non_null(strstr(bare, "float glint_lyon(float c, float n)\n{\n" BARE_FIRST));
+    assert_non_null(strstr(bare, "    return glint_t3;\n}\n"));
+    assert_non_null(strstr(bare, "float glint_scaled_lyon(float c, float n)\n{\n"
+                                 "    return glint_lyon(c, 2.5 * n);"));
+    assert_null(strstr(bare, "glint_r"));
+    free(bare);
+    glint_model_free(m);
+    char *src = (char *)1;
+    glint_error err;
+    assert_int_equal(glint_shader_emit_bare(NULL, GLINT_SHADER_GLSL, &src, NULL),
+                     GLINT_ERR_INVALID);
+    assert_null(src);
+    assert_int_equal(glint_shader_emit_bare(glint_model_find("sg"), (glint_shader_lang)3, &src,
+                                            &err),
+                     GLINT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "unknown shader language 3"));
 }
 
 /* min, max and clamp are glint's, as selects, each operand that is no
@@ -615,6 +702,7 @@ int main(void)
         cmocka_unit_test(every_row_emits_its_function_with_the_domain_rules),
         cmocka_unit_test(the_formulas_that_carry_a_nan_through),
         cmocka_unit_test(rows_get_the_form_their_formula_allows),
+        cmocka_unit_test(bare_functions_are_the_formula_alone),
         cmocka_unit_test(min_max_and_clamp_are_selects),
         cmocka_unit_test(rows_emit_their_stable_form),
         cmocka_unit_test(whole_powers_are_products),

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# glint shader as a user runs it: every model's function and full program,
-# in GLSL, GLSL ES and HLSL, compiles with glslangValidator (which takes a
-# source whose first line is "#version 300 es" as ES 3.00, with ES's rules);
-# the functions, run as C, keep the domain rules; wrong input is refused.
+# glint shader as a user runs it: every model's function, bare function
+# (--bare) and full program, in GLSL, GLSL ES and HLSL, compiles with
+# glslangValidator (which takes a source whose first line is
+# "#version 300 es" as ES 3.00, with ES's rules); the functions, run as C,
+# keep the domain rules; wrong input is refused.
 #   test_shader_cli.sh GLINT_BINARY
 set -u
 glint=$1
@@ -20,12 +21,14 @@ compiles() {
 # (each on its own, not linked: one start instead of a hundred)
 glsl_files=()
 glsl() { glsl_files+=("$1"); }
+# bare_names: the functions glint_* of stdin renamed bare_*
+bare_names() { sed -E 's/\<glint_([A-Za-z0-9_]+)\(/bare_\1(/g'; }
 
 # C with the GPU's pow (exp2(y log2 x): NaN for x < 0, which GLSL and HLSL
 # leave undefined), for running emitted functions: gpu.h, before the
-# function; domain.h's check(f), after it, runs f at the inputs the
+# function; domain.h's check(f, bare), after it, runs f at the inputs the
 # domain rules are for (NaN gives NaN, c < 0 and -inf give 0, c > 1 and
-# +inf give f(1))
+# +inf give f(1)) and the bare function at c in [0, 1] (the same bits)
 cc=${CC:-cc}
 command -v "$cc" >/dev/null || cc=
 cat >"$tmp/gpu.h" <<'C'
@@ -40,10 +43,11 @@ static float gpu_pow(float x, float y) { return exp2f(y * log2f(x)); }
 C
 cat >"$tmp/domain.h" <<'C'
 static int same(float a, float b) { return a == b || (isnan(a) && isnan(b)); }
-static int check(float (*f)(float, float))
+static int check(float (*f)(float, float), float (*bare)(float, float))
 {
     const float n = 10.0f, one = f(1.0f, n);
     const float neg[] = {-0.25f, -1.0f, -1e30f, -INFINITY}, big[] = {1.5f, 1e30f, INFINITY};
+    const float in[] = {0.0f, 0.25f, 0.5f, 0.999f, 1.0f};
     int bad = 0;
     if (!isnan(f(NAN, n)))
         bad = printf("c = NaN gives %g, not NaN\n", f(NAN, n));
@@ -53,6 +57,10 @@ static int check(float (*f)(float, float))
     for (int i = 0; i < 3; i++)
         if (!same(f(big[i], n), one))
             bad = printf("c = %g gives %g, not f(1) = %g\n", big[i], f(big[i], n), one);
+    for (int i = 0; i < 5; i++)
+        if (!same(f(in[i], n), bare(in[i], n)))
+            bad = printf("c = %g gives %g, the bare function %g\n", in[i], f(in[i], n),
+                         bare(in[i], n));
     return bad != 0;
 }
 C
@@ -98,18 +106,38 @@ for m in $models "${formulas[@]}"; do
       echo "layout(location = 0) out vec4 o;"
       echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f-es.frag"
     glsl "$f-es.frag"
-    # the domain rules, run as C
+    # the bare function, in GLSL and GLSL ES the same way
+    run shader -m "$m" --bare
+    [ "$rc" -eq 0 ] || fail "shader -m $m --bare: exit $rc: $err"
+    grep -q 'float glint_c = clamp(c, 0.0, 1.0);' <<<"$out" && ! grep -q isnan <<<"$out" ||
+        fail "shader -m $m --bare: not the bare form: $out"
+    { echo "#version 450 core"; echo "$out"; echo "layout(location = 0) out vec4 o;"
+      echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f-bare.frag"
+    glsl "$f-bare.frag"
+    bare=$out
+    run shader -m "$m" --bare --lang glsl-es
+    [ "$out" = "$bare" ] || fail "shader -m $m --bare: the GLSL ES function is not the GLSL one"
+    { echo "#version 300 es"; echo "precision highp float;"; echo "$out"
+      echo "layout(location = 0) out vec4 o;"
+      echo "void main() { o = vec4($fn(0.5, 10.0)); }"; } >"$f-bare-es.frag"
+    glsl "$f-bare-es.frag"
+    # the rules and the bare function, run as C
     if [ -n "$cc" ]; then
-        { echo '#include "gpu.h"'; echo "$glsl"; echo '#include "domain.h"'
-          echo "int main(void) { return check($fn); }"; } >"$tmp/domain.c"
+        { echo '#include "gpu.h"'; echo "$glsl"; bare_names <<<"$bare"; echo '#include "domain.h"'
+          echo "int main(void) { return check($fn, bare_${fn#glint_}); }"; } >"$tmp/domain.c"
         if "$cc" -std=c99 -o "$tmp/domain" "$tmp/domain.c" -lm 2>"$tmp/cc.err"; then
             "$tmp/domain" >"$tmp/domain.out" || fail "shader -m '$m': the domain rules, as C: $(cat "$tmp/domain.out")"
         else
             fail "shader -m '$m' as C: $(cat "$tmp/cc.err")"
         fi
     fi
+    # HLSL: the function and the bare one (its names bare_*) in one shader
     run shader -m "$m" --lang hlsl
-    { echo "$out"; echo "float4 main() : SV_Target { return $fn(0.5, 10.0).xxxx; }"; } >"$f.hlsl"
+    hlsl=$out
+    run shader -m "$m" --bare --lang hlsl
+    [ "$rc" -eq 0 ] || fail "shader -m $m --bare --lang hlsl: exit $rc: $err"
+    { echo "$hlsl"; bare_names <<<"$out"
+      echo "float4 main() : SV_Target { return ($fn(0.5, 10.0) + bare_${fn#glint_}(0.5, 10.0)).xxxx; }"; } >"$f.hlsl"
     compiles "$f.hlsl" -D -V -e main -S frag -o /dev/null
     # the full programs
     run shader -m "$m" --full
@@ -151,6 +179,12 @@ glslangValidator "${glsl_files[@]}" >"$tmp/log" 2>&1 ||
 run shader -m schlick-mod
 grep -q 'float glint_r = (glint_c / (glint_c + ((n \* (1.0 - glint_c)) \* (1.5 + (0.5 \* glint_c)))));' <<<"$out" ||
     fail "shader -m schlick-mod: not the stable form: $out"
+# the bare form: the clamp and the formula, returned
+run shader -m schlick-mod --bare
+grep -q '^    return (glint_c / (glint_c + ((n \* (1.0 - glint_c)) \* (1.5 + (0.5 \* glint_c)))));$' <<<"$out" &&
+    ! grep -q glint_r <<<"$out" || fail "shader -m schlick-mod --bare: $out"
+expect_error 2 "--bare is the function alone: not with --full" shader -m sg --bare --full
+expect_error 2 "--bare is for glsl, glsl-es and hlsl" shader -m schlick --bare --lang c-fixed
 # a typed formula, the form it was typed in; --param gives its constant
 run shader -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.25
 grep -q 'const float k = 0.25;' <<<"$out" || fail "shader --param: $out"
@@ -182,6 +216,9 @@ grep -qx "glint shader: warning: (c - 1)^n: pow((glint_c - 1.0), n): its base ca
     fail "shader -m '(c - 1)^n': stderr '$err'"
 run shader -m 'mine = (c - 0.5)^a ; a = n / 2' --lang hlsl
 grep -q "^glint shader: warning: mine: pow((glint_c - 0.5), a): its base can be negative" <<<"$err" || fail "shader -m mine: stderr '$err'"
+# --bare warns the same
+run shader -m 'mine = (c - 0.5)^a ; a = n / 2' --bare
+grep -q "^glint shader: warning: mine: pow((glint_c - 0.5), a): its base can be negative" <<<"$err" || fail "shader -m mine --bare: stderr '$err'"
 for m in 'c^n' '(1 - c)^n' 'max(0, c - 0.5)^n' 'sqrt(abs(c - 0.5))^n' 'exp(c - 1)^n' '(c - 1)^k ; k = 7'; do
     run shader -m "$m"
     [ "$rc" -eq 0 ] && [ -z "$err" ] || fail "shader -m '$m': exit $rc, stderr '$err'"

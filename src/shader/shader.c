@@ -777,8 +777,8 @@ void glint_shader_function_name(const glint_model *m, char *buf, size_t size)
     buf[w] = '\0';
 }
 
-/* The comment before a model's function. */
-static void put_heading(sink *s, const glint_model *m)
+/* The comment before a model's function (bare: glint_shader_emit_bare's). */
+static void put_heading(sink *s, const glint_model *m, int bare)
 {
     put(s, "// %s: %s\n", m->name, m->formula);
     if (strcmp(m->formula, m->stable) != 0)
@@ -794,16 +794,21 @@ static void put_heading(sink *s, const glint_model *m)
     }
     if (m->origin && *m->origin)
         put(s, "// %s\n", m->origin);
-    put(s, "// Domain as in glint: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1;\n"
-           "// n finite and > 0.\n");
+    if (bare)
+        put(s, "// Bare: c clamped into [0, 1] and the formula, without glint's other\n"
+               "// domain rules (NaN gives NaN, c < 0 gives 0); n finite and > 0.\n");
+    else
+        put(s, "// Domain as in glint: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1;\n"
+               "// n finite and > 0.\n");
 }
 
-/* The model's function; a scaled model's base (a formula at the end of the chain, which the
+/* The model's function (bare: without the domain rules but the clamp);
+ * a scaled model's base (a formula at the end of the chain, which the
  * caller checked) before it. The rules, as selects: where the formula
  * carries a NaN c through (formula_carries_nan), c > 1 counts as 1 before
  * it and c < 0 gives 0 after it, a NaN having come through; else c is
  * clamped into [0, 1] and NaN tested after. */
-static void put_function(sink *s, sink *notes, const glint_model *m, const char *name)
+static void put_function(sink *s, sink *notes, const glint_model *m, const char *name, int bare)
 {
     const glint_model *base = glint_model_scaled_base(m);
     if (base) { /* base(c; s n) */
@@ -811,21 +816,23 @@ static void put_function(sink *s, sink *notes, const glint_model *m, const char 
         glint_shader_function_name(base, inner, sizeof inner);
         if (strcmp(inner, name) == 0)
             snprintf(inner + strlen(inner), sizeof inner - strlen(inner), "_base");
-        put_function(s, notes, base, inner);
+        put_function(s, notes, base, inner, bare);
         emitter scale = {.m = m, .notes = notes};
         note_constant(&scale, "the parameter", m->params[0].name, 0, m->params[0].value);
         put(s, "\n");
-        put_heading(s, m);
+        put_heading(s, m, bare);
         put(s, "float %s(float c, float n)\n{\n    return %s(c, ", name, inner);
         put_number(s, m->params[0].value);
         put(s, " * n);\n}\n");
         return;
     }
     const glint_formula *f = glint_model_formula(m);
-    int carries = formula_carries_nan(m);
-    put_heading(s, m);
+    int carries = !bare && formula_carries_nan(m);
+    put_heading(s, m, bare);
     put(s, "float %s(float c, float n)\n{\n", name);
-    if (carries)
+    if (bare)
+        put(s, "    float glint_c = clamp(c, 0.0, 1.0); // c into [0, 1], nothing else\n");
+    else if (carries)
         put(s, "    float glint_c = c > 1.0 ? 1.0 : c; // c > 1 counts as 1; a NaN stays NaN\n");
     else
         put(s, "    float glint_c = clamp(c, 0.0, 1.0); // c > 1 counts as 1\n");
@@ -847,8 +854,11 @@ static void put_function(sink *s, sink *notes, const glint_model *m, const char 
             note_constant(&constant, "the parameter", m->params[i].name, 0, m->params[i].value);
         }
     }
-    put_formula(s, notes, m, f, params, temps, &temps, "    float glint_r = ", ";\n");
-    if (carries)
+    const char *lead = bare ? "    return " : "    float glint_r = ";
+    put_formula(s, notes, m, f, params, temps, &temps, lead, ";\n");
+    if (bare)
+        put(s, "}\n");
+    else if (carries)
         put(s, "    return c < 0.0 ? 0.0 : glint_r; // c < 0 gives 0; a NaN came through the "
                "formula\n}\n");
     else
@@ -904,7 +914,7 @@ static void put_glsl_full(sink *s, sink *notes, const glint_model *m, const char
         "uniform int phong_geometry;    // 0: N.H (Blinn), 1: R.V\n"
         "%sout vec4 frag_color;\n\n",
         es ? "" : version, precision, es ? "layout(location = 0) " : "");
-    put_function(s, notes, m, name);
+    put_function(s, notes, m, name, 0);
     put(s,
         "\nvoid main()\n{\n"
         "    vec3 n = normalize(world_normal);\n"
@@ -954,7 +964,7 @@ static void put_hlsl_full(sink *s, sink *notes, const glint_model *m, const char
         "    o.world_position = input.position;\n    o.world_normal = input.normal;\n"
         "    return o;\n}\n\n",
         m->name, m->formula);
-    put_function(s, notes, m, name);
+    put_function(s, notes, m, name, 0);
     put(s,
         "\nfloat4 ps_main(vs_out input, bool front : SV_IsFrontFace) : SV_Target\n{\n"
         "    float3 n = normalize(input.world_normal);\n"
@@ -982,12 +992,10 @@ glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int
     return glint_shader_emit_noted(m, lang, full, out, NULL, err);
 }
 
-glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lang, int full,
-                                     char **out, char **notes, glint_error *err)
+/* The checks every emitter makes; the model at the end of m's scaled
+ * chain must have a formula. */
+static glint_result check_model(const glint_model *m, glint_shader_lang lang, glint_error *err)
 {
-    *out = NULL;
-    if (notes)
-        *notes = NULL;
     if (!m)
         return glint__fail(err, GLINT_ERR_INVALID, "no model given");
     if (lang != GLINT_SHADER_GLSL && lang != GLINT_SHADER_HLSL &&
@@ -998,12 +1006,24 @@ glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lan
         base = glint_model_scaled_base(base);
     if (!glint_model_formula(base))
         return glint__fail(err, GLINT_ERR_INVALID, "%s has no formula to emit", base->name);
+    return GLINT_OK;
+}
+
+glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lang, int full,
+                                     char **out, char **notes, glint_error *err)
+{
+    *out = NULL;
+    if (notes)
+        *notes = NULL;
+    glint_result r = check_model(m, lang, err);
+    if (r != GLINT_OK)
+        return r;
     char name[72];
     glint_shader_function_name(m, name, sizeof name);
     sink s = {0}, said = {0};
     sink *n = notes ? &said : NULL;
     if (!full)
-        put_function(&s, n, m, name);
+        put_function(&s, n, m, name, 0);
     else if (lang == GLINT_SHADER_GLSL || lang == GLINT_SHADER_GLSL_ES)
         put_glsl_full(&s, n, m, name, lang == GLINT_SHADER_GLSL_ES);
     else
@@ -1016,5 +1036,24 @@ glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lan
     *out = s.buf;
     if (notes)
         *notes = said.buf;
+    return GLINT_OK;
+}
+
+glint_result glint_shader_emit_bare(const glint_model *m, glint_shader_lang lang, char **out,
+                                    glint_error *err)
+{
+    *out = NULL;
+    glint_result r = check_model(m, lang, err);
+    if (r != GLINT_OK)
+        return r;
+    char name[72];
+    glint_shader_function_name(m, name, sizeof name);
+    sink s = {0};
+    put_function(&s, NULL, m, name, 1);
+    if (s.failed) {
+        free(s.buf);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
+    }
+    *out = s.buf;
     return GLINT_OK;
 }

@@ -67,6 +67,13 @@ glint_result glint_shader_emit(const glint_model *model, glint_shader_lang lang,
 glint_result glint_shader_emit_noted(const glint_model *model, glint_shader_lang lang, int full,
                                      char **out, char **notes, glint_error *err);
 
+/* The model's function without glint's domain rules: its c clamped into
+ * [0, 1] (clamp(c, 0.0, 1.0)) and the formula, nothing else; the same
+ * name as glint_shader_emit's function. What the rules cost is the
+ * difference between the two. GLSL (and GLSL ES) and HLSL. */
+glint_result glint_shader_emit_bare(const glint_model *model, glint_shader_lang lang, char **out,
+                                    glint_error *err);
+
 /* 1 when the model's formula (a scaled model's: its base's) carries a NaN
  * c through: its emitted value is NaN whenever c is, for every n and
  * parameter value, as far as the tree shows (c, and the operations of a
