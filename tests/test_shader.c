@@ -508,6 +508,15 @@ static void parameter_names_are_safe_in_both_languages(void **state)
     assert_non_null(strstr(src, "pow(glint_c, ((p0 + p1) + k2))"));
     free(src);
     glint_model_free(m);
+    /* the emitter's own names (glint_c, glint_r, glint_t0) are no
+     * parameter's: a name that starts with glint is renamed */
+    m = test_model_parse("c^glint_c + glint_r + glint_t0 ; glint_c = 2, glint_r = n, glint_t0 = 1");
+    src = emit(m, GLINT_SHADER_GLSL, 0);
+    assert_non_null(strstr(src, "    const float p0 = 2.0;\n    float p1 = n;\n"
+                                "    const float p2 = 1.0;\n"
+                                "    float glint_r = ((pow(glint_c, p0) + p1) + p2);\n"));
+    free(src);
+    glint_model_free(m);
 }
 
 /* The type names come in families (vectors and matrices of each element
