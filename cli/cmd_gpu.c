@@ -63,6 +63,19 @@ static const glint_column columns[] = {
     {"program_valu", GLINT_COLUMN_NUMBER}, {"program_saves_valu", GLINT_COLUMN_NUMBER},
 };
 
+/* The aligned table, for people: the columns that answer "is it cheaper
+ * than pow, and what do the rules cost"; CSV, JSON and Markdown have them all. */
+static const glint_column compact_columns[] = {
+    {"model", GLINT_COLUMN_TEXT},           {"target", GLINT_COLUMN_TEXT},
+    {"valu", GLINT_COLUMN_NUMBER},          {"trans", GLINT_COLUMN_NUMBER},
+    {"salu", GLINT_COLUMN_NUMBER},          {"branches", GLINT_COLUMN_NUMBER},
+    {"vgprs", GLINT_COLUMN_NUMBER},         {"bytes", GLINT_COLUMN_NUMBER},
+    {"inv_throughput", GLINT_COLUMN_NUMBER}, {"vs_phong", GLINT_COLUMN_NUMBER},
+    {"bare_valu", GLINT_COLUMN_NUMBER},     {"rules_valu", GLINT_COLUMN_NUMBER},
+    {"spirv_ext", GLINT_COLUMN_TEXT},       {"program_valu", GLINT_COLUMN_NUMBER},
+    {"saves", GLINT_COLUMN_NUMBER},
+};
+
 /* A number for people (rounded) or for tools (%.9g); empty for NaN. */
 static int number_cell(glint_table *t, glint_table_format format, double v)
 {
@@ -78,7 +91,7 @@ static int number_cell(glint_table *t, glint_table_format format, double v)
 static int fill_table(glint_table *t, const glint_gpu_report *r, const glint_model *const *models,
                       glint_table_format format)
 {
-    int bad = 0;
+    int bad = 0, all = format != GLINT_TABLE_ALIGNED;
     for (size_t i = 0; i < r->model_count; i++)
         for (size_t k = 0; k < r->target_count; k++) {
             const glint_gpu_cost *c = &r->cost[i * r->target_count + k];
@@ -87,21 +100,26 @@ static int fill_table(glint_table *t, const glint_gpu_report *r, const glint_mod
             const glint_gpu_counts *e = &c->exported;
             bad |= glint_table_cell(t, "%s", models[i]->name);
             bad |= glint_table_cell(t, "%s", tg->name);
-            bad |= glint_table_cell(t, "%s", tg->generation);
+            if (all)
+                bad |= glint_table_cell(t, "%s", tg->generation);
             bad |= number_cell(t, format, e->valu);
             bad |= number_cell(t, format, e->trans);
             bad |= number_cell(t, format, e->salu);
             bad |= number_cell(t, format, e->branches);
             bad |= number_cell(t, format, e->vgprs);
-            bad |= number_cell(t, format, e->sgprs);
+            if (all)
+                bad |= number_cell(t, format, e->sgprs);
             bad |= number_cell(t, format, e->code_bytes);
-            bad |= number_cell(t, format, e->latency);
+            if (all)
+                bad |= number_cell(t, format, e->latency);
             bad |= number_cell(t, format, e->throughput);
             bad |= number_cell(t, format, ratio(e->throughput, ph->exported.throughput));
             bad |= number_cell(t, format, c->bare.valu);
-            bad |= number_cell(t, format, c->bare.throughput);
+            if (all)
+                bad |= number_cell(t, format, c->bare.throughput);
             bad |= number_cell(t, format, e->valu - c->bare.valu);
-            bad |= number_cell(t, format, c->spirv_exported.instructions);
+            if (all)
+                bad |= number_cell(t, format, c->spirv_exported.instructions);
             bad |= glint_table_cell(t, "%s", c->spirv_exported.ext_text);
             bad |= number_cell(t, format, c->program_valu);
             bad |= number_cell(t, format, ph->program_valu - c->program_valu);
@@ -288,11 +306,18 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return CLI_EXIT_OK;
     }
     glint_table t;
-    glint_table_init(&t, columns, sizeof columns / sizeof columns[0]);
+    if (format == GLINT_TABLE_ALIGNED)
+        glint_table_init(&t, compact_columns, sizeof compact_columns / sizeof compact_columns[0]);
+    else
+        glint_table_init(&t, columns, sizeof columns / sizeof columns[0]);
     int bad = fill_table(&t, r, models->list, format);
     if (format == GLINT_TABLE_ALIGNED)
-        printf("# %s; per evaluation of the lobe (%d per lane, minus the clamp(c, 0, 1) "
-               "baseline); program: the whole --full fragment shader\n",
+        printf("# %s. Per evaluation of the lobe (%d per lane, minus the clamp(c, 0, 1)\n"
+               "# baseline): vector and scalar ALU instructions, transcendental among them,\n"
+               "# ACO's inverse throughput (cycles) and its ratio to phong's; rules_valu: what\n"
+               "# the domain rules add to the bare formula; program_valu: the whole --full\n"
+               "# fragment shader, and how many fewer than phong's it has (saves).\n"
+               "# --format csv or json for every column (docs/GPU.md)\n",
                r->driver, r->evaluations);
     glint_gpu_report_free(r);
     return cli_table_finish(cmd, &t, bad, format);

@@ -68,15 +68,20 @@ for t in "${targets[@]}"; do
     more=$(value 'c^n * c' "$t" .bare.valu) base=$(value phong "$t" .bare.valu)
     awk -v a="$more" -v b="$base" 'BEGIN { exit !(a >= b + 1) }' ||
         fail "gpu $t: c^n * c costs $more vector instructions, c^n $base: not one more"
-    # the domain rules: at most 3 vector instructions over the bare formula
-    # for a formula that carries a NaN through, one more (the NaN test) for
-    # one that does not
+    # the domain rules over the bare formula: 3 vector instructions (a
+    # compare and a select for c > 1, one pair for c < 0, against the bare
+    # formula's clamp) where that clamp is an instruction of its own; one
+    # more where ACO folds the bare clamp into the formula's first
+    # subtraction (1 - c, as sg, ue4-mobile, lyon and pow-trunc begin) or
+    # the formula cannot carry a NaN through (kuijk-blake): never more
     while IFS=$'\t' read -r m d carries; do
-        limit=3
-        [ "$carries" = true ] || limit=4
+        limit=4
+        case $m in phong | schlick | schlick-mod | schlick2 | schlick-mod-k | c | 'c^n' | 'c^n * c') limit=3 ;; esac
         awk -v d="$d" -v l="$limit" 'BEGIN { exit !(d <= l) }' ||
             fail "gpu $t: $m's domain rules cost $d vector instructions over the bare formula (at most $limit)"
     done < <(jq -r --arg t "$t" '.rows[] | select(.target == $t) | [.model, .domain_rules_valu, .carries_nan] | @tsv' "$tmp/a.json")
+    [ "$(value kuijk-blake "$t" .carries_nan)" = false ] || fail "gpu: kuijk-blake is said to carry a NaN through"
+    [ "$(value schlick "$t" .carries_nan)" = true ] || fail "gpu: schlick is said not to carry a NaN through"
     # the whole program is measured, and phong's saves nothing over itself
     [ "$(value phong "$t" .program.saves_valu_vs_phong)" = 0 ] || fail "gpu $t: phong's program saves $(value phong "$t" .program.saves_valu_vs_phong) over itself"
     pv=$(value phong "$t" .program.valu)

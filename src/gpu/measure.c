@@ -144,8 +144,9 @@ static glint_result model_shaders(const glint_model *m, int program, model_spv *
     return rc;
 }
 
-/* The one-evaluation harness's SPIR-V against the baseline's: the lobe's
- * function once (glslang leaves functions as they are) and its call. */
+/* The one-evaluation harness's SPIR-V against that of `return c;`: the
+ * lobe's function once (glslang leaves functions as they are, the
+ * optimiser does not inline them) and its call. */
 static void spirv_per_evaluation(const glint__spirv *harness, const glint__spirv *baseline,
                                  glint_gpu_spirv *out)
 {
@@ -212,7 +213,7 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
     glint__radv_job *jobs = calloc(jobs_count, sizeof *jobs);
     glint__radv_result *res = calloc(jobs_count * rq->target_count, sizeof *res);
     glint_gpu_report *r = calloc(1, sizeof *r);
-    glint__spirv base = {0}, base_one = {0};
+    glint__spirv base = {0}, base_one = {0}, plain_one = {0};
     if (!spv || !jobs || !res || !r) {
         rc = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
         goto done;
@@ -234,8 +235,12 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
      * a lobe with glint's range computes */
     static const char identity[] =
         "float glint_identity(float c, float n)\n{\n    return clamp(c, 0.0, 1.0);\n}\n";
+    /* and for the SPIR-V, the identity itself: what a function's body
+     * calls, its clamp included, is counted */
+    static const char plain[] = "float glint_identity(float c, float n)\n{\n    return c;\n}\n";
     if ((rc = compute_spv(identity, "glint_identity", EVALUATIONS, &base, err)) != GLINT_OK ||
-        (rc = compute_spv(identity, "glint_identity", 1, &base_one, err)) != GLINT_OK)
+        (rc = compute_spv(identity, "glint_identity", 1, &base_one, err)) != GLINT_OK ||
+        (rc = compute_spv(plain, "glint_identity", 1, &plain_one, err)) != GLINT_OK)
         goto done;
     jobs[BASELINE].compute = base;
     jobs[BASELINE_ONE].compute = base_one;
@@ -269,8 +274,8 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
             const glint_model *m = i < rq->model_count ? rq->models[i] : phong;
             per_evaluation(&mr[0], &tr[BASELINE], &mr[1], &c->exported);
             per_evaluation(&mr[2], &tr[BASELINE], &mr[1], &c->bare);
-            spirv_per_evaluation(&spv[i].exported_one, &base_one, &c->spirv_exported);
-            spirv_per_evaluation(&spv[i].bare_one, &base_one, &c->spirv_bare);
+            spirv_per_evaluation(&spv[i].exported_one, &plain_one, &c->spirv_exported);
+            spirv_per_evaluation(&spv[i].bare_one, &plain_one, &c->spirv_bare);
             c->carries_nan = glint_shader_carries_nan(m);
             if (rq->program) {
                 c->program_valu = mr[3].isa.valu;
@@ -296,6 +301,7 @@ done:
     free(spv);
     free(base.code);
     free(base_one.code);
+    free(plain_one.code);
     if (rc != GLINT_OK) {
         glint_gpu_report_free(r);
         return rc;
