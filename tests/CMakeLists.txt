@@ -233,7 +233,7 @@ add_test(NAME bench_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.sh $<
 set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 # Nothing under src/ includes or calls anything in cli/.
-set(GLINT_LAYERED_LIBS glint_static glint_table glint_study glint_report glint_render glint_image
+set(GLINT_LAYERED_LIBS glint_static glint_table glint_study glint_report glint_render glint_image glint_gpu
   glint_plot glint_shader glint_bench)
 set(GLINT_LAYERED_FILES)
 foreach(lib ${GLINT_LAYERED_LIBS})
