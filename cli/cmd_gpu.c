@@ -321,7 +321,11 @@ const cli_command cli_cmd_gpu = {
         "(docs/GPU.md): work on n alone is done once and counts a sixteenth. Only\n"
         "AMD is measured: no other vendor's compiler runs without its hardware.\n"
         "Needs the Vulkan loader and Mesa's RADV driver (Debian libvulkan1,\n"
-        "mesa-vulkan-drivers); a build without them says so and exits 1.",
+        "mesa-vulkan-drivers); a build without them says so and exits 1. The\n"
+        "environment variable GLINT_VULKAN_DRIVER, when set, names the RADV driver\n"
+        "file (radeon_icd.*.json) to use instead of the Vulkan loader's folders; set\n"
+        "and empty, or naming a file that is not there, it leaves glint without a\n"
+        "driver (as glint report then is: its section on a GPU says so).",
     .options = options,
     .run_models = run_with,
 };

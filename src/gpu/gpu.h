@@ -49,7 +49,10 @@ void glint_gpu_target_names(char *buf, size_t size);
 
 /* 1 when this build can measure and the driver is here; otherwise 0 and
  * why in `why` ("built without the Vulkan loader and glslang", "no RADV
- * driver file (radeon_icd.*.json) in ..."). */
+ * driver file (radeon_icd.*.json) in ..."). The environment variable
+ * GLINT_VULKAN_DRIVER, when set, names the driver file to use instead of
+ * the loader's folders: set and empty, or naming no readable file, there
+ * is no driver. */
 int glint_gpu_available(char *why, size_t size);
 
 /* ---- what is measured ---- */

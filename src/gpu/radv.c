@@ -49,8 +49,31 @@ static int find_in(const char *dir, const char *machine, char *path, size_t size
     return found;
 }
 
+/* GLINT_VULKAN_DRIVER, when set, names the driver file and nothing is
+ * searched: empty, or a file that cannot be read, is no driver. */
+static int named_driver(const char *named, char *path, size_t size)
+{
+    if (!*named) {
+        snprintf(path, size, "no RADV driver: GLINT_VULKAN_DRIVER is set and empty");
+        return -1;
+    }
+    if (access(named, R_OK) != 0) {
+        snprintf(path, size, "no RADV driver: GLINT_VULKAN_DRIVER names '%s': %s", named,
+                 strerror(errno));
+        return -1;
+    }
+    if (snprintf(path, size, "%s", named) >= (int)size) {
+        snprintf(path, size, "no RADV driver: GLINT_VULKAN_DRIVER is too long a path");
+        return -1;
+    }
+    return 0;
+}
+
 int glint__radv_driver_file(char *path, size_t size)
 {
+    const char *named = getenv("GLINT_VULKAN_DRIVER");
+    if (named)
+        return named_driver(named, path, size);
     struct utsname u;
     const char *machine = uname(&u) == 0 ? u.machine : "x86_64";
     const char *fixed[] = {"/etc/xdg", "/etc", "/usr/local/share", "/usr/share"};

@@ -39,7 +39,9 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
                              void *progress_ctx, glint_error *err);
 
 /* The RADV driver file (radeon_icd.*.json) where the Vulkan loader looks
- * for drivers, in path; 0, or -1 (why in path). */
+ * for drivers, in path; 0, or -1 (why in path). GLINT_VULKAN_DRIVER, when
+ * set, is the file, and nothing is searched: set and empty, or naming a
+ * file that cannot be read, it is no driver. */
 int glint__radv_driver_file(char *path, size_t size);
 
 #endif
