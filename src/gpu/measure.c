@@ -205,7 +205,13 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
         if (!glint_gpu_target_at((size_t)rq->targets[t]))
             return glint__fail(err, GLINT_ERR_INVALID, "unknown target %d", rq->targets[t]);
     const glint_model *phong = glint_model_find("phong");
-    size_t models = rq->model_count + 1; /* phong last, for the ratios */
+    /* phong, for the ratios: one of the models asked for, measured once,
+     * or one more, last */
+    size_t ref = rq->model_count;
+    for (size_t i = 0; i < rq->model_count && ref == rq->model_count; i++)
+        if (rq->models[i] == phong)
+            ref = i;
+    size_t models = rq->model_count + (ref == rq->model_count);
     size_t jobs_count = FIRST_MODEL + models * PER_MODEL;
     glint_result rc = GLINT_OK;
     model_spv *spv = calloc(models, sizeof *spv);
@@ -282,6 +288,8 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
                 r->isa = mr[1].assembly;
                 ((glint__radv_result *)mr)[1].assembly = NULL;
             }
+            if (i == ref && i < rq->model_count)
+                r->reference[t] = *c;
         }
     }
 done:
