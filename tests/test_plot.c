@@ -499,13 +499,14 @@ static void inconsistent_figures_are_refused_before_any_file_is_made(void **stat
     in_dir(s, "bad.png", path, sizeof path);
     double x[2] = {0, 1}, y[2] = {0, 1};
     glint_plot_series ok = {.x = x, .y = y, .count = 2}, no_arrays = {.count = 2};
-    glint_plot_figure figs[5] = {
+    glint_plot_figure figs[6] = {
         {.width = 10, .height = 100},
         {.width = 100, .height = 20000},
-        {.panel_count = 3},
+        {.panel_count = GLINT_PLOT_MAX_PANELS + 1},
         {.panels[0] = {.series = &no_arrays, .series_count = 1}},
         {.panels[0] = {.kind = GLINT_PLOT_POLAR, .y.scale = GLINT_PLOT_LOG, .series = &ok,
                        .series_count = 1}},
+        {.columns = -1},
     };
     for (size_t i = 0; i < COUNT(figs); i++) {
         glint_error err = {0};
@@ -789,6 +790,223 @@ static void legend_goes_where_it_hides_no_curve_or_where_it_is_told(void **state
     assert_true(q[3] > 10);
     legend_pixels_by_quarter(s, GLINT_PLOT_LEGEND_NONE, q);
     assert_int_equal(q[1] + q[2] + q[3], 0);
+}
+
+/* ---- points: markers, labels, the grid of panels --------------------------------------- */
+
+static int boxes_overlap(const glint_plot_box *a, const glint_plot_box *b)
+{
+    return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
+}
+
+static int box_inside(const glint_plot_box *a, const glint_plot_box *in)
+{
+    return a->x >= in->x && a->y >= in->y && a->x + a->w <= in->x + in->w &&
+           a->y + a->h <= in->y + in->h;
+}
+
+/* Labels that have room: none overlaps another, a marker or the bounds, each
+ * beside its point; with the spots beside a point taken, farther out and
+ * marked moved; with no room at all, the count of those that overlap. */
+static void labels_are_placed_apart_inside_and_near(void **state)
+{
+    (void)state;
+    enum { N = 12 };
+    glint_plot_label_place l[N];
+    glint_plot_box markers[N], bounds = {0, 0, 600, 400};
+    /* a tight cluster: points 6 px apart, labels 60 x 14 */
+    for (int i = 0; i < N; i++) {
+        double x = 200 + 6 * (i % 4), y = 150 + 6 * (i / 4);
+        l[i] = (glint_plot_label_place){.x = x, .y = y, .w = 60, .h = 14, .gap = 7};
+        markers[i] = (glint_plot_box){x - 4, y - 4, 8, 8};
+    }
+    assert_int_equal(glint_plot_place_labels(l, N, markers, N, bounds), 0);
+    for (int i = 0; i < N; i++) {
+        assert_true(box_inside(&l[i].box, &bounds));
+        for (int j = 0; j < N; j++) {
+            if (j != i && boxes_overlap(&l[i].box, &l[j].box))
+                fail_msg("labels %d and %d overlap", i, j);
+            if (boxes_overlap(&l[i].box, &markers[j]))
+                fail_msg("label %d covers marker %d", i, j);
+        }
+        /* within the rings: the farthest is 4 heights and a fifth out */
+        double cx = fmax(l[i].box.x, fmin(l[i].x, l[i].box.x + l[i].box.w));
+        double cy = fmax(l[i].box.y, fmin(l[i].y, l[i].box.y + l[i].box.h));
+        assert_true(hypot(cx - l[i].x, cy - l[i].y) <= 7 + 4 * 14 * 1.2 + 1e-9);
+    }
+    /* a lone point: right beside it, not moved */
+    glint_plot_label_place one = {.x = 100, .y = 100, .w = 40, .h = 10, .gap = 5};
+    assert_int_equal(glint_plot_place_labels(&one, 1, NULL, 0, bounds), 0);
+    assert_true(one.box.x == 105 && one.box.y == 95 && !one.moved);
+    /* at the right edge: to its left */
+    one = (glint_plot_label_place){.x = 590, .y = 100, .w = 40, .h = 10, .gap = 5};
+    assert_int_equal(glint_plot_place_labels(&one, 1, NULL, 0, bounds), 0);
+    assert_true(one.box.x + one.box.w <= 585 + 1e-9 && !one.moved);
+    /* every spot of the first ring covered: the label is moved, and said to be */
+    glint_plot_box wall = {60, 60, 80, 80};
+    one = (glint_plot_label_place){.x = 100, .y = 100, .w = 20, .h = 8, .gap = 4};
+    assert_int_equal(glint_plot_place_labels(&one, 1, &wall, 1, bounds), 0);
+    assert_true(one.moved);
+    assert_false(boxes_overlap(&one.box, &wall));
+    /* no room anywhere: it says so */
+    glint_plot_box tiny = {0, 0, 30, 30};
+    one = (glint_plot_label_place){.x = 15, .y = 15, .w = 40, .h = 10, .gap = 3};
+    assert_int_equal(glint_plot_place_labels(&one, 1, NULL, 0, tiny), 1);
+}
+
+/* A scatter series: its markers in its colour where its points are and no
+ * line between them, a point on the edge of the axes whole, its labels in
+ * a darker shade; a grid of five panels in three columns, each panel's
+ * points in its own cell. */
+static void scatter_points_and_a_grid_of_panels(void **state)
+{
+    scratch *s = *state;
+    double x[3] = {0.2, 0.8, 0.5}, y[3] = {0.2, 0.8, 0.0};
+    const char *names[3] = {"low", "high", "edge"};
+    glint_plot_series pts = {.x = x, .y = y, .count = 3, .color = 0xff0000,
+                             .dash = GLINT_PLOT_NO_LINE, .marker = GLINT_PLOT_MARKER_SQUARE,
+                             .marker_size = 2, .point_labels = names};
+    glint_plot_figure fig = {.panels[0] = {.x = {.min = 0, .max = 1}, .y = {.min = 0, .max = 1},
+                                           .series = &pts, .series_count = 1,
+                                           .legend = GLINT_PLOT_LEGEND_NONE}};
+    char path[512];
+    in_dir(s, "scatter.png", path, sizeof path);
+    glint_error err = {0};
+    if (glint_plot_write(&fig, path, &err) != GLINT_OK)
+        fail_msg("%s", err.message);
+    image im;
+    assert_int_equal(decode_png(path, &im), 0);
+    /* the markers, column by column: three runs of columns with red in
+     * them (x = 0.2, 0.5, 0.8), each with its pixel count and rows */
+    size_t count[4] = {0};
+    double row_sum[4] = {0}, col_sum[4] = {0};
+    int runs = 0, in_run = 0;
+    for (uint32_t xx = 0; xx < im.width && runs < 4; xx++) {
+        size_t column = count_near_in(&im, 0xff0000, 30, xx, 0, xx + 1, im.height);
+        if (column && !in_run)
+            runs++;
+        in_run = column != 0;
+        for (uint32_t yy = 0; column && yy < im.height; yy++)
+            if (count_near_in(&im, 0xff0000, 30, xx, yy, xx + 1, yy + 1)) {
+                count[runs - 1]++;
+                row_sum[runs - 1] += yy;
+                col_sum[runs - 1] += xx;
+            }
+    }
+    assert_int_equal(runs, 3);
+    /* squares of about 18 px a side: the one on the x axis (the middle run)
+     * as whole as the others */
+    for (int i = 0; i < 3; i++)
+        if (count[i] < 150 || count[i] > 450 || fabs((double)count[i] - (double)count[0]) >
+                                                     0.1 * (double)count[0])
+            fail_msg("marker %d: %zu red pixels (the first: %zu)", i, count[i], count[0]);
+    /* no line between the points: where the segment low-high crosses
+     * x = 0.5, nothing red */
+    uint32_t mx = (uint32_t)lround(col_sum[1] / (double)count[1]);
+    uint32_t my = (uint32_t)lround((row_sum[0] / (double)count[0] + row_sum[2] / (double)count[2]) / 2);
+    assert_int_equal(count_near_in(&im, 0xff0000, 100, mx - 4, my - 4, mx + 4, my + 4), 0);
+    /* the labels, in 0xff0000 darker (0x9e0000) */
+    if (count_near(&im, 0x9e0000, 30) < 30)
+        fail_msg("%zu pixels of the labels' colour", count_near(&im, 0x9e0000, 30));
+    free(im.rgba);
+
+    /* five panels in three columns: panel i's colour in cell (i % 3, i / 3) */
+    static const uint32_t colours[5] = {0xff0000, 0x00c000, 0x0000ff, 0xff00ff, 0x00c0c0};
+    glint_plot_series each[5];
+    glint_plot_figure grid = {.width = 600, .height = 400, .panel_count = 5, .columns = 3};
+    double gx[1] = {0.5}, gy[1] = {0.5};
+    for (int i = 0; i < 5; i++) {
+        each[i] = (glint_plot_series){.x = gx, .y = gy, .count = 1, .color = colours[i],
+                                      .dash = GLINT_PLOT_NO_LINE,
+                                      .marker = GLINT_PLOT_MARKER_CIRCLE, .marker_size = 3};
+        grid.panels[i] = (glint_plot_panel){.x = {.min = 0, .max = 1}, .y = {.min = 0, .max = 1},
+                                            .series = &each[i], .series_count = 1,
+                                            .legend = GLINT_PLOT_LEGEND_NONE};
+    }
+    in_dir(s, "grid.png", path, sizeof path);
+    if (glint_plot_write(&grid, path, &err) != GLINT_OK)
+        fail_msg("%s", err.message);
+    assert_int_equal(decode_png(path, &im), 0);
+    for (uint32_t i = 0; i < 5; i++) {
+        uint32_t x0 = 200 * (i % 3), y0 = 200 * (i / 3);
+        size_t in = count_near_in(&im, colours[i], 30, x0, y0, x0 + 200, y0 + 200);
+        if (in < 50 || in != count_near(&im, colours[i], 30))
+            fail_msg("panel %u: %zu of %zu pixels of its colour in its cell", i, in,
+                     count_near(&im, colours[i], 30));
+    }
+    /* the sixth cell is empty */
+    assert_true(count_near_in(&im, 0xffffff, 0, 400, 200, 600, 400) > 200 * 200 * 95 / 100);
+    free(im.rgba);
+}
+
+/* The Pareto front on known sets: ties, a NaN, the order; the error floor. */
+static void pareto_front_and_error_floor(void **state)
+{
+    (void)state;
+    /* 0 (1, 5), 1 (2, 3), 2 (2, 4) dominated by 1, 3 (3, 3) dominated by 1,
+     * 4 (4, 1), 5 (NaN, 0) left out, 6 (5, 1) dominated by 4, 7 (0.5, 9) */
+    const double x[] = {1, 2, 2, 3, 4, NAN, 5, 0.5}, y[] = {5, 3, 4, 3, 1, 0, 1, 9};
+    size_t front[8];
+    size_t n = glint_figure_pareto_front(x, y, 8, front);
+    assert_int_equal(n, 4);
+    const size_t want[] = {7, 0, 1, 4};
+    for (size_t i = 0; i < n; i++)
+        assert_int_equal(front[i], want[i]);
+    /* equal points dominate neither; one point is its own front */
+    const double ex[] = {2, 2}, ey[] = {1, 1};
+    assert_int_equal(glint_figure_pareto_front(ex, ey, 2, front), 2);
+    assert_int_equal(glint_figure_pareto_front(ex, ey, 1, front), 1);
+    assert_int_equal(glint_figure_pareto_front(ex, ey, 0, front), 0);
+    /* the reference (error 0, dearest) is on the front, and only it below */
+    const double cx[] = {50, 38, 39, 28}, cy[] = {0, 0.005, 0.003, 0.07};
+    assert_int_equal(glint_figure_pareto_front(cx, cy, 4, front), 4);
+    assert_int_equal(front[0], 3);
+    assert_int_equal(front[3], 0);
+    const double err[] = {0, 0.0054, 0.2, 0.0032};
+    assert_true(fabs(glint_figure_error_floor(err, 4) - 1e-4) < 1e-18);
+    const double exact[] = {0.01, 0};
+    assert_true(fabs(glint_figure_error_floor(exact, 2) - 1e-3) < 1e-18);
+    assert_true(glint_figure_error_floor(exact + 1, 1) == 1e-7);
+}
+
+/* The cost figure: a PNG of the size asked for with every model's colour;
+ * bad data refused before a file is made. */
+static void cost_figure_draws_every_model_and_refuses_bad_data(void **state)
+{
+    scratch *s = *state;
+    const glint_model *models[] = {glint_model_reference(), glint_model_find("schlick"),
+                                   glint_model_find("sg"), glint_model_find("schlick-mod")};
+    const double error[] = {0, 0.2, 0.005, 0.12};
+    const double cost[] = {50, 42, 38, 34, /* the first panel */ 13, 15, 13.5, 21};
+    const char *titles[] = {"first", "second"};
+    glint_figure_cost_data d = {.models = models, .model_count = 4, .error = error,
+                                .error_n = 50, .panel_count = 2, .panel_titles = titles,
+                                .cost = cost};
+    char path[512], listing[512];
+    in_dir(s, "cost.png", path, sizeof path);
+    glint_error err = {0};
+    if (glint_figure_cost_error_write(&d, 900, 500, path, &err) != GLINT_OK)
+        fail_msg("%s", err.message);
+    image im;
+    assert_int_equal(decode_png(path, &im), 0);
+    assert_int_equal(im.width, 900);
+    assert_int_equal(im.height, 500);
+    for (size_t i = 0; i < 4; i++)
+        if (count_near(&im, models[i]->color, 20) < 40)
+            fail_msg("%zu pixels of %s's colour", count_near(&im, models[i]->color, 20),
+                     models[i]->name);
+    free(im.rgba);
+    unlink(path);
+    const double negative[] = {0, -0.1, 0.005, 0.12};
+    glint_figure_cost_data bad[3] = {d, d, d};
+    bad[0].error = negative;
+    bad[1].panel_count = 0;
+    bad[2].panel_count = GLINT_FIGURE_MAX_COST_PANELS + 1;
+    for (size_t i = 0; i < COUNT(bad); i++)
+        assert_int_equal(glint_figure_cost_error_write(&bad[i], 0, 0, path, &err),
+                         GLINT_ERR_INVALID);
+    dir_listing(s->dir, listing, sizeof listing);
+    assert_string_equal(listing, "");
 }
 
 /* ---- the figure table ------------------------------------------------------------------------- */
@@ -1093,6 +1311,10 @@ int main(void)
         cmocka_unit_test(the_table_has_the_eight_figures_of_the_design),
         cmocka_unit_test(fixed_error_samples_whole_exponents),
         T(stacked_panels_lie_one_above_the_other),
+        cmocka_unit_test(labels_are_placed_apart_inside_and_near),
+        T(scatter_points_and_a_grid_of_panels),
+        cmocka_unit_test(pareto_front_and_error_floor),
+        T(cost_figure_draws_every_model_and_refuses_bad_data),
         cmocka_unit_test(requests_that_do_not_suit_the_figure_are_refused),
         cmocka_unit_test(angle_samples_are_dense_where_the_lobe_is_narrow),
         T(lobe_matches_its_golden_image),

@@ -83,6 +83,7 @@ typedef struct canvas {
     glint_plot_series series[GLINT_PLOT_MAX_PANELS][MAX_SERIES];
     char labels[GLINT_PLOT_MAX_PANELS][MAX_SERIES][LABEL_SIZE];
     char title[128];
+    char texts[2][LABEL_SIZE]; /* other text a figure needs kept (an axis label) */
     double *blocks[MAX_BLOCKS];
     size_t block_count;
 } canvas;
@@ -628,6 +629,137 @@ glint_result glint_figure_fixed_error_write(const glint_figure_fixed_data *d, in
         return glint__fail(err, GLINT_ERR_INVALID, "fixed-error: no measurements to draw");
     job j = {.width = width, .height = height, .n_lo = d->n[0], .n_hi = d->n[d->n_count - 1]};
     return draw_fixed_error(&j, d, path, err);
+}
+
+/* ---- cost against error: the report's section "On a GPU" -------------------------------- */
+
+size_t glint_figure_pareto_front(const double *x, const double *y, size_t count, size_t *front)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < count; i++) {
+        if (isnan(x[i]) || isnan(y[i]))
+            continue;
+        int dominated = 0;
+        for (size_t j = 0; j < count && !dominated; j++)
+            dominated = j != i && !isnan(x[j]) && !isnan(y[j]) && x[j] <= x[i] &&
+                        y[j] <= y[i] && (x[j] < x[i] || y[j] < y[i]);
+        if (dominated)
+            continue;
+        /* by x increasing (insertion: a few points); equal points both stay */
+        size_t k = n++;
+        while (k > 0 && (x[front[k - 1]] > x[i] || (x[front[k - 1]] == x[i] && y[front[k - 1]] < y[i]))) {
+            front[k] = front[k - 1];
+            k--;
+        }
+        front[k] = i;
+    }
+    return n;
+}
+
+double glint_figure_error_floor(const double *error, size_t count)
+{
+    double least = INFINITY;
+    for (size_t i = 0; i < count; i++)
+        if (error[i] > 0 && error[i] < least)
+            least = error[i];
+    if (!isfinite(least))
+        return 1e-7;
+    return pow(10.0, floor(log10(least) + 1e-9) - 1);
+}
+
+#define FRONT_COLOR 0x6b6b6bu
+
+glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int width, int height,
+                                           const char *path, glint_error *err)
+{
+    if (!d || !d->models || !d->error || !d->cost || !d->panel_titles || d->model_count == 0 ||
+        d->panel_count == 0 || d->panel_count > GLINT_FIGURE_MAX_COST_PANELS ||
+        d->model_count > (size_t)GLINT_FIGURE_MAX_MODELS * GLINT_FIGURE_MAX_N)
+        return glint__fail(err, GLINT_ERR_INVALID, "gpu-cost: no costs to draw");
+    for (size_t i = 0; i < d->model_count; i++)
+        if (!(d->error[i] >= 0) || !isfinite(d->error[i]))
+            return glint__fail(err, GLINT_ERR_INVALID, "gpu-cost: %s has an error of %g",
+                               d->models[i]->name, d->error[i]);
+    _Static_assert(GLINT_FIGURE_MAX_COST_PANELS <= GLINT_PLOT_MAX_PANELS, "a panel per target");
+    size_t m = d->model_count;
+    job j = {.width = width, .height = height};
+    canvas *c = canvas_new(&j, d->panel_count);
+    /* per panel: each model's point, then the front's vertices */
+    double *y = c ? canvas_alloc(c, m) : NULL;
+    double *front_xy = y ? canvas_alloc(c, 2 * d->panel_count * (2 * m)) : NULL;
+    size_t *front = front_xy ? malloc(m * sizeof *front) : NULL;
+    const char **names = front ? malloc(m * sizeof *names) : NULL;
+    if (!names) {
+        free(front);
+        return out_of_memory(c, path, err);
+    }
+    c->fig.columns = d->panel_count > 3 ? 3 : (int)d->panel_count;
+    canvas_title(c, "Cost against error: ACO's inverse throughput per evaluation and max_abs "
+                    "at n = %g",
+                 d->error_n);
+    double floor_at = glint_figure_error_floor(d->error, m), top = floor_at * 10;
+    for (size_t i = 0; i < m; i++) {
+        y[i] = d->error[i] > floor_at ? d->error[i] : floor_at;
+        top = fmax(top, y[i]);
+        names[i] = is_reference(d->models[i]) ? NULL : d->models[i]->name;
+    }
+    snprintf(c->texts[0], LABEL_SIZE, "%.32s (pow), max_abs 0", glint_model_reference()->name);
+    for (size_t i = 0; i < m; i++)
+        if (!names[i])
+            names[i] = c->texts[0];
+    top = pow(10.0, ceil(log10(top) - 1e-9));
+    snprintf(c->texts[1], LABEL_SIZE, "max_abs at n = %.6g", d->error_n);
+    for (size_t pi = 0; pi < d->panel_count; pi++) {
+        glint_plot_panel *p = &c->fig.panels[pi];
+        const double *x = d->cost + pi * m;
+        double lo = INFINITY, hi = -INFINITY;
+        for (size_t i = 0; i < m; i++)
+            if (isfinite(x[i])) {
+                lo = fmin(lo, x[i]);
+                hi = fmax(hi, x[i]);
+            }
+        double pad = lo <= hi ? fmax(0.08 * (hi - lo), 0.5) : 1;
+        p->title = d->panel_titles[pi];
+        p->x = (glint_plot_axis){.label = "cycles per evaluation"};
+        if (lo <= hi) {
+            p->x.min = lo - pad;
+            p->x.max = hi + pad;
+        }
+        /* one error axis for every panel: named in the first column */
+        p->y = (glint_plot_axis){.label = pi % (size_t)c->fig.columns ? NULL : c->texts[1],
+                                 .scale = GLINT_PLOT_LOG,
+                                 .min = floor_at, .max = top};
+        p->legend = pi == 0 ? GLINT_PLOT_LEGEND_AUTO : GLINT_PLOT_LEGEND_NONE;
+        /* the front first, under the points: a step line, across then down */
+        size_t k = glint_figure_pareto_front(x, d->error, m, front);
+        double *fx = front_xy + pi * 4 * m, *fy = fx + 2 * m;
+        size_t v = 0;
+        for (size_t i = 0; i < k; i++) {
+            if (i > 0) {
+                fx[v] = x[front[i]];
+                fy[v++] = y[front[i - 1]];
+            }
+            fx[v] = x[front[i]];
+            fy[v++] = y[front[i]];
+        }
+        glint_plot_series *s = add_series(c, pi, "Pareto front");
+        *s = (glint_plot_series){.label = s->label, .x = fx, .y = fy, .count = v > 1 ? v : 0,
+                                 .color = FRONT_COLOR, .width = 0.8};
+        for (size_t i = 0; i < m; i++) {
+            const glint_model *model = d->models[i];
+            s = add_series(c, pi, NULL);
+            int ref = is_reference(model);
+            *s = (glint_plot_series){.x = x + i, .y = y + i, .count = 1,
+                                     .color = model->color, .dash = GLINT_PLOT_NO_LINE,
+                                     .marker = ref ? GLINT_PLOT_MARKER_DIAMOND
+                                                   : GLINT_PLOT_MARKER_CIRCLE,
+                                     .point_labels = names + i};
+        }
+    }
+    glint_result r = write_canvas(c, path, err);
+    free(front);
+    free(names);
+    return r;
 }
 
 /* ---- the table ------------------------------------------------------------------------- */

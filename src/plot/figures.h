@@ -133,6 +133,40 @@ typedef struct glint_figure_fixed_data {
 glint_result glint_figure_fixed_error_write(const glint_figure_fixed_data *d, int width,
                                             int height, const char *path, glint_error *err);
 
+/* ---- cost against error (the report's section "On a GPU") ---- */
+
+/* The points (x[i], y[i]) that no other point dominates (lower is better
+ * on both: a point is dominated by one no higher on either and lower on
+ * one), ordered by x increasing (so y decreasing), into front (count
+ * entries at most); returns how many. A point with a NaN is left out. */
+size_t glint_figure_pareto_front(const double *x, const double *y, size_t count, size_t *front);
+
+/* Where the cost figure draws an error of 0 on its log axis: the decade
+ * below the smallest positive error of count; 1e-7 when none is positive. */
+double glint_figure_error_floor(const double *error, size_t count);
+
+/* What each model costs on each of several targets against its error: a
+ * panel per target (three to a row), the models as points in their
+ * colours with their names, the reference a diamond named "NAME (pow)",
+ * each panel's Pareto front (glint_figure_pareto_front) a step line; the
+ * cost on a linear axis, the error on a log axis on which 0 lies at
+ * glint_figure_error_floor, the axis's lower edge. */
+typedef struct glint_figure_cost_data {
+    const glint_model *const *models; /* the reference may be among them */
+    size_t model_count;
+    const double *error;   /* [model]: its error (max_abs at error_n), >= 0 */
+    double error_n;
+    size_t panel_count;    /* 1 to GLINT_FIGURE_MAX_COST_PANELS */
+    const char *const *panel_titles; /* [panel] */
+    const double *cost;    /* [panel * model_count + model]: cycles per evaluation */
+} glint_figure_cost_data;
+#define GLINT_FIGURE_MAX_COST_PANELS 6
+/* GLINT_ERR_INVALID for missing arrays, no models or panels, too many of
+ * either (at most GLINT_FIGURE_MAX_MODELS * GLINT_FIGURE_MAX_N models), an
+ * error below 0 or not finite; otherwise as glint_plot_write. */
+glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int width, int height,
+                                           const char *path, glint_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -267,7 +267,8 @@ static void set_dash(cairo_t *cr, glint_plot_dash dash, double unit)
     const double *pattern = NULL;
     int count = 0;
     switch (dash) {
-    case GLINT_PLOT_SOLID: break;
+    case GLINT_PLOT_SOLID:
+    case GLINT_PLOT_NO_LINE: break;
     case GLINT_PLOT_DASHED: pattern = dashed, count = 2; break;
     case GLINT_PLOT_DOTTED: pattern = dotted, count = 2; break;
     case GLINT_PLOT_DASH_DOT: pattern = dash_dot, count = 4; break;
@@ -296,7 +297,7 @@ static void draw_series(cairo_t *cr, const style *st, const panel_geom *g)
 {
     for (size_t i = 0; i < g->panel->series_count; i++) {
         const glint_plot_series *s = &g->panel->series[i];
-        if (s->count == 0)
+        if (s->count == 0 || s->dash == GLINT_PLOT_NO_LINE)
             continue;
         cairo_new_path(cr);
         walk_series(g, s, path_point, cr);
@@ -304,6 +305,80 @@ static void draw_series(cairo_t *cr, const style *st, const panel_geom *g)
         cairo_stroke(cr);
     }
     cairo_set_dash(cr, NULL, 0, 0);
+}
+
+static void line(cairo_t *cr, double x0, double y0, double x1, double y1)
+{
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+}
+
+/* ---- markers ------------------------------------------------------------------------- */
+
+/* The radius of a series' marker: half the side of its square. */
+static double marker_radius(const style *st, const glint_plot_series *s)
+{
+    return st->line * 2.5 * (s->marker_size > 0 ? s->marker_size : 1.0);
+}
+
+/* A marker centred on (x, y): filled in the series' colour, edged in white
+ * so that markers on one another stay apart. */
+static void draw_marker(cairo_t *cr, const style *st, const glint_plot_series *s, double x,
+                        double y)
+{
+    double r = marker_radius(st, s);
+    cairo_new_path(cr);
+    switch (s->marker) {
+    case GLINT_PLOT_MARKER_NONE: return;
+    case GLINT_PLOT_MARKER_CIRCLE: cairo_arc(cr, x, y, r, 0, 2 * PI); break;
+    case GLINT_PLOT_MARKER_SQUARE: cairo_rectangle(cr, x - r * 0.9, y - r * 0.9, r * 1.8, r * 1.8); break;
+    case GLINT_PLOT_MARKER_DIAMOND:
+        r *= 1.3;
+        cairo_move_to(cr, x, y - r);
+        cairo_line_to(cr, x + r, y);
+        cairo_line_to(cr, x, y + r);
+        cairo_line_to(cr, x - r, y);
+        cairo_close_path(cr);
+        break;
+    case GLINT_PLOT_MARKER_TRIANGLE:
+        r *= 1.25;
+        cairo_move_to(cr, x, y - r);
+        cairo_line_to(cr, x + r * 0.866, y + r * 0.5);
+        cairo_line_to(cr, x - r * 0.866, y + r * 0.5);
+        cairo_close_path(cr);
+        break;
+    }
+    set_color(cr, s->color);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_set_line_width(cr, st->thin);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+}
+
+/* On a cartesian panel, the points inside the axes' range, edges included
+ * (a part in 1e-9 of the range beyond them too: rounding); on a polar one,
+ * every finite point. */
+static int point_shown(const panel_geom *g, double x, double y, double *px, double *py)
+{
+    if (!to_pixel(g, x, y, px, py))
+        return 0;
+    if (g->panel->kind == GLINT_PLOT_POLAR)
+        return 1;
+    double tx = axis_t(&g->x, x), ty = axis_t(&g->y, y);
+    return tx >= -1e-9 && tx <= 1 + 1e-9 && ty >= -1e-9 && ty <= 1 + 1e-9;
+}
+
+static void draw_markers(cairo_t *cr, const style *st, const panel_geom *g)
+{
+    for (size_t i = 0; i < g->panel->series_count; i++) {
+        const glint_plot_series *s = &g->panel->series[i];
+        for (size_t k = 0; s->marker && k < s->count; k++) {
+            double px, py;
+            if (point_shown(g, s->x[k], s->y[k], &px, &py))
+                draw_marker(cr, st, s, px, py);
+        }
+    }
 }
 
 /* ---- legend --------------------------------------------------------------------------- */
@@ -344,9 +419,26 @@ static void score_point(void *ctx, double px, double py, int move)
     sc->last_y = py;
 }
 
-static void draw_legend(cairo_t *cr, const style *st, const panel_geom *g, const rect *area)
+/* A scatter series is scored point by point, not along the lines between. */
+static void score_series(const panel_geom *g, const glint_plot_series *s, legend_score *sc)
+{
+    if (s->dash != GLINT_PLOT_NO_LINE) {
+        walk_series(g, s, score_point, sc);
+        return;
+    }
+    for (size_t k = 0; k < s->count; k++) {
+        double px, py;
+        if (point_shown(g, s->x[k], s->y[k], &px, &py))
+            score_point(sc, px, py, 1);
+    }
+}
+
+/* The legend, in *box (w = 0: none). */
+static void draw_legend(cairo_t *cr, const style *st, const panel_geom *g, const rect *area,
+                        rect *box)
 {
     const glint_plot_panel *p = g->panel;
+    *box = (rect){0, 0, 0, 0};
     if (p->legend == GLINT_PLOT_LEGEND_NONE)
         return;
     set_font(cr, st->font_tick, 0);
@@ -380,7 +472,7 @@ static void draw_legend(cairo_t *cr, const style *st, const panel_geom *g, const
             sc.boxes[c].h += m;
         }
         for (size_t i = 0; i < p->series_count; i++)
-            walk_series(g, &p->series[i], score_point, &sc);
+            score_series(g, &p->series[i], &sc);
         for (int c = 1; c < CORNERS; c++)
             if (sc.hits[c] < sc.hits[corner])
                 corner = c;
@@ -390,6 +482,7 @@ static void draw_legend(cairo_t *cr, const style *st, const panel_geom *g, const
         corner = (int)p->legend - (int)GLINT_PLOT_LEGEND_TOP_RIGHT;
     }
     rect b = {sc.boxes[corner].x, sc.boxes[corner].y, w, h};
+    *box = b;
 
     cairo_rectangle(cr, b.x, b.y, b.w, b.h);
     cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
@@ -404,15 +497,199 @@ static void draw_legend(cairo_t *cr, const style *st, const panel_geom *g, const
         if (!s->label)
             continue;
         double x0 = b.x + inner;
-        cairo_move_to(cr, x0, y);
-        cairo_line_to(cr, x0 + swatch, y);
-        stroke_style(cr, st, s);
-        cairo_stroke(cr);
-        cairo_set_dash(cr, NULL, 0, 0);
+        if (s->dash != GLINT_PLOT_NO_LINE) {
+            cairo_move_to(cr, x0, y);
+            cairo_line_to(cr, x0 + swatch, y);
+            stroke_style(cr, st, s);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, NULL, 0, 0);
+        }
+        if (s->marker)
+            draw_marker(cr, st, s, x0 + swatch / 2, y);
         set_color(cr, COLOR_TEXT);
         text_at(cr, x0 + swatch + st->pad * 0.8, y, s->label, 0, V_MIDDLE);
         y += row;
     }
+}
+
+/* ---- labels beside points ------------------------------------------------------------- */
+
+static double box_overlap(const glint_plot_box *a, const glint_plot_box *b)
+{
+    double w = fmin(a->x + a->w, b->x + b->w) - fmax(a->x, b->x);
+    double h = fmin(a->y + a->h, b->y + b->h) - fmax(a->y, b->y);
+    return w > 0 && h > 0 ? w * h : 0;
+}
+
+enum { LABEL_RINGS = 5, LABEL_SPOTS = 8 };
+
+size_t glint_plot_place_labels(glint_plot_label_place *labels, size_t count,
+                               const glint_plot_box *obstacles, size_t obstacle_count,
+                               glint_plot_box bounds)
+{
+    size_t crowded = 0;
+    for (size_t i = 0; i < count; i++) {
+        glint_plot_label_place *l = &labels[i];
+        double best = INFINITY;
+        for (int ring = 0; ring < LABEL_RINGS && best > 0; ring++) {
+            /* the corners' boxes touch the point's square of side 2 gap at most */
+            double d = l->gap + ring * l->h * 1.2, dd = fmax(d * 0.70710678118654752, l->gap);
+            double w = l->w, h = l->h, x = l->x, y = l->y;
+            const glint_plot_box spot[LABEL_SPOTS] = {
+                {x + d, y - h / 2, w, h},       /* right */
+                {x - d - w, y - h / 2, w, h},   /* left */
+                {x - w / 2, y - d - h, w, h},   /* above */
+                {x - w / 2, y + d, w, h},       /* below */
+                {x + dd, y - dd - h, w, h},     /* above right */
+                {x + dd, y + dd, w, h},         /* below right */
+                {x - dd - w, y - dd - h, w, h}, /* above left */
+                {x - dd - w, y + dd, w, h},     /* below left */
+            };
+            for (int k = 0; k < LABEL_SPOTS && best > 0; k++) {
+                const glint_plot_box *b = &spot[k];
+                double score = 2 * (b->w * b->h - box_overlap(b, &bounds));
+                for (size_t j = 0; j < i; j++)
+                    score += box_overlap(b, &labels[j].box);
+                for (size_t j = 0; j < obstacle_count; j++)
+                    score += box_overlap(b, &obstacles[j]);
+                if (score < 1) /* under a pixel: rounding, not an overlap */
+                    score = 0;
+                if (score < best) {
+                    best = score;
+                    l->box = *b;
+                    l->moved = ring > 0;
+                }
+            }
+        }
+        crowded += best > 0;
+    }
+    return crowded;
+}
+
+/* A series' colour, darker, for text on white. */
+static uint32_t darker(uint32_t rgb)
+{
+    uint32_t out = 0;
+    for (int shift = 16; shift >= 0; shift -= 8)
+        out |= (uint32_t)lround(((rgb >> shift) & 0xff) * 0.62) << shift;
+    return out;
+}
+
+/* What a label keeps off: boxes, grown as they come. */
+typedef struct obstacles {
+    glint_plot_box *box;
+    size_t count, cap;
+    int failed;
+    /* lines: a square every `step` pixels along each, inside `within` */
+    double step, half, last_x, last_y;
+    glint_plot_box within;
+} obstacles;
+
+enum { MAX_OBSTACLES = 1 << 16 };
+
+static void add_obstacle(obstacles *o, glint_plot_box b)
+{
+    if (o->count == o->cap) {
+        size_t cap = o->cap ? 2 * o->cap : 64;
+        glint_plot_box *grown = cap <= MAX_OBSTACLES ? realloc(o->box, cap * sizeof *grown) : NULL;
+        if (!grown) {
+            o->failed = 1;
+            return;
+        }
+        o->box = grown;
+        o->cap = cap;
+    }
+    o->box[o->count++] = b;
+}
+
+/* walk_series's callback: squares along the segments, where they lie in
+ * the axes */
+static void line_obstacle(void *ctx, double px, double py, int move)
+{
+    obstacles *o = ctx;
+    if (!move) {
+        double dx = px - o->last_x, dy = py - o->last_y;
+        size_t steps = (size_t)fmin(ceil(sqrt(dx * dx + dy * dy) / o->step), 1e5);
+        for (size_t k = 0; k <= steps && !o->failed; k++) {
+            double t = steps ? (double)k / (double)steps : 0;
+            double x = o->last_x + t * dx, y = o->last_y + t * dy;
+            const glint_plot_box *w = &o->within;
+            if (x >= w->x && x <= w->x + w->w && y >= w->y && y <= w->y + w->h)
+                add_obstacle(o, (glint_plot_box){x - o->half, y - o->half, 2 * o->half,
+                                                 2 * o->half});
+        }
+    }
+    o->last_x = px;
+    o->last_y = py;
+}
+
+/* The point labels of a cartesian panel, placed among its markers, its
+ * lines, its legend (box, when it has one) and one another, inside the
+ * axes. */
+static void draw_point_labels(cairo_t *cr, const style *st, const panel_geom *g, const rect *legend)
+{
+    const glint_plot_panel *p = g->panel;
+    size_t labelled = 0;
+    for (size_t i = 0; i < p->series_count; i++)
+        for (size_t k = 0; p->series[i].point_labels && k < p->series[i].count; k++)
+            labelled += p->series[i].point_labels[k] != NULL;
+    if (!labelled)
+        return;
+    glint_plot_box bounds = {g->plot.x, g->plot.y, g->plot.w, g->plot.h};
+    obstacles o = {.step = 3 * st->thin, .half = st->thin, .within = bounds};
+    glint_plot_label_place *place = calloc(labelled, sizeof *place);
+    const char **text = calloc(labelled, sizeof *text);
+    uint32_t *color = calloc(labelled, sizeof *color);
+    set_font(cr, st->font_tick * 0.92, 0);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    size_t n = 0;
+    for (size_t i = 0; place && text && color && i < p->series_count; i++) {
+        const glint_plot_series *s = &p->series[i];
+        double r = s->marker ? marker_radius(st, s) * 1.3 : st->line;
+        if (s->dash != GLINT_PLOT_NO_LINE && s->count > 1)
+            walk_series(g, s, line_obstacle, &o);
+        for (size_t k = 0; k < s->count; k++) {
+            double px, py;
+            if (!point_shown(g, s->x[k], s->y[k], &px, &py))
+                continue;
+            if (s->marker)
+                add_obstacle(&o, (glint_plot_box){px - r, py - r, 2 * r, 2 * r});
+            if (!s->point_labels || !s->point_labels[k])
+                continue;
+            text[n] = s->point_labels[k];
+            color[n] = darker(s->color);
+            place[n] = (glint_plot_label_place){.x = px, .y = py,
+                                                .w = text_width(cr, text[n]),
+                                                .h = fe.ascent + fe.descent,
+                                                .gap = r + st->pad * 0.35};
+            n++;
+        }
+    }
+    if (legend->w > 0)
+        add_obstacle(&o, (glint_plot_box){legend->x, legend->y, legend->w, legend->h});
+    if (!place || !text || !color || o.failed) /* out of memory: no labels */
+        n = 0;
+    glint_plot_place_labels(place, n, o.box, o.count, bounds);
+    for (size_t i = 0; i < n; i++) {
+        const glint_plot_box *b = &place[i].box;
+        if (place[i].moved) { /* a line from the marker's edge to the label's nearest side */
+            double tx = fmax(b->x, fmin(place[i].x, b->x + b->w));
+            double ty = fmax(b->y, fmin(place[i].y, b->y + b->h));
+            double dx = tx - place[i].x, dy = ty - place[i].y, len = sqrt(dx * dx + dy * dy);
+            double from = place[i].gap - st->pad * 0.35;
+            if (len > from) {
+                set_color(cr, COLOR_AXIS);
+                cairo_set_line_width(cr, st->thin);
+                line(cr, place[i].x + dx * from / len, place[i].y + dy * from / len, tx, ty);
+                cairo_stroke(cr);
+            }
+        }
+        set_color(cr, color[i]);
+        cairo_move_to(cr, b->x, b->y + fe.ascent);
+        cairo_show_text(cr, text[i]);
+    }
+    free(place), free(text), free(color), free(o.box);
 }
 
 /* ---- cartesian panels ---------------------------------------------------------------- */
@@ -445,12 +722,6 @@ static double widest_label(cairo_t *cr, const tick_set *t, glint_plot_tick_forma
         w = fmax(w, text_width(cr, glint_plot_tick_label(format, t->major[i], t->step, buf,
                                                          sizeof buf)));
     return w;
-}
-
-static void line(cairo_t *cr, double x0, double y0, double x1, double y1)
-{
-    cairo_move_to(cr, x0, y0);
-    cairo_line_to(cr, x1, y1);
 }
 
 /* Vertical lines at xs and horizontal ones at ys across the plot area. */
@@ -544,6 +815,7 @@ static void draw_cartesian(cairo_t *cr, const style *st, const glint_plot_panel 
         line(cr, left - st->tick_len * 0.55, y, left, y);
     }
     cairo_stroke(cr);
+    draw_markers(cr, st, &g);
 
     set_color(cr, COLOR_TEXT);
     char buf[64];
@@ -568,7 +840,9 @@ static void draw_cartesian(cairo_t *cr, const style *st, const glint_plot_panel 
         set_font_fitting(cr, p->title, st->font_title, 1, area.w);
         text_at(cr, area.x + area.w / 2, area.y + st->font_title * 0.1, p->title, 0.5, V_TOP);
     }
-    draw_legend(cr, st, &g, &g.plot);
+    rect legend;
+    draw_legend(cr, st, &g, &g.plot, &legend);
+    draw_point_labels(cr, st, &g, &legend);
 }
 
 /* ---- polar panels ----------------------------------------------------------------------- */
@@ -641,6 +915,7 @@ static void draw_polar(cairo_t *cr, const style *st, const glint_plot_panel *p, 
     cairo_clip(cr);
     draw_series(cr, st, &g);
     cairo_restore(cr);
+    draw_markers(cr, st, &g);
 
     /* the outer circle and the surface line */
     set_color(cr, COLOR_AXIS);
@@ -686,7 +961,8 @@ static void draw_polar(cairo_t *cr, const style *st, const glint_plot_panel *p, 
         text_at(cr, g.cx, area.y + st->font_title * 0.1, p->title, 0.5, V_TOP);
     }
     rect legend_area = {area.x, area.y + title_h, area.w, area.h - title_h - below};
-    draw_legend(cr, st, &g, &legend_area);
+    rect legend;
+    draw_legend(cr, st, &g, &legend_area, &legend);
 }
 
 /* ---- the figure --------------------------------------------------------------------------- */
@@ -718,9 +994,17 @@ static void draw_figure(cairo_t *cr, const glint_plot_figure *fig, int width, in
     double pw = (width - 2 * margin - gap * (double)(panels - 1)) / (double)panels;
     /* stacked: the full width each, the height shared (x axes aligned) */
     double ph = (height - top - margin * 0.6 - st.pad * (double)(panels - 1)) / (double)panels;
+    /* a grid: cells of one size, row by row */
+    size_t columns = fig->columns > 0 ? (size_t)fig->columns : panels;
+    size_t rows = (panels + columns - 1) / columns;
+    double cw = (width - 2 * margin - gap * (double)(columns - 1)) / (double)columns;
+    double ch = (height - top - margin * 0.6 - gap * (double)(rows - 1)) / (double)rows;
     for (size_t i = 0; i < panels; i++) {
         rect area = {margin + (double)i * (pw + gap), top, pw, height - top - margin * 0.6};
-        if (fig->stacked)
+        if (fig->columns > 0)
+            area = (rect){margin + (double)(i % columns) * (cw + gap),
+                          top + (double)(i / columns) * (ch + gap), cw, ch};
+        else if (fig->stacked)
             area = (rect){margin, top + (double)i * (ph + st.pad), width - 2 * margin, ph};
         const glint_plot_panel *p = &fig->panels[i];
         cairo_save(cr);
@@ -771,6 +1055,8 @@ static glint_result check_figure(const glint_plot_figure *fig, const char *path,
     if (fig->panel_count > GLINT_PLOT_MAX_PANELS)
         return glint__fail(err, GLINT_ERR_INVALID, "'%s': %zu panels (at most %d)", path,
                            fig->panel_count, GLINT_PLOT_MAX_PANELS);
+    if (fig->columns < 0)
+        return glint__fail(err, GLINT_ERR_INVALID, "'%s': %d columns", path, fig->columns);
     size_t panels = fig->panel_count ? fig->panel_count : 1;
     for (size_t i = 0; i < panels; i++) {
         const glint_plot_panel *p = &fig->panels[i];

@@ -1,8 +1,9 @@
 /* plot.h — the small plotting module behind `glint plot` and the report.
  *
- * A figure is plain data: one or two panels (side by side or stacked), each
- * a cartesian panel (linear or log axes with automatic "nice" ticks) or a polar panel
- * (a lobe drawn as BRDF Explorer draws it: the normal points up, the curve
+ * A figure is plain data: one panel or several (side by side, stacked, or
+ * in a grid of columns), each a cartesian panel (linear or log axes with
+ * automatic "nice" ticks; lines, or points with markers and labels) or a
+ * polar panel (a lobe drawn as BRDF Explorer draws it: the normal points up, the curve
  * is mirrored to both sides over γ in [-90°, 90°], radius circles and angle
  * spokes labelled in degrees). Every option struct is zero-is-default: a
  * zeroed field means "automatic" or "the usual". The same drawing code
@@ -58,7 +59,7 @@ extern "C" {
 #define GLINT_PLOT_DEFAULT_HEIGHT 800
 #define GLINT_PLOT_MIN_SIZE 16    /* sides in pixels that glint_plot_write accepts */
 #define GLINT_PLOT_MAX_SIZE 16384
-#define GLINT_PLOT_MAX_PANELS 2
+#define GLINT_PLOT_MAX_PANELS 6
 
 typedef enum glint_plot_format { GLINT_PLOT_PNG, GLINT_PLOT_SVG, GLINT_PLOT_PDF } glint_plot_format;
 
@@ -66,8 +67,20 @@ typedef enum glint_plot_dash {
     GLINT_PLOT_SOLID = 0,
     GLINT_PLOT_DASHED,
     GLINT_PLOT_DOTTED,
-    GLINT_PLOT_DASH_DOT
+    GLINT_PLOT_DASH_DOT,
+    GLINT_PLOT_NO_LINE /* the points alone: a scatter series, with a marker */
 } glint_plot_dash;
+
+/* A filled shape at every point of a series, in its colour, drawn over the
+ * lines and whole where a point lies on the edge of the axes (points
+ * outside them get none). */
+typedef enum glint_plot_marker {
+    GLINT_PLOT_MARKER_NONE = 0,
+    GLINT_PLOT_MARKER_CIRCLE,
+    GLINT_PLOT_MARKER_SQUARE,
+    GLINT_PLOT_MARKER_DIAMOND,
+    GLINT_PLOT_MARKER_TRIANGLE
+} glint_plot_marker;
 
 typedef enum glint_plot_legend {
     GLINT_PLOT_LEGEND_AUTO = 0, /* the corner where it covers the fewest curve points */
@@ -103,6 +116,14 @@ typedef struct glint_plot_series {
     uint32_t color;     /* 0xRRGGBB; 0 is black */
     glint_plot_dash dash;
     double width;       /* line width relative to the figure's usual one; 0: 1 */
+    glint_plot_marker marker;
+    double marker_size; /* relative to the usual marker; 0: 1 */
+    /* Cartesian panels: a text beside each point that has one
+     * (point_labels[i]; NULL, or a NULL entry: none), in a darker shade of
+     * the colour, placed by glint_plot_place_labels among the panel's
+     * markers, its legend and the labels placed before it; one set away
+     * from its point is joined to it by a thin line. */
+    const char *const *point_labels;
 } glint_plot_series;
 
 typedef struct glint_plot_panel {
@@ -124,8 +145,11 @@ typedef struct glint_plot_figure {
     int width, height;  /* pixels; 0: GLINT_PLOT_DEFAULT_WIDTH x _HEIGHT */
     const char *title;  /* NULL: none */
     glint_plot_panel panels[GLINT_PLOT_MAX_PANELS];
-    size_t panel_count; /* 1 or 2 (side by side); 0 counts as 1 */
+    size_t panel_count; /* 1 to GLINT_PLOT_MAX_PANELS (side by side); 0 counts as 1 */
     int stacked;        /* 1: the panels one above the other, each the full width */
+    /* > 0: the panels in a grid of this many columns, row by row, every
+     * cell the same size (stacked is then ignored); 0: as stacked says */
+    int columns;
 } glint_plot_figure;
 
 /* The format named by path's extension (.png, .svg, .pdf, any case);
@@ -136,13 +160,41 @@ glint_result glint_plot_format_from_path(const char *path, glint_plot_format *ou
 
 /* Draws fig and writes it to path in the format of path's extension.
  * GLINT_ERR_INVALID for an inconsistent figure (a side outside
- * [GLINT_PLOT_MIN_SIZE, GLINT_PLOT_MAX_SIZE], more than two panels, a
+ * [GLINT_PLOT_MIN_SIZE, GLINT_PLOT_MAX_SIZE], more than
+ * GLINT_PLOT_MAX_PANELS panels, a negative column count, a
  * series with points but no arrays, a log polar axis), GLINT_ERR_UNSUPPORTED
  * for an unknown extension, GLINT_ERR_IO when the file cannot be written.
  * Every message names the file. */
 glint_result glint_plot_write(const glint_plot_figure *fig, const char *path, glint_error *err);
 
 /* The ticks the drawing marks and how it labels them: ticks.h. */
+
+/* ---- labels beside points ---- */
+
+typedef struct glint_plot_box {
+    double x, y, w, h; /* pixels: the top-left corner and the size */
+} glint_plot_box;
+
+typedef struct glint_plot_label_place {
+    double x, y;   /* in: the point */
+    double w, h;   /* in: the label's size */
+    double gap;    /* in: from the point to the label's nearest side when beside it */
+    glint_plot_box box; /* out: where the label goes */
+    int moved;     /* out: 1 when it is set away from its point (a line joins them) */
+} glint_plot_label_place;
+
+/* Places each label in turn at the first of the positions around its point
+ * (right, left, above, below, then the four corners, each `gap` from the
+ * point; then the same ring farther out, four times, each a label's height
+ * and a fifth farther) whose box overlaps no label placed before it, no
+ * obstacle (the markers, squares along the lines, the legend) and lies
+ * inside bounds (less than a square pixel in all counts as none); where
+ * every position overlaps, at the one that overlaps least (area outside
+ * bounds counts twice). Returns how many labels overlap something. Plain
+ * arithmetic, no drawing. */
+size_t glint_plot_place_labels(glint_plot_label_place *labels, size_t count,
+                               const glint_plot_box *obstacles, size_t obstacle_count,
+                               glint_plot_box bounds);
 
 #ifdef __cplusplus
 }
