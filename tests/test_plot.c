@@ -903,7 +903,8 @@ static void scatter_points_and_a_grid_of_panels(void **state)
     /* no line between the points: where the segment low-high crosses
      * x = 0.5, nothing red */
     uint32_t mx = (uint32_t)lround(col_sum[1] / (double)count[1]);
-    uint32_t my = (uint32_t)lround((row_sum[0] / (double)count[0] + row_sum[2] / (double)count[2]) / 2);
+    uint32_t my = (uint32_t)lround(
+        (row_sum[0] / (double)count[0] + row_sum[2] / (double)count[2]) / 2);
     assert_int_equal(count_near_in(&im, 0xff0000, 100, mx - 4, my - 4, mx + 4, my + 4), 0);
     /* the labels, in 0xff0000 darker (0x9e0000) */
     if (count_near(&im, 0x9e0000, 30) < 30)

@@ -647,7 +647,8 @@ size_t glint_figure_pareto_front(const double *x, const double *y, size_t count,
             continue;
         /* by x increasing (insertion: a few points); equal points both stay */
         size_t k = n++;
-        while (k > 0 && (x[front[k - 1]] > x[i] || (x[front[k - 1]] == x[i] && y[front[k - 1]] < y[i]))) {
+        while (k > 0 && (x[front[k - 1]] > x[i] ||
+                         (x[front[k - 1]] == x[i] && y[front[k - 1]] < y[i]))) {
             front[k] = front[k - 1];
             k--;
         }

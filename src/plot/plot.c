@@ -331,7 +331,9 @@ static void draw_marker(cairo_t *cr, const style *st, const glint_plot_series *s
     switch (s->marker) {
     case GLINT_PLOT_MARKER_NONE: return;
     case GLINT_PLOT_MARKER_CIRCLE: cairo_arc(cr, x, y, r, 0, 2 * PI); break;
-    case GLINT_PLOT_MARKER_SQUARE: cairo_rectangle(cr, x - r * 0.9, y - r * 0.9, r * 1.8, r * 1.8); break;
+    case GLINT_PLOT_MARKER_SQUARE:
+        cairo_rectangle(cr, x - r * 0.9, y - r * 0.9, r * 1.8, r * 1.8);
+        break;
     case GLINT_PLOT_MARKER_DIAMOND:
         r *= 1.3;
         cairo_move_to(cr, x, y - r);
