@@ -230,9 +230,11 @@ target_link_libraries(glint_study PUBLIC glint_render glint_image glint_table gl
 
 # ---- the report: its numbers, verdicts, folder, page and files ------------
 add_library(glint_report STATIC src/report/report.c src/report/folder.c src/report/hardware.c
-  src/report/page.c src/report/files.c)
+  src/report/gpu.c src/report/page.c src/report/files.c)
 target_include_directories(glint_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
-target_link_libraries(glint_report PUBLIC glint_study glint_table glint_plot glint_static m)
+# glint_gpu is there with or without the GPU compiler: without it the
+# section on a GPU says what is missing
+target_link_libraries(glint_report PUBLIC glint_study glint_table glint_plot glint_gpu glint_static m)
 
 # ---- shader export ---------------------------------------------------------
 add_library(glint_shader STATIC src/shader/tmp_bare.c src/shader/shader.c src/shader/fixed_export.c src/shader/sink.c)

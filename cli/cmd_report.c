@@ -29,6 +29,9 @@ static const cli_option options[] = {
     {0},
 };
 
+/* gpu.csv, gpu.md, fig-gpu-cost.png and .svg */
+enum { GPU_FILES = 4 };
+
 typedef struct report {
     const cli_command *cmd;
     const char *dir;    /* where the files go: the temporary folder */
@@ -89,7 +92,8 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
 {
     glint_report d;
     glint_report_fixed fixed = {0};
-    glint_report_files files = {.dir = r->dir, .report = &d, .fixed = &fixed,
+    glint_report_gpu gpu = {0};
+    glint_report_files files = {.dir = r->dir, .report = &d, .fixed = &fixed, .gpu = &gpu,
                                 .max_triangles = max_triangles, .step = on_step, .step_ctx = r};
     glint_error err;
     int status = 0;
@@ -103,13 +107,23 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
         if (glint_report_fixed_compute(&fixed, n, count, &err) != GLINT_OK)
             status = cli_fail(r->cmd, "%s", err.message);
     }
+    if (!status) {
+        /* every model on five AMD targets; without the driver the page
+         * says what is missing, and its four files are not written */
+        progress(r, "On a GPU (RADV)");
+        if (glint_report_gpu_compute(&gpu, &d, &err) != GLINT_OK)
+            status = cli_fail(r->cmd, "%s", err.message);
+        else if (!gpu.measured)
+            r->steps -= GPU_FILES;
+    }
     if (!status && glint_report_files_write(&files, &err) != GLINT_OK)
         status = report_fail(r, err.message);
     if (!status)
         status = write_explorer(r);
     if (!status) {
         progress(r, "index.html");
-        glint_report_page page = {.report = &d, .fixed = &fixed, .renders = files.renders,
+        glint_report_page page = {.report = &d, .fixed = &fixed, .gpu = &gpu,
+                                  .renders = files.renders,
                                   .render_count = files.render_count,
                                   .explorer = cli_explorer_file_count != 0,
                                   .explorer_missing = cli_explorer_missing};
@@ -119,6 +133,7 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
     glint_report_files_free(&files);
     glint_report_free(&d);
     glint_report_fixed_free(&fixed);
+    glint_report_gpu_free(&gpu);
     return status;
 }
 
@@ -153,9 +168,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     r.progress = isatty(STDERR_FILENO);
-    /* the numbers (2), the integer forms, the tables, the figures, the
-     * renders, the explorer and the page */
-    r.steps = 2 + 1 + 4 + 2 * GLINT_REPORT_FIGURES + GLINT_REPORT_RENDERS + 2;
+    /* the numbers (2), the integer forms, the GPU, the tables, the
+     * figures, the renders, the GPU's files, the explorer and the page */
+    r.steps = 2 + 1 + 1 + 4 + 2 * GLINT_REPORT_FIGURES + GLINT_REPORT_RENDERS + GPU_FILES + 2;
     /* Every file goes into a temporary folder beside the target, which
      * takes the target's place only once the report is complete. */
     glint_report_folder folder;
@@ -183,12 +198,15 @@ const cli_command cli_cmd_report = {
         "Writes into DIR (default glint-report): every figure of 'glint plot --list'\n"
         "as PNG and SVG (fig-NAME.png, fig-NAME.svg); the metrics of every model at\n"
         "n = 1 2 5 10 20 50 100 200 500 1000 (metrics.csv, metrics.md); the fitted\n"
-        "parameter of each family for max_abs (fits.csv, fits.md); and index.html,\n"
-        "which shows them in order, the paper's figures first, with a statement of\n"
-        "where the paper's modification is better and where worse than Schlick's\n"
-        "function. Each -m model joins every figure, table and render, is fitted if\n"
-        "it has parameters, and is set against the modification and Schlick's\n"
-        "function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
+        "parameter of each family for max_abs (fits.csv, fits.md); what each model\n"
+        "costs on five AMD GPUs as 'glint gpu' measures it (gpu.csv, gpu.md,\n"
+        "fig-gpu-cost.png and .svg; without Mesa's RADV driver, or with\n"
+        "GLINT_VULKAN_DRIVER naming none, the page says what is missing instead);\n"
+        "and index.html, which shows them in order, the paper's figures first, with\n"
+        "a statement of where the paper's modification is better and where worse\n"
+        "than Schlick's function. Each -m model joins every figure, table and\n"
+        "render, is fitted if it has parameters, and is set against the\n"
+        "modification and Schlick's function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
         "file system. Beside it, in DIR/explorer, the page of 'glint explore', which\n"
         "index.html links to (opened with the models -m added, in its address). The\n"
         "report is written into a hidden folder beside DIR\n"

@@ -168,6 +168,29 @@ static void compute_gathers_the_models_and_their_numbers(void **state)
     assert_non_null(got);
     assert_true(got->max_abs == want.max_abs && got->energy_ratio == want.energy_ratio);
     assert_null(glint_report_metrics_of(&r, glint_model_find("sg-a"), 0));
+
+    /* On a GPU, with the driver hidden (GLINT_VULKAN_DRIVER set and empty,
+     * or a build without the compiler): nothing measured, the reason
+     * kept, and it is no failure; the errors are the metrics' at n = 50 */
+    char *saved = getenv("GLINT_VULKAN_DRIVER") ? strdup(getenv("GLINT_VULKAN_DRIVER")) : NULL;
+    assert_int_equal(setenv("GLINT_VULKAN_DRIVER", "", 1), 0);
+    glint_report_gpu g;
+    assert_int_equal(glint_report_gpu_compute(&g, &r, &err), GLINT_OK);
+    assert_null(g.measured);
+    assert_true(strstr(g.missing, "GLINT_VULKAN_DRIVER") || strstr(g.missing, "built without"));
+    assert_int_equal(g.model_count, 1 + r.model_count);
+    assert_ptr_equal(g.models, r.all);
+    j = glint_report_n_index(&r, GLINT_REPORT_GPU_N);
+    assert_true(r.n[j] == GLINT_REPORT_GPU_N);
+    assert_true(g.error[0] == r.reference[j].max_abs);
+    for (size_t i = 1; i < g.model_count; i++)
+        assert_true(g.error[i] == glint_report_metrics_of(&r, r.all[i], j)->max_abs);
+    glint_report_gpu_free(&g);
+    if (saved)
+        setenv("GLINT_VULKAN_DRIVER", saved, 1);
+    else
+        unsetenv("GLINT_VULKAN_DRIVER");
+    free(saved);
     glint_report_free(&r);
     glint_model_free(mine);
 }
@@ -264,6 +287,7 @@ static void report_file_names(void **state)
 {
     (void)state;
     const char *yes[] = {"index.html", "metrics.csv", "fits.md", "fig-lobe.png", "fig-polar.svg",
+                         "gpu.csv", "gpu.md", "fig-gpu-cost.png", "fig-gpu-cost.svg",
                          "compare-teapot-n10.png", "compare-chart-n500.csv",
                          "explorer/index.html", "explorer/assets/page.js"};
     const char *dirs[] = {"explorer", "explorer/assets"};
@@ -308,8 +332,27 @@ typedef struct page_fake {
     uint32_t fixed_n[3];
     glint_fixed_error error[GLINT_REPORT_FIXED_FORMS * 3];
     glint_table renders[2];
+    /* on a GPU: the four models on polaris10 and navi21 */
+    glint_report_gpu gpu;
+    glint_gpu_report gpu_report;
+    glint_gpu_cost gpu_cost[4 * 2], gpu_reference[2];
+    int gpu_targets[2];
     glint_report_page page;
 } page_fake;
+
+/* model i on target k: inverse throughput, vector instructions, the bare
+ * formula's, the whole program's */
+static void gpu_set(page_fake *f, size_t i, size_t k, double throughput, double valu,
+                    double bare_valu, double program_valu)
+{
+    glint_gpu_cost *c = &f->gpu_cost[i * 2 + k];
+    c->exported.throughput = throughput;
+    c->exported.valu = valu;
+    c->bare.valu = bare_valu;
+    c->program_valu = program_valu;
+    if (i == 0)
+        f->gpu_reference[k] = *c;
+}
 
 static glint_metrics *page_at(page_fake *f, int i, int j) { return &f->metrics[i * 3 + j]; }
 
@@ -385,7 +428,25 @@ static void page_fake_init(page_fake *f)
         glint_table_init(&f->renders[i], col, 1);
         assert_int_equal(glint_table_cell(&f->renders[i], "the sheet's row %d", i), 0);
     }
-    f->page = (glint_report_page){.report = r, .fixed = x, .renders = f->renders,
+    /* phong, schlick-mod, schlick and the odd model; the odd one alone
+     * within max_abs 0.01, and cheaper than phong on polaris10 only */
+    glint_report_gpu *g = &f->gpu;
+    g->models = r->all;
+    g->model_count = 4;
+    const double error[4] = {0, 0.125, 0.25, 0.005};
+    memcpy(g->error, error, sizeof error);
+    f->gpu_targets[0] = glint_gpu_target_find("polaris10");
+    f->gpu_targets[1] = glint_gpu_target_find("navi21");
+    f->gpu_report = (glint_gpu_report){.model_count = 4, .target_count = 2,
+                                       .cost = f->gpu_cost, .reference = f->gpu_reference,
+                                       .targets = f->gpu_targets, .evaluations = 16};
+    snprintf(f->gpu_report.driver, sizeof f->gpu_report.driver, "radv <Mesa> & co");
+    gpu_set(f, 0, 0, 50, 7, 3, 512), gpu_set(f, 0, 1, 13.5, 7, 3, 504);
+    gpu_set(f, 1, 0, 34, 9, 6, 500), gpu_set(f, 1, 1, 21.25, 9, 6, 542);
+    gpu_set(f, 2, 0, 42, 8, 4, 520), gpu_set(f, 2, 1, 15, 8, 4, 512);
+    gpu_set(f, 3, 0, 38, 12, 4, 530), gpu_set(f, 3, 1, 14, 12, 2, 515);
+    g->measured = &f->gpu_report;
+    f->page = (glint_report_page){.report = r, .fixed = x, .gpu = g, .renders = f->renders,
                                   .render_count = 2, .explorer = 1};
 }
 
@@ -440,6 +501,8 @@ static int linked_file(const char *name, int explorer)
     static const char *const figures[] = {"lobe",  "approx", "epi-error", "compare",
                                           "error-angle", "polar", "energy", "fixed-error"};
     static const char *const files[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md",
+                                        "gpu.csv", "gpu.md", "fig-gpu-cost.png",
+                                        "fig-gpu-cost.svg",
                                         "compare-teapot-n10.png", "compare-teapot-n10.csv",
                                         "compare-teapot-n50.png", "compare-teapot-n50.csv"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
@@ -502,11 +565,12 @@ static void page_links_only_the_files_written(void **state)
         assert_has(text, want);
     }
     assert_null(glint_report_figure(8));
-    /* the sections in order, "In hardware" after the renders */
+    /* the sections in order, "In hardware" after the renders, "On a GPU"
+     * after it, with its figure and files */
     static const char *const sections[] = {"paper", "measured", "fits", "renders", "hardware",
-                                           "files"};
+                                           "gpu", "files"};
     last = 0;
-    for (size_t i = 0; i < 6; i++) {
+    for (size_t i = 0; i < 7; i++) {
         char want[64];
         snprintf(want, sizeof want, "<h2 id=\"%s\">", sections[i]);
         size_t at = place_of(text, want);
@@ -522,6 +586,11 @@ static void page_links_only_the_files_written(void **state)
     assert_has(text, "the sheet's row 1");
     assert_lacks(text, "n500");
     assert_lacks(text, "compare-chart");
+    assert_true(place_of(text, "<figure id=\"fig-gpu-cost\">\n<a href=\"fig-gpu-cost.svg\"><img "
+                               "src=\"fig-gpu-cost.png\"") > place_of(text, "<h2 id=\"gpu\">"));
+    assert_has(text, "<b>Figure 9.</b>");
+    assert_has(text, "<li><a href=\"gpu.csv\">gpu.csv</a>, <a href=\"gpu.md\">gpu.md</a></li>");
+    assert_has(text, "<li><a href=\"fig-gpu-cost.png\">fig-gpu-cost.png</a>");
     /* the explorer beside the page */
     assert_has(text, "<a href=\"explorer/index.html#m=schlick&amp;m=schlick-mod&amp;"
                      "m=a%3Cb%26c%3E\">the explorer</a>");
@@ -673,6 +742,107 @@ static void page_sentences_follow_the_numbers(void **state)
     assert_has(text, "within 0.625 LSB of their formulas at every exponent measured.</li>");
     assert_has(text, "0.062 with 24-bit entries");
     assert_has(text, "which wider entries shrink.</li>");
+    free(text);
+    page_fake_free(&f);
+}
+
+/* "On a GPU": the table, the figure's caption and every sentence from the
+ * numbers made up in page_fake_init (worked out here by hand); without
+ * the measurements, one sentence that says why, and nothing else of it. */
+static void page_gpu_section_follows_the_numbers(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    char *text = page_text(&f.page);
+    assert_has(text, "compiles the function <code>glint shader</code> exports for 2 AMD GPUs");
+    assert_has(text, "a compute shader of 16 straight-line evaluations per lane, minus one that "
+                     "computes the identity clamp(c, 0, 1) as many times, divided by 16;");
+    assert_has(text, "Driver: radv &lt;Mesa&gt; &amp; co.</p>");
+    /* the table: valu, transcendental, inverse_throughput, relative_to_phong,
+     * bare_valu, domain_rules_valu, program_valu, program_saves_valu */
+    assert_has(text, "<th>model</th><th>target</th><th>generation</th><th>valu</th>"
+                     "<th>transcendental</th><th>inverse_throughput</th><th>relative_to_phong</th>"
+                     "<th>bare_valu</th><th>domain_rules_valu</th><th>program_valu</th>"
+                     "<th>program_saves_valu</th>");
+    assert_has(text, "<tr><td>a&lt;b&amp;c&gt;</td><td>navi21</td><td>RDNA 2</td><td "
+                     "class=\"num\">12</td><td class=\"num\">0</td><td class=\"num\">14</td><td "
+                     "class=\"num\">1.037</td><td class=\"num\">2</td><td class=\"num\">10</td>"
+                     "<td class=\"num\">515</td><td class=\"num\">-11</td></tr>");
+    assert_has(text, "phong (pow) is exact: its max_abs of 0 is drawn at 0.0001, the floor of "
+                     "the axis.");
+    /* (a) cheaper than pow within the bound */
+    assert_has(text, "within max_abs 0.01 of cos^n at n = 50, target by target:");
+    assert_has(text, "<li>polaris10 (GCN 4), where phong costs 50 cycles: a&lt;b&amp;c&gt; "
+                     "(38).</li>");
+    assert_has(text, "<li>navi21 (RDNA 2), where phong costs 13.5 cycles: none (pow is the "
+                     "cheapest within the bound).</li>");
+    /* (b) the modification against pow */
+    assert_has(text, "<li>polaris10 (GCN 4): schlick-mod costs 0.68 times phong's inverse "
+                     "throughput (34 against 50 cycles: cheaper); in the whole program, "
+                     "schlick-mod instead of pow saves 12 of 512 vector instructions.</li>");
+    assert_has(text, "<li>navi21 (RDNA 2): schlick-mod costs 1.57 times phong's inverse "
+                     "throughput (21.25 against 13.5 cycles: dearer); in the whole program, "
+                     "schlick-mod instead of pow costs 38 more vector instructions than pow's "
+                     "504.</li>");
+    assert_has(text, "In short, of the 2 targets schlick-mod is cheaper than pow by ACO's "
+                     "estimate on 1 (polaris10), and has fewer vector instructions than pow in "
+                     "the whole program on 1 (polaris10).</p>");
+    /* (c) the domain rules: 3 for schlick-mod on both, 10 for the odd one on navi21 */
+    assert_has(text, "cost from 3 (schlick-mod on polaris10) to 10 (a&lt;b&amp;c&gt; on navi21) "
+                     "vector instructions per evaluation over the 4 models and 2 targets.</p>");
+    free(text);
+    /* the same program: nothing saved; dearer everywhere */
+    f.gpu_cost[1 * 2 + 0].program_valu = 512;
+    f.gpu_cost[1 * 2 + 0].exported.throughput = 60;
+    text = page_text(&f.page);
+    assert_has(text, "schlick-mod instead of pow saves none of pow's 512 vector instructions.");
+    assert_has(text, "schlick-mod is cheaper than pow by ACO's estimate on none, and has fewer "
+                     "vector instructions than pow in the whole program on none.</p>");
+    free(text);
+    /* not measured: why, in one sentence; no table, figure or files */
+    f.gpu.measured = NULL;
+    snprintf(f.gpu.missing, sizeof f.gpu.missing, "no <driver> & such");
+    text = page_text(&f.page);
+    check_links(text, 1);
+    assert_has(text, "<h2 id=\"gpu\">On a GPU</h2>\n<p id=\"gpu-missing\">This report has no "
+                     "measurement on a GPU: no &lt;driver&gt; &amp; such.</p>\n<h2 id=\"files\">");
+    assert_lacks(text, "gpu-cost");
+    assert_lacks(text, "gpu.csv");
+    assert_lacks(text, "Figure 9");
+    free(text);
+    f.page.gpu = NULL;
+    text = page_text(&f.page);
+    assert_has(text, "This report has no measurement on a GPU: it was not measured.</p>");
+    free(text);
+    page_fake_free(&f);
+}
+
+/* gpu.csv: the columns of glint gpu --format csv that the section shows,
+ * %.9g; gpu.md the same for people. */
+static void gpu_table_has_glint_gpus_columns(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    f.gpu_cost[3 * 2 + 1].exported.trans = 1.0 / 3;
+    glint_table t;
+    assert_int_equal(glint_report_gpu_table(&t, &f.gpu, GLINT_TABLE_CSV), 0);
+    char *text = NULL;
+    size_t size = 0;
+    FILE *to = open_memstream(&text, &size);
+    assert_non_null(to);
+    glint_table_print(&t, GLINT_TABLE_CSV, to);
+    fclose(to);
+    glint_table_free(&t);
+    assert_true(strncmp(text, "model,target,generation,valu,transcendental,inverse_throughput,"
+                              "relative_to_phong,bare_valu,domain_rules_valu,program_valu,"
+                              "program_saves_valu\nphong,polaris10,GCN 4,7,0,50,1,3,4,512,0\n",
+                        strlen("model,target,generation,valu,transcendental,inverse_throughput,"
+                               "relative_to_phong,bare_valu,domain_rules_valu,program_valu,"
+                               "program_saves_valu\nphong,polaris10,GCN 4,7,0,50,1,3,4,512,0\n")) ==
+                0);
+    assert_has(text, "\na<b&c>,navi21,RDNA 2,12,0.333333333,14,1.03703704,2,10,515,-11\n");
     free(text);
     page_fake_free(&f);
 }
@@ -958,6 +1128,8 @@ int main(void)
         cmocka_unit_test(page_opens_the_explorer_with_the_added_models),
         cmocka_unit_test(page_without_the_explorer_says_why),
         cmocka_unit_test(page_sentences_follow_the_numbers),
+        cmocka_unit_test(page_gpu_section_follows_the_numbers),
+        cmocka_unit_test(gpu_table_has_glint_gpus_columns),
     };
     /* in order: each folder test starts from the one before */
     const struct CMUnitTest folder[] = {

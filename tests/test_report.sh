@@ -77,8 +77,8 @@ head -c 8 "$dir/fig-lobe.png" | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' 
 # cos^1000 at c = 255/256 from awk.
 hw=$(sed -n '/<h2 id="hardware">In hardware<\/h2>/,/<h2 id="files">/p' "$page")
 [ -n "$hw" ] || fail "no section 'In hardware'"
-[ "$(grep -oE '<h2 id="[a-z]+"' "$page" | tail -3 | tr '\n' ' ')" = '<h2 id="renders" <h2 id="hardware" <h2 id="files" ' ] ||
-    fail "'In hardware' should follow the renders"
+[ "$(grep -oE '<h2 id="[a-z]+"' "$page" | tail -4 | tr '\n' ' ')" = '<h2 id="renders" <h2 id="hardware" <h2 id="gpu" <h2 id="files" ' ] ||
+    fail "'In hardware' should follow the renders, 'On a GPU' it"
 grep -q '<img src="fig-fixed-error.png"' <<<"$hw" || fail "'In hardware' lacks its figure"
 rows=$(sed '/What each costs in gates/,$d' <<<"$hw" | grep -E '^<tr><td>' | sed -E 's|</td><td class="num">|,|g; s|^<tr><td>||; s|</td></tr>$||')
 [ "$(cut -d, -f1 <<<"$rows" | tr '\n' '|')" = "schlick q16|schlick q16-newton|schlick-mod q16|schlick-mod q16-newton|schlick2 q16|schlick2 q16-newton|lyon (pow-trunc m=4)|lut256|lut256:12|" ] ||
@@ -98,6 +98,96 @@ best=$(awk -F, 'NR == 1 || $6 + 0 < v { v = $6 + 0; b = $1 } END { print b }' <<
 grep -qF "Closest to cos^n at n = 100: $best," <<<"$hw" || fail "'In hardware': the closest at n = 100 should be $best"
 grep -qF "are within 0.500 LSB of their formulas at every exponent measured: correctly rounded" <<<"$hw" ||
     fail "'In hardware': the divide forms' finding"
+
+# "On a GPU", after "In hardware". Where glint gpu runs (the RADV driver is
+# here): its figure and files, gpu.csv glint gpu's own columns of the same
+# names, and the sentences worked out here from glint gpu's table and
+# metrics.csv (max_abs at n = 50; phong's is 0): per target, the models
+# cheaper than phong within 0.01; what schlick-mod saves in the whole
+# program; the least and most the domain rules cost. Where it does not,
+# the section says what glint gpu says is missing, and nothing else.
+section=$(sed -n '/<h2 id="gpu">On a GPU<\/h2>/,/<h2 id="files">/p' "$page")
+[ -n "$section" ] || fail "no section 'On a GPU'"
+if "$glint" gpu --format csv >"$tmp/gpu.csv" 2>"$tmp/gpu.err"; then
+    for f in gpu.csv gpu.md fig-gpu-cost.png fig-gpu-cost.svg; do
+        [ -s "$dir/$f" ] || fail "'On a GPU': no $f"
+    done
+    head -c 8 "$dir/fig-gpu-cost.png" | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' || fail "fig-gpu-cost.png is not a PNG"
+    grep -q '<img src="fig-gpu-cost.png"' <<<"$section" || fail "'On a GPU' lacks its figure"
+    grep -q '<th>inverse_throughput</th><th>relative_to_phong</th>' <<<"$section" || fail "'On a GPU' lacks its table"
+    driver=$("$glint" gpu --format json -m sg --target navi21 --no-program | jq -r .driver)
+    grep -qF "Driver: $driver.</p>" <<<"$section" || fail "'On a GPU' does not name the driver '$driver'"
+    # glint gpu's table with its one quoted column (spirv_ext) blanked, and
+    # cut to the report's columns
+    sed -E 's/"[^"]*"/-/g' "$tmp/gpu.csv" >"$tmp/gpu-plain.csv"
+    cut -d, -f1-5,12-14,16,19,20 "$tmp/gpu-plain.csv" | cmp -s - "$dir/gpu.csv" ||
+        fail "gpu.csv is not glint gpu's columns: $(cut -d, -f1-5,12-14,16,19,20 "$tmp/gpu-plain.csv" | diff - "$dir/gpu.csv" | head -4)"
+    head -1 "$dir/gpu.md" | grep -q '^| model | target | generation | valu | transcendental | inverse_throughput |' ||
+        fail "gpu.md header: $(head -1 "$dir/gpu.md")"
+    targets=$(awk -F, 'NR > 1 && !seen[$2]++ { printf "%s ", $2 }' "$tmp/gpu-plain.csv")
+    [ "$targets" = "polaris10 vega10 navi10 navi21 gfx1100 " ] || fail "glint gpu's targets: $targets"
+    for t in $targets; do
+        want=$(awk -F, -v t="$t" 'NR == FNR { if ($2 == 50) err[$1] = $6; next }
+            FNR > 1 && $2 == t { cost[$1] = $12; gen = $3; order[++k] = $1 }
+            END { p = cost["phong"]; out = ""
+                for (i = 1; i <= k; i++) { m = order[i]
+                    if (m != "phong" && cost[m] < p && (m in err) && err[m] <= 0.01)
+                        out = out (out == "" ? "" : ", ") sprintf("%s (%.4g)", m, cost[m]) }
+                printf "<li>%s (%s), where phong costs %.4g cycles: %s</li>", t, gen, p,
+                    out == "" ? "none (pow is the cheapest within the bound)." : out "." }' \
+            "$dir/metrics.csv" "$tmp/gpu-plain.csv")
+        grep -qF "$want" <<<"$section" || fail "'On a GPU' on $t: want '$want', got '$(grep -F "<li>$t (" <<<"$section" | head -1)'"
+        want=$(awk -F, -v t="$t" '$2 == t && $1 == "phong" { pc = $12; pv = $19 }
+            $2 == t && $1 == "schlick-mod" { mc = $12; mv = $19; gen = $3 }
+            END { x = pv - mv
+                printf "<li>%s (%s): schlick-mod costs %.2f times phong%ss inverse throughput (%.4g against %.4g cycles: %s); ",
+                    t, gen, mc / pc, "\047", mc, pc, mc < pc ? "cheaper" : mc > pc ? "dearer" : "the same"
+                if (x > 0) printf "in the whole program, schlick-mod instead of pow saves %.4g of %.4g vector instructions.</li>", x, pv
+                else if (x < 0) printf "in the whole program, schlick-mod instead of pow costs %.4g more vector instructions than pow%ss %.4g.</li>", -x, "\047", pv
+                else printf "in the whole program, schlick-mod instead of pow saves none of pow%ss %.4g vector instructions.</li>", "\047", pv }' \
+            "$tmp/gpu-plain.csv")
+        grep -qF "$want" <<<"$section" || fail "'On a GPU', schlick-mod on $t: want '$want'"
+    done
+    want=$(awk -F, 'NR > 1 { v = $16 + 0
+            if (!lo_set || v < lo) { lo = v; lm = $1; lt = $2; lo_set = 1 }
+            if (!hi_set || v > hi) { hi = v; hm = $1; ht = $2; hi_set = 1 } }
+        END { printf "cost from %.4g (%s on %s) to %.4g (%s on %s) vector instructions per evaluation over the %d models and 5 targets.", lo, lm, lt, hi, hm, ht, (NR - 1) / 5 }' \
+        "$tmp/gpu-plain.csv")
+    grep -qF "$want" <<<"$section" || fail "'On a GPU', the domain rules: want '$want'"
+    # GLINT_VULKAN_DRIVER names the driver: the one found, or none
+    icd=$(ls /usr/share/vulkan/icd.d/radeon_icd.*.json /etc/vulkan/icd.d/radeon_icd.*.json 2>/dev/null | head -1)
+    if [ -n "$icd" ]; then
+        GLINT_VULKAN_DRIVER=$icd "$glint" gpu -m sg --target navi21 --no-program --format csv >/dev/null 2>"$tmp/err" ||
+            fail "glint gpu with GLINT_VULKAN_DRIVER=$icd: $(cat "$tmp/err")"
+    fi
+    GLINT_VULKAN_DRIVER= "$glint" gpu -m sg >"$tmp/gpu.out" 2>"$tmp/err"
+    [ $? -eq 1 ] && [ ! -s "$tmp/gpu.out" ] && grep -qF "glint gpu: no RADV driver: GLINT_VULKAN_DRIVER is set and empty" "$tmp/err" ||
+        fail "glint gpu with GLINT_VULKAN_DRIVER empty: $(cat "$tmp/err")"
+else
+    why=$(sed 's/^glint gpu: //; s/&/\&amp;/g; s/</\&lt;/g; s/>/\&gt;/g' "$tmp/gpu.err")
+    grep -qF "<p id=\"gpu-missing\">This report has no measurement on a GPU: $why.</p>" <<<"$section" ||
+        fail "'On a GPU' does not say why it has no numbers ($why): $section"
+fi
+# The driver hidden (GLINT_VULKAN_DRIVER names a file that is not there):
+# the report succeeds, says so in its place, has no GPU figure or table,
+# and is otherwise the same.
+GLINT_VULKAN_DRIVER=$tmp/no-such-driver.json "$glint" gpu -m sg >/dev/null 2>"$tmp/gpu.err" &&
+    fail "glint gpu with a missing GLINT_VULKAN_DRIVER file succeeded"
+GLINT_VULKAN_DRIVER=$tmp/no-such-driver.json "$glint" report -o "$tmp/nogpu" >"$tmp/stdout" 2>"$tmp/stderr" ||
+    fail "report without the GPU driver: exit $?: $(cat "$tmp/stderr")"
+[ "$(cat "$tmp/stdout")" = "$tmp/nogpu/index.html" ] || fail "report without the GPU driver: stdout $(cat "$tmp/stdout")"
+why=$(sed 's/^glint gpu: //; s/&/\&amp;/g; s/</\&lt;/g; s/>/\&gt;/g' "$tmp/gpu.err")
+grep -qF "<h2 id=\"gpu\">On a GPU</h2>
+<p id=\"gpu-missing\">This report has no measurement on a GPU: $why.</p>
+<h2 id=\"files\">" "$tmp/nogpu/index.html" || fail "report without the GPU driver does not say why ($why)"
+grep -qF "no-such-driver.json" <<<"$why" || fail "glint gpu without the driver: $why"
+for f in gpu.csv gpu.md fig-gpu-cost.png fig-gpu-cost.svg; do
+    [ -e "$tmp/nogpu/$f" ] && fail "report without the GPU driver wrote $f"
+done
+grep -q 'gpu-cost\|gpu\.csv' "$tmp/nogpu/index.html" && fail "report without the GPU driver links GPU files"
+cmp -s "$tmp/nogpu/metrics.csv" "$dir/metrics.csv" || fail "report without the GPU driver: metrics.csv"
+[ "$(ls "$tmp/nogpu" | grep -vc gpu)" = "$(ls "$dir" | grep -vc gpu)" ] || fail "report without the GPU driver: other files differ"
+rm -rf "$tmp/nogpu"
 
 # The rendered section: a compare sheet and its CSV for each scene and n.
 for scene in teapot chart; do

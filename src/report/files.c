@@ -46,6 +46,39 @@ static glint_result write_table(const char *dir, const char *name, const glint_t
     return glint_atomic_commit(&out, err);
 }
 
+/* The section on a GPU's table and figure, where it was measured. */
+static glint_result write_gpu(const glint_report_files *f, glint_error *err)
+{
+    if (!f->gpu || !f->gpu->measured)
+        return GLINT_OK;
+    static const struct {
+        const char *name;
+        glint_table_format format;
+    } tables[] = {{"gpu.csv", GLINT_TABLE_CSV}, {"gpu.md", GLINT_TABLE_MARKDOWN}};
+    for (size_t i = 0; i < sizeof tables / sizeof tables[0]; i++) {
+        step(f, tables[i].name);
+        glint_table t;
+        glint_result r = glint_report_gpu_table(&t, f->gpu, tables[i].format)
+                             ? out_of_memory(err)
+                             : write_table(f->dir, tables[i].name, &t, tables[i].format, err);
+        glint_table_free(&t);
+        if (r != GLINT_OK)
+            return r;
+    }
+    for (int svg = 0; svg < 2; svg++) {
+        const char *name = svg ? "fig-gpu-cost.svg" : "fig-gpu-cost.png";
+        step(f, name);
+        char *path = join(f->dir, name);
+        if (!path)
+            return out_of_memory(err);
+        glint_result r = glint_report_gpu_figure(f->gpu, path, err);
+        free(path);
+        if (r != GLINT_OK)
+            return r;
+    }
+    return GLINT_OK;
+}
+
 static glint_result write_tables(const glint_report_files *f, glint_error *err)
 {
     static const struct {
@@ -193,6 +226,8 @@ glint_result glint_report_files_write(glint_report_files *f, glint_error *err)
     for (size_t i = 0; r == GLINT_OK && i < GLINT_REPORT_RENDERS; i++)
         if ((r = write_render(f, i, &f->renders[i], err)) == GLINT_OK)
             f->render_count++;
+    if (r == GLINT_OK)
+        r = write_gpu(f, err);
     return r;
 }
 

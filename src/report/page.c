@@ -332,6 +332,157 @@ static int html_hardware(FILE *to, const glint_report_page *p)
     return status;
 }
 
+/* ---- on a GPU ---- */
+
+static void put_target(FILE *to, const glint_gpu_target *tg)
+{
+    fprintf(to, "%s (%s)", tg->name, tg->generation);
+}
+
+/* (a) per target, the models cheaper than pow within the bound */
+static void gpu_cheaper(FILE *to, const glint_report_gpu *g)
+{
+    fprintf(to, "<p>Cheaper than phong (pow) by ACO's estimate and within max_abs %g of cos^n "
+                "at n = %d, target by target:</p>\n<ul class=\"gpu-cheaper\">\n",
+            GLINT_REPORT_GPU_BOUND, GLINT_REPORT_GPU_N);
+    size_t found[1 + GLINT_REPORT_MAX_MODELS];
+    for (size_t k = 0; k < glint_report_gpu_targets(g); k++) {
+        fputs("<li>", to);
+        put_target(to, glint_report_gpu_target(g, k));
+        fprintf(to, ", where phong costs %.4g cycles: ",
+                g->measured->reference[k].exported.throughput);
+        size_t n = glint_report_gpu_cheaper_within(g, k, GLINT_REPORT_GPU_BOUND, found);
+        for (size_t i = 0; i < n; i++) {
+            fputs(i == 0 ? "" : ", ", to);
+            glint_html_text(g->models[found[i]]->name, to);
+            fprintf(to, " (%.4g)", glint_report_gpu_cost(g, found[i], k)->exported.throughput);
+        }
+        fputs(n ? ".</li>\n" : "none (pow is the cheapest within the bound).</li>\n", to);
+    }
+    fputs("</ul>\n", to);
+}
+
+/* "on 2 (polaris10, vega10)" or "on none": the targets where which[k]. */
+static void put_targets(FILE *to, const glint_report_gpu *g, const int *which, size_t count)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < count; k++)
+        n += which[k] != 0;
+    if (n == 0) {
+        fputs("on none", to);
+        return;
+    }
+    fprintf(to, "on %zu (", n);
+    for (size_t k = 0, any = 0; k < count; k++)
+        if (which[k])
+            fprintf(to, "%s%s", any++ ? ", " : "", glint_report_gpu_target(g, k)->name);
+    fputc(')', to);
+}
+
+/* (b) the seed's modification against pow on each generation */
+static void gpu_modification(FILE *to, const glint_report_gpu *g)
+{
+    const glint_model *mod = glint_model_find("schlick-mod");
+    size_t i = 0;
+    while (i < g->model_count && g->models[i] != mod)
+        i++;
+    if (i == g->model_count)
+        return;
+    enum { MAX_TARGETS = 64 };
+    int cheaper[MAX_TARGETS] = {0}, saves[MAX_TARGETS] = {0};
+    size_t targets = glint_report_gpu_targets(g);
+    if (targets > MAX_TARGETS)
+        targets = MAX_TARGETS;
+    fputs("<p>Does the paper's modification, schlick-mod, still save anything over pow?</p>\n"
+          "<ul class=\"gpu-modification\">\n",
+          to);
+    for (size_t k = 0; k < targets; k++) {
+        const glint_gpu_cost *c = glint_report_gpu_cost(g, i, k), *pw = &g->measured->reference[k];
+        double ratio = c->exported.throughput / pw->exported.throughput;
+        double saved = pw->program_valu - c->program_valu;
+        cheaper[k] = c->exported.throughput < pw->exported.throughput;
+        saves[k] = saved > 0;
+        fputs("<li>", to);
+        put_target(to, glint_report_gpu_target(g, k));
+        fprintf(to, ": schlick-mod costs %.2f times phong's inverse throughput (%.4g against %.4g "
+                    "cycles: %s); in the whole program, schlick-mod instead of pow ",
+                ratio, c->exported.throughput, pw->exported.throughput,
+                cheaper[k] ? "cheaper" : c->exported.throughput > pw->exported.throughput
+                                             ? "dearer" : "the same");
+        if (saved > 0)
+            fprintf(to, "saves %.4g of %.4g vector instructions.</li>\n", saved, pw->program_valu);
+        else if (saved < 0)
+            fprintf(to, "costs %.4g more vector instructions than pow's %.4g.</li>\n", -saved,
+                    pw->program_valu);
+        else
+            fprintf(to, "saves none of pow's %.4g vector instructions.</li>\n", pw->program_valu);
+    }
+    fprintf(to, "</ul>\n<p class=\"summary\">In short, of the %zu targets schlick-mod is cheaper "
+                "than pow by ACO's estimate ",
+            targets);
+    put_targets(to, g, cheaper, targets);
+    fputs(", and has fewer vector instructions than pow in the whole program ", to);
+    put_targets(to, g, saves, targets);
+    fputs(".</p>\n", to);
+}
+
+static int html_gpu(FILE *to, const glint_report_page *p)
+{
+    const glint_report_gpu *g = p->gpu;
+    fputs("<h2 id=\"gpu\">On a GPU</h2>\n", to);
+    if (!g || !g->measured) {
+        fputs("<p id=\"gpu-missing\">This report has no measurement on a GPU: ", to);
+        glint_html_text(g && g->missing[0] ? g->missing : "it was not measured", to);
+        fputs(".</p>\n", to);
+        return 0;
+    }
+    const glint_gpu_report *m = g->measured;
+    fprintf(to,
+            "<p>What each model costs where shaders run, as a GPU driver's own compiler says: "
+            "Mesa's Vulkan driver RADV, on its null device (no GPU needed), compiles the "
+            "function <code>glint shader</code> exports for %zu AMD GPUs, and its compiler ACO "
+            "reports the machine code and its estimate of the cycles a wave is busy, the "
+            "inverse throughput (the cost here, lower is cheaper). Every number is per "
+            "evaluation: a compute shader of %d straight-line evaluations per lane, minus one "
+            "that computes the identity clamp(c, 0, 1) as many times, divided by %d; the "
+            "program columns count the whole <code>--full</code> fragment program. Driver: ",
+            m->target_count, m->evaluations, m->evaluations);
+    glint_html_text(m->driver, to);
+    fputs(".</p>\n", to);
+    glint_table t;
+    int status = 0;
+    if (glint_report_gpu_table(&t, g, GLINT_TABLE_HTML) == 0)
+        glint_table_print(&t, GLINT_TABLE_HTML, to);
+    else
+        status = -1;
+    glint_table_free(&t);
+    char caption[768], floor_text[32];
+    snprintf(floor_text, sizeof floor_text, "%g",
+             glint_figure_error_floor(g->error, g->model_count));
+    snprintf(caption, sizeof caption,
+             "Each model's cost on each target, ACO's inverse throughput of the exported "
+             "function per evaluation, against its max_abs at n = %d (log scale). The step line "
+             "joins the target's Pareto front: the models that no other beats on both, lower "
+             "being better on both. phong (pow) is exact: its max_abs of 0 is drawn at %s, "
+             "the floor of the axis.",
+             GLINT_REPORT_GPU_N, floor_text);
+    html_figure(to, "gpu-cost", (int)GLINT_REPORT_FIGURES + 1, NULL, caption);
+    gpu_cheaper(to, g);
+    gpu_modification(to, g);
+    glint_report_gpu_extreme least, most;
+    glint_report_gpu_domain_rules(g, &least, &most);
+    fprintf(to, "<p class=\"gpu-domain\">glint's domain rules (the exported function's vector "
+                "instructions less the bare formula's on a clamped c) cost from %.4g (",
+            least.value);
+    glint_html_text(g->models[least.model]->name, to);
+    fprintf(to, " on %s) to %.4g (", glint_report_gpu_target(g, least.target)->name, most.value);
+    glint_html_text(g->models[most.model]->name, to);
+    fprintf(to, " on %s) vector instructions per evaluation over the %zu models and %zu "
+                "targets.</p>\n",
+            glint_report_gpu_target(g, most.target)->name, g->model_count, m->target_count);
+    return status;
+}
+
 /* s percent-encoded for an address's fragment (what decodeURIComponent
  * reads back), HTML-escaped as an attribute's text. */
 static void put_fragment_text(const char *s, FILE *to)
@@ -526,6 +677,8 @@ int glint_report_page_print(const glint_report_page *p, FILE *to)
 
     if (html_hardware(to, p))
         status = -1;
+    if (html_gpu(to, p))
+        status = -1;
 
     fputs("<h2 id=\"files\">Files</h2>\n<ul>\n", to);
     const char *tables[] = {"metrics.csv", "metrics.md", "fits.csv", "fits.md"};
@@ -536,6 +689,11 @@ int glint_report_page_print(const glint_report_page *p, FILE *to)
                     "<a href=\"fig-%s.svg\">fig-%s.svg</a></li>\n",
                 page_figures[k].figure, page_figures[k].figure, page_figures[k].figure,
                 page_figures[k].figure);
+    if (p->gpu && p->gpu->measured)
+        fputs("<li><a href=\"gpu.csv\">gpu.csv</a>, <a href=\"gpu.md\">gpu.md</a></li>\n"
+              "<li><a href=\"fig-gpu-cost.png\">fig-gpu-cost.png</a>, "
+              "<a href=\"fig-gpu-cost.svg\">fig-gpu-cost.svg</a></li>\n",
+              to);
     if (p->explorer)
         fputs("<li><a href=\"explorer/index.html\">explorer/</a>: the explorer</li>\n", to);
     fputs("</ul>\n<p>Reproduce any part: <code>glint error</code>, <code>glint fit -f "

@@ -3,9 +3,10 @@
  * their CSV, and index.html, the page that shows them in order (the
  * paper's figures first) with the verdicts written from the numbers.
  *
- *     glint_report_files files = {.dir = dir, .report = &d, .fixed = &fixed};
+ *     glint_report_files files = {.dir = dir, .report = &d, .fixed = &fixed, .gpu = &gpu};
  *     if (glint_report_files_write(&files, &err) != GLINT_OK) ...
- *     glint_report_page page = {.report = &d, .fixed = &fixed, .renders = files.renders,
+ *     glint_report_page page = {.report = &d, .fixed = &fixed, .gpu = &gpu,
+ *                               .renders = files.renders,
  *                               .render_count = files.render_count, .explorer = 1};
  *     if (glint_report_page_write(&page, dir, &err) != GLINT_OK) ...
  *     glint_report_files_free(&files);
@@ -40,6 +41,9 @@ glint_report_render glint_report_render_at(size_t i);
 typedef struct glint_report_page {
     const glint_report *report;      /* the numbers */
     const glint_report_fixed *fixed; /* the section "In hardware" */
+    /* the section "On a GPU": its numbers, or why there are none (NULL:
+     * the page says it was not measured) */
+    const glint_report_gpu *gpu;
     /* the first render_count sheets' tables (glint_compare_table, HTML) */
     const glint_table *renders;
     size_t render_count;
@@ -58,11 +62,13 @@ glint_result glint_report_page_write(const glint_report_page *p, const char *dir
 
 /* The files beside the page: metrics.csv, metrics.md, fits.csv, fits.md,
  * fig-NAME.png and .svg for every figure, compare-SCENE-nN.png and .csv for
- * every sheet; each written atomically into dir. */
+ * every sheet; where the GPU was measured gpu.csv, gpu.md and
+ * fig-gpu-cost.png and .svg; each written atomically into dir. */
 typedef struct glint_report_files {
     const char *dir;
     const glint_report *report;
     const glint_report_fixed *fixed;
+    const glint_report_gpu *gpu; /* NULL, or not measured: none of its files */
     size_t max_triangles; /* of the renders' meshes; 0: the default */
     void (*step)(const char *what, void *ctx); /* told each file's name first (optional) */
     void *step_ctx;

@@ -20,6 +20,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "../gpu/gpu.h"
 #include "../io/folder.h"
 #include "../table/table.h"
 #include "glint/analysis.h"
@@ -155,6 +156,79 @@ double glint_report_fixed_worst_lsb(const glint_report_fixed *f, size_t i);
  * digits; for tools %.9g). Returns 0, or -1 when out of memory. */
 int glint_report_fixed_table(glint_table *t, const glint_report_fixed *f,
                              glint_table_format format);
+
+/* ---- on a GPU: every model's cost as RADV's compiler reports it (src/gpu) ---- */
+
+/* The exponent whose max_abs the section sets against the cost, and the
+ * error a model must stay within to count as a replacement for pow. */
+#define GLINT_REPORT_GPU_N 50
+#define GLINT_REPORT_GPU_BOUND 0.01
+
+typedef struct glint_report_gpu {
+    /* the measurements (owned), or NULL: then missing says why, words
+     * that end a sentence */
+    glint_gpu_report *measured;
+    char missing[GLINT_ERROR_MESSAGE_SIZE];
+    /* the report's models (its r->all: the reference first), the
+     * measured rows in this order */
+    const glint_model *const *models;
+    size_t model_count;
+    double error[1 + GLINT_REPORT_MAX_MODELS]; /* max_abs at GLINT_REPORT_GPU_N, by model */
+} glint_report_gpu;
+
+/* Measures every model of r on the five default targets
+ * (glint_gpu_default_target_count), the whole --full program too. Where
+ * there is nothing to measure with (glint_gpu_available says no) or the
+ * driver fails (GLINT_ERR_UNSUPPORTED, GLINT_ERR_IO), g->measured is NULL
+ * and g->missing says why, and it returns GLINT_OK: the report goes on
+ * without the numbers. Fails as glint_gpu_measure does otherwise; free g
+ * with glint_report_gpu_free in any case. */
+glint_result glint_report_gpu_compute(glint_report_gpu *g, const glint_report *r,
+                                      glint_error *err);
+void glint_report_gpu_free(glint_report_gpu *g);
+
+static inline size_t glint_report_gpu_targets(const glint_report_gpu *g)
+{
+    return g->measured ? g->measured->target_count : 0;
+}
+/* Model i (of g->models) on target k (of the measured ones). */
+static inline const glint_gpu_cost *glint_report_gpu_cost(const glint_report_gpu *g, size_t i,
+                                                          size_t k)
+{
+    return &g->measured->cost[i * g->measured->target_count + k];
+}
+/* The target of column k. */
+const glint_gpu_target *glint_report_gpu_target(const glint_report_gpu *g, size_t k);
+
+/* The models (indices into g->models, the reference left out) whose
+ * exported function's inverse throughput on target k is below the
+ * reference's and whose max_abs at GLINT_REPORT_GPU_N is at most bound, in
+ * the models' order; returns how many. */
+size_t glint_report_gpu_cheaper_within(const glint_report_gpu *g, size_t k, double bound,
+                                       size_t *out);
+
+/* What the domain rules cost (exported.valu - bare.valu) at its least and
+ * its most over every model and target, and where (the first in the
+ * models' order, target by target). */
+typedef struct glint_report_gpu_extreme {
+    double value;
+    size_t model, target;
+} glint_report_gpu_extreme;
+void glint_report_gpu_domain_rules(const glint_report_gpu *g, glint_report_gpu_extreme *least,
+                                   glint_report_gpu_extreme *most);
+
+/* gpu.csv and gpu.md: a row per model and target, the columns of glint
+ * gpu --format csv that the section shows (model, target, generation,
+ * valu, transcendental, inverse_throughput, relative_to_phong, bare_valu,
+ * domain_rules_valu, program_valu, program_saves_valu), %.4g for people
+ * and %.9g for tools as glint gpu writes them. Returns 0, or -1 when out
+ * of memory. */
+int glint_report_gpu_table(glint_table *t, const glint_report_gpu *g, glint_table_format format);
+
+/* fig-gpu-cost: each model's inverse throughput against its max_abs at
+ * GLINT_REPORT_GPU_N, a panel per target (glint_figure_cost_error_write). */
+glint_result glint_report_gpu_figure(const glint_report_gpu *g, const char *path,
+                                     glint_error *err);
 
 /* ---- the report's folder, all or nothing ---- */
 
