@@ -848,6 +848,25 @@ static void labels_are_placed_apart_inside_and_near(void **state)
     assert_int_equal(glint_plot_place_labels(&one, 1, &wall, 1, bounds), 0);
     assert_true(one.moved);
     assert_false(boxes_overlap(&one.box, &wall));
+    /* a label set away is joined by a line that keeps off the labels
+     * placed before it where it can: here one is right of its point and
+     * the spots of the first ring round the second point are walled in
+     * but on the right, where the first label is */
+    glint_plot_label_place two[2] = {
+        {.x = 300, .y = 200, .w = 40, .h = 10, .gap = 4},
+        {.x = 290, .y = 200, .w = 40, .h = 10, .gap = 4},
+    };
+    assert_int_equal(glint_plot_place_labels(two, 2, NULL, 0, bounds), 0);
+    assert_false(boxes_overlap(&two[0].box, &two[1].box));
+    if (two[1].moved) {
+        double seg[2] = {fmax(two[1].box.x, fmin(290, two[1].box.x + two[1].box.w)),
+                         fmax(two[1].box.y, fmin(200, two[1].box.y + two[1].box.h))};
+        /* the joining line's end and its middle lie outside the first label */
+        glint_plot_box first = two[0].box;
+        double mx = (290 + seg[0]) / 2, my = (200 + seg[1]) / 2;
+        assert_false(mx > first.x && mx < first.x + first.w && my > first.y &&
+                     my < first.y + first.h);
+    }
     /* no room anywhere: it says so */
     glint_plot_box tiny = {0, 0, 30, 30};
     one = (glint_plot_label_place){.x = 15, .y = 15, .w = 40, .h = 10, .gap = 3};
@@ -968,6 +987,8 @@ static void pareto_front_and_error_floor(void **state)
     const double exact[] = {0.01, 0};
     assert_true(fabs(glint_figure_error_floor(exact, 2) - 1e-3) < 1e-18);
     assert_true(glint_figure_error_floor(exact + 1, 1) == 1e-7);
+    const double rounding[] = {0, 2e-16, 0.1};
+    assert_true(glint_figure_error_floor(rounding, 3) == 1e-7);
 }
 
 /* The cost figure: a PNG of the size asked for with every model's colour;

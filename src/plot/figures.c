@@ -657,6 +657,10 @@ size_t glint_figure_pareto_front(const double *x, const double *y, size_t count,
     return n;
 }
 
+/* no lower: an error at the level of rounding would stretch the axis over
+ * decades where nothing is */
+#define ERROR_FLOOR_LEAST 1e-7
+
 double glint_figure_error_floor(const double *error, size_t count)
 {
     double least = INFINITY;
@@ -664,8 +668,8 @@ double glint_figure_error_floor(const double *error, size_t count)
         if (error[i] > 0 && error[i] < least)
             least = error[i];
     if (!isfinite(least))
-        return 1e-7;
-    return pow(10.0, floor(log10(least) + 1e-9) - 1);
+        return ERROR_FLOOR_LEAST;
+    return fmax(ERROR_FLOOR_LEAST, pow(10.0, floor(log10(least) + 1e-9) - 1));
 }
 
 #define FRONT_COLOR 0x6b6b6bu
@@ -754,6 +758,8 @@ glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int 
                                      .color = model->color, .dash = GLINT_PLOT_NO_LINE,
                                      .marker = ref ? GLINT_PLOT_MARKER_DIAMOND
                                                    : GLINT_PLOT_MARKER_CIRCLE,
+                                     /* larger: a model on it leaves its corners */
+                                     .marker_size = ref ? 1.4 : 1,
                                      .point_labels = names + i};
         }
     }

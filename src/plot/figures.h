@@ -141,8 +141,9 @@ glint_result glint_figure_fixed_error_write(const glint_figure_fixed_data *d, in
  * entries at most); returns how many. A point with a NaN is left out. */
 size_t glint_figure_pareto_front(const double *x, const double *y, size_t count, size_t *front);
 
-/* Where the cost figure draws an error of 0 on its log axis: the decade
- * below the smallest positive error of count; 1e-7 when none is positive. */
+/* Where the cost figure draws an error of 0 (and any below it) on its log
+ * axis: the decade below the smallest positive error of count, but no
+ * lower than 1e-7 (1e-7 when none is positive). */
 double glint_figure_error_floor(const double *error, size_t count);
 
 /* What each model costs on each of several targets against its error: a

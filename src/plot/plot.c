@@ -525,6 +525,43 @@ static double box_overlap(const glint_plot_box *a, const glint_plot_box *b)
 
 enum { LABEL_RINGS = 5, LABEL_SPOTS = 8 };
 
+/* The length of the segment (x0, y0)-(x1, y1) inside box b (clipped as
+ * Liang and Barsky do). */
+static double segment_in_box(double x0, double y0, double x1, double y1, const glint_plot_box *b)
+{
+    double dx = x1 - x0, dy = y1 - y0, t0 = 0, t1 = 1;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {x0 - b->x, b->x + b->w - x0, y0 - b->y, b->y + b->h - y0};
+    for (int k = 0; k < 4; k++) {
+        if (p[k] == 0) {
+            if (q[k] < 0)
+                return 0;
+            continue;
+        }
+        double t = q[k] / p[k];
+        if (p[k] < 0)
+            t0 = fmax(t0, t);
+        else
+            t1 = fmin(t1, t);
+    }
+    return t1 > t0 ? (t1 - t0) * sqrt(dx * dx + dy * dy) : 0;
+}
+
+/* The line that joins a label set away to its point: from `gap` out of the
+ * point to the box's nearest edge; 0 when there is none. */
+static int leader_of(const glint_plot_label_place *l, const glint_plot_box *b, double seg[4])
+{
+    double tx = fmax(b->x, fmin(l->x, b->x + b->w)), ty = fmax(b->y, fmin(l->y, b->y + b->h));
+    double dx = tx - l->x, dy = ty - l->y, len = sqrt(dx * dx + dy * dy);
+    if (len <= l->gap)
+        return 0;
+    seg[0] = l->x + dx * l->gap / len;
+    seg[1] = l->y + dy * l->gap / len;
+    seg[2] = tx;
+    seg[3] = ty;
+    return 1;
+}
+
 size_t glint_plot_place_labels(glint_plot_label_place *labels, size_t count,
                                const glint_plot_box *obstacles, size_t obstacle_count,
                                glint_plot_box bounds)
@@ -532,8 +569,10 @@ size_t glint_plot_place_labels(glint_plot_label_place *labels, size_t count,
     size_t crowded = 0;
     for (size_t i = 0; i < count; i++) {
         glint_plot_label_place *l = &labels[i];
-        double best = INFINITY;
-        for (int ring = 0; ring < LABEL_RINGS && best > 0; ring++) {
+        /* the spot with the least overlap, and of those the least length of
+         * joining lines across labels */
+        double best = INFINITY, best_crossing = INFINITY;
+        for (int ring = 0; ring < LABEL_RINGS && (best > 0 || best_crossing > 0); ring++) {
             /* the corners' boxes touch the point's square of side 2 gap at most */
             double d = l->gap + ring * l->h * 1.2, dd = fmax(d * 0.70710678118654752, l->gap);
             double w = l->w, h = l->h, x = l->x, y = l->y;
@@ -547,17 +586,28 @@ size_t glint_plot_place_labels(glint_plot_label_place *labels, size_t count,
                 {x - dd - w, y - dd - h, w, h}, /* above left */
                 {x - dd - w, y + dd, w, h},     /* below left */
             };
-            for (int k = 0; k < LABEL_SPOTS && best > 0; k++) {
+            for (int k = 0; k < LABEL_SPOTS && (best > 0 || best_crossing > 0); k++) {
                 const glint_plot_box *b = &spot[k];
-                double score = 2 * (b->w * b->h - box_overlap(b, &bounds));
-                for (size_t j = 0; j < i; j++)
+                double score = 2 * (b->w * b->h - box_overlap(b, &bounds)), crossing = 0;
+                double seg[4], other[4];
+                int leader = ring > 0 && leader_of(l, b, seg);
+                for (size_t j = 0; j < i; j++) {
                     score += box_overlap(b, &labels[j].box);
+                    if (leader)
+                        crossing += segment_in_box(seg[0], seg[1], seg[2], seg[3], &labels[j].box);
+                    if (labels[j].moved && leader_of(&labels[j], &labels[j].box, other))
+                        crossing += segment_in_box(other[0], other[1], other[2], other[3], b);
+                }
+                /* (a joining line may cross a marker or another line) */
                 for (size_t j = 0; j < obstacle_count; j++)
                     score += box_overlap(b, &obstacles[j]);
                 if (score < 1) /* under a pixel: rounding, not an overlap */
                     score = 0;
-                if (score < best) {
+                if (crossing < 1)
+                    crossing = 0;
+                if (score < best || (score == best && crossing < best_crossing)) {
                     best = score;
+                    best_crossing = crossing;
                     l->box = *b;
                     l->moved = ring > 0;
                 }
@@ -645,6 +695,7 @@ static void draw_point_labels(cairo_t *cr, const style *st, const panel_geom *g,
     set_font(cr, st->font_tick * 0.92, 0);
     cairo_font_extents_t fe;
     cairo_font_extents(cr, &fe);
+    double air = st->pad * 0.3; /* left and right of the text, inside its box */
     size_t n = 0;
     for (size_t i = 0; place && text && color && i < p->series_count; i++) {
         const glint_plot_series *s = &p->series[i];
@@ -662,7 +713,7 @@ static void draw_point_labels(cairo_t *cr, const style *st, const panel_geom *g,
             text[n] = s->point_labels[k];
             color[n] = darker(s->color);
             place[n] = (glint_plot_label_place){.x = px, .y = py,
-                                                .w = text_width(cr, text[n]),
+                                                .w = text_width(cr, text[n]) + 2 * air,
                                                 .h = fe.ascent + fe.descent,
                                                 .gap = r + st->pad * 0.35};
             n++;
@@ -675,20 +726,15 @@ static void draw_point_labels(cairo_t *cr, const style *st, const panel_geom *g,
     glint_plot_place_labels(place, n, o.box, o.count, bounds);
     for (size_t i = 0; i < n; i++) {
         const glint_plot_box *b = &place[i].box;
-        if (place[i].moved) { /* a line from the marker's edge to the label's nearest side */
-            double tx = fmax(b->x, fmin(place[i].x, b->x + b->w));
-            double ty = fmax(b->y, fmin(place[i].y, b->y + b->h));
-            double dx = tx - place[i].x, dy = ty - place[i].y, len = sqrt(dx * dx + dy * dy);
-            double from = place[i].gap - st->pad * 0.35;
-            if (len > from) {
-                set_color(cr, COLOR_AXIS);
-                cairo_set_line_width(cr, st->thin);
-                line(cr, place[i].x + dx * from / len, place[i].y + dy * from / len, tx, ty);
-                cairo_stroke(cr);
-            }
+        double seg[4];
+        if (place[i].moved && leader_of(&place[i], b, seg)) { /* from the marker to the label */
+            set_color(cr, COLOR_AXIS);
+            cairo_set_line_width(cr, st->thin);
+            line(cr, seg[0], seg[1], seg[2], seg[3]);
+            cairo_stroke(cr);
         }
         set_color(cr, color[i]);
-        cairo_move_to(cr, b->x, b->y + fe.ascent);
+        cairo_move_to(cr, b->x + air, b->y + fe.ascent);
         cairo_show_text(cr, text[i]);
     }
     free(place), free(text), free(color), free(o.box);

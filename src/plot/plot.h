@@ -188,9 +188,12 @@ typedef struct glint_plot_label_place {
  * point; then the same ring farther out, four times, each a label's height
  * and a fifth farther) whose box overlaps no label placed before it, no
  * obstacle (the markers, squares along the lines, the legend) and lies
- * inside bounds (less than a square pixel in all counts as none); where
- * every position overlaps, at the one that overlaps least (area outside
- * bounds counts twice). Returns how many labels overlap something. Plain
+ * inside bounds (less than a square pixel in all counts as none), and
+ * where the line that joins a label set away to its point crosses no
+ * other label (nor such a line the label); where no position is clear, at
+ * the one that overlaps least (area outside bounds counts twice), and of
+ * those the one whose joining lines cross labels least. Returns how many
+ * labels overlap something (a crossing line is not counted). Plain
  * arithmetic, no drawing. */
 size_t glint_plot_place_labels(glint_plot_label_place *labels, size_t count,
                                const glint_plot_box *obstacles, size_t obstacle_count,
