@@ -770,7 +770,7 @@ static void page_gpu_section_follows_the_numbers(void **state)
                      "class=\"num\">1.037</td><td class=\"num\">2</td><td class=\"num\">10</td>"
                      "<td class=\"num\">515</td><td class=\"num\">-11</td></tr>");
     assert_has(text, "phong (pow) is exact: its max_abs of 0 is drawn at 0.0001, the floor of "
-                     "the axis.");
+                     "the axis (as any smaller one would be).");
     /* (a) cheaper than pow within the bound */
     assert_has(text, "within max_abs 0.01 of cos^n at n = 50, target by target:");
     assert_has(text, "<li>polaris10 (GCN 4), where phong costs 50 cycles: a&lt;b&amp;c&gt; "

@@ -464,7 +464,7 @@ static int html_gpu(FILE *to, const glint_report_page *p)
              "function per evaluation, against its max_abs at n = %d (log scale). The step line "
              "joins the target's Pareto front: the models that no other beats on both, lower "
              "being better on both. phong (pow) is exact: its max_abs of 0 is drawn at %s, "
-             "the floor of the axis.",
+             "the floor of the axis (as any smaller one would be).",
              GLINT_REPORT_GPU_N, floor_text);
     html_figure(to, "gpu-cost", (int)GLINT_REPORT_FIGURES + 1, NULL, caption);
     gpu_cheaper(to, g);
