@@ -29,7 +29,8 @@ static void targets_by_family_alias_and_isa(void **state)
     assert_int_equal(glint_gpu_target_find("gfx1030"), 3); /* the ISA: its first family */
     assert_int_equal(glint_gpu_target_find("gfx900"), 1);
     assert_true(glint_gpu_target_find("navi22") >= 5);
-    assert_int_equal(glint_gpu_target_find("navi31"), -1); /* Mesa 22.3 calls it gfx1100 */
+    assert_int_equal(glint_gpu_target_find("navi31"), 4); /* later Mesa's name for gfx1100 */
+    assert_int_equal(glint_gpu_target_find("navi99"), -1);
     assert_int_equal(glint_gpu_target_find("bogus"), -1);
     assert_int_equal(glint_gpu_target_find(""), -1);
     assert_int_equal(glint_gpu_target_find(NULL), -1);

@@ -34,6 +34,9 @@ typedef struct glint_gpu_target {
     const char *alias;      /* the generation's alias: "rdna2"; NULL for a second
                              * family of a generation */
     const char *isa;        /* the instruction set: "gfx1030" */
+    const char *also;       /* the name other Mesa versions give the family
+                             * ("navi31" for gfx1100), tried when RADV does
+                             * not know `name`; NULL if none */
 } glint_gpu_target;
 
 /* The families glint measures on, the five defaults first (polaris10,

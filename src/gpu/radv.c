@@ -554,6 +554,7 @@ static void child_main(const char *family, const char *driver_file, const glint_
 typedef struct running {
     pid_t pid;
     int target;   /* index into targets[] */
+    const char *family; /* the name RADV was given */
     FILE *answers, *noise;
 } running;
 
@@ -569,6 +570,19 @@ static void last_line(FILE *f, char *buf, size_t size)
         if (line[0] && snprintf(buf, size, "%s", line) < 0)
             buf[0] = '\0';
     }
+}
+
+/* RADV's words for a family name it does not know ("radv: Unknown
+ * family: gfx1100", before it aborts). */
+static int unknown_family(FILE *noise)
+{
+    char line[512];
+    if (!noise || fseek(noise, 0, SEEK_SET) != 0)
+        return 0;
+    while (fgets(line, sizeof line, noise))
+        if (strstr(line, "Unknown family"))
+            return 1;
+    return 0;
 }
 
 static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
@@ -639,23 +653,34 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
     memset(run, 0, sizeof run);
     if (width > 32)
         width = 32;
-    size_t started = 0, finished = 0, live = 0;
+    /* what to start: each target by its name, then (where this Mesa knows
+     * a family by another name) again by that one */
+    struct {
+        int target;
+        const char *family;
+    } queue[64];
+    size_t queued = 0, started = 0, finished = 0, live = 0;
+    for (size_t t = 0; t < target_count && queued < 32; t++) {
+        queue[queued].target = (int)t;
+        queue[queued++].family = glint_gpu_target_at((size_t)targets[t])->name;
+    }
     glint_result rc = GLINT_OK;
     fflush(NULL);
     while (finished < target_count) {
-        while (rc == GLINT_OK && live < width && started < target_count) {
+        while (rc == GLINT_OK && live < width && started < queued) {
             running *r = NULL; /* a free slot */
             for (size_t k = 0; k < width && !r; k++)
                 if (run[k].pid <= 0)
                     r = &run[k];
             r->answers = tmpfile();
             r->noise = tmpfile();
-            r->target = (int)started;
+            r->target = queue[started].target;
+            r->family = queue[started].family;
             if (!r->answers || !r->noise) {
                 rc = glint__fail(err, GLINT_ERR_IO, "cannot make a temporary file for RADV's answers");
                 break;
             }
-            const glint_gpu_target *t = glint_gpu_target_at((size_t)targets[started]);
+            const glint_gpu_target *t = glint_gpu_target_at((size_t)targets[r->target]);
             pid_t pid = fork();
             if (pid < 0) {
                 rc = glint__fail(err, GLINT_ERR_IO, "cannot start a process for %s", t->name);
@@ -666,7 +691,7 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
                 int devnull = open("/dev/null", O_WRONLY);
                 if (devnull >= 0)
                     dup2(devnull, STDOUT_FILENO);
-                child_main(t->name, driver_file, jobs, count, fileno(r->answers));
+                child_main(r->family, driver_file, jobs, count, fileno(r->answers));
             }
             r->pid = pid;
             started++;
@@ -687,13 +712,21 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
             if (r->pid != done)
                 continue;
             const glint_gpu_target *t = glint_gpu_target_at((size_t)targets[r->target]);
-            if (rc == GLINT_OK)
+            int again = rc == GLINT_OK && t->also && r->family != t->also &&
+                        unknown_family(r->noise) && queued < sizeof queue / sizeof queue[0];
+            if (again) {
+                queue[queued].target = r->target;
+                queue[queued++].family = t->also;
+            } else if (rc == GLINT_OK) {
                 rc = collect(r, t, count, &results[(size_t)r->target * count], driver,
                              driver_size, status, err);
+            }
             fclose(r->answers);
             fclose(r->noise);
             r->pid = -1;
             live--;
+            if (again)
+                continue;
             finished++;
             if (progress)
                 progress(finished, target_count, progress_ctx);

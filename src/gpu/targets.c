@@ -5,27 +5,29 @@
 
 #include "gpu.h"
 
-/* Mesa's family names (RADV_FORCE_FAMILY takes them, lower case). Only
- * families this table lists reach the driver: RADV aborts on a name it
- * does not know. The first five are the defaults, one per generation. */
+/* Mesa's family names (RADV_FORCE_FAMILY takes them, lower case), as
+ * Mesa 22.3 spells them; RDNA 3's are navi31..33 in later versions, tried
+ * when the first name is not known. Only families this table lists reach
+ * the driver: RADV aborts on a name it does not know. The first five are
+ * the defaults, one per generation. */
 static const glint_gpu_target targets[] = {
-    {"polaris10", "GCN 4", "gcn4", "gfx803"},
-    {"vega10", "GCN 5", "gcn5", "gfx900"},
-    {"navi10", "RDNA 1", "rdna1", "gfx1010"},
-    {"navi21", "RDNA 2", "rdna2", "gfx1030"},
-    {"gfx1100", "RDNA 3", "rdna3", "gfx1100"},
-    {"polaris11", "GCN 4", NULL, "gfx803"},
-    {"polaris12", "GCN 4", NULL, "gfx803"},
-    {"vega12", "GCN 5", NULL, "gfx904"},
-    {"vega20", "GCN 5", NULL, "gfx906"},
-    {"raven", "GCN 5", NULL, "gfx902"},
-    {"navi12", "RDNA 1", NULL, "gfx1011"},
-    {"navi14", "RDNA 1", NULL, "gfx1012"},
-    {"navi22", "RDNA 2", NULL, "gfx1031"},
-    {"navi23", "RDNA 2", NULL, "gfx1032"},
-    {"navi24", "RDNA 2", NULL, "gfx1034"},
-    {"gfx1101", "RDNA 3", NULL, "gfx1101"},
-    {"gfx1102", "RDNA 3", NULL, "gfx1102"},
+    {"polaris10", "GCN 4", "gcn4", "gfx803", NULL},
+    {"vega10", "GCN 5", "gcn5", "gfx900", NULL},
+    {"navi10", "RDNA 1", "rdna1", "gfx1010", NULL},
+    {"navi21", "RDNA 2", "rdna2", "gfx1030", NULL},
+    {"gfx1100", "RDNA 3", "rdna3", "gfx1100", "navi31"},
+    {"polaris11", "GCN 4", NULL, "gfx803", NULL},
+    {"polaris12", "GCN 4", NULL, "gfx803", NULL},
+    {"vega12", "GCN 5", NULL, "gfx904", NULL},
+    {"vega20", "GCN 5", NULL, "gfx906", NULL},
+    {"raven", "GCN 5", NULL, "gfx902", NULL},
+    {"navi12", "RDNA 1", NULL, "gfx1011", NULL},
+    {"navi14", "RDNA 1", NULL, "gfx1012", NULL},
+    {"navi22", "RDNA 2", NULL, "gfx1031", NULL},
+    {"navi23", "RDNA 2", NULL, "gfx1032", NULL},
+    {"navi24", "RDNA 2", NULL, "gfx1034", NULL},
+    {"gfx1101", "RDNA 3", NULL, "gfx1101", "navi32"},
+    {"gfx1102", "RDNA 3", NULL, "gfx1102", "navi33"},
 };
 
 enum { DEFAULTS = 5 };
@@ -47,11 +49,12 @@ const glint_gpu_target *glint_gpu_target_at(size_t i)
 
 int glint_gpu_target_find(const char *name)
 {
-    if (!name)
+    if (!name || !*name)
         return -1;
     for (size_t i = 0; i < glint_gpu_target_count(); i++)
         if (strcasecmp(name, targets[i].name) == 0 ||
-            (targets[i].alias && strcasecmp(name, targets[i].alias) == 0))
+            (targets[i].alias && strcasecmp(name, targets[i].alias) == 0) ||
+            (targets[i].also && strcasecmp(name, targets[i].also) == 0))
             return (int)i;
     /* an ISA name: the first family with it */
     for (size_t i = 0; i < glint_gpu_target_count(); i++)
