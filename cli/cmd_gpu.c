@@ -76,18 +76,6 @@ static const glint_column compact_columns[] = {
     {"saves", GLINT_COLUMN_NUMBER},
 };
 
-/* A number for people (rounded) or for tools (%.9g); empty for NaN. */
-static int number_cell(glint_table *t, glint_table_format format, double v)
-{
-    if (isnan(v))
-        return glint_table_cell(t, "%s", "");
-    if (glint_table_for_people(format))
-        return glint_table_cell(t, "%.4g", v);
-    char buf[40];
-    glint_format_g9(buf, sizeof buf, v);
-    return glint_table_cell(t, "%s", buf);
-}
-
 static int fill_table(glint_table *t, const glint_gpu_report *r, const glint_model *const *models,
                       glint_table_format format)
 {
@@ -102,27 +90,27 @@ static int fill_table(glint_table *t, const glint_gpu_report *r, const glint_mod
             bad |= glint_table_cell(t, "%s", tg->name);
             if (all)
                 bad |= glint_table_cell(t, "%s", tg->generation);
-            bad |= number_cell(t, format, e->valu);
-            bad |= number_cell(t, format, e->trans);
-            bad |= number_cell(t, format, e->salu);
-            bad |= number_cell(t, format, e->branches);
-            bad |= number_cell(t, format, e->vgprs);
+            bad |= glint_table_number(t, format, e->valu);
+            bad |= glint_table_number(t, format, e->trans);
+            bad |= glint_table_number(t, format, e->salu);
+            bad |= glint_table_number(t, format, e->branches);
+            bad |= glint_table_number(t, format, e->vgprs);
             if (all)
-                bad |= number_cell(t, format, e->sgprs);
-            bad |= number_cell(t, format, e->code_bytes);
+                bad |= glint_table_number(t, format, e->sgprs);
+            bad |= glint_table_number(t, format, e->code_bytes);
             if (all)
-                bad |= number_cell(t, format, e->latency);
-            bad |= number_cell(t, format, e->throughput);
-            bad |= number_cell(t, format, ratio(e->throughput, ph->exported.throughput));
-            bad |= number_cell(t, format, c->bare.valu);
+                bad |= glint_table_number(t, format, e->latency);
+            bad |= glint_table_number(t, format, e->throughput);
+            bad |= glint_table_number(t, format, ratio(e->throughput, ph->exported.throughput));
+            bad |= glint_table_number(t, format, c->bare.valu);
             if (all)
-                bad |= number_cell(t, format, c->bare.throughput);
-            bad |= number_cell(t, format, e->valu - c->bare.valu);
+                bad |= glint_table_number(t, format, c->bare.throughput);
+            bad |= glint_table_number(t, format, e->valu - c->bare.valu);
             if (all)
-                bad |= number_cell(t, format, c->spirv_exported.instructions);
+                bad |= glint_table_number(t, format, c->spirv_exported.instructions);
             bad |= glint_table_cell(t, "%s", c->spirv_exported.ext_text);
-            bad |= number_cell(t, format, c->program_valu);
-            bad |= number_cell(t, format, ph->program_valu - c->program_valu);
+            bad |= glint_table_number(t, format, c->program_valu);
+            bad |= glint_table_number(t, format, ph->program_valu - c->program_valu);
         }
     return bad;
 }

@@ -87,19 +87,6 @@ void glint_report_gpu_domain_rules(const glint_report_gpu *g, glint_report_gpu_e
         }
 }
 
-/* A number as glint gpu writes it: %.4g for people, %.9g for tools, empty
- * for NaN. */
-static int number_cell(glint_table *t, glint_table_format format, double v)
-{
-    if (isnan(v))
-        return glint_table_cell(t, "%s", "");
-    if (glint_table_for_people(format))
-        return glint_table_cell(t, "%.4g", v);
-    char buf[40];
-    glint_format_g9(buf, sizeof buf, v);
-    return glint_table_cell(t, "%s", buf);
-}
-
 int glint_report_gpu_table(glint_table *t, const glint_report_gpu *g, glint_table_format format)
 {
     static const glint_column cols[] = {
@@ -123,14 +110,14 @@ int glint_report_gpu_table(glint_table *t, const glint_report_gpu *g, glint_tabl
             bad |= glint_table_cell(t, "%s", g->models[i]->name);
             bad |= glint_table_cell(t, "%s", tg->name);
             bad |= glint_table_cell(t, "%s", tg->generation);
-            bad |= number_cell(t, format, c->exported.valu);
-            bad |= number_cell(t, format, c->exported.trans);
-            bad |= number_cell(t, format, c->exported.throughput);
-            bad |= number_cell(t, format, ratio);
-            bad |= number_cell(t, format, c->bare.valu);
-            bad |= number_cell(t, format, domain_rules(c));
-            bad |= number_cell(t, format, c->program_valu);
-            bad |= number_cell(t, format, pow_cost->program_valu - c->program_valu);
+            bad |= glint_table_number(t, format, c->exported.valu);
+            bad |= glint_table_number(t, format, c->exported.trans);
+            bad |= glint_table_number(t, format, c->exported.throughput);
+            bad |= glint_table_number(t, format, ratio);
+            bad |= glint_table_number(t, format, c->bare.valu);
+            bad |= glint_table_number(t, format, domain_rules(c));
+            bad |= glint_table_number(t, format, c->program_valu);
+            bad |= glint_table_number(t, format, pow_cost->program_valu - c->program_valu);
         }
     return bad;
 }

@@ -23,6 +23,17 @@ void glint_format_g9(char *buf, size_t size, double v)
         snprintf(buf, size, "%.9g", v);
 }
 
+int glint_table_number(glint_table *t, glint_table_format format, double v)
+{
+    if (isnan(v))
+        return glint_table_cell(t, "%s", "");
+    if (glint_table_for_people(format))
+        return glint_table_cell(t, "%.4g", v);
+    char buf[40];
+    glint_format_g9(buf, sizeof buf, v);
+    return glint_table_cell(t, "%s", buf);
+}
+
 void glint_table_init(glint_table *t, const glint_column *columns, size_t ncols)
 {
     t->columns = columns;

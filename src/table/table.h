@@ -63,6 +63,10 @@ void glint_table_init(glint_table *t, const glint_column *columns, size_t ncols)
  * or -1 when out of memory. */
 int glint_table_cell(glint_table *t, const char *fmt, ...) GLINT_TABLE_PRINTF(2, 3);
 void glint_table_print(const glint_table *t, glint_table_format format, FILE *to);
+/* A number cell: four significant digits for people (aligned, Markdown,
+ * HTML), %.9g for tools, empty for NaN (a value not measured). 0, or -1
+ * when out of memory. */
+int glint_table_number(glint_table *t, glint_table_format format, double v);
 void glint_table_free(glint_table *t);
 
 /* A table too long to hold, written a block of rows at a time: the same
