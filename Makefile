@@ -5,7 +5,8 @@
 #   make test    build with -Werror and run every test (the explorer's browser
 #                test among them); the library alone
 #                (GLINT_TOOLS=OFF, no tool package to be found); then the same
-#                under AddressSanitizer + UBSan; then the portable-only build;
+#                under AddressSanitizer + UBSan; then the portable-only build
+#                (also the one without glint gpu's compiler);
 #                then the AArch64 build (the NEON level) under qemu-aarch64;
 #                then each fuzz target for 10 s, two at a time
 #   make test-aarch64  that AArch64 step alone (about 70 s on two cores)
@@ -86,12 +87,14 @@ test-sanitize:
 	ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE 'sampled|hardware'
 
-# The build without the x86 kernels (GLINT_SIMD=OFF): the lobe tests.
+# The build without the x86 kernels (GLINT_SIMD=OFF): the lobe tests. It
+# is also the build without the GPU compiler (GLINT_GPU=OFF): glint gpu's
+# parts that need no driver, and what glint gpu says without it.
 test-portable:
 	cmake -S . -B $(PORTABLE_BUILD) -DCMAKE_BUILD_TYPE=Release -DGLINT_WERROR=ON -DGLINT_SIMD=OFF -DGLINT_TEST_STRIDE=251 \
-	  -DGLINT_EXPLORER=OFF $(CMAKE_FLAGS)
+	  -DGLINT_EXPLORER=OFF -DGLINT_GPU=OFF $(CMAKE_FLAGS)
 	cmake --build $(PORTABLE_BUILD) -j $(JOBS)
-	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L lobe
+	ctest --test-dir $(PORTABLE_BUILD) --output-on-failure -j $(JOBS) -L 'lobe|gpu'
 
 # The NEON level: the library alone (as test-alone) cross-compiled for
 # AArch64 (gcc-aarch64-linux-gnu, cmake/aarch64-linux-gnu.cmake), its tests

@@ -225,7 +225,7 @@ if(GLINT_HAVE_GPU)
   add_test(NAME gpu_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_gpu_cli.sh $<TARGET_FILE:glint_cli>)
   set_tests_properties(gpu_cli PROPERTIES LABELS "gpu;cli" TIMEOUT 300)
 else()
-  add_test(NAME gpu_cli_missing COMMAND sh -c "out=$($<TARGET_FILE:glint_cli> gpu 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -q 'built without the GPU compiler'")
+  add_test(NAME gpu_cli_missing COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_gpu_missing.sh $<TARGET_FILE:glint_cli>)
   set_tests_properties(gpu_cli_missing PROPERTIES LABELS "gpu;cli")
 endif()
 
