@@ -75,6 +75,10 @@ target_compile_definitions(test_render PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CU
 # every core against the formula.
 glint_unit_test(test_image render)
 target_link_libraries(test_image PRIVATE glint_image)
+# LDR-FLIP against the reference implementation's means of three pairs
+glint_unit_test(test_flip render)
+target_link_libraries(test_flip PRIVATE glint_image)
+target_compile_definitions(test_flip PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The plots: every figure decoded back (libspng), SVG checked by xmllint,
 # failures that leave no file, ticks, legend, and the golden image

@@ -1,0 +1,296 @@
+/* LDR-FLIP: the mean of three pairs of glint's renders against the value
+ * the reference implementation prints for them (tests/data/flip/README.md);
+ * zero for identical images; more error for more change of the same kind;
+ * a moved edge above the same total change of intensity spread over a flat
+ * region (where the pixels changed, and at the worst pixel); the same bits for any thread count; the default pixels per
+ * degree; the weighted percentiles against values worked by hand; and bad
+ * arguments refused. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "flip.h"
+#include "image.h"
+
+static double mean_of(const uint8_t *a, const uint8_t *b, int w, int h, unsigned threads)
+{
+    float *map = NULL;
+    glint_error err;
+    if (glint_flip_ldr(a, b, w, h, GLINT_FLIP_DEFAULT_PPD, threads, &map, &err) != GLINT_OK)
+        fail_msg("flip: %s", err.message);
+    glint_flip_stats st;
+    assert_int_equal(glint_flip_stats_of(map, (size_t)w * (size_t)h, &st, NULL), GLINT_OK);
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
+        if (!(map[i] >= 0.0f && map[i] <= 1.0f))
+            fail_msg("map value %g at %zu is outside [0,1]", (double)map[i], i);
+    free(map);
+    return st.mean;
+}
+
+static uint8_t *read_png(const char *name, int *w, int *h)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/data/flip/%s", GLINT_TEST_SOURCE_DIR, name);
+    uint8_t *rgb = NULL;
+    glint_error err;
+    if (glint_image_read_png(path, w, h, &rgb, &err) != GLINT_OK)
+        fail_msg("%s: %s", path, err.message);
+    return rgb;
+}
+
+/* |mine - listed| <= 1e-5: the listed value is the reference's, to 6 decimals */
+static void pair_mean(const char *ref, const char *test, double listed)
+{
+    int w, h, w2, h2;
+    uint8_t *a = read_png(ref, &w, &h), *b = read_png(test, &w2, &h2);
+    assert_int_equal(w, w2);
+    assert_int_equal(h, h2);
+    double mean = mean_of(a, b, w, h, 0);
+    print_message("%s / %s: mean %.8f, the reference's %.6f, difference %+.2e\n", ref, test, mean,
+                  listed, mean - listed);
+    if (!(fabs(mean - listed) <= 1e-5))
+        fail_msg("%s / %s: mean %.8f, the reference's %.6f", ref, test, mean, listed);
+    free(a);
+    free(b);
+}
+
+static void reference_means(void **state)
+{
+    (void)state;
+    pair_mean("c_phong.png", "c_schlick.png", 0.007878);
+    pair_mean("s_phong.png", "s_lyon.png", 0.041625);
+    pair_mean("t_small.png", "t_moved.png", 0.019590);
+}
+
+static uint8_t *grey(int w, int h, uint8_t v)
+{
+    uint8_t *p = malloc(3 * (size_t)w * (size_t)h);
+    assert_non_null(p);
+    memset(p, v, 3 * (size_t)w * (size_t)h);
+    return p;
+}
+
+static void fill_rect(uint8_t *p, int w, int x0, int y0, int x1, int y1, uint8_t v)
+{
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++)
+            for (int c = 0; c < 3; c++)
+                p[3 * ((size_t)y * (size_t)w + (size_t)x) + (size_t)c] = v;
+}
+
+/* a varied image: smooth colours and some hard edges */
+static uint8_t *pattern(int w, int h)
+{
+    uint8_t *p = malloc(3 * (size_t)w * (size_t)h);
+    assert_non_null(p);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint8_t *q = p + 3 * ((size_t)y * (size_t)w + (size_t)x);
+            q[0] = (uint8_t)((x * 7 + y * 3) & 255);
+            q[1] = (uint8_t)(((x / 9 + y / 7) & 1) ? 200 : 40);
+            q[2] = (uint8_t)((x * y) & 255);
+        }
+    return p;
+}
+
+static void identical_is_zero(void **state)
+{
+    (void)state;
+    const int w = 61, h = 37;
+    uint8_t *a = pattern(w, h);
+    float *map = NULL;
+    assert_int_equal(glint_flip_ldr(a, a, w, h, GLINT_FLIP_DEFAULT_PPD, 2, &map, NULL), GLINT_OK);
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
+        if (map[i] != 0.0f)
+            fail_msg("identical images: map[%zu] = %g", i, (double)map[i]);
+    free(map);
+    /* one pixel wide and one pixel high images work too */
+    assert_int_equal(glint_flip_ldr(a, a, 1, 1, 67.0, 1, &map, NULL), GLINT_OK);
+    assert_true(map[0] == 0.0f);
+    free(map);
+    free(a);
+}
+
+static void more_contrast_more_error(void **state)
+{
+    (void)state;
+    const int w = 64, h = 64;
+    uint8_t *ref = grey(w, h, 128);
+    double last = 0;
+    const uint8_t levels[] = {136, 150, 170, 200, 240};
+    for (size_t i = 0; i < sizeof levels; i++) {
+        uint8_t *t = grey(w, h, 128);
+        fill_rect(t, w, 24, 24, 40, 40, levels[i]);
+        double m = mean_of(ref, t, w, h, 1);
+        if (!(m > last))
+            fail_msg("square of %d on 128: mean %g, not above %g", levels[i], m, last);
+        last = m;
+        free(t);
+    }
+    free(ref);
+}
+
+/* the maximum of a pair's map, and its mean over the pixels that differ */
+static void changed_stats(const uint8_t *a, const uint8_t *b, int w, int h, double *max,
+                          double *mean_changed)
+{
+    float *map = NULL;
+    assert_int_equal(glint_flip_ldr(a, b, w, h, GLINT_FLIP_DEFAULT_PPD, 1, &map, NULL), GLINT_OK);
+    double sum = 0;
+    size_t n = 0;
+    *max = 0;
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++) {
+        *max = map[i] > *max ? map[i] : *max;
+        if (memcmp(a + 3 * i, b + 3 * i, 3) != 0)
+            sum += map[i], n++;
+    }
+    assert_true(n > 0);
+    *mean_changed = sum / (double)n;
+    free(map);
+}
+
+/* An edge between 100 and 200 that moves by 4 pixels (a band of 4x64
+ * pixels changes by 100 levels: 25600 levels in all) against the same
+ * 25600 levels spread over a flat grey image of 100 (every pixel 6 or 7
+ * levels brighter, the 7s on every fourth column). The moved edge scores
+ * higher where it changed and at its worst pixel; the mean over the whole
+ * image is not asserted: spread over 16 times the pixels, the colour term
+ * (the difference to the power 0.7) gives the flat change the larger total
+ * (0.1125 against 0.0785). */
+static void moved_edge_beats_spread_change(void **state)
+{
+    (void)state;
+    const int w = 64, h = 64;
+    uint8_t *ref = grey(w, h, 100);
+    fill_rect(ref, w, 32, 0, 64, h, 200);
+    uint8_t *moved = grey(w, h, 100);
+    fill_rect(moved, w, 28, 0, 64, h, 200);
+    uint8_t *flat_ref = grey(w, h, 100);
+    uint8_t *flat = grey(w, h, 106);
+    for (int x = 0; x < w; x += 4)
+        fill_rect(flat, w, x, 0, x + 1, h, 107);
+    long total_edge = 0, total_flat = 0;
+    for (size_t i = 0; i < 3 * (size_t)w * (size_t)h; i += 3) {
+        total_edge += labs((long)moved[i] - (long)ref[i]);
+        total_flat += labs((long)flat[i] - (long)flat_ref[i]);
+    }
+    assert_int_equal(total_edge, total_flat);
+    double edge_max, edge_mean, flat_max, flat_mean;
+    changed_stats(ref, moved, w, h, &edge_max, &edge_mean);
+    changed_stats(flat_ref, flat, w, h, &flat_max, &flat_mean);
+    print_message("moved edge: max %g, mean where changed %g; spread: max %g, mean where "
+                  "changed %g\n",
+                  edge_max, edge_mean, flat_max, flat_mean);
+    assert_true(edge_max > flat_max);
+    assert_true(edge_mean > flat_mean);
+    free(ref), free(moved), free(flat_ref), free(flat);
+}
+
+static void same_bits_any_thread_count(void **state)
+{
+    (void)state;
+    const int w = 203, h = 131;
+    uint8_t *a = pattern(w, h), *b = pattern(w, h);
+    for (size_t i = 0; i < 3 * (size_t)w * (size_t)h; i += 7)
+        b[i] = (uint8_t)(b[i] ^ 0x35);
+    float *m1 = NULL, *m2 = NULL, *m7 = NULL;
+    assert_int_equal(glint_flip_ldr(a, b, w, h, 40.0, 1, &m1, NULL), GLINT_OK);
+    assert_int_equal(glint_flip_ldr(a, b, w, h, 40.0, 2, &m2, NULL), GLINT_OK);
+    assert_int_equal(glint_flip_ldr(a, b, w, h, 40.0, 7, &m7, NULL), GLINT_OK);
+    assert_memory_equal(m1, m2, (size_t)w * (size_t)h * sizeof(float));
+    assert_memory_equal(m1, m7, (size_t)w * (size_t)h * sizeof(float));
+    free(m1), free(m2), free(m7), free(a), free(b);
+}
+
+static void default_ppd(void **state)
+{
+    (void)state;
+    /* the reference computes its default in float: 0.7 * (3840 / 0.7) * pi / 180 */
+    const float pi = 3.14159265358979f;
+    float ref = 0.7f * (3840.0f / 0.7f) * (pi / 180.0f);
+    assert_true(glint_flip_ppd(0.7, 3840, 0.7) == (double)ref);
+    assert_true(GLINT_FLIP_DEFAULT_PPD == (double)ref);
+    assert_true(fabs(GLINT_FLIP_DEFAULT_PPD - 67.0206) < 1e-4);
+    assert_true(isnan(glint_flip_ppd(0, 3840, 0.7)));
+    assert_true(isnan(glint_flip_ppd(0.7, NAN, 0.7)));
+}
+
+static void weighted_percentiles(void **state)
+{
+    (void)state;
+    /* sorted 0, 0.1, 0.2, 0.3, 0.4 (sum 1.0), running sums 0, 0.1, 0.3, 0.6,
+     * 1.0: the first above 0.25 is at 0.2, above 0.5 at 0.3, above 0.75 at
+     * 0.4 */
+    const float map[] = {0.3f, 0.0f, 0.4f, 0.1f, 0.2f};
+    glint_flip_stats st;
+    assert_int_equal(glint_flip_stats_of(map, 5, &st, NULL), GLINT_OK);
+    assert_true(fabs(st.mean - 0.2) < 1e-7);
+    assert_true(st.first_quartile == (double)0.2f);
+    assert_true(st.weighted_median == (double)0.3f);
+    assert_true(st.third_quartile == (double)0.4f);
+    assert_true(st.max == (double)0.4f);
+    /* one large value holds most of the weight: 0.1 x 4 + 0.9 (sum 1.3);
+     * running 0.1, 0.2, 0.3, 0.4, 1.3: 0.25 * 1.3 = 0.325 first exceeded at
+     * 0.4, i.e. by the fourth 0.1; 0.65 and 0.975 only by the 0.9 */
+    const float skew[] = {0.1f, 0.9f, 0.1f, 0.1f, 0.1f};
+    assert_int_equal(glint_flip_stats_of(skew, 5, &st, NULL), GLINT_OK);
+    assert_true(st.first_quartile == (double)0.1f);
+    assert_true(st.weighted_median == (double)0.9f);
+    assert_true(st.third_quartile == (double)0.9f);
+    /* all zero: nothing exceeds 0 */
+    const float zero[] = {0.0f, 0.0f, 0.0f};
+    assert_int_equal(glint_flip_stats_of(zero, 3, &st, NULL), GLINT_OK);
+    assert_true(st.weighted_median == 0.0 && st.mean == 0.0 && st.max == 0.0);
+    assert_int_equal(glint_flip_stats_of(NULL, 3, &st, NULL), GLINT_ERR_INVALID);
+    assert_int_equal(glint_flip_stats_of(zero, 0, &st, NULL), GLINT_ERR_INVALID);
+}
+
+static void bad_arguments(void **state)
+{
+    (void)state;
+    uint8_t px[12] = {0};
+    float *map = (float *)px; /* set to NULL by every refusal */
+    glint_error err;
+    assert_int_equal(glint_flip_ldr(NULL, px, 2, 2, 67, 1, &map, &err), GLINT_ERR_INVALID);
+    assert_null(map);
+    assert_int_equal(glint_flip_ldr(px, NULL, 2, 2, 67, 1, &map, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_flip_ldr(px, px, 2, 2, 67, 1, NULL, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_flip_ldr(px, px, 0, 2, 67, 1, &map, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_flip_ldr(px, px, 2, -1, 67, 1, &map, &err), GLINT_ERR_INVALID);
+    assert_int_equal(glint_flip_ldr(px, px, 2, 2, 0, 1, &map, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_flip_ldr(px, px, 2, 2, -3, 1, &map, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_flip_ldr(px, px, 2, 2, NAN, 1, &map, &err), GLINT_ERR_DOMAIN);
+    assert_int_equal(glint_flip_ldr(px, px, 2, 2, INFINITY, 1, &map, &err), GLINT_ERR_DOMAIN);
+    assert_null(map);
+    /* more than 2^28 pixels: refused before anything is allocated */
+    assert_int_equal(glint_flip_ldr(px, px, 2147483647, 2147483647, 67, 1, &map, &err),
+                     GLINT_ERR_INVALID);
+    assert_null(map);
+    assert_int_equal(glint_flip_ldr(px, px, 2147483647, 1 << 20, 67, 1, &map, &err),
+                     GLINT_ERR_INVALID);
+    assert_int_equal(glint_flip_ldr(px, px, 1 << 15, 1 << 14, 67, 1, &map, &err),
+                     GLINT_ERR_INVALID);
+    assert_null(map);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(reference_means),
+        cmocka_unit_test(identical_is_zero),
+        cmocka_unit_test(more_contrast_more_error),
+        cmocka_unit_test(moved_edge_beats_spread_change),
+        cmocka_unit_test(same_bits_any_thread_count),
+        cmocka_unit_test(default_ppd),
+        cmocka_unit_test(weighted_percentiles),
+        cmocka_unit_test(bad_arguments),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
