@@ -454,6 +454,8 @@ add_executable(bench_render_frame bench/render_frame.c)
 target_link_libraries(bench_render_frame PRIVATE glint_bench glint_render)
 add_executable(bench_png_encode bench/png_encode.c)
 target_link_libraries(bench_png_encode PRIVATE glint_bench glint_render glint_image PkgConfig::SPNG)
+add_executable(bench_flip bench/flip.c)
+target_link_libraries(bench_flip PRIVATE glint_bench glint_image)
 endif() # GLINT_TOOLS
 
 # ---- glint's own flags on glint's own targets --------------------------------
