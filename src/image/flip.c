@@ -1,10 +1,11 @@
 /* LDR-FLIP in float32, in the reference implementation's order of
  * operations where it changes bits: each filter sum runs over its taps in
- * ascending order from 0.0f, products left to right. The work goes in two
- * passes over bands of rows: the horizontal filters (with the colour
- * conversion of the row in front), then the vertical ones with everything
- * per pixel after them. Every pixel is computed on its own, so the bits do
- * not depend on how the rows are shared out. */
+ * ascending order from 0.0f, products left to right. Each band of rows
+ * streams: a row's horizontal filters (with its colour conversion in
+ * front) into a ring of rows, then, once the rows it reaches are there, a
+ * row's vertical filters with everything per pixel after them. Every pixel
+ * is computed on its own from the same inputs in the same order, so the
+ * bits do not depend on how the rows are shared out. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -239,8 +240,7 @@ static void feature_filters(float ppd, int r, float *g, float *dg, float *ddg)
 
 /* ---- the passes ---- */
 
-/* planes of the horizontal pass, each width*height, for image 0 (the
- * reference) and 1 (the test) */
+/* rows of the horizontal pass, for image 0 (the reference) and 1 (the test) */
 enum {
     H_Y,   /* Y through the Y filter */
     H_CX,  /* Cx through the Cx filter */
@@ -255,24 +255,34 @@ enum {
 /* vertical accumulators a pixel row needs, per image */
 enum { V_Y, V_CX, V_CZ1, V_CZ2, V_DX, V_DDX, V_DY, V_DDY, V_ROWS };
 
-enum { BAND = 8 };
-
 typedef struct flip_job {
     const uint8_t *image[2];
     int width, height;
     int rs, rf, rmax; /* spatial, feature, larger radius */
     const float *wy, *wcx, *wcz1, *wcz2, *g, *dg, *ddg;
-    float *planes; /* 2 * H_PLANES planes */
     float *map;
     float cmax, pccmax;
+    size_t bands;
     float lut[256]; /* the linear value of each sRGB byte */
     int failed;     /* an allocation in a band failed (only ever set to 1) */
 } flip_job;
 
-static float *plane(const flip_job *job, int img, int which)
+/* what one band of rows works in: the horizontal pass's rows in a ring of
+ * 2 rmax + 1 rows (row yy in slot yy mod ring), a padded row of each
+ * channel, and the vertical accumulators */
+typedef struct flip_band {
+    const flip_job *job;
+    size_t ring;
+    float *rows;    /* 2 * H_PLANES * ring rows of width */
+    float *padded;  /* 4 rows of width + 2 rmax */
+    float *acc;     /* 2 * V_ROWS rows of width */
+} flip_band;
+
+static float *hrow(const flip_band *b, int img, int which, int y)
 {
-    return job->planes + ((size_t)img * H_PLANES + (size_t)which) * (size_t)job->width *
-                             (size_t)job->height;
+    size_t w = (size_t)b->job->width;
+    size_t slot = (size_t)y % b->ring;
+    return b->rows + (((size_t)img * H_PLANES + (size_t)which) * b->ring + slot) * w;
 }
 
 /* out[x] = sum over taps t of w[t] * in[x + t], for x in [0, n); in is
@@ -289,52 +299,42 @@ static void hfilter(const float *in, const float *w, int r, int n, float *out)
     }
 }
 
-static void horizontal_band(size_t k, void *ctx)
+/* the horizontal pass of image row y into its ring slot */
+static void horizontal_row(const flip_band *b, int y)
 {
-    flip_job *job = ctx;
+    const flip_job *job = b->job;
     const int w = job->width, rmax = job->rmax;
     const size_t padded = (size_t)w + 2 * (size_t)rmax;
-    float *scratch = malloc(4 * padded * sizeof(float));
-    if (!scratch) {
-        job->failed = 1;
-        return;
-    }
-    float *py = scratch, *pcx = scratch + padded, *pcz = scratch + 2 * padded,
-          *pn = scratch + 3 * padded;
-    const int y0 = (int)k * BAND, y1 = y0 + BAND < job->height ? y0 + BAND : job->height;
-    for (int y = y0; y < y1; y++)
-        for (int img = 0; img < 2; img++) {
-            const uint8_t *row = job->image[img] + (size_t)y * (size_t)w * 3;
-            for (int x = 0; x < w; x++) {
-                float rgb[3], xyz[3], ycc[3];
-                for (int c = 0; c < 3; c++)
-                    rgb[c] = job->lut[row[3 * x + c]];
-                linear_to_xyz(rgb, xyz);
-                xyz_to_ycxcz(xyz, ycc);
-                size_t i = (size_t)x + (size_t)rmax;
-                py[i] = ycc[0];
-                pcx[i] = ycc[1];
-                pcz[i] = ycc[2];
-                pn[i] = ycc[0] * (1.0f / 116.0f) + 16.0f / 116.0f;
-            }
-            for (int i = 0; i < rmax; i++) {
-                size_t lo = (size_t)i, hi = (size_t)rmax + (size_t)w + (size_t)i;
-                size_t first = (size_t)rmax, last = (size_t)rmax + (size_t)w - 1;
-                py[lo] = py[first], pcx[lo] = pcx[first], pcz[lo] = pcz[first],
-                pn[lo] = pn[first];
-                py[hi] = py[last], pcx[hi] = pcx[last], pcz[hi] = pcz[last], pn[hi] = pn[last];
-            }
-            const size_t o = (size_t)y * (size_t)w;
-            const int ds = rmax - job->rs, df = rmax - job->rf;
-            hfilter(py + ds, job->wy, job->rs, w, plane(job, img, H_Y) + o);
-            hfilter(pcx + ds, job->wcx, job->rs, w, plane(job, img, H_CX) + o);
-            hfilter(pcz + ds, job->wcz1, job->rs, w, plane(job, img, H_CZ1) + o);
-            hfilter(pcz + ds, job->wcz2, job->rs, w, plane(job, img, H_CZ2) + o);
-            hfilter(pn + df, job->dg, job->rf, w, plane(job, img, H_D) + o);
-            hfilter(pn + df, job->ddg, job->rf, w, plane(job, img, H_DD) + o);
-            hfilter(pn + df, job->g, job->rf, w, plane(job, img, H_G) + o);
+    float *py = b->padded, *pcx = py + padded, *pcz = pcx + padded, *pn = pcz + padded;
+    for (int img = 0; img < 2; img++) {
+        const uint8_t *row = job->image[img] + (size_t)y * (size_t)w * 3;
+        for (int x = 0; x < w; x++) {
+            float rgb[3], xyz[3], ycc[3];
+            for (int c = 0; c < 3; c++)
+                rgb[c] = job->lut[row[3 * x + c]];
+            linear_to_xyz(rgb, xyz);
+            xyz_to_ycxcz(xyz, ycc);
+            size_t i = (size_t)x + (size_t)rmax;
+            py[i] = ycc[0];
+            pcx[i] = ycc[1];
+            pcz[i] = ycc[2];
+            pn[i] = ycc[0] * (1.0f / 116.0f) + 16.0f / 116.0f;
         }
-    free(scratch);
+        const size_t first = (size_t)rmax, last = (size_t)rmax + (size_t)w - 1;
+        for (size_t i = 0; i < (size_t)rmax; i++) {
+            size_t hi = last + 1 + i;
+            py[i] = py[first], pcx[i] = pcx[first], pcz[i] = pcz[first], pn[i] = pn[first];
+            py[hi] = py[last], pcx[hi] = pcx[last], pcz[hi] = pcz[last], pn[hi] = pn[last];
+        }
+        const int ds = rmax - job->rs, df = rmax - job->rf;
+        hfilter(py + ds, job->wy, job->rs, w, hrow(b, img, H_Y, y));
+        hfilter(pcx + ds, job->wcx, job->rs, w, hrow(b, img, H_CX, y));
+        hfilter(pcz + ds, job->wcz1, job->rs, w, hrow(b, img, H_CZ1, y));
+        hfilter(pcz + ds, job->wcz2, job->rs, w, hrow(b, img, H_CZ2, y));
+        hfilter(pn + df, job->dg, job->rf, w, hrow(b, img, H_D, y));
+        hfilter(pn + df, job->ddg, job->rf, w, hrow(b, img, H_DD, y));
+        hfilter(pn + df, job->g, job->rf, w, hrow(b, img, H_G, y));
+    }
 }
 
 /* acc[x] += w * src[x] */
@@ -351,65 +351,91 @@ static float remap_colour(float d, float cmax, float pccmax)
     return flip_pt + ((d - pccmax) / (cmax - pccmax)) * (1.0f - flip_pt);
 }
 
-static void vertical_band(size_t k, void *ctx)
+static int clamp_row(int y, int h) { return y < 0 ? 0 : y > h - 1 ? h - 1 : y; }
+
+/* the vertical pass of row y, and everything per pixel after it */
+static void vertical_row(const flip_band *b, int y)
+{
+    const flip_job *job = b->job;
+    const int w = job->width, h = job->height;
+    float *acc = b->acc;
+    const float norm = 1.0f / sqrtf(2.0f);
+    memset(acc, 0, 2 * V_ROWS * (size_t)w * sizeof(float));
+    for (int img = 0; img < 2; img++) {
+        float *a = acc + (size_t)img * V_ROWS * (size_t)w;
+#define ROW(i) (a + (size_t)(i) * (size_t)w)
+        for (int t = -job->rs; t <= job->rs; t++) {
+            int yy = clamp_row(y + t, h);
+            size_t ti = (size_t)(t + job->rs);
+            vaccumulate(ROW(V_Y), job->wy[ti], hrow(b, img, H_Y, yy), w);
+            vaccumulate(ROW(V_CX), job->wcx[ti], hrow(b, img, H_CX, yy), w);
+            vaccumulate(ROW(V_CZ1), job->wcz1[ti], hrow(b, img, H_CZ1, yy), w);
+            vaccumulate(ROW(V_CZ2), job->wcz2[ti], hrow(b, img, H_CZ2, yy), w);
+        }
+        for (int t = -job->rf; t <= job->rf; t++) {
+            int yy = clamp_row(y + t, h);
+            size_t ti = (size_t)(t + job->rf);
+            vaccumulate(ROW(V_DX), job->g[ti], hrow(b, img, H_D, yy), w);
+            vaccumulate(ROW(V_DDX), job->g[ti], hrow(b, img, H_DD, yy), w);
+            vaccumulate(ROW(V_DY), job->dg[ti], hrow(b, img, H_G, yy), w);
+            vaccumulate(ROW(V_DDY), job->ddg[ti], hrow(b, img, H_G, yy), w);
+        }
+#undef ROW
+    }
+    const float *r = acc, *s = acc + V_ROWS * (size_t)w;
+    float *out = job->map + (size_t)y * (size_t)w;
+    for (int x = 0; x < w; x++) {
+#define AT(base, i) (base)[(size_t)(i) * (size_t)w + (size_t)x]
+        float ra[3] = {AT(r, V_Y), AT(r, V_CX), AT(r, V_CZ1) + AT(r, V_CZ2)};
+        float sa[3] = {AT(s, V_Y), AT(s, V_CX), AT(s, V_CZ1) + AT(s, V_CZ2)};
+        float rl[3], sl[3];
+        ycxcz_to_hunt_lab(ra, rl);
+        ycxcz_to_hunt_lab(sa, sl);
+        float colour = remap_colour(powf(hyab(rl, sl), flip_qc), job->cmax, job->pccmax);
+
+        float rdx = AT(r, V_DX), rdy = AT(r, V_DY), rddx = AT(r, V_DDX), rddy = AT(r, V_DDY);
+        float sdx = AT(s, V_DX), sdy = AT(s, V_DY), sddx = AT(s, V_DDX), sddy = AT(s, V_DDY);
+#undef AT
+        float edge_r = sqrtf(rdx * rdx + rdy * rdy), edge_s = sqrtf(sdx * sdx + sdy * sdy);
+        float point_r = sqrtf(rddx * rddx + rddy * rddy);
+        float point_s = sqrtf(sddx * sddx + sddy * sddy);
+        float de = fabsf(edge_r - edge_s), dp = fabsf(point_r - point_s);
+        float feature = powf(norm * (de > dp ? de : dp), flip_qf);
+        out[x] = powf(colour, 1.0f - feature);
+    }
+}
+
+/* Band k of job->bands, contiguous rows: each row's horizontal pass once
+ * (and, at the band's ends, the rmax rows beyond it that the vertical
+ * filters reach), streamed through the ring. How many bands there are
+ * changes what is computed twice, never a value. */
+static void band(size_t k, void *ctx)
 {
     flip_job *job = ctx;
-    const int w = job->width, h = job->height;
-    float *acc = malloc(2 * V_ROWS * (size_t)w * sizeof(float));
-    if (!acc) {
-        job->failed = 1;
+    const int w = job->width, h = job->height, rmax = job->rmax;
+    const int y0 = (int)((size_t)h * k / job->bands), y1 = (int)((size_t)h * (k + 1) / job->bands);
+    if (y0 >= y1)
         return;
-    }
-    const int y0 = (int)k * BAND, y1 = y0 + BAND < h ? y0 + BAND : h;
-    const float norm = 1.0f / sqrtf(2.0f);
-    for (int y = y0; y < y1; y++) {
-        memset(acc, 0, 2 * V_ROWS * (size_t)w * sizeof(float));
-        for (int img = 0; img < 2; img++) {
-            float *a = acc + (size_t)img * V_ROWS * (size_t)w;
-#define ROW(i) (a + (size_t)(i) * (size_t)w)
-            for (int t = -job->rs; t <= job->rs; t++) {
-                int yy = y + t < 0 ? 0 : y + t > h - 1 ? h - 1 : y + t;
-                size_t o = (size_t)yy * (size_t)w;
-                size_t ti = (size_t)(t + job->rs);
-                vaccumulate(ROW(V_Y), job->wy[ti], plane(job, img, H_Y) + o, w);
-                vaccumulate(ROW(V_CX), job->wcx[ti], plane(job, img, H_CX) + o, w);
-                vaccumulate(ROW(V_CZ1), job->wcz1[ti], plane(job, img, H_CZ1) + o, w);
-                vaccumulate(ROW(V_CZ2), job->wcz2[ti], plane(job, img, H_CZ2) + o, w);
-            }
-            for (int t = -job->rf; t <= job->rf; t++) {
-                int yy = y + t < 0 ? 0 : y + t > h - 1 ? h - 1 : y + t;
-                size_t o = (size_t)yy * (size_t)w;
-                size_t ti = (size_t)(t + job->rf);
-                vaccumulate(ROW(V_DX), job->g[ti], plane(job, img, H_D) + o, w);
-                vaccumulate(ROW(V_DDX), job->g[ti], plane(job, img, H_DD) + o, w);
-                vaccumulate(ROW(V_DY), job->dg[ti], plane(job, img, H_G) + o, w);
-                vaccumulate(ROW(V_DDY), job->ddg[ti], plane(job, img, H_G) + o, w);
-            }
-#undef ROW
-        }
-        const float *r = acc, *s = acc + V_ROWS * (size_t)w;
-        float *out = job->map + (size_t)y * (size_t)w;
-        for (int x = 0; x < w; x++) {
-#define AT(base, i) (base)[(size_t)(i) * (size_t)w + (size_t)x]
-            float ra[3] = {AT(r, V_Y), AT(r, V_CX), AT(r, V_CZ1) + AT(r, V_CZ2)};
-            float sa[3] = {AT(s, V_Y), AT(s, V_CX), AT(s, V_CZ1) + AT(s, V_CZ2)};
-            float rl[3], sl[3];
-            ycxcz_to_hunt_lab(ra, rl);
-            ycxcz_to_hunt_lab(sa, sl);
-            float colour = remap_colour(powf(hyab(rl, sl), flip_qc), job->cmax, job->pccmax);
-
-            float rdx = AT(r, V_DX), rdy = AT(r, V_DY), rddx = AT(r, V_DDX), rddy = AT(r, V_DDY);
-            float sdx = AT(s, V_DX), sdy = AT(s, V_DY), sddx = AT(s, V_DDX), sddy = AT(s, V_DDY);
-#undef AT
-            float edge_r = sqrtf(rdx * rdx + rdy * rdy), edge_s = sqrtf(sdx * sdx + sdy * sdy);
-            float point_r = sqrtf(rddx * rddx + rddy * rddy);
-            float point_s = sqrtf(sddx * sddx + sddy * sddy);
-            float de = fabsf(edge_r - edge_s), dp = fabsf(point_r - point_s);
-            float feature = powf(norm * (de > dp ? de : dp), flip_qf);
-            out[x] = powf(colour, 1.0f - feature);
+    flip_band b = {.job = job, .ring = 2 * (size_t)rmax + 1};
+    if (b.ring > (size_t)h)
+        b.ring = (size_t)h;
+    b.rows = malloc(2 * H_PLANES * b.ring * (size_t)w * sizeof(float));
+    b.padded = malloc(4 * ((size_t)w + 2 * (size_t)rmax) * sizeof(float));
+    b.acc = malloc(2 * V_ROWS * (size_t)w * sizeof(float));
+    if (!b.rows || !b.padded || !b.acc) {
+        job->failed = 1;
+    } else {
+        int next = y0 - rmax > 0 ? y0 - rmax : 0;
+        for (int y = y0; y < y1; y++) {
+            int need = y + rmax < h - 1 ? y + rmax : h - 1;
+            for (; next <= need; next++)
+                horizontal_row(&b, next);
+            vertical_row(&b, y);
         }
     }
-    free(acc);
+    free(b.rows);
+    free(b.padded);
+    free(b.acc);
 }
 
 double glint_flip_ppd(double monitor_width_m, double resolution_x, double distance_m)
@@ -447,10 +473,9 @@ glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int w
 
     flip_job *job = calloc(1, sizeof *job);
     float *weights = malloc((size_t)(4 * (2 * rs + 1) + 3 * (2 * rf + 1)) * sizeof(float));
-    float *planes = malloc(2 * H_PLANES * pixels * sizeof(float));
     float *out = malloc(pixels * sizeof(float));
-    if (!job || !weights || !planes || !out) {
-        free(job), free(weights), free(planes), free(out);
+    if (!job || !weights || !out) {
+        free(job), free(weights), free(out);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip: no memory for a %dx%d map", width,
                            height);
     }
@@ -470,17 +495,15 @@ glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int w
     job->rmax = rs > rf ? rs : rf;
     job->wy = wy, job->wcx = wcx, job->wcz1 = wcz1, job->wcz2 = wcz2;
     job->g = g, job->dg = dg, job->ddg = ddg;
-    job->planes = planes;
     job->map = out;
     job->cmax = max_colour_distance();
     job->pccmax = flip_pc * job->cmax;
-
-    const size_t bands = ((size_t)height + BAND - 1) / BAND;
-    glint__parallel_for(bands, threads, horizontal_band, job, NULL, NULL);
-    if (!job->failed)
-        glint__parallel_for(bands, threads, vertical_band, job, NULL, NULL);
+    /* one band a thread, at least 64 rows a band */
+    size_t bands = glint__thread_count(threads, GLINT__MAX_THREADS);
+    size_t most = ((size_t)height + 63) / 64;
+    job->bands = bands < most ? bands : most;
+    glint__parallel_for(job->bands, threads, band, job, NULL, NULL);
     int failed = job->failed;
-    free(planes);
     free(weights);
     free(job);
     if (failed) {
