@@ -211,7 +211,7 @@ target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP Threads
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # the PNG writer deflates with zlib itself, in stripes on every core
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
-add_library(glint_image STATIC src/image/image.c src/image/colour.c src/image/compare.c
+add_library(glint_image STATIC src/image/image.c src/image/image_read.c src/image/colour.c src/image/compare.c
   src/image/montage.c)
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
 target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::ZLIB PkgConfig::CAIRO

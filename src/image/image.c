@@ -1,5 +1,5 @@
-/* PNG written with zlib (below), read through libspng; PFM by hand. The
- * sRGB conversions are in colour.c. */
+/* PNG written with zlib (below), PFM by hand; images are read in
+ * image_read.c. The sRGB conversions are in colour.c. */
 #define _POSIX_C_SOURCE 200809L
 #define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <errno.h>
@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <spng.h>
 #include <zlib.h>
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -507,39 +506,4 @@ glint_result glint_image_write_pfm(const char *path, int width, int height,
     }
     free(bytes);
     return glint_atomic_commit(&out, err);
-}
-
-glint_result glint_image_read_png(const char *path, int *width, int *height, uint8_t **rgb8,
-                                  glint_error *err)
-{
-    *rgb8 = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return glint__fail(err, GLINT_ERR_IO, "cannot read '%s': %s", path, strerror(errno));
-    spng_ctx *ctx = spng_ctx_new(0);
-    int status = ctx ? 0 : SPNG_EMEM;
-    struct spng_ihdr ihdr;
-    size_t size = 0;
-    if (!status)
-        status = spng_set_png_file(ctx, f);
-    if (!status)
-        status = spng_get_ihdr(ctx, &ihdr);
-    if (!status)
-        status = spng_decoded_image_size(ctx, SPNG_FMT_RGB8, &size);
-    uint8_t *buf = status ? NULL : malloc(size);
-    if (!status && !buf)
-        status = SPNG_EMEM;
-    if (!status)
-        status = spng_decode_image(ctx, buf, size, SPNG_FMT_RGB8, 0);
-    spng_ctx_free(ctx);
-    fclose(f);
-    if (status) {
-        free(buf);
-        return glint__fail(err, GLINT_ERR_INVALID, "cannot read '%s': %s", path,
-                           spng_strerror(status));
-    }
-    *width = (int)ihdr.width;
-    *height = (int)ihdr.height;
-    *rgb8 = buf;
-    return GLINT_OK;
 }

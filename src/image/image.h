@@ -69,8 +69,71 @@ void glint__png_filter_row_portable(const uint8_t *src, const uint8_t *above, si
 glint_result glint_image_write_pfm(const char *path, int width, int height,
                                    const float *linear_rgb, glint_error *err);
 
-/* Reads an 8-bit RGB PNG (any PNG, converted to RGB8); *rgb8 is malloc'ed
- * and the caller's to free. */
+/* ---- reading images from anywhere (image_read.c, docs/IMAGES.md) ----
+ *
+ *     glint_image img;
+ *     if (glint_image_read("ref.png", GLINT_PIXELS_LINEAR, &img, &err) != GLINT_OK) ...
+ *     ... img.rgb[3 * (y * img.width + x) + c] ...
+ *     glint_image_free(&img);
+ *
+ * Any PNG (1 to 16 bits; grey, grey + alpha, RGB, RGBA, palette;
+ * interlaced or not), read as sRGB; any PFM ("PF" colour, "Pf" grey; the
+ * scale's sign gives the byte order, negative little-endian, and its
+ * magnitude is ignored; rows from the bottom), read as linear light. The
+ * caller chooses the pixels, whatever the file:
+ *   GLINT_PIXELS_SRGB8: 3 bytes a pixel. A PNG's 8-bit samples as they
+ *     are, 16-bit ones rounded to 8 (v * 255 / 65535), lower depths
+ *     scaled up; a PFM's values through glint_srgb_byte (clamped).
+ *   GLINT_PIXELS_LINEAR: 3 floats a pixel. A PNG's samples decoded from
+ *     sRGB (glint_srgb_decode); a PFM's values as stored.
+ * Grey is copied to R, G and B. Alpha (an alpha channel, or a tRNS chunk)
+ * is ignored: the colour is read as stored, as if every pixel were opaque.
+ * Rows go from the top. gAMA, cHRM, sRGB and iCCP chunks are ignored.
+ *
+ * Refused, with GLINT_ERR_INVALID and a message naming the file (nothing
+ * allocated): a side of more than GLINT_IMAGE_MAX_SIDE or more than
+ * GLINT_IMAGE_MAX_PIXELS pixels, or an output that would not fit in
+ * size_t; a PNG whose header claims more pixel data than its bytes can
+ * inflate to (1032 times the file's size: DEFLATE's largest ratio); a
+ * truncated PNG, a bad CRC or zlib stream, or any other error libspng
+ * finds; a chunk over 4 MiB or over 16 MiB of kept chunks in all (image
+ * data excepted); a PFM whose header is malformed, whose pixel bytes are
+ * not exactly width * height * channels * 4, or which holds a NaN or an
+ * infinity (the message names the pixel); an empty file, or one that is
+ * neither format. GLINT_ERR_IO: a file that cannot be opened or read, a
+ * directory, anything but a regular file. GLINT_ERR_NO_MEMORY: out of
+ * memory. The file is read into memory once (at most GLINT_IMAGE_MAX_FILE
+ * bytes); decoding a 16-bit PNG needs its samples once more (up to 8 bytes
+ * a pixel) beside the output. */
+#define GLINT_IMAGE_MAX_SIDE 65535
+#define GLINT_IMAGE_MAX_PIXELS ((uint64_t)1 << 28)
+#define GLINT_IMAGE_MAX_FILE ((uint64_t)1 << 32)
+
+typedef enum glint_image_pixels {
+    GLINT_PIXELS_SRGB8 = 1, /* 8-bit sRGB, 3 bytes a pixel */
+    GLINT_PIXELS_LINEAR = 2 /* linear light, 3 floats a pixel */
+} glint_image_pixels;
+
+typedef enum glint_image_format { GLINT_IMAGE_FORMAT_PNG = 1, GLINT_IMAGE_FORMAT_PFM = 2 } glint_image_format;
+
+typedef struct glint_image {
+    int width, height;
+    glint_image_format format; /* the file's */
+    uint8_t *rgb8; /* GLINT_PIXELS_SRGB8: 3 * width * height bytes; else NULL */
+    float *rgb;    /* GLINT_PIXELS_LINEAR: 3 * width * height floats; else NULL */
+} glint_image;
+
+/* Reads the file at path. On failure *out is empty (both NULL). */
+glint_result glint_image_read(const char *path, glint_image_pixels pixels, glint_image *out,
+                              glint_error *err);
+/* The same from size bytes in memory; name is the file's, for messages. */
+glint_result glint_image_decode(const char *name, const uint8_t *data, size_t size,
+                                glint_image_pixels pixels, glint_image *out, glint_error *err);
+/* Frees the pixels (NULL and an empty image allowed). */
+void glint_image_free(glint_image *img);
+
+/* A PNG as glint_image_read reads it, as 8-bit RGB: *rgb8 is malloc'ed and
+ * the caller's to free. A PFM is refused. */
 glint_result glint_image_read_png(const char *path, int *width, int *height, uint8_t **rgb8,
                                   glint_error *err);
 
