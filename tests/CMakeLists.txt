@@ -75,6 +75,10 @@ target_compile_definitions(test_render PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CU
 # every core against the formula.
 glint_unit_test(test_image render)
 target_link_libraries(test_image PRIVATE glint_image)
+# Images read as hostile input: every kind of PNG (libspng's encoder) and
+# PFM read back exactly; lies, truncation, CRCs, zlib, NaN, non-images.
+glint_unit_test(test_image_read render)
+target_link_libraries(test_image_read PRIVATE glint_image)
 
 # The plots: every figure decoded back (libspng), SVG checked by xmllint,
 # failures that leave no file, ticks, legend, and the golden image

@@ -96,6 +96,17 @@ static glint_result png_fail(const char *name, int status, glint_error *err)
                            "cannot read '%s': the PNG holds a chunk over glint's limits (%zu MiB "
                            "a chunk, %zu MiB in all)",
                            name, CHUNK_SIZE_LIMIT >> 20, CHUNK_CACHE_LIMIT >> 20);
+    case SPNG_ECHUNK_CRC:
+        return glint__fail(err, GLINT_ERR_INVALID,
+                           "cannot read '%s': not a valid PNG (a chunk's CRC does not match: "
+                           "the file is damaged)",
+                           name);
+    case SPNG_EZLIB:
+    case SPNG_EIDAT_STREAM:
+        return glint__fail(err, GLINT_ERR_INVALID,
+                           "cannot read '%s': not a valid PNG (its image data is not a valid "
+                           "zlib stream: %s)",
+                           name, spng_strerror(status));
     default:
         return glint__fail(err, GLINT_ERR_INVALID, "cannot read '%s': not a valid PNG (%s)", name,
                            spng_strerror(status));
@@ -219,6 +230,9 @@ static glint_result decode_png(const char *name, const uint8_t *data, size_t siz
         free(decode);
         free(raw);
     }
+    /* the rest of the file to IEND: the last IDAT's CRC, and every chunk after */
+    if (!status)
+        status = spng_decode_chunks(ctx);
     spng_ctx_free(ctx);
     if (status) {
         glint_image_free(out);
