@@ -24,7 +24,7 @@ option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GLINT_TESTS "Build the tests (of the library alone when GLINT_TOOLS is OFF)" ${GLINT_TOP_LEVEL})
 option(GLINT_INSTALL "Install rules for the library, its headers, CMake package and pkg-config file" ON)
 option(GLINT_MAN "With the tools: the man page glint.1, generated from glint's own help by help2man" ON)
-option(GLINT_FUZZ "Build the libFuzzer targets: formulas, options, scene values, the mesh import (clang; with ASan and UBSan)" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets: formulas, options, scene values, the image readers, the mesh import (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(CheckCCompilerFlag)
@@ -432,6 +432,10 @@ if(GLINT_FUZZ)
     target_link_libraries(${target} PRIVATE glint_cli_lib glint_explorer_page)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
+  # The image readers (PNG and PFM) on bytes in memory.
+  add_executable(fuzz_image tests/fuzz/fuzz_image.c)
+  target_link_libraries(fuzz_image PRIVATE glint_image)
+  target_link_options(fuzz_image PRIVATE -fsanitize=fuzzer)
   # The mesh import, one target per documented format: the extension is
   # assimp's hint (guessing the format makes it about ten times slower).
   foreach(format obj ply stl off gltf glb)

@@ -118,7 +118,7 @@ test-aarch64:
 # tests/fuzz/corpus_NAME for fuzz_NAME unless FUZZ_SEEDS_<target> says
 # otherwise. Add a target to FUZZ_TARGETS (and to CMakeLists.txt's
 # GLINT_FUZZ section) to run it here.
-FUZZ_TARGETS = fuzz_formula fuzz_options fuzz_values \
+FUZZ_TARGETS = fuzz_formula fuzz_options fuzz_values fuzz_image \
                fuzz_mesh_obj fuzz_mesh_ply fuzz_mesh_stl fuzz_mesh_off fuzz_mesh_gltf fuzz_mesh_glb
 FUZZ_SEEDS_fuzz_formula = tests/fuzz/corpus
 FUZZ_JOBS ?= 2

@@ -79,6 +79,7 @@ target_link_libraries(test_image PRIVATE glint_image)
 # PFM read back exactly; lies, truncation, CRCs, zlib, NaN, non-images.
 glint_unit_test(test_image_read render)
 target_link_libraries(test_image_read PRIVATE glint_image)
+target_compile_definitions(test_image_read PRIVATE GLINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The plots: every figure decoded back (libspng), SVG checked by xmllint,
 # failures that leave no file, ticks, legend, and the golden image
@@ -172,6 +173,12 @@ foreach(target options values)
   set_tests_properties(replay_fuzz_${target} PROPERTIES LABELS "cli;fuzz"
     ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 endforeach()
+
+# The image readers' fuzz inputs (tests/fuzz/corpus_image), replayed the same way.
+add_executable(replay_fuzz_image fuzz/fuzz_image.c fuzz/replay.c)
+target_link_libraries(replay_fuzz_image PRIVATE glint_image)
+add_test(NAME replay_fuzz_image COMMAND replay_fuzz_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_image)
+set_tests_properties(replay_fuzz_image PROPERTIES LABELS "render;fuzz")
 
 # glint explore: the page's files as the build embedded them, refusals,
 # atomicity; and a glint built without the page (the table cmake/embed.cmake

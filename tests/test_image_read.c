@@ -430,6 +430,24 @@ static void not_images(void **state)
     assert_non_null(strstr(err.message, "not a regular file"));
 }
 
+/* The fuzz target's seeds (tests/fuzz/corpus_image) are valid images */
+static void fuzz_seeds(void **state)
+{
+    (void)state;
+    static const char *const seeds[] = {"rgb8.png",  "grey1.png",  "palette4.png", "rgba8.png",
+                                        "ga16.png",  "rgb16.png",  "interlaced.png",
+                                        "colour.pfm", "grey_big.pfm"};
+    for (size_t i = 0; i < sizeof seeds / sizeof seeds[0]; i++) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/fuzz/corpus_image/%s", GLINT_TEST_SOURCE_DIR, seeds[i]);
+        glint_image img;
+        glint_error err;
+        if (glint_image_read(path, GLINT_PIXELS_LINEAR, &img, &err) != GLINT_OK)
+            fail_msg("%s", err.message);
+        glint_image_free(&img);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -438,6 +456,7 @@ int main(void)
         cmocka_unit_test(png_hostile),
         cmocka_unit_test(pfm_hostile),
         cmocka_unit_test(not_images),
+        cmocka_unit_test(fuzz_seeds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
