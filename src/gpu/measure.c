@@ -190,8 +190,9 @@ static void per_evaluation(const glint__radv_result *h, const glint__radv_result
     out->sgprs = one ? (int)one->sgprs : 0;
 }
 
-/* jobs per model: exported (16), exported (1), bare (16), program */
-enum { PER_MODEL = 4, BASELINE = 0, BASELINE_ONE = 1, FIRST_MODEL = 2 };
+/* jobs per model: exported (16), exported (1), bare (16), and with
+ * rq->program the --full program */
+enum { BASELINE = 0, BASELINE_ONE = 1, FIRST_MODEL = 2 };
 
 glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **out,
                                glint_error *err)
@@ -213,7 +214,8 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
         if (rq->models[i] == phong)
             ref = i;
     size_t models = rq->model_count + (ref == rq->model_count);
-    size_t jobs_count = FIRST_MODEL + models * PER_MODEL;
+    size_t per_model = rq->program ? 4 : 3;
+    size_t jobs_count = FIRST_MODEL + models * per_model;
     glint_result rc = GLINT_OK;
     model_spv *spv = calloc(models, sizeof *spv);
     glint__radv_job *jobs = calloc(jobs_count, sizeof *jobs);
@@ -254,7 +256,7 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
         const glint_model *m = i < rq->model_count ? rq->models[i] : phong;
         if ((rc = model_shaders(m, rq->program, &spv[i], err)) != GLINT_OK)
             goto done;
-        glint__radv_job *j = &jobs[FIRST_MODEL + i * PER_MODEL];
+        glint__radv_job *j = &jobs[FIRST_MODEL + i * per_model];
         j[0].compute = spv[i].exported;
         j[1].compute = spv[i].exported_one;
         j[1].want_assembly = rq->want_isa && i == 0;
@@ -262,8 +264,6 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
         if (rq->program) {
             j[3].vertex = spv[i].vertex;
             j[3].fragment = spv[i].fragment;
-        } else {
-            j[3].compute = base_one; /* a placeholder the driver compiles cheaply */
         }
     }
     rc = glint__radv_run(jobs, jobs_count, rq->targets, rq->target_count, res, r->driver,
@@ -274,7 +274,7 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
         const glint__radv_result *tr = &res[t * jobs_count];
         r->wave_size[t] = tr[BASELINE].subgroup;
         for (size_t i = 0; i < models; i++) {
-            const glint__radv_result *mr = &tr[FIRST_MODEL + i * PER_MODEL];
+            const glint__radv_result *mr = &tr[FIRST_MODEL + i * per_model];
             glint_gpu_cost *c = i < rq->model_count ? &r->cost[i * rq->target_count + t]
                                                     : &r->reference[t];
             const glint_model *m = i < rq->model_count ? rq->models[i] : phong;
