@@ -350,6 +350,7 @@ add_library(glint_cli_lib STATIC
   cli/render_opts.c
   cli/cmd_render.c
   cli/cmd_compare.c
+  cli/cmd_diff.c
   cli/cmd_shader.c
   cli/cmd_bench.c
   cli/cmd_gpu.c)

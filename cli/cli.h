@@ -64,6 +64,7 @@ extern const cli_command cli_cmd_plot;
 extern const cli_command cli_cmd_report;
 extern const cli_command cli_cmd_render;
 extern const cli_command cli_cmd_compare;
+extern const cli_command cli_cmd_diff;
 extern const cli_command cli_cmd_shader;
 extern const cli_command cli_cmd_bench;
 extern const cli_command cli_cmd_gpu;

@@ -30,6 +30,7 @@ const cli_command *const cli_commands[] = {
     &cli_cmd_plot,
     &cli_cmd_render,
     &cli_cmd_compare,
+    &cli_cmd_diff,
     &cli_cmd_shader,
     &cli_cmd_bench,
     &cli_cmd_gpu,

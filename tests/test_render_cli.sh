@@ -169,7 +169,7 @@ done
 # ---- compare --------------------------------------------------------------------
 run compare sphere --size 81x61 -n 50 -m schlick -m schlick2 -o sheet.png --format csv
 [ "$rc" -eq 0 ] || fail "compare: exit $rc: $err"
-[ "$(head -1 <<<"$out")" = "model,psnr_db,ssim,max_abs_diff,pct_pixels_off,highlight_area_ratio" ] ||
+[ "$(head -1 <<<"$out")" = "model,psnr_db,ssim,max_abs_diff,pct_pixels_off,highlight_area_ratio,flip_mean,flip_median" ] ||
     fail "compare csv header: $(head -1 <<<"$out")"
 [ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' ' ')" = "phong schlick schlick2 " ] ||
     fail "compare rows: $out"

@@ -53,17 +53,21 @@ static void image_error_scale_is_the_same_rule(void **state)
     assert_true(glint_image_error_scale(INFINITY) == 255);
 }
 
-/* 8 + count (w + 8) wide; 34 (title) + 26 + 2h + 8 + 8 + 18 + 34 high. */
+/* 8 + count (w + 8) wide; 34 (title) + 26 + 2h + 8 + 8 + 18 + 34 high;
+ * with FLIP's row, h + 8 and a second bar (8 + 18 + 34) more. */
 static void sheet_size_is_the_closed_form(void **state)
 {
     (void)state;
     size_t w, h;
-    glint_montage_size(3, 100, 50, 1, &w, &h);
+    glint_montage_size(3, 100, 50, 1, 0, &w, &h);
     assert_int_equal(w, 8 + 3 * 108);
     assert_int_equal(h, 34 + 26 + 100 + 8 + 8 + 18 + 34);
-    glint_montage_size(1, 7, 5, 0, &w, &h);
+    glint_montage_size(1, 7, 5, 0, 0, &w, &h);
     assert_int_equal(w, 8 + 15);
     assert_int_equal(h, 8 + 26 + 10 + 8 + 8 + 18 + 34);
+    glint_montage_size(3, 100, 50, 1, 1, &w, &h);
+    assert_int_equal(w, 8 + 3 * 108);
+    assert_int_equal(h, 34 + 26 + 150 + 2 * 8 + 2 * (8 + 18 + 34));
 }
 
 static glint_study_desc study_of(const glint_model *const *models, size_t count, int w, int h)
@@ -238,18 +242,21 @@ static void compare_table_rounds_for_people(void **state)
 {
     (void)state;
     const glint_model *m[2] = {glint_model_reference(), glint_model_find("schlick")};
-    glint_image_diff d[2] = {{INFINITY, 1, 0, 0, 1}, {31.256, 0.987654, 12, 3.333, 2.5}};
+    glint_image_diff d[2] = {{INFINITY, 1, 0, 0, 1, 0, 0},
+                             {31.256, 0.987654, 12, 3.333, 2.5, 0.0123456, 0.000046}};
     glint_table t;
     assert_int_equal(glint_compare_table(&t, m, 2, d, GLINT_TABLE_ALIGNED), 0);
-    const char *want[12] = {"phong",   "inf",   "1.00000", "0",  "0.00", "1.000",
-                            "schlick", "31.26", "0.98765", "12", "3.33", "2.500"};
-    assert_int_equal(t.ncells, 12);
-    for (int i = 0; i < 12; i++)
+    const char *want[16] = {"phong",   "inf",   "1.00000", "0",  "0.00", "1.000", "0.00000",
+                            "0.00000", "schlick", "31.26", "0.98765", "12", "3.33", "2.500",
+                            "0.01235", "0.00005"};
+    assert_int_equal(t.ncells, 16);
+    for (int i = 0; i < 16; i++)
         assert_string_equal(t.cells[i], want[i]);
     glint_table_free(&t);
     assert_int_equal(glint_compare_table(&t, m, 2, d, GLINT_TABLE_CSV), 0);
     assert_string_equal(t.cells[1], "inf");
-    assert_string_equal(t.cells[7], "31.256");
+    assert_string_equal(t.cells[9], "31.256");
+    assert_string_equal(t.cells[14], "0.0123456");
     glint_table_free(&t);
 }
 

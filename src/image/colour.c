@@ -106,6 +106,33 @@ void glint_false_colour(double t, uint8_t rgb[3])
         rgb[k] = (uint8_t)floor(stops[i][k] + f * (stops[i + 1][k] - stops[i][k]) + 0.5);
 }
 
+/* Magma at MAGMA_STOPS even stops (van der Walt and Smith, matplotlib,
+ * 2015), the colour map FLIP draws its error maps in. */
+enum { MAGMA_STOPS = 17 };
+static const uint8_t magma[MAGMA_STOPS][3] = {
+    {0, 0, 4},       {10, 8, 34},     {29, 17, 71},    {54, 16, 107},   {81, 18, 124},
+    {106, 28, 129},  {131, 38, 129},  {156, 46, 127},  {183, 55, 121},  {208, 65, 111},
+    {231, 82, 99},   {245, 107, 92},  {252, 137, 97},  {254, 167, 114}, {254, 196, 136},
+    {253, 226, 163}, {252, 253, 191},
+};
+
+void glint_magma(double t, uint8_t rgb[3])
+{
+    t = t > 1 ? 1 : t >= 0 ? t : 0; /* NaN: 0 */
+    double x = t * (MAGMA_STOPS - 1);
+    int i = x >= MAGMA_STOPS - 1 ? MAGMA_STOPS - 2 : (int)x;
+    double f = x - i;
+    for (int k = 0; k < 3; k++)
+        rgb[k] = (uint8_t)floor(magma[i][k] + f * (magma[i + 1][k] - magma[i][k]) + 0.5);
+}
+
+void glint_image_flip_map(const float *flip, int width, int height, uint8_t *out)
+{
+    size_t pixels = (size_t)width * (size_t)height;
+    for (size_t i = 0; i < pixels; i++)
+        glint_magma(flip[i], &out[3 * i]);
+}
+
 void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
                            double scale_max, uint8_t *out)
 {

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "../common/error.h"
+#include "flip.h"
 #include "image.h"
 
 static double luma(const uint8_t *p)
@@ -10,45 +11,77 @@ static double luma(const uint8_t *p)
     return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
 }
 
-/* SSIM of the luminance, 11x11 Gaussian window (sigma 1.5), averaged over
- * the windows centred on object pixels. */
+/* SSIM of the luminance, 11x11 Gaussian window (sigma 1.5; borders
+ * clamped), averaged over the windows centred on object pixels. The window
+ * is separable, so each of the five moments is filtered along the rows
+ * into a ring of 11 rows, then down the columns: the sum of the 121
+ * products, in another order. NAN when out of memory. */
 static double ssim(const uint8_t *a, const uint8_t *b, const uint8_t *object, int w, int h)
 {
-    enum { R = 5 };
-    double g[2 * R + 1], gsum = 0;
+    enum { R = 5, ROWS = 2 * R + 1, MOMENTS = 5 };
+    double g[ROWS], gsum = 0;
     for (int i = -R; i <= R; i++)
         gsum += g[i + R] = exp(-(double)(i * i) / (2 * 1.5 * 1.5));
-    for (int i = 0; i <= 2 * R; i++)
+    for (int i = 0; i < ROWS; i++)
         g[i] /= gsum;
     const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
+    size_t W = (size_t)w;
+    /* ring[r % ROWS]: row r's five moments filtered across, and one row of
+     * lumas of each image to filter */
+    double *ring = malloc(ROWS * MOMENTS * W * sizeof *ring), *la = malloc(2 * W * sizeof *la);
+    if (!ring || !la) {
+        free(ring);
+        free(la);
+        return NAN;
+    }
+    double *lb = la + W;
     double total = 0;
     size_t count = 0;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            if (!object[(size_t)y * (size_t)w + (size_t)x])
-                continue;
-            double ma = 0, mb = 0, saa = 0, sbb = 0, sab = 0, wsum = 0;
-            for (int j = -R; j <= R; j++) {
-                int yy = y + j < 0 ? 0 : y + j >= h ? h - 1 : y + j;
+    int filtered = 0; /* rows 0 .. filtered-1 are in the ring (the last ROWS of them) */
+    for (int y = 0; y < h; y++) {
+        int last = y + R < h ? y + R : h - 1;
+        for (; filtered <= last; filtered++) {
+            const uint8_t *pa = a + 3 * (size_t)filtered * W, *pb = b + 3 * (size_t)filtered * W;
+            for (size_t x = 0; x < W; x++) {
+                la[x] = luma(pa + 3 * x);
+                lb[x] = luma(pb + 3 * x);
+            }
+            double *out = ring + (size_t)(filtered % ROWS) * MOMENTS * W;
+            for (int x = 0; x < w; x++) {
+                double m[MOMENTS] = {0};
                 for (int i = -R; i <= R; i++) {
                     int xx = x + i < 0 ? 0 : x + i >= w ? w - 1 : x + i;
-                    size_t o = 3 * ((size_t)yy * (size_t)w + (size_t)xx);
-                    double wt = g[j + R] * g[i + R], la = luma(a + o), lb = luma(b + o);
-                    ma += wt * la;
-                    mb += wt * lb;
-                    saa += wt * la * la;
-                    sbb += wt * lb * lb;
-                    sab += wt * la * lb;
-                    wsum += wt;
+                    double wt = g[i + R], va = la[xx], vb = lb[xx];
+                    m[0] += wt * va;
+                    m[1] += wt * vb;
+                    m[2] += wt * va * va;
+                    m[3] += wt * vb * vb;
+                    m[4] += wt * va * vb;
                 }
+                for (int k = 0; k < MOMENTS; k++)
+                    out[(size_t)k * W + (size_t)x] = m[k];
             }
-            ma /= wsum;
-            mb /= wsum;
-            double va = saa / wsum - ma * ma, vb = sbb / wsum - mb * mb, cov = sab / wsum - ma * mb;
+        }
+        const uint8_t *obj = object + (size_t)y * W;
+        for (int x = 0; x < w; x++) {
+            if (!obj[x])
+                continue;
+            double m[MOMENTS] = {0};
+            for (int j = -R; j <= R; j++) {
+                int yy = y + j < 0 ? 0 : y + j >= h ? h - 1 : y + j;
+                const double *row = ring + (size_t)(yy % ROWS) * MOMENTS * W;
+                for (int k = 0; k < MOMENTS; k++)
+                    m[k] += g[j + R] * row[(size_t)k * W + (size_t)x];
+            }
+            double ma = m[0], mb = m[1];
+            double va = m[2] - ma * ma, vb = m[3] - mb * mb, cov = m[4] - ma * mb;
             total += ((2 * ma * mb + c1) * (2 * cov + c2)) /
                      ((ma * ma + mb * mb + c1) * (va + vb + c2));
             count++;
         }
+    }
+    free(ring);
+    free(la);
     return count ? total / (double)count : 1.0;
 }
 
@@ -60,8 +93,10 @@ void glint_image_compare(const uint8_t *ref, const uint8_t *img, const float *sp
     size_t hl_ref = 0, hl_img = 0;
     double sq = 0, maxd = 0;
     for (size_t i = 0; i < pixels; i++) {
-        hl_ref += spec_ref[i] > 1.0f / 255;
-        hl_img += spec_img[i] > 1.0f / 255;
+        if (spec_ref) {
+            hl_ref += spec_ref[i] > 1.0f / 255;
+            hl_img += spec_img[i] > 1.0f / 255;
+        }
         if (!object[i])
             continue;
         obj++;
@@ -80,6 +115,27 @@ void glint_image_compare(const uint8_t *ref, const uint8_t *img, const float *sp
     out->max_abs_diff = maxd;
     out->pct_pixels_off = obj ? 100.0 * (double)off / (double)obj : 0;
     out->highlight_area_ratio = hl_ref ? (double)hl_img / (double)hl_ref : NAN;
+    out->flip_mean = out->flip_median = NAN;
+}
+
+glint_result glint_image_flip_diff(const uint8_t *ref, const uint8_t *img, int width, int height,
+                                   double ppd, glint_image_diff *out, float **map,
+                                   glint_error *err)
+{
+    float *m = NULL;
+    glint_flip_stats st;
+    glint_result r = glint_flip_ldr(ref, img, width, height, ppd, 0, &m, err);
+    if (r == GLINT_OK)
+        r = glint_flip_stats_of(m, (size_t)width * (size_t)height, &st, err);
+    if (r == GLINT_OK) {
+        out->flip_mean = st.mean;
+        out->flip_median = st.weighted_median;
+    }
+    if (map && r == GLINT_OK)
+        *map = m;
+    else
+        free(m);
+    return r;
 }
 
 glint_result glint_image_compare_linear(const float *ref, const float *img, const float *spec_ref,

@@ -147,10 +147,17 @@ typedef struct glint_image_diff {
     double pct_pixels_off; /* % of object pixels off by more than 1/255 in a channel */
     double highlight_area_ratio; /* pixels whose specular term exceeds 1/255, over the
                                     reference's count (NAN when it has none) */
+    /* LDR-FLIP (flip.h) over the whole image, as glint diff computes it:
+     * the mean and the weighted median of the error map. Set by
+     * glint_image_flip_diff; glint_image_compare leaves them NAN. */
+    double flip_mean;
+    double flip_median;
 } glint_image_diff;
 
-/* a and b: 8-bit sRGB, 3 bytes a pixel; spec_a, spec_b: the specular terms;
- * object: nonzero where the reference covers the pixel. */
+/* a and b: 8-bit sRGB, 3 bytes a pixel; spec_a, spec_b: the specular terms
+ * (both NULL: no highlight_area_ratio, NAN); object: nonzero where the
+ * reference covers the pixel. ssim is NAN when out of memory (its filter
+ * keeps 11 rows of 5 doubles a pixel). */
 void glint_image_compare(const uint8_t *ref, const uint8_t *img, const float *spec_ref,
                          const float *spec_img, const uint8_t *object, int width, int height,
                          glint_image_diff *out);
@@ -160,8 +167,22 @@ glint_result glint_image_compare_linear(const float *ref, const float *img, cons
                                         const float *spec_img, const uint8_t *object, int width,
                                         int height, glint_image_diff *out, glint_error *err);
 
+/* FLIP's part of a diff: the LDR-FLIP map of img against ref (8-bit sRGB,
+ * 3 bytes a pixel) at ppd pixels per degree on every core, its mean and
+ * weighted median into out->flip_mean and out->flip_median. With map
+ * non-NULL, *map keeps the width * height floats (the caller frees them);
+ * else they are freed. Fails as glint_flip_ldr (out untouched). */
+glint_result glint_image_flip_diff(const uint8_t *ref, const uint8_t *img, int width, int height,
+                                   double ppd, glint_image_diff *out, float **map,
+                                   glint_error *err);
+
 /* The false-colour scale of the error maps (viridis): t in [0, 1]. */
 void glint_false_colour(double t, uint8_t rgb[3]);
+/* FLIP's colour map (magma): black for no error, through purple and red,
+ * to pale yellow for 1; t in [0, 1]. */
+void glint_magma(double t, uint8_t rgb[3]);
+/* Width * height FLIP values through glint_magma into 8-bit RGB. */
+void glint_image_flip_map(const float *flip, int width, int height, uint8_t *out);
 /* Per pixel, the largest channel difference of img from ref, in 1/255
  * units, through the false-colour scale from 0 to scale_max. */
 void glint_image_error_map(const uint8_t *ref, const uint8_t *img, int width, int height,
@@ -176,6 +197,7 @@ double glint_image_error_scale(double worst);
 typedef struct glint_montage_tile {
     const char *label;
     const uint8_t *render; /* w x h, 8-bit sRGB */
+    const float *flip;     /* w x h FLIP values against tiles[0], or NULL */
 } glint_montage_tile;
 
 /* The largest sheet, in pixels a side (cairo's image surfaces stop there). */
@@ -185,12 +207,16 @@ typedef struct glint_montage_tile {
  * title: a column per tile and a gap around each, 8 + count (w + 8) wide;
  * the title (34, else 8), the labels (26), render, gap (8) and map, then
  * the colour bar and its labels (8 + 18 + 34) high, 34 + 26 + 2h + 8 + 60
- * with a title. In size_t, so that no count overflows it. */
-void glint_montage_size(size_t count, int w, int h, int titled, size_t *width, size_t *height);
+ * with a title. With flip, a FLIP map under each error map and its own
+ * colour bar: h + 8 + 60 more. In size_t, so that no count overflows it. */
+void glint_montage_size(size_t count, int w, int h, int titled, int flip, size_t *width,
+                        size_t *height);
 
 /* The sheet as a PNG: a labelled column per tile, render above error map,
- * the colour bar below. GLINT_ERR_DOMAIN, naming the limit, for a sheet
- * over GLINT_MONTAGE_MAX_SIDE a side. */
+ * the colour bar below; when tiles[0].flip is set (then every tile's must
+ * be), each column's FLIP map under its error map, in magma from 0 to 1,
+ * with its bar. GLINT_ERR_DOMAIN, naming the limit, for a sheet over
+ * GLINT_MONTAGE_MAX_SIDE a side. */
 glint_result glint_montage_write(const char *path, const glint_montage_tile *tiles, size_t count,
                                  int w, int h, const char *title, double scale_max,
                                  glint_error *err);

@@ -58,21 +58,53 @@ static void text_centred(cairo_t *cr, const char *s, double cx, double y)
 /* The sheet's layout, in pixels (glint_montage_size adds them up). */
 enum { SHEET_GAP = 8, SHEET_LABEL = 26, SHEET_BAR = 18, SHEET_BAR_LABELS = 34, SHEET_TITLE = 34 };
 
-void glint_montage_size(size_t count, int w, int h, int titled, size_t *width, size_t *height)
+void glint_montage_size(size_t count, int w, int h, int titled, int flip, size_t *width,
+                        size_t *height)
 {
     size_t top = titled ? SHEET_TITLE : SHEET_GAP;
+    size_t bars = 8 + SHEET_BAR + SHEET_BAR_LABELS;
     *width = count * ((size_t)w + SHEET_GAP) + SHEET_GAP;
-    *height = top + SHEET_LABEL + 2 * (size_t)h + SHEET_GAP + 8 + SHEET_BAR + SHEET_BAR_LABELS;
+    *height = top + SHEET_LABEL + 2 * (size_t)h + SHEET_GAP + bars;
+    if (flip)
+        *height += (size_t)h + SHEET_GAP + bars;
+}
+
+/* A colour bar across the sheet at y, its five ticks labelled from 0 to
+ * top, and its caption. */
+static void colour_bar(cairo_t *cr, double y, double x0, double x1, double top, const char *fmt,
+                       void (*colour)(double, uint8_t[3]), const char *caption)
+{
+    const int bar = SHEET_BAR;
+    for (int x = (int)x0; x < (int)x1; x++) {
+        uint8_t c[3];
+        colour((x - x0) / (x1 - x0 - 1), c);
+        cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+        cairo_rectangle(cr, x, y, 1, bar);
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 11);
+    for (int k = 0; k <= 4; k++) {
+        char buf[32];
+        snprintf(buf, sizeof buf, fmt, top * k / 4);
+        double x = x0 + (x1 - x0) * k / 4;
+        cairo_move_to(cr, x, y + bar);
+        cairo_line_to(cr, x, y + bar + 4);
+        cairo_stroke(cr);
+        text_centred(cr, buf, fmin(fmax(x, x0 + 8), x1 - 8), y + bar + 16);
+    }
+    text_centred(cr, caption, (x0 + x1) / 2.0, y + bar + 31);
 }
 
 glint_result glint_montage_write(const char *path, const glint_montage_tile *tiles, size_t count,
                                  int w, int h, const char *title, double scale_max,
                                  glint_error *err)
 {
-    const int gap = SHEET_GAP, label = SHEET_LABEL, bar = SHEET_BAR;
-    int top = title ? SHEET_TITLE : SHEET_GAP;
+    const int gap = SHEET_GAP, label = SHEET_LABEL;
+    int top = title ? SHEET_TITLE : SHEET_GAP, flip = count && tiles[0].flip;
     size_t sheet_w, sheet_h;
-    glint_montage_size(count, w, h, title != NULL, &sheet_w, &sheet_h);
+    glint_montage_size(count, w, h, title != NULL, flip, &sheet_w, &sheet_h);
     if (sheet_w > GLINT_MONTAGE_MAX_SIDE || sheet_h > GLINT_MONTAGE_MAX_SIDE)
         return glint__fail(err, GLINT_ERR_DOMAIN,
                            "cannot write '%s': a sheet of %zux%zu is over the limit of %d "
@@ -104,30 +136,22 @@ glint_result glint_montage_write(const char *path, const glint_montage_tile *til
         cairo_set_source_surface(cr, err_img, x0, top + label + h + gap);
         cairo_paint(cr);
         cairo_surface_destroy(err_img);
+        if (flip) {
+            glint_image_flip_map(tiles[i].flip, w, h, map);
+            cairo_surface_t *flip_img = surface_of(map, w, h);
+            cairo_set_source_surface(cr, flip_img, x0, top + label + 2 * (h + gap));
+            cairo_paint(cr);
+            cairo_surface_destroy(flip_img);
+        }
     }
-    /* The colour bar, under the maps, in 1/255 units. */
-    double by = top + label + 2 * h + gap + 8, bx0 = gap, bx1 = width - gap;
-    for (int x = (int)bx0; x < (int)bx1; x++) {
-        uint8_t c[3];
-        glint_false_colour((x - bx0) / (bx1 - bx0 - 1), c);
-        cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
-        cairo_rectangle(cr, x, by, 1, bar);
-        cairo_fill(cr);
-    }
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 11);
-    for (int k = 0; k <= 4; k++) {
-        char buf[32];
-        snprintf(buf, sizeof buf, "%g", scale_max * k / 4);
-        double x = bx0 + (bx1 - bx0) * k / 4;
-        cairo_move_to(cr, x, by + bar);
-        cairo_line_to(cr, x, by + bar + 4);
-        cairo_stroke(cr);
-        text_centred(cr, buf, fmin(fmax(x, bx0 + 8), bx1 - 8), by + bar + 16);
-    }
-    text_centred(cr, "|model - phong| per pixel, largest channel, in 1/255 (8-bit sRGB)",
-                 width / 2.0, by + bar + 31);
+    /* The colour bars, under the maps: the error maps' in 1/255 units,
+     * then FLIP's. */
+    double by = top + label + (2 + flip) * h + (1 + flip) * gap + 8, bx0 = gap, bx1 = width - gap;
+    colour_bar(cr, by, bx0, bx1, scale_max, "%g", glint_false_colour,
+               "|model - phong| per pixel, largest channel, in 1/255 (8-bit sRGB)");
+    if (flip)
+        colour_bar(cr, by + SHEET_BAR + SHEET_BAR_LABELS + 8, bx0, bx1, 1, "%.2f", glint_magma,
+                   "LDR-FLIP of model against phong per pixel (0: none, 1: the largest)");
     cairo_destroy(cr);
     cairo_surface_flush(sheet);
     glint_result r = GLINT_OK;

@@ -1015,3 +1015,65 @@ static glint_result run_job(const glint_figure *fig, const glint_figure_request 
         return r;
     return fn(&j, path, err);
 }
+
+glint_result glint_figure_flip_histogram_write(const float *values, size_t count, size_t bins,
+                                               double mean, double median, const char *title,
+                                               int width, int height, const char *path,
+                                               glint_error *err)
+{
+    if (!values || count == 0 || bins < 2 || bins > 1000)
+        return glint__fail(err, GLINT_ERR_INVALID, "flip histogram: nothing to draw");
+    /* the outline of the bars: up and across at every edge, 2 bins + 2
+     * points; then the mean and the median, two points each */
+    size_t points = 2 * bins + 2;
+    double *sum = calloc(bins, sizeof *sum), *xy = malloc((2 * points + 8) * sizeof *xy);
+    if (!sum || !xy) {
+        free(sum);
+        free(xy);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "cannot write '%s': out of memory", path);
+    }
+    double total = 0;
+    for (size_t i = 0; i < count; i++) {
+        double v = values[i] > 1 ? 1 : values[i] >= 0 ? values[i] : 0;
+        size_t b = (size_t)(v * (double)bins);
+        sum[b < bins ? b : bins - 1] += v;
+        total += v;
+    }
+    double *x = xy, *y = xy + points, top = 0;
+    for (size_t b = 0; b < bins; b++) {
+        double pct = total > 0 ? 100 * sum[b] / total : 0;
+        top = fmax(top, pct);
+        /* the bin's top left, then its top right */
+        x[2 * b + 1] = (double)b / (double)bins;
+        x[2 * b + 2] = (double)(b + 1) / (double)bins;
+        y[2 * b + 1] = y[2 * b + 2] = pct;
+    }
+    x[0] = 0, y[0] = 0;
+    x[points - 1] = 1, y[points - 1] = 0;
+    top = top > 0 ? top * 1.08 : 1;
+    double *lx = xy + 2 * points, *ly = lx + 4;
+    lx[0] = lx[1] = mean, ly[0] = 0, ly[1] = top;
+    lx[2] = lx[3] = median, ly[2] = 0, ly[3] = top;
+    char mean_label[64], median_label[64];
+    snprintf(mean_label, sizeof mean_label, "mean %.5f", mean);
+    snprintf(median_label, sizeof median_label, "weighted median %.5f", median);
+    glint_plot_series series[3] = {
+        {.label = "weighted histogram", .x = x, .y = y, .count = points, .color = 0x3b528b},
+        {.label = mean_label, .x = lx, .y = ly, .count = isfinite(mean) ? 2 : 0,
+         .color = 0xb63679, .dash = GLINT_PLOT_DASHED},
+        {.label = median_label, .x = lx + 2, .y = ly + 2, .count = isfinite(median) ? 2 : 0,
+         .color = 0xfb8761, .dash = GLINT_PLOT_DOTTED},
+    };
+    glint_plot_figure fig = {.width = width, .height = height, .title = title, .panel_count = 1};
+    fig.panels[0] = (glint_plot_panel){
+        .x = {.label = "LDR-FLIP error", .min = 0, .max = 1},
+        .y = {.label = "share of the summed error, %", .min = 0, .max = top},
+        .series = series,
+        .series_count = 3,
+        .legend = GLINT_PLOT_LEGEND_TOP_RIGHT,
+    };
+    glint_result r = glint_plot_write(&fig, path, err);
+    free(sum);
+    free(xy);
+    return r;
+}

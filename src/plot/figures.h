@@ -168,6 +168,18 @@ typedef struct glint_figure_cost_data {
 glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int width, int height,
                                            const char *path, glint_error *err);
 
+/* FLIP's weighted histogram, as its users know it: the values of a FLIP
+ * map (count of them, each in [0, 1]) in `bins` equal bins over [0, 1],
+ * each bin's height the sum of the values in it (each pixel weighted by
+ * its error), as a percentage of the sum of all; the mean and the
+ * weighted median (given, from glint_flip_stats_of) as vertical lines.
+ * GLINT_ERR_INVALID for no values or bins outside [2, 1000]; otherwise as
+ * glint_plot_write. */
+glint_result glint_figure_flip_histogram_write(const float *values, size_t count, size_t bins,
+                                               double mean, double median, const char *title,
+                                               int width, int height, const char *path,
+                                               glint_error *err);
+
 #ifdef __cplusplus
 }
 #endif

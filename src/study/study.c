@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "../common/error.h"
+#include "../image/flip.h"
 #include "study.h"
 
 glint_result glint_study_check(const glint_study_desc *desc, glint_error *err)
@@ -16,7 +17,7 @@ glint_result glint_study_check(const glint_study_desc *desc, glint_error *err)
     if (d->width < 1 || d->height < 1)
         return glint__fail(err, GLINT_ERR_INVALID, "a comparison needs its render's size");
     size_t width, height;
-    glint_montage_size(desc->count, d->width, d->height, 1, &width, &height);
+    glint_montage_size(desc->count, d->width, d->height, 1, desc->flip_maps, &width, &height);
     if (width > GLINT_MONTAGE_MAX_SIDE || height > GLINT_MONTAGE_MAX_SIDE)
         return glint__fail(err, GLINT_ERR_DOMAIN,
                            "a sheet of %zu tiles of %dx%d would be %zux%zu pixels: over the "
@@ -66,6 +67,7 @@ typedef struct renders {
     uint8_t *rgb8;  /* count * 3 * pixels */
     float *spec;    /* count * pixels */
     uint8_t *object; /* pixels */
+    float **flip;    /* count FLIP maps (flip_maps), else NULL */
 } renders;
 
 static glint_result render_all(const glint_study_desc *desc, renders *out, glint_error *err)
@@ -121,6 +123,7 @@ static glint_result write_sheet(const glint_study_desc *desc, const renders *rs,
                      cut ? "..." : "", i == 0 ? " (reference)" : "");
             tiles[i].label = labels[i];
             tiles[i].render = rs->rgb8 + i * 3 * pixels;
+            tiles[i].flip = rs->flip ? rs->flip[i] : NULL;
         }
         char title[160];
         snprintf(title, sizeof title, "%s, n = %g, %s geometry%s", scene_label(desc->scene),
@@ -148,15 +151,24 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
     int w = desc->render.width, h = desc->render.height;
     size_t pixels = (size_t)w * (size_t)h;
     renders rs = {malloc(count * 3 * pixels), malloc(count * pixels * sizeof(float)),
-                  malloc(pixels)};
-    if (!rs.rgb8 || !rs.spec || !rs.object) {
+                  malloc(pixels), desc->flip_maps ? calloc(count, sizeof(float *)) : NULL};
+    double ppd = desc->ppd > 0 ? desc->ppd : GLINT_FLIP_DEFAULT_PPD;
+    if (!rs.rgb8 || !rs.spec || !rs.object || (desc->flip_maps && !rs.flip)) {
         r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     } else if ((r = render_all(desc, &rs, err)) == GLINT_OK) {
-        for (size_t i = 0; i < count; i++)
-            glint_image_compare(rs.rgb8, rs.rgb8 + i * 3 * pixels, rs.spec, rs.spec + i * pixels,
-                                rs.object, w, h, &diffs[i]);
-        r = write_sheet(desc, &rs, diffs, err);
+        for (size_t i = 0; i < count && r == GLINT_OK; i++) {
+            const uint8_t *img = rs.rgb8 + i * 3 * pixels;
+            glint_image_compare(rs.rgb8, img, rs.spec, rs.spec + i * pixels, rs.object, w, h,
+                                &diffs[i]);
+            r = glint_image_flip_diff(rs.rgb8, img, w, h, ppd, &diffs[i],
+                                      rs.flip ? &rs.flip[i] : NULL, err);
+        }
+        if (r == GLINT_OK)
+            r = write_sheet(desc, &rs, diffs, err);
     }
+    for (size_t i = 0; rs.flip && i < count; i++)
+        free(rs.flip[i]);
+    free(rs.flip);
     free(rs.rgb8);
     free(rs.spec);
     free(rs.object);
@@ -195,6 +207,8 @@ int glint_compare_table(glint_table *t, const glint_model *const *models, size_t
         {"max_abs_diff", GLINT_COLUMN_NUMBER},
         {"pct_pixels_off", GLINT_COLUMN_NUMBER},
         {"highlight_area_ratio", GLINT_COLUMN_NUMBER},
+        {"flip_mean", GLINT_COLUMN_NUMBER},
+        {"flip_median", GLINT_COLUMN_NUMBER},
     };
     glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
     int people = glint_table_for_people(format);
@@ -208,10 +222,12 @@ int glint_compare_table(glint_table *t, const glint_model *const *models, size_t
             bad |= glint_table_cell(t, "%.0f", e->max_abs_diff);
             bad |= glint_table_cell(t, "%.2f", e->pct_pixels_off);
             bad |= glint_table_cell(t, "%.3f", e->highlight_area_ratio);
+            bad |= glint_table_cell(t, "%.5f", e->flip_mean);
+            bad |= glint_table_cell(t, "%.5f", e->flip_median);
         } else {
-            const double v[5] = {e->psnr_db, e->ssim, e->max_abs_diff, e->pct_pixels_off,
-                                 e->highlight_area_ratio};
-            for (int k = 0; k < 5; k++) {
+            const double v[7] = {e->psnr_db, e->ssim, e->max_abs_diff, e->pct_pixels_off,
+                                 e->highlight_area_ratio, e->flip_mean, e->flip_median};
+            for (int k = 0; k < 7; k++) {
                 char buf[32];
                 glint_format_g9(buf, sizeof buf, v[k]);
                 bad |= glint_table_cell(t, "%s", buf);

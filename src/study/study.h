@@ -32,6 +32,10 @@ typedef struct glint_study_desc {
     size_t count;
     const char *scene; /* a built-in scene's name or a mesh's path: the title names its file */
     const char *sheet; /* the PNG to write */
+    /* FLIP's pixels per degree (0: GLINT_FLIP_DEFAULT_PPD, 67), and
+     * whether the sheet shows each model's FLIP map under its error map. */
+    double ppd;
+    int flip_maps;
     /* Optional: called after each render with how many are done. */
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
@@ -44,8 +48,9 @@ typedef struct glint_study_desc {
 glint_result glint_study_check(const glint_study_desc *desc, glint_error *err);
 
 /* Renders every model, compares each render with the reference's over the
- * pixels the object covers in the reference's, writes the sheet and fills
- * diffs[0 .. count-1]. Fails as glint_study_check (and GLINT_ERR_INVALID
+ * pixels the object covers in the reference's (and with LDR-FLIP over the
+ * whole image, as glint diff does on the two PNGs), writes the sheet and
+ * fills diffs[0 .. count-1]. Fails as glint_study_check (and GLINT_ERR_INVALID
  * without a mesh, scene or sheet), as glint_render, and
  * with GLINT_ERR_INVALID when the object covers no pixel of the
  * reference's render (every metric would be 0 / 0): then nothing is
