@@ -143,13 +143,14 @@ static int parse(const cli_command *cmd, int argc, char **argv, diff_args *a)
 
 /* The pooled values as a one-row table. */
 static int print_table(const cli_command *cmd, const glint_image_diff *d,
-                       const glint_flip_stats *st, glint_table_format format)
+                       const glint_flip_stats *st, double ppd, glint_table_format format)
 {
     static const glint_column cols[] = {
         {"psnr_db", GLINT_COLUMN_NUMBER},     {"ssim", GLINT_COLUMN_NUMBER},
         {"max_abs_diff", GLINT_COLUMN_NUMBER}, {"flip_mean", GLINT_COLUMN_NUMBER},
         {"flip_median", GLINT_COLUMN_NUMBER}, {"flip_q1", GLINT_COLUMN_NUMBER},
         {"flip_q3", GLINT_COLUMN_NUMBER},     {"flip_max", GLINT_COLUMN_NUMBER},
+        {"ppd", GLINT_COLUMN_NUMBER},
     };
     glint_table t;
     glint_table_init(&t, cols, sizeof cols / sizeof cols[0]);
@@ -162,6 +163,7 @@ static int print_table(const cli_command *cmd, const glint_image_diff *d,
         bad |= glint_table_cell(&t, "%.0f", d->max_abs_diff);
         for (int k = 0; k < 5; k++)
             bad |= glint_table_cell(&t, "%.5f", flip[k]);
+        bad |= glint_table_cell(&t, "%.2f", ppd);
     } else {
         const double v[3] = {d->psnr_db, d->ssim, d->max_abs_diff};
         char buf[32];
@@ -173,6 +175,8 @@ static int print_table(const cli_command *cmd, const glint_image_diff *d,
             glint_format_g9(buf, sizeof buf, flip[k]);
             bad |= glint_table_cell(&t, "%s", buf);
         }
+        glint_format_g9(buf, sizeof buf, ppd);
+        bad |= glint_table_cell(&t, "%s", buf);
     }
     return cli_table_finish(cmd, &t, bad, format);
 }
@@ -257,7 +261,7 @@ static int run(const cli_command *cmd, int argc, char **argv)
     glint_image_compare(img[0].rgb8, img[1].rgb8, NULL, NULL, everywhere, w, h, &d);
     if ((status = write_outputs(cmd, &a, &img[0], map, &st)) != 0)
         goto done;
-    status = print_table(cmd, &d, &st, a.format);
+    status = print_table(cmd, &d, &st, (float)a.ppd, a.format);
     if (!status && !isnan(a.max_flip) && st.mean > a.max_flip) {
         char mean[32], limit[32];
         glint_format_g9(mean, sizeof mean, st.mean);
@@ -287,7 +291,8 @@ const cli_command cli_cmd_diff = {
         "LDR-FLIP (Andersson et al., HPG 2020), the difference a viewer sees when\n"
         "flipping between the two at the given viewing distance: its mean (the\n"
         "number FLIP's users quote), weighted median and quartiles (each pixel\n"
-        "weighted by its error), and maximum, each in [0, 1]. -o writes the FLIP\n"
+        "weighted by its error), and maximum, each in [0, 1], and the pixels per\n"
+        "degree it used (ppd, as the float FLIP computes with). -o writes the FLIP\n"
         "map, --histogram its weighted histogram. With --max-flip X the exit status\n"
         "is 1 when the mean is over X, so that a renderer's test can call it.",
     .options = options,

@@ -153,6 +153,9 @@ set_tests_properties(report PROPERTIES LABELS report ENVIRONMENT "${GLINT_TEXT_T
 
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(render_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}" TIMEOUT 300)
+# glint diff: closed forms, the reference's FLIP means, every kind of file, refusals.
+add_test(NAME diff_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_diff_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(diff_cli PROPERTIES LABELS "render;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 set_tests_properties(test_render PROPERTIES ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 # The comparison study (src/study): scale, sheet size, refusals, a known answer.
 glint_unit_test(test_study render)
