@@ -317,9 +317,115 @@ static void srgb_matches_the_formula(void **state)
     free(out);
 }
 
+/* The SSIM of glint_image_compare, filtered separably in a ring of rows,
+ * against its definition summed over each 11x11 window in long double,
+ * on noisy images, an object mask of holes and strips, and sizes smaller
+ * than the window. */
+static long double ssim_by_definition(const uint8_t *a, const uint8_t *b, const uint8_t *object,
+                                      int w, int h)
+{
+    long double g[11], gs = 0, total = 0;
+    for (int i = -5; i <= 5; i++)
+        gs += g[i + 5] = expl(-(long double)(i * i) / (2 * 1.5L * 1.5L));
+    const long double c1 = (0.01L * 255) * (0.01L * 255), c2 = (0.03L * 255) * (0.03L * 255);
+    size_t count = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            if (!object[y * w + x])
+                continue;
+            long double m[5] = {0};
+            for (int j = -5; j <= 5; j++)
+                for (int i = -5; i <= 5; i++) {
+                    int yy = y + j < 0 ? 0 : y + j >= h ? h - 1 : y + j;
+                    int xx = x + i < 0 ? 0 : x + i >= w ? w - 1 : x + i;
+                    const uint8_t *pa = a + 3 * (yy * w + xx), *pb = b + 3 * (yy * w + xx);
+                    long double la = 0.2126L * pa[0] + 0.7152L * pa[1] + 0.0722L * pa[2];
+                    long double lb = 0.2126L * pb[0] + 0.7152L * pb[1] + 0.0722L * pb[2];
+                    long double wt = g[j + 5] * g[i + 5] / (gs * gs);
+                    m[0] += wt * la, m[1] += wt * lb, m[2] += wt * la * la;
+                    m[3] += wt * lb * lb, m[4] += wt * la * lb;
+                }
+            long double va = m[2] - m[0] * m[0], vb = m[3] - m[1] * m[1],
+                        cov = m[4] - m[0] * m[1];
+            total += ((2 * m[0] * m[1] + c1) * (2 * cov + c2)) /
+                     ((m[0] * m[0] + m[1] * m[1] + c1) * (va + vb + c2));
+            count++;
+        }
+    return count ? total / count : 1;
+}
+
+static void ssim_matches_its_definition(void **state)
+{
+    (void)state;
+    const int sizes[][2] = {{61, 43}, {7, 5}, {1, 1}, {12, 30}};
+    uint32_t s = 12345;
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        int w = sizes[k][0], h = sizes[k][1];
+        size_t px = (size_t)w * (size_t)h;
+        uint8_t *a = malloc(3 * px), *b = malloc(3 * px), *obj = malloc(px);
+        assert_non_null(a);
+        assert_non_null(b);
+        assert_non_null(obj);
+        for (size_t i = 0; i < px; i++) {
+            for (size_t c = 0; c < 3; c++) {
+                s = s * 1103515245u + 12345u;
+                a[3 * i + c] = (uint8_t)(i % 200 + (s >> 28));
+                b[3 * i + c] = (uint8_t)(a[3 * i + c] + ((s >> 20) & 15));
+            }
+            obj[i] = (i % 7 != 3) && (i / (size_t)w) % 5 != 1;
+        }
+        obj[0] = 1;
+        glint_image_diff d;
+        glint_image_compare(a, b, NULL, NULL, obj, w, h, &d);
+        long double want = ssim_by_definition(a, b, obj, w, h);
+        if (fabsl((long double)d.ssim - want) > 1e-12L)
+            fail_msg("%dx%d: ssim %.17g, by definition %.17Lg", w, h, d.ssim, want);
+        assert_true(isnan(d.highlight_area_ratio) && isnan(d.flip_mean));
+        free(a), free(b), free(obj);
+    }
+}
+
+/* Magma at its ends and stops (the published table's entries 0, 128 and
+ * 255), lightness rising all the way (but for the rounding of a channel
+ * to its byte, a step of one code, where another falls), and NaN and
+ * values outside [0, 1] clamped. */
+static void magma_is_the_published_map(void **state)
+{
+    (void)state;
+    uint8_t c[3];
+    glint_magma(0, c);
+    assert_true(c[0] == 0 && c[1] == 0 && c[2] == 4);
+    glint_magma(1, c);
+    assert_true(c[0] == 252 && c[1] == 253 && c[2] == 191);
+    glint_magma(0.5, c);
+    assert_true(abs(c[0] - 183) <= 1 && abs(c[1] - 55) <= 1 && abs(c[2] - 121) <= 1);
+    glint_magma(NAN, c);
+    assert_true(c[0] == 0 && c[1] == 0 && c[2] == 4);
+    glint_magma(-3, c);
+    assert_true(c[0] == 0 && c[1] == 0 && c[2] == 4);
+    glint_magma(7, c);
+    assert_true(c[0] == 252 && c[1] == 253 && c[2] == 191);
+    double last = -1;
+    for (int i = 0; i <= 1000; i++) {
+        glint_magma(i / 1000.0, c);
+        double luma = 0.2126 * glint_srgb_decode(c[0] / 255.0) +
+                      0.7152 * glint_srgb_decode(c[1] / 255.0) +
+                      0.0722 * glint_srgb_decode(c[2] / 255.0);
+        if (luma < last - 2.5e-3)
+            fail_msg("magma(%g): luminance %.6f after %.6f", i / 1000.0, luma, last);
+        last = luma > last ? luma : last;
+    }
+    float flip[4] = {0, 1, 0.5f, NAN};
+    uint8_t map[12];
+    glint_image_flip_map(flip, 2, 2, map);
+    assert_true(map[0] == 0 && map[2] == 4 && map[3] == 252 && map[11] == 4);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(ssim_matches_its_definition),
+        cmocka_unit_test(magma_is_the_published_map),
         cmocka_unit_test(paeth_filters_match_the_definition),
         cmocka_unit_test(png_round_trip),
         cmocka_unit_test(png_same_bytes_for_any_thread_count),

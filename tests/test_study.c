@@ -179,15 +179,29 @@ static void a_model_against_itself_is_equal(void **state)
         assert_true(d[i].max_abs_diff == 0);
         assert_true(d[i].pct_pixels_off == 0);
         assert_true(d[i].highlight_area_ratio == 1);
+        assert_true(d[i].flip_mean == 0 && d[i].flip_median == 0);
     }
     /* Schlick's lobe is wider than cos^50: it differs somewhere */
     assert_true(d[2].max_abs_diff > 0 && isfinite(d[2].psnr_db));
+    assert_true(d[2].flip_mean > 0 && d[2].flip_median >= d[2].flip_mean);
     int w, h;
     uint8_t *rgb;
     assert_int_equal(glint_image_read_png(path, &w, &h, &rgb, &err), GLINT_OK);
     free(rgb);
     assert_int_equal(w, 8 + 3 * (33 + 8));
     assert_int_equal(h, 34 + 26 + 2 * 21 + 8 + 8 + 18 + 34);
+    /* with FLIP's maps: a row and a bar more, the same numbers */
+    glint_image_diff f[3];
+    s.flip_maps = 1;
+    assert_int_equal(glint_study_run(&s, f, &err), GLINT_OK);
+    assert_true(f[2].flip_mean == d[2].flip_mean && f[2].ssim == d[2].ssim);
+    assert_int_equal(glint_image_read_png(path, &w, &h, &rgb, &err), GLINT_OK);
+    assert_int_equal(h, 34 + 26 + 3 * 21 + 2 * 8 + 2 * (8 + 18 + 34));
+    /* the reference's FLIP map, zero everywhere, is magma's black; the
+     * first row of maps starts at 34 + 26 + 2 (21 + 8) */
+    const uint8_t *p = rgb + 3 * ((size_t)(34 + 26 + 2 * (21 + 8) + 10) * (size_t)w + 8 + 16);
+    assert_true(p[0] == 0 && p[1] == 0 && p[2] == 4);
+    free(rgb);
     glint_mesh_free(&mesh);
 }
 
