@@ -195,7 +195,7 @@ for scene in teapot chart; do
         grep -q "<img src=\"compare-$scene-n$n.png\"" "$page" || fail "no compare sheet of $scene at n = $n"
         [ "$(head -1 "$dir/compare-$scene-n$n.csv")" = "model,psnr_db,ssim,max_abs_diff,pct_pixels_off,highlight_area_ratio,flip_mean,flip_median" ] ||
             fail "compare-$scene-n$n.csv header"
-        [ "$(sed -n 2p "$dir/compare-$scene-n$n.csv")" = "phong,inf,1,0,0,1" ] || fail "compare-$scene-n$n.csv: phong's row"
+        [ "$(sed -n 2p "$dir/compare-$scene-n$n.csv")" = "phong,inf,1,0,0,1,0,0" ] || fail "compare-$scene-n$n.csv: phong's row"
     done
 done
 
