@@ -14,6 +14,8 @@
 #include <cmocka.h>
 
 #include "../src/explore/api.h"
+#include "../src/image/flip.h"
+#include "../src/image/image.h"
 #include "glint/analysis.h"
 
 static const double pi = 3.14159265358979323846;
@@ -291,6 +293,95 @@ static void composite_encodes_flips_and_compares(void **state)
     assert_int_equal(gx_frames_show(7, out), -1);
 }
 
+/* The text after "KEY": "..." in json, into buf (empty when absent). */
+static void string_after(const char *json, const char *key, char *buf, size_t size)
+{
+    char pattern[64];
+    snprintf(pattern, sizeof pattern, "\"%s\": \"", key);
+    const char *p = strstr(json, pattern);
+    buf[0] = '\0';
+    if (!p)
+        return;
+    p += strlen(pattern);
+    size_t n = strcspn(p, "\"");
+    if (n >= size)
+        n = size - 1;
+    memcpy(buf, p, n);
+    buf[n] = '\0';
+}
+
+/* The page's 4-byte pixels of a mode as glint diff reads a PNG: 3 bytes. */
+static void shown_rgb8(int mode, int pixels, uint8_t *rgba, uint8_t *rgb)
+{
+    assert_int_equal(gx_frames_show(mode, rgba), 0);
+    for (int i = 0; i < pixels; i++)
+        memcpy(rgb + 3 * i, rgba + 4 * i, 3);
+}
+
+/* FLIP in the metrics is glint diff's on the two 8-bit images the page
+ * shows: glint_flip_ldr (on every core, where the page uses one thread)
+ * and glint_flip_stats_of called here, the whole image at the default
+ * ppd; the texts are "%.5f" of the same values, the FLIP view its magma. */
+static void frames_flip_is_glint_diffs(void **state)
+{
+    (void)state;
+    enum { W = 37, H = 23, N = W * H };
+    static float ref[4 * N], img[4 * N];
+    for (int y = 0; y < H; y++) {
+        for (int x = 0; x < W; x++) {
+            float *r = ref + 4 * (y * W + x), *m = img + 4 * (y * W + x);
+            float dx = (float)(x - 18) / 10.0f, dy = (float)(y - 11) / 8.0f;
+            float d2 = dx * dx + dy * dy, on = d2 < 1.0f ? 1.0f : 0.0f;
+            for (int k = 0; k < 3; k++) {
+                float base = on ? 0.2f + 0.1f * (float)k : 0.012f;
+                r[k] = base + on * 0.8f * expf(-6.0f * d2);
+                m[k] = base + on * 0.8f * expf(-4.0f * d2) * (1.0f - 0.1f * (float)k);
+            }
+            r[3] = m[3] = on;
+        }
+    }
+    assert_int_equal(gx_frames_load(ref, img, W, H), 0);
+    char *json = gx_frames_metrics();
+    assert_non_null(json);
+
+    static uint8_t rgba[4 * N], ref8[3 * N], img8[3 * N], magma[3 * N];
+    shown_rgb8(GX_VIEW_REFERENCE, N, rgba, ref8);
+    shown_rgb8(GX_VIEW_MODEL, N, rgba, img8);
+    float *map = NULL;
+    glint_flip_stats st;
+    glint_error err;
+    assert_int_equal(glint_flip_ldr(ref8, img8, W, H, GLINT_FLIP_DEFAULT_PPD, 0, &map, &err),
+                     GLINT_OK);
+    assert_int_equal(glint_flip_stats_of(map, N, &st, &err), GLINT_OK);
+    assert_true(st.mean > 0.001 && st.weighted_median > 0);
+    assert_true(number_after(json, "flip_mean") == st.mean);
+    assert_true(number_after(json, "flip_median") == st.weighted_median);
+    char want[32], got[32];
+    snprintf(want, sizeof want, "%.5f", st.mean);
+    string_after(json, "flip_mean_text", got, sizeof got);
+    assert_string_equal(got, want);
+    snprintf(want, sizeof want, "%.5f", st.weighted_median);
+    string_after(json, "flip_median_text", got, sizeof got);
+    assert_string_equal(got, want);
+    gx_free(json);
+
+    /* the FLIP view: glint diff's --flip-map of that map */
+    shown_rgb8(GX_VIEW_FLIP, N, rgba, img8);
+    glint_image_flip_map(map, W, H, magma);
+    assert_memory_equal(img8, magma, sizeof magma);
+    free(map);
+
+    /* equal frames: no error, printed as glint diff prints 0 */
+    assert_int_equal(gx_frames_load(ref, ref, W, H), 0);
+    json = gx_frames_metrics();
+    assert_non_null(json);
+    assert_true(number_after(json, "flip_mean") == 0);
+    string_after(json, "flip_mean_text", got, sizeof got);
+    assert_string_equal(got, "0.00000");
+    gx_free(json);
+    assert_int_equal(gx_frames_show(GX_VIEW_FLIP + 1, rgba), -1);
+}
+
 /* The layout the page writes a gx_view_state by: every field at its
  * offsetof, the light's three doubles in a row. */
 static void view_state_layout_is_the_struct(void **state)
@@ -374,6 +465,7 @@ int main(void)
         cmocka_unit_test(view_state_layout_is_the_struct),
         cmocka_unit_test(ticks_json_is_the_plots_ticks),
         cmocka_unit_test(composite_encodes_flips_and_compares),
+        cmocka_unit_test(frames_flip_is_glint_diffs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -16,6 +16,7 @@
 #define GX_EXPORT
 #endif
 
+#include "../image/flip.h"
 #include "../image/image.h"
 #include "../plot/ticks.h"
 #include "../render/render.h"
@@ -752,13 +753,15 @@ GX_EXPORT char *gx_view_json(const gx_view_state *v)
 
 /* The last pair of frames, encoded: the display and the image metrics
  * both read them, so that the page can show the image at once and ask for
- * the metrics (the SSIM's windows cost most) a moment later. */
+ * the metrics (the SSIM's windows and FLIP cost most) a moment later. */
 static struct {
     int width, height;
     uint8_t *ref8, *img8, *map8, *object;
     float *spec;
     int have_diff;
     glint_image_diff diff;
+    float *flip; /* the FLIP map of the pair, or NULL until asked for */
+    glint_flip_stats flip_stats;
 } frames;
 
 /* WebGL's RGBA rows from the bottom to linear RGB rows from the top, and
@@ -783,6 +786,7 @@ static void frames_free(void)
     free(frames.ref8);
     free(frames.object);
     free(frames.spec);
+    free(frames.flip);
     memset(&frames, 0, sizeof frames);
 }
 
@@ -823,6 +827,8 @@ GX_EXPORT int gx_frames_load(const float *ref, const float *img, int width, int 
     glint_image_encode_srgb(lin, width, height, frames.img8);
     free(lin);
     frames.have_diff = 0;
+    free(frames.flip);
+    frames.flip = NULL;
     return 0;
 }
 
@@ -836,6 +842,37 @@ static const glint_image_diff *frames_diff(void)
     return &frames.diff;
 }
 
+/* LDR-FLIP of the pair over the whole image, as glint diff computes it on
+ * the two PNGs: the default ppd, one thread (a page's WebAssembly has no
+ * others). The map and its pooled values are kept until the next load.
+ * 0, or -1 with the reason in gx_error_json. */
+static int frames_flip(void)
+{
+    if (frames.flip)
+        return 0;
+    glint_error err;
+    float *map = NULL;
+    if (glint_flip_ldr(frames.ref8, frames.img8, frames.width, frames.height,
+                       GLINT_FLIP_DEFAULT_PPD, 1, &map, &err) != GLINT_OK ||
+        glint_flip_stats_of(map, (size_t)frames.width * (size_t)frames.height,
+                            &frames.flip_stats, &err) != GLINT_OK) {
+        free(map);
+        fail_with(&err);
+        return -1;
+    }
+    frames.flip = map;
+    return 0;
+}
+
+/* A FLIP value as glint diff's table prints it ("%.5f"), so that the page
+ * shows the digits of the command and not JavaScript's own rounding. */
+static void put_flip_text(FILE *f, double v)
+{
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.5f", v);
+    glint_json_string(buf, f);
+}
+
 GX_EXPORT char *gx_frames_metrics(void)
 {
     if (!frames.ref8) {
@@ -843,6 +880,8 @@ GX_EXPORT char *gx_frames_metrics(void)
         return NULL;
     }
     const glint_image_diff *diff = frames_diff();
+    if (frames_flip() != 0)
+        return NULL;
     text t;
     if (text_open(&t))
         return NULL;
@@ -856,13 +895,21 @@ GX_EXPORT char *gx_frames_metrics(void)
     put_double(t.f, diff->ssim);
     fputs(", \"scale_max\": ", t.f);
     put_double(t.f, glint_image_error_scale(diff->max_abs_diff));
+    fputs(", \"flip_mean\": ", t.f);
+    put_double(t.f, frames.flip_stats.mean);
+    fputs(", \"flip_median\": ", t.f);
+    put_double(t.f, frames.flip_stats.weighted_median);
+    fputs(", \"flip_mean_text\": ", t.f);
+    put_flip_text(t.f, frames.flip_stats.mean);
+    fputs(", \"flip_median_text\": ", t.f);
+    put_flip_text(t.f, frames.flip_stats.weighted_median);
     fputc('}', t.f);
     return text_close(&t);
 }
 
 GX_EXPORT int gx_frames_show(int mode, uint8_t *out)
 {
-    if (!frames.ref8 || !out || mode < GX_VIEW_MODEL || mode > GX_VIEW_ERROR) {
+    if (!frames.ref8 || !out || mode < GX_VIEW_MODEL || mode > GX_VIEW_FLIP) {
         fail_text(GLINT_ERR_INVALID, "no frames loaded, or a bad mode");
         return -1;
     }
@@ -875,6 +922,12 @@ GX_EXPORT int gx_frames_show(int mode, uint8_t *out)
         /* glint compare's map and scale */
         double scale_max = glint_image_error_scale(frames_diff()->max_abs_diff);
         glint_image_error_map(frames.ref8, frames.img8, width, height, scale_max, frames.map8);
+        shown = frames.map8;
+    } else if (mode == GX_VIEW_FLIP) {
+        /* glint diff's --flip-map */
+        if (frames_flip() != 0)
+            return -1;
+        glint_image_flip_map(frames.flip, width, height, frames.map8);
         shown = frames.map8;
     } else if (mode == GX_VIEW_SPLIT) {
         /* the reference on the left half, the model on the right */

@@ -184,7 +184,7 @@ char *gx_view_json(const gx_view_state *v);
 
 /* ---- the composite ---- */
 
-enum { GX_VIEW_MODEL = 0, GX_VIEW_REFERENCE, GX_VIEW_SPLIT, GX_VIEW_ERROR };
+enum { GX_VIEW_MODEL = 0, GX_VIEW_REFERENCE, GX_VIEW_SPLIT, GX_VIEW_ERROR, GX_VIEW_FLIP };
 
 /* ref and img: the two renders read back from WebGL, 4 floats (linear RGB
  * and coverage: alpha 1 on the object, 0 on the background) a pixel, rows
@@ -195,18 +195,25 @@ int gx_frames_load(const float *ref, const float *img, int width, int height);
 
 /* The loaded pair for display: out gets 4 bytes a pixel, rows from the
  * top, in mode GX_VIEW_MODEL (img), GX_VIEW_REFERENCE (ref), GX_VIEW_SPLIT
- * (the reference's left half beside the model's right half) or
+ * (the reference's left half beside the model's right half),
  * GX_VIEW_ERROR (glint compare's error map: the largest channel
  * difference through the false-colour scale, its top from
- * glint_image_error_scale). 0, or -1 when nothing is loaded. */
+ * glint_image_error_scale) or GX_VIEW_FLIP (glint diff's --flip-map: the
+ * LDR-FLIP map in magma, computed once per loaded pair). 0, or -1 when
+ * nothing is loaded (or out of memory for the FLIP map). */
 int gx_frames_show(int mode, uint8_t *out);
 
 /* The image metrics of img against ref over the reference's object pixels
- * (glint_image_compare; computed once per loaded pair):
+ * (glint_image_compare), and LDR-FLIP's over the whole image as glint diff
+ * gives them for the two PNGs (glint_flip_ldr at GLINT_FLIP_DEFAULT_PPD,
+ * its mean and weighted median); computed once per loaded pair:
  *   {"psnr_db": P, "max_abs_diff": D, "pct_pixels_off": Q, "ssim": S,
- *    "scale_max": M}
+ *    "scale_max": M, "flip_mean": F, "flip_median": G,
+ *    "flip_mean_text": "0.01234", "flip_median_text": "0.00056"}
  * (psnr_db null when the images are equal on the object; scale_max the
- * error map's top). */
+ * error map's top; the texts are F and G as glint diff's table prints
+ * them, "%.5f", for the page to show as they are). NULL when out of
+ * memory. */
 char *gx_frames_metrics(void);
 
 /* The three in one: load, show in mode, and the metrics' JSON. */

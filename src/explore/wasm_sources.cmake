@@ -1,11 +1,14 @@
 # The C files of the explorer's WebAssembly module (paths from the source
 # root): the lobe, formula and analysis layers, the tables, the shader
 # export, the built-in scenes, the camera and lighting, the colour code and
-# the image metrics, the axes' ticks, and the page's calls (src/explore/api.c).
-# Single-threaded and without SIMD levels, NLopt, cairo, libspng or assimp:
-# no sweep.c, parallel.c, ulp.c, the rasterizer (raster*.c, shade.c), mesh.c or image.c.
+# the image metrics and LDR-FLIP, the axes' ticks, and the page's calls
+# (src/explore/api.c). Single-threaded and without SIMD levels, NLopt,
+# cairo, libspng or assimp: no sweep.c, ulp.c, the rasterizer (raster*.c,
+# shade.c), mesh.c or image.c. parallel.c is in for flip.c, which the page
+# calls with one thread (no thread is started; the module has no pthreads).
 set(GLINT_WASM_SOURCES
   src/common/error.c
+  src/common/parallel.c
   src/formula/parse.c
   src/formula/program.c
   src/formula/help.c
@@ -26,6 +29,7 @@ set(GLINT_WASM_SOURCES
   src/render/mesh_common.c
   src/image/colour.c
   src/image/compare.c
+  src/image/flip.c
   src/plot/ticks.c
   src/explore/api.c)
 
