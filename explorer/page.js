@@ -21,7 +21,8 @@
         metric: 'max_abs'
     };
     P.SCENES = ['sphere', 'torus', 'teapot', 'chart'];
-    P.VIEW_MODES = ['model', 'reference', 'split', 'error'];
+    /* in the order of gx_frames_show's modes (GX_VIEW_MODEL ...) */
+    P.VIEW_MODES = ['model', 'reference', 'split', 'error', 'flip'];
     P.CLOSED_SCENES = ['sphere', 'torus', 'chart'];
     /* the image metrics wait until the 3D view has been still this long */
     P.METRICS_DELAY_MS = 250;
@@ -36,7 +37,7 @@
 
     P.cloneState = (s) => JSON.parse(JSON.stringify(s));
     P.state = P.cloneState(P.DEFAULTS);
-    P.stats = { lastUpdateMs: 0, updateCount: 0, renderCount: 0 };
+    P.stats = { lastUpdateMs: 0, updateCount: 0, renderCount: 0, metricsMs: 0, metricsCount: 0 };
     P.table = [];       /* gx_models_json */
     P.metricNames = [];
     P.header = [];      /* the metrics table's keys */
@@ -50,6 +51,14 @@
         get updateCount() { return stats.updateCount; },
         get renderCount() { return stats.renderCount; },
         get lastUpdateParts() { return stats.parts; },
+        /* the last call of gx_frames_metrics (SSIM and FLIP of a new pair)
+         * and how many were made */
+        get lastMetricsMs() { return stats.metricsMs; },
+        get metricsCount() { return stats.metricsCount; },
+        /* the pair of frames the module holds, as gx_frames_show gives them
+         * (8-bit sRGB, 4 bytes a pixel, rows from the top), base64: what
+         * the shown metrics were computed from */
+        loadedFrames: () => P.loadedFrames(),
         state: () => P.cloneState(P.state),
         update: () => P.update(),
         /* glint's tick choice through the module, as the plots call it */

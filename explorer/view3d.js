@@ -1,7 +1,7 @@
 /* The explorer's 3D view: the scene drawn by WebGL 2 with the GLSL that
  * glint exports for each model, lit and seen as glint render would (the
  * module's gx_view_json), read back and encoded, split or compared by the
- * module as glint compare does. */
+ * module as glint compare and glint diff do (LDR-FLIP included). */
 (function (P) {
     'use strict';
 
@@ -230,18 +230,65 @@
         gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, P.M.HEAPF32.subarray(dest / 4, dest / 4 + 4 * w * h));
     }
 
+    const FLIP_TIP = 'LDR-FLIP (Andersson et al., HPG 2020): how different the model\'s ' +
+        'image looks from the reference\'s when one flips between them, per pixel from 0 ' +
+        '(no visible difference) to 1, for a viewer at 67 pixels per degree. Shown: its ' +
+        'mean over the whole view and its weighted median, the digits glint diff ' +
+        'REFERENCE.png TEST.png prints for these two frames.';
+
+    /* The metrics of the loaded pair: computed by the module once per pair
+     * (SSIM and FLIP cost most), the FLIP values shown as the module wrote
+     * them, glint diff's "%.5f". */
     function showMetrics(vm) {
+        const m0 = performance.now();
         const text = readString(api.framesMetrics());
-        if (!text)
-            return;
-        const diff = JSON.parse(text);
-        const psnr = diff.psnr_db === null ? '∞' : diff.psnr_db.toFixed(2);
+        stats.metricsMs = performance.now() - m0;
+        stats.metricsCount++;
         const status = $('view-metrics');
         status.classList.remove('stale');
-        status.textContent = (vm ? vm.name : 'phong') + ' against cos^n: PSNR ' + psnr +
+        if (!text) {
+            status.textContent = lastError().message;
+            return;
+        }
+        const diff = JSON.parse(text);
+        const psnr = diff.psnr_db === null ? '∞' : diff.psnr_db.toFixed(2);
+        const flipMean = el('span', { id: 'view-flip-mean', 'data-value': diff.flip_mean },
+            diff.flip_mean_text);
+        const flipMedian = el('span', { id: 'view-flip-median', 'data-value': diff.flip_median },
+            diff.flip_median_text);
+        const flip = el('span', { class: 'flip' });
+        flip.append(el('abbr', { title: FLIP_TIP }, 'FLIP mean'), ' ', flipMean,
+            ' (weighted median ', flipMedian, state.view === 'flip' ? '; map from 0 to 1)' : ')');
+        status.replaceChildren((vm ? vm.name : 'phong') + ' against cos^n: PSNR ' + psnr +
             ' dB, largest difference ' + diff.max_abs_diff + '/255' +
-            (state.view === 'error' ? ' (map from 0 to ' + diff.scale_max + '/255)' : '');
+            (state.view === 'error' ? ' (map from 0 to ' + diff.scale_max + '/255)' : ''),
+            el('br'), flip);
     }
+
+    /* The pair the module holds, as the page shows each (the test's way to
+     * the pixels the metrics were computed from). */
+    P.loadedFrames = function () {
+        const v = P.view3d;
+        if (!v || v.error || !v.size[0])
+            return null;
+        const [w, h] = v.size;
+        const buf = P.M._malloc(4 * w * h);
+        const out = { width: w, height: h };
+        try {
+            for (const [name, mode] of [['reference', 1], ['model', 0]]) {
+                if (api.framesShow(mode, buf) !== 0)
+                    return null;
+                const px = P.M.HEAPU8.subarray(buf, buf + 4 * w * h);
+                let s = '';
+                for (let i = 0; i < px.length; i += 8192)
+                    s += String.fromCharCode.apply(null, px.subarray(i, i + 8192));
+                out[name] = btoa(s);
+            }
+        } finally {
+            P.M._free(buf);
+        }
+        return out;
+    };
 
     function render3d(models) {
         const status = $('view-metrics');
@@ -269,11 +316,13 @@
             v.view = view;
             const refProgram = programFor(v, 0, 'b:phong');
             const modelProgram = vm ? programFor(v, vm.handle, vm.key) : refProgram;
-            /* What the view shows, at once: the error map needs both frames
-             * whole (its scale is the image metrics'); the split view the
-             * reference's left half and the model's right half; the others
-             * one frame. The whole frames for the image metrics follow once
-             * the view has been still for a moment. */
+            /* What the view shows, at once: the error and FLIP maps need
+             * both frames whole; the split view the reference's left half
+             * and the model's right half; the others one frame. The image
+             * metrics (of the whole frames, drawn again where the view did
+             * not need them) follow once the view has been still for a
+             * moment, so that dragging does not wait on SSIM and FLIP (the
+             * FLIP view, which has computed FLIP already, at once). */
             const g0 = performance.now();
             const mode = VIEW_MODES.indexOf(state.view), half = w >> 1;
             const heap = v.heap;
@@ -281,7 +330,7 @@
             if (state.view === 'split') {
                 drawScene(v, v.fb[0], refProgram, view, heap.ref, [0, half]);
                 drawScene(v, v.fb[1], modelProgram, view, heap.img, [half, w - half]);
-            } else if (state.view === 'error') {
+            } else if (state.view === 'error' || state.view === 'flip') {
                 drawScene(v, v.fb[0], refProgram, view, heap.ref, null);
                 drawScene(v, v.fb[1], modelProgram, view, heap.img, null);
             } else if (state.view === 'reference') {
@@ -312,23 +361,24 @@
             drawLabels(view, w, h, vm);
             const generation = ++v.generation;
             clearTimeout(v.metricsTimer);
-            if (state.view === 'error') {
-                showMetrics(vm);
-            } else {
-                status.classList.add('stale');
-                v.metricsTimer = setTimeout(() => {
-                    if (generation !== v.generation)
-                        return;
-                    try {
+            const whole = state.view === 'error' || state.view === 'flip';
+            status.classList.add('stale');
+            v.metricsTimer = setTimeout(() => {
+                if (generation !== v.generation)
+                    return;
+                try {
+                    if (!whole) {
                         drawScene(v, v.fb[0], refProgram, view, heap.ref, null);
                         drawScene(v, v.fb[1], modelProgram, view, heap.img, null);
-                        if (api.framesLoad(heap.ref, heap.img, w, h) === 0)
-                            showMetrics(vm);
-                    } catch (err) {
-                        status.textContent = String(err.message || err);
+                        if (api.framesLoad(heap.ref, heap.img, w, h) !== 0)
+                            throw new Error(lastError().message);
                     }
-                }, METRICS_DELAY_MS);
-            }
+                    showMetrics(vm);
+                } catch (err) {
+                    status.classList.remove('stale');
+                    status.textContent = String(err.message || err);
+                }
+            }, state.view === 'flip' ? 0 : METRICS_DELAY_MS);
         } catch (err) {
             /* no image rather than the last one under another model's name */
             gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -365,7 +415,8 @@
             spans.push(a, b);
         } else {
             const a = el('span', {}, state.view === 'reference' ? 'reference cos^n'
-                : state.view === 'error' ? 'error map: ' + name : name);
+                : state.view === 'error' ? 'error map: ' + name
+                    : state.view === 'flip' ? 'FLIP map: ' + name : name);
             a.style.left = '4px';
             spans.push(a);
         }

@@ -14,6 +14,7 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+import zlib from 'node:zlib';
 
 // puppeteer-core from tests/explorer/node_modules (scripts/deps.sh: npm ci)
 let puppeteer;
@@ -440,6 +441,168 @@ async function compareRender(scene, model, n, { cam = '30,20,3', light, geom = '
     check(psnr >= 40, `${what}: PSNR ${psnr.toFixed(2)} dB against glint render, want at least 40`);
 }
 
+// ---- FLIP of the 3D view against glint diff ----------------------------------------
+// PNG, written and read here (8-bit RGB or RGBA, not interlaced): the frames
+// the page holds go to glint diff as files, its FLIP map comes back.
+const crcTable = Array.from({ length: 256 }, (_, n) => {
+    let c = n;
+    for (let k = 0; k < 8; k++)
+        c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    return c >>> 0;
+});
+function crc32(buf) {
+    let c = 0xffffffff;
+    for (const b of buf)
+        c = crcTable[(c ^ b) & 0xff] ^ (c >>> 8);
+    return (c ^ 0xffffffff) >>> 0;
+}
+function pngChunk(type, data) {
+    const head = Buffer.alloc(8), tail = Buffer.alloc(4);
+    head.writeUInt32BE(data.length, 0);
+    head.write(type, 4, 'latin1');
+    tail.writeUInt32BE(crc32(Buffer.concat([head.subarray(4), data])), 0);
+    return Buffer.concat([head, data, tail]);
+}
+// rgba: 4 bytes a pixel, rows from the top; written as RGB (glint diff
+// ignores alpha anyway)
+function writePNG(file, width, height, rgba) {
+    const raw = Buffer.alloc(height * (1 + 3 * width));
+    for (let y = 0; y < height; y++)
+        for (let x = 0; x < width; x++)
+            for (let c = 0; c < 3; c++)
+                raw[y * (1 + 3 * width) + 1 + 3 * x + c] = rgba[4 * (y * width + x) + c];
+    const ihdr = Buffer.alloc(13);
+    ihdr.writeUInt32BE(width, 0);
+    ihdr.writeUInt32BE(height, 4);
+    ihdr[8] = 8;
+    ihdr[9] = 2;
+    fs.writeFileSync(file, Buffer.concat([Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]),
+        pngChunk('IHDR', ihdr), pngChunk('IDAT', zlib.deflateSync(raw)),
+        pngChunk('IEND', Buffer.alloc(0))]));
+}
+// -> {width, height, rgb: 3 bytes a pixel}
+function readPNG(file) {
+    const buf = fs.readFileSync(file);
+    let at = 8, width = 0, height = 0, type = -1;
+    const idat = [];
+    while (at < buf.length) {
+        const len = buf.readUInt32BE(at), kind = buf.toString('latin1', at + 4, at + 8);
+        const data = buf.subarray(at + 8, at + 8 + len);
+        if (kind === 'IHDR') {
+            width = data.readUInt32BE(0);
+            height = data.readUInt32BE(4);
+            if (data[8] !== 8 || (data[9] !== 2 && data[9] !== 6) || data[12] !== 0)
+                throw new Error(`${file}: not an 8-bit RGB(A) PNG`);
+            type = data[9];
+        } else if (kind === 'IDAT') {
+            idat.push(data);
+        }
+        at += 12 + len;
+    }
+    const bpp = type === 6 ? 4 : 3, stride = bpp * width;
+    const raw = zlib.inflateSync(Buffer.concat(idat));
+    const px = Buffer.alloc(height * stride), rgb = Buffer.alloc(3 * width * height);
+    for (let y = 0; y < height; y++) {
+        const f = raw[y * (stride + 1)], row = raw.subarray(y * (stride + 1) + 1);
+        for (let i = 0; i < stride; i++) {
+            const a = i >= bpp ? px[y * stride + i - bpp] : 0;
+            const b = y ? px[(y - 1) * stride + i] : 0;
+            const c = i >= bpp && y ? px[(y - 1) * stride + i - bpp] : 0;
+            const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+            const pred = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][f];
+            px[y * stride + i] = (row[i] + pred) & 0xff;
+        }
+    }
+    for (let i = 0; i < width * height; i++)
+        for (let c = 0; c < 3; c++)
+            rgb[3 * i + c] = px[bpp * i + c];
+    return { width, height, rgb };
+}
+
+// glint diff's table (the default format) as {column: text}.
+function diffTable(stdout) {
+    const lines = stdout.trim().split('\n').map((l) => l.trim().split(/\s+/));
+    return Object.fromEntries(lines[0].map((k, i) => [k, lines[1][i]]));
+}
+
+// The FLIP mean and median the 3D view shows for the pair it holds (the
+// frames the module encoded, written here as PNG) against glint diff of
+// those two files: the same digits, glint diff's table's. Then the FLIP
+// view against glint diff's map, and FLIP's time in the page.
+async function compareFlip(scene, model, n, view) {
+    const what = `FLIP of the ${scene} (${model}, n = ${n}, view ${view})`;
+    await load(fragment([['m', model], ['n', n], ['scene', scene], ['view', view],
+        ['vm', model], ['size', '480x360']]));
+    await page.waitForFunction(() => !document.getElementById('view-metrics').classList
+        .contains('stale') && document.getElementById('view-flip-mean'), { timeout: 20000 });
+    const shown = await page.evaluate(() => {
+        const mean = document.getElementById('view-flip-mean');
+        const label = mean.previousElementSibling;
+        return { mean: mean.textContent, median: document.getElementById('view-flip-median')
+            .textContent, value: Number(mean.dataset.value), label: label && label.textContent,
+            tip: label && label.title, text: document.getElementById('view-metrics').textContent,
+            frames: window.glintExplorer.loadedFrames() };
+    });
+    if (!check(shown.frames, `${what}: loadedFrames gave nothing`))
+        return;
+    check(shown.label === 'FLIP mean' && /FLIP/.test(shown.tip) && /glint diff/.test(shown.tip),
+        `${what}: the value's label '${shown.label}', tooltip '${shown.tip}'`);
+    const { width: w, height: h } = shown.frames;
+    const refPng = path.join(out, `flip-${scene}-ref.png`);
+    const testPng = path.join(out, `flip-${scene}-${model}.png`);
+    writePNG(refPng, w, h, Buffer.from(shown.frames.reference, 'base64'));
+    writePNG(testPng, w, h, Buffer.from(shown.frames.model, 'base64'));
+    const mapPng = path.join(out, `flip-${scene}-map.png`);
+    const r = runGlint(['diff', refPng, testPng, '-o', mapPng]);
+    if (!check(r.status === 0, `${what}: glint diff: exit ${r.status}: ${r.stderr}`))
+        return;
+    const t = diffTable(r.stdout);
+    check(shown.mean === t.flip_mean && shown.median === t.flip_median,
+        `${what}: the page shows FLIP mean ${shown.mean} (median ${shown.median}), ` +
+        `glint diff ${t.flip_mean} (${t.flip_median})`);
+    const csv = runGlint(['diff', refPng, testPng, '--format', 'csv']).stdout.trim().split('\n');
+    const mean9 = Number(csv[1].split(',')[csv[0].split(',').indexOf('flip_mean')]);
+    check(Math.abs(shown.value - mean9) <= 1e-7 * mean9,
+        `${what}: the page's FLIP mean ${shown.value}, glint diff's ${mean9}`);
+    check(Number(t.flip_mean) > 0, `${what}: FLIP mean ${t.flip_mean}: the model is the reference?`);
+    note(`${what}: the page's FLIP mean ${shown.mean} (median ${shown.median}), ` +
+        `glint diff's ${t.flip_mean} (${t.flip_median}, csv ${mean9}); ${shown.text}`);
+    // the FLIP view, pixel for pixel glint diff's map
+    if (view === 'flip') {
+        const map = readPNG(mapPng), canvas = await readCanvas();
+        let off = 0;
+        for (let y = 0; y < h; y++)
+            for (let x = 0; x < w; x++)
+                for (let c = 0; c < 3; c++)
+                    off += map.rgb[3 * (y * w + x) + c] !==
+                        canvas.data[4 * ((h - 1 - y) * w + x) + c];
+        check(map.width === w && off === 0, `${what}: the FLIP view differs from glint diff's ` +
+            `map in ${off} channels`);
+        const shot = path.join(out, 'explorer-flip.png');
+        await page.screenshot({ path: shot });
+        note(`screenshot ${shot}`);
+    }
+    // FLIP's time in the page at this size: a load of the same pair, then
+    // the FLIP view (FLIP and its magma), then the metrics (SSIM and the rest)
+    const times = await page.evaluate(() => {
+        const P = window.glintPage, v = P.view3d, [w, h] = v.size, t = [];
+        for (let i = 0; i < 5; i++) {
+            const t0 = performance.now();
+            P.api.framesLoad(v.heap.ref, v.heap.img, w, h);
+            const t1 = performance.now();
+            P.api.framesShow(4, v.heap.out);
+            const t2 = performance.now();
+            P.api.free(P.api.framesMetrics());
+            t.push([t1 - t0, t2 - t1, performance.now() - t2]);
+        }
+        return t;
+    });
+    const med = (k) => median(times.map((x) => x[k])).toFixed(1);
+    note(`${what}: in the page at ${w}x${h}: load ${med(0)} ms, FLIP and its map ${med(1)} ms, ` +
+        `the other metrics ${med(2)} ms (median of 5); the page's last metrics call ` +
+        `${(await page.evaluate(() => window.glintExplorer.lastMetricsMs)).toFixed(1)} ms`);
+}
+
 // ---- the speed of an update -----------------------------------------------------
 const median = (v) => {
     const s = [...v].sort((x, y) => x - y);
@@ -710,6 +873,9 @@ try {
     await compareRender('teapot', 'schlick-mod', 50);
     await compareRender('teapot', 'sg', 200,
         { cam: '-70,35,2.5', light: '1,2,0.5', geom: 'phong' });
+    await compareFlip('sphere', 'schlick-mod', 50, 'split');
+    await compareFlip('teapot', 'sg', 200, 'model');
+    await compareFlip('torus', 'schlick', 20, 'flip');
     {
         // nothing changes, nothing is drawn: idle frames, and the same n again
         const before = await page.evaluate(() => window.glintExplorer.renderCount);
