@@ -2,7 +2,8 @@
  * comes from glint's C code compiled to WebAssembly (glint-wasm.js,
  * src/explore/api.h): the models, the curves, the zones, the metrics, the
  * fits, the shaders, the scenes, the camera, the lighting, the sRGB
- * encoding, the error map and the image metrics; the page's scripts
+ * encoding, the error and FLIP maps and the image metrics (LDR-FLIP's
+ * among them); the page's scripts
  * (page.js first, this one last, on the namespace glintPage) only draw and
  * wire. */
 (function (P) {
