@@ -191,6 +191,33 @@ static void a_model_against_itself_is_equal(void **state)
     glint_mesh_free(&mesh);
 }
 
+/* Without a sheet: the same numbers, and no file written. */
+static void run_without_a_sheet_gives_the_same_numbers(void **state)
+{
+    (void)state;
+    glint_mesh mesh;
+    glint_error err;
+    assert_int_equal(glint_scene_build("sphere", &mesh, &err), GLINT_OK);
+    const glint_model *m[2] = {glint_model_reference(), glint_model_find("schlick")};
+    char path[sizeof sheet_path + 16];
+    snprintf(path, sizeof path, "%s/s.png", sheet_path);
+    unlink(path);
+    glint_study_desc s = study_of(m, 2, 33, 21);
+    s.render.mesh = &mesh;
+    s.render.n = 20;
+    glint_image_diff with[2], without[2];
+    assert_int_equal(glint_study_run(&s, without, &err), GLINT_OK);
+    assert_int_equal(access(path, F_OK), -1);
+    s.sheet = path;
+    assert_int_equal(glint_study_run(&s, with, &err), GLINT_OK);
+    assert_int_equal(access(path, F_OK), 0);
+    assert_true(with[1].flip_mean > 0);
+    assert_true(without[1].flip_mean == with[1].flip_mean);
+    assert_true(without[1].flip_median == with[1].flip_median);
+    assert_true(without[1].ssim == with[1].ssim);
+    glint_mesh_free(&mesh);
+}
+
 /* The integer forms' study: the reference, then each float model and its
  * form, a form without a float model (lut256) alone; cap bounds what is
  * written, not the count returned. And a study of one such list: the
@@ -270,6 +297,7 @@ int main(void)
         cmocka_unit_test(run_refuses_a_large_sheet_before_rendering),
         cmocka_unit_test(run_refuses_an_object_that_covers_no_pixel),
         cmocka_unit_test(a_model_against_itself_is_equal),
+        cmocka_unit_test(run_without_a_sheet_gives_the_same_numbers),
         cmocka_unit_test(compare_table_rounds_for_people),
         cmocka_unit_test(fixed_models_interleave_float_and_integer),
     };

@@ -144,9 +144,8 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
     glint_result r = glint_study_check(desc, err);
     if (r != GLINT_OK)
         return r;
-    if (!desc->render.mesh || !desc->scene || !desc->sheet)
-        return glint__fail(err, GLINT_ERR_INVALID, "a comparison needs a mesh, a scene name and "
-                                                   "a sheet");
+    if (!desc->render.mesh || !desc->scene)
+        return glint__fail(err, GLINT_ERR_INVALID, "a comparison needs a mesh and a scene name");
     size_t count = desc->count;
     int w = desc->render.width, h = desc->render.height;
     size_t pixels = (size_t)w * (size_t)h;
@@ -163,7 +162,7 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
             r = glint_image_flip_diff(rs.rgb8, img, w, h, ppd, &diffs[i],
                                       rs.flip ? &rs.flip[i] : NULL, err);
         }
-        if (r == GLINT_OK)
+        if (r == GLINT_OK && desc->sheet)
             r = write_sheet(desc, &rs, diffs, err);
     }
     for (size_t i = 0; rs.flip && i < count; i++)

@@ -31,7 +31,7 @@ typedef struct glint_study_desc {
     const glint_model *const *models; /* count models; models[0] is the reference */
     size_t count;
     const char *scene; /* a built-in scene's name or a mesh's path: the title names its file */
-    const char *sheet; /* the PNG to write */
+    const char *sheet; /* the PNG to write; NULL: none (the numbers alone) */
     /* FLIP's pixels per degree (0: GLINT_FLIP_DEFAULT_PPD, 67), and
      * whether the sheet shows each model's FLIP map under its error map. */
     double ppd;
@@ -51,7 +51,7 @@ glint_result glint_study_check(const glint_study_desc *desc, glint_error *err);
  * pixels the object covers in the reference's (and with LDR-FLIP over the
  * whole image, as glint diff does on the two PNGs), writes the sheet and
  * fills diffs[0 .. count-1]. Fails as glint_study_check (and GLINT_ERR_INVALID
- * without a mesh, scene or sheet), as glint_render, and
+ * without a mesh or scene), as glint_render, and
  * with GLINT_ERR_INVALID when the object covers no pixel of the
  * reference's render (every metric would be 0 / 0): then nothing is
  * written. */
