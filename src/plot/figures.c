@@ -769,6 +769,57 @@ glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int 
     return r;
 }
 
+/* ---- FLIP against n: the report's renders ------------------------------------------------ */
+
+glint_result glint_figure_flip_n_write(const glint_figure_flip_n_data *d, int width, int height,
+                                       const char *path, glint_error *err)
+{
+    if (!d || !d->models || !d->n || !d->flip || !d->panel_titles || d->model_count == 0 ||
+        d->n_count == 0 || d->panel_count == 0 || d->panel_count > GLINT_FIGURE_MAX_COST_PANELS ||
+        d->model_count > (size_t)GLINT_FIGURE_MAX_MODELS * GLINT_FIGURE_MAX_N)
+        return glint__fail(err, GLINT_ERR_INVALID, "flip-n: no values to draw");
+    for (size_t j = 0; j < d->n_count; j++)
+        if (!(d->n[j] > 0) || !isfinite(d->n[j]) || (j > 0 && !(d->n[j] > d->n[j - 1])))
+            return glint__fail(err, GLINT_ERR_INVALID,
+                               "flip-n: the exponents must be finite, > 0 and increasing "
+                               "(%g at %zu)",
+                               d->n[j], j);
+    size_t m = d->model_count, nc = d->n_count;
+    job j = {.width = width, .height = height, .n_lo = d->n[0], .n_hi = d->n[nc - 1]};
+    canvas *c = canvas_new(&j, d->panel_count);
+    double *y = c ? canvas_alloc(c, d->panel_count * m * nc) : NULL;
+    if (!y)
+        return out_of_memory(c, path, err);
+    c->fig.columns = d->panel_count > 2 ? 2 : (int)d->panel_count;
+    canvas_title(c, "LDR-FLIP of each model's render against the reference's, against n");
+    for (size_t pi = 0; pi < d->panel_count; pi++) {
+        glint_plot_panel *p = &c->fig.panels[pi];
+        p->title = d->panel_titles[pi];
+        p->x = exponent_axis(&j);
+        /* each panel its own range: named in each */
+        p->y = (glint_plot_axis){.label = "FLIP mean", .scale = GLINT_PLOT_LOG};
+        p->legend = pi == 0 ? GLINT_PLOT_LEGEND_AUTO : GLINT_PLOT_LEGEND_NONE;
+        for (size_t i = 0; i < m; i++) {
+            const glint_model *model = d->models[i];
+            if (is_reference(model))
+                continue;
+            double *yk = y + (pi * m + i) * nc;
+            for (size_t k = 0; k < nc; k++) {
+                double v = d->flip[(pi * nc + k) * m + i];
+                yk[k] = v > 0 ? v : NAN;
+            }
+            glint_plot_series *s = add_series(c, pi, "%s", model->name);
+            s->x = d->n;
+            s->y = yk;
+            s->count = nc;
+            model_style(s, model);
+            s->marker = GLINT_PLOT_MARKER_CIRCLE;
+            s->marker_size = 0.7;
+        }
+    }
+    return write_canvas(c, path, err);
+}
+
 /* ---- the table ------------------------------------------------------------------------- */
 
 typedef glint_result (*job_fn)(const job *j, const char *path, glint_error *err);

@@ -168,6 +168,28 @@ typedef struct glint_figure_cost_data {
 glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int width, int height,
                                            const char *path, glint_error *err);
 
+/* ---- FLIP against n (the report's renders) ---- */
+
+/* Each model's FLIP mean against the reference's render, against n on a
+ * log axis, a panel per scene (two to a row), the models as lines with a
+ * marker at each n, in their colours; the reference, if among them, is
+ * left out (its FLIP against itself is 0). The FLIP axis is logarithmic:
+ * the values span decades. A value that is not > 0 breaks its line. */
+typedef struct glint_figure_flip_n_data {
+    const glint_model *const *models;
+    size_t model_count;
+    const double *n; /* n_count exponents, increasing, > 0 */
+    size_t n_count;
+    size_t panel_count; /* 1 to GLINT_FIGURE_MAX_COST_PANELS */
+    const char *const *panel_titles; /* [panel] */
+    const double *flip; /* [(panel * n_count + j) * model_count + model] */
+} glint_figure_flip_n_data;
+/* GLINT_ERR_INVALID for missing arrays, no models, panels or n, too many
+ * (as glint_figure_cost_error_write), or n not increasing and > 0;
+ * otherwise as glint_plot_write. */
+glint_result glint_figure_flip_n_write(const glint_figure_flip_n_data *d, int width, int height,
+                                       const char *path, glint_error *err);
+
 /* FLIP's weighted histogram, as its users know it: the values of a FLIP
  * map (count of them, each in [0, 1]) in `bins` equal bins over [0, 1],
  * each bin's height the sum of the values in it (each pixel weighted by
