@@ -124,7 +124,7 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
         progress(r, "index.html");
         glint_report_page page = {.report = &d, .fixed = &fixed, .gpu = &gpu,
                                   .renders = files.renders,
-                                  .render_count = files.render_count,
+                                  .render_count = files.render_count, .flip = &files.flip,
                                   .explorer = cli_explorer_file_count != 0,
                                   .explorer_missing = cli_explorer_missing};
         if (glint_report_page_write(&page, r->dir, &err) != GLINT_OK)
@@ -169,8 +169,10 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return status;
     r.progress = isatty(STDERR_FILENO);
     /* the numbers (2), the integer forms, the GPU, the tables, the
-     * figures, the renders, the GPU's files, the explorer and the page */
-    r.steps = 2 + 1 + 1 + 4 + 2 * GLINT_REPORT_FIGURES + GLINT_REPORT_RENDERS + GPU_FILES + 2;
+     * figures, the renders, FLIP against n (each scene, its CSV and
+     * figure), the GPU's files, the explorer and the page */
+    r.steps = 2 + 1 + 1 + 4 + 2 * GLINT_REPORT_FIGURES + GLINT_REPORT_RENDERS +
+              GLINT_REPORT_FLIP_SCENES + 3 + GPU_FILES + 2;
     /* Every file goes into a temporary folder beside the target, which
      * takes the target's place only once the report is complete. */
     glint_report_folder folder;

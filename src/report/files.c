@@ -1,5 +1,6 @@
 /* The files beside the report's page: the tables, the figures and the
  * compare sheets of the renders, each written atomically. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -154,15 +155,223 @@ static glint_result write_figures(const glint_report_files *f, glint_error *err)
     return GLINT_OK;
 }
 
-/* Sheet i as its PNG and CSV; its table for the page in *html. */
-static glint_result write_render(const glint_report_files *f, size_t i, glint_table *html,
+/* How the report renders scene at n: the sheets and the figure FLIP
+ * against n alike, so that the figure's values at a sheet's n are its
+ * table's. */
+static glint_render_desc render_desc(const glint_report_files *f, const char *scene, double n)
+{
+    int chart = strcmp(scene, "chart") == 0;
+    /* the chart is wide: seven spheres in a row */
+    glint_render_desc d = {.n = n, .width = chart ? 600 : 400, .height = chart ? 180 : 300,
+                           .ssaa = 2, .max_triangles = f->max_triangles};
+    if (chart) { /* straight on, narrow: no perspective stretch at the ends of the row */
+        d.camera_set = 1;
+        d.azimuth_deg = 0;
+        d.elevation_deg = 8;
+        d.distance = 2.4;
+        d.fov_deg = 20;
+    }
+    return d;
+}
+
+/* ---- the figure FLIP against n ---- */
+
+static const double flip_exponents[GLINT_REPORT_FLIP_N] = {2, 5, 10, 20, 50, 100, 200, 500, 1000};
+
+static size_t flip_slot(const glint_report_flip *x, size_t s, size_t j)
+{
+    return (s * GLINT_REPORT_FLIP_N + j) * x->model_count;
+}
+
+const double *glint_report_flip_mean(const glint_report_flip *x, size_t s, size_t j,
+                                     const glint_model *m)
+{
+    if (!x->mean || s >= GLINT_REPORT_FLIP_SCENES || j >= GLINT_REPORT_FLIP_N)
+        return NULL;
+    for (size_t i = 0; i < x->model_count; i++)
+        if (x->models[i] == m)
+            return &x->mean[flip_slot(x, s, j) + i];
+    return NULL;
+}
+
+/* The scenes (the sheets', in order), the exponents and the models; every
+ * value NAN, not yet measured. */
+static glint_result flip_begin(glint_report_files *f, glint_error *err)
+{
+    glint_report_flip *x = &f->flip;
+    memset(x, 0, sizeof *x);
+    size_t scenes = 0;
+    for (size_t i = 0; i < GLINT_REPORT_RENDERS; i++) {
+        const char *scene = glint_report_render_at(i).scene;
+        size_t s = 0;
+        while (s < scenes && strcmp(x->scene[s], scene) != 0)
+            s++;
+        if (s == scenes) {
+            if (scenes == GLINT_REPORT_FLIP_SCENES)
+                return glint__fail(err, GLINT_ERR_INVALID,
+                                   "the sheets have more than %d scenes",
+                                   GLINT_REPORT_FLIP_SCENES);
+            x->scene[scenes++] = scene;
+        }
+    }
+    if (scenes != GLINT_REPORT_FLIP_SCENES)
+        return glint__fail(err, GLINT_ERR_INVALID, "the sheets have %zu scenes, not %d", scenes,
+                           GLINT_REPORT_FLIP_SCENES);
+    memcpy(x->n, flip_exponents, sizeof x->n);
+    x->models = f->report->all;
+    x->model_count = 1 + f->report->model_count;
+    size_t count = GLINT_REPORT_FLIP_SCENES * GLINT_REPORT_FLIP_N * x->model_count;
+    x->mean = malloc(count * sizeof *x->mean);
+    x->median = malloc(count * sizeof *x->median);
+    if (!x->mean || !x->median)
+        return out_of_memory(err);
+    for (size_t k = 0; k < count; k++)
+        x->mean[k] = x->median[k] = NAN;
+    return GLINT_OK;
+}
+
+/* A sheet's values, where the figure has its scene and n. */
+static void flip_record(glint_report_flip *x, const char *scene, double n,
+                        const glint_image_diff *diffs)
+{
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES && x->mean; s++)
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++)
+            if (strcmp(x->scene[s], scene) == 0 && x->n[j] == n)
+                for (size_t i = 0, at = flip_slot(x, s, j); i < x->model_count; i++) {
+                    x->mean[at + i] = diffs[i].flip_mean;
+                    x->median[at + i] = diffs[i].flip_median;
+                }
+}
+
+/* 1 when the render's n reaches some triangle: a group without its own. */
+static int mesh_uses_n(const glint_mesh *mesh)
+{
+    for (size_t g = 0; g < mesh->group_count; g++)
+        if (!(mesh->group[g].n > 0))
+            return 1;
+    return mesh->group_count == 0;
+}
+
+/* Every value the sheets did not give: the scene rendered at each other
+ * n as the sheets are, without a sheet; a scene whose groups all have
+ * their own n once (the sheets' values, copied to every n). */
+static glint_result flip_fill(glint_report_files *f, glint_error *err)
+{
+    glint_report_flip *x = &f->flip;
+    size_t m = x->model_count;
+    glint_image_diff *diffs = malloc(m * sizeof *diffs);
+    if (!diffs)
+        return out_of_memory(err);
+    glint_result r = GLINT_OK;
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES && r == GLINT_OK; s++) {
+        char what[64];
+        snprintf(what, sizeof what, "FLIP against n: %s", x->scene[s]);
+        step(f, what);
+        glint_mesh mesh = {0};
+        if ((r = glint_scene_build(x->scene[s], &mesh, err)) != GLINT_OK)
+            break;
+        x->uses_n[s] = mesh_uses_n(&mesh);
+        const double *known = NULL; /* a measured n's values, for a scene that ignores n */
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N && !x->uses_n[s] && !known; j++)
+            if (!isnan(x->mean[flip_slot(x, s, j)]))
+                known = &x->mean[flip_slot(x, s, j)];
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N && r == GLINT_OK; j++) {
+            size_t at = flip_slot(x, s, j);
+            if (!isnan(x->mean[at]))
+                continue;
+            if (known) {
+                size_t from = (size_t)(known - x->mean);
+                memcpy(&x->mean[at], &x->mean[from], m * sizeof *x->mean);
+                memcpy(&x->median[at], &x->median[from], m * sizeof *x->median);
+                continue;
+            }
+            glint_render_desc d = render_desc(f, x->scene[s], x->n[j]);
+            d.mesh = &mesh;
+            glint_study_desc study = {.render = d, .models = x->models, .count = m,
+                                      .scene = x->scene[s]};
+            if ((r = glint_study_run(&study, diffs, err)) != GLINT_OK)
+                break;
+            flip_record(x, x->scene[s], x->n[j], diffs);
+            if (!x->uses_n[s])
+                known = &x->mean[at];
+        }
+        glint_mesh_free(&mesh);
+    }
+    free(diffs);
+    return r;
+}
+
+int glint_report_flip_table(glint_table *t, const glint_report_flip *x)
+{
+    static const glint_column cols[] = {
+        {"scene", GLINT_COLUMN_TEXT},     {"model", GLINT_COLUMN_TEXT},
+        {"n", GLINT_COLUMN_NUMBER},       {"flip_mean", GLINT_COLUMN_NUMBER},
+        {"flip_median", GLINT_COLUMN_NUMBER},
+    };
+    glint_table_init(t, cols, sizeof cols / sizeof cols[0]);
+    int bad = 0;
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++)
+        for (size_t i = 0; i < x->model_count; i++) {
+            if (x->models[i] == glint_model_reference())
+                continue;
+            for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
+                char n[32], mean[32], median[32];
+                size_t at = flip_slot(x, s, j) + i;
+                glint_format_g9(n, sizeof n, x->n[j]);
+                glint_format_g9(mean, sizeof mean, x->mean[at]);
+                glint_format_g9(median, sizeof median, x->median[at]);
+                bad |= glint_table_cell(t, "%s", x->scene[s]);
+                bad |= glint_table_cell(t, "%s", x->models[i]->name);
+                bad |= glint_table_cell(t, "%s", n);
+                bad |= glint_table_cell(t, "%s", mean);
+                bad |= glint_table_cell(t, "%s", median);
+            }
+        }
+    return bad;
+}
+
+/* flip-n.csv, fig-flip-n.png and .svg. */
+static glint_result write_flip(glint_report_files *f, glint_error *err)
+{
+    glint_report_flip *x = &f->flip;
+    step(f, "flip-n.csv");
+    glint_table t;
+    glint_result r = glint_report_flip_table(&t, x)
+                         ? out_of_memory(err)
+                         : write_table(f->dir, "flip-n.csv", &t, GLINT_TABLE_CSV, err);
+    glint_table_free(&t);
+    char titles[GLINT_REPORT_FLIP_SCENES][96];
+    const char *title[GLINT_REPORT_FLIP_SCENES];
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++) {
+        snprintf(titles[s], sizeof titles[s], "%s%s", x->scene[s],
+                 x->uses_n[s] ? "" : " (each sphere has its own n: the same at every n)");
+        title[s] = titles[s];
+    }
+    glint_figure_flip_n_data data = {.models = x->models, .model_count = x->model_count,
+                                     .n = x->n, .n_count = GLINT_REPORT_FLIP_N,
+                                     .panel_count = GLINT_REPORT_FLIP_SCENES,
+                                     .panel_titles = title, .flip = x->mean};
+    for (int svg = 0; svg < 2 && r == GLINT_OK; svg++) {
+        const char *name = svg ? "fig-flip-n.svg" : "fig-flip-n.png";
+        step(f, name);
+        char *path = join(f->dir, name);
+        if (!path)
+            return out_of_memory(err);
+        r = glint_figure_flip_n_write(&data, 0, 0, path, err);
+        free(path);
+    }
+    return r;
+}
+
+/* Sheet i as its PNG and CSV; its table for the page in *html; its FLIP
+ * values into the figure's. */
+static glint_result write_render(glint_report_files *f, size_t i, glint_table *html,
                                  glint_error *err)
 {
     /* the reference first, then every model of the tables */
     const glint_model *const *models = f->report->all;
     size_t count = 1 + f->report->model_count;
     glint_report_render c = glint_report_render_at(i);
-    int chart = strcmp(c.scene, "chart") == 0;
     char name[64], csv[64];
     snprintf(name, sizeof name, "compare-%s-n%g.png", c.scene, c.n);
     snprintf(csv, sizeof csv, "compare-%s-n%g.csv", c.scene, c.n);
@@ -174,16 +383,7 @@ static glint_result write_render(const glint_report_files *f, size_t i, glint_ta
         free(csv_path);
         return out_of_memory(err);
     }
-    /* the chart is wide: seven spheres in a row */
-    glint_render_desc d = {.n = c.n, .width = chart ? 600 : 400, .height = chart ? 180 : 300,
-                           .ssaa = 2, .max_triangles = f->max_triangles};
-    if (chart) { /* straight on, narrow: no perspective stretch at the ends of the row */
-        d.camera_set = 1;
-        d.azimuth_deg = 0;
-        d.elevation_deg = 8;
-        d.distance = 2.4;
-        d.fov_deg = 20;
-    }
+    glint_render_desc d = render_desc(f, c.scene, c.n);
     glint_image_diff diffs[1 + GLINT_REPORT_MAX_MODELS];
     glint_mesh mesh = {0};
     int made = 0;
@@ -192,6 +392,7 @@ static glint_result write_render(const glint_report_files *f, size_t i, glint_ta
         glint_study_desc study = {.render = d, .models = models, .count = count,
                                   .scene = c.scene, .sheet = path};
         if ((r = glint_study_run(&study, diffs, err)) == GLINT_OK) {
+            flip_record(&f->flip, c.scene, c.n, diffs);
             made = 1;
             if (glint_compare_table(html, models, count, diffs, GLINT_TABLE_HTML)) {
                 glint_table_free(html);
@@ -220,12 +421,18 @@ glint_result glint_report_files_write(glint_report_files *f, glint_error *err)
 {
     memset(f->renders, 0, sizeof f->renders);
     f->render_count = 0;
-    glint_result r = write_tables(f, err);
+    glint_result r = flip_begin(f, err);
+    if (r == GLINT_OK)
+        r = write_tables(f, err);
     if (r == GLINT_OK)
         r = write_figures(f, err);
     for (size_t i = 0; r == GLINT_OK && i < GLINT_REPORT_RENDERS; i++)
         if ((r = write_render(f, i, &f->renders[i], err)) == GLINT_OK)
             f->render_count++;
+    if (r == GLINT_OK)
+        r = flip_fill(f, err);
+    if (r == GLINT_OK)
+        r = write_flip(f, err);
     if (r == GLINT_OK)
         r = write_gpu(f, err);
     return r;
@@ -236,4 +443,7 @@ void glint_report_files_free(glint_report_files *f)
     for (size_t i = 0; i < f->render_count; i++)
         glint_table_free(&f->renders[i]);
     f->render_count = 0;
+    free(f->flip.mean);
+    free(f->flip.median);
+    memset(&f->flip, 0, sizeof f->flip);
 }

@@ -11,8 +11,8 @@ static int starts_with(const char *s, const char *prefix)
 }
 
 /* The names the report writes: index.html, metrics.csv, metrics.md,
- * fits.csv, fits.md, gpu.csv, gpu.md, fig-*.png, fig-*.svg, compare-*.png,
- * compare-*.csv,
+ * fits.csv, fits.md, gpu.csv, gpu.md, flip-n.csv, fig-*.png, fig-*.svg,
+ * compare-*.png, compare-*.csv,
  * and the folder explorer (the page of glint explore, kind->inner's). */
 static glint_folder_entry written_entry(const glint_folder_kind *kind, const char *name)
 {
@@ -24,7 +24,7 @@ static glint_folder_entry written_entry(const glint_folder_kind *kind, const cha
     if (strcmp(name, "explorer") == 0)
         return GLINT_FOLDER_DIR;
     static const char *const fixed[] = {"index.html", "metrics.csv", "metrics.md", "fits.csv",
-                                        "fits.md",    "gpu.csv",     "gpu.md"};
+                                        "fits.md",    "gpu.csv",     "gpu.md",   "flip-n.csv"};
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
         if (strcmp(name, fixed[i]) == 0)
             return GLINT_FOLDER_FILE;

@@ -40,6 +40,15 @@ static const struct {
     {"fixed-error", NULL},
 };
 
+/* The figures outside the table above, numbered after its first seven:
+ * FLIP against n in "Rendered", then fixed-error in "In hardware", then
+ * the GPU's. */
+enum {
+    FLIP_FIGURE = GLINT_REPORT_FIGURES,
+    FIXED_FIGURE = GLINT_REPORT_FIGURES + 1,
+    GPU_FIGURE = GLINT_REPORT_FIGURES + 2
+};
+
 const char *glint_report_figure(size_t k)
 {
     return k < GLINT_REPORT_FIGURES ? page_figures[k].figure : NULL;
@@ -199,6 +208,183 @@ static void html_verdict(FILE *to, const glint_report_page *p, const glint_model
     fputs("; on the other metrics it depends on n, as listed.", to);
 }
 
+/* ---- FLIP against n: what the renders look like ---- */
+
+/* 1 when the figure's values are there. */
+static int has_flip(const glint_report_page *p)
+{
+    return p->flip && p->flip->mean;
+}
+
+/* -1 where a's FLIP mean on scene s at n[j] is lower than b's (a looks
+ * closer to the reference), 1 where it is higher, 0 where equal. */
+static int flip_order(const glint_report_flip *x, size_t s, size_t j, const glint_model *a,
+                      const glint_model *b, double *av, double *bv)
+{
+    *av = *glint_report_flip_mean(x, s, j, a);
+    *bv = *glint_report_flip_mean(x, s, j, b);
+    return *av < *bv ? -1 : *av > *bv ? 1 : 0;
+}
+
+/* The exponents where flip_order is `want`, as runs of the figure's
+ * exponents: "5..1000", "2, 5", "2". */
+static void flip_runs(FILE *to, const glint_report_flip *x, size_t s, const glint_model *a,
+                     const glint_model *b, int want)
+{
+    int in[GLINT_REPORT_FLIP_N];
+    double av, bv;
+    for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++)
+        in[j] = flip_order(x, s, j, a, b, &av, &bv) == want;
+    int first = 1;
+    for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
+        if (!in[j])
+            continue;
+        size_t end = j;
+        while (end + 1 < GLINT_REPORT_FLIP_N && in[end + 1])
+            end++;
+        fprintf(to, "%s%g", first ? "" : ", ", x->n[j]);
+        if (end > j)
+            fprintf(to, "%s%g", end > j + 1 ? ".." : ", ", x->n[end]);
+        first = 0;
+        j = end;
+    }
+}
+
+/* "at n = 5 (0.04373 against 0.06012), 10 (...)": where flip_order is
+ * `want`, each with the two values. */
+static void flip_values(FILE *to, const glint_report_flip *x, size_t s, const glint_model *a,
+                        const glint_model *b, int want)
+{
+    int first = 1;
+    for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
+        double av, bv;
+        if (flip_order(x, s, j, a, b, &av, &bv) != want)
+            continue;
+        fprintf(to, "%s%g (%.5f against %.5f)", first ? "at n = " : ", ", x->n[j], av, bv);
+        first = 0;
+    }
+}
+
+/* The verdict on the paper's claim as a viewer sees it: scene by scene,
+ * where the modification's render is closer to phong's than Schlick's by
+ * FLIP's mean, and where not, from the figure's numbers (flip-n.csv). */
+static void html_flip_verdict(FILE *to, const glint_report_page *p)
+{
+    const glint_report_flip *x = p->flip;
+    const glint_model *schlick = glint_model_find("schlick");
+    const glint_model *mod = glint_model_find("schlick-mod");
+    if (!glint_report_flip_mean(x, 0, 0, mod) || !glint_report_flip_mean(x, 0, 0, schlick))
+        return;
+    fprintf(to, "<p id=\"flip-verdict\">The paper's claim as a viewer sees it: LDR-FLIP's mean "
+                "of each render against phong's (Figure %d, <a href=\"flip-n.csv\">flip-n.csv</a>; "
+                "lower looks closer to phong), the paper's modification against Schlick's "
+                "function, scene by scene:</p>\n<ul class=\"verdict\">\n",
+            FLIP_FIGURE);
+    static const struct {
+        int order;
+        const char *span;
+    } kinds[] = {{-1, "<span class=\"better\">closer</span>"},
+                 {1, "<span class=\"worse\">not closer</span>"},
+                 {0, "the same"}};
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++) {
+        fprintf(to, "<li id=\"flip-verdict-%s\">%s: ", x->scene[s], x->scene[s]);
+        if (!x->uses_n[s]) {
+            double av, bv;
+            int o = flip_order(x, s, 0, mod, schlick, &av, &bv);
+            fprintf(to, "its spheres each have their own n, so its render is the same at "
+                        "every n: %s (%.5f against %.5f).</li>\n",
+                    o < 0 ? kinds[0].span : o > 0 ? kinds[1].span : kinds[2].span, av, bv);
+            continue;
+        }
+        int any = 0;
+        for (size_t k = 0; k < 3; k++) {
+            double av, bv;
+            int count = 0;
+            for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++)
+                count += flip_order(x, s, j, mod, schlick, &av, &bv) == kinds[k].order;
+            if (!count)
+                continue;
+            fprintf(to, "%s%s ", any++ ? "; " : "", kinds[k].span);
+            flip_values(to, x, s, mod, schlick, kinds[k].order);
+        }
+        fputs(".</li>\n", to);
+    }
+    fputs("</ul>\n<p class=\"summary\">In short, by FLIP the modification looks closer to "
+          "phong than Schlick's function",
+          to);
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++) {
+        fputs(s ? "; " : " ", to);
+        double av, bv;
+        if (!x->uses_n[s]) {
+            int o = flip_order(x, s, 0, mod, schlick, &av, &bv);
+            fprintf(to, "%son the %s (the same render at every n)",
+                    o < 0 ? "" : o > 0 ? "not " : "the same ", x->scene[s]);
+            continue;
+        }
+        int count[3] = {0, 0, 0}; /* closer, not, the same */
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
+            int o = flip_order(x, s, j, mod, schlick, &av, &bv);
+            count[o < 0 ? 0 : o > 0 ? 1 : 2]++;
+        }
+        if (count[0] == GLINT_REPORT_FLIP_N) {
+            fprintf(to, "at every n on the %s", x->scene[s]);
+            continue;
+        }
+        if (count[0]) {
+            fputs("at n = ", to);
+            flip_runs(to, x, s, mod, schlick, -1);
+            fprintf(to, " on the %s", x->scene[s]);
+        } else {
+            fprintf(to, "at no n on the %s", x->scene[s]);
+        }
+        if (count[1]) {
+            fputs(", not at n = ", to);
+            flip_runs(to, x, s, mod, schlick, 1);
+        }
+        if (count[2]) {
+            fputs(", the same at n = ", to);
+            flip_runs(to, x, s, mod, schlick, 0);
+        }
+    }
+    fputs(".</p>\n", to);
+}
+
+/* The caption of FLIP against n, from its numbers. */
+static void flip_caption(const glint_report_page *p, char *buf, size_t size)
+{
+    const glint_report_flip *x = p->flip;
+    const glint_model *schlick = glint_model_find("schlick");
+    const glint_model *mod = glint_model_find("schlick-mod");
+    size_t j50 = 0;
+    for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++)
+        if (x->n[j] == 50)
+            j50 = j;
+    const double *s50 = glint_report_flip_mean(x, 0, j50, schlick);
+    const double *m50 = glint_report_flip_mean(x, 0, j50, mod);
+    int len = snprintf(buf, size,
+                       "LDR-FLIP's mean of each model's render against phong's, over the whole "
+                       "image as glint diff computes it on the two PNGs, against n (log axes), "
+                       "each scene rendered as its sheets above (the same size, 2x2 samples a "
+                       "pixel and camera), so that at the sheets' n (");
+    for (size_t i = 0; i < GLINT_REPORT_RENDERS && len > 0 && (size_t)len < size; i++) {
+        glint_report_render c = glint_report_render_at(i);
+        if (strcmp(c.scene, x->scene[0]) == 0)
+            len += snprintf(buf + len, size - (size_t)len, "%s%g", i ? ", " : "", c.n);
+    }
+    if (len > 0 && (size_t)len < size)
+        len += snprintf(buf + len, size - (size_t)len, ") the values are the tables'.");
+    for (size_t sc = 0; sc < GLINT_REPORT_FLIP_SCENES && len > 0 && (size_t)len < size; sc++)
+        if (!x->uses_n[sc])
+            len += snprintf(buf + len, size - (size_t)len,
+                            " The %s's spheres each have their own n, so its values are the "
+                            "same at every n.",
+                            x->scene[sc]);
+    if (s50 && m50 && len > 0 && (size_t)len < size)
+        snprintf(buf + len, size - (size_t)len,
+                 " At n = %g on the %s: Schlick's function %.5f, the modification %.5f.",
+                 x->n[j50], x->scene[0], *s50, *m50);
+}
+
 /* The verdict on the modification, then on each added model against the
  * modification and against Schlick's function. */
 static void html_verdicts(FILE *to, const glint_report_page *p)
@@ -211,6 +397,8 @@ static void html_verdicts(FILE *to, const glint_report_page *p)
           "where cos^n's is n, which is why its epicenter comes out narrower than the "
           "reference's.</p>\n",
           to);
+    if (has_flip(p))
+        html_flip_verdict(to, p);
     for (size_t i = 0; i < p->report->added_count; i++) {
         const glint_model *m = p->report->added[i];
         if (m == mod || m == schlick || !glint_report_metrics_of(p->report, m, 0))
@@ -281,7 +469,7 @@ static int html_hardware(FILE *to, const glint_report_page *p)
              "cos^n, schlick-mod %.3f.",
              glint_report_fixed_at(f, lut16, j1000)->metrics.max_abs,
              glint_report_fixed_at(f, smod, j1000)->metrics.max_abs);
-    html_figure(to, "fixed-error", (int)GLINT_REPORT_FIGURES, NULL, caption);
+    html_figure(to, "fixed-error", FIXED_FIGURE, NULL, caption);
     fputs("<p>Max LSB and max_abs at three exponents:</p>\n", to);
     glint_table t;
     int status = 0;
@@ -466,7 +654,7 @@ static int html_gpu(FILE *to, const glint_report_page *p)
              "being better on both. phong (pow) is exact: its max_abs of 0 is drawn at %s, "
              "the floor of the axis (as any smaller one would be).",
              GLINT_REPORT_GPU_N, floor_text);
-    html_figure(to, "gpu-cost", (int)GLINT_REPORT_FIGURES + 1, NULL, caption);
+    html_figure(to, "gpu-cost", GPU_FIGURE, NULL, caption);
     gpu_cheaper(to, g);
     gpu_modification(to, g);
     glint_report_gpu_extreme least, most;
@@ -674,6 +862,12 @@ int glint_report_page_print(const glint_report_page *p, FILE *to)
                 s, n, s, n, s, n, s, n, s, n, s, n);
         glint_table_print(&p->renders[i], GLINT_TABLE_HTML, to);
     }
+    if (has_flip(p)) {
+        char caption[1024];
+        flip_caption(p, caption, sizeof caption);
+        html_figure(to, "flip-n", FLIP_FIGURE, NULL, caption);
+        fputs("<p class=\"files\">Its numbers: <a href=\"flip-n.csv\">flip-n.csv</a>.</p>\n", to);
+    }
 
     if (html_hardware(to, p))
         status = -1;
@@ -689,6 +883,11 @@ int glint_report_page_print(const glint_report_page *p, FILE *to)
                     "<a href=\"fig-%s.svg\">fig-%s.svg</a></li>\n",
                 page_figures[k].figure, page_figures[k].figure, page_figures[k].figure,
                 page_figures[k].figure);
+    if (has_flip(p))
+        fputs("<li><a href=\"fig-flip-n.png\">fig-flip-n.png</a>, "
+              "<a href=\"fig-flip-n.svg\">fig-flip-n.svg</a>, "
+              "<a href=\"flip-n.csv\">flip-n.csv</a></li>\n",
+              to);
     if (p->gpu && p->gpu->measured)
         fputs("<li><a href=\"gpu.csv\">gpu.csv</a>, <a href=\"gpu.md\">gpu.md</a></li>\n"
               "<li><a href=\"fig-gpu-cost.png\">fig-gpu-cost.png</a>, "

@@ -6,7 +6,7 @@
  *     glint_report_files files = {.dir = dir, .report = &d, .fixed = &fixed, .gpu = &gpu};
  *     if (glint_report_files_write(&files, &err) != GLINT_OK) ...
  *     glint_report_page page = {.report = &d, .fixed = &fixed, .gpu = &gpu,
- *                               .renders = files.renders,
+ *                               .renders = files.renders, .flip = &files.flip,
  *                               .render_count = files.render_count, .explorer = 1};
  *     if (glint_report_page_write(&page, dir, &err) != GLINT_OK) ...
  *     glint_report_files_free(&files);
@@ -37,6 +37,38 @@ typedef struct glint_report_render {
 /* Sheet i (< GLINT_REPORT_RENDERS). */
 glint_report_render glint_report_render_at(size_t i);
 
+/* The figure "FLIP against n" (fig-flip-n.png and .svg, its numbers in
+ * flip-n.csv): every model's render of each scene of the sheets against
+ * phong's, at GLINT_REPORT_FLIP_N exponents (the sheets' among them),
+ * rendered as the sheets are, so that at a sheet's n the values are its
+ * table's. */
+#define GLINT_REPORT_FLIP_SCENES 2 /* the sheets' scenes, in their order */
+#define GLINT_REPORT_FLIP_N 9      /* 2, 5, 10, 20, 50, 100, 200, 500, 1000 */
+typedef struct glint_report_flip {
+    const char *scene[GLINT_REPORT_FLIP_SCENES];
+    /* 0 where every group of the scene's mesh has its own exponent (the
+     * chart's spheres): the render's n changes nothing, every n has the
+     * same values */
+    int uses_n[GLINT_REPORT_FLIP_SCENES];
+    double n[GLINT_REPORT_FLIP_N];
+    /* the report's models, the reference first (its r->all), and their
+     * FLIP mean and weighted median against the reference's render at
+     * [(scene * GLINT_REPORT_FLIP_N + j) * model_count + model], owned */
+    const glint_model *const *models;
+    size_t model_count;
+    double *mean, *median;
+} glint_report_flip;
+
+/* The values of model m (of f->models) at f->n[j] on scene s; NULL when m
+ * is not one of them. */
+const double *glint_report_flip_mean(const glint_report_flip *f, size_t s, size_t j,
+                                     const glint_model *m);
+
+/* flip-n.csv: a row per scene, model (the reference left out) and n:
+ * scene,model,n,flip_mean,flip_median, %.9g. Returns 0, or -1 when out of
+ * memory. */
+int glint_report_flip_table(glint_table *t, const glint_report_flip *f);
+
 /* What the page shows and links to. */
 typedef struct glint_report_page {
     const glint_report *report;      /* the numbers */
@@ -47,6 +79,8 @@ typedef struct glint_report_page {
     /* the first render_count sheets' tables (glint_compare_table, HTML) */
     const glint_table *renders;
     size_t render_count;
+    /* the figure FLIP against n and its verdict (NULL: neither) */
+    const glint_report_flip *flip;
     int explorer; /* explorer/index.html is written beside the page */
     /* why it is not, when explorer is 0: words that end a sentence */
     const char *explorer_missing;
@@ -62,7 +96,7 @@ glint_result glint_report_page_write(const glint_report_page *p, const char *dir
 
 /* The files beside the page: metrics.csv, metrics.md, fits.csv, fits.md,
  * fig-NAME.png and .svg for every figure, compare-SCENE-nN.png and .csv for
- * every sheet; where the GPU was measured gpu.csv, gpu.md and
+ * every sheet, fig-flip-n.png, .svg and flip-n.csv; where the GPU was measured gpu.csv, gpu.md and
  * fig-gpu-cost.png and .svg; each written atomically into dir. */
 typedef struct glint_report_files {
     const char *dir;
@@ -76,6 +110,9 @@ typedef struct glint_report_files {
      * glint_report_files_free */
     glint_table renders[GLINT_REPORT_RENDERS];
     size_t render_count;
+    /* out: the figure FLIP against n's numbers (freed by
+     * glint_report_files_free); its mean is NULL until they are complete */
+    glint_report_flip flip;
 } glint_report_files;
 
 /* Fails as the figures, the renders and glint_atomic_commit do, with
