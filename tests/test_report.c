@@ -289,6 +289,7 @@ static void report_file_names(void **state)
     const char *yes[] = {"index.html", "metrics.csv", "fits.md", "fig-lobe.png", "fig-polar.svg",
                          "gpu.csv", "gpu.md", "fig-gpu-cost.png", "fig-gpu-cost.svg",
                          "compare-teapot-n10.png", "compare-chart-n500.csv",
+                         "fig-flip-n.png", "fig-flip-n.svg", "flip-n.csv",
                          "explorer/index.html", "explorer/assets/page.js"};
     const char *dirs[] = {"explorer", "explorer/assets"};
     const char *temporaries[] = {".index.html.12345-0000abcd.tmp", ".fig-lobe.svg.1-deadbeef.tmp",
@@ -296,6 +297,7 @@ static void report_file_names(void **state)
                                  "explorer/assets/.page.js.99-ffffffff.tmp",
                                  ".explorer.5-01234567.tmp"};
     const char *no[] = {"notes.txt", "index.htm", "fig-.png", "compare-x.svg", ".index.html.tmp",
+                        "flip-n.md", "flip-n.png", "fig-flip-n.csv",
                         ".index.html.12-0000abc.tmp", ".index.html.-0000abcd.tmp",
                         ".notes.txt.12345-0000abcd.tmp", "..12345-0000abcd.tmp", "metrics.csv~",
                         "explorers", "explorer.html", "explorer/notes.txt", "explorer/pictures",
@@ -332,6 +334,10 @@ typedef struct page_fake {
     uint32_t fixed_n[3];
     glint_fixed_error error[GLINT_REPORT_FIXED_FORMS * 3];
     glint_table renders[2];
+    /* FLIP against n: the teapot (its n matters) and the chart (it does not) */
+    glint_report_flip flip;
+    double flip_mean[GLINT_REPORT_FLIP_SCENES * GLINT_REPORT_FLIP_N * 4];
+    double flip_median[GLINT_REPORT_FLIP_SCENES * GLINT_REPORT_FLIP_N * 4];
     /* on a GPU: the four models on polaris10 and navi21 */
     glint_report_gpu gpu;
     glint_gpu_report gpu_report;
@@ -446,8 +452,26 @@ static void page_fake_init(page_fake *f)
     gpu_set(f, 2, 0, 42, 8, 4, 520), gpu_set(f, 2, 1, 15, 8, 4, 512);
     gpu_set(f, 3, 0, 38, 12, 4, 530), gpu_set(f, 3, 1, 14, 12, 2, 515);
     g->measured = &f->gpu_report;
+    /* FLIP: r->all's four models (phong 0, mod, schlick, odd); on the
+     * teapot the modification is not closer at n = 2, the same at n = 5,
+     * closer at 10 to 1000; on the chart not closer */
+    glint_report_flip *fl = &f->flip;
+    const double flip_n[GLINT_REPORT_FLIP_N] = {2, 5, 10, 20, 50, 100, 200, 500, 1000};
+    *fl = (glint_report_flip){.scene = {"teapot", "chart"}, .uses_n = {1, 0}, .models = r->all,
+                              .model_count = 4, .mean = f->flip_mean,
+                              .median = f->flip_median};
+    memcpy(fl->n, flip_n, sizeof flip_n);
+    for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++)
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
+            double *m = &f->flip_mean[(s * GLINT_REPORT_FLIP_N + j) * 4];
+            double mod_v = s == 1 ? 0.03 : j == 0 ? 0.04 : j == 1 ? 0.05 : 0.02;
+            double schlick_v = s == 1 ? 0.02 : j == 0 ? 0.03 : j == 1 ? 0.05 : 0.04;
+            m[0] = 0, m[1] = mod_v, m[2] = schlick_v, m[3] = 0.01 * (double)(j + 1);
+            for (int i = 0; i < 4; i++)
+                f->flip_median[(s * GLINT_REPORT_FLIP_N + j) * 4 + (size_t)i] = 2 * m[i];
+        }
     f->page = (glint_report_page){.report = r, .fixed = x, .gpu = g, .renders = f->renders,
-                                  .render_count = 2, .explorer = 1};
+                                  .render_count = 2, .flip = fl, .explorer = 1};
 }
 
 static void page_fake_free(page_fake *f)
@@ -504,7 +528,8 @@ static int linked_file(const char *name, int explorer)
                                         "gpu.csv", "gpu.md", "fig-gpu-cost.png",
                                         "fig-gpu-cost.svg",
                                         "compare-teapot-n10.png", "compare-teapot-n10.csv",
-                                        "compare-teapot-n50.png", "compare-teapot-n50.csv"};
+                                        "compare-teapot-n50.png", "compare-teapot-n50.csv",
+                                        "fig-flip-n.png", "fig-flip-n.svg", "flip-n.csv"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
         if (strcmp(name, files[i]) == 0)
             return 1;
@@ -588,7 +613,7 @@ static void page_links_only_the_files_written(void **state)
     assert_lacks(text, "compare-chart");
     assert_true(place_of(text, "<figure id=\"fig-gpu-cost\">\n<a href=\"fig-gpu-cost.svg\"><img "
                                "src=\"fig-gpu-cost.png\"") > place_of(text, "<h2 id=\"gpu\">"));
-    assert_has(text, "<b>Figure 9.</b>");
+    assert_has(text, "<b>Figure 10.</b>");
     assert_has(text, "<li><a href=\"gpu.csv\">gpu.csv</a>, <a href=\"gpu.md\">gpu.md</a></li>");
     assert_has(text, "<li><a href=\"fig-gpu-cost.png\">fig-gpu-cost.png</a>");
     /* the explorer beside the page */
@@ -669,6 +694,98 @@ static void page_without_the_explorer_says_why(void **state)
     assert_lacks(text, "explorer/");
     assert_lacks(text, "compare-teapot");
     free(text);
+    page_fake_free(&f);
+}
+
+/* FLIP against n: the figure in "Rendered", after the sheets, with its
+ * files; the verdict scene by scene from its numbers (closer, not closer,
+ * the same, each n with both values), a scene that ignores n in one
+ * sentence; the summary in runs of n; without the numbers, neither. */
+static void page_flip_figure_and_verdict_follow_the_numbers(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    char *text = page_text(&f.page);
+    size_t figure = place_of(text, "<figure id=\"fig-flip-n\">\n<a href=\"fig-flip-n.svg\"><img "
+                                   "src=\"fig-flip-n.png\"");
+    assert_true(figure > place_of(text, "<b>teapot, n = 50.</b>"));
+    assert_true(figure < place_of(text, "<h2 id=\"hardware\">"));
+    assert_true(place_of(text, "<b>Figure 8.</b> LDR-FLIP") > figure);
+    assert_true(place_of(text, "<b>Figure 9.</b> Above: each integer form") >
+                place_of(text, "<h2 id=\"hardware\">"));
+    assert_has(text, "at the sheets' n (10, 50, 500) the values are the tables'.");
+    assert_has(text, "The chart's spheres each have their own n");
+    assert_has(text, "At n = 50 on the teapot: Schlick's function 0.04000, the modification "
+                     "0.02000.");
+    assert_has(text, "<li><a href=\"fig-flip-n.png\">fig-flip-n.png</a>, <a href=\"fig-flip-n."
+                     "svg\">fig-flip-n.svg</a>, <a href=\"flip-n.csv\">flip-n.csv</a></li>");
+    /* the verdict, in the verdicts' section */
+    size_t verdict = place_of(text, "<p id=\"flip-verdict\">");
+    assert_true(verdict > place_of(text, "<h2 id=\"measured\">"));
+    assert_true(verdict < place_of(text, "<h2 id=\"fits\">"));
+    assert_has(text, "<li id=\"flip-verdict-teapot\">teapot: <span class=\"better\">closer"
+                     "</span> at n = 10 (0.02000 against 0.04000), 20 (0.02000 against 0.04000), "
+                     "50 (0.02000 against 0.04000), 100 (0.02000 against 0.04000), 200 (0.02000 "
+                     "against 0.04000), 500 (0.02000 against 0.04000), 1000 (0.02000 against "
+                     "0.04000); <span class=\"worse\">not closer</span> at n = 2 (0.04000 "
+                     "against 0.03000); the same at n = 5 (0.05000 against 0.05000).</li>");
+    assert_has(text, "<li id=\"flip-verdict-chart\">chart: its spheres each have their own n, "
+                     "so its render is the same at every n: <span class=\"worse\">not closer"
+                     "</span> (0.03000 against 0.02000).</li>");
+    assert_has(text, "In short, by FLIP the modification looks closer to phong than Schlick's "
+                     "function at n = 10..1000 on the teapot, not at n = 2, the same at n = 5; "
+                     "not on the chart (the same render at every n).</p>");
+    free(text);
+    /* closer everywhere: said once */
+    for (size_t k = 0; k < GLINT_REPORT_FLIP_SCENES * GLINT_REPORT_FLIP_N; k++)
+        f.flip_mean[k * 4 + 1] = 0.001;
+    text = page_text(&f.page);
+    assert_has(text, "function at every n on the teapot; on the chart (the same render at every "
+                     "n).</p>");
+    assert_lacks(text, "not closer");
+    free(text);
+    /* no numbers: no figure, no verdict, no files */
+    f.page.flip = NULL;
+    text = page_text(&f.page);
+    check_links(text, 1);
+    assert_lacks(text, "flip-n");
+    assert_lacks(text, "flip-verdict");
+    assert_has(text, "<b>Figure 9.</b> Above: each integer form");
+    free(text);
+    page_fake_free(&f);
+}
+
+/* flip-n.csv: a row per scene, model and n, the reference left out, %.9g. */
+static void flip_table_lists_every_model_but_the_reference(void **state)
+{
+    (void)state;
+    page_fake f;
+    page_fake_init(&f);
+    glint_table t;
+    assert_int_equal(glint_report_flip_table(&t, &f.flip), 0);
+    char *text = NULL;
+    size_t size = 0;
+    FILE *to = open_memstream(&text, &size);
+    assert_non_null(to);
+    glint_table_print(&t, GLINT_TABLE_CSV, to);
+    assert_int_equal(fclose(to), 0);
+    glint_table_free(&t);
+    assert_true(strncmp(text, "scene,model,n,flip_mean,flip_median\nteapot,schlick-mod,2,0.04,"
+                              "0.08\nteapot,schlick-mod,5,0.05,0.1\n",
+                        64) == 0);
+    assert_has(text, "\nchart,schlick,1000,0.02,0.04\n");
+    assert_has(text, "\nteapot,a<b&c>,1000,0.09,0.18\n");
+    assert_lacks(text, "phong");
+    size_t lines = 0;
+    for (const char *c = text; *c; c++)
+        lines += *c == '\n';
+    assert_int_equal(lines, 1 + GLINT_REPORT_FLIP_SCENES * 3 * GLINT_REPORT_FLIP_N);
+    free(text);
+    /* the lookup: a model of the report, or NULL */
+    assert_true(*glint_report_flip_mean(&f.flip, 1, 3, glint_model_find("schlick")) == 0.02);
+    assert_null(glint_report_flip_mean(&f.flip, 0, 0, glint_model_find("sg")));
+    assert_null(glint_report_flip_mean(&f.flip, 2, 0, glint_model_find("schlick")));
     page_fake_free(&f);
 }
 
@@ -809,7 +926,7 @@ static void page_gpu_section_follows_the_numbers(void **state)
                      "measurement on a GPU: no &lt;driver&gt; &amp; such.</p>\n<h2 id=\"files\">");
     assert_lacks(text, "gpu-cost");
     assert_lacks(text, "gpu.csv");
-    assert_lacks(text, "Figure 9");
+    assert_lacks(text, "Figure 10");
     free(text);
     f.page.gpu = NULL;
     text = page_text(&f.page);
@@ -1128,6 +1245,8 @@ int main(void)
         cmocka_unit_test(page_opens_the_explorer_with_the_added_models),
         cmocka_unit_test(page_without_the_explorer_says_why),
         cmocka_unit_test(page_sentences_follow_the_numbers),
+        cmocka_unit_test(page_flip_figure_and_verdict_follow_the_numbers),
+        cmocka_unit_test(flip_table_lists_every_model_but_the_reference),
         cmocka_unit_test(page_gpu_section_follows_the_numbers),
         cmocka_unit_test(gpu_table_has_glint_gpus_columns),
     };

@@ -195,9 +195,75 @@ for scene in teapot chart; do
         grep -q "<img src=\"compare-$scene-n$n.png\"" "$page" || fail "no compare sheet of $scene at n = $n"
         [ "$(head -1 "$dir/compare-$scene-n$n.csv")" = "model,psnr_db,ssim,max_abs_diff,pct_pixels_off,highlight_area_ratio,flip_mean,flip_median" ] ||
             fail "compare-$scene-n$n.csv header"
-        [ "$(sed -n 2p "$dir/compare-$scene-n$n.csv")" = "phong,inf,1,0,0,1" ] || fail "compare-$scene-n$n.csv: phong's row"
+        [ "$(sed -n 2p "$dir/compare-$scene-n$n.csv")" = "phong,inf,1,0,0,1,0,0" ] || fail "compare-$scene-n$n.csv: phong's row"
     done
 done
+
+# FLIP against n: the figure and its numbers. At each sheet's (scene, n)
+# every model's flip_mean and flip_median are its table's, to the digit;
+# phong (0 against itself) is not listed; every scene, model and n once.
+flip="$dir/flip-n.csv"
+for f in fig-flip-n.png fig-flip-n.svg flip-n.csv; do
+    [ -s "$dir/$f" ] || fail "no $f"
+done
+grep -q '<img src="fig-flip-n.png"' "$page" || fail "the page does not show fig-flip-n"
+[ "$(head -1 "$flip")" = "scene,model,n,flip_mean,flip_median" ] || fail "flip-n.csv header: $(head -1 "$flip")"
+grep -q '^[^,]*,phong,' "$flip" && fail "flip-n.csv lists phong"
+models=$(tail -n +3 "$dir/compare-teapot-n50.csv" | cut -d, -f1 | tr '\n' ' ')
+[ "$(tail -n +2 "$flip" | wc -l)" -eq $((2 * $(wc -w <<<"$models") * 9)) ] ||
+    fail "flip-n.csv: $(tail -n +2 "$flip" | wc -l) rows for 2 scenes, the models $models and 9 n"
+[ "$(tail -n +2 "$flip" | cut -d, -f1,3 | sort -u | wc -l)" -eq 18 ] || fail "flip-n.csv: not 9 n a scene"
+for scene in teapot chart; do
+    for n in 10 50 500; do
+        for m in $models; do
+            want=$(awk -F, -v m="$m" '$1 == m { print $7 "," $8 }' "$dir/compare-$scene-n$n.csv")
+            got=$(awk -F, -v s="$scene" -v m="$m" -v n="$n" '$1 == s && $2 == m && $3 == n { print $4 "," $5 }' "$flip")
+            [ -n "$want" ] && [ "$got" = "$want" ] ||
+                fail "flip-n.csv: $m on the $scene at n = $n is '$got', its table's '$want'"
+        done
+    done
+done
+# Against glint render and glint diff run here on the sheets' settings:
+# the teapot at a sheet's n and at one the sheets lack, the chart (its
+# own camera) at one the sheets lack.
+check_flip() { # SCENE N MODEL RENDER_OPTIONS...
+    local scene=$1 n=$2 m=$3
+    shift 3
+    "$glint" render "$scene" -m phong -n "$n" "$@" -o "$tmp/flip-ref.png" &&
+        "$glint" render "$scene" -m "$m" -n "$n" "$@" -o "$tmp/flip-test.png" ||
+        { fail "glint render $scene $m at n = $n"; return; }
+    local want got
+    want=$("$glint" diff "$tmp/flip-ref.png" "$tmp/flip-test.png" --format csv | awk -F, 'NR == 2 { print $4 }')
+    got=$(awk -F, -v s="$scene" -v m="$m" -v n="$n" '$1 == s && $2 == m && $3 == n { print $4 }' "$flip")
+    awk -v a="$want" -v b="$got" 'BEGIN { d = a - b; exit !(b != "" && d <= 1e-6 && d >= -1e-6) }' ||
+        fail "flip-n.csv: $m on the $scene at n = $n is '$got'; glint diff on glint render's says $want"
+}
+check_flip teapot 50 schlick-mod --size 400x300 --ssaa 2
+check_flip teapot 200 schlick --size 400x300 --ssaa 2
+check_flip chart 20 sg --size 600x180 --ssaa 2 --camera 0,8,2.4 --fov 20
+# The FLIP verdict says, scene by scene, where the modification's mean is
+# lower than Schlick's ("closer") and where not: each n it names, as the
+# CSV has it; every n named once on the teapot.
+for scene in teapot chart; do
+    line=$(grep -E "<li id=\"flip-verdict-$scene\">" "$page") || { fail "no FLIP verdict on the $scene"; continue; }
+    # "closer</span> at n = 5 (0.04380 against 0.06082), 10 (...); ..." -> "closer 5 10 ...", "not 2"
+    for kind in closer not; do
+        case $kind in
+        closer) part=$(sed -n 's/.*class="better">closer<\/span>\([^;<]*\).*/\1/p' <<<"$line") ;;
+        not) part=$(sed -n 's/.*class="worse">not closer<\/span>\([^;<]*\).*/\1/p' <<<"$line") ;;
+        esac
+        ns=$(sed 's/^ at n = //; s/([^)]*)//g; s/,/ /g; s/[.]$//' <<<"$part")
+        [ "$scene" = chart ] && [ -n "$part" ] && ns="2 5 10 20 50 100 200 500 1000"
+        for n in $ns; do
+            [[ $n =~ ^[0-9]+$ ]] || { fail "the FLIP verdict on the $scene names n = '$n'"; continue; }
+            rel=$(awk -F, -v s="$scene" -v n="$n" '$1 == s && $3 == n && $2 == "schlick-mod" { m = $4 }
+                $1 == s && $3 == n && $2 == "schlick" { k = $4 } END { print (m < k) ? "closer" : "not" }' "$flip")
+            [ "$rel" = "$kind" ] || fail "the FLIP verdict says $kind on the $scene at n = $n; flip-n.csv says $rel"
+            named="${named:-} $scene:$n"
+        done
+    done
+done
+[ "$(tr ' ' '\n' <<<"$named" | grep -c '^teapot:')" -eq 9 ] || fail "the FLIP verdict on the teapot names $(tr ' ' '\n' <<<"$named" | grep -c '^teapot:') n, not 9"
 
 # The tables: the same numbers glint error gives, in the documented columns.
 "$glint" error --format csv >"$tmp/error.csv"
