@@ -174,7 +174,7 @@ run compare sphere --size 81x61 -n 50 -m schlick -m schlick2 -o sheet.png --form
 [ "$(tail -n +2 <<<"$out" | cut -d, -f1 | tr '\n' ' ')" = "phong schlick schlick2 " ] ||
     fail "compare rows: $out"
 ref=$(sed -n 2p <<<"$out")
-[ "$ref" = "phong,inf,1,0,0,1" ] || fail "the reference against itself: $ref"
+[ "$ref" = "phong,inf,1,0,0,1,0,0" ] || fail "the reference against itself: $ref"
 ps=$(awk -F, '$1 == "schlick" { print $2 }' <<<"$out")
 p2=$(awk -F, '$1 == "schlick2" { print $2 }' <<<"$out")
 awk -v a="$ps" -v b="$p2" 'BEGIN { exit !(a + 0 < b + 0 && a + 0 > 0) }' ||
