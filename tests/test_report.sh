@@ -141,7 +141,7 @@ if "$glint" gpu --format csv >"$tmp/gpu.csv" 2>"$tmp/gpu.err"; then
             $2 == t && $1 == "schlick-mod" { mc = $12; mv = $19; gen = $3 }
             END { x = pv - mv
                 printf "<li>%s (%s): schlick-mod costs %.2f times phong%ss inverse throughput (%.4g against %.4g cycles: %s); ",
-                    t, gen, mc / pc, "\047", mc, pc, mc < pc ? "cheaper" : mc > pc ? "dearer" : "the same"
+                    t, gen, mc / pc, "\047", mc, pc, (mc < pc ? "cheaper" : mc > pc ? "dearer" : "the same")
                 if (x > 0) printf "in the whole program, schlick-mod instead of pow saves %.4g of %.4g vector instructions.</li>", x, pv
                 else if (x < 0) printf "in the whole program, schlick-mod instead of pow costs %.4g more vector instructions than pow%ss %.4g.</li>", -x, "\047", pv
                 else printf "in the whole program, schlick-mod instead of pow saves none of pow%ss %.4g vector instructions.</li>", "\047", pv }' \
