@@ -110,8 +110,8 @@ typedef struct glint_report_files {
      * glint_report_files_free */
     glint_table renders[GLINT_REPORT_RENDERS];
     size_t render_count;
-    /* out: the figure FLIP against n's numbers (freed by
-     * glint_report_files_free); its mean is NULL until they are complete */
+    /* out: the figure FLIP against n's numbers, every one measured once
+     * glint_report_files_write succeeds (freed by glint_report_files_free) */
     glint_report_flip flip;
 } glint_report_files;
 
