@@ -124,7 +124,7 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
         progress(r, "index.html");
         glint_report_page page = {.report = &d, .fixed = &fixed, .gpu = &gpu,
                                   .renders = files.renders,
-                                  .render_count = files.render_count,
+                                  .render_count = files.render_count, .flip = &files.flip,
                                   .explorer = cli_explorer_file_count != 0,
                                   .explorer_missing = cli_explorer_missing};
         if (glint_report_page_write(&page, r->dir, &err) != GLINT_OK)
@@ -169,8 +169,10 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return status;
     r.progress = isatty(STDERR_FILENO);
     /* the numbers (2), the integer forms, the GPU, the tables, the
-     * figures, the renders, the GPU's files, the explorer and the page */
-    r.steps = 2 + 1 + 1 + 4 + 2 * GLINT_REPORT_FIGURES + GLINT_REPORT_RENDERS + GPU_FILES + 2;
+     * figures, the renders, FLIP against n (each scene, its CSV and
+     * figure), the GPU's files, the explorer and the page */
+    r.steps = 2 + 1 + 1 + 4 + 2 * GLINT_REPORT_FIGURES + GLINT_REPORT_RENDERS +
+              GLINT_REPORT_FLIP_SCENES + 3 + GPU_FILES + 2;
     /* Every file goes into a temporary folder beside the target, which
      * takes the target's place only once the report is complete. */
     glint_report_folder folder;
@@ -202,9 +204,15 @@ const cli_command cli_cmd_report = {
         "costs on five AMD GPUs as 'glint gpu' measures it (gpu.csv, gpu.md,\n"
         "fig-gpu-cost.png and .svg; without Mesa's RADV driver, or with\n"
         "GLINT_VULKAN_DRIVER naming none, the page says what is missing instead);\n"
+        "the teapot and the chart under every model at n = 10, 50 and 500\n"
+        "(compare-SCENE-nN.png, the sheet, and .csv, its table as 'glint compare'\n"
+        "prints it); each model's LDR-FLIP mean against phong's render of the same\n"
+        "scenes at n = 2 5 10 20 50 100 200 500 1000 (fig-flip-n.png and .svg, the\n"
+        "numbers in flip-n.csv: scene,model,n,flip_mean,flip_median);\n"
         "and index.html, which shows them in order, the paper's figures first, with\n"
         "a statement of where the paper's modification is better and where worse\n"
-        "than Schlick's function. Each -m model joins every figure, table and\n"
+        "than Schlick's function, metric by metric and, scene by scene, by FLIP.\n"
+        "Each -m model joins every figure, table and\n"
         "render, is fitted if it has parameters, and is set against the\n"
         "modification and Schlick's function metric by metric. The page has no scripts and fetches nothing: it opens from the\n"
         "file system. Beside it, in DIR/explorer, the page of 'glint explore', which\n"
