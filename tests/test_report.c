@@ -453,10 +453,11 @@ static void page_fake_init(page_fake *f)
     gpu_set(f, 3, 0, 38, 12, 4, 530), gpu_set(f, 3, 1, 14, 12, 2, 515);
     g->measured = &f->gpu_report;
     /* FLIP: r->all's four models (phong 0, mod, schlick, odd); on the
-     * teapot the modification is not closer at n = 2, the same at n = 5,
-     * closer at 10 to 1000; on the chart not closer */
+     * teapot the modification is not closer at n = 1, the same at n = 5,
+     * closer at 10 to 1000; on the chart's spheres not closer below
+     * n = 50, closer from 50 */
     glint_report_flip *fl = &f->flip;
-    const double flip_n[GLINT_REPORT_FLIP_N] = {2, 5, 10, 20, 50, 100, 200, 500, 1000};
+    const double flip_n[GLINT_REPORT_FLIP_N] = {1, 5, 10, 50, 100, 500, 1000};
     *fl = (glint_report_flip){.scene = {"teapot", "chart"}, .uses_n = {1, 0}, .models = r->all,
                               .model_count = 4, .mean = f->flip_mean,
                               .median = f->flip_median};
@@ -464,7 +465,7 @@ static void page_fake_init(page_fake *f)
     for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++)
         for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
             double *m = &f->flip_mean[(s * GLINT_REPORT_FLIP_N + j) * 4];
-            double mod_v = s == 1 ? 0.03 : j == 0 ? 0.04 : j == 1 ? 0.05 : 0.02;
+            double mod_v = s == 1 ? (j >= 3 ? 0.01 : 0.03) : j == 0 ? 0.04 : j == 1 ? 0.05 : 0.02;
             double schlick_v = s == 1 ? 0.02 : j == 0 ? 0.03 : j == 1 ? 0.05 : 0.04;
             m[0] = 0, m[1] = mod_v, m[2] = schlick_v, m[3] = 0.01 * (double)(j + 1);
             for (int i = 0; i < 4; i++)
@@ -699,8 +700,8 @@ static void page_without_the_explorer_says_why(void **state)
 
 /* FLIP against n: the figure in "Rendered", after the sheets, with its
  * files; the verdict scene by scene from its numbers (closer, not closer,
- * the same, each n with both values), a scene that ignores n in one
- * sentence; the summary in runs of n; without the numbers, neither. */
+ * the same, each n with both values), a scene that ignores n by its
+ * spheres; the summary in runs of n; without the numbers, neither. */
 static void page_flip_figure_and_verdict_follow_the_numbers(void **state)
 {
     (void)state;
@@ -715,7 +716,8 @@ static void page_flip_figure_and_verdict_follow_the_numbers(void **state)
     assert_true(place_of(text, "<b>Figure 9.</b> Above: each integer form") >
                 place_of(text, "<h2 id=\"hardware\">"));
     assert_has(text, "at the sheets' n (10, 50, 500) the values are the tables'.");
-    assert_has(text, "The chart's spheres each have their own n");
+    assert_has(text, "The chart's spheres each have their own n, whatever the render's: its "
+                     "value at n is FLIP's mean over the pixels of the sphere of that n");
     assert_has(text, "At n = 50 on the teapot: Schlick's function 0.04000, the modification "
                      "0.02000.");
     assert_has(text, "<li><a href=\"fig-flip-n.png\">fig-flip-n.png</a>, <a href=\"fig-flip-n."
@@ -725,24 +727,26 @@ static void page_flip_figure_and_verdict_follow_the_numbers(void **state)
     assert_true(verdict > place_of(text, "<h2 id=\"measured\">"));
     assert_true(verdict < place_of(text, "<h2 id=\"fits\">"));
     assert_has(text, "<li id=\"flip-verdict-teapot\">teapot: <span class=\"better\">closer"
-                     "</span> at n = 10 (0.02000 against 0.04000), 20 (0.02000 against 0.04000), "
-                     "50 (0.02000 against 0.04000), 100 (0.02000 against 0.04000), 200 (0.02000 "
-                     "against 0.04000), 500 (0.02000 against 0.04000), 1000 (0.02000 against "
-                     "0.04000); <span class=\"worse\">not closer</span> at n = 2 (0.04000 "
-                     "against 0.03000); the same at n = 5 (0.05000 against 0.05000).</li>");
-    assert_has(text, "<li id=\"flip-verdict-chart\">chart: its spheres each have their own n, "
-                     "so its render is the same at every n: <span class=\"worse\">not closer"
-                     "</span> (0.03000 against 0.02000).</li>");
+                     "</span> at n = 10 (0.02000 against 0.04000), 50 (0.02000 against 0.04000), "
+                     "100 (0.02000 against 0.04000), 500 (0.02000 against 0.04000), 1000 (0.02000 "
+                     "against 0.04000); <span class=\"worse\">not closer</span> at n = 1 "
+                     "(0.04000 against 0.03000); the same at n = 5 (0.05000 against 0.05000).</li>");
+    assert_has(text, "<li id=\"flip-verdict-chart\">chart (each sphere at its own n, FLIP over "
+                     "its pixels): <span class=\"better\">closer</span> at n = 50 (0.01000 "
+                     "against 0.02000), 100 (0.01000 against 0.02000), 500 (0.01000 against "
+                     "0.02000), 1000 (0.01000 against 0.02000); <span class=\"worse\">not "
+                     "closer</span> at n = 1 (0.03000 against 0.02000), 5 (0.03000 against "
+                     "0.02000), 10 (0.03000 against 0.02000).</li>");
     assert_has(text, "In short, by FLIP the modification looks closer to phong than Schlick's "
-                     "function at n = 10..1000 on the teapot, not at n = 2, the same at n = 5; "
-                     "not on the chart (the same render at every n).</p>");
+                     "function at n = 10..1000 on the teapot, not at n = 1, the same at n = 5; "
+                     "at n = 50..1000 on the chart's spheres, not at n = 1..10.</p>");
     free(text);
     /* closer everywhere: said once */
     for (size_t k = 0; k < GLINT_REPORT_FLIP_SCENES * GLINT_REPORT_FLIP_N; k++)
         f.flip_mean[k * 4 + 1] = 0.001;
     text = page_text(&f.page);
-    assert_has(text, "function at every n on the teapot; on the chart (the same render at every "
-                     "n).</p>");
+    assert_has(text, "function at every n on the teapot; at every n on the chart's "
+                     "spheres.</p>");
     assert_lacks(text, "not closer");
     free(text);
     /* no numbers: no figure, no verdict, no files */
@@ -771,11 +775,11 @@ static void flip_table_lists_every_model_but_the_reference(void **state)
     glint_table_print(&t, GLINT_TABLE_CSV, to);
     assert_int_equal(fclose(to), 0);
     glint_table_free(&t);
-    assert_true(strncmp(text, "scene,model,n,flip_mean,flip_median\nteapot,schlick-mod,2,0.04,"
+    assert_true(strncmp(text, "scene,model,n,flip_mean,flip_median\nteapot,schlick-mod,1,0.04,"
                               "0.08\nteapot,schlick-mod,5,0.05,0.1\n",
                         64) == 0);
     assert_has(text, "\nchart,schlick,1000,0.02,0.04\n");
-    assert_has(text, "\nteapot,a<b&c>,1000,0.09,0.18\n");
+    assert_has(text, "\nteapot,a<b&c>,1000,0.07,0.14\n");
     assert_lacks(text, "phong");
     size_t lines = 0;
     for (const char *c = text; *c; c++)

@@ -199,9 +199,11 @@ for scene in teapot chart; do
     done
 done
 
-# FLIP against n: the figure and its numbers. At each sheet's (scene, n)
+# FLIP against n: the figure and its numbers. At each teapot sheet's n
 # every model's flip_mean and flip_median are its table's, to the digit;
 # phong (0 against itself) is not listed; every scene, model and n once.
+# The chart's values are per sphere (test_study checks the pooling): no
+# more than one n alike (0 where a model is exact, as schlick at n = 1).
 flip="$dir/flip-n.csv"
 for f in fig-flip-n.png fig-flip-n.svg flip-n.csv; do
     [ -s "$dir/$f" ] || fail "no $f"
@@ -210,10 +212,15 @@ grep -q '<img src="fig-flip-n.png"' "$page" || fail "the page does not show fig-
 [ "$(head -1 "$flip")" = "scene,model,n,flip_mean,flip_median" ] || fail "flip-n.csv header: $(head -1 "$flip")"
 grep -q '^[^,]*,phong,' "$flip" && fail "flip-n.csv lists phong"
 models=$(tail -n +3 "$dir/compare-teapot-n50.csv" | cut -d, -f1 | tr '\n' ' ')
-[ "$(tail -n +2 "$flip" | wc -l)" -eq $((2 * $(wc -w <<<"$models") * 9)) ] ||
-    fail "flip-n.csv: $(tail -n +2 "$flip" | wc -l) rows for 2 scenes, the models $models and 9 n"
-[ "$(tail -n +2 "$flip" | cut -d, -f1,3 | sort -u | wc -l)" -eq 18 ] || fail "flip-n.csv: not 9 n a scene"
-for scene in teapot chart; do
+[ "$(tail -n +2 "$flip" | wc -l)" -eq $((2 * $(wc -w <<<"$models") * 7)) ] ||
+    fail "flip-n.csv: $(tail -n +2 "$flip" | wc -l) rows for 2 scenes, the models $models and 7 n"
+[ "$(tail -n +2 "$flip" | cut -d, -f1,3 | sort -u | tr '\n' ' ')" = "chart,1 chart,10 chart,100 chart,1000 chart,5 chart,50 chart,500 teapot,1 teapot,10 teapot,100 teapot,1000 teapot,5 teapot,50 teapot,500 " ] ||
+    fail "flip-n.csv: not n = 1, 5, 10, 50, 100, 500, 1000 a scene"
+for m in $models; do
+    [ "$(awk -F, -v m="$m" '$1 == "chart" && $2 == m { print $4 }' "$flip" | sort -u | wc -l)" -ge 6 ] ||
+        fail "flip-n.csv: $m on the chart has the same value at three n or more"
+done
+for scene in teapot; do
     for n in 10 50 500; do
         for m in $models; do
             want=$(awk -F, -v m="$m" '$1 == m { print $7 "," $8 }' "$dir/compare-$scene-n$n.csv")
@@ -224,8 +231,7 @@ for scene in teapot chart; do
     done
 done
 # Against glint render and glint diff run here on the sheets' settings:
-# the teapot at a sheet's n and at one the sheets lack, the chart (its
-# own camera) at one the sheets lack.
+# the teapot at a sheet's n and at ones the sheets lack.
 check_flip() { # SCENE N MODEL RENDER_OPTIONS...
     local scene=$1 n=$2 m=$3
     shift 3
@@ -239,8 +245,8 @@ check_flip() { # SCENE N MODEL RENDER_OPTIONS...
         fail "flip-n.csv: $m on the $scene at n = $n is '$got'; glint diff on glint render's says $want"
 }
 check_flip teapot 50 schlick-mod --size 400x300 --ssaa 2
-check_flip teapot 200 schlick --size 400x300 --ssaa 2
-check_flip chart 20 sg --size 600x180 --ssaa 2 --camera 0,8,2.4 --fov 20
+check_flip teapot 100 schlick --size 400x300 --ssaa 2
+check_flip teapot 1 sg --size 400x300 --ssaa 2
 # The FLIP verdict says, scene by scene, where the modification's mean is
 # lower than Schlick's ("closer") and where not: each n it names, as the
 # CSV has it; every n named once on the teapot.
@@ -253,7 +259,6 @@ for scene in teapot chart; do
         not) part=$(sed -n 's/.*class="worse">not closer<\/span>\([^;<]*\).*/\1/p' <<<"$line") ;;
         esac
         ns=$(sed 's/^ at n = //; s/([^)]*)//g; s/,/ /g; s/[.]$//' <<<"$part")
-        [ "$scene" = chart ] && [ -n "$part" ] && ns="2 5 10 20 50 100 200 500 1000"
         for n in $ns; do
             [[ $n =~ ^[0-9]+$ ]] || { fail "the FLIP verdict on the $scene names n = '$n'"; continue; }
             rel=$(awk -F, -v s="$scene" -v n="$n" '$1 == s && $3 == n && $2 == "schlick-mod" { m = $4 }
@@ -263,7 +268,10 @@ for scene in teapot chart; do
         done
     done
 done
-[ "$(tr ' ' '\n' <<<"$named" | grep -c '^teapot:')" -eq 9 ] || fail "the FLIP verdict on the teapot names $(tr ' ' '\n' <<<"$named" | grep -c '^teapot:') n, not 9"
+for scene in teapot chart; do
+    [ "$(tr ' ' '\n' <<<"$named" | grep -c "^$scene:")" -eq 7 ] ||
+        fail "the FLIP verdict on the $scene names $(tr ' ' '\n' <<<"$named" | grep -c "^$scene:") n, not 7"
+done
 
 # The tables: the same numbers glint error gives, in the documented columns.
 "$glint" error --format csv >"$tmp/error.csv"

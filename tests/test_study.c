@@ -12,6 +12,7 @@
 
 #include <cmocka.h>
 
+#include "../src/image/flip.h"
 #include "../src/study/study.h"
 #include "glint/fixed.h"
 
@@ -301,6 +302,83 @@ static void compare_table_rounds_for_people(void **state)
     glint_table_free(&t);
 }
 
+/* FLIP per sphere on the chart, as the report's figure takes it: each of
+ * the seven spheres' pixels gathered about its label (their centre across
+ * within a few pixels of the label's, no two spheres' spans overlapping),
+ * and each group's mean that of the map computed here from two renders of
+ * glint_render over the same pixels; the reference's 0. */
+static void chart_flip_per_sphere(void **state)
+{
+    (void)state;
+    glint_mesh mesh;
+    glint_error err;
+    assert_int_equal(glint_scene_build("chart", &mesh, &err), GLINT_OK);
+    assert_int_equal(mesh.group_count, 7);
+    const glint_model *m[2] = {glint_model_reference(), glint_model_find("schlick")};
+    glint_study_desc s = study_of(m, 2, 300, 90);
+    s.render.mesh = &mesh;
+    s.render.camera_set = 1, s.render.elevation_deg = 8, s.render.distance = 2.4;
+    s.render.fov_deg = 20;
+    glint_study_group_flip gf[2 * GLINT_MESH_MAX_GROUPS];
+    s.group_flip = gf;
+    glint_image_diff d[2];
+    assert_int_equal(glint_study_run(&s, d, &err), GLINT_OK);
+    /* the two renders and their map, here */
+    int w = 300, h = 90;
+    size_t px = (size_t)w * (size_t)h;
+    uint8_t *rgb[2], *object = malloc(px), *group = malloc(px);
+    assert_non_null(object);
+    assert_non_null(group);
+    for (int i = 0; i < 2; i++) {
+        glint_render_desc rd = s.render;
+        rd.model = m[i];
+        glint_frame f;
+        assert_int_equal(glint_render(&rd, &f, &err), GLINT_OK);
+        rgb[i] = malloc(3 * px);
+        assert_non_null(rgb[i]);
+        glint_image_encode_srgb(f.rgb, w, h, rgb[i]);
+        glint_study_label_frame(&rd, rgb[i], w, h);
+        for (size_t k = 0; i == 0 && k < px; k++)
+            object[k] = f.coverage[k] > 0;
+        glint_frame_free(&f);
+    }
+    float *map = NULL;
+    assert_int_equal(glint_flip_ldr(rgb[0], rgb[1], w, h, GLINT_FLIP_DEFAULT_PPD, 1, &map, &err),
+                     GLINT_OK);
+    glint_study_group_pixels(&s.render, object, w, h, group);
+    int last_right = -1;
+    for (size_t g = 0; g < 7; g++) {
+        double lx, ly, sum = 0;
+        assert_int_equal(glint_render_project(&s.render, mesh.group[g].label_at, &lx, &ly, NULL),
+                         GLINT_OK);
+        int left = w, right = -1;
+        size_t count = 0;
+        for (size_t k = 0; k < px; k++) {
+            if (group[k] != g)
+                continue;
+            assert_true(object[k]);
+            int x = (int)(k % (size_t)w);
+            left = x < left ? x : left;
+            right = x > right ? x : right;
+            sum += map[k];
+            count++;
+        }
+        assert_true(count > 50);
+        assert_true(fabs((left + right + 1) / 2.0 - lx) < 3);
+        assert_true(left > last_right);
+        last_right = right;
+        assert_int_equal(gf[GLINT_MESH_MAX_GROUPS + g].pixels, count);
+        assert_true(fabs(gf[GLINT_MESH_MAX_GROUPS + g].mean - sum / (double)count) < 1e-12);
+        assert_true(gf[g].mean == 0 && gf[g].pixels == count);
+    }
+    /* every object pixel is some sphere's; the groups past the mesh's none */
+    for (size_t k = 0; k < px; k++)
+        assert_true(object[k] ? group[k] < 7 : group[k] == 255);
+    assert_true(gf[GLINT_MESH_MAX_GROUPS + 7].pixels == 0 && isnan(gf[GLINT_MESH_MAX_GROUPS + 7].mean));
+    free(map), free(rgb[0]), free(rgb[1]), free(object), free(group);
+    glint_mesh_free(&mesh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -311,6 +389,7 @@ int main(void)
         cmocka_unit_test(run_refuses_a_large_sheet_before_rendering),
         cmocka_unit_test(run_refuses_an_object_that_covers_no_pixel),
         cmocka_unit_test(a_model_against_itself_is_equal),
+        cmocka_unit_test(chart_flip_per_sphere),
         cmocka_unit_test(run_without_a_sheet_gives_the_same_numbers),
         cmocka_unit_test(compare_table_rounds_for_people),
         cmocka_unit_test(fixed_models_interleave_float_and_integer),

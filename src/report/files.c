@@ -176,7 +176,7 @@ static glint_render_desc render_desc(const glint_report_files *f, const char *sc
 
 /* ---- the figure FLIP against n ---- */
 
-static const double flip_exponents[GLINT_REPORT_FLIP_N] = {2, 5, 10, 20, 50, 100, 200, 500, 1000};
+static const double flip_exponents[GLINT_REPORT_FLIP_N] = {1, 5, 10, 50, 100, 500, 1000};
 
 static size_t flip_slot(const glint_report_flip *x, size_t s, size_t j)
 {
@@ -252,9 +252,33 @@ static int mesh_uses_n(const glint_mesh *mesh)
     return mesh->group_count == 0;
 }
 
+/* A scene whose groups all have their own n (the chart's spheres): one
+ * render per model, FLIP over each group's pixels at the group's n. */
+static glint_result flip_groups(glint_report_flip *x, size_t s, glint_render_desc d,
+                                glint_image_diff *diffs, glint_error *err)
+{
+    size_t m = x->model_count;
+    glint_study_group_flip *gf = malloc(m * GLINT_MESH_MAX_GROUPS * sizeof *gf);
+    if (!gf)
+        return out_of_memory(err);
+    glint_study_desc study = {.render = d, .models = x->models, .count = m,
+                              .scene = x->scene[s], .group_flip = gf};
+    glint_result r = glint_study_run(&study, diffs, err);
+    for (size_t g = 0; r == GLINT_OK && g < d.mesh->group_count && g < GLINT_MESH_MAX_GROUPS;
+         g++)
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++)
+            if (d.mesh->group[g].n == x->n[j])
+                for (size_t i = 0, at = flip_slot(x, s, j); i < m; i++) {
+                    x->mean[at + i] = gf[i * GLINT_MESH_MAX_GROUPS + g].mean;
+                    x->median[at + i] = gf[i * GLINT_MESH_MAX_GROUPS + g].median;
+                }
+    free(gf);
+    return r;
+}
+
 /* Every value the sheets did not give: the scene rendered at each other
  * n as the sheets are, without a sheet; a scene whose groups all have
- * their own n once (the sheets' values, copied to every n). */
+ * their own n once, FLIP over each group's pixels (flip_groups). */
 static glint_result flip_fill(glint_report_files *f, glint_error *err)
 {
     glint_report_flip *x = &f->flip;
@@ -271,20 +295,14 @@ static glint_result flip_fill(glint_report_files *f, glint_error *err)
         if ((r = glint_scene_build(x->scene[s], &mesh, err)) != GLINT_OK)
             break;
         x->uses_n[s] = mesh_uses_n(&mesh);
-        const double *known = NULL; /* a measured n's values, for a scene that ignores n */
-        for (size_t j = 0; j < GLINT_REPORT_FLIP_N && !x->uses_n[s] && !known; j++)
+        if (!x->uses_n[s]) {
+            glint_render_desc d = render_desc(f, x->scene[s], x->n[0]);
+            d.mesh = &mesh;
+            r = flip_groups(x, s, d, diffs, err);
+        }
+        for (size_t j = 0; j < GLINT_REPORT_FLIP_N && r == GLINT_OK && x->uses_n[s]; j++) {
             if (!isnan(x->mean[flip_slot(x, s, j)]))
-                known = &x->mean[flip_slot(x, s, j)];
-        for (size_t j = 0; j < GLINT_REPORT_FLIP_N && r == GLINT_OK; j++) {
-            size_t at = flip_slot(x, s, j);
-            if (!isnan(x->mean[at]))
                 continue;
-            if (known) {
-                size_t from = (size_t)(known - x->mean);
-                memcpy(&x->mean[at], &x->mean[from], m * sizeof *x->mean);
-                memcpy(&x->median[at], &x->median[from], m * sizeof *x->median);
-                continue;
-            }
             glint_render_desc d = render_desc(f, x->scene[s], x->n[j]);
             d.mesh = &mesh;
             glint_study_desc study = {.render = d, .models = x->models, .count = m,
@@ -292,8 +310,6 @@ static glint_result flip_fill(glint_report_files *f, glint_error *err)
             if ((r = glint_study_run(&study, diffs, err)) != GLINT_OK)
                 break;
             flip_record(x, x->scene[s], x->n[j], diffs);
-            if (!x->uses_n[s])
-                known = &x->mean[at];
         }
         glint_mesh_free(&mesh);
     }
@@ -344,7 +360,7 @@ static glint_result write_flip(glint_report_files *f, glint_error *err)
     const char *title[GLINT_REPORT_FLIP_SCENES];
     for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++) {
         snprintf(titles[s], sizeof titles[s], "%s%s", x->scene[s],
-                 x->uses_n[s] ? "" : " (each sphere has its own n: the same at every n)");
+                 x->uses_n[s] ? "" : ": each sphere at its own n, FLIP over its pixels");
         title[s] = titles[s];
     }
     glint_figure_flip_n_data data = {.models = x->models, .model_count = x->model_count,
@@ -392,7 +408,9 @@ static glint_result write_render(glint_report_files *f, size_t i, glint_table *h
         glint_study_desc study = {.render = d, .models = models, .count = count,
                                   .scene = c.scene, .sheet = path};
         if ((r = glint_study_run(&study, diffs, err)) == GLINT_OK) {
-            flip_record(&f->flip, c.scene, c.n, diffs);
+            /* a scene that ignores n has its figure's values per group */
+            if (mesh_uses_n(&mesh))
+                flip_record(&f->flip, c.scene, c.n, diffs);
             made = 1;
             if (glint_compare_table(html, models, count, diffs, GLINT_TABLE_HTML)) {
                 glint_table_free(html);

@@ -287,15 +287,8 @@ static void html_flip_verdict(FILE *to, const glint_report_page *p)
                  {1, "<span class=\"worse\">not closer</span>"},
                  {0, "the same"}};
     for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++) {
-        fprintf(to, "<li id=\"flip-verdict-%s\">%s: ", x->scene[s], x->scene[s]);
-        if (!x->uses_n[s]) {
-            double av, bv;
-            int o = flip_order(x, s, 0, mod, schlick, &av, &bv);
-            fprintf(to, "its spheres each have their own n, so its render is the same at "
-                        "every n: %s (%.5f against %.5f).</li>\n",
-                    o < 0 ? kinds[0].span : o > 0 ? kinds[1].span : kinds[2].span, av, bv);
-            continue;
-        }
+        fprintf(to, "<li id=\"flip-verdict-%s\">%s%s: ", x->scene[s], x->scene[s],
+                x->uses_n[s] ? "" : " (each sphere at its own n, FLIP over its pixels)");
         int any = 0;
         for (size_t k = 0; k < 3; k++) {
             double av, bv;
@@ -315,27 +308,22 @@ static void html_flip_verdict(FILE *to, const glint_report_page *p)
     for (size_t s = 0; s < GLINT_REPORT_FLIP_SCENES; s++) {
         fputs(s ? "; " : " ", to);
         double av, bv;
-        if (!x->uses_n[s]) {
-            int o = flip_order(x, s, 0, mod, schlick, &av, &bv);
-            fprintf(to, "%son the %s (the same render at every n)",
-                    o < 0 ? "" : o > 0 ? "not " : "the same ", x->scene[s]);
-            continue;
-        }
+        const char *where = x->uses_n[s] ? "" : "'s spheres";
         int count[3] = {0, 0, 0}; /* closer, not, the same */
         for (size_t j = 0; j < GLINT_REPORT_FLIP_N; j++) {
             int o = flip_order(x, s, j, mod, schlick, &av, &bv);
             count[o < 0 ? 0 : o > 0 ? 1 : 2]++;
         }
         if (count[0] == GLINT_REPORT_FLIP_N) {
-            fprintf(to, "at every n on the %s", x->scene[s]);
+            fprintf(to, "at every n on the %s%s", x->scene[s], where);
             continue;
         }
         if (count[0]) {
             fputs("at n = ", to);
             flip_runs(to, x, s, mod, schlick, -1);
-            fprintf(to, " on the %s", x->scene[s]);
+            fprintf(to, " on the %s%s", x->scene[s], where);
         } else {
-            fprintf(to, "at no n on the %s", x->scene[s]);
+            fprintf(to, "at no n on the %s%s", x->scene[s], where);
         }
         if (count[1]) {
             fputs(", not at n = ", to);
@@ -376,9 +364,15 @@ static void flip_caption(const glint_report_page *p, char *buf, size_t size)
     for (size_t sc = 0; sc < GLINT_REPORT_FLIP_SCENES && len > 0 && (size_t)len < size; sc++)
         if (!x->uses_n[sc])
             len += snprintf(buf + len, size - (size_t)len,
-                            " The %s's spheres each have their own n, so its values are the "
-                            "same at every n.",
-                            x->scene[sc]);
+                            " The %s's spheres each have their own n, whatever the render's: "
+                            "its value at n is FLIP's mean over the pixels of the sphere of that "
+                            "n, in one render of the whole %s (FLIP of the whole image is its "
+                            "tables').",
+                            x->scene[sc], x->scene[sc]);
+    if (len > 0 && (size_t)len < size)
+        len += snprintf(buf + len, size - (size_t)len,
+                        " A render equal to phong's (FLIP 0, as Schlick's at n = 1, where its "
+                        "formula is c) has no point on the log axis.");
     if (s50 && m50 && len > 0 && (size_t)len < size)
         snprintf(buf + len, size - (size_t)len,
                  " At n = %g on the %s: Schlick's function %.5f, the modification %.5f.",

@@ -43,12 +43,13 @@ glint_report_render glint_report_render_at(size_t i);
  * rendered as the sheets are, so that at a sheet's n the values are its
  * table's. */
 #define GLINT_REPORT_FLIP_SCENES 2 /* the sheets' scenes, in their order */
-#define GLINT_REPORT_FLIP_N 9      /* 2, 5, 10, 20, 50, 100, 200, 500, 1000 */
+#define GLINT_REPORT_FLIP_N 7      /* 1, 5, 10, 50, 100, 500, 1000: the chart's */
 typedef struct glint_report_flip {
     const char *scene[GLINT_REPORT_FLIP_SCENES];
     /* 0 where every group of the scene's mesh has its own exponent (the
-     * chart's spheres): the render's n changes nothing, every n has the
-     * same values */
+     * chart's spheres): the render's n changes nothing, and the values at
+     * n are FLIP over the pixels of the group whose n it is, in one render
+     * (glint_study_group_pixels) */
     int uses_n[GLINT_REPORT_FLIP_SCENES];
     double n[GLINT_REPORT_FLIP_N];
     /* the report's models, the reference first (its r->all), and their

@@ -138,6 +138,56 @@ static glint_result write_sheet(const glint_study_desc *desc, const renders *rs,
     return r;
 }
 
+void glint_study_group_pixels(const glint_render_desc *d, const uint8_t *object, int width,
+                              int height, uint8_t *group)
+{
+    size_t pixels = (size_t)width * (size_t)height;
+    memset(group, 255, pixels);
+    const glint_mesh *mesh = d->mesh;
+    size_t groups = mesh->group_count < GLINT_MESH_MAX_GROUPS ? mesh->group_count
+                                                              : GLINT_MESH_MAX_GROUPS;
+    if (groups < 2)
+        return;
+    double x[GLINT_MESH_MAX_GROUPS];
+    for (size_t g = 0; g < groups; g++) {
+        double y;
+        if (glint_render_project(d, mesh->group[g].label_at, &x[g], &y, NULL) != GLINT_OK)
+            return;
+    }
+    for (int py = 0; py < height; py++)
+        for (int px = 0; px < width; px++) {
+            size_t i = (size_t)py * (size_t)width + (size_t)px;
+            if (!object[i])
+                continue;
+            size_t best = 0;
+            for (size_t g = 1; g < groups; g++)
+                if (fabs(px + 0.5 - x[g]) < fabs(px + 0.5 - x[best]))
+                    best = g;
+            group[i] = (uint8_t)best;
+        }
+}
+
+/* FLIP's map pooled over each group's pixels, into out[0 ..
+ * GLINT_MESH_MAX_GROUPS - 1]; values: room for the map's. */
+static glint_result pool_groups(const float *map, const uint8_t *group, size_t pixels,
+                                float *values, glint_study_group_flip *out, glint_error *err)
+{
+    for (size_t g = 0; g < GLINT_MESH_MAX_GROUPS; g++) {
+        size_t k = 0;
+        for (size_t i = 0; i < pixels; i++)
+            if (group[i] == g)
+                values[k++] = map[i];
+        glint_flip_stats st = {NAN, NAN, NAN, NAN, NAN};
+        if (k) {
+            glint_result r = glint_flip_stats_of(values, k, &st, err);
+            if (r != GLINT_OK)
+                return r;
+        }
+        out[g] = (glint_study_group_flip){st.mean, st.weighted_median, k};
+    }
+    return GLINT_OK;
+}
+
 glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *diffs,
                              glint_error *err)
 {
@@ -152,15 +202,29 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
     renders rs = {malloc(count * 3 * pixels), malloc(count * pixels * sizeof(float)),
                   malloc(pixels), desc->flip_maps ? calloc(count, sizeof(float *)) : NULL};
     double ppd = desc->ppd > 0 ? desc->ppd : GLINT_FLIP_DEFAULT_PPD;
-    if (!rs.rgb8 || !rs.spec || !rs.object || (desc->flip_maps && !rs.flip)) {
+    /* per group: which group each pixel is, and room to gather a group's */
+    uint8_t *group = desc->group_flip ? malloc(pixels) : NULL;
+    float *values = desc->group_flip ? malloc(pixels * sizeof *values) : NULL;
+    if (!rs.rgb8 || !rs.spec || !rs.object || (desc->flip_maps && !rs.flip) ||
+        (desc->group_flip && (!group || !values))) {
         r = glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     } else if ((r = render_all(desc, &rs, err)) == GLINT_OK) {
+        if (group)
+            glint_study_group_pixels(&desc->render, rs.object, w, h, group);
         for (size_t i = 0; i < count && r == GLINT_OK; i++) {
             const uint8_t *img = rs.rgb8 + i * 3 * pixels;
             glint_image_compare(rs.rgb8, img, rs.spec, rs.spec + i * pixels, rs.object, w, h,
                                 &diffs[i]);
+            float *map = NULL;
             r = glint_image_flip_diff(rs.rgb8, img, w, h, ppd, &diffs[i],
-                                      rs.flip ? &rs.flip[i] : NULL, err);
+                                      rs.flip || group ? &map : NULL, err);
+            if (r == GLINT_OK && group)
+                r = pool_groups(map, group, pixels, values,
+                                desc->group_flip + i * GLINT_MESH_MAX_GROUPS, err);
+            if (rs.flip)
+                rs.flip[i] = map;
+            else
+                free(map);
         }
         if (r == GLINT_OK && desc->sheet)
             r = write_sheet(desc, &rs, diffs, err);
@@ -168,6 +232,8 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
     for (size_t i = 0; rs.flip && i < count; i++)
         free(rs.flip[i]);
     free(rs.flip);
+    free(group);
+    free(values);
     free(rs.rgb8);
     free(rs.spec);
     free(rs.object);

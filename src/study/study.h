@@ -36,10 +36,34 @@ typedef struct glint_study_desc {
      * whether the sheet shows each model's FLIP map under its error map. */
     double ppd;
     int flip_maps;
+    /* Optional, for a mesh whose groups stand side by side across the
+     * image (the chart's spheres in their row): FLIP per group, over the
+     * pixels of the group, [model * GLINT_MESH_MAX_GROUPS + group] for the
+     * mesh's groups (glint_study_group_pixels says which pixels). */
+    struct glint_study_group_flip *group_flip;
     /* Optional: called after each render with how many are done. */
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
 } glint_study_desc;
+
+/* FLIP over one group's pixels: the mean and weighted median of the
+ * whole image's map there (glint_flip_stats_of), and how many pixels;
+ * both NAN and 0 pixels for a group that covers none. */
+typedef struct glint_study_group_flip {
+    double mean, median;
+    size_t pixels;
+} glint_study_group_flip;
+
+/* Which group each pixel the object covers (object nonzero) belongs to:
+ * the group whose label's anchor (glint_mesh_group.label_at), projected,
+ * lies nearest across the image, a group at most GLINT_MESH_MAX_GROUPS;
+ * 255 for a pixel off the object, and for every pixel when the mesh has
+ * fewer than two groups or a label's anchor does not project. Meant for
+ * groups that stand side by side, as the chart's spheres with their
+ * labels under them: a sphere's pixels are nearer its own label across
+ * than any other's. */
+void glint_study_group_pixels(const glint_render_desc *d, const uint8_t *object, int width,
+                              int height, uint8_t *group);
 
 /* GLINT_ERR_DOMAIN, naming the limit, when the sheet of count tiles of the
  * render's size would be over GLINT_MONTAGE_MAX_SIDE a side;
