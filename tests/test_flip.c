@@ -252,6 +252,107 @@ static void weighted_percentiles(void **state)
     assert_int_equal(glint_flip_stats_of(zero, 0, &st, NULL), GLINT_ERR_INVALID);
 }
 
+/* the pooled values by their definition: a sorted copy (qsort), each
+ * percentile its own walk, the sums in double */
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+static double sorted_percentile(const float *sorted, size_t n, double total, double p)
+{
+    double run = 0;
+    for (size_t i = 0; i < n; i++) {
+        run += (double)sorted[i];
+        if (run > p * total)
+            return (double)sorted[i];
+    }
+    return 0.0;
+}
+
+static void stats_by_definition(const float *map, size_t n, glint_flip_stats *st)
+{
+    float *sorted = malloc(n * sizeof(float));
+    assert_non_null(sorted);
+    memcpy(sorted, map, n * sizeof(float));
+    qsort(sorted, n, sizeof(float), cmp_float);
+    double sum = 0, max = (double)map[0], total = 0;
+    for (size_t i = 0; i < n; i++) {
+        sum += (double)map[i];
+        max = (double)map[i] > max ? (double)map[i] : max;
+    }
+    for (size_t i = 0; i < n; i++)
+        total += (double)sorted[i];
+    st->mean = sum / (double)n;
+    st->max = max;
+    st->first_quartile = sorted_percentile(sorted, n, total, 0.25);
+    st->weighted_median = sorted_percentile(sorted, n, total, 0.5);
+    st->third_quartile = sorted_percentile(sorted, n, total, 0.75);
+    free(sorted);
+}
+
+static void stats_match_definition(const float *map, size_t n, const char *what)
+{
+    glint_flip_stats got, want;
+    assert_int_equal(glint_flip_stats_of(map, n, &got, NULL), GLINT_OK);
+    stats_by_definition(map, n, &want);
+    const double g[5] = {got.mean, got.weighted_median, got.first_quartile, got.third_quartile,
+                         got.max};
+    const double w[5] = {want.mean, want.weighted_median, want.first_quartile,
+                         want.third_quartile, want.max};
+    static const char *const name[5] = {"mean", "median", "first quartile", "third quartile",
+                                        "max"};
+    for (int i = 0; i < 5; i++)
+        if (memcmp(&g[i], &w[i], sizeof g[i]) != 0)
+            fail_msg("%s, %zu values: %s %.17g, by the definition %.17g", what, n, name[i], g[i],
+                     w[i]);
+}
+
+/* the pooled values, to the bit, against the sorted definition: random
+ * values of every magnitude in [0,1], many zeros and repeats, negative
+ * values and -0, one value, and a real map */
+static void stats_bits_of_definition(void **state)
+{
+    (void)state;
+    const size_t n = 300007;
+    float *v = malloc(n * sizeof(float));
+    assert_non_null(v);
+    uint32_t s = 12345u;
+#define NEXT() (s ^= s << 13, s ^= s >> 17, s ^= s << 5, s)
+    for (size_t i = 0; i < n; i++)
+        v[i] = (float)(NEXT() >> 8) / 16777216.0f;
+    stats_match_definition(v, n, "uniform");
+    for (size_t i = 0; i < n; i++) {
+        uint32_t r = NEXT();
+        v[i] = (r & 3) == 0 ? 0.0f : ldexpf((float)(r >> 9) / 8388608.0f, -(int)((r >> 2) & 63));
+    }
+    stats_match_definition(v, n, "zeros and small values");
+    for (size_t i = 0; i < n; i++)
+        v[i] = (float)(NEXT() % 17) / 16.0f;
+    stats_match_definition(v, n, "repeats");
+    for (size_t i = 0; i < n; i++) {
+        uint32_t r = NEXT();
+        v[i] = (r & 7) == 0 ? -0.0f : (float)((int)(r >> 8) - (1 << 23)) / 8388608.0f;
+    }
+    stats_match_definition(v, n, "negative values and -0");
+    for (size_t i = 0; i < n; i++)
+        v[i] = (float)(NEXT() >> 8) / 16777216.0f - 0.9f;
+    stats_match_definition(v, n, "mostly negative");
+    v[0] = 0.625f;
+    stats_match_definition(v, 1, "one value");
+    memset(v, 0, n * sizeof(float));
+    stats_match_definition(v, n, "all zero");
+#undef NEXT
+    free(v);
+    int w, h, w2, h2;
+    uint8_t *a = read_png("s_phong.png", &w, &h), *b = read_png("s_lyon.png", &w2, &h2);
+    float *map = NULL;
+    assert_int_equal(glint_flip_ldr(a, b, w, h, GLINT_FLIP_DEFAULT_PPD, 0, &map, NULL), GLINT_OK);
+    stats_match_definition(map, (size_t)w * (size_t)h, "s_phong / s_lyon");
+    free(map), free(a), free(b);
+}
+
 static void bad_arguments(void **state)
 {
     (void)state;
@@ -290,6 +391,7 @@ int main(void)
         cmocka_unit_test(same_bits_any_thread_count),
         cmocka_unit_test(default_ppd),
         cmocka_unit_test(weighted_percentiles),
+        cmocka_unit_test(stats_bits_of_definition),
         cmocka_unit_test(bad_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

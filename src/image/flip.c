@@ -516,21 +516,62 @@ glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int w
 
 /* ---- pooling ---- */
 
-static int cmp_float(const void *a, const void *b)
+/* A float's bits as an unsigned key in the order of the values: positive
+ * floats with the sign bit set, negative ones with every bit flipped (so
+ * -0 sorts just below +0; they are equal, and add alike). */
+static uint32_t float_key(float f)
 {
-    float x = *(const float *)a, y = *(const float *)b;
-    return (x > y) - (x < y);
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u ^ ((u >> 31) ? 0xffffffffu : 0x80000000u);
 }
 
-static double weighted_percentile(const float *sorted, size_t n, double total, double p)
+static float key_float(uint32_t k)
 {
-    double run = 0;
+    uint32_t u = k ^ ((k >> 31) ? 0x80000000u : 0xffffffffu);
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+/* keys sorted ascending in place, tmp as large: least significant digit
+ * first, three digits of 11, 11 and 10 bits; a digit all keys share is
+ * skipped. Returns the array that holds the sorted keys. */
+static uint32_t *radix_sort(uint32_t *keys, uint32_t *tmp, size_t n)
+{
+    enum { D = 3, BITS = 11, BUCKETS = 1 << BITS };
+    static const unsigned shift[D] = {0, 11, 22};
+    size_t (*count)[BUCKETS] = calloc(D, sizeof *count);
+    if (!count)
+        return NULL;
     for (size_t i = 0; i < n; i++) {
-        run += (double)sorted[i];
-        if (run > p * total)
-            return (double)sorted[i];
+        uint32_t k = keys[i];
+        count[0][k & (BUCKETS - 1)]++;
+        count[1][(k >> 11) & (BUCKETS - 1)]++;
+        count[2][k >> 22]++;
     }
-    return 0.0;
+    uint32_t *src = keys, *dst = tmp;
+    for (int d = 0; d < D; d++) {
+        size_t *c = count[d];
+        const unsigned sh = shift[d];
+        if (c[(src[0] >> sh) & (BUCKETS - 1)] == n)
+            continue;
+        size_t sum = 0;
+        for (int b = 0; b < BUCKETS; b++) {
+            size_t v = c[b];
+            c[b] = sum;
+            sum += v;
+        }
+        for (size_t i = 0; i < n; i++) {
+            uint32_t k = src[i];
+            dst[c[(k >> sh) & (BUCKETS - 1)]++] = k;
+        }
+        uint32_t *swap = src;
+        src = dst;
+        dst = swap;
+    }
+    free(count);
+    return src;
 }
 
 glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stats *out,
@@ -539,27 +580,44 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
     if (!map || !out || count == 0)
         return glint__fail(err, GLINT_ERR_INVALID, "flip stats: %s",
                            count == 0 ? "no values" : "NULL argument");
-    if (count > SIZE_MAX / sizeof(float))
+    if (count > SIZE_MAX / (2 * sizeof(uint32_t)))
         return glint__fail(err, GLINT_ERR_INVALID, "flip stats: %zu values is too many", count);
-    float *sorted = malloc(count * sizeof(float));
-    if (!sorted)
+    uint32_t *keys = malloc(2 * count * sizeof(uint32_t));
+    if (!keys)
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
                            count);
-    memcpy(sorted, map, count * sizeof(float));
-    qsort(sorted, count, sizeof(float), cmp_float);
     double sum = 0, max = (double)map[0];
     for (size_t i = 0; i < count; i++) {
         sum += (double)map[i];
         max = (double)map[i] > max ? (double)map[i] : max;
+        keys[i] = float_key(map[i]);
+    }
+    const uint32_t *sorted = radix_sort(keys, keys + count, count);
+    if (!sorted) {
+        free(keys);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
+                           count);
     }
     double total = 0;
     for (size_t i = 0; i < count; i++)
-        total += (double)sorted[i];
+        total += (double)key_float(sorted[i]);
+    /* the first value at which the running sum of the sorted values
+     * exceeds p * total, for p = 0.25, 0.5, 0.75; 0 when there is none */
+    const double p[3] = {0.25, 0.5, 0.75};
+    double at[3] = {0.0, 0.0, 0.0}, run = 0;
+    int done[3] = {0, 0, 0}, found = 0;
+    for (size_t i = 0; i < count && found < 3; i++) {
+        double v = (double)key_float(sorted[i]);
+        run += v;
+        for (int k = 0; k < 3; k++)
+            if (!done[k] && run > p[k] * total)
+                at[k] = v, done[k] = 1, found++;
+    }
     out->mean = sum / (double)count;
     out->max = max;
-    out->weighted_median = weighted_percentile(sorted, count, total, 0.5);
-    out->first_quartile = weighted_percentile(sorted, count, total, 0.25);
-    out->third_quartile = weighted_percentile(sorted, count, total, 0.75);
-    free(sorted);
+    out->first_quartile = at[0];
+    out->weighted_median = at[1];
+    out->third_quartile = at[2];
+    free(keys);
     return GLINT_OK;
 }
