@@ -7,8 +7,10 @@
  * is computed on its own from the same inputs in the same order, so the
  * bits do not depend on how the rows are shared out. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
 
 #include "../common/error.h"
 #include "../common/parallel.h"
@@ -25,8 +27,8 @@ static const float csf_b1[3] = {0.0047f, 0.0053f, 0.04f};
 static const float csf_a2[3] = {0.0f, 0.0f, 13.5f};
 static const float csf_b2[3] = {1.0e-5f, 1.0e-5f, 0.025f};
 
-static const float flip_qc = 0.7f, flip_pc = 0.4f, flip_pt = 0.95f, flip_w = 0.082f,
-                   flip_qf = 0.5f;
+static const float flip_qc = 0.7f, flip_pc = 0.4f, flip_pt = 0.95f, flip_w = 0.082f;
+/* the feature exponent qf is 1/2: its power is a square root */
 
 /* D65 white and its reciprocal */
 static const float white[3] = {0.950428545f, 1.000000000f, 1.088900371f};
@@ -59,14 +61,6 @@ static void linear_to_xyz(const float rgb[3], float xyz[3])
     xyz[2] = m20 * r + m21 * g + m22 * b;
 }
 
-static void xyz_to_linear(const float xyz[3], float rgb[3])
-{
-    float x = xyz[0], y = xyz[1], z = xyz[2];
-    rgb[0] = 3.241003275f * x + -1.537398934f * y + -0.498615861f * z;
-    rgb[1] = -0.969224334f * x + 1.875930071f * y + 0.041554224f * z;
-    rgb[2] = 0.055639423f * x + -0.204011202f * y + 1.057148933f * z;
-}
-
 static float lab_f(float t)
 {
     const float d = 6.0f / 29.0f;
@@ -95,34 +89,10 @@ static void xyz_to_ycxcz(const float xyz[3], float out[3])
     out[2] = 200.0f * (y - z);
 }
 
-static void ycxcz_to_xyz(const float in[3], float xyz[3])
-{
-    const float y = (in[0] + 16.0f) / 116.0f;
-    const float cx = in[1] / 500.0f;
-    const float cz = in[2] / 200.0f;
-    xyz[0] = (y + cx) * white[0];
-    xyz[1] = y * white[1];
-    xyz[2] = (y - cz) * white[2];
-}
-
 static float clamp01(float v)
 {
     float lo = v > 0.0f ? v : 0.0f;
     return lo > 1.0f ? 1.0f : lo;
-}
-
-/* the Hunt-adjusted CIELab of a filtered YCxCz colour */
-static void ycxcz_to_hunt_lab(const float ycc[3], float lab[3])
-{
-    float xyz[3], rgb[3];
-    ycxcz_to_xyz(ycc, xyz);
-    xyz_to_linear(xyz, rgb);
-    for (int i = 0; i < 3; i++)
-        rgb[i] = clamp01(rgb[i]);
-    linear_to_xyz(rgb, xyz);
-    xyz_to_lab(xyz, lab);
-    lab[1] = 0.01f * lab[0] * lab[1];
-    lab[2] = 0.01f * lab[0] * lab[2];
 }
 
 static float hyab(const float a[3], const float b[3])
@@ -238,6 +208,153 @@ static void feature_filters(float ppd, int r, float *g, float *dg, float *ddg)
     }
 }
 
+/* ---- eight pixels at a time ----
+ *
+ * The compiler's vector types (GCC and clang): each lane an IEEE float or
+ * int as the scalar type, so the bits are those of the same operations one
+ * lane at a time, whatever instructions carry them (SSE2, AVX2, NEON, or
+ * none). Selects are bit masks, both arms computed. */
+
+#if defined(__GNUC__) && !defined(__clang__)
+#define FLIP_INLINE static inline __attribute__((always_inline))
+/* the 32-byte vectors never cross a call that is not inlined */
+#pragma GCC diagnostic ignored "-Wpsabi"
+#else
+#define FLIP_INLINE static inline
+#endif
+
+/* The passes' row functions, once for AVX2 and once for the baseline,
+ * chosen at load time; the same bits either way (no FMA: the build's
+ * -ffp-contract=off holds in both). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define FLIP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FLIP_CLONES
+#endif
+
+enum { VW = 8 };
+typedef float vf __attribute__((vector_size(4 * VW)));
+typedef int32_t vi __attribute__((vector_size(4 * VW)));
+
+FLIP_INLINE vf ldv(const float *p)
+{
+    vf v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+FLIP_INLINE void stv(float *p, vf v) { memcpy(p, &v, sizeof v); }
+
+FLIP_INLINE vf splat(float f) { return (vf){f, f, f, f, f, f, f, f}; }
+
+/* m ? a : b, lane by lane (m all ones or all zeros) */
+FLIP_INLINE vf sel(vi m, vf a, vf b) { return (vf)((m & (vi)a) | (~m & (vi)b)); }
+
+FLIP_INLINE vf absv(vf a) { return (vf)((vi)a & 0x7fffffff); }
+
+FLIP_INLINE vf sqrtv(vf a)
+{
+    vf r;
+    for (int i = 0; i < VW; i++)
+        r[i] = __builtin_sqrtf(a[i]); /* correctly rounded, as sqrtf */
+    return r;
+}
+
+/* log2 of x, x > 0 and finite: x = m 2^e with m in [sqrt(1/2), sqrt(2)),
+ * log2 m = (2 / ln 2) atanh(r), r = (m - 1) / (m + 1), |r| < 0.1716, by
+ * its series to r^11 (the next term is below 1e-9 of the sum) */
+FLIP_INLINE vf log2v(vf x)
+{
+    const vi sub = x < 1.17549435e-38f; /* subnormal: scaled by 2^24 first */
+    x = sel(sub, x * 16777216.0f, x);
+    const vi u = (vi)x;
+    vf e = __builtin_convertvector((u >> 23) - 127, vf);
+    e = sel(sub, e - 24.0f, e);
+    vf m = (vf)((u & 0x007fffff) | 0x3f800000);
+    const vi big = m > 1.41421356f;
+    m = sel(big, 0.5f * m, m);
+    e = sel(big, e + 1.0f, e);
+    const vf r = (m - 1.0f) / (m + 1.0f), r2 = r * r;
+    vf p = r2 * (1.0f / 11.0f) + 1.0f / 9.0f;
+    p = p * r2 + 1.0f / 7.0f;
+    p = p * r2 + 1.0f / 5.0f;
+    p = p * r2 + 1.0f / 3.0f;
+    p = p * r2 + 1.0f;
+    return e + (r * p) * 2.88539008f; /* 2 / ln 2 */
+}
+
+/* 2^z, z clamped to [-125, 125]: 2^k e^(f ln 2), k the nearest integer,
+ * |f| <= 1/2, e^g by its Taylor series to g^7 */
+FLIP_INLINE vf exp2v(vf z)
+{
+    z = sel(z < -125.0f, splat(-125.0f), z);
+    z = sel(z > 125.0f, splat(125.0f), z);
+    const float shift = 12582912.0f; /* 1.5 * 2^23: adding it rounds to an integer */
+    const vf t = z + shift;
+    const vf k = t - shift;
+    const vf g = (z - k) * 0.693147181f;
+    vf p = g * (1.0f / 5040.0f) + 1.0f / 720.0f;
+    p = p * g + 1.0f / 120.0f;
+    p = p * g + 1.0f / 24.0f;
+    p = p * g + 1.0f / 6.0f;
+    p = p * g + 0.5f;
+    p = p * g + 1.0f;
+    p = p * g + 1.0f;
+    /* the low bits of t are k: k added to p's exponent */
+    return (vf)((vi)p + ((vi)t << 23));
+}
+
+/* x^y for x >= 0 as powf gives it to a few units in the last place: 0^y
+ * is 0 for y > 0, 1 for y = 0 */
+FLIP_INLINE vf powv(vf x, vf y)
+{
+    const vi pos = x > 0.0f;
+    const vf r = exp2v(y * log2v(sel(pos, x, splat(1.0f))));
+    const vf at0 = sel(y > 0.0f, splat(0.0f), sel(y == 0.0f, splat(1.0f), splat(INFINITY)));
+    return sel(pos, r, at0);
+}
+
+FLIP_INLINE vf lab_fv(vf t)
+{
+    const float d = 6.0f / 29.0f;
+    const float d2 = d * d;
+    const float d3 = d * d2;
+    const float k = 1.0f / (3.0f * d2);
+    const float c = 4.0f / 29.0f;
+    return sel(t > d3, powv(t, splat(1.0f / 3.0f)), k * t + c);
+}
+
+FLIP_INLINE vf clampv(vf v)
+{
+    const vf lo = sel(v > 0.0f, v, splat(0.0f));
+    return sel(lo > 1.0f, splat(1.0f), lo);
+}
+
+/* the Hunt-adjusted CIELab of eight filtered YCxCz colours: to XYZ, to
+ * linear sRGB (D65), clamped to [0,1], back to XYZ, to CIELab (its cube
+ * roots by powv), a and b scaled by 0.01 L; in float, each operation as
+ * the reference orders it */
+FLIP_INLINE void hunt_labv(vf yy, vf cx, vf cz, vf lab[3])
+{
+    const vf y = (yy + 16.0f) / 116.0f, x1 = cx / 500.0f, z1 = cz / 200.0f;
+    const vf X = (y + x1) * white[0], Y = y * white[1], Z = (y - z1) * white[2];
+    const vf r = clampv(3.241003275f * X + -1.537398934f * Y + -0.498615861f * Z);
+    const vf g = clampv(-0.969224334f * X + 1.875930071f * Y + 0.041554224f * Z);
+    const vf b = clampv(0.055639423f * X + -0.204011202f * Y + 1.057148933f * Z);
+    const float m00 = 10135552.0f / 24577794.0f, m01 = 8788810.0f / 24577794.0f,
+                m02 = 4435075.0f / 24577794.0f;
+    const float m10 = 2613072.0f / 12288897.0f, m11 = 8788810.0f / 12288897.0f,
+                m12 = 887015.0f / 12288897.0f;
+    const float m20 = 1425312.0f / 73733382.0f, m21 = 8788810.0f / 73733382.0f,
+                m22 = 70074185.0f / 73733382.0f;
+    const vf fx = lab_fv((m00 * r + m01 * g + m02 * b) * inv_white[0]);
+    const vf fy = lab_fv((m10 * r + m11 * g + m12 * b) * inv_white[1]);
+    const vf fz = lab_fv((m20 * r + m21 * g + m22 * b) * inv_white[2]);
+    lab[0] = 116.0f * fy - 16.0f;
+    lab[1] = 0.01f * lab[0] * (500.0f * (fx - fy));
+    lab[2] = 0.01f * lab[0] * (200.0f * (fy - fz));
+}
+
 /* ---- the passes ---- */
 
 /* rows of the horizontal pass, for image 0 (the reference) and 1 (the test) */
@@ -252,8 +369,11 @@ enum {
     H_PLANES
 };
 
-/* vertical accumulators a pixel row needs, per image */
+/* vertical sums a pixel needs, per image */
 enum { V_Y, V_CX, V_CZ1, V_CZ2, V_DX, V_DDX, V_DY, V_DDY, V_ROWS };
+
+/* pixels a block of the vertical pass and what follows it computes at once */
+enum { BX = 16 };
 
 typedef struct flip_job {
     const uint8_t *image[2];
@@ -269,38 +389,90 @@ typedef struct flip_job {
 
 /* what one band of rows works in: the horizontal pass's rows in a ring of
  * 2 rmax + 1 rows (row yy in slot yy mod ring), a padded row of each
- * channel, and the vertical accumulators */
+ * channel, and the offsets of a row's vertical taps in the ring */
 typedef struct flip_band {
     const flip_job *job;
     size_t ring;
-    float *rows;    /* 2 * H_PLANES * ring rows of width */
-    float *padded;  /* 4 rows of width + 2 rmax */
-    float *acc;     /* 2 * V_ROWS rows of width */
+    size_t stride; /* floats a ring row takes: width rounded up to 16 */
+    float *rows;   /* 2 * H_PLANES * ring rows of stride */
+    float *padded; /* 4 rows of width + 2 rmax */
+    size_t *off;   /* 2 rs + 1 spatial taps, then 2 rf + 1 feature taps */
 } flip_band;
+
+static float *plane(const flip_band *b, int img, int which)
+{
+    return b->rows + ((size_t)img * H_PLANES + (size_t)which) * b->ring * b->stride;
+}
 
 static float *hrow(const flip_band *b, int img, int which, int y)
 {
-    size_t w = (size_t)b->job->width;
-    size_t slot = (size_t)y % b->ring;
-    return b->rows + (((size_t)img * H_PLANES + (size_t)which) * b->ring + slot) * w;
+    return plane(b, img, which) + ((size_t)y % b->ring) * b->stride;
 }
 
-/* out[x] = sum over taps t of w[t] * in[x + t], for x in [0, n); in is
- * padded so that in[x + t] for t in [0, 2r] is the clamped neighbour */
-static void hfilter(const float *in, const float *w, int r, int n, float *out)
+/* out_k[x] = sum over taps t of w_k[t] * in_k[x + t], for x in [0, n),
+ * for nk (1 to 4) filters with the same taps: each sum over its taps in
+ * ascending order from 0.0f. in_k is padded so that in_k[x + t] for t in
+ * [0, 2r] is the clamped neighbour. */
+FLIP_INLINE void hfilter(int nk, const float *const in[4], const float *const w[4], int r, int n,
+                         float *const out[4])
 {
-    for (int x = 0; x < n; x++)
-        out[x] = 0.0f;
-    for (int t = 0; t <= 2 * r; t++) {
-        const float wt = w[t];
-        const float *src = in + t;
-        for (int x = 0; x < n; x++)
-            out[x] = out[x] + wt * src[x];
+    const int taps = 2 * r + 1;
+    int x = 0;
+    for (; x + 2 * VW <= n; x += 2 * VW) {
+        vf a[4][2] = {{{0}}};
+        for (int t = 0; t < taps; t++)
+            for (int k = 0; k < nk; k++) {
+                const float wt = w[k][t];
+                a[k][0] = a[k][0] + wt * ldv(in[k] + x + t);
+                a[k][1] = a[k][1] + wt * ldv(in[k] + x + t + VW);
+            }
+        for (int k = 0; k < nk; k++) {
+            stv(out[k] + x, a[k][0]);
+            stv(out[k] + x + VW, a[k][1]);
+        }
     }
+    for (; x < n; x++)
+        for (int k = 0; k < nk; k++) {
+            float s = 0.0f;
+            for (int t = 0; t < taps; t++)
+                s = s + w[k][t] * in[k][x + t];
+            out[k][x] = s;
+        }
+}
+
+/* out_k[j] = sum over taps t of w_k[t] * (plane_k's ring row at
+ * off[t])[x0 + j], for j in [0, n), n <= BX, for nk (1 to 4) sums with
+ * the same taps; each in ascending order of t from 0.0f */
+FLIP_INLINE void vsum(int nk, const float *const plane_k[4], const float *const w[4],
+                      const size_t *off, int taps, size_t x0, int n, float out[][BX])
+{
+    if (n == BX) {
+        vf a[4][2] = {{{0}}};
+        for (int t = 0; t < taps; t++) {
+            const size_t o = off[t] + x0;
+            for (int k = 0; k < nk; k++) {
+                const float wt = w[k][t];
+                a[k][0] = a[k][0] + wt * ldv(plane_k[k] + o);
+                a[k][1] = a[k][1] + wt * ldv(plane_k[k] + o + VW);
+            }
+        }
+        for (int k = 0; k < nk; k++) {
+            stv(out[k], a[k][0]);
+            stv(out[k] + VW, a[k][1]);
+        }
+        return;
+    }
+    for (int j = 0; j < n; j++)
+        for (int k = 0; k < nk; k++) {
+            float s = 0.0f;
+            for (int t = 0; t < taps; t++)
+                s = s + w[k][t] * plane_k[k][off[t] + x0 + (size_t)j];
+            out[k][j] = s;
+        }
 }
 
 /* the horizontal pass of image row y into its ring slot */
-static void horizontal_row(const flip_band *b, int y)
+FLIP_CLONES static void horizontal_row(const flip_band *b, int y)
 {
     const flip_job *job = b->job;
     const int w = job->width, rmax = job->rmax;
@@ -327,81 +499,86 @@ static void horizontal_row(const flip_band *b, int y)
             py[hi] = py[last], pcx[hi] = pcx[last], pcz[hi] = pcz[last], pn[hi] = pn[last];
         }
         const int ds = rmax - job->rs, df = rmax - job->rf;
-        hfilter(py + ds, job->wy, job->rs, w, hrow(b, img, H_Y, y));
-        hfilter(pcx + ds, job->wcx, job->rs, w, hrow(b, img, H_CX, y));
-        hfilter(pcz + ds, job->wcz1, job->rs, w, hrow(b, img, H_CZ1, y));
-        hfilter(pcz + ds, job->wcz2, job->rs, w, hrow(b, img, H_CZ2, y));
-        hfilter(pn + df, job->dg, job->rf, w, hrow(b, img, H_D, y));
-        hfilter(pn + df, job->ddg, job->rf, w, hrow(b, img, H_DD, y));
-        hfilter(pn + df, job->g, job->rf, w, hrow(b, img, H_G, y));
+        const float *const is[4] = {py + ds, pcx + ds, pcz + ds, pcz + ds};
+        const float *const ws[4] = {job->wy, job->wcx, job->wcz1, job->wcz2};
+        float *const os[4] = {hrow(b, img, H_Y, y), hrow(b, img, H_CX, y),
+                              hrow(b, img, H_CZ1, y), hrow(b, img, H_CZ2, y)};
+        const float *const in_f[4] = {pn + df, pn + df, pn + df, NULL};
+        const float *const wf[4] = {job->dg, job->ddg, job->g, NULL};
+        float *const of[4] = {hrow(b, img, H_D, y), hrow(b, img, H_DD, y), hrow(b, img, H_G, y),
+                              NULL};
+        hfilter(4, is, ws, job->rs, w, os);
+        hfilter(3, in_f, wf, job->rf, w, of);
     }
-}
-
-/* acc[x] += w * src[x] */
-static void vaccumulate(float *acc, float wt, const float *src, int n)
-{
-    for (int x = 0; x < n; x++)
-        acc[x] = acc[x] + wt * src[x];
-}
-
-static float remap_colour(float d, float cmax, float pccmax)
-{
-    if (d < pccmax)
-        return d * (flip_pt / pccmax);
-    return flip_pt + ((d - pccmax) / (cmax - pccmax)) * (1.0f - flip_pt);
 }
 
 static int clamp_row(int y, int h) { return y < 0 ? 0 : y > h - 1 ? h - 1 : y; }
 
-/* the vertical pass of row y, and everything per pixel after it */
-static void vertical_row(const flip_band *b, int y)
+/* everything per pixel after the vertical pass, for n <= BX pixels of
+ * the vertical sums v[image][V_...][j] (BX of them set, the ones beyond n
+ * to 0), eight at a time */
+FLIP_INLINE void pixels(const flip_job *job, float v[2][V_ROWS][BX], int n, float *out)
+{
+    const float norm = 1.0f / sqrtf(2.0f);
+    const float cmax = job->cmax, pccmax = job->pccmax;
+    for (int j = 0; j < n; j += VW) {
+#define V(img, i) ldv(&v[img][i][j])
+        vf rl[3], sl[3];
+        hunt_labv(V(0, V_Y), V(0, V_CX), V(0, V_CZ1) + V(0, V_CZ2), rl);
+        hunt_labv(V(1, V_Y), V(1, V_CX), V(1, V_CZ1) + V(1, V_CZ2), sl);
+        const vf da = rl[1] - sl[1], db = rl[2] - sl[2];
+        const vf d = powv(absv(rl[0] - sl[0]) + sqrtv(da * da + db * db), splat(flip_qc));
+        const vf colour = sel(d < pccmax, d * (flip_pt / pccmax),
+                              flip_pt + ((d - pccmax) / (cmax - pccmax)) * (1.0f - flip_pt));
+        const vf rdx = V(0, V_DX), rdy = V(0, V_DY), rddx = V(0, V_DDX), rddy = V(0, V_DDY);
+        const vf sdx = V(1, V_DX), sdy = V(1, V_DY), sddx = V(1, V_DDX), sddy = V(1, V_DDY);
+#undef V
+        const vf edge_r = sqrtv(rdx * rdx + rdy * rdy), edge_s = sqrtv(sdx * sdx + sdy * sdy);
+        const vf point_r = sqrtv(rddx * rddx + rddy * rddy);
+        const vf point_s = sqrtv(sddx * sddx + sddy * sddy);
+        const vf de = absv(edge_r - edge_s), dp = absv(point_r - point_s);
+        /* the feature difference to the power qf = 1/2 */
+        const vf feature = sqrtv(norm * sel(de > dp, de, dp));
+        const vf e = powv(colour, 1.0f - feature);
+        if (j + VW <= n) {
+            stv(out + j, e);
+        } else {
+            for (int i = 0; i < n - j; i++)
+                out[j + i] = e[i];
+        }
+    }
+}
+
+/* the vertical pass of row y, and everything per pixel after it, BX
+ * pixels at a time */
+FLIP_CLONES static void vertical_row(const flip_band *b, int y)
 {
     const flip_job *job = b->job;
-    const int w = job->width, h = job->height;
-    float *acc = b->acc;
-    const float norm = 1.0f / sqrtf(2.0f);
-    memset(acc, 0, 2 * V_ROWS * (size_t)w * sizeof(float));
-    for (int img = 0; img < 2; img++) {
-        float *a = acc + (size_t)img * V_ROWS * (size_t)w;
-#define ROW(i) (a + (size_t)(i) * (size_t)w)
-        for (int t = -job->rs; t <= job->rs; t++) {
-            int yy = clamp_row(y + t, h);
-            size_t ti = (size_t)(t + job->rs);
-            vaccumulate(ROW(V_Y), job->wy[ti], hrow(b, img, H_Y, yy), w);
-            vaccumulate(ROW(V_CX), job->wcx[ti], hrow(b, img, H_CX, yy), w);
-            vaccumulate(ROW(V_CZ1), job->wcz1[ti], hrow(b, img, H_CZ1, yy), w);
-            vaccumulate(ROW(V_CZ2), job->wcz2[ti], hrow(b, img, H_CZ2, yy), w);
-        }
-        for (int t = -job->rf; t <= job->rf; t++) {
-            int yy = clamp_row(y + t, h);
-            size_t ti = (size_t)(t + job->rf);
-            vaccumulate(ROW(V_DX), job->g[ti], hrow(b, img, H_D, yy), w);
-            vaccumulate(ROW(V_DDX), job->g[ti], hrow(b, img, H_DD, yy), w);
-            vaccumulate(ROW(V_DY), job->dg[ti], hrow(b, img, H_G, yy), w);
-            vaccumulate(ROW(V_DDY), job->ddg[ti], hrow(b, img, H_G, yy), w);
-        }
-#undef ROW
-    }
-    const float *r = acc, *s = acc + V_ROWS * (size_t)w;
+    const int w = job->width, h = job->height, rs = job->rs, rf = job->rf;
+    const int ns = 2 * rs + 1, nf = 2 * rf + 1;
+    size_t *offs = b->off, *offf = b->off + ns;
+    for (int t = -rs; t <= rs; t++)
+        offs[t + rs] = ((size_t)clamp_row(y + t, h) % b->ring) * b->stride;
+    for (int t = -rf; t <= rf; t++)
+        offf[t + rf] = ((size_t)clamp_row(y + t, h) % b->ring) * b->stride;
+    const float *const ws[4] = {job->wy, job->wcx, job->wcz1, job->wcz2};
+    const float *const wf[4] = {job->g, job->g, job->dg, job->ddg};
     float *out = job->map + (size_t)y * (size_t)w;
-    for (int x = 0; x < w; x++) {
-#define AT(base, i) (base)[(size_t)(i) * (size_t)w + (size_t)x]
-        float ra[3] = {AT(r, V_Y), AT(r, V_CX), AT(r, V_CZ1) + AT(r, V_CZ2)};
-        float sa[3] = {AT(s, V_Y), AT(s, V_CX), AT(s, V_CZ1) + AT(s, V_CZ2)};
-        float rl[3], sl[3];
-        ycxcz_to_hunt_lab(ra, rl);
-        ycxcz_to_hunt_lab(sa, sl);
-        float colour = remap_colour(powf(hyab(rl, sl), flip_qc), job->cmax, job->pccmax);
-
-        float rdx = AT(r, V_DX), rdy = AT(r, V_DY), rddx = AT(r, V_DDX), rddy = AT(r, V_DDY);
-        float sdx = AT(s, V_DX), sdy = AT(s, V_DY), sddx = AT(s, V_DDX), sddy = AT(s, V_DDY);
-#undef AT
-        float edge_r = sqrtf(rdx * rdx + rdy * rdy), edge_s = sqrtf(sdx * sdx + sdy * sdy);
-        float point_r = sqrtf(rddx * rddx + rddy * rddy);
-        float point_s = sqrtf(sddx * sddx + sddy * sddy);
-        float de = fabsf(edge_r - edge_s), dp = fabsf(point_r - point_s);
-        float feature = powf(norm * (de > dp ? de : dp), flip_qf);
-        out[x] = powf(colour, 1.0f - feature);
+    float v[2][V_ROWS][BX];
+    for (int x0 = 0; x0 < w; x0 += BX) {
+        const int n = w - x0 < BX ? w - x0 : BX;
+        const size_t x = (size_t)x0;
+        if (n < BX)
+            memset(v, 0, sizeof v);
+        for (int img = 0; img < 2; img++) {
+            const float *const ps[4] = {plane(b, img, H_Y), plane(b, img, H_CX),
+                                        plane(b, img, H_CZ1), plane(b, img, H_CZ2)};
+            const float *const pf[4] = {plane(b, img, H_D), plane(b, img, H_DD),
+                                        plane(b, img, H_G), plane(b, img, H_G)};
+            vsum(4, ps, ws, offs, ns, x, n, &v[img][V_Y]);
+            vsum(4, pf, wf, offf, nf, x, n, &v[img][V_DX]);
+        }
+        pixels(job, v, n, out + x0);
     }
 }
 
@@ -419,10 +596,12 @@ static void band(size_t k, void *ctx)
     flip_band b = {.job = job, .ring = 2 * (size_t)rmax + 1};
     if (b.ring > (size_t)h)
         b.ring = (size_t)h;
-    b.rows = malloc(2 * H_PLANES * b.ring * (size_t)w * sizeof(float));
+    b.stride = ((size_t)w + 15) / 16 * 16;
+    size_t bytes = 2 * H_PLANES * b.ring * b.stride * sizeof(float);
+    b.rows = aligned_alloc(64, (bytes + 63) / 64 * 64);
     b.padded = malloc(4 * ((size_t)w + 2 * (size_t)rmax) * sizeof(float));
-    b.acc = malloc(2 * V_ROWS * (size_t)w * sizeof(float));
-    if (!b.rows || !b.padded || !b.acc) {
+    b.off = malloc((size_t)(2 * job->rs + 1 + 2 * job->rf + 1) * sizeof(size_t));
+    if (!b.rows || !b.padded || !b.off) {
         job->failed = 1;
     } else {
         int next = y0 - rmax > 0 ? y0 - rmax : 0;
@@ -435,7 +614,7 @@ static void band(size_t k, void *ctx)
     }
     free(b.rows);
     free(b.padded);
-    free(b.acc);
+    free(b.off);
 }
 
 double glint_flip_ppd(double monitor_width_m, double resolution_x, double distance_m)
