@@ -713,45 +713,44 @@ static float key_float(uint32_t k)
     return f;
 }
 
-/* keys sorted ascending in place, tmp as large: least significant digit
- * first, three digits of 11, 11 and 10 bits; a digit all keys share is
- * skipped. Returns the array that holds the sorted keys. */
-static uint32_t *radix_sort(uint32_t *keys, uint32_t *tmp, size_t n)
+/* keys[0, n) sorted ascending by their low `bits` bits (the bits above
+ * are the same for all), tmp holding n more: least significant digit
+ * first, digits of up to 11 bits; a digit all keys share is skipped.
+ * Returns the array that holds the sorted keys. */
+static uint32_t *lsd_sort(uint32_t *keys, uint32_t *tmp, size_t n, unsigned bits)
 {
-    enum { D = 3, BITS = 11, BUCKETS = 1 << BITS };
-    static const unsigned shift[D] = {0, 11, 22};
-    size_t (*count)[BUCKETS] = calloc(D, sizeof *count);
-    if (!count)
-        return NULL;
-    for (size_t i = 0; i < n; i++) {
-        uint32_t k = keys[i];
-        count[0][k & (BUCKETS - 1)]++;
-        count[1][(k >> 11) & (BUCKETS - 1)]++;
-        count[2][k >> 22]++;
-    }
+    enum { DIGIT = 11, BUCKETS = 1 << DIGIT };
+    size_t count[BUCKETS];
     uint32_t *src = keys, *dst = tmp;
-    for (int d = 0; d < D; d++) {
-        size_t *c = count[d];
-        const unsigned sh = shift[d];
-        if (c[(src[0] >> sh) & (BUCKETS - 1)] == n)
+    for (unsigned sh = 0; sh < bits; sh += DIGIT) {
+        const unsigned width = bits - sh < DIGIT ? bits - sh : DIGIT;
+        const uint32_t mask = (1u << width) - 1;
+        memset(count, 0, ((size_t)1 << width) * sizeof count[0]);
+        for (size_t i = 0; i < n; i++)
+            count[(src[i] >> sh) & mask]++;
+        if (count[(src[0] >> sh) & mask] == n)
             continue;
         size_t sum = 0;
-        for (int b = 0; b < BUCKETS; b++) {
-            size_t v = c[b];
-            c[b] = sum;
+        for (uint32_t b = 0; b <= mask; b++) {
+            size_t v = count[b];
+            count[b] = sum;
             sum += v;
         }
         for (size_t i = 0; i < n; i++) {
             uint32_t k = src[i];
-            dst[c[(k >> sh) & (BUCKETS - 1)]++] = k;
+            dst[count[(k >> sh) & mask]++] = k;
         }
         uint32_t *swap = src;
         src = dst;
         dst = swap;
     }
-    free(count);
     return src;
 }
+
+/* the keys of count values, sorted: into buckets by their top TOP bits
+ * (one pass over the map to count, one to scatter), then each bucket by
+ * its low bits, in cache; tmp as large as the largest bucket */
+enum { TOP = 12 };
 
 glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stats *out,
                                  glint_error *err)
@@ -759,34 +758,69 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
     if (!map || !out || count == 0)
         return glint__fail(err, GLINT_ERR_INVALID, "flip stats: %s",
                            count == 0 ? "no values" : "NULL argument");
-    if (count > SIZE_MAX / (2 * sizeof(uint32_t)))
+    if (count > SIZE_MAX / sizeof(uint32_t))
         return glint__fail(err, GLINT_ERR_INVALID, "flip stats: %zu values is too many", count);
-    uint32_t *keys = malloc(2 * count * sizeof(uint32_t));
-    if (!keys)
+    const size_t buckets = (size_t)1 << TOP;
+    const unsigned low = 32 - TOP;
+    size_t *start = calloc(buckets + 1, sizeof *start);
+    uint32_t *keys = malloc(count * sizeof(uint32_t));
+    if (!start || !keys) {
+        free(start), free(keys);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
                            count);
+    }
     double sum = 0, max = (double)map[0];
     for (size_t i = 0; i < count; i++) {
         sum += (double)map[i];
         max = (double)map[i] > max ? (double)map[i] : max;
-        keys[i] = float_key(map[i]);
+        start[(float_key(map[i]) >> low) + 1]++;
     }
-    const uint32_t *sorted = radix_sort(keys, keys + count, count);
-    if (!sorted) {
-        free(keys);
+    size_t largest = 0;
+    for (size_t b = 0; b < buckets; b++) {
+        largest = start[b + 1] > largest ? start[b + 1] : largest;
+        start[b + 1] += start[b];
+    }
+    /* start[b] is where bucket b begins; fill[b] where its next key goes */
+    size_t *fill = malloc(buckets * sizeof *fill);
+    if (!fill) {
+        free(start), free(keys);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
                            count);
     }
+    memcpy(fill, start, buckets * sizeof *fill);
+    for (size_t i = 0; i < count; i++) {
+        uint32_t k = float_key(map[i]);
+        keys[fill[k >> low]++] = k;
+    }
+    free(fill);
+    uint32_t *tmp = NULL;
     double total = 0;
-    for (size_t i = 0; i < count; i++)
-        total += (double)key_float(sorted[i]);
+    for (size_t b = 0; b < buckets; b++) {
+        size_t n = start[b + 1] - start[b];
+        if (n == 0)
+            continue;
+        uint32_t *bk = keys + start[b];
+        if (n > 1) {
+            if (!tmp && !(tmp = malloc(largest * sizeof *tmp))) {
+                free(start), free(keys);
+                return glint__fail(err, GLINT_ERR_NO_MEMORY,
+                                   "flip stats: no memory for %zu values", count);
+            }
+            uint32_t *sorted = lsd_sort(bk, tmp, n, low);
+            if (sorted != bk)
+                memcpy(bk, sorted, n * sizeof *bk);
+        }
+        for (size_t i = 0; i < n; i++)
+            total += (double)key_float(bk[i]);
+    }
+    free(tmp);
     /* the first value at which the running sum of the sorted values
      * exceeds p * total, for p = 0.25, 0.5, 0.75; 0 when there is none */
     const double p[3] = {0.25, 0.5, 0.75};
     double at[3] = {0.0, 0.0, 0.0}, run = 0;
     int done[3] = {0, 0, 0}, found = 0;
     for (size_t i = 0; i < count && found < 3; i++) {
-        double v = (double)key_float(sorted[i]);
+        double v = (double)key_float(keys[i]);
         run += v;
         for (int k = 0; k < 3; k++)
             if (!done[k] && run > p[k] * total)
@@ -797,6 +831,7 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
     out->first_quartile = at[0];
     out->weighted_median = at[1];
     out->third_quartile = at[2];
+    free(start);
     free(keys);
     return GLINT_OK;
 }
