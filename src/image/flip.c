@@ -11,6 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 
 #include "../common/error.h"
 #include "../common/parallel.h"
@@ -235,6 +239,7 @@ static void feature_filters(float ppd, int r, float *g, float *dg, float *ddg)
 enum { VW = 8 };
 typedef float vf __attribute__((vector_size(4 * VW)));
 typedef int32_t vi __attribute__((vector_size(4 * VW)));
+typedef float vf4 __attribute__((vector_size(16)));
 
 FLIP_INLINE vf ldv(const float *p)
 {
@@ -252,12 +257,20 @@ FLIP_INLINE vf sel(vi m, vf a, vf b) { return (vf)((m & (vi)a) | (~m & (vi)b)); 
 
 FLIP_INLINE vf absv(vf a) { return (vf)((vi)a & 0x7fffffff); }
 
+/* square roots, correctly rounded as sqrtf's: SQRTPS on x86-64 (sqrtf
+ * itself is not vectorised, as it may set errno) */
 FLIP_INLINE vf sqrtv(vf a)
 {
+#if defined(__x86_64__)
+    const __m128 lo = _mm_sqrt_ps((__m128)__builtin_shufflevector(a, a, 0, 1, 2, 3));
+    const __m128 hi = _mm_sqrt_ps((__m128)__builtin_shufflevector(a, a, 4, 5, 6, 7));
+    return __builtin_shufflevector((vf4)lo, (vf4)hi, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
     vf r;
     for (int i = 0; i < VW; i++)
-        r[i] = __builtin_sqrtf(a[i]); /* correctly rounded, as sqrtf */
+        r[i] = sqrtf(a[i]);
     return r;
+#endif
 }
 
 /* log2 of x, x > 0 and finite: x = m 2^e with m in [sqrt(1/2), sqrt(2)),
@@ -392,12 +405,17 @@ typedef struct flip_job {
  * channel, and the offsets of a row's vertical taps in the ring */
 typedef struct flip_band {
     const flip_job *job;
+    int sx, sw;    /* the strip of columns [sx, sx + sw) being computed */
     size_t ring;
-    size_t stride; /* floats a ring row takes: width rounded up to 16 */
+    size_t stride; /* floats a ring row takes: the widest strip rounded up to 16 */
     float *rows;   /* 2 * H_PLANES * ring rows of stride */
-    float *padded; /* 4 rows of width + 2 rmax */
+    float *padded; /* 4 rows of stride + 2 rmax */
     size_t *off;   /* 2 rs + 1 spatial taps, then 2 rf + 1 feature taps */
 } flip_band;
+
+/* columns a strip takes at most: its ring of rows then stays in a core's
+ * L2 cache (2 * 7 * 21 rows of 320 floats at the default ppd, 376 KiB) */
+enum { STRIP = 320 };
 
 static float *plane(const flip_band *b, int img, int which)
 {
@@ -471,32 +489,29 @@ FLIP_INLINE void vsum(int nk, const float *const plane_k[4], const float *const 
         }
 }
 
-/* the horizontal pass of image row y into its ring slot */
+/* the horizontal pass of image row y, the strip's columns, into its ring
+ * slot */
 FLIP_CLONES static void horizontal_row(const flip_band *b, int y)
 {
     const flip_job *job = b->job;
-    const int w = job->width, rmax = job->rmax;
-    const size_t padded = (size_t)w + 2 * (size_t)rmax;
+    const int w = job->width, rmax = job->rmax, sw = b->sw;
+    const size_t padded = b->stride + 2 * (size_t)rmax;
     float *py = b->padded, *pcx = py + padded, *pcz = pcx + padded, *pn = pcz + padded;
     for (int img = 0; img < 2; img++) {
         const uint8_t *row = job->image[img] + (size_t)y * (size_t)w * 3;
-        for (int x = 0; x < w; x++) {
+        /* the strip's columns and rmax either side, clamped to the image */
+        for (int i = 0; i < sw + 2 * rmax; i++) {
+            const int xc = b->sx - rmax + i;
+            const size_t x = (size_t)(xc < 0 ? 0 : xc > w - 1 ? w - 1 : xc);
             float rgb[3], xyz[3], ycc[3];
-            for (int c = 0; c < 3; c++)
+            for (size_t c = 0; c < 3; c++)
                 rgb[c] = job->lut[row[3 * x + c]];
             linear_to_xyz(rgb, xyz);
             xyz_to_ycxcz(xyz, ycc);
-            size_t i = (size_t)x + (size_t)rmax;
             py[i] = ycc[0];
             pcx[i] = ycc[1];
             pcz[i] = ycc[2];
             pn[i] = ycc[0] * (1.0f / 116.0f) + 16.0f / 116.0f;
-        }
-        const size_t first = (size_t)rmax, last = (size_t)rmax + (size_t)w - 1;
-        for (size_t i = 0; i < (size_t)rmax; i++) {
-            size_t hi = last + 1 + i;
-            py[i] = py[first], pcx[i] = pcx[first], pcz[i] = pcz[first], pn[i] = pn[first];
-            py[hi] = py[last], pcx[hi] = pcx[last], pcz[hi] = pcz[last], pn[hi] = pn[last];
         }
         const int ds = rmax - job->rs, df = rmax - job->rf;
         const float *const is[4] = {py + ds, pcx + ds, pcz + ds, pcz + ds};
@@ -507,8 +522,8 @@ FLIP_CLONES static void horizontal_row(const flip_band *b, int y)
         const float *const wf[4] = {job->dg, job->ddg, job->g, NULL};
         float *const of[4] = {hrow(b, img, H_D, y), hrow(b, img, H_DD, y), hrow(b, img, H_G, y),
                               NULL};
-        hfilter(4, is, ws, job->rs, w, os);
-        hfilter(3, in_f, wf, job->rf, w, of);
+        hfilter(4, is, ws, job->rs, sw, os);
+        hfilter(3, in_f, wf, job->rf, sw, of);
     }
 }
 
@@ -563,10 +578,11 @@ FLIP_CLONES static void vertical_row(const flip_band *b, int y)
         offf[t + rf] = ((size_t)clamp_row(y + t, h) % b->ring) * b->stride;
     const float *const ws[4] = {job->wy, job->wcx, job->wcz1, job->wcz2};
     const float *const wf[4] = {job->g, job->g, job->dg, job->ddg};
-    float *out = job->map + (size_t)y * (size_t)w;
+    float *out = job->map + (size_t)y * (size_t)w + (size_t)b->sx;
     float v[2][V_ROWS][BX];
-    for (int x0 = 0; x0 < w; x0 += BX) {
-        const int n = w - x0 < BX ? w - x0 : BX;
+    const int sw = b->sw;
+    for (int x0 = 0; x0 < sw; x0 += BX) {
+        const int n = sw - x0 < BX ? sw - x0 : BX;
         const size_t x = (size_t)x0;
         if (n < BX)
             memset(v, 0, sizeof v);
@@ -596,20 +612,26 @@ static void band(size_t k, void *ctx)
     flip_band b = {.job = job, .ring = 2 * (size_t)rmax + 1};
     if (b.ring > (size_t)h)
         b.ring = (size_t)h;
-    b.stride = ((size_t)w + 15) / 16 * 16;
+    /* strips of equal width (a multiple of 16 but for the last) */
+    const int strips = (w + STRIP - 1) / STRIP;
+    const int width = ((w + strips - 1) / strips + 15) / 16 * 16;
+    b.stride = (size_t)width;
     size_t bytes = 2 * H_PLANES * b.ring * b.stride * sizeof(float);
     b.rows = aligned_alloc(64, (bytes + 63) / 64 * 64);
-    b.padded = malloc(4 * ((size_t)w + 2 * (size_t)rmax) * sizeof(float));
+    b.padded = malloc(4 * (b.stride + 2 * (size_t)rmax) * sizeof(float));
     b.off = malloc((size_t)(2 * job->rs + 1 + 2 * job->rf + 1) * sizeof(size_t));
     if (!b.rows || !b.padded || !b.off) {
         job->failed = 1;
     } else {
-        int next = y0 - rmax > 0 ? y0 - rmax : 0;
-        for (int y = y0; y < y1; y++) {
-            int need = y + rmax < h - 1 ? y + rmax : h - 1;
-            for (; next <= need; next++)
-                horizontal_row(&b, next);
-            vertical_row(&b, y);
+        for (b.sx = 0; b.sx < w; b.sx += width) {
+            b.sw = w - b.sx < width ? w - b.sx : width;
+            int next = y0 - rmax > 0 ? y0 - rmax : 0;
+            for (int y = y0; y < y1; y++) {
+                int need = y + rmax < h - 1 ? y + rmax : h - 1;
+                for (; next <= need; next++)
+                    horizontal_row(&b, next);
+                vertical_row(&b, y);
+            }
         }
     }
     free(b.rows);
