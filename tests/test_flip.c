@@ -252,6 +252,248 @@ static void weighted_percentiles(void **state)
     assert_int_equal(glint_flip_stats_of(zero, 0, &st, NULL), GLINT_ERR_INVALID);
 }
 
+/* ---- the map by a direct computation in double, libm's pow: each
+ * filter as two nested sums over clamped neighbours, every pixel on its
+ * own ---- */
+
+static const double ref_pi = 3.14159265358979;
+
+static void ref_lin_to_xyz(const double c[3], double o[3])
+{
+    o[0] = (10135552.0 * c[0] + 8788810.0 * c[1] + 4435075.0 * c[2]) / 24577794.0;
+    o[1] = (2613072.0 * c[0] + 8788810.0 * c[1] + 887015.0 * c[2]) / 12288897.0;
+    o[2] = (1425312.0 * c[0] + 8788810.0 * c[1] + 70074185.0 * c[2]) / 73733382.0;
+}
+
+static const double ref_white[3] = {0.950428545, 1.0, 1.088900371};
+
+static double ref_lab_f(double t)
+{
+    const double d = 6.0 / 29.0;
+    return t > d * d * d ? pow(t, 1.0 / 3.0) : t / (3.0 * d * d) + 4.0 / 29.0;
+}
+
+/* Hunt-adjusted Lab of linear RGB */
+static void ref_hunt_lab(const double rgb[3], double lab[3])
+{
+    double xyz[3];
+    ref_lin_to_xyz(rgb, xyz);
+    double fx = ref_lab_f(xyz[0] / ref_white[0]), fy = ref_lab_f(xyz[1] / ref_white[1]);
+    double fz = ref_lab_f(xyz[2] / ref_white[2]);
+    lab[0] = 116.0 * fy - 16.0;
+    lab[1] = 0.01 * lab[0] * 500.0 * (fx - fy);
+    lab[2] = 0.01 * lab[0] * 200.0 * (fy - fz);
+}
+
+static double ref_hyab(const double a[3], const double b[3])
+{
+    return fabs(a[0] - b[0]) + sqrt((a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/* sum over (i, j) in [-r, r]^2 of h[i] v[j] p(x + i, y + j), clamped */
+static double ref_filter(const double *p, int w, int h, int x, int y, const double *hw,
+                         const double *vw, int r)
+{
+    double s = 0;
+    for (int j = -r; j <= r; j++) {
+        int yy = y + j < 0 ? 0 : y + j >= h ? h - 1 : y + j;
+        double row = 0;
+        for (int i = -r; i <= r; i++) {
+            int xx = x + i < 0 ? 0 : x + i >= w ? w - 1 : x + i;
+            row += hw[i + r] * p[(size_t)yy * (size_t)w + (size_t)xx];
+        }
+        s += vw[j + r] * row;
+    }
+    return s;
+}
+
+static float *ref_map(const uint8_t *img[2], int w, int h, double ppd)
+{
+    const float fp = (float)ppd, pi2f = 3.14159265358979f * 3.14159265358979f;
+    const int rs = (int)ceilf(3.0f * sqrtf(0.04f / (2.0f * pi2f)) * fp);
+    const int rf = (int)ceilf(3.0f * (0.5f * 0.082f * fp));
+    const int ns = 2 * rs + 1, nf = 2 * rf + 1;
+    double *wy = calloc((size_t)(4 * ns + 3 * nf), sizeof(double));
+    assert_non_null(wy);
+    double *wcx = wy + ns, *wz1 = wcx + ns, *wz2 = wz1 + ns, *g = wz2 + ns, *dg = g + nf,
+           *ddg = dg + nf;
+    const double pi = ref_pi, pi2 = pi * pi;
+    double sy = 0, sx = 0, s1 = 0, s2 = 0;
+    for (int i = 0; i < ns; i++) {
+        double x = (double)(i - rs) / ppd, x2 = x * x;
+        wy[i] = sqrt(pi / 0.0047) * exp(-pi2 * x2 / 0.0047);
+        wcx[i] = sqrt(pi / 0.0053) * exp(-pi2 * x2 / 0.0053);
+        wz1[i] = sqrt(34.1 * sqrt(pi / 0.04)) * exp(-pi2 * x2 / 0.04);
+        wz2[i] = sqrt(13.5 * sqrt(pi / 0.025)) * exp(-pi2 * x2 / 0.025);
+        sy += wy[i], sx += wcx[i], s1 += wz1[i], s2 += wz2[i];
+    }
+    for (int i = 0; i < ns; i++) {
+        wy[i] /= sy, wcx[i] /= sx;
+        wz1[i] /= sqrt(s1 * s1 + s2 * s2), wz2[i] /= sqrt(s1 * s1 + s2 * s2);
+    }
+    const double sd = 0.5 * 0.082 * ppd;
+    double gs = 0, dp = 0, dn = 0, ddp = 0, ddn = 0;
+    for (int i = 0; i < nf; i++) {
+        double x = (double)(i - rf);
+        g[i] = exp(-x * x / (2 * sd * sd));
+        dg[i] = -x * g[i];
+        ddg[i] = (x * x / (sd * sd) - 1) * g[i];
+        gs += g[i];
+        dp += dg[i] > 0 ? dg[i] : 0, dn -= dg[i] < 0 ? dg[i] : 0;
+        ddp += ddg[i] > 0 ? ddg[i] : 0, ddn -= ddg[i] < 0 ? ddg[i] : 0;
+    }
+    for (int i = 0; i < nf; i++) {
+        g[i] /= gs;
+        dg[i] /= dg[i] > 0 ? dp : dn;
+        ddg[i] /= ddg[i] > 0 ? ddp : ddn;
+    }
+    const size_t n = (size_t)w * (size_t)h;
+    double *pl = malloc(8 * n * sizeof(double)); /* Y, Cx, Cz, (Y+16)/116 of both */
+    assert_non_null(pl);
+    for (int k = 0; k < 2; k++)
+        for (size_t i = 0; i < n; i++) {
+            double c[3], xyz[3];
+            for (int j = 0; j < 3; j++) {
+                double v = img[k][3 * i + (size_t)j] / 255.0;
+                c[j] = v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+            }
+            ref_lin_to_xyz(c, xyz);
+            double yy = xyz[1] / ref_white[1];
+            pl[(4 * (size_t)k + 0) * n + i] = 116.0 * yy - 16.0;
+            pl[(4 * (size_t)k + 1) * n + i] = 500.0 * (xyz[0] / ref_white[0] - yy);
+            pl[(4 * (size_t)k + 2) * n + i] = 200.0 * (yy - xyz[2] / ref_white[2]);
+            pl[(4 * (size_t)k + 3) * n + i] = yy;
+        }
+    const double green[3] = {0, 1, 0}, blue[3] = {0, 0, 1};
+    double lg[3], lb[3];
+    ref_hunt_lab(green, lg);
+    ref_hunt_lab(blue, lb);
+    const double cmax = pow(ref_hyab(lg, lb), 0.7), pcc = 0.4 * cmax;
+    float *map = malloc(n * sizeof(float));
+    assert_non_null(map);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double lab[2][3], edge[2], point[2];
+            for (int k = 0; k < 2; k++) {
+                const double *py = pl + 4 * (size_t)k * n, *pcx = py + n, *pcz = pcx + n,
+                             *pn = pcz + n;
+                double ycc[3] = {ref_filter(py, w, h, x, y, wy, wy, rs),
+                                 ref_filter(pcx, w, h, x, y, wcx, wcx, rs),
+                                 ref_filter(pcz, w, h, x, y, wz1, wz1, rs) +
+                                     ref_filter(pcz, w, h, x, y, wz2, wz2, rs)};
+                double yy = (ycc[0] + 16.0) / 116.0;
+                double xyz[3] = {(yy + ycc[1] / 500.0) * ref_white[0], yy,
+                                 (yy - ycc[2] / 200.0) * ref_white[2]};
+                double rgb[3] = {
+                    3.241003275 * xyz[0] - 1.537398934 * xyz[1] - 0.498615861 * xyz[2],
+                    -0.969224334 * xyz[0] + 1.875930071 * xyz[1] + 0.041554224 * xyz[2],
+                    0.055639423 * xyz[0] - 0.204011202 * xyz[1] + 1.057148933 * xyz[2]};
+                for (int j = 0; j < 3; j++)
+                    rgb[j] = rgb[j] < 0 ? 0 : rgb[j] > 1 ? 1 : rgb[j];
+                ref_hunt_lab(rgb, lab[k]);
+                double dx = ref_filter(pn, w, h, x, y, dg, g, rf);
+                double dy = ref_filter(pn, w, h, x, y, g, dg, rf);
+                double ddx = ref_filter(pn, w, h, x, y, ddg, g, rf);
+                double ddy = ref_filter(pn, w, h, x, y, g, ddg, rf);
+                edge[k] = sqrt(dx * dx + dy * dy);
+                point[k] = sqrt(ddx * ddx + ddy * ddy);
+            }
+            double d = pow(ref_hyab(lab[0], lab[1]), 0.7);
+            double colour = d < pcc ? d * 0.95 / pcc : 0.95 + (d - pcc) / (cmax - pcc) * 0.05;
+            double de = fabs(edge[0] - edge[1]), dpt = fabs(point[0] - point[1]);
+            double feature = pow((de > dpt ? de : dpt) / sqrt(2.0), 0.5);
+            map[(size_t)y * (size_t)w + (size_t)x] = (float)pow(colour, 1.0 - feature);
+        }
+    free(pl);
+    free(wy);
+    return map;
+}
+
+/* glint's map against the direct one, pixel by pixel: float32 against
+ * double, so close but not equal */
+static void map_against_direct(const uint8_t *a, const uint8_t *b, int w, int h, double ppd,
+                               const char *what)
+{
+    float *map = NULL;
+    assert_int_equal(glint_flip_ldr(a, b, w, h, ppd, 2, &map, NULL), GLINT_OK);
+    const uint8_t *img[2] = {a, b};
+    float *ref = ref_map(img, w, h, ppd);
+    double worst = 0, sum = 0, rsum = 0;
+    size_t at = 0;
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++) {
+        double d = fabs((double)map[i] - (double)ref[i]);
+        if (d > worst)
+            worst = d, at = i;
+        sum += map[i], rsum += ref[i];
+    }
+    double n = (double)w * (double)h;
+    print_message("%s: worst pixel %.3g (%g against %g), means %.9f and %.9f\n", what, worst,
+                  (double)map[at], (double)ref[at], sum / n, rsum / n);
+    if (!(worst < 2e-4 && fabs(sum - rsum) / n < 2e-6))
+        fail_msg("%s: worst pixel off by %g, means %.9f and %.9f", what, worst, sum / n,
+                 rsum / n);
+    free(map);
+    free(ref);
+}
+
+static void map_matches_direct_computation(void **state)
+{
+    (void)state;
+    const int w = 97, h = 53;
+    uint8_t *a = pattern(w, h), *b = pattern(w, h);
+    for (size_t i = 0; i < 3 * (size_t)w * (size_t)h; i += 5)
+        b[i] = (uint8_t)(b[i] ^ 0x2c);
+    map_against_direct(a, b, w, h, 40.0, "pattern, 40 ppd");
+    map_against_direct(a, b, w, h, 9.5, "pattern, 9.5 ppd");
+    /* near black and near white, small and large differences */
+    for (size_t i = 0; i < 3 * (size_t)w * (size_t)h; i++) {
+        a[i] = (uint8_t)(i % 7 == 0 ? 255 : i % 11 == 0 ? 1 : a[i] / 16);
+        b[i] = (uint8_t)(i % 13 == 0 ? 255 - a[i] : a[i] + (i % 3 == 0));
+    }
+    map_against_direct(a, b, w, h, 25.0, "dark, 25 ppd");
+    free(a), free(b);
+}
+
+/* wider than a strip of columns (320) and taller than a band: the same
+ * bits for any thread count, and where strips meet */
+static void same_bits_across_strips(void **state)
+{
+    (void)state;
+    const int w = 1000, h = 150;
+    uint8_t *a = pattern(w, h), *b = pattern(w, h);
+    for (size_t i = 0; i < 3 * (size_t)w * (size_t)h; i += 11)
+        b[i] = (uint8_t)(b[i] ^ 0x51);
+    float *m1 = NULL, *m2 = NULL, *m3 = NULL;
+    assert_int_equal(glint_flip_ldr(a, b, w, h, 80.0, 1, &m1, NULL), GLINT_OK);
+    assert_int_equal(glint_flip_ldr(a, b, w, h, 80.0, 2, &m2, NULL), GLINT_OK);
+    assert_int_equal(glint_flip_ldr(a, b, w, h, 80.0, 3, &m3, NULL), GLINT_OK);
+    assert_memory_equal(m1, m2, (size_t)w * (size_t)h * sizeof(float));
+    assert_memory_equal(m1, m3, (size_t)w * (size_t)h * sizeof(float));
+    /* 120 columns of the pair alone: away from their borders (by more
+     * than the filters' radii, 11 and 10 pixels at 80 ppd) the same bits
+     * as in the whole */
+    const int x0 = 300, cw = 120;
+    uint8_t *ca = malloc(3 * (size_t)cw * (size_t)h), *cb = malloc(3 * (size_t)cw * (size_t)h);
+    assert_non_null(ca);
+    assert_non_null(cb);
+    for (int y = 0; y < h; y++) {
+        memcpy(ca + 3 * (size_t)y * (size_t)cw, a + 3 * ((size_t)y * (size_t)w + (size_t)x0),
+               3 * (size_t)cw);
+        memcpy(cb + 3 * (size_t)y * (size_t)cw, b + 3 * ((size_t)y * (size_t)w + (size_t)x0),
+               3 * (size_t)cw);
+    }
+    float *mc = NULL;
+    assert_int_equal(glint_flip_ldr(ca, cb, cw, h, 80.0, 1, &mc, NULL), GLINT_OK);
+    for (int y = 0; y < h; y++)
+        for (int x = 20; x < cw - 20; x++)
+            if (memcmp(&mc[(size_t)y * (size_t)cw + (size_t)x],
+                       &m1[(size_t)y * (size_t)w + (size_t)(x0 + x)], sizeof(float)) != 0)
+                fail_msg("column %d row %d: %g alone, %g in the whole", x0 + x, y,
+                         (double)mc[(size_t)y * (size_t)cw + (size_t)x],
+                         (double)m1[(size_t)y * (size_t)w + (size_t)(x0 + x)]);
+    free(m1), free(m2), free(m3), free(mc), free(a), free(b), free(ca), free(cb);
+}
+
 /* the pooled values by their definition: a sorted copy (qsort), each
  * percentile its own walk, the sums in double */
 static int cmp_float(const void *a, const void *b)
@@ -389,6 +631,8 @@ int main(void)
         cmocka_unit_test(more_contrast_more_error),
         cmocka_unit_test(moved_edge_beats_spread_change),
         cmocka_unit_test(same_bits_any_thread_count),
+        cmocka_unit_test(same_bits_across_strips),
+        cmocka_unit_test(map_matches_direct_computation),
         cmocka_unit_test(default_ppd),
         cmocka_unit_test(weighted_percentiles),
         cmocka_unit_test(stats_bits_of_definition),
