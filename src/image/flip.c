@@ -327,6 +327,21 @@ FLIP_INLINE vf powv(vf x, vf y)
     return sel(pos, r, at0);
 }
 
+/* the cube root of t > 0 (normal): a first guess from the bits (the
+ * exponent divided by 3), then two steps of Halley's iteration, each
+ * tripling the correct digits (within 4 units in the last place of powf's
+ * t^(1/3), 1 on average) */
+FLIP_INLINE vf cbrtv(vf t)
+{
+    const vf third = __builtin_convertvector((vi)t, vf) * (1.0f / 3.0f);
+    vf y = (vf)(__builtin_convertvector(third, vi) + 709921077);
+    for (int i = 0; i < 2; i++) {
+        const vf y3 = y * y * y;
+        y = y * (y3 + 2.0f * t) / (2.0f * y3 + t);
+    }
+    return y;
+}
+
 FLIP_INLINE vf lab_fv(vf t)
 {
     const float d = 6.0f / 29.0f;
@@ -334,7 +349,9 @@ FLIP_INLINE vf lab_fv(vf t)
     const float d3 = d * d2;
     const float k = 1.0f / (3.0f * d2);
     const float c = 4.0f / 29.0f;
-    return sel(t > d3, powv(t, splat(1.0f / 3.0f)), k * t + c);
+    /* below d3 the line; t (and so the guess) may then be 0 or anything,
+     * and the root is not used */
+    return sel(t > d3, cbrtv(t), k * t + c);
 }
 
 FLIP_INLINE vf clampv(vf v)
@@ -345,7 +362,7 @@ FLIP_INLINE vf clampv(vf v)
 
 /* the Hunt-adjusted CIELab of eight filtered YCxCz colours: to XYZ, to
  * linear sRGB (D65), clamped to [0,1], back to XYZ, to CIELab (its cube
- * roots by powv), a and b scaled by 0.01 L; in float, each operation as
+ * roots by cbrtv), a and b scaled by 0.01 L; in float, each operation as
  * the reference orders it */
 FLIP_INLINE void hunt_labv(vf yy, vf cx, vf cz, vf lab[3])
 {
