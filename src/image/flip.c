@@ -85,14 +85,6 @@ static void xyz_to_lab(const float xyz[3], float lab[3])
     lab[2] = 200.0f * (fy - fz);
 }
 
-static void xyz_to_ycxcz(const float xyz[3], float out[3])
-{
-    float x = xyz[0] * inv_white[0], y = xyz[1] * inv_white[1], z = xyz[2] * inv_white[2];
-    out[0] = 116.0f * y - 16.0f;
-    out[1] = 500.0f * (x - y);
-    out[2] = 200.0f * (y - z);
-}
-
 static float clamp01(float v)
 {
     float lo = v > 0.0f ? v : 0.0f;
@@ -426,7 +418,7 @@ typedef struct flip_band {
     size_t ring;
     size_t stride; /* floats a ring row takes: the widest strip rounded up to 16 */
     float *rows;   /* 2 * H_PLANES * ring rows of stride */
-    float *padded; /* 4 rows of stride + 2 rmax */
+    float *padded; /* 4 rows of stride + 2 rmax + VW */
     size_t *off;   /* 2 rs + 1 spatial taps, then 2 rf + 1 feature taps */
 } flip_band;
 
@@ -512,23 +504,38 @@ FLIP_CLONES static void horizontal_row(const flip_band *b, int y)
 {
     const flip_job *job = b->job;
     const int w = job->width, rmax = job->rmax, sw = b->sw;
-    const size_t padded = b->stride + 2 * (size_t)rmax;
+    const size_t padded = b->stride + 2 * (size_t)rmax + VW;
     float *py = b->padded, *pcx = py + padded, *pcz = pcx + padded, *pn = pcz + padded;
     for (int img = 0; img < 2; img++) {
         const uint8_t *row = job->image[img] + (size_t)y * (size_t)w * 3;
-        /* the strip's columns and rmax either side, clamped to the image */
-        for (int i = 0; i < sw + 2 * rmax; i++) {
+        /* the strip's columns and rmax either side, clamped to the image:
+         * their linear RGB, then eight at a time their YCxCz (the same
+         * operations as linear_to_xyz and xyz_to_ycxcz) */
+        const int count = sw + 2 * rmax, vcount = (count + VW - 1) / VW * VW;
+        for (int i = 0; i < vcount; i++) {
             const int xc = b->sx - rmax + i;
             const size_t x = (size_t)(xc < 0 ? 0 : xc > w - 1 ? w - 1 : xc);
-            float rgb[3], xyz[3], ycc[3];
-            for (size_t c = 0; c < 3; c++)
-                rgb[c] = job->lut[row[3 * x + c]];
-            linear_to_xyz(rgb, xyz);
-            xyz_to_ycxcz(xyz, ycc);
-            py[i] = ycc[0];
-            pcx[i] = ycc[1];
-            pcz[i] = ycc[2];
-            pn[i] = ycc[0] * (1.0f / 116.0f) + 16.0f / 116.0f;
+            const int in = i < count;
+            py[i] = in ? job->lut[row[3 * x]] : 0.0f;
+            pcx[i] = in ? job->lut[row[3 * x + 1]] : 0.0f;
+            pcz[i] = in ? job->lut[row[3 * x + 2]] : 0.0f;
+        }
+        const float m00 = 10135552.0f / 24577794.0f, m01 = 8788810.0f / 24577794.0f,
+                    m02 = 4435075.0f / 24577794.0f;
+        const float m10 = 2613072.0f / 12288897.0f, m11 = 8788810.0f / 12288897.0f,
+                    m12 = 887015.0f / 12288897.0f;
+        const float m20 = 1425312.0f / 73733382.0f, m21 = 8788810.0f / 73733382.0f,
+                    m22 = 70074185.0f / 73733382.0f;
+        for (int i = 0; i < vcount; i += VW) {
+            const vf r = ldv(py + i), g = ldv(pcx + i), bl = ldv(pcz + i);
+            const vf X = (m00 * r + m01 * g + m02 * bl) * inv_white[0];
+            const vf Y = (m10 * r + m11 * g + m12 * bl) * inv_white[1];
+            const vf Z = (m20 * r + m21 * g + m22 * bl) * inv_white[2];
+            const vf yy = 116.0f * Y - 16.0f;
+            stv(py + i, yy);
+            stv(pcx + i, 500.0f * (X - Y));
+            stv(pcz + i, 200.0f * (Y - Z));
+            stv(pn + i, yy * (1.0f / 116.0f) + 16.0f / 116.0f);
         }
         const int ds = rmax - job->rs, df = rmax - job->rf;
         const float *const is[4] = {py + ds, pcx + ds, pcz + ds, pcz + ds};
@@ -635,7 +642,7 @@ static void band(size_t k, void *ctx)
     b.stride = (size_t)width;
     size_t bytes = 2 * H_PLANES * b.ring * b.stride * sizeof(float);
     b.rows = aligned_alloc(64, (bytes + 63) / 64 * 64);
-    b.padded = malloc(4 * (b.stride + 2 * (size_t)rmax) * sizeof(float));
+    b.padded = malloc(4 * (b.stride + 2 * (size_t)rmax + VW) * sizeof(float));
     b.off = malloc((size_t)(2 * job->rs + 1 + 2 * job->rf + 1) * sizeof(size_t));
     if (!b.rows || !b.padded || !b.off) {
         job->failed = 1;
