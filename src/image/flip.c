@@ -213,10 +213,13 @@ static void feature_filters(float ppd, int r, float *g, float *dg, float *ddg)
 
 #if defined(__GNUC__) && !defined(__clang__)
 #define FLIP_INLINE static inline __attribute__((always_inline))
-/* the 32-byte vectors never cross a call that is not inlined */
-#pragma GCC diagnostic ignored "-Wpsabi"
 #else
 #define FLIP_INLINE static inline
+#endif
+#if defined(__GNUC__)
+/* the 32-byte vectors never cross a call that is not inlined (GCC and
+ * clang warn that passing them without AVX is another ABI) */
+#pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
 /* The passes' row functions, once for AVX2 and once for the baseline,
