@@ -1,11 +1,20 @@
 /* LDR-FLIP in float32, in the reference implementation's order of
  * operations where it changes bits: each filter sum runs over its taps in
- * ascending order from 0.0f, products left to right. Each band of rows
- * streams: a row's horizontal filters (with its colour conversion in
- * front) into a ring of rows, then, once the rows it reaches are there, a
- * row's vertical filters with everything per pixel after them. Every pixel
- * is computed on its own from the same inputs in the same order, so the
- * bits do not depend on how the rows are shared out. */
+ * ascending order from 0.0f, products left to right. The powers are not
+ * powf's: the cube roots of the Lab conversion by Halley's iteration, the
+ * 0.7 power and the final one by float log2 and exp2 polynomials, the 1/2
+ * power by sqrt (each within a few units in the last place of powf; the
+ * means of tests/data/flip agree with the reference's to under 7e-7).
+ *
+ * Each band of rows streams, one strip of at most STRIP columns after
+ * another: a row's horizontal filters (with its colour conversion in
+ * front) into a ring of rows that stays in L2, then, once the rows it
+ * reaches are there, a row's vertical filters with everything per pixel
+ * after them, 16 pixels at a time. Every pixel is computed on its own from
+ * the same inputs in the same order, in the compiler's vectors of eight
+ * lanes (IEEE per lane, no FMA), so the bits do not depend on how the
+ * rows and columns are shared out, nor on the instructions (the AVX2
+ * clone, SSE2, NEON or scalar code). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>

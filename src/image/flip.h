@@ -2,7 +2,9 @@
  * (Andersson, Nilsson, Akenine-Möller, Oskarsson, Åström, Fairchild,
  * "FLIP: A Difference Evaluator for Alternating Images", HPG 2020), as the
  * reference implementation's version 1.x computes it: float32 throughout,
- * separable filters, borders clamped. Needs neither libspng nor cairo. */
+ * separable filters summed in its order, borders clamped; its powers by
+ * polynomials within a few units in the last place of powf's. Needs
+ * neither libspng nor cairo. */
 #ifndef GLINT_IMAGE_FLIP_H
 #define GLINT_IMAGE_FLIP_H
 
@@ -27,10 +29,11 @@ double glint_flip_ppd(double monitor_width_m, double resolution_x, double distan
 /* The LDR-FLIP error map of two images of width x height pixels, rgb8 (3
  * bytes a pixel, row-major, sRGB): *map is set to width*height floats in
  * [0,1], row-major, to free() with free(). ppd: pixels per degree (in
- * [0.001, 100000], used as a float). threads: 0 = one per core; the map's bits are the
- * same for any thread count. Errors: GLINT_ERR_INVALID (NULL pointers,
- * sizes <= 0, more than 2^28 pixels), GLINT_ERR_DOMAIN (ppd), and
- * GLINT_ERR_NO_MEMORY; *map is NULL after any error. */
+ * [0.001, 100000], used as a float). threads: 0 = one per core; the map's
+ * bits are the same for any thread count and any CPU (with AVX2 or
+ * without). Errors: GLINT_ERR_INVALID (NULL pointers, sizes <= 0, more
+ * than 2^28 pixels), GLINT_ERR_DOMAIN (ppd), and GLINT_ERR_NO_MEMORY; *map
+ * is NULL after any error. */
 glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int width, int height,
                             double ppd, unsigned threads, float **map, glint_error *err);
 
@@ -42,8 +45,11 @@ typedef struct glint_flip_stats {
     double mean, weighted_median, first_quartile, third_quartile, max;
 } glint_flip_stats;
 
-/* GLINT_ERR_INVALID for NULL or count 0, GLINT_ERR_NO_MEMORY when the
- * sorted copy cannot be made. */
+/* The values are sorted by their bits (a bucket pass, then each bucket in
+ * cache), the same order as by value; -0 and +0 add alike. Needs 4 bytes a
+ * value, and 4 more a value of the largest bucket. GLINT_ERR_INVALID for
+ * NULL or count 0, GLINT_ERR_NO_MEMORY when the sorted copy cannot be
+ * made. */
 glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stats *out,
                                  glint_error *err);
 
