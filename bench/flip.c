@@ -4,7 +4,11 @@
  * threads, one a file), computes the map and pools it. Each stage is
  * also timed alone: the two files read one after the other and side by
  * side, the map (glint_flip_ldr), the pooling (glint_flip_stats_of).
- * Medians of RUNS runs; each stage's share of the whole path.
+ * Medians of RUNS runs; each stage's share of the whole path; and the
+ * first whole path, before any other, whose large buffers are pages the
+ * process has not touched yet (as in a `glint diff` process; on some
+ * virtual machines the page faults cost tens of milliseconds; later runs
+ * reuse the pages malloc kept).
  *   bench_flip [THREADS [RUNS]]   (THREADS 0: one per core; default 2, 7) */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
@@ -98,11 +102,15 @@ int main(int argc, char **argv)
     }
     int status = 1;
     glint_flip_stats st = {0};
-    for (int r = 0; r < runs; r++) {
+    double cold = 0;
+    for (int r = -1; r < runs; r++) {
         read_job job[2] = {{.path = pa}, {.path = pb}};
         float *map = NULL;
+        double t0;
+        if (r < 0)
+            goto whole; /* the first whole path, on memory the process has not used yet */
         /* the stages alone */
-        double t0 = now();
+        t0 = now();
         if (read_pair(job, 0) != 0)
             goto out;
         t_serial[r] = now() - t0;
@@ -133,6 +141,7 @@ int main(int argc, char **argv)
         }
         t_stats[r] = now() - t0;
         free(map);
+    whole:
         /* the whole path, as glint diff runs it */
         t0 = now();
         if (read_pair(job, 1) != 0)
@@ -146,7 +155,10 @@ int main(int argc, char **argv)
             goto out;
         }
         free(map);
-        t_total[r] = now() - t0;
+        if (r < 0)
+            cold = now() - t0;
+        else
+            t_total[r] = now() - t0;
     }
     double serial = 1e3 * median(t_serial, (size_t)runs), pair = 1e3 * median(t_pair, (size_t)runs);
     double flip = 1e3 * median(t_flip, (size_t)runs), stats = 1e3 * median(t_stats, (size_t)runs);
@@ -161,7 +173,8 @@ int main(int argc, char **argv)
     printf("  stages summed                   %7.1f ms  (load %.0f%%, flip %.0f%%, stats %.0f%%)\n",
            pair + flip + stats, 100 * pair / (pair + flip + stats),
            100 * flip / (pair + flip + stats), 100 * stats / (pair + flip + stats));
-    printf("  whole path: read, flip, pool    %7.1f ms\n", total);
+    printf("  whole path: read, flip, pool    %7.1f ms  (the first run, on fresh memory: %.1f ms)\n",
+           total, 1e3 * cold);
     printf("  mean %.6f, weighted median %.6f, quartiles %.6f %.6f, max %.6f\n", st.mean,
            st.weighted_median, st.first_quartile, st.third_quartile, st.max);
     status = 0;
