@@ -213,8 +213,10 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 add_library(glint_image STATIC src/image/image.c src/image/image_read.c src/image/colour.c src/image/compare.c
   src/image/flip.c src/image/montage.c)
-# flip.c's 32-byte vectors are only passed to inlined functions: no note on their ABI
-set_source_files_properties(src/image/flip.c PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+# flip.c's 32-byte vectors are only passed to inlined functions: no note on their ABI;
+# its AVX2 clone only with GLINT_SIMD
+set_source_files_properties(src/image/flip.c PROPERTIES COMPILE_OPTIONS -Wno-psabi
+  COMPILE_DEFINITIONS GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
 target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::ZLIB PkgConfig::CAIRO
   Threads::Threads m)

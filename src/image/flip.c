@@ -233,8 +233,9 @@ static void feature_filters(float ppd, int r, float *g, float *dg, float *ddg)
 
 /* The passes' row functions, once for AVX2 and once for the baseline,
  * chosen at load time; the same bits either way (no FMA: the build's
- * -ffp-contract=off holds in both). */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+ * -ffp-contract=off holds in both). Not with GLINT_SIMD=OFF. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
+    (!defined(GLINT_HAVE_X86_SIMD) || GLINT_HAVE_X86_SIMD)
 #define FLIP_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define FLIP_CLONES
