@@ -15,10 +15,14 @@
  * lanes (IEEE per lane, no FMA), so the bits do not depend on how the
  * rows and columns are shared out, nor on the instructions (the AVX2
  * clone, SSE2, NEON or scalar code). */
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #if defined(__x86_64__)
 #include <xmmintrin.h>
@@ -49,6 +53,26 @@ static const float inv_white[3] = {1.052156925f, 1.000000000f, 0.918357670f};
 
 enum { MAX_RADIUS = 1 << 20 };
 #define MAX_PIXELS ((size_t)1 << 28)
+
+/* malloc, in 2 MiB pages where Linux gives them (as glint_image_alloc):
+ * the map and the pooling's keys are 8 MiB at 1080p, and a fresh 4 KiB
+ * page costs a fault when first touched (about 16 us in some VMs: 2048 of
+ * them, over 20 ms, for one such buffer). Freed with free(). */
+static void *big_alloc(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= huge) {
+        size_t size = (bytes + huge - 1) / huge * huge;
+        void *p = aligned_alloc(huge, size);
+        if (p) {
+            madvise(p, size, MADV_HUGEPAGE); /* advice: without it, small pages */
+            return p;
+        }
+    }
+#endif
+    return malloc(bytes);
+}
 
 /* ---- colour, one pixel at a time ---- */
 
@@ -711,7 +735,7 @@ glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int w
 
     flip_job *job = calloc(1, sizeof *job);
     float *weights = malloc((size_t)(4 * (2 * rs + 1) + 3 * (2 * rf + 1)) * sizeof(float));
-    float *out = malloc(pixels * sizeof(float));
+    float *out = big_alloc(pixels * sizeof(float));
     if (!job || !weights || !out) {
         free(job), free(weights), free(out);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip: no memory for a %dx%d map", width,
@@ -822,7 +846,7 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
     const size_t buckets = (size_t)1 << TOP;
     const unsigned low = 32 - TOP;
     size_t *start = calloc(buckets + 1, sizeof *start);
-    uint32_t *keys = malloc(count * sizeof(uint32_t));
+    uint32_t *keys = big_alloc(count * sizeof(uint32_t));
     if (!start || !keys) {
         free(start), free(keys);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
@@ -860,7 +884,7 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
             continue;
         uint32_t *bk = keys + start[b];
         if (n > 1) {
-            if (!tmp && !(tmp = malloc(largest * sizeof *tmp))) {
+            if (!tmp && !(tmp = big_alloc(largest * sizeof *tmp))) {
                 free(start), free(keys);
                 return glint__fail(err, GLINT_ERR_NO_MEMORY,
                                    "flip stats: no memory for %zu values", count);
