@@ -460,7 +460,7 @@ typedef struct flip_band {
 } flip_band;
 
 /* columns a strip takes at most: its ring of rows then stays in a core's
- * L2 cache (2 * 7 * 21 rows of 320 floats at the default ppd, 376 KiB) */
+ * L2 cache (2 * 7 * 21 rows of 320 floats at the default ppd, 368 KiB) */
 enum { STRIP = 320 };
 
 static float *plane(const flip_band *b, int img, int which)
