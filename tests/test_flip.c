@@ -581,6 +581,11 @@ static void stats_bits_of_definition(void **state)
     for (size_t i = 0; i < n; i++)
         v[i] = (float)(NEXT() >> 8) / 16777216.0f - 0.9f;
     stats_match_definition(v, n, "mostly negative");
+    for (size_t i = 0; i < 3000; i++) {
+        uint32_t r = NEXT();
+        v[i] = ldexpf(1.0f + (float)(r >> 12) / 1048576.0f, -(int)(r % 61));
+    }
+    stats_match_definition(v, 3000, "few values, many buckets");
     v[0] = 0.625f;
     stats_match_definition(v, 1, "one value");
     memset(v, 0, n * sizeof(float));

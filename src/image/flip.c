@@ -883,7 +883,17 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
         if (n == 0)
             continue;
         uint32_t *bk = keys + start[b];
-        if (n > 1) {
+        if (n <= 32) {
+            /* a small bucket: insertion sort (a radix pass would clear and
+             * sum 2048 counts for it) */
+            for (size_t i = 1; i < n; i++) {
+                uint32_t k = bk[i];
+                size_t j = i;
+                for (; j > 0 && bk[j - 1] > k; j--)
+                    bk[j] = bk[j - 1];
+                bk[j] = k;
+            }
+        } else {
             if (!tmp && !(tmp = big_alloc(largest * sizeof *tmp))) {
                 free(start), free(keys);
                 return glint__fail(err, GLINT_ERR_NO_MEMORY,
