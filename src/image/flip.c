@@ -1,14 +1,33 @@
 /* LDR-FLIP in float32, in the reference implementation's order of
  * operations where it changes bits: each filter sum runs over its taps in
- * ascending order from 0.0f, products left to right. Each band of rows
- * streams: a row's horizontal filters (with its colour conversion in
- * front) into a ring of rows, then, once the rows it reaches are there, a
- * row's vertical filters with everything per pixel after them. Every pixel
- * is computed on its own from the same inputs in the same order, so the
- * bits do not depend on how the rows are shared out. */
+ * ascending order from 0.0f, products left to right. The powers are not
+ * powf's: the cube roots of the Lab conversion by Halley's iteration, the
+ * 0.7 power and the final one by float log2 and exp2 polynomials, the 1/2
+ * power by sqrt (each within a few units in the last place of powf; the
+ * means of tests/data/flip agree with the reference's to under 7e-7).
+ *
+ * Each band of rows streams, one strip of at most STRIP columns after
+ * another: a row's horizontal filters (with its colour conversion in
+ * front) into a ring of rows that stays in L2, then, once the rows it
+ * reaches are there, a row's vertical filters with everything per pixel
+ * after them, 16 pixels at a time. Every pixel is computed on its own from
+ * the same inputs in the same order, in the compiler's vectors of eight
+ * lanes (IEEE per lane, no FMA), so the bits do not depend on how the
+ * rows and columns are shared out, nor on the instructions (the AVX2
+ * clone, SSE2, NEON or scalar code). */
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 
 #include "../common/error.h"
 #include "../common/parallel.h"
@@ -25,8 +44,8 @@ static const float csf_b1[3] = {0.0047f, 0.0053f, 0.04f};
 static const float csf_a2[3] = {0.0f, 0.0f, 13.5f};
 static const float csf_b2[3] = {1.0e-5f, 1.0e-5f, 0.025f};
 
-static const float flip_qc = 0.7f, flip_pc = 0.4f, flip_pt = 0.95f, flip_w = 0.082f,
-                   flip_qf = 0.5f;
+static const float flip_qc = 0.7f, flip_pc = 0.4f, flip_pt = 0.95f, flip_w = 0.082f;
+/* the feature exponent qf is 1/2: its power is a square root */
 
 /* D65 white and its reciprocal */
 static const float white[3] = {0.950428545f, 1.000000000f, 1.088900371f};
@@ -34,6 +53,26 @@ static const float inv_white[3] = {1.052156925f, 1.000000000f, 0.918357670f};
 
 enum { MAX_RADIUS = 1 << 20 };
 #define MAX_PIXELS ((size_t)1 << 28)
+
+/* malloc, in 2 MiB pages where Linux gives them (as glint_image_alloc):
+ * the map and the pooling's keys are 8 MiB at 1080p, and a fresh 4 KiB
+ * page costs a fault when first touched (about 16 us in some VMs: 2048 of
+ * them, over 20 ms, for one such buffer). Freed with free(). */
+static void *big_alloc(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= huge) {
+        size_t size = (bytes + huge - 1) / huge * huge;
+        void *p = aligned_alloc(huge, size);
+        if (p) {
+            madvise(p, size, MADV_HUGEPAGE); /* advice: without it, small pages */
+            return p;
+        }
+    }
+#endif
+    return malloc(bytes);
+}
 
 /* ---- colour, one pixel at a time ---- */
 
@@ -59,14 +98,6 @@ static void linear_to_xyz(const float rgb[3], float xyz[3])
     xyz[2] = m20 * r + m21 * g + m22 * b;
 }
 
-static void xyz_to_linear(const float xyz[3], float rgb[3])
-{
-    float x = xyz[0], y = xyz[1], z = xyz[2];
-    rgb[0] = 3.241003275f * x + -1.537398934f * y + -0.498615861f * z;
-    rgb[1] = -0.969224334f * x + 1.875930071f * y + 0.041554224f * z;
-    rgb[2] = 0.055639423f * x + -0.204011202f * y + 1.057148933f * z;
-}
-
 static float lab_f(float t)
 {
     const float d = 6.0f / 29.0f;
@@ -87,42 +118,10 @@ static void xyz_to_lab(const float xyz[3], float lab[3])
     lab[2] = 200.0f * (fy - fz);
 }
 
-static void xyz_to_ycxcz(const float xyz[3], float out[3])
-{
-    float x = xyz[0] * inv_white[0], y = xyz[1] * inv_white[1], z = xyz[2] * inv_white[2];
-    out[0] = 116.0f * y - 16.0f;
-    out[1] = 500.0f * (x - y);
-    out[2] = 200.0f * (y - z);
-}
-
-static void ycxcz_to_xyz(const float in[3], float xyz[3])
-{
-    const float y = (in[0] + 16.0f) / 116.0f;
-    const float cx = in[1] / 500.0f;
-    const float cz = in[2] / 200.0f;
-    xyz[0] = (y + cx) * white[0];
-    xyz[1] = y * white[1];
-    xyz[2] = (y - cz) * white[2];
-}
-
 static float clamp01(float v)
 {
     float lo = v > 0.0f ? v : 0.0f;
     return lo > 1.0f ? 1.0f : lo;
-}
-
-/* the Hunt-adjusted CIELab of a filtered YCxCz colour */
-static void ycxcz_to_hunt_lab(const float ycc[3], float lab[3])
-{
-    float xyz[3], rgb[3];
-    ycxcz_to_xyz(ycc, xyz);
-    xyz_to_linear(xyz, rgb);
-    for (int i = 0; i < 3; i++)
-        rgb[i] = clamp01(rgb[i]);
-    linear_to_xyz(rgb, xyz);
-    xyz_to_lab(xyz, lab);
-    lab[1] = 0.01f * lab[0] * lab[1];
-    lab[2] = 0.01f * lab[0] * lab[2];
 }
 
 static float hyab(const float a[3], const float b[3])
@@ -238,6 +237,183 @@ static void feature_filters(float ppd, int r, float *g, float *dg, float *ddg)
     }
 }
 
+/* ---- eight pixels at a time ----
+ *
+ * The compiler's vector types (GCC and clang): each lane an IEEE float or
+ * int as the scalar type, so the bits are those of the same operations one
+ * lane at a time, whatever instructions carry them (SSE2, AVX2, NEON, or
+ * none). Selects are bit masks, both arms computed. */
+
+#if defined(__GNUC__) && !defined(__clang__)
+#define FLIP_INLINE static inline __attribute__((always_inline))
+#else
+#define FLIP_INLINE static inline
+#endif
+#if defined(__GNUC__)
+/* the 32-byte vectors never cross a call that is not inlined (GCC and
+ * clang warn that passing them without AVX is another ABI) */
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+/* The passes' row functions, once for AVX2 and once for the baseline,
+ * chosen at load time; the same bits either way (no FMA: the build's
+ * -ffp-contract=off holds in both). Not with GLINT_SIMD=OFF. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
+    (!defined(GLINT_HAVE_X86_SIMD) || GLINT_HAVE_X86_SIMD)
+#define FLIP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FLIP_CLONES
+#endif
+
+enum { VW = 8 };
+typedef float vf __attribute__((vector_size(4 * VW)));
+typedef int32_t vi __attribute__((vector_size(4 * VW)));
+typedef float vf4 __attribute__((vector_size(16)));
+
+FLIP_INLINE vf ldv(const float *p)
+{
+    vf v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+FLIP_INLINE void stv(float *p, vf v) { memcpy(p, &v, sizeof v); }
+
+FLIP_INLINE vf splat(float f) { return (vf){f, f, f, f, f, f, f, f}; }
+
+/* m ? a : b, lane by lane (m all ones or all zeros) */
+FLIP_INLINE vf sel(vi m, vf a, vf b) { return (vf)((m & (vi)a) | (~m & (vi)b)); }
+
+FLIP_INLINE vf absv(vf a) { return (vf)((vi)a & 0x7fffffff); }
+
+/* square roots, correctly rounded as sqrtf's: SQRTPS on x86-64 (sqrtf
+ * itself is not vectorised, as it may set errno) */
+FLIP_INLINE vf sqrtv(vf a)
+{
+#if defined(__x86_64__)
+    const __m128 lo = _mm_sqrt_ps((__m128)__builtin_shufflevector(a, a, 0, 1, 2, 3));
+    const __m128 hi = _mm_sqrt_ps((__m128)__builtin_shufflevector(a, a, 4, 5, 6, 7));
+    return __builtin_shufflevector((vf4)lo, (vf4)hi, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
+    vf r;
+    for (int i = 0; i < VW; i++)
+        r[i] = sqrtf(a[i]);
+    return r;
+#endif
+}
+
+/* log2 of x, x > 0 and finite: x = m 2^e with m in [sqrt(1/2), sqrt(2)),
+ * log2 m = (2 / ln 2) atanh(r), r = (m - 1) / (m + 1), |r| < 0.1716, by
+ * its series to r^11 (the next term is below 1e-9 of the sum) */
+FLIP_INLINE vf log2v(vf x)
+{
+    const vi sub = x < 1.17549435e-38f; /* subnormal: scaled by 2^24 first */
+    x = sel(sub, x * 16777216.0f, x);
+    const vi u = (vi)x;
+    vf e = __builtin_convertvector((u >> 23) - 127, vf);
+    e = sel(sub, e - 24.0f, e);
+    vf m = (vf)((u & 0x007fffff) | 0x3f800000);
+    const vi big = m > 1.41421356f;
+    m = sel(big, 0.5f * m, m);
+    e = sel(big, e + 1.0f, e);
+    const vf r = (m - 1.0f) / (m + 1.0f), r2 = r * r;
+    vf p = r2 * (1.0f / 11.0f) + 1.0f / 9.0f;
+    p = p * r2 + 1.0f / 7.0f;
+    p = p * r2 + 1.0f / 5.0f;
+    p = p * r2 + 1.0f / 3.0f;
+    p = p * r2 + 1.0f;
+    return e + (r * p) * 2.88539008f; /* 2 / ln 2 */
+}
+
+/* 2^z, z clamped to [-125, 125]: 2^k e^(f ln 2), k the nearest integer,
+ * |f| <= 1/2, e^g by its Taylor series to g^7 */
+FLIP_INLINE vf exp2v(vf z)
+{
+    z = sel(z < -125.0f, splat(-125.0f), z);
+    z = sel(z > 125.0f, splat(125.0f), z);
+    const float shift = 12582912.0f; /* 1.5 * 2^23: adding it rounds to an integer */
+    const vf t = z + shift;
+    const vf k = t - shift;
+    const vf g = (z - k) * 0.693147181f;
+    vf p = g * (1.0f / 5040.0f) + 1.0f / 720.0f;
+    p = p * g + 1.0f / 120.0f;
+    p = p * g + 1.0f / 24.0f;
+    p = p * g + 1.0f / 6.0f;
+    p = p * g + 0.5f;
+    p = p * g + 1.0f;
+    p = p * g + 1.0f;
+    /* the low bits of t are k: k added to p's exponent */
+    return (vf)((vi)p + ((vi)t << 23));
+}
+
+/* x^y for x >= 0 as powf gives it to a few units in the last place: 0^y
+ * is 0 for y > 0, 1 for y = 0 */
+FLIP_INLINE vf powv(vf x, vf y)
+{
+    const vi pos = x > 0.0f;
+    const vf r = exp2v(y * log2v(sel(pos, x, splat(1.0f))));
+    const vf at0 = sel(y > 0.0f, splat(0.0f), sel(y == 0.0f, splat(1.0f), splat(INFINITY)));
+    return sel(pos, r, at0);
+}
+
+/* the cube root of t > 0 (normal): a first guess from the bits (the
+ * exponent divided by 3), then two steps of Halley's iteration, each
+ * tripling the correct digits (within 4 units in the last place of powf's
+ * t^(1/3), 1 on average) */
+FLIP_INLINE vf cbrtv(vf t)
+{
+    const vf third = __builtin_convertvector((vi)t, vf) * (1.0f / 3.0f);
+    vf y = (vf)(__builtin_convertvector(third, vi) + 709921077);
+    for (int i = 0; i < 2; i++) {
+        const vf y3 = y * y * y;
+        y = y * (y3 + 2.0f * t) / (2.0f * y3 + t);
+    }
+    return y;
+}
+
+FLIP_INLINE vf lab_fv(vf t)
+{
+    const float d = 6.0f / 29.0f;
+    const float d2 = d * d;
+    const float d3 = d * d2;
+    const float k = 1.0f / (3.0f * d2);
+    const float c = 4.0f / 29.0f;
+    /* below d3 the line; t (and so the guess) may then be 0 or anything,
+     * and the root is not used */
+    return sel(t > d3, cbrtv(t), k * t + c);
+}
+
+FLIP_INLINE vf clampv(vf v)
+{
+    const vf lo = sel(v > 0.0f, v, splat(0.0f));
+    return sel(lo > 1.0f, splat(1.0f), lo);
+}
+
+/* the Hunt-adjusted CIELab of eight filtered YCxCz colours: to XYZ, to
+ * linear sRGB (D65), clamped to [0,1], back to XYZ, to CIELab (its cube
+ * roots by cbrtv), a and b scaled by 0.01 L; in float, each operation as
+ * the reference orders it */
+FLIP_INLINE void hunt_labv(vf yy, vf cx, vf cz, vf lab[3])
+{
+    const vf y = (yy + 16.0f) / 116.0f, x1 = cx / 500.0f, z1 = cz / 200.0f;
+    const vf X = (y + x1) * white[0], Y = y * white[1], Z = (y - z1) * white[2];
+    const vf r = clampv(3.241003275f * X + -1.537398934f * Y + -0.498615861f * Z);
+    const vf g = clampv(-0.969224334f * X + 1.875930071f * Y + 0.041554224f * Z);
+    const vf b = clampv(0.055639423f * X + -0.204011202f * Y + 1.057148933f * Z);
+    const float m00 = 10135552.0f / 24577794.0f, m01 = 8788810.0f / 24577794.0f,
+                m02 = 4435075.0f / 24577794.0f;
+    const float m10 = 2613072.0f / 12288897.0f, m11 = 8788810.0f / 12288897.0f,
+                m12 = 887015.0f / 12288897.0f;
+    const float m20 = 1425312.0f / 73733382.0f, m21 = 8788810.0f / 73733382.0f,
+                m22 = 70074185.0f / 73733382.0f;
+    const vf fx = lab_fv((m00 * r + m01 * g + m02 * b) * inv_white[0]);
+    const vf fy = lab_fv((m10 * r + m11 * g + m12 * b) * inv_white[1]);
+    const vf fz = lab_fv((m20 * r + m21 * g + m22 * b) * inv_white[2]);
+    lab[0] = 116.0f * fy - 16.0f;
+    lab[1] = 0.01f * lab[0] * (500.0f * (fx - fy));
+    lab[2] = 0.01f * lab[0] * (200.0f * (fy - fz));
+}
+
 /* ---- the passes ---- */
 
 /* rows of the horizontal pass, for image 0 (the reference) and 1 (the test) */
@@ -252,8 +428,11 @@ enum {
     H_PLANES
 };
 
-/* vertical accumulators a pixel row needs, per image */
+/* vertical sums a pixel needs, per image */
 enum { V_Y, V_CX, V_CZ1, V_CZ2, V_DX, V_DDX, V_DY, V_DDY, V_ROWS };
+
+/* pixels a block of the vertical pass and what follows it computes at once */
+enum { BX = 16 };
 
 typedef struct flip_job {
     const uint8_t *image[2];
@@ -269,139 +448,214 @@ typedef struct flip_job {
 
 /* what one band of rows works in: the horizontal pass's rows in a ring of
  * 2 rmax + 1 rows (row yy in slot yy mod ring), a padded row of each
- * channel, and the vertical accumulators */
+ * channel, and the offsets of a row's vertical taps in the ring */
 typedef struct flip_band {
     const flip_job *job;
+    int sx, sw;    /* the strip of columns [sx, sx + sw) being computed */
     size_t ring;
-    float *rows;    /* 2 * H_PLANES * ring rows of width */
-    float *padded;  /* 4 rows of width + 2 rmax */
-    float *acc;     /* 2 * V_ROWS rows of width */
+    size_t stride; /* floats a ring row takes: the widest strip rounded up to 16 */
+    float *rows;   /* 2 * H_PLANES * ring rows of stride */
+    float *padded; /* 4 rows of stride + 2 rmax + VW */
+    size_t *off;   /* 2 rs + 1 spatial taps, then 2 rf + 1 feature taps */
 } flip_band;
+
+/* columns a strip takes at most: its ring of rows then stays in a core's
+ * L2 cache (2 * 7 * 21 rows of 320 floats at the default ppd, 368 KiB) */
+enum { STRIP = 320 };
+
+static float *plane(const flip_band *b, int img, int which)
+{
+    return b->rows + ((size_t)img * H_PLANES + (size_t)which) * b->ring * b->stride;
+}
 
 static float *hrow(const flip_band *b, int img, int which, int y)
 {
-    size_t w = (size_t)b->job->width;
-    size_t slot = (size_t)y % b->ring;
-    return b->rows + (((size_t)img * H_PLANES + (size_t)which) * b->ring + slot) * w;
+    return plane(b, img, which) + ((size_t)y % b->ring) * b->stride;
 }
 
-/* out[x] = sum over taps t of w[t] * in[x + t], for x in [0, n); in is
- * padded so that in[x + t] for t in [0, 2r] is the clamped neighbour */
-static void hfilter(const float *in, const float *w, int r, int n, float *out)
+/* out_k[x] = sum over taps t of w_k[t] * in_k[x + t], for x in [0, n),
+ * for nk (1 to 4) filters with the same taps: each sum over its taps in
+ * ascending order from 0.0f. in_k is padded so that in_k[x + t] for t in
+ * [0, 2r] is the clamped neighbour. */
+FLIP_INLINE void hfilter(int nk, const float *const in[4], const float *const w[4], int r, int n,
+                         float *const out[4])
 {
-    for (int x = 0; x < n; x++)
-        out[x] = 0.0f;
-    for (int t = 0; t <= 2 * r; t++) {
-        const float wt = w[t];
-        const float *src = in + t;
-        for (int x = 0; x < n; x++)
-            out[x] = out[x] + wt * src[x];
+    const int taps = 2 * r + 1;
+    int x = 0;
+    for (; x + 2 * VW <= n; x += 2 * VW) {
+        vf a[4][2] = {{{0}}};
+        for (int t = 0; t < taps; t++)
+            for (int k = 0; k < nk; k++) {
+                const float wt = w[k][t];
+                a[k][0] = a[k][0] + wt * ldv(in[k] + x + t);
+                a[k][1] = a[k][1] + wt * ldv(in[k] + x + t + VW);
+            }
+        for (int k = 0; k < nk; k++) {
+            stv(out[k] + x, a[k][0]);
+            stv(out[k] + x + VW, a[k][1]);
+        }
     }
+    for (; x < n; x++)
+        for (int k = 0; k < nk; k++) {
+            float s = 0.0f;
+            for (int t = 0; t < taps; t++)
+                s = s + w[k][t] * in[k][x + t];
+            out[k][x] = s;
+        }
 }
 
-/* the horizontal pass of image row y into its ring slot */
-static void horizontal_row(const flip_band *b, int y)
+/* out_k[j] = sum over taps t of w_k[t] * (plane_k's ring row at
+ * off[t])[x0 + j], for j in [0, n), n <= BX, for nk (1 to 4) sums with
+ * the same taps; each in ascending order of t from 0.0f */
+FLIP_INLINE void vsum(int nk, const float *const plane_k[4], const float *const w[4],
+                      const size_t *off, int taps, size_t x0, int n, float out[][BX])
+{
+    if (n == BX) {
+        vf a[4][2] = {{{0}}};
+        for (int t = 0; t < taps; t++) {
+            const size_t o = off[t] + x0;
+            for (int k = 0; k < nk; k++) {
+                const float wt = w[k][t];
+                a[k][0] = a[k][0] + wt * ldv(plane_k[k] + o);
+                a[k][1] = a[k][1] + wt * ldv(plane_k[k] + o + VW);
+            }
+        }
+        for (int k = 0; k < nk; k++) {
+            stv(out[k], a[k][0]);
+            stv(out[k] + VW, a[k][1]);
+        }
+        return;
+    }
+    for (int j = 0; j < n; j++)
+        for (int k = 0; k < nk; k++) {
+            float s = 0.0f;
+            for (int t = 0; t < taps; t++)
+                s = s + w[k][t] * plane_k[k][off[t] + x0 + (size_t)j];
+            out[k][j] = s;
+        }
+}
+
+/* the horizontal pass of image row y, the strip's columns, into its ring
+ * slot */
+FLIP_CLONES static void horizontal_row(const flip_band *b, int y)
 {
     const flip_job *job = b->job;
-    const int w = job->width, rmax = job->rmax;
-    const size_t padded = (size_t)w + 2 * (size_t)rmax;
+    const int w = job->width, rmax = job->rmax, sw = b->sw;
+    const size_t padded = b->stride + 2 * (size_t)rmax + VW;
     float *py = b->padded, *pcx = py + padded, *pcz = pcx + padded, *pn = pcz + padded;
     for (int img = 0; img < 2; img++) {
         const uint8_t *row = job->image[img] + (size_t)y * (size_t)w * 3;
-        for (int x = 0; x < w; x++) {
-            float rgb[3], xyz[3], ycc[3];
-            for (int c = 0; c < 3; c++)
-                rgb[c] = job->lut[row[3 * x + c]];
-            linear_to_xyz(rgb, xyz);
-            xyz_to_ycxcz(xyz, ycc);
-            size_t i = (size_t)x + (size_t)rmax;
-            py[i] = ycc[0];
-            pcx[i] = ycc[1];
-            pcz[i] = ycc[2];
-            pn[i] = ycc[0] * (1.0f / 116.0f) + 16.0f / 116.0f;
+        /* the strip's columns and rmax either side, clamped to the image:
+         * their linear RGB, then eight at a time their YCxCz (the same
+         * operations as linear_to_xyz and xyz_to_ycxcz) */
+        const int count = sw + 2 * rmax, vcount = (count + VW - 1) / VW * VW;
+        for (int i = 0; i < vcount; i++) {
+            const int xc = b->sx - rmax + i;
+            const size_t x = (size_t)(xc < 0 ? 0 : xc > w - 1 ? w - 1 : xc);
+            const int in = i < count;
+            py[i] = in ? job->lut[row[3 * x]] : 0.0f;
+            pcx[i] = in ? job->lut[row[3 * x + 1]] : 0.0f;
+            pcz[i] = in ? job->lut[row[3 * x + 2]] : 0.0f;
         }
-        const size_t first = (size_t)rmax, last = (size_t)rmax + (size_t)w - 1;
-        for (size_t i = 0; i < (size_t)rmax; i++) {
-            size_t hi = last + 1 + i;
-            py[i] = py[first], pcx[i] = pcx[first], pcz[i] = pcz[first], pn[i] = pn[first];
-            py[hi] = py[last], pcx[hi] = pcx[last], pcz[hi] = pcz[last], pn[hi] = pn[last];
+        const float m00 = 10135552.0f / 24577794.0f, m01 = 8788810.0f / 24577794.0f,
+                    m02 = 4435075.0f / 24577794.0f;
+        const float m10 = 2613072.0f / 12288897.0f, m11 = 8788810.0f / 12288897.0f,
+                    m12 = 887015.0f / 12288897.0f;
+        const float m20 = 1425312.0f / 73733382.0f, m21 = 8788810.0f / 73733382.0f,
+                    m22 = 70074185.0f / 73733382.0f;
+        for (int i = 0; i < vcount; i += VW) {
+            const vf r = ldv(py + i), g = ldv(pcx + i), bl = ldv(pcz + i);
+            const vf X = (m00 * r + m01 * g + m02 * bl) * inv_white[0];
+            const vf Y = (m10 * r + m11 * g + m12 * bl) * inv_white[1];
+            const vf Z = (m20 * r + m21 * g + m22 * bl) * inv_white[2];
+            const vf yy = 116.0f * Y - 16.0f;
+            stv(py + i, yy);
+            stv(pcx + i, 500.0f * (X - Y));
+            stv(pcz + i, 200.0f * (Y - Z));
+            stv(pn + i, yy * (1.0f / 116.0f) + 16.0f / 116.0f);
         }
         const int ds = rmax - job->rs, df = rmax - job->rf;
-        hfilter(py + ds, job->wy, job->rs, w, hrow(b, img, H_Y, y));
-        hfilter(pcx + ds, job->wcx, job->rs, w, hrow(b, img, H_CX, y));
-        hfilter(pcz + ds, job->wcz1, job->rs, w, hrow(b, img, H_CZ1, y));
-        hfilter(pcz + ds, job->wcz2, job->rs, w, hrow(b, img, H_CZ2, y));
-        hfilter(pn + df, job->dg, job->rf, w, hrow(b, img, H_D, y));
-        hfilter(pn + df, job->ddg, job->rf, w, hrow(b, img, H_DD, y));
-        hfilter(pn + df, job->g, job->rf, w, hrow(b, img, H_G, y));
+        const float *const is[4] = {py + ds, pcx + ds, pcz + ds, pcz + ds};
+        const float *const ws[4] = {job->wy, job->wcx, job->wcz1, job->wcz2};
+        float *const os[4] = {hrow(b, img, H_Y, y), hrow(b, img, H_CX, y),
+                              hrow(b, img, H_CZ1, y), hrow(b, img, H_CZ2, y)};
+        const float *const in_f[4] = {pn + df, pn + df, pn + df, NULL};
+        const float *const wf[4] = {job->dg, job->ddg, job->g, NULL};
+        float *const of[4] = {hrow(b, img, H_D, y), hrow(b, img, H_DD, y), hrow(b, img, H_G, y),
+                              NULL};
+        hfilter(4, is, ws, job->rs, sw, os);
+        hfilter(3, in_f, wf, job->rf, sw, of);
     }
-}
-
-/* acc[x] += w * src[x] */
-static void vaccumulate(float *acc, float wt, const float *src, int n)
-{
-    for (int x = 0; x < n; x++)
-        acc[x] = acc[x] + wt * src[x];
-}
-
-static float remap_colour(float d, float cmax, float pccmax)
-{
-    if (d < pccmax)
-        return d * (flip_pt / pccmax);
-    return flip_pt + ((d - pccmax) / (cmax - pccmax)) * (1.0f - flip_pt);
 }
 
 static int clamp_row(int y, int h) { return y < 0 ? 0 : y > h - 1 ? h - 1 : y; }
 
-/* the vertical pass of row y, and everything per pixel after it */
-static void vertical_row(const flip_band *b, int y)
+/* everything per pixel after the vertical pass, for n <= BX pixels of
+ * the vertical sums v[image][V_...][j] (BX of them set, the ones beyond n
+ * to 0), eight at a time */
+FLIP_INLINE void pixels(const flip_job *job, float v[2][V_ROWS][BX], int n, float *out)
+{
+    const float norm = 1.0f / sqrtf(2.0f);
+    const float cmax = job->cmax, pccmax = job->pccmax;
+    for (int j = 0; j < n; j += VW) {
+#define V(img, i) ldv(&v[img][i][j])
+        vf rl[3], sl[3];
+        hunt_labv(V(0, V_Y), V(0, V_CX), V(0, V_CZ1) + V(0, V_CZ2), rl);
+        hunt_labv(V(1, V_Y), V(1, V_CX), V(1, V_CZ1) + V(1, V_CZ2), sl);
+        const vf da = rl[1] - sl[1], db = rl[2] - sl[2];
+        const vf d = powv(absv(rl[0] - sl[0]) + sqrtv(da * da + db * db), splat(flip_qc));
+        const vf colour = sel(d < pccmax, d * (flip_pt / pccmax),
+                              flip_pt + ((d - pccmax) / (cmax - pccmax)) * (1.0f - flip_pt));
+        const vf rdx = V(0, V_DX), rdy = V(0, V_DY), rddx = V(0, V_DDX), rddy = V(0, V_DDY);
+        const vf sdx = V(1, V_DX), sdy = V(1, V_DY), sddx = V(1, V_DDX), sddy = V(1, V_DDY);
+#undef V
+        const vf edge_r = sqrtv(rdx * rdx + rdy * rdy), edge_s = sqrtv(sdx * sdx + sdy * sdy);
+        const vf point_r = sqrtv(rddx * rddx + rddy * rddy);
+        const vf point_s = sqrtv(sddx * sddx + sddy * sddy);
+        const vf de = absv(edge_r - edge_s), dp = absv(point_r - point_s);
+        /* the feature difference to the power qf = 1/2 */
+        const vf feature = sqrtv(norm * sel(de > dp, de, dp));
+        const vf e = powv(colour, 1.0f - feature);
+        if (j + VW <= n) {
+            stv(out + j, e);
+        } else {
+            for (int i = 0; i < n - j; i++)
+                out[j + i] = e[i];
+        }
+    }
+}
+
+/* the vertical pass of row y, and everything per pixel after it, BX
+ * pixels at a time */
+FLIP_CLONES static void vertical_row(const flip_band *b, int y)
 {
     const flip_job *job = b->job;
-    const int w = job->width, h = job->height;
-    float *acc = b->acc;
-    const float norm = 1.0f / sqrtf(2.0f);
-    memset(acc, 0, 2 * V_ROWS * (size_t)w * sizeof(float));
-    for (int img = 0; img < 2; img++) {
-        float *a = acc + (size_t)img * V_ROWS * (size_t)w;
-#define ROW(i) (a + (size_t)(i) * (size_t)w)
-        for (int t = -job->rs; t <= job->rs; t++) {
-            int yy = clamp_row(y + t, h);
-            size_t ti = (size_t)(t + job->rs);
-            vaccumulate(ROW(V_Y), job->wy[ti], hrow(b, img, H_Y, yy), w);
-            vaccumulate(ROW(V_CX), job->wcx[ti], hrow(b, img, H_CX, yy), w);
-            vaccumulate(ROW(V_CZ1), job->wcz1[ti], hrow(b, img, H_CZ1, yy), w);
-            vaccumulate(ROW(V_CZ2), job->wcz2[ti], hrow(b, img, H_CZ2, yy), w);
+    const int w = job->width, h = job->height, rs = job->rs, rf = job->rf;
+    const int ns = 2 * rs + 1, nf = 2 * rf + 1;
+    size_t *offs = b->off, *offf = b->off + ns;
+    for (int t = -rs; t <= rs; t++)
+        offs[t + rs] = ((size_t)clamp_row(y + t, h) % b->ring) * b->stride;
+    for (int t = -rf; t <= rf; t++)
+        offf[t + rf] = ((size_t)clamp_row(y + t, h) % b->ring) * b->stride;
+    const float *const ws[4] = {job->wy, job->wcx, job->wcz1, job->wcz2};
+    const float *const wf[4] = {job->g, job->g, job->dg, job->ddg};
+    float *out = job->map + (size_t)y * (size_t)w + (size_t)b->sx;
+    float v[2][V_ROWS][BX];
+    const int sw = b->sw;
+    for (int x0 = 0; x0 < sw; x0 += BX) {
+        const int n = sw - x0 < BX ? sw - x0 : BX;
+        const size_t x = (size_t)x0;
+        if (n < BX)
+            memset(v, 0, sizeof v);
+        for (int img = 0; img < 2; img++) {
+            const float *const ps[4] = {plane(b, img, H_Y), plane(b, img, H_CX),
+                                        plane(b, img, H_CZ1), plane(b, img, H_CZ2)};
+            const float *const pf[4] = {plane(b, img, H_D), plane(b, img, H_DD),
+                                        plane(b, img, H_G), plane(b, img, H_G)};
+            vsum(4, ps, ws, offs, ns, x, n, &v[img][V_Y]);
+            vsum(4, pf, wf, offf, nf, x, n, &v[img][V_DX]);
         }
-        for (int t = -job->rf; t <= job->rf; t++) {
-            int yy = clamp_row(y + t, h);
-            size_t ti = (size_t)(t + job->rf);
-            vaccumulate(ROW(V_DX), job->g[ti], hrow(b, img, H_D, yy), w);
-            vaccumulate(ROW(V_DDX), job->g[ti], hrow(b, img, H_DD, yy), w);
-            vaccumulate(ROW(V_DY), job->dg[ti], hrow(b, img, H_G, yy), w);
-            vaccumulate(ROW(V_DDY), job->ddg[ti], hrow(b, img, H_G, yy), w);
-        }
-#undef ROW
-    }
-    const float *r = acc, *s = acc + V_ROWS * (size_t)w;
-    float *out = job->map + (size_t)y * (size_t)w;
-    for (int x = 0; x < w; x++) {
-#define AT(base, i) (base)[(size_t)(i) * (size_t)w + (size_t)x]
-        float ra[3] = {AT(r, V_Y), AT(r, V_CX), AT(r, V_CZ1) + AT(r, V_CZ2)};
-        float sa[3] = {AT(s, V_Y), AT(s, V_CX), AT(s, V_CZ1) + AT(s, V_CZ2)};
-        float rl[3], sl[3];
-        ycxcz_to_hunt_lab(ra, rl);
-        ycxcz_to_hunt_lab(sa, sl);
-        float colour = remap_colour(powf(hyab(rl, sl), flip_qc), job->cmax, job->pccmax);
-
-        float rdx = AT(r, V_DX), rdy = AT(r, V_DY), rddx = AT(r, V_DDX), rddy = AT(r, V_DDY);
-        float sdx = AT(s, V_DX), sdy = AT(s, V_DY), sddx = AT(s, V_DDX), sddy = AT(s, V_DDY);
-#undef AT
-        float edge_r = sqrtf(rdx * rdx + rdy * rdy), edge_s = sqrtf(sdx * sdx + sdy * sdy);
-        float point_r = sqrtf(rddx * rddx + rddy * rddy);
-        float point_s = sqrtf(sddx * sddx + sddy * sddy);
-        float de = fabsf(edge_r - edge_s), dp = fabsf(point_r - point_s);
-        float feature = powf(norm * (de > dp ? de : dp), flip_qf);
-        out[x] = powf(colour, 1.0f - feature);
+        pixels(job, v, n, out + x0);
     }
 }
 
@@ -419,23 +673,31 @@ static void band(size_t k, void *ctx)
     flip_band b = {.job = job, .ring = 2 * (size_t)rmax + 1};
     if (b.ring > (size_t)h)
         b.ring = (size_t)h;
-    b.rows = malloc(2 * H_PLANES * b.ring * (size_t)w * sizeof(float));
-    b.padded = malloc(4 * ((size_t)w + 2 * (size_t)rmax) * sizeof(float));
-    b.acc = malloc(2 * V_ROWS * (size_t)w * sizeof(float));
-    if (!b.rows || !b.padded || !b.acc) {
+    /* strips of equal width (a multiple of 16 but for the last) */
+    const int strips = (w + STRIP - 1) / STRIP;
+    const int width = ((w + strips - 1) / strips + 15) / 16 * 16;
+    b.stride = (size_t)width;
+    size_t bytes = 2 * H_PLANES * b.ring * b.stride * sizeof(float);
+    b.rows = aligned_alloc(64, (bytes + 63) / 64 * 64);
+    b.padded = malloc(4 * (b.stride + 2 * (size_t)rmax + VW) * sizeof(float));
+    b.off = malloc((size_t)(2 * job->rs + 1 + 2 * job->rf + 1) * sizeof(size_t));
+    if (!b.rows || !b.padded || !b.off) {
         job->failed = 1;
     } else {
-        int next = y0 - rmax > 0 ? y0 - rmax : 0;
-        for (int y = y0; y < y1; y++) {
-            int need = y + rmax < h - 1 ? y + rmax : h - 1;
-            for (; next <= need; next++)
-                horizontal_row(&b, next);
-            vertical_row(&b, y);
+        for (b.sx = 0; b.sx < w; b.sx += width) {
+            b.sw = w - b.sx < width ? w - b.sx : width;
+            int next = y0 - rmax > 0 ? y0 - rmax : 0;
+            for (int y = y0; y < y1; y++) {
+                int need = y + rmax < h - 1 ? y + rmax : h - 1;
+                for (; next <= need; next++)
+                    horizontal_row(&b, next);
+                vertical_row(&b, y);
+            }
         }
     }
     free(b.rows);
     free(b.padded);
-    free(b.acc);
+    free(b.off);
 }
 
 double glint_flip_ppd(double monitor_width_m, double resolution_x, double distance_m)
@@ -473,7 +735,7 @@ glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int w
 
     flip_job *job = calloc(1, sizeof *job);
     float *weights = malloc((size_t)(4 * (2 * rs + 1) + 3 * (2 * rf + 1)) * sizeof(float));
-    float *out = malloc(pixels * sizeof(float));
+    float *out = big_alloc(pixels * sizeof(float));
     if (!job || !weights || !out) {
         free(job), free(weights), free(out);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip: no memory for a %dx%d map", width,
@@ -516,22 +778,62 @@ glint_result glint_flip_ldr(const uint8_t *reference, const uint8_t *test, int w
 
 /* ---- pooling ---- */
 
-static int cmp_float(const void *a, const void *b)
+/* A float's bits as an unsigned key in the order of the values: positive
+ * floats with the sign bit set, negative ones with every bit flipped (so
+ * -0 sorts just below +0; they are equal, and add alike). */
+static uint32_t float_key(float f)
 {
-    float x = *(const float *)a, y = *(const float *)b;
-    return (x > y) - (x < y);
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u ^ ((u >> 31) ? 0xffffffffu : 0x80000000u);
 }
 
-static double weighted_percentile(const float *sorted, size_t n, double total, double p)
+static float key_float(uint32_t k)
 {
-    double run = 0;
-    for (size_t i = 0; i < n; i++) {
-        run += (double)sorted[i];
-        if (run > p * total)
-            return (double)sorted[i];
-    }
-    return 0.0;
+    uint32_t u = k ^ ((k >> 31) ? 0x80000000u : 0xffffffffu);
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
 }
+
+/* keys[0, n) sorted ascending by their low `bits` bits (the bits above
+ * are the same for all), tmp holding n more: least significant digit
+ * first, digits of up to 11 bits; a digit all keys share is skipped.
+ * Returns the array that holds the sorted keys. */
+static uint32_t *lsd_sort(uint32_t *keys, uint32_t *tmp, size_t n, unsigned bits)
+{
+    enum { DIGIT = 11, BUCKETS = 1 << DIGIT };
+    size_t count[BUCKETS];
+    uint32_t *src = keys, *dst = tmp;
+    for (unsigned sh = 0; sh < bits; sh += DIGIT) {
+        const unsigned width = bits - sh < DIGIT ? bits - sh : DIGIT;
+        const uint32_t mask = (1u << width) - 1;
+        memset(count, 0, ((size_t)1 << width) * sizeof count[0]);
+        for (size_t i = 0; i < n; i++)
+            count[(src[i] >> sh) & mask]++;
+        if (count[(src[0] >> sh) & mask] == n)
+            continue;
+        size_t sum = 0;
+        for (uint32_t b = 0; b <= mask; b++) {
+            size_t v = count[b];
+            count[b] = sum;
+            sum += v;
+        }
+        for (size_t i = 0; i < n; i++) {
+            uint32_t k = src[i];
+            dst[count[(k >> sh) & mask]++] = k;
+        }
+        uint32_t *swap = src;
+        src = dst;
+        dst = swap;
+    }
+    return src;
+}
+
+/* the keys of count values, sorted: into buckets by their top TOP bits
+ * (one pass over the map to count, one to scatter), then each bucket by
+ * its low bits, in cache; tmp as large as the largest bucket */
+enum { TOP = 12 };
 
 glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stats *out,
                                  glint_error *err)
@@ -539,27 +841,90 @@ glint_result glint_flip_stats_of(const float *map, size_t count, glint_flip_stat
     if (!map || !out || count == 0)
         return glint__fail(err, GLINT_ERR_INVALID, "flip stats: %s",
                            count == 0 ? "no values" : "NULL argument");
-    if (count > SIZE_MAX / sizeof(float))
+    if (count > SIZE_MAX / sizeof(uint32_t))
         return glint__fail(err, GLINT_ERR_INVALID, "flip stats: %zu values is too many", count);
-    float *sorted = malloc(count * sizeof(float));
-    if (!sorted)
+    const size_t buckets = (size_t)1 << TOP;
+    const unsigned low = 32 - TOP;
+    size_t *start = calloc(buckets + 1, sizeof *start);
+    uint32_t *keys = big_alloc(count * sizeof(uint32_t));
+    if (!start || !keys) {
+        free(start), free(keys);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
                            count);
-    memcpy(sorted, map, count * sizeof(float));
-    qsort(sorted, count, sizeof(float), cmp_float);
+    }
     double sum = 0, max = (double)map[0];
     for (size_t i = 0; i < count; i++) {
         sum += (double)map[i];
         max = (double)map[i] > max ? (double)map[i] : max;
+        start[(float_key(map[i]) >> low) + 1]++;
     }
+    size_t largest = 0;
+    for (size_t b = 0; b < buckets; b++) {
+        largest = start[b + 1] > largest ? start[b + 1] : largest;
+        start[b + 1] += start[b];
+    }
+    /* start[b] is where bucket b begins; fill[b] where its next key goes */
+    size_t *fill = malloc(buckets * sizeof *fill);
+    if (!fill) {
+        free(start), free(keys);
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "flip stats: no memory for %zu values",
+                           count);
+    }
+    memcpy(fill, start, buckets * sizeof *fill);
+    for (size_t i = 0; i < count; i++) {
+        uint32_t k = float_key(map[i]);
+        keys[fill[k >> low]++] = k;
+    }
+    free(fill);
+    uint32_t *tmp = NULL;
     double total = 0;
-    for (size_t i = 0; i < count; i++)
-        total += (double)sorted[i];
+    for (size_t b = 0; b < buckets; b++) {
+        size_t n = start[b + 1] - start[b];
+        if (n == 0)
+            continue;
+        uint32_t *bk = keys + start[b];
+        if (n <= 32) {
+            /* a small bucket: insertion sort (a radix pass would clear and
+             * sum 2048 counts for it) */
+            for (size_t i = 1; i < n; i++) {
+                uint32_t k = bk[i];
+                size_t j = i;
+                for (; j > 0 && bk[j - 1] > k; j--)
+                    bk[j] = bk[j - 1];
+                bk[j] = k;
+            }
+        } else {
+            if (!tmp && !(tmp = big_alloc(largest * sizeof *tmp))) {
+                free(start), free(keys);
+                return glint__fail(err, GLINT_ERR_NO_MEMORY,
+                                   "flip stats: no memory for %zu values", count);
+            }
+            uint32_t *sorted = lsd_sort(bk, tmp, n, low);
+            if (sorted != bk)
+                memcpy(bk, sorted, n * sizeof *bk);
+        }
+        for (size_t i = 0; i < n; i++)
+            total += (double)key_float(bk[i]);
+    }
+    free(tmp);
+    /* the first value at which the running sum of the sorted values
+     * exceeds p * total, for p = 0.25, 0.5, 0.75; 0 when there is none */
+    const double p[3] = {0.25, 0.5, 0.75};
+    double at[3] = {0.0, 0.0, 0.0}, run = 0;
+    int done[3] = {0, 0, 0}, found = 0;
+    for (size_t i = 0; i < count && found < 3; i++) {
+        double v = (double)key_float(keys[i]);
+        run += v;
+        for (int k = 0; k < 3; k++)
+            if (!done[k] && run > p[k] * total)
+                at[k] = v, done[k] = 1, found++;
+    }
     out->mean = sum / (double)count;
     out->max = max;
-    out->weighted_median = weighted_percentile(sorted, count, total, 0.5);
-    out->first_quartile = weighted_percentile(sorted, count, total, 0.25);
-    out->third_quartile = weighted_percentile(sorted, count, total, 0.75);
-    free(sorted);
+    out->first_quartile = at[0];
+    out->weighted_median = at[1];
+    out->third_quartile = at[2];
+    free(start);
+    free(keys);
     return GLINT_OK;
 }
