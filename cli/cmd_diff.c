@@ -230,11 +230,8 @@ static int run(const cli_command *cmd, int argc, char **argv)
         if (out[i] && glint_atomic_check(out[i], &err) != GLINT_OK)
             return cli_fail(cmd, "%s", err.message);
     glint_image img[2] = {{0}, {0}};
-    for (int i = 0; i < 2; i++)
-        if (glint_image_read(a.path[i], GLINT_PIXELS_SRGB8, &img[i], &err) != GLINT_OK) {
-            glint_image_free(&img[0]);
-            return cli_fail(cmd, "%s", err.message);
-        }
+    if (glint_image_read_two(a.path, GLINT_PIXELS_SRGB8, img, &err) != GLINT_OK)
+        return cli_fail(cmd, "%s", err.message);
     float *map = NULL;
     uint8_t *everywhere = NULL;
     if (img[0].width != img[1].width || img[0].height != img[1].height) {

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "../common/error.h"
+#include "../common/parallel.h"
 #include "flip.h"
 #include "image.h"
 
@@ -15,73 +16,132 @@ static double luma(const uint8_t *p)
  * clamped), averaged over the windows centred on object pixels. The window
  * is separable, so each of the five moments is filtered along the rows
  * into a ring of 11 rows, then down the columns: the sum of the 121
- * products, in another order. NAN when out of memory. */
-static double ssim(const uint8_t *a, const uint8_t *b, const uint8_t *object, int w, int h)
+ * products, in another order. The rows go in bands of SSIM_BAND, each on
+ * whatever thread takes it with a ring of its own, and the bands' sums are
+ * added in order: the same value for any number of threads. */
+enum { SSIM_R = 5, SSIM_ROWS = 2 * SSIM_R + 1, SSIM_MOMENTS = 5, SSIM_BAND = 32 };
+
+typedef struct ssim_job {
+    const uint8_t *a, *b, *object;
+    int w, h;
+    double g[SSIM_ROWS];
+    double *total; /* per band */
+    size_t *count; /* per band; SIZE_MAX for one out of memory */
+} ssim_job;
+
+static void ssim_band(size_t k, void *ctx)
 {
-    enum { R = 5, ROWS = 2 * R + 1, MOMENTS = 5 };
-    double g[ROWS], gsum = 0;
-    for (int i = -R; i <= R; i++)
-        gsum += g[i + R] = exp(-(double)(i * i) / (2 * 1.5 * 1.5));
-    for (int i = 0; i < ROWS; i++)
-        g[i] /= gsum;
+    ssim_job *j = ctx;
+    const int w = j->w, h = j->h, R = SSIM_R;
+    const double *g = j->g;
     const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
     size_t W = (size_t)w;
-    /* ring[r % ROWS]: row r's five moments filtered across, and one row of
-     * lumas of each image to filter */
-    double *ring = malloc(ROWS * MOMENTS * W * sizeof *ring), *la = malloc(2 * W * sizeof *la);
-    if (!ring || !la) {
+    int y0 = (int)k * SSIM_BAND, y1 = y0 + SSIM_BAND < h ? y0 + SSIM_BAND : h;
+    /* ring[r % SSIM_ROWS]: row r's five moments filtered across; and the
+     * five per-pixel products of one row (la, lb, la la, lb lb, la lb),
+     * each padded by R repeated edge values a side, to filter; vm, a row's
+     * moments filtered down */
+    size_t P = W + 2 * (size_t)R;
+    double *ring = malloc(SSIM_ROWS * SSIM_MOMENTS * W * sizeof *ring);
+    double *prod = malloc(SSIM_MOMENTS * (P + W) * sizeof *prod), *vm = prod + SSIM_MOMENTS * P;
+    if (!ring || !prod) {
         free(ring);
-        free(la);
-        return NAN;
+        free(prod);
+        j->count[k] = SIZE_MAX;
+        return;
     }
-    double *lb = la + W;
     double total = 0;
     size_t count = 0;
-    int filtered = 0; /* rows 0 .. filtered-1 are in the ring (the last ROWS of them) */
-    for (int y = 0; y < h; y++) {
+    int filtered = y0 - R > 0 ? y0 - R : 0; /* the next row to filter across */
+    for (int y = y0; y < y1; y++) {
         int last = y + R < h ? y + R : h - 1;
         for (; filtered <= last; filtered++) {
-            const uint8_t *pa = a + 3 * (size_t)filtered * W, *pb = b + 3 * (size_t)filtered * W;
-            for (size_t x = 0; x < W; x++) {
-                la[x] = luma(pa + 3 * x);
-                lb[x] = luma(pb + 3 * x);
+            const uint8_t *pa = j->a + 3 * (size_t)filtered * W;
+            const uint8_t *pb = j->b + 3 * (size_t)filtered * W;
+            for (size_t x = 0; x < P; x++) {
+                size_t src = x < (size_t)R ? 0 : x - (size_t)R >= W ? W - 1 : x - (size_t)R;
+                double va = luma(pa + 3 * src), vb = luma(pb + 3 * src);
+                prod[x] = va;
+                prod[P + x] = vb;
+                prod[2 * P + x] = va * va;
+                prod[3 * P + x] = vb * vb;
+                prod[4 * P + x] = va * vb;
             }
-            double *out = ring + (size_t)(filtered % ROWS) * MOMENTS * W;
-            for (int x = 0; x < w; x++) {
-                double m[MOMENTS] = {0};
-                for (int i = -R; i <= R; i++) {
-                    int xx = x + i < 0 ? 0 : x + i >= w ? w - 1 : x + i;
-                    double wt = g[i + R], va = la[xx], vb = lb[xx];
-                    m[0] += wt * va;
-                    m[1] += wt * vb;
-                    m[2] += wt * va * va;
-                    m[3] += wt * vb * vb;
-                    m[4] += wt * va * vb;
+            double *out = ring + (size_t)(filtered % SSIM_ROWS) * SSIM_MOMENTS * W;
+            for (int q = 0; q < SSIM_MOMENTS; q++) {
+                double *o = out + (size_t)q * W;
+                const double *in = prod + (size_t)q * P;
+                for (size_t x = 0; x < W; x++)
+                    o[x] = 0;
+                for (int i = 0; i < SSIM_ROWS; i++) {
+                    double wt = g[i];
+                    const double *tap = in + i;
+                    for (size_t x = 0; x < W; x++)
+                        o[x] += wt * tap[x];
                 }
-                for (int k = 0; k < MOMENTS; k++)
-                    out[(size_t)k * W + (size_t)x] = m[k];
             }
         }
-        const uint8_t *obj = object + (size_t)y * W;
-        for (int x = 0; x < w; x++) {
+        /* down the columns, row by row of taps, into vm */
+        for (int q = 0; q < SSIM_MOMENTS; q++) {
+            double *o = vm + (size_t)q * W;
+            for (size_t x = 0; x < W; x++)
+                o[x] = 0;
+            for (int t = -R; t <= R; t++) {
+                int yy = y + t < 0 ? 0 : y + t >= h ? h - 1 : y + t;
+                const double *in = ring + ((size_t)(yy % SSIM_ROWS) * SSIM_MOMENTS + (size_t)q) * W;
+                double wt = g[t + R];
+                for (size_t x = 0; x < W; x++)
+                    o[x] += wt * in[x];
+            }
+        }
+        const uint8_t *obj = j->object + (size_t)y * W;
+        for (size_t x = 0; x < W; x++) {
             if (!obj[x])
                 continue;
-            double m[MOMENTS] = {0};
-            for (int j = -R; j <= R; j++) {
-                int yy = y + j < 0 ? 0 : y + j >= h ? h - 1 : y + j;
-                const double *row = ring + (size_t)(yy % ROWS) * MOMENTS * W;
-                for (int k = 0; k < MOMENTS; k++)
-                    m[k] += g[j + R] * row[(size_t)k * W + (size_t)x];
-            }
-            double ma = m[0], mb = m[1];
-            double va = m[2] - ma * ma, vb = m[3] - mb * mb, cov = m[4] - ma * mb;
+            double ma = vm[x], mb = vm[W + x];
+            double va = vm[2 * W + x] - ma * ma, vb = vm[3 * W + x] - mb * mb;
+            double cov = vm[4 * W + x] - ma * mb;
             total += ((2 * ma * mb + c1) * (2 * cov + c2)) /
                      ((ma * ma + mb * mb + c1) * (va + vb + c2));
             count++;
         }
     }
+    j->total[k] = total;
+    j->count[k] = count;
     free(ring);
-    free(la);
+    free(prod);
+}
+
+/* NAN when out of memory. */
+static double ssim(const uint8_t *a, const uint8_t *b, const uint8_t *object, int w, int h)
+{
+    ssim_job j = {.a = a, .b = b, .object = object, .w = w, .h = h};
+    double gsum = 0;
+    for (int i = -SSIM_R; i <= SSIM_R; i++)
+        gsum += j.g[i + SSIM_R] = exp(-(double)(i * i) / (2 * 1.5 * 1.5));
+    for (int i = 0; i < SSIM_ROWS; i++)
+        j.g[i] /= gsum;
+    size_t bands = ((size_t)h + SSIM_BAND - 1) / SSIM_BAND;
+    j.total = malloc(bands * sizeof *j.total);
+    j.count = malloc(bands * sizeof *j.count);
+    if (!j.total || !j.count) {
+        free(j.total);
+        free(j.count);
+        return NAN;
+    }
+    glint__parallel_for(bands, 0, ssim_band, &j, NULL, NULL);
+    double total = 0;
+    size_t count = 0;
+    int failed = 0;
+    for (size_t k = 0; k < bands; k++) {
+        failed |= j.count[k] == SIZE_MAX;
+        total += j.total[k];
+        count += j.count[k];
+    }
+    free(j.total);
+    free(j.count);
+    if (failed)
+        return NAN;
     return count ? total / (double)count : 1.0;
 }
 

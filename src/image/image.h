@@ -129,6 +129,11 @@ glint_result glint_image_read(const char *path, glint_image_pixels pixels, glint
 /* The same from size bytes in memory; name is the file's, for messages. */
 glint_result glint_image_decode(const char *name, const uint8_t *data, size_t size,
                                 glint_image_pixels pixels, glint_image *out, glint_error *err);
+/* Two files at once, each on a thread of its own: as glint_image_read
+ * on each. On failure both images are empty and err is the first
+ * failing file's (the reference's before the test's). */
+glint_result glint_image_read_two(const char *const path[2], glint_image_pixels pixels,
+                                  glint_image out[2], glint_error *err);
 /* Frees the pixels (NULL and an empty image allowed). */
 void glint_image_free(glint_image *img);
 

@@ -14,6 +14,7 @@
 #include <spng.h>
 
 #include "../common/error.h"
+#include "../common/parallel.h"
 #include "image.h"
 
 /* A DEFLATE stream expands at most 1032 times (a 258-byte match in two
@@ -466,5 +467,37 @@ glint_result glint_image_read_png(const char *path, int *width, int *height, uin
     *width = img.width;
     *height = img.height;
     *rgb8 = img.rgb8;
+    return GLINT_OK;
+}
+
+/* ---- two files at once ---- */
+
+typedef struct read_two {
+    const char *const *path;
+    glint_image_pixels pixels;
+    glint_image *out;
+    glint_result r[2];
+    glint_error err[2];
+} read_two;
+
+static void read_one(size_t k, void *ctx)
+{
+    read_two *j = ctx;
+    j->r[k] = glint_image_read(j->path[k], j->pixels, &j->out[k], &j->err[k]);
+}
+
+glint_result glint_image_read_two(const char *const path[2], glint_image_pixels pixels,
+                                  glint_image out[2], glint_error *err)
+{
+    read_two j = {.path = path, .pixels = pixels, .out = out};
+    glint__parallel_for(2, 2, read_one, &j, NULL, NULL);
+    for (size_t k = 0; k < 2; k++)
+        if (j.r[k] != GLINT_OK) {
+            if (err)
+                *err = j.err[k];
+            glint_image_free(&out[0]);
+            glint_image_free(&out[1]);
+            return j.r[k];
+        }
     return GLINT_OK;
 }
