@@ -2,10 +2,33 @@
  * codes, the false-colour scale of the error maps, the maps themselves and
  * their scale. Needs neither libspng nor cairo, so that the same bytes come
  * out wherever the lobe layer builds (WebAssembly included). */
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <math.h>
 #include <stdlib.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "image.h"
+
+/* A fresh page costs a fault when first touched (about 16 us in some VMs:
+ * 1520 of them, 25 ms, for a 1920x1080 image's bytes, more than their
+ * conversion); a 2 MiB page is one fault. Linux gives them on request. */
+void *glint_image_alloc(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= huge) {
+        size_t size = (bytes + huge - 1) / huge * huge;
+        void *p = aligned_alloc(huge, size);
+        if (p) {
+            madvise(p, size, MADV_HUGEPAGE); /* advice: without it, small pages */
+            return p;
+        }
+    }
+#endif
+    return malloc(bytes);
+}
 
 double glint_srgb_encode(double v)
 {

@@ -15,14 +15,10 @@
  * lanes (IEEE per lane, no FMA), so the bits do not depend on how the
  * rows and columns are shared out, nor on the instructions (the AVX2
  * clone, SSE2, NEON or scalar code). */
-#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 #if defined(__x86_64__)
 #include <xmmintrin.h>
@@ -32,6 +28,7 @@
 #include "../common/error.h"
 #include "../common/parallel.h"
 #include "flip.h"
+#include "image.h"
 
 /* ---- constants, float32 as the reference spells them ---- */
 
@@ -54,25 +51,11 @@ static const float inv_white[3] = {1.052156925f, 1.000000000f, 0.918357670f};
 enum { MAX_RADIUS = 1 << 20 };
 #define MAX_PIXELS ((size_t)1 << 28)
 
-/* malloc, in 2 MiB pages where Linux gives them (as glint_image_alloc):
- * the map and the pooling's keys are 8 MiB at 1080p, and a fresh 4 KiB
+/* The map and the pooling's keys (8 MiB at 1080p) are allocated by
+ * glint_image_alloc, in 2 MiB pages where Linux gives them: a fresh 4 KiB
  * page costs a fault when first touched (about 16 us in some VMs: 2048 of
  * them, over 20 ms, for one such buffer). Freed with free(). */
-static void *big_alloc(size_t bytes)
-{
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    const size_t huge = (size_t)2 << 20;
-    if (bytes >= huge) {
-        size_t size = (bytes + huge - 1) / huge * huge;
-        void *p = aligned_alloc(huge, size);
-        if (p) {
-            madvise(p, size, MADV_HUGEPAGE); /* advice: without it, small pages */
-            return p;
-        }
-    }
-#endif
-    return malloc(bytes);
-}
+#define big_alloc glint_image_alloc
 
 /* ---- colour, one pixel at a time ---- */
 

@@ -1,7 +1,6 @@
 /* PNG written with zlib (below), PFM by hand; images are read in
  * image_read.c. The sRGB conversions are in colour.c. */
 #define _POSIX_C_SOURCE 200809L
-#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include <errno.h>
 #include <stdatomic.h>
 #include <math.h>
@@ -11,9 +10,6 @@
 #include <zlib.h>
 #ifdef __SSE2__
 #include <emmintrin.h>
-#endif
-#ifdef __linux__
-#include <sys/mman.h>
 #endif
 
 #include "../common/error.h"
@@ -29,24 +25,6 @@ static glint_result check_size(const char *path, int width, int height, glint_er
     return GLINT_OK;
 }
 
-/* A fresh page costs a fault when first touched (about 16 us in some VMs:
- * 1520 of them, 25 ms, for a 1920x1080 image's bytes, more than their
- * conversion); a 2 MiB page is one fault. Linux gives them on request. */
-void *glint_image_alloc(size_t bytes)
-{
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    const size_t huge = (size_t)2 << 20;
-    if (bytes >= huge) {
-        size_t size = (bytes + huge - 1) / huge * huge;
-        void *p = aligned_alloc(huge, size);
-        if (p) {
-            madvise(p, size, MADV_HUGEPAGE); /* advice: without it, small pages */
-            return p;
-        }
-    }
-#endif
-    return malloc(bytes);
-}
 
 /* ---- linear floats to sRGB bytes on every core ---- */
 

@@ -31,7 +31,7 @@ void glint_image_encode_srgb_parallel(const float *linear_rgb, int width, int he
                                       uint8_t *rgb8);
 /* Room for an image's bytes (free it with free), on huge pages where the
  * system gives them, so that its first touch costs a fault a 2 MiB rather
- * than one a 4 KiB (image.c). */
+ * than one a 4 KiB (colour.c). */
 void *glint_image_alloc(size_t bytes);
 
 /* The tables behind them, built once and applied to any number of floats
