@@ -21,7 +21,8 @@
 /* The loader's search path for driver files (its documentation:
  * XDG_CONFIG_DIRS, SYSCONFDIR, XDG_DATA_HOME, XDG_DATA_DIRS), each with
  * vulkan/icd.d. */
-static int find_in(const char *dir, const char *machine, char *path, size_t size)
+static int find_in(const char *dir, const char *prefix, const char *machine, char *path,
+                   size_t size)
 {
     char d[4096];
     snprintf(d, sizeof d, "%s/vulkan/icd.d", dir);
@@ -31,7 +32,7 @@ static int find_in(const char *dir, const char *machine, char *path, size_t size
     int found = -1;
     char any[4096] = "";
     for (struct dirent *e; (e = readdir(h));) {
-        if (strncmp(e->d_name, "radeon_icd", 10) != 0 || !strstr(e->d_name, ".json"))
+        if (strncmp(e->d_name, prefix, strlen(prefix)) != 0 || !strstr(e->d_name, ".json"))
             continue;
         if (strstr(e->d_name, machine)) {
             snprintf(path, size, "%s/%s", d, e->d_name);
@@ -51,19 +52,20 @@ static int find_in(const char *dir, const char *machine, char *path, size_t size
 
 /* GLINT_VULKAN_DRIVER, when set, names the driver file and nothing is
  * searched: empty, or a file that cannot be read, is no driver. */
-static int named_driver(const char *named, char *path, size_t size)
+static int named_driver(const char *named, const char *env, const char *label, char *path,
+                        size_t size)
 {
     if (!*named) {
-        snprintf(path, size, "no RADV driver: GLINT_VULKAN_DRIVER is set and empty");
+        snprintf(path, size, "no %s driver: %s is set and empty", label, env);
         return -1;
     }
     if (access(named, R_OK) != 0) {
-        snprintf(path, size, "no RADV driver: GLINT_VULKAN_DRIVER names '%s': %s", named,
+        snprintf(path, size, "no %s driver: %s names '%s': %s", label, env, named,
                  strerror(errno));
         return -1;
     }
     if (snprintf(path, size, "%s", named) >= (int)size) {
-        snprintf(path, size, "no RADV driver: GLINT_VULKAN_DRIVER is too long a path");
+        snprintf(path, size, "no %s driver: %s is too long a path", label, env);
         return -1;
     }
     return 0;
@@ -71,9 +73,15 @@ static int named_driver(const char *named, char *path, size_t size)
 
 int glint__radv_driver_file(char *path, size_t size)
 {
-    const char *named = getenv("GLINT_VULKAN_DRIVER");
+    return glint__vulkan_driver_file("radeon_icd", "GLINT_VULKAN_DRIVER", "RADV", path, size);
+}
+
+int glint__vulkan_driver_file(const char *prefix, const char *env, const char *label,
+                              char *path, size_t size)
+{
+    const char *named = getenv(env);
     if (named)
-        return named_driver(named, path, size);
+        return named_driver(named, env, label, path, size);
     struct utsname u;
     const char *machine = uname(&u) == 0 ? u.machine : "x86_64";
     const char *fixed[] = {"/etc/xdg", "/etc", "/usr/local/share", "/usr/share"};
@@ -85,15 +93,16 @@ int glint__radv_driver_file(char *path, size_t size)
         snprintf(copy, sizeof copy, "%s", lists[l]);
         for (char *save = NULL, *dir = strtok_r(copy, ":", &save); dir;
              dir = strtok_r(NULL, ":", &save))
-            if (find_in(dir, machine, path, size) == 0)
+            if (find_in(dir, prefix, machine, path, size) == 0)
                 return 0;
     }
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
-        if (find_in(fixed[i], machine, path, size) == 0)
+        if (find_in(fixed[i], prefix, machine, path, size) == 0)
             return 0;
     snprintf(path, size,
-             "no RADV driver file (radeon_icd.*.json) in vulkan/icd.d under /etc, "
-             "/usr/local/share, /usr/share or XDG_DATA_DIRS (Debian: mesa-vulkan-drivers)");
+             "no %s driver file (%s.*.json) in vulkan/icd.d under /etc, "
+             "/usr/local/share, /usr/share or XDG_DATA_DIRS (Debian: mesa-vulkan-drivers)",
+             label, prefix);
     return -1;
 }
 

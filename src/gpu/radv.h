@@ -44,4 +44,10 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
  * file that cannot be read, it is no driver. */
 int glint__radv_driver_file(char *path, size_t size);
 
+/* The same search for any Mesa driver: the first PREFIX*.json (this
+ * machine's, "x86_64", first) where the loader looks, or the file the
+ * environment variable env names; label names the driver in messages. */
+int glint__vulkan_driver_file(const char *prefix, const char *env, const char *label,
+                              char *path, size_t size);
+
 #endif
