@@ -317,6 +317,20 @@ if(GLINT_HAVE_GPU)
   add_library(glint_gpu STATIC src/gpu/targets.c src/gpu/harness.c src/gpu/measure.c
     src/gpu/spirv.c src/gpu/spirv_count.c src/gpu/radv.c)
   target_compile_definitions(glint_gpu PUBLIC GLINT_HAVE_GPU _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+  # HLSL's entry point: glslang 13's C interface names it; before, a line of
+  # C++ on the same TShader (src/gpu/hlsl_entry.cpp)
+  include(CheckSymbolExists)
+  set(CMAKE_REQUIRED_INCLUDES ${GLSLANG_INCLUDE})
+  check_symbol_exists(glslang_shader_set_entry_point "glslang/Include/glslang_c_interface.h"
+    GLINT_GLSLANG_ENTRY_POINT)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  if(GLINT_GLSLANG_ENTRY_POINT)
+    target_compile_definitions(glint_gpu PRIVATE GLINT_GLSLANG_ENTRY_POINT)
+  else()
+    enable_language(CXX)
+    target_sources(glint_gpu PRIVATE src/gpu/hlsl_entry.cpp)
+    set_source_files_properties(src/gpu/hlsl_entry.cpp PROPERTIES COMPILE_OPTIONS "-w")
+  endif()
   target_include_directories(glint_gpu PRIVATE ${GLSLANG_INCLUDE})
   # glslang's libraries refer to one another: one group; C++ underneath
   target_link_libraries(glint_gpu PUBLIC glint_shader glint_static PkgConfig::VULKAN

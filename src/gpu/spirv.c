@@ -13,6 +13,12 @@
 
 static int initialised;
 
+#ifndef GLINT_GLSLANG_ENTRY_POINT
+/* src/gpu/hlsl_entry.cpp: what glslang 13's C interface does */
+void glint__glslang_set_entry_point(glslang_shader_t *shader, const char *name);
+#define glslang_shader_set_entry_point glint__glslang_set_entry_point
+#endif
+
 static void init_once(void)
 {
     if (!initialised) {
@@ -21,10 +27,11 @@ static void init_once(void)
     }
 }
 
-static glslang_input_t input_for(glslang_stage_t stage, const char *code)
+static glslang_input_t input_for(glslang_source_t language, glslang_stage_t stage,
+                                  const char *code)
 {
     glslang_input_t in = {
-        .language = GLSLANG_SOURCE_GLSL,
+        .language = language,
         .stage = stage,
         .client = GLSLANG_CLIENT_VULKAN,
         .client_version = GLSLANG_TARGET_VULKAN_1_1,
@@ -38,6 +45,8 @@ static glslang_input_t input_for(glslang_stage_t stage, const char *code)
         .messages = GLSLANG_MSG_SPV_RULES_BIT | GLSLANG_MSG_VULKAN_RULES_BIT,
         .resource = glslang_default_resource(),
     };
+    if (language == GLSLANG_SOURCE_HLSL)
+        in.messages = (glslang_messages_t)(in.messages | GLSLANG_MSG_READ_HLSL_BIT);
     return in;
 }
 
@@ -53,8 +62,8 @@ static void first_lines(const char *log, char *buf, size_t size)
 }
 
 /* One stage, a program of its own. */
-static glint_result compile_one(const char *source, int stage, glint__spirv *out,
-                                glint_error *err)
+static glint_result compile_one(glslang_source_t language, const char *source, int stage,
+                                glint__spirv *out, glint_error *err)
 {
     memset(out, 0, sizeof *out);
     init_once();
@@ -62,7 +71,7 @@ static glint_result compile_one(const char *source, int stage, glint__spirv *out
     glslang_stage_t st = stage == GLINT__SPIRV_COMPUTE  ? GLSLANG_STAGE_COMPUTE
                          : stage == GLINT__SPIRV_VERTEX ? GLSLANG_STAGE_VERTEX
                                                         : GLSLANG_STAGE_FRAGMENT;
-    glslang_input_t in = input_for(st, source);
+    glslang_input_t in = input_for(language, st, source);
     glslang_program_t *program = glslang_program_create();
     glslang_shader_t *shader = program ? glslang_shader_create(&in) : NULL;
     glint_result rc = GLINT_OK;
@@ -75,6 +84,8 @@ static glint_result compile_one(const char *source, int stage, glint__spirv *out
     glslang_shader_set_options(shader, GLSLANG_SHADER_AUTO_MAP_BINDINGS |
                                            GLSLANG_SHADER_AUTO_MAP_LOCATIONS |
                                            GLSLANG_SHADER_VULKAN_RULES_RELAXED);
+    if (language == GLSLANG_SOURCE_HLSL)
+        glslang_shader_set_entry_point(shader, "main");
     if (!glslang_shader_preprocess(shader, &in) || !glslang_shader_parse(shader, &in)) {
         first_lines(glslang_shader_get_info_log(shader), log, sizeof log);
         rc = glint__fail(err, GLINT_ERR_INVALID, "glslang: %s", log);
@@ -122,7 +133,7 @@ glint_result glint__spirv_compile(const char *const *sources, const int *stages,
         return glint__fail(err, GLINT_ERR_INVALID, "one or two stages");
     memset(out, 0, (size_t)count * sizeof *out);
     for (int k = 0; k < count; k++) {
-        glint_result rc = compile_one(sources[k], stages[k], &out[k], err);
+        glint_result rc = compile_one(GLSLANG_SOURCE_GLSL, sources[k], stages[k], &out[k], err);
         if (rc != GLINT_OK) {
             for (int j = 0; j < k; j++) {
                 free(out[j].code);
@@ -133,4 +144,11 @@ glint_result glint__spirv_compile(const char *const *sources, const int *stages,
         }
     }
     return GLINT_OK;
+}
+
+/* glslang's HLSL front end: the compute shader's entry point is main (the
+ * C interface names no other). */
+glint_result glint__spirv_compile_hlsl(const char *source, glint__spirv *out, glint_error *err)
+{
+    return compile_one(GLSLANG_SOURCE_HLSL, source, GLINT__SPIRV_COMPUTE, out, err);
 }

@@ -21,6 +21,10 @@ typedef struct glint__spirv {
 glint_result glint__spirv_compile(const char *const *sources, const int *stages, int count,
                                   glint__spirv *out, glint_error *err);
 
+/* One HLSL compute shader (entry point main, shader model 5 rules as
+ * glslang's HLSL front end takes them) for Vulkan 1.1, optimised. */
+glint_result glint__spirv_compile_hlsl(const char *source, glint__spirv *out, glint_error *err);
+
 /* What the functions of a module hold. */
 enum { GLINT__SPIRV_EXT_MAX = 82 };
 typedef struct glint__spirv_counts {
