@@ -366,6 +366,7 @@ add_library(glint_cli_lib STATIC
   cli/cmd_compare.c
   cli/cmd_diff.c
   cli/cmd_shader.c
+  cli/shader_check.c
   cli/cmd_bench.c
   cli/cmd_gpu.c)
 target_compile_definitions(glint_cli_lib PUBLIC _POSIX_C_SOURCE=200809L)

@@ -7,15 +7,16 @@
 #include "../src/shader/shader.h"
 #include "cli.h"
 #include "fixed.h"
+#include "shader_check.h"
 
-enum { OPT_LANG = 1, OPT_FULL, OPT_BARE, OPT_N, OPT_PIPELINED };
+enum { OPT_LANG = 1, OPT_FULL, OPT_BARE, OPT_N, OPT_PIPELINED, OPT_CHECK, OPT_FORMAT, OPT_STRIDE };
 enum { LANG_C_FIXED = 100, LANG_VERILOG };
 
 static const cli_option options[] = {
     {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "the model: a name ('glint models' lists them) or a formula"},
     CLI_MODEL_OPTION_ROWS,
-    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl|c-fixed|verilog",
+    {OPT_LANG, 0, "lang", CLI_LIST, "glsl|glsl-es|hlsl|c-fixed|verilog",
      "the language: glsl (GLSL 4.50, the default), glsl-es (GLSL ES 3.00, for\n"
      "WebGL 2 and OpenGL ES 3) or hlsl; c-fixed (C99, integers only) or verilog\n"
      "(Verilog-2001) for the model's integer form"},
@@ -37,6 +38,16 @@ static const cli_option options[] = {
      "the function without glint's domain rules: c clamped into [0, 1] and the\n"
      "formula, nothing else (NaN and c < 0 give what the clamp and the formula\n"
      "make of them); what the rules cost is the difference. Not with --full"},
+    {OPT_CHECK, 0, "check", CLI_FLAG, NULL,
+     "run each model's function (default: every row of the table) in glsl and\n"
+     "hlsl (or the --lang given, repeatable) on lavapipe, value by value, and\n"
+     "compare it with glint's f32 within a bound from Vulkan's precision rules\n"
+     "(docs/SHADERS.md); exit 1 if a row fails"},
+    {OPT_FORMAT, 0, "format", CLI_VALUE, "table|csv|json|markdown",
+     "--check: how to print its table (default: table)"},
+    {OPT_STRIDE, 0, "stride", CLI_VALUE, "K",
+     "--check: every K-th float bit pattern in [0, 1] (default 1024, about a\n"
+     "million values; a whole number from 1 to 2^24)"},
     {0},
 };
 
@@ -55,6 +66,11 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     char n_opt[48] = "";
     char fixed_opt[48] = "";
     cli_fixed fx = {0};
+    int check = 0, check_langs[8];
+    size_t lang_count = 0;
+    glint_table_format format = GLINT_TABLE_ALIGNED;
+    const char *format_opt = NULL, *stride_opt = NULL;
+    double stride = 0;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
         switch (id) {
@@ -64,6 +80,23 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case OPT_LANG:
             if ((status = cli_parse_choice(cmd, m.name, m.value, "language", langs, &lang)) != 0)
                 return status;
+            if (lang_count < sizeof check_langs / sizeof check_langs[0])
+                check_langs[lang_count] = lang;
+            lang_count++;
+            break;
+        case OPT_CHECK: check = 1; break;
+        case OPT_FORMAT:
+            if ((status = cli_parse_format(cmd, m.name, m.value, &format)) != 0)
+                return status;
+            format_opt = m.name;
+            break;
+        case OPT_STRIDE:
+            if ((status = cli_parse_number(cmd, m.name, m.value, &stride)) != 0)
+                return status;
+            if (stride != (double)(unsigned)stride || stride < 1 || stride > 16777216)
+                return cli_usage_error(cmd, "%s %s: a whole number from 1 to 16777216", m.name,
+                                       m.value);
+            stride_opt = m.name;
             break;
         case OPT_FULL: full = 1; break;
         case OPT_BARE: bare = 1; break;
@@ -79,6 +112,20 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
             break;
         }
     }
+    if (check) {
+        if (full || bare || n_text || fx.on || pipelined)
+            return cli_usage_error(cmd, "--check runs the function: not with --full, --bare, "
+                                        "-n, --fixed or --pipelined");
+        if (lang_count > sizeof check_langs / sizeof check_langs[0])
+            return cli_usage_error(cmd, "--lang given %zu times", lang_count);
+        return cli_shader_check(cmd, models, check_langs, lang_count, format,
+                                (unsigned)stride);
+    }
+    if (format_opt || stride_opt)
+        return cli_usage_error(cmd, "%s is for --check", format_opt ? format_opt : stride_opt);
+    if (lang_count > 1)
+        return cli_usage_error(cmd, "--lang given %zu times: shader prints one language",
+                               lang_count);
     int integer = lang == LANG_C_FIXED || lang == LANG_VERILOG;
     if (!integer && fx.on)
         return cli_usage_error(cmd, "%s is for --lang c-fixed or verilog", fixed_opt);
@@ -177,7 +224,8 @@ const cli_command cli_cmd_shader = {
     .name = "shader",
     .summary = "a model as shader source (GLSL, HLSL), or its integer form as C or Verilog",
     .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full | --bare]\n"
-                "    [--fixed q16|q16-newton] [-n N] [--pipelined]",
+                "    [--fixed q16|q16-newton] [-n N] [--pipelined]\n"
+                "    | --check [-m MODEL]... [--lang glsl|hlsl]... [--format F] [--stride K]",
     .description =
         "Prints the model as a shader function, float glint_NAME(float c, float n),\n"
         "generated from its formula (for the table's rows, the form glint computes,\n"
@@ -209,7 +257,18 @@ const cli_command cli_cmd_shader = {
         "saturates), n (13 bits, 0 counts as 1, > 4096 as 4096), q (17 bits); its\n"
         "divider is a restoring division; lut256's table is a memory outside the\n"
         "module (it puts out the address and takes the entry). Combinational, or\n"
-        "with --pipelined a result every clock, the latency in its comment.",
+        "with --pipelined a result every clock, the latency in its comment.\n"
+        "\n"
+        "With --check, each model's function runs as a compute shader on lavapipe\n"
+        "(Mesa's Vulkan driver for the CPU; GLINT_LAVAPIPE_DRIVER=FILE names its\n"
+        "driver file): GLSL through glslang's SPIR-V, HLSL through glslang's HLSL\n"
+        "front end, over a dense set of c in [0, 1] and the domain's edges (-0,\n"
+        "negatives, denormals, 1, above 1, infinities, NaN) at n = 1, 10, 100 and\n"
+        "1000. Each result is compared with glint's f32 against a bound derived\n"
+        "from Vulkan's precision rules through the formula (docs/SHADERS.md), and\n"
+        "the domain rules are checked exactly; a table per language, model and n:\n"
+        "the largest error in ULP and absolute, the worst c and its bits, the bound\n"
+        "there, pass or FAIL. Exit 1 when a row fails or lavapipe is missing.",
     .options = options,
     .run_models = run_with,
 };
