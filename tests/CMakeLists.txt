@@ -239,6 +239,12 @@ target_link_libraries(test_shader PRIVATE glint_shader)
 # device, or (a build without the Vulkan loader and glslang) what it says
 glint_unit_test(test_gpu gpu)
 target_link_libraries(test_gpu PRIVATE glint_gpu)
+# glint shader --check's library: every model's GLSL and HLSL on lavapipe
+# within the bound from Vulkan's rules, and a sign flipped failing (its
+# lavapipe parts skip in a build without the Vulkan loader and glslang)
+glint_unit_test(test_shader_check shader)
+target_link_libraries(test_shader_check PRIVATE glint_gpu)
+set_tests_properties(test_shader_check PROPERTIES TIMEOUT 120)
 if(GLINT_HAVE_GPU)
   add_test(NAME gpu_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_gpu_cli.sh $<TARGET_FILE:glint_cli>)
   set_tests_properties(gpu_cli PROPERTIES LABELS "gpu;cli" TIMEOUT 300)

@@ -102,8 +102,10 @@ static ve vk_pow(ve x, ve y)
     double v = pow(x.v, y.v);
     if (x.v < 0 || !(y.v > 0))
         return (ve){v, INFINITY}; /* undefined, or not an exponent glint's forms use */
-    if (x.v <= x.e)               /* its error could make the base 0 */
-        return (ve){v, pow(x.v + x.e, y.v + y.e) * (1 + 0x1p-20) + allow(v, 3)};
+    if (x.v <= x.e) { /* its error could make the base 0 */
+        double hi = x.v + x.e, ylo = y.v - y.e > 0 ? y.v - y.e : 0;
+        return (ve){v, fmax(pow(hi, ylo), pow(hi, y.v + y.e)) * (1 + 0x1p-20) + allow(v, 3)};
+    }
     double L = log2(x.v);
     double eL = -log2(1.0 - x.e / x.v) +
                 (x.v >= 0.5 && x.v <= 2.0 ? 0x1p-21 : 3.0 * ulp32(L));
