@@ -69,7 +69,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     int check = 0, check_langs[8];
     size_t lang_count = 0;
     glint_table_format format = GLINT_TABLE_ALIGNED;
-    const char *format_opt = NULL, *stride_opt = NULL;
+    char format_opt[48] = "", stride_opt[48] = "";
     double stride = 0;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -88,7 +88,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case OPT_FORMAT:
             if ((status = cli_parse_format(cmd, m.name, m.value, &format)) != 0)
                 return status;
-            format_opt = m.name;
+            snprintf(format_opt, sizeof format_opt, "%s", m.name);
             break;
         case OPT_STRIDE:
             if ((status = cli_parse_number(cmd, m.name, m.value, &stride)) != 0)
@@ -96,7 +96,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
             if (stride != (double)(unsigned)stride || stride < 1 || stride > 16777216)
                 return cli_usage_error(cmd, "%s %s: a whole number from 1 to 16777216", m.name,
                                        m.value);
-            stride_opt = m.name;
+            snprintf(stride_opt, sizeof stride_opt, "%s", m.name);
             break;
         case OPT_FULL: full = 1; break;
         case OPT_BARE: bare = 1; break;
@@ -121,8 +121,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         return cli_shader_check(cmd, models, check_langs, lang_count, format,
                                 (unsigned)stride);
     }
-    if (format_opt || stride_opt)
-        return cli_usage_error(cmd, "%s is for --check", format_opt ? format_opt : stride_opt);
+    if (format_opt[0] || stride_opt[0])
+        return cli_usage_error(cmd, "%s is for --check", format_opt[0] ? format_opt : stride_opt);
     if (lang_count > 1)
         return cli_usage_error(cmd, "--lang given %zu times: shader prints one language",
                                lang_count);
