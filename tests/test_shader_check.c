@@ -124,7 +124,10 @@ static void every_model_and_three_formulas_within_their_bounds(void **state)
 static char *flip_first_minus(const char *source, void *ctx)
 {
     (void)ctx;
-    char *s = strdup(source);
+    size_t len = strlen(source) + 1;
+    char *s = malloc(len);
+    if (s)
+        memcpy(s, source, len);
     char *body = s ? strstr(s, "\n{") : NULL;
     char *at = body ? strstr(body, " - ") : NULL;
     if (at)

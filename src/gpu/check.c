@@ -308,6 +308,46 @@ char *glint_shader_check_hlsl_harness(const char *function_source, const char *f
     return s.buf;
 }
 
+int glint_shader_check_available(char *why, size_t size)
+{
+#ifdef GLINT_HAVE_GPU
+    char path[4096];
+    if (glint__lavapipe_driver_file(path, sizeof path) != 0) {
+        snprintf(why, size, "%s", path);
+        return 0;
+    }
+    snprintf(why, size, "%s", "");
+    return 1;
+#else
+    snprintf(why, size,
+             "this glint was built without the GPU compiler (the Vulkan loader, libvulkan-dev, "
+             "and glslang, glslang-dev: install them and build again)");
+    return 0;
+#endif
+}
+
+void glint_shader_check_free(glint_shader_check_report *r)
+{
+    if (!r)
+        return;
+    free(r->rows);
+    free(r);
+}
+
+#ifndef GLINT_HAVE_GPU
+
+glint_result glint_shader_check(const glint_shader_check_request *rq,
+                                glint_shader_check_report **out, glint_error *err)
+{
+    (void)rq;
+    *out = NULL;
+    char why[300];
+    glint_shader_check_available(why, sizeof why);
+    return glint__fail(err, GLINT_ERR_UNSUPPORTED, "%s", why);
+}
+
+#else
+
 /* ---- the values ---- */
 
 static float from_bits(uint32_t b)
@@ -450,46 +490,6 @@ static void reference(const glint_model *m, float n, const float *c, size_t used
         bound[i] = (a + own) * (1 + 0x1p-20);
     }
 }
-
-int glint_shader_check_available(char *why, size_t size)
-{
-#ifdef GLINT_HAVE_GPU
-    char path[4096];
-    if (glint__lavapipe_driver_file(path, sizeof path) != 0) {
-        snprintf(why, size, "%s", path);
-        return 0;
-    }
-    snprintf(why, size, "%s", "");
-    return 1;
-#else
-    snprintf(why, size,
-             "this glint was built without the GPU compiler (the Vulkan loader, libvulkan-dev, "
-             "and glslang, glslang-dev: install them and build again)");
-    return 0;
-#endif
-}
-
-void glint_shader_check_free(glint_shader_check_report *r)
-{
-    if (!r)
-        return;
-    free(r->rows);
-    free(r);
-}
-
-#ifndef GLINT_HAVE_GPU
-
-glint_result glint_shader_check(const glint_shader_check_request *rq,
-                                glint_shader_check_report **out, glint_error *err)
-{
-    (void)rq;
-    *out = NULL;
-    char why[300];
-    glint_shader_check_available(why, sizeof why);
-    return glint__fail(err, GLINT_ERR_UNSUPPORTED, "%s", why);
-}
-
-#else
 
 static const char *lang_name(glint_shader_lang l)
 {
