@@ -70,6 +70,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     size_t lang_count = 0;
     glint_table_format format = GLINT_TABLE_ALIGNED;
     char format_opt[48] = "", stride_opt[48] = "";
+    char lang_given[2][96] = {"", ""}; /* the first two --lang, as written */
     double stride = 0;
     cli_parser_init(&p, cmd, argc, argv, models);
     for (int id; (id = cli_next(&p, &m)) != CLI_END;) {
@@ -82,6 +83,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 return status;
             if (lang_count < sizeof check_langs / sizeof check_langs[0])
                 check_langs[lang_count] = lang;
+            if (lang_count < 2)
+                snprintf(lang_given[lang_count], sizeof lang_given[0], "%s %s", m.name, m.value);
             lang_count++;
             break;
         case OPT_CHECK: check = 1; break;
@@ -123,9 +126,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     if (format_opt[0] || stride_opt[0])
         return cli_usage_error(cmd, "%s is for --check", format_opt[0] ? format_opt : stride_opt);
-    if (lang_count > 1)
-        return cli_usage_error(cmd, "--lang given %zu times: shader prints one language",
-                               lang_count);
+    if (lang_count > 1) /* repeatable for --check only: the parser's words for a value */
+        return cli_usage_error(cmd, "%s: --lang was given already (%s): it takes one value",
+                               lang_given[1], lang_given[0]);
     int integer = lang == LANG_C_FIXED || lang == LANG_VERILOG;
     if (!integer && fx.on)
         return cli_usage_error(cmd, "%s is for --lang c-fixed or verilog", fixed_opt);

@@ -43,7 +43,7 @@ expect_error 2 "--check runs the function" shader --check --full -m schlick
 expect_error 2 "--check runs glsl and hlsl" shader --check --lang glsl-es -m schlick
 expect_error 2 "--format is for --check" shader -m schlick --format csv
 expect_error 2 "--stride is for --check" shader -m schlick --stride 64
-expect_error 2 "--lang given 2 times" shader -m schlick --lang glsl --lang hlsl
+expect_error 2 "--lang hlsl: --lang was given already \(--lang glsl\)" shader -m schlick --lang glsl --lang hlsl
 expect_error 2 "--stride 0: a whole number" shader --check --stride 0
 
 # no lavapipe: said, exit 1

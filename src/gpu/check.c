@@ -409,8 +409,8 @@ static double ulp_distance(float a, float b)
 
 /* One row from the shader's results and glint's, c in [0, 1] against the
  * bound, the rest against the rules. */
-static void judge(const glint_model *m, float n, const float *c, size_t used, const float *got,
-                  const float *want, const double *bound, glint_shader_check_row *row)
+static void judge(const float *c, size_t used, const float *got, const float *want,
+                  const double *bound, glint_shader_check_row *row)
 {
     row->nan_ok = row->negative_ok = row->above_ok = 1;
     row->worst_use = 0;
@@ -463,8 +463,6 @@ static void judge(const glint_model *m, float n, const float *c, size_t used, co
         if (abs_err > row->max_abs)
             row->max_abs = abs_err;
     }
-    (void)m;
-    (void)n;
     /* Vulkan lets a driver assume no NaN (without SignedZeroInfNanPreserve):
      * a NaN lost is reported, not failed */
     row->pass = row->over == 0 && row->negative_ok && row->above_ok;
@@ -594,7 +592,7 @@ glint_result glint_shader_check(const glint_shader_check_request *rq,
                 row->lang = l;
                 row->model = i;
                 row->n = n;
-                judge(m, n, c, used, got + (l * K + k) * count, want, bound, row);
+                judge(c, used, got + (l * K + k) * count, want, bound, row);
                 r->failed += !row->pass;
             }
         }
