@@ -1,4 +1,4 @@
-/* glint shader: a model as GLSL, GLSL ES or HLSL, generated from its
+/* glint shader: a model as GLSL, GLSL ES, HLSL or WGSL, generated from its
  * formula; or an integer form as C or Verilog. */
 #include <stdlib.h>
 #include <string.h>
@@ -15,10 +15,10 @@ static const cli_option options[] = {
     {CLI_OPT_MODEL, 'm', "model", CLI_LIST, "MODEL",
      "the model: a name ('glint models' lists them) or a formula"},
     CLI_MODEL_OPTION_ROWS,
-    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl|c-fixed|verilog",
+    {OPT_LANG, 0, "lang", CLI_VALUE, "glsl|glsl-es|hlsl|wgsl|c-fixed|verilog",
      "the language: glsl (GLSL 4.50, the default), glsl-es (GLSL ES 3.00, for\n"
-     "WebGL 2 and OpenGL ES 3) or hlsl; c-fixed (C99, integers only) or verilog\n"
-     "(Verilog-2001) for the model's integer form"},
+     "WebGL 2 and OpenGL ES 3), hlsl or wgsl (WebGPU); c-fixed (C99, integers\n"
+     "only) or verilog (Verilog-2001) for the model's integer form"},
     CLI_FIXED_OPTION_ROW,
     {OPT_N, 'n', "exponent", CLI_VALUE, "N",
      "c-fixed and verilog: the n to build in, for the forms with a constant per n\n"
@@ -32,7 +32,8 @@ static const cli_option options[] = {
      "a complete program with the inputs and lighting of glint render: GLSL's\n"
      "vertex shader, a line '// ---- fragment ----', then the fragment shader\n"
      "(in GLSL ES each starts with '#version 300 es' and declares highp);\n"
-     "HLSL's vs_main and ps_main in one file"},
+     "HLSL's vs_main and ps_main in one file; WGSL's vs_main (@vertex) and\n"
+     "fs_main (@fragment) in one module, the inputs in one uniform buffer"},
     {OPT_BARE, 0, "bare", CLI_FLAG, NULL,
      "the function without glint's domain rules: c clamped into [0, 1] and the\n"
      "formula, nothing else (NaN and c < 0 give what the clamp and the formula\n"
@@ -42,7 +43,8 @@ static const cli_option options[] = {
 
 static const cli_choice langs[] = {
     {"glsl", GLINT_SHADER_GLSL}, {"glsl-es", GLINT_SHADER_GLSL_ES}, {"hlsl", GLINT_SHADER_HLSL},
-    {"c-fixed", LANG_C_FIXED},   {"verilog", LANG_VERILOG},         {NULL, 0},
+    {"wgsl", GLINT_SHADER_WGSL}, {"c-fixed", LANG_C_FIXED},         {"verilog", LANG_VERILOG},
+    {NULL, 0},
 };
 
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
@@ -87,9 +89,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     if (pipelined && lang != LANG_VERILOG)
         return cli_usage_error(cmd, "--pipelined is for --lang verilog");
     if (integer && full)
-        return cli_usage_error(cmd, "--full is for glsl, glsl-es and hlsl");
+        return cli_usage_error(cmd, "--full is for glsl, glsl-es, hlsl and wgsl");
     if (integer && bare)
-        return cli_usage_error(cmd, "--bare is for glsl, glsl-es and hlsl");
+        return cli_usage_error(cmd, "--bare is for glsl, glsl-es, hlsl and wgsl");
     if (bare && full)
         return cli_usage_error(cmd, "--bare is the function alone: not with --full");
     if (models->spec_count == 0)
@@ -175,7 +177,7 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
 
 const cli_command cli_cmd_shader = {
     .name = "shader",
-    .summary = "a model as shader source (GLSL, HLSL), or its integer form as C or Verilog",
+    .summary = "a model as shader source (GLSL, HLSL, WGSL), or its integer form as C or Verilog",
     .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full | --bare]\n"
                 "    [--fixed q16|q16-newton] [-n N] [--pipelined]",
     .description =
@@ -190,8 +192,12 @@ const cli_command cli_cmd_shader = {
         "is NaN), as selects, since the languages' own leave NaN undefined. Parameters\n"
         "become constants, or locals where they are defined in n. GLSL and GLSL ES get\n"
         "the same function (an ES fragment shader declares its default float precision\n"
-        "before it). With --full, a complete Blinn/Phong program with the same inputs\n"
-        "and lighting as glint render; in GLSL ES, the program WebGL 2 takes. The\n"
+        "before it). WGSL (WebGPU) gets fn glint_NAME(c: f32, n: f32) -> f32, the\n"
+        "same tree with f32 literals and select(f, t, cond) for ?:; WGSL lets an\n"
+        "implementation assume no NaN or infinity, so for finite c the rules c < 0\n"
+        "and c > 1 hold, and the NaN test (c != c) may be folded away. With --full, a\n"
+        "complete Blinn/Phong program with the same inputs and lighting as glint\n"
+        "render; in GLSL ES, the program WebGL 2 takes. The\n"
         "languages' pow is undefined for a negative base: a whole power known here (a\n"
         "number, or made of numbers and parameters that are numbers) of a base that can\n"
         "be negative is the power of its magnitude with the base's sign, as glint\n"

@@ -309,10 +309,10 @@ static void bare_functions_are_the_formula_alone(void **state)
     assert_int_equal(glint_shader_emit_bare(NULL, GLINT_SHADER_GLSL, &src, NULL),
                      GLINT_ERR_INVALID);
     assert_null(src);
-    assert_int_equal(glint_shader_emit_bare(glint_model_find("sg"), (glint_shader_lang)3, &src,
+    assert_int_equal(glint_shader_emit_bare(glint_model_find("sg"), (glint_shader_lang)4, &src,
                                             &err),
                      GLINT_ERR_INVALID);
-    assert_non_null(strstr(err.message, "unknown shader language 3"));
+    assert_non_null(strstr(err.message, "unknown shader language 4"));
 }
 
 /* min, max and clamp are glint's, as selects, each operand that is no
@@ -698,11 +698,188 @@ static void unknown_languages_are_refused(void **state)
     (void)state;
     char *src = (char *)1;
     glint_error err;
-    glint_shader_lang bad = (glint_shader_lang)3;
+    glint_shader_lang bad = (glint_shader_lang)(GLINT_SHADER_WGSL + 1);
     assert_int_equal(glint_shader_emit(glint_model_find("sg"), bad, 0, &src, &err),
                      GLINT_ERR_INVALID);
     assert_null(src);
-    assert_non_null(strstr(err.message, "unknown shader language 3"));
+    assert_non_null(strstr(err.message, "unknown shader language 4"));
+}
+
+/* WGSL's function: its signature, the domain rules as select(f, t, cond)
+ * and c != c (WGSL has no isnan, and no ?:), f32 everywhere and nothing of
+ * GLSL's or HLSL's (float, vec3, float3, isnan), for every row and for
+ * formulas of every kind; bare too. */
+#define WGSL_A_FIRST "    let glint_c: f32 = select(c, 1.0, c > 1.0);"
+#define WGSL_A_LAST "    return select(glint_r, 0.0, c < 0.0);"
+#define WGSL_B_FIRST "    let glint_c: f32 = clamp(c, 0.0, 1.0);"
+#define WGSL_B_LAST "    return select(select(glint_r, 0.0, c < 0.0), c, c != c);"
+
+static void wgsl_has_no_glsl(const char *name, const char *src)
+{
+    const char *glsl[] = {"float", "float3", "float4", "isnan", "cbuffer", "gl_Position", "mat4",
+                          "int",   "in",     "out"};
+    for (size_t k = 0; k < sizeof glsl / sizeof glsl[0]; k++)
+        if (names(src, glsl[k]))
+            fail_msg("%s: WGSL names %s:\n%s", name, glsl[k], src);
+    /* WGSL's vectors are vec3<f32>, GLSL's vec3; in the code, not the comments */
+    char *code = malloc(strlen(src) + 1), *w = code;
+    assert_non_null(code);
+    for (const char *p = src; *p; p++) {
+        if (p[0] == '/' && p[1] == '/')
+            while (p[1] && p[1] != '\n')
+                p++;
+        else
+            *w++ = *p;
+    }
+    *w = '\0';
+    const char *glsl_texts[] = {"vec3 ", "vec3(", "vec4 ", "vec4(", "uniform "};
+    for (size_t k = 0; k < sizeof glsl_texts / sizeof glsl_texts[0]; k++)
+        if (strstr(code, glsl_texts[k]))
+            fail_msg("%s: WGSL has '%s':\n%s", name, glsl_texts[k], src);
+    free(code);
+    for (const char *p = src; *p; p++) {
+        if (p[0] == '/' && p[1] == '/') {
+            p = strchr(p, '\n');
+            if (!p)
+                break;
+            continue;
+        }
+        if (*p == '?')
+            fail_msg("%s: a ?: in WGSL:\n%s", name, src);
+    }
+}
+
+static void wgsl_functions_are_the_tree_with_selects(void **state)
+{
+    (void)state;
+    const char *formulas[] = {"mine = c < 0.5 ? sqrt(c) : (c > 0.9) * exp2(-n (1 - c))",
+                              "c^(float + in + k2) ; float = 1, in = 2, k2 = n",
+                              "mm = clamp(c - 0.1, min(0.5, n c), max(c, 0.9)) + (c - 1)^m ; m = 3",
+                              "scaled:schlick-mod", "c / (n - n c + c)"};
+    size_t rows = glint_model_count(), count = rows + sizeof formulas / sizeof formulas[0];
+    for (size_t r = 0; r < count; r++) {
+        glint_model *parsed = r < rows ? NULL : test_model_parse(formulas[r - rows]);
+        const glint_model *m = parsed ? parsed : glint_model_at(r);
+        char name[72], sig[128];
+        glint_shader_function_name(m, name, sizeof name);
+        snprintf(sig, sizeof sig, "fn %s(c: f32, n: f32) -> f32", name);
+        char *src = emit(m, GLINT_SHADER_WGSL, 0), *bare = emit_bare(m, GLINT_SHADER_WGSL);
+        if (!strstr(src, sig) || !strstr(bare, sig))
+            fail_msg("%s: no '%s' in\n%s", m->name, sig, src);
+        wgsl_has_no_glsl(m->name, src);
+        wgsl_has_no_glsl(m->name, bare);
+        if (!glint_model_scaled_base(m)) {
+            char *body = body_of(src, sig);
+            int a = glint_shader_carries_nan(m);
+            const char *first = a ? WGSL_A_FIRST : WGSL_B_FIRST;
+            const char *last = a ? WGSL_A_LAST : WGSL_B_LAST;
+            if (strncmp(body, first, strlen(first)) != 0 || !line_starting(body, last))
+                fail_msg("%s: not the rules '%s' ... '%s':\n%s", m->name, first, last, body);
+            assert_non_null(line_starting(body, "    let glint_r: f32 = "));
+            free(body);
+        }
+        /* the same tree: GLSL's text with its words replaced has as many
+         * operators */
+        char *glsl = emit(m, GLINT_SHADER_GLSL, 0);
+        size_t ops[2] = {0, 0};
+        const char *texts[2] = {glsl, src};
+        for (int k = 0; k < 2; k++)
+            for (const char *p = texts[k]; p && *p; p++) {
+                if (p[0] == '/' && p[1] == '/') { /* the comments differ */
+                    p = strchr(p, '\n');
+                    continue;
+                }
+                ops[k] += (*p == '+' || *p == '*' || *p == '/') && p[1] == ' ';
+            }
+        if (ops[0] != ops[1])
+            fail_msg("%s: %zu operators in GLSL, %zu in WGSL:\n%s\n%s", m->name, ops[0], ops[1],
+                     glsl, src);
+        free(glsl);
+        free(src);
+        free(bare);
+        glint_model_free(parsed);
+    }
+}
+
+/* select(f, t, cond): WGSL's argument order, the value when false first. */
+static void wgsl_selects_put_the_false_value_first(void **state)
+{
+    (void)state;
+    glint_model *m = test_model_parse("mine = (c < 0.5 ? sqrt(c) : c) + min(c, 0.3) + (c > 0.9) "
+                                      "+ clamp(2 c, 0.25, 0.75) + (c - 0.5)^k ; k = 3");
+    char *src = emit(m, GLINT_SHADER_WGSL, 0);
+    const char *want[] = {
+        "select(glint_c, sqrt(glint_c), (glint_c < 0.5f))",
+        "select(0.3f, glint_c, glint_c < 0.3f)",
+        "select(0.0, 1.0, (glint_c > 0.9f))",
+        "    let glint_t1: f32 = select(0.25f, glint_t0, glint_t0 > 0.25f);\n",
+        "select(0.75f, glint_t1, glint_t1 < 0.75f)",
+        "    let glint_t3: f32 = pow(abs(glint_t2), 3.0f);\n",
+        "select(glint_t3, -glint_t3, glint_t2 < 0.0)",
+    };
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++)
+        if (!strstr(src, want[k]))
+            fail_msg("no '%s' in\n%s", want[k], src);
+    free(src);
+    glint_model_free(m);
+}
+
+/* WGSL's keywords, reserved words and predeclared types are renamed, in
+ * every language (a parameter has one name everywhere). */
+static void wgsl_keywords_are_renamed(void **state)
+{
+    (void)state;
+    const char *renamed[] = {"fn", "let", "var", "loop", "override", "const_assert", "alias",
+                             "enable", "requires", "f32", "i32", "vec3f", "mat4x4f", "select",
+                             "texture_2d", "array", "ptr", "self", "type", "mut"};
+    const char *kept[] = {"k2", "vec5f", "mat4f", "fnx", "lets", "f64"};
+    size_t nr = sizeof renamed / sizeof renamed[0], nk = sizeof kept / sizeof kept[0];
+    for (size_t i = 0; i < nr + nk; i++) {
+        const char *name = i < nr ? renamed[i] : kept[i - nr];
+        char text[96], want[64];
+        snprintf(text, sizeof text, "c^%s ; %s = 2", name, name);
+        glint_model *m = test_model_parse(text);
+        char *src = emit(m, GLINT_SHADER_WGSL, 0);
+        snprintf(want, sizeof want, "const %s: f32 = 2.0f;", i < nr ? "p0" : name);
+        if (!strstr(src, want))
+            fail_msg("%s: no '%s' in\n%s", name, want, src);
+        free(src);
+        src = emit(m, GLINT_SHADER_GLSL, 0);
+        snprintf(want, sizeof want, "const float %s = 2.0;", i < nr ? "p0" : name);
+        if (!strstr(src, want))
+            fail_msg("%s: no '%s' in\n%s", name, want, src);
+        free(src);
+        glint_model_free(m);
+    }
+    glint_model *m = test_model_parse("c^(fn + let + var) ; fn = 2, let = 3, var = n");
+    char *src = emit(m, GLINT_SHADER_WGSL, 0);
+    assert_non_null(strstr(src, "    const p0: f32 = 2.0f;\n    const p1: f32 = 3.0f;\n"
+                                "    let p2: f32 = n;\n"
+                                "    let glint_r: f32 = pow(glint_c, ((p0 + p1) + p2));\n"));
+    free(src);
+    glint_model_free(m);
+}
+
+/* --full in WGSL: one module, vs_main and fs_main, the uniform buffer,
+ * the lobe called at scene.exponent; nothing of GLSL's. */
+static void wgsl_programs_have_both_entry_points(void **state)
+{
+    (void)state;
+    glint_model *m = test_model_parse("scaled:schlick");
+    char *src = emit(m, GLINT_SHADER_WGSL, 1);
+    const char *want[] = {"@vertex\nfn vs_main(", "@fragment\nfn fs_main(",
+                          "@group(0) @binding(0) var<uniform> scene: glint_scene;",
+                          "fn glint_schlick(c: f32, n: f32) -> f32",
+                          "fn glint_scaled_schlick(c: f32, n: f32) -> f32",
+                          "let s = glint_scaled_schlick(c, scene.exponent);",
+                          "@builtin(front_facing) front: bool"};
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++)
+        if (!strstr(src, want[k]))
+            fail_msg("no '%s' in\n%s", want[k], src);
+    assert_null(strstr(src, "---- fragment"));
+    wgsl_has_no_glsl("scaled:schlick --full", src);
+    free(src);
+    glint_model_free(m);
 }
 
 int main(void)
@@ -726,6 +903,10 @@ int main(void)
         cmocka_unit_test(es_functions_are_the_glsl_functions),
         cmocka_unit_test(es_programs_are_glsl_programs_with_es_headers),
         cmocka_unit_test(unknown_languages_are_refused),
+        cmocka_unit_test(wgsl_functions_are_the_tree_with_selects),
+        cmocka_unit_test(wgsl_selects_put_the_false_value_first),
+        cmocka_unit_test(wgsl_keywords_are_renamed),
+        cmocka_unit_test(wgsl_programs_have_both_entry_points),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

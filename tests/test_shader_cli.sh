@@ -184,7 +184,7 @@ run shader -m schlick-mod --bare
 grep -q '^    return (glint_c / (glint_c + ((n \* (1.0 - glint_c)) \* (1.5 + (0.5 \* glint_c)))));$' <<<"$out" &&
     ! grep -q glint_r <<<"$out" || fail "shader -m schlick-mod --bare: $out"
 expect_error 2 "--bare is the function alone: not with --full" shader -m sg --bare --full
-expect_error 2 "--bare is for glsl, glsl-es and hlsl" shader -m schlick --bare --lang c-fixed
+expect_error 2 "--bare is for glsl, glsl-es, hlsl and wgsl" shader -m schlick --bare --lang c-fixed
 # a typed formula, the form it was typed in; --param gives its constant
 run shader -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.25
 grep -q 'const float k = 0.25;' <<<"$out" || fail "shader --param: $out"
@@ -237,8 +237,8 @@ expect_error 2 "unknown model 'nope'" shader -m nope
 expect_error 2 "-m: formula 'c / \\(n - ': expected a number, a name, a function or '\\(' at position 9" shader -m 'c / (n - '
 expect_error 2 "unknown name 'k'" shader -m 'c^k'
 expect_error 2 "shader takes one model" shader -m sg -m schlick
-expect_error 2 "unknown language 'msl' \(valid: glsl, glsl-es, hlsl, c-fixed, verilog\)" shader -m sg --lang msl
-expect_error 2 "unknown language 'glsl_es' \(valid: glsl, glsl-es, hlsl, c-fixed, verilog\)" shader -m sg --lang glsl_es
+expect_error 2 "unknown language 'msl' \(valid: glsl, glsl-es, hlsl, wgsl, c-fixed, verilog\)" shader -m sg --lang msl
+expect_error 2 "unknown language 'glsl_es' \(valid: glsl, glsl-es, hlsl, wgsl, c-fixed, verilog\)" shader -m sg --lang glsl_es
 expect_error 2 "unexpected argument" shader -m sg extra
 
 finish "shader cli"

@@ -1,4 +1,4 @@
-/* Model formulas to GLSL (4.50 and ES 3.00) / HLSL. */
+/* Model formulas to GLSL (4.50 and ES 3.00) / HLSL / WGSL. */
 #include <ctype.h>
 #include <float.h>
 #include <math.h>
@@ -18,12 +18,27 @@ typedef glint__sink sink;
 #define put glint__sink_put
 #define vput glint__sink_vput
 
-static void put_number(sink *s, double v)
+/* A number as a float literal; in WGSL an f32 one ("0.5f"): an unsuffixed
+ * literal is an abstract float there, and an expression of them is folded
+ * in double, where glint (and the other languages) compute in float. */
+static void put_number(sink *s, int wgsl, double v)
 {
     char buf[40];
     snprintf(buf, sizeof buf, "%.9g", v);
     const char *point = strpbrk(buf, ".e") ? "" : ".0";
-    put(s, v < 0 ? "(%s%s)" : "%s%s", buf, point);
+    put(s, v < 0 ? "(%s%s%s)" : "%s%s%s", buf, point, wgsl ? "f" : "");
+}
+
+/* "(COND ? T : F)", or WGSL's select(F, T, COND) (it has no ?:); a NULL
+ * part (out of memory while it was written) marks s failed. */
+static void put_choice(sink *s, int wgsl, const char *cond, const char *t, const char *f)
+{
+    if (!cond || !t || !f)
+        s->failed = 1;
+    else if (wgsl)
+        put(s, "select(%s, %s, %s)", f, t, cond);
+    else
+        put(s, "(%s ? %s : %s)", cond, t, f);
 }
 
 /* Words the shader languages reserve that a parameter could be called. */
@@ -46,7 +61,23 @@ static int reserved_word(const char *name)
         "groupshared", "globallycoherent", "export", "min16float", "min10float", "vec2",
         "vec3", "vec4", "float2", "float3", "float4", "mat2", "mat3", "mat4", "dot", "mix",
         "lerp", "step", "sign", "floor", "ceil", "fract", "frac", "mod", "fmod", "sin", "cos",
-        "tan", "asin", "atan", "length", "normalize", "reflect", "isnan", "isinf", "saturate"};
+        "tan", "asin", "atan", "length", "normalize", "reflect", "isnan", "isinf", "saturate",
+        /* WGSL's keywords and reserved words not above, and select, which its
+         * functions call */
+        "alias", "const_assert", "continuing", "diagnostic", "enable", "fn", "let", "loop",
+        "override", "requires", "var", "NULL", "Self", "abstract", "alignas", "alignof", "as",
+        "asm_fragment", "async", "auto", "await", "become", "catch", "co_await", "co_return",
+        "co_yield", "compile_fragment", "concept", "const_cast", "consteval", "constexpr",
+        "constinit", "crate", "debugger", "decltype", "delete", "demote", "demote_to_helper",
+        "dynamic_cast", "explicit", "extends", "fallthrough", "final", "finally", "friend",
+        "from", "fxgroup", "get", "impl", "implements", "import", "instanceof", "macro",
+        "macro_rules", "match", "meta", "module", "move", "mut", "mutable", "new", "nil",
+        "noexcept", "non_coherent", "noncoherent", "null", "nullptr", "of", "operator",
+        "package", "packoffset", "pixelfragment", "premerge", "priv", "protected", "pub",
+        "ref", "regardless", "reinterpret_cast", "require", "self", "set", "static_assert",
+        "static_cast", "std", "super", "target", "thread_local", "throw", "trait", "try", "type",
+        "typeid", "typeof", "unless", "unsafe", "unsized", "use", "virtual", "wgsl", "where",
+        "with", "yield", "select", "array", "atomic", "ptr", "f16", "f32", "i32", "u32"};
     for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
         if (strcmp(words[i], name) == 0)
             return 1;
@@ -64,6 +95,21 @@ static int is_size(const char *p, char lo, int matrix)
     return matrix && p[1] == 'x' && p[2] >= lo && p[2] <= '4' && !p[3];
 }
 
+/* WGSL's vector and matrix aliases: vec3f, vec2i, mat4x4f, mat2x3h. */
+static int wgsl_type_alias(const char *name)
+{
+    size_t len = strlen(name);
+    char stem[16];
+    if (!len || len >= sizeof stem || !strchr("fhiu", name[len - 1]))
+        return 0;
+    memcpy(stem, name, len - 1);
+    stem[len - 1] = '\0';
+    if (strncmp(stem, "vec", 3) == 0)
+        return is_size(stem + 3, '2', 0);
+    return strncmp(stem, "mat", 3) == 0 && strchr("fh", name[len - 1]) && stem[4] == 'x' &&
+           is_size(stem + 3, '2', 1);
+}
+
 /* The type names of the shader languages, which are families: vectors and
  * matrices of each element type (ivec2, dmat2x3, uint3, half4x4), samplers
  * and images (isampler2D, uimage3D) and the ES and GLSL reserved words
@@ -77,7 +123,9 @@ static int type_word(const char *name)
                                              "dword", "min16float", "min10float", "min16int",
                                              "min12int", "min16uint"};
     static const char *const families[] = {"sampler", "isampler", "usampler", "image", "iimage",
-                                           "uimage", "atomic_", "packed"};
+                                           "uimage", "atomic_", "packed", "texture_"};
+    if (wgsl_type_alias(name))
+        return 1;
     for (size_t i = 0; i < sizeof glsl_vectors / sizeof glsl_vectors[0]; i++) {
         size_t len = strlen(glsl_vectors[i]);
         if (strncmp(name, glsl_vectors[i], len) == 0 && is_size(name + len, '2', 0))
@@ -101,7 +149,8 @@ static int type_word(const char *name)
 
 /* A parameter as a shader identifier: its own name where that is safe in
  * every language (GLSL reserves names with "__" and the gl_ prefix, WebGL
- * the webgl_ prefix), else p<index>. */
+ * the webgl_ prefix, WGSL names starting "__"), else p<index>: the same in
+ * every language. */
 static void param_ident(const glint_model *m, size_t i, char *buf, size_t size)
 {
     const char *name = m->params[i].name;
@@ -245,7 +294,34 @@ typedef struct emitter {
     const span *span; /* per node */
     sink *notes;      /* what the shader may not compute as glint does; or NULL */
     int temps;
+    int wgsl; /* WGSL's declarations, literals and select(); else GLSL's and HLSL's */
 } emitter;
+
+/* Writing e's text into a text of its own: capture_begin, then
+ * capture_end, which gives it (malloc'ed; NULL when out of memory). */
+static sink *capture_begin(emitter *e, sink *into)
+{
+    sink *keep = e->s;
+    *into = (sink){0};
+    e->s = into;
+    return keep;
+}
+
+static char *capture_end(emitter *e, sink *keep, sink *into)
+{
+    e->s = keep;
+    if (into->failed || !into->buf) {
+        free(into->buf);
+        return NULL;
+    }
+    return into->buf;
+}
+
+/* "    float NAME = " or WGSL's "    let NAME: f32 = ", NAME glint_t<t>. */
+static void put_temp_decl(emitter *e, int t)
+{
+    put(e->s, e->wgsl ? "    let glint_t%d: f32 = " : "    float glint_t%d = ", t);
+}
 
 /* How node i (a power; any other node is POW_CALL, and *k 0) is emitted,
  * and its exponent where it is whole. */
@@ -268,6 +344,54 @@ static int pow_kind(const emitter *e, int i, double *k)
 }
 
 static void put_node(emitter *e, int i);
+static void put_comparison(emitter *e, const glint_formula_node *nd);
+
+/* Node i as put_node writes it, or for i < 0 the comparison nd, as a
+ * text of its own (malloc'ed; NULL when out of memory). */
+static char *node_string(emitter *e, int i, const glint_formula_node *nd)
+{
+    sink part;
+    sink *keep = capture_begin(e, &part);
+    if (i >= 0)
+        put_node(e, i);
+    else
+        put_comparison(e, nd);
+    return capture_end(e, keep, &part);
+}
+
+/* put_choice with the texts given (freed here). */
+static void put_choice_of(emitter *e, char *cond, char *t, char *f)
+{
+    put_choice(e->s, e->wgsl, cond, t, f);
+    free(cond);
+    free(t);
+    free(f);
+}
+
+/* "A op B" of two texts (freed here; NULL when either is). */
+static char *joined(const char *a, const char *op, const char *b)
+{
+    char *r = NULL;
+    if (a && b) {
+        size_t size = strlen(a) + strlen(op) + strlen(b) + 3;
+        r = malloc(size);
+        if (r)
+            snprintf(r, size, "%s %s %s", a, op, b);
+    }
+    free((void *)a);
+    free((void *)b);
+    return r;
+}
+
+/* A copy of text (NULL when out of memory). */
+static char *copied(const char *text)
+{
+    size_t size = strlen(text) + 1;
+    char *r = malloc(size);
+    if (r)
+        memcpy(r, text, size);
+    return r;
+}
 
 static int is_comparison(glint_formula_op op)
 {
@@ -336,7 +460,7 @@ static void put_expr(emitter *e, int i)
     const glint_formula_node *nd = &e->f->node[i];
     sink *s = e->s;
     switch (nd->op) {
-    case GLINT_F_NUMBER: put_number(s, nd->value); break;
+    case GLINT_F_NUMBER: put_number(s, e->wgsl, nd->value); break;
     case GLINT_F_COS: put(s, "glint_c"); break; /* c after the clamp from above */
     case GLINT_F_EXPONENT: put(s, "n"); break;
     case GLINT_F_PARAM: {
@@ -364,25 +488,22 @@ static void put_expr(emitter *e, int i)
     case GLINT_F_LE:
     case GLINT_F_GT:
     case GLINT_F_GE: /* a comparison as a number */
-        put(s, "(");
-        put_comparison(e, nd);
-        put(s, " ? 1.0 : 0.0)");
+        put_choice_of(e, node_string(e, -1, nd), copied("1.0"), copied("0.0"));
         break;
     case GLINT_F_SELECT: {
         const glint_formula_node *cond = &e->f->node[nd->arg[0]];
-        put(s, "(");
+        char *test;
         if (is_comparison(cond->op)) {
-            put_comparison(e, cond);
-        } else {
-            put(s, "(");
+            test = node_string(e, -1, cond);
+        } else { /* "(x != 0.0)" */
+            sink part;
+            sink *keep = capture_begin(e, &part);
+            put(e->s, "(");
             put_node(e, nd->arg[0]);
-            put(s, " != 0.0)");
+            put(e->s, " != 0.0)");
+            test = capture_end(e, keep, &part);
         }
-        put(s, " ? ");
-        put_node(e, nd->arg[1]);
-        put(s, " : ");
-        put_node(e, nd->arg[2]);
-        put(s, ")");
+        put_choice_of(e, test, node_string(e, nd->arg[1], NULL), node_string(e, nd->arg[2], NULL));
         break;
     }
     case GLINT_F_POW: {
@@ -393,9 +514,13 @@ static void put_expr(emitter *e, int i)
         case POW_ONE: put(s, "1.0"); break; /* as C's pow(x, 0), for any x */
         case POW_ITSELF: put_node(e, nd->arg[0]); break;
         case POW_SIGNED: /* the sign of an odd power is the base's */
-            if (fmod(k, 2.0) != 0.0)
-                put(s, "(glint_t%d < 0.0 ? -glint_t%d : glint_t%d)", t, t + 1, t + 1);
-            else
+            if (fmod(k, 2.0) != 0.0) {
+                char cond[32], neg[32], pos[32];
+                snprintf(cond, sizeof cond, "glint_t%d < 0.0", t);
+                snprintf(neg, sizeof neg, "-glint_t%d", t + 1);
+                snprintf(pos, sizeof pos, "glint_t%d", t + 1);
+                put_choice(s, e->wgsl, cond, neg, pos);
+            } else
                 put(s, "glint_t%d", t + 1);
             break;
         default:
@@ -408,23 +533,18 @@ static void put_expr(emitter *e, int i)
     case GLINT_F_MIN:
     case GLINT_F_MAX: /* glint's: (a < b ? a : b), b where either is NaN; a and b leaves
                        * or temporaries (put_temps) */
-        put(s, "(");
-        put_node(e, nd->arg[0]);
-        put(s, " %s ", nd->op == GLINT_F_MIN ? "<" : ">");
-        put_node(e, nd->arg[1]);
-        put(s, " ? ");
-        put_node(e, nd->arg[0]);
-        put(s, " : ");
-        put_node(e, nd->arg[1]);
-        put(s, ")");
+        put_choice_of(e,
+                      joined(node_string(e, nd->arg[0], NULL), nd->op == GLINT_F_MIN ? "<" : ">",
+                             node_string(e, nd->arg[1], NULL)),
+                      node_string(e, nd->arg[0], NULL), node_string(e, nd->arg[1], NULL));
         break;
-    case GLINT_F_CLAMP: /* min(max(x, lo), hi), max(x, lo) in a temporary */
-        put(s, "(glint_t%d < ", e->clamp_temp[i]);
-        put_node(e, nd->arg[2]);
-        put(s, " ? glint_t%d : ", e->clamp_temp[i]);
-        put_node(e, nd->arg[2]);
-        put(s, ")");
+    case GLINT_F_CLAMP: { /* min(max(x, lo), hi), max(x, lo) in a temporary */
+        char t[24];
+        snprintf(t, sizeof t, "glint_t%d", e->clamp_temp[i]);
+        put_choice_of(e, joined(copied(t), "<", node_string(e, nd->arg[2], NULL)), copied(t),
+                      node_string(e, nd->arg[2], NULL));
         break;
+    }
     case GLINT_F_EXP:
     case GLINT_F_EXP2:
     case GLINT_F_LOG:
@@ -483,7 +603,9 @@ static void note_constant(emitter *e, const char *kind, const char *what, int nu
     char value[40] = "";
     if (!number)
         snprintf(value, sizeof value, " = %.9g", v);
-    if (isinf(f))
+    if (isinf(f) && e->wgsl)
+        note(e, "%s %s%s is beyond f32's range: WGSL refuses the shader", kind, what, value);
+    else if (isinf(f))
         note(e, "%s %s%s is beyond float's range: inf in the shader", kind, what, value);
     else if (v != 0.0 && fabsf(f) < FLT_MIN)
         note(e, "%s %s%s is below float's normal range: %s in the shader", kind, what, value,
@@ -519,8 +641,8 @@ static void note_nodes(emitter *e)
             e->span[nd->arg[0]].lo < 0.0) {
             node_text(e, i, text, sizeof text);
             note(e, "%s: its base can be negative, and pow of a negative base is undefined in "
-                    "GLSL and HLSL (NaN on most GPUs, unlike glint's)",
-                 text);
+                    "%s (NaN on most GPUs, unlike glint's)",
+                 text, e->wgsl ? "WGSL" : "GLSL and HLSL");
         }
     }
 }
@@ -538,7 +660,7 @@ static void put_operand_temp(emitter *e, int i)
     if (is_leaf(e->f->node[i].op) || e->value_temp[i] >= 0)
         return;
     int t = e->temps++;
-    put(e->s, "    float glint_t%d = ", t);
+    put_temp_decl(e, t);
     put_expr(e, i);
     put(e->s, ";\n");
     e->value_temp[i] = t;
@@ -560,15 +682,12 @@ static void put_temps(emitter *e)
                 put_operand_temp(e, nd->arg[k]);
             if (nd->op == GLINT_F_CLAMP) { /* max(x, lo) */
                 int t = e->clamp_temp[i] = e->temps++;
-                put(e->s, "    float glint_t%d = (", t);
-                put_node(e, nd->arg[0]);
-                put(e->s, " > ");
-                put_node(e, nd->arg[1]);
-                put(e->s, " ? ");
-                put_node(e, nd->arg[0]);
-                put(e->s, " : ");
-                put_node(e, nd->arg[1]);
-                put(e->s, ");\n");
+                put_temp_decl(e, t);
+                put_choice_of(e,
+                              joined(node_string(e, nd->arg[0], NULL), ">",
+                                     node_string(e, nd->arg[1], NULL)),
+                              node_string(e, nd->arg[0], NULL), node_string(e, nd->arg[1], NULL));
+                put(e->s, ";\n");
             }
             continue;
         }
@@ -576,13 +695,13 @@ static void put_temps(emitter *e)
         int kind = pow_kind(e, i, &k);
         if (kind == POW_SIGNED) {
             int t = e->power_temp[i] = e->temps;
-            put(e->s, "    float glint_t%d = ", t);
+            put_temp_decl(e, t);
             put_node(e, nd->arg[0]);
             put(e->s, ";\n");
             /* 1 / x^-k: C's pow(0, -k) is inf, where GLSL's is undefined */
-            put(e->s, "    float glint_t%d = %spow(abs(glint_t%d), ", t + 1, k < 0 ? "1.0 / " : "",
-                t);
-            put_number(e->s, fabs(k));
+            put_temp_decl(e, t + 1);
+            put(e->s, "%spow(abs(glint_t%d), ", k < 0 ? "1.0 / " : "", t);
+            put_number(e->s, e->wgsl, fabs(k));
             put(e->s, ");\n");
             e->temps = t + 2;
             continue;
@@ -591,15 +710,16 @@ static void put_temps(emitter *e)
             continue;
         int t = e->temps;
         e->power_temp[i] = t;
-        put(e->s, "    float glint_t%d = ", t);
+        put_temp_decl(e, t);
         put_node(e, nd->arg[0]);
         put(e->s, ";\n");
         int squares = 0;
         for (int kk = (int)k; kk > 1; kk >>= 1)
             squares++;
-        for (int q = 1; q <= squares; q++)
-            put(e->s, "    float glint_t%d = glint_t%d * glint_t%d;\n", t + q, t + q - 1,
-                t + q - 1);
+        for (int q = 1; q <= squares; q++) {
+            put_temp_decl(e, t + q);
+            put(e->s, "glint_t%d * glint_t%d;\n", t + q - 1, t + q - 1);
+        }
         e->temps = t + squares + 1;
     }
 }
@@ -607,15 +727,15 @@ static void put_temps(emitter *e)
 /* One formula's statements and its value: the temporaries, then lead, the
  * expression and tail ("    return " and ";\n", or a declaration).
  * params: the parameters' spans; returns the formula's. */
-static span put_formula(sink *s, sink *notes, const glint_model *m, const glint_formula *f,
-                        const span *params, int temps_from, int *temps_to, const char *lead,
-                        const char *tail)
+static span put_formula(sink *s, sink *notes, int wgsl, const glint_model *m,
+                        const glint_formula *f, const span *params, int temps_from,
+                        int *temps_to, const char *lead, const char *tail)
 {
     int power_temp[GLINT_FORMULA_MAX_NODES], value_temp[GLINT_FORMULA_MAX_NODES],
         clamp_temp[GLINT_FORMULA_MAX_NODES];
     span spans[GLINT_FORMULA_MAX_NODES];
     spans_of(f, params, spans);
-    emitter e = {s, m, f, power_temp, value_temp, clamp_temp, spans, notes, temps_from};
+    emitter e = {s, m, f, power_temp, value_temp, clamp_temp, spans, notes, temps_from, wgsl};
     put_temps(&e);
     note_nodes(&e);
     put(s, "%s", lead);
@@ -778,7 +898,7 @@ void glint_shader_function_name(const glint_model *m, char *buf, size_t size)
 }
 
 /* The comment before a model's function (bare: glint_shader_emit_bare's). */
-static void put_heading(sink *s, const glint_model *m, int bare)
+static void put_heading(sink *s, const glint_model *m, int bare, int wgsl)
 {
     put(s, "// %s: %s\n", m->name, m->formula);
     if (strcmp(m->formula, m->stable) != 0)
@@ -797,9 +917,20 @@ static void put_heading(sink *s, const glint_model *m, int bare)
     if (bare)
         put(s, "// Bare: c clamped into [0, 1] and the formula, without glint's other\n"
                "// domain rules (NaN gives NaN, c < 0 gives 0); n finite and > 0.\n");
+    else if (wgsl)
+        put(s, "// Domain as in glint for finite c: c < 0 gives 0, c > 1 counts as 1;\n"
+               "// n finite and > 0. NaN gives NaN only where the implementation keeps\n"
+               "// NaN: WGSL lets it assume there is no NaN or infinity, so it may fold\n"
+               "// the NaN test (c != c) away.\n");
     else
         put(s, "// Domain as in glint: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1;\n"
                "// n finite and > 0.\n");
+}
+
+/* "float NAME(float c, float n)", or WGSL's "fn NAME(c: f32, n: f32) -> f32". */
+static void put_signature(sink *s, int wgsl, const char *name)
+{
+    put(s, wgsl ? "fn %s(c: f32, n: f32) -> f32\n{\n" : "float %s(float c, float n)\n{\n", name);
 }
 
 /* The model's function (bare: without the domain rules but the clamp);
@@ -808,7 +939,8 @@ static void put_heading(sink *s, const glint_model *m, int bare)
  * carries a NaN c through (formula_carries_nan), c > 1 counts as 1 before
  * it and c < 0 gives 0 after it, a NaN having come through; else c is
  * clamped into [0, 1] and NaN tested after. */
-static void put_function(sink *s, sink *notes, const glint_model *m, const char *name, int bare)
+static void put_function(sink *s, sink *notes, int wgsl, const glint_model *m,
+                         const char *name, int bare)
 {
     const glint_model *base = glint_model_scaled_base(m);
     if (base) { /* base(c; s n) */
@@ -816,26 +948,33 @@ static void put_function(sink *s, sink *notes, const glint_model *m, const char 
         glint_shader_function_name(base, inner, sizeof inner);
         if (strcmp(inner, name) == 0)
             snprintf(inner + strlen(inner), sizeof inner - strlen(inner), "_base");
-        put_function(s, notes, base, inner, bare);
-        emitter scale = {.m = m, .notes = notes};
+        put_function(s, notes, wgsl, base, inner, bare);
+        emitter scale = {.m = m, .notes = notes, .wgsl = wgsl};
         note_constant(&scale, "the parameter", m->params[0].name, 0, m->params[0].value);
         put(s, "\n");
-        put_heading(s, m, bare);
-        put(s, "float %s(float c, float n)\n{\n    return %s(c, ", name, inner);
-        put_number(s, m->params[0].value);
+        put_heading(s, m, bare, wgsl);
+        put_signature(s, wgsl, name);
+        put(s, "    return %s(c, ", inner);
+        put_number(s, wgsl, m->params[0].value);
         put(s, " * n);\n}\n");
         return;
     }
     const glint_formula *f = glint_model_formula(m);
     int carries = !bare && formula_carries_nan(m);
-    put_heading(s, m, bare);
-    put(s, "float %s(float c, float n)\n{\n", name);
+    const char *decl = wgsl ? "let %s: f32 = " : "float %s = ";
+    char line[96];
+    put_heading(s, m, bare, wgsl);
+    put_signature(s, wgsl, name);
+    put(s, "    ");
+    put(s, decl, "glint_c");
     if (bare)
-        put(s, "    float glint_c = clamp(c, 0.0, 1.0); // c into [0, 1], nothing else\n");
+        put(s, "clamp(c, 0.0, 1.0); // c into [0, 1], nothing else\n");
+    else if (carries && wgsl)
+        put(s, "select(c, 1.0, c > 1.0); // c > 1 counts as 1; a NaN stays NaN where kept\n");
     else if (carries)
-        put(s, "    float glint_c = c > 1.0 ? 1.0 : c; // c > 1 counts as 1; a NaN stays NaN\n");
+        put(s, "c > 1.0 ? 1.0 : c; // c > 1 counts as 1; a NaN stays NaN\n");
     else
-        put(s, "    float glint_c = clamp(c, 0.0, 1.0); // c > 1 counts as 1\n");
+        put(s, "clamp(c, 0.0, 1.0); // c > 1 counts as 1\n");
     int temps = 0;
     span params[GLINT_FORMULA_MAX_PARAMS] = {{0, 0}}; /* only those set are read */
     for (size_t i = 0; i < m->param_count && i < GLINT_FORMULA_MAX_PARAMS; i++) {
@@ -843,24 +982,32 @@ static void put_function(sink *s, sink *notes, const glint_model *m, const char 
         param_ident(m, i, id, sizeof id);
         const glint_formula *def = glint_model_param_formula(m, i);
         if (def) {
-            snprintf(lead, sizeof lead, "    float %s = ", id);
-            params[i] = put_formula(s, notes, m, def, params, temps, &temps, lead, ";\n");
+            snprintf(lead, sizeof lead, wgsl ? "    let %s: f32 = " : "    float %s = ", id);
+            params[i] = put_formula(s, notes, wgsl, m, def, params, temps, &temps, lead, ";\n");
         } else {
-            put(s, "    const float %s = ", id);
-            put_number(s, m->params[i].value);
+            put(s, wgsl ? "    const %s: f32 = " : "    const float %s = ", id);
+            put_number(s, wgsl, m->params[i].value);
             put(s, ";\n");
             params[i] = span_point(m->params[i].value);
-            emitter constant = {.m = m, .notes = notes};
+            emitter constant = {.m = m, .notes = notes, .wgsl = wgsl};
             note_constant(&constant, "the parameter", m->params[i].name, 0, m->params[i].value);
         }
     }
-    const char *lead = bare ? "    return " : "    float glint_r = ";
-    put_formula(s, notes, m, f, params, temps, &temps, lead, ";\n");
+    snprintf(line, sizeof line, "    %s", bare ? "return " : "");
+    if (!bare)
+        snprintf(line + strlen(line), sizeof line - strlen(line), decl, "glint_r");
+    put_formula(s, notes, wgsl, m, f, params, temps, &temps, line, ";\n");
     if (bare)
         put(s, "}\n");
+    else if (carries && wgsl)
+        put(s, "    return select(glint_r, 0.0, c < 0.0); // c < 0 gives 0; a NaN came through "
+               "the formula\n}\n");
     else if (carries)
         put(s, "    return c < 0.0 ? 0.0 : glint_r; // c < 0 gives 0; a NaN came through the "
                "formula\n}\n");
+    else if (wgsl) /* WGSL has no isnan; c != c may be folded to false */
+        put(s, "    return select(select(glint_r, 0.0, c < 0.0), c, c != c); // NaN gives NaN "
+               "where kept, c < 0 gives 0\n}\n");
     else
         put(s, "    return isnan(c) ? c : (c < 0.0 ? 0.0 : glint_r); // NaN gives NaN, c < 0 "
                "gives 0\n}\n");
@@ -914,7 +1061,7 @@ static void put_glsl_full(sink *s, sink *notes, const glint_model *m, const char
         "uniform int phong_geometry;    // 0: N.H (Blinn), 1: R.V\n"
         "%sout vec4 frag_color;\n\n",
         es ? "" : version, precision, es ? "layout(location = 0) " : "");
-    put_function(s, notes, m, name, 0);
+    put_function(s, notes, 0, m, name, 0);
     put(s,
         "\nvoid main()\n{\n"
         "    vec3 n = normalize(world_normal);\n"
@@ -964,7 +1111,7 @@ static void put_hlsl_full(sink *s, sink *notes, const glint_model *m, const char
         "    o.world_position = input.position;\n    o.world_normal = input.normal;\n"
         "    return o;\n}\n\n",
         m->name, m->formula);
-    put_function(s, notes, m, name, 0);
+    put_function(s, notes, 0, m, name, 0);
     put(s,
         "\nfloat4 ps_main(vs_out input, bool front : SV_IsFrontFace) : SV_Target\n{\n"
         "    float3 n = normalize(input.world_normal);\n"
@@ -986,6 +1133,79 @@ static void put_hlsl_full(sink *s, sink *notes, const glint_model *m, const char
         name);
 }
 
+/* WGSL for WebGPU: vs_main and fs_main in one module, the inputs of
+ * glint render in one uniform buffer (group 0, binding 0) laid out as
+ * HLSL's cbuffer (WGSL's uniform rules: arrays of 16-byte elements, a
+ * vec3 on 16 bytes with a scalar after it), the lighting of the GLSL
+ * program. */
+static void put_wgsl_full(sink *s, sink *notes, const glint_model *m, const char *name)
+{
+    put(s,
+        "// glint: Blinn/Phong shading with the %s lobe (%s), as glint render\n"
+        "// does it, for WebGPU: vs_main (@vertex) and fs_main (@fragment); linear\n"
+        "// light out (encode sRGB on the way to 8 bits).\n"
+        "// The uniform buffer (group 0, binding 0), 512 bytes; byte offsets:\n"
+        "struct glint_scene {\n"
+        "    view_projection: mat4x4<f32>,       //   0: column-major\n"
+        "    eye: vec3<f32>,                     //  64\n"
+        "    light_count: i32,                   //  76: at most 8\n"
+        "    light_kind: array<vec4<i32>, 8>,    //  80: .x: 0 directional, 1 point\n"
+        "    light_vector: array<vec4<f32>, 8>,  // 208: .xyz: unit direction towards the light, "
+        "or its position\n"
+        "    light_color: array<vec4<f32>, 8>,   // 336: .rgb: linear colour times intensity\n"
+        "    diffuse: vec3<f32>,                 // 464\n"
+        "    ambient: f32,                       // 476\n"
+        "    specular: vec3<f32>,                // 480\n"
+        "    exponent: f32,                      // 492\n"
+        "    lobe_scale: f32,                    // 496: 1, or 1 / energy_ratio with --normalize\n"
+        "    phong_geometry: i32,                // 500: 0: N.H (Blinn), 1: R.V\n"
+        "}\n\n"
+        "@group(0) @binding(0) var<uniform> scene: glint_scene;\n\n"
+        "// Vertex buffer: location 0 the position (world space), location 1 the\n"
+        "// normal, float32x3 each.\n"
+        "struct glint_varyings {\n"
+        "    @builtin(position) position: vec4<f32>,\n"
+        "    @location(0) world_position: vec3<f32>,\n"
+        "    @location(1) world_normal: vec3<f32>,\n"
+        "}\n\n"
+        "@vertex\n"
+        "fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) "
+        "-> glint_varyings\n{\n"
+        "    var o: glint_varyings;\n"
+        "    o.position = scene.view_projection * vec4<f32>(position, 1.0);\n"
+        "    o.world_position = position;\n"
+        "    o.world_normal = normal;\n"
+        "    return o;\n"
+        "}\n\n",
+        m->name, m->formula);
+    put_function(s, notes, 1, m, name, 0);
+    put(s,
+        "\n@fragment\n"
+        "fn fs_main(v_in: glint_varyings, @builtin(front_facing) front: bool) "
+        "-> @location(0) vec4<f32>\n{\n"
+        "    var n = normalize(v_in.world_normal);\n"
+        "    if (!front) {\n        n = -n;\n    }\n"
+        "    let v = normalize(scene.eye - v_in.world_position);\n"
+        "    var color = scene.ambient * scene.diffuse;\n"
+        "    for (var i = 0; i < scene.light_count; i++) {\n"
+        "        let to_light = scene.light_vector[i].xyz;\n"
+        "        let l = select(to_light, normalize(to_light - v_in.world_position),\n"
+        "                       scene.light_kind[i].x == 1);\n"
+        "        let nl = dot(n, l);\n"
+        "        var c = -1.0;\n"
+        "        if (nl > 0.0) {\n"
+        "            c = select(dot(n, normalize(l + v)), dot(2.0 * nl * n - l, v),\n"
+        "                       scene.phong_geometry != 0);\n"
+        "        }\n"
+        "        let s = %s(c, scene.exponent);\n"
+        "        color += scene.light_color[i].rgb *\n"
+        "                 (scene.diffuse * max(nl, 0.0) + scene.specular * (scene.lobe_scale * s));\n"
+        "    }\n"
+        "    return vec4<f32>(color, 1.0);\n"
+        "}\n",
+        name);
+}
+
 glint_result glint_shader_emit(const glint_model *m, glint_shader_lang lang, int full,
                                char **out, glint_error *err)
 {
@@ -999,7 +1219,7 @@ static glint_result check_model(const glint_model *m, glint_shader_lang lang, gl
     if (!m)
         return glint__fail(err, GLINT_ERR_INVALID, "no model given");
     if (lang != GLINT_SHADER_GLSL && lang != GLINT_SHADER_HLSL &&
-        lang != GLINT_SHADER_GLSL_ES)
+        lang != GLINT_SHADER_GLSL_ES && lang != GLINT_SHADER_WGSL)
         return glint__fail(err, GLINT_ERR_INVALID, "unknown shader language %d", (int)lang);
     const glint_model *base = m;
     while (glint_model_scaled_base(base))
@@ -1023,7 +1243,9 @@ glint_result glint_shader_emit_noted(const glint_model *m, glint_shader_lang lan
     sink s = {0}, said = {0};
     sink *n = notes ? &said : NULL;
     if (!full)
-        put_function(&s, n, m, name, 0);
+        put_function(&s, n, lang == GLINT_SHADER_WGSL, m, name, 0);
+    else if (lang == GLINT_SHADER_WGSL)
+        put_wgsl_full(&s, n, m, name);
     else if (lang == GLINT_SHADER_GLSL || lang == GLINT_SHADER_GLSL_ES)
         put_glsl_full(&s, n, m, name, lang == GLINT_SHADER_GLSL_ES);
     else
@@ -1049,7 +1271,7 @@ glint_result glint_shader_emit_bare(const glint_model *m, glint_shader_lang lang
     char name[72];
     glint_shader_function_name(m, name, sizeof name);
     sink s = {0};
-    put_function(&s, NULL, m, name, 1);
+    put_function(&s, NULL, lang == GLINT_SHADER_WGSL, m, name, 1);
     if (s.failed) {
         free(s.buf);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");

@@ -35,11 +35,13 @@
 #include "glint/lobe.h"
 #include "glint/result.h"
 
-/* GLSL: 4.50 core; GLSL_ES: ES 3.00 (WebGL 2, OpenGL ES 3). */
+/* GLSL: 4.50 core; GLSL_ES: ES 3.00 (WebGL 2, OpenGL ES 3); WGSL: WebGPU's
+ * (f32 literals, select() for ?:, no isnan: c != c). */
 typedef enum glint_shader_lang {
     GLINT_SHADER_GLSL = 0,
     GLINT_SHADER_HLSL,
-    GLINT_SHADER_GLSL_ES
+    GLINT_SHADER_GLSL_ES,
+    GLINT_SHADER_WGSL
 } glint_shader_lang;
 
 /* The model as a function `float glint_NAME(float c, float n)` (NAME with
@@ -50,7 +52,13 @@ typedef enum glint_shader_lang {
  * in one file, with the inputs and the lighting of glint render. The
  * function is the same text in GLSL and GLSL ES (an ES fragment shader
  * must declare a default float precision before it); the ES program
- * starts each stage with "#version 300 es" and declares highp. */
+ * starts each stage with "#version 300 es" and declares highp. WGSL's
+ * function is `fn glint_NAME(c: f32, n: f32) -> f32`, the same tree (its
+ * ?: as select(f, t, cond)); WGSL lets an implementation assume no NaN or
+ * infinity, so for finite c the rules c < 0 and c > 1 hold and the NaN
+ * test (c != c) may be folded away. Its program is one module: vs_main
+ * (@vertex) and fs_main (@fragment), the inputs in one uniform buffer
+ * whose layout its comment gives. */
 glint_result glint_shader_emit(const glint_model *model, glint_shader_lang lang, int full,
                                char **out, glint_error *err);
 
