@@ -710,9 +710,9 @@ static void unknown_languages_are_refused(void **state)
  * GLSL's or HLSL's (float, vec3, float3, isnan), for every row and for
  * formulas of every kind; bare too. */
 #define WGSL_A_FIRST "    let glint_c: f32 = select(c, 1.0, c > 1.0);"
-#define WGSL_A_LAST "    return select(glint_r, 0.0, c < 0.0);"
+#define WGSL_A_LAST "    return select(glint_r, 0.0, bitcast<u32>(c) > 0x80000000u);"
 #define WGSL_B_FIRST "    let glint_c: f32 = clamp(c, 0.0, 1.0);"
-#define WGSL_B_LAST "    return select(select(glint_r, 0.0, c < 0.0), c, c != c);"
+#define WGSL_B_LAST "    return select(select(glint_r, 0.0, bitcast<u32>(c) > 0x80000000u), c, c != c);"
 
 static void wgsl_has_no_glsl(const char *name, const char *src)
 {

@@ -921,11 +921,17 @@ static void put_heading(sink *s, const glint_model *m, int bare, int wgsl)
         put(s, "// Domain as in glint for finite c: c < 0 gives 0, c > 1 counts as 1;\n"
                "// n finite and > 0. NaN gives NaN only where the implementation keeps\n"
                "// NaN: WGSL lets it assume there is no NaN or infinity, so it may fold\n"
-               "// the NaN test (c != c) away.\n");
+               "// the NaN test (c != c) away. c < 0 is a test of c's bits, so that a\n"
+               "// subnormal c < 0 gives 0 where the implementation flushes it to -0.\n");
     else
         put(s, "// Domain as in glint: NaN gives NaN, c < 0 gives 0, c > 1 counts as 1;\n"
                "// n finite and > 0.\n");
 }
+
+/* c < 0 in WGSL, a subnormal c too: its bits, since an implementation may
+ * flush a subnormal to -0 before it compares (SwiftShader does), and
+ * -0 < 0 is false. Negative: above 0x80000000 (-0); NaN is not assumed. */
+#define WGSL_NEGATIVE "bitcast<u32>(c) > 0x80000000u"
 
 /* "float NAME(float c, float n)", or WGSL's "fn NAME(c: f32, n: f32) -> f32". */
 static void put_signature(sink *s, int wgsl, const char *name)
@@ -1000,14 +1006,14 @@ static void put_function(sink *s, sink *notes, int wgsl, const glint_model *m,
     if (bare)
         put(s, "}\n");
     else if (carries && wgsl)
-        put(s, "    return select(glint_r, 0.0, c < 0.0); // c < 0 gives 0; a NaN came through "
-               "the formula\n}\n");
+        put(s, "    return select(glint_r, 0.0, %s); // c < 0 gives 0; a NaN came through the "
+               "formula\n}\n", WGSL_NEGATIVE);
     else if (carries)
         put(s, "    return c < 0.0 ? 0.0 : glint_r; // c < 0 gives 0; a NaN came through the "
                "formula\n}\n");
     else if (wgsl) /* WGSL has no isnan; c != c may be folded to false */
-        put(s, "    return select(select(glint_r, 0.0, c < 0.0), c, c != c); // NaN gives NaN "
-               "where kept, c < 0 gives 0\n}\n");
+        put(s, "    return select(select(glint_r, 0.0, %s), c, c != c); // NaN gives NaN "
+               "where kept, c < 0 gives 0\n}\n", WGSL_NEGATIVE);
     else
         put(s, "    return isnan(c) ? c : (c < 0.0 ? 0.0 : glint_r); // NaN gives NaN, c < 0 "
                "gives 0\n}\n");
