@@ -16,15 +16,7 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import zlib from 'node:zlib';
 
-// puppeteer-core from tests/explorer/node_modules (scripts/deps.sh: npm ci)
-let puppeteer;
-try {
-    puppeteer = (await import('puppeteer-core')).default;
-} catch (e) {
-    console.log(`FAIL: puppeteer-core cannot be loaded (${e.code || e.message}): ` +
-        'scripts/deps.sh installs it (npm ci in tests/explorer)');
-    process.exit(1);
-}
+import { launchBrowser } from './browser.mjs';
 
 // ---- arguments -------------------------------------------------------------
 const args = process.argv.slice(2);
@@ -36,7 +28,7 @@ const glint = option('--glint') && path.resolve(option('--glint'));
 const out = option('--out') && path.resolve(option('--out'));
 const bench = args.includes('--bench');
 const docsShot = option('--docs-screenshot') || process.env.GLINT_EXPLORER_SCREENSHOT;
-const chromium = option('--chromium') || process.env.GLINT_CHROMIUM || '/usr/bin/chromium';
+const chromium = option('--chromium');
 if (!glint || !out) {
     console.error('usage: node test_explorer.mjs --glint GLINT --out DIR [--bench] ' +
         '[--docs-screenshot FILE]');
@@ -109,12 +101,8 @@ function indexRows(rows, text) {
 }
 
 // ---- the browser -------------------------------------------------------------
-const browser = await puppeteer.launch({
-    executablePath: chromium,
-    headless: true,
-    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
-        '--allow-file-access-from-files'],
-});
+const browser = await launchBrowser(chromium, ['--enable-unsafe-swiftshader',
+    '--use-angle=swiftshader', '--allow-file-access-from-files']);
 const page = await browser.newPage();
 const problems = [];
 page.on('console', (msg) => {
