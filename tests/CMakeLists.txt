@@ -235,6 +235,25 @@ endif()
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
+# WGSL in a real compiler and on a real WebGPU (tests/explorer/test_wgsl.mjs):
+# Tint and SwiftShader in the system's Chromium, headless, through the
+# explorer test's launcher; each exported function run over a dense set of c
+# and compared with glint's f32 (wgsl_ref: glint's values and the bound
+# WGSL's precision rules give, docs/SHADERS.md) within that bound.
+add_executable(wgsl_ref wgsl_ref.c)
+target_link_libraries(wgsl_ref PRIVATE glint_static)
+target_include_directories(wgsl_ref PRIVATE ${PROJECT_SOURCE_DIR}/src)
+find_program(GLINT_NODE node)
+find_program(GLINT_CHROMIUM NAMES chromium chromium-browser)
+if(GLINT_NODE AND GLINT_CHROMIUM)
+  add_test(NAME shader_wgsl COMMAND ${GLINT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/explorer/test_wgsl.mjs
+    --glint $<TARGET_FILE:glint_cli> --ref $<TARGET_FILE:wgsl_ref> --chromium ${GLINT_CHROMIUM}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/wgsl-test)
+else()
+  add_test(NAME shader_wgsl COMMAND sh -c "echo \"FAIL: the WGSL browser test cannot run: node or chromium was not found (scripts/deps.sh installs them)\"; exit 1")
+endif()
+# SwiftShader takes both cores
+set_tests_properties(shader_wgsl PROPERTIES LABELS "shader;browser" TIMEOUT 600 PROCESSORS 2)
 # glint gpu: its parts without the driver; then the command on RADV's null
 # device, or (a build without the Vulkan loader and glslang) what it says
 glint_unit_test(test_gpu gpu)
