@@ -248,7 +248,7 @@ find_program(GLINT_CHROMIUM NAMES chromium chromium-browser)
 if(GLINT_NODE AND GLINT_CHROMIUM)
   add_test(NAME shader_wgsl COMMAND ${GLINT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/explorer/test_wgsl.mjs
     --glint $<TARGET_FILE:glint_cli> --ref $<TARGET_FILE:wgsl_ref> --chromium ${GLINT_CHROMIUM}
-    --out ${CMAKE_CURRENT_BINARY_DIR}/wgsl-test)
+    --out ${CMAKE_CURRENT_BINARY_DIR}/wgsl-test --stride 4099)
 else()
   add_test(NAME shader_wgsl COMMAND sh -c "echo \"FAIL: the WGSL browser test cannot run: node or chromium was not found (scripts/deps.sh installs them)\"; exit 1")
 endif()

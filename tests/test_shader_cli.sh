@@ -185,6 +185,19 @@ grep -q '^    return (glint_c / (glint_c + ((n \* (1.0 - glint_c)) \* (1.5 + (0.
     ! grep -q glint_r <<<"$out" || fail "shader -m schlick-mod --bare: $out"
 expect_error 2 "--bare is the function alone: not with --full" shader -m sg --bare --full
 expect_error 2 "--bare is for glsl, glsl-es, hlsl and wgsl" shader -m schlick --bare --lang c-fixed
+# WGSL: the function, --bare and --full as the user asks for them (Tint
+# compiles them in the browser test, shader_wgsl); a parameter named fn
+run shader -m schlick --lang wgsl
+grep -q '^fn glint_schlick(c: f32, n: f32) -> f32$' <<<"$out" && ! grep -q 'float' <<<"$out" ||
+    fail "shader --lang wgsl: $out"
+run shader -m schlick --lang wgsl --bare
+grep -q '^    return (glint_c / (glint_c + (n \* (1.0f - glint_c))));$' <<<"$out" ||
+    fail "shader --lang wgsl --bare: $out"
+run shader -m sg --lang wgsl --full
+grep -q '^fn vs_main(' <<<"$out" && grep -q '^fn fs_main(' <<<"$out" &&
+    grep -q '        let s = glint_sg(c, scene.exponent);' <<<"$out" || fail "shader --lang wgsl --full: $out"
+run shader -m 'c / (fn - fn c + c) ; fn = 0.5 n' --lang wgsl
+grep -q '^    let p0: f32 = (0.5f \* n);$' <<<"$out" || fail "shader --lang wgsl, a parameter fn: $out"
 # a typed formula, the form it was typed in; --param gives its constant
 run shader -m 'kmod = c / (k n (1 - c^2) + n - n c + c)' --param k=0.25
 grep -q 'const float k = 0.25;' <<<"$out" || fail "shader --param: $out"
