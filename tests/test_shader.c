@@ -860,6 +860,31 @@ static void wgsl_keywords_are_renamed(void **state)
     glint_model_free(m);
 }
 
+/* WGSL's comment names its loose functions where the model calls them:
+ * pow() (not the products of a whole power), acos. */
+static void wgsl_comments_name_pow_and_acos(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *spec;
+        int pow_call, acos_call;
+    } cases[] = {{"phong", 1, 0},           {"schlick", 0, 0},   {"lyon", 0, 0},
+                 {"kuijk-blake", 0, 1},     {"sg", 0, 0},        {"(c - 0.5)^k ; k = 3", 1, 0},
+                 {"c^4", 0, 0},             {"c^(n / 2)", 1, 0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        glint_model *m = test_model_parse(cases[i].spec);
+        char *src = emit(m, GLINT_SHADER_WGSL, 0), *glsl = emit(m, GLINT_SHADER_GLSL, 0);
+        if ((strstr(src, "// WGSL's pow(x, y)") != NULL) != cases[i].pow_call ||
+            (strstr(src, "// WGSL's acos") != NULL) != cases[i].acos_call)
+            fail_msg("%s: want pow %d, acos %d:\n%s", cases[i].spec, cases[i].pow_call,
+                     cases[i].acos_call, src);
+        assert_null(strstr(glsl, "WGSL"));
+        free(src);
+        free(glsl);
+        glint_model_free(m);
+    }
+}
+
 /* --full in WGSL: one module, vs_main and fs_main, the uniform buffer,
  * the lobe called at scene.exponent; nothing of GLSL's. */
 static void wgsl_programs_have_both_entry_points(void **state)
@@ -907,6 +932,7 @@ int main(void)
         cmocka_unit_test(wgsl_selects_put_the_false_value_first),
         cmocka_unit_test(wgsl_keywords_are_renamed),
         cmocka_unit_test(wgsl_programs_have_both_entry_points),
+        cmocka_unit_test(wgsl_comments_name_pow_and_acos),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -859,6 +859,29 @@ static int formula_carries_nan(const glint_model *m)
     return carries[f->root];
 }
 
+/* Which of WGSL's least accurate functions m's function calls (m no
+ * scaled model): pow() (pow_kind's POW_CALL and POW_SIGNED), acos. */
+static void wgsl_loose_calls(const glint_model *m, int *pow_call, int *acos_call)
+{
+    *pow_call = *acos_call = 0;
+    span params[GLINT_FORMULA_MAX_PARAMS] = {{0, 0}}, spans[GLINT_FORMULA_MAX_NODES];
+    param_spans(m, params);
+    for (size_t p = 0; p <= m->param_count; p++) {
+        const glint_formula *f =
+            p < m->param_count ? glint_model_param_formula(m, p) : glint_model_formula(m);
+        if (!f || f->root < 0 || f->root >= f->count)
+            continue;
+        spans_of(f, params, spans);
+        emitter e = {.m = m, .f = f, .span = spans};
+        for (int i = 0; i < f->count; i++) {
+            double k;
+            int kind = pow_kind(&e, i, &k);
+            *pow_call |= f->node[i].op == GLINT_F_POW && (kind == POW_CALL || kind == POW_SIGNED);
+            *acos_call |= f->node[i].op == GLINT_F_ACOS;
+        }
+    }
+}
+
 int glint_shader_carries_nan(const glint_model *m)
 {
     if (!m)
@@ -914,6 +937,17 @@ static void put_heading(sink *s, const glint_model *m, int bare, int wgsl)
     }
     if (m->origin && *m->origin)
         put(s, "// %s\n", m->origin);
+    if (wgsl && !glint_model_scaled_base(m) && glint_model_formula(m)) {
+        int pow_call, acos_call;
+        wgsl_loose_calls(m, &pow_call, &acos_call);
+        if (pow_call)
+            put(s, "// WGSL's pow(x, y) is only as accurate as exp2(y * log2(x)): for x in\n"
+                   "// [0.5, 1] log2's absolute 2^-21 times y, 3.3e-4 relative at y = 1000,\n"
+                   "// far more than glint's f32 (docs/SHADERS.md, \"WGSL\").\n");
+        if (acos_call)
+            put(s, "// WGSL's acos may be 4096 ULP off (atan2's accuracy): far more than\n"
+                   "// glint's f32 where the formula cancels (docs/SHADERS.md, \"WGSL\").\n");
+    }
     if (bare)
         put(s, "// Bare: c clamped into [0, 1] and the formula, without glint's other\n"
                "// domain rules (NaN gives NaN, c < 0 gives 0); n finite and > 0.\n");
