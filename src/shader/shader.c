@@ -62,8 +62,8 @@ static int reserved_word(const char *name)
         "vec3", "vec4", "float2", "float3", "float4", "mat2", "mat3", "mat4", "dot", "mix",
         "lerp", "step", "sign", "floor", "ceil", "fract", "frac", "mod", "fmod", "sin", "cos",
         "tan", "asin", "atan", "length", "normalize", "reflect", "isnan", "isinf", "saturate",
-        /* WGSL's keywords and reserved words not above, and select, which its
-         * functions call */
+        /* WGSL's keywords and reserved words not above, and the predeclared
+         * names a local would hide from the code after it (select, f32, ...) */
         "alias", "const_assert", "continuing", "diagnostic", "enable", "fn", "let", "loop",
         "override", "requires", "var", "NULL", "Self", "abstract", "alignas", "alignof", "as",
         "asm_fragment", "async", "auto", "await", "become", "catch", "co_await", "co_return",
@@ -571,13 +571,12 @@ static void put_node(emitter *e, int i)
 /* Node i's text alone (for a note), in buf. */
 static void node_text(emitter *e, int i, char *buf, size_t size)
 {
-    sink text = {0};
-    sink *keep = e->s;
-    e->s = &text;
+    sink text;
+    sink *keep = capture_begin(e, &text);
     put_expr(e, i);
-    e->s = keep;
-    snprintf(buf, size, "%s", text.failed || !text.buf ? "?" : text.buf);
-    free(text.buf);
+    char *got = capture_end(e, keep, &text);
+    snprintf(buf, size, "%s", got ? got : "?");
+    free(got);
 }
 
 static void note(emitter *e, const char *fmt, ...) GLINT__PRINTF(2, 3);
