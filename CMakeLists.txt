@@ -333,7 +333,10 @@ if(GLINT_HAVE_GPU)
   else()
     enable_language(CXX)
     target_sources(glint_gpu PRIVATE src/gpu/hlsl_entry.cpp)
-    set_source_files_properties(src/gpu/hlsl_entry.cpp PROPERTIES COMPILE_OPTIONS "-w")
+    # glslang is built without RTTI: neither does this line use it, nor may
+    # UBSan's vptr check (it would need glslang's typeinfo)
+    set_source_files_properties(src/gpu/hlsl_entry.cpp PROPERTIES COMPILE_OPTIONS
+      "-w;-fno-rtti;-fno-sanitize=vptr")
   endif()
   target_include_directories(glint_gpu PRIVATE ${GLSLANG_INCLUDE})
   # glslang's libraries refer to one another: one group; C++ underneath

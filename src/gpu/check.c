@@ -313,7 +313,12 @@ int glint_shader_check_available(char *why, size_t size)
 #ifdef GLINT_HAVE_GPU
     char path[4096];
     if (glint__lavapipe_driver_file(path, sizeof path) != 0) {
-        snprintf(why, size, "%s", path);
+        /* the reason, cut to what why holds */
+        if (size) {
+            size_t len = strlen(path) < size - 1 ? strlen(path) : size - 1;
+            memcpy(why, path, len);
+            why[len] = '\0';
+        }
         return 0;
     }
     snprintf(why, size, "%s", "");
