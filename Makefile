@@ -126,7 +126,7 @@ FUZZ_JOBS ?= 2
 FUZZ_ENV_fuzz_mesh = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan_mesh.supp
 
 test-fuzz:
-	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF \
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_FUZZ=ON -DGLINT_TESTS=OFF \
 	  -DGLINT_EXPLORER=OFF $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
 	$(MAKE) --no-print-directory -j $(FUZZ_JOBS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
