@@ -21,6 +21,11 @@
 #ifndef GLINT_GPU_H
 #define GLINT_GPU_H
 
+/* What a build without the Vulkan loader and glslang says it lacks. */
+#define GLINT__NO_GPU_COMPILER                                                              \
+    "this glint was built without the GPU compiler (the Vulkan loader, libvulkan-dev, and " \
+    "glslang, glslang-dev: install them and build again)"
+
 #include <stddef.h>
 
 #include "glint/lobe.h"

@@ -295,20 +295,6 @@ static void child_main(const char *driver_file, const glint__spirv *shaders, siz
     _exit(0);
 }
 
-/* The driver's last words from its stderr, for a message. */
-static void last_line(FILE *f, char *buf, size_t size)
-{
-    buf[0] = '\0';
-    if (!f || fseek(f, 0, SEEK_SET) != 0)
-        return;
-    char line[512];
-    while (fgets(line, sizeof line, f)) {
-        line[strcspn(line, "\n")] = '\0';
-        if (line[0] && snprintf(buf, size, "%s", line) < 0)
-            buf[0] = '\0';
-    }
-}
-
 glint_result glint__lavapipe_run(const glint__spirv *shaders, size_t shader_count, const float *c,
                                  size_t count, const float *n, size_t n_count, float *out,
                                  char *driver, size_t driver_size, glint_error *err)
@@ -349,7 +335,7 @@ glint_result glint__lavapipe_run(const glint__spirv *shaders, size_t shader_coun
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
     char words[300];
-    last_line(noise, words, sizeof words);
+    glint__driver_last_line(noise, words, sizeof words);
     if (noise)
         fclose(noise);
     glint_result rc = GLINT_OK;

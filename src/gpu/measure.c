@@ -31,9 +31,7 @@ int glint_gpu_available(char *why, size_t size)
     snprintf(why, size, "%s", "");
     return 1;
 #else
-    snprintf(why, size,
-             "this glint was built without the GPU compiler (the Vulkan loader, libvulkan-dev, "
-             "and glslang, glslang-dev: install them and build again)");
+    snprintf(why, size, "%s", GLINT__NO_GPU_COMPILER);
     return 0;
 #endif
 }

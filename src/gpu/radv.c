@@ -567,8 +567,7 @@ typedef struct running {
     FILE *answers, *noise;
 } running;
 
-/* The driver's last words from its stderr, for a message. */
-static void last_line(FILE *f, char *buf, size_t size)
+void glint__driver_last_line(FILE *f, char *buf, size_t size)
 {
     buf[0] = '\0';
     if (!f || fseek(f, 0, SEEK_SET) != 0)
@@ -602,7 +601,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
     int fd = fileno(r->answers);
     header h;
     if (lseek(fd, 0, SEEK_SET) != 0 || read_all(fd, &h, sizeof h) != 0) {
-        last_line(r->noise, words, sizeof words);
+        glint__driver_last_line(r->noise, words, sizeof words);
         if (WIFSIGNALED(status))
             return glint__fail(err, GLINT_ERR_IO, "RADV stopped on %s (signal %d)%s%s", t->name,
                                WTERMSIG(status), words[0] ? ": " : "", words);
@@ -612,7 +611,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
     h.error[sizeof h.error - 1] = '\0';
     h.driver[sizeof h.driver - 1] = '\0';
     if (!h.ok) {
-        last_line(r->noise, words, sizeof words);
+        glint__driver_last_line(r->noise, words, sizeof words);
         return glint__fail(err, GLINT_ERR_IO, "RADV's null device for %s: %s%s%s", t->name,
                            h.error, words[0] ? " (" : "", words[0] ? words : "");
     }
@@ -623,7 +622,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
         uint64_t len;
         if (read_all(fd, res, sizeof *res) != 0 || read_all(fd, &len, sizeof len) != 0) {
             memset(res, 0, sizeof *res);
-            last_line(r->noise, words, sizeof words);
+            glint__driver_last_line(r->noise, words, sizeof words);
             return glint__fail(err, GLINT_ERR_IO, "RADV stopped on %s after %zu of %zu shaders%s%s",
                                t->name, j, count, words[0] ? ": " : "", words);
         }
