@@ -319,7 +319,8 @@ if(GLINT_GPU)
 endif()
 if(GLINT_HAVE_GPU)
   add_library(glint_gpu STATIC src/gpu/targets.c src/gpu/harness.c src/gpu/measure.c
-    src/gpu/spirv.c src/gpu/spirv_count.c src/gpu/radv.c src/gpu/lavapipe.c src/gpu/check.c)
+    src/gpu/spirv.c src/gpu/spirv_count.c src/gpu/child.c src/gpu/radv.c src/gpu/lavapipe.c
+    src/gpu/check.c)
   target_compile_definitions(glint_gpu PUBLIC GLINT_HAVE_GPU _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
   # HLSL's entry point: glslang 13's C interface names it; before, a line of
   # C++ on the same TShader (src/gpu/hlsl_entry.cpp)

@@ -1,18 +1,15 @@
 /* Compute shaders run on lavapipe (lavapipe.h): one child process, the
  * results in memory shared with it. */
-#include <errno.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <vulkan/vulkan.h>
 
 #include "../common/error.h"
+#include "child.h"
 #include "lavapipe.h"
 #include "radv.h"
 
@@ -265,34 +262,43 @@ static int run_shader(device *d, answer *a, const glint__spirv *code, size_t cou
     return rc;
 }
 
-static void child_main(const char *driver_file, const glint__spirv *shaders, size_t shader_count,
-                       const float *c, size_t count, const float *n, size_t n_count, answer *a,
-                       float *out)
+/* What the child is given: glint__lavapipe_run's arguments, the answer
+ * and the results in the shared memory. */
+typedef struct work {
+    const glint__spirv *shaders;
+    size_t shader_count;
+    const float *c;
+    size_t count;
+    const float *n;
+    size_t n_count;
+    answer *a;
+    float *out;
+} work;
+
+/* The child's whole life (child.h sets its environment): the device,
+ * every shader; what it says in w->a, whatever it exits with. */
+static int child_main(void *ctx)
 {
-    setenv("VK_ICD_FILENAMES", driver_file, 1);
-    setenv("VK_DRIVER_FILES", driver_file, 1);
-    /* nothing written to the user's shader cache */
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    if (!getenv("XDG_RUNTIME_DIR"))
-        setenv("XDG_RUNTIME_DIR", P_tmpdir, 1);
+    const work *w = ctx;
+    answer *a = w->a;
     device d = {0};
-    if (make_device(&d, a, count) != 0)
-        _exit(0);
-    memcpy(d.mapped[0], c, count * sizeof(float));
-    for (size_t s = 0; s < shader_count; s++) {
-        if (run_shader(&d, a, &shaders[s], count, n, n_count, out + s * n_count * count) != 0) {
+    if (make_device(&d, a, w->count) != 0)
+        return 0;
+    memcpy(d.mapped[0], w->c, w->count * sizeof(float));
+    for (size_t s = 0; s < w->shader_count; s++) {
+        if (run_shader(&d, a, &w->shaders[s], w->count, w->n, w->n_count,
+                       w->out + s * w->n_count * w->count) != 0) {
             char what[200];
             memcpy(what, a->error, sizeof what - 1);
             what[sizeof what - 1] = '\0';
             snprintf(a->error, sizeof a->error, "shader %zu of %zu: %.200s", s + 1,
-                     shader_count, what);
-            _exit(0);
+                     w->shader_count, what);
+            return 0;
         }
         a->shaders_done = s + 1;
     }
     a->ok = 1;
-    /* the device and instance go with the process */
-    _exit(0);
+    return 0;
 }
 
 glint_result glint__lavapipe_run(const glint__spirv *shaders, size_t shader_count, const float *c,
@@ -314,30 +320,17 @@ glint_result glint__lavapipe_run(const glint__spirv *shaders, size_t shader_coun
     answer *a = shared;
     memset(a, 0, sizeof *a);
     float *got = (float *)(void *)((char *)shared + sizeof(answer));
-    FILE *noise = tmpfile();
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid < 0) {
-        if (noise)
-            fclose(noise);
+    work w = {shaders, shader_count, c, count, n, n_count, a, got};
+    glint__child child;
+    /* without a file for the driver's words the check still runs */
+    if (glint__child_start(&child, driver_file, NULL, 0, child_main, &w) != 0) {
         munmap(shared, bytes);
         return glint__fail(err, GLINT_ERR_IO, "cannot start a process for lavapipe");
     }
-    if (pid == 0) {
-        if (noise)
-            dup2(fileno(noise), STDERR_FILENO);
-        int devnull = open("/dev/null", O_WRONLY);
-        if (devnull >= 0)
-            dup2(devnull, STDOUT_FILENO);
-        child_main(driver_file, shaders, shader_count, c, count, n, n_count, a, got);
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
-        ;
+    int status = glint__child_wait(&child);
     char words[300];
-    glint__driver_last_line(noise, words, sizeof words);
-    if (noise)
-        fclose(noise);
+    glint__driver_last_line(child.noise, words, sizeof words);
+    glint__child_close(&child);
     glint_result rc = GLINT_OK;
     a->error[sizeof a->error - 1] = '\0';
     a->driver[sizeof a->driver - 1] = '\0';

@@ -2,7 +2,6 @@
  * not present, one child process per family (radv.h). */
 #include <dirent.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +13,7 @@
 #include <vulkan/vulkan.h>
 
 #include "../common/error.h"
+#include "child.h"
 #include "radv.h"
 
 /* ---- where the driver is ---- */
@@ -521,63 +521,56 @@ static int read_all(int fd, void *p, size_t n)
     return 0;
 }
 
-/* The child's whole life: the environment for RADV's null device, the
- * device, every job; the answers into fd. */
-static void child_main(const char *family, const char *driver_file, const glint__radv_job *jobs,
-                       size_t count, int fd)
+/* What a child is given: every job, and where its answers go. */
+typedef struct work {
+    const glint__radv_job *jobs;
+    size_t count;
+    int fd;
+} work;
+
+/* The child's whole life (child.h sets its environment, the family with
+ * it): the device, every job; the answers into w->fd. */
+static int child_main(void *ctx)
 {
-    setenv("RADV_FORCE_FAMILY", family, 1);
-    setenv("VK_ICD_FILENAMES", driver_file, 1);
-    setenv("VK_DRIVER_FILES", driver_file, 1);
-    /* nothing written to the user's shader cache */
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    setenv("MESA_GLSL_CACHE_DISABLE", "true", 1);
-    if (!getenv("XDG_RUNTIME_DIR"))
-        setenv("XDG_RUNTIME_DIR", P_tmpdir, 1);
+    const work *w = ctx;
     header h = {0};
     child c = {0};
     if (make_device(&c, &h) != 0) {
-        write_all(fd, &h, sizeof h);
-        _exit(0);
+        write_all(w->fd, &h, sizeof h);
+        return 0;
     }
     h.ok = 1;
-    if (write_all(fd, &h, sizeof h) != 0)
-        _exit(3);
-    for (size_t j = 0; j < count; j++) {
+    if (write_all(w->fd, &h, sizeof h) != 0)
+        return 3;
+    for (size_t j = 0; j < w->count; j++) {
         glint__radv_result res;
-        run_job(&c, &jobs[j], &res);
+        run_job(&c, &w->jobs[j], &res);
         uint64_t len = res.assembly ? strlen(res.assembly) : 0;
         char *text = res.assembly;
         res.assembly = NULL;
-        if (write_all(fd, &res, sizeof res) != 0 || write_all(fd, &len, sizeof len) != 0 ||
-            (len && write_all(fd, text, (size_t)len) != 0))
-            _exit(3);
+        if (write_all(w->fd, &res, sizeof res) != 0 || write_all(w->fd, &len, sizeof len) != 0 ||
+            (len && write_all(w->fd, text, (size_t)len) != 0))
+            return 3;
         free(text);
     }
-    /* the device and instance go with the process */
-    _exit(0);
+    return 0;
 }
 
 /* ---- in the parent ---- */
 
 typedef struct running {
-    pid_t pid;
+    glint__child child; /* its pid, and its stderr (noise) */
     int target;   /* index into targets[] */
     const char *family; /* the name RADV was given */
-    FILE *answers, *noise;
+    FILE *answers;
 } running;
 
-void glint__driver_last_line(FILE *f, char *buf, size_t size)
+/* A slot's child is gone: its files closed, the slot free. */
+static void release(running *r)
 {
-    buf[0] = '\0';
-    if (!f || fseek(f, 0, SEEK_SET) != 0)
-        return;
-    char line[512];
-    while (fgets(line, sizeof line, f)) {
-        line[strcspn(line, "\n")] = '\0';
-        if (line[0] && snprintf(buf, size, "%s", line) < 0)
-            buf[0] = '\0';
-    }
+    fclose(r->answers);
+    r->answers = NULL;
+    glint__child_close(&r->child);
 }
 
 /* RADV's words for a family name it does not know ("radv: Unknown
@@ -601,7 +594,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
     int fd = fileno(r->answers);
     header h;
     if (lseek(fd, 0, SEEK_SET) != 0 || read_all(fd, &h, sizeof h) != 0) {
-        glint__driver_last_line(r->noise, words, sizeof words);
+        glint__driver_last_line(r->child.noise, words, sizeof words);
         if (WIFSIGNALED(status))
             return glint__fail(err, GLINT_ERR_IO, "RADV stopped on %s (signal %d)%s%s", t->name,
                                WTERMSIG(status), words[0] ? ": " : "", words);
@@ -611,7 +604,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
     h.error[sizeof h.error - 1] = '\0';
     h.driver[sizeof h.driver - 1] = '\0';
     if (!h.ok) {
-        glint__driver_last_line(r->noise, words, sizeof words);
+        glint__driver_last_line(r->child.noise, words, sizeof words);
         return glint__fail(err, GLINT_ERR_IO, "RADV's null device for %s: %s%s%s", t->name,
                            h.error, words[0] ? " (" : "", words[0] ? words : "");
     }
@@ -622,7 +615,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
         uint64_t len;
         if (read_all(fd, res, sizeof *res) != 0 || read_all(fd, &len, sizeof len) != 0) {
             memset(res, 0, sizeof *res);
-            glint__driver_last_line(r->noise, words, sizeof words);
+            glint__driver_last_line(r->child.noise, words, sizeof words);
             return glint__fail(err, GLINT_ERR_IO, "RADV stopped on %s after %zu of %zu shaders%s%s",
                                t->name, j, count, words[0] ? ": " : "", words);
         }
@@ -673,35 +666,33 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
         queue[queued++].family = glint_gpu_target_at((size_t)targets[t])->name;
     }
     glint_result rc = GLINT_OK;
-    fflush(NULL);
     while (finished < target_count) {
         while (rc == GLINT_OK && live < width && started < queued) {
             running *r = NULL; /* a free slot */
             for (size_t k = 0; k < width && !r; k++)
-                if (run[k].pid <= 0)
+                if (run[k].child.pid <= 0)
                     r = &run[k];
-            r->answers = tmpfile();
-            r->noise = tmpfile();
             r->target = queue[started].target;
             r->family = queue[started].family;
-            if (!r->answers || !r->noise) {
-                rc = glint__fail(err, GLINT_ERR_IO, "cannot make a temporary file for RADV's answers");
+            const char *env[] = {"RADV_FORCE_FAMILY", r->family, "MESA_GLSL_CACHE_DISABLE", "true",
+                                 NULL};
+            r->answers = tmpfile();
+            work w = {jobs, count, r->answers ? fileno(r->answers) : -1};
+            /* the noise is needed too: it says when a family is unknown */
+            int why = -1;
+            if (r->answers)
+                why = glint__child_start(&r->child, driver_file, env, 1, child_main, &w);
+            if (why != 0) {
+                if (r->answers)
+                    fclose(r->answers);
+                r->answers = NULL;
+                const glint_gpu_target *t = glint_gpu_target_at((size_t)targets[r->target]);
+                rc = why == -1 ? glint__fail(err, GLINT_ERR_IO,
+                                             "cannot make a temporary file for RADV's answers")
+                               : glint__fail(err, GLINT_ERR_IO, "cannot start a process for %s",
+                                             t->name);
                 break;
             }
-            const glint_gpu_target *t = glint_gpu_target_at((size_t)targets[r->target]);
-            pid_t pid = fork();
-            if (pid < 0) {
-                rc = glint__fail(err, GLINT_ERR_IO, "cannot start a process for %s", t->name);
-                break;
-            }
-            if (pid == 0) {
-                dup2(fileno(r->noise), STDERR_FILENO);
-                int devnull = open("/dev/null", O_WRONLY);
-                if (devnull >= 0)
-                    dup2(devnull, STDOUT_FILENO);
-                child_main(r->family, driver_file, jobs, count, fileno(r->answers));
-            }
-            r->pid = pid;
             started++;
             live++;
         }
@@ -717,11 +708,11 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
         }
         for (size_t k = 0; k < width; k++) {
             running *r = &run[k];
-            if (r->pid != done)
+            if (r->child.pid != done)
                 continue;
             const glint_gpu_target *t = glint_gpu_target_at((size_t)targets[r->target]);
             int again = rc == GLINT_OK && t->also && r->family != t->also &&
-                        unknown_family(r->noise) && queued < sizeof queue / sizeof queue[0];
+                        unknown_family(r->child.noise) && queued < sizeof queue / sizeof queue[0];
             if (again) {
                 queue[queued].target = r->target;
                 queue[queued++].family = t->also;
@@ -729,9 +720,7 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
                 rc = collect(r, t, count, &results[(size_t)r->target * count], driver,
                              driver_size, status, err);
             }
-            fclose(r->answers);
-            fclose(r->noise);
-            r->pid = -1;
+            release(r);
             live--;
             if (again)
                 continue;
@@ -742,12 +731,10 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
     }
     /* after a failure: the others are waited for, not left behind */
     for (size_t k = 0; k < width; k++)
-        if (run[k].pid > 0) {
-            kill(run[k].pid, SIGKILL);
-            waitpid(run[k].pid, NULL, 0);
-            fclose(run[k].answers);
-            fclose(run[k].noise);
-            run[k].pid = -1;
+        if (run[k].child.pid > 0) {
+            kill(run[k].child.pid, SIGKILL);
+            glint__child_wait(&run[k].child);
+            release(&run[k]);
         }
     return rc;
 }

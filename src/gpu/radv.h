@@ -4,7 +4,6 @@
 #define GLINT_GPU_RADV_H
 
 #include <stddef.h>
-#include <stdio.h>
 #include <stdint.h>
 
 #include "glint/result.h"
@@ -50,9 +49,5 @@ int glint__radv_driver_file(char *path, size_t size);
  * environment variable env names; label names the driver in messages. */
 int glint__vulkan_driver_file(const char *prefix, const char *env, const char *label,
                               char *path, size_t size);
-
-/* The last line that is not empty of f (a child's stderr, the driver's
- * last words), for a message; "" when there is none. */
-void glint__driver_last_line(FILE *f, char *buf, size_t size);
 
 #endif
