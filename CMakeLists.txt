@@ -320,7 +320,7 @@ endif()
 if(GLINT_HAVE_GPU)
   add_library(glint_gpu STATIC src/gpu/targets.c src/gpu/harness.c src/gpu/measure.c
     src/gpu/spirv.c src/gpu/spirv_count.c src/gpu/child.c src/gpu/radv.c src/gpu/lavapipe.c
-    src/gpu/check.c)
+    src/gpu/check.c src/gpu/webgpu.c)
   target_compile_definitions(glint_gpu PUBLIC GLINT_HAVE_GPU _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
   # HLSL's entry point: glslang 13's C interface names it; before, a line of
   # C++ on the same TShader (src/gpu/hlsl_entry.cpp)
@@ -349,7 +349,8 @@ if(GLINT_HAVE_GPU)
     -Wl,--start-group ${GLINT_GLSLANG_PATHS} -Wl,--end-group stdc++ Threads::Threads m)
 else()
   add_library(glint_gpu STATIC src/gpu/targets.c src/gpu/harness.c src/gpu/measure.c
-    src/gpu/spirv_count.c src/gpu/check.c)
+    src/gpu/spirv_count.c src/gpu/check.c src/gpu/webgpu.c)
+  target_compile_definitions(glint_gpu PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
   target_link_libraries(glint_gpu PUBLIC glint_shader glint_static m)
 endif()
 

@@ -40,10 +40,11 @@ static const cli_option options[] = {
      "formula, nothing else (NaN and c < 0 give what the clamp and the formula\n"
      "make of them); what the rules cost is the difference. Not with --full"},
     {OPT_CHECK, 0, "check", CLI_FLAG, NULL,
-     "run each model's function (default: every row of the table) in glsl and\n"
-     "hlsl (or the --lang given, repeatable) on lavapipe, value by value, and\n"
-     "compare it with glint's f32 within a bound from Vulkan's precision rules\n"
-     "(docs/SHADERS.md); exit 1 if a row fails"},
+     "run each model's function (default: every row of the table) in glsl,\n"
+     "hlsl and wgsl (or the --lang given, repeatable), value by value, glsl and\n"
+     "hlsl on lavapipe, wgsl on WebGPU in Chromium, and compare it with glint's\n"
+     "f32 within a bound from the language's precision rules (docs/SHADERS.md);\n"
+     "exit 1 if a row fails"},
     {OPT_FORMAT, 0, "format", CLI_VALUE, "table|csv|json|markdown",
      "--check: how to print its table (default: table)"},
     {OPT_STRIDE, 0, "stride", CLI_VALUE, "K",
@@ -230,7 +231,7 @@ const cli_command cli_cmd_shader = {
     .summary = "a model as shader source (GLSL, HLSL, WGSL), or its integer form as C or Verilog",
     .synopsis = "-m MODEL [--param NAME=V]... [--lang LANG] [--full | --bare]\n"
                 "    [--fixed q16|q16-newton] [-n N] [--pipelined]\n"
-                "    | --check [-m MODEL]... [--lang glsl|hlsl]... [--format F] [--stride K]",
+                "    | --check [-m MODEL]... [--lang glsl|hlsl|wgsl]... [--format F] [--stride K]",
     .description =
         "Prints the model as a shader function, float glint_NAME(float c, float n),\n"
         "generated from its formula (for the table's rows, the form glint computes,\n"
@@ -268,16 +269,19 @@ const cli_command cli_cmd_shader = {
         "module (it puts out the address and takes the entry). Combinational, or\n"
         "with --pipelined a result every clock, the latency in its comment.\n"
         "\n"
-        "With --check, each model's function runs as a compute shader on lavapipe\n"
-        "(Mesa's Vulkan driver for the CPU; GLINT_LAVAPIPE_DRIVER=FILE names its\n"
-        "driver file): GLSL through glslang's SPIR-V, HLSL through glslang's HLSL\n"
-        "front end, over a dense set of c in [0, 1] and the domain's edges (-0,\n"
-        "negatives, denormals, 1, above 1, infinities, NaN) at n = 1, 10, 100 and\n"
-        "1000. Each result is compared with glint's f32 against a bound derived\n"
-        "from Vulkan's precision rules through the formula (docs/SHADERS.md), and\n"
-        "the domain rules are checked exactly; a table per language, model and n:\n"
-        "the largest error in ULP and absolute, the worst c and its bits, the bound\n"
-        "there, pass or FAIL. Exit 1 when a row fails or lavapipe is missing.",
+        "With --check, each model's function runs as a compute shader: GLSL (through\n"
+        "glslang's SPIR-V) and HLSL (glslang's HLSL front end) on lavapipe, Mesa's\n"
+        "Vulkan driver for the CPU (GLINT_LAVAPIPE_DRIVER=FILE names its driver\n"
+        "file); WGSL on WebGPU in a headless Chromium on SwiftShader, its CPU\n"
+        "WebGPU (GLINT_CHROMIUM=PATH names the browser), over a dense set of c in\n"
+        "[0, 1] and the domain's edges (-0, negatives, denormals, 1, above 1, and\n"
+        "but for WGSL infinities and NaN) at n = 1, 10, 100 and 1000. Each result is\n"
+        "compared with glint's f32 against a bound derived from the language's\n"
+        "precision rules (Vulkan's, WGSL's) through the formula (docs/SHADERS.md),\n"
+        "and the domain rules are checked exactly; a table per language, model and\n"
+        "n: the largest error in ULP and absolute, the worst c and its bits, the\n"
+        "bound there, pass or FAIL. Exit 1 when a row fails, or lavapipe or Chromium\n"
+        "is missing.",
     .options = options,
     .run_models = run_with,
 };

@@ -1,5 +1,6 @@
 /* glint shader --check: each model's exported GLSL and HLSL run value by
- * value on lavapipe (src/gpu/check.h), printed as a table. */
+ * value on lavapipe, its WGSL on WebGPU in Chromium (src/gpu/check.h),
+ * printed as a table. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,8 +47,10 @@ static int fill(glint_table *t, glint_table_format format, const glint_shader_ch
         const glint_shader_check_row *row = &r->rows[k];
         char dom[32];
         domain_text(row, dom, sizeof dom);
-        bad |= glint_table_cell(t, "%s", rq->langs[row->lang] == GLINT_SHADER_HLSL ? "hlsl"
-                                                                                   : "glsl");
+        glint_shader_lang lang = rq->langs[row->lang];
+        bad |= glint_table_cell(t, "%s", lang == GLINT_SHADER_HLSL   ? "hlsl"
+                                         : lang == GLINT_SHADER_WGSL ? "wgsl"
+                                                                     : "glsl");
         bad |= glint_table_cell(t, "%s", rq->models[row->model]->name);
         bad |= glint_table_number(t, format, row->n);
         bad |= glint_table_number(t, format, row->max_ulp);
@@ -69,29 +72,38 @@ int cli_shader_check(const cli_command *cmd, cli_models *models, const int *lang
                      size_t lang_count, glint_table_format format, unsigned stride)
 {
     int status;
-    glint_shader_lang chosen[2];
+    glint_shader_lang chosen[3];
     size_t chosen_count = 0;
     for (size_t l = 0; l < lang_count; l++) {
-        if (langs[l] != GLINT_SHADER_GLSL && langs[l] != GLINT_SHADER_HLSL)
-            return cli_usage_error(cmd, "--check runs glsl and hlsl (the function is the same "
-                                        "text in glsl-es as in glsl)");
+        if (langs[l] == GLINT_SHADER_GLSL_ES)
+            return cli_usage_error(cmd, "--check runs glsl, hlsl and wgsl (the function is the "
+                                        "same text in glsl-es as in glsl)");
         int seen = 0;
         for (size_t k = 0; k < chosen_count; k++)
             seen |= chosen[k] == (glint_shader_lang)langs[l];
-        if (!seen)
+        if (!seen && chosen_count < 3)
             chosen[chosen_count++] = (glint_shader_lang)langs[l];
     }
     if (chosen_count == 0) {
         chosen[chosen_count++] = GLINT_SHADER_GLSL;
         chosen[chosen_count++] = GLINT_SHADER_HLSL;
+        chosen[chosen_count++] = GLINT_SHADER_WGSL;
     }
     if ((status = cli_models_resolve(cmd, models, 1, 1)) != 0)
         return status;
     char why[400];
-    if (!glint_shader_check_available(why, sizeof why))
-        return cli_fail(cmd, "--check: %s", why);
+    for (size_t l = 0; l < chosen_count; l++)
+        if (!glint_shader_check_available(chosen[l], why, sizeof why))
+            return cli_fail(cmd, "--check: %s", why);
+    int web = 0, vulkan = 0;
+    for (size_t l = 0; l < chosen_count; l++)
+        *(chosen[l] == GLINT_SHADER_WGSL ? &web : &vulkan) = 1;
     cli_progress bar = {0};
-    cli_progress_start(&bar, "running on lavapipe", models->count);
+    cli_progress_start(&bar,
+                       web && vulkan ? "running on lavapipe and WebGPU"
+                       : web         ? "running on WebGPU"
+                                     : "running on lavapipe",
+                       models->count);
     glint_shader_check_request rq = {.models = models->list,
                                      .model_count = models->count,
                                      .langs = chosen,
@@ -110,14 +122,23 @@ int cli_shader_check(const cli_command *cmd, cli_models *models, const int *lang
     glint_table t;
     glint_table_init(&t, columns, sizeof columns / sizeof columns[0]);
     int bad = fill(&t, format, r, &rq);
-    if (format == GLINT_TABLE_ALIGNED)
-        printf("# %s; %zu values of c a row (every %uth float in [0, 1], and the edges),\n"
-               "# against glint's f32. max_ulp: the largest distance in float bit patterns,\n"
-               "# at worst_c; bound_ulp: the bound from Vulkan's precision rules there;\n"
+    if (format == GLINT_TABLE_ALIGNED) {
+        if (vulkan)
+            printf("# glsl, hlsl: %s, %zu values of c a row\n", r->driver[0],
+                   r->rows[0].values);
+        if (web)
+            printf("# wgsl: %s, %zu values of c a row (no infinity or NaN: WGSL\n"
+                   "# lets an implementation assume there is none)\n",
+                   r->driver[1], r->rows[r->row_count - 1].values);
+        printf("# c: every %uth float in [0, 1], and the edges; against glint's f32.\n"
+               "# max_ulp: the largest distance in float bit patterns, at worst_c;\n"
+               "# bound_ulp: the bound from the language's precision rules there;\n"
                "# worst_use: the largest error over its bound, of all c (over 1 fails);\n"
                "# domain: NaN gives NaN, c < 0 gives 0, c > 1 the value at 1; a NaN lost\n"
-               "# does not fail (Vulkan lets a driver assume no NaN; docs/SHADERS.md)\n",
-               r->driver, r->values, r->stride);
+               "# does not fail (Vulkan and WGSL let a driver assume no NaN;\n"
+               "# docs/SHADERS.md)\n",
+               r->stride);
+    }
     int failed = r->failed;
     glint_shader_check_free(r);
     status = cli_table_finish(cmd, &t, bad, format);

@@ -235,20 +235,16 @@ endif()
 
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
-# WGSL in a real compiler and on a real WebGPU (tests/explorer/test_wgsl.mjs):
-# Tint and SwiftShader in the system's Chromium, headless, through the
-# explorer test's launcher; each exported function run over a dense set of c
-# and compared with glint's f32 (wgsl_ref: glint's values and the bound
-# WGSL's precision rules give, docs/SHADERS.md) within that bound.
-add_executable(wgsl_ref wgsl_ref.c)
-target_link_libraries(wgsl_ref PRIVATE glint_static)
-target_include_directories(wgsl_ref PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# WGSL in a real compiler (tests/explorer/test_wgsl.mjs): Tint in the
+# system's Chromium, headless, through the explorer test's launcher. The
+# functions run value by value in test_shader_check (glint drives Chromium
+# itself there).
 find_program(GLINT_NODE node)
 find_program(GLINT_CHROMIUM NAMES chromium chromium-browser)
 if(GLINT_NODE AND GLINT_CHROMIUM)
   add_test(NAME shader_wgsl COMMAND ${GLINT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/explorer/test_wgsl.mjs
-    --glint $<TARGET_FILE:glint_cli> --ref $<TARGET_FILE:wgsl_ref> --chromium ${GLINT_CHROMIUM}
-    --out ${CMAKE_CURRENT_BINARY_DIR}/wgsl-test --stride 4099)
+    --glint $<TARGET_FILE:glint_cli> --chromium ${GLINT_CHROMIUM}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/wgsl-test)
 else()
   add_test(NAME shader_wgsl COMMAND sh -c "echo \"FAIL: the WGSL browser test cannot run: node or chromium was not found (scripts/deps.sh installs them)\"; exit 1")
 endif()
@@ -259,11 +255,13 @@ set_tests_properties(shader_wgsl PROPERTIES LABELS "shader;browser" TIMEOUT 600 
 glint_unit_test(test_gpu gpu)
 target_link_libraries(test_gpu PRIVATE glint_gpu)
 # glint shader --check's library: every model's GLSL and HLSL on lavapipe
-# within the bound from Vulkan's rules, and a sign flipped failing (its
-# lavapipe parts skip in a build without the Vulkan loader and glslang)
+# and its WGSL on WebGPU in Chromium within the bound from the language's
+# rules, and a sign flipped failing (GLSL and HLSL are left out, saying so,
+# in a build without the Vulkan loader and glslang; Chromium must be here)
 glint_unit_test(test_shader_check shader)
 target_link_libraries(test_shader_check PRIVATE glint_gpu)
-set_tests_properties(test_shader_check PROPERTIES TIMEOUT 120)
+# SwiftShader takes both cores
+set_tests_properties(test_shader_check PROPERTIES TIMEOUT 300 PROCESSORS 2)
 if(GLINT_HAVE_GPU)
   add_test(NAME gpu_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_gpu_cli.sh $<TARGET_FILE:glint_cli>)
   set_tests_properties(gpu_cli PROPERTIES LABELS "gpu;cli" TIMEOUT 300)

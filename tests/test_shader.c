@@ -860,9 +860,10 @@ static void wgsl_keywords_are_renamed(void **state)
     glint_model_free(m);
 }
 
-/* WGSL's comment names its loose functions where the model calls them:
- * pow() (not the products of a whole power), acos. */
-static void wgsl_comments_name_pow_and_acos(void **state)
+/* The comment names the languages' loose functions where the model calls
+ * them: pow() (not the products of a whole power), acos; with WGSL's rules
+ * in WGSL, Vulkan's in GLSL and HLSL. */
+static void comments_name_pow_and_acos(void **state)
 {
     (void)state;
     static const struct {
@@ -873,14 +874,22 @@ static void wgsl_comments_name_pow_and_acos(void **state)
                  {"c^4", 0, 0},             {"c^(n / 2)", 1, 0}};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         glint_model *m = test_model_parse(cases[i].spec);
-        char *src = emit(m, GLINT_SHADER_WGSL, 0), *glsl = emit(m, GLINT_SHADER_GLSL, 0);
-        if ((strstr(src, "// WGSL's pow(x, y)") != NULL) != cases[i].pow_call ||
-            (strstr(src, "// WGSL's acos") != NULL) != cases[i].acos_call)
-            fail_msg("%s: want pow %d, acos %d:\n%s", cases[i].spec, cases[i].pow_call,
-                     cases[i].acos_call, src);
-        assert_null(strstr(glsl, "WGSL"));
-        free(src);
-        free(glsl);
+        for (int lang = 0; lang < 3; lang++) {
+            glint_shader_lang l = lang == 0   ? GLINT_SHADER_WGSL
+                                  : lang == 1 ? GLINT_SHADER_GLSL
+                                              : GLINT_SHADER_HLSL;
+            char *src = emit(m, l, 0);
+            const char *rules = l == GLINT_SHADER_WGSL ? "WGSL's rules" : "Vulkan's and GLSL ES's rules";
+            int said_pow = strstr(src, "// pow(x, y) need only be as accurate as exp2") != NULL;
+            int said_acos = strstr(src, "// acos may be 4096 ULP off") != NULL;
+            if (said_pow != cases[i].pow_call || said_acos != cases[i].acos_call ||
+                ((said_pow || said_acos) && !strstr(src, rules)))
+                fail_msg("%s: want pow %d, acos %d, '%s':\n%s", cases[i].spec,
+                         cases[i].pow_call, cases[i].acos_call, rules, src);
+            if (l != GLINT_SHADER_WGSL)
+                assert_null(strstr(src, "WGSL"));
+            free(src);
+        }
         glint_model_free(m);
     }
 }
@@ -932,7 +941,7 @@ int main(void)
         cmocka_unit_test(wgsl_selects_put_the_false_value_first),
         cmocka_unit_test(wgsl_keywords_are_renamed),
         cmocka_unit_test(wgsl_programs_have_both_entry_points),
-        cmocka_unit_test(wgsl_comments_name_pow_and_acos),
+        cmocka_unit_test(comments_name_pow_and_acos),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -858,9 +858,9 @@ static int formula_carries_nan(const glint_model *m)
     return carries[f->root];
 }
 
-/* Which of WGSL's least accurate functions m's function calls (m no
- * scaled model): pow() (pow_kind's POW_CALL and POW_SIGNED), acos. */
-static void wgsl_loose_calls(const glint_model *m, int *pow_call, int *acos_call)
+/* Which of the languages' least accurate functions m's function calls
+ * (m no scaled model): pow() (pow_kind's POW_CALL and POW_SIGNED), acos. */
+static void loose_calls(const glint_model *m, int *pow_call, int *acos_call)
 {
     *pow_call = *acos_call = 0;
     span params[GLINT_FORMULA_MAX_PARAMS] = {{0, 0}}, spans[GLINT_FORMULA_MAX_NODES];
@@ -936,16 +936,23 @@ static void put_heading(sink *s, const glint_model *m, int bare, int wgsl)
     }
     if (m->origin && *m->origin)
         put(s, "// %s\n", m->origin);
-    if (wgsl && !glint_model_scaled_base(m) && glint_model_formula(m)) {
+    if (!glint_model_scaled_base(m) && glint_model_formula(m)) {
+        /* what glint shader --check found: these make the shader worse
+         * than glint's f32 on real drivers (docs/SHADERS.md) */
         int pow_call, acos_call;
-        wgsl_loose_calls(m, &pow_call, &acos_call);
+        loose_calls(m, &pow_call, &acos_call);
+        const char *rules = wgsl ? "WGSL's rules" : "Vulkan's and GLSL ES's rules";
         if (pow_call)
-            put(s, "// WGSL's pow(x, y) is only as accurate as exp2(y * log2(x)): for x in\n"
+            put(s, "// pow(x, y) need only be as accurate as exp2(y * log2(x)): for x in\n"
                    "// [0.5, 1] log2's absolute 2^-21 times y, 3.3e-4 relative at y = 1000,\n"
-                   "// far more than glint's f32 (docs/SHADERS.md, \"WGSL\").\n");
+                   "// far more than glint's f32 (%s;\n"
+                   "// drivers use much of it: glint shader --check, docs/SHADERS.md).\n",
+                   rules);
         if (acos_call)
-            put(s, "// WGSL's acos may be 4096 ULP off (atan2's accuracy): far more than\n"
-                   "// glint's f32 where the formula cancels (docs/SHADERS.md, \"WGSL\").\n");
+            put(s, "// acos may be 4096 ULP off (atan2's accuracy) and sqrt(1 - c^2) inside\n"
+                   "// it cancels near c = 1: far more than glint's f32 where the formula\n"
+                   "// cancels (%s; glint shader --check, docs/SHADERS.md).\n",
+                   rules);
     }
     if (bare)
         put(s, "// Bare: c clamped into [0, 1] and the formula, without glint's other\n"
