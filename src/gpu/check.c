@@ -388,6 +388,16 @@ double glint_shader_check_allowance(const glint_model *m, glint_shader_lang lang
 
 /* ---- the harnesses: the function as a compute shader ---- */
 
+/* What s holds, or NULL (and nothing kept) when a write failed. */
+static char *sink_text(glint__sink *s)
+{
+    if (s->failed) {
+        free(s->buf);
+        return NULL;
+    }
+    return s->buf;
+}
+
 char *glint_shader_check_hlsl_harness(const char *function_source, const char *function_name)
 {
     glint__sink s = {0};
@@ -403,11 +413,7 @@ char *glint_shader_check_hlsl_harness(const char *function_source, const char *f
                     "    glint_rs[id.x] = %s(glint_cs[id.x], glint_u.n);\n"
                     "}\n",
                     function_name, function_source, function_name);
-    if (s.failed) {
-        free(s.buf);
-        return NULL;
-    }
-    return s.buf;
+    return sink_text(&s);
 }
 
 char *glint_shader_check_wgsl_harness(const char *function_source, const char *function_name)
@@ -427,11 +433,7 @@ char *glint_shader_check_wgsl_harness(const char *function_source, const char *f
                     "    }\n"
                     "}\n",
                     function_name, function_source, function_name);
-    if (s.failed) {
-        free(s.buf);
-        return NULL;
-    }
-    return s.buf;
+    return sink_text(&s);
 }
 
 int glint_shader_check_available(glint_shader_lang lang, char *why, size_t size)
