@@ -175,6 +175,15 @@ endif()
 add_library(glint::glint ALIAS glint)
 add_library(glint::glint_static ALIAS glint_static)
 
+# What python/setup.py builds the Python module with (python/README.md):
+# the headers, the static library (position-independent objects) and what
+# it links. The render layer joins it below where the tools are built.
+set(GLINT_PY_ARCHIVES "\"$<TARGET_FILE:glint_static>\"")
+set(GLINT_PY_LIBRARIES "\"m\", \"pthread\"")
+if(GLINT_HAVE_NLOPT)
+  set(GLINT_PY_LIBRARIES "\"nlopt\", ${GLINT_PY_LIBRARIES}")
+endif()
+
 # ---- the tools (GLINT_TOOLS): everything below up to the install rules -----
 # Not installed but for the command and its man page; they need cairo,
 # libspng, assimp and SLEEF (OSMesa optional). Not indented, to keep the
@@ -220,6 +229,18 @@ set_source_files_properties(src/image/flip.c PROPERTIES COMPILE_OPTIONS -Wno-psa
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
 target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::ZLIB PkgConfig::CAIRO
   Threads::Threads m)
+
+# glint/render.h's one call: the render and the PNG's sRGB bytes, for the
+# Python module (which links it into a shared object: position-independent
+# code here and in what it needs; hidden symbols keep calls direct)
+add_library(glint_render_image STATIC src/render/image_api.c)
+target_link_libraries(glint_render_image PUBLIC glint_render glint_image)
+foreach(lib glint_render_image glint_render glint_image glint_plot)
+  set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+endforeach()
+set(GLINT_PY_ARCHIVES "\"$<TARGET_FILE:glint_render_image>\", \"$<TARGET_FILE:glint_render>\", \"$<TARGET_FILE:glint_image>\", \"$<TARGET_FILE:glint_plot>\", ${GLINT_PY_ARCHIVES}")
+set(GLINT_PY_LIBRARIES "\"assimp\", \"z\", ${GLINT_PY_LIBRARIES}")
+set(GLINT_PY_RENDER "true")
 
 # ---- tables: the writer (aligned, CSV, Markdown, JSON, HTML) and the
 # metrics' and fits' tables -------------------------------------------------
@@ -407,6 +428,19 @@ endif()
 
 endif() # GLINT_TOOLS
 
+if(NOT DEFINED GLINT_PY_RENDER)
+  set(GLINT_PY_RENDER "false")
+endif()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/python/glint-build.json CONTENT
+"{
+  \"version\": \"${PROJECT_VERSION}\",
+  \"include\": [\"${CMAKE_CURRENT_SOURCE_DIR}/include\", \"${CMAKE_CURRENT_BINARY_DIR}/include\"],
+  \"archives\": [${GLINT_PY_ARCHIVES}],
+  \"libraries\": [${GLINT_PY_LIBRARIES}],
+  \"render\": ${GLINT_PY_RENDER}
+}
+")
+
 # ---- install ---------------------------------------------------------------
 if(GLINT_INSTALL)
 install(TARGETS glint glint_static EXPORT glintTargets
@@ -419,7 +453,9 @@ if(GLINT_TOOLS)
     install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glint.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   endif()
 endif()
-install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+# glint/render.h's call is not in libglint (the render layer is the tools')
+install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
+  PATTERN "render.h" EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)
 # The licence (MIT), named by the CMake package and the pkg-config file.
 # Not CMAKE_INSTALL_DOCDIR: in another project it names that project's folder.

@@ -66,6 +66,12 @@ needs=(
     "chromium|cmd:chromium|the explorer's browser test (headless)"
     "nodejs|cmd:node|the explorer's browser test runs on node"
     "npm|cmd:npm|installs the browser test's puppeteer-core (below)"
+    "python3-dev|file:/usr/include/python3*/Python.h|the Python module (python/): CPython's headers"
+    "python3-venv|file:/usr/share/python-wheels/pip-*.whl|the Python module's test: a virtual environment with pip"
+    "python3-setuptools|file:/usr/lib/python3/dist-packages/setuptools/__init__.py|the Python module: its build (setup.py)"
+    "python3-numpy|file:/usr/lib/python3/dist-packages/numpy/core/include/numpy/arrayobject.h|the Python module: NumPy and its C API"
+    "python3-pytest|file:/usr/lib/python3/dist-packages/pytest/__init__.py|the Python module's tests"
+    "python3-matplotlib|file:/usr/lib/python3/dist-packages/matplotlib/__init__.py|the Python module's example (the lobes figure)"
 )
 
 have_dpkg=0

@@ -233,6 +233,15 @@ if(GLINT_EXPLORER)
   set_tests_properties(explorer_browser PROPERTIES LABELS "explore;browser" TIMEOUT 300 PROCESSORS 2)
 endif()
 
+# The Python module (python/): built by pip into a virtual environment
+# from this build's libglint, then its pytest suite (tests/test_python.sh)
+# (not in the sanitizer build: CPython would have to load ASan's runtime first)
+if(NOT GLINT_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME python COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_python.sh ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR} $<TARGET_FILE:glint_cli>)
+  set_tests_properties(python PROPERTIES LABELS "python" TIMEOUT 600 PROCESSORS 2)
+endif()
+
 glint_unit_test(test_shader shader)
 target_link_libraries(test_shader PRIVATE glint_shader)
 # WGSL in a real compiler (tests/explorer/test_wgsl.mjs): Tint in the

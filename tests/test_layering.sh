@@ -45,13 +45,15 @@ stated=$(awk -F' [|] ' '/^## Layers/ { on = 1 } on && /^## / && !/^## Layers/ { 
 # through the build's include folders)
 declare -A owner
 for f in "$src"/*/*.h "$src"/*/*.inc; do owner[$(basename "$f")]=$(basename "$(dirname "$f")"); done
-# the public headers count as the layer that implements them
+# the public headers count as the layer that implements them (render.h:
+# render's glint_render_image)
 public_layer() {
     case $1 in
     result | version | glint | export) echo common ;;
     formula) echo formula ;;
     lobe | fixed) echo lobe ;;
     analysis) echo analysis ;;
+    render) echo render ;;
     *) echo "public:$1" ;;
     esac
 }
