@@ -214,7 +214,8 @@ set(GLINT_RENDER_SOURCES
   src/render/shade.c)
 add_library(glint_render STATIC ${GLINT_RENDER_SOURCES})
 target_include_directories(glint_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
-target_link_libraries(glint_render PUBLIC glint_static PkgConfig::ASSIMP Threads::Threads m)
+# the image layer's sRGB table: a PNG render resolves straight to bytes
+target_link_libraries(glint_render PUBLIC glint_image glint_static PkgConfig::ASSIMP Threads::Threads m)
 
 # ---- images: PNG, PFM, image metrics, the comparison sheet -------------------
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)

@@ -1,4 +1,7 @@
 /* glint render: an image of a 3D object lit with one model. */
+#include <stdlib.h>
+
+#include "../src/image/image.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -52,18 +55,38 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_progress_start(&bar, "glint render", 1);
     d.progress = cli_progress_callback;
     d.progress_ctx = &bar;
-    d.skip_specular = 1; /* the files take the colour and the coverage alone */
+    d.skip_specular = 1; /* the files take the colour alone */
+    uint8_t *srgb = NULL;
+    if (!a.pfm) {
+        /* a PNG alone: the render resolves each tile straight to the PNG's
+         * sRGB bytes, and no float frame is made (12 bytes a pixel, and
+         * their first touch, a PNG never needs) */
+        glint_render_desc sized = glint_render_desc_resolved(&d);
+        if (sized.width > 0 && sized.height > 0 && sized.width <= GLINT_RENDER_MAX_SIZE &&
+            sized.height <= GLINT_RENDER_MAX_SIZE) {
+            srgb = glint_image_alloc(3 * (size_t)sized.width * (size_t)sized.height);
+            if (!srgb) {
+                glint_mesh_free(&mesh);
+                return cli_fail(cmd, "out of memory for a %dx%d image", sized.width,
+                                sized.height);
+            }
+            d.srgb = srgb;
+            d.skip_coverage = 1;
+        }
+    }
     glint_frame frame;
     glint_error err;
     glint_result r = glint_render(&d, &frame, &err);
     /* the bar's total is the tile count, known once the render has begun */
     cli_progress_end(&bar);
     if (r != GLINT_OK) {
+        free(srgb);
         glint_mesh_free(&mesh);
         return r == GLINT_ERR_DOMAIN ? cli_usage_error(cmd, "%s", err.message)
                                      : cli_fail(cmd, "%s", err.message);
     }
-    status = cli_write_frame(cmd, &frame, &d, a.output, a.pfm);
+    status = cli_write_frame(cmd, &frame, &d, srgb, a.output, a.pfm);
+    free(srgb);
     glint_frame_free(&frame);
     glint_mesh_free(&mesh);
     return status;

@@ -100,7 +100,9 @@ int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles
 /* That each file (pfm may be NULL) can be written, before any work; 0 or 1
  * (printed). */
 int cli_check_outputs(const cli_command *cmd, const char *png, const char *pfm);
+/* srgb: the frame's bytes when the render made them (desc.srgb: the
+ * frame has no floats, and pfm is NULL); NULL: encoded here from rgb. */
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
-                    const char *png, const char *pfm);
+                    uint8_t *srgb, const char *png, const char *pfm);
 
 #endif

@@ -303,25 +303,35 @@ int cli_check_outputs(const cli_command *cmd, const char *png, const char *pfm)
 }
 
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
-                    const char *png, const char *pfm)
+                    uint8_t *srgb, const char *png, const char *pfm)
 {
     glint_error err;
-    size_t values = 3 * (size_t)frame->width * (size_t)frame->height;
-    for (size_t i = 0; i < values; i++)
-        if (!isfinite(frame->rgb[i]))
-            return cli_fail(cmd, "pixel (%zu, %zu) is %g: the colours and intensities overflow "
-                                 "a float; make them smaller",
-                            i / 3 % (size_t)frame->width, i / 3 / (size_t)frame->width,
-                            (double)frame->rgb[i]);
-    uint8_t *rgb8 = glint_image_alloc(values);
+    size_t values = 3 * (size_t)frame->width * (size_t)frame->height, bad = SIZE_MAX;
+    float bad_value = 0.0f;
+    if (srgb) { /* the render made the bytes, and noted the first value not finite */
+        bad = frame->nonfinite_index;
+        bad_value = frame->nonfinite_value;
+    } else {
+        for (size_t i = 0; i < values && bad == SIZE_MAX; i++)
+            if (!isfinite(frame->rgb[i]))
+                bad = i, bad_value = frame->rgb[i];
+    }
+    if (bad != SIZE_MAX)
+        return cli_fail(cmd, "pixel (%zu, %zu) is %g: the colours and intensities overflow "
+                             "a float; make them smaller",
+                        bad / 3 % (size_t)frame->width, bad / 3 / (size_t)frame->width,
+                        (double)bad_value);
+    uint8_t *rgb8 = srgb ? srgb : glint_image_alloc(values);
     if (!rgb8)
         return cli_fail(cmd, "out of memory");
-    glint_image_encode_srgb_parallel(frame->rgb, frame->width, frame->height, rgb8);
+    if (!srgb)
+        glint_image_encode_srgb_parallel(frame->rgb, frame->width, frame->height, rgb8);
     glint_study_label_frame(d, rgb8, frame->width, frame->height);
     glint_atomic_group outputs;
     glint_atomic_group_begin(&outputs);
     glint_result r = glint_image_write_png(png, frame->width, frame->height, rgb8, &err);
-    free(rgb8);
+    if (!srgb)
+        free(rgb8);
     if (r == GLINT_OK && pfm)
         r = glint_image_write_pfm(pfm, frame->width, frame->height, frame->rgb, &err);
     if (r != GLINT_OK) {

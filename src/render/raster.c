@@ -438,22 +438,25 @@ void glint_frame_free(glint_frame *f)
     memset(f, 0, sizeof *f);
 }
 
-/* Makes out a frame of width x height, keeping its arrays when it already
- * is one. */
-static glint_result frame_alloc(glint_frame *out, int width, int height, int specular,
-                               glint_error *err)
+/* Makes out a frame of width x height with the arrays asked for, keeping
+ * them when it already is one. */
+static glint_result frame_alloc(glint_frame *out, int width, int height, int rgb, int specular,
+                               int coverage, glint_error *err)
 {
-    if (out->rgb && !out->specular == !specular && out->coverage && out->width == width &&
-        out->height == height)
+    out->nonfinite_index = SIZE_MAX;
+    out->nonfinite_value = 0.0f;
+    if (!out->rgb == !rgb && !out->specular == !specular && !out->coverage == !coverage &&
+        out->width == width && out->height == height && (out->rgb || out->coverage || out->specular))
         return GLINT_OK;
     glint_frame_free(out);
+    out->nonfinite_index = SIZE_MAX;
     size_t pixels = (size_t)width * (size_t)height;
     out->width = width;
     out->height = height;
-    out->rgb = malloc(3 * pixels * sizeof *out->rgb);
+    out->rgb = rgb ? malloc(3 * pixels * sizeof *out->rgb) : NULL;
     out->specular = specular ? malloc(pixels * sizeof *out->specular) : NULL;
-    out->coverage = malloc(pixels);
-    if (!out->rgb || (specular && !out->specular) || !out->coverage) {
+    out->coverage = coverage ? malloc(pixels) : NULL;
+    if ((rgb && !out->rgb) || (specular && !out->specular) || (coverage && !out->coverage)) {
         glint_frame_free(out);
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory for a %dx%d image", width,
                            height);
@@ -492,10 +495,19 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
     const glint_render_desc resolved = glint_render_desc_resolved(desc);
     glint_result r = setup(s, &resolved, err);
     if (r == GLINT_OK)
-        r = frame_alloc(out, resolved.width, resolved.height, !desc->skip_specular, err);
+        r = frame_alloc(out, resolved.width, resolved.height, !desc->srgb, !desc->skip_specular,
+                        !desc->skip_coverage, err);
     if (r != GLINT_OK)
         return r;
     s->out = out;
+    s->srgb = desc->srgb;
+    if (s->srgb && !s->srgb_table_made) {
+        glint_srgb_table_init(&s->srgb_table);
+        const float background = GLINT_RENDER_BACKGROUND;
+        glint_srgb_table_apply(&s->srgb_table, &background, 1, &s->srgb_background);
+        s->srgb_table_made = 1;
+    }
+    pthread_mutex_init(&s->nonfinite_lock, NULL);
 
     work w;
     memset(&w, 0, sizeof w);
@@ -535,6 +547,7 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
         pthread_join(tid[t], NULL);
     pthread_cond_destroy(&w.gate.cond);
     pthread_mutex_destroy(&w.gate.mutex);
+    pthread_mutex_destroy(&s->nonfinite_lock);
     if (desc->stages)
         fill_stages(&w, s, start_ms, desc->stages);
 

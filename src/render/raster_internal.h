@@ -9,7 +9,10 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include <pthread.h>
+
 #include "camera_internal.h"
+#include "image.h"
 #include "render.h"
 
 /* The per-tile stages stay functions of their own, for profilers; the
@@ -97,6 +100,14 @@ typedef struct scene {
     double bounds_radius;
     int tile_shift; /* log2 of a tile's side in samples, when a power of two */
     glint_frame *out;
+    /* the desc's srgb: the bytes, the table that makes them (built once a
+     * renderer), the background's byte; and the first value that was not
+     * finite, under its lock */
+    uint8_t *srgb;
+    glint_srgb_table srgb_table;
+    int srgb_table_made;
+    uint8_t srgb_background;
+    pthread_mutex_t nonfinite_lock;
 } scene;
 
 /* Makes *array hold at least count elements of size bytes (contents kept);
@@ -241,11 +252,11 @@ void glint__raster_tile(const scene *s, int tx, int ty, tile_buffers *b, int sid
 size_t glint__shade_tile(const scene *s, tile_buffers *b, size_t count);
 
 /* Averages each pixel's samples into the frame (pw x ph pixels from
- * (px0, py0)). */
-void glint__resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0,
-                         int pw, int ph);
+ * (px0, py0)): its floats, or with the desc's srgb the sRGB bytes. */
+void glint__resolve_tile(scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
+                         int ph);
 
 /* A tile no triangle reaches: background pixels. */
-void glint__background_tile(const scene *s, int px0, int py0, int pw, int ph);
+void glint__background_tile(scene *s, int px0, int py0, int pw, int ph);
 
 #endif

@@ -2,6 +2,7 @@
  * triangle and its weights, by exact edge functions; small triangles four
  * samples at a time in 32-bit lanes), and the writes of its pixels to
  * the frame, resolved from the shaded samples (shade.c) or background. */
+#include <math.h>
 #include <string.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -319,8 +320,36 @@ static void copy_floats(float *dst, const float *src, size_t count)
         dst[i] = src[i];
 }
 
-void glint__resolve_tile(const scene *s, const tile_buffers *b, int side, int px0, int py0,
-                         int pw, int ph)
+/* The first of count colour values at index (in the frame's rgb order)
+ * that is not finite, kept if it comes before the frame's first so far. */
+static void note_nonfinite(scene *s, const float *v, size_t count, size_t index)
+{
+    for (size_t i = 0; i < count; i++)
+        if (!isfinite(v[i])) {
+            pthread_mutex_lock(&s->nonfinite_lock);
+            if (index + i < s->out->nonfinite_index) {
+                s->out->nonfinite_index = index + i;
+                s->out->nonfinite_value = v[i];
+            }
+            pthread_mutex_unlock(&s->nonfinite_lock);
+            return;
+        }
+}
+
+/* count colour values of the row at pixel o: as floats into the frame, or
+ * as sRGB bytes (the desc's srgb), checked for inf and NaN there. */
+static void put_colour(scene *s, size_t o, const float *rgb, size_t pixels)
+{
+    if (s->srgb) {
+        note_nonfinite(s, rgb, 3 * pixels, 3 * o);
+        glint_srgb_table_apply(&s->srgb_table, rgb, 3 * pixels, &s->srgb[3 * o]);
+    } else {
+        copy_floats(&s->out->rgb[3 * o], rgb, 3 * pixels);
+    }
+}
+
+void glint__resolve_tile(scene *s, const tile_buffers *b, int side, int px0, int py0, int pw,
+                         int ph)
 {
     int k = s->ssaa;
     glint_frame *f = s->out;
@@ -328,18 +357,22 @@ void glint__resolve_tile(const scene *s, const tile_buffers *b, int side, int px
         for (int y = 0; y < ph; y++) {
             size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
             size_t row = (size_t)y * (size_t)side;
-            copy_floats(&f->rgb[3 * o], &b->rgb[3 * row], 3 * (size_t)pw);
+            put_colour(s, o, &b->rgb[3 * row], (size_t)pw);
             if (f->specular)
                 copy_floats(&f->specular[o], &b->spec[row], (size_t)pw);
-            uint8_t cov[TILE];
-            for (int x = 0; x < pw; x++)
-                cov[x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
-            copy_bytes(&f->coverage[o], cov, (size_t)pw);
+            if (f->coverage) {
+                uint8_t cov[TILE];
+                for (int x = 0; x < pw; x++)
+                    cov[x] = b->tri[row + (size_t)x] >= 0 ? 255 : 0;
+                copy_bytes(&f->coverage[o], cov, (size_t)pw);
+            }
         }
         return;
     }
     double inv = 1.0 / (k * k);
-    for (int y = 0; y < ph; y++)
+    for (int y = 0; y < ph; y++) {
+        size_t o0 = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
+        float line[3 * TILE];
         for (int x = 0; x < pw; x++) {
             double r = 0, g = 0, bl = 0, sp = 0;
             int cov = 0;
@@ -352,25 +385,32 @@ void glint__resolve_tile(const scene *s, const tile_buffers *b, int side, int px
                     sp += b->spec[idx];
                     cov += b->tri[idx] >= 0;
                 }
-            size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)(px0 + x);
-            f->rgb[3 * o] = (float)(r * inv);
-            f->rgb[3 * o + 1] = (float)(g * inv);
-            f->rgb[3 * o + 2] = (float)(bl * inv);
+            size_t o = o0 + (size_t)x;
+            line[3 * x] = (float)(r * inv);
+            line[3 * x + 1] = (float)(g * inv);
+            line[3 * x + 2] = (float)(bl * inv);
             if (f->specular)
                 f->specular[o] = (float)(sp * inv);
-            f->coverage[o] = (uint8_t)((cov * 255 + k * k / 2) / (k * k));
+            if (f->coverage)
+                f->coverage[o] = (uint8_t)((cov * 255 + k * k / 2) / (k * k));
         }
+        put_colour(s, o0, line, (size_t)pw);
+    }
 }
 
-void glint__background_tile(const scene *s, int px0, int py0, int pw, int ph)
+void glint__background_tile(scene *s, int px0, int py0, int pw, int ph)
 {
     glint_frame *f = s->out;
     for (int y = 0; y < ph; y++) {
         size_t o = (size_t)(py0 + y) * (size_t)f->width + (size_t)px0;
-        fill_floats(&f->rgb[3 * o], 3 * (size_t)pw, GLINT_RENDER_BACKGROUND);
+        if (s->srgb)
+            memset(&s->srgb[3 * o], s->srgb_background, 3 * (size_t)pw);
+        else
+            fill_floats(&f->rgb[3 * o], 3 * (size_t)pw, GLINT_RENDER_BACKGROUND);
         if (f->specular)
             fill_floats(&f->specular[o], (size_t)pw, 0.0f);
         static const uint8_t none[TILE];
-        copy_bytes(&f->coverage[o], none, (size_t)pw);
+        if (f->coverage)
+            copy_bytes(&f->coverage[o], none, (size_t)pw);
     }
 }

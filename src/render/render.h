@@ -197,6 +197,17 @@ typedef struct glint_render_desc {
      * out a pixel instead of 17, for callers that read only the colour
      * and the coverage. */
     int skip_specular;
+    /* 1: nor its coverage (NULL), for callers that read only the colour. */
+    int skip_coverage;
+    /* Optional: the colour as 8-bit sRGB instead of linear floats, into
+     * 3 * width * height bytes the caller owns, row by row from the top,
+     * each tile's as it resolves (each byte glint_image_encode_srgb's of
+     * the float it stands for: the same bytes as encoding rgb after the
+     * frame). The frame's rgb is then not made (NULL): a PNG needs 3
+     * bytes a pixel where the floats are 12, and the conversion is done
+     * on every core, in the tiles, while they are in the cache. The
+     * frame's nonfinite_index says whether a colour overflowed. */
+    uint8_t *srgb;
     /* Optional: filled with where the frame's time went (a clock read per
      * stage and tile, which the frame pays only when this is set). */
     struct glint_render_stages *stages;
@@ -237,9 +248,15 @@ const char *glint_render_stage_name(glint_render_stage stage);
  * and whether the object covers it. */
 typedef struct glint_frame {
     int width, height;
-    float *rgb;       /* 3 * width * height */
+    float *rgb;       /* 3 * width * height; NULL when the desc asked for srgb */
     float *specular;  /* width * height; NULL when the desc skipped it */
-    uint8_t *coverage; /* width * height: 0 background, 255 object, between at edges */
+    uint8_t *coverage; /* width * height: 0 background, 255 object, between at edges;
+                        * NULL when the desc skipped it */
+    /* With the desc's srgb: the first colour value (in rgb's order, three
+     * a pixel) that is inf or NaN, and the value; SIZE_MAX when none is
+     * (without srgb: SIZE_MAX, the caller looks at rgb itself). */
+    size_t nonfinite_index;
+    float nonfinite_value;
 } glint_frame;
 
 /* desc with its zero fields given what they stand for: the size, n, the
