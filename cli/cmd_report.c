@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "../src/plot/figures.h"
@@ -26,6 +27,9 @@ static const cli_option options[] = {
      "and with Schlick's function"},
     CLI_MODEL_OPTION_ROWS,
     CLI_MAX_TRIANGLES_ROW,
+    {OPT_PROGRESS, 0, "progress", CLI_FLAG, NULL,
+     "a line on stderr as each step starts, with the time since the start,\n"
+     "even when stderr is not a terminal (where it is, the lines come anyway)"},
     {0},
 };
 
@@ -37,14 +41,25 @@ typedef struct report {
     const char *dir;    /* where the files go: the temporary folder */
     const char *target; /* the folder asked for, which messages name */
     int step, steps;
-    int progress; /* stderr is a terminal */
+    int progress; /* stderr is a terminal, or --progress */
+    struct timespec start;
 } report;
 
+static double seconds_since(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+/* A step begins: its line, with the wall time since the command began
+ * (a step's own time is the next line's minus its). */
 static void progress(report *r, const char *what)
 {
     r->step++;
     if (r->progress)
-        fprintf(stderr, "glint report: [%2d/%d] %s\n", r->step, r->steps, what);
+        fprintf(stderr, "glint report: [%2d/%d] %7.3f s  %s\n", r->step, r->steps,
+                seconds_since(&r->start), what);
 }
 
 /* A message about a file of the temporary folder names it in the target. */
@@ -142,7 +157,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     cli_parser p;
     cli_match m;
     report r = {.cmd = cmd};
+    clock_gettime(CLOCK_MONOTONIC, &r.start);
     const char *target = "glint-report";
+    int forced = 0;
     size_t max_triangles = 0;
     int status;
     cli_parser_init(&p, cmd, argc, argv, models);
@@ -163,11 +180,12 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
                 return cli_usage_error(cmd, "%s: the folder name is empty", m.name);
             target = m.value;
             break;
+        case OPT_PROGRESS: forced = 1; break;
         }
     }
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
-    r.progress = isatty(STDERR_FILENO);
+    r.progress = forced || isatty(STDERR_FILENO);
     /* the numbers (2), the integer forms, the GPU, the tables, the
      * figures, the renders, FLIP against n (each scene, its CSV and
      * figure), the GPU's files, the explorer and the page */
@@ -187,15 +205,18 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         status = cli_fail(cmd, "%s", err.message);
     if (status)
         glint_report_folder_abort(&folder);
-    else
+    else {
+        if (r.progress)
+            fprintf(stderr, "glint report: done in %.3f s\n", seconds_since(&r.start));
         printf("%s/index.html\n", target);
+    }
     return status;
 }
 
 const cli_command cli_cmd_report = {
     .name = "report",
     .summary = "every figure, table and fit, with an index.html that shows them",
-    .synopsis = "[-o DIR] [-m MODEL]... [--param NAME=V]... [--models FILE]",
+    .synopsis = "[-o DIR] [-m MODEL]... [--param NAME=V]... [--models FILE] [--progress]",
     .description =
         "Writes into DIR (default glint-report): every figure of 'glint plot --list'\n"
         "as PNG and SVG (fig-NAME.png, fig-NAME.svg); the metrics of every model at\n"

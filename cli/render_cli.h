@@ -14,7 +14,8 @@ enum cli_render_option {
     OPT_N = 1, OPT_OUTPUT, OPT_SIZE, OPT_CAMERA, OPT_FOV, OPT_LIGHT, OPT_DIFFUSE,
     OPT_SPECULAR, OPT_AMBIENT, OPT_GEOMETRY, OPT_NORMALIZE, OPT_SSAA, OPT_THREADS, OPT_PFM,
     OPT_MAX_TRIANGLES,
-    OPT_FORMAT, OPT_FLIP_MAP, OPT_PPD /* compare only */
+    OPT_FORMAT, OPT_FLIP_MAP, OPT_PPD, /* compare only */
+    OPT_PROGRESS /* report only */
 };
 
 /* The ranges of the scene's values, stated in the help: the renderer's

@@ -70,37 +70,46 @@ typedef struct renders {
     float **flip;    /* count FLIP maps (flip_maps), else NULL */
 } renders;
 
+/* One kept renderer for every model (its arrays and pages made once), each
+ * frame resolved straight to its sRGB bytes in out->rgb8: the float colour
+ * is never made; the specular term and the coverage are. */
 static glint_result render_all(const glint_study_desc *desc, renders *out, glint_error *err)
 {
     glint_render_desc d = desc->render;
     int w = d.width, h = d.height;
     size_t pixels = (size_t)w * (size_t)h;
-    for (size_t i = 0; i < desc->count; i++) {
+    glint_renderer *rd = glint_renderer_create();
+    if (!rd)
+        return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
+    glint_frame f = {0};
+    glint_result r = GLINT_OK;
+    for (size_t i = 0; i < desc->count && r == GLINT_OK; i++) {
         d.model = desc->models[i];
-        glint_frame f;
-        glint_result r = glint_render(&d, &f, err);
-        if (r != GLINT_OK)
-            return r;
+        d.srgb = out->rgb8 + i * 3 * pixels;
+        d.skip_specular = 0;
+        d.skip_coverage = 0;
+        if ((r = glint_renderer_draw(rd, &d, &f, err)) != GLINT_OK)
+            break;
         if (i == 0) {
             size_t covered = 0;
             for (size_t k = 0; k < pixels; k++)
                 covered += out->object[k] = f.coverage[k] > 0;
             if (!covered) {
-                glint_frame_free(&f);
-                return glint__fail(err, GLINT_ERR_INVALID,
-                                   "the object covers no pixel of the %dx%d image (is the "
-                                   "camera too far from it?): nothing to compare",
-                                   w, h);
+                r = glint__fail(err, GLINT_ERR_INVALID,
+                                "the object covers no pixel of the %dx%d image (is the "
+                                "camera too far from it?): nothing to compare",
+                                w, h);
+                break;
             }
         }
-        glint_image_encode_srgb(f.rgb, w, h, out->rgb8 + i * 3 * pixels);
         glint_study_label_frame(&d, out->rgb8 + i * 3 * pixels, w, h);
         memcpy(out->spec + i * pixels, f.specular, pixels * sizeof *out->spec);
-        glint_frame_free(&f);
         if (desc->progress)
             desc->progress(i + 1, desc->count, desc->progress_ctx);
     }
-    return GLINT_OK;
+    glint_frame_free(&f);
+    glint_renderer_destroy(rd);
+    return r;
 }
 
 /* The sheet: a column per model, its label (a long formula cut to its

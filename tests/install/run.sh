@@ -18,10 +18,15 @@ libdir=$(dirname "$pcdir")
 [ -f "$pcdir/glint.pc" ] || { echo "FAIL: glint.pc not installed"; exit 1; }
 # The public headers: every one of the source tree's, and glint.h names
 # each of them (its list of what is public and stable); and the licence.
-headers=$(cd "$here/../../include/glint" && ls -- *.h) # version.h comes from version.h.in
+# render.h is the exception: its call is the tools' render layer's
+# (libglint_render_image.a, for the Python module), not libglint's, so it
+# is not installed.
+headers=$(cd "$here/../../include/glint" && ls -- *.h | grep -vx render.h) # version.h comes from version.h.in
 for f in $headers version.h; do
     [ -f "$prefix/include/glint/$f" ] || { echo "FAIL: include/glint/$f not installed"; exit 1; }
 done
+[ ! -e "$prefix/include/glint/render.h" ] ||
+    { echo "FAIL: include/glint/render.h installed: its call is not in libglint"; exit 1; }
 for f in "$prefix"/include/glint/*.h; do
     grep -q "^ \*   glint/$(basename "$f") " "$prefix/include/glint/glint.h" ||
         { echo "FAIL: glint.h does not list glint/$(basename "$f") as public"; exit 1; }
