@@ -297,7 +297,7 @@ if(OSMESA_FOUND)
   target_link_libraries(glint_gl_peer PUBLIC glint_render glint_shader glint_image Threads::Threads
     ${CMAKE_DL_LIBS})
 endif()
-list(APPEND GLINT_BENCH_SOURCES src/bench/bench_render.c)
+list(APPEND GLINT_BENCH_SOURCES src/bench/bench_render.c src/bench/bench_command.c)
 add_library(glint_bench STATIC ${GLINT_BENCH_SOURCES})
 target_compile_definitions(glint_bench PRIVATE GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD}
   GLINT_HAVE_GL_PEER=${GLINT_HAVE_GL_PEER})

@@ -24,12 +24,13 @@ static const cli_option options[] = {
     CLI_MODEL_OPTION_ROWS,
     {OPT_ONLY, 0, "only", CLI_VALUE, "PART",
      "lobe (the batch functions and their peers), render (the renderer\n"
-     "against llvmpipe) or scaling (the renderers' frame time against\n"
-     "resolution and triangle count); default lobe and render"},
+     "against llvmpipe), scaling (the renderers' frame time against\n"
+     "resolution and triangle count) or command (glint render as a new\n"
+     "process against the sum of its parts); default lobe and render"},
     {0},
 };
 
-enum { PART_LOBE = 1, PART_RENDER = 2, PART_SCALING = 4 };
+enum { PART_LOBE = 1, PART_RENDER = 2, PART_SCALING = 4, PART_COMMAND = 8 };
 
 /* A JSON number, or null for NaN and infinities. */
 static void json_number(const char *format, double v)
@@ -237,24 +238,41 @@ static int print_scaling_tables(const cli_command *cmd, const glint_bench_render
     return 0;
 }
 
-/* One of the renderers' benchmarks (part: "renderer", "scaling") into its
- * count rows under a progress bar; 0, or 1 after printing why. */
+/* A progress bar for one of the benchmarks (part: "renderer", "scaling",
+ * "command"), driven by desc's progress. */
+typedef struct part_bar {
+    char label[64];
+    cli_progress bar;
+} part_bar;
+
+static void part_start(part_bar *b, glint_bench_desc *desc, const char *part, size_t steps)
+{
+    snprintf(b->label, sizeof b->label, "glint bench: %s", part);
+    cli_progress_start(&b->bar, b->label, steps);
+    desc->progress = cli_progress_callback;
+    desc->progress_ctx = &b->bar;
+}
+
+/* The bar's end; 0, or 1 after printing why the part failed. */
+static int part_end(const cli_command *cmd, part_bar *b, const char *part, glint_result r,
+                    const glint_error *err)
+{
+    cli_progress_end(&b->bar);
+    return r == GLINT_OK ? 0 : cli_fail(cmd, "%s benchmark: %s", part, err->message);
+}
+
+/* One of the renderers' benchmarks into its count rows under a bar. */
 static int run_rows(const cli_command *cmd, glint_bench_desc *desc, const char *part,
                     size_t count,
                     glint_result (*bench)(const glint_bench_desc *, glint_bench_render *,
                                           glint_error *),
                     glint_bench_render *rows)
 {
-    char label[64];
-    snprintf(label, sizeof label, "glint bench: %s", part);
-    cli_progress bar;
-    cli_progress_start(&bar, label, count);
-    desc->progress = cli_progress_callback;
-    desc->progress_ctx = &bar;
+    part_bar b;
+    part_start(&b, desc, part, count);
     glint_error err;
     glint_result r = bench(desc, rows, &err);
-    cli_progress_end(&bar);
-    return r == GLINT_OK ? 0 : cli_fail(cmd, "%s benchmark: %s", part, err.message);
+    return part_end(cmd, &b, part, r, &err);
 }
 
 /* A run of the renderers' rows alone: the machine and the rows as one JSON
@@ -278,6 +296,146 @@ static int print_rows_alone(const cli_command *cmd, int json, const glint_bench_
     return as_tables(cmd, rows, count) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
 }
 
+/* ---- the whole command (--only command) ---- */
+
+/* One command row's JSON object. */
+static void print_command_row(const glint_bench_command *r)
+{
+    printf("{\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu, "
+           "\"runs\": %d, \"command_ms\": %.4g, \"command_min_ms\": %.4g, "
+           "\"peak_rss_mb\": %.4g, \"startup_ms\": %.4g, \"startup_rss_mb\": %.4g",
+           r->scene, r->width, r->height, r->triangles, r->runs, r->command_ms,
+           r->command_min_ms, r->command_rss_mb, r->startup_ms, r->startup_rss_mb);
+    static const char *const name[] = {"frame_ms", "srgb_ms",  "png_ms",        "sum_ms",
+                                       "ratio",    "scene_ms", "first_frame_ms"};
+    const double value[] = {r->frame_ms, r->srgb_ms,  r->png_ms,        r->sum_ms,
+                            r->ratio,    r->scene_ms, r->first_frame_ms};
+    for (int k = 0; k < 7; k++) {
+        printf(", \"%s\": ", name[k]);
+        json_number("%.4g", value[k]);
+    }
+    if (isfinite(r->ratio))
+        printf(", \"within_target\": %s", r->within ? "true" : "false");
+    printf("}");
+}
+
+/* ,\n "NAME": [...] */
+static void print_command_json(const char *name, const glint_bench_command *rows, size_t count)
+{
+    printf(",\n \"%s\": [", name);
+    for (size_t i = 0; i < count; i++) {
+        printf("%s\n  ", i ? "," : "");
+        print_command_row(&rows[i]);
+    }
+    printf("]");
+}
+
+/* The rows of one size: the command, its parts, their sum and the ratio. */
+static int print_command_table(const cli_command *cmd, const glint_bench_command *rows,
+                               size_t from, size_t to)
+{
+    static const glint_column cols[] = {
+        {"scene", GLINT_COLUMN_TEXT},       {"triangles", GLINT_COLUMN_NUMBER},
+        {"command ms", GLINT_COLUMN_NUMBER}, {"min ms", GLINT_COLUMN_NUMBER},
+        {"peak MB", GLINT_COLUMN_NUMBER},   {"start-up ms", GLINT_COLUMN_NUMBER},
+        {"frame ms", GLINT_COLUMN_NUMBER},  {"srgb ms", GLINT_COLUMN_NUMBER},
+        {"png ms", GLINT_COLUMN_NUMBER},    {"sum ms", GLINT_COLUMN_NUMBER},
+        {"ratio", GLINT_COLUMN_NUMBER},     {"within", GLINT_COLUMN_TEXT},
+        {"scene ms", GLINT_COLUMN_NUMBER},  {"1st frame ms", GLINT_COLUMN_NUMBER},
+    };
+    printf("\nthe whole command, %dx%d: glint render SCENE -m schlick-mod -n 50 --size %dx%d "
+           "-o TMP/out.png,\na new process each of %d runs (median, least, peak resident "
+           "size); its parts: glint --version\nas a new process (start-up), in this process "
+           "a kept renderer's median frame, srgb, png;\nratio = command / sum, within %.1f; besides, not in the sum: the mesh's build (scene)\nand a fresh renderer's first frame:\n",
+           rows[from].width, rows[from].height, rows[from].width, rows[from].height,
+           rows[from].runs, GLINT_BENCH_COMMAND_TARGET);
+    glint_table t;
+    glint_table_init(&t, cols, 14);
+    int bad = 0;
+    for (size_t i = from; i < to; i++) {
+        const glint_bench_command *r = &rows[i];
+        bad |= glint_table_cell(&t, "%s", r->scene);
+        bad |= glint_table_cell(&t, "%zu", r->triangles);
+        const double ms[] = {r->command_ms, r->command_min_ms, r->command_rss_mb, r->startup_ms,
+                             r->frame_ms,   r->srgb_ms,        r->png_ms,         r->sum_ms};
+        for (int k = 0; k < 8; k++)
+            bad |= glint_table_cell(&t, k == 2 ? "%.1f" : "%.2f", ms[k]);
+        bad |= glint_table_cell(&t, "%.2f", r->ratio);
+        bad |= glint_table_cell(&t, "%s", r->within ? "yes" : "no");
+        bad |= glint_table_cell(&t, "%.2f", r->scene_ms);
+        bad |= glint_table_cell(&t, "%.2f", r->first_frame_ms);
+    }
+    return cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+}
+
+/* The teapot against resolution: the command's time and peak against the
+ * pixels, each as a growth from the first row too. */
+static int print_command_resolution(const cli_command *cmd, const glint_bench_command *rows)
+{
+    static const glint_column cols[] = {
+        {"size", GLINT_COLUMN_TEXT},          {"command ms", GLINT_COLUMN_NUMBER},
+        {"min ms", GLINT_COLUMN_NUMBER},      {"peak MB", GLINT_COLUMN_NUMBER},
+        {"start-up ms", GLINT_COLUMN_NUMBER}, {"pixels x", GLINT_COLUMN_NUMBER},
+        {"command x", GLINT_COLUMN_NUMBER},   {"peak x", GLINT_COLUMN_NUMBER},
+    };
+    printf("\nthe whole command against resolution: the teapot as above, %d runs each;\n"
+           "x: against the first row:\n",
+           rows[0].runs);
+    glint_table t;
+    glint_table_init(&t, cols, 8);
+    int bad = 0;
+    for (size_t i = 0; i < GLINT_BENCH_COMMAND_RESOLUTION_ROWS; i++) {
+        const glint_bench_command *r = &rows[i];
+        bad |= glint_table_cell(&t, "%dx%d", r->width, r->height);
+        bad |= glint_table_cell(&t, "%.2f", r->command_ms);
+        bad |= glint_table_cell(&t, "%.2f", r->command_min_ms);
+        bad |= glint_table_cell(&t, "%.1f", r->command_rss_mb);
+        bad |= glint_table_cell(&t, "%.2f", r->startup_ms);
+        bad |= glint_table_cell(&t, "%.2f", (double)r->width * r->height /
+                                                ((double)rows[0].width * rows[0].height));
+        bad |= glint_table_cell(&t, "%.2f", r->command_ms / rows[0].command_ms);
+        bad |= glint_table_cell(&t, "%.2f", r->command_rss_mb / rows[0].command_rss_mb);
+    }
+    return cli_table_finish(cmd, &t, bad, GLINT_TABLE_ALIGNED);
+}
+
+/* --only command: the resolution rows first (children alone), then the
+ * scenes' (children, then the in-process parts), so that every child is
+ * spawned from a process that has not rendered yet; then the tables or
+ * one JSON object. */
+static int run_command(const cli_command *cmd, glint_bench_desc *desc, int json)
+{
+    glint_bench_command res[GLINT_BENCH_COMMAND_RESOLUTION_ROWS];
+    glint_bench_command rows[GLINT_BENCH_RENDER_SCENES * GLINT_BENCH_RENDER_MAX_SIZES];
+    size_t count = glint_bench_command_rows(desc);
+    part_bar b;
+    glint_error err;
+    part_start(&b, desc, "command against resolution", GLINT_BENCH_COMMAND_RESOLUTION_ROWS);
+    glint_result r = glint_bench_command_resolution_run(desc, res, &err);
+    if (part_end(cmd, &b, "command against resolution", r, &err))
+        return CLI_EXIT_FAIL;
+    part_start(&b, desc, "command", 2 * count);
+    r = glint_bench_command_run(desc, rows, &err);
+    if (part_end(cmd, &b, "command", r, &err))
+        return CLI_EXIT_FAIL;
+    char machine[256];
+    glint_bench_machine(machine, sizeof machine);
+    if (json) {
+        printf("{\"machine\": ");
+        glint_json_string(machine, stdout);
+        printf(", \"command_target\": %g", GLINT_BENCH_COMMAND_TARGET);
+        print_command_json("command", rows, count);
+        print_command_json("command_resolution", res, GLINT_BENCH_COMMAND_RESOLUTION_ROWS);
+        printf("}\n");
+        return CLI_EXIT_OK;
+    }
+    printf("%s\n", machine);
+    for (size_t start = 0; start < count; start += GLINT_BENCH_RENDER_SCENES)
+        if (print_command_table(cmd, rows, start, start + GLINT_BENCH_RENDER_SCENES))
+            return CLI_EXIT_FAIL;
+    return print_command_resolution(cmd, res) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+}
+
 static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *models)
 {
     cli_parser p;
@@ -292,7 +450,9 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
         case CLI_POSITIONAL: return cli_usage_error(cmd, "unexpected argument '%s'", m.value);
         case OPT_ONLY: {
             static const cli_choice only[] = {
-                {"lobe", PART_LOBE}, {"render", PART_RENDER}, {"scaling", PART_SCALING}, {NULL, 0}};
+                {"lobe", PART_LOBE},       {"render", PART_RENDER},
+                {"scaling", PART_SCALING}, {"command", PART_COMMAND},
+                {NULL, 0}};
             if ((status = cli_parse_choice(cmd, m.name, m.value, "part", only, &parts)) != 0)
                 return status;
             break;
@@ -323,6 +483,8 @@ static int run_with(const cli_command *cmd, int argc, char **argv, cli_models *m
     }
     if ((parts & PART_SCALING) && desc.render_size_count > 1)
         return cli_usage_error(cmd, "--only scaling takes one --size (its tables centre on it)");
+    if (parts & PART_COMMAND)
+        return run_command(cmd, &desc, json);
     if ((status = cli_models_resolve(cmd, models, 0, 1)) != 0)
         return status;
     /* the table's rows but the families are timed anyway: -m adds the
@@ -487,7 +649,7 @@ const cli_command cli_cmd_bench = {
     .name = "bench",
     .summary = "speed: the lobes against stream, powf and SLEEF; the renderer against llvmpipe",
     .synopsis = "[--json] [--quick] [-n N] [-m MODEL]... [--size WxH]... "
-                "[--only lobe|render|scaling]",
+                "[--only lobe|render|scaling|command]",
     .description =
         "Measures, in one process, each model's batch f32 function, exact\n"
         "(m->batch) and, for the rows with kernels, fast (m->batch_fast), at the\n"
@@ -515,7 +677,19 @@ const cli_command cli_cmd_bench = {
         "and 3840x2160; with --size, 2/3, 1 and 2 times it) and against triangle\n"
         "count (the built-in uv sphere with 16 k, 255 k, 1 M and 4 M triangles\n"
         "at 1920x1080 or --size; --quick stops at 255 k), each with its growth\n"
-        "from the table's first row beside the work's.",
+        "from the table's first row beside the work's.\n"
+        "With --only command (not part of the default run): the whole command\n"
+        "as a user runs it once, for each scene at each size: glint render\n"
+        "SCENE -m schlick-mod -n 50 --size WxH -o TMP/out.png as a new process\n"
+        "of this binary (5 runs, 3 with --quick, in a temporary folder removed\n"
+        "after): its wall time from spawn to exit (median and least) and its\n"
+        "peak resident size (wait4's ru_maxrss, the largest run's), beside the\n"
+        "sum of its parts measured in the same run: the start-up (glint\n"
+        "--version as a new process, the same way), a kept renderer's median\n"
+        "frame, the sRGB bytes and the PNG in memory (as the renderer part\n"
+        "times them); ratio = command / sum, and whether it is within 1.5. Then\n"
+        "the teapot's command against resolution (1280x720, 1920x1080,\n"
+        "3840x2160, 7680x4320; with --size, 2/3, 1, 2 and 4 times the first).",
     .options = options,
     .run_models = run_with,
 };

@@ -74,7 +74,9 @@ const cli_command cli_cmd_render = {
     .summary = "an image of a 3D object lit with one model",
     .synopsis = "[SCENE|MESHFILE] [-m MODEL] [-n N] [options] -o FILE.png",
     .description =
-        "Renders a built-in scene (sphere, torus, teapot, chart) or a mesh file\n"
+        "Renders a built-in scene (sphere, torus, teapot, chart; sphere-1m, the\n"
+        "sphere at 1000 segments and 501 rings, 1 M triangles, as glint bench\n"
+        "draws it) or a mesh file\n"
         "(OBJ, PLY, STL, glTF/GLB, whatever assimp reads; default: teapot) with\n"
         "ambient + Lambert diffuse + a specular lobe (any model: a name or a\n"
         "formula), the Blinn model of the paper by default. Shading is in linear light; the PNG\n"

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/bench/bench.h"
 #include "../src/common/text.h"
 #include "../src/image/image.h"
 #include "../src/io/atomic.h"
@@ -276,12 +277,14 @@ int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles
 {
     glint_error err;
     size_t max = max_triangles ? max_triangles : GLINT_MESH_MAX_TRIANGLES;
-    if (!glint_scene_exists(name)) {
+    if (!glint_bench_scene_exists(name)) {
         if (glint_mesh_load_max(name, max, mesh, &err) != GLINT_OK)
             return cli_fail(cmd, "%s", err.message);
         return 0;
     }
-    if (glint_scene_build(name, mesh, &err) != GLINT_OK)
+    /* the built-in scenes and the benchmark's sphere-1m, which glint bench
+     * --only command runs as a user would */
+    if (glint_bench_scene(name, mesh, &err) != GLINT_OK)
         return cli_fail(cmd, "%s", err.message);
     if (mesh->triangle_count > max) {
         size_t count = mesh->triangle_count;

@@ -294,6 +294,8 @@ set_tests_properties(shader_cli PROPERTIES LABELS "shader;cli")
 add_test(NAME bench_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.sh $<TARGET_FILE:glint_cli>)
 # LSAN_OPTIONS: the renderer benchmark runs the OpenGL peer (tests/lsan.supp).
 set_tests_properties(bench_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
+add_test(NAME bench_command_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_command_cli.sh $<TARGET_FILE:glint_cli>)
+set_tests_properties(bench_command_cli PROPERTIES LABELS "bench;cli" ENVIRONMENT "${GLINT_TEXT_TEST_ENV}")
 
 # Nothing under src/ includes or calls anything in cli/.
 set(GLINT_LAYERED_LIBS glint_static glint_table glint_study glint_report glint_render glint_image glint_gpu

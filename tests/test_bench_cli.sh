@@ -103,7 +103,7 @@ bad=$(jq -r '[.lobe[] | select(.vs_naive != null)
 
 expect_error 2 "exponent n = -1" bench -n -1
 expect_error 2 "unexpected argument" bench now
-expect_error 2 "--only: unknown part 'gpu' \(valid: lobe, render, scaling\)" bench --only gpu
+expect_error 2 "--only: unknown part 'gpu' \(valid: lobe, render, scaling, command\)" bench --only gpu
 expect_error 2 "--size" bench --size 0x10 --only render
 expect_error 2 "at most 4 sizes" bench --only render --size 8x8 --size 8x8 --size 8x8 --size 8x8 --size 8x8
 expect_error 2 "--only scaling takes one --size" bench --only scaling --size 8x8 --size 16x16

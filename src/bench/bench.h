@@ -63,6 +63,8 @@ typedef struct glint_bench_desc {
      * then these (a user's formulas, say) */
     const glint_model *const *extra_models;
     size_t extra_model_count;
+    /* the glint binary the command benchmark runs: NULL, this process's */
+    const char *exe;
     void (*progress)(size_t done, size_t total, void *ctx);
     void *progress_ctx;
 } glint_bench_desc;
@@ -108,8 +110,10 @@ typedef struct glint_bench_render {
     size_t png_bytes; /* the PNG's size */
 } glint_bench_render;
 
-/* A built-in scene, or "sphere-1m". */
+/* A built-in scene, or "sphere-1m" (glint render takes this name too). */
 glint_result glint_bench_scene(const char *name, glint_mesh *mesh, glint_error *err);
+/* 1 if glint_bench_scene builds name. */
+int glint_bench_scene_exists(const char *name);
 
 /* How many rows glint_bench_render_run fills: a scene a size (1920 x 1080
  * and 3840 x 2160 unless the desc names sizes). */
@@ -135,6 +139,72 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc, glint_bench_re
 size_t glint_bench_scaling_rows(const glint_bench_desc *desc);
 glint_result glint_bench_scaling_run(const glint_bench_desc *desc, glint_bench_render *rows,
                                      glint_error *err);
+/* The bench modules' own: one row of the mesh at w x h, glint's frame
+ * times and, as parts asks, the PNG's (srgb_ms, png_ms, png_bytes) and
+ * llvmpipe's with the PSNR (their fields stay NaN otherwise). */
+#define GLINT__BENCH_PNG 1u
+#define GLINT__BENCH_PEER 2u
+glint_result glint__bench_row(const char *scene, const glint_mesh *mesh, int w, int h,
+                              int frames, unsigned parts, glint_bench_render *row,
+                              glint_error *err);
+/* The desc's sizes into size[GLINT_BENCH_RENDER_MAX_SIZES], or the
+ * default two; returns how many. */
+size_t glint__bench_render_sizes(const glint_bench_desc *desc, int size[][2]);
+/* w x h times num / den, each side clamped to 1 .. GLINT_RENDER_MAX_SIZE. */
+void glint__bench_scale_size(int w, int h, int num, int den, int size[2]);
+
+/* ---- the whole command, as a user runs it once ---- */
+
+/* The target: a command at most this many times the sum of its parts. */
+#define GLINT_BENCH_COMMAND_TARGET 1.5
+
+typedef struct glint_bench_command {
+    const char *scene;
+    int width, height;
+    size_t triangles;
+    int runs; /* child processes of each kind */
+    /* `glint render SCENE -m schlick-mod -n 50 --size WxH -o DIR/out.png`,
+     * a new process each run (posix_spawn to wait4): wall time, median and
+     * least, and the largest peak resident size (ru_maxrss) */
+    double command_ms, command_min_ms, command_rss_mb;
+    /* `glint --version` the same way: a process that starts and exits */
+    double startup_ms, startup_rss_mb;
+    /* in this process, as glint_bench_render_run measures them (a kept
+     * renderer's median frame, the sRGB bytes, the PNG in memory); NaN in
+     * the resolution rows, which time the command alone */
+    double frame_ms, srgb_ms, png_ms;
+    double sum_ms; /* startup_ms + frame_ms + srgb_ms + png_ms */
+    /* not in the sum, what the command pays besides (NaN as frame_ms):
+     * building the scene's mesh once, and a fresh renderer's first frame
+     * (its arrays' pages too) */
+    double scene_ms, first_frame_ms;
+    double ratio;  /* command_ms / sum_ms */
+    int within;    /* ratio <= GLINT_BENCH_COMMAND_TARGET */
+} glint_bench_command;
+
+/* How many rows glint_bench_command_run fills: a scene a size, as
+ * glint_bench_render_rows. */
+size_t glint_bench_command_rows(const glint_bench_desc *desc);
+/* Each scene of glint_bench_render_scenes at each of the desc's sizes
+ * (rows as glint_bench_render_run's): the command and the start-up, each
+ * run 5 times (3 with quick) as child processes of desc->exe (NULL: this
+ * process's own binary, /proc/self/exe) writing into a fresh temporary
+ * folder that is removed after; then, in this process, the frame, sRGB and
+ * PNG times. Every child runs before the in-process work, so that the
+ * children's peak resident size, which Linux takes at exec as at least the
+ * spawning process's resident size, starts from a small process (so run
+ * it, and the resolution rows, before other in-process work). Progress
+ * counts each row twice: its children, then its in-process part. */
+glint_result glint_bench_command_run(const glint_bench_desc *desc, glint_bench_command *rows,
+                                     glint_error *err);
+/* The command against resolution: the teapot at 2/3, 1, 2 and 4 times the
+ * desc's first size (else 1920 x 1080: 1280 x 720 up to 7680 x 4320), the
+ * command and the start-up alone (frame_ms, srgb_ms, png_ms, sum_ms and
+ * ratio NaN). Progress counts rows. */
+#define GLINT_BENCH_COMMAND_RESOLUTION_ROWS 4
+glint_result glint_bench_command_resolution_run(const glint_bench_desc *desc,
+                                                glint_bench_command *rows, glint_error *err);
+
 /* 1 when this build has the OpenGL peer. */
 int glint_bench_have_llvmpipe(void);
 

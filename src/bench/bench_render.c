@@ -18,6 +18,11 @@
 const char *const glint_bench_render_scenes[GLINT_BENCH_RENDER_SCENES] = {"teapot", "sphere-1m",
                                                                            "chart"};
 
+int glint_bench_scene_exists(const char *name)
+{
+    return name && (strcmp(name, "sphere-1m") == 0 || glint_scene_exists(name));
+}
+
 glint_result glint_bench_scene(const char *name, glint_mesh *mesh, glint_error *err)
 {
     if (strcmp(name, "sphere-1m") == 0) /* 2 x 1000 x (501 - 1) triangles */
@@ -90,10 +95,9 @@ static glint_result png_times(const glint_frame *f, int runs, glint_bench_render
     return GLINT_OK;
 }
 
-/* One row: the mesh at w x h by glint and by llvmpipe, their PSNR, and
- * (with_png) the PNG's time and size. */
-static glint_result bench_row(const char *scene, const glint_mesh *mesh, int w, int h, int frames,
-                              int with_png, glint_bench_render *row, glint_error *err)
+glint_result glint__bench_row(const char *scene, const glint_mesh *mesh, int w, int h,
+                              int frames, unsigned parts, glint_bench_render *row,
+                              glint_error *err)
 {
     memset(row, 0, sizeof *row);
     row->scene = scene;
@@ -108,10 +112,14 @@ static glint_result bench_row(const char *scene, const glint_mesh *mesh, int w, 
                            .skip_specular = 1};
     glint_frame ours = {0};
     glint_result r = glint_frames(&d, frames, &row->glint_ms, &row->glint_first_ms, &ours, err);
-    if (r == GLINT_OK && with_png)
+    if (r == GLINT_OK && (parts & GLINT__BENCH_PNG))
         r = png_times(&ours, frames, row, err);
 #if GLINT_HAVE_GL_PEER
     glint_frame theirs = {0};
+    if (!(parts & GLINT__BENCH_PEER)) {
+        glint_frame_free(&ours);
+        return r;
+    }
     if (r == GLINT_OK)
         r = glint_gl_render_timed(&d, frames, &row->llvmpipe_ms, &theirs, err);
     uint8_t *both = NULL;
@@ -131,13 +139,14 @@ static glint_result bench_row(const char *scene, const glint_mesh *mesh, int w, 
         row->speedup = row->llvmpipe_ms / row->glint_ms;
     }
     glint_frame_free(&theirs);
+#else
+    (void)parts;
 #endif
     glint_frame_free(&ours);
     return r;
 }
 
-/* The desc's sizes, or the default two. */
-static size_t render_sizes(const glint_bench_desc *desc, int size[][2])
+size_t glint__bench_render_sizes(const glint_bench_desc *desc, int size[][2])
 {
     if (desc->render_size_count == 0) {
         size[0][0] = 1920, size[0][1] = 1080;
@@ -151,10 +160,17 @@ static size_t render_sizes(const glint_bench_desc *desc, int size[][2])
     return n;
 }
 
+void glint__bench_scale_size(int w, int h, int num, int den, int size[2])
+{
+    int s[2] = {w * num / den, h * num / den};
+    for (int k = 0; k < 2; k++)
+        size[k] = s[k] < 1 ? 1 : s[k] > GLINT_RENDER_MAX_SIZE ? GLINT_RENDER_MAX_SIZE : s[k];
+}
+
 size_t glint_bench_render_rows(const glint_bench_desc *desc)
 {
     int size[GLINT_BENCH_RENDER_MAX_SIZES][2];
-    return render_sizes(desc, size) * GLINT_BENCH_RENDER_SCENES;
+    return glint__bench_render_sizes(desc, size) * GLINT_BENCH_RENDER_SCENES;
 }
 
 glint_result glint_bench_render_run(const glint_bench_desc *desc, glint_bench_render *rows,
@@ -162,7 +178,7 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc, glint_bench_re
 {
     int frames = desc->quick ? 3 : 7;
     int size[GLINT_BENCH_RENDER_MAX_SIZES][2];
-    size_t sizes = render_sizes(desc, size), total = sizes * GLINT_BENCH_RENDER_SCENES;
+    size_t sizes = glint__bench_render_sizes(desc, size), total = sizes * GLINT_BENCH_RENDER_SCENES;
     /* scene by scene (each mesh built once), rows in size order */
     for (size_t s = 0; s < GLINT_BENCH_RENDER_SCENES; s++) {
         glint_mesh mesh;
@@ -170,8 +186,9 @@ glint_result glint_bench_render_run(const glint_bench_desc *desc, glint_bench_re
         if (r != GLINT_OK)
             return r;
         for (size_t z = 0; z < sizes && r == GLINT_OK; z++) {
-            r = bench_row(glint_bench_render_scenes[s], &mesh, size[z][0], size[z][1], frames, 1,
-                          &rows[z * GLINT_BENCH_RENDER_SCENES + s], err);
+            r = glint__bench_row(glint_bench_render_scenes[s], &mesh, size[z][0], size[z][1],
+                                 frames, GLINT__BENCH_PNG | GLINT__BENCH_PEER,
+                                 &rows[z * GLINT_BENCH_RENDER_SCENES + s], err);
             if (r == GLINT_OK && desc->progress)
                 desc->progress(s * sizes + z + 1, total, desc->progress_ctx);
         }
@@ -212,10 +229,10 @@ glint_result glint_bench_scaling_run(const glint_bench_desc *desc, glint_bench_r
         return r;
     static const int num[3] = {2, 1, 2}, den[3] = {3, 1, 1};
     for (int k = 0; k < GLINT_BENCH_SCALING_RESOLUTION_ROWS && r == GLINT_OK; k++) {
-        int rw = w * num[k] / den[k], rh = h * num[k] / den[k];
-        rw = rw < 1 ? 1 : rw > GLINT_RENDER_MAX_SIZE ? GLINT_RENDER_MAX_SIZE : rw;
-        rh = rh < 1 ? 1 : rh > GLINT_RENDER_MAX_SIZE ? GLINT_RENDER_MAX_SIZE : rh;
-        r = bench_row("teapot", &mesh, rw, rh, frames, 0, &rows[done], err);
+        int rs[2];
+        glint__bench_scale_size(w, h, num[k], den[k], rs);
+        r = glint__bench_row("teapot", &mesh, rs[0], rs[1], frames, GLINT__BENCH_PEER, &rows[done],
+                             err);
         if (r == GLINT_OK && desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
     }
@@ -225,7 +242,8 @@ glint_result glint_bench_scaling_run(const glint_bench_desc *desc, glint_bench_r
         if ((r = glint_scene_uv_sphere(scaling_sphere[k][0], scaling_sphere[k][1], &mesh, err)) !=
             GLINT_OK)
             break;
-        r = bench_row("uv-sphere", &mesh, w, h, frames, 0, &rows[done], err);
+        r = glint__bench_row("uv-sphere", &mesh, w, h, frames, GLINT__BENCH_PEER, &rows[done],
+                             err);
         glint_mesh_free(&mesh);
         if (r == GLINT_OK && desc->progress)
             desc->progress(++done, total, desc->progress_ctx);
