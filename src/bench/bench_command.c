@@ -186,36 +186,40 @@ glint_result glint_bench_command_run(const glint_bench_desc *desc, glint_bench_c
             row_init(&rows[z * GLINT_BENCH_RENDER_SCENES + s], glint_bench_render_scenes[s],
                      size[z][0], size[z][1]);
     glint_result r = run_rows_children(desc, rows, count, 2 * count, err);
-    /* then in this process, scene by scene (each mesh built once), as
-     * glint_bench_render_run times them, without the peer */
-    int frames = desc->quick ? 3 : 7;
+    /* then in this process: the meshes first, each on pages new to the
+     * process as the command's are (a mesh built after a frame was freed
+     * would reuse its pages), then the rows as glint_bench_render_run
+     * times them, without the peer */
+    glint_mesh mesh[GLINT_BENCH_RENDER_SCENES] = {{0}};
+    double scene_ms[GLINT_BENCH_RENDER_SCENES];
     for (size_t s = 0; s < GLINT_BENCH_RENDER_SCENES && r == GLINT_OK; s++) {
-        glint_mesh mesh;
         double t0 = now();
-        if ((r = glint_bench_scene(glint_bench_render_scenes[s], &mesh, err)) != GLINT_OK)
-            break;
-        double scene_ms = 1e3 * (now() - t0);
-        for (size_t z = 0; z < sizes && r == GLINT_OK; z++) {
-            glint_bench_command *row = &rows[z * GLINT_BENCH_RENDER_SCENES + s];
-            glint_bench_render in;
-            r = glint__bench_row(row->scene, &mesh, row->width, row->height, frames,
-                                 GLINT__BENCH_PNG, &in, err);
-            if (r != GLINT_OK)
-                break;
-            row->triangles = in.triangles;
-            row->scene_ms = scene_ms;
-            row->first_frame_ms = in.glint_first_ms;
-            row->frame_ms = in.glint_ms;
-            row->srgb_ms = in.srgb_ms;
-            row->png_ms = in.png_ms;
-            row->sum_ms = row->startup_ms + row->frame_ms + row->srgb_ms + row->png_ms;
-            row->ratio = row->command_ms / row->sum_ms;
-            row->within = row->ratio <= GLINT_BENCH_COMMAND_TARGET;
-            if (desc->progress)
-                desc->progress(count + s * sizes + z + 1, 2 * count, desc->progress_ctx);
-        }
-        glint_mesh_free(&mesh);
+        r = glint_bench_scene(glint_bench_render_scenes[s], &mesh[s], err);
+        scene_ms[s] = 1e3 * (now() - t0);
     }
+    int frames = desc->quick ? 3 : 7;
+    for (size_t i = 0; i < count && r == GLINT_OK; i++) {
+        glint_bench_command *row = &rows[i];
+        size_t s = i % GLINT_BENCH_RENDER_SCENES;
+        glint_bench_render in;
+        r = glint__bench_row(row->scene, &mesh[s], row->width, row->height, frames,
+                             GLINT__BENCH_PNG, &in, err);
+        if (r != GLINT_OK)
+            break;
+        row->triangles = in.triangles;
+        row->scene_ms = scene_ms[s];
+        row->first_frame_ms = in.glint_first_ms;
+        row->frame_ms = in.glint_ms;
+        row->srgb_ms = in.srgb_ms;
+        row->png_ms = in.png_ms;
+        row->sum_ms = row->startup_ms + row->frame_ms + row->srgb_ms + row->png_ms;
+        row->ratio = row->command_ms / row->sum_ms;
+        row->within = row->ratio <= GLINT_BENCH_COMMAND_TARGET;
+        if (desc->progress)
+            desc->progress(count + i + 1, 2 * count, desc->progress_ctx);
+    }
+    for (size_t s = 0; s < GLINT_BENCH_RENDER_SCENES; s++)
+        glint_mesh_free(&mesh[s]);
     return r;
 }
 
