@@ -71,6 +71,10 @@ bad=$(jq -r '[.command[] | select(.command_ms <= 0 or .command_min_ms > .command
     fail "bench --only command --json: resolution rows $(jq -c .command_resolution <<<"$out")"
 [ -z "$(ls -A "$TMPDIR")" ] || fail "bench --only command --json left $(ls -A "$TMPDIR") in TMPDIR"
 
+# no folder for the children: the error names the folder, nothing is printed
+TMPDIR=$tmp/none expect_error 1 "cannot make a temporary folder in $tmp/none \\(TMPDIR\\)" \
+    bench --only command --quick --size 16x12
+
 # glint render names the benchmark's sphere as bench does
 run render sphere-1m --size 32x24 -o "$tmp/sphere.png"
 [ "$rc" -eq 0 ] && [ -s "$tmp/sphere.png" ] || fail "render sphere-1m: exit $rc: $err"

@@ -41,10 +41,11 @@ static glint_result env_open(const glint_bench_desc *desc, command_env *e, glint
         e->exe[n] = '\0';
     }
     const char *tmp = getenv("TMPDIR");
-    snprintf(e->dir, sizeof e->dir, "%s/glint-bench-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    tmp = tmp && *tmp ? tmp : "/tmp";
+    snprintf(e->dir, sizeof e->dir, "%s/glint-bench-XXXXXX", tmp);
     if (!mkdtemp(e->dir))
-        return glint__fail(err, GLINT_ERR_IO, "cannot make a temporary folder %s: %s", e->dir,
-                           strerror(errno));
+        return glint__fail(err, GLINT_ERR_IO, "cannot make a temporary folder in %s (TMPDIR): %s",
+                           tmp, strerror(errno));
     snprintf(e->png, sizeof e->png, "%s/out.png", e->dir);
     snprintf(e->log, sizeof e->log, "%s/stderr.txt", e->dir);
     return GLINT_OK;
