@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/utsname.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <vulkan/vulkan.h>
@@ -698,13 +699,29 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
         }
         if (live == 0)
             break;
-        int status;
-        pid_t done = waitpid(-1, &status, 0);
+        /* one of this call's own children, never another's: the caller
+         * may have children of its own (a report measures the GPU on a
+         * thread beside its other work) */
+        int status = 0;
+        pid_t done = 0;
+        for (size_t k = 0; k < width && done == 0; k++)
+            if (run[k].child.pid > 0) {
+                pid_t w = waitpid(run[k].child.pid, &status, WNOHANG);
+                if (w < 0 && errno != EINTR) {
+                    done = -1;
+                    break;
+                }
+                if (w > 0)
+                    done = w;
+            }
         if (done < 0) {
-            if (errno == EINTR)
-                continue;
             rc = rc != GLINT_OK ? rc : glint__fail(err, GLINT_ERR_IO, "lost RADV's processes");
             break;
+        }
+        if (done == 0) {
+            struct timespec tick = {0, 1000000}; /* 1 ms */
+            nanosleep(&tick, NULL);
+            continue;
         }
         for (size_t k = 0; k < width; k++) {
             running *r = &run[k];

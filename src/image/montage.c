@@ -173,12 +173,27 @@ void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *c
 {
     if (!count)
         return;
-    cairo_surface_t *s = surface_of(rgb8, width, height);
+    /* a surface of the rows the labels can reach, not the whole image (4
+     * bytes a pixel, written and read back): from a size above the highest
+     * label's top to three below the lowest one's, moved by whole rows */
+    double top = y[0], bottom = y[0];
+    for (size_t i = 1; i < count; i++) {
+        top = fmin(top, y[i]);
+        bottom = fmax(bottom, y[i]);
+    }
+    double from = floor(top - font_px), to = ceil(bottom + 3.0 * font_px);
+    int y0 = from < 0 ? 0 : from > height ? height : (int)from;
+    int y1 = to < 0 ? 0 : to > height ? height : (int)to;
+    if (!(y1 > y0))
+        return;
+    uint8_t *band = rgb8 + 3 * (size_t)y0 * (size_t)width;
+    cairo_surface_t *s = surface_of(band, width, y1 - y0);
     if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(s);
         return;
     }
     cairo_t *cr = cairo_create(s);
+    cairo_translate(cr, 0.0, -(double)y0);
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, font_px);
     cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
@@ -189,6 +204,6 @@ void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *c
     }
     cairo_destroy(cr);
     cairo_surface_flush(s);
-    rgb_of_surface(s, rgb8);
+    rgb_of_surface(s, band);
     cairo_surface_destroy(s);
 }

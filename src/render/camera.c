@@ -236,6 +236,27 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
     return GLINT_OK;
 }
 
+glint_result glint_render_project_points(const glint_render_desc *d, const glint_vec3 *p,
+                                         size_t count, double *x, double *y, int *ok,
+                                         glint_error *err)
+{
+    camera c;
+    glint_render_desc rd;
+    glint_result r = public_camera(d, &c, &rd, err);
+    if (r != GLINT_OK)
+        return r;
+    for (size_t i = 0; i < count; i++) {
+        double vx, vy, vz;
+        view_of(&c, p[i], &vx, &vy, &vz);
+        ok[i] = vz > 0.0;
+        if (ok[i]) {
+            x[i] = 0.5 * c.width + c.focal * vx / vz;
+            y[i] = 0.5 * c.height - c.focal * vy / vz;
+        }
+    }
+    return GLINT_OK;
+}
+
 
 /* The lights, material and lobe of a description, resolved: defaults
  * filled in, directions made unit, one exponent and scale per group. */

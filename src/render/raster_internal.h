@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <pthread.h>
 
@@ -111,7 +112,11 @@ typedef struct scene {
 } scene;
 
 /* Makes *array hold at least count elements of size bytes (contents kept);
- * 0, or -1 when out of memory. */
+ * 0, or -1 when out of memory. An array of 2 MiB or more goes on huge
+ * pages where the system gives them (glint_image_alloc): a frame's first
+ * touch of a million triangles' arrays then costs a fault every 2 MiB, not
+ * every 4 KiB (in a virtual machine, a fault is slow), and a command that
+ * draws one frame pays that touch once. */
 static inline int ensure(void **array, size_t *cap, size_t count, size_t size)
 {
     if (count <= *cap)
@@ -119,9 +124,16 @@ static inline int ensure(void **array, size_t *cap, size_t count, size_t size)
     size_t grown_cap = *cap ? *cap : 1024;
     while (grown_cap < count)
         grown_cap *= 2;
-    void *grown = realloc(*array, grown_cap * size);
-    if (!grown)
+    void *grown;
+    if (grown_cap * size >= ((size_t)2 << 20)) {
+        if (!(grown = glint_image_alloc(grown_cap * size)))
+            return -1;
+        if (*array)
+            memcpy(grown, *array, *cap * size);
+        free(*array);
+    } else if (!(grown = realloc(*array, grown_cap * size))) {
         return -1;
+    }
     *array = grown;
     *cap = grown_cap;
     return 0;

@@ -308,6 +308,12 @@ glint_result glint_render_view_projection(const glint_render_desc *desc, float o
  * left (for labels). GLINT_ERR_DOMAIN when it is behind the camera. */
 glint_result glint_render_project(const glint_render_desc *desc, glint_vec3 p, double *x, double *y,
                                   glint_error *err);
+/* The same for count points with one camera (its framing reads the whole
+ * mesh once, not once a point): ok[i] 1 where point i is in front of the
+ * camera (x[i], y[i] set), 0 where it is behind. */
+glint_result glint_render_project_points(const glint_render_desc *desc, const glint_vec3 *p,
+                                         size_t count, double *x, double *y, int *ok,
+                                         glint_error *err);
 void glint_frame_free(glint_frame *frame);
 
 #endif

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "../common/error.h"
+#include "../image/image.h"
 #include "mesh_internal.h"
 #include "render.h"
 
@@ -35,9 +36,11 @@ typedef struct builder {
 static int builder_init(builder *b, size_t vertices, size_t triangles)
 {
     memset(b, 0, sizeof *b);
-    b->positions = malloc(vertices * sizeof *b->positions);
-    b->normals = malloc(vertices * sizeof *b->normals);
-    b->indices = malloc(3 * triangles * sizeof *b->indices);
+    /* huge pages for a large mesh (glint_image_alloc): its first touch
+     * costs a fault every 2 MiB, not every 4 KiB */
+    b->positions = glint_image_alloc(vertices * sizeof *b->positions);
+    b->normals = glint_image_alloc(vertices * sizeof *b->normals);
+    b->indices = glint_image_alloc(3 * triangles * sizeof *b->indices);
     b->vertex_cap = vertices;
     b->triangle_cap = triangles;
     return b->positions && b->normals && b->indices;

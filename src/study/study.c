@@ -39,16 +39,27 @@ void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int widt
 {
     const glint_mesh *mesh = d->mesh;
     const char *text[GLINT_MESH_MAX_GROUPS];
+    glint_vec3 at[GLINT_MESH_MAX_GROUPS];
+    double px[GLINT_MESH_MAX_GROUPS], py[GLINT_MESH_MAX_GROUPS];
     double x[GLINT_MESH_MAX_GROUPS], y[GLINT_MESH_MAX_GROUPS];
-    size_t count = 0;
-    for (size_t g = 0; g < mesh->group_count && g < GLINT_MESH_MAX_GROUPS; g++) {
-        if (!mesh->group[g].label[0])
-            continue;
-        if (glint_render_project(d, mesh->group[g].label_at, &x[count], &y[count], NULL) !=
-            GLINT_OK)
-            continue;
-        text[count++] = mesh->group[g].label;
-    }
+    int ok[GLINT_MESH_MAX_GROUPS];
+    size_t labelled = 0, count = 0;
+    size_t groups = mesh->group_count < GLINT_MESH_MAX_GROUPS ? mesh->group_count
+                                                              : GLINT_MESH_MAX_GROUPS;
+    for (size_t g = 0; g < groups; g++)
+        if (mesh->group[g].label[0]) {
+            at[labelled] = mesh->group[g].label_at;
+            text[labelled++] = mesh->group[g].label;
+        }
+    /* one camera for every label (its framing reads the whole mesh) */
+    if (!labelled || glint_render_project_points(d, at, labelled, px, py, ok, NULL) != GLINT_OK)
+        return;
+    for (size_t i = 0; i < labelled; i++)
+        if (ok[i]) {
+            text[count] = text[i];
+            x[count] = px[i];
+            y[count++] = py[i];
+        }
     /* A size that reads at small and large images alike. */
     double font = height / 28.0 < 9 ? 9 : height / 28.0;
     glint_image_draw_labels(rgb8, width, height, text, x, y, count, font);
