@@ -32,6 +32,29 @@ hdr=$(head -3 one.pfm | wc -c)
 [ "$(stat -c %s one.pfm)" -eq $((hdr + 97 * 61 * 12)) ] || fail "PFM length $(stat -c %s one.pfm)"
 rm -f ./*
 
+# A PNG alone resolves each tile straight to sRGB bytes (no float frame);
+# with --pfm the floats are made and encoded after the frame. The two
+# routes give the same PNG, byte for byte: one and several samples a
+# pixel, tiles cut by the image's edge, the chart's labels, a fixed form.
+for case in "teapot --size 131x77" "sphere --size 97x61 -m sg -n 200 --ssaa 3" \
+    "chart --size 203x97 -j 1" "torus --size 64x64 -m schlick --fixed q16 -n 30"; do
+    read -ra a <<<"$case"
+    run render "${a[@]}" -o bytes.png
+    [ "$rc" -eq 0 ] || fail "render $case: exit $rc: $err"
+    run render "${a[@]}" -o floats.png --pfm floats.pfm
+    [ "$rc" -eq 0 ] || fail "render $case --pfm: exit $rc: $err"
+    cmp -s bytes.png floats.png || fail "render $case: the PNG differs with and without --pfm"
+done
+# a colour that overflows a float: the same refusal on both routes, and no file
+for pfm in "" "--pfm over.pfm"; do
+    # shellcheck disable=SC2086
+    run render sphere -m 'exp(80 c)' --specular 10000,10000,10000 --size 64x48 --ssaa 2 -o over.png $pfm
+    [ "$rc" -eq 1 ] && grep -q "pixel (25, 12) is inf: the colours and intensities overflow a float" "$tmp/err" ||
+        fail "render of an overflowing colour ${pfm:-without --pfm}: exit $rc, $(cat "$tmp/err")"
+    [ ! -e over.png ] && [ ! -e over.pfm ] || fail "render of an overflowing colour left a file"
+done
+rm -f ./*
+
 # The same tetrahedron as OBJ, PLY and STL gives the same image.
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$tmp/tet.obj"
 printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$tmp/tet.ply"
