@@ -44,11 +44,13 @@ typedef struct glint_render_image_desc {
     unsigned threads;         /* 0: every core; the pixels are the same for any count */
 } glint_render_image_desc;
 
-/* Renders into rgb: width * height * 3 bytes, row by row from the top.
+/* Renders into rgb: width * height * 3 bytes, row by row from the top
+ * (each tile's bytes as it resolves: no float frame is made).
  * GLINT_ERR_INVALID for NULL pointers; GLINT_ERR_DOMAIN for a size, n or
  * sample count out of range; GLINT_ERR_IO (naming the file) for a mesh
- * that cannot be read; GLINT_ERR_NO_MEMORY. rgb is left as it was on
- * failure. */
+ * that cannot be read; GLINT_ERR_NOT_FINITE, naming the first pixel, for
+ * a colour that overflows a float (as glint render refuses it);
+ * GLINT_ERR_NO_MEMORY. On failure rgb's contents are unspecified. */
 GLINT_API glint_result glint_render_image(const glint_render_image_desc *desc, uint8_t *rgb,
                                           glint_error *err);
 

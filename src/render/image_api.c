@@ -1,5 +1,6 @@
-/* glint_render_image (glint/render.h): the renderer and the sRGB encoder
- * of glint render's PNG, behind one call. */
+/* glint_render_image (glint/render.h): the renderer resolving to glint
+ * render's sRGB bytes, behind one call. */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -31,11 +32,19 @@ glint_result glint_render_image(const glint_render_image_desc *desc, uint8_t *rg
                            .n = desc->n,
                            .ssaa = (int)desc->samples,
                            .threads = desc->threads,
-                           .skip_specular = 1};
+                           .skip_specular = 1,
+                           .skip_coverage = 1,
+                           .srgb = rgb}; /* the tiles resolve straight to the bytes */
     glint_frame frame;
     r = glint_render(&d, &frame, err);
     if (r == GLINT_OK) {
-        glint_image_encode_srgb_parallel(frame.rgb, frame.width, frame.height, rgb);
+        if (frame.nonfinite_index != SIZE_MAX) /* as glint render refuses it */
+            r = glint__fail(err, GLINT_ERR_NOT_FINITE,
+                            "pixel (%zu, %zu) is %g: the colours and intensities overflow a "
+                            "float; make them smaller",
+                            frame.nonfinite_index / 3 % (size_t)frame.width,
+                            frame.nonfinite_index / 3 / (size_t)frame.width,
+                            (double)frame.nonfinite_value);
         glint_frame_free(&frame);
     }
     glint_mesh_free(&mesh);
