@@ -222,18 +222,11 @@ glint_result glint_render_view_projection(const glint_render_desc *d, float out[
 glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, double *x, double *y,
                                   glint_error *err)
 {
-    camera c;
-    glint_render_desc rd;
-    glint_result r = public_camera(d, &c, &rd, err);
-    if (r != GLINT_OK)
-        return r;
-    double vx, vy, vz;
-    view_of(&c, p, &vx, &vy, &vz);
-    if (!(vz > 0.0))
+    int ok;
+    glint_result r = glint_render_project_points(d, &p, 1, x, y, &ok, err);
+    if (r == GLINT_OK && !ok)
         return glint__fail(err, GLINT_ERR_DOMAIN, "the point is behind the camera");
-    *x = 0.5 * c.width + c.focal * vx / vz;
-    *y = 0.5 * c.height - c.focal * vy / vz;
-    return GLINT_OK;
+    return r;
 }
 
 glint_result glint_render_project_points(const glint_render_desc *d, const glint_vec3 *p,
