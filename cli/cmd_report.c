@@ -3,7 +3,6 @@
  * measures beyond them. The files and the page are src/report's; here the
  * options, the explorer beside the page, and the messages. */
 #include <errno.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -103,65 +102,23 @@ static int write_explorer(report *r)
     return status;
 }
 
-/* The GPU's measurement on a thread of its own: RADV compiles in child
- * processes for seconds of their own, while the report's other numbers
- * and files are made beside them. */
-typedef struct gpu_job {
-    glint_report_gpu *gpu;
-    const glint_report *d;
-    glint_result rc;
-    glint_error err;
-    pthread_t thread;
-    int started, joined;
-    report *r;
-} gpu_job;
-
-static void *gpu_thread(void *arg)
-{
-    gpu_job *j = arg;
-    j->rc = glint_report_gpu_compute(j->gpu, j->d, &j->err);
-    return NULL;
-}
-
-/* The GPU's numbers, complete: the thread joined (or, where none could be
- * started, measured here). */
-static glint_result gpu_wait(void *ctx, glint_error *err)
-{
-    gpu_job *j = ctx;
-    if (!j->joined) {
-        if (j->started)
-            pthread_join(j->thread, NULL);
-        else
-            gpu_thread(j);
-        j->joined = 1;
-        if (j->rc == GLINT_OK && !j->gpu->measured)
-            j->r->steps -= GPU_FILES; /* without the driver: the page says what is missing */
-    }
-    if (j->rc != GLINT_OK && err)
-        *err = j->err;
-    return j->rc;
-}
-
-/* The numbers, the files, the explorer and the page, into r->dir. */
+/* The numbers, the files, the explorer and the page, into r->dir. The
+ * GPU's numbers are measured in turn, not on a thread beside the rest: its
+ * RADV children are forked, and a fork while other threads hold a lock
+ * (the allocator's, under the sanitizers) can leave the child waiting on
+ * it for ever. */
 static int write_report(report *r, const cli_models *models, size_t max_triangles)
 {
     glint_report d;
     glint_report_fixed fixed = {0};
     glint_report_gpu gpu = {0};
-    gpu_job job = {.gpu = &gpu, .d = &d, .r = r};
     glint_report_files files = {.dir = r->dir, .report = &d, .fixed = &fixed, .gpu = &gpu,
-                                .max_triangles = max_triangles, .step = on_step, .step_ctx = r,
-                                .gpu_wait = gpu_wait, .gpu_wait_ctx = &job};
+                                .max_triangles = max_triangles, .step = on_step, .step_ctx = r};
     glint_error err;
     int status = 0;
     if (glint_report_compute(&d, models->list, models->count, on_step, r, &err) != GLINT_OK)
         status = cli_fail(r->cmd, "%s", err.message);
     if (!status) {
-        /* every model on five AMD targets, beside what follows; without
-         * the driver the page says what is missing, and its four files are
-         * not written */
-        progress(r, "On a GPU (RADV)");
-        job.started = pthread_create(&job.thread, NULL, gpu_thread, &job) == 0;
         /* the integer forms at the exponents of their figure */
         progress(r, "the integer forms");
         uint32_t n[256];
@@ -169,10 +126,17 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
         if (glint_report_fixed_compute(&fixed, n, count, &err) != GLINT_OK)
             status = cli_fail(r->cmd, "%s", err.message);
     }
+    if (!status) {
+        /* every model on five AMD targets; without the driver the page
+         * says what is missing, and its four files are not written */
+        progress(r, "On a GPU (RADV)");
+        if (glint_report_gpu_compute(&gpu, &d, &err) != GLINT_OK)
+            status = cli_fail(r->cmd, "%s", err.message);
+        else if (!gpu.measured)
+            r->steps -= GPU_FILES;
+    }
     if (!status && glint_report_files_write(&files, &err) != GLINT_OK)
         status = report_fail(r, err.message);
-    if (job.started && !job.joined) /* a failure before the GPU's files */
-        gpu_wait(&job, NULL);
     if (!status)
         status = write_explorer(r);
     if (!status) {

@@ -700,8 +700,7 @@ glint_result glint__radv_run(const glint__radv_job *jobs, size_t count, const in
         if (live == 0)
             break;
         /* one of this call's own children, never another's: the caller
-         * may have children of its own (a report measures the GPU on a
-         * thread beside its other work) */
+         * may have children of its own */
         int status = 0;
         pid_t done = 0;
         for (size_t k = 0; k < width && done == 0; k++)

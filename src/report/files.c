@@ -451,8 +451,6 @@ glint_result glint_report_files_write(glint_report_files *f, glint_error *err)
         r = flip_fill(f, err);
     if (r == GLINT_OK)
         r = write_flip(f, err);
-    if (r == GLINT_OK && f->gpu_wait)
-        r = f->gpu_wait(f->gpu_wait_ctx, err);
     if (r == GLINT_OK)
         r = write_gpu(f, err);
     return r;

@@ -107,11 +107,6 @@ typedef struct glint_report_files {
     size_t max_triangles; /* of the renders' meshes; 0: the default */
     void (*step)(const char *what, void *ctx); /* told each file's name first (optional) */
     void *step_ctx;
-    /* Optional: called before the GPU's files, for a gpu measured beside
-     * the other files (on another thread): returns once gpu is complete,
-     * with its result (a failure ends the write). */
-    glint_result (*gpu_wait)(void *ctx, glint_error *err);
-    void *gpu_wait_ctx;
     /* out: the sheets' tables (HTML), for the page; free with
      * glint_report_files_free */
     glint_table renders[GLINT_REPORT_RENDERS];
