@@ -38,24 +38,15 @@ def error_table(models, ns=None, *, threads=0):
     resolved = [m if isinstance(m, Model) else model(m) for m in models]
     if not isinstance(threads, int) or isinstance(threads, bool) or threads < 0:
         raise ValueError(f"glint: threads must be a whole number >= 0, not {threads!r}")
-    values = _sweep(resolved, ns, threads)
-    count = values.shape[0] * values.shape[1]
+    exponents, values = _sweep(resolved, ns, threads)
     width = max([len(m.name) for m in resolved] + [1])
     dtype = [("model", f"U{width}"), ("n", "f8")] + [(k, "f8") for k in METRICS]
-    table = np.zeros(count, dtype=dtype)
-    ns_used = [float(n) for n in (ns if ns is not None else _default_ns())]
-    for i, m in enumerate(resolved):
-        for j, n in enumerate(ns_used):
-            row = table[i * len(ns_used) + j]
-            row["model"] = m.name
-            row["n"] = n
-            for k, name in enumerate(METRICS):
-                row[name] = values[i, j, k]
+    table = np.zeros(values.shape[0] * values.shape[1], dtype=dtype)
+    table["model"] = np.repeat([m.name for m in resolved], len(exponents))
+    table["n"] = np.tile(exponents, len(resolved))
+    for k, name in enumerate(METRICS):
+        table[name] = values[:, :, k].ravel()
     return table
-
-
-def _default_ns():
-    return (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)
 
 
 @dataclass(frozen=True)

@@ -146,7 +146,6 @@ static PyObject *make_model(PyObject *spec, PyObject *params)
         return NULL;
     }
     glint_param_value values[GLINT_MODEL_MAX_PARAMS];
-    const char *names[GLINT_MODEL_MAX_PARAMS];
     Py_ssize_t pos = 0, k = 0;
     PyObject *key, *value;
     while (params && PyDict_Next(params, &pos, &key, &value)) {
@@ -158,10 +157,10 @@ static PyObject *make_model(PyObject *spec, PyObject *params)
         double v = PyFloat_AsDouble(value);
         if (v == -1.0 && PyErr_Occurred())
             return NULL;
-        names[k] = PyUnicode_AsUTF8(key);
-        if (!names[k])
+        const char *name = PyUnicode_AsUTF8(key);
+        if (!name)
             return NULL;
-        values[k] = (glint_param_value){names[k], v};
+        values[k] = (glint_param_value){name, v};
         k++;
     }
     glint_error err;
@@ -198,19 +197,19 @@ static PyObject *make_model(PyObject *spec, PyObject *params)
     /* every value must name a parameter the model has: resolve ignores the
      * others, a Python caller would rather hear of a misspelling */
     for (Py_ssize_t i = 0; i < k; i++) {
-        if (glint_model_param_index(m, names[i]) >= 0)
+        if (glint_model_param_index(m, values[i].name) >= 0)
             continue;
         char have[160] = "";
         glint_model_params_text(m, have, sizeof have);
         glint_error e = {.code = GLINT_ERR_INVALID, .position = -1};
         snprintf(e.message, sizeof e.message, "%.60s has no parameter '%.40s' (%s%s)", m->name,
-                 names[i], m->param_count ? "its parameters: " : "it has none", have);
+                 values[i].name, m->param_count ? "its parameters: " : "it has none", have);
         glint_model_free(owned);
         return raise_glint(&e, NULL);
     }
     if (owned && PyObject_TypeCheck(spec, &ModelType)) {
         for (Py_ssize_t i = 0; i < k; i++)
-            if (glint_model_set_param(owned, names[i], values[i].value, &err) != GLINT_OK) {
+            if (glint_model_set_param(owned, values[i].name, values[i].value, &err) != GLINT_OK) {
                 glint_model_free(owned);
                 return raise_glint(&err, NULL);
             }
@@ -589,7 +588,7 @@ static double *exponents_of(PyObject *ns, size_t *count)
     return v;
 }
 
-/* _sweep(models, ns, threads) -> float64 array (models, ns, metrics) */
+/* _sweep(models, ns, threads) -> (the exponents, float64 array (models, ns, metrics)) */
 static PyObject *py_sweep(PyObject *mod, PyObject *args)
 {
     (void)mod;
@@ -642,14 +641,19 @@ static PyObject *py_sweep(PyObject *mod, PyObject *args)
         raise_glint(&err, NULL);
         goto done;
     }
-    npy_intp dims[3] = {count, (npy_intp)n_count, GLINT_METRIC_COUNT};
-    result = PyArray_SimpleNew(3, dims, NPY_FLOAT64);
-    if (result) {
-        double *o = PyArray_DATA((PyArrayObject *)result);
+    npy_intp dims[3] = {count, (npy_intp)n_count, GLINT_METRIC_COUNT}, nd = (npy_intp)n_count;
+    PyObject *values = PyArray_SimpleNew(3, dims, NPY_FLOAT64);
+    PyObject *exps = PyArray_SimpleNew(1, &nd, NPY_FLOAT64);
+    if (values && exps) {
+        double *o = PyArray_DATA((PyArrayObject *)values);
         for (size_t j = 0; j < (size_t)count * n_count; j++)
             for (int k = 0; k < GLINT_METRIC_COUNT; k++)
                 o[j * GLINT_METRIC_COUNT + (size_t)k] = glint_metrics_value(&res[j], (glint_metric)k);
+        memcpy(PyArray_DATA((PyArrayObject *)exps), ns, n_count * sizeof *ns);
+        result = PyTuple_Pack(2, exps, values);
     }
+    Py_XDECREF(values);
+    Py_XDECREF(exps);
 done:
     Py_DECREF(seq);
     Py_XDECREF(held);

@@ -94,11 +94,11 @@ static glint_result render_all(const glint_study_desc *desc, renders *out, glint
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
     glint_frame f = {0};
     glint_result r = GLINT_OK;
+    d.skip_specular = 0; /* the error maps' specular term, the first's coverage */
+    d.skip_coverage = 0;
     for (size_t i = 0; i < desc->count && r == GLINT_OK; i++) {
         d.model = desc->models[i];
         d.srgb = out->rgb8 + i * 3 * pixels;
-        d.skip_specular = 0;
-        d.skip_coverage = 0;
         if ((r = glint_renderer_draw(rd, &d, &f, err)) != GLINT_OK)
             break;
         if (i == 0) {

@@ -16,14 +16,10 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import zlib from 'node:zlib';
 
-import { launchBrowser } from './browser.mjs';
+import { freshFolder, launchBrowser, option, reporter } from './browser.mjs';
 
 // ---- arguments -------------------------------------------------------------
 const args = process.argv.slice(2);
-function option(name) {
-    const i = args.indexOf(name);
-    return i >= 0 && i + 1 < args.length ? args[i + 1] : undefined;
-}
 const glint = option('--glint') && path.resolve(option('--glint'));
 const out = option('--out') && path.resolve(option('--out'));
 const bench = args.includes('--bench');
@@ -34,22 +30,13 @@ if (!glint || !out) {
         '[--docs-screenshot FILE]');
     process.exit(2);
 }
-fs.rmSync(out, { recursive: true, force: true });
-fs.mkdirSync(out, { recursive: true });
+freshFolder(out);
 
-let failures = 0;
-function fail(message) {
-    console.log(`FAIL: ${message}`);
-    failures++;
-}
+const { fail, note, finish } = reporter();
 function check(condition, message) {
     if (!condition)
         fail(message);
     return condition;
-}
-const started = Date.now();
-function note(message) {
-    console.log(`[${((Date.now() - started) / 1000).toFixed(1)} s] ${message}`);
 }
 
 // ---- glint, the command ------------------------------------------------------
@@ -911,8 +898,4 @@ await browser.close();
 for (const p of problems)
     fail(p);
 note(`${cellsChecked} table cells compared with glint error (${cellsIdentical} identical text)`);
-if (failures) {
-    console.log(`${failures} failure(s)`);
-    process.exit(1);
-}
-console.log('explorer: all checks passed');
+finish('explorer');

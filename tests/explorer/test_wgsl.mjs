@@ -16,13 +16,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-import { launchBrowser } from './browser.mjs';
+import { freshFolder, launchBrowser, option, reporter } from './browser.mjs';
 
-const args = process.argv.slice(2);
-function option(name) {
-    const i = args.indexOf(name);
-    return i >= 0 && i + 1 < args.length ? args[i + 1] : undefined;
-}
 const glint = option('--glint') && path.resolve(option('--glint'));
 const out = option('--out') && path.resolve(option('--out'));
 if (!glint || !out) {
@@ -30,18 +25,9 @@ if (!glint || !out) {
         '[--models a,b,...]');
     process.exit(2);
 }
-fs.rmSync(out, { recursive: true, force: true });
-fs.mkdirSync(out, { recursive: true });
+freshFolder(out);
 
-let failures = 0;
-function fail(message) {
-    console.log(`FAIL: ${message}`);
-    failures++;
-}
-const started = Date.now();
-function note(message) {
-    console.log(`[${((Date.now() - started) / 1000).toFixed(1)} s] ${message}`);
-}
+const { fail, note, finish } = reporter();
 
 function run(cmd, argv) {
     const r = spawnSync(cmd, argv, { encoding: 'utf8', maxBuffer: 1 << 26 });
@@ -179,8 +165,4 @@ try {
 }
 await browser.close();
 
-if (failures) {
-    console.log(`${failures} failure(s)`);
-    process.exit(1);
-}
-console.log('wgsl: all checks passed');
+finish('wgsl');
