@@ -123,7 +123,7 @@ static glint_result send_all(glint__webgpu *w, const char *p, size_t n, glint_er
         if (k < 0 && errno == EINTR)
             continue;
         if (k <= 0)
-            return lost(w, err, "stopped listening");
+            return lost(w, err, "stopped");
         p += k;
         n -= (size_t)k;
     }
