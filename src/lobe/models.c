@@ -4,9 +4,6 @@
 #include <math.h>
 #include <stdatomic.h>
 #include <string.h>
-#if !defined(__STDC_NO_THREADS__)
-#include <threads.h>
-#endif
 
 #include "../common/error.h"
 #include "lobe_internal.h"
@@ -203,7 +200,7 @@ static const struct {
 #undef GLINT__F_PARTS
 };
 
-/* The rows' formulas are compiled once, on first use of the table. A row
+/* Each row's formula is compiled once, on the row's first use. A row
  * that does not build (a mistake in builtins.h, which the tests catch)
  * keeps NaN-returning forms rather than crashing. */
 static double broken_f64(const glint_model *m, double c, double n)
@@ -223,45 +220,39 @@ static void broken_batch(const glint_model *m, const float *c, float n, float *o
         out[i] = NAN;
 }
 
-static void build_table(void)
+static void build_row(size_t i)
 {
-    for (size_t i = 0; i < ROW_COUNT; i++) {
-        glint_model *r = &rows[i];
-        r->ulp = ulp_of(r->name);
-        r->fast_ulp = fast_of(r->name);
-        /* every row gets its formula compiled: the kernel rows keep their
-         * kernels and use it for shader export */
-        if (glint__formula_row_build(r, r->stable, row_formula_parts[i].params,
-                                     row_formula_parts[i].bounds, NULL) != GLINT_OK &&
-            r->id == GLINT_MODEL_NONE) {
-            r->f64 = broken_f64;
-            r->f32 = broken_f32;
-            r->batch = r->batch_fast = broken_batch;
-        }
+    glint_model *r = &rows[i];
+    r->ulp = ulp_of(r->name);
+    r->fast_ulp = fast_of(r->name);
+    /* every row gets its formula compiled: the kernel rows keep their
+     * kernels and use it for shader export */
+    if (glint__formula_row_build(r, r->stable, row_formula_parts[i].params,
+                                 row_formula_parts[i].bounds, NULL) != GLINT_OK &&
+        r->id == GLINT_MODEL_NONE) {
+        r->f64 = broken_f64;
+        r->f32 = broken_f32;
+        r->batch = r->batch_fast = broken_batch;
     }
 }
 
-#if !defined(__STDC_NO_THREADS__)
-static once_flag table_once = ONCE_FLAG_INIT;
-static void ensure_table(void)
+/* Each row is compiled on its first use, not the whole table: a command
+ * that takes one model compiles one formula (a compiled program is about
+ * 80 KB, zeroed and filled). The first caller builds; one that comes while
+ * it does waits for it. 0: not built, 1: building, 2: built. */
+static atomic_int row_state[ROW_COUNT];
+static void ensure_row(size_t i)
 {
-    call_once(&table_once, build_table);
-}
-#else
-#include <stdatomic.h>
-/* Without C11 threads: the first caller builds, the others wait. */
-static atomic_int table_state;
-static void ensure_table(void)
-{
+    if (atomic_load_explicit(&row_state[i], memory_order_acquire) == 2)
+        return;
     int expected = 0;
-    if (atomic_compare_exchange_strong(&table_state, &expected, 1)) {
-        build_table();
-        atomic_store(&table_state, 2);
+    if (atomic_compare_exchange_strong(&row_state[i], &expected, 1)) {
+        build_row(i);
+        atomic_store_explicit(&row_state[i], 2, memory_order_release);
     }
-    while (atomic_load(&table_state) != 2) {
+    while (atomic_load_explicit(&row_state[i], memory_order_acquire) != 2) {
     }
 }
-#endif
 
 size_t glint_model_count(void)
 {
@@ -272,7 +263,7 @@ const glint_model *glint_model_at(size_t index)
 {
     if (index >= ROW_COUNT)
         return NULL;
-    ensure_table();
+    ensure_row(index);
     return &rows[index];
 }
 
@@ -280,7 +271,7 @@ const glint_model *glint_model_get(glint_model_id id)
 {
     if ((unsigned)id >= GLINT_MODEL_COUNT)
         return NULL;
-    ensure_table();
+    ensure_row((size_t)id);
     return &rows[id]; /* the kernel rows come first, in id order */
 }
 
