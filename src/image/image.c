@@ -109,9 +109,18 @@ typedef struct png_job {
     size_t row, rows_per_stripe, bound; /* bound: room for a stripe's deflate */
     size_t segment_count;
     png_segment *segments;
-    uint8_t *arena; /* segment k's deflate at k * bound: only what is written is touched */
+    /* every segment's deflate, one after another in the order they are
+     * done: room for each at its bound, of which only what is written is
+     * touched (a new page costs more than the bytes it holds) */
+    uint8_t *dense;
+    atomic_size_t dense_used;
     atomic_size_t next;
 } png_job;
+
+/* Rows filtered at a time before deflate takes them: a small buffer that
+ * stays in the cache and whose pages are few. deflate's output is the same
+ * however its input is cut. */
+enum { FILTER_BYTES = 32 * 1024 };
 
 /* One filtered row, the portable way: the filter type byte (4, Paeth),
  * then each byte less its predictor from the pixel to the left (a), above
@@ -206,26 +215,43 @@ void glint__png_filter_row(const uint8_t *src, const uint8_t *above, size_t row,
     filter_row(src, above, row, out);
 }
 
-/* rows [y0, y1) into z (reset), from filtered rows written to `filtered`,
- * the deflate into out (bound bytes), ending on a sync flush. */
-static void deflate_rows(const png_job *job, png_segment *sg, size_t y0, size_t y1, z_stream *z,
-                         uint8_t *filtered, uint8_t *out)
+/* The rows of FILTER_BYTES (at least one). */
+static size_t filter_rows(size_t line)
 {
-    size_t line = job->row + 1;
+    return FILTER_BYTES / line ? FILTER_BYTES / line : 1;
+}
+
+/* rows [y0, y1) into z (reset), filter_rows(line) rows at a time through
+ * `filtered`, the deflate into scratch (bound bytes) ending on a sync
+ * flush, then moved to the job's dense buffer. */
+static void deflate_rows(png_job *job, png_segment *sg, size_t y0, size_t y1, z_stream *z,
+                         uint8_t *filtered, uint8_t *scratch)
+{
+    size_t line = job->row + 1, step = filter_rows(line);
     sg->in_size = (y1 - y0) * line;
-    for (size_t y = y0; y < y1; y++) {
-        const uint8_t *src = job->rgb8 + y * job->row;
-        filter_row(src, y ? src - job->row : NULL, job->row, filtered + (y - y0) * line);
-    }
-    sg->adler = adler32_z(adler32(0, NULL, 0), filtered, sg->in_size);
-    sg->data = out;
-    z->next_in = filtered;
-    z->avail_in = (uInt)sg->in_size;
-    z->next_out = out;
+    sg->adler = adler32(0, NULL, 0);
+    z->next_out = scratch;
     z->avail_out = (uInt)job->bound;
-    int status = deflate(z, Z_SYNC_FLUSH);
+    int status = Z_OK;
+    for (size_t at = y0; at < y1 && status == Z_OK; at += step) {
+        size_t end = y1 - at < step ? y1 : at + step;
+        for (size_t y = at; y < end; y++) {
+            const uint8_t *src = job->rgb8 + y * job->row;
+            filter_row(src, y ? src - job->row : NULL, job->row, filtered + (y - at) * line);
+        }
+        size_t bytes = (end - at) * line;
+        sg->adler = adler32_z(sg->adler, filtered, bytes);
+        z->next_in = filtered;
+        z->avail_in = (uInt)bytes;
+        status = deflate(z, end == y1 ? Z_SYNC_FLUSH : Z_NO_FLUSH);
+        if (z->avail_in != 0)
+            status = Z_BUF_ERROR;
+    }
     sg->size = job->bound - z->avail_out;
-    sg->failed = status != Z_OK || z->avail_in != 0;
+    sg->failed = status != Z_OK;
+    uint8_t *to = job->dense + atomic_fetch_add(&job->dense_used, sg->size);
+    memcpy(to, scratch, sg->size);
+    sg->data = to;
 }
 
 /* A worker: one deflate state and one stripe buffer, reused for every
@@ -235,9 +261,10 @@ static void png_worker(size_t worker, void *ctx)
 {
     (void)worker;
     png_job *job = ctx;
-    uint8_t *filtered = malloc(job->rows_per_stripe * (job->row + 1));
+    uint8_t *filtered = malloc(filter_rows(job->row + 1) * (job->row + 1));
+    uint8_t *scratch = malloc(job->bound);
     z_stream z = {0};
-    int ready = filtered && deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) == Z_OK;
+    int ready = filtered && scratch && deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) == Z_OK;
     for (size_t k; (k = atomic_fetch_add(&job->next, 1)) < job->segment_count;) {
         png_segment *sg = &job->segments[k];
         if (sg->zero)
@@ -246,11 +273,12 @@ static void png_worker(size_t worker, void *ctx)
             sg->failed = 1;
             continue;
         }
-        deflate_rows(job, sg, sg->y0, sg->y1, &z, filtered, job->arena + k * job->bound);
+        deflate_rows(job, sg, sg->y0, sg->y1, &z, filtered, scratch);
     }
     if (ready)
         deflateEnd(&z);
     free(filtered);
+    free(scratch);
 }
 
 /* Whether row y (> 0) equals the row above it, for rows [k * 64, ...). */
@@ -314,7 +342,7 @@ static glint_result encode_png(const char *path, int width, int height, const ui
     job.bound = (size_t)compressBound((uLong)(block_rows * line)) + 64;
     uint8_t *same = calloc(h, 1);
     job.segments = calloc(h + 1, sizeof *job.segments);
-    uint8_t *filtered = malloc(zero_rows * line);
+    uint8_t *filtered = malloc(filter_rows(line) * line);
     if (!same || !job.segments || !filtered) {
         free(same);
         free(job.segments);
@@ -325,11 +353,13 @@ static glint_result encode_png(const char *path, int width, int height, const ui
     glint__parallel_for((h + 63) / 64, threads, same_item, &sj, NULL, NULL);
     job.segment_count = cut_segments(same, h, job.rows_per_stripe, zero_rows, job.segments);
     free(same);
-    job.arena = malloc((job.segment_count + 2) * job.bound);
+    job.dense = malloc((job.segment_count + 1) * job.bound);
+    atomic_init(&job.dense_used, 0);
+    uint8_t *scratch = malloc(job.bound);
     /* the shared block of zero rows (its own rows' bytes, as any copy's),
      * and the end: an empty final block */
     z_stream z = {0};
-    int failed = !job.arena || deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK;
+    int failed = !job.dense || !scratch || deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK;
     png_segment zero = {0}, tail = {0};
     size_t first_zero = job.segment_count;
     for (size_t k = 0; k < job.segment_count && first_zero == job.segment_count; k++)
@@ -338,9 +368,8 @@ static glint_result encode_png(const char *path, int width, int height, const ui
     if (!failed) {
         if (first_zero < job.segment_count)
             deflate_rows(&job, &zero, job.segments[first_zero].y0,
-                         job.segments[first_zero].y1, &z, filtered,
-                         job.arena + job.segment_count * job.bound);
-        uint8_t *end = job.arena + (job.segment_count + 1) * job.bound;
+                         job.segments[first_zero].y1, &z, filtered, scratch);
+        uint8_t *end = scratch;
         failed = zero.failed || deflateReset(&z) != Z_OK;
         z.next_in = filtered;
         z.avail_in = 0;
@@ -413,7 +442,8 @@ static glint_result encode_png(const char *path, int width, int height, const ui
         *png = out;
         *size = at;
     }
-    free(job.arena);
+    free(job.dense);
+    free(scratch);
     free(job.segments);
     if (!out)
         return glint__fail(err, GLINT_ERR_IO, "cannot write '%s': %s", path,
