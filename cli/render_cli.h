@@ -95,13 +95,25 @@ int cli_parse_max_triangles(const cli_command *cmd, const cli_match *m, glint_re
 /* A built-in scene by name, else a mesh file, of at most max_triangles
  * triangles (0: GLINT_MESH_MAX_TRIANGLES); returns 0 or 1 (printed). */
 int cli_load_mesh(const cli_command *cmd, const char *name, size_t max_triangles, glint_mesh *mesh);
-/* The frame as an sRGB PNG with the labels (and a linear PFM when pfm is
- * not NULL): both files or neither. A frame with a value that is not
- * finite (colours and lights whose product overflows) is refused. */
 /* That each file (pfm may be NULL) can be written, before any work; 0 or 1
  * (printed). */
 int cli_check_outputs(const cli_command *cmd, const char *png, const char *pfm);
-/* srgb: the frame's bytes when the render made them (desc.srgb: the
+/* What a render command can do on the second core while the first builds
+ * the scene, on one core alone: open the labels' font (font_px > 0), then
+ * take the first touch of the image's bytes (size > 0: the system zeroes
+ * every new page, about 3 ms for a 1920x1080 PNG's bytes in a virtual
+ * machine). NULL when there is nothing to do or no thread starts; the
+ * render then pays as before. cli_warmup_wait, once the caller is ready
+ * to render, stops the touch where it has got to (the render's threads
+ * take the rest), waits for the font, and frees it (NULL: nothing); call
+ * it before the render writes those bytes. */
+typedef struct cli_warmup cli_warmup;
+cli_warmup *cli_warmup_start(double font_px, void *bytes, size_t size);
+void cli_warmup_wait(cli_warmup *w);
+/* The frame as an sRGB PNG with the labels (and a linear PFM when pfm is
+ * not NULL): both files or neither. A frame with a value that is not
+ * finite (colours and lights whose product overflows) is refused.
+ * srgb: the frame's bytes when the render made them (desc.srgb: the
  * frame has no floats, and pfm is NULL); NULL: encoded here from rgb. */
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     uint8_t *srgb, const char *png, const char *pfm);

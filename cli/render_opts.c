@@ -4,6 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <pthread.h>
+#include <stdatomic.h>
+
 #include "../src/bench/bench.h"
 #include "../src/common/text.h"
 #include "../src/image/image.h"
@@ -305,6 +308,54 @@ int cli_check_outputs(const cli_command *cmd, const char *png, const char *pfm)
     return 0;
 }
 
+struct cli_warmup {
+    pthread_t thread;
+    double font_px;
+    volatile uint8_t *bytes;
+    size_t size;
+    atomic_int stop;
+};
+
+static void *warmup_thread(void *arg)
+{
+    cli_warmup *w = arg;
+    if (w->font_px > 0)
+        glint_image_fonts_prepare(w->font_px);
+    /* one write a page (a huge page takes its whole 2 MiB at the first),
+     * until the caller is ready: the stop flag looked at every 2 MiB */
+    for (size_t at = 0; at < w->size; at += 4096)
+        if (at % ((size_t)2 << 20) || !atomic_load_explicit(&w->stop, memory_order_relaxed))
+            w->bytes[at] = 0;
+        else
+            break;
+    return NULL;
+}
+
+cli_warmup *cli_warmup_start(double font_px, void *bytes, size_t size)
+{
+    if (!(font_px > 0) && !(bytes && size))
+        return NULL;
+    cli_warmup *w = malloc(sizeof *w);
+    if (!w)
+        return NULL;
+    *w = (cli_warmup){.font_px = font_px, .bytes = bytes, .size = bytes ? size : 0};
+    atomic_init(&w->stop, 0);
+    if (pthread_create(&w->thread, NULL, warmup_thread, w) != 0) {
+        free(w);
+        return NULL;
+    }
+    return w;
+}
+
+void cli_warmup_wait(cli_warmup *w)
+{
+    if (!w)
+        return;
+    atomic_store_explicit(&w->stop, 1, memory_order_relaxed);
+    pthread_join(w->thread, NULL);
+    free(w);
+}
+
 int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glint_render_desc *d,
                     uint8_t *srgb, const char *png, const char *pfm)
 {
@@ -329,7 +380,7 @@ int cli_write_frame(const cli_command *cmd, const glint_frame *frame, const glin
         return cli_fail(cmd, "out of memory");
     if (!srgb)
         glint_image_encode_srgb_parallel(frame->rgb, frame->width, frame->height, rgb8);
-    glint_study_label_frame(d, rgb8, frame->width, frame->height);
+    glint_study_label_frame(d, frame, rgb8, frame->width, frame->height);
     glint_atomic_group outputs;
     glint_atomic_group_begin(&outputs);
     glint_result r = glint_image_write_png(png, frame->width, frame->height, rgb8, &err);

@@ -337,7 +337,8 @@ static void chart_flip_per_sphere(void **state)
         rgb[i] = malloc(3 * px);
         assert_non_null(rgb[i]);
         glint_image_encode_srgb(f.rgb, w, h, rgb[i]);
-        glint_study_label_frame(&rd, rgb[i], w, h);
+        /* the frame's framing and the mesh's own: the same places */
+        glint_study_label_frame(&rd, i == 0 ? &f : NULL, rgb[i], w, h);
         for (size_t k = 0; i == 0 && k < px; k++)
             object[k] = f.coverage[k] > 0;
         glint_frame_free(&f);

@@ -231,4 +231,14 @@ glint_result glint_montage_write(const char *path, const glint_montage_tile *til
 void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *const *text,
                              const double *x, const double *y, size_t count, double font_px);
 
+/* Opens the labels' font at font_px, so that the first label drawn does
+ * not pay for it: fontconfig reads its configuration and cairo opens the
+ * face (about 6 ms in a new process). Any thread may call it, e.g. one
+ * started while the caller builds a scene on its own core. */
+void glint_image_fonts_prepare(double font_px);
+
+/* The labels' size for an image `height` pixels tall: one that reads at
+ * small and large images alike. */
+double glint_image_label_size(int height);
+
 #endif

@@ -11,7 +11,9 @@
 #include "../common/error.h"
 #include "image.h"
 
-static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
+/* A surface of the w x h pixels from rgb, whose rows are `pitch` pixels
+ * apart (w for a whole image). */
+static cairo_surface_t *surface_of_rows(const uint8_t *rgb, int pitch, int w, int h)
 {
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)
@@ -22,7 +24,7 @@ static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
     for (int y = 0; y < h; y++) {
         uint32_t *row = (uint32_t *)(void *)(data + (size_t)y * (size_t)stride);
         for (int x = 0; x < w; x++) {
-            const uint8_t *p = &rgb[3 * ((size_t)y * (size_t)w + (size_t)x)];
+            const uint8_t *p = &rgb[3 * ((size_t)y * (size_t)pitch + (size_t)x)];
             row[x] = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
         }
     }
@@ -30,8 +32,14 @@ static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
     return s;
 }
 
-/* The surface's pixels (flushed) as 8-bit RGB, 3 bytes a pixel. */
-static void rgb_of_surface(cairo_surface_t *s, uint8_t *rgb)
+static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
+{
+    return surface_of_rows(rgb, w, w, h);
+}
+
+/* The surface's pixels (flushed) as 8-bit RGB, 3 bytes a pixel, into rows
+ * `pitch` pixels apart. */
+static void rgb_of_surface_rows(cairo_surface_t *s, uint8_t *rgb, int pitch)
 {
     const unsigned char *data = cairo_image_surface_get_data(s);
     int stride = cairo_image_surface_get_stride(s);
@@ -39,12 +47,17 @@ static void rgb_of_surface(cairo_surface_t *s, uint8_t *rgb)
     for (int y = 0; y < height; y++) {
         const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
         for (int x = 0; x < width; x++) {
-            uint8_t *p = &rgb[3 * ((size_t)y * (size_t)width + (size_t)x)];
+            uint8_t *p = &rgb[3 * ((size_t)y * (size_t)pitch + (size_t)x)];
             p[0] = (uint8_t)(row[x] >> 16);
             p[1] = (uint8_t)(row[x] >> 8);
             p[2] = (uint8_t)row[x];
         }
     }
+}
+
+static void rgb_of_surface(cairo_surface_t *s, uint8_t *rgb)
+{
+    rgb_of_surface_rows(s, rgb, cairo_image_surface_get_width(s));
 }
 
 static void text_centred(cairo_t *cr, const char *s, double cx, double y)
@@ -168,42 +181,74 @@ glint_result glint_montage_write(const char *path, const glint_montage_tile *til
     return r;
 }
 
+double glint_image_label_size(int height)
+{
+    return height / 28.0 < 9 ? 9 : height / 28.0;
+}
+
+/* The face and size the labels take, selected on cr. */
+static void label_font(cairo_t *cr, double font_px)
+{
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, font_px);
+}
+
+void glint_image_fonts_prepare(double font_px)
+{
+    cairo_surface_t *probe = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+    cairo_t *cr = cairo_create(probe);
+    label_font(cr, font_px);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    cairo_destroy(cr);
+    cairo_surface_destroy(probe);
+}
+
 void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *const *text,
                              const double *x, const double *y, size_t count, double font_px)
 {
     if (!count)
         return;
-    /* a surface of the rows the labels can reach, not the whole image (4
-     * bytes a pixel, written and read back): from a size above the highest
-     * label's top to three below the lowest one's, moved by whole rows */
-    double top = y[0], bottom = y[0];
-    for (size_t i = 1; i < count; i++) {
-        top = fmin(top, y[i]);
-        bottom = fmax(bottom, y[i]);
-    }
-    double from = floor(top - font_px), to = ceil(bottom + 3.0 * font_px);
-    int y0 = from < 0 ? 0 : from > height ? height : (int)from;
-    int y1 = to < 0 ? 0 : to > height ? height : (int)to;
-    if (!(y1 > y0))
-        return;
-    uint8_t *band = rgb8 + 3 * (size_t)y0 * (size_t)width;
-    cairo_surface_t *s = surface_of(band, width, y1 - y0);
-    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    /* Each label is drawn on a surface of its own box, not of the whole
+     * image (4 bytes a pixel, written and read back): its ink's extents
+     * and half a size more on every side, moved by whole pixels, so that
+     * every glyph lands where it would on the whole image. The labels go
+     * in turn, each box read after the one before was written back. */
+    cairo_surface_t *probe = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+    cairo_t *m = cairo_create(probe);
+    label_font(m, font_px);
+    cairo_font_extents_t fe;
+    cairo_font_extents(m, &fe);
+    for (size_t i = 0; i < count && cairo_status(m) == CAIRO_STATUS_SUCCESS; i++) {
+        cairo_text_extents_t e;
+        cairo_text_extents(m, text[i], &e);
+        double pen_x = x[i] - e.width / 2 - e.x_bearing, pen_y = y[i] + fe.ascent;
+        double margin = 0.5 * font_px + 2.0;
+        double bx0 = floor(pen_x + e.x_bearing - margin), bx1 = ceil(pen_x + e.x_bearing + e.width + margin);
+        double by0 = floor(pen_y + e.y_bearing - margin), by1 = ceil(pen_y + e.y_bearing + e.height + margin);
+        int x0 = bx0 < 0 ? 0 : bx0 > width ? width : (int)bx0;
+        int x1 = bx1 < 0 ? 0 : bx1 > width ? width : (int)bx1;
+        int y0 = by0 < 0 ? 0 : by0 > height ? height : (int)by0;
+        int y1 = by1 < 0 ? 0 : by1 > height ? height : (int)by1;
+        if (!(x1 > x0 && y1 > y0))
+            continue;
+        uint8_t *box = rgb8 + 3 * ((size_t)y0 * (size_t)width + (size_t)x0);
+        cairo_surface_t *s = surface_of_rows(box, width, x1 - x0, y1 - y0);
+        if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+            cairo_surface_destroy(s);
+            break;
+        }
+        cairo_t *cr = cairo_create(s);
+        cairo_translate(cr, -(double)x0, -(double)y0);
+        label_font(cr, font_px);
+        cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+        cairo_move_to(cr, pen_x, pen_y);
+        cairo_show_text(cr, text[i]);
+        cairo_destroy(cr);
+        cairo_surface_flush(s);
+        rgb_of_surface_rows(s, box, width);
         cairo_surface_destroy(s);
-        return;
     }
-    cairo_t *cr = cairo_create(s);
-    cairo_translate(cr, 0.0, -(double)y0);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, font_px);
-    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    for (size_t i = 0; i < count; i++) {
-        cairo_font_extents_t fe;
-        cairo_font_extents(cr, &fe);
-        text_centred(cr, text[i], x[i], y[i] + fe.ascent);
-    }
-    cairo_destroy(cr);
-    cairo_surface_flush(s);
-    rgb_of_surface(s, band);
-    cairo_surface_destroy(s);
+    cairo_destroy(m);
+    cairo_surface_destroy(probe);
 }

@@ -166,8 +166,11 @@ glint_result glint__camera_setup_bounds(camera *c, const glint_render_desc *d, i
 
 /* The camera of a description given to a public function, one pixel a
  * sample; *resolved: the description with its defaults. */
-static glint_result public_camera(const glint_render_desc *d, camera *c,
-                                  glint_render_desc *resolved, glint_error *err)
+/* The camera of d; bounds: its mesh's bounding sphere when the caller
+ * has it, NULL to find it. */
+static glint_result public_camera_of(const glint_render_desc *d, const glint_vec3 *centre,
+                                     const double *radius, camera *c,
+                                     glint_render_desc *resolved, glint_error *err)
 {
     if (!d || !d->mesh || !d->mesh->positions || !d->mesh->vertex_count)
         return glint__fail(err, GLINT_ERR_INVALID, "no mesh");
@@ -175,7 +178,16 @@ static glint_result public_camera(const glint_render_desc *d, camera *c,
     glint_result r = glint__render_check(resolved, err);
     if (r != GLINT_OK)
         return r;
+    if (centre)
+        return glint__camera_setup_bounds(c, resolved, resolved->width, resolved->height, 1,
+                                          *centre, *radius, err);
     return glint__camera_setup(c, resolved, resolved->width, resolved->height, 1, err);
+}
+
+static glint_result public_camera(const glint_render_desc *d, camera *c,
+                                  glint_render_desc *resolved, glint_error *err)
+{
+    return public_camera_of(d, NULL, NULL, c, resolved, err);
 }
 
 glint_result glint_render_view_projection(const glint_render_desc *d, float out[16],
@@ -229,13 +241,13 @@ glint_result glint_render_project(const glint_render_desc *d, glint_vec3 p, doub
     return r;
 }
 
-glint_result glint_render_project_points(const glint_render_desc *d, const glint_vec3 *p,
-                                         size_t count, double *x, double *y, int *ok,
-                                         glint_error *err)
+static glint_result project_points(const glint_render_desc *d, const glint_vec3 *centre,
+                                   const double *radius, const glint_vec3 *p, size_t count,
+                                   double *x, double *y, int *ok, glint_error *err)
 {
     camera c;
     glint_render_desc rd;
-    glint_result r = public_camera(d, &c, &rd, err);
+    glint_result r = public_camera_of(d, centre, radius, &c, &rd, err);
     if (r != GLINT_OK)
         return r;
     for (size_t i = 0; i < count; i++) {
@@ -248,6 +260,20 @@ glint_result glint_render_project_points(const glint_render_desc *d, const glint
         }
     }
     return GLINT_OK;
+}
+
+glint_result glint_render_project_points(const glint_render_desc *d, const glint_vec3 *p,
+                                         size_t count, double *x, double *y, int *ok,
+                                         glint_error *err)
+{
+    return project_points(d, NULL, NULL, p, count, x, y, ok, err);
+}
+
+glint_result glint_render_project_points_framed(const glint_render_desc *d, glint_vec3 centre,
+                                                double radius, const glint_vec3 *p, size_t count,
+                                                double *x, double *y, int *ok, glint_error *err)
+{
+    return project_points(d, &centre, &radius, p, count, x, y, ok, err);
 }
 
 

@@ -341,7 +341,9 @@ static void *worker(void *arg)
 #define BOUNDS_KEPT_MAX ((size_t)1 << 22)
 
 /* s->bounds_* for the mesh: glint_mesh_bounds, a function of the
- * positions' bits alone, or the last frame's when they are the same. */
+ * positions' bits alone, or the last frame's when they are the same. The
+ * first frame keeps no copy (a command that draws once would pay its
+ * bytes' first touch, 24 a vertex, for nothing). */
 static void mesh_bounds(scene *s, const glint_mesh *mesh)
 {
     size_t n = mesh->vertex_count, bytes = n * sizeof *mesh->positions;
@@ -349,7 +351,8 @@ static void mesh_bounds(scene *s, const glint_mesh *mesh)
         return;
     glint_mesh_bounds(mesh, &s->bounds_centre, &s->bounds_radius);
     s->bounds_count = 0;
-    if (n <= BOUNDS_KEPT_MAX && !ENSURE(s->bounds_pos, s->bounds_cap, n)) {
+    if (s->bounds_frames++ > 0 && n <= BOUNDS_KEPT_MAX &&
+        !ENSURE(s->bounds_pos, s->bounds_cap, n)) {
         memcpy(s->bounds_pos, mesh->positions, bytes);
         s->bounds_count = n;
     }
@@ -499,6 +502,8 @@ glint_result glint_renderer_draw(glint_renderer *rd, const glint_render_desc *de
                         !desc->skip_coverage, err);
     if (r != GLINT_OK)
         return r;
+    out->bounds_centre = s->bounds_centre;
+    out->bounds_radius = s->bounds_radius;
     s->out = out;
     s->srgb = desc->srgb;
     if (s->srgb && !s->srgb_table_made) {

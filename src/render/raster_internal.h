@@ -93,11 +93,12 @@ typedef struct scene {
     size_t *tile_start, *slot_fill; /* tiles + 1; (chunks + 1) * tiles */
     size_t tile_cap, slot_cap;
     int tiles_x, tiles_y, ssaa;
-    /* the bounds of the last mesh drawn, and a copy of its positions: a
-     * frame of the same positions takes them again (a comparison instead
-     * of four passes of arithmetic) */
+    /* the bounds of the last mesh drawn, and from a renderer's second
+     * frame on a copy of its positions: a frame of the same positions takes
+     * them again (a comparison instead of four passes of arithmetic); a
+     * renderer that draws once makes no copy */
     glint_vec3 *bounds_pos, bounds_centre;
-    size_t bounds_count, bounds_cap;
+    size_t bounds_count, bounds_cap, bounds_frames;
     double bounds_radius;
     int tile_shift; /* log2 of a tile's side in samples, when a power of two */
     glint_frame *out;

@@ -99,6 +99,8 @@ glint_result glint_scene_build(const char *name, glint_mesh *out, glint_error *e
 glint_result glint_scene_uv_sphere(int segments, int rings, glint_mesh *out, glint_error *err);
 /* 1 if name is a built-in scene. */
 int glint_scene_exists(const char *name);
+/* 1 if name is a built-in scene whose groups carry labels (the chart). */
+int glint_scene_labelled(const char *name);
 /* The names, for help texts: "sphere, torus, teapot, chart". */
 const char *glint_scene_names(void);
 
@@ -257,6 +259,10 @@ typedef struct glint_frame {
      * (without srgb: SIZE_MAX, the caller looks at rgb itself). */
     size_t nonfinite_index;
     float nonfinite_value;
+    /* The sphere the camera framed: the mesh's bounds (glint_mesh_bounds),
+     * for glint_render_project_points_framed. */
+    glint_vec3 bounds_centre;
+    double bounds_radius;
 } glint_frame;
 
 /* desc with its zero fields given what they stand for: the size, n, the
@@ -314,6 +320,12 @@ glint_result glint_render_project(const glint_render_desc *desc, glint_vec3 p, d
 glint_result glint_render_project_points(const glint_render_desc *desc, const glint_vec3 *p,
                                          size_t count, double *x, double *y, int *ok,
                                          glint_error *err);
+/* The same with the sphere the camera frames given, as a frame of desc
+ * holds it (glint_frame's bounds_centre and bounds_radius): the mesh's
+ * positions are not read again. */
+glint_result glint_render_project_points_framed(const glint_render_desc *desc, glint_vec3 centre,
+                                                double radius, const glint_vec3 *p, size_t count,
+                                                double *x, double *y, int *ok, glint_error *err);
 void glint_frame_free(glint_frame *frame);
 
 #endif

@@ -563,20 +563,22 @@ static int build_chart(glint_mesh *out)
 
 /* ---- the table ------------------------------------------------------------------------------ */
 
-#define GLINT__SCENES(X) X(sphere) X(torus) X(teapot) X(chart)
+/* Each scene, and whether its groups carry labels (1) */
+#define GLINT__SCENES(X) X(sphere, 0) X(torus, 0) X(teapot, 0) X(chart, 1)
 
 typedef int (*scene_builder)(glint_mesh *out);
 
 static const struct {
     const char *name;
     scene_builder build;
+    int labelled;
 } scenes[] = {
-#define GLINT__SCENE_ENTRY(s) {#s, build_##s},
+#define GLINT__SCENE_ENTRY(s, labelled) {#s, build_##s, labelled},
     GLINT__SCENES(GLINT__SCENE_ENTRY)
 #undef GLINT__SCENE_ENTRY
 };
 
-#define GLINT__SCENE_NAME(s) ", " #s
+#define GLINT__SCENE_NAME(s, labelled) ", " #s
 static const char scene_names[] = GLINT__SCENES(GLINT__SCENE_NAME);
 #undef GLINT__SCENE_NAME
 
@@ -590,6 +592,14 @@ int glint_scene_exists(const char *name)
     for (size_t i = 0; name && i < sizeof scenes / sizeof scenes[0]; i++)
         if (strcmp(name, scenes[i].name) == 0)
             return 1;
+    return 0;
+}
+
+int glint_scene_labelled(const char *name)
+{
+    for (size_t i = 0; name && i < sizeof scenes / sizeof scenes[0]; i++)
+        if (strcmp(name, scenes[i].name) == 0)
+            return scenes[i].labelled;
     return 0;
 }
 

@@ -35,7 +35,8 @@ double glint_study_scale(const glint_image_diff *diffs, size_t count)
     return glint_image_error_scale(worst);
 }
 
-void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height)
+void glint_study_label_frame(const glint_render_desc *d, const glint_frame *frame, uint8_t *rgb8,
+                             int width, int height)
 {
     const glint_mesh *mesh = d->mesh;
     const char *text[GLINT_MESH_MAX_GROUPS];
@@ -51,8 +52,12 @@ void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int widt
             at[labelled] = mesh->group[g].label_at;
             text[labelled++] = mesh->group[g].label;
         }
-    /* one camera for every label (its framing reads the whole mesh) */
-    if (!labelled || glint_render_project_points(d, at, labelled, px, py, ok, NULL) != GLINT_OK)
+    /* one camera for every label (its framing the frame's, or read from
+     * the whole mesh) */
+    if (!labelled ||
+        (frame ? glint_render_project_points_framed(d, frame->bounds_centre, frame->bounds_radius,
+                                                    at, labelled, px, py, ok, NULL)
+               : glint_render_project_points(d, at, labelled, px, py, ok, NULL)) != GLINT_OK)
         return;
     for (size_t i = 0; i < labelled; i++)
         if (ok[i]) {
@@ -60,9 +65,8 @@ void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int widt
             x[count] = px[i];
             y[count++] = py[i];
         }
-    /* A size that reads at small and large images alike. */
-    double font = height / 28.0 < 9 ? 9 : height / 28.0;
-    glint_image_draw_labels(rgb8, width, height, text, x, y, count, font);
+    glint_image_draw_labels(rgb8, width, height, text, x, y, count,
+                            glint_image_label_size(height));
 }
 
 /* The title names a mesh by its file, not its whole path. */
@@ -113,7 +117,7 @@ static glint_result render_all(const glint_study_desc *desc, renders *out, glint
                 break;
             }
         }
-        glint_study_label_frame(&d, out->rgb8 + i * 3 * pixels, w, h);
+        glint_study_label_frame(&d, &f, out->rgb8 + i * 3 * pixels, w, h);
         memcpy(out->spec + i * pixels, f.specular, pixels * sizeof *out->spec);
         if (desc->progress)
             desc->progress(i + 1, desc->count, desc->progress_ctx);

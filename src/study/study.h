@@ -87,8 +87,11 @@ glint_result glint_study_run(const glint_study_desc *desc, glint_image_diff *dif
 double glint_study_scale(const glint_image_diff *diffs, size_t count);
 
 /* The mesh's group labels (the chart's "n = 50") drawn into the 8-bit
- * sRGB image of the render d describes. */
-void glint_study_label_frame(const glint_render_desc *d, uint8_t *rgb8, int width, int height);
+ * sRGB image of the render d describes. frame: that render's frame, whose
+ * camera's framing (bounds_centre, bounds_radius) places them without
+ * reading the mesh again; NULL: found from d's mesh. */
+void glint_study_label_frame(const glint_render_desc *d, const glint_frame *frame, uint8_t *rgb8,
+                             int width, int height);
 
 /* The models of a comparison of integer forms: the reference, then for
  * each form its float model (when it has one: lut256 has none) and the
