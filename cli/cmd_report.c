@@ -103,10 +103,10 @@ static int write_explorer(report *r)
 }
 
 /* The numbers, the files, the explorer and the page, into r->dir. The
- * GPU's numbers are measured in turn, not on a thread beside the rest: its
- * RADV children are forked, and a fork while other threads hold a lock
- * (the allocator's, under the sanitizers) can leave the child waiting on
- * it for ever. */
+ * GPU's numbers are measured beside the rest in a process of its own,
+ * forked before any thread runs (not on a thread: its RADV children are
+ * forked, and a fork while other threads hold a lock, the allocator's
+ * under the sanitizers, can leave the child waiting on it for ever). */
 static int write_report(report *r, const cli_models *models, size_t max_triangles)
 {
     glint_report d;
@@ -116,8 +116,15 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
                                 .max_triangles = max_triangles, .step = on_step, .step_ctx = r};
     glint_error err;
     int status = 0;
-    if (glint_report_compute(&d, models->list, models->count, on_step, r, &err) != GLINT_OK)
+    glint_report_gpu_pending pending = {0};
+    if (glint_report_select(&d, models->list, models->count, &err) != GLINT_OK) {
         status = cli_fail(r->cmd, "%s", err.message);
+    } else {
+        /* every model on five AMD targets, from now on in a process of its own */
+        glint_report_gpu_start(&pending, &d);
+        if (glint_report_measure(&d, on_step, r, &err) != GLINT_OK)
+            status = cli_fail(r->cmd, "%s", err.message);
+    }
     if (!status) {
         /* the integer forms at the exponents of their figure */
         progress(r, "the integer forms");
@@ -126,16 +133,21 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
         if (glint_report_fixed_compute(&fixed, n, count, &err) != GLINT_OK)
             status = cli_fail(r->cmd, "%s", err.message);
     }
-    if (!status) {
-        /* every model on five AMD targets; without the driver the page
-         * says what is missing, and its four files are not written */
-        progress(r, "On a GPU (RADV)");
-        if (glint_report_gpu_compute(&gpu, &d, &err) != GLINT_OK)
-            status = cli_fail(r->cmd, "%s", err.message);
-        else if (!gpu.measured)
-            r->steps -= GPU_FILES;
-    }
     if (!status && glint_report_files_write(&files, &err) != GLINT_OK)
+        status = report_fail(r, err.message);
+    /* the GPU's answer (a wait when it is not done yet); without the
+     * driver the page says what is missing, and its four files are not
+     * written */
+    if (!status || pending.pid) {
+        progress(r, "On a GPU (RADV)");
+        if (glint_report_gpu_finish(&pending, &gpu, &d, &err) != GLINT_OK) {
+            if (!status)
+                status = cli_fail(r->cmd, "%s", err.message);
+        } else if (!gpu.measured) {
+            r->steps -= GPU_FILES;
+        }
+    }
+    if (!status && glint_report_files_write_gpu(&files, &err) != GLINT_OK)
         status = report_fail(r, err.message);
     if (!status)
         status = write_explorer(r);

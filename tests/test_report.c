@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -193,6 +194,72 @@ static void compute_gathers_the_models_and_their_numbers(void **state)
     free(saved);
     glint_report_free(&r);
     glint_model_free(mine);
+}
+
+/* Two measurements of the same models agree, every byte of every cost
+ * (RADV's compiler is deterministic), or both say the same missing. */
+static void assert_same_gpu(const glint_report_gpu *a, const glint_report_gpu *b)
+{
+    assert_string_equal(a->missing, b->missing);
+    assert_int_equal(a->model_count, b->model_count);
+    for (size_t i = 0; i < a->model_count; i++)
+        assert_true(a->error[i] == b->error[i]);
+    assert_int_equal(a->measured != NULL, b->measured != NULL);
+    if (!a->measured)
+        return;
+    const glint_gpu_report *x = a->measured, *y = b->measured;
+    assert_int_equal(x->model_count, y->model_count);
+    assert_int_equal(x->target_count, y->target_count);
+    assert_int_equal(x->evaluations, y->evaluations);
+    assert_string_equal(x->driver, y->driver);
+    size_t t = x->target_count;
+    assert_memory_equal(x->cost, y->cost, (x->model_count * t + 1) * sizeof *x->cost);
+    assert_memory_equal(x->reference, y->reference, t * sizeof *x->reference);
+    assert_memory_equal(x->targets, y->targets, t * sizeof *x->targets);
+    assert_memory_equal(x->wave_size, y->wave_size, t * sizeof *x->wave_size);
+}
+
+/* The GPU's section measured in a process of its own (glint_report_gpu_start
+ * and _finish) gives what glint_report_gpu_compute gives in turn; so does
+ * finish where the process was killed before it answered, or never
+ * started (both measure in turn). The report is cut to the reference and
+ * one model, to keep each measurement short. */
+static void gpu_measured_apart_is_the_same(void **state)
+{
+    (void)state;
+    glint_report r;
+    glint_error err;
+    assert_int_equal(glint_report_compute(&r, NULL, 0, NULL, NULL, &err), GLINT_OK);
+    glint_report t = r;
+    t.model_count = 1;
+    glint_report_gpu in_turn, apart;
+    assert_int_equal(glint_report_gpu_compute(&in_turn, &t, &err), GLINT_OK);
+    assert_int_equal(in_turn.model_count, 2);
+
+    glint_report_gpu_pending p;
+    glint_report_gpu_start(&p, &t);
+    /* a process where there is a driver to measure with, none where not */
+    char why[GLINT_ERROR_MESSAGE_SIZE];
+    assert_int_equal(p.pid > 0, glint_gpu_available(why, sizeof why));
+    assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
+    assert_int_equal(p.pid, 0);
+    assert_same_gpu(&in_turn, &apart);
+    glint_report_gpu_free(&apart);
+
+    glint_report_gpu_start(&p, &t);
+    if (p.pid > 0)
+        assert_int_equal(kill((pid_t)p.pid, SIGKILL), 0);
+    assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
+    assert_same_gpu(&in_turn, &apart);
+    glint_report_gpu_free(&apart);
+
+    glint_report_gpu_pending none = {0};
+    assert_int_equal(glint_report_gpu_finish(&none, &apart, &t, &err), GLINT_OK);
+    assert_same_gpu(&in_turn, &apart);
+    glint_report_gpu_free(&apart);
+
+    glint_report_gpu_free(&in_turn);
+    glint_report_free(&r);
 }
 
 /* The section "In hardware": every form's numbers are glint_fixed_measure's
@@ -1257,6 +1324,7 @@ int main(void)
     /* in order: each folder test starts from the one before */
     const struct CMUnitTest folder[] = {
         cmocka_unit_test(folder_new_target),
+        cmocka_unit_test(gpu_measured_apart_is_the_same),
         cmocka_unit_test(folder_replaces_an_old_report_whole),
         cmocka_unit_test(folder_abort_leaves_the_target_as_it_was),
         cmocka_unit_test(folder_refusals_name_what_is_wrong),

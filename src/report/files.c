@@ -451,9 +451,12 @@ glint_result glint_report_files_write(glint_report_files *f, glint_error *err)
         r = flip_fill(f, err);
     if (r == GLINT_OK)
         r = write_flip(f, err);
-    if (r == GLINT_OK)
-        r = write_gpu(f, err);
     return r;
+}
+
+glint_result glint_report_files_write_gpu(glint_report_files *f, glint_error *err)
+{
+    return write_gpu(f, err);
 }
 
 void glint_report_files_free(glint_report_files *f)

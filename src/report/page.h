@@ -4,7 +4,8 @@
  * paper's figures first) with the verdicts written from the numbers.
  *
  *     glint_report_files files = {.dir = dir, .report = &d, .fixed = &fixed, .gpu = &gpu};
- *     if (glint_report_files_write(&files, &err) != GLINT_OK) ...
+ *     if (glint_report_files_write(&files, &err) != GLINT_OK ||
+ *         glint_report_files_write_gpu(&files, &err) != GLINT_OK) ...
  *     glint_report_page page = {.report = &d, .fixed = &fixed, .gpu = &gpu,
  *                               .renders = files.renders, .flip = &files.flip,
  *                               .render_count = files.render_count, .explorer = 1};
@@ -116,10 +117,13 @@ typedef struct glint_report_files {
     glint_report_flip flip;
 } glint_report_files;
 
-/* Fails as the figures, the renders and glint_atomic_commit do, with
- * GLINT_ERR_NO_MEMORY when out of memory; what was written stays (the
- * caller writes into a temporary folder). */
+/* Every file but the GPU's, then the GPU's (apart, so that the GPU may
+ * still be measured while the others are written: f->gpu is read by the
+ * second alone). Fail as the figures, the renders and glint_atomic_commit
+ * do, with GLINT_ERR_NO_MEMORY when out of memory; what was written stays
+ * (the caller writes into a temporary folder). */
 glint_result glint_report_files_write(glint_report_files *f, glint_error *err);
+glint_result glint_report_files_write_gpu(glint_report_files *f, glint_error *err);
 void glint_report_files_free(glint_report_files *f);
 
 #endif

@@ -23,9 +23,8 @@ static void tell(void (*step)(const char *, void *), void *ctx, const char *what
         step(what, ctx);
 }
 
-glint_result glint_report_compute(glint_report *r, const glint_model *const *added,
-                                  size_t added_count, void (*step)(const char *what, void *ctx),
-                                  void *step_ctx, glint_error *err)
+glint_result glint_report_select(glint_report *r, const glint_model *const *added,
+                                 size_t added_count, glint_error *err)
 {
     memset(r, 0, sizeof *r);
     r->n_count = glint_default_exponents(&r->n);
@@ -72,6 +71,13 @@ glint_result glint_report_compute(glint_report *r, const glint_model *const *add
     r->fits = malloc(r->fit_count * r->n_count * sizeof *r->fits);
     if (!r->metrics || !r->reference || !r->fits)
         return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
+    return GLINT_OK;
+}
+
+glint_result glint_report_measure(glint_report *r, void (*step)(const char *what, void *ctx),
+                                  void *step_ctx, glint_error *err)
+{
+    glint_result res;
     glint_sweep_desc desc = {.models = r->models, .model_count = r->model_count,
                              .n = r->n, .n_count = r->n_count};
     glint_sweep_desc refs = {.models = r->all, .model_count = 1, .n = r->n,
@@ -91,6 +97,14 @@ glint_result glint_report_compute(glint_report *r, const glint_model *const *add
                 return res;
         }
     return GLINT_OK;
+}
+
+glint_result glint_report_compute(glint_report *r, const glint_model *const *added,
+                                  size_t added_count, void (*step)(const char *what, void *ctx),
+                                  void *step_ctx, glint_error *err)
+{
+    glint_result res = glint_report_select(r, added, added_count, err);
+    return res == GLINT_OK ? glint_report_measure(r, step, step_ctx, err) : res;
 }
 
 void glint_report_free(glint_report *r)

@@ -67,6 +67,12 @@ typedef struct glint_report {
 glint_result glint_report_compute(glint_report *r, const glint_model *const *added,
                                   size_t added_count, void (*step)(const char *what, void *ctx),
                                   void *step_ctx, glint_error *err);
+/* The same in two parts: the models (r zeroed first; no thread runs),
+ * then every metric and fit (on every core). */
+glint_result glint_report_select(glint_report *r, const glint_model *const *added,
+                                 size_t added_count, glint_error *err);
+glint_result glint_report_measure(glint_report *r, void (*step)(const char *what, void *ctx),
+                                  void *step_ctx, glint_error *err);
 void glint_report_free(glint_report *r);
 
 /* The metrics of model m (one of r->models) at r->n[j]; NULL for a model
@@ -185,6 +191,24 @@ typedef struct glint_report_gpu {
  * with glint_report_gpu_free in any case. */
 glint_result glint_report_gpu_compute(glint_report_gpu *g, const glint_report *r,
                                       glint_error *err);
+
+/* The same measured beside the rest of the report, in a process of its
+ * own: glint_report_gpu_start forks it, for r's models (glint_report_select
+ * done), and the caller goes on; glint_report_gpu_finish takes its answer
+ * into g, the errors from r's metrics (glint_report_measure done). Start
+ * it before any other thread runs: the process forks RADV's children, and
+ * a fork beside running threads may leave a child waiting on a lock that
+ * a thread of the parent held. Where no process could start, or it gave
+ * no whole answer, finish measures in turn, as glint_report_gpu_compute
+ * does (no other thread may run then either). finish frees the pending
+ * process in any case. */
+typedef struct glint_report_gpu_pending {
+    long pid; /* 0: none */
+    int fd;
+} glint_report_gpu_pending;
+void glint_report_gpu_start(glint_report_gpu_pending *p, const glint_report *r);
+glint_result glint_report_gpu_finish(glint_report_gpu_pending *p, glint_report_gpu *g,
+                                     const glint_report *r, glint_error *err);
 void glint_report_gpu_free(glint_report_gpu *g);
 
 static inline size_t glint_report_gpu_targets(const glint_report_gpu *g)
