@@ -114,21 +114,32 @@ static void add_grid(builder *b, const uint32_t *table, size_t rows, size_t cols
 static int add_sphere(builder *b, glint_vec3 centre, double radius, size_t cols, size_t rows)
 {
     uint32_t *table = malloc((rows + 1) * (cols + 1) * sizeof *table);
-    if (!table)
+    /* each column's cosine and sine, once (not once a vertex) */
+    double *cos_phi = malloc(2 * cols * sizeof *cos_phi), *sin_phi = cos_phi + cols;
+    if (!table || !cos_phi) {
+        free(table);
+        free(cos_phi);
         return 0;
+    }
+    for (size_t j = 0; j < cols; j++) {
+        double phi = 2.0 * PI * (double)j / (double)cols;
+        cos_phi[j] = cos(phi);
+        sin_phi[j] = sin(phi);
+    }
     glint_vec3 up = glint__v3(0.0, 1.0, 0.0), down = glint__v3(0.0, -1.0, 0.0);
     uint32_t north = add_vertex(b, glint__v3_add(centre, glint__v3_scale(up, radius)), up);
     for (size_t j = 0; j <= cols; j++)
         table[j] = north;
     for (size_t i = 1; i < rows; i++) {
         double theta = PI * (double)i / (double)rows;
+        double sin_theta = sin(theta), cos_theta = cos(theta);
         for (size_t j = 0; j < cols; j++) {
-            double phi = 2.0 * PI * (double)j / (double)cols;
-            glint_vec3 u = glint__v3(sin(theta) * cos(phi), cos(theta), sin(theta) * sin(phi));
+            glint_vec3 u = glint__v3(sin_theta * cos_phi[j], cos_theta, sin_theta * sin_phi[j]);
             table[i * (cols + 1) + j] = add_vertex(b, glint__v3_add(centre, glint__v3_scale(u, radius)), u);
         }
         table[i * (cols + 1) + cols] = table[i * (cols + 1)];
     }
+    free(cos_phi);
     uint32_t south = add_vertex(b, glint__v3_add(centre, glint__v3_scale(down, radius)), down);
     for (size_t j = 0; j <= cols; j++)
         table[rows * (cols + 1) + j] = south;
