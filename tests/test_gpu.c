@@ -1,7 +1,9 @@
 /* The parts of glint gpu that need no driver: the targets and their
  * names, the harness's text, the counting of ACO's listings and of SPIR-V
  * modules (on listings and modules written out here by hand, from the
- * instruction sets' and SPIR-V's specifications). */
+ * instruction sets' and SPIR-V's specifications); and that a measurement
+ * in a process of its own is the one made in turn, with the driver where
+ * there is one, or the same refusal without it. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -141,6 +143,57 @@ static void spirv_is_counted(void **state)
     assert_int_equal(glint__spirv_count(w, 3, &c), -1);
 }
 
+/* glint_gpu_measure_start and _finish give glint_gpu_measure's answer:
+ * every cost's bytes, the driver, the machine code (want_isa); or, without
+ * a driver, the same result and message. */
+static void measured_apart_is_measured_in_turn(void **state)
+{
+    (void)state;
+    const glint_model *models[2] = {glint_model_find("schlick"), glint_model_find("phong")};
+    int targets[2] = {0, 4};
+    glint_gpu_request rq = {.models = models, .model_count = 2, .targets = targets,
+                            .target_count = 2, .want_isa = 1};
+    glint_gpu_report *a = NULL, *b = NULL;
+    glint_error ea = {0}, eb = {0};
+    glint_result ra = glint_gpu_measure(&rq, &a, &ea);
+    glint_gpu_pending p;
+    glint_gpu_measure_start(&p, &rq);
+    char why[GLINT_ERROR_MESSAGE_SIZE];
+    int available = glint_gpu_available(why, sizeof why);
+    assert_int_equal(p.pid > 0, available);
+    /* the request was copied: the caller's array may change; and the
+     * driver hidden from here on, so that only the process's answer can
+     * be the measurement (a measurement in turn now would be refused) */
+    targets[0] = 3;
+    char *saved = getenv("GLINT_VULKAN_DRIVER") ? strdup(getenv("GLINT_VULKAN_DRIVER")) : NULL;
+    assert_int_equal(setenv("GLINT_VULKAN_DRIVER", "", 1), 0);
+    glint_result rb = glint_gpu_measure_finish(&p, &b, &eb);
+    if (saved)
+        setenv("GLINT_VULKAN_DRIVER", saved, 1);
+    else
+        unsetenv("GLINT_VULKAN_DRIVER");
+    free(saved);
+    targets[0] = 0;
+    assert_int_equal(ra, rb);
+    assert_string_equal(ea.message, eb.message);
+    assert_int_equal(a != NULL, b != NULL);
+    if (a) {
+        assert_int_equal(a->model_count, b->model_count);
+        assert_int_equal(a->target_count, b->target_count);
+        assert_memory_equal(a->cost, b->cost, (2 * 2 + 1) * sizeof *a->cost);
+        assert_memory_equal(a->reference, b->reference, 2 * sizeof *a->reference);
+        assert_memory_equal(a->targets, b->targets, 2 * sizeof *a->targets);
+        assert_memory_equal(a->wave_size, b->wave_size, 2 * sizeof *a->wave_size);
+        assert_string_equal(a->driver, b->driver);
+        assert_non_null(a->isa);
+        assert_non_null(b->isa);
+        assert_string_equal(a->isa, b->isa);
+        assert_true(a->cost[0].exported.valu > 0);
+    }
+    glint_gpu_report_free(a);
+    glint_gpu_report_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -148,6 +201,7 @@ int main(void)
         cmocka_unit_test(harness_is_straight_line),
         cmocka_unit_test(listings_are_counted),
         cmocka_unit_test(spirv_is_counted),
+        cmocka_unit_test(measured_apart_is_measured_in_turn),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -13,6 +13,7 @@
 #include <string.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmocka.h>
@@ -220,9 +221,9 @@ static void assert_same_gpu(const glint_report_gpu *a, const glint_report_gpu *b
 }
 
 /* The GPU's section measured in a process of its own (glint_report_gpu_start
- * and _finish) gives what glint_report_gpu_compute gives in turn; so does
- * finish where the process was killed before it answered, or never
- * started (both measure in turn). The report is cut to the reference and
+ * and _finish, over glint_gpu_measure_start and _finish) gives what
+ * glint_report_gpu_compute gives in turn; so does finish where the process
+ * was killed before it answered, or is gone (both measure in turn). The report is cut to the reference and
  * one model, to keep each measurement short. */
 static void gpu_measured_apart_is_the_same(void **state)
 {
@@ -240,21 +241,29 @@ static void gpu_measured_apart_is_the_same(void **state)
     glint_report_gpu_start(&p, &t);
     /* a process where there is a driver to measure with, none where not */
     char why[GLINT_ERROR_MESSAGE_SIZE];
-    assert_int_equal(p.pid > 0, glint_gpu_available(why, sizeof why));
+    assert_int_equal(p.gpu.pid > 0, glint_gpu_available(why, sizeof why));
     assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
-    assert_int_equal(p.pid, 0);
+    assert_int_equal(p.gpu.pid, 0);
     assert_same_gpu(&in_turn, &apart);
     glint_report_gpu_free(&apart);
 
     glint_report_gpu_start(&p, &t);
-    if (p.pid > 0)
-        assert_int_equal(kill((pid_t)p.pid, SIGKILL), 0);
+    if (p.gpu.pid > 0)
+        assert_int_equal(kill((pid_t)p.gpu.pid, SIGKILL), 0);
     assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
     assert_same_gpu(&in_turn, &apart);
     glint_report_gpu_free(&apart);
 
-    glint_report_gpu_pending none = {0};
-    assert_int_equal(glint_report_gpu_finish(&none, &apart, &t, &err), GLINT_OK);
+    /* as where no process could start: the one started is put away first */
+    glint_report_gpu_start(&p, &t);
+    if (p.gpu.pid > 0) {
+        assert_int_equal(kill((pid_t)p.gpu.pid, SIGKILL), 0);
+        assert_int_equal(waitpid((pid_t)p.gpu.pid, NULL, 0), (pid_t)p.gpu.pid);
+        close(p.gpu.fd);
+        p.gpu.pid = 0;
+        p.gpu.fd = -1;
+    }
+    assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
     assert_same_gpu(&in_turn, &apart);
     glint_report_gpu_free(&apart);
 

@@ -123,6 +123,29 @@ glint_result glint_gpu_measure(const glint_gpu_request *rq, glint_gpu_report **o
                                glint_error *err);
 void glint_gpu_report_free(glint_gpu_report *r);
 
+/* glint_gpu_measure in a process of its own, beside the caller's work:
+ * glint_gpu_measure_start forks it (after fflush(NULL)) and returns;
+ * glint_gpu_measure_finish reads its answer, what glint_gpu_measure
+ * would have returned. Start it while no other thread runs: the process
+ * forks the driver's children, and a fork beside running threads may
+ * leave a child waiting for ever on a lock a thread of the parent held.
+ * rq's models must live until finish (the request is copied, without its
+ * progress, which a process of its own cannot call). Where no process
+ * started (no driver: nothing to measure; or no fork), or it gave no
+ * whole answer (killed, out of memory), finish measures in turn, as
+ * glint_gpu_measure does: no other thread may run then either. finish
+ * frees the pending process in any case. */
+enum { GLINT_GPU_PENDING_MAX_TARGETS = 64 };
+typedef struct glint_gpu_pending {
+    long pid; /* 0: none */
+    int fd;
+    glint_gpu_request rq;
+    int targets[GLINT_GPU_PENDING_MAX_TARGETS];
+} glint_gpu_pending;
+void glint_gpu_measure_start(glint_gpu_pending *p, const glint_gpu_request *rq);
+glint_result glint_gpu_measure_finish(glint_gpu_pending *p, glint_gpu_report **out,
+                                      glint_error *err);
+
 /* ---- the parts, for the tests ---- */
 
 /* The harness for a lobe function's source (float NAME(float c, float n)

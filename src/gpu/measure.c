@@ -1,12 +1,19 @@
 /* glint_gpu_measure: the harnesses for every model, compiled to SPIR-V
  * here and to each target's machine code by RADV, and the differences
  * that are the lobe's cost (docs/GPU.md). */
+#include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "../common/error.h"
+#include "../common/fd.h"
 #include "../shader/shader.h"
 #include "gpu.h"
 
@@ -317,3 +324,195 @@ done:
 }
 
 #endif
+
+/* ---- the same in a process of its own ---- */
+
+/* What the process sends: glint_gpu_measure's result and message, and
+ * with a report its arrays after it (the same binary reads them: the
+ * structures' own bytes). */
+typedef struct answer_head {
+    uint32_t magic;
+    int32_t result;
+    glint_error error;
+    int32_t measured;
+    glint_gpu_report report; /* its pointers are not read */
+    uint64_t isa_len;
+} answer_head;
+enum { ANSWER_MAGIC = 0x67707521 };
+
+static size_t cost_count(const glint_gpu_report *m)
+{
+    return m->model_count * m->target_count + 1;
+}
+
+static void send_answer(int fd, const glint_gpu_request *rq)
+{
+    answer_head h;
+    memset(&h, 0, sizeof h);
+    h.magic = ANSWER_MAGIC;
+    glint_gpu_report *m = NULL;
+    h.result = (int32_t)glint_gpu_measure(rq, &m, &h.error);
+    h.measured = m != NULL;
+    if (m) {
+        h.report = *m;
+        h.isa_len = m->isa ? strlen(m->isa) : 0;
+    }
+    if (glint__write_all(fd, &h, sizeof h) == 0 && m) {
+        size_t t = m->target_count;
+        if (glint__write_all(fd, m->cost, cost_count(m) * sizeof *m->cost) == 0 &&
+            glint__write_all(fd, m->reference, t * sizeof *m->reference) == 0 &&
+            glint__write_all(fd, m->targets, t * sizeof *m->targets) == 0 &&
+            glint__write_all(fd, m->wave_size, t * sizeof *m->wave_size) == 0 && h.isa_len)
+            glint__write_all(fd, m->isa, (size_t)h.isa_len);
+    }
+    glint_gpu_report_free(m);
+}
+
+void glint_gpu_measure_start(glint_gpu_pending *p, const glint_gpu_request *rq)
+{
+    memset(p, 0, sizeof *p);
+    p->fd = -1;
+    if (!rq)
+        return;
+    p->rq = *rq;
+    p->rq.progress = NULL;
+    p->rq.progress_ctx = NULL;
+    if (rq->targets && rq->target_count <= GLINT_GPU_PENDING_MAX_TARGETS) {
+        memcpy(p->targets, rq->targets, rq->target_count * sizeof *p->targets);
+        p->rq.targets = p->targets;
+    }
+    char why[GLINT_ERROR_MESSAGE_SIZE];
+    if (!glint_gpu_available(why, sizeof why))
+        return; /* nothing to measure: finish says why at once */
+    int fds[2];
+    if (pipe(fds) != 0)
+        return;
+    fflush(NULL); /* nothing buffered is written twice */
+    pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        send_answer(fds[1], &p->rq);
+        _exit(0);
+    }
+    close(fds[1]);
+    if (pid < 0) {
+        close(fds[0]);
+        return;
+    }
+    p->pid = (long)pid;
+    p->fd = fds[0];
+}
+
+/* Reads the answer whole (to the end of the pipe), or returns NULL. */
+static char *read_answer(int fd, size_t *size)
+{
+    size_t cap = (size_t)1 << 16, len = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        if (len == cap) {
+            char *grown = realloc(buf, cap * 2);
+            if (!grown)
+                break;
+            buf = grown;
+            cap *= 2;
+        }
+        ssize_t k = read(fd, buf + len, cap - len);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k < 0)
+            break;
+        if (k == 0) {
+            *size = len;
+            return buf;
+        }
+        len += (size_t)k;
+    }
+    free(buf);
+    return NULL;
+}
+
+/* The answer into *out and *result: 1 when it was whole, 0 when not. */
+static int take_answer(const char *buf, size_t size, glint_gpu_report **out,
+                       glint_result *result, glint_error *err)
+{
+    answer_head h;
+    if (size < sizeof h)
+        return 0;
+    memcpy(&h, buf, sizeof h);
+    if (h.magic != ANSWER_MAGIC)
+        return 0;
+    const glint_gpu_report *m = &h.report;
+    size_t t = m->target_count, need = sizeof h;
+    if (h.measured) {
+        if (t > GLINT_GPU_PENDING_MAX_TARGETS || m->model_count > ((size_t)1 << 20) ||
+            h.isa_len > size)
+            return 0;
+        need += cost_count(m) * sizeof(glint_gpu_cost) +
+                t * (sizeof(glint_gpu_cost) + sizeof(int) + sizeof(unsigned)) +
+                (size_t)h.isa_len;
+    }
+    if (size != need)
+        return 0;
+    if (h.result != GLINT_OK) {
+        h.error.message[sizeof h.error.message - 1] = '\0';
+        *result = glint__fail(err, (glint_result)h.result, "%s", h.error.message);
+        return 1;
+    }
+    if (!h.measured)
+        return 0;
+    glint_gpu_report *r = calloc(1, sizeof *r);
+    if (!r)
+        return 0;
+    *r = h.report;
+    r->cost = malloc(cost_count(m) * sizeof *r->cost);
+    r->reference = malloc((t + 1) * sizeof *r->reference);
+    r->targets = malloc((t + 1) * sizeof *r->targets);
+    r->wave_size = malloc((t + 1) * sizeof *r->wave_size);
+    r->isa = h.isa_len ? malloc((size_t)h.isa_len + 1) : NULL;
+    if (!r->cost || !r->reference || !r->targets || !r->wave_size || (h.isa_len && !r->isa)) {
+        glint_gpu_report_free(r);
+        return 0;
+    }
+    const char *at = buf + sizeof h;
+    memcpy(r->cost, at, cost_count(m) * sizeof *r->cost);
+    at += cost_count(m) * sizeof *r->cost;
+    memcpy(r->reference, at, t * sizeof *r->reference);
+    at += t * sizeof *r->reference;
+    memcpy(r->targets, at, t * sizeof *r->targets);
+    at += t * sizeof *r->targets;
+    memcpy(r->wave_size, at, t * sizeof *r->wave_size);
+    at += t * sizeof *r->wave_size;
+    if (h.isa_len) {
+        memcpy(r->isa, at, (size_t)h.isa_len);
+        r->isa[h.isa_len] = '\0';
+    }
+    r->driver[sizeof r->driver - 1] = '\0';
+    *out = r;
+    *result = GLINT_OK;
+    return 1;
+}
+
+glint_result glint_gpu_measure_finish(glint_gpu_pending *p, glint_gpu_report **out,
+                                      glint_error *err)
+{
+    *out = NULL;
+    if (p->pid > 0) {
+        size_t size = 0;
+        char *buf = read_answer(p->fd, &size);
+        close(p->fd);
+        int status = 0;
+        pid_t got;
+        while ((got = waitpid((pid_t)p->pid, &status, 0)) < 0 && errno == EINTR) {
+        }
+        glint_result result = GLINT_OK;
+        int taken = buf && got == (pid_t)p->pid && WIFEXITED(status) &&
+                    WEXITSTATUS(status) == 0 && take_answer(buf, size, out, &result, err);
+        free(buf);
+        p->pid = 0;
+        p->fd = -1;
+        if (taken)
+            return result;
+    }
+    /* no process, or no whole answer from it: measured here, in turn */
+    return glint_gpu_measure(&p->rq, out, err);
+}

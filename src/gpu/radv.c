@@ -14,6 +14,7 @@
 #include <vulkan/vulkan.h>
 
 #include "../common/error.h"
+#include "../common/fd.h"
 #include "child.h"
 #include "radv.h"
 
@@ -492,36 +493,6 @@ static void run_job(child *c, const glint__radv_job *job, glint__radv_result *re
     vkDestroyPipeline(c->device, pipeline, NULL);
 }
 
-static int write_all(int fd, const void *p, size_t n)
-{
-    const char *b = p;
-    while (n) {
-        ssize_t w = write(fd, b, n);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0)
-            return -1;
-        b += w;
-        n -= (size_t)w;
-    }
-    return 0;
-}
-
-static int read_all(int fd, void *p, size_t n)
-{
-    char *b = p;
-    while (n) {
-        ssize_t r = read(fd, b, n);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r <= 0)
-            return -1;
-        b += r;
-        n -= (size_t)r;
-    }
-    return 0;
-}
-
 /* What a child is given: every job, and where its answers go. */
 typedef struct work {
     const glint__radv_job *jobs;
@@ -537,11 +508,11 @@ static int child_main(void *ctx)
     header h = {0};
     child c = {0};
     if (make_device(&c, &h) != 0) {
-        write_all(w->fd, &h, sizeof h);
+        glint__write_all(w->fd, &h, sizeof h);
         return 0;
     }
     h.ok = 1;
-    if (write_all(w->fd, &h, sizeof h) != 0)
+    if (glint__write_all(w->fd, &h, sizeof h) != 0)
         return 3;
     for (size_t j = 0; j < w->count; j++) {
         glint__radv_result res;
@@ -549,8 +520,9 @@ static int child_main(void *ctx)
         uint64_t len = res.assembly ? strlen(res.assembly) : 0;
         char *text = res.assembly;
         res.assembly = NULL;
-        if (write_all(w->fd, &res, sizeof res) != 0 || write_all(w->fd, &len, sizeof len) != 0 ||
-            (len && write_all(w->fd, text, (size_t)len) != 0))
+        if (glint__write_all(w->fd, &res, sizeof res) != 0 ||
+            glint__write_all(w->fd, &len, sizeof len) != 0 ||
+            (len && glint__write_all(w->fd, text, (size_t)len) != 0))
             return 3;
         free(text);
     }
@@ -594,7 +566,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
     char words[300];
     int fd = fileno(r->answers);
     header h;
-    if (lseek(fd, 0, SEEK_SET) != 0 || read_all(fd, &h, sizeof h) != 0) {
+    if (lseek(fd, 0, SEEK_SET) != 0 || glint__read_all(fd, &h, sizeof h) != 0) {
         glint__driver_last_line(r->child.noise, words, sizeof words);
         if (WIFSIGNALED(status))
             return glint__fail(err, GLINT_ERR_IO, "RADV stopped on %s (signal %d)%s%s", t->name,
@@ -614,7 +586,8 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
     for (size_t j = 0; j < count; j++) {
         glint__radv_result *res = &results[j];
         uint64_t len;
-        if (read_all(fd, res, sizeof *res) != 0 || read_all(fd, &len, sizeof len) != 0) {
+        if (glint__read_all(fd, res, sizeof *res) != 0 ||
+            glint__read_all(fd, &len, sizeof len) != 0) {
             memset(res, 0, sizeof *res);
             glint__driver_last_line(r->child.noise, words, sizeof words);
             return glint__fail(err, GLINT_ERR_IO, "RADV stopped on %s after %zu of %zu shaders%s%s",
@@ -625,7 +598,7 @@ static glint_result collect(running *r, const glint_gpu_target *t, size_t count,
         if (len) {
             if (len > ((uint64_t)1 << 30) || !(res->assembly = malloc((size_t)len + 1)))
                 return glint__fail(err, GLINT_ERR_NO_MEMORY, "out of memory");
-            if (read_all(fd, res->assembly, (size_t)len) != 0)
+            if (glint__read_all(fd, res->assembly, (size_t)len) != 0)
                 return glint__fail(err, GLINT_ERR_IO, "RADV's answer for %s was cut short",
                                    t->name);
             res->assembly[len] = '\0';

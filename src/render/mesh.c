@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "../common/error.h"
+#include "../common/fd.h"
 #include "mesh_internal.h"
 #include "render.h"
 
@@ -705,21 +706,6 @@ static void raise_memory_limit(size_t bytes)
     }
 }
 
-static int write_all(int fd, const void *buffer, size_t size)
-{
-    const unsigned char *p = buffer;
-    while (size > 0) {
-        ssize_t n = write(fd, p, size);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return 0;
-        p += n;
-        size -= (size_t)n;
-    }
-    return 1;
-}
-
 static void run_child(int fd, const char *path, const unsigned char *data, size_t size,
                       const glint__import_limits *limits, size_t memory)
 {
@@ -746,11 +732,11 @@ static void run_child(int fd, const char *path, const unsigned char *data, size_
         h.vertex_count = m.vertex_count;
         h.triangle_count = m.triangle_count;
     }
-    int ok = write_all(fd, &h, sizeof h);
+    int ok = glint__write_all(fd, &h, sizeof h) == 0;
     if (ok && r == GLINT_OK)
-        ok = write_all(fd, m.positions, m.vertex_count * sizeof *m.positions) &&
-             write_all(fd, m.normals, m.vertex_count * sizeof *m.normals) &&
-             write_all(fd, m.indices, 3 * m.triangle_count * sizeof *m.indices);
+        ok = glint__write_all(fd, m.positions, m.vertex_count * sizeof *m.positions) == 0 &&
+             glint__write_all(fd, m.normals, m.vertex_count * sizeof *m.normals) == 0 &&
+             glint__write_all(fd, m.indices, 3 * m.triangle_count * sizeof *m.indices) == 0;
     _exit(ok ? 0 : 3);
 }
 
