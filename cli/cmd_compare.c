@@ -2,6 +2,8 @@
  * error maps against phong and a table of image metrics. */
 #include <stdlib.h>
 
+#include "../src/bench/bench.h"
+#include "../src/image/image.h"
 #include "render_cli.h"
 
 static const cli_option options[] = {
@@ -55,10 +57,18 @@ static int compare(const cli_command *cmd, glint_render_desc d, const char *name
     glint_result r = glint_study_check(&study, &err);
     if (r != GLINT_OK)
         return study_fail(cmd, r, &err);
-    /* and that the sheet can be written where it is asked for */
+    /* and that the sheet can be written where it is asked for; the sheet's
+     * text opens fontconfig and a face, on the second core while this one
+     * builds a built-in scene (not beside a mesh file's import, which
+     * forks) */
     int status = cli_check_outputs(cmd, output, NULL);
+    glint_render_desc sized = glint_render_desc_resolved(&d);
+    cli_warmup *warm = !status && glint_bench_scene_exists(name)
+                           ? cli_warmup_start(glint_image_label_size(sized.height), NULL, 0)
+                           : NULL;
     if (!status)
         status = cli_load_mesh(cmd, name, d.max_triangles, &mesh);
+    cli_warmup_wait(warm);
     if (status)
         return status;
     glint_image_diff *diff = malloc(count * sizeof *diff);
