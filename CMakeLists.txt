@@ -196,9 +196,14 @@ if(NOT GLINT_HAVE_NLOPT)
   message(WARNING "NLopt (Debian libnlopt-dev) not found: glint fit tunes one parameter at a time")
 endif()
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(glint_plot STATIC src/plot/plot.c src/plot/ticks.c src/plot/figures.c src/io/atomic.c src/io/folder.c)
+# ---- io: atomic files, groups of them, folders of outputs ---------------------
+add_library(glint_io STATIC src/io/atomic.c src/io/folder.c)
+target_link_libraries(glint_io PUBLIC glint_static)
+
+# ---- plots (their PNGs through the image layer's writer) ---------------------
+add_library(glint_plot STATIC src/plot/plot.c src/plot/ticks.c src/plot/figures.c)
 target_include_directories(glint_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plot)
-target_link_libraries(glint_plot PUBLIC glint_static PkgConfig::CAIRO m)
+target_link_libraries(glint_plot PUBLIC glint_image glint_io glint_static PkgConfig::CAIRO m)
 
 # ---- render (internal to the tool: not installed) --------------------------
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
@@ -228,7 +233,7 @@ add_library(glint_image STATIC src/image/image.c src/image/image_read.c src/imag
 set_source_files_properties(src/image/flip.c PROPERTIES COMPILE_OPTIONS -Wno-psabi
   COMPILE_DEFINITIONS GLINT_HAVE_X86_SIMD=${GLINT_HAVE_X86_SIMD})
 target_include_directories(glint_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/image)
-target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::ZLIB PkgConfig::CAIRO
+target_link_libraries(glint_image PUBLIC glint_io PkgConfig::SPNG PkgConfig::ZLIB PkgConfig::CAIRO
   Threads::Threads m)
 
 # glint/render.h's one call: the render and the PNG's sRGB bytes, for the
@@ -236,10 +241,10 @@ target_link_libraries(glint_image PUBLIC glint_plot PkgConfig::SPNG PkgConfig::Z
 # code here and in what it needs; hidden symbols keep calls direct)
 add_library(glint_render_image STATIC src/render/image_api.c)
 target_link_libraries(glint_render_image PUBLIC glint_render glint_image)
-foreach(lib glint_render_image glint_render glint_image glint_plot)
+foreach(lib glint_render_image glint_render glint_image glint_io)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 endforeach()
-set(GLINT_PY_ARCHIVES "\"$<TARGET_FILE:glint_render_image>\", \"$<TARGET_FILE:glint_render>\", \"$<TARGET_FILE:glint_image>\", \"$<TARGET_FILE:glint_plot>\", ${GLINT_PY_ARCHIVES}")
+set(GLINT_PY_ARCHIVES "\"$<TARGET_FILE:glint_render_image>\", \"$<TARGET_FILE:glint_render>\", \"$<TARGET_FILE:glint_image>\", \"$<TARGET_FILE:glint_io>\", ${GLINT_PY_ARCHIVES}")
 set(GLINT_PY_LIBRARIES "\"assimp\", \"z\", ${GLINT_PY_LIBRARIES}")
 set(GLINT_PY_RENDER "true")
 

@@ -285,7 +285,7 @@ endif()
 # numbers against closed forms and figures computed apart.
 glint_unit_test(test_explore_api explore)
 target_sources(test_explore_api PRIVATE ${PROJECT_SOURCE_DIR}/src/explore/api.c)
-target_link_libraries(test_explore_api PRIVATE glint_table glint_shader glint_render glint_image)
+target_link_libraries(test_explore_api PRIVATE glint_table glint_shader glint_render glint_image glint_plot)
 add_test(NAME fixed_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fixed_cli.sh $<TARGET_FILE:glint_cli>)
 set_tests_properties(fixed_cli PROPERTIES LABELS cli)
 add_test(NAME shader_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_cli.sh $<TARGET_FILE:glint_cli>)
