@@ -76,6 +76,7 @@ typedef struct job {
     size_t model_count;
     double lo, hi; /* angles in degrees */
     int width, height;
+    const char *also; /* the request's also_path */
 } job;
 
 typedef struct canvas {
@@ -149,9 +150,12 @@ static glint_plot_series *add_series(canvas *c, size_t panel, const char *fmt, .
     return s;
 }
 
-static glint_result write_canvas(canvas *c, const char *path, glint_error *err)
+/* The figure to path, and to the request's second file when it has one. */
+static glint_result write_canvas(canvas *c, const job *j, const char *path, glint_error *err)
 {
     glint_result r = glint_plot_write(&c->fig, path, err);
+    if (r == GLINT_OK && j->also)
+        r = glint_plot_write(&c->fig, j->also, err);
     canvas_free(c);
     return r;
 }
@@ -297,7 +301,7 @@ static glint_result build_lobes(const job *j, const char *title, const char *pat
                                      .width = model_width(m)};
         }
     }
-    return write_canvas(c, path, err);
+    return write_canvas(c, j, path, err);
 }
 
 static glint_result build_lobe(const job *j, const char *path, glint_error *err)
@@ -348,7 +352,7 @@ static glint_result build_models_at_n(const job *j, glint_plot_panel_kind kind,
         s->count = count;
         model_style(s, m);
     }
-    return write_canvas(c, path, err);
+    return write_canvas(c, j, path, err);
 }
 
 static glint_result build_compare(const job *j, const char *path, glint_error *err)
@@ -419,7 +423,7 @@ static glint_result build_sweep(const job *j, const char *title, const sweep_pan
         }
     }
     free(metrics);
-    return write_canvas(c, path, err);
+    return write_canvas(c, j, path, err);
 }
 
 static glint_result build_epi_error(const job *j, const char *path, glint_error *err)
@@ -579,7 +583,7 @@ static glint_result draw_fixed_error(const job *j, const glint_figure_fixed_data
                             : (form->entry_bits == 12 ? GLINT_PLOT_DASH_DOT : GLINT_PLOT_SOLID);
         }
     }
-    return write_canvas(c, path, err);
+    return write_canvas(c, j, path, err);
 }
 
 static glint_result build_fixed_error(const job *j, const char *path, glint_error *err)
@@ -763,7 +767,7 @@ glint_result glint_figure_cost_error_write(const glint_figure_cost_data *d, int 
                                      .point_labels = names + i};
         }
     }
-    glint_result r = write_canvas(c, path, err);
+    glint_result r = write_canvas(c, &j, path, err);
     free(front);
     free(names);
     return r;
@@ -817,7 +821,7 @@ glint_result glint_figure_flip_n_write(const glint_figure_flip_n_data *d, int wi
             s->marker_size = 0.7;
         }
     }
-    return write_canvas(c, path, err);
+    return write_canvas(c, &j, path, err);
 }
 
 /* ---- the table ------------------------------------------------------------------------- */
@@ -1027,7 +1031,7 @@ static glint_result run_job(const glint_figure *fig, const glint_figure_request 
     glint_result r = glint_figure_check(fig, req, err);
     if (r != GLINT_OK)
         return r;
-    job j = {.width = req->width, .height = req->height};
+    job j = {.width = req->width, .height = req->height, .also = req->also_path};
     j.n = req->n_count ? req->n : fig->default_n;
     j.n_count = req->n_count ? req->n_count : fig->default_n_count;
     j.n_lo = j.n_hi = j.n[0];

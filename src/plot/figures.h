@@ -63,6 +63,10 @@ typedef struct glint_figure_request {
     size_t model_count;
     double angle_min, angle_max; /* degrees, 0 <= min < max <= 90; both 0: default */
     int width, height;           /* pixels; 0: GLINT_PLOT_DEFAULT_WIDTH x _HEIGHT */
+    /* NULL, or a second file of the same figure (its format by its
+     * extension: the PNG and the SVG of a report), the data computed once
+     * for both */
+    const char *also_path;
 } glint_figure_request;
 
 typedef struct glint_figure glint_figure;

@@ -105,8 +105,9 @@ static glint_result write_tables(const glint_report_files *f, glint_error *err)
 }
 
 /* One figure as path: the figure's own models, then the added ones. */
+/* The figure's PNG and SVG, the data computed once for both. */
 static glint_result write_figure(const glint_report_files *f, const glint_figure *fig,
-                                 const char *path, glint_error *err)
+                                 const char *png, const char *svg, glint_error *err)
 {
     const glint_report *d = f->report;
     const glint_model *shown[GLINT_FIGURE_MAX_MODELS];
@@ -126,11 +127,12 @@ static glint_result write_figure(const glint_report_files *f, const glint_figure
         const glint_report_fixed *x = f->fixed;
         glint_figure_fixed_data data = {x->form, x->model, GLINT_REPORT_FIXED_FORMS,
                                         x->n,    x->n_count, x->error};
-        return glint_figure_fixed_error_write(&data, 0, 0, path, err);
+        glint_result r = glint_figure_fixed_error_write(&data, 0, 0, png, err);
+        return r != GLINT_OK ? r : glint_figure_fixed_error_write(&data, 0, 0, svg, err);
     }
-    glint_figure_request req = {.models = shown, .model_count = count};
+    glint_figure_request req = {.models = shown, .model_count = count, .also_path = svg};
     glint_result r = glint_figure_check(fig, &req, err);
-    return r != GLINT_OK ? r : fig->build(fig, &req, path, err);
+    return r != GLINT_OK ? r : fig->build(fig, &req, png, err);
 }
 
 static glint_result write_figures(const glint_report_files *f, glint_error *err)
@@ -139,18 +141,21 @@ static glint_result write_figures(const glint_report_files *f, glint_error *err)
         const glint_figure *fig = glint_figure_find(glint_report_figure(k));
         if (!fig)
             return glint__fail(err, GLINT_ERR_INVALID, "no figure '%s'", glint_report_figure(k));
-        for (int svg = 0; svg < 2; svg++) {
-            char name[64];
-            snprintf(name, sizeof name, "fig-%s.%s", fig->name, svg ? "svg" : "png");
-            step(f, name);
-            char *path = join(f->dir, name);
-            if (!path)
-                return out_of_memory(err);
-            glint_result r = write_figure(f, fig, path, err);
-            free(path);
-            if (r != GLINT_OK)
-                return r;
+        char png_name[64], svg_name[64];
+        snprintf(png_name, sizeof png_name, "fig-%s.png", fig->name);
+        snprintf(svg_name, sizeof svg_name, "fig-%s.svg", fig->name);
+        char *png = join(f->dir, png_name), *svg = join(f->dir, svg_name);
+        glint_result r = png && svg ? GLINT_OK : out_of_memory(err);
+        if (r == GLINT_OK) {
+            /* one step for both files: they are drawn from one computation */
+            step(f, png_name);
+            r = write_figure(f, fig, png, svg, err);
+            step(f, svg_name);
         }
+        free(png);
+        free(svg);
+        if (r != GLINT_OK)
+            return r;
     }
     return GLINT_OK;
 }
