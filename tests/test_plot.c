@@ -221,6 +221,66 @@ static glint_result build_figure(const glint_figure *fig, int width, int height,
     return fig->build(fig, &req, path, err);
 }
 
+/* The bytes with each "surfaceN" made "surface": cairo numbers the SVG's
+ * surface from a counter of the whole process, so the same figure drawn
+ * after other surfaces names it otherwise. Returns the new length. */
+static size_t without_surface_numbers(unsigned char *b, size_t len)
+{
+    size_t out = 0;
+    for (size_t i = 0; i < len;) {
+        if (len - i >= 7 && memcmp(b + i, "surface", 7) == 0) {
+            memmove(b + out, b + i, 7);
+            out += 7;
+            i += 7;
+            while (i < len && b[i] >= '0' && b[i] <= '9')
+                i++;
+        } else {
+            b[out++] = b[i++];
+        }
+    }
+    return out;
+}
+
+/* A request's second file (also_path) is the file the figure writes alone
+ * in that format, byte for byte (but for the SVG surface's number), and the
+ * first is too: every figure's PNG with its SVG, and its SVG with its PNG. */
+static void a_second_file_is_the_figure_written_alone(void **state)
+{
+    scratch *s = *state;
+    for (size_t i = 0; i < glint_figure_count(); i++) {
+        const glint_figure *fig = glint_figure_get(i);
+        const char *names[4] = {"alone.png", "alone.svg", "pair.png", "pair.svg"};
+        char path[4][512];
+        for (int k = 0; k < 4; k++)
+            in_dir(s, names[k], path[k], sizeof path[k]);
+        glint_error err = {0};
+        glint_figure_request req = {.width = 320, .height = 240};
+        assert_int_equal(fig->build(fig, &req, path[0], &err), GLINT_OK);
+        assert_int_equal(fig->build(fig, &req, path[1], &err), GLINT_OK);
+        for (int order = 0; order < 2; order++) {
+            req.also_path = path[3 - order];
+            if (fig->build(fig, &req, path[2 + order], &err) != GLINT_OK)
+                fail_msg("%s: %s", fig->name, err.message);
+            for (int k = 0; k < 2; k++) {
+                size_t a_len = 0, b_len = 0;
+                unsigned char *a = read_all(path[k], &a_len), *b = read_all(path[2 + k], &b_len);
+                assert_non_null(a);
+                assert_non_null(b);
+                a_len = without_surface_numbers(a, a_len);
+                b_len = without_surface_numbers(b, b_len);
+                if (a_len != b_len || memcmp(a, b, a_len) != 0)
+                    fail_msg("%s: %s differs from the figure written alone", fig->name,
+                             names[2 + k]);
+                free(a);
+                free(b);
+                remove(path[2 + k]);
+            }
+        }
+        remove(path[0]);
+        remove(path[1]);
+    }
+}
+
 static void every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_model_colours(
     void **state)
 {
@@ -1312,6 +1372,7 @@ int main(void)
 #define T(f) cmocka_unit_test_setup_teardown(f, scratch_setup, scratch_teardown)
     const struct CMUnitTest tests[] = {
         T(every_figure_writes_a_png_of_the_requested_size_with_ink_and_the_model_colours),
+        T(a_second_file_is_the_figure_written_alone),
         T(the_reference_is_drawn_whatever_models_are_asked_for),
         T(formulas_are_drawn_in_their_colour),
         T(figure_sizes_are_respected_at_other_sizes),
