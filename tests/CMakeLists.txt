@@ -263,6 +263,7 @@ set_tests_properties(shader_wgsl PROPERTIES LABELS "shader;browser" TIMEOUT 600 
 # device, or (a build without the Vulkan loader and glslang) what it says
 glint_unit_test(test_gpu gpu)
 target_link_libraries(test_gpu PRIVATE glint_gpu)
+target_compile_definitions(test_gpu PRIVATE _POSIX_C_SOURCE=200809L) # setenv, strdup
 # glint shader --check's library: every model's GLSL and HLSL on lavapipe
 # and its WGSL on WebGPU in Chromium within the bound from the language's
 # rules, and a sign flipped failing (GLSL and HLSL are left out, saying so,
