@@ -6,14 +6,15 @@
 
 #include <errno.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <unistd.h>
 
-/* 0 once all n bytes are written; -1 when the descriptor fails first. */
-static inline int glint__write_all(int fd, const void *p, size_t n)
+/* Both loops in one: n bytes from or into b, 0 once done, -1 when the
+ * descriptor fails (or, reading, the data ends) first. */
+static inline int glint__fd_all(int fd, char *b, size_t n, int writing)
 {
-    const char *b = p;
     while (n) {
-        ssize_t k = write(fd, b, n);
+        ssize_t k = writing ? write(fd, b, n) : read(fd, b, n);
         if (k < 0 && errno == EINTR)
             continue;
         if (k <= 0)
@@ -24,21 +25,18 @@ static inline int glint__write_all(int fd, const void *p, size_t n)
     return 0;
 }
 
+/* 0 once all n bytes are written; -1 when the descriptor fails first
+ * (write does not change the bytes: the cast only serves the one loop). */
+static inline int glint__write_all(int fd, const void *p, size_t n)
+{
+    return glint__fd_all(fd, (char *)(uintptr_t)p, n, 1);
+}
+
 /* 0 once all n bytes are read; -1 at the end of the data or a failure
  * first. */
 static inline int glint__read_all(int fd, void *p, size_t n)
 {
-    char *b = p;
-    while (n) {
-        ssize_t k = read(fd, b, n);
-        if (k < 0 && errno == EINTR)
-            continue;
-        if (k <= 0)
-            return -1;
-        b += k;
-        n -= (size_t)k;
-    }
-    return 0;
+    return glint__fd_all(fd, p, n, 0);
 }
 
 #endif
