@@ -49,13 +49,16 @@ done
 
 # the renderer against llvmpipe: one row per scene, the size asked for, the
 # speedup the quotient of the two frame times, and images that agree
-# (the cross-check's 40 dB over the pixels both cover)
+# (the cross-check's 40 dB over the pixels both cover). The JSON's times
+# and speedups have 4 significant digits: each rounding is within 5e-4 of
+# its value, so the quotient of two printed times is within 1.5e-3 of the
+# printed speedup, and the checks allow 2e-3.
 render=$(jq -c '[.render[] | .scene]' <<<"$out")
 [ "$render" = '["teapot","sphere-1m","chart"]' ] || fail "bench: render rows $render"
 bad=$(jq -r '[.render[] | select(.width != 1920 or .height != 1080 or .glint_ms <= 0
                                  or .glint_first_frame_ms <= 0
                                  or .llvmpipe_ms <= 0 or .triangles <= 0
-                                 or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup
+                                 or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 2e-3 * .speedup
                                  or .psnr_db < 40) | .scene] | join(" ")' <<<"$out")
 [ -z "$bad" ] || fail "bench: render rows that do not add up: $bad: $(jq -c .render <<<"$out")"
 [ "$(jq -r '.render[] | select(.scene == "sphere-1m") | .triangles' <<<"$out")" = 1000000 ] ||
@@ -120,7 +123,7 @@ run bench --quick --only render --size 320x200 --size 64x48 --json
     fail "bench --size, two sizes: rows $(jq -c '[.render[] | [.scene, .width, .height]]' <<<"$out")"
 bad=$(jq -r '[.render[] | select(.srgb_ms <= 0 or .png_ms <= 0 or .png_bytes <= 57
                                  or .png_bytes >= (3 * .width + 1) * .height
-                                 or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup)
+                                 or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 2e-3 * .speedup)
               | "\(.scene)@\(.width)"] | join(" ")' <<<"$out")
 [ -z "$bad" ] || fail "bench: png or speedup fields that do not add up: $bad: $(jq -c .render <<<"$out")"
 
@@ -135,7 +138,7 @@ run bench --quick --only scaling --size 48x27 --json
   "resolution:teapot@32x18:16256 resolution:teapot@48x27:16256 resolution:teapot@96x54:16256 triangles:uv-sphere@48x27:$((2 * 128 * 63)) triangles:uv-sphere@48x27:$((2 * 512 * 249))" ] ||
     fail "bench --only scaling: rows $(jq -c '[.scaling[] | [.table, .scene, .width, .height, .triangles]]' <<<"$out")"
 bad=$(jq -r '[.scaling[] | select(.glint_ms <= 0 or .llvmpipe_ms <= 0
-                                  or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 1e-3 * .speedup)
+                                  or ((.speedup - .llvmpipe_ms / .glint_ms) | fabs) > 2e-3 * .speedup)
               | "\(.table):\(.triangles)"] | join(" ")' <<<"$out")
 [ -z "$bad" ] || fail "bench --only scaling: rows that do not add up: $bad"
 

@@ -57,12 +57,14 @@ run bench --only command --quick --size 64x48 --json
 jq -e . >/dev/null 2>&1 <<<"$out" || fail "bench --only command --json is not JSON: $out"
 [ "$(jq -r '[.command[] | "\(.scene)@\(.width)x\(.height)"] | join(" ")' <<<"$out")" = \
   "teapot@64x48 sphere-1m@64x48 chart@64x48" ] || fail "bench --only command --json: rows $out"
+# 4 significant digits a number: sums and quotients of printed values
+# within 2e-3 of the printed sum and ratio (three roundings of 5e-4)
 bad=$(jq -r '[.command[] | select(.command_ms <= 0 or .command_min_ms > .command_ms
                                   or .peak_rss_mb <= 0 or .startup_ms <= 0 or .startup_rss_mb <= 0
                                   or .frame_ms <= 0 or .srgb_ms <= 0 or .png_ms <= 0 or .runs != 3
                                   or .scene_ms <= 0 or .first_frame_ms <= 0
-                                  or ((.sum_ms - (.startup_ms + .frame_ms + .srgb_ms + .png_ms)) | fabs) > 1e-3 * .sum_ms
-                                  or ((.ratio - .command_ms / .sum_ms) | fabs) > 1e-3 * .ratio
+                                  or ((.sum_ms - (.startup_ms + .frame_ms + .srgb_ms + .png_ms)) | fabs) > 2e-3 * .sum_ms
+                                  or ((.ratio - .command_ms / .sum_ms) | fabs) > 2e-3 * .ratio
                                   or .within_target != (.ratio <= $t))
               | .scene] | join(" ")' --argjson t "$(jq '.command_target' <<<"$out")" <<<"$out")
 [ -z "$bad" ] || fail "bench --only command --json: rows that do not add up: $bad: $out"
