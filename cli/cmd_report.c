@@ -138,7 +138,7 @@ static int write_report(report *r, const cli_models *models, size_t max_triangle
     /* the GPU's answer (a wait when it is not done yet); without the
      * driver the page says what is missing, and its four files are not
      * written */
-    if (!status || pending.gpu.pid) {
+    if (!status || pending.pid) {
         progress(r, "On a GPU (RADV)");
         if (glint_report_gpu_finish(&pending, &gpu, &d, &err) != GLINT_OK) {
             if (!status)

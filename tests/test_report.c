@@ -241,27 +241,27 @@ static void gpu_measured_apart_is_the_same(void **state)
     glint_report_gpu_start(&p, &t);
     /* a process where there is a driver to measure with, none where not */
     char why[GLINT_ERROR_MESSAGE_SIZE];
-    assert_int_equal(p.gpu.pid > 0, glint_gpu_available(why, sizeof why));
+    assert_int_equal(p.pid > 0, glint_gpu_available(why, sizeof why));
     assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
-    assert_int_equal(p.gpu.pid, 0);
+    assert_int_equal(p.pid, 0);
     assert_same_gpu(&in_turn, &apart);
     glint_report_gpu_free(&apart);
 
     glint_report_gpu_start(&p, &t);
-    if (p.gpu.pid > 0)
-        assert_int_equal(kill((pid_t)p.gpu.pid, SIGKILL), 0);
+    if (p.pid > 0)
+        assert_int_equal(kill((pid_t)p.pid, SIGKILL), 0);
     assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
     assert_same_gpu(&in_turn, &apart);
     glint_report_gpu_free(&apart);
 
     /* as where no process could start: the one started is put away first */
     glint_report_gpu_start(&p, &t);
-    if (p.gpu.pid > 0) {
-        assert_int_equal(kill((pid_t)p.gpu.pid, SIGKILL), 0);
-        assert_int_equal(waitpid((pid_t)p.gpu.pid, NULL, 0), (pid_t)p.gpu.pid);
-        close(p.gpu.fd);
-        p.gpu.pid = 0;
-        p.gpu.fd = -1;
+    if (p.pid > 0) {
+        assert_int_equal(kill((pid_t)p.pid, SIGKILL), 0);
+        assert_int_equal(waitpid((pid_t)p.pid, NULL, 0), (pid_t)p.pid);
+        close(p.fd);
+        p.pid = 0;
+        p.fd = -1;
     }
     assert_int_equal(glint_report_gpu_finish(&p, &apart, &t, &err), GLINT_OK);
     assert_same_gpu(&in_turn, &apart);

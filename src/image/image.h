@@ -231,6 +231,12 @@ glint_result glint_montage_write(const char *path, const glint_montage_tile *til
 void glint_image_draw_labels(uint8_t *rgb8, int width, int height, const char *const *text,
                              const double *x, const double *y, size_t count, double font_px);
 
+/* cairo's image rows (RGB24 or ARGB32: a 32-bit word a pixel, red in
+ * bits 16 to 23, rows `stride` bytes apart) as 8-bit RGB, 3 bytes a pixel,
+ * into rows `pitch` pixels apart. */
+void glint_image_rgb_of_xrgb32(const unsigned char *data, int stride, int width, int height,
+                               uint8_t *rgb, int pitch);
+
 /* Opens the labels' font at font_px, so that the first label drawn does
  * not pay for it: fontconfig reads its configuration and cairo opens the
  * face (about 6 ms in a new process). Any thread may call it, e.g. one

@@ -37,22 +37,27 @@ static cairo_surface_t *surface_of(const uint8_t *rgb, int w, int h)
     return surface_of_rows(rgb, w, w, h);
 }
 
-/* The surface's pixels (flushed) as 8-bit RGB, 3 bytes a pixel, into rows
- * `pitch` pixels apart. */
-static void rgb_of_surface_rows(cairo_surface_t *s, uint8_t *rgb, int pitch)
+void glint_image_rgb_of_xrgb32(const unsigned char *data, int stride, int width, int height,
+                               uint8_t *rgb, int pitch)
 {
-    const unsigned char *data = cairo_image_surface_get_data(s);
-    int stride = cairo_image_surface_get_stride(s);
-    int width = cairo_image_surface_get_width(s), height = cairo_image_surface_get_height(s);
     for (int y = 0; y < height; y++) {
         const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
-        for (int x = 0; x < width; x++) {
-            uint8_t *p = &rgb[3 * ((size_t)y * (size_t)pitch + (size_t)x)];
+        uint8_t *p = rgb + 3 * (size_t)y * (size_t)pitch;
+        for (int x = 0; x < width; x++, p += 3) {
             p[0] = (uint8_t)(row[x] >> 16);
             p[1] = (uint8_t)(row[x] >> 8);
             p[2] = (uint8_t)row[x];
         }
     }
+}
+
+/* The surface's pixels (flushed) as 8-bit RGB, 3 bytes a pixel, into rows
+ * `pitch` pixels apart. */
+static void rgb_of_surface_rows(cairo_surface_t *s, uint8_t *rgb, int pitch)
+{
+    glint_image_rgb_of_xrgb32(cairo_image_surface_get_data(s), cairo_image_surface_get_stride(s),
+                              cairo_image_surface_get_width(s), cairo_image_surface_get_height(s),
+                              rgb, pitch);
 }
 
 static void rgb_of_surface(cairo_surface_t *s, uint8_t *rgb)

@@ -1153,15 +1153,7 @@ static cairo_status_t write_png(cairo_surface_t *surface, glint_atomic_file *out
         free(rgb);
         return CAIRO_STATUS_NO_MEMORY;
     }
-    for (int y = 0; y < height; y++) {
-        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
-        uint8_t *p = rgb + 3 * (size_t)y * (size_t)width;
-        for (int x = 0; x < width; x++, p += 3) {
-            p[0] = (uint8_t)(row[x] >> 16);
-            p[1] = (uint8_t)(row[x] >> 8);
-            p[2] = (uint8_t)row[x];
-        }
-    }
+    glint_image_rgb_of_xrgb32(data, stride, width, height, rgb, width);
     uint8_t *png = NULL;
     size_t size = 0;
     glint_error err;

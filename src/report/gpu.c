@@ -28,14 +28,15 @@ static void errors_of(glint_report_gpu *g, const glint_report *r)
 
 /* The request for g's models: the five default targets, the --full
  * program too. */
-static glint_gpu_request request_of(const glint_report_gpu *g, int targets[16])
+static glint_gpu_request request_of(const glint_model *const *models, size_t model_count,
+                                    int targets[16])
 {
     size_t count = glint_gpu_default_target_count();
     if (count > 16)
         count = 16;
     for (size_t k = 0; k < count; k++)
         targets[k] = (int)k;
-    return (glint_gpu_request){.models = g->models, .model_count = g->model_count,
+    return (glint_gpu_request){.models = models, .model_count = model_count,
                                .targets = targets, .target_count = count, .program = 1};
 }
 
@@ -64,7 +65,7 @@ glint_result glint_report_gpu_compute(glint_report_gpu *g, const glint_report *r
     if (!glint_gpu_available(g->missing, sizeof g->missing))
         return GLINT_OK;
     int targets[16];
-    glint_gpu_request rq = request_of(g, targets);
+    glint_gpu_request rq = request_of(g->models, g->model_count, targets);
     glint_gpu_report *measured = NULL;
     glint_error e = {0};
     glint_result res = glint_gpu_measure(&rq, &measured, &e);
@@ -73,12 +74,9 @@ glint_result glint_report_gpu_compute(glint_report_gpu *g, const glint_report *r
 
 void glint_report_gpu_start(glint_report_gpu_pending *p, const glint_report *r)
 {
-    glint_report_gpu g;
-    memset(&g, 0, sizeof g);
-    models_of(&g, r);
     int targets[16];
-    glint_gpu_request rq = request_of(&g, targets); /* copied by the start */
-    glint_gpu_measure_start(&p->gpu, &rq);
+    glint_gpu_request rq = request_of(r->all, 1 + r->model_count, targets); /* copied */
+    glint_gpu_measure_start(p, &rq);
 }
 
 glint_result glint_report_gpu_finish(glint_report_gpu_pending *p, glint_report_gpu *g,
@@ -89,7 +87,7 @@ glint_result glint_report_gpu_finish(glint_report_gpu_pending *p, glint_report_g
     errors_of(g, r);
     glint_gpu_report *measured = NULL;
     glint_error e = {0};
-    glint_result res = glint_gpu_measure_finish(&p->gpu, &measured, &e);
+    glint_result res = glint_gpu_measure_finish(p, &measured, &e);
     return take(g, res, measured, &e, err);
 }
 

@@ -202,9 +202,7 @@ glint_result glint_report_gpu_compute(glint_report_gpu *g, const glint_report *r
  * no whole answer, finish measures in turn, as glint_report_gpu_compute
  * does (no other thread may run then either). finish frees the pending
  * process in any case. */
-typedef struct glint_report_gpu_pending {
-    glint_gpu_pending gpu;
-} glint_report_gpu_pending;
+typedef glint_gpu_pending glint_report_gpu_pending;
 void glint_report_gpu_start(glint_report_gpu_pending *p, const glint_report *r);
 glint_result glint_report_gpu_finish(glint_report_gpu_pending *p, glint_report_gpu *g,
                                      const glint_report *r, glint_error *err);
